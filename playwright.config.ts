@@ -1,0 +1,34 @@
+import { defineConfig } from '@playwright/test';
+// @ts-expect-error -- plain ES module shared with the scripts, no types needed
+import { findBrowser, LAUNCH_ARGS, HOW_TO_GET_ONE } from './scripts/find-browser.mjs';
+
+const browser = findBrowser() as { path: string } | undefined;
+if (!browser) throw new Error(HOW_TO_GET_ONE as string);
+
+// E2E_PORT and E2E_DIST let several checkouts or builds be tested side by side.
+const PORT = Number(process.env.E2E_PORT ?? 4173);
+const DIST = process.env.E2E_DIST ?? 'dist';
+
+export default defineConfig({
+  testDir: 'tests/e2e',
+  timeout: 60_000,
+  expect: { timeout: 10_000 },
+  fullyParallel: true,
+  workers: process.env.CI ? 2 : 2,
+  retries: 0,
+  reporter: [['list']],
+  outputDir: 'test-results',
+  use: {
+    baseURL: `http://127.0.0.1:${PORT}/`,
+    viewport: { width: 1280, height: 720 },
+    launchOptions: { executablePath: browser.path, args: LAUNCH_ARGS as string[] },
+    trace: 'retain-on-failure',
+  },
+  webServer: {
+    // The built site, served as a static folder (npm run test:e2e builds it first).
+    command: `node scripts/serve-dist.mjs ${PORT} ${DIST}`,
+    url: `http://127.0.0.1:${PORT}/`,
+    reuseExistingServer: !process.env.CI,
+    timeout: 30_000,
+  },
+});

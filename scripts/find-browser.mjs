@@ -1,0 +1,82 @@
+// Finds a Chromium for Playwright, in this order:
+//   1. an environment variable naming one (GIMBAL_LAB_BROWSER, then CHROME_PATH),
+//   2. a system Chromium or Chrome on the PATH or in the usual places,
+//   3. Playwright's own downloaded Chromium, if `npx playwright install chromium` ever ran.
+// Returns undefined when none is found; ensure-browser.mjs then explains how to get one.
+import { existsSync } from 'node:fs';
+import { execFileSync } from 'node:child_process';
+import { delimiter, join } from 'node:path';
+
+export const ENV_VARS = ['GIMBAL_LAB_BROWSER', 'CHROME_PATH'];
+
+const SYSTEM_NAMES = ['chromium', 'chromium-browser', 'google-chrome', 'google-chrome-stable', 'chrome'];
+const SYSTEM_PATHS = [
+  '/usr/bin/chromium',
+  '/usr/bin/chromium-browser',
+  '/snap/bin/chromium',
+  '/usr/bin/google-chrome',
+  '/opt/google/chrome/chrome',
+  '/Applications/Google Chrome.app/Contents/MacOS/Google Chrome',
+  '/Applications/Chromium.app/Contents/MacOS/Chromium',
+  'C:\\Program Files\\Google\\Chrome\\Application\\chrome.exe',
+];
+
+function onPath(name) {
+  for (const dir of (process.env.PATH ?? '').split(delimiter)) {
+    if (!dir) continue;
+    const candidate = join(dir, name);
+    if (existsSync(candidate)) return candidate;
+  }
+  return undefined;
+}
+
+function playwrightsOwn() {
+  try {
+    const out = execFileSync(
+      process.execPath,
+      ['-e', "process.stdout.write(require('playwright-core').chromium.executablePath())"],
+      { encoding: 'utf8', stdio: ['ignore', 'pipe', 'ignore'] },
+    );
+    return out && existsSync(out) ? out : undefined;
+  } catch {
+    return undefined;
+  }
+}
+
+/** @returns {{ path: string, source: string } | undefined} */
+export function findBrowser() {
+  for (const name of ENV_VARS) {
+    const value = process.env[name];
+    if (value) {
+      if (existsSync(value)) return { path: value, source: `$${name}` };
+      throw new Error(`$${name} is set to ${value}, but no file is there.`);
+    }
+  }
+  for (const name of SYSTEM_NAMES) {
+    const found = onPath(name);
+    if (found) return { path: found, source: 'system (PATH)' };
+  }
+  for (const candidate of SYSTEM_PATHS) {
+    if (existsSync(candidate)) return { path: candidate, source: 'system' };
+  }
+  const own = playwrightsOwn();
+  return own ? { path: own, source: "Playwright's own" } : undefined;
+}
+
+/** Flags that keep Chromium quiet on a machine with a closed network. */
+export const LAUNCH_ARGS = [
+  '--no-sandbox',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--no-first-run',
+  '--enable-unsafe-swiftshader',
+  '--ignore-gpu-blocklist',
+];
+
+export const HOW_TO_GET_ONE = `No Chromium or Chrome was found for the end-to-end tests.
+Get one of these, then run npm test again:
+  - Debian/Ubuntu:  sudo apt-get update && sudo apt-get install -y chromium
+  - macOS:          brew install --cask chromium   (or install Google Chrome)
+  - any machine with internet: npx playwright install chromium
+  - or point to a browser you have:  GIMBAL_LAB_BROWSER=/path/to/chrome npm test`;

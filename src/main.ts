@@ -1,0 +1,58 @@
+// Wires the app: one store, named commands, the playback clock, the views and the panels.
+// Data flows one way: input → command → store → views (STYLE.md, habit 4).
+import './styles.css';
+import { startClock } from './model/clock';
+import { createCommands } from './model/commands';
+import { Store } from './model/store';
+import { installTestApi, type ImportResult } from './testApi';
+import { mountTabs } from './ui/tabs';
+import { mountStatus } from './ui/status';
+import { RenderHost } from './views/renderHost';
+
+const $ = (id: string) => document.getElementById(id) as HTMLElement;
+
+const store = new Store();
+const commands = createCommands(store);
+startClock(store);
+
+const tabs = mountTabs(
+  $('side'),
+  [
+    { id: 'lesson', label: 'Lesson' },
+    { id: 'rig', label: 'Rig' },
+    { id: 'keys', label: 'Keyframes' },
+    { id: 'readouts', label: 'Readouts' },
+    { id: 'share', label: 'Share' },
+  ],
+  'Panels',
+);
+mountStatus($('status'), store);
+
+let host: RenderHost | null = null;
+try {
+  host = new RenderHost($('gl') as HTMLCanvasElement, store);
+} catch (error) {
+  const message = $('webgl-message');
+  message.textContent =
+    'This browser cannot draw 3D (WebGL is unavailable or switched off), so the rig, the S³ view and the stage stay empty. ' +
+    'The lessons, the keyframe editor, the plots and every numeric readout still work.';
+  message.hidden = false;
+  console.warn('WebGL unavailable:', error);
+}
+
+const firstFrames: Promise<void>[] = [];
+if (host) firstFrames.push(host.firstFrame);
+
+// Views and panels mount here, each into its own element.
+
+let importText = (_text: string): ImportResult => ({ ok: false, error: 'importing is not available yet', line: 0 });
+
+installTestApi({
+  store,
+  commands,
+  ready: Promise.all(firstFrames).then(() => undefined),
+  framesRendered: () => host?.framesRendered ?? 0,
+  importText: (text) => importText(text),
+});
+
+export { tabs, commands, store, host };

@@ -1,0 +1,82 @@
+// The scene is data: keyframes, the Euler order and frame, the two compared methods and the
+// lesson. Angles in the scene are DEGREES (as the user entered them); src/math works in
+// radians, so conversion happens where the model calls the math (see sampling.ts).
+import { fromEuler, toEuler, type EulerFrame, type EulerOrder, type Method, type Quat } from '../math';
+
+export type Degrees3 = readonly [number, number, number];
+export type SlerpPath = 'shortest' | 'direct';
+
+export interface Keyframe {
+  /** Seconds on the scene's timeline. */
+  readonly time: number;
+  /** Unit quaternion, w ≥ 0 not required (the sign matters for 'direct' slerp). */
+  readonly q: Quat;
+  /** Euler angles in degrees, in the scene's order and frame, kept as entered. */
+  readonly euler: Degrees3;
+}
+
+export interface Scene {
+  readonly order: EulerOrder;
+  readonly frame: EulerFrame;
+  readonly keyframes: readonly Keyframe[];
+  readonly compare: readonly [Method, Method];
+  readonly slerpPath: SlerpPath;
+  readonly lesson: string;
+}
+
+export const MIN_KEYS = 2;
+export const MAX_KEYS = 32;
+/** Largest |time| accepted: beyond it the timeline's display loses meaning, not precision. */
+export const MAX_ABS_TIME = 1e6;
+/** Largest |angle| in degrees accepted as input; entered angles beyond are surely typos. */
+export const MAX_ABS_DEGREES = 1e6;
+
+export const METHODS: readonly Method[] = ['euler', 'slerp', 'nlerp', 'squad'];
+export const METHOD_LABELS: Readonly<Record<Method, string>> = {
+  euler: 'Euler angles',
+  slerp: 'SLERP',
+  nlerp: 'NLERP',
+  squad: 'SQUAD',
+};
+
+export const DEG = Math.PI / 180;
+
+export function toRadians(deg: Degrees3): [number, number, number] {
+  return [deg[0] * DEG, deg[1] * DEG, deg[2] * DEG];
+}
+
+export function toDegrees(rad: readonly [number, number, number]): [number, number, number] {
+  return [rad[0] / DEG, rad[1] / DEG, rad[2] / DEG];
+}
+
+export function keyFromEuler(time: number, euler: Degrees3, order: EulerOrder, frame: EulerFrame): Keyframe {
+  return Object.freeze({ time, euler: Object.freeze([...euler]) as Degrees3, q: fromEuler(toRadians(euler), order, frame) });
+}
+
+export function keyFromQuat(time: number, q: Quat, order: EulerOrder, frame: EulerFrame): Keyframe {
+  const euler = toDegrees(toEuler(q, order, frame).angles as [number, number, number]);
+  return Object.freeze({ time, q, euler: Object.freeze(euler) as Degrees3 });
+}
+
+/** The lecture's opening example: a turn of 90° about −y (slide 10), with a detour for Euler. */
+export function defaultScene(): Scene {
+  const order: EulerOrder = 'XYZ';
+  const frame: EulerFrame = 'intrinsic';
+  return Object.freeze({
+    order,
+    frame,
+    keyframes: Object.freeze([
+      keyFromEuler(0, [0, 0, 0], order, frame),
+      keyFromEuler(2, [90, 60, 0], order, frame),
+      keyFromEuler(4, [-30, 10, 170], order, frame),
+    ]),
+    compare: Object.freeze(['euler', 'slerp'] as const),
+    slerpPath: 'shortest',
+    lesson: '',
+  });
+}
+
+export function keyRange(scene: Scene): { start: number; end: number } {
+  const keys = scene.keyframes;
+  return { start: keys[0]?.time ?? 0, end: keys[keys.length - 1]?.time ?? 0 };
+}

@@ -1,0 +1,157 @@
+// Validation of scenes that come from outside: window.gimbalLab.setScene, the URL hash,
+// local storage, imports. Every problem throws a RangeError or TypeError that names the
+// offending input; nothing is changed until the whole input has been checked.
+import { EULER_ORDERS, normalize, quat, type EulerFrame, type EulerOrder, type Method, type Quat } from '../math';
+import {
+  keyFromEuler, keyFromQuat, MAX_ABS_DEGREES, MAX_ABS_TIME, MAX_KEYS, METHODS, MIN_KEYS,
+  type Degrees3, type Keyframe, type Scene, type SlerpPath,
+} from './scene';
+
+export interface SceneInput {
+  order?: EulerOrder;
+  frame?: EulerFrame;
+  keyframes?: { time: number; euler?: [number, number, number]; q?: { w: number; x: number; y: number; z: number } }[];
+  compare?: [Method, Method];
+  time?: number;
+  slerpPath?: SlerpPath;
+  lesson?: string;
+}
+
+const FRAMES: readonly EulerFrame[] = ['intrinsic', 'extrinsic'];
+const PATHS: readonly SlerpPath[] = ['shortest', 'direct'];
+/** Lesson ids are short slugs; anything longer or stranger is not one of ours. */
+const LESSON_ID = /^[a-z0-9-]{0,40}$/;
+
+function describe(value: unknown): string {
+  if (typeof value === 'string') return JSON.stringify(value.length > 40 ? value.slice(0, 40) + '…' : value);
+  if (typeof value === 'number' || typeof value === 'boolean' || value == null) return String(value);
+  if (Array.isArray(value)) return `an array of ${value.length}`;
+  return typeof value;
+}
+
+function isRecord(value: unknown): value is Record<string, unknown> {
+  return typeof value === 'object' && value !== null && !Array.isArray(value);
+}
+
+export function checkNumber(value: unknown, what: string, maxAbs: number): number {
+  if (typeof value !== 'number') throw new TypeError(`${what} must be a number, got ${describe(value)}`);
+  if (!Number.isFinite(value)) throw new RangeError(`${what} must be finite, got ${value}`);
+  if (Math.abs(value) > maxAbs) throw new RangeError(`${what} must lie within ±${maxAbs}, got ${value}`);
+  return value;
+}
+
+export function checkOrder(value: unknown): EulerOrder {
+  if (typeof value !== 'string') throw new TypeError(`order must be a string such as "XYZ", got ${describe(value)}`);
+  if (!(EULER_ORDERS as readonly string[]).includes(value)) {
+    throw new RangeError(`unknown Euler order ${describe(value)}; expected one of ${EULER_ORDERS.join(' ')}`);
+  }
+  return value as EulerOrder;
+}
+
+export function checkFrame(value: unknown): EulerFrame {
+  if (!FRAMES.includes(value as EulerFrame)) {
+    const err = typeof value === 'string' ? RangeError : TypeError;
+    throw new err(`frame must be "intrinsic" or "extrinsic", got ${describe(value)}`);
+  }
+  return value as EulerFrame;
+}
+
+export function checkMethod(value: unknown, what = 'method'): Method {
+  if (!METHODS.includes(value as Method)) {
+    const err = typeof value === 'string' ? RangeError : TypeError;
+    throw new err(`unknown ${what} ${describe(value)}; expected one of ${METHODS.join(', ')}`);
+  }
+  return value as Method;
+}
+
+export function checkQuat(value: unknown, what: string): Quat {
+  if (!isRecord(value)) throw new TypeError(`${what} must be an object {w, x, y, z}, got ${describe(value)}`);
+  const [w, x, y, z] = (['w', 'x', 'y', 'z'] as const).map((c) => checkNumber(value[c], `${what}.${c}`, 1e150));
+  if (w === 0 && x === 0 && y === 0 && z === 0) throw new RangeError(`${what} is the zero quaternion, which is no rotation`);
+  return normalize(quat(w!, x!, y!, z!));
+}
+
+export function checkDegrees3(value: unknown, what: string): Degrees3 {
+  if (!Array.isArray(value) || value.length !== 3) {
+    throw new TypeError(`${what} must be three angles in degrees, got ${describe(value)}`);
+  }
+  return value.map((v, i) => checkNumber(v, `${what}[${i}]`, MAX_ABS_DEGREES)) as unknown as Degrees3;
+}
+
+export function checkKeyTimes(times: readonly number[]): void {
+  if (times.length < MIN_KEYS) throw new RangeError(`a scene needs at least ${MIN_KEYS} keyframes, got ${times.length}`);
+  if (times.length > MAX_KEYS) throw new RangeError(`a scene holds at most ${MAX_KEYS} keyframes, got ${times.length}`);
+  for (let i = 1; i < times.length; i++) {
+    if (!(times[i]! > times[i - 1]!)) {
+      throw new RangeError(
+        `keyframe times must increase strictly: keyframes[${i}].time = ${times[i]} is not after keyframes[${i - 1}].time = ${times[i - 1]}`,
+      );
+    }
+  }
+}
+
+function checkKeyframes(value: unknown, order: EulerOrder, frame: EulerFrame): Keyframe[] {
+  if (!Array.isArray(value)) throw new TypeError(`keyframes must be an array, got ${describe(value)}`);
+  if (value.length > MAX_KEYS) throw new RangeError(`a scene holds at most ${MAX_KEYS} keyframes, got ${value.length}`);
+  const keys = value.map((raw: unknown, i) => {
+    const what = `keyframes[${i}]`;
+    if (!isRecord(raw)) throw new TypeError(`${what} must be an object {time, euler | q}, got ${describe(raw)}`);
+    const time = checkNumber(raw.time, `${what}.time`, MAX_ABS_TIME);
+    if (raw.euler !== undefined) return keyFromEuler(time, checkDegrees3(raw.euler, `${what}.euler`), order, frame);
+    if (raw.q !== undefined) return keyFromQuat(time, checkQuat(raw.q, `${what}.q`), order, frame);
+    throw new TypeError(`${what} needs an orientation: euler (degrees) or q {w, x, y, z}`);
+  });
+  checkKeyTimes(keys.map((k) => k.time));
+  return keys;
+}
+
+/**
+ * Applies `input` on top of `current`, returning the new scene and playhead time, or throws
+ * without side effects. Keyframes given as Euler angles are read in the (new) order and frame.
+ */
+export function applySceneInput(
+  input: unknown,
+  current: Scene,
+  currentTime: number,
+): { scene: Scene; time: number } {
+  if (!isRecord(input)) throw new TypeError(`setScene expects an object, got ${describe(input)}`);
+  const known = new Set(['order', 'frame', 'keyframes', 'compare', 'time', 'slerpPath', 'lesson']);
+  for (const key of Object.keys(input)) {
+    if (!known.has(key)) throw new TypeError(`unknown scene field ${describe(key)}`);
+  }
+  const order = input.order === undefined ? current.order : checkOrder(input.order);
+  const frame = input.frame === undefined ? current.frame : checkFrame(input.frame);
+  let compare = current.compare;
+  if (input.compare !== undefined) {
+    if (!Array.isArray(input.compare) || input.compare.length !== 2) {
+      throw new TypeError(`compare must be a pair of methods, got ${describe(input.compare)}`);
+    }
+    compare = Object.freeze([checkMethod(input.compare[0], 'compare[0] method'), checkMethod(input.compare[1], 'compare[1] method')] as const);
+  }
+  let slerpPath = current.slerpPath;
+  if (input.slerpPath !== undefined) {
+    if (!PATHS.includes(input.slerpPath as SlerpPath)) {
+      throw new RangeError(`slerpPath must be "shortest" or "direct", got ${describe(input.slerpPath)}`);
+    }
+    slerpPath = input.slerpPath as SlerpPath;
+  }
+  let lesson = current.lesson;
+  if (input.lesson !== undefined) {
+    if (typeof input.lesson !== 'string' || !LESSON_ID.test(input.lesson)) {
+      throw new RangeError(`lesson must be a lesson id, got ${describe(input.lesson)}`);
+    }
+    lesson = input.lesson;
+  }
+  let keyframes: readonly Keyframe[];
+  if (input.keyframes !== undefined) {
+    keyframes = Object.freeze(checkKeyframes(input.keyframes, order, frame));
+  } else if (order !== current.order || frame !== current.frame) {
+    // Same orientations, re-expressed in the new order and frame.
+    keyframes = Object.freeze(current.keyframes.map((k) => keyFromQuat(k.time, k.q, order, frame)));
+  } else {
+    keyframes = current.keyframes;
+  }
+  const time = input.time === undefined ? currentTime : checkNumber(input.time, 'time', MAX_ABS_TIME);
+  const scene: Scene = Object.freeze({ order, frame, keyframes, compare, slerpPath, lesson });
+  return { scene, time };
+}

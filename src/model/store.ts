@@ -1,0 +1,182 @@
+// One store, one playhead. State is immutable; every change goes through a named command.
+// Commands that change the scene are undoable (a drag is merged into one step through a
+// shared `mergeKey`); the playhead, playback and view options are not part of the history.
+import { defaultScene, keyRange, type Scene } from './scene';
+
+export type SphereMode = 'stereographic' | 'ball';
+
+export interface ViewOptions {
+  /** Show −q beside every quaternion in the S³ view (the double cover). */
+  readonly antipodes: boolean;
+  readonly sphereMode: SphereMode;
+  readonly presenter: boolean;
+}
+
+export interface AppState {
+  readonly scene: Scene;
+  /** Playhead in seconds, always within the key range. */
+  readonly time: number;
+  readonly playing: boolean;
+  readonly loop: boolean;
+  /** Playback rate, 0.25× to 4×. */
+  readonly speed: number;
+  /** Index of the selected keyframe, or null. */
+  readonly selected: number | null;
+  readonly view: ViewOptions;
+  /** A short message for the status line (announced politely), e.g. "Keyframe 2 deleted". */
+  readonly notice: string;
+}
+
+export interface Change {
+  /** What the command was, in words ("Delete keyframe 2"): shown in undo/redo titles. */
+  readonly label: string;
+  /** Commands with the same mergeKey, issued in a row, form one undo step (a drag). */
+  readonly mergeKey?: string;
+}
+
+type Listener = (state: AppState, previous: AppState) => void;
+
+/** Two edits with the same mergeKey this close in time are one undo step. */
+const MERGE_WINDOW_MS = 1000;
+const HISTORY_LIMIT = 200;
+
+export const MIN_SPEED = 0.25;
+export const MAX_SPEED = 4;
+
+export function initialState(scene: Scene = defaultScene()): AppState {
+  return Object.freeze({
+    scene,
+    time: keyRange(scene).start,
+    playing: false,
+    loop: true,
+    speed: 1,
+    selected: null,
+    view: Object.freeze({ antipodes: false, sphereMode: 'stereographic', presenter: false }),
+    notice: '',
+  });
+}
+
+export function clampTime(scene: Scene, time: number): number {
+  const { start, end } = keyRange(scene);
+  return Math.min(end, Math.max(start, time));
+}
+
+interface HistoryEntry {
+  readonly scene: Scene;
+  readonly label: string;
+}
+
+export class Store {
+  private state: AppState;
+  private readonly listeners = new Set<Listener>();
+  private readonly past: HistoryEntry[] = [];
+  private readonly future: HistoryEntry[] = [];
+  private lastMerge: { key: string; at: number } | null = null;
+
+  constructor(state: AppState = initialState()) {
+    this.state = state;
+  }
+
+  get(): AppState {
+    return this.state;
+  }
+
+  subscribe(listener: Listener): () => void {
+    this.listeners.add(listener);
+    return () => this.listeners.delete(listener);
+  }
+
+  /** Replaces the scene as one undoable step. The playhead is clamped into the new key range. */
+  commitScene(scene: Scene, change: Change, extra: Partial<Omit<AppState, 'scene'>> = {}): void {
+    const before = this.state.scene;
+    if (scene === before && Object.keys(extra).length === 0) return;
+    const now = Date.now();
+    const merging =
+      change.mergeKey !== undefined &&
+      this.lastMerge !== null &&
+      this.lastMerge.key === change.mergeKey &&
+      now - this.lastMerge.at < MERGE_WINDOW_MS;
+    if (scene !== before && !merging) {
+      this.past.push({ scene: before, label: change.label });
+      if (this.past.length > HISTORY_LIMIT) this.past.shift();
+    }
+    if (scene !== before) this.future.length = 0;
+    this.lastMerge = change.mergeKey === undefined ? null : { key: change.mergeKey, at: now };
+    this.set({
+      ...extra,
+      scene,
+      time: clampTime(scene, extra.time ?? this.state.time),
+      selected: fixSelection(scene, extra.selected === undefined ? this.state.selected : extra.selected),
+      notice: extra.notice ?? change.label,
+    });
+  }
+
+  /** Transient changes (playhead, playback, selection, view options): not in the history. */
+  update(patch: Partial<Omit<AppState, 'scene'>>): void {
+    const next = { ...patch };
+    if (next.time !== undefined) next.time = clampTime(this.state.scene, next.time);
+    if (next.speed !== undefined) next.speed = Math.min(MAX_SPEED, Math.max(MIN_SPEED, next.speed));
+    if (next.selected !== undefined) next.selected = fixSelection(this.state.scene, next.selected);
+    this.set(next);
+  }
+
+  canUndo(): boolean {
+    return this.past.length > 0;
+  }
+
+  canRedo(): boolean {
+    return this.future.length > 0;
+  }
+
+  undoLabel(): string | undefined {
+    return this.past[this.past.length - 1]?.label;
+  }
+
+  redoLabel(): string | undefined {
+    return this.future[this.future.length - 1]?.label;
+  }
+
+  undo(): boolean {
+    const entry = this.past.pop();
+    if (!entry) return false;
+    this.future.push({ scene: this.state.scene, label: entry.label });
+    this.lastMerge = null;
+    this.restore(entry.scene, `Undone: ${entry.label}`);
+    return true;
+  }
+
+  redo(): boolean {
+    const entry = this.future.pop();
+    if (!entry) return false;
+    this.past.push({ scene: this.state.scene, label: entry.label });
+    this.lastMerge = null;
+    this.restore(entry.scene, `Redone: ${entry.label}`);
+    return true;
+  }
+
+  private restore(scene: Scene, notice: string): void {
+    this.set({
+      scene,
+      time: clampTime(scene, this.state.time),
+      selected: fixSelection(scene, this.state.selected),
+      notice,
+    });
+  }
+
+  private set(patch: Partial<AppState>): void {
+    const previous = this.state;
+    const next: AppState = Object.freeze({ ...previous, ...patch });
+    if (shallowEqual(next, previous)) return;
+    this.state = next;
+    for (const listener of [...this.listeners]) listener(next, previous);
+  }
+}
+
+function fixSelection(scene: Scene, selected: number | null): number | null {
+  if (selected === null) return null;
+  return Number.isInteger(selected) && selected >= 0 && selected < scene.keyframes.length ? selected : null;
+}
+
+function shallowEqual(a: AppState, b: AppState): boolean {
+  return (Object.keys(a) as (keyof AppState)[]).every((k) => Object.is(a[k], b[k]));
+}

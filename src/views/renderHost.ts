@@ -1,0 +1,105 @@
+// One WebGLRenderer for every 3D view: a single canvas behind the view regions, each view
+// drawn into its element's rectangle with the scissor test. Drawing is on demand: a frame
+// is rendered only after requestRender() (store changes, resizes, camera moves), so a
+// paused, untouched app renders nothing.
+import * as THREE from 'three';
+import type { AppState, Store } from '../model/store';
+
+export interface View {
+  /** The region the view draws into (carries data-testid and aria-label). */
+  readonly element: HTMLElement;
+  readonly scene: THREE.Scene;
+  readonly camera: THREE.PerspectiveCamera | THREE.OrthographicCamera;
+  /** Brings the scene up to date with the state; cheap when nothing relevant changed. */
+  update(state: AppState): void;
+  /** After the WebGL pass, e.g. to draw CSS2D labels. */
+  afterRender?(): void;
+}
+
+export class RenderHost {
+  readonly renderer: THREE.WebGLRenderer;
+  framesRendered = 0;
+  /** Resolves after the first frame in which every view was drawn. */
+  readonly firstFrame: Promise<void>;
+  private resolveFirstFrame!: () => void;
+  private readonly views: View[] = [];
+  private scheduled = false;
+  private contextLost = false;
+  private readonly resizeObserver: ResizeObserver;
+
+  constructor(
+    private readonly canvas: HTMLCanvasElement,
+    private readonly store: Store,
+  ) {
+    this.firstFrame = new Promise((resolve) => (this.resolveFirstFrame = resolve));
+    // Throws when WebGL is unavailable; main.ts catches and says so.
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, alpha: true, powerPreference: 'high-performance' });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+    this.renderer.setClearColor(0x000000, 0);
+    this.renderer.autoClear = false;
+    this.resizeObserver = new ResizeObserver(() => this.requestRender());
+    this.resizeObserver.observe(canvas.parentElement ?? canvas);
+    store.subscribe(() => this.requestRender());
+    canvas.addEventListener('webglcontextlost', (event) => {
+      event.preventDefault();
+      this.contextLost = true;
+    });
+    canvas.addEventListener('webglcontextrestored', () => {
+      this.contextLost = false;
+      this.requestRender();
+    });
+  }
+
+  add(view: View): void {
+    this.views.push(view);
+    this.resizeObserver.observe(view.element);
+    this.requestRender();
+  }
+
+  get isContextLost(): boolean {
+    return this.contextLost;
+  }
+
+  requestRender = (): void => {
+    if (this.scheduled) return;
+    this.scheduled = true;
+    requestAnimationFrame(this.frame);
+  };
+
+  private readonly frame = (): void => {
+    this.scheduled = false;
+    if (this.contextLost) return;
+    const state = this.store.get();
+    const host = this.canvas.getBoundingClientRect();
+    const width = Math.max(1, Math.round(host.width));
+    const height = Math.max(1, Math.round(host.height));
+    const size = this.renderer.getSize(new THREE.Vector2());
+    if (size.x !== width || size.y !== height) this.renderer.setSize(width, height, false);
+
+    this.renderer.setScissorTest(false);
+    this.renderer.clear();
+    this.renderer.setScissorTest(true);
+    for (const view of this.views) {
+      const rect = view.element.getBoundingClientRect();
+      const w = Math.round(rect.width);
+      const h = Math.round(rect.height);
+      if (w < 2 || h < 2 || rect.bottom < host.top || rect.top > host.bottom) continue;
+      view.update(state);
+      const x = Math.round(rect.left - host.left);
+      const y = Math.round(host.bottom - rect.bottom);
+      this.renderer.setViewport(x, y, w, h);
+      this.renderer.setScissor(x, y, w, h);
+      const camera = view.camera;
+      if (camera instanceof THREE.PerspectiveCamera) {
+        if (camera.aspect !== w / h) {
+          camera.aspect = w / h;
+          camera.updateProjectionMatrix();
+        }
+      }
+      this.renderer.render(view.scene, camera);
+      view.afterRender?.();
+    }
+    this.framesRendered++;
+    this.resolveFirstFrame();
+  };
+}

@@ -1,0 +1,15 @@
+import { defineConfig } from 'vitest/config';
+
+// A relative base makes dist/ work from any static host or sub-folder.
+export default defineConfig({
+  base: './',
+  build: {
+    target: 'es2022',
+    sourcemap: false,
+    chunkSizeWarningLimit: 900,
+  },
+  test: {
+    include: ['tests/unit/**/*.test.ts'],
+    environment: 'node',
+  },
+});
