@@ -52,6 +52,7 @@ installTestApi({
   commands,
   ready: Promise.all(firstFrames).then(() => undefined),
   framesRendered: () => host?.framesRendered ?? 0,
+  frameCpuMs: () => [...(host?.frameCpuMs ?? [])],
   importText: (text) => importText(text),
 });
 

@@ -24,7 +24,7 @@ export interface GimbalLabApi {
   pause(): void;
   sample(time: number): Record<Method, PlainQuat>;
   importText(text: string): ImportResult;
-  stats(): { framesRendered: number };
+  stats(): { framesRendered: number; frameCpuMs: number[] };
 }
 
 declare global {
@@ -40,10 +40,11 @@ export interface TestApiDeps {
   commands: Commands;
   ready: Promise<void>;
   framesRendered(): number;
+  frameCpuMs(): number[];
   importText(text: string): ImportResult;
 }
 
-export function installTestApi({ store, commands, ready, framesRendered, importText }: TestApiDeps): GimbalLabApi {
+export function installTestApi({ store, commands, ready, framesRendered, frameCpuMs, importText }: TestApiDeps): GimbalLabApi {
   const api: GimbalLabApi = {
     ready,
     getState() {
@@ -82,7 +83,7 @@ export function installTestApi({ store, commands, ready, framesRendered, importT
       return importText(text);
     },
     stats() {
-      return { framesRendered: framesRendered() };
+      return { framesRendered: framesRendered(), frameCpuMs: frameCpuMs() };
     },
   };
   window.gimbalLab = api;

@@ -5,6 +5,9 @@
 import * as THREE from 'three';
 import type { AppState, Store } from '../model/store';
 
+/** How many recent frame timings to keep. */
+const CPU_SAMPLES = 600;
+
 export interface View {
   /** The region the view draws into (carries data-testid and aria-label). */
   readonly element: HTMLElement;
@@ -19,6 +22,8 @@ export interface View {
 export class RenderHost {
   readonly renderer: THREE.WebGLRenderer;
   framesRendered = 0;
+  /** CPU time (ms) of the most recent frames' update+render calls, for the benchmark. */
+  readonly frameCpuMs: number[] = [];
   /** Resolves after the first frame in which every view was drawn. */
   readonly firstFrame: Promise<void>;
   private resolveFirstFrame!: () => void;
@@ -69,6 +74,7 @@ export class RenderHost {
   private readonly frame = (): void => {
     this.scheduled = false;
     if (this.contextLost) return;
+    const started = performance.now();
     const state = this.store.get();
     const host = this.canvas.getBoundingClientRect();
     const width = Math.max(1, Math.round(host.width));
@@ -100,6 +106,8 @@ export class RenderHost {
       view.afterRender?.();
     }
     this.framesRendered++;
+    this.frameCpuMs.push(performance.now() - started);
+    if (this.frameCpuMs.length > CPU_SAMPLES) this.frameCpuMs.shift();
     this.resolveFirstFrame();
   };
 }

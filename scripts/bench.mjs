@@ -1,0 +1,166 @@
+// npm run bench — prints figures; asserts nothing (these machines are noisy).
+//   part 1: the math core against three.js and gl-matrix (speed ratios, slerp accuracy)
+//   part 2: the built app in headless Chromium at 1280×720 (frame interval, frame CPU time,
+//           time to ready, JS size, transfer, idle frames, heap growth while playing)
+// Flags: --math-only, --browser-only, --quick (30 s of playback instead of 120 s for heap).
+import { build } from 'vite';
+import { spawnSync } from 'node:child_process';
+import { mkdirSync, readFileSync, readdirSync, statSync } from 'node:fs';
+import { gzipSync } from 'node:zlib';
+import { join, resolve } from 'node:path';
+
+const args = new Set(process.argv.slice(2));
+const ROOT = resolve(import.meta.dirname, '..');
+const OUT = join(ROOT, 'node_modules', '.cache', 'gimbal-bench');
+
+async function mathPart() {
+  mkdirSync(OUT, { recursive: true });
+  await build({
+    root: ROOT,
+    logLevel: 'warn',
+    configFile: false,
+    build: {
+      ssr: join(ROOT, 'bench', 'math.ts'),
+      outDir: OUT,
+      emptyOutDir: false,
+      target: 'node20',
+      minify: false,
+      rollupOptions: { output: { entryFileNames: 'math.mjs' } },
+    },
+    ssr: { noExternal: true },
+  });
+  // A separate process so the JIT state of the build does not colour the figures.
+  const run = spawnSync(process.execPath, [join(OUT, 'math.mjs')], { stdio: 'inherit' });
+  if (run.status !== 0) throw new Error('math benchmark failed');
+}
+
+function percentile(sorted, p) {
+  if (sorted.length === 0) return NaN;
+  const i = Math.min(sorted.length - 1, Math.max(0, Math.ceil((p / 100) * sorted.length) - 1));
+  return sorted[i];
+}
+
+function fileSizes(dir) {
+  const out = [];
+  for (const name of readdirSync(dir)) {
+    const path = join(dir, name);
+    if (statSync(path).isDirectory()) out.push(...fileSizes(path));
+    else out.push(path);
+  }
+  return out;
+}
+
+async function browserPart() {
+  const { chromium } = await import('@playwright/test');
+  const { findBrowser, LAUNCH_ARGS, HOW_TO_GET_ONE } = await import('./find-browser.mjs');
+  const { startServer } = await import('./serve-dist.mjs');
+  const found = findBrowser();
+  if (!found) {
+    console.log(HOW_TO_GET_ONE);
+    return;
+  }
+  const dist = join(ROOT, 'dist');
+  await build({ root: ROOT, logLevel: 'warn' });
+
+  // Initial JS: the entry script and its static imports (modulepreload), gzip-compressed.
+  const html = readFileSync(join(dist, 'index.html'), 'utf8');
+  const initial = [...html.matchAll(/(?:src|href)="\.\/(assets\/[^"]+\.js)"/g)].map((m) => m[1]);
+  const initialGzip = initial.reduce((sum, f) => sum + gzipSync(readFileSync(join(dist, f))).length, 0);
+  const allJs = fileSizes(dist).filter((f) => f.endsWith('.js'));
+  const allJsGzip = allJs.reduce((sum, f) => sum + gzipSync(readFileSync(f)).length, 0);
+
+  const port = 4390;
+  const server = await startServer(port, dist);
+  const browser = await chromium.launch({ executablePath: found.path, args: LAUNCH_ARGS });
+  try {
+    const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
+    let transfer = 0;
+    page.on('response', async (response) => {
+      try {
+        transfer += (await response.body()).length;
+      } catch {
+        /* redirects and aborted requests have no body */
+      }
+    });
+    const cdp = await page.context().newCDPSession(page);
+    const t0 = Date.now();
+    await page.goto(`http://127.0.0.1:${port}/`);
+    await page.waitForFunction(() => window.gimbalLab !== undefined);
+    await page.evaluate(() => window.gimbalLab.ready);
+    const readyMs = await page.evaluate(() => performance.now());
+    const wallReady = Date.now() - t0;
+
+    // Idle: paused and untouched for 2 s of animation frames.
+    const idleFrames = await page.evaluate(async () => {
+      const before = window.gimbalLab.stats().framesRendered;
+      const start = performance.now();
+      await new Promise((ok) => {
+        const tick = () => (performance.now() - start < 2000 ? requestAnimationFrame(tick) : ok());
+        requestAnimationFrame(tick);
+      });
+      return window.gimbalLab.stats().framesRendered - before;
+    });
+
+    // Playing: intervals between rendered frames over 5 s, measured in the page.
+    const playing = await page.evaluate(async () => {
+      window.gimbalLab.play();
+      const stamps = [];
+      let lastCount = window.gimbalLab.stats().framesRendered;
+      const start = performance.now();
+      await new Promise((ok) => {
+        const tick = (now) => {
+          const count = window.gimbalLab.stats().framesRendered;
+          if (count !== lastCount) stamps.push(now);
+          lastCount = count;
+          if (now - start < 5000) requestAnimationFrame(tick);
+          else ok();
+        };
+        requestAnimationFrame(tick);
+      });
+      const cpu = window.gimbalLab.stats().frameCpuMs ?? [];
+      return { stamps, cpu };
+    });
+    const intervals = playing.stamps.slice(1).map((t, i) => t - playing.stamps[i]).sort((a, b) => a - b);
+    const cpu = [...playing.cpu].sort((a, b) => a - b);
+
+    // Heap growth: garbage-collected heap before and after a long playback.
+    const seconds = args.has('--quick') ? 30 : 120;
+    await cdp.send('HeapProfiler.collectGarbage');
+    const heapBefore = (await cdp.send('Runtime.getHeapUsage')).usedSize;
+    await page.evaluate(
+      (ms) =>
+        new Promise((ok) => {
+          const start = performance.now();
+          const tick = () => (performance.now() - start < ms ? requestAnimationFrame(tick) : ok());
+          requestAnimationFrame(tick);
+        }),
+      seconds * 1000,
+    );
+    await page.evaluate(() => window.gimbalLab.pause());
+    await cdp.send('HeapProfiler.collectGarbage');
+    const heapAfter = (await cdp.send('Runtime.getHeapUsage')).usedSize;
+
+    const kb = (n) => `${(n / 1024).toFixed(1)} KB`;
+    const ms = (n) => `${n.toFixed(2)} ms`;
+    const row = (what, value, budget) => console.log(`  ${what.padEnd(40)} ${value.padStart(12)}   ${budget}`);
+    console.log('\nBrowser (headless Chromium, 1280×720, all views visible)');
+    row('frame interval while playing, median', ms(percentile(intervals, 50)), 'budget ≤ 16.7 ms');
+    row('frame interval while playing, p95', ms(percentile(intervals, 95)), '');
+    row('frames measured', String(intervals.length + 1), '');
+    row('CPU time of one frame (update+render), median', ms(percentile(cpu, 50)), '');
+    row('CPU time of one frame, p95', ms(percentile(cpu, 95)), '');
+    row('navigation to ready (page clock)', ms(readyMs), 'budget ≤ 1500 ms');
+    row('navigation to ready (wall clock)', ms(wallReady), '');
+    row('initial JS (gzip)', kb(initialGzip), 'budget ≤ 250 KB');
+    row('all JS incl. on-demand chunks (gzip)', kb(allJsGzip), '');
+    row('total transfer on load (uncompressed)', kb(transfer), '');
+    row('frames rendered in 2 s paused and idle', String(idleFrames), 'budget 0');
+    row(`heap growth over ${seconds} s of playback`, kb(heapAfter - heapBefore), 'budget ≤ 5 MB');
+  } finally {
+    await browser.close();
+    server.close();
+  }
+}
+
+if (!args.has('--browser-only')) await mathPart();
+if (!args.has('--math-only')) await browserPart();
