@@ -1,0 +1,257 @@
+/**
+ * Euler angles in all 12 sequences (6 Tait–Bryan, 6 proper Euler), intrinsic or extrinsic.
+ * Conventions: see `./types.ts`. In short, for order 'ABC' and angles [a, b, c]:
+ * intrinsic M = R_A(a)·R_B(b)·R_C(c), extrinsic M = R_C(c)·R_B(b)·R_A(a).
+ * An extrinsic sequence equals the intrinsic sequence of the reversed order with the
+ * angles reversed, which is how both directions below handle the extrinsic frame.
+ */
+import type { Angles, EulerFrame, EulerOrder, Quat } from './types';
+import { checkNumber, checkRotation, overflow } from './validate';
+
+/** The 12 orders: Tait–Bryan first, then proper Euler. */
+export const EULER_ORDERS: readonly EulerOrder[] = Object.freeze([
+  'XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX',
+  'XYX', 'XZX', 'YXY', 'YZY', 'ZXZ', 'ZYZ',
+] as const);
+
+export const EULER_FRAMES: readonly EulerFrame[] = Object.freeze(['intrinsic', 'extrinsic'] as const);
+
+/**
+ * Width, in radians, of the gimbal-lock band around the singular middle angle
+ * (±π/2 Tait–Bryan, 0 or π proper): the value scipy uses, ≈ √(double ε); outside it the
+ * first and third angles are still separable to ~1e-9 rad, inside it setting the third to 0
+ * costs at most the band's width.
+ */
+export const GIMBAL_LOCK_EPSILON = 1e-7;
+
+export type Axis = 0 | 1 | 2;
+
+interface OrderInfo {
+  /** Axis indices of the three rotations (x = 0, y = 1, z = 2). */
+  readonly axes: readonly [Axis, Axis, Axis];
+  readonly proper: boolean;
+  /**
+   * e_i e_j = parity · e_o, where o is the third axis (not i or j): +1 when (i, j, o) is
+   * cyclic. For Tait–Bryan o is the last axis of the order.
+   */
+  readonly parity: 1 | -1;
+  /** The axis index that neither the first nor the middle rotation uses. */
+  readonly other: Axis;
+}
+
+const AXIS_INDEX = { X: 0, Y: 1, Z: 2 } as const;
+
+function makeInfo(order: EulerOrder): OrderInfo {
+  const [i, j, k] = [...order].map((c) => AXIS_INDEX[c as 'X' | 'Y' | 'Z']) as [Axis, Axis, Axis];
+  const other = (3 - i - j) as Axis;
+  const parity = (j - i + 3) % 3 === 1 ? 1 : -1;
+  return Object.freeze({ axes: Object.freeze([i, j, k] as const), proper: i === k, parity, other });
+}
+
+const INFO: readonly OrderInfo[] = Object.freeze(EULER_ORDERS.map(makeInfo));
+
+/** Index into EULER_ORDERS; a switch on interned strings is faster than a keyed lookup. */
+function orderIndex(order: EulerOrder, fn: string): number {
+  switch (order) {
+    case 'XYZ': return 0;
+    case 'XZY': return 1;
+    case 'YXZ': return 2;
+    case 'YZX': return 3;
+    case 'ZXY': return 4;
+    case 'ZYX': return 5;
+    case 'XYX': return 6;
+    case 'XZX': return 7;
+    case 'YXY': return 8;
+    case 'YZY': return 9;
+    case 'ZXZ': return 10;
+    case 'ZYZ': return 11;
+    default:
+      throw new RangeError(`${fn}: unknown Euler order ${JSON.stringify(order)}; expected one of ${EULER_ORDERS.join(' ')}`);
+  }
+}
+
+function isExtrinsic(frame: EulerFrame, fn: string): boolean {
+  if (frame === 'intrinsic') return false;
+  if (frame === 'extrinsic') return true;
+  throw new RangeError(`${fn}: unknown Euler frame ${JSON.stringify(frame)}; expected 'intrinsic' or 'extrinsic'`);
+}
+
+/** The order's three axis indices (x = 0, y = 1, z = 2). RangeError on an unknown order. */
+export function eulerAxes(order: EulerOrder): readonly [Axis, Axis, Axis] {
+  return INFO[orderIndex(order, 'eulerAxes')]!.axes;
+}
+
+/** True for the six proper-Euler orders (first axis = last axis), e.g. 'ZXZ'. */
+export function isProperEuler(order: EulerOrder): boolean {
+  return INFO[orderIndex(order, 'isProperEuler')]!.proper;
+}
+
+/** The middle angle at which the order locks: ±π/2 for Tait–Bryan, 0 and π for proper Euler. */
+export function singularMiddleAngles(order: EulerOrder): readonly [number, number] {
+  return isProperEuler(order) ? [0, Math.PI] : [-Math.PI / 2, Math.PI / 2];
+}
+
+/**
+ * In gimbal lock only one combination of the first and third angle is determined. Returns
+ * which one ('a+c' or 'a-c') for the given middle angle, or null when it is outside the
+ * lock band.
+ */
+export function lockedCombination(order: EulerOrder, middleRad: number, frame: EulerFrame = 'intrinsic'): 'a+c' | 'a-c' | null {
+  const info = INFO[orderIndex(order, 'lockedCombination')]!;
+  const extrinsic = isExtrinsic(frame, 'lockedCombination');
+  checkNumber('lockedCombination', 'middleRad', middleRad);
+  const band = lockBand(info.proper, middleRad);
+  if (band === 0) return null;
+  if (info.proper) return band > 0 ? 'a+c' : 'a-c';
+  // Tait–Bryan: the core below determines a + s·c at +π/2 and a − s·c at −π/2, where s is
+  // the parity of the sequence as evaluated (reversed, so negated, for extrinsic).
+  const s = extrinsic ? -info.parity : info.parity;
+  return band * s > 0 ? 'a+c' : 'a-c';
+}
+
+/** +1 in the band where the half-sum is determined, −1 where the half-difference is, else 0. */
+function lockBand(proper: boolean, middle: number): 1 | -1 | 0 {
+  if (proper) {
+    if (middle < GIMBAL_LOCK_EPSILON) return 1;
+    if (middle > Math.PI - GIMBAL_LOCK_EPSILON) return -1;
+    return 0;
+  }
+  if (middle > Math.PI / 2 - GIMBAL_LOCK_EPSILON) return 1;
+  if (middle < -Math.PI / 2 + GIMBAL_LOCK_EPSILON) return -1;
+  return 0;
+}
+
+function component(q: Quat, axis: Axis): number {
+  return axis === 0 ? q.x : axis === 1 ? q.y : q.z;
+}
+
+/**
+ * The unit quaternion of the Euler angles (radians) in the given order and frame
+ * (default intrinsic). RangeError on an unknown order or frame, or a non-finite angle.
+ */
+export function fromEuler(angles: Angles, order: EulerOrder, frame: EulerFrame = 'intrinsic'): Quat {
+  const info = INFO[orderIndex(order, 'fromEuler')]!;
+  const extrinsic = isExtrinsic(frame, 'fromEuler');
+  let a = angles[0], c = angles[2];
+  const b = angles[1];
+  let i = info.axes[0], k = info.axes[2];
+  let parity = info.parity;
+  if (extrinsic) {
+    // Extrinsic 'ABC' (a, b, c) = intrinsic 'CBA' (c, b, a); reversing a Tait–Bryan order
+    // flips its parity, a proper order reads the same backwards.
+    const t = a; a = c; c = t;
+    const u = i; i = k; k = u;
+    if (!info.proper) parity = -parity as 1 | -1;
+  }
+  const j = info.axes[1];
+  const ha = 0.5 * a, hb = 0.5 * b, hc = 0.5 * c;
+  const ca = Math.cos(ha), sa = Math.sin(ha);
+  const cb = Math.cos(hb), sb = Math.sin(hb);
+  const cc = Math.cos(hc), sc = Math.sin(hc);
+  let w: number, vi: number, vj: number, vk: number;
+  if (info.proper) {
+    // (ca + sa e_i)(cb + sb e_j)(cc + sc e_i); vk is the component on the other axis.
+    w = cb * (ca * cc - sa * sc);
+    vi = cb * (sa * cc + ca * sc);
+    vj = sb * (ca * cc + sa * sc);
+    vk = parity * sb * (sa * cc - ca * sc);
+    k = info.other;
+  } else {
+    // (ca + sa e_i)(cb + sb e_j)(cc + sc e_k) with e_i e_j = parity · e_k.
+    const p = parity;
+    w = ca * cb * cc - p * sa * sb * sc;
+    vi = sa * cb * cc + p * ca * sb * sc;
+    vj = ca * sb * cc - p * sa * cb * sc;
+    vk = ca * cb * sc + p * sa * sb * cc;
+  }
+  if ((w + vi + vj + vk) * 0 !== 0) {
+    checkNumber('fromEuler', 'angles[0]', angles[0]);
+    checkNumber('fromEuler', 'angles[1]', angles[1]);
+    checkNumber('fromEuler', 'angles[2]', angles[2]);
+    overflow('fromEuler', String(angles));
+  }
+  const x = i === 0 ? vi : j === 0 ? vj : k === 0 ? vk : 0;
+  const y = i === 1 ? vi : j === 1 ? vj : k === 1 ? vk : 0;
+  const z = i === 2 ? vi : j === 2 ? vj : k === 2 ? vk : 0;
+  return { w, x, y, z };
+}
+
+const TWO_PI = 2 * Math.PI;
+
+/** Wraps an angle from (−2π, 2π] into (−π, π]. */
+function wrap(angle: number): number {
+  if (angle > Math.PI) return angle - TWO_PI;
+  if (angle <= -Math.PI) return angle + TWO_PI;
+  return angle;
+}
+
+/**
+ * Euler angles (radians) of the rotation q (need not be unit) in the given order and frame.
+ *
+ * Ranges: first and third in (−π, π]; middle in [−π/2, π/2] (Tait–Bryan) or [0, π]
+ * (proper Euler). `gimbalLock` is true when the middle angle is within GIMBAL_LOCK_EPSILON
+ * of its singular value; then the third angle is 0 and the first carries the determined
+ * sum or difference (see lockedCombination), in both frames.
+ *
+ * Method (after Bernardes & Viollet 2022): the quaternion components are paired so that
+ * each pair is (norm)·(cos, sin) of the half-sum or half-difference of the outer angles;
+ * every angle comes from atan2 of such a pair and the middle angle from atan2 of the two
+ * norms, so no asin or acos loses accuracy anywhere, next to the lock band included.
+ * RangeError on the zero quaternion, non-finite input, unknown order or frame.
+ */
+export function toEuler(q: Quat, order: EulerOrder, frame: EulerFrame = 'intrinsic'): { angles: Angles; gimbalLock: boolean } {
+  const info = INFO[orderIndex(order, 'toEuler')]!;
+  const extrinsic = isExtrinsic(frame, 'toEuler');
+  let i = info.axes[0];
+  const j = info.axes[1];
+  let k = info.proper ? info.other : info.axes[2];
+  let parity = info.parity;
+  if (extrinsic && !info.proper) {
+    const u = i; i = k; k = u;
+    parity = -parity as 1 | -1;
+  }
+  const w = q.w, qi = component(q, i), qj = component(q, j), qk = parity * component(q, k);
+  let s1: number, s2: number, d1: number, d2: number;
+  if (info.proper) {
+    // w = cos(b/2)cos σ, qi = cos(b/2)sin σ, qj = sin(b/2)cos δ, qk = sin(b/2)sin δ
+    // with σ = (a+c)/2, δ = (a−c)/2.
+    s1 = w; s2 = qi; d1 = qj; d2 = qk;
+  } else {
+    // With P = cos(b/2)+sin(b/2), M = cos(b/2)−sin(b/2): w+qj = P cos σ, qi+qk = P sin σ,
+    // w−qj = M cos δ, qi−qk = M sin δ, where σ = (a+c')/2, δ = (a−c')/2, c' = parity·c.
+    s1 = w + qj; s2 = qi + qk; d1 = w - qj; d2 = qi - qk;
+  }
+  const hs = Math.sqrt(s1 * s1 + s2 * s2);
+  const hd = Math.sqrt(d1 * d1 + d2 * d2);
+  if (!(hs + hd > 0) || hs + hd === Infinity) {
+    checkRotation('toEuler', 'q', q);
+    return toEuler(scaleToUnit(q), order, frame);
+  }
+  const middle = info.proper ? 2 * Math.atan2(hd, hs) : 2 * Math.atan2(hs, hd) - Math.PI / 2;
+  const band = lockBand(info.proper, middle);
+  let first: number, third: number;
+  if (band === 0) {
+    const sigma = Math.atan2(s2, s1), delta = Math.atan2(d2, d1);
+    first = wrap(sigma + delta);
+    third = wrap(info.proper ? sigma - delta : parity * (sigma - delta));
+  } else {
+    // Only 2σ (band +1) or 2δ (band −1) is determined. The sequence evaluated here runs
+    // reversed for extrinsic frames, so there its first angle is the one set to 0.
+    const determined = band > 0 ? 2 * Math.atan2(s2, s1) : 2 * Math.atan2(d2, d1);
+    if (extrinsic) {
+      first = 0;
+      third = wrap(info.proper ? band * determined : parity * band * determined);
+    } else {
+      first = wrap(determined);
+      third = 0;
+    }
+  }
+  const angles: Angles = extrinsic ? [third, middle, first] : [first, middle, third];
+  return { angles, gimbalLock: band !== 0 };
+}
+
+/** q/‖q‖ for inputs whose squares under- or overflow. */
+function scaleToUnit(q: Quat): Quat {
+  const n = Math.hypot(q.w, q.x, q.y, q.z);
+  return { w: q.w / n, x: q.x / n, y: q.y / n, z: q.z / n };
+}

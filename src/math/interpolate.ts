@@ -1,0 +1,200 @@
+/**
+ * Keyframe interpolation of orientations: piecewise SLERP, NLERP, SQUAD, and the naive
+ * per-angle Euler interpolation. Conventions: see `./types.ts`.
+ *
+ * Keyframe tracks follow the VRML/X3D OrientationInterpolator rules: keys sorted by time,
+ * the value held constant before the first key and after the last. Keys may share a time
+ * (a jump): the later key holds from that time on, and no tangent is taken across the jump.
+ */
+import type { Angles, EulerFrame, EulerOrder, Quat, QuatMethod, Vec3 } from './types';
+import { fromEuler } from './euler';
+import { expUnchecked, logUnchecked } from './logexp';
+import { slerpCore } from './slerp';
+import { checkNumber, checkRotation, isFiniteNumber } from './validate';
+
+export interface QuatKey { readonly time: number; readonly q: Quat }
+export interface EulerKey { readonly time: number; readonly angles: Angles }
+
+function checkKeys(fn: string, keys: readonly { time: number }[]): void {
+  if (!Array.isArray(keys)) throw new TypeError(`${fn}: keys must be an array, got ${String(keys)}`);
+  if (keys.length === 0) throw new RangeError(`${fn}: keys is empty; at least one keyframe is needed`);
+  let previous = -Infinity;
+  for (let i = 0; i < keys.length; i++) {
+    const key = keys[i];
+    if (typeof key !== 'object' || key === null) throw new TypeError(`${fn}: keys[${i}] must be an object, got ${String(key)}`);
+    if (!isFiniteNumber(key.time)) throw new RangeError(`${fn}: keys[${i}].time must be a finite number, got ${String(key.time)}`);
+    if (key.time < previous) {
+      throw new RangeError(`${fn}: keys must be sorted by time, but keys[${i}].time = ${key.time} < keys[${i - 1}].time = ${previous}`);
+    }
+    previous = key.time;
+  }
+}
+
+/** Index i of the segment [t_i, t_{i+1}) that contains time, for t_0 ≤ time < t_last. */
+function segmentIndex(keys: readonly { time: number }[], time: number): number {
+  let lo = 0, hi = keys.length - 1;
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >> 1;
+    if (keys[mid]!.time <= time) lo = mid; else hi = mid;
+  }
+  return lo;
+}
+
+/**
+ * Unit keys made sign-consistent: each key is flipped into the hemisphere of its
+ * predecessor (q and −q are the same rotation), so consecutive keys are ≤ 90° apart on S³.
+ * Only keys 0..last are computed.
+ */
+function consistentKeys(keys: readonly QuatKey[], last: number): Quat[] {
+  const out: Quat[] = [];
+  let pw = 1, px = 0, py = 0, pz = 0;
+  for (let i = 0; i <= last; i++) {
+    const q = keys[i]!.q;
+    checkRotation('interpolate', `keys[${i}].q`, q);
+    const n = Math.hypot(q.w, q.x, q.y, q.z);
+    const s = (i > 0 && pw * q.w + px * q.x + py * q.y + pz * q.z < 0 ? -1 : 1) / n;
+    pw = q.w * s; px = q.x * s; py = q.y * s; pz = q.z * s;
+    out.push({ w: pw, x: px, y: py, z: pz });
+  }
+  return out;
+}
+
+/** log(a⁻¹ b) for unit a, b. */
+function relativeLog(a: Quat, b: Quat): Vec3 {
+  const w = a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
+  const x = a.w * b.x - a.x * b.w - a.y * b.z + a.z * b.y;
+  const y = a.w * b.y + a.x * b.z - a.y * b.w - a.z * b.x;
+  const z = a.w * b.z - a.x * b.y + a.y * b.x - a.z * b.w;
+  return logUnchecked(w, x, y, z);
+}
+
+/** q · exp(v) for unit q. */
+function timesExp(q: Quat, vx: number, vy: number, vz: number): Quat {
+  const e = expUnchecked(vx, vy, vz);
+  return {
+    w: q.w * e.w - q.x * e.x - q.y * e.y - q.z * e.z,
+    x: q.w * e.x + q.x * e.w + q.y * e.z - q.z * e.y,
+    y: q.w * e.y - q.x * e.z + q.y * e.w + q.z * e.x,
+    z: q.w * e.z + q.x * e.y - q.y * e.x + q.z * e.w,
+  };
+}
+
+/**
+ * SQUAD's inner control points at key i, one for the segment arriving (`into`) and one
+ * for the segment leaving (`outOf`).
+ *
+ * In q_i's body frame, with L⁺ = log(q_i⁻¹ q_{i+1}), L⁻ = log(q_i⁻¹ q_{i−1}) and segment
+ * durations Δ⁻, Δ⁺, the derivative q⁻¹ dq/dt of squad at the key is (L⁺ + 2 log(q_i⁻¹ s_out))/Δ⁺
+ * leaving and (−L⁻ − 2 log(q_i⁻¹ s_in))/Δ⁻ arriving. Both are set to the same ω, the
+ * derivative at 0 of the parabola through L⁻, 0, L⁺ at times −Δ⁻, 0, Δ⁺:
+ *   s_out = q_i exp((Δ⁺ω − L⁺)/2),  s_in = q_i exp(−(Δ⁻ω + L⁻)/2).
+ * So the angular velocity is continuous in direction and magnitude for uneven key times;
+ * for even times both reduce to Shoemake's s_i = q_i exp(−(L⁺ + L⁻)/4).
+ * At an end key (or next to a jump) s = q_i: the segment starts or ends like a slerp.
+ */
+function squadControls(keys: readonly QuatKey[], q: readonly Quat[], i: number): { into: Quat; outOf: Quat } {
+  const qi = q[i]!;
+  if (i === 0 || i + 1 >= keys.length || i + 1 >= q.length) return { into: qi, outOf: qi };
+  const dm = keys[i]!.time - keys[i - 1]!.time;
+  const dp = keys[i + 1]!.time - keys[i]!.time;
+  if (!(dm > 0 && dp > 0)) return { into: qi, outOf: qi };
+  const lp = relativeLog(qi, q[i + 1]!);
+  const lm = relativeLog(qi, q[i - 1]!);
+  const wp = dm / (dm + dp) / dp, wm = dp / (dm + dp) / dm;
+  const ox = wp * lp.x - wm * lm.x, oy = wp * lp.y - wm * lm.y, oz = wp * lp.z - wm * lm.z;
+  return {
+    outOf: timesExp(qi, (dp * ox - lp.x) / 2, (dp * oy - lp.y) / 2, (dp * oz - lp.z) / 2),
+    into: timesExp(qi, -(dm * ox + lm.x) / 2, -(dm * oy + lm.y) / 2, -(dm * oz + lm.z) / 2),
+  };
+}
+
+/**
+ * Orientation at `time` through keyframes sorted by time; held constant outside them.
+ * Keys need not be unit (they are normalised) and are first made sign-consistent, so each
+ * segment takes the shortest way; the value after the last key is that consistent key,
+ * which may be −q of the key given (the same rotation).
+ *  - 'slerp': piecewise SLERP, constant angular speed per segment, kinks at the keys.
+ *  - 'nlerp': normalised linear interpolation per segment (same path, uneven speed).
+ *  - 'squad': Shoemake's spherical quadrangle with tangents scaled by the segment
+ *    durations (see squadControls): passes through every key with a continuous angular
+ *    velocity at interior keys, also for uneven key times.
+ * TypeError/RangeError on an empty, unsorted or non-finite key list, a zero key, a
+ * non-finite time or an unknown method.
+ */
+export function interpolate(keys: readonly { time: number; q: Quat }[], time: number, method: QuatMethod): Quat {
+  if (method !== 'slerp' && method !== 'nlerp' && method !== 'squad') {
+    throw new RangeError(`interpolate: unknown method ${JSON.stringify(method)}; expected 'slerp', 'nlerp' or 'squad'`);
+  }
+  checkKeys('interpolate', keys);
+  checkNumber('interpolate', 'time', time);
+  const n = keys.length;
+  if (time <= keys[0]!.time) return consistentKeys(keys, 0)[0]!;
+  if (time >= keys[n - 1]!.time) return consistentKeys(keys, n - 1)[n - 1]!;
+  const i = segmentIndex(keys, time);
+  const q = consistentKeys(keys, Math.min(i + 2, n - 1));
+  const t0 = keys[i]!.time, t1 = keys[i + 1]!.time;
+  const h = (time - t0) / (t1 - t0);
+  const a = q[i]!, b = q[i + 1]!;
+  if (method === 'slerp') return slerpCore(a, b, h, false);
+  if (method === 'nlerp') {
+    const w = a.w + h * (b.w - a.w), x = a.x + h * (b.x - a.x);
+    const y = a.y + h * (b.y - a.y), z = a.z + h * (b.z - a.z);
+    const m = Math.sqrt(w * w + x * x + y * y + z * z);
+    return { w: w / m, x: x / m, y: y / m, z: z / m };
+  }
+  const sa = squadControls(keys, q, i).outOf;
+  const sb = squadControls(keys, q, i + 1).into;
+  return slerpCore(slerpCore(a, b, h, false), slerpCore(sa, sb, h, false), 2 * h * (1 - h), false);
+}
+
+/**
+ * The naive method: each Euler angle (radians) linearly per segment, then fromEuler in the
+ * given order and frame (default intrinsic); held constant outside the keys. Angles are
+ * not wrapped, so keys at −175° and +175° turn the long way, through 0.
+ * TypeError/RangeError on an empty, unsorted or non-finite key list, a non-finite time,
+ * an unknown order or frame.
+ */
+export function interpolateEuler(
+  keys: readonly { time: number; angles: Angles }[],
+  time: number,
+  order: EulerOrder,
+  frame: EulerFrame = 'intrinsic',
+): Quat {
+  checkKeys('interpolateEuler', keys);
+  checkNumber('interpolateEuler', 'time', time);
+  keys.forEach((key, i) => {
+    if (!Array.isArray(key.angles) || key.angles.length !== 3 || !key.angles.every(isFiniteNumber)) {
+      throw new RangeError(`interpolateEuler: keys[${i}].angles must be three finite numbers (radians), got ${String(key.angles)}`);
+    }
+  });
+  const n = keys.length;
+  if (time <= keys[0]!.time) return fromEuler(keys[0]!.angles, order, frame);
+  if (time >= keys[n - 1]!.time) return fromEuler(keys[n - 1]!.angles, order, frame);
+  const i = segmentIndex(keys, time);
+  const a = keys[i]!, b = keys[i + 1]!;
+  const h = (time - a.time) / (b.time - a.time);
+  const lerp = (k: 0 | 1 | 2): number => a.angles[k] + h * (b.angles[k] - a.angles[k]);
+  return fromEuler([lerp(0), lerp(1), lerp(2)], order, frame);
+}
+
+/**
+ * World-frame angular velocity ω (radians per unit of dt) of the uniform rotation that takes
+ * orientation a to orientation b in time dt the shortest way: ω = 2 log(b a⁻¹) / dt.
+ * Useful for plotting angular speed from sampled orientations.
+ * RangeError on zero or non-finite a or b, or dt that is zero or not finite.
+ */
+export function angularVelocity(a: Quat, b: Quat, dt: number): Vec3 {
+  checkRotation('angularVelocity', 'a', a);
+  checkRotation('angularVelocity', 'b', b);
+  checkNumber('angularVelocity', 'dt', dt);
+  if (dt === 0) throw new RangeError('angularVelocity: dt must not be 0');
+  // r = b · ā (a need not be unit: the log is scale-invariant).
+  const w = b.w * a.w + b.x * a.x + b.y * a.y + b.z * a.z;
+  const x = -b.w * a.x + b.x * a.w - b.y * a.z + b.z * a.y;
+  const y = -b.w * a.y + b.x * a.z + b.y * a.w - b.z * a.x;
+  const z = -b.w * a.z - b.x * a.y + b.y * a.x + b.z * a.w;
+  const s = w < 0 ? -1 : 1;
+  const l = logUnchecked(s * w, s * x, s * y, s * z);
+  const k = 2 / dt;
+  return { x: l.x * k, y: l.y * k, z: l.z * k };
+}
