@@ -1,8 +1,10 @@
 import { defineConfig } from 'vitest/config';
+import { offlinePlugin } from './build/offlinePlugin.ts';
 
 // A relative base makes dist/ work from any static host or sub-folder.
 export default defineConfig({
   base: './',
+  plugins: [offlinePlugin()],
   build: {
     target: 'es2022',
     sourcemap: false,

@@ -8,6 +8,8 @@ import { installTestApi, type ImportResult } from './testApi';
 import { mountTabs } from './ui/tabs';
 import { mountStatus } from './ui/status';
 import { RenderHost } from './views/renderHost';
+import { hasWebGL2 } from './views/webglSupport';
+import { registerOffline } from './offline';
 
 const $ = (id: string) => document.getElementById(id) as HTMLElement;
 
@@ -30,15 +32,18 @@ mountStatus($('status'), store);
 
 let host: RenderHost | null = null;
 try {
-  host = new RenderHost($('gl') as HTMLCanvasElement, store);
+  if (hasWebGL2()) host = new RenderHost($('gl') as HTMLCanvasElement, store);
 } catch (error) {
+  console.warn('WebGL unavailable:', error);
+}
+if (!host) {
   const message = $('webgl-message');
   message.textContent =
     'This browser cannot draw 3D (WebGL is unavailable or switched off), so the rig, the S³ view and the stage stay empty. ' +
     'The lessons, the keyframe editor, the plots and every numeric readout still work.';
   message.hidden = false;
-  console.warn('WebGL unavailable:', error);
 }
+registerOffline();
 
 const firstFrames: Promise<void>[] = [];
 if (host) firstFrames.push(host.firstFrame);
