@@ -1,7 +1,7 @@
 // Validation of scenes that come from outside: window.gimbalLab.setScene, the URL hash,
 // local storage, imports. Every problem throws a RangeError or TypeError that names the
 // offending input; nothing is changed until the whole input has been checked.
-import { EULER_ORDERS, normalize, quat, type EulerFrame, type EulerOrder, type Method, type Quat } from '../math';
+import { angleBetween, EULER_ORDERS, normalize, quat, type EulerFrame, type EulerOrder, type Method, type Quat } from '../math';
 import {
   keyFromEuler, keyFromQuat, MAX_ABS_DEGREES, MAX_ABS_TIME, MAX_KEYS, METHODS, MIN_KEYS,
   type Degrees3, type Keyframe, type Scene, type SlerpPath,
@@ -17,6 +17,8 @@ export interface SceneInput {
   lesson?: string;
 }
 
+/** Euler angles and a quaternion given together must agree this well (rad): text round trips lose ~1e-15. */
+const SAME_ROTATION_RAD = 1e-6;
 const FRAMES: readonly EulerFrame[] = ['intrinsic', 'extrinsic'];
 const PATHS: readonly SlerpPath[] = ['shortest', 'direct'];
 /** Lesson ids are short slugs; anything longer or stranger is not one of ours. */
@@ -97,6 +99,16 @@ function checkKeyframes(value: unknown, order: EulerOrder, frame: EulerFrame): K
     const what = `keyframes[${i}]`;
     if (!isRecord(raw)) throw new TypeError(`${what} must be an object {time, euler | q}, got ${describe(raw)}`);
     const time = checkNumber(raw.time, `${what}.time`, MAX_ABS_TIME);
+    if (raw.euler !== undefined && raw.q !== undefined) {
+      // Both given (a saved scene or a link): keep both exactly, the sign of q included,
+      // provided they are the same rotation.
+      const fromAngles = keyFromEuler(time, checkDegrees3(raw.euler, `${what}.euler`), order, frame);
+      const q = checkQuat(raw.q, `${what}.q`);
+      if (angleBetween(q, fromAngles.q) > SAME_ROTATION_RAD) {
+        throw new RangeError(`${what}: euler and q describe different rotations`);
+      }
+      return Object.freeze({ ...fromAngles, q });
+    }
     if (raw.euler !== undefined) return keyFromEuler(time, checkDegrees3(raw.euler, `${what}.euler`), order, frame);
     if (raw.q !== undefined) return keyFromQuat(time, checkQuat(raw.q, `${what}.q`), order, frame);
     throw new TypeError(`${what} needs an orientation: euler (degrees) or q {w, x, y, z}`);
