@@ -3,7 +3,10 @@
 import './styles.css';
 import { startClock } from './model/clock';
 import { createCommands } from './model/commands';
-import { Store } from './model/store';
+import { clampTime, initialState, Store, type AppState } from './model/store';
+import { loadSavedScene, startSaving } from './model/persistence';
+import { applySceneInput } from './model/sceneInput';
+import { defaultScene } from './model/scene';
 import { installTestApi, type ImportResult } from './testApi';
 import { mountTabs } from './ui/tabs';
 import { mountStatus } from './ui/status';
@@ -13,9 +16,22 @@ import { registerOffline } from './offline';
 
 const $ = (id: string) => document.getElementById(id) as HTMLElement;
 
-const store = new Store();
+const store = new Store(restoredState());
 const commands = createCommands(store);
 startClock(store);
+startSaving(store);
+
+/** The scene the student left last time, if local storage holds a usable one. */
+function restoredState(): AppState {
+  const saved = loadSavedScene();
+  if (saved === null) return initialState();
+  try {
+    const { scene, time } = applySceneInput(saved, defaultScene(), 0);
+    return { ...initialState(scene), time: clampTime(scene, time) };
+  } catch {
+    return initialState();
+  }
+}
 
 const tabs = mountTabs(
   $('side'),
