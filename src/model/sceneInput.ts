@@ -19,6 +19,8 @@ export interface SceneInput {
 
 /** Euler angles and a quaternion given together must agree this well (rad): text round trips lose ~1e-15. */
 const SAME_ROTATION_RAD = 1e-6;
+/** |q|² this close to 1 counts as unit: a few ulps, what normalising leaves behind. */
+const UNIT_NORM_TOLERANCE = 8 * Number.EPSILON;
 const FRAMES: readonly EulerFrame[] = ['intrinsic', 'extrinsic'];
 const PATHS: readonly SlerpPath[] = ['shortest', 'direct'];
 /** Lesson ids are short slugs; anything longer or stranger is not one of ours. */
@@ -70,7 +72,9 @@ export function checkQuat(value: unknown, what: string): Quat {
   if (!isRecord(value)) throw new TypeError(`${what} must be an object {w, x, y, z}, got ${describe(value)}`);
   const [w, x, y, z] = (['w', 'x', 'y', 'z'] as const).map((c) => checkNumber(value[c], `${what}.${c}`, 1e150));
   if (w === 0 && x === 0 && y === 0 && z === 0) throw new RangeError(`${what} is the zero quaternion, which is no rotation`);
-  return normalize(quat(w!, x!, y!, z!));
+  const q = quat(w!, x!, y!, z!);
+  // Already unit to rounding: keep the exact numbers, so saved scenes and links round-trip bit for bit.
+  return Math.abs(w! * w! + x! * x! + y! * y! + z! * z! - 1) <= UNIT_NORM_TOLERANCE ? q : normalize(q);
 }
 
 export function checkDegrees3(value: unknown, what: string): Degrees3 {
