@@ -2,7 +2,8 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { fromEuler, type EulerOrder, type Method, type Quat } from '../../../src/math';
 import {
-  angularSpeed, eulerSeries, geodesicTotal, largestSeparation, noseTrace, pathLength, samplePath, sampleTimes,
+  angularSpeed, eulerSeries, geodesicTotal, keyRepresentatives, largestSeparation, noseTrace, pathLength, projectS3,
+  S3_CLIP_RADIUS, s3Segments, samplePath, sampleTimes, signContinuous,
 } from '../../../src/model/paths';
 import { sampleAll } from '../../../src/model/sampling';
 import { DEG, keyFromEuler, type Degrees3, type Scene, type SlerpPath } from '../../../src/model/scene';
@@ -26,21 +27,29 @@ function referenceAngle(a: Quat, b: Quat): number {
   return 4 * Math.asin(Math.min(1, Math.min(minus, plus) / 2));
 }
 
-/** The lecture's formula q(u) = sin((1−u)φ)/sin φ · q0 + sin(uφ)/sin φ · q1, written out independently. */
-function referenceSlerp(q0: Quat, q1In: Quat, u: number, shortest: boolean): Quat {
-  let q1 = q1In;
-  let c = q0.w * q1.w + q0.x * q1.x + q0.y * q1.y + q0.z * q1.z;
-  if (shortest && c < 0) {
-    q1 = { w: -q1.w, x: -q1.x, y: -q1.y, z: -q1.z };
-    c = -c;
-  }
-  // φ from the chord, accurate also for nearly equal keys.
-  const chord = Math.hypot(q0.w - q1.w, q0.x - q1.x, q0.y - q1.y, q0.z - q1.z);
-  const phi = 2 * Math.asin(Math.min(1, chord / 2));
-  if (phi < 1e-12) return q0;
-  const a = Math.sin((1 - u) * phi) / Math.sin(phi);
-  const b = Math.sin(u * phi) / Math.sin(phi);
-  return { w: a * q0.w + b * q1.w, x: a * q0.x + b * q1.x, y: a * q0.y + b * q1.y, z: a * q0.z + b * q1.z };
+/**
+ * The lecture's second form, q(u) = q0 (q0⁻¹ q1)^u, written out with an axis and an angle:
+ * r = q0⁻¹ q1 = [cos φ, n sin φ], r^u = [cos uφ, n sin uφ]. (Its first form, with sin φ in
+ * the denominator, loses digits near φ = π, where 'direct' keys can sit.)
+ */
+function referenceSlerp(q0: Quat, q1: Quat, u: number): Quat {
+  // r = conj(q0) · q1, Hamilton product written out.
+  const w = q0.w * q1.w + q0.x * q1.x + q0.y * q1.y + q0.z * q1.z;
+  const x = q0.w * q1.x - q0.x * q1.w - q0.y * q1.z + q0.z * q1.y;
+  const y = q0.w * q1.y + q0.x * q1.z - q0.y * q1.w - q0.z * q1.x;
+  const z = q0.w * q1.z - q0.x * q1.y + q0.y * q1.x - q0.z * q1.w;
+  const s = Math.hypot(x, y, z);
+  if (s === 0) return q0;
+  const phi = Math.atan2(s, w);
+  const c = Math.cos(u * phi);
+  const k = Math.sin(u * phi) / s;
+  const rw = c, rx = x * k, ry = y * k, rz = z * k;
+  return {
+    w: q0.w * rw - q0.x * rx - q0.y * ry - q0.z * rz,
+    x: q0.w * rx + q0.x * rw + q0.y * rz - q0.z * ry,
+    y: q0.w * ry - q0.x * rz + q0.y * rw + q0.z * rx,
+    z: q0.w * rz + q0.x * ry - q0.y * rx + q0.z * rw,
+  };
 }
 
 /** Piecewise reference SLERP; for the shortest way each key is first made sign-consistent with the previous one. */
@@ -58,7 +67,7 @@ function referencePiecewise(scene: Scene, time: number, shortest: boolean): Quat
   let i = 0;
   while (keys[i + 1]!.time < time) i++;
   const u = (time - keys[i]!.time) / (keys[i + 1]!.time - keys[i]!.time);
-  return referenceSlerp(chain[i]!, chain[i + 1]!, u, false);
+  return referenceSlerp(chain[i]!, chain[i + 1]!, u);
 }
 
 const deg = (rad: number) => rad / DEG;
@@ -220,7 +229,7 @@ describe('sampleAll against an independent SLERP reference', () => {
             expect(Math.hypot(got.w - want.w, got.x - want.x, got.y - want.y, got.z - want.z)).toBeLessThan(1e-9);
           }
         }),
-        { numRuns: 300 },
+        { numRuns: 1000 },
       );
     });
   }
@@ -229,5 +238,78 @@ describe('sampleAll against an independent SLERP reference', () => {
     const scene = sceneOf([[0, [-175, 0, 0]], [2, [175, 40, 0]]]);
     const got = sampleAll(scene, 0.5).euler;
     expect(referenceAngle(got, fromEuler([-87.5 * DEG, 10 * DEG, 0], 'XYZ'))).toBeLessThan(1e-12);
+  });
+});
+
+describe('S³ view coordinates', () => {
+  const q90x = { w: Math.SQRT1_2, x: Math.SQRT1_2, y: 0, z: 0 };
+
+  it('stereographic from −1: identity at the origin, 180° turns on the unit sphere, 90° at tan(22.5°)', () => {
+    const out = [0, 0, 0];
+    expect(projectS3({ w: 1, x: 0, y: 0, z: 0 }, 'stereographic', false, out)).toBe(true);
+    expect(out).toEqual([0, 0, 0]);
+    projectS3({ w: 0, x: 0, y: 1, z: 0 }, 'stereographic', false, out);
+    expect(out).toEqual([0, 1, 0]);
+    projectS3(q90x, 'stereographic', false, out);
+    expect(out[0]).toBeCloseTo(Math.tan(Math.PI / 8), 12);
+  });
+
+  it('−q maps to −(x, y, z)/(1 − w), and −1 cannot be drawn', () => {
+    const out = [0, 0, 0];
+    projectS3(q90x, 'stereographic', true, out);
+    expect(out[0]).toBeCloseTo(-Math.SQRT1_2 / (1 - Math.SQRT1_2), 12);
+    expect(projectS3({ w: 1, x: 0, y: 0, z: 0 }, 'stereographic', true, out)).toBe(false);
+  });
+
+  it('the ball draws the w ≥ 0 representative, so q and −q land on the same point', () => {
+    const a = [0, 0, 0];
+    const b = [0, 0, 0];
+    const q = { w: -0.6, x: 0, y: 0.8, z: 0 };
+    projectS3(q, 'ball', false, a);
+    projectS3({ w: 0.6, x: 0, y: -0.8, z: 0 }, 'ball', false, b);
+    expect(a.map((v) => v + 0)).toEqual([0, -0.8, 0]);
+    expect(b.map((v) => v + 0)).toEqual([0, -0.8, 0]);
+  });
+
+  it('signContinuous removes sign flips and keeps a continuous path as it is', () => {
+    const path = [q90x, { w: -Math.SQRT1_2, x: -Math.SQRT1_2, y: 0, z: 0 }, { w: 0.5, x: 0.5, y: 0.5, z: 0.5 }];
+    const lifted = signContinuous(path, { w: 1, x: 0, y: 0, z: 0 });
+    expect([lifted[1]!.w, lifted[1]!.x, lifted[1]!.y + 0, lifted[1]!.z + 0]).toEqual([Math.SQRT1_2, Math.SQRT1_2, 0, 0]);
+    expect(lifted[2]).toBe(path[2]);
+  });
+
+  it('keyRepresentatives chains signs for the shortest path and keeps stored signs for the direct one', () => {
+    const scene = sceneOf([[0, [0, 0, 0]], [1, [200, 0, 0]]]);
+    expect(scene.keyframes[1]!.q.w).toBeLessThan(0);
+    expect(keyRepresentatives(scene)[1]!.w).toBeGreaterThan(0);
+    expect(keyRepresentatives({ ...scene, slerpPath: 'direct' })[1]).toBe(scene.keyframes[1]!.q);
+  });
+
+  it('a SLERP segment projects onto one circle (a projected great circle), and a full turn is clipped, not drawn to infinity', () => {
+    const scene = sceneOf([[0, [20, 30, 40]], [1, [-60, 10, 120]]]);
+    const segs = s3Segments(signContinuous(samplePath(scene, 'slerp', 16).quats, scene.keyframes[0]!.q), 'stereographic', false);
+    expect(segs.length).toBe(16 * 6);
+    // Three points fix a circle; every other point lies on it (its plane and its sphere).
+    const p = (i: number) => [segs[6 * i]!, segs[6 * i + 1]!, segs[6 * i + 2]!] as const;
+    const [a, b, c] = [p(0), p(7), p(15)];
+    const u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+    const v = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
+    const n = [u[1]! * v[2]! - u[2]! * v[1]!, u[2]! * v[0]! - u[0]! * v[2]!, u[0]! * v[1]! - u[1]! * v[0]!];
+    for (let i = 0; i < 16; i++) {
+      const d = p(i);
+      expect(Math.abs(n[0]! * (d[0] - a[0]) + n[1]! * (d[1] - a[1]) + n[2]! * (d[2] - a[2]))).toBeLessThan(1e-6);
+    }
+    const full = sceneOf([[0, [0, 0, 0]], [1, [359, 0, 0]]], { slerpPath: 'direct' });
+    const clipped = s3Segments(samplePath(full, 'slerp', 64).quats, 'stereographic', false);
+    expect(clipped.length).toBeLessThan(64 * 6);
+    for (const value of clipped) expect(Math.abs(value)).toBeLessThanOrEqual(S3_CLIP_RADIUS + 1e-6);
+  });
+
+  it('the ball breaks a path where w changes sign instead of drawing a chord', () => {
+    const scene = sceneOf([[0, [0, 0, 0]], [1, [300, 0, 0]]], { slerpPath: 'direct' });
+    const path = samplePath(scene, 'slerp', 60).quats;
+    const segs = s3Segments(path, 'ball', false);
+    expect(segs.length).toBe(59 * 6);
+    for (let i = 0; i < segs.length; i += 6) expect(Math.abs(segs[i]! - segs[i + 3]!)).toBeLessThan(0.1);
   });
 });
