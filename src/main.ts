@@ -10,6 +10,9 @@ import { defaultScene } from './model/scene';
 import { installTestApi, type ImportResult } from './testApi';
 import { mountTabs } from './ui/tabs';
 import { mountStatus } from './ui/status';
+import { mountKeyframeEditor } from './ui/keyframeEditor';
+import { mountTimeline } from './ui/timeline';
+import { mountUndoRedo } from './ui/undoRedo';
 import { RenderHost } from './views/renderHost';
 import { hasWebGL2 } from './views/webglSupport';
 import { registerOffline } from './offline';
@@ -65,6 +68,9 @@ const firstFrames: Promise<void>[] = [];
 if (host) firstFrames.push(host.firstFrame);
 
 // Views and panels mount here, each into its own element.
+mountKeyframeEditor(tabs.panels.keys!, store, commands);
+mountTimeline($('timeline'), store, commands);
+mountUndoRedo($('header-actions'), store, commands);
 
 let importText = (_text: string): ImportResult => ({ ok: false, error: 'importing is not available yet', line: 0 });
 

@@ -1,8 +1,8 @@
 // Named commands: the only way the UI changes the store. Each validates its input and
 // throws a RangeError/TypeError naming the problem, leaving the state as it was.
-import { fromAxisAngle, normalize, toEuler, type EulerFrame, type EulerOrder, type Method, type Quat, type Vec3 } from '../math';
+import { fromAxisAngle, normalize, toEuler, vec3, type EulerFrame, type EulerOrder, type Method, type Quat, type Vec3 } from '../math';
 import {
-  DEG, keyFromEuler, keyFromQuat, MAX_ABS_TIME, MAX_KEYS, MIN_KEYS, type Degrees3, type Keyframe,
+  DEG, keyFromEuler, keyFromQuat, MAX_ABS_DEGREES, MAX_ABS_TIME, MAX_KEYS, MIN_KEYS, type Degrees3, type Keyframe,
   type Scene, type SlerpPath,
 } from './scene';
 import { applySceneInput, checkDegrees3, checkKeyTimes, checkMethod, checkNumber, checkQuat } from './sceneInput';
@@ -89,44 +89,50 @@ export function createCommands(store: Store) {
       store.commitScene(withKeys(s, keys), { label: `Delete keyframe ${index + 1}` }, { selected: null });
     },
 
-    setKeyTime(index: number, time: number): void {
+    /** `mergeKey`: edits sharing it merge into one undo step (a drag); null never merges (a typed field). */
+    setKeyTime(index: number, time: number, mergeKey: string | null = `time${index}`): void {
       const s = scene();
       const key = keyAt(s, index);
       checkNumber(time, 'time', MAX_ABS_TIME);
-      store.commitScene(replaceKey(s, index, { ...key, time }), { label: `Time of keyframe ${index + 1}`, mergeKey: `time${index}` });
+      store.commitScene(replaceKey(s, index, { ...key, time }), {
+        label: `Time of keyframe ${index + 1}`,
+        mergeKey: mergeKey ?? undefined,
+      });
     },
 
     /** Euler angles in degrees, in the scene's order and frame; kept as entered. */
-    setKeyEuler(index: number, euler: Degrees3, mergeKey?: string): void {
+    setKeyEuler(index: number, euler: Degrees3, mergeKey: string | null = `euler${index}`): void {
       const s = scene();
       const key = keyAt(s, index);
       const angles = checkDegrees3(euler, 'euler');
       const next = keyFromEuler(key.time, angles, s.order, s.frame);
       store.commitScene(replaceKey(s, index, next), {
         label: `Euler angles of keyframe ${index + 1}`,
-        mergeKey: mergeKey ?? `euler${index}`,
+        mergeKey: mergeKey ?? undefined,
       });
     },
 
     /** Any non-zero quaternion; it is normalised (the caller shows a notice if it was not unit). */
-    setKeyQuat(index: number, q: Quat): void {
+    setKeyQuat(index: number, q: Quat, mergeKey: string | null = `quat${index}`): void {
       const s = scene();
       const key = keyAt(s, index);
       const unit = checkQuat(q, 'quaternion');
       store.commitScene(replaceKey(s, index, keyFromQuat(key.time, unit, s.order, s.frame)), {
         label: `Quaternion of keyframe ${index + 1}`,
-        mergeKey: `quat${index}`,
+        mergeKey: mergeKey ?? undefined,
       });
     },
 
-    setKeyAxisAngle(index: number, axis: Vec3, angleDeg: number): void {
+    setKeyAxisAngle(index: number, axis: Vec3, angleDeg: number, mergeKey: string | null = `axis${index}`): void {
       const s = scene();
       const key = keyAt(s, index);
-      checkNumber(angleDeg, 'angle', 1e6);
-      const q = fromAxisAngle(axis, angleDeg * DEG);
+      const [x, y, z] = (['x', 'y', 'z'] as const).map((c) => checkNumber(axis[c], `axis ${c}`, 1e150));
+      checkNumber(angleDeg, 'angle', MAX_ABS_DEGREES);
+      if (x === 0 && y === 0 && z === 0) throw new RangeError('the axis is the zero vector, which has no direction');
+      const q = fromAxisAngle(vec3(x!, y!, z!), angleDeg * DEG);
       store.commitScene(replaceKey(s, index, keyFromQuat(key.time, normalize(q), s.order, s.frame)), {
         label: `Axis-angle of keyframe ${index + 1}`,
-        mergeKey: `axis${index}`,
+        mergeKey: mergeKey ?? undefined,
       });
     },
 
