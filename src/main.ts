@@ -14,6 +14,9 @@ import { mountKeyframeEditor } from './ui/keyframeEditor';
 import { mountTimeline } from './ui/timeline';
 import { mountUndoRedo } from './ui/undoRedo';
 import { RenderHost } from './views/renderHost';
+import { mountGimbalRig } from './views/gimbalRig';
+import { mountRigControls } from './ui/rigControls';
+import { mountReadouts } from './ui/readouts';
 import { hasWebGL2 } from './views/webglSupport';
 import { registerOffline } from './offline';
 
@@ -68,6 +71,9 @@ const firstFrames: Promise<void>[] = [];
 if (host) firstFrames.push(host.firstFrame);
 
 // Views and panels mount here, each into its own element.
+const rig = mountGimbalRig($('view-gimbal'), store, commands, host);
+mountRigControls(tabs.panels.rig!, store, commands, { playTurn: rig.playTurn });
+mountReadouts(tabs.panels.readouts!, store);
 mountKeyframeEditor(tabs.panels.keys!, store, commands);
 mountTimeline($('timeline'), store, commands);
 mountUndoRedo($('header-actions'), store, commands);

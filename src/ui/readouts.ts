@@ -1,0 +1,175 @@
+// Readouts: for both compared methods at the playhead, the Euler angles (in the scene's
+// order and frame), the quaternion w + xi + yj + zk, the axis-angle and the 3×3 matrix,
+// typeset with KaTeX. Only our own numeric strings go to KaTeX. Typesetting happens at most
+// once per animation frame (and at most READOUT_MIN_INTERVAL_MS apart while playing), only
+// while the panel is visible, and only for formulas whose text changed.
+import katex from 'katex';
+import 'katex/dist/katex.min.css';
+import './readouts.css';
+import { toAxisAngle, toMatrix, type Method, type Quat } from '../math';
+import { combinationText } from '../model/rigState';
+import { lockMeasure } from '../model/lockGauge';
+import { eulerOf, orientationAt } from '../model/sampling';
+import { DEG, METHOD_LABELS, type Scene } from '../model/scene';
+import type { AppState, Store } from '../model/store';
+import { METHOD_CSS } from '../theme';
+
+/** While playing, readouts refresh about ten times a second: faster is unreadable anyway. */
+const READOUT_MIN_INTERVAL_MS = 100;
+/** Below this rotation angle (radians) the axis is meaningless and is not shown. */
+const NO_ROTATION = 1e-9;
+
+/** A number with a fixed count of decimals and no "−0". */
+function num(value: number, decimals: number): string {
+  const text = value.toFixed(decimals);
+  return Number(text) === 0 ? (0).toFixed(decimals) : text;
+}
+
+function signed(value: number, decimals: number): string {
+  const text = num(value, decimals);
+  return text.startsWith('-') ? `- ${text.slice(1)}` : `+ ${text}`;
+}
+
+export function eulerTex(angles: readonly [number, number, number]): string {
+  return `(a, b, c) = (${angles.map((v) => `${num(v, 1)}^\\circ`).join(',\\ ')})`;
+}
+
+export function quatTex(q: Quat): string {
+  return `q = ${num(q.w, 4)} ${signed(q.x, 4)}\\,i ${signed(q.y, 4)}\\,j ${signed(q.z, 4)}\\,k`;
+}
+
+export function axisAngleTex(q: Quat): string {
+  const { axis, angle } = toAxisAngle(q);
+  if (angle < NO_ROTATION) return `\\theta = 0^\\circ\\ \\text{(no rotation, any axis)}`;
+  return `\\theta = ${num(angle / DEG, 1)}^\\circ,\\ \\mathbf{n} = (${[axis.x, axis.y, axis.z].map((v) => num(v, 3)).join(',\\ ')})`;
+}
+
+export function matrixTex(q: Quat): string {
+  const m = toMatrix(q);
+  const rows = [0, 1, 2].map((r) => [0, 1, 2].map((c) => num(m[3 * r + c]!, 3)).join(' & '));
+  return `M = \\begin{bmatrix} ${rows.join(' \\\\ ')} \\end{bmatrix}`;
+}
+
+interface Formula {
+  readonly element: HTMLElement;
+  tex: string;
+}
+
+interface MethodBlock {
+  readonly section: HTMLElement;
+  readonly heading: HTMLElement;
+  readonly eulerLabel: HTMLElement;
+  readonly lockNote: HTMLElement;
+  readonly formulas: { euler: Formula; quat: Formula; axis: Formula; matrix: Formula };
+  method: Method | null;
+}
+
+function makeBlock(slot: 0 | 1): MethodBlock {
+  const section = document.createElement('section');
+  section.className = 'readout-method';
+  const heading = document.createElement('h3');
+  heading.className = 'readout-heading';
+  heading.id = `readout-heading-${slot}`;
+  section.setAttribute('aria-labelledby', heading.id);
+  const list = document.createElement('dl');
+  list.className = 'readout-list';
+  const row = (term: string): { dt: HTMLElement; dd: HTMLElement } => {
+    const dt = document.createElement('dt');
+    dt.textContent = term;
+    const dd = document.createElement('dd');
+    dd.className = 'readout-formula';
+    list.append(dt, dd);
+    return { dt, dd };
+  };
+  const euler = row('Euler angles');
+  const lockNote = document.createElement('span');
+  lockNote.className = 'readout-lock';
+  euler.dt.append(' ', lockNote);
+  const quat = row('Quaternion (w, x, y, z)');
+  const axis = row('Axis–angle');
+  const matrix = row('Rotation matrix (v′ = M v)');
+  section.append(heading, list);
+  return {
+    section,
+    heading,
+    eulerLabel: euler.dt,
+    lockNote,
+    formulas: {
+      euler: { element: euler.dd, tex: '' },
+      quat: { element: quat.dd, tex: '' },
+      axis: { element: axis.dd, tex: '' },
+      matrix: { element: matrix.dd, tex: '' },
+    },
+    method: null,
+  };
+}
+
+function typeset(formula: Formula, tex: string): void {
+  if (formula.tex === tex) return;
+  formula.tex = tex;
+  katex.render(tex, formula.element, { throwOnError: false, output: 'htmlAndMathml', displayMode: false });
+}
+
+function renderBlock(block: MethodBlock, slot: 0 | 1, scene: Scene, time: number): void {
+  const method = scene.compare[slot];
+  if (block.method !== method) {
+    block.method = method;
+    block.heading.textContent = `${slot === 0 ? 'First' : 'Second'} method: ${METHOD_LABELS[method]}`;
+    block.section.style.setProperty('--method-color', `var(--m-${method}, ${METHOD_CSS[method]})`);
+  }
+  const q = orientationAt(scene, method, time);
+  const euler = eulerOf(scene, method, time);
+  block.eulerLabel.firstChild!.textContent = `Euler angles, ${scene.frame} ${scene.order}`;
+  const combination = lockMeasure([euler.angles[0] * DEG, euler.angles[1] * DEG, euler.angles[2] * DEG], scene.order, scene.frame).combination;
+  block.lockNote.textContent = euler.locked ? `(gimbal lock: only ${combinationText(combination)} is determined)` : '';
+  typeset(block.formulas.euler, eulerTex(euler.angles));
+  typeset(block.formulas.quat, quatTex(q));
+  typeset(block.formulas.axis, axisAngleTex(q));
+  typeset(block.formulas.matrix, matrixTex(q));
+}
+
+export function mountReadouts(panel: HTMLElement, store: Store): void {
+  const root = document.createElement('div');
+  root.className = 'readouts';
+  const title = document.createElement('h2');
+  title.className = 'panel-title';
+  title.textContent = 'Readouts at the playhead';
+  const note = document.createElement('p');
+  note.className = 'field-notice';
+  note.textContent = 'Hamilton quaternions, scalar first; active rotations v′ = q v q⁻¹; matrices act on column vectors.';
+  const blocks = [makeBlock(0), makeBlock(1)] as const;
+  root.append(title, note, blocks[0].section, blocks[1].section);
+  panel.append(root);
+
+  let drawn: { scene: Scene; time: number } | null = null;
+  let scheduled = false;
+  let lastDraw = -Infinity;
+
+  const draw = (): void => {
+    scheduled = false;
+    if (panel.hidden) return;
+    const state: AppState = store.get();
+    if (drawn && drawn.scene === state.scene && drawn.time === state.time) return;
+    const now = performance.now();
+    if (state.playing && now - lastDraw < READOUT_MIN_INTERVAL_MS) {
+      schedule(READOUT_MIN_INTERVAL_MS - (now - lastDraw));
+      return;
+    }
+    lastDraw = now;
+    drawn = { scene: state.scene, time: state.time };
+    renderBlock(blocks[0], 0, state.scene, state.time);
+    renderBlock(blocks[1], 1, state.scene, state.time);
+  };
+
+  function schedule(delayMs = 0): void {
+    if (scheduled) return;
+    scheduled = true;
+    if (delayMs > 0) setTimeout(() => requestAnimationFrame(draw), delayMs);
+    else requestAnimationFrame(draw);
+  }
+
+  store.subscribe(() => schedule());
+  // The panel is a tab: draw when it is shown.
+  new MutationObserver(() => schedule()).observe(panel, { attributes: true, attributeFilter: ['hidden'] });
+  schedule();
+}

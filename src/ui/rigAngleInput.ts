@@ -1,0 +1,45 @@
+// Reading an angle the student typed, and fitting a rig angle into its range. Pure.
+// Ranges follow toEuler (DESIGN.md): the first and third angles wrap into (−180°, 180°];
+// the middle angle is clamped to [−90°, 90°] (Tait–Bryan) or [0°, 180°] (proper Euler),
+// because past its ends the same pose is written with a different first and third angle.
+import { isProperEuler, type EulerOrder } from '../math';
+
+/** A decimal number, optionally signed (ASCII or Unicode minus), optional exponent and °. */
+const NUMBER = /^[+\-−]?(\d+(\.\d*)?|\.\d+)(e[+\-−]?\d+)?\s*°?$/i;
+
+export type Parsed = { ok: true; value: number } | { ok: false; error: string };
+
+export function parseDegrees(text: string): Parsed {
+  const trimmed = text.trim();
+  if (trimmed === '') return { ok: false, error: 'Enter an angle in degrees, for example 45.' };
+  if (!NUMBER.test(trimmed)) return { ok: false, error: `“${trimmed.slice(0, 20)}” is not a number of degrees.` };
+  const value = Number(trimmed.replace(/°$/, '').trim().replace(/−/g, '-'));
+  if (!Number.isFinite(value)) return { ok: false, error: 'That angle is too large to be a number.' };
+  return { ok: true, value };
+}
+
+export interface AngleRange {
+  readonly min: number;
+  readonly max: number;
+  /** 'wrap' for the first and third angles, 'clamp' for the middle one. */
+  readonly mode: 'wrap' | 'clamp';
+}
+
+export function angleRange(order: EulerOrder, angleIndex: 0 | 1 | 2): AngleRange {
+  if (angleIndex !== 1) return { min: -180, max: 180, mode: 'wrap' };
+  return isProperEuler(order) ? { min: 0, max: 180, mode: 'clamp' } : { min: -90, max: 90, mode: 'clamp' };
+}
+
+/** The value fitted into the range, and a note when it had to change. */
+export function fitAngle(value: number, range: AngleRange): { value: number; note: string | null } {
+  if (value >= range.min && value <= range.max && !(range.mode === 'wrap' && value === range.min)) {
+    return { value, note: null };
+  }
+  if (range.mode === 'clamp') {
+    const clamped = Math.min(range.max, Math.max(range.min, value));
+    return { value: clamped, note: `Clamped to ${clamped}°: this angle runs from ${range.min}° to ${range.max}°.` };
+  }
+  const wrapped = value - 360 * Math.ceil((value - 180) / 360);
+  const rounded = Number(wrapped.toFixed(9));
+  return { value: rounded, note: `Wrapped to ${rounded}°, the same turn within −180° to 180°.` };
+}
