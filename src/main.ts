@@ -17,6 +17,9 @@ import { RenderHost } from './views/renderHost';
 import { mountGimbalRig } from './views/gimbalRig';
 import { mountRigControls } from './ui/rigControls';
 import { mountReadouts } from './ui/readouts';
+import { mountPlots } from './views/plots';
+import { createSphereProjection } from './views/sphereProjection';
+import { createStage } from './views/stage';
 import { hasWebGL2 } from './views/webglSupport';
 import { registerOffline } from './offline';
 
@@ -77,6 +80,9 @@ mountReadouts(tabs.panels.readouts!, store);
 mountKeyframeEditor(tabs.panels.keys!, store, commands);
 mountTimeline($('timeline'), store, commands);
 mountUndoRedo($('header-actions'), store, commands);
+firstFrames.push(mountPlots($('view-plots'), store, commands).firstDraw);
+if (host) host.add(createSphereProjection($('view-sphere'), commands, host.requestRender));
+if (host) host.add(createStage($('view-stage'), host.requestRender));
 
 let importText = (_text: string): ImportResult => ({ ok: false, error: 'importing is not available yet', line: 0 });
 
