@@ -1,0 +1,183 @@
+// The whole scene in the URL hash, so a link restores exactly what its sender saw.
+//
+//   #v=1&order=XYZ&frame=intrinsic&compare=euler,slerp&path=shortest&time=1.5&lesson=gimbal-lock
+//    &keys=0:0,0,0:1,0,0,0;2:90,60,0:0.65,0.27,0.66,-0.25
+//
+// Each key is `time:euler:q`: its time (s), its Euler angles in degrees as entered (in the
+// scene's order and frame) and its quaternion w,x,y,z, sign included. Numbers are written in
+// JavaScript's shortest round-trip form, so they read back as the same doubles. Decoding
+// never throws: text that is not a scene comes back as an error message, and the scene
+// itself is validated by applySceneInput, the one place outside input is checked.
+import type { Commands } from './commands';
+import { defaultScene, type Scene } from './scene';
+import { applySceneInput, type SceneInput } from './sceneInput';
+import type { AppState, Store } from './store';
+
+export const HASH_VERSION = 1;
+/** Longer hashes are not ours: 32 keys with full-precision numbers need about 4 000 characters. */
+export const MAX_HASH_LENGTH = 16_000;
+/** The hash follows changes at most this often, so playback does not flood the history API. */
+export const HASH_UPDATE_MS = 250;
+
+const FIELDS = ['v', 'order', 'frame', 'compare', 'path', 'time', 'lesson', 'keys'] as const;
+type Field = (typeof FIELDS)[number];
+const NUMBER = /^-?(?:\d+\.?\d*|\.\d+)(?:e[+-]?\d+)?$/;
+
+/** Shortest text that reads back as the same double ("-0" is written "0"). */
+function num(value: number): string {
+  return Object.is(value, -0) ? '0' : String(value);
+}
+
+export function encodeScene(scene: Scene, time: number): string {
+  const keys = scene.keyframes
+    .map((k) => `${num(k.time)}:${k.euler.map(num).join(',')}:${[k.q.w, k.q.x, k.q.y, k.q.z].map(num).join(',')}`)
+    .join(';');
+  const parts: [Field, string][] = [
+    ['v', String(HASH_VERSION)],
+    ['order', scene.order],
+    ['frame', scene.frame],
+    ['compare', scene.compare.join(',')],
+    ['path', scene.slerpPath],
+    ['time', num(time)],
+    ['lesson', scene.lesson],
+    ['keys', keys],
+  ];
+  return parts.map(([name, value]) => `${name}=${value}`).join('&');
+}
+
+export type HashResult = { ok: true; input: SceneInput } | { ok: false; error: string };
+
+class HashError extends Error {}
+
+function parseNumber(text: string, what: string): number {
+  if (!NUMBER.test(text)) throw new HashError(`${what} is not a number: “${text.slice(0, 30)}”`);
+  return Number(text);
+}
+
+function parseList(text: string, count: number, what: string): number[] {
+  const parts = text.split(',');
+  if (parts.length !== count) throw new HashError(`${what} needs ${count} numbers, got ${parts.length}`);
+  return parts.map((p, i) => parseNumber(p, `${what}[${i}]`));
+}
+
+/** Reads a hash (with or without '#') into scene input; does not validate the scene itself. */
+export function decodeHash(hash: string): HashResult {
+  try {
+    if (typeof hash !== 'string') throw new HashError('the link holds no text');
+    const raw = hash.startsWith('#') ? hash.slice(1) : hash;
+    if (raw.length > MAX_HASH_LENGTH) throw new HashError(`the link is ${raw.length} characters long, more than a scene needs`);
+    let text: string;
+    try {
+      text = decodeURIComponent(raw);
+    } catch {
+      throw new HashError('the link has broken %-escapes');
+    }
+    const values = new Map<Field, string>();
+    for (const part of text.split('&')) {
+      const eq = part.indexOf('=');
+      const name = eq < 0 ? part : part.slice(0, eq);
+      if (!(FIELDS as readonly string[]).includes(name)) throw new HashError(`unknown field “${name.slice(0, 30)}”`);
+      if (values.has(name as Field)) throw new HashError(`the field “${name}” appears twice`);
+      values.set(name as Field, eq < 0 ? '' : part.slice(eq + 1));
+    }
+    if (values.get('v') !== String(HASH_VERSION)) throw new HashError(`this is not a version ${HASH_VERSION} Gimbal Lab link`);
+    const input: Record<string, unknown> = {};
+    const order = values.get('order');
+    if (order !== undefined) input.order = order;
+    const frame = values.get('frame');
+    if (frame !== undefined) input.frame = frame;
+    const compare = values.get('compare');
+    if (compare !== undefined) input.compare = compare.split(',');
+    const path = values.get('path');
+    if (path !== undefined) input.slerpPath = path;
+    const time = values.get('time');
+    if (time !== undefined) input.time = parseNumber(time, 'time');
+    const lesson = values.get('lesson');
+    if (lesson !== undefined) input.lesson = lesson;
+    const keys = values.get('keys');
+    if (keys === undefined) throw new HashError('the link has no keyframes');
+    input.keyframes = keys.split(';').map((key, i) => {
+      const fields = key.split(':');
+      if (fields.length !== 3) throw new HashError(`keyframe ${i + 1} needs time:euler:quaternion`);
+      const [w, x, y, z] = parseList(fields[2]!, 4, `keyframe ${i + 1} quaternion`);
+      return {
+        time: parseNumber(fields[0]!, `keyframe ${i + 1} time`),
+        euler: parseList(fields[1]!, 3, `keyframe ${i + 1} Euler angles`),
+        q: { w, x, y, z },
+      };
+    });
+    return { ok: true, input: input as SceneInput };
+  } catch (error) {
+    return { ok: false, error: error instanceof HashError ? error.message : `the link could not be read (${String(error)})` };
+  }
+}
+
+/** The scene and playhead a hash describes, validated; never throws. */
+export function sceneFromHash(hash: string): { ok: true; scene: Scene; time: number } | { ok: false; error: string } {
+  const decoded = decodeHash(hash);
+  if (!decoded.ok) return decoded;
+  try {
+    return { ok: true, ...applySceneInput(decoded.input, defaultScene(), 0) };
+  } catch (error) {
+    return { ok: false, error: error instanceof Error ? error.message : String(error) };
+  }
+}
+
+export interface UrlSync {
+  /** The link to the current scene, as it would be shared. */
+  link(): string;
+}
+
+/**
+ * Opens the scene in the page's hash (if any), then keeps the hash current with
+ * history.replaceState (no history entries); `onBadLink` is told when a hash cannot be read.
+ */
+export function mountUrlSync(store: Store, commands: Commands, onBadLink: (message: string) => void): UrlSync {
+  const hashOf = (state: AppState) => `#${encodeScene(state.scene, state.time)}`;
+  let written = '';
+
+  const write = () => {
+    const hash = hashOf(store.get());
+    if (hash === written && location.hash === hash) return;
+    written = hash;
+    history.replaceState(history.state, '', hash);
+  };
+
+  /** At start-up the store already holds the default scene; later, a bad link resets to it. */
+  const open = (hash: string, atStart: boolean) => {
+    if (hash === '' || hash === '#') return;
+    // A plain fragment such as the skip link's #side names an element, not a scene.
+    if (document.getElementById(hash.slice(1)) !== null) return;
+    const result = sceneFromHash(hash);
+    if (result.ok) {
+      commands.replaceScene(result.scene, 'Open shared link', { time: result.time, playing: false });
+      return;
+    }
+    if (!atStart) commands.replaceScene(defaultScene(), 'Open the default scene', { playing: false });
+    onBadLink(`This link could not be opened (${result.error}), so the default scene is shown instead.`);
+  };
+
+  open(location.hash, true);
+  write();
+
+  let timer: ReturnType<typeof setTimeout> | null = null;
+  let lastWrite = 0;
+  store.subscribe((state, previous) => {
+    if (state.scene === previous.scene && state.time === previous.time) return;
+    if (timer !== null) return;
+    const wait = Math.max(0, lastWrite + HASH_UPDATE_MS - Date.now());
+    timer = setTimeout(() => {
+      timer = null;
+      lastWrite = Date.now();
+      write();
+    }, wait);
+  });
+
+  window.addEventListener('hashchange', () => {
+    if (location.hash === written) return;
+    open(location.hash, false);
+    write();
+  });
+
+  return { link: () => `${location.href.split('#')[0]}${hashOf(store.get())}` };
+}
