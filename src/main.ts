@@ -22,6 +22,11 @@ import { createSphereProjection } from './views/sphereProjection';
 import { createStage } from './views/stage';
 import { hasWebGL2 } from './views/webglSupport';
 import { registerOffline } from './offline';
+import { createProgress } from './model/progress';
+import { mountUrlSync } from './model/urlState';
+import { mountLessons } from './ui/lessonPanel';
+import { mountPresenter } from './ui/presenter';
+import { mountShare } from './ui/sharePanel';
 
 const $ = (id: string) => document.getElementById(id) as HTMLElement;
 
@@ -74,6 +79,16 @@ const firstFrames: Promise<void>[] = [];
 if (host) firstFrames.push(host.firstFrame);
 
 // Views and panels mount here, each into its own element.
+const lessons = mountLessons({
+  store, commands, nav: $('lessons-nav'), panel: tabs.panels.lesson!, progress: createProgress(),
+  showPanel: () => tabs.select('lesson'),
+});
+mountPresenter({ store, commands, lessons, actions: $('header-actions'), header: document.querySelector<HTMLElement>('.app-header')!, app: $('app') });
+const share = mountShare({
+  store, commands, panel: tabs.panels.share!, actions: $('header-actions'), app: $('app'),
+  showPanel: () => tabs.select('share'), requestRender: host?.requestRender,
+});
+mountUrlSync(store, commands, share.showLinkNotice);
 const rig = mountGimbalRig($('view-gimbal'), store, commands, host);
 mountRigControls(tabs.panels.rig!, store, commands, { playTurn: rig.playTurn });
 mountReadouts(tabs.panels.readouts!, store);
@@ -84,7 +99,7 @@ firstFrames.push(mountPlots($('view-plots'), store, commands).firstDraw);
 if (host) host.add(createSphereProjection($('view-sphere'), commands, host.requestRender));
 if (host) host.add(createStage($('view-stage'), host.requestRender));
 
-let importText = (_text: string): ImportResult => ({ ok: false, error: 'importing is not available yet', line: 0 });
+const importText = (text: string): ImportResult => share.importText(text);
 
 installTestApi({
   store,
