@@ -21,6 +21,14 @@ export const CONTENT_SECURITY_POLICY = [
   "form-action 'none'",
 ].join('; ');
 
+/**
+ * Everything but the worker itself and the older font formats: every browser with service
+ * workers picks KaTeX's woff2 fonts first, so the .woff/.ttf fallbacks are never fetched.
+ */
+function isPrecached(fileName: string): boolean {
+  return fileName !== 'sw.js' && !/\.(woff|ttf)$/.test(fileName);
+}
+
 export function offlinePlugin(): Plugin {
   let publicFiles: string[] = [];
   return {
@@ -39,7 +47,7 @@ export function offlinePlugin(): Plugin {
       ],
     },
     generateBundle(_options, bundle) {
-      const files = [...Object.keys(bundle).filter((name) => name !== 'sw.js'), ...publicFiles].sort();
+      const files = [...Object.keys(bundle).filter(isPrecached), ...publicFiles].sort();
       const hash = createHash('sha256');
       for (const name of files) {
         const item = bundle[name];
