@@ -111,13 +111,14 @@ export function lockedCombination(order: EulerOrder, middleRad: number, frame: E
 
 /** +1 in the band where the half-sum is determined, −1 where the half-difference is, else 0. */
 function lockBand(proper: boolean, middle: number): 1 | -1 | 0 {
+  // |middle − singular| is exact here (Sterbenz), so the band edge is exactly as documented.
   if (proper) {
-    if (middle < GIMBAL_LOCK_EPSILON) return 1;
-    if (middle > Math.PI - GIMBAL_LOCK_EPSILON) return -1;
+    if (Math.abs(middle) < GIMBAL_LOCK_EPSILON) return 1;
+    if (Math.abs(middle - Math.PI) < GIMBAL_LOCK_EPSILON) return -1;
     return 0;
   }
-  if (middle > Math.PI / 2 - GIMBAL_LOCK_EPSILON) return 1;
-  if (middle < -Math.PI / 2 + GIMBAL_LOCK_EPSILON) return -1;
+  if (Math.abs(middle - Math.PI / 2) < GIMBAL_LOCK_EPSILON) return 1;
+  if (Math.abs(middle + Math.PI / 2) < GIMBAL_LOCK_EPSILON) return -1;
   return 0;
 }
 

@@ -29,8 +29,13 @@ export function toAxisAngle(q: Quat): { axis: Vec3; angle: number } {
   checkRotation('toAxisAngle', 'q', q);
   const s = Math.hypot(q.x, q.y, q.z);
   if (s === 0) return { axis: { x: 1, y: 0, z: 0 }, angle: 0 };
-  const k = (q.w < 0 ? -1 : 1) / s;
-  return { axis: { x: q.x * k, y: q.y * k, z: q.z * k }, angle: 2 * Math.atan2(s, Math.abs(q.w)) };
+  const angle = 2 * Math.atan2(s, Math.abs(q.w));
+  // Scale tiny (possibly subnormal) vector parts up by 2^600 before dividing, so the axis
+  // keeps full precision.
+  const k = (q.w < 0 ? -1 : 1) * (s < 1e-280 ? 2 ** 600 : 1);
+  const x = q.x * k, y = q.y * k, z = q.z * k;
+  const n = Math.hypot(x, y, z);
+  return { axis: { x: x / n, y: y / n, z: z / n }, angle };
 }
 
 /**
