@@ -11,7 +11,7 @@ import type { Commands } from '../model/commands';
 import {
   angularSpeed, eulerSeries, geodesicTotal, largestSeparation, pathLength, samplePath, sampleTimes,
 } from '../model/paths';
-import { DEG, METHOD_LABELS, type Scene } from '../model/scene';
+import { DEG, keyRange, METHOD_LABELS, type Scene } from '../model/scene';
 import type { AppState, Store } from '../model/store';
 import { AXIS_CSS, METHOD_CSS } from '../theme';
 
@@ -41,6 +41,11 @@ function tint(hex: string, amount: number): string {
   const n = parseInt(hex.slice(1), 16);
   const mix = (v: number) => Math.round(v + (255 - v) * amount);
   return `rgb(${mix((n >> 16) & 255)}, ${mix((n >> 8) & 255)}, ${mix(n & 255)})`;
+}
+
+function keySpan(scene: Scene): uPlot.Range.MinMax {
+  const { start, end } = keyRange(scene);
+  return [start, end];
 }
 
 const fmtDeg = (rad: number) => `${(rad / DEG).toFixed(1)}°`;
@@ -106,7 +111,9 @@ export function mountPlots(element: HTMLElement, store: Store, commands: Command
       legend: { show: false },
       cursor: { show: false, drag: { x: false, y: false } },
       scales: {
-        x: { time: false },
+        // Both plots span the key range exactly (the speed samples sit at interval midpoints),
+        // so a time is at the same x in both and under the timeline's playhead.
+        x: { time: false, range: (): uPlot.Range.MinMax => keySpan(store.get().scene) },
         // Speeds start at zero, so "twice as fast" looks twice as high.
         ...(fromZero ? { y: { range: (_u: uPlot, _min: number, max: number): uPlot.Range.MinMax => [0, max > 0 ? max * 1.1 : 1] } } : {}),
       },

@@ -62,7 +62,12 @@ export function createSphereProjection(element: HTMLElement, commands: Commands,
   controls.enablePan = false;
   controls.minDistance = 1.2;
   controls.maxDistance = 14;
-  controls.addEventListener('change', requestRender);
+  // Labels are placed only when something moves them (camera, scene, options, size), not per frame.
+  let labelsDirty = true;
+  controls.addEventListener('change', () => {
+    labelsDirty = true;
+    requestRender();
+  });
 
   // The unit sphere: in stereographic mode the 180° turns (w = 0); in the ball its boundary.
   const sphereLines = wireSphere(1, 0x8b98a8, 0.42);
@@ -203,6 +208,7 @@ export function createSphereProjection(element: HTMLElement, commands: Commands,
     ballButton.setAttribute('aria-pressed', String(mode === 'ball'));
     antipodeButton.setAttribute('aria-pressed', String(antipodes));
     built = { scene: s, mode, antipodes };
+    labelsDirty = true;
   }
 
   function highlightSelected(selected: number | null): void {
@@ -278,10 +284,13 @@ export function createSphereProjection(element: HTMLElement, commands: Commands,
         setLineResolution(scene, size.width, size.height);
         labels.setSize(size.width, size.height);
         sizeVersion = size.version;
+        labelsDirty = true;
       }
     },
     afterRender() {
+      if (!labelsDirty) return;
       labels.render(scene, camera);
+      labelsDirty = false;
     },
     dispose() {
       controls.dispose();

@@ -40,7 +40,7 @@ const CAMERA_DISTANCE: Readonly<Record<StageLayout, number>> = { side: 6.4, over
 interface Rig {
   readonly group: THREE.Group;
   readonly body: THREE.Group;
-  readonly materials: THREE.MeshStandardMaterial[];
+  readonly materials: THREE.MeshLambertMaterial[];
   readonly shell: THREE.Mesh;
   readonly wire: THREE.LineSegments;
   readonly trace: LineSegments2;
@@ -57,7 +57,7 @@ export interface StageView extends View {
   dispose(): void;
 }
 
-function tintBody(materials: THREE.MeshStandardMaterial[], color: number): void {
+function tintBody(materials: THREE.MeshLambertMaterial[], color: number): void {
   const method = new THREE.Color(color);
   for (const material of materials) {
     const hex = material.userData.baseColor as number;
@@ -85,7 +85,12 @@ export function createStage(element: HTMLElement, requestRender: () => void): St
   controls.enablePan = false;
   controls.minDistance = 2;
   controls.maxDistance = 16;
-  controls.addEventListener('change', requestRender);
+  // Labels are placed only when something moves them (camera, layout, scene, size), not per frame.
+  let labelsDirty = true;
+  controls.addEventListener('change', () => {
+    labelsDirty = true;
+    requestRender();
+  });
 
   const keyGeometry = new THREE.SphereGeometry(0.04, 10, 8);
   const keyMaterial = new THREE.MeshBasicMaterial({ color: 0xffffff });
@@ -95,11 +100,16 @@ export function createStage(element: HTMLElement, requestRender: () => void): St
     const group = new THREE.Group();
     const body = createBody();
     body.scale.setScalar(BODY_SCALE);
-    const materials: THREE.MeshStandardMaterial[] = [];
+    // Lambert shading instead of the body's standard (physically based) materials: two bodies
+    // lit per pixel in software GL must stay within the frame budget.
+    const materials: THREE.MeshLambertMaterial[] = [];
     body.traverse((object) => {
       if (object instanceof THREE.Mesh && object.material instanceof THREE.MeshStandardMaterial) {
-        object.material.userData.baseColor = object.material.color.getHex();
-        materials.push(object.material);
+        const lambert = new THREE.MeshLambertMaterial({ color: object.material.color });
+        lambert.userData.baseColor = object.material.color.getHex();
+        object.material.dispose();
+        object.material = lambert;
+        materials.push(lambert);
       }
     });
     const shell = new THREE.Mesh(
@@ -146,6 +156,7 @@ export function createStage(element: HTMLElement, requestRender: () => void): St
     camera.position.copy(VIEW_DIRECTION).multiplyScalar(CAMERA_DISTANCE[layout]);
     camera.lookAt(0, 0, 0);
     controls.update();
+    labelsDirty = true;
   }
 
   function setLayout(next: StageLayout): void {
@@ -180,6 +191,7 @@ export function createStage(element: HTMLElement, requestRender: () => void): St
       rig.name.visible = !overlay;
     }
     builtLayout = layout;
+    labelsDirty = true;
   }
 
   function rebuild(state: AppState): void {
@@ -271,10 +283,13 @@ export function createStage(element: HTMLElement, requestRender: () => void): St
         setLineResolution(scene, size.width, size.height);
         labels.setSize(size.width, size.height);
         sizeVersion = size.version;
+        labelsDirty = true;
       }
     },
     afterRender() {
+      if (!labelsDirty) return;
       labels.render(scene, camera);
+      labelsDirty = false;
     },
     dispose() {
       controls.dispose();
