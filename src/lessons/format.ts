@@ -56,6 +56,8 @@ export class TexSlot {
     className = 'lesson-math',
   ) {
     this.element = el(display ? 'div' : 'span', className);
+    // A wide formula scrolls sideways; a scrolling region must be reachable by keyboard.
+    if (display) this.element.tabIndex = 0;
   }
 
   set(tex: string): void {

@@ -39,6 +39,8 @@ export function renderBlocks(blocks: readonly Block[]): DocumentFragment {
     } else if (block.kind === 'math') {
       const div = document.createElement('div');
       div.className = 'lesson-math';
+      // A wide formula scrolls sideways; a scrolling region must be reachable by keyboard.
+      div.tabIndex = 0;
       renderTex(div, block.tex, true);
       fragment.append(div);
     } else {

@@ -71,20 +71,19 @@ export function mountLessons({ store, commands, nav, panel, progress, showPanel 
     button.dataset.lesson = lesson.id;
     button.title = `Lesson ${i + 1}: ${lesson.title}`;
     const done = el('span', 'lesson-done');
-    done.setAttribute('aria-hidden', 'true');
-    const hidden = el('span', 'visually-hidden');
-    button.append(el('span', 'lesson-number', String(i + 1)), document.createTextNode(` ${lesson.short}`), done, hidden);
+    button.append(el('span', 'lesson-number', String(i + 1)), document.createTextNode(` ${lesson.short}`), done);
     button.addEventListener('click', () => controller.open(lesson.id));
-    return { button, done, hidden, lesson };
+    return { button, done, lesson, number: i + 1 };
   });
   nav.replaceChildren(...buttons.map((b) => b.button));
 
   const renderNav = () => {
     const current = store.get().scene.lesson;
-    for (const { button, done, hidden, lesson } of buttons) {
+    for (const { button, done, lesson, number } of buttons) {
       const isDone = progress.isDone(lesson.id);
       setText(done, isDone ? '✓' : '');
-      setText(hidden, `: ${lesson.title}${isDone ? ' (done)' : ''}`);
+      // The visible label, then the full title: the name contains what is seen (WCAG 2.5.3).
+      button.setAttribute('aria-label', `${number} ${lesson.short} — ${lesson.title}${isDone ? ' (done)' : ''}`);
       if (lesson.id === current) button.setAttribute('aria-current', 'true');
       else button.removeAttribute('aria-current');
     }
