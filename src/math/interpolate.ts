@@ -80,6 +80,27 @@ function timesExp(q: Quat, vx: number, vy: number, vz: number): Quat {
 }
 
 /**
+ * Largest angle on S³ (the length of log(q_i⁻¹ s)) a SQUAD control point may lie from its
+ * key. Beyond π the exponential map wraps around and the control point stops encoding the
+ * tangent; π/2 keeps a margin. Only extreme keys (half turns a fraction of a second apart
+ * next to long pauses) need the tangent shortened to respect it.
+ */
+const SQUAD_MAX_CONTROL_ANGLE = Math.PI / 2;
+
+/**
+ * The largest λ ∈ [0, 1] with ‖(λ·v − l)/2‖ ≤ SQUAD_MAX_CONTROL_ANGLE, where v is a tangent
+ * times a duration and l the log to the neighbouring key (‖l‖ ≤ π/2, so λ = 0 always fits).
+ */
+function tangentScale(vx: number, vy: number, vz: number, l: Vec3): number {
+  const r = 2 * SQUAD_MAX_CONTROL_ANGLE;
+  const a = vx * vx + vy * vy + vz * vz;
+  const b = vx * l.x + vy * l.y + vz * l.z;
+  const c = l.x * l.x + l.y * l.y + l.z * l.z;
+  if (a - 2 * b + c <= r * r) return 1;
+  return (b + Math.sqrt(b * b - a * (c - r * r))) / a;
+}
+
+/**
  * SQUAD's inner control points at key i, one for the segment arriving (`into`) and one
  * for the segment leaving (`outOf`).
  *
@@ -89,7 +110,8 @@ function timesExp(q: Quat, vx: number, vy: number, vz: number): Quat {
  * derivative at 0 of the parabola through L⁻, 0, L⁺ at times −Δ⁻, 0, Δ⁺:
  *   s_out = q_i exp((Δ⁺ω − L⁺)/2),  s_in = q_i exp(−(Δ⁻ω + L⁻)/2).
  * So the angular velocity is continuous in direction and magnitude for uneven key times;
- * for even times both reduce to Shoemake's s_i = q_i exp(−(L⁺ + L⁻)/4).
+ * for even times both reduce to Shoemake's s_i = q_i exp(−(L⁺ + L⁻)/4). If either control
+ * point would lie beyond SQUAD_MAX_CONTROL_ANGLE, ω is shortened for both, which keeps C1.
  * At an end key (or next to a jump) s = q_i: the segment starts or ends like a slerp.
  */
 function squadControls(keys: readonly QuatKey[], q: readonly Quat[], i: number): { into: Quat; outOf: Quat } {
@@ -101,7 +123,12 @@ function squadControls(keys: readonly QuatKey[], q: readonly Quat[], i: number):
   const lp = relativeLog(qi, q[i + 1]!);
   const lm = relativeLog(qi, q[i - 1]!);
   const wp = dm / (dm + dp) / dp, wm = dp / (dm + dp) / dm;
-  const ox = wp * lp.x - wm * lm.x, oy = wp * lp.y - wm * lm.y, oz = wp * lp.z - wm * lm.z;
+  let ox = wp * lp.x - wm * lm.x, oy = wp * lp.y - wm * lm.y, oz = wp * lp.z - wm * lm.z;
+  const k = Math.min(
+    tangentScale(dp * ox, dp * oy, dp * oz, lp),
+    tangentScale(dm * ox, dm * oy, dm * oz, { x: -lm.x, y: -lm.y, z: -lm.z }),
+  );
+  ox *= k; oy *= k; oz *= k;
   return {
     outOf: timesExp(qi, (dp * ox - lp.x) / 2, (dp * oy - lp.y) / 2, (dp * oz - lp.z) / 2),
     into: timesExp(qi, -(dm * ox + lm.x) / 2, -(dm * oy + lm.y) / 2, -(dm * oz + lm.z) / 2),

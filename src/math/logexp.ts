@@ -21,7 +21,15 @@ export function log(q: Quat): Vec3 {
 export function logUnchecked(w: number, x: number, y: number, z: number): Vec3 {
   const s = Math.hypot(x, y, z);
   if (s === 0) return { x: w < 0 ? Math.PI : 0, y: 0, z: 0 };
-  const k = Math.atan2(s, w) / s;
+  const half = Math.atan2(s, w);
+  if (s < 1e-280) {
+    // Tiny (possibly subnormal) vector part: half/s would overflow; take the axis from the
+    // vector scaled up by 2^600 instead.
+    const ux = x * 2 ** 600, uy = y * 2 ** 600, uz = z * 2 ** 600;
+    const n = Math.hypot(ux, uy, uz);
+    return { x: (ux / n) * half, y: (uy / n) * half, z: (uz / n) * half };
+  }
+  const k = half / s;
   return { x: x * k, y: y * k, z: z * k };
 }
 

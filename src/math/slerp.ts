@@ -38,13 +38,19 @@ export function slerp(a: Quat, b: Quat, t: number, path: SlerpPath = 'shortest')
   return r;
 }
 
+/** Relative difference of ‖a‖² and ‖b‖² below which both count as unit (no rescaling of b). */
+const SAME_LENGTH = 1e-8;
+
 /** slerp from a to b (or to −b when flip), without input checks. */
 export function slerpCore(a: Quat, b: Quat, t: number, flip: boolean): Quat {
   const aw = a.w, ax = a.x, ay = a.y, az = a.z;
-  const sg = flip ? -1 : 1;
+  const aa = aw * aw + ax * ax + ay * ay + az * az;
+  const bb = b.w * b.w + b.x * b.x + b.y * b.y + b.z * b.z;
+  // Bring b to a's length when they differ (non-unit input), so that b ∓ a below is small
+  // for b near ±a. Unit inputs are left untouched: rescaling by ≈1 would round b.
+  const sg = (flip ? -1 : 1) * (Math.abs(aa - bb) > SAME_LENGTH * aa ? Math.sqrt(aa / bb) : 1);
   const bw = sg * b.w, bx = sg * b.x, by = sg * b.y, bz = sg * b.z;
   const ab = aw * bw + ax * bx + ay * by + az * bz;
-  const aa = aw * aw + ax * ax + ay * ay + az * az;
   // base = b − a (or b + a): same span with a as b, and small, hence exact, when b ≈ ±a.
   const s = ab < 0 ? -1 : 1;
   const ew0 = bw - s * aw, ex0 = bx - s * ax, ey0 = by - s * ay, ez0 = bz - s * az;

@@ -211,6 +211,7 @@ export function slerpDD(a: Q4, b: Q4, t: number, path: 'shortest' | 'direct' = '
   const c = ddDiv(ab, aa);
   const E = B.map((bi, i) => ddAdd(bi, ddNeg(ddMul(c, A[i]!))));
   const ne = ddSqrt(ddDot(E, E)), na = ddSqrt(aa);
+  if (ne[0] === 0) return unit(a);
   const phi = Math.atan2(ddMul(ne, na)[0], ab[0]);
   const cos = Math.cos(t * phi), sin = Math.sin(t * phi);
   const r = A.map((ai, i) => ddDiv(ai, na)[0] * cos + ddDiv(E[i]!, ne)[0] * sin);
