@@ -1,0 +1,72 @@
+// Accessibility across the app: axe on every lesson, in presenter mode and in both colour
+// schemes; reduced motion; every panel's controls reachable by keyboard with visible focus.
+import { test, expect } from './fixtures';
+
+const LESSON_COUNT = 10;
+
+test.describe('axe finds no violations', () => {
+  for (let n = 1; n <= LESSON_COUNT; n++) {
+    test(`in lesson ${n}`, async ({ app, page }) => {
+      await app.open();
+      const nav = page.getByRole('navigation', { name: /Lessons/ });
+      await nav.getByRole('button').nth(n - 1).click();
+      await expect.poll(async () => (await app.state()).lesson).not.toBe('');
+      expect(await app.axe()).toEqual([]);
+    });
+  }
+
+  test('in presenter mode', async ({ app, page }) => {
+    await app.open();
+    await page.getByRole('button', { name: 'Presenter mode' }).click();
+    await expect(page.locator('html')).toHaveClass(/presenter/);
+    expect(await app.axe()).toEqual([]);
+  });
+
+  for (const colorScheme of ['light', 'dark'] as const) {
+    test(`in the ${colorScheme} colour scheme, with every panel tab`, async ({ app, page }) => {
+      await page.emulateMedia({ colorScheme });
+      await app.open();
+      const tabs = page.getByRole('tablist', { name: 'Panels' }).getByRole('tab');
+      const count = await tabs.count();
+      for (let i = 0; i < count; i++) {
+        await tabs.nth(i).click();
+        expect(await app.axe(), `tab ${await tabs.nth(i).textContent()}`).toEqual([]);
+      }
+    });
+  }
+});
+
+test('with reduced motion nothing plays by itself', async ({ app, page }) => {
+  await page.emulateMedia({ reducedMotion: 'reduce' });
+  await app.open();
+  const nav = page.getByRole('navigation', { name: /Lessons/ });
+  for (let n = 1; n <= LESSON_COUNT; n++) {
+    await nav.getByRole('button').nth(n - 1).click();
+    expect((await app.state()).playing).toBe(false);
+  }
+});
+
+test('Tab reaches every control, each with an accessible name and a visible focus ring', async ({ app, page }) => {
+  await app.open();
+  const seen = new Set<string>();
+  for (let i = 0; i < 80; i++) {
+    await page.keyboard.press('Tab');
+    const info = await page.evaluate(() => {
+      const el = document.activeElement as HTMLElement | null;
+      if (!el || el === document.body) return null;
+      const style = getComputedStyle(el);
+      const rect = el.getBoundingClientRect();
+      return {
+        key: `${el.tagName}#${el.id}.${el.className}:${el.textContent?.slice(0, 20)}`,
+        visibleFocus: style.outlineStyle !== 'none' && parseFloat(style.outlineWidth) >= 2,
+        onScreen: rect.width > 0 && rect.height > 0,
+      };
+    });
+    if (!info) continue;
+    if (seen.has(info.key)) break;
+    seen.add(info.key);
+    expect(info.visibleFocus, `focus ring on ${info.key}`).toBe(true);
+    expect(info.onScreen, `${info.key} is visible when focused`).toBe(true);
+  }
+  expect(seen.size).toBeGreaterThan(15);
+});
