@@ -64,12 +64,12 @@ interface MethodBlock {
   method: Method | null;
 }
 
-function makeBlock(slot: 0 | 1): MethodBlock {
+function makeBlock(slot: 0 | 1, idPrefix: string): MethodBlock {
   const section = document.createElement('section');
   section.className = 'readout-method';
   const heading = document.createElement('h3');
   heading.className = 'readout-heading';
-  heading.id = `readout-heading-${slot}`;
+  heading.id = `${idPrefix}-heading-${slot}`;
   section.setAttribute('aria-labelledby', heading.id);
   const list = document.createElement('dl');
   list.className = 'readout-list';
@@ -128,17 +128,27 @@ function renderBlock(block: MethodBlock, slot: 0 | 1, scene: Scene, time: number
   typeset(block.formulas.matrix, matrixTex(q));
 }
 
-export function mountReadouts(panel: HTMLElement, store: Store): void {
+export interface ReadoutOptions {
+  /** Which compared methods to show: both by default; the rig panel shows the first only. */
+  readonly slots?: readonly (0 | 1)[];
+  /** Prefix of element ids, distinct per mounted copy. */
+  readonly idPrefix?: string;
+  readonly title?: string;
+}
+
+/** Mounts the readouts into `panel`; they are typeset only while their tab panel is shown. */
+export function mountReadouts(panel: HTMLElement, store: Store, options: ReadoutOptions = {}): void {
+  const { slots = [0, 1], idPrefix = 'readout', title: titleText = 'Readouts at the playhead' } = options;
   const root = document.createElement('div');
   root.className = 'readouts';
-  const title = document.createElement('h2');
+  const title = document.createElement(slots.length > 1 ? 'h2' : 'h3');
   title.className = 'panel-title';
-  title.textContent = 'Readouts at the playhead';
+  title.textContent = titleText;
   const note = document.createElement('p');
   note.className = 'field-notice';
   note.textContent = 'Hamilton quaternions, scalar first; active rotations v′ = q v q⁻¹; matrices act on column vectors.';
-  const blocks = [makeBlock(0), makeBlock(1)] as const;
-  root.append(title, note, blocks[0].section, blocks[1].section);
+  const blocks = slots.map((slot) => ({ slot, block: makeBlock(slot, idPrefix) }));
+  root.append(title, note, ...blocks.map((b) => b.block.section));
   panel.append(root);
 
   let drawn: { scene: Scene; time: number } | null = null;
@@ -147,7 +157,7 @@ export function mountReadouts(panel: HTMLElement, store: Store): void {
 
   const draw = (): void => {
     scheduled = false;
-    if (panel.hidden) return;
+    if (root.closest('[hidden]') !== null) return;
     const state: AppState = store.get();
     if (drawn && drawn.scene === state.scene && drawn.time === state.time) return;
     const now = performance.now();
@@ -157,8 +167,7 @@ export function mountReadouts(panel: HTMLElement, store: Store): void {
     }
     lastDraw = now;
     drawn = { scene: state.scene, time: state.time };
-    renderBlock(blocks[0], 0, state.scene, state.time);
-    renderBlock(blocks[1], 1, state.scene, state.time);
+    for (const { slot, block } of blocks) renderBlock(block, slot, state.scene, state.time);
   };
 
   function schedule(delayMs = 0): void {
@@ -169,7 +178,8 @@ export function mountReadouts(panel: HTMLElement, store: Store): void {
   }
 
   store.subscribe(() => schedule());
-  // The panel is a tab: draw when it is shown.
-  new MutationObserver(() => schedule()).observe(panel, { attributes: true, attributeFilter: ['hidden'] });
+  // The readouts sit in a tab panel: draw when it is shown.
+  const tab = panel.closest('[role="tabpanel"]') ?? panel;
+  new MutationObserver(() => schedule()).observe(tab, { attributes: true, attributeFilter: ['hidden'] });
   schedule();
 }

@@ -14,6 +14,7 @@ import { DEG, type Degrees3 } from '../model/scene';
 import type { AppState, Store } from '../model/store';
 import { AXIS_CSS } from '../theme';
 import { angleRange, fitAngle, parseDegrees } from './rigAngleInput';
+import { mountReadouts } from './readouts';
 import { newRigGesture, rigEditTarget, rigOnTarget, setRigAngle } from './rigEditing';
 
 /** Steps of the "turn about the lost axis" path: enough for a smooth 1.6 s animation. */
@@ -123,6 +124,10 @@ export function mountRigControls(panel: HTMLElement, store: Store, commands: Com
 
   root.append(title, orderRow, formula, orderNotice, editing, angles, lockBox);
   panel.append(root);
+  // The rig's pose in the other notations, beside the rig.
+  const readouts = el('div', 'rig-readouts');
+  root.append(readouts);
+  mountReadouts(readouts, store, { slots: [0], idPrefix: 'rig-readout', title: 'The rig\'s pose in other notations' });
 
   function makeAngleControl(i: 0 | 1 | 2): AngleControl {
     const row = el('div', 'rig-angle');
@@ -208,7 +213,10 @@ export function mountRigControls(panel: HTMLElement, store: Store, commands: Com
       }
     });
     field.addEventListener('input', () => (control.dirty = true));
-    field.addEventListener('change', commitField);
+    // Enter commits from keydown; a change event (blur) commits only what was typed since.
+    field.addEventListener('change', () => {
+      if (control.dirty) commitField();
+    });
 
     function clearError(): void {
       error.textContent = '';

@@ -18,15 +18,11 @@ import { angleRange, fitAngle } from '../ui/rigAngleInput';
 import { goToRigTarget, newRigGesture, setRigAngle } from '../ui/rigEditing';
 import type { RenderHost, View } from './renderHost';
 import { createBody } from './bodyModel';
+import { RIG_CAMERA_FOV_DEG, RIG_CAMERA_POSITION, RING_RADII, RING_TUBE, STAND_PIN } from './rigLayout';
 
-/** Hoop radii, outer to inner: the airplane (2 units long) fits inside the inner one. */
-const RING_RADII = [2.05, 1.7, 1.35] as const;
-const RING_TUBE = 0.055;
-/** Pins join each ring to its parent; the outer ring's pins reach this far beyond it. */
-const STAND_PIN = 0.3;
 /** Each ring's label sits on its axis, by its pins: at different reaches, so they stay apart in lock. */
 const LABEL_REACH = [RING_RADII[0] + STAND_PIN + 0.3, (RING_RADII[0] + RING_RADII[1]) / 2 + 0.05, (RING_RADII[1] + RING_RADII[2]) / 2] as const;
-const DEFAULT_CAMERA = new THREE.Vector3(3.4, -5.85, 3.0);
+const DEFAULT_CAMERA = new THREE.Vector3(...RIG_CAMERA_POSITION);
 /** The weak axis is drawn once the gauge drops below this (far from lock it is arbitrary). */
 const WEAK_AXIS_SHOW_BELOW = 0.5;
 const WEAK_AXIS_HALF_LENGTH = 2.35;
@@ -83,7 +79,7 @@ interface Drag {
 
 class GimbalRigView implements View {
   readonly scene = new THREE.Scene();
-  readonly camera = new THREE.PerspectiveCamera(38, 1.5, 0.1, 100);
+  readonly camera = new THREE.PerspectiveCamera(RIG_CAMERA_FOV_DEG, 1.5, 0.1, 100);
   private readonly controls: OrbitControls;
   private readonly labels = new CSS2DRenderer();
   private readonly rings: Ring[] = [];
@@ -287,8 +283,8 @@ class GimbalRigView implements View {
     this.placeGizmo(aspect);
 
     const turning = this.turnAngles(state);
-    if (turning) {
-      const start = this.shown!;
+    const start = this.shown;
+    if (turning && start) {
       this.show(rigStateOf(start.order, start.frame, { angles: turning, locked: false }), start);
       return;
     }

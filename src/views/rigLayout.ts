@@ -1,0 +1,13 @@
+// Sizes and the default camera of the gimbal rig view, as plain numbers (no three.js), so
+// end-to-end tests can find a ring on screen the way the view places it. World units; the
+// world is z-up, like the body frame of views/bodyModel.ts.
+
+/** Hoop radii, outer to inner: the airplane (2 units long) fits inside the inner one. */
+export const RING_RADII = [2.05, 1.7, 1.35] as const;
+export const RING_TUBE = 0.055;
+/** Pins join each ring to its parent; the outer ring's pins reach this far beyond it. */
+export const STAND_PIN = 0.3;
+/** Vertical field of view of the rig camera, degrees. */
+export const RIG_CAMERA_FOV_DEG = 38;
+/** Where "Reset view" puts the camera (looking at the origin, z up): a three-quarter view. */
+export const RIG_CAMERA_POSITION = [3.4, -5.85, 3.0] as const;

@@ -1,0 +1,281 @@
+import * as THREE from 'three';
+import {
+  EULER_FRAMES, EULER_ORDERS, lockedCombination, singularMiddleAngles, type EulerFrame, type EulerOrder,
+} from '../../src/math';
+import { RIG_CAMERA_FOV_DEG, RIG_CAMERA_POSITION, RING_RADII } from '../../src/views/rigLayout';
+import { test, expect } from './fixtures';
+import type { Page } from '@playwright/test';
+import AxeBuilder from '@axe-core/playwright';
+
+const LOCKED_XYZ = { order: 'XYZ', keyframes: [{ time: 0, euler: [30, 90, 10] }, { time: 1, euler: [0, 0, 0] }] } as const;
+
+async function setScene(page: Page, scene: unknown, time = 0): Promise<void> {
+  await page.evaluate(
+    ([s, t]) => {
+      window.gimbalLab.setScene(s as Parameters<typeof window.gimbalLab.setScene>[0]);
+      window.gimbalLab.seek(t as number);
+    },
+    [scene, time] as const,
+  );
+}
+
+async function openRigPanel(page: Page): Promise<void> {
+  await page.getByRole('tab', { name: 'Rig' }).click();
+  await expect(page.getByRole('tabpanel', { name: 'Rig' })).toBeVisible();
+}
+
+test.describe('the gimbal rig', () => {
+  test('locks on the setScene example and gives the entered angles back exactly', async ({ app, page }) => {
+    await app.open();
+    await setScene(page, LOCKED_XYZ);
+    const { gimbal } = await app.state();
+    expect(gimbal.locked).toBe(true);
+    expect(gimbal.angles).toEqual([30, 90, 10]);
+    await openRigPanel(page);
+    await expect(page.getByRole('status').filter({ hasText: 'Gimbal lock' })).toHaveText(
+      'Gimbal lock: only a + c is determined — 3 degrees of freedom became 2.',
+    );
+    await expect(page.getByTestId('view-gimbal')).toContainText('Gimbal lock: only a + c counts');
+  });
+
+  test('shows the lock appear and clear as the middle slider reaches 90° and leaves it', async ({ app, page }) => {
+    await app.open();
+    await setScene(page, { order: 'XYZ', keyframes: [{ time: 0, euler: [30, 85, 10] }, { time: 1, euler: [0, 0, 0] }] });
+    await openRigPanel(page);
+    const middle = page.getByRole('slider', { name: /^b about y/ });
+    const gauge = page.getByRole('meter');
+    const message = page.locator('.rig-lock-message');
+    const gaugeAt = async () => Number(await gauge.getAttribute('value'));
+
+    await expect(message).toHaveText('');
+    const at85 = await gaugeAt();
+    await middle.focus();
+    for (let i = 0; i < 4; i++) await middle.press('ArrowRight');
+    await expect.poll(async () => (await app.state()).gimbal.angles[1]).toBe(89);
+    const at89 = await gaugeAt();
+    expect(at89).toBeLessThan(at85);
+    expect(at89).toBeGreaterThan(0);
+    expect((await app.state()).gimbal.locked).toBe(false);
+
+    await middle.press('ArrowRight');
+    await expect.poll(async () => (await app.state()).gimbal.locked).toBe(true);
+    await expect(message).toHaveText(/only a \+ c is determined/);
+    expect(await gaugeAt()).toBeLessThan(1e-7);
+    await expect(page.getByTestId('view-gimbal')).toHaveAttribute('aria-label', /gimbal locked: only a \+ c is determined/);
+
+    await middle.press('ArrowRight');
+    expect((await app.state()).gimbal.angles[1]).toBe(90);
+    await middle.press('ArrowLeft');
+    await expect.poll(async () => (await app.state()).gimbal.locked).toBe(false);
+    await expect(message).toHaveText('');
+    await expect(page.getByTestId('view-gimbal')).toHaveAttribute('aria-label', /not locked/);
+    expect((await app.state()).gimbal.angles).toEqual([30, 89, 10]);
+
+    await middle.fill('-90');
+    await expect(message).toHaveText(/only a − c is determined/);
+  });
+
+  test('works from the keyboard alone: tabs, order, sliders, typed angles, the lost-axis turn', async ({ app, page }) => {
+    await app.open();
+    await setScene(page, { order: 'XYZ', keyframes: [{ time: 0, euler: [0, 0, 0] }, { time: 1, euler: [10, 20, 30] }] });
+    await page.getByRole('tab', { name: 'Lesson' }).focus();
+    await page.keyboard.press('ArrowRight');
+    await expect(page.getByRole('tab', { name: 'Rig' })).toHaveAttribute('aria-selected', 'true');
+
+    const tabTo = async (name: RegExp | string) => {
+      const target = typeof name === 'string' ? page.getByRole('combobox', { name }) : page.getByRole('textbox', { name });
+      for (let i = 0; i < 12; i++) {
+        if (await target.evaluate((el) => el === document.activeElement)) return;
+        await page.keyboard.press('Tab');
+      }
+      await expect(target).toBeFocused();
+    };
+
+    await tabTo('Euler order');
+    await page.keyboard.press('ArrowDown');
+    await expect.poll(async () => (await app.state()).order).toBe('XZY');
+    await page.keyboard.press('ArrowUp');
+    await expect.poll(async () => (await app.state()).order).toBe('XYZ');
+
+    await page.keyboard.press('Tab'); // frame
+    await page.keyboard.press('Tab'); // slider a
+    await expect(page.getByRole('slider', { name: /^a about x/ })).toBeFocused();
+    await page.keyboard.press('PageUp');
+    await page.keyboard.press('ArrowUp');
+    await expect.poll(async () => (await app.state()).keyframes[0]!.euler).toEqual([16, 0, 0]);
+    await page.keyboard.press('PageDown');
+    await expect.poll(async () => (await app.state()).keyframes[0]!.euler).toEqual([1, 0, 0]);
+
+    await page.keyboard.press('Tab');
+    const field = page.getByRole('textbox', { name: /^a about x/ });
+    await expect(field).toBeFocused();
+    await page.keyboard.press('Control+A');
+    await page.keyboard.type('200');
+    await page.keyboard.press('Enter');
+    await expect.poll(async () => (await app.state()).keyframes[0]!.euler).toEqual([-160, 0, 0]);
+    await expect(field).toHaveValue('-160');
+    await expect(field).toHaveAccessibleDescription(/Wrapped to -160°/);
+
+    for (const [typed, error] of [['abc', /is not a number/], ['', /Enter an angle/], ['1e999', /too large/]] as const) {
+      await page.keyboard.press('Control+A');
+      await page.keyboard.press('Backspace');
+      if (typed) await page.keyboard.type(typed);
+      await page.keyboard.press('Enter');
+      await expect(field).toHaveAttribute('aria-invalid', 'true');
+      await expect(field).toHaveAccessibleDescription(error);
+    }
+    expect((await app.state()).keyframes[0]!.euler).toEqual([-160, 0, 0]);
+    await page.keyboard.press('Escape');
+    await expect(field).toHaveValue('-160');
+
+    await page.keyboard.press('Tab'); // slider b
+    await expect(page.getByRole('slider', { name: /^b about y/ })).toBeFocused();
+    await page.keyboard.press('End');
+    await expect.poll(async () => (await app.state()).gimbal.locked).toBe(true);
+
+    const turn = page.getByRole('button', { name: 'Try to turn about the lost axis' });
+    for (let i = 0; i < 12 && !(await turn.evaluate((el) => el === document.activeElement)); i++) await page.keyboard.press('Tab');
+    await expect(turn).toBeFocused();
+    await page.keyboard.press('Enter');
+    await expect(page.locator('.rig-turn-result')).toContainText('the Euler rates blow up, the rings jump');
+  });
+
+  test('reports lock, its combination and the exact angles in every order and frame', async ({ app, page }) => {
+    test.setTimeout(240_000);
+    await app.open();
+    const cases: { order: EulerOrder; frame: EulerFrame; middle: number; combination: string }[] = [];
+    for (const order of EULER_ORDERS) {
+      for (const frame of EULER_FRAMES) {
+        for (const singular of singularMiddleAngles(order)) {
+          const c = lockedCombination(order, singular, frame);
+          cases.push({ order, frame, middle: Math.round((singular * 180) / Math.PI), combination: c === 'a+c' ? 'a + c' : 'a − c' });
+        }
+      }
+    }
+    for (const { order, frame, middle, combination } of cases) {
+      await setScene(page, { order, frame, compare: ['euler', 'slerp'], keyframes: [{ time: 0, euler: [20, middle, -35] }, { time: 1, euler: [5, 45, 5] }] });
+      const { gimbal } = await app.state();
+      expect(gimbal, `${frame} ${order} at b = ${middle}`).toEqual({ angles: [20, middle, -35], locked: true });
+      await expect(page.getByTestId('view-gimbal')).toHaveAttribute(
+        'aria-label',
+        `Gimbal rig, ${frame} ${order}: ${ariaAngles(order, frame, [20, middle, -35])}; gimbal locked: only ${combination} is determined, 3 degrees of freedom became 2.`,
+      );
+      await setScene(page, { keyframes: [{ time: 0, euler: [20, 45, -35] }, { time: 1, euler: [5, 45, 5] }] });
+      expect((await app.state()).gimbal).toEqual({ angles: [20, 45, -35], locked: false });
+      await expect(page.getByTestId('view-gimbal')).toHaveAttribute('aria-label', /; not locked, lock gauge \d+%\.$/);
+    }
+  });
+
+  test('switching the order keeps the pose and says when that crosses a lock', async ({ app, page }) => {
+    await app.open();
+    await setScene(page, { order: 'XYZ', keyframes: [{ time: 0, euler: [0, 0, 0] }, { time: 1, euler: [10, 20, 30] }] });
+    await openRigPanel(page);
+    const before = (await app.state()).keyframes[0]!.q;
+    await page.getByRole('combobox', { name: 'Euler order' }).selectOption('ZXZ');
+    const after = await app.state();
+    expect(after.order).toBe('ZXZ');
+    expect(after.keyframes[0]!.q).toEqual(before);
+    expect(after.gimbal.locked).toBe(true);
+    await expect(page.locator('.rig-order-notice')).toContainText('This crosses a lock: the rig is now locked: only a + c is determined');
+    await page.getByRole('combobox', { name: 'Frame' }).selectOption('extrinsic');
+    expect((await app.state()).frame).toBe('extrinsic');
+    await expect(page.getByTestId('view-gimbal')).toHaveAttribute('aria-label', /^Gimbal rig, extrinsic ZXZ: c = .* about z \(outer ring\)/);
+    await expect(page.getByText('Outer ring: c about world z, the last rotation applied.')).toBeVisible();
+  });
+
+  test('turns a ring when it is dragged, as one undo step', async ({ app, page }) => {
+    await app.open();
+    await setScene(page, { order: 'XYZ', keyframes: [{ time: 0, euler: [0, 0, 0] }, { time: 1, euler: [10, 20, 30] }] });
+    const view = page.getByTestId('view-gimbal');
+    await view.getByRole('button', { name: 'Reset view' }).click();
+    const box = (await view.boundingBox())!;
+    // The outer ring (about x) lies in the x–y plane at zero angles; grab its point nearest the camera.
+    const camera = new THREE.PerspectiveCamera(RIG_CAMERA_FOV_DEG, box.width / box.height, 0.1, 100);
+    camera.up.set(0, 0, 1);
+    camera.position.set(...RIG_CAMERA_POSITION);
+    camera.lookAt(0, 0, 0);
+    camera.updateMatrixWorld();
+    const p = new THREE.Vector3(0, -RING_RADII[0], 0).project(camera);
+    const x = box.x + ((p.x + 1) / 2) * box.width;
+    const y = box.y + ((1 - p.y) / 2) * box.height;
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    // The moves arrive in one task, as a quick drag would: a busy test machine can space real
+    // input events more than the store's merge window (1 s) apart.
+    await view.evaluate((element, [x0, y0]) => {
+      for (let i = 1; i <= 5; i++) {
+        element.dispatchEvent(new PointerEvent('pointermove', { pointerId: 1, pointerType: 'mouse', clientX: x0!, clientY: y0! + 8 * i, buttons: 1, bubbles: true }));
+      }
+    }, [x, y]);
+    await page.mouse.up();
+    const dragged = (await app.state()).keyframes[0]!.euler;
+    expect(dragged[0]).toBeGreaterThan(5);
+    expect([dragged[1], dragged[2]]).toEqual([0, 0]);
+    await expect(view).toHaveAttribute('aria-label', new RegExp(`a = ${dragged[0].toFixed(1)}° about x`));
+    await page.getByRole('button', { name: 'Undo', exact: true }).click();
+    expect((await app.state()).keyframes[0]!.euler).toEqual([0, 0, 0]);
+  });
+
+  test('plays the turn about the lost axis on the rig', async ({ app, page }) => {
+    await app.open();
+    await setScene(page, LOCKED_XYZ);
+    await openRigPanel(page);
+    const before = await page.evaluate(() => window.gimbalLab.stats().framesRendered);
+    await page.getByRole('button', { name: 'Try to turn about the lost axis' }).click();
+    await expect(page.locator('.rig-turn-result')).toContainText(/moved the angles by a [+−]\d/);
+    await expect.poll(() => page.evaluate(() => window.gimbalLab.stats().framesRendered)).toBeGreaterThan(before + 5);
+    // The store is untouched: the turn is a demonstration, not an edit.
+    expect((await app.state()).gimbal).toEqual({ angles: [30, 90, 10], locked: true });
+  });
+
+  test('shows both methods in typeset readouts', async ({ app, page }) => {
+    await app.open();
+    await setScene(page, { order: 'XYZ', compare: ['euler', 'slerp'], keyframes: [{ time: 0, euler: [0, 0, 0] }, { time: 1, euler: [0, 90, 0] }] });
+    await page.getByRole('tab', { name: 'Readouts' }).click();
+    const panel = page.getByRole('tabpanel', { name: 'Readouts' });
+    await expect(panel.getByRole('heading', { name: 'First method: Euler angles' })).toBeVisible();
+    await expect(panel.getByRole('heading', { name: 'Second method: SLERP' })).toBeVisible();
+    await expect(panel.locator('.katex')).toHaveCount(8);
+    await expect(panel.locator('annotation').nth(1)).toHaveText(/^q = 1\.0000 \+ 0\.0000\\,i/);
+    await page.evaluate(() => window.gimbalLab.seek(1));
+    await expect(panel.locator('annotation').nth(0)).toHaveText('(a, b, c) = (0.0^\\circ,\\ 90.0^\\circ,\\ 0.0^\\circ)');
+    await expect(panel.getByText('(gimbal lock: only a + c is determined)').first()).toBeVisible();
+  });
+
+  test('passes an axe check of the rig view, the rig panel and the readouts, the rig locked', async ({ page, app }) => {
+    test.setTimeout(180_000);
+    await app.open();
+    await setScene(page, LOCKED_XYZ);
+    await openRigPanel(page);
+    const axe = async () =>
+      (await new AxeBuilder({ page }).include('#view-gimbal').include('#side').withTags(['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa']).analyze())
+        .violations.map((v) => ({ id: v.id, nodes: v.nodes.map((n) => n.target) }));
+    expect(await axe()).toEqual([]);
+    await page.getByRole('tab', { name: 'Readouts' }).click();
+    await expect(page.locator('#panel-readouts .katex').first()).toBeVisible();
+    expect(await axe()).toEqual([]);
+  });
+
+  test('draws the locked rig clearly (screenshot kept as a test artefact)', async ({ app, page }, testInfo) => {
+    await app.open();
+    await setScene(page, LOCKED_XYZ);
+    const view = page.getByTestId('view-gimbal');
+    await expect(view).toHaveAttribute('aria-label', /gimbal locked/);
+    await expect(view.getByText('lost axis')).toBeVisible();
+    await expect(view.getByText('a = 30.0° (x)')).toBeVisible();
+    await expect(view.getByText('b = 90.0° (y)')).toBeVisible();
+    await expect(view.getByText('c = 10.0° (z)')).toBeVisible();
+    await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+    const path = testInfo.outputPath('rig-locked.png');
+    await view.screenshot({ path });
+    await testInfo.attach('locked rig', { path, contentType: 'image/png' });
+  });
+});
+
+function ariaAngles(order: EulerOrder, frame: EulerFrame, angles: [number, number, number]): string {
+  const axes = [...order].map((c) => c.toLowerCase());
+  const rings = frame === 'intrinsic' ? [0, 1, 2] : [2, 1, 0];
+  const names = ['outer', 'middle', 'inner'];
+  const fmt = (v: number) => (v < 0 ? `−${Math.abs(v).toFixed(1)}` : v.toFixed(1));
+  return rings.map((i, k) => `${'abc'[i]} = ${fmt(angles[i]!)}° about ${axes[i]} (${names[k]} ring)`).join(', ');
+}
