@@ -174,7 +174,8 @@ export function mountUrlSync(store: Store, commands: Commands, onBadLink: (messa
   });
 
   window.addEventListener('hashchange', () => {
-    if (location.hash === written) return;
+    // Our own writes use replaceState (no event); this is a link pasted or typed in this tab.
+    if (location.hash === hashOf(store.get())) return;
     open(location.hash, false);
     write();
   });

@@ -1,0 +1,114 @@
+import AxeBuilder from '@axe-core/playwright';
+import { test, expect } from './fixtures';
+
+const isPresenter = (page: import('@playwright/test').Page) => page.evaluate(() => document.documentElement.classList.contains('presenter'));
+
+test.describe('presenter mode', () => {
+  test('P switches to the projector layout and Escape leaves it', async ({ app, page }) => {
+    await app.open();
+    const toggle = page.getByRole('button', { name: 'Presenter mode' });
+    await expect(toggle).toHaveAttribute('aria-pressed', 'false');
+    await page.keyboard.press('p');
+    expect(await isPresenter(page)).toBe(true);
+    await expect(page.locator('#side')).toBeHidden();
+    await expect(page.getByRole('group', { name: 'Presenter controls' })).toBeVisible();
+    await expect(page.getByRole('button', { name: 'Next ▶' })).toBeFocused();
+    await page.keyboard.press('Escape');
+    expect(await isPresenter(page)).toBe(false);
+    await expect(page.locator('#side')).toBeVisible();
+    await expect(toggle).toHaveAttribute('aria-pressed', 'false');
+    await expect(toggle).toBeFocused();
+  });
+
+  test('the header button switches it on, and Leave switches it off', async ({ app, page }) => {
+    await app.open();
+    await page.getByRole('button', { name: 'Presenter mode' }).click();
+    expect(await isPresenter(page)).toBe(true);
+    await page.getByRole('button', { name: 'Leave presenter mode' }).click();
+    expect(await isPresenter(page)).toBe(false);
+  });
+
+  test('a clicker walks the steps and lessons: PageDown/PageUp and the arrow keys', async ({ app, page }) => {
+    await app.open();
+    await page.keyboard.press('p');
+    const where = page.locator('.presenter-where');
+    const caption = page.locator('.presenter-caption');
+    await expect(where).toHaveText('No lesson open');
+
+    await page.keyboard.press('PageDown');
+    await expect(where).toHaveText('1/10 Keyframes and tweening · step 1 of 3');
+    expect((await app.state()).lesson).toBe('tweening');
+    await page.keyboard.press('PageDown');
+    await expect(where).toHaveText('1/10 Keyframes and tweening · step 2 of 3');
+    await expect(caption).toContainText('At 0.5 s');
+    expect((await app.state()).time).toBe(0.5);
+    await page.keyboard.press('ArrowRight');
+    await expect(where).toContainText('step 3 of 3');
+    await page.keyboard.press('PageDown');
+    await expect(where).toHaveText('2/10 Euler angles, and why order matters · step 1 of 3');
+    expect((await app.state()).lesson).toBe('euler-order');
+
+    await page.keyboard.press('PageUp');
+    await expect(where).toHaveText('1/10 Keyframes and tweening · step 3 of 3');
+    expect((await app.state()).time).toBe(1);
+    await page.keyboard.press('ArrowLeft');
+    await expect(where).toContainText('step 2 of 3');
+    await page.getByRole('button', { name: '◀ Previous' }).click();
+    await expect(where).toContainText('step 1 of 3');
+    await expect(page.getByRole('button', { name: '◀ Previous' })).toBeDisabled();
+  });
+
+  test('shows only the current lesson’s views, large, and everything fits at 1280×720', async ({ app, page }) => {
+    await app.open();
+    await page.getByRole('navigation', { name: /Lessons/ }).getByRole('button', { name: /— Gimbal lock/ }).click();
+    await page.keyboard.press('p');
+    await expect(page.getByTestId('view-gimbal')).toBeVisible();
+    await expect(page.getByTestId('view-stage')).toBeVisible();
+    await expect(page.getByTestId('view-sphere')).toBeHidden();
+    await expect(page.getByTestId('view-plots')).toBeHidden();
+    const gimbal = await page.getByTestId('view-gimbal').boundingBox();
+    expect(gimbal!.width).toBeGreaterThan(560);
+    expect(gimbal!.height).toBeGreaterThan(400);
+    const sizes = await page.evaluate(() => ({
+      caption: parseFloat(getComputedStyle(document.querySelector('.presenter-caption')!).fontSize),
+      body: parseFloat(getComputedStyle(document.documentElement).fontSize),
+      headerOverflow: document.querySelector('.app-header')!.scrollWidth - document.querySelector('.app-header')!.clientWidth,
+      pageOverflow: document.documentElement.scrollHeight - window.innerHeight,
+    }));
+    expect(sizes.caption).toBeGreaterThanOrEqual(26);
+    expect(sizes.body).toBeGreaterThanOrEqual(20);
+    expect(sizes.headerOverflow).toBeLessThanOrEqual(0);
+    expect(sizes.pageOverflow).toBeLessThanOrEqual(0);
+  });
+
+  test('P typed into a field is text, not a shortcut', async ({ app, page }) => {
+    await app.open();
+    await page.getByRole('tab', { name: 'Share' }).click();
+    const field = page.getByLabel('Interpolator text');
+    await field.click();
+    await page.keyboard.type('PP');
+    await expect(field).toHaveValue('PP');
+    expect(await isPresenter(page)).toBe(false);
+  });
+
+  test('Full screen is asked for politely: granted or refused, no error', async ({ app, page }) => {
+    await app.open();
+    await page.keyboard.press('p');
+    const button = page.getByRole('button', { name: /Full screen/ });
+    await button.click();
+    // Headless Chromium may grant or refuse; either way the page stays healthy (the fixture fails on errors).
+    await expect(page.getByRole('group', { name: 'Presenter controls' })).toBeVisible();
+    await page.getByRole('button', { name: 'Leave presenter mode' }).click();
+    expect(await isPresenter(page)).toBe(false);
+    expect(await page.evaluate(() => document.fullscreenElement)).toBeNull();
+  });
+
+  test('passes an axe check in presenter mode', async ({ app, page }) => {
+    test.setTimeout(120_000);
+    await app.open();
+    await page.keyboard.press('p');
+    await page.keyboard.press('PageDown');
+    const results = await new AxeBuilder({ page }).include('.app-header').include('.presenter-caption').withTags(['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa']).analyze();
+    expect(results.violations.map((v) => v.id)).toEqual([]);
+  });
+});
