@@ -50,6 +50,47 @@ function makeInfo(order: EulerOrder): OrderInfo {
 
 const INFO: readonly OrderInfo[] = Object.freeze(EULER_ORDERS.map(makeInfo));
 
+/**
+ * The axes (I, J, K) of the sequence as evaluated, as an index into PERMUTATIONS. Extrinsic
+ * 'ABC' (a, b, c) is evaluated as intrinsic 'CBA' (c, b, a); for proper orders K is the
+ * other axis. The hot paths read a flat table and place components with a switch on this
+ * index: branchy per-axis ternaries cost about half the speed of fromEuler.
+ */
+const PERMUTATIONS: readonly (readonly [Axis, Axis, Axis])[] = [[0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0]];
+
+/** Per (order, frame) slot (order index · 2 + extrinsic): permutation, parity, proper, extrinsic. */
+const TABLE = new Int8Array(EULER_ORDERS.length * 2 * 4);
+INFO.forEach((info, o) => {
+  for (const extrinsic of [0, 1]) {
+    const [i, j, k] = info.axes;
+    const axes = info.proper ? [i, j, info.other] : extrinsic ? [k, j, i] : [i, j, k];
+    const perm = PERMUTATIONS.findIndex((p) => p[0] === axes[0] && p[1] === axes[1] && p[2] === axes[2]);
+    const slot = (o * 2 + extrinsic) * 4;
+    TABLE[slot] = perm;
+    TABLE[slot + 1] = info.proper || !extrinsic ? info.parity : -info.parity;
+    TABLE[slot + 2] = info.proper ? 1 : 0;
+    TABLE[slot + 3] = extrinsic;
+  }
+});
+
+/** Offset of the (order, frame) slot in TABLE. RangeError on an unknown order or frame. */
+function slotOf(order: EulerOrder, frame: EulerFrame, fn: string): number {
+  const o = orderIndex(order, fn);
+  return (o * 2 + (isExtrinsic(frame, fn) ? 1 : 0)) * 4;
+}
+
+/** The quaternion w + vi e_I + vj e_J + vk e_K for the axes of PERMUTATIONS[perm]. */
+function place(perm: number, w: number, vi: number, vj: number, vk: number): Quat {
+  switch (perm) {
+    case 0: return { w, x: vi, y: vj, z: vk };
+    case 1: return { w, x: vi, y: vk, z: vj };
+    case 2: return { w, x: vj, y: vi, z: vk };
+    case 3: return { w, x: vk, y: vi, z: vj };
+    case 4: return { w, x: vj, y: vk, z: vi };
+    default: return { w, x: vk, y: vj, z: vi };
+  }
+}
+
 /** Index into EULER_ORDERS; a switch on interned strings is faster than a keyed lookup. */
 function orderIndex(order: EulerOrder, fn: string): number {
   switch (order) {
@@ -122,44 +163,28 @@ function lockBand(proper: boolean, middle: number): 1 | -1 | 0 {
   return 0;
 }
 
-function component(q: Quat, axis: Axis): number {
-  return axis === 0 ? q.x : axis === 1 ? q.y : q.z;
-}
-
 /**
  * The unit quaternion of the Euler angles (radians) in the given order and frame
  * (default intrinsic). RangeError on an unknown order or frame, or a non-finite angle.
  */
 export function fromEuler(angles: Angles, order: EulerOrder, frame: EulerFrame = 'intrinsic'): Quat {
-  const info = INFO[orderIndex(order, 'fromEuler')]!;
-  const extrinsic = isExtrinsic(frame, 'fromEuler');
-  let a = angles[0], c = angles[2];
-  const b = angles[1];
-  let i = info.axes[0], k = info.axes[2];
-  let parity = info.parity;
-  if (extrinsic) {
-    // Extrinsic 'ABC' (a, b, c) = intrinsic 'CBA' (c, b, a); reversing a Tait–Bryan order
-    // flips its parity, a proper order reads the same backwards.
-    const t = a; a = c; c = t;
-    const u = i; i = k; k = u;
-    if (!info.proper) parity = -parity as 1 | -1;
-  }
-  const j = info.axes[1];
+  const slot = slotOf(order, frame, 'fromEuler');
+  const perm = TABLE[slot]!, p = TABLE[slot + 1]!, proper = TABLE[slot + 2]!, extrinsic = TABLE[slot + 3]!;
+  // Extrinsic 'ABC' (a, b, c) = intrinsic 'CBA' (c, b, a); TABLE holds the evaluated axes.
+  const a = extrinsic ? angles[2] : angles[0], b = angles[1], c = extrinsic ? angles[0] : angles[2];
   const ha = 0.5 * a, hb = 0.5 * b, hc = 0.5 * c;
   const ca = Math.cos(ha), sa = Math.sin(ha);
   const cb = Math.cos(hb), sb = Math.sin(hb);
   const cc = Math.cos(hc), sc = Math.sin(hc);
   let w: number, vi: number, vj: number, vk: number;
-  if (info.proper) {
-    // (ca + sa e_i)(cb + sb e_j)(cc + sc e_i); vk is the component on the other axis.
+  if (proper) {
+    // (ca + sa e_I)(cb + sb e_J)(cc + sc e_I), with e_I e_J = p · e_K (K the other axis).
     w = cb * (ca * cc - sa * sc);
     vi = cb * (sa * cc + ca * sc);
     vj = sb * (ca * cc + sa * sc);
-    vk = parity * sb * (sa * cc - ca * sc);
-    k = info.other;
+    vk = p * sb * (sa * cc - ca * sc);
   } else {
-    // (ca + sa e_i)(cb + sb e_j)(cc + sc e_k) with e_i e_j = parity · e_k.
-    const p = parity;
+    // (ca + sa e_I)(cb + sb e_J)(cc + sc e_K), with e_I e_J = p · e_K.
     w = ca * cb * cc - p * sa * sb * sc;
     vi = sa * cb * cc + p * ca * sb * sc;
     vj = ca * sb * cc - p * sa * cb * sc;
@@ -171,19 +196,18 @@ export function fromEuler(angles: Angles, order: EulerOrder, frame: EulerFrame =
     checkNumber('fromEuler', 'angles[2]', angles[2]);
     overflow('fromEuler', String(angles));
   }
-  const x = i === 0 ? vi : j === 0 ? vj : k === 0 ? vk : 0;
-  const y = i === 1 ? vi : j === 1 ? vj : k === 1 ? vk : 0;
-  const z = i === 2 ? vi : j === 2 ? vj : k === 2 ? vk : 0;
-  return { w, x, y, z };
+  return place(perm, w, vi, vj, vk);
 }
 
-const TWO_PI = 2 * Math.PI;
+/** atan2 with the result in (−π, π]: atan2(−0, x < 0) gives −π, which is folded to π. */
+function atan2Open(y: number, x: number): number {
+  const a = Math.atan2(y, x);
+  return a === -Math.PI ? Math.PI : a;
+}
 
-/** Wraps an angle from (−2π, 2π] into (−π, π]. */
-function wrap(angle: number): number {
-  if (angle > Math.PI) return angle - TWO_PI;
-  if (angle <= -Math.PI) return angle + TWO_PI;
-  return angle;
+/** sign · angle for an angle in (−π, π], kept in (−π, π]. */
+function reflect(sign: 1 | -1, angle: number): number {
+  return sign > 0 || angle !== Math.PI ? sign * angle : Math.PI;
 }
 
 /**
@@ -195,25 +219,29 @@ function wrap(angle: number): number {
  * sum or difference (see lockedCombination), in both frames.
  *
  * Method (after Bernardes & Viollet 2022): the quaternion components are paired so that
- * each pair is (norm)·(cos, sin) of the half-sum or half-difference of the outer angles;
- * every angle comes from atan2 of such a pair and the middle angle from atan2 of the two
- * norms, so no asin or acos loses accuracy anywhere, next to the lock band included.
+ * each pair is (norm)·(cos, sin) of the half-sum σ or half-difference δ of the outer angles;
+ * the middle angle comes from atan2 of the two squared norms' difference and product, the
+ * outer angles σ ± δ from atan2 of complex products of the pairs. No asin or acos loses
+ * accuracy anywhere, next to the lock band included.
  * RangeError on the zero quaternion, non-finite input, unknown order or frame.
  */
 export function toEuler(q: Quat, order: EulerOrder, frame: EulerFrame = 'intrinsic'): { angles: Angles; gimbalLock: boolean } {
-  const info = INFO[orderIndex(order, 'toEuler')]!;
-  const extrinsic = isExtrinsic(frame, 'toEuler');
-  let i = info.axes[0];
-  const j = info.axes[1];
-  let k = info.proper ? info.other : info.axes[2];
-  let parity = info.parity;
-  if (extrinsic && !info.proper) {
-    const u = i; i = k; k = u;
-    parity = -parity as 1 | -1;
+  const slot = slotOf(order, frame, 'toEuler');
+  const perm = TABLE[slot]!, parity = TABLE[slot + 1]!, proper = TABLE[slot + 2]! === 1, extrinsic = TABLE[slot + 3]! === 1;
+  const w = q.w, x = q.x, y = q.y, z = q.z;
+  // The components on the evaluated axes I, J, K (see PERMUTATIONS), K's times the parity.
+  let qi: number, qj: number, qk: number;
+  switch (perm) {
+    case 0: qi = x; qj = y; qk = z; break;
+    case 1: qi = x; qj = z; qk = y; break;
+    case 2: qi = y; qj = x; qk = z; break;
+    case 3: qi = y; qj = z; qk = x; break;
+    case 4: qi = z; qj = x; qk = y; break;
+    default: qi = z; qj = y; qk = x;
   }
-  const w = q.w, qi = component(q, i), qj = component(q, j), qk = parity * component(q, k);
+  qk *= parity;
   let s1: number, s2: number, d1: number, d2: number;
-  if (info.proper) {
+  if (proper) {
     // w = cos(b/2)cos σ, qi = cos(b/2)sin σ, qj = sin(b/2)cos δ, qk = sin(b/2)sin δ
     // with σ = (a+c)/2, δ = (a−c)/2.
     s1 = w; s2 = qi; d1 = qj; d2 = qk;
@@ -222,28 +250,35 @@ export function toEuler(q: Quat, order: EulerOrder, frame: EulerFrame = 'intrins
     // w−qj = M cos δ, qi−qk = M sin δ, where σ = (a+c')/2, δ = (a−c')/2, c' = parity·c.
     s1 = w + qj; s2 = qi + qk; d1 = w - qj; d2 = qi - qk;
   }
-  const hs = Math.sqrt(s1 * s1 + s2 * s2);
-  const hd = Math.sqrt(d1 * d1 + d2 * d2);
-  if (!(hs + hd > 0) || hs + hd === Infinity) {
+  // S = P² (or cos²(b/2)), D = M² (or sin²(b/2)), times ‖q‖²; atan2 of their sum and
+  // difference gives the middle angle with a single square root.
+  const S = s1 * s1 + s2 * s2, D = d1 * d1 + d2 * d2;
+  if (!(S + D > 1e-150 && S + D < 1e150)) {
+    // Zero, non-finite, or so small or large that S·D would under- or overflow.
     checkRotation('toEuler', 'q', q);
     return toEuler(scaleToUnit(q), order, frame);
   }
-  const middle = info.proper ? 2 * Math.atan2(hd, hs) : 2 * Math.atan2(hs, hd) - Math.PI / 2;
-  const band = lockBand(info.proper, middle);
+  const r = Math.sqrt(S * D);
+  const middle = proper
+    ? Math.atan2(2 * r, S - D)
+    : Math.atan2(4 * (w * qj + qi * qk), 2 * r); // S − D = 4(w·qj + qi·qk), without cancellation
+  const band = lockBand(proper, middle);
   let first: number, third: number;
   if (band === 0) {
-    const sigma = Math.atan2(s2, s1), delta = Math.atan2(d2, d1);
-    first = wrap(sigma + delta);
-    third = wrap(info.proper ? sigma - delta : parity * (sigma - delta));
+    // σ + δ and σ − δ as arguments of (s1 + i s2)(d1 ± i d2): no wrapping needed.
+    first = atan2Open(s1 * d2 + s2 * d1, s1 * d1 - s2 * d2);
+    const diff = atan2Open(s2 * d1 - s1 * d2, s1 * d1 + s2 * d2);
+    third = proper ? diff : reflect(parity as 1 | -1, diff);
   } else {
-    // Only 2σ (band +1) or 2δ (band −1) is determined. The sequence evaluated here runs
-    // reversed for extrinsic frames, so there its first angle is the one set to 0.
-    const determined = band > 0 ? 2 * Math.atan2(s2, s1) : 2 * Math.atan2(d2, d1);
+    // Only 2σ (band +1) or 2δ (band −1) is determined: the argument of (s1 + i s2)² or
+    // (d1 + i d2)². The sequence evaluated here runs reversed for extrinsic frames, so there
+    // its first angle is the one set to 0.
+    const determined = band > 0 ? atan2Open(2 * s1 * s2, s1 * s1 - s2 * s2) : atan2Open(2 * d1 * d2, d1 * d1 - d2 * d2);
     if (extrinsic) {
       first = 0;
-      third = wrap(info.proper ? band * determined : parity * band * determined);
+      third = proper ? reflect(band, determined) : reflect((parity * band) as 1 | -1, determined);
     } else {
-      first = wrap(determined);
+      first = determined;
       third = 0;
     }
   }

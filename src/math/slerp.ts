@@ -24,11 +24,10 @@ import { checkNumber, checkRotation, describeQuat, overflow } from './validate';
  * RangeError on zero or non-finite a or b, non-finite t, or an unknown path.
  */
 export function slerp(a: Quat, b: Quat, t: number, path: SlerpPath = 'shortest'): Quat {
-  let flip: boolean;
-  if (path === 'shortest') flip = a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z < 0;
-  else if (path === 'direct') flip = false;
-  else throw new RangeError(`slerp: unknown path ${JSON.stringify(path)}; expected 'shortest' or 'direct'`);
-  const r = slerpCore(a, b, t, flip);
+  if (path !== 'shortest' && path !== 'direct') {
+    throw new RangeError(`slerp: unknown path ${JSON.stringify(path)}; expected 'shortest' or 'direct'`);
+  }
+  const r = slerpCore(a, b, t, path === 'shortest');
   if ((r.w + r.x + r.y + r.z) * 0 !== 0) {
     checkRotation('slerp', 'a', a);
     checkRotation('slerp', 'b', b);
@@ -41,11 +40,12 @@ export function slerp(a: Quat, b: Quat, t: number, path: SlerpPath = 'shortest')
 /** Relative difference of ‖a‖² and ‖b‖² below which both count as unit (no rescaling of b). */
 const SAME_LENGTH = 1e-8;
 
-/** slerp from a to b (or to −b when flip), without input checks. */
-export function slerpCore(a: Quat, b: Quat, t: number, flip: boolean): Quat {
+/** slerp from a to b (to −b instead when `shortest` and a·b < 0), without input checks. */
+export function slerpCore(a: Quat, b: Quat, t: number, shortest: boolean): Quat {
   const aw = a.w, ax = a.x, ay = a.y, az = a.z;
   const aa = aw * aw + ax * ax + ay * ay + az * az;
   const bb = b.w * b.w + b.x * b.x + b.y * b.y + b.z * b.z;
+  const flip = shortest && aw * b.w + ax * b.x + ay * b.y + az * b.z < 0;
   // Bring b to a's length when they differ (non-unit input), so that b ∓ a below is small
   // for b near ±a. Unit inputs are left untouched: rescaling by ≈1 would round b.
   const sg = (flip ? -1 : 1) * (Math.abs(aa - bb) > SAME_LENGTH * aa ? Math.sqrt(aa / bb) : 1);
@@ -59,7 +59,7 @@ export function slerpCore(a: Quat, b: Quat, t: number, flip: boolean): Quat {
   const ew = ew0 - c * aw, ex = ex0 - c * ax, ey = ey0 - c * ay, ez = ez0 - c * az;
   const ee = ew * ew + ex * ex + ey * ey + ez * ez;
   const na = Math.sqrt(aa);
-  if (ee === 0 || ee === Infinity || aa === Infinity) return slerpDegenerate(a, b, t, flip, ab, na);
+  if (ee === 0 || ee === Infinity || aa === Infinity) return slerpDegenerate(a, b, t, shortest, ab, na);
   const ne = Math.sqrt(ee);
   const phi = Math.atan2(ne * na, ab);
   const ca = Math.cos(t * phi) / na, se = Math.sin(t * phi) / ne;
@@ -67,7 +67,7 @@ export function slerpCore(a: Quat, b: Quat, t: number, flip: boolean): Quat {
 }
 
 /** b is a multiple of a (or zero, or huge): checks the inputs, then handles b = ±a. */
-function slerpDegenerate(a: Quat, b: Quat, t: number, flip: boolean, ab: number, na: number): Quat {
+function slerpDegenerate(a: Quat, b: Quat, t: number, shortest: boolean, ab: number, na: number): Quat {
   checkRotation('slerp', 'a', a);
   checkRotation('slerp', 'b', b);
   checkNumber('slerp', 't', t);
@@ -75,7 +75,7 @@ function slerpDegenerate(a: Quat, b: Quat, t: number, flip: boolean, ab: number,
     const sa = Math.hypot(a.w, a.x, a.y, a.z), sb = Math.hypot(b.w, b.x, b.y, b.z);
     const ua = { w: a.w / sa, x: a.x / sa, y: a.y / sa, z: a.z / sa };
     const ub = { w: b.w / sb, x: b.x / sb, y: b.y / sb, z: b.z / sb };
-    return slerpCore(ua, ub, t, flip);
+    return slerpCore(ua, ub, t, shortest);
   }
   if (ab > 0) return { w: a.w / na, x: a.x / na, y: a.y / na, z: a.z / na };
   // Exactly opposite: turn about a's body x axis, through â·i = (−x, w, z, −y)/‖a‖.
