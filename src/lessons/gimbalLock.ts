@@ -56,7 +56,7 @@ export const gimbalLock: Lesson = {
   steps: [
     { caption: 'Three rings, three angles: a about x, b about the middle ring\'s y, c about z.', time: 0 },
     { caption: 'b climbs towards 90°: the outer and inner rings swing towards one axis.', time: 1.5 },
-    { caption: 'At b = 90° two rings share an axis and only a + c is left: a degree of freedom is gone.', time: 2 },
+    { caption: 'Key 2 stops at b = 75°. At exactly 90° two rings would share an axis, leaving only a + c: one degree of freedom gone.', time: 2 },
   ],
   task: {
     prompt: 'Make the rig lose a degree of freedom: bring the middle ring to 90° (set key 2\'s middle angle in the Rig panel or the keyframe editor, with the playhead on that key).',

@@ -57,8 +57,9 @@ function calculator(context: WidgetContext): LessonWidget {
 
   const refresh = () => {
     const { q1, q2 } = values;
+    slots.forEach((s, i) => (s.element.hidden = (!q1 || !q2) && i > 0));
     if (!q1 || !q2) {
-      slots.forEach((s, i) => s.set(i === 0 ? '\\text{(fix the highlighted field)}' : '\\,'));
+      slots[0]!.set('\\text{(fix the highlighted field)}');
       context.recheck();
       return;
     }
@@ -67,8 +68,8 @@ function calculator(context: WidgetContext): LessonWidget {
     slots[2]!.set(`\\bar q_1 = ${texQuat(conjugate(q1))}`);
     const n1 = norm(q1);
     slots[3]!.set(`\\|q_1\\| = ${texNum(n1)}`);
-    slots[4]!.set(n1 === 0 ? 'q_1^{-1}\\ \\text{does not exist: } q_1 = 0' : `q_1^{-1} = \\bar q_1 / \\|q_1\\|^2 = ${texQuat(inverse(q1))}`);
-    slots[5]!.set(`\\|q_1 q_2\\| = ${texNum(norm(multiply(q1, q2)))} = \\|q_1\\|\\,\\|q_2\\| = ${texNum(n1)} \\times ${texNum(norm(q2))}`);
+    slots[4]!.set(n1 === 0 ? 'q_1^{-1}\\ \\text{does not exist}' : `q_1^{-1} = ${texQuat(inverse(q1))}`);
+    slots[5]!.set(`\\|q_1 q_2\\| = ${texNum(norm(multiply(q1, q2)))} = ${texNum(n1)} \\times ${texNum(norm(q2))}`);
     context.recheck();
   };
 

@@ -124,7 +124,7 @@ export const slerpVsEuler: Lesson = {
     slerpPath: 'shortest',
     time: 0,
   },
-  views: ['stage', 'sphere', 'plots'],
+  views: ['stage', 'plots'],
   steps: [
     { caption: 'Same keys, two methods: orange interpolates Euler angles, violet is SLERP.', time: 0 },
     { caption: 'Half way to key 2: SLERP is on the geodesic; the Euler body is off on a detour.', time: 1 },

@@ -56,7 +56,7 @@ export interface Lesson {
   readonly text: readonly Block[];
   /** A complete scene (order, frame, keys, methods, path, time): the views switch to it. */
   readonly preset: Required<Omit<SceneInput, 'lesson'>>;
-  /** The views that matter for this lesson: presenter mode maximises these. */
+  /** The views that matter for this lesson (one or two): presenter mode maximises these. */
   readonly views: readonly ViewId[];
   readonly steps: readonly Step[];
   readonly task: {

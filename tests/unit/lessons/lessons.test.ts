@@ -90,7 +90,9 @@ describe('the lesson catalogue', () => {
       expect(step.time).toBeLessThanOrEqual(end);
       expect(step.caption.length).toBeGreaterThan(10);
     }
+    // One or two views: large enough to read from the back of a room.
     expect(lesson.views.length).toBeGreaterThan(0);
+    expect(lesson.views.length).toBeLessThanOrEqual(2);
   });
 
   it.each(LESSONS.map((l) => [l.id, l] as const))('%s: the task is not done by the preset alone, and the solution completes it', (_id, lesson) => {
