@@ -152,13 +152,13 @@ function apart(a: Quat, angle: number): Quat {
 
 const ANGLES: [string, number][] = [
   ['10°', (10 * Math.PI) / 180], ['3.7° (above three.js cut)', (3.7 * Math.PI) / 180], ['3.5° (below three.js cut)', (3.5 * Math.PI) / 180],
-  ['1e-3 rad', 1e-3], ['1e-6 rad', 1e-6], ['1e-9 rad', 1e-9],
+  ['2.8e-3 rad (at gl-matrix cut)', 2.8e-3], ['1e-3 rad', 1e-3], ['1e-6 rad', 1e-6], ['1e-9 rad', 1e-9],
 ];
 const TS = [0.1, 0.25, 0.5, 0.75, 0.9];
 
 console.log('');
 console.log('slerp: worst orientation error (rad) vs a double-double reference, 200 pairs × 5 t per angle');
-console.log(['rotation between keys', 'ours', 'three.js', 'gl-matrix', 'three/ours', 'gl/ours'].map((h, i) => (i === 0 ? h.padEnd(28) : pad(h, 12))).join(''));
+console.log(['rotation between keys', 'ours', 'three.js', 'gl-matrix', 'three/ours', 'gl/ours'].map((h, i) => (i === 0 ? h.padEnd(31) : pad(h, 12))).join(''));
 for (const [label, angle] of ANGLES) {
   let ours = 0, three = 0, gl = 0;
   for (let k = 0; k < 200; k++) {
@@ -176,7 +176,7 @@ for (const [label, angle] of ANGLES) {
     }
   }
   const ratio = (x: number) => (ours === 0 ? (x === 0 ? '1' : '∞ (ours 0)') : (x / ours).toExponential(1));
-  console.log([label.padEnd(28), pad(ours.toExponential(1), 12), pad(three.toExponential(1), 12), pad(gl.toExponential(1), 12), pad(ratio(three), 12), pad(ratio(gl), 12)].join(''));
+  console.log([label.padEnd(31), pad(ours.toExponential(1), 12), pad(three.toExponential(1), 12), pad(gl.toExponential(1), 12), pad(ratio(three), 12), pad(ratio(gl), 12)].join(''));
 }
 console.log('');
 console.log(`(checksum ${sink.toExponential(3)})`);
