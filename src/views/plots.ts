@@ -80,13 +80,12 @@ export function mountPlots(element: HTMLElement, store: Store, commands: Command
   const root = el('div', 'plots');
   const legend = el('p', 'plots-legend');
   const speedFigure = el('figure', 'plot');
-  const speedCaption = el('figcaption', 'plot-caption');
   const speedBox = el('div', 'plot-box');
   const eulerFigure = el('figure', 'plot');
   const eulerCaption = el('figcaption', 'plot-caption');
   const eulerBox = el('div', 'plot-box');
   const numbers = el('dl', 'plots-numbers');
-  speedFigure.append(speedCaption, speedBox);
+  speedFigure.append(speedBox);
   eulerFigure.append(eulerCaption, eulerBox);
   root.append(legend, speedFigure, eulerFigure, numbers);
   element.append(root);
@@ -102,7 +101,8 @@ export function mountPlots(element: HTMLElement, store: Store, commands: Command
   let euler: Chart | null = null;
   let builtFor: { scene: Scene; compare: readonly [Method, Method]; order: string } | null = null;
 
-  function baseOptions(box: HTMLElement, yLabel: string, series: uPlot.Series[], ticks?: number[], fromZero = false): uPlot.Options {
+  /** The upper plot (speed) leaves the time labels to the lower one, to give its curves the height. */
+  function baseOptions(box: HTMLElement, yLabel: string, series: uPlot.Series[], upper: boolean): uPlot.Options {
     const rect = box.getBoundingClientRect();
     let firstDrawSeen = false;
     return {
@@ -115,13 +115,16 @@ export function mountPlots(element: HTMLElement, store: Store, commands: Command
         // so a time is at the same x in both and under the timeline's playhead.
         x: { time: false, range: (): uPlot.Range.MinMax => keySpan(store.get().scene) },
         // Speeds start at zero, so "twice as fast" looks twice as high.
-        ...(fromZero ? { y: { range: (_u: uPlot, _min: number, max: number): uPlot.Range.MinMax => [0, max > 0 ? max * 1.1 : 1] } } : {}),
+        ...(upper ? { y: { range: (_u: uPlot, _min: number, max: number): uPlot.Range.MinMax => [0, max > 0 ? max * 1.1 : 1] } } : {}),
       },
       axes: [
-        { stroke: AXIS_STROKE, font: AXIS_FONT, size: 28, grid: { stroke: GRID_STROKE }, ticks: { stroke: GRID_STROKE }, values: (_u, splits) => splits.map((v) => `${v} s`) },
         {
-          stroke: AXIS_STROKE, font: AXIS_FONT, size: 44, label: yLabel, labelFont: AXIS_FONT, labelSize: 16,
-          grid: { stroke: GRID_STROKE }, ticks: { stroke: GRID_STROKE }, ...(ticks ? { incrs: ticks } : {}),
+          stroke: AXIS_STROKE, font: AXIS_FONT, size: upper ? 6 : 26, grid: { stroke: GRID_STROKE }, ticks: { stroke: GRID_STROKE, size: upper ? 4 : 6 },
+          values: (_u, splits) => splits.map((v) => (upper ? '' : `${v} s`)),
+        },
+        {
+          stroke: AXIS_STROKE, font: AXIS_FONT, size: 44, label: yLabel, labelFont: AXIS_FONT, labelSize: 16, space: 16,
+          grid: { stroke: GRID_STROKE }, ticks: { stroke: GRID_STROKE }, ...(upper ? {} : { incrs: ANGLE_TICKS }),
         },
       ],
       series: [{}, ...series],
@@ -208,8 +211,8 @@ export function mountPlots(element: HTMLElement, store: Store, commands: Command
     );
     speed?.plot.destroy();
     euler?.plot.destroy();
-    speed = makeChart(speedBox, baseOptions(speedBox, '|ω| °/s', methodSeries, undefined, true), speedData(scene, methods));
-    euler = makeChart(eulerBox, baseOptions(eulerBox, 'angle °', angleSeries, ANGLE_TICKS), eulerData(scene, methods));
+    speed = makeChart(speedBox, baseOptions(speedBox, '|ω| (°/s)', methodSeries, true), speedData(scene, methods));
+    euler = makeChart(eulerBox, baseOptions(eulerBox, 'angle (°)', angleSeries, false), eulerData(scene, methods));
     builtFor = { scene, compare: methods, order: `${scene.frame} ${scene.order}` };
     describe(scene, names, colors, letters);
   }
@@ -232,7 +235,6 @@ export function mountPlots(element: HTMLElement, store: Store, commands: Command
     const paths = scene.compare.map((m) => samplePath(scene, m));
     const speeds = paths.map((p) => angularSpeed(p).radPerSecond);
     const range = (s: Float64Array) => `${(Math.min(...s) / DEG).toFixed(0)} to ${(Math.max(...s) / DEG).toFixed(0)} °/s`;
-    speedCaption.textContent = 'Angular speed |ω| against time';
     speedFigure.setAttribute(
       'aria-label',
       `Angular speed against time: ${names[0]} from ${range(speeds[0]!)}, ${names[1]} from ${range(speeds[1]!)}. Click or drag to move the playhead.`,

@@ -11,7 +11,7 @@ import type { LineSegments2 } from 'three/addons/lines/LineSegments2.js';
 import type { Method, Quat } from '../math';
 import type { Commands } from '../model/commands';
 import {
-  keyRepresentatives, projectS3, s3Segments, samplePath, signContinuous, type S3Mode,
+  keyRepresentatives, projectS3, s3Segments, SAMPLES_PER_SEGMENT, samplePath, signContinuous, type S3Mode,
 } from '../model/paths';
 import { orientationAt } from '../model/sampling';
 import { METHOD_LABELS, type Scene } from '../model/scene';
@@ -173,13 +173,23 @@ export function createSphereProjection(element: HTMLElement, commands: Commands,
     keyMesh = new THREE.InstancedMesh(keyGeometry, keyMaterial, reps.length);
     antipodeKeyMesh = new THREE.InstancedMesh(keyGeometry, antipodeKeyMaterial, reps.length);
     keyLabels.clear();
+    // A path that reaches a key as −K (the same rotation, the other sign) gets −K marked even
+    // with the antipodes hidden, so the curve never ends in an unexplained point. In the ball,
+    // K and −K are one point anyway.
+    const reachedAsAntipode = reps.map((q, i) =>
+      tracks.slice(0, 2).some((track) => {
+        const p = track.lifted[i * SAMPLES_PER_SEGMENT]!;
+        return p.w * q.w + p.x * q.x + p.y * q.y + p.z * q.z < 0;
+      }),
+    );
     reps.forEach((q, i) => {
       for (const [mesh, antipode] of [[keyMesh, false], [antipodeKeyMesh, true]] as const) {
-        const ok = projectS3(q, mode, antipode, point);
+        const shown = !antipode || antipodes || (mode === 'stereographic' && reachedAsAntipode[i]!);
+        const ok = projectS3(q, mode, antipode, point) && shown;
         matrix.makeTranslation(point[0]!, point[1]!, point[2]!);
         if (!ok) matrix.makeScale(0, 0, 0);
         mesh.setMatrixAt(i, matrix);
-        if (ok && (!antipode || antipodes)) {
+        if (ok) {
           const tag = label(antipode ? `−K${i + 1}` : `K${i + 1}`, antipode ? 'view-label-antipode' : 'view-label-key', [-0.15, 1.1]);
           tag.position.set(point[0]!, point[1]!, point[2]!);
           tag.userData.key = i;
@@ -187,7 +197,7 @@ export function createSphereProjection(element: HTMLElement, commands: Commands,
         }
       }
     });
-    antipodeKeyMesh.visible = antipodes;
+    antipodeKeyMesh.visible = antipodes || reachedAsAntipode.some(Boolean);
     scene.add(keyMesh, antipodeKeyMesh);
     builtSelected = undefined;
 
@@ -203,6 +213,9 @@ export function createSphereProjection(element: HTMLElement, commands: Commands,
         ? [legendItem(mark('ring'), 'sphere: 180° turns'), legendItem(mark('dot', '#ffffff'), 'centre: identity')]
         : [legendItem(mark('ring'), 'ball: w ≥ 0 halves'), legendItem(mark('ring'), 'rim: 180° turns')]),
       ...(antipodes ? [legendItem(mark('faint', '#c9d1d9'), mode === 'stereographic' ? 'faint: −q, same turns' : 'faint: −q, reflected')] : []),
+      ...(!antipodes && mode === 'stereographic' && reachedAsAntipode.some(Boolean)
+        ? [legendItem(mark('dot', '#a8b3bf'), '−K: reached as −q')]
+        : []),
     );
     stereoButton.setAttribute('aria-pressed', String(mode === 'stereographic'));
     ballButton.setAttribute('aria-pressed', String(mode === 'ball'));

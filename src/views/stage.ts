@@ -13,7 +13,7 @@ import { noseTrace, pathLength, samplePath } from '../model/paths';
 import { orientationAt } from '../model/sampling';
 import { DEG, METHOD_LABELS, type Scene } from '../model/scene';
 import type { AppState } from '../model/store';
-import { METHOD_COLORS, METHOD_CSS, VIEW_BACKGROUND } from '../theme';
+import { LOCK_COLOR, METHOD_COLORS, METHOD_CSS, VIEW_BACKGROUND } from '../theme';
 import { BODY_COLORS, BODY_HALF_LENGTH, createBody } from './bodyModel';
 import type { View } from './renderHost';
 import { colorName } from './sphereProjection';
@@ -27,6 +27,9 @@ export type StageLayout = 'side' | 'overlay';
 /** Radius of the sphere the nose tips trace (the body is scaled to sit just inside it). */
 const TRACE_RADIUS = 1.1;
 const NOSE: Vec3 = { x: TRACE_RADIUS, y: 0, z: 0 };
+/** The top (fin side, body +z) also leaves a trace: a roll about the nose moves only the top. */
+const TOP: Vec3 = { x: 0, y: 0, z: TRACE_RADIUS };
+const TOP_DASH: [number, number] = [0.07, 0.05];
 /** The nose cone's tip is at about 1.12 body units; this scale puts it at ~0.9 stage units. */
 const BODY_SCALE = 0.8 / BODY_HALF_LENGTH;
 /** Centre distance of each body from the middle when side by side. */
@@ -47,6 +50,9 @@ interface Rig {
   /** The other method's trace, thin and faint, for comparison when side by side. */
   readonly otherTrace: LineSegments2;
   readonly tip: THREE.Mesh;
+  /** The top's path (dashed) and where the top points now. */
+  readonly topTrace: LineSegments2;
+  readonly topTip: THREE.Mesh;
   readonly keyDots: THREE.Group;
   readonly name: CSS2DObject;
 }
@@ -94,6 +100,7 @@ export function createStage(element: HTMLElement, requestRender: () => void): St
 
   const keyGeometry = new THREE.SphereGeometry(0.04, 10, 8);
   const keyMaterial = new THREE.MeshBasicMaterial({ color: 0xffffff });
+  const selectedKeyMaterial = new THREE.MeshBasicMaterial({ color: LOCK_COLOR });
 
   /** Axis names only on the first sphere, to keep the labels few. */
   const makeRig = (axisNames: boolean): Rig => {
@@ -120,19 +127,45 @@ export function createStage(element: HTMLElement, requestRender: () => void): St
     const trace = thickSegments(0xffffff, TRACE_WIDTH_PX);
     const otherTrace = thickSegments(0xffffff, OTHER_TRACE_WIDTH_PX, 0.45);
     const tip = new THREE.Mesh(new THREE.SphereGeometry(0.075, 16, 12), new THREE.MeshBasicMaterial({ color: 0xffffff }));
+    const topTrace = thickSegments(0xffffff, OTHER_TRACE_WIDTH_PX + 0.5, 0.85, TOP_DASH);
+    const topTip = new THREE.Mesh(new THREE.SphereGeometry(0.045, 12, 8), new THREE.MeshBasicMaterial({ color: 0xffffff }));
     const keyDots = new THREE.Group();
     const name = label('', 'view-label-method', [0.5, 1]);
     name.position.set(0, 0, TRACE_RADIUS + 0.2);
     const axes = worldAxes(TRACE_RADIUS, TRACE_RADIUS + 0.35, axisNames ? ['x', 'y', 'z'] : null);
-    group.add(shell, wire, axes, body, trace, otherTrace, tip, keyDots, name);
+    group.add(shell, wire, axes, body, trace, otherTrace, tip, topTrace, topTip, keyDots, name);
     scene.add(group);
-    return { group, body, materials, shell, wire, trace, otherTrace, tip, keyDots, name };
+    return { group, body, materials, shell, wire, trace, otherTrace, tip, topTrace, topTip, keyDots, name };
   };
   const rigs: [Rig, Rig] = [makeRig(true), makeRig(false)];
 
   let layout: StageLayout = 'side';
   const legend = document.createElement('ul');
-  legend.className = 'view-legend';
+  legend.className = 'view-legend view-legend-bottom';
+  let legendNames: [string, string] = ['', ''];
+  let legendMethods: [Method, Method] = ['euler', 'slerp'];
+  /** Side by side, each sphere carries its method's name; overlaid, the legend also says which body is which. */
+  function fillLegend(overlay: boolean): void {
+    const item = (mark: string, color: string, text: string) => {
+      const li = document.createElement('li');
+      const span = document.createElement('span');
+      span.className = mark;
+      span.style.setProperty('--mark', color);
+      span.setAttribute('aria-hidden', 'true');
+      li.append(span, document.createTextNode(text));
+      return li;
+    };
+    legend.replaceChildren(
+      ...(overlay
+        ? [
+            item('legend-mark', METHOD_CSS[legendMethods[0]], `solid: ${legendNames[0]}`),
+            item('legend-mark', METHOD_CSS[legendMethods[1]], `ghost: ${legendNames[1]}`),
+          ]
+        : []),
+      item('legend-mark', '#e6edf3', 'nose path'),
+      item('legend-mark legend-mark-faint legend-mark-dashed', '#e6edf3', 'top (fin) path'),
+    );
+  }
   element.append(legend);
   const bar = toolbar(element, 'Stage options');
   const layoutButton = button('Overlay', () => setLayout(layout === 'side' ? 'overlay' : 'side'), false);
@@ -146,6 +179,7 @@ export function createStage(element: HTMLElement, requestRender: () => void): St
 
   let built: Scene | null = null;
   let builtLayout: StageLayout | null = null;
+  let builtSelected: number | null | undefined;
   let sizeVersion = -1;
   let lastLabel = '';
   let lengths: [number, number] = [0, 0];
@@ -184,8 +218,7 @@ export function createStage(element: HTMLElement, requestRender: () => void): St
     ghost.shell.visible = !overlay;
     ghost.wire.visible = !overlay;
     ghost.keyDots.visible = !overlay;
-    // Side by side, each sphere carries its method's name; overlaid, the legend says which is which.
-    legend.hidden = !overlay;
+    fillLegend(overlay);
     for (const rig of rigs) {
       rig.otherTrace.visible = !overlay;
       rig.name.visible = !overlay;
@@ -198,6 +231,7 @@ export function createStage(element: HTMLElement, requestRender: () => void): St
     const s = state.scene;
     const paths = s.compare.map((m) => samplePath(s, m));
     const traces = paths.map((p) => polylineSegments(noseTrace(p, NOSE)));
+    const topTraces = paths.map((p) => polylineSegments(noseTrace(p, TOP)));
     lengths = [pathLength(paths[0]!), pathLength(paths[1]!)];
     rigs.forEach((rig, i) => {
       const method: Method = s.compare[i]!;
@@ -206,7 +240,10 @@ export function createStage(element: HTMLElement, requestRender: () => void): St
       (rig.trace.material as THREE.Material & { color: THREE.Color }).color.setHex(METHOD_COLORS[method]);
       (rig.otherTrace.material as THREE.Material & { color: THREE.Color }).color.setHex(METHOD_COLORS[other]);
       ((rig.tip.material as THREE.MeshBasicMaterial).color).setHex(METHOD_COLORS[method]);
+      (rig.topTrace.material as THREE.Material & { color: THREE.Color }).color.setHex(METHOD_COLORS[method]);
+      ((rig.topTip.material as THREE.MeshBasicMaterial).color).setHex(METHOD_COLORS[method]);
       setSegments(rig.trace, traces[i]!);
+      setSegments(rig.topTrace, topTraces[i]!);
       setSegments(rig.otherTrace, traces[1 - i]!);
       rig.name.element.textContent = METHOD_LABELS[method];
       rig.name.element.style.color = METHOD_CSS[method];
@@ -214,29 +251,36 @@ export function createStage(element: HTMLElement, requestRender: () => void): St
       s.keyframes.forEach((key, k) => {
         const p = rotate(key.q, NOSE);
         const dot = new THREE.Mesh(keyGeometry, keyMaterial);
+        dot.userData.key = k;
         dot.position.set(p.x, p.y, p.z);
         rig.keyDots.add(dot);
         const tag = label(`K${k + 1}`, 'view-label-key', [-0.2, 1.1]);
         tag.position.copy(dot.position);
+        tag.userData.key = k;
         rig.keyDots.add(tag);
       });
     });
-    const names = s.compare.map((m) => METHOD_LABELS[m]) as [string, string];
-    const item = (color: string, text: string, faint = false) => {
-      const li = document.createElement('li');
-      const mark = document.createElement('span');
-      mark.className = faint ? 'legend-mark legend-mark-faint' : 'legend-mark';
-      mark.style.setProperty('--mark', color);
-      mark.setAttribute('aria-hidden', 'true');
-      li.append(mark, document.createTextNode(text));
-      return li;
-    };
-    legend.replaceChildren(
-      item(METHOD_CSS[s.compare[0]], `solid: ${names[0]}`),
-      item(METHOD_CSS[s.compare[1]], `ghost: ${names[1]}`),
-    );
+    legendNames = s.compare.map((m) => METHOD_LABELS[m]) as [string, string];
+    legendMethods = [s.compare[0], s.compare[1]];
     built = s;
     builtLayout = null;
+    builtSelected = undefined;
+  }
+
+  /** The selected keyframe (editor, timeline) lights up on both spheres. */
+  function highlightSelected(selected: number | null): void {
+    for (const rig of rigs) {
+      for (const child of rig.keyDots.children) {
+        const on = child.userData.key === selected;
+        if (child instanceof THREE.Mesh) {
+          child.material = on ? selectedKeyMaterial : keyMaterial;
+          child.scale.setScalar(on ? 1.6 : 1);
+        } else {
+          (child as CSS2DObject).element.classList.toggle('view-label-key-selected', on);
+        }
+      }
+    }
+    builtSelected = selected;
   }
 
   function pose(state: AppState): number {
@@ -247,6 +291,8 @@ export function createStage(element: HTMLElement, requestRender: () => void): St
       rig.body.quaternion.copy(q3.set(q.x, q.y, q.z, q.w));
       const p = rotate(q, NOSE);
       rig.tip.position.set(p.x, p.y, p.z);
+      const top = rotate(q, TOP);
+      rig.topTip.position.set(top.x, top.y, top.z);
     });
     return angleBetween(qs[0]!, qs[1]!);
   }
@@ -277,6 +323,7 @@ export function createStage(element: HTMLElement, requestRender: () => void): St
     },
     update(state) {
       if (built !== state.scene) rebuild(state);
+      if (builtSelected !== state.selected) highlightSelected(state.selected);
       if (builtLayout !== layout) arrange();
       describe(state, pose(state));
       if (size.version !== sizeVersion) {

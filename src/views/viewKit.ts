@@ -67,9 +67,17 @@ export function button(text: string, onClick: () => void, pressed?: boolean): HT
   return b;
 }
 
-/** Line segments drawn `widthPx` CSS pixels thick whatever the zoom; positions are x,y,z pairs. */
-export function thickSegments(color: number, widthPx: number, opacity = 1): LineSegments2 {
+/**
+ * Line segments drawn `widthPx` CSS pixels thick whatever the zoom; positions are x,y,z pairs.
+ * `dash` = [dash, gap] in world units makes it dashed.
+ */
+export function thickSegments(color: number, widthPx: number, opacity = 1, dash?: [number, number]): LineSegments2 {
   const material = new LineMaterial({ color, linewidth: widthPx, transparent: opacity < 1, opacity, depthWrite: opacity >= 1 });
+  if (dash) {
+    material.dashed = true;
+    material.dashSize = dash[0];
+    material.gapSize = dash[1];
+  }
   const line = new LineSegments2(new LineSegmentsGeometry(), material);
   line.visible = false;
   return line;
@@ -80,6 +88,7 @@ export function setSegments(line: LineSegments2, positions: Float32Array): void 
   const geometry = new LineSegmentsGeometry();
   if (positions.length >= 6) geometry.setPositions(positions);
   line.geometry = geometry;
+  if (positions.length >= 6 && (line.material as LineMaterial).dashed) line.computeLineDistances();
   line.visible = positions.length >= 6;
 }
 
