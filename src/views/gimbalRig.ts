@@ -9,7 +9,7 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { CSS2DObject, CSS2DRenderer } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { Axis } from '../math';
 import type { Commands } from '../model/commands';
-import { ANGLE_NAMES, AXIS_NAMES, ringRotations } from '../model/rigRings';
+import { ANGLE_NAMES, AXIS_NAMES, RING_NAMES, ringRotations } from '../model/rigRings';
 import { combinationText, describeRig, formatDegrees, formatSpan, rigState, rigStateOf, type RigState } from '../model/rigState';
 import { DEG, type Degrees3, type Scene } from '../model/scene';
 import type { AppState, Store } from '../model/store';
@@ -18,10 +18,8 @@ import { angleRange, fitAngle } from '../ui/rigAngleInput';
 import { goToRigTarget, newRigGesture, setRigAngle } from '../ui/rigEditing';
 import type { RenderHost, View } from './renderHost';
 import { createBody } from './bodyModel';
-import { RIG_CAMERA_FOV_DEG, RIG_CAMERA_POSITION, RING_RADII, RING_TUBE, STAND_PIN } from './rigLayout';
+import { RIG_CAMERA_FOV_DEG, RIG_CAMERA_POSITION, RIG_VIEW_SHIFT_PX, RING_RADII, RING_TUBE, STAND_PIN } from './rigLayout';
 
-/** Each ring's label sits on its axis, by its pins: at different reaches, so they stay apart in lock. */
-const LABEL_REACH = [RING_RADII[0] + STAND_PIN + 0.3, (RING_RADII[0] + RING_RADII[1]) / 2 + 0.05, (RING_RADII[1] + RING_RADII[2]) / 2] as const;
 const DEFAULT_CAMERA = new THREE.Vector3(...RIG_CAMERA_POSITION);
 /** The weak axis is drawn once the gauge drops below this (far from lock it is arbitrary). */
 const WEAK_AXIS_SHOW_BELOW = 0.5;
@@ -31,6 +29,9 @@ const MIN_DRAG_PX_PER_RAD = 90;
 /** Duration of the "turn about the lost axis" animation, and how long its end pose stays. */
 const TURN_MS = 1600;
 const TURN_HOLD_MS = 1200;
+
+/** Where the world-axes gizmo sits, in normalised device coordinates (bottom right). */
+const GIZMO_NDC = [0.74, -0.7] as const;
 
 const AXIS_HEX: Record<Axis, number> = { 0: AXIS_COLORS.x, 1: AXIS_COLORS.y, 2: AXIS_COLORS.z };
 
@@ -84,11 +85,14 @@ class GimbalRigView implements View {
   private readonly labels = new CSS2DRenderer();
   private readonly rings: Ring[] = [];
   private readonly body = createBody();
+  private readonly bearings: THREE.Mesh[] = [];
   private readonly weakAxis = new THREE.Group();
   private readonly weakMaterial = new THREE.MeshBasicMaterial({ color: 0xffffff, transparent: true });
   private readonly weakLabel = label('rig-label rig-label-axis');
   private readonly gizmo = new THREE.Group();
   private readonly banner: HTMLElement;
+  /** One line per angle, in the ring's colour: the values, legible whatever the rings' pose. */
+  private readonly legend: HTMLElement[] = [];
   private readonly orderCaption: HTMLElement;
   private lastScene: Scene | null = null;
   private lastTime = NaN;
@@ -124,7 +128,7 @@ class GimbalRigView implements View {
     this.rings[0]!.pivot.add(this.rings[1]!.pivot);
     this.rings[1]!.pivot.add(this.rings[2]!.pivot);
     this.rings[2]!.pivot.add(this.body);
-    this.scene.add(this.makeStand());
+    this.makeStand();
     this.makeWeakAxis();
     this.makeGizmo();
 
@@ -144,7 +148,15 @@ class GimbalRigView implements View {
     reset.addEventListener('click', () => this.resetView());
     // Overlay controls keep their pointer events from the orbit controls and ring drags.
     reset.addEventListener('pointerdown', (event) => event.stopPropagation());
-    overlay.append(this.orderCaption, this.banner, reset);
+    const legend = document.createElement('div');
+    legend.className = 'rig-legend';
+    for (let i = 0; i < 3; i++) {
+      const line = document.createElement('p');
+      line.className = 'rig-legend-line';
+      legend.append(line);
+      this.legend.push(line);
+    }
+    overlay.append(this.orderCaption, legend, this.banner, reset);
     element.append(overlay);
 
     // Registered before OrbitControls, so a press on a ring can keep the camera still.
@@ -183,19 +195,14 @@ class GimbalRigView implements View {
     return { pivot, hoop, pins, pinMaterial, axisLine, label: ringLabel };
   }
 
-  /** A fixed grey bracket that holds the outer ring's pins: the world the rig stands in. */
-  private makeStand(): THREE.Object3D {
-    const stand = new THREE.Group();
-    stand.name = 'stand';
+  /** Two grey bearings, fixed in the world, hold the outer ring's pins. */
+  private makeStand(): void {
     const material = new THREE.MeshStandardMaterial({ color: 0x59636f, roughness: 0.7 });
-    const r = RING_RADII[0] + STAND_PIN;
-    for (const side of [-1, 1]) {
+    for (let i = 0; i < 2; i++) {
       const bearing = new THREE.Mesh(new THREE.SphereGeometry(0.09, 14, 10), material);
-      bearing.userData.side = side;
-      stand.add(bearing);
+      this.bearings.push(bearing);
+      this.scene.add(bearing);
     }
-    stand.userData.reach = r;
-    return stand;
   }
 
   private makeWeakAxis(): void {
@@ -233,11 +240,10 @@ class GimbalRigView implements View {
     this.camera.add(this.gizmo);
   }
 
-  private placeGizmo(aspect: number): void {
-    const distance = 1;
-    const halfHeight = distance * Math.tan((this.camera.fov * DEG) / 2);
-    const halfWidth = halfHeight * aspect;
-    this.gizmo.position.set(halfWidth - 0.15, -halfHeight + 0.13, -distance);
+  /** Keeps the gizmo in the bottom-right corner, one unit in front of the camera. */
+  private placeGizmo(): void {
+    const ray = new THREE.Vector3(GIZMO_NDC[0], GIZMO_NDC[1], 0.5).applyMatrix4(this.camera.projectionMatrixInverse);
+    this.gizmo.position.copy(ray).divideScalar(-ray.z);
     this.gizmo.quaternion.copy(this.camera.quaternion).invert();
   }
 
@@ -262,25 +268,29 @@ class GimbalRigView implements View {
     const elapsed = performance.now() - turn.started;
     const moving = turn.reduced ? 0 : TURN_MS;
     if (state.scene !== turn.scene || state.time !== turn.time || elapsed > moving + TURN_HOLD_MS) {
+      // This frame goes on to draw the store's pose again.
       this.turn = null;
       this.lastScene = null;
-      this.host.requestRender();
       return null;
     }
     const u = turn.reduced ? 1 : Math.min(1, elapsed / TURN_MS);
     const index = Math.round(u * (turn.path.length - 1));
-    // Keep drawing until the hold ends, then one more frame restores the store's pose.
-    requestAnimationFrame(() => this.host.requestRender());
+    // Draw every frame while the rings move; while the end pose holds, one frame when it ends.
+    if (u < 1) requestAnimationFrame(() => this.host.requestRender());
+    else setTimeout(() => this.host.requestRender(), moving + TURN_HOLD_MS - elapsed + 1);
     return turn.path[index]!;
   }
 
   update(state: AppState): void {
-    const aspect = Math.max(1, this.element.clientWidth) / Math.max(1, this.element.clientHeight);
-    if (this.camera.aspect !== aspect) {
-      this.camera.aspect = aspect;
-      this.camera.updateProjectionMatrix();
+    const w = Math.max(1, this.element.clientWidth);
+    const h = Math.max(1, this.element.clientHeight);
+    const view = this.camera.view;
+    if (this.camera.aspect !== w / h || !view || view.fullWidth !== w || view.fullHeight !== h) {
+      this.camera.aspect = w / h;
+      // The rig's centre moves right, clear of the legend on the left.
+      this.camera.setViewOffset(w, h, -RIG_VIEW_SHIFT_PX, 0, w, h);
     }
-    this.placeGizmo(aspect);
+    this.placeGizmo();
 
     const turning = this.turnAngles(state);
     const start = this.shown;
@@ -320,10 +330,18 @@ class GimbalRigView implements View {
       ring.hoop.material.emissiveIntensity = lit ? 0.45 : 0;
       ring.pinMaterial.color.setHex(color);
       ring.axisLine.material.color.setHex(color);
-      ring.label.object.position.copy(axis).multiplyScalar(LABEL_REACH[k as 0 | 1 | 2]);
-      ring.label.element.textContent = `${ANGLE_NAMES[spec.angle]} = ${formatDegrees(rig.angles[spec.angle])}° (${AXIS_NAMES[spec.axis]})`;
-      ring.label.element.style.color = `#${color.toString(16).padStart(6, '0')}`;
+      // The ring's letter sits on its hoop halfway between its own pins and its child's.
+      const across = new THREE.Vector3(0, 0, 1).applyQuaternion(ring.hoop.quaternion).cross(axis);
+      ring.label.object.position.copy(axis).add(across).setLength(RING_RADII[k as 0 | 1 | 2] + 0.2);
+      const css = `#${color.toString(16).padStart(6, '0')}`;
+      ring.label.element.textContent = ANGLE_NAMES[spec.angle];
+      ring.label.element.style.color = css;
       ring.label.element.classList.toggle('is-locked', lit);
+      const line = this.legend[spec.angle]!;
+      line.textContent = `${ANGLE_NAMES[spec.angle]} = ${formatDegrees(rig.angles[spec.angle])}° (${AXIS_NAMES[spec.axis]})`;
+      line.style.color = css;
+      line.title = `${RING_NAMES[k]} ring, about ${AXIS_NAMES[spec.axis]}`;
+      line.classList.toggle('is-locked', lit);
     });
     this.placeStand(rig);
 
@@ -343,10 +361,9 @@ class GimbalRigView implements View {
   }
 
   private placeStand(rig: RigState): void {
-    const stand = this.scene.getObjectByName('stand')!;
     const axis = axisVector(rig.rings[0].axis);
-    const reach = stand.userData.reach as number;
-    for (const bearing of stand.children) bearing.position.copy(axis).multiplyScalar(reach * (bearing.userData.side as number));
+    const reach = RING_RADII[0] + STAND_PIN;
+    this.bearings.forEach((bearing, i) => bearing.position.copy(axis).multiplyScalar(i === 0 ? reach : -reach));
   }
 
   afterRender(): void {

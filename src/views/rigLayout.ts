@@ -11,3 +11,5 @@ export const STAND_PIN = 0.3;
 export const RIG_CAMERA_FOV_DEG = 38;
 /** Where "Reset view" puts the camera (looking at the origin, z up): a three-quarter view. */
 export const RIG_CAMERA_POSITION = [3.4, -5.85, 3.0] as const;
+/** The rig is drawn this many pixels right of the view's centre, clear of its angle legend. */
+export const RIG_VIEW_SHIFT_PX = 45;

@@ -2,7 +2,7 @@ import * as THREE from 'three';
 import {
   EULER_FRAMES, EULER_ORDERS, lockedCombination, singularMiddleAngles, type EulerFrame, type EulerOrder,
 } from '../../src/math';
-import { RIG_CAMERA_FOV_DEG, RIG_CAMERA_POSITION, RING_RADII } from '../../src/views/rigLayout';
+import { RIG_CAMERA_FOV_DEG, RIG_CAMERA_POSITION, RIG_VIEW_SHIFT_PX, RING_RADII } from '../../src/views/rigLayout';
 import { test, expect } from './fixtures';
 import type { Page } from '@playwright/test';
 import AxeBuilder from '@axe-core/playwright';
@@ -194,6 +194,7 @@ test.describe('the gimbal rig', () => {
     camera.up.set(0, 0, 1);
     camera.position.set(...RIG_CAMERA_POSITION);
     camera.lookAt(0, 0, 0);
+    camera.setViewOffset(box.width, box.height, -RIG_VIEW_SHIFT_PX, 0, box.width, box.height);
     camera.updateMatrixWorld();
     const p = new THREE.Vector3(0, -RING_RADII[0], 0).project(camera);
     const x = box.x + ((p.x + 1) / 2) * box.width;
