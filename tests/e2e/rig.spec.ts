@@ -5,7 +5,6 @@ import {
 import { RIG_CAMERA_FOV_DEG, RIG_CAMERA_POSITION, RIG_VIEW_SHIFT_PX, RING_RADII } from '../../src/views/rigLayout';
 import { test, expect } from './fixtures';
 import type { Page } from '@playwright/test';
-import AxeBuilder from '@axe-core/playwright';
 
 const LOCKED_XYZ = { order: 'XYZ', keyframes: [{ time: 0, euler: [30, 90, 10] }, { time: 1, euler: [0, 0, 0] }] } as const;
 
@@ -243,18 +242,16 @@ test.describe('the gimbal rig', () => {
     await expect(panel.getByText('(gimbal lock: only a + c is determined)').first()).toBeVisible();
   });
 
-  test('passes an axe check of the rig view, the rig panel and the readouts, the rig locked', async ({ page, app }) => {
+  test('passes an axe check of the page with the rig locked, the rig panel and then the readouts open', async ({ page, app }) => {
     test.setTimeout(180_000);
     await app.open();
     await setScene(page, LOCKED_XYZ);
     await openRigPanel(page);
-    const axe = async () =>
-      (await new AxeBuilder({ page }).include('#view-gimbal').include('#side').withTags(['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa']).analyze())
-        .violations.map((v) => ({ id: v.id, nodes: v.nodes.map((n) => n.target) }));
-    expect(await axe()).toEqual([]);
+    await expect(page.locator('#panel-rig .katex').first()).toBeVisible();
+    expect(await app.axe()).toEqual([]);
     await page.getByRole('tab', { name: 'Readouts' }).click();
     await expect(page.locator('#panel-readouts .katex').first()).toBeVisible();
-    expect(await axe()).toEqual([]);
+    expect(await app.axe()).toEqual([]);
   });
 
   test('draws the locked rig clearly (screenshot kept as a test artefact)', async ({ app, page }, testInfo) => {
