@@ -3,7 +3,7 @@
 import { toMatrix, type Mat3 } from '../math';
 import { METHOD_LABELS } from '../model/scene';
 import type { AppState } from '../model/store';
-import { currentQuat, el, fmt, quaternionMethod, setText, texMatrix, texNum, texQuat, TexSlot } from './format';
+import { currentQuat, el, fmt, quaternionMethod, setText, texMatrix, texNum, texQuat, TexSlot, textQuat } from './format';
 import { math, p, type Lesson, type LessonWidget } from './types';
 
 const HALF = Math.SQRT1_2;
@@ -31,16 +31,16 @@ function matrixWidget(): LessonWidget {
       const key = `${texQuat(q)}`;
       if (key === shown) return;
       shown = key;
-      setText(readout, `${METHOD_LABELS[quaternionMethod(state)]} at t = ${fmt(state.time)} s:`);
-      matrix.set(`q = ${texQuat(q)} \\;\\Rightarrow\\; M = ${texMatrix(m)}`);
+      setText(readout, `${METHOD_LABELS[quaternionMethod(state)]} at t = ${fmt(state.time)} s: q = ${textQuat(q)}, so`);
+      matrix.set(`M = ${texMatrix(m)}`);
       const trace = m[0] + m[4] + m[8];
       const w = Math.sqrt(Math.max(0, trace + 1)) / 2;
-      back.set(`w = \\tfrac{1}{2}\\sqrt{1 + M_{11} + M_{22} + M_{33}} = ${texNum(w)},\\quad 4w = ${texNum(4 * w)}`);
+      back.set(`w = \\tfrac{1}{2}\\sqrt{1 + M_{11} + M_{22} + M_{33}} = ${texNum(w)}`);
       setText(
         note,
         4 * w < SMALL_FOUR_W
           ? 'Here 4w is 0: x = (M₃₂ − M₂₃)/4w divides by zero. The way back must start from the largest diagonal entry instead.'
-          : `Then x = (M₃₂ − M₂₃)/4w = ${fmt((m[7] - m[5]) / (4 * w), 3)}, y = (M₁₃ − M₃₁)/4w = ${fmt((m[2] - m[6]) / (4 * w), 3)}, z = (M₂₁ − M₁₂)/4w = ${fmt((m[3] - m[1]) / (4 * w), 3)}.`,
+          : `Back from M: 4w = ${fmt(4 * w, 3)}, x = (M₃₂ − M₂₃)/4w = ${fmt((m[7] - m[5]) / (4 * w), 3)}, y = (M₁₃ − M₃₁)/4w = ${fmt((m[2] - m[6]) / (4 * w), 3)}, z = (M₂₁ − M₁₂)/4w = ${fmt((m[3] - m[1]) / (4 * w), 3)}.`,
       );
     },
   };

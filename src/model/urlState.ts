@@ -148,6 +148,8 @@ export function mountUrlSync(store: Store, commands: Commands, onBadLink: (messa
     if (hash === '' || hash === '#') return;
     // A plain fragment such as the skip link's #side names an element, not a scene.
     if (document.getElementById(hash.slice(1)) !== null) return;
+    // A reload: the saved scene (model/persistence.ts) is already this one; no new undo step.
+    if (hash === hashOf(store.get())) return;
     const result = sceneFromHash(hash);
     if (result.ok) {
       commands.replaceScene(result.scene, 'Open shared link', { time: result.time, playing: false });
