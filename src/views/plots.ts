@@ -19,7 +19,8 @@ import { AXIS_CSS, METHOD_CSS } from '../theme';
 const SECOND_DASH = [7, 5];
 const AXIS_STROKE = '#c9d1d9';
 const GRID_STROKE = 'rgba(201, 209, 217, 0.14)';
-const AXIS_FONT = '12px system-ui, sans-serif';
+/** Axis type in CSS pixels: normal, and for presenter mode (the back of a room). */
+const AXIS_FONT_PX = { normal: 12, presenter: 17 } as const;
 const ANGLE_TICKS = [15, 30, 45, 90, 180, 360];
 const MIN_CHART_HEIGHT = 60;
 
@@ -99,10 +100,12 @@ export function mountPlots(element: HTMLElement, store: Store, commands: Command
 
   let speed: Chart | null = null;
   let euler: Chart | null = null;
-  let builtFor: { scene: Scene; compare: readonly [Method, Method]; order: string } | null = null;
+  let builtFor: { scene: Scene; compare: readonly [Method, Method]; order: string; presenter: boolean } | null = null;
 
   /** The upper plot (speed) leaves the time labels to the lower one, to give its curves the height. */
-  function baseOptions(box: HTMLElement, yLabel: string, series: uPlot.Series[], upper: boolean): uPlot.Options {
+  function baseOptions(box: HTMLElement, yLabel: string, series: uPlot.Series[], upper: boolean, presenter: boolean): uPlot.Options {
+    const px = presenter ? AXIS_FONT_PX.presenter : AXIS_FONT_PX.normal;
+    const font = `${px}px system-ui, sans-serif`;
     const rect = box.getBoundingClientRect();
     let firstDrawSeen = false;
     return {
@@ -119,11 +122,11 @@ export function mountPlots(element: HTMLElement, store: Store, commands: Command
       },
       axes: [
         {
-          stroke: AXIS_STROKE, font: AXIS_FONT, size: upper ? 6 : 26, grid: { stroke: GRID_STROKE }, ticks: { stroke: GRID_STROKE, size: upper ? 4 : 6 },
+          stroke: AXIS_STROKE, font, size: upper ? 6 : 2.2 * px, grid: { stroke: GRID_STROKE }, ticks: { stroke: GRID_STROKE, size: upper ? 4 : 6 },
           values: (_u, splits) => splits.map((v) => (upper ? '' : `${v} s`)),
         },
         {
-          stroke: AXIS_STROKE, font: AXIS_FONT, size: 44, label: yLabel, labelFont: AXIS_FONT, labelSize: 16, space: 16,
+          stroke: AXIS_STROKE, font, size: 3.7 * px, label: yLabel, labelFont: font, labelSize: 1.35 * px, space: 1.35 * px,
           grid: { stroke: GRID_STROKE }, ticks: { stroke: GRID_STROKE }, ...(upper ? {} : { incrs: ANGLE_TICKS }),
         },
       ],
@@ -211,9 +214,9 @@ export function mountPlots(element: HTMLElement, store: Store, commands: Command
     );
     speed?.plot.destroy();
     euler?.plot.destroy();
-    speed = makeChart(speedBox, baseOptions(speedBox, '|ω| (°/s)', methodSeries, true), speedData(scene, methods));
-    euler = makeChart(eulerBox, baseOptions(eulerBox, 'angle (°)', angleSeries, false), eulerData(scene, methods));
-    builtFor = { scene, compare: methods, order: `${scene.frame} ${scene.order}` };
+    speed = makeChart(speedBox, baseOptions(speedBox, '|ω| (°/s)', methodSeries, true, state.view.presenter), speedData(scene, methods));
+    euler = makeChart(eulerBox, baseOptions(eulerBox, 'angle (°)', angleSeries, false, state.view.presenter), eulerData(scene, methods));
+    builtFor = { scene, compare: methods, order: `${scene.frame} ${scene.order}`, presenter: state.view.presenter };
     describe(scene, names, colors, letters);
   }
 
@@ -288,7 +291,8 @@ export function mountPlots(element: HTMLElement, store: Store, commands: Command
       built !== null &&
       built.compare[0] === scene.compare[0] &&
       built.compare[1] === scene.compare[1] &&
-      built.order === `${scene.frame} ${scene.order}`;
+      built.order === `${scene.frame} ${scene.order}` &&
+      built.presenter === state.view.presenter;
     if (!sameSeries) build(state);
     else if (built.scene !== scene) refreshData(state);
     else if (state.time === lastTime) return;
