@@ -1,7 +1,7 @@
 // window.gimbalLab: the typed bridge automated UI tests drive (DESIGN.md, "The in-page test
 // API"). It goes through the same commands as the UI and reads the same sampling code the
 // views draw, so what a test sees is what a student sees.
-import type { Method, Quat } from './math';
+import type { EulerFrame, EulerOrder, Method, Quat } from './math';
 import type { Commands } from './model/commands';
 import { gimbalAt, sampleAll } from './model/sampling';
 import type { SceneInput } from './model/sceneInput';
@@ -13,7 +13,7 @@ export type ImportResult = { ok: true } | { ok: false; error: string; line: numb
 export interface GimbalLabApi {
   ready: Promise<void>;
   getState(): {
-    order: string; frame: string; compare: [Method, Method]; time: number; playing: boolean;
+    order: EulerOrder; frame: EulerFrame; compare: [Method, Method]; time: number; playing: boolean;
     keyframes: { time: number; q: PlainQuat; euler: [number, number, number] }[];
     gimbal: { angles: [number, number, number]; locked: boolean };
     lesson: string;

@@ -5,7 +5,7 @@
 // keeps its last good state. Fields follow the store, except one the user is editing.
 import { lockedCombination, norm, quat, toAxisAngle, toEuler, vec3, type Quat } from '../math';
 import { keyIsLocked, type Commands } from '../model/commands';
-import { MAX_KEYS, MIN_KEYS, type Keyframe, type Scene } from '../model/scene';
+import { MAX_ABS_DEGREES, MAX_ABS_TIME, MAX_KEYS, MIN_KEYS, type Keyframe, type Scene } from '../model/scene';
 import type { AppState, Store } from '../model/store';
 import './keyframeEditor.css';
 
@@ -24,6 +24,8 @@ const GREEK = ['α', 'β', 'γ'] as const;
  * untouched. Entered numbers (time, Euler) drop trailing zeros; derived ones keep a fixed width.
  */
 const DIGITS = { time: 3, euler: 4, axis: 4, angle: 3, quat: 4 } as const;
+/** Largest axis or quaternion component typed in; the model's own limit (its squares stay finite). */
+const MAX_ABS_COMPONENT = 1e150;
 /** |q| this close to 1 counts as already unit (no normalisation notice). */
 const UNIT_NORM_TOLERANCE = 1e-9;
 
@@ -34,12 +36,13 @@ export function formatNumber(value: number, digits: number, trim = true): string
 }
 
 /** Reads a typed number. Returns the number, or a message saying what is wrong with the text. */
-export function parseNumber(text: string): number | string {
+export function parseNumber(text: string, maxAbs = Infinity): number | string {
   const t = text.trim();
   if (t === '') return 'Enter a number.';
   const value = Number(t);
   if (Number.isNaN(value)) return `“${t.length > 24 ? t.slice(0, 24) + '…' : t}” is not a number.`;
   if (!Number.isFinite(value)) return `${t} is not a finite number.`;
+  if (Math.abs(value) > maxAbs) return `${t} is too large: keep it within ±${maxAbs}.`;
   return value;
 }
 
@@ -52,6 +55,19 @@ function errorMessage(error: unknown): string {
   throw error;
 }
 
+interface FieldSpec {
+  readonly id: string;
+  /** The visible label's content; it is also the field's accessible name. */
+  readonly label: Node[];
+  readonly unit: string;
+  readonly digits: number;
+  /** Drop trailing zeros (entered numbers) or keep a fixed width (derived ones). */
+  readonly trim: boolean;
+  readonly maxAbs: number;
+  /** Enter: apply the field's group (see commitOnLeave for the other way). */
+  readonly onCommit: (field: NumberField) => void;
+}
+
 /** One numeric text field with its label, unit and message element. */
 class NumberField {
   readonly input: HTMLInputElement;
@@ -62,20 +78,11 @@ class NumberField {
   private shownText = '';
   /** The user has typed since the field was last filled from the state. */
   dirty = false;
-  private readonly digits: number;
+  private readonly spec: FieldSpec;
 
-  private readonly trim: boolean;
-
-  constructor(
-    id: string,
-    label: Node[],
-    unit: string,
-    digits: number,
-    onCommit: (field: NumberField) => void,
-    trim = true,
-  ) {
-    this.digits = digits;
-    this.trim = trim;
+  constructor(spec: FieldSpec) {
+    this.spec = spec;
+    const { id, label, unit, onCommit } = spec;
     this.wrapper = document.createElement('div');
     this.wrapper.className = 'ke-field';
     const labelEl = document.createElement('label');
@@ -107,8 +114,10 @@ class NumberField {
     this.input.addEventListener('input', () => {
       this.dirty = true;
     });
+    // A changed field is checked at once; its group is applied on Enter or on leaving the group,
+    // so that typing an axis (0, 0, 1) over (1, 0, 0) never passes through a refused zero axis.
     this.input.addEventListener('change', () => {
-      if (this.dirty) onCommit(this);
+      if (this.dirty) this.validate();
     });
     this.input.addEventListener('keydown', (event) => {
       if (event.key === 'Enter') {
@@ -129,15 +138,22 @@ class NumberField {
   show(value: number): void {
     if (this.dirty) return;
     this.shown = value;
-    this.shownText = formatNumber(value, this.digits, this.trim);
-    this.input.value = this.shownText;
+    this.shownText = formatNumber(value, this.spec.digits, this.spec.trim);
+    // Rewriting an unchanged text would move the caret of a field the user has just entered.
+    if (this.input.value !== this.shownText) this.input.value = this.shownText;
+  }
+
+  validate(): void {
+    const value = this.read();
+    if (typeof value === 'string') this.setError(value);
+    else this.clearError();
   }
 
   /** The field's number: the exact stored value while the text is as shown. */
   read(): number | string {
     const text = this.input.value.trim();
     if (text === this.shownText) return this.shown;
-    return parseNumber(text);
+    return parseNumber(text, this.spec.maxAbs);
   }
 
   setError(message: string): void {
@@ -178,6 +194,16 @@ function readGroup(fields: readonly NumberField[]): number[] | null {
     }
   }
   return ok ? values : null;
+}
+
+/** Applies a group of fields when focus leaves it with something typed, blaming the field left. */
+function commitOnLeave(container: HTMLElement, fields: readonly NumberField[], commit: (changed: NumberField) => void): void {
+  container.addEventListener('focusout', (event) => {
+    if (event.relatedTarget instanceof Node && container.contains(event.relatedTarget)) return;
+    const left = fields.find((f) => f.input === event.target);
+    const changed = left?.dirty ? left : fields.find((f) => f.dirty);
+    if (changed) commit(changed);
+  });
 }
 
 function span(className: string, text: string): HTMLSpanElement {
@@ -267,7 +293,9 @@ export function mountKeyframeEditor(panel: HTMLElement, store: Store, commands: 
     }
   };
   const timeLabel = span('', '');
-  const timeField = new NumberField('ke-time', [timeLabel], 's', DIGITS.time, commitTime);
+  const timeField = new NumberField({
+    id: 'ke-time', label: [timeLabel], unit: 's', digits: DIGITS.time, trim: true, maxAbs: MAX_ABS_TIME, onCommit: commitTime,
+  });
   const timeRow = document.createElement('div');
   timeRow.className = 'ke-time-row';
   timeRow.append(timeField.wrapper);
@@ -305,7 +333,12 @@ export function mountKeyframeEditor(panel: HTMLElement, store: Store, commands: 
   const eulerLabels = GREEK.map(() => span('ke-axis', ''));
   const eulerFields = GREEK.map(
     (g, i) =>
-      new NumberField(`ke-euler-${i}`, [span('ke-greek', g), span('ke-about', ' about '), eulerLabels[i]!], '°', DIGITS.euler, (f) => commitEuler(f)),
+      new NumberField({
+        id: `ke-euler-${i}`,
+        label: [span('ke-greek', g), span('ke-about', ' about '), eulerLabels[i]!],
+        unit: '°', digits: DIGITS.euler, trim: true, maxAbs: MAX_ABS_DEGREES,
+        onCommit: (f) => commitEuler(f),
+      }),
   );
   const lockNote = document.createElement('p');
   lockNote.className = 'ke-lock';
@@ -316,9 +349,16 @@ export function mountKeyframeEditor(panel: HTMLElement, store: Store, commands: 
   axisLegend.textContent = 'Axis (any length) and angle θ';
   const axisFields = [
     ...(['x', 'y', 'z'] as const).map(
-      (c) => new NumberField(`ke-axis-${c}`, [span('ke-about', 'axis '), span(axisClass(c), c)], '', DIGITS.axis, (f) => commitAxis(f), false),
+      (c) =>
+        new NumberField({
+          id: `ke-axis-${c}`, label: [span('ke-about', 'axis '), span(axisClass(c), c)],
+          unit: '', digits: DIGITS.axis, trim: false, maxAbs: MAX_ABS_COMPONENT, onCommit: (f) => commitAxis(f),
+        }),
     ),
-    new NumberField('ke-angle', [span('ke-about', 'angle '), span('ke-greek', 'θ')], '°', DIGITS.angle, (f) => commitAxis(f), false),
+    new NumberField({
+      id: 'ke-angle', label: [span('ke-about', 'angle '), span('ke-greek', 'θ')],
+      unit: '°', digits: DIGITS.angle, trim: false, maxAbs: MAX_ABS_DEGREES, onCommit: (f) => commitAxis(f),
+    }),
   ];
   const axisNote = document.createElement('p');
   axisNote.className = 'field-notice ke-notice';
@@ -330,7 +370,10 @@ export function mountKeyframeEditor(panel: HTMLElement, store: Store, commands: 
   quatLegend.textContent = 'Quaternion w + xi + yj + zk (normalised on entry)';
   const quatFields = (['w', 'x', 'y', 'z'] as const).map(
     (c) =>
-      new NumberField(`ke-quat-${c}`, [hidden('quaternion '), span(c === 'w' ? 'ke-greek' : axisClass(c), c)], '', DIGITS.quat, (f) => commitQuat(f), false),
+      new NumberField({
+        id: `ke-quat-${c}`, label: [hidden('quaternion '), span(c === 'w' ? 'ke-greek' : axisClass(c), c)],
+        unit: '', digits: DIGITS.quat, trim: false, maxAbs: MAX_ABS_COMPONENT, onCommit: (f) => commitQuat(f),
+      }),
   );
   const quatNote = document.createElement('p');
   quatNote.className = 'field-notice ke-notice';
@@ -351,6 +394,10 @@ export function mountKeyframeEditor(panel: HTMLElement, store: Store, commands: 
   panel.append(root);
 
   const allFields = [timeField, ...eulerFields, ...axisFields, ...quatFields];
+  commitOnLeave(timeRow, [timeField], commitTime);
+  commitOnLeave(eulerSet, eulerFields, (f) => commitEuler(f));
+  commitOnLeave(axisSet, axisFields, (f) => commitAxis(f));
+  commitOnLeave(quatSet, quatFields, (f) => commitQuat(f));
 
   // ---- commits ---------------------------------------------------------------------------
   /** Runs `edit` for the selected key; a thrown message goes beside the field just changed. */
@@ -389,7 +436,7 @@ export function mountKeyframeEditor(panel: HTMLElement, store: Store, commands: 
       entered = { axis: [x!, y!, z!], angle: angle! };
       commands.setKeyAxisAngle(index, vec3(x!, y!, z!), angle!, null);
     });
-    axisNote.textContent = ok && entered ? axisNotice(entered, store.get()) : '';
+    if (ok && entered) axisNote.textContent = axisNotice(entered, store.get());
   };
 
   const commitQuat = (changed: NumberField) => {
@@ -402,7 +449,8 @@ export function mountKeyframeEditor(panel: HTMLElement, store: Store, commands: 
       size = norm(q);
       commands.setKeyQuat(index, q, null);
     });
-    quatNote.textContent = ok && Math.abs(size - 1) > UNIT_NORM_TOLERANCE ? `Normalised: |q| was ${formatNorm(size)}` : '';
+    // The notice describes the stored key, so a refused attempt leaves it as it was.
+    if (ok) quatNote.textContent = Math.abs(size - 1) > UNIT_NORM_TOLERANCE ? `Normalised: |q| was ${formatNorm(size)}` : '';
   };
 
   // ---- list and actions --------------------------------------------------------------------
@@ -486,16 +534,17 @@ export function mountKeyframeEditor(panel: HTMLElement, store: Store, commands: 
         option.setAttribute('role', 'option');
         option.setAttribute('aria-selected', String(i === selected));
         const locked = keyIsLocked(scene, key);
+        const angles = key.euler.map((v) => formatNumber(v, 1, false));
         option.setAttribute(
           'aria-label',
-          `K${i + 1}, ${formatNumber(key.time, 2)} s, ` +
-            key.euler.map((v, j) => `${GREEK[j]} ${formatNumber(v, 1)}°`).join(', ') +
+          `K${i + 1}, ${formatNumber(key.time, 2, false)} s, ` +
+            angles.map((v, j) => `${GREEK[j]} ${v}°`).join(', ') +
             (locked ? ', gimbal lock' : ''),
         );
         option.append(
           span('ke-k', `K${i + 1}`),
-          span('ke-t', key.time.toFixed(2)),
-          ...key.euler.map((v) => span('ke-a', formatNumber(v, 1))),
+          span('ke-t', formatNumber(key.time, 2, false)),
+          ...angles.map((v) => span('ke-a', v)),
         );
         if (locked) {
           const badge = span('ke-badge', 'lock');
