@@ -30,6 +30,9 @@ const MIN_DRAG_PX_PER_RAD = 90;
 const TURN_MS = 1600;
 const TURN_HOLD_MS = 1200;
 
+/** Which side of its pins each ring's tag sits on (outer, middle, inner), to keep tags apart. */
+const TAG_SIDE = [1, -1, 1] as const;
+
 /** Where the world-axes gizmo sits, in normalised device coordinates (bottom right). */
 const GIZMO_NDC = [0.74, -0.7] as const;
 
@@ -332,9 +335,9 @@ class GimbalRigView implements View {
       ring.axisLine.material.color.setHex(color);
       // The ring's letter sits on its hoop halfway between its own pins and its child's.
       const across = new THREE.Vector3(0, 0, 1).applyQuaternion(ring.hoop.quaternion).cross(axis);
-      ring.label.object.position.copy(axis).add(across).setLength(RING_RADII[k as 0 | 1 | 2] + 0.2);
+      ring.label.object.position.copy(axis).addScaledVector(across, TAG_SIDE[k as 0 | 1 | 2]).setLength(RING_RADII[k as 0 | 1 | 2] + 0.2);
       const css = `#${color.toString(16).padStart(6, '0')}`;
-      ring.label.element.textContent = ANGLE_NAMES[spec.angle];
+      ring.label.element.textContent = `${ANGLE_NAMES[spec.angle]} ${formatDegrees(rig.angles[spec.angle], 0)}°`;
       ring.label.element.style.color = css;
       ring.label.element.classList.toggle('is-locked', lit);
       const line = this.legend[spec.angle]!;
