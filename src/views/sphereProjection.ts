@@ -38,15 +38,15 @@ interface Track {
   lifted: Quat[];
   readonly line: LineSegments2;
   readonly antipodeLine: LineSegments2;
+}
+
+/** Where a compared method is now, and its antipode. */
+interface Playhead {
   readonly dot: THREE.Mesh;
   readonly antipodeDot: THREE.Mesh;
 }
 
-export interface SphereView extends View {
-  dispose(): void;
-}
-
-export function createSphereProjection(element: HTMLElement, commands: Commands, requestRender: () => void): SphereView {
+export function createSphereProjection(element: HTMLElement, commands: Commands, requestRender: () => void): View {
   const scene = new THREE.Scene();
   scene.background = new THREE.Color(VIEW_BACKGROUND);
   const camera = new THREE.PerspectiveCamera(40, 1.5, 0.05, 100);
@@ -87,23 +87,25 @@ export function createSphereProjection(element: HTMLElement, commands: Commands,
   const keyLabels = new THREE.Group();
   scene.add(keyMesh, antipodeKeyMesh, keyLabels);
 
-  const makeTrack = (index: 0 | 1 | 2): Track => {
-    const width = index === 2 ? 2 : PATH_WIDTH_PX;
-    const line = thickSegments(0xffffff, width, index === 2 ? 0.5 : 1);
+  const makeTrack = (reference: boolean): Track => {
+    const line = thickSegments(0xffffff, reference ? 2 : PATH_WIDTH_PX, reference ? 0.5 : 1);
     const antipodeLine = thickSegments(0xffffff, ANTIPODE_WIDTH_PX, ANTIPODE_OPACITY);
-    const radius = index === 2 ? 0 : PLAYHEAD_RADII[index];
-    const dot = new THREE.Mesh(new THREE.SphereGeometry(Math.max(radius, 0.01), 16, 12), new THREE.MeshBasicMaterial({ color: 0xffffff }));
-    const antipodeDot = new THREE.Mesh(
-      new THREE.SphereGeometry(Math.max(radius * 0.75, 0.01), 12, 8),
-      new THREE.MeshBasicMaterial({ color: 0xffffff, transparent: true, opacity: 0.55 }),
-    );
-    dot.visible = index !== 2;
-    antipodeDot.visible = false;
-    scene.add(line, antipodeLine, dot, antipodeDot);
-    return { method: 'slerp', lifted: [], line, antipodeLine, dot, antipodeDot };
+    scene.add(line, antipodeLine);
+    return { method: 'slerp', lifted: [], line, antipodeLine };
   };
   // Two compared methods, and SLERP's arcs as a thin reference when SLERP is not compared.
-  const tracks: [Track, Track, Track] = [makeTrack(0), makeTrack(1), makeTrack(2)];
+  const tracks: [Track, Track, Track] = [makeTrack(false), makeTrack(false), makeTrack(true)];
+  const makePlayhead = (radius: number): Playhead => {
+    const dot = new THREE.Mesh(new THREE.SphereGeometry(radius, 16, 12), new THREE.MeshBasicMaterial({ color: 0xffffff }));
+    const antipodeDot = new THREE.Mesh(
+      new THREE.SphereGeometry(radius * 0.75, 12, 8),
+      new THREE.MeshBasicMaterial({ color: 0xffffff, transparent: true, opacity: 0.55 }),
+    );
+    antipodeDot.visible = false;
+    scene.add(dot, antipodeDot);
+    return { dot, antipodeDot };
+  };
+  const playheads: [Playhead, Playhead] = [makePlayhead(PLAYHEAD_RADII[0]), makePlayhead(PLAYHEAD_RADII[1])];
 
   // ── DOM: legend and toolbar ──
   const legend = document.createElement('ul');
@@ -159,7 +161,8 @@ export function createSphereProjection(element: HTMLElement, commands: Commands,
       track.method = method;
       track.lifted = signContinuous(samplePath(s, method).quats, start);
       const color = METHOD_COLORS[method];
-      for (const object of [track.line, track.antipodeLine, track.dot, track.antipodeDot]) {
+      const playhead = playheads[i];
+      for (const object of [track.line, track.antipodeLine, ...(playhead ? [playhead.dot, playhead.antipodeDot] : [])]) {
         ((object as THREE.Mesh).material as THREE.MeshBasicMaterial).color.setHex(color);
       }
       setSegments(track.line, shown ? s3Segments(track.lifted, mode, false) : new Float32Array());
@@ -206,7 +209,7 @@ export function createSphereProjection(element: HTMLElement, commands: Commands,
     legend.replaceChildren(
       legendItem(mark('line', METHOD_CSS[s.compare[0]]), `${names[0]} path`),
       legendItem(mark('line', METHOD_CSS[s.compare[1]]), `${names[1]} path`),
-      ...(withReference ? [legendItem(mark('faint', METHOD_CSS.slerp), 'SLERP arcs (geodesics)')] : []),
+      ...(withReference ? [legendItem(mark('faint', METHOD_CSS.slerp), 'SLERP arcs')] : []),
       legendItem(mark('dot'), `K1…K${reps.length} keyframes`),
       legendItem(mark('dot', METHOD_CSS[s.compare[0]]), 'now (playhead)'),
       ...(mode === 'stereographic'
@@ -251,18 +254,18 @@ export function createSphereProjection(element: HTMLElement, commands: Commands,
     const s = state.scene;
     const times = samplePath(s, s.compare[0]).times;
     const index = nearestIndex(times, state.time);
-    for (let i = 0; i < 2; i++) {
+    playheads.forEach((playhead, i) => {
       const track = tracks[i]!;
       const raw = orientationAt(s, track.method, state.time);
       const near = track.lifted[index]!;
       // Same sign as the drawn path, so the dot sits on its curve.
       const sign = near.w * raw.w + near.x * raw.x + near.y * raw.y + near.z * raw.z < 0 ? -1 : 1;
       const q = { w: sign * raw.w, x: sign * raw.x, y: sign * raw.y, z: sign * raw.z };
-      track.dot.visible = projectS3(q, state.view.sphereMode, false, point);
-      track.dot.position.set(point[0]!, point[1]!, point[2]!);
-      track.antipodeDot.visible = state.view.antipodes && projectS3(q, state.view.sphereMode, true, point);
-      track.antipodeDot.position.set(point[0]!, point[1]!, point[2]!);
-    }
+      playhead.dot.visible = projectS3(q, state.view.sphereMode, false, point);
+      playhead.dot.position.set(point[0]!, point[1]!, point[2]!);
+      playhead.antipodeDot.visible = state.view.antipodes && projectS3(q, state.view.sphereMode, true, point);
+      playhead.antipodeDot.position.set(point[0]!, point[1]!, point[2]!);
+    });
   }
 
   function describe(state: AppState): void {
@@ -304,9 +307,6 @@ export function createSphereProjection(element: HTMLElement, commands: Commands,
       if (!labelsDirty) return;
       labels.render(scene, camera);
       labelsDirty = false;
-    },
-    dispose() {
-      controls.dispose();
     },
   };
 }

@@ -22,7 +22,7 @@ import {
   worldAxes,
 } from './viewKit';
 
-export type StageLayout = 'side' | 'overlay';
+type StageLayout = 'side' | 'overlay';
 
 /** Radius of the sphere the nose tips trace (the body is scaled to sit just inside it). */
 const TRACE_RADIUS = 1.1;
@@ -57,11 +57,6 @@ interface Rig {
   readonly name: CSS2DObject;
 }
 
-export interface StageView extends View {
-  /** 'side' (the default) or 'overlay'; the toggle button inside the view switches it. */
-  readonly layout: StageLayout;
-  dispose(): void;
-}
 
 function tintBody(materials: THREE.MeshLambertMaterial[], color: number): void {
   const method = new THREE.Color(color);
@@ -74,7 +69,8 @@ function tintBody(materials: THREE.MeshLambertMaterial[], color: number): void {
   }
 }
 
-export function createStage(element: HTMLElement, requestRender: () => void): StageView {
+/** The layout starts 'side' (by side); the toggle button inside the view switches it to 'overlay'. */
+export function createStage(element: HTMLElement, requestRender: () => void): View {
   const scene = new THREE.Scene();
   scene.background = new THREE.Color(VIEW_BACKGROUND);
   scene.add(new THREE.HemisphereLight(0xf2f6ff, 0x2a3140, 1.6));
@@ -318,9 +314,6 @@ export function createStage(element: HTMLElement, requestRender: () => void): St
     element,
     scene,
     camera,
-    get layout() {
-      return layout;
-    },
     update(state) {
       if (built !== state.scene) rebuild(state);
       if (builtSelected !== state.selected) highlightSelected(state.selected);
@@ -337,9 +330,6 @@ export function createStage(element: HTMLElement, requestRender: () => void): St
       if (!labelsDirty) return;
       labels.render(scene, camera);
       labelsDirty = false;
-    },
-    dispose() {
-      controls.dispose();
     },
   };
 }
