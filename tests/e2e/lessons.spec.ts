@@ -3,16 +3,16 @@ import AxeBuilder from '@axe-core/playwright';
 import { test, expect } from './fixtures';
 
 const LESSONS = [
-  { id: 'tweening', title: 'Keyframes and tweening' },
-  { id: 'euler-order', title: 'Euler angles, and why order matters' },
-  { id: 'gimbal-lock', title: 'Gimbal lock' },
-  { id: 'axis-angle', title: "Euler's theorem and axis-angle" },
-  { id: 'quaternion-algebra', title: 'Quaternion algebra' },
-  { id: 'quaternion-rotation', title: 'Rotating with quaternions' },
-  { id: 'quaternion-matrix', title: 'Quaternion ↔ matrix' },
-  { id: 'sphere', title: 'The 4D sphere and geodesics' },
-  { id: 'slerp-vs-euler', title: 'SLERP against Euler interpolation' },
-  { id: 'several-keys', title: 'Several keyframes: SLERP against SQUAD' },
+  { id: 'tweening', title: 'Keyframes and tweening', keys: [0, 1] },
+  { id: 'euler-order', title: 'Euler angles, and why order matters', keys: [0, 2] },
+  { id: 'gimbal-lock', title: 'Gimbal lock', keys: [0, 2] },
+  { id: 'axis-angle', title: "Euler's theorem and axis-angle", keys: [0, 2] },
+  { id: 'quaternion-algebra', title: 'Quaternion algebra', keys: [0, 1, 2, 3] },
+  { id: 'quaternion-rotation', title: 'Rotating with quaternions', keys: [0, 2] },
+  { id: 'quaternion-matrix', title: 'Quaternion ↔ matrix', keys: [0, 1, 2] },
+  { id: 'sphere', title: 'The 4D sphere and geodesics', keys: [0, 2, 4] },
+  { id: 'slerp-vs-euler', title: 'SLERP against Euler interpolation', keys: [0, 2, 4] },
+  { id: 'several-keys', title: 'Several keyframes: SLERP against SQUAD', keys: [0, 1, 3, 4] },
 ] as const;
 
 const escape = (text: string) => text.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
@@ -76,6 +76,7 @@ test.describe('lessons', () => {
       await expect(panel(page).getByText(`Lesson ${i + 1} of 10`)).toBeVisible();
       const state = await app.state();
       expect(state.lesson).toBe(lesson.id);
+      expect(state.keyframes.map((k) => k.time)).toEqual(lesson.keys);
       await expect(panel(page).locator('.task-status')).toHaveText('Not done yet');
       await SOLVE[lesson.id]!(page);
       await expect(panel(page).locator('.task-status')).toHaveText('✓ Done');
