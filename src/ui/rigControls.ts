@@ -37,6 +37,8 @@ function el<K extends keyof HTMLElementTagNameMap>(tag: K, className?: string, t
 interface AngleControl {
   readonly row: HTMLElement;
   readonly caption: HTMLLabelElement;
+  /** Which rotation the angle's ring performs, in words. */
+  readonly role: HTMLElement;
   readonly slider: HTMLInputElement;
   readonly field: HTMLInputElement;
   readonly error: HTMLElement;
@@ -151,10 +153,11 @@ export function mountRigControls(panel: HTMLElement, store: Store, commands: Com
     note.id = `${field.id}-note`;
     field.setAttribute('aria-describedby', `${error.id} ${note.id} rig-editing`);
     slider.setAttribute('aria-describedby', 'rig-editing');
+    const role = el('p', 'rig-role');
     const inputs = el('div', 'rig-angle-inputs');
     inputs.append(slider, field, unit);
-    row.append(caption, inputs, error, note);
-    const control: AngleControl = { row, caption, slider, field, error, note, shown: NaN, dirty: false };
+    row.append(caption, role, inputs, error, note);
+    const control: AngleControl = { row, caption, role, slider, field, error, note, shown: NaN, dirty: false };
 
     let sliderGesture: string | null = null;
     let keyGesture = newRigGesture();
@@ -345,16 +348,10 @@ export function mountRigControls(panel: HTMLElement, store: Store, commands: Com
       control.caption.textContent = `${ANGLE_NAMES[i]} about ${axis} (${RING_NAMES[ringIndex]} ring)`;
       control.field.setAttribute('aria-label', `${ANGLE_NAMES[i]} about ${axis} (${RING_NAMES[ringIndex]} ring), degrees`);
       control.row.style.setProperty('--ring-color', `var(--axis-${axis}, ${AXIS_CSS[axis]})`);
-      control.row.title = roles.rings[ringIndex];
       const range = angleRange(rig.order, i as 0 | 1 | 2);
       control.slider.min = String(range.min);
       control.slider.max = String(range.max);
-      let role = control.row.querySelector<HTMLElement>('.rig-role');
-      if (!role) {
-        role = el('p', 'rig-role');
-        control.caption.after(role);
-      }
-      role.textContent = roles.rings[ringIndex] + (i === 1 ? ` Lock at ${singularText(rig.order)}.` : '');
+      control.role.textContent = roles.rings[ringIndex] + (i === 1 ? ` Lock at ${singularText(rig.order)}.` : '');
     });
   }
 
