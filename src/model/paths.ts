@@ -10,6 +10,15 @@ import type { Scene } from './scene';
 
 /** Samples per key-to-key segment: smooth curves at a view's size, cheap to rebuild on every edit. */
 export const SAMPLES_PER_SEGMENT = 64;
+/** With many keys the segments get fewer samples, so a rebuild (on every edit of a drag) stays quick. */
+export const MAX_PATH_SAMPLES = 512;
+export const MIN_SAMPLES_PER_SEGMENT = 16;
+
+/** The samples per segment the views use for this scene: SAMPLES_PER_SEGMENT unless the keys are many. */
+export function samplesPerSegmentOf(scene: Scene): number {
+  const segments = Math.max(1, scene.keyframes.length - 1);
+  return Math.max(MIN_SAMPLES_PER_SEGMENT, Math.min(SAMPLES_PER_SEGMENT, Math.floor(MAX_PATH_SAMPLES / segments)));
+}
 
 export interface PathSamples {
   readonly method: Method;
@@ -48,7 +57,7 @@ function checkSamplesPerSegment(samplesPerSegment: number): void {
 }
 
 /** The shared grid: each segment split into samplesPerSegment equal steps, keys included. */
-export function sampleTimes(scene: Scene, samplesPerSegment: number = SAMPLES_PER_SEGMENT): Float64Array {
+export function sampleTimes(scene: Scene, samplesPerSegment: number = samplesPerSegmentOf(scene)): Float64Array {
   checkSamplesPerSegment(samplesPerSegment);
   return cached(scene, `times:${samplesPerSegment}`, () => {
     const keys = scene.keyframes;
@@ -64,7 +73,7 @@ export function sampleTimes(scene: Scene, samplesPerSegment: number = SAMPLES_PE
   });
 }
 
-export function samplePath(scene: Scene, method: Method, samplesPerSegment: number = SAMPLES_PER_SEGMENT): PathSamples {
+export function samplePath(scene: Scene, method: Method, samplesPerSegment: number = samplesPerSegmentOf(scene)): PathSamples {
   const times = sampleTimes(scene, samplesPerSegment);
   return cached(scene, `path:${method}:${samplesPerSegment}`, () => ({
     method,
@@ -145,7 +154,7 @@ export const WRAP_JUMP_DEGREES = 90;
 export function eulerSeries(
   scene: Scene,
   method: Method,
-  samplesPerSegment: number = SAMPLES_PER_SEGMENT,
+  samplesPerSegment: number = samplesPerSegmentOf(scene),
 ): readonly [(number | null)[], (number | null)[], (number | null)[]] {
   const times = sampleTimes(scene, samplesPerSegment);
   return cached(scene, `euler:${method}:${samplesPerSegment}`, () => {

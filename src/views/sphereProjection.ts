@@ -11,7 +11,7 @@ import type { LineSegments2 } from 'three/addons/lines/LineSegments2.js';
 import type { Method, Quat } from '../math';
 import type { Commands } from '../model/commands';
 import {
-  keyRepresentatives, projectS3, s3Segments, SAMPLES_PER_SEGMENT, samplePath, signContinuous, type S3Mode,
+  keyRepresentatives, projectS3, s3Segments, samplePath, samplesPerSegmentOf, signContinuous, type S3Mode,
 } from '../model/paths';
 import { orientationAt } from '../model/sampling';
 import { METHOD_LABELS, type Scene } from '../model/scene';
@@ -179,9 +179,10 @@ export function createSphereProjection(element: HTMLElement, commands: Commands,
     // A path that reaches a key as −K (the same rotation, the other sign) gets −K marked even
     // with the antipodes hidden, so the curve never ends in an unexplained point. In the ball,
     // K and −K are one point anyway.
+    const perSegment = samplesPerSegmentOf(s);
     const reachedAsAntipode = reps.map((q, i) =>
       tracks.slice(0, 2).some((track) => {
-        const p = track.lifted[i * SAMPLES_PER_SEGMENT]!;
+        const p = track.lifted[i * perSegment]!;
         return p.w * q.w + p.x * q.x + p.y * q.y + p.z * q.z < 0;
       }),
     );

@@ -3,7 +3,7 @@ import fc from 'fast-check';
 import { fromEuler, type EulerOrder, type Method, type Quat } from '../../../src/math';
 import {
   angularSpeed, eulerSeries, geodesicTotal, keyRepresentatives, largestSeparation, noseTrace, pathLength, projectS3,
-  S3_CLIP_RADIUS, s3Segments, samplePath, sampleTimes, signContinuous,
+  S3_CLIP_RADIUS, s3Segments, samplePath, samplesPerSegmentOf, sampleTimes, signContinuous,
 } from '../../../src/model/paths';
 import { sampleAll } from '../../../src/model/sampling';
 import { DEG, keyFromEuler, type Degrees3, type Scene, type SlerpPath } from '../../../src/model/scene';
@@ -77,6 +77,15 @@ describe('sampleTimes', () => {
     const scene = sceneOf([[0, [0, 0, 0]], [1, [90, 0, 0]], [4, [0, 90, 0]]]);
     const times = sampleTimes(scene, 4);
     expect(Array.from(times)).toEqual([0, 0.25, 0.5, 0.75, 1, 1.75, 2.5, 3.25, 4]);
+  });
+
+  it('uses 64 samples per segment for a few keys and fewer for many, never under 16', () => {
+    const keys = (n: number) => Array.from({ length: n }, (_, i) => [i, [i * 10, 0, 0]] as [number, Degrees3]);
+    expect(sampleTimes(sceneOf(keys(3))).length).toBe(2 * 64 + 1);
+    expect(samplesPerSegmentOf(sceneOf(keys(9)))).toBe(64);
+    expect(samplesPerSegmentOf(sceneOf(keys(17)))).toBe(32);
+    expect(samplesPerSegmentOf(sceneOf(keys(32)))).toBe(16);
+    expect(samplePath(sceneOf(keys(32)), 'slerp').times.length).toBe(31 * 16 + 1);
   });
 
   it('rejects a sample count that is not a positive integer', () => {
