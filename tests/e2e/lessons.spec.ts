@@ -86,6 +86,24 @@ test.describe('lessons', () => {
     await expect(panel(page).getByText('10 of 10 lessons done')).toBeVisible();
   });
 
+  test('tasks can be completed through the other panels too: the Rig panel order and the timeline path', async ({ app, page }) => {
+    await app.open();
+    await lessonButton(page, 'Euler angles, and why order matters').click();
+    await page.getByRole('tab', { name: 'Rig' }).click();
+    const rig = page.getByRole('tabpanel', { name: 'Rig' });
+    // A label that wraps its select is named with the selected option too; the ids are stable.
+    await rig.locator('#rig-order').selectOption('ZYX');
+    await rig.locator('#rig-frame').selectOption('extrinsic');
+    await page.getByRole('tab', { name: 'Lesson' }).click();
+    await expect(panel(page).locator('.task-status')).toHaveText('✓ Done');
+
+    await lessonButton(page, 'SLERP against Euler interpolation').click();
+    await expect(panel(page).locator('.task-status')).toHaveText('Not done yet');
+    await page.getByRole('region', { name: 'Timeline' }).getByLabel('SLERP path').selectOption('direct');
+    await expect(panel(page).locator('.task-status')).toHaveText('✓ Done');
+    await expect(panel(page).getByRole('radio', { name: /direct/ })).toBeChecked();
+  });
+
   test('each preset is the lesson scene: keys, methods and playhead as the lesson sets them', async ({ app, page }) => {
     await app.open();
     await lessonButton(page, 'Several keyframes: SLERP against SQUAD').click();
