@@ -1,6 +1,6 @@
 // Lesson text to DOM: paragraphs with inline $…$ TeX, display formulas, lists. Only our own
 // strings reach KaTeX; everything else is set with textContent.
-import katex from 'katex';
+import { typeset } from '../ui/tex';
 import type { Block } from './types';
 
 /** Splits "text $tex$ text" into alternating plain and TeX parts (even indices are plain). */
@@ -8,13 +8,9 @@ export function splitInlineMath(text: string): string[] {
   return text.split('$');
 }
 
-/** KaTeX with errors thrown: a broken formula in a lesson is a bug the unit tests catch. */
+/** KaTeX (loaded on demand) with errors thrown: a broken formula in a lesson is a bug the unit tests catch. */
 export function renderTex(element: HTMLElement, tex: string, displayMode: boolean): void {
-  katex.render(tex, element, { displayMode, throwOnError: true, output: 'htmlAndMathml' });
-}
-
-export function texToString(tex: string, displayMode: boolean): string {
-  return katex.renderToString(tex, { displayMode, throwOnError: true, output: 'htmlAndMathml' });
+  typeset(element, tex, { displayMode, throwOnError: true });
 }
 
 export function renderInline(container: HTMLElement, text: string): void {

@@ -3,8 +3,7 @@
 // typeset with KaTeX. Only our own numeric strings go to KaTeX. Typesetting happens at most
 // once per animation frame (and at most READOUT_MIN_INTERVAL_MS apart while playing), only
 // while the panel is visible, and only for formulas whose text changed.
-import katex from 'katex';
-import 'katex/dist/katex.min.css';
+import { typeset as typesetTex } from './tex';
 import './readouts.css';
 import { toAxisAngle, toMatrix, type Method, type Quat } from '../math';
 import { combinationText } from '../model/rigState';
@@ -107,7 +106,7 @@ function makeBlock(slot: 0 | 1, idPrefix: string): MethodBlock {
 function typeset(formula: Formula, tex: string): void {
   if (formula.tex === tex) return;
   formula.tex = tex;
-  katex.render(tex, formula.element, { throwOnError: false, output: 'htmlAndMathml', displayMode: false });
+  typesetTex(formula.element, tex, { throwOnError: false, displayMode: false });
 }
 
 function renderBlock(block: MethodBlock, slot: 0 | 1, scene: Scene, time: number): void {

@@ -1,7 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { fromAxisAngle, quat, vec3 } from '../../../src/math';
 import { LESSONS } from '../../../src/lessons/catalogue';
-import { splitInlineMath, texToString } from '../../../src/lessons/text';
+import katex from 'katex';
+import { splitInlineMath } from '../../../src/lessons/text';
 import type { Lesson } from '../../../src/lessons/types';
 import { bounceY } from '../../../src/lessons/tweening';
 import { checkCommuting } from '../../../src/lessons/quaternionAlgebra';
@@ -76,7 +77,7 @@ describe('the lesson catalogue', () => {
       }
     }
     expect(tex.length).toBeGreaterThan(0);
-    for (const t of tex) expect(() => texToString(t, false)).not.toThrow();
+    for (const t of tex) expect(() => katex.renderToString(t, { throwOnError: true })).not.toThrow();
   });
 
   it.each(LESSONS.map((l) => [l.id, l] as const))('%s: the preset is a valid scene, it opens on step 1, and every step lies on its timeline', (_id, lesson) => {
