@@ -29,14 +29,14 @@ const MAX_ABS_COMPONENT = 1e150;
 /** |q| this close to 1 counts as already unit (no normalisation notice). */
 const UNIT_NORM_TOLERANCE = 1e-9;
 
-export function formatNumber(value: number, digits: number, trim = true): string {
+function formatNumber(value: number, digits: number, trim = true): string {
   const text = value.toFixed(digits);
   const trimmed = trim && text.includes('.') ? text.replace(/\.?0+$/, '') : text;
   return /^-0(\.0*)?$/.test(trimmed) ? trimmed.slice(1) : trimmed;
 }
 
 /** Reads a typed number. Returns the number, or a message saying what is wrong with the text. */
-export function parseNumber(text: string, maxAbs = Infinity): number | string {
+function parseNumber(text: string, maxAbs = Infinity): number | string {
   const t = text.trim();
   if (t === '') return 'Enter a number.';
   const value = Number(t);

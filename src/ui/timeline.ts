@@ -18,27 +18,22 @@ const ON_KEY_S = 1e-9;
 /** Key labels on the scrubber are shown only when markers are at least this far apart (px). */
 const MIN_LABEL_SPACING_PX = 26;
 
-export const SPEEDS: readonly number[] = [0.25, 0.5, 1, 2, 4];
+const SPEEDS: readonly number[] = [0.25, 0.5, 1, 2, 4];
 
 const PATH_LABELS: Readonly<Record<SlerpPath, string>> = {
   shortest: 'shortest',
   direct: 'direct, no flip',
 };
 
-export function formatSeconds(seconds: number): string {
+function formatSeconds(seconds: number): string {
   return `${seconds.toFixed(2)} s`;
 }
 
-export function formatSpeed(speed: number): string {
+function formatSpeed(speed: number): string {
   return `${speed}×`;
 }
 
-export interface Timeline {
-  /** Moves the playhead to the previous (-1) or next (+1) key and selects it. */
-  stepKey(direction: -1 | 1): void;
-}
-
-export function mountTimeline(container: HTMLElement, store: Store, commands: Commands): Timeline {
+export function mountTimeline(container: HTMLElement, store: Store, commands: Commands): void {
   container.classList.add('tl');
 
   // Transport: play/pause, previous key, next key.
@@ -107,6 +102,7 @@ export function mountTimeline(container: HTMLElement, store: Store, commands: Co
     commands.select(index);
   };
 
+  /** To the previous (-1) or next (+1) key, selecting it. */
   const stepKey = (direction: -1 | 1) => {
     const { scene, time } = store.get();
     const times = scene.keyframes.map((k) => k.time);
@@ -245,8 +241,6 @@ export function mountTimeline(container: HTMLElement, store: Store, commands: Co
   render(store.get(), null);
   // Label density depends on the scrubber's width.
   new ResizeObserver(() => renderMarkers(store.get())).observe(scrub);
-
-  return { stepKey };
 }
 
 function el<K extends keyof HTMLElementTagNameMap>(tag: K, className: string): HTMLElementTagNameMap[K] {
