@@ -3,7 +3,8 @@
  * Conventions: see `./types.ts`.
  */
 import type { Quat, SlerpPath } from './types';
-import { checkNumber, checkRotation, describeQuat, overflow } from './validate';
+import { normalizeUnchecked } from './quat';
+import { checkNumber, checkRotation } from './validate';
 
 /**
  * The point a fraction t along the great-circle arc from a to b (normalised; a and b need
@@ -16,74 +17,105 @@ import { checkNumber, checkRotation, describeQuat, overflow } from './validate';
  * there is no unique great circle; the path chosen is a·exp(i·πt), a full turn about a's
  * own (body) x axis.
  *
- * Accuracy: written as â cos(tφ) + ê sin(tφ), where ê is the unit vector orthogonal to a in
- * the plane of a and b, obtained from b ∓ a (exact by Sterbenz's lemma when b is close to
- * ±a), and φ = atan2(‖b⊥‖, b∥). There is no acos and no linear fallback, so the result is
- * accurate to ~1e-16 for nearly equal, nearly opposite and in-between inputs alike.
+ * Accuracy: there is no acos and no linear fallback. The usual case (a and b of one length,
+ * t in [0, 1], an arc of at most 90°) uses the chord frame: σ = b + a and δ = b − a are
+ * orthogonal, a and b lie at ∓h from σ̂ towards δ̂ with h = atan(‖δ‖/‖σ‖) half the arc, and
+ * the result is cos θ σ̂ + sin θ δ̂ with θ = (2t − 1)h. Everything else goes through â and
+ * the unit ê orthogonal to it towards b: â cos(tφ) + ê sin(tφ). Either way the one small
+ * vector (δ, or b̂ ∓ â) is a difference of nearly equal numbers, exact by Sterbenz's lemma,
+ * so the result is accurate to ~1e-16 for nearly equal, nearly opposite and in-between
+ * inputs alike.
  * t outside [0, 1] extrapolates along the same circle.
  * RangeError on zero or non-finite a or b, non-finite t, or an unknown path.
  */
 export function slerp(a: Quat, b: Quat, t: number, path: SlerpPath = 'shortest'): Quat {
-  if (path !== 'shortest' && path !== 'direct') {
-    throw new RangeError(`slerp: unknown path ${JSON.stringify(path)}; expected 'shortest' or 'direct'`);
-  }
-  const r = slerpCore(a, b, t, path === 'shortest');
-  if ((r.w + r.x + r.y + r.z) * 0 !== 0) {
-    checkRotation('slerp', 'a', a);
-    checkRotation('slerp', 'b', b);
-    checkNumber('slerp', 't', t);
-    overflow('slerp', `${describeQuat(a)} → ${describeQuat(b)}`);
-  }
-  return r;
+  if (path !== 'shortest' && path !== 'direct') unknownPath(path);
+  return slerpCore(a, b, t, path === 'shortest');
 }
 
-/** Relative difference of ‖a‖² and ‖b‖² below which both count as unit (no rescaling of b). */
-const SAME_LENGTH = 1e-8;
+function unknownPath(path: unknown): never {
+  throw new RangeError(`slerp: unknown path ${JSON.stringify(path)}; expected 'shortest' or 'direct'`);
+}
 
-/** slerp from a to b (to −b instead when `shortest` and a·b < 0), without input checks. */
+/**
+ * Largest |σ·δ| / (‖σ‖² + ‖δ‖²), i.e. |‖b‖² − ‖a‖²| / 2(‖a‖² + ‖b‖²), for the chord frame. It
+ * tilts the frame and costs about that much accuracy, so it is held to an ulp or two: unit
+ * inputs pass; others, say products of unit quaternions, may go the general way.
+ */
+const SAME_LENGTH = 2.5e-16;
+
+/** ‖a‖² + ‖b‖² outside (TINY_SQUARES, HUGE_SQUARES) may have lost digits to under- or overflow. */
+const TINY_SQUARES = 1e-150;
+const HUGE_SQUARES = 1e150;
+
+/**
+ * slerp from a to b (to −b instead when `shortest` and a·b < 0); RangeError on invalid input.
+ *
+ * Here the usual case takes the chord frame (see slerp). Not the long way round: there σ is
+ * the small vector, and its rounding (σ·δ = ‖b‖² − ‖a‖² ≠ 0 by an ulp) would tilt σ̂ by
+ * ε/‖σ‖ at the middle of the arc. slerpCore and shortArc are each small enough for V8 to
+ * inline (at most 460 bytes of bytecode), so a caller that only reads the result never
+ * allocates it.
+ */
 export function slerpCore(a: Quat, b: Quat, t: number, shortest: boolean): Quat {
-  const aw = a.w, ax = a.x, ay = a.y, az = a.z;
-  const aa = aw * aw + ax * ax + ay * ay + az * az;
-  const bb = b.w * b.w + b.x * b.x + b.y * b.y + b.z * b.z;
-  const flip = shortest && aw * b.w + ax * b.x + ay * b.y + az * b.z < 0;
-  // Bring b to a's length when they differ (non-unit input), so that b ∓ a below is small
-  // for b near ±a. Unit inputs are left untouched: rescaling by ≈1 would round b.
-  const sg = (flip ? -1 : 1) * (Math.abs(aa - bb) > SAME_LENGTH * aa ? Math.sqrt(aa / bb) : 1);
-  const bw = sg * b.w, bx = sg * b.x, by = sg * b.y, bz = sg * b.z;
-  const ab = aw * bw + ax * bx + ay * by + az * bz;
-  // base = b − a (or b + a): same span with a as b, and small, hence exact, when b ≈ ±a.
-  const s = ab < 0 ? -1 : 1;
-  const ew0 = bw - s * aw, ex0 = bx - s * ax, ey0 = by - s * ay, ez0 = bz - s * az;
-  // Remove the component along a: e is b's part orthogonal to a.
-  const c = (aw * ew0 + ax * ex0 + ay * ey0 + az * ez0) / aa;
-  const ew = ew0 - c * aw, ex = ex0 - c * ax, ey = ey0 - c * ay, ez = ez0 - c * az;
-  const ee = ew * ew + ex * ex + ey * ey + ez * ez;
-  const na = Math.sqrt(aa);
-  if (ee === 0 || ee === Infinity || aa === Infinity) return slerpDegenerate(a, b, t, shortest, ab, na);
-  const ne = Math.sqrt(ee);
-  const phi = Math.atan2(ne * na, ab);
-  const ca = Math.cos(t * phi) / na, se = Math.sin(t * phi) / ne;
-  return { w: aw * ca + ew * se, x: ax * ca + ex * se, y: ay * ca + ey * se, z: az * ca + ez * se };
+  const aw = a.w, ax = a.x, ay = a.y, az = a.z, bw = b.w, bx = b.x, by = b.y, bz = b.z;
+  const sw = bw + aw, sx = bx + ax, sy = by + ay, sz = bz + az;
+  const dw = bw - aw, dx = bx - ax, dy = by - ay, dz = bz - az;
+  const ss = sw * sw + sx * sx + sy * sy + sz * sz, dd = dw * dw + dx * dx + dy * dy + dz * dz;
+  const n2 = ss + dd, sd = sw * dw + sx * dx + sy * dy + sz * dz; // sd = ‖b‖² − ‖a‖²
+  // For a·b < 0 the short arc goes to −b (shortest), the long one to b (direct).
+  const obtuse = aw * bw + ax * bx + ay * by + az * bz < 0;
+  if (n2 > TINY_SQUARES && n2 < HUGE_SQUARES && Math.abs(sd) <= SAME_LENGTH * n2
+    && ss * dd > 0 && t >= 0 && t <= 1 && (shortest || !obtuse)) {
+    return shortArc(sw, sx, sy, sz, dw, dx, dy, dz, ss, dd, t, obtuse);
+  }
+  return slerpGeneral(a, b, t, shortest);
 }
 
-/** b is a multiple of a (or zero, or huge): checks the inputs, then handles b = ±a. */
-function slerpDegenerate(a: Quat, b: Quat, t: number, shortest: boolean, ab: number, na: number): Quat {
+/**
+ * cos θ σ̂ + sin θ δ̂ with θ = (2t − 1)h, h = atan(‖δ‖/‖σ‖) ≤ π/4 (up to rounding); when
+ * `flip`, the same for the pair (a, −b), whose σ and δ are −δ and −σ.
+ */
+function shortArc(
+  sw: number, sx: number, sy: number, sz: number, dw: number, dx: number, dy: number, dz: number,
+  ss: number, dd: number, t: number, flip: boolean,
+): Quat {
+  const nS = Math.sqrt(ss), nD = Math.sqrt(dd);
+  const s = Math.sin((2 * t - 1) * Math.atan(flip ? nS / nD : nD / nS));
+  const c = Math.sqrt(1 - s * s); // cos θ, θ within about ±π/4: no cancellation
+  const kS = (flip ? -s : c) / nS, kD = (flip ? -c : s) / nD;
+  return { w: kS * sw + kD * dw, x: kS * sx + kD * dx, y: kS * sy + kD * dy, z: kS * sz + kD * dz };
+}
+
+/**
+ * Any valid input (RangeError otherwise), by the frame of â and the unit ê orthogonal to it
+ * towards b: â cos(tφ) + ê sin(tφ), ê being b̂ ∓ â with its part along â removed. For b = −a
+ * exactly and 'direct' the path is a full turn about a's body x axis, through
+ * â·i = (−x, w, z, −y).
+ */
+function slerpGeneral(a: Quat, b: Quat, t: number, shortest: boolean): Quat {
   checkRotation('slerp', 'a', a);
   checkRotation('slerp', 'b', b);
   checkNumber('slerp', 't', t);
-  if (na === Infinity || !Number.isFinite(ab)) {
-    const sa = Math.hypot(a.w, a.x, a.y, a.z), sb = Math.hypot(b.w, b.x, b.y, b.z);
-    const ua = { w: a.w / sa, x: a.x / sa, y: a.y / sa, z: a.z / sa };
-    const ub = { w: b.w / sb, x: b.x / sb, y: b.y / sb, z: b.z / sb };
-    return slerpCore(ua, ub, t, shortest);
+  const ua = normalizeUnchecked(a), ub = normalizeUnchecked(b);
+  const aw = ua.w, ax = ua.x, ay = ua.y, az = ua.z;
+  // The sign of a·b as given (as the fast path and dot() see it), unless that overflowed.
+  const d = a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
+  const sg = shortest && (Number.isFinite(d) ? d : aw * ub.w + ax * ub.x + ay * ub.y + az * ub.z) < 0 ? -1 : 1;
+  const bw = sg * ub.w, bx = sg * ub.x, by = sg * ub.y, bz = sg * ub.z;
+  const ab = aw * bw + ax * bx + ay * by + az * bz;
+  const s = ab < 0 ? -1 : 1;
+  const ew0 = bw - s * aw, ex0 = bx - s * ax, ey0 = by - s * ay, ez0 = bz - s * az;
+  const c = aw * ew0 + ax * ex0 + ay * ey0 + az * ez0;
+  const ew = ew0 - c * aw, ex = ex0 - c * ax, ey = ey0 - c * ay, ez = ez0 - c * az;
+  const ee = ew * ew + ex * ex + ey * ey + ez * ez;
+  if (ee === 0) {
+    if (ab > 0) return ua;
+    const ca = Math.cos(Math.PI * t), se = Math.sin(Math.PI * t);
+    return { w: aw * ca - ax * se, x: ax * ca + aw * se, y: ay * ca + az * se, z: az * ca - ay * se };
   }
-  if (ab > 0) return { w: a.w / na, x: a.x / na, y: a.y / na, z: a.z / na };
-  // Exactly opposite: turn about a's body x axis, through â·i = (−x, w, z, −y)/‖a‖.
-  const ca = Math.cos(Math.PI * t) / na, se = Math.sin(Math.PI * t) / na;
-  return {
-    w: a.w * ca - a.x * se,
-    x: a.x * ca + a.w * se,
-    y: a.y * ca + a.z * se,
-    z: a.z * ca - a.y * se,
-  };
+  const ne = Math.sqrt(ee);
+  const phi = Math.atan2(ne, ab);
+  const ca = Math.cos(t * phi), se = Math.sin(t * phi) / ne;
+  return { w: aw * ca + ew * se, x: ax * ca + ex * se, y: ay * ca + ey * se, z: az * ca + ez * se };
 }
