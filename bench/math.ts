@@ -5,8 +5,15 @@
  *
  * Our functions return a fresh object per call; three.js and gl-matrix write into a target
  * reused across calls (their usual hot-loop style). three.js is also timed allocating a new
- * Quaternion/Euler per result, which is what an immutable API costs there.
+ * Quaternion/Euler per result, which is what an immutable API costs there. Every loop reads
+ * all components of each result, so no competitor can skip work the others do. The "kept"
+ * columns store each result in an array, as an app keeping its results does: then every
+ * fresh object is really allocated (a JIT may elide one that is only read).
+ *
+ * Time is the process's CPU time (user + system), not the wall clock: on a shared, loaded
+ * machine the wall clock mostly measures the other processes.
  */
+import { loadavg } from 'node:os';
 import * as THREE from 'three';
 import { quat as glQuat } from 'gl-matrix';
 import { type Quat, fromEuler, multiply, slerp, toEuler } from '../src/math/index.ts';
@@ -14,8 +21,8 @@ import { slerpDD } from '../tests/unit/math/reference.ts';
 
 const N = 1024;
 const WARMUP_MS = 150;
-const RUN_MS = 300;
-const ROUNDS = 6;
+const RUN_MS = 400;
+const ROUNDS = 10;
 
 /** Deterministic pseudo-random numbers (mulberry32), so every run sees the same inputs. */
 function rng(seed: number): () => number {
@@ -52,15 +59,21 @@ const gE = E.map(([a, b, c]) => [(a * 180) / Math.PI, (b * 180) / Math.PI, (c * 
 
 let sink = 0;
 
-/** ops/s of one run of `batch` (N operations each) repeated for `ms`. */
+/** CPU time of this process in ms (includes the garbage collector's helper threads). */
+function cpuMs(): number {
+  const { user, system } = process.cpuUsage();
+  return (user + system) / 1000;
+}
+
+/** Operations per CPU second of `batch` (N operations each) repeated for `ms` of CPU time. */
 function run(batch: () => number, ms: number): number {
   let ops = 0;
-  const start = performance.now();
+  const start = cpuMs();
   let now = start;
   while (now - start < ms) {
     sink += batch();
     ops += N;
-    now = performance.now();
+    now = cpuMs();
   }
   return (ops / (now - start)) * 1000;
 }
@@ -83,34 +96,51 @@ const tOut = new THREE.Quaternion();
 const tEuler = new THREE.Euler();
 const gOut = new Float64Array(4);
 
-const benches: { op: string; ours: () => number; three: () => number; threeAlloc: () => number; gl: (() => number) | null }[] = [
+const kept: unknown[] = new Array(N);
+/** A weighted sum of all four components, so that none of them can be skipped. */
+const use = (w: number, x: number, y: number, z: number) => w + 2 * x + 3 * y + 4 * z;
+
+interface Bench {
+  op: string;
+  ours: () => number; three: () => number; threeAlloc: () => number; gl: (() => number) | null;
+  oursKept: () => number; threeKept: () => number;
+}
+const benches: Bench[] = [
   {
     op: 'slerp',
-    ours: () => { let s = 0; for (let i = 0; i < N; i++) s += slerp(A[i]!, B[i]!, T[i]!).w; return s; },
-    three: () => { let s = 0; for (let i = 0; i < N; i++) s += tOut.slerpQuaternions(tA[i]!, tB[i]!, T[i]!).w; return s; },
-    threeAlloc: () => { let s = 0; for (let i = 0; i < N; i++) s += new THREE.Quaternion().slerpQuaternions(tA[i]!, tB[i]!, T[i]!).w; return s; },
-    gl: () => { let s = 0; for (let i = 0; i < N; i++) s += glQuat.slerp(gOut, gA[i]!, gB[i]!, T[i]!)[3]!; return s; },
+    ours: () => { let s = 0; for (let i = 0; i < N; i++) { const r = slerp(A[i]!, B[i]!, T[i]!); s += use(r.w, r.x, r.y, r.z); } return s; },
+    three: () => { let s = 0; for (let i = 0; i < N; i++) { const r = tOut.slerpQuaternions(tA[i]!, tB[i]!, T[i]!); s += use(r.w, r.x, r.y, r.z); } return s; },
+    threeAlloc: () => { let s = 0; for (let i = 0; i < N; i++) { const r = new THREE.Quaternion().slerpQuaternions(tA[i]!, tB[i]!, T[i]!); s += use(r.w, r.x, r.y, r.z); } return s; },
+    gl: () => { let s = 0; for (let i = 0; i < N; i++) { const r = glQuat.slerp(gOut, gA[i]!, gB[i]!, T[i]!); s += use(r[3]!, r[0]!, r[1]!, r[2]!); } return s; },
+    oursKept: () => { for (let i = 0; i < N; i++) kept[i] = slerp(A[i]!, B[i]!, T[i]!); return 1; },
+    threeKept: () => { for (let i = 0; i < N; i++) kept[i] = new THREE.Quaternion().slerpQuaternions(tA[i]!, tB[i]!, T[i]!); return 1; },
   },
   {
     op: 'multiply',
-    ours: () => { let s = 0; for (let i = 0; i < N; i++) s += multiply(A[i]!, B[i]!).w; return s; },
-    three: () => { let s = 0; for (let i = 0; i < N; i++) s += tOut.multiplyQuaternions(tA[i]!, tB[i]!).w; return s; },
-    threeAlloc: () => { let s = 0; for (let i = 0; i < N; i++) s += new THREE.Quaternion().multiplyQuaternions(tA[i]!, tB[i]!).w; return s; },
-    gl: () => { let s = 0; for (let i = 0; i < N; i++) s += glQuat.multiply(gOut, gA[i]!, gB[i]!)[3]!; return s; },
+    ours: () => { let s = 0; for (let i = 0; i < N; i++) { const r = multiply(A[i]!, B[i]!); s += use(r.w, r.x, r.y, r.z); } return s; },
+    three: () => { let s = 0; for (let i = 0; i < N; i++) { const r = tOut.multiplyQuaternions(tA[i]!, tB[i]!); s += use(r.w, r.x, r.y, r.z); } return s; },
+    threeAlloc: () => { let s = 0; for (let i = 0; i < N; i++) { const r = new THREE.Quaternion().multiplyQuaternions(tA[i]!, tB[i]!); s += use(r.w, r.x, r.y, r.z); } return s; },
+    gl: () => { let s = 0; for (let i = 0; i < N; i++) { const r = glQuat.multiply(gOut, gA[i]!, gB[i]!); s += use(r[3]!, r[0]!, r[1]!, r[2]!); } return s; },
+    oursKept: () => { for (let i = 0; i < N; i++) kept[i] = multiply(A[i]!, B[i]!); return 1; },
+    threeKept: () => { for (let i = 0; i < N; i++) kept[i] = new THREE.Quaternion().multiplyQuaternions(tA[i]!, tB[i]!); return 1; },
   },
   {
     op: 'fromEuler',
-    ours: () => { let s = 0; for (let i = 0; i < N; i++) s += fromEuler(E[i]!, 'XYZ').w; return s; },
-    three: () => { let s = 0; for (let i = 0; i < N; i++) s += tOut.setFromEuler(tE[i]!).w; return s; },
-    threeAlloc: () => { let s = 0; for (let i = 0; i < N; i++) s += new THREE.Quaternion().setFromEuler(tE[i]!).w; return s; },
-    gl: () => { let s = 0; for (let i = 0; i < N; i++) { const e = gE[i]!; s += glQuat.fromEuler(gOut, e[0], e[1], e[2], 'xyz')[3]!; } return s; },
+    ours: () => { let s = 0; for (let i = 0; i < N; i++) { const r = fromEuler(E[i]!, 'XYZ'); s += use(r.w, r.x, r.y, r.z); } return s; },
+    three: () => { let s = 0; for (let i = 0; i < N; i++) { const r = tOut.setFromEuler(tE[i]!); s += use(r.w, r.x, r.y, r.z); } return s; },
+    threeAlloc: () => { let s = 0; for (let i = 0; i < N; i++) { const r = new THREE.Quaternion().setFromEuler(tE[i]!); s += use(r.w, r.x, r.y, r.z); } return s; },
+    gl: () => { let s = 0; for (let i = 0; i < N; i++) { const e = gE[i]!; const r = glQuat.fromEuler(gOut, e[0], e[1], e[2], 'xyz'); s += use(r[3]!, r[0]!, r[1]!, r[2]!); } return s; },
+    oursKept: () => { for (let i = 0; i < N; i++) kept[i] = fromEuler(E[i]!, 'XYZ'); return 1; },
+    threeKept: () => { for (let i = 0; i < N; i++) kept[i] = new THREE.Quaternion().setFromEuler(tE[i]!); return 1; },
   },
   {
     op: 'toEuler',
-    ours: () => { let s = 0; for (let i = 0; i < N; i++) s += toEuler(A[i]!, 'XYZ').angles[0]; return s; },
-    three: () => { let s = 0; for (let i = 0; i < N; i++) s += tEuler.setFromQuaternion(tA[i]!, 'XYZ').x; return s; },
-    threeAlloc: () => { let s = 0; for (let i = 0; i < N; i++) s += new THREE.Euler().setFromQuaternion(tA[i]!, 'XYZ').x; return s; },
+    ours: () => { let s = 0; for (let i = 0; i < N; i++) { const a = toEuler(A[i]!, 'XYZ').angles; s += use(a[0], a[1], a[2], 0); } return s; },
+    three: () => { let s = 0; for (let i = 0; i < N; i++) { const e = tEuler.setFromQuaternion(tA[i]!, 'XYZ'); s += use(e.x, e.y, e.z, 0); } return s; },
+    threeAlloc: () => { let s = 0; for (let i = 0; i < N; i++) { const e = new THREE.Euler().setFromQuaternion(tA[i]!, 'XYZ'); s += use(e.x, e.y, e.z, 0); } return s; },
     gl: null,
+    oursKept: () => { for (let i = 0; i < N; i++) kept[i] = toEuler(A[i]!, 'XYZ'); return 1; },
+    threeKept: () => { for (let i = 0; i < N; i++) kept[i] = new THREE.Euler().setFromQuaternion(tA[i]!, 'XYZ'); return 1; },
   },
 ];
 
@@ -118,17 +148,23 @@ const fmt = (opsPerSec: number) => `${(opsPerSec / 1e6).toFixed(1)} M/s`;
 const pad = (s: string, n: number) => s.padStart(n);
 
 console.log('Gimbal Lab math benchmark (node ' + process.version + ')');
-console.log(`${N} inputs per batch, ${WARMUP_MS} ms warm-up, ${RUN_MS} ms per measurement in ${ROUNDS} interleaved rounds (best round); ratio = ours / theirs`);
+console.log(`${N} inputs per batch, ${WARMUP_MS} ms warm-up, ${RUN_MS} ms per measurement in ${ROUNDS} interleaved rounds (best round), CPU time; ratio = ours / theirs`);
+const load = () => loadavg().map((l) => l.toFixed(1)).join(' ');
+console.log(`load average at start (1, 5, 15 min): ${load()}`);
 console.log('');
-console.log(['op', 'ours', 'three.js', 'ratio', 'three new obj', 'ratio', 'gl-matrix', 'ratio'].map((h, i) => (i === 0 ? h.padEnd(10) : pad(h, 14))).join(''));
+const heads = ['op', 'ours', 'three.js', 'ratio', 'three new obj', 'ratio', 'gl-matrix', 'ratio', 'ours kept', 'three kept', 'ratio'];
+console.log(heads.map((h, i) => (i === 0 ? h.padEnd(10) : pad(h, 14))).join(''));
 for (const b of benches) {
-  const [ours, three, threeAlloc, gl = null] = measureAll(b.gl ? [b.ours, b.three, b.threeAlloc, b.gl] : [b.ours, b.three, b.threeAlloc]) as [number, number, number, number?];
+  const batches = [b.ours, b.three, b.threeAlloc, b.oursKept, b.threeKept, ...(b.gl ? [b.gl] : [])];
+  const [ours, three, threeAlloc, oursKept, threeKept, gl = null] = measureAll(batches) as [number, number, number, number, number, number?];
   console.log([
     b.op.padEnd(10), pad(fmt(ours), 14), pad(fmt(three), 14), pad((ours / three).toFixed(2), 14),
     pad(fmt(threeAlloc), 14), pad((ours / threeAlloc).toFixed(2), 14),
     pad(gl === null ? 'n/a' : fmt(gl), 14), pad(gl === null ? 'n/a' : (ours / gl).toFixed(2), 14),
+    pad(fmt(oursKept), 14), pad(fmt(threeKept), 14), pad((oursKept / threeKept).toFixed(2), 14),
   ].join(''));
 }
+console.log(`load average at end (1, 5, 15 min): ${load()}`);
 
 // ---- accuracy: worst orientation error of slerp vs a double-double reference ----
 
