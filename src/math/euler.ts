@@ -79,18 +79,6 @@ function slotOf(order: EulerOrder, frame: EulerFrame, fn: string): number {
   return (o * 2 + (isExtrinsic(frame, fn) ? 1 : 0)) * 4;
 }
 
-/** The quaternion w + vi e_I + vj e_J + vk e_K for the axes of PERMUTATIONS[perm]. */
-function place(perm: number, w: number, vi: number, vj: number, vk: number): Quat {
-  switch (perm) {
-    case 0: return { w, x: vi, y: vj, z: vk };
-    case 1: return { w, x: vi, y: vk, z: vj };
-    case 2: return { w, x: vj, y: vi, z: vk };
-    case 3: return { w, x: vk, y: vi, z: vj };
-    case 4: return { w, x: vj, y: vk, z: vi };
-    default: return { w, x: vk, y: vj, z: vi };
-  }
-}
-
 /** Index into EULER_ORDERS; a switch on interned strings is faster than a keyed lookup. */
 function orderIndex(order: EulerOrder, fn: string): number {
   switch (order) {
@@ -169,34 +157,55 @@ function lockBand(proper: boolean, middle: number): 1 | -1 | 0 {
  */
 export function fromEuler(angles: Angles, order: EulerOrder, frame: EulerFrame = 'intrinsic'): Quat {
   const slot = slotOf(order, frame, 'fromEuler');
-  const perm = TABLE[slot]!, p = TABLE[slot + 1]!, proper = TABLE[slot + 2]!, extrinsic = TABLE[slot + 3]!;
   // Extrinsic 'ABC' (a, b, c) = intrinsic 'CBA' (c, b, a); TABLE holds the evaluated axes.
+  const extrinsic = TABLE[slot + 3]!;
   const a = extrinsic ? angles[2] : angles[0], b = angles[1], c = extrinsic ? angles[0] : angles[2];
+  if (a * 0 + b * 0 + c * 0 !== 0) nonFiniteAngle(angles);
   const ha = 0.5 * a, hb = 0.5 * b, hc = 0.5 * c;
-  const ca = Math.cos(ha), sa = Math.sin(ha);
-  const cb = Math.cos(hb), sb = Math.sin(hb);
-  const cc = Math.cos(hc), sc = Math.sin(hc);
+  return eulerProduct(TABLE[slot]!, TABLE[slot + 1]!, TABLE[slot + 2]!,
+    Math.cos(ha), Math.sin(ha), Math.cos(hb), Math.sin(hb), Math.cos(hc), Math.sin(hc));
+}
+
+/** Throws the RangeError that names the first non-finite angle. */
+function nonFiniteAngle(angles: Angles): void {
+  checkNumber('fromEuler', 'angles[0]', angles[0]);
+  checkNumber('fromEuler', 'angles[1]', angles[1]);
+  checkNumber('fromEuler', 'angles[2]', angles[2]);
+}
+
+/**
+ * (ca + sa e_I)(cb + sb e_J)(cc + sc e_K) for the evaluated axes of a TABLE slot (K = I for
+ * proper orders), placed into x, y, z. Split from fromEuler so that each stays under V8's
+ * inlining limit (460 bytes of bytecode), with one object literal: a caller that inlines
+ * them and only reads the result need not allocate it.
+ */
+function eulerProduct(
+  perm: number, p: number, proper: number,
+  ca: number, sa: number, cb: number, sb: number, cc: number, sc: number,
+): Quat {
   let w: number, vi: number, vj: number, vk: number;
   if (proper) {
-    // (ca + sa e_I)(cb + sb e_J)(cc + sc e_I), with e_I e_J = p · e_K (K the other axis).
+    // e_I e_J = p · e_K, K being the other axis.
     w = cb * (ca * cc - sa * sc);
     vi = cb * (sa * cc + ca * sc);
     vj = sb * (ca * cc + sa * sc);
     vk = p * sb * (sa * cc - ca * sc);
   } else {
-    // (ca + sa e_I)(cb + sb e_J)(cc + sc e_K), with e_I e_J = p · e_K.
     w = ca * cb * cc - p * sa * sb * sc;
     vi = sa * cb * cc + p * ca * sb * sc;
     vj = ca * sb * cc - p * sa * cb * sc;
     vk = ca * cb * sc + p * sa * sb * cc;
   }
-  if ((w + vi + vj + vk) * 0 !== 0) {
-    checkNumber('fromEuler', 'angles[0]', angles[0]);
-    checkNumber('fromEuler', 'angles[1]', angles[1]);
-    checkNumber('fromEuler', 'angles[2]', angles[2]);
-    overflow('fromEuler', String(angles));
+  let x: number, y: number, z: number;
+  switch (perm) {
+    case 0: x = vi; y = vj; z = vk; break;
+    case 1: x = vi; y = vk; z = vj; break;
+    case 2: x = vj; y = vi; z = vk; break;
+    case 3: x = vk; y = vi; z = vj; break;
+    case 4: x = vj; y = vk; z = vi; break;
+    default: x = vk; y = vj; z = vi;
   }
-  return place(perm, w, vi, vj, vk);
+  return { w, x, y, z };
 }
 
 /** atan2 with the result in (−π, π]: atan2(−0, x < 0) gives −π, which is folded to π. */
