@@ -56,8 +56,10 @@ export function mountPresenter({ store, commands, lessons, actions, header, app 
   fullScreen.type = 'button';
   fullScreen.setAttribute('aria-pressed', 'false');
   fullScreen.addEventListener('click', () => void toggleFullScreen());
-  const leave = el('button', 'presenter-leave', 'Leave presenter mode');
+  const leave = el('button', 'presenter-leave', 'Leave');
   leave.type = 'button';
+  // Short on screen, so the lesson's title fits; the full name for assistive technology.
+  leave.setAttribute('aria-label', 'Leave presenter mode');
   leave.setAttribute('aria-keyshortcuts', 'Escape');
   leave.addEventListener('click', () => setPresenter(false));
   bar.append(previous, where, next, fullScreen, leave);
@@ -97,8 +99,8 @@ export function mountPresenter({ store, commands, lessons, actions, header, app 
       return;
     }
     const stepCount = at.lesson.steps.length;
-    setText(where, `${at.index + 1}/${LESSONS.length} ${at.lesson.title} · step ${at.step + 1} of ${stepCount}`);
-    setText(text, at.lesson.steps[at.step]?.caption ?? '');
+    setText(where, `${at.index + 1}/${LESSONS.length} ${at.lesson.title}`);
+    setText(text, `Step ${at.step + 1} of ${stepCount}: ${at.lesson.steps[at.step]?.caption ?? ''}`);
     showViews(at.lesson.views);
     previous.disabled = at.index === 0 && at.step === 0;
     next.disabled = at.index === LESSONS.length - 1 && at.step === stepCount - 1;

@@ -36,25 +36,27 @@ test.describe('presenter mode', () => {
     await expect(where).toHaveText('No lesson open');
 
     await page.keyboard.press('PageDown');
-    await expect(where).toHaveText('1/10 Keyframes and tweening · step 1 of 3');
+    await expect(where).toHaveText('1/10 Keyframes and tweening');
+    await expect(caption).toHaveText(/^Step 1 of 3: /);
     expect((await app.state()).lesson).toBe('tweening');
     await page.keyboard.press('PageDown');
-    await expect(where).toHaveText('1/10 Keyframes and tweening · step 2 of 3');
-    await expect(caption).toContainText('At 0.5 s');
+    await expect(caption).toHaveText(/^Step 2 of 3: At 0.5 s/);
     expect((await app.state()).time).toBe(0.5);
     await page.keyboard.press('ArrowRight');
-    await expect(where).toContainText('step 3 of 3');
+    await expect(caption).toHaveText(/^Step 3 of 3: /);
     await page.keyboard.press('PageDown');
-    await expect(where).toHaveText('2/10 Euler angles, and why order matters · step 1 of 3');
+    await expect(where).toHaveText('2/10 Euler angles, and why order matters');
+    await expect(caption).toHaveText(/^Step 1 of 3: /);
     expect((await app.state()).lesson).toBe('euler-order');
 
     await page.keyboard.press('PageUp');
-    await expect(where).toHaveText('1/10 Keyframes and tweening · step 3 of 3');
+    await expect(where).toHaveText('1/10 Keyframes and tweening');
+    await expect(caption).toHaveText(/^Step 3 of 3: /);
     expect((await app.state()).time).toBe(1);
     await page.keyboard.press('ArrowLeft');
-    await expect(where).toContainText('step 2 of 3');
+    await expect(caption).toHaveText(/^Step 2 of 3: /);
     await page.getByRole('button', { name: '◀ Previous' }).click();
-    await expect(where).toContainText('step 1 of 3');
+    await expect(caption).toHaveText(/^Step 1 of 3: /);
     await expect(page.getByRole('button', { name: '◀ Previous' })).toBeDisabled();
   });
 
