@@ -270,7 +270,9 @@ export function toEuler(q: Quat, order: EulerOrder, frame: EulerFrame = 'intrins
   const r = Math.sqrt(S * D);
   const middle = proper
     ? Math.atan2(2 * r, S - D)
-    : Math.atan2(4 * (w * qj + qi * qk), 2 * r); // S − D = 4(w·qj + qi·qk), without cancellation
+    // S − D = 4(w·qj + qi·qk), without cancellation; the angle is in [−π/2, π/2], so atan of
+    // the quotient (what atan2 computes for a positive second argument, at less cost).
+    : Math.atan((2 * (w * qj + qi * qk)) / r);
   const band = lockBand(proper, middle);
   let first: number, third: number;
   if (band === 0) {
