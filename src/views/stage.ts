@@ -39,6 +39,12 @@ const OTHER_TRACE_WIDTH_PX = 2;
 const GHOST_OPACITY = 0.38;
 const VIEW_DIRECTION = new THREE.Vector3(0.42, -1, 0.5).normalize();
 const CAMERA_DISTANCE: Readonly<Record<StageLayout, number>> = { side: 6.4, overlay: 4.4 };
+/** Distance × aspect that keeps the spheres' full width in view (fov 35°): narrow views back off. */
+const FIT_WIDTH: Readonly<Record<StageLayout, number>> = { side: 9.8, overlay: 5.6 };
+
+function fitDistance(layout: StageLayout, aspect: number): number {
+  return Math.max(CAMERA_DISTANCE[layout], FIT_WIDTH[layout] / Math.max(aspect, 0.1));
+}
 
 interface Rig {
   readonly group: THREE.Group;
@@ -183,7 +189,7 @@ export function createStage(element: HTMLElement, requestRender: () => void): Vi
 
   function placeCamera(): void {
     controls.target.set(0, 0, 0);
-    camera.position.copy(VIEW_DIRECTION).multiplyScalar(CAMERA_DISTANCE[layout]);
+    camera.position.copy(VIEW_DIRECTION).multiplyScalar(fitDistance(layout, size.width / Math.max(1, size.height)));
     camera.lookAt(0, 0, 0);
     controls.update();
     labelsDirty = true;
@@ -320,6 +326,9 @@ export function createStage(element: HTMLElement, requestRender: () => void): Vi
       if (builtLayout !== layout) arrange();
       describe(state, pose(state));
       if (size.version !== sizeVersion) {
+        // A new shape (presenter mode, a resized window): keep the orbit, refit the distance.
+        camera.position.setLength(fitDistance(layout, size.width / Math.max(1, size.height)));
+        controls.update();
         setLineResolution(scene, size.width, size.height);
         labels.setSize(size.width, size.height);
         sizeVersion = size.version;
