@@ -4,7 +4,8 @@
 //  - sw.js, a service worker that precaches every file of the build, so the site keeps
 //    working offline after the first visit, from whatever folder it is served.
 import { createHash } from 'node:crypto';
-import { existsSync, readdirSync } from 'node:fs';
+import { existsSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
 import type { Plugin } from 'vite';
 
 /** Styles may be inline: three.js's CSS2DRenderer, uPlot and KaTeX position elements with style attributes. */
@@ -46,17 +47,16 @@ export function offlinePlugin(): Plugin {
         { tag: 'meta', attrs: { 'http-equiv': 'Content-Security-Policy', content: CONTENT_SECURITY_POLICY }, injectTo: 'head-prepend' },
       ],
     },
-    generateBundle(_options, bundle) {
-      const files = [...Object.keys(bundle).filter(isPrecached), ...publicFiles].sort();
+    // After writing, so the list holds exactly the files on disk (Vite drops CSS-only chunks late).
+    writeBundle(options, bundle) {
+      const dir = options.dir!;
+      const files = [...Object.keys(bundle), ...publicFiles].filter(isPrecached).filter((f) => existsSync(join(dir, f))).sort();
       const hash = createHash('sha256');
       for (const name of files) {
-        const item = bundle[name];
-        if (!item) continue;
         hash.update(name);
-        hash.update(item.type === 'chunk' ? item.code : typeof item.source === 'string' ? item.source : Buffer.from(item.source));
+        hash.update(readFileSync(join(dir, name)));
       }
-      const version = hash.digest('hex').slice(0, 12);
-      this.emitFile({ type: 'asset', fileName: 'sw.js', source: serviceWorker(version, files) });
+      writeFileSync(join(dir, 'sw.js'), serviceWorker(hash.digest('hex').slice(0, 12), files));
     },
   };
 }

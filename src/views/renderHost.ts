@@ -7,6 +7,13 @@ import type { AppState, Store } from '../model/store';
 
 /** How many recent frame timings to keep. */
 const CPU_SAMPLES = 600;
+/**
+ * Still frames are supersampled (a cheap antialiasing that costs nothing while nothing
+ * moves); while playing, frames are drawn at the display's own resolution so software GL
+ * keeps up. No MSAA: with SwiftShader it doubles the cost of every frame.
+ */
+const stillPixelRatio = () => Math.min(2, window.devicePixelRatio * 1.5);
+const playingPixelRatio = () => Math.min(2, window.devicePixelRatio);
 
 export interface View {
   /** The region the view draws into (carries data-testid and aria-label). */
@@ -38,8 +45,8 @@ export class RenderHost {
   ) {
     this.firstFrame = new Promise((resolve) => (this.resolveFirstFrame = resolve));
     // Throws when WebGL is unavailable; main.ts catches and says so.
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, alpha: true, powerPreference: 'high-performance' });
-    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: false, alpha: true, powerPreference: 'high-performance' });
+    this.renderer.setPixelRatio(stillPixelRatio());
     this.renderer.setClearColor(0x000000, 0);
     this.renderer.autoClear = false;
     this.resizeObserver = new ResizeObserver(() => this.requestRender());
@@ -79,6 +86,8 @@ export class RenderHost {
     const host = this.canvas.getBoundingClientRect();
     const width = Math.max(1, Math.round(host.width));
     const height = Math.max(1, Math.round(host.height));
+    const ratio = state.playing ? playingPixelRatio() : stillPixelRatio();
+    if (this.renderer.getPixelRatio() !== ratio) this.renderer.setPixelRatio(ratio);
     const size = this.renderer.getSize(new THREE.Vector2());
     if (size.x !== width || size.y !== height) this.renderer.setSize(width, height, false);
 

@@ -7,7 +7,6 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
-import type { LineSegments2 } from 'three/addons/lines/LineSegments2.js';
 import type { Method, Quat } from '../math';
 import type { Commands } from '../model/commands';
 import {
@@ -19,7 +18,7 @@ import type { AppState } from '../model/store';
 import { LOCK_COLOR, METHOD_COLORS, METHOD_CSS, VIEW_BACKGROUND } from '../theme';
 import type { View } from './renderHost';
 import {
-  button, label, labelLayer, setLineResolution, setSegments, thickSegments, toolbar, ViewSize, wireSphere, worldAxes,
+  button, label, type ThickLine, labelLayer, setSegments, thickSegments, toolbar, ViewSize, wireSphere, worldAxes,
 } from './viewKit';
 
 /** Home camera: z up as in the other views, the unit sphere filling most of the height. */
@@ -36,8 +35,8 @@ const ANTIPODE_OPACITY = 0.45;
 interface Track {
   method: Method;
   lifted: Quat[];
-  readonly line: LineSegments2;
-  readonly antipodeLine: LineSegments2;
+  readonly line: ThickLine;
+  readonly antipodeLine: ThickLine;
 }
 
 /** Where a compared method is now, and its antipode. */
@@ -298,7 +297,6 @@ export function createSphereProjection(element: HTMLElement, commands: Commands,
       placePlayheads(state);
       describe(state);
       if (size.version !== sizeVersion) {
-        setLineResolution(scene, size.width, size.height);
         labels.setSize(size.width, size.height);
         sizeVersion = size.version;
         labelsDirty = true;

@@ -7,7 +7,6 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
-import type { LineSegments2 } from 'three/addons/lines/LineSegments2.js';
 import { angleBetween, rotate, type Method, type Vec3 } from '../math';
 import { noseTrace, pathLength, samplePath } from '../model/paths';
 import { orientationAt } from '../model/sampling';
@@ -18,7 +17,7 @@ import { BODY_COLORS, BODY_HALF_LENGTH, createBody } from './bodyModel';
 import type { View } from './renderHost';
 import { colorName } from './sphereProjection';
 import {
-  button, label, labelLayer, polylineSegments, setLineResolution, setSegments, thickSegments, toolbar, ViewSize, wireSphere,
+  button, label, type ThickLine, labelLayer, polylineSegments, setSegments, thickSegments, toolbar, ViewSize, wireSphere,
   worldAxes,
 } from './viewKit';
 
@@ -52,12 +51,12 @@ interface Rig {
   readonly materials: THREE.MeshLambertMaterial[];
   readonly shell: THREE.Mesh;
   readonly wire: THREE.LineSegments;
-  readonly trace: LineSegments2;
+  readonly trace: ThickLine;
   /** The other method's trace, thin and faint, for comparison when side by side. */
-  readonly otherTrace: LineSegments2;
+  readonly otherTrace: ThickLine;
   readonly tip: THREE.Mesh;
   /** The top's path (dashed) and where the top points now. */
-  readonly topTrace: LineSegments2;
+  readonly topTrace: ThickLine;
   readonly topTip: THREE.Mesh;
   readonly keyDots: THREE.Group;
   readonly name: CSS2DObject;
@@ -329,7 +328,6 @@ export function createStage(element: HTMLElement, requestRender: () => void): Vi
         // A new shape (presenter mode, a resized window): keep the orbit, refit the distance.
         camera.position.setLength(fitDistance(layout, size.width / Math.max(1, size.height)));
         controls.update();
-        setLineResolution(scene, size.width, size.height);
         labels.setSize(size.width, size.height);
         sizeVersion = size.version;
         labelsDirty = true;

@@ -1,11 +1,8 @@
 // Small pieces shared by the stage and the S³ view: the size of a view region (kept by a
 // ResizeObserver, so frames read no layout), a CSS2D label layer, labels, a toolbar whose
-// clicks do not start an orbit, toggle buttons, thick lines in pixels and world axes.
+// clicks do not start an orbit, toggle buttons, thick lines and world axes.
 import * as THREE from 'three';
 import { CSS2DObject, CSS2DRenderer } from 'three/addons/renderers/CSS2DRenderer.js';
-import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
-import { LineSegments2 } from 'three/addons/lines/LineSegments2.js';
-import { LineSegmentsGeometry } from 'three/addons/lines/LineSegmentsGeometry.js';
 import { AXIS_COLORS } from '../theme';
 import './views.css';
 
@@ -68,28 +65,77 @@ export function button(text: string, onClick: () => void, pressed?: boolean): HT
 }
 
 /**
- * Line segments drawn `widthPx` CSS pixels thick whatever the zoom; positions are x,y,z pairs.
+ * A thick line: each segment a thin square prism, all merged into one static mesh. Not
+ * Line2: with the software GL of headless Chromium (SwiftShader) instanced draws are
+ * emulated one instance at a time, and Line2's instanced segments cost a third of a frame;
+ * a plain mesh built once per scene change costs almost nothing to draw.
+ */
+export type ThickLine = THREE.Mesh<THREE.BufferGeometry, THREE.MeshBasicMaterial>;
+
+/** Line widths are given in CSS pixels at the views' home zoom: world units per pixel there. */
+const WORLD_PER_PX = 0.013;
+
+interface ThickLineData {
+  radius: number;
+  dash?: [number, number];
+}
+
+/**
+ * Line segments about `widthPx` CSS pixels thick at the home zoom; positions are x,y,z pairs.
  * `dash` = [dash, gap] in world units makes it dashed.
  */
-export function thickSegments(color: number, widthPx: number, opacity = 1, dash?: [number, number]): LineSegments2 {
-  const material = new LineMaterial({ color, linewidth: widthPx, transparent: opacity < 1, opacity, depthWrite: opacity >= 1 });
-  if (dash) {
-    material.dashed = true;
-    material.dashSize = dash[0];
-    material.gapSize = dash[1];
-  }
-  const line = new LineSegments2(new LineSegmentsGeometry(), material);
+export function thickSegments(color: number, widthPx: number, opacity = 1, dash?: [number, number]): ThickLine {
+  const material = new THREE.MeshBasicMaterial({ color, transparent: opacity < 1, opacity, depthWrite: opacity >= 1 });
+  const line = new THREE.Mesh(new THREE.BufferGeometry(), material);
+  const data: ThickLineData = { radius: (widthPx * WORLD_PER_PX) / 2 };
+  if (dash) data.dash = dash;
+  line.userData.thickLine = data;
   line.visible = false;
   return line;
 }
 
-export function setSegments(line: LineSegments2, positions: Float32Array): void {
+export function setSegments(line: ThickLine, positions: Float32Array): void {
+  const data = line.userData.thickLine as ThickLineData;
   line.geometry.dispose();
-  const geometry = new LineSegmentsGeometry();
-  if (positions.length >= 6) geometry.setPositions(positions);
-  line.geometry = geometry;
-  if (positions.length >= 6 && (line.material as LineMaterial).dashed) line.computeLineDistances();
-  line.visible = positions.length >= 6;
+  line.geometry = prismGeometry(positions, data.radius, data.dash);
+  line.visible = line.geometry.index !== null && line.geometry.index.count > 0;
+}
+
+/** Four corners around each segment (a square cross-section), eight triangles per segment. */
+function prismGeometry(positions: Float32Array, radius: number, dash?: [number, number]): THREE.BufferGeometry {
+  const count = Math.floor(positions.length / 6);
+  const vertices: number[] = [];
+  const indices: number[] = [];
+  const a = new THREE.Vector3(), b = new THREE.Vector3(), d = new THREE.Vector3();
+  const u = new THREE.Vector3(), v = new THREE.Vector3(), helper = new THREE.Vector3();
+  let travelled = 0;
+  for (let i = 0; i < count; i++) {
+    a.fromArray(positions, 6 * i);
+    b.fromArray(positions, 6 * i + 3);
+    d.subVectors(b, a);
+    const length = d.length();
+    const middle = travelled + length / 2;
+    travelled += length;
+    if (length === 0 || !Number.isFinite(length)) continue;
+    if (dash && middle % (dash[0] + dash[1]) > dash[0]) continue;
+    d.divideScalar(length);
+    helper.set(Math.abs(d.x) < 0.9 ? 1 : 0, Math.abs(d.x) < 0.9 ? 0 : 1, 0);
+    u.crossVectors(d, helper).normalize().multiplyScalar(radius);
+    v.crossVectors(d, u);
+    const base = vertices.length / 3;
+    for (const p of [a, b]) {
+      vertices.push(p.x + u.x, p.y + u.y, p.z + u.z, p.x + v.x, p.y + v.y, p.z + v.z);
+      vertices.push(p.x - u.x, p.y - u.y, p.z - u.z, p.x - v.x, p.y - v.y, p.z - v.z);
+    }
+    for (let k = 0; k < 4; k++) {
+      const k1 = (k + 1) % 4;
+      indices.push(base + k, base + 4 + k, base + 4 + k1, base + k, base + 4 + k1, base + k1);
+    }
+  }
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute('position', new THREE.Float32BufferAttribute(vertices, 3));
+  geometry.setIndex(indices);
+  return geometry;
 }
 
 /** A polyline (x,y,z triples) as segment pairs for setSegments. */
@@ -100,12 +146,6 @@ export function polylineSegments(points: Float32Array): Float32Array {
     out.set(points.subarray(3 * i, 3 * i + 6), 6 * i);
   }
   return out;
-}
-
-export function setLineResolution(root: THREE.Object3D, width: number, height: number): void {
-  root.traverse((object) => {
-    if (object instanceof LineSegments2) (object.material as LineMaterial).resolution.set(width, height);
-  });
 }
 
 /** World axes x red, y green, z blue from `from` to `to` (radii), labelled at the ends unless names is null. One draw call. */
