@@ -63,10 +63,14 @@ export function pow(q: Quat, t: number): Quat {
   const s = Math.hypot(q.x, q.y, q.z);
   const scale = Math.pow(Math.hypot(q.w, s), t);
   const angle = t * Math.atan2(s, q.w);
-  const k = (s === 0 ? 0 : Math.sin(angle) / s) * scale;
+  // The axis first, then the sine: sin(angle)/s overflows when s is tiny (even subnormal)
+  // and angle is not, e.g. q near −1 with t ≠ 0. The axis of a tiny s is scaled up first.
+  const up = s < 1e-280 ? 2 ** 600 : 1;
+  const su = s * up;
+  const k = Math.sin(angle) * scale;
   const r = s === 0
     ? { w: Math.cos(angle) * scale, x: Math.sin(angle) * scale, y: 0, z: 0 }
-    : { w: Math.cos(angle) * scale, x: q.x * k, y: q.y * k, z: q.z * k };
+    : { w: Math.cos(angle) * scale, x: ((q.x * up) / su) * k, y: ((q.y * up) / su) * k, z: ((q.z * up) / su) * k };
   if ((r.w + r.x + r.y + r.z) * 0 !== 0) overflow('pow', `q^${t}`);
   return r;
 }

@@ -52,6 +52,14 @@ describe('log, exp and pow', () => {
       quatDistance(multiply(pow(q, s), pow(q, t)), pow(q, s + t)) < 1e-13), RUNS);
   });
 
+  it('pow of a quaternion next to −1 with a subnormal vector part stays finite and exact', () => {
+    const q = quat(-1, 0, 0, -4.94e-321);
+    const p = pow(q, -2.8e-13);
+    expect(quatDistance(p, multiply(pow(q, -2.8e-13), pow(q, 0)))).toBeLessThan(1e-13);
+    expect(Number.isFinite(p.z)).toBe(true);
+    expect(p.z).toBeCloseTo(-Math.sin(-2.8e-13 * Math.PI), 20); // the axis is −z
+  });
+
   it('pow keeps the norm rule ‖q^t‖ = ‖q‖^t for non-unit q', () => {
     const q = quat(0, 2, 0, 0);
     expect(norm(pow(q, 2))).toBeCloseTo(4, 14);
