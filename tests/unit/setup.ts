@@ -1,0 +1,7 @@
+// Property tests run from a fixed seed, so a CI run is repeatable; FC_SEED=<n> (or
+// FC_SEED=random) explores other inputs locally. A failure prints its seed and path.
+import fc from 'fast-check';
+
+const requested = process.env.FC_SEED;
+const seed = requested === 'random' ? Date.now() : requested ? Number(requested) : 20261214;
+fc.configureGlobal({ ...fc.readConfigureGlobal(), seed });
