@@ -4,20 +4,32 @@ import {
   fromEuler, interpolate, slerp, toEuler,
   type Angles, type EulerOrder, type Method, type Quat,
 } from '../math';
-import { DEG, toDegrees, type Degrees3, type Scene } from './scene';
+import { DEG, toDegrees, type Degrees3, type Keyframe, type Scene } from './scene';
 
-/** The entered Euler angles (degrees) interpolated linearly, as the 'euler' method does. */
-export function eulerAnglesAt(scene: Scene, time: number): Degrees3 {
+/**
+ * The keys around `time` and the fraction u between them; null outside the key range,
+ * where the first or last key holds (the VRML rule).
+ */
+function segmentAt(scene: Scene, time: number): { a: Keyframe; b: Keyframe; u: number } | null {
   const keys = scene.keyframes;
-  const first = keys[0]!;
-  const last = keys[keys.length - 1]!;
-  if (time <= first.time) return first.euler;
-  if (time >= last.time) return last.euler;
+  if (time <= keys[0]!.time || time >= keys[keys.length - 1]!.time) return null;
   let i = 1;
   while (keys[i]!.time < time) i++;
   const a = keys[i - 1]!;
   const b = keys[i]!;
-  const u = (time - a.time) / (b.time - a.time);
+  return { a, b, u: (time - a.time) / (b.time - a.time) };
+}
+
+function heldKey(scene: Scene, time: number): Keyframe {
+  const keys = scene.keyframes;
+  return time <= keys[0]!.time ? keys[0]! : keys[keys.length - 1]!;
+}
+
+/** The entered Euler angles (degrees) interpolated linearly, as the 'euler' method does. */
+export function eulerAnglesAt(scene: Scene, time: number): Degrees3 {
+  const segment = segmentAt(scene, time);
+  if (!segment) return heldKey(scene, time).euler;
+  const { a, b, u } = segment;
   return [
     a.euler[0] + (b.euler[0] - a.euler[0]) * u,
     a.euler[1] + (b.euler[1] - a.euler[1]) * u,
@@ -27,16 +39,8 @@ export function eulerAnglesAt(scene: Scene, time: number): Degrees3 {
 
 /** Piecewise slerp that keeps the sign of each stored key: the lecture's formula, literally. */
 function directSlerpAt(scene: Scene, time: number): Quat {
-  const keys = scene.keyframes;
-  const first = keys[0]!;
-  const last = keys[keys.length - 1]!;
-  if (time <= first.time) return first.q;
-  if (time >= last.time) return last.q;
-  let i = 1;
-  while (keys[i]!.time < time) i++;
-  const a = keys[i - 1]!;
-  const b = keys[i]!;
-  return slerp(a.q, b.q, (time - a.time) / (b.time - a.time), 'direct');
+  const segment = segmentAt(scene, time);
+  return segment ? slerp(segment.a.q, segment.b.q, segment.u, 'direct') : heldKey(scene, time).q;
 }
 
 export function orientationAt(scene: Scene, method: Method, time: number): Quat {
