@@ -50,14 +50,6 @@ export function loadSavedScene(): unknown {
   }
 }
 
-export function forgetSavedScene(): void {
-  try {
-    storage()?.removeItem(STORAGE_KEY);
-  } catch {
-    /* nothing saved, nothing to forget */
-  }
-}
-
 export function startSaving(store: Store): void {
   let timer: ReturnType<typeof setTimeout> | null = null;
   const save = () => {
