@@ -6,7 +6,8 @@
  * angles reversed, which is how both directions below handle the extrinsic frame.
  */
 import type { Angles, EulerFrame, EulerOrder, Quat } from './types';
-import { checkNumber, checkRotation, overflow } from './validate';
+import { FROM_EULER, TO_EULER } from './eulerKernels';
+import { checkNumber } from './validate';
 
 /** The 12 orders: Tait–Bryan first, then proper Euler. */
 export const EULER_ORDERS: readonly EulerOrder[] = Object.freeze([
@@ -51,32 +52,13 @@ function makeInfo(order: EulerOrder): OrderInfo {
 const INFO: readonly OrderInfo[] = Object.freeze(EULER_ORDERS.map(makeInfo));
 
 /**
- * The axes (I, J, K) of the sequence as evaluated, as an index into PERMUTATIONS. Extrinsic
- * 'ABC' (a, b, c) is evaluated as intrinsic 'CBA' (c, b, a); for proper orders K is the
- * other axis. The hot paths read a flat table and place components with a switch on this
- * index: branchy per-axis ternaries cost about half the speed of fromEuler.
+ * Slot of the (order, frame) pair in the kernel tables of `./eulerKernels.ts`: order index ·
+ * 2 + extrinsic. RangeError on an unknown order or frame (the order is checked first).
+ * Each kernel is the method below specialised to one slot: straight-line code that V8 can
+ * inline where a call site keeps to one order and frame.
  */
-const PERMUTATIONS: readonly (readonly [Axis, Axis, Axis])[] = [[0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0]];
-
-/** Per (order, frame) slot (order index · 2 + extrinsic): permutation, parity, proper, extrinsic. */
-const TABLE = new Int8Array(EULER_ORDERS.length * 2 * 4);
-INFO.forEach((info, o) => {
-  for (const extrinsic of [0, 1]) {
-    const [i, j, k] = info.axes;
-    const axes = info.proper ? [i, j, info.other] : extrinsic ? [k, j, i] : [i, j, k];
-    const perm = PERMUTATIONS.findIndex((p) => p[0] === axes[0] && p[1] === axes[1] && p[2] === axes[2]);
-    const slot = (o * 2 + extrinsic) * 4;
-    TABLE[slot] = perm;
-    TABLE[slot + 1] = info.proper || !extrinsic ? info.parity : -info.parity;
-    TABLE[slot + 2] = info.proper ? 1 : 0;
-    TABLE[slot + 3] = extrinsic;
-  }
-});
-
-/** Offset of the (order, frame) slot in TABLE. RangeError on an unknown order or frame. */
 function slotOf(order: EulerOrder, frame: EulerFrame, fn: string): number {
-  const o = orderIndex(order, fn);
-  return (o * 2 + (isExtrinsic(frame, fn) ? 1 : 0)) * 4;
+  return orderIndex(order, fn) * 2 + (isExtrinsic(frame, fn) ? 1 : 0);
 }
 
 /** Index into EULER_ORDERS; a switch on interned strings is faster than a keyed lookup. */
@@ -156,14 +138,10 @@ function lockBand(proper: boolean, middle: number): 1 | -1 | 0 {
  * (default intrinsic). RangeError on an unknown order or frame, or a non-finite angle.
  */
 export function fromEuler(angles: Angles, order: EulerOrder, frame: EulerFrame = 'intrinsic'): Quat {
-  const slot = slotOf(order, frame, 'fromEuler');
-  // Extrinsic 'ABC' (a, b, c) = intrinsic 'CBA' (c, b, a); TABLE holds the evaluated axes.
-  const extrinsic = TABLE[slot + 3]!;
-  const a = extrinsic ? angles[2] : angles[0], b = angles[1], c = extrinsic ? angles[0] : angles[2];
-  if (a * 0 + b * 0 + c * 0 !== 0) nonFiniteAngle(angles);
-  const ha = 0.5 * a, hb = 0.5 * b, hc = 0.5 * c;
-  return eulerProduct(TABLE[slot]!, TABLE[slot + 1]!, TABLE[slot + 2]!,
-    Math.cos(ha), Math.sin(ha), Math.cos(hb), Math.sin(hb), Math.cos(hc), Math.sin(hc));
+  const kernel = FROM_EULER[slotOf(order, frame, 'fromEuler')]!;
+  const a0 = angles[0], a1 = angles[1], a2 = angles[2];
+  if (a0 * 0 + a1 * 0 + a2 * 0 !== 0) nonFiniteAngle(angles);
+  return kernel(a0, a1, a2);
 }
 
 /** Throws the RangeError that names the first non-finite angle. */
@@ -171,52 +149,6 @@ function nonFiniteAngle(angles: Angles): void {
   checkNumber('fromEuler', 'angles[0]', angles[0]);
   checkNumber('fromEuler', 'angles[1]', angles[1]);
   checkNumber('fromEuler', 'angles[2]', angles[2]);
-}
-
-/**
- * (ca + sa e_I)(cb + sb e_J)(cc + sc e_K) for the evaluated axes of a TABLE slot (K = I for
- * proper orders), placed into x, y, z. Split from fromEuler so that each stays under V8's
- * inlining limit (460 bytes of bytecode), with one object literal: a caller that inlines
- * them and only reads the result need not allocate it.
- */
-function eulerProduct(
-  perm: number, p: number, proper: number,
-  ca: number, sa: number, cb: number, sb: number, cc: number, sc: number,
-): Quat {
-  let w: number, vi: number, vj: number, vk: number;
-  if (proper) {
-    // e_I e_J = p · e_K, K being the other axis.
-    w = cb * (ca * cc - sa * sc);
-    vi = cb * (sa * cc + ca * sc);
-    vj = sb * (ca * cc + sa * sc);
-    vk = p * sb * (sa * cc - ca * sc);
-  } else {
-    w = ca * cb * cc - p * sa * sb * sc;
-    vi = sa * cb * cc + p * ca * sb * sc;
-    vj = ca * sb * cc - p * sa * cb * sc;
-    vk = ca * cb * sc + p * sa * sb * cc;
-  }
-  let x: number, y: number, z: number;
-  switch (perm) {
-    case 0: x = vi; y = vj; z = vk; break;
-    case 1: x = vi; y = vk; z = vj; break;
-    case 2: x = vj; y = vi; z = vk; break;
-    case 3: x = vk; y = vi; z = vj; break;
-    case 4: x = vj; y = vk; z = vi; break;
-    default: x = vk; y = vj; z = vi;
-  }
-  return { w, x, y, z };
-}
-
-/** atan2 with the result in (−π, π]: atan2(−0, x < 0) gives −π, which is folded to π. */
-function atan2Open(y: number, x: number): number {
-  const a = Math.atan2(y, x);
-  return a === -Math.PI ? Math.PI : a;
-}
-
-/** sign · angle for an angle in (−π, π], kept in (−π, π]. */
-function reflect(sign: 1 | -1, angle: number): number {
-  return sign > 0 || angle !== Math.PI ? sign * angle : Math.PI;
 }
 
 /**
@@ -235,70 +167,5 @@ function reflect(sign: 1 | -1, angle: number): number {
  * RangeError on the zero quaternion, non-finite input, unknown order or frame.
  */
 export function toEuler(q: Quat, order: EulerOrder, frame: EulerFrame = 'intrinsic'): { angles: Angles; gimbalLock: boolean } {
-  const slot = slotOf(order, frame, 'toEuler');
-  const perm = TABLE[slot]!, parity = TABLE[slot + 1]!, proper = TABLE[slot + 2]! === 1, extrinsic = TABLE[slot + 3]! === 1;
-  const w = q.w, x = q.x, y = q.y, z = q.z;
-  // The components on the evaluated axes I, J, K (see PERMUTATIONS), K's times the parity.
-  let qi: number, qj: number, qk: number;
-  switch (perm) {
-    case 0: qi = x; qj = y; qk = z; break;
-    case 1: qi = x; qj = z; qk = y; break;
-    case 2: qi = y; qj = x; qk = z; break;
-    case 3: qi = y; qj = z; qk = x; break;
-    case 4: qi = z; qj = x; qk = y; break;
-    default: qi = z; qj = y; qk = x;
-  }
-  qk *= parity;
-  let s1: number, s2: number, d1: number, d2: number;
-  if (proper) {
-    // w = cos(b/2)cos σ, qi = cos(b/2)sin σ, qj = sin(b/2)cos δ, qk = sin(b/2)sin δ
-    // with σ = (a+c)/2, δ = (a−c)/2.
-    s1 = w; s2 = qi; d1 = qj; d2 = qk;
-  } else {
-    // With P = cos(b/2)+sin(b/2), M = cos(b/2)−sin(b/2): w+qj = P cos σ, qi+qk = P sin σ,
-    // w−qj = M cos δ, qi−qk = M sin δ, where σ = (a+c')/2, δ = (a−c')/2, c' = parity·c.
-    s1 = w + qj; s2 = qi + qk; d1 = w - qj; d2 = qi - qk;
-  }
-  // S = P² (or cos²(b/2)), D = M² (or sin²(b/2)), times ‖q‖²; atan2 of their sum and
-  // difference gives the middle angle with a single square root.
-  const S = s1 * s1 + s2 * s2, D = d1 * d1 + d2 * d2;
-  if (!(S + D > 1e-150 && S + D < 1e150)) {
-    // Zero, non-finite, or so small or large that S·D would under- or overflow.
-    checkRotation('toEuler', 'q', q);
-    return toEuler(scaleToUnit(q), order, frame);
-  }
-  const r = Math.sqrt(S * D);
-  const middle = proper
-    ? Math.atan2(2 * r, S - D)
-    // S − D = 4(w·qj + qi·qk), without cancellation; the angle is in [−π/2, π/2], so atan of
-    // the quotient (what atan2 computes for a positive second argument, at less cost).
-    : Math.atan((2 * (w * qj + qi * qk)) / r);
-  const band = lockBand(proper, middle);
-  let first: number, third: number;
-  if (band === 0) {
-    // σ + δ and σ − δ as arguments of (s1 + i s2)(d1 ± i d2): no wrapping needed.
-    first = atan2Open(s1 * d2 + s2 * d1, s1 * d1 - s2 * d2);
-    const diff = atan2Open(s2 * d1 - s1 * d2, s1 * d1 + s2 * d2);
-    third = proper ? diff : reflect(parity as 1 | -1, diff);
-  } else {
-    // Only 2σ (band +1) or 2δ (band −1) is determined: the argument of (s1 + i s2)² or
-    // (d1 + i d2)². The sequence evaluated here runs reversed for extrinsic frames, so there
-    // its first angle is the one set to 0.
-    const determined = band > 0 ? atan2Open(2 * s1 * s2, s1 * s1 - s2 * s2) : atan2Open(2 * d1 * d2, d1 * d1 - d2 * d2);
-    if (extrinsic) {
-      first = 0;
-      third = proper ? reflect(band, determined) : reflect((parity * band) as 1 | -1, determined);
-    } else {
-      first = determined;
-      third = 0;
-    }
-  }
-  const angles: Angles = extrinsic ? [third, middle, first] : [first, middle, third];
-  return { angles, gimbalLock: band !== 0 };
-}
-
-/** q/‖q‖ for inputs whose squares under- or overflow. */
-function scaleToUnit(q: Quat): Quat {
-  const n = Math.hypot(q.w, q.x, q.y, q.z);
-  return { w: q.w / n, x: q.x / n, y: q.y / n, z: q.z / n };
+  return TO_EULER[slotOf(order, frame, 'toEuler')]!(q);
 }
