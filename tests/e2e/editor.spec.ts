@@ -1,20 +1,8 @@
 // The keyframe editor: listing, selecting, adding and deleting keys, editing a key's time and
 // orientation in all three forms, every invalid input (named beside its field, the scene
 // unchanged), undo/redo, keyboard-only use and an axe check.
-import { test, expect } from './fixtures';
+import { test, expect, THREE_KEYS } from './fixtures';
 import type { Locator, Page } from '@playwright/test';
-
-const THREE_KEYS = {
-  order: 'XYZ',
-  frame: 'intrinsic',
-  compare: ['euler', 'slerp'],
-  keyframes: [
-    { time: 0, euler: [0, 0, 0] },
-    { time: 2, euler: [90, 60, 0] },
-    { time: 4, euler: [-30, 10, 170] },
-  ],
-  time: 0,
-} as const;
 
 async function openEditor(app: { open(): Promise<void>; page: Page }, scene: object = THREE_KEYS): Promise<void> {
   await app.open();

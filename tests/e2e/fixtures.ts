@@ -46,4 +46,17 @@ export const test = base.extend<{ app: AppPage; pageErrors: string[] }>({
   },
 });
 
+/** The default scene's three keys, set explicitly so a test does not depend on the default. */
+export const THREE_KEYS = {
+  order: 'XYZ',
+  frame: 'intrinsic',
+  compare: ['euler', 'slerp'],
+  keyframes: [
+    { time: 0, euler: [0, 0, 0] },
+    { time: 2, euler: [90, 60, 0] },
+    { time: 4, euler: [-30, 10, 170] },
+  ],
+  time: 0,
+} as const;
+
 export { expect };

@@ -2,19 +2,7 @@
 // they show in their aria-labels, follow the one playhead, and the plots seek on click and
 // drag. Pixels are read only to check that a view is drawn in the methods' colours.
 import type { Locator, Page, TestInfo } from '@playwright/test';
-import { test, expect } from './fixtures';
-
-const THREE_KEYS = {
-  order: 'XYZ',
-  frame: 'intrinsic',
-  compare: ['euler', 'slerp'],
-  keyframes: [
-    { time: 0, euler: [0, 0, 0] },
-    { time: 2, euler: [90, 60, 0] },
-    { time: 4, euler: [-30, 10, 170] },
-  ],
-  time: 0,
-} as const;
+import { test, expect, THREE_KEYS } from './fixtures';
 
 const ORANGE = [0xff, 0x9f, 0x1c] as const; // METHOD_CSS.euler
 const VIOLET = [0xd0, 0x70, 0xff] as const; // METHOD_CSS.slerp
