@@ -5,7 +5,6 @@
 // circles), the moving playhead points and, on demand, the antipodes −q. Paths are rebuilt
 // when the scene or the view options change; a frame only moves the playhead points.
 import * as THREE from 'three';
-import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { Method, Quat } from '../math';
 import type { Commands } from '../model/commands';
@@ -18,7 +17,7 @@ import type { AppState } from '../model/store';
 import { LOCK_COLOR, METHOD_COLORS, METHOD_CSS, VIEW_BACKGROUND } from '../theme';
 import type { View } from './renderHost';
 import {
-  button, label, type ThickLine, labelLayer, setSegments, thickSegments, toolbar, ViewSize, wireSphere, worldAxes,
+  button, label, type ThickLine, labelLayer, orbitControls, setSegments, thickSegments, toolbar, ViewSize, wireSphere, worldAxes,
 } from './viewKit';
 
 /** Home camera: z up as in the other views, the unit sphere filling most of the height. */
@@ -56,14 +55,9 @@ export function createSphereProjection(element: HTMLElement, commands: Commands,
 
   const size = new ViewSize(element, requestRender);
   const labels = labelLayer(element);
-  const controls = new OrbitControls(camera, element);
-  controls.enableDamping = false;
-  controls.enablePan = false;
-  controls.minDistance = 1.2;
-  controls.maxDistance = 14;
   // Labels are placed only when something moves them (camera, scene, options, size), not per frame.
   let labelsDirty = true;
-  controls.addEventListener('change', () => {
+  const controls = orbitControls(camera, element, 1.2, 14, () => {
     labelsDirty = true;
     requestRender();
   });

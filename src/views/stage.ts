@@ -5,7 +5,6 @@
 // at a glance. Traces are rebuilt when the scene changes; a frame turns the bodies and moves
 // the tip markers. World frame: z up, as in the rig (bodyModel's nose +x, top +z).
 import * as THREE from 'three';
-import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import { angleBetween, rotate, type Method, type Vec3 } from '../math';
 import { noseTrace, pathLength, samplePath } from '../model/paths';
@@ -17,7 +16,7 @@ import { BODY_COLORS, BODY_HALF_LENGTH, createBody } from './bodyModel';
 import type { View } from './renderHost';
 import { colorName } from './sphereProjection';
 import {
-  button, label, type ThickLine, labelLayer, polylineSegments, setSegments, thickSegments, toolbar, ViewSize, wireSphere,
+  button, label, type ThickLine, labelLayer, orbitControls, polylineSegments, setSegments, thickSegments, toolbar, ViewSize, wireSphere,
   worldAxes,
 } from './viewKit';
 
@@ -87,14 +86,9 @@ export function createStage(element: HTMLElement, requestRender: () => void): Vi
   camera.up.set(0, 0, 1);
   const size = new ViewSize(element, requestRender);
   const labels = labelLayer(element);
-  const controls = new OrbitControls(camera, element);
-  controls.enableDamping = false;
-  controls.enablePan = false;
-  controls.minDistance = 2;
-  controls.maxDistance = 16;
   // Labels are placed only when something moves them (camera, layout, scene, size), not per frame.
   let labelsDirty = true;
-  controls.addEventListener('change', () => {
+  const controls = orbitControls(camera, element, 2, 16, () => {
     labelsDirty = true;
     requestRender();
   });

@@ -2,6 +2,7 @@
 // ResizeObserver, so frames read no layout), a CSS2D label layer, labels, a toolbar whose
 // clicks do not start an orbit, toggle buttons, thick lines and world axes.
 import * as THREE from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { CSS2DObject, CSS2DRenderer } from 'three/addons/renderers/CSS2DRenderer.js';
 import { AXIS_COLORS } from '../theme';
 import './views.css';
@@ -24,6 +25,19 @@ export class ViewSize {
     this.width = Math.max(1, Math.round(rect.width));
     this.height = Math.max(1, Math.round(rect.height));
   }
+}
+
+/** Orbit and zoom (no pan, no damping, so nothing moves once the pointer stops); `onChange` on every move. */
+export function orbitControls(
+  camera: THREE.Camera, element: HTMLElement, minDistance: number, maxDistance: number, onChange: () => void,
+): OrbitControls {
+  const controls = new OrbitControls(camera, element);
+  controls.enableDamping = false;
+  controls.enablePan = false;
+  controls.minDistance = minDistance;
+  controls.maxDistance = maxDistance;
+  controls.addEventListener('change', onChange);
+  return controls;
 }
 
 export function labelLayer(element: HTMLElement): CSS2DRenderer {
