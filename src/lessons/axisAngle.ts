@@ -2,9 +2,12 @@
 // Rodrigues formula rotates a vector with its three terms shown for the current orientation.
 import { rotate, toAxisAngle, vec3, type Vec3 } from '../math';
 import type { AppState } from '../model/store';
-import { currentQuat, DEGREE, el, fmt, quaternionMethod, setText, texNum, texVec, TexSlot, vecNear } from './format';
+import { el, setText } from '../dom/el';
+import { TexSlot } from '../dom/tex';
+import { fmt, texNum, texVec } from '../text/format';
+import { currentQuat, DEGREE, quaternionMethod, vecNear } from './format';
 import { math, p, type Lesson, type LessonWidget } from './types';
-import { METHOD_LABELS } from '../model/scene';
+import { METHOD_LABELS } from '../text/methods';
 
 const X = vec3(1, 0, 0);
 const Y = vec3(0, 1, 0);

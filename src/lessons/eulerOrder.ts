@@ -3,7 +3,8 @@
 import { angleBetween, fromEuler, type EulerOrder } from '../math';
 import { DEG, toRadians, type Degrees3 } from '../model/scene';
 import type { AppState } from '../model/store';
-import { el, fmt, setText } from './format';
+import { el, setText } from '../dom/el';
+import { fmt } from '../text/format';
 import { list, math, p, type Lesson, type LessonWidget } from './types';
 
 export const ORDER_ANGLES: Degrees3 = [30, 45, 30];

@@ -4,7 +4,9 @@ import { fromEuler, isProperEuler, lockedCombination, toMatrix } from '../math';
 import { gimbalAt } from '../model/sampling';
 import { toRadians } from '../model/scene';
 import type { AppState } from '../model/store';
-import { el, fmt, setText, texMatrix, texNum, TexSlot } from './format';
+import { el, setText } from '../dom/el';
+import { TexSlot } from '../dom/tex';
+import { fmt, texMatrix, texNum } from '../text/format';
 import { math, p, type Lesson, type LessonWidget } from './types';
 
 function lockWidget(): LessonWidget {

@@ -1,7 +1,9 @@
 // Lesson 5: quaternion algebra. A calculator for the product (both orders), conjugate, norm
 // and inverse of two quaternions the student types.
 import { conjugate, inverse, multiply, norm, quat, type Quat } from '../math';
-import { el, fmt, texNum, texQuat, TexSlot } from './format';
+import { el } from '../dom/el';
+import { TexSlot } from '../dom/tex';
+import { fmt, texNum, texQuat } from '../text/format';
 import { list, math, p, type Lesson, type LessonWidget, type WidgetContext } from './types';
 
 export interface CalculatorValue {

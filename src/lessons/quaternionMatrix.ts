@@ -1,9 +1,12 @@
 // Lesson 7: quaternion ↔ matrix. The live matrix of the quaternion at the playhead, the
 // lecture's three examples as keys, and why the w-first way back divides by zero at 180°.
 import { toMatrix, type Mat3 } from '../math';
-import { METHOD_LABELS } from '../model/scene';
+import { METHOD_LABELS } from '../text/methods';
 import type { AppState } from '../model/store';
-import { currentQuat, el, fmt, quaternionMethod, setText, texMatrix, texNum, texQuat, TexSlot, textQuat } from './format';
+import { el, setText } from '../dom/el';
+import { TexSlot } from '../dom/tex';
+import { fmt, texMatrix, texNum, texQuat, textQuat } from '../text/format';
+import { currentQuat, quaternionMethod } from './format';
 import { math, p, type Lesson, type LessonWidget } from './types';
 
 const HALF = Math.SQRT1_2;

@@ -2,7 +2,10 @@
 // (the double cover), and the convention trap: q̄ v q turns the other way (the lecture's slip).
 import { conjugate, multiply, quat, rotate, toAxisAngle, type Quat } from '../math';
 import type { AppState } from '../model/store';
-import { DEGREE, el, fmt, setText, texQuat, TexSlot, textQuat } from './format';
+import { el, setText } from '../dom/el';
+import { TexSlot } from '../dom/tex';
+import { fmt, texQuat, textQuat } from '../text/format';
+import { DEGREE } from './format';
 import { math, p, type Lesson, type LessonWidget } from './types';
 
 const HALF = Math.SQRT1_2;

@@ -4,7 +4,9 @@ import { angularVelocity, type Method, type Vec3 } from '../math';
 import { orientationAt } from '../model/sampling';
 import type { Scene } from '../model/scene';
 import type { AppState } from '../model/store';
-import { DEGREE, el, fmt } from './format';
+import { el } from '../dom/el';
+import { fmt } from '../text/format';
+import { DEGREE } from './format';
 import { math, p, type Lesson, type LessonWidget } from './types';
 
 /** Half-width of the finite difference around a key, as a fraction of the shorter segment. */

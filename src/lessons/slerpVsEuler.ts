@@ -4,7 +4,9 @@ import { angleBetween, dot, type Method } from '../math';
 import { orientationAt } from '../model/sampling';
 import type { Scene, SlerpPath } from '../model/scene';
 import type { AppState } from '../model/store';
-import { DEGREE, el, fmt } from './format';
+import { el } from '../dom/el';
+import { fmt } from '../text/format';
+import { DEGREE } from './format';
 import { math, p, type Lesson, type LessonWidget, type WidgetContext } from './types';
 
 /** Samples per segment for path length and speed: enough for 0.1° accuracy on these turns. */

@@ -2,7 +2,8 @@
 // them stereographically from −1, which keeps circles circles but stretches the far side.
 import type { AppState } from '../model/store';
 import type { Scene } from '../model/scene';
-import { el, fmt, setText } from './format';
+import { el, setText } from '../dom/el';
+import { fmt } from '../text/format';
 import { list, math, p, type Lesson, type LessonWidget } from './types';
 
 /** Distance from the origin of q's stereographic image from −1: |v| / (1 + w) = tan(θ/4). */

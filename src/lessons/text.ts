@@ -1,16 +1,11 @@
 // Lesson text to DOM: paragraphs with inline $…$ TeX, display formulas, lists. Only our own
 // strings reach KaTeX; everything else is set with textContent.
-import { typeset } from '../ui/tex';
+import { renderTex } from '../dom/tex';
 import type { Block } from './types';
 
 /** Splits "text $tex$ text" into alternating plain and TeX parts (even indices are plain). */
 export function splitInlineMath(text: string): string[] {
   return text.split('$');
-}
-
-/** KaTeX (loaded on demand) with errors thrown: a broken formula in a lesson is a bug the unit tests catch. */
-export function renderTex(element: HTMLElement, tex: string, displayMode: boolean): void {
-  typeset(element, tex, { displayMode, throwOnError: true });
 }
 
 export function renderInline(container: HTMLElement, text: string): void {

@@ -4,7 +4,8 @@
 import { angleBetween } from '../math';
 import { orientationAt } from '../model/sampling';
 import type { AppState } from '../model/store';
-import { el, fmt, setText } from './format';
+import { el, setText } from '../dom/el';
+import { fmt } from '../text/format';
 import { math, p, type Lesson, type LessonWidget } from './types';
 
 /** The lecture's PositionInterpolator: key [0 0.5 1], y 0.5 → 2.5 → 0.5 (x = 0, z = 0). */

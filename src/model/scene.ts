@@ -32,13 +32,6 @@ export const MAX_ABS_TIME = 1e6;
 export const MAX_ABS_DEGREES = 1e6;
 
 export const METHODS: readonly Method[] = ['euler', 'slerp', 'nlerp', 'squad'];
-export const METHOD_LABELS: Readonly<Record<Method, string>> = {
-  euler: 'Euler angles',
-  slerp: 'SLERP',
-  nlerp: 'NLERP',
-  squad: 'SQUAD',
-};
-
 export const DEG = Math.PI / 180;
 
 export function toRadians(deg: Degrees3): [number, number, number] {

@@ -7,6 +7,7 @@ import { lockedCombination, norm, quat, toAxisAngle, toEuler, vec3, type Quat } 
 import { keyIsLocked, type Commands } from '../model/commands';
 import { MAX_ABS_DEGREES, MAX_ABS_TIME, MAX_KEYS, MIN_KEYS, type Keyframe, type Scene } from '../model/scene';
 import type { AppState, Store } from '../model/store';
+import { fieldNumber } from '../text/format';
 import './keyframeEditor.css';
 
 type Mode = 'euler' | 'axis' | 'quat';
@@ -28,12 +29,6 @@ const DIGITS = { time: 3, euler: 4, axis: 4, angle: 3, quat: 4 } as const;
 const MAX_ABS_COMPONENT = 1e150;
 /** |q| this close to 1 counts as already unit (no normalisation notice). */
 const UNIT_NORM_TOLERANCE = 1e-9;
-
-function formatNumber(value: number, digits: number, trim = true): string {
-  const text = value.toFixed(digits);
-  const trimmed = trim && text.includes('.') ? text.replace(/\.?0+$/, '') : text;
-  return /^-0(\.0*)?$/.test(trimmed) ? trimmed.slice(1) : trimmed;
-}
 
 /** Reads a typed number. Returns the number, or a message saying what is wrong with the text. */
 function parseNumber(text: string, maxAbs = Infinity): number | string {
@@ -138,7 +133,7 @@ class NumberField {
   show(value: number): void {
     if (this.dirty) return;
     this.shown = value;
-    this.shownText = formatNumber(value, this.spec.digits, this.spec.trim);
+    this.shownText = fieldNumber(value, this.spec.digits, this.spec.trim);
     // Rewriting an unchanged text would move the caret of a field the user has just entered.
     if (this.input.value !== this.shownText) this.input.value = this.shownText;
   }
@@ -534,16 +529,16 @@ export function mountKeyframeEditor(panel: HTMLElement, store: Store, commands: 
         option.setAttribute('role', 'option');
         option.setAttribute('aria-selected', String(i === selected));
         const locked = keyIsLocked(scene, key);
-        const angles = key.euler.map((v) => formatNumber(v, 1, false));
+        const angles = key.euler.map((v) => fieldNumber(v, 1, false));
         option.setAttribute(
           'aria-label',
-          `K${i + 1}, ${formatNumber(key.time, 2, false)} s, ` +
+          `K${i + 1}, ${fieldNumber(key.time, 2, false)} s, ` +
             angles.map((v, j) => `${GREEK[j]} ${v}°`).join(', ') +
             (locked ? ', gimbal lock' : ''),
         );
         option.append(
           span('ke-k', `K${i + 1}`),
-          span('ke-t', formatNumber(key.time, 2, false)),
+          span('ke-t', fieldNumber(key.time, 2, false)),
           ...angles.map((v) => span('ke-a', v)),
         );
         if (locked) {
@@ -589,7 +584,7 @@ export function mountKeyframeEditor(panel: HTMLElement, store: Store, commands: 
     hint.hidden = true;
     body.hidden = false;
     const locked = keyIsLocked(scene, key);
-    title.textContent = `K${selected + 1} at ${formatNumber(key.time, 3)} s`;
+    title.textContent = `K${selected + 1} at ${fieldNumber(key.time, 3)} s`;
     timeLabel.textContent = `Time of K${selected + 1}`;
     timeField.show(key.time);
 
@@ -658,10 +653,10 @@ function timeProblem(scene: Scene, index: number, time: number): string {
   const after = scene.keyframes[index + 1];
   const name = `K${index + 1}`;
   if (before && !(time > before.time)) {
-    return `${name} must come after K${index} (${formatNumber(before.time, 3)} s): key times increase strictly.`;
+    return `${name} must come after K${index} (${fieldNumber(before.time, 3)} s): key times increase strictly.`;
   }
   if (after && !(time < after.time)) {
-    return `${name} must come before K${index + 2} (${formatNumber(after.time, 3)} s): key times increase strictly.`;
+    return `${name} must come before K${index + 2} (${fieldNumber(after.time, 3)} s): key times increase strictly.`;
   }
   return '';
 }
@@ -683,8 +678,8 @@ function axisNotice(entered: { axis: [number, number, number]; angle: number }, 
   const key = state.selected === null ? undefined : state.scene.keyframes[state.selected];
   if (!key) return '';
   const { axis, angle } = toAxisAngle(key.q);
-  const shown = [axis.x, axis.y, axis.z, (angle * 180) / Math.PI].map((v) => formatNumber(v, DIGITS.axis));
-  const typed = [...entered.axis, entered.angle].map((v) => formatNumber(v, DIGITS.axis));
+  const shown = [axis.x, axis.y, axis.z, (angle * 180) / Math.PI].map((v) => fieldNumber(v, DIGITS.axis));
+  const typed = [...entered.axis, entered.angle].map((v) => fieldNumber(v, DIGITS.axis));
   if (shown.every((s, i) => s === typed[i])) return '';
   return 'Shown as the same rotation with a unit axis and θ between 0° and 180°.';
 }

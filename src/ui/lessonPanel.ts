@@ -3,7 +3,7 @@
 // Opening a lesson applies its preset through commands.setScene, one undo step; a scene the
 // student made is kept as "my scene" and can be brought back with one button.
 import { LESSONS, lessonById, lessonIndex } from '../lessons/catalogue';
-import { el, setText } from '../lessons/format';
+import { el, setText } from '../dom/el';
 import { renderBlocks } from '../lessons/text';
 import type { Lesson, LessonWidget, TaskResult } from '../lessons/types';
 import type { Commands } from '../model/commands';

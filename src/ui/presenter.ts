@@ -3,7 +3,7 @@
 // PageUp (what presentation clickers send) and →/← go to the next or previous step or
 // lesson, and Escape leaves. "Full screen" asks the browser, which may refuse.
 import { LESSONS } from '../lessons/catalogue';
-import { el, setText } from '../lessons/format';
+import { el, setText } from '../dom/el';
 import type { Commands } from '../model/commands';
 import type { Store } from '../model/store';
 import { isFreeForShortcut, isTextEntry } from './keyboard';

@@ -3,13 +3,15 @@
 // typeset with KaTeX. Only our own numeric strings go to KaTeX. Typesetting happens at most
 // once per animation frame (and at most READOUT_MIN_INTERVAL_MS apart while playing), only
 // while the panel is visible, and only for formulas whose text changed.
-import { typeset as typesetTex } from './tex';
+import { typeset as typesetTex } from '../dom/tex';
 import './readouts.css';
 import { toAxisAngle, toMatrix, type Method, type Quat } from '../math';
-import { combinationText } from '../model/rigState';
+import { combinationText } from '../text/rigText';
+import { texMatrix, texNum, texSigned } from '../text/format';
 import { lockMeasure } from '../model/lockGauge';
 import { eulerOf, orientationAt } from '../model/sampling';
-import { DEG, METHOD_LABELS, type Scene } from '../model/scene';
+import { DEG, type Scene } from '../model/scene';
+import { METHOD_LABELS } from '../text/methods';
 import type { AppState, Store } from '../model/store';
 import { METHOD_CSS } from '../theme';
 
@@ -18,35 +20,22 @@ const READOUT_MIN_INTERVAL_MS = 100;
 /** Below this rotation angle (radians) the axis is meaningless and is not shown. */
 const NO_ROTATION = 1e-9;
 
-/** A number with a fixed count of decimals and no "−0". */
-function num(value: number, decimals: number): string {
-  const text = value.toFixed(decimals);
-  return Number(text) === 0 ? (0).toFixed(decimals) : text;
-}
-
-function signed(value: number, decimals: number): string {
-  const text = num(value, decimals);
-  return text.startsWith('-') ? `- ${text.slice(1)}` : `+ ${text}`;
-}
-
 export function eulerTex(angles: readonly [number, number, number]): string {
-  return `(a, b, c) = (${angles.map((v) => `${num(v, 1)}^\\circ`).join(',\\ ')})`;
+  return `(a, b, c) = (${angles.map((v) => `${texNum(v, 1)}^\\circ`).join(',\\ ')})`;
 }
 
 export function quatTex(q: Quat): string {
-  return `q = ${num(q.w, 4)} ${signed(q.x, 4)}\\,i ${signed(q.y, 4)}\\,j ${signed(q.z, 4)}\\,k`;
+  return `q = ${texNum(q.w, 4)} ${texSigned(q.x, 4)}\\,i ${texSigned(q.y, 4)}\\,j ${texSigned(q.z, 4)}\\,k`;
 }
 
 export function axisAngleTex(q: Quat): string {
   const { axis, angle } = toAxisAngle(q);
   if (angle < NO_ROTATION) return `\\theta = 0^\\circ\\ \\text{(no rotation, any axis)}`;
-  return `\\theta = ${num(angle / DEG, 1)}^\\circ,\\ \\mathbf{n} = (${[axis.x, axis.y, axis.z].map((v) => num(v, 3)).join(',\\ ')})`;
+  return `\\theta = ${texNum(angle / DEG, 1)}^\\circ,\\ \\mathbf{n} = (${[axis.x, axis.y, axis.z].map((v) => texNum(v, 3)).join(',\\ ')})`;
 }
 
 export function matrixTex(q: Quat): string {
-  const m = toMatrix(q);
-  const rows = [0, 1, 2].map((r) => [0, 1, 2].map((c) => num(m[3 * r + c]!, 3)).join(' & '));
-  return `M = \\begin{bmatrix} ${rows.join(' \\\\ ')} \\end{bmatrix}`;
+  return `M = ${texMatrix(toMatrix(q), 3, 'bmatrix')}`;
 }
 
 interface Formula {

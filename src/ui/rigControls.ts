@@ -6,10 +6,10 @@ import { EULER_ORDERS, isProperEuler, type EulerFrame, type EulerOrder } from '.
 import { keyIsLocked, type Commands } from '../model/commands';
 import { LOST_AXIS_TURN_DEG, turnPath } from '../model/lockGauge';
 import { ANGLE_NAMES, AXIS_NAMES, RING_NAMES } from '../model/rigRings';
-import {
-  combinationText, formatDegrees, formatSpan, lockedRingsText, lockMessage, ringOfAngle, ringRoles, rigState, singularText,
-  type RigState,
-} from '../model/rigState';
+import { ringOfAngle, rigState, type RigState } from '../model/rigState';
+import { el } from '../dom/el';
+import { fmt } from '../text/format';
+import { combinationText, formatSpan, lockedRingsText, lockMessage, ringRoles, singularText } from '../text/rigText';
 import { DEG, type Degrees3 } from '../model/scene';
 import type { AppState, Store } from '../model/store';
 import { AXIS_CSS } from '../theme';
@@ -25,13 +25,6 @@ const PAGE_STEP_DEG = 15;
 export interface RigControlsOptions {
   /** Plays a body turn (degree triples, start first) on the 3D rig; absent without WebGL. */
   playTurn?: (path: readonly Degrees3[]) => void;
-}
-
-function el<K extends keyof HTMLElementTagNameMap>(tag: K, className?: string, text?: string): HTMLElementTagNameMap[K] {
-  const node = document.createElement(tag);
-  if (className) node.className = className;
-  if (text !== undefined) node.textContent = text;
-  return node;
 }
 
 interface AngleControl {
@@ -309,7 +302,7 @@ export function mountRigControls(panel: HTMLElement, store: Store, commands: Com
     const ratio = fastest / (LOST_AXIS_TURN_DEG / TURN_STEPS);
     const swings = ([0, 1, 2] as const).map((i) => {
       const change = last[i] - first[i];
-      return `${ANGLE_NAMES[i]} ${change >= 0.05 ? '+' : ''}${formatDegrees(change)}°`;
+      return `${ANGLE_NAMES[i]} ${change >= 0.05 ? '+' : ''}${fmt(change, 1)}°`;
     });
     turnResult.textContent =
       `Turning the body ${LOST_AXIS_TURN_DEG}° about the ${rig.locked ? 'lost axis' : 'weakest direction'} moved the angles by ${swings.join(', ')}. ` +
@@ -371,7 +364,7 @@ export function mountRigControls(panel: HTMLElement, store: Store, commands: Com
       if (value === control.shown) return;
       control.shown = value;
       control.slider.value = String(value);
-      control.slider.setAttribute('aria-valuetext', `${formatDegrees(value)} degrees`);
+      control.slider.setAttribute('aria-valuetext', `${fmt(value, 1)} degrees`);
       if (!control.dirty) control.field.value = String(Number(value.toFixed(2)));
     });
   }

@@ -3,7 +3,7 @@
 // keys as VRML97 / X3D text and as glTF binary, and a PNG of the views. Also the notice shown
 // when a link cannot be opened.
 import { exportInterpolatorText, importFromText, type TextFormat } from '../exchange/interpolatorText';
-import { el, setText } from '../lessons/format';
+import { el, setText } from '../dom/el';
 import type { Commands } from '../model/commands';
 import type { Store } from '../model/store';
 import { encodeScene } from '../model/urlState';

@@ -4,9 +4,12 @@
 // bigger), Home/End first/last key. PageUp/PageDown are left to presenter mode.
 import type { Method } from '../math';
 import type { Commands } from '../model/commands';
-import { keyRange, METHOD_LABELS, METHODS, type SlerpPath } from '../model/scene';
+import { keyRange, METHODS, type SlerpPath } from '../model/scene';
+import { METHOD_LABELS } from '../text/methods';
 import type { AppState, Store } from '../model/store';
 import { isFreeForShortcut } from './keyboard';
+import { el } from '../dom/el';
+import { fmtSeconds } from '../text/format';
 import './timeline.css';
 
 /** ←/→ move the playhead by this fraction of the key range: 30 presses cross it. */
@@ -24,10 +27,6 @@ const PATH_LABELS: Readonly<Record<SlerpPath, string>> = {
   shortest: 'shortest',
   direct: 'direct, no flip',
 };
-
-function formatSeconds(seconds: number): string {
-  return `${seconds.toFixed(2)} s`;
-}
 
 function formatSpeed(speed: number): string {
   return `${speed}×`;
@@ -192,7 +191,7 @@ export function mountTimeline(container: HTMLElement, store: Store, commands: Co
         marker.tabIndex = -1;
         marker.dataset.index = String(i);
         marker.style.setProperty('--at', String(span > 0 ? (key.time - start) / span : 0));
-        marker.setAttribute('aria-label', `Go to K${i + 1} at ${formatSeconds(key.time)}`);
+        marker.setAttribute('aria-label', `Go to K${i + 1} at ${fmtSeconds(key.time)}`);
         marker.textContent = `K${i + 1}`;
         return marker;
       }),
@@ -212,7 +211,7 @@ export function mountTimeline(container: HTMLElement, store: Store, commands: Co
       const { start, end: last } = keyRange(scene);
       range.min = String(start);
       range.max = String(last);
-      end.textContent = ` / ${formatSeconds(last)}`;
+      end.textContent = ` / ${fmtSeconds(last)}`;
       first.select.value = scene.compare[0];
       second.select.value = scene.compare[1];
       first.label.style.setProperty('--method', `var(--m-${scene.compare[0]})`);
@@ -222,8 +221,8 @@ export function mountTimeline(container: HTMLElement, store: Store, commands: Co
     }
     if (!previous || scene !== previous.scene || state.time !== previous.time) {
       range.value = String(state.time);
-      range.setAttribute('aria-valuetext', formatSeconds(state.time));
-      now.textContent = formatSeconds(state.time);
+      range.setAttribute('aria-valuetext', fmtSeconds(state.time));
+      now.textContent = fmtSeconds(state.time);
       const { start, end: last } = keyRange(scene);
       scrub.style.setProperty('--progress', String(last > start ? (state.time - start) / (last - start) : 0));
     }
@@ -241,12 +240,6 @@ export function mountTimeline(container: HTMLElement, store: Store, commands: Co
   render(store.get(), null);
   // Label density depends on the scrubber's width.
   new ResizeObserver(() => renderMarkers(store.get())).observe(scrub);
-}
-
-function el<K extends keyof HTMLElementTagNameMap>(tag: K, className: string): HTMLElementTagNameMap[K] {
-  const node = document.createElement(tag);
-  node.className = className;
-  return node;
 }
 
 /** SVG path data on a 16×16 grid (font glyphs for these symbols are missing on many systems). */

@@ -10,7 +10,9 @@ import { CSS2DObject, CSS2DRenderer } from 'three/addons/renderers/CSS2DRenderer
 import type { Axis } from '../math';
 import type { Commands } from '../model/commands';
 import { ANGLE_NAMES, AXIS_NAMES, RING_NAMES, ringRotations } from '../model/rigRings';
-import { combinationText, describeRig, formatDegrees, formatSpan, rigState, rigStateOf, type RigState } from '../model/rigState';
+import { rigState, rigStateOf, type RigState } from '../model/rigState';
+import { fmt } from '../text/format';
+import { combinationText, describeRig, formatSpan } from '../text/rigText';
 import { DEG, type Degrees3, type Scene } from '../model/scene';
 import type { AppState, Store } from '../model/store';
 import { AXIS_COLORS, LOCK_COLOR, VIEW_BACKGROUND } from '../theme';
@@ -337,11 +339,11 @@ class GimbalRigView implements View {
       const across = new THREE.Vector3(0, 0, 1).applyQuaternion(ring.hoop.quaternion).cross(axis);
       ring.label.object.position.copy(axis).addScaledVector(across, TAG_SIDE[k as 0 | 1 | 2]).setLength(RING_RADII[k as 0 | 1 | 2] + 0.2);
       const css = `#${color.toString(16).padStart(6, '0')}`;
-      ring.label.element.textContent = `${ANGLE_NAMES[spec.angle]} ${formatDegrees(rig.angles[spec.angle], 0)}°`;
+      ring.label.element.textContent = `${ANGLE_NAMES[spec.angle]} ${fmt(rig.angles[spec.angle], 0)}°`;
       ring.label.element.style.color = css;
       ring.label.element.classList.toggle('is-locked', lit);
       const line = this.legend[spec.angle]!;
-      line.textContent = `${ANGLE_NAMES[spec.angle]} = ${formatDegrees(rig.angles[spec.angle])}° (${AXIS_NAMES[spec.axis]})`;
+      line.textContent = `${ANGLE_NAMES[spec.angle]} = ${fmt(rig.angles[spec.angle], 1)}° (${AXIS_NAMES[spec.axis]})`;
       line.style.color = css;
       line.title = `${RING_NAMES[k]} ring, about ${AXIS_NAMES[spec.axis]}`;
       line.classList.toggle('is-locked', lit);

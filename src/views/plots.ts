@@ -11,9 +11,12 @@ import type { Commands } from '../model/commands';
 import {
   angularSpeed, eulerSeries, geodesicTotal, largestSeparation, pathLength, samplePath, sampleTimes,
 } from '../model/paths';
-import { DEG, keyRange, METHOD_LABELS, type Scene } from '../model/scene';
+import { DEG, keyRange, type Scene } from '../model/scene';
+import { METHOD_LABELS } from '../text/methods';
 import type { AppState, Store } from '../model/store';
 import { AXIS_CSS, METHOD_CSS } from '../theme';
+import { el } from '../dom/el';
+import { fmt, fmtSeconds } from '../text/format';
 
 /** The second compared method is dashed in both plots, so the two stay apart also without colour. */
 const SECOND_DASH = [7, 5];
@@ -49,15 +52,7 @@ function keySpan(scene: Scene): uPlot.Range.MinMax {
   return [start, end];
 }
 
-const fmtDeg = (rad: number) => `${(rad / DEG).toFixed(1)}°`;
-const fmtTime = (t: number) => `${t.toFixed(2)} s`;
-
-function el<K extends keyof HTMLElementTagNameMap>(tag: K, className?: string, text?: string): HTMLElementTagNameMap[K] {
-  const node = document.createElement(tag);
-  if (className) node.className = className;
-  if (text !== undefined) node.textContent = text;
-  return node;
-}
+const fmtDeg = (rad: number) => `${fmt(rad / DEG, 1)}°`;
 
 function swatch(color: string, dashed: boolean): HTMLElement {
   const s = el('span', dashed ? 'plot-swatch plot-swatch-dashed' : 'plot-swatch');
@@ -257,7 +252,7 @@ export function mountPlots(element: HTMLElement, store: Store, commands: Command
       [`${names[0]} turns`, fmtDeg(lengths[0]!), METHOD_CSS[m0]],
       [`${names[1]} turns`, fmtDeg(lengths[1]!), METHOD_CSS[m1]],
       ['Geodesic total', fmtDeg(geodesicTotal(scene))],
-      ['Most apart', `${fmtDeg(apart.angle)} at ${fmtTime(apart.time)}`],
+      ['Most apart', `${fmtDeg(apart.angle)} at ${fmtSeconds(apart.time)}`],
     ];
     numbers.replaceChildren(
       ...rows.map(([term, value, color]) => {
@@ -280,7 +275,7 @@ export function mountPlots(element: HTMLElement, store: Store, commands: Command
     }
     element.setAttribute(
       'aria-label',
-      `Plots: angular speed and Euler angles against time for ${METHOD_LABELS[store.get().scene.compare[0]]} and ${METHOD_LABELS[store.get().scene.compare[1]]}; playhead at t = ${fmtTime(time)}`,
+      `Plots: angular speed and Euler angles against time for ${METHOD_LABELS[store.get().scene.compare[0]]} and ${METHOD_LABELS[store.get().scene.compare[1]]}; playhead at t = ${fmtSeconds(time)}`,
     );
   }
 

@@ -12,7 +12,8 @@ import {
   keyRepresentatives, projectS3, s3Segments, samplePath, samplesPerSegmentOf, signContinuous, type S3Mode,
 } from '../model/paths';
 import { orientationAt } from '../model/sampling';
-import { METHOD_LABELS, type Scene } from '../model/scene';
+import type { Scene } from '../model/scene';
+import { colorName, METHOD_LABELS } from '../text/methods';
 import type { AppState } from '../model/store';
 import { LOCK_COLOR, METHOD_COLORS, METHOD_CSS, VIEW_BACKGROUND } from '../theme';
 import type { View } from './renderHost';
@@ -302,10 +303,4 @@ export function createSphereProjection(element: HTMLElement, commands: Commands,
       labelsDirty = false;
     },
   };
-}
-
-const COLOR_NAMES: Readonly<Record<Method, string>> = { euler: 'orange', slerp: 'violet', nlerp: 'yellow', squad: 'cyan' };
-
-export function colorName(method: Method): string {
-  return COLOR_NAMES[method];
 }

@@ -9,12 +9,12 @@ import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import { angleBetween, rotate, type Method, type Vec3 } from '../math';
 import { noseTrace, pathLength, samplePath } from '../model/paths';
 import { orientationAt } from '../model/sampling';
-import { DEG, METHOD_LABELS, type Scene } from '../model/scene';
+import { DEG, type Scene } from '../model/scene';
+import { colorName, METHOD_LABELS } from '../text/methods';
 import type { AppState } from '../model/store';
 import { LOCK_COLOR, METHOD_COLORS, METHOD_CSS, VIEW_BACKGROUND } from '../theme';
 import { BODY_COLORS, BODY_HALF_LENGTH, createBody } from './bodyModel';
 import type { View } from './renderHost';
-import { colorName } from './sphereProjection';
 import {
   button, label, type ThickLine, labelLayer, orbitControls, polylineSegments, setSegments, thickSegments, toolbar, ViewSize, wireSphere,
   worldAxes,

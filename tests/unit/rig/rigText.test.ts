@@ -1,6 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { fromEuler } from '../../../src/math';
-import { describeRig, formatDegrees, formatSpan, lockMessage, ringRoles, rigStateOf } from '../../../src/model/rigState';
+import { rigStateOf } from '../../../src/model/rigState';
+import { fmt } from '../../../src/text/format';
+import { describeRig, formatSpan, lockMessage, ringRoles } from '../../../src/text/rigText';
 import { angleRange, fitAngle, parseDegrees } from '../../../src/ui/rigAngleInput';
 import { axisAngleTex, eulerTex, matrixTex, quatTex } from '../../../src/ui/readouts';
 
@@ -61,8 +63,8 @@ describe('the rig in words', () => {
   });
 
   it('formats degrees with a true minus and no negative zero, and the gauge as a percentage', () => {
-    expect(formatDegrees(-0.04)).toBe('0.0');
-    expect(formatDegrees(-12.345)).toBe('−12.3');
+    expect(fmt(-0.04, 1)).toBe('0.0');
+    expect(fmt(-12.345, 1)).toBe('−12.3');
     expect(formatSpan(1)).toBe('100%');
     expect(formatSpan(0.0123)).toBe('1.2%');
     expect(formatSpan(0)).toBe('0%');

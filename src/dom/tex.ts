@@ -56,3 +56,30 @@ export function typeset(element: HTMLElement, tex: string, options: KatexOptions
     },
   );
 }
+
+/** Our own formula strings, with errors thrown: a broken formula in our text is a bug the unit tests catch. */
+export function renderTex(element: HTMLElement, tex: string, displayMode: boolean): void {
+  typeset(element, tex, { displayMode, throwOnError: true });
+}
+
+/** A place for one formula that is re-typeset only when its TeX source changes. */
+export class TexSlot {
+  readonly element: HTMLElement;
+  private tex = '';
+
+  constructor(
+    private readonly display = true,
+    className = 'lesson-math',
+  ) {
+    this.element = document.createElement(display ? 'div' : 'span');
+    this.element.className = className;
+    // A wide formula scrolls sideways; a scrolling region must be reachable by keyboard.
+    if (display) this.element.tabIndex = 0;
+  }
+
+  set(tex: string): void {
+    if (tex === this.tex) return;
+    this.tex = tex;
+    renderTex(this.element, tex, this.display);
+  }
+}

@@ -1,0 +1,77 @@
+// The gimbal rig in words: the texts the rig view, its aria-label, the rig panel and the
+// keyframe editor share, so a lock reads the same everywhere. Angles are DEGREES.
+import { isProperEuler, type EulerFrame, type EulerOrder } from '../math';
+import { ANGLE_NAMES, AXIS_NAMES, RING_NAMES, type RingSpec } from '../model/rigRings';
+import type { RigState } from '../model/rigState';
+import { fmt } from './format';
+
+/** The lock gauge as a percentage: 100% for perpendicular ring axes, 0% in lock. */
+export function formatSpan(span: number): string {
+  const percent = span * 100;
+  return `${percent >= 10 || percent === 0 ? percent.toFixed(0) : percent.toFixed(1)}%`;
+}
+
+export function combinationText(combination: 'a+c' | 'a-c'): string {
+  return combination === 'a+c' ? 'a + c' : 'a − c';
+}
+
+/** "a, about x (outer ring)" for ring k. */
+export function ringCaption(rings: RigState['rings'], k: 0 | 1 | 2): string {
+  const ring = rings[k];
+  return `${ANGLE_NAMES[ring.angle]} about ${AXIS_NAMES[ring.axis]} (${RING_NAMES[k]} ring)`;
+}
+
+/** The formula and one sentence per ring saying which rotation it performs. */
+export function ringRoles(order: EulerOrder, frame: EulerFrame): { formula: string; rings: [string, string, string] } {
+  const [p, q, r] = [...order].map((ch) => ch.toLowerCase()) as [string, string, string];
+  if (frame === 'intrinsic') {
+    return {
+      formula: `Intrinsic ${order}: M = R${p}(a)·R${q}(b)·R${r}(c), each turn about the axes as the turns before it left them.`,
+      rings: [
+        `Outer ring: a about ${p}, fixed in the world.`,
+        `Middle ring: b about ${q}, carried by the outer ring (${q} after the a turn).`,
+        `Inner ring: c about ${r}, carried by both (${r} after the a and b turns); the body rides on it.`,
+      ],
+    };
+  }
+  return {
+    formula:
+      `Extrinsic ${order}: M = R${r}(c)·R${q}(b)·R${p}(a), turns about the fixed world axes ${p}, then ${q}, then ${r}. ` +
+      `That equals intrinsic ${r.toUpperCase()}${q.toUpperCase()}${p.toUpperCase()} with the angles reversed, so the rig nests them the other way round.`,
+    rings: [
+      `Outer ring: c about world ${r}, the last rotation applied.`,
+      `Middle ring: b about ${q}, carried by the outer ring.`,
+      `Inner ring: a about ${p}, carried by both: the first rotation applied sits next to the body.`,
+    ],
+  };
+}
+
+/** The singular middle angle(s) in words, for hints. */
+export function singularText(order: EulerOrder): string {
+  return isProperEuler(order) ? 'b = 0° or b = 180°' : 'b = ±90°';
+}
+
+/** The sentence shown when the rig is locked, or null. */
+export function lockMessage(state: RigState): string | null {
+  if (!state.locked) return null;
+  return `Gimbal lock: only ${combinationText(state.measure.combination)} is determined — 3 degrees of freedom became 2.`;
+}
+
+/** Which rings light up in lock, in words. */
+export function lockedRingsText(state: RigState): string {
+  const [outer, , inner] = state.rings;
+  const name = (ring: RingSpec) => `${ANGLE_NAMES[ring.angle]}, about ${AXIS_NAMES[ring.axis]}`;
+  return `The outer ring (${name(outer)}) and the inner ring (${name(inner)}) now turn the body about the same axis; no ring can turn it about the lost axis.`;
+}
+
+/** The rig view's aria-label: order, frame, angles and lock state in words. */
+export function describeRig(state: RigState): string {
+  const parts = ([0, 1, 2] as const).map((k) => {
+    const ring = state.rings[k];
+    return `${ANGLE_NAMES[ring.angle]} = ${fmt(state.angles[ring.angle], 1)}° about ${AXIS_NAMES[ring.axis]} (${RING_NAMES[k]} ring)`;
+  });
+  const lock = state.locked
+    ? `gimbal locked: only ${combinationText(state.measure.combination)} is determined, 3 degrees of freedom became 2`
+    : `not locked, lock gauge ${formatSpan(state.measure.span)}`;
+  return `Gimbal rig, ${state.frame} ${state.order}: ${parts.join(', ')}; ${lock}.`;
+}
