@@ -1,39 +1,36 @@
-// Wires the app: one store, named commands, the playback clock, the views and the panels.
-// Data flows one way: input → command → store → views (STYLE.md, habit 4).
+// Wires the app: one store, named commands, the browser adapters (playback clock, local
+// storage, the URL), the views and the panels. Data flows one way: input → command → store →
+// views (docs/architecture.md); views ask for the little they may through ViewIntents.
 import './styles.css';
-import { startClock } from './model/clock';
+import { startClock } from './app/clock';
+import { loadSavedScene, startSaving } from './app/persistence';
+import { storedProgress } from './app/progressStorage';
+import { mountUrlSync } from './app/urlSync';
 import { createCommands } from './model/commands';
-import { clampTime, initialState, Store, type AppState } from './model/store';
-import { loadSavedScene, startSaving } from './model/persistence';
-import { applySceneInput } from './model/sceneInput';
 import { defaultScene } from './model/scene';
-import { installTestApi, type ImportResult } from './testApi';
-import { mountTabs } from './ui/tabs';
-import { mountStatus } from './ui/status';
+import { applySceneInput } from './model/sceneInput';
+import { clampTime, initialState, Store, type AppState } from './model/store';
+import { installTestApi } from './testApi';
 import { mountKeyframeEditor } from './ui/keyframeEditor';
-import { mountTimeline } from './ui/timeline';
-import { mountUndoRedo } from './ui/undoRedo';
-import { RenderHost } from './views/renderHost';
-import { mountGimbalRig } from './views/gimbalRig';
-import { mountRigControls } from './ui/rigControls';
-import { mountReadouts } from './ui/readouts';
-import { mountPlots } from './views/plots';
-import { createSphereProjection } from './views/sphereProjection';
-import { createStage } from './views/stage';
-import { hasWebGL2 } from './views/webglSupport';
-import { registerOffline } from './offline';
-import { createProgress } from './model/progress';
-import { mountUrlSync } from './model/urlState';
 import { mountLessons } from './ui/lessonPanel';
 import { mountPresenter } from './ui/presenter';
+import { mountReadouts } from './ui/readouts';
+import { mountRigControls } from './ui/rigControls';
 import { mountShare } from './ui/sharePanel';
+import { mountStatus } from './ui/status';
+import { mountTabs } from './ui/tabs';
+import { mountTimeline } from './ui/timeline';
+import { mountUndoRedo } from './ui/undoRedo';
+import { registerOffline } from './offline';
+import type { ViewIntents } from './views/intents';
+import { mountPlots } from './views/plots/plotsView';
+import { RenderHost } from './views/renderHost';
+import { mountGimbalRig } from './views/rig/rigView';
+import { createSphereProjection } from './views/sphere/sphereView';
+import { createStage } from './views/stage/stageView';
+import { hasWebGL2 } from './views/webglSupport';
 
 const $ = (id: string) => document.getElementById(id) as HTMLElement;
-
-const store = new Store(restoredState());
-const commands = createCommands(store);
-startClock(store);
-startSaving(store);
 
 /** The scene the student left last time, if local storage holds a usable one. */
 function restoredState(): AppState {
@@ -46,6 +43,20 @@ function restoredState(): AppState {
     return initialState();
   }
 }
+
+const store = new Store(restoredState());
+const commands = createCommands(store);
+/** The commands the views may use, and nothing else. */
+const intents: ViewIntents = {
+  seek: commands.seek,
+  setView: commands.setView,
+  beginGesture: commands.beginGesture,
+  endGesture: commands.endGesture,
+  focusRigKey: commands.focusRigKey,
+  setRigAngle: commands.setRigAngle,
+};
+startClock(store);
+startSaving(store);
 
 const tabs = mountTabs(
   $('side'),
@@ -80,7 +91,7 @@ if (host) firstFrames.push(host.firstFrame);
 
 // Views and panels mount here, each into its own element.
 const lessons = mountLessons({
-  store, commands, nav: $('lessons-nav'), panel: tabs.panels.lesson!, progress: createProgress(),
+  store, commands, nav: $('lessons-nav'), panel: tabs.panels.lesson!, progress: storedProgress(),
   showPanel: () => tabs.select('lesson'),
 });
 mountPresenter({ store, commands, lessons, actions: $('header-actions'), header: document.querySelector<HTMLElement>('.app-header')!, app: $('app') });
@@ -89,17 +100,15 @@ const share = mountShare({
   showPanel: () => tabs.select('share'), requestRender: host?.requestRender,
 });
 mountUrlSync(store, commands, share.showLinkNotice);
-const rig = mountGimbalRig($('view-gimbal'), store, commands, host);
+const rig = mountGimbalRig($('view-gimbal'), store, intents, host);
 mountRigControls(tabs.panels.rig!, store, commands, { playTurn: rig.playTurn });
 mountReadouts(tabs.panels.readouts!, store);
 mountKeyframeEditor(tabs.panels.keys!, store, commands);
 mountTimeline($('timeline'), store, commands);
 mountUndoRedo($('header-actions'), store, commands);
-firstFrames.push(mountPlots($('view-plots'), store, commands).firstDraw);
-if (host) host.add(createSphereProjection($('view-sphere'), commands, host.requestRender));
+firstFrames.push(mountPlots($('view-plots'), store, intents).firstDraw);
+if (host) host.add(createSphereProjection($('view-sphere'), intents, host.requestRender));
 if (host) host.add(createStage($('view-stage'), host.requestRender));
-
-const importText = (text: string): ImportResult => share.importText(text);
 
 installTestApi({
   store,
@@ -107,7 +116,5 @@ installTestApi({
   ready: Promise.all(firstFrames).then(() => undefined),
   framesRendered: () => host?.framesRendered ?? 0,
   frameCpuMs: () => [...(host?.frameCpuMs ?? [])],
-  importText: (text) => importText(text),
+  importText: (text) => share.importText(text),
 });
-
-export { tabs, commands, store, host };

@@ -1,14 +1,15 @@
-// window.gimbalLab: the typed bridge automated UI tests drive (DESIGN.md, "The in-page test
-// API"). It goes through the same commands as the UI and reads the same sampling code the
-// views draw, so what a test sees is what a student sees.
+// window.gimbalLab: the typed bridge automated UI tests drive (docs/test-api.md). It goes
+// through the same commands as the UI and reads the same sampling code the views draw, so
+// what a test sees is what a student sees. Only main.ts imports this module.
 import type { EulerFrame, EulerOrder, Method, Quat } from './math';
 import type { Commands } from './model/commands';
 import { gimbalAt, sampleAll } from './model/sampling';
 import type { SceneInput } from './model/sceneInput';
 import type { Store } from './model/store';
 
+import type { ImportResult } from './exchange/importResult';
+
 export type PlainQuat = { w: number; x: number; y: number; z: number };
-export type ImportResult = { ok: true } | { ok: false; error: string; line: number };
 
 export interface GimbalLabApi {
   ready: Promise<void>;

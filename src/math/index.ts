@@ -4,7 +4,7 @@
  * column vectors; radians) are stated in `./types.ts`.
  */
 export type { Angles, EulerFrame, EulerOrder, Mat3, Method, Quat, QuatMethod, SlerpPath, Vec3 } from './types';
-export { IDENTITY, conjugate, dot, inverse, multiply, negate, norm, normalize, quat, vec3 } from './quat';
+export { IDENTITY, conjugate, dot, inverse, multiply, negate, norm, normalize, quat, sameHemisphere, signContinuous, vec3 } from './quat';
 export { angleBetween, fromAxisAngle, rotate, toAxisAngle } from './rotation';
 export { ROTATION_MATRIX_TOLERANCE, fromMatrix, toMatrix } from './matrix';
 export {
@@ -14,5 +14,5 @@ export {
 export type { Axis } from './euler';
 export { exp, log, pow } from './logexp';
 export { slerp } from './slerp';
-export { angularVelocity, interpolate, interpolateEuler } from './interpolate';
+export { angularVelocity, interpolate, interpolateAngles, interpolateEuler, keySegment } from './interpolate';
 export type { EulerKey, QuatKey } from './interpolate';

@@ -8,6 +8,7 @@
  */
 import type { Angles, EulerFrame, EulerOrder, Quat, QuatMethod, Vec3 } from './types';
 import { fromEuler } from './euler';
+import { sameHemisphere } from './quat';
 import { expUnchecked, logUnchecked } from './logexp';
 import { slerpCore } from './slerp';
 import { checkNumber, checkRotation, isFiniteNumber } from './validate';
@@ -30,6 +31,19 @@ function checkKeys(fn: string, keys: readonly { time: number }[]): void {
   }
 }
 
+/**
+ * The segment [keys[index], keys[index + 1]] around `time` and the fraction u ∈ [0, 1) of the
+ * way through it; null at or outside the first and last key, where that key holds. Keys must
+ * be sorted by time (not checked: callers check once). Binary search.
+ */
+export function keySegment(keys: readonly { time: number }[], time: number): { index: number; u: number } | null {
+  const n = keys.length;
+  if (n < 2 || !(time > keys[0]!.time) || !(time < keys[n - 1]!.time)) return null;
+  const index = segmentIndex(keys, time);
+  const t0 = keys[index]!.time;
+  return { index, u: (time - t0) / (keys[index + 1]!.time - t0) };
+}
+
 /** Index i of the segment [t_i, t_{i+1}) that contains time, for t_0 ≤ time < t_last. */
 function segmentIndex(keys: readonly { time: number }[], time: number): number {
   let lo = 0, hi = keys.length - 1;
@@ -47,14 +61,12 @@ function segmentIndex(keys: readonly { time: number }[], time: number): number {
  */
 function consistentKeys(keys: readonly QuatKey[], last: number): Quat[] {
   const out: Quat[] = [];
-  let pw = 1, px = 0, py = 0, pz = 0;
   for (let i = 0; i <= last; i++) {
     const q = keys[i]!.q;
     checkRotation('interpolate', `keys[${i}].q`, q);
     const n = Math.hypot(q.w, q.x, q.y, q.z);
-    const s = (i > 0 && pw * q.w + px * q.x + py * q.y + pz * q.z < 0 ? -1 : 1) / n;
-    pw = q.w * s; px = q.x * s; py = q.y * s; pz = q.z * s;
-    out.push({ w: pw, x: px, y: py, z: pz });
+    const unit = { w: q.w / n, x: q.x / n, y: q.y / n, z: q.z / n };
+    out.push(i === 0 ? unit : sameHemisphere(out[i - 1]!, unit));
   }
   return out;
 }
@@ -187,21 +199,26 @@ export function interpolateEuler(
   order: EulerOrder,
   frame: EulerFrame = 'intrinsic',
 ): Quat {
-  checkKeys('interpolateEuler', keys);
-  checkNumber('interpolateEuler', 'time', time);
+  return fromEuler(interpolateAngles(keys, time, 'interpolateEuler'), order, frame);
+}
+
+/**
+ * The naive method's angles: each of the three linearly per segment, held constant outside
+ * the keys, in whatever unit the keys use. Not wrapped (see interpolateEuler).
+ * TypeError/RangeError on an empty, unsorted or non-finite key list or a non-finite time.
+ */
+export function interpolateAngles(keys: readonly { time: number; angles: Angles }[], time: number, fn = 'interpolateAngles'): Angles {
+  checkKeys(fn, keys);
+  checkNumber(fn, 'time', time);
   keys.forEach((key, i) => {
     if (!Array.isArray(key.angles) || key.angles.length !== 3 || !key.angles.every(isFiniteNumber)) {
-      throw new RangeError(`interpolateEuler: keys[${i}].angles must be three finite numbers (radians), got ${String(key.angles)}`);
+      throw new RangeError(`${fn}: keys[${i}].angles must be three finite numbers, got ${String(key.angles)}`);
     }
   });
-  const n = keys.length;
-  if (time <= keys[0]!.time) return fromEuler(keys[0]!.angles, order, frame);
-  if (time >= keys[n - 1]!.time) return fromEuler(keys[n - 1]!.angles, order, frame);
-  const i = segmentIndex(keys, time);
-  const a = keys[i]!, b = keys[i + 1]!;
-  const h = (time - a.time) / (b.time - a.time);
-  const lerp = (k: 0 | 1 | 2): number => a.angles[k] + h * (b.angles[k] - a.angles[k]);
-  return fromEuler([lerp(0), lerp(1), lerp(2)], order, frame);
+  const segment = keySegment(keys, time);
+  if (!segment) return (time <= keys[0]!.time ? keys[0]! : keys[keys.length - 1]!).angles;
+  const a = keys[segment.index]!.angles, b = keys[segment.index + 1]!.angles, h = segment.u;
+  return [a[0] + h * (b[0] - a[0]), a[1] + h * (b[1] - a[1]), a[2] + h * (b[2] - a[2])];
 }
 
 /**

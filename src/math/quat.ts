@@ -56,6 +56,26 @@ export function negate(q: Quat): Quat {
   return { w: -q.w, x: -q.x, y: -q.y, z: -q.z };
 }
 
+/**
+ * q or −q, whichever lies in the hemisphere of `reference` (⟨reference, ·⟩ ≥ 0): the same
+ * rotation, written so that a path through both is continuous on S³ (and a slerp between
+ * them short). Returns q itself when it already is.
+ */
+export function sameHemisphere(reference: Quat, q: Quat): Quat {
+  return reference.w * q.w + reference.x * q.x + reference.y * q.y + reference.z * q.z < 0 ? { w: -q.w, x: -q.x, y: -q.y, z: -q.z } : q;
+}
+
+/** Each quaternion in the hemisphere of the one before (the first in that of `start`): a sign-continuous path. */
+export function signContinuous(quats: readonly Quat[], start: Quat): Quat[] {
+  const out: Quat[] = [];
+  let previous = start;
+  for (const q of quats) {
+    previous = sameHemisphere(previous, q);
+    out.push(previous);
+  }
+  return out;
+}
+
 /** The 4D dot product ⟨a, b⟩ = cos of the angle between unit a and b on S³. */
 export function dot(a: Quat, b: Quat): number {
   const d = a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;

@@ -1,13 +1,16 @@
 // Named commands: the only way the UI changes the store. Each validates its input and
-// throws a RangeError/TypeError naming the problem, leaving the state as it was.
+// throws a RangeError/TypeError naming the problem, leaving the state as it was; a field
+// shows that message as it is (the UI only parses text into numbers).
 import { fromAxisAngle, normalize, toEuler, vec3, type EulerFrame, type EulerOrder, type Method, type Quat, type Vec3 } from '../math';
+import { angleRange, fitAngle } from './angleRange';
+import { rigEditTarget } from './rigEditing';
 import {
-  DEG, keyFromEuler, keyFromQuat, MAX_ABS_DEGREES, MAX_ABS_TIME, MAX_KEYS, MIN_KEYS, type Degrees3, type Keyframe,
-  type Scene, type SlerpPath,
+  DEG, keyFromEuler, keyFromQuat, MAX_ABS_COMPONENT, MAX_ABS_DEGREES, MAX_ABS_TIME, MAX_KEYS, MIN_KEYS, type Degrees3,
+  type Keyframe, type Scene, type SlerpPath,
 } from './scene';
-import { applySceneInput, checkDegrees3, checkKeyTimes, checkMethod, checkNumber, checkQuat } from './sceneInput';
-import { orientationAt } from './sampling';
-import { type AppState, type Store, type ViewOptions } from './store';
+import { applySceneInput, checkDegrees3, checkKeyTimes, checkMethod, checkNumber, checkQuat, checkScene } from './sceneInput';
+import { gimbalAt, orientationAt } from './sampling';
+import { MAX_SPEED, MIN_SPEED, type AppState, type GestureId, type Store, type ViewOptions } from './store';
 
 function withKeys(scene: Scene, keyframes: readonly Keyframe[]): Scene {
   checkKeyTimes(keyframes.map((k) => k.time));
@@ -28,17 +31,33 @@ function replaceKey(scene: Scene, index: number, key: Keyframe): Scene {
   return withKeys(scene, keys);
 }
 
+/** Why `time` cannot be key `index`'s time, in the names the key list uses (K1, K2, …). */
+function checkKeyTime(scene: Scene, index: number, time: number): void {
+  checkNumber(time, 'time', MAX_ABS_TIME);
+  const before = scene.keyframes[index - 1];
+  const after = scene.keyframes[index + 1];
+  const name = `K${index + 1}`;
+  if (before && !(time > before.time)) {
+    throw new RangeError(`${name} must come after K${index} (${before.time} s): keyframe times must increase strictly`);
+  }
+  if (after && !(time < after.time)) {
+    throw new RangeError(`${name} must come before K${index + 2} (${after.time} s): keyframe times must increase strictly`);
+  }
+}
+
 export function createCommands(store: Store) {
   const scene = () => store.get().scene;
 
-  return {
+  const commands = {
     /** window.gimbalLab.setScene and imports: validated as a whole, one undo step. */
     setScene(input: unknown, label = 'Set scene'): void {
       const { scene: next, time } = applySceneInput(input, scene(), store.get().time);
       store.commitScene(next, { label }, { time, playing: false });
     },
 
+    /** A whole scene made by the app (a link, "back to my scene"): validated like setScene. */
     replaceScene(next: Scene, label: string, extra: Partial<Omit<AppState, 'scene'>> = {}): void {
+      checkScene(next);
       store.commitScene(next, { label }, extra);
     },
 
@@ -58,6 +77,7 @@ export function createCommands(store: Store) {
     },
 
     setLesson(lesson: string): void {
+      applySceneInput({ lesson }, scene(), store.get().time);
       store.commitScene(Object.freeze({ ...scene(), lesson }), { label: `Lesson ${lesson}` });
     },
 
@@ -89,51 +109,78 @@ export function createCommands(store: Store) {
       store.commitScene(withKeys(s, keys), { label: `Delete keyframe ${index + 1}` }, { selected: null });
     },
 
-    /** `mergeKey`: edits sharing it merge into one undo step (a drag); null never merges (a typed field). */
-    setKeyTime(index: number, time: number, mergeKey: string | null = `time${index}`): void {
+    setKeyTime(index: number, time: number): void {
       const s = scene();
       const key = keyAt(s, index);
-      checkNumber(time, 'time', MAX_ABS_TIME);
-      store.commitScene(replaceKey(s, index, { ...key, time }), {
-        label: `Time of keyframe ${index + 1}`,
-        mergeKey: mergeKey ?? undefined,
-      });
+      checkKeyTime(s, index, time);
+      store.commitScene(replaceKey(s, index, { ...key, time }), { label: `Time of keyframe ${index + 1}` });
     },
 
     /** Euler angles in degrees, in the scene's order and frame; kept as entered. */
-    setKeyEuler(index: number, euler: Degrees3, mergeKey: string | null = `euler${index}`): void {
+    setKeyEuler(index: number, euler: Degrees3): void {
       const s = scene();
       const key = keyAt(s, index);
-      const angles = checkDegrees3(euler, 'euler');
-      const next = keyFromEuler(key.time, angles, s.order, s.frame);
-      store.commitScene(replaceKey(s, index, next), {
+      const angles = checkDegrees3(euler, 'Euler angles', ['angle a', 'angle b', 'angle c']);
+      store.commitScene(replaceKey(s, index, keyFromEuler(key.time, angles, s.order, s.frame)), {
         label: `Euler angles of keyframe ${index + 1}`,
-        mergeKey: mergeKey ?? undefined,
       });
     },
 
     /** Any non-zero quaternion; it is normalised (the caller shows a notice if it was not unit). */
-    setKeyQuat(index: number, q: Quat, mergeKey: string | null = `quat${index}`): void {
+    setKeyQuat(index: number, q: Quat): void {
       const s = scene();
       const key = keyAt(s, index);
       const unit = checkQuat(q, 'quaternion');
       store.commitScene(replaceKey(s, index, keyFromQuat(key.time, unit, s.order, s.frame)), {
         label: `Quaternion of keyframe ${index + 1}`,
-        mergeKey: mergeKey ?? undefined,
       });
     },
 
-    setKeyAxisAngle(index: number, axis: Vec3, angleDeg: number, mergeKey: string | null = `axis${index}`): void {
+    setKeyAxisAngle(index: number, axis: Vec3, angleDeg: number): void {
       const s = scene();
       const key = keyAt(s, index);
-      const [x, y, z] = (['x', 'y', 'z'] as const).map((c) => checkNumber(axis[c], `axis ${c}`, 1e150));
+      const [x, y, z] = (['x', 'y', 'z'] as const).map((c) => checkNumber(axis[c], `axis ${c}`, MAX_ABS_COMPONENT));
       checkNumber(angleDeg, 'angle', MAX_ABS_DEGREES);
-      if (x === 0 && y === 0 && z === 0) throw new RangeError('the axis is the zero vector, which has no direction');
+      if (x === 0 && y === 0 && z === 0) throw new RangeError('the zero vector has no direction: give the axis a non-zero component');
       const q = fromAxisAngle(vec3(x!, y!, z!), angleDeg * DEG);
       store.commitScene(replaceKey(s, index, keyFromQuat(key.time, normalize(q), s.order, s.frame)), {
         label: `Axis-angle of keyframe ${index + 1}`,
-        mergeKey: mergeKey ?? undefined,
       });
+    },
+
+    /**
+     * Sets one of the rig's angles (degrees, index into [a, b, c]) on the key the rig edits
+     * (model/rigEditing.ts), keeping the other two as the rig shows them; the value is fitted
+     * into the angle's range. First the playhead moves onto that key and selects it (pausing
+     * playback), so the edited pose is the one on show. Returns the angle as stored.
+     */
+    setRigAngle(angleIndex: 0 | 1 | 2, degrees: number): number {
+      const value = fitAngle(checkNumber(degrees, 'angle', MAX_ABS_DEGREES), angleRange(scene().order, angleIndex)).value;
+      const index = commands.focusRigKey();
+      const angles = [...gimbalAt(scene(), store.get().time).angles] as [number, number, number];
+      angles[angleIndex] = value;
+      commands.setKeyEuler(index, angles);
+      return value;
+    },
+
+    /** Pauses and moves the playhead onto the key the rig edits, selecting it; returns its index. */
+    focusRigKey(): number {
+      const state = store.get();
+      const index = rigEditTarget(state);
+      const key = state.scene.keyframes[index]!;
+      if (state.playing || state.selected !== index || state.time !== key.time) {
+        store.update({ playing: false, selected: index, time: key.time });
+      }
+      return index;
+    },
+
+    /** Opens a gesture (a drag, a held key): the scene changes until endGesture are one undo step. */
+    beginGesture(): GestureId {
+      return store.beginGesture();
+    },
+
+    endGesture(id: GestureId): void {
+      store.endGesture(id);
     },
 
     select(index: number | null): void {
@@ -158,9 +205,9 @@ export function createCommands(store: Store) {
     },
 
     setSpeed(speed: number): void {
-      checkNumber(speed, 'speed', 4);
+      checkNumber(speed, 'speed', MAX_SPEED);
       if (speed <= 0) throw new RangeError(`speed must be positive, got ${speed}`);
-      store.update({ speed });
+      store.update({ speed: Math.max(MIN_SPEED, speed) });
     },
 
     setView(patch: Partial<ViewOptions>): void {
@@ -174,6 +221,7 @@ export function createCommands(store: Store) {
     undo: () => store.undo(),
     redo: () => store.redo(),
   };
+  return commands;
 }
 
 export type Commands = ReturnType<typeof createCommands>;

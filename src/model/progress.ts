@@ -1,6 +1,6 @@
-// Which lessons' tasks the student has completed, remembered in this browser only.
-// The storage key carries a version; anything unreadable under it counts as fresh progress.
-export const PROGRESS_KEY = 'gimbal-lab.progress.v1';
+// Which lessons' tasks the student has completed: a set of lesson ids with listeners, and
+// its versioned record. Pure: where the record is kept (local storage) is src/app's business,
+// given here as `save`.
 /** Lesson ids are slugs; more entries than this means the stored value is not ours. */
 const MAX_ENTRIES = 200;
 const LESSON_ID = /^[a-z0-9-]{1,40}$/;
@@ -13,7 +13,7 @@ export interface Progress {
   subscribe(listener: () => void): () => void;
 }
 
-/** Parses a stored value; returns [] for anything that is not a version-1 progress record. */
+/** Parses a stored record; returns [] for anything that is not a version-1 progress record. */
 export function parseProgress(raw: string | null): string[] {
   if (raw === null) return [];
   try {
@@ -27,49 +27,33 @@ export function parseProgress(raw: string | null): string[] {
   }
 }
 
-/** Storage may be missing or refuse writes (private mode, quota): progress then lives in memory. */
-export function createProgress(storage: Storage | null = safeLocalStorage()): Progress {
-  let read: string | null = null;
-  try {
-    read = storage?.getItem(PROGRESS_KEY) ?? null;
-  } catch {
-    read = null;
-  }
-  const done = new Set(parseProgress(read));
-  const listeners = new Set<() => void>();
+export function progressRecord(done: readonly string[]): string {
+  return JSON.stringify({ version: 1, done: [...done] });
+}
 
-  const save = () => {
-    try {
-      storage?.setItem(PROGRESS_KEY, JSON.stringify({ version: 1, done: [...done] }));
-    } catch {
-      // Not saved; the in-memory progress still holds for this visit.
-    }
+/** Progress starting from `initial`; `save` is called with the record after every change. */
+export function createProgress(initial: readonly string[] = [], save: (record: string) => void = () => undefined): Progress {
+  const done = new Set(initial);
+  const listeners = new Set<() => void>();
+  const changed = () => {
+    save(progressRecord([...done]));
     for (const listener of [...listeners]) listener();
   };
-
   return {
     isDone: (id) => done.has(id),
     done: () => [...done],
     markDone(id) {
       if (!LESSON_ID.test(id) || done.has(id)) return;
       done.add(id);
-      save();
+      changed();
     },
     reset() {
       done.clear();
-      save();
+      changed();
     },
     subscribe(listener) {
       listeners.add(listener);
       return () => listeners.delete(listener);
     },
   };
-}
-
-function safeLocalStorage(): Storage | null {
-  try {
-    return typeof localStorage === 'undefined' ? null : localStorage;
-  } catch {
-    return null;
-  }
 }

@@ -1,46 +1,34 @@
 // The orientation of every method at a time: the one function that views, readouts,
 // plots and window.gimbalLab.sample all read, so what is drawn is what is reported.
 import {
-  fromEuler, interpolate, slerp, toEuler,
+  fromEuler, interpolate, interpolateAngles, keySegment, slerp, toEuler,
   type Angles, type EulerOrder, type Method, type Quat,
 } from '../math';
-import { DEG, toDegrees, type Degrees3, type Keyframe, type Scene } from './scene';
+import { DEG, toDegrees, type Degrees3, type Scene } from './scene';
 
-/**
- * The keys around `time` and the fraction u between them; null outside the key range,
- * where the first or last key holds (the VRML rule).
- */
-function segmentAt(scene: Scene, time: number): { a: Keyframe; b: Keyframe; u: number } | null {
-  const keys = scene.keyframes;
-  if (time <= keys[0]!.time || time >= keys[keys.length - 1]!.time) return null;
-  let i = 1;
-  while (keys[i]!.time < time) i++;
-  const a = keys[i - 1]!;
-  const b = keys[i]!;
-  return { a, b, u: (time - a.time) / (b.time - a.time) };
-}
+/** The keys as interpolateAngles reads them (the entered degrees), made once per scene. */
+const eulerKeyCache = new WeakMap<Scene, readonly { time: number; angles: Degrees3 }[]>();
 
-function heldKey(scene: Scene, time: number): Keyframe {
-  const keys = scene.keyframes;
-  return time <= keys[0]!.time ? keys[0]! : keys[keys.length - 1]!;
+function eulerKeys(scene: Scene): readonly { time: number; angles: Degrees3 }[] {
+  let keys = eulerKeyCache.get(scene);
+  if (!keys) {
+    keys = scene.keyframes.map((k) => ({ time: k.time, angles: k.euler }));
+    eulerKeyCache.set(scene, keys);
+  }
+  return keys;
 }
 
 /** The entered Euler angles (degrees) interpolated linearly, as the 'euler' method does. */
 export function eulerAnglesAt(scene: Scene, time: number): Degrees3 {
-  const segment = segmentAt(scene, time);
-  if (!segment) return heldKey(scene, time).euler;
-  const { a, b, u } = segment;
-  return [
-    a.euler[0] + (b.euler[0] - a.euler[0]) * u,
-    a.euler[1] + (b.euler[1] - a.euler[1]) * u,
-    a.euler[2] + (b.euler[2] - a.euler[2]) * u,
-  ];
+  return interpolateAngles(eulerKeys(scene), time);
 }
 
 /** Piecewise slerp that keeps the sign of each stored key: the lecture's formula, literally. */
 function directSlerpAt(scene: Scene, time: number): Quat {
-  const segment = segmentAt(scene, time);
-  return segment ? slerp(segment.a.q, segment.b.q, segment.u, 'direct') : heldKey(scene, time).q;
+  const keys = scene.keyframes;
+  const segment = keySegment(keys, time);
+  if (!segment) return (time <= keys[0]!.time ? keys[0]! : keys[keys.length - 1]!).q;
+  return slerp(keys[segment.index]!.q, keys[segment.index + 1]!.q, segment.u, 'direct');
 }
 
 export function orientationAt(scene: Scene, method: Method, time: number): Quat {

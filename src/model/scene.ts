@@ -1,10 +1,10 @@
 // The scene is data: keyframes, the Euler order and frame, the two compared methods and the
 // lesson. Angles in the scene are DEGREES (as the user entered them); src/math works in
 // radians, so conversion happens where the model calls the math (see sampling.ts).
-import { fromEuler, toEuler, type EulerFrame, type EulerOrder, type Method, type Quat } from '../math';
+import { fromEuler, toEuler, type EulerFrame, type EulerOrder, type Method, type Quat, type SlerpPath } from '../math';
 
 export type Degrees3 = readonly [number, number, number];
-export type SlerpPath = 'shortest' | 'direct';
+export type { SlerpPath };
 
 export interface Keyframe {
   /** Seconds on the scene's timeline. */
@@ -30,6 +30,15 @@ export const MAX_KEYS = 32;
 export const MAX_ABS_TIME = 1e6;
 /** Largest |angle| in degrees accepted as input; entered angles beyond are surely typos. */
 export const MAX_ABS_DEGREES = 1e6;
+/** Largest |component| of an axis or quaternion accepted: its squares (the norm) stay finite. */
+export const MAX_ABS_COMPONENT = 1e150;
+/** |q|² this close to 1 counts as unit: a few ulps, what normalising leaves behind. */
+export const UNIT_NORM_TOLERANCE = 8 * Number.EPSILON;
+
+/** True when q is unit to rounding (a quaternion given so is kept bit for bit, not normalised). */
+export function isUnitLength(q: Quat): boolean {
+  return Math.abs(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z - 1) <= UNIT_NORM_TOLERANCE;
+}
 
 export const METHODS: readonly Method[] = ['euler', 'slerp', 'nlerp', 'squad'];
 export const DEG = Math.PI / 180;

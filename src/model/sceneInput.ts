@@ -3,7 +3,7 @@
 // offending input; nothing is changed until the whole input has been checked.
 import { angleBetween, EULER_ORDERS, normalize, quat, type EulerFrame, type EulerOrder, type Method, type Quat } from '../math';
 import {
-  keyFromEuler, keyFromQuat, MAX_ABS_DEGREES, MAX_ABS_TIME, MAX_KEYS, METHODS, MIN_KEYS,
+  isUnitLength, keyFromEuler, keyFromQuat, keyRange, MAX_ABS_COMPONENT, MAX_ABS_DEGREES, MAX_ABS_TIME, MAX_KEYS, METHODS, MIN_KEYS,
   type Degrees3, type Keyframe, type Scene, type SlerpPath,
 } from './scene';
 
@@ -19,8 +19,6 @@ export interface SceneInput {
 
 /** Euler angles and a quaternion given together must agree this well (rad): text round trips lose ~1e-15. */
 const SAME_ROTATION_RAD = 1e-6;
-/** |q|² this close to 1 counts as unit: a few ulps, what normalising leaves behind. */
-const UNIT_NORM_TOLERANCE = 8 * Number.EPSILON;
 const FRAMES: readonly EulerFrame[] = ['intrinsic', 'extrinsic'];
 const PATHS: readonly SlerpPath[] = ['shortest', 'direct'];
 /** Lesson ids are short slugs; anything longer or stranger is not one of ours. */
@@ -70,18 +68,19 @@ export function checkMethod(value: unknown, what = 'method'): Method {
 
 export function checkQuat(value: unknown, what: string): Quat {
   if (!isRecord(value)) throw new TypeError(`${what} must be an object {w, x, y, z}, got ${describe(value)}`);
-  const [w, x, y, z] = (['w', 'x', 'y', 'z'] as const).map((c) => checkNumber(value[c], `${what}.${c}`, 1e150));
-  if (w === 0 && x === 0 && y === 0 && z === 0) throw new RangeError(`${what} is the zero quaternion, which is no rotation`);
+  const [w, x, y, z] = (['w', 'x', 'y', 'z'] as const).map((c) => checkNumber(value[c], `${what}.${c}`, MAX_ABS_COMPONENT));
+  if (w === 0 && x === 0 && y === 0 && z === 0) throw new RangeError(`${what}: the zero quaternion is no rotation; give it a non-zero component`);
   const q = quat(w!, x!, y!, z!);
   // Already unit to rounding: keep the exact numbers, so saved scenes and links round-trip bit for bit.
-  return Math.abs(w! * w! + x! * x! + y! * y! + z! * z! - 1) <= UNIT_NORM_TOLERANCE ? q : normalize(q);
+  return isUnitLength(q) ? q : normalize(q);
 }
 
-export function checkDegrees3(value: unknown, what: string): Degrees3 {
+/** Three angles in degrees; `names` name each in messages (default `${what}[i]`). */
+export function checkDegrees3(value: unknown, what: string, names?: readonly [string, string, string]): Degrees3 {
   if (!Array.isArray(value) || value.length !== 3) {
     throw new TypeError(`${what} must be three angles in degrees, got ${describe(value)}`);
   }
-  return value.map((v, i) => checkNumber(v, `${what}[${i}]`, MAX_ABS_DEGREES)) as unknown as Degrees3;
+  return value.map((v, i) => checkNumber(v, names?.[i] ?? `${what}[${i}]`, MAX_ABS_DEGREES)) as unknown as Degrees3;
 }
 
 export function checkKeyTimes(times: readonly number[]): void {
@@ -171,3 +170,26 @@ export function applySceneInput(
   const scene: Scene = Object.freeze({ order, frame, keyframes, compare, slerpPath, lesson });
   return { scene, time };
 }
+
+/** The scene as plain data accepted by setScene (euler and q both kept, so nothing is lost). */
+export function sceneToInput(scene: Scene, time: number): Required<SceneInput> {
+  return {
+    order: scene.order,
+    frame: scene.frame,
+    compare: [scene.compare[0], scene.compare[1]],
+    slerpPath: scene.slerpPath,
+    lesson: scene.lesson,
+    time,
+    keyframes: scene.keyframes.map((k) => ({
+      time: k.time,
+      euler: [k.euler[0], k.euler[1], k.euler[2]],
+      q: { w: k.q.w, x: k.q.x, y: k.q.y, z: k.q.z },
+    })),
+  };
+}
+
+/** Throws the RangeError/TypeError that setScene would for this scene; a valid scene passes unchanged. */
+export function checkScene(scene: Scene): void {
+  applySceneInput(sceneToInput(scene, keyRange(scene).start), scene, keyRange(scene).start);
+}
+

@@ -1,6 +1,8 @@
 // One store, one playhead. State is immutable; every change goes through a named command.
-// Commands that change the scene are undoable (a drag is merged into one step through a
-// shared `mergeKey`); the playhead, playback and view options are not part of the history.
+// Commands that change the scene are undoable; the playhead, playback and view options are
+// not part of the history. A gesture (a drag, a held key) is marked explicitly: between
+// beginGesture and endGesture every scene change forms one undo step, whatever the clock
+// says (the history does not depend on timing).
 import { defaultScene, keyRange, type Scene } from './scene';
 
 export type SphereMode = 'stereographic' | 'ball';
@@ -30,14 +32,13 @@ export interface AppState {
 export interface Change {
   /** What the command was, in words ("Delete keyframe 2"): shown in undo/redo titles. */
   readonly label: string;
-  /** Commands with the same mergeKey, issued in a row, form one undo step (a drag). */
-  readonly mergeKey?: string;
 }
+
+/** Names an open gesture, so that ending a gesture that was already replaced is harmless. */
+export type GestureId = number;
 
 type Listener = (state: AppState, previous: AppState) => void;
 
-/** Two edits with the same mergeKey this close in time are one undo step. */
-const MERGE_WINDOW_MS = 1000;
 const HISTORY_LIMIT = 200;
 
 export const MIN_SPEED = 0.25;
@@ -71,7 +72,9 @@ export class Store {
   private readonly listeners = new Set<Listener>();
   private readonly past: HistoryEntry[] = [];
   private readonly future: HistoryEntry[] = [];
-  private lastMerge: { key: string; at: number } | null = null;
+  /** The open gesture, and whether it has already recorded its undo step. */
+  private gesture: { id: GestureId; recorded: boolean } | null = null;
+  private nextGesture: GestureId = 1;
 
   constructor(state: AppState = initialState()) {
     this.state = state;
@@ -90,18 +93,15 @@ export class Store {
   commitScene(scene: Scene, change: Change, extra: Partial<Omit<AppState, 'scene'>> = {}): void {
     const before = this.state.scene;
     if (scene === before && Object.keys(extra).length === 0) return;
-    const now = Date.now();
-    const merging =
-      change.mergeKey !== undefined &&
-      this.lastMerge !== null &&
-      this.lastMerge.key === change.mergeKey &&
-      now - this.lastMerge.at < MERGE_WINDOW_MS;
-    if (scene !== before && !merging) {
-      this.past.push({ scene: before, label: change.label });
-      if (this.past.length > HISTORY_LIMIT) this.past.shift();
+    if (scene !== before) {
+      const merging = this.gesture?.recorded ?? false;
+      if (!merging) {
+        this.past.push({ scene: before, label: change.label });
+        if (this.past.length > HISTORY_LIMIT) this.past.shift();
+      }
+      if (this.gesture) this.gesture.recorded = true;
+      this.future.length = 0;
     }
-    if (scene !== before) this.future.length = 0;
-    this.lastMerge = change.mergeKey === undefined ? null : { key: change.mergeKey, at: now };
     this.set({
       ...extra,
       scene,
@@ -109,6 +109,21 @@ export class Store {
       selected: fixSelection(scene, extra.selected === undefined ? this.state.selected : extra.selected),
       notice: extra.notice ?? change.label,
     });
+  }
+
+  /**
+   * Opens a gesture: the scene changes until endGesture form one undo step. A gesture still
+   * open (a pointer that never came up) is closed first.
+   */
+  beginGesture(): GestureId {
+    const id = this.nextGesture++;
+    this.gesture = { id, recorded: false };
+    return id;
+  }
+
+  /** Closes the gesture `id`; a no-op if another gesture (or none) is open. */
+  endGesture(id: GestureId): void {
+    if (this.gesture?.id === id) this.gesture = null;
   }
 
   /** Transient changes (playhead, playback, selection, view options): not in the history. */
@@ -140,7 +155,7 @@ export class Store {
     const entry = this.past.pop();
     if (!entry) return false;
     this.future.push({ scene: this.state.scene, label: entry.label });
-    this.lastMerge = null;
+    this.gesture = null;
     this.restore(entry.scene, `Undone: ${entry.label}`);
     return true;
   }
@@ -149,7 +164,7 @@ export class Store {
     const entry = this.future.pop();
     if (!entry) return false;
     this.past.push({ scene: this.state.scene, label: entry.label });
-    this.lastMerge = null;
+    this.gesture = null;
     this.restore(entry.scene, `Redone: ${entry.label}`);
     return true;
   }

@@ -7,26 +7,19 @@
 // scene's order and frame) and its quaternion w,x,y,z, sign included. Numbers are written in
 // JavaScript's shortest round-trip form, so they read back as the same doubles. Decoding
 // never throws: text that is not a scene comes back as an error message, and the scene
-// itself is validated by applySceneInput, the one place outside input is checked.
-import type { Commands } from './commands';
+// itself is validated by applySceneInput, the one place outside input is checked. Pure: the
+// page's address bar is kept in step by src/app/urlSync.ts.
+import { exactNumber as num } from './exactNumber';
 import { defaultScene, type Scene } from './scene';
 import { applySceneInput, type SceneInput } from './sceneInput';
-import type { AppState, Store } from './store';
 
 export const HASH_VERSION = 1;
 /** Longer hashes are not ours: 32 keys with full-precision numbers need about 4 000 characters. */
 export const MAX_HASH_LENGTH = 16_000;
-/** The hash follows changes at most this often, so playback does not flood the history API. */
-export const HASH_UPDATE_MS = 250;
 
 const FIELDS = ['v', 'order', 'frame', 'compare', 'path', 'time', 'lesson', 'keys'] as const;
 type Field = (typeof FIELDS)[number];
 const NUMBER = /^-?(?:\d+\.?\d*|\.\d+)(?:e[+-]?\d+)?$/;
-
-/** Shortest text that reads back as the same double ("-0" is written "0"). */
-function num(value: number): string {
-  return Object.is(value, -0) ? '0' : String(value);
-}
 
 export function encodeScene(scene: Scene, time: number): string {
   const keys = scene.keyframes
@@ -121,66 +114,4 @@ export function sceneFromHash(hash: string): { ok: true; scene: Scene; time: num
   } catch (error) {
     return { ok: false, error: error instanceof Error ? error.message : String(error) };
   }
-}
-
-export interface UrlSync {
-  /** The link to the current scene, as it would be shared. */
-  link(): string;
-}
-
-/**
- * Opens the scene in the page's hash (if any), then keeps the hash current with
- * history.replaceState (no history entries); `onBadLink` is told when a hash cannot be read.
- */
-export function mountUrlSync(store: Store, commands: Commands, onBadLink: (message: string) => void): UrlSync {
-  const hashOf = (state: AppState) => `#${encodeScene(state.scene, state.time)}`;
-  let written = '';
-
-  const write = () => {
-    const hash = hashOf(store.get());
-    if (hash === written && location.hash === hash) return;
-    written = hash;
-    history.replaceState(history.state, '', hash);
-  };
-
-  /** At start-up the store already holds the default scene; later, a bad link resets to it. */
-  const open = (hash: string, atStart: boolean) => {
-    if (hash === '' || hash === '#') return;
-    // A plain fragment such as the skip link's #side names an element, not a scene.
-    if (document.getElementById(hash.slice(1)) !== null) return;
-    // A reload: the saved scene (model/persistence.ts) is already this one; no new undo step.
-    if (hash === hashOf(store.get())) return;
-    const result = sceneFromHash(hash);
-    if (result.ok) {
-      commands.replaceScene(result.scene, 'Open shared link', { time: result.time, playing: false });
-      return;
-    }
-    if (!atStart) commands.replaceScene(defaultScene(), 'Open the default scene', { playing: false });
-    onBadLink(`This link could not be opened (${result.error}), so the default scene is shown instead.`);
-  };
-
-  open(location.hash, true);
-  write();
-
-  let timer: ReturnType<typeof setTimeout> | null = null;
-  let lastWrite = 0;
-  store.subscribe((state, previous) => {
-    if (state.scene === previous.scene && state.time === previous.time) return;
-    if (timer !== null) return;
-    const wait = Math.max(0, lastWrite + HASH_UPDATE_MS - Date.now());
-    timer = setTimeout(() => {
-      timer = null;
-      lastWrite = Date.now();
-      write();
-    }, wait);
-  });
-
-  window.addEventListener('hashchange', () => {
-    // Our own writes use replaceState (no event); this is a link pasted or typed in this tab.
-    if (location.hash === hashOf(store.get())) return;
-    open(location.hash, false);
-    write();
-  });
-
-  return { link: () => `${location.href.split('#')[0]}${hashOf(store.get())}` };
 }

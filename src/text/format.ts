@@ -27,11 +27,6 @@ export function fieldNumber(value: number, digits: number, trim = true): string 
   return /^-0(\.0*)?$/.test(trimmed) ? trimmed.slice(1) : trimmed;
 }
 
-/** The shortest text that reads back as the same double ("-0" is written "0"): links and files. */
-export function exactNumber(value: number): string {
-  return Object.is(value, -0) ? '0' : String(value);
-}
-
 /** Seconds on the timeline: "1.50 s". */
 export function fmtSeconds(seconds: number): string {
   return `${seconds.toFixed(2)} s`;

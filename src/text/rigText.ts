@@ -2,7 +2,8 @@
 // keyframe editor share, so a lock reads the same everywhere. Angles are DEGREES.
 import { isProperEuler, type EulerFrame, type EulerOrder } from '../math';
 import { ANGLE_NAMES, AXIS_NAMES, RING_NAMES, type RingSpec } from '../model/rigRings';
-import type { RigState } from '../model/rigState';
+import { LOST_AXIS_TURN_DEG } from '../model/lockGauge';
+import type { LostAxisTurn, OrderChange, RigState } from '../model/rigState';
 import { fmt } from './format';
 
 /** The lock gauge as a percentage: 100% for perpendicular ring axes, 0% in lock. */
@@ -74,4 +75,31 @@ export function describeRig(state: RigState): string {
     ? `gimbal locked: only ${combinationText(state.measure.combination)} is determined, 3 degrees of freedom became 2`
     : `not locked, lock gauge ${formatSpan(state.measure.span)}`;
   return `Gimbal rig, ${state.frame} ${state.order}: ${parts.join(', ')}; ${lock}.`;
+}
+
+/** What changing the order did, in words: always the first sentence, the lock crossings after it. */
+export function orderChangeText(frame: EulerFrame, order: EulerOrder, change: OrderChange): { text: string; crossesLock: boolean } {
+  const crossed: string[] = change.keys.map(({ index, locked }) =>
+    locked
+      ? `keyframe ${index + 1} is at gimbal lock in this order (its third angle is set to 0)`
+      : `keyframe ${index + 1} is no longer at gimbal lock`,
+  );
+  if (change.rig === 'locked') crossed.unshift(`the rig is now locked: only ${combinationText(change.combination)} is determined`);
+  if (change.rig === 'unlocked') crossed.unshift('the rig is out of gimbal lock: all three angles are determined again');
+  const text = `Same orientations, angles recomputed for ${frame} ${order}.` + (crossed.length ? ` This crosses a lock: ${crossed.join('; ')}.` : '');
+  return { text, crossesLock: crossed.length > 0 };
+}
+
+/** The result of "try to turn about the lost axis", in words. */
+export function lostAxisTurnText(turn: LostAxisTurn, locked: boolean): string {
+  const swings = ([0, 1, 2] as const).map((i) => {
+    const change = turn.swings[i];
+    return `${ANGLE_NAMES[i]} ${change >= 0.05 ? '+' : ''}${fmt(change, 1)}°`;
+  });
+  const ratio = turn.ringToBodyRate;
+  return (
+    `Turning the body ${LOST_AXIS_TURN_DEG}° about the ${locked ? 'lost axis' : 'weakest direction'} moved the angles by ${swings.join(', ')}. ` +
+    `At the fastest moment a ring turned ${ratio < 10 ? ratio.toFixed(1) : Math.round(ratio)} times as fast as the body` +
+    (ratio > 20 ? ': the Euler rates blow up, the rings jump.' : '.')
+  );
 }

@@ -3,7 +3,7 @@
 // PageUp (what presentation clickers send) and →/← go to the next or previous step or
 // lesson, and Escape leaves. "Full screen" asks the browser, which may refuse.
 import { LESSONS } from '../lessons/catalogue';
-import { el, setText } from '../dom/el';
+import { button, el, setText } from '../dom/el';
 import type { Commands } from '../model/commands';
 import type { Store } from '../model/store';
 import { isFreeForShortcut, isTextEntry } from './keyboard';
@@ -26,110 +26,42 @@ export interface PresenterDeps {
   readonly app: HTMLElement;
 }
 
-export function mountPresenter({ store, commands, lessons, actions, header, app }: PresenterDeps): void {
-  const root = document.documentElement;
-  const toggle = el('button', 'presenter-toggle', 'Presenter mode');
-  toggle.type = 'button';
-  toggle.title = 'Presenter mode (P)';
-  toggle.setAttribute('aria-keyshortcuts', 'P');
-  toggle.setAttribute('aria-pressed', 'false');
-  toggle.addEventListener('click', () => setPresenter(!store.get().view.presenter));
-  actions.append(toggle);
-
+/** The presenter bar in the header: previous/next, where we are, full screen, leave. */
+function presenterBar(lessons: LessonController, leave: () => void, toggleFullScreen: () => void) {
   const bar = el('div', 'presenter-bar');
   bar.setAttribute('role', 'group');
   bar.setAttribute('aria-label', 'Presenter controls');
-  const previous = el('button', 'presenter-prev', '◀ Previous');
-  previous.type = 'button';
+  const previous = button('◀ Previous', () => lessons.go(-1), { className: 'presenter-prev' });
   previous.setAttribute('aria-keyshortcuts', 'PageUp ArrowLeft');
-  previous.addEventListener('click', () => lessons.go(-1));
-  const next = el('button', 'presenter-next', 'Next ▶');
-  next.type = 'button';
+  const next = button('Next ▶', () => lessons.go(1), { className: 'presenter-next' });
   next.setAttribute('aria-keyshortcuts', 'PageDown ArrowRight');
-  next.addEventListener('click', () => lessons.go(1));
   const where = el('p', 'presenter-where');
-  const text = el('p', 'presenter-caption');
-  text.setAttribute('aria-live', 'polite');
-  text.hidden = true;
-  app.prepend(text);
-  const fullScreen = el('button', 'presenter-fullscreen', 'Full screen');
-  fullScreen.type = 'button';
-  fullScreen.setAttribute('aria-pressed', 'false');
-  fullScreen.addEventListener('click', () => void toggleFullScreen());
-  const leave = el('button', 'presenter-leave', 'Leave');
-  leave.type = 'button';
+  const fullScreen = button('Full screen', toggleFullScreen, { className: 'presenter-fullscreen', pressed: false });
   // Short on screen, so the lesson's title fits; the full name for assistive technology.
-  leave.setAttribute('aria-label', 'Leave presenter mode');
-  leave.setAttribute('aria-keyshortcuts', 'Escape');
-  leave.addEventListener('click', () => setPresenter(false));
-  bar.append(previous, where, next, fullScreen, leave);
+  const leaveButton = button('Leave', leave, { className: 'presenter-leave', label: 'Leave presenter mode' });
+  leaveButton.setAttribute('aria-keyshortcuts', 'Escape');
+  bar.append(previous, where, next, fullScreen, leaveButton);
   bar.hidden = true;
-  header.append(bar);
+  return { bar, previous, next, where, fullScreen };
+}
 
-  function setPresenter(on: boolean): void {
-    commands.setView({ presenter: on });
+/** The browser's full screen, which it may refuse: said quietly in the status line. */
+async function toggleFullScreen(root: HTMLElement, commands: Commands): Promise<void> {
+  try {
+    if (document.fullscreenElement) await document.exitFullscreen();
+    else if (root.requestFullscreen) await root.requestFullscreen();
+    else commands.notify('This browser has no full-screen mode; use its own (often F11).');
+  } catch {
+    // The browser said no (no user gesture, a policy, an iframe).
+    commands.notify('The browser did not allow full screen; its own full-screen key (often F11) works too.');
   }
+}
 
-  async function toggleFullScreen(): Promise<void> {
-    try {
-      if (document.fullscreenElement) await document.exitFullscreen();
-      else if (root.requestFullscreen) await root.requestFullscreen();
-      else commands.notify('This browser has no full-screen mode; use its own (often F11).');
-    } catch {
-      // The browser said no (no user gesture, a policy, an iframe): say so, quietly.
-      commands.notify('The browser did not allow full screen; its own full-screen key (often F11) works too.');
-    }
-  }
-  document.addEventListener('fullscreenchange', () => {
-    fullScreen.setAttribute('aria-pressed', String(document.fullscreenElement !== null));
-    setText(fullScreen, document.fullscreenElement ? 'Exit full screen' : 'Full screen');
-  });
-
-  const showViews = (views: readonly string[]) => {
-    root.dataset.presenterViews = views.join(' ');
-    root.dataset.presenterCount = String(views.length);
-  };
-  const renderCaption = (at: LessonPosition) => {
-    if (!at.lesson) {
-      setText(where, 'No lesson open');
-      setText(text, 'Press Next (or Page Down) to start lesson 1.');
-      showViews(ALL_VIEWS);
-      previous.disabled = true;
-      next.disabled = false;
-      return;
-    }
-    const stepCount = at.lesson.steps.length;
-    setText(where, `${at.index + 1}/${LESSONS.length} ${at.lesson.title}`);
-    setText(text, `Step ${at.step + 1} of ${stepCount}: ${at.lesson.steps[at.step]?.caption ?? ''}`);
-    showViews(at.lesson.views);
-    previous.disabled = at.index === 0 && at.step === 0;
-    next.disabled = at.index === LESSONS.length - 1 && at.step === stepCount - 1;
-  };
-  lessons.subscribe(renderCaption);
-  renderCaption(lessons.position());
-
-  let shown: boolean | null = null;
-  const render = (on: boolean) => {
-    if (on === shown) return;
-    const wasOn = shown === true;
-    shown = on;
-    root.classList.toggle(PRESENTER_CLASS, on);
-    toggle.setAttribute('aria-pressed', String(on));
-    bar.hidden = !on;
-    text.hidden = !on;
-    if (on) {
-      renderCaption(lessons.position());
-      next.focus();
-    } else if (wasOn) {
-      if (document.fullscreenElement) void document.exitFullscreen().catch(() => undefined);
-      toggle.focus();
-    }
-  };
-  store.subscribe((state) => render(state.view.presenter));
-  render(store.get().view.presenter);
-
-  // Capture phase on window: runs before the timeline's page-wide arrow keys, which then see
-  // the event handled (defaultPrevented) and leave it alone.
+/**
+ * The clicker keys, in the capture phase on window: they run before the timeline's page-wide
+ * arrow keys, which then see the event handled (defaultPrevented) and leave it alone.
+ */
+function listenForKeys(store: Store, lessons: LessonController, setPresenter: (on: boolean) => void): void {
   window.addEventListener(
     'keydown',
     (event) => {
@@ -157,4 +89,65 @@ export function mountPresenter({ store, commands, lessons, actions, header, app 
     },
     { capture: true },
   );
+}
+
+export function mountPresenter({ store, commands, lessons, actions, header, app }: PresenterDeps): void {
+  const root = document.documentElement;
+  const setPresenter = (on: boolean) => commands.setView({ presenter: on });
+  const toggle = button('Presenter mode', () => setPresenter(!store.get().view.presenter), {
+    className: 'presenter-toggle', pressed: false, title: 'Presenter mode (P)',
+  });
+  toggle.setAttribute('aria-keyshortcuts', 'P');
+  actions.append(toggle);
+  const { bar, previous, next, where, fullScreen } = presenterBar(lessons, () => setPresenter(false), () => void toggleFullScreen(root, commands));
+  header.append(bar);
+  const caption = el('p', 'presenter-caption');
+  caption.setAttribute('aria-live', 'polite');
+  caption.hidden = true;
+  app.prepend(caption);
+  document.addEventListener('fullscreenchange', () => {
+    fullScreen.setAttribute('aria-pressed', String(document.fullscreenElement !== null));
+    setText(fullScreen, document.fullscreenElement ? 'Exit full screen' : 'Full screen');
+  });
+
+  const renderCaption = (at: LessonPosition) => {
+    const views = at.lesson ? at.lesson.views : ALL_VIEWS;
+    root.dataset.presenterViews = views.join(' ');
+    root.dataset.presenterCount = String(views.length);
+    if (!at.lesson) {
+      setText(where, 'No lesson open');
+      setText(caption, 'Press Next (or Page Down) to start lesson 1.');
+      previous.disabled = true;
+      next.disabled = false;
+      return;
+    }
+    const stepCount = at.lesson.steps.length;
+    setText(where, `${at.index + 1}/${LESSONS.length} ${at.lesson.title}`);
+    setText(caption, `Step ${at.step + 1} of ${stepCount}: ${at.lesson.steps[at.step]?.caption ?? ''}`);
+    previous.disabled = at.index === 0 && at.step === 0;
+    next.disabled = at.index === LESSONS.length - 1 && at.step === stepCount - 1;
+  };
+  lessons.subscribe(renderCaption);
+  renderCaption(lessons.position());
+
+  let shown: boolean | null = null;
+  const render = (on: boolean) => {
+    if (on === shown) return;
+    const wasOn = shown === true;
+    shown = on;
+    root.classList.toggle(PRESENTER_CLASS, on);
+    toggle.setAttribute('aria-pressed', String(on));
+    bar.hidden = !on;
+    caption.hidden = !on;
+    if (on) {
+      renderCaption(lessons.position());
+      next.focus();
+    } else if (wasOn) {
+      if (document.fullscreenElement) void document.exitFullscreen().catch(() => undefined);
+      toggle.focus();
+    }
+  };
+  store.subscribe((state) => render(state.view.presenter));
+  render(store.get().view.presenter);
+  listenForKeys(store, lessons, setPresenter);
 }

@@ -7,7 +7,7 @@ import { el, setText } from '../dom/el';
 import type { Commands } from '../model/commands';
 import type { Store } from '../model/store';
 import { encodeScene } from '../model/urlState';
-import type { ImportResult } from '../testApi';
+import type { ImportResult } from '../exchange/importResult';
 import './sharePanel.css';
 
 /** Largest file read for import: interpolator text is small; bigger files are surely something else. */

@@ -32,159 +32,182 @@ function formatSpeed(speed: number): string {
   return `${speed}×`;
 }
 
-export function mountTimeline(container: HTMLElement, store: Store, commands: Commands): void {
-  container.classList.add('tl');
+/** Where the playhead goes for ←/→ (a fraction of the range) or to the previous/next key. */
+function keyIndexFrom(times: readonly number[], time: number, direction: -1 | 1): number {
+  if (direction < 0) {
+    let index = 0;
+    times.forEach((t, i) => {
+      if (t < time - ON_KEY_S) index = i;
+    });
+    return index;
+  }
+  const index = times.findIndex((t) => t > time + ON_KEY_S);
+  return index < 0 ? times.length - 1 : index;
+}
 
-  // Transport: play/pause, previous key, next key.
-  const play = el('button', 'tl-button tl-play');
-  play.type = 'button';
-  const playIcon = el('span', 'tl-icon');
-  playIcon.setAttribute('aria-hidden', 'true');
-  const playLabel = el('span', 'tl-play-label');
-  play.append(playIcon, playLabel);
-  const prev = iconButton(ICONS.prev, 'Previous key');
-  const next = iconButton(ICONS.next, 'Next key');
-  const transport = el('div', 'tl-transport');
-  transport.append(play, prev, next);
+class Timeline {
+  private readonly play = el('button', 'tl-button tl-play');
+  private readonly playIcon = el('span', 'tl-icon');
+  private readonly playLabel = el('span', 'tl-play-label');
+  private readonly scrub = el('div', 'tl-scrub');
+  private readonly markers = el('div', 'tl-markers');
+  private readonly range = el('input', 'tl-range');
+  private readonly now = el('span', 'tl-now');
+  private readonly end = el('span', 'tl-end');
+  private readonly loop = el('button', 'tl-button tl-loop');
+  private readonly speed = select('Speed', SPEEDS.map((s) => [String(s), formatSpeed(s)]));
+  private readonly first = select('First method', METHODS.map((m) => [m, METHOD_LABELS[m]]));
+  private readonly second = select('Second method', METHODS.map((m) => [m, METHOD_LABELS[m]]));
+  private readonly path = select('SLERP path', (['shortest', 'direct'] as const).map((p) => [p, PATH_LABELS[p]]));
 
-  // Scrubber with key markers above its track.
-  const scrub = el('div', 'tl-scrub');
-  const markers = el('div', 'tl-markers');
-  const range = el('input', 'tl-range');
-  range.type = 'range';
-  range.step = 'any';
-  range.setAttribute('aria-label', 'Playhead time');
-  scrub.append(markers, range);
+  constructor(container: HTMLElement, private readonly store: Store, private readonly commands: Commands) {
+    container.classList.add('tl');
+    container.append(this.transport(), this.scrubber(), this.readout(), this.playback(), this.methods());
+    document.addEventListener('keydown', (event) => {
+      if (!['ArrowLeft', 'ArrowRight', 'Home', 'End', ' '].includes(event.key)) return;
+      if (!isFreeForShortcut(event)) return;
+      if (this.handleKey(event.key, event.shiftKey)) event.preventDefault();
+    });
+    store.subscribe((state, previous) => this.render(state, previous));
+    this.render(store.get(), null);
+    // Label density depends on the scrubber's width.
+    new ResizeObserver(() => this.renderMarkers(store.get())).observe(this.scrub);
+  }
 
-  const readout = el('div', 'tl-time');
-  const now = el('span', 'tl-now');
-  const end = el('span', 'tl-end');
-  readout.append(now, end);
-  readout.setAttribute('aria-hidden', 'true');
+  /** Play/pause, previous key, next key. */
+  private transport(): HTMLElement {
+    this.play.type = 'button';
+    this.playIcon.setAttribute('aria-hidden', 'true');
+    this.play.append(this.playIcon, this.playLabel);
+    const prev = iconButton(ICONS.prev, 'Previous key');
+    const next = iconButton(ICONS.next, 'Next key');
+    this.play.addEventListener('click', () => this.togglePlay());
+    prev.addEventListener('click', () => this.stepKey(-1));
+    next.addEventListener('click', () => this.stepKey(1));
+    const transport = el('div', 'tl-transport');
+    transport.append(this.play, prev, next);
+    return transport;
+  }
 
-  const loop = el('button', 'tl-button tl-loop');
-  loop.type = 'button';
-  const loopIcon = el('span', 'tl-icon');
-  loopIcon.setAttribute('aria-hidden', 'true');
-  loopIcon.textContent = '⟲';
-  loop.append(loopIcon, ' Loop');
+  /** The scrubber, with key markers above its track. */
+  private scrubber(): HTMLElement {
+    const range = this.range;
+    range.type = 'range';
+    range.step = 'any';
+    range.setAttribute('aria-label', 'Playhead time');
+    range.addEventListener('input', () => this.commands.seek(Number(range.value)));
+    range.addEventListener('keydown', (event) => {
+      if (event.altKey || event.ctrlKey || event.metaKey) return;
+      // Up/Down behave as Right/Left, as on any slider; PageUp/PageDown stay native.
+      const key = event.key === 'ArrowUp' ? 'ArrowRight' : event.key === 'ArrowDown' ? 'ArrowLeft' : event.key;
+      if (key === ' ') return; // the page-wide listener toggles playback
+      if (this.handleKey(key, event.shiftKey)) event.preventDefault();
+    });
+    this.markers.addEventListener('click', (event) => {
+      const marker = (event.target as Element).closest<HTMLElement>('.tl-marker');
+      if (marker?.dataset.index !== undefined) this.goToKey(Number(marker.dataset.index));
+    });
+    this.scrub.append(this.markers, range);
+    return this.scrub;
+  }
 
-  const speed = select('Speed', SPEEDS.map((s) => [String(s), formatSpeed(s)]));
-  speed.select.classList.add('tl-speed');
+  private readout(): HTMLElement {
+    const readout = el('div', 'tl-time');
+    readout.append(this.now, this.end);
+    readout.setAttribute('aria-hidden', 'true');
+    return readout;
+  }
 
-  const methodOptions = METHODS.map((m) => [m, METHOD_LABELS[m]] as [string, string]);
-  const first = select('First method', methodOptions);
-  const second = select('Second method', methodOptions);
-  const path = select('SLERP path', (['shortest', 'direct'] as const).map((p) => [p, PATH_LABELS[p]]));
-  path.label.classList.add('tl-path');
-  path.select.title = 'Shortest: flip a key to −q when that is nearer (the usual choice). Direct: no sign flip, so SLERP may take the long way round (the double cover).';
-  const versus = el('span', 'tl-vs');
-  versus.textContent = 'vs';
-  versus.setAttribute('aria-hidden', 'true');
-  const methods = el('div', 'tl-methods');
-  methods.setAttribute('role', 'group');
-  methods.setAttribute('aria-label', 'Compared methods');
-  methods.append(first.label, versus, second.label, path.label);
+  private playback(): HTMLElement {
+    this.loop.type = 'button';
+    const loopIcon = el('span', 'tl-icon', '⟲');
+    loopIcon.setAttribute('aria-hidden', 'true');
+    this.loop.append(loopIcon, ' Loop');
+    this.loop.addEventListener('click', () => this.commands.setLoop(!this.store.get().loop));
+    this.speed.select.classList.add('tl-speed');
+    this.speed.select.addEventListener('change', () => this.commands.setSpeed(Number(this.speed.select.value)));
+    const playback = el('div', 'tl-playback');
+    playback.append(this.loop, this.speed.label);
+    return playback;
+  }
 
-  const playback = el('div', 'tl-playback');
-  playback.append(loop, speed.label);
-
-  container.append(transport, scrub, readout, playback, methods);
+  private methods(): HTMLElement {
+    const { first, second, path, commands, store } = this;
+    path.label.classList.add('tl-path');
+    path.select.title = 'Shortest: flip a key to −q when that is nearer (the usual choice). Direct: no sign flip, so SLERP may take the long way round (the double cover).';
+    first.select.addEventListener('change', () => commands.setCompare(first.select.value as Method, store.get().scene.compare[1]));
+    second.select.addEventListener('change', () => commands.setCompare(store.get().scene.compare[0], second.select.value as Method));
+    path.select.addEventListener('change', () => commands.setSlerpPath(path.select.value as SlerpPath));
+    const versus = el('span', 'tl-vs', 'vs');
+    versus.setAttribute('aria-hidden', 'true');
+    const methods = el('div', 'tl-methods');
+    methods.setAttribute('role', 'group');
+    methods.setAttribute('aria-label', 'Compared methods');
+    methods.append(first.label, versus, second.label, path.label);
+    return methods;
+  }
 
   // ---- actions -------------------------------------------------------------------------
-  const togglePlay = () => (store.get().playing ? commands.pause() : commands.play());
 
-  const goToKey = (index: number) => {
-    const key = store.get().scene.keyframes[index];
+  private togglePlay(): void {
+    if (this.store.get().playing) this.commands.pause();
+    else this.commands.play();
+  }
+
+  private goToKey(index: number): void {
+    const key = this.store.get().scene.keyframes[index];
     if (!key) return;
-    commands.seek(key.time);
-    commands.select(index);
-  };
+    this.commands.seek(key.time);
+    this.commands.select(index);
+  }
 
   /** To the previous (-1) or next (+1) key, selecting it. */
-  const stepKey = (direction: -1 | 1) => {
-    const { scene, time } = store.get();
-    const times = scene.keyframes.map((k) => k.time);
-    let index: number;
-    if (direction < 0) {
-      index = 0;
-      times.forEach((t, i) => {
-        if (t < time - ON_KEY_S) index = i;
-      });
-    } else {
-      index = times.findIndex((t) => t > time + ON_KEY_S);
-      if (index < 0) index = times.length - 1;
-    }
-    goToKey(index);
-  };
+  private stepKey(direction: -1 | 1): void {
+    const { scene, time } = this.store.get();
+    this.goToKey(keyIndexFrom(scene.keyframes.map((k) => k.time), time, direction));
+  }
 
-  const stepTime = (direction: -1 | 1, big: boolean) => {
-    const { scene, time } = store.get();
-    const { start, end: last } = keyRange(scene);
-    const delta = (last - start) * (big ? BIG_STEP_FRACTION : STEP_FRACTION);
-    commands.seek(Math.min(last, Math.max(start, time + direction * delta)));
-  };
+  private stepTime(direction: -1 | 1, big: boolean): void {
+    const { scene, time } = this.store.get();
+    const { start, end } = keyRange(scene);
+    const delta = (end - start) * (big ? BIG_STEP_FRACTION : STEP_FRACTION);
+    this.commands.seek(Math.min(end, Math.max(start, time + direction * delta)));
+  }
 
   /** Space, ←/→ and Home/End; returns whether the key was used. */
-  const handleKey = (key: string, shift: boolean): boolean => {
+  private handleKey(key: string, shift: boolean): boolean {
     switch (key) {
       case ' ':
-        togglePlay();
+        this.togglePlay();
         return true;
       case 'ArrowLeft':
-        stepTime(-1, shift);
+        this.stepTime(-1, shift);
         return true;
       case 'ArrowRight':
-        stepTime(1, shift);
+        this.stepTime(1, shift);
         return true;
       case 'Home':
-        goToKey(0);
+        this.goToKey(0);
         return true;
       case 'End':
-        goToKey(store.get().scene.keyframes.length - 1);
+        this.goToKey(this.store.get().scene.keyframes.length - 1);
         return true;
       default:
         return false;
     }
-  };
-
-  play.addEventListener('click', togglePlay);
-  prev.addEventListener('click', () => stepKey(-1));
-  next.addEventListener('click', () => stepKey(1));
-  loop.addEventListener('click', () => commands.setLoop(!store.get().loop));
-  range.addEventListener('input', () => commands.seek(Number(range.value)));
-  range.addEventListener('keydown', (event) => {
-    if (event.altKey || event.ctrlKey || event.metaKey) return;
-    // Up/Down behave as Right/Left, as on any slider; PageUp/PageDown stay native.
-    const key = event.key === 'ArrowUp' ? 'ArrowRight' : event.key === 'ArrowDown' ? 'ArrowLeft' : event.key;
-    if (key === ' ') return; // the page-wide listener below toggles playback
-    if (handleKey(key, event.shiftKey)) event.preventDefault();
-  });
-  speed.select.addEventListener('change', () => commands.setSpeed(Number(speed.select.value)));
-  first.select.addEventListener('change', () => commands.setCompare(first.select.value as Method, store.get().scene.compare[1]));
-  second.select.addEventListener('change', () => commands.setCompare(store.get().scene.compare[0], second.select.value as Method));
-  path.select.addEventListener('change', () => commands.setSlerpPath(path.select.value as SlerpPath));
-  markers.addEventListener('click', (event) => {
-    const marker = (event.target as Element).closest<HTMLElement>('.tl-marker');
-    if (marker?.dataset.index !== undefined) goToKey(Number(marker.dataset.index));
-  });
-
-  document.addEventListener('keydown', (event) => {
-    if (!['ArrowLeft', 'ArrowRight', 'Home', 'End', ' '].includes(event.key)) return;
-    if (!isFreeForShortcut(event)) return;
-    if (handleKey(event.key, event.shiftKey)) event.preventDefault();
-  });
+  }
 
   // ---- rendering -----------------------------------------------------------------------
-  const renderMarkers = (state: AppState) => {
+
+  private renderMarkers(state: AppState): void {
     const { scene } = state;
-    const { start, end: last } = keyRange(scene);
-    const span = last - start;
-    const spacing = (scrub.clientWidth || 1) / Math.max(1, scene.keyframes.length - 1);
-    markers.classList.toggle('tl-markers-dense', spacing < MIN_LABEL_SPACING_PX);
-    markers.replaceChildren(
+    const { start, end } = keyRange(scene);
+    const span = end - start;
+    const spacing = (this.scrub.clientWidth || 1) / Math.max(1, scene.keyframes.length - 1);
+    this.markers.classList.toggle('tl-markers-dense', spacing < MIN_LABEL_SPACING_PX);
+    this.markers.replaceChildren(
       ...scene.keyframes.map((key, i) => {
-        const marker = el('button', 'tl-marker');
+        const marker = el('button', 'tl-marker', `K${i + 1}`);
         marker.type = 'button';
         // The previous/next buttons and the key list reach every key by keyboard; markers
         // are a pointer shortcut and stay out of the tab order so Tab is not 32 stops long.
@@ -192,54 +215,57 @@ export function mountTimeline(container: HTMLElement, store: Store, commands: Co
         marker.dataset.index = String(i);
         marker.style.setProperty('--at', String(span > 0 ? (key.time - start) / span : 0));
         marker.setAttribute('aria-label', `Go to K${i + 1} at ${fmtSeconds(key.time)}`);
-        marker.textContent = `K${i + 1}`;
         return marker;
       }),
     );
-    renderSelection(state);
-  };
+    this.renderSelection(state);
+  }
 
-  const renderSelection = (state: AppState) => {
-    for (const marker of markers.children) {
+  private renderSelection(state: AppState): void {
+    for (const marker of this.markers.children) {
       marker.classList.toggle('tl-marker-selected', Number((marker as HTMLElement).dataset.index) === state.selected);
     }
-  };
+  }
 
-  const render = (state: AppState, previous: AppState | null) => {
+  private renderScene(state: AppState): void {
     const { scene } = state;
-    if (!previous || scene !== previous.scene) {
-      const { start, end: last } = keyRange(scene);
-      range.min = String(start);
-      range.max = String(last);
-      end.textContent = ` / ${fmtSeconds(last)}`;
-      first.select.value = scene.compare[0];
-      second.select.value = scene.compare[1];
-      first.label.style.setProperty('--method', `var(--m-${scene.compare[0]})`);
-      second.label.style.setProperty('--method', `var(--m-${scene.compare[1]})`);
-      path.select.value = scene.slerpPath;
-      renderMarkers(state);
-    }
-    if (!previous || scene !== previous.scene || state.time !== previous.time) {
-      range.value = String(state.time);
-      range.setAttribute('aria-valuetext', fmtSeconds(state.time));
-      now.textContent = fmtSeconds(state.time);
-      const { start, end: last } = keyRange(scene);
-      scrub.style.setProperty('--progress', String(last > start ? (state.time - start) / (last - start) : 0));
-    }
-    if (!previous || state.playing !== previous.playing) {
-      playIcon.replaceChildren(svgIcon(state.playing ? ICONS.pause : ICONS.play));
-      playLabel.textContent = state.playing ? 'Pause' : 'Play';
-      play.classList.toggle('tl-playing', state.playing);
-    }
-    if (!previous || state.loop !== previous.loop) loop.setAttribute('aria-pressed', String(state.loop));
-    if (!previous || state.speed !== previous.speed) speed.select.value = String(state.speed);
-    if (previous && state.selected !== previous.selected) renderSelection(state);
-  };
+    const { start, end } = keyRange(scene);
+    this.range.min = String(start);
+    this.range.max = String(end);
+    this.end.textContent = ` / ${fmtSeconds(end)}`;
+    this.first.select.value = scene.compare[0];
+    this.second.select.value = scene.compare[1];
+    this.first.label.style.setProperty('--method', `var(--m-${scene.compare[0]})`);
+    this.second.label.style.setProperty('--method', `var(--m-${scene.compare[1]})`);
+    this.path.select.value = scene.slerpPath;
+    this.renderMarkers(state);
+  }
 
-  store.subscribe((state, previous) => render(state, previous));
-  render(store.get(), null);
-  // Label density depends on the scrubber's width.
-  new ResizeObserver(() => renderMarkers(store.get())).observe(scrub);
+  private renderTime(state: AppState): void {
+    const { start, end } = keyRange(state.scene);
+    this.range.value = String(state.time);
+    this.range.setAttribute('aria-valuetext', fmtSeconds(state.time));
+    this.now.textContent = fmtSeconds(state.time);
+    this.scrub.style.setProperty('--progress', String(end > start ? (state.time - start) / (end - start) : 0));
+  }
+
+  private render(state: AppState, previous: AppState | null): void {
+    const sceneChanged = !previous || state.scene !== previous.scene;
+    if (sceneChanged) this.renderScene(state);
+    if (sceneChanged || state.time !== previous.time) this.renderTime(state);
+    if (!previous || state.playing !== previous.playing) {
+      this.playIcon.replaceChildren(svgIcon(state.playing ? ICONS.pause : ICONS.play));
+      this.playLabel.textContent = state.playing ? 'Pause' : 'Play';
+      this.play.classList.toggle('tl-playing', state.playing);
+    }
+    if (!previous || state.loop !== previous.loop) this.loop.setAttribute('aria-pressed', String(state.loop));
+    if (!previous || state.speed !== previous.speed) this.speed.select.value = String(state.speed);
+    if (previous && state.selected !== previous.selected) this.renderSelection(state);
+  }
+}
+
+export function mountTimeline(container: HTMLElement, store: Store, commands: Commands): void {
+  new Timeline(container, store, commands);
 }
 
 /** SVG path data on a 16×16 grid (font glyphs for these symbols are missing on many systems). */

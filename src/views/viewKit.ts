@@ -1,6 +1,6 @@
-// Small pieces shared by the stage and the S³ view: the size of a view region (kept by a
-// ResizeObserver, so frames read no layout), a CSS2D label layer, labels, a toolbar whose
-// clicks do not start an orbit, toggle buttons, thick lines and world axes.
+// Small pieces shared by the 3D views: the size of a view region (kept by a ResizeObserver,
+// so frames read no layout), a CSS2D label layer, labels, a toolbar whose clicks do not
+// start an orbit, thick lines, world axes and wire spheres.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { CSS2DObject, CSS2DRenderer } from 'three/addons/renderers/CSS2DRenderer.js';
@@ -40,9 +40,9 @@ export function orbitControls(
   return controls;
 }
 
-export function labelLayer(element: HTMLElement): CSS2DRenderer {
+export function labelLayer(element: HTMLElement, className = 'view-labels'): CSS2DRenderer {
   const renderer = new CSS2DRenderer();
-  renderer.domElement.className = 'view-labels';
+  renderer.domElement.className = className;
   renderer.domElement.setAttribute('aria-hidden', 'true');
   element.append(renderer.domElement);
   return renderer;
@@ -67,15 +67,6 @@ export function toolbar(element: HTMLElement, name: string): HTMLElement {
   for (const type of ['pointerdown', 'wheel', 'dblclick'] as const) bar.addEventListener(type, (event) => event.stopPropagation());
   element.append(bar);
   return bar;
-}
-
-export function button(text: string, onClick: () => void, pressed?: boolean): HTMLButtonElement {
-  const b = document.createElement('button');
-  b.type = 'button';
-  b.textContent = text;
-  if (pressed !== undefined) b.setAttribute('aria-pressed', String(pressed));
-  b.addEventListener('click', onClick);
-  return b;
 }
 
 /**

@@ -44,7 +44,7 @@ test.describe('the keyframe list', () => {
   test('lists every key with its time and Euler angles as entered', async ({ app, page }) => {
     await openEditor(app);
     await expect(keyList(page).getByRole('option')).toHaveCount(3);
-    await expect(keyOption(page, 2)).toHaveAccessibleName('K2, 2.00 s, α 90.0°, β 60.0°, γ 0.0°');
+    await expect(keyOption(page, 2)).toHaveAccessibleName('K2, 2.00 s, a 90.0°, b 60.0°, c 0.0°');
     await expect(keyOption(page, 3)).toContainText('170');
   });
 
@@ -158,8 +158,8 @@ test.describe('editing the selected key', () => {
   test('Euler angles are kept exactly as entered', async ({ app, page }) => {
     await openEditor(app);
     await selectKey(page, 2);
-    await enter(page.getByLabel('α about X'), '-200.25');
-    await enter(page.getByLabel('γ about Z'), '33.3333333');
+    await enter(page.getByLabel('a about X', { exact: true }), '-200.25');
+    await enter(page.getByLabel('c about Z', { exact: true }), '33.3333333');
     const key = (await app.state()).keyframes[1]!;
     expect(key.euler).toEqual([-200.25, 60, 33.3333333]);
     await expect(keyOption(page, 2)).toContainText('-200.3');
@@ -169,16 +169,16 @@ test.describe('editing the selected key', () => {
     ['a word', 'ninety', /“ninety” is not a number/],
     ['an empty field', '  ', /Enter a number/],
     ['Infinity', '-Infinity', /not a finite number/],
-    ['an absurd angle', '5e7', /too large: keep it within ±1000000/],
+    ['an absurd angle', '5e7', /Angle b must lie within ±1000000/],
   ] as [string, string, RegExp][]) {
     test(`an Euler angle of ${what} is refused beside the field and changes nothing`, async ({ app, page }) => {
       await openEditor(app);
       await selectKey(page, 2);
       const before = await app.state();
-      const beta = page.getByLabel('β about Y');
+      const beta = page.getByLabel('b about Y', { exact: true });
       await enter(beta, text);
       await expectError(beta, message);
-      await expectNoError(page.getByLabel('α about X'));
+      await expectNoError(page.getByLabel('a about X', { exact: true }));
       expect(await app.state()).toEqual(before);
     });
   }
@@ -187,11 +187,11 @@ test.describe('editing the selected key', () => {
     await openEditor(app);
     await selectKey(page, 2);
     await page.evaluate(() => window.gimbalLab.setScene({ order: 'ZXZ' }));
-    await expect(page.getByLabel('α about Z')).toBeVisible();
-    await expect(page.getByLabel('β about X')).toBeVisible();
-    await expect(page.getByLabel('γ about Z')).toBeVisible();
+    await expect(page.getByLabel('a about Z', { exact: true })).toBeVisible();
+    await expect(page.getByLabel('b about X', { exact: true })).toBeVisible();
+    await expect(page.getByLabel('c about Z', { exact: true })).toBeVisible();
     const euler = (await app.state()).keyframes[1]!.euler;
-    await expect(page.getByLabel('β about X')).toHaveValue(String(Number(euler[1].toFixed(4))));
+    await expect(page.getByLabel('b about X', { exact: true })).toHaveValue(String(Number(euler[1].toFixed(4))));
     await expect(page.getByRole('radio', { name: 'Euler ZXZ' })).toBeChecked();
   });
 
@@ -250,7 +250,7 @@ test.describe('editing the selected key', () => {
     await expect(page.getByLabel('quaternion w')).toHaveValue('1.0000');
     // Switching to Euler shows the same key's angles.
     await page.getByRole('radio', { name: 'Euler XYZ' }).check();
-    await expect(page.getByLabel('α about X')).toHaveValue('0');
+    await expect(page.getByLabel('a about X', { exact: true })).toHaveValue('0');
   });
 
   test('the zero quaternion is refused beside the field and changes nothing', async ({ app, page }) => {
@@ -283,8 +283,8 @@ test.describe('editing the selected key', () => {
   test('fields follow the scene, but not while a bad value is being corrected', async ({ app, page }) => {
     await openEditor(app);
     await selectKey(page, 2);
-    const alpha = page.getByLabel('α about X');
-    const beta = page.getByLabel('β about Y');
+    const alpha = page.getByLabel('a about X', { exact: true });
+    const beta = page.getByLabel('b about Y', { exact: true });
     await enter(alpha, 'x');
     await expectError(alpha, /not a number/);
     await page.evaluate(() =>
@@ -307,14 +307,14 @@ test.describe('undo and redo', () => {
     await selectKey(page, 2);
     const original = (await app.state()).keyframes;
     await enter(page.getByLabel('Time of K2'), '1.5');
-    await enter(page.getByLabel('α about X'), '45');
+    await enter(page.getByLabel('a about X', { exact: true }), '45');
     const undo = page.getByRole('button', { name: 'Undo', exact: true });
     const redo = page.getByRole('button', { name: 'Redo', exact: true });
     await expect(undo).toHaveAttribute('title', /Undo: Euler angles of keyframe 2/);
     await undo.click();
     expect((await app.state()).keyframes[1]!.euler[0]).toBe(90);
     expect((await app.state()).keyframes[1]!.time).toBe(1.5);
-    await expect(page.getByLabel('α about X')).toHaveValue('90');
+    await expect(page.getByLabel('a about X', { exact: true })).toHaveValue('90');
     await expect(undo).toHaveAttribute('title', /Undo: Time of keyframe 2/);
     await undo.click();
     expect((await app.state()).keyframes).toEqual(original);
@@ -401,7 +401,7 @@ test.describe('keyboard-only use', () => {
 test('the keyframes panel passes an axe check with an error and a notice showing', async ({ app, page }) => {
   await openEditor(app);
   await selectKey(page, 2);
-  await enter(page.getByLabel('α about X'), 'oops');
+  await enter(page.getByLabel('a about X', { exact: true }), 'oops');
   await page.getByRole('radio', { name: 'Quaternion' }).check();
   await enter(page.getByLabel('quaternion w'), '3');
   await enter(page.getByLabel('quaternion x'), 'three');

@@ -2,7 +2,7 @@ import * as THREE from 'three';
 import {
   EULER_FRAMES, EULER_ORDERS, lockedCombination, singularMiddleAngles, type EulerFrame, type EulerOrder,
 } from '../../src/math';
-import { RIG_CAMERA_FOV_DEG, RIG_CAMERA_POSITION, RIG_VIEW_SHIFT_PX, RING_RADII } from '../../src/views/rigLayout';
+import { RIG_CAMERA_FOV_DEG, RIG_CAMERA_POSITION, RIG_VIEW_SHIFT_PX, RING_RADII } from '../../src/views/rig/rigLayout';
 import { test, expect } from './fixtures';
 import type { Page } from '@playwright/test';
 

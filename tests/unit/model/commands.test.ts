@@ -130,20 +130,28 @@ describe('commands', () => {
       expectRefused(store, () => commands.setKeyTime(2, 2e6), RangeError, /within/);
     });
 
-    it('merges repeated edits of one key into one undo step by default (a drag)', () => {
+    it('merges the edits of one gesture into one undo step (a drag)', () => {
       const { store, commands } = setup();
+      const gesture = commands.beginGesture();
       commands.setKeyTime(1, 2.5);
       commands.setKeyTime(1, 3);
+      commands.endGesture(gesture);
       commands.undo();
       expect(store.get().scene.keyframes[1]!.time).toBe(2);
     });
 
-    it('never merges with a null mergeKey (a typed field)', () => {
+    it('keeps edits outside a gesture apart (a typed field)', () => {
       const { store, commands } = setup();
-      commands.setKeyTime(1, 2.5, null);
-      commands.setKeyTime(1, 3, null);
+      commands.setKeyTime(1, 2.5);
+      commands.setKeyTime(1, 3);
       commands.undo();
       expect(store.get().scene.keyframes[1]!.time).toBe(2.5);
+    });
+
+    it('names the neighbouring key a time collides with', () => {
+      const { store, commands } = setup();
+      expectRefused(store, () => commands.setKeyTime(1, 0), RangeError, /K2 must come after K1 \(0 s\)/);
+      expectRefused(store, () => commands.setKeyTime(1, 4), RangeError, /K2 must come before K3 \(4 s\)/);
     });
   });
 
@@ -158,18 +166,20 @@ describe('commands', () => {
 
     it('refuses non-numbers, non-finite and absurd angles', () => {
       const { store, commands } = setup();
-      expectRefused(store, () => commands.setKeyEuler(1, [0, Number.NaN, 0]), RangeError, /euler\[1\] must be finite/);
-      expectRefused(store, () => commands.setKeyEuler(1, [0, 0, Infinity]), RangeError, /euler\[2\] must be finite/);
-      expectRefused(store, () => commands.setKeyEuler(1, ['1', 0, 0] as never), TypeError, /euler\[0\] must be a number/);
+      expectRefused(store, () => commands.setKeyEuler(1, [0, Number.NaN, 0]), RangeError, /angle b must be finite/);
+      expectRefused(store, () => commands.setKeyEuler(1, [0, 0, Infinity]), RangeError, /angle c must be finite/);
+      expectRefused(store, () => commands.setKeyEuler(1, ['1', 0, 0] as never), TypeError, /angle a must be a number/);
       expectRefused(store, () => commands.setKeyEuler(1, [2e6, 0, 0]), RangeError, /within/);
       expectRefused(store, () => commands.setKeyEuler(1, [0, 0] as never), TypeError, /three angles/);
     });
 
-    it('merges by default, never with a null mergeKey', () => {
+    it('merges within a gesture only', () => {
       const { store, commands } = setup();
+      const gesture = commands.beginGesture();
       commands.setKeyEuler(1, [1, 2, 3]);
       commands.setKeyEuler(1, [4, 5, 6]);
-      commands.setKeyEuler(1, [7, 8, 9], null);
+      commands.endGesture(gesture);
+      commands.setKeyEuler(1, [7, 8, 9]);
       commands.undo();
       expect(store.get().scene.keyframes[1]!.euler).toEqual([4, 5, 6]);
       commands.undo();

@@ -1,4 +1,4 @@
-// The store: undoable scene changes (merged drags, labels, redo cleared by a new edit),
+// The store: undoable scene changes (a gesture is one step, labels, redo cleared by a new edit),
 // transient updates, and the clamping of playhead, speed and selection.
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { defaultScene, keyFromEuler, type Scene } from '../../../src/model/scene';
@@ -50,35 +50,56 @@ describe('Store', () => {
     expect(store.undoLabel()).toBeUndefined();
   });
 
-  it('merges edits that share a mergeKey within the merge window into one step', () => {
+  it('merges the edits of one gesture into one step', () => {
     const store = new Store();
     const start = store.get().scene;
-    store.commitScene(withTimes(start, [0, 1]), { label: 'drag', mergeKey: 'k' });
-    vi.advanceTimersByTime(500);
-    store.commitScene(withTimes(start, [0, 2]), { label: 'drag', mergeKey: 'k' });
-    vi.advanceTimersByTime(500);
-    store.commitScene(withTimes(start, [0, 3]), { label: 'drag', mergeKey: 'k' });
+    const gesture = store.beginGesture();
+    store.commitScene(withTimes(start, [0, 1]), { label: 'drag' });
+    vi.advanceTimersByTime(5000);
+    store.commitScene(withTimes(start, [0, 2]), { label: 'drag' });
+    store.commitScene(withTimes(start, [0, 3]), { label: 'drag' });
+    store.endGesture(gesture);
+    expect(store.undoLabel()).toBe('drag');
     store.undo();
     expect(store.get().scene).toBe(start);
     expect(store.canUndo()).toBe(false);
   });
 
-  it('does not merge edits with different mergeKeys, without one, or after a pause', () => {
+  it('keeps edits outside a gesture, and in different gestures, as separate steps, whatever the timing', () => {
     const store = new Store();
     const start = store.get().scene;
     const a = withTimes(start, [0, 1]);
     const b = withTimes(start, [0, 2]);
     const c = withTimes(start, [0, 3]);
     const d = withTimes(start, [0, 4]);
-    store.commitScene(a, { label: 'a', mergeKey: 'k' });
-    store.commitScene(b, { label: 'b', mergeKey: 'other' });
+    let g = store.beginGesture();
+    store.commitScene(a, { label: 'a' });
+    store.endGesture(g);
+    g = store.beginGesture();
+    store.commitScene(b, { label: 'b' });
+    store.endGesture(g);
     store.commitScene(c, { label: 'c' });
-    store.commitScene(d, { label: 'd', mergeKey: 'k' });
-    vi.advanceTimersByTime(1500);
-    store.commitScene(withTimes(start, [0, 5]), { label: 'e', mergeKey: 'k' });
+    store.commitScene(d, { label: 'd' });
+    store.commitScene(withTimes(start, [0, 5]), { label: 'e' });
     const seen: Scene[] = [];
     while (store.undo()) seen.push(store.get().scene);
     expect(seen).toEqual([d, c, b, a, start]);
+  });
+
+  it('closes a gesture left open when a new one begins, and ignores the end of a replaced gesture', () => {
+    const store = new Store();
+    const start = store.get().scene;
+    const first = store.beginGesture();
+    store.commitScene(withTimes(start, [0, 1]), { label: 'one' });
+    const second = store.beginGesture();
+    store.commitScene(withTimes(start, [0, 2]), { label: 'two' });
+    store.endGesture(first);
+    store.commitScene(withTimes(start, [0, 3]), { label: 'two' });
+    store.endGesture(second);
+    store.commitScene(withTimes(start, [0, 4]), { label: 'three' });
+    store.undo();
+    store.undo();
+    expect(store.get().scene.keyframes[1]!.time).toBe(1);
   });
 
   it('forgets the redo stack when a new edit is made', () => {
@@ -95,10 +116,11 @@ describe('Store', () => {
     const store = new Store();
     const start = store.get().scene;
     const a = withTimes(start, [0, 1]);
-    store.commitScene(a, { label: 'a', mergeKey: 'k' });
+    store.beginGesture();
+    store.commitScene(a, { label: 'a' });
     store.undo();
     store.redo();
-    store.commitScene(withTimes(start, [0, 2]), { label: 'b', mergeKey: 'k' });
+    store.commitScene(withTimes(start, [0, 2]), { label: 'b' });
     store.undo();
     expect(store.get().scene).toBe(a);
   });

@@ -1,9 +1,9 @@
 // The student's work survives a reload: the scene and playhead are saved to local storage
 // (a versioned record, written at most every SAVE_DELAY_MS) and restored at start-up when
 // the URL carries no scene of its own. Old, corrupt or foreign records are ignored.
-import type { Scene } from './scene';
-import type { SceneInput } from './sceneInput';
-import type { Store } from './store';
+import { sceneToInput } from '../model/sceneInput';
+import type { Store } from '../model/store';
+import { localStore, readItem, writeItem } from './storage';
 
 export const STORAGE_KEY = 'gimbal-lab:scene';
 /** Bump when the record's shape changes; older records are then ignored, not misread. */
@@ -11,35 +11,10 @@ export const STORAGE_VERSION = 1;
 /** Saving is deferred so a drag writes once, not sixty times a second. */
 const SAVE_DELAY_MS = 400;
 
-/** The scene as plain data accepted by setScene (euler and q both kept, so nothing is lost). */
-export function sceneToInput(scene: Scene, time: number): Required<SceneInput> {
-  return {
-    order: scene.order,
-    frame: scene.frame,
-    compare: [scene.compare[0], scene.compare[1]],
-    slerpPath: scene.slerpPath,
-    lesson: scene.lesson,
-    time,
-    keyframes: scene.keyframes.map((k) => ({
-      time: k.time,
-      euler: [k.euler[0], k.euler[1], k.euler[2]],
-      q: { w: k.q.w, x: k.q.x, y: k.q.y, z: k.q.z },
-    })),
-  };
-}
-
-function storage(): Storage | null {
+/** The saved scene (setScene input, still to be validated), or null when there is none usable. Never throws. */
+export function loadSavedScene(storage: Storage | null = localStore()): unknown {
   try {
-    return window.localStorage;
-  } catch {
-    return null; // storage switched off, or a sandboxed frame
-  }
-}
-
-/** The saved scene, or null when there is none or it cannot be used. Never throws. */
-export function loadSavedScene(): unknown {
-  try {
-    const text = storage()?.getItem(STORAGE_KEY);
+    const text = readItem(storage, STORAGE_KEY);
     if (!text) return null;
     const record: unknown = JSON.parse(text);
     if (typeof record !== 'object' || record === null) return null;
@@ -50,22 +25,19 @@ export function loadSavedScene(): unknown {
   }
 }
 
-export function startSaving(store: Store): void {
+export function startSaving(store: Store, storage: Storage | null = localStore(), target: EventTarget = window): void {
   let timer: ReturnType<typeof setTimeout> | null = null;
   const save = () => {
     timer = null;
     const { scene, time } = store.get();
-    try {
-      storage()?.setItem(STORAGE_KEY, JSON.stringify({ version: STORAGE_VERSION, scene: sceneToInput(scene, time) }));
-    } catch {
-      /* full or unavailable storage: the URL hash still holds the scene */
-    }
+    // Full or unavailable storage: the URL hash still holds the scene.
+    writeItem(storage, STORAGE_KEY, JSON.stringify({ version: STORAGE_VERSION, scene: sceneToInput(scene, time) }));
   };
   store.subscribe((state, previous) => {
     if (state.scene === previous.scene && (state.playing || state.time === previous.time)) return;
     if (timer === null) timer = setTimeout(save, SAVE_DELAY_MS);
   });
-  window.addEventListener('pagehide', () => {
+  target.addEventListener('pagehide', () => {
     if (timer !== null) {
       clearTimeout(timer);
       save();

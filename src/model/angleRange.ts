@@ -1,22 +1,8 @@
-// Reading an angle the student typed, and fitting a rig angle into its range. Pure.
-// Ranges follow toEuler (DESIGN.md): the first and third angles wrap into (−180°, 180°];
-// the middle angle is clamped to [−90°, 90°] (Tait–Bryan) or [0°, 180°] (proper Euler),
-// because past its ends the same pose is written with a different first and third angle.
+// The range each rig angle is shown in, and fitting a value into it. Ranges follow toEuler
+// (src/math/euler.ts): the first and third angles wrap into (−180°, 180°]; the middle angle
+// is clamped to [−90°, 90°] (Tait–Bryan) or [0°, 180°] (proper Euler), because past its ends
+// the same pose is written with a different first and third angle. Degrees; pure.
 import { isProperEuler, type EulerOrder } from '../math';
-
-/** A decimal number, optionally signed (ASCII or Unicode minus), optional exponent and °. */
-const NUMBER = /^[+\-−]?(\d+(\.\d*)?|\.\d+)(e[+\-−]?\d+)?\s*°?$/i;
-
-export type Parsed = { ok: true; value: number } | { ok: false; error: string };
-
-export function parseDegrees(text: string): Parsed {
-  const trimmed = text.trim();
-  if (trimmed === '') return { ok: false, error: 'Enter an angle in degrees, for example 45.' };
-  if (!NUMBER.test(trimmed)) return { ok: false, error: `“${trimmed.slice(0, 20)}” is not a number of degrees.` };
-  const value = Number(trimmed.replace(/°$/, '').trim().replace(/−/g, '-'));
-  if (!Number.isFinite(value)) return { ok: false, error: 'That angle is too large to be a number.' };
-  return { ok: true, value };
-}
 
 export interface AngleRange {
   readonly min: number;

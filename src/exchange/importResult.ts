@@ -1,0 +1,3 @@
+// What an import reports: success, or the reason in words and the line (1-based; 0 when the
+// problem is not on a line, e.g. the file is too large). window.gimbalLab.importText returns it.
+export type ImportResult = { ok: true } | { ok: false; error: string; line: number };

@@ -1,0 +1,133 @@
+// The two uPlot charts of the plots view: their options (axes, scales, type size), their
+// data from the sampled paths, a playhead line, and seeking by click or drag (which asks
+// through ViewIntents.seek). uPlot draws with canvas 2D, so the plots work without WebGL too.
+import uPlot from 'uplot';
+import type { Method } from '../../math';
+import { angularSpeed, eulerSeries, samplePath, sampleTimes } from '../../model/paths';
+import { DEG, keyRange, type Scene } from '../../model/scene';
+import { el } from '../../dom/el';
+
+const AXIS_STROKE = '#c9d1d9';
+const GRID_STROKE = 'rgba(201, 209, 217, 0.14)';
+/** Axis type in CSS pixels: normal, and for presenter mode (the back of a room). */
+const AXIS_FONT_PX = { normal: 12, presenter: 17 } as const;
+const ANGLE_TICKS = [15, 30, 45, 90, 180, 360];
+export const MIN_CHART_HEIGHT = 60;
+export const MIN_CHART_WIDTH = 120;
+
+export interface Chart {
+  readonly plot: uPlot;
+  readonly box: HTMLElement;
+  readonly playhead: HTMLElement;
+}
+
+export interface ChartOptions {
+  readonly box: HTMLElement;
+  readonly yLabel: string;
+  readonly series: uPlot.Series[];
+  /** The upper plot (speed) leaves the time labels to the lower one, to give its curves the height. */
+  readonly upper: boolean;
+  readonly presenter: boolean;
+  /** The key range, read when the x scale is laid out. */
+  readonly span: () => uPlot.Range.MinMax;
+  readonly onFirstDraw: () => void;
+}
+
+function axes(upper: boolean, px: number): uPlot.Axis[] {
+  const font = `${px}px system-ui, sans-serif`;
+  return [
+    {
+      stroke: AXIS_STROKE, font, size: upper ? 6 : 2.2 * px, grid: { stroke: GRID_STROKE }, ticks: { stroke: GRID_STROKE, size: upper ? 4 : 6 },
+      values: (_u, splits) => splits.map((v) => (upper ? '' : `${v} s`)),
+    },
+    {
+      stroke: AXIS_STROKE, font, size: 3.7 * px, labelFont: font, labelSize: 1.35 * px, space: 1.35 * px,
+      grid: { stroke: GRID_STROKE }, ticks: { stroke: GRID_STROKE }, ...(upper ? {} : { incrs: ANGLE_TICKS }),
+    },
+  ];
+}
+
+export function chartOptions({ box, yLabel, series, upper, presenter, span, onFirstDraw }: ChartOptions): uPlot.Options {
+  const px = presenter ? AXIS_FONT_PX.presenter : AXIS_FONT_PX.normal;
+  const rect = box.getBoundingClientRect();
+  let firstDrawSeen = false;
+  const [xAxis, yAxis] = axes(upper, px);
+  return {
+    width: Math.max(MIN_CHART_WIDTH, Math.floor(rect.width)),
+    height: Math.max(MIN_CHART_HEIGHT, Math.floor(rect.height)),
+    legend: { show: false },
+    cursor: { show: false, drag: { x: false, y: false } },
+    scales: {
+      // Both plots span the key range exactly (the speed samples sit at interval midpoints),
+      // so a time is at the same x in both and under the timeline's playhead.
+      x: { time: false, range: span },
+      // Speeds start at zero, so "twice as fast" looks twice as high.
+      ...(upper ? { y: { range: (_u: uPlot, _min: number, max: number): uPlot.Range.MinMax => [0, max > 0 ? max * 1.1 : 1] } } : {}),
+    },
+    axes: [xAxis!, { ...yAxis!, label: yLabel }],
+    series: [{}, ...series],
+    hooks: {
+      draw: [
+        () => {
+          if (firstDrawSeen) return;
+          firstDrawSeen = true;
+          onFirstDraw();
+        },
+      ],
+    },
+  };
+}
+
+/** Clicking or dragging on a chart seeks to the time under the pointer. */
+function attachSeeking(plot: uPlot, seek: (time: number) => void): void {
+  const over = plot.over;
+  let dragging: number | null = null;
+  const seekAt = (clientX: number) => {
+    const rect = over.getBoundingClientRect();
+    const t = plot.posToVal(Math.min(rect.width, Math.max(0, clientX - rect.left)), 'x');
+    if (Number.isFinite(t)) seek(t);
+  };
+  over.addEventListener('pointerdown', (event) => {
+    if (event.button !== 0) return;
+    dragging = event.pointerId;
+    over.setPointerCapture(event.pointerId);
+    seekAt(event.clientX);
+    event.preventDefault();
+  });
+  over.addEventListener('pointermove', (event) => {
+    if (dragging === event.pointerId) seekAt(event.clientX);
+  });
+  const end = (event: PointerEvent) => {
+    if (dragging === event.pointerId) dragging = null;
+  };
+  over.addEventListener('pointerup', end);
+  over.addEventListener('pointercancel', end);
+}
+
+export function makeChart(box: HTMLElement, options: uPlot.Options, data: uPlot.AlignedData, seek: (time: number) => void): Chart {
+  box.replaceChildren();
+  const plot = new uPlot(options, data, box);
+  const playhead = el('div', 'plot-playhead');
+  playhead.setAttribute('aria-hidden', 'true');
+  plot.over.append(playhead);
+  attachSeeking(plot, seek);
+  return { plot, box, playhead };
+}
+
+export function keySpan(scene: Scene): uPlot.Range.MinMax {
+  const { start, end } = keyRange(scene);
+  return [start, end];
+}
+
+/** |ω| in degrees per second for both methods, at the midpoints of the sample intervals. */
+export function speedData(scene: Scene, methods: readonly [Method, Method]): uPlot.AlignedData {
+  const [a, b] = methods.map((m) => angularSpeed(samplePath(scene, m)));
+  return [Array.from(a!.times), Array.from(a!.radPerSecond, (v) => v / DEG), Array.from(b!.radPerSecond, (v) => v / DEG)];
+}
+
+/** The three Euler angles of both methods on the sample grid (null where an angle wraps). */
+export function eulerData(scene: Scene, methods: readonly [Method, Method]): uPlot.AlignedData {
+  const times = Array.from(sampleTimes(scene));
+  const [a, b] = methods.map((m) => eulerSeries(scene, m));
+  return [times, ...a!, ...b!] as uPlot.AlignedData;
+}

@@ -1,0 +1,219 @@
+// The plots: angular speed |ω(t)| and the three Euler angles against time, for both compared
+// methods, with the playhead as a vertical line; clicking or dragging on a plot seeks
+// (./plotCharts.ts). Beside them, the numbers: rotation travelled per method, the geodesic
+// total, and how far apart the two bodies get. Data is rebuilt only when the scene changes;
+// a time change moves one DOM line.
+import type uPlot from 'uplot';
+import 'uplot/dist/uPlot.min.css';
+import './plots.css';
+import type { Method } from '../../math';
+import { angularSpeed, geodesicTotal, largestSeparation, pathLength, samplePath } from '../../model/paths';
+import { DEG, type Scene } from '../../model/scene';
+import type { AppState } from '../../model/store';
+import { el } from '../../dom/el';
+import { fmt, fmtSeconds } from '../../text/format';
+import { METHOD_LABELS } from '../../text/methods';
+import { AXIS_CSS, METHOD_CSS } from '../../theme';
+import type { StateSource, ViewIntents } from '../intents';
+import { chartOptions, eulerData, keySpan, makeChart, MIN_CHART_HEIGHT, MIN_CHART_WIDTH, speedData, type Chart } from './plotCharts';
+
+/** The second compared method is dashed in both plots, so the two stay apart also without colour. */
+const SECOND_DASH = [7, 5];
+type Axis3 = 'x' | 'y' | 'z';
+const ORDINALS = ['1st', '2nd', '3rd'] as const;
+
+const fmtDeg = (rad: number) => `${fmt(rad / DEG, 1)}°`;
+
+function axisLetters(scene: Scene): [Axis3, Axis3, Axis3] {
+  const o = scene.order.toLowerCase();
+  return [o[0] as Axis3, o[1] as Axis3, o[2] as Axis3];
+}
+
+function tint(hex: string, amount: number): string {
+  const n = parseInt(hex.slice(1), 16);
+  const mix = (v: number) => Math.round(v + (255 - v) * amount);
+  return `rgb(${mix((n >> 16) & 255)}, ${mix((n >> 8) & 255)}, ${mix(n & 255)})`;
+}
+
+/** Colours of the three angles: the axis colours; a proper-Euler order's repeated axis gets a lighter tint. */
+function angleColors(scene: Scene): [string, string, string] {
+  const [a, b, c] = axisLetters(scene);
+  return [AXIS_CSS[a], AXIS_CSS[b], c === a ? tint(AXIS_CSS[c], 0.55) : AXIS_CSS[c]];
+}
+
+function swatch(color: string, dashed: boolean): HTMLElement {
+  const s = el('span', dashed ? 'plot-swatch plot-swatch-dashed' : 'plot-swatch');
+  s.style.setProperty('--swatch', color);
+  s.setAttribute('aria-hidden', 'true');
+  return s;
+}
+
+function methodSeries(methods: readonly [Method, Method]): uPlot.Series[] {
+  return methods.map((m, i) => ({
+    label: `${METHOD_LABELS[m]} |ω|`, stroke: METHOD_CSS[m], width: 2.5, ...(i === 1 ? { dash: SECOND_DASH } : {}), points: { show: false },
+  }));
+}
+
+function angleSeries(scene: Scene): uPlot.Series[] {
+  const colors = angleColors(scene);
+  const letters = axisLetters(scene);
+  return [0, 1].flatMap((i) =>
+    [0, 1, 2].map((k) => ({
+      label: `${METHOD_LABELS[scene.compare[i]!]}, ${ORDINALS[k]} angle (${letters[k]!.toUpperCase()})`,
+      stroke: colors[k]!, width: i === 0 ? 2.5 : 2, ...(i === 1 ? { dash: SECOND_DASH } : {}), points: { show: false }, spanGaps: false,
+    })),
+  );
+}
+
+/** The legend, captions, figure labels and numbers: rebuilt per scene, in words as well as colours. */
+class PlotText {
+  readonly legend = el('p', 'plots-legend');
+  readonly eulerCaption = el('figcaption', 'plot-caption');
+  readonly numbers = el('dl', 'plots-numbers');
+
+  constructor(private readonly speedFigure: HTMLElement, private readonly eulerFigure: HTMLElement) {}
+
+  show(scene: Scene): void {
+    const [m0, m1] = scene.compare;
+    const names = [METHOD_LABELS[m0], METHOD_LABELS[m1]] as const;
+    this.legend.replaceChildren(swatch(METHOD_CSS[m0], false), ` ${names[0]} (solid)  `, swatch(METHOD_CSS[m1], true), ` ${names[1]} (dashed)`);
+    const paths = scene.compare.map((m) => samplePath(scene, m));
+    const speeds = paths.map((p) => angularSpeed(p).radPerSecond);
+    const range = (s: Float64Array) => `${(Math.min(...s) / DEG).toFixed(0)} to ${(Math.max(...s) / DEG).toFixed(0)} °/s`;
+    this.speedFigure.setAttribute(
+      'aria-label',
+      `Angular speed against time: ${names[0]} from ${range(speeds[0]!)}, ${names[1]} from ${range(speeds[1]!)}. Click or drag to move the playhead.`,
+    );
+    const colors = angleColors(scene);
+    this.eulerCaption.replaceChildren(`Euler angles (${scene.frame} ${scene.order}): `);
+    axisLetters(scene).forEach((letter, k) => this.eulerCaption.append(swatch(colors[k]!, false), ` ${ORDINALS[k]} (${letter.toUpperCase()})  `));
+    this.eulerFigure.setAttribute(
+      'aria-label',
+      `The three ${scene.order} Euler angles against time for ${names[0]} (solid) and ${names[1]} (dashed). Click or drag to move the playhead.`,
+    );
+    const apart = largestSeparation(paths[0]!, paths[1]!);
+    const rows: [string, string, string?][] = [
+      [`${names[0]} turns`, fmtDeg(pathLength(paths[0]!)), METHOD_CSS[m0]],
+      [`${names[1]} turns`, fmtDeg(pathLength(paths[1]!)), METHOD_CSS[m1]],
+      ['Geodesic total', fmtDeg(geodesicTotal(scene))],
+      ['Most apart', `${fmtDeg(apart.angle)} at ${fmtSeconds(apart.time)}`],
+    ];
+    this.numbers.replaceChildren(
+      ...rows.map(([term, value, color]) => {
+        const row = el('div', 'plots-number');
+        const dt = el('dt', undefined, term);
+        if (color) dt.style.color = color;
+        row.append(dt, el('dd', undefined, value));
+        return row;
+      }),
+    );
+  }
+}
+
+export interface PlotsView {
+  /** Resolves once both charts have drawn. */
+  readonly firstDraw: Promise<void>;
+}
+
+class Plots {
+  private readonly speedBox = el('div', 'plot-box');
+  private readonly eulerBox = el('div', 'plot-box');
+  private readonly text: PlotText;
+  private speed: Chart | null = null;
+  private euler: Chart | null = null;
+  private builtFor: { scene: Scene; compare: readonly [Method, Method]; order: string; presenter: boolean } | null = null;
+  private lastTime = NaN;
+  private drawn = 0;
+  private resolveFirst!: () => void;
+  readonly firstDraw = new Promise<void>((resolve) => (this.resolveFirst = resolve));
+
+  constructor(private readonly element: HTMLElement, private readonly state: StateSource, private readonly intents: ViewIntents) {
+    const root = el('div', 'plots');
+    const speedFigure = el('figure', 'plot');
+    const eulerFigure = el('figure', 'plot');
+    this.text = new PlotText(speedFigure, eulerFigure);
+    speedFigure.append(this.speedBox);
+    eulerFigure.append(this.text.eulerCaption, this.eulerBox);
+    root.append(this.text.legend, speedFigure, eulerFigure, this.text.numbers);
+    element.append(root);
+    const resize = new ResizeObserver(() => this.resize());
+    resize.observe(this.speedBox);
+    resize.observe(this.eulerBox);
+  }
+
+  private chart(box: HTMLElement, yLabel: string, series: uPlot.Series[], upper: boolean, presenter: boolean, data: uPlot.AlignedData): Chart {
+    const options = chartOptions({
+      box, yLabel, series, upper, presenter,
+      span: () => keySpan(this.state.get().scene),
+      onFirstDraw: () => {
+        if (++this.drawn === 2) this.resolveFirst();
+      },
+    });
+    return makeChart(box, options, data, (t) => this.intents.seek(t));
+  }
+
+  private build(state: AppState): void {
+    const scene = state.scene;
+    const presenter = state.view.presenter;
+    this.speed?.plot.destroy();
+    this.euler?.plot.destroy();
+    this.speed = this.chart(this.speedBox, '|ω| (°/s)', methodSeries(scene.compare), true, presenter, speedData(scene, scene.compare));
+    this.euler = this.chart(this.eulerBox, 'angle (°)', angleSeries(scene), false, presenter, eulerData(scene, scene.compare));
+    this.builtFor = { scene, compare: scene.compare, order: `${scene.frame} ${scene.order}`, presenter };
+    this.text.show(scene);
+  }
+
+  private refreshData(scene: Scene): void {
+    this.speed?.plot.setData(speedData(scene, scene.compare));
+    this.euler?.plot.setData(eulerData(scene, scene.compare));
+    if (this.builtFor) this.builtFor = { ...this.builtFor, scene };
+    this.text.show(scene);
+  }
+
+  private movePlayhead(time: number): void {
+    this.lastTime = time;
+    for (const chart of [this.speed, this.euler]) {
+      if (!chart) continue;
+      chart.playhead.style.transform = `translateX(${chart.plot.valToPos(time, 'x').toFixed(1)}px)`;
+    }
+    const [a, b] = this.state.get().scene.compare;
+    this.element.setAttribute(
+      'aria-label',
+      `Plots: angular speed and Euler angles against time for ${METHOD_LABELS[a]} and ${METHOD_LABELS[b]}; playhead at t = ${fmtSeconds(time)}`,
+    );
+  }
+
+  render(state: AppState): void {
+    const scene = state.scene;
+    const built = this.builtFor;
+    const sameSeries =
+      built !== null && built.compare[0] === scene.compare[0] && built.compare[1] === scene.compare[1] &&
+      built.order === `${scene.frame} ${scene.order}` && built.presenter === state.view.presenter;
+    if (!sameSeries) this.build(state);
+    else if (built.scene !== scene) this.refreshData(scene);
+    else if (state.time === this.lastTime) return;
+    this.movePlayhead(state.time);
+  }
+
+  private resize(): void {
+    for (const chart of [this.speed, this.euler]) {
+      if (!chart) continue;
+      const rect = chart.box.getBoundingClientRect();
+      const width = Math.max(MIN_CHART_WIDTH, Math.floor(rect.width));
+      const height = Math.max(MIN_CHART_HEIGHT, Math.floor(rect.height));
+      if (width !== chart.plot.width || height !== chart.plot.height) chart.plot.setSize({ width, height });
+    }
+    this.movePlayhead(this.state.get().time);
+  }
+}
+
+export function mountPlots(
+  element: HTMLElement,
+  state: StateSource & { subscribe(listener: (state: AppState) => void): unknown },
+  intents: ViewIntents,
+): PlotsView {
+  const plots = new Plots(element, state, intents);
+  plots.render(state.get());
+  state.subscribe((s) => plots.render(s));
+  return plots;
+}

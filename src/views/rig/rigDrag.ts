@@ -1,0 +1,123 @@
+// Turning a ring by dragging it: a press on a hoop starts a gesture (one undo step), the
+// pointer's travel along the hoop's on-screen direction of motion becomes the ring's angle,
+// and the release ends the gesture. The angle goes through ViewIntents.setRigAngle, like the
+// rig panel's sliders; the camera stays still while a ring is held.
+import * as THREE from 'three';
+import { rigState } from '../../model/rigState';
+import { DEG } from '../../model/scene';
+import type { GestureId } from '../../model/store';
+import type { StateSource, ViewIntents } from '../intents';
+import { axisVector, type Ring } from './rigParts';
+
+/** Ring drags: screen pixels per radian never fall below this, so a hoop seen edge-on still turns. */
+const MIN_DRAG_PX_PER_RAD = 90;
+/** Angles from a drag are stored to this many decimals: finer than a pixel, tidy in the fields. */
+const DRAG_DECIMALS = 2;
+
+interface Drag {
+  readonly pointerId: number;
+  readonly angleIndex: 0 | 1 | 2;
+  readonly startAngle: number;
+  readonly startX: number;
+  readonly startY: number;
+  readonly direction: THREE.Vector2;
+  readonly pxPerRad: number;
+  readonly gesture: GestureId;
+}
+
+export class RingDrag {
+  private drag: Drag | null = null;
+  private readonly raycaster = new THREE.Raycaster();
+
+  constructor(
+    private readonly element: HTMLElement,
+    private readonly camera: THREE.PerspectiveCamera,
+    private readonly rings: readonly Ring[],
+    private readonly state: StateSource,
+    private readonly intents: ViewIntents,
+    /** False while something else (the lost-axis animation) owns the rig. */
+    private readonly enabled: () => boolean,
+  ) {
+    // Registered before the orbit controls, so a press on a ring can keep the camera still.
+    element.addEventListener('pointerdown', this.onPointerDown);
+    element.addEventListener('pointermove', this.onPointerMove);
+    element.addEventListener('pointerup', this.onPointerUp);
+    element.addEventListener('pointercancel', this.onPointerUp);
+  }
+
+  private pointer(event: PointerEvent): THREE.Vector2 {
+    const rect = this.element.getBoundingClientRect();
+    return new THREE.Vector2(((event.clientX - rect.left) / rect.width) * 2 - 1, -((event.clientY - rect.top) / rect.height) * 2 + 1);
+  }
+
+  private hitRing(event: PointerEvent): { ring: 0 | 1 | 2; point: THREE.Vector3 } | null {
+    this.raycaster.setFromCamera(this.pointer(event), this.camera);
+    const hits = this.raycaster.intersectObjects(this.rings.map((r) => r.hoop), false);
+    const first = hits[0];
+    if (!first) return null;
+    return { ring: this.rings.findIndex((r) => r.hoop === first.object) as 0 | 1 | 2, point: first.point };
+  }
+
+  private toScreen(point: THREE.Vector3): THREE.Vector2 {
+    const p = point.clone().project(this.camera);
+    return new THREE.Vector2(((p.x + 1) / 2) * this.element.clientWidth, ((1 - p.y) / 2) * this.element.clientHeight);
+  }
+
+  /** Screen direction (and pixels per radian) in which the grabbed point moves for a positive turn. */
+  private screenMotion(ring: 0 | 1 | 2, point: THREE.Vector3, axis: THREE.Vector3): { direction: THREE.Vector2; pxPerRad: number } {
+    const axisWorld = axis.applyQuaternion(this.rings[ring]!.pivot.parent!.getWorldQuaternion(new THREE.Quaternion()));
+    const epsilon = 0.01;
+    const moved = point.clone().applyAxisAngle(axisWorld, epsilon);
+    const tangent = this.toScreen(moved).sub(this.toScreen(point)).divideScalar(epsilon);
+    let direction = tangent.clone().normalize();
+    if (tangent.length() < 1e-6) {
+      const a = this.toScreen(new THREE.Vector3());
+      const b = this.toScreen(axisWorld.clone());
+      direction = new THREE.Vector2(-(b.y - a.y), b.x - a.x).normalize();
+    }
+    return { direction, pxPerRad: Math.max(MIN_DRAG_PX_PER_RAD, tangent.length()) };
+  }
+
+  private readonly onPointerDown = (event: PointerEvent): void => {
+    if (event.button !== 0 || this.drag || !this.enabled()) return;
+    const hit = this.hitRing(event);
+    if (!hit) return;
+    // The press turns a ring, so the camera stays still.
+    event.stopImmediatePropagation();
+    // The drag starts from the edited key's own pose.
+    this.intents.focusRigKey();
+    const { scene, time } = this.state.get();
+    const rig = rigState(scene, time);
+    const spec = rig.rings[hit.ring];
+    const { direction, pxPerRad } = this.screenMotion(hit.ring, hit.point, axisVector(spec.axis));
+    const gesture = this.intents.beginGesture();
+    const startAngle = rig.angles[spec.angle];
+    this.drag = {
+      pointerId: event.pointerId, angleIndex: spec.angle, startAngle, startX: event.clientX, startY: event.clientY,
+      direction, pxPerRad, gesture,
+    };
+    this.element.setPointerCapture(event.pointerId);
+    this.element.classList.add('is-dragging-ring');
+  };
+
+  private readonly onPointerMove = (event: PointerEvent): void => {
+    const drag = this.drag;
+    if (!drag) {
+      if (event.pointerType === 'mouse' && event.buttons === 0) this.element.classList.toggle('is-over-ring', this.hitRing(event) !== null);
+      return;
+    }
+    if (event.pointerId !== drag.pointerId) return;
+    const along = (event.clientX - drag.startX) * drag.direction.x + (event.clientY - drag.startY) * drag.direction.y;
+    const degrees = drag.startAngle + along / drag.pxPerRad / DEG;
+    this.intents.setRigAngle(drag.angleIndex, Number(degrees.toFixed(DRAG_DECIMALS)));
+  };
+
+  private readonly onPointerUp = (event: PointerEvent): void => {
+    const drag = this.drag;
+    if (!drag || event.pointerId !== drag.pointerId) return;
+    this.drag = null;
+    this.intents.endGesture(drag.gesture);
+    this.element.classList.remove('is-dragging-ring');
+    if (this.element.hasPointerCapture(event.pointerId)) this.element.releasePointerCapture(event.pointerId);
+  };
+}

@@ -1,0 +1,185 @@
+// The gimbal rig view: three nested rings for the scene's Euler order and frame, the airplane
+// on the inner ring, a world-axes gizmo, the locked rings lit in lock and the weak (in lock:
+// lost) axis as a double arrow (./rigParts.ts), an overlay with the order, the angles and the
+// lock banner, ring dragging (./rigDrag.ts), and the "turn about the lost axis" animation. It
+// draws exactly the angles of getState().gimbal (gimbalAt).
+import * as THREE from 'three';
+import type { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { ANGLE_NAMES, AXIS_NAMES, RING_NAMES } from '../../model/rigRings';
+import { rigState, rigStateOf, type RigState } from '../../model/rigState';
+import type { Degrees3, Scene } from '../../model/scene';
+import type { AppState } from '../../model/store';
+import { button, el } from '../../dom/el';
+import { fmt } from '../../text/format';
+import { combinationText, describeRig, formatSpan } from '../../text/rigText';
+import { LOCK_COLOR } from '../../theme';
+import type { StateSource, ViewIntents } from '../intents';
+import type { RenderHost } from '../renderHost';
+import { View3D } from '../view3d';
+import { orbitControls } from '../viewKit';
+import { RingDrag } from './rigDrag';
+import { RIG_CAMERA_FOV_DEG, RIG_CAMERA_POSITION, RIG_VIEW_SHIFT_PX } from './rigLayout';
+import { AXIS_HEX, cssColor, RigParts } from './rigParts';
+
+const DEFAULT_CAMERA = new THREE.Vector3(...RIG_CAMERA_POSITION);
+/** Duration of the "turn about the lost axis" animation, and how long its end pose stays. */
+const TURN_MS = 1600;
+const TURN_HOLD_MS = 1200;
+
+interface TurnAnimation {
+  readonly path: readonly Degrees3[];
+  readonly started: number;
+  readonly scene: Scene;
+  readonly time: number;
+  readonly reduced: boolean;
+}
+
+/** The DOM over the rig: order caption, one legend line per angle, the lock banner, Reset view. */
+class RigOverlay {
+  private readonly caption = el('p', 'rig-order-caption');
+  private readonly banner = el('p', 'rig-banner');
+  private readonly legend: HTMLElement[] = [];
+  private orderKey = '';
+
+  constructor(element: HTMLElement, resetView: () => void) {
+    const overlay = el('div', 'rig-overlay');
+    const reset = button('Reset view', resetView, { className: 'rig-reset' });
+    // Overlay controls keep their pointer events from the orbit controls and ring drags.
+    reset.addEventListener('pointerdown', (event) => event.stopPropagation());
+    const legend = el('div', 'rig-legend');
+    for (let i = 0; i < 3; i++) this.legend.push(legend.appendChild(el('p', 'rig-legend-line')));
+    overlay.append(this.caption, legend, this.banner, reset);
+    element.append(overlay);
+  }
+
+  show(rig: RigState, locked: boolean, lockState: RigState): void {
+    const orderKey = `${rig.frame} ${rig.order}`;
+    if (orderKey !== this.orderKey) this.caption.textContent = this.orderKey = orderKey;
+    rig.rings.forEach((spec, k) => {
+      const lit = locked && k !== 1;
+      const line = this.legend[spec.angle]!;
+      line.textContent = `${ANGLE_NAMES[spec.angle]} = ${fmt(rig.angles[spec.angle], 1)}° (${AXIS_NAMES[spec.axis]})`;
+      line.style.color = cssColor(lit ? LOCK_COLOR : AXIS_HEX[spec.axis]);
+      line.title = `${RING_NAMES[k]} ring, about ${AXIS_NAMES[spec.axis]}`;
+      line.classList.toggle('is-locked', lit);
+    });
+    this.banner.classList.toggle('is-locked', locked);
+    this.banner.textContent = locked
+      ? `Gimbal lock: only ${combinationText(lockState.measure.combination)} counts, 3 → 2 degrees of freedom`
+      : `Lock gauge ${formatSpan(lockState.measure.span)}`;
+  }
+}
+
+class RigView extends View3D {
+  readonly camera = new THREE.PerspectiveCamera(RIG_CAMERA_FOV_DEG, 1.5, 0.1, 100);
+  private readonly controls: OrbitControls;
+  private readonly parts: RigParts;
+  private readonly overlay: RigOverlay;
+  private lastScene: Scene | null = null;
+  private lastTime = NaN;
+  private shown: RigState | null = null;
+  private turn: TurnAnimation | null = null;
+
+  constructor(element: HTMLElement, private readonly state: StateSource, intents: ViewIntents, requestRender: () => void) {
+    super(element, requestRender, 'rig-labels');
+    this.camera.up.set(0, 0, 1);
+    this.camera.position.copy(DEFAULT_CAMERA);
+    this.camera.lookAt(0, 0, 0);
+    this.scene.add(this.camera);
+    this.parts = new RigParts(this.scene, this.camera);
+    this.overlay = new RigOverlay(element, () => this.resetView());
+    new RingDrag(element, this.camera, this.parts.rings, state, intents, () => this.turn === null);
+    this.controls = orbitControls(this.camera, element, 4, 18, this.cameraMoved);
+  }
+
+  protected override resized(width: number, height: number): void {
+    this.camera.aspect = width / height;
+    // The rig's centre moves right, clear of the legend on the left.
+    this.camera.setViewOffset(width, height, -RIG_VIEW_SHIFT_PX, 0, width, height);
+  }
+
+  resetView(): void {
+    this.camera.position.copy(DEFAULT_CAMERA);
+    this.controls.target.set(0, 0, 0);
+    this.controls.update();
+    this.cameraMoved();
+  }
+
+  playTurn(path: readonly Degrees3[]): void {
+    const { scene, time } = this.state.get();
+    const reduced = window.matchMedia('(prefers-reduced-motion: reduce)').matches;
+    this.turn = { path, started: performance.now(), scene, time, reduced };
+    this.requestRender();
+  }
+
+  /** The angles the animation shows now, or null when it has ended (or the state moved on). */
+  private turnAngles(state: AppState): Degrees3 | null {
+    const turn = this.turn;
+    if (!turn) return null;
+    const elapsed = performance.now() - turn.started;
+    const moving = turn.reduced ? 0 : TURN_MS;
+    if (state.scene !== turn.scene || state.time !== turn.time || elapsed > moving + TURN_HOLD_MS) {
+      // This frame goes on to draw the store's pose again.
+      this.turn = null;
+      this.lastScene = null;
+      return null;
+    }
+    const u = turn.reduced ? 1 : Math.min(1, elapsed / TURN_MS);
+    // Draw every frame while the rings move; while the end pose holds, one frame when it ends.
+    if (u < 1) requestAnimationFrame(() => this.requestRender());
+    else setTimeout(() => this.requestRender(), moving + TURN_HOLD_MS - elapsed + 1);
+    return turn.path[Math.round(u * (turn.path.length - 1))]!;
+  }
+
+  protected draw(state: AppState): void {
+    this.parts.placeGizmo();
+    const turning = this.turnAngles(state);
+    const start = this.shown;
+    if (turning && start) {
+      this.show(rigStateOf(start.order, start.frame, { angles: turning, locked: false }), start);
+      return;
+    }
+    if (state.scene === this.lastScene && state.time === this.lastTime) return;
+    this.lastScene = state.scene;
+    this.lastTime = state.time;
+    const rig = rigState(state.scene, state.time);
+    this.show(rig, rig);
+    this.shown = rig;
+  }
+
+  /** Draws `rig`'s angles; the lock highlight, banner and weak axis come from `lockState`. */
+  private show(rig: RigState, lockState: RigState): void {
+    this.parts.pose(rig, lockState);
+    this.overlay.show(rig, lockState.locked, lockState);
+    this.labelsDirty = true;
+  }
+}
+
+export interface GimbalRig {
+  /** Plays a turn of the body (angle triples in degrees, start first) on the rig, if it is drawn. */
+  playTurn(path: readonly Degrees3[]): void;
+}
+
+/**
+ * Mounts the rig into its view region and keeps the region's aria-label telling the rig's
+ * state in words; without WebGL (host null) that label is all there is.
+ */
+export function mountGimbalRig(
+  element: HTMLElement,
+  state: StateSource & { subscribe(listener: () => void): unknown },
+  intents: ViewIntents,
+  host: RenderHost | null,
+): GimbalRig {
+  let last = '';
+  const describe = () => {
+    const { scene, time } = state.get();
+    const text = describeRig(rigState(scene, time));
+    if (text !== last) element.setAttribute('aria-label', (last = text));
+  };
+  describe();
+  state.subscribe(describe);
+  if (!host) return { playTurn: () => undefined };
+  const view = new RigView(element, state, intents, host.requestRender);
+  host.add(view);
+  return { playTurn: (path) => view.playTurn(path) };
+}

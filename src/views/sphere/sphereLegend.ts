@@ -1,0 +1,70 @@
+// The S³ view's DOM: the legend down its left side (what each mark means, in words as well as
+// colours) and its toolbar (projection, −q, reset). Pressing a button asks through
+// ViewIntents; the view re-renders from the state.
+import type { Scene } from '../../model/scene';
+import type { SphereMode, ViewOptions } from '../../model/store';
+import { button, el } from '../../dom/el';
+import { METHOD_LABELS } from '../../text/methods';
+import { METHOD_CSS } from '../../theme';
+import { toolbar } from '../viewKit';
+
+type MarkKind = 'line' | 'faint' | 'dot' | 'ring';
+
+function mark(kind: MarkKind, color = '#ffffff'): HTMLElement {
+  const span = el('span', { line: 'legend-mark', faint: 'legend-mark legend-mark-faint', dot: 'legend-dot', ring: 'legend-ring' }[kind]);
+  span.style.setProperty('--mark', color);
+  span.setAttribute('aria-hidden', 'true');
+  return span;
+}
+
+function item(kind: MarkKind, color: string | undefined, text: string): HTMLLIElement {
+  const li = el('li');
+  li.append(mark(kind, color), document.createTextNode(text));
+  return li;
+}
+
+export interface LegendContent {
+  readonly scene: Scene;
+  readonly mode: SphereMode;
+  readonly antipodes: boolean;
+  /** SLERP's arcs are drawn as a thin reference (neither compared method is SLERP). */
+  readonly withReference: boolean;
+  /** Some key is reached as −K by a path (marked even with the antipodes hidden). */
+  readonly reachedAsAntipode: boolean;
+}
+
+export class SphereLegend {
+  private readonly list = el('ul', 'view-legend view-legend-left');
+  private readonly stereo: HTMLButtonElement;
+  private readonly ball: HTMLButtonElement;
+  private readonly antipode: HTMLButtonElement;
+
+  constructor(element: HTMLElement, setView: (patch: Partial<ViewOptions>) => void, antipodesShown: () => boolean, resetView: () => void) {
+    element.append(this.list);
+    const bar = toolbar(element, 'S³ view options');
+    this.stereo = button('Stereographic', () => setView({ sphereMode: 'stereographic' }), { pressed: true, label: 'Stereographic projection from −1' });
+    this.ball = button('Ball w ≥ 0', () => setView({ sphereMode: 'ball' }), { pressed: false, label: 'The w ≥ 0 ball' });
+    this.antipode = button('Show −q', () => setView({ antipodes: !antipodesShown() }), { pressed: false, label: 'Show the antipodes −q' });
+    bar.append(this.stereo, this.ball, this.antipode, button('Reset view', resetView, { label: 'Reset the S³ camera' }));
+  }
+
+  show({ scene, mode, antipodes, withReference, reachedAsAntipode }: LegendContent): void {
+    const [m0, m1] = scene.compare;
+    const stereographic = mode === 'stereographic';
+    this.list.replaceChildren(
+      item('line', METHOD_CSS[m0], `${METHOD_LABELS[m0]} path`),
+      item('line', METHOD_CSS[m1], `${METHOD_LABELS[m1]} path`),
+      ...(withReference ? [item('faint', METHOD_CSS.slerp, 'SLERP arcs')] : []),
+      item('dot', undefined, `K1…K${scene.keyframes.length} keyframes`),
+      item('dot', METHOD_CSS[m0], 'now (playhead)'),
+      ...(stereographic
+        ? [item('ring', undefined, 'sphere: 180° turns'), item('dot', '#ffffff', 'centre: identity')]
+        : [item('ring', undefined, 'ball: w ≥ 0 halves'), item('ring', undefined, 'rim: 180° turns')]),
+      ...(antipodes ? [item('faint', '#c9d1d9', stereographic ? 'faint: −q, same turns' : 'faint: −q, reflected')] : []),
+      ...(!antipodes && stereographic && reachedAsAntipode ? [item('dot', '#a8b3bf', '−K: reached as −q')] : []),
+    );
+    this.stereo.setAttribute('aria-pressed', String(stereographic));
+    this.ball.setAttribute('aria-pressed', String(!stereographic));
+    this.antipode.setAttribute('aria-pressed', String(antipodes));
+  }
+}

@@ -1,0 +1,171 @@
+// The stage: one airplane per compared method (./stageBody.ts), side by side or overlaid as
+// solid and ghost, each inside a translucent sphere on which its nose tip leaves the path it
+// travels over the whole key range; the keys' nose directions are marked K1…Kn, so the
+// geodesic (SLERP: great-circle arcs) and the detour (Euler angles) can be compared at a
+// glance. Traces are rebuilt when the scene changes; a frame turns the bodies and moves the
+// tip markers. World frame: z up, as in the rig (bodyModel's nose +x, top +z).
+import * as THREE from 'three';
+import type { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { angleBetween, type Method } from '../../math';
+import { noseTrace, pathLength, samplePath } from '../../model/paths';
+import { orientationAt } from '../../model/sampling';
+import { DEG, type Scene } from '../../model/scene';
+import type { AppState } from '../../model/store';
+import { button, el } from '../../dom/el';
+import { colorName, METHOD_LABELS } from '../../text/methods';
+import { LOCK_COLOR, METHOD_CSS } from '../../theme';
+import { View3D } from '../view3d';
+import { orbitControls, polylineSegments, toolbar } from '../viewKit';
+import { NOSE, StageBody, TOP } from './stageBody';
+
+type StageLayout = 'side' | 'overlay';
+
+/** Centre distance of each body from the middle when side by side. */
+const SIDE_OFFSET = 1.3;
+const VIEW_DIRECTION = new THREE.Vector3(0.42, -1, 0.5).normalize();
+const CAMERA_DISTANCE: Readonly<Record<StageLayout, number>> = { side: 6.4, overlay: 4.4 };
+/** Distance × aspect that keeps the spheres' full width in view (fov 35°): narrow views back off. */
+const FIT_WIDTH: Readonly<Record<StageLayout, number>> = { side: 9.8, overlay: 5.6 };
+
+function fitDistance(layout: StageLayout, aspect: number): number {
+  return Math.max(CAMERA_DISTANCE[layout], FIT_WIDTH[layout] / Math.max(aspect, 0.1));
+}
+
+function legendItem(className: string, color: string, text: string): HTMLLIElement {
+  const li = el('li');
+  const span = el('span', className);
+  span.style.setProperty('--mark', color);
+  span.setAttribute('aria-hidden', 'true');
+  li.append(span, document.createTextNode(text));
+  return li;
+}
+
+class StageView extends View3D {
+  readonly camera = new THREE.PerspectiveCamera(35, 1.5, 0.1, 100);
+  private readonly controls: OrbitControls;
+  private readonly bodies: [StageBody, StageBody];
+  private readonly legend = el('ul', 'view-legend view-legend-bottom');
+  private readonly layoutButton: HTMLButtonElement;
+  private layout: StageLayout = 'side';
+  private built: Scene | null = null;
+  private builtLayout: StageLayout | null = null;
+  private builtSelected: number | null | undefined;
+  private lengths: [number, number] = [0, 0];
+
+  constructor(element: HTMLElement, requestRender: () => void) {
+    super(element, requestRender);
+    this.scene.add(new THREE.HemisphereLight(0xf2f6ff, 0x2a3140, 1.6));
+    const sun = new THREE.DirectionalLight(0xffffff, 2);
+    sun.position.set(2, -3, 5);
+    this.scene.add(sun);
+    this.camera.up.set(0, 0, 1);
+    this.controls = orbitControls(this.camera, element, 2, 16, this.cameraMoved);
+    const marks = {
+      geometry: new THREE.SphereGeometry(0.04, 10, 8),
+      material: new THREE.MeshBasicMaterial({ color: 0xffffff }),
+      selected: new THREE.MeshBasicMaterial({ color: LOCK_COLOR }),
+    };
+    this.bodies = [new StageBody(true, marks), new StageBody(false, marks)];
+    for (const body of this.bodies) this.scene.add(body.group);
+    element.append(this.legend);
+    const bar = toolbar(element, 'Stage options');
+    this.layoutButton = button('Overlay', () => this.setLayout(this.layout === 'side' ? 'overlay' : 'side'), {
+      pressed: false, label: 'Overlay the two bodies (solid and ghost)',
+    });
+    bar.append(this.layoutButton, button('Reset view', () => this.placeCamera(), { label: 'Reset the stage camera' }));
+    this.placeCamera();
+    this.controls.saveState();
+  }
+
+  private placeCamera(): void {
+    this.controls.target.set(0, 0, 0);
+    this.camera.position.copy(VIEW_DIRECTION).multiplyScalar(fitDistance(this.layout, this.size.width / Math.max(1, this.size.height)));
+    this.camera.lookAt(0, 0, 0);
+    this.controls.update();
+    this.cameraMoved();
+  }
+
+  private setLayout(next: StageLayout): void {
+    this.layout = next;
+    this.layoutButton.setAttribute('aria-pressed', String(next === 'overlay'));
+    this.placeCamera();
+  }
+
+  /** A new shape (presenter mode, a resized window): keep the orbit, refit the distance. */
+  protected override resized(width: number, height: number): void {
+    this.camera.position.setLength(fitDistance(this.layout, width / Math.max(1, height)));
+    this.controls.update();
+  }
+
+  protected draw(state: AppState): void {
+    if (this.built !== state.scene) this.rebuild(state.scene);
+    if (this.builtSelected !== state.selected) {
+      for (const body of this.bodies) body.highlight(state.selected);
+      this.builtSelected = state.selected;
+    }
+    if (this.builtLayout !== this.layout) this.arrange(state.scene.compare);
+    this.describe(this.words(state, this.pose(state)));
+  }
+
+  private rebuild(scene: Scene): void {
+    const paths = scene.compare.map((m) => samplePath(scene, m));
+    const noses = paths.map((p) => polylineSegments(noseTrace(p, NOSE)));
+    const tops = paths.map((p) => polylineSegments(noseTrace(p, TOP)));
+    this.lengths = [pathLength(paths[0]!), pathLength(paths[1]!)];
+    this.bodies.forEach((body, i) => {
+      body.setPaths(scene, scene.compare[i]!, scene.compare[1 - i]!, { nose: noses[i]!, top: tops[i]!, otherNose: noses[1 - i]! });
+    });
+    this.built = scene;
+    this.builtLayout = null;
+    this.builtSelected = undefined;
+    this.labelsDirty = true;
+  }
+
+  /** Side by side along the camera's right-hand direction at home, so the two sit left and right. */
+  private arrange(compare: readonly [Method, Method]): void {
+    const right = new THREE.Vector3().crossVectors(VIEW_DIRECTION, this.camera.up).normalize().negate();
+    const overlay = this.layout === 'overlay';
+    this.bodies.forEach((body, i) => {
+      if (overlay) body.group.position.set(0, 0, 0);
+      else body.group.position.copy(right).multiplyScalar(i === 0 ? -SIDE_OFFSET : SIDE_OFFSET);
+      body.setSideBySide(!overlay);
+    });
+    this.bodies[1].setGhost(overlay);
+    // Side by side, each sphere carries its method's name; overlaid, the legend also says which body is which.
+    this.legend.replaceChildren(
+      ...(overlay
+        ? [
+            legendItem('legend-mark', METHOD_CSS[compare[0]], `solid: ${METHOD_LABELS[compare[0]]}`),
+            legendItem('legend-mark', METHOD_CSS[compare[1]], `ghost: ${METHOD_LABELS[compare[1]]}`),
+          ]
+        : []),
+      legendItem('legend-mark', '#e6edf3', 'nose path'),
+      legendItem('legend-mark legend-mark-faint legend-mark-dashed', '#e6edf3', 'top (fin) path'),
+    );
+    this.builtLayout = this.layout;
+    this.labelsDirty = true;
+  }
+
+  /** Turns both bodies to the playhead; returns the angle between them. */
+  private pose(state: AppState): number {
+    const s = state.scene;
+    const qs = s.compare.map((m) => orientationAt(s, m, state.time));
+    this.bodies.forEach((body, i) => body.pose(qs[i]!));
+    return angleBetween(qs[0]!, qs[1]!);
+  }
+
+  private words(state: AppState, apart: number): string {
+    const [a, b] = state.scene.compare;
+    return (
+      `Stage: ${METHOD_LABELS[a]} (${colorName(a)}) and ${METHOD_LABELS[b]} (${colorName(b)}) bodies ` +
+      `${this.layout === 'side' ? 'side by side' : `overlaid, ${METHOD_LABELS[b]} as a ghost`} at t = ${state.time.toFixed(2)} s, ` +
+      `${(apart / DEG).toFixed(0)}° apart; nose paths on a sphere: ${METHOD_LABELS[a]} turns ${(this.lengths[0] / DEG).toFixed(0)}°, ` +
+      `${METHOD_LABELS[b]} ${(this.lengths[1] / DEG).toFixed(0)}°`
+    );
+  }
+}
+
+/** The layout starts 'side' (by side); the toggle button inside the view switches it to 'overlay'. */
+export function createStage(element: HTMLElement, requestRender: () => void): View3D {
+  return new StageView(element, requestRender);
+}
