@@ -116,5 +116,6 @@ installTestApi({
   ready: Promise.all(firstFrames).then(() => undefined),
   framesRendered: () => host?.framesRendered ?? 0,
   frameCpuMs: () => [...(host?.frameCpuMs ?? [])],
+  viewCosts: () => ({ ...(host?.viewCosts ?? {}) }),
   importText: (text) => share.importText(text),
 });

@@ -25,7 +25,7 @@ export interface GimbalLabApi {
   pause(): void;
   sample(time: number): Record<Method, PlainQuat>;
   importText(text: string): ImportResult;
-  stats(): { framesRendered: number; frameCpuMs: number[] };
+  stats(): { framesRendered: number; frameCpuMs: number[]; views: Record<string, { triangles: number; calls: number; lines: number }> };
 }
 
 declare global {
@@ -42,10 +42,11 @@ export interface TestApiDeps {
   ready: Promise<void>;
   framesRendered(): number;
   frameCpuMs(): number[];
+  viewCosts(): Record<string, { triangles: number; calls: number; lines: number }>;
   importText(text: string): ImportResult;
 }
 
-export function installTestApi({ store, commands, ready, framesRendered, frameCpuMs, importText }: TestApiDeps): GimbalLabApi {
+export function installTestApi({ store, commands, ready, framesRendered, frameCpuMs, viewCosts, importText }: TestApiDeps): GimbalLabApi {
   const api: GimbalLabApi = {
     ready,
     getState() {
@@ -84,7 +85,7 @@ export function installTestApi({ store, commands, ready, framesRendered, frameCp
       return importText(text);
     },
     stats() {
-      return { framesRendered: framesRendered(), frameCpuMs: frameCpuMs() };
+      return { framesRendered: framesRendered(), frameCpuMs: frameCpuMs(), views: viewCosts() };
     },
   };
   window.gimbalLab = api;

@@ -4,6 +4,7 @@
 // paused, untouched app renders nothing.
 import * as THREE from 'three';
 import type { AppState, Store } from '../model/store';
+import { onSchemeChange, paletteFor, type ViewPalette } from './palette';
 
 /** How many recent frame timings to keep. */
 const CPU_SAMPLES = 600;
@@ -24,11 +25,22 @@ export interface View {
   update(state: AppState): void;
   /** After the WebGL pass, e.g. to draw CSS2D labels. */
   afterRender?(): void;
+  /** The page's colour scheme changed. */
+  setPalette?(palette: ViewPalette): void;
+}
+
+/** What one view cost in its last drawn frame (renderer.info), for the benchmark. */
+export interface ViewCost {
+  readonly triangles: number;
+  readonly calls: number;
+  readonly lines: number;
 }
 
 export class RenderHost {
   readonly renderer: THREE.WebGLRenderer;
   framesRendered = 0;
+  /** Per view (by its element's data-testid), what its last drawn frame cost. */
+  readonly viewCosts: Record<string, ViewCost> = {};
   /** CPU time (ms) of the most recent frames' update+render calls, for the benchmark. */
   readonly frameCpuMs: number[] = [];
   /** Resolves after the first frame in which every view was drawn. */
@@ -52,6 +64,9 @@ export class RenderHost {
     this.resizeObserver = new ResizeObserver(() => this.requestRender());
     this.resizeObserver.observe(canvas.parentElement ?? canvas);
     store.subscribe(() => this.requestRender());
+    onSchemeChange((scheme) => {
+      for (const view of this.views) view.setPalette?.(paletteFor(scheme));
+    });
     canvas.addEventListener('webglcontextlost', (event) => {
       event.preventDefault();
       this.contextLost = true;
@@ -112,6 +127,8 @@ export class RenderHost {
         }
       }
       this.renderer.render(view.scene, camera);
+      const { triangles, calls, lines } = this.renderer.info.render;
+      this.viewCosts[view.element.dataset.testid ?? view.element.id] = { triangles, calls, lines };
       view.afterRender?.();
     }
     this.framesRendered++;

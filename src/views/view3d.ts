@@ -1,11 +1,12 @@
-// What every 3D view shares: its three.js scene with the views' background, the size of its
-// region (kept by a ResizeObserver, so frames read no layout), a CSS2D label layer that is
-// redrawn only when something moved a label, and its aria-label, rewritten only when the
-// words change. A view subclass builds its scene once and implements `draw(state)`.
+// What every 3D view shares: its three.js scene, its colours (the palette of the page's colour
+// scheme), the size of its region (kept by a ResizeObserver, so frames read no layout), a
+// CSS2D label layer that is redrawn only when something moved a label, and its aria-label,
+// rewritten only when the words change. A view subclass builds its scene once and implements
+// `draw(state)` and `paint()` (every colour, from this.palette).
 import * as THREE from 'three';
 import type { CSS2DRenderer } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { AppState } from '../model/store';
-import { VIEW_BACKGROUND } from '../theme';
+import { currentScheme, paletteFor, type ViewPalette } from './palette';
 import type { View } from './renderHost';
 import { labelLayer, ViewSize } from './viewKit';
 
@@ -13,6 +14,9 @@ export abstract class View3D implements View {
   readonly scene = new THREE.Scene();
   abstract readonly camera: THREE.PerspectiveCamera;
   protected readonly size: ViewSize;
+  protected palette: ViewPalette = paletteFor(currentScheme());
+  /** The palette the scene was last painted with; painting happens in the next frame. */
+  private painted: ViewPalette | null = null;
   /** Set when labels must be placed again (camera, scene, size); the next frame redraws them. */
   protected labelsDirty = true;
   private readonly labels: CSS2DRenderer;
@@ -24,13 +28,17 @@ export abstract class View3D implements View {
     protected readonly requestRender: () => void,
     labelClass = 'view-labels',
   ) {
-    this.scene.background = new THREE.Color(VIEW_BACKGROUND);
     this.size = new ViewSize(element, requestRender);
     this.labels = labelLayer(element, labelClass);
   }
 
   /** Called every rendered frame: brings the scene up to date, cheaply when nothing changed. */
   update(state: AppState): void {
+    if (this.painted !== this.palette) {
+      this.painted = this.palette;
+      this.scene.background = new THREE.Color(this.palette.background);
+      this.paint(state);
+    }
     if (this.size.version !== this.sizeVersion) {
       this.sizeVersion = this.size.version;
       this.labels.setSize(this.size.width, this.size.height);
@@ -47,6 +55,16 @@ export abstract class View3D implements View {
   }
 
   protected abstract draw(state: AppState): void;
+
+  /** Sets every colour from this.palette (called before the first frame and after a scheme change). */
+  protected abstract paint(state: AppState): void;
+
+  /** The page's colour scheme changed: repaint in the next frame. */
+  setPalette(palette: ViewPalette): void {
+    this.palette = palette;
+    this.labelsDirty = true;
+    this.requestRender();
+  }
 
   /** The region changed size (also once at the start). */
   protected resized(_width: number, _height: number): void {}

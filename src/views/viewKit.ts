@@ -4,7 +4,9 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { CSS2DObject, CSS2DRenderer } from 'three/addons/renderers/CSS2DRenderer.js';
-import { AXIS_COLORS } from '../theme';
+import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js';
+import { lineMaterial, unlitMaterial } from './materials';
+import type { ViewPalette } from './palette';
 import './views.css';
 
 export class ViewSize {
@@ -89,9 +91,8 @@ interface ThickLineData {
  * Line segments about `widthPx` CSS pixels thick at the home zoom; positions are x,y,z pairs.
  * `dash` = [dash, gap] in world units makes it dashed.
  */
-export function thickSegments(color: number, widthPx: number, opacity = 1, dash?: [number, number]): ThickLine {
-  const material = new THREE.MeshBasicMaterial({ color, transparent: opacity < 1, opacity, depthWrite: opacity >= 1 });
-  const line = new THREE.Mesh(new THREE.BufferGeometry(), material);
+export function thickSegments(widthPx: number, dash?: [number, number]): ThickLine {
+  const line = new THREE.Mesh(new THREE.BufferGeometry(), unlitMaterial());
   const data: ThickLineData = { radius: (widthPx * WORLD_PER_PX) / 2 };
   if (dash) data.dash = dash;
   line.userData.thickLine = data;
@@ -106,13 +107,17 @@ export function setSegments(line: ThickLine, positions: Float32Array): void {
   line.visible = line.geometry.index !== null && line.geometry.index.count > 0;
 }
 
-/** Four corners around each segment (a square cross-section), eight triangles per segment. */
+/**
+ * A triangular prism around each segment (six triangles): seen from any side it is between
+ * 1.5 and 1.7 radii wide, and it costs three quarters of a square prism in software GL.
+ */
 function prismGeometry(positions: Float32Array, radius: number, dash?: [number, number]): THREE.BufferGeometry {
   const count = Math.floor(positions.length / 6);
   const vertices: number[] = [];
   const indices: number[] = [];
   const a = new THREE.Vector3(), b = new THREE.Vector3(), d = new THREE.Vector3();
   const u = new THREE.Vector3(), v = new THREE.Vector3(), helper = new THREE.Vector3();
+  const corners = [0, 1, 2].map((k) => [Math.cos((2 * Math.PI * k) / 3), Math.sin((2 * Math.PI * k) / 3)] as const);
   let travelled = 0;
   for (let i = 0; i < count; i++) {
     a.fromArray(positions, 6 * i);
@@ -129,12 +134,11 @@ function prismGeometry(positions: Float32Array, radius: number, dash?: [number, 
     v.crossVectors(d, u);
     const base = vertices.length / 3;
     for (const p of [a, b]) {
-      vertices.push(p.x + u.x, p.y + u.y, p.z + u.z, p.x + v.x, p.y + v.y, p.z + v.z);
-      vertices.push(p.x - u.x, p.y - u.y, p.z - u.z, p.x - v.x, p.y - v.y, p.z - v.z);
+      for (const [c, s] of corners) vertices.push(p.x + c * u.x + s * v.x, p.y + c * u.y + s * v.y, p.z + c * u.z + s * v.z);
     }
-    for (let k = 0; k < 4; k++) {
-      const k1 = (k + 1) % 4;
-      indices.push(base + k, base + 4 + k, base + 4 + k1, base + k, base + 4 + k1, base + k1);
+    for (let k = 0; k < 3; k++) {
+      const k1 = (k + 1) % 3;
+      indices.push(base + k, base + 3 + k, base + 3 + k1, base + k, base + 3 + k1, base + k1);
     }
   }
   const geometry = new THREE.BufferGeometry();
@@ -153,37 +157,41 @@ export function polylineSegments(points: Float32Array): Float32Array {
   return out;
 }
 
-/** World axes x red, y green, z blue from `from` to `to` (radii), labelled at the ends unless names is null. One draw call. */
+/** Axis lines are this many CSS pixels thick at the home zoom. */
+const AXIS_WIDTH_PX = 1.5;
+
+/**
+ * World axes x red, y green, z blue from `from` to `to` (radii), labelled at the ends unless
+ * names is null; paintAxes gives them the palette's axis colours.
+ */
 export function worldAxes(from: number, to: number, names: [string, string, string] | null = ['x', 'y', 'z']): THREE.Group {
   const group = new THREE.Group();
-  const positions: number[] = [];
-  const colors: number[] = [];
-  const axes = [
-    [1, 0, 0, AXIS_COLORS.x],
-    [0, 1, 0, AXIS_COLORS.y],
-    [0, 0, 1, AXIS_COLORS.z],
-  ] as const;
-  axes.forEach(([x, y, z, hex], i) => {
-    positions.push(x * from, y * from, z * from, x * to, y * to, z * to);
-    const c = new THREE.Color(hex);
-    colors.push(c.r, c.g, c.b, c.r, c.g, c.b);
+  const axes = [[1, 0, 0], [0, 1, 0], [0, 0, 1]] as const;
+  axes.forEach(([x, y, z], i) => {
+    const line = thickSegments(AXIS_WIDTH_PX);
+    setSegments(line, new Float32Array([x * from, y * from, z * from, x * to, y * to, z * to]));
+    line.userData.axis = 'xyz'[i];
+    group.add(line);
     if (names) {
       const tag = label(names[i]!, `view-label-axis view-label-axis-${'xyz'[i]}`);
       tag.position.set(x * (to + 0.08), y * (to + 0.08), z * (to + 0.08));
       group.add(tag);
     }
   });
-  const geometry = new THREE.BufferGeometry();
-  geometry.setAttribute('position', new THREE.Float32BufferAttribute(positions, 3));
-  geometry.setAttribute('color', new THREE.Float32BufferAttribute(colors, 3));
-  group.add(new THREE.LineSegments(geometry, new THREE.LineBasicMaterial({ vertexColors: true })));
   return group;
 }
 
+export function paintAxes(axes: THREE.Group, palette: ViewPalette): void {
+  for (const child of axes.children) {
+    const axis = child.userData.axis as 'x' | 'y' | 'z' | undefined;
+    if (axis && child instanceof THREE.Mesh) (child.material as THREE.MeshBasicMaterial).color.setHex(palette.axes[axis]);
+  }
+}
+
 /** A sphere of radius r as three great circles and two latitude rings: light to draw, easy to read. */
-export function wireSphere(radius: number, color: number, opacity: number): THREE.LineSegments {
+export function wireSphere(radius: number): THREE.LineSegments<THREE.BufferGeometry, THREE.LineBasicMaterial> {
   const positions: number[] = [];
-  const STEPS = 72;
+  const STEPS = 64;
   const ring = (point: (a: number) => [number, number, number]) => {
     for (let i = 0; i < STEPS; i++) {
       positions.push(...point((2 * Math.PI * i) / STEPS), ...point((2 * Math.PI * (i + 1)) / STEPS));
@@ -199,5 +207,46 @@ export function wireSphere(radius: number, color: number, opacity: number): THRE
   }
   const geometry = new THREE.BufferGeometry();
   geometry.setAttribute('position', new THREE.Float32BufferAttribute(positions, 3));
-  return new THREE.LineSegments(geometry, new THREE.LineBasicMaterial({ color, transparent: true, opacity, depthWrite: false }));
+  return new THREE.LineSegments(geometry, lineMaterial());
+}
+
+/** Segments of the disc that stands for a sphere's faint fill. */
+const DISC_SEGMENTS = 48;
+
+/**
+ * A sphere's faint fill, drawn as a flat disc that always faces the camera and is painted
+ * before everything else (the views' background is one flat colour, so an opaque disc in the
+ * blended colour looks the same as a translucent sphere, at a fraction of the triangles).
+ */
+export function shellDisc(radius: number): THREE.Mesh<THREE.CircleGeometry, THREE.MeshBasicMaterial> {
+  const material = unlitMaterial();
+  material.depthWrite = false;
+  const disc = new THREE.Mesh(new THREE.CircleGeometry(radius, DISC_SEGMENTS), material);
+  disc.renderOrder = -1;
+  disc.onBeforeRender = (_renderer, _scene, camera) => {
+    disc.quaternion.copy(camera.quaternion);
+    disc.updateMatrixWorld();
+  };
+  return disc;
+}
+
+/** Small spheres at `points`, merged into one geometry: one draw call for all of them. */
+export function dotsGeometry(points: readonly (readonly [number, number, number])[], radius: number): THREE.BufferGeometry {
+  if (points.length === 0) return new THREE.BufferGeometry();
+  const dot = new THREE.SphereGeometry(radius, 8, 5);
+  return mergeGeometries(points.map((p) => dot.clone().translate(p[0], p[1], p[2])))!;
+}
+
+/**
+ * The lights of every lit view: a sky/ground fill, a key light from the front above and a
+ * rim light from behind. One set for all views, so the lit shader compiles once (three
+ * builds a program per number of lights).
+ */
+export function addLights(scene: THREE.Scene): void {
+  scene.add(new THREE.HemisphereLight(0xf2f6ff, 0x2a3140, 1.5));
+  const key = new THREE.DirectionalLight(0xffffff, 2.2);
+  key.position.set(3, -4, 7);
+  const rim = new THREE.DirectionalLight(0xbfd4ff, 0.8);
+  rim.position.set(-5, 4, -2);
+  scene.add(key, rim);
 }

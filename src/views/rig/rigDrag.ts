@@ -52,10 +52,10 @@ export class RingDrag {
 
   private hitRing(event: PointerEvent): { ring: 0 | 1 | 2; point: THREE.Vector3 } | null {
     this.raycaster.setFromCamera(this.pointer(event), this.camera);
-    const hits = this.raycaster.intersectObjects(this.rings.map((r) => r.hoop), false);
+    const hits = this.raycaster.intersectObjects(this.rings.map((r) => r.mesh), false);
     const first = hits[0];
     if (!first) return null;
-    return { ring: this.rings.findIndex((r) => r.hoop === first.object) as 0 | 1 | 2, point: first.point };
+    return { ring: this.rings.findIndex((r) => r.mesh === first.object) as 0 | 1 | 2, point: first.point };
   }
 
   private toScreen(point: THREE.Vector3): THREE.Vector2 {

@@ -4,13 +4,16 @@
 // turns about what: model/rigRings.ts. Sizes: ./rigLayout.ts.
 import * as THREE from 'three';
 import { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
+import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js';
 import type { Axis, Quat } from '../../math';
 import { ANGLE_NAMES, AXIS_NAMES, ringRotations } from '../../model/rigRings';
 import type { RigState } from '../../model/rigState';
 import { DEG } from '../../model/scene';
 import { fmt } from '../../text/format';
-import { AXIS_COLORS, LOCK_COLOR } from '../../theme';
-import { createBody } from '../bodyModel';
+import { createBody, paintBody, type Body } from '../bodyModel';
+import { lineMaterial, litMaterial, solidColors, unlitMaterial } from '../materials';
+import { faint, type ViewPalette } from '../palette';
+import { addLights } from '../viewKit';
 import { RING_RADII, RING_TUBE, STAND_PIN } from './rigLayout';
 
 /** The weak axis is drawn once the gauge drops below this (far from lock it is arbitrary). */
@@ -20,8 +23,21 @@ const WEAK_AXIS_HALF_LENGTH = 2.35;
 const TAG_SIDE = [1, -1, 1] as const;
 /** Where the world-axes gizmo sits, in normalised device coordinates (bottom right). */
 const GIZMO_NDC = [0.74, -0.7] as const;
+/** Hoop segments: around the tube, and along the ring (a 48-gon is within half a pixel of a circle at this size). */
+const HOOP_TUBE_SEGMENTS = 8;
+const HOOP_SEGMENTS = 48;
+const PIN_SEGMENTS = 8;
+/** The ring's axis is drawn dashed: dash and gap as fractions of its half-length. */
+const AXIS_DASH = 0.12;
+const AXIS_GAP = 0.08;
 
-export const AXIS_HEX: Record<Axis, number> = { 0: AXIS_COLORS.x, 1: AXIS_COLORS.y, 2: AXIS_COLORS.z };
+const AXIS_KEY = ['x', 'y', 'z'] as const;
+/** The ring axes' dashes are this faint. */
+const AXIS_LINE_STRENGTH = 0.8;
+
+export function axisColor(palette: ViewPalette, axis: Axis): number {
+  return palette.axes[AXIS_KEY[axis]];
+}
 
 export function axisVector(axis: Axis): THREE.Vector3 {
   return new THREE.Vector3(axis === 0 ? 1 : 0, axis === 1 ? 1 : 0, axis === 2 ? 1 : 0);
@@ -43,55 +59,65 @@ export function tag(className: string): { object: CSS2DObject; element: HTMLDivE
 
 export interface Ring {
   readonly pivot: THREE.Object3D;
-  readonly hoop: THREE.Mesh<THREE.TorusGeometry, THREE.MeshStandardMaterial>;
-  readonly pins: THREE.Group;
-  readonly pinMaterial: THREE.MeshStandardMaterial;
-  readonly axisLine: THREE.Line<THREE.BufferGeometry, THREE.LineDashedMaterial>;
+  /** Hoop and pins in one mesh, rebuilt when the order changes which axes they lie on. */
+  readonly mesh: THREE.Mesh<THREE.BufferGeometry, THREE.MeshLambertMaterial>;
+  readonly axisLine: THREE.LineSegments<THREE.BufferGeometry, THREE.LineBasicMaterial>;
   readonly label: { object: CSS2DObject; element: HTMLDivElement };
+  /** The axes the mesh was built for ("axis hoopNormal"). */
+  built: string;
+}
+
+/** A ring's hoop (in the plane normal to `hoopNormal`) and its two pins on `axis`, as one geometry. */
+function ringGeometry(k: 0 | 1 | 2, axis: Axis, hoopNormal: Axis): THREE.BufferGeometry {
+  const hoop = new THREE.TorusGeometry(RING_RADII[k], RING_TUBE, HOOP_TUBE_SEGMENTS, HOOP_SEGMENTS);
+  hoop.applyQuaternion(new THREE.Quaternion().setFromUnitVectors(new THREE.Vector3(0, 0, 1), axisVector(hoopNormal)));
+  const outerReach = k === 0 ? RING_RADII[0] + STAND_PIN : RING_RADII[(k - 1) as 0 | 1];
+  // Two short pins on the ring's axis, from its hoop out to the parent's hoop (or the stand).
+  const pinLength = outerReach - RING_RADII[k] + RING_TUBE;
+  const toAxis = new THREE.Quaternion().setFromUnitVectors(new THREE.Vector3(0, 1, 0), axisVector(axis));
+  const pins = [-1, 1].map((side) => {
+    const pin = new THREE.CylinderGeometry(0.04, 0.04, pinLength, PIN_SEGMENTS);
+    pin.translate(0, (side * (outerReach + RING_RADII[k] - RING_TUBE)) / 2, 0);
+    return pin.applyQuaternion(toAxis);
+  });
+  return solidColors(mergeGeometries([hoop, ...pins])!);
+}
+
+/** The ring's axis as a dashed line along y, from −1 to 1 (scaled to the ring). */
+function dashedAxis(): THREE.BufferGeometry {
+  const points: number[] = [];
+  for (let y = -1; y < 1; y += AXIS_DASH + AXIS_GAP) points.push(0, y, 0, 0, Math.min(1, y + AXIS_DASH), 0);
+  return new THREE.BufferGeometry().setAttribute('position', new THREE.Float32BufferAttribute(points, 3));
 }
 
 function makeRing(k: 0 | 1 | 2): Ring {
-  const material = new THREE.MeshStandardMaterial({ roughness: 0.4, metalness: 0.15 });
-  const hoop = new THREE.Mesh(new THREE.TorusGeometry(RING_RADII[k], RING_TUBE, 10, 96), material);
-  const pinMaterial = new THREE.MeshStandardMaterial({ roughness: 0.4, metalness: 0.3 });
-  const outerReach = k === 0 ? RING_RADII[0] + STAND_PIN : RING_RADII[(k - 1) as 0 | 1];
-  // Two short pins on the ring's axis, from its hoop out to the parent's hoop (or the stand).
-  const pins = new THREE.Group();
-  const pinLength = outerReach - RING_RADII[k] + RING_TUBE;
-  for (const side of [-1, 1]) {
-    const pin = new THREE.Mesh(new THREE.CylinderGeometry(0.04, 0.04, pinLength, 10), pinMaterial);
-    pin.position.y = (side * (outerReach + RING_RADII[k] - RING_TUBE)) / 2;
-    pins.add(pin);
-  }
-  const axisGeometry = new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(0, -1, 0), new THREE.Vector3(0, 1, 0)]);
-  const axisLine = new THREE.Line(axisGeometry, new THREE.LineDashedMaterial({ dashSize: 0.12, gapSize: 0.08, transparent: true, opacity: 0.8 }));
+  const mesh = new THREE.Mesh(new THREE.BufferGeometry(), litMaterial(0xffffff));
+  const axisLine = new THREE.LineSegments(dashedAxis(), lineMaterial());
   axisLine.scale.setScalar(RING_RADII[k] + 0.1);
-  axisLine.computeLineDistances();
   const pivot = new THREE.Object3D();
-  pivot.add(hoop, pins, axisLine);
   const label = tag('rig-label');
-  pivot.add(label.object);
-  return { pivot, hoop, pins, pinMaterial, axisLine, label };
+  pivot.add(mesh, axisLine, label.object);
+  return { pivot, mesh, axisLine, label, built: '' };
 }
 
 export class RigParts {
   readonly rings: readonly [Ring, Ring, Ring] = [makeRing(0), makeRing(1), makeRing(2)];
   private readonly bearings: THREE.Mesh[] = [];
   private readonly weakAxis = new THREE.Group();
-  private readonly weakMaterial = new THREE.MeshBasicMaterial({ color: 0xffffff, transparent: true });
+  private readonly weakMaterial = unlitMaterial();
   private readonly weakLabel = tag('rig-label rig-label-axis');
   private readonly gizmo = new THREE.Group();
+  private readonly gizmoArrows: THREE.Mesh<THREE.BufferGeometry, THREE.MeshBasicMaterial>[] = [];
+  private readonly body: Body = createBody();
+  private readonly bearingMaterial = litMaterial(0x59636f);
+  private palette: ViewPalette | null = null;
 
   constructor(scene: THREE.Scene, private readonly camera: THREE.PerspectiveCamera) {
-    scene.add(new THREE.HemisphereLight(0xf2f6ff, 0x2a3140, 1.5));
-    const key = new THREE.DirectionalLight(0xffffff, 2.2);
-    key.position.set(3, -4, 7);
-    const rim = new THREE.DirectionalLight(0xbfd4ff, 0.8);
-    rim.position.set(-5, 4, -2);
-    scene.add(key, rim, this.rings[0].pivot);
+    addLights(scene);
+    scene.add(this.rings[0].pivot);
     this.rings[0].pivot.add(this.rings[1].pivot);
     this.rings[1].pivot.add(this.rings[2].pivot);
-    this.rings[2].pivot.add(createBody());
+    this.rings[2].pivot.add(this.body);
     this.makeStand(scene);
     this.makeWeakAxis(scene);
     this.makeGizmo();
@@ -99,23 +125,21 @@ export class RigParts {
 
   /** Two grey bearings, fixed in the world, hold the outer ring's pins. */
   private makeStand(scene: THREE.Scene): void {
-    const material = new THREE.MeshStandardMaterial({ color: 0x59636f, roughness: 0.7 });
     for (let i = 0; i < 2; i++) {
-      const bearing = new THREE.Mesh(new THREE.SphereGeometry(0.09, 14, 10), material);
+      const bearing = new THREE.Mesh(solidColors(new THREE.SphereGeometry(0.09, 10, 6)), this.bearingMaterial);
       this.bearings.push(bearing);
       scene.add(bearing);
     }
   }
 
   private makeWeakAxis(scene: THREE.Scene): void {
-    const shaft = new THREE.Mesh(new THREE.CylinderGeometry(0.03, 0.03, 2 * WEAK_AXIS_HALF_LENGTH - 0.4, 10), this.weakMaterial);
-    this.weakAxis.add(shaft);
-    for (const side of [-1, 1]) {
-      const head = new THREE.Mesh(new THREE.ConeGeometry(0.1, 0.3, 16), this.weakMaterial);
-      head.position.y = side * (WEAK_AXIS_HALF_LENGTH - 0.15);
-      if (side < 0) head.rotation.z = Math.PI;
-      this.weakAxis.add(head);
-    }
+    const shaft = new THREE.CylinderGeometry(0.03, 0.03, 2 * WEAK_AXIS_HALF_LENGTH - 0.4, 8);
+    const heads = [-1, 1].map((side) => {
+      const head = new THREE.ConeGeometry(0.1, 0.3, 12);
+      if (side < 0) head.rotateZ(Math.PI);
+      return head.translate(0, side * (WEAK_AXIS_HALF_LENGTH - 0.15), 0);
+    });
+    this.weakAxis.add(new THREE.Mesh(mergeGeometries([shaft, ...heads])!, this.weakMaterial));
     this.weakLabel.object.position.set(0, WEAK_AXIS_HALF_LENGTH + 0.25, 0);
     this.weakAxis.add(this.weakLabel.object);
     this.weakAxis.visible = false;
@@ -126,13 +150,10 @@ export class RigParts {
   private makeGizmo(): void {
     const length = 0.07;
     for (const axis of [0, 1, 2] as const) {
-      const material = new THREE.MeshBasicMaterial({ color: AXIS_HEX[axis] });
-      const arrow = new THREE.Group();
-      const shaft = new THREE.Mesh(new THREE.CylinderGeometry(0.004, 0.004, length, 8), material);
-      shaft.position.y = length / 2;
-      const head = new THREE.Mesh(new THREE.ConeGeometry(0.011, 0.025, 12), material);
-      head.position.y = length + 0.012;
-      arrow.add(shaft, head);
+      const shaft = new THREE.CylinderGeometry(0.004, 0.004, length, 6).translate(0, length / 2, 0);
+      const head = new THREE.ConeGeometry(0.011, 0.025, 10).translate(0, length + 0.012, 0);
+      const arrow = new THREE.Mesh(mergeGeometries([shaft, head])!, unlitMaterial());
+      this.gizmoArrows.push(arrow);
       arrow.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), axisVector(axis));
       const label = tag(`rig-gizmo-label rig-gizmo-${AXIS_NAMES[axis]}`);
       label.element.textContent = AXIS_NAMES[axis];
@@ -149,26 +170,38 @@ export class RigParts {
     this.gizmo.quaternion.copy(this.camera.quaternion).invert();
   }
 
+  /** The colours that do not depend on the pose; the rings' are set by pose. */
+  paint(palette: ViewPalette): void {
+    this.palette = palette;
+    this.gizmoArrows.forEach((arrow, axis) => arrow.material.color.setHex(axisColor(palette, axis as Axis)));
+    paintBody(this.body, palette.body);
+    this.bearingMaterial.color.setHex(palette.wire);
+  }
+
   /** Poses the rings for `rig`'s angles; the lock highlight and the weak axis come from `lockState`. */
   pose(rig: RigState, lockState: RigState): void {
+    const palette = this.palette!;
     const radians = [rig.angles[0] * DEG, rig.angles[1] * DEG, rig.angles[2] * DEG] as const;
     const rotations = ringRotations(radians, rig.order, rig.frame);
     rig.rings.forEach((spec, k) => {
       const ring = this.rings[k]!;
       ring.pivot.quaternion.copy(toThreeQuat(rotations[k]!));
       const axis = axisVector(spec.axis);
-      ring.hoop.quaternion.setFromUnitVectors(new THREE.Vector3(0, 0, 1), axisVector(spec.hoopNormal));
-      ring.pins.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), axis);
-      ring.axisLine.quaternion.copy(ring.pins.quaternion);
+      const built = `${spec.axis} ${spec.hoopNormal}`;
+      if (ring.built !== built) {
+        ring.mesh.geometry.dispose();
+        ring.mesh.geometry = ringGeometry(k as 0 | 1 | 2, spec.axis, spec.hoopNormal);
+        ring.axisLine.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), axis);
+        ring.built = built;
+      }
       const lit = lockState.locked && k !== 1;
-      const color = lit ? LOCK_COLOR : AXIS_HEX[spec.axis];
-      ring.hoop.material.color.setHex(color);
-      ring.hoop.material.emissive.setHex(lit ? LOCK_COLOR : 0x000000);
-      ring.hoop.material.emissiveIntensity = lit ? 0.45 : 0;
-      ring.pinMaterial.color.setHex(color);
-      ring.axisLine.material.color.setHex(color);
+      const color = lit ? palette.lock : axisColor(palette, spec.axis);
+      ring.mesh.material.color.setHex(color);
+      ring.mesh.material.emissive.setHex(lit ? palette.lock : 0x000000);
+      ring.mesh.material.emissiveIntensity = lit ? 0.45 : 0;
+      ring.axisLine.material.color.setHex(faint(palette, color, AXIS_LINE_STRENGTH));
       // The ring's letter sits on its hoop halfway between its own pins and its child's.
-      const across = new THREE.Vector3(0, 0, 1).applyQuaternion(ring.hoop.quaternion).cross(axis);
+      const across = axisVector(spec.hoopNormal).cross(axis);
       ring.label.object.position.copy(axis).addScaledVector(across, TAG_SIDE[k as 0 | 1 | 2]).setLength(RING_RADII[k as 0 | 1 | 2] + 0.2);
       ring.label.element.textContent = `${ANGLE_NAMES[spec.angle]} ${fmt(rig.angles[spec.angle], 0)}°`;
       ring.label.element.style.color = cssColor(color);
@@ -177,16 +210,17 @@ export class RigParts {
     const reach = RING_RADII[0] + STAND_PIN;
     const outerAxis = axisVector(rig.rings[0].axis);
     this.bearings.forEach((bearing, i) => bearing.position.copy(outerAxis).multiplyScalar(i === 0 ? reach : -reach));
-    this.showWeakAxis(lockState);
+    this.showWeakAxis(lockState, palette);
   }
 
-  private showWeakAxis(state: RigState): void {
+  private showWeakAxis(state: RigState, palette: ViewPalette): void {
     const measure = state.measure;
     this.weakAxis.visible = measure.span < WEAK_AXIS_SHOW_BELOW;
     if (!this.weakAxis.visible) return;
     const n = measure.weakAxis;
     this.weakAxis.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), new THREE.Vector3(n.x, n.y, n.z));
-    this.weakMaterial.opacity = 0.45 + 0.55 * (1 - measure.span / WEAK_AXIS_SHOW_BELOW);
+    // Nearer the lock, stronger: from 45% to the full key colour.
+    this.weakMaterial.color.setHex(faint(palette, palette.key, 0.45 + 0.55 * (1 - measure.span / WEAK_AXIS_SHOW_BELOW)));
     this.weakLabel.element.textContent = state.locked ? 'lost axis' : 'weakest direction';
   }
 }

@@ -12,14 +12,14 @@ import type { AppState } from '../../model/store';
 import { button, el } from '../../dom/el';
 import { fmt } from '../../text/format';
 import { combinationText, describeRig, formatSpan } from '../../text/rigText';
-import { LOCK_COLOR } from '../../theme';
 import type { StateSource, ViewIntents } from '../intents';
 import type { RenderHost } from '../renderHost';
 import { View3D } from '../view3d';
 import { orbitControls } from '../viewKit';
 import { RingDrag } from './rigDrag';
 import { RIG_CAMERA_FOV_DEG, RIG_CAMERA_POSITION, RIG_VIEW_SHIFT_PX } from './rigLayout';
-import { AXIS_HEX, cssColor, RigParts } from './rigParts';
+import type { ViewPalette } from '../palette';
+import { axisColor, cssColor, RigParts } from './rigParts';
 
 const DEFAULT_CAMERA = new THREE.Vector3(...RIG_CAMERA_POSITION);
 /** Duration of the "turn about the lost axis" animation, and how long its end pose stays. */
@@ -52,14 +52,14 @@ class RigOverlay {
     element.append(overlay);
   }
 
-  show(rig: RigState, locked: boolean, lockState: RigState): void {
+  show(rig: RigState, locked: boolean, lockState: RigState, palette: ViewPalette): void {
     const orderKey = `${rig.frame} ${rig.order}`;
     if (orderKey !== this.orderKey) this.caption.textContent = this.orderKey = orderKey;
     rig.rings.forEach((spec, k) => {
       const lit = locked && k !== 1;
       const line = this.legend[spec.angle]!;
       line.textContent = `${ANGLE_NAMES[spec.angle]} = ${fmt(rig.angles[spec.angle], 1)}° (${AXIS_NAMES[spec.axis]})`;
-      line.style.color = cssColor(lit ? LOCK_COLOR : AXIS_HEX[spec.axis]);
+      line.style.color = cssColor(lit ? palette.lock : axisColor(palette, spec.axis));
       line.title = `${RING_NAMES[k]} ring, about ${AXIS_NAMES[spec.axis]}`;
       line.classList.toggle('is-locked', lit);
     });
@@ -147,10 +147,16 @@ class RigView extends View3D {
     this.shown = rig;
   }
 
+  protected paint(): void {
+    this.parts.paint(this.palette);
+    // The rings take their colours from the palette when they are posed.
+    this.lastScene = null;
+  }
+
   /** Draws `rig`'s angles; the lock highlight, banner and weak axis come from `lockState`. */
   private show(rig: RigState, lockState: RigState): void {
     this.parts.pose(rig, lockState);
-    this.overlay.show(rig, lockState.locked, lockState);
+    this.overlay.show(rig, lockState.locked, lockState, this.palette);
     this.labelsDirty = true;
   }
 }

@@ -13,10 +13,11 @@ import { orientationAt } from '../../model/sampling';
 import type { Scene } from '../../model/scene';
 import type { AppState, SphereMode } from '../../model/store';
 import { colorName, METHOD_LABELS } from '../../text/methods';
-import { LOCK_COLOR, METHOD_COLORS } from '../../theme';
 import type { ViewIntents } from '../intents';
+import { unlitMaterial } from '../materials';
+import { faint } from '../palette';
 import { View3D } from '../view3d';
-import { label, orbitControls, setSegments, thickSegments, wireSphere, worldAxes, type ThickLine } from '../viewKit';
+import { dotsGeometry, label, orbitControls, paintAxes, setSegments, shellDisc, thickSegments, wireSphere, worldAxes, type ThickLine } from '../viewKit';
 import { keyRepresentatives, projectS3, s3Segments } from './s3Coordinates';
 import { SphereLegend } from './sphereLegend';
 
@@ -29,7 +30,15 @@ const KEY_RADIUS = 0.045;
 const PLAYHEAD_RADII = [0.07, 0.05] as const;
 const PATH_WIDTH_PX = 3.5;
 const ANTIPODE_WIDTH_PX = 2;
-const ANTIPODE_OPACITY = 0.45;
+/** How strongly the faint parts show over the background (1 = the full colour). */
+const ANTIPODE_STRENGTH = 0.45;
+const ANTIPODE_DOT_STRENGTH = 0.55;
+const ANTIPODE_KEY_STRENGTH = 0.7;
+const REFERENCE_STRENGTH = 0.5;
+const SHELL_STRENGTH = 0.06;
+const WIRE_STRENGTH = 0.42;
+/** Path samples per key-to-key segment: enough for smooth arcs even where the projection stretches them. */
+const PATH_SAMPLES_PER_SEGMENT = 32;
 
 interface Track {
   method: Method;
@@ -45,11 +54,8 @@ interface Playhead {
 }
 
 function makePlayhead(radius: number): Playhead {
-  const dot = new THREE.Mesh(new THREE.SphereGeometry(radius, 16, 12), new THREE.MeshBasicMaterial({ color: 0xffffff }));
-  const antipodeDot = new THREE.Mesh(
-    new THREE.SphereGeometry(radius * 0.75, 12, 8),
-    new THREE.MeshBasicMaterial({ color: 0xffffff, transparent: true, opacity: 0.55 }),
-  );
+  const dot = new THREE.Mesh(new THREE.SphereGeometry(radius, 10, 6), unlitMaterial());
+  const antipodeDot = new THREE.Mesh(new THREE.SphereGeometry(radius * 0.75, 8, 5), unlitMaterial());
   antipodeDot.visible = false;
   return { dot, antipodeDot };
 }
@@ -58,15 +64,15 @@ class SphereView extends View3D {
   readonly camera = new THREE.PerspectiveCamera(40, 1.5, 0.05, 100);
   private readonly controls: OrbitControls;
   private readonly legend: SphereLegend;
-  private readonly shell = new THREE.Mesh(
-    new THREE.SphereGeometry(1, 32, 16),
-    new THREE.MeshBasicMaterial({ color: 0x6cb6ff, transparent: true, opacity: 0.06, depthWrite: false, side: THREE.BackSide }),
-  );
-  private readonly keyGeometry = new THREE.SphereGeometry(KEY_RADIUS, 12, 8);
-  private readonly keyMaterial = new THREE.MeshBasicMaterial({ color: 0xffffff });
-  private readonly antipodeKeyMaterial = new THREE.MeshBasicMaterial({ color: 0xa8b3bf, transparent: true, opacity: 0.7 });
-  private keyMesh = new THREE.InstancedMesh(this.keyGeometry, this.keyMaterial, 1);
-  private antipodeKeyMesh = new THREE.InstancedMesh(this.keyGeometry, this.antipodeKeyMaterial, 1);
+  private readonly shell = shellDisc(1);
+  private readonly wire = wireSphere(1);
+  private readonly axes = worldAxes(0, 1.35, ['x (i)', 'y (j)', 'z (k)']);
+  private readonly origin = new THREE.Mesh(new THREE.SphereGeometry(0.025, 8, 5), unlitMaterial());
+  /** The keys as one mesh of dots, their antipodes as another; the selected key gets a larger yellow dot. */
+  private readonly keyMesh = new THREE.Mesh(new THREE.BufferGeometry(), unlitMaterial());
+  private readonly antipodeKeyMesh = new THREE.Mesh(new THREE.BufferGeometry(), unlitMaterial());
+  private readonly selectedKey = new THREE.Mesh(new THREE.SphereGeometry(KEY_RADIUS * 1.5, 10, 6), unlitMaterial());
+  private keyPoints: (readonly [number, number, number] | null)[] = [];
   private readonly keyLabels = new THREE.Group();
   /** The two compared methods, and SLERP's arcs as a thin reference when SLERP is not compared. */
   private readonly tracks: [Track, Track, Track];
@@ -83,10 +89,9 @@ class SphereView extends View3D {
     this.camera.position.copy(HOME);
     this.camera.lookAt(0, 0, 0);
     this.controls = orbitControls(this.camera, element, 1.2, 14, this.cameraMoved);
-    const origin = new THREE.Mesh(new THREE.SphereGeometry(0.025, 8, 6), new THREE.MeshBasicMaterial({ color: 0xffffff }));
     // The unit sphere: in stereographic mode the 180° turns (w = 0); in the ball its boundary.
-    this.scene.add(this.shell, wireSphere(1, 0x8b98a8, 0.42), worldAxes(0, 1.35, ['x (i)', 'y (j)', 'z (k)']), origin);
-    this.scene.add(this.keyMesh, this.antipodeKeyMesh, this.keyLabels);
+    this.scene.add(this.shell, this.wire, this.axes, this.origin);
+    this.scene.add(this.keyMesh, this.antipodeKeyMesh, this.selectedKey, this.keyLabels);
     this.tracks = [this.makeTrack(false), this.makeTrack(false), this.makeTrack(true)];
     for (const p of this.playheads) this.scene.add(p.dot, p.antipodeDot);
     this.legend = new SphereLegend(element, (patch) => intents.setView(patch), () => this.antipodesShown, () => {
@@ -97,10 +102,36 @@ class SphereView extends View3D {
   }
 
   private makeTrack(reference: boolean): Track {
-    const line = thickSegments(0xffffff, reference ? 2 : PATH_WIDTH_PX, reference ? 0.5 : 1);
-    const antipodeLine = thickSegments(0xffffff, ANTIPODE_WIDTH_PX, ANTIPODE_OPACITY);
+    const line = thickSegments(reference ? 2 : PATH_WIDTH_PX);
+    const antipodeLine = thickSegments(ANTIPODE_WIDTH_PX);
     this.scene.add(line, antipodeLine);
     return { method: 'slerp', lifted: [], line, antipodeLine };
+  }
+
+  protected paint(state: AppState): void {
+    const p = this.palette;
+    this.shell.material.color.setHex(faint(p, p.shell, SHELL_STRENGTH));
+    this.wire.material.color.setHex(faint(p, p.wire, WIRE_STRENGTH));
+    paintAxes(this.axes, p);
+    this.origin.material.color.setHex(p.key);
+    this.keyMesh.material.color.setHex(p.key);
+    this.antipodeKeyMesh.material.color.setHex(faint(p, p.antipodeKey, ANTIPODE_KEY_STRENGTH));
+    this.selectedKey.material.color.setHex(p.lock);
+    this.paintTracks(state.scene);
+  }
+
+  /** The compared methods' colours on their paths and playheads; SLERP's reference arcs faint. */
+  private paintTracks(scene: Scene): void {
+    const p = this.palette;
+    const withReference = scene.compare[0] !== 'slerp' && scene.compare[1] !== 'slerp';
+    this.tracks.forEach((track, i) => {
+      const color = p.methods[track.method];
+      track.line.material.color.setHex(i === 2 && withReference ? faint(p, color, REFERENCE_STRENGTH) : color);
+      track.antipodeLine.material.color.setHex(faint(p, color, ANTIPODE_STRENGTH));
+      const playhead = this.playheads[i];
+      playhead?.dot.material.color.setHex(color);
+      playhead?.antipodeDot.material.color.setHex(faint(p, color, ANTIPODE_DOT_STRENGTH));
+    });
   }
 
   protected draw(state: AppState): void {
@@ -118,6 +149,7 @@ class SphereView extends View3D {
     const reps = keyRepresentatives(scene);
     const withReference = scene.compare[0] !== 'slerp' && scene.compare[1] !== 'slerp';
     this.rebuildTracks(scene, reps[0]!, mode, antipodes, withReference);
+    this.paintTracks(scene);
     const reachedAsAntipode = this.rebuildKeys(scene, reps, mode, antipodes);
     this.shell.visible = mode === 'ball';
     this.legend.show({ scene, mode, antipodes, withReference, reachedAsAntipode: reachedAsAntipode.some(Boolean) });
@@ -132,12 +164,7 @@ class SphereView extends View3D {
       const method = methods[i]!;
       const shown = i < 2 || withReference;
       track.method = method;
-      track.lifted = signContinuous(samplePath(scene, method).quats, start);
-      const color = METHOD_COLORS[method];
-      const playhead = this.playheads[i];
-      for (const object of [track.line, track.antipodeLine, ...(playhead ? [playhead.dot, playhead.antipodeDot] : [])]) {
-        object.material.color.setHex(color);
-      }
+      track.lifted = signContinuous(samplePath(scene, method, pathSamples(scene)).quats, start);
       setSegments(track.line, shown ? s3Segments(track.lifted, mode, false) : new Float32Array());
       setSegments(track.antipodeLine, shown && antipodes ? s3Segments(track.lifted, mode, true) : new Float32Array());
     });
@@ -150,45 +177,42 @@ class SphereView extends View3D {
    * per key, whether a path reaches it as −K.
    */
   private rebuildKeys(scene: Scene, reps: readonly Quat[], mode: SphereMode, antipodes: boolean): boolean[] {
-    this.scene.remove(this.keyMesh, this.antipodeKeyMesh);
-    this.keyMesh.dispose();
-    this.antipodeKeyMesh.dispose();
-    this.keyMesh = new THREE.InstancedMesh(this.keyGeometry, this.keyMaterial, reps.length);
-    this.antipodeKeyMesh = new THREE.InstancedMesh(this.keyGeometry, this.antipodeKeyMaterial, reps.length);
     this.keyLabels.clear();
-    const perSegment = samplesPerSegmentOf(scene);
+    const perSegment = pathSamples(scene);
     const reachedAsAntipode = reps.map((q, i) =>
       this.tracks.slice(0, 2).some((track) => {
         const p = track.lifted[i * perSegment]!;
         return p.w * q.w + p.x * q.x + p.y * q.y + p.z * q.z < 0;
       }),
     );
-    const matrix = new THREE.Matrix4();
     const point = this.point;
+    const dots: [number, number, number][][] = [[], []];
+    this.keyPoints = reps.map(() => null);
     reps.forEach((q, i) => {
-      for (const [mesh, antipode] of [[this.keyMesh, false], [this.antipodeKeyMesh, true]] as const) {
+      for (const antipode of [false, true]) {
         const shown = !antipode || antipodes || (mode === 'stereographic' && reachedAsAntipode[i]!);
-        const ok = projectS3(q, mode, antipode, point) && shown;
-        if (ok) matrix.makeTranslation(point[0]!, point[1]!, point[2]!);
-        else matrix.makeScale(0, 0, 0);
-        mesh.setMatrixAt(i, matrix);
-        if (!ok) continue;
+        if (!shown || !projectS3(q, mode, antipode, point)) continue;
+        const p = [point[0]!, point[1]!, point[2]!] as [number, number, number];
+        dots[antipode ? 1 : 0]!.push(p);
+        if (!antipode) this.keyPoints[i] = p;
         const tag = label(antipode ? `−K${i + 1}` : `K${i + 1}`, antipode ? 'view-label-antipode' : 'view-label-key', [-0.15, 1.1]);
-        tag.position.set(point[0]!, point[1]!, point[2]!);
+        tag.position.set(...p);
         tag.userData.key = i;
         this.keyLabels.add(tag);
       }
     });
-    this.antipodeKeyMesh.visible = antipodes || reachedAsAntipode.some(Boolean);
-    this.scene.add(this.keyMesh, this.antipodeKeyMesh);
+    for (const [mesh, points] of [[this.keyMesh, dots[0]!], [this.antipodeKeyMesh, dots[1]!]] as const) {
+      mesh.geometry.dispose();
+      mesh.geometry = dotsGeometry(points, KEY_RADIUS);
+      mesh.visible = points.length > 0;
+    }
     return reachedAsAntipode;
   }
 
   private highlightSelected(selected: number | null): void {
-    const white = new THREE.Color(0xffffff);
-    const lock = new THREE.Color(LOCK_COLOR);
-    for (let i = 0; i < this.keyMesh.count; i++) this.keyMesh.setColorAt(i, i === selected ? lock : white);
-    if (this.keyMesh.instanceColor) this.keyMesh.instanceColor.needsUpdate = true;
+    const p = selected === null ? null : this.keyPoints[selected] ?? null;
+    this.selectedKey.visible = p !== null;
+    if (p) this.selectedKey.position.set(...p);
     for (const tag of this.keyLabels.children as CSS2DObject[]) {
       tag.element.classList.toggle('view-label-key-selected', tag.userData.key === selected && tag.element.classList.contains('view-label-key'));
     }
@@ -197,7 +221,7 @@ class SphereView extends View3D {
 
   private placePlayheads(state: AppState): void {
     const s = state.scene;
-    const index = nearestSampleIndex(s, state.time);
+    const index = nearestSampleIndex(s, state.time, pathSamples(s));
     const point = this.point;
     this.playheads.forEach((playhead, i) => {
       const track = this.tracks[i]!;
@@ -209,6 +233,11 @@ class SphereView extends View3D {
       playhead.antipodeDot.position.set(point[0]!, point[1]!, point[2]!);
     });
   }
+}
+
+/** Samples per segment of the drawn paths (the same grid for the tracks, their playheads and the keys on them). */
+function pathSamples(scene: Scene): number {
+  return Math.min(PATH_SAMPLES_PER_SEGMENT, samplesPerSegmentOf(scene));
 }
 
 function describeSphere(state: AppState): string {

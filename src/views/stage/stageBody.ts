@@ -7,9 +7,11 @@ import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import { rotate, type Method, type Quat, type Vec3 } from '../../math';
 import type { Scene } from '../../model/scene';
 import { METHOD_LABELS } from '../../text/methods';
-import { METHOD_COLORS, METHOD_CSS } from '../../theme';
-import { BODY_COLORS, BODY_HALF_LENGTH, createBody } from '../bodyModel';
-import { label, setSegments, thickSegments, wireSphere, worldAxes, type ThickLine } from '../viewKit';
+import { METHOD_CSS } from '../../theme';
+import { BODY_HALF_LENGTH, createBody, paintBody } from '../bodyModel';
+import { unlitMaterial } from '../materials';
+import { faint, type ViewPalette } from '../palette';
+import { dotsGeometry, label, paintAxes, setSegments, shellDisc, thickSegments, wireSphere, worldAxes, type ThickLine } from '../viewKit';
 
 /** Radius of the sphere the nose tips trace (the body is scaled to sit just inside it). */
 export const TRACE_RADIUS = 1.1;
@@ -22,106 +24,91 @@ const BODY_SCALE = 0.8 / BODY_HALF_LENGTH;
 const TRACE_WIDTH_PX = 4;
 const OTHER_TRACE_WIDTH_PX = 2;
 const GHOST_OPACITY = 0.38;
+/** How strongly the faint parts show over the background (1 = the full colour). */
+const SHELL_STRENGTH = 0.1;
+const WIRE_STRENGTH = 0.3;
+const OTHER_TRACE_STRENGTH = 0.45;
+const TOP_TRACE_STRENGTH = 0.85;
 
+/** Dots at the keys' nose directions, merged into one mesh per sphere; the selected key gets a larger yellow dot. */
 export interface KeyMarks {
-  readonly geometry: THREE.SphereGeometry;
+  readonly radius: number;
   readonly material: THREE.MeshBasicMaterial;
   readonly selected: THREE.MeshBasicMaterial;
-}
-
-/**
- * Lambert shading instead of the body's standard (physically based) materials: two bodies
- * lit per pixel in software GL must stay within the frame budget.
- */
-function lambertBody(body: THREE.Group): THREE.MeshLambertMaterial[] {
-  const materials: THREE.MeshLambertMaterial[] = [];
-  body.traverse((object) => {
-    if (object instanceof THREE.Mesh && object.material instanceof THREE.MeshStandardMaterial) {
-      const lambert = new THREE.MeshLambertMaterial({ color: object.material.color });
-      lambert.userData.baseColor = object.material.color.getHex();
-      object.material.dispose();
-      object.material = lambert;
-      materials.push(lambert);
-    }
-  });
-  return materials;
 }
 
 export class StageBody {
   readonly group = new THREE.Group();
   private readonly body = createBody();
-  private readonly materials: THREE.MeshLambertMaterial[];
-  private readonly shell = new THREE.Mesh(
-    new THREE.SphereGeometry(TRACE_RADIUS, 32, 16),
-    new THREE.MeshBasicMaterial({ color: 0x9fb4cc, transparent: true, opacity: 0.1, depthWrite: false, side: THREE.BackSide }),
-  );
-  private readonly wire = wireSphere(TRACE_RADIUS, 0x8b98a8, 0.3);
-  private readonly trace: ThickLine = thickSegments(0xffffff, TRACE_WIDTH_PX);
+  private readonly shell = shellDisc(TRACE_RADIUS);
+  private readonly wire = wireSphere(TRACE_RADIUS);
+  private readonly axes: THREE.Group;
+  private readonly trace: ThickLine = thickSegments(TRACE_WIDTH_PX);
   /** The other method's trace, thin and faint, for comparison when side by side. */
-  private readonly otherTrace: ThickLine = thickSegments(0xffffff, OTHER_TRACE_WIDTH_PX, 0.45);
-  private readonly tip = new THREE.Mesh(new THREE.SphereGeometry(0.075, 16, 12), new THREE.MeshBasicMaterial({ color: 0xffffff }));
+  private readonly otherTrace: ThickLine = thickSegments(OTHER_TRACE_WIDTH_PX);
+  private readonly tip = new THREE.Mesh(new THREE.SphereGeometry(0.075, 10, 6), unlitMaterial());
   /** The top's path (dashed) and where the top points now. */
-  private readonly topTrace: ThickLine = thickSegments(0xffffff, OTHER_TRACE_WIDTH_PX + 0.5, 0.85, TOP_DASH);
-  private readonly topTip = new THREE.Mesh(new THREE.SphereGeometry(0.045, 12, 8), new THREE.MeshBasicMaterial({ color: 0xffffff }));
+  private readonly topTrace: ThickLine = thickSegments(OTHER_TRACE_WIDTH_PX + 0.5, TOP_DASH);
+  private readonly topTip = new THREE.Mesh(new THREE.SphereGeometry(0.045, 8, 5), unlitMaterial());
+  private methods: [Method, Method] = ['euler', 'slerp'];
   private readonly keyDots = new THREE.Group();
+  private readonly selectedDot: THREE.Mesh;
+  private keyPoints: Vec3[] = [];
   private readonly name: CSS2DObject = label('', 'view-label-method', [0.5, 1]);
   private readonly q3 = new THREE.Quaternion();
 
   /** Axis names only on the first sphere, to keep the labels few. */
   constructor(axisNames: boolean, private readonly marks: KeyMarks) {
     this.body.scale.setScalar(BODY_SCALE);
-    this.materials = lambertBody(this.body);
+    this.selectedDot = new THREE.Mesh(new THREE.SphereGeometry(marks.radius * 1.6, 10, 6), marks.selected);
+    this.selectedDot.visible = false;
     this.name.position.set(0, 0, TRACE_RADIUS + 0.2);
-    const axes = worldAxes(TRACE_RADIUS, TRACE_RADIUS + 0.35, axisNames ? ['x', 'y', 'z'] : null);
-    this.group.add(this.shell, this.wire, axes, this.body, this.trace, this.otherTrace, this.tip, this.topTrace, this.topTip, this.keyDots, this.name);
-  }
-
-  /** The fuselage and fin take the method's colour; nose, canopy and wings keep theirs, so nose and top stay recognisable. */
-  private tint(color: number): void {
-    const method = new THREE.Color(color);
-    for (const material of this.materials) {
-      const hex = material.userData.baseColor as number;
-      if (hex === BODY_COLORS.fuselage || hex === BODY_COLORS.fin) material.color.copy(method);
-      else material.color.setHex(hex);
-    }
+    this.axes = worldAxes(TRACE_RADIUS, TRACE_RADIUS + 0.35, axisNames ? ['x', 'y', 'z'] : null);
+    this.group.add(this.shell, this.wire, this.axes, this.body, this.trace, this.otherTrace, this.tip, this.topTrace, this.topTip, this.keyDots, this.selectedDot, this.name);
   }
 
   /** Traces (x,y,z pairs) of this method's nose and top, and of the other method's nose. */
   setPaths(scene: Scene, method: Method, other: Method, traces: { nose: Float32Array; top: Float32Array; otherNose: Float32Array }): void {
-    this.tint(METHOD_COLORS[method]);
-    this.trace.material.color.setHex(METHOD_COLORS[method]);
-    this.otherTrace.material.color.setHex(METHOD_COLORS[other]);
-    this.tip.material.color.setHex(METHOD_COLORS[method]);
-    this.topTrace.material.color.setHex(METHOD_COLORS[method]);
-    this.topTip.material.color.setHex(METHOD_COLORS[method]);
+    this.methods = [method, other];
     setSegments(this.trace, traces.nose);
     setSegments(this.topTrace, traces.top);
     setSegments(this.otherTrace, traces.otherNose);
     this.name.element.textContent = METHOD_LABELS[method];
-    this.name.element.style.color = METHOD_CSS[method];
+    this.name.element.style.setProperty('--method-color', `var(--m-${method}, ${METHOD_CSS[method]})`);
+    for (const child of this.keyDots.children) if (child instanceof THREE.Mesh) child.geometry.dispose();
     this.keyDots.clear();
-    scene.keyframes.forEach((key, k) => {
-      const p = rotate(key.q, NOSE);
-      const dot = new THREE.Mesh(this.marks.geometry, this.marks.material);
-      dot.userData.key = k;
-      dot.position.set(p.x, p.y, p.z);
+    const points = scene.keyframes.map((key) => rotate(key.q, NOSE));
+    this.keyDots.add(new THREE.Mesh(dotsGeometry(points.map((p) => [p.x, p.y, p.z] as const), this.marks.radius), this.marks.material));
+    points.forEach((p, k) => {
       const tag = label(`K${k + 1}`, 'view-label-key', [-0.2, 1.1]);
-      tag.position.copy(dot.position);
+      tag.position.set(p.x, p.y, p.z);
       tag.userData.key = k;
-      this.keyDots.add(dot, tag);
+      this.keyDots.add(tag);
     });
+    this.keyPoints = points;
+  }
+
+
+  /** Every colour from the palette: the method's for its body and traces, the other's faint beside them. */
+  paint(palette: ViewPalette): void {
+    const [method, other] = this.methods;
+    const color = palette.methods[method];
+    paintBody(this.body, color);
+    for (const part of [this.trace.material, this.tip.material, this.topTip.material]) part.color.setHex(color);
+    this.topTrace.material.color.setHex(faint(palette, color, TOP_TRACE_STRENGTH));
+    this.otherTrace.material.color.setHex(faint(palette, palette.methods[other], OTHER_TRACE_STRENGTH));
+    this.shell.material.color.setHex(faint(palette, palette.shell, SHELL_STRENGTH));
+    this.wire.material.color.setHex(faint(palette, palette.wire, WIRE_STRENGTH));
+    paintAxes(this.axes, palette);
   }
 
   /** The selected keyframe (editor, timeline) lights up. */
   highlight(selected: number | null): void {
+    const p = selected === null ? undefined : this.keyPoints[selected];
+    this.selectedDot.visible = p !== undefined && this.keyDots.visible;
+    if (p) this.selectedDot.position.set(p.x, p.y, p.z);
     for (const child of this.keyDots.children) {
-      const on = child.userData.key === selected;
-      if (child instanceof THREE.Mesh) {
-        child.material = on ? this.marks.selected : this.marks.material;
-        child.scale.setScalar(on ? 1.6 : 1);
-      } else {
-        (child as CSS2DObject).element.classList.toggle('view-label-key-selected', on);
-      }
+      if (!(child instanceof THREE.Mesh)) (child as CSS2DObject).element.classList.toggle('view-label-key-selected', child.userData.key === selected);
     }
   }
 
@@ -135,12 +122,12 @@ export class StageBody {
 
   /** As the ghost of an overlay (translucent, no sphere or keys of its own), or solid. */
   setGhost(ghost: boolean): void {
-    for (const material of this.materials) {
-      material.transparent = ghost;
-      material.opacity = ghost ? GHOST_OPACITY : 1;
-      material.depthWrite = !ghost;
-      material.needsUpdate = true;
-    }
+    const material = this.body.material;
+    material.transparent = ghost;
+    material.opacity = ghost ? GHOST_OPACITY : 1;
+    material.depthWrite = !ghost;
+    material.needsUpdate = true;
+    this.selectedDot.visible = this.selectedDot.visible && !ghost;
     this.shell.visible = !ghost;
     this.wire.visible = !ghost;
     this.keyDots.visible = !ghost;

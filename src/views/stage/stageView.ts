@@ -7,19 +7,22 @@
 import * as THREE from 'three';
 import type { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { angleBetween, type Method } from '../../math';
-import { noseTrace, pathLength, samplePath } from '../../model/paths';
+import { noseTrace, pathLength, samplePath, samplesPerSegmentOf } from '../../model/paths';
 import { orientationAt } from '../../model/sampling';
 import { DEG, type Scene } from '../../model/scene';
 import type { AppState } from '../../model/store';
 import { button, el } from '../../dom/el';
 import { colorName, METHOD_LABELS } from '../../text/methods';
-import { LOCK_COLOR, METHOD_CSS } from '../../theme';
+import { METHOD_CSS } from '../../theme';
+import { unlitMaterial } from '../materials';
 import { View3D } from '../view3d';
-import { orbitControls, polylineSegments, toolbar } from '../viewKit';
-import { NOSE, StageBody, TOP } from './stageBody';
+import { addLights, orbitControls, polylineSegments, toolbar } from '../viewKit';
+import { NOSE, StageBody, TOP, type KeyMarks } from './stageBody';
 
 type StageLayout = 'side' | 'overlay';
 
+/** Trace samples per key-to-key segment: on a sphere a few hundred pixels across, 24 chords are within a tenth of a pixel of the curve. */
+const TRACE_SAMPLES_PER_SEGMENT = 24;
 /** Centre distance of each body from the middle when side by side. */
 const SIDE_OFFSET = 1.3;
 const VIEW_DIRECTION = new THREE.Vector3(0.42, -1, 0.5).normalize();
@@ -51,20 +54,15 @@ class StageView extends View3D {
   private builtLayout: StageLayout | null = null;
   private builtSelected: number | null | undefined;
   private lengths: [number, number] = [0, 0];
+  private readonly marks: KeyMarks;
 
   constructor(element: HTMLElement, requestRender: () => void) {
     super(element, requestRender);
-    this.scene.add(new THREE.HemisphereLight(0xf2f6ff, 0x2a3140, 1.6));
-    const sun = new THREE.DirectionalLight(0xffffff, 2);
-    sun.position.set(2, -3, 5);
-    this.scene.add(sun);
+    addLights(this.scene);
     this.camera.up.set(0, 0, 1);
     this.controls = orbitControls(this.camera, element, 2, 16, this.cameraMoved);
-    const marks = {
-      geometry: new THREE.SphereGeometry(0.04, 10, 8),
-      material: new THREE.MeshBasicMaterial({ color: 0xffffff }),
-      selected: new THREE.MeshBasicMaterial({ color: LOCK_COLOR }),
-    };
+    this.marks = { radius: 0.04, material: unlitMaterial(), selected: unlitMaterial() };
+    const marks = this.marks;
     this.bodies = [new StageBody(true, marks), new StageBody(false, marks)];
     for (const body of this.bodies) this.scene.add(body.group);
     element.append(this.legend);
@@ -97,6 +95,12 @@ class StageView extends View3D {
     this.controls.update();
   }
 
+  protected paint(): void {
+    this.marks.material.color.setHex(this.palette.key);
+    this.marks.selected.color.setHex(this.palette.lock);
+    for (const body of this.bodies) body.paint(this.palette);
+  }
+
   protected draw(state: AppState): void {
     if (this.built !== state.scene) this.rebuild(state.scene);
     if (this.builtSelected !== state.selected) {
@@ -108,12 +112,14 @@ class StageView extends View3D {
   }
 
   private rebuild(scene: Scene): void {
-    const paths = scene.compare.map((m) => samplePath(scene, m));
+    const traceSamples = Math.min(TRACE_SAMPLES_PER_SEGMENT, samplesPerSegmentOf(scene));
+    const paths = scene.compare.map((m) => samplePath(scene, m, traceSamples));
     const noses = paths.map((p) => polylineSegments(noseTrace(p, NOSE)));
     const tops = paths.map((p) => polylineSegments(noseTrace(p, TOP)));
-    this.lengths = [pathLength(paths[0]!), pathLength(paths[1]!)];
+    this.lengths = [pathLength(samplePath(scene, scene.compare[0])), pathLength(samplePath(scene, scene.compare[1]))];
     this.bodies.forEach((body, i) => {
       body.setPaths(scene, scene.compare[i]!, scene.compare[1 - i]!, { nose: noses[i]!, top: tops[i]!, otherNose: noses[1 - i]! });
+      body.paint(this.palette);
     });
     this.built = scene;
     this.builtLayout = null;
