@@ -6,56 +6,24 @@
  * angles reversed, which is how both directions below handle the extrinsic frame.
  */
 import type { Angles, EulerFrame, EulerOrder, Quat } from './types';
+import { type Axis, EULER_FRAMES, EULER_ORDERS, evaluatedSequence, lockBand, orderAxes } from './eulerMethod';
 import { FROM_EULER, TO_EULER } from './eulerKernels';
 import { checkNumber } from './validate';
 
-/** The 12 orders: Tait–Bryan first, then proper Euler. */
-export const EULER_ORDERS: readonly EulerOrder[] = Object.freeze([
-  'XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX',
-  'XYX', 'XZX', 'YXY', 'YZY', 'ZXZ', 'ZYZ',
-] as const);
+export { EULER_FRAMES, EULER_ORDERS, GIMBAL_LOCK_EPSILON } from './eulerMethod';
+export type { Axis } from './eulerMethod';
 
-export const EULER_FRAMES: readonly EulerFrame[] = Object.freeze(['intrinsic', 'extrinsic'] as const);
+/** The axis indices of each order, by order index. */
+const AXES: readonly (readonly [Axis, Axis, Axis])[] = Object.freeze(EULER_ORDERS.map(orderAxes));
 
-/**
- * Width, in radians, of the gimbal-lock band around the singular middle angle
- * (±π/2 Tait–Bryan, 0 or π proper): the value scipy uses, ≈ √(double ε); outside it the
- * first and third angles are still separable to ~1e-9 rad, inside it setting the third to 0
- * costs at most the band's width.
- */
-export const GIMBAL_LOCK_EPSILON = 1e-7;
-
-export type Axis = 0 | 1 | 2;
-
-interface OrderInfo {
-  /** Axis indices of the three rotations (x = 0, y = 1, z = 2). */
-  readonly axes: readonly [Axis, Axis, Axis];
-  readonly proper: boolean;
-  /**
-   * e_i e_j = parity · e_o, where o is the third axis (not i or j): +1 when (i, j, o) is
-   * cyclic. For Tait–Bryan o is the last axis of the order.
-   */
-  readonly parity: 1 | -1;
-  /** The axis index that neither the first nor the middle rotation uses. */
-  readonly other: Axis;
-}
-
-const AXIS_INDEX = { X: 0, Y: 1, Z: 2 } as const;
-
-function makeInfo(order: EulerOrder): OrderInfo {
-  const [i, j, k] = [...order].map((c) => AXIS_INDEX[c as 'X' | 'Y' | 'Z']) as [Axis, Axis, Axis];
-  const other = (3 - i - j) as Axis;
-  const parity = (j - i + 3) % 3 === 1 ? 1 : -1;
-  return Object.freeze({ axes: Object.freeze([i, j, k] as const), proper: i === k, parity, other });
-}
-
-const INFO: readonly OrderInfo[] = Object.freeze(EULER_ORDERS.map(makeInfo));
+/** The sequence the method evaluates, by slot (see slotOf). */
+const SEQUENCES = Object.freeze(EULER_ORDERS.flatMap((order) => EULER_FRAMES.map((frame) => evaluatedSequence(order, frame))));
 
 /**
  * Slot of the (order, frame) pair in the kernel tables of `./eulerKernels.ts`: order index ·
  * 2 + extrinsic. RangeError on an unknown order or frame (the order is checked first).
- * Each kernel is the method below specialised to one slot: straight-line code that V8 can
- * inline where a call site keeps to one order and frame.
+ * Each kernel is the method of `./eulerMethod.ts` specialised to one slot: straight-line code
+ * that V8 can inline where a call site keeps to one order and frame.
  */
 function slotOf(order: EulerOrder, frame: EulerFrame, fn: string): number {
   return orderIndex(order, fn) * 2 + (isExtrinsic(frame, fn) ? 1 : 0);
@@ -89,12 +57,13 @@ function isExtrinsic(frame: EulerFrame, fn: string): boolean {
 
 /** The order's three axis indices (x = 0, y = 1, z = 2). RangeError on an unknown order. */
 export function eulerAxes(order: EulerOrder): readonly [Axis, Axis, Axis] {
-  return INFO[orderIndex(order, 'eulerAxes')]!.axes;
+  return AXES[orderIndex(order, 'eulerAxes')]!;
 }
 
 /** True for the six proper-Euler orders (first axis = last axis), e.g. 'ZXZ'. */
 export function isProperEuler(order: EulerOrder): boolean {
-  return INFO[orderIndex(order, 'isProperEuler')]!.proper;
+  const axes = AXES[orderIndex(order, 'isProperEuler')]!;
+  return axes[0] === axes[2];
 }
 
 /** The middle angle at which the order locks: ±π/2 for Tait–Bryan, 0 and π for proper Euler. */
@@ -108,29 +77,14 @@ export function singularMiddleAngles(order: EulerOrder): readonly [number, numbe
  * lock band.
  */
 export function lockedCombination(order: EulerOrder, middleRad: number, frame: EulerFrame = 'intrinsic'): 'a+c' | 'a-c' | null {
-  const info = INFO[orderIndex(order, 'lockedCombination')]!;
-  const extrinsic = isExtrinsic(frame, 'lockedCombination');
+  const seq = SEQUENCES[slotOf(order, frame, 'lockedCombination')]!;
   checkNumber('lockedCombination', 'middleRad', middleRad);
-  const band = lockBand(info.proper, middleRad);
+  const band = lockBand(seq.proper, middleRad);
   if (band === 0) return null;
-  if (info.proper) return band > 0 ? 'a+c' : 'a-c';
-  // Tait–Bryan: the core below determines a + s·c at +π/2 and a − s·c at −π/2, where s is
-  // the parity of the sequence as evaluated (reversed, so negated, for extrinsic).
-  const s = extrinsic ? -info.parity : info.parity;
-  return band * s > 0 ? 'a+c' : 'a-c';
-}
-
-/** +1 in the band where the half-sum is determined, −1 where the half-difference is, else 0. */
-function lockBand(proper: boolean, middle: number): 1 | -1 | 0 {
-  // |middle − singular| is exact here (Sterbenz), so the band edge is exactly as documented.
-  if (proper) {
-    if (Math.abs(middle) < GIMBAL_LOCK_EPSILON) return 1;
-    if (Math.abs(middle - Math.PI) < GIMBAL_LOCK_EPSILON) return -1;
-    return 0;
-  }
-  if (Math.abs(middle - Math.PI / 2) < GIMBAL_LOCK_EPSILON) return 1;
-  if (Math.abs(middle + Math.PI / 2) < GIMBAL_LOCK_EPSILON) return -1;
-  return 0;
+  if (seq.proper) return band > 0 ? 'a+c' : 'a-c';
+  // Tait–Bryan: the method determines a + p·c at +π/2 and a − p·c at −π/2, p being the
+  // parity of the sequence as evaluated (reversed, so negated, for extrinsic).
+  return band * seq.parity > 0 ? 'a+c' : 'a-c';
 }
 
 /**
@@ -159,10 +113,10 @@ function nonFiniteAngle(angles: Angles): void {
  * of its singular value; then the third angle is 0 and the first carries the determined
  * sum or difference (see lockedCombination), in both frames.
  *
- * Method (after Bernardes & Viollet 2022): the quaternion components are paired so that
- * each pair is (norm)·(cos, sin) of the half-sum σ or half-difference δ of the outer angles;
- * the middle angle comes from atan2 of the two squared norms' difference and product, the
- * outer angles σ ± δ from atan2 of complex products of the pairs. No asin or acos loses
+ * Method (after Bernardes & Viollet 2022, described in `./eulerMethod.ts`): the quaternion
+ * components are paired so that each pair is (norm)·(cos, sin) of the half-sum or
+ * half-difference of the outer angles; the middle angle comes from the two squared norms,
+ * the outer angles from atan2 of complex products of the pairs. No asin or acos loses
  * accuracy anywhere, next to the lock band included.
  * RangeError on the zero quaternion, non-finite input, unknown order or frame.
  */
