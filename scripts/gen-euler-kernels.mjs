@@ -37,6 +37,7 @@ function known(node) {
   return undefined;
 }
 
+/** The literal for a field of the sequence (a boolean or a finite number). */
 function literal(value) {
   if (typeof value === 'boolean') return value ? f.createTrue() : f.createFalse();
   if (typeof value !== 'number' || !Number.isFinite(value)) throw new Error(`cannot write ${String(value)} as a literal`);
@@ -50,11 +51,13 @@ function isNegation(node) {
   return ts.isPrefixUnaryExpression(node) && node.operator === K.MinusToken && known(node) === undefined;
 }
 
+/** −node, cancelling a negation already there. */
 function negate(node) {
   if (isNegation(node)) return unwrap(node.operand);
   return f.createPrefixUnaryExpression(K.MinusToken, unwrap(node));
 }
 
+/** The expression inside any parentheses. */
 function unwrap(node) {
   return ts.isParenthesizedExpression(node) ? unwrap(node.expression) : node;
 }
@@ -197,18 +200,20 @@ function origins(source) {
   return out;
 }
 
+/** The import declarations for the names the kernels use: by module, values before types. */
 function importLines(used, sourceOrigins) {
   const groups = new Map();
-  for (const name of [...used].sort()) {
+  for (const name of [...used].sort()) { // Array.prototype.sort: code-unit order
     const origin = sourceOrigins.get(name);
     if (!origin) continue;
     const key = `${origin.type ? 'import type' : 'import'} { | } from '${origin.from}';`;
     groups.set(key, [...(groups.get(key) ?? []), name]);
   }
-  return [...groups].map(([key, names]) => key.replace('|', names.join(', '))).sort((a, b) => {
-    const from = (s) => s.slice(s.indexOf(" from '"));
-    return from(a).localeCompare(from(b)) || a.localeCompare(b);
-  });
+  // Code-unit order (not localeCompare), so that the output does not depend on the locale.
+  const order = (a, b) => (a < b ? -1 : a > b ? 1 : 0);
+  const from = (line) => line.slice(line.indexOf(" from '"));
+  return [...groups].map(([key, names]) => key.replace('|', names.join(', ')))
+    .sort((a, b) => order(from(a), from(b)) || Number(a.startsWith('import type')) - Number(b.startsWith('import type')));
 }
 
 /** The printer indents by four spaces; the repository by two. */
