@@ -1,14 +1,20 @@
 // What every 3D view shares: its three.js scene, its colours (the palette of the page's colour
-// scheme), the size of its region (kept by a ResizeObserver, so frames read no layout), a
-// CSS2D label layer that is redrawn only when something moved a label, and its aria-label,
-// rewritten only when the words change. A view subclass builds its scene once and implements
-// `draw(state)` and `paint()` (every colour, from this.palette).
+// scheme), the size of its region (kept by a ResizeObserver, so frames read no layout), its
+// labels (./labelLayer.ts: laid out clear of each other and of the view's title, legend and
+// buttons, again only when something moved a label), and its aria-label, rewritten only when
+// the words change. A view subclass builds its scene once and implements `draw(state)` and
+// `paint()` (every colour, from this.palette).
 import * as THREE from 'three';
-import type { CSS2DRenderer } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { AppState } from '../model/store';
+import { LabelLayer, type Box } from './labelLayer';
 import { currentScheme, paletteFor, type ViewPalette } from './palette';
 import type { View } from './renderHost';
-import { labelLayer, ViewSize } from './viewKit';
+import { ViewSize } from './viewKit';
+
+/** What labels must keep clear of: the view's title, legend, toolbar and overlay text. */
+const OBSTACLES = '.view-title, .view-legend, .view-toolbar, .rig-legend, .rig-banner, .rig-order-caption, .rig-reset';
+/** Obstacles are measured with this margin, so a label never touches them. */
+const OBSTACLE_MARGIN_PX = 2;
 
 export abstract class View3D implements View {
   readonly scene = new THREE.Scene();
@@ -19,8 +25,12 @@ export abstract class View3D implements View {
   private painted: ViewPalette | null = null;
   /** Set when labels must be placed again (camera, scene, size); the next frame redraws them. */
   protected labelsDirty = true;
-  private readonly labels: CSS2DRenderer;
+  private readonly labels: LabelLayer;
   private sizeVersion = -1;
+  private obstacles: Box[] = [];
+  private presenter: boolean | null = null;
+  /** The obstacles' text lengths when last measured: their boxes change with them. */
+  private obstacleSignature = '';
   private description = '';
 
   constructor(
@@ -29,7 +39,7 @@ export abstract class View3D implements View {
     labelClass = 'view-labels',
   ) {
     this.size = new ViewSize(element, requestRender);
-    this.labels = labelLayer(element, labelClass);
+    this.labels = new LabelLayer(element, labelClass);
   }
 
   /** Called every rendered frame: brings the scene up to date, cheaply when nothing changed. */
@@ -39,9 +49,15 @@ export abstract class View3D implements View {
       this.scene.background = new THREE.Color(this.palette.background);
       this.paint(state);
     }
+    if (state.view.presenter !== this.presenter) {
+      this.presenter = state.view.presenter;
+      this.relabel();
+    }
     if (this.size.version !== this.sizeVersion) {
       this.sizeVersion = this.size.version;
       this.labels.setSize(this.size.width, this.size.height);
+      this.labels.remeasure();
+      this.obstacleSignature = '';
       this.labelsDirty = true;
       this.resized(this.size.width, this.size.height);
     }
@@ -50,8 +66,30 @@ export abstract class View3D implements View {
 
   afterRender(): void {
     if (!this.labelsDirty) return;
-    this.labels.render(this.scene, this.camera);
+    this.labels.render(this.scene, this.camera, this.obstacleBoxes());
     this.labelsDirty = false;
+  }
+
+  /** The boxes of the view's own text and buttons, in the view's pixels; measured again when their text changes length. */
+  private obstacleBoxes(): Box[] {
+    const elements = [...this.element.querySelectorAll<HTMLElement>(OBSTACLES)];
+    const signature = elements.map((e) => `${e.hidden ? '-' : ''}${e.textContent?.length ?? 0}`).join(',');
+    if (signature === this.obstacleSignature) return this.obstacles;
+    this.obstacleSignature = signature;
+    const origin = this.element.getBoundingClientRect();
+    const m = OBSTACLE_MARGIN_PX;
+    this.obstacles = elements
+      .map((e) => e.getBoundingClientRect())
+      .filter((r) => r.width > 0 && r.height > 0)
+      .map((r) => ({ left: r.left - origin.left - m, top: r.top - origin.top - m, right: r.right - origin.left + m, bottom: r.bottom - origin.top + m }));
+    return this.obstacles;
+  }
+
+  /** The type size of the labels changed (presenter mode): measure them again. */
+  protected relabel(): void {
+    this.labels.remeasure();
+    this.obstacleSignature = '';
+    this.labelsDirty = true;
   }
 
   protected abstract draw(state: AppState): void;

@@ -3,9 +3,10 @@
 // start an orbit, thick lines, world axes and wire spheres.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { CSS2DObject, CSS2DRenderer } from 'three/addons/renderers/CSS2DRenderer.js';
+import { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js';
 import { lineMaterial, unlitMaterial } from './materials';
+import { LABEL_PRIORITY } from './labelLayer';
 import type { ViewPalette } from './palette';
 import './views.css';
 
@@ -42,21 +43,18 @@ export function orbitControls(
   return controls;
 }
 
-export function labelLayer(element: HTMLElement, className = 'view-labels'): CSS2DRenderer {
-  const renderer = new CSS2DRenderer();
-  renderer.domElement.className = className;
-  renderer.domElement.setAttribute('aria-hidden', 'true');
-  element.append(renderer.domElement);
-  return renderer;
-}
-
-/** A text label in the 3D scene; `center` is the anchor within the label (0..1, y down). */
-export function label(text: string, className: string, center: [number, number] = [0.5, 0.5]): CSS2DObject {
+/**
+ * A text label in the 3D scene; `center` is where its anchor prefers to sit within the label
+ * (0..1, y down), `priority` how much it matters when labels compete for space (see
+ * labelLayer.ts, LABEL_PRIORITY).
+ */
+export function label(text: string, className: string, center: [number, number] = [0.5, 0.5], priority = 0): CSS2DObject {
   const element = document.createElement('div');
   element.className = `view-label ${className}`;
   element.textContent = text;
   const object = new CSS2DObject(element);
   object.center.set(center[0], center[1]);
+  object.userData.priority = priority;
   return object;
 }
 
@@ -173,7 +171,7 @@ export function worldAxes(from: number, to: number, names: [string, string, stri
     line.userData.axis = 'xyz'[i];
     group.add(line);
     if (names) {
-      const tag = label(names[i]!, `view-label-axis view-label-axis-${'xyz'[i]}`);
+      const tag = label(names[i]!, `view-label-axis view-label-axis-${'xyz'[i]}`, [0.5, 0.5], LABEL_PRIORITY.axis);
       tag.position.set(x * (to + 0.08), y * (to + 0.08), z * (to + 0.08));
       group.add(tag);
     }

@@ -51,6 +51,8 @@ const frames = (page: Page, n: number) =>
   );
 
 test.describe('the linked views', () => {
+  // The projector's dark scheme, whose colours the constants above are; the light scheme is checked in a11y.spec.
+  test.use({ colorScheme: 'dark' });
   test.beforeEach(async ({ app, page }) => {
     await app.open();
     await page.evaluate((scene) => window.gimbalLab.setScene(scene as never), THREE_KEYS);

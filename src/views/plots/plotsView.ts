@@ -14,6 +14,14 @@ import { el } from '../../dom/el';
 import { fmt, fmtSeconds } from '../../text/format';
 import { METHOD_LABELS } from '../../text/methods';
 import { AXIS_CSS, METHOD_CSS } from '../../theme';
+import { currentScheme, onSchemeChange, type Scheme } from '../palette';
+
+/** A colour of the page's scheme (src/styles.css), for the canvas the plots draw on. */
+function schemeColor(name: string, fallback: string): string {
+  return getComputedStyle(document.documentElement).getPropertyValue(name).trim() || fallback;
+}
+const methodColor = (m: Method) => schemeColor(`--m-${m}`, METHOD_CSS[m]);
+const axisColor = (a: Axis3) => schemeColor(`--axis-${a}`, AXIS_CSS[a]);
 import type { StateSource, ViewIntents } from '../intents';
 import { chartOptions, eulerData, keySpan, makeChart, MIN_CHART_HEIGHT, MIN_CHART_WIDTH, speedData, type Chart } from './plotCharts';
 
@@ -38,7 +46,7 @@ function tint(hex: string, amount: number): string {
 /** Colours of the three angles: the axis colours; a proper-Euler order's repeated axis gets a lighter tint. */
 function angleColors(scene: Scene): [string, string, string] {
   const [a, b, c] = axisLetters(scene);
-  return [AXIS_CSS[a], AXIS_CSS[b], c === a ? tint(AXIS_CSS[c], 0.55) : AXIS_CSS[c]];
+  return [axisColor(a), axisColor(b), c === a ? tint(axisColor(c), 0.55) : axisColor(c)];
 }
 
 function swatch(color: string, dashed: boolean): HTMLElement {
@@ -50,7 +58,7 @@ function swatch(color: string, dashed: boolean): HTMLElement {
 
 function methodSeries(methods: readonly [Method, Method]): uPlot.Series[] {
   return methods.map((m, i) => ({
-    label: `${METHOD_LABELS[m]} |ω|`, stroke: METHOD_CSS[m], width: 2.5, ...(i === 1 ? { dash: SECOND_DASH } : {}), points: { show: false },
+    label: `${METHOD_LABELS[m]} |ω|`, stroke: methodColor(m), width: 2.5, ...(i === 1 ? { dash: SECOND_DASH } : {}), points: { show: false },
   }));
 }
 
@@ -76,7 +84,7 @@ class PlotText {
   show(scene: Scene): void {
     const [m0, m1] = scene.compare;
     const names = [METHOD_LABELS[m0], METHOD_LABELS[m1]] as const;
-    this.legend.replaceChildren(swatch(METHOD_CSS[m0], false), ` ${names[0]} (solid)  `, swatch(METHOD_CSS[m1], true), ` ${names[1]} (dashed)`);
+    this.legend.replaceChildren(swatch(methodColor(m0), false), ` ${names[0]} (solid)  `, swatch(methodColor(m1), true), ` ${names[1]} (dashed)`);
     const paths = scene.compare.map((m) => samplePath(scene, m));
     const speeds = paths.map((p) => angularSpeed(p).radPerSecond);
     const range = (s: Float64Array) => `${(Math.min(...s) / DEG).toFixed(0)} to ${(Math.max(...s) / DEG).toFixed(0)} °/s`;
@@ -93,8 +101,8 @@ class PlotText {
     );
     const apart = largestSeparation(paths[0]!, paths[1]!);
     const rows: [string, string, string?][] = [
-      [`${names[0]} turns`, fmtDeg(pathLength(paths[0]!)), METHOD_CSS[m0]],
-      [`${names[1]} turns`, fmtDeg(pathLength(paths[1]!)), METHOD_CSS[m1]],
+      [`${names[0]} turns`, fmtDeg(pathLength(paths[0]!)), methodColor(m0)],
+      [`${names[1]} turns`, fmtDeg(pathLength(paths[1]!)), methodColor(m1)],
       ['Geodesic total', fmtDeg(geodesicTotal(scene))],
       ['Most apart', `${fmtDeg(apart.angle)} at ${fmtSeconds(apart.time)}`],
     ];
@@ -121,7 +129,7 @@ class Plots {
   private readonly text: PlotText;
   private speed: Chart | null = null;
   private euler: Chart | null = null;
-  private builtFor: { scene: Scene; compare: readonly [Method, Method]; order: string; presenter: boolean } | null = null;
+  private builtFor: { scene: Scene; compare: readonly [Method, Method]; order: string; presenter: boolean; scheme: Scheme } | null = null;
   private lastTime = NaN;
   private drawn = 0;
   private resolveFirst!: () => void;
@@ -159,7 +167,7 @@ class Plots {
     this.euler?.plot.destroy();
     this.speed = this.chart(this.speedBox, '|ω| (°/s)', methodSeries(scene.compare), true, presenter, speedData(scene, scene.compare));
     this.euler = this.chart(this.eulerBox, 'angle (°)', angleSeries(scene), false, presenter, eulerData(scene, scene.compare));
-    this.builtFor = { scene, compare: scene.compare, order: `${scene.frame} ${scene.order}`, presenter };
+    this.builtFor = { scene, compare: scene.compare, order: `${scene.frame} ${scene.order}`, presenter, scheme: currentScheme() };
     this.text.show(scene);
   }
 
@@ -188,7 +196,7 @@ class Plots {
     const built = this.builtFor;
     const sameSeries =
       built !== null && built.compare[0] === scene.compare[0] && built.compare[1] === scene.compare[1] &&
-      built.order === `${scene.frame} ${scene.order}` && built.presenter === state.view.presenter;
+      built.order === `${scene.frame} ${scene.order}` && built.presenter === state.view.presenter && built.scheme === currentScheme();
     if (!sameSeries) this.build(state);
     else if (built.scene !== scene) this.refreshData(scene);
     else if (state.time === this.lastTime) return;
@@ -214,6 +222,7 @@ export function mountPlots(
 ): PlotsView {
   const plots = new Plots(element, state, intents);
   plots.render(state.get());
+  onSchemeChange(() => plots.render(state.get()));
   state.subscribe((s) => plots.render(s));
   return plots;
 }

@@ -14,6 +14,7 @@ import { createBody, paintBody, type Body } from '../bodyModel';
 import { lineMaterial, litMaterial, solidColors, unlitMaterial } from '../materials';
 import { faint, type ViewPalette } from '../palette';
 import { addLights } from '../viewKit';
+import { LABEL_PRIORITY } from '../labelLayer';
 import { RING_RADII, RING_TUBE, STAND_PIN } from './rigLayout';
 
 /** The weak axis is drawn once the gauge drops below this (far from lock it is arbitrary). */
@@ -51,10 +52,12 @@ export function cssColor(hex: number): string {
   return `#${hex.toString(16).padStart(6, '0')}`;
 }
 
-export function tag(className: string): { object: CSS2DObject; element: HTMLDivElement } {
+export function tag(className: string, priority: number): { object: CSS2DObject; element: HTMLDivElement } {
   const element = document.createElement('div');
   element.className = className;
-  return { object: new CSS2DObject(element), element };
+  const object = new CSS2DObject(element);
+  object.userData.priority = priority;
+  return { object, element };
 }
 
 export interface Ring {
@@ -95,7 +98,7 @@ function makeRing(k: 0 | 1 | 2): Ring {
   const axisLine = new THREE.LineSegments(dashedAxis(), lineMaterial());
   axisLine.scale.setScalar(RING_RADII[k] + 0.1);
   const pivot = new THREE.Object3D();
-  const label = tag('rig-label');
+  const label = tag('rig-label', LABEL_PRIORITY.ring);
   pivot.add(mesh, axisLine, label.object);
   return { pivot, mesh, axisLine, label, built: '' };
 }
@@ -105,7 +108,7 @@ export class RigParts {
   private readonly bearings: THREE.Mesh[] = [];
   private readonly weakAxis = new THREE.Group();
   private readonly weakMaterial = unlitMaterial();
-  private readonly weakLabel = tag('rig-label rig-label-axis');
+  private readonly weakLabel = tag('rig-label rig-label-axis', LABEL_PRIORITY.key);
   private readonly gizmo = new THREE.Group();
   private readonly gizmoArrows: THREE.Mesh<THREE.BufferGeometry, THREE.MeshBasicMaterial>[] = [];
   private readonly body: Body = createBody();
@@ -155,7 +158,7 @@ export class RigParts {
       const arrow = new THREE.Mesh(mergeGeometries([shaft, head])!, unlitMaterial());
       this.gizmoArrows.push(arrow);
       arrow.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), axisVector(axis));
-      const label = tag(`rig-gizmo-label rig-gizmo-${AXIS_NAMES[axis]}`);
+      const label = tag(`rig-gizmo-label rig-gizmo-${AXIS_NAMES[axis]}`, LABEL_PRIORITY.axis);
       label.element.textContent = AXIS_NAMES[axis];
       label.object.position.copy(axisVector(axis).multiplyScalar(length + 0.04));
       this.gizmo.add(arrow, label.object);

@@ -14,6 +14,7 @@ import type { Scene } from '../../model/scene';
 import type { AppState, SphereMode } from '../../model/store';
 import { colorName, METHOD_LABELS } from '../../text/methods';
 import type { ViewIntents } from '../intents';
+import { LABEL_PRIORITY } from '../labelLayer';
 import { unlitMaterial } from '../materials';
 import { faint } from '../palette';
 import { View3D } from '../view3d';
@@ -21,10 +22,16 @@ import { dotsGeometry, label, orbitControls, paintAxes, setSegments, shellDisc, 
 import { keyRepresentatives, projectS3, s3Segments } from './s3Coordinates';
 import { SphereLegend } from './sphereLegend';
 
-/** Home camera: z up as in the other views, the unit sphere filling most of the height. */
-const HOME = new THREE.Vector3(1.55, -3.3, 1.45);
-/** The picture is shifted right a little, clear of the legend down the left side. */
-const VIEW_SHIFT = { x: -0.08, y: 0 } as const;
+/** Home camera direction: z up as in the other views, a three-quarter view. */
+const HOME_DIRECTION = new THREE.Vector3(1.55, -3.3, 1.45).normalize();
+/** Framing: the content's bounding sphere fills the view up to this fraction, so there is a margin around it. */
+const FRAME_FILL = 0.86;
+/** The framed region is never smaller than this radius around the content (the identity is always in it). */
+const MIN_FRAME_RADIUS = 0.7;
+/** Content smaller than this fraction of the framed radius is a speck: frame again, closer. */
+const SPECK = 0.45;
+/** The identity marker's arms: longer than a key dot's radius, so it shows around a key that sits on it. */
+const IDENTITY_ARM = 0.085;
 const KEY_RADIUS = 0.045;
 /** The first method's playhead is the larger dot, so both stay visible where the paths meet. */
 const PLAYHEAD_RADII = [0.07, 0.05] as const;
@@ -67,7 +74,10 @@ class SphereView extends View3D {
   private readonly shell = shellDisc(1);
   private readonly wire = wireSphere(1);
   private readonly axes = worldAxes(0, 1.35, ['x (i)', 'y (j)', 'z (k)']);
-  private readonly origin = new THREE.Mesh(new THREE.SphereGeometry(0.025, 8, 5), unlitMaterial());
+  /** The identity (the centre of the stereographic view) as a small cross, unlike any key's dot. */
+  private readonly origin = thickSegments(2.5);
+  /** The region the camera frames: centre and radius. */
+  private framed = new THREE.Sphere(new THREE.Vector3(), 0);
   /** The keys as one mesh of dots, their antipodes as another; the selected key gets a larger yellow dot. */
   private readonly keyMesh = new THREE.Mesh(new THREE.BufferGeometry(), unlitMaterial());
   private readonly antipodeKeyMesh = new THREE.Mesh(new THREE.BufferGeometry(), unlitMaterial());
@@ -85,20 +95,18 @@ class SphereView extends View3D {
   constructor(element: HTMLElement, intents: ViewIntents, requestRender: () => void) {
     super(element, requestRender);
     this.camera.up.set(0, 0, 1);
-    this.camera.setViewOffset(1, 1, VIEW_SHIFT.x, VIEW_SHIFT.y, 1, 1);
-    this.camera.position.copy(HOME);
+    this.camera.position.copy(HOME_DIRECTION).multiplyScalar(3.9);
     this.camera.lookAt(0, 0, 0);
+    const a = IDENTITY_ARM;
+    setSegments(this.origin, new Float32Array([-a, 0, 0, a, 0, 0, 0, -a, 0, 0, a, 0, 0, 0, -a, 0, 0, a]));
+    this.origin.add(label('identity', 'view-label-note', [-0.2, -0.2], LABEL_PRIORITY.note));
     this.controls = orbitControls(this.camera, element, 1.2, 14, this.cameraMoved);
     // The unit sphere: in stereographic mode the 180° turns (w = 0); in the ball its boundary.
     this.scene.add(this.shell, this.wire, this.axes, this.origin);
     this.scene.add(this.keyMesh, this.antipodeKeyMesh, this.selectedKey, this.keyLabels);
     this.tracks = [this.makeTrack(false), this.makeTrack(false), this.makeTrack(true)];
     for (const p of this.playheads) this.scene.add(p.dot, p.antipodeDot);
-    this.legend = new SphereLegend(element, (patch) => intents.setView(patch), () => this.antipodesShown, () => {
-      this.controls.reset();
-      this.cameraMoved();
-    });
-    this.controls.saveState();
+    this.legend = new SphereLegend(element, (patch) => intents.setView(patch), () => this.antipodesShown, () => this.frame(HOME_DIRECTION));
   }
 
   private makeTrack(reference: boolean): Track {
@@ -113,7 +121,7 @@ class SphereView extends View3D {
     this.shell.material.color.setHex(faint(p, p.shell, SHELL_STRENGTH));
     this.wire.material.color.setHex(faint(p, p.wire, WIRE_STRENGTH));
     paintAxes(this.axes, p);
-    this.origin.material.color.setHex(p.key);
+    this.origin.material.color.setHex(p.wire);
     this.keyMesh.material.color.setHex(p.key);
     this.antipodeKeyMesh.material.color.setHex(faint(p, p.antipodeKey, ANTIPODE_KEY_STRENGTH));
     this.selectedKey.material.color.setHex(p.lock);
@@ -153,6 +161,7 @@ class SphereView extends View3D {
     const reachedAsAntipode = this.rebuildKeys(scene, reps, mode, antipodes);
     this.shell.visible = mode === 'ball';
     this.legend.show({ scene, mode, antipodes, withReference, reachedAsAntipode: reachedAsAntipode.some(Boolean) });
+    this.frameContent();
     this.built = { scene, mode, antipodes };
     this.builtSelected = undefined;
     this.labelsDirty = true;
@@ -195,7 +204,9 @@ class SphereView extends View3D {
         const p = [point[0]!, point[1]!, point[2]!] as [number, number, number];
         dots[antipode ? 1 : 0]!.push(p);
         if (!antipode) this.keyPoints[i] = p;
-        const tag = label(antipode ? `−K${i + 1}` : `K${i + 1}`, antipode ? 'view-label-antipode' : 'view-label-key', [-0.15, 1.1]);
+        const tag = antipode
+          ? label(`−K${i + 1}`, 'view-label-antipode', [-0.15, 1.1], LABEL_PRIORITY.antipode)
+          : label(`K${i + 1}`, 'view-label-key', [-0.15, 1.1], LABEL_PRIORITY.key);
         tag.position.set(...p);
         tag.userData.key = i;
         this.keyLabels.add(tag);
@@ -207,6 +218,76 @@ class SphereView extends View3D {
       mesh.visible = points.length > 0;
     }
     return reachedAsAntipode;
+  }
+
+  /**
+   * The bounding sphere of the paths, the keys, their antipodes −K and the identity. The
+   * antipodes' paths run out towards infinity near −1 and are left to run off the view.
+   */
+  private contentSphere(): THREE.Sphere {
+    const box = new THREE.Box3().expandByPoint(new THREE.Vector3());
+    const p = new THREE.Vector3();
+    for (const mesh of [...this.tracks.map((t) => t.line), this.keyMesh, this.antipodeKeyMesh]) {
+      const position = mesh.geometry.getAttribute('position');
+      if (!mesh.visible || !position) continue;
+      for (let i = 0; i < position.count; i++) box.expandByPoint(p.fromBufferAttribute(position, i));
+    }
+    const sphere = box.getBoundingSphere(new THREE.Sphere());
+    sphere.radius = Math.max(sphere.radius, MIN_FRAME_RADIUS);
+    return sphere;
+  }
+
+  /**
+   * On a scene change: frames the content again when it no longer fits the framed region, or
+   * has become a speck in it; small edits (a drag) leave the camera where it is.
+   */
+  private frameContent(): void {
+    const content = this.contentSphere();
+    const f = this.framed;
+    const fits = f.radius > 0 && content.center.distanceTo(f.center) + content.radius <= f.radius * 1.02;
+    if (fits && content.radius >= SPECK * f.radius) return;
+    this.frame(this.camera.position.clone().sub(this.controls.target).normalize(), content);
+  }
+
+  /**
+   * The part of the view the picture may use: right of the legend, below the title, above
+   * the toolbar (on a view too narrow for that, the whole width).
+   */
+  private freeRect(): { left: number; top: number; right: number; bottom: number } {
+    const { width, height } = this.size;
+    const origin = this.element.getBoundingClientRect();
+    const rect = (selector: string) => this.element.querySelector(selector)?.getBoundingClientRect();
+    const legend = rect('.view-legend');
+    const title = rect('.view-title');
+    const bar = rect('.view-toolbar');
+    const legendRight = legend && legend.width > 0 ? legend.right - origin.left : 0;
+    const left = legendRight < width * 0.45 ? legendRight : 0;
+    const top = title && title.height > 0 ? title.bottom - origin.top : 0;
+    const bottom = bar && bar.height > 0 ? bar.top - origin.top : height;
+    return bottom - top > height * 0.4 ? { left, top, right: width, bottom } : { left, top: 0, right: width, bottom: height };
+  }
+
+  /** Looks along `direction` at the content's bounding sphere, centred in the free part of the view and filling FRAME_FILL of it. */
+  private frame(direction: THREE.Vector3, content = this.contentSphere()): void {
+    this.framed = content;
+    const { width, height } = this.size;
+    const free = this.freeRect();
+    // Move the picture's centre to the free rectangle's centre.
+    this.camera.setViewOffset(width, height, width / 2 - (free.left + free.right) / 2, height / 2 - (free.top + free.bottom) / 2, width, height);
+    const tanV = Math.tan(THREE.MathUtils.degToRad(this.camera.fov / 2));
+    const tanH = tanV * (width / Math.max(1, height));
+    const half = Math.min(Math.atan((tanV * (free.bottom - free.top)) / height), Math.atan((tanH * (free.right - free.left)) / width));
+    const distance = content.radius / Math.sin(half) / FRAME_FILL;
+    this.controls.target.copy(content.center);
+    this.camera.position.copy(content.center).addScaledVector(direction, distance);
+    this.controls.minDistance = Math.min(1.2, distance * 0.3);
+    this.controls.maxDistance = Math.max(14, distance * 3);
+    this.controls.update();
+    this.cameraMoved();
+  }
+
+  protected override resized(): void {
+    if (this.framed.radius > 0) this.frame(this.camera.position.clone().sub(this.controls.target).normalize(), this.framed);
   }
 
   private highlightSelected(selected: number | null): void {

@@ -9,6 +9,7 @@ import type { Scene } from '../../model/scene';
 import { METHOD_LABELS } from '../../text/methods';
 import { METHOD_CSS } from '../../theme';
 import { BODY_HALF_LENGTH, createBody, paintBody } from '../bodyModel';
+import { LABEL_PRIORITY } from '../labelLayer';
 import { unlitMaterial } from '../materials';
 import { faint, type ViewPalette } from '../palette';
 import { dotsGeometry, label, paintAxes, setSegments, shellDisc, thickSegments, wireSphere, worldAxes, type ThickLine } from '../viewKit';
@@ -54,7 +55,7 @@ export class StageBody {
   private readonly keyDots = new THREE.Group();
   private readonly selectedDot: THREE.Mesh;
   private keyPoints: Vec3[] = [];
-  private readonly name: CSS2DObject = label('', 'view-label-method', [0.5, 1]);
+  private readonly name: CSS2DObject = label('', 'view-label-method', [0.5, 1], LABEL_PRIORITY.method);
   private readonly q3 = new THREE.Quaternion();
 
   /** Axis names only on the first sphere, to keep the labels few. */
@@ -80,7 +81,7 @@ export class StageBody {
     const points = scene.keyframes.map((key) => rotate(key.q, NOSE));
     this.keyDots.add(new THREE.Mesh(dotsGeometry(points.map((p) => [p.x, p.y, p.z] as const), this.marks.radius), this.marks.material));
     points.forEach((p, k) => {
-      const tag = label(`K${k + 1}`, 'view-label-key', [-0.2, 1.1]);
+      const tag = label(`K${k + 1}`, 'view-label-key', [-0.2, 1.1], LABEL_PRIORITY.key);
       tag.position.set(p.x, p.y, p.z);
       tag.userData.key = k;
       this.keyDots.add(tag);

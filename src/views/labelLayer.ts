@@ -1,0 +1,177 @@
+// Labels of a 3D view, laid out so that they never overlap one another, the view's title,
+// legend or buttons. Each label is a CSS2DObject in the scene (its anchor is the object's
+// position); a layout step projects the anchors, then places the labels in order of
+// importance, each at the first free spot around its anchor — the preferred side first, then
+// the other sides, then further out with a short leader line back to the anchor — and hides
+// a label for which no spot is free. A label keeps last time's spot while it is still free,
+// so labels that move with the rings do not flicker from side to side.
+import * as THREE from 'three';
+import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
+import { svg } from '../dom/el';
+
+export interface Box {
+  readonly left: number;
+  readonly top: number;
+  readonly right: number;
+  readonly bottom: number;
+}
+
+/** How much a label matters: more important labels are placed first and win the space. */
+export const LABEL_PRIORITY = { method: 6, ring: 5, key: 4, axis: 3, antipode: 2, note: 1 } as const;
+
+/** Space between a label and its anchor, and between neighbouring labels, px. */
+const GAP_PX = 3;
+/** Leader lines are drawn for labels placed this far (px) or more from their anchor. */
+const LEADER_FROM_PX = 14;
+/** How far out a displaced label may go: rings of candidate spots at these multiples of its size. */
+const RINGS = [0, 1, 2] as const;
+
+/** Candidate offsets of the label's box (relative to anchor, in units of its width/height), preferred first. */
+function candidates(center: THREE.Vector2): [number, number][] {
+  const preferred: [number, number] = [-center.x, -center.y];
+  const around: [number, number][] = [
+    [0.15, -1.1], [0.15, 0.1], [-1.15, -1.1], [-1.15, 0.1], [-0.5, -1.25], [-0.5, 0.25], [0.2, -0.5], [-1.2, -0.5],
+  ];
+  const spots: [number, number][] = [];
+  for (const ring of RINGS) {
+    for (const [x, y] of ring === 0 ? [preferred, ...around] : around) spots.push([x * (1 + ring), y * (1 + ring)]);
+  }
+  return spots;
+}
+
+function overlaps(a: Box, b: Box): boolean {
+  return a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom;
+}
+
+function visibleInScene(object: THREE.Object3D): boolean {
+  for (let o: THREE.Object3D | null = object; o; o = o.parent) if (!o.visible) return false;
+  return true;
+}
+
+interface Measured {
+  text: string;
+  width: number;
+  height: number;
+  /** Index of the candidate spot used last time. */
+  spot: number;
+}
+
+export class LabelLayer {
+  readonly element: HTMLElement;
+  private readonly leaders: SVGSVGElement;
+  private readonly measured = new WeakMap<HTMLElement, Measured>();
+  private width = 1;
+  private height = 1;
+  private readonly point = new THREE.Vector3();
+  private readonly viewProjection = new THREE.Matrix4();
+
+  constructor(host: HTMLElement, className: string) {
+    this.element = document.createElement('div');
+    this.element.className = className;
+    this.element.setAttribute('aria-hidden', 'true');
+    this.leaders = svg('svg', { class: 'view-leaders', width: '100%', height: '100%' });
+    this.element.append(this.leaders);
+    host.append(this.element);
+  }
+
+  setSize(width: number, height: number): void {
+    this.width = width;
+    this.height = height;
+  }
+
+  /** Places every label of `scene` seen by `camera`, clear of `obstacles` (boxes in the view's pixels). */
+  render(scene: THREE.Scene, camera: THREE.Camera, obstacles: readonly Box[]): void {
+    scene.updateMatrixWorld();
+    camera.updateMatrixWorld();
+    this.viewProjection.multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse);
+    const labels: { object: CSS2DObject; x: number; y: number; priority: number; order: number }[] = [];
+    let order = 0;
+    scene.traverse((object) => {
+      if (!(object as { isCSS2DObject?: boolean }).isCSS2DObject) return;
+      const label = object as CSS2DObject;
+      if (label.element.parentNode !== this.element) {
+        // Placed by transform from the layer's top-left corner.
+        label.element.style.left = '0';
+        label.element.style.top = '0';
+        this.element.append(label.element);
+      }
+      const p = this.point.setFromMatrixPosition(label.matrixWorld).applyMatrix4(this.viewProjection);
+      const shown = visibleInScene(label) && p.z >= -1 && p.z <= 1 && label.element.textContent !== '';
+      if (!shown) {
+        label.element.style.display = 'none';
+        return;
+      }
+      label.element.style.display = '';
+      const x = (p.x * 0.5 + 0.5) * this.width;
+      const y = (-p.y * 0.5 + 0.5) * this.height;
+      labels.push({ object: label, x, y, priority: (label.userData.priority as number | undefined) ?? 0, order: order++ });
+    });
+    this.measure(labels.map((l) => l.object.element));
+    labels.sort((a, b) => b.priority - a.priority || a.order - b.order);
+    const placed: Box[] = [...obstacles];
+    const lines: SVGLineElement[] = [];
+    for (const label of labels) {
+      const box = this.place(label.object, label.x, label.y, placed);
+      const element = label.object.element;
+      if (!box) {
+        element.style.display = 'none';
+        continue;
+      }
+      placed.push(box);
+      element.style.transform = `translate(${box.left.toFixed(1)}px, ${box.top.toFixed(1)}px)`;
+      const leader = this.leader(box, label.x, label.y);
+      if (leader) lines.push(leader);
+    }
+    this.leaders.replaceChildren(...lines);
+  }
+
+  /** Reads the size of every label whose text changed (one layout for all of them). */
+  private measure(elements: readonly HTMLElement[]): void {
+    const stale = elements.filter((e) => this.measured.get(e)?.text !== e.textContent || e.classList.contains('is-resized'));
+    const sizes = stale.map((e) => ({ e, width: e.offsetWidth, height: e.offsetHeight }));
+    for (const { e, width, height } of sizes) {
+      const known = this.measured.get(e);
+      this.measured.set(e, { text: e.textContent ?? '', width, height, spot: known?.spot ?? 0 });
+    }
+  }
+
+  /** Forgets the sizes measured so far (the type size changed: presenter mode, a resize). */
+  remeasure(): void {
+    for (const child of this.element.children) {
+      const entry = this.measured.get(child as HTMLElement);
+      if (entry) entry.text = '\u0000';
+    }
+  }
+
+  private place(label: CSS2DObject, x: number, y: number, placed: readonly Box[]): Box | null {
+    const size = this.measured.get(label.element)!;
+    const spots = candidates(label.center);
+    const fits = (i: number): Box | null => {
+      const [dx, dy] = spots[i]!;
+      const left = x + dx * size.width + Math.sign(dx + 0.5) * GAP_PX;
+      const top = y + dy * size.height + Math.sign(dy + 0.5) * GAP_PX;
+      const box = { left, top, right: left + size.width, bottom: top + size.height };
+      if (box.left < 0 || box.top < 0 || box.right > this.width || box.bottom > this.height) return null;
+      const padded = { left: box.left - GAP_PX, top: box.top - GAP_PX, right: box.right + GAP_PX, bottom: box.bottom + GAP_PX };
+      return placed.some((other) => overlaps(padded, other)) ? null : box;
+    };
+    const kept = fits(size.spot);
+    if (kept) return kept;
+    for (let i = 0; i < spots.length; i++) {
+      const box = fits(i);
+      if (box) {
+        size.spot = i;
+        return box;
+      }
+    }
+    return null;
+  }
+
+  /** A short line from the anchor to the nearest point of a label placed away from it. */
+  private leader(box: Box, x: number, y: number): SVGLineElement | null {
+    const nx = Math.min(box.right, Math.max(box.left, x));
+    const ny = Math.min(box.bottom, Math.max(box.top, y));
+    if (Math.hypot(nx - x, ny - y) < LEADER_FROM_PX) return null;
+    return svg('line', { x1: x.toFixed(1), y1: y.toFixed(1), x2: nx.toFixed(1), y2: ny.toFixed(1), class: 'view-leader' });
+  }
+}
