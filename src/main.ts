@@ -7,7 +7,7 @@ import { clampTime, initialState, Store, type AppState } from './model/store';
 import { loadSavedScene, startSaving } from './model/persistence';
 import { applySceneInput } from './model/sceneInput';
 import { defaultScene } from './model/scene';
-import { installTestApi, type ImportResult } from './testApi';
+import { installTestApi } from './testApi';
 import { mountTabs } from './ui/tabs';
 import { mountStatus } from './ui/status';
 import { mountKeyframeEditor } from './ui/keyframeEditor';
@@ -99,15 +99,14 @@ firstFrames.push(mountPlots($('view-plots'), store, commands).firstDraw);
 if (host) host.add(createSphereProjection($('view-sphere'), commands, host.requestRender));
 if (host) host.add(createStage($('view-stage'), host.requestRender));
 
-const importText = (text: string): ImportResult => share.importText(text);
-
 installTestApi({
   store,
   commands,
   ready: Promise.all(firstFrames).then(() => undefined),
   framesRendered: () => host?.framesRendered ?? 0,
   frameCpuMs: () => [...(host?.frameCpuMs ?? [])],
-  importText: (text) => importText(text),
+  importData: (data, options) => share.importData(data, options),
+  lastImport: () => share.lastImport(),
 });
 
 export { tabs, commands, store, host };

@@ -1,6 +1,7 @@
 // window.gimbalLab: the typed bridge automated UI tests drive (DESIGN.md, "The in-page test
 // API"). It goes through the same commands as the UI and reads the same sampling code the
 // views draw, so what a test sees is what a student sees.
+import type { ImportOptions, ImportReport } from './exchange/trackImport';
 import type { EulerFrame, EulerOrder, Method, Quat } from './math';
 import type { Commands } from './model/commands';
 import { gimbalAt, sampleAll } from './model/sampling';
@@ -8,7 +9,8 @@ import type { SceneInput } from './model/sceneInput';
 import type { Store } from './model/store';
 
 export type PlainQuat = { w: number; x: number; y: number; z: number };
-export type ImportResult = { ok: true } | { ok: false; error: string; line: number };
+/** `where` names the place in a glTF (a JSON path, or "byte N" in a glb) when there is no line. */
+export type ImportResult = { ok: true } | { ok: false; error: string; line: number; where?: string };
 
 export interface GimbalLabApi {
   ready: Promise<void>;
@@ -23,7 +25,15 @@ export interface GimbalLabApi {
   play(): void;
   pause(): void;
   sample(time: number): Record<Method, PlainQuat>;
-  importText(text: string): ImportResult;
+  /**
+   * Imports VRML97 / X3D (classic or XML) text, glTF JSON or BVH; `options` choose the track
+   * (index or name), the reduction tolerance in degrees (default 0.5) and the Euler filter.
+   */
+  importText(text: string, options?: ImportOptions): ImportResult;
+  /** The same for bytes (a .glb, or any of the text formats as UTF-8); an array of byte values works too. */
+  importBytes(bytes: Uint8Array | ArrayBuffer | number[], options?: ImportOptions): ImportResult;
+  /** What the last successful import read: tracks, keys kept, worst error, near-lock stretches, angle jumps. */
+  lastImport(): ImportReport | null;
   stats(): { framesRendered: number; frameCpuMs: number[] };
 }
 
@@ -41,10 +51,11 @@ export interface TestApiDeps {
   ready: Promise<void>;
   framesRendered(): number;
   frameCpuMs(): number[];
-  importText(text: string): ImportResult;
+  importData(data: string | Uint8Array, options?: ImportOptions): ImportResult;
+  lastImport(): ImportReport | null;
 }
 
-export function installTestApi({ store, commands, ready, framesRendered, frameCpuMs, importText }: TestApiDeps): GimbalLabApi {
+export function installTestApi({ store, commands, ready, framesRendered, frameCpuMs, importData, lastImport }: TestApiDeps): GimbalLabApi {
   const api: GimbalLabApi = {
     ready,
     getState() {
@@ -79,8 +90,19 @@ export function installTestApi({ store, commands, ready, framesRendered, frameCp
       const all = sampleAll(store.get().scene, time);
       return { euler: plain(all.euler), slerp: plain(all.slerp), nlerp: plain(all.nlerp), squad: plain(all.squad) };
     },
-    importText(text) {
-      return importText(text);
+    importText(text, options) {
+      if (typeof text !== 'string') throw new TypeError(`importText expects text, got ${typeof text}; use importBytes for bytes`);
+      return importData(text, options);
+    },
+    importBytes(bytes, options) {
+      if (Array.isArray(bytes)) return importData(Uint8Array.from(bytes), options);
+      if (bytes instanceof ArrayBuffer) return importData(new Uint8Array(bytes), options);
+      if (bytes instanceof Uint8Array) return importData(bytes, options);
+      throw new TypeError(`importBytes expects a Uint8Array, an ArrayBuffer or an array of byte values, got ${typeof bytes}`);
+    },
+    lastImport() {
+      const report = lastImport();
+      return report === null ? null : JSON.parse(JSON.stringify(report));
     },
     stats() {
       return { framesRendered: framesRendered(), frameCpuMs: frameCpuMs() };

@@ -1,91 +1,79 @@
-// glTF 2.0 binary (.glb) export of the current keys: two bodies side by side, animated the two
-// ways the lab compares. Loaded on demand (import()) so three's exporter stays out of the
-// first bundle.
-//  - "SLERP": the keys themselves as a LINEAR rotation sampler, which glTF players interpolate
-//    with slerp. Players take the shorter arc, so consecutive keys are sign-aligned first; if
-//    the scene asks for the 'direct' path and some pair would go the long way, that body is
-//    baked densely instead, so it plays as the lab shows it.
-//  - "Euler angles": baked densely (EULER_SAMPLES_PER_S), since no player interpolates
-//    Euler angles the way the lab's naive method does.
-// glTF rotations are unit quaternions stored x, y, z, w; ours are [w, (x, y, z)]. Times start
-// at 0 (glTF times cannot be negative), shifted by the first key's time.
+// glTF 2.0 binary (.glb) export: the bodies of the compared methods (and SLERP), animated as
+// the lab plays them. Loaded on demand (import()) so three's exporter stays out of the first
+// bundle.
+//
+// Axes: glTF is Y-up, the lab Z-up. Everything hangs under one root node, “Z-up to Y-up”,
+// whose rotation is the change of basis (basis.ts); below it, positions and rotations are the
+// lab's own, so a glTF viewer shows the body with its fin up as the lab does.
+// Tracks: “SLERP” holds the keys themselves as a LINEAR rotation sampler, which players slerp
+// the short way as the lab does (a 'direct' path gets the extra keys of shortArcKeys.ts). The
+// other methods (Euler angles, NLERP, SQUAD) are baked on a grid that holds every key time and
+// is refined until slerp between samples is within 0.1° of the lab (bake.ts).
+// glTF stores rotations x, y, z, w (ours: [w, (x, y, z)]); times start at 0, shifted by the
+// first key's time (glTF times cannot be negative).
 import * as THREE from 'three';
 import { GLTFExporter } from 'three/addons/exporters/GLTFExporter.js';
-import { dot, type Method, type Quat } from '../math';
-import { orientationAt } from '../model/sampling';
-import { keyRange, type Scene } from '../model/scene';
+import { dot, negate, type Quat } from '../math';
+import { METHOD_LABELS, keyRange, type Scene } from '../model/scene';
 import { METHOD_COLORS } from '../theme';
+import { bakeMethod, BAKE_TOLERANCE_RAD } from './bake';
+import { Y_UP_FROM_LAB } from './basis';
+import { BODY_PARTS, PART_COLORS, type BodyPart } from './bodyShape';
+import { shortArcKeys } from './shortArcKeys';
+import { worldMethods } from './worldExport';
 
-/** Dense baking rate: 30 samples per second keep the Euler path within a fraction of a degree. */
-export const EULER_SAMPLES_PER_S = 30;
-/** Bodies stand this far apart along x. */
-const SPACING = 1.6;
+/** Bodies stand this far apart along the lab's y axis, as in the VRML/X3D worlds. */
+const SPACING = 2.4;
+/** The light shines from here towards the origin (lab axes), as the stage's sun does. */
+const LIGHT_FROM = new THREE.Vector3(2, -3, 5);
+export const Y_UP_ROOT_NAME = 'Z-up to Y-up';
 
-function body(name: string, color: number): THREE.Group {
-  const material = new THREE.MeshStandardMaterial({ color, metalness: 0.1, roughness: 0.6, name: `${name} paint` });
-  const dark = new THREE.MeshStandardMaterial({ color: 0x222831, roughness: 0.8, name: `${name} trim` });
+function partGeometry(part: BodyPart): THREE.BufferGeometry {
+  switch (part.shape) {
+    case 'box':
+      return new THREE.BoxGeometry(...part.size);
+    case 'sphere':
+      return new THREE.SphereGeometry(part.radius, 16, 10);
+    case 'cone':
+      // Cones and cylinders stand along +y in three.js; −90° about z lays them along +x.
+      return new THREE.ConeGeometry(part.radius, part.height, 16).rotateZ(-Math.PI / 2);
+    case 'cylinder':
+      return new THREE.CylinderGeometry(part.radius, part.radius, part.height, 16).rotateZ(-Math.PI / 2);
+  }
+}
+
+function body(name: string, paint: number): THREE.Group {
   const group = new THREE.Group();
   group.name = name;
-  // Nose along +x, fin up along +y, wings along ±z: every orientation is unambiguous.
-  const hull = new THREE.Mesh(new THREE.BoxGeometry(1, 0.22, 0.3), material);
-  hull.name = `${name} hull`;
-  const nose = new THREE.Mesh(new THREE.ConeGeometry(0.15, 0.35, 16), dark);
-  nose.name = `${name} nose`;
-  nose.rotation.z = -Math.PI / 2;
-  nose.position.x = 0.67;
-  const fin = new THREE.Mesh(new THREE.BoxGeometry(0.25, 0.3, 0.04), dark);
-  fin.name = `${name} fin`;
-  fin.position.set(-0.35, 0.25, 0);
-  const wing = new THREE.Mesh(new THREE.BoxGeometry(0.3, 0.04, 1.1), material);
-  wing.name = `${name} wing`;
-  wing.position.x = 0.05;
-  group.add(hull, nose, fin, wing);
+  const materials = new Map<number, THREE.MeshStandardMaterial>();
+  const material = (color: number, label: string) => {
+    let m = materials.get(color);
+    if (!m) {
+      m = new THREE.MeshStandardMaterial({ color, metalness: 0.05, roughness: 0.55, name: `${name} ${label}` });
+      materials.set(color, m);
+    }
+    return m;
+  };
+  for (const part of BODY_PARTS) {
+    const color = part.color === 'paint' ? paint : PART_COLORS[part.color];
+    const mesh = new THREE.Mesh(partGeometry(part), material(color, part.color));
+    mesh.name = `${name} ${part.name}`;
+    mesh.position.set(...part.position);
+    group.add(mesh);
+  }
   return group;
 }
 
-/** x, y, z, w order, as glTF stores rotations. */
-function pushQuat(values: number[], q: Quat): void {
-  values.push(q.x, q.y, q.z, q.w);
-}
-
-/** The scene's orientation for `method`, sampled evenly from the first key to the last. */
-export function bakeTrack(scene: Scene, method: Method, samplesPerSecond = EULER_SAMPLES_PER_S): { times: number[]; values: number[] } {
-  const { start, end } = keyRange(scene);
-  const count = Math.max(2, Math.ceil((end - start) * samplesPerSecond) + 1);
-  const times: number[] = [];
-  const values: number[] = [];
+/** x, y, z, w per key, each on the same side of S³ as the one before (what players slerp between). */
+function glTFValues(values: readonly Quat[]): number[] {
+  const out: number[] = [];
   let previous: Quat | null = null;
-  for (let i = 0; i < count; i++) {
-    const t = i === count - 1 ? end : start + ((end - start) * i) / (count - 1);
-    let q = orientationAt(scene, method, t);
-    // Neighbouring samples on the same side of S³, so the player's slerp between them is short.
-    if (previous && dot(previous, q) < 0) q = { w: -q.w, x: -q.x, y: -q.y, z: -q.z };
-    times.push(t - start);
-    pushQuat(values, q);
+  for (const raw of values) {
+    const q: Quat = previous && dot(previous, raw) < 0 ? negate(raw) : raw;
+    out.push(q.x, q.y, q.z, q.w);
     previous = q;
   }
-  return { times, values };
-}
-
-/** The keys as they are, each sign-aligned with the one before (what 'shortest' slerp does). */
-export function keyTrack(scene: Scene): { times: number[]; values: number[] } {
-  const start = keyRange(scene).start;
-  const times: number[] = [];
-  const values: number[] = [];
-  let previous: Quat | null = null;
-  for (const key of scene.keyframes) {
-    let q = key.q;
-    if (previous && dot(previous, q) < 0) q = { w: -q.w, x: -q.x, y: -q.y, z: -q.z };
-    times.push(key.time - start);
-    pushQuat(values, q);
-    previous = q;
-  }
-  return { times, values };
-}
-
-/** True when 'direct' SLERP takes a long arc somewhere, which no glTF player would reproduce from the keys. */
-function directGoesLong(scene: Scene): boolean {
-  return scene.slerpPath === 'direct' && scene.keyframes.some((k, i) => i > 0 && dot(scene.keyframes[i - 1]!.q, k.q) < 0);
+  return out;
 }
 
 export interface GlbExport {
@@ -97,29 +85,57 @@ export interface GlbExport {
 export async function exportGlb(scene: Scene): Promise<GlbExport> {
   const root = new THREE.Scene();
   root.name = 'Gimbal Lab';
-  const euler = body('Euler angles', METHOD_COLORS.euler);
-  euler.position.x = -SPACING / 2;
-  const slerp = body('SLERP', METHOD_COLORS.slerp);
-  slerp.position.x = SPACING / 2;
+  const yUp = new THREE.Group();
+  yUp.name = Y_UP_ROOT_NAME;
+  yUp.quaternion.set(Y_UP_FROM_LAB.x, Y_UP_FROM_LAB.y, Y_UP_FROM_LAB.z, Y_UP_FROM_LAB.w);
+  root.add(yUp);
+
+  const start = keyRange(scene).start;
+  // SLERP first, so that importers which take the first track take the keys.
+  const methods = worldMethods(scene).sort((a, b) => Number(b === 'slerp') - Number(a === 'slerp'));
+  const tracks: THREE.KeyframeTrack[] = [];
+  const parts: string[] = [];
+  let added = 0;
+  methods.forEach((method, i) => {
+    const label = METHOD_LABELS[method];
+    const stand = new THREE.Group();
+    stand.name = `${label} stand`;
+    stand.position.set(0, (i - (methods.length - 1) / 2) * -SPACING, 0);
+    const b = body(label, METHOD_COLORS[method]);
+    stand.add(b);
+    yUp.add(stand);
+    let times: readonly number[];
+    let values: readonly Quat[];
+    if (method === 'slerp') {
+      const keys = shortArcKeys(scene.keyframes, scene.slerpPath);
+      added = keys.added;
+      times = keys.keys.map((k) => k.time);
+      values = keys.keys.map((k) => k.q);
+      parts.push(`${label} as ${keys.keys.length} LINEAR keys${added ? ` (${added} added so players go the direct path's long way round)` : ''}`);
+    } else {
+      const baked = bakeMethod(scene, method);
+      times = baked.times;
+      values = baked.values;
+      const within = (Math.max(baked.worstError, BAKE_TOLERANCE_RAD) * 2 * 180) / Math.PI;
+      parts.push(`${label} baked into ${baked.times.length} keys (every key time among them, within ${+within.toFixed(2)}°)`);
+    }
+    b.quaternion.set(values[0]!.x, values[0]!.y, values[0]!.z, values[0]!.w);
+    tracks.push(new THREE.QuaternionKeyframeTrack(`${b.uuid}.quaternion`, times.map((t) => t - start), glTFValues(values)));
+  });
+
   const light = new THREE.DirectionalLight(0xffffff, 2);
   light.name = 'Light';
-  light.position.set(2, 4, 3);
-  root.add(euler, slerp, light);
+  light.position.copy(LIGHT_FROM);
+  // glTF lights shine along their node's −z: turn −z towards the origin, and keep the target
+  // a child at (0, 0, −1), the one place from which the exporter can keep the direction.
+  light.quaternion.setFromUnitVectors(new THREE.Vector3(0, 0, -1), LIGHT_FROM.clone().negate().normalize());
+  light.target.position.set(0, 0, -1);
+  light.target.name = 'Light target';
+  light.add(light.target);
+  yUp.add(light);
 
-  const bakedSlerp = directGoesLong(scene);
-  const eulerTrack = bakeTrack(scene, 'euler');
-  const slerpTrack = bakedSlerp ? bakeTrack(scene, 'slerp') : keyTrack(scene);
-  const clip = new THREE.AnimationClip('Euler angles against SLERP', -1, [
-    new THREE.QuaternionKeyframeTrack(`${euler.uuid}.quaternion`, eulerTrack.times, eulerTrack.values),
-    new THREE.QuaternionKeyframeTrack(`${slerp.uuid}.quaternion`, slerpTrack.times, slerpTrack.values),
-  ]);
+  const clip = new THREE.AnimationClip('Gimbal Lab', -1, tracks);
   const data = await new GLTFExporter().parseAsync(root, { binary: true, animations: [clip] });
   if (!(data instanceof ArrayBuffer)) throw new TypeError('the glTF exporter returned JSON where a binary was asked for');
-  const slerpHow = bakedSlerp
-    ? `SLERP baked at ${EULER_SAMPLES_PER_S} samples/s (its direct path goes the long way, which players would not)`
-    : `SLERP as ${scene.keyframes.length} linear rotation keys`;
-  return {
-    data,
-    summary: `glTF exported: Euler angles baked at ${EULER_SAMPLES_PER_S} samples/s (${eulerTrack.times.length} samples), ${slerpHow}.`,
-  };
+  return { data, summary: `glTF exported, Y-up under the node “${Y_UP_ROOT_NAME}”: ${parts.join('; ')}.` };
 }

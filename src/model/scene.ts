@@ -25,7 +25,8 @@ export interface Scene {
 }
 
 export const MIN_KEYS = 2;
-export const MAX_KEYS = 32;
+/** Most keys a scene holds: enough for a reduced motion-capture track, few enough that every view stays quick. */
+export const MAX_KEYS = 256;
 /** Largest |time| accepted: beyond it the timeline's display loses meaning, not precision. */
 export const MAX_ABS_TIME = 1e6;
 /** Largest |angle| in degrees accepted as input; entered angles beyond are surely typos. */

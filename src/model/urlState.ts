@@ -14,8 +14,8 @@ import { applySceneInput, type SceneInput } from './sceneInput';
 import type { AppState, Store } from './store';
 
 export const HASH_VERSION = 1;
-/** Longer hashes are not ours: 32 keys with full-precision numbers need about 4 000 characters. */
-export const MAX_HASH_LENGTH = 16_000;
+/** Longer hashes are not ours: MAX_KEYS (256) keys with full-precision numbers need about 32 000 characters. */
+export const MAX_HASH_LENGTH = 64_000;
 /** The hash follows changes at most this often, so playback does not flood the history API. */
 export const HASH_UPDATE_MS = 250;
 

@@ -1,8 +1,12 @@
 // Sharing and exchange: "Copy link" (the URL hash always holds the scene, see
-// model/urlState.ts), import of VRML97 / X3D interpolators by paste or file, export of the
-// keys as VRML97 / X3D text and as glTF binary, and a PNG of the views. Also the notice shown
-// when a link cannot be opened.
-import { exportInterpolatorText, importFromText, type TextFormat } from '../exchange/interpolatorText';
+// model/urlState.ts), import of VRML97 / X3D worlds, glTF animations and BVH motion capture by
+// paste or file (src/exchange/trackImport.ts), with the choice of track, the reduction
+// tolerance, the Euler filter and a report of what was read; export of the scene as playable
+// VRML97 / X3D worlds and as glTF binary, and a PNG of the views. Also the notice shown when a
+// link cannot be opened.
+import { DEFAULT_TOLERANCE_DEG, MAX_IMPORT_BYTES, MAX_TOLERANCE_DEG, MIN_TOLERANCE_DEG, buildImport, readTracks, type ImportOptions, type ImportReport, type ParsedFile } from '../exchange/trackImport';
+import { exportWorld, WORLD_FILES, type WorldFormat } from '../exchange/worldExport';
+import { describeImport } from '../exchange/importReport';
 import { el, setText } from '../lessons/format';
 import type { Commands } from '../model/commands';
 import type { Store } from '../model/store';
@@ -10,8 +14,8 @@ import { encodeScene } from '../model/urlState';
 import type { ImportResult } from '../testApi';
 import './sharePanel.css';
 
-/** Largest file read for import: interpolator text is small; bigger files are surely something else. */
-const MAX_FILE_BYTES = 1_000_000;
+/** Files up to this size are shown in the text field after reading; bigger ones are not. */
+const SHOW_TEXT_BYTES = 200_000;
 
 export const LECTURE_EXAMPLE = `#VRML V2.0 utf8
 # The lecture's example (slide 10): a quarter turn about -y in one second.
@@ -39,7 +43,10 @@ export interface ShareDeps {
 }
 
 export interface Share {
-  importText(text: string): ImportResult;
+  /** Imports text or bytes (any format trackImport reads) as the file picker does. */
+  importData(data: string | Uint8Array, options?: ImportOptions): ImportResult;
+  /** The last successful import's report, or null. */
+  lastImport(): ImportReport | null;
   showLinkNotice(message: string): void;
 }
 
@@ -103,9 +110,13 @@ export function mountShare({ store, commands, panel, actions, app, showPanel, re
   });
 
   // ---- import ----------------------------------------------------------------------------
-  const importSection = section('Import VRML or X3D', 'share-import-title');
-  const importHelp = el('p', 'share-help', 'Paste an OrientationInterpolator (VRML97 or X3D classic encoding); its keys become the keyframes, read as seconds. A failed import changes nothing.');
-  const importLabel = el('label', 'share-label', 'Interpolator text');
+  const importSection = section('Import', 'share-import-title');
+  const importHelp = el(
+    'p',
+    'share-help',
+    'VRML97 and X3D worlds (classic or XML), glTF animations (.gltf, .glb) and BVH motion capture. A key is timed by the TimeSensor routed into its interpolator (1 s without one); long tracks are reduced to the fewest keys within the tolerance. A failed import changes nothing.',
+  );
+  const importLabel = el('label', 'share-label', 'Interpolator text, world, glTF JSON or BVH');
   const importArea = el('textarea', 'share-text');
   importArea.id = 'share-import-text';
   importArea.rows = 7;
@@ -120,30 +131,134 @@ export function mountShare({ store, commands, panel, actions, app, showPanel, re
   const fileLabel = el('label', 'share-file');
   const fileInput = el('input');
   fileInput.type = 'file';
-  fileInput.accept = '.wrl,.x3dv,.txt,model/vrml,model/x3d+vrml,text/plain';
+  fileInput.accept = '.wrl,.x3dv,.x3d,.gltf,.glb,.bvh,.txt,model/vrml,model/x3d+vrml,model/x3d+xml,model/gltf+json,model/gltf-binary,text/plain';
   fileLabel.append(document.createTextNode('Import from a file '), fileInput);
   const importRow = el('div', 'share-row');
   importRow.append(importButton, example);
-  importSection.append(importHelp, importLabel, importArea, importError, importRow, fileLabel);
 
-  const importText = (text: string): ImportResult => {
-    const result = importFromText(text);
-    if (!result.ok) return { ok: false, error: result.error, line: result.line };
+  // What the last import read, and the choices that re-import it: track, tolerance, filter.
+  const result = el('div', 'share-import-result');
+  result.hidden = true;
+  const trackLabel = el('label', 'share-label', 'Track');
+  const trackSelect = el('select', 'share-track');
+  trackSelect.id = 'share-import-track';
+  trackLabel.htmlFor = trackSelect.id;
+  const toleranceLabel = el('label', 'share-inline', 'Reduction tolerance (°) ');
+  const toleranceInput = el('input', 'share-tolerance');
+  toleranceInput.type = 'number';
+  toleranceInput.min = String(MIN_TOLERANCE_DEG);
+  toleranceInput.max = String(MAX_TOLERANCE_DEG);
+  toleranceInput.step = '0.1';
+  toleranceInput.value = String(DEFAULT_TOLERANCE_DEG);
+  toleranceInput.id = 'share-import-tolerance';
+  toleranceLabel.htmlFor = toleranceInput.id;
+  const toleranceError = el('p', 'field-error');
+  toleranceError.id = 'share-import-tolerance-error';
+  toleranceError.setAttribute('aria-live', 'polite');
+  toleranceInput.setAttribute('aria-describedby', toleranceError.id);
+  toleranceLabel.append(toleranceInput);
+  const filterLabel = el('label', 'share-inline');
+  const filterInput = el('input');
+  filterInput.type = 'checkbox';
+  filterInput.id = 'share-import-filter';
+  filterLabel.append(filterInput, document.createTextNode(' Euler filter: make the angle curves continuous'));
+  const optionsRow = el('div', 'share-row share-options');
+  optionsRow.append(toleranceLabel, filterLabel);
+  const reportTitle = el('h4', 'share-report-title', 'What was read');
+  reportTitle.id = 'share-import-report-title';
+  const report = el('ul', 'share-report');
+  report.setAttribute('aria-labelledby', reportTitle.id);
+  result.append(trackLabel, trackSelect, optionsRow, toleranceError, reportTitle, report);
+  importSection.append(importHelp, importLabel, importArea, importError, importRow, fileLabel, result);
+
+  let parsed: ParsedFile | null = null;
+  let lastReport: ImportReport | null = null;
+  let choice: ImportOptions = {};
+
+  const showError = (message: string) => {
+    importArea.setAttribute('aria-invalid', message === '' ? 'false' : 'true');
+    setText(importError, message);
+  };
+
+  const failed = (r: { error: string; line: number; where?: string }): ImportResult =>
+    r.where === undefined ? { ok: false, error: r.error, line: r.line } : { ok: false, error: r.error, line: r.line, where: r.where };
+
+  /** Builds the scene input for `file` with `options` and applies it: one undo step. */
+  const apply = (file: ParsedFile, options: ImportOptions): ImportResult => {
+    const { scene } = store.get();
+    const built = buildImport(file, scene, options);
+    if (!built.ok) return failed(built);
     try {
-      commands.setScene(result.input, result.summary);
+      commands.setScene(built.input, built.summary);
     } catch (error) {
       const message = error instanceof Error ? error.message : String(error);
-      return { ok: false, error: `line ${result.line}: ${message}`, line: result.line };
+      const line = file.tracks[built.report.track]?.line ?? 0;
+      return { ok: false, error: line > 0 ? `line ${line}: ${message}` : message, line };
     }
+    parsed = file;
+    choice = { ...options, track: built.report.track };
+    lastReport = built.report;
+    showReport(built.report);
     return { ok: true };
   };
 
-  const runImport = (text: string) => {
-    const result = importText(text);
-    importArea.setAttribute('aria-invalid', String(!result.ok));
-    setText(importError, result.ok ? '' : result.error);
-    if (!result.ok) commands.notify(`Import failed: ${result.error}`);
+  const importData = (data: string | Uint8Array, options: ImportOptions = {}): ImportResult => {
+    const read = readTracks(data);
+    if (!read.ok) return failed(read);
+    return apply(read.file, options);
   };
+
+  const runImport = (data: string | Uint8Array) => {
+    const outcome = importData(data, { toleranceDeg: currentTolerance() ?? DEFAULT_TOLERANCE_DEG, eulerFilter: filterInput.checked });
+    showError(outcome.ok ? '' : outcome.error);
+    if (!outcome.ok) commands.notify(`Import failed: ${outcome.error}`);
+  };
+
+  const currentTolerance = (): number | null => {
+    const value = Number(toleranceInput.value);
+    return toleranceInput.value.trim() !== '' && value >= MIN_TOLERANCE_DEG && value <= MAX_TOLERANCE_DEG ? value : null;
+  };
+
+  /** Re-imports the file read last with the choices now in the controls. */
+  const reapply = (options: ImportOptions) => {
+    if (!parsed) return;
+    const outcome = apply(parsed, { ...choice, ...options });
+    setText(toleranceError, outcome.ok ? '' : outcome.error);
+    toleranceInput.setAttribute('aria-invalid', String(!outcome.ok));
+    if (!outcome.ok) {
+      commands.notify(`Import failed: ${outcome.error}`);
+      if (lastReport) syncControls(lastReport);
+    }
+  };
+
+  const syncControls = (r: ImportReport) => {
+    trackSelect.value = String(r.track);
+    toleranceInput.value = String(r.toleranceDeg);
+    filterInput.checked = r.eulerFilter;
+  };
+
+  const showReport = (r: ImportReport) => {
+    result.hidden = false;
+    trackSelect.replaceChildren(
+      ...r.tracks.map((t, i) => {
+        const option = el('option', undefined, t.unusable ? `${t.label} — ${t.unusable}` : t.label);
+        option.value = String(i);
+        option.disabled = t.unusable !== null;
+        return option;
+      }),
+    );
+    trackSelect.disabled = r.tracks.length < 2;
+    syncControls(r);
+    setText(toleranceError, '');
+    toleranceInput.setAttribute('aria-invalid', 'false');
+    toleranceInput.disabled = !r.reduced;
+    report.replaceChildren(...describeImport(r).map(([term, text]) => {
+      const item = el('li');
+      item.append(el('strong', undefined, `${term}: `), document.createTextNode(text));
+      return item;
+    }));
+  };
+
   importButton.addEventListener('click', () => runImport(importArea.value));
   example.addEventListener('click', () => {
     importArea.value = LECTURE_EXAMPLE;
@@ -151,27 +266,48 @@ export function mountShare({ store, commands, panel, actions, app, showPanel, re
   });
   fileInput.addEventListener('change', async () => {
     const file = fileInput.files?.[0];
+    fileInput.value = '';
     if (!file) return;
-    if (file.size > MAX_FILE_BYTES) {
-      importArea.setAttribute('aria-invalid', 'true');
-      setText(importError, `${file.name} is ${file.size} bytes; interpolator files are far smaller, so it was not read.`);
+    if (file.size > MAX_IMPORT_BYTES) {
+      showError(`${file.name} is ${file.size} bytes; at most ${MAX_IMPORT_BYTES} are read, so it was not opened.`);
       return;
     }
-    const text = await file.text();
-    importArea.value = text;
-    runImport(text);
-    fileInput.value = '';
+    const bytes = new Uint8Array(await file.arrayBuffer());
+    const binary = /\.glb$/i.test(file.name) || (bytes[0] === 0x67 && bytes[1] === 0x6c && bytes[2] === 0x54 && bytes[3] === 0x46);
+    if (!binary && bytes.length <= SHOW_TEXT_BYTES) importArea.value = new TextDecoder().decode(bytes);
+    else importArea.value = '';
+    runImport(bytes);
   });
+  trackSelect.addEventListener('change', () => reapply({ track: Number(trackSelect.value) }));
+  toleranceInput.addEventListener('change', () => {
+    const value = currentTolerance();
+    if (value === null) {
+      toleranceInput.setAttribute('aria-invalid', 'true');
+      setText(toleranceError, `The tolerance is a number of degrees from ${MIN_TOLERANCE_DEG} to ${MAX_TOLERANCE_DEG}.`);
+      return;
+    }
+    reapply({ toleranceDeg: value });
+  });
+  filterInput.addEventListener('change', () => reapply({ eulerFilter: filterInput.checked }));
 
   // ---- export ----------------------------------------------------------------------------
   const exportSection = section('Export', 'share-export-title');
-  const exportHelp = el('p', 'share-help', 'The keys as an OrientationInterpolator (key = time in seconds), or both bodies animated in a glTF file that Blender and other tools open.');
+  const exportHelp = el(
+    'p',
+    'share-help',
+    'A complete world that VRML and X3D browsers play as the lab does (its TimeSensor drives the keys; the Z-up lab is turned to Y-up), or the bodies animated in a glTF file that Blender and glTF viewers open.',
+  );
   const exportRow = el('div', 'share-row');
-  const vrml = button('Export VRML97 (.wrl)');
-  const x3d = button('Export X3D (.x3dv)');
+  const worldButtons = (Object.keys(WORLD_FILES) as WorldFormat[]).map((format) => {
+    const b = button(`Export ${WORLD_FILES[format].label} (${WORLD_FILES[format].name.replace(/^.*\./, '.')})`);
+    b.addEventListener('click', () => exportText(format));
+    return b;
+  });
   const glb = button('Export glTF (.glb)');
   const png = button('Save PNG of the views');
-  exportRow.append(vrml, x3d, glb, png);
+  exportRow.append(...worldButtons, glb, png);
+  const exportNote = el('p', 'field-notice share-export-note');
+  exportNote.setAttribute('aria-live', 'polite');
   const outLabel = el('label', 'share-label', 'Exported text');
   const outArea = el('textarea', 'share-text');
   outArea.id = 'share-export-text';
@@ -179,16 +315,15 @@ export function mountShare({ store, commands, panel, actions, app, showPanel, re
   outArea.readOnly = true;
   outArea.spellcheck = false;
   outLabel.htmlFor = outArea.id;
-  exportSection.append(exportHelp, exportRow, outLabel, outArea);
+  exportSection.append(exportHelp, exportRow, exportNote, outLabel, outArea);
 
-  const exportText = (format: TextFormat) => {
-    const text = exportInterpolatorText(store.get().scene, format);
+  const exportText = (format: WorldFormat) => {
+    const { text, summary } = exportWorld(store.get().scene, format);
     outArea.value = text;
-    download(format === 'vrml' ? 'gimbal-lab.wrl' : 'gimbal-lab.x3dv', format === 'vrml' ? 'model/vrml' : 'model/x3d+vrml', text);
-    commands.notify(`Exported ${store.get().scene.keyframes.length} keys as ${format === 'vrml' ? 'VRML97' : 'X3D'}`);
+    download(WORLD_FILES[format].name, WORLD_FILES[format].mime, text);
+    setText(exportNote, summary);
+    commands.notify(summary);
   };
-  vrml.addEventListener('click', () => exportText('vrml'));
-  x3d.addEventListener('click', () => exportText('x3d'));
 
   glb.addEventListener('click', async () => {
     glb.disabled = true;
@@ -196,6 +331,7 @@ export function mountShare({ store, commands, panel, actions, app, showPanel, re
       const { exportGlb } = await import('../exchange/gltfExport');
       const { data, summary } = await exportGlb(store.get().scene);
       download('gimbal-lab.glb', 'model/gltf-binary', data);
+      setText(exportNote, summary);
       commands.notify(summary);
     } catch (error) {
       commands.notify(`glTF export failed: ${error instanceof Error ? error.message : String(error)}`);
@@ -239,7 +375,8 @@ export function mountShare({ store, commands, panel, actions, app, showPanel, re
   app.append(notice);
 
   return {
-    importText,
+    importData,
+    lastImport: () => lastReport,
     showLinkNotice(message) {
       noticeText.textContent = message;
       notice.hidden = false;

@@ -1,0 +1,405 @@
+// glTF 2.0 animations (.gltf JSON with embedded buffers, or .glb), read as rotation tracks: one
+// per channel that targets a node's rotation.
+//
+// Samplers (glTF 2.0 §3.11): LINEAR keys are slerped (the short way), STEP keys hold their
+// value until the next key, CUBICSPLINE keys carry an in-tangent, a value and an out-tangent
+// each (in that order), and between keys k and k+1, with d = t_{k+1} − t_k and s ∈ [0, 1],
+//   p(s) = (2s³ − 3s² + 1) v_k + d (s³ − 2s² + s) b_k + (−2s³ + 3s²) v_{k+1} + d (s³ − s²) a_{k+1},
+// normalised. The lab interpolates keys by SLERP or Euler angles, so STEP and CUBICSPLINE are
+// sampled into frames (each STEP value held until just before the next key; CUBICSPLINE at
+// CUBIC_SAMPLES points per interval), which keyframe reduction then thins.
+//
+// Axes: glTF is Y-up; a node's rotation is in its parent's axes, re-expressed in the lab's
+// Z-up axes (basis.ts). A glb exported by the lab keeps its bodies under a "Z-up to Y-up"
+// root, so its rotations come back unchanged.
+// Quaternions: glTF stores x, y, z, w; ours are [w, (x, y, z)].
+// Errors name the byte offset (glb container) or the JSON path (the document).
+import { fromMatrix, IDENTITY, multiply, normalize, quat, type Quat } from '../math';
+import { labFromYUpParent, reexpress } from './basis';
+import { jsonErrorLine } from './jsonError';
+
+export class GltfError extends Error {
+  constructor(
+    message: string,
+    /** JSON path ("animations[0].samplers[1].output") or "byte 20". */
+    readonly where: string,
+    /** Line in a .gltf text, when known; else 0. */
+    readonly line = 0,
+  ) {
+    super(message);
+  }
+}
+
+export type GltfInterpolation = 'LINEAR' | 'STEP' | 'CUBICSPLINE';
+
+export interface GltfTrack {
+  readonly node: number;
+  readonly nodeName: string | null;
+  readonly animation: number;
+  readonly animationName: string | null;
+  readonly channel: number;
+  readonly interpolation: GltfInterpolation;
+  /** Keys in the file. */
+  readonly keyCount: number;
+  /** Frames the lab reads (keys, or samples of STEP and CUBICSPLINE), times in seconds. */
+  readonly times: readonly number[];
+  /** In the lab's axes. */
+  readonly values: readonly Quat[];
+  readonly reexpressed: boolean;
+}
+
+export interface GltfAnimations {
+  readonly tracks: readonly GltfTrack[];
+  /** Channels not read (translation, scale, weights), in words. */
+  readonly ignored: readonly string[];
+}
+
+/** Samples per CUBICSPLINE interval (besides the keys): 8 follow the cubic to a fraction of a degree. */
+export const CUBIC_SAMPLES = 8;
+/** A STEP value is held until this long before the next key (s), or a tenth of the interval if shorter. */
+export const STEP_EDGE_S = 1e-3;
+/** Most keys read from one sampler: motion capture at 120 Hz for over two hours. */
+export const MAX_GLTF_KEYS = 1_000_000;
+/** Largest file read. */
+export const MAX_GLTF_BYTES = 64 * 1024 * 1024;
+
+const GLB_MAGIC = 0x46546c67;
+const CHUNK_JSON = 0x4e4f534a;
+const CHUNK_BIN = 0x004e4942;
+
+const COMPONENTS: Readonly<Record<number, { bytes: number; read: (v: DataView, at: number) => number; normalise: number }>> = {
+  5126: { bytes: 4, read: (v, at) => v.getFloat32(at, true), normalise: 0 },
+  5120: { bytes: 1, read: (v, at) => v.getInt8(at), normalise: 127 },
+  5121: { bytes: 1, read: (v, at) => v.getUint8(at), normalise: 255 },
+  5122: { bytes: 2, read: (v, at) => v.getInt16(at, true), normalise: 32767 },
+  5123: { bytes: 2, read: (v, at) => v.getUint16(at, true), normalise: 65535 },
+};
+const TYPE_SIZES: Readonly<Record<string, number>> = { SCALAR: 1, VEC2: 2, VEC3: 3, VEC4: 4, MAT4: 16 };
+
+type Json = Record<string, unknown>;
+
+function isObject(value: unknown): value is Json {
+  return typeof value === 'object' && value !== null && !Array.isArray(value);
+}
+
+/** Splits a .glb into its JSON text and binary chunk. */
+function readGlb(bytes: Uint8Array): { json: string; bin: Uint8Array | null } {
+  const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+  if (bytes.length < 20) throw new GltfError(`the file is ${bytes.length} bytes, too short for a glb header and its JSON chunk`, 'byte 0');
+  const version = view.getUint32(4, true);
+  if (version !== 2) throw new GltfError(`this glb is version ${version}; only glTF 2 is read`, 'byte 4');
+  const length = view.getUint32(8, true);
+  if (length !== bytes.length) throw new GltfError(`the header says the file is ${length} bytes, but it is ${bytes.length}`, 'byte 8');
+  const jsonLength = view.getUint32(12, true);
+  if (view.getUint32(16, true) !== CHUNK_JSON) throw new GltfError('the first chunk must be JSON', 'byte 16');
+  if (20 + jsonLength > bytes.length) throw new GltfError(`the JSON chunk says it is ${jsonLength} bytes, past the end of the file`, 'byte 12');
+  let json: string;
+  try {
+    json = new TextDecoder('utf-8', { fatal: true }).decode(bytes.subarray(20, 20 + jsonLength));
+  } catch {
+    throw new GltfError('the JSON chunk is not UTF-8 text', 'byte 20');
+  }
+  let bin: Uint8Array | null = null;
+  const at = 20 + jsonLength + ((4 - (jsonLength % 4)) % 4);
+  if (at + 8 <= bytes.length) {
+    const binLength = view.getUint32(at, true);
+    if (view.getUint32(at + 4, true) === CHUNK_BIN) {
+      if (at + 8 + binLength > bytes.length) throw new GltfError(`the binary chunk says it is ${binLength} bytes, past the end of the file`, `byte ${at}`);
+      bin = bytes.subarray(at + 8, at + 8 + binLength);
+    }
+  }
+  return { json, bin };
+}
+
+function decodeDataUri(uri: string, where: string): Uint8Array {
+  const match = /^data:[^,]*;base64,(.*)$/s.exec(uri);
+  if (!match) {
+    throw new GltfError(`the buffer is in another file (${uri.slice(0, 40)}); only .glb files and .gltf files with embedded buffers are read`, where);
+  }
+  let text: string;
+  try {
+    text = atob(match[1]!.replace(/\s/g, ''));
+  } catch {
+    throw new GltfError('the embedded buffer is not valid base64', where);
+  }
+  const out = new Uint8Array(text.length);
+  for (let i = 0; i < text.length; i++) out[i] = text.charCodeAt(i);
+  return out;
+}
+
+class Document {
+  private readonly buffers = new Map<number, Uint8Array>();
+
+  constructor(
+    readonly root: Json,
+    private readonly bin: Uint8Array | null,
+  ) {}
+
+  array(path: string, value: unknown): unknown[] {
+    if (value === undefined) return [];
+    if (!Array.isArray(value)) throw new GltfError('expected an array', path);
+    return value;
+  }
+
+  item(collection: string, index: unknown, path: string): Json {
+    const list = this.root[collection];
+    if (typeof index !== 'number' || !Number.isInteger(index) || index < 0) throw new GltfError(`expected an index into ${collection}, got ${JSON.stringify(index)}`, path);
+    const item = Array.isArray(list) ? list[index] : undefined;
+    if (!isObject(item)) throw new GltfError(`${collection}[${index}] does not exist`, path);
+    return item;
+  }
+
+  count(value: unknown, path: string, max: number): number {
+    if (typeof value !== 'number' || !Number.isInteger(value) || value < 0) throw new GltfError(`expected a whole number, got ${JSON.stringify(value)}`, path);
+    if (value > max) throw new GltfError(`${value} is more than the ${max} read`, path);
+    return value;
+  }
+
+  buffer(index: number, path: string): Uint8Array {
+    const cached = this.buffers.get(index);
+    if (cached) return cached;
+    const buffer = this.item('buffers', index, path);
+    const where = `buffers[${index}]`;
+    const byteLength = this.count(buffer.byteLength, `${where}.byteLength`, MAX_GLTF_BYTES);
+    let data: Uint8Array;
+    if (typeof buffer.uri === 'string') data = decodeDataUri(buffer.uri, `${where}.uri`);
+    else if (index === 0 && this.bin) data = this.bin;
+    else throw new GltfError('this buffer has no uri and there is no glb binary chunk for it', where);
+    if (data.length < byteLength) throw new GltfError(`byteLength is ${byteLength} but the data holds ${data.length} bytes`, `${where}.byteLength`);
+    this.buffers.set(index, data);
+    return data;
+  }
+
+  /** An accessor's numbers, normalised integers as floats; `type` and component types checked. */
+  accessor(index: unknown, path: string, type: 'SCALAR' | 'VEC4', float: boolean): { values: Float64Array; count: number } {
+    const accessor = this.item('accessors', index, path);
+    const where = `accessors[${index as number}]`;
+    if (accessor.type !== type) throw new GltfError(`expected type ${type}, got ${JSON.stringify(accessor.type)}`, `${where}.type`);
+    if (accessor.sparse !== undefined) throw new GltfError('sparse accessors are not read for animations', `${where}.sparse`);
+    const component = COMPONENTS[accessor.componentType as number];
+    if (!component || (float && accessor.componentType !== 5126)) {
+      throw new GltfError(`componentType ${JSON.stringify(accessor.componentType)} is not allowed here${float ? '; times are FLOAT (5126)' : ''}`, `${where}.componentType`);
+    }
+    if (component.normalise > 0 && accessor.normalized !== true) throw new GltfError('integer rotations must be normalized', `${where}.normalized`);
+    const count = this.count(accessor.count, `${where}.count`, MAX_GLTF_KEYS * 3);
+    const width = TYPE_SIZES[type]!;
+    const values = new Float64Array(count * width);
+    if (accessor.bufferView === undefined) return { values, count };
+    const view = this.item('bufferViews', accessor.bufferView, `${where}.bufferView`);
+    const viewWhere = `bufferViews[${accessor.bufferView as number}]`;
+    const data = this.buffer(view.buffer as number, `${viewWhere}.buffer`);
+    const viewOffset = view.byteOffset === undefined ? 0 : this.count(view.byteOffset, `${viewWhere}.byteOffset`, MAX_GLTF_BYTES);
+    const viewLength = this.count(view.byteLength, `${viewWhere}.byteLength`, MAX_GLTF_BYTES);
+    if (viewOffset + viewLength > data.length) throw new GltfError(`the view runs past the end of its buffer (${data.length} bytes)`, viewWhere);
+    const element = component.bytes * width;
+    const stride = view.byteStride === undefined ? element : this.count(view.byteStride, `${viewWhere}.byteStride`, 252);
+    if (stride < element) throw new GltfError(`byteStride ${stride} is less than an element (${element} bytes)`, `${viewWhere}.byteStride`);
+    const offset = accessor.byteOffset === undefined ? 0 : this.count(accessor.byteOffset, `${where}.byteOffset`, MAX_GLTF_BYTES);
+    if (count > 0 && offset + stride * (count - 1) + element > viewLength) {
+      throw new GltfError(`${count} elements from byte ${offset} do not fit in bufferView ${accessor.bufferView as number} (${viewLength} bytes)`, where);
+    }
+    const dv = new DataView(data.buffer, data.byteOffset + viewOffset, viewLength);
+    for (let i = 0; i < count; i++) {
+      for (let c = 0; c < width; c++) {
+        const raw = component.read(dv, offset + i * stride + c * component.bytes);
+        values[i * width + c] = component.normalise > 0 ? Math.max(raw / component.normalise, -1) : raw;
+      }
+    }
+    return { values, count };
+  }
+}
+
+function nodeRotation(node: Json, path: string): Quat {
+  if (Array.isArray(node.matrix)) {
+    const m = node.matrix as number[];
+    if (m.length !== 16 || !m.every((v) => typeof v === 'number' && Number.isFinite(v))) throw new GltfError('a matrix is 16 numbers', `${path}.matrix`);
+    // Column-major; normalise the columns to drop scale.
+    const col = (c: number) => {
+      const l = Math.hypot(m[4 * c]!, m[4 * c + 1]!, m[4 * c + 2]!) || 1;
+      return [m[4 * c]! / l, m[4 * c + 1]! / l, m[4 * c + 2]! / l];
+    };
+    const [x, y, z] = [col(0), col(1), col(2)];
+    return fromMatrix([x[0]!, y[0]!, z[0]!, x[1]!, y[1]!, z[1]!, x[2]!, y[2]!, z[2]!]);
+  }
+  if (Array.isArray(node.rotation)) {
+    const r = node.rotation as number[];
+    if (r.length !== 4 || !r.every((v) => typeof v === 'number' && Number.isFinite(v))) throw new GltfError('a rotation is 4 numbers x, y, z, w', `${path}.rotation`);
+    if (r.every((v) => v === 0)) throw new GltfError('the rotation is the zero quaternion', `${path}.rotation`);
+    return normalize(quat(r[3]!, r[0]!, r[1]!, r[2]!));
+  }
+  return IDENTITY;
+}
+
+function quatAt(values: Float64Array, i: number, where: string): Quat {
+  const [x, y, z, w] = [values[4 * i]!, values[4 * i + 1]!, values[4 * i + 2]!, values[4 * i + 3]!];
+  if (![x, y, z, w].every(Number.isFinite)) throw new GltfError(`rotation ${i} is not a finite number`, where);
+  if (x === 0 && y === 0 && z === 0 && w === 0) throw new GltfError(`rotation ${i} is the zero quaternion`, where);
+  return normalize(quat(w, x, y, z));
+}
+
+function cubicAt(values: Float64Array, k: number, s: number, d: number): [number, number, number, number] {
+  // Element 3k is the in-tangent a_k, 3k+1 the value v_k, 3k+2 the out-tangent b_k.
+  const s2 = s * s;
+  const s3 = s2 * s;
+  const h00 = 2 * s3 - 3 * s2 + 1, h10 = d * (s3 - 2 * s2 + s), h01 = -2 * s3 + 3 * s2, h11 = d * (s3 - s2);
+  const out: [number, number, number, number] = [0, 0, 0, 0];
+  for (let c = 0; c < 4; c++) {
+    out[c] = h00 * values[4 * (3 * k + 1) + c]! + h10 * values[4 * (3 * k + 2) + c]! + h01 * values[4 * (3 * k + 4) + c]! + h11 * values[4 * (3 * k + 3) + c]!;
+  }
+  return out;
+}
+
+/** The sampler's frames: keys for LINEAR, holds for STEP, samples of the cubic for CUBICSPLINE. */
+function frames(times: Float64Array, values: Float64Array, interpolation: GltfInterpolation, where: string): { times: number[]; values: Quat[] } {
+  const n = times.length;
+  const outTimes: number[] = [];
+  const outValues: Quat[] = [];
+  if (interpolation === 'LINEAR') {
+    for (let i = 0; i < n; i++) {
+      outTimes.push(times[i]!);
+      outValues.push(quatAt(values, i, where));
+    }
+  } else if (interpolation === 'STEP') {
+    for (let i = 0; i < n; i++) {
+      const q = quatAt(values, i, where);
+      outTimes.push(times[i]!);
+      outValues.push(q);
+      if (i + 1 < n) {
+        const edge = Math.min(STEP_EDGE_S, (times[i + 1]! - times[i]!) / 10);
+        outTimes.push(times[i + 1]! - edge);
+        outValues.push(q);
+      }
+    }
+  } else {
+    for (let k = 0; k < n; k++) {
+      outTimes.push(times[k]!);
+      outValues.push(quatAt(values, 3 * k + 1, where));
+      if (k + 1 === n) break;
+      const d = times[k + 1]! - times[k]!;
+      for (let j = 1; j <= CUBIC_SAMPLES; j++) {
+        const s = j / (CUBIC_SAMPLES + 1);
+        const [x, y, z, w] = cubicAt(values, k, s, d);
+        if (x === 0 && y === 0 && z === 0 && w === 0) throw new GltfError(`the spline passes through zero between keys ${k} and ${k + 1}`, where);
+        outTimes.push(times[k]! + s * d);
+        outValues.push(normalize(quat(w, x, y, z)));
+      }
+    }
+  }
+  return { times: outTimes, values: outValues };
+}
+
+function parseDocument(data: Uint8Array | string): Document {
+  let text: string;
+  let bin: Uint8Array | null = null;
+  if (typeof data === 'string') {
+    text = data;
+  } else if (data.length >= 4 && new DataView(data.buffer, data.byteOffset, data.byteLength).getUint32(0, true) === GLB_MAGIC) {
+    ({ json: text, bin } = readGlb(data));
+  } else {
+    try {
+      text = new TextDecoder('utf-8', { fatal: true }).decode(data);
+    } catch {
+      throw new GltfError('the file is neither a glb (it does not start with “glTF”) nor UTF-8 JSON', 'byte 0');
+    }
+  }
+  let root: unknown;
+  try {
+    root = JSON.parse(text);
+  } catch (error) {
+    const { line, message } = jsonErrorLine(text, error);
+    throw new GltfError(`the JSON could not be read: ${message}`, typeof data === 'string' ? `line ${line}` : 'byte 20', typeof data === 'string' ? line : 0);
+  }
+  if (!isObject(root)) throw new GltfError('the document must be a JSON object', '$');
+  if (!isObject(root.asset) || typeof root.asset.version !== 'string') throw new GltfError('a glTF needs asset.version', 'asset');
+  if (!/^2\./.test(root.asset.version)) throw new GltfError(`this is glTF ${root.asset.version}; only glTF 2 is read`, 'asset.version');
+  return new Document(root, bin);
+}
+
+/** Every rotation channel of every animation. Throws GltfError naming where. */
+export function readGltfAnimations(data: Uint8Array | string): GltfAnimations {
+  const doc = parseDocument(data);
+  const nodes = doc.array('nodes', doc.root.nodes);
+  const parentOf = new Map<number, number>();
+  nodes.forEach((node, i) => {
+    if (!isObject(node)) throw new GltfError('a node must be an object', `nodes[${i}]`);
+    doc.array(`nodes[${i}].children`, node.children).forEach((child, c) => {
+      const path = `nodes[${i}].children[${c}]`;
+      doc.item('nodes', child, path);
+      if (parentOf.has(child as number)) throw new GltfError(`node ${child as number} has two parents`, path);
+      parentOf.set(child as number, i);
+    });
+  });
+  /** The parents' rotations, root first, in glTF's Y-up world. */
+  const parentWorld = (index: number): Quat => {
+    let q = IDENTITY;
+    const seen = new Set<number>([index]);
+    for (let up = parentOf.get(index); up !== undefined; up = parentOf.get(up)) {
+      if (seen.has(up)) throw new GltfError(`the node hierarchy loops through node ${up}`, `nodes[${up}].children`);
+      seen.add(up);
+      q = multiply(nodeRotation(nodes[up] as Json, `nodes[${up}]`), q);
+    }
+    return q;
+  };
+
+  const tracks: GltfTrack[] = [];
+  const ignoredPaths = new Map<string, number>();
+  doc.array('animations', doc.root.animations).forEach((animation, a) => {
+    const path = `animations[${a}]`;
+    if (!isObject(animation)) throw new GltfError('an animation must be an object', path);
+    const samplers = doc.array(`${path}.samplers`, animation.samplers);
+    doc.array(`${path}.channels`, animation.channels).forEach((channel, c) => {
+      const where = `${path}.channels[${c}]`;
+      if (!isObject(channel) || !isObject(channel.target)) throw new GltfError('a channel needs a target', where);
+      const targetPath = channel.target.path;
+      if (targetPath !== 'rotation') {
+        ignoredPaths.set(String(targetPath), (ignoredPaths.get(String(targetPath)) ?? 0) + 1);
+        return;
+      }
+      if (channel.target.node === undefined) {
+        ignoredPaths.set('rotation without a node', (ignoredPaths.get('rotation without a node') ?? 0) + 1);
+        return;
+      }
+      const node = doc.item('nodes', channel.target.node, `${where}.target.node`);
+      const nodeIndex = channel.target.node as number;
+      const samplerIndex = channel.sampler;
+      if (typeof samplerIndex !== 'number' || !isObject(samplers[samplerIndex])) throw new GltfError(`sampler ${JSON.stringify(samplerIndex)} does not exist in this animation`, `${where}.sampler`);
+      const sampler = samplers[samplerIndex] as Json;
+      const samplerWhere = `${path}.samplers[${samplerIndex}]`;
+      const interpolation = (sampler.interpolation ?? 'LINEAR') as GltfInterpolation;
+      if (!['LINEAR', 'STEP', 'CUBICSPLINE'].includes(interpolation)) {
+        throw new GltfError(`unknown interpolation ${JSON.stringify(sampler.interpolation)}`, `${samplerWhere}.interpolation`);
+      }
+      const input = doc.accessor(sampler.input, `${samplerWhere}.input`, 'SCALAR', true);
+      if (input.count > MAX_GLTF_KEYS) throw new GltfError(`${input.count} keys; at most ${MAX_GLTF_KEYS} are read`, `${samplerWhere}.input`);
+      const output = doc.accessor(sampler.output, `${samplerWhere}.output`, 'VEC4', false);
+      const expected = interpolation === 'CUBICSPLINE' ? 3 * input.count : input.count;
+      if (output.count !== expected) {
+        throw new GltfError(`${output.count} rotations for ${input.count} keys; ${interpolation} needs ${expected}`, `${samplerWhere}.output`);
+      }
+      if (input.count < 2) throw new GltfError(`a track needs at least 2 keys, this one has ${input.count}`, `${samplerWhere}.input`);
+      for (let i = 0; i < input.count; i++) {
+        if (!Number.isFinite(input.values[i]!)) throw new GltfError(`time ${i} is not a finite number`, `${samplerWhere}.input`);
+        if (i > 0 && !(input.values[i]! > input.values[i - 1]!)) {
+          throw new GltfError(`times must increase: time ${i} (${input.values[i]}) is not after time ${i - 1} (${input.values[i - 1]})`, `${samplerWhere}.input`);
+        }
+      }
+      const sampled = frames(input.values, output.values, interpolation, `${samplerWhere}.output`);
+      const frame = labFromYUpParent(parentWorld(nodeIndex));
+      const identity = Math.abs(Math.abs(frame.w) - 1) < 1e-15;
+      tracks.push({
+        node: nodeIndex,
+        nodeName: typeof node.name === 'string' ? node.name : null,
+        animation: a,
+        animationName: typeof animation.name === 'string' ? animation.name : null,
+        channel: c,
+        interpolation,
+        keyCount: input.count,
+        times: sampled.times,
+        values: sampled.values.map((q) => reexpress(q, frame)),
+        reexpressed: !identity,
+      });
+    });
+  });
+  const ignored = [...ignoredPaths].map(([p, n]) => `${n} ${p} channel${n === 1 ? '' : 's'}`);
+  return { tracks, ignored: ignored.length ? [`channels that do not turn a node: ${ignored.join(', ')}`] : [] };
+}

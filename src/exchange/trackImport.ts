@@ -1,0 +1,317 @@
+// Import: a file (VRML97, X3D classic or XML, glTF, BVH) → its tracks → the one the student
+// picks → frames → keyframe reduction → the scene change, with a report in words.
+//
+// Two steps, so that picking another track, another tolerance or the Euler filter does not read
+// the file again: readTracks (parse, may be slow for a big file) and buildImport (fast).
+// Neither throws: problems come back as values naming the line (or glTF's byte offset or JSON
+// path), and nothing changes until the caller applies the scene input.
+import { fromEuler, toEuler, type EulerFrame, type EulerOrder, type Quat } from '../math';
+import { DEG, MAX_KEYS, MIN_KEYS, toDegrees, type Degrees3 } from '../model/scene';
+import type { SceneInput } from '../model/sceneInput';
+import { jointAngles, looksLikeBvh, parseBvh, type BvhJoint, type BvhMotion } from './bvhImport';
+import { angleJumps, eulerFilter, type AngleJump } from './eulerFilter';
+import { GltfError, MAX_GLTF_BYTES, readGltfAnimations, type GltfTrack } from './gltfImport';
+import { reduceKeys, toleranceForKeys, type Frame } from './keyReduction';
+import { nearLockSpans, type LockSpan } from './lockSpans';
+import { ParseError, type Encoding } from './sceneGraph';
+import { parseClassic } from './vrmlSyntax';
+import { readAnimation, type InterpolatorTrack } from './worldAnimation';
+import { looksLikeXml, parseX3dXml } from './x3dXml';
+
+export type ImportFormat = Encoding | 'glTF' | 'BVH';
+
+/** Largest file read at all: a long motion capture or a glb with meshes and textures. */
+export const MAX_IMPORT_BYTES = MAX_GLTF_BYTES;
+/** Default reduction tolerance (degrees): below what a student sees on the stage. */
+export const DEFAULT_TOLERANCE_DEG = 0.5;
+/** Tolerances accepted (degrees). */
+export const MIN_TOLERANCE_DEG = 0.001;
+export const MAX_TOLERANCE_DEG = 45;
+/** Tracks with more frames than this are sampled data, not hand-set keys: they are reduced. */
+export const LONG_TRACK_FRAMES = 32;
+
+export interface TrackSource {
+  readonly label: string;
+  /** The name a caller may pick it by (DEF, node or joint name), or null. */
+  readonly name: string | null;
+  /** False for tracks the lab cannot animate (positions, joints without rotation): why. */
+  readonly unusable: string | null;
+  /** Line (1-based) for text formats, 0 otherwise. */
+  readonly line: number;
+}
+
+interface Candidate extends TrackSource {
+  /** The frames, in the order/frame given (BVH: the joint's; else the scene's). */
+  frames(order: EulerOrder, frame: EulerFrame): { times: readonly number[]; euler: readonly Degrees3[] | null; q: readonly Quat[] | null };
+  readonly bvhOrder: EulerOrder | null;
+  /** Sampled (STEP, CUBICSPLINE): always reduced. */
+  readonly sampled: boolean;
+  /** How time was read, in words. */
+  readonly timing: string;
+  readonly notes: readonly string[];
+}
+
+export interface ParsedFile {
+  readonly format: ImportFormat;
+  readonly tracks: readonly Candidate[];
+  readonly ignored: readonly string[];
+  readonly notes: readonly string[];
+}
+
+export type ReadResult =
+  | { readonly ok: true; readonly file: ParsedFile }
+  | { readonly ok: false; readonly error: string; readonly line: number; readonly where?: string };
+
+export interface ImportOptions {
+  /** The track's index in the file's list, or its name. Default: the first the lab can animate. */
+  readonly track?: number | string;
+  readonly toleranceDeg?: number;
+  readonly eulerFilter?: boolean;
+}
+
+export interface ImportReport {
+  readonly format: ImportFormat;
+  readonly tracks: readonly TrackSource[];
+  readonly track: number;
+  readonly label: string;
+  readonly order: EulerOrder;
+  readonly frame: EulerFrame;
+  /** Frames read from the track, and keys kept. */
+  readonly frames: number;
+  readonly kept: number;
+  readonly reduced: boolean;
+  readonly toleranceDeg: number;
+  /** Worst angle between a frame and the imported keys' playback (SLERP and Euler angles), degrees. */
+  readonly worstErrorDeg: number;
+  readonly eulerFilter: boolean;
+  /** Where the imported angles come near lock (times in the scene). */
+  readonly nearLock: readonly LockSpan[];
+  /** Jumps in the track's angle curves as read: what the Euler filter removes. */
+  readonly jumps: readonly AngleJump[];
+  readonly timing: string;
+  readonly ignored: readonly string[];
+  readonly notes: readonly string[];
+}
+
+export type ImportBuild =
+  | { readonly ok: true; readonly input: SceneInput; readonly summary: string; readonly report: ImportReport }
+  | { readonly ok: false; readonly error: string; readonly line: number; readonly where?: string };
+
+function plural(n: number, word: string): string {
+  return `${n} ${word}${n === 1 ? '' : 's'}`;
+}
+
+const fmt = (value: number, digits = 3) => String(+value.toFixed(digits));
+
+function quatFrames(times: readonly number[], values: readonly Quat[]) {
+  return (order: EulerOrder, frame: EulerFrame) => ({
+    times,
+    q: values,
+    euler: values.map((q) => toDegrees(toEuler(q, order, frame).angles as [number, number, number]) as Degrees3),
+  });
+}
+
+function worldCandidates(tracks: readonly InterpolatorTrack[]): Candidate[] {
+  return tracks.map((track) => {
+    const type = track.kind === 'orientation' ? 'OrientationInterpolator' : 'PositionInterpolator';
+    const name = track.name ?? `on line ${track.line}`;
+    const clock = track.clock ? `TimeSensor ${track.clock}, ${fmt(track.cycleInterval)} s` : 'no TimeSensor: 1 s';
+    const target = track.target ? ` → ${track.target}` : '';
+    const timing = track.clock
+      ? `key × the cycleInterval of TimeSensor ${track.clock} (${fmt(track.cycleInterval)} s)`
+      : 'no TimeSensor is routed in, so each key is a fraction of 1 s';
+    const notes: string[] = [];
+    if (track.kind === 'orientation' && track.reexpressed) notes.push(`rotations re-expressed from the file's Y-up axes (the parents of ${track.target}) in the lab's Z-up axes`);
+    if (track.kind === 'orientation' && !track.target) notes.push('routed nowhere, so its rotations are read in the lab’s axes as written');
+    return {
+      label: `${type} ${name} (${plural(track.times.length, 'key')}, ${clock}${target})`,
+      name: track.name,
+      unusable: track.kind === 'position' ? 'the lab animates orientations; a PositionInterpolator is read and checked only' : null,
+      line: track.line,
+      bvhOrder: null,
+      sampled: false,
+      timing,
+      notes,
+      frames: track.kind === 'orientation' ? quatFrames(track.times, track.values) : () => ({ times: track.times, q: null, euler: null }),
+    } satisfies Candidate;
+  });
+}
+
+function gltfCandidates(tracks: readonly GltfTrack[]): Candidate[] {
+  return tracks.map((track) => {
+    const node = track.nodeName ? `node “${track.nodeName}”` : `node ${track.node}`;
+    const animation = track.animationName ? `animation “${track.animationName}”` : `animation ${track.animation}`;
+    const notes: string[] = [];
+    if (track.interpolation === 'STEP') notes.push('STEP: each value is held until just before the next key (the lab interpolates; it cannot jump)');
+    if (track.interpolation === 'CUBICSPLINE') notes.push('CUBICSPLINE: the cubic is sampled between keys, then reduced to SLERP keys');
+    if (track.reexpressed) notes.push('rotations re-expressed from glTF’s Y-up axes (the node’s parents) in the lab’s Z-up axes');
+    return {
+      label: `${node} rotation, ${animation} (${plural(track.keyCount, 'key')}, ${track.interpolation})`,
+      name: track.nodeName,
+      unusable: null,
+      line: 0,
+      bvhOrder: null,
+      sampled: track.interpolation !== 'LINEAR',
+      timing: 'glTF times in seconds',
+      notes,
+      frames: quatFrames(track.times, track.values),
+    };
+  });
+}
+
+function bvhCandidates(motion: BvhMotion): Candidate[] {
+  const times = Array.from({ length: motion.frameCount }, (_, f) => f * motion.frameTime);
+  return motion.joints.map((joint: BvhJoint) => ({
+    label: `joint ${joint.name} (${joint.order ? `intrinsic ${joint.order}` : 'no rotation channels'}, ${plural(motion.frameCount, 'frame')})`,
+    name: joint.name,
+    unusable: joint.order ? null : 'this joint has no rotation channels',
+    line: joint.line,
+    bvhOrder: joint.order,
+    sampled: false,
+    timing: `frame × Frame Time (${fmt(motion.frameTime, 6)} s)`,
+    notes: ['the joint’s rotation relative to its parent, in the file’s own axes and channel order'],
+    frames: () => ({ times, q: null, euler: jointAngles(motion, joint) }),
+  }));
+}
+
+function failure(error: unknown): ReadResult & { ok: false } {
+  if (error instanceof ParseError) {
+    return { ok: false, error: error.line > 0 ? `line ${error.line}: ${error.message}` : error.message, line: error.line };
+  }
+  if (error instanceof GltfError) return { ok: false, error: `${error.where}: ${error.message}`, line: error.line, where: error.where };
+  if (error instanceof RangeError && /call stack/i.test(error.message)) return { ok: false, error: 'the file is nested too deeply to read', line: 0 };
+  return { ok: false, error: `the file could not be read: ${String(error)}`, line: 0 };
+}
+
+/** Reads every track of a file (text or bytes). Never throws. */
+export function readTracks(data: string | Uint8Array): ReadResult {
+  try {
+    if (typeof data !== 'string' && !(data instanceof Uint8Array)) return { ok: false, error: `expected text or bytes, got ${typeof data}`, line: 0 };
+    const size = typeof data === 'string' ? data.length : data.byteLength;
+    if (size > MAX_IMPORT_BYTES) return { ok: false, error: `the file is ${size} bytes; at most ${MAX_IMPORT_BYTES} are read`, line: 0 };
+    let text: string;
+    if (typeof data === 'string') text = data;
+    else if (data.length >= 4 && data[0] === 0x67 && data[1] === 0x6c && data[2] === 0x54 && data[3] === 0x46) return fromGltf(data);
+    else {
+      try {
+        text = new TextDecoder('utf-8', { fatal: true }).decode(data);
+      } catch {
+        return { ok: false, error: 'the file is not UTF-8 text, nor a glb (which starts with “glTF”)', line: 0, where: 'byte 0' };
+      }
+    }
+    const start = text.slice(0, 200).replace(/^\uFEFF/, '').trimStart();
+    if (start.startsWith('{')) return fromGltf(text);
+    if (looksLikeBvh(text)) {
+      const motion = parseBvh(text);
+      const tracks = bvhCandidates(motion);
+      if (!tracks.some((t) => !t.unusable)) return { ok: false, error: 'no joint of this BVH file has rotation channels', line: 1 };
+      return { ok: true, file: { format: 'BVH', tracks, ignored: motion.joints.some((j) => j.columns.length > 0) ? ['position channels (the lab animates orientations)'] : [], notes: [] } };
+    }
+    const graph = looksLikeXml(text) ? parseX3dXml(text) : parseClassic(text);
+    const animation = readAnimation(graph);
+    const tracks = worldCandidates(animation.tracks);
+    if (tracks.length === 0) {
+      const lines = text.split('\n').length;
+      return { ok: false, error: `line ${lines}: expected an OrientationInterpolator or PositionInterpolator node, but found none`, line: lines };
+    }
+    return { ok: true, file: { format: graph.encoding, tracks, ignored: animation.ignored, notes: animation.notes } };
+  } catch (error) {
+    return failure(error);
+  }
+}
+
+function fromGltf(data: string | Uint8Array): ReadResult {
+  const animations = readGltfAnimations(data);
+  if (animations.tracks.length === 0) {
+    return { ok: false, error: 'animations: this glTF has no channel that turns a node (rotation)', line: 0, where: 'animations' };
+  }
+  return { ok: true, file: { format: 'glTF', tracks: gltfCandidates(animations.tracks), ignored: animations.ignored, notes: [] } };
+}
+
+function pick(file: ParsedFile, choice: number | string | undefined): number | string {
+  if (choice === undefined) {
+    const first = file.tracks.findIndex((t) => !t.unusable);
+    return first >= 0 ? first : `none of the ${plural(file.tracks.length, 'track')} is an orientation the lab can animate`;
+  }
+  if (typeof choice === 'number') {
+    if (!Number.isInteger(choice) || choice < 0 || choice >= file.tracks.length) return `there is no track ${choice}; the file has ${file.tracks.length} (0 to ${file.tracks.length - 1})`;
+    return choice;
+  }
+  const index = file.tracks.findIndex((t) => t.name === choice);
+  return index >= 0 ? index : `no track is named “${String(choice).slice(0, 40)}”`;
+}
+
+/** The scene change for one track of a parsed file, in the current scene's order and frame. Never throws. */
+export function buildImport(file: ParsedFile, current: { order: EulerOrder; frame: EulerFrame }, options: ImportOptions = {}): ImportBuild {
+  const tolerance = options.toleranceDeg ?? DEFAULT_TOLERANCE_DEG;
+  if (typeof tolerance !== 'number' || !(tolerance >= MIN_TOLERANCE_DEG && tolerance <= MAX_TOLERANCE_DEG)) {
+    return { ok: false, error: `the tolerance must be between ${MIN_TOLERANCE_DEG}° and ${MAX_TOLERANCE_DEG}°, got ${String(tolerance)}`, line: 0 };
+  }
+  const index = pick(file, options.track);
+  if (typeof index === 'string') return { ok: false, error: index, line: 0 };
+  const track = file.tracks[index]!;
+  const at = track.line > 0 ? `line ${track.line}: ` : '';
+  if (track.unusable) return { ok: false, error: `${at}${track.label}: ${track.unusable}`, line: track.line };
+  const order = track.bvhOrder ?? current.order;
+  const frame: EulerFrame = track.bvhOrder ? 'intrinsic' : current.frame;
+  const raw = track.frames(order, frame);
+  const n = raw.times.length;
+  if (n < MIN_KEYS) return { ok: false, error: `${at}the lab needs at least ${MIN_KEYS} keys, ${track.label} has ${n}`, line: track.line };
+  const rawAngles = raw.euler!;
+  const jumps = angleJumps(raw.times, rawAngles, order);
+  const filter = options.eulerFilter === true;
+  const angles = filter ? eulerFilter(rawAngles, order) : rawAngles;
+  const frames: Frame[] = raw.times.map((time, i) => ({
+    time,
+    euler: angles[i]!,
+    q: raw.q ? raw.q[i]! : fromEuler([angles[i]![0] * DEG, angles[i]![1] * DEG, angles[i]![2] * DEG], order, frame),
+  }));
+  const reduce = track.sampled || n > LONG_TRACK_FRAMES;
+  const toleranceRad = tolerance * DEG;
+  const reduction = reduce ? reduceKeys(frames, order, frame, toleranceRad) : { kept: frames.map((_, i) => i), worstError: 0 };
+  if (reduction.kept.length > MAX_KEYS) {
+    const needed = toleranceForKeys(frames, order, frame, MAX_KEYS, toleranceRad) / DEG;
+    return {
+      ok: false,
+      error: `${at}within ${fmt(tolerance)}° this track needs ${reduction.kept.length} keys; the lab holds ${MAX_KEYS}. A tolerance of ${fmt(Math.ceil(needed * 100) / 100, 2)}° keeps it within ${MAX_KEYS}.`,
+      line: track.line,
+    };
+  }
+  const kept = reduction.kept.map((i) => frames[i]!);
+  const input: SceneInput = {
+    ...(track.bvhOrder ? { order, frame } : {}),
+    slerpPath: 'shortest',
+    keyframes: kept.map((f) => ({
+      time: f.time,
+      euler: [f.euler[0], f.euler[1], f.euler[2]],
+      ...(raw.q ? { q: { w: f.q.w, x: f.q.x, y: f.q.y, z: f.q.z } } : {}),
+    })),
+    time: kept[0]!.time,
+  };
+  const keptTimes = kept.map((f) => f.time);
+  const report: ImportReport = {
+    format: file.format,
+    tracks: file.tracks.map(({ label, name, unusable, line }) => ({ label, name, unusable, line })),
+    track: index,
+    label: track.label,
+    order,
+    frame,
+    frames: n,
+    kept: kept.length,
+    reduced: reduce,
+    toleranceDeg: tolerance,
+    worstErrorDeg: reduction.worstError / DEG,
+    eulerFilter: filter,
+    nearLock: nearLockSpans(raw.times, angles, order),
+    jumps,
+    timing: track.timing,
+    ignored: file.ignored,
+    notes: [...track.notes, ...file.notes],
+  };
+  const span = keptTimes[keptTimes.length - 1]! - keptTimes[0]!;
+  const how = reduce
+    ? `${kept.length} of ${n} frames kept, worst error ${fmt(report.worstErrorDeg, 2)}° (tolerance ${fmt(tolerance)}°)`
+    : plural(kept.length, 'key');
+  const summary = `Imported ${track.label.replace(/ \(.*$/, '')} from ${file.format}: ${how}, over ${fmt(span)} s`;
+  return { ok: true, input, summary, report };
+}

@@ -1,0 +1,399 @@
+// The classic (curly-brace) encoding of VRML97 and X3D, read into a SceneGraph: nodes with
+// DEF/USE, fields, ROUTE, PROTO/EXTERNPROTO (skipped), EXPORT/IMPORT, and X3D's PROFILE,
+// COMPONENT, META and UNIT statements. Field types are not known here (they belong to the
+// node types), so a value is read by its shape: numbers, strings and words in a row, a
+// bracketed list, or a node. That is enough to walk past any node, known or not.
+//
+//   #VRML V2.0 utf8
+//   DEF Clock TimeSensor { cycleInterval 4 loop TRUE }
+//   DEF OI OrientationInterpolator { key [ 0 1 ] keyValue [ 0 0 1 0, 0 -1 0 1.570796 ] }
+//   ROUTE Clock.fraction_changed TO OI.set_fraction
+//
+// Commas count as white space; # starts a comment to the line's end.
+import {
+  MAX_NESTING, MAX_TEXT_LENGTH, ParseError, quoteToken,
+  type Atom, type Encoding, type GraphField, type GraphNode, type GraphRoute, type SceneGraph,
+} from './sceneGraph';
+
+type TokenKind = 'word' | 'number' | 'string' | '{' | '}' | '[' | ']';
+
+interface Token {
+  readonly kind: TokenKind;
+  readonly text: string;
+  readonly line: number;
+}
+
+const NUMBER = /^[+-]?(?:0[xX][0-9a-fA-F]+|(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)$/;
+/** VRML identifiers: no control characters, spaces, quotes, #, commas, periods, brackets, braces or backslash; not starting with a digit, + or −. */
+const IDENTIFIER_PART = '[^\\x00-\\x20"\'#,.[\\]\\\\{}\\x7f0-9+-][^\\x00-\\x20"\'#,.[\\]\\\\{}\\x7f]*';
+const IDENTIFIER = new RegExp(`^${IDENTIFIER_PART}$`);
+/** A node and field, as ROUTE, IMPORT and EXPORT write them: Clock.fraction_changed. */
+const DOTTED = new RegExp(`^${IDENTIFIER_PART}\\.${IDENTIFIER_PART}$`);
+
+/** Field declarations of Script nodes and prototypes, VRML97 and X3D spellings. */
+const DECLARATIONS = new Set(['field', 'exposedField', 'eventIn', 'eventOut', 'initializeOnly', 'inputOutput', 'inputOnly', 'outputOnly']);
+const DECLARATIONS_WITH_VALUE = new Set(['field', 'exposedField', 'initializeOnly', 'inputOutput']);
+const VALUE_WORDS = new Set(['TRUE', 'FALSE', 'NULL']);
+
+function isDelimiter(code: number): boolean {
+  // white space, comma, #, braces, brackets, double quote
+  return code <= 32 || code === 44 || code === 35 || code === 123 || code === 125 || code === 91 || code === 93 || code === 34 || code === 127;
+}
+
+/** Splits classic-encoding text into tokens. */
+function tokenize(text: string): Token[] {
+  const tokens: Token[] = [];
+  let line = 1;
+  let i = 0;
+  const n = text.length;
+  while (i < n) {
+    const code = text.charCodeAt(i);
+    if (code === 10) {
+      line++;
+      i++;
+    } else if (code <= 32 || code === 44) {
+      i++;
+    } else if (code === 35) {
+      while (i < n && text.charCodeAt(i) !== 10) i++;
+    } else if (code === 123 || code === 125 || code === 91 || code === 93) {
+      const c = text[i] as '{' | '}' | '[' | ']';
+      tokens.push({ kind: c, text: c, line });
+      i++;
+    } else if (code === 34) {
+      const start = line;
+      const parts: string[] = [];
+      let from = ++i;
+      while (i < n && text.charCodeAt(i) !== 34) {
+        if (text.charCodeAt(i) === 92 && i + 1 < n) {
+          parts.push(text.slice(from, i));
+          i++;
+          from = i;
+        }
+        if (text.charCodeAt(i) === 10) line++;
+        i++;
+      }
+      if (i >= n) throw new ParseError('a string that starts here is never closed with "', start);
+      parts.push(text.slice(from, i));
+      i++;
+      tokens.push({ kind: 'string', text: parts.join(''), line: start });
+    } else {
+      let j = i;
+      while (j < n && !isDelimiter(text.charCodeAt(j))) j++;
+      const word = text.slice(i, j);
+      if (NUMBER.test(word)) tokens.push({ kind: 'number', text: word, line });
+      else if (IDENTIFIER.test(word) || DOTTED.test(word)) tokens.push({ kind: 'word', text: word, line });
+      else throw new ParseError(`expected a number or a name, got ${quoteToken(word)}`, line);
+      i = j;
+    }
+  }
+  return tokens;
+}
+
+interface MutableNode {
+  type: string;
+  def: string | null;
+  line: number;
+  fields: Map<string, GraphField>;
+  children: GraphNode[];
+}
+
+class ClassicParser {
+  private at = 0;
+  private depth = 0;
+  private readonly routes: GraphRoute[] = [];
+  private readonly defs = new Map<string, GraphNode>();
+  private readonly skipped: string[] = [];
+  private angleUnit = 1;
+
+  constructor(
+    private readonly tokens: readonly Token[],
+    private readonly lastLine: number,
+    private readonly encoding: Encoding,
+  ) {}
+
+  private peek(offset = 0): Token | undefined {
+    return this.tokens[this.at + offset];
+  }
+
+  private next(expected: string): Token {
+    const token = this.tokens[this.at++];
+    if (!token) throw new ParseError(`expected ${expected}, but the text ends`, this.lastLine);
+    return token;
+  }
+
+  private expect(kind: TokenKind, expected: string): Token {
+    const token = this.next(expected);
+    if (token.kind !== kind) throw new ParseError(`expected ${expected}, got ${quoteToken(token.text)}`, token.line);
+    return token;
+  }
+
+  private name(expected: string): Token {
+    const token = this.expect('word', expected);
+    if (!IDENTIFIER.test(token.text)) throw new ParseError(`expected ${expected}, got ${quoteToken(token.text)}`, token.line);
+    return token;
+  }
+
+  private deeper(line: number): void {
+    if (++this.depth > MAX_NESTING) throw new ParseError(`nodes and lists are nested more than ${MAX_NESTING} deep here`, line);
+  }
+
+  parseFile(): SceneGraph {
+    const roots: GraphNode[] = [];
+    while (this.peek()) this.statement(roots, true);
+    return { encoding: this.encoding, roots, routes: this.routes, defs: this.defs, angleUnit: this.angleUnit, skipped: this.skipped };
+  }
+
+  /** One statement: a node (added to `into`), a ROUTE, a prototype, or an X3D header statement. */
+  private statement(into: GraphNode[], topLevel: boolean): void {
+    const token = this.peek()!;
+    if (token.kind === 'word') {
+      switch (token.text) {
+        case 'ROUTE':
+          this.route();
+          return;
+        case 'PROTO':
+        case 'EXTERNPROTO':
+          this.prototype();
+          return;
+      }
+      if (topLevel) {
+        switch (token.text) {
+          case 'PROFILE':
+            this.at++;
+            this.name('a profile name after PROFILE, such as Interchange');
+            return;
+          case 'COMPONENT':
+            this.at++;
+            this.name('a component name and level after COMPONENT, such as Interpolation:1');
+            return;
+          case 'META':
+            this.at++;
+            this.expect('string', 'a quoted META name');
+            this.expect('string', 'a quoted META value');
+            return;
+          case 'UNIT':
+            this.unit();
+            return;
+          case 'EXPORT':
+            this.at++;
+            this.name('a DEF name after EXPORT');
+            if (this.peek()?.text === 'AS') {
+              this.at++;
+              this.name('a name after AS');
+            }
+            return;
+          case 'IMPORT':
+            this.at++;
+            this.dotted('an Inline and the name it exports after IMPORT, such as Robot.Arm');
+            if (this.peek()?.text === 'AS') {
+              this.at++;
+              this.name('a name after AS');
+            }
+            this.skipped.push('IMPORT (nodes of Inline files are not loaded)');
+            return;
+        }
+      }
+    }
+    const node = this.node('a node');
+    if (node) into.push(node);
+  }
+
+  private unit(): void {
+    this.at++;
+    const category = this.name('a unit category after UNIT, such as angle');
+    this.name('a unit name, such as degree');
+    const factor = this.next('the unit’s conversion factor');
+    if (factor.kind !== 'number') throw new ParseError(`expected the unit’s conversion factor, got ${quoteToken(factor.text)}`, factor.line);
+    const value = toNumber(factor);
+    if (!(value > 0)) throw new ParseError(`a unit’s conversion factor must be positive, got ${factor.text}`, factor.line);
+    if (category.text === 'angle') this.angleUnit = value;
+  }
+
+  private dotted(expected: string): [string, string, number] {
+    const token = this.expect('word', expected);
+    if (!DOTTED.test(token.text)) throw new ParseError(`expected ${expected}, got ${quoteToken(token.text)}`, token.line);
+    const dot = token.text.indexOf('.');
+    return [token.text.slice(0, dot), token.text.slice(dot + 1), token.line];
+  }
+
+  private route(): void {
+    const line = this.next('ROUTE').line;
+    const [fromNode, fromField] = this.dotted('a node and its output after ROUTE, such as Clock.fraction_changed');
+    const to = this.expect('word', 'TO between the two ends of a ROUTE');
+    if (to.text !== 'TO') throw new ParseError(`expected TO between the two ends of a ROUTE, got ${quoteToken(to.text)}`, to.line);
+    const [toNode, toField] = this.dotted('a node and its input after TO, such as OI.set_fraction');
+    this.routes.push({ fromNode, fromField, toNode, toField, line });
+  }
+
+  /** PROTO and EXTERNPROTO declarations are read past: their instances count as unknown nodes. */
+  private prototype(): void {
+    const keyword = this.next('PROTO').text;
+    const name = this.name(`a name after ${keyword}`).text;
+    this.skipBalanced('[', ']', `the field list of ${keyword} ${name}`);
+    if (keyword === 'PROTO') {
+      this.skipBalanced('{', '}', `the body of PROTO ${name}`);
+    } else if (this.peek()?.kind === '[') {
+      this.skipBalanced('[', ']', `the URLs of EXTERNPROTO ${name}`);
+    } else {
+      this.expect('string', `the URL of EXTERNPROTO ${name}`);
+    }
+    this.skipped.push(`${keyword} ${name}`);
+  }
+
+  /** Skips from an opening token to its matching close, counting (not recursing), so any depth is cheap. */
+  private skipBalanced(open: TokenKind, close: TokenKind, what: string): void {
+    const first = this.expect(open, `“${open}” to open ${what}`);
+    let depth = 1;
+    while (depth > 0) {
+      const token = this.tokens[this.at++];
+      if (!token) throw new ParseError(`${what} opened here is never closed with “${close}”`, first.line);
+      if (token.kind === open) depth++;
+      else if (token.kind === close) depth--;
+    }
+  }
+
+  /** DEF name Type { … }, USE name, Type { … }, or NULL (returned as null). */
+  private node(expected: string): GraphNode | null {
+    let token = this.next(expected);
+    if (token.kind === 'word' && token.text === 'NULL') return null;
+    if (token.kind === 'word' && token.text === 'USE') {
+      const name = this.name('a DEF name after USE');
+      const node = this.defs.get(name.text);
+      if (!node) throw new ParseError(`USE ${name.text} names no node: DEF ${name.text} must come before it`, name.line);
+      return node;
+    }
+    let def: string | null = null;
+    if (token.kind === 'word' && token.text === 'DEF') {
+      def = this.name('a name after DEF').text;
+      token = this.next(`a node after DEF ${def}`);
+    }
+    if (token.kind !== 'word' || !IDENTIFIER.test(token.text) || this.peek()?.kind !== '{') {
+      throw new ParseError(`expected ${def ? `a node after DEF ${def}` : expected}, such as Transform { … }, got ${quoteToken(token.text)}`, token.line);
+    }
+    const node = this.nodeBody(token.text, def, token.line);
+    if (def !== null) this.defs.set(def, node);
+    return node;
+  }
+
+  private nodeBody(type: string, def: string | null, line: number): GraphNode {
+    this.deeper(line);
+    this.expect('{', `“{” after ${type}`);
+    const node: MutableNode = { type, def, line, fields: new Map(), children: [] };
+    for (;;) {
+      const token = this.peek();
+      if (!token) throw new ParseError(`expected a field or “}” to close ${type}, but the text ends`, this.lastLine);
+      if (token.kind === '}') {
+        this.at++;
+        break;
+      }
+      if (token.kind !== 'word') throw new ParseError(`expected a field name in ${type}, got ${quoteToken(token.text)}`, token.line);
+      if (token.text === 'ROUTE' || token.text === 'PROTO' || token.text === 'EXTERNPROTO') {
+        this.statement(node.children, false);
+        continue;
+      }
+      this.at++;
+      if (DECLARATIONS.has(token.text)) {
+        this.declaration(token, node);
+        continue;
+      }
+      if (!IDENTIFIER.test(token.text)) throw new ParseError(`expected a field name in ${type}, got ${quoteToken(token.text)}`, token.line);
+      if (node.fields.has(token.text)) throw new ParseError(`${token.text} is given twice in this ${type}`, token.line);
+      node.fields.set(token.text, this.fieldValue(token, type, node.children));
+    }
+    this.depth--;
+    return node;
+  }
+
+  /** field SFFloat speed 1 (Scripts, shaders): the type and name, then a value where one belongs. */
+  private declaration(keyword: Token, node: MutableNode): void {
+    this.name(`a field type after ${keyword.text}, such as SFFloat`);
+    const name = this.name('a field name');
+    if (this.peek()?.text === 'IS') {
+      this.at++;
+      this.name('a prototype field after IS');
+      return;
+    }
+    if (!DECLARATIONS_WITH_VALUE.has(keyword.text)) return;
+    if (!node.fields.has(name.text)) node.fields.set(name.text, this.fieldValue(name, node.type, node.children));
+    else this.fieldValue(name, node.type, node.children);
+  }
+
+  /** A field's value, by its shape. Nodes inside it are also added to `children`. */
+  private fieldValue(field: Token, type: string, children: GraphNode[]): GraphField {
+    const atoms: Atom[] = [];
+    const nodes: GraphNode[] = [];
+    const start = this.peek();
+    if (!start) throw new ParseError(`expected a value for ${field.text}, but the text ends`, this.lastLine);
+    const addNode = (node: GraphNode | null) => {
+      if (!node) return;
+      nodes.push(node);
+      children.push(node);
+    };
+    if (start.kind === '[') {
+      this.at++;
+      this.deeper(start.line);
+      for (;;) {
+        const token = this.peek();
+        if (!token) throw new ParseError(`expected a value or “]” to close ${field.text}, but the text ends`, this.lastLine);
+        if (token.kind === ']') {
+          this.at++;
+          break;
+        }
+        if (token.kind === 'number' || token.kind === 'string' || (token.kind === 'word' && VALUE_WORDS.has(token.text) && token.text !== 'NULL')) {
+          atoms.push({ kind: token.kind, text: token.text, line: token.line });
+          this.at++;
+        } else if (token.kind === 'word' && (token.text === 'ROUTE' || token.text === 'PROTO' || token.text === 'EXTERNPROTO')) {
+          this.statement(children, false);
+        } else if (token.kind === 'word') {
+          addNode(this.node(`a value in ${field.text}`));
+        } else {
+          throw new ParseError(`expected a value in ${field.text}, got ${quoteToken(token.text)}`, token.line);
+        }
+      }
+      this.depth--;
+    } else if (start.kind === 'number' || start.kind === 'string') {
+      while (this.peek()?.kind === 'number' || this.peek()?.kind === 'string') {
+        const token = this.tokens[this.at++]!;
+        atoms.push({ kind: token.kind as 'number' | 'string', text: token.text, line: token.line });
+      }
+    } else if (start.kind === 'word' && (start.text === 'TRUE' || start.text === 'FALSE')) {
+      atoms.push({ kind: 'word', text: start.text, line: start.line });
+      this.at++;
+    } else if (start.kind === 'word' && start.text === 'IS') {
+      this.at++;
+      this.name('a prototype field after IS');
+    } else if (start.kind === 'word') {
+      addNode(this.node(`a value for ${field.text}`));
+    } else {
+      throw new ParseError(`expected a value for ${field.text} in ${type}, got ${quoteToken(start.text)}`, start.line);
+    }
+    return { name: field.text, line: field.line, atoms, nodes };
+  }
+}
+
+export function toNumber(token: { readonly text: string; readonly line: number }): number {
+  const value = /^[+-]?0[xX]/.test(token.text) ? parseInt(token.text, 16) : Number(token.text);
+  if (!Number.isFinite(value)) throw new ParseError(`the number ${quoteToken(token.text)} is too large`, token.line);
+  return value;
+}
+
+/** The encoding a classic-syntax text declares in its first line; null when it has no header. */
+function encodingOf(text: string): Encoding {
+  const first = text.slice(0, 200).split('\n', 1)[0]!;
+  if (/^#VRML V1\.0/.test(first)) {
+    throw new ParseError('this is VRML 1.0, a different language from VRML97 (#VRML V2.0); convert it to VRML97 or X3D first', 1);
+  }
+  if (/^#X3D V/.test(first)) return 'X3D classic';
+  return 'VRML97';
+}
+
+/** Reads classic-encoding text (VRML97 or X3D). Throws ParseError with the line. */
+export function parseClassic(text: string): SceneGraph {
+  if (text.length > MAX_TEXT_LENGTH) {
+    throw new ParseError(`the text is ${text.length} characters long; at most ${MAX_TEXT_LENGTH} are read`, 0);
+  }
+  const encoding = encodingOf(text);
+  let lastLine = 1;
+  for (let i = text.indexOf('\n'); i >= 0; i = text.indexOf('\n', i + 1)) lastLine++;
+  return new ClassicParser(tokenize(text), lastLine, encoding).parseFile();
+}

@@ -1,0 +1,261 @@
+// What a VRML97 / X3D world animates, as a player would play it: each interpolator's keys,
+// timed by the TimeSensor routed into it, its values in the lab's axes.
+//
+// Timing: a `key` is a fraction of the cycle of the TimeSensor whose fraction_changed is
+// routed to the interpolator's set_fraction; the time of a key is key × cycleInterval seconds.
+// With no TimeSensor routed in (an interpolator cut out alone, like the lecture's example),
+// the cycle is taken as 1 s, so key [ 0 1 ] is a one-second animation.
+//
+// Axes: an OrientationInterpolator routed to a node's rotation (a Transform) turns that node
+// in its parent's axes. Those axes are the file's Y-up world turned by the parents' own
+// rotations; the values are re-expressed in the lab's Z-up axes (basis.ts), so the same turns
+// happen about the same world directions. A world exported by the lab wraps its bodies in the
+// Z-up → Y-up Transform, so its values come back unchanged. An interpolator routed nowhere
+// says nothing about axes: its values are read as written.
+//
+// Orientations: a keyValue (x, y, z, θ) is the rotation by θ (radians, or the file's UNIT
+// angle) about (x, y, z), the quaternion [cos θ/2, n sin θ/2] (conventions in
+// src/math/types.ts); θ > π keeps its sign (−q's way of writing the same turn).
+import { fromAxisAngle, IDENTITY, multiply, type Quat, type Vec3 } from '../math';
+import { labFromYUpParent, reexpress } from './basis';
+import { ParseError, quoteToken, type Atom, type GraphField, type GraphNode, type SceneGraph } from './sceneGraph';
+import { toNumber } from './vrmlSyntax';
+
+interface TrackBase {
+  /** The DEF name, or null when the node has none. */
+  readonly name: string | null;
+  /** Line of the node, 1-based. */
+  readonly line: number;
+  /** The keys as written: fractions of the cycle. */
+  readonly fractions: readonly number[];
+  /** Seconds per cycle: the routed TimeSensor's cycleInterval, or 1. */
+  readonly cycleInterval: number;
+  /** DEF name of the TimeSensor routed in, or null. */
+  readonly clock: string | null;
+  /** Key times in seconds: fraction × cycleInterval. */
+  readonly times: readonly number[];
+  /** Where value_changed is routed, such as "Body.set_rotation"; null when nowhere. */
+  readonly target: string | null;
+}
+
+export interface OrientationTrack extends TrackBase {
+  readonly kind: 'orientation';
+  /** In the lab's axes (see above). */
+  readonly values: readonly Quat[];
+  /** True when the values were turned from the file's axes into the lab's. */
+  readonly reexpressed: boolean;
+}
+
+export interface PositionTrack extends TrackBase {
+  readonly kind: 'position';
+  readonly values: readonly Vec3[];
+}
+
+export type InterpolatorTrack = OrientationTrack | PositionTrack;
+
+export interface WorldAnimation {
+  readonly tracks: readonly InterpolatorTrack[];
+  /** What was read past, in words (node types with counts, fields, statements, ROUTEs). */
+  readonly ignored: readonly string[];
+  /** Other things worth knowing, in words. */
+  readonly notes: readonly string[];
+}
+
+/** A frame this close to the identity (|w| within 1e-12 of 1) is the lab's own axes: nothing to report. */
+const SAME_AXES = 1e-12;
+
+const INTERPOLATORS = { OrientationInterpolator: 4, PositionInterpolator: 3 } as const;
+type InterpolatorType = keyof typeof INTERPOLATORS;
+
+/** Fields of the nodes read here that are understood (used, or without effect on orientation). */
+const KNOWN_FIELDS: Readonly<Record<string, ReadonlySet<string>>> = {
+  OrientationInterpolator: new Set(['key', 'keyValue']),
+  PositionInterpolator: new Set(['key', 'keyValue']),
+  TimeSensor: new Set(['cycleInterval', 'loop', 'enabled']),
+  Transform: new Set(['rotation', 'children', 'translation', 'scale', 'scaleOrientation', 'center', 'bboxCenter', 'bboxSize']),
+};
+
+function numbers(field: GraphField, what: string): { values: number[]; lines: number[] } {
+  const values: number[] = [];
+  const lines: number[] = [];
+  for (const atom of field.atoms) {
+    if (atom.kind !== 'number') throw new ParseError(`expected a number in ${what}, got ${quoteToken(atom.text)}`, atom.line);
+    values.push(toNumber(atom));
+    lines.push(atom.line);
+  }
+  if (field.nodes.length > 0) throw new ParseError(`expected numbers in ${what}, got a node`, field.line);
+  return { values, lines };
+}
+
+function single(field: GraphField, what: string): number {
+  const { values } = numbers(field, what);
+  if (values.length !== 1) throw new ParseError(`${what} takes one number, got ${values.length}`, field.line);
+  return values[0]!;
+}
+
+function bool(atoms: readonly Atom[]): boolean | null {
+  const text = atoms[0]?.text;
+  if (text === 'TRUE' || text === 'true') return true;
+  if (text === 'FALSE' || text === 'false') return false;
+  return null;
+}
+
+function rotationOf(node: GraphNode, angleUnit: number): Quat {
+  const field = node.fields.get('rotation');
+  if (!field) return IDENTITY;
+  const { values } = numbers(field, `the rotation of ${node.type}`);
+  if (values.length !== 4) throw new ParseError(`a rotation is 4 numbers (x y z θ), got ${values.length}`, field.line);
+  const [x, y, z, angle] = values as [number, number, number, number];
+  if (x === 0 && y === 0 && z === 0) return IDENTITY;
+  return fromAxisAngle({ x, y, z }, angle * angleUnit);
+}
+
+function readKeys(node: GraphNode, type: InterpolatorType, angleUnit: number): { fractions: number[]; values: Quat[] | Vec3[] } {
+  const keyField = node.fields.get('key');
+  const valueField = node.fields.get('keyValue');
+  if (!keyField) throw new ParseError(`this ${type} has no key field`, node.line);
+  if (!valueField) throw new ParseError(`this ${type} has no keyValue field`, node.line);
+  const keys = numbers(keyField, 'key');
+  const keyValues = numbers(valueField, 'keyValue');
+  const width = INTERPOLATORS[type];
+  const what = type === 'OrientationInterpolator' ? 'an axis and an angle (x y z θ)' : 'a position (x y z)';
+  if (keyValues.values.length % width !== 0) {
+    throw new ParseError(
+      `keyValue holds ${keyValues.values.length} numbers, which is not a whole number of values: each is ${what}, ${width} numbers`,
+      keyValues.lines[keyValues.lines.length - 1] ?? valueField.line,
+    );
+  }
+  const count = keyValues.values.length / width;
+  if (count !== keys.values.length) {
+    throw new ParseError(`key has ${keys.values.length} entries but keyValue has ${count} values; they must match`, valueField.line);
+  }
+  for (let i = 1; i < keys.values.length; i++) {
+    if (!(keys.values[i]! > keys.values[i - 1]!)) {
+      throw new ParseError(`keys must increase: key ${i + 1} (${keys.values[i]}) is not after key ${i} (${keys.values[i - 1]})`, keys.lines[i] ?? keyField.line);
+    }
+  }
+  const v = keyValues.values;
+  if (type === 'PositionInterpolator') {
+    return { fractions: keys.values, values: Array.from({ length: count }, (_, i) => ({ x: v[3 * i]!, y: v[3 * i + 1]!, z: v[3 * i + 2]! })) };
+  }
+  const values = Array.from({ length: count }, (_, i) => {
+    const [x, y, z, angle] = [v[4 * i]!, v[4 * i + 1]!, v[4 * i + 2]!, v[4 * i + 3]!];
+    if (x === 0 && y === 0 && z === 0) {
+      throw new ParseError(`keyValue ${i + 1} has the zero axis (0 0 0), which names no direction to turn about`, keyValues.lines[4 * i] ?? valueField.line);
+    }
+    return fromAxisAngle({ x, y, z }, angle * angleUnit);
+  });
+  return { fractions: keys.values, values };
+}
+
+function countLabel(counts: Map<string, number>): string {
+  return [...counts]
+    .sort((a, b) => b[1] - a[1] || a[0].localeCompare(b[0]))
+    .map(([name, n]) => (n === 1 ? name : `${name} ×${n}`))
+    .join(', ');
+}
+
+/** The animation a world plays. Throws ParseError with the line of the first problem. */
+export function readAnimation(graph: SceneGraph): WorldAnimation {
+  // Every node once, with its first parent (where it is DEF'd; a USE elsewhere shares it).
+  const parent = new Map<GraphNode, GraphNode | null>();
+  const order: GraphNode[] = [];
+  const stack: [GraphNode, GraphNode | null][] = graph.roots.map((n) => [n, null] as [GraphNode, GraphNode | null]).reverse();
+  while (stack.length > 0) {
+    const [node, up] = stack.pop()!;
+    if (parent.has(node)) continue;
+    parent.set(node, up);
+    order.push(node);
+    for (let i = node.children.length - 1; i >= 0; i--) stack.push([node.children[i]!, node]);
+  }
+
+  const ignored: string[] = [];
+  const notes: string[] = [];
+  const otherNodes = new Map<string, number>();
+  const ignoredFields = new Set<string>();
+  for (const node of order) {
+    const known = KNOWN_FIELDS[node.type];
+    if (!known) {
+      otherNodes.set(node.type, (otherNodes.get(node.type) ?? 0) + 1);
+      continue;
+    }
+    for (const name of node.fields.keys()) if (!known.has(name)) ignoredFields.add(`${node.type}.${name}`);
+  }
+  if (otherNodes.size > 0) ignored.push(`nodes that do not animate an orientation: ${countLabel(otherNodes)}`);
+  if (ignoredFields.size > 0) ignored.push(`fields: ${[...ignoredFields].join(', ')}`);
+  ignored.push(...graph.skipped);
+
+  /** The parents' rotations of a node, root first, in the file's Y-up world. */
+  const parentWorld = (node: GraphNode): Quat => {
+    let q = IDENTITY;
+    for (let up = parent.get(node) ?? null; up; up = parent.get(up) ?? null) {
+      if (up.type === 'Transform') q = multiply(rotationOf(up, graph.angleUnit), q);
+    }
+    return q;
+  };
+
+  const used = new Set<number>();
+  const unusedRoutes: number[] = [];
+  const tracks: InterpolatorTrack[] = [];
+  for (const node of order) {
+    if (!(node.type in INTERPOLATORS)) continue;
+    const type = node.type as InterpolatorType;
+    const { fractions, values } = readKeys(node, type, graph.angleUnit);
+    const label = node.def ? `${type} ${node.def}` : `the ${type} on line ${node.line}`;
+    let cycleInterval = 1;
+    let clock: string | null = null;
+    let target: string | null = null;
+    let frame: Quat | null = null;
+    graph.routes.forEach((route, index) => {
+      const from = graph.defs.get(route.fromNode);
+      const to = graph.defs.get(route.toNode);
+      if (to === node && route.toField === 'set_fraction' && from?.type === 'TimeSensor' && route.fromField === 'fraction_changed') {
+        used.add(index);
+        if (clock !== null) {
+          notes.push(`${label} has more than one TimeSensor routed in; the first, ${clock}, sets its timing`);
+          return;
+        }
+        clock = route.fromNode;
+        const interval = from.fields.get('cycleInterval');
+        cycleInterval = interval ? single(interval, `the cycleInterval of TimeSensor ${clock}`) : 1;
+        if (!(cycleInterval > 0)) throw new ParseError(`TimeSensor ${clock} has cycleInterval ${cycleInterval}; it must be positive`, interval!.line);
+        const loop = from.fields.get('loop');
+        if (loop && bool(loop.atoms) === false) notes.push(`TimeSensor ${clock} has loop FALSE: a player runs its cycle once`);
+      } else if (from === node && route.fromField === 'value_changed' && to) {
+        used.add(index);
+        if (target !== null) return;
+        target = `${route.toNode}.${route.toField}`;
+        const field = route.toField.replace(/^set_/, '');
+        if (type === 'OrientationInterpolator' && (field === 'rotation' || field === 'orientation')) frame = labFromYUpParent(parentWorld(to));
+      }
+    });
+    const times = fractions.map((f) => f * cycleInterval);
+    if (fractions.some((f) => f < 0 || f > 1) && clock !== null) {
+      notes.push(`${label} has keys outside 0…1, which its TimeSensor never reaches; the lab plays them all`);
+    }
+    if (type === 'PositionInterpolator') {
+      tracks.push({ kind: 'position', name: node.def, line: node.line, fractions, cycleInterval, clock, times, target, values: values as Vec3[] });
+    } else {
+      const quats = values as Quat[];
+      const f = frame as Quat | null;
+      tracks.push({
+        kind: 'orientation', name: node.def, line: node.line, fractions, cycleInterval, clock, times, target,
+        values: f ? quats.map((q) => reexpress(q, f)) : quats,
+        reexpressed: f !== null && Math.abs(Math.abs(f.w) - 1) > SAME_AXES,
+      });
+    }
+  }
+  graph.routes.forEach((route, index) => {
+    if (used.has(index)) return;
+    if (!graph.defs.has(route.fromNode) || !graph.defs.has(route.toNode)) {
+      const missing = graph.defs.has(route.fromNode) ? route.toNode : route.fromNode;
+      ignored.push(`the ROUTE on line ${route.line}, whose node ${missing} is not defined in this file`);
+    } else {
+      unusedRoutes.push(route.line);
+    }
+  });
+  if (unusedRoutes.length > 0) {
+    ignored.push(`${unusedRoutes.length} ROUTE${unusedRoutes.length === 1 ? '' : 's'} not timing or carrying an interpolator (line${unusedRoutes.length === 1 ? '' : 's'} ${unusedRoutes.join(', ')})`);
+  }
+  return { tracks, ignored, notes };
+}

@@ -1,0 +1,286 @@
+// The XML encoding of X3D, read into the same SceneGraph as the classic encoding: elements
+// are nodes (DEF, USE and containerField attributes aside, each attribute is a field), and
+// ROUTE, EXPORT, IMPORT, ProtoDeclare and the head's unit elements are statements.
+//
+//   <X3D profile='Interchange' version='3.3'><Scene>
+//     <TimeSensor DEF='Clock' cycleInterval='4' loop='true'/>
+//     <OrientationInterpolator DEF='OI' key='0 1' keyValue='0 0 1 0, 0 -1 0 1.570796'/>
+//     <ROUTE fromNode='Clock' fromField='fraction_changed' toNode='OI' toField='set_fraction'/>
+//   </Scene></X3D>
+//
+// A small XML reader of its own (no DOM: the parsers are pure): elements, attributes, the five
+// predefined entities and character references, comments, CDATA, processing instructions and
+// a DOCTYPE (whose entity declarations are not expanded, so no "billion laughs").
+import {
+  MAX_NESTING, MAX_TEXT_LENGTH, ParseError, quoteToken,
+  type Atom, type GraphField, type GraphNode, type GraphRoute, type SceneGraph,
+} from './sceneGraph';
+
+interface Element {
+  readonly name: string;
+  readonly line: number;
+  readonly attributes: ReadonlyMap<string, { value: string; line: number }>;
+  readonly children: Element[];
+}
+
+const NAME = /[A-Za-z_:][\w:.-]*/y;
+const ENTITIES: Readonly<Record<string, string>> = { lt: '<', gt: '>', amp: '&', quot: '"', apos: "'" };
+
+class XmlReader {
+  private i = 0;
+  private line = 1;
+
+  constructor(private readonly text: string) {}
+
+  private fail(message: string, line = this.line): never {
+    throw new ParseError(message, line);
+  }
+
+  /** Advances to `to`, counting lines on the way. */
+  private advance(to: number): void {
+    for (let k = this.i; k < to; k++) if (this.text.charCodeAt(k) === 10) this.line++;
+    this.i = to;
+  }
+
+  private skipPast(marker: string, what: string): void {
+    const end = this.text.indexOf(marker, this.i);
+    if (end < 0) this.fail(`${what} that starts here is never closed with “${marker}”`);
+    this.advance(end + marker.length);
+  }
+
+  private skipSpace(): void {
+    let k = this.i;
+    while (k < this.text.length && this.text.charCodeAt(k) <= 32) k++;
+    this.advance(k);
+  }
+
+  private readName(what: string): string {
+    NAME.lastIndex = this.i;
+    const match = NAME.exec(this.text);
+    if (!match) this.fail(`expected ${what}, got ${quoteToken(this.text.slice(this.i, this.i + 12))}`);
+    this.i += match[0].length;
+    return match[0];
+  }
+
+  private decode(raw: string, line: number): string {
+    return raw.replace(/&(#x[0-9a-fA-F]+|#\d+|\w+);|&/g, (whole, ref: string | undefined) => {
+      if (ref === undefined) this.fail('a bare “&” in an attribute; write &amp;', line);
+      if (ref.startsWith('#')) {
+        const code = ref[1] === 'x' ? parseInt(ref.slice(2), 16) : parseInt(ref.slice(1), 10);
+        if (!(code > 0 && code <= 0x10ffff)) this.fail(`the character reference ${quoteToken(whole)} names no character`, line);
+        return String.fromCodePoint(code);
+      }
+      const value = ENTITIES[ref];
+      if (value === undefined) this.fail(`unknown entity ${quoteToken(whole)}; only &lt; &gt; &amp; &quot; &apos; are read`, line);
+      return value;
+    });
+  }
+
+  /** Prolog, the root element, and trailing comments. */
+  document(): Element {
+    let root: Element | null = null;
+    for (;;) {
+      this.skipSpace();
+      if (this.i >= this.text.length) break;
+      if (this.text.startsWith('<?', this.i)) this.skipPast('?>', 'a processing instruction');
+      else if (this.text.startsWith('<!--', this.i)) this.skipPast('-->', 'a comment');
+      else if (this.text.startsWith('<!DOCTYPE', this.i)) this.doctype();
+      else if (this.text.charCodeAt(this.i) === 60) {
+        if (root) this.fail('a second root element after </X3D>; an X3D file has one');
+        root = this.element(0);
+      } else {
+        this.fail(`text outside the root element: ${quoteToken(this.text.slice(this.i, this.i + 20))}`);
+      }
+    }
+    if (!root) this.fail('no X3D element found', this.line);
+    return root;
+  }
+
+  private doctype(): void {
+    const start = this.line;
+    let k = this.i;
+    let inSubset = false;
+    while (k < this.text.length) {
+      const c = this.text[k];
+      if (c === '[') inSubset = true;
+      else if (c === ']') inSubset = false;
+      else if (c === '>' && !inSubset) break;
+      k++;
+    }
+    if (k >= this.text.length) this.fail('the DOCTYPE that starts here is never closed with “>”', start);
+    this.advance(k + 1);
+  }
+
+  private element(depth: number): Element {
+    if (depth > MAX_NESTING) this.fail(`elements are nested more than ${MAX_NESTING} deep here`);
+    const line = this.line;
+    this.i++; // <
+    const name = this.readName('an element name after “<”');
+    const attributes = new Map<string, { value: string; line: number }>();
+    for (;;) {
+      this.skipSpace();
+      const c = this.text[this.i];
+      if (c === undefined) this.fail(`the element <${name}> that starts here is never closed`, line);
+      if (c === '/' && this.text[this.i + 1] === '>') {
+        this.i += 2;
+        return { name, line, attributes, children: [] };
+      }
+      if (c === '>') {
+        this.i++;
+        break;
+      }
+      const attributeLine = this.line;
+      const attribute = this.readName(`an attribute name or “>” in <${name}>`);
+      this.skipSpace();
+      if (this.text[this.i] !== '=') this.fail(`expected “=” after the attribute ${attribute} in <${name}>`);
+      this.i++;
+      this.skipSpace();
+      const quote = this.text[this.i];
+      if (quote !== '"' && quote !== "'") this.fail(`expected a quoted value for the attribute ${attribute} in <${name}>`);
+      const end = this.text.indexOf(quote, this.i + 1);
+      if (end < 0) this.fail(`the value of ${attribute} that starts here is never closed with ${quote}`, attributeLine);
+      const raw = this.text.slice(this.i + 1, end);
+      if (raw.includes('<')) this.fail(`a “<” inside the value of ${attribute}; write &lt;`, attributeLine);
+      if (attributes.has(attribute)) this.fail(`the attribute ${attribute} is given twice in <${name}>`, attributeLine);
+      attributes.set(attribute, { value: this.decode(raw, attributeLine), line: attributeLine });
+      this.advance(end + 1);
+    }
+    const children: Element[] = [];
+    for (;;) {
+      const next = this.text.indexOf('<', this.i);
+      if (next < 0) this.fail(`<${name}> that starts here is never closed with </${name}>`, line);
+      this.advance(next);
+      if (this.text.startsWith('</', this.i)) {
+        const closeLine = this.line;
+        this.i += 2;
+        const closing = this.readName(`the element name in </…>`);
+        this.skipSpace();
+        if (this.text[this.i] !== '>') this.fail(`expected “>” to end </${closing}`);
+        this.i++;
+        if (closing !== name) this.fail(`</${closing}> closes <${name}> opened on line ${line}`, closeLine);
+        return { name, line, attributes, children };
+      }
+      if (this.text.startsWith('<!--', this.i)) this.skipPast('-->', 'a comment');
+      else if (this.text.startsWith('<![CDATA[', this.i)) this.skipPast(']]>', 'a CDATA section');
+      else if (this.text.startsWith('<?', this.i)) this.skipPast('?>', 'a processing instruction');
+      else children.push(this.element(depth + 1));
+    }
+  }
+}
+
+/** Attributes that are not fields. */
+const NOT_FIELDS = new Set(['DEF', 'USE', 'containerField', 'class', 'id', 'style']);
+/** Elements inside nodes that declare or connect fields (Scripts, prototypes): read past. */
+const FIELD_ELEMENTS = new Set(['field', 'fieldValue', 'IS', 'connect']);
+
+/** An attribute's value as atoms: numbers where they parse, words otherwise (commas are white space). */
+function atomsOf(value: string, line: number): Atom[] {
+  const atoms: Atom[] = [];
+  let currentLine = line;
+  for (const piece of value.split(/([\s,]+)/)) {
+    if (piece === '') continue;
+    if (/^[\s,]+$/.test(piece)) {
+      for (const c of piece) if (c === '\n') currentLine++;
+      continue;
+    }
+    const kind = /^[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?$/.test(piece) ? 'number' : 'word';
+    atoms.push({ kind, text: piece, line: currentLine });
+  }
+  return atoms;
+}
+
+class GraphBuilder {
+  readonly routes: GraphRoute[] = [];
+  readonly defs = new Map<string, GraphNode>();
+  readonly skipped: string[] = [];
+  angleUnit = 1;
+
+  attribute(element: Element, name: string): string {
+    const value = element.attributes.get(name);
+    if (!value || value.value.trim() === '') throw new ParseError(`<${element.name}> needs a ${name} attribute`, element.line);
+    return value.value.trim();
+  }
+
+  head(element: Element): void {
+    for (const child of element.children) {
+      if (child.name !== 'unit') continue;
+      const category = this.attribute(child, 'category');
+      const factor = Number(this.attribute(child, 'conversionFactor'));
+      if (!(factor > 0) || !Number.isFinite(factor)) throw new ParseError('a unit’s conversionFactor must be a positive number', child.line);
+      if (category === 'angle') this.angleUnit = factor;
+    }
+  }
+
+  statement(element: Element, into: GraphNode[]): void {
+    switch (element.name) {
+      case 'ROUTE':
+        this.routes.push({
+          fromNode: this.attribute(element, 'fromNode'),
+          fromField: this.attribute(element, 'fromField'),
+          toNode: this.attribute(element, 'toNode'),
+          toField: this.attribute(element, 'toField'),
+          line: element.line,
+        });
+        return;
+      case 'EXPORT':
+        this.attribute(element, 'localDEF');
+        return;
+      case 'IMPORT':
+        this.skipped.push('IMPORT (nodes of Inline files are not loaded)');
+        return;
+      case 'ProtoDeclare':
+      case 'ExternProtoDeclare':
+        this.skipped.push(`${element.name} ${element.attributes.get('name')?.value ?? ''}`.trim());
+        return;
+    }
+    if (FIELD_ELEMENTS.has(element.name)) return;
+    into.push(this.node(element));
+  }
+
+  node(element: Element): GraphNode {
+    const use = element.attributes.get('USE');
+    if (use) {
+      const node = this.defs.get(use.value.trim());
+      if (!node) throw new ParseError(`USE='${use.value}' names no node: DEF='${use.value}' must come before it`, use.line);
+      return node;
+    }
+    const type = element.name === 'ProtoInstance' ? (element.attributes.get('name')?.value ?? 'ProtoInstance') : element.name;
+    const fields = new Map<string, GraphField>();
+    for (const [name, { value, line }] of element.attributes) {
+      if (NOT_FIELDS.has(name) || name.includes(':')) continue;
+      fields.set(name, { name, line, atoms: atomsOf(value, line), nodes: [] });
+    }
+    const children: GraphNode[] = [];
+    for (const child of element.children) this.statement(child, children);
+    const def = element.attributes.get('DEF')?.value.trim() || null;
+    const node: GraphNode = { type, def, line: element.line, fields, children };
+    if (def !== null) this.defs.set(def, node);
+    return node;
+  }
+}
+
+/** True when the text looks like XML rather than the classic encoding. */
+export function looksLikeXml(text: string): boolean {
+  return /^\uFEFF?\s*</.test(text.slice(0, 1000));
+}
+
+/** Reads X3D's XML encoding. Throws ParseError with the line. */
+export function parseX3dXml(text: string): SceneGraph {
+  if (text.length > MAX_TEXT_LENGTH) {
+    throw new ParseError(`the text is ${text.length} characters long; at most ${MAX_TEXT_LENGTH} are read`, 0);
+  }
+  const root = new XmlReader(text.replace(/^\uFEFF/, '')).document();
+  if (root.name !== 'X3D') throw new ParseError(`expected an <X3D> root element, got <${root.name}>`, root.line);
+  const builder = new GraphBuilder();
+  const roots: GraphNode[] = [];
+  let scene = false;
+  for (const child of root.children) {
+    if (child.name === 'head') builder.head(child);
+    else if (child.name === 'Scene') {
+      scene = true;
+      for (const element of child.children) builder.statement(element, roots);
+    } else throw new ParseError(`expected <head> or <Scene> inside <X3D>, got <${child.name}>`, child.line);
+  }
+  if (!scene) throw new ParseError('this X3D file has no <Scene>', root.line);
+  return { encoding: 'X3D XML', roots, routes: builder.routes, defs: builder.defs, angleUnit: builder.angleUnit, skipped: builder.skipped };
+}

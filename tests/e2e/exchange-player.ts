@@ -1,0 +1,124 @@
+// A real X3D browser for the exchange tests: X_ITE (npm x_ite), served by the test itself from
+// node_modules through page.route, in a page of its own. `playWorld` loads a VRML97 or X3D
+// text and records, frame by frame while its own TimeSensor runs, the TimeSensor's fraction
+// and the rotation of each named Transform.
+import { readFile } from 'node:fs/promises';
+import { extname, join, normalize } from 'node:path';
+import type { BrowserContext, Page } from '@playwright/test';
+
+const X_ITE_DIR = join(process.cwd(), 'node_modules', 'x_ite', 'dist');
+const TYPES: Record<string, string> = { '.js': 'text/javascript', '.mjs': 'text/javascript', '.css': 'text/css', '.json': 'application/json', '.woff2': 'font/woff2', '.ttf': 'font/ttf' };
+
+const PLAYER_PAGE = `<!doctype html>
+<html lang="en"><head><meta charset="utf-8"><title>X_ITE player</title>
+<script src="x_ite.min.js"></script></head>
+<body style="margin:0;background:#222"><x3d-canvas style="width:240px;height:150px;display:block" splashScreen="false" contextMenu="false" notifications="false"></x3d-canvas></body></html>`;
+
+export interface PlayerSample {
+  /** The TimeSensor's fraction_changed in that frame. */
+  readonly fraction: number;
+  /** Each recorded Transform's rotation as a quaternion w, x, y, z. */
+  readonly rotations: Record<string, [number, number, number, number]>;
+}
+
+export interface Player {
+  readonly page: Page;
+  /** Console warnings and errors of the player page. */
+  readonly messages: string[];
+  /** Loads the world and records `cycles` full cycles of its TimeSensor `clock`. */
+  playWorld(text: string, clock: string, transforms: readonly string[], cycles?: number): Promise<PlayerSample[]>;
+  /** A Transform's rotation field as loaded (w, x, y, z). */
+  rotationOf(name: string): Promise<[number, number, number, number]>;
+}
+
+/**
+ * An origin of its own, answered only by page.route: the app's service worker (which would
+ * take requests on the app's origin before any route could) never sees it.
+ */
+const ORIGIN = 'http://x-ite.test/';
+
+export async function openPlayer(context: BrowserContext): Promise<Player> {
+  const origin = ORIGIN;
+  const page = await context.newPage();
+  const messages: string[] = [];
+  page.on('console', (m) => {
+    if (m.type() === 'error' || m.type() === 'warning') messages.push(`${m.type()}: ${m.text()}`);
+  });
+  page.on('pageerror', (e) => messages.push(`uncaught: ${e.message}`));
+  await page.route(`${origin}__x_ite__/**`, async (route) => {
+    const path = new URL(route.request().url()).pathname.replace(/^\/__x_ite__\//, '');
+    if (path === 'player.html') return route.fulfill({ contentType: 'text/html', body: PLAYER_PAGE });
+    const file = normalize(join(X_ITE_DIR, path));
+    if (!file.startsWith(X_ITE_DIR)) return route.fulfill({ status: 403 });
+    try {
+      return await route.fulfill({ contentType: TYPES[extname(file)] ?? 'application/octet-stream', body: await readFile(file) });
+    } catch {
+      return route.fulfill({ status: 404 });
+    }
+  });
+  await page.goto(`${origin}__x_ite__/player.html`);
+  await page.waitForFunction(() => typeof (window as unknown as { X3D?: unknown }).X3D === 'function');
+  return {
+    page,
+    messages,
+    async playWorld(text, clock, transforms, cycles = 1) {
+      // A page in the background gets few animation frames; the player must be in front.
+      await page.bringToFront();
+      return page.evaluate(
+        async ({ text, clock, transforms, cycles }) => {
+          // X_ITE's scripting interface (SAI): the browser of the <x3d-canvas>, a scene from text.
+          const X3D = (window as unknown as { X3D: any }).X3D;
+          await X3D();
+          const browser = X3D.getBrowser('x3d-canvas');
+          const scene = await browser.createX3DFromString(text);
+          await browser.replaceWorld(scene);
+          const sensor = scene.getNamedNode(clock);
+          const nodes = transforms.map((name: string) => [name, scene.getNamedNode(name)] as const);
+          const quat = (r: { x: number; y: number; z: number; angle: number }): [number, number, number, number] => {
+            const n = Math.hypot(r.x, r.y, r.z) || 1;
+            const s = Math.sin(r.angle / 2) / n;
+            return [Math.cos(r.angle / 2), r.x * s, r.y * s, r.z * s];
+          };
+          const samples: { fraction: number; rotations: Record<string, [number, number, number, number]> }[] = [];
+          let wraps = -1;
+          let last = Infinity;
+          await new Promise<void>((resolve) => {
+            const frame = () => {
+              const fraction = sensor.fraction_changed as number;
+              if (fraction < last) wraps++;
+              last = fraction;
+              // The first (partial) cycle is skipped: it starts wherever the clock was.
+              if (wraps >= 1) {
+                const rotations: Record<string, [number, number, number, number]> = {};
+                for (const [name, node] of nodes) rotations[name] = quat(node.rotation);
+                samples.push({ fraction, rotations });
+              }
+              if (wraps > cycles) resolve();
+              else requestAnimationFrame(frame);
+            };
+            requestAnimationFrame(frame);
+          });
+          return samples;
+        },
+        { text, clock, transforms: [...transforms], cycles },
+      );
+    },
+    async rotationOf(name) {
+      return page.evaluate((name) => {
+        const X3D = (window as unknown as { X3D: any }).X3D;
+        const r = X3D.getBrowser('x3d-canvas').currentScene.getNamedNode(name).rotation;
+        const n = Math.hypot(r.x, r.y, r.z) || 1;
+        const s = Math.sin(r.angle / 2) / n;
+        return [Math.cos(r.angle / 2), r.x * s, r.y * s, r.z * s] as [number, number, number, number];
+      }, name);
+    },
+  };
+}
+
+/** Rotation angle between two quaternions (w, x, y, z), sign-blind, in radians. */
+export function angleBetween(a: readonly number[], b: readonly number[]): number {
+  const diff = Math.hypot(a[0]! - b[0]!, a[1]! - b[1]!, a[2]! - b[2]!, a[3]! - b[3]!);
+  const sum = Math.hypot(a[0]! + b[0]!, a[1]! + b[1]!, a[2]! + b[2]!, a[3]! + b[3]!);
+  // For unit a, b: |a − b| = 2 sin(θ/4), |a + b| = 2 cos(θ/4) (or swapped for −b); accurate near 0, unlike acos.
+  return 4 * Math.atan2(Math.min(diff, sum), Math.max(diff, sum));
+}
