@@ -19,7 +19,7 @@ import { METHOD_COLORS } from '../theme';
 import { bakeMethod, BAKE_TOLERANCE_RAD } from './bake';
 import { Y_UP_FROM_LAB } from './basis';
 import { BODY_PARTS, PART_COLORS, type BodyPart } from './bodyShape';
-import { shortArcKeys } from './shortArcKeys';
+import { describeAddedKeys, shortArcKeys } from './shortArcKeys';
 import { worldMethods } from './worldExport';
 
 /** Bodies stand this far apart along the lab's y axis, as in the VRML/X3D worlds. */
@@ -95,7 +95,7 @@ export async function exportGlb(scene: Scene): Promise<GlbExport> {
   const methods = worldMethods(scene).sort((a, b) => Number(b === 'slerp') - Number(a === 'slerp'));
   const tracks: THREE.KeyframeTrack[] = [];
   const parts: string[] = [];
-  let added = 0;
+  let added = '';
   methods.forEach((method, i) => {
     const label = METHOD_LABELS[method];
     const stand = new THREE.Group();
@@ -108,10 +108,10 @@ export async function exportGlb(scene: Scene): Promise<GlbExport> {
     let values: readonly Quat[];
     if (method === 'slerp') {
       const keys = shortArcKeys(scene.keyframes, scene.slerpPath);
-      added = keys.added;
+      added = describeAddedKeys(keys);
       times = keys.keys.map((k) => k.time);
       values = keys.keys.map((k) => k.q);
-      parts.push(`${label} as ${keys.keys.length} LINEAR keys${added ? ` (${added} added so players go the direct path's long way round)` : ''}`);
+      parts.push(`${label} as ${keys.keys.length} LINEAR keys`);
     } else {
       const baked = bakeMethod(scene, method);
       times = baked.times;
@@ -137,5 +137,5 @@ export async function exportGlb(scene: Scene): Promise<GlbExport> {
   const clip = new THREE.AnimationClip('Gimbal Lab', -1, tracks);
   const data = await new GLTFExporter().parseAsync(root, { binary: true, animations: [clip] });
   if (!(data instanceof ArrayBuffer)) throw new TypeError('the glTF exporter returned JSON where a binary was asked for');
-  return { data, summary: `glTF exported, Y-up under the node “${Y_UP_ROOT_NAME}”: ${parts.join('; ')}.` };
+  return { data, summary: `glTF exported, Y-up under the node “${Y_UP_ROOT_NAME}”: ${parts.join('; ')}.${added ? ` ${added}` : ''}` };
 }

@@ -63,6 +63,9 @@ export class ParseError extends Error {
 /** Deepest nesting of nodes and brackets read: real worlds stay far below, hostile ones would exhaust the stack. */
 export const MAX_NESTING = 200;
 
+/** Most values in one field: 100 000 rotations (14 minutes at 120 Hz), far past what a track needs before reduction. */
+export const MAX_FIELD_VALUES = 400_000;
+
 /** Longest text a parser reads: a generous world with a baked animation is a few megabytes. */
 export const MAX_TEXT_LENGTH = 16_000_000;
 

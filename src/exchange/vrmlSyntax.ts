@@ -11,7 +11,7 @@
 //
 // Commas count as white space; # starts a comment to the line's end.
 import {
-  MAX_NESTING, MAX_TEXT_LENGTH, ParseError, quoteToken,
+  MAX_FIELD_VALUES, MAX_NESTING, MAX_TEXT_LENGTH, ParseError, quoteToken,
   type Atom, type Encoding, type GraphField, type GraphNode, type GraphRoute, type SceneGraph,
 } from './sceneGraph';
 
@@ -40,53 +40,89 @@ function isDelimiter(code: number): boolean {
   return code <= 32 || code === 44 || code === 35 || code === 123 || code === 125 || code === 91 || code === 93 || code === 34 || code === 127;
 }
 
-/** Splits classic-encoding text into tokens. */
-function tokenize(text: string): Token[] {
-  const tokens: Token[] = [];
-  let line = 1;
-  let i = 0;
-  const n = text.length;
-  while (i < n) {
-    const code = text.charCodeAt(i);
-    if (code === 10) {
-      line++;
-      i++;
-    } else if (code <= 32 || code === 44) {
-      i++;
-    } else if (code === 35) {
-      while (i < n && text.charCodeAt(i) !== 10) i++;
-    } else if (code === 123 || code === 125 || code === 91 || code === 93) {
-      const c = text[i] as '{' | '}' | '[' | ']';
-      tokens.push({ kind: c, text: c, line });
-      i++;
-    } else if (code === 34) {
-      const start = line;
-      const parts: string[] = [];
-      let from = ++i;
-      while (i < n && text.charCodeAt(i) !== 34) {
-        if (text.charCodeAt(i) === 92 && i + 1 < n) {
-          parts.push(text.slice(from, i));
-          i++;
-          from = i;
-        }
-        if (text.charCodeAt(i) === 10) line++;
-        i++;
-      }
-      if (i >= n) throw new ParseError('a string that starts here is never closed with "', start);
-      parts.push(text.slice(from, i));
-      i++;
-      tokens.push({ kind: 'string', text: parts.join(''), line: start });
-    } else {
-      let j = i;
-      while (j < n && !isDelimiter(text.charCodeAt(j))) j++;
-      const word = text.slice(i, j);
-      if (NUMBER.test(word)) tokens.push({ kind: 'number', text: word, line });
-      else if (IDENTIFIER.test(word) || DOTTED.test(word)) tokens.push({ kind: 'word', text: word, line });
-      else throw new ParseError(`expected a number or a name, got ${quoteToken(word)}`, line);
-      i = j;
-    }
+/** Digits with at most one point (the common case, checked without a regular expression). */
+function isPlainNumber(word: string): boolean {
+  let point = false;
+  let digits = false;
+  for (let k = word.charCodeAt(0) === 45 ? 1 : 0; k < word.length; k++) {
+    const c = word.charCodeAt(k);
+    if (c >= 48 && c <= 57) digits = true;
+    else if (c === 46 && !point) point = true;
+    else return false;
   }
-  return tokens;
+  return digits;
+}
+
+/**
+ * Splits classic-encoding text into tokens, on demand: the parser asks for the next few, so a
+ * text that goes wrong early (too deep, a stray character) is refused without reading the rest.
+ */
+class Lexer {
+  readonly tokens: Token[] = [];
+  private i = 0;
+  private line = 1;
+
+  constructor(private readonly text: string) {}
+
+  /** Reads until `count` tokens exist or the text ends; returns whether they do. */
+  fill(count: number): boolean {
+    const text = this.text;
+    const n = text.length;
+    while (this.tokens.length < count && this.i < n) {
+      const i = this.i;
+      const code = text.charCodeAt(i);
+      if (code === 10) {
+        this.line++;
+        this.i++;
+      } else if (code <= 32 || code === 44) {
+        this.i++;
+      } else if (code === 35) {
+        const end = text.indexOf('\n', i);
+        this.i = end < 0 ? n : end;
+      } else if (code === 123 || code === 125 || code === 91 || code === 93) {
+        const c = text[i] as '{' | '}' | '[' | ']';
+        this.tokens.push({ kind: c, text: c, line: this.line });
+        this.i++;
+      } else if (code === 34) {
+        this.string();
+      } else {
+        let j = i;
+        while (j < n && !isDelimiter(text.charCodeAt(j))) j++;
+        const word = text.slice(i, j);
+        // Numbers start with a digit, a sign or a point; names never do.
+        const numeric = (code >= 48 && code <= 57) || code === 43 || code === 45 || code === 46;
+        if (numeric ? isPlainNumber(word) || NUMBER.test(word) : IDENTIFIER.test(word) || DOTTED.test(word)) {
+          this.tokens.push({ kind: numeric ? 'number' : 'word', text: word, line: this.line });
+        } else {
+          throw new ParseError(`expected a number or a name, got ${quoteToken(word)}`, this.line);
+        }
+        this.i = j;
+      }
+    }
+    return this.tokens.length >= count;
+  }
+
+  private string(): void {
+    const text = this.text;
+    const n = text.length;
+    const start = this.line;
+    const parts: string[] = [];
+    let i = this.i + 1;
+    let from = i;
+    while (i < n && text.charCodeAt(i) !== 34) {
+      if (text.charCodeAt(i) === 92 && i + 1 < n) {
+        parts.push(text.slice(from, i));
+        i++;
+        from = i;
+      }
+      if (text.charCodeAt(i) === 10) this.line++;
+      i++;
+    }
+    if (i >= n) throw new ParseError('a string that starts here is never closed with "', start);
+    parts.push(text.slice(from, i));
+    this.tokens.push({ kind: 'string', text: parts.join(''), line: start });
+    this.i = i + 1;
+  }
 }
 
 interface MutableNode {
@@ -105,17 +141,23 @@ class ClassicParser {
   private readonly skipped: string[] = [];
   private angleUnit = 1;
 
+  private readonly tokens: Token[];
+
   constructor(
-    private readonly tokens: readonly Token[],
+    private readonly lexer: Lexer,
     private readonly lastLine: number,
     private readonly encoding: Encoding,
-  ) {}
+  ) {
+    this.tokens = lexer.tokens;
+  }
 
   private peek(offset = 0): Token | undefined {
+    this.lexer.fill(this.at + offset + 1);
     return this.tokens[this.at + offset];
   }
 
   private next(expected: string): Token {
+    this.lexer.fill(this.at + 1);
     const token = this.tokens[this.at++];
     if (!token) throw new ParseError(`expected ${expected}, but the text ends`, this.lastLine);
     return token;
@@ -245,6 +287,7 @@ class ClassicParser {
     const first = this.expect(open, `“${open}” to open ${what}`);
     let depth = 1;
     while (depth > 0) {
+      this.lexer.fill(this.at + 1);
       const token = this.tokens[this.at++];
       if (!token) throw new ParseError(`${what} opened here is never closed with “${close}”`, first.line);
       if (token.kind === open) depth++;
@@ -340,7 +383,8 @@ class ClassicParser {
           break;
         }
         if (token.kind === 'number' || token.kind === 'string' || (token.kind === 'word' && VALUE_WORDS.has(token.text) && token.text !== 'NULL')) {
-          atoms.push({ kind: token.kind, text: token.text, line: token.line });
+          if (atoms.length >= MAX_FIELD_VALUES) throw new ParseError(`${field.text} holds more than ${MAX_FIELD_VALUES} values, more than the lab reads`, token.line);
+          atoms.push(token as Atom);
           this.at++;
         } else if (token.kind === 'word' && (token.text === 'ROUTE' || token.text === 'PROTO' || token.text === 'EXTERNPROTO')) {
           this.statement(children, false);
@@ -353,8 +397,8 @@ class ClassicParser {
       this.depth--;
     } else if (start.kind === 'number' || start.kind === 'string') {
       while (this.peek()?.kind === 'number' || this.peek()?.kind === 'string') {
-        const token = this.tokens[this.at++]!;
-        atoms.push({ kind: token.kind as 'number' | 'string', text: token.text, line: token.line });
+        if (atoms.length >= MAX_FIELD_VALUES) throw new ParseError(`${field.text} holds more than ${MAX_FIELD_VALUES} values, more than the lab reads`, start.line);
+        atoms.push(this.tokens[this.at++]! as Atom);
       }
     } else if (start.kind === 'word' && (start.text === 'TRUE' || start.text === 'FALSE')) {
       atoms.push({ kind: 'word', text: start.text, line: start.line });
@@ -372,7 +416,9 @@ class ClassicParser {
 }
 
 export function toNumber(token: { readonly text: string; readonly line: number }): number {
-  const value = /^[+-]?0[xX]/.test(token.text) ? parseInt(token.text, 16) : Number(token.text);
+  const value = token.text.length > 1 && (token.text[1] === 'x' || token.text[1] === 'X' || token.text[2] === 'x' || token.text[2] === 'X') && /^[+-]?0[xX]/.test(token.text)
+    ? parseInt(token.text, 16)
+    : Number(token.text);
   if (!Number.isFinite(value)) throw new ParseError(`the number ${quoteToken(token.text)} is too large`, token.line);
   return value;
 }
@@ -395,5 +441,5 @@ export function parseClassic(text: string): SceneGraph {
   const encoding = encodingOf(text);
   let lastLine = 1;
   for (let i = text.indexOf('\n'); i >= 0; i = text.indexOf('\n', i + 1)) lastLine++;
-  return new ClassicParser(tokenize(text), lastLine, encoding).parseFile();
+  return new ClassicParser(new Lexer(text), lastLine, encoding).parseFile();
 }

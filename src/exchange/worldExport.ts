@@ -21,7 +21,7 @@ import { METHOD_COLORS } from '../theme';
 import { bakeMethod, BAKE_TOLERANCE_RAD } from './bake';
 import { Y_UP_FROM_LAB, Y_UP_FROM_LAB_AXIS_ANGLE } from './basis';
 import { BODY_PARTS, PART_COLORS, rgb, type BodyPart } from './bodyShape';
-import { shortArcKeys } from './shortArcKeys';
+import { describeAddedKeys, shortArcKeys } from './shortArcKeys';
 
 export type WorldFormat = 'vrml97' | 'x3d-classic' | 'x3d-xml';
 
@@ -56,8 +56,9 @@ export interface World {
   readonly start: number;
   readonly span: number;
   readonly bodies: readonly WorldBody[];
-  /** Keys inserted for the direct path (0 when none). */
+  /** Keys inserted so players follow the lab's SLERP (0 when none), and why, in words. */
   readonly addedKeys: number;
+  readonly addedNote: string;
 }
 
 /** The methods a world shows: SLERP (the keys) and every other compared method. */
@@ -71,14 +72,17 @@ export function buildWorld(scene: Scene): World {
   const { start, end } = keyRange(scene);
   const methods = worldMethods(scene);
   let addedKeys = 0;
+  let addedNote = '';
   const bodies = methods.map((method, i): WorldBody => {
     const offset = (i - (methods.length - 1) / 2) * -SPACING;
     const id = method.toUpperCase();
     if (method === 'slerp') {
-      const { keys, added } = shortArcKeys(scene.keyframes, scene.slerpPath);
-      addedKeys = added;
-      const how = added > 0
-        ? `the ${scene.keyframes.length} keys and ${added} more: the scene's SLERP takes the direct path, and players, which take the short arc, go the same long way round only with them`
+      const arcs = shortArcKeys(scene.keyframes, scene.slerpPath);
+      const { keys } = arcs;
+      addedKeys = arcs.addedForDirect + arcs.addedForHalfTurns;
+      addedNote = describeAddedKeys(arcs);
+      const how = addedKeys > 0
+        ? `the ${scene.keyframes.length} keys and ${addedKeys} more on the lab's path (${scene.slerpPath}), so that players, which take the short arc, follow it`
         : `the ${scene.keyframes.length} keys, which players interpolate by SLERP as the lab does`;
       return { method, body: `${id}_BODY`, interpolator: 'OI', times: keys.map((k) => k.time), values: keys.map((k) => k.q), offset, how };
     }
@@ -89,7 +93,7 @@ export function buildWorld(scene: Scene): World {
       how: `${what} baked into ${baked.times.length} keys, every key time among them, within ${fmtDeg(Math.max(baked.worstError, BAKE_TOLERANCE_RAD) * 2)} of the lab`,
     };
   });
-  return { start, span: end - start, bodies, addedKeys };
+  return { start, span: end - start, bodies, addedKeys, addedNote };
 }
 
 function fmtDeg(rad: number): string {
@@ -315,9 +319,7 @@ export function exportWorld(scene: Scene, format: WorldFormat): WorldExport {
   }
   lines.push(...w.footer(), '');
   const label = WORLD_FILES[format].label;
-  const direct = world.addedKeys > 0
-    ? ` The scene's SLERP takes the direct path: ${world.addedKeys} key${world.addedKeys === 1 ? ' was' : 's were'} added so players, which take the short arc, play it the same long way round.`
-    : '';
+  const direct = world.addedNote ? ` ${world.addedNote}` : '';
   const summary = `Exported a ${label} world: ${world.bodies.map((b) => `${METHOD_LABELS[b.method]} (${b.times.length} keys)`).join(', ')} over ${num(+world.span.toFixed(6))} s.${direct}`;
   return { text: lines.join('\n'), world, summary };
 }

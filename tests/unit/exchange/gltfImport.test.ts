@@ -1,0 +1,104 @@
+import { describe, expect, it } from 'vitest';
+import { angleBetween, conjugate, fromAxisAngle, normalize, quat, slerp, vec3, type Quat } from '../../../src/math';
+import { CUBIC_SAMPLES, readGltfAnimations } from '../../../src/exchange/gltfImport';
+import { buildImport, readTracks } from '../../../src/exchange/trackImport';
+import { Y_UP_FROM_LAB, reexpress } from '../../../src/exchange/basis';
+import { defaultScene } from '../../../src/model/scene';
+import { writeGlb, writeGltfJson, type GltfSpec } from './fixtures';
+
+const xyzw = (q: Quat) => [q.x, q.y, q.z, q.w];
+const aboutY = (deg: number) => fromAxisAngle(vec3(0, 1, 0), (deg * Math.PI) / 180);
+
+/** A node turning about glTF's y (up) through 0°, 90°, 180° at 0, 1, 2 s. */
+const SPEC: GltfSpec = {
+  nodes: [{ name: 'Root', children: [1] }, { name: 'Plane' }],
+  channels: [
+    { node: 1, times: [0, 1, 2], values: [0, 90, 180].flatMap((d) => xyzw(aboutY(d))) },
+    { node: 0, times: [0, 1], values: [0, 0, 0, 1, 0, 0], path: 'translation' },
+  ],
+  animationName: 'Turn',
+};
+
+describe('reading glTF animations', () => {
+  it('reads a LINEAR rotation channel of a .glb, re-expressed from Y-up in the lab’s Z-up axes', () => {
+    const { tracks, ignored } = readGltfAnimations(writeGlb(SPEC));
+    expect(tracks).toHaveLength(1);
+    const [track] = tracks;
+    expect(track).toMatchObject({ nodeName: 'Plane', animationName: 'Turn', interpolation: 'LINEAR', keyCount: 3, times: [0, 1, 2], reexpressed: true });
+    // glTF's up (y) is the lab's z.
+    expect(angleBetween(track!.values[1]!, fromAxisAngle(vec3(0, 0, 1), Math.PI / 2))).toBeLessThan(1e-6);
+    expect(ignored).toEqual(['channels that do not turn a node: 1 translation channel']);
+  });
+
+  it('reads the same from a .gltf with its buffer embedded', () => {
+    const a = readGltfAnimations(writeGltfJson(SPEC)).tracks[0]!;
+    const b = readGltfAnimations(writeGlb(SPEC)).tracks[0]!;
+    a.values.forEach((q, i) => expect(angleBetween(q, b.values[i]!)).toBe(0));
+  });
+
+  it('keeps the rotations of a node under the lab’s own “Z-up to Y-up” root as they are', () => {
+    const labQ = normalize(quat(0.3, 0.5, -0.2, 0.7));
+    const spec: GltfSpec = {
+      nodes: [{ name: 'Z-up to Y-up', children: [1], rotation: xyzw(Y_UP_FROM_LAB) as [number, number, number, number] }, { name: 'SLERP' }],
+      channels: [{ node: 1, times: [0, 1], values: [...xyzw(labQ), ...xyzw(labQ)] }],
+    };
+    const track = readGltfAnimations(writeGlb(spec)).tracks[0]!;
+    expect(track.reexpressed).toBe(false);
+    expect(angleBetween(track.values[0]!, labQ)).toBeLessThan(1e-6);
+  });
+
+  it('holds each STEP value until just before the next key', () => {
+    const spec: GltfSpec = { nodes: [{}], channels: [{ node: 0, times: [0, 1, 2], values: [0, 90, 180].flatMap((d) => xyzw(aboutY(d))), interpolation: 'STEP' }] };
+    const track = readGltfAnimations(writeGlb(spec)).tracks[0]!;
+    expect(track.times).toEqual([0, 0.999, 1, 1.999, 2]);
+    expect(angleBetween(track.values[1]!, track.values[0]!)).toBe(0);
+    expect(angleBetween(track.values[2]!, track.values[1]!)).toBeGreaterThan(1.5);
+  });
+
+  it('samples a CUBICSPLINE by the spec’s Hermite formula (in-tangent, value, out-tangent per key)', () => {
+    const a = aboutY(0);
+    const b = aboutY(90);
+    // Tangents of the slerp's chord (b − a per second): the cubic then follows the straight chord, normalised.
+    const t = [b.x - a.x, b.y - a.y, b.z - a.z, b.w - a.w];
+    const spec: GltfSpec = { nodes: [{}], channels: [{ node: 0, times: [0, 1], values: [...t, ...xyzw(a), ...t, ...t, ...xyzw(b), ...t], interpolation: 'CUBICSPLINE' }] };
+    const track = readGltfAnimations(writeGlb(spec)).tracks[0]!;
+    expect(track.times).toHaveLength(2 + CUBIC_SAMPLES);
+    const mid = track.values[1 + CUBIC_SAMPLES / 2 - 1]!;
+    const s = track.times[1 + CUBIC_SAMPLES / 2 - 1]!;
+    // Linear chord a + s(b − a), normalised: NLERP.
+    const nlerp = normalize(quat(a.w + s * (b.w - a.w), a.x + s * (b.x - a.x), a.y + s * (b.y - a.y), a.z + s * (b.z - a.z)));
+    expect(angleBetween(mid, reexpress(nlerp, conjugate(Y_UP_FROM_LAB)))).toBeLessThan(1e-6);
+  });
+
+  const errors: [string, () => Uint8Array | string, RegExp][] = [
+    ['a truncated glb', () => writeGlb(SPEC).subarray(0, 40), /^byte 8: the header says the file is \d+ bytes, but it is 40/],
+    ['a glb of version 1', () => { const b = writeGlb(SPEC); new DataView(b.buffer).setUint32(4, 1, true); return b; }, /^byte 4: this glb is version 1/],
+    ['JSON that does not parse', () => '{\n  "asset": { "version": "2.0" },\n  "nodes": [ }\n', /^line 3: the JSON could not be read/],
+    ['glTF 1', () => JSON.stringify({ asset: { version: '1.0' } }), /^asset\.version: this is glTF 1\.0/],
+    ['a sampler pointing nowhere', () => { const j = JSON.parse(writeGltfJson(SPEC)); j.animations[0].samplers[0].output = 99; return JSON.stringify(j); }, /^animations\[0\]\.samplers\[0\]\.output: accessors\[99\] does not exist/],
+    ['times that go back', () => writeGlb({ nodes: [{}], channels: [{ node: 0, times: [0, 2, 1], values: [0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1] }] }), /^animations\[0\]\.samplers\[0\]\.input: times must increase: time 2/],
+    ['an accessor past its view', () => { const j = JSON.parse(writeGltfJson(SPEC)); j.accessors[1].count = 1000; return JSON.stringify(j); }, /^accessors\[1\]: 1000 elements from byte 0 do not fit/],
+    ['an external buffer', () => { const j = JSON.parse(writeGltfJson(SPEC)); j.buffers[0].uri = 'anim.bin'; return JSON.stringify(j); }, /^buffers\[0\]\.uri: the buffer is in another file \(anim\.bin\)/],
+    ['a node hierarchy with a loop', () => { const j = JSON.parse(writeGltfJson(SPEC)); j.nodes[1].children = [0]; return JSON.stringify(j); }, /the node hierarchy loops/],
+  ];
+  it.each(errors)('names the byte offset or JSON path for %s, and imports nothing', (_what, make, message) => {
+    const read = readTracks(make());
+    expect(read.ok).toBe(false);
+    if (!read.ok) expect(read.error).toMatch(message);
+  });
+
+  it('imports a long glTF track through keyframe reduction, with the worst error reported', () => {
+    // 10 s at 60 Hz, a wobbling turn: 601 keys.
+    const times = Array.from({ length: 601 }, (_, i) => i / 60);
+    const values = times.flatMap((t) => xyzw(normalize(slerp(aboutY(0), fromAxisAngle(vec3(1, 0.3, 0), 2.5), 0.5 + 0.5 * Math.sin(t)))));
+    const read = readTracks(writeGlb({ nodes: [{ name: 'Arm' }], channels: [{ node: 0, times, values }] }));
+    if (!read.ok) throw new Error(read.error);
+    const built = buildImport(read.file, defaultScene(), { toleranceDeg: 0.5 });
+    if (!built.ok) throw new Error(built.error);
+    expect(built.report.frames).toBe(601);
+    expect(built.report.reduced).toBe(true);
+    expect(built.report.kept).toBeLessThan(120);
+    expect(built.report.worstErrorDeg).toBeLessThanOrEqual(0.5);
+    expect(built.summary).toMatch(/of 601 frames kept, worst error 0\.\d+° \(tolerance 0\.5°\)/);
+  });
+});
