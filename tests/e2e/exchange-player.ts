@@ -25,8 +25,11 @@ export interface Player {
   readonly page: Page;
   /** Console warnings and errors of the player page. */
   readonly messages: string[];
-  /** Loads the world and records `cycles` full cycles of its TimeSensor `clock`. */
-  playWorld(text: string, clock: string, transforms: readonly string[], cycles?: number): Promise<PlayerSample[]>;
+  /**
+   * Loads the world and records whole cycles of its TimeSensor `clock`, as many as it takes
+   * to have `minSamples` frames (software rendering may draw only a few frames a second).
+   */
+  playWorld(text: string, clock: string, transforms: readonly string[], minSamples?: number): Promise<PlayerSample[]>;
   /** A Transform's rotation field as loaded (w, x, y, z). */
   rotationOf(name: string): Promise<[number, number, number, number]>;
 }
@@ -61,11 +64,11 @@ export async function openPlayer(context: BrowserContext): Promise<Player> {
   return {
     page,
     messages,
-    async playWorld(text, clock, transforms, cycles = 1) {
+    async playWorld(text, clock, transforms, minSamples = 12) {
       // A page in the background gets few animation frames; the player must be in front.
       await page.bringToFront();
       return page.evaluate(
-        async ({ text, clock, transforms, cycles }) => {
+        async ({ text, clock, transforms, minSamples }) => {
           // X_ITE's scripting interface (SAI): the browser of the <x3d-canvas>, a scene from text.
           const X3D = (window as unknown as { X3D: any }).X3D;
           await X3D();
@@ -85,22 +88,26 @@ export async function openPlayer(context: BrowserContext): Promise<Player> {
           await new Promise<void>((resolve) => {
             const frame = () => {
               const fraction = sensor.fraction_changed as number;
-              if (fraction < last) wraps++;
+              const wrapped = fraction < last;
+              if (wrapped) wraps++;
               last = fraction;
-              // The first (partial) cycle is skipped: it starts wherever the clock was.
+              // Whole cycles only: from the first wrap on, until a wrap once there are enough frames.
+              if (wrapped && wraps >= 2 && samples.length >= minSamples) {
+                resolve();
+                return;
+              }
               if (wraps >= 1) {
                 const rotations: Record<string, [number, number, number, number]> = {};
                 for (const [name, node] of nodes) rotations[name] = quat(node.rotation);
                 samples.push({ fraction, rotations });
               }
-              if (wraps > cycles) resolve();
-              else requestAnimationFrame(frame);
+              requestAnimationFrame(frame);
             };
             requestAnimationFrame(frame);
           });
           return samples;
         },
-        { text, clock, transforms: [...transforms], cycles },
+        { text, clock, transforms: [...transforms], minSamples },
       );
     },
     async rotationOf(name) {

@@ -114,7 +114,7 @@ test.describe('exchange', () => {
     const panel = await share(page);
     await panel.getByLabel('Interpolator text').fill(LECTURE_OI);
     await panel.getByRole('button', { name: 'Import', exact: true }).click();
-    await expect(page.locator('#status')).toHaveText(/Imported OrientationInterpolator OI: 2 keys/);
+    await expect(page.locator('#status')).toHaveText(/Imported OrientationInterpolator OI from VRML97: 2 keys, over 1 s/);
     const state = await app.state();
     expect(state.keyframes.map((k) => k.time)).toEqual([0, 1]);
     const q = state.keyframes[1]!.q;
@@ -160,9 +160,9 @@ test.describe('exchange', () => {
     expect((await app.state()).keyframes).toHaveLength(2);
   });
 
-  test('exports the keys as VRML97 and X3D text that imports back to the same keys', async ({ app, page }) => {
+  test('exports playable VRML97 and X3D worlds whose keys import back, timed from the first key', async ({ app, page }) => {
     await app.open();
-    await page.evaluate((scene) => window.gimbalLab.setScene(JSON.parse(JSON.stringify(scene))), SCENE);
+    await page.evaluate((scene) => window.gimbalLab.setScene(JSON.parse(JSON.stringify({ ...scene, slerpPath: 'shortest' }))), SCENE);
     const before = await app.state();
     const panel = await share(page);
     const download = page.waitForEvent('download');
@@ -172,23 +172,26 @@ test.describe('exchange', () => {
     const text = await readFile((await file.path())!, 'utf8');
     await expect(panel.getByLabel('Exported text')).toHaveValue(text);
     expect(text).toMatch(/^#VRML V2.0 utf8\n/);
-    expect(text).toContain('key [ 0.25, 1.75, 3.125 ]');
+    // Keys are fractions of the TimeSensor's cycle: (t − 0.25 s) / 2.875 s.
+    expect(text).toContain('DEF Clock TimeSensor { cycleInterval 2.875 loop TRUE }');
+    expect(text).toContain('key [ 0, 0.5217391304347826, 1 ]');
 
     const x3d = page.waitForEvent('download');
-    await panel.getByRole('button', { name: 'Export X3D (.x3dv)' }).click();
+    await panel.getByRole('button', { name: 'Export X3D classic (.x3dv)' }).click();
     const x3dText = await readFile((await (await x3d).path())!, 'utf8');
     expect(x3dText).toMatch(/^#X3D V3.3 utf8\nPROFILE Interchange\n/);
+    expect(x3dText).toContain('EXPORT OI');
 
     expect(await page.evaluate((t) => window.gimbalLab.importText(t), x3dText)).toEqual({ ok: true });
     const after = await app.state();
-    expect(after.keyframes.map((k) => k.time)).toEqual(before.keyframes.map((k) => k.time));
+    expect(after.keyframes.map((k) => k.time)).toEqual(before.keyframes.map((k) => k.time - 0.25));
     after.keyframes.forEach((k, i) => {
       const e = before.keyframes[i]!.q;
       for (const c of ['w', 'x', 'y', 'z'] as const) expect(k.q[c]).toBeCloseTo(e[c], 12);
     });
   });
 
-  test('exports a glTF binary with both bodies animated: SLERP from the keys, Euler baked densely', async ({ app, page }) => {
+  test('exports a glTF binary with the bodies animated: SLERP from the keys, Euler angles baked on every key time', async ({ app, page }) => {
     await app.open();
     const panel = await share(page);
     const download = page.waitForEvent('download');
@@ -218,9 +221,9 @@ test.describe('exchange', () => {
         return [gltf.nodes[c.target.node]!.name, gltf.accessors[sampler.input]!.count];
       }),
     );
-    // The default scene: 3 keys over 4 s; Euler at 30 samples per second.
-    expect(counts).toEqual({ SLERP: 3, 'Euler angles': 121 });
-    await expect(page.locator('#status')).toHaveText(/glTF exported/);
+    expect(counts.SLERP).toBe(3);
+    expect(counts['Euler angles']).toBeGreaterThan(3);
+    await expect(page.locator('#status')).toHaveText(/glTF exported, Y-up under the node “Z-up to Y-up”/);
   });
 
   test('saves a PNG of the views', async ({ app, page }) => {

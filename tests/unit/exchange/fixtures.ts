@@ -118,3 +118,44 @@ export function writeBvh(joints: readonly BvhJointSpec[], frameTime: number, fra
   for (const frame of frames) lines.push(frame.map((v) => String(+v.toFixed(4))).join(' '));
   return lines.join('\n') + '\n';
 }
+
+/** A hand-written standard world: a 4 s TimeSensor, keys as fractions, other nodes, ROUTEs. */
+export const STANDARD_WORLD = `#VRML V2.0 utf8
+# A half turn about y over a 4 s cycle.
+Viewpoint { position 0 1 6 description "front" }
+NavigationInfo { type [ "EXAMINE" ] }
+DEF Clock TimeSensor { cycleInterval 4 loop TRUE startTime 0 }
+DEF Body Transform {
+  translation 0 1 0
+  children [ Shape { appearance Appearance { material Material { diffuseColor 1 0 0 } } geometry Box { size 2 0.2 0.5 } } ]
+}
+DEF Spin OrientationInterpolator {
+  key [ 0 0.5 1 ]
+  keyValue [ 0 1 0 0, 0 1 0 1.5707963267948966, 0 1 0 3.141592653589793 ]
+}
+DEF Move PositionInterpolator { key [ 0 1 ] keyValue [ 0 1 0, 0 2 0 ] }
+ROUTE Clock.fraction_changed TO Spin.set_fraction
+ROUTE Clock.fraction_changed TO Move.set_fraction
+ROUTE Spin.value_changed TO Body.set_rotation
+ROUTE Move.value_changed TO Body.set_translation
+`;
+
+/** A world in X3D's XML encoding: three turns about different axes, the Body inside a Transform that moves but does not turn. */
+export const STANDARD_WORLD_XML = `<?xml version="1.0" encoding="UTF-8"?>
+<X3D profile='Interchange' version='3.3'>
+  <head><meta name='title' content='A half turn about y over a 4 s cycle'/></head>
+  <Scene>
+    <Viewpoint position='0 1 6' description='front'/>
+    <NavigationInfo type='"EXAMINE"'/>
+    <TimeSensor DEF='Clock' cycleInterval='4' loop='true'/>
+    <Transform translation='1 0 0'>
+      <Transform DEF='Body'>
+        <Shape><Appearance><Material diffuseColor='1 0 0'/></Appearance><Box size='2 0.2 0.5'/></Shape>
+      </Transform>
+    </Transform>
+    <OrientationInterpolator DEF='Spin' key='0 0.25 1' keyValue='0 1 0 0, 1 0 0 1.2, 0 0 1 2.5'/>
+    <ROUTE fromNode='Clock' fromField='fraction_changed' toNode='Spin' toField='set_fraction'/>
+    <ROUTE fromNode='Spin' fromField='value_changed' toNode='Body' toField='set_rotation'/>
+  </Scene>
+</X3D>
+`;

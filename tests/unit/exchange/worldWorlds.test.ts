@@ -8,6 +8,7 @@ import { exportWorld, toVrmlRotation, type WorldFormat } from '../../../src/exch
 import { orientationAt } from '../../../src/model/sampling';
 import { defaultScene, keyFromQuat, type Scene } from '../../../src/model/scene';
 import { applySceneInput } from '../../../src/model/sceneInput';
+import { STANDARD_WORLD } from './fixtures';
 
 const FORMATS: WorldFormat[] = ['vrml97', 'x3d-classic', 'x3d-xml'];
 
@@ -22,27 +23,6 @@ function imported(text: string, options = {}, scene: Scene = defaultScene()): Im
 function sceneOf(built: ImportBuild & { ok: true }, base: Scene = defaultScene()): Scene {
   return applySceneInput(built.input, base, 0).scene;
 }
-
-/** A hand-written standard world: a 4 s TimeSensor, keys as fractions, other nodes, ROUTEs. */
-export const STANDARD_WORLD = `#VRML V2.0 utf8
-# A half turn about y over a 4 s cycle.
-Viewpoint { position 0 1 6 description "front" }
-NavigationInfo { type [ "EXAMINE" ] }
-DEF Clock TimeSensor { cycleInterval 4 loop TRUE startTime 0 }
-DEF Body Transform {
-  translation 0 1 0
-  children [ Shape { appearance Appearance { material Material { diffuseColor 1 0 0 } } geometry Box { size 2 0.2 0.5 } } ]
-}
-DEF Spin OrientationInterpolator {
-  key [ 0 0.5 1 ]
-  keyValue [ 0 1 0 0, 0 1 0 1.5707963267948966, 0 1 0 3.141592653589793 ]
-}
-DEF Move PositionInterpolator { key [ 0 1 ] keyValue [ 0 1 0, 0 2 0 ] }
-ROUTE Clock.fraction_changed TO Spin.set_fraction
-ROUTE Clock.fraction_changed TO Move.set_fraction
-ROUTE Spin.value_changed TO Body.set_rotation
-ROUTE Move.value_changed TO Body.set_translation
-`;
 
 describe('importing standard worlds', () => {
   it("scales each key by the cycleInterval of the TimeSensor routed in: 4 s, so the half turn is 90° at 2 s", () => {
