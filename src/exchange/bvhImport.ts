@@ -87,7 +87,8 @@ export function parseBvh(text: string): BvhMotion {
   };
   expectWord('HIERARCHY', 'HIERARCHY on the first line');
 
-  const joints: BvhJoint[] = [];
+  // In file order (a joint before the joints inside it): each takes its place when it opens.
+  const joints: (BvhJoint | null)[] = [];
   let channelCount = 0;
   /** The lines of one joint's block, after its ROOT/JOINT line; recursion depth is the skeleton's. */
   const joint = (header: Line, depth: number): void => {
@@ -95,6 +96,11 @@ export function parseBvh(text: string): BvhMotion {
     const isEnd = header.words[0] === 'End';
     const name = isEnd ? 'End Site' : header.words.slice(1).join(' ');
     if (!isEnd && name === '') throw new ParseError(`${header.words[0]} needs a name`, header.line);
+    const slot = joints.length;
+    if (!isEnd) {
+      if (slot >= MAX_BVH_JOINTS) throw new ParseError(`more than ${MAX_BVH_JOINTS} joints`, header.line);
+      joints.push(null);
+    }
     const open = next();
     if (!open || open.words[0] !== '{') throw new ParseError(`expected “{” after ${header.words.join(' ')}`, open?.line ?? lastLine);
     let columns: number[] = [];
@@ -137,10 +143,7 @@ export function parseBvh(text: string): BvhMotion {
         throw new ParseError(`expected OFFSET, CHANNELS, JOINT, End Site or “}”, got “${word.slice(0, 24)}”`, line.line);
       }
     }
-    if (!isEnd) {
-      if (joints.length >= MAX_BVH_JOINTS) throw new ParseError(`more than ${MAX_BVH_JOINTS} joints`, header.line);
-      joints.push({ name, line: header.line, depth, order, columns });
-    }
+    if (!isEnd) joints[slot] = { name, line: header.line, depth, order, columns };
   };
   const root = expectWord('ROOT', 'ROOT and the root joint’s name');
   joint(root, 0);
@@ -184,7 +187,7 @@ export function parseBvh(text: string): BvhMotion {
   }
   const extra = next();
   if (extra) throw new ParseError(`more frames than the ${frameCount} the file declares`, extra.line);
-  return { joints, frameTime, frameCount, firstFrameLine, data, channelCount };
+  return { joints: joints as BvhJoint[], frameTime, frameCount, firstFrameLine, data, channelCount };
 }
 
 /** One joint's rotation channels, frame by frame, in degrees (its order's first, second, third angle). */

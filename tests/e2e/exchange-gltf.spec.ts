@@ -40,7 +40,7 @@ async function exportGlb(page: Page): Promise<Buffer> {
 }
 
 function load(data: Buffer): Promise<{ scene: THREE.Group; animations: THREE.AnimationClip[] }> {
-  const buffer = data.buffer.slice(data.byteOffset, data.byteOffset + data.byteLength);
+  const buffer = new Uint8Array(data).buffer;
   return new Promise((resolve, reject) => new GLTFLoader().parse(buffer, '', (gltf) => resolve(gltf), reject));
 }
 
@@ -54,7 +54,7 @@ for (const [name, scene] of Object.entries(SCENES)) {
 
     const report = await validator.validateBytes(new Uint8Array(data), { maxIssues: 0, writeTimestamp: false });
     console.log(`gltf-validator on ${name}: ${report.issues.numErrors} errors, ${report.issues.numWarnings} warnings, ${report.issues.numInfos} infos, ${report.issues.numHints} hints`);
-    expect(report.issues.messages.filter((m: { severity: number }) => m.severity === 0)).toEqual([]);
+    expect(report.issues.messages.filter((m) => m.severity === 0)).toEqual([]);
     expect(report.issues.numErrors).toBe(0);
 
     // Names as written in the file (three's loader turns spaces into underscores).

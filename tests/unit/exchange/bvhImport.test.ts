@@ -21,7 +21,7 @@ function frame(f: number): number[] {
 describe('reading BVH motion capture', () => {
   it('reads the hierarchy, each joint’s rotation channels in the file’s own order, and the frames', () => {
     const motion = parseBvh(writeBvh(JOINTS, 1 / 30, [frame(0), frame(1), frame(2)]));
-    expect(motion.joints.map((j) => [j.name, j.order, j.depth])).toEqual([['Neck', 'XZY', 2], ['Chest', 'ZXY', 1], ['Hips', 'ZXY', 0]]);
+    expect(motion.joints.map((j) => [j.name, j.order, j.depth])).toEqual([['Hips', 'ZXY', 0], ['Chest', 'ZXY', 1], ['Neck', 'XZY', 2]]);
     expect(motion.channelCount).toBe(12);
     expect(motion.frameCount).toBe(3);
     const chest = motion.joints.find((j) => j.name === 'Chest')!;

@@ -1,0 +1,138 @@
+// Importing from the Share panel: BVH motion capture with its lock and jump report and the
+// Euler filter, glTF tracks to pick from, the reduction tolerance, and errors that change nothing.
+import type { Page } from '@playwright/test';
+import { test, expect } from './fixtures';
+import { fromEuler, toEuler } from '../../src/math';
+import { writeBvh, writeGlb } from '../unit/exchange/fixtures';
+
+const DEG = Math.PI / 180;
+const SHOTS = process.env.E2E_SCREENSHOTS;
+
+/**
+ * Five seconds of motion capture at 120 Hz, written the way exporters write it: each frame's
+ * orientation as Euler angles in their usual ranges. The spine's middle angle rises past 90°
+ * (over the top: a flip) and its first angle turns through 180° (a wrap) before that.
+ */
+function mocap(): string {
+  const frames: number[][] = [];
+  for (let f = 0; f < 600; f++) {
+    const t = f / 120;
+    const spine = toEuler(fromEuler([(150 + 40 * t) * DEG, 95 * Math.sin((Math.PI * t) / 5) * DEG, 20 * Math.sin(t) * DEG], 'ZXY'), 'ZXY').angles;
+    const hips = [10 * Math.sin(t), 5 * Math.cos(2 * t), 30 * t];
+    frames.push([0, 90, 0, ...hips, ...spine.map((a) => a / DEG)]);
+  }
+  return writeBvh([{ name: 'Hips', order: 'ZXY', parent: -1 }, { name: 'Spine', order: 'ZXY', parent: 0 }], 1 / 120, frames);
+}
+
+async function share(page: Page) {
+  await page.getByRole('tab', { name: 'Share' }).click();
+  return page.getByRole('tabpanel', { name: 'Share' });
+}
+
+/** With E2E_SCREENSHOTS=<folder>, a 1280×720 screenshot with the import's result in view. */
+async function shot(page: Page, name: string) {
+  if (!SHOTS) return;
+  await page.locator('.share-import-result').scrollIntoViewIfNeeded();
+  await page.screenshot({ path: `${SHOTS}/${name}.png` });
+}
+
+test('a BVH file imports one joint in its own channel order, with where it nears lock and where its curves jump', async ({ app, page }) => {
+  await app.open();
+  const panel = await share(page);
+  await panel.getByLabel(/Import from a file/).setInputFiles({ name: 'walk.bvh', mimeType: 'text/plain', buffer: Buffer.from(mocap()) });
+  await expect(page.locator('#status')).toHaveText(/Imported joint Hips from BVH: \d+ of 600 frames kept, worst error 0\.\d+° \(tolerance 0\.5°\)/);
+  const track = panel.getByRole('combobox', { name: 'Track' });
+  await expect(track.getByRole('option')).toHaveText([/^joint Hips \(intrinsic ZXY, 600 frames\)/, /^joint Spine \(intrinsic ZXY, 600 frames\)/]);
+  await track.selectOption({ label: 'joint Spine (intrinsic ZXY, 600 frames)' });
+  const report = panel.getByRole('list', { name: 'What was read' });
+  await expect(report).toContainText('Read: joint Spine (intrinsic ZXY, 600 frames) from BVH');
+  await expect(report).toContainText(/Near lock: within 10° of lock once: [\d.]+ s–[\d.]+ s \(closest [\d.]+° at [\d.]+ s\)/);
+  await expect(report).toContainText(/Angle jumps: \d+ wraps? across ±180° \(at [^)]+\); \d+ flips? to the other solution \(at [^)]+\) — the Euler filter removes them/);
+  let state = await app.state();
+  expect(state.order).toBe('ZXY');
+  expect(state.frame).toBe('intrinsic');
+  const jumpy = state.keyframes.some((k, i) => i > 0 && Math.abs(k.euler[0] - state.keyframes[i - 1]!.euler[0]) > 180);
+  expect(jumpy).toBe(true);
+  await shot(page, 'share-bvh-report');
+
+  await panel.getByRole('checkbox', { name: /Euler filter/ }).check();
+  await expect(report).toContainText(/— removed by the Euler filter/);
+  state = await app.state();
+  for (let i = 1; i < state.keyframes.length; i++) {
+    for (let c = 0; c < 3; c++) expect(Math.abs(state.keyframes[i]!.euler[c]! - state.keyframes[i - 1]!.euler[c]!)).toBeLessThan(180);
+  }
+  const report1 = await page.evaluate(() => window.gimbalLab.lastImport());
+  expect(report1).toMatchObject({ format: 'BVH', eulerFilter: true, order: 'ZXY', frames: 600, reduced: true });
+  expect(report1!.worstErrorDeg).toBeLessThanOrEqual(0.5);
+  await shot(page, 'share-bvh-filtered');
+
+  // A looser tolerance keeps fewer keys; undo goes back one step at a time.
+  const tolerance = panel.getByRole('spinbutton', { name: /Reduction tolerance/ });
+  await tolerance.fill('3');
+  await tolerance.press('Enter');
+  await expect.poll(async () => (await page.evaluate(() => window.gimbalLab.lastImport()))!.kept).toBeLessThan(report1!.kept);
+  await expect(report).toContainText(/tolerance 3°/);
+});
+
+test('a reduction tolerance that is not a number, or that keeps too many keys, is refused beside the field and changes nothing', async ({ app, page }) => {
+  await app.open();
+  const panel = await share(page);
+  await panel.getByLabel(/Import from a file/).setInputFiles({ name: 'walk.bvh', mimeType: 'text/plain', buffer: Buffer.from(mocap()) });
+  await expect(page.locator('#status')).toHaveText(/Imported joint Hips/);
+  const before = await app.state();
+  const tolerance = panel.getByRole('spinbutton', { name: /Reduction tolerance/ });
+  await tolerance.fill('0');
+  await tolerance.press('Enter');
+  await expect(tolerance).toHaveAttribute('aria-invalid', 'true');
+  await expect(panel.locator('#share-import-tolerance-error')).toHaveText(/a number of degrees from 0\.001 to 45/);
+  expect(await app.state()).toEqual(before);
+  // Spine at 0.001°: every frame would be a key.
+  await panel.getByRole('combobox', { name: 'Track' }).selectOption({ index: 1 });
+  const spine = await app.state();
+  await tolerance.fill('0.001');
+  await tolerance.press('Enter');
+  await expect(panel.locator('#share-import-tolerance-error')).toHaveText(/needs \d+ keys; the lab holds 256\. A tolerance of [\d.]+° keeps it within 256\./);
+  expect(await app.state()).toEqual(spine);
+  await expect(tolerance).toHaveValue('0.5');
+  await shot(page, 'share-tolerance-error');
+});
+
+test('a glTF with several animated nodes lets the student pick one, and a broken file names the byte and changes nothing', async ({ app, page }) => {
+  await app.open();
+  const panel = await share(page);
+  const turn = (deg: number, axis: [number, number, number]) => {
+    const s = Math.sin((deg * DEG) / 2);
+    return [axis[0] * s, axis[1] * s, axis[2] * s, Math.cos((deg * DEG) / 2)];
+  };
+  const glb = writeGlb({
+    nodes: [{ name: 'Body', children: [1] }, { name: 'Head' }],
+    channels: [
+      { node: 0, times: [0, 1, 2], values: [0, 90, 180].flatMap((d) => turn(d, [0, 1, 0])) },
+      { node: 1, times: [0, 0.5, 1.5], values: [0, 45, 30].flatMap((d) => turn(d, [1, 0, 0])), interpolation: 'CUBICSPLINE' as const },
+    ].map((c) => (c.interpolation ? { ...c, values: c.values.flatMap((v, i) => (i % 4 === 0 ? [0, 0, 0, 0, ...c.values.slice(i, i + 4), 0, 0, 0, 0] : [])) } : c)),
+    animationName: 'Nod',
+  });
+  await panel.getByLabel(/Import from a file/).setInputFiles({ name: 'nod.glb', mimeType: 'model/gltf-binary', buffer: Buffer.from(glb) });
+  await expect(page.locator('#status')).toHaveText(/Imported node “Body” rotation, animation “Nod” from glTF: 3 keys, over 2 s/);
+  expect((await app.state()).keyframes.map((k) => k.time)).toEqual([0, 1, 2]);
+  const track = panel.getByRole('combobox', { name: 'Track' });
+  await track.selectOption({ index: 1 });
+  await expect(page.locator('#status')).toHaveText(/Imported node “Head” rotation, animation “Nod” from glTF: \d+ of 19 frames kept/);
+  await expect(panel.getByRole('list', { name: 'What was read' })).toContainText('CUBICSPLINE: the cubic is sampled between keys');
+  await shot(page, 'share-gltf-tracks');
+
+  const before = await app.state();
+  const broken = Buffer.from(glb.subarray(0, glb.length - 8));
+  await panel.getByLabel(/Import from a file/).setInputFiles({ name: 'broken.glb', mimeType: 'model/gltf-binary', buffer: broken });
+  await expect(panel.locator('#share-import-error')).toHaveText(/^byte 8: the header says the file is \d+ bytes, but it is \d+/);
+  expect(await app.state()).toEqual(before);
+  await shot(page, 'share-import-error');
+});
+
+test('the Share panel with an import report has no accessibility violations', async ({ app, page }) => {
+  await app.open();
+  const panel = await share(page);
+  await panel.getByLabel(/Import from a file/).setInputFiles({ name: 'walk.bvh', mimeType: 'text/plain', buffer: Buffer.from(mocap()) });
+  await expect(panel.getByRole('list', { name: 'What was read' })).toBeVisible();
+  expect(await app.axe()).toEqual([]);
+});
