@@ -94,16 +94,16 @@ test.describe('the keyframe list', () => {
     expect(await app.state()).toEqual(before);
   });
 
-  test('refuses a 33rd key, saying why, and leaves the scene unchanged', async ({ app, page }) => {
-    const keyframes = Array.from({ length: 32 }, (_, i) => ({ time: i * 0.5, euler: [i * 5, 0, 0] }));
+  test('refuses a 257th key, saying why, and leaves the scene unchanged', async ({ app, page }) => {
+    const keyframes = Array.from({ length: 256 }, (_, i) => ({ time: i * 0.5, euler: [i * 5, 0, 0] }));
     await openEditor(app, { ...THREE_KEYS, keyframes, time: 3.25 });
-    await expect(keyList(page).getByRole('option')).toHaveCount(32);
+    await expect(keyList(page).getByRole('option')).toHaveCount(256);
     const add = page.getByRole('button', { name: /Add at playhead/ });
     await expect(add).toHaveAttribute('aria-disabled', 'true');
-    await expect(add).toHaveAccessibleDescription(/at most 32 keys/);
+    await expect(add).toHaveAccessibleDescription(/at most 256 keys/);
     const before = await app.state();
     await press(add);
-    await expect(add).toHaveAccessibleDescription(/at most 32 keyframes/);
+    await expect(add).toHaveAccessibleDescription(/at most 256 keyframes/);
     expect(await app.state()).toEqual(before);
   });
 

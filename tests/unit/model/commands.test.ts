@@ -70,7 +70,7 @@ describe('commands', () => {
     it(`refuses key number ${MAX_KEYS + 1}`, () => {
       const keys = Array.from({ length: MAX_KEYS }, (_, i) => ({ time: i, euler: [i, 0, 0] as [number, number, number] }));
       const { store, commands } = setup(keys);
-      expectRefused(store, () => commands.addKeyframe(0.5), RangeError, /at most 32 keyframes/);
+      expectRefused(store, () => commands.addKeyframe(0.5), RangeError, new RegExp(`at most ${MAX_KEYS} keyframes`));
     });
 
     it('refuses a time that is not a finite number', () => {
