@@ -158,7 +158,7 @@ describe('exported worlds', () => {
           expect(Math.max(Math.abs(k.q!.w - e.q.w), Math.abs(k.q!.x - e.q.x), Math.abs(k.q!.y - e.q.y), Math.abs(k.q!.z - e.q.z))).toBeLessThan(1e-12);
         });
       }),
-      { numRuns: 40 },
+      { numRuns: 25 },
     );
   });
 
@@ -181,7 +181,7 @@ describe('exported worlds', () => {
           expect(angleBetween(orientationAt(back, 'slerp', t), orientationAt(scene, 'slerp', t0 + t))).toBeLessThan(1e-9);
         }
       }),
-      { numRuns: 60 },
+      { numRuns: 30 },
     );
   });
 

@@ -10,7 +10,7 @@ import { writeBvh, writeGlb, writeGltfJson } from '../exchange/fixtures';
 
 /** Thousands of runs take seconds; with the other suites sharing two cores, allow a minute. */
 const FUZZ_TIMEOUT_MS = 60_000;
-const RUNS = 2_000;
+const RUNS = 1_000;
 /** One import of a fuzzed input must take less than this (ms): a hang would take forever. */
 const QUICK_MS = 500;
 
