@@ -320,6 +320,6 @@ export function exportWorld(scene: Scene, format: WorldFormat): WorldExport {
   lines.push(...w.footer(), '');
   const label = WORLD_FILES[format].label;
   const direct = world.addedNote ? ` ${world.addedNote}` : '';
-  const summary = `Exported a ${label} world: ${world.bodies.map((b) => `${METHOD_LABELS[b.method]} (${b.times.length} keys)`).join(', ')} over ${num(+world.span.toFixed(6))} s.${direct}`;
+  const summary = `Exported ${/^[AEIOUX]/.test(label) ? 'an' : 'a'} ${label} world: ${world.bodies.map((b) => `${METHOD_LABELS[b.method]} (${b.times.length} keys)`).join(', ')} over ${num(+world.span.toFixed(6))} s.${direct}`;
   return { text: lines.join('\n'), world, summary };
 }
