@@ -117,5 +117,6 @@ installTestApi({
   framesRendered: () => host?.framesRendered ?? 0,
   frameCpuMs: () => [...(host?.frameCpuMs ?? [])],
   viewCosts: () => ({ ...(host?.viewCosts ?? {}) }),
-  importText: (text) => share.importText(text),
+  importData: (data, options) => share.importData(data, options),
+  lastImport: () => share.lastImport(),
 });

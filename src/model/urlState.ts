@@ -14,8 +14,8 @@ import { defaultScene, type Scene } from './scene';
 import { applySceneInput, type SceneInput } from './sceneInput';
 
 export const HASH_VERSION = 1;
-/** Longer hashes are not ours: 32 keys with full-precision numbers need about 4 000 characters. */
-export const MAX_HASH_LENGTH = 16_000;
+/** Longer hashes are not ours: MAX_KEYS (256) keys with full-precision numbers need about 32 000 characters. */
+export const MAX_HASH_LENGTH = 64_000;
 
 const FIELDS = ['v', 'order', 'frame', 'compare', 'path', 'time', 'lesson', 'keys'] as const;
 type Field = (typeof FIELDS)[number];
