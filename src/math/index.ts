@@ -14,5 +14,8 @@ export {
 export type { Axis } from './euler';
 export { exp, log, pow } from './logexp';
 export { slerp } from './slerp';
-export { angularVelocity, interpolate, interpolateAngles, interpolateEuler, keySegment } from './interpolate';
-export type { EulerKey, QuatKey } from './interpolate';
+export {
+  angularVelocity, interpolate, interpolateAngles, interpolateAngleTrack, interpolateEuler, interpolateTrack, keySegment, prepareAngleKeys,
+  prepareKeys,
+} from './interpolate';
+export type { AngleTrack, EulerKey, KeyTrack, QuatKey } from './interpolate';

@@ -148,29 +148,41 @@ function squadControls(keys: readonly QuatKey[], q: readonly Quat[], i: number):
 }
 
 /**
- * Orientation at `time` through keyframes sorted by time; held constant outside them.
- * Keys need not be unit (they are normalised) and are first made sign-consistent, so each
- * segment takes the shortest way; the value after the last key is that consistent key,
- * which may be −q of the key given (the same rotation).
- *  - 'slerp': piecewise SLERP, constant angular speed per segment, kinks at the keys.
- *  - 'nlerp': normalised linear interpolation per segment (same path, uneven speed).
- *  - 'squad': Shoemake's spherical quadrangle with tangents scaled by the segment
- *    durations (see squadControls): passes through every key with a continuous angular
- *    velocity at interior keys, also for uneven key times.
- * TypeError/RangeError on an empty, unsorted or non-finite key list, a zero key, a
- * non-finite time or an unknown method.
+ * Keyframes checked, normalised and made sign-consistent once, for evaluating many times
+ * (interpolateTrack): a path sampled at n times through k keys then costs n + k, not n·k.
+ * SQUAD's control points are computed on first use and kept.
  */
-export function interpolate(keys: readonly { time: number; q: Quat }[], time: number, method: QuatMethod): Quat {
+export interface KeyTrack {
+  readonly keys: readonly { time: number; q: Quat }[];
+  /** The keys, unit and each in the hemisphere of the one before. */
+  readonly q: readonly Quat[];
+  readonly controls: ({ into: Quat; outOf: Quat } | undefined)[];
+}
+
+/** TypeError/RangeError on an empty, unsorted or non-finite key list, or a zero key. */
+export function prepareKeys(keys: readonly { time: number; q: Quat }[], fn = 'prepareKeys'): KeyTrack {
+  checkKeys(fn, keys);
+  return { keys, q: consistentKeys(keys, keys.length - 1), controls: [] };
+}
+
+function controlsAt(track: KeyTrack, i: number): { into: Quat; outOf: Quat } {
+  return (track.controls[i] ??= squadControls(track.keys, track.q, i));
+}
+
+/**
+ * Orientation at `time` along a prepared track; held constant outside its keys, with the
+ * methods of interpolate. RangeError on a non-finite time or an unknown method.
+ */
+export function interpolateTrack(track: KeyTrack, time: number, method: QuatMethod): Quat {
   if (method !== 'slerp' && method !== 'nlerp' && method !== 'squad') {
     throw new RangeError(`interpolate: unknown method ${JSON.stringify(method)}; expected 'slerp', 'nlerp' or 'squad'`);
   }
-  checkKeys('interpolate', keys);
   checkNumber('interpolate', 'time', time);
+  const { keys, q } = track;
   const n = keys.length;
-  if (time <= keys[0]!.time) return consistentKeys(keys, 0)[0]!;
-  if (time >= keys[n - 1]!.time) return consistentKeys(keys, n - 1)[n - 1]!;
+  if (time <= keys[0]!.time) return q[0]!;
+  if (time >= keys[n - 1]!.time) return q[n - 1]!;
   const i = segmentIndex(keys, time);
-  const q = consistentKeys(keys, Math.min(i + 2, n - 1));
   const t0 = keys[i]!.time, t1 = keys[i + 1]!.time;
   const h = (time - t0) / (t1 - t0);
   const a = q[i]!, b = q[i + 1]!;
@@ -181,9 +193,31 @@ export function interpolate(keys: readonly { time: number; q: Quat }[], time: nu
     const m = Math.sqrt(w * w + x * x + y * y + z * z);
     return { w: w / m, x: x / m, y: y / m, z: z / m };
   }
-  const sa = squadControls(keys, q, i).outOf;
-  const sb = squadControls(keys, q, i + 1).into;
+  const sa = controlsAt(track, i).outOf;
+  const sb = controlsAt(track, i + 1).into;
   return slerpCore(slerpCore(a, b, h, false), slerpCore(sa, sb, h, false), 2 * h * (1 - h), false);
+}
+
+/**
+ * Orientation at `time` through keyframes sorted by time; held constant outside them.
+ * Keys need not be unit (they are normalised) and are first made sign-consistent, so each
+ * segment takes the shortest way; the value after the last key is that consistent key,
+ * which may be −q of the key given (the same rotation).
+ *  - 'slerp': piecewise SLERP, constant angular speed per segment, kinks at the keys.
+ *  - 'nlerp': normalised linear interpolation per segment (same path, uneven speed).
+ *  - 'squad': Shoemake's spherical quadrangle with tangents scaled by the segment
+ *    durations (see squadControls): passes through every key with a continuous angular
+ *    velocity at interior keys, also for uneven key times.
+ * For many times through the same keys, prepareKeys once and call interpolateTrack.
+ * TypeError/RangeError on an empty, unsorted or non-finite key list, a zero key, a
+ * non-finite time or an unknown method.
+ */
+export function interpolate(keys: readonly { time: number; q: Quat }[], time: number, method: QuatMethod): Quat {
+  if (method !== 'slerp' && method !== 'nlerp' && method !== 'squad') {
+    throw new RangeError(`interpolate: unknown method ${JSON.stringify(method)}; expected 'slerp', 'nlerp' or 'squad'`);
+  }
+  checkNumber('interpolate', 'time', time);
+  return interpolateTrack(prepareKeys(keys, 'interpolate'), time, method);
 }
 
 /**
@@ -202,23 +236,39 @@ export function interpolateEuler(
   return fromEuler(interpolateAngles(keys, time, 'interpolateEuler'), order, frame);
 }
 
+/** Euler-angle keyframes checked once, for evaluating many times (interpolateAngleTrack). */
+export interface AngleTrack {
+  readonly keys: readonly { time: number; angles: Angles }[];
+}
+
+/** TypeError/RangeError on an empty, unsorted or non-finite key list. */
+export function prepareAngleKeys(keys: readonly { time: number; angles: Angles }[], fn = 'prepareAngleKeys'): AngleTrack {
+  checkKeys(fn, keys);
+  keys.forEach((key, i) => {
+    if (!Array.isArray(key.angles) || key.angles.length !== 3 || !key.angles.every(isFiniteNumber)) {
+      throw new RangeError(`${fn}: keys[${i}].angles must be three finite numbers, got ${String(key.angles)}`);
+    }
+  });
+  return { keys };
+}
+
+/** The three angles along a prepared track: each linearly per segment, held outside the keys. RangeError on a non-finite time. */
+export function interpolateAngleTrack(track: AngleTrack, time: number): Angles {
+  checkNumber('interpolateAngles', 'time', time);
+  const keys = track.keys;
+  const segment = keySegment(keys, time);
+  if (!segment) return (time <= keys[0]!.time ? keys[0]! : keys[keys.length - 1]!).angles;
+  const a = keys[segment.index]!.angles, b = keys[segment.index + 1]!.angles, h = segment.u;
+  return [a[0] + h * (b[0] - a[0]), a[1] + h * (b[1] - a[1]), a[2] + h * (b[2] - a[2])];
+}
+
 /**
  * The naive method's angles: each of the three linearly per segment, held constant outside
  * the keys, in whatever unit the keys use. Not wrapped (see interpolateEuler).
  * TypeError/RangeError on an empty, unsorted or non-finite key list or a non-finite time.
  */
 export function interpolateAngles(keys: readonly { time: number; angles: Angles }[], time: number, fn = 'interpolateAngles'): Angles {
-  checkKeys(fn, keys);
-  checkNumber(fn, 'time', time);
-  keys.forEach((key, i) => {
-    if (!Array.isArray(key.angles) || key.angles.length !== 3 || !key.angles.every(isFiniteNumber)) {
-      throw new RangeError(`${fn}: keys[${i}].angles must be three finite numbers, got ${String(key.angles)}`);
-    }
-  });
-  const segment = keySegment(keys, time);
-  if (!segment) return (time <= keys[0]!.time ? keys[0]! : keys[keys.length - 1]!).angles;
-  const a = keys[segment.index]!.angles, b = keys[segment.index + 1]!.angles, h = segment.u;
-  return [a[0] + h * (b[0] - a[0]), a[1] + h * (b[1] - a[1]), a[2] + h * (b[2] - a[2])];
+  return interpolateAngleTrack(prepareAngleKeys(keys, fn), time);
 }
 
 /**

@@ -11,8 +11,9 @@ import type { Scene } from './scene';
 /** Samples per key-to-key segment: smooth curves at a view's size, cheap to rebuild on every edit. */
 export const SAMPLES_PER_SEGMENT = 64;
 /** With many keys the segments get fewer samples, so a rebuild (on every edit of a drag) stays quick. */
-export const MAX_PATH_SAMPLES = 512;
-export const MIN_SAMPLES_PER_SEGMENT = 16;
+export const MAX_PATH_SAMPLES = 1024;
+/** Even a long imported track keeps this many samples per segment (its segments are short ones). */
+export const MIN_SAMPLES_PER_SEGMENT = 4;
 
 /** The samples per segment the views use for this scene: SAMPLES_PER_SEGMENT unless the keys are many. */
 export function samplesPerSegmentOf(scene: Scene): number {

@@ -1,26 +1,34 @@
 // The orientation of every method at a time: the one function that views, readouts,
 // plots and window.gimbalLab.sample all read, so what is drawn is what is reported.
 import {
-  fromEuler, interpolate, interpolateAngles, keySegment, slerp, toEuler,
-  type Angles, type EulerOrder, type Method, type Quat,
+  fromEuler, interpolateAngleTrack, interpolateTrack, keySegment, prepareAngleKeys, prepareKeys, slerp, toEuler,
+  type AngleTrack, type Angles, type EulerOrder, type KeyTrack, type Method, type Quat,
 } from '../math';
 import { DEG, toDegrees, type Degrees3, type Scene } from './scene';
 
-/** The keys as interpolateAngles reads them (the entered degrees), made once per scene. */
-const eulerKeyCache = new WeakMap<Scene, readonly { time: number; angles: Degrees3 }[]>();
+/** The keys prepared for interpolateTrack (checked, unit, sign-consistent), made once per scene. */
+const trackCache = new WeakMap<Scene, KeyTrack>();
 
-function eulerKeys(scene: Scene): readonly { time: number; angles: Degrees3 }[] {
-  let keys = eulerKeyCache.get(scene);
-  if (!keys) {
-    keys = scene.keyframes.map((k) => ({ time: k.time, angles: k.euler }));
-    eulerKeyCache.set(scene, keys);
+function keyTrack(scene: Scene): KeyTrack {
+  let track = trackCache.get(scene);
+  if (!track) {
+    track = prepareKeys(scene.keyframes);
+    trackCache.set(scene, track);
   }
-  return keys;
+  return track;
 }
+
+/** The entered angles as interpolateAngleTrack reads them (degrees), made once per scene. */
+const angleCache = new WeakMap<Scene, AngleTrack>();
 
 /** The entered Euler angles (degrees) interpolated linearly, as the 'euler' method does. */
 export function eulerAnglesAt(scene: Scene, time: number): Degrees3 {
-  return interpolateAngles(eulerKeys(scene), time);
+  let track = angleCache.get(scene);
+  if (!track) {
+    track = prepareAngleKeys(scene.keyframes.map((k) => ({ time: k.time, angles: k.euler })));
+    angleCache.set(scene, track);
+  }
+  return interpolateAngleTrack(track, time);
 }
 
 /** Piecewise slerp that keeps the sign of each stored key: the lecture's formula, literally. */
@@ -38,10 +46,10 @@ export function orientationAt(scene: Scene, method: Method, time: number): Quat 
       return fromEuler([deg[0] * DEG, deg[1] * DEG, deg[2] * DEG], scene.order, scene.frame);
     }
     case 'slerp':
-      return scene.slerpPath === 'direct' ? directSlerpAt(scene, time) : interpolate(scene.keyframes, time, 'slerp');
+      return scene.slerpPath === 'direct' ? directSlerpAt(scene, time) : interpolateTrack(keyTrack(scene), time, 'slerp');
     case 'nlerp':
     case 'squad':
-      return interpolate(scene.keyframes, time, method);
+      return interpolateTrack(keyTrack(scene), time, method);
   }
 }
 

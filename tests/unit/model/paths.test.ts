@@ -17,13 +17,13 @@ describe('sampleTimes', () => {
     expect(Array.from(times)).toEqual([0, 0.25, 0.5, 0.75, 1, 1.75, 2.5, 3.25, 4]);
   });
 
-  it('uses 64 samples per segment for a few keys and fewer for many, never under 16', () => {
+  it('uses 64 samples per segment for a few keys and fewer for many (about 1024 in all), never under 4', () => {
     const keys = (n: number) => Array.from({ length: n }, (_, i) => [i, [i * 10, 0, 0]] as [number, Degrees3]);
     expect(sampleTimes(sceneOf(keys(3))).length).toBe(2 * 64 + 1);
-    expect(samplesPerSegmentOf(sceneOf(keys(9)))).toBe(64);
-    expect(samplesPerSegmentOf(sceneOf(keys(17)))).toBe(32);
-    expect(samplesPerSegmentOf(sceneOf(keys(32)))).toBe(16);
-    expect(samplePath(sceneOf(keys(32)), 'slerp').times.length).toBe(31 * 16 + 1);
+    expect(samplesPerSegmentOf(sceneOf(keys(17)))).toBe(64);
+    expect(samplesPerSegmentOf(sceneOf(keys(33)))).toBe(32);
+    expect(samplesPerSegmentOf(sceneOf(keys(256)))).toBe(4);
+    expect(samplePath(sceneOf(keys(33)), 'slerp').times.length).toBe(32 * 32 + 1);
   });
 
   it('rejects a sample count that is not a positive integer', () => {
