@@ -13,6 +13,7 @@ import { clampTime, initialState, Store, type AppState } from './model/store';
 import { installTestApi } from './testApi';
 import { mountKeyframeEditor } from './ui/keyframeEditor';
 import { mountLessons } from './ui/lessonPanel';
+import { lessonById } from './lessons/catalogue';
 import { mountPresenter } from './ui/presenter';
 import { mountReadouts } from './ui/readouts';
 import { mountRigControls } from './ui/rigControls';
@@ -99,7 +100,7 @@ const share = mountShare({
   store, commands, panel: tabs.panels.share!, actions: $('header-actions'), app: $('app'),
   showPanel: () => tabs.select('share'), requestRender: host?.requestRender,
 });
-mountUrlSync(store, commands, share.showLinkNotice);
+mountUrlSync(store, commands, { onNotice: share.showLinkNotice, knownLesson: (id) => lessonById(id) !== undefined });
 const rig = mountGimbalRig($('view-gimbal'), store, intents, host);
 mountRigControls(tabs.panels.rig!, store, commands, { playTurn: rig.playTurn });
 mountReadouts(tabs.panels.readouts!, store);

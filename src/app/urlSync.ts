@@ -3,7 +3,6 @@
 // with history.replaceState (no history entries), at most every HASH_UPDATE_MS. The hash's
 // format is src/model/urlState.ts.
 import type { Commands } from '../model/commands';
-import { defaultScene } from '../model/scene';
 import type { AppState, Store } from '../model/store';
 import { encodeScene, sceneFromHash } from '../model/urlState';
 
@@ -15,35 +14,48 @@ export interface UrlSync {
   link(): string;
 }
 
+export interface UrlSyncOptions {
+  /** Told, in plain words, when a link cannot be opened or was opened with something left out. */
+  readonly onNotice: (message: string) => void;
+  /** Whether a lesson id is one of the app's lessons. */
+  readonly knownLesson: (id: string) => boolean;
+}
+
 /**
  * Opens the scene in the page's hash (if any), then keeps the hash current with
- * history.replaceState (no history entries); `onBadLink` is told when a hash cannot be read.
+ * history.replaceState (no history entries). A link that cannot be opened stays in the
+ * address bar, untouched, until the student changes the scene, so it can be read and mended.
  */
-export function mountUrlSync(store: Store, commands: Commands, onBadLink: (message: string) => void): UrlSync {
+export function mountUrlSync(store: Store, commands: Commands, { onNotice, knownLesson }: UrlSyncOptions): UrlSync {
   const hashOf = (state: AppState) => `#${encodeScene(state.scene, state.time)}`;
   let written = '';
+  /** A bad link is in the address bar: leave it there until the scene changes. */
+  let holding = false;
 
   const write = () => {
+    if (holding) return;
     const hash = hashOf(store.get());
     if (hash === written && location.hash === hash) return;
     written = hash;
     history.replaceState(history.state, '', hash);
   };
 
-  /** At start-up the store already holds the default scene; later, a bad link resets to it. */
+  /** At start-up the store already holds the saved or default scene; a bad link keeps the scene on show. */
   const open = (hash: string, atStart: boolean) => {
     if (hash === '' || hash === '#') return;
     // A plain fragment such as the skip link's #side names an element, not a scene.
     if (document.getElementById(hash.slice(1)) !== null) return;
-    // A reload: the saved scene (model/persistence.ts) is already this one; no new undo step.
+    // A reload: the saved scene (app/persistence.ts) is already this one; no new undo step.
     if (hash === hashOf(store.get())) return;
-    const result = sceneFromHash(hash);
+    const result = sceneFromHash(hash, knownLesson);
     if (result.ok) {
       commands.replaceScene(result.scene, 'Open shared link', { time: result.time, playing: false });
+      if (result.warnings.length > 0) onNotice(`This link was opened, but ${result.warnings.join('; and ')}.`);
       return;
     }
-    if (!atStart) commands.replaceScene(defaultScene(), 'Open the default scene', { playing: false });
-    onBadLink(`This link could not be opened (${result.error}), so the default scene is shown instead.`);
+    holding = true;
+    const shown = atStart ? 'The lab shows its default scene' : 'The scene you had stays as it was';
+    onNotice(`This link could not be opened: ${result.error}. ${shown}; the link stays in the address bar until you change the scene.`);
   };
 
   open(location.hash, true);
@@ -53,6 +65,7 @@ export function mountUrlSync(store: Store, commands: Commands, onBadLink: (messa
   let lastWrite = 0;
   store.subscribe((state, previous) => {
     if (state.scene === previous.scene && state.time === previous.time) return;
+    holding = false;
     if (timer !== null) return;
     const wait = Math.max(0, lastWrite + HASH_UPDATE_MS - Date.now());
     timer = setTimeout(() => {

@@ -10,8 +10,9 @@
 // itself is validated by applySceneInput, the one place outside input is checked. Pure: the
 // page's address bar is kept in step by src/app/urlSync.ts.
 import { exactNumber as num } from './exactNumber';
-import { defaultScene, type Scene } from './scene';
-import { applySceneInput, type SceneInput } from './sceneInput';
+import { defaultScene, toRadians, type Scene } from './scene';
+import { angleBetween, fromEuler } from '../math';
+import { applySceneInput, checkDegrees3, checkFrame, checkOrder, checkQuat, isLessonId, SAME_ROTATION_RAD, type SceneInput } from './sceneInput';
 
 export const HASH_VERSION = 1;
 /** Longer hashes are not ours: MAX_KEYS (256) keys with full-precision numbers need about 32 000 characters. */
@@ -106,11 +107,38 @@ export function decodeHash(hash: string): HashResult {
 }
 
 /** The scene and playhead a hash describes, validated; never throws. */
-export function sceneFromHash(hash: string): { ok: true; scene: Scene; time: number } | { ok: false; error: string } {
+/**
+ * The scene and playhead a hash describes, validated; never throws. A hand-edited link is
+ * read the way a teacher means it: where a key's Euler angles no longer match its quaternion,
+ * the angles win (they are what one edits); a lesson id that `knownLesson` does not know is
+ * left out. Both are reported in `warnings`, in plain words.
+ */
+export function sceneFromHash(
+  hash: string,
+  knownLesson: (id: string) => boolean = () => true,
+): { ok: true; scene: Scene; time: number; warnings: string[] } | { ok: false; error: string } {
   const decoded = decodeHash(hash);
   if (!decoded.ok) return decoded;
+  const input = decoded.input;
+  const warnings: string[] = [];
   try {
-    return { ok: true, ...applySceneInput(decoded.input, defaultScene(), 0) };
+    const order = input.order === undefined ? defaultScene().order : checkOrder(input.order);
+    const frame = input.frame === undefined ? defaultScene().frame : checkFrame(input.frame);
+    const keyframes = input.keyframes?.map((key, i) => {
+      if (!key.euler || !key.q) return key;
+      const q = checkQuat(key.q, `keyframe ${i + 1} quaternion`);
+      const fromAngles = fromEuler(toRadians(checkDegrees3(key.euler, `keyframe ${i + 1} Euler angles`)), order, frame);
+      if (angleBetween(q, fromAngles) <= SAME_ROTATION_RAD) return key;
+      warnings.push(`key ${i + 1}'s Euler angles and quaternion describe different turns, so its Euler angles were used as written`);
+      return { time: key.time, euler: key.euler };
+    });
+    let lesson = input.lesson;
+    if (isLessonId(lesson) && lesson !== '' && !knownLesson(lesson)) {
+      warnings.push(`the link names a lesson "${lesson}" that this Gimbal Lab does not have, so no lesson was opened`);
+      lesson = '';
+    }
+    const fixed: SceneInput = { ...input, ...(keyframes ? { keyframes } : {}), ...(lesson !== undefined ? { lesson } : {}) };
+    return { ok: true, ...applySceneInput(fixed, defaultScene(), 0), warnings };
   } catch (error) {
     return { ok: false, error: error instanceof Error ? error.message : String(error) };
   }

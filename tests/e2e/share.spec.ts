@@ -100,12 +100,42 @@ test.describe('sharing', () => {
       const state = await app.state();
       expect(state.order).toBe('XYZ');
       expect(state.keyframes.map((k) => k.euler)).toEqual([[0, 0, 0], [90, 60, 0], [-30, 10, 170]]);
+      // One notice, the box; the link stays in the address bar, to be read and mended, until the scene changes.
+      await expect(page.locator('#status')).not.toHaveText(/could not be opened/);
       await notice.getByRole('button', { name: 'Dismiss' }).click();
       await expect(notice).toBeHidden();
-      // The address bar holds a good link again.
-      await expect.poll(() => page.evaluate(() => location.hash)).toMatch(/^#v=1&order=XYZ/);
+      // Not rewritten: the app's own links always name the order.
+      expect(await page.evaluate(() => location.hash)).not.toMatch(/order=/);
+      await page.evaluate(() => window.gimbalLab.setScene({ order: 'ZYX' }));
+      await expect.poll(() => page.evaluate(() => location.hash)).toMatch(/^#v=1&order=ZYX/);
     });
   }
+});
+
+test('the Link box always shows the current link, without Copy link', async ({ app, page }) => {
+  await app.open();
+  await page.getByRole('tab', { name: 'Share' }).click();
+  const field = page.getByRole('textbox', { name: 'Link', exact: true });
+  await page.evaluate(() => window.gimbalLab.setScene({ order: 'ZXZ', time: 1 }));
+  await expect(field).toHaveValue(/#v=1&order=ZXZ&.*time=1&/);
+  await expect.poll(() => page.evaluate(() => location.href)).toBe(await field.inputValue());
+});
+
+test('a link to an unknown lesson opens its scene and says the lesson was left out', async ({ app, page }) => {
+  await app.open('v=1&lesson=no-such-lesson&keys=0:0,0,0:1,0,0,0;2:0,0,90:0.7071067811865476,0,0,0.7071067811865475');
+  await expect(page.getByRole('alert')).toContainText('names a lesson "no-such-lesson" that this Gimbal Lab does not have');
+  const state = await app.state();
+  expect(state.lesson).toBe('');
+  expect(state.keyframes[1]!.euler).toEqual([0, 0, 90]);
+});
+
+test('a hand-edited link whose Euler angles no longer match its quaternion opens the angles as written', async ({ app, page }) => {
+  // Key 2's quaternion is a quarter turn about z; its angles were edited to 30° about x.
+  await app.open('v=1&keys=0:0,0,0:1,0,0,0;2:30,0,0:0.7071067811865476,0,0,0.7071067811865475');
+  await expect(page.getByRole('alert')).toContainText("key 2's Euler angles and quaternion describe different turns");
+  const key = (await app.state()).keyframes[1]!;
+  expect(key.euler).toEqual([30, 0, 0]);
+  expect(key.q.x).toBeCloseTo(Math.sin(Math.PI / 12), 12);
 });
 
 test.describe('exchange', () => {

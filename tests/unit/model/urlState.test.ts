@@ -101,7 +101,6 @@ describe('sceneFromHash', () => {
     ['Infinity', '#v=1&time=Infinity&keys=0:0,0,0:1,0,0,0;1:0,0,0:1,0,0,0', /time is not a number/],
     ['an unknown order', '#v=1&order=ABC&keys=0:0,0,0:1,0,0,0;1:0,0,0:1,0,0,0', /unknown Euler order/],
     ['a hostile lesson id', '#v=1&lesson=<img src=x onerror=alert(1)>&keys=0:0,0,0:1,0,0,0;1:0,0,0:1,0,0,0', /lesson must be a lesson id/],
-    ['euler and q that disagree', '#v=1&keys=0:0,0,0:1,0,0,0;1:90,0,0:1,0,0,0', /describe different rotations/],
     ['keys out of order', '#v=1&keys=1:0,0,0:1,0,0,0;0:0,0,0:1,0,0,0', /must increase/],
     ['broken escapes', '#v=1&keys=%E0%A4%A', /broken %-escapes/],
     ['a zero quaternion', '#v=1&keys=0:0,0,0:0,0,0,0;1:0,0,0:1,0,0,0', /zero quaternion/],
@@ -135,5 +134,28 @@ describe('sceneFromHash', () => {
       }),
       { numRuns: 1000 },
     );
+  });
+});
+
+describe('hand-edited links', () => {
+  const key2 = '2:30,0,0:0.7071067811865476,0,0,0.7071067811865475';
+
+  it('open a key whose Euler angles were edited away from its quaternion with the angles as written, and say so', () => {
+    const result = sceneFromHash(`#v=1&keys=0:0,0,0:1,0,0,0;${key2}`);
+    expect(result.ok).toBe(true);
+    if (!result.ok) return;
+    expect(result.scene.keyframes[1]!.euler).toEqual([30, 0, 0]);
+    expect(result.scene.keyframes[1]!.q.x).toBeCloseTo(Math.sin(Math.PI / 12), 12);
+    expect(result.warnings).toEqual([expect.stringMatching(/key 2's Euler angles and quaternion describe different turns/)]);
+  });
+
+  it('leave out a lesson the app does not have, and say so; a strange id is no lesson at all', () => {
+    const hash = '#v=1&lesson=lost-lesson&keys=0:0,0,0:1,0,0,0;1:0,0,0:1,0,0,0';
+    const known = sceneFromHash(hash, () => true);
+    expect(known.ok && known.scene.lesson).toBe('lost-lesson');
+    const unknown = sceneFromHash(hash, () => false);
+    expect(unknown.ok && unknown.scene.lesson).toBe('');
+    expect(unknown.ok && unknown.warnings[0]).toMatch(/names a lesson "lost-lesson"/);
+    expect(sceneFromHash('#v=1&lesson=Not%20a%20slug&keys=0:0,0,0:1,0,0,0;1:0,0,0:1,0,0,0', () => false).ok).toBe(false);
   });
 });

@@ -1,0 +1,224 @@
+// Import: VRML97 / X3D worlds, glTF animations and BVH motion capture, pasted or from a file
+// (src/exchange/trackImport.ts reads them), with the choice of track, the reduction tolerance,
+// the Euler filter, and a report of what was read. Every import is one undo step through
+// commands.setScene; a failed import changes nothing and says why beside the text.
+import { button, el, setText } from '../../dom/el';
+import { describeImport } from '../../exchange/importReport';
+import type { ImportResult } from '../../exchange/importResult';
+import {
+  buildImport, DEFAULT_TOLERANCE_DEG, MAX_IMPORT_BYTES, MAX_TOLERANCE_DEG, MIN_TOLERANCE_DEG, readTracks,
+  type ImportOptions, type ImportReport, type ParsedFile,
+} from '../../exchange/trackImport';
+import type { Commands } from '../../model/commands';
+import type { Store } from '../../model/store';
+import { section } from './section';
+
+/** Files up to this size are shown in the text field after reading; bigger ones are not. */
+const SHOW_TEXT_BYTES = 200_000;
+
+export const LECTURE_EXAMPLE = `#VRML V2.0 utf8
+# The lecture's example (slide 10): a quarter turn about -y in one second.
+DEF OI OrientationInterpolator {
+  key [ 0 1 ]
+  keyValue [
+    0 0 1 0,
+    0 -1 0 1.570796
+  ]
+}
+`;
+
+function failed(r: { error: string; line: number; where?: string }): ImportResult {
+  return r.where === undefined ? { ok: false, error: r.error, line: r.line } : { ok: false, error: r.error, line: r.line, where: r.where };
+}
+
+/** The choices that re-import the last file (track, tolerance, filter) and the report of what it read. */
+class ImportResultBox {
+  readonly element = el('div', 'share-import-result');
+  readonly track = el('select', 'share-track');
+  readonly tolerance = el('input', 'share-tolerance');
+  readonly toleranceError = el('p', 'field-error');
+  readonly filter = el('input');
+  private readonly report = el('ul', 'share-report');
+
+  constructor() {
+    this.element.hidden = true;
+    const trackLabel = el('label', 'share-label', 'Track');
+    this.track.id = 'share-import-track';
+    trackLabel.htmlFor = this.track.id;
+    const toleranceLabel = el('label', 'share-inline', 'Reduction tolerance (°) ');
+    Object.assign(this.tolerance, { type: 'number', min: String(MIN_TOLERANCE_DEG), max: String(MAX_TOLERANCE_DEG), step: '0.1' });
+    this.tolerance.value = String(DEFAULT_TOLERANCE_DEG);
+    this.tolerance.id = 'share-import-tolerance';
+    toleranceLabel.htmlFor = this.tolerance.id;
+    this.toleranceError.id = 'share-import-tolerance-error';
+    this.toleranceError.setAttribute('aria-live', 'polite');
+    this.tolerance.setAttribute('aria-describedby', this.toleranceError.id);
+    toleranceLabel.append(this.tolerance);
+    const filterLabel = el('label', 'share-inline');
+    this.filter.type = 'checkbox';
+    this.filter.id = 'share-import-filter';
+    filterLabel.append(this.filter, document.createTextNode(' Euler filter: make the angle curves continuous'));
+    const options = el('div', 'share-row share-options');
+    options.append(toleranceLabel, filterLabel);
+    const reportTitle = el('h4', 'share-report-title', 'What was read');
+    reportTitle.id = 'share-import-report-title';
+    this.report.setAttribute('aria-labelledby', reportTitle.id);
+    this.element.append(trackLabel, this.track, options, this.toleranceError, reportTitle, this.report);
+  }
+
+  /** The tolerance typed, or null when it is not a number of degrees in range. */
+  toleranceValue(): number | null {
+    const value = Number(this.tolerance.value);
+    return this.tolerance.value.trim() !== '' && value >= MIN_TOLERANCE_DEG && value <= MAX_TOLERANCE_DEG ? value : null;
+  }
+
+  setToleranceError(message: string): void {
+    setText(this.toleranceError, message);
+    this.tolerance.setAttribute('aria-invalid', String(message !== ''));
+  }
+
+  sync(r: ImportReport): void {
+    this.track.value = String(r.track);
+    this.tolerance.value = String(r.toleranceDeg);
+    this.filter.checked = r.eulerFilter;
+  }
+
+  show(r: ImportReport): void {
+    this.element.hidden = false;
+    this.track.replaceChildren(
+      ...r.tracks.map((t, i) => {
+        const option = el('option', undefined, t.unusable ? `${t.label} — ${t.unusable}` : t.label);
+        option.value = String(i);
+        option.disabled = t.unusable !== null;
+        return option;
+      }),
+    );
+    this.track.disabled = r.tracks.length < 2;
+    this.sync(r);
+    this.setToleranceError('');
+    this.tolerance.disabled = !r.reduced;
+    this.report.replaceChildren(
+      ...describeImport(r).map(([term, text]) => {
+        const item = el('li');
+        item.append(el('strong', undefined, `${term}: `), document.createTextNode(text));
+        return item;
+      }),
+    );
+  }
+}
+
+export class ImportSection {
+  readonly element = section('Import', 'share-import-title');
+  private readonly area = el('textarea', 'share-text');
+  private readonly error = el('p', 'field-error');
+  private readonly result = new ImportResultBox();
+  private parsed: ParsedFile | null = null;
+  private choice: ImportOptions = {};
+  /** What the last successful import read. */
+  lastReport: ImportReport | null = null;
+
+  constructor(private readonly store: Store, private readonly commands: Commands) {
+    const help = el(
+      'p',
+      'share-help',
+      'VRML97 and X3D worlds (classic or XML), glTF animations (.gltf, .glb) and BVH motion capture. A key is timed by the TimeSensor routed into its interpolator (1 s without one); long tracks are reduced to the fewest keys within the tolerance. A failed import changes nothing.',
+    );
+    const label = el('label', 'share-label', 'Interpolator text, world, glTF JSON or BVH');
+    this.area.id = 'share-import-text';
+    this.area.rows = 7;
+    this.area.spellcheck = false;
+    label.htmlFor = this.area.id;
+    this.error.id = 'share-import-error';
+    this.error.setAttribute('aria-live', 'polite');
+    this.area.setAttribute('aria-describedby', this.error.id);
+    const row = el('div', 'share-row');
+    row.append(
+      button('Import', () => this.run(this.area.value)),
+      button("Paste the lecture's example", () => {
+        this.area.value = LECTURE_EXAMPLE;
+        this.area.focus();
+      }),
+    );
+    this.element.append(help, label, this.area, this.error, row, this.filePicker(), this.result.element);
+    this.listenToChoices();
+  }
+
+  private filePicker(): HTMLElement {
+    const label = el('label', 'share-file');
+    const input = el('input');
+    input.type = 'file';
+    input.accept = '.wrl,.x3dv,.x3d,.gltf,.glb,.bvh,.txt,model/vrml,model/x3d+vrml,model/x3d+xml,model/gltf+json,model/gltf-binary,text/plain';
+    label.append(document.createTextNode('Import from a file '), input);
+    input.addEventListener('change', async () => {
+      const file = input.files?.[0];
+      input.value = '';
+      if (!file) return;
+      if (file.size > MAX_IMPORT_BYTES) {
+        this.showError(`${file.name} is ${file.size} bytes; at most ${MAX_IMPORT_BYTES} are read, so it was not opened.`);
+        return;
+      }
+      const bytes = new Uint8Array(await file.arrayBuffer());
+      const binary = /\.glb$/i.test(file.name) || (bytes[0] === 0x67 && bytes[1] === 0x6c && bytes[2] === 0x54 && bytes[3] === 0x46);
+      this.area.value = !binary && bytes.length <= SHOW_TEXT_BYTES ? new TextDecoder().decode(bytes) : '';
+      this.run(bytes);
+    });
+    return label;
+  }
+
+  private listenToChoices(): void {
+    const { track, tolerance, filter } = this.result;
+    track.addEventListener('change', () => this.reapply({ track: Number(track.value) }));
+    tolerance.addEventListener('change', () => {
+      const value = this.result.toleranceValue();
+      if (value === null) this.result.setToleranceError(`The tolerance is a number of degrees from ${MIN_TOLERANCE_DEG} to ${MAX_TOLERANCE_DEG}.`);
+      else this.reapply({ toleranceDeg: value });
+    });
+    filter.addEventListener('change', () => this.reapply({ eulerFilter: filter.checked }));
+  }
+
+  private showError(message: string): void {
+    this.area.setAttribute('aria-invalid', message === '' ? 'false' : 'true');
+    setText(this.error, message);
+  }
+
+  /** Reads `data` and applies its track with `options`: window.gimbalLab.importText/importBytes. */
+  importData(data: string | Uint8Array, options: ImportOptions = {}): ImportResult {
+    const read = readTracks(data);
+    return read.ok ? this.apply(read.file, options) : failed(read);
+  }
+
+  /** Builds the scene input for `file` with `options` and applies it: one undo step. */
+  private apply(file: ParsedFile, options: ImportOptions): ImportResult {
+    const built = buildImport(file, this.store.get().scene, options);
+    if (!built.ok) return failed(built);
+    try {
+      this.commands.setScene(built.input, built.summary);
+    } catch (error) {
+      const message = error instanceof Error ? error.message : String(error);
+      const line = file.tracks[built.report.track]?.line ?? 0;
+      return { ok: false, error: line > 0 ? `line ${line}: ${message}` : message, line };
+    }
+    this.parsed = file;
+    this.choice = { ...options, track: built.report.track };
+    this.lastReport = built.report;
+    this.result.show(built.report);
+    return { ok: true };
+  }
+
+  private run(data: string | Uint8Array): void {
+    const outcome = this.importData(data, { toleranceDeg: this.result.toleranceValue() ?? DEFAULT_TOLERANCE_DEG, eulerFilter: this.result.filter.checked });
+    this.showError(outcome.ok ? '' : outcome.error);
+    if (!outcome.ok) this.commands.notify(`Import failed: ${outcome.error}`);
+  }
+
+  /** Re-imports the file read last with the choices now in the controls. */
+  private reapply(options: ImportOptions): void {
+    if (!this.parsed) return;
+    const outcome = this.apply(this.parsed, { ...this.choice, ...options });
+    this.result.setToleranceError(outcome.ok ? '' : outcome.error);
+    if (!outcome.ok) {
+      this.commands.notify(`Import failed: ${outcome.error}`);
+      if (this.lastReport) this.result.sync(this.lastReport);
+    }
+  }
+}
