@@ -120,6 +120,24 @@ test.describe('the linked views', () => {
     expect(census.counts[1]).toBeGreaterThan(50);
   });
 
+  test('the plots’ playhead follows a key range that changes: after the first key is deleted it is where the time is', async ({ page }) => {
+    await page.evaluate(() => window.gimbalLab.seek(3));
+    await page.getByRole('tab', { name: 'Keyframes' }).click();
+    await page.getByRole('option', { name: /^K1,/ }).click();
+    await page.getByRole('button', { name: 'Delete K1' }).click();
+    // The range is now 2 s to 4 s; the playhead sits where the time is, in both plots.
+    const time = await page.evaluate(() => window.gimbalLab.getState().time);
+    for (const name of [/Angular speed against time/, /Euler angles against time/]) {
+      const figure = page.getByRole('figure', { name });
+      const over = (await figure.locator('.u-over').boundingBox())!;
+      const want = over.x + ((time - 2) / 2) * over.width;
+      await expect.poll(async () => {
+        const line = (await figure.locator('.plot-playhead').boundingBox())!;
+        return Math.abs(line.x + line.width / 2 - want);
+      }).toBeLessThan(3);
+    }
+  });
+
   test('clicking a plot moves the playhead there, and dragging scrubs', async ({ page, app }) => {
     const over = page.getByRole('figure', { name: /Angular speed against time/ }).locator('.u-over');
     const box = (await over.boundingBox())!;

@@ -31,6 +31,8 @@ export interface ChartOptions {
   /** The key range, read when the x scale is laid out. */
   readonly span: () => uPlot.Range.MinMax;
   readonly onFirstDraw: () => void;
+  /** After every redraw (new data moves the x scale only when uPlot draws). */
+  readonly onDraw: () => void;
 }
 
 function axes(upper: boolean, px: number): uPlot.Axis[] {
@@ -47,7 +49,7 @@ function axes(upper: boolean, px: number): uPlot.Axis[] {
   ];
 }
 
-export function chartOptions({ box, yLabel, series, upper, presenter, span, onFirstDraw }: ChartOptions): uPlot.Options {
+export function chartOptions({ box, yLabel, series, upper, presenter, span, onFirstDraw, onDraw }: ChartOptions): uPlot.Options {
   const px = presenter ? AXIS_FONT_PX.presenter : AXIS_FONT_PX.normal;
   const rect = box.getBoundingClientRect();
   let firstDrawSeen = false;
@@ -69,6 +71,7 @@ export function chartOptions({ box, yLabel, series, upper, presenter, span, onFi
     hooks: {
       draw: [
         () => {
+          onDraw();
           if (firstDrawSeen) return;
           firstDrawSeen = true;
           onFirstDraw();

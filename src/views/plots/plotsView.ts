@@ -156,6 +156,8 @@ class Plots {
       onFirstDraw: () => {
         if (++this.drawn === 2) this.resolveFirst();
       },
+      // New data (a key deleted, the range changed) rescales x only when uPlot redraws.
+      onDraw: () => this.placePlayheads(),
     });
     return makeChart(box, options, data, (t) => this.intents.seek(t));
   }
@@ -178,12 +180,17 @@ class Plots {
     this.text.show(scene);
   }
 
-  private movePlayhead(time: number): void {
-    this.lastTime = time;
+  private placePlayheads(): void {
+    const time = this.state.get().time;
     for (const chart of [this.speed, this.euler]) {
       if (!chart) continue;
       chart.playhead.style.transform = `translateX(${chart.plot.valToPos(time, 'x').toFixed(1)}px)`;
     }
+  }
+
+  private movePlayhead(time: number): void {
+    this.lastTime = time;
+    this.placePlayheads();
     const [a, b] = this.state.get().scene.compare;
     this.element.setAttribute(
       'aria-label',
