@@ -7,6 +7,7 @@ import { build } from 'vite';
 import { spawnSync } from 'node:child_process';
 import { mkdirSync, readFileSync, readdirSync, statSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
+import { loadavg } from 'node:os';
 import { join, resolve } from 'node:path';
 
 const args = new Set(process.argv.slice(2));
@@ -89,6 +90,17 @@ async function browserPart() {
     await page.evaluate(() => window.gimbalLab.ready);
     const readyMs = await page.evaluate(() => performance.now());
     const wallReady = Date.now() - t0;
+    const startup = await page.evaluate(() => {
+      const nav = performance.getEntriesByType('navigation')[0];
+      const mark = (name) => performance.getEntriesByName(name)[0]?.startTime ?? NaN;
+      return {
+        domContentLoaded: nav.domContentLoadedEventEnd,
+        mainStart: mark('gimbal:main'),
+        mounted: mark('gimbal:mounted'),
+        firstFrame: mark('gimbal:first-frame'),
+        compileMs: window.gimbalLab.stats().compileMs,
+      };
+    });
 
     // Idle: paused and untouched for 2 s of animation frames.
     const idleFrames = await page.evaluate(async () => {
@@ -117,8 +129,8 @@ async function browserPart() {
         };
         requestAnimationFrame(tick);
       });
-      const cpu = window.gimbalLab.stats().frameCpuMs ?? [];
-      return { stamps, cpu };
+      const { frameCpuMs, views } = window.gimbalLab.stats();
+      return { stamps, cpu: frameCpuMs ?? [], views };
     });
     const intervals = playing.stamps.slice(1).map((t, i) => t - playing.stamps[i]).sort((a, b) => a - b);
     const cpu = [...playing.cpu].sort((a, b) => a - b);
@@ -143,13 +155,21 @@ async function browserPart() {
     const kb = (n) => `${(n / 1024).toFixed(1)} KB`;
     const ms = (n) => `${n.toFixed(2)} ms`;
     const row = (what, value, budget) => console.log(`  ${what.padEnd(40)} ${value.padStart(12)}   ${budget}`);
-    console.log('\nBrowser (headless Chromium, 1280×720, all views visible)');
+    console.log(`\nBrowser (headless Chromium, 1280×720, all views visible; load average ${loadavg().map((l) => l.toFixed(2)).join(' ')})`);
     row('frame interval while playing, median', ms(percentile(intervals, 50)), 'budget ≤ 16.7 ms');
     row('frame interval while playing, p95', ms(percentile(intervals, 95)), '');
     row('frames measured', String(intervals.length + 1), '');
     row('CPU time of one frame (update+render), median', ms(percentile(cpu, 50)), '');
     row('CPU time of one frame, p95', ms(percentile(cpu, 95)), '');
+    for (const [view, cost] of Object.entries(playing.views ?? {})) {
+      row(`  ${view}: triangles, draw calls, lines`, `${cost.triangles}, ${cost.calls}, ${cost.lines}`, '');
+    }
     row('navigation to ready (page clock)', ms(readyMs), 'budget ≤ 1500 ms');
+    row('  script starts (main.ts)', ms(startup.mainStart), '');
+    row('  panels mounted', ms(startup.mounted), '');
+    row('  DOMContentLoaded', ms(startup.domContentLoaded), '');
+    row('  first WebGL frame drawn', ms(startup.firstFrame), '');
+    row('  of which shader compiles', ms(startup.compileMs), '');
     row('navigation to ready (wall clock)', ms(wallReady), '');
     row('initial JS (gzip)', kb(initialGzip), 'budget ≤ 250 KB');
     row('all JS incl. on-demand chunks (gzip)', kb(allJsGzip), '');

@@ -2,6 +2,8 @@
 // storage, the URL), the views and the panels. Data flows one way: input → command → store →
 // views (docs/architecture.md); views ask for the little they may through ViewIntents.
 import './styles.css';
+
+performance.mark('gimbal:main');
 import { startClock } from './app/clock';
 import { loadSavedScene, startSaving } from './app/persistence';
 import { storedProgress } from './app/progressStorage';
@@ -98,19 +100,21 @@ const lessons = mountLessons({
 mountPresenter({ store, commands, lessons, actions: $('header-actions'), header: document.querySelector<HTMLElement>('.app-header')!, app: $('app') });
 const share = mountShare({
   store, commands, panel: tabs.panels.share!, actions: $('header-actions'), app: $('app'),
-  showPanel: () => tabs.select('share'), requestRender: host?.requestRender,
+  showPanel: () => tabs.select('share'), whenShown: (mount) => tabs.whenShown('share', mount), requestRender: host?.requestRender,
 });
 mountUrlSync(store, commands, { onNotice: share.showLinkNotice, knownLesson: (id) => lessonById(id) !== undefined });
 const rig = mountGimbalRig($('view-gimbal'), store, intents, host);
-mountRigControls(tabs.panels.rig!, store, commands, { playTurn: rig.playTurn });
-mountReadouts(tabs.panels.readouts!, store);
-mountKeyframeEditor(tabs.panels.keys!, store, commands);
+// Panels that are not on screen are built when first shown.
+tabs.whenShown('rig', (panel) => mountRigControls(panel, store, commands, { playTurn: rig.playTurn }));
+tabs.whenShown('readouts', (panel) => mountReadouts(panel, store));
+tabs.whenShown('keys', (panel) => mountKeyframeEditor(panel, store, commands));
 mountTimeline($('timeline'), store, commands);
 mountUndoRedo($('header-actions'), store, commands);
 firstFrames.push(mountPlots($('view-plots'), store, intents).firstDraw);
 if (host) host.add(createSphereProjection($('view-sphere'), intents, host.requestRender));
 if (host) host.add(createStage($('view-stage'), host.requestRender));
 
+performance.mark('gimbal:mounted');
 installTestApi({
   store,
   commands,
@@ -118,6 +122,7 @@ installTestApi({
   framesRendered: () => host?.framesRendered ?? 0,
   frameCpuMs: () => [...(host?.frameCpuMs ?? [])],
   viewCosts: () => ({ ...(host?.viewCosts ?? {}) }),
+  compileMs: () => host?.compileMs ?? 0,
   importData: (data, options) => share.importData(data, options),
   lastImport: () => share.lastImport(),
 });

@@ -34,7 +34,11 @@ export interface GimbalLabApi {
   importBytes(bytes: Uint8Array | ArrayBuffer | number[], options?: ImportOptions): ImportResult;
   /** What the last successful import read: tracks, keys kept, worst error, near-lock stretches, angle jumps. */
   lastImport(): ImportReport | null;
-  stats(): { framesRendered: number; frameCpuMs: number[]; views: Record<string, { triangles: number; calls: number; lines: number }> };
+  stats(): {
+    framesRendered: number; frameCpuMs: number[]; views: Record<string, { triangles: number; calls: number; lines: number }>;
+    /** Time spent compiling shader programs before the first frames. */
+    compileMs: number;
+  };
 }
 
 declare global {
@@ -52,11 +56,12 @@ export interface TestApiDeps {
   framesRendered(): number;
   frameCpuMs(): number[];
   viewCosts(): Record<string, { triangles: number; calls: number; lines: number }>;
+  compileMs(): number;
   importData(data: string | Uint8Array, options?: ImportOptions): ImportResult;
   lastImport(): ImportReport | null;
 }
 
-export function installTestApi({ store, commands, ready, framesRendered, frameCpuMs, viewCosts, importData, lastImport }: TestApiDeps): GimbalLabApi {
+export function installTestApi({ store, commands, ready, framesRendered, frameCpuMs, viewCosts, compileMs, importData, lastImport }: TestApiDeps): GimbalLabApi {
   const api: GimbalLabApi = {
     ready,
     getState() {
@@ -106,7 +111,7 @@ export function installTestApi({ store, commands, ready, framesRendered, frameCp
       return report === null ? null : JSON.parse(JSON.stringify(report));
     },
     stats() {
-      return { framesRendered: framesRendered(), frameCpuMs: frameCpuMs(), views: viewCosts() };
+      return { framesRendered: framesRendered(), frameCpuMs: frameCpuMs(), views: viewCosts(), compileMs: compileMs() };
     },
   };
   window.gimbalLab = api;

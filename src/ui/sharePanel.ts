@@ -20,6 +20,8 @@ export interface ShareDeps {
   readonly app: HTMLElement;
   /** Selects the Share tab. */
   showPanel(): void;
+  /** Calls `mount` when the Share tab is first shown (its import and export are built then, or on first use). */
+  whenShown(mount: () => void): void;
   /** Asks the 3D views to draw now (for the PNG); absent without WebGL. */
   readonly requestRender?: () => void;
 }
@@ -32,14 +34,20 @@ export interface Share {
   showLinkNotice(message: string): void;
 }
 
-export function mountShare({ store, commands, panel, actions, app, showPanel, requestRender }: ShareDeps): Share {
+export function mountShare({ store, commands, panel, actions, app, showPanel, whenShown, requestRender }: ShareDeps): Share {
   const link = new LinkSection(store, commands, actions, app, showPanel);
-  const imports = new ImportSection(store, commands);
-  const exports = new ExportSection(store, commands, requestRender);
-  panel.replaceChildren(link.element, imports.element, exports.element);
+  panel.replaceChildren(link.element);
+  let imports: ImportSection | null = null;
+  const build = (): ImportSection => {
+    if (imports) return imports;
+    imports = new ImportSection(store, commands);
+    panel.append(imports.element, new ExportSection(store, commands, requestRender).element);
+    return imports;
+  };
+  whenShown(() => void build());
   return {
-    importData: (data, options) => imports.importData(data, options),
-    lastImport: () => imports.lastReport,
+    importData: (data, options) => build().importData(data, options),
+    lastImport: () => imports?.lastReport ?? null,
     showLinkNotice: (message) => link.showNotice(message),
   };
 }

@@ -8,6 +8,11 @@ export interface TabSpec {
 export interface Tabs {
   readonly panels: Readonly<Record<string, HTMLElement>>;
   select(id: string): void;
+  /**
+   * Builds a panel's content when it is first shown (at once if it is showing): what is not
+   * on screen costs nothing at start-up.
+   */
+  whenShown(id: string, mount: (panel: HTMLElement) => void): void;
   readonly element: HTMLElement;
 }
 
@@ -18,6 +23,8 @@ export function mountTabs(container: HTMLElement, specs: readonly TabSpec[], lab
   list.setAttribute('aria-label', label);
   const panels: Record<string, HTMLElement> = {};
   const buttons: HTMLButtonElement[] = [];
+  const pending = new Map<string, (panel: HTMLElement) => void>();
+  let selected = '';
 
   for (const spec of specs) {
     const tab = document.createElement('button');
@@ -57,6 +64,12 @@ export function mountTabs(container: HTMLElement, specs: readonly TabSpec[], lab
   });
 
   function select(id: string): void {
+    selected = id;
+    const mount = pending.get(id);
+    if (mount) {
+      pending.delete(id);
+      mount(panels[id]!);
+    }
     for (const button of buttons) {
       const on = button.dataset.tab === id;
       button.setAttribute('aria-selected', String(on));
@@ -67,5 +80,9 @@ export function mountTabs(container: HTMLElement, specs: readonly TabSpec[], lab
 
   container.append(list, ...Object.values(panels));
   select(specs[0]!.id);
-  return { panels, select, element: list };
+  const whenShown = (id: string, mount: (panel: HTMLElement) => void) => {
+    if (id === selected) mount(panels[id]!);
+    else pending.set(id, mount);
+  };
+  return { panels, select, whenShown, element: list };
 }

@@ -77,8 +77,13 @@ export class RenderHost {
     });
   }
 
+  /** Milliseconds spent compiling the views' shader programs (before their first frame), for the benchmark. */
+  compileMs = 0;
+  private readonly uncompiled: View[] = [];
+
   add(view: View): void {
     this.views.push(view);
+    this.uncompiled.push(view);
     this.resizeObserver.observe(view.element);
     this.requestRender();
   }
@@ -97,6 +102,7 @@ export class RenderHost {
     this.scheduled = false;
     if (this.contextLost) return;
     const started = performance.now();
+    this.compileNew();
     const state = this.store.get();
     const host = this.canvas.getBoundingClientRect();
     const width = Math.max(1, Math.round(host.width));
@@ -134,6 +140,18 @@ export class RenderHost {
     this.framesRendered++;
     this.frameCpuMs.push(performance.now() - started);
     if (this.frameCpuMs.length > CPU_SAMPLES) this.frameCpuMs.shift();
+    if (this.framesRendered === 1) performance.mark('gimbal:first-frame');
     this.resolveFirstFrame();
   };
+
+  /** Compiles the programs of views added since the last frame, up front and timed. */
+  private compileNew(): void {
+    if (this.uncompiled.length === 0) return;
+    const started = performance.now();
+    for (const view of this.uncompiled.splice(0)) {
+      view.update(this.store.get());
+      this.renderer.compile(view.scene, view.camera);
+    }
+    this.compileMs += performance.now() - started;
+  }
 }

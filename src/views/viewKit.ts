@@ -142,6 +142,8 @@ function prismGeometry(positions: Float32Array, radius: number, dash?: [number, 
   const geometry = new THREE.BufferGeometry();
   geometry.setAttribute('position', new THREE.Float32BufferAttribute(vertices, 3));
   geometry.setIndex(indices);
+  // Unlit, but with normals like every other unlit mesh: three compiles a program per set of attributes.
+  geometry.computeVertexNormals();
   return geometry;
 }
 

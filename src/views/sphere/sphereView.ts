@@ -18,7 +18,7 @@ import { LABEL_PRIORITY } from '../labelLayer';
 import { unlitMaterial } from '../materials';
 import { faint } from '../palette';
 import { View3D } from '../view3d';
-import { dotsGeometry, label, orbitControls, paintAxes, setSegments, shellDisc, thickSegments, wireSphere, worldAxes, type ThickLine } from '../viewKit';
+import { addLights, dotsGeometry, label, orbitControls, paintAxes, setSegments, shellDisc, thickSegments, wireSphere, worldAxes, type ThickLine } from '../viewKit';
 import { keyRepresentatives, projectS3, s3Segments } from './s3Coordinates';
 import { SphereLegend } from './sphereLegend';
 
@@ -103,6 +103,9 @@ class SphereView extends View3D {
     this.controls = orbitControls(this.camera, element, 1.2, 14, this.cameraMoved);
     // The unit sphere: in stereographic mode the 180° turns (w = 0); in the ball its boundary.
     this.scene.add(this.shell, this.wire, this.axes, this.origin);
+    // Nothing here is lit, but three keys its shader programs on the scene's lights: with the
+    // same lights as the other views, the S³ view reuses their programs instead of compiling its own.
+    addLights(this.scene);
     this.scene.add(this.keyMesh, this.antipodeKeyMesh, this.selectedKey, this.keyLabels);
     this.tracks = [this.makeTrack(false), this.makeTrack(false), this.makeTrack(true)];
     for (const p of this.playheads) this.scene.add(p.dot, p.antipodeDot);
