@@ -16,6 +16,7 @@ import { mountLessons } from './ui/lessonPanel';
 import { mountPresenter } from './ui/presenter';
 import { mountReadouts } from './ui/readouts';
 import { mountRigControls } from './ui/rigControls';
+import { mountLessonsMenu, mountViewSwitcher } from './ui/smallScreens';
 import { mountShare } from './ui/sharePanel';
 import { mountStatus } from './ui/status';
 import { mountTabs } from './ui/tabs';
@@ -94,6 +95,8 @@ const lessons = mountLessons({
   store, commands, nav: $('lessons-nav'), panel: tabs.panels.lesson!, progress: storedProgress(),
   showPanel: () => tabs.select('lesson'),
 });
+mountLessonsMenu(document.querySelector<HTMLElement>('.app-header')!, $('lessons-nav'));
+mountViewSwitcher($('views'), lessons);
 mountPresenter({ store, commands, lessons, actions: $('header-actions'), header: document.querySelector<HTMLElement>('.app-header')!, app: $('app') });
 const share = mountShare({
   store, commands, panel: tabs.panels.share!, actions: $('header-actions'), app: $('app'),

@@ -2,7 +2,8 @@
 // order and frame), the quaternion w + xi + yj + zk, the axis-angle and the 3×3 matrix,
 // typeset with KaTeX. Only our own numeric strings go to KaTeX. Typesetting happens at most
 // once per animation frame (and at most READOUT_MIN_INTERVAL_MS apart while playing), only
-// while the panel is visible, and only for formulas whose text changed.
+// while the panel is visible, and only for formulas whose text changed. A formula wider than
+// the panel is scaled down to fit, down to MIN_FIT; past that it scrolls, with a cue.
 import { typeset as typesetTex } from '../dom/tex';
 import './readouts.css';
 import { toAxisAngle, toMatrix, type Method, type Quat } from '../math';
@@ -19,6 +20,8 @@ import { METHOD_CSS } from '../theme';
 const READOUT_MIN_INTERVAL_MS = 100;
 /** Below this rotation angle (radians) the axis is meaningless and is not shown. */
 const NO_ROTATION = 1e-9;
+/** A formula is shrunk to fit its box down to this fraction of its size (still ≥ 13 px); below, it scrolls. */
+const MIN_FIT = 0.8;
 
 export function eulerTex(angles: readonly [number, number, number]): string {
   return `(a, b, c) = (${angles.map((v) => `${texNum(v, 1)}^\\circ`).join(',\\ ')})`;
@@ -65,7 +68,7 @@ function makeBlock(slot: 0 | 1, idPrefix: string): MethodBlock {
     const dt = document.createElement('dt');
     dt.textContent = term;
     const dd = document.createElement('dd');
-    dd.className = 'readout-formula';
+    dd.className = 'readout-formula scroll-cue';
     list.append(dt, dd);
     return { dt, dd };
   };
@@ -96,6 +99,33 @@ function typeset(formula: Formula, tex: string): void {
   if (formula.tex === tex) return;
   formula.tex = tex;
   typesetTex(formula.element, tex, { throwOnError: false, displayMode: false });
+}
+
+/**
+ * Scales each formula that is wider than its box down to fit (the --fit of readouts.css), at
+ * most to MIN_FIT; one that still does not fit scrolls and is focusable, so the keyboard can
+ * scroll it too. All boxes are measured before any is changed: one layout for all.
+ */
+export function fitFormulas(boxes: readonly HTMLElement[]): void {
+  const measured = boxes.map((box) => {
+    const content = box.querySelector<HTMLElement>('.katex');
+    const fit = Number(box.style.getPropertyValue('--fit') || 1);
+    return { box, natural: content ? content.getBoundingClientRect().width / fit : 0, room: box.clientWidth };
+  });
+  for (const { box, natural, room } of measured) {
+    if (natural === 0 || room === 0) continue; // not typeset yet, or hidden
+    const fit = natural <= room ? 1 : Math.max(MIN_FIT, Math.floor((room / natural) * 1000) / 1000);
+    const value = fit === 1 ? '' : String(fit);
+    if (box.style.getPropertyValue('--fit') !== value) {
+      if (value) box.style.setProperty('--fit', value);
+      else box.style.removeProperty('--fit');
+    }
+    const scrolls = natural * fit > room + 1;
+    if (scrolls !== (box.tabIndex === 0)) {
+      if (scrolls) box.tabIndex = 0;
+      else box.removeAttribute('tabindex');
+    }
+  }
 }
 
 function renderBlock(block: MethodBlock, slot: 0 | 1, scene: Scene, time: number): void {
@@ -139,6 +169,12 @@ export function mountReadouts(panel: HTMLElement, store: Store, options: Readout
   root.append(title, note, ...blocks.map((b) => b.block.section));
   panel.append(root);
 
+  const boxes = blocks.flatMap(({ block }) => Object.values(block.formulas).map((f) => f.element));
+  const fit = () => fitFormulas(boxes);
+  // A formula appears (KaTeX arrives) or the panel changes width: fit again.
+  const resized = new ResizeObserver(fit);
+  for (const box of boxes) resized.observe(box);
+
   let drawn: { scene: Scene; time: number } | null = null;
   let scheduled = false;
   let lastDraw = -Infinity;
@@ -156,6 +192,7 @@ export function mountReadouts(panel: HTMLElement, store: Store, options: Readout
     lastDraw = now;
     drawn = { scene: state.scene, time: state.time };
     for (const { slot, block } of blocks) renderBlock(block, slot, state.scene, state.time);
+    fit();
   };
 
   function schedule(delayMs = 0): void {

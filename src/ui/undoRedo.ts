@@ -50,7 +50,11 @@ function makeButton(label: string, icon: string): HTMLButtonElement {
   const mark = document.createElement('span');
   mark.setAttribute('aria-hidden', 'true');
   mark.textContent = icon;
-  button.append(mark, ` ${label}`);
+  // The word is hidden on narrower screens (undoRedo.css) but stays the accessible name.
+  const word = document.createElement('span');
+  word.className = 'undo-redo-word';
+  word.textContent = ` ${label}`;
+  button.append(mark, word);
   return button;
 }
 

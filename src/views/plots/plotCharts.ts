@@ -7,10 +7,10 @@ import { angularSpeed, eulerSeries, samplePath, sampleTimes } from '../../model/
 import { DEG, keyRange, type Scene } from '../../model/scene';
 import { el } from '../../dom/el';
 
-const AXIS_STROKE = '#c9d1d9';
-const GRID_STROKE = 'rgba(201, 209, 217, 0.14)';
-/** Axis type in CSS pixels: normal, and for presenter mode (the back of a room). */
-const AXIS_FONT_PX = { normal: 12, presenter: 17 } as const;
+/** What the axes look like when the stylesheet's properties cannot be read (the dark scheme's values). */
+const FALLBACK_AXIS = { px: 13, stroke: '#c9d1d9', grid: 'rgba(201, 209, 217, 0.14)' } as const;
+/** Least distance between time ticks, in axis type sizes: a label and a gap. */
+const X_TICK_SPACE_EM = 4.6;
 const ANGLE_TICKS = [15, 30, 45, 90, 180, 360];
 export const MIN_CHART_HEIGHT = 60;
 export const MIN_CHART_WIDTH = 120;
@@ -27,31 +27,53 @@ export interface ChartOptions {
   readonly series: uPlot.Series[];
   /** The upper plot (speed) leaves the time labels to the lower one, to give its curves the height. */
   readonly upper: boolean;
-  readonly presenter: boolean;
   /** The key range, read when the x scale is laid out. */
   readonly span: () => uPlot.Range.MinMax;
   readonly onFirstDraw: () => void;
 }
 
-function axes(upper: boolean, px: number): uPlot.Axis[] {
+interface AxisStyle {
+  readonly px: number;
+  readonly stroke: string;
+  readonly grid: string;
+}
+
+function axes(upper: boolean, { px, stroke, grid }: AxisStyle): uPlot.Axis[] {
   const font = `${px}px system-ui, sans-serif`;
   return [
     {
-      stroke: AXIS_STROKE, font, size: upper ? 6 : 2.2 * px, grid: { stroke: GRID_STROKE }, ticks: { stroke: GRID_STROKE, size: upper ? 4 : 6 },
+      // Time labels ("0.25 s") are about 3.5 em wide: ticks at least X_TICK_SPACE_EM apart never run together.
+      stroke, font, size: upper ? 6 : 2.2 * px, space: X_TICK_SPACE_EM * px,
+      grid: { stroke: grid }, ticks: { stroke: grid, size: upper ? 4 : 6 },
       values: (_u, splits) => splits.map((v) => (upper ? '' : `${v} s`)),
     },
     {
-      stroke: AXIS_STROKE, font, size: 3.7 * px, labelFont: font, labelSize: 1.35 * px, space: 1.35 * px,
-      grid: { stroke: GRID_STROKE }, ticks: { stroke: GRID_STROKE }, ...(upper ? {} : { incrs: ANGLE_TICKS }),
+      stroke, font, size: 3.7 * px, labelFont: font, labelSize: 1.35 * px, space: 1.35 * px,
+      grid: { stroke: grid }, ticks: { stroke: grid }, ...(upper ? {} : { incrs: ANGLE_TICKS }),
     },
   ];
 }
 
-export function chartOptions({ box, yLabel, series, upper, presenter, span, onFirstDraw }: ChartOptions): uPlot.Options {
-  const px = presenter ? AXIS_FONT_PX.presenter : AXIS_FONT_PX.normal;
+/**
+ * uPlot draws on a canvas, so it takes the stylesheet's type size and colours as values:
+ * --plot-axis-size (the type scale, so presenter mode enlarges it), --view-line and
+ * --view-grid (the colour scheme). They are registered properties (styles.css), so they
+ * read as px and rgb() rather than as their formulas.
+ */
+function axisStyle(element: HTMLElement): AxisStyle {
+  const style = getComputedStyle(element);
+  const px = parseFloat(style.getPropertyValue('--plot-axis-size'));
+  return {
+    px: Number.isFinite(px) && px > 0 ? px : FALLBACK_AXIS.px,
+    stroke: style.getPropertyValue('--view-line').trim() || FALLBACK_AXIS.stroke,
+    grid: style.getPropertyValue('--view-grid').trim() || FALLBACK_AXIS.grid,
+  };
+}
+
+export function chartOptions({ box, yLabel, series, upper, span, onFirstDraw }: ChartOptions): uPlot.Options {
   const rect = box.getBoundingClientRect();
   let firstDrawSeen = false;
-  const [xAxis, yAxis] = axes(upper, px);
+  const [xAxis, yAxis] = axes(upper, axisStyle(box));
   return {
     width: Math.max(MIN_CHART_WIDTH, Math.floor(rect.width)),
     height: Math.max(MIN_CHART_HEIGHT, Math.floor(rect.height)),

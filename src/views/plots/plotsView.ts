@@ -93,8 +93,9 @@ class PlotText {
     );
     const apart = largestSeparation(paths[0]!, paths[1]!);
     const rows: [string, string, string?][] = [
-      [`${names[0]} turns`, fmtDeg(pathLength(paths[0]!)), METHOD_CSS[m0]],
-      [`${names[1]} turns`, fmtDeg(pathLength(paths[1]!)), METHOD_CSS[m1]],
+      // Words in the method's colour for the page's scheme (styles.css --m-*), readable on the light plots too.
+      [`${names[0]} turns`, fmtDeg(pathLength(paths[0]!)), `var(--m-${m0}, ${METHOD_CSS[m0]})`],
+      [`${names[1]} turns`, fmtDeg(pathLength(paths[1]!)), `var(--m-${m1}, ${METHOD_CSS[m1]})`],
       ['Geodesic total', fmtDeg(geodesicTotal(scene))],
       ['Most apart', `${fmtDeg(apart.angle)} at ${fmtSeconds(apart.time)}`],
     ];
@@ -141,9 +142,9 @@ class Plots {
     resize.observe(this.eulerBox);
   }
 
-  private chart(box: HTMLElement, yLabel: string, series: uPlot.Series[], upper: boolean, presenter: boolean, data: uPlot.AlignedData): Chart {
+  private chart(box: HTMLElement, yLabel: string, series: uPlot.Series[], upper: boolean, data: uPlot.AlignedData): Chart {
     const options = chartOptions({
-      box, yLabel, series, upper, presenter,
+      box, yLabel, series, upper,
       span: () => keySpan(this.state.get().scene),
       onFirstDraw: () => {
         if (++this.drawn === 2) this.resolveFirst();
@@ -157,8 +158,8 @@ class Plots {
     const presenter = state.view.presenter;
     this.speed?.plot.destroy();
     this.euler?.plot.destroy();
-    this.speed = this.chart(this.speedBox, '|ω| (°/s)', methodSeries(scene.compare), true, presenter, speedData(scene, scene.compare));
-    this.euler = this.chart(this.eulerBox, 'angle (°)', angleSeries(scene), false, presenter, eulerData(scene, scene.compare));
+    this.speed = this.chart(this.speedBox, '|ω| (°/s)', methodSeries(scene.compare), true, speedData(scene, scene.compare));
+    this.euler = this.chart(this.eulerBox, 'angle (°)', angleSeries(scene), false, eulerData(scene, scene.compare));
     this.builtFor = { scene, compare: scene.compare, order: `${scene.frame} ${scene.order}`, presenter };
     this.text.show(scene);
   }

@@ -1,0 +1,70 @@
+// Controls for small screens, shown by the stylesheet's media queries only (styles.css):
+// a view switcher (on a phone one view at a time; the views not shown are display:none, so
+// the render host skips them), and a button that folds the header's lessons into a menu.
+// On a desktop both are hidden and change nothing.
+import { button, el } from '../dom/el';
+import type { ViewId } from '../lessons/types';
+import type { LessonController } from './lessonPanel';
+
+const VIEWS: readonly { id: ViewId; text: string; title: string }[] = [
+  { id: 'gimbal', text: 'Rig', title: 'Show the gimbal rig' },
+  { id: 'sphere', text: 'S³', title: 'Show the S³ projection' },
+  { id: 'stage', text: 'Stage', title: 'Show the stage' },
+  { id: 'plots', text: 'Plots', title: 'Show the plots' },
+];
+
+/** The view switcher, placed before the views; opening a lesson shows its first view. */
+export function mountViewSwitcher(views: HTMLElement, lessons: LessonController): void {
+  const bar = el('div', 'view-switcher');
+  bar.setAttribute('role', 'group');
+  bar.setAttribute('aria-label', 'Views');
+  const buttons = VIEWS.map(({ id, text, title }) => {
+    const b = button(text, () => show(id), { pressed: false, title });
+    b.dataset.view = id;
+    return b;
+  });
+  bar.append(...buttons);
+  views.before(bar);
+
+  function show(id: ViewId): void {
+    views.dataset.shown = id;
+    for (const b of buttons) b.setAttribute('aria-pressed', String(b.dataset.view === id));
+  }
+  show('gimbal');
+
+  let lesson: string | undefined;
+  lessons.subscribe((at) => {
+    if (at.lesson?.id === lesson) return;
+    lesson = at.lesson?.id;
+    const first = at.lesson?.views[0];
+    if (first) show(first);
+  });
+}
+
+/** A "Lessons" button that folds the lessons' navigation away on a narrow header. */
+export function mountLessonsMenu(header: HTMLElement, nav: HTMLElement): void {
+  const toggle = button('Lessons', () => setOpen(!header.classList.contains('lessons-open')), {
+    className: 'lessons-menu-toggle',
+  });
+  toggle.setAttribute('aria-expanded', 'false');
+  toggle.setAttribute('aria-controls', nav.id);
+  const mark = el('span', undefined, '▾');
+  mark.setAttribute('aria-hidden', 'true');
+  toggle.append(mark);
+  nav.before(toggle);
+
+  function setOpen(open: boolean): void {
+    header.classList.toggle('lessons-open', open);
+    toggle.setAttribute('aria-expanded', String(open));
+  }
+  // Picking a lesson closes the menu; so does Escape inside it.
+  nav.addEventListener('click', (event) => {
+    if ((event.target as Element).closest('button')) setOpen(false);
+  });
+  header.addEventListener('keydown', (event) => {
+    if (event.key !== 'Escape' || !header.classList.contains('lessons-open')) return;
+    event.stopPropagation();
+    setOpen(false);
+    toggle.focus();
+  });
+}

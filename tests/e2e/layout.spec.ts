@@ -1,0 +1,276 @@
+// Classroom-grade layout: for every lesson's preset, at 1280×720 and in presenter mode at
+// 1920×1080, no visible text is too small to read from the back of a room, no control is cut
+// off or lies on text or on another control, and no row overflows sideways; on a phone and a
+// tablet nothing is cut off horizontally and every view can be reached. Screenshots of every
+// lesson in each mode are attached to the test (and written to its output folder).
+import type { Page, TestInfo } from '@playwright/test';
+import { test, expect } from './fixtures';
+import { audit, type AuditOptions, type AuditResult } from './layoutAudit';
+
+/** 1280×720: nothing under 13 px. Presenter mode at 1920×1080: nothing under 20 px. */
+const DESKTOP: AuditOptions = { minPx: 13, viewMinPx: 13 };
+const PRESENTER: AuditOptions = { minPx: 20, viewMinPx: 20 };
+/** Phones and tablets: the same 13 px as a laptop (they are held closer). */
+const HANDHELD: AuditOptions = { minPx: 13, viewMinPx: 13 };
+
+// The 3D views draw on a dark background; the screenshots show the scheme they are drawn for.
+test.use({ colorScheme: 'dark' });
+
+const nav = (page: Page) => page.getByRole('navigation', { name: /Lessons/ });
+
+/** Every view has drawn the newest state, and every formula is typeset. */
+async function settled(page: Page): Promise<void> {
+  await expect(page.locator('[aria-busy="true"]')).toHaveCount(0);
+  await page.evaluate(() => new Promise<void>((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve()))));
+}
+
+/** Folds the Lessons menu open where the header folds the lessons into one. */
+async function showLessons(page: Page): Promise<void> {
+  const menu = page.getByRole('button', { name: 'Lessons', exact: true });
+  if ((await menu.isVisible()) && (await menu.getAttribute('aria-expanded')) !== 'true') await menu.click();
+}
+
+async function lessonCount(page: Page): Promise<number> {
+  await showLessons(page);
+  const count = await nav(page).getByRole('button').count();
+  expect(count, 'the Lessons navigation lists the lessons').toBeGreaterThanOrEqual(10);
+  return count;
+}
+
+/** Opens lesson `index` through the Lessons navigation (through its menu where it is folded). */
+async function openLesson(page: Page, index: number): Promise<string> {
+  await showLessons(page);
+  const button = nav(page).getByRole('button').nth(index);
+  const name = (await button.getAttribute('aria-label')) ?? (await button.innerText());
+  await button.click();
+  // The menu folds away again on a phone: follow the button by its place, shown or not.
+  await expect(page.locator('#lessons-nav button').nth(index)).toHaveAttribute('aria-current', 'true');
+  await settled(page);
+  return name;
+}
+
+async function shoot(page: Page, testInfo: TestInfo, name: string, fullPage = false): Promise<void> {
+  const path = testInfo.outputPath(`${name}.png`);
+  await page.screenshot({ path, fullPage });
+  await testInfo.attach(name, { path, contentType: 'image/png' });
+}
+
+/** Everything an audit found, as one list of sentences (empty when the layout is clean). */
+function problems(result: AuditResult, where: string): string[] {
+  return [
+    ...result.small.map((p) => `${where}: small text ${p}`),
+    ...result.clipped.map((p) => `${where}: ${p}`),
+    ...result.overflowing.map((p) => `${where}: overflows: ${p}`),
+    ...result.textOnControl.map((p) => `${where}: ${p}`),
+    ...result.textOnText.map((p) => `${where}: ${p}`),
+    ...result.controlOnControl.map((p) => `${where}: ${p}`),
+  ];
+}
+
+const axisFontPx = (page: Page) =>
+  page.evaluate(() => parseFloat(getComputedStyle(document.querySelector('.plots')!).getPropertyValue('--plot-axis-size')));
+
+test.describe('layout at 1280×720', () => {
+  test('every lesson: text at least 13 px, nothing cut off, nothing on a control', async ({ app, page }, testInfo) => {
+    test.setTimeout(180_000);
+    await app.open();
+    const found: string[] = [];
+    const sizes: number[] = [];
+    const count = await lessonCount(page);
+    for (let i = 0; i < count; i++) {
+      const name = await openLesson(page, i);
+      await shoot(page, testInfo, `desktop-lesson-${i + 1}`);
+      const result = await audit(page, DESKTOP);
+      sizes.push(result.smallest.px);
+      found.push(...problems(result, `lesson ${i + 1} (${name})`));
+    }
+    // The other panels, once each, in gimbal lock (its badges and messages are the widest text).
+    await page.evaluate(() => window.gimbalLab.setScene({ keyframes: [{ time: 0, euler: [-30, 90, 10] }, { time: 1, euler: [30, 90, -170] }], time: 0 }));
+    for (const tab of ['Rig', 'Keyframes', 'Readouts', 'Share']) {
+      await page.getByRole('tab', { name: tab }).click();
+      if (tab === 'Keyframes') await page.getByRole('option').first().click();
+      await settled(page);
+      await shoot(page, testInfo, `desktop-panel-${tab.toLowerCase()}`);
+      found.push(...problems(await audit(page, DESKTOP), `the ${tab} panel`));
+    }
+    expect(await axisFontPx(page), 'the plots draw their axes at the scale’s size').toBeGreaterThanOrEqual(13);
+    testInfo.annotations.push({ type: 'smallest text (px)', description: String(Math.min(...sizes)) });
+    expect(found).toEqual([]);
+  });
+
+  test('the side panel’s tabs sit in one row, and the panel widens with the screen', async ({ app, page }) => {
+    await app.open();
+    const tops = await page.getByRole('tab').evaluateAll((tabs) => tabs.map((t) => Math.round(t.getBoundingClientRect().top)));
+    expect(new Set(tops).size).toBe(1);
+    const narrow = (await page.locator('#side').boundingBox())!.width;
+    await page.setViewportSize({ width: 1920, height: 1080 });
+    await expect.poll(async () => (await page.locator('#side').boundingBox())!.width).toBeGreaterThan(narrow + 100);
+    const wideTops = await page.getByRole('tab').evaluateAll((tabs) => tabs.map((t) => Math.round(t.getBoundingClientRect().top)));
+    expect(new Set(wideTops).size).toBe(1);
+  });
+
+  test('a notice has a strip of its own: it covers no view, legend, control or panel', async ({ app, page }) => {
+    await app.open();
+    await openLesson(page, 2);
+    const status = page.getByRole('status').and(page.locator('#status'));
+    await expect(status).not.toBeEmpty();
+    const box = (await status.boundingBox())!;
+    for (const selector of ['#views', '.tab-panel:not([hidden])', '#timeline', '.app-header']) {
+      const other = (await page.locator(selector).boundingBox())!;
+      const overlaps = box.x < other.x + other.width && other.x < box.x + box.width && box.y < other.y + other.height && other.y < box.y + box.height;
+      expect(overlaps, `the status strip overlaps ${selector}`).toBe(false);
+    }
+  });
+
+  test('the same notice twice is shown once, and said again', async ({ app, page }) => {
+    // Time flows as usual; the clock lets the test jump past the quiet time without waiting.
+    await page.clock.install();
+    await app.open();
+    await page.evaluate(() => window.gimbalLab.setScene({ keyframes: [0, 1, 2, 3].map((t) => ({ time: t, euler: [10 * t, 0, 0] as [number, number, number] })) }));
+    await page.getByRole('tab', { name: 'Keyframes' }).click();
+    const status = page.locator('#status');
+    await page.getByRole('option').nth(1).click();
+    await page.getByRole('button', { name: /^Delete/ }).click();
+    await expect(status).toHaveText(/delete/i);
+    const said = await status.textContent();
+    // Record what the live region goes through: a repeat clears it and sets the words again.
+    await page.evaluate(() => {
+      const texts: string[] = [];
+      (window as unknown as { statusTexts: string[] }).statusTexts = texts;
+      new MutationObserver(() => texts.push(document.getElementById('status')!.textContent ?? '')).observe(document.getElementById('status')!, {
+        childList: true, characterData: true, subtree: true,
+      });
+    });
+    // Past the quiet time that keeps one drag's steps to one notice.
+    await page.clock.fastForward(2000);
+    await page.getByRole('option').nth(1).click();
+    await page.getByRole('button', { name: /^Delete/ }).click();
+    await expect.poll(() => page.evaluate(() => (window as unknown as { statusTexts: string[] }).statusTexts)).toEqual(['', said]);
+    await expect(status).toHaveText(said!);
+    await expect(page.locator('#status')).toHaveCount(1);
+  });
+});
+
+test.describe('the layout audit', () => {
+  test('finds small text, a cut-off control, overflow, and text or controls lying on each other', async ({ app, page }) => {
+    await app.open();
+    await page.evaluate(() => {
+      const side = document.querySelector<HTMLElement>('.tab-panel:not([hidden])')!;
+      const fixture = document.createElement('div');
+      fixture.id = 'audit-fixture';
+      fixture.style.cssText = 'position: relative; height: 120px;';
+      const small = Object.assign(document.createElement('p'), { textContent: 'tiny print' });
+      small.style.cssText = 'font-size: 10px; margin: 0;';
+      const first = Object.assign(document.createElement('button'), { textContent: 'First' });
+      const second = Object.assign(document.createElement('button'), { textContent: 'Second' });
+      first.style.cssText = 'position: absolute; left: 0; top: 30px;';
+      second.style.cssText = 'position: absolute; left: 10px; top: 34px;';
+      const cover = Object.assign(document.createElement('span'), { textContent: 'covering words' });
+      cover.style.cssText = 'position: absolute; left: 120px; top: 30px;';
+      const under = Object.assign(document.createElement('span'), { textContent: 'words beneath' });
+      under.style.cssText = 'position: absolute; left: 126px; top: 34px;';
+      const box = document.createElement('div');
+      box.style.cssText = 'position: absolute; left: 0; top: 80px; width: 60px; overflow: hidden; white-space: nowrap;';
+      const cut = Object.assign(document.createElement('button'), { textContent: 'A button too wide for its box' });
+      box.append(cut);
+      fixture.append(small, first, second, cover, under, box);
+      side.prepend(fixture);
+    });
+    const result = await audit(page, DESKTOP);
+    expect(result.small.join('\n')).toContain('tiny print');
+    expect(result.controlOnControl.join('\n')).toMatch(/"First" lies on .*"Second"/);
+    expect(result.textOnText.join('\n')).toMatch(/covering words.*words beneath/);
+    expect(result.clipped.join('\n')).toContain('A button too wide');
+    expect(result.overflowing.join('\n')).toMatch(/content \d+ px wide in 60 px/);
+    expect(result.textOnControl.join('\n')).toMatch(/"Second"/);
+  });
+});
+
+test.describe('presenter mode at 1920×1080', () => {
+  test.use({ viewport: { width: 1920, height: 1080 } });
+
+  test('every lesson: text at least 20 px in the views, the plots and the caption, nothing cut off', async ({ app, page }, testInfo) => {
+    test.setTimeout(180_000);
+    await app.open();
+    const found: string[] = [];
+    const sizes: number[] = [];
+    const count = await lessonCount(page);
+    await page.keyboard.press('p');
+    await expect(page.locator('html')).toHaveClass(/presenter/);
+    for (let i = 0; i < count; i++) {
+      // The header's lessons are hidden at the projector: press the lesson's button there
+      // all the same (one re-render per lesson, where leaving and coming back costs three).
+      const button = page.locator('#lessons-nav button').nth(i);
+      const name = (await button.getAttribute('aria-label')) ?? String(i + 1);
+      await button.evaluate((b: HTMLButtonElement) => b.click());
+      await expect(button).toHaveAttribute('aria-current', 'true');
+      await settled(page);
+      await shoot(page, testInfo, `presenter-lesson-${i + 1}`);
+      const result = await audit(page, PRESENTER);
+      sizes.push(result.smallest.px);
+      found.push(...problems(result, `presenter, lesson ${i + 1} (${name})`));
+      if (await page.getByTestId('view-plots').isVisible()) {
+        expect(await axisFontPx(page), 'the plots’ axis text').toBeGreaterThanOrEqual(PRESENTER.viewMinPx);
+      }
+    }
+    testInfo.annotations.push({ type: 'smallest text (px)', description: String(Math.min(...sizes)) });
+    expect(found).toEqual([]);
+  });
+});
+
+test.describe('on a phone (390×844)', () => {
+  test.use({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+
+  test('every lesson fits the width, and every view can be brought up', async ({ app, page }, testInfo) => {
+    test.setTimeout(180_000);
+    await app.open();
+    const found: string[] = [];
+    const count = await lessonCount(page);
+    for (let i = 0; i < count; i++) {
+      const name = await openLesson(page, i);
+      await shoot(page, testInfo, `phone-lesson-${i + 1}`, true);
+      found.push(...problems(await audit(page, HANDHELD), `phone, lesson ${i + 1} (${name})`));
+    }
+    expect(found).toEqual([]);
+
+    const switcher = page.getByRole('group', { name: 'Views' });
+    const views = [['Rig', 'view-gimbal'], ['S³', 'view-sphere'], ['Stage', 'view-stage'], ['Plots', 'view-plots']] as const;
+    for (const [label, id] of views) {
+      await switcher.getByRole('button', { name: label }).click();
+      await expect(switcher.getByRole('button', { name: label })).toHaveAttribute('aria-pressed', 'true');
+      const view = page.getByTestId(id);
+      await expect(view).toBeVisible();
+      for (const [, other] of views) if (other !== id) await expect(page.getByTestId(other)).toBeHidden();
+      const box = (await view.boundingBox())!;
+      expect(box.x).toBeGreaterThanOrEqual(0);
+      expect(box.x + box.width).toBeLessThanOrEqual(390);
+      expect(box.width).toBeGreaterThan(340);
+      expect(box.height).toBeGreaterThan(300);
+    }
+    // The timeline is usable: a wide scrubber, in the window's width.
+    const scrubber = (await page.getByRole('slider', { name: 'Playhead time' }).boundingBox())!;
+    expect(scrubber.width).toBeGreaterThan(300);
+    expect(scrubber.x + scrubber.width).toBeLessThanOrEqual(390);
+  });
+});
+
+test.describe('on a tablet (820×1180)', () => {
+  test.use({ viewport: { width: 820, height: 1180 }, hasTouch: true, isMobile: true });
+
+  test('all four views show at once, the panels below, nothing cut off', async ({ app, page }, testInfo) => {
+    test.setTimeout(120_000);
+    await app.open();
+    await openLesson(page, 0);
+    await shoot(page, testInfo, 'tablet-lesson-1', true);
+    for (const id of ['view-gimbal', 'view-sphere', 'view-stage', 'view-plots']) {
+      const box = (await page.getByTestId(id).boundingBox())!;
+      expect(box.width, id).toBeGreaterThan(380);
+      expect(box.height, id).toBeGreaterThan(300);
+      expect(box.x + box.width).toBeLessThanOrEqual(820);
+    }
+    const views = (await page.locator('#views').boundingBox())!;
+    const side = (await page.locator('#side').boundingBox())!;
+    expect(side.y).toBeGreaterThanOrEqual(views.y + views.height);
+    expect(problems(await audit(page, HANDHELD), 'tablet')).toEqual([]);
+  });
+});

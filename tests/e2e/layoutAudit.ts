@@ -1,0 +1,208 @@
+// A layout audit run inside the page: the type sizes of every visible text, controls cut off
+// by a box that does not scroll, boxes whose content overflows sideways, text lying on a
+// control or on other text, and controls lying on each other. It returns findings in words, so a failing test
+// says what and where. Used by layout.spec.ts.
+import type { Page } from '@playwright/test';
+
+export interface AuditOptions {
+  /** Smallest font size (px) allowed for any visible text. */
+  readonly minPx: number;
+  /** Smallest font size (px) for text in the views (labels, legends, toolbars, plots) and the presenter caption. */
+  readonly viewMinPx: number;
+}
+
+export interface AuditResult {
+  /** The smallest font size seen, and where. */
+  readonly smallest: { px: number; where: string };
+  readonly smallestInViews: { px: number; where: string };
+  readonly small: string[];
+  readonly clipped: string[];
+  readonly overflowing: string[];
+  readonly textOnControl: string[];
+  readonly textOnText: string[];
+  readonly controlOnControl: string[];
+}
+
+export function audit(page: Page, options: AuditOptions): Promise<AuditResult> {
+  return page.evaluate(runAudit, options);
+}
+
+/** Runs in the page: self-contained (no imports, no closures over test code). */
+function runAudit({ minPx, viewMinPx }: AuditOptions): AuditResult {
+  /** The views and the presenter caption: the larger minimum applies there. */
+  const VIEW_TEXT = '.views, .presenter-caption';
+  /**
+   * The 3D views' CSS2D labels: where they sit is the views' label layout (its own spec checks
+   * that they do not collide); here they count for type size only.
+   */
+  const SCENE_LABELS = '.view-labels, .rig-labels';
+  /** Boxes meant to scroll sideways: formulas (with a scroll cue). */
+  const SCROLLS_SIDEWAYS = '.scroll-cue, .lesson-math, .katex-display';
+  /** 3D content may reach past a view's edge (the views frame it); not a layout overflow. */
+  const MAY_OVERFLOW = '.view:not(.view-plots), .view-labels, .rig-labels, .gl-canvas';
+  const CONTROLS = 'button, select, input, textarea, a[href], summary, [role="tab"], [role="slider"]';
+  /** Off the screen until focused, on purpose. */
+  const OFF_SCREEN = '.skip-link:not(:focus)';
+
+  const describe = (el: Element): string => {
+    const id = el.id ? `#${el.id}` : '';
+    const cls = typeof el.className === 'string' && el.className ? `.${el.className.trim().split(/\s+/).join('.')}` : '';
+    const text = (el.getAttribute('aria-label') ?? el.textContent ?? '').trim().replace(/\s+/g, ' ').slice(0, 40);
+    return `${el.tagName.toLowerCase()}${id}${cls} "${text}"`;
+  };
+
+  interface Box { left: number; top: number; right: number; bottom: number }
+  const area = (b: Box) => Math.max(0, b.right - b.left) * Math.max(0, b.bottom - b.top);
+  const intersect = (a: Box, b: Box): Box => ({
+    left: Math.max(a.left, b.left), top: Math.max(a.top, b.top), right: Math.min(a.right, b.right), bottom: Math.min(a.bottom, b.bottom),
+  });
+  // The layout viewport: a phone browser may zoom out to show a page that is too wide, so innerWidth would grow with it.
+  const width = document.documentElement.clientWidth;
+  const viewport: Box = { left: 0, top: 0, right: width, bottom: document.documentElement.clientHeight };
+  const pageScrolls = document.documentElement.scrollHeight > document.documentElement.clientHeight + 1;
+
+  /** The part of `box` left visible by the element's clipping ancestors (and the viewport, when the page does not scroll). */
+  const visiblePart = (el: Element, box: Box): { box: Box; clippedBy: Element | null } => {
+    let visible = box;
+    let clippedBy: Element | null = null;
+    for (let parent = el.parentElement; parent; parent = parent.parentElement) {
+      const style = getComputedStyle(parent);
+      if (style.overflowX === 'visible' && style.overflowY === 'visible') continue;
+      const r = parent.getBoundingClientRect();
+      const before = area(visible);
+      visible = intersect(visible, r);
+      // Cut by a box that does not scroll in that direction: truly hidden.
+      const scrollsX = /auto|scroll/.test(style.overflowX) && parent.scrollWidth > parent.clientWidth;
+      const scrollsY = /auto|scroll/.test(style.overflowY) && parent.scrollHeight > parent.clientHeight;
+      if (area(visible) < before - 1 && !scrollsX && !scrollsY && !clippedBy) clippedBy = parent;
+    }
+    if (!pageScrolls) {
+      const before = area(visible);
+      visible = intersect(visible, viewport);
+      if (area(visible) < before - 1 && !clippedBy) clippedBy = document.documentElement;
+    }
+    return { box: visible, clippedBy };
+  };
+
+  const isShown = (el: Element): boolean => {
+    if (!el.checkVisibility({ checkOpacity: true, checkVisibilityCSS: true })) return false;
+    const r = el.getBoundingClientRect();
+    if (r.width <= 1 || r.height <= 1) return false; // visually hidden text for screen readers
+    const style = getComputedStyle(el);
+    return !(style.clipPath !== 'none' || style.clip.startsWith('rect'));
+  };
+
+  /** The size text is drawn at: SVG text is scaled with its drawing. */
+  const drawnSize = (el: Element): number => {
+    const px = parseFloat(getComputedStyle(el).fontSize);
+    if (el instanceof SVGGraphicsElement) {
+      const m = el.getScreenCTM();
+      if (m) return px * Math.hypot(m.a, m.b);
+    }
+    return px;
+  };
+
+  const small: string[] = [];
+  const clipped: string[] = [];
+  const overflowing: string[] = [];
+  const textOnControl: string[] = [];
+  const textOnText: string[] = [];
+  const controlOnControl: string[] = [];
+  let smallest = { px: Infinity, where: '' };
+  let smallestInViews = { px: Infinity, where: '' };
+
+  // ---- type sizes, and the text boxes for the overlap check ----------------------------
+  const textBoxes: { el: Element; box: Box }[] = [];
+  const all = Array.from(document.body.querySelectorAll('*'));
+  for (const el of all) {
+    if (el.closest('.katex-mathml, script, style, noscript, option')) continue;
+    // KaTeX: the formula's own size counts; its sub- and superscripts are smaller by design.
+    const inKatex = el.closest('.katex');
+    if (inKatex && inKatex !== el) continue;
+    const ownText = Array.from(el.childNodes).some((n) => n.nodeType === Node.TEXT_NODE && n.textContent!.trim() !== '');
+    const isField = el.matches('input:not([type="range"]):not([type="checkbox"]):not([type="radio"]):not([type="file"]), select, textarea');
+    if (!(ownText || isField || el === inKatex)) continue;
+    if (!isShown(el)) continue;
+    const px = drawnSize(el);
+    const inViews = el.closest(VIEW_TEXT) !== null;
+    const need = inViews ? viewMinPx : minPx;
+    const where = describe(el);
+    if (px < smallest.px) smallest = { px, where };
+    if (inViews && px < smallestInViews.px) smallestInViews = { px, where };
+    if (px < need - 0.01) small.push(`${px.toFixed(1)} px < ${need} px: ${where}`);
+    if (el.closest(SCENE_LABELS) || !ownText) continue;
+    for (const node of Array.from(el.childNodes)) {
+      if (node.nodeType !== Node.TEXT_NODE || node.textContent!.trim() === '') continue;
+      const range = document.createRange();
+      range.selectNodeContents(node);
+      for (const r of Array.from(range.getClientRects())) {
+        const { box } = visiblePart(el, r);
+        if (area(box) > 1) textBoxes.push({ el, box });
+      }
+    }
+  }
+
+  // ---- controls: cut off, content overflowing, lying on text or on each other ------------
+  const controls = Array.from(document.querySelectorAll(CONTROLS)).filter(
+    (c) => isShown(c) && !c.closest(SCENE_LABELS) && !c.matches(`input[type="file"], ${OFF_SCREEN}`),
+  );
+  const controlBoxes: { el: Element; box: Box; content: Box }[] = [];
+  for (const control of controls) {
+    const rect = control.getBoundingClientRect();
+    const { box, clippedBy } = visiblePart(control, rect);
+    if (clippedBy) clipped.push(`${describe(control)} is cut off by ${describe(clippedBy)}`);
+    if (control.matches('button, [role="tab"], summary') && control.scrollWidth > control.clientWidth + 1) {
+      clipped.push(`${describe(control)}: its text does not fit (${control.scrollWidth} px in ${control.clientWidth} px)`);
+    }
+    const style = getComputedStyle(control);
+    const inset = (side: 'Left' | 'Top' | 'Right' | 'Bottom') =>
+      parseFloat(style.getPropertyValue(`padding-${side.toLowerCase()}`)) + parseFloat(style.getPropertyValue(`border-${side.toLowerCase()}-width`));
+    const content: Box = { left: rect.left + inset('Left'), top: rect.top + inset('Top'), right: rect.right - inset('Right'), bottom: rect.bottom - inset('Bottom') };
+    if (area(box) > 1) controlBoxes.push({ el: control, box, content });
+  }
+  for (const text of textBoxes) {
+    for (const control of controlBoxes) {
+      if (control.el.contains(text.el) || text.el.contains(control.el)) continue;
+      // A label wrapping its own field, or text inside a control's own label.
+      if (text.el.closest('label')?.contains(control.el)) continue;
+      // A unit or mark drawn in a field's own padding (beside its value, not on it).
+      const inPadding = area(intersect(text.box, control.box)) >= area(text.box) - 1 && area(intersect(text.box, control.content)) <= 2;
+      if (inPadding) continue;
+      if (area(intersect(text.box, control.box)) > 2) {
+        textOnControl.push(`text of ${describe(text.el)} lies on ${describe(control.el)}`);
+      }
+    }
+  }
+  for (let i = 0; i < textBoxes.length; i++) {
+    for (let j = i + 1; j < textBoxes.length; j++) {
+      const a = textBoxes[i]!, b = textBoxes[j]!;
+      if (a.el === b.el) continue;
+      if (area(intersect(a.box, b.box)) > 2) textOnText.push(`text of ${describe(a.el)} lies on text of ${describe(b.el)}`);
+    }
+  }
+  for (let i = 0; i < controlBoxes.length; i++) {
+    for (let j = i + 1; j < controlBoxes.length; j++) {
+      const a = controlBoxes[i]!, b = controlBoxes[j]!;
+      if (a.el.contains(b.el) || b.el.contains(a.el)) continue;
+      if (area(intersect(a.box, b.box)) > 2) controlOnControl.push(`${describe(a.el)} lies on ${describe(b.el)}`);
+    }
+  }
+
+  // ---- boxes whose content overflows sideways (text cut off, or a row that does not fit) ---
+  for (const el of all) {
+    const style = getComputedStyle(el);
+    if (style.overflowX === 'visible' || el.matches(SCROLLS_SIDEWAYS) || el.matches(MAY_OVERFLOW)) continue;
+    if (el.closest('.katex') || !isShown(el)) continue;
+    if (el.matches('input, textarea, select')) continue; // typed text scrolls in its field
+    if (el.scrollWidth > el.clientWidth + 1) overflowing.push(`${describe(el)}: content ${el.scrollWidth} px wide in ${el.clientWidth} px`);
+  }
+  if (document.documentElement.scrollWidth > width + 1) {
+    overflowing.push(`the page is ${document.documentElement.scrollWidth} px wide in a ${width} px window`);
+  }
+
+  return {
+    smallest: { px: Math.round(smallest.px * 10) / 10, where: smallest.where },
+    smallestInViews: { px: Math.round(smallestInViews.px * 10) / 10, where: smallestInViews.where },
+    small, clipped, overflowing, textOnControl, textOnText, controlOnControl,
+  };
+}

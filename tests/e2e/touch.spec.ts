@@ -1,0 +1,124 @@
+// Touch on a phone: one finger turns a ring of the rig, orbits a view's camera, and scrubs
+// the timeline (the scrubber and the plots). Touches go in through the browser's own input
+// pipeline (CDP Input.dispatchTouchEvent), so the page sees what a finger makes: touch
+// events and pointer events of pointerType "touch".
+import * as THREE from 'three';
+import type { CDPSession, Page } from '@playwright/test';
+import { RIG_CAMERA_FOV_DEG, RIG_CAMERA_POSITION, RIG_VIEW_SHIFT_PX, RING_RADII } from '../../src/views/rig/rigLayout';
+import { test, expect, THREE_KEYS } from './fixtures';
+
+test.use({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true, colorScheme: 'dark' });
+
+/** Moves in a drag: enough for the browser to see a drag, not a tap. */
+const DRAG_STEPS = 8;
+
+interface Point { readonly x: number; readonly y: number }
+
+/** One finger down at `from`, along to `to` in steps, and up. */
+async function swipe(cdp: CDPSession, from: Point, to: Point): Promise<void> {
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: from.x, y: from.y }] });
+  for (let i = 1; i <= DRAG_STEPS; i++) {
+    const f = i / DRAG_STEPS;
+    await cdp.send('Input.dispatchTouchEvent', {
+      type: 'touchMove', touchPoints: [{ x: from.x + (to.x - from.x) * f, y: from.y + (to.y - from.y) * f }],
+    });
+  }
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+}
+
+async function setScene(page: Page, scene: object): Promise<void> {
+  await page.evaluate((s) => window.gimbalLab.setScene(s as Parameters<typeof window.gimbalLab.setScene>[0]), scene);
+}
+
+async function showView(page: Page, name: string, testId: string) {
+  await page.getByRole('group', { name: 'Views' }).getByRole('button', { name }).click();
+  const view = page.getByTestId(testId);
+  await expect(view).toBeVisible();
+  await view.scrollIntoViewIfNeeded();
+  return view;
+}
+
+/** What the page's pointer listeners saw on an element: the types of pointer that pressed it. */
+async function recordPointerTypes(page: Page, selector: string): Promise<void> {
+  await page.evaluate((s) => {
+    const seen: string[] = [];
+    (window as unknown as { pointerTypes: string[] }).pointerTypes = seen;
+    document.querySelector(s)!.addEventListener('pointerdown', (event) => seen.push((event as PointerEvent).pointerType), { capture: true });
+  }, selector);
+}
+const pointerTypes = (page: Page) => page.evaluate(() => (window as unknown as { pointerTypes: string[] }).pointerTypes);
+
+test.describe('touch on a phone', () => {
+  test('a finger on a ring turns it (one undo step), and the camera stays', async ({ app, page }) => {
+    await app.open();
+    await page.evaluate(() => window.gimbalLab.setScene({ order: 'XYZ', keyframes: [{ time: 0, euler: [0, 0, 0] }, { time: 1, euler: [10, 20, 30] }], time: 0 }));
+    const view = await showView(page, 'Rig', 'view-gimbal');
+    await view.getByRole('button', { name: 'Reset view' }).click();
+    await recordPointerTypes(page, '#view-gimbal');
+    const box = (await view.boundingBox())!;
+    // The outer ring (about x) lies in the x–y plane at zero angles: its point nearest the camera.
+    const camera = new THREE.PerspectiveCamera(RIG_CAMERA_FOV_DEG, box.width / box.height, 0.1, 100);
+    camera.up.set(0, 0, 1);
+    camera.position.set(...RIG_CAMERA_POSITION);
+    camera.lookAt(0, 0, 0);
+    camera.setViewOffset(box.width, box.height, -RIG_VIEW_SHIFT_PX, 0, box.width, box.height);
+    camera.updateMatrixWorld();
+    const p = new THREE.Vector3(0, -RING_RADII[0], 0).project(camera);
+    const at = { x: box.x + ((p.x + 1) / 2) * box.width, y: box.y + ((1 - p.y) / 2) * box.height };
+    const cdp = await page.context().newCDPSession(page);
+    await swipe(cdp, at, { x: at.x, y: at.y + 50 });
+    expect(await pointerTypes(page)).toEqual(['touch']);
+    await expect.poll(async () => (await app.state()).keyframes[0]!.euler[0]).toBeGreaterThan(5);
+    const [a, b, c] = (await app.state()).keyframes[0]!.euler;
+    expect([b, c]).toEqual([0, 0]);
+    await expect(view).toHaveAttribute('aria-label', new RegExp(`a = ${a.toFixed(1)}° about x`));
+    await page.getByRole('button', { name: 'Undo', exact: true }).click();
+    expect((await app.state()).keyframes[0]!.euler).toEqual([0, 0, 0]);
+  });
+
+  test('a finger on the stage orbits its camera and changes nothing in the scene', async ({ app, page }) => {
+    await app.open();
+    await setScene(page, THREE_KEYS);
+    const view = await showView(page, 'Stage', 'view-stage');
+    const before = await app.state();
+    const box = (await view.boundingBox())!;
+    await view.getByRole('button', { name: 'Reset the stage camera' }).click();
+    // Let the reset's own frame be drawn first.
+    await page.evaluate(() => new Promise<void>((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve()))));
+    const still = await view.screenshot();
+    const frames = await page.evaluate(() => window.gimbalLab.stats().framesRendered);
+    await recordPointerTypes(page, '#view-stage');
+    const cdp = await page.context().newCDPSession(page);
+    // Across the middle of the view, clear of its toolbar and legend.
+    await swipe(cdp, { x: box.x + box.width * 0.3, y: box.y + box.height * 0.45 }, { x: box.x + box.width * 0.7, y: box.y + box.height * 0.45 });
+    expect(await pointerTypes(page)).toEqual(['touch']);
+    // The camera moved: frames were drawn for it, and the view looks different.
+    await expect.poll(() => page.evaluate(() => window.gimbalLab.stats().framesRendered)).toBeGreaterThan(frames);
+    await expect.poll(async () => Buffer.compare(await view.screenshot(), still)).not.toBe(0);
+    const after = await app.state();
+    expect(after.keyframes).toEqual(before.keyframes);
+    expect(after.time).toBe(before.time);
+  });
+
+  test('a finger scrubs the timeline, and seeks on the plots', async ({ app, page }) => {
+    await app.open();
+    await setScene(page, THREE_KEYS);
+    const cdp = await page.context().newCDPSession(page);
+    const slider = page.getByRole('slider', { name: 'Playhead time' });
+    await slider.scrollIntoViewIfNeeded();
+    const track = (await slider.boundingBox())!;
+    const y = track.y + track.height / 2;
+    // From the thumb at t = 0 to three quarters along the track.
+    await swipe(cdp, { x: track.x + 8, y }, { x: track.x + 8 + (track.width - 16) * 0.75, y });
+    await expect.poll(async () => (await app.state()).time).toBeGreaterThan(2.5);
+    expect((await app.state()).time).toBeLessThan(3.5);
+
+    const plots = await showView(page, 'Plots', 'view-plots');
+    const over = plots.locator('.u-over').last();
+    const area = (await over.boundingBox())!;
+    const middle = area.y + area.height / 2;
+    await swipe(cdp, { x: area.x + area.width * 0.5, y: middle }, { x: area.x + area.width * 0.25, y: middle });
+    // A quarter of the way along the 4 s key range.
+    await expect.poll(async () => (await app.state()).time).toBeCloseTo(1, 0);
+  });
+});
