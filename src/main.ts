@@ -108,6 +108,7 @@ installTestApi({
   framesRendered: () => host?.framesRendered ?? 0,
   frameCpuMs: () => [...(host?.frameCpuMs ?? [])],
   importText: (text) => importText(text),
+  lessons,
 });
 
 export { tabs, commands, store, host };

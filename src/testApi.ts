@@ -2,6 +2,7 @@
 // API"). It goes through the same commands as the UI and reads the same sampling code the
 // views draw, so what a test sees is what a student sees.
 import type { EulerFrame, EulerOrder, Method, Quat } from './math';
+import type { TaskSnapshot } from './lessons/types';
 import type { Commands } from './model/commands';
 import { gimbalAt, sampleAll } from './model/sampling';
 import type { SceneInput } from './model/sceneInput';
@@ -17,6 +18,12 @@ export interface GimbalLabApi {
     keyframes: { time: number; q: PlainQuat; euler: [number, number, number] }[];
     gimbal: { angles: [number, number, number]; locked: boolean };
     lesson: string;
+    /** The lessons' question seed (setScene({ seed }) repeats the same questions). */
+    seed: number;
+    /** The open lesson's task, or null when no lesson is open. */
+    task: TaskSnapshot | null;
+    /** Ids of the lessons whose task is done. */
+    progress: string[];
   };
   setScene(scene: SceneInput): void;
   seek(time: number): void;
@@ -42,9 +49,11 @@ export interface TestApiDeps {
   framesRendered(): number;
   frameCpuMs(): number[];
   importText(text: string): ImportResult;
+  /** The lesson panel's task and the completed lessons. */
+  lessons: { task(): TaskSnapshot | null; completed(): string[] };
 }
 
-export function installTestApi({ store, commands, ready, framesRendered, frameCpuMs, importText }: TestApiDeps): GimbalLabApi {
+export function installTestApi({ store, commands, ready, framesRendered, frameCpuMs, importText, lessons }: TestApiDeps): GimbalLabApi {
   const api: GimbalLabApi = {
     ready,
     getState() {
@@ -59,6 +68,9 @@ export function installTestApi({ store, commands, ready, framesRendered, frameCp
         keyframes: scene.keyframes.map((k) => ({ time: k.time, q: plain(k.q), euler: [k.euler[0], k.euler[1], k.euler[2]] })),
         gimbal: { angles: [gimbal.angles[0], gimbal.angles[1], gimbal.angles[2]], locked: gimbal.locked },
         lesson: scene.lesson,
+        seed: scene.seed,
+        task: lessons.task(),
+        progress: lessons.completed(),
       };
     },
     setScene(input) {

@@ -1,7 +1,14 @@
-// Lesson text to DOM: paragraphs with inline $…$ TeX, display formulas, lists. Only our own
-// strings reach KaTeX; everything else is set with textContent.
+// Lesson text to DOM: paragraphs with inline $…$ TeX, display formulas, lists, and the
+// lesson's own figures in place. Only our own strings reach KaTeX; everything else is set
+// with textContent. Display formulas wider than the panel are scaled down (to MIN_SCALE),
+// and past that scroll sideways behind a visible shadow (lessonPanel.css).
 import { renderTex } from '../dom/tex';
-import type { Block } from './types';
+import type { Block, LessonWidget, WidgetContext } from './types';
+
+/** Smallest scale a wide formula is shrunk to before it scrolls instead: still legible. */
+const MIN_SCALE = 0.7;
+/** KaTeX's own size for display formulas, relative to the text (katex.css: .katex { font-size: 1.21em }). */
+const KATEX_EM = 1.21;
 
 /** Splits "text $tex$ text" into alternating plain and TeX parts (even indices are plain). */
 export function splitInlineMath(text: string): string[] {
@@ -20,21 +27,51 @@ export function renderInline(container: HTMLElement, text: string): void {
   });
 }
 
-export function renderBlocks(blocks: readonly Block[]): DocumentFragment {
+function fit(box: HTMLElement): void {
+  const formula = box.querySelector<HTMLElement>('.katex-display > .katex');
+  if (!formula) return;
+  formula.style.fontSize = '';
+  const natural = formula.scrollWidth;
+  const room = box.clientWidth;
+  if (natural <= room || room === 0) {
+    box.classList.remove('is-wide');
+    return;
+  }
+  const scale = Math.max(MIN_SCALE, room / natural);
+  formula.style.fontSize = `${(KATEX_EM * scale).toFixed(3)}em`;
+  box.classList.toggle('is-wide', natural * scale > room + 1);
+}
+
+const observer = typeof ResizeObserver === 'undefined' ? null : new ResizeObserver((entries) => {
+  for (const entry of entries) fit(entry.target as HTMLElement);
+});
+
+/** Keeps every display formula inside `root` fitted to its width (after typesetting and on resize). */
+export function fitFormulas(root: ParentNode): void {
+  for (const box of root.querySelectorAll<HTMLElement>('.lesson-math')) observer?.observe(box);
+}
+
+export function mathBlock(tex: string): HTMLElement {
+  const div = document.createElement('div');
+  div.className = 'lesson-math';
+  // A formula that still does not fit scrolls sideways; a scrolling region must be reachable by keyboard.
+  div.tabIndex = 0;
+  renderTex(div, tex, true);
+  return div;
+}
+
+/** Renders blocks; figures are built with `context` and returned so the panel can update them. */
+export function renderBlocks(blocks: readonly Block[], context?: WidgetContext): { fragment: DocumentFragment; widgets: LessonWidget[] } {
   const fragment = document.createDocumentFragment();
+  const widgets: LessonWidget[] = [];
   for (const block of blocks) {
     if (block.kind === 'p') {
       const p = document.createElement('p');
       renderInline(p, block.text);
       fragment.append(p);
     } else if (block.kind === 'math') {
-      const div = document.createElement('div');
-      div.className = 'lesson-math';
-      // A wide formula scrolls sideways; a scrolling region must be reachable by keyboard.
-      div.tabIndex = 0;
-      renderTex(div, block.tex, true);
-      fragment.append(div);
-    } else {
+      fragment.append(mathBlock(block.tex));
+    } else if (block.kind === 'list') {
       const ul = document.createElement('ul');
       for (const item of block.items) {
         const li = document.createElement('li');
@@ -42,7 +79,20 @@ export function renderBlocks(blocks: readonly Block[]): DocumentFragment {
         ul.append(li);
       }
       fragment.append(ul);
+    } else if (context) {
+      const widget = block.make(context);
+      widget.element.classList.add('lesson-widget');
+      fragment.append(widget.element);
+      widgets.push(widget);
     }
   }
-  return fragment;
+  return { fragment, widgets };
+}
+
+/** Blocks as plain text (TeX kept between $ signs): the task's question for window.gimbalLab. */
+export function blocksToText(blocks: readonly Block[]): string {
+  return blocks
+    .map((b) => (b.kind === 'p' ? b.text : b.kind === 'math' ? `$${b.tex}$` : b.kind === 'list' ? b.items.join(' ') : ''))
+    .filter((t) => t !== '')
+    .join(' ');
 }

@@ -1,21 +1,41 @@
-// What a lesson is: a short text (with formulas), a preset scene the views switch to, steps a
-// presenter walks through, and a small task the app checks against the store.
+// What a lesson is: a short text with figures of its own, a preset scene the views switch to,
+// steps a presenter walks through, and a task: questions with fresh numbers that the student
+// answers with a prediction, checked when submitted (see ./judge.ts and src/ui/lessonPanel.ts).
 import type { Commands } from '../model/commands';
 import type { AppState, ViewOptions } from '../model/store';
 import type { SceneInput } from '../model/sceneInput';
+import type { Random } from './random';
+
+/** A widget that lives inside the lesson text, beside the paragraph it explains. */
+export interface LessonWidget {
+  readonly element: HTMLElement;
+  /** Called after store changes (throttled while playing); must be cheap when nothing changed. */
+  update(state: AppState): void;
+}
+
+export interface WidgetContext {
+  /** Widgets may offer a control of their own (e.g. the SLERP path); it goes through commands. */
+  readonly commands: Commands;
+}
 
 /**
- * Text blocks. Strings are the project's own; `$…$` inside a paragraph is inline TeX,
- * a 'math' block is display TeX (both typeset with KaTeX, see ./text.ts).
+ * Text blocks. Strings are the project's own; `$…$` inside a paragraph is inline TeX, a
+ * 'math' block is display TeX (both typeset with KaTeX, see ./text.ts); a 'figure' is one
+ * of the lesson's own widgets, placed where the text refers to it.
  */
 export type Block =
   | { readonly kind: 'p'; readonly text: string }
   | { readonly kind: 'math'; readonly tex: string }
-  | { readonly kind: 'list'; readonly items: readonly string[] };
+  | { readonly kind: 'list'; readonly items: readonly string[] }
+  | { readonly kind: 'figure'; readonly make: (context: WidgetContext) => LessonWidget };
 
-export const p = (text: string): Block => ({ kind: 'p', text });
-export const math = (tex: string): Block => ({ kind: 'math', tex });
-export const list = (...items: string[]): Block => ({ kind: 'list', items });
+/** The blocks a question may use: text and formulas, no widgets. */
+export type TextBlock = Exclude<Block, { kind: 'figure' }>;
+
+export const p = (text: string): TextBlock => ({ kind: 'p', text });
+export const math = (tex: string): TextBlock => ({ kind: 'math', tex });
+export const list = (...items: string[]): TextBlock => ({ kind: 'list', items });
+export const figure = (make: (context: WidgetContext) => LessonWidget): Block => ({ kind: 'figure', make });
 
 export type ViewId = 'gimbal' | 'sphere' | 'stage' | 'plots';
 
@@ -25,27 +45,71 @@ export interface Step {
   readonly time: number;
 }
 
-export interface TaskResult {
-  readonly done: boolean;
-  /** What the student sees: what is still missing, or why it worked. */
+/** A number the student types (a decimal, or an expression such as sqrt(2)/2; see ./expression.ts). */
+export interface NumberField {
+  readonly kind: 'number';
+  readonly id: string;
+  /** The field's accessible name and visible label. */
+  readonly label: string;
+  readonly unit?: string;
+  /** How far from an accepted value an answer may be and still count. */
+  readonly tolerance: number;
+  /** Values equal modulo this period count as the same (360 for angles in degrees). */
+  readonly period?: number;
+}
+
+/** One option out of a few (radio buttons, or a list box for many). */
+export interface ChoiceField {
+  readonly kind: 'choice';
+  readonly id: string;
+  readonly label: string;
+  readonly options: readonly { readonly value: string; readonly label: string }[];
+}
+
+export type AnswerField = NumberField | ChoiceField;
+
+/** A submitted answer: numbers for number fields, option values for choices, by field id. */
+export type Answer = Readonly<Record<string, number | string>>;
+
+/** A typical wrong answer, recognised and explained (the feedback never states the right value). */
+export interface Mistake {
+  readonly answer: Answer;
   readonly feedback: string;
 }
 
-/** Interactive part of a lesson inside the lesson panel (a calculator, a live formula). */
-export interface LessonWidget {
-  readonly element: HTMLElement;
-  /** Called after store changes (throttled while playing); must be cheap when nothing changed. */
-  update(state: AppState): void;
-  /** Whatever the task reads from the widget (e.g. the calculator's inputs). */
-  value?(): unknown;
+/** One question with its own numbers. */
+export interface Challenge {
+  readonly question: readonly TextBlock[];
+  readonly fields: readonly AnswerField[];
+  /** Accepted answers (each number within its field's tolerance); the first is the canonical one. */
+  readonly solutions: readonly Answer[];
+  /** Typical wrong answers the checker recognises. */
+  readonly mistakes: readonly Mistake[];
+  /** Brings an answer to the solutions' form before comparing (e.g. a unit axis); the identity if absent. */
+  readonly canonical?: (answer: Answer) => Answer;
+  /** Said after a wrong answer, about that answer (e.g. what it does instead); never the right value. */
+  readonly comment?: (answer: Answer) => string;
+  /** Why the right answer is right, said after a correct answer (in words, without the value). */
+  readonly explanation: string;
+  /** Escalating hints: first what to look at, then which control or formula to use. */
+  readonly hints: readonly string[];
+  /** What the app shows after a submission, right or wrong: a scene (the lesson id is kept). */
+  readonly reveal?: SceneInput;
+  /** View options switched on with the reveal (e.g. the −q antipodes). */
+  readonly revealView?: Partial<ViewOptions>;
 }
 
-export interface WidgetContext {
-  /** Widgets may offer a control of their own (e.g. the SLERP path); it goes through commands. */
-  readonly commands: Commands;
-  /** Asks the panel to check the task again (the widget's value changed). */
-  recheck(): void;
+export interface Task {
+  /** What every question of the task asks, in one sentence. */
+  readonly prompt: string;
+  /** Correct answers in a row, each on a fresh question, that complete the task. */
+  readonly rounds: number;
+  /** The question drawn from `random` (fresh per attempt); `round` = right answers in a row so far. */
+  make(random: Random, round: number): Challenge;
 }
+
+/** A preset is a complete scene (order, frame, keys, methods, path, time); lesson and seed are set on opening. */
+export type Preset = Required<Omit<SceneInput, 'lesson' | 'seed'>>;
 
 export interface Lesson {
   /** Slug used in scene.lesson and the URL; matches /^[a-z0-9-]{1,40}$/. */
@@ -53,18 +117,32 @@ export interface Lesson {
   readonly title: string;
   /** A word or two for the header navigation. */
   readonly short: string;
+  /** The lecture slides the lesson follows, for the kicker ("slides 13–15"). */
+  readonly slides: string;
   readonly text: readonly Block[];
-  /** A complete scene (order, frame, keys, methods, path, time): the views switch to it. */
-  readonly preset: Required<Omit<SceneInput, 'lesson'>>;
+  readonly preset: Preset;
   /** The views that matter for this lesson (one or two): presenter mode maximises these. */
   readonly views: readonly ViewId[];
   readonly steps: readonly Step[];
-  readonly task: {
-    readonly prompt: string;
-    /** Reads the store (and the widget's value, if the lesson has one); pure. */
-    check(state: AppState, widgetValue: unknown): TaskResult;
-  };
-  readonly widget?: (context: WidgetContext) => LessonWidget;
+  readonly task: Task;
   /** View options the lesson switches on when it opens (e.g. the −q antipodes). */
   readonly view?: Partial<ViewOptions>;
+}
+
+/** What window.gimbalLab.getState().task reports about the open lesson's task. */
+export interface TaskSnapshot {
+  readonly lesson: string;
+  /** Completed since the lesson (or its seed) was last opened. */
+  readonly done: boolean;
+  /** What the student was last told: the verdict on the last answer, or what to do next. */
+  readonly feedback: string;
+  /** 1 for the first question since the lesson opened, then 2, 3, … */
+  readonly attempt: number;
+  /** Right answers in a row so far, and how many the task needs. */
+  readonly streak: number;
+  readonly rounds: number;
+  /** The current question in plain text (TeX kept between $ signs). */
+  readonly question: string;
+  /** 'asking' until the answer is submitted, then 'answered' until the next question. */
+  readonly phase: 'asking' | 'answered';
 }

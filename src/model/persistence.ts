@@ -19,6 +19,7 @@ export function sceneToInput(scene: Scene, time: number): Required<SceneInput> {
     compare: [scene.compare[0], scene.compare[1]],
     slerpPath: scene.slerpPath,
     lesson: scene.lesson,
+    seed: scene.seed,
     time,
     keyframes: scene.keyframes.map((k) => ({
       time: k.time,

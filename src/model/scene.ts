@@ -22,6 +22,8 @@ export interface Scene {
   readonly compare: readonly [Method, Method];
   readonly slerpPath: SlerpPath;
   readonly lesson: string;
+  /** Seeds the lessons' questions (an unsigned 32-bit integer): the same seed asks the same numbers. */
+  readonly seed: number;
 }
 
 export const MIN_KEYS = 2;
@@ -30,6 +32,9 @@ export const MAX_KEYS = 32;
 export const MAX_ABS_TIME = 1e6;
 /** Largest |angle| in degrees accepted as input; entered angles beyond are surely typos. */
 export const MAX_ABS_DEGREES = 1e6;
+
+/** Lesson seeds are unsigned 32-bit integers. */
+export const MAX_SEED = 0xffffffff;
 
 export const METHODS: readonly Method[] = ['euler', 'slerp', 'nlerp', 'squad'];
 export const DEG = Math.PI / 180;
@@ -66,6 +71,7 @@ export function defaultScene(): Scene {
     compare: Object.freeze(['euler', 'slerp'] as const),
     slerpPath: 'shortest',
     lesson: '',
+    seed: 0,
   });
 }
 

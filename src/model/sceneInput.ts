@@ -3,7 +3,7 @@
 // offending input; nothing is changed until the whole input has been checked.
 import { angleBetween, EULER_ORDERS, normalize, quat, type EulerFrame, type EulerOrder, type Method, type Quat } from '../math';
 import {
-  keyFromEuler, keyFromQuat, MAX_ABS_DEGREES, MAX_ABS_TIME, MAX_KEYS, METHODS, MIN_KEYS,
+  keyFromEuler, keyFromQuat, MAX_ABS_DEGREES, MAX_ABS_TIME, MAX_KEYS, MAX_SEED, METHODS, MIN_KEYS,
   type Degrees3, type Keyframe, type Scene, type SlerpPath,
 } from './scene';
 
@@ -15,6 +15,8 @@ export interface SceneInput {
   time?: number;
   slerpPath?: SlerpPath;
   lesson?: string;
+  /** The lessons' question seed, an integer in [0, 2³² − 1]. */
+  seed?: number;
 }
 
 /** Euler angles and a quaternion given together must agree this well (rad): text round trips lose ~1e-15. */
@@ -131,7 +133,7 @@ export function applySceneInput(
   currentTime: number,
 ): { scene: Scene; time: number } {
   if (!isRecord(input)) throw new TypeError(`setScene expects an object, got ${describe(input)}`);
-  const known = new Set(['order', 'frame', 'keyframes', 'compare', 'time', 'slerpPath', 'lesson']);
+  const known = new Set(['order', 'frame', 'keyframes', 'compare', 'time', 'slerpPath', 'lesson', 'seed']);
   for (const key of Object.keys(input)) {
     if (!known.has(key)) throw new TypeError(`unknown scene field ${describe(key)}`);
   }
@@ -158,6 +160,11 @@ export function applySceneInput(
     }
     lesson = input.lesson;
   }
+  let seed = current.seed;
+  if (input.seed !== undefined) {
+    seed = checkNumber(input.seed, 'seed', MAX_SEED);
+    if (!Number.isInteger(seed) || seed < 0) throw new RangeError(`seed must be an integer from 0 to ${MAX_SEED}, got ${seed}`);
+  }
   let keyframes: readonly Keyframe[];
   if (input.keyframes !== undefined) {
     keyframes = Object.freeze(checkKeyframes(input.keyframes, order, frame));
@@ -168,6 +175,6 @@ export function applySceneInput(
     keyframes = current.keyframes;
   }
   const time = input.time === undefined ? currentTime : checkNumber(input.time, 'time', MAX_ABS_TIME);
-  const scene: Scene = Object.freeze({ order, frame, keyframes, compare, slerpPath, lesson });
+  const scene: Scene = Object.freeze({ order, frame, keyframes, compare, slerpPath, lesson, seed });
   return { scene, time };
 }

@@ -1,10 +1,11 @@
 // The whole scene in the URL hash, so a link restores exactly what its sender saw.
 //
 //   #v=1&order=XYZ&frame=intrinsic&compare=euler,slerp&path=shortest&time=1.5&lesson=gimbal-lock
-//    &keys=0:0,0,0:1,0,0,0;2:90,60,0:0.65,0.27,0.66,-0.25
+//    &seed=7&keys=0:0,0,0:1,0,0,0;2:90,60,0:0.65,0.27,0.66,-0.25
 //
 // Each key is `time:euler:q`: its time (s), its Euler angles in degrees as entered (in the
-// scene's order and frame) and its quaternion w,x,y,z, sign included. Numbers are written in
+// scene's order and frame) and its quaternion w,x,y,z, sign included. `seed` seeds the
+// lessons' questions (optional: a link without it keeps the current seed). Numbers are written in
 // JavaScript's shortest round-trip form, so they read back as the same doubles. Decoding
 // never throws: text that is not a scene comes back as an error message, and the scene
 // itself is validated by applySceneInput, the one place outside input is checked.
@@ -19,7 +20,7 @@ export const MAX_HASH_LENGTH = 16_000;
 /** The hash follows changes at most this often, so playback does not flood the history API. */
 export const HASH_UPDATE_MS = 250;
 
-const FIELDS = ['v', 'order', 'frame', 'compare', 'path', 'time', 'lesson', 'keys'] as const;
+const FIELDS = ['v', 'order', 'frame', 'compare', 'path', 'time', 'lesson', 'seed', 'keys'] as const;
 type Field = (typeof FIELDS)[number];
 const NUMBER = /^-?(?:\d+\.?\d*|\.\d+)(?:e[+-]?\d+)?$/;
 
@@ -40,6 +41,7 @@ export function encodeScene(scene: Scene, time: number): string {
     ['path', scene.slerpPath],
     ['time', num(time)],
     ['lesson', scene.lesson],
+    ['seed', String(scene.seed)],
     ['keys', keys],
   ];
   return parts.map(([name, value]) => `${name}=${value}`).join('&');
@@ -94,6 +96,11 @@ export function decodeHash(hash: string): HashResult {
     if (time !== undefined) input.time = parseNumber(time, 'time');
     const lesson = values.get('lesson');
     if (lesson !== undefined) input.lesson = lesson;
+    const seed = values.get('seed');
+    if (seed !== undefined) {
+      if (!/^\d{1,10}$/.test(seed)) throw new HashError(`seed is not a whole number: “${seed.slice(0, 30)}”`);
+      input.seed = Number(seed);
+    }
     const keys = values.get('keys');
     if (keys === undefined) throw new HashError('the link has no keyframes');
     input.keyframes = keys.split(';').map((key, i) => {

@@ -17,6 +17,7 @@ function sceneOf(keys: [number, Degrees3][], options: { order?: EulerOrder; sler
     compare: options.compare ?? ['euler', 'slerp'],
     slerpPath: options.slerpPath ?? 'shortest',
     lesson: '',
+    seed: 0,
   };
 }
 

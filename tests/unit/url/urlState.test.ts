@@ -63,7 +63,7 @@ function expectSameScene(actual: Scene, expected: Scene): void {
 describe('encodeScene', () => {
   it('writes a short readable hash for the default scene', () => {
     const hash = encodeScene(defaultScene(), 1.5);
-    expect(hash).toMatch(/^v=1&order=XYZ&frame=intrinsic&compare=euler,slerp&path=shortest&time=1.5&lesson=&keys=0:0,0,0:1,0,0,0;2:90,60,0:/);
+    expect(hash).toMatch(/^v=1&order=XYZ&frame=intrinsic&compare=euler,slerp&path=shortest&time=1.5&lesson=&seed=0&keys=0:0,0,0:1,0,0,0;2:90,60,0:/);
     expect(hash).not.toMatch(/[^A-Za-z0-9=&,.:;+-]/);
   });
 });
