@@ -1,29 +1,100 @@
-// Lesson 4: Euler's theorem and axis-angle. Any orientation is one turn about one axis; the
-// Rodrigues formula rotates a vector with its three terms shown for the current orientation.
-import { rotate, toAxisAngle, vec3, type Vec3 } from '../math';
-import type { AppState } from '../model/store';
+// Lesson 5: Euler's theorem and axis-angle (lecture slides 16–17). Any orientation is one turn
+// about one axis; Rodrigues' formula rotates a vector, its three terms shown for the current
+// orientation. The task: the single axis and angle of two quarter turns in a row.
+import { angleBetween, fromAxisAngle, fromEuler, multiply, toAxisAngle, vec3, type Quat, type Vec3 } from '../math';
 import { el, setText } from '../dom/el';
 import { TexSlot } from '../dom/tex';
-import { fmt, texNum, texVec } from '../text/format';
-import { currentQuat, DEGREE, quaternionMethod, vecNear } from './format';
-import { math, p, type Lesson, type LessonWidget } from './types';
+import type { AppState } from '../model/store';
 import { METHOD_LABELS } from '../text/methods';
+import { fmt, texNum, texVec } from '../text/format';
+import {
+  add, alreadyShown, angleField, AXIS_LETTERS, presetQuats, axisTurn, cross, currentQuat, deg, dot3, length, numberField, quaternionMethod, rad, scale,
+  snapByRotation, vecText, X,
+} from './format';
+import type { Random } from './random';
+import { figure, math, p, type Answer, type Challenge, type Lesson, type LessonWidget } from './types';
 
-const X = vec3(1, 0, 0);
-const Y = vec3(0, 1, 0);
-const Z = vec3(0, 0, 1);
-/** Vectors typed to a few decimals land this close to the exact images. */
-const IMAGE_TOLERANCE = 0.01;
-
-const cross = (a: Vec3, b: Vec3): Vec3 => vec3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
-const scale = (v: Vec3, s: number): Vec3 => vec3(v.x * s, v.y * s, v.z * s);
-const add = (...vs: Vec3[]): Vec3 => vs.reduce((s, v) => vec3(s.x + v.x, s.y + v.y, s.z + v.z), vec3(0, 0, 0));
+/** Typed axes (two decimals) and angles (a degree) land within this of the exact turn. */
+const SAME_TURN_RAD = rad(1.5);
 
 /** The three Rodrigues terms for rotating v by θ about unit n. */
 export function rodriguesTerms(n: Vec3, angleRad: number, v: Vec3): [Vec3, Vec3, Vec3] {
   const c = Math.cos(angleRad);
-  const dotNV = n.x * v.x + n.y * v.y + n.z * v.z;
-  return [scale(v, c), scale(n, dotNV * (1 - c)), scale(cross(n, v), Math.sin(angleRad))];
+  return [scale(v, c), scale(n, dot3(n, v) * (1 - c)), scale(cross(n, v), Math.sin(angleRad))];
+}
+
+export function rodrigues(n: Vec3, angleRad: number, v: Vec3): Vec3 {
+  return add(...rodriguesTerms(n, angleRad, v));
+}
+
+const axisAngleAnswer = (axis: Vec3, angle: number): Answer => ({ nx: axis.x, ny: axis.y, nz: axis.z, angle });
+
+function answerQuat(answer: Answer): Quat | null {
+  const axis = vec3(Number(answer.nx), Number(answer.ny), Number(answer.nz));
+  const angle = Number(answer.angle);
+  if (![axis.x, axis.y, axis.z, angle].every(Number.isFinite) || length(axis) === 0) return null;
+  return fromAxisAngle(axis, rad(angle));
+}
+
+/** The axis made unit and the angle brought into [0°, 180°] (flipping the axis if needed). */
+function normalForm(answer: Answer): Answer {
+  const q = answerQuat(answer);
+  if (!q) return answer;
+  const { axis, angle } = toAxisAngle(q);
+  return axisAngleAnswer(axis, deg(angle));
+}
+
+interface Turn {
+  readonly axis: 0 | 1 | 2;
+  readonly degrees: number;
+}
+
+const turnText = (t: Turn) => `${t.degrees > 0 ? '+' : '−'}${Math.abs(t.degrees)}° about ${AXIS_LETTERS[t.axis]}`;
+
+function axisAngleChallenge(random: Random): Challenge {
+  let first: Turn, second: Turn, body: boolean, q1: Quat, q2: Quat, q: Quat;
+  // Not the preset's own key 2, whose axis and angle the lesson states.
+  do {
+    first = { axis: random.int(0, 2) as 0 | 1 | 2, degrees: random.pick([90, -90, 90, 180]) };
+    second = { axis: ((first.axis + random.int(1, 2)) % 3) as 0 | 1 | 2, degrees: random.pick([90, -90]) };
+    body = random.next() < 0.5;
+    q1 = axisTurn(first.axis, first.degrees);
+    q2 = axisTurn(second.axis, second.degrees);
+    // About a body axis the second turn multiplies on the right, about a world axis on the left.
+    q = body ? multiply(q1, q2) : multiply(q2, q1);
+  } while (alreadyShown(q, presetQuats(axisAngle.preset)));
+  const other = body ? multiply(q2, q1) : multiply(q1, q2);
+  const { axis, angle } = toAxisAngle(q);
+  const solution = axisAngleAnswer(axis, deg(angle));
+  const solutions = Math.abs(deg(angle) - 180) < 1e-9 ? [solution, axisAngleAnswer(scale(axis, -1), 180)] : [solution];
+  const wrongOrder = toAxisAngle(other);
+  const otherAnswer = axisAngleAnswer(wrongOrder.axis, deg(wrongOrder.angle));
+  const mistakes =
+    angleBetween(other, q) <= SAME_TURN_RAD
+      ? []
+      : [{ answer: otherAnswer, feedback: `That is the two turns in the other sequence. The second turn is about the ${body ? 'body\'s own, already turned' : 'fixed world'} ${AXIS_LETTERS[second.axis]} axis.` }];
+  return {
+    question: [
+      p(`The body turns ${turnText(first)} (the world axis), then ${turnText(second)} (${body ? 'the body\'s own axis, as the first turn left it' : 'the fixed world axis'}). By Euler's theorem that is one turn: give its axis (any length) and its angle.`),
+    ],
+    fields: [numberField('nx', 'Axis x', 0.02), numberField('ny', 'Axis y', 0.02), numberField('nz', 'Axis z', 0.02), angleField('angle', 'Angle', 1)],
+    solutions,
+    mistakes,
+    canonical: (answer) => snapByRotation(normalForm(answer), [...solutions, ...mistakes.map((m) => m.answer)], answerQuat, SAME_TURN_RAD),
+    explanation: 'The axis is the one direction the two turns leave where it was, and the angle is how far everything else turns about it. Key 2 now holds the composite: SLERP turns about that single axis all the way.',
+    hints: [
+      'Follow the body\'s axes: where do x, y and z end up after both turns? The rotation axis is the direction that ends up where it started.',
+      'Multiply the two turns as quaternions, [cos θ/2, n sin θ/2] each, then read the axis and angle from the product: w = cos θ/2. A turn about a body axis multiplies on the right, about a world axis on the left.',
+      'Enter the two turns as key 2\'s Euler angles (Keyframes panel), then read its axis-angle in the Readouts panel.',
+    ],
+    reveal: {
+      keyframes: [
+        { time: 0, euler: [0, 0, 0] },
+        { time: 2, q: { w: q.w, x: q.x, y: q.y, z: q.z } },
+      ],
+      time: 2,
+    },
+  };
 }
 
 function rodriguesWidget(): LessonWidget {
@@ -37,27 +108,33 @@ function rodriguesWidget(): LessonWidget {
     update(state: AppState) {
       const { axis, angle } = toAxisAngle(currentQuat(state));
       const [t1, t2, t3] = rodriguesTerms(axis, angle, X);
-      const tex =
-        `R(x) = \\underbrace{${texVec(t1, 2)}}_{x\\cos\\theta} + \\underbrace{${texVec(t2, 2)}}_{n(n\\cdot x)(1-\\cos\\theta)}` +
-        ` + \\underbrace{${texVec(t3, 2)}}_{(n\\times x)\\sin\\theta} = ${texVec(add(t1, t2, t3), 2)}`;
-      const line = `${METHOD_LABELS[quaternionMethod(state)]} at t = ${fmt(state.time)} s: one turn of ${fmt(angle / DEGREE, 1)}° about n = (${fmt(axis.x)}, ${fmt(axis.y)}, ${fmt(axis.z)}). Where x = (1, 0, 0) goes:`;
+      const line = `${METHOD_LABELS[quaternionMethod(state)]} at t = ${fmt(state.time)} s: one turn of ${fmt(deg(angle), 1)}° about n = ${vecText(axis, 2)}. Where x = (1, 0, 0) goes, term by term:`;
       if (line === shown) return;
       shown = line;
       setText(readout, line);
-      formula.set(`\\theta = ${texNum(angle / DEGREE, 1)}^\\circ:\\quad ${tex}`);
+      formula.set(
+        `R(x) = \\underbrace{${texVec(t1, 2)}}_{x\\cos\\theta} + \\underbrace{${texVec(t2, 2)}}_{n(n\\cdot x)(1-\\cos\\theta)}` +
+          ` + \\underbrace{${texVec(t3, 2)}}_{(n\\times x)\\sin\\theta} = ${texVec(add(t1, t2, t3), 2)}, \\quad \\theta = ${texNum(deg(angle), 1)}^\\circ`,
+      );
     },
   };
 }
+
+/** Key 2 of the preset, two quarter turns (intrinsic XYZ a = 90°, c = 90°), as one turn. */
+const PRESET_TURN = toAxisAngle(fromEuler([Math.PI / 2, 0, Math.PI / 2], 'XYZ', 'intrinsic'));
+const presetAxis = vecText(PRESET_TURN.axis, 3);
 
 export const axisAngle: Lesson = {
   id: 'axis-angle',
   title: "Euler's theorem and axis-angle",
   short: 'Axis',
+  slides: 'slides 16–17',
   text: [
-    p('Euler proved that every rigid motion that keeps one point fixed is a single rotation about a single axis through that point. However many turns an orientation was built from, one unit axis $n$ and one angle $\\theta$ describe it: four numbers with one constraint, $|n| = 1$.'),
-    p('Rotating a vector $v$ by $\\theta$ about $n$: the part along $n$ stays, the part across $n$ turns in its plane. Written out, that is the Rodrigues formula, three terms:'),
+    p('Euler\'s theorem: any displacement of a rigid body that keeps one point fixed is a single rotation about some axis through that point. However many turns an orientation was built from, one unit axis $n$ and one angle $\\theta$ describe it: four numbers, with one constraint, $|n| = 1$.'),
+    p('Rotating a vector $v$ by $\\theta$ about $n$ (slide 17): split $v$ into its part along the axis, $v_\\parallel = (n\\cdot v)\\,n$, which stays, and its part across, $v_\\perp = v - v_\\parallel$, which turns by $\\theta$ in the plane perpendicular to $n$: $R(v_\\perp) = v_\\perp\\cos\\theta + (n\\times v)\\sin\\theta$ (because $n \\times v_\\perp = n \\times v$). The sum is the Rodrigues formula:'),
     math('R(v) = v\\cos\\theta + n\\,(n\\cdot v)(1-\\cos\\theta) + (n\\times v)\\sin\\theta'),
-    p('Below, the formula is evaluated for the orientation at the playhead, applied to $x = (1, 0, 0)$. Key 2 is built from two Euler turns of 90°, yet it is one turn of 120° about a diagonal.'),
+    figure(rodriguesWidget),
+    p(`Key 2 is built from two Euler turns of 90° (about $x$, then about the new $z$), yet it is one turn of ${fmt(deg(PRESET_TURN.angle), 0)}° about the diagonal ${presetAxis}. SLERP turns about that one axis all the way; the Euler path, which turns the rings one after the other in proportion, does not.`),
   ],
   preset: {
     order: 'XYZ',
@@ -74,25 +151,11 @@ export const axisAngle: Lesson = {
   steps: [
     { caption: 'Key 2 is two Euler turns: 90° about x, then 90° about the new z.', time: 2 },
     { caption: 'SLERP turns about one fixed axis all the way; the Euler path does not.', time: 1 },
-    { caption: 'Euler\'s theorem: the end result is one turn of 120° about the diagonal (1, −1, 1)/√3.', time: 2 },
+    { caption: `Euler's theorem: the end result is one turn of ${fmt(deg(PRESET_TURN.angle), 0)}° about the diagonal ${presetAxis}.`, time: 2 },
   ],
   task: {
-    prompt: 'Give key 2 the orientation that sends x to y, y to z and z to x (with Euler angles or an axis and an angle). Which single axis and angle is it?',
-    check(state) {
-      const key = state.scene.keyframes[1];
-      if (!key) return { done: false, feedback: 'The scene needs a second keyframe; open the lesson again to get it back.' };
-      const ix = rotate(key.q, X);
-      const iy = rotate(key.q, Y);
-      if (vecNear(ix, Y, IMAGE_TOLERANCE) && vecNear(iy, Z, IMAGE_TOLERANCE)) {
-        const { axis, angle } = toAxisAngle(key.q);
-        return {
-          done: true,
-          feedback: `Key 2 is one turn of ${fmt(angle / DEGREE, 1)}° about (${fmt(axis.x)}, ${fmt(axis.y)}, ${fmt(axis.z)}), the diagonal (1, 1, 1)/√3: the three axes swap round it, like the faces of a die turned about a corner.`,
-        };
-      }
-      const f = (v: Vec3) => `(${fmt(v.x)}, ${fmt(v.y)}, ${fmt(v.z)})`;
-      return { done: false, feedback: `Key 2 sends x to ${f(ix)} and y to ${f(iy)}; the task wants x → y = (0, 1, 0) and y → z = (0, 0, 1).` };
-    },
+    prompt: 'Two turns in a row are one turn: find its axis and angle, twice in a row.',
+    rounds: 2,
+    make: axisAngleChallenge,
   },
-  widget: rodriguesWidget,
 };

@@ -1,7 +1,13 @@
-// The lessons in teaching order, following the lecture (see DESIGN.md, "Lessons follow the seed").
+// The lessons in teaching order, following the lecture "Animation and Quaternions" slide by
+// slide (each lesson names its slides), with four lessons of our own where the lecture leaves
+// an idea implicit: no order escapes the lock, composition, the double cover, and NLERP.
 import { axisAngle } from './axisAngle';
+import { composition } from './composition';
+import { doubleCover } from './doubleCover';
 import { eulerOrder } from './eulerOrder';
 import { gimbalLock } from './gimbalLock';
+import { lockEverywhere } from './lockEverywhere';
+import { nlerp } from './nlerp';
 import { quaternionAlgebra } from './quaternionAlgebra';
 import { quaternionMatrix } from './quaternionMatrix';
 import { quaternionRotation } from './quaternionRotation';
@@ -15,12 +21,16 @@ export const LESSONS: readonly Lesson[] = Object.freeze([
   tweening,
   eulerOrder,
   gimbalLock,
+  lockEverywhere,
   axisAngle,
   quaternionAlgebra,
   quaternionRotation,
+  composition,
+  doubleCover,
   quaternionMatrix,
   sphere,
   slerpVsEuler,
+  nlerp,
   severalKeys,
 ]);
 

@@ -1,13 +1,88 @@
-// Lesson 3: gimbal lock. With the middle ring at ±90° the outer and inner rings turn about the
-// same axis and only a + c (or a − c) is left: the lecture's derivation on slide 14, live.
-import { fromEuler, isProperEuler, lockedCombination, toMatrix } from '../math';
+// Lesson 3: gimbal lock (lecture slides 14–15). With the middle ring at its singular angle the
+// outer and inner rings turn the body about the same axis and only a + c or a − c is left:
+// the lecture's derivation, live, and the rule for which combination survives, which the
+// student predicts for a fresh order before the rig shows it.
+import { EULER_ORDERS, fromEuler, isProperEuler, lockedCombination, toMatrix, type EulerFrame, type EulerOrder } from '../math';
+import { el, setText } from '../dom/el';
+import { TexSlot } from '../dom/tex';
 import { gimbalAt } from '../model/sampling';
 import { toRadians } from '../model/scene';
 import type { AppState } from '../model/store';
-import { el, setText } from '../dom/el';
-import { TexSlot } from '../dom/tex';
+import { combinationText } from '../text/rigText';
 import { fmt, texMatrix, texNum } from '../text/format';
-import { math, p, type Lesson, type LessonWidget } from './types';
+import { angleField, choiceField, degText, rad } from './format';
+import type { Random } from './random';
+import { figure, list, math, p, type Challenge, type Lesson, type LessonWidget } from './types';
+
+export type Combination = 'a+c' | 'a-c';
+
+const CYCLIC: readonly EulerOrder[] = ['XYZ', 'YZX', 'ZXY'];
+
+/**
+ * The rule as the lesson states it: proper Euler keeps a + c at b = 0° and a − c at 180°;
+ * Tait–Bryan keeps a + c at b = +90° for the cyclic orders in the intrinsic frame, and each of
+ * "anticyclic", "extrinsic" and "b = −90°" swaps the two.
+ */
+export function lockRule(order: EulerOrder, frame: EulerFrame, middleDeg: number): Combination {
+  if (isProperEuler(order)) return Math.abs(middleDeg) < 90 ? 'a+c' : 'a-c';
+  let sign = CYCLIC.includes(order) ? 1 : -1;
+  if (frame === 'extrinsic') sign = -sign;
+  if (middleDeg < 0) sign = -sign;
+  return sign > 0 ? 'a+c' : 'a-c';
+}
+
+export const combinationValue = (combination: Combination, a: number, c: number): number => (combination === 'a+c' ? a + c : a - c);
+
+function lockChallenge(random: Random): Challenge {
+  const proper = random.next() < 0.25;
+  const order = random.pick(EULER_ORDERS.filter((o) => isProperEuler(o) === proper));
+  const frame: EulerFrame = random.pick(['intrinsic', 'extrinsic'] as const);
+  const b = proper ? random.pick([0, 180]) : random.pick([90, -90]);
+  const a = random.sign() * random.int(1, 17) * 5;
+  // a + c, a − c and c − a must all differ (by more than the tolerance), so answers are told apart.
+  let c: number;
+  do c = random.sign() * random.int(2, 17) * 5;
+  while (Math.abs(Math.abs(a) - Math.abs(c)) < 10);
+  const combination = lockRule(order, frame, b);
+  const other: Combination = combination === 'a+c' ? 'a-c' : 'a+c';
+  const sense = combination === 'a+c' ? 'the same way, so the two turns add' : 'opposite ways, so the two turns subtract';
+  const where = isProperEuler(order) ? `b = ${b}°` : `b = ${b > 0 ? '+' : '−'}90°`;
+  return {
+    question: [
+      p(`The rig is set to ${frame} ${order} with a = ${degText(a, 0)}, b = ${degText(b, 0)}, c = ${degText(c, 0)}: locked. Which combination of a and c is all that is left, and what is its value?`),
+    ],
+    fields: [
+      choiceField('combination', 'What is left', [['a+c', 'a + c'], ['a-c', 'a − c']]),
+      angleField('value', 'Its value', 0.5),
+    ],
+    solutions: [{ combination, value: combinationValue(combination, a, c) }],
+    mistakes: [
+      {
+        answer: { combination: other, value: combinationValue(other, a, c) },
+        feedback: `For ${frame} ${order} at ${where} the middle turn carries the inner ring's axis onto the outer ring's axis pointing the other way round from what you assumed. Check the rule: cyclic or not, the frame, and the sign of b each swap it.`,
+      },
+      ...(combination === 'a-c' ? [{ answer: { combination, value: c - a }, feedback: 'The combination is right, the sign is not: the first angle minus the third, a − c.' }] : []),
+    ],
+    explanation: `At ${where} the inner ring's axis lies along the outer ring's axis, pointing ${sense}. The rig now shows this pose, locked: turn a and c against each other (the Rig panel) and the body does not move.`,
+    hints: [
+      proper
+        ? 'A proper Euler order (first axis = last) locks with the middle ring at 0° or 180°: does the middle turn leave the inner axis pointing along the outer axis, or flip it?'
+        : 'Is the order cyclic (XYZ, YZX, ZXY) or not? Is the frame intrinsic or extrinsic? Is b +90° or −90°? Each one swaps the answer.',
+      'Start from intrinsic XYZ at b = +90°, where a + c survives (the lecture\'s slide 14), and swap once for each difference.',
+      'Set the order and frame in the Rig panel, give key 2 these angles, and turn a: see whether c must turn with it or against it to keep the body still.',
+    ],
+    reveal: {
+      order,
+      frame,
+      keyframes: [
+        { time: 0, euler: [0, 0, 0] },
+        { time: 2, euler: [a, b, c] },
+      ],
+      compare: ['euler', 'slerp'],
+      time: 2,
+    },
+  };
+}
 
 function lockWidget(): LessonWidget {
   const element = el('div', 'lesson-figure');
@@ -20,14 +95,16 @@ function lockWidget(): LessonWidget {
     update(state: AppState) {
       const { angles, locked } = gimbalAt(state.scene, state.time);
       const [a, b, c] = angles;
-      const m = toMatrix(fromEuler(toRadians(angles), state.scene.order, state.scene.frame));
-      const combination = locked ? lockedCombination(state.scene.order, b * (Math.PI / 180), state.scene.frame) : null;
-      const line = locked && combination
-        ? `Locked (${state.scene.frame} ${state.scene.order}): a = ${fmt(a, 1)}°, b = ${fmt(b, 1)}°, c = ${fmt(c, 1)}°. Only ${combination === 'a+c' ? 'a + c' : 'a − c'} = ${fmt(combination === 'a+c' ? a + c : a - c, 1)}° is determined: 2 degrees of freedom.`
-        : `${state.scene.frame} ${state.scene.order}: a = ${fmt(a, 1)}°, b = ${fmt(b, 1)}°, c = ${fmt(c, 1)}°: 3 degrees of freedom.`;
+      const { order, frame } = state.scene;
+      const combination = locked ? lockedCombination(order, rad(b), frame) : null;
+      const line =
+        locked && combination
+          ? `Locked (${frame} ${order}): a = ${fmt(a, 1)}°, b = ${fmt(b, 1)}°, c = ${fmt(c, 1)}°. Only ${combinationText(combination)} is determined: 2 degrees of freedom.`
+          : `${frame} ${order} at the playhead: a = ${fmt(a, 1)}°, b = ${fmt(b, 1)}°, c = ${fmt(c, 1)}°: 3 degrees of freedom.`;
       if (line === shown) return;
       shown = line;
       setText(readout, line);
+      const m = toMatrix(fromEuler(toRadians(angles), order, frame));
       matrix.set(`M(${texNum(a, 1)}^\\circ,\\ ${texNum(b, 1)}^\\circ,\\ ${texNum(c, 1)}^\\circ) = ${texMatrix(m, 2)}`);
     },
   };
@@ -37,11 +114,19 @@ export const gimbalLock: Lesson = {
   id: 'gimbal-lock',
   title: 'Gimbal lock',
   short: 'Lock',
+  slides: 'slides 14–15',
   text: [
-    p('A gimbal is three nested rings, one per Euler angle. In intrinsic XYZ the outer ring turns about $x$ by $a$, the middle ring about $y$ by $b$, the inner ring about $z$ by $c$. Multiplying out $R_x(a)R_y(b)R_z(c)$ and setting $b = 90°$ gives'),
-    math('M = \\begin{pmatrix} 0 & 0 & 1 \\\\ \\sin\\theta & \\cos\\theta & 0 \\\\ -\\cos\\theta & \\sin\\theta & 0 \\end{pmatrix}, \\qquad \\theta = a + c'),
-    p('$a$ and $c$ appear only as their sum: turning the outer ring one way and the inner ring the other way by the same amount changes nothing. Two rings now share an axis, and the rig has lost a degree of freedom: it cannot turn about the axis that the missing ring used to cover. (The lecture\'s slide shows the transpose, written for row vectors; the conclusion is the same.)'),
-    p('The matrix is still a perfectly good rotation: the lock is in the description by angles, not in the orientation. At $b = -90°$ only $a - c$ is left. Incidentally, the lecture\'s own OrientationInterpolator, a quarter turn about $-y$, ends exactly at this lock in XYZ order.'),
+    p('A gimbal is three nested rings, one per Euler angle. In intrinsic XYZ the outer ring turns about $x$ by $a$, the middle ring about its $y$ by $b$, the inner ring about its $z$ by $c$. Slide 14 multiplies out the three turns and sets $\\beta = \\pi/2$, i.e. $b = 90°$. In column form (the transpose of the slide\'s matrix) that is'),
+    math('M(a, 90°, c) = \\begin{pmatrix} 0 & 0 & 1 \\\\ \\sin\\theta & \\cos\\theta & 0 \\\\ -\\cos\\theta & \\sin\\theta & 0 \\end{pmatrix}, \\qquad \\theta = a + c'),
+    p('$a$ and $c$ appear only through their sum (slide 14: "where $\\theta = \\alpha + \\gamma$, so one degree of freedom is lost"): the middle turn has laid the inner ring\'s axis onto the outer ring\'s, so both turn the body about the same axis, and no ring can turn it about the third. The matrix is still a perfectly good rotation: the lock is in the description by angles, not in the orientation. Below, the matrix at the playhead.'),
+    figure(lockWidget),
+    p('Which combination survives depends on the order, the frame and the middle angle:'),
+    list(
+      'Tait–Bryan orders lock at $b = \\pm 90°$. For the cyclic orders XYZ, YZX, ZXY in the intrinsic frame, $a + c$ survives at $b = +90°$ and $a - c$ at $b = -90°$.',
+      'The other three (XZY, YXZ, ZYX) swap the two; so does the extrinsic frame, and so does the sign of $b$. Two swaps cancel.',
+      'Proper Euler orders (XYX, XZX, YXY, YZY, ZXZ, ZYZ) lock at $b = 0°$, where $a + c$ survives, and at $b = 180°$, where $a - c$ does, in either frame.',
+    ),
+    p('Why: at $b = +90°$ in intrinsic XYZ the middle turn carries the inner axis $z$ onto $+x$, the outer axis pointing the same way, so the two turns add; at $-90°$ it lands on $-x$ and they subtract. The lecture\'s own OrientationInterpolator, a quarter turn about $-y$, ends exactly at this lock in XYZ: $b = -90°$.'),
   ],
   preset: {
     order: 'XYZ',
@@ -61,18 +146,8 @@ export const gimbalLock: Lesson = {
     { caption: 'Key 2 stops at b = 75°. At exactly 90° two rings would share an axis, leaving only a + c: one degree of freedom gone.', time: 2 },
   ],
   task: {
-    prompt: 'Make the rig lose a degree of freedom: bring the middle ring to 90° (set key 2\'s middle angle in the Rig panel or the keyframe editor, with the playhead on that key).',
-    check(state) {
-      const { angles, locked } = gimbalAt(state.scene, state.time);
-      if (locked) {
-        return { done: true, feedback: `Locked at b = ${fmt(angles[1], 1)}°: the first and third rings turn about the same axis, so only their combination matters. The rig has 2 degrees of freedom left.` };
-      }
-      const b = angles[1];
-      const proper = isProperEuler(state.scene.order);
-      const toGo = proper ? Math.min(Math.abs(b), Math.abs(180 - Math.abs(b))) : 90 - Math.abs(b);
-      const lock = proper ? '0° or 180°' : '±90°';
-      return { done: false, feedback: `The middle angle at the playhead is ${fmt(b, 1)}°, ${fmt(toGo, 1)}° away from the lock at ${lock}. It has to be exactly there.` };
-    },
+    prompt: 'Predict which combination of a and c survives a lock, and its value, for a fresh order, frame and middle angle; the rig then shows it.',
+    rounds: 2,
+    make: lockChallenge,
   },
-  widget: lockWidget,
 };

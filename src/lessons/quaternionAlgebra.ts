@@ -1,53 +1,65 @@
-// Lesson 5: quaternion algebra. A calculator for the product (both orders), conjugate, norm
-// and inverse of two quaternions the student types.
+// Lesson 6: quaternion algebra (lecture slides 18–20). A calculator for the product (both
+// orders), conjugate, norm and inverse of two quaternions the student types; the task solves
+// q₁·q = p, where the side the inverse goes on is the whole point.
 import { conjugate, inverse, multiply, norm, quat, type Quat } from '../math';
 import { el } from '../dom/el';
 import { TexSlot } from '../dom/tex';
-import { fmt, texNum, texQuat } from '../text/format';
-import { list, math, p, type Lesson, type LessonWidget, type WidgetContext } from './types';
+import { texNum, texQuat } from '../text/format';
+import { quatAnswer, quatFields, quatText, readQuat } from './format';
+import type { Random } from './random';
+import { figure, list, math, p, type Challenge, type Lesson, type LessonWidget } from './types';
 
-export interface CalculatorValue {
-  readonly q1: Quat | null;
-  readonly q2: Quat | null;
-}
-
-/** Products that agree to this (relative to the norms) count as equal: typed values are exact-ish. */
-const COMMUTE_TOLERANCE = 1e-9;
-/** Largest |component| accepted: beyond it products overflow into meaningless numbers. */
+/** Largest |component| the calculator accepts: beyond it products overflow into meaningless numbers. */
 const MAX_COMPONENT = 1e6;
 const COMPONENTS = ['w', 'x', 'y', 'z'] as const;
 
-function isCalculatorValue(value: unknown): value is CalculatorValue {
-  return typeof value === 'object' && value !== null && 'q1' in value && 'q2' in value;
+const isZeroVector = (a: Quat) => a.x === 0 && a.y === 0 && a.z === 0;
+const crossIsZero = (a: Quat, b: Quat) => a.y * b.z - a.z * b.y === 0 && a.z * b.x - a.x * b.z === 0 && a.x * b.y - a.y * b.x === 0;
+
+function integerQuat(random: Random, lo: number, hi: number): Quat {
+  return quat(random.int(lo, hi), random.int(lo, hi), random.int(lo, hi), random.int(lo, hi));
 }
 
-/** The task: two quaternions with non-zero vector parts whose products agree in both orders. */
-export function checkCommuting(value: unknown): { done: boolean; feedback: string } {
-  if (!isCalculatorValue(value) || !value.q1 || !value.q2) {
-    return { done: false, feedback: 'Type two valid quaternions into the calculator first.' };
-  }
-  const { q1, q2 } = value;
-  const v1 = Math.hypot(q1.x, q1.y, q1.z);
-  const v2 = Math.hypot(q2.x, q2.y, q2.z);
-  if (v1 === 0 || v2 === 0) {
-    return { done: false, feedback: 'A quaternion with no vector part is a plain number, and numbers commute with everything. Give both a non-zero vector part.' };
-  }
-  const a = multiply(q1, q2);
-  const b = multiply(q2, q1);
-  const gap = Math.hypot(a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z);
-  if (gap <= COMMUTE_TOLERANCE * Math.max(1, norm(q1) * norm(q2))) {
-    return {
-      done: true,
-      feedback: 'q₁·q₂ = q₂·q₁: the vector parts are parallel, so v₁ × v₂ = 0, the only term of the product that changes sign with the order. As rotations, these turn about one axis, and turns about one axis commute.',
-    };
-  }
+function solveChallenge(random: Random): Challenge {
+  let q1: Quat;
+  let q: Quat;
+  // q₁ not a unit (so the norm matters), and q₁, q not commuting (so the side matters).
+  do {
+    q1 = integerQuat(random, -1, 2);
+    q = integerQuat(random, -2, 2);
+  } while (norm(q1) ** 2 < 2 || isZeroVector(q1) || isZeroVector(q) || crossIsZero(q1, q));
+  const product = multiply(q1, q);
+  const inv = inverse(q1);
+  const candidates = [
+    { value: multiply(product, inv), feedback: 'That q solves q·q₁ = p: the inverse went on the wrong side. Quaternions do not commute, so q₁⁻¹ must stand where q₁ stands, on the left.' },
+    { value: multiply(conjugate(q1), product), feedback: 'The side is right, but q̄₁ is the inverse only for a unit quaternion: q₁⁻¹ = q̄₁ / ‖q₁‖².' },
+    { value: multiply(product, conjugate(q1)), feedback: 'Two slips: q̄₁ is not the inverse unless ‖q₁‖ = 1, and it belongs on the left, where q₁ stands.' },
+  ];
+  const close = (a: Quat, b: Quat) => Math.hypot(a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z) < 0.05;
+  const mistakes = candidates.filter((c, i) => !close(c.value, q) && !candidates.slice(0, i).some((d) => close(d.value, c.value)))
+    .map((c) => ({ answer: quatAnswer('q', c.value), feedback: c.feedback }));
   return {
-    done: false,
-    feedback: `q₁·q₂ − q₂·q₁ = (${fmt(a.w - b.w)}, ${fmt(a.x - b.x)}, ${fmt(a.y - b.y)}, ${fmt(a.z - b.z)}), which is 2 v₁ × v₂: not zero yet.`,
+    question: [
+      p(`q₁ = ${quatText(q1)} and p = ${quatText(product)}, written (w, x, y, z). Find the quaternion q with q₁ · q = p.`),
+    ],
+    fields: quatFields('q', 'q', 0.01),
+    solutions: [quatAnswer('q', q)],
+    mistakes,
+    comment: (answer) => {
+      const given = readQuat(answer, 'q');
+      if (![given.w, given.x, given.y, given.z].every(Number.isFinite)) return '';
+      return `Check: q₁ times your q is ${quatText(multiply(q1, given), 2)}, not p.`;
+    },
+    explanation: 'Multiplying q₁·q = p on the left by q₁⁻¹ = q̄₁/‖q₁‖² leaves q alone: q = q₁⁻¹ p. On the right it would not, because q₁ and q do not commute.',
+    hints: [
+      'Undo q₁ the way it was applied: it stands on the left of q, so multiply both sides on the left by its inverse.',
+      'q₁⁻¹ = q̄₁ / ‖q₁‖² (slide 19). Then q = q₁⁻¹ · p, with the product rule [s₁s₂ − v₁·v₂, s₁v₂ + s₂v₁ + v₁ × v₂].',
+      'The calculator below multiplies in both orders and shows q₁⁻¹: put q₁⁻¹ in its first row and p in its second.',
+    ],
   };
 }
 
-function calculator(context: WidgetContext): LessonWidget {
+function calculator(): LessonWidget {
   const element = el('form', 'lesson-calculator');
   element.setAttribute('aria-label', 'Quaternion calculator');
   element.addEventListener('submit', (event) => event.preventDefault());
@@ -62,7 +74,6 @@ function calculator(context: WidgetContext): LessonWidget {
     slots.forEach((s, i) => (s.element.hidden = (!q1 || !q2) && i > 0));
     if (!q1 || !q2) {
       slots[0]!.set('\\text{(fix the highlighted field)}');
-      context.recheck();
       return;
     }
     slots[0]!.set(`q_1 q_2 = ${texQuat(multiply(q1, q2))}`);
@@ -72,7 +83,6 @@ function calculator(context: WidgetContext): LessonWidget {
     slots[3]!.set(`\\|q_1\\| = ${texNum(n1)}`);
     slots[4]!.set(n1 === 0 ? 'q_1^{-1}\\ \\text{does not exist}' : `q_1^{-1} = ${texQuat(inverse(q1))}`);
     slots[5]!.set(`\\|q_1 q_2\\| = ${texNum(norm(multiply(q1, q2)))} = ${texNum(n1)} \\times ${texNum(norm(q2))}`);
-    context.recheck();
   };
 
   for (const name of ['q1', 'q2'] as const) {
@@ -97,7 +107,7 @@ function calculator(context: WidgetContext): LessonWidget {
       const parsed: number[] = [];
       let problem = '';
       for (const { input, c } of inputs) {
-        const text = input.value.trim();
+        const text = input.value.trim().replace('−', '-');
         const value = Number(text);
         const bad = text === '' || !Number.isFinite(value) || Math.abs(value) > MAX_COMPONENT;
         input.setAttribute('aria-invalid', String(bad));
@@ -114,17 +124,14 @@ function calculator(context: WidgetContext): LessonWidget {
   }
   element.append(results);
   refresh();
-  return {
-    element,
-    update() {},
-    value: (): CalculatorValue => ({ q1: values.q1, q2: values.q2 }),
-  };
+  return { element, update() {} };
 }
 
 export const quaternionAlgebra: Lesson = {
   id: 'quaternion-algebra',
   title: 'Quaternion algebra',
   short: 'ijk',
+  slides: 'slides 18–20',
   text: [
     p('Hamilton\'s quaternions (1843) are numbers $q = w + xi + yj + zk$, or $[s, v]$: a scalar and a 3D vector. The units multiply as $i^2 = j^2 = k^2 = ijk = -1$, so $ij = k$ but $ji = -k$. The product of two quaternions is'),
     math('[s_1, v_1]\\,[s_2, v_2] = [\\,s_1 s_2 - v_1\\cdot v_2,\\ \\ s_1 v_2 + s_2 v_1 + v_1\\times v_2\\,]'),
@@ -133,8 +140,10 @@ export const quaternionAlgebra: Lesson = {
       'Conjugate: $\\bar q = [s, -v]$, and $\\overline{q_1 q_2} = \\bar q_2\\,\\bar q_1$.',
       'Norm: $\\|q\\|^2 = q\\bar q = s^2 + |v|^2$, and $\\|q_1 q_2\\| = \\|q_1\\|\\,\\|q_2\\|$.',
       'Inverse: $q^{-1} = \\bar q / \\|q\\|^2$; for a unit quaternion it is just the conjugate.',
-      'As rotations, $i$, $j$ and $k$ are half turns about $x$, $y$ and $z$ (the keys of this lesson\'s scene).',
+      'Special cases (slide 20): scalars $[c, 0]$ multiply like numbers; $[x, (y, 0, 0)]$ multiply like the complex numbers $x + yi$; vectors $[0, v]$ multiply as $[0, u][0, v] = [-u\\cdot v,\\ u \\times v]$.',
     ),
+    p('The calculator applies these rules to any two quaternions you type.'),
+    figure(calculator),
   ],
   preset: {
     order: 'XYZ',
@@ -152,13 +161,13 @@ export const quaternionAlgebra: Lesson = {
   views: ['stage', 'sphere'],
   steps: [
     { caption: 'i · j = k, but j · i = −k: the order of a product matters.', time: 0 },
-    { caption: 'The quaternion i is a half turn about x.', time: 1 },
+    { caption: 'The unit quaternion i is a half turn about x (slide 28).', time: 1 },
     { caption: 'j is a half turn about y.', time: 2 },
     { caption: 'k is a half turn about z; and |q₁ q₂| = |q₁| |q₂| for any two.', time: 3 },
   ],
   task: {
-    prompt: 'With the calculator, find two quaternions, both with a non-zero vector part, whose product is the same in both orders: q₁·q₂ = q₂·q₁.',
-    check: (_state, value) => checkCommuting(value),
+    prompt: 'Solve a quaternion equation: which side the inverse goes on is the point.',
+    rounds: 1,
+    make: solveChallenge,
   },
-  widget: calculator,
 };

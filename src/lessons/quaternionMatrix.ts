@@ -1,22 +1,94 @@
-// Lesson 7: quaternion ↔ matrix. The live matrix of the quaternion at the playhead, the
-// lecture's three examples as keys, and why the w-first way back divides by zero at 180°.
-import { toMatrix, type Mat3 } from '../math';
-import { METHOD_LABELS } from '../text/methods';
-import type { AppState } from '../model/store';
+// Lesson 10: quaternion ↔ matrix (lecture slides 24–28). The live matrix of the quaternion at
+// the playhead and the way back from it; slide 26's slip (x from M₃₂ − M₂₃, not M₂₂ − M₃₃);
+// half turns as ±i, ±j, ±k, where the w-first formula divides by zero; and which of ±q a
+// conversion returns (w ≥ 0).
+import { conjugate, dot, fromAxisAngle, fromMatrix, negate, norm, toMatrix, vec3, type Mat3, type Quat } from '../math';
 import { el, setText } from '../dom/el';
 import { TexSlot } from '../dom/tex';
-import { fmt, texMatrix, texNum, texQuat, textQuat } from '../text/format';
-import { currentQuat, quaternionMethod } from './format';
-import { math, p, type Lesson, type LessonWidget } from './types';
+import type { AppState } from '../model/store';
+import { METHOD_LABELS } from '../text/methods';
+import { fmt, texMatrix, texNum, texQuat } from '../text/format';
+import { alreadyShown, currentQuat, length, presetQuats, quatAnswer, quatFields, quatText, quaternionMethod, rad, readQuat, scale } from './format';
+import type { Random } from './random';
+import { figure, math, p, type Challenge, type Lesson, type LessonWidget } from './types';
 
 const HALF = Math.SQRT1_2;
 /** Below this 4w the w-first formula's division is numerically meaningless. */
 const SMALL_FOUR_W = 1e-3;
-/** Matrix entries typed or computed this close to diag(1, −1, −1) count as it. */
-const ENTRY_TOLERANCE = 1e-3;
-/** "On the key": a step of the scrubber, or exactly there after "next key". */
-const ON_KEY_S = 0.01;
-const HALF_TURN_X: Mat3 = [1, 0, 0, 0, -1, 0, 0, 0, -1];
+
+/** The lecture's slide 26 as printed: w from the trace, then x from M₂₂ − M₃₃ (the slip), y and z correct. */
+export function lectureFromMatrix(m: Mat3): Quat {
+  const w = Math.sqrt(m[0] + m[4] + m[8] + 1) / 2;
+  return { w, x: (m[4] - m[8]) / (4 * w), y: (m[2] - m[6]) / (4 * w), z: (m[3] - m[1]) / (4 * w) };
+}
+
+/** Slide 26 with the slip corrected: x = (M₃₂ − M₂₃)/4w. Divides by zero at a half turn. */
+export function wFirstFromMatrix(m: Mat3): Quat {
+  const w = Math.sqrt(m[0] + m[4] + m[8] + 1) / 2;
+  return { w, x: (m[7] - m[5]) / (4 * w), y: (m[2] - m[6]) / (4 * w), z: (m[3] - m[1]) / (4 * w) };
+}
+
+const AXES = [
+  vec3(1, 0, 0), vec3(0, 1, 0), vec3(0, 0, 1), vec3(1, 1, 0), vec3(0, 1, -1), vec3(1, 0, 1), vec3(1, 1, 1), vec3(-1, 1, 0),
+];
+const ANGLES = [60, 90, 120, 150, -60, -90, 135] as const;
+
+function matrixChallenge(random: Random, round: number): Challenge {
+  const halfTurn = round >= 1;
+  let exact: Quat;
+  // Not one of the preset's keys, whose matrices and quaternions the lesson shows.
+  do {
+    const raw = random.pick(AXES);
+    exact = fromAxisAngle(scale(raw, 1 / length(raw)), rad(halfTurn ? 180 : random.pick(ANGLES)));
+  } while (alreadyShown(exact, presetQuats(quaternionMatrix.preset)));
+  // The question shows M to three decimals, which moves the quaternion by far less than the tolerance.
+  const m = toMatrix(exact).map((v) => Math.round(v * 1000) / 1000 + 0) as unknown as Mat3;
+  const q = exact;
+  // The lab's own representative (w ≥ 0, and at w = 0 the largest component positive) for the reveal.
+  const shown = fromMatrix(toMatrix(exact));
+  const solutions = [quatAnswer('q', q), quatAnswer('q', negate(q))];
+  const candidates: { value: Quat; feedback: string }[] = [
+    { value: conjugate(q), feedback: 'That is the conjugate, the opposite turn: you read M as the lecture\'s row-vector matrix (its transpose). Here M acts on column vectors, v′ = M v.' },
+  ];
+  if (!halfTurn) {
+    candidates.push({ value: lectureFromMatrix(m), feedback: 'Your x came from slide 26 as printed, (M₂₂ − M₃₃)/4w. That is a slip: the difference that equals 4wx is M₃₂ − M₂₃.' });
+  }
+  const close = (a: Quat, b: Quat) => Math.hypot(a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z) < 0.03;
+  const mistakes = candidates
+    .flatMap((c) => [c, { ...c, value: negate(c.value) }])
+    .filter((c) => ![q, negate(q)].some((s) => close(s, c.value)))
+    .map((c) => ({ answer: quatAnswer('q', c.value), feedback: c.feedback }));
+  return {
+    question: [p('A rotation matrix (column vectors, v′ = M v):'), math(`M = ${texMatrix(m, 3)}`), p('Give its unit quaternion (w, x, y, z). Either of the two signs is right.')],
+    fields: quatFields('q', 'q', 0.01),
+    solutions,
+    mistakes,
+    comment: (answer) => {
+      const given = readQuat(answer, 'q');
+      const n = norm(given);
+      return Number.isFinite(n) && Math.abs(n - 1) > 0.02 ? 'Your q is not of length 1, and a rotation\'s quaternion is.' : '';
+    },
+    explanation: halfTurn
+      ? 'The trace is −1, so w = 0 and the w-first formula divides by zero: start from the largest diagonal entry instead (1 + M₁₁ − M₂₂ − M₃₃ = 4x², and so on). A half turn is ±(0, n): both signs are the same rotation. Key 2 now holds the w ≥ 0 one that the lab\'s conversion picks, with the largest component positive.'
+      : 'w = ½√(1 + M₁₁ + M₂₂ + M₃₃), then x = (M₃₂ − M₂₃)/4w, y = (M₁₃ − M₃₁)/4w, z = (M₂₁ − M₁₂)/4w; −q gives the same M. Key 2 now holds q (the w ≥ 0 one), and the widget shows the way back.',
+    hints: [
+      halfTurn
+        ? 'Add up the diagonal: the trace is 1 + 2 cos θ. What angle is this, and what does that make w?'
+        : 'The trace gives w first: M₁₁ + M₂₂ + M₃₃ + 1 = 4w².',
+      halfTurn
+        ? 'With w = 0 the off-diagonal differences are all 0; use the diagonal: 1 + M₁₁ − M₂₂ − M₃₃ = 4x², 1 − M₁₁ + M₂₂ − M₃₃ = 4y², 1 − M₁₁ − M₂₂ + M₃₃ = 4z², and the sums M₁₂ + M₂₁ = 4xy, … for the relative signs.'
+        : 'Then x = (M₃₂ − M₂₃)/4w, y = (M₁₃ − M₃₁)/4w, z = (M₂₁ − M₁₂)/4w (slide 26 has the x difference wrong).',
+      'Check your q: its matrix, from the formula of slide 25, must give M back.',
+    ],
+    reveal: {
+      keyframes: [
+        { time: 0, euler: [0, 0, 0] },
+        { time: 2, q: { w: shown.w, x: shown.x, y: shown.y, z: shown.z } },
+      ],
+      time: 2,
+    },
+  };
+}
 
 function matrixWidget(): LessonWidget {
   const element = el('div', 'lesson-figure');
@@ -30,20 +102,21 @@ function matrixWidget(): LessonWidget {
     element,
     update(state: AppState) {
       const q = currentQuat(state);
+      const signature = quatText(q, 4);
+      if (signature === shown) return;
+      shown = signature;
       const m = toMatrix(q);
-      const key = `${texQuat(q)}`;
-      if (key === shown) return;
-      shown = key;
-      setText(readout, `${METHOD_LABELS[quaternionMethod(state)]} at t = ${fmt(state.time)} s: q = ${textQuat(q)}, so`);
+      setText(readout, `${METHOD_LABELS[quaternionMethod(state)]} at t = ${fmt(state.time)} s: q = ${quatText(q)}, so`);
       matrix.set(`M = ${texMatrix(m)}`);
-      const trace = m[0] + m[4] + m[8];
-      const w = Math.sqrt(Math.max(0, trace + 1)) / 2;
-      back.set(`w = \\tfrac{1}{2}\\sqrt{1 + M_{11} + M_{22} + M_{33}} = ${texNum(w)}`);
+      const w = Math.sqrt(Math.max(0, m[0] + m[4] + m[8] + 1)) / 2;
+      const recovered = fromMatrix(m);
+      back.set(`w = \\tfrac{1}{2}\\sqrt{1 + M_{11} + M_{22} + M_{33}} = ${texNum(w)},\\qquad q_{\\text{back}} = ${texQuat(recovered)}`);
+      const sign = dot(recovered, q) < 0 ? ' That is −q of the quaternion on show: the same rotation, the other sign; the square root picked w ≥ 0.' : ' The square root picks w ≥ 0, here the quaternion on show itself.';
       setText(
         note,
         4 * w < SMALL_FOUR_W
-          ? 'Here 4w is 0: x = (M₃₂ − M₂₃)/4w divides by zero. The way back must start from the largest diagonal entry instead.'
-          : `Back from M: 4w = ${fmt(4 * w, 3)}, x = (M₃₂ − M₂₃)/4w = ${fmt((m[7] - m[5]) / (4 * w), 3)}, y = (M₁₃ − M₃₁)/4w = ${fmt((m[2] - m[6]) / (4 * w), 3)}, z = (M₂₁ − M₁₂)/4w = ${fmt((m[3] - m[1]) / (4 * w), 3)}.`,
+          ? `A half turn: 4w = 0, and x = (M₃₂ − M₂₃)/4w divides by zero. The way back starts from the largest diagonal entry instead, and then makes that component positive (w = 0 cannot decide the sign).`
+          : `Back from M: 4w = ${fmt(4 * w, 3)}, x = (M₃₂ − M₂₃)/4w = ${fmt((m[7] - m[5]) / (4 * w), 3)}, y = (M₁₃ − M₃₁)/4w = ${fmt((m[2] - m[6]) / (4 * w), 3)}, z = (M₂₁ − M₁₂)/4w = ${fmt((m[3] - m[1]) / (4 * w), 3)}.${sign}`,
       );
     },
   };
@@ -53,11 +126,17 @@ export const quaternionMatrix: Lesson = {
   id: 'quaternion-matrix',
   title: 'Quaternion ↔ matrix',
   short: 'Matrix',
+  slides: 'slides 24–28',
   text: [
-    p('Writing $q v \\bar q$ out for $v = (v_x, v_y, v_z)$ gives a linear map, so a unit quaternion $q = [w, (x, y, z)]$ has a rotation matrix (column vectors, $v\' = Mv$):'),
+    p('Writing $q\\,v\\,\\bar q$ out for $v = (v_x, v_y, v_z)$ gives a linear map (slide 24 derives its first row from the Rodrigues formula), so a unit quaternion $q = [w, (x, y, z)]$ has a rotation matrix for column vectors, $v\' = Mv$ (slide 25):'),
     math('M = \\begin{pmatrix} 1-2y^2-2z^2 & 2xy-2wz & 2xz+2wy \\\\ 2xy+2wz & 1-2x^2-2z^2 & 2yz-2wx \\\\ 2xz-2wy & 2yz+2wx & 1-2x^2-2y^2 \\end{pmatrix}'),
-    p('$q$ and $-q$ give the same $M$: every entry is a product of two components. The keys of this lesson are the lecture\'s three examples: no turn, $-90°$ about $z$, and $90°$ about $x$.'),
-    p('Going back, the trace gives $w$ first: $1 + M_{11} + M_{22} + M_{33} = 4w^2$, then $x = (M_{32} - M_{23})/4w$ and likewise $y$ and $z$. (The lecture\'s slide writes $M_{22} - M_{33}$ for $x$, a slip: the difference that equals $4wx$ is $M_{32} - M_{23}$.) At a half turn $w = 0$, and the formula divides by zero. Robust code picks the largest of $w^2, x^2, y^2, z^2$ from the diagonal and starts from that one.'),
+    p('Slide 24 writes the rotation as $\\bar q\\,v\\,q$, but these are the rows of $q\\,v\\,\\bar q$ (lesson 7); with $\\bar q\\,v\\,q$ the matrix would be the transpose. And $q$ and $-q$ give the same $M$: every entry is a product of two components.'),
+    p('Going back (slide 26), the trace gives $w$ first, then the differences across the diagonal give the rest:'),
+    math('4w^2 = 1 + M_{11} + M_{22} + M_{33}, \\quad x = \\frac{M_{32} - M_{23}}{4w}, \\quad y = \\frac{M_{13} - M_{31}}{4w}, \\quad z = \\frac{M_{21} - M_{12}}{4w}'),
+    p('The slide writes $M_{22} - M_{33} = 4wx$, a slip: the difference that equals $4wx$ is $M_{32} - M_{23}$. Taking the positive root picks $w \\ge 0$: of the two quaternions $\\pm q$ of the matrix, the formula returns the one with $w \\ge 0$.'),
+    p('At a half turn $w = 0$ and the formula divides by zero. The quaternions $i, j, k$ are half turns about $x, y, z$ (slide 28), and so are $-i, -j, -k$: $\\operatorname{diag}(1, -1, -1)$ is both $i$ and $-i$. Robust code starts from the largest of $4w^2$, $4x^2 = 1 + M_{11} - M_{22} - M_{33}$, $4y^2$, $4z^2$ and fixes the sign by making that component positive.'),
+    figure(matrixWidget),
+    p('The keys are the lecture\'s examples (slide 27): no turn; $-90°$ about $z$, $q = (1/\\sqrt2, 0, 0, -1/\\sqrt2)$; $90°$ about $x$, $q = (1/\\sqrt2, 1/\\sqrt2, 0, 0)$; and the half turn $i$.'),
   ],
   preset: {
     order: 'XYZ',
@@ -66,6 +145,7 @@ export const quaternionMatrix: Lesson = {
       { time: 0, q: { w: 1, x: 0, y: 0, z: 0 } },
       { time: 1, q: { w: HALF, x: 0, y: 0, z: -HALF } },
       { time: 2, q: { w: HALF, x: HALF, y: 0, z: 0 } },
+      { time: 3, q: { w: 0, x: 1, y: 0, z: 0 } },
     ],
     compare: ['euler', 'slerp'],
     slerpPath: 'shortest',
@@ -76,23 +156,11 @@ export const quaternionMatrix: Lesson = {
     { caption: 'n = (0, 1, 0), θ = 0: q = (1, 0, 0, 0) and M is the identity.', time: 0 },
     { caption: 'n = (0, 0, 1), θ = −90°: q = (1/√2, 0, 0, −1/√2); M sends x to −y.', time: 1 },
     { caption: 'n = (1, 0, 0), θ = 90°: q = (1/√2, 1/√2, 0, 0); M sends y to z.', time: 2 },
+    { caption: 'q = i: a half turn about x, M = diag(1, −1, −1), and w = 0: the w-first formula divides by zero.', time: 3 },
   ],
   task: {
-    prompt: 'Add or change a key so that its matrix is diag(1, −1, −1), and put the playhead on it. What does the w-first formula do there?',
-    check(state) {
-      const index = state.scene.keyframes.findIndex((k) => toMatrix(k.q).every((v, i) => Math.abs(v - HALF_TURN_X[i]!) <= ENTRY_TOLERANCE));
-      if (index < 0) {
-        return { done: false, feedback: 'No key has that matrix yet. It is a half turn about x: Euler angles (180°, 0°, 0°), axis (1, 0, 0) with 180°, or the quaternion (0, 1, 0, 0).' };
-      }
-      const key = state.scene.keyframes[index]!;
-      if (Math.abs(state.time - key.time) > ON_KEY_S) {
-        return { done: false, feedback: `Key ${index + 1} has the matrix diag(1, −1, −1); now put the playhead on it (t = ${fmt(key.time)} s).` };
-      }
-      return {
-        done: true,
-        feedback: `Key ${index + 1} is the quaternion i, a half turn about x (lecture slide 28). Its trace is −1, so w = ½√(1 − 1) = 0 and x = (M₃₂ − M₂₃)/4w is 0/0. The lab's conversion starts from the largest diagonal entry instead: 1 + M₁₁ − M₂₂ − M₃₃ = 4x².`,
-      };
-    },
+    prompt: 'Read a quaternion off a rotation matrix; the second question is a half turn.',
+    rounds: 2,
+    make: matrixChallenge,
   },
-  widget: matrixWidget,
 };

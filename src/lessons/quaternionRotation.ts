@@ -1,20 +1,159 @@
-// Lesson 6: rotating with quaternions. The half angle, v' = q v q⁻¹, q and −q as one rotation
-// (the double cover), and the convention trap: q̄ v q turns the other way (the lecture's slip).
-import { conjugate, multiply, quat, rotate, toAxisAngle, type Quat } from '../math';
-import type { AppState } from '../model/store';
-import { el, setText } from '../dom/el';
+// Lesson 7: rotating with quaternions (lecture slides 21–23). v′ = q v q̄, the half angle per
+// side (which holds for the part of v across the axis only), and the lecture's q̄ v q, which
+// it writes on slides 21, 23 (twice) and 24 and which turns by −θ.
+import { conjugate, fromAxisAngle, multiply, quat, rotate, toAxisAngle, vec3, type Quat, type Vec3 } from '../math';
+import { el, setText, svg } from '../dom/el';
 import { TexSlot } from '../dom/tex';
-import { fmt, texQuat, textQuat } from '../text/format';
-import { DEGREE } from './format';
-import { math, p, type Lesson, type LessonWidget } from './types';
+import type { AppState } from '../model/store';
+import { fmt, texQuat } from '../text/format';
+import { alreadyShown, deg, dot3, length, presetQuats, quatText, rad, readVec, scale, sub, vecText, vectorAnswer, vectorFields } from './format';
+import type { Random } from './random';
+import { figure, math, p, type Challenge, type Lesson, type LessonWidget } from './types';
 
 const HALF = Math.SQRT1_2;
 /** Key 2 of the preset: a quarter turn about z, q = [cos 45°, (0, 0, sin 45°)]. */
 export const QUARTER_TURN_Z: Quat = quat(HALF, 0, 0, HALF);
-/** Four typed decimals of 0.7071 are this close to √½. */
-const TYPED_TOLERANCE = 1e-3;
 
-const pure = (v: { x: number; y: number; z: number }) => quat(0, v.x, v.y, v.z);
+const pure = (v: Vec3): Quat => quat(0, v.x, v.y, v.z);
+const vectorPart = (q: Quat): Vec3 => vec3(q.x, q.y, q.z);
+
+/** q v q̄, the rotation this lab uses (active, right-handed). */
+export const sandwich = (q: Quat, v: Vec3): Vec3 => vectorPart(multiply(multiply(q, pure(v)), conjugate(q)));
+/** q̄ v q, the lecture's form on slides 21, 23 and 24. */
+export const lectureSandwich = (q: Quat, v: Vec3): Vec3 => vectorPart(multiply(multiply(conjugate(q), pure(v)), q));
+
+const AXES: readonly Vec3[] = [
+  vec3(1, 0, 0), vec3(0, 1, 0), vec3(0, 0, 1), vec3(0, 0, -1), vec3(0, -1, 0),
+  vec3(1, 1, 0), vec3(1, 0, 1), vec3(0, 1, 1), vec3(1, -1, 0), vec3(1, 1, 1),
+];
+const ANGLES = [60, 90, 120, 180, -90, 90, 120] as const;
+
+function rotateChallenge(random: Random): Challenge {
+  let n: Vec3, theta: number, q: Quat;
+  // Not key 2 of the preset, whose sandwiches the lesson's figure shows.
+  do {
+    const axisRaw = random.pick(AXES);
+    n = scale(axisRaw, 1 / length(axisRaw));
+    theta = random.pick(ANGLES);
+    q = fromAxisAngle(n, rad(theta));
+  } while (alreadyShown(q, presetQuats(quaternionRotation.preset)));
+  let v: Vec3;
+  // v not along the axis (it would not turn) and not across it only (the split would not matter).
+  do v = vec3(random.int(-2, 2), random.int(-2, 2), random.int(-2, 2));
+  while (length(v) === 0 || length(sub(v, scale(n, dot3(n, v)))) < 0.5);
+  const lecture = random.next() < 0.35;
+  const right = lecture ? lectureSandwich(q, v) : sandwich(q, v);
+  const asked = lecture ? 'q̄ v q (the lecture\'s form)' : 'q v q̄';
+  const close = (a: Vec3, b: Vec3) => length(sub(a, b)) < 0.05;
+  const candidates: { value: Vec3; feedback: string }[] = [
+    {
+      value: lecture ? sandwich(q, v) : lectureSandwich(q, v),
+      feedback: lecture
+        ? 'That is q v q̄. The question asks for q̄ v q, the lecture\'s form, which turns by −θ: the same axis, the other way round.'
+        : 'That is q̄ v q, the lecture\'s form: it turns by −θ. This lab (and the matrix of slides 24–25) uses q v q̄.',
+    },
+    { value: rotate(fromAxisAngle(n, rad(lecture ? -theta / 2 : theta / 2)), v), feedback: 'That turns v by half the angle. Each side of the sandwich turns the part across the axis by θ/2; both together turn it by θ.' },
+    { value: rotate(fromAxisAngle(n, rad(lecture ? -2 * theta : 2 * theta)), v), feedback: 'That turns v by twice the angle: q holds θ/2, not θ, in w = cos θ/2.' },
+    { value: v, feedback: 'That is v unchanged. Only the part of v along the axis stays put; the rest turns.' },
+  ];
+  const mistakes = candidates
+    .filter((c, i) => !close(c.value, right) && !candidates.slice(0, i).some((d) => close(d.value, c.value)))
+    .map((c) => ({ answer: vectorAnswer('v', c.value), feedback: c.feedback }));
+  return {
+    question: [p(`q = ${quatText(q, 4)} (w, x, y, z) and v = ${vecText(v)}. What is ${asked}?`)],
+    fields: vectorFields('v', 'Result', 0.01),
+    solutions: [vectorAnswer('v', right)],
+    mistakes,
+    comment: (answer) => {
+      const given = readVec(answer, 'v');
+      return Number.isFinite(length(given)) && Math.abs(length(given) - length(v)) > 0.05
+        ? 'A rotation keeps lengths, and yours is not as long as v.'
+        : '';
+    },
+    explanation: lecture
+      ? 'q̄ v q turns v by −θ about n: the part along the axis stays, the part across turns the other way. Key 2 now holds q; the widget below shows both sandwiches.'
+      : 'q v q̄ keeps the part of v along n and turns the part across it by θ. Key 2 now holds q; the widget below shows both sandwiches.',
+    hints: [
+      'Read the turn from q first: w = cos θ/2 and (x, y, z) = n sin θ/2. Then split v into its part along n, which stays, and its part across n, which turns.',
+      lecture
+        ? 'q̄ v q turns by −θ: apply the Rodrigues formula with −θ, or multiply q̄ · [0, v] · q out with the product rule.'
+        : 'Apply the Rodrigues formula, v cos θ + n (n·v)(1 − cos θ) + (n × v) sin θ, or multiply q · [0, v] · q̄ out with the product rule.',
+      'The quaternion calculator in lesson 6 multiplies quaternions: q · [0, v] first, then the result · q̄.',
+    ],
+    reveal: {
+      keyframes: [
+        { time: 0, euler: [0, 0, 0] },
+        { time: 2, q: { w: q.w, x: q.x, y: q.y, z: q.z } },
+      ],
+      time: 2,
+    },
+  };
+}
+
+const SIZE = 150;
+const C = SIZE / 2;
+const R = 56;
+
+/** The half-angle split: v = v∥ + v⊥ for a turn about z, θ chosen on a slider. */
+function halfAngleWidget(): LessonWidget {
+  const element = el('figure', 'lesson-figure half-angle');
+  const caption = el('figcaption');
+  caption.id = 'half-angle-caption';
+  const control = el('label', 'lesson-slider');
+  const slider = el('input');
+  slider.type = 'range';
+  slider.min = '0';
+  slider.max = '360';
+  slider.step = '5';
+  slider.value = '120';
+  control.append(document.createTextNode('Turn angle θ about z '), slider);
+  const picture = svg('svg', { viewBox: `0 0 ${SIZE} ${SIZE}`, class: 'lesson-svg half-angle-svg', role: 'img', 'aria-labelledby': caption.id });
+  const arrow = (cls: string) => svg('line', { x1: C, y1: C, x2: C, y2: C, class: cls, 'stroke-linecap': 'round' });
+  const start = arrow('svg-vec svg-vec-start');
+  const half = arrow('svg-vec svg-vec-half');
+  const full = arrow('svg-vec svg-vec-full');
+  picture.append(svg('circle', { cx: C, cy: C, r: R, class: 'svg-axis svg-circle' }), start, half, full);
+  const label = (text: string, cls: string) => {
+    const t = svg('text', { class: `svg-label ${cls}` });
+    t.textContent = text;
+    picture.append(t);
+    return t;
+  };
+  const halfLabel = label('q v⊥', 'svg-vec-half');
+  const fullLabel = label('q v⊥ q̄', 'svg-vec-full');
+  const startLabel = label('v⊥', 'svg-vec-start');
+  const formulas = new TexSlot(true);
+  element.append(control, picture, formulas.element, caption);
+  const place = (line: SVGLineElement, text: SVGTextElement, angleDeg: number) => {
+    const x = C + R * Math.cos(rad(angleDeg));
+    const y = C - R * Math.sin(rad(angleDeg));
+    line.setAttribute('x2', String(x));
+    line.setAttribute('y2', String(y));
+    text.setAttribute('x', String(C + (R + 14) * Math.cos(rad(angleDeg)) - 12));
+    text.setAttribute('y', String(C - (R + 10) * Math.sin(rad(angleDeg)) + 4));
+  };
+  const draw = () => {
+    const theta = Number(slider.value);
+    const q = fromAxisAngle(vec3(0, 0, 1), rad(theta));
+    const vPerp = vec3(1, 0, 0);
+    const vPar = vec3(0, 0, 1);
+    place(start, startLabel, 0);
+    place(half, halfLabel, theta / 2);
+    place(full, fullLabel, theta);
+    const qvPerp = multiply(q, pure(vPerp));
+    const qvPar = multiply(q, pure(vPar));
+    formulas.set(
+      `\\theta = ${theta}^\\circ:\\quad q\\,v_\\perp = ${texQuat(qvPerp, 2)},\\quad q\\,v_\\perp\\bar q = ${texQuat(multiply(qvPerp, conjugate(q)), 2)},\\quad q\\,v_\\parallel = ${texQuat(qvPar, 2)},\\quad q\\,v_\\parallel\\bar q = ${texQuat(multiply(qvPar, conjugate(q)), 2)}`,
+    );
+    setText(
+      caption,
+      `Looking down the axis z, for v = (1, 0, 1) = v∥ + v⊥ with v∥ = (0, 0, 1) and v⊥ = (1, 0, 0): q v⊥ is v⊥ turned by θ/2 = ${fmt(theta / 2, 1)}°, and q v⊥ q̄ by the full θ. q v∥ has a scalar part (${fmt(qvPar.w, 2)}): it is not a vector, and only the sandwich brings v∥ back unchanged.`,
+    );
+  };
+  slider.addEventListener('input', draw);
+  draw();
+  return { element, update() {} };
+}
 
 function trapWidget(): LessonWidget {
   const element = el('div', 'lesson-figure');
@@ -30,13 +169,11 @@ function trapWidget(): LessonWidget {
       if (!key || key.q === shown) return;
       shown = key.q;
       const q = key.q;
-      const v = pure({ x: 1, y: 0, z: 0 });
-      const right = multiply(multiply(q, v), conjugate(q));
-      const wrong = multiply(multiply(conjugate(q), v), q);
+      const x = vec3(1, 0, 0);
       const { axis, angle } = toAxisAngle(q);
-      setText(readout, `Key 2: q = ${textQuat(q)}, a turn of ${fmt(angle / DEGREE, 1)}° about (${fmt(axis.x)}, ${fmt(axis.y)}, ${fmt(axis.z)}). Applied to v = x:`);
-      active.set(`q\\,v\\,\\bar q = ${texQuat(right)}`);
-      passive.set(`\\bar q\\,v\\,q = ${texQuat(wrong)} \\quad(\\text{the opposite turn})`);
+      setText(readout, `Key 2: q = ${quatText(q)}, a turn of ${fmt(deg(angle), 1)}° about ${vecText(axis, 2)}. Applied to v = x = (1, 0, 0):`);
+      active.set(`q\\,v\\,\\bar q = ${texQuat(pure(sandwich(q, x)))}\\quad(\\text{turned by }\\theta)`);
+      passive.set(`\\bar q\\,v\\,q = ${texQuat(pure(lectureSandwich(q, x)))}\\quad(\\text{turned by }{-\\theta})`);
     },
   };
 }
@@ -45,12 +182,18 @@ export const quaternionRotation: Lesson = {
   id: 'quaternion-rotation',
   title: 'Rotating with quaternions',
   short: 'Rotate',
+  slides: 'slides 21–23',
   text: [
-    p('A turn by $\\theta$ about the unit axis $n$ is the unit quaternion with half the angle:'),
+    p('A turn by $\\theta$ about the unit axis $n$ is the unit quaternion with half the angle, and it turns a vector $v$, written as the pure quaternion $[0, v]$, by a sandwich:'),
     math('q = \\left[\\cos\\tfrac{\\theta}{2},\\ n\\sin\\tfrac{\\theta}{2}\\right], \\qquad v\' = q\\,v\\,q^{-1} = q\\,v\\,\\bar q'),
-    p('The vector $v$ is written as the quaternion $[0, v]$; the sandwich returns a pure vector again, turned by the full angle $\\theta$: each side contributes half.'),
-    p('Because $q$ appears twice, $-q$ gives the same result: $(-q)\\,v\\,(-\\bar q) = q\\,v\\,\\bar q$. Every rotation has exactly two quaternions, antipodes on the unit sphere: the double cover. A turn by $\\theta$ about $n$ and by $360° - \\theta$ about $-n$ are the same orientation, and their quaternions are $q$ and $-q$.'),
-    p('A trap: the lecture writes the rotation as $\\bar q\\,v\\,q$ on one slide, while its matrix on the following slides is that of $q\\,v\\,\\bar q$. The two differ: $\\bar q\\,v\\,q$ turns by $-\\theta$. This lab uses $q\\,v\\,\\bar q$ (Hamilton\'s product, active rotations) throughout.'),
+    p('"Each side contributes half the angle" holds for the part of $v$ across the axis only. Split $v = v_\\parallel + v_\\perp$. The part along the axis commutes with $q$, so $q\\,v_\\parallel\\,\\bar q = v_\\parallel$: it does not turn at all, and $q\\,v_\\parallel$ alone is not even a vector (it has a scalar part). The part across the axis satisfies $v_\\perp \\bar q = q\\,v_\\perp$, so'),
+    math('q\\,v_\\perp = v_\\perp\\cos\\tfrac{\\theta}{2} + (n\\times v_\\perp)\\sin\\tfrac{\\theta}{2}, \\qquad q\\,v_\\perp\\,\\bar q = q^2 v_\\perp = v_\\perp\\cos\\theta + (n\\times v_\\perp)\\sin\\theta'),
+    figure(halfAngleWidget),
+    p('The lecture writes the rotation the other way round, $R_q(v) = q^{-1} v\\, q = \\bar q\\, v\\, q$: on slide 21, twice on slide 23 (the proof that $v$ is invariant under turns about itself, and the composition proof) and on slide 24. Expanded honestly, that is the Rodrigues formula with $-\\theta$:'),
+    math('\\bar q\\,v\\,q = v\\cos\\theta + n\\,(n\\cdot v)(1-\\cos\\theta) - (n\\times v)\\sin\\theta'),
+    p('Slide 21\'s last line, with $+(n\\times v)\\sin\\theta$, is the expansion of $q\\,v\\,\\bar q$, and so are the matrices on slides 24–25 (lesson 10). So $\\bar q\\,v\\,q$ turns by $-\\theta$: the same axis, the other way round. This lab uses $q\\,v\\,\\bar q$ throughout. Below, both sandwiches for key 2.'),
+    figure(trapWidget),
+    p('The consequence is the order of composition (slide 23): with $\\bar q\\,v\\,q$, "$q_1$, then $q_2$" is $q_1 q_2$; with $q\\,v\\,\\bar q$ it is $q_2 q_1$ (next lesson). Slide 23 also says that turning by $\\theta$ about $n$ and by $-\\theta$ about $-n$ are the same: indeed $[\\cos(-\\tfrac{\\theta}{2}), -n\\sin(-\\tfrac{\\theta}{2})] = [\\cos\\tfrac{\\theta}{2}, n\\sin\\tfrac{\\theta}{2}]$, the same quaternion $q$, not $-q$ ($-q$ is the turn by $\\theta - 360°$, lesson 9).'),
   ],
   preset: {
     order: 'XYZ',
@@ -63,32 +206,15 @@ export const quaternionRotation: Lesson = {
     slerpPath: 'shortest',
     time: 2,
   },
-  view: { antipodes: true },
   views: ['stage', 'sphere'],
   steps: [
     { caption: 'A quarter turn about z: q = [cos 45°, (0, 0, sin 45°)], half the angle in the quaternion.', time: 2 },
-    { caption: 'Half way the quaternion has moved half way along its arc on S³.', time: 1 },
-    { caption: 'q and −q are the same orientation: the S³ view shows both, antipodes.', time: 2 },
+    { caption: 'Half way, the quaternion has moved half way along its arc on S³.', time: 1 },
+    { caption: 'q v q̄ turns x to y; the lecture\'s q̄ v q would turn it to −y.', time: 2 },
   ],
   task: {
-    prompt: 'Give key 2 the quaternion −q (all four signs flipped) in the keyframe editor. Does the body move? Where does the key go on S³?',
-    check(state) {
-      const key = state.scene.keyframes[1];
-      if (!key) return { done: false, feedback: 'The scene needs a second keyframe; open the lesson again to get it back.' };
-      const q = key.q;
-      const flipped = [q.w + HALF, q.x, q.y, q.z + HALF].every((d) => Math.abs(d) <= TYPED_TOLERANCE);
-      if (flipped) {
-        return {
-          done: true,
-          feedback: `Key 2 is now ${textQuat(q)} = −q. The rotation q v q̄ is unchanged (the two signs cancel), so the body and the rig stay where they were; on S³ the key jumped to the opposite point.`,
-        };
-      }
-      const rotated = rotate(q, { x: 1, y: 0, z: 0 });
-      return {
-        done: false,
-        feedback: `Key 2 is ${textQuat(q)} and sends x to (${fmt(rotated.x)}, ${fmt(rotated.y)}, ${fmt(rotated.z)}). Enter (−0.7071, 0, 0, −0.7071).`,
-      };
-    },
+    prompt: 'Rotate a vector with a quaternion sandwich, q v q̄ or the lecture\'s q̄ v q.',
+    rounds: 1,
+    make: rotateChallenge,
   },
-  widget: trapWidget,
 };

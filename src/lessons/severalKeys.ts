@@ -1,50 +1,145 @@
-// Lesson 10: several keyframes. Piecewise SLERP changes its angular velocity abruptly at every
-// interior key; SQUAD passes through the same keys with a smooth one.
-import { angularVelocity, type Method, type Vec3 } from '../math';
+// Lesson 14: several keyframes (lecture slide 33). Piecewise SLERP changes its angular velocity
+// abruptly at every interior key; SQUAD, a C¹ spline, passes through the same keys with a
+// continuous angular velocity, but its angular acceleration still jumps there (not C²).
+import { angularVelocity, multiply, type Method, type Quat, type Vec3 } from '../math';
+import { dataTable, el, setText, svg } from '../dom/el';
 import { orientationAt } from '../model/sampling';
-import type { Scene } from '../model/scene';
+import { keyRange, type Scene } from '../model/scene';
 import type { AppState } from '../model/store';
-import { el } from '../dom/el';
 import { fmt } from '../text/format';
-import { DEGREE } from './format';
-import { math, p, type Lesson, type LessonWidget } from './types';
+import { AXIS_LETTERS, axisTurn, choiceField, deg, length, num, numberField, sub } from './format';
+import type { Random } from './random';
+import { figure, math, p, type Challenge, type Lesson, type LessonWidget } from './types';
 
 /** Half-width of the finite difference around a key, as a fraction of the shorter segment. */
 const PROBE_FRACTION = 1e-4;
-/** A jump in angular velocity below this (degrees per second) is no kink one could see. */
-export const SMOOTH_DEG_PER_S = 1;
+/** Step of the second differences for angular acceleration, as a fraction of the shorter segment. */
+const ACCEL_FRACTION = 2e-3;
 
-const length = (v: Vec3) => Math.hypot(v.x, v.y, v.z);
+/** ω between two nearby moments (world frame, rad/s): the velocity at their midpoint. */
+function omega(scene: Scene, method: Method, t0: number, t1: number): Vec3 {
+  return angularVelocity(orientationAt(scene, method, t0), orientationAt(scene, method, t1), t1 - t0);
+}
+
+function shortestSegment(scene: Scene, i: number): number {
+  const keys = scene.keyframes;
+  return Math.min(keys[i]!.time - keys[i - 1]!.time, keys[i + 1]!.time - keys[i]!.time);
+}
 
 /** |ω after − ω before| at interior key i (degrees per second), from one-sided differences. */
 export function velocityJump(scene: Scene, method: Method, i: number): number {
-  const keys = scene.keyframes;
-  const t = keys[i]!.time;
-  const h = PROBE_FRACTION * Math.min(t - keys[i - 1]!.time, keys[i + 1]!.time - t);
-  const before = angularVelocity(orientationAt(scene, method, t - h), orientationAt(scene, method, t), h);
-  const after = angularVelocity(orientationAt(scene, method, t), orientationAt(scene, method, t + h), h);
-  return length({ x: after.x - before.x, y: after.y - before.y, z: after.z - before.z }) / DEGREE;
+  const t = scene.keyframes[i]!.time;
+  const h = PROBE_FRACTION * shortestSegment(scene, i);
+  return deg(length(sub(omega(scene, method, t, t + h), omega(scene, method, t - h, t))));
 }
 
-function interior(scene: Scene): number[] {
-  return scene.keyframes.map((_, i) => i).slice(1, -1);
+/** Angular speed just before and just after interior key i (degrees per second). */
+export function speedsAround(scene: Scene, method: Method, i: number): { before: number; after: number } {
+  const t = scene.keyframes[i]!.time;
+  const h = PROBE_FRACTION * shortestSegment(scene, i);
+  return { before: deg(length(omega(scene, method, t - h, t))), after: deg(length(omega(scene, method, t, t + h))) };
 }
 
-function jumpTable(): LessonWidget {
+/** |α after − α before| at interior key i (degrees per second squared), from one-sided second differences. */
+export function accelerationJump(scene: Scene, method: Method, i: number): number {
+  const t = scene.keyframes[i]!.time;
+  const h = ACCEL_FRACTION * shortestSegment(scene, i);
+  const before = sub(omega(scene, method, t - h, t), omega(scene, method, t - 2 * h, t - h));
+  const after = sub(omega(scene, method, t + h, t + 2 * h), omega(scene, method, t, t + h));
+  return deg(length(sub(after, before))) / h;
+}
+
+/** |α| at time t (degrees per second squared), by central differences of ω. */
+export function accelerationAt(scene: Scene, method: Method, t: number, h: number): number {
+  return deg(length(sub(omega(scene, method, t, t + h), omega(scene, method, t - h, t)))) / h;
+}
+
+const interior = (scene: Scene) => scene.keyframes.map((_, i) => i).slice(1, -1);
+
+interface Segment {
+  readonly axis: 0 | 1 | 2;
+  readonly degrees: number;
+  readonly seconds: number;
+}
+
+function squadChallenge(random: Random): Challenge {
+  let segments: Segment[];
+  let speeds: number[];
+  do {
+    const first = random.int(0, 2) as 0 | 1 | 2;
+    const axes = [first, ((first + random.int(1, 2)) % 3) as 0 | 1 | 2];
+    axes.push(((axes[1]! + random.int(1, 2)) % 3) as 0 | 1 | 2);
+    segments = axes.map((axis) => ({ axis, degrees: random.int(3, 12) * 10, seconds: random.pick([0.5, 1, 1.5, 2]) }));
+    speeds = segments.map((s) => s.degrees / s.seconds);
+  } while (Math.abs(Math.abs(speeds[1]! - speeds[0]!) - Math.abs(speeds[2]! - speeds[1]!)) < 10 || speeds[0] === speeds[1] || speeds[1] === speeds[2]);
+  const jumps = [speeds[1]! - speeds[0]!, speeds[2]! - speeds[1]!];
+  const bigger = Math.abs(jumps[0]!) > Math.abs(jumps[1]!) ? 0 : 1;
+  const key = String(bigger + 2);
+  const change = jumps[bigger]!;
+  const describe = (s: Segment, i: number) => `${i === 0 ? '' : 'then '}${s.degrees}° about ${i === 0 ? '' : 'the body\'s '}${AXIS_LETTERS[s.axis]} in ${num(s.seconds, 1)} s`;
+  let q: Quat = { w: 1, x: 0, y: 0, z: 0 };
+  let time = 0;
+  const keyframes = [{ time: 0, euler: [0, 0, 0] as [number, number, number] }] as { time: number; euler?: [number, number, number]; q?: { w: number; x: number; y: number; z: number } }[];
+  for (const s of segments) {
+    q = multiply(q, axisTurn(s.axis, s.degrees));
+    time += s.seconds;
+    keyframes.push({ time, q: { w: q.w, x: q.x, y: q.y, z: q.z } });
+  }
+  return {
+    question: [
+      p(`Four keys, played by piecewise SLERP and by SQUAD: from rest, ${segments.map(describe).join(', ')}. At which interior key does SLERP's angular speed change more, and by how much (after minus before)? And what does SQUAD do at the keys?`),
+    ],
+    fields: [
+      choiceField('key', 'Bigger change at', [['2', 'key 2'], ['3', 'key 3']]),
+      numberField('change', 'Change in speed', 0.5, '°/s'),
+      choiceField('velocity', 'SQUAD\'s angular velocity there', [['continuous', 'is continuous'], ['jumps', 'jumps']]),
+      choiceField('acceleration', 'SQUAD\'s angular acceleration there', [['continuous', 'is continuous'], ['jumps', 'jumps']]),
+    ],
+    solutions: [{ key, change, velocity: 'continuous', acceleration: 'jumps' }],
+    mistakes: [
+      { answer: { key, change: -change, velocity: 'continuous', acceleration: 'jumps' }, feedback: 'The size is right, the sign is not: the change is the speed after the key minus the speed before.' },
+    ],
+    comment: (answer) =>
+      answer.velocity !== 'continuous' || answer.acceleration !== 'jumps'
+        ? 'About SQUAD: it is built to be C¹. Which derivative of the orientation does that make continuous, and which one does it leave free to jump?'
+        : '',
+    explanation: 'Each SLERP segment turns at its own constant speed, angle over duration, so the speed steps at every key. SQUAD is a C¹ spline: its angular velocity is continuous at the keys, its angular acceleration is not. The keys are now in the scene, with the playhead on that key: the plots show the step, and the widget the acceleration jump.',
+    hints: [
+      'Piecewise SLERP turns each segment at a constant speed: the segment\'s angle divided by its duration.',
+      'Work out the three speeds, then the two changes at keys 2 and 3. For SQUAD, recall what C¹ means: the first derivative is continuous, the second need not be.',
+      'The angular-speed plot shows SLERP\'s steps; the widget below lists the jumps of both methods at each key.',
+    ],
+    reveal: { keyframes, compare: ['slerp', 'squad'], slerpPath: 'shortest', time: keyframes[bigger + 1]!.time },
+  };
+}
+
+const W = 300;
+const H = 130;
+const PAD_L = 40;
+const PAD_R = 10;
+const PAD_T = 10;
+const PAD_B = 24;
+const SAMPLES = 160;
+
+/** SQUAD's angular acceleration against time, with the keys marked: steps at the keys. */
+function accelerationWidget(): LessonWidget {
   const element = el('figure', 'lesson-figure');
-  const table = el('table', 'lesson-table');
-  const caption = el('caption', undefined, 'Jump in angular velocity at each interior key (degrees per second)');
-  const head = el('tr');
-  head.append(...['Key', 'Time', 'SLERP', 'SQUAD'].map((t) => {
-    const th = el('th', undefined, t);
-    th.scope = 'col';
-    return th;
-  }));
-  const thead = el('thead');
-  thead.append(head);
-  const body = el('tbody');
-  table.append(caption, thead, body);
-  element.append(table);
+  const caption = el('figcaption');
+  caption.id = 'squad-acceleration-caption';
+  const picture = svg('svg', { viewBox: `0 0 ${W} ${H}`, class: 'lesson-svg', role: 'img', 'aria-labelledby': caption.id });
+  const curve = svg('polyline', { class: 'svg-curve svg-squad' });
+  const marks = svg('g');
+  const top = svg('text', { x: PAD_L - 4, y: PAD_T + 4, 'text-anchor': 'end', class: 'svg-label' });
+  const axisLabel = svg('text', { x: (PAD_L + W - PAD_R) / 2, y: H - 4, 'text-anchor': 'middle', class: 'svg-label' });
+  axisLabel.textContent = 'time; SQUAD |angular acceleration|';
+  const zero = svg('text', { x: PAD_L - 4, y: H - PAD_B + 4, 'text-anchor': 'end', class: 'svg-label' });
+  zero.textContent = '0';
+  picture.append(
+    svg('line', { x1: PAD_L, y1: H - PAD_B, x2: W - PAD_R, y2: H - PAD_B, class: 'svg-axis' }),
+    svg('line', { x1: PAD_L, y1: PAD_T, x2: PAD_L, y2: H - PAD_B, class: 'svg-axis' }),
+    marks, curve, top, zero, axisLabel,
+  );
+  element.append(picture, caption);
   let shown: Scene | null = null;
   return {
     element,
@@ -52,21 +147,57 @@ function jumpTable(): LessonWidget {
       if (state.scene === shown) return;
       shown = state.scene;
       const scene = state.scene;
-      const rows = interior(scene).map((i) => {
-        const row = el('tr');
-        const name = el('th', undefined, String(i + 1));
-        name.scope = 'row';
-        row.append(name, el('td', undefined, `${fmt(scene.keyframes[i]!.time)} s`), el('td', undefined, fmt(velocityJump(scene, 'slerp', i), 1)), el('td', undefined, fmt(velocityJump(scene, 'squad', i), 1)));
-        return row;
+      const { start, end } = keyRange(scene);
+      const span = end - start;
+      const h = span / SAMPLES / 4;
+      const times = Array.from({ length: SAMPLES + 1 }, (_, i) => start + (span * i) / SAMPLES).map((t) =>
+        Math.min(end - 2 * h, Math.max(start + 2 * h, t)),
+      );
+      // Never sample across a key: a difference straddling it would blur the step into a spike.
+      const values = times.map((t) => {
+        const keyNear = scene.keyframes.find((k) => Math.abs(k.time - t) < h * 1.01);
+        const at = keyNear ? (t < keyNear.time ? keyNear.time - 1.5 * h : keyNear.time + 1.5 * h) : t;
+        return accelerationAt(scene, 'squad', at, h / 2);
       });
-      body.replaceChildren(...rows);
-      if (rows.length === 0) {
-        const row = el('tr');
-        const cell = el('td', undefined, 'Two keys have no interior key: add one.');
-        cell.colSpan = 4;
-        row.append(cell);
-        body.append(row);
-      }
+      const max = Math.max(...values, 1e-6);
+      const gx = (t: number) => PAD_L + ((t - start) / span) * (W - PAD_L - PAD_R);
+      const gy = (v: number) => H - PAD_B - (v / max) * (H - PAD_T - PAD_B);
+      curve.setAttribute('points', times.map((t, i) => `${gx(t)},${gy(values[i]!)}`).join(' '));
+      marks.replaceChildren(
+        ...scene.keyframes.map((k, i) => {
+          const g = svg('g');
+          const line = svg('line', { x1: gx(k.time), x2: gx(k.time), y1: PAD_T, y2: H - PAD_B, class: 'svg-grid' });
+          const label = svg('text', { x: gx(k.time), y: H - PAD_B + 12, 'text-anchor': 'middle', class: 'svg-label svg-small' });
+          label.textContent = `K${i + 1}`;
+          g.append(line, label);
+          return g;
+        }),
+      );
+      setText(top, fmt(max, 0));
+      const jumps = interior(scene).map((i) => `key ${i + 1}: ${fmt(accelerationJump(scene, 'squad', i), 0)}°/s²`);
+      setText(caption, `SQUAD's angular acceleration (°/s², largest ${fmt(max, 0)}) against time, keys marked. It jumps at the interior keys (${jumps.join(', ') || 'none: add a key'}): continuous velocity, not continuous acceleration.`);
+    },
+  };
+}
+
+function jumpTable(): LessonWidget {
+  const table = dataTable('At each interior key: jump in angular velocity (°/s), and in angular acceleration (°/s²)', ['Key', 'SLERP Δω', 'SQUAD Δω', 'SQUAD Δα']);
+  const element = el('figure', 'lesson-figure');
+  element.append(table.element);
+  let shown: Scene | null = null;
+  return {
+    element,
+    update(state: AppState) {
+      if (state.scene === shown) return;
+      shown = state.scene;
+      const scene = state.scene;
+      const rows = interior(scene).map((i) => [
+        `${i + 1} (${fmt(scene.keyframes[i]!.time)} s)`,
+        fmt(velocityJump(scene, 'slerp', i), 1),
+        fmt(velocityJump(scene, 'squad', i), 1),
+        fmt(accelerationJump(scene, 'squad', i), 0),
+      ]);
+      table.setRows(rows.length > 0 ? rows : [['Two keys have no interior key: add one.']]);
     },
   };
 }
@@ -75,11 +206,15 @@ export const severalKeys: Lesson = {
   id: 'several-keys',
   title: 'Several keyframes: SLERP against SQUAD',
   short: 'SQUAD',
+  slides: 'slide 33',
   text: [
-    p('With more than two keys, SLERP runs key to key, one great-circle arc after another. Each arc has its own constant angular velocity, so at every interior key the velocity jumps: the body changes direction and speed at once. Positions tweened linearly have the same corners; there, splines smooth them.'),
-    p('SQUAD is the spline of $S^3$. Between keys $q_i$ and $q_{i+1}$ it blends two SLERPs, towards inner control points $s_i$ chosen from the neighbouring keys so that the curve arrives and leaves each key with the same angular velocity:'),
+    p('With more than two keys, SLERP runs key to key, one great-circle arc after another. Each arc has its own constant angular velocity, so at every interior key the velocity jumps: the body changes speed and direction at once. The lecture (slide 33): "spherical linear interpolation between multiple orientations generates discontinuities in the derivative at the interpolated points", like straight lines between positions; splines smooth those.'),
+    p('SQUAD is a spline on $S^3$. Between keys $q_i$ and $q_{i+1}$ it blends two SLERPs, towards inner control points $s_i$ chosen from the neighbouring keys:'),
     math('\\operatorname{squad}(u) = \\operatorname{slerp}\\big(\\operatorname{slerp}(q_i, q_{i+1}; u),\\ \\operatorname{slerp}(s_i, s_{i+1}; u);\\ 2u(1-u)\\big)'),
-    p('The price: SQUAD is no longer the shortest path between two keys. Here the keys are spaced unevenly in time, as VRML keys often are; this lab scales the control points by the segment durations so the speed stays continuous anyway. Watch the angular-speed plot: SLERP steps, SQUAD bends.'),
+    p('With the control points chosen from the neighbours, the curve arrives at and leaves each key with the same angular velocity, direction and magnitude: SQUAD is a C¹ spline. It is not C²: its angular acceleration still jumps at the keys, as the plot shows. (Shoemake\'s $s_i = q_i \\exp\\!\\big(-\\tfrac14(\\log(q_i^{-1}q_{i+1}) + \\log(q_i^{-1}q_{i-1}))\\big)$ is C¹ only for evenly spaced keys; this lab scales the tangents by the segment durations, so the velocity stays continuous for unevenly spaced keys too, as VRML keys usually are.)'),
+    figure(accelerationWidget),
+    figure(jumpTable),
+    p('The price: SQUAD is no longer the shortest path between two keys; it bends a little around each one. Watch the angular-speed plot: SLERP steps, SQUAD bends.'),
   ],
   preset: {
     order: 'XYZ',
@@ -97,28 +232,12 @@ export const severalKeys: Lesson = {
   views: ['plots', 'stage'],
   steps: [
     { caption: 'Four keys, unevenly spaced: violet is piecewise SLERP, cyan is SQUAD.', time: 0 },
-    { caption: 'At key 2 SLERP turns a corner: its angular speed jumps.', time: 1 },
-    { caption: 'At key 3 again; SQUAD passes through the same keys with a smooth curve.', time: 3 },
+    { caption: 'At key 2 SLERP turns a corner: its angular speed steps. SQUAD\'s velocity is continuous there.', time: 1 },
+    { caption: 'At key 3 again. SQUAD is C¹, not C²: its angular acceleration jumps at the keys.', time: 3 },
   ],
   task: {
-    prompt: 'Make piecewise SLERP as smooth as SQUAD: change the keys so that its angular velocity jumps by less than 1°/s at every interior key.',
-    check(state) {
-      const { scene } = state;
-      const keys = interior(scene);
-      if (keys.length === 0) return { done: false, feedback: 'With two keys there is no interior key to be smooth at; add a key in between.' };
-      const jumps = keys.map((i) => ({ i, jump: velocityJump(scene, 'slerp', i) }));
-      const worst = jumps.reduce((a, b) => (b.jump > a.jump ? b : a));
-      if (worst.jump < SMOOTH_DEG_PER_S) {
-        return {
-          done: true,
-          feedback: `No corner left: the largest jump is ${fmt(worst.jump, 2)}°/s. That needs every key on one great circle, met at one constant speed; SQUAD gets smoothness without that restriction.`,
-        };
-      }
-      return {
-        done: false,
-        feedback: `At key ${worst.i + 1} SLERP's angular velocity jumps by ${fmt(worst.jump, 1)}°/s. Smooth needs every key on one axis, reached at one speed: for example each key's Euler angles (30° × its time, 0°, 0°).`,
-      };
-    },
+    prompt: 'Predict where piecewise SLERP\'s speed changes most and by how much, and how smooth SQUAD is at the keys.',
+    rounds: 1,
+    make: squadChallenge,
   },
-  widget: jumpTable,
 };

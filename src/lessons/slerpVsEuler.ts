@@ -1,16 +1,31 @@
-// Lesson 9: SLERP against Euler-angle interpolation on the same keys: the geodesic at constant
-// angular speed against the detour at uneven speed, and the long way round.
-import { angleBetween, dot, type Method } from '../math';
+// Lesson 12: SLERP, derived the lecture's way (slides 31–32): q(u) = α(u) q₀ + β(u) q₁ on the
+// unit sphere at constant speed, with live α(u), β(u) curves; slide 32's intermediate slip
+// (the correct step is β² sin²φ = sin² uφ); both forms of the formula take the long arc when
+// q₀·q₁ < 0; and the Euler-angle detour on the same keys.
+import { angleBetween, dot, fromAxisAngle, negate, vec3, type Method, type Quat } from '../math';
+import { dataTable, el, setText, svg } from '../dom/el';
 import { orientationAt } from '../model/sampling';
 import type { Scene, SlerpPath } from '../model/scene';
 import type { AppState } from '../model/store';
-import { el } from '../dom/el';
 import { fmt } from '../text/format';
-import { DEGREE } from './format';
-import { math, p, type Lesson, type LessonWidget, type WidgetContext } from './types';
+import { angleField, deg, length, numberField, quatText, rad, scale } from './format';
+import type { Random } from './random';
+import { figure, math, p, type Challenge, type Lesson, type LessonWidget, type WidgetContext } from './types';
 
 /** Samples per segment for path length and speed: enough for 0.1° accuracy on these turns. */
 const SAMPLES = 240;
+
+/** The lecture's weights: α(u) = sin((1−u)φ)/sin φ, β(u) = sin(uφ)/sin φ (φ in radians, 0 < φ < π). */
+export function slerpWeights(phi: number, u: number): { alpha: number; beta: number } {
+  const s = Math.sin(phi);
+  return { alpha: Math.sin((1 - u) * phi) / s, beta: Math.sin(u * phi) / s };
+}
+
+/** Slide 32's intermediate equation as printed, β² cos²φ + β cos φ (1 − 2 cos uφ) − 1: not 0 at the true β. */
+export function lectureQuadratic(phi: number, u: number, beta: number): number {
+  const c = Math.cos(phi);
+  return beta * beta * c * c + beta * c * (1 - 2 * Math.cos(u * phi)) - 1;
+}
 
 export interface SegmentStats {
   /** Total angle turned along the way, degrees. */
@@ -30,7 +45,7 @@ export function segmentStats(scene: Scene, method: Method, i: number): SegmentSt
   let previous = orientationAt(scene, method, a.time);
   for (let s = 1; s <= SAMPLES; s++) {
     const q = orientationAt(scene, method, a.time + s * dt);
-    const step = angleBetween(previous, q) / DEGREE;
+    const step = deg(angleBetween(previous, q));
     turned += step;
     minSpeed = Math.min(minSpeed, step / dt);
     maxSpeed = Math.max(maxSpeed, step / dt);
@@ -39,16 +54,85 @@ export function segmentStats(scene: Scene, method: Method, i: number): SegmentSt
   return { turned, minSpeed, maxSpeed };
 }
 
-/** The first pair of neighbouring keys whose quaternions lie on opposite sides (a·b < 0), or −1. */
-export function firstOppositePair(scene: Scene): number {
-  for (let i = 0; i + 1 < scene.keyframes.length; i++) {
-    if (dot(scene.keyframes[i]!.q, scene.keyframes[i + 1]!.q) < 0) return i;
-  }
-  return -1;
+const AXES = [vec3(1, 0, 0), vec3(0, 1, 0), vec3(0, 0, 1), vec3(1, 1, 0), vec3(0, 1, 1), vec3(1, 0, -1)];
+const FRACTIONS = [0.2, 0.25, 0.3, 0.4, 0.6, 0.7, 0.75, 0.8] as const;
+
+function unitAxis(random: Random) {
+  const raw = random.pick(AXES);
+  return scale(raw, 1 / length(raw));
 }
 
-function comparisonWidget(context: WidgetContext): LessonWidget {
-  const element = el('div', 'lesson-figure');
+function slerpChallenge(random: Random): Challenge {
+  let q0: Quat;
+  let q1: Quat;
+  let phi: number;
+  // A clear angle on S³, not close to 0°, 90° or 180°, where the weights are hard to tell apart.
+  do {
+    q0 = fromAxisAngle(unitAxis(random), rad(random.int(2, 12) * 10));
+    q1 = fromAxisAngle(unitAxis(random), rad(random.int(6, 17) * 10));
+    if (random.next() < 0.5) q1 = negate(q1);
+    phi = Math.acos(Math.max(-1, Math.min(1, dot(q0, q1))));
+  } while (deg(phi) < 25 || deg(phi) > 155 || Math.abs(deg(phi) - 90) < 8);
+  const u = random.pick(FRACTIONS);
+  const { alpha, beta } = slerpWeights(phi, u);
+  const turned = 2 * deg(phi);
+  const long = dot(q0, q1) < 0;
+  const flipped = Math.PI - phi;
+  const short = slerpWeights(flipped, u);
+  const mistakes = [
+    { answer: { alpha: 1 - u, beta: u, turned }, feedback: 'Those are the weights of a straight blend (LERP): its points leave the unit sphere. Keeping ‖q(u)‖ = 1 and the angle uφ from q₀ gives sines.' },
+    { answer: { alpha, beta, turned: deg(phi) }, feedback: 'The weights are right. φ is the arc on S³; the body turns twice that, because a quaternion holds the half angle.' },
+    ...(long
+      ? [
+          { answer: { alpha: short.alpha, beta: short.beta, turned: 2 * deg(flipped) }, feedback: 'You took the short way round, with −q₁. The question is about the formula as written, with q₀·q₁ < 0: it takes the long arc.' },
+          { answer: { alpha, beta, turned: 2 * deg(flipped) }, feedback: 'The weights are right, but with q₀·q₁ < 0 the formula as written takes the long arc: the body turns the long way round.' },
+        ]
+      : []),
+  ];
+  return {
+    question: [
+      p(`q₀ = ${quatText(q0)} and q₁ = ${quatText(q1)} (w, x, y, z). With the lecture's formula as written, q(u) = α(u) q₀ + β(u) q₁ (no sign flip), what are α and β at u = ${u}, and how far does the body turn in all from q₀ to q₁?`),
+    ],
+    fields: [numberField('alpha', 'α', 0.01), numberField('beta', 'β', 0.01), angleField('turned', 'Turned in all', 1)],
+    solutions: [{ alpha, beta, turned }],
+    mistakes,
+    explanation: `cos φ = q₀·q₁, α = sin((1 − u)φ)/sin φ and β = sin(uφ)/sin φ, and the body turns 2φ in all${long ? ': more than 180°, the long way round, because q₀·q₁ < 0' : ''}. The keys now hold q₀ and q₁ on the direct path, the playhead at u; the curves show α(u) and β(u).`,
+    hints: [
+      'Start from the angle between the two keys on S³: cos φ = q₀·q₁, the 4D dot product, as given (with its sign).',
+      'α(u) = sin((1 − u)φ)/sin φ and β(u) = sin(uφ)/sin φ; the rotation angle is twice the arc, 2φ.',
+      'The α(u), β(u) widget below draws the weights for keys 1 and 2 of the scene: give them these quaternions and the "direct" path.',
+    ],
+    reveal: {
+      keyframes: [
+        { time: 0, q: { w: q0.w, x: q0.x, y: q0.y, z: q0.z } },
+        { time: 1, q: { w: q1.w, x: q1.x, y: q1.y, z: q1.z } },
+      ],
+      compare: ['euler', 'slerp'],
+      slerpPath: 'direct',
+      time: u,
+    },
+    revealView: { antipodes: false },
+  };
+}
+
+const W = 300;
+const H = 150;
+const PAD_L = 30;
+const PAD_R = 10;
+const PAD_T = 10;
+const PAD_B = 26;
+const Y_MAX = 1.6;
+const Y_MIN = -0.2;
+const STEPS = 60;
+
+const gx = (u: number) => PAD_L + u * (W - PAD_L - PAD_R);
+const gy = (v: number) => PAD_T + ((Y_MAX - v) / (Y_MAX - Y_MIN)) * (H - PAD_T - PAD_B);
+
+/** α(u) and β(u) for keys 1 and 2 of the scene, with the playhead's u marked; and the path choice. */
+function weightsWidget(context: WidgetContext): LessonWidget {
+  const element = el('figure', 'lesson-figure');
+  const caption = el('figcaption');
+  caption.id = 'slerp-weights-caption';
   const group = el('fieldset', 'lesson-choice');
   group.append(el('legend', undefined, 'SLERP path'));
   const radios = (['shortest', 'direct'] as const).map((path) => {
@@ -60,24 +144,33 @@ function comparisonWidget(context: WidgetContext): LessonWidget {
     input.addEventListener('change', () => {
       if (input.checked) context.commands.setSlerpPath(path);
     });
-    label.append(input, document.createTextNode(path === 'shortest' ? ' shortest (flip b when a·b < 0)' : ' direct (the formula as written)'));
+    label.append(input, document.createTextNode(path === 'shortest' ? ' shortest (flip q₁ when q₀·q₁ < 0)' : ' direct (the formula as written)'));
     group.append(label);
     return input;
   });
-  const table = el('table', 'lesson-table');
-  const caption = el('caption', undefined, 'Each segment, both ways (angles in degrees, speeds in degrees per second)');
-  const head = el('tr');
-  head.append(...['Keys', 'Euler turns', 'Euler speed', 'SLERP turns', 'SLERP speed'].map((t) => {
-    const th = el('th', undefined, t);
-    th.scope = 'col';
-    return th;
-  }));
-  const thead = el('thead');
-  thead.append(head);
-  const body = el('tbody');
-  table.append(caption, thead, body);
-  element.append(group, table);
-  let shown: Scene | null = null;
+  const picture = svg('svg', { viewBox: `0 0 ${W} ${H}`, class: 'lesson-svg', role: 'img', 'aria-labelledby': caption.id });
+  const text = (x: number, y: number, value: string, cls = 'svg-label', anchor = 'middle') => {
+    const t = svg('text', { x, y, 'text-anchor': anchor, class: cls });
+    t.textContent = value;
+    return t;
+  };
+  const alphaPath = svg('polyline', { class: 'svg-curve svg-alpha' });
+  const betaPath = svg('polyline', { class: 'svg-curve svg-beta' });
+  const linear = svg('polyline', { points: `${gx(0)},${gy(1)} ${gx(1)},${gy(0)}`, class: 'svg-curve svg-linear' });
+  const linear2 = svg('polyline', { points: `${gx(0)},${gy(0)} ${gx(1)},${gy(1)}`, class: 'svg-curve svg-linear' });
+  const playhead = svg('line', { y1: gy(Y_MAX), y2: gy(Y_MIN), class: 'svg-playhead' });
+  picture.append(
+    svg('line', { x1: PAD_L, y1: gy(0), x2: W - PAD_R, y2: gy(0), class: 'svg-axis' }),
+    svg('line', { x1: PAD_L, y1: gy(Y_MIN), x2: PAD_L, y2: gy(Y_MAX), class: 'svg-axis' }),
+    svg('line', { x1: PAD_L, y1: gy(1), x2: W - PAD_R, y2: gy(1), class: 'svg-grid' }),
+    linear, linear2, alphaPath, betaPath, playhead,
+    text(PAD_L - 4, gy(1) + 4, '1', 'svg-label', 'end'), text(PAD_L - 4, gy(0) + 4, '0', 'svg-label', 'end'),
+    text(gx(0), H - 12, '0'), text(gx(1), H - 12, '1'), text(gx(0.5), H - 2, 'u'),
+    text(gx(0.06), gy(1.45), 'α(u)', 'svg-label svg-alpha-label', 'start'), text(gx(0.94), gy(1.45), 'β(u)', 'svg-label svg-beta-label', 'end'),
+  );
+  element.append(group, picture, caption);
+  let shownScene: Scene | null = null;
+  let shownTime = NaN;
   let shownPath: SlerpPath | null = null;
   return {
     element,
@@ -87,32 +180,74 @@ function comparisonWidget(context: WidgetContext): LessonWidget {
         shownPath = scene.slerpPath;
         for (const radio of radios) radio.checked = radio.value === scene.slerpPath;
       }
+      if (scene === shownScene && state.time === shownTime) return;
+      shownScene = scene;
+      shownTime = state.time;
+      const [k0, k1] = scene.keyframes;
+      if (!k0 || !k1) return;
+      const d = dot(k0.q, k1.q);
+      const flip = scene.slerpPath === 'shortest' && d < 0;
+      const phi = Math.acos(Math.max(-1, Math.min(1, flip ? -d : d)));
+      if (phi < 1e-6) {
+        setText(caption, 'Keys 1 and 2 are the same quaternion: there is no arc to interpolate along.');
+        return;
+      }
+      const points = (f: (u: number) => number) =>
+        Array.from({ length: STEPS + 1 }, (_, i) => i / STEPS).map((u) => `${gx(u)},${gy(Math.max(Y_MIN, Math.min(Y_MAX, f(u))))}`).join(' ');
+      alphaPath.setAttribute('points', points((u) => slerpWeights(phi, u).alpha));
+      betaPath.setAttribute('points', points((u) => slerpWeights(phi, u).beta));
+      const u = Math.min(1, Math.max(0, (state.time - k0.time) / (k1.time - k0.time)));
+      playhead.setAttribute('x1', String(gx(u)));
+      playhead.setAttribute('x2', String(gx(u)));
+      const { alpha, beta } = slerpWeights(phi, u);
+      setText(
+        caption,
+        `Keys 1 → 2: φ = ${fmt(deg(phi), 1)}° on S³${flip ? ' (q₁ flipped, the shortest path)' : d < 0 ? ' (q₀·q₁ < 0 and no flip: the long arc)' : ''}, so the body turns ${fmt(2 * deg(phi), 1)}° in all. At the playhead, u = ${fmt(u, 2)}: α = ${fmt(alpha, 3)}, β = ${fmt(beta, 3)}, α + β = ${fmt(alpha + beta, 3)} (dashed: the straight blend 1 − u and u).`,
+      );
+    },
+  };
+}
+
+function comparisonTable(): LessonWidget {
+  const table = dataTable('Each segment, both ways (angles in degrees, speeds in degrees per second)', ['Keys', 'Euler turns', 'Euler speed', 'SLERP turns', 'SLERP speed']);
+  const element = el('figure', 'lesson-figure');
+  element.append(table.element);
+  let shown: Scene | null = null;
+  return {
+    element,
+    update(state: AppState) {
+      const { scene } = state;
       if (scene === shown) return;
       shown = scene;
-      const rows = scene.keyframes.slice(1).map((_, i) => {
-        const euler = segmentStats(scene, 'euler', i);
-        const slerp = segmentStats(scene, 'slerp', i);
-        const row = el('tr');
-        const name = el('th', undefined, `${i + 1}→${i + 2}`);
-        name.scope = 'row';
-        const speed = (s: SegmentStats) => (s.maxSpeed - s.minSpeed < 0.05 ? fmt(s.maxSpeed, 1) : `${fmt(s.minSpeed, 1)}–${fmt(s.maxSpeed, 1)}`);
-        row.append(name, el('td', undefined, fmt(euler.turned, 1)), el('td', undefined, speed(euler)), el('td', undefined, fmt(slerp.turned, 1)), el('td', undefined, speed(slerp)));
-        return row;
-      });
-      body.replaceChildren(...rows);
+      const speed = (s: SegmentStats) => (s.maxSpeed - s.minSpeed < 0.05 ? fmt(s.maxSpeed, 1) : `${fmt(s.minSpeed, 1)}–${fmt(s.maxSpeed, 1)}`);
+      table.setRows(
+        scene.keyframes.slice(1).map((_, i) => {
+          const euler = segmentStats(scene, 'euler', i);
+          const slerp = segmentStats(scene, 'slerp', i);
+          return [`${i + 1}→${i + 2}`, fmt(euler.turned, 1), speed(euler), fmt(slerp.turned, 1), speed(slerp)];
+        }),
+      );
     },
   };
 }
 
 export const slerpVsEuler: Lesson = {
   id: 'slerp-vs-euler',
-  title: 'SLERP against Euler interpolation',
+  title: 'SLERP, derived',
   short: 'SLERP',
+  slides: 'slides 31–32',
   text: [
-    p('The obvious way to tween two orientations is to tween their Euler angles, each linearly. The body does arrive at the right key, but on the way it follows whatever path the three rings trace: usually a detour, at a speed that rises and falls, and near gimbal lock a wild one.'),
-    p('SLERP walks the great circle between the two unit quaternions: the geodesic on $S^3$, which is a turn about one fixed axis at constant angular speed. With $\\cos\\varphi = q_0 \\cdot q_1$:'),
-    math('\\operatorname{slerp}(q_0, q_1; u) = \\frac{\\sin (1-u)\\varphi}{\\sin\\varphi}\\,q_0 + \\frac{\\sin u\\varphi}{\\sin\\varphi}\\,q_1 = q_0\\,(q_0^{-1} q_1)^u'),
-    p('One catch: $q_1$ and $-q_1$ are the same orientation, but on $S^3$ one of them is nearer. If $q_0 \\cdot q_1 < 0$ the formula as written takes the long arc, a turn of $360° - \\theta$ instead of $\\theta$. Players (VRML, X3D, glTF) flip $q_1$ first: the "shortest" path. Euler angles have their own long way: from $c = 160°$ to $c = -160°$ they turn $320°$ backwards, where $40°$ forwards would do (keys 2 and 3 below).'),
+    p('The obvious way to tween two orientations is to tween their Euler angles, each linearly (slide 12). The body does arrive at the right key, but on the way it follows whatever path the rings trace: usually a detour, at a speed that rises and falls (orange in the stage and the plots).'),
+    p('Slides 31–32 instead look for the point $q(u)$ on the great circle through $q_0$ and $q_1$ as a blend $q(u) = \\alpha(u)\\,q_0 + \\beta(u)\\,q_1$, with $\\cos\\varphi = \\langle q_0, q_1\\rangle$, under two conditions: $q(u)$ stays on the unit sphere, and its angle from $q_0$ grows evenly, as $u\\varphi$:'),
+    math('1 = \\|q(u)\\|^2 = \\alpha^2 + \\beta^2 + 2\\alpha\\beta\\cos\\varphi, \\qquad \\cos u\\varphi = \\langle q_0, q(u)\\rangle = \\alpha + \\beta\\cos\\varphi'),
+    p('The second gives $\\alpha = \\cos u\\varphi - \\beta\\cos\\varphi$. Put into the first, the two terms in $\\beta\\cos\\varphi\\cos u\\varphi$ cancel, leaving'),
+    math('1 = \\cos^2 u\\varphi + \\beta^2\\,(1 - \\cos^2\\varphi), \\qquad\\text{so}\\qquad \\beta^2 \\sin^2\\varphi = \\sin^2 u\\varphi'),
+    p('Slide 32\'s intermediate equation, $\\beta^2\\cos^2\\varphi + \\beta\\cos\\varphi\\,(1 - 2\\cos u\\varphi) - 1 = 0$, is a slip (at $\\varphi = 90°$ it reads $-1 = 0$), but its result is right:'),
+    math('\\beta(u) = \\frac{\\sin u\\varphi}{\\sin\\varphi}, \\quad \\alpha(u) = \\frac{\\sin (1-u)\\varphi}{\\sin\\varphi}, \\qquad \\operatorname{slerp}(q_0, q_1; u) = \\alpha\\,q_0 + \\beta\\,q_1 = q_0\\,(q_0^{-1} q_1)^u'),
+    figure(weightsWidget),
+    p('The long arc: $q_1$ and $-q_1$ are the same orientation, but on $S^3$ one of them is nearer to $q_0$. If $q_0 \\cdot q_1 < 0$ then $\\varphi > 90°$, and the formula as written takes the long arc, a turn of $360° - \\theta$ instead of $\\theta$, in both of its forms: $q_0^{-1} q_1$ then has $w < 0$, and its power walks the long way round too. Players (VRML, X3D, glTF) flip $q_1$ first, the "shortest" path; "direct" keeps the formula as written.'),
+    p('Euler angles have a long way of their own: from $c = 160°$ to $c = -160°$ they turn 320° backwards, where 40° forwards would do (keys 2 and 3 below).'),
+    figure(comparisonTable),
   ],
   preset: {
     order: 'XYZ',
@@ -129,28 +264,12 @@ export const slerpVsEuler: Lesson = {
   views: ['stage', 'plots'],
   steps: [
     { caption: 'Same keys, two methods: orange interpolates Euler angles, violet is SLERP.', time: 0 },
-    { caption: 'Half way to key 2: SLERP is on the geodesic; the Euler body is off on a detour.', time: 1 },
+    { caption: 'Half way to key 2: SLERP is on the geodesic, at constant speed; the Euler body is off on a detour.', time: 1 },
     { caption: 'Keys 2 → 3: the Euler angle c runs from 160° down to −160°, the long way round; SLERP turns 40°.', time: 3 },
   ],
   task: {
-    prompt: 'Make SLERP take the long way: switch its path to "direct" (below, or in the method picker) with two neighbouring keys whose quaternions have a negative dot product.',
-    check(state) {
-      const { scene } = state;
-      const pair = firstOppositePair(scene);
-      if (scene.slerpPath === 'direct' && pair >= 0) {
-        const a = scene.keyframes[pair]!.q;
-        const b = scene.keyframes[pair + 1]!.q;
-        const short = angleBetween(a, b) / DEGREE;
-        return {
-          done: true,
-          feedback: `Keys ${pair + 1} and ${pair + 2} have q·q = ${fmt(dot(a, b), 3)} < 0, so the direct formula turns ${fmt(360 - short, 1)}° where ${fmt(short, 1)}° would do: the long way round. "Shortest" flips the sign first, as every player does.`,
-        };
-      }
-      if (scene.slerpPath !== 'direct') {
-        return { done: false, feedback: 'SLERP is on its "shortest" path: whatever the signs of the keys, it flips one so the arc is the short one. Switch the path to "direct".' };
-      }
-      return { done: false, feedback: 'The path is "direct", but every pair of neighbouring keys has a positive dot product, so the arc is already short. Give a key its −q, or an angle past 180°.' };
-    },
+    prompt: 'Compute SLERP\'s weights α(u), β(u) the lecture\'s way, and how far the formula as written turns the body.',
+    rounds: 1,
+    make: slerpChallenge,
   },
-  widget: comparisonWidget,
 };

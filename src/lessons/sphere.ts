@@ -1,47 +1,179 @@
-// Lesson 8: the 4D sphere and geodesics. Unit quaternions live on S³; the S³ view projects
-// them stereographically from −1, which keeps circles circles but stretches the far side.
-import type { AppState } from '../model/store';
+// Lesson 11: the 4D sphere and geodesics (lecture slides 23 and 30). Unit quaternions live on
+// S³; the S³ view projects them stereographically from −1. A warm-up one dimension down (the
+// circle onto a line) shows the projection and the antipode: −q lands at −p/|p|².
+import { fromAxisAngle, negate, vec3, type Quat, type Vec3 } from '../math';
+import { dataTable, el, setText, svg } from '../dom/el';
 import type { Scene } from '../model/scene';
-import { el, setText } from '../dom/el';
+import type { AppState } from '../model/store';
 import { fmt } from '../text/format';
-import { list, math, p, type Lesson, type LessonWidget } from './types';
+import { alreadyShown, length, presetQuats, quatText, rad, readVec, scale, sub, vectorAnswer, vectorFields } from './format';
+import type { Random } from './random';
+import { figure, list, math, p, type Challenge, type Lesson, type LessonWidget } from './types';
 
 /** Distance from the origin of q's stereographic image from −1: |v| / (1 + w) = tan(θ/4). */
-export function stereographicRadius(q: { w: number; x: number; y: number; z: number }): number {
+export function stereographicRadius(q: Quat): number {
   const v = Math.hypot(q.x, q.y, q.z);
   return 1 + q.w <= 0 ? Infinity : v / (1 + q.w);
 }
 
-function radiusTable(): LessonWidget {
+/** The stereographic image from −1: v / (1 + w). */
+export function stereographic(q: Quat): Vec3 {
+  const k = 1 / (1 + q.w);
+  return vec3(q.x * k, q.y * k, q.z * k);
+}
+
+/** Where −q lands, from p alone: −p / |p|². */
+export function antipodeImage(point: Vec3): Vec3 {
+  const r2 = point.x ** 2 + point.y ** 2 + point.z ** 2;
+  return scale(point, -1 / r2);
+}
+
+const AXES = [
+  vec3(1, 0, 0), vec3(0, 1, 0), vec3(0, 0, 1), vec3(-1, 0, 0), vec3(0, -1, 0), vec3(0, 0, -1),
+  vec3(1, 1, 0), vec3(0, -1, 1), vec3(1, 0, -1), vec3(1, 1, 1), vec3(-1, 1, 0), vec3(0, 1, 1),
+];
+const ANGLES = [60, 90, 120, 150, 210, 240, 270] as const;
+
+function sphereChallenge(random: Random): Challenge {
+  let q: Quat;
+  // Not one of the preset's keys, whose images the lesson's table lists.
+  do {
+    const raw = random.pick(AXES);
+    q = fromAxisAngle(scale(raw, 1 / length(raw)), rad(random.pick(ANGLES)));
+  } while (alreadyShown(q, presetQuats(sphere.preset)));
+  const image = stereographic(q);
+  const far = stereographic(negate(q));
+  const v = vec3(q.x, q.y, q.z);
+  const both = (a: Vec3, b: Vec3) => ({ ...vectorAnswer('p', a), ...vectorAnswer('a', b) });
+  const r2 = length(image) ** 2;
+  const candidates = [
+    { value: both(image, scale(image, 1 / r2)), feedback: 'The image of q is right. For −q you inverted p in the unit sphere but did not reflect it: −q lies on the other side of the centre, −p/|p|².' },
+    { value: both(image, scale(image, -1)), feedback: 'The image of q is right. −q is not simply −p: the projection is not linear, and −q = [−w, −v] lands at −v/(1 − w) = −p/|p|².' },
+    { value: both(scale(v, 1 / (1 - q.w)), scale(v, -1 / (1 + q.w))), feedback: 'You projected from +1, the identity. The S³ view projects from −1, so that the identity sits at the centre: p = v/(1 + w).' },
+    { value: both(v, scale(v, -1)), feedback: 'That is the vector part itself. The stereographic image divides it by 1 + w.' },
+  ];
+  const close = (a: Vec3, b: Vec3) => length(sub(a, b)) < 0.05;
+  const mistakes = candidates
+    .filter((c) => !(close(readVec(c.value, 'p'), image) && close(readVec(c.value, 'a'), far)))
+    .map((c) => ({ answer: c.value, feedback: c.feedback }));
+  return {
+    question: [
+      p(`q = ${quatText(q)} (w, x, y, z). Where do q and −q land in the stereographic view (projected from −1)?`),
+    ],
+    fields: [...vectorFields('p', 'Image of q,', 0.01), ...vectorFields('a', 'Image of −q,', 0.01)],
+    solutions: [both(image, far)],
+    mistakes,
+    explanation: `p = v/(1 + w); −q = [−w, −v] gives −v/(1 − w), which is −p/|p|²: inverted in the unit sphere and reflected through the centre. ${q.w < 0 ? 'q has w < 0, so it lands outside the unit ball and −q inside.' : 'q has w > 0, so it lands inside the unit ball and −q outside.'} Key 2 now holds q; the S³ view shows it and, faint, −q.`,
+    hints: [
+      'The projection from −1 sends q = [w, v] to v/(1 + w): divide the vector part by 1 + w.',
+      '−q = [−w, −v]: project it with the same formula. Compare the result with p: it is −p/|p|² (in the circle warm-up, −1/t).',
+      'Key 2 in the Keyframes panel takes a quaternion; with "Show −q" the S³ view draws both points.',
+    ],
+    reveal: {
+      keyframes: [
+        { time: 0, euler: [0, 0, 0] },
+        { time: 2, q: { w: q.w, x: q.x, y: q.y, z: q.z } },
+      ],
+      slerpPath: 'direct',
+      time: 2,
+    },
+    revealView: { antipodes: true, sphereMode: 'stereographic' },
+  };
+}
+
+const W = 260;
+const H = 200;
+const CX = 130;
+const CY = 100;
+const R = 60;
+/** Images farther than this (in circle radii) are off the drawing. */
+const FAR = 1.6;
+
+/** The circle S¹ projected from −1 onto the line through its centre: t = tan(φ/2), and −1/t for the antipode. */
+function circleWidget(): LessonWidget {
   const element = el('figure', 'lesson-figure');
-  const table = el('table', 'lesson-table');
-  const caption = el('caption', undefined, 'Where each key lands in the stereographic view');
-  const head = el('tr');
-  const cols = ['Key', 'w', 'Radius |v|/(1+w)', 'Unit ball'].map((t) => {
-    const th = el('th', undefined, t);
-    th.scope = 'col';
-    return th;
-  });
-  head.append(...cols);
-  const thead = el('thead');
-  thead.append(head);
-  const body = el('tbody');
-  table.append(caption, thead, body);
-  element.append(table);
+  const caption = el('figcaption');
+  caption.id = 'circle-projection-caption';
+  const control = el('label', 'lesson-slider');
+  const slider = el('input');
+  slider.type = 'range';
+  slider.min = '-170';
+  slider.max = '170';
+  slider.step = '5';
+  slider.value = '100';
+  control.append(document.createTextNode('Angle φ of the point on the circle '), slider);
+  const picture = svg('svg', { viewBox: `0 0 ${W} ${H}`, class: 'lesson-svg', role: 'img', 'aria-labelledby': caption.id });
+  const ray = svg('line', { class: 'svg-ray' });
+  const farRay = svg('line', { class: 'svg-ray svg-ray-far' });
+  const point = svg('circle', { r: 5, class: 'svg-point' });
+  const antipode = svg('circle', { r: 5, class: 'svg-point svg-point-far' });
+  const image = svg('circle', { r: 5, class: 'svg-image' });
+  const farImage = svg('circle', { r: 5, class: 'svg-image svg-point-far' });
+  const pole = svg('circle', { cx: CX - R, cy: CY, r: 4, class: 'svg-pole' });
+  const poleLabel = svg('text', { x: CX - R - 6, y: CY + 4, 'text-anchor': 'end', class: 'svg-label' });
+  poleLabel.textContent = '−1';
+  const oneLabel = svg('text', { x: CX + R + 6, y: CY + 4, class: 'svg-label' });
+  oneLabel.textContent = '+1';
+  picture.append(
+    svg('circle', { cx: CX, cy: CY, r: R, class: 'svg-axis svg-circle' }),
+    svg('line', { x1: CX, y1: 4, x2: CX, y2: H - 4, class: 'svg-axis svg-image-line' }),
+    ray, farRay, pole, poleLabel, oneLabel, point, antipode, image, farImage,
+  );
+  element.append(control, picture, caption);
+  const at = (x: number, y: number) => ({ x: CX + R * x, y: CY - R * y });
+  const draw = () => {
+    const phi = rad(Number(slider.value));
+    const on = at(Math.cos(phi), Math.sin(phi));
+    const off = at(-Math.cos(phi), -Math.sin(phi));
+    const t = Math.tan(phi / 2);
+    const tFar = -1 / t;
+    const clip = (value: number) => Math.max(-FAR, Math.min(FAR, value));
+    const hit = at(0, clip(t));
+    const hitFar = at(0, clip(tFar));
+    const from = at(-1, 0);
+    for (const [line, target] of [[ray, on], [farRay, off]] as const) {
+      line.setAttribute('x1', String(from.x));
+      line.setAttribute('y1', String(from.y));
+      // Continue the ray to the image line (and past the circle point if the image is beyond it).
+      const end = target === on ? (Math.abs(t) <= FAR ? hit : on) : Math.abs(tFar) <= FAR ? hitFar : off;
+      const farther = Math.hypot(end.x - from.x, end.y - from.y) > Math.hypot(target.x - from.x, target.y - from.y) ? end : target;
+      line.setAttribute('x2', String(farther.x));
+      line.setAttribute('y2', String(farther.y));
+    }
+    point.setAttribute('cx', String(on.x));
+    point.setAttribute('cy', String(on.y));
+    antipode.setAttribute('cx', String(off.x));
+    antipode.setAttribute('cy', String(off.y));
+    image.setAttribute('cx', String(hit.x));
+    image.setAttribute('cy', String(hit.y));
+    image.setAttribute('visibility', Math.abs(t) <= FAR ? 'visible' : 'hidden');
+    farImage.setAttribute('cx', String(hitFar.x));
+    farImage.setAttribute('cy', String(hitFar.y));
+    farImage.setAttribute('visibility', Math.abs(tFar) <= FAR ? 'visible' : 'hidden');
+    setText(
+      caption,
+      `The point at φ = ${slider.value}° is projected from −1 onto the vertical line through the centre: it lands at t = tan(φ/2) = ${fmt(t, 2)}. Its antipode (hollow) lands at −1/t = ${fmt(tFar, 2)}${Math.abs(tFar) > FAR || Math.abs(t) > FAR ? ', off the drawing' : ''}: inverted and reflected.`,
+    );
+  };
+  slider.addEventListener('input', draw);
+  draw();
+  return { element, update() {} };
+}
+
+function radiusTable(): LessonWidget {
+  const table = dataTable('Where each key lands in the stereographic view', ['Key', 'w', 'Radius |v|/(1+w)', 'Unit ball']);
+  const element = el('figure', 'lesson-figure');
+  element.append(table.element);
   let shown: Scene | null = null;
   return {
     element,
     update(state: AppState) {
       if (state.scene === shown) return;
       shown = state.scene;
-      body.replaceChildren(
-        ...state.scene.keyframes.map((k, i) => {
-          const row = el('tr');
-          const name = el('th', undefined, String(i + 1));
-          name.scope = 'row';
+      table.setRows(
+        state.scene.keyframes.map((k, i) => {
           const r = stereographicRadius(k.q);
-          row.append(name, el('td', undefined, fmt(k.q.w, 3)), el('td', undefined, Number.isFinite(r) ? fmt(r, 3) : '∞'), el('td', undefined, r <= 1 ? 'inside' : 'outside'));
-          return row;
+          return [String(i + 1), fmt(k.q.w, 3), Number.isFinite(r) ? fmt(r, 3) : '∞', r <= 1 ? 'inside' : 'outside'];
         }),
       );
     },
@@ -52,16 +184,20 @@ export const sphere: Lesson = {
   id: 'sphere',
   title: 'The 4D sphere and geodesics',
   short: 'S³',
+  slides: 'slide 30 (and 23)',
   text: [
-    p('Unit quaternions satisfy $w^2 + x^2 + y^2 + z^2 = 1$: they are the points of a sphere in four dimensions, $S^3$. It has three degrees of freedom, like orientations, and every orientation appears on it twice, as $q$ and $-q$.'),
-    p('The shortest path between two points on a sphere runs along a great circle, the intersection with a plane through the centre: a geodesic. Interpolating orientations along geodesics of $S^3$ turns at a constant rate about one axis; that is SLERP, lesson 9.'),
-    p('Four dimensions do not fit on a screen, so the S³ view projects. Stereographic projection from $-1$ sends $q = [w, v]$ to'),
-    math('q \\mapsto \\frac{v}{1 + w}, \\qquad |{\\textstyle\\frac{v}{1+w}}| = \\tan\\frac{\\theta}{4}'),
+    p('Unit quaternions satisfy $w^2 + x^2 + y^2 + z^2 = 1$: "they all lie on the surface of a unit sphere in 4D space" (slide 23), $S^3$. It has three degrees of freedom, like orientations, and every orientation appears on it twice, as $q$ and $-q$.'),
+    p('A great circle divides a sphere into two equal halves; it is a geodesic, the shortest path on the sphere between two of its points (slide 30). Interpolating orientations along great circles of $S^3$ is SLERP (lesson 12).'),
+    p('Four dimensions do not fit on a screen, so the S³ view projects. Warm up one dimension down: project the circle from its point $-1$ onto the line through its centre.'),
+    figure(circleWidget),
+    p('A point at angle $\\varphi$ lands at $t = \\sin\\varphi / (1 + \\cos\\varphi) = \\tan(\\varphi/2)$, and the opposite point at $-1/t$. One dimension up, a sphere is projected from its south pole onto its equator plane; one more, $S^3$ is projected from $-1$ into space:'),
+    math('q = [w, v] \\;\\mapsto\\; p = \\frac{v}{1 + w}, \\qquad |p| = \\tan\\frac{\\theta}{4}, \\qquad -q \\;\\mapsto\\; \\frac{-v}{1 - w} = -\\frac{p}{|p|^2}'),
     list(
-      'The identity sits at the origin; the hemisphere $w > 0$ (turns under 180°) fills the unit ball, $w < 0$ lies outside, and $-1$ itself goes to infinity.',
-      'Great circles come out as circles or straight lines; those through $\\pm 1$ (turns about one axis from rest) are straight lines through the origin.',
-      'Lengths are not kept: the far side is stretched without bound. The w ≥ 0 ball view instead shows $\\pm q$ folded into one hemisphere, at the price of a jump where a path crosses $w = 0$.',
+      'The identity sits at the origin; turns under 180° ($w > 0$) fill the unit ball, turns past 180° ($w < 0$) lie outside it, and $-1$ goes to infinity.',
+      'The antipode of a point $p$ is $-p/|p|^2$: inverted in the unit sphere and reflected through the centre (on the circle, $-1/t$). So $q$ inside the ball means $-q$ outside.',
+      'Great circles come out as circles or straight lines; those through $\\pm 1$ (turns about one axis from rest) are straight lines through the origin. Lengths are not kept: the far side is stretched without bound.',
     ),
+    figure(radiusTable),
   ],
   preset: {
     order: 'XYZ',
@@ -75,27 +211,16 @@ export const sphere: Lesson = {
     slerpPath: 'shortest',
     time: 0,
   },
-  view: { antipodes: true },
+  view: { antipodes: true, sphereMode: 'stereographic' },
   views: ['sphere', 'stage'],
   steps: [
     { caption: 'The identity is the centre of the projection; key 2, a turn about z, lies on a straight line through it.', time: 0 },
     { caption: 'SLERP follows a great circle: a straight line or a circle in the projection.', time: 2 },
-    { caption: 'The Euler path (orange) leaves the great circle; the −q antipodes mirror every point through the far side.', time: 3 },
+    { caption: 'The Euler path (orange) leaves the great circle; each faint point −q sits at −p/|p|² of its q.', time: 3 },
   ],
   task: {
-    prompt: 'Make a keyframe land outside the unit ball of the stereographic view (w < 0). What turn does that take?',
-    check(state) {
-      const index = state.scene.keyframes.findIndex((k) => k.q.w < 0);
-      if (index < 0) {
-        const largest = Math.max(...state.scene.keyframes.map((k) => stereographicRadius(k.q)));
-        return { done: false, feedback: `Every key has w ≥ 0, so all lie in the unit ball (largest radius ${fmt(largest, 3)}). w < 0 means a half angle above 90°: a turn past 180°, or simply −q.` };
-      }
-      const q = state.scene.keyframes[index]!.q;
-      return {
-        done: true,
-        feedback: `Key ${index + 1} has w = ${fmt(q.w, 3)} < 0 and lands at radius ${fmt(stereographicRadius(q), 3)}, outside the ball: its half angle is past 90°. The same orientation also sits inside, at its antipode −q.`,
-      };
-    },
+    prompt: 'Project a quaternion and its antipode into the S³ view.',
+    rounds: 1,
+    make: sphereChallenge,
   },
-  widget: radiusTable,
 };

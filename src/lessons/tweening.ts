@@ -1,68 +1,118 @@
-// Lesson 1: keyframes and tweening. The lecture's bouncing ball (a PositionInterpolator) is
-// drawn here as a small graph that follows the playhead; its OrientationInterpolator (a
-// quarter turn about −y) is the preset the 3D views play.
-import { angleBetween } from '../math';
-import { orientationAt } from '../model/sampling';
+// Lesson 1: keyframes and tweening (lecture slides 7–10). A VRML key is a fraction of a
+// TimeSensor's cycle; the lecture's bouncing ball (a PositionInterpolator) is drawn as a small
+// graph that follows the playhead, its OrientationInterpolator (a quarter turn about −y, an
+// axis-angle keyValue the slide calls a quaternion) is the preset the 3D views play.
+import { el, setText, svg } from '../dom/el';
 import type { AppState } from '../model/store';
-import { el, setText } from '../dom/el';
 import { fmt } from '../text/format';
-import { math, p, type Lesson, type LessonWidget } from './types';
+import { angleField, numberField, num } from './format';
+import { distinctMistakes } from './judge';
+import type { Random } from './random';
+import { figure, math, p, type Challenge, type Lesson, type LessonWidget } from './types';
 
-/** The lecture's PositionInterpolator: key [0 0.5 1], y 0.5 → 2.5 → 0.5 (x = 0, z = 0). */
+/** The lecture's PositionInterpolator: key [0 0.5 1], keyValue [0 0 .5, 0 2 .5, 0 0 .5]: y 0 → 2 → 0. */
 export const BOUNCE_KEYS = [0, 0.5, 1] as const;
-export const BOUNCE_Y = [0.5, 2.5, 0.5] as const;
+export const BOUNCE_Y = [0, 2, 0] as const;
+/** The OrientationInterpolator's second key: a quarter turn (1.570796 rad) about −y. */
+export const TURN_DEG = 90;
 
-/** The ball's height at `time`: linear between keys, held outside them, as a VRML player does. */
-export function bounceY(time: number): number {
-  if (time <= BOUNCE_KEYS[0]) return BOUNCE_Y[0];
+/** The ball's height at cycle fraction f: linear between keys, held outside them, as a VRML player does. */
+export function bounceY(fraction: number): number {
+  if (fraction <= BOUNCE_KEYS[0]) return BOUNCE_Y[0];
   for (let i = 1; i < BOUNCE_KEYS.length; i++) {
-    const t1 = BOUNCE_KEYS[i]!;
-    if (time <= t1) {
-      const t0 = BOUNCE_KEYS[i - 1]!;
-      const u = (time - t0) / (t1 - t0);
+    const f1 = BOUNCE_KEYS[i]!;
+    if (fraction <= f1) {
+      const f0 = BOUNCE_KEYS[i - 1]!;
+      const u = (fraction - f0) / (f1 - f0);
       return BOUNCE_Y[i - 1]! + (BOUNCE_Y[i]! - BOUNCE_Y[i - 1]!) * u;
     }
   }
   return BOUNCE_Y[BOUNCE_Y.length - 1]!;
 }
 
-/** How close to the top of the bounce (t = 0.5 s) the playhead must be: a scrubber step or two. */
-const TOP_TOLERANCE_S = 0.02;
-
-const SVG = 'http://www.w3.org/2000/svg';
-const W = 260;
-const H = 120;
-const PAD = 22;
-const Y_MAX = 3;
-
-function svg<K extends keyof SVGElementTagNameMap>(tag: K, attrs: Record<string, string | number>): SVGElementTagNameMap[K] {
-  const node = document.createElementNS(SVG, tag);
-  for (const [name, value] of Object.entries(attrs)) node.setAttribute(name, String(value));
-  return node;
+/** A looping TimeSensor's fraction_changed at time t (started at 0): (t mod T) / T. */
+export function cycleFraction(seconds: number, cycleInterval: number): number {
+  return (seconds % cycleInterval) / cycleInterval;
 }
 
-const px = (t: number) => PAD + t * (W - 2 * PAD);
-const py = (y: number) => H - PAD - (y / Y_MAX) * (H - 2 * PAD);
+const CYCLES = [2, 2.5, 4, 5, 8] as const;
+
+export function tweenChallenge(random: Random): Challenge {
+  const cycle = random.pick(CYCLES);
+  // Away from the keys (0, 0.5, 1), so the question is about blending, not about a key itself.
+  let percent = random.int(6, 44);
+  if (random.next() < 0.5) percent += 50;
+  const cycles = random.int(0, 2);
+  const seconds = Math.round(cycle * (cycles + percent / 100) * 100) / 100;
+  const f = cycleFraction(seconds, cycle);
+  const y = bounceY(f);
+  const turned = TURN_DEG * f;
+  const mistakes = [
+    {
+      answer: { y: 0, turned: TURN_DEG },
+      feedback: 'That is the last key, held: the fraction never passes 1. With loop TRUE the TimeSensor starts a new cycle at fraction 0 every cycleInterval seconds, and the keys are fractions of that cycle, not seconds.',
+    },
+    {
+      answer: { y: bounceY(Math.min(1, seconds)), turned: TURN_DEG * Math.min(1, seconds) },
+      feedback: 'You read the time in seconds as the key fraction. A key is a fraction of the TimeSensor\'s cycle: divide by the cycle interval first.',
+    },
+    {
+      answer: { y, turned: (turned * Math.PI) / 180 },
+      feedback: 'The height is right; the angle is in radians. The field asks for degrees.',
+    },
+  ];
+  const fields = [numberField('y', 'Ball height y', 0.02), angleField('turned', 'Body turned', 0.5)];
+  const solutions = [{ y, turned }];
+  return {
+    question: [
+      p(`A TimeSensor with cycleInterval ${num(cycle)} s and loop TRUE, started at t = 0, drives both of the lecture's interpolators (keys below). At t = ${num(seconds, 2)} s, how high is the ball, and how far has the body turned from its first key?`),
+    ],
+    fields,
+    solutions,
+    mistakes: distinctMistakes(fields, solutions, mistakes),
+    explanation: 'The sensor\'s fraction is (t mod T)/T; both interpolators blend their keys at that fraction: the ball between the two keys around it, the body a quarter turn spread over the whole cycle. The playhead now shows that fraction.',
+    hints: [
+      'A key is a fraction of the TimeSensor\'s cycle, not a time: first work out how far into its current cycle the sensor is at t.',
+      'The fraction is (t mod T)/T. Blend the two keys around it: y runs 0 → 2 on [0, 0.5] and 2 → 0 on [0.5, 1]; the body turns 90° over the whole cycle.',
+      'This lesson\'s timeline is one cycle (0 to 1): put the playhead at the fraction and read the ball graph.',
+    ],
+    reveal: { time: f },
+  };
+}
+
+const W = 300;
+const H = 132;
+const PAD_L = 30;
+const PAD_R = 12;
+const PAD_T = 10;
+const PAD_B = 30;
+const Y_MAX = 2.5;
+
+const px = (f: number) => PAD_L + f * (W - PAD_L - PAD_R);
+const py = (y: number) => H - PAD_B - (y / Y_MAX) * (H - PAD_T - PAD_B);
 
 function bounceWidget(): LessonWidget {
   const element = el('figure', 'lesson-figure');
-  const graph = svg('svg', { viewBox: `0 0 ${W} ${H}`, width: '100%', role: 'img', 'aria-labelledby': 'bounce-caption' });
-  graph.append(
-    svg('line', { x1: PAD, y1: py(0), x2: W - PAD, y2: py(0), class: 'bounce-axis' }),
-    svg('line', { x1: PAD, y1: py(0), x2: PAD, y2: py(Y_MAX), class: 'bounce-axis' }),
-    svg('polyline', { points: BOUNCE_KEYS.map((t, i) => `${px(t)},${py(BOUNCE_Y[i]!)}`).join(' '), class: 'bounce-path' }),
-    ...BOUNCE_KEYS.map((t, i) => svg('rect', { x: px(t) - 4, y: py(BOUNCE_Y[i]!) - 4, width: 8, height: 8, class: 'bounce-key' })),
-  );
-  const playhead = svg('line', { y1: py(0), y2: py(Y_MAX), class: 'bounce-playhead' });
-  const ball = svg('circle', { r: 7, class: 'bounce-ball' });
+  const caption = el('figcaption');
+  caption.id = 'bounce-caption';
+  const graph = svg('svg', { viewBox: `0 0 ${W} ${H}`, class: 'lesson-svg', role: 'img', 'aria-labelledby': caption.id });
   const label = (x: number, y: number, text: string, anchor = 'middle') => {
-    const t = svg('text', { x, y, 'text-anchor': anchor, class: 'bounce-label' });
+    const t = svg('text', { x, y, 'text-anchor': anchor, class: 'svg-label' });
     t.textContent = text;
     return t;
   };
-  graph.append(playhead, ball, label(px(0), H - 4, '0 s'), label(px(0.5), H - 4, '0.5 s'), label(px(1), H - 4, '1 s'), label(PAD - 4, py(2.5) + 4, '2.5', 'end'), label(PAD - 4, py(0.5) + 4, '0.5', 'end'));
-  const caption = el('figcaption');
-  caption.id = 'bounce-caption';
+  graph.append(
+    svg('line', { x1: PAD_L, y1: py(0), x2: W - PAD_R, y2: py(0), class: 'svg-axis' }),
+    svg('line', { x1: PAD_L, y1: py(0), x2: PAD_L, y2: py(Y_MAX), class: 'svg-axis' }),
+    svg('polyline', { points: BOUNCE_KEYS.map((f, i) => `${px(f)},${py(BOUNCE_Y[i]!)}`).join(' '), class: 'svg-path' }),
+    ...BOUNCE_KEYS.map((f, i) => svg('rect', { x: px(f) - 4, y: py(BOUNCE_Y[i]!) - 4, width: 8, height: 8, class: 'svg-key' })),
+    label(px(0), H - 14, '0'), label(px(0.5), H - 14, '0.5'), label(px(1), H - 14, '1'),
+    label(px(0.5), H - 2, 'fraction of the cycle (key)'),
+    label(PAD_L - 5, py(2) + 4, '2', 'end'), label(PAD_L - 5, py(0) + 4, '0', 'end'),
+  );
+  const playhead = svg('line', { y1: py(0), y2: py(Y_MAX), class: 'svg-playhead' });
+  const ball = svg('circle', { r: 7, class: 'svg-ball' });
+  graph.append(playhead, ball);
   element.append(graph, caption);
   let shown = NaN;
   return {
@@ -70,13 +120,13 @@ function bounceWidget(): LessonWidget {
     update(state: AppState) {
       if (state.time === shown) return;
       shown = state.time;
-      const y = bounceY(state.time);
-      const t = Math.min(1, Math.max(0, state.time));
-      playhead.setAttribute('x1', String(px(t)));
-      playhead.setAttribute('x2', String(px(t)));
-      ball.setAttribute('cx', String(px(t)));
+      const f = Math.min(1, Math.max(0, state.time));
+      const y = bounceY(f);
+      playhead.setAttribute('x1', String(px(f)));
+      playhead.setAttribute('x2', String(px(f)));
+      ball.setAttribute('cx', String(px(f)));
       ball.setAttribute('cy', String(py(y)));
-      setText(caption, `The ball's PositionInterpolator at t = ${fmt(state.time)} s: y = ${fmt(y)} (keys shown as squares).`);
+      setText(caption, `The ball's height y against the cycle fraction (keys as squares). At the playhead, fraction ${fmt(f)}: y = ${fmt(y)}, and the body has turned ${fmt(TURN_DEG * f, 1)}°.`);
     },
   };
 }
@@ -85,11 +135,16 @@ export const tweening: Lesson = {
   id: 'tweening',
   title: 'Keyframes and tweening',
   short: 'Tween',
+  slides: 'slides 7–10',
   text: [
-    p('An animator sets a few key poses; the computer fills in every frame between them. Filling in is called tweening ("in between"), and it is interpolation: a key is a time and a value, and the value at any other time is computed from the keys around it.'),
-    p('The lecture\'s bouncing ball is a PositionInterpolator with keys at $0$, $0.5$ and $1$ s and heights $0.5 \\to 2.5 \\to 0.5$. Between two keys $t_0 < t < t_1$ the value is blended linearly:'),
-    math('u = \\frac{t - t_0}{t_1 - t_0}, \\qquad y(t) = (1-u)\\,y_0 + u\\,y_1'),
-    p('Positions blend easily. Orientations are harder: the lecture\'s OrientationInterpolator turns the body from no rotation to a quarter turn about $-y$ (keyValue $0\\ {-1}\\ 0\\ 1.570796$), and "in between" must again be a rotation. The views play those two keys; here both methods agree, because the turn is about one fixed axis.'),
+    p('An animator sets a few key poses; the computer fills in every frame between them. Filling in is called tweening ("in between"), and it is interpolation: a key is a moment and a value, and the value at any other moment is computed from the keys around it.'),
+    p('In VRML the clock is a TimeSensor. With cycleInterval $T$ it sends the fraction of its current cycle, from 0 to 1, to an interpolator\'s set_fraction. So an interpolator\'s key values are fractions of that cycle, not seconds: key 0.5 is half way through, whatever $T$ is. With loop TRUE the fraction starts again at 0 every $T$ seconds:'),
+    math('f = \\frac{(t - t_{\\text{start}}) \\bmod T}{T}'),
+    p('The lecture\'s bouncing ball is a PositionInterpolator with key [0 0.5 1] and keyValue [0 0 .5, 0 2 .5, 0 0 .5]: $x = 0$ and $z = 0.5$ throughout, while the height $y$ goes $0 \\to 2 \\to 0$. Between two keys $f_0 < f < f_1$ the value is blended linearly:'),
+    math('u = \\frac{f - f_0}{f_1 - f_0}, \\qquad y = (1-u)\\,y_0 + u\\,y_1'),
+    figure(bounceWidget),
+    p('Its OrientationInterpolator has key [0 1] and keyValue [0 0 1 0, 0 −1 0 1.570796]. Each keyValue is four numbers: a unit axis and an angle in radians, here no turn and then a quarter turn ($1.570796 \\approx \\pi/2$) about $-y$. The lecture labels these four numbers "quaternion", but they are an axis and an angle. The quaternion of the second key is $[\\cos 45°, (0, -\\sin 45°, 0)] \\approx (0.707, 0, -0.707, 0)$; a player converts each keyValue to that form and interpolates the quaternions (lesson 12).'),
+    p('The views play that turn over one cycle: this lesson\'s timeline runs from fraction 0 to 1 (shown as 0 to 1 s). Both methods agree here, because the turn is about one fixed axis.'),
   ],
   preset: {
     order: 'YXZ',
@@ -104,24 +159,13 @@ export const tweening: Lesson = {
   },
   views: ['stage', 'plots'],
   steps: [
-    { caption: 'Two keys: at 0 s the body has no rotation, at 1 s it has turned 90° about −y.', time: 0 },
-    { caption: 'At 0.5 s, in between: the ball is at its highest key, the body has turned half way, 45°.', time: 0.5 },
-    { caption: 'At 1 s the second key is reached; nothing between the keys was stored, all of it was tweened.', time: 1 },
+    { caption: 'Two keys: at fraction 0 the body has no rotation, at fraction 1 it has turned 90° about −y.', time: 0 },
+    { caption: 'Half way through the cycle: the ball is at its top key (y = 2) and the body has turned 45°.', time: 0.5 },
+    { caption: 'The end of the cycle: nothing between the keys was stored, all of it was tweened.', time: 1 },
   ],
   task: {
-    prompt: 'Move the playhead to the moment the ball is at the top of its bounce. How far has the body turned there?',
-    check(state) {
-      const turned = angleBetween(state.scene.keyframes[0]!.q, orientationAt(state.scene, 'slerp', state.time)) / (Math.PI / 180);
-      if (Math.abs(state.time - 0.5) <= TOP_TOLERANCE_S) {
-        return {
-          done: true,
-          feedback: `At t = ${fmt(state.time)} s the ball is at y = ${fmt(bounceY(state.time))} and the body has turned ${fmt(turned, 1)}°, about half of the 90°. Neither value is stored: both were tweened from the keys.`,
-        };
-      }
-      const y = bounceY(state.time);
-      const where = state.time < 0.5 ? 'still rising' : 'falling again';
-      return { done: false, feedback: `At t = ${fmt(state.time)} s the ball is at y = ${fmt(y)}, ${where}. Scrub the timeline until it reaches the top.` };
-    },
+    prompt: 'Work out a tweened value at a moment given in seconds: the keys are fractions of the TimeSensor\'s cycle.',
+    rounds: 1,
+    make: tweenChallenge,
   },
-  widget: bounceWidget,
 };

@@ -1,19 +1,35 @@
 // The lessons: one button per lesson in the header's "Lessons" navigation, and the Lesson
-// panel (text, the lesson's live widget, the checked task, the presenter steps, progress).
+// panel: the task first (so it is on screen when a lesson opens), then the text with the
+// lesson's own figures, the presenter steps and progress.
+//
+// A task is a small state machine owned here. Each question comes from the lesson
+// (task.make) with numbers drawn from (scene seed, lesson, attempt); the student commits a
+// prediction and presses Check; only then is it judged (lessons/judge.ts), the verdict shown
+// and the lesson's reveal applied to the scene; "Next question" draws fresh numbers. Hints
+// escalate with wrong answers (or on request). The task is done after `rounds` right answers
+// in a row. Opening a lesson draws a fresh seed; setScene({ seed }) or a link's seed= asks
+// the same questions again (the attempt count restarts).
+//
 // Opening a lesson applies its preset through commands.setScene, one undo step; a scene the
 // student made is kept as "my scene" and can be brought back with one button.
 import { LESSONS, lessonById, lessonIndex } from '../lessons/catalogue';
-import { el, setText } from '../dom/el';
-import { renderBlocks } from '../lessons/text';
-import type { Lesson, LessonWidget, TaskResult } from '../lessons/types';
+import { button, el, setText } from '../dom/el';
+import { ExpressionError, evaluate } from '../lessons/expression';
+import { judge } from '../lessons/judge';
+import { freshSeed, questionRandom } from '../lessons/random';
+import { blocksToText, fitFormulas, renderBlocks } from '../lessons/text';
+import type { Answer, AnswerField, Challenge, Lesson, LessonWidget, TaskSnapshot } from '../lessons/types';
 import type { Commands } from '../model/commands';
 import type { Progress } from '../model/progress';
 import type { Scene } from '../model/scene';
 import type { AppState, Store } from '../model/store';
 import './lessonPanel.css';
 
-/** While playing, the lesson's widget redraws at most this often (its formulas are typeset). */
+/** While playing, the lesson's widgets redraw at most this often (their formulas are typeset). */
 const WIDGET_INTERVAL_MS = 100;
+/** Choices with more options than this are a list box; fewer are radio buttons. */
+const MAX_RADIO_OPTIONS = 4;
+const ASK = 'Answer, then press Check.';
 
 export interface LessonPosition {
   readonly lesson: Lesson | undefined;
@@ -23,12 +39,18 @@ export interface LessonPosition {
 }
 
 export interface LessonController {
-  /** Opens a lesson: applies its preset (undoable) and shows its panel. */
+  /** Opens a lesson: applies its preset (undoable) with a fresh seed and shows its panel. */
   open(id: string, step?: number): void;
   /** Next (+1) or previous (−1) step; past the last or first step, the next or previous lesson. */
   go(direction: 1 | -1): void;
   position(): LessonPosition;
   subscribe(listener: (position: LessonPosition) => void): () => void;
+  /** The open lesson's task, or null when no lesson is open. */
+  task(): TaskSnapshot | null;
+  /** Ids of the lessons whose task is done (kept in this browser). */
+  completed(): string[];
+  /** Brings the Lesson panel to the front. */
+  showPanel(): void;
 }
 
 export interface LessonDeps {
@@ -45,15 +67,144 @@ function sameContent(a: Scene, b: Scene): boolean {
   return a.keyframes === b.keyframes && a.order === b.order && a.frame === b.frame && a.compare === b.compare && a.slerpPath === b.slerpPath;
 }
 
+/** One lesson's task while its panel is open. */
+interface TaskRun {
+  readonly lesson: Lesson;
+  readonly seed: number;
+  attempt: number;
+  streak: number;
+  wrong: number;
+  hintsShown: number;
+  done: boolean;
+  phase: 'asking' | 'answered';
+  challenge: Challenge;
+  feedback: string;
+}
+
+interface FieldControl {
+  readonly field: AnswerField;
+  /** The parsed value, or an error message for the student. */
+  read(): { value: number | string } | { error: string };
+  setError(message: string): void;
+  focus(): void;
+  setEnabled(enabled: boolean): void;
+  readonly element: HTMLElement;
+}
+
+let fieldCounter = 0;
+
+function numberControl(field: Extract<AnswerField, { kind: 'number' }>): FieldControl {
+  const id = `task-field-${++fieldCounter}`;
+  const wrap = el('div', 'task-field');
+  const label = el('label', 'task-label', field.label);
+  label.htmlFor = id;
+  const input = el('input', 'task-input');
+  input.id = id;
+  input.type = 'text';
+  input.inputMode = 'decimal';
+  input.autocomplete = 'off';
+  input.spellcheck = false;
+  const error = el('p', 'field-error');
+  error.id = `${id}-error`;
+  input.setAttribute('aria-describedby', error.id);
+  const row = el('span', 'task-input-row');
+  row.append(input);
+  if (field.unit) row.append(el('span', 'task-unit', field.unit));
+  wrap.append(label, row, error);
+  const setError = (message: string) => {
+    setText(error, message);
+    input.setAttribute('aria-invalid', String(message !== ''));
+  };
+  input.addEventListener('input', () => setError(''));
+  return {
+    field,
+    element: wrap,
+    read() {
+      try {
+        return { value: evaluate(input.value) };
+      } catch (e) {
+        return { error: e instanceof ExpressionError ? e.message : String(e) };
+      }
+    },
+    setError,
+    focus: () => input.focus(),
+    setEnabled(enabled) {
+      input.readOnly = !enabled;
+      input.classList.toggle('is-locked', !enabled);
+    },
+  };
+}
+
+function choiceControl(field: Extract<AnswerField, { kind: 'choice' }>): FieldControl {
+  const id = `task-field-${++fieldCounter}`;
+  const error = el('p', 'field-error');
+  error.id = `${id}-error`;
+  if (field.options.length > MAX_RADIO_OPTIONS) {
+    const wrap = el('div', 'task-field');
+    const label = el('label', 'task-label', field.label);
+    label.htmlFor = id;
+    const select = el('select', 'task-select');
+    select.id = id;
+    select.setAttribute('aria-describedby', error.id);
+    const none = el('option', undefined, 'Choose…');
+    none.value = '';
+    select.append(none, ...field.options.map((o) => {
+      const option = el('option', undefined, o.label);
+      option.value = o.value;
+      return option;
+    }));
+    const setError = (message: string) => {
+      setText(error, message);
+      select.setAttribute('aria-invalid', String(message !== ''));
+    };
+    select.addEventListener('change', () => setError(''));
+    wrap.append(label, select, error);
+    return {
+      field,
+      element: wrap,
+      read: () => (select.value === '' ? { error: 'choose one' } : { value: select.value }),
+      setError,
+      focus: () => select.focus(),
+      setEnabled: (enabled) => (select.disabled = !enabled),
+    };
+  }
+  const set = el('fieldset', 'task-choice');
+  set.setAttribute('aria-describedby', error.id);
+  set.append(el('legend', 'task-label', field.label));
+  const radios = field.options.map((o) => {
+    const label = el('label', 'task-option');
+    const input = el('input');
+    input.type = 'radio';
+    input.name = id;
+    input.value = o.value;
+    input.addEventListener('change', () => setText(error, ''));
+    label.append(input, document.createTextNode(` ${o.label}`));
+    set.append(label);
+    return input;
+  });
+  set.append(error);
+  return {
+    field,
+    element: set,
+    read() {
+      const chosen = radios.find((r) => r.checked);
+      return chosen ? { value: chosen.value } : { error: 'choose one' };
+    },
+    setError: (message) => setText(error, message),
+    focus: () => (radios.find((r) => r.checked) ?? radios[0])?.focus(),
+    setEnabled: (enabled) => radios.forEach((r) => (r.disabled = !enabled)),
+  };
+}
+
 export function mountLessons({ store, commands, nav, panel, progress, showPanel }: LessonDeps): LessonController {
   const listeners = new Set<(position: LessonPosition) => void>();
   let step = 0;
-  /** The scene a preset produced, until the student changes it. */
+  /** The scene a preset (or a task's reveal) produced, until the student changes it. */
   let untouchedPreset: Scene | null = null;
   let myScene: Scene | null = null;
   let shownLesson: string | null = null;
-  let widget: LessonWidget | null = null;
-  let lastResult: TaskResult | null = null;
+  let widgets: LessonWidget[] = [];
+  let run: TaskRun | null = null;
 
   const position = (): LessonPosition => {
     const id = store.get().scene.lesson;
@@ -63,43 +214,38 @@ export function mountLessons({ store, commands, nav, panel, progress, showPanel 
     const at = position();
     for (const listener of [...listeners]) listener(at);
   };
+  const completed = () => progress.done().filter((id) => lessonById(id) !== undefined);
 
   // ---- the navigation ------------------------------------------------------------------
   const buttons = LESSONS.map((lesson, i) => {
-    const button = el('button', 'lesson-link');
-    button.type = 'button';
-    button.dataset.lesson = lesson.id;
-    button.title = `Lesson ${i + 1}: ${lesson.title}`;
     const done = el('span', 'lesson-done');
-    button.append(el('span', 'lesson-number', String(i + 1)), document.createTextNode(` ${lesson.short}`), done);
-    button.addEventListener('click', () => controller.open(lesson.id));
-    return { button, done, lesson, number: i + 1 };
+    done.setAttribute('aria-hidden', 'true');
+    const b = button('', () => controller.open(lesson.id), { className: 'lesson-link', title: `Lesson ${i + 1}: ${lesson.title}` });
+    b.dataset.lesson = lesson.id;
+    b.append(el('span', 'lesson-number', String(i + 1)), el('span', 'lesson-short', lesson.short), done);
+    return { button: b, done, lesson, number: i + 1 };
   });
   nav.replaceChildren(...buttons.map((b) => b.button));
 
   const renderNav = () => {
     const current = store.get().scene.lesson;
-    for (const { button, done, lesson, number } of buttons) {
+    for (const { button: b, done, lesson, number } of buttons) {
       const isDone = progress.isDone(lesson.id);
       setText(done, isDone ? '✓' : '');
       // The visible label, then the full title: the name contains what is seen (WCAG 2.5.3).
-      button.setAttribute('aria-label', `${number} ${lesson.short} — ${lesson.title}${isDone ? ' (done)' : ''}`);
-      if (lesson.id === current) button.setAttribute('aria-current', 'true');
-      else button.removeAttribute('aria-current');
+      b.setAttribute('aria-label', `${number} ${lesson.short} — ${lesson.title}${isDone ? ' (done)' : ''}`);
+      if (lesson.id === current) b.setAttribute('aria-current', 'true');
+      else b.removeAttribute('aria-current');
     }
   };
 
   // ---- the panel -------------------------------------------------------------------------
   const article = el('article', 'lesson');
   panel.replaceChildren(article);
-  let taskStatus: HTMLElement | null = null;
-  let taskFeedback: HTMLElement | null = null;
   let stepButtons: HTMLButtonElement[] = [];
   let backButton: HTMLButtonElement | null = null;
   const progressLine = el('p', 'lesson-progress');
-  const resetProgress = el('button', undefined, 'Reset progress');
-  resetProgress.type = 'button';
-  resetProgress.addEventListener('click', () => {
+  const resetProgress = button('Reset progress', () => {
     progress.reset();
     commands.notify('Lesson progress reset');
   });
@@ -107,26 +253,165 @@ export function mountLessons({ store, commands, nav, panel, progress, showPanel 
   footer.append(progressLine, resetProgress);
 
   const renderProgress = () => {
-    setText(progressLine, `${progress.done().filter((id) => lessonById(id)).length} of ${LESSONS.length} lessons done (kept in this browser).`);
+    setText(progressLine, `${completed().length} of ${LESSONS.length} lessons done (kept in this browser).`);
   };
 
+  // ---- the task --------------------------------------------------------------------------
+  const taskSection = el('section', 'lesson-task');
+  taskSection.setAttribute('aria-labelledby', 'lesson-task-title');
+  const taskHead = el('div', 'task-head');
+  const taskTitle = el('h3', 'task-title', 'Your task');
+  taskTitle.id = 'lesson-task-title';
+  const taskStatus = el('p', 'task-status');
+  taskHead.append(taskTitle, taskStatus);
+  const taskPrompt = el('p', 'task-prompt');
+  const taskQuestion = el('div', 'task-question');
+  const form = el('form', 'task-form');
+  form.setAttribute('aria-labelledby', 'lesson-task-title');
+  form.noValidate = true;
+  const fieldsBox = el('div', 'task-fields');
+  const checkButton = el('button', 'task-check', 'Check');
+  checkButton.type = 'submit';
+  const hintButton = button('Hint', () => {
+    if (!run) return;
+    run.hintsShown = Math.min(run.challenge.hints.length, run.hintsShown + 1);
+    renderHints();
+  }, { className: 'task-hint' });
+  const nextButton = button('Next question', () => nextQuestion(), { className: 'task-next' });
+  const actions = el('div', 'task-actions');
+  actions.append(checkButton, hintButton, nextButton);
+  form.append(fieldsBox, actions);
+  const hintList = el('ol', 'task-hints');
+  hintList.setAttribute('aria-label', 'Hints');
+  const taskFeedback = el('p', 'task-feedback');
+  taskFeedback.id = 'lesson-task-feedback';
+  taskFeedback.setAttribute('aria-live', 'polite');
+  taskSection.append(taskHead, taskPrompt, taskQuestion, form, taskFeedback, hintList);
+  let controls: FieldControl[] = [];
+
+  const pose = (lesson: Lesson, seed: number): TaskRun => ({
+    lesson, seed, attempt: 0, streak: 0, wrong: 0, hintsShown: 0, done: false, phase: 'asking',
+    challenge: lesson.task.make(questionRandom(seed, lesson.id, 0), 0), feedback: ASK,
+  });
+
+  const renderStatus = () => {
+    if (!run) return;
+    const { lesson } = run;
+    const rounds = lesson.task.rounds;
+    const streak = rounds > 1 ? ` · ${run.streak} of ${rounds} right in a row` : '';
+    const before = !run.done && progress.isDone(lesson.id) ? ' · done before' : '';
+    setText(taskStatus, run.done ? '✓ Done' : `Question ${run.attempt + 1}${streak}${before}`);
+    taskStatus.classList.toggle('is-done', run.done);
+  };
+
+  const renderHints = () => {
+    if (!run) return;
+    const shown = run.challenge.hints.slice(0, run.hintsShown);
+    hintList.replaceChildren(...shown.map((h, i) => el('li', undefined, `${i === 0 ? 'Look: ' : i === 1 ? 'Try: ' : 'Then: '}${h}`)));
+    hintList.hidden = shown.length === 0;
+    hintButton.disabled = run.hintsShown >= run.challenge.hints.length || run.phase === 'answered';
+  };
+
+  const renderPhase = () => {
+    if (!run) return;
+    const asking = run.phase === 'asking';
+    for (const c of controls) c.setEnabled(asking);
+    checkButton.hidden = !asking;
+    nextButton.hidden = asking;
+    setText(nextButton, run.done ? 'Another question' : 'Next question');
+    setText(taskFeedback, asking && run.feedback === ASK ? '' : run.feedback);
+    taskFeedback.classList.toggle('is-right', !asking && run.feedback.startsWith('Right'));
+    taskFeedback.classList.toggle('is-wrong', !asking && !run.feedback.startsWith('Right'));
+    renderStatus();
+    renderHints();
+  };
+
+  const renderQuestion = () => {
+    if (!run) return;
+    const { challenge, lesson } = run;
+    setText(taskPrompt, lesson.task.prompt);
+    taskQuestion.replaceChildren(renderBlocks(challenge.question).fragment);
+    controls = challenge.fields.map((f) => (f.kind === 'number' ? numberControl(f) : choiceControl(f)));
+    fieldsBox.replaceChildren(...controls.map((c) => c.element));
+    fitFormulas(taskQuestion);
+    renderPhase();
+  };
+
+  const submit = () => {
+    if (!run || run.phase !== 'asking') return;
+    const answer: Record<string, number | string> = {};
+    let firstBad: FieldControl | null = null;
+    for (const control of controls) {
+      const result = control.read();
+      if ('error' in result) {
+        control.setError(result.error);
+        firstBad ??= control;
+      } else {
+        control.setError('');
+        answer[control.field.id] = result.value;
+      }
+    }
+    if (firstBad) {
+      firstBad.focus();
+      return;
+    }
+    const current = run;
+    const verdict = judge(current.challenge, answer as Answer);
+    current.phase = 'answered';
+    current.feedback = verdict.feedback;
+    if (verdict.correct) {
+      current.streak++;
+    } else {
+      current.streak = 0;
+      current.wrong++;
+      current.hintsShown = Math.max(current.hintsShown, Math.min(current.wrong, current.challenge.hints.length));
+    }
+    const justDone = verdict.correct && !current.done && current.streak >= current.lesson.task.rounds;
+    if (justDone) current.done = true;
+    renderPhase();
+    nextButton.focus();
+    const { reveal, revealView } = current.challenge;
+    if (reveal) {
+      commands.setScene(reveal, `Lesson ${lessonIndex(current.lesson.id) + 1}: the answer shown`);
+      untouchedPreset = store.get().scene;
+    }
+    if (revealView) commands.setView(revealView);
+    if (justDone) {
+      const everDone = progress.isDone(current.lesson.id);
+      progress.markDone(current.lesson.id);
+      if (!everDone) commands.notify(`Lesson ${lessonIndex(current.lesson.id) + 1} done: ${current.lesson.title}`);
+    }
+  };
+  form.addEventListener('submit', (event) => {
+    event.preventDefault();
+    submit();
+  });
+
+  function nextQuestion(): void {
+    if (!run) return;
+    run.attempt++;
+    run.phase = 'asking';
+    run.feedback = ASK;
+    run.challenge = run.lesson.task.make(questionRandom(run.seed, run.lesson.id, run.attempt), run.streak);
+    // Hints belong to a question; the escalation (how many show at once) carries over.
+    run.hintsShown = Math.min(run.wrong, run.challenge.hints.length);
+    renderQuestion();
+    controls[0]?.focus();
+  }
+
+  // ---- building a lesson -------------------------------------------------------------------
   const build = (lesson: Lesson | undefined) => {
-    widget = null;
-    lastResult = null;
-    taskStatus = null;
-    taskFeedback = null;
+    widgets = [];
     stepButtons = [];
     backButton = null;
     if (!lesson) {
+      run = null;
       const intro = el('div', 'lesson-intro');
       intro.append(
         el('h2', undefined, 'Lessons'),
-        el('p', undefined, 'Ten short lessons follow the lecture "Animation and Quaternions", from keyframes to SQUAD. Each switches the views to a scene of its own and sets a small task that the app checks. Pick one in the header, or start with the first.'),
+        el('p', undefined, `${LESSONS.length} short lessons follow the lecture "Animation and Quaternions", from keyframes to SQUAD. Each switches the views to a scene of its own and asks questions with fresh numbers: predict, press Check, and the app shows what happens and why. Pick one in the header, or start with the first.`),
       );
-      const start = el('button', 'lesson-start', 'Start lesson 1: Keyframes and tweening');
-      start.type = 'button';
-      start.addEventListener('click', () => controller.open(LESSONS[0]!.id));
-      intro.append(start);
+      intro.append(button(`Start lesson 1: ${LESSONS[0]!.title}`, () => controller.open(LESSONS[0]!.id), { className: 'lesson-start' }));
       article.replaceChildren(intro, footer);
       return;
     }
@@ -134,28 +419,14 @@ export function mountLessons({ store, commands, nav, panel, progress, showPanel 
     const head = el('header', 'lesson-head');
     const title = el('h2', 'lesson-title', lesson.title);
     title.id = 'lesson-title';
-    const actions = el('div', 'lesson-actions');
-    backButton = el('button', undefined, 'Back to my scene');
-    backButton.type = 'button';
-    backButton.addEventListener('click', backToMyScene);
-    const restart = el('button', undefined, 'Restart this lesson');
-    restart.type = 'button';
-    restart.addEventListener('click', () => controller.open(lesson.id));
-    actions.append(backButton, restart);
-    head.append(el('p', 'lesson-kicker', `Lesson ${index + 1} of ${LESSONS.length}`), title, actions);
+    const kicker = el('p', 'lesson-kicker', `Lesson ${index + 1} of ${LESSONS.length} · lecture ${lesson.slides}`);
+    head.append(kicker, title);
 
     const body = el('div', 'lesson-body');
-    body.append(renderBlocks(lesson.text));
-
-    const task = el('section', 'lesson-task');
-    task.setAttribute('aria-labelledby', 'lesson-task-title');
-    const taskTitle = el('h3', undefined, 'Your task');
-    taskTitle.id = 'lesson-task-title';
-    taskStatus = el('p', 'task-status');
-    taskFeedback = el('p', 'task-feedback');
-    taskFeedback.setAttribute('aria-live', 'polite');
-    taskFeedback.id = 'lesson-task-feedback';
-    task.append(taskTitle, el('p', 'task-prompt', lesson.task.prompt), taskStatus, taskFeedback);
+    const { fragment, widgets: made } = renderBlocks(lesson.text, { commands });
+    const textTitle = el('h3', 'lesson-text-title', 'The idea');
+    body.append(textTitle, fragment);
+    widgets = made;
 
     const steps = el('section', 'lesson-steps');
     steps.setAttribute('aria-labelledby', 'lesson-steps-title');
@@ -164,31 +435,29 @@ export function mountLessons({ store, commands, nav, panel, progress, showPanel 
     const ol = el('ol');
     stepButtons = lesson.steps.map((s, i) => {
       const li = el('li');
-      const button = el('button', 'lesson-step', s.caption);
-      button.type = 'button';
-      button.addEventListener('click', () => goToStep(i));
-      li.append(button);
+      const b = button(s.caption, () => goToStep(i), { className: 'lesson-step' });
+      li.append(b);
       ol.append(li);
-      return button;
+      return b;
     });
     steps.append(stepsTitle, ol);
 
-    const parts: HTMLElement[] = [head, body];
-    if (lesson.widget) {
-      const made = lesson.widget({ commands, recheck: () => check() });
-      made.element.classList.add('lesson-widget');
-      parts.push(made.element);
-      widget = made;
-      made.update(store.get());
-    }
-    parts.push(task, steps, footer);
-    article.replaceChildren(...parts);
+    const actionsRow = el('div', 'lesson-actions');
+    backButton = button('Back to my scene', backToMyScene);
+    actionsRow.append(backButton, button('Restart this lesson', () => controller.open(lesson.id)));
+
+    article.replaceChildren(head, taskSection, body, steps, actionsRow, footer);
+    const state = store.get();
+    run = pose(lesson, state.scene.seed);
+    renderQuestion();
+    for (const w of widgets) w.update(state);
+    fitFormulas(body);
   };
 
   const renderSteps = () => {
-    stepButtons.forEach((button, i) => {
-      if (i === step) button.setAttribute('aria-current', 'step');
-      else button.removeAttribute('aria-current');
+    stepButtons.forEach((b, i) => {
+      if (i === step) b.setAttribute('aria-current', 'step');
+      else b.removeAttribute('aria-current');
     });
   };
 
@@ -197,38 +466,18 @@ export function mountLessons({ store, commands, nav, panel, progress, showPanel 
     backButton.hidden = myScene === null || sameContent(myScene, state.scene);
   };
 
-  const check = () => {
-    const state = store.get();
-    const lesson = lessonById(state.scene.lesson);
-    if (!lesson || !taskStatus || !taskFeedback) return;
-    const result = lesson.task.check(state, widget?.value?.());
-    if (lastResult && lastResult.done === result.done && lastResult.feedback === result.feedback) return;
-    // Progress is marked when the task becomes done, not again while it stays done (so a reset sticks).
-    const justDone = result.done && !(lastResult?.done ?? false);
-    lastResult = result;
-    const everDone = progress.isDone(lesson.id);
-    taskStatus.classList.toggle('is-done', result.done);
-    setText(taskStatus, result.done ? '✓ Done' : everDone ? 'Not now (done before)' : 'Not done yet');
-    setText(taskFeedback, result.feedback);
-    if (justDone && !everDone) {
-      progress.markDone(lesson.id);
-      // Not from inside a store listener: the other listeners have not seen this state yet.
-      const notice = `Lesson ${lessonIndex(lesson.id) + 1} done: ${lesson.title}`;
-      queueMicrotask(() => commands.notify(notice));
-    }
-  };
-
   let widgetTimer: ReturnType<typeof setTimeout> | null = null;
-  const updateWidget = (state: AppState) => {
-    if (!widget) return;
+  const updateWidgets = (state: AppState) => {
+    if (widgets.length === 0) return;
     if (!state.playing) {
-      widget.update(state);
+      for (const w of widgets) w.update(state);
       return;
     }
     if (widgetTimer !== null) return;
     widgetTimer = setTimeout(() => {
       widgetTimer = null;
-      widget?.update(store.get());
+      const now = store.get();
+      for (const w of widgets) w.update(now);
     }, WIDGET_INTERVAL_MS);
   };
 
@@ -245,8 +494,9 @@ export function mountLessons({ store, commands, nav, panel, progress, showPanel 
 
   function backToMyScene(): void {
     if (!myScene) return;
-    const lesson = store.get().scene.lesson;
-    commands.replaceScene(Object.freeze({ ...myScene, lesson }), 'Back to my scene', { playing: false });
+    const { lesson, seed } = store.get().scene;
+    // The lesson and its questions stay; only the keys, order and methods come back.
+    commands.replaceScene(Object.freeze({ ...myScene, lesson, seed }), 'Back to my scene', { playing: false });
     untouchedPreset = null;
   }
 
@@ -258,17 +508,21 @@ export function mountLessons({ store, commands, nav, panel, progress, showPanel 
       renderSteps();
       renderNav();
       announce();
+    } else if (run && state.scene.seed !== run.seed) {
+      // A new seed (setScene, a link): the same lesson asks its questions from the start.
+      run = pose(run.lesson, state.scene.seed);
+      renderQuestion();
     }
     if (previous === null || state.scene !== previous.scene || state.time !== previous.time || state.playing !== previous.playing) {
-      updateWidget(state);
+      updateWidgets(state);
     }
     renderBack(state);
-    check();
   };
 
   progress.subscribe(() => {
     renderNav();
     renderProgress();
+    renderStatus();
   });
 
   const controller: LessonController = {
@@ -278,8 +532,10 @@ export function mountLessons({ store, commands, nav, panel, progress, showPanel 
       const before = store.get().scene;
       if (before !== untouchedPreset) myScene = before;
       const first = Math.min(Math.max(0, at), lesson.steps.length - 1);
+      // Opening (or restarting) builds the panel afresh, even for the lesson already open.
+      shownLesson = null;
       commands.setScene(
-        { ...lesson.preset, time: lesson.steps[first]?.time ?? lesson.preset.time, lesson: lesson.id },
+        { ...lesson.preset, time: lesson.steps[first]?.time ?? lesson.preset.time, lesson: lesson.id, seed: freshSeed() },
         `Lesson ${lessonIndex(id) + 1}: ${lesson.title}`,
       );
       // The store's listeners (sync above) reset the step when the lesson changed; set it after.
@@ -311,6 +567,21 @@ export function mountLessons({ store, commands, nav, panel, progress, showPanel 
       listeners.add(listener);
       return () => listeners.delete(listener);
     },
+    task() {
+      if (!run) return null;
+      return {
+        lesson: run.lesson.id,
+        done: run.done,
+        feedback: run.feedback,
+        attempt: run.attempt + 1,
+        streak: run.streak,
+        rounds: run.lesson.task.rounds,
+        question: blocksToText(run.challenge.question),
+        phase: run.phase,
+      };
+    },
+    completed,
+    showPanel,
   };
 
   store.subscribe((state, previous) => sync(state, previous));

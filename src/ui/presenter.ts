@@ -1,7 +1,9 @@
 // Presenter mode: a projector layout (large type, editing panels hidden, the current lesson's
 // views maximised) with a caption bar. "P" or the header button toggles it; in it, PageDown /
 // PageUp (what presentation clickers send) and →/← go to the next or previous step or
-// lesson, and Escape leaves. "Full screen" asks the browser, which may refuse.
+// lesson, and Escape leaves. "Full screen" asks the browser, which may refuse. The lesson's
+// task can stand beside the views ("Task", on by default on wide screens), so a class can
+// predict before the teacher presses Check.
 import { LESSONS } from '../lessons/catalogue';
 import { el, setText } from '../dom/el';
 import type { Commands } from '../model/commands';
@@ -12,6 +14,10 @@ import './presenter.css';
 
 /** The class on <html> that switches the layout (presenter.css). */
 export const PRESENTER_CLASS = 'presenter';
+/** The class on <html> that shows the lesson's task beside the views in presenter mode. */
+export const PRESENTER_TASK_CLASS = 'presenter-task';
+/** From this width the task column leaves the views large enough; below it, it starts hidden. */
+const TASK_COLUMN_MIN_WIDTH_PX = 1600;
 const ALL_VIEWS = ['gimbal', 'sphere', 'stage', 'plots'] as const;
 
 export interface PresenterDeps {
@@ -62,7 +68,21 @@ export function mountPresenter({ store, commands, lessons, actions, header, app 
   leave.setAttribute('aria-label', 'Leave presenter mode');
   leave.setAttribute('aria-keyshortcuts', 'Escape');
   leave.addEventListener('click', () => setPresenter(false));
-  bar.append(previous, where, next, fullScreen, leave);
+  const task = el('button', 'presenter-task-toggle', 'Task');
+  task.type = 'button';
+  task.setAttribute('aria-label', 'Show the lesson\'s task beside the views');
+  let taskShown = window.innerWidth >= TASK_COLUMN_MIN_WIDTH_PX;
+  const renderTask = () => {
+    root.classList.toggle(PRESENTER_TASK_CLASS, taskShown);
+    task.setAttribute('aria-pressed', String(taskShown));
+  };
+  task.addEventListener('click', () => {
+    taskShown = !taskShown;
+    renderTask();
+    if (taskShown) lessons.showPanel();
+  });
+  renderTask();
+  bar.append(previous, where, next, task, fullScreen, leave);
   bar.hidden = true;
   header.append(bar);
 
@@ -119,6 +139,7 @@ export function mountPresenter({ store, commands, lessons, actions, header, app 
     text.hidden = !on;
     if (on) {
       renderCaption(lessons.position());
+      lessons.showPanel();
       next.focus();
     } else if (wasOn) {
       if (document.fullscreenElement) void document.exitFullscreen().catch(() => undefined);

@@ -1,0 +1,188 @@
+// Lesson 13: NLERP against SLERP (after lecture slide 32). Normalising the straight blend puts
+// every point on the same great-circle arc as SLERP, but not at constant speed: behind SLERP
+// in the first half, ahead in the second. How much, and when it matters.
+import { angleBetween, fromAxisAngle, vec3 } from '../math';
+import { dataTable, el, setText, svg } from '../dom/el';
+import type { Scene } from '../model/scene';
+import type { AppState } from '../model/store';
+import { fmt } from '../text/format';
+import { choiceField, deg, length, numberField, rad, scale } from './format';
+import type { Random } from './random';
+import { figure, math, p, type Challenge, type Lesson, type LessonWidget } from './types';
+
+/** The angle (degrees) NLERP has turned at u between keys θ degrees apart: 2 atan(u sin φ / (1 − u + u cos φ)), φ = θ/2. */
+export function nlerpTurned(thetaDeg: number, u: number): number {
+  const phi = rad(thetaDeg) / 2;
+  return 2 * deg(Math.atan2(u * Math.sin(phi), 1 - u + u * Math.cos(phi)));
+}
+
+/** NLERP's lead over SLERP (degrees; negative = behind) at u. */
+export const nlerpLead = (thetaDeg: number, u: number): number => nlerpTurned(thetaDeg, u) - u * thetaDeg;
+
+/** The largest |lead| over the segment, sampled finely (the curve is smooth, with one extreme per half). */
+export function worstLead(thetaDeg: number): number {
+  let worst = 0;
+  for (let i = 1; i < 200; i++) worst = Math.max(worst, Math.abs(nlerpLead(thetaDeg, i / 200)));
+  return worst;
+}
+
+/** The angle between the preset's two keys. */
+const PRESET_TURN_DEG = 150;
+const AXES = [vec3(1, 0, 0), vec3(0, 1, 0), vec3(0, 0, 1), vec3(1, 1, 0), vec3(0, 1, 1)];
+const FRACTIONS = [0.1, 0.2, 0.25, 0.3, 0.7, 0.75, 0.8, 0.9] as const;
+
+function nlerpChallenge(random: Random): Challenge {
+  // Not the preset's own 150°, whose gaps the lesson's figure shows.
+  let theta: number;
+  do theta = random.int(6, 17) * 10;
+  while (theta === PRESET_TURN_DEG);
+  const u = random.pick(FRACTIONS);
+  const raw = random.pick(AXES);
+  const axis = scale(raw, 1 / length(raw));
+  const lead = nlerpLead(theta, u);
+  const where = lead > 0 ? 'ahead' : 'behind';
+  const other = lead > 0 ? 'behind' : 'ahead';
+  const q = fromAxisAngle(axis, rad(theta));
+  // The slip of putting θ where φ = θ/2 belongs (and not doubling the arc back).
+  const fullAngleGap = Math.abs(nlerpTurned(2 * theta, u) / 2 - u * theta);
+  return {
+    question: [
+      p(`Two keys ${theta}° apart (a turn about one axis), u = ${u} of the way from the first to the second. How far has NLERP turned there? Is that ahead of SLERP or behind it, and by how many degrees?`),
+    ],
+    fields: [
+      numberField('turned', 'NLERP has turned', 0.1, '°'),
+      choiceField('where', 'NLERP is', [['ahead', 'ahead of SLERP (turned more)'], ['behind', 'behind SLERP (turned less)']]),
+      numberField('gap', 'By', 0.1, '°'),
+    ],
+    solutions: [{ turned: nlerpTurned(theta, u), where, gap: Math.abs(lead) }],
+    mistakes: [
+      {
+        answer: { turned: u * theta, where: other, gap: 0 },
+        feedback: 'That is SLERP\'s angle: u·θ at constant speed. NLERP normalises the straight blend of the quaternions, which does not move along the arc at constant speed.',
+      },
+      {
+        answer: { turned: nlerpTurned(theta, u), where: other, gap: Math.abs(lead) },
+        feedback: 'The size is right, the direction is not. NLERP is slowest near the keys and fastest in the middle: it lags in the first half and catches up in the second.',
+      },
+      ...(Math.abs(fullAngleGap - Math.abs(lead)) > 0.3
+        ? [{ answer: { turned: nlerpTurned(2 * theta, u) / 2, where, gap: fullAngleGap }, feedback: 'You used the rotation angle where the arc on S³ belongs: the quaternions are θ/2 apart, and the angle NLERP reaches is twice its arc.' }]
+        : []),
+    ],
+    explanation: `SLERP has turned u·θ; NLERP has turned 2·atan(u sin φ / (1 − u + u cos φ)) with φ = θ/2. In the first half that is less, in the second more. The stage now shows both bodies at u.`,
+    hints: [
+      'SLERP turns at constant speed: at u it has turned u·θ. NLERP normalises the straight blend of the two quaternions, which are φ = θ/2 apart on S³.',
+      'The blend (1 − u) q₀ + u q₁ makes the angle ψ with q₀, tan ψ = u sin φ / (1 − u + u cos φ); NLERP has turned 2ψ.',
+      'The lead curve below draws NLERP − SLERP for keys 1 and 2 of the scene: give key 2 a turn of this many degrees from rest.',
+    ],
+    reveal: {
+      keyframes: [
+        { time: 0, euler: [0, 0, 0] },
+        { time: 1, q: { w: q.w, x: q.x, y: q.y, z: q.z } },
+      ],
+      compare: ['slerp', 'nlerp'],
+      slerpPath: 'shortest',
+      time: u,
+    },
+  };
+}
+
+const W = 300;
+const H = 140;
+const PAD_L = 34;
+const PAD_R = 10;
+const PAD_T = 12;
+const PAD_B = 26;
+const STEPS = 60;
+
+function leadWidget(): LessonWidget {
+  const element = el('figure', 'lesson-figure');
+  const caption = el('figcaption');
+  caption.id = 'nlerp-lead-caption';
+  const picture = svg('svg', { viewBox: `0 0 ${W} ${H}`, class: 'lesson-svg', role: 'img', 'aria-labelledby': caption.id });
+  const curve = svg('polyline', { class: 'svg-curve svg-nlerp' });
+  const zero = svg('line', { x1: PAD_L, x2: W - PAD_R, class: 'svg-axis' });
+  const playhead = svg('line', { y1: PAD_T, y2: H - PAD_B, class: 'svg-playhead' });
+  const top = svg('text', { x: PAD_L - 4, y: PAD_T + 4, 'text-anchor': 'end', class: 'svg-label' });
+  const bottom = svg('text', { x: PAD_L - 4, y: H - PAD_B + 4, 'text-anchor': 'end', class: 'svg-label' });
+  const uLabel = svg('text', { x: (PAD_L + W - PAD_R) / 2, y: H - 4, 'text-anchor': 'middle', class: 'svg-label' });
+  uLabel.textContent = 'u (0 to 1): NLERP − SLERP, degrees';
+  picture.append(svg('line', { x1: PAD_L, y1: PAD_T, x2: PAD_L, y2: H - PAD_B, class: 'svg-axis' }), zero, curve, playhead, top, bottom, uLabel);
+  element.append(picture, caption);
+  let shownScene: Scene | null = null;
+  let shownTime = NaN;
+  return {
+    element,
+    update(state: AppState) {
+      if (state.scene === shownScene && state.time === shownTime) return;
+      shownScene = state.scene;
+      shownTime = state.time;
+      const [k0, k1] = state.scene.keyframes;
+      if (!k0 || !k1) return;
+      const theta = deg(angleBetween(k0.q, k1.q));
+      const worst = Math.max(worstLead(theta), 0.01);
+      const gx = (u: number) => PAD_L + u * (W - PAD_L - PAD_R);
+      const gy = (v: number) => PAD_T + ((worst - v) / (2 * worst)) * (H - PAD_T - PAD_B);
+      zero.setAttribute('y1', String(gy(0)));
+      zero.setAttribute('y2', String(gy(0)));
+      curve.setAttribute('points', Array.from({ length: STEPS + 1 }, (_, i) => i / STEPS).map((u) => `${gx(u)},${gy(nlerpLead(theta, u))}`).join(' '));
+      setText(top, `+${fmt(worst, 1)}`);
+      setText(bottom, `−${fmt(worst, 1)}`);
+      const u = Math.min(1, Math.max(0, (state.time - k0.time) / (k1.time - k0.time)));
+      playhead.setAttribute('x1', String(gx(u)));
+      playhead.setAttribute('x2', String(gx(u)));
+      const lead = nlerpLead(theta, u);
+      setText(caption, `Keys 1 → 2 are ${fmt(theta, 1)}° apart. NLERP's lead over SLERP along the segment; at the playhead (u = ${fmt(u, 2)}) it is ${lead >= 0 ? 'ahead' : 'behind'} by ${fmt(Math.abs(lead), 2)}°. The largest gap is ${fmt(worstLead(theta), 2)}°.`);
+    },
+  };
+}
+
+const TURNS = [5, 15, 30, 60, 90, 120, 180] as const;
+
+function errorTable(): LessonWidget {
+  const table = dataTable('Largest gap between NLERP and SLERP, by the angle between two keys', ['Keys apart', 'Largest gap', 'Relative to the turn']);
+  table.setRows(TURNS.map((t) => [`${t}°`, `${fmt(worstLead(t), 3)}°`, `${fmt((100 * worstLead(t)) / t, 2)}%`]));
+  const element = el('figure', 'lesson-figure');
+  element.append(table.element);
+  return { element, update() {} };
+}
+
+export const nlerp: Lesson = {
+  id: 'nlerp',
+  title: 'NLERP against SLERP',
+  short: 'NLERP',
+  slides: 'after slide 32',
+  text: [
+    p('NLERP blends the two quaternions in a straight line and normalises the result:'),
+    math('\\operatorname{nlerp}(q_0, q_1; u) = \\frac{(1-u)\\,q_0 + u\\,q_1}{\\|(1-u)\\,q_0 + u\\,q_1\\|}'),
+    p('The straight blend runs along the chord from $q_0$ to $q_1$; normalising pushes each point out along its ray from the centre, onto the same great-circle arc that SLERP follows. Same path, same end points, but not at the same speed: equal steps along the chord are unequal steps along the arc, the middle ones longest. With $\\varphi = \\theta/2$ the arc between the keys, NLERP has turned'),
+    math('\\theta_{\\text{nlerp}}(u) = 2\\arctan\\frac{u\\sin\\varphi}{(1-u) + u\\cos\\varphi} \\qquad\\text{against}\\qquad \\theta_{\\text{slerp}}(u) = u\\,\\theta'),
+    p('So NLERP lags in the first half and leads in the second, by the same amount; the plots show its angular speed peaking in the middle of each segment. Below, the gap for keys 1 and 2 of the scene.'),
+    figure(leadWidget),
+    p('When is NLERP good enough? The gap grows fast with the angle between the keys:'),
+    figure(errorTable),
+    p('For keys a few degrees apart (dense keyframes, blending animation poses, skinning) the gap is far below what anyone can see, and NLERP is cheaper (no trigonometry) and extends to weighted averages of several quaternions. For keys far apart, or where an even angular speed matters (a camera pan), SLERP is the right tool. Both need the same sign flip for the short way round.'),
+  ],
+  preset: {
+    order: 'XYZ',
+    frame: 'intrinsic',
+    keyframes: [
+      { time: 0, euler: [0, 0, 0] },
+      { time: 2, euler: [0, 0, PRESET_TURN_DEG] },
+    ],
+    compare: ['slerp', 'nlerp'],
+    slerpPath: 'shortest',
+    time: 0,
+  },
+  views: ['stage', 'plots'],
+  steps: [
+    { caption: 'Two keys 150° apart: violet SLERP, yellow NLERP, on the same arc.', time: 0 },
+    { caption: 'A quarter of the way: NLERP lags behind SLERP.', time: 0.5 },
+    { caption: 'Half way they meet; NLERP is at its fastest.', time: 1 },
+    { caption: 'Three quarters: NLERP is ahead, by the same amount it lagged.', time: 1.5 },
+  ],
+  task: {
+    prompt: 'Predict whether NLERP is ahead of or behind SLERP at a point of a segment, and by how much.',
+    rounds: 1,
+    make: nlerpChallenge,
+  },
+};
