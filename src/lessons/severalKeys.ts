@@ -87,13 +87,13 @@ function squadChallenge(random: Random): Challenge {
   }
   return {
     question: [
-      p(`Four keys, played by piecewise SLERP and by SQUAD: from rest, ${segments.map(describe).join(', ')}. At which interior key does SLERP's angular speed change more, and by how much (after minus before)? And what does SQUAD do at the keys?`),
+      p(`From rest: ${segments.map(describe).join(', ')}. At which key does piecewise SLERP's angular speed change more, and by how much (after − before)? How smooth is SQUAD there?`),
     ],
     fields: [
       choiceField('key', 'Bigger change at', [['2', 'key 2'], ['3', 'key 3']]),
       numberField('change', 'Change in speed', 0.5, '°/s'),
-      choiceField('velocity', 'SQUAD\'s angular velocity there', [['continuous', 'is continuous'], ['jumps', 'jumps']]),
-      choiceField('acceleration', 'SQUAD\'s angular acceleration there', [['continuous', 'is continuous'], ['jumps', 'jumps']]),
+      choiceField('velocity', 'SQUAD\'s angular velocity at the keys', [['continuous', 'continuous'], ['jumps', 'jumps']]),
+      choiceField('acceleration', 'SQUAD\'s angular acceleration at the keys', [['continuous', 'continuous'], ['jumps', 'jumps']]),
     ],
     solutions: [{ key, change, velocity: 'continuous', acceleration: 'jumps' }],
     mistakes: [

@@ -91,7 +91,7 @@ function slerpChallenge(random: Random): Challenge {
   ];
   return {
     question: [
-      p(`q₀ = ${quatText(q0)} and q₁ = ${quatText(q1)} (w, x, y, z). With the lecture's formula as written, q(u) = α(u) q₀ + β(u) q₁ (no sign flip), what are α and β at u = ${u}, and how far does the body turn in all from q₀ to q₁?`),
+      p(`q₀ = ${quatText(q0, 4)} and q₁ = ${quatText(q1, 4)} (w, x, y, z). With the lecture's formula as written, q(u) = α(u) q₀ + β(u) q₁ (no sign flip), what are α and β at u = ${u}, and how far does the body turn in all from q₀ to q₁?`),
     ],
     fields: [numberField('alpha', 'α', 0.01), numberField('beta', 'β', 0.01), angleField('turned', 'Turned in all', 1)],
     solutions: [{ alpha, beta, turned }],

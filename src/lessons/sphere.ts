@@ -58,7 +58,7 @@ function sphereChallenge(random: Random): Challenge {
     .map((c) => ({ answer: c.value, feedback: c.feedback }));
   return {
     question: [
-      p(`q = ${quatText(q)} (w, x, y, z). Where do q and −q land in the stereographic view (projected from −1)?`),
+      p(`q = ${quatText(q, 4)} (w, x, y, z). Where do q and −q land in the stereographic view (projected from −1)?`),
     ],
     fields: [...vectorFields('p', 'Image of q,', 0.01), ...vectorFields('a', 'Image of −q,', 0.01)],
     solutions: [both(image, far)],

@@ -419,7 +419,7 @@ export function mountLessons({ store, commands, nav, panel, progress, showPanel 
     const head = el('header', 'lesson-head');
     const title = el('h2', 'lesson-title', lesson.title);
     title.id = 'lesson-title';
-    const kicker = el('p', 'lesson-kicker', `Lesson ${index + 1} of ${LESSONS.length} · lecture ${lesson.slides}`);
+    const kicker = el('p', 'lesson-kicker', `Lesson ${index + 1} of ${LESSONS.length} · ${lesson.slides}`);
     head.append(kicker, title);
 
     const body = el('div', 'lesson-body');

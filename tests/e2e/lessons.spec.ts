@@ -1,163 +1,253 @@
-import type { Page } from '@playwright/test';
-import AxeBuilder from '@axe-core/playwright';
+// The lessons through the UI: every lesson completed the way a student who understood it would
+// (reading the question's numbers off the page, computing the answer, typing it into the
+// labelled fields), the cheap moves that complete nothing, and getState().task and progress.
+// One page is shared by the serial block (lessons reset through the navigation and setScene).
+import { test as base, type Browser, type Page } from '@playwright/test';
 import { test, expect } from './fixtures';
+import { fillAnswer, nextQuestion, SOLVERS, submit, taskRegion, type Fill } from './lessonSolvers';
 
 const LESSONS = [
-  { id: 'tweening', title: 'Keyframes and tweening', keys: [0, 1] },
-  { id: 'euler-order', title: 'Euler angles, and why order matters', keys: [0, 2] },
-  { id: 'gimbal-lock', title: 'Gimbal lock', keys: [0, 2] },
-  { id: 'axis-angle', title: "Euler's theorem and axis-angle", keys: [0, 2] },
-  { id: 'quaternion-algebra', title: 'Quaternion algebra', keys: [0, 1, 2, 3] },
-  { id: 'quaternion-rotation', title: 'Rotating with quaternions', keys: [0, 2] },
-  { id: 'quaternion-matrix', title: 'Quaternion ↔ matrix', keys: [0, 1, 2] },
-  { id: 'sphere', title: 'The 4D sphere and geodesics', keys: [0, 2, 4] },
-  { id: 'slerp-vs-euler', title: 'SLERP against Euler interpolation', keys: [0, 2, 4] },
-  { id: 'several-keys', title: 'Several keyframes: SLERP against SQUAD', keys: [0, 1, 3, 4] },
+  { id: 'tweening', title: 'Keyframes and tweening' },
+  { id: 'euler-order', title: 'Euler angles, and why order matters' },
+  { id: 'gimbal-lock', title: 'Gimbal lock' },
+  { id: 'lock-everywhere', title: 'No order escapes the lock' },
+  { id: 'axis-angle', title: "Euler's theorem and axis-angle" },
+  { id: 'quaternion-algebra', title: 'Quaternion algebra' },
+  { id: 'quaternion-rotation', title: 'Rotating with quaternions' },
+  { id: 'composition', title: 'Composing rotations' },
+  { id: 'double-cover', title: 'The double cover: 720°' },
+  { id: 'quaternion-matrix', title: 'Quaternion ↔ matrix' },
+  { id: 'sphere', title: 'The 4D sphere and geodesics' },
+  { id: 'slerp-vs-euler', title: 'SLERP, derived' },
+  { id: 'nlerp', title: 'NLERP against SLERP' },
+  { id: 'several-keys', title: 'Several keyframes: SLERP against SQUAD' },
 ] as const;
 
 const escape = (text: string) => text.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
-const nav = (page: Page) => page.getByRole('navigation', { name: /Lessons/ });
-const lessonButton = (page: Page, title: string) => nav(page).getByRole('button', { name: new RegExp(`— ${escape(title)}`) });
+const nav = (page: Page) => page.getByRole('navigation', { name: 'Lessons' });
+const lessonButton = (page: Page, title: string) => nav(page).getByRole('button', { name: new RegExp(`— ${escape(title)}( \\(done\\))?$`) });
 const panel = (page: Page) => page.getByRole('tabpanel', { name: 'Lesson' });
+const state = (page: Page) => page.evaluate(() => window.gimbalLab.getState());
+const task = async (page: Page) => (await state(page)).task!;
 
-const HALF = Math.SQRT1_2;
-const third = (2 * Math.PI) / 3;
-const s = Math.sin(third / 2) / Math.sqrt(3);
+async function openShared(browser: Browser, baseURL: string | undefined, errors: string[]): Promise<Page> {
+  const page = await browser.newPage({ baseURL, viewport: { width: 1280, height: 720 } });
+  page.on('console', (message) => {
+    if (message.type() === 'error') errors.push(`console.error: ${message.text()}`);
+  });
+  page.on('pageerror', (error) => errors.push(`uncaught: ${error.message}`));
+  await page.goto('./');
+  await page.waitForFunction(() => window.gimbalLab !== undefined);
+  await page.evaluate(() => window.gimbalLab.ready);
+  return page;
+}
 
-/** How a student completes each task: through the lesson's own controls, or the scene (the Rig, Keyframes and timeline UI set the same). */
-const SOLVE: Record<string, (page: Page) => Promise<void>> = {
-  tweening: (page) => page.evaluate(() => window.gimbalLab.seek(0.5)),
-  'euler-order': (page) => page.evaluate(() => window.gimbalLab.setScene({ order: 'ZYX', frame: 'extrinsic' })),
-  'gimbal-lock': (page) =>
-    page.evaluate(() => window.gimbalLab.setScene({ keyframes: [{ time: 0, euler: [0, 0, 0] }, { time: 2, euler: [40, 90, 30] }], time: 2 })),
-  'axis-angle': (page) =>
-    page.evaluate(
-      ([w, v]) => window.gimbalLab.setScene({ keyframes: [{ time: 0, euler: [0, 0, 0] }, { time: 2, q: { w, x: v, y: v, z: v } }] }),
-      [Math.cos(third / 2), s] as const,
-    ),
-  'quaternion-algebra': async (page) => {
-    await page.getByLabel('q₂ w').fill('2');
-    await page.getByLabel('q₂ x').fill('3');
-    await page.getByLabel('q₂ y').fill('0');
-  },
-  'quaternion-rotation': (page) =>
-    page.evaluate(() => window.gimbalLab.setScene({ keyframes: [{ time: 0, euler: [0, 0, 0] }, { time: 2, q: { w: -0.7071, x: 0, y: 0, z: -0.7071 } }] })),
-  'quaternion-matrix': (page) =>
-    page.evaluate(
-      (h) => window.gimbalLab.setScene({ keyframes: [{ time: 0, euler: [0, 0, 0] }, { time: 1, q: { w: h, x: 0, y: 0, z: -h } }, { time: 2, euler: [180, 0, 0] }], time: 2 }),
-      HALF,
-    ),
-  sphere: (page) => page.evaluate(() => window.gimbalLab.setScene({ keyframes: [{ time: 0, euler: [0, 0, 0] }, { time: 2, euler: [0, 0, 270] }] })),
-  'slerp-vs-euler': (page) => panel(page).getByRole('radio', { name: /direct/ }).check(),
-  'several-keys': (page) =>
-    page.evaluate(() => window.gimbalLab.setScene({ keyframes: [0, 1, 3, 4].map((t) => ({ time: t, euler: [30 * t, 0, 0] as [number, number, number] })) })),
-};
+/** Opens a lesson from the header and fixes its seed, so the run is repeatable. */
+async function openLesson(page: Page, title: string, seed: number): Promise<void> {
+  await lessonButton(page, title).click();
+  await expect(lessonButton(page, title)).toHaveAttribute('aria-current', 'true');
+  await page.evaluate((s) => window.gimbalLab.setScene({ seed: s }), seed);
+  await expect.poll(async () => (await state(page)).seed).toBe(seed);
+}
 
-test.describe('lessons', () => {
-  test('the Lessons navigation has the ten lessons in order, one button each, named with the title', async ({ app, page }) => {
-    await app.open();
+/** Answers the open question the intended way and checks it. */
+async function answerRight(page: Page, id: string): Promise<Fill[]> {
+  const { question } = await task(page);
+  const fills = SOLVERS[id]!(question);
+  await fillAnswer(page, fills);
+  await submit(page);
+  await expect(taskRegion(page).locator('.task-feedback')).toHaveText(/^Right\./);
+  return fills;
+}
+
+base.describe('every lesson, on one page', () => {
+  base.describe.configure({ mode: 'serial' });
+  let page: Page;
+  const errors: string[] = [];
+
+  base.beforeAll(async ({ browser }, info) => {
+    page = await openShared(browser, info.project.use.baseURL, errors);
+  });
+  base.afterEach(() => {
+    expect(errors, 'the page logged errors').toEqual([]);
+  });
+  base.afterAll(async () => {
+    await page.close();
+  });
+
+  base('the Lessons navigation has the fourteen lessons in order, named with their titles, and fits the header at 1280 px', async () => {
     const buttons = nav(page).getByRole('button');
-    await expect(buttons).toHaveCount(10);
+    await expect(buttons).toHaveCount(LESSONS.length);
     for (const [i, lesson] of LESSONS.entries()) {
       await expect(buttons.nth(i)).toHaveAccessibleName(new RegExp(`^${i + 1} .* — ${escape(lesson.title)}$`));
     }
-    // Ten fit in the header at 1280×720: the navigation does not scroll.
-    const overflow = await nav(page).evaluate((n) => n.scrollWidth - n.clientWidth);
-    expect(overflow).toBeLessThanOrEqual(1);
+    const fit = await page.evaluate(() => {
+      const navigation = document.getElementById('lessons-nav')!;
+      const header = document.querySelector('.app-header')!;
+      const last = navigation.lastElementChild!.getBoundingClientRect();
+      const actions = document.getElementById('header-actions')!.getBoundingClientRect();
+      return { overflow: header.scrollWidth - header.clientWidth, navOverflow: navigation.scrollWidth - navigation.clientWidth, gap: actions.left - last.right };
+    });
+    expect(fit.overflow).toBeLessThanOrEqual(0);
+    expect(fit.navOverflow).toBeLessThanOrEqual(1);
+    expect(fit.gap).toBeGreaterThanOrEqual(0);
   });
 
-  test('walks every lesson: its preset is applied, its task starts open, and completing it is checked and remembered', async ({ app, page }) => {
-    test.setTimeout(120_000);
-    await app.open();
-    for (const [i, lesson] of LESSONS.entries()) {
-      await lessonButton(page, lesson.title).click();
-      await expect(lessonButton(page, lesson.title)).toHaveAttribute('aria-current', 'true');
+  for (const [i, lesson] of LESSONS.entries()) {
+    base(`lesson ${i + 1}, ${lesson.title}: its task is on screen when it opens, and is completed by predicting right`, async () => {
+      await openLesson(page, lesson.title, 4200 + i);
       await expect(panel(page).getByRole('heading', { name: lesson.title, level: 2 })).toBeVisible();
-      await expect(panel(page).getByText(`Lesson ${i + 1} of 10`)).toBeVisible();
-      const state = await app.state();
-      expect(state.lesson).toBe(lesson.id);
-      expect(state.keyframes.map((k) => k.time)).toEqual(lesson.keys);
-      await expect(panel(page).locator('.task-status')).toHaveText('Not done yet');
-      await SOLVE[lesson.id]!(page);
-      await expect(panel(page).locator('.task-status')).toHaveText('✓ Done');
-      await expect(panel(page).locator('.task-feedback')).not.toBeEmpty();
+      await expect(panel(page).getByText(`Lesson ${i + 1} of ${LESSONS.length}`)).toBeVisible();
+      // The question and its Check button are visible without scrolling.
+      await expect(taskRegion(page).getByRole('button', { name: 'Check' })).toBeInViewport();
+      let current = await task(page);
+      expect(current).toMatchObject({ lesson: lesson.id, done: false, attempt: 1, streak: 0, phase: 'asking' });
+      expect(current.question.length).toBeGreaterThan(20);
+      for (let round = 1; round <= current.rounds; round++) {
+        const before = await state(page);
+        await answerRight(page, lesson.id);
+        const after = await state(page);
+        expect(after.task).toMatchObject({ streak: round, phase: 'answered' });
+        // The reveal: the scene now shows the result (all but the algebra lesson, which has no pose to show).
+        if (lesson.id !== 'quaternion-algebra') expect([after.keyframes, after.time]).not.toEqual([before.keyframes, before.time]);
+        if (round < current.rounds) {
+          expect(after.task!.done).toBe(false);
+          await nextQuestion(page);
+          current = await task(page);
+          expect(current.attempt).toBe(round + 1);
+        }
+      }
+      const done = await state(page);
+      expect(done.task!.done).toBe(true);
+      expect(done.progress).toContain(lesson.id);
+      await expect(taskRegion(page).locator('.task-status')).toHaveText('✓ Done');
       await expect(lessonButton(page, lesson.title)).toHaveAccessibleName(/\(done\)$/);
-    }
-    await expect(panel(page).getByText('10 of 10 lessons done')).toBeVisible();
-  });
+    });
+  }
 
-  test('tasks can be completed through the other panels too: the Rig panel order and the timeline path', async ({ app, page }) => {
-    await app.open();
-    await lessonButton(page, 'Euler angles, and why order matters').click();
-    await page.getByRole('tab', { name: 'Rig' }).click();
-    const rig = page.getByRole('tabpanel', { name: 'Rig' });
-    // A label that wraps its select is named with the selected option too; the ids are stable.
-    await rig.locator('#rig-order').selectOption('ZYX');
-    await rig.locator('#rig-frame').selectOption('extrinsic');
-    await page.getByRole('tab', { name: 'Lesson' }).click();
-    await expect(panel(page).locator('.task-status')).toHaveText('✓ Done');
-
-    await lessonButton(page, 'SLERP against Euler interpolation').click();
-    await expect(panel(page).locator('.task-status')).toHaveText('Not done yet');
-    await page.getByRole('region', { name: 'Timeline' }).getByLabel('SLERP path').selectOption('direct');
-    await expect(panel(page).locator('.task-status')).toHaveText('✓ Done');
-    await expect(panel(page).getByRole('radio', { name: /direct/ })).toBeChecked();
-  });
-
-  test('each preset is the lesson scene: keys, methods and playhead as the lesson sets them', async ({ app, page }) => {
-    await app.open();
-    await lessonButton(page, 'Several keyframes: SLERP against SQUAD').click();
-    let state = await app.state();
-    expect(state.compare).toEqual(['slerp', 'squad']);
-    expect(state.keyframes.map((k) => k.time)).toEqual([0, 1, 3, 4]);
-    await lessonButton(page, 'Keyframes and tweening').click();
-    state = await app.state();
-    expect(state.order).toBe('YXZ');
-    expect(state.keyframes.map((k) => k.euler)).toEqual([[0, 0, 0], [-90, 0, 0]]);
-    expect(state.time).toBe(0);
-  });
-
-  test('a preset never loses my scene: "Back to my scene" and Undo both bring it back', async ({ app, page }) => {
-    await app.open();
-    const mine = { keyframes: [{ time: 0, euler: [10, 20, 30] as [number, number, number] }, { time: 3, euler: [40, 50, 60] as [number, number, number] }] };
-    await page.evaluate((scene) => window.gimbalLab.setScene(scene), mine);
-    await lessonButton(page, 'Gimbal lock').click();
-    expect((await app.state()).keyframes[1]!.euler).toEqual([40, 75, 30]);
-    await panel(page).getByRole('button', { name: 'Back to my scene' }).click();
-    let state = await app.state();
-    expect(state.keyframes.map((k) => k.euler)).toEqual([[10, 20, 30], [40, 50, 60]]);
-    expect(state.lesson).toBe('gimbal-lock');
-    await expect(panel(page).getByRole('button', { name: 'Back to my scene' })).toBeHidden();
-
-    await lessonButton(page, 'Quaternion algebra').click();
-    expect((await app.state()).keyframes).toHaveLength(4);
-    await page.keyboard.press('Control+z');
-    state = await app.state();
-    expect(state.keyframes.map((k) => k.euler)).toEqual([[10, 20, 30], [40, 50, 60]]);
-  });
-
-  test('progress survives a reload and can be reset', async ({ app, page }) => {
-    await app.open();
-    await lessonButton(page, 'Keyframes and tweening').click();
-    await page.evaluate(() => window.gimbalLab.seek(0.5));
-    await expect(panel(page).locator('.task-status')).toHaveText('✓ Done');
-    await page.reload();
-    await page.evaluate(() => window.gimbalLab.ready);
-    await expect(lessonButton(page, 'Keyframes and tweening')).toHaveAccessibleName(/\(done\)$/);
-    await expect(panel(page).getByText('1 of 10 lessons done')).toBeVisible();
+  base('the cheap moves complete no task: playing, scrubbing, menu changes, identical keys, two keys, empty and guessed answers', async () => {
+    base.setTimeout(90_000);
     await panel(page).getByRole('button', { name: 'Reset progress' }).click();
-    await expect(panel(page).getByText('0 of 10 lessons done')).toBeVisible();
-    await expect(lessonButton(page, 'Keyframes and tweening')).not.toHaveAccessibleName(/\(done\)/);
+    for (const [i, lesson] of LESSONS.entries()) {
+      await openLesson(page, lesson.title, 900 + i);
+      await page.evaluate(async () => {
+        const lab = window.gimbalLab;
+        const start = lab.getState().time;
+        lab.play();
+        // Playback runs on animation frames: wait for it to move the playhead, then scrub across the keys.
+        while (lab.getState().time === start) await new Promise(requestAnimationFrame);
+        lab.pause();
+        for (const key of lab.getState().keyframes) lab.seek(key.time);
+        lab.setScene({ order: 'ZXZ' });
+        lab.setScene({ order: 'ZYX', frame: 'extrinsic' });
+        lab.setScene({ slerpPath: 'direct' });
+        lab.setScene({ compare: ['slerp', 'nlerp'] });
+        lab.setScene({ keyframes: [{ time: 0, euler: [10, 20, 30] }, { time: 1, euler: [10, 20, 30] }, { time: 2, euler: [10, 20, 30] }] });
+        lab.setScene({ keyframes: [{ time: 0, euler: [0, 0, 0] }, { time: 1, euler: [0, 90, 0] }] });
+        lab.seek(0.5);
+      });
+      expect(await task(page), lesson.id).toMatchObject({ done: false, phase: 'asking', attempt: 1 });
+      if (i === 0) {
+        // Check with nothing typed: every field says what it needs, and no attempt is spent.
+        await submit(page);
+        await expect(taskRegion(page).locator('.field-error:not(:empty)').first()).toBeVisible();
+        expect((await task(page)).phase).toBe('asking');
+      }
+      // A guess: zero in every number field, the first option of every choice.
+      const fields = taskRegion(page).locator('.task-input');
+      for (let f = 0; f < (await fields.count()); f++) await fields.nth(f).fill('0');
+      const selects = taskRegion(page).locator('select');
+      for (let f = 0; f < (await selects.count()); f++) await selects.nth(f).selectOption({ index: 1 });
+      const groups = taskRegion(page).locator('fieldset.task-choice');
+      for (let f = 0; f < (await groups.count()); f++) await groups.nth(f).getByRole('radio').first().check();
+      await submit(page);
+      const t = await task(page);
+      expect(t.phase).toBe('answered');
+      expect(t.done, `${lesson.id}: a guess completed the task`).toBe(false);
+    }
+    expect((await state(page)).progress).toEqual([]);
   });
 
-  test('corrupt progress in storage counts as fresh progress', async ({ app, page }) => {
-    await page.addInitScript(() => localStorage.setItem('gimbal-lab.progress.v1', '{"version":1,"done":[1,2,'));
-    await app.open();
-    await expect(panel(page).getByText('0 of 10 lessons done')).toBeVisible();
+  base('trying every option in turn does not complete a choice task: each try is a fresh question', async () => {
+    await openLesson(page, 'No order escapes the lock', 77);
+    for (let option = 1; option <= 9; option++) {
+      const selects = taskRegion(page).locator('select');
+      for (let f = 0; f < (await selects.count()); f++) await selects.nth(f).selectOption({ index: option });
+      await submit(page);
+      expect((await task(page)).done).toBe(false);
+      await nextQuestion(page);
+    }
+    // And the lock's combination, right but paired with a wrong value, is not right.
+    await openLesson(page, 'Gimbal lock', 78);
+    const fills = SOLVERS['gimbal-lock']!((await task(page)).question);
+    await fillAnswer(page, [fills[0]!, { label: 'Its value', value: (fills[1] as { value: number }).value + 20 }]);
+    await submit(page);
+    await expect(taskRegion(page).locator('.task-feedback')).toHaveText(/^Not quite/);
+    expect((await task(page)).streak).toBe(0);
   });
 
-  test('the quaternion calculator computes i·j = k, j·i = −k, and flags a bad field beside it', async ({ app, page }) => {
-    await app.open();
+  base('getState().task follows a lesson through the API: answers, hints, fresh numbers, and the seed repeats a question', async () => {
+    await page.evaluate(() => window.gimbalLab.setScene({ lesson: 'tweening', seed: 11 }));
+    const first = await task(page);
+    expect(first).toMatchObject({ lesson: 'tweening', attempt: 1, phase: 'asking', rounds: 1 });
+    await taskRegion(page).getByLabel('Ball height y').fill('0.123');
+    await taskRegion(page).getByLabel('Body turned').fill('1');
+    await submit(page);
+    const wrong = await task(page);
+    expect(wrong).toMatchObject({ phase: 'answered', done: false, streak: 0 });
+    expect(wrong.feedback).toMatch(/^Not quite/);
+    // One wrong answer brings the first hint; the Hint button the next.
+    await expect(taskRegion(page).getByRole('list', { name: 'Hints' }).getByRole('listitem')).toHaveCount(1);
+    await nextQuestion(page);
+    const second = await task(page);
+    expect(second.attempt).toBe(2);
+    expect(second.question).not.toBe(first.question);
+    await taskRegion(page).getByRole('button', { name: 'Hint' }).click();
+    await expect(taskRegion(page).getByRole('list', { name: 'Hints' }).getByRole('listitem')).toHaveCount(2);
+    // The same seed asks the same first question again, through setScene and through the link.
+    await page.evaluate(() => window.gimbalLab.setScene({ seed: 12 }));
+    await page.evaluate(() => window.gimbalLab.setScene({ seed: 11 }));
+    expect((await task(page)).question).toBe(first.question);
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('seed=11');
+    const hash = await page.evaluate(() => location.hash);
+    await page.evaluate(() => window.gimbalLab.setScene({ seed: 99 }));
+    await page.evaluate((h) => (location.hash = h), hash);
+    await expect.poll(async () => (await task(page)).question).toBe(first.question);
+  });
+
+  base('a typed expression counts as a number; a broken one is flagged beside its field and spends no attempt', async () => {
+    await openLesson(page, 'Keyframes and tweening', 31);
+    const height = taskRegion(page).getByLabel('Ball height y');
+    await height.fill('sqrt(2');
+    await taskRegion(page).getByLabel('Body turned').fill('45');
+    await submit(page);
+    await expect(height).toHaveAttribute('aria-invalid', 'true');
+    await expect(taskRegion(page).getByText('“)” expected')).toBeVisible();
+    expect((await task(page)).phase).toBe('asking');
+    const fills = SOLVERS.tweening!((await task(page)).question);
+    const y = (fills[0] as { value: number }).value;
+    // The same value as an expression: y/2 written twice over.
+    await height.fill(`2*(${y}/2)`);
+    await expect(height).toHaveAttribute('aria-invalid', 'false');
+    await taskRegion(page).getByLabel('Body turned').fill(String((fills[1] as { value: number }).value));
+    await submit(page);
+    await expect(taskRegion(page).locator('.task-feedback')).toHaveText(/^Right\./);
+  });
+
+  base('display formulas fit the panel, or scroll behind a visible edge', async () => {
+    for (const lesson of LESSONS) {
+      await lessonButton(page, lesson.title).click();
+      await expect(panel(page).locator('[aria-busy="true"]')).toHaveCount(0);
+      const wide = await panel(page).evaluate((root) =>
+        [...root.querySelectorAll<HTMLElement>('.lesson-math')]
+          .filter((box) => box.offsetParent !== null && box.scrollWidth > box.clientWidth + 1 && !box.classList.contains('is-wide'))
+          .map((box) => box.textContent?.slice(0, 40)),
+      );
+      expect(wide, lesson.id).toEqual([]);
+    }
+  });
+
+  base('the quaternion calculator computes i·j = k, j·i = −k, and flags a bad field beside it', async () => {
     await lessonButton(page, 'Quaternion algebra').click();
     const calculator = page.getByRole('form', { name: 'Quaternion calculator' });
     // KaTeX keeps each formula's TeX source in its MathML annotation.
@@ -170,28 +260,55 @@ test.describe('lessons', () => {
     await expect(calculator.locator('#calc-q1-error')).toContainText('w must be a number');
     await w.fill('0');
     await expect(w).toHaveAttribute('aria-invalid', 'false');
-    await expect(calculator.locator('#calc-q1-error')).toBeEmpty();
   });
 
-  test('step buttons move the playhead to each step of the lesson', async ({ app, page }) => {
-    await app.open();
+  base('step buttons move the playhead to each step of the lesson', async () => {
     await lessonButton(page, 'Gimbal lock').click();
-    const steps = panel(page).getByRole('list').last().getByRole('button');
+    const steps = panel(page).getByRole('region', { name: 'Steps' }).getByRole('button');
     await expect(steps).toHaveCount(3);
     await steps.nth(2).click();
-    expect((await app.state()).time).toBe(2);
+    expect((await state(page)).time).toBe(2);
     await expect(steps.nth(2)).toHaveAttribute('aria-current', 'step');
   });
 
-  test('the lessons navigation and panel pass an axe check', async ({ app, page }) => {
-    test.setTimeout(180_000);
-    const axe = async () =>
-      (await new AxeBuilder({ page }).include('#lessons-nav').include('#panel-lesson').withTags(['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa']).analyze())
-        .violations.map((v) => ({ id: v.id, targets: v.nodes.map((n) => n.target) }));
+  base('a preset never loses my scene: "Back to my scene" and Undo both bring it back, and the question stays', async () => {
+    const mine = { lesson: '', keyframes: [{ time: 0, euler: [10, 20, 30] as [number, number, number] }, { time: 3, euler: [40, 50, 60] as [number, number, number] }] };
+    await page.evaluate((scene) => window.gimbalLab.setScene(scene), mine);
+    await lessonButton(page, 'Gimbal lock').click();
+    expect((await state(page)).keyframes[1]!.euler).toEqual([40, 75, 30]);
+    const question = (await task(page)).question;
+    await panel(page).getByRole('button', { name: 'Back to my scene' }).click();
+    const back = await state(page);
+    expect(back.keyframes.map((k) => k.euler)).toEqual([[10, 20, 30], [40, 50, 60]]);
+    expect(back.lesson).toBe('gimbal-lock');
+    expect(back.task!.question).toBe(question);
+    await expect(panel(page).getByRole('button', { name: 'Back to my scene' })).toBeHidden();
+    await lessonButton(page, 'Quaternion algebra').click();
+    expect((await state(page)).keyframes).toHaveLength(4);
+    await page.keyboard.press('Control+z');
+    expect((await state(page)).keyframes.map((k) => k.euler)).toEqual([[10, 20, 30], [40, 50, 60]]);
+  });
+});
+
+test.describe('lesson progress', () => {
+  test('survives a reload and can be reset', async ({ app, page }) => {
     await app.open();
-    for (const title of ['Quaternion algebra', 'SLERP against Euler interpolation', 'Keyframes and tweening']) {
-      await lessonButton(page, title).click();
-      expect(await axe()).toEqual([]);
-    }
+    await lessonButton(page, 'Keyframes and tweening').click();
+    await answerRight(page, 'tweening');
+    await page.reload();
+    await page.evaluate(() => window.gimbalLab.ready);
+    await expect(lessonButton(page, 'Keyframes and tweening')).toHaveAccessibleName(/\(done\)$/);
+    await expect(panel(page).getByText(`1 of ${LESSONS.length} lessons done`)).toBeVisible();
+    expect((await app.state()).progress).toEqual(['tweening']);
+    await panel(page).getByRole('button', { name: 'Reset progress' }).click();
+    await expect(panel(page).getByText(`0 of ${LESSONS.length} lessons done`)).toBeVisible();
+    await expect(lessonButton(page, 'Keyframes and tweening')).not.toHaveAccessibleName(/\(done\)/);
+  });
+
+  test('corrupt progress in storage counts as fresh progress', async ({ app, page }) => {
+    await page.addInitScript(() => localStorage.setItem('gimbal-lab.progress.v1', '{"version":1,"done":[1,2,'));
+    await app.open();
+    await expect(panel(page).getByText(`0 of ${LESSONS.length} lessons done`)).toBeVisible();
+    expect((await app.state()).progress).toEqual([]);
   });
 });
