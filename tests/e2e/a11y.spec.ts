@@ -1,19 +1,39 @@
 // Accessibility across the app: axe on every lesson, in presenter mode and in both colour
 // schemes; reduced motion; every panel's controls reachable by keyboard with visible focus.
+import AxeBuilder from '@axe-core/playwright';
+import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
+import { LESSONS } from '../../src/lessons/catalogue';
 
-const LESSON_COUNT = 10;
+const LESSON_COUNT = LESSONS.length;
+
+/** Axe on the lesson navigation and panel only: the rest of the page is checked once, below. */
+async function lessonAxe(page: Page) {
+  const results = await new AxeBuilder({ page }).include('#lessons-nav').include('#panel-lesson').withTags(['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa']).analyze();
+  return results.violations.map((v) => ({ id: v.id, nodes: v.nodes.map((n) => n.target) }));
+}
 
 test.describe('axe finds no violations', () => {
-  for (let n = 1; n <= LESSON_COUNT; n++) {
-    test(`in lesson ${n}`, async ({ app, page }) => {
-      await app.open();
-      const nav = page.getByRole('navigation', { name: /Lessons/ });
-      await nav.getByRole('button').nth(n - 1).click();
-      await expect.poll(async () => (await app.state()).lesson).not.toBe('');
-      expect(await app.axe()).toEqual([]);
-    });
-  }
+  test('in every lesson, asking and after an answer (with its verdict and hints)', async ({ app, page }) => {
+    test.setTimeout(180_000);
+    await app.open();
+    const nav = page.getByRole('navigation', { name: /Lessons/ });
+    const task = page.getByRole('region', { name: 'Your task' });
+    for (const [i, lesson] of LESSONS.entries()) {
+      await nav.getByRole('button').nth(i).click();
+      await expect.poll(async () => (await app.state()).lesson).toBe(lesson.id);
+      await expect(page.locator('#panel-lesson [aria-busy="true"]')).toHaveCount(0);
+      expect(await lessonAxe(page), lesson.id).toEqual([]);
+    }
+    // An answered question: a wrong verdict, its hint, the locked fields and "Next question".
+    const fields = task.locator('.task-input');
+    for (let f = 0; f < (await fields.count()); f++) await fields.nth(f).fill('0');
+    const groups = task.getByRole('group');
+    for (let g = 0; g < (await groups.count()); g++) await groups.nth(g).getByRole('radio').first().check();
+    await task.getByRole('button', { name: 'Check' }).click();
+    await expect(task.getByRole('button', { name: 'Next question' })).toBeVisible();
+    expect(await app.axe()).toEqual([]);
+  });
 
   test('in presenter mode', async ({ app, page }) => {
     await app.open();

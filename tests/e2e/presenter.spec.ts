@@ -1,5 +1,6 @@
 import AxeBuilder from '@axe-core/playwright';
 import { test, expect } from './fixtures';
+import { LESSONS } from '../../src/lessons/catalogue';
 
 const isPresenter = (page: import('@playwright/test').Page) => page.evaluate(() => document.documentElement.classList.contains('presenter'));
 
@@ -36,21 +37,21 @@ test.describe('presenter mode', () => {
     await expect(where).toHaveText('No lesson open');
 
     await page.keyboard.press('PageDown');
-    await expect(where).toHaveText('1/10 Keyframes and tweening');
+    await expect(where).toHaveText(`1/${LESSONS.length} Keyframes and tweening`);
     await expect(caption).toHaveText(/^Step 1 of 3: /);
     expect((await app.state()).lesson).toBe('tweening');
     await page.keyboard.press('PageDown');
-    await expect(caption).toHaveText(/^Step 2 of 3: At 0.5 s/);
+    await expect(caption).toHaveText(/^Step 2 of 3: Half way through the cycle/);
     expect((await app.state()).time).toBe(0.5);
     await page.keyboard.press('ArrowRight');
     await expect(caption).toHaveText(/^Step 3 of 3: /);
     await page.keyboard.press('PageDown');
-    await expect(where).toHaveText('2/10 Euler angles, and why order matters');
+    await expect(where).toHaveText(`2/${LESSONS.length} Euler angles, and why order matters`);
     await expect(caption).toHaveText(/^Step 1 of 3: /);
     expect((await app.state()).lesson).toBe('euler-order');
 
     await page.keyboard.press('PageUp');
-    await expect(where).toHaveText('1/10 Keyframes and tweening');
+    await expect(where).toHaveText(`1/${LESSONS.length} Keyframes and tweening`);
     await expect(caption).toHaveText(/^Step 3 of 3: /);
     expect((await app.state()).time).toBe(1);
     await page.keyboard.press('ArrowLeft');
@@ -58,6 +59,25 @@ test.describe('presenter mode', () => {
     await page.getByRole('button', { name: '◀ Previous' }).click();
     await expect(caption).toHaveText(/^Step 1 of 3: /);
     await expect(page.getByRole('button', { name: '◀ Previous' })).toBeDisabled();
+  });
+
+  test('a clicker walks every step of all the lessons, in order, to the end', async ({ app, page }) => {
+    test.setTimeout(120_000);
+    await app.open();
+    await page.keyboard.press('p');
+    const where = page.locator('.presenter-where');
+    const caption = page.locator('.presenter-caption');
+    for (const [i, lesson] of LESSONS.entries()) {
+      for (const [s, step] of lesson.steps.entries()) {
+        await page.keyboard.press('PageDown');
+        await expect(where).toHaveText(`${i + 1}/${LESSONS.length} ${lesson.title}`);
+        await expect(caption).toHaveText(`Step ${s + 1} of ${lesson.steps.length}: ${step.caption}`);
+      }
+      const state = await app.state();
+      expect(state.lesson).toBe(lesson.id);
+      expect(state.time).toBe(lesson.steps[lesson.steps.length - 1]!.time);
+    }
+    await expect(page.getByRole('button', { name: 'Next ▶' })).toBeDisabled();
   });
 
   test('shows only the current lesson’s views, large, and everything fits at 1280×720', async ({ app, page }) => {
@@ -81,6 +101,32 @@ test.describe('presenter mode', () => {
     expect(sizes.body).toBeGreaterThanOrEqual(20);
     expect(sizes.headerOverflow).toBeLessThanOrEqual(0);
     expect(sizes.pageOverflow).toBeLessThanOrEqual(0);
+  });
+
+  test.describe('on a projector at 1920×1080', () => {
+    test.use({ viewport: { width: 1920, height: 1080 } });
+
+    test('the lesson\'s task stands beside the views, legible, and "Task" hides and shows it', async ({ app, page }) => {
+      await app.open();
+      await page.getByRole('navigation', { name: /Lessons/ }).getByRole('button', { name: /— Gimbal lock/ }).click();
+      await page.keyboard.press('p');
+      const task = page.getByRole('region', { name: 'Your task' });
+      const toggle = page.getByRole('button', { name: 'Show the lesson\'s task beside the views' });
+      await expect(toggle).toHaveAttribute('aria-pressed', 'true');
+      await expect(task.getByRole('button', { name: 'Check' })).toBeInViewport();
+      await expect(page.getByRole('tablist', { name: 'Panels' })).toBeHidden();
+      const smallest = await task.evaluate((root) =>
+        Math.min(...[...root.querySelectorAll<HTMLElement>('p, label, legend, h3, button, li')].filter((e) => e.offsetParent !== null).map((e) => parseFloat(getComputedStyle(e).fontSize))),
+      );
+      expect(smallest).toBeGreaterThanOrEqual(19);
+      const gimbal = await page.getByTestId('view-gimbal').boundingBox();
+      expect(gimbal!.width).toBeGreaterThan(600);
+      await toggle.click();
+      await expect(task).toBeHidden();
+      await expect(toggle).toHaveAttribute('aria-pressed', 'false');
+      await toggle.click();
+      await expect(task).toBeVisible();
+    });
   });
 
   test('P typed into a field is text, not a shortcut', async ({ app, page }) => {
