@@ -112,9 +112,10 @@ function rodriguesWidget(): LessonWidget {
       if (line === shown) return;
       shown = line;
       setText(readout, line);
+      // One term per line: the three underbraced terms side by side are wider than the panel.
       formula.set(
-        `R(x) = \\underbrace{${texVec(t1, 2)}}_{x\\cos\\theta} + \\underbrace{${texVec(t2, 2)}}_{n(n\\cdot x)(1-\\cos\\theta)}` +
-          ` + \\underbrace{${texVec(t3, 2)}}_{(n\\times x)\\sin\\theta} = ${texVec(add(t1, t2, t3), 2)}, \\quad \\theta = ${texNum(deg(angle), 1)}^\\circ`,
+        `\\begin{aligned} R(x) &= \\underbrace{${texVec(t1, 2)}}_{x\\cos\\theta} \\\\ &+ \\underbrace{${texVec(t2, 2)}}_{n(n\\cdot x)(1-\\cos\\theta)}` +
+          ` \\\\ &+ \\underbrace{${texVec(t3, 2)}}_{(n\\times x)\\sin\\theta} \\\\ &= ${texVec(add(t1, t2, t3), 2)}, \\quad \\theta = ${texNum(deg(angle), 1)}^\\circ \\end{aligned}`,
       );
     },
   };

@@ -110,7 +110,7 @@ function bothWaysWidget(): LessonWidget {
     input.name = 'composition-demo';
     input.checked = about === 'world';
     input.addEventListener('change', () => input.checked && draw(about));
-    label.append(input, document.createTextNode(about === 'world' ? ' fixed world x axis' : ' body\'s own x axis (the wing, after q₁)'));
+    label.append(input, document.createTextNode(about === 'world' ? ' fixed world x axis' : ' body\'s own x axis (the nose, which q₁ turned to y)'));
     group.append(label);
   }
   element.append(group, formula.element, readout);

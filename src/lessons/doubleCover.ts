@@ -69,13 +69,14 @@ const SIZE = 120;
 const C = SIZE / 2;
 const R = 44;
 
-function dial(title: string): { group: SVGGElement; hand: SVGLineElement; body: SVGPathElement } {
+function dial(title: string, withHand: boolean): { group: SVGGElement; hand: SVGLineElement; body: SVGPathElement } {
   const group = svg('g');
   const label = svg('text', { x: C, y: 12, 'text-anchor': 'middle', class: 'svg-label' });
   label.textContent = title;
   const hand = svg('line', { x1: C, y1: C + 6, x2: C, y2: C + 6, class: 'svg-vec svg-vec-full' });
   const body = svg('path', { d: '', class: 'svg-plate' });
-  group.append(label, svg('circle', { cx: C, cy: C + 6, r: R, class: 'svg-axis svg-circle' }), body, hand);
+  group.append(label, svg('circle', { cx: C, cy: C + 6, r: R, class: 'svg-axis svg-circle' }), body);
+  if (withHand) group.append(hand);
   return { group, hand, body };
 }
 
@@ -92,12 +93,13 @@ function dialsWidget(): LessonWidget {
   slider.step = '10';
   slider.value = '360';
   control.append(document.createTextNode('Angle turned θ '), slider);
-  const picture = svg('svg', { viewBox: `0 0 ${2 * SIZE + 20} ${SIZE + 12}`, class: 'lesson-svg', role: 'img', 'aria-labelledby': caption.id });
-  const bodyDial = dial('the body: θ');
-  const quatDial = dial('q: θ/2 (w right, n up)');
+  const picture = svg('svg', { viewBox: `-10 0 ${2 * SIZE + 44} ${SIZE + 12}`, class: 'lesson-svg', role: 'img', 'aria-labelledby': caption.id });
+  const bodyDial = dial('the body: θ', false);
+  const quatDial = dial('q: θ/2', true);
   quatDial.group.setAttribute('transform', `translate(${SIZE + 20}, 0)`);
-  const marks = (['+1', '−1'] as const).map((text, i) => {
-    const t = svg('text', { x: i === 0 ? C + R + 3 : C - R - 3, y: C + 10, 'text-anchor': i === 0 ? 'start' : 'end', class: 'svg-label svg-small' });
+  // The quaternion's circle in the plane of w (across) and its component along n (up).
+  const marks = ([['+1', C + R + 3, C + 10, 'start'], ['−1', C - R - 3, C + 10, 'end'], ['n', C + 4, C + 6 - R - 3, 'start']] as const).map(([text, x, y, anchor]) => {
+    const t = svg('text', { x, y, 'text-anchor': anchor, class: 'svg-label svg-small' });
     t.textContent = text;
     return t;
   });
@@ -110,7 +112,6 @@ function dialsWidget(): LessonWidget {
   };
   const draw = () => {
     const theta = Number(slider.value);
-    hand(bodyDial.hand, theta);
     hand(quatDial.hand, theta / 2);
     // The body as a plate with a notch, turned by θ: it looks the same at θ and θ + 360°.
     const a = rad(theta);

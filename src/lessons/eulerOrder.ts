@@ -156,7 +156,8 @@ function matricesWidget(): LessonWidget {
       const matrices = sequence.map((f) => axisMatrix(f.axis, f.value * DEG));
       const m = matrices.reduce((acc, next) => matMul(acc, next));
       setText(readout, `Key 2 in ${frame} ${order}: a = ${fmt(key.euler[0], 1)}°, b = ${fmt(key.euler[1], 1)}°, c = ${fmt(key.euler[2], 1)}°, as three column-vector matrices:`);
-      factors.set(sequence.map((f, i) => `R_${f.axis.toLowerCase()}(${texNum(f.value, 0)}^\\circ) = ${texMatrix(matrices[i]!, 2)}`).join(',\\quad '));
+      // One factor per line: side by side they are wider than the panel.
+      factors.set(`\\begin{aligned} ${sequence.map((f, i) => `R_${f.axis.toLowerCase()}(${texNum(f.value, 1)}^\\circ) &= ${texMatrix(matrices[i]!, 2)}`).join(' \\\\[4pt] ')} \\end{aligned}`);
       product.set(`M = ${sequence.map((f) => `R_${f.axis.toLowerCase()}(${f.name})`).join('\\,')} = ${texMatrix(m, 2)}`);
     },
   };
@@ -196,7 +197,7 @@ export const eulerOrder: Lesson = {
     math(`R_y(b) = ${RY}`),
     math(`R_z(c) = ${RZ}`),
     p('Transposing a product reverses it. Slide 14\'s $R = R_z R_y R_x$, written for row vectors, is the transpose of $R_x R_y R_z$ in column form:'),
-    math('R_{\\text{slide 14}} = R_z^{\\mathsf T}(c)\\,R_y^{\\mathsf T}(b)\\,R_x^{\\mathsf T}(a) = \\big(R_x(a)\\,R_y(b)\\,R_z(c)\\big)^{\\mathsf T} = M^{\\mathsf T}'),
+    math('\\begin{aligned} R_{\\text{slide 14}} &= R_z^{\\mathsf T}(c)\\,R_y^{\\mathsf T}(b)\\,R_x^{\\mathsf T}(a) \\\\ &= \\big(R_x(a)\\,R_y(b)\\,R_z(c)\\big)^{\\mathsf T} = M^{\\mathsf T} \\end{aligned}'),
     p('So the slide\'s $v\' = vR$ is this lab\'s $v\' = Mv$, and this $M$ is what the lab calls intrinsic XYZ: turn by $a$ about $x$, then by $b$ about the body\'s new $y$, then by $c$ about its newest $z$. Below, key 2\'s angles as the three matrices of the scene\'s order (change the order in the Rig panel and they follow).'),
     figure(matricesWidget),
     p('Read the same product from the right and every turn is about a fixed world axis: first $c$ about $z$, then $b$ about $y$, then $a$ about $x$. So intrinsic XYZ with $(a, b, c)$ is extrinsic ZYX with $(c, b, a)$, and in general intrinsic ABC is extrinsic CBA with the angles reversed. Any other reading of the same three numbers is another pose:'),

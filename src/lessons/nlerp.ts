@@ -155,7 +155,7 @@ export const nlerp: Lesson = {
     p('NLERP blends the two quaternions in a straight line and normalises the result:'),
     math('\\operatorname{nlerp}(q_0, q_1; u) = \\frac{(1-u)\\,q_0 + u\\,q_1}{\\|(1-u)\\,q_0 + u\\,q_1\\|}'),
     p('The straight blend runs along the chord from $q_0$ to $q_1$; normalising pushes each point out along its ray from the centre, onto the same great-circle arc that SLERP follows. Same path, same end points, but not at the same speed: equal steps along the chord are unequal steps along the arc, the middle ones longest. With $\\varphi = \\theta/2$ the arc between the keys, NLERP has turned'),
-    math('\\theta_{\\text{nlerp}}(u) = 2\\arctan\\frac{u\\sin\\varphi}{(1-u) + u\\cos\\varphi} \\qquad\\text{against}\\qquad \\theta_{\\text{slerp}}(u) = u\\,\\theta'),
+    math('\\begin{aligned} \\theta_{\\text{nlerp}}(u) &= 2\\arctan\\frac{u\\sin\\varphi}{(1-u) + u\\cos\\varphi} \\\\ \\text{against}\\quad \\theta_{\\text{slerp}}(u) &= u\\,\\theta \\end{aligned}'),
     p('So NLERP lags in the first half and leads in the second, by the same amount; the plots show its angular speed peaking in the middle of each segment. Below, the gap for keys 1 and 2 of the scene.'),
     figure(leadWidget),
     p('When is NLERP good enough? The gap grows fast with the angle between the keys:'),

@@ -110,7 +110,7 @@ function matrixWidget(): LessonWidget {
       matrix.set(`M = ${texMatrix(m)}`);
       const w = Math.sqrt(Math.max(0, m[0] + m[4] + m[8] + 1)) / 2;
       const recovered = fromMatrix(m);
-      back.set(`w = \\tfrac{1}{2}\\sqrt{1 + M_{11} + M_{22} + M_{33}} = ${texNum(w)},\\qquad q_{\\text{back}} = ${texQuat(recovered)}`);
+      back.set(`\\begin{aligned} w &= \\tfrac{1}{2}\\sqrt{1 + M_{11} + M_{22} + M_{33}} = ${texNum(w)} \\\\ q_{\\text{back}} &= ${texQuat(recovered)} \\end{aligned}`);
       const sign = dot(recovered, q) < 0 ? ' That is −q of the quaternion on show: the same rotation, the other sign; the square root picked w ≥ 0.' : ' The square root picks w ≥ 0, here the quaternion on show itself.';
       setText(
         note,
@@ -132,7 +132,7 @@ export const quaternionMatrix: Lesson = {
     math('M = \\begin{pmatrix} 1-2y^2-2z^2 & 2xy-2wz & 2xz+2wy \\\\ 2xy+2wz & 1-2x^2-2z^2 & 2yz-2wx \\\\ 2xz-2wy & 2yz+2wx & 1-2x^2-2y^2 \\end{pmatrix}'),
     p('Slide 24 writes the rotation as $\\bar q\\,v\\,q$, but these are the rows of $q\\,v\\,\\bar q$ (lesson 7); with $\\bar q\\,v\\,q$ the matrix would be the transpose. And $q$ and $-q$ give the same $M$: every entry is a product of two components.'),
     p('Going back (slide 26), the trace gives $w$ first, then the differences across the diagonal give the rest:'),
-    math('4w^2 = 1 + M_{11} + M_{22} + M_{33}, \\quad x = \\frac{M_{32} - M_{23}}{4w}, \\quad y = \\frac{M_{13} - M_{31}}{4w}, \\quad z = \\frac{M_{21} - M_{12}}{4w}'),
+    math('\\begin{gathered} 4w^2 = 1 + M_{11} + M_{22} + M_{33}, \\\\ x = \\frac{M_{32} - M_{23}}{4w}, \\quad y = \\frac{M_{13} - M_{31}}{4w}, \\quad z = \\frac{M_{21} - M_{12}}{4w} \\end{gathered}'),
     p('The slide writes $M_{22} - M_{33} = 4wx$, a slip: the difference that equals $4wx$ is $M_{32} - M_{23}$. Taking the positive root picks $w \\ge 0$: of the two quaternions $\\pm q$ of the matrix, the formula returns the one with $w \\ge 0$.'),
     p('At a half turn $w = 0$ and the formula divides by zero. The quaternions $i, j, k$ are half turns about $x, y, z$ (slide 28), and so are $-i, -j, -k$: $\\operatorname{diag}(1, -1, -1)$ is both $i$ and $-i$. Robust code starts from the largest of $4w^2$, $4x^2 = 1 + M_{11} - M_{22} - M_{33}$, $4y^2$, $4z^2$ and fixes the sign by making that component positive.'),
     figure(matrixWidget),

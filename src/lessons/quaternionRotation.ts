@@ -143,7 +143,7 @@ function halfAngleWidget(): LessonWidget {
     const qvPerp = multiply(q, pure(vPerp));
     const qvPar = multiply(q, pure(vPar));
     formulas.set(
-      `\\theta = ${theta}^\\circ:\\quad q\\,v_\\perp = ${texQuat(qvPerp, 2)},\\quad q\\,v_\\perp\\bar q = ${texQuat(multiply(qvPerp, conjugate(q)), 2)},\\quad q\\,v_\\parallel = ${texQuat(qvPar, 2)},\\quad q\\,v_\\parallel\\bar q = ${texQuat(multiply(qvPar, conjugate(q)), 2)}`,
+      `\\begin{aligned} q\\,v_\\perp &= ${texQuat(qvPerp, 2)} \\\\ q\\,v_\\perp\\bar q &= ${texQuat(multiply(qvPerp, conjugate(q)), 2)} \\\\ q\\,v_\\parallel &= ${texQuat(qvPar, 2)} \\\\ q\\,v_\\parallel\\bar q &= ${texQuat(multiply(qvPar, conjugate(q)), 2)} \\end{aligned}`,
     );
     setText(
       caption,
@@ -187,7 +187,7 @@ export const quaternionRotation: Lesson = {
     p('A turn by $\\theta$ about the unit axis $n$ is the unit quaternion with half the angle, and it turns a vector $v$, written as the pure quaternion $[0, v]$, by a sandwich:'),
     math('q = \\left[\\cos\\tfrac{\\theta}{2},\\ n\\sin\\tfrac{\\theta}{2}\\right], \\qquad v\' = q\\,v\\,q^{-1} = q\\,v\\,\\bar q'),
     p('"Each side contributes half the angle" holds for the part of $v$ across the axis only. Split $v = v_\\parallel + v_\\perp$. The part along the axis commutes with $q$, so $q\\,v_\\parallel\\,\\bar q = v_\\parallel$: it does not turn at all, and $q\\,v_\\parallel$ alone is not even a vector (it has a scalar part). The part across the axis satisfies $v_\\perp \\bar q = q\\,v_\\perp$, so'),
-    math('q\\,v_\\perp = v_\\perp\\cos\\tfrac{\\theta}{2} + (n\\times v_\\perp)\\sin\\tfrac{\\theta}{2}, \\qquad q\\,v_\\perp\\,\\bar q = q^2 v_\\perp = v_\\perp\\cos\\theta + (n\\times v_\\perp)\\sin\\theta'),
+    math('\\begin{aligned} q\\,v_\\perp &= v_\\perp\\cos\\tfrac{\\theta}{2} + (n\\times v_\\perp)\\sin\\tfrac{\\theta}{2} \\\\ q\\,v_\\perp\\,\\bar q = q^2 v_\\perp &= v_\\perp\\cos\\theta + (n\\times v_\\perp)\\sin\\theta \\end{aligned}'),
     figure(halfAngleWidget),
     p('The lecture writes the rotation the other way round, $R_q(v) = q^{-1} v\\, q = \\bar q\\, v\\, q$: on slide 21, twice on slide 23 (the proof that $v$ is invariant under turns about itself, and the composition proof) and on slide 24. Expanded honestly, that is the Rodrigues formula with $-\\theta$:'),
     math('\\bar q\\,v\\,q = v\\cos\\theta + n\\,(n\\cdot v)(1-\\cos\\theta) - (n\\times v)\\sin\\theta'),

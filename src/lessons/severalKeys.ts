@@ -132,7 +132,7 @@ function accelerationWidget(): LessonWidget {
   const top = svg('text', { x: PAD_L - 4, y: PAD_T + 4, 'text-anchor': 'end', class: 'svg-label' });
   const axisLabel = svg('text', { x: (PAD_L + W - PAD_R) / 2, y: H - 4, 'text-anchor': 'middle', class: 'svg-label' });
   axisLabel.textContent = 'time; SQUAD |angular acceleration|';
-  const zero = svg('text', { x: PAD_L - 4, y: H - PAD_B + 4, 'text-anchor': 'end', class: 'svg-label' });
+  const zero = svg('text', { x: PAD_L - 4, y: H - PAD_B - 2, 'text-anchor': 'end', class: 'svg-label' });
   zero.textContent = '0';
   picture.append(
     svg('line', { x1: PAD_L, y1: H - PAD_B, x2: W - PAD_R, y2: H - PAD_B, class: 'svg-axis' }),
@@ -210,7 +210,7 @@ export const severalKeys: Lesson = {
   text: [
     p('With more than two keys, SLERP runs key to key, one great-circle arc after another. Each arc has its own constant angular velocity, so at every interior key the velocity jumps: the body changes speed and direction at once. The lecture (slide 33): "spherical linear interpolation between multiple orientations generates discontinuities in the derivative at the interpolated points", like straight lines between positions; splines smooth those.'),
     p('SQUAD is a spline on $S^3$. Between keys $q_i$ and $q_{i+1}$ it blends two SLERPs, towards inner control points $s_i$ chosen from the neighbouring keys:'),
-    math('\\operatorname{squad}(u) = \\operatorname{slerp}\\big(\\operatorname{slerp}(q_i, q_{i+1}; u),\\ \\operatorname{slerp}(s_i, s_{i+1}; u);\\ 2u(1-u)\\big)'),
+    math('\\begin{aligned} \\operatorname{squad}(u) = \\operatorname{slerp}\\big(&\\operatorname{slerp}(q_i, q_{i+1}; u), \\\\ &\\operatorname{slerp}(s_i, s_{i+1}; u);\\ 2u(1-u)\\big) \\end{aligned}'),
     p('With the control points chosen from the neighbours, the curve arrives at and leaves each key with the same angular velocity, direction and magnitude: SQUAD is a C¹ spline. It is not C²: its angular acceleration still jumps at the keys, as the plot shows. (Shoemake\'s $s_i = q_i \\exp\\!\\big(-\\tfrac14(\\log(q_i^{-1}q_{i+1}) + \\log(q_i^{-1}q_{i-1}))\\big)$ is C¹ only for evenly spaced keys; this lab scales the tangents by the segment durations, so the velocity stays continuous for unevenly spaced keys too, as VRML keys usually are.)'),
     figure(accelerationWidget),
     figure(jumpTable),

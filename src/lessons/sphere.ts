@@ -191,7 +191,7 @@ export const sphere: Lesson = {
     p('Four dimensions do not fit on a screen, so the S³ view projects. Warm up one dimension down: project the circle from its point $-1$ onto the line through its centre.'),
     figure(circleWidget),
     p('A point at angle $\\varphi$ lands at $t = \\sin\\varphi / (1 + \\cos\\varphi) = \\tan(\\varphi/2)$, and the opposite point at $-1/t$. One dimension up, a sphere is projected from its south pole onto its equator plane; one more, $S^3$ is projected from $-1$ into space:'),
-    math('q = [w, v] \\;\\mapsto\\; p = \\frac{v}{1 + w}, \\qquad |p| = \\tan\\frac{\\theta}{4}, \\qquad -q \\;\\mapsto\\; \\frac{-v}{1 - w} = -\\frac{p}{|p|^2}'),
+    math('\\begin{aligned} q = [w, v] \\;&\\mapsto\\; p = \\frac{v}{1 + w}, \\qquad |p| = \\tan\\frac{\\theta}{4} \\\\ -q \\;&\\mapsto\\; \\frac{-v}{1 - w} = -\\frac{p}{|p|^2} \\end{aligned}'),
     list(
       'The identity sits at the origin; turns under 180° ($w > 0$) fill the unit ball, turns past 180° ($w < 0$) lie outside it, and $-1$ goes to infinity.',
       'The antipode of a point $p$ is $-p/|p|^2$: inverted in the unit sphere and reflected through the centre (on the circle, $-1/t$). So $q$ inside the ball means $-q$ outside.',

@@ -82,7 +82,7 @@ export function tweenChallenge(random: Random): Challenge {
 
 const W = 300;
 const H = 132;
-const PAD_L = 30;
+const PAD_L = 40;
 const PAD_R = 12;
 const PAD_T = 10;
 const PAD_B = 30;
@@ -108,7 +108,7 @@ function bounceWidget(): LessonWidget {
     ...BOUNCE_KEYS.map((f, i) => svg('rect', { x: px(f) - 4, y: py(BOUNCE_Y[i]!) - 4, width: 8, height: 8, class: 'svg-key' })),
     label(px(0), H - 14, '0'), label(px(0.5), H - 14, '0.5'), label(px(1), H - 14, '1'),
     label(px(0.5), H - 2, 'fraction of the cycle (key)'),
-    label(PAD_L - 5, py(2) + 4, '2', 'end'), label(PAD_L - 5, py(0) + 4, '0', 'end'),
+    label(PAD_L - 12, py(2) + 4, '2', 'end'), label(PAD_L - 12, py(0) + 4, '0', 'end'), label(PAD_L - 12, py(2.5) - 2, 'y', 'end'),
   );
   const playhead = svg('line', { y1: py(0), y2: py(Y_MAX), class: 'svg-playhead' });
   const ball = svg('circle', { r: 7, class: 'svg-ball' });

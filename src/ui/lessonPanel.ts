@@ -541,7 +541,8 @@ export function mountLessons({ store, commands, nav, panel, progress, showPanel 
       // The store's listeners (sync above) reset the step when the lesson changed; set it after.
       step = first;
       untouchedPreset = store.get().scene;
-      if (lesson.view) commands.setView(lesson.view);
+      // Each lesson's own view options; those it does not set go back to the defaults.
+      commands.setView({ antipodes: false, sphereMode: 'stereographic', ...lesson.view });
       showPanel();
       renderSteps();
       renderBack(store.get());

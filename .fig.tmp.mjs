@@ -1,0 +1,11 @@
+import { chromium } from '@playwright/test';
+import { findBrowser, LAUNCH_ARGS } from './scripts/find-browser.mjs';
+const browser = await chromium.launch({ executablePath: findBrowser().path, args: LAUNCH_ARGS });
+const page = await browser.newPage({ viewport: { width: 1280, height: 3400 } });
+await page.goto('http://127.0.0.1:4431/');
+await page.evaluate(() => window.gimbalLab.ready);
+const [lesson, index] = process.argv.slice(2);
+await page.locator('#lessons-nav button').nth(Number(lesson) - 1).click();
+await page.waitForTimeout(800);
+await page.locator('#panel-lesson .lesson-widget').nth(Number(index)).screenshot({ path: `/tmp/lshots/fig-${lesson}-${index}.png` });
+await browser.close();
