@@ -1,6 +1,7 @@
-// Seeded randomness for the lessons' questions. A question is drawn from (scene seed, lesson,
-// attempt): the same three give the same numbers (tests set the seed through setScene or the
-// URL), a new attempt gives new ones, and two students with different seeds see different ones.
+// Seeded randomness for the lessons' questions. A question is drawn from (scene seed, lesson):
+// the same two give the same numbers (tests set the seed through setScene or the URL). Each
+// answer moves the scene on to the next seed in a fixed sequence (nextSeed), so the next
+// question has new numbers, and a reload or an undo cannot bring an answered question back.
 
 export interface Random {
   /** Uniform in [0, 1). */
@@ -50,9 +51,14 @@ export function seededRandom(seed: number): Random {
   };
 }
 
-/** The random stream of one question: lesson `lesson`, attempt `attempt` (0, 1, …), under `seed`. */
-export function questionRandom(seed: number, lesson: string, attempt: number): Random {
-  return seededRandom(hash32(`${seed}:${lesson}:${attempt}`));
+/** The random stream of the question of lesson `lesson` under `seed`. */
+export function questionRandom(seed: number, lesson: string): Random {
+  return seededRandom(hash32(`${seed}:${lesson}`));
+}
+
+/** The seed after `seed`: where a lesson's questions go once one is answered. */
+export function nextSeed(seed: number): number {
+  return hash32(`next:${seed >>> 0}`);
 }
 
 /** A fresh seed for a lesson just opened (differs between students and openings). */

@@ -9,6 +9,7 @@ import type { Scene, SlerpPath } from '../model/scene';
 import type { AppState } from '../model/store';
 import { fmt } from '../text/format';
 import { angleField, deg, length, numberField, quatText, rad, scale } from './format';
+import { distinctMistakes } from './judge';
 import type { Random } from './random';
 import { figure, math, p, type Challenge, type Lesson, type LessonWidget, type WidgetContext } from './types';
 
@@ -89,13 +90,15 @@ function slerpChallenge(random: Random): Challenge {
         ]
       : []),
   ];
+  const fields = [numberField('alpha', 'α', 0.01), numberField('beta', 'β', 0.01), angleField('turned', 'Turned in all', 1)];
+  const solutions = [{ alpha, beta, turned }];
   return {
     question: [
       p(`q₀ = ${quatText(q0, 4)} and q₁ = ${quatText(q1, 4)} (w, x, y, z). With the lecture's formula as written, q(u) = α(u) q₀ + β(u) q₁ (no sign flip), what are α and β at u = ${u}, and how far does the body turn in all from q₀ to q₁?`),
     ],
-    fields: [numberField('alpha', 'α', 0.01), numberField('beta', 'β', 0.01), angleField('turned', 'Turned in all', 1)],
-    solutions: [{ alpha, beta, turned }],
-    mistakes,
+    fields,
+    solutions,
+    mistakes: distinctMistakes(fields, solutions, mistakes),
     explanation: `cos φ = q₀·q₁, α = sin((1 − u)φ)/sin φ and β = sin(uφ)/sin φ, and the body turns 2φ in all${long ? ': more than 180°, the long way round, because q₀·q₁ < 0' : ''}. The keys now hold q₀ and q₁ on the direct path, the playhead at u; the curves show α(u) and β(u).`,
     hints: [
       'Start from the angle between the two keys on S³: cos φ = q₀·q₁, the 4D dot product, as given (with its sign).',

@@ -51,6 +51,11 @@ export function fitFormulas(root: ParentNode): void {
   for (const box of root.querySelectorAll<HTMLElement>('.lesson-math')) observer?.observe(box);
 }
 
+/** Stops watching the formulas inside `root` (before it is replaced), so they can be collected. */
+export function forgetFormulas(root: ParentNode): void {
+  for (const box of root.querySelectorAll<HTMLElement>('.lesson-math')) observer?.unobserve(box);
+}
+
 export function mathBlock(tex: string): HTMLElement {
   const div = document.createElement('div');
   div.className = 'lesson-math';

@@ -3,12 +3,13 @@
 // lesson's own figures, the presenter steps and progress.
 //
 // A task is a small state machine owned here. Each question comes from the lesson
-// (task.make) with numbers drawn from (scene seed, lesson, attempt); the student commits a
-// prediction and presses Check; only then is it judged (lessons/judge.ts), the verdict shown
-// and the lesson's reveal applied to the scene; "Next question" draws fresh numbers. Hints
-// escalate with wrong answers (or on request). The task is done after `rounds` right answers
-// in a row. Opening a lesson draws a fresh seed; setScene({ seed }) or a link's seed= asks
-// the same questions again (the attempt count restarts).
+// (task.make) with numbers drawn from (scene seed, lesson); the student commits a prediction
+// and presses Check; only then is it judged (lessons/judge.ts), the verdict shown, and the
+// lesson's reveal applied to the scene together with the next seed (random.ts, nextSeed), so
+// "Next question" has fresh numbers and no reload or undo brings an answered question back.
+// Hints escalate with wrong answers (or on request). The task is done after `rounds` right
+// answers in a row. Opening a lesson draws a fresh seed; setScene({ seed }) or a link's seed=
+// asks that seed's question (and the count of attempts restarts).
 //
 // Opening a lesson applies its preset through commands.setScene, one undo step; a scene the
 // student made is kept as "my scene" and can be brought back with one button.
@@ -16,8 +17,8 @@ import { LESSONS, lessonById, lessonIndex } from '../lessons/catalogue';
 import { button, el, setText } from '../dom/el';
 import { ExpressionError, evaluate } from '../lessons/expression';
 import { judge } from '../lessons/judge';
-import { freshSeed, questionRandom } from '../lessons/random';
-import { blocksToText, fitFormulas, renderBlocks } from '../lessons/text';
+import { freshSeed, nextSeed, questionRandom } from '../lessons/random';
+import { blocksToText, fitFormulas, forgetFormulas, renderBlocks } from '../lessons/text';
 import type { Answer, AnswerField, Challenge, Lesson, LessonWidget, TaskSnapshot } from '../lessons/types';
 import type { Commands } from '../model/commands';
 import type { Progress } from '../model/progress';
@@ -70,7 +71,10 @@ function sameContent(a: Scene, b: Scene): boolean {
 /** One lesson's task while its panel is open. */
 interface TaskRun {
   readonly lesson: Lesson;
-  readonly seed: number;
+  /** The seed of the question on show. */
+  seed: number;
+  /** After an answer: the seed the scene has moved on to, for the next question. */
+  nextSeed: number | null;
   attempt: number;
   streak: number;
   wrong: number;
@@ -290,8 +294,8 @@ export function mountLessons({ store, commands, nav, panel, progress, showPanel 
   let controls: FieldControl[] = [];
 
   const pose = (lesson: Lesson, seed: number): TaskRun => ({
-    lesson, seed, attempt: 0, streak: 0, wrong: 0, hintsShown: 0, done: false, phase: 'asking',
-    challenge: lesson.task.make(questionRandom(seed, lesson.id, 0), 0), feedback: ASK,
+    lesson, seed, nextSeed: null, attempt: 0, streak: 0, wrong: 0, hintsShown: 0, done: false, phase: 'asking',
+    challenge: lesson.task.make(questionRandom(seed, lesson.id), 0), feedback: ASK,
   });
 
   const renderStatus = () => {
@@ -330,6 +334,7 @@ export function mountLessons({ store, commands, nav, panel, progress, showPanel 
     if (!run) return;
     const { challenge, lesson } = run;
     setText(taskPrompt, lesson.task.prompt);
+    forgetFormulas(taskQuestion);
     taskQuestion.replaceChildren(renderBlocks(challenge.question).fragment);
     controls = challenge.fields.map((f) => (f.kind === 'number' ? numberControl(f) : choiceControl(f)));
     fieldsBox.replaceChildren(...controls.map((c) => c.element));
@@ -371,10 +376,9 @@ export function mountLessons({ store, commands, nav, panel, progress, showPanel 
     renderPhase();
     nextButton.focus();
     const { reveal, revealView } = current.challenge;
-    if (reveal) {
-      commands.setScene(reveal, `Lesson ${lessonIndex(current.lesson.id) + 1}: the answer shown`);
-      untouchedPreset = store.get().scene;
-    }
+    current.nextSeed = nextSeed(current.seed);
+    commands.setScene({ ...reveal, seed: current.nextSeed }, reveal ? `Lesson ${lessonIndex(current.lesson.id) + 1}: the answer shown` : 'Answer checked');
+    if (reveal) untouchedPreset = store.get().scene;
     if (revealView) commands.setView(revealView);
     if (justDone) {
       const everDone = progress.isDone(current.lesson.id);
@@ -389,10 +393,14 @@ export function mountLessons({ store, commands, nav, panel, progress, showPanel 
 
   function nextQuestion(): void {
     if (!run) return;
+    run.seed = run.nextSeed ?? nextSeed(run.seed);
+    run.nextSeed = null;
+    // An undo may have taken the scene back to the answered question's seed: move it on again.
+    if (store.get().scene.seed !== run.seed) commands.setScene({ seed: run.seed }, 'Next question');
     run.attempt++;
     run.phase = 'asking';
     run.feedback = ASK;
-    run.challenge = run.lesson.task.make(questionRandom(run.seed, run.lesson.id, run.attempt), run.streak);
+    run.challenge = run.lesson.task.make(questionRandom(run.seed, run.lesson.id), run.streak);
     // Hints belong to a question; the escalation (how many show at once) carries over.
     run.hintsShown = Math.min(run.wrong, run.challenge.hints.length);
     renderQuestion();
@@ -401,6 +409,7 @@ export function mountLessons({ store, commands, nav, panel, progress, showPanel 
 
   // ---- building a lesson -------------------------------------------------------------------
   const build = (lesson: Lesson | undefined) => {
+    forgetFormulas(article);
     widgets = [];
     stepButtons = [];
     backButton = null;
@@ -508,7 +517,7 @@ export function mountLessons({ store, commands, nav, panel, progress, showPanel 
       renderSteps();
       renderNav();
       announce();
-    } else if (run && state.scene.seed !== run.seed) {
+    } else if (run && state.scene.seed !== run.seed && state.scene.seed !== run.nextSeed) {
       // A new seed (setScene, a link): the same lesson asks its questions from the start.
       run = pose(run.lesson, state.scene.seed);
       renderQuestion();

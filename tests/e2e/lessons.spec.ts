@@ -215,6 +215,31 @@ base.describe('every lesson, on one page', () => {
     await expect.poll(async () => (await task(page)).question).toBe(first.question);
   });
 
+  base('neither a reload nor an undo brings an answered question back', async () => {
+    await openLesson(page, 'Quaternion ↔ matrix', 55);
+    const answered = (await task(page)).question;
+    await taskRegion(page).getByLabel('q w', { exact: true }).fill('1');
+    for (const c of ['x', 'y', 'z']) await taskRegion(page).getByLabel(`q ${c}`, { exact: true }).fill('0');
+    await submit(page);
+    expect((await state(page)).seed).not.toBe(55);
+    // Undo takes the scene back, but the next question is still a fresh one.
+    await page.keyboard.press('Control+z');
+    await nextQuestion(page);
+    const next = await state(page);
+    expect(next.task!.question).not.toBe(answered);
+    // Answer again and reload: the page opens on the question after, not on the answered one.
+    const second = next.task!.question;
+    await taskRegion(page).getByLabel('q w', { exact: true }).fill('1');
+    for (const c of ['x', 'y', 'z']) await taskRegion(page).getByLabel(`q ${c}`, { exact: true }).fill('0');
+    await submit(page);
+    await expect.poll(async () => (await state(page)).task!.phase).toBe('answered');
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain(`seed=${(await state(page)).seed}`);
+    await page.reload();
+    await page.evaluate(() => window.gimbalLab.ready);
+    const after = (await task(page)).question;
+    expect([answered, second]).not.toContain(after);
+  });
+
   base('a typed expression counts as a number; a broken one is flagged beside its field and spends no attempt', async () => {
     await openLesson(page, 'Keyframes and tweening', 31);
     const height = taskRegion(page).getByLabel('Ball height y');

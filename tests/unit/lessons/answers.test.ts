@@ -2,7 +2,7 @@
 import { describe, expect, it } from 'vitest';
 import { ExpressionError, evaluate } from '../../../src/lessons/expression';
 import { distinctMistakes, fieldsOff, judge } from '../../../src/lessons/judge';
-import { questionRandom, seededRandom } from '../../../src/lessons/random';
+import { nextSeed, questionRandom, seededRandom } from '../../../src/lessons/random';
 import type { Challenge } from '../../../src/lessons/types';
 import { angleField, numberField, choiceField } from '../../../src/lessons/format';
 import { defaultScene } from '../../../src/model/scene';
@@ -57,12 +57,25 @@ describe('judging an answer', () => {
 });
 
 describe('seeded questions', () => {
-  it('repeat for the same seed, lesson and attempt, and differ otherwise', () => {
-    const draw = (seed: number, lesson: string, attempt: number) => Array.from({ length: 5 }, () => questionRandom(seed, lesson, attempt).next());
-    expect(draw(7, 'sphere', 2)).toEqual(draw(7, 'sphere', 2));
-    expect(draw(7, 'sphere', 2)).not.toEqual(draw(7, 'sphere', 3));
-    expect(draw(7, 'sphere', 2)).not.toEqual(draw(8, 'sphere', 2));
-    expect(draw(7, 'sphere', 2)).not.toEqual(draw(7, 'nlerp', 2));
+  it('repeat for the same seed and lesson, and differ for the next seed, another seed or another lesson', () => {
+    const draw = (seed: number, lesson: string) => {
+      const random = questionRandom(seed, lesson);
+      return Array.from({ length: 5 }, () => random.next());
+    };
+    expect(draw(7, 'sphere')).toEqual(draw(7, 'sphere'));
+    expect(draw(7, 'sphere')).not.toEqual(draw(nextSeed(7), 'sphere'));
+    expect(draw(7, 'sphere')).not.toEqual(draw(8, 'sphere'));
+    expect(draw(7, 'sphere')).not.toEqual(draw(7, 'nlerp'));
+  });
+  it('move on through seeds that do not come back soon, and stay 32-bit', () => {
+    const seen = new Set<number>();
+    let s = 0;
+    for (let i = 0; i < 10_000; i++) {
+      s = nextSeed(s);
+      expect(Number.isInteger(s) && s >= 0 && s <= 0xffffffff).toBe(true);
+      seen.add(s);
+    }
+    expect(seen.size).toBe(10_000);
   });
   it('draw integers in range, and every value of a small range', () => {
     const random = seededRandom(42);

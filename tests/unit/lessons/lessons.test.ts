@@ -72,7 +72,7 @@ describe('the lesson catalogue', () => {
   it.each(each)('%s: every question\'s formulas typeset too', (_id, lesson) => {
     for (let attempt = 0; attempt < 20; attempt++) {
       for (let round = 0; round < lesson.task.rounds; round++) {
-        const challenge = lesson.task.make(questionRandom(attempt, lesson.id, attempt), round);
+        const challenge = lesson.task.make(questionRandom(attempt, lesson.id), round);
         for (const t of texOf(challenge.question)) expect(() => katex.renderToString(t, { throwOnError: true }), t).not.toThrow();
       }
     }

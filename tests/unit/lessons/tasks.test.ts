@@ -4,7 +4,7 @@
 import { describe, expect, it } from 'vitest';
 import { LESSONS } from '../../../src/lessons/catalogue';
 import { judge, matches } from '../../../src/lessons/judge';
-import { questionRandom } from '../../../src/lessons/random';
+import { nextSeed, questionRandom } from '../../../src/lessons/random';
 import { blocksToText } from '../../../src/lessons/text';
 import type { Answer, Challenge, Lesson } from '../../../src/lessons/types';
 import { defaultScene } from '../../../src/model/scene';
@@ -14,8 +14,11 @@ import { fmt } from '../../../src/text/format';
 const SEEDS = Array.from({ length: 40 }, (_, i) => 1000 + 7919 * i);
 const each = LESSONS.map((l) => [l.id, l] as const);
 
+/** The question of attempt `attempt`: each answer moves the seed on by nextSeed, as the panel does. */
 function make(lesson: Lesson, seed: number, attempt: number, round = 0): Challenge {
-  return lesson.task.make(questionRandom(seed, lesson.id, attempt), round);
+  let s = seed;
+  for (let i = 0; i < attempt; i++) s = nextSeed(s);
+  return lesson.task.make(questionRandom(s, lesson.id), round);
 }
 
 function allChallenges(lesson: Lesson): Challenge[] {
