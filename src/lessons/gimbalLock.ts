@@ -146,8 +146,9 @@ export const gimbalLock: Lesson = {
     { caption: 'Key 2 stops at b = 75°. At exactly 90° two rings would share an axis, leaving only a + c: one degree of freedom gone.', time: 2 },
   ],
   task: {
-    prompt: 'Predict which combination of a and c survives a lock, and its value, for a fresh order, frame and middle angle; the rig then shows it.',
-    rounds: 2,
+    prompt: 'Predict which combination of a and c survives a lock, and its value, for a fresh order, frame and middle angle, three times in a row; the rig then shows it.',
+    // Three in a row: the combination is one of two, so a guess passes a round half the time.
+    rounds: 3,
     make: lockChallenge,
   },
 };
