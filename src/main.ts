@@ -128,4 +128,5 @@ installTestApi({
   compileMs: () => host?.compileMs ?? 0,
   importData: (data, options) => share.importData(data, options),
   lastImport: () => share.lastImport(),
+  lessons,
 });

@@ -22,6 +22,8 @@ export interface Scene {
   readonly compare: readonly [Method, Method];
   readonly slerpPath: SlerpPath;
   readonly lesson: string;
+  /** Seeds the lessons' questions (an unsigned 32-bit integer): the same seed asks the same numbers. */
+  readonly seed: number;
 }
 
 export const MIN_KEYS = 2;
@@ -40,6 +42,9 @@ export const UNIT_NORM_TOLERANCE = 8 * Number.EPSILON;
 export function isUnitLength(q: Quat): boolean {
   return Math.abs(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z - 1) <= UNIT_NORM_TOLERANCE;
 }
+
+/** Lesson seeds are unsigned 32-bit integers. */
+export const MAX_SEED = 0xffffffff;
 
 export const METHODS: readonly Method[] = ['euler', 'slerp', 'nlerp', 'squad'];
 export const DEG = Math.PI / 180;
@@ -76,6 +81,7 @@ export function defaultScene(): Scene {
     compare: Object.freeze(['euler', 'slerp'] as const),
     slerpPath: 'shortest',
     lesson: '',
+    seed: 0,
   });
 }
 

@@ -1,7 +1,9 @@
 // Presenter mode: a projector layout (large type, editing panels hidden, the current lesson's
 // views maximised) with a caption bar. "P" or the header button toggles it; in it, PageDown /
 // PageUp (what presentation clickers send) and →/← go to the next or previous step or
-// lesson, and Escape leaves. "Full screen" asks the browser, which may refuse.
+// lesson, and Escape leaves. "Full screen" asks the browser, which may refuse. The lesson's
+// task can stand beside the views ("Task", on by default on wide screens), so a class can
+// predict before the teacher presses Check.
 import { LESSONS } from '../lessons/catalogue';
 import { button, el, setText } from '../dom/el';
 import type { Commands } from '../model/commands';
@@ -12,6 +14,10 @@ import './presenter.css';
 
 /** The class on <html> that switches the layout (presenter.css). */
 export const PRESENTER_CLASS = 'presenter';
+/** The class on <html> that shows the lesson's task beside the views in presenter mode. */
+export const PRESENTER_TASK_CLASS = 'presenter-task';
+/** From this width the task column leaves the views large enough; below it, it starts hidden. */
+const TASK_COLUMN_MIN_WIDTH_PX = 1600;
 const ALL_VIEWS = ['gimbal', 'sphere', 'stage', 'plots'] as const;
 
 export interface PresenterDeps {
@@ -40,9 +46,26 @@ function presenterBar(lessons: LessonController, leave: () => void, toggleFullSc
   // Short on screen, so the lesson's title fits; the full name for assistive technology.
   const leaveButton = button('Leave', leave, { className: 'presenter-leave', label: 'Leave presenter mode' });
   leaveButton.setAttribute('aria-keyshortcuts', 'Escape');
-  bar.append(previous, where, next, fullScreen, leaveButton);
+  bar.append(previous, where, next, taskToggle(lessons), fullScreen, leaveButton);
   bar.hidden = true;
   return { bar, previous, next, where, fullScreen };
+}
+
+/** "Task": the lesson's task beside the views, or not. */
+function taskToggle(lessons: LessonController): HTMLButtonElement {
+  const root = document.documentElement;
+  let shown = window.innerWidth >= TASK_COLUMN_MIN_WIDTH_PX;
+  const toggle = button('Task', () => {
+    shown = !shown;
+    render();
+    if (shown) lessons.showPanel();
+  }, { className: 'presenter-task-toggle', label: 'Show the lesson\'s task beside the views' });
+  const render = () => {
+    root.classList.toggle(PRESENTER_TASK_CLASS, shown);
+    toggle.setAttribute('aria-pressed', String(shown));
+  };
+  render();
+  return toggle;
 }
 
 /** The browser's full screen, which it may refuse: said quietly in the status line. */
@@ -141,6 +164,7 @@ export function mountPresenter({ store, commands, lessons, actions, header, app 
     caption.hidden = !on;
     if (on) {
       renderCaption(lessons.position());
+      lessons.showPanel();
       next.focus();
     } else if (wasOn) {
       if (document.fullscreenElement) void document.exitFullscreen().catch(() => undefined);

@@ -20,7 +20,7 @@ const ALLOWED: Readonly<Record<string, readonly string[]>> = {
   lessons: ['math', 'model', 'text', 'dom', 'theme'],
   app: ['math', 'model'],
   ui: ['math', 'model', 'text', 'dom', 'theme', 'lessons', 'exchange'],
-  testApi: ['math', 'model', 'exchange'],
+  testApi: ['math', 'model', 'exchange', 'lessons'],
   offline: [],
   main: ['math', 'model', 'text', 'dom', 'theme', 'exchange', 'views', 'lessons', 'app', 'ui', 'testApi', 'offline'],
 };
