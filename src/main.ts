@@ -13,13 +13,8 @@ import { defaultScene } from './model/scene';
 import { applySceneInput } from './model/sceneInput';
 import { clampTime, initialState, Store, type AppState } from './model/store';
 import { installTestApi } from './testApi';
-import { mountKeyframeEditor } from './ui/keyframeEditor';
-import { mountLessons } from './ui/lessonPanel';
-import { lessonById } from './lessons/catalogue';
-import { mountPresenter } from './ui/presenter';
-import { mountReadouts } from './ui/readouts';
-import { mountRigControls } from './ui/rigControls';
-import { mountLessonsMenu, mountViewSwitcher } from './ui/smallScreens';
+import type { LessonController } from './ui/lessonPanel';
+import { mountLessonsMenu } from './ui/smallScreens';
 import { mountShare } from './ui/sharePanel';
 import { mountStatus } from './ui/status';
 import { mountTabs } from './ui/tabs';
@@ -94,23 +89,31 @@ const firstFrames: Promise<void>[] = [];
 if (host) firstFrames.push(host.firstFrame);
 
 // Views and panels mount here, each into its own element.
-const lessons = mountLessons({
-  store, commands, nav: $('lessons-nav'), panel: tabs.panels.lesson!, progress: storedProgress(),
-  showPanel: () => tabs.select('lesson'),
-});
-mountLessonsMenu(document.querySelector<HTMLElement>('.app-header')!, $('lessons-nav'));
-mountViewSwitcher($('views'), lessons);
-mountPresenter({ store, commands, lessons, actions: $('header-actions'), header: document.querySelector<HTMLElement>('.app-header')!, app: $('app') });
+const header = document.querySelector<HTMLElement>('.app-header')!;
+mountLessonsMenu(header, $('lessons-nav'));
 const share = mountShare({
   store, commands, panel: tabs.panels.share!, actions: $('header-actions'), app: $('app'),
   showPanel: () => tabs.select('share'), whenShown: (mount) => tabs.whenShown('share', mount), requestRender: host?.requestRender,
 });
-mountUrlSync(store, commands, { onNotice: share.showLinkNotice, knownLesson: (id) => lessonById(id) !== undefined });
+mountUrlSync(store, commands, { onNotice: share.showLinkNotice });
+// The lessons (and presenter mode, which walks them) load right after start-up.
+let lessons: LessonController | null = null;
+const lessonsLoaded = import('./ui/lessonUi').then(({ mountLessonUi }) => {
+  lessons = mountLessonUi({
+    store, commands, nav: $('lessons-nav'), panel: tabs.panels.lesson!, progress: storedProgress(),
+    showPanel: () => tabs.select('lesson'), views: $('views'), actions: $('header-actions'), header, app: $('app'),
+    onUnknownLesson: (id) => {
+      share.showLinkNotice(`This scene names a lesson "${id}" that this Gimbal Lab does not have, so no lesson was opened.`);
+      commands.setLesson('');
+    },
+  });
+});
 const rig = mountGimbalRig($('view-gimbal'), store, intents, host);
-// Panels that are not on screen are built when first shown.
-tabs.whenShown('rig', (panel) => mountRigControls(panel, store, commands, { playTurn: rig.playTurn }));
-tabs.whenShown('readouts', (panel) => mountReadouts(panel, store));
-tabs.whenShown('keys', (panel) => mountKeyframeEditor(panel, store, commands));
+// Panels that are not on screen are loaded after start-up and built when first shown.
+const panels = import('./ui/sidePanels');
+tabs.whenShown('rig', (panel) => void panels.then((m) => m.mountRigControls(panel, store, commands, { playTurn: rig.playTurn })));
+tabs.whenShown('readouts', (panel) => void panels.then((m) => m.mountReadouts(panel, store)));
+tabs.whenShown('keys', (panel) => void panels.then((m) => m.mountKeyframeEditor(panel, store, commands)));
 mountTimeline($('timeline'), store, commands);
 mountUndoRedo($('header-actions'), store, commands);
 firstFrames.push(mountPlots($('view-plots'), store, intents).firstDraw);
@@ -121,12 +124,12 @@ performance.mark('gimbal:mounted');
 installTestApi({
   store,
   commands,
-  ready: Promise.all(firstFrames).then(() => undefined),
+  ready: Promise.all([...firstFrames, share.loaded, panels, lessonsLoaded]).then(() => undefined),
   framesRendered: () => host?.framesRendered ?? 0,
   frameCpuMs: () => [...(host?.frameCpuMs ?? [])],
   viewCosts: () => ({ ...(host?.viewCosts ?? {}) }),
   compileMs: () => host?.compileMs ?? 0,
   importData: (data, options) => share.importData(data, options),
   lastImport: () => share.lastImport(),
-  lessons,
+  lessons: { task: () => lessons?.task() ?? null, completed: () => lessons?.completed() ?? [] },
 });

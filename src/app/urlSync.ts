@@ -17,8 +17,6 @@ export interface UrlSync {
 export interface UrlSyncOptions {
   /** Told, in plain words, when a link cannot be opened or was opened with something left out. */
   readonly onNotice: (message: string) => void;
-  /** Whether a lesson id is one of the app's lessons. */
-  readonly knownLesson: (id: string) => boolean;
 }
 
 /**
@@ -26,7 +24,7 @@ export interface UrlSyncOptions {
  * history.replaceState (no history entries). A link that cannot be opened stays in the
  * address bar, untouched, until the student changes the scene, so it can be read and mended.
  */
-export function mountUrlSync(store: Store, commands: Commands, { onNotice, knownLesson }: UrlSyncOptions): UrlSync {
+export function mountUrlSync(store: Store, commands: Commands, { onNotice }: UrlSyncOptions): UrlSync {
   const hashOf = (state: AppState) => `#${encodeScene(state.scene, state.time)}`;
   let written = '';
   /** A bad link is in the address bar: leave it there until the scene changes. */
@@ -47,7 +45,7 @@ export function mountUrlSync(store: Store, commands: Commands, { onNotice, known
     if (document.getElementById(hash.slice(1)) !== null) return;
     // A reload: the saved scene (app/persistence.ts) is already this one; no new undo step.
     if (hash === hashOf(store.get())) return;
-    const result = sceneFromHash(hash, knownLesson);
+    const result = sceneFromHash(hash);
     if (result.ok) {
       commands.replaceScene(result.scene, 'Open shared link', { time: result.time, playing: false });
       if (result.warnings.length > 0) onNotice(`This link was opened, but ${result.warnings.join('; and ')}.`);

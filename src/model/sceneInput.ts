@@ -26,11 +26,6 @@ const PATHS: readonly SlerpPath[] = ['shortest', 'direct'];
 /** Lesson ids are short slugs; anything longer or stranger is not one of ours. */
 const LESSON_ID = /^[a-z0-9-]{0,40}$/;
 
-/** True for a string shaped like a lesson id (whether or not such a lesson exists). */
-export function isLessonId(value: unknown): value is string {
-  return typeof value === 'string' && LESSON_ID.test(value);
-}
-
 function describe(value: unknown): string {
   if (typeof value === 'string') return JSON.stringify(value.length > 40 ? value.slice(0, 40) + '…' : value);
   if (typeof value === 'number' || typeof value === 'boolean' || value == null) return String(value);

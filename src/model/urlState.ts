@@ -13,7 +13,7 @@
 import { exactNumber as num } from './exactNumber';
 import { defaultScene, toRadians, type Scene } from './scene';
 import { angleBetween, fromEuler } from '../math';
-import { applySceneInput, checkDegrees3, checkFrame, checkOrder, checkQuat, isLessonId, SAME_ROTATION_RAD, type SceneInput } from './sceneInput';
+import { applySceneInput, checkDegrees3, checkFrame, checkOrder, checkQuat, SAME_ROTATION_RAD, type SceneInput } from './sceneInput';
 
 export const HASH_VERSION = 1;
 /** Longer hashes are not ours: MAX_KEYS (256) keys with full-precision numbers need about 32 000 characters. */
@@ -117,13 +117,10 @@ export function decodeHash(hash: string): HashResult {
 /**
  * The scene and playhead a hash describes, validated; never throws. A hand-edited link is
  * read the way a teacher means it: where a key's Euler angles no longer match its quaternion,
- * the angles win (they are what one edits); a lesson id that `knownLesson` does not know is
- * left out. Both are reported in `warnings`, in plain words.
+ * the angles win (they are what one edits), and `warnings` says so in plain words. (Whether
+ * its lesson id names one of the lessons is for the lesson panel to say.)
  */
-export function sceneFromHash(
-  hash: string,
-  knownLesson: (id: string) => boolean = () => true,
-): { ok: true; scene: Scene; time: number; warnings: string[] } | { ok: false; error: string } {
+export function sceneFromHash(hash: string): { ok: true; scene: Scene; time: number; warnings: string[] } | { ok: false; error: string } {
   const decoded = decodeHash(hash);
   if (!decoded.ok) return decoded;
   const input = decoded.input;
@@ -139,12 +136,7 @@ export function sceneFromHash(
       warnings.push(`key ${i + 1}'s Euler angles and quaternion describe different turns, so its Euler angles were used as written`);
       return { time: key.time, euler: key.euler };
     });
-    let lesson = input.lesson;
-    if (isLessonId(lesson) && lesson !== '' && !knownLesson(lesson)) {
-      warnings.push(`the link names a lesson "${lesson}" that this Gimbal Lab does not have, so no lesson was opened`);
-      lesson = '';
-    }
-    const fixed: SceneInput = { ...input, ...(keyframes ? { keyframes } : {}), ...(lesson !== undefined ? { lesson } : {}) };
+    const fixed: SceneInput = { ...input, ...(keyframes ? { keyframes } : {}) };
     return { ok: true, ...applySceneInput(fixed, defaultScene(), 0), warnings };
   } catch (error) {
     return { ok: false, error: error instanceof Error ? error.message : String(error) };

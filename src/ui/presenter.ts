@@ -121,7 +121,8 @@ export function mountPresenter({ store, commands, lessons, actions, header, app 
     className: 'presenter-toggle', pressed: false, title: 'Presenter mode (P)',
   });
   toggle.setAttribute('aria-keyshortcuts', 'P');
-  actions.append(toggle);
+  // First among the header's actions (the others mount before the lessons load).
+  actions.prepend(toggle);
   const { bar, previous, next, where, fullScreen } = presenterBar(lessons, () => setPresenter(false), () => void toggleFullScreen(root, commands));
   header.append(bar);
   const caption = el('p', 'presenter-caption');

@@ -5,8 +5,7 @@ import type { ImportResult } from '../exchange/importResult';
 import type { ImportOptions, ImportReport } from '../exchange/trackImport';
 import type { Commands } from '../model/commands';
 import type { Store } from '../model/store';
-import { ExportSection } from './share/exportSection';
-import { ImportSection } from './share/importSection';
+import type { ImportSection } from './share/importSection';
 import { LinkSection } from './share/linkSection';
 import './sharePanel.css';
 
@@ -32,22 +31,38 @@ export interface Share {
   /** The last successful import's report, or null. */
   lastImport(): ImportReport | null;
   showLinkNotice(message: string): void;
+  /** Resolves when import and export are loaded (window.gimbalLab.ready waits for it). */
+  readonly loaded: Promise<void>;
 }
 
 export function mountShare({ store, commands, panel, actions, app, showPanel, whenShown, requestRender }: ShareDeps): Share {
   const link = new LinkSection(store, commands, actions, app, showPanel);
   panel.replaceChildren(link.element);
+  type Sections = typeof import('./share/exchangeSections');
+  let sections: Sections | null = null;
   let imports: ImportSection | null = null;
-  const build = (): ImportSection => {
-    if (imports) return imports;
-    imports = new ImportSection(store, commands);
-    panel.append(imports.element, new ExportSection(store, commands, requestRender).element);
+  const build = (): ImportSection | null => {
+    if (imports || !sections) return imports;
+    imports = new sections.ImportSection(store, commands);
+    panel.append(imports.element, new sections.ExportSection(store, commands, requestRender).element);
     return imports;
   };
-  whenShown(() => void build());
+  let shown = false;
+  whenShown(() => {
+    shown = true;
+    build();
+  });
+  const loaded = import('./share/exchangeSections').then((module) => {
+    sections = module;
+    if (shown) build();
+  });
   return {
-    importData: (data, options) => build().importData(data, options),
+    importData(data, options) {
+      const section = build();
+      return section ? section.importData(data, options) : { ok: false, error: 'the importer is still loading; try again in a moment', line: 0 };
+    },
     lastImport: () => imports?.lastReport ?? null,
     showLinkNotice: (message) => link.showNotice(message),
+    loaded,
   };
 }

@@ -124,6 +124,7 @@ test('the Link box always shows the current link, without Copy link', async ({ a
 test('a link to an unknown lesson opens its scene and says the lesson was left out', async ({ app, page }) => {
   await app.open('v=1&lesson=no-such-lesson&keys=0:0,0,0:1,0,0,0;2:0,0,90:0.7071067811865476,0,0,0.7071067811865475');
   await expect(page.getByRole('alert')).toContainText('names a lesson "no-such-lesson" that this Gimbal Lab does not have');
+  await expect.poll(async () => (await app.state()).lesson).toBe('');
   const state = await app.state();
   expect(state.lesson).toBe('');
   expect(state.keyframes[1]!.euler).toEqual([0, 0, 90]);

@@ -149,13 +149,4 @@ describe('hand-edited links', () => {
     expect(result.warnings).toEqual([expect.stringMatching(/key 2's Euler angles and quaternion describe different turns/)]);
   });
 
-  it('leave out a lesson the app does not have, and say so; a strange id is no lesson at all', () => {
-    const hash = '#v=1&lesson=lost-lesson&keys=0:0,0,0:1,0,0,0;1:0,0,0:1,0,0,0';
-    const known = sceneFromHash(hash, () => true);
-    expect(known.ok && known.scene.lesson).toBe('lost-lesson');
-    const unknown = sceneFromHash(hash, () => false);
-    expect(unknown.ok && unknown.scene.lesson).toBe('');
-    expect(unknown.ok && unknown.warnings[0]).toMatch(/names a lesson "lost-lesson"/);
-    expect(sceneFromHash('#v=1&lesson=Not%20a%20slug&keys=0:0,0,0:1,0,0,0;1:0,0,0:1,0,0,0', () => false).ok).toBe(false);
-  });
 });
