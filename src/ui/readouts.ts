@@ -106,7 +106,7 @@ function typeset(formula: Formula, tex: string): void {
  * most to MIN_FIT; one that still does not fit scrolls and is focusable, so the keyboard can
  * scroll it too. All boxes are measured before any is changed: one layout for all.
  */
-export function fitFormulas(boxes: readonly HTMLElement[]): void {
+function fitFormulas(boxes: readonly HTMLElement[]): void {
   const measured = boxes.map((box) => {
     const content = box.querySelector<HTMLElement>('.katex');
     const fit = Number(box.style.getPropertyValue('--fit') || 1);

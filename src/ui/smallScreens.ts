@@ -41,7 +41,7 @@ export function mountViewSwitcher(views: HTMLElement, lessons: LessonController)
   });
 }
 
-/** A "Lessons" button that folds the lessons' navigation away on a narrow header. */
+/** A "Lessons" button that folds the lessons' navigation into a menu on a narrow header. */
 export function mountLessonsMenu(header: HTMLElement, nav: HTMLElement): void {
   const toggle = button('Lessons', () => setOpen(!header.classList.contains('lessons-open')), {
     className: 'lessons-menu-toggle',
@@ -57,9 +57,12 @@ export function mountLessonsMenu(header: HTMLElement, nav: HTMLElement): void {
     header.classList.toggle('lessons-open', open);
     toggle.setAttribute('aria-expanded', String(open));
   }
-  // Picking a lesson closes the menu; so does Escape inside it.
+  // Picking a lesson closes the menu; so do a press outside the header and Escape inside it.
   nav.addEventListener('click', (event) => {
     if ((event.target as Element).closest('button')) setOpen(false);
+  });
+  document.addEventListener('pointerdown', (event) => {
+    if (header.classList.contains('lessons-open') && !header.contains(event.target as Node)) setOpen(false);
   });
   header.addEventListener('keydown', (event) => {
     if (event.key !== 'Escape' || !header.classList.contains('lessons-open')) return;

@@ -18,8 +18,10 @@ const STEP_FRACTION = 1 / 30;
 const BIG_STEP_FRACTION = 1 / 6;
 /** The playhead counts as "on" a key within this many seconds (float noise of seeks). */
 const ON_KEY_S = 1e-9;
-/** Key labels on the scrubber are shown only when markers are at least this far apart (px). */
-const MIN_LABEL_SPACING_PX = 26;
+/** Key labels on the scrubber are shown only when markers are at least this far apart, in label type sizes ("K10" and a gap). */
+const MIN_LABEL_SPACING_EM = 2.6;
+/** The label type size (px) when the stylesheet's --text-xs cannot be read. */
+const FALLBACK_LABEL_PX = 13;
 
 const SPEEDS: readonly number[] = [0.25, 0.5, 1, 2, 4];
 
@@ -204,7 +206,9 @@ class Timeline {
     const { start, end } = keyRange(scene);
     const span = end - start;
     const spacing = (this.scrub.clientWidth || 1) / Math.max(1, scene.keyframes.length - 1);
-    this.markers.classList.toggle('tl-markers-dense', spacing < MIN_LABEL_SPACING_PX);
+    // The labels grow with the type scale (styles.css; a registered length, so it reads in px).
+    const labelPx = parseFloat(getComputedStyle(this.markers).getPropertyValue('--text-xs')) || FALLBACK_LABEL_PX;
+    this.markers.classList.toggle('tl-markers-dense', spacing < MIN_LABEL_SPACING_EM * labelPx);
     this.markers.replaceChildren(
       ...scene.keyframes.map((key, i) => {
         const marker = el('button', 'tl-marker', `K${i + 1}`);

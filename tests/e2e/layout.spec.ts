@@ -247,6 +247,20 @@ test.describe('on a phone (390×844)', () => {
       expect(box.width).toBeGreaterThan(340);
       expect(box.height).toBeGreaterThan(300);
     }
+    // Formulas in a narrow panel: shrunk to fit, or (past the shrink floor) scrolling and reachable by keyboard.
+    await page.getByRole('tab', { name: 'Readouts' }).click();
+    await settled(page);
+    const formulas = await page.locator('#panel-readouts .readout-formula').evaluateAll((boxes) =>
+      boxes.map((b) => ({ fits: b.scrollWidth <= b.clientWidth + 1, focusable: (b as HTMLElement).tabIndex === 0, fit: Number((b as HTMLElement).style.getPropertyValue('--fit') || 1) })),
+    );
+    expect(formulas.length).toBeGreaterThan(0);
+    for (const f of formulas) {
+      expect(f.fits || f.focusable).toBe(true);
+      expect(f.fit).toBeGreaterThanOrEqual(0.8);
+    }
+    await shoot(page, testInfo, 'phone-panel-readouts', true);
+    expect(problems(await audit(page, HANDHELD), 'phone, the Readouts panel')).toEqual([]);
+
     // The timeline is usable: a wide scrubber, in the window's width.
     const scrubber = (await page.getByRole('slider', { name: 'Playhead time' }).boundingBox())!;
     expect(scrubber.width).toBeGreaterThan(300);
