@@ -109,7 +109,15 @@ test.describe('layout at 1280×720', () => {
     expect(new Set(wideTops).size).toBe(1);
   });
 
-  test('a notice has a strip of its own: it covers no view, legend, control or panel', async ({ app, page }) => {
+  test('between a tablet and a wide screen (1180×720), too, nothing is cut off', async ({ app, page }, testInfo) => {
+    await page.setViewportSize({ width: 1180, height: 720 });
+    await app.open();
+    await openLesson(page, 8);
+    await shoot(page, testInfo, 'desktop-1180-lesson-9');
+    expect(problems(await audit(page, DESKTOP), '1180×720')).toEqual([]);
+  });
+
+    test('a notice has a strip of its own: it covers no view, legend, control or panel', async ({ app, page }) => {
     await app.open();
     await openLesson(page, 2);
     const status = page.getByRole('status').and(page.locator('#status'));
