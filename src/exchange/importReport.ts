@@ -1,7 +1,7 @@
 // An import's report in words, line by line (term, text), as the Share panel lists it.
 import { isProperEuler } from '../math';
-import type { AngleJump } from './eulerFilter';
-import { NEAR_LOCK_DEG, type LockSpan } from './lockSpans';
+import type { AngleJump } from '../model/eulerFilter';
+import { NEAR_LOCK_DEG, type LockSpan } from '../model/lockSpans';
 import { LONG_TRACK_FRAMES, type ImportReport } from './trackImport';
 
 /** Times listed in one line at most; the rest are counted. */

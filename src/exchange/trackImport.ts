@@ -9,10 +9,10 @@ import { fromEuler, toEuler, type EulerFrame, type EulerOrder, type Quat } from 
 import { DEG, MAX_KEYS, MIN_KEYS, toDegrees, type Degrees3 } from '../model/scene';
 import type { SceneInput } from '../model/sceneInput';
 import { jointAngles, looksLikeBvh, parseBvh, type BvhJoint, type BvhMotion } from './bvhImport';
-import { angleJumps, eulerFilter, type AngleJump } from './eulerFilter';
+import { angleJumps, eulerFilter, type AngleJump } from '../model/eulerFilter';
 import { GltfError, MAX_GLTF_BYTES, readGltfAnimations, type GltfTrack } from './gltfImport';
 import { reduceKeys, toleranceForKeys, type Frame } from './keyReduction';
-import { nearLockSpans, type LockSpan } from './lockSpans';
+import { nearLockSpans, type LockSpan } from '../model/lockSpans';
 import { ParseError, type Encoding } from './sceneGraph';
 import { parseClassic } from './vrmlSyntax';
 import { readAnimation, type InterpolatorTrack } from './worldAnimation';

@@ -5,6 +5,7 @@
 // window.gimbalLab.sample reports. Angles are radians here; the views convert to degrees.
 // Results are cached per scene object: scenes are immutable, so a new scene means new paths.
 import { angleBetween, keySegment, rotate, type Method, type Quat, type Vec3 } from '../math';
+import { nearLockSpans, type LockSpan } from './lockSpans';
 import { eulerOf, orientationAt } from './sampling';
 import type { Scene } from './scene';
 
@@ -179,4 +180,12 @@ export function eulerSeries(
     }
     return series;
   });
+}
+
+/** Where a method's Euler angles (in the scene's order and frame) come near gimbal lock, on the sample grid. */
+export function lockSpansOf(scene: Scene, method: Method, samplesPerSegment: number = samplesPerSegmentOf(scene)): readonly LockSpan[] {
+  const times = sampleTimes(scene, samplesPerSegment);
+  return cached(scene, `lock:${method}:${samplesPerSegment}`, () =>
+    nearLockSpans(Array.from(times), Array.from(times, (t) => eulerOf(scene, method, t).angles), scene.order),
+  );
 }

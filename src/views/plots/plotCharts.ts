@@ -32,7 +32,13 @@ export interface ChartOptions {
   readonly onFirstDraw: () => void;
   /** After every redraw (new data moves the x scale only when uPlot draws). */
   readonly onDraw: () => void;
+  /** Stretches of time shaded behind the curves (the Euler plot: near gimbal lock), and their colour. */
+  readonly bands?: () => readonly { readonly start: number; readonly end: number }[];
+  readonly bandColor?: string;
 }
+
+/** A shaded stretch is at least this wide (device px), so a brief pass near lock still shows. */
+const MIN_BAND_PX = 3;
 
 interface AxisStyle {
   readonly px: number;
@@ -72,7 +78,7 @@ function axisStyle(element: HTMLElement): AxisStyle {
   };
 }
 
-export function chartOptions({ box, yLabel, series, upper, span, onFirstDraw, onDraw }: ChartOptions): uPlot.Options {
+export function chartOptions({ box, yLabel, series, upper, span, onFirstDraw, onDraw, bands, bandColor }: ChartOptions): uPlot.Options {
   const rect = box.getBoundingClientRect();
   let firstDrawSeen = false;
   const [xAxis, yAxis] = axes(upper, axisStyle(box));
@@ -91,6 +97,7 @@ export function chartOptions({ box, yLabel, series, upper, span, onFirstDraw, on
     axes: [xAxis!, { ...yAxis!, label: yLabel }],
     series: [{}, ...series],
     hooks: {
+      drawClear: [(u) => shadeBands(u, bands?.() ?? [], bandColor ?? 'transparent')],
       draw: [
         () => {
           onDraw();
@@ -101,6 +108,20 @@ export function chartOptions({ box, yLabel, series, upper, span, onFirstDraw, on
       ],
     },
   };
+}
+
+/** Fills each band's stretch of time over the plotting area, behind the axes and curves. */
+function shadeBands(u: uPlot, spans: readonly { start: number; end: number }[], color: string): void {
+  if (spans.length === 0) return;
+  const { ctx, bbox } = u;
+  ctx.save();
+  ctx.fillStyle = color;
+  for (const { start, end } of spans) {
+    const x0 = u.valToPos(start, 'x', true);
+    const x1 = u.valToPos(end, 'x', true);
+    ctx.fillRect(Math.min(x0, x1 - MIN_BAND_PX / 2), bbox.top, Math.max(MIN_BAND_PX, x1 - x0), bbox.height);
+  }
+  ctx.restore();
 }
 
 /** Clicking or dragging on a chart seeks to the time under the pointer. */

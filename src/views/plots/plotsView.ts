@@ -7,7 +7,9 @@ import type uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 import './plots.css';
 import type { Method } from '../../math';
-import { angularSpeed, geodesicTotal, largestSeparation, pathLength, samplePath } from '../../model/paths';
+import { NEAR_LOCK_DEG } from '../../model/lockSpans';
+import { angularSpeed, geodesicTotal, largestSeparation, lockSpansOf, pathLength, samplePath } from '../../model/paths';
+import { singularText } from '../../text/rigText';
 import { DEG, type Scene } from '../../model/scene';
 import type { AppState } from '../../model/store';
 import { el } from '../../dom/el';
@@ -47,6 +49,14 @@ function tint(hex: string, amount: number): string {
 function angleColors(scene: Scene): [string, string, string] {
   const [a, b, c] = axisLetters(scene);
   return [axisColor(a), axisColor(b), c === a ? tint(axisColor(c), 0.55) : axisColor(c)];
+}
+
+/** The lock yellow, faint, behind the curves. */
+const LOCK_BAND = 'rgb(255 225 77 / 0.22)';
+
+/** Where the first compared method's Euler angles come near gimbal lock. */
+function nearLock(scene: Scene): readonly { start: number; end: number }[] {
+  return lockSpansOf(scene, scene.compare[0]);
 }
 
 function swatch(color: string, dashed: boolean): HTMLElement {
@@ -95,6 +105,7 @@ class PlotText {
     const colors = angleColors(scene);
     this.eulerCaption.replaceChildren(`Euler angles (${scene.frame} ${scene.order}): `);
     axisLetters(scene).forEach((letter, k) => this.eulerCaption.append(swatch(colors[k]!, false), ` ${ORDINALS[k]} (${letter.toUpperCase()})  `));
+    if (nearLock(scene).length > 0) this.eulerCaption.append(swatch(LOCK_BAND, false), ` near lock (middle angle within ${NEAR_LOCK_DEG}° of ${singularText(scene.order).replaceAll('b = ', '')})`);
     this.eulerFigure.setAttribute(
       'aria-label',
       `The three ${scene.order} Euler angles against time for ${names[0]} (solid) and ${names[1]} (dashed). Click or drag to move the playhead.`,
@@ -153,6 +164,8 @@ class Plots {
   private chart(box: HTMLElement, yLabel: string, series: uPlot.Series[], upper: boolean, data: uPlot.AlignedData): Chart {
     const options = chartOptions({
       box, yLabel, series, upper,
+      // The Euler plot shades where the first method's angles come near gimbal lock.
+      ...(upper ? {} : { bands: () => nearLock(this.state.get().scene), bandColor: LOCK_BAND }),
       span: () => keySpan(this.state.get().scene),
       onFirstDraw: () => {
         if (++this.drawn === 2) this.resolveFirst();

@@ -2,9 +2,9 @@
 // angle is within a few degrees of its singular value (±90° for Tait–Bryan orders, 0° or 180°
 // for proper Euler). There the outer and inner rings nearly line up, the first and third
 // angles swing fast for a slow turn of the body, and noise in the data becomes large jumps.
-// Pure, so the plots can mark the same stretches the import report lists.
+// Pure: the import report lists these stretches and the Euler-angle plot shades them.
 import { isProperEuler, type EulerOrder } from '../math';
-import type { Degrees3 } from '../model/scene';
+import type { Degrees3 } from './scene';
 
 /** "Near lock": the middle angle within 10° of singular, where the angle rates exceed 5.7× the body's. */
 export const NEAR_LOCK_DEG = 10;

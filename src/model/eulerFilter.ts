@@ -11,7 +11,7 @@
 // The filter (as in animation packages) picks, frame by frame, the equivalent angles nearest
 // the previous frame's, so every curve is continuous and the orientations are unchanged.
 import { isProperEuler, type EulerOrder } from '../math';
-import type { Degrees3 } from '../model/scene';
+import type { Degrees3 } from './scene';
 
 export type JumpKind = 'wrap' | 'flip';
 

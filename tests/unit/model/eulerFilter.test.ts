@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { angleBetween, EULER_ORDERS, EULER_FRAMES, fromEuler, toEuler } from '../../../src/math';
-import { alternativeAngles, angleJumps, eulerFilter, unwrapNear } from '../../../src/exchange/eulerFilter';
-import { lockDistanceDeg, nearLockSpans } from '../../../src/exchange/lockSpans';
+import { alternativeAngles, angleJumps, eulerFilter, unwrapNear } from '../../../src/model/eulerFilter';
+import { lockDistanceDeg, nearLockSpans } from '../../../src/model/lockSpans';
 import { DEG, toDegrees, type Degrees3 } from '../../../src/model/scene';
 
 const rad = (d: Degrees3): [number, number, number] => [d[0] * DEG, d[1] * DEG, d[2] * DEG];
