@@ -68,14 +68,16 @@ function doubleCoverChallenge(random: Random): Challenge {
 const SIZE = 120;
 const C = SIZE / 2;
 const R = 44;
+/** The dials' centre sits this far below their middle, clear of their titles. */
+const DY = 18;
 
 function dial(title: string, withHand: boolean): { group: SVGGElement; hand: SVGLineElement; body: SVGPathElement } {
   const group = svg('g');
-  const label = svg('text', { x: C, y: 12, 'text-anchor': 'middle', class: 'svg-label' });
+  const label = svg('text', { x: C, y: 13, 'text-anchor': 'middle', class: 'svg-label' });
   label.textContent = title;
-  const hand = svg('line', { x1: C, y1: C + 6, x2: C, y2: C + 6, class: 'svg-vec svg-vec-full' });
+  const hand = svg('line', { x1: C, y1: C + DY, x2: C, y2: C + DY, class: 'svg-vec svg-vec-full' });
   const body = svg('path', { d: '', class: 'svg-plate' });
-  group.append(label, svg('circle', { cx: C, cy: C + 6, r: R, class: 'svg-axis svg-circle' }), body);
+  group.append(label, svg('circle', { cx: C, cy: C + DY, r: R, class: 'svg-axis svg-circle' }), body);
   if (withHand) group.append(hand);
   return { group, hand, body };
 }
@@ -93,12 +95,12 @@ function dialsWidget(): LessonWidget {
   slider.step = '10';
   slider.value = '360';
   control.append(document.createTextNode('Angle turned θ '), slider);
-  const picture = svg('svg', { viewBox: `-10 0 ${2 * SIZE + 44} ${SIZE + 12}`, class: 'lesson-svg', role: 'img', 'aria-labelledby': caption.id });
+  const picture = svg('svg', { viewBox: `-10 0 ${2 * SIZE + 44} ${SIZE + 24}`, class: 'lesson-svg', role: 'img', 'aria-labelledby': caption.id });
   const bodyDial = dial('the body: θ', false);
   const quatDial = dial('q: θ/2', true);
   quatDial.group.setAttribute('transform', `translate(${SIZE + 20}, 0)`);
   // The quaternion's circle in the plane of w (across) and its component along n (up).
-  const marks = ([['+1', C + R + 3, C + 10, 'start'], ['−1', C - R - 3, C + 10, 'end'], ['n', C + 4, C + 6 - R - 3, 'start']] as const).map(([text, x, y, anchor]) => {
+  const marks = ([['+1', C + R + 3, C + DY + 4, 'start'], ['−1', C - R - 3, C + DY + 4, 'end'], ['n', C + 4, C + DY - R - 3, 'start']] as const).map(([text, x, y, anchor]) => {
     const t = svg('text', { x, y, 'text-anchor': anchor, class: 'svg-label svg-small' });
     t.textContent = text;
     return t;
@@ -108,14 +110,14 @@ function dialsWidget(): LessonWidget {
   element.append(control, picture, caption);
   const hand = (line: SVGLineElement, angleDeg: number) => {
     line.setAttribute('x2', String(C + R * Math.cos(rad(angleDeg))));
-    line.setAttribute('y2', String(C + 6 - R * Math.sin(rad(angleDeg))));
+    line.setAttribute('y2', String(C + DY - R * Math.sin(rad(angleDeg))));
   };
   const draw = () => {
     const theta = Number(slider.value);
     hand(quatDial.hand, theta / 2);
     // The body as a plate with a notch, turned by θ: it looks the same at θ and θ + 360°.
     const a = rad(theta);
-    const point = (r: number, da: number) => `${C + r * Math.cos(a + da)},${C + 6 - r * Math.sin(a + da)}`;
+    const point = (r: number, da: number) => `${C + r * Math.cos(a + da)},${C + DY - r * Math.sin(a + da)}`;
     bodyDial.body.setAttribute('d', `M${point(30, 0)} L${point(18, 2.3)} L${point(18, -2.3)} Z`);
     const { w, s } = followedQuaternion(theta);
     const turns = theta / 360;

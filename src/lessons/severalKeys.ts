@@ -114,11 +114,11 @@ function squadChallenge(random: Random): Challenge {
 }
 
 const W = 300;
-const H = 130;
+const H = 144;
 const PAD_L = 40;
 const PAD_R = 10;
 const PAD_T = 10;
-const PAD_B = 24;
+const PAD_B = 38;
 const SAMPLES = 160;
 
 /** SQUAD's angular acceleration against time, with the keys marked: steps at the keys. */
@@ -167,7 +167,7 @@ function accelerationWidget(): LessonWidget {
         ...scene.keyframes.map((k, i) => {
           const g = svg('g');
           const line = svg('line', { x1: gx(k.time), x2: gx(k.time), y1: PAD_T, y2: H - PAD_B, class: 'svg-grid' });
-          const label = svg('text', { x: gx(k.time), y: H - PAD_B + 12, 'text-anchor': 'middle', class: 'svg-label svg-small' });
+          const label = svg('text', { x: gx(k.time), y: H - PAD_B + 15, 'text-anchor': 'middle', class: 'svg-label svg-small' });
           label.textContent = `K${i + 1}`;
           g.append(line, label);
           return g;

@@ -81,11 +81,11 @@ export function tweenChallenge(random: Random): Challenge {
 }
 
 const W = 300;
-const H = 132;
+const H = 142;
 const PAD_L = 40;
 const PAD_R = 12;
 const PAD_T = 10;
-const PAD_B = 30;
+const PAD_B = 40;
 const Y_MAX = 2.5;
 
 const px = (f: number) => PAD_L + f * (W - PAD_L - PAD_R);
@@ -106,7 +106,7 @@ function bounceWidget(): LessonWidget {
     svg('line', { x1: PAD_L, y1: py(0), x2: PAD_L, y2: py(Y_MAX), class: 'svg-axis' }),
     svg('polyline', { points: BOUNCE_KEYS.map((f, i) => `${px(f)},${py(BOUNCE_Y[i]!)}`).join(' '), class: 'svg-path' }),
     ...BOUNCE_KEYS.map((f, i) => svg('rect', { x: px(f) - 4, y: py(BOUNCE_Y[i]!) - 4, width: 8, height: 8, class: 'svg-key' })),
-    label(px(0), H - 14, '0'), label(px(0.5), H - 14, '0.5'), label(px(1), H - 14, '1'),
+    label(px(0), H - 22, '0'), label(px(0.5), H - 22, '0.5'), label(px(1), H - 22, '1'),
     label(px(0.5), H - 2, 'fraction of the cycle (key)'),
     label(PAD_L - 12, py(2) + 4, '2', 'end'), label(PAD_L - 12, py(0) + 4, '0', 'end'), label(PAD_L - 12, py(2.5) - 2, 'y', 'end'),
   );
