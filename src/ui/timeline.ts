@@ -208,10 +208,13 @@ class Timeline {
     const spacing = (this.scrub.clientWidth || 1) / Math.max(1, scene.keyframes.length - 1);
     // The labels grow with the type scale (styles.css; a registered length, so it reads in px).
     const labelPx = parseFloat(getComputedStyle(this.markers).getPropertyValue('--text-xs')) || FALLBACK_LABEL_PX;
-    this.markers.classList.toggle('tl-markers-dense', spacing < MIN_LABEL_SPACING_EM * labelPx);
+    // Where the labels would run together, every stride-th key keeps its label and the
+    // others show as a tick (each keeps its accessible name).
+    const stride = Math.max(1, Math.ceil((MIN_LABEL_SPACING_EM * labelPx) / spacing));
     this.markers.replaceChildren(
       ...scene.keyframes.map((key, i) => {
-        const marker = el('button', 'tl-marker', `K${i + 1}`);
+        const labelled = i % stride === 0;
+        const marker = labelled ? el('button', 'tl-marker', `K${i + 1}`) : el('button', 'tl-marker tl-marker-tick');
         marker.type = 'button';
         // The previous/next buttons and the key list reach every key by keyboard; markers
         // are a pointer shortcut and stay out of the tab order so Tab is not 32 stops long.
