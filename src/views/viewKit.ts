@@ -83,6 +83,10 @@ const WORLD_PER_PX = 0.013;
 interface ThickLineData {
   radius: number;
   dash?: [number, number];
+  /** The segments last set, kept so that the line can be drawn again at another width. */
+  positions?: Float32Array;
+  /** Width factor: a view framed closer than its home zoom draws its lines thinner in world units. */
+  scale?: number;
 }
 
 /**
@@ -100,9 +104,21 @@ export function thickSegments(widthPx: number, dash?: [number, number]): ThickLi
 
 export function setSegments(line: ThickLine, positions: Float32Array): void {
   const data = line.userData.thickLine as ThickLineData;
+  data.positions = positions;
   line.geometry.dispose();
-  line.geometry = prismGeometry(positions, data.radius, data.dash);
+  line.geometry = prismGeometry(positions, data.radius * (data.scale ?? 1), data.dash);
   line.visible = line.geometry.index !== null && line.geometry.index.count > 0;
+}
+
+/**
+ * Draws the line again `scale` times as thick in world units as its width says (for a view
+ * that frames its content closer than the home zoom, so lines keep their width on screen).
+ */
+export function setThickness(line: ThickLine, scale: number): void {
+  const data = line.userData.thickLine as ThickLineData;
+  if ((data.scale ?? 1) === scale) return;
+  data.scale = scale;
+  if (data.positions) setSegments(line, data.positions);
 }
 
 /**

@@ -18,7 +18,7 @@ import { LABEL_PRIORITY } from '../labelLayer';
 import { unlitMaterial } from '../materials';
 import { faint } from '../palette';
 import { View3D } from '../view3d';
-import { addLights, dotsGeometry, label, orbitControls, paintAxes, setSegments, shellDisc, thickSegments, wireSphere, worldAxes, type ThickLine } from '../viewKit';
+import { addLights, dotsGeometry, label, orbitControls, paintAxes, setSegments, setThickness, shellDisc, thickSegments, wireSphere, worldAxes, type ThickLine } from '../viewKit';
 import { keyRepresentatives, projectS3, s3Segments } from './s3Coordinates';
 import { SphereLegend } from './sphereLegend';
 
@@ -27,12 +27,14 @@ const HOME_DIRECTION = new THREE.Vector3(1.55, -3.3, 1.45).normalize();
 /** Framing: the content's bounding sphere fills the view up to this fraction, so there is a margin around it. */
 const FRAME_FILL = 0.86;
 /** The framed region is never smaller than this radius around the content (the identity is always in it). */
-const MIN_FRAME_RADIUS = 0.7;
+const MIN_FRAME_RADIUS = 0.12;
 /** Content smaller than this fraction of the framed radius is a speck: frame again, closer. */
 const SPECK = 0.45;
 /** The identity marker's arms: longer than a key dot's radius, so it shows around a key that sits on it. */
 const IDENTITY_ARM = 0.085;
 const KEY_RADIUS = 0.045;
+/** The framed radius at which the markers have their nominal size; framed closer, they shrink with it, so they keep their size on screen. */
+const MARKER_NOMINAL_RADIUS = 1;
 /** The first method's playhead is the larger dot, so both stay visible where the paths meet. */
 const PLAYHEAD_RADII = [0.07, 0.05] as const;
 const PATH_WIDTH_PX = 3.5;
@@ -91,6 +93,9 @@ class SphereView extends View3D {
   private builtSelected: number | null | undefined;
   private antipodesShown = false;
   private readonly point = new Float32Array(3);
+  /** The key dots' centres (keys, then antipodes), kept to redraw the dots at a new marker size. */
+  private keyDots: [number, number, number][][] = [[], []];
+  private markerScale = 1;
 
   constructor(element: HTMLElement, intents: ViewIntents, requestRender: () => void) {
     super(element, requestRender);
@@ -164,7 +169,9 @@ class SphereView extends View3D {
     const reachedAsAntipode = this.rebuildKeys(scene, reps, mode, antipodes);
     this.shell.visible = mode === 'ball';
     this.legend.show({ scene, mode, antipodes, withReference, reachedAsAntipode: reachedAsAntipode.some(Boolean) });
-    this.frameContent();
+    // A scene put in whole (a lesson, a preset, a link, an import) shares no key with the last one: frame it afresh.
+    const previous = this.built?.scene.keyframes;
+    this.frameContent(previous === undefined || !scene.keyframes.some((key) => previous.includes(key)));
     this.built = { scene, mode, antipodes };
     this.builtSelected = undefined;
     this.labelsDirty = true;
@@ -215,12 +222,36 @@ class SphereView extends View3D {
         this.keyLabels.add(tag);
       }
     });
-    for (const [mesh, points] of [[this.keyMesh, dots[0]!], [this.antipodeKeyMesh, dots[1]!]] as const) {
+    this.keyDots = dots;
+    this.drawKeyDots();
+    return reachedAsAntipode;
+  }
+
+  private drawKeyDots(): void {
+    for (const [mesh, points] of [[this.keyMesh, this.keyDots[0]!], [this.antipodeKeyMesh, this.keyDots[1]!]] as const) {
       mesh.geometry.dispose();
-      mesh.geometry = dotsGeometry(points, KEY_RADIUS);
+      mesh.geometry = dotsGeometry(points, KEY_RADIUS * this.markerScale);
       mesh.visible = points.length > 0;
     }
-    return reachedAsAntipode;
+  }
+
+  /** Key dots, playheads and the identity marker keep their size on screen however close the content is framed. */
+  private scaleMarkers(framedRadius: number): void {
+    const scale = Math.min(1, framedRadius / MARKER_NOMINAL_RADIUS);
+    if (scale === this.markerScale) return;
+    this.markerScale = scale;
+    for (const p of this.playheads) {
+      p.dot.scale.setScalar(scale);
+      p.antipodeDot.scale.setScalar(scale);
+    }
+    this.selectedKey.scale.setScalar(scale);
+    this.origin.scale.setScalar(scale);
+    for (const track of this.tracks) {
+      setThickness(track.line, scale);
+      setThickness(track.antipodeLine, scale);
+    }
+    for (const axis of this.axes.children) if (axis.userData.thickLine) setThickness(axis as ThickLine, scale);
+    this.drawKeyDots();
   }
 
   /**
@@ -242,11 +273,15 @@ class SphereView extends View3D {
 
   /**
    * On a scene change: frames the content again when it no longer fits the framed region, or
-   * has become a speck in it; small edits (a drag) leave the camera where it is.
+   * has become a speck in it; small edits (a drag) leave the camera where it is. A new scene is always framed.
    */
-  private frameContent(): void {
+  private frameContent(newScene: boolean): void {
     const content = this.contentSphere();
     const f = this.framed;
+    if (newScene) {
+      this.frame(this.camera.position.clone().sub(this.controls.target).normalize(), content);
+      return;
+    }
     const fits = f.radius > 0 && content.center.distanceTo(f.center) + content.radius <= f.radius * 1.02;
     if (fits && content.radius >= SPECK * f.radius) return;
     this.frame(this.camera.position.clone().sub(this.controls.target).normalize(), content);
@@ -273,6 +308,7 @@ class SphereView extends View3D {
   /** Looks along `direction` at the content's bounding sphere, centred in the free part of the view and filling FRAME_FILL of it. */
   private frame(direction: THREE.Vector3, content = this.contentSphere()): void {
     this.framed = content;
+    this.scaleMarkers(content.radius);
     const { width, height } = this.size;
     const free = this.freeRect();
     // Move the picture's centre to the free rectangle's centre.
