@@ -1,21 +1,13 @@
 // Accessibility across the app: axe on every lesson, in presenter mode and in both colour
 // schemes; reduced motion; every panel's controls reachable by keyboard with visible focus.
-import AxeBuilder from '@axe-core/playwright';
-import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
 import { LESSONS } from '../../src/lessons/catalogue';
 
 const LESSON_COUNT = LESSONS.length;
 
-/** Axe on the lesson navigation and panel only: the rest of the page is checked once, below. */
-async function lessonAxe(page: Page) {
-  const results = await new AxeBuilder({ page }).include('#lessons-nav').include('#panel-lesson').withTags(['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa']).analyze();
-  return results.violations.map((v) => ({ id: v.id, nodes: v.nodes.map((n) => n.target) }));
-}
-
 test.describe('axe finds no violations', () => {
   test('in every lesson, asking and after an answer (with its verdict and hints)', async ({ app, page }) => {
-    test.setTimeout(180_000);
+    test.setTimeout(120_000);
     await app.open();
     const nav = page.getByRole('navigation', { name: /Lessons/ });
     const task = page.getByRole('region', { name: 'Your task' });
@@ -23,7 +15,7 @@ test.describe('axe finds no violations', () => {
       await nav.getByRole('button').nth(i).click();
       await expect.poll(async () => (await app.state()).lesson).toBe(lesson.id);
       await expect(page.locator('#panel-lesson [aria-busy="true"]')).toHaveCount(0);
-      expect(await lessonAxe(page), lesson.id).toEqual([]);
+      expect(await app.axe(['#lessons-nav', '#panel-lesson']), lesson.id).toEqual([]);
     }
     // An answered question: a wrong verdict, its hint, the locked fields and "Next question".
     const fields = task.locator('.task-input');

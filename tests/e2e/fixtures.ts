@@ -1,15 +1,39 @@
 // Shared Playwright fixtures. Every test fails on a console error, an uncaught exception or
 // an unhandled rejection in the page. `app` is a page object over window.gimbalLab.
 import { test as base, expect, type Page } from '@playwright/test';
-import AxeBuilder from '@axe-core/playwright';
+import { readFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
+
+/** WCAG 2.0/2.1 A and AA: the rules every axe check here runs. */
+const AXE_TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'];
+const AXE_SOURCE = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
+
+export interface AxeViolation { id: string; help: string; nodes: { target: unknown }[] }
+
+/**
+ * Runs axe-core in the page on the elements matching `include` (the whole page by default).
+ * axe is injected once per page and run directly: @axe-core/playwright injects it anew for
+ * every check, which costs about 1.5 s a call here and made the lesson sweep time out.
+ * page.evaluate is used to inject it because the app's CSP forbids inline script tags.
+ */
+export async function runAxe(page: Page, include: string[] = []): Promise<AxeViolation[]> {
+  const loaded = await page.evaluate(() => 'axe' in window);
+  if (!loaded) await page.evaluate(AXE_SOURCE);
+  return page.evaluate(async ({ include, tags }) => {
+    const axe = (window as unknown as { axe: { run: (context: unknown, options: unknown) => Promise<{ violations: { id: string; help: string; nodes: { target: unknown }[] }[] }> } }).axe;
+    const context = include.length ? { include: include.map((selector) => [selector]) } : document;
+    const results = await axe.run(context, { runOnly: { type: 'tag', values: tags }, resultTypes: ['violations'] });
+    return results.violations.map((v) => ({ id: v.id, help: v.help, nodes: v.nodes.map((n) => ({ target: n.target })) }));
+  }, { include, tags: AXE_TAGS });
+}
 
 export interface AppPage {
   readonly page: Page;
   /** Opens the app (optionally with a URL hash) and waits until every view has drawn. */
   open(hash?: string): Promise<void>;
   state(): Promise<ReturnType<Window['gimbalLab']['getState']>>;
-  /** Runs axe on the page and returns the violations (WCAG 2.x A and AA rules). */
-  axe(): Promise<{ id: string; help: string; nodes: { target: unknown }[] }[]>;
+  /** Runs axe on the page, or on the elements matching `include`, and returns the violations (WCAG 2.x A and AA rules). */
+  axe(include?: string[]): Promise<AxeViolation[]>;
 }
 
 export const test = base.extend<{ app: AppPage; pageErrors: string[] }>({
@@ -37,10 +61,7 @@ export const test = base.extend<{ app: AppPage; pageErrors: string[] }>({
         await page.evaluate(() => window.gimbalLab.ready);
       },
       state: () => page.evaluate(() => window.gimbalLab.getState()),
-      async axe() {
-        const results = await new AxeBuilder({ page }).withTags(['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa']).analyze();
-        return results.violations.map((v) => ({ id: v.id, help: v.help, nodes: v.nodes.map((n) => ({ target: n.target })) }));
-      },
+      axe: (include) => runAxe(page, include),
     };
     await use(app);
   },

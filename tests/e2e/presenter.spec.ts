@@ -1,4 +1,3 @@
-import AxeBuilder from '@axe-core/playwright';
 import { test, expect } from './fixtures';
 import { LESSONS } from '../../src/lessons/catalogue';
 
@@ -156,7 +155,6 @@ test.describe('presenter mode', () => {
     await app.open();
     await page.keyboard.press('p');
     await page.keyboard.press('PageDown');
-    const results = await new AxeBuilder({ page }).include('.app-header').include('.presenter-caption').withTags(['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa']).analyze();
-    expect(results.violations.map((v) => v.id)).toEqual([]);
+    expect((await app.axe(['.app-header', '.presenter-caption'])).map((v) => v.id)).toEqual([]);
   });
 });
