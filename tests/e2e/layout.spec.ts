@@ -68,7 +68,11 @@ function problems(result: AuditResult, where: string): string[] {
 }
 
 const axisFontPx = (page: Page) =>
-  page.evaluate(() => parseFloat(getComputedStyle(document.querySelector('.plots')!).getPropertyValue('--plot-axis-size')));
+  page.evaluate(() => {
+    // What the canvas axes were drawn at, and what the stylesheet asks for now: both count.
+    const plots = document.querySelector<HTMLElement>('.plots')!;
+    return Math.min(Number(plots.dataset.axisPx), parseFloat(getComputedStyle(plots).getPropertyValue('--plot-axis-size')));
+  });
 
 test.describe('layout at 1280×720', () => {
   test('every lesson: text at least 13 px, nothing cut off, nothing on a control', async ({ app, page }, testInfo) => {

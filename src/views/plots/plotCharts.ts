@@ -40,6 +40,9 @@ export interface ChartOptions {
 /** A shaded stretch is at least this wide (device px), so a brief pass near lock still shows. */
 const MIN_BAND_PX = 3;
 
+/** Angle ticks at least this many em apart, so the labels have air between them at a distance. */
+const Y_TICK_SPACE_EM = 1.7;
+
 interface AxisStyle {
   readonly px: number;
   readonly stroke: string;
@@ -56,7 +59,7 @@ function axes(upper: boolean, { px, stroke, grid }: AxisStyle): uPlot.Axis[] {
       values: (_u, splits) => splits.map((v) => (upper ? '' : `${v} s`)),
     },
     {
-      stroke, font, size: 3.7 * px, labelFont: font, labelSize: 1.35 * px, space: 1.35 * px,
+      stroke, font, size: 3.7 * px, labelFont: font, labelSize: 1.35 * px, space: Y_TICK_SPACE_EM * px,
       grid: { stroke: grid }, ticks: { stroke: grid }, ...(upper ? {} : { incrs: ANGLE_TICKS }),
     },
   ];
@@ -76,6 +79,12 @@ function axisStyle(element: HTMLElement): AxisStyle {
     stroke: style.getPropertyValue('--view-line').trim() || FALLBACK_AXIS.stroke,
     grid: style.getPropertyValue('--view-grid').trim() || FALLBACK_AXIS.grid,
   };
+}
+
+/** The axis style the stylesheet asks for now, as one string: when it changes, the charts are built again. */
+export function axisStyleKey(element: HTMLElement): string {
+  const { px, stroke, grid } = axisStyle(element);
+  return `${px} ${stroke} ${grid}`;
 }
 
 export function chartOptions({ box, yLabel, series, upper, span, onFirstDraw, onDraw, bands, bandColor }: ChartOptions): uPlot.Options {

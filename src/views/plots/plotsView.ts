@@ -25,7 +25,7 @@ function schemeColor(name: string, fallback: string): string {
 const methodColor = (m: Method) => schemeColor(`--m-${m}`, METHOD_CSS[m]);
 const axisColor = (a: Axis3) => schemeColor(`--axis-${a}`, AXIS_CSS[a]);
 import type { StateSource, ViewIntents } from '../intents';
-import { chartOptions, eulerData, keySpan, makeChart, MIN_CHART_HEIGHT, MIN_CHART_WIDTH, speedData, type Chart } from './plotCharts';
+import { axisStyleKey, chartOptions, eulerData, keySpan, makeChart, MIN_CHART_HEIGHT, MIN_CHART_WIDTH, speedData, type Chart } from './plotCharts';
 
 /** The second compared method is dashed in both plots, so the two stay apart also without colour. */
 const SECOND_DASH = [7, 5];
@@ -138,17 +138,18 @@ export interface PlotsView {
 class Plots {
   private readonly speedBox = el('div', 'plot-box');
   private readonly eulerBox = el('div', 'plot-box');
+  private readonly root = el('div', 'plots');
   private readonly text: PlotText;
   private speed: Chart | null = null;
   private euler: Chart | null = null;
-  private builtFor: { scene: Scene; compare: readonly [Method, Method]; order: string; presenter: boolean; scheme: Scheme } | null = null;
+  private builtFor: { scene: Scene; compare: readonly [Method, Method]; order: string; presenter: boolean; scheme: Scheme; axes: string } | null = null;
   private lastTime = NaN;
   private drawn = 0;
   private resolveFirst!: () => void;
   readonly firstDraw = new Promise<void>((resolve) => (this.resolveFirst = resolve));
 
   constructor(private readonly element: HTMLElement, private readonly state: StateSource, private readonly intents: ViewIntents) {
-    const root = el('div', 'plots');
+    const root = this.root;
     const speedFigure = el('figure', 'plot');
     const eulerFigure = el('figure', 'plot');
     this.text = new PlotText(speedFigure, eulerFigure);
@@ -183,7 +184,10 @@ class Plots {
     this.euler?.plot.destroy();
     this.speed = this.chart(this.speedBox, '|ω| (°/s)', methodSeries(scene.compare), true, speedData(scene, scene.compare));
     this.euler = this.chart(this.eulerBox, 'angle (°)', angleSeries(scene), false, eulerData(scene, scene.compare));
-    this.builtFor = { scene, compare: scene.compare, order: `${scene.frame} ${scene.order}`, presenter, scheme: currentScheme() };
+    const axes = axisStyleKey(this.speedBox);
+    this.builtFor = { scene, compare: scene.compare, order: `${scene.frame} ${scene.order}`, presenter, scheme: currentScheme(), axes };
+    // The size the canvas axes were drawn at, for tests (canvas text cannot be measured in the DOM).
+    this.root.dataset.axisPx = axes.split(' ')[0]!;
     this.text.show(scene);
   }
 
@@ -225,6 +229,13 @@ class Plots {
   }
 
   private resize(): void {
+    // Presenter mode and the type scale change the axes' text size after the charts were built:
+    // canvas text does not follow the stylesheet, so build them again at the new size.
+    if (this.builtFor && this.builtFor.axes !== axisStyleKey(this.speedBox)) {
+      this.build(this.state.get());
+      this.movePlayhead(this.state.get().time);
+      return;
+    }
     for (const chart of [this.speed, this.euler]) {
       if (!chart) continue;
       const rect = chart.box.getBoundingClientRect();

@@ -22,8 +22,13 @@ const WEAK_AXIS_SHOW_BELOW = 0.5;
 const WEAK_AXIS_HALF_LENGTH = 2.35;
 /** Which side of its pins each ring's tag sits on (outer, middle, inner), to keep tags apart. */
 const TAG_SIDE = [1, -1, 1] as const;
-/** Where the world-axes gizmo sits, in normalised device coordinates (bottom right). */
-const GIZMO_NDC = [0.74, -0.7] as const;
+/**
+ * Where the world-axes gizmo sits (bottom right): its height in normalised device
+ * coordinates, and its distance from the right edge in units of half the view's height,
+ * so that it keeps clear of the edge in a narrow view too.
+ */
+const GIZMO_NDC_Y = -0.7;
+const GIZMO_RIGHT_MARGIN = 0.385;
 /** Hoop segments: around the tube, and along the ring (a 48-gon is within half a pixel of a circle at this size). */
 const HOOP_TUBE_SEGMENTS = 8;
 const HOOP_SEGMENTS = 48;
@@ -168,7 +173,7 @@ export class RigParts {
 
   /** Keeps the gizmo in the bottom-right corner, one unit in front of the camera. */
   placeGizmo(): void {
-    const ray = new THREE.Vector3(GIZMO_NDC[0], GIZMO_NDC[1], 0.5).applyMatrix4(this.camera.projectionMatrixInverse);
+    const ray = new THREE.Vector3(1 - GIZMO_RIGHT_MARGIN / this.camera.aspect, GIZMO_NDC_Y, 0.5).applyMatrix4(this.camera.projectionMatrixInverse);
     this.gizmo.position.copy(ray).divideScalar(-ray.z);
     this.gizmo.quaternion.copy(this.camera.quaternion).invert();
   }
