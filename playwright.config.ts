@@ -23,7 +23,8 @@ export default defineConfig({
     baseURL: `http://127.0.0.1:${PORT}/`,
     viewport: { width: 1280, height: 720 },
     launchOptions: { executablePath: browser.path, args: LAUNCH_ARGS as string[] },
-    trace: 'retain-on-failure',
+    // Recording a trace costs about a fifth of the suite's time; E2E_TRACE=1 keeps one for each failed test.
+    trace: process.env.E2E_TRACE ? 'retain-on-failure' : 'off',
   },
   webServer: {
     // The built site, served as a static folder (npm run test:e2e builds it first).
