@@ -5,7 +5,7 @@
 // Flags: --math-only, --browser-only, --quick (30 s of playback instead of 120 s for heap).
 import { build } from 'vite';
 import { spawnSync } from 'node:child_process';
-import { mkdirSync, readFileSync, readdirSync, statSync } from 'node:fs';
+import { copyFileSync, mkdirSync, readFileSync, readdirSync, statSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { loadavg } from 'node:os';
 import { join, resolve } from 'node:path';
@@ -39,6 +39,51 @@ function percentile(sorted, p) {
   if (sorted.length === 0) return NaN;
   const i = Math.min(sorted.length - 1, Math.max(0, Math.ceil((p / 100) * sorted.length) - 1));
   return sorted[i];
+}
+
+/** Median and p95 of the intervals between animation frames over `ms`, measured in the page. */
+function frameIntervals(page, ms) {
+  return page.evaluate(async (ms) => {
+    const stamps = [];
+    const start = performance.now();
+    await new Promise((ok) => {
+      const tick = (now) => {
+        stamps.push(now);
+        if (now - start < ms) requestAnimationFrame(tick);
+        else ok();
+      };
+      requestAnimationFrame(tick);
+    });
+    return stamps.slice(1).map((t, i) => t - stamps[i]).sort((a, b) => a - b);
+  }, ms);
+}
+
+/**
+ * The same browser on the same machine at the same moment, drawing a bare three.js page:
+ * N lit tori of 1024 triangles each on a full-window canvas. The app's frame interval is
+ * only meaningful next to this (a loaded or slower machine slows both).
+ */
+async function referenceFrames(browser, startServer) {
+  const dir = join(OUT, 'reference');
+  mkdirSync(dir, { recursive: true });
+  copyFileSync(join(ROOT, 'bench', 'reference.html'), join(dir, 'index.html'));
+  for (const f of ['three.module.js', 'three.core.js']) copyFileSync(join(ROOT, 'node_modules', 'three', 'build', f), join(dir, f));
+  const port = 4391;
+  const server = await startServer(port, dir);
+  const out = [];
+  try {
+    for (const tori of [1, 2, 4, 8]) {
+      const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
+      await page.goto(`http://127.0.0.1:${port}/?tori=${tori}`);
+      await page.waitForTimeout(1000);
+      const intervals = await frameIntervals(page, 4000);
+      out.push({ tori, median: percentile(intervals, 50), p95: percentile(intervals, 95) });
+      await page.close();
+    }
+  } finally {
+    server.close();
+  }
+  return out;
 }
 
 function fileSizes(dir) {
@@ -176,6 +221,10 @@ async function browserPart() {
     row('total transfer on load (uncompressed)', kb(transfer), '');
     row('frames rendered in 2 s paused and idle', String(idleFrames), 'budget 0');
     row(`heap growth over ${seconds} s of playback`, kb(heapAfter - heapBefore), 'budget ≤ 5 MB');
+    console.log('\nReference now, same browser: a bare three.js page of N lit tori (1024 triangles each), 1280×720');
+    for (const r of await referenceFrames(browser, startServer)) {
+      row(`  ${r.tori} tori: frame interval median, p95`, `${ms(r.median)}, ${ms(r.p95)}`, '');
+    }
   } finally {
     await browser.close();
     server.close();

@@ -2,7 +2,7 @@ import * as THREE from 'three';
 import {
   EULER_FRAMES, EULER_ORDERS, lockedCombination, singularMiddleAngles, type EulerFrame, type EulerOrder,
 } from '../../src/math';
-import { RIG_CAMERA_FOV_DEG, RIG_CAMERA_POSITION, RIG_VIEW_SHIFT_PX, RING_RADII } from '../../src/views/rig/rigLayout';
+import { rigCameraDistance, RIG_CAMERA_FOV_DEG, RIG_CAMERA_POSITION, RIG_VIEW_SHIFT_PX, RING_RADII } from '../../src/views/rig/rigLayout';
 import { test, expect } from './fixtures';
 import type { Page } from '@playwright/test';
 
@@ -191,7 +191,7 @@ test.describe('the gimbal rig', () => {
     // The outer ring (about x) lies in the x–y plane at zero angles; grab its point nearest the camera.
     const camera = new THREE.PerspectiveCamera(RIG_CAMERA_FOV_DEG, box.width / box.height, 0.1, 100);
     camera.up.set(0, 0, 1);
-    camera.position.set(...RIG_CAMERA_POSITION);
+    camera.position.set(...RIG_CAMERA_POSITION).setLength(rigCameraDistance(box.width, box.height));
     camera.lookAt(0, 0, 0);
     camera.setViewOffset(box.width, box.height, -RIG_VIEW_SHIFT_PX, 0, box.width, box.height);
     camera.updateMatrixWorld();

@@ -4,7 +4,7 @@
 // events and pointer events of pointerType "touch".
 import * as THREE from 'three';
 import type { CDPSession, Page } from '@playwright/test';
-import { RIG_CAMERA_FOV_DEG, RIG_CAMERA_POSITION, RIG_VIEW_SHIFT_PX, RING_RADII } from '../../src/views/rig/rigLayout';
+import { rigCameraDistance, RIG_CAMERA_FOV_DEG, RIG_CAMERA_POSITION, RIG_VIEW_SHIFT_PX, RING_RADII } from '../../src/views/rig/rigLayout';
 import { test, expect, THREE_KEYS } from './fixtures';
 
 test.use({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true, colorScheme: 'dark' });
@@ -59,7 +59,7 @@ test.describe('touch on a phone', () => {
     // The outer ring (about x) lies in the x–y plane at zero angles: its point nearest the camera.
     const camera = new THREE.PerspectiveCamera(RIG_CAMERA_FOV_DEG, box.width / box.height, 0.1, 100);
     camera.up.set(0, 0, 1);
-    camera.position.set(...RIG_CAMERA_POSITION);
+    camera.position.set(...RIG_CAMERA_POSITION).setLength(rigCameraDistance(box.width, box.height));
     camera.lookAt(0, 0, 0);
     camera.setViewOffset(box.width, box.height, -RIG_VIEW_SHIFT_PX, 0, box.width, box.height);
     camera.updateMatrixWorld();

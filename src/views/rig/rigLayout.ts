@@ -13,3 +13,19 @@ export const RIG_CAMERA_FOV_DEG = 38;
 export const RIG_CAMERA_POSITION = [3.4, -5.85, 3.0] as const;
 /** The rig is drawn this many pixels right of the view's centre, clear of its angle legend. */
 export const RIG_VIEW_SHIFT_PX = 45;
+/** How far the rig reaches from its centre: the outer ring and its pins. */
+const RIG_REACH = RING_RADII[0] + STAND_PIN;
+/** Room left beside the rig when a narrow view is fitted to it. */
+const RIG_FIT_MARGIN = 1.08;
+
+/**
+ * The camera's distance from the rig's centre in a view of this size (CSS px): the default
+ * camera's, or farther where the view is too narrow for the outer ring and its pins
+ * (presenter mode, a phone).
+ */
+export function rigCameraDistance(width: number, height: number): number {
+  const halfWidth = Math.max(1, width / 2 - RIG_VIEW_SHIFT_PX);
+  const tanHalf = Math.tan(((RIG_CAMERA_FOV_DEG / 2) * Math.PI) / 180) * (halfWidth / Math.max(1, height / 2));
+  const needed = (RIG_REACH * RIG_FIT_MARGIN) / Math.sin(Math.atan(tanHalf));
+  return Math.max(Math.hypot(...RIG_CAMERA_POSITION), needed);
+}

@@ -17,15 +17,12 @@ import type { RenderHost } from '../renderHost';
 import { View3D } from '../view3d';
 import { orbitControls } from '../viewKit';
 import { RingDrag } from './rigDrag';
-import { RIG_CAMERA_FOV_DEG, RIG_CAMERA_POSITION, RIG_VIEW_SHIFT_PX, RING_RADII, STAND_PIN } from './rigLayout';
+import { rigCameraDistance, RIG_CAMERA_FOV_DEG, RIG_CAMERA_POSITION, RIG_VIEW_SHIFT_PX } from './rigLayout';
 import type { ViewPalette } from '../palette';
 import { axisColor, cssColor, RigParts } from './rigParts';
 
 const DEFAULT_CAMERA = new THREE.Vector3(...RIG_CAMERA_POSITION);
-/** How far the rig reaches from its centre: the outer ring and its pins. */
-const RIG_REACH = RING_RADII[0] + STAND_PIN;
-/** Room left beside the rig when a narrow view is fitted to it. */
-const RIG_FIT_MARGIN = 1.08;
+
 /** Duration of the "turn about the lost axis" animation, and how long its end pose stays. */
 const TURN_MS = 1600;
 const TURN_HOLD_MS = 1200;
@@ -105,13 +102,8 @@ class RigView extends View3D {
     this.controls.update();
   }
 
-  /** The default camera distance, or farther where the view is too narrow for the outer ring and its pins. */
   private fitDistance(): number {
-    const { width, height } = this.size;
-    const halfWidth = Math.max(1, width / 2 - RIG_VIEW_SHIFT_PX);
-    const tanHalf = Math.tan(THREE.MathUtils.degToRad(RIG_CAMERA_FOV_DEG / 2)) * (halfWidth / Math.max(1, height / 2));
-    const needed = (RIG_REACH * RIG_FIT_MARGIN) / Math.sin(Math.atan(tanHalf));
-    return Math.max(DEFAULT_CAMERA.length(), needed);
+    return rigCameraDistance(this.size.width, this.size.height);
   }
 
   resetView(): void {
