@@ -1,6 +1,6 @@
 // Shared Playwright fixtures. Every test fails on a console error, an uncaught exception or
 // an unhandled rejection in the page. `app` is a page object over window.gimbalLab.
-import { test as base, expect, type Page } from '@playwright/test';
+import { test as base, expect, type Browser, type Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 
@@ -36,34 +36,74 @@ export interface AppPage {
   axe(include?: string[]): Promise<AxeViolation[]>;
 }
 
-export const test = base.extend<{ app: AppPage; pageErrors: string[] }>({
+/** Collects the page's console errors, uncaught exceptions and unhandled rejections into `errors`. */
+async function watchErrors(page: Page, errors: string[]): Promise<void> {
+  page.on('console', (message) => {
+    if (message.type() === 'error') errors.push(`console.error: ${message.text()}`);
+  });
+  page.on('pageerror', (error) => errors.push(`uncaught: ${error.message}`));
+  await page.addInitScript(() => {
+    window.addEventListener('unhandledrejection', (event) => {
+      console.error(`unhandled rejection: ${String(event.reason)}`);
+    });
+  });
+}
+
+function appPage(page: Page, open: AppPage['open']): AppPage {
+  return { page, open, state: () => page.evaluate(() => window.gimbalLab.getState()), axe: (include) => runAxe(page, include) };
+}
+
+async function load(page: Page, hash = ''): Promise<void> {
+  await page.goto(hash ? `./#${hash}` : './');
+  await page.waitForFunction(() => window.gimbalLab !== undefined);
+  await page.evaluate(() => window.gimbalLab.ready);
+}
+
+interface SharedPage { page: Page; errors: string[]; loaded: boolean }
+
+export const test = base.extend<{ app: AppPage; pageErrors: string[]; apiApp: AppPage }, { sharedPage: SharedPage }>({
+  /**
+   * One page per worker for tests that only talk to window.gimbalLab and set the whole scene
+   * they need first (through `apiApp`): opening the app costs 2–5 s a test here.
+   */
+  sharedPage: [
+    async ({ browser }: { browser: Browser }, use, workerInfo) => {
+      const { viewport, baseURL } = workerInfo.project.use;
+      const context = await browser.newContext({ viewport: viewport ?? { width: 1280, height: 720 }, baseURL });
+      const page = await context.newPage();
+      const shared: SharedPage = { page, errors: [], loaded: false };
+      await watchErrors(page, shared.errors);
+      await use(shared);
+      await context.close();
+    },
+    { scope: 'worker' },
+  ],
+  /**
+   * The app on the worker's shared page: open() loads it once, and later only stops playback;
+   * each test sets its own scene. Fails the test on errors logged while it ran.
+   */
+  apiApp: async ({ sharedPage }, use) => {
+    sharedPage.errors.length = 0;
+    const { page } = sharedPage;
+    await use(
+      appPage(page, async (hash = '') => {
+        if (!sharedPage.loaded || hash) await load(page, hash);
+        sharedPage.loaded = true;
+        await page.evaluate(() => window.gimbalLab.pause());
+      }),
+    );
+    expect(sharedPage.errors, 'the page logged errors').toEqual([]);
+  },
+
   pageErrors: async ({ page }, use) => {
     const errors: string[] = [];
-    page.on('console', (message) => {
-      if (message.type() === 'error') errors.push(`console.error: ${message.text()}`);
-    });
-    page.on('pageerror', (error) => errors.push(`uncaught: ${error.message}`));
-    await page.addInitScript(() => {
-      window.addEventListener('unhandledrejection', (event) => {
-        console.error(`unhandled rejection: ${String(event.reason)}`);
-      });
-    });
+    await watchErrors(page, errors);
     await use(errors);
     expect(errors, 'the page logged errors').toEqual([]);
   },
   app: async ({ page, pageErrors }, use) => {
     void pageErrors;
-    const app: AppPage = {
-      page,
-      async open(hash = '') {
-        await page.goto(hash ? `./#${hash}` : './');
-        await page.waitForFunction(() => window.gimbalLab !== undefined);
-        await page.evaluate(() => window.gimbalLab.ready);
-      },
-      state: () => page.evaluate(() => window.gimbalLab.getState()),
-      axe: (include) => runAxe(page, include),
-    };
-    await use(app);
+    await use(appPage(page, (hash) => load(page, hash)));
   },
 });
 

@@ -27,7 +27,9 @@ test.describe('bad input through window.gimbalLab.setScene', () => {
     ['an unknown field', { speed: 3 }, 'TypeError', /unknown scene field/],
   ];
   for (const [what, input, errorName, message] of cases) {
-    test(`rejects ${what} with a ${errorName} and changes nothing`, async ({ app, page }) => {
+    // Through the API only, each case setting its own scene first: one page per worker serves them all.
+    test(`rejects ${what} with a ${errorName} and changes nothing`, async ({ apiApp: app }) => {
+      const { page } = app;
       await app.open();
       await page.evaluate((scene) => window.gimbalLab.setScene(scene as never), TWO_KEYS);
       const before = await app.state();
