@@ -211,6 +211,9 @@ base.describe('every lesson, on one page', () => {
     await expect.poll(() => page.evaluate(() => location.hash)).toContain('seed=11');
     const hash = await page.evaluate(() => location.hash);
     await page.evaluate(() => window.gimbalLab.setScene({ seed: 99 }));
+    // The address bar follows the scene a moment later (writes are throttled): wait for it,
+    // or assigning the old link would be no change and fire no hashchange.
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('seed=99');
     await page.evaluate((h) => (location.hash = h), hash);
     await expect.poll(async () => (await task(page)).question).toBe(first.question);
   });

@@ -103,9 +103,10 @@ class PlotText {
       `Angular speed against time: ${names[0]} from ${range(speeds[0]!)}, ${names[1]} from ${range(speeds[1]!)}. Click or drag to move the playhead.`,
     );
     const colors = angleColors(scene);
-    this.eulerCaption.replaceChildren(`Euler angles (${scene.frame} ${scene.order}): `);
+    // Short, so that it takes one line at 1280 px (two with the near-lock key) and the chart keeps its height.
+    this.eulerCaption.replaceChildren(`${scene.frame} ${scene.order}: `);
     axisLetters(scene).forEach((letter, k) => this.eulerCaption.append(swatch(colors[k]!, false), ` ${ORDINALS[k]} (${letter.toUpperCase()})  `));
-    if (nearLock(scene).length > 0) this.eulerCaption.append(swatch(LOCK_BAND, false), ` near lock (middle angle within ${NEAR_LOCK_DEG}° of ${singularText(scene.order).replaceAll('b = ', '')})`);
+    if (nearLock(scene).length > 0) this.eulerCaption.append(swatch(LOCK_BAND, false), ` near lock (b within ${NEAR_LOCK_DEG}° of ${singularText(scene.order).replaceAll('b = ', '')})`);
     this.eulerFigure.setAttribute(
       'aria-label',
       `The three ${scene.order} Euler angles against time for ${names[0]} (solid) and ${names[1]} (dashed). Click or drag to move the playhead.`,
