@@ -1,8 +1,7 @@
-import * as THREE from 'three';
 import {
   EULER_FRAMES, EULER_ORDERS, lockedCombination, singularMiddleAngles, type EulerFrame, type EulerOrder,
 } from '../../src/math';
-import { rigCameraDistance, RIG_CAMERA_FOV_DEG, RIG_CAMERA_POSITION, RIG_VIEW_SHIFT_PX, RING_RADII } from '../../src/views/rig/rigLayout';
+import { outerRingPoint } from './rigScreen';
 import { test, expect } from './fixtures';
 import type { Page } from '@playwright/test';
 
@@ -188,16 +187,7 @@ test.describe('the gimbal rig', () => {
     const view = page.getByTestId('view-gimbal');
     await view.getByRole('button', { name: 'Reset view' }).click();
     const box = (await view.boundingBox())!;
-    // The outer ring (about x) lies in the x–y plane at zero angles; grab its point nearest the camera.
-    const camera = new THREE.PerspectiveCamera(RIG_CAMERA_FOV_DEG, box.width / box.height, 0.1, 100);
-    camera.up.set(0, 0, 1);
-    camera.position.set(...RIG_CAMERA_POSITION).setLength(rigCameraDistance(box.width, box.height));
-    camera.lookAt(0, 0, 0);
-    camera.setViewOffset(box.width, box.height, -RIG_VIEW_SHIFT_PX, 0, box.width, box.height);
-    camera.updateMatrixWorld();
-    const p = new THREE.Vector3(0, -RING_RADII[0], 0).project(camera);
-    const x = box.x + ((p.x + 1) / 2) * box.width;
-    const y = box.y + ((1 - p.y) / 2) * box.height;
+    const { x, y } = outerRingPoint(box);
     await page.mouse.move(x, y);
     await page.mouse.down();
     // The moves arrive in one task, as a quick drag would: a busy test machine can space real

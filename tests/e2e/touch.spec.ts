@@ -2,9 +2,8 @@
 // the timeline (the scrubber and the plots). Touches go in through the browser's own input
 // pipeline (CDP Input.dispatchTouchEvent), so the page sees what a finger makes: touch
 // events and pointer events of pointerType "touch".
-import * as THREE from 'three';
 import type { CDPSession, Page } from '@playwright/test';
-import { rigCameraDistance, RIG_CAMERA_FOV_DEG, RIG_CAMERA_POSITION, RIG_VIEW_SHIFT_PX, RING_RADII } from '../../src/views/rig/rigLayout';
+import { outerRingPoint } from './rigScreen';
 import { test, expect, THREE_KEYS } from './fixtures';
 
 test.use({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true, colorScheme: 'dark' });
@@ -56,15 +55,7 @@ test.describe('touch on a phone', () => {
     await view.getByRole('button', { name: 'Reset view' }).click();
     await recordPointerTypes(page, '#view-gimbal');
     const box = (await view.boundingBox())!;
-    // The outer ring (about x) lies in the x–y plane at zero angles: its point nearest the camera.
-    const camera = new THREE.PerspectiveCamera(RIG_CAMERA_FOV_DEG, box.width / box.height, 0.1, 100);
-    camera.up.set(0, 0, 1);
-    camera.position.set(...RIG_CAMERA_POSITION).setLength(rigCameraDistance(box.width, box.height));
-    camera.lookAt(0, 0, 0);
-    camera.setViewOffset(box.width, box.height, -RIG_VIEW_SHIFT_PX, 0, box.width, box.height);
-    camera.updateMatrixWorld();
-    const p = new THREE.Vector3(0, -RING_RADII[0], 0).project(camera);
-    const at = { x: box.x + ((p.x + 1) / 2) * box.width, y: box.y + ((1 - p.y) / 2) * box.height };
+    const at = outerRingPoint(box);
     const cdp = await page.context().newCDPSession(page);
     await swipe(cdp, at, { x: at.x, y: at.y + 50 });
     expect(await pointerTypes(page)).toEqual(['touch']);

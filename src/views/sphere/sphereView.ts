@@ -278,12 +278,8 @@ class SphereView extends View3D {
   private frameContent(newScene: boolean): void {
     const content = this.contentSphere();
     const f = this.framed;
-    if (newScene) {
-      this.frame(this.camera.position.clone().sub(this.controls.target).normalize(), content);
-      return;
-    }
     const fits = f.radius > 0 && content.center.distanceTo(f.center) + content.radius <= f.radius * 1.02;
-    if (fits && content.radius >= SPECK * f.radius) return;
+    if (!newScene && fits && content.radius >= SPECK * f.radius) return;
     this.frame(this.camera.position.clone().sub(this.controls.target).normalize(), content);
   }
 
