@@ -2,13 +2,14 @@
 // abruptly at every interior key; SQUAD, a C¹ spline, passes through the same keys with a
 // continuous angular velocity, but its angular acceleration still jumps there (not C²).
 import { angularVelocity, multiply, type Method, type Quat, type Vec3 } from '../math';
-import { dataTable, el, setText, svg } from '../dom/el';
+import { el, setText, svg } from '../dom/el';
 import { orientationAt } from '../model/sampling';
 import { keyRange, type Scene } from '../model/scene';
 import type { AppState } from '../model/store';
 import { fmt } from '../text/format';
 import { AXIS_LETTERS, axisTurn, choiceField, deg, length, num, numberField, sub } from './format';
 import type { Random } from './random';
+import { sceneTable } from './widgets';
 import { figure, math, p, type Challenge, type Lesson, type LessonWidget } from './types';
 
 /** Half-width of the finite difference around a key, as a fraction of the shorter segment. */
@@ -181,25 +182,15 @@ function accelerationWidget(): LessonWidget {
 }
 
 function jumpTable(): LessonWidget {
-  const table = dataTable('At each interior key: jump in angular velocity (°/s), and in angular acceleration (°/s²)', ['Key', 'SLERP Δω', 'SQUAD Δω', 'SQUAD Δα']);
-  const element = el('figure', 'lesson-figure');
-  element.append(table.element);
-  let shown: Scene | null = null;
-  return {
-    element,
-    update(state: AppState) {
-      if (state.scene === shown) return;
-      shown = state.scene;
-      const scene = state.scene;
-      const rows = interior(scene).map((i) => [
-        `${i + 1} (${fmt(scene.keyframes[i]!.time)} s)`,
-        fmt(velocityJump(scene, 'slerp', i), 1),
-        fmt(velocityJump(scene, 'squad', i), 1),
-        fmt(accelerationJump(scene, 'squad', i), 0),
-      ]);
-      table.setRows(rows.length > 0 ? rows : [['Two keys have no interior key: add one.']]);
-    },
-  };
+  return sceneTable('At each interior key: jump in angular velocity (°/s), and in angular acceleration (°/s²)', ['Key', 'SLERP Δω', 'SQUAD Δω', 'SQUAD Δα'], (scene) => {
+    const rows = interior(scene).map((i) => [
+      `${i + 1} (${fmt(scene.keyframes[i]!.time)} s)`,
+      fmt(velocityJump(scene, 'slerp', i), 1),
+      fmt(velocityJump(scene, 'squad', i), 1),
+      fmt(accelerationJump(scene, 'squad', i), 0),
+    ]);
+    return rows.length > 0 ? rows : [['Two keys have no interior key: add one.']];
+  });
 }
 
 export const severalKeys: Lesson = {

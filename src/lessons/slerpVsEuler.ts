@@ -3,7 +3,7 @@
 // (the correct step is β² sin²φ = sin² uφ); both forms of the formula take the long arc when
 // q₀·q₁ < 0; and the Euler-angle detour on the same keys.
 import { angleBetween, dot, fromAxisAngle, negate, vec3, type Method, type Quat } from '../math';
-import { dataTable, el, setText, svg } from '../dom/el';
+import { el, setText, svg } from '../dom/el';
 import { orientationAt } from '../model/sampling';
 import type { Scene, SlerpPath } from '../model/scene';
 import type { AppState } from '../model/store';
@@ -11,6 +11,7 @@ import { fmt } from '../text/format';
 import { angleField, deg, length, numberField, quatText, rad, scale } from './format';
 import { distinctMistakes } from './judge';
 import type { Random } from './random';
+import { sceneTable } from './widgets';
 import { figure, math, p, type Challenge, type Lesson, type LessonWidget, type WidgetContext } from './types';
 
 /** Samples per segment for path length and speed: enough for 0.1° accuracy on these turns. */
@@ -212,26 +213,14 @@ function weightsWidget(context: WidgetContext): LessonWidget {
 }
 
 function comparisonTable(): LessonWidget {
-  const table = dataTable('Each segment, both ways (angles in degrees, speeds in degrees per second)', ['Keys', 'Euler turns', 'Euler speed', 'SLERP turns', 'SLERP speed']);
-  const element = el('figure', 'lesson-figure');
-  element.append(table.element);
-  let shown: Scene | null = null;
-  return {
-    element,
-    update(state: AppState) {
-      const { scene } = state;
-      if (scene === shown) return;
-      shown = scene;
-      const speed = (s: SegmentStats) => (s.maxSpeed - s.minSpeed < 0.05 ? fmt(s.maxSpeed, 1) : `${fmt(s.minSpeed, 1)}–${fmt(s.maxSpeed, 1)}`);
-      table.setRows(
-        scene.keyframes.slice(1).map((_, i) => {
-          const euler = segmentStats(scene, 'euler', i);
-          const slerp = segmentStats(scene, 'slerp', i);
-          return [`${i + 1}→${i + 2}`, fmt(euler.turned, 1), speed(euler), fmt(slerp.turned, 1), speed(slerp)];
-        }),
-      );
-    },
-  };
+  const speed = (s: SegmentStats) => (s.maxSpeed - s.minSpeed < 0.05 ? fmt(s.maxSpeed, 1) : `${fmt(s.minSpeed, 1)}–${fmt(s.maxSpeed, 1)}`);
+  return sceneTable('Each segment, both ways (angles in degrees, speeds in degrees per second)', ['Keys', 'Euler turns', 'Euler speed', 'SLERP turns', 'SLERP speed'], (scene) =>
+    scene.keyframes.slice(1).map((_, i) => {
+      const euler = segmentStats(scene, 'euler', i);
+      const slerp = segmentStats(scene, 'slerp', i);
+      return [`${i + 1}→${i + 2}`, fmt(euler.turned, 1), speed(euler), fmt(slerp.turned, 1), speed(slerp)];
+    }),
+  );
 }
 
 export const slerpVsEuler: Lesson = {

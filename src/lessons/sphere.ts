@@ -2,12 +2,11 @@
 // S³; the S³ view projects them stereographically from −1. A warm-up one dimension down (the
 // circle onto a line) shows the projection and the antipode: −q lands at −p/|p|².
 import { fromAxisAngle, negate, vec3, type Quat, type Vec3 } from '../math';
-import { dataTable, el, setText, svg } from '../dom/el';
-import type { Scene } from '../model/scene';
-import type { AppState } from '../model/store';
+import { el, setText, svg } from '../dom/el';
 import { fmt } from '../text/format';
 import { alreadyShown, length, presetQuats, quatText, rad, readVec, scale, sub, vectorAnswer, vectorFields } from './format';
 import type { Random } from './random';
+import { sceneTable } from './widgets';
 import { figure, list, math, p, type Challenge, type Lesson, type LessonWidget } from './types';
 
 /** Distance from the origin of q's stereographic image from −1: |v| / (1 + w) = tan(θ/4). */
@@ -161,23 +160,12 @@ function circleWidget(): LessonWidget {
 }
 
 function radiusTable(): LessonWidget {
-  const table = dataTable('Where each key lands in the stereographic view', ['Key', 'w', 'Radius |v|/(1+w)', 'Unit ball']);
-  const element = el('figure', 'lesson-figure');
-  element.append(table.element);
-  let shown: Scene | null = null;
-  return {
-    element,
-    update(state: AppState) {
-      if (state.scene === shown) return;
-      shown = state.scene;
-      table.setRows(
-        state.scene.keyframes.map((k, i) => {
-          const r = stereographicRadius(k.q);
-          return [String(i + 1), fmt(k.q.w, 3), Number.isFinite(r) ? fmt(r, 3) : '∞', r <= 1 ? 'inside' : 'outside'];
-        }),
-      );
-    },
-  };
+  return sceneTable('Where each key lands in the stereographic view', ['Key', 'w', 'Radius |v|/(1+w)', 'Unit ball'], (scene) =>
+    scene.keyframes.map((k, i) => {
+      const r = stereographicRadius(k.q);
+      return [String(i + 1), fmt(k.q.w, 3), Number.isFinite(r) ? fmt(r, 3) : '∞', r <= 1 ? 'inside' : 'outside'];
+    }),
+  );
 }
 
 export const sphere: Lesson = {
