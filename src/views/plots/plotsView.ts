@@ -143,7 +143,7 @@ class Plots {
   private readonly text: PlotText;
   private speed: Chart | null = null;
   private euler: Chart | null = null;
-  private builtFor: { scene: Scene; compare: readonly [Method, Method]; order: string; presenter: boolean; scheme: Scheme; axes: string } | null = null;
+  private builtFor: { scene: Scene; compare: readonly [Method, Method]; order: string; scheme: Scheme; axes: string } | null = null;
   private lastTime = NaN;
   private drawn = 0;
   private resolveFirst!: () => void;
@@ -180,13 +180,12 @@ class Plots {
 
   private build(state: AppState): void {
     const scene = state.scene;
-    const presenter = state.view.presenter;
     this.speed?.plot.destroy();
     this.euler?.plot.destroy();
     this.speed = this.chart(this.speedBox, '|ω| (°/s)', methodSeries(scene.compare), true, speedData(scene, scene.compare));
     this.euler = this.chart(this.eulerBox, 'angle (°)', angleSeries(scene), false, eulerData(scene, scene.compare));
     const axes = axisStyleKey(this.speedBox);
-    this.builtFor = { scene, compare: scene.compare, order: `${scene.frame} ${scene.order}`, presenter, scheme: currentScheme(), axes };
+    this.builtFor = { scene, compare: scene.compare, order: `${scene.frame} ${scene.order}`, scheme: currentScheme(), axes };
     // The size the canvas axes were drawn at, for tests (canvas text cannot be measured in the DOM).
     this.root.dataset.axisPx = axes.split(' ')[0]!;
     this.text.show(scene);
@@ -222,7 +221,7 @@ class Plots {
     const built = this.builtFor;
     const sameSeries =
       built !== null && built.compare[0] === scene.compare[0] && built.compare[1] === scene.compare[1] &&
-      built.order === `${scene.frame} ${scene.order}` && built.presenter === state.view.presenter && built.scheme === currentScheme();
+      built.order === `${scene.frame} ${scene.order}` && built.scheme === currentScheme();
     if (!sameSeries) this.build(state);
     else if (built.scene !== scene) this.refreshData(scene);
     else if (state.time === this.lastTime) return;
