@@ -6,11 +6,11 @@ import './styles.css';
 performance.mark('gimbal:main');
 import { startClock } from './app/clock';
 import { loadSavedScene, startSaving } from './app/persistence';
-import { storedProgress } from './app/progressStorage';
+import { forgetProgress, storedProgress } from './app/progressStorage';
 import { mountUrlSync } from './app/urlSync';
 import { createCommands } from './model/commands';
 import { defaultScene } from './model/scene';
-import { applySceneInput } from './model/sceneInput';
+import { applySceneInput, type SessionInput } from './model/sceneInput';
 import { clampTime, initialState, Store, type AppState } from './model/store';
 import { installTestApi } from './testApi';
 import type { LessonController } from './ui/lessonPanel';
@@ -31,20 +31,23 @@ import { hasWebGL2 } from './views/webglSupport';
 
 const $ = (id: string) => document.getElementById(id) as HTMLElement;
 
-/** The scene the student left last time, if local storage holds a usable one. */
-function restoredState(): AppState {
+/** The scene (and open lesson) the student left last time, if local storage holds a usable one. */
+function restoredState(): { state: AppState; lesson: SessionInput } {
   const saved = loadSavedScene();
-  if (saved === null) return initialState();
+  if (saved === null) return { state: initialState(), lesson: {} };
   try {
-    const { scene, time } = applySceneInput(saved, defaultScene(), 0);
-    return { ...initialState(scene), time: clampTime(scene, time) };
+    const { scene, time, session } = applySceneInput(saved, defaultScene(), 0);
+    return { state: { ...initialState(scene), time: clampTime(scene, time) }, lesson: session };
   } catch {
-    return initialState();
+    return { state: initialState(), lesson: {} };
   }
 }
 
-const store = new Store(restoredState());
+const restored = restoredState();
+const store = new Store(restored.state);
 const commands = createCommands(store);
+// The saved lesson opens once the lessons are loaded (commands keep it until then).
+if (restored.lesson.lesson) commands.setLessonInput(restored.lesson);
 /** The commands the views may use, and nothing else. */
 const intents: ViewIntents = {
   seek: commands.seek,
@@ -55,7 +58,8 @@ const intents: ViewIntents = {
   setRigAngle: commands.setRigAngle,
 };
 startClock(store);
-startSaving(store);
+const saving = startSaving(store);
+const progress = storedProgress();
 
 const tabs = mountTabs(
   $('side'),
@@ -100,12 +104,9 @@ mountUrlSync(store, commands, { onNotice: share.showLinkNotice });
 let lessons: LessonController | null = null;
 const lessonsLoaded = import('./ui/lessonUi').then(({ mountLessonUi }) => {
   lessons = mountLessonUi({
-    store, commands, nav: $('lessons-nav'), panel: tabs.panels.lesson!, progress: storedProgress(),
+    store, commands, nav: $('lessons-nav'), panel: tabs.panels.lesson!, progress,
     showPanel: () => tabs.select('lesson'), views: $('views'), actions: $('header-actions'), header, app: $('app'),
-    onUnknownLesson: (id) => {
-      share.showLinkNotice(`This scene names a lesson "${id}" that this Gimbal Lab does not have, so no lesson was opened.`);
-      commands.setLesson('');
-    },
+    onUnknownLesson: (id) => share.showLinkNotice(`This scene names a lesson "${id}" that this Gimbal Lab does not have, so no lesson was opened.`),
   });
 });
 const rig = mountGimbalRig($('view-gimbal'), store, intents, host);
@@ -132,4 +133,16 @@ installTestApi({
   importData: (data, options) => share.importData(data, options),
   lastImport: () => share.lastImport(),
   lessons: { task: () => lessons?.task() ?? null, completed: () => lessons?.completed() ?? [] },
+  reset: resetApp,
 });
+
+/** A fresh page's state without a reload (window.gimbalLab.reset): resolves once it is drawn. */
+async function resetApp(): Promise<void> {
+  progress.reset();
+  saving.forget();
+  forgetProgress();
+  store.reset(initialState());
+  tabs.select('lesson');
+  host?.resetViews();
+  await new Promise<void>((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve())));
+}

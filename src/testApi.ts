@@ -20,7 +20,10 @@ export interface GimbalLabApi {
     keyframes: { time: number; q: PlainQuat; euler: [number, number, number] }[];
     gimbal: { angles: [number, number, number]; locked: boolean };
     lesson: string;
-    /** The lessons' question seed (setScene({ seed }) repeats the same questions). */
+    /**
+     * The lessons' question seed a link carries (setScene({ seed }) repeats the same question):
+     * the open question's while it is asked, the next question's once it is answered.
+     */
     seed: number;
     /** The open lesson's task, or null when no lesson is open. */
     task: TaskSnapshot | null;
@@ -41,6 +44,12 @@ export interface GimbalLabApi {
   importBytes(bytes: Uint8Array | ArrayBuffer | number[], options?: ImportOptions): ImportResult;
   /** What the last successful import read: tracks, keys kept, worst error, near-lock stretches, angle jumps. */
   lastImport(): ImportReport | null;
+  /**
+   * Back to a fresh page's state without a reload: the default scene, an empty history, no
+   * lesson open and no progress, panels and presenter mode closed, view cameras reset, and
+   * the storage the app owns cleared. Resolves once the views have drawn that state.
+   */
+  reset(): Promise<void>;
   stats(): {
     framesRendered: number; frameCpuMs: number[]; views: Record<string, { triangles: number; calls: number; lines: number }>;
     /** Time spent compiling shader programs before the first frames. */
@@ -68,15 +77,17 @@ export interface TestApiDeps {
   lastImport(): ImportReport | null;
   /** The lesson panel's task and the completed lessons. */
   lessons: { task(): TaskSnapshot | null; completed(): string[] };
+  /** Everything window.gimbalLab.reset() puts back (main.ts knows the parts). */
+  reset(): Promise<void>;
 }
 
 export function installTestApi({
-  store, commands, ready, framesRendered, frameCpuMs, viewCosts, compileMs, importData, lastImport, lessons,
+  store, commands, ready, framesRendered, frameCpuMs, viewCosts, compileMs, importData, lastImport, lessons, reset,
 }: TestApiDeps): GimbalLabApi {
   const api: GimbalLabApi = {
     ready,
     getState() {
-      const { scene, time, playing } = store.get();
+      const { scene, time, playing, session } = store.get();
       const gimbal = gimbalAt(scene, time);
       return {
         order: scene.order,
@@ -86,8 +97,8 @@ export function installTestApi({
         playing,
         keyframes: scene.keyframes.map((k) => ({ time: k.time, q: plain(k.q), euler: [k.euler[0], k.euler[1], k.euler[2]] })),
         gimbal: { angles: [gimbal.angles[0], gimbal.angles[1], gimbal.angles[2]], locked: gimbal.locked },
-        lesson: scene.lesson,
-        seed: scene.seed,
+        lesson: session.lesson,
+        seed: session.linkSeed,
         task: lessons.task(),
         progress: lessons.completed(),
       };
@@ -124,6 +135,7 @@ export function installTestApi({
       const report = lastImport();
       return report === null ? null : JSON.parse(JSON.stringify(report));
     },
+    reset,
     stats() {
       return { framesRendered: framesRendered(), frameCpuMs: frameCpuMs(), views: viewCosts(), compileMs: compileMs() };
     },

@@ -25,16 +25,38 @@ export function loadSavedScene(storage: Storage | null = localStore()): unknown 
   }
 }
 
-export function startSaving(store: Store, storage: Storage | null = localStore(), target: EventTarget = window): void {
+/** Forgets the saved scene (window.gimbalLab.reset). */
+export function forgetSavedScene(storage: Storage | null = localStore()): void {
+  try {
+    storage?.removeItem(STORAGE_KEY);
+  } catch {
+    // Unavailable storage holds nothing to forget.
+  }
+}
+
+export interface Saving {
+  /** Forgets the saved scene, and does not save the change that comes next (a reset's). */
+  forget(): void;
+}
+
+export function startSaving(store: Store, storage: Storage | null = localStore(), target: EventTarget = window): Saving {
   let timer: ReturnType<typeof setTimeout> | null = null;
+  let skipNext = false;
   const save = () => {
     timer = null;
-    const { scene, time } = store.get();
+    const { scene, time, session } = store.get();
+    // The open lesson and its question's seed come back too (a reload never asks an answered question).
+    const saved = { ...sceneToInput(scene, time), lesson: session.lesson, seed: session.linkSeed };
     // Full or unavailable storage: the URL hash still holds the scene.
-    writeItem(storage, STORAGE_KEY, JSON.stringify({ version: STORAGE_VERSION, scene: sceneToInput(scene, time) }));
+    writeItem(storage, STORAGE_KEY, JSON.stringify({ version: STORAGE_VERSION, scene: saved }));
   };
   store.subscribe((state, previous) => {
-    if (state.scene === previous.scene && (state.playing || state.time === previous.time)) return;
+    const lessonMoved = state.session.lesson !== previous.session.lesson || state.session.linkSeed !== previous.session.linkSeed;
+    if (!lessonMoved && state.scene === previous.scene && (state.playing || state.time === previous.time)) return;
+    if (skipNext) {
+      skipNext = false;
+      return;
+    }
     if (timer === null) timer = setTimeout(save, SAVE_DELAY_MS);
   });
   target.addEventListener('pagehide', () => {
@@ -43,4 +65,12 @@ export function startSaving(store: Store, storage: Storage | null = localStore()
       save();
     }
   });
+  return {
+    forget() {
+      if (timer !== null) clearTimeout(timer);
+      timer = null;
+      skipNext = true;
+      forgetSavedScene(storage);
+    },
+  };
 }

@@ -25,7 +25,8 @@ export interface UrlSyncOptions {
  * address bar, untouched, until the student changes the scene, so it can be read and mended.
  */
 export function mountUrlSync(store: Store, commands: Commands, { onNotice }: UrlSyncOptions): UrlSync {
-  const hashOf = (state: AppState) => `#${encodeScene(state.scene, state.time)}`;
+  const hashOf = (state: AppState) =>
+    `#${encodeScene(state.scene, state.time, { lesson: state.session.lesson, seed: state.session.linkSeed })}`;
   let written = '';
   /** A bad link is in the address bar: leave it there until the scene changes. */
   let holding = false;
@@ -47,7 +48,7 @@ export function mountUrlSync(store: Store, commands: Commands, { onNotice }: Url
     if (hash === hashOf(store.get())) return;
     const result = sceneFromHash(hash);
     if (result.ok) {
-      commands.replaceScene(result.scene, 'Open shared link', { time: result.time, playing: false });
+      commands.replaceScene(result.scene, 'Open shared link', { time: result.time, playing: false }, result.session);
       if (result.warnings.length > 0) onNotice(`This link was opened, but ${result.warnings.join('; and ')}.`);
       return;
     }
@@ -62,7 +63,7 @@ export function mountUrlSync(store: Store, commands: Commands, { onNotice }: Url
   let timer: ReturnType<typeof setTimeout> | null = null;
   let lastWrite = 0;
   store.subscribe((state, previous) => {
-    if (state.scene === previous.scene && state.time === previous.time) return;
+    if (state.scene === previous.scene && state.time === previous.time && state.session.lesson === previous.session.lesson && state.session.linkSeed === previous.session.linkSeed) return;
     holding = false;
     if (timer !== null) return;
     const wait = Math.max(0, lastWrite + HASH_UPDATE_MS - Date.now());

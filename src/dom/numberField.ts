@@ -54,6 +54,8 @@ export class NumberField {
   /** The value last written from the state, and the text it was shown as. */
   private shown = 0;
   private shownText = '';
+  /** The value is held back (see hold). */
+  private held = false;
   /** The user has typed since the field was last filled from the state. */
   dirty = false;
 
@@ -111,9 +113,23 @@ export class NumberField {
     return this.input.getAttribute('aria-invalid') === 'true';
   }
 
+  /**
+   * Shows no value, only `placeholder` (a lesson's open question asks for it), unless the user
+   * is editing this field; a held field must be typed in before its group can be applied.
+   */
+  hold(placeholder: string): void {
+    if (this.dirty) return;
+    this.held = true;
+    this.shownText = '';
+    this.input.placeholder = placeholder;
+    if (this.input.value !== '') this.input.value = '';
+  }
+
   /** Shows `value` unless the user is editing this field. */
   show(value: number): void {
     if (this.dirty) return;
+    this.held = false;
+    this.input.placeholder = '';
     this.shown = value;
     this.shownText = fieldNumber(value, this.spec.digits, this.spec.trim);
     // Rewriting an unchanged text would move the caret of a field the user has just entered.
@@ -129,6 +145,7 @@ export class NumberField {
   /** The field's number: the exact stored value while the text is as shown. */
   read(): Parsed {
     const text = this.input.value.trim();
+    if (this.held && text === '') return { ok: false, error: 'type a value: the lab shows this one after you check your answer' };
     if (text === this.shownText) return { ok: true, value: this.shown };
     return parseNumber(text, { unit: this.spec.unit || undefined });
   }

@@ -134,7 +134,7 @@ export const axisAngle: Lesson = {
     p('Euler\'s theorem: any displacement of a rigid body that keeps one point fixed is a single rotation about some axis through that point. However many turns an orientation was built from, one unit axis $n$ and one angle $\\theta$ describe it: four numbers, with one constraint, $|n| = 1$.'),
     p('Rotating a vector $v$ by $\\theta$ about $n$ (slide 17): split $v$ into its part along the axis, $v_\\parallel = (n\\cdot v)\\,n$, which stays, and its part across, $v_\\perp = v - v_\\parallel$, which turns by $\\theta$ in the plane perpendicular to $n$: $R(v_\\perp) = v_\\perp\\cos\\theta + (n\\times v)\\sin\\theta$ (because $n \\times v_\\perp = n \\times v$). The sum is the Rodrigues formula:'),
     math('R(v) = v\\cos\\theta + n\\,(n\\cdot v)(1-\\cos\\theta) + (n\\times v)\\sin\\theta'),
-    figure(rodriguesWidget),
+    figure(rodriguesWidget, ['quaternion']),
     p(`Key 2 is built from two Euler turns of 90° (about $x$, then about the new $z$), yet it is one turn of ${fmt(deg(PRESET_TURN.angle), 0)}° about the diagonal ${presetAxis}. SLERP turns about that one axis all the way; the Euler path, which turns the rings one after the other in proportion, does not.`),
   ],
   preset: {
@@ -155,6 +155,7 @@ export const axisAngle: Lesson = {
     { caption: `Euler's theorem: the end result is one turn of ${fmt(deg(PRESET_TURN.angle), 0)}° about the diagonal ${presetAxis}.`, time: 2 },
   ],
   task: {
+    withhold: ['quaternion'],
     prompt: 'Two turns in a row are one turn: find its axis and angle, twice in a row.',
     rounds: 2,
     make: axisAngleChallenge,

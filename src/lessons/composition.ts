@@ -134,7 +134,7 @@ export const composition: Lesson = {
     p('Which axis the second turn is about matters too. About a fixed world axis, $q_2$ acts on the whole pose $q_1$ made: $q_2 q_1$, on the left. About the body\'s own axis, that axis is where $q_1$ carried the world axis, the turn about it is $q_1 q_2 \\bar q_1$, and'),
     math('(q_1 q_2 \\bar q_1)\\,q_1 = q_1 q_2'),
     p('on the right. So intrinsic angles (about the body\'s moved axes) compose on the right, extrinsic ones (about the world axes) on the left, and matrices alike: intrinsic XYZ is $R_x(a)R_y(b)R_z(c)$, extrinsic XYZ is $R_z(c)R_y(b)R_x(a)$.'),
-    figure(bothWaysWidget),
+    figure(bothWaysWidget, ['quaternion']),
   ],
   preset: {
     order: 'XYZ',
@@ -155,6 +155,7 @@ export const composition: Lesson = {
     { caption: 'Then q₂: a quarter turn about the body\'s own x (the nose): the composite is q₁q₂.', time: 2 },
   ],
   task: {
+    withhold: ['quaternion', 'matrix', 'quaternion-algebra'],
     prompt: 'Predict the product of two turns, and the pose the body ends in, twice in a row.',
     rounds: 2,
     make: compositionChallenge,

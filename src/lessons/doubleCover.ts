@@ -144,7 +144,7 @@ export const doubleCover: Lesson = {
     p('$q$ and $-q$ are one orientation: the two signs cancel in the sandwich, $(-q)\\,v\\,\\overline{(-q)} = q\\,v\\,\\bar q$. So every orientation has exactly two unit quaternions, antipodes on the sphere $S^3$. In axis-angle form: turning by $\\theta$ about $n$ and by $\\theta - 360°$ about $n$ are the same orientation, and their quaternions are $q$ and'),
     math('\\left[\\cos\\left(\\tfrac{\\theta}{2} - 180°\\right),\\ n\\sin\\left(\\tfrac{\\theta}{2} - 180°\\right)\\right] = -q'),
     p('Follow $q = [\\cos\\frac{\\theta}{2}, n\\sin\\frac{\\theta}{2}]$ while the body turns steadily about one axis. After one full turn the body is back where it started, but $q = -1$; only after 720° is $q$ back at $+1$. The dials show both.'),
-    figure(dialsWidget),
+    figure(dialsWidget, ['quaternion']),
     p('This is not bookkeeping. In the plate (or belt) trick, hold a plate flat on your palm and turn it one full turn about the vertical, passing it under your arm: your arm ends twisted. Keep turning the same way for a second full turn, over your arm this time, and the arm comes out straight. A motion from rest back to rest that turns once cannot be shrunk to standing still; one that turns twice can. The quaternion remembers which: the path ends at $-1$, or at $+1$.'),
     p('Why both signs exist: a unit quaternion holds the half angle, so one tour of all orientations takes $q$ only half way round $S^3$. Interpolation must therefore choose, for every key, between $q$ and $-q$: the nearer one gives the short way round (lesson 12). The preset turns the body twice about $z$; the S³ view shows $q$ going out through $-1$ (at infinity in the stereographic view) and coming back.'),
   ],
@@ -168,6 +168,7 @@ export const doubleCover: Lesson = {
     { caption: 'Two full turns: only now is q back at +1.', time: 8 },
   ],
   task: {
+    withhold: ['quaternion', 'interpolation'],
     prompt: 'Follow a steadily turning body\'s quaternion past one full turn.',
     rounds: 1,
     make: doubleCoverChallenge,

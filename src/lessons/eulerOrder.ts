@@ -199,9 +199,9 @@ export const eulerOrder: Lesson = {
     p('Transposing a product reverses it. Slide 14\'s $R = R_z R_y R_x$, written for row vectors, is the transpose of $R_x R_y R_z$ in column form:'),
     math('\\begin{aligned} R_{\\text{slide 14}} &= R_z^{\\mathsf T}(c)\\,R_y^{\\mathsf T}(b)\\,R_x^{\\mathsf T}(a) \\\\ &= \\big(R_x(a)\\,R_y(b)\\,R_z(c)\\big)^{\\mathsf T} = M^{\\mathsf T} \\end{aligned}'),
     p('So the slide\'s $v\' = vR$ is this lab\'s $v\' = Mv$, and this $M$ is what the lab calls intrinsic XYZ: turn by $a$ about $x$, then by $b$ about the body\'s new $y$, then by $c$ about its newest $z$. Below, key 2\'s angles as the three matrices of the scene\'s order (change the order in the Rig panel and they follow).'),
-    figure(matricesWidget),
+    figure(matricesWidget, ['euler-angles']),
     p('Read the same product from the right and every turn is about a fixed world axis: first $c$ about $z$, then $b$ about $y$, then $a$ about $x$. So intrinsic XYZ with $(a, b, c)$ is extrinsic ZYX with $(c, b, a)$, and in general intrinsic ABC is extrinsic CBA with the angles reversed. Any other reading of the same three numbers is another pose:'),
-    figure(orderTable),
+    figure(orderTable, ['euler-angles']),
     list(
       'Extrinsic XYZ is $R_z(c)\\,R_y(b)\\,R_x(a)$: the same axes, multiplied from the other end.',
       'The inverse undoes the last turn first: $\\big(R_x(a)R_y(b)R_z(c)\\big)^{-1} = R_z(-c)\\,R_y(-b)\\,R_x(-a)$.',
@@ -225,6 +225,7 @@ export const eulerOrder: Lesson = {
     { caption: 'Read in another order, the same three numbers would end somewhere else: rotations do not commute.', time: 2 },
   ],
   task: {
+    withhold: ['euler-angles'],
     prompt: 'Rewrite a pose (or its inverse) in another order or frame: the product of the three turns must stay the same.',
     rounds: 2,
     make: orderChallenge,

@@ -33,6 +33,16 @@ export function lockRule(order: EulerOrder, frame: EulerFrame, middleDeg: number
 
 export const combinationValue = (combination: Combination, a: number, c: number): number => (combination === 'a+c' ? a + c : a - c);
 
+/** The swaps from intrinsic XYZ at +90° to this order, frame and middle angle, in words. */
+function swaps(order: EulerOrder, frame: EulerFrame, middleDeg: number): string {
+  const list = [
+    CYCLIC.includes(order) ? `${order} is cyclic (no swap)` : `${order} is not cyclic (one swap)`,
+    frame === 'extrinsic' ? 'the frame is extrinsic (one swap)' : 'the frame is intrinsic (no swap)',
+    middleDeg < 0 ? 'b is −90° (one swap)' : 'b is +90° (no swap)',
+  ];
+  return list.join('; ');
+}
+
 function lockChallenge(random: Random): Challenge {
   const proper = random.next() < 0.25;
   const order = random.pick(EULER_ORDERS.filter((o) => isProperEuler(o) === proper));
@@ -47,10 +57,21 @@ function lockChallenge(random: Random): Challenge {
   const other: Combination = combination === 'a+c' ? 'a-c' : 'a+c';
   const sense = combination === 'a+c' ? 'the same way, so the two turns add' : 'opposite ways, so the two turns subtract';
   const where = isProperEuler(order) ? `b = ${b}°` : `b = ${b > 0 ? '+' : '−'}90°`;
+  const pose = {
+    order,
+    frame,
+    keyframes: [
+      { time: 0, euler: [0, 0, 0] as [number, number, number] },
+      { time: 2, euler: [a, b, c] as [number, number, number] },
+    ],
+    compare: ['euler', 'slerp'] as ['euler', 'slerp'],
+    time: 2,
+  };
   return {
     question: [
-      p(`The rig is set to ${frame} ${order} with a = ${degText(a, 0)}, b = ${degText(b, 0)}, c = ${degText(c, 0)}: locked. Which combination of a and c is all that is left, and what is its value?`),
+      p(`The rig now shows ${frame} ${order} with a = ${degText(a, 0)}, b = ${degText(b, 0)}, c = ${degText(c, 0)}: locked. Which combination of a and c is all that is left, and what is its value?`),
     ],
+    situation: pose,
     fields: [
       choiceField('combination', 'What is left', [['a+c', 'a + c'], ['a-c', 'a − c']]),
       angleField('value', 'Its value', 0.5),
@@ -63,24 +84,18 @@ function lockChallenge(random: Random): Challenge {
       },
       ...(combination === 'a-c' ? [{ answer: { combination, value: c - a }, feedback: 'The combination is right, the sign is not: the first angle minus the third, a − c.' }] : []),
     ],
+    working: proper
+      ? [p(`${order} is a proper Euler order (its first axis is also its last): at b = 0° the middle turn leaves the inner axis along the outer one, at 180° it flips it. Here ${where}, so ${combinationText(combination)} survives: ${combination === 'a+c' ? `${degText(a, 0)} + ${degText(c, 0)}` : `${degText(a, 0)} − (${degText(c, 0)})`} = ${degText(combinationValue(combination, a, c), 0)}.`)]
+      : [p(`Start from intrinsic XYZ at b = +90°, where a + c survives. Swaps: ${swaps(order, frame, b)}. ${combinationText(combination)} survives, and its value is ${combination === 'a+c' ? `${degText(a, 0)} + ${degText(c, 0)}` : `${degText(a, 0)} − (${degText(c, 0)})`} = ${degText(combinationValue(combination, a, c), 0)}.`)],
     explanation: `At ${where} the inner ring's axis lies along the outer ring's axis, pointing ${sense}. The rig now shows this pose, locked: turn a and c against each other (the Rig panel) and the body does not move.`,
     hints: [
       proper
         ? 'A proper Euler order (first axis = last) locks with the middle ring at 0° or 180°: does the middle turn leave the inner axis pointing along the outer axis, or flip it?'
         : 'Is the order cyclic (XYZ, YZX, ZXY) or not? Is the frame intrinsic or extrinsic? Is b +90° or −90°? Each one swaps the answer.',
       'Start from intrinsic XYZ at b = +90°, where a + c survives (the lecture\'s slide 14), and swap once for each difference.',
-      'Set the order and frame in the Rig panel, give key 2 these angles, and turn a: see whether c must turn with it or against it to keep the body still.',
+      'An experiment on the rig in this pose: raise a by 10° (Rig panel), then find the change of c that puts the body back where it was. If c must go down by 10°, the two turns add; if up, they subtract.',
     ],
-    reveal: {
-      order,
-      frame,
-      keyframes: [
-        { time: 0, euler: [0, 0, 0] },
-        { time: 2, euler: [a, b, c] },
-      ],
-      compare: ['euler', 'slerp'],
-      time: 2,
-    },
+    reveal: pose,
   };
 }
 
@@ -119,7 +134,7 @@ export const gimbalLock: Lesson = {
     p('A gimbal is three nested rings, one per Euler angle. In intrinsic XYZ the outer ring turns about $x$ by $a$, the middle ring about its $y$ by $b$, the inner ring about its $z$ by $c$. Slide 14 multiplies out the three turns and sets $\\beta = \\pi/2$, i.e. $b = 90°$. In column form (the transpose of the slide\'s matrix) that is'),
     math('M(a, 90°, c) = \\begin{pmatrix} 0 & 0 & 1 \\\\ \\sin\\theta & \\cos\\theta & 0 \\\\ -\\cos\\theta & \\sin\\theta & 0 \\end{pmatrix}, \\qquad \\theta = a + c'),
     p('$a$ and $c$ appear only through their sum (slide 14: "where $\\theta = \\alpha + \\gamma$, so one degree of freedom is lost"): the middle turn has laid the inner ring\'s axis onto the outer ring\'s, so both turn the body about the same axis, and no ring can turn it about the third. The matrix is still a perfectly good rotation: the lock is in the description by angles, not in the orientation. Below, the matrix at the playhead.'),
-    figure(lockWidget),
+    figure(lockWidget, ['lock-combination', 'euler-angles']),
     p('Which combination survives depends on the order, the frame and the middle angle:'),
     list(
       'Tait–Bryan orders lock at $b = \\pm 90°$. For the cyclic orders XYZ, YZX, ZXY in the intrinsic frame, $a + c$ survives at $b = +90°$ and $a - c$ at $b = -90°$.',
@@ -146,6 +161,7 @@ export const gimbalLock: Lesson = {
     { caption: 'Key 2 stops at b = 75°. At exactly 90° two rings would share an axis, leaving only a + c: one degree of freedom gone.', time: 2 },
   ],
   task: {
+    withhold: ['lock-combination', 'euler-angles'],
     prompt: 'Predict which combination of a and c survives a lock, and its value, for a fresh order, frame and middle angle, three times in a row; the rig then shows it.',
     // Three in a row: the combination is one of two, so a guess passes a round half the time.
     rounds: 3,

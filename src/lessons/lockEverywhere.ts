@@ -131,7 +131,7 @@ export const lockEverywhere: Lesson = {
       'A proper order ABA locks when the body\'s A axis points along world A: $b = 0°$ or $180°$. The identity itself is locked in every proper order.',
     ),
     p('Aircraft use yaw, pitch and roll (intrinsic ZYX): the lock is the nose straight up or straight down (body $x$ along world $z$), a pose few aircraft fly, but a camera looking straight up meets it at once. Below, for the pose at the playhead, how far each order\'s middle angle is from its lock. Key 2 is locked in XYZ and far from the lock in ZYX; key 3, nose up and rolled, is the other way round.'),
-    figure(lockTable),
+    figure(lockTable, ['lock-combination']),
     p('No order escapes: a theorem of topology says that every smooth description of all orientations by three angles has poses where it folds and loses a degree of freedom. The orientations are not shaped like the space of three angles. Quaternions avoid the problem by using four numbers with one constraint, $w^2 + x^2 + y^2 + z^2 = 1$.'),
   ],
   preset: {
@@ -153,6 +153,7 @@ export const lockEverywhere: Lesson = {
     { caption: 'Key 3: nose straight up, the ZYX (yaw–pitch–roll) lock. Another order only moves the lock.', time: 4 },
   ],
   task: {
+    withhold: ['lock-combination'],
     prompt: 'Find where several orders lock: which body axis has to lie along which world axis.',
     rounds: 1,
     make: lockChallenge,

@@ -157,9 +157,9 @@ export const nlerp: Lesson = {
     p('The straight blend runs along the chord from $q_0$ to $q_1$; normalising pushes each point out along its ray from the centre, onto the same great-circle arc that SLERP follows. Same path, same end points, but not at the same speed: equal steps along the chord are unequal steps along the arc, the middle ones longest. With $\\varphi = \\theta/2$ the arc between the keys, NLERP has turned'),
     math('\\begin{aligned} \\theta_{\\text{nlerp}}(u) &= 2\\arctan\\frac{u\\sin\\varphi}{(1-u) + u\\cos\\varphi} \\\\ \\text{against}\\quad \\theta_{\\text{slerp}}(u) &= u\\,\\theta \\end{aligned}'),
     p('So NLERP lags in the first half and leads in the second, by the same amount; the plots show its angular speed peaking in the middle of each segment. Below, the gap for keys 1 and 2 of the scene.'),
-    figure(leadWidget),
+    figure(leadWidget, ['interpolation']),
     p('When is NLERP good enough? The gap grows fast with the angle between the keys:'),
-    figure(errorTable),
+    figure(errorTable, ['interpolation']),
     p('For keys a few degrees apart (dense keyframes, blending animation poses, skinning) the gap is far below what anyone can see, and NLERP is cheaper (no trigonometry) and extends to weighted averages of several quaternions. For keys far apart, or where an even angular speed matters (a camera pan), SLERP is the right tool. Both need the same sign flip for the short way round.'),
   ],
   preset: {
@@ -181,6 +181,7 @@ export const nlerp: Lesson = {
     { caption: 'Three quarters: NLERP is ahead, by the same amount it lagged.', time: 1.5 },
   ],
   task: {
+    withhold: ['interpolation', 'path-measures'],
     prompt: 'Predict whether NLERP is ahead of or behind SLERP at a point of a segment, and by how much.',
     rounds: 1,
     make: nlerpChallenge,

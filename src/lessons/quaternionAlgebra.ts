@@ -143,7 +143,7 @@ export const quaternionAlgebra: Lesson = {
       'Special cases (slide 20): scalars $[c, 0]$ multiply like numbers; $[x, (y, 0, 0)]$ multiply like the complex numbers $x + yi$; vectors $[0, v]$ multiply as $[0, u][0, v] = [-u\\cdot v,\\ u \\times v]$.',
     ),
     p('The calculator applies these rules to any two quaternions you type.'),
-    figure(calculator),
+    figure(calculator, ['quaternion-algebra']),
   ],
   preset: {
     order: 'XYZ',
@@ -166,6 +166,7 @@ export const quaternionAlgebra: Lesson = {
     { caption: 'k is a half turn about z; and |q₁ q₂| = |q₁| |q₂| for any two.', time: 3 },
   ],
   task: {
+    withhold: ['quaternion-algebra', 'quaternion'],
     prompt: 'Solve a quaternion equation: which side the inverse goes on is the point.',
     rounds: 1,
     make: solveChallenge,

@@ -135,7 +135,7 @@ export const quaternionMatrix: Lesson = {
     math('\\begin{gathered} 4w^2 = 1 + M_{11} + M_{22} + M_{33}, \\\\ x = \\frac{M_{32} - M_{23}}{4w}, \\quad y = \\frac{M_{13} - M_{31}}{4w}, \\quad z = \\frac{M_{21} - M_{12}}{4w} \\end{gathered}'),
     p('The slide writes $M_{22} - M_{33} = 4wx$, a slip: the difference that equals $4wx$ is $M_{32} - M_{23}$. Taking the positive root picks $w \\ge 0$: of the two quaternions $\\pm q$ of the matrix, the formula returns the one with $w \\ge 0$.'),
     p('At a half turn $w = 0$ and the formula divides by zero. The quaternions $i, j, k$ are half turns about $x, y, z$ (slide 28), and so are $-i, -j, -k$: $\\operatorname{diag}(1, -1, -1)$ is both $i$ and $-i$. Robust code starts from the largest of $4w^2$, $4x^2 = 1 + M_{11} - M_{22} - M_{33}$, $4y^2$, $4z^2$ and fixes the sign by making that component positive.'),
-    figure(matrixWidget),
+    figure(matrixWidget, ['quaternion']),
     p('The keys are the lecture\'s examples (slide 27): no turn; $-90°$ about $z$, $q = (1/\\sqrt2, 0, 0, -1/\\sqrt2)$; $90°$ about $x$, $q = (1/\\sqrt2, 1/\\sqrt2, 0, 0)$; and the half turn $i$.'),
   ],
   preset: {
@@ -159,6 +159,7 @@ export const quaternionMatrix: Lesson = {
     { caption: 'q = i: a half turn about x, M = diag(1, −1, −1), and w = 0: the w-first formula divides by zero.', time: 3 },
   ],
   task: {
+    withhold: ['quaternion'],
     prompt: 'Read a quaternion off a rotation matrix; the second question is a half turn.',
     rounds: 2,
     make: matrixChallenge,

@@ -188,11 +188,11 @@ export const quaternionRotation: Lesson = {
     math('q = \\left[\\cos\\tfrac{\\theta}{2},\\ n\\sin\\tfrac{\\theta}{2}\\right], \\qquad v\' = q\\,v\\,q^{-1} = q\\,v\\,\\bar q'),
     p('"Each side contributes half the angle" holds for the part of $v$ across the axis only. Split $v = v_\\parallel + v_\\perp$. The part along the axis commutes with $q$, so $q\\,v_\\parallel\\,\\bar q = v_\\parallel$: it does not turn at all, and $q\\,v_\\parallel$ alone is not even a vector (it has a scalar part). The part across the axis satisfies $v_\\perp \\bar q = q\\,v_\\perp$, so'),
     math('\\begin{aligned} q\\,v_\\perp &= v_\\perp\\cos\\tfrac{\\theta}{2} + (n\\times v_\\perp)\\sin\\tfrac{\\theta}{2} \\\\ q\\,v_\\perp\\,\\bar q = q^2 v_\\perp &= v_\\perp\\cos\\theta + (n\\times v_\\perp)\\sin\\theta \\end{aligned}'),
-    figure(halfAngleWidget),
+    figure(halfAngleWidget, ['quaternion-algebra']),
     p('The lecture writes the rotation the other way round, $R_q(v) = q^{-1} v\\, q = \\bar q\\, v\\, q$: on slide 21, twice on slide 23 (the proof that $v$ is invariant under turns about itself, and the composition proof) and on slide 24. Expanded honestly, that is the Rodrigues formula with $-\\theta$:'),
     math('\\bar q\\,v\\,q = v\\cos\\theta + n\\,(n\\cdot v)(1-\\cos\\theta) - (n\\times v)\\sin\\theta'),
     p('Slide 21\'s last line, with $+(n\\times v)\\sin\\theta$, is the expansion of $q\\,v\\,\\bar q$, and so are the matrices on slides 24–25 (lesson 10). So $\\bar q\\,v\\,q$ turns by $-\\theta$: the same axis, the other way round. This lab uses $q\\,v\\,\\bar q$ throughout. Below, both sandwiches for key 2.'),
-    figure(trapWidget),
+    figure(trapWidget, ['quaternion-algebra']),
     p('The consequence is the order of composition (slide 23): with $\\bar q\\,v\\,q$, "$q_1$, then $q_2$" is $q_1 q_2$; with $q\\,v\\,\\bar q$ it is $q_2 q_1$ (next lesson). Slide 23 also says that turning by $\\theta$ about $n$ and by $-\\theta$ about $-n$ are the same: indeed $[\\cos(-\\tfrac{\\theta}{2}), -n\\sin(-\\tfrac{\\theta}{2})] = [\\cos\\tfrac{\\theta}{2}, n\\sin\\tfrac{\\theta}{2}]$, the same quaternion $q$, not $-q$ ($-q$ is the turn by $\\theta - 360°$, lesson 9).'),
   ],
   preset: {
@@ -213,6 +213,7 @@ export const quaternionRotation: Lesson = {
     { caption: 'q v q̄ turns x to y; the lecture\'s q̄ v q would turn it to −y.', time: 2 },
   ],
   task: {
+    withhold: ['quaternion-algebra'],
     prompt: 'Rotate a vector with a quaternion sandwich, q v q̄ or the lecture\'s q̄ v q.',
     rounds: 1,
     make: rotateChallenge,

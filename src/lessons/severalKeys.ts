@@ -203,8 +203,8 @@ export const severalKeys: Lesson = {
     p('SQUAD is a spline on $S^3$. Between keys $q_i$ and $q_{i+1}$ it blends two SLERPs, towards inner control points $s_i$ chosen from the neighbouring keys:'),
     math('\\begin{aligned} \\operatorname{squad}(u) = \\operatorname{slerp}\\big(&\\operatorname{slerp}(q_i, q_{i+1}; u), \\\\ &\\operatorname{slerp}(s_i, s_{i+1}; u);\\ 2u(1-u)\\big) \\end{aligned}'),
     p('With the control points chosen from the neighbours, the curve arrives at and leaves each key with the same angular velocity, direction and magnitude: SQUAD is a C¹ spline. It is not C²: its angular acceleration still jumps at the keys, as the plot shows. (Shoemake\'s $s_i = q_i \\exp\\!\\big(-\\tfrac14(\\log(q_i^{-1}q_{i+1}) + \\log(q_i^{-1}q_{i-1}))\\big)$ is C¹ only for evenly spaced keys; this lab scales the tangents by the segment durations, so the velocity stays continuous for unevenly spaced keys too, as VRML keys usually are.)'),
-    figure(accelerationWidget),
-    figure(jumpTable),
+    figure(accelerationWidget, ['interpolation']),
+    figure(jumpTable, ['interpolation']),
     p('The price: SQUAD is no longer the shortest path between two keys; it bends a little around each one. Watch the angular-speed plot: SLERP steps, SQUAD bends.'),
   ],
   preset: {
@@ -227,6 +227,7 @@ export const severalKeys: Lesson = {
     { caption: 'At key 3 again. SQUAD is C¹, not C²: its angular acceleration jumps at the keys.', time: 3 },
   ],
   task: {
+    withhold: ['interpolation', 'path-measures'],
     prompt: 'Predict where piecewise SLERP\'s speed changes most and by how much, and how smooth SQUAD is at the keys.',
     rounds: 1,
     make: squadChallenge,

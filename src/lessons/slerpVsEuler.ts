@@ -8,7 +8,7 @@ import { orientationAt } from '../model/sampling';
 import type { Scene, SlerpPath } from '../model/scene';
 import type { AppState } from '../model/store';
 import { fmt } from '../text/format';
-import { angleField, deg, length, numberField, quatText, rad, scale } from './format';
+import { deg, length, numberField, quatText, rad, scale } from './format';
 import { distinctMistakes } from './judge';
 import type { Random } from './random';
 import { sceneTable } from './widgets';
@@ -91,7 +91,7 @@ function slerpChallenge(random: Random): Challenge {
         ]
       : []),
   ];
-  const fields = [numberField('alpha', 'α', 0.01), numberField('beta', 'β', 0.01), angleField('turned', 'Turned in all', 1)];
+  const fields = [numberField('alpha', 'α', 0.01), numberField('beta', 'β', 0.01), numberField('turned', 'Turned in all', 1, '°')];
   const solutions = [{ alpha, beta, turned }];
   return {
     question: [
@@ -236,10 +236,10 @@ export const slerpVsEuler: Lesson = {
     math('1 = \\cos^2 u\\varphi + \\beta^2\\,(1 - \\cos^2\\varphi), \\quad\\text{so}\\quad \\beta^2 \\sin^2\\varphi = \\sin^2 u\\varphi'),
     p('Slide 32\'s intermediate equation, $\\beta^2\\cos^2\\varphi + \\beta\\cos\\varphi\\,(1 - 2\\cos u\\varphi) - 1 = 0$, is a slip (at $\\varphi = 90°$ it reads $-1 = 0$), but its result is right:'),
     math('\\begin{gathered} \\beta(u) = \\frac{\\sin u\\varphi}{\\sin\\varphi}, \\quad \\alpha(u) = \\frac{\\sin (1-u)\\varphi}{\\sin\\varphi} \\\\ \\operatorname{slerp}(q_0, q_1; u) = \\alpha\\,q_0 + \\beta\\,q_1 = q_0\\,(q_0^{-1} q_1)^u \\end{gathered}'),
-    figure(weightsWidget),
+    figure(weightsWidget, ['interpolation', 'path-measures']),
     p('The long arc: $q_1$ and $-q_1$ are the same orientation, but on $S^3$ one of them is nearer to $q_0$. If $q_0 \\cdot q_1 < 0$ then $\\varphi > 90°$, and the formula as written takes the long arc, a turn of $360° - \\theta$ instead of $\\theta$, in both of its forms: $q_0^{-1} q_1$ then has $w < 0$, and its power walks the long way round too. Players (VRML, X3D, glTF) flip $q_1$ first, the "shortest" path; "direct" keeps the formula as written.'),
     p('Euler angles have a long way of their own: from $c = 160°$ to $c = -160°$ they turn 320° backwards, where 40° forwards would do (keys 2 and 3 below).'),
-    figure(comparisonTable),
+    figure(comparisonTable, ['interpolation', 'path-measures']),
   ],
   preset: {
     order: 'XYZ',
@@ -260,6 +260,7 @@ export const slerpVsEuler: Lesson = {
     { caption: 'Keys 2 → 3: the Euler angle c runs from 160° down to −160°, the long way round; SLERP turns 40°.', time: 3 },
   ],
   task: {
+    withhold: ['interpolation', 'path-measures', 'quaternion'],
     prompt: 'Compute SLERP\'s weights α(u), β(u) the lecture\'s way, and how far the formula as written turns the body.',
     rounds: 1,
     make: slerpChallenge,

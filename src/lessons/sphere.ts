@@ -177,7 +177,7 @@ export const sphere: Lesson = {
     p('Unit quaternions satisfy $w^2 + x^2 + y^2 + z^2 = 1$: "they all lie on the surface of a unit sphere in 4D space" (slide 23), $S^3$. It has three degrees of freedom, like orientations, and every orientation appears on it twice, as $q$ and $-q$.'),
     p('A great circle divides a sphere into two equal halves; it is a geodesic, the shortest path on the sphere between two of its points (slide 30). Interpolating orientations along great circles of $S^3$ is SLERP (lesson 12).'),
     p('Four dimensions do not fit on a screen, so the S³ view projects. Warm up one dimension down: project the circle from its point $-1$ onto the line through its centre.'),
-    figure(circleWidget),
+    figure(circleWidget, ['quaternion']),
     p('A point at angle $\\varphi$ lands at $t = \\sin\\varphi / (1 + \\cos\\varphi) = \\tan(\\varphi/2)$, and the opposite point at $-1/t$. One dimension up, a sphere is projected from its south pole onto its equator plane; one more, $S^3$ is projected from $-1$ into space:'),
     math('\\begin{aligned} q = [w, v] \\;&\\mapsto\\; p = \\frac{v}{1 + w}, \\qquad |p| = \\tan\\frac{\\theta}{4} \\\\ -q \\;&\\mapsto\\; \\frac{-v}{1 - w} = -\\frac{p}{|p|^2} \\end{aligned}'),
     list(
@@ -185,7 +185,7 @@ export const sphere: Lesson = {
       'The antipode of a point $p$ is $-p/|p|^2$: inverted in the unit sphere and reflected through the centre (on the circle, $-1/t$). So $q$ inside the ball means $-q$ outside.',
       'Great circles come out as circles or straight lines; those through $\\pm 1$ (turns about one axis from rest) are straight lines through the origin. Lengths are not kept: the far side is stretched without bound.',
     ),
-    figure(radiusTable),
+    figure(radiusTable, ['quaternion']),
   ],
   preset: {
     order: 'XYZ',
@@ -207,6 +207,7 @@ export const sphere: Lesson = {
     { caption: 'The Euler path (orange) leaves the great circle; each faint point −q sits at −p/|p|² of its q.', time: 3 },
   ],
   task: {
+    withhold: ['quaternion'],
     prompt: 'Project a quaternion and its antipode into the S³ view.',
     rounds: 1,
     make: sphereChallenge,

@@ -4,6 +4,7 @@
 // and past that scroll sideways behind a visible shadow (lessonPanel.css).
 import { renderTex } from '../dom/tex';
 import type { Block, LessonWidget, WidgetContext } from './types';
+import type { WithheldFact } from '../model/lessonSession';
 
 /** Smallest scale a wide formula is shrunk to before it scrolls instead: still legible. */
 const MIN_SCALE = 0.7;
@@ -66,9 +67,15 @@ export function mathBlock(tex: string): HTMLElement {
 }
 
 /** Renders blocks; figures are built with `context` and returned so the panel can update them. */
-export function renderBlocks(blocks: readonly Block[], context?: WidgetContext): { fragment: DocumentFragment; widgets: LessonWidget[] } {
+/** A figure in place, with what it holds back while a question asks for it. */
+export interface PlacedWidget {
+  readonly widget: LessonWidget;
+  readonly holds: readonly WithheldFact[];
+}
+
+export function renderBlocks(blocks: readonly Block[], context?: WidgetContext): { fragment: DocumentFragment; widgets: PlacedWidget[] } {
   const fragment = document.createDocumentFragment();
-  const widgets: LessonWidget[] = [];
+  const widgets: PlacedWidget[] = [];
   for (const block of blocks) {
     if (block.kind === 'p') {
       const p = document.createElement('p');
@@ -88,7 +95,7 @@ export function renderBlocks(blocks: readonly Block[], context?: WidgetContext):
       const widget = block.make(context);
       widget.element.classList.add('lesson-widget');
       fragment.append(widget.element);
-      widgets.push(widget);
+      widgets.push({ widget, holds: block.holds });
     }
   }
   return { fragment, widgets };

@@ -142,7 +142,7 @@ export const tweening: Lesson = {
     math('f = \\frac{(t - t_{\\text{start}}) \\bmod T}{T}'),
     p('The lecture\'s bouncing ball is a PositionInterpolator with key [0 0.5 1] and keyValue [0 0 .5, 0 2 .5, 0 0 .5]: $x = 0$ and $z = 0.5$ throughout, while the height $y$ goes $0 \\to 2 \\to 0$. Between two keys $f_0 < f < f_1$ the value is blended linearly:'),
     math('u = \\frac{f - f_0}{f_1 - f_0}, \\qquad y = (1-u)\\,y_0 + u\\,y_1'),
-    figure(bounceWidget),
+    figure(bounceWidget, ['interpolation']),
     p('Its OrientationInterpolator has key [0 1] and keyValue [0 0 1 0, 0 −1 0 1.570796]. Each keyValue is four numbers: a unit axis and an angle in radians, here no turn and then a quarter turn ($1.570796 \\approx \\pi/2$) about $-y$. The lecture labels these four numbers "quaternion", but they are an axis and an angle. The quaternion of the second key is $[\\cos 45°, (0, -\\sin 45°, 0)] \\approx (0.707, 0, -0.707, 0)$; a player converts each keyValue to that form and interpolates the quaternions (lesson 12).'),
     p('The views play that turn over one cycle: this lesson\'s timeline runs from fraction 0 to 1 (shown as 0 to 1 s). Both methods agree here, because the turn is about one fixed axis.'),
   ],
@@ -164,6 +164,7 @@ export const tweening: Lesson = {
     { caption: 'The end of the cycle: nothing between the keys was stored, all of it was tweened.', time: 1 },
   ],
   task: {
+    withhold: ['interpolation', 'quaternion', 'path-measures'],
     prompt: 'Work out a tweened value at a moment given in seconds: the keys are fractions of the TimeSensor\'s cycle.',
     rounds: 1,
     make: tweenChallenge,

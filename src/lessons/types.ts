@@ -2,6 +2,7 @@
 // steps a presenter walks through, and a task: questions with fresh numbers that the student
 // answers with a prediction, checked when submitted (see ./judge.ts and src/ui/lessonPanel.ts).
 import type { Commands } from '../model/commands';
+import type { TaskPhase, TaskVerdict, WithheldFact } from '../model/lessonSession';
 import type { AppState, ViewOptions } from '../model/store';
 import type { SceneInput } from '../model/sceneInput';
 import type { Random } from './random';
@@ -27,7 +28,12 @@ export type Block =
   | { readonly kind: 'p'; readonly text: string }
   | { readonly kind: 'math'; readonly tex: string }
   | { readonly kind: 'list'; readonly items: readonly string[] }
-  | { readonly kind: 'figure'; readonly make: (context: WidgetContext) => LessonWidget };
+  | {
+      readonly kind: 'figure';
+      readonly make: (context: WidgetContext) => LessonWidget;
+      /** What the figure states: it is held back while the open question asks for one of these. */
+      readonly holds: readonly WithheldFact[];
+    };
 
 /** The blocks a question may use: text and formulas, no widgets. */
 export type TextBlock = Exclude<Block, { kind: 'figure' }>;
@@ -35,7 +41,7 @@ export type TextBlock = Exclude<Block, { kind: 'figure' }>;
 export const p = (text: string): TextBlock => ({ kind: 'p', text });
 export const math = (tex: string): TextBlock => ({ kind: 'math', tex });
 export const list = (...items: string[]): TextBlock => ({ kind: 'list', items });
-export const figure = (make: (context: WidgetContext) => LessonWidget): Block => ({ kind: 'figure', make });
+export const figure = (make: (context: WidgetContext) => LessonWidget, holds: readonly WithheldFact[] = []): Block => ({ kind: 'figure', make, holds });
 
 export type ViewId = 'gimbal' | 'sphere' | 'stage' | 'plots';
 
@@ -93,15 +99,23 @@ export interface Challenge {
   readonly explanation: string;
   /** Escalating hints: first what to look at, then which control or formula to use. */
   readonly hints: readonly string[];
+  /** The scene the question is asked in (e.g. the rig in the question's pose), applied when it is asked. */
+  readonly situation?: SceneInput;
   /** What the app shows after a submission, right or wrong: a scene (the lesson id is kept). */
   readonly reveal?: SceneInput;
   /** View options switched on with the reveal (e.g. the −q antipodes). */
   readonly revealView?: Partial<ViewOptions>;
+  /** What this question asks for: panels and figures hold these back while it is open. */
+  readonly withhold?: readonly WithheldFact[];
+  /** The worked solution's steps with this question's numbers, shown after the second wrong try. */
+  readonly working?: readonly TextBlock[];
 }
 
 export interface Task {
   /** What every question of the task asks, in one sentence. */
   readonly prompt: string;
+  /** What its questions ask for: panels and figures that state one of these hold it back while a question is open. */
+  readonly withhold: readonly WithheldFact[];
   /** Correct answers in a row, each on a fresh question, that complete the task. */
   readonly rounds: number;
   /** The question drawn from `random` (fresh per attempt); `round` = right answers in a row so far. */
@@ -143,6 +157,16 @@ export interface TaskSnapshot {
   readonly rounds: number;
   /** The current question in plain text (TeX kept between $ signs). */
   readonly question: string;
-  /** 'asking' until the answer is submitted, then 'answered' until the next question. */
-  readonly phase: 'asking' | 'answered';
+  /** 'asking' until the answer is right or wrong twice, then 'answered' until the next question. */
+  readonly phase: TaskPhase;
+  /** The last verdict: 'retry' after a first wrong answer, 'wrong' after the second, 'right'. */
+  readonly verdict: TaskVerdict;
+  /** Wrong tries on this question so far. */
+  readonly tries: number;
+  /** After the second wrong try, the worked solution (plain text, TeX between $ signs); else ''. */
+  readonly solution: string;
+  /** The question was answered before in this browser (a replayed seed): it does not count. */
+  readonly practice: boolean;
+  /** The seed of the question on show. */
+  readonly seed: number;
 }

@@ -8,7 +8,8 @@ import {
   DEG, keyFromEuler, keyFromQuat, MAX_ABS_COMPONENT, MAX_ABS_DEGREES, MAX_ABS_TIME, MAX_KEYS, MIN_KEYS, type Degrees3,
   type Keyframe, type Scene, type SlerpPath,
 } from './scene';
-import { applySceneInput, checkDegrees3, checkKeyTimes, checkMethod, checkNumber, checkQuat, checkScene } from './sceneInput';
+import type { LessonRules, LessonSession } from './lessonSession';
+import { applySceneInput, type SessionInput, checkDegrees3, checkKeyTimes, checkMethod, checkNumber, checkQuat, checkScene } from './sceneInput';
 import { gimbalAt, orientationAt } from './sampling';
 import { MAX_SPEED, MIN_SPEED, type AppState, type GestureId, type Store, type ViewOptions } from './store';
 
@@ -47,18 +48,53 @@ function checkKeyTime(scene: Scene, index: number, time: number): void {
 
 export function createCommands(store: Store) {
   const scene = () => store.get().scene;
+  let rules: LessonRules | null = null;
+  /** Lesson fields that came before the lessons were loaded: applied when they are. */
+  let pending: SessionInput | null = null;
+
+  /** The session after `input`'s lesson fields (none given: unchanged). */
+  const sessionAfter = (input: SessionInput): LessonSession => {
+    const session = store.get().session;
+    if (input.lesson === undefined && input.seed === undefined) return session;
+    if (rules) return rules.apply(session, input);
+    pending = { ...pending, ...input };
+    return Object.freeze({ ...session, lesson: input.lesson ?? session.lesson });
+  };
 
   const commands = {
-    /** window.gimbalLab.setScene and imports: validated as a whole, one undo step. */
-    setScene(input: unknown, label = 'Set scene'): void {
-      const { scene: next, time } = applySceneInput(input, scene(), store.get().time);
-      store.commitScene(next, { label }, { time, playing: false });
+    /**
+     * window.gimbalLab.setScene and imports: validated as a whole, one undo step. Its lesson
+     * and seed go to the lesson session (not undoable). `session`, from the lessons, replaces
+     * the session in the same change, given the new scene.
+     */
+    setScene(input: unknown, label = 'Set scene', session?: (scene: Scene) => LessonSession): void {
+      const applied = applySceneInput(input, scene(), store.get().time);
+      let { scene: next, time } = applied;
+      const before = store.get().session;
+      const nextSession = session ? session(next) : sessionAfter(applied.session);
+      // A question asked anew by this input is set in its own scene (the rig in the question's pose).
+      const situation = !session && rules && nextSession !== before ? rules.situation(before, nextSession) : undefined;
+      if (situation !== undefined) ({ scene: next, time } = applySceneInput(situation, next, time));
+      store.commitScene(next, { label }, { time, playing: false, session: nextSession });
     },
 
     /** A whole scene made by the app (a link, "back to my scene"): validated like setScene. */
-    replaceScene(next: Scene, label: string, extra: Partial<Omit<AppState, 'scene'>> = {}): void {
+    replaceScene(next: Scene, label: string, extra: Partial<Omit<AppState, 'scene'>> = {}, lessonInput: SessionInput = {}): void {
       checkScene(next);
-      store.commitScene(next, { label }, extra);
+      store.commitScene(next, { label }, { ...extra, session: extra.session ?? sessionAfter(lessonInput) });
+    },
+
+    /** The lessons say how lesson fields change the session; input that waited for them applies now. */
+    useLessonRules(lessonRules: LessonRules): void {
+      rules = lessonRules;
+      const waiting = pending;
+      pending = null;
+      if (waiting) store.update({ session: lessonRules.apply(store.get().session, waiting) });
+    },
+
+    /** The lesson session changes (opening, answering, steps): not undoable. */
+    setSession(session: LessonSession): void {
+      store.update({ session });
     },
 
     setOrder(order: EulerOrder, frame: EulerFrame = scene().frame): void {
@@ -76,9 +112,15 @@ export function createCommands(store: Store) {
       store.commitScene(Object.freeze({ ...scene(), slerpPath }), { label: `SLERP path ${slerpPath}` });
     },
 
+    /** Opens the lesson `lesson` ('' closes it) without its preset, as setScene({ lesson }) does. */
     setLesson(lesson: string): void {
-      applySceneInput({ lesson }, scene(), store.get().time);
-      store.commitScene(Object.freeze({ ...scene(), lesson }), { label: `Lesson ${lesson}` });
+      commands.setLessonInput({ lesson });
+    },
+
+    /** A lesson and seed from outside (the saved scene, a link): validated, not undoable. */
+    setLessonInput(input: SessionInput): void {
+      const { session } = applySceneInput(input, scene(), store.get().time);
+      store.update({ session: sessionAfter(session) });
     },
 
     /** Adds a key at `time` (default: the playhead) holding the first method's orientation there. */

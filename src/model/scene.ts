@@ -1,5 +1,5 @@
 // The scene is data: keyframes, the Euler order and frame, the two compared methods and the
-// lesson. Angles in the scene are DEGREES (as the user entered them); src/math works in
+// SLERP path (the open lesson and its question seed are the lesson session's, ./lessonSession.ts). Angles in the scene are DEGREES (as the user entered them); src/math works in
 // radians, so conversion happens where the model calls the math (see sampling.ts).
 import { fromEuler, toEuler, type EulerFrame, type EulerOrder, type Method, type Quat, type SlerpPath } from '../math';
 
@@ -13,6 +13,11 @@ export interface Keyframe {
   readonly q: Quat;
   /** Euler angles in degrees, in the scene's order and frame, kept as entered. */
   readonly euler: Degrees3;
+  /**
+   * True when the angles were computed from the quaternion (a new order or frame, a key given
+   * as a quaternion or axis-angle) rather than entered: a lesson asking for them holds them back.
+   */
+  readonly derived?: true;
 }
 
 export interface Scene {
@@ -21,9 +26,6 @@ export interface Scene {
   readonly keyframes: readonly Keyframe[];
   readonly compare: readonly [Method, Method];
   readonly slerpPath: SlerpPath;
-  readonly lesson: string;
-  /** Seeds the lessons' questions (an unsigned 32-bit integer): the same seed asks the same numbers. */
-  readonly seed: number;
 }
 
 export const MIN_KEYS = 2;
@@ -63,7 +65,7 @@ export function keyFromEuler(time: number, euler: Degrees3, order: EulerOrder, f
 
 export function keyFromQuat(time: number, q: Quat, order: EulerOrder, frame: EulerFrame): Keyframe {
   const euler = toDegrees(toEuler(q, order, frame).angles as [number, number, number]);
-  return Object.freeze({ time, q, euler: Object.freeze(euler) as Degrees3 });
+  return Object.freeze({ time, q, euler: Object.freeze(euler) as Degrees3, derived: true as const });
 }
 
 /** The lecture's opening example: a turn of 90° about −y (slide 10), with a detour for Euler. */
@@ -80,8 +82,6 @@ export function defaultScene(): Scene {
     ]),
     compare: Object.freeze(['euler', 'slerp'] as const),
     slerpPath: 'shortest',
-    lesson: '',
-    seed: 0,
   });
 }
 

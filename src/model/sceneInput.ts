@@ -14,9 +14,16 @@ export interface SceneInput {
   compare?: [Method, Method];
   time?: number;
   slerpPath?: SlerpPath;
+  /** Opens this lesson ('' closes it); goes to the lesson session, not the scene. */
   lesson?: string;
-  /** The lessons' question seed, an integer in [0, 2³² − 1]. */
+  /** The lessons' question seed, an integer in [0, 2³² − 1]; goes to the lesson session. */
   seed?: number;
+}
+
+/** What a scene input says of the lesson session: only the fields it gives. */
+export interface SessionInput {
+  readonly lesson?: string;
+  readonly seed?: number;
 }
 
 /** Euler angles and a quaternion given together must agree this well (rad): text round trips lose ~1e-15. */
@@ -130,7 +137,7 @@ export function applySceneInput(
   input: unknown,
   current: Scene,
   currentTime: number,
-): { scene: Scene; time: number } {
+): { scene: Scene; time: number; session: SessionInput } {
   if (!isRecord(input)) throw new TypeError(`setScene expects an object, got ${describe(input)}`);
   const known = new Set(['order', 'frame', 'keyframes', 'compare', 'time', 'slerpPath', 'lesson', 'seed']);
   for (const key of Object.keys(input)) {
@@ -152,17 +159,17 @@ export function applySceneInput(
     }
     slerpPath = input.slerpPath as SlerpPath;
   }
-  let lesson = current.lesson;
+  const session: { lesson?: string; seed?: number } = {};
   if (input.lesson !== undefined) {
     if (typeof input.lesson !== 'string' || !LESSON_ID.test(input.lesson)) {
       throw new RangeError(`lesson must be a lesson id, got ${describe(input.lesson)}`);
     }
-    lesson = input.lesson;
+    session.lesson = input.lesson;
   }
-  let seed = current.seed;
   if (input.seed !== undefined) {
-    seed = checkNumber(input.seed, 'seed', MAX_SEED);
+    const seed = checkNumber(input.seed, 'seed', MAX_SEED);
     if (!Number.isInteger(seed) || seed < 0) throw new RangeError(`seed must be an integer from 0 to ${MAX_SEED}, got ${seed}`);
+    session.seed = seed;
   }
   let keyframes: readonly Keyframe[];
   if (input.keyframes !== undefined) {
@@ -174,19 +181,17 @@ export function applySceneInput(
     keyframes = current.keyframes;
   }
   const time = input.time === undefined ? currentTime : checkNumber(input.time, 'time', MAX_ABS_TIME);
-  const scene: Scene = Object.freeze({ order, frame, keyframes, compare, slerpPath, lesson, seed });
-  return { scene, time };
+  const scene: Scene = Object.freeze({ order, frame, keyframes, compare, slerpPath });
+  return { scene, time, session: Object.freeze(session) };
 }
 
 /** The scene as plain data accepted by setScene (euler and q both kept, so nothing is lost). */
-export function sceneToInput(scene: Scene, time: number): Required<SceneInput> {
+export function sceneToInput(scene: Scene, time: number): Required<Omit<SceneInput, 'lesson' | 'seed'>> {
   return {
     order: scene.order,
     frame: scene.frame,
     compare: [scene.compare[0], scene.compare[1]],
     slerpPath: scene.slerpPath,
-    lesson: scene.lesson,
-    seed: scene.seed,
     time,
     keyframes: scene.keyframes.map((k) => ({
       time: k.time,

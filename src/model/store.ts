@@ -2,7 +2,11 @@
 // Commands that change the scene are undoable; the playhead, playback and view options are
 // not part of the history. A gesture (a drag, a held key) is marked explicitly: between
 // beginGesture and endGesture every scene change forms one undo step, whatever the clock
-// says (the history does not depend on timing).
+// says (the history does not depend on timing). The lesson session (./lessonSession.ts) is a
+// slice beside the scene, outside the history. Listeners run after a change, never inside it:
+// a listener that changes the store queues that change's notification until every listener
+// has seen the first one, so all listeners see the states in the order they happened.
+import { emptySession, type LessonSession } from './lessonSession';
 import { defaultScene, keyRange, type Scene } from './scene';
 
 export type SphereMode = 'stereographic' | 'ball';
@@ -27,6 +31,8 @@ export interface AppState {
   readonly view: ViewOptions;
   /** A short message for the status line (announced politely), e.g. "Keyframe 2 deleted". */
   readonly notice: string;
+  /** The open lesson and its task (not undoable). */
+  readonly session: LessonSession;
 }
 
 export interface Change {
@@ -54,6 +60,7 @@ export function initialState(scene: Scene = defaultScene()): AppState {
     selected: null,
     view: Object.freeze({ antipodes: false, sphereMode: 'stereographic', presenter: false }),
     notice: '',
+    session: emptySession(),
   });
 }
 
@@ -75,9 +82,20 @@ export class Store {
   /** The open gesture, and whether it has already recorded its undo step. */
   private gesture: { id: GestureId; recorded: boolean } | null = null;
   private nextGesture: GestureId = 1;
+  /** Changes not yet announced, oldest first, and whether listeners are running now. */
+  private readonly queue: [AppState, AppState][] = [];
+  private notifying = false;
 
   constructor(state: AppState = initialState()) {
     this.state = state;
+  }
+
+  /** Back to `state` with an empty history, as a fresh page starts (window.gimbalLab.reset). */
+  reset(state: AppState = initialState()): void {
+    this.past.length = 0;
+    this.future.length = 0;
+    this.gesture = null;
+    this.set(state);
   }
 
   get(): AppState {
@@ -87,6 +105,17 @@ export class Store {
   subscribe(listener: Listener): () => void {
     this.listeners.add(listener);
     return () => this.listeners.delete(listener);
+  }
+
+  /** Calls `listener` only when what `selector` picks from the state changes (by identity). */
+  select<T>(selector: (state: AppState) => T, listener: (value: T, state: AppState) => void): () => void {
+    let last = selector(this.state);
+    return this.subscribe((state) => {
+      const value = selector(state);
+      if (Object.is(value, last)) return;
+      last = value;
+      listener(value, state);
+    });
   }
 
   /** Replaces the scene as one undoable step. The playhead is clamped into the new key range. */
@@ -183,7 +212,17 @@ export class Store {
     const next: AppState = Object.freeze({ ...previous, ...patch });
     if (shallowEqual(next, previous)) return;
     this.state = next;
-    for (const listener of [...this.listeners]) listener(next, previous);
+    this.queue.push([next, previous]);
+    if (this.notifying) return;
+    this.notifying = true;
+    try {
+      for (let change = this.queue.shift(); change; change = this.queue.shift()) {
+        for (const listener of [...this.listeners]) listener(change[0], change[1]);
+      }
+    } finally {
+      this.notifying = false;
+      this.queue.length = 0;
+    }
   }
 }
 

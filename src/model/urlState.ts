@@ -13,7 +13,7 @@
 import { exactNumber as num } from './exactNumber';
 import { defaultScene, toRadians, type Scene } from './scene';
 import { angleBetween, fromEuler } from '../math';
-import { applySceneInput, checkDegrees3, checkFrame, checkOrder, checkQuat, SAME_ROTATION_RAD, type SceneInput } from './sceneInput';
+import { applySceneInput, checkDegrees3, checkFrame, checkOrder, checkQuat, SAME_ROTATION_RAD, type SceneInput, type SessionInput } from './sceneInput';
 
 export const HASH_VERSION = 1;
 /** Longer hashes are not ours: MAX_KEYS (256) keys with full-precision numbers need about 32 000 characters. */
@@ -23,7 +23,13 @@ const FIELDS = ['v', 'order', 'frame', 'compare', 'path', 'time', 'lesson', 'see
 type Field = (typeof FIELDS)[number];
 const NUMBER = /^-?(?:\d+\.?\d*|\.\d+)(?:e[+-]?\d+)?$/;
 
-export function encodeScene(scene: Scene, time: number): string {
+/** The lesson session's part of a link: the open lesson and its question seed. */
+export interface LinkSession {
+  readonly lesson: string;
+  readonly seed: number;
+}
+
+export function encodeScene(scene: Scene, time: number, session: LinkSession = { lesson: '', seed: 0 }): string {
   const keys = scene.keyframes
     .map((k) => `${num(k.time)}:${k.euler.map(num).join(',')}:${[k.q.w, k.q.x, k.q.y, k.q.z].map(num).join(',')}`)
     .join(';');
@@ -34,8 +40,8 @@ export function encodeScene(scene: Scene, time: number): string {
     ['compare', scene.compare.join(',')],
     ['path', scene.slerpPath],
     ['time', num(time)],
-    ['lesson', scene.lesson],
-    ['seed', String(scene.seed)],
+    ['lesson', session.lesson],
+    ['seed', String(session.seed)],
     ['keys', keys],
   ];
   return parts.map(([name, value]) => `${name}=${value}`).join('&');
@@ -120,7 +126,9 @@ export function decodeHash(hash: string): HashResult {
  * the angles win (they are what one edits), and `warnings` says so in plain words. (Whether
  * its lesson id names one of the lessons is for the lesson panel to say.)
  */
-export function sceneFromHash(hash: string): { ok: true; scene: Scene; time: number; warnings: string[] } | { ok: false; error: string } {
+export function sceneFromHash(
+  hash: string,
+): { ok: true; scene: Scene; time: number; session: SessionInput; warnings: string[] } | { ok: false; error: string } {
   const decoded = decodeHash(hash);
   if (!decoded.ok) return decoded;
   const input = decoded.input;

@@ -1,6 +1,7 @@
 // The gimbal rig in words: the texts the rig view, its aria-label, the rig panel and the
 // keyframe editor share, so a lock reads the same everywhere. Angles are DEGREES.
 import { isProperEuler, type EulerFrame, type EulerOrder } from '../math';
+import { WITHHELD_TEXT } from '../model/lessonSession';
 import { ANGLE_NAMES, AXIS_NAMES, RING_NAMES, type RingSpec } from '../model/rigRings';
 import { LOST_AXIS_TURN_DEG } from '../model/lockGauge';
 import type { LostAxisTurn, OrderChange, RigState } from '../model/rigState';
@@ -52,10 +53,18 @@ export function singularText(order: EulerOrder): string {
   return isProperEuler(order) ? 'b = 0° or b = 180°' : 'b = ±90°';
 }
 
+/**
+ * "only a + c is determined", or — while a lesson's question asks which combination survives
+ * (`held`) — the same sentence without the answer.
+ */
+export function survivorText(combination: 'a+c' | 'a-c', held = false): string {
+  return held ? `only one combination of a and c is determined (which one? ${WITHHELD_TEXT})` : `only ${combinationText(combination)} is determined`;
+}
+
 /** The sentence shown when the rig is locked, or null. */
-export function lockMessage(state: RigState): string | null {
+export function lockMessage(state: RigState, held = false): string | null {
   if (!state.locked) return null;
-  return `Gimbal lock: only ${combinationText(state.measure.combination)} is determined — 3 degrees of freedom became 2.`;
+  return `Gimbal lock: ${survivorText(state.measure.combination, held)} — 3 degrees of freedom became 2.`;
 }
 
 /** Which rings light up in lock, in words. */
@@ -66,25 +75,26 @@ export function lockedRingsText(state: RigState): string {
 }
 
 /** The rig view's aria-label: order, frame, angles and lock state in words. */
-export function describeRig(state: RigState): string {
+export function describeRig(state: RigState, held = false, anglesHeld = false): string {
   const parts = ([0, 1, 2] as const).map((k) => {
     const ring = state.rings[k];
-    return `${ANGLE_NAMES[ring.angle]} = ${fmt(state.angles[ring.angle], 1)}° about ${AXIS_NAMES[ring.axis]} (${RING_NAMES[k]} ring)`;
+    const value = anglesHeld ? `? (${WITHHELD_TEXT})` : `${fmt(state.angles[ring.angle], 1)}°`;
+    return `${ANGLE_NAMES[ring.angle]} = ${value} about ${AXIS_NAMES[ring.axis]} (${RING_NAMES[k]} ring)`;
   });
   const lock = state.locked
-    ? `gimbal locked: only ${combinationText(state.measure.combination)} is determined, 3 degrees of freedom became 2`
+    ? `gimbal locked: ${survivorText(state.measure.combination, held)}, 3 degrees of freedom became 2`
     : `not locked, lock gauge ${formatSpan(state.measure.span)}`;
   return `Gimbal rig, ${state.frame} ${state.order}: ${parts.join(', ')}; ${lock}.`;
 }
 
 /** What changing the order did, in words: always the first sentence, the lock crossings after it. */
-export function orderChangeText(frame: EulerFrame, order: EulerOrder, change: OrderChange): { text: string; crossesLock: boolean } {
+export function orderChangeText(frame: EulerFrame, order: EulerOrder, change: OrderChange, held = false): { text: string; crossesLock: boolean } {
   const crossed: string[] = change.keys.map(({ index, locked }) =>
     locked
       ? `keyframe ${index + 1} is at gimbal lock in this order (its third angle is set to 0)`
       : `keyframe ${index + 1} is no longer at gimbal lock`,
   );
-  if (change.rig === 'locked') crossed.unshift(`the rig is now locked: only ${combinationText(change.combination)} is determined`);
+  if (change.rig === 'locked') crossed.unshift(`the rig is now locked: ${survivorText(change.combination, held)}`);
   if (change.rig === 'unlocked') crossed.unshift('the rig is out of gimbal lock: all three angles are determined again');
   const text = `Same orientations, angles recomputed for ${frame} ${order}.` + (crossed.length ? ` This crosses a lock: ${crossed.join('; ')}.` : '');
   return { text, crossesLock: crossed.length > 0 };

@@ -23,6 +23,15 @@ const ARROW_OWNERS =
   '[role="menu"], [role="grid"], [role="tree"], [contenteditable="true"]';
 
 /** True when a page-wide shortcut for `event.key` may act: nothing focused owns that key. */
+/**
+ * True where PageUp/PageDown do something of their own (a multi-line text, a list box, an
+ * editable region): a single-line field or a radio button leaves them to a presentation clicker.
+ */
+export function ownsPageKeys(target: EventTarget | null): boolean {
+  if (!(target instanceof HTMLElement)) return false;
+  return target.isContentEditable || target instanceof HTMLTextAreaElement || target instanceof HTMLSelectElement;
+}
+
 export function isFreeForShortcut(event: KeyboardEvent): boolean {
   if (event.defaultPrevented || event.altKey || event.ctrlKey || event.metaKey) return false;
   const target = event.target instanceof Element ? event.target : null;

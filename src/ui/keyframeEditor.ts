@@ -8,6 +8,7 @@ import { lockedCombination, norm, quat, toAxisAngle, toEuler, vec3 } from '../ma
 import { keyIsLocked, type Commands } from '../model/commands';
 import { isUnitLength, MAX_KEYS, MIN_KEYS, type Keyframe, type Scene } from '../model/scene';
 import type { AppState, Store } from '../model/store';
+import { isWithheld, WITHHELD_TEXT, type LessonSession } from '../model/lessonSession';
 import { ANGLE_NAMES } from '../model/rigRings';
 import { el } from '../dom/el';
 import { NumberField, refusal } from '../dom/numberField';
@@ -86,10 +87,11 @@ function formatNorm(size: number): string {
   return short === '1.000' ? size.toPrecision(10) : short;
 }
 
-function lockText(scene: Scene, key: Keyframe): string {
+function lockText(scene: Scene, key: Keyframe, held: boolean): string {
   const middle = toEuler(key.q, scene.order, scene.frame).angles[1];
   const combination = lockedCombination(scene.order, middle, scene.frame) ?? 'a+c';
-  return `Gimbal lock: at this b only ${combinationText(combination)} matters; the rig has lost a degree of freedom.`;
+  const what = held ? `one combination of a and c matters (which? ${WITHHELD_TEXT})` : `only ${combinationText(combination)} matters`;
+  return `Gimbal lock: at this b ${what}; the rig has lost a degree of freedom.`;
 }
 
 /** The fields that edit the selected key: time, and the orientation in three notations. */
@@ -185,7 +187,7 @@ class KeyDetail {
     for (const [m, set] of this.sets) set.hidden = m !== mode;
   }
 
-  render(scene: Scene, selected: number | null, selectionChanged: boolean): void {
+  render(scene: Scene, selected: number | null, selectionChanged: boolean, session: LessonSession): void {
     const key = selected === null ? undefined : scene.keyframes[selected];
     if (selectionChanged) {
       for (const field of this.allFields) field.revert();
@@ -208,11 +210,14 @@ class KeyDetail {
       label.className = axisClass(order[i]!);
       label.textContent = order[i]!;
     });
-    this.eulerFields.forEach((field, i) => field.show(key.euler[i]!));
-    this.lockNote.textContent = keyIsLocked(scene, key) ? lockText(scene, key) : '';
+    // A lesson's open question may ask for what these fields would compute: they hold it back.
+    const heldAngles = key.derived === true && isWithheld(session, 'euler-angles');
+    const heldQuat = isWithheld(session, 'quaternion');
+    this.eulerFields.forEach((field, i) => (heldAngles ? field.hold(WITHHELD_TEXT) : field.show(key.euler[i]!)));
+    this.lockNote.textContent = keyIsLocked(scene, key) ? lockText(scene, key, isWithheld(session, 'lock-combination')) : '';
     const { axis, angle } = toAxisAngle(key.q);
-    [axis.x, axis.y, axis.z, (angle * 180) / Math.PI].forEach((v, i) => this.axisFields[i]!.show(v));
-    [key.q.w, key.q.x, key.q.y, key.q.z].forEach((v, i) => this.quatFields[i]!.show(v));
+    [axis.x, axis.y, axis.z, (angle * 180) / Math.PI].forEach((v, i) => (heldQuat ? this.axisFields[i]!.hold(WITHHELD_TEXT) : this.axisFields[i]!.show(v)));
+    [key.q.w, key.q.x, key.q.y, key.q.z].forEach((v, i) => (heldQuat ? this.quatFields[i]!.hold(WITHHELD_TEXT) : this.quatFields[i]!.show(v)));
   }
 }
 
@@ -228,6 +233,8 @@ class KeyframeEditor {
   /** An error from the last add/delete, shown until the scene or selection changes. */
   private actionError = '';
   private shownScene: Scene | null = null;
+  private shownPhase: LessonSession['phase'] | null = null;
+  private shownWithhold: LessonSession['withhold'] | null = null;
   private shownSelected: number | null | undefined;
 
   constructor(
@@ -241,7 +248,7 @@ class KeyframeEditor {
     panel.append(root);
     this.buildList();
     store.subscribe((state, previous) => {
-      if (state.scene !== previous.scene || state.selected !== previous.selected || state.time !== previous.time) this.render(state);
+      if (state.scene !== previous.scene || state.selected !== previous.selected || state.time !== previous.time || state.session !== previous.session) this.render(state);
     });
     this.render(store.get());
   }
@@ -357,7 +364,7 @@ class KeyframeEditor {
     if (modes.includes(fields as NumberField[])) {
       for (const group of modes) if (group !== fields) for (const field of group) field.revert();
     }
-    this.detail.render(this.store.get().scene, index, false);
+    this.detail.render(this.store.get().scene, index, false, this.store.get().session);
     return true;
   }
 
@@ -415,19 +422,20 @@ class KeyframeEditor {
         return head;
       }),
     );
-    this.list.replaceChildren(...scene.keyframes.map((key, i) => this.keyOption(scene, key, i, i === selected)));
+    const held = isWithheld(state.session, 'euler-angles');
+    this.list.replaceChildren(...scene.keyframes.map((key, i) => this.keyOption(scene, key, i, i === selected, held)));
     if (selected === null) this.list.removeAttribute('aria-activedescendant');
     else this.list.setAttribute('aria-activedescendant', `ke-key-${selected}`);
   }
 
-  private keyOption(scene: Scene, key: Keyframe, i: number, selected: boolean): HTMLLIElement {
+  private keyOption(scene: Scene, key: Keyframe, i: number, selected: boolean, held: boolean): HTMLLIElement {
     const option = el('li', 'ke-row ke-option');
     option.id = `ke-key-${i}`;
     option.dataset.index = String(i);
     option.setAttribute('role', 'option');
     option.setAttribute('aria-selected', String(selected));
     const locked = keyIsLocked(scene, key);
-    const angles = key.euler.map((v) => fieldNumber(v, 1, false));
+    const angles = key.euler.map((v) => (held && key.derived ? '?' : fieldNumber(v, 1, false)));
     option.setAttribute(
       'aria-label',
       `K${i + 1}, ${fieldNumber(key.time, 2, false)} s, ${angles.map((v, j) => `${ANGLE_NAMES[j]} ${v}°`).join(', ')}${locked ? ', gimbal lock' : ''}`,
@@ -456,16 +464,18 @@ class KeyframeEditor {
   }
 
   private render(state: AppState): void {
-    const sceneChanged = state.scene !== this.shownScene;
+    const sceneChanged = state.scene !== this.shownScene || state.session.phase !== this.shownPhase || state.session.withhold !== this.shownWithhold;
     const countChanged = !this.shownScene || this.shownScene.keyframes.length !== state.scene.keyframes.length;
     const selectionChanged = state.selected !== this.shownSelected || countChanged;
     if (sceneChanged || selectionChanged) {
       this.actionError = '';
       this.renderList(state);
-      this.detail.render(state.scene, state.selected, selectionChanged);
+      this.detail.render(state.scene, state.selected, selectionChanged, state.session);
     }
     this.renderActions(state);
     this.shownScene = state.scene;
+    this.shownPhase = state.session.phase;
+    this.shownWithhold = state.session.withhold;
     this.shownSelected = state.selected;
   }
 }

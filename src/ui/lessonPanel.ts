@@ -1,16 +1,15 @@
 // The lessons: one button per lesson in the header's "Lessons" navigation, and the Lesson
-// panel: the task first (./lessons/taskCard.ts, so it is on screen when a lesson opens), then
-// the text with the lesson's own figures, the presenter steps and progress. Opening a lesson
-// draws a fresh question seed; setScene({ seed }) or a link's seed= asks that seed's question
-// (and the count of attempts restarts).
-//
-// Opening a lesson applies its preset through commands.setScene, one undo step; a scene the
-// student made is kept as "my scene" and can be brought back with one button.
+// panel: the lesson's text with its own figures first, then its task (./lessons/taskCard.ts),
+// the presenter steps and progress. The panel only renders the lesson session the store holds
+// (src/model/lessonSession.ts); what the student does goes through the lesson commands
+// (src/lessons/sessionCommands.ts). Opening a lesson applies its preset, one undo step; the
+// scene the student had is kept in the session as "my scene", one button away.
 import { LESSONS, lessonById, lessonIndex } from '../lessons/catalogue';
 import { button, el, setText } from '../dom/el';
-import { freshSeed } from '../lessons/random';
-import { fitFormulas, forgetFormulas, renderBlocks } from '../lessons/text';
-import type { Lesson, LessonWidget, TaskSnapshot } from '../lessons/types';
+import { fitFormulas, forgetFormulas, renderBlocks, type PlacedWidget } from '../lessons/text';
+import { isWithheld, WITHHELD_TEXT } from '../model/lessonSession';
+import { createLessonCommands, type LessonCommands } from '../lessons/sessionCommands';
+import type { Lesson, TaskSnapshot } from '../lessons/types';
 import type { Commands } from '../model/commands';
 import type { Progress } from '../model/progress';
 import type { Scene } from '../model/scene';
@@ -41,6 +40,8 @@ export interface LessonController {
   completed(): string[];
   /** Brings the Lesson panel to the front. */
   showPanel(): void;
+  /** The lesson session's commands. */
+  readonly commands: LessonCommands;
 }
 
 export interface LessonDeps {
@@ -89,12 +90,8 @@ class LessonNav {
 
 class LessonPanel implements LessonController {
   private readonly listeners = new Set<(position: LessonPosition) => void>();
-  private step = 0;
-  /** The scene a preset (or a task's reveal) produced, until the student changes it. */
-  private untouchedPreset: Scene | null = null;
-  private myScene: Scene | null = null;
   private shownLesson: string | null = null;
-  private widgets: LessonWidget[] = [];
+  private widgets: PlacedWidget[] = [];
   private widgetTimer: ReturnType<typeof setTimeout> | null = null;
   private readonly article = el('article', 'lesson');
   private readonly footer = el('footer', 'lesson-footer');
@@ -103,11 +100,13 @@ class LessonPanel implements LessonController {
   private backButton: HTMLButtonElement | null = null;
   private readonly nav: LessonNav;
   private readonly card: TaskCard;
+  readonly commands: LessonCommands;
 
   constructor(private readonly deps: LessonDeps) {
     const { store, commands, progress } = deps;
+    this.commands = createLessonCommands({ store, commands, progress, onUnknownLesson: (id) => deps.onUnknownLesson?.(id) });
     this.nav = new LessonNav(deps.nav, progress, (id) => this.open(id));
-    this.card = new TaskCard(store, commands, progress, () => (this.untouchedPreset = store.get().scene));
+    this.card = new TaskCard(store, this.commands, progress);
     deps.panel.replaceChildren(this.article);
     const reset = button('Reset progress', () => {
       progress.reset();
@@ -115,18 +114,19 @@ class LessonPanel implements LessonController {
     });
     this.footer.append(this.progressLine, reset);
     progress.subscribe(() => {
-      this.nav.render(store.get().scene.lesson);
+      this.nav.render(store.get().session.lesson);
       this.renderProgress();
       this.card.renderStatus();
     });
     store.subscribe((state, previous) => this.sync(state, previous));
+    commands.useLessonRules(this.commands.rules);
     this.sync(store.get(), null);
     this.renderProgress();
   }
 
   position(): LessonPosition {
-    const id = this.deps.store.get().scene.lesson;
-    return { lesson: lessonById(id), index: lessonIndex(id), step: this.step };
+    const { lesson: id, step } = this.deps.store.get().session;
+    return { lesson: lessonById(id), index: lessonIndex(id), step };
   }
 
   subscribe(listener: (position: LessonPosition) => void): () => void {
@@ -135,15 +135,24 @@ class LessonPanel implements LessonController {
   }
 
   task(): TaskSnapshot | null {
-    return this.card.snapshot();
+    return this.commands.task();
   }
 
   completed(): string[] {
-    return this.deps.progress.done().filter((id) => lessonById(id) !== undefined);
+    return this.commands.completed();
   }
 
   showPanel(): void {
     this.deps.showPanel();
+  }
+
+  open(id: string, step = 0): void {
+    this.commands.open(id, step);
+    this.showPanel();
+  }
+
+  go(direction: 1 | -1): void {
+    this.commands.go(direction);
   }
 
   private announce(): void {
@@ -156,7 +165,6 @@ class LessonPanel implements LessonController {
   }
 
   private intro(): void {
-    this.card.stop();
     const intro = el('div', 'lesson-intro');
     intro.append(
       el('h2', undefined, 'Lessons'),
@@ -175,7 +183,7 @@ class LessonPanel implements LessonController {
     const ol = el('ol');
     this.stepButtons = lesson.steps.map((s, i) => {
       const li = el('li');
-      const b = button(s.caption, () => this.goToStep(i), { className: 'lesson-step' });
+      const b = button(s.caption, () => this.commands.goToStep(i), { className: 'lesson-step' });
       li.append(b);
       ol.append(li);
       return b;
@@ -196,122 +204,90 @@ class LessonPanel implements LessonController {
     const head = el('header', 'lesson-head');
     const title = el('h2', 'lesson-title', lesson.title);
     title.id = 'lesson-title';
-    head.append(el('p', 'lesson-kicker', `Lesson ${lessonIndex(lesson.id) + 1} of ${LESSONS.length} · ${lesson.slides}`), title);
+    // The idea comes first; a teacher (or a student coming back) can go straight to the task.
+    const toTask = button('Go to the task', () => {
+      this.card.element.scrollIntoView({ block: 'start', behavior: matchMedia('(prefers-reduced-motion: reduce)').matches ? 'auto' : 'smooth' });
+      this.card.focusFirst();
+    }, { className: 'lesson-to-task' });
+    head.append(el('p', 'lesson-kicker', `Lesson ${lessonIndex(lesson.id) + 1} of ${LESSONS.length} · ${lesson.slides}`), title, toTask);
     const body = el('div', 'lesson-body');
     const { fragment, widgets } = renderBlocks(lesson.text, { commands: this.deps.commands });
     body.append(el('h3', 'lesson-text-title', 'The idea'), fragment);
     this.widgets = widgets;
     const actions = el('div', 'lesson-actions');
-    this.backButton = button('Back to my scene', () => this.backToMyScene());
-    actions.append(this.backButton, button('Restart this lesson', () => this.open(lesson.id)));
-    // The task first, so it is on screen when the lesson opens.
-    this.article.replaceChildren(head, this.card.element, body, this.stepsSection(lesson), actions, this.footer);
+    this.backButton = button('Back to my scene', () => this.commands.backToMyScene());
+    actions.append(this.backButton, button('Restart this lesson', () => this.commands.restart(lesson.id)));
+    // Teaching order: the idea and its figures first, then the task that asks about it.
+    this.article.replaceChildren(head, body, this.card.element, this.stepsSection(lesson), actions, this.footer);
     const state = this.deps.store.get();
-    this.card.start(lesson, state.scene.seed);
-    for (const w of this.widgets) w.update(state);
+    this.card.render(state.session);
+    for (const w of this.widgets) this.updateWidget(w, state);
     fitFormulas(body);
   }
 
-  private renderSteps(): void {
+  private renderSteps(step: number): void {
     this.stepButtons.forEach((b, i) => {
-      if (i === this.step) b.setAttribute('aria-current', 'step');
+      if (i === step) b.setAttribute('aria-current', 'step');
       else b.removeAttribute('aria-current');
     });
   }
 
   private renderBack(state: AppState): void {
-    if (this.backButton) this.backButton.hidden = this.myScene === null || sameContent(this.myScene, state.scene);
+    const { myScene } = state.session;
+    if (this.backButton) this.backButton.hidden = myScene === null || sameContent(myScene, state.scene);
+  }
+
+  /**
+   * Draws a figure, or — while the open question asks for something it states — covers it
+   * with a note until the answer is checked (it is not drawn meanwhile, so nothing leaks to a
+   * screen reader either).
+   */
+  private updateWidget({ widget, holds }: PlacedWidget, state: AppState): void {
+    const held = holds.some((fact) => isWithheld(state.session, fact));
+    const element = widget.element;
+    if (held !== element.classList.contains('is-held')) {
+      element.classList.toggle('is-held', held);
+      let note = element.querySelector<HTMLElement>(':scope > .widget-held-note');
+      if (held && !note) {
+        note = el('p', 'widget-held-note', `This figure works out what the question asks: ${WITHHELD_TEXT}, then press Check and it shows it.`);
+        element.prepend(note);
+      }
+      if (note) note.hidden = !held;
+      for (const child of element.children) if (child !== note) (child as HTMLElement).inert = held;
+    }
+    if (!held) widget.update(state);
   }
 
   private updateWidgets(state: AppState): void {
     if (this.widgets.length === 0) return;
     if (!state.playing) {
-      for (const w of this.widgets) w.update(state);
+      for (const w of this.widgets) this.updateWidget(w, state);
       return;
     }
     if (this.widgetTimer !== null) return;
     this.widgetTimer = setTimeout(() => {
       this.widgetTimer = null;
       const now = this.deps.store.get();
-      for (const w of this.widgets) w.update(now);
+      for (const w of this.widgets) this.updateWidget(w, now);
     }, WIDGET_INTERVAL_MS);
   }
 
-  private goToStep(i: number): void {
-    const target = this.position().lesson?.steps[i];
-    if (!target) return;
-    this.step = i;
-    this.deps.commands.pause();
-    this.deps.commands.seek(target.time);
-    this.renderSteps();
-    this.announce();
-  }
-
-  private backToMyScene(): void {
-    if (!this.myScene) return;
-    const { lesson, seed } = this.deps.store.get().scene;
-    // The lesson and its questions stay; only the keys, order and methods come back.
-    this.deps.commands.replaceScene(Object.freeze({ ...this.myScene, lesson, seed }), 'Back to my scene', { playing: false });
-    this.untouchedPreset = null;
-  }
-
   private sync(state: AppState, previous: AppState | null): void {
-    if (state.scene.lesson !== this.shownLesson) {
-      this.shownLesson = state.scene.lesson;
-      if (previous !== null && previous.scene.lesson !== state.scene.lesson) this.step = 0;
-      const lesson = lessonById(this.shownLesson);
-      if (!lesson && this.shownLesson !== '') this.deps.onUnknownLesson?.(this.shownLesson);
-      this.build(lesson);
-      this.renderSteps();
-      this.nav.render(state.scene.lesson);
-      this.announce();
+    const { session } = state;
+    const moved = previous === null || session.lesson !== previous.session.lesson || session.step !== previous.session.step;
+    if (session.lesson !== this.shownLesson) {
+      this.shownLesson = session.lesson;
+      this.build(lessonById(session.lesson));
+      this.nav.render(session.lesson);
     } else {
-      // A new seed (setScene, a link): the same lesson asks its questions from the start.
-      this.card.seedChanged(state.scene.seed);
+      this.card.render(session);
     }
-    if (previous === null || state.scene !== previous.scene || state.time !== previous.time || state.playing !== previous.playing) {
+    this.renderSteps(session.step);
+    if (previous === null || state.scene !== previous.scene || state.time !== previous.time || state.playing !== previous.playing || session !== previous.session) {
       this.updateWidgets(state);
     }
     this.renderBack(state);
-  }
-
-  open(id: string, at = 0): void {
-    const lesson = lessonById(id);
-    if (!lesson) throw new RangeError(`no lesson with id ${JSON.stringify(id)}`);
-    const { store, commands } = this.deps;
-    const before = store.get().scene;
-    if (before !== this.untouchedPreset) this.myScene = before;
-    const first = Math.min(Math.max(0, at), lesson.steps.length - 1);
-    // Opening (or restarting) builds the panel afresh, even for the lesson already open.
-    this.shownLesson = null;
-    commands.setScene(
-      { ...lesson.preset, time: lesson.steps[first]?.time ?? lesson.preset.time, lesson: lesson.id, seed: freshSeed() },
-      `Lesson ${lessonIndex(id) + 1}: ${lesson.title}`,
-    );
-    // The store's listeners (sync above) reset the step when the lesson changed; set it after.
-    this.step = first;
-    this.untouchedPreset = store.get().scene;
-    // Each lesson's own view options; those it does not set go back to the defaults.
-    commands.setView({ antipodes: false, sphereMode: 'stereographic', ...lesson.view });
-    this.showPanel();
-    this.renderSteps();
-    this.renderBack(store.get());
-    this.announce();
-  }
-
-  go(direction: 1 | -1): void {
-    const { lesson, index } = this.position();
-    if (!lesson) {
-      if (direction > 0) this.open(LESSONS[0]!.id);
-      return;
-    }
-    const target = this.step + direction;
-    if (target >= 0 && target < lesson.steps.length) {
-      this.goToStep(target);
-      return;
-    }
-    const next = LESSONS[index + direction];
-    if (next) this.open(next.id, direction > 0 ? 0 : next.steps.length - 1);
+    if (moved) this.announce();
   }
 }
 

@@ -8,7 +8,7 @@ import { LESSONS } from '../lessons/catalogue';
 import { button, el, setText } from '../dom/el';
 import type { Commands } from '../model/commands';
 import type { Store } from '../model/store';
-import { isFreeForShortcut, isTextEntry } from './keyboard';
+import { isFreeForShortcut, isTextEntry, ownsPageKeys } from './keyboard';
 import type { LessonController, LessonPosition } from './lessonPanel';
 import './presenter.css';
 
@@ -104,8 +104,8 @@ function listenForKeys(store: Store, lessons: LessonController, setPresenter: (o
       const forward = event.key === 'PageDown' || event.key === 'ArrowRight';
       const back = event.key === 'PageUp' || event.key === 'ArrowLeft';
       if (!forward && !back) return;
-      // A clicker's Page keys always step (unless typing); arrows only when no control owns them.
-      const free = event.key.startsWith('Page') ? !isTextEntry(event.target) : isFreeForShortcut(event);
+      // A clicker's Page keys always step (also from an answer field); arrows only when no control owns them.
+      const free = event.key.startsWith('Page') ? !ownsPageKeys(event.target) : isFreeForShortcut(event);
       if (!free) return;
       event.preventDefault();
       lessons.go(forward ? 1 : -1);

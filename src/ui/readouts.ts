@@ -14,6 +14,7 @@ import { eulerOf, orientationAt } from '../model/sampling';
 import { DEG, type Scene } from '../model/scene';
 import { METHOD_LABELS } from '../text/methods';
 import type { AppState, Store } from '../model/store';
+import { isWithheld, WITHHELD_TEXT, type LessonSession } from '../model/lessonSession';
 import { METHOD_CSS } from '../theme';
 
 /** While playing, readouts refresh about ten times a second: faster is unreadable anyway. */
@@ -36,6 +37,9 @@ export function axisAngleTex(q: Quat): string {
   if (angle < NO_ROTATION) return `\\theta = 0^\\circ\\ \\text{(no rotation, any axis)}`;
   return `\\theta = ${texNum(angle / DEG, 1)}^\\circ,\\ \\mathbf{n} = (${[axis.x, axis.y, axis.z].map((v) => texNum(v, 3)).join(',\\ ')})`;
 }
+
+/** What a readout shows in place of a value the open question asks for. */
+export const WITHHELD_TEX = `\\text{(${WITHHELD_TEXT})}`;
 
 export function matrixTex(q: Quat): string {
   return `M = ${texMatrix(toMatrix(q), 3, 'bmatrix')}`;
@@ -128,7 +132,7 @@ function fitFormulas(boxes: readonly HTMLElement[]): void {
   }
 }
 
-function renderBlock(block: MethodBlock, slot: 0 | 1, scene: Scene, time: number): void {
+function renderBlock(block: MethodBlock, slot: 0 | 1, scene: Scene, time: number, session: LessonSession): void {
   const method = scene.compare[slot];
   if (block.method !== method) {
     block.method = method;
@@ -139,11 +143,14 @@ function renderBlock(block: MethodBlock, slot: 0 | 1, scene: Scene, time: number
   const euler = eulerOf(scene, method, time);
   block.eulerLabel.firstChild!.textContent = `Euler angles, ${scene.frame} ${scene.order}`;
   const combination = lockMeasure([euler.angles[0] * DEG, euler.angles[1] * DEG, euler.angles[2] * DEG], scene.order, scene.frame).combination;
-  block.lockNote.textContent = euler.locked ? `(gimbal lock: only ${combinationText(combination)} is determined)` : '';
-  typeset(block.formulas.euler, eulerTex(euler.angles));
-  typeset(block.formulas.quat, quatTex(q));
-  typeset(block.formulas.axis, axisAngleTex(q));
-  typeset(block.formulas.matrix, matrixTex(q));
+  // While a lesson's question asks for one of these, it is held back until the answer is checked.
+  const held = (fact: Parameters<typeof isWithheld>[1]) => isWithheld(session, fact);
+  const lockText = held('lock-combination') ? `(gimbal lock: ${WITHHELD_TEXT})` : `(gimbal lock: only ${combinationText(combination)} is determined)`;
+  block.lockNote.textContent = euler.locked ? lockText : '';
+  typeset(block.formulas.euler, held('euler-angles') || (euler.locked && held('lock-combination')) ? WITHHELD_TEX : eulerTex(euler.angles));
+  typeset(block.formulas.quat, held('quaternion') ? WITHHELD_TEX : quatTex(q));
+  typeset(block.formulas.axis, held('quaternion') ? WITHHELD_TEX : axisAngleTex(q));
+  typeset(block.formulas.matrix, held('matrix') ? WITHHELD_TEX : matrixTex(q));
 }
 
 export interface ReadoutOptions {
@@ -175,7 +182,7 @@ export function mountReadouts(panel: HTMLElement, store: Store, options: Readout
   const resized = new ResizeObserver(fit);
   for (const box of boxes) resized.observe(box);
 
-  let drawn: { scene: Scene; time: number } | null = null;
+  let drawn: { scene: Scene; time: number; session: LessonSession } | null = null;
   let scheduled = false;
   let lastDraw = -Infinity;
 
@@ -183,15 +190,15 @@ export function mountReadouts(panel: HTMLElement, store: Store, options: Readout
     scheduled = false;
     if (root.closest('[hidden]') !== null) return;
     const state: AppState = store.get();
-    if (drawn && drawn.scene === state.scene && drawn.time === state.time) return;
+    if (drawn && drawn.scene === state.scene && drawn.time === state.time && drawn.session.phase === state.session.phase && drawn.session.withhold === state.session.withhold) return;
     const now = performance.now();
     if (state.playing && now - lastDraw < READOUT_MIN_INTERVAL_MS) {
       schedule(READOUT_MIN_INTERVAL_MS - (now - lastDraw));
       return;
     }
     lastDraw = now;
-    drawn = { scene: state.scene, time: state.time };
-    for (const { slot, block } of blocks) renderBlock(block, slot, state.scene, state.time);
+    drawn = { scene: state.scene, time: state.time, session: state.session };
+    for (const { slot, block } of blocks) renderBlock(block, slot, state.scene, state.time, state.session);
     fit();
   };
 

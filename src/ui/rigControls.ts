@@ -11,6 +11,7 @@ import { ANGLE_NAMES, AXIS_NAMES, RING_NAMES } from '../model/rigRings';
 import { lostAxisTurn, orderChange, ringOfAngle, rigState, type RigState } from '../model/rigState';
 import type { Degrees3 } from '../model/scene';
 import type { AppState, GestureId, Store } from '../model/store';
+import { isWithheld, rigAnglesHeld, WITHHELD_TEXT } from '../model/lessonSession';
 import { el } from '../dom/el';
 import { parseNumber, refusal } from '../dom/numberField';
 import { fmt } from '../text/format';
@@ -52,6 +53,7 @@ class AngleControl {
   readonly error = el('p', 'field-error');
   readonly note = el('p', 'field-notice');
   private shown = NaN;
+  private held = false;
   /** The student has typed into the field since it last showed the store's value. */
   private dirty = false;
   private gesture: GestureId | null = null;
@@ -189,14 +191,17 @@ class AngleControl {
     this.role.textContent = roles.rings[ringIndex] + (this.i === 1 ? ` Lock at ${singularText(rig.order)}.` : '');
   }
 
-  show(rig: RigState, force = false): void {
+  /** `held`: a lesson's open question asks for this value; the field and slider do not say it. */
+  show(rig: RigState, force = false, held = false): void {
     const value = rig.angles[this.i];
     this.row.classList.toggle('is-locked', rig.locked && ringOfAngle(rig.rings, this.i) !== 1);
-    if (value === this.shown && !force) return;
+    if (value === this.shown && held === this.held && !force) return;
     this.shown = value;
+    this.held = held;
     this.slider.value = String(value);
-    this.slider.setAttribute('aria-valuetext', `${fmt(value, 1)} degrees`);
-    if (!this.dirty) this.field.value = String(Number(value.toFixed(2)));
+    this.slider.setAttribute('aria-valuetext', held ? WITHHELD_TEXT : `${fmt(value, 1)} degrees`);
+    this.field.placeholder = held ? WITHHELD_TEXT : '';
+    if (!this.dirty) this.field.value = held ? '' : String(Number(value.toFixed(2)));
   }
 }
 
@@ -246,7 +251,8 @@ class OrderPicker {
       this.notice.textContent = refusal(problem);
       return;
     }
-    const { text, crossesLock } = orderChangeText(frame, order, orderChange(before, this.store.get()));
+    const after = this.store.get();
+    const { text, crossesLock } = orderChangeText(frame, order, orderChange(before, after), isWithheld(after.session, 'lock-combination'));
     this.notice.textContent = text;
     if (crossesLock) this.commands.notify(text);
   }
@@ -296,7 +302,7 @@ class LockBox {
     this.options.playTurn?.(turn.path);
   }
 
-  show(rig: RigState): void {
+  show(rig: RigState, held = false): void {
     const m = rig.measure;
     this.meter.value = m.span;
     this.gaugeValue.textContent = formatSpan(m.span);
@@ -304,7 +310,7 @@ class LockBox {
     this.gaugeNote.textContent = rig.locked
       ? 'No speed of the rings turns the body about the lost axis.'
       : `To turn the body at 1°/s about its weakest direction, the rings must turn at ${m.rateGain < 10 ? m.rateGain.toFixed(1) : Math.round(m.rateGain)}°/s.`;
-    this.message.textContent = lockMessage(rig) ?? '';
+    this.message.textContent = lockMessage(rig, held) ?? '';
     this.lockedRings.hidden = !rig.locked;
     this.lockedRings.textContent = rig.locked ? lockedRingsText(rig) : '';
     this.element.classList.toggle('is-locked', rig.locked);
@@ -330,11 +336,12 @@ export function mountRigControls(panel: HTMLElement, store: Store, commands: Com
   panel.append(root);
   mountReadouts(readouts, store, { slots: [0], idPrefix: 'rig-readout', title: 'The rig\'s pose in other notations' });
 
-  let last: { scene: AppState['scene']; time: number; selected: number | null } | null = null;
+  let last: { scene: AppState['scene']; time: number; selected: number | null; held: boolean } | null = null;
   const render = (state: AppState, force = false) => {
-    if (!force && last && state.scene === last.scene && state.time === last.time && state.selected === last.selected) return;
+    const held = isWithheld(state.session, 'lock-combination') || isWithheld(state.session, 'euler-angles');
+    if (!force && last && state.scene === last.scene && state.time === last.time && state.selected === last.selected && held === last.held) return;
     const orderChanged = !last || state.scene.order !== last.scene.order || state.scene.frame !== last.scene.frame;
-    last = { scene: state.scene, time: state.time, selected: state.selected };
+    last = { scene: state.scene, time: state.time, selected: state.selected, held };
     const rig = rigState(state.scene, state.time);
     if (orderChanged || force) {
       const roles = ringRoles(rig.order, rig.frame);
@@ -345,8 +352,9 @@ export function mountRigControls(panel: HTMLElement, store: Store, commands: Com
       ? 'the selected one'
       : rigOnTarget(state) ? 'the one at the playhead' : 'the one nearest the playhead; changing an angle moves the playhead onto it';
     editing.textContent = `Editing keyframe ${rigEditTarget(state) + 1} (${why}).`;
-    for (const control of controls) control.show(rig);
-    lock.show(rig);
+    const anglesHeld = rigAnglesHeld(state.session, state.scene, rig.locked);
+    for (const control of controls) control.show(rig, false, anglesHeld);
+    lock.show(rig, isWithheld(state.session, 'lock-combination'));
     picker.show(state);
   };
   render(store.get(), true);

@@ -27,6 +27,8 @@ export interface View {
   afterRender?(): void;
   /** The page's colour scheme changed. */
   setPalette?(palette: ViewPalette): void;
+  /** Puts the camera back where a fresh page has it (window.gimbalLab.reset). */
+  resetView?(): void;
 }
 
 /** What one view cost in its last drawn frame (renderer.info), for the benchmark. */
@@ -80,6 +82,12 @@ export class RenderHost {
   /** Milliseconds spent compiling the views' shader programs (before their first frame), for the benchmark. */
   compileMs = 0;
   private readonly uncompiled: View[] = [];
+
+  /** Every view's camera back where a fresh page has it. */
+  resetViews(): void {
+    for (const view of this.views) view.resetView?.();
+    this.requestRender();
+  }
 
   add(view: View): void {
     this.views.push(view);

@@ -65,7 +65,7 @@ export const SOLVERS: Record<string, (question: string) => Fill[]> = {
     return (['a', 'b', 'c'] as const).map((label, i) => ({ label, value: fixed(angles[i]!, 3) }));
   },
   'gimbal-lock'(question) {
-    const [, frame, order, a, b, c] = match(question, /set to (intrinsic|extrinsic) ([XYZ]{3}) with a = (-?\d+)°, b = (-?\d+)°, c = (-?\d+)°/);
+    const [, frame, order, a, b, c] = match(question, /shows (intrinsic|extrinsic) ([XYZ]{3}) with a = (-?\d+)°, b = (-?\d+)°, c = (-?\d+)°/);
     const [A, B, C] = [Number(a) * DEG, Number(b) * DEG, Number(c) * DEG];
     const base = fromEuler([A, B, C], order as EulerOrder, frame as EulerFrame);
     // If turning a forward and c back keeps the pose, only their sum is left.

@@ -94,11 +94,19 @@ base.describe('every lesson, on one page', () => {
   });
 
   for (const [i, lesson] of LESSONS.entries()) {
-    base(`lesson ${i + 1}, ${lesson.title}: its task is on screen when it opens, and is completed by predicting right`, async () => {
+    base(`lesson ${i + 1}, ${lesson.title}: the idea first, then its task, completed by predicting right`, async () => {
       await openLesson(page, lesson.title, 4200 + i);
       await expect(panel(page).getByRole('heading', { name: lesson.title, level: 2 })).toBeVisible();
       await expect(panel(page).getByText(`Lesson ${i + 1} of ${LESSONS.length}`)).toBeVisible();
-      // The question and its Check button are visible without scrolling.
+      // Teaching order: the text and its figures come before the task.
+      const ideaFirst = await panel(page).evaluate((root) => {
+        const idea = root.querySelector('.lesson-text-title');
+        const card = root.querySelector('.lesson-task');
+        return idea !== null && card !== null && (idea.compareDocumentPosition(card) & Node.DOCUMENT_POSITION_FOLLOWING) !== 0;
+      });
+      expect(ideaFirst).toBe(true);
+      // "Go to the task" brings the question and its Check button on screen.
+      await panel(page).getByRole('button', { name: 'Go to the task' }).click();
       await expect(taskRegion(page).getByRole('button', { name: 'Check' })).toBeInViewport();
       let current = await task(page);
       expect(current).toMatchObject({ lesson: lesson.id, done: false, attempt: 1, streak: 0, phase: 'asking' });
@@ -108,8 +116,9 @@ base.describe('every lesson, on one page', () => {
         await answerRight(page, lesson.id);
         const after = await state(page);
         expect(after.task).toMatchObject({ streak: round, phase: 'answered' });
-        // The reveal: the scene now shows the result (all but the algebra lesson, which has no pose to show).
-        if (lesson.id !== 'quaternion-algebra') expect([after.keyframes, after.time]).not.toEqual([before.keyframes, before.time]);
+        // The reveal: the scene now shows the result (all but the algebra lesson, which has no pose to
+        // show, and the lock lesson, whose question is already asked on the rig in its pose).
+        if (lesson.id !== 'quaternion-algebra' && lesson.id !== 'gimbal-lock') expect([after.keyframes, after.time]).not.toEqual([before.keyframes, before.time]);
         if (round < current.rounds) {
           expect(after.task!.done).toBe(false);
           await nextQuestion(page);
@@ -161,6 +170,8 @@ base.describe('every lesson, on one page', () => {
       const groups = taskRegion(page).locator('fieldset.task-choice');
       for (let f = 0; f < (await groups.count()); f++) await groups.nth(f).getByRole('radio').first().check();
       await submit(page);
+      // A wrong first guess gets a second try; the same guess again ends the question.
+      if ((await task(page)).phase === 'asking') await submit(page);
       const t = await task(page);
       expect(t.phase).toBe('answered');
       expect(t.done, `${lesson.id}: a guess completed the task`).toBe(false);
@@ -168,13 +179,18 @@ base.describe('every lesson, on one page', () => {
     expect((await state(page)).progress).toEqual([]);
   });
 
-  base('trying every option in turn does not complete a choice task: each try is a fresh question', async () => {
+  base('trying every option in turn does not complete a choice task: a right second try does not count', async () => {
     await openLesson(page, 'No order escapes the lock', 77);
     for (let option = 1; option <= 9; option++) {
       const selects = taskRegion(page).locator('select');
       for (let f = 0; f < (await selects.count()); f++) await selects.nth(f).selectOption({ index: option });
       await submit(page);
       expect((await task(page)).done).toBe(false);
+      if ((await task(page)).phase === 'asking') {
+        for (let f = 0; f < (await selects.count()); f++) await selects.nth(f).selectOption({ index: (option % 6) + 1 });
+        await submit(page);
+        expect((await task(page)).done).toBe(false);
+      }
       await nextQuestion(page);
     }
     // And the lock's combination, right but paired with a wrong value, is not right.
@@ -193,21 +209,30 @@ base.describe('every lesson, on one page', () => {
     await taskRegion(page).getByLabel('Ball height y').fill('0.123');
     await taskRegion(page).getByLabel('Body turned').fill('1');
     await submit(page);
-    const wrong = await task(page);
-    expect(wrong).toMatchObject({ phase: 'answered', done: false, streak: 0 });
-    expect(wrong.feedback).toMatch(/^Not quite/);
-    // One wrong answer brings the first hint; the Hint button the next.
+    // A first wrong answer: the same question again, with the first hint, and no value given away.
+    const retry = await task(page);
+    expect(retry).toMatchObject({ phase: 'asking', verdict: 'retry', tries: 1, done: false, streak: 0, solution: '' });
+    expect(retry.feedback).toMatch(/^Not quite.*Try this question once more/);
     await expect(taskRegion(page).getByRole('list', { name: 'Hints' }).getByRole('listitem')).toHaveCount(1);
+    await expect(taskRegion(page).getByRole('button', { name: 'Check again' })).toBeVisible();
+    // The second wrong answer: the worked solution of this question, then fresh numbers.
+    await submit(page);
+    const wrong = await task(page);
+    expect(wrong).toMatchObject({ phase: 'answered', verdict: 'wrong', tries: 2, done: false });
+    expect(wrong.solution).toMatch(/^Worked solution\./);
+    await expect(taskRegion(page).getByLabel('Worked solution')).toContainText('Worked solution');
+    await expect(taskRegion(page).getByRole('list', { name: 'Hints' }).getByRole('listitem')).toHaveCount(2);
     await nextQuestion(page);
     const second = await task(page);
     expect(second.attempt).toBe(2);
     expect(second.question).not.toBe(first.question);
     await taskRegion(page).getByRole('button', { name: 'Hint' }).click();
-    await expect(taskRegion(page).getByRole('list', { name: 'Hints' }).getByRole('listitem')).toHaveCount(2);
-    // The same seed asks the same first question again, through setScene and through the link.
+    await expect(taskRegion(page).getByRole('list', { name: 'Hints' }).getByRole('listitem')).toHaveCount(3);
+    // The same seed asks the same first question again, through setScene and through the link;
+    // it was answered in this browser, so now it is practice and cannot be farmed for the ✓.
     await page.evaluate(() => window.gimbalLab.setScene({ seed: 12 }));
     await page.evaluate(() => window.gimbalLab.setScene({ seed: 11 }));
-    expect((await task(page)).question).toBe(first.question);
+    expect(await task(page)).toMatchObject({ question: first.question, practice: true });
     await expect.poll(() => page.evaluate(() => location.hash)).toContain('seed=11');
     const hash = await page.evaluate(() => location.hash);
     await page.evaluate(() => window.gimbalLab.setScene({ seed: 99 }));
@@ -224,6 +249,7 @@ base.describe('every lesson, on one page', () => {
     await taskRegion(page).getByLabel('q w', { exact: true }).fill('1');
     for (const c of ['x', 'y', 'z']) await taskRegion(page).getByLabel(`q ${c}`, { exact: true }).fill('0');
     await submit(page);
+    if ((await task(page)).phase === 'asking') await submit(page);
     expect((await state(page)).seed).not.toBe(55);
     // Undo takes the scene back, but the next question is still a fresh one.
     await page.keyboard.press('Control+z');
@@ -235,6 +261,7 @@ base.describe('every lesson, on one page', () => {
     await taskRegion(page).getByLabel('q w', { exact: true }).fill('1');
     for (const c of ['x', 'y', 'z']) await taskRegion(page).getByLabel(`q ${c}`, { exact: true }).fill('0');
     await submit(page);
+    if ((await task(page)).phase === 'asking') await submit(page);
     await expect.poll(async () => (await state(page)).task!.phase).toBe('answered');
     await expect.poll(() => page.evaluate(() => location.hash)).toContain(`seed=${(await state(page)).seed}`);
     await page.reload();
@@ -275,9 +302,14 @@ base.describe('every lesson, on one page', () => {
     }
   });
 
-  base('the quaternion calculator computes i·j = k, j·i = −k, and flags a bad field beside it', async () => {
+  base('the quaternion calculator waits while its question is open, then computes i·j = k, j·i = −k, and flags a bad field beside it', async () => {
     await lessonButton(page, 'Quaternion algebra').click();
+    // While the question is open the calculator, which would answer it, is held back.
+    await expect(panel(page).getByText(/This figure works out what the question asks/)).toBeVisible();
+    await expect(page.getByLabel('q₁ w')).toBeHidden();
+    await answerRight(page, 'quaternion-algebra');
     const calculator = page.getByRole('form', { name: 'Quaternion calculator' });
+    await expect(calculator).toBeVisible();
     // KaTeX keeps each formula's TeX source in its MathML annotation.
     const tex = calculator.locator('annotation[encoding="application/x-tex"]');
     await expect(tex.nth(0)).toHaveText('q_1 q_2 = [0.000,\\ (0.000,\\ 0.000,\\ 1.000)]');
@@ -303,7 +335,8 @@ base.describe('every lesson, on one page', () => {
     const mine = { lesson: '', keyframes: [{ time: 0, euler: [10, 20, 30] as [number, number, number] }, { time: 3, euler: [40, 50, 60] as [number, number, number] }] };
     await page.evaluate((scene) => window.gimbalLab.setScene(scene), mine);
     await lessonButton(page, 'Gimbal lock').click();
-    expect((await state(page)).keyframes[1]!.euler).toEqual([40, 75, 30]);
+    // The lesson's scene: its question's pose on the rig.
+    expect((await state(page)).keyframes.map((k) => k.euler)).not.toEqual([[10, 20, 30], [40, 50, 60]]);
     const question = (await task(page)).question;
     await panel(page).getByRole('button', { name: 'Back to my scene' }).click();
     const back = await state(page);

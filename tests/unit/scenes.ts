@@ -10,8 +10,6 @@ export function sceneOf(keys: [number, Degrees3][], options: { order?: EulerOrde
     keyframes: keys.map(([time, euler]) => keyFromEuler(time, euler, order, 'intrinsic')),
     compare: options.compare ?? ['euler', 'slerp'],
     slerpPath: options.slerpPath ?? 'shortest',
-    seed: 0,
-    lesson: '',
   };
 }
 

@@ -10,6 +10,7 @@ import type { Method } from '../../math';
 import { NEAR_LOCK_DEG } from '../../model/lockSpans';
 import { angularSpeed, geodesicTotal, largestSeparation, lockSpansOf, pathLength, samplePath } from '../../model/paths';
 import { singularText } from '../../text/rigText';
+import { isWithheld, WITHHELD_TEXT } from '../../model/lessonSession';
 import { DEG, type Scene } from '../../model/scene';
 import type { AppState } from '../../model/store';
 import { el } from '../../dom/el';
@@ -91,13 +92,14 @@ class PlotText {
 
   constructor(private readonly speedFigure: HTMLElement, private readonly eulerFigure: HTMLElement) {}
 
-  show(scene: Scene): void {
+  /** `held`: a lesson's open question asks for the path measures; the numbers wait for the answer. */
+  show(scene: Scene, held = false): void {
     const [m0, m1] = scene.compare;
     const names = [METHOD_LABELS[m0], METHOD_LABELS[m1]] as const;
     this.legend.replaceChildren(swatch(methodColor(m0), false), ` ${names[0]} (solid)  `, swatch(methodColor(m1), true), ` ${names[1]} (dashed)`);
     const paths = scene.compare.map((m) => samplePath(scene, m));
     const speeds = paths.map((p) => angularSpeed(p).radPerSecond);
-    const range = (s: Float64Array) => `${(Math.min(...s) / DEG).toFixed(0)} to ${(Math.max(...s) / DEG).toFixed(0)} °/s`;
+    const range = (s: Float64Array) => (held ? `(${WITHHELD_TEXT})` : `${(Math.min(...s) / DEG).toFixed(0)} to ${(Math.max(...s) / DEG).toFixed(0)} °/s`);
     this.speedFigure.setAttribute(
       'aria-label',
       `Angular speed against time: ${names[0]} from ${range(speeds[0]!)}, ${names[1]} from ${range(speeds[1]!)}. Click or drag to move the playhead.`,
@@ -112,12 +114,13 @@ class PlotText {
       `The three ${scene.order} Euler angles against time for ${names[0]} (solid) and ${names[1]} (dashed). Click or drag to move the playhead.`,
     );
     const apart = largestSeparation(paths[0]!, paths[1]!);
+    const shown = (text: string) => (held ? WITHHELD_TEXT : text);
     const rows: [string, string, string?][] = [
       // Words in the method's colour for the page's scheme (styles.css --m-*), readable on the light plots too.
-      [`${names[0]} turns`, fmtDeg(pathLength(paths[0]!)), `var(--m-${m0}, ${METHOD_CSS[m0]})`],
-      [`${names[1]} turns`, fmtDeg(pathLength(paths[1]!)), `var(--m-${m1}, ${METHOD_CSS[m1]})`],
-      ['Geodesic total', fmtDeg(geodesicTotal(scene))],
-      ['Most apart', `${fmtDeg(apart.angle)} at ${fmtSeconds(apart.time)}`],
+      [`${names[0]} turns`, shown(fmtDeg(pathLength(paths[0]!))), `var(--m-${m0}, ${METHOD_CSS[m0]})`],
+      [`${names[1]} turns`, shown(fmtDeg(pathLength(paths[1]!))), `var(--m-${m1}, ${METHOD_CSS[m1]})`],
+      ['Geodesic total', shown(fmtDeg(geodesicTotal(scene)))],
+      ['Most apart', shown(`${fmtDeg(apart.angle)} at ${fmtSeconds(apart.time)}`)],
     ];
     this.numbers.replaceChildren(
       ...rows.map(([term, value, color]) => {
@@ -143,6 +146,8 @@ class Plots {
   private readonly text: PlotText;
   private speed: Chart | null = null;
   private euler: Chart | null = null;
+  /** Whether the numbers are held back now. */
+  private held = false;
   private builtFor: { scene: Scene; compare: readonly [Method, Method]; order: string; scheme: Scheme; axes: string } | null = null;
   private lastTime = NaN;
   private drawn = 0;
@@ -188,14 +193,21 @@ class Plots {
     this.builtFor = { scene, compare: scene.compare, order: `${scene.frame} ${scene.order}`, scheme: currentScheme(), axes };
     // The size the canvas axes were drawn at, for tests (canvas text cannot be measured in the DOM).
     this.root.dataset.axisPx = axes.split(' ')[0]!;
-    this.text.show(scene);
+    this.showText(state);
   }
 
-  private refreshData(scene: Scene): void {
+  /** The numbers beside the charts, held back while a lesson's question asks for them. */
+  private showText(state: AppState): void {
+    this.held = isWithheld(state.session, 'path-measures');
+    this.text.show(state.scene, this.held);
+  }
+
+  private refreshData(state: AppState): void {
+    const scene = state.scene;
     this.speed?.plot.setData(speedData(scene, scene.compare));
     this.euler?.plot.setData(eulerData(scene, scene.compare));
     if (this.builtFor) this.builtFor = { ...this.builtFor, scene };
-    this.text.show(scene);
+    this.showText(state);
   }
 
   private placePlayheads(): void {
@@ -223,7 +235,8 @@ class Plots {
       built !== null && built.compare[0] === scene.compare[0] && built.compare[1] === scene.compare[1] &&
       built.order === `${scene.frame} ${scene.order}` && built.scheme === currentScheme();
     if (!sameSeries) this.build(state);
-    else if (built.scene !== scene) this.refreshData(scene);
+    else if (built.scene !== scene) this.refreshData(state);
+    else if (isWithheld(state.session, 'path-measures') !== this.held) this.showText(state);
     else if (state.time === this.lastTime) return;
     this.movePlayhead(state.time);
   }

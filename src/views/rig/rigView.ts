@@ -12,6 +12,7 @@ import type { AppState } from '../../model/store';
 import { button, el } from '../../dom/el';
 import { fmt } from '../../text/format';
 import { combinationText, describeRig, formatSpan } from '../../text/rigText';
+import { isWithheld, rigAnglesHeld } from '../../model/lessonSession';
 import type { StateSource, ViewIntents } from '../intents';
 import type { RenderHost } from '../renderHost';
 import { View3D } from '../view3d';
@@ -53,20 +54,20 @@ class RigOverlay {
     element.append(overlay);
   }
 
-  show(rig: RigState, locked: boolean, lockState: RigState, palette: ViewPalette): void {
+  show(rig: RigState, locked: boolean, lockState: RigState, palette: ViewPalette, held = false, anglesHeld = false): void {
     const orderKey = `${rig.frame} ${rig.order}`;
     if (orderKey !== this.orderKey) this.caption.textContent = this.orderKey = orderKey;
     rig.rings.forEach((spec, k) => {
       const lit = locked && k !== 1;
       const line = this.legend[spec.angle]!;
-      line.textContent = `${ANGLE_NAMES[spec.angle]} = ${fmt(rig.angles[spec.angle], 1)}° (${AXIS_NAMES[spec.axis]})`;
+      line.textContent = `${ANGLE_NAMES[spec.angle]} = ${anglesHeld ? '?' : `${fmt(rig.angles[spec.angle], 1)}°`} (${AXIS_NAMES[spec.axis]})`;
       line.style.color = cssColor(lit ? palette.lock : axisColor(palette, spec.axis));
       line.title = `${RING_NAMES[k]} ring, about ${AXIS_NAMES[spec.axis]}`;
       line.classList.toggle('is-locked', lit);
     });
     this.banner.classList.toggle('is-locked', locked);
     this.banner.textContent = locked
-      ? `Gimbal lock: only ${combinationText(lockState.measure.combination)} counts, 3 → 2 degrees of freedom`
+      ? `Gimbal lock: ${held ? 'which of a + c, a − c counts?' : `only ${combinationText(lockState.measure.combination)} counts`}, 3 → 2 degrees of freedom`
       : `Lock gauge ${formatSpan(lockState.measure.span)}`;
   }
 }
@@ -78,6 +79,9 @@ class RigView extends View3D {
   private readonly overlay: RigOverlay;
   private lastScene: Scene | null = null;
   private lastTime = NaN;
+  /** Whether the open question asks which combination survives a lock (then the banner does not say). */
+  private held = false;
+  private anglesHeld = false;
   private shown: RigState | null = null;
   private turn: TurnAnimation | null = null;
 
@@ -147,10 +151,14 @@ class RigView extends View3D {
       this.show(rigStateOf(start.order, start.frame, { angles: turning, locked: false }), start);
       return;
     }
-    if (state.scene === this.lastScene && state.time === this.lastTime) return;
+    const held = isWithheld(state.session, 'lock-combination');
+    const rig = rigState(state.scene, state.time);
+    const anglesHeld = rigAnglesHeld(state.session, state.scene, rig.locked);
+    if (state.scene === this.lastScene && state.time === this.lastTime && held === this.held && anglesHeld === this.anglesHeld) return;
     this.lastScene = state.scene;
     this.lastTime = state.time;
-    const rig = rigState(state.scene, state.time);
+    this.held = held;
+    this.anglesHeld = anglesHeld;
     this.show(rig, rig);
     this.shown = rig;
   }
@@ -164,7 +172,7 @@ class RigView extends View3D {
   /** Draws `rig`'s angles; the lock highlight, banner and weak axis come from `lockState`. */
   private show(rig: RigState, lockState: RigState): void {
     this.parts.pose(rig, lockState);
-    this.overlay.show(rig, lockState.locked, lockState, this.palette);
+    this.overlay.show(rig, lockState.locked, lockState, this.palette, this.held, this.anglesHeld);
     this.labelsDirty = true;
   }
 }
@@ -186,8 +194,9 @@ export function mountGimbalRig(
 ): GimbalRig {
   let last = '';
   const describe = () => {
-    const { scene, time } = state.get();
-    const text = describeRig(rigState(scene, time));
+    const { scene, time, session } = state.get();
+    const rig = rigState(scene, time);
+    const text = describeRig(rig, isWithheld(session, 'lock-combination'), rigAnglesHeld(session, scene, rig.locked));
     if (text !== last) element.setAttribute('aria-label', (last = text));
   };
   describe();

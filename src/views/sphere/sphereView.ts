@@ -302,6 +302,10 @@ class SphereView extends View3D {
   }
 
   /** Looks along `direction` at the content's bounding sphere, centred in the free part of the view and filling FRAME_FILL of it. */
+  resetView(): void {
+    this.frame(HOME_DIRECTION);
+  }
+
   private frame(direction: THREE.Vector3, content = this.contentSphere()): void {
     this.framed = content;
     this.scaleMarkers(content.radius);

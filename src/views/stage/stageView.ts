@@ -75,6 +75,10 @@ class StageView extends View3D {
     this.controls.saveState();
   }
 
+  resetView(): void {
+    this.placeCamera();
+  }
+
   private placeCamera(): void {
     this.controls.target.set(0, 0, 0);
     this.camera.position.copy(VIEW_DIRECTION).multiplyScalar(fitDistance(this.layout, this.size.width / Math.max(1, this.size.height)));

@@ -32,7 +32,7 @@ describe('the saved scene', () => {
     store.update({ time: 0.75 });
     expect(storage.getItem(STORAGE_KEY)).toBeNull();
     vi.advanceTimersByTime(1000);
-    expect(loadSavedScene(storage)).toEqual(sceneToInput(scene, 0.75));
+    expect(loadSavedScene(storage)).toEqual({ ...sceneToInput(scene, 0.75), lesson: '', seed: 0 });
     vi.useRealTimers();
   });
 

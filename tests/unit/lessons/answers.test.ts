@@ -90,11 +90,12 @@ describe('seeded questions', () => {
   });
 });
 
-describe('the seed in a scene', () => {
-  it('is set by setScene input, kept otherwise, and checked', () => {
-    const { scene } = applySceneInput({ seed: 12345 }, defaultScene(), 0);
-    expect(scene.seed).toBe(12345);
-    expect(applySceneInput({ order: 'ZYX' }, scene, 0).scene.seed).toBe(12345);
+describe('the seed in scene input', () => {
+  it('goes to the lesson session, not the scene, and is checked', () => {
+    const { scene, session } = applySceneInput({ seed: 12345 }, defaultScene(), 0);
+    expect(session).toEqual({ seed: 12345 });
+    expect(scene).not.toHaveProperty('seed');
+    expect(applySceneInput({ order: 'ZYX' }, scene, 0).session).toEqual({});
     expect(() => applySceneInput({ seed: -1 }, scene, 0)).toThrow(RangeError);
     expect(() => applySceneInput({ seed: 1.5 }, scene, 0)).toThrow(RangeError);
     expect(() => applySceneInput({ seed: 2 ** 32 }, scene, 0)).toThrow(RangeError);
@@ -102,10 +103,10 @@ describe('the seed in a scene', () => {
   });
   it('travels in the link and comes back; a link without one keeps the seed it opens on', () => {
     const { scene } = applySceneInput({ seed: 4294967295, lesson: 'sphere' }, defaultScene(), 0);
-    const hash = encodeScene(scene, 1);
+    const hash = encodeScene(scene, 1, { lesson: 'sphere', seed: 4294967295 });
     expect(hash).toContain('seed=4294967295');
     const back = sceneFromHash(hash);
-    expect(back.ok && back.scene.seed).toBe(4294967295);
+    expect(back.ok && back.session).toEqual({ lesson: 'sphere', seed: 4294967295 });
     const without = decodeHash(hash.replace(/&seed=\d+/, ''));
     expect(without.ok && without.input.seed).toBeUndefined();
     expect(decodeHash(hash.replace(/seed=\d+/, 'seed=-3')).ok).toBe(false);

@@ -79,8 +79,8 @@ describe('the lesson catalogue', () => {
   });
 
   it.each(each)('%s: the preset is a valid scene, it opens on step 1, and every step lies on its timeline', (_id, lesson) => {
-    const { scene } = applySceneInput({ ...lesson.preset, lesson: lesson.id }, defaultScene(), 0);
-    expect(scene.lesson).toBe(lesson.id);
+    const { scene, session } = applySceneInput({ ...lesson.preset, lesson: lesson.id }, defaultScene(), 0);
+    expect(session.lesson).toBe(lesson.id);
     expect(lesson.preset.time).toBe(lesson.steps[0]!.time);
     const { start, end } = keyRange(scene);
     expect(lesson.steps.length).toBeGreaterThanOrEqual(2);

@@ -128,8 +128,8 @@ describe.each(each)('the %s task', (id, lesson) => {
     }
   });
 
-  it('labels its fields uniquely, and reveals through a valid scene that keeps the lesson and the seed', () => {
-    const base = applySceneInput({ ...lesson.preset, lesson: lesson.id, seed: 5 }, defaultScene(), 0).scene;
+  it('labels its fields uniquely, and reveals through a valid scene that leaves the lesson session alone', () => {
+    const base = applySceneInput(lesson.preset, defaultScene(), 0).scene;
     for (const challenge of allChallenges(lesson)) {
       const labels = challenge.fields.map((f) => f.label);
       expect(new Set(labels).size).toBe(labels.length);
@@ -139,9 +139,7 @@ describe.each(each)('the %s task', (id, lesson) => {
       if (challenge.reveal) {
         expect(challenge.reveal).not.toHaveProperty('lesson');
         expect(challenge.reveal).not.toHaveProperty('seed');
-        const { scene } = applySceneInput(challenge.reveal, base, 0);
-        expect(scene.lesson).toBe(lesson.id);
-        expect(scene.seed).toBe(5);
+        expect(applySceneInput(challenge.reveal, base, 0).session).toEqual({});
       }
     }
   });

@@ -175,4 +175,41 @@ describe('Store', () => {
     expect(steps).toBe(200);
     expect(store.get().scene.keyframes[1]!.time).toBe(5);
   });
+
+  it('queues a change made by a listener: every listener sees the states in the order they happened', () => {
+    const store = new Store();
+    const end = store.get().scene.keyframes.at(-1)!.time;
+    store.update({ time: end });
+    // The first listener answers "play at the end" by rewinding, as the playback clock does.
+    store.subscribe((state, previous) => {
+      if (state.playing && !previous.playing && state.time === end) store.update({ time: 0 });
+    });
+    const seen: [number, boolean][] = [];
+    store.subscribe((state) => seen.push([state.time, state.playing]));
+    store.update({ playing: true });
+    expect(seen).toEqual([[end, true], [0, true]]);
+    expect(store.get().time).toBe(0);
+  });
+
+  it('select calls its listener only when the selected value changes', () => {
+    const store = new Store();
+    const sessions: string[] = [];
+    store.select((state) => state.session, (session) => sessions.push(session.lesson));
+    store.update({ time: 1 });
+    store.update({ session: { ...store.get().session, lesson: 'gimbal-lock' } });
+    store.update({ time: 2 });
+    expect(sessions).toEqual(['gimbal-lock']);
+  });
+
+  it('reset goes back to a fresh state with an empty history', () => {
+    const store = new Store();
+    const start = store.get().scene;
+    store.commitScene(withTimes(start, [0, 9]), { label: 'edit' });
+    store.update({ session: { ...store.get().session, lesson: 'sphere' } });
+    store.reset(initialState());
+    expect(store.get().scene.keyframes).toEqual(start.keyframes);
+    expect(store.get().session.lesson).toBe('');
+    expect(store.canUndo()).toBe(false);
+    expect(store.canRedo()).toBe(false);
+  });
 });
