@@ -2,7 +2,7 @@
 // question on the page (window.gimbalLab reports the same text), the answer is computed here
 // from src/math, independently of the lessons' own question generators, and typed into the
 // fields by their labels.
-import type { Page } from '@playwright/test';
+import { expect, type Page } from '@playwright/test';
 import {
   angleBetween, conjugate, dot, fromAxisAngle, fromEuler, interpolate, inverse, multiply, quat, rotate, toAxisAngle, toEuler, vec3,
   type EulerFrame, type EulerOrder, type Quat, type Vec3,
@@ -222,3 +222,13 @@ export async function nextQuestion(page: Page): Promise<void> {
 }
 
 export { taskRegion };
+
+/** Answers the open question the intended way (computed from its text alone) and checks it. */
+export async function answerRight(page: Page, id: string): Promise<Fill[]> {
+  const task = await page.evaluate(() => window.gimbalLab.getState().task);
+  const fills = SOLVERS[id]!(task!.question);
+  await fillAnswer(page, fills);
+  await submit(page);
+  await expect(taskRegion(page).locator('.task-feedback')).toHaveText(/^Right\./);
+  return fills;
+}

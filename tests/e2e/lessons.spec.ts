@@ -4,7 +4,7 @@
 // One page is shared by the serial block (lessons reset through the navigation and setScene).
 import { test as base, type Browser, type Page } from '@playwright/test';
 import { test, expect } from './fixtures';
-import { fillAnswer, nextQuestion, SOLVERS, submit, taskRegion, type Fill } from './lessonSolvers';
+import { answerRight, fillAnswer, nextQuestion, SOLVERS, submit, taskRegion } from './lessonSolvers';
 
 const LESSONS = [
   { id: 'tweening', title: 'Keyframes and tweening' },
@@ -50,15 +50,6 @@ async function openLesson(page: Page, title: string, seed: number): Promise<void
   await expect.poll(async () => (await state(page)).seed).toBe(seed);
 }
 
-/** Answers the open question the intended way and checks it. */
-async function answerRight(page: Page, id: string): Promise<Fill[]> {
-  const { question } = await task(page);
-  const fills = SOLVERS[id]!(question);
-  await fillAnswer(page, fills);
-  await submit(page);
-  await expect(taskRegion(page).locator('.task-feedback')).toHaveText(/^Right\./);
-  return fills;
-}
 
 base.describe('every lesson, on one page', () => {
   base.describe.configure({ mode: 'serial' });
