@@ -85,7 +85,7 @@ function axisAngleChallenge(random: Random): Challenge {
     hints: [
       'Follow the body\'s axes: where do x, y and z end up after both turns? The rotation axis is the direction that ends up where it started.',
       'Multiply the two turns as quaternions, [cos θ/2, n sin θ/2] each, then read the axis and angle from the product: w = cos θ/2. A turn about a body axis multiplies on the right, about a world axis on the left.',
-      'Enter the two turns as key 2\'s Euler angles (Keyframes panel), then read its axis-angle in the Readouts panel.',
+      'Check your product before you answer: it must be a unit quaternion, its w is cos of half the angle you give, and its vector part points along your axis.',
     ],
     reveal: {
       keyframes: [
@@ -135,7 +135,7 @@ export const axisAngle: Lesson = {
     p('Rotating a vector $v$ by $\\theta$ about $n$ (slide 17): split $v$ into its part along the axis, $v_\\parallel = (n\\cdot v)\\,n$, which stays, and its part across, $v_\\perp = v - v_\\parallel$, which turns by $\\theta$ in the plane perpendicular to $n$: $R(v_\\perp) = v_\\perp\\cos\\theta + (n\\times v)\\sin\\theta$ (because $n \\times v_\\perp = n \\times v$). The sum is the Rodrigues formula:'),
     math('R(v) = v\\cos\\theta + n\\,(n\\cdot v)(1-\\cos\\theta) + (n\\times v)\\sin\\theta'),
     figure(rodriguesWidget, ['quaternion']),
-    p(`Key 2 is built from two Euler turns of 90° (about $x$, then about the new $z$), yet it is one turn of ${fmt(deg(PRESET_TURN.angle), 0)}° about the diagonal ${presetAxis}. SLERP turns about that one axis all the way; the Euler path, which turns the rings one after the other in proportion, does not.`),
+    p(`Key 2 is built from two Euler turns of 90° (about $x$, then about the new $z$), yet it is one turn of ${fmt(deg(PRESET_TURN.angle), 0)}° about the diagonal ${presetAxis}. SLERP turns about that one axis all the way; the Euler path, which changes all three angles at once, each linearly in time, does not.`),
   ],
   preset: {
     order: 'XYZ',

@@ -74,7 +74,7 @@ function compositionChallenge(random: Random): Challenge {
     hints: [
       'Two things decide the product: with q v q̄ the first turn stands on the right, and a turn about the body\'s own axis is that world turn carried along by the first turn.',
       'About a world axis: q = q₂ q₁. About the body\'s axis: q = q₁ q₂. Multiply with the product rule, each turn being [cos θ/2, n sin θ/2].',
-      'For the pose, follow the nose and the fin turn by turn, or enter both turns as keys and watch the stage.',
+      'For the pose, follow the nose and the fin turn by turn: a quarter turn about z sends +x to +y; about x it sends +z to −y; about y it sends +z to +x.',
     ],
     reveal: {
       keyframes: [
@@ -131,6 +131,9 @@ export const composition: Lesson = {
     math('q_2\\,(q_1\\,v\\,\\bar q_1)\\,\\bar q_2 = (q_2 q_1)\\,v\\,\\overline{(q_2 q_1)}'),
     p('So the composite is $q_2 q_1$: read from right to left, "$q_1$, then $q_2$", like matrices acting on column vectors, $M_2 M_1 v$.'),
     p('Slide 23 proves "rotation by $q_1$ and then by $q_2$ is $q_1 q_2$" with the lecture\'s $\\bar q\\,v\\,q$: $\\bar q_2(\\bar q_1 v q_1)q_2 = \\overline{(q_1q_2)}\\,v\\,(q_1q_2)$. That is right for its sandwich, which turns the other way (lesson 7). The two conventions read products in opposite directions; mixing them is a classic bug.'),
+    p('The same slide then claims the angles add, $\\theta_1 + \\theta_2$. That holds only for two turns about one common axis. Its proof multiplies $[\\cos\\tfrac{\\theta_1}{2}, n_1\\sin\\tfrac{\\theta_1}{2}]\\,[\\cos\\tfrac{\\theta_2}{2}, n_2\\sin\\tfrac{\\theta_2}{2}]$ and writes the vector part as one $n$ times a sum of sines; the product rule gives'),
+    math('n_1\\sin\\tfrac{\\theta_1}{2}\\cos\\tfrac{\\theta_2}{2} + n_2\\cos\\tfrac{\\theta_1}{2}\\sin\\tfrac{\\theta_2}{2} + (n_1 \\times n_2)\\sin\\tfrac{\\theta_1}{2}\\sin\\tfrac{\\theta_2}{2}'),
+    p('Only with $n_1 = n_2 = n$ does the cross term vanish and the rest collapse to $n\\sin\\tfrac{\\theta_1 + \\theta_2}{2}$ (and the scalar part, $\\cos\\tfrac{\\theta_1}{2}\\cos\\tfrac{\\theta_2}{2} - \\sin\\tfrac{\\theta_1}{2}\\sin\\tfrac{\\theta_2}{2}\\,(n_1\\cdot n_2)$, to $\\cos\\tfrac{\\theta_1+\\theta_2}{2}$). Two turns about different axes are one turn about a third axis, by an angle that is not the sum.'),
     p('Which axis the second turn is about matters too. About a fixed world axis, $q_2$ acts on the whole pose $q_1$ made: $q_2 q_1$, on the left. About the body\'s own axis, that axis is where $q_1$ carried the world axis, the turn about it is $q_1 q_2 \\bar q_1$, and'),
     math('(q_1 q_2 \\bar q_1)\\,q_1 = q_1 q_2'),
     p('on the right. So intrinsic angles (about the body\'s moved axes) compose on the right, extrinsic ones (about the world axes) on the left, and matrices alike: intrinsic XYZ is $R_x(a)R_y(b)R_z(c)$, extrinsic XYZ is $R_z(c)R_y(b)R_x(a)$.'),

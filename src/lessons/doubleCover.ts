@@ -50,7 +50,7 @@ function doubleCoverChallenge(random: Random): Challenge {
     hints: [
       'How many degrees has the body turned at t? The quaternion holds half of that angle.',
       'q = [cos θ/2, n sin θ/2] with θ = rate × t, without folding θ back into one turn: the sign of w tells which of the two quaternions the path has reached.',
-      'Set the dials below to the angle turned: the right-hand dial shows q.',
+      'After t seconds the body has turned θ = rate · t; q = [cos θ/2, n sin θ/2] has gone θ/2 round its circle, so it is back at +1 only when θ/2 reaches 360°.',
     ],
     reveal: {
       keyframes: Array.from({ length: 9 }, (_, k) => {
@@ -146,7 +146,7 @@ export const doubleCover: Lesson = {
     p('Follow $q = [\\cos\\frac{\\theta}{2}, n\\sin\\frac{\\theta}{2}]$ while the body turns steadily about one axis. After one full turn the body is back where it started, but $q = -1$; only after 720° is $q$ back at $+1$. The dials show both.'),
     figure(dialsWidget, ['quaternion']),
     p('This is not bookkeeping. In the plate (or belt) trick, hold a plate flat on your palm and turn it one full turn about the vertical, passing it under your arm: your arm ends twisted. Keep turning the same way for a second full turn, over your arm this time, and the arm comes out straight. A motion from rest back to rest that turns once cannot be shrunk to standing still; one that turns twice can. The quaternion remembers which: the path ends at $-1$, or at $+1$.'),
-    p('Why both signs exist: a unit quaternion holds the half angle, so one tour of all orientations takes $q$ only half way round $S^3$. Interpolation must therefore choose, for every key, between $q$ and $-q$: the nearer one gives the short way round (lesson 12). The preset turns the body twice about $z$; the S³ view shows $q$ going out through $-1$ (at infinity in the stereographic view) and coming back.'),
+    p('Why both signs exist: a unit quaternion holds the half angle, so a closed 360° turn of the body lifts to half a great circle of $S^3$, from $q$ to $-q$; only a second full turn closes the circle. Interpolation must therefore choose, for every key, between $q$ and $-q$: the nearer one gives the short way round (lesson 12). The preset turns the body twice about $z$; the S³ view shows $q$ going out through $-1$ (at infinity in the stereographic view) and coming back.'),
   ],
   preset: {
     order: 'XYZ',

@@ -2,15 +2,20 @@
 // poses where it locks; another order only moves the lock elsewhere. The rule says where:
 // which body axis lies along which world axis. A table shows, for one body pose, how far
 // each of the 24 order/frame pairs is from its lock.
-import { EULER_ORDERS, isProperEuler, toEuler, type EulerFrame, type EulerOrder } from '../math';
+import { EULER_ORDERS, fromEuler, isProperEuler, toEuler, type EulerFrame, type EulerOrder } from '../math';
 import { dataTable, el } from '../dom/el';
 import { orientationAt } from '../model/sampling';
 import type { AppState } from '../model/store';
 import { fmt } from '../text/format';
-import { axisTurn, choiceField, deg, quatText } from './format';
+import { axisTurn, choiceField, deg, DEGREE, quatText } from './format';
 import { multiply } from '../math';
 import type { Random } from './random';
 import { figure, list, p, type Answer, type Challenge, type Lesson, type LessonWidget } from './types';
+
+/** The preset's key 2, locked in intrinsic XYZ (b = 90°). */
+export const KEY2_XYZ: readonly [number, number, number] = [30, 90, 0];
+/** How far key 2's middle angle is from the ZYX lock (±90°), in degrees: computed, not written. */
+export const KEY2_ZYX_GAP = 90 - Math.abs(deg(toEuler(fromEuler(KEY2_XYZ.map((d) => d * DEGREE) as [number, number, number], 'XYZ'), 'ZYX').angles[1]));
 
 const AXIS_OF = { X: 'x', Y: 'y', Z: 'z' } as const;
 const BODY_NAMES = { x: 'body x (nose)', y: 'body y (wing)', z: 'body z (fin)' } as const;
@@ -67,7 +72,7 @@ function lockChallenge(random: Random): Challenge {
     explanation: 'The lock comes when the middle turn lays the last turn\'s axis onto the first one\'s. The new keys hold one locked pose for each order: step through them with the lock table open, or set each order in the Rig panel.',
     hints: [
       'The lock is where the first and the last ring turn the body about the same axis. Which of them is a world axis and which a body axis depends on the frame.',
-      'Intrinsic ABC: the first turn is about world A, the last about the body\'s C. Extrinsic ABC: the first about world A, the last about world C, which is the body\'s A turned by the other two. Proper ABA: both are A.',
+      'Intrinsic ABC: the first turn is about world A, the last about the body\'s C, and the order locks when body C lies along world A. Extrinsic ABC: every turn is about a world axis, A, then B, then C; the first turn, about world A, is carried by the other two onto the body\'s A axis, so the order locks when body A lies along world C. Proper ABA: both are A.',
       'Set an order in the Rig panel, put b at its lock (±90°, or 0° for a proper order) and look where the body\'s axes point in the stage.',
     ],
     reveal: {
@@ -130,16 +135,16 @@ export const lockEverywhere: Lesson = {
       'Extrinsic ABC is intrinsic CBA with the angles reversed, so it locks when the body\'s A axis points along world C.',
       'A proper order ABA locks when the body\'s A axis points along world A: $b = 0°$ or $180°$. The identity itself is locked in every proper order.',
     ),
-    p('Aircraft use yaw, pitch and roll (intrinsic ZYX): the lock is the nose straight up or straight down (body $x$ along world $z$), a pose few aircraft fly, but a camera looking straight up meets it at once. Below, for the pose at the playhead, how far each order\'s middle angle is from its lock. Key 2 is locked in XYZ and far from the lock in ZYX; key 3, nose up and rolled, is the other way round.'),
+    p(`Aircraft use yaw, pitch and roll (intrinsic ZYX): the lock is the nose straight up or straight down (body $x$ along world $z$), a pose few aircraft fly, but a camera looking straight up meets it at once. Below, for the pose at the playhead, how far each order's middle angle is from its lock. Key 2 is locked in XYZ and ${fmt(KEY2_ZYX_GAP, 0)}° from the lock in ZYX; key 3, nose up and rolled, is the other way round.`),
     figure(lockTable, ['lock-combination']),
-    p('No order escapes: a theorem of topology says that every smooth description of all orientations by three angles has poses where it folds and loses a degree of freedom. The orientations are not shaped like the space of three angles. Quaternions avoid the problem by using four numbers with one constraint, $w^2 + x^2 + y^2 + z^2 = 1$.'),
+    p('No order escapes. Three angles, each running round a full turn, make a 3-torus (a cube whose opposite faces are glued), and a map from the 3-torus onto all orientations cannot be smooth and free of folds everywhere: it would then be a covering map, and a covering keeps loops that do not shrink from shrinking. On the torus a loop that does not shrink still does not when taken twice; among orientations every loop taken twice shrinks to nothing (a 360° turn does not shrink away, a 720° one does: lesson 9). So every three-angle description, whatever its order, has poses where it folds and loses a degree of freedom. Quaternions avoid the problem by using four numbers with one constraint, $w^2 + x^2 + y^2 + z^2 = 1$.'),
   ],
   preset: {
     order: 'XYZ',
     frame: 'intrinsic',
     keyframes: [
       { time: 0, euler: [0, 0, 0] },
-      { time: 2, euler: [30, 90, 0] },
+      { time: 2, euler: [...KEY2_XYZ] },
       { time: 4, q: { w: NOSE_UP_ROLLED.w, x: NOSE_UP_ROLLED.x, y: NOSE_UP_ROLLED.y, z: NOSE_UP_ROLLED.z } },
     ],
     compare: ['euler', 'slerp'],

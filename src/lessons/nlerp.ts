@@ -72,7 +72,7 @@ function nlerpChallenge(random: Random): Challenge {
     hints: [
       'SLERP turns at constant speed: at u it has turned u·θ. NLERP normalises the straight blend of the two quaternions, which are φ = θ/2 apart on S³.',
       'The blend (1 − u) q₀ + u q₁ makes the angle ψ with q₀, tan ψ = u sin φ / (1 − u + u cos φ); NLERP has turned 2ψ.',
-      'The lead curve below draws NLERP − SLERP for keys 1 and 2 of the scene: give key 2 a turn of this many degrees from rest.',
+      'NLERP moves slower than SLERP near the keys and faster in the middle: it lags behind in the first half, draws level exactly at u = ½ (the chord\'s midpoint projects onto the arc\'s), and leads in the second half. Which half is u in?',
     ],
     reveal: {
       keyframes: [

@@ -54,7 +54,7 @@ function solveChallenge(random: Random): Challenge {
     hints: [
       'Undo q₁ the way it was applied: it stands on the left of q, so multiply both sides on the left by its inverse.',
       'q₁⁻¹ = q̄₁ / ‖q₁‖² (slide 19). Then q = q₁⁻¹ · p, with the product rule [s₁s₂ − v₁·v₂, s₁v₂ + s₂v₁ + v₁ × v₂].',
-      'The calculator below multiplies in both orders and shows q₁⁻¹: put q₁⁻¹ in its first row and p in its second.',
+      'Check your q: multiply q₁ · q out again; it must give p. Multiplying in the other order (q · q₁) generally does not.',
     ],
   };
 }

@@ -78,7 +78,7 @@ function rotateChallenge(random: Random): Challenge {
       lecture
         ? 'q̄ v q turns by −θ: apply the Rodrigues formula with −θ, or multiply q̄ · [0, v] · q out with the product rule.'
         : 'Apply the Rodrigues formula, v cos θ + n (n·v)(1 − cos θ) + (n × v) sin θ, or multiply q · [0, v] · q̄ out with the product rule.',
-      'The quaternion calculator in lesson 6 multiplies quaternions: q · [0, v] first, then the result · q̄.',
+      'By the product rule [s₁s₂ − v₁·v₂, s₁v₂ + s₂v₁ + v₁ × v₂]: first q · [0, v], then that times q̄. The scalar part of the result must come out 0, a check on your arithmetic.',
     ],
     reveal: {
       keyframes: [
@@ -193,7 +193,8 @@ export const quaternionRotation: Lesson = {
     math('\\bar q\\,v\\,q = v\\cos\\theta + n\\,(n\\cdot v)(1-\\cos\\theta) - (n\\times v)\\sin\\theta'),
     p('Slide 21\'s last line, with $+(n\\times v)\\sin\\theta$, is the expansion of $q\\,v\\,\\bar q$, and so are the matrices on slides 24–25 (lesson 10). So $\\bar q\\,v\\,q$ turns by $-\\theta$: the same axis, the other way round. This lab uses $q\\,v\\,\\bar q$ throughout. Below, both sandwiches for key 2.'),
     figure(trapWidget, ['quaternion-algebra']),
-    p('The consequence is the order of composition (slide 23): with $\\bar q\\,v\\,q$, "$q_1$, then $q_2$" is $q_1 q_2$; with $q\\,v\\,\\bar q$ it is $q_2 q_1$ (next lesson). Slide 23 also says that turning by $\\theta$ about $n$ and by $-\\theta$ about $-n$ are the same: indeed $[\\cos(-\\tfrac{\\theta}{2}), -n\\sin(-\\tfrac{\\theta}{2})] = [\\cos\\tfrac{\\theta}{2}, n\\sin\\tfrac{\\theta}{2}]$, the same quaternion $q$, not $-q$ ($-q$ is the turn by $\\theta - 360°$, lesson 9).'),
+    p('The consequence is the order of composition (slide 23): with $\\bar q\\,v\\,q$, "$q_1$, then $q_2$" is $q_1 q_2$; with $q\\,v\\,\\bar q$ it is $q_2 q_1$ (next lesson). Slide 23 also says that turning by $\\theta$ about $n$ and by $-\\theta$ about $-n$ are the same, and proves it with the line $[\\cos\\tfrac{\\theta}{2}, -n\\sin\\tfrac{\\theta}{2}] = [\\cos\\tfrac{\\theta}{2}, n\\sin\\tfrac{\\theta}{2}]$. As written that is false: its left side is $\\bar q$, the turn by $-\\theta$ about $n$. The true statement puts both signs in: $[\\cos(-\\tfrac{\\theta}{2}), -n\\sin(-\\tfrac{\\theta}{2})] = [\\cos\\tfrac{\\theta}{2}, n\\sin\\tfrac{\\theta}{2}]$, the same quaternion $q$, not $-q$ ($-q$ is the turn by $\\theta - 360°$, lesson 9).'),
+    p('The slide\'s proof that $v$ is invariant under turns about itself has a sign slip in its middle step. With $q = [s, c\\,v]$, the product rule gives $[s, -c\\,v]\\,[0, v] = [c\\,(v\\cdot v),\\ s\\,v]$, not $[-c\\,v\\cdot v,\\ s\\,v]$; only with the plus sign does the last step come out as $[0,\\ (s^2 + c^2\\,v\\cdot v)\\,v] = [0, v]$.'),
   ],
   preset: {
     order: 'XYZ',

@@ -67,9 +67,10 @@ function squadChallenge(random: Random): Challenge {
   let segments: Segment[];
   let speeds: number[];
   do {
-    const first = random.int(0, 2) as 0 | 1 | 2;
-    const axes = [first, ((first + random.int(1, 2)) % 3) as 0 | 1 | 2];
-    axes.push(((axes[1]! + random.int(1, 2)) % 3) as 0 | 1 | 2);
+    // The next segment turns about the same body axis a third of the time: then the key changes
+    // the speed only, otherwise the direction too.
+    const axes = [random.int(0, 2) as 0 | 1 | 2];
+    for (let k = 1; k < 3; k++) axes.push((random.next() < 1 / 3 ? axes[k - 1]! : (axes[k - 1]! + random.int(1, 2)) % 3) as 0 | 1 | 2);
     segments = axes.map((axis) => ({ axis, degrees: random.int(3, 12) * 10, seconds: random.pick([0.5, 1, 1.5, 2]) }));
     speeds = segments.map((s) => s.degrees / s.seconds);
   } while (Math.abs(Math.abs(speeds[1]! - speeds[0]!) - Math.abs(speeds[2]! - speeds[1]!)) < 10 || speeds[0] === speeds[1] || speeds[1] === speeds[2]);
@@ -77,6 +78,7 @@ function squadChallenge(random: Random): Challenge {
   const bigger = Math.abs(jumps[0]!) > Math.abs(jumps[1]!) ? 0 : 1;
   const key = String(bigger + 2);
   const change = jumps[bigger]!;
+  const turns = segments[bigger]!.axis !== segments[bigger + 1]!.axis ? 'changes' : 'stays';
   const describe = (s: Segment, i: number) => `${i === 0 ? '' : 'then '}${s.degrees}° about ${i === 0 ? '' : 'the body\'s '}${AXIS_LETTERS[s.axis]} in ${num(s.seconds, 1)} s`;
   let q: Quat = { w: 1, x: 0, y: 0, z: 0 };
   let time = 0;
@@ -88,27 +90,26 @@ function squadChallenge(random: Random): Challenge {
   }
   return {
     question: [
-      p(`From rest: ${segments.map(describe).join(', ')}. At which key does piecewise SLERP's angular speed change more, and by how much (after − before)? How smooth is SQUAD there?`),
+      p(`From rest: ${segments.map(describe).join(', ')}. At which key does piecewise SLERP's angular speed change more, and by how much (after − before)? Does the axis it turns about change there too?`),
     ],
     fields: [
       choiceField('key', 'Bigger change at', [['2', 'key 2'], ['3', 'key 3']]),
       numberField('change', 'Change in speed', 0.5, '°/s'),
-      choiceField('velocity', 'SQUAD\'s angular velocity at the keys', [['continuous', 'continuous'], ['jumps', 'jumps']]),
-      choiceField('acceleration', 'SQUAD\'s angular acceleration at the keys', [['continuous', 'continuous'], ['jumps', 'jumps']]),
+      choiceField('axis', 'The axis of turning at that key', [['changes', 'changes'], ['stays', 'stays the same']]),
     ],
-    solutions: [{ key, change, velocity: 'continuous', acceleration: 'jumps' }],
+    solutions: [{ key, change, axis: turns }],
     mistakes: [
-      { answer: { key, change: -change, velocity: 'continuous', acceleration: 'jumps' }, feedback: 'The size is right, the sign is not: the change is the speed after the key minus the speed before.' },
+      { answer: { key, change: -change, axis: turns }, feedback: 'The size is right, the sign is not: the change is the speed after the key minus the speed before.' },
     ],
     comment: (answer) =>
-      answer.velocity !== 'continuous' || answer.acceleration !== 'jumps'
-        ? 'About SQUAD: it is built to be C¹. Which derivative of the orientation does that make continuous, and which one does it leave free to jump?'
+      answer.axis !== turns
+        ? 'About the axis: a turn about the body\'s own axis that the last segment also turned about continues about the same line in space; a new body axis is a new direction.'
         : '',
-    explanation: 'Each SLERP segment turns at its own constant speed, angle over duration, so the speed steps at every key. SQUAD is a C¹ spline: its angular velocity is continuous at the keys, its angular acceleration is not. The keys are now in the scene, with the playhead on that key: the plots show the step, and the widget the acceleration jump.',
+    explanation: 'Each SLERP segment turns at its own constant speed, angle over duration, about its own axis, so at a key the speed can step, the direction can change, or both. SQUAD is a C¹ spline: its angular velocity (speed and direction) is continuous at the keys, its angular acceleration is not. The keys are now in the scene, with the playhead on that key: the plots show the step, and the widget the acceleration jump.',
     hints: [
       'Piecewise SLERP turns each segment at a constant speed: the segment\'s angle divided by its duration.',
-      'Work out the three speeds, then the two changes at keys 2 and 3. For SQUAD, recall what C¹ means: the first derivative is continuous, the second need not be.',
-      'The angular-speed plot shows SLERP\'s steps; the widget below lists the jumps of both methods at each key.',
+      'Work out the three speeds, then the two changes at keys 2 and 3. For the axis, compare the axes of the two segments that meet at the key.',
+      'Speed is angle over time, per segment: a segment twice as long at the same angle is half as fast. The change at a key is the speed after it minus the speed before it, so it can be negative.',
     ],
     reveal: { keyframes, compare: ['slerp', 'squad'], slerpPath: 'shortest', time: keyframes[bigger + 1]!.time },
   };
@@ -199,7 +200,7 @@ export const severalKeys: Lesson = {
   short: 'SQUAD',
   slides: 'slide 33',
   text: [
-    p('With more than two keys, SLERP runs key to key, one great-circle arc after another. Each arc has its own constant angular velocity, so at every interior key the velocity jumps: the body changes speed and direction at once. The lecture (slide 33): "spherical linear interpolation between multiple orientations generates discontinuities in the derivative at the interpolated points", like straight lines between positions; splines smooth those.'),
+    p('With more than two keys, SLERP runs key to key, one great-circle arc after another. Each arc has its own constant angular velocity, so at an interior key the angular velocity can jump: the body may change its speed, its direction of turning, or both (a key that continues about the same axis changes the speed only). The lecture (slide 33): "spherical linear interpolation between multiple orientations generates discontinuities in the derivative at the interpolated points", like straight lines between positions; splines smooth those.'),
     p('SQUAD is a spline on $S^3$. Between keys $q_i$ and $q_{i+1}$ it blends two SLERPs, towards inner control points $s_i$ chosen from the neighbouring keys:'),
     math('\\begin{aligned} \\operatorname{squad}(u) = \\operatorname{slerp}\\big(&\\operatorname{slerp}(q_i, q_{i+1}; u), \\\\ &\\operatorname{slerp}(s_i, s_{i+1}; u);\\ 2u(1-u)\\big) \\end{aligned}'),
     p('With the control points chosen from the neighbours, the curve arrives at and leaves each key with the same angular velocity, direction and magnitude: SQUAD is a C¹ spline. It is not C²: its angular acceleration still jumps at the keys, as the plot shows. (Shoemake\'s $s_i = q_i \\exp\\!\\big(-\\tfrac14(\\log(q_i^{-1}q_{i+1}) + \\log(q_i^{-1}q_{i-1}))\\big)$ is C¹ only for evenly spaced keys; this lab scales the tangents by the segment durations, so the velocity stays continuous for unevenly spaced keys too, as VRML keys usually are.)'),

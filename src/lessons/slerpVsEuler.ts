@@ -104,7 +104,7 @@ function slerpChallenge(random: Random): Challenge {
     hints: [
       'Start from the angle between the two keys on S³: cos φ = q₀·q₁, the 4D dot product, as given (with its sign).',
       'α(u) = sin((1 − u)φ)/sin φ and β(u) = sin(uφ)/sin φ; the rotation angle is twice the arc, 2φ.',
-      'The α(u), β(u) widget below draws the weights for keys 1 and 2 of the scene: give them these quaternions and the "direct" path.',
+      'Checks: α + β > 1 inside the arc (the chord is shorter than the arc), and with cos φ < 0 the direct formula goes the long way, so the turn is more than 180°.',
     ],
     reveal: {
       keyframes: [
@@ -235,6 +235,7 @@ export const slerpVsEuler: Lesson = {
     p('The second gives $\\alpha = \\cos u\\varphi - \\beta\\cos\\varphi$. Put into the first, the two terms in $\\beta\\cos\\varphi\\cos u\\varphi$ cancel, leaving'),
     math('1 = \\cos^2 u\\varphi + \\beta^2\\,(1 - \\cos^2\\varphi), \\quad\\text{so}\\quad \\beta^2 \\sin^2\\varphi = \\sin^2 u\\varphi'),
     p('Slide 32\'s intermediate equation, $\\beta^2\\cos^2\\varphi + \\beta\\cos\\varphi\\,(1 - 2\\cos u\\varphi) - 1 = 0$, is a slip (at $\\varphi = 90°$ it reads $-1 = 0$), but its result is right:'),
+    p('The right-hand form needs a power of a quaternion. For a unit $q = [\\cos\\varphi, n\\sin\\varphi]$, $\\log q = n\\varphi$ and $\\exp(n\\varphi) = [\\cos\\varphi, n\\sin\\varphi]$, so $q^u = \\exp(u\\log q) = [\\cos u\\varphi,\\ n\\sin u\\varphi]$: the same axis, a fraction $u$ of the arc. With $q = q_0^{-1} q_1$, whose arc is the $\\varphi$ between the keys:'),
     math('\\begin{gathered} \\beta(u) = \\frac{\\sin u\\varphi}{\\sin\\varphi}, \\quad \\alpha(u) = \\frac{\\sin (1-u)\\varphi}{\\sin\\varphi} \\\\ \\operatorname{slerp}(q_0, q_1; u) = \\alpha\\,q_0 + \\beta\\,q_1 = q_0\\,(q_0^{-1} q_1)^u \\end{gathered}'),
     figure(weightsWidget, ['interpolation', 'path-measures']),
     p('The long arc: $q_1$ and $-q_1$ are the same orientation, but on $S^3$ one of them is nearer to $q_0$. If $q_0 \\cdot q_1 < 0$ then $\\varphi > 90°$, and the formula as written takes the long arc, a turn of $360° - \\theta$ instead of $\\theta$, in both of its forms: $q_0^{-1} q_1$ then has $w < 0$, and its power walks the long way round too. Players (VRML, X3D, glTF) flip $q_1$ first, the "shortest" path; "direct" keeps the formula as written.'),

@@ -66,7 +66,7 @@ function sphereChallenge(random: Random): Challenge {
     hints: [
       'The projection from −1 sends q = [w, v] to v/(1 + w): divide the vector part by 1 + w.',
       '−q = [−w, −v]: project it with the same formula. Compare the result with p: it is −p/|p|² (in the circle warm-up, −1/t).',
-      'Key 2 in the Keyframes panel takes a quaternion; with "Show −q" the S³ view draws both points.',
+      'A check: q and −q land on opposite sides of the origin, and the product of their distances from it is 1.',
     ],
     reveal: {
       keyframes: [
@@ -175,10 +175,10 @@ export const sphere: Lesson = {
   slides: 'slide 30 (and 23)',
   text: [
     p('Unit quaternions satisfy $w^2 + x^2 + y^2 + z^2 = 1$: "they all lie on the surface of a unit sphere in 4D space" (slide 23), $S^3$. It has three degrees of freedom, like orientations, and every orientation appears on it twice, as $q$ and $-q$.'),
-    p('A great circle divides a sphere into two equal halves; it is a geodesic, the shortest path on the sphere between two of its points (slide 30). Interpolating orientations along great circles of $S^3$ is SLERP (lesson 12).'),
+    p('On the ordinary sphere a great circle divides the surface into two equal halves (slide 30). On $S^3$ a great circle is $S^3$ cut by a 2-plane through the centre, and it divides nothing: one dimension too few. What carries over is the path: through two points $q_0 \\neq \\pm q_1$ passes exactly one great circle, and its short arc is the shortest path on $S^3$ between them. The long arc is a geodesic too, just not the shortest: it is the one direct SLERP takes when $q_0 \\cdot q_1 < 0$ (lesson 12).'),
     p('Four dimensions do not fit on a screen, so the S³ view projects. Warm up one dimension down: project the circle from its point $-1$ onto the line through its centre.'),
     figure(circleWidget, ['quaternion']),
-    p('A point at angle $\\varphi$ lands at $t = \\sin\\varphi / (1 + \\cos\\varphi) = \\tan(\\varphi/2)$, and the opposite point at $-1/t$. One dimension up, a sphere is projected from its south pole onto its equator plane; one more, $S^3$ is projected from $-1$ into space:'),
+    p('A point at angle $\\varphi$ lands at $t = \\sin\\varphi / (1 + \\cos\\varphi) = \\tan(\\varphi/2)$, and the opposite point at $-1/t$. One dimension up, the ordinary sphere $S^2$ is projected the same way from its south pole onto its equator plane: circles through the pole become straight lines, the others circles, and the equator stays where it is. One more, $S^3$ is projected from $-1$ into space:'),
     math('\\begin{aligned} q = [w, v] \\;&\\mapsto\\; p = \\frac{v}{1 + w}, \\qquad |p| = \\tan\\frac{\\theta}{4} \\\\ -q \\;&\\mapsto\\; \\frac{-v}{1 - w} = -\\frac{p}{|p|^2} \\end{aligned}'),
     list(
       'The identity sits at the origin; turns under 180° ($w > 0$) fill the unit ball, turns past 180° ($w < 0$) lie outside it, and $-1$ goes to infinity.',

@@ -74,7 +74,7 @@ export function tweenChallenge(random: Random): Challenge {
     hints: [
       'A key is a fraction of the TimeSensor\'s cycle, not a time: first work out how far into its current cycle the sensor is at t.',
       'The fraction is (t mod T)/T. Blend the two keys around it: y runs 0 → 2 on [0, 0.5] and 2 → 0 on [0.5, 1]; the body turns 90° over the whole cycle.',
-      'This lesson\'s timeline is one cycle (0 to 1): put the playhead at the fraction and read the ball graph.',
+      'An example with other numbers: T = 2 s and t = 3.3 s is 1.3 s into the second cycle, fraction 0.65; that is past the top key at 0.5, so y = 2 − 4·(0.65 − 0.5) = 1.4, and the body has turned 0.65 · 90° = 58.5°.',
     ],
     reveal: { time: f },
   };

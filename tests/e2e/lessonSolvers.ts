@@ -181,6 +181,7 @@ export const SOLVERS: Record<string, (question: string) => Fill[]> = {
   'several-keys'(question) {
     const segments = [...question.matchAll(/(\d+)° about (?:the body's )?([xyz]) in ([\d.]+) s/g)].map(([, a, axis, s]) => ({
       turn: fromAxisAngle(AXIS[axis as Letter], Number(a) * DEG),
+      axis,
       seconds: Number(s),
     }));
     let q = quat(1, 0, 0, 0);
@@ -195,8 +196,7 @@ export const SOLVERS: Record<string, (question: string) => Fill[]> = {
     return [
       { group: 'Bigger change at', option: `key ${at + 2}` },
       { label: 'Change in speed', value: fixed(jumps[at]!, 3) },
-      { group: 'SQUAD\'s angular velocity at the keys', option: 'continuous' },
-      { group: 'SQUAD\'s angular acceleration at the keys', option: 'jumps' },
+      { group: 'The axis of turning at that key', option: segments[at]!.axis === segments[at + 1]!.axis ? 'stays the same' : 'changes' },
     ];
   },
 };

@@ -3,13 +3,13 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import {
-  angleBetween, conjugate, dot, EULER_ORDERS, fromAxisAngle, fromEuler, fromMatrix, interpolate, inverse, isProperEuler,
+  angleBetween, conjugate, dot, EULER_ORDERS, fromAxisAngle, interpolateEuler, fromEuler, fromMatrix, interpolate, inverse, isProperEuler,
   lockedCombination, multiply, negate, pow, quat, rotate, slerp, toAxisAngle, toEuler, toMatrix, vec3,
   type EulerFrame, type EulerOrder, type Mat3, type Vec3,
 } from '../../../src/math';
 import { axisMatrix, lectureRowMatrix, matMul, reversed, transpose } from '../../../src/lessons/eulerOrder';
 import { combinationValue, lockRule } from '../../../src/lessons/gimbalLock';
-import { lockAxes } from '../../../src/lessons/lockEverywhere';
+import { KEY2_ZYX_GAP, lockAxes } from '../../../src/lessons/lockEverywhere';
 import { rodrigues } from '../../../src/lessons/axisAngle';
 import { lectureSandwich, sandwich } from '../../../src/lessons/quaternionRotation';
 import { followedQuaternion } from '../../../src/lessons/doubleCover';
@@ -356,5 +356,108 @@ describe('lesson 6: the algebra the lesson states', () => {
     const ji = multiply(quat(0, 0, 1, 0), quat(0, 1, 0, 0));
     expect([ij.w, ij.x, ij.y, ij.z].map((c) => c + 0)).toEqual([0, 0, 0, 1]);
     expect([ji.w, ji.x, ji.y, ji.z].map((c) => c + 0)).toEqual([0, 0, 0, -1]);
+  });
+});
+
+// The statements the lessons correct, each checked against src/math.
+describe('statements the lessons correct', () => {
+  const cross3 = (a: Vec3, b: Vec3) => vec3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
+  const dot3 = (a: Vec3, b: Vec3) => a.x * b.x + a.y * b.y + a.z * b.z;
+
+  it('axis-angle: Euler interpolation changes all three angles at once, each linearly, not the rings one after the other', () => {
+    const keys = [{ time: 0, angles: [0, 0, 0] as const }, { time: 2, angles: [90 * DEG, 60 * DEG, -30 * DEG] as const }];
+    const at = toEuler(interpolateEuler(keys, 0.5, 'XYZ'), 'XYZ').angles;
+    expect(at[0]).toBeCloseTo(22.5 * DEG, 12);
+    expect(at[1]).toBeCloseTo(15 * DEG, 12);
+    expect(at[2]).toBeCloseTo(-7.5 * DEG, 12);
+  });
+
+  it('lock-everywhere: extrinsic ABC locks when body A lies along world C; intrinsic ABC when body C lies along world A', () => {
+    for (const order of EULER_ORDERS.filter((o) => !isProperEuler(o))) {
+      const axis = (letter: string) => vec3(letter === 'X' ? 1 : 0, letter === 'Y' ? 1 : 0, letter === 'Z' ? 1 : 0);
+      const [A, , C] = [order[0]!, order[1]!, order[2]!];
+      const ext = fromEuler([0.3, Math.PI / 2, 0.7], order, 'extrinsic');
+      expect(Math.abs(dot3(rotate(ext, axis(A)), axis(C)))).toBeCloseTo(1, 12);
+      const int = fromEuler([0.3, Math.PI / 2, 0.7], order, 'intrinsic');
+      expect(Math.abs(dot3(rotate(int, axis(C)), axis(A)))).toBeCloseTo(1, 12);
+    }
+  });
+
+  it('lock-everywhere: its key 2, locked in XYZ, is 30° from the ZYX lock, the number its text computes', () => {
+    expect(KEY2_ZYX_GAP).toBeCloseTo(30, 9);
+  });
+
+  it('composition: angles add only about a common axis; the product has the n₁ × n₂ term slide 23 drops', () => {
+    fc.assert(
+      fc.property(unitVec, unitVec, angle, angle, (n1, n2, t1, t2) => {
+        const q = multiply(fromAxisAngle(n1, t1), fromAxisAngle(n2, t2));
+        const [s1, c1, s2, c2] = [Math.sin(t1 / 2), Math.cos(t1 / 2), Math.sin(t2 / 2), Math.cos(t2 / 2)];
+        const c = cross3(n1, n2);
+        expect(q.w).toBeCloseTo(c1 * c2 - s1 * s2 * dot3(n1, n2), 12);
+        expect(q.x).toBeCloseTo(n1.x * s1 * c2 + n2.x * c1 * s2 + c.x * s1 * s2, 12);
+        expect(q.y).toBeCloseTo(n1.y * s1 * c2 + n2.y * c1 * s2 + c.y * s1 * s2, 12);
+        expect(q.z).toBeCloseTo(n1.z * s1 * c2 + n2.z * c1 * s2 + c.z * s1 * s2, 12);
+      }),
+    );
+    // About one axis the angles add; about two axes they do not (90° about x then 90° about y is 120°).
+    expect(angleBetween(multiply(fromAxisAngle(vec3(0, 0, 1), 0.4), fromAxisAngle(vec3(0, 0, 1), 0.7)), fromAxisAngle(vec3(0, 0, 1), 1.1))).toBeLessThan(TOL);
+    expect(toAxisAngle(multiply(fromAxisAngle(vec3(1, 0, 0), Math.PI / 2), fromAxisAngle(vec3(0, 1, 0), Math.PI / 2))).angle).toBeCloseTo((2 * Math.PI) / 3, 12);
+  });
+
+  it('quaternion-rotation: slide 23\'s [cos θ/2, −n sin θ/2] = [cos θ/2, n sin θ/2] is false (it is q̄ = q); (−θ, −n) gives q itself', () => {
+    const n = vec3(0, 0.6, 0.8);
+    const q = fromAxisAngle(n, 1);
+    expect(angleBetween(conjugate(q), q)).toBeGreaterThan(0.9);
+    const flipped = fromAxisAngle(vec3(-n.x, -n.y, -n.z), -1);
+    expect(Math.max(Math.abs(flipped.w - q.w), Math.abs(flipped.x - q.x), Math.abs(flipped.y - q.y), Math.abs(flipped.z - q.z))).toBeLessThan(TOL);
+  });
+
+  it('quaternion-rotation: the invariance proof\'s middle step is [s, −cv]·[0, v] = [c (v·v), s v] (the slide has −c v·v)', () => {
+    fc.assert(
+      fc.property(vector, fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }), (v, s, c) => {
+        const middle = multiply(quat(s, -c * v.x, -c * v.y, -c * v.z), quat(0, v.x, v.y, v.z));
+        expect(middle.w).toBeCloseTo(c * dot3(v, v), 10);
+        expect(middle.x).toBeCloseTo(s * v.x, 10);
+        const last = multiply(middle, quat(s, c * v.x, c * v.y, c * v.z));
+        expect(last.w).toBeCloseTo(0, 10);
+        expect(last.x).toBeCloseTo((s * s + c * c * dot3(v, v)) * v.x, 10);
+      }),
+    );
+  });
+
+  it('double-cover: a closed 360° turn lifts to half a great circle, from q to −q', () => {
+    const n = vec3(0, 0, 1);
+    const start = fromAxisAngle(n, 0.3);
+    const end = multiply(fromAxisAngle(n, 2 * Math.PI), start);
+    expect(dot(start, end)).toBeCloseTo(-1, 12);
+    // Half-way round the turn, q is a quarter of the circle from both ends.
+    const half = multiply(fromAxisAngle(n, Math.PI), start);
+    expect(dot(start, half)).toBeCloseTo(0, 12);
+  });
+
+  it('sphere: the long arc is a geodesic too, the one direct SLERP follows when q₀·q₁ < 0', () => {
+    const q0 = quat(1, 0, 0, 0);
+    const q1 = negate(fromAxisAngle(vec3(1, 0, 0), 1));
+    expect(dot(q0, q1)).toBeLessThan(0);
+    const phi = Math.acos(dot(q0, q1));
+    for (const u of [0.25, 0.5, 0.75]) {
+      const q = slerp(q0, q1, u, 'direct');
+      // On the great circle through q0 and q1, at arc length u·φ from q0 (φ > 90°: the long way).
+      expect(Math.acos(Math.min(1, dot(q0, q)))).toBeCloseTo(u * phi, 10);
+      expect(q.y).toBeCloseTo(0, 12);
+      expect(q.z).toBeCloseTo(0, 12);
+    }
+    expect(phi).toBeGreaterThan(Math.PI / 2);
+  });
+
+  it('slerp-vs-euler: q^u = exp(u log q) = [cos uφ, n sin uφ]', () => {
+    const n = vec3(0.48, 0.6, 0.64);
+    const phi = 1.1;
+    const q = quat(Math.cos(phi), n.x * Math.sin(phi), n.y * Math.sin(phi), n.z * Math.sin(phi));
+    for (const u of [0, 0.3, 1, 1.7]) {
+      const r = pow(q, u);
+      expect(r.w).toBeCloseTo(Math.cos(u * phi), 12);
+      expect(r.x).toBeCloseTo(n.x * Math.sin(u * phi), 12);
+    }
   });
 });
