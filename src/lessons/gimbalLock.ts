@@ -148,7 +148,7 @@ export const gimbalLock: Lesson = {
     frame: 'intrinsic',
     keyframes: [
       { time: 0, euler: [0, 0, 0] },
-      { time: 2, euler: [40, 75, 30] },
+      { time: 2, euler: [40, 90, 30] },
     ],
     compare: ['euler', 'slerp'],
     slerpPath: 'shortest',
@@ -156,9 +156,9 @@ export const gimbalLock: Lesson = {
   },
   views: ['gimbal', 'stage'],
   steps: [
-    { caption: 'Three rings, three angles: a about x, b about the middle ring\'s y, c about z.', time: 0 },
-    { caption: 'b climbs towards 90°: the outer and inner rings swing towards one axis.', time: 1.5 },
-    { caption: 'Key 2 stops at b = 75°. At exactly 90° two rings would share an axis, leaving only a + c: one degree of freedom gone.', time: 2 },
+    { caption: 'Three rings, three angles, in the order the rig names: a on one ring, b on the middle ring, c on the third.', time: 0 },
+    { caption: 'Three quarters of the way: the middle ring nears its singular angle (±90°; for proper orders such as ZXZ, 0° or 180°), and the outer and inner rings swing towards one axis.', time: 1.5 },
+    { caption: 'Key 2, locked: the outer and inner rings share an axis, no ring turns the body about the lost axis (the arrow), and only one combination of a and c is left. 3 degrees of freedom became 2.', time: 2 },
   ],
   task: {
     withhold: ['lock-combination', 'euler-angles'],

@@ -153,9 +153,9 @@ export const lockEverywhere: Lesson = {
   },
   views: ['gimbal', 'stage'],
   steps: [
-    { caption: 'At rest nothing is locked in Tait–Bryan orders; every proper order (ZXZ, …) is locked here.', time: 0 },
-    { caption: 'Key 2: the fin points along world x, the XYZ lock. In ZYX the same pose is far from locked.', time: 2 },
-    { caption: 'Key 3: nose straight up, the ZYX (yaw–pitch–roll) lock. Another order only moves the lock.', time: 4 },
+    { caption: 'At rest nothing is locked in Tait–Bryan orders; every proper order (ZXZ, …) is locked here.', time: 0, order: 'XYZ', frame: 'intrinsic' },
+    { caption: `Key 2: the fin points along world x, the XYZ lock. In ZYX the same pose is ${fmt(KEY2_ZYX_GAP, 0)}° from its lock.`, time: 2, order: 'XYZ', frame: 'intrinsic' },
+    { caption: 'Key 3: nose straight up, and the rig now in ZYX (yaw–pitch–roll): locked. Another order only moves the lock.', time: 4, order: 'ZYX', frame: 'intrinsic' },
   ],
   task: {
     withhold: ['lock-combination'],

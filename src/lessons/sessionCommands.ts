@@ -40,6 +40,8 @@ export interface LessonCommandDeps {
   readonly progress: Progress;
   /** A scene named a lesson id that is not one of ours. */
   onUnknownLesson?(id: string): void;
+  /** Moves the playhead to a step's time (the UI animates it); by default it jumps there. */
+  moveTo?(time: number): void;
 }
 
 function withLinkSeed(session: LessonSession): LessonSession {
@@ -47,7 +49,7 @@ function withLinkSeed(session: LessonSession): LessonSession {
   return linkSeed === session.linkSeed ? session : Object.freeze({ ...session, linkSeed });
 }
 
-export function createLessonCommands({ store, commands, progress, onUnknownLesson }: LessonCommandDeps): LessonCommands {
+export function createLessonCommands({ store, commands, progress, onUnknownLesson, moveTo = commands.seek }: LessonCommandDeps): LessonCommands {
   const session = () => store.get().session;
   const openLesson = () => lessonById(session().lesson);
   const put = (next: LessonSession) => commands.setSession(withLinkSeed(next));
@@ -142,7 +144,9 @@ export function createLessonCommands({ store, commands, progress, onUnknownLesso
       if (!target) return;
       commands.pause();
       put(Object.freeze({ ...session(), step }));
-      commands.seek(target.time);
+      const { order, frame } = store.get().scene;
+      if (target.order && (target.order !== order || (target.frame ?? frame) !== frame)) commands.setOrder(target.order, target.frame ?? frame);
+      moveTo(target.time);
     },
     go(direction) {
       const lesson = openLesson();

@@ -1,6 +1,7 @@
 // What a lesson is: a short text with figures of its own, a preset scene the views switch to,
 // steps a presenter walks through, and a task: questions with fresh numbers that the student
 // answers with a prediction, checked when submitted (see ./judge.ts and src/ui/lessonPanel.ts).
+import type { EulerFrame, EulerOrder } from '../math';
 import type { Commands } from '../model/commands';
 import type { TaskPhase, TaskVerdict, WithheldFact } from '../model/lessonSession';
 import type { AppState, ViewOptions } from '../model/store';
@@ -49,6 +50,9 @@ export type ViewId = 'gimbal' | 'sphere' | 'stage' | 'plots';
 export interface Step {
   readonly caption: string;
   readonly time: number;
+  /** The Euler order (and frame) the rig shows at this step, when the caption is about another order. */
+  readonly order?: EulerOrder;
+  readonly frame?: EulerFrame;
 }
 
 /** A number the student types (a decimal, or an expression such as sqrt(2)/2; see ./expression.ts). */

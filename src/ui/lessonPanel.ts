@@ -60,6 +60,37 @@ function sameContent(a: Scene, b: Scene): boolean {
   return a.keyframes === b.keyframes && a.order === b.order && a.frame === b.frame && a.compare === b.compare && a.slerpPath === b.slerpPath;
 }
 
+/** A step's move of the playhead takes this long (unless motion is reduced): the class sees where it goes. */
+const STEP_GLIDE_MS = 700;
+
+/**
+ * Moves the playhead to `time` over STEP_GLIDE_MS, eased, so a presenter's step shows the
+ * motion between; with reduced motion, or when the student moves it meanwhile, it jumps.
+ */
+let glides = 0;
+
+function glideTo(store: Store, commands: Commands, time: number): void {
+  // A newer step's move replaces one still under way.
+  const glide = ++glides;
+  const from = store.get().time;
+  if (matchMedia('(prefers-reduced-motion: reduce)').matches || from === time) {
+    commands.seek(time);
+    return;
+  }
+  const start = performance.now();
+  let expected = from;
+  const frame = (now: number) => {
+    if (glide !== glides || store.get().time !== expected || store.get().playing) return;
+    const k = Math.min(1, (now - start) / STEP_GLIDE_MS);
+    const eased = k < 0.5 ? 2 * k * k : 1 - (-2 * k + 2) ** 2 / 2;
+    expected = k === 1 ? time : from + (time - from) * eased;
+    commands.seek(expected);
+    expected = store.get().time;
+    if (k < 1) requestAnimationFrame(frame);
+  };
+  requestAnimationFrame(frame);
+}
+
 /** The header's "Lessons" navigation: one button per lesson, the current one marked, ✓ when done. */
 class LessonNav {
   private readonly buttons: { button: HTMLButtonElement; done: HTMLElement; lesson: Lesson; number: number }[];
@@ -104,7 +135,9 @@ class LessonPanel implements LessonController {
 
   constructor(private readonly deps: LessonDeps) {
     const { store, commands, progress } = deps;
-    this.commands = createLessonCommands({ store, commands, progress, onUnknownLesson: (id) => deps.onUnknownLesson?.(id) });
+    this.commands = createLessonCommands({
+      store, commands, progress, onUnknownLesson: (id) => deps.onUnknownLesson?.(id), moveTo: (time) => glideTo(store, commands, time),
+    });
     this.nav = new LessonNav(deps.nav, progress, (id) => this.open(id));
     this.card = new TaskCard(store, this.commands, progress);
     deps.panel.replaceChildren(this.article);

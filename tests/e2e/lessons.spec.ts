@@ -318,7 +318,7 @@ base.describe('every lesson, on one page', () => {
     const steps = panel(page).getByRole('region', { name: 'Steps' }).getByRole('button');
     await expect(steps).toHaveCount(3);
     await steps.nth(2).click();
-    expect((await state(page)).time).toBe(2);
+    await expect.poll(async () => (await state(page)).time).toBe(2);
     await expect(steps.nth(2)).toHaveAttribute('aria-current', 'step');
   });
 

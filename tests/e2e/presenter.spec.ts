@@ -41,7 +41,8 @@ test.describe('presenter mode', () => {
     expect((await app.state()).lesson).toBe('tweening');
     await page.keyboard.press('PageDown');
     await expect(caption).toHaveText(/^Step 2 of 3: Half way through the cycle/);
-    expect((await app.state()).time).toBe(0.5);
+    // A step glides the playhead there (reduced motion: it jumps).
+    await expect.poll(async () => (await app.state()).time).toBe(0.5);
     await page.keyboard.press('ArrowRight');
     await expect(caption).toHaveText(/^Step 3 of 3: /);
     await page.keyboard.press('PageDown');
@@ -52,12 +53,46 @@ test.describe('presenter mode', () => {
     await page.keyboard.press('PageUp');
     await expect(where).toHaveText(`1/${LESSONS.length} Keyframes and tweening`);
     await expect(caption).toHaveText(/^Step 3 of 3: /);
-    expect((await app.state()).time).toBe(1);
+    await expect.poll(async () => (await app.state()).time).toBe(1);
     await page.keyboard.press('ArrowLeft');
     await expect(caption).toHaveText(/^Step 2 of 3: /);
     await page.getByRole('button', { name: '◀ Previous' }).click();
     await expect(caption).toHaveText(/^Step 1 of 3: /);
     await expect(page.getByRole('button', { name: '◀ Previous' })).toBeDisabled();
+  });
+
+  test('steps reach what their captions say: the lock lesson ends locked, the ZYX step shows a ZYX rig; a step glides there', async ({ app, page }) => {
+    await app.open();
+    const lock = LESSONS.findIndex((l) => l.id === 'gimbal-lock');
+    await page.getByRole('navigation', { name: 'Lessons' }).getByRole('button', { name: /— Gimbal lock$/ }).click();
+    await page.keyboard.press('p');
+    await expect(page.getByRole('button', { name: 'Next ▶' })).toBeFocused();
+    for (let s = 1; s < LESSONS[lock]!.steps.length; s++) await page.keyboard.press('PageDown');
+    // The move is animated: the playhead passes through the times between.
+    const seen = new Set<number>();
+    await expect.poll(async () => {
+      const t = (await app.state()).time;
+      seen.add(t);
+      return t;
+    }, { intervals: [20] }).toBe(2);
+    expect([...seen].some((t) => t > 1.5 && t < 2)).toBe(true);
+    expect((await app.state()).gimbal.locked).toBe(true);
+    // No order escapes the lock: its last step turns the rig to ZYX, where key 3 is locked.
+    await page.keyboard.press('PageDown');
+    const everywhere = LESSONS.findIndex((l) => l.id === 'lock-everywhere');
+    for (let s = 1; s < LESSONS[everywhere]!.steps.length; s++) await page.keyboard.press('PageDown');
+    await expect.poll(async () => (await app.state()).time).toBe(4);
+    const state = await app.state();
+    expect(state.order).toBe('ZYX');
+    expect(state.gimbal.locked).toBe(true);
+  });
+
+  test('with reduced motion a step jumps straight to its time', async ({ app, page }) => {
+    await page.emulateMedia({ reducedMotion: 'reduce' });
+    await app.open();
+    await page.getByRole('navigation', { name: 'Lessons' }).getByRole('button', { name: /— Gimbal lock$/ }).click();
+    await page.getByRole('region', { name: 'Steps' }).getByRole('button').nth(2).click();
+    expect((await app.state()).time).toBe(2);
   });
 
   test('a clicker walks every step of all the lessons, in order, to the end', async ({ app, page }) => {
@@ -72,9 +107,8 @@ test.describe('presenter mode', () => {
         await expect(where).toHaveText(`${i + 1}/${LESSONS.length} ${lesson.title}`);
         await expect(caption).toHaveText(`Step ${s + 1} of ${lesson.steps.length}: ${step.caption}`);
       }
-      const state = await app.state();
-      expect(state.lesson).toBe(lesson.id);
-      expect(state.time).toBe(lesson.steps[lesson.steps.length - 1]!.time);
+      expect((await app.state()).lesson).toBe(lesson.id);
+      await expect.poll(async () => (await app.state()).time).toBe(lesson.steps[lesson.steps.length - 1]!.time);
     }
     await expect(page.getByRole('button', { name: 'Next ▶' })).toBeDisabled();
   });
