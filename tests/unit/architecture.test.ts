@@ -19,15 +19,17 @@ const ALLOWED: Readonly<Record<string, readonly string[]>> = {
   views: ['math', 'model', 'text', 'dom', 'theme'],
   lessons: ['math', 'model', 'text', 'dom', 'theme'],
   app: ['math', 'model'],
-  ui: ['math', 'model', 'text', 'dom', 'theme', 'lessons', 'exchange'],
-  testApi: ['math', 'model', 'exchange', 'lessons'],
+  /** The concept check's items and scoring: pure, on the math alone. */
+  check: ['math'],
+  ui: ['math', 'model', 'text', 'dom', 'theme', 'lessons', 'exchange', 'check'],
+  testApi: ['math', 'model', 'exchange', 'lessons', 'check'],
   offline: [],
-  main: ['math', 'model', 'text', 'dom', 'theme', 'exchange', 'views', 'lessons', 'app', 'ui', 'testApi', 'offline'],
+  main: ['math', 'model', 'text', 'dom', 'theme', 'exchange', 'views', 'lessons', 'app', 'ui', 'testApi', 'offline', 'check'],
 };
 
 /** Browser I/O and clocks: none of it in the pure layers. */
 const IMPURE = /\b(window|document|localStorage|sessionStorage|location|history|navigator|setTimeout|setInterval|requestAnimationFrame|performance|Date\.now|new Date)\b/;
-const PURE_LAYERS = ['math', 'model'];
+const PURE_LAYERS = ['math', 'model', 'check'];
 /** "About 80 lines": the longest a function in src/ui and src/views may be. */
 const MAX_FUNCTION_LINES = 80;
 
