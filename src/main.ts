@@ -13,6 +13,7 @@ import { defaultScene } from './model/scene';
 import { applySceneInput } from './model/sceneInput';
 import { clampTime, initialState, Store, type AppState } from './model/store';
 import { installTestApi } from './testApi';
+import type { ConceptCheck } from './ui/check/checkPanel';
 import type { LessonController } from './ui/lessonPanel';
 import { mountLessonsMenu } from './ui/smallScreens';
 import { mountShare } from './ui/sharePanel';
@@ -65,6 +66,7 @@ const tabs = mountTabs(
     { id: 'keys', label: 'Keyframes' },
     { id: 'readouts', label: 'Readouts' },
     { id: 'share', label: 'Share' },
+    { id: 'check', label: 'Check' },
   ],
   'Panels',
 );
@@ -114,6 +116,12 @@ const panels = import('./ui/sidePanels');
 tabs.whenShown('rig', (panel) => void panels.then((m) => m.mountRigControls(panel, store, commands, { playTurn: rig.playTurn })));
 tabs.whenShown('readouts', (panel) => void panels.then((m) => m.mountReadouts(panel, store)));
 tabs.whenShown('keys', (panel) => void panels.then((m) => m.mountKeyframeEditor(panel, store, commands)));
+// The concept check (issue 18): a chunk of its own, loaded after start-up, built when its tab is first shown.
+let check: ConceptCheck | null = null;
+const checkLoaded = import('./ui/check/checkPanel').then(({ createConceptCheck }) => {
+  check = createConceptCheck({ openLesson: (id) => lessons?.open(id) });
+});
+tabs.whenShown('check', (panel) => void checkLoaded.then(() => check?.mount(panel)));
 mountTimeline($('timeline'), store, commands);
 mountUndoRedo($('header-actions'), store, commands);
 firstFrames.push(mountPlots($('view-plots'), store, intents).firstDraw);
@@ -124,7 +132,7 @@ performance.mark('gimbal:mounted');
 installTestApi({
   store,
   commands,
-  ready: Promise.all([...firstFrames, share.loaded, panels, lessonsLoaded]).then(() => undefined),
+  ready: Promise.all([...firstFrames, share.loaded, panels, lessonsLoaded, checkLoaded]).then(() => undefined),
   framesRendered: () => host?.framesRendered ?? 0,
   frameCpuMs: () => [...(host?.frameCpuMs ?? [])],
   viewCosts: () => ({ ...(host?.viewCosts ?? {}) }),
@@ -132,4 +140,5 @@ installTestApi({
   importData: (data, options) => share.importData(data, options),
   lastImport: () => share.lastImport(),
   lessons: { task: () => lessons?.task() ?? null, completed: () => lessons?.completed() ?? [] },
+  check: () => check?.snapshot() ?? null,
 });

@@ -10,6 +10,7 @@ import type { SceneInput } from './model/sceneInput';
 import type { Store } from './model/store';
 
 import type { ImportResult } from './exchange/importResult';
+import type { CheckSnapshot } from './check/session';
 
 export type PlainQuat = { w: number; x: number; y: number; z: number };
 
@@ -26,6 +27,8 @@ export interface GimbalLabApi {
     task: TaskSnapshot | null;
     /** Ids of the lessons whose task is done. */
     progress: string[];
+    /** The concept check (Check tab): phase, item, scores as fractions (docs/test-api.md); null until `ready`. */
+    check: CheckSnapshot | null;
   };
   setScene(scene: SceneInput): void;
   seek(time: number): void;
@@ -68,10 +71,12 @@ export interface TestApiDeps {
   lastImport(): ImportReport | null;
   /** The lesson panel's task and the completed lessons. */
   lessons: { task(): TaskSnapshot | null; completed(): string[] };
+  /** The concept check's state, or null while its chunk is loading. */
+  check(): CheckSnapshot | null;
 }
 
 export function installTestApi({
-  store, commands, ready, framesRendered, frameCpuMs, viewCosts, compileMs, importData, lastImport, lessons,
+  store, commands, ready, framesRendered, frameCpuMs, viewCosts, compileMs, importData, lastImport, lessons, check,
 }: TestApiDeps): GimbalLabApi {
   const api: GimbalLabApi = {
     ready,
@@ -90,6 +95,7 @@ export function installTestApi({
         seed: scene.seed,
         task: lessons.task(),
         progress: lessons.completed(),
+        check: check(),
       };
     },
     setScene(input) {

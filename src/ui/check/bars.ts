@@ -1,0 +1,47 @@
+// Before/after bars per concept, as a table (a caption, a row per concept, the numbers as
+// text) with the bars drawn beside the numbers and hidden from screen readers.
+import { el } from '../../dom/el';
+import { CONCEPTS, type ConceptId } from '../../check/concepts';
+
+/** A fraction as a whole percentage, or a dash when that check was not taken. */
+export const percentText = (v: number | null): string => (v === null ? '—' : `${Math.round(v * 100)} %`);
+
+/** The normalised gain in words: g with two decimals, or why there is none. */
+export function gainText(pre: number | null, post: number | null, gain: number | null): string {
+  if (pre === null || post === null) return 'The gain needs both the before-check and the after-check.';
+  if (gain === null) return 'The before-check was already 100 %, so there was no room to gain (g is undefined).';
+  return `Normalised gain g = (after − before) / (100 % − before) = ${gain.toFixed(2)}.`;
+}
+
+function barCell(value: number | null, kind: 'pre' | 'post'): HTMLTableCellElement {
+  const cell = el('td', 'check-bar-cell');
+  const bar = el('span', `check-bar is-${kind}`);
+  bar.setAttribute('aria-hidden', 'true');
+  const fill = el('span', 'check-bar-fill');
+  fill.style.width = `${Math.round((value ?? 0) * 100)}%`;
+  bar.append(fill);
+  cell.append(bar, el('span', 'check-bar-value', percentText(value)));
+  return cell;
+}
+
+export function conceptBars(caption: string, perConcept: Readonly<Record<ConceptId, { pre: number | null; post: number | null }>>): HTMLTableElement {
+  const table = el('table', 'check-bars');
+  const head = el('tr');
+  for (const text of ['Concept', 'Before', 'After']) {
+    const th = el('th', undefined, text);
+    th.scope = 'col';
+    head.append(th);
+  }
+  const thead = el('thead');
+  thead.append(head);
+  const body = el('tbody');
+  for (const concept of CONCEPTS) {
+    const row = el('tr');
+    const th = el('th', undefined, concept.title);
+    th.scope = 'row';
+    row.append(th, barCell(perConcept[concept.id].pre, 'pre'), barCell(perConcept[concept.id].post, 'post'));
+    body.append(row);
+  }
+  table.append(el('caption', undefined, caption), thead, body);
+  return table;
+}

@@ -1,0 +1,166 @@
+// The Check panel (issue 18): the concept check before the lessons (skippable) and after
+// them, one item at a time with no verdict until the end; then the results; and the teacher's
+// class view. The state lives in local storage under a versioned key; the pure logic is
+// src/check. main.ts loads this chunk after start-up and mounts it when the tab is first shown.
+import { button, el, setText } from '../../dom/el';
+import { ITEMS, ITEM_COUNT, shuffledOptions } from '../../check/items';
+import {
+  answer, cancel, finish, goTo, parseState, setName, skipBefore, snapshot, start, stateJson,
+  type CheckPhase, type CheckSnapshot, type CheckState, type InProgress,
+} from '../../check/session';
+import { freshSeed, seededRandom } from '../../lessons/random';
+import { classView } from './classView';
+import { itemView } from './itemView';
+import { resultsView } from './results';
+import './check.css';
+
+export const CHECK_STORAGE_KEY = 'gimbal-lab.check.v1';
+
+export interface ConceptCheckDeps {
+  /** Opens a lesson (from "Lessons to revisit"). */
+  openLesson(id: string): void;
+  /** Local storage, or null when there is none (the check then lives for this visit only). */
+  storage?: Storage | null;
+}
+
+export interface ConceptCheck {
+  mount(panel: HTMLElement): void;
+  /** What window.gimbalLab.getState().check reports. */
+  snapshot(): CheckSnapshot;
+}
+
+function defaultStorage(): Storage | null {
+  try {
+    return typeof localStorage === 'undefined' ? null : localStorage;
+  } catch {
+    return null;
+  }
+}
+
+function read(storage: Storage | null): CheckState {
+  try {
+    return parseState(storage?.getItem(CHECK_STORAGE_KEY) ?? null);
+  } catch {
+    return parseState(null);
+  }
+}
+
+/** The option order of slot `slot` in an attempt: fixed by the attempt's seed, so a reload keeps it. */
+const optionsFor = (current: InProgress, slot: number) =>
+  shuffledOptions(ITEMS[current.form][slot]!, seededRandom((current.seed ^ Math.imul(slot + 1, 0x9e3779b1)) >>> 0));
+
+const PHASE_NAME: Record<CheckPhase, string> = { before: 'Before-check', after: 'After-check' };
+
+/** The check's state, its storage and its panel; the panel is built on first show. */
+class CheckPanel implements ConceptCheck {
+  private state: CheckState;
+  private main: HTMLElement | null = null;
+
+  constructor(private readonly deps: ConceptCheckDeps, private readonly storage: Storage | null) {
+    this.state = read(storage);
+  }
+
+  mount(panel: HTMLElement): void {
+    this.main = el('div', 'check-main');
+    panel.append(el('h2', 'panel-title', 'Concept check'), this.main, classView().element);
+    this.render('none');
+  }
+
+  snapshot(): CheckSnapshot {
+    return snapshot(this.state);
+  }
+
+  private save(): void {
+    try {
+      this.storage?.setItem(CHECK_STORAGE_KEY, stateJson(this.state));
+    } catch {
+      // Full or refused storage: the check goes on in memory for this visit.
+    }
+  }
+
+  private update(next: CheckState, focus: 'item' | 'results' | 'none' = 'none'): void {
+    this.state = next;
+    this.save();
+    this.render(focus);
+  }
+
+  private render(focus: 'item' | 'results' | 'none'): void {
+    const main = this.main;
+    if (!main) return;
+    const current = this.state.current;
+    if (current) {
+      const view = this.takingView(current);
+      main.replaceChildren(view.element);
+      if (focus === 'item') view.focus();
+    } else {
+      main.replaceChildren(...this.homeView());
+      if (focus === 'results') main.querySelector<HTMLElement>('.check-results h3')?.focus();
+    }
+  }
+
+  /** One item of the check in progress, with its navigation. */
+  private takingView(current: InProgress): { element: HTMLElement; focus(): void } {
+    const box = el('section', 'check-taking');
+    box.setAttribute('aria-label', PHASE_NAME[current.phase]);
+    const progress = el('p', 'check-progress');
+    const showProgress = (c: InProgress) =>
+      setText(progress, `${PHASE_NAME[c.phase]} · ${c.answers.filter((a) => a !== null).length} of ${ITEM_COUNT} answered. Answers are shown at the end.`);
+    showProgress(current);
+    const slot = current.index;
+    const view = itemView(ITEMS[current.form][slot]!, { index: slot, total: ITEM_COUNT }, optionsFor(current, slot), current.answers[slot] ?? null, (id) => {
+      // Kept without rebuilding the item, so focus stays on the radio button.
+      this.state = answer(this.state, id);
+      this.save();
+      if (this.state.current) showProgress(this.state.current);
+    });
+    const nav = el('div', 'check-row');
+    const previous = button('Previous item', () => this.update(goTo(this.state, slot - 1), 'item'));
+    previous.disabled = slot === 0;
+    nav.append(previous);
+    if (slot < ITEM_COUNT - 1) nav.append(button('Next item', () => this.update(goTo(this.state, slot + 1), 'item')));
+    nav.append(
+      button('Finish the check', () => this.update(finish(this.state), 'results'), { className: 'check-finish' }),
+      button('Stop and discard this check', () => this.update(cancel(this.state))),
+    );
+    box.append(progress, view.element, nav);
+    return { element: box, focus: view.focus };
+  }
+
+  /** Offers the checks that make sense now, then the results so far. */
+  private homeView(): HTMLElement[] {
+    const { record, skippedBefore } = this.state;
+    const offer = el('div', 'check-offer');
+    const begin = (phase: CheckPhase) => this.update(start(this.state, phase, freshSeed()), 'item');
+    if (!record.before && !record.after && !skippedBefore) {
+      offer.append(
+        el('p', undefined, `Before the lessons: ${ITEM_COUNT} short predictions about rotations, to see what you already think. It is not graded, and no answer is shown until you finish.`),
+        rowOf(button('Take the before-check', () => begin('before')), button('Skip the before-check', () => this.update(skipBefore(this.state)))),
+      );
+    } else {
+      offer.append(
+        el('p', undefined, `After the lessons (or whenever you choose): the after-check asks about the same ideas with different items.${record.before ? '' : ' Without a before-check there is no gain to show.'}`),
+        rowOf(
+          button(record.after ? 'Retake the after-check' : 'Take the after-check', () => begin('after')),
+          ...(record.before ? [] : [button('Take the before-check after all', () => begin('before'))]),
+        ),
+      );
+    }
+    if (!record.before && !record.after) return [offer];
+    const setNameSilently = (name: string) => {
+      // Saved without rebuilding the panel: the change fires on blur, as focus moves to a button.
+      this.state = setName(this.state, name);
+      this.save();
+    };
+    return [offer, resultsView({ record, openLesson: this.deps.openLesson, setName: setNameSilently })];
+  }
+}
+
+export function createConceptCheck(deps: ConceptCheckDeps): ConceptCheck {
+  return new CheckPanel(deps, deps.storage === undefined ? defaultStorage() : deps.storage);
+}
+
+function rowOf(...buttons: HTMLElement[]): HTMLElement {
+  const row = el('div', 'check-row');
+  row.append(...buttons);
+  return row;
+}
