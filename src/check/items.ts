@@ -143,9 +143,10 @@ function frames(order: EulerOrder, angles: [number, number, number]): ItemSpec {
 
 /** Slot 3: what gimbal lock is. */
 function whatLockIs(order: EulerOrder, middleDeg: number): ItemSpec {
+  const shown = `${middleDeg}°`.replace('-', '−');
   return {
-    prompt: `In intrinsic ${order} the middle angle reaches ${middleDeg}°, as in the picture. What has happened?`,
-    picture: { kind: 'gimbal', order, middleDeg, alt: `A gimbal of three nested rings for order ${order}, its middle ring turned to ${middleDeg}°.` },
+    prompt: `In intrinsic ${order} the middle angle reaches ${shown}, as in the picture. What has happened?`,
+    picture: { kind: 'gimbal', order, middleDeg, alt: `A gimbal of three nested rings for order ${order}, its middle ring turned to ${shown}.` },
     options: [
       opt('lost', 'The outer and inner rings now turn the body about the same axis: one direction of turning is lost here. Nothing is damaged, and every orientation can still be reached.'),
       opt('jam', 'Two rings have jammed against each other: the device is damaged until they are freed.', 'lock-mechanical'),
