@@ -56,6 +56,8 @@ test('a student takes the before-check, does two lessons, takes the after-check 
   const before = await takeCheck(app, 4);
   expect((await app.state()).check).toMatchObject({ phase: 'idle', pre: 0.25, post: null, gain: null });
   await expect(panel.getByText('Before-check: 25 %')).toBeVisible();
+  // The before-check's keys wait for the after-check (its items are their twins).
+  for (const item of ITEMS[before]) await expect(panel).not.toContainText(item.explanation.slice(0, 40));
 
   // Two lessons, opened from the header's nav.
   const nav = page.getByRole('navigation', { name: /Lessons/ });

@@ -133,7 +133,12 @@ export function resultsView(deps: ResultsDeps): HTMLElement {
   heading.tabIndex = -1;
   box.setAttribute('aria-labelledby', heading.id);
   box.append(heading, summary(deps.record), revisit(deps.record, deps.openLesson));
-  if (deps.record.before) box.append(review(deps.record.before, 'Before-check, item by item, with explanations'));
+  // The before-check's answers wait for the after-check: its items are the twins of these, so
+  // showing the keys now would measure the reading of explanations rather than the lessons.
+  if (deps.record.before && !deps.record.after) {
+    box.append(el('p', 'field-notice', 'The before-check’s items, with the right answers and explanations, are shown once you have taken the after-check.'));
+  }
+  if (deps.record.before && deps.record.after) box.append(review(deps.record.before, 'Before-check, item by item, with explanations'));
   if (deps.record.after) box.append(review(deps.record.after, 'After-check, item by item, with explanations'));
   box.append(exportSection(deps));
   return box;
