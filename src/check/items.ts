@@ -76,7 +76,9 @@ function orderOfTurns(first: [string, number], second: [string, number]): ItemSp
       opt('differ', 'In different orientations.'),
       opt('same', 'In the same orientation: the order of two turns never matters.', 'rotations-commute'),
       opt('same-path', 'In the same orientation, reached along different paths.', 'rotations-commute'),
-      opt('differ-angles', 'In different orientations only because the two angles differ; equal angles would agree.', 'rotations-commute'),
+      da === db
+        ? opt('same-size', 'In the same orientation, because the two turns are equally large.', 'rotations-commute')
+        : opt('differ-angles', 'In different orientations only because the two angles differ; equal angles would agree.', 'rotations-commute'),
     ],
     key: 'differ',
     explanation: `Rotations about different axes do not commute: ${b}·${a} and ${a}·${b} are different rotations (for world axes the later turn multiplies on the left). This is why an Euler order has to be named.`,
@@ -114,7 +116,7 @@ function tinyTurns(a: string, b: string, degrees: number): ItemSpec {
 function frames(order: EulerOrder, angles: [number, number, number]): ItemSpec {
   const axes = order.split('');
   const [a, b, c] = angles;
-  const world = (pairs: [string, number][]) => pairs.map(([axis, d]) => `${d}° about world ${axis}`).join(', then ');
+  const world = (pairs: [string, number][]) => pairs.map(([axis, d]) => `${String(d).replace('-', '−')}° about world ${axis}`).join(', then ');
   const reverse: [string, number][] = [[axes[2]!, c], [axes[1]!, b], [axes[0]!, a]];
   const same: [string, number][] = [[axes[0]!, a], [axes[1]!, b], [axes[2]!, c]];
   const negated: [string, number][] = same.map(([axis, d]) => [axis, -d]);
@@ -360,7 +362,7 @@ function matrixColumnItem(axisName: string, column: 0 | 1 | 2): ItemSpec {
       opt('image', `${show(image)}: each column is where the turn sends one axis.`),
       opt('transposed', `${show(minus)}: the matrix as written for row vectors.`, 'matrix-rows'),
       opt('unmoved', `${show(unmoved)}: the columns stay the axes.`, 'matrix-unmoved'),
-      opt('components', `(${(Math.SQRT1_2).toFixed(3)}, 0, 0): the quaternion’s components.`, 'matrix-components'),
+      opt('components', `(${[q.x, q.y, q.z].map((c) => (Math.abs(c) < 1e-12 ? '0' : c.toFixed(3))).join(', ')}): the vector part of the quaternion.`, 'matrix-components'),
     ],
     key: 'image',
     explanation: 'With v′ = M v, M times the k-th axis is the k-th column, so the columns are the images of x, y and z. A matrix written for row vectors (as the lecture’s slides do) is the transpose, which turns the other way.',
@@ -489,7 +491,7 @@ const squadSmooth: ItemSpec = {
 /** Slot 15: a VRML key is a fraction of the cycle. */
 function vrmlKeys(cycle: number, fraction: number): ItemSpec {
   return {
-    prompt: `A VRML TimeSensor with cycleInterval ${cycle} drives an OrientationInterpolator whose keys are [0, ${fraction}, 1]. How long after the cycle starts is the second keyValue reached?`,
+    prompt: `A VRML TimeSensor with cycleInterval ${cycle} (seconds) drives an OrientationInterpolator whose keys are [0, ${fraction}, 1]. How long after the cycle starts is the second keyValue reached?`,
     code: `DEF Clock TimeSensor { cycleInterval ${cycle} loop TRUE }\nDEF Turn OrientationInterpolator {\n  key [ 0, ${fraction}, 1 ]\n  keyValue [ … three rotations … ]\n}\nROUTE Clock.fraction_changed TO Turn.set_fraction`,
     options: [
       opt('fraction', `${fraction * cycle} s: a key is a fraction of the cycle.`),

@@ -9,6 +9,9 @@ import {
 import type { Attempt, ResultRecord } from '../../../src/check/scoring';
 import { INITIAL_CHECK, answer, finish, parseState, start, stateJson, snapshot, formFor, goTo } from '../../../src/check/session';
 
+/** Thousands of runs take a second or two; with other suites sharing two cores, allow a minute. */
+const FUZZ_TIMEOUT_MS = 60_000;
+
 const answerArb = (form: Form) =>
   fc.tuple(...ITEMS[form].map((item) => fc.option(fc.constantFrom(...item.options.map((o) => o.id)), { nil: null })));
 const attemptArb: fc.Arbitrary<Attempt> = fc.constantFrom<Form>('A', 'B').chain((form) => answerArb(form).map((answers) => ({ form, answers })));
@@ -53,7 +56,7 @@ describe('records', () => {
       }),
       { numRuns: 300 },
     );
-  });
+  }, FUZZ_TIMEOUT_MS);
 
   it('refuse what is not ours, with a readable message', () => {
     const base = recordValue(sample);
@@ -102,7 +105,7 @@ describe('records', () => {
       }),
       { numRuns: 3000 },
     );
-  });
+  }, FUZZ_TIMEOUT_MS);
 });
 
 describe('a session', () => {
