@@ -4,7 +4,7 @@
 import { test, expect, type AppPage } from './fixtures';
 import type { Page } from '@playwright/test';
 import { ITEMS, ITEM_COUNT, type CheckItem, type Form } from '../../src/check/items';
-import { recordJson } from '../../src/check/record';
+import { recordCode, recordJson } from '../../src/check/record';
 import type { ResultRecord } from '../../src/check/scoring';
 
 const wrongOption = (item: CheckItem) => item.options.find((o) => o.id !== item.key)!;
@@ -124,6 +124,21 @@ test('a teacher merges three result files into the class view and exports CSV', 
   await expect(panel.locator('#check-class-message')).toContainText('notes.json: the name may hold only');
   await expect(panel.getByText(/3 students, 2 with both checks/)).toBeVisible();
   await expect(panel.locator('img')).toHaveCount(0);
+
+  // A file dropped onto the zone, and a pasted short code, join the class too.
+  const dropped = recordJson(record('Dee', 16, 16));
+  await panel.locator('.check-drop').evaluate((zone, text) => {
+    const data = new DataTransfer();
+    data.items.add(new File([text], 'dee.json', { type: 'application/json' }));
+    zone.dispatchEvent(new DragEvent('drop', { dataTransfer: data, bubbles: true, cancelable: true }));
+  }, dropped);
+  await expect(panel.getByText(/4 students, 3 with both checks/)).toBeVisible();
+  await panel.getByLabel('Or paste result codes, one per line').fill(recordCode(record('Eve', null, 8)));
+  await panel.getByRole('button', { name: 'Add codes' }).click();
+  await expect(panel.getByText(/5 students, 3 with both checks/)).toBeVisible();
+  await panel.getByRole('button', { name: 'Clear the class view' }).click();
+  await panel.getByLabel(/Result files/).setInputFiles(files);
+  await expect(panel.getByText(/3 students, 2 with both checks/)).toBeVisible();
 
   const download = page.waitForEvent('download');
   await panel.getByRole('button', { name: 'Download class CSV' }).click();
