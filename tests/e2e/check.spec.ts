@@ -89,8 +89,12 @@ test('a student takes the before-check, does two lessons, takes the after-check 
   await expect(review.getByText(/^Not right\. Your answer:/)).toHaveCount(1);
   await expect(review.getByText(/^Not right\. Your answer:/)).toBeVisible();
   await expect(review.getByText(ITEMS[after][ITEM_COUNT - 1]!.explanation)).toBeVisible();
-  await expect(results.getByRole('textbox', { name: /Short code/ })).toHaveValue(/^GLC1\./);
+  const code = results.getByRole('textbox', { name: /Short code/ });
+  await expect(code).toHaveValue(/^GLC1\./);
+  await expect(results.getByRole('link', { name: 'E-mail the code' })).toHaveAttribute('href', new RegExp(encodeURIComponent(await code.inputValue())));
   expect(await app.axe(['#panel-check'])).toEqual([]);
+  await page.emulateMedia({ colorScheme: 'light' });
+  expect(await app.axe(['#panel-check']), 'light scheme').toEqual([]);
 
   // Kept in this browser: a reload shows the same results.
   await page.reload();

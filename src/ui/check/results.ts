@@ -100,9 +100,13 @@ function exportSection(deps: ResultsDeps): HTMLElement {
     setText(message, parsed.ok ? '' : `Not saved: ${parsed.error}.`);
     return parsed.ok ? { ...deps.record, name: parsed.value } : null;
   };
+  const mail = el('a', 'check-mail', 'E-mail the code');
   const refresh = () => {
     const record = current();
-    if (record) code.value = recordCode(record);
+    if (!record) return;
+    code.value = recordCode(record);
+    // A mailto link opens the student's own mail program with the code filled in; nothing goes through a server of ours.
+    mail.href = `mailto:?subject=${encodeURIComponent('Gimbal Lab concept check')}&body=${encodeURIComponent(`My concept-check result code: ${code.value}`)}`;
   };
   name.addEventListener('change', () => {
     const record = current();
@@ -122,6 +126,7 @@ function exportSection(deps: ResultsDeps): HTMLElement {
       else refused();
     }),
   );
+  row.append(mail);
   box.append(heading, nameLabel, name, message, codeLabel, code, row);
   return box;
 }
