@@ -5,7 +5,7 @@
 import { button, el, setText } from '../../dom/el';
 import { ITEMS, ITEM_COUNT, shuffledOptions } from '../../check/items';
 import {
-  answer, cancel, finish, goTo, parseState, setName, skipBefore, snapshot, start, stateJson,
+  INITIAL_CHECK, answer, cancel, finish, goTo, parseState, setName, skipBefore, snapshot, start, stateJson,
   type CheckPhase, type CheckSnapshot, type CheckState, type InProgress,
 } from '../../check/session';
 import { freshSeed, seededRandom } from '../../lessons/random';
@@ -27,6 +27,8 @@ export interface ConceptCheck {
   mount(panel: HTMLElement): void;
   /** What window.gimbalLab.getState().check reports. */
   snapshot(): CheckSnapshot;
+  /** Forgets every check and the class view, and clears the stored state (a fresh page's check). */
+  reset(): void;
 }
 
 function defaultStorage(): Storage | null {
@@ -55,6 +57,7 @@ const PHASE_NAME: Record<CheckPhase, string> = { before: 'Before-check', after: 
 class CheckPanel implements ConceptCheck {
   private state: CheckState;
   private main: HTMLElement | null = null;
+  private classBox: HTMLElement | null = null;
 
   constructor(private readonly deps: ConceptCheckDeps, private readonly storage: Storage | null) {
     this.state = read(storage);
@@ -62,7 +65,21 @@ class CheckPanel implements ConceptCheck {
 
   mount(panel: HTMLElement): void {
     this.main = el('div', 'check-main');
-    panel.append(el('h2', 'panel-title', 'Concept check'), this.main, classView().element);
+    this.classBox = classView().element;
+    panel.append(el('h2', 'panel-title', 'Concept check'), this.main, this.classBox);
+    this.render('none');
+  }
+
+  reset(): void {
+    this.state = INITIAL_CHECK;
+    try {
+      this.storage?.removeItem(CHECK_STORAGE_KEY);
+    } catch {
+      // Storage refused: the fresh state still holds for this visit.
+    }
+    const fresh = classView().element;
+    this.classBox?.replaceWith(fresh);
+    if (this.classBox) this.classBox = fresh;
     this.render('none');
   }
 
