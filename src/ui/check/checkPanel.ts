@@ -121,7 +121,7 @@ class CheckPanel implements ConceptCheck {
     box.setAttribute('aria-label', PHASE_NAME[current.phase]);
     const progress = el('p', 'check-progress');
     const showProgress = (c: InProgress) =>
-      setText(progress, `${PHASE_NAME[c.phase]} · ${c.answers.filter((a) => a !== null).length} of ${ITEM_COUNT} answered. Answers are shown at the end.`);
+      setText(progress, `${PHASE_NAME[c.phase]} · ${c.answers.filter((a) => a !== null).length} of ${ITEM_COUNT} answered (an unanswered item counts as missed). Answers are shown at the end.`);
     showProgress(current);
     const slot = current.index;
     const view = itemView(ITEMS[current.form][slot]!, { index: slot, total: ITEM_COUNT }, optionsFor(current, slot), current.answers[slot] ?? null, (id) => {
