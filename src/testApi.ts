@@ -10,6 +10,7 @@ import type { SceneInput } from './model/sceneInput';
 import type { Store } from './model/store';
 
 import type { ImportResult } from './exchange/importResult';
+import type { CheckSnapshot } from './check/session';
 
 export type PlainQuat = { w: number; x: number; y: number; z: number };
 
@@ -29,6 +30,8 @@ export interface GimbalLabApi {
     task: TaskSnapshot | null;
     /** Ids of the lessons whose task is done. */
     progress: string[];
+    /** The concept check (Check tab): phase, item, scores as fractions (docs/test-api.md); null until `ready`. */
+    check: CheckSnapshot | null;
   };
   setScene(scene: SceneInput): void;
   seek(time: number): void;
@@ -79,10 +82,12 @@ export interface TestApiDeps {
   lessons: { task(): TaskSnapshot | null; completed(): string[] };
   /** Everything window.gimbalLab.reset() puts back (main.ts knows the parts). */
   reset(): Promise<void>;
+  /** The concept check's state, or null while its chunk is loading. */
+  check(): CheckSnapshot | null;
 }
 
 export function installTestApi({
-  store, commands, ready, framesRendered, frameCpuMs, viewCosts, compileMs, importData, lastImport, lessons, reset,
+  store, commands, ready, framesRendered, frameCpuMs, viewCosts, compileMs, importData, lastImport, lessons, reset, check,
 }: TestApiDeps): GimbalLabApi {
   const api: GimbalLabApi = {
     ready,
@@ -101,6 +106,7 @@ export function installTestApi({
         seed: session.linkSeed,
         task: lessons.task(),
         progress: lessons.completed(),
+        check: check(),
       };
     },
     setScene(input) {
