@@ -12,7 +12,7 @@ import type { View } from './renderHost';
 import { ViewSize } from './viewKit';
 
 /** What labels must keep clear of: the view's title, legend, toolbar and overlay text. */
-const OBSTACLES = '.view-title, .view-legend, .view-toolbar, .rig-legend, .rig-banner, .rig-order-caption, .rig-reset';
+const OBSTACLES = '.view-title, .view-legend, .view-toolbar, .rig-legend, .rig-banner, .rig-order-caption, .rig-actions, .view-describe';
 /** Obstacles are measured with this margin, so a label never touches them. */
 const OBSTACLE_MARGIN_PX = 2;
 

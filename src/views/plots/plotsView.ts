@@ -17,6 +17,8 @@ import { fmt, fmtSeconds } from '../../text/format';
 import { METHOD_LABELS } from '../../text/methods';
 import { AXIS_CSS, METHOD_CSS } from '../../theme';
 import { currentScheme, onSchemeChange, type Scheme } from '../palette';
+import { plotsFull, plotsLive } from '../../text/viewText';
+import { ViewNarrator } from '../viewNarrator';
 
 /** A colour of the page's scheme (src/styles.css), for the canvas the plots draw on. */
 function schemeColor(name: string, fallback: string): string {
@@ -149,14 +151,16 @@ class Plots {
   private resolveFirst!: () => void;
   readonly firstDraw = new Promise<void>((resolve) => (this.resolveFirst = resolve));
 
-  constructor(private readonly element: HTMLElement, private readonly state: StateSource, private readonly intents: ViewIntents) {
+  constructor(private readonly element: HTMLElement, private readonly state: StateSource, private readonly intents: ViewIntents, describe: HTMLElement) {
     const root = this.root;
     const speedFigure = el('figure', 'plot');
     const eulerFigure = el('figure', 'plot');
     this.text = new PlotText(speedFigure, eulerFigure);
     speedFigure.append(this.speedBox);
     eulerFigure.append(this.text.eulerCaption, this.eulerBox);
-    root.append(this.text.legend, speedFigure, eulerFigure, this.text.numbers);
+    const footer = el('div', 'plots-footer');
+    footer.append(this.text.numbers, describe);
+    root.append(this.text.legend, speedFigure, eulerFigure, footer);
     element.append(root);
     const resize = new ResizeObserver(() => this.resize());
     resize.observe(this.speedBox);
@@ -252,9 +256,17 @@ export function mountPlots(
   state: StateSource & { subscribe(listener: (state: AppState) => void): unknown },
   intents: ViewIntents,
 ): PlotsView {
-  const plots = new Plots(element, state, intents);
+  const narrator = new ViewNarrator(element, 'plots', {
+    live: (s) => plotsLive(s.scene, s.time),
+    full: (s) => plotsFull(s.scene, s.time),
+  });
+  const plots = new Plots(element, state, intents, narrator.toggle);
   plots.render(state.get());
+  narrator.update(state.get());
   onSchemeChange(() => plots.render(state.get()));
-  state.subscribe((s) => plots.render(s));
+  state.subscribe((s) => {
+    plots.render(s);
+    narrator.update(s);
+  });
   return plots;
 }

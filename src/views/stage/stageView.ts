@@ -15,7 +15,9 @@ import { button, el } from '../../dom/el';
 import { colorName, METHOD_LABELS } from '../../text/methods';
 import { METHOD_CSS } from '../../theme';
 import { unlitMaterial } from '../materials';
+import { stageFull, stageLive } from '../../text/viewText';
 import { View3D } from '../view3d';
+import { ViewNarrator } from '../viewNarrator';
 import { addLights, orbitControls, polylineSegments, toolbar } from '../viewKit';
 import { NOSE, StageBody, TOP, type KeyMarks } from './stageBody';
 
@@ -55,6 +57,7 @@ class StageView extends View3D {
   private builtSelected: number | null | undefined;
   private lengths: [number, number] = [0, 0];
   private readonly marks: KeyMarks;
+  private readonly narrator: ViewNarrator;
 
   constructor(element: HTMLElement, requestRender: () => void) {
     super(element, requestRender);
@@ -70,7 +73,11 @@ class StageView extends View3D {
     this.layoutButton = button('Overlay', () => this.setLayout(this.layout === 'side' ? 'overlay' : 'side'), {
       pressed: false, label: 'Overlay the two bodies (solid and ghost)',
     });
-    bar.append(this.layoutButton, button('Reset view', () => this.placeCamera(), { label: 'Reset the stage camera' }));
+    this.narrator = new ViewNarrator(element, 'stage', {
+      live: (state) => stageLive(state.scene, state.time, NOSE),
+      full: (state) => stageFull(state.scene, state.time, NOSE, this.layout),
+    });
+    bar.append(this.layoutButton, button('Reset view', () => this.placeCamera(), { label: 'Reset the stage camera' }), this.narrator.toggle);
     this.placeCamera();
     this.controls.saveState();
   }
@@ -109,6 +116,7 @@ class StageView extends View3D {
     }
     if (this.builtLayout !== this.layout) this.arrange(state.scene.compare);
     this.describe(this.words(state, this.pose(state)));
+    this.narrator.update(state);
   }
 
   private rebuild(scene: Scene): void {

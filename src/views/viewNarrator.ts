@@ -1,0 +1,109 @@
+// A view in words on the page (the sentences are in src/text/viewText.ts): a polite live
+// region that says the view's short description once the state has settled — never while
+// playing, so playback is not a flood of words — and a Describe button that shows (and
+// says) the full description. An alert (a pass near the lock) is said at once, also while
+// playing. The view calls update(state) whenever it may have changed; the words are
+// rebuilt only after SETTLE_MS without a change, and said only when they differ.
+import { button, el, setText } from '../dom/el';
+import type { AppState } from '../model/store';
+import { describeWords, type ViewName } from '../text/viewText';
+
+/** Quiet time (ms) after the last change before the view's words are read out. */
+export const SETTLE_MS = 700;
+/** While playing, an open full description follows the state at most this often (ms); it is not a live region. */
+const PLAYING_REFRESH_MS = 1000;
+
+export interface Narration {
+  /** The short description, said when the state settles. */
+  live(state: AppState): string;
+  /** The full description, on demand. */
+  full(state: AppState): string;
+  /** Words to say at once, even while playing (a pass near the lock), or null. */
+  alert?(state: AppState): string | null;
+}
+
+let nextId = 0;
+
+export class ViewNarrator {
+  /** The Describe button; the view puts it in its toolbar or overlay. */
+  readonly toggle: HTMLButtonElement;
+  private readonly region = el('div', 'visually-hidden view-live');
+  private readonly panel = el('section', 'view-description');
+  private readonly text = el('p', 'view-description-text');
+  private latest: AppState | null = null;
+  private timer: ReturnType<typeof setTimeout> | null = null;
+  private refreshed = 0;
+  private said = '';
+
+  constructor(host: HTMLElement, view: ViewName, private readonly narration: Narration) {
+    const words = describeWords(view);
+    this.region.setAttribute('aria-live', 'polite');
+    this.region.setAttribute('aria-atomic', 'true');
+    const id = `view-description-${++nextId}`;
+    this.panel.id = id;
+    this.panel.hidden = true;
+    this.panel.tabIndex = 0;
+    this.panel.setAttribute('aria-label', words.region);
+    this.panel.append(this.text);
+    // Scrolling or selecting the words must not turn the view's camera.
+    for (const type of ['pointerdown', 'wheel', 'dblclick'] as const) this.panel.addEventListener(type, (event) => event.stopPropagation());
+    this.toggle = button(words.text, () => this.setOpen(this.panel.hidden), { className: 'view-describe', label: words.label });
+    this.toggle.setAttribute('aria-expanded', 'false');
+    this.toggle.setAttribute('aria-controls', id);
+    this.toggle.addEventListener('pointerdown', (event) => event.stopPropagation());
+    host.append(this.region, this.panel);
+  }
+
+  /** The state may have changed: schedule the words (or, while playing, only the alerts). */
+  update(state: AppState): void {
+    if (state === this.latest) return;
+    const first = this.latest === null;
+    this.latest = state;
+    const alert = this.narration.alert?.(state) ?? null;
+    if (alert) this.say(alert);
+    if (first) {
+      // The words that are true at start-up, in place without being announced as a change.
+      this.said = this.narration.live(state);
+      this.region.textContent = this.said;
+      return;
+    }
+    if (this.timer !== null) clearTimeout(this.timer);
+    this.timer = null;
+    if (state.playing) {
+      this.refreshWhilePlaying();
+      return;
+    }
+    this.timer = setTimeout(() => this.settle(), SETTLE_MS);
+  }
+
+  private settle(): void {
+    this.timer = null;
+    const state = this.latest;
+    if (!state) return;
+    const text = this.narration.live(state);
+    if (text !== this.said) this.say(text);
+    if (!this.panel.hidden) setText(this.text, this.narration.full(state));
+  }
+
+  private refreshWhilePlaying(): void {
+    const now = performance.now();
+    if (this.panel.hidden || !this.latest || now - this.refreshed < PLAYING_REFRESH_MS) return;
+    this.refreshed = now;
+    setText(this.text, this.narration.full(this.latest));
+  }
+
+  private say(text: string): void {
+    this.said = text;
+    setText(this.region, text);
+  }
+
+  private setOpen(open: boolean): void {
+    this.panel.hidden = !open;
+    this.toggle.setAttribute('aria-expanded', String(open));
+    if (!open || !this.latest) return;
+    const full = this.narration.full(this.latest);
+    setText(this.text, full);
+    // Said once when asked for, so a student need not move to the words to hear them.
+    this.say(full);
+  }
+}
