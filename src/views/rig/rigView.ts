@@ -12,11 +12,14 @@ import type { AppState } from '../../model/store';
 import { button, el } from '../../dom/el';
 import { fmt } from '../../text/format';
 import { combinationText, describeRig, formatSpan } from '../../text/rigText';
+import { lockPassStep, lockPassText, rigFull, rigLive, ringGapDeg } from '../../text/viewText';
+import { ViewNarrator, type Narration } from '../viewNarrator';
 import type { StateSource, ViewIntents } from '../intents';
 import type { RenderHost } from '../renderHost';
 import { View3D } from '../view3d';
 import { orbitControls } from '../viewKit';
 import { RingDrag } from './rigDrag';
+import { RingKeys } from './rigKeys';
 import { rigCameraDistance, RIG_CAMERA_FOV_DEG, RIG_CAMERA_POSITION, RIG_VIEW_SHIFT_PX } from './rigLayout';
 import type { ViewPalette } from '../palette';
 import { axisColor, cssColor, RigParts } from './rigParts';
@@ -35,21 +38,26 @@ interface TurnAnimation {
   readonly reduced: boolean;
 }
 
-/** The DOM over the rig: order caption, one legend line per angle, the lock banner, Reset view. */
+/** The DOM over the rig: order caption, one legend line per angle (also its ring's keyboard slider), the lock banner, Reset view and Describe. */
 class RigOverlay {
   private readonly caption = el('p', 'rig-order-caption');
   private readonly banner = el('p', 'rig-banner');
   private readonly legend: HTMLElement[] = [];
+  private readonly keys: RingKeys;
   private orderKey = '';
 
-  constructor(element: HTMLElement, resetView: () => void) {
+  constructor(element: HTMLElement, resetView: () => void, describe: HTMLButtonElement, keys: (lines: HTMLElement[], hint: HTMLElement) => RingKeys) {
     const overlay = el('div', 'rig-overlay');
     const reset = button('Reset view', resetView, { className: 'rig-reset' });
+    const actions = el('div', 'rig-actions');
+    actions.append(reset, describe);
     // Overlay controls keep their pointer events from the orbit controls and ring drags.
-    reset.addEventListener('pointerdown', (event) => event.stopPropagation());
+    actions.addEventListener('pointerdown', (event) => event.stopPropagation());
     const legend = el('div', 'rig-legend');
     for (let i = 0; i < 3; i++) this.legend.push(legend.appendChild(el('p', 'rig-legend-line')));
-    overlay.append(this.caption, legend, this.banner, reset);
+    const hint = el('p', 'visually-hidden');
+    this.keys = keys(this.legend, hint);
+    overlay.append(this.caption, legend, hint, this.banner, actions);
     element.append(overlay);
   }
 
@@ -64,6 +72,7 @@ class RigOverlay {
       line.title = `${RING_NAMES[k]} ring, about ${AXIS_NAMES[spec.axis]}`;
       line.classList.toggle('is-locked', lit);
     });
+    this.keys.show(rig);
     this.banner.classList.toggle('is-locked', locked);
     this.banner.textContent = locked
       ? `Gimbal lock: only ${combinationText(lockState.measure.combination)} counts, 3 → 2 degrees of freedom`
@@ -81,15 +90,16 @@ class RigView extends View3D {
   private shown: RigState | null = null;
   private turn: TurnAnimation | null = null;
 
-  constructor(element: HTMLElement, private readonly state: StateSource, intents: ViewIntents, requestRender: () => void) {
+  constructor(element: HTMLElement, private readonly state: StateSource, intents: ViewIntents, requestRender: () => void, describe: HTMLButtonElement) {
     super(element, requestRender, 'rig-labels');
     this.camera.up.set(0, 0, 1);
     this.camera.position.copy(DEFAULT_CAMERA);
     this.camera.lookAt(0, 0, 0);
     this.scene.add(this.camera);
     this.parts = new RigParts(this.scene, this.camera);
-    this.overlay = new RigOverlay(element, () => this.resetView());
-    new RingDrag(element, this.camera, this.parts.rings, state, intents, () => this.turn === null);
+    const free = () => this.turn === null;
+    this.overlay = new RigOverlay(element, () => this.resetView(), describe, (lines, hint) => new RingKeys(lines, hint, state, intents, free));
+    new RingDrag(element, this.camera, this.parts.rings, state, intents, free);
     this.controls = orbitControls(this.camera, element, 4, 18, this.cameraMoved);
   }
 
@@ -174,9 +184,24 @@ export interface GimbalRig {
   playTurn(path: readonly Degrees3[]): void;
 }
 
+/** The rig's words: its live description, the full one, and a pass near the lock said once while playing. */
+function rigNarration(): Narration {
+  let near = false;
+  return {
+    live: ({ scene, time }) => rigLive(rigState(scene, time)),
+    full: ({ scene, time }) => rigFull(rigState(scene, time)),
+    alert: ({ scene, time, playing }) => {
+      const rig = rigState(scene, time);
+      const step = lockPassStep(near, ringGapDeg(rig));
+      near = step.near;
+      return playing && step.entered ? lockPassText(rig, time) : null;
+    },
+  };
+}
+
 /**
  * Mounts the rig into its view region and keeps the region's aria-label telling the rig's
- * state in words; without WebGL (host null) that label is all there is.
+ * state in words, and its live description; without WebGL (host null) those words are all there is.
  */
 export function mountGimbalRig(
   element: HTMLElement,
@@ -185,15 +210,20 @@ export function mountGimbalRig(
   host: RenderHost | null,
 ): GimbalRig {
   let last = '';
+  const narrator = new ViewNarrator(element, 'rig', rigNarration());
   const describe = () => {
     const { scene, time } = state.get();
     const text = describeRig(rigState(scene, time));
     if (text !== last) element.setAttribute('aria-label', (last = text));
+    narrator.update(state.get());
   };
   describe();
   state.subscribe(describe);
-  if (!host) return { playTurn: () => undefined };
-  const view = new RigView(element, state, intents, host.requestRender);
+  if (!host) {
+    element.append(narrator.toggle);
+    return { playTurn: () => undefined };
+  }
+  const view = new RigView(element, state, intents, host.requestRender, narrator.toggle);
   host.add(view);
   return { playTurn: (path) => view.playTurn(path) };
 }
