@@ -4,10 +4,14 @@
 // importance, each at the first free spot around its anchor — the preferred side first, then
 // the other sides, then further out with a short leader line back to the anchor — and hides
 // a label for which no spot is free. A label keeps last time's spot while it is still free,
-// so labels that move with the rings do not flicker from side to side.
+// so labels that move with the rings do not flicker from side to side. Labels that would pile
+// up — marks of one kind (the S³ view's keys) lying on top of each other on screen — first
+// merge into one label at their middle ("K3–K9"), so a crowded view shows one readable label
+// instead of a heap, or of most labels hidden.
 import * as THREE from 'three';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import { svg } from '../dom/el';
+import { keyRunsLabel } from '../text/viewText';
 
 export interface Box {
   readonly left: number;
@@ -25,6 +29,69 @@ const GAP_PX = 3;
 const LEADER_FROM_PX = 14;
 /** How far out a displaced label may go: rings of candidate spots at these multiples of its size. */
 const RINGS = [0, 1, 2] as const;
+
+/** Marks of one merge group closer than this on screen (px) share one label. */
+const MERGE_PX = 16;
+
+/** A label that may merge with others of its group: `label.userData.merge`. */
+export interface MergeTag {
+  /** Labels merge only within a group (keys with keys, antipodes with antipodes). */
+  readonly group: string;
+  /** Written before the key numbers: "K", "−K". */
+  readonly prefix: string;
+  /** The key's index, from 0. */
+  readonly index: number;
+}
+
+interface Anchored {
+  object: CSS2DObject;
+  x: number;
+  y: number;
+  priority: number;
+  order: number;
+}
+
+/** Single-link clusters of the anchors closer than MERGE_PX, as lists of indices into `items`. */
+function clusters(items: readonly Anchored[]): number[][] {
+  const parent = items.map((_, i) => i);
+  const root = (i: number): number => (parent[i] === i ? i : (parent[i] = root(parent[i]!)));
+  for (let i = 0; i < items.length; i++) {
+    for (let j = i + 1; j < items.length; j++) {
+      if (Math.hypot(items[i]!.x - items[j]!.x, items[i]!.y - items[j]!.y) < MERGE_PX) parent[root(j)] = root(i);
+    }
+  }
+  const groups = new Map<number, number[]>();
+  items.forEach((_, i) => groups.set(root(i), [...(groups.get(root(i)) ?? []), i]));
+  return [...groups.values()];
+}
+
+/**
+ * Merges the labels of each group whose anchors pile up: the first label of a heap takes
+ * the heap's words and its middle, the others are hidden. Returns the labels left to place.
+ */
+export function mergeCrowded(labels: readonly Anchored[]): Anchored[] {
+  const kept: Anchored[] = [];
+  const byGroup = new Map<string, Anchored[]>();
+  for (const label of labels) {
+    const tag = label.object.userData.merge as MergeTag | undefined;
+    if (!tag) kept.push(label);
+    else byGroup.set(tag.group, [...(byGroup.get(tag.group) ?? []), label]);
+  }
+  for (const members of byGroup.values()) {
+    for (const cluster of clusters(members)) {
+      const heap = cluster.map((i) => members[i]!);
+      const first = heap[0]!;
+      const tags = heap.map((l) => l.object.userData.merge as MergeTag);
+      const text = keyRunsLabel(tags[0]!.prefix, tags.map((t) => t.index));
+      if (first.object.element.textContent !== text) first.object.element.textContent = text;
+      for (const other of heap.slice(1)) other.object.element.style.display = 'none';
+      first.x = heap.reduce((sum, l) => sum + l.x, 0) / heap.length;
+      first.y = heap.reduce((sum, l) => sum + l.y, 0) / heap.length;
+      kept.push(first);
+    }
+  }
+  return kept;
+}
 
 /** Candidate offsets of the label's box (relative to anchor, in units of its width/height), preferred first. */
 function candidates(center: THREE.Vector2): [number, number][] {
@@ -84,7 +151,7 @@ export class LabelLayer {
     scene.updateMatrixWorld();
     camera.updateMatrixWorld();
     this.viewProjection.multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse);
-    const labels: { object: CSS2DObject; x: number; y: number; priority: number; order: number }[] = [];
+    const anchored: Anchored[] = [];
     let order = 0;
     scene.traverse((object) => {
       if (!(object as { isCSS2DObject?: boolean }).isCSS2DObject) return;
@@ -104,8 +171,9 @@ export class LabelLayer {
       label.element.style.display = '';
       const x = (p.x * 0.5 + 0.5) * this.width;
       const y = (-p.y * 0.5 + 0.5) * this.height;
-      labels.push({ object: label, x, y, priority: (label.userData.priority as number | undefined) ?? 0, order: order++ });
+      anchored.push({ object: label, x, y, priority: (label.userData.priority as number | undefined) ?? 0, order: order++ });
     });
+    const labels = mergeCrowded(anchored);
     this.measure(labels.map((l) => l.object.element));
     labels.sort((a, b) => b.priority - a.priority || a.order - b.order);
     const placed: Box[] = [...obstacles];

@@ -5,6 +5,7 @@ import type { Scene } from '../../model/scene';
 import type { SphereMode, ViewOptions } from '../../model/store';
 import { button, el } from '../../dom/el';
 import { METHOD_LABELS } from '../../text/methods';
+import { LEGEND_TOGGLE } from '../../text/viewText';
 import { METHOD_CSS } from '../../theme';
 import { toolbar } from '../viewKit';
 
@@ -33,19 +34,46 @@ export interface LegendContent {
   readonly reachedAsAntipode: boolean;
 }
 
+/** On a screen this narrow (a phone) the legend starts folded: open, it covers about 40 % of the view. */
+const FOLDED_BELOW = '(max-width: 699px)';
+
+export interface LegendActions {
+  readonly setView: (patch: Partial<ViewOptions>) => void;
+  readonly antipodesShown: () => boolean;
+  readonly resetView: () => void;
+  /** The legend folded or unfolded: the picture may use the space. */
+  readonly folded: () => void;
+  /** More buttons for the end of the toolbar (Describe). */
+  readonly extra: readonly HTMLElement[];
+}
+
 export class SphereLegend {
   private readonly list = el('ul', 'view-legend view-legend-left');
   private readonly stereo: HTMLButtonElement;
   private readonly ball: HTMLButtonElement;
   private readonly antipode: HTMLButtonElement;
+  private readonly fold: HTMLButtonElement;
 
-  constructor(element: HTMLElement, setView: (patch: Partial<ViewOptions>) => void, antipodesShown: () => boolean, resetView: () => void) {
+  constructor(element: HTMLElement, actions: LegendActions) {
+    const { setView, antipodesShown, resetView } = actions;
+    this.list.id = 'sphere-legend';
+    this.list.hidden = window.matchMedia(FOLDED_BELOW).matches;
     element.append(this.list);
     const bar = toolbar(element, 'S³ view options');
     this.stereo = button('Stereographic', () => setView({ sphereMode: 'stereographic' }), { pressed: true, label: 'Stereographic projection from −1' });
     this.ball = button('Ball w ≥ 0', () => setView({ sphereMode: 'ball' }), { pressed: false, label: 'The w ≥ 0 ball' });
     this.antipode = button('Show −q', () => setView({ antipodes: !antipodesShown() }), { pressed: false, label: 'Show the antipodes −q' });
-    bar.append(this.stereo, this.ball, this.antipode, button('Reset view', resetView, { label: 'Reset the S³ camera' }));
+    this.fold = button(LEGEND_TOGGLE.text, () => this.setFolded(!this.list.hidden, actions.folded), {
+      pressed: !this.list.hidden, label: LEGEND_TOGGLE.label,
+    });
+    this.fold.setAttribute('aria-controls', this.list.id);
+    bar.append(this.stereo, this.ball, this.antipode, button('Reset view', resetView, { label: 'Reset the S³ camera' }), this.fold, ...actions.extra);
+  }
+
+  private setFolded(folded: boolean, done: () => void): void {
+    this.list.hidden = folded;
+    this.fold.setAttribute('aria-pressed', String(!folded));
+    done();
   }
 
   show({ scene, mode, antipodes, withReference, reachedAsAntipode }: LegendContent): void {

@@ -14,13 +14,15 @@ import type { Scene } from '../../model/scene';
 import type { AppState, SphereMode } from '../../model/store';
 import { colorName, METHOD_LABELS } from '../../text/methods';
 import type { ViewIntents } from '../intents';
-import { LABEL_PRIORITY } from '../labelLayer';
+import { LABEL_PRIORITY, type MergeTag } from '../labelLayer';
 import { unlitMaterial } from '../materials';
 import { faint } from '../palette';
 import { View3D } from '../view3d';
 import { addLights, dotsGeometry, label, orbitControls, paintAxes, setSegments, setThickness, shellDisc, thickSegments, wireSphere, worldAxes, type ThickLine } from '../viewKit';
 import { keyRepresentatives, projectS3, s3Segments } from './s3Coordinates';
 import { SphereLegend } from './sphereLegend';
+import { sphereFull, sphereLive } from '../../text/viewText';
+import { ViewNarrator } from '../viewNarrator';
 
 /** Home camera direction: z up as in the other views, a three-quarter view. */
 const HOME_DIRECTION = new THREE.Vector3(1.55, -3.3, 1.45).normalize();
@@ -73,6 +75,7 @@ class SphereView extends View3D {
   readonly camera = new THREE.PerspectiveCamera(40, 1.5, 0.05, 100);
   private readonly controls: OrbitControls;
   private readonly legend: SphereLegend;
+  private readonly narrator: ViewNarrator;
   private readonly shell = shellDisc(1);
   private readonly wire = wireSphere(1);
   private readonly axes = worldAxes(0, 1.35, ['x (i)', 'y (j)', 'z (k)']);
@@ -114,7 +117,23 @@ class SphereView extends View3D {
     this.scene.add(this.keyMesh, this.antipodeKeyMesh, this.selectedKey, this.keyLabels);
     this.tracks = [this.makeTrack(false), this.makeTrack(false), this.makeTrack(true)];
     for (const p of this.playheads) this.scene.add(p.dot, p.antipodeDot);
-    this.legend = new SphereLegend(element, (patch) => intents.setView(patch), () => this.antipodesShown, () => this.frame(HOME_DIRECTION));
+    this.narrator = new ViewNarrator(element, 'sphere', {
+      live: (state) => sphereLive(state.scene, state.time),
+      full: (state) => sphereFull(state.scene, state.time, state.view.sphereMode, state.view.antipodes),
+    });
+    this.legend = new SphereLegend(element, {
+      setView: (patch) => intents.setView(patch),
+      antipodesShown: () => this.antipodesShown,
+      resetView: () => this.frame(HOME_DIRECTION),
+      folded: () => this.legendFolded(),
+      extra: [this.narrator.toggle],
+    });
+  }
+
+  /** The legend folded or unfolded: frame the content again in the space it leaves, and keep the labels clear of it. */
+  private legendFolded(): void {
+    this.relabel();
+    if (this.framed.radius > 0) this.frame(this.camera.position.clone().sub(this.controls.target).normalize(), this.framed);
   }
 
   private makeTrack(reference: boolean): Track {
@@ -159,6 +178,7 @@ class SphereView extends View3D {
     if (this.builtSelected !== state.selected) this.highlightSelected(state.selected);
     this.placePlayheads(state);
     this.describe(describeSphere(state));
+    this.narrator.update(state);
   }
 
   private rebuild(scene: Scene, mode: SphereMode, antipodes: boolean): void {
@@ -219,6 +239,8 @@ class SphereView extends View3D {
           : label(`K${i + 1}`, 'view-label-key', [-0.15, 1.1], LABEL_PRIORITY.key);
         tag.position.set(...p);
         tag.userData.key = i;
+        // Keys whose marks coincide on screen (a double cover, a still stretch) share one label.
+        tag.userData.merge = { group: antipode ? 'antipode' : 'key', prefix: antipode ? '−K' : 'K', index: i } satisfies MergeTag;
         this.keyLabels.add(tag);
       }
     });
