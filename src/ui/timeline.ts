@@ -79,6 +79,12 @@ class Timeline {
   /** Play/pause, previous key, next key. */
   private transport(): HTMLElement {
     this.play.type = 'button';
+    this.play.id = 'tl-play';
+    // The page's first skip link (index.html) leads here: focus moves, the address bar (the scene) stays.
+    document.getElementById('skip-to-playback')?.addEventListener('click', (event) => {
+      event.preventDefault();
+      this.play.focus();
+    });
     this.playIcon.setAttribute('aria-hidden', 'true');
     this.play.append(this.playIcon, this.playLabel);
     const prev = iconButton(ICONS.prev, 'Previous key');
