@@ -51,18 +51,19 @@ interface Anchored {
   order: number;
 }
 
-/** Single-link clusters of the anchors closer than MERGE_PX, as lists of indices into `items`. */
+/**
+ * Heaps of anchors: each anchor joins the first heap whose first anchor lies within
+ * MERGE_PX, or starts a heap of its own; so a heap is at most 2 × MERGE_PX across and a
+ * row of close marks becomes a few labels, not one for the whole row. Lists of indices.
+ */
 function clusters(items: readonly Anchored[]): number[][] {
-  const parent = items.map((_, i) => i);
-  const root = (i: number): number => (parent[i] === i ? i : (parent[i] = root(parent[i]!)));
-  for (let i = 0; i < items.length; i++) {
-    for (let j = i + 1; j < items.length; j++) {
-      if (Math.hypot(items[i]!.x - items[j]!.x, items[i]!.y - items[j]!.y) < MERGE_PX) parent[root(j)] = root(i);
-    }
-  }
-  const groups = new Map<number, number[]>();
-  items.forEach((_, i) => groups.set(root(i), [...(groups.get(root(i)) ?? []), i]));
-  return [...groups.values()];
+  const heaps: number[][] = [];
+  items.forEach((item, i) => {
+    const heap = heaps.find((h) => Math.hypot(items[h[0]!]!.x - item.x, items[h[0]!]!.y - item.y) < MERGE_PX);
+    if (heap) heap.push(i);
+    else heaps.push([i]);
+  });
+  return heaps;
 }
 
 /**
