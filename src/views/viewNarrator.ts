@@ -22,6 +22,10 @@ export interface Narration {
   alert?(state: AppState): string | null;
 }
 
+/** Space between the full description and a toolbar under it, and the least height it keeps, px. */
+const TOOLBAR_GAP_PX = 6;
+const MIN_PANEL_PX = 48;
+
 let nextId = 0;
 
 export class ViewNarrator {
@@ -82,7 +86,9 @@ export class ViewNarrator {
     if (!state) return;
     const text = this.narration.live(state);
     if (text !== this.said) this.say(text);
-    if (!this.panel.hidden) setText(this.text, this.narration.full(state));
+    if (this.panel.hidden) return;
+    setText(this.text, this.narration.full(state));
+    this.fitAboveToolbar();
   }
 
   private refreshWhilePlaying(): void {
@@ -90,6 +96,14 @@ export class ViewNarrator {
     if (this.panel.hidden || !this.latest || now - this.refreshed < PLAYING_REFRESH_MS) return;
     this.refreshed = now;
     setText(this.text, this.narration.full(this.latest));
+  }
+
+  /** With the button in a toolbar at the foot of the view, the words end above it, so the toolbar stays usable. */
+  private fitAboveToolbar(): void {
+    const bar = this.toggle.closest('.view-toolbar');
+    if (!bar) return;
+    const room = bar.getBoundingClientRect().top - this.panel.getBoundingClientRect().top - TOOLBAR_GAP_PX;
+    this.panel.style.maxHeight = `${Math.max(MIN_PANEL_PX, Math.floor(room))}px`;
   }
 
   private say(text: string): void {
@@ -103,6 +117,7 @@ export class ViewNarrator {
     if (!open || !this.latest) return;
     const full = this.narration.full(this.latest);
     setText(this.text, full);
+    this.fitAboveToolbar();
     // Said once when asked for, so a student need not move to the words to hear them.
     this.say(full);
   }
