@@ -80,6 +80,12 @@ export class ViewNarrator {
     this.timer = setTimeout(() => this.settle(), SETTLE_MS);
   }
 
+  /** Something the words depend on changed outside the state (the stage's layout): say them again once settled. */
+  refresh(): void {
+    if (this.timer !== null) clearTimeout(this.timer);
+    this.timer = this.latest?.playing ? null : setTimeout(() => this.settle(), SETTLE_MS);
+  }
+
   private settle(): void {
     this.timer = null;
     const state = this.latest;

@@ -220,7 +220,10 @@ export function mountGimbalRig(
   describe();
   state.subscribe(describe);
   if (!host) {
-    element.append(narrator.toggle);
+    // No drawing, but the words: Describe sits where it sits over a drawn rig.
+    const actions = el('div', 'rig-actions');
+    actions.append(narrator.toggle);
+    element.append(actions);
     return { playTurn: () => undefined };
   }
   const view = new RigView(element, state, intents, host.requestRender, narrator.toggle);

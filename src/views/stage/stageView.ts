@@ -94,6 +94,7 @@ class StageView extends View3D {
     this.layout = next;
     this.layoutButton.setAttribute('aria-pressed', String(next === 'overlay'));
     this.placeCamera();
+    this.narrator.refresh();
   }
 
   /** A new shape (presenter mode, a resized window): keep the orbit, refit the distance. */
