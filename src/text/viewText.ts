@@ -22,14 +22,26 @@ const percent = (u: number): string => `${Math.round(u * 100)} %`;
 /** A length ratio: "1.25×". */
 const ratio = (r: number): string => `${r.toFixed(2)}×`;
 
-/** A unit direction in words: its nearest world axis (signed), and how far off it is. */
-export function directionText(v: Vec3): string {
+function nearestAxis(v: Vec3): { k: 0 | 1 | 2; negative: boolean; offDeg: number } {
   const parts = [v.x, v.y, v.z];
-  let k = 0;
-  for (let i = 1; i < 3; i++) if (Math.abs(parts[i]!) > Math.abs(parts[k]!)) k = i;
-  const axis = `${parts[k]! < 0 ? '−' : '+'}${AXIS_NAMES[k]}`;
-  const off = Math.acos(Math.min(1, Math.abs(parts[k]!) / Math.hypot(v.x, v.y, v.z))) / DEG;
-  return off < 0.5 ? axis : `${deg(off)} from ${axis}`;
+  let k: 0 | 1 | 2 = 0;
+  for (const i of [1, 2] as const) if (Math.abs(parts[i]!) > Math.abs(parts[k]!)) k = i;
+  const offDeg = Math.acos(Math.min(1, Math.abs(parts[k]!) / Math.hypot(v.x, v.y, v.z))) / DEG;
+  return { k, negative: parts[k]! < 0, offDeg };
+}
+
+/** A unit direction in words: its nearest world axis (signed), and how far off it is: "+y", "11° from +y". */
+export function directionText(v: Vec3): string {
+  const { k, negative, offDeg } = nearestAxis(v);
+  const axis = `${negative ? '−' : '+'}${AXIS_NAMES[k]}`;
+  return offDeg < 0.5 ? axis : `${deg(offDeg)} from ${axis}`;
+}
+
+/** A line through the origin (an axis to turn about, its sign immaterial): "the y axis", "a direction 11° from the y axis". */
+export function lineText(v: Vec3): string {
+  const { k, offDeg } = nearestAxis(v);
+  const axis = `the ${AXIS_NAMES[k]} axis`;
+  return offDeg < 0.5 ? axis : `a direction ${deg(offDeg)} from ${axis}`;
 }
 
 // ---------------------------------------------------------------------------------------
@@ -52,15 +64,15 @@ function rigAngles(rig: RigState): string {
 
 /** What the rings can and cannot do now: aligned rings and the lost (or weakest) axis. */
 function rigAlignment(rig: RigState): string {
-  const weak = directionText(rig.measure.weakAxis);
+  const weak = lineText(rig.measure.weakAxis);
   if (rig.locked) {
     return `Locked: ${ringName(rig, 0)} and ${ringName(rig, 2)} turn about the same axis, so only ${combinationText(rig.measure.combination)} counts; the body cannot turn about ${weak} now.`;
   }
   const gap = ringGapDeg(rig);
   if (gap < NEAR_LOCK_DEG) {
-    return `Nearly locked: the outer and inner ring axes are ${fmt(gap, 1)}° from lined up; turning the body about ${weak} needs fast ring turns.`;
+    return `Nearly locked: the outer and inner ring axes are ${fmt(gap, 1)}° from lining up; turning the body about ${weak} needs fast ring turns.`;
   }
-  return `No rings lined up (the outer and inner ring axes are ${deg(gap)} from it); the body turns least easily about ${weak}.`;
+  return `No two rings line up: the outer and inner ring axes are ${deg(gap)} from it; the body turns least easily about ${weak}.`;
 }
 
 /** The rig's live description: the three angles, which rings line up, which axis is lost. */
@@ -93,7 +105,7 @@ export function lockPassStep(wasNear: boolean, gapDeg: number): { near: boolean;
 }
 
 export function lockPassText(rig: RigState, time: number): string {
-  return `Passing near gimbal lock at ${fmtSeconds(time)}: b is ${fmt(rig.angles[1], 1)}°, the outer and inner rings ${fmt(ringGapDeg(rig), 1)}° from lined up.`;
+  return `Passing near gimbal lock at ${fmtSeconds(time)}: b is ${fmt(rig.angles[1], 1)}°, the outer and inner rings ${fmt(ringGapDeg(rig), 1)}° from lining up.`;
 }
 
 // ---------------------------------------------------------------------------------------
@@ -150,10 +162,17 @@ function pathText(scene: Scene, method: Method): string {
   );
 }
 
-/** How far apart the successive keys are, as rotation angles. */
+/** With more keys than this, their distances are summed up as a range, not listed. */
+const MAX_LISTED_GAPS = 6;
+
+/** How far apart the successive keys are, as the turns from one to the next. */
 function keyGaps(scene: Scene): string {
   const keys = scene.keyframes;
-  return keys.slice(1).map((key, i) => `K${i + 1} to K${i + 2} ${degOf(angleBetween(keys[i]!.q, key.q))}`).join(', ');
+  const gaps = keys.slice(1).map((key, i) => angleBetween(keys[i]!.q, key.q));
+  if (gaps.length > MAX_LISTED_GAPS) {
+    return `from key to key the body turns between ${degOf(Math.min(...gaps))} and ${degOf(Math.max(...gaps))}`;
+  }
+  return `from key to key the body turns ${gaps.map((g, i) => `${degOf(g)} (K${i + 1} to K${i + 2})`).join(', ')}`;
 }
 
 /** Where the playheads are in the projection: how far each is turned from the identity (the centre). */
@@ -163,7 +182,7 @@ function sphereHeads(scene: Scene, time: number): string {
   const q0 = orientationAt(scene, m0, time);
   const q1 = orientationAt(scene, m1, time);
   return (
-    `The playhead is ${playheadText(scene, time)}; ${METHOD_LABELS[m0]} there is a ${degOf(angleBetween(identity, q0))} turn from the identity, ` +
+    `The playhead is ${playheadText(scene, time)}; there ${METHOD_LABELS[m0]} is turned ${degOf(angleBetween(identity, q0))} from the identity (the centre), ` +
     `${METHOD_LABELS[m1]} ${degOf(angleBetween(identity, q1))}, the two ${degOf(angleBetween(q0, q1))} apart`
   );
 }
@@ -180,7 +199,7 @@ export function sphereLive(scene: Scene, time: number): string {
   const [m0, m1] = scene.compare;
   const detour = (m: Method) => pathLength(samplePath(scene, m)) / Math.max(1e-9, geodesicTotal(scene));
   return (
-    `S³: ${scene.keyframes.length} keys, ${keyGaps(scene)}. ${sphereHeads(scene, time)}. ` +
+    `S³: ${scene.keyframes.length} keys; ${keyGaps(scene)}. ${sphereHeads(scene, time)}. ` +
     `Path lengths against the shortest way: ${METHOD_LABELS[m0]} ${ratio(detour(m0))}, ${METHOD_LABELS[m1]} ${ratio(detour(m1))}.`
   );
 }
@@ -192,7 +211,7 @@ export function sphereFull(scene: Scene, time: number, mode: SphereMode, antipod
       ? 'The S³ view projects unit quaternions stereographically from −1: the identity is at the centre, 180° turns lie on the unit sphere and a great circle of S³ (a SLERP arc) shows as a circle or a line.'
       : 'The S³ view shows the w ≥ 0 ball: the identity at the centre, 180° turns on its rim.';
   return (
-    `${projection} ${scene.keyframes.length} keyframes, K1 to K${scene.keyframes.length}; successive keys are turned ${keyGaps(scene)} apart. ` +
+    `${projection} ${scene.keyframes.length} keyframes, K1 to K${scene.keyframes.length}; ${keyGaps(scene)}. ` +
     `${pathText(scene, m0)}. ${pathText(scene, m1)}. ${sphereApart(scene)} ${sphereHeads(scene, time)}. ` +
     `Antipodes −q are ${antipodes ? 'shown, faint' : 'hidden'}.`
   );
@@ -211,7 +230,7 @@ export function noseText(v: Vec3): string {
 }
 
 function noses(scene: Scene, time: number, nose: Vec3): [string, string] {
-  return scene.compare.map((m) => `${METHOD_LABELS[m]} nose ${noseText(rotate(orientationAt(scene, m, time), nose))}`) as [string, string];
+  return scene.compare.map((m) => `${METHOD_LABELS[m]}: nose ${noseText(rotate(orientationAt(scene, m, time), nose))}`) as [string, string];
 }
 
 export function stageLive(scene: Scene, time: number, nose: Vec3): string {
@@ -279,10 +298,11 @@ export function plotsLive(scene: Scene, time: number): string {
 export function plotsFull(scene: Scene, time: number): string {
   const [m0] = scene.compare;
   const spans = lockSpansOf(scene, m0);
+  const who = m0 === 'euler' ? 'The interpolated Euler angles' : `${METHOD_LABELS[m0]}'s Euler angles`;
   const lock = spans.length
-    ? `As Euler angles, ${METHOD_LABELS[m0]} comes near gimbal lock (b within ${NEAR_LOCK_DEG}° of ${singularText(scene.order).replaceAll('b = ', '')}) ` +
+    ? `${who} come near gimbal lock (b within ${NEAR_LOCK_DEG}° of ${singularText(scene.order).replaceAll('b = ', '')}) ` +
       spans.map((s) => `from ${fmtSeconds(s.start)} to ${fmtSeconds(s.end)}, closest ${fmt(s.closestDeg, 1)}° at ${fmtSeconds(s.at)}`).join('; ') + '.'
-    : `As Euler angles, ${METHOD_LABELS[m0]} stays clear of gimbal lock.`;
+    : `${who} stay clear of gimbal lock.`;
   const times = sampleTimes(scene);
   return (
     `Two plots against time from ${fmtSeconds(times[0]!)} to ${fmtSeconds(times[times.length - 1]!)}: the angular speed |ω| of both methods, ` +

@@ -27,9 +27,9 @@ test.describe('the views in words', () => {
     const before = await Promise.all(VIEWS.map((v) => live(page, v.id).textContent()));
     await page.evaluate(() => window.gimbalLab.seek(3));
     for (const [i, view] of VIEWS.entries()) await expect(live(page, view.id)).not.toHaveText(before[i]!);
-    await expect(live(page, 'view-gimbal')).toHaveText(/^Rig, intrinsic XYZ: a .*°\. (No rings lined up|Nearly locked|Locked)/);
+    await expect(live(page, 'view-gimbal')).toHaveText(/^Rig, intrinsic XYZ: a .*°\. (No two rings line up|Nearly locked|Locked)/);
     await expect(live(page, 'view-sphere')).toHaveText(/between K2 and K3, 50 % of the way \(3\.00 s\).*Euler angles 1\.\d\d×, SLERP 1\.00×/);
-    await expect(live(page, 'view-stage')).toHaveText(/Euler angles nose .*; SLERP nose .*; the bodies are \d+° apart\./);
+    await expect(live(page, 'view-stage')).toHaveText(/Euler angles: nose .*; SLERP: nose .*; the bodies are \d+° apart\./);
     await expect(live(page, 'view-plots')).toHaveText(/Euler angles peaks at \d+°\/s at \d\.\d\d s.*The speeds differ most at/);
     // The views keep their own aria-label, and the rig's still says whether it is locked.
     await expect(page.getByTestId('view-gimbal')).toHaveAttribute('aria-label', /^Gimbal rig, intrinsic XYZ: .*; not locked, lock gauge \d+%\.$/);

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { rigState, rigStateOf } from '../../../src/model/rigState';
 import {
-  directionText, keyRunsLabel, lockPassStep, lockPassText, noseText, plotsFull, plotsLive, rigFull, rigLive, ringGapDeg, sphereFull, sphereLive, stageFull, stageLive,
+  directionText, keyRunsLabel, lineText, lockPassStep, lockPassText, noseText, plotsFull, plotsLive, rigFull, rigLive, ringGapDeg, sphereFull, sphereLive, stageFull, stageLive,
 } from '../../../src/text/viewText';
 import { sceneOf } from '../scenes';
 
@@ -15,6 +15,8 @@ describe('directions in words', () => {
   it('names the nearest world axis, and how far off it is', () => {
     expect(directionText({ x: 0, y: -1, z: 0 })).toBe('−y');
     expect(directionText({ x: 0, y: Math.cos(0.2), z: Math.sin(0.2) })).toBe('11° from +y');
+    expect(lineText({ x: 0, y: -1, z: 0 })).toBe('the y axis');
+    expect(lineText({ x: 0, y: -Math.cos(0.2), z: Math.sin(0.2) })).toBe('a direction 11° from the y axis');
   });
 
   it('gives a nose heading and elevation', () => {
@@ -28,7 +30,7 @@ describe('the rig in words', () => {
   it('says the angles, that no rings line up, and the weakest axis', () => {
     const text = rigLive(rigStateOf('XYZ', 'intrinsic', { angles: [10, 0, 20], locked: false }));
     expect(text).toMatch(
-      /^Rig, intrinsic XYZ: a 10\.0°, b 0\.0°, c 20\.0°\. No rings lined up \(the outer and inner ring axes are 90° from it\); the body turns least easily about .*[+−][xyz]\.$/,
+      /^Rig, intrinsic XYZ: a 10\.0°, b 0\.0°, c 20\.0°\. No two rings line up: the outer and inner ring axes are 90° from it; the body turns least easily about (the [xyz] axis|a direction \d+° from the [xyz] axis)\.$/,
     );
   });
 
@@ -38,15 +40,15 @@ describe('the rig in words', () => {
     const text = rigLive(rig);
     expect(text).toContain('Locked: the outer ring (a, about x) and the inner ring (c, about z) turn about the same axis, so only a + c counts');
     // With a = 0 and b = 90° the lost axis is the world z axis' partner: perpendicular to x, y and the inner axis.
-    expect(text).toMatch(/the body cannot turn about [+−][xyz]/);
+    expect(text).toMatch(/the body cannot turn about (the [xyz] axis|a direction \d+° from the [xyz] axis) now\.$/);
     expect(rigFull(rig)).toContain('Lock comes at b = ±90°');
   });
 
   it('warns when nearly locked, and follows the gap to the lock', () => {
     const rig = rigStateOf('XYZ', 'intrinsic', { angles: [0, 85, 0], locked: false });
     expect(ringGapDeg(rig)).toBeCloseTo(5, 6);
-    expect(rigLive(rig)).toContain('Nearly locked: the outer and inner ring axes are 5.0° from lined up');
-    expect(lockPassText(rig, 1.5)).toBe('Passing near gimbal lock at 1.50 s: b is 85.0°, the outer and inner rings 5.0° from lined up.');
+    expect(rigLive(rig)).toContain('Nearly locked: the outer and inner ring axes are 5.0° from lining up');
+    expect(lockPassText(rig, 1.5)).toBe('Passing near gimbal lock at 1.50 s: b is 85.0°, the outer and inner rings 5.0° from lining up.');
   });
 
   it('announces a pass near the lock once, with hysteresis', () => {
@@ -70,8 +72,8 @@ describe('the rig in words', () => {
 describe('the S³ view in words', () => {
   it('says the keys’ distances, where the playhead is, and that a single-axis turn takes the shortest way', () => {
     expect(sphereLive(YAW, 1)).toBe(
-      'S³: 2 keys, K1 to K2 90°. The playhead is between K1 and K2, 50 % of the way (1.00 s); Euler angles there is a 45° turn from the identity, ' +
-        'SLERP 45°, the two 0° apart. Path lengths against the shortest way: Euler angles 1.00×, SLERP 1.00×.',
+      'S³: 2 keys; from key to key the body turns 90° (K1 to K2). The playhead is between K1 and K2, 50 % of the way (1.00 s); ' +
+        'there Euler angles is turned 45° from the identity (the centre), SLERP 45°, the two 0° apart. Path lengths against the shortest way: Euler angles 1.00×, SLERP 1.00×.',
     );
     const full = sphereFull(YAW, 0, 'stereographic', false);
     expect(full).toContain('Euler angles (orange) runs along the great-circle arcs from key to key, 90° of turning, the shortest way');
@@ -93,7 +95,7 @@ describe('the S³ view in words', () => {
 describe('the stage in words', () => {
   it('says where each nose points and how far apart the bodies are', () => {
     expect(stageLive(YAW, 2, NOSE)).toBe(
-      'Stage at K2 (2.00 s): Euler angles nose level, heading 90° (+y); SLERP nose level, heading 90° (+y); the bodies are 0° apart.',
+      'Stage at K2 (2.00 s): Euler angles: nose level, heading 90° (+y); SLERP: nose level, heading 90° (+y); the bodies are 0° apart.',
     );
     const mid = stageLive(THREE, 3, NOSE);
     expect(mid).toMatch(/the bodies are [1-9]\d*° apart\.$/);
@@ -114,8 +116,8 @@ describe('the plots in words', () => {
 
   it('names the near-lock stretches in full', () => {
     const locking = sceneOf([[0, [0, 0, 0]], [2, [0, 90, 0]], [4, [40, 20, 0]]]);
-    expect(plotsFull(locking, 0)).toMatch(/As Euler angles, Euler angles comes near gimbal lock \(b within 10° of ±90°\) from \d\.\d\d s to \d\.\d\d s/);
-    expect(plotsFull(YAW, 0)).toContain('stays clear of gimbal lock');
+    expect(plotsFull(locking, 0)).toMatch(/The interpolated Euler angles come near gimbal lock \(b within 10° of ±90°\) from \d\.\d\d s to \d\.\d\d s/);
+    expect(plotsFull(YAW, 0)).toContain('The interpolated Euler angles stay clear of gimbal lock.');
   });
 });
 
@@ -125,5 +127,13 @@ describe('merged key labels', () => {
     expect(keyRunsLabel('K', [1, 0])).toBe('K1, K2');
     expect(keyRunsLabel('K', [0, 1, 2, 4])).toBe('K1–K3, K5');
     expect(keyRunsLabel('−K', [0, 2, 4, 6, 7, 8])).toBe('−K1, −K3, −K5 and 3 more');
+  });
+});
+
+describe('many keys', () => {
+  it('sum the key-to-key turns up as a range instead of listing them all', () => {
+    const many = sceneOf(Array.from({ length: 12 }, (_, i) => [i, [0, 0, i * (10 + (i % 2) * 20)]] as [number, [number, number, number]]));
+    const text = sphereLive(many, 0);
+    expect(text).toMatch(/^S³: 12 keys; from key to key the body turns between \d+° and \d+°\. /);
   });
 });
