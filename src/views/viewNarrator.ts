@@ -1,9 +1,13 @@
-// A view in words on the page (the sentences are in src/text/viewText.ts): a polite live
-// region that says the view's short description once the state has settled — never while
-// playing, so playback is not a flood of words — and a Describe button that shows (and
-// says) the full description. An alert (a pass near the lock) is said at once, also while
+// A view in words on the page (the sentences are in src/text/viewText.ts): a hidden region
+// that holds the view's short description, brought up to date once the state has settled —
+// never while playing, so playback is not a flood of words — and a Describe button that
+// shows (and says) the full description. Four views changing at once would be four
+// paragraphs after every seek, so only one view speaks: the one the student last focused or
+// touched (the rig at first) has its region polite, the others keep theirs current but
+// silent (aria-live off; still read when a screen reader browses into the view). An alert
+// (a pass near the lock) has a polite region of its own and is said at once, also while
 // playing. The view calls update(state) whenever it may have changed; the words are
-// rebuilt only after SETTLE_MS without a change, and said only when they differ.
+// rebuilt only after SETTLE_MS without a change, and changed only when they differ.
 import { button, el, setText } from '../dom/el';
 import type { AppState } from '../model/store';
 import { describeWords, type ViewName } from '../text/viewText';
@@ -27,11 +31,14 @@ const TOOLBAR_GAP_PX = 6;
 const MIN_PANEL_PX = 48;
 
 let nextId = 0;
+/** The narrator whose changes are spoken. */
+let speaking: ViewNarrator | null = null;
 
 export class ViewNarrator {
   /** The Describe button; the view puts it in its toolbar or overlay. */
   readonly toggle: HTMLButtonElement;
   private readonly region = el('div', 'visually-hidden view-live');
+  private readonly alertRegion: HTMLElement | null = null;
   private readonly panel = el('section', 'view-description');
   private readonly text = el('p', 'view-description-text');
   private latest: AppState | null = null;
@@ -39,10 +46,19 @@ export class ViewNarrator {
   private refreshed = 0;
   private said = '';
 
-  constructor(host: HTMLElement, view: ViewName, private readonly narration: Narration) {
+  constructor(host: HTMLElement, view: ViewName, private readonly narration: Narration, speaksFirst = false) {
     const words = describeWords(view);
-    this.region.setAttribute('aria-live', 'polite');
+    this.region.setAttribute('aria-live', 'off');
     this.region.setAttribute('aria-atomic', 'true');
+    if (narration.alert) {
+      this.alertRegion = el('div', 'visually-hidden view-alert');
+      this.alertRegion.setAttribute('aria-live', 'polite');
+      host.append(this.alertRegion);
+    }
+    if (speaksFirst || speaking === null) this.speak();
+    // The view the student works in is the one that speaks (capture: toolbars stop pointer events).
+    host.addEventListener('focusin', () => this.speak());
+    host.addEventListener('pointerdown', () => this.speak(), { capture: true });
     const id = `view-description-${++nextId}`;
     this.panel.id = id;
     this.panel.hidden = true;
@@ -64,7 +80,7 @@ export class ViewNarrator {
     const first = this.latest === null;
     this.latest = state;
     const alert = this.narration.alert?.(state) ?? null;
-    if (alert) this.say(alert);
+    if (alert && this.alertRegion) setText(this.alertRegion, alert);
     if (first) {
       // The words that are true at start-up, in place without being announced as a change.
       this.said = this.narration.live(state);
@@ -112,6 +128,14 @@ export class ViewNarrator {
     this.panel.style.maxHeight = `${Math.max(MIN_PANEL_PX, Math.floor(room))}px`;
   }
 
+  /** Makes this view the one whose changes are spoken. */
+  private speak(): void {
+    if (speaking === this) return;
+    speaking?.region.setAttribute('aria-live', 'off');
+    speaking = this;
+    this.region.setAttribute('aria-live', 'polite');
+  }
+
   private say(text: string): void {
     this.said = text;
     setText(this.region, text);
@@ -125,6 +149,7 @@ export class ViewNarrator {
     setText(this.text, full);
     this.fitAboveToolbar();
     // Said once when asked for, so a student need not move to the words to hear them.
+    this.speak();
     this.say(full);
   }
 }

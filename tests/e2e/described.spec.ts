@@ -2,7 +2,7 @@
 // it settles, never a flood while playing), a Describe button gives the full description, a
 // pass near gimbal lock is said once, the rig's rings turn from the keyboard, formulas are
 // no tab stops, a skip link leads to Play, and crowded S³ labels merge. Through roles and
-// labels; the live regions are found as the views' aria-live regions.
+// labels; each view's description region is found by its class (it is visually hidden).
 import type { Page } from '@playwright/test';
 import { test, expect, THREE_KEYS } from './fixtures';
 
@@ -13,7 +13,7 @@ const VIEWS = [
   { id: 'view-plots', button: 'Describe the plots in words', region: 'Plots in words' },
 ] as const;
 
-const live = (page: Page, id: string) => page.getByTestId(id).locator('[aria-live="polite"]');
+const live = (page: Page, id: string) => page.getByTestId(id).locator('.view-live');
 
 async function setScene(page: Page, scene: unknown): Promise<void> {
   await page.evaluate((s) => window.gimbalLab.setScene(s as Parameters<typeof window.gimbalLab.setScene>[0]), scene);
@@ -31,6 +31,12 @@ test.describe('the views in words', () => {
     await expect(live(page, 'view-sphere')).toHaveText(/between K2 and K3, 50 % of the way \(3\.00 s\).*Euler angles 1\.\d\d×, SLERP 1\.00×/);
     await expect(live(page, 'view-stage')).toHaveText(/Euler angles: nose .*; SLERP: nose .*; the bodies are \d+° apart\./);
     await expect(live(page, 'view-plots')).toHaveText(/Euler angles peaks at \d+°\/s at \d\.\d\d s.*The speeds differ most at/);
+    // Only one view speaks: the rig at first, then the view the student works in; the others stay current in silence.
+    await expect(live(page, 'view-gimbal')).toHaveAttribute('aria-live', 'polite');
+    for (const id of ['view-sphere', 'view-stage', 'view-plots']) await expect(live(page, id)).toHaveAttribute('aria-live', 'off');
+    await page.getByTestId('view-sphere').getByRole('button', { name: 'Reset the S³ camera' }).focus();
+    await expect(live(page, 'view-sphere')).toHaveAttribute('aria-live', 'polite');
+    await expect(live(page, 'view-gimbal')).toHaveAttribute('aria-live', 'off');
     // The views keep their own aria-label, and the rig's still says whether it is locked.
     await expect(page.getByTestId('view-gimbal')).toHaveAttribute('aria-label', /^Gimbal rig, intrinsic XYZ: .*; not locked, lock gauge \d+%\.$/);
   });
@@ -70,8 +76,8 @@ test.describe('the views in words', () => {
     await page.evaluate(() => {
       const said: string[] = [];
       (window as unknown as { said: string[] }).said = said;
-      for (const region of document.querySelectorAll('.view [aria-live="polite"]')) {
-        new MutationObserver(() => said.push(region.textContent ?? '')).observe(region, { childList: true, characterData: true, subtree: true });
+      for (const region of document.querySelectorAll('.view [aria-live]')) {
+        new MutationObserver(() => said.push(`${region.getAttribute('aria-live')}: ${region.textContent ?? ''}`)).observe(region, { childList: true, characterData: true, subtree: true });
       }
     });
     await page.evaluate(() => window.gimbalLab.play());
@@ -79,7 +85,7 @@ test.describe('the views in words', () => {
     await page.evaluate(() => window.gimbalLab.pause());
     const said = await page.evaluate(() => (window as unknown as { said: string[] }).said);
     expect(said).toHaveLength(1);
-    expect(said[0]).toMatch(/^Passing near gimbal lock at \d\.\d\d s: b is 8\d\.\d°/);
+    expect(said[0]).toMatch(/^polite: Passing near gimbal lock at \d\.\d\d s: b is 8\d\.\d°/);
     // Paused, the views say where they are once more.
     await expect(live(page, 'view-sphere')).toHaveText(/^S³: 3 keys/);
   });

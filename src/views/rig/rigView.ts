@@ -210,7 +210,7 @@ export function mountGimbalRig(
   host: RenderHost | null,
 ): GimbalRig {
   let last = '';
-  const narrator = new ViewNarrator(element, 'rig', rigNarration());
+  const narrator = new ViewNarrator(element, 'rig', rigNarration(), true);
   const describe = () => {
     const { scene, time } = state.get();
     const text = describeRig(rigState(scene, time));
