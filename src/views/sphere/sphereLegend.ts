@@ -1,6 +1,7 @@
 // The S³ view's DOM: the legend down its left side (what each mark means, in words as well as
-// colours) and its toolbar (projection, −q, reset). Pressing a button asks through
-// ViewIntents; the view re-renders from the state.
+// colours) and its toolbar (projection, −q, reset, a Legend button that folds the legend
+// away — folded at first on a phone, where it would cover about 40 % of the view — and the
+// view's Describe). Pressing a button asks through ViewIntents; the view re-renders from the state.
 import type { Scene } from '../../model/scene';
 import type { SphereMode, ViewOptions } from '../../model/store';
 import { button, el } from '../../dom/el';
