@@ -6,22 +6,21 @@
 // whose rotation is the change of basis (basis.ts); below it, positions and rotations are the
 // lab's own, so a glTF viewer shows the body with its fin up as the lab does.
 // Tracks: “SLERP” holds the keys themselves as a LINEAR rotation sampler, which players slerp
-// the short way as the lab does (a 'direct' path gets the extra keys of shortArcKeys.ts). The
-// other methods (Euler angles, NLERP, SQUAD) are baked on a grid that holds every key time and
-// is refined until slerp between samples is within 0.1° of the lab (bake.ts).
+// the short way as the lab does (a 'direct' path and near half turns get the extra keys of
+// shortArcKeys.ts). The other methods (Euler angles, NLERP, SQUAD) are baked on a grid that holds
+// every key time and is refined until slerp between samples is within 0.1° of the lab (bake.ts).
+// The tracks are the VRML/X3D worlds' (buildWorld), so every format plays the same segments.
 // glTF stores rotations x, y, z, w (ours: [w, (x, y, z)]); times start at 0, shifted by the
 // first key's time (glTF times cannot be negative).
 import * as THREE from 'three';
 import { GLTFExporter } from 'three/addons/exporters/GLTFExporter.js';
 import { dot, negate, type Quat } from '../math';
-import { keyRange, type Scene } from '../model/scene';
+import type { Scene } from '../model/scene';
 import { METHOD_LABELS } from '../text/methods';
 import { METHOD_COLORS } from '../theme';
-import { bakeMethod, BAKE_TOLERANCE_RAD } from './bake';
 import { Y_UP_FROM_LAB } from './basis';
 import { BODY_PARTS, PART_COLORS, type BodyPart } from './bodyShape';
-import { describeAddedKeys, shortArcKeys } from './shortArcKeys';
-import { worldMethods } from './worldExport';
+import { buildWorld, worldMethods } from './worldExport';
 
 /** Bodies stand this far apart along the lab's y axis, as in the VRML/X3D worlds. */
 const SPACING = 2.4;
@@ -66,7 +65,7 @@ function body(name: string, paint: number): THREE.Group {
 }
 
 /** x, y, z, w per key, each on the same side of S³ as the one before (what players slerp between). */
-function glTFValues(values: readonly Quat[]): number[] {
+export function glTFValues(values: readonly Quat[]): number[] {
   const out: number[] = [];
   let previous: Quat | null = null;
   for (const raw of values) {
@@ -91,12 +90,14 @@ export async function exportGlb(scene: Scene): Promise<GlbExport> {
   yUp.quaternion.set(Y_UP_FROM_LAB.x, Y_UP_FROM_LAB.y, Y_UP_FROM_LAB.z, Y_UP_FROM_LAB.w);
   root.add(yUp);
 
-  const start = keyRange(scene).start;
+  // The same tracks as the VRML/X3D worlds: keys and baked bodies, no segment near a half turn.
+  const world = buildWorld(scene);
+  const start = world.start;
   // SLERP first, so that importers which take the first track take the keys.
   const methods = worldMethods(scene).sort((a, b) => Number(b === 'slerp') - Number(a === 'slerp'));
   const tracks: THREE.KeyframeTrack[] = [];
   const parts: string[] = [];
-  let added = '';
+  const added = world.addedNote;
   methods.forEach((method, i) => {
     const label = METHOD_LABELS[method];
     const stand = new THREE.Group();
@@ -105,21 +106,11 @@ export async function exportGlb(scene: Scene): Promise<GlbExport> {
     const b = body(label, METHOD_COLORS[method]);
     stand.add(b);
     yUp.add(stand);
-    let times: readonly number[];
-    let values: readonly Quat[];
-    if (method === 'slerp') {
-      const keys = shortArcKeys(scene.keyframes, scene.slerpPath);
-      added = describeAddedKeys(keys);
-      times = keys.keys.map((k) => k.time);
-      values = keys.keys.map((k) => k.q);
-      parts.push(`${label} as ${keys.keys.length} LINEAR keys`);
-    } else {
-      const baked = bakeMethod(scene, method);
-      times = baked.times;
-      values = baked.values;
-      const within = (Math.max(baked.worstError, BAKE_TOLERANCE_RAD) * 2 * 180) / Math.PI;
-      parts.push(`${label} baked into ${baked.times.length} keys (every key time among them, within ${+within.toFixed(2)}°)`);
-    }
+    const track = world.bodies.find((w) => w.method === method)!;
+    const { times, values } = track;
+    parts.push(method === 'slerp'
+      ? `${label} as ${times.length} LINEAR keys`
+      : `${label} ${track.how.slice(track.how.indexOf('baked'))}`);
     b.quaternion.set(values[0]!.x, values[0]!.y, values[0]!.z, values[0]!.w);
     tracks.push(new THREE.QuaternionKeyframeTrack(`${b.uuid}.quaternion`, times.map((t) => t - start), glTFValues(values)));
   });

@@ -12,9 +12,10 @@
 //   EXPORT OI                                                   X3D: an Inline can reuse it
 //
 // OI holds the keys themselves: a player's OrientationInterpolator is piecewise SLERP the
-// short way, the lab's SLERP. A 'direct'-path scene gets extra keys (shortArcKeys.ts) so the
-// player goes the same long way round. The other compared methods (Euler angles, NLERP,
-// SQUAD) are baked into interpolators of their own (bake.ts), within 0.1° of the lab.
+// short way, the lab's SLERP. A 'direct'-path scene, and any segment of nearly 180°, gets extra
+// keys (shortArcKeys.ts) so the player goes the lab's way round. The other compared methods
+// (Euler angles, NLERP, SQUAD) are baked into interpolators of their own (bake.ts), within 0.1°
+// of the lab, with the same extra keys in their near half turns.
 import { fromMatrix, rotate, type Method, type Quat } from '../math';
 import { keyRange, type Scene } from '../model/scene';
 import { METHOD_LABELS } from '../text/methods';
@@ -23,7 +24,7 @@ import { METHOD_COLORS } from '../theme';
 import { bakeMethod, BAKE_TOLERANCE_RAD } from './bake';
 import { Y_UP_FROM_LAB, Y_UP_FROM_LAB_AXIS_ANGLE } from './basis';
 import { BODY_PARTS, PART_COLORS, rgb, type BodyPart } from './bodyShape';
-import { describeAddedKeys, shortArcKeys } from './shortArcKeys';
+import { describeAddedKeys, shortArcKeys, unambiguousTrack } from './shortArcKeys';
 
 export type WorldFormat = 'vrml97' | 'x3d-classic' | 'x3d-xml';
 
@@ -75,6 +76,7 @@ export function buildWorld(scene: Scene): World {
   const methods = worldMethods(scene);
   let addedKeys = 0;
   let addedNote = '';
+  let bakedAdded = 0;
   const bodies = methods.map((method, i): WorldBody => {
     const offset = (i - (methods.length - 1) / 2) * -SPACING;
     const id = method.toUpperCase();
@@ -89,12 +91,18 @@ export function buildWorld(scene: Scene): World {
       return { method, body: `${id}_BODY`, interpolator: 'OI', times: keys.map((k) => k.time), values: keys.map((k) => k.q), offset, how };
     }
     const baked = bakeMethod(scene, method);
+    const track = unambiguousTrack(baked.times, baked.values);
+    bakedAdded += track.added;
     const what = method === 'euler' ? `${METHOD_LABELS.euler} (${scene.frame} ${scene.order})` : METHOD_LABELS[method];
     return {
-      method, body: `${id}_BODY`, interpolator: `${id}_OI`, times: baked.times, values: baked.values, offset,
-      how: `${what} baked into ${baked.times.length} keys, every key time among them, within ${fmtDeg(Math.max(baked.worstError, BAKE_TOLERANCE_RAD) * 2)} of the lab`,
+      method, body: `${id}_BODY`, interpolator: `${id}_OI`, times: track.times, values: track.values, offset,
+      how: `${what} baked into ${track.times.length} keys, every key time among them, within ${fmtDeg(Math.max(baked.worstError, BAKE_TOLERANCE_RAD) * 2)} of the lab`,
     };
   });
+  if (bakedAdded > 0) {
+    const note = `${bakedAdded} key${bakedAdded === 1 ? ' was' : 's were'} added to the baked bodies in turns of nearly 180°, which a player could otherwise take either way round.`;
+    addedNote = addedNote ? `${addedNote} ${note}` : note;
+  }
   return { start, span: end - start, bodies, addedKeys, addedNote };
 }
 

@@ -7,7 +7,7 @@ import * as THREE from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { test, expect } from './fixtures';
 import { writeGlb } from '../unit/exchange/fixtures';
-import { angleBetween } from './exchange-player';
+import { angleBetween, HALF_TURNS } from './exchange-player';
 
 /** Angle between two rotations, accurate near 0 (three's angleTo takes acos of a dot that rounding moves off 1). */
 function turnBetween(a: THREE.Quaternion, b: THREE.Quaternion): number {
@@ -28,6 +28,7 @@ const SCENES = {
     keyframes: [{ time: 0.25, euler: [10, 20, 30] }, { time: 1.75, q: { w: -0.5, x: 0.5, y: -0.5, z: 0.5 } }, { time: 3.125, euler: [370, -45.5, 0.001] }],
     time: 0.25,
   },
+  'the half-turn scene (keys flipped as the sampler does)': HALF_TURNS,
 } as const;
 
 const METHOD_OF: Record<string, string> = { SLERP: 'slerp', Euler_angles: 'euler', NLERP: 'nlerp', SQUAD: 'squad' };
@@ -114,7 +115,8 @@ for (const [name, scene] of Object.entries(SCENES)) {
     // At rest the fin points up in glTF's world, as it does in the lab.
     mixer.setTime(0);
     gltf.scene.updateMatrixWorld(true);
-    if (scene.keyframes[0]!.euler?.every((a: number) => a === 0)) {
+    const first = scene.keyframes[0]!;
+    if ('euler' in first && first.euler.every((a: number) => a === 0)) {
       const slerp = named('SLERP');
       const up = named('SLERP fin tip').getWorldPosition(new THREE.Vector3()).sub(slerp.getWorldPosition(new THREE.Vector3()));
       expect(up.y).toBeGreaterThan(0.45);

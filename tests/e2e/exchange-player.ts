@@ -129,3 +129,18 @@ export function angleBetween(a: readonly number[], b: readonly number[]): number
   // For unit a, b: |a − b| = 2 sin(θ/4), |a + b| = 2 cos(θ/4) (or swapped for −b); accurate near 0, unlike acos.
   return 4 * Math.atan2(Math.min(diff, sum), Math.max(diff, sum));
 }
+
+/**
+ * Issue 19's half turns: identity, 180° about z, 90° about z stored as −q, then a half turn about
+ * key 2's body x (a·b = 0 from the flipped key 3); the Euler body bakes 0 0 1 0 → 0 0 1 π.
+ */
+export const HALF_TURNS = {
+  order: 'XYZ', frame: 'intrinsic', compare: ['euler', 'slerp'], slerpPath: 'shortest',
+  keyframes: [
+    { time: 0, q: { w: 1, x: 0, y: 0, z: 0 } },
+    { time: 1, q: { w: 0, x: 0, y: 0, z: 1 } },
+    { time: 2, q: { w: -Math.SQRT1_2, x: 0, y: 0, z: -Math.SQRT1_2 } },
+    { time: 3, q: { w: 0, x: 0, y: 1, z: 0 } },
+  ],
+  time: 0,
+} as const;

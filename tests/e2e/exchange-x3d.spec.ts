@@ -4,7 +4,7 @@
 import { readFile } from 'node:fs/promises';
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
-import { angleBetween, openPlayer, type Player } from './exchange-player';
+import { angleBetween, HALF_TURNS, openPlayer, type Player } from './exchange-player';
 import { STANDARD_WORLD, STANDARD_WORLD_XML } from '../unit/exchange/fixtures';
 
 /** SLERP from the keys must match the lab this well (rad); X_ITE stores fields as floats. */
@@ -71,6 +71,7 @@ test.describe('exported worlds in X_ITE', () => {
   for (const [scene, name, bodies] of [
     [SHORTEST, 'a shortest-path scene', { SLERP_BODY: 'slerp', EULER_BODY: 'euler' }],
     [DIRECT, "a 'direct'-path scene (extra keys)", { SLERP_BODY: 'slerp', NLERP_BODY: 'nlerp', SQUAD_BODY: 'squad' }],
+    [HALF_TURNS, 'the half-turn scene (keys flipped as the sampler does)', { SLERP_BODY: 'slerp', EULER_BODY: 'euler' }],
   ] as const) {
     for (const [format, button] of FORMATS) {
       test(`${format}: ${name} plays by its own TimeSensor as the lab samples it`, async ({ app, page, context }) => {
