@@ -38,6 +38,22 @@ export interface GraphRoute {
 
 export type Encoding = 'VRML97' | 'X3D classic' | 'X3D XML';
 
+/** A prototype declaration, read past (not expanded): its instances count as unknown nodes. */
+export interface Prototype {
+  /** PROTO, EXTERNPROTO (classic) or ProtoDeclare, ExternProtoDeclare (XML). */
+  readonly keyword: string;
+  readonly name: string;
+  /** Line of the declaration, 1-based. */
+  readonly line: number;
+  /** True for EXTERNPROTO / ExternProtoDeclare: the definition is in another file. */
+  readonly external: boolean;
+  /** The first interpolator inside its body, which the lab does not read; null when none. */
+  readonly interpolator: { readonly type: string; readonly line: number } | null;
+}
+
+/** The node types the lab reads as tracks. */
+export const INTERPOLATOR_TYPES: ReadonlySet<string> = new Set(['OrientationInterpolator', 'PositionInterpolator']);
+
 export interface SceneGraph {
   readonly encoding: Encoding;
   readonly roots: readonly GraphNode[];
@@ -48,6 +64,8 @@ export interface SceneGraph {
   readonly angleUnit: number;
   /** Statements read past without effect, in words: "PROTO Robot", "IMPORT", "Script code". */
   readonly skipped: readonly string[];
+  /** Prototype declarations, in file order (also named in `skipped`). */
+  readonly prototypes: readonly Prototype[];
 }
 
 /** A parse error at a line (1-based; 0 when the whole input is refused). */

@@ -15,7 +15,7 @@ import { reduceKeys, toleranceForKeys, type Frame } from './keyReduction';
 import { nearLockSpans, type LockSpan } from '../model/lockSpans';
 import { ParseError, type Encoding } from './sceneGraph';
 import { parseClassic } from './vrmlSyntax';
-import { readAnimation, type InterpolatorTrack } from './worldAnimation';
+import { readAnimation, type BrokenTrack, type InterpolatorTrack } from './worldAnimation';
 import { looksLikeXml, parseX3dXml } from './x3dXml';
 
 export type ImportFormat = Encoding | 'glTF' | 'BVH';
@@ -111,8 +111,25 @@ function quatFrames(times: readonly number[], values: readonly Quat[]) {
   });
 }
 
+/** A broken interpolator in the list: shown, not animatable, its error and line said. */
+function brokenCandidate(track: BrokenTrack): Candidate {
+  const name = track.name ?? `on line ${track.line}`;
+  return {
+    label: `${track.type} ${name} (skipped: it cannot be read, line ${track.errorLine})`,
+    name: track.name,
+    unusable: `skipped, it cannot be read: line ${track.errorLine}: ${track.error}`,
+    line: track.line,
+    bvhOrder: null,
+    sampled: false,
+    timing: '',
+    notes: [],
+    frames: () => ({ times: [], q: null, euler: null }),
+  };
+}
+
 function worldCandidates(tracks: readonly InterpolatorTrack[]): Candidate[] {
   return tracks.map((track) => {
+    if (track.kind === 'broken') return brokenCandidate(track);
     const type = track.kind === 'orientation' ? 'OrientationInterpolator' : 'PositionInterpolator';
     const name = track.name ?? `on line ${track.line}`;
     const clock = track.clock ? `TimeSensor ${track.clock}, ${fmt(track.cycleInterval)} s` : 'no TimeSensor: 1 s';
@@ -210,11 +227,15 @@ export function readTracks(data: string | Uint8Array): ReadResult {
     const graph = looksLikeXml(text) ? parseX3dXml(text) : parseClassic(text);
     const animation = readAnimation(graph);
     const tracks = worldCandidates(animation.tracks);
+    const broken = animation.tracks.filter((t) => t.kind === 'broken');
+    const ignored = broken.length > 0
+      ? [...animation.ignored, `${plural(broken.length, 'interpolator')} that cannot be read, skipped: ${broken.map((t) => `${t.name ?? t.type} (line ${t.line}; line ${t.errorLine}: ${t.error})`).join('; ')}`]
+      : animation.ignored;
     if (tracks.length === 0) {
       const lines = text.split('\n').length;
       return { ok: false, error: `line ${lines}: expected an OrientationInterpolator or PositionInterpolator node, but found none`, line: lines };
     }
-    return { ok: true, file: { format: graph.encoding, tracks, ignored: animation.ignored, notes: animation.notes } };
+    return { ok: true, file: { format: graph.encoding, tracks, ignored, notes: animation.notes } };
   } catch (error) {
     return failure(error);
   }

@@ -11,8 +11,8 @@
 //
 // Commas count as white space; # starts a comment to the line's end.
 import {
-  MAX_FIELD_VALUES, MAX_NESTING, MAX_TEXT_LENGTH, ParseError, quoteToken,
-  type Atom, type Encoding, type GraphField, type GraphNode, type GraphRoute, type SceneGraph,
+  INTERPOLATOR_TYPES, MAX_FIELD_VALUES, MAX_NESTING, MAX_TEXT_LENGTH, ParseError, quoteToken,
+  type Atom, type Encoding, type GraphField, type GraphNode, type GraphRoute, type Prototype, type SceneGraph,
 } from './sceneGraph';
 
 type TokenKind = 'word' | 'number' | 'string' | '{' | '}' | '[' | ']';
@@ -139,6 +139,7 @@ class ClassicParser {
   private readonly routes: GraphRoute[] = [];
   private readonly defs = new Map<string, GraphNode>();
   private readonly skipped: string[] = [];
+  private readonly prototypes: Prototype[] = [];
   private angleUnit = 1;
 
   private readonly tokens: Token[];
@@ -182,7 +183,7 @@ class ClassicParser {
   parseFile(): SceneGraph {
     const roots: GraphNode[] = [];
     while (this.peek()) this.statement(roots, true);
-    return { encoding: this.encoding, roots, routes: this.routes, defs: this.defs, angleUnit: this.angleUnit, skipped: this.skipped };
+    return { encoding: this.encoding, roots, routes: this.routes, defs: this.defs, angleUnit: this.angleUnit, skipped: this.skipped, prototypes: this.prototypes };
   }
 
   /** One statement: a node (added to `into`), a ROUTE, a prototype, or an X3D header statement. */
@@ -205,8 +206,7 @@ class ClassicParser {
             this.name('a profile name after PROFILE, such as Interchange');
             return;
           case 'COMPONENT':
-            this.at++;
-            this.name('a component name and level after COMPONENT, such as Interpolation:1');
+            this.component();
             return;
           case 'META':
             this.at++;
@@ -240,6 +240,22 @@ class ClassicParser {
     if (node) into.push(node);
   }
 
+  /** COMPONENT Name:level, with or without spaces around the colon (X_ITE writes “Scripting : 1”). */
+  private component(): void {
+    this.at++;
+    const name = this.name('a component name and level after COMPONENT, such as Interpolation:1');
+    if (/:\d+$/.test(name.text)) return;
+    if (!name.text.endsWith(':')) {
+      const colon = this.peek();
+      if (colon?.kind !== 'word' || !colon.text.startsWith(':')) return; // no level: the component's whole
+      this.at++;
+      if (/^:\d+$/.test(colon.text)) return;
+      if (colon.text !== ':') throw new ParseError(`expected a component level after the colon, such as 1, got ${quoteToken(colon.text.slice(1))}`, colon.line);
+    }
+    const level = this.next('a component level after the colon, such as 1');
+    if (level.kind !== 'number') throw new ParseError(`expected a component level after the colon, such as 1, got ${quoteToken(level.text)}`, level.line);
+  }
+
   private unit(): void {
     this.at++;
     const category = this.name('a unit category after UNIT, such as angle');
@@ -267,32 +283,48 @@ class ClassicParser {
     this.routes.push({ fromNode, fromField, toNode, toField, line });
   }
 
-  /** PROTO and EXTERNPROTO declarations are read past: their instances count as unknown nodes. */
+  /**
+   * PROTO and EXTERNPROTO declarations are read past, not expanded: their instances count as
+   * unknown nodes. The first interpolator inside a PROTO's body is noted, so the report can say
+   * where it is and why it is not read.
+   */
   private prototype(): void {
-    const keyword = this.next('PROTO').text;
+    const token = this.next('PROTO');
+    const keyword = token.text;
     const name = this.name(`a name after ${keyword}`).text;
     this.skipBalanced('[', ']', `the field list of ${keyword} ${name}`);
+    let interpolator: Token | null = null;
     if (keyword === 'PROTO') {
-      this.skipBalanced('{', '}', `the body of PROTO ${name}`);
+      interpolator = this.skipBalanced('{', '}', `the body of PROTO ${name}`);
     } else if (this.peek()?.kind === '[') {
       this.skipBalanced('[', ']', `the URLs of EXTERNPROTO ${name}`);
     } else {
       this.expect('string', `the URL of EXTERNPROTO ${name}`);
     }
-    this.skipped.push(`${keyword} ${name}`);
+    this.skipped.push(`${keyword} ${name} (line ${token.line})`);
+    this.prototypes.push({
+      keyword, name, line: token.line, external: keyword === 'EXTERNPROTO',
+      interpolator: interpolator ? { type: interpolator.text, line: interpolator.line } : null,
+    });
   }
 
-  /** Skips from an opening token to its matching close, counting (not recursing), so any depth is cheap. */
-  private skipBalanced(open: TokenKind, close: TokenKind, what: string): void {
+  /**
+   * Skips from an opening token to its matching close, counting (not recursing), so any depth is
+   * cheap. Returns the first interpolator type name met on the way, or null.
+   */
+  private skipBalanced(open: TokenKind, close: TokenKind, what: string): Token | null {
     const first = this.expect(open, `“${open}” to open ${what}`);
     let depth = 1;
+    let interpolator: Token | null = null;
     while (depth > 0) {
       this.lexer.fill(this.at + 1);
       const token = this.tokens[this.at++];
       if (!token) throw new ParseError(`${what} opened here is never closed with “${close}”`, first.line);
       if (token.kind === open) depth++;
       else if (token.kind === close) depth--;
+      else if (!interpolator && token.kind === 'word' && INTERPOLATOR_TYPES.has(token.text)) interpolator = token;
     }
+    return interpolator;
   }
 
   /** DEF name Type { … }, USE name, Type { … }, or NULL (returned as null). */

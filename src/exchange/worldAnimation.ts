@@ -15,7 +15,8 @@
 //
 // Orientations: a keyValue (x, y, z, θ) is the rotation by θ (radians, or the file's UNIT
 // angle) about (x, y, z), the quaternion [cos θ/2, n sin θ/2] (conventions in
-// src/math/types.ts); θ > π keeps its sign (−q's way of writing the same turn).
+// src/math/types.ts); θ > π keeps its sign (−q's way of writing the same turn). `0 0 0 0` is the
+// identity, as players read it; a zero axis with a non-zero angle is refused.
 import { fromAxisAngle, IDENTITY, multiply, type Quat, type Vec3 } from '../math';
 import { labFromYUpParent, reexpress } from './basis';
 import { ParseError, quoteToken, type Atom, type GraphField, type GraphNode, type SceneGraph } from './sceneGraph';
@@ -51,7 +52,18 @@ export interface PositionTrack extends TrackBase {
   readonly values: readonly Vec3[];
 }
 
-export type InterpolatorTrack = OrientationTrack | PositionTrack;
+/** An interpolator that could not be read (5 keys, 3 values…): listed, skipped, the others still offered. */
+export interface BrokenTrack {
+  readonly kind: 'broken';
+  readonly type: string;
+  readonly name: string | null;
+  readonly line: number;
+  /** What is wrong, and the line where it is. */
+  readonly error: string;
+  readonly errorLine: number;
+}
+
+export type InterpolatorTrack = OrientationTrack | PositionTrack | BrokenTrack;
 
 export interface WorldAnimation {
   readonly tracks: readonly InterpolatorTrack[];
@@ -140,6 +152,8 @@ function readKeys(node: GraphNode, type: InterpolatorType, angleUnit: number): {
   }
   const values = Array.from({ length: count }, (_, i) => {
     const [x, y, z, angle] = [v[4 * i]!, v[4 * i + 1]!, v[4 * i + 2]!, v[4 * i + 3]!];
+    // 0 0 0 0: no axis, no angle, the identity to every player.
+    if (x === 0 && y === 0 && z === 0 && angle === 0) return IDENTITY;
     if (x === 0 && y === 0 && z === 0) {
       throw new ParseError(`keyValue ${i + 1} has the zero axis (0 0 0), which names no direction to turn about`, keyValues.lines[4 * i] ?? valueField.line);
     }
@@ -155,7 +169,81 @@ function countLabel(counts: Map<string, number>): string {
     .join(', ');
 }
 
-/** The animation a world plays. Throws ParseError with the line of the first problem. */
+/**
+ * When a world offers no track, a prototype may say why, at its line: an interpolator inside it
+ * (not expanded), or an EXTERNPROTO (defined in another file, not loaded). Throws if so.
+ */
+function explainNoTrack(graph: SceneGraph): void {
+  const inside = graph.prototypes.find((p) => p.interpolator);
+  if (inside) {
+    throw new ParseError(
+      `the ${inside.interpolator!.type} on line ${inside.interpolator!.line} is inside ${inside.keyword} ${inside.name}, a prototype the lab does not expand; only interpolators outside prototypes are read`,
+      inside.line,
+    );
+  }
+  const external = graph.prototypes.find((p) => p.external);
+  if (external) {
+    throw new ParseError(
+      `${external.keyword} ${external.name} is defined in another file, which the lab does not load; no interpolator is found outside it`,
+      external.line,
+    );
+  }
+}
+
+/**
+ * One interpolator's track: its keys, timed by the TimeSensor routed in, its values in the lab's
+ * axes. Marks the ROUTEs it uses in `used`. Throws ParseError with the line of its first problem.
+ */
+function readTrack(
+  graph: SceneGraph, node: GraphNode, used: Set<number>, notes: string[], parentWorld: (node: GraphNode) => Quat,
+): OrientationTrack | PositionTrack {
+  const type = node.type as InterpolatorType;
+  const { fractions, values } = readKeys(node, type, graph.angleUnit);
+  const label = node.def ? `${type} ${node.def}` : `the ${type} on line ${node.line}`;
+  let cycleInterval = 1;
+  let clock: string | null = null;
+  let target: string | null = null;
+  let frame: Quat | null = null;
+  graph.routes.forEach((route, index) => {
+    const from = graph.defs.get(route.fromNode);
+    const to = graph.defs.get(route.toNode);
+    if (to === node && route.toField === 'set_fraction' && from?.type === 'TimeSensor' && route.fromField === 'fraction_changed') {
+      used.add(index);
+      if (clock !== null) {
+        notes.push(`${label} has more than one TimeSensor routed in; the first, ${clock}, sets its timing`);
+        return;
+      }
+      clock = route.fromNode;
+      const interval = from.fields.get('cycleInterval');
+      cycleInterval = interval ? single(interval, `the cycleInterval of TimeSensor ${clock}`) : 1;
+      if (!(cycleInterval > 0)) throw new ParseError(`TimeSensor ${clock} has cycleInterval ${cycleInterval}; it must be positive`, interval!.line);
+      const loop = from.fields.get('loop');
+      if (loop && bool(loop.atoms) === false) notes.push(`TimeSensor ${clock} has loop FALSE: a player runs its cycle once`);
+    } else if (from === node && route.fromField === 'value_changed' && to) {
+      used.add(index);
+      if (target !== null) return;
+      target = `${route.toNode}.${route.toField}`;
+      const field = route.toField.replace(/^set_/, '');
+      if (type === 'OrientationInterpolator' && (field === 'rotation' || field === 'orientation')) frame = labFromYUpParent(parentWorld(to));
+    }
+  });
+  const times = fractions.map((f) => f * cycleInterval);
+  if (fractions.some((f) => f < 0 || f > 1) && clock !== null) {
+    notes.push(`${label} has keys outside 0…1, which its TimeSensor never reaches; the lab plays them all`);
+  }
+  if (type === 'PositionInterpolator') {
+    return { kind: 'position', name: node.def, line: node.line, fractions, cycleInterval, clock, times, target, values: values as Vec3[] };
+  }
+  const quats = values as Quat[];
+  const f = frame as Quat | null;
+  return {
+    kind: 'orientation', name: node.def, line: node.line, fractions, cycleInterval, clock, times, target,
+    values: f ? quats.map((q) => reexpress(q, f)) : quats,
+    reexpressed: f !== null && Math.abs(Math.abs(f.w) - 1) > SAME_AXES,
+  };
+}
+
+/** The animation a world plays. Throws ParseError with the line of the problem when it offers no track. */
 export function readAnimation(graph: SceneGraph): WorldAnimation {
   // Every node once, with its first parent (where it is DEF'd; a USE elsewhere shares it).
   const parent = new Map<GraphNode, GraphNode | null>();
@@ -199,51 +287,20 @@ export function readAnimation(graph: SceneGraph): WorldAnimation {
   const tracks: InterpolatorTrack[] = [];
   for (const node of order) {
     if (!(node.type in INTERPOLATORS)) continue;
-    const type = node.type as InterpolatorType;
-    const { fractions, values } = readKeys(node, type, graph.angleUnit);
-    const label = node.def ? `${type} ${node.def}` : `the ${type} on line ${node.line}`;
-    let cycleInterval = 1;
-    let clock: string | null = null;
-    let target: string | null = null;
-    let frame: Quat | null = null;
-    graph.routes.forEach((route, index) => {
-      const from = graph.defs.get(route.fromNode);
-      const to = graph.defs.get(route.toNode);
-      if (to === node && route.toField === 'set_fraction' && from?.type === 'TimeSensor' && route.fromField === 'fraction_changed') {
-        used.add(index);
-        if (clock !== null) {
-          notes.push(`${label} has more than one TimeSensor routed in; the first, ${clock}, sets its timing`);
-          return;
-        }
-        clock = route.fromNode;
-        const interval = from.fields.get('cycleInterval');
-        cycleInterval = interval ? single(interval, `the cycleInterval of TimeSensor ${clock}`) : 1;
-        if (!(cycleInterval > 0)) throw new ParseError(`TimeSensor ${clock} has cycleInterval ${cycleInterval}; it must be positive`, interval!.line);
-        const loop = from.fields.get('loop');
-        if (loop && bool(loop.atoms) === false) notes.push(`TimeSensor ${clock} has loop FALSE: a player runs its cycle once`);
-      } else if (from === node && route.fromField === 'value_changed' && to) {
-        used.add(index);
-        if (target !== null) return;
-        target = `${route.toNode}.${route.toField}`;
-        const field = route.toField.replace(/^set_/, '');
-        if (type === 'OrientationInterpolator' && (field === 'rotation' || field === 'orientation')) frame = labFromYUpParent(parentWorld(to));
-      }
-    });
-    const times = fractions.map((f) => f * cycleInterval);
-    if (fractions.some((f) => f < 0 || f > 1) && clock !== null) {
-      notes.push(`${label} has keys outside 0…1, which its TimeSensor never reaches; the lab plays them all`);
+    try {
+      tracks.push(readTrack(graph, node, used, notes, parentWorld));
+    } catch (error) {
+      if (!(error instanceof ParseError)) throw error;
+      tracks.push({ kind: 'broken', type: node.type, name: node.def, line: node.line, error: error.message, errorLine: error.line });
     }
-    if (type === 'PositionInterpolator') {
-      tracks.push({ kind: 'position', name: node.def, line: node.line, fractions, cycleInterval, clock, times, target, values: values as Vec3[] });
-    } else {
-      const quats = values as Quat[];
-      const f = frame as Quat | null;
-      tracks.push({
-        kind: 'orientation', name: node.def, line: node.line, fractions, cycleInterval, clock, times, target,
-        values: f ? quats.map((q) => reexpress(q, f)) : quats,
-        reexpressed: f !== null && Math.abs(Math.abs(f.w) - 1) > SAME_AXES,
-      });
-    }
+  }
+  const readable = tracks.filter((t) => t.kind !== 'broken');
+  const broken = tracks.find((t): t is BrokenTrack => t.kind === 'broken');
+  // Nothing to offer: the first broken interpolator's error, else why none was found.
+  if (readable.length === 0 && broken) throw new ParseError(broken.error, broken.errorLine);
+  if (readable.length === 0) explainNoTrack(graph);
+  for (const p of graph.prototypes) {
+    if (p.interpolator) ignored.push(`the ${p.interpolator.type} on line ${p.interpolator.line}, inside ${p.keyword} ${p.name} (line ${p.line}): the lab does not expand prototypes`);
   }
   graph.routes.forEach((route, index) => {
     if (used.has(index)) return;

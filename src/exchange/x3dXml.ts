@@ -12,8 +12,8 @@
 // predefined entities and character references, comments, CDATA, processing instructions and
 // a DOCTYPE (whose entity declarations are not expanded, so no "billion laughs").
 import {
-  MAX_NESTING, MAX_TEXT_LENGTH, ParseError, quoteToken,
-  type Atom, type GraphField, type GraphNode, type GraphRoute, type SceneGraph,
+  INTERPOLATOR_TYPES, MAX_NESTING, MAX_TEXT_LENGTH, ParseError, quoteToken,
+  type Atom, type GraphField, type GraphNode, type GraphRoute, type Prototype, type SceneGraph,
 } from './sceneGraph';
 
 interface Element {
@@ -189,10 +189,22 @@ function atomsOf(value: string, line: number): Atom[] {
   return atoms;
 }
 
+/** The first interpolator element inside a prototype declaration (depth first), or null. */
+function firstInterpolator(element: Element): Element | null {
+  const stack = [...element.children].reverse();
+  while (stack.length > 0) {
+    const e = stack.pop()!;
+    if (INTERPOLATOR_TYPES.has(e.name)) return e;
+    for (let i = e.children.length - 1; i >= 0; i--) stack.push(e.children[i]!);
+  }
+  return null;
+}
+
 class GraphBuilder {
   readonly routes: GraphRoute[] = [];
   readonly defs = new Map<string, GraphNode>();
   readonly skipped: string[] = [];
+  readonly prototypes: Prototype[] = [];
   angleUnit = 1;
 
   attribute(element: Element, name: string): string {
@@ -229,9 +241,16 @@ class GraphBuilder {
         this.skipped.push('IMPORT (nodes of Inline files are not loaded)');
         return;
       case 'ProtoDeclare':
-      case 'ExternProtoDeclare':
-        this.skipped.push(`${element.name} ${element.attributes.get('name')?.value ?? ''}`.trim());
+      case 'ExternProtoDeclare': {
+        const name = element.attributes.get('name')?.value.trim() ?? '';
+        this.skipped.push(`${`${element.name} ${name}`.trim()} (line ${element.line})`);
+        const inside = firstInterpolator(element);
+        this.prototypes.push({
+          keyword: element.name, name, line: element.line, external: element.name === 'ExternProtoDeclare',
+          interpolator: inside ? { type: inside.name, line: inside.line } : null,
+        });
         return;
+      }
     }
     if (FIELD_ELEMENTS.has(element.name)) return;
     into.push(this.node(element));
@@ -282,5 +301,5 @@ export function parseX3dXml(text: string): SceneGraph {
     } else throw new ParseError(`expected <head> or <Scene> inside <X3D>, got <${child.name}>`, child.line);
   }
   if (!scene) throw new ParseError('this X3D file has no <Scene>', root.line);
-  return { encoding: 'X3D XML', roots, routes: builder.routes, defs: builder.defs, angleUnit: builder.angleUnit, skipped: builder.skipped };
+  return { encoding: 'X3D XML', roots, routes: builder.routes, defs: builder.defs, angleUnit: builder.angleUnit, skipped: builder.skipped, prototypes: builder.prototypes };
 }

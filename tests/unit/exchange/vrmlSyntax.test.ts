@@ -41,7 +41,7 @@ Robot { speed 2 }
 DEF S Script { field SFNode n NULL eventIn SFFloat set_x url "javascript: function set_x(v) { }" }
 Anchor { url [ "a.wrl" "b.wrl" ] children [ USE S ] }`);
     expect(graph.encoding).toBe('VRML97');
-    expect(graph.skipped).toEqual(['PROTO Robot', 'EXTERNPROTO Light2']);
+    expect(graph.skipped).toEqual(['PROTO Robot (line 2)', 'EXTERNPROTO Light2 (line 3)']);
     expect(graph.roots.map((n) => n.type)).toEqual(['Robot', 'Script', 'Anchor']);
     expect(graph.roots[2]!.children[0]).toBe(graph.defs.get('S'));
   });

@@ -226,3 +226,72 @@ function slerpShort(a: Quat, b: Quat, u: number): Quat {
   const kb = Math.sin(u * th) / s;
   return quat(ka * a.w + kb * bb.w, ka * a.x + kb * bb.x, ka * a.y + kb * bb.y, ka * a.z + kb * bb.z);
 }
+
+describe('files players accept', () => {
+  const spin = 'DEF Clock TimeSensor { cycleInterval 2 }\nDEF OI OrientationInterpolator { key [ 0 1 ] keyValue [ 0 0 0 0, 0 1 0 1.5707963267948966 ] }\nROUTE Clock.fraction_changed TO OI.set_fraction';
+
+  it.each(['Scripting : 1', 'Scripting: 1', 'Scripting :1', 'Scripting:1', 'Scripting'])('reads COMPONENT %s', (component) => {
+    const read = readTracks(`#X3D V3.3 utf8\nPROFILE Immersive\nCOMPONENT ${component}\n${spin}`);
+    expect(read.ok).toBe(true);
+  });
+
+  it('refuses a COMPONENT level that is not a number, at its line', () => {
+    expect(readTracks(`#X3D V3.3 utf8\nCOMPONENT Scripting : one\n${spin}`)).toMatchObject({ ok: false, line: 2, error: expect.stringMatching(/component level/) });
+  });
+
+  it('reads 0 0 0 0 (no axis, no angle) as the identity', () => {
+    const keys = imported(spin).input.keyframes!;
+    expect(keys[0]!.q).toEqual({ w: 1, x: 0, y: 0, z: 0 });
+  });
+
+  it('lists a malformed interpolator as skipped, with its line, and offers the others', () => {
+    const text = `#VRML V2.0 utf8
+DEF Broken OrientationInterpolator {
+  key [ 0 0.25 0.5 0.75 1 ]
+  keyValue [ 0 0 1 0, 0 0 1 1, 0 0 1 2 ]
+}
+${spin}`;
+    const read = readTracks(text);
+    if (!read.ok) throw new Error(read.error);
+    expect(read.file.tracks[0]).toMatchObject({ name: 'Broken', line: 2, unusable: expect.stringMatching(/^skipped, it cannot be read: line 4: key has 5 entries but keyValue has 3 values/) });
+    expect(read.file.ignored.join(' ')).toMatch(/1 interpolator that cannot be read, skipped: Broken \(line 2; line 4: key has 5 entries/);
+    const built = buildImport(read.file, defaultScene());
+    expect(built).toMatchObject({ ok: true, report: { track: 1 } });
+    expect(buildImport(read.file, defaultScene(), { track: 'Broken' })).toMatchObject({ ok: false, line: 2, error: expect.stringMatching(/^line 2: .*skipped/) });
+  });
+
+  it('says an interpolator inside a PROTO is not expanded, at the prototype’s line', () => {
+    const text = `#VRML V2.0 utf8
+PROTO Spinner [ field SFTime cycle 1 ] {
+  Group { children [
+    DEF Inner OrientationInterpolator { key [ 0 1 ] keyValue [ 0 0 1 0, 0 0 1 1 ] }
+  ] }
+}
+Spinner { }
+`;
+    expect(readTracks(text)).toMatchObject({
+      ok: false, line: 2,
+      error: 'line 2: the OrientationInterpolator on line 4 is inside PROTO Spinner, a prototype the lab does not expand; only interpolators outside prototypes are read',
+    });
+    const read = readTracks(`${text}${spin}`);
+    if (!read.ok) throw new Error(read.error);
+    expect(read.file.ignored.join(' ')).toMatch(/the OrientationInterpolator on line 4, inside PROTO Spinner \(line 2\): the lab does not expand prototypes/);
+  });
+
+  it('says the same of an X3D XML ProtoDeclare', () => {
+    const xml = `<X3D profile='Immersive' version='3.3'><Scene>
+<ProtoDeclare name='Spinner'>
+  <ProtoBody>
+    <OrientationInterpolator DEF='Inner' key='0 1' keyValue='0 0 1 0, 0 0 1 1'/>
+  </ProtoBody>
+</ProtoDeclare>
+<ProtoInstance name='Spinner'/>
+</Scene></X3D>`;
+    expect(readTracks(xml)).toMatchObject({ ok: false, line: 2, error: expect.stringMatching(/^line 2: the OrientationInterpolator on line 4 is inside ProtoDeclare Spinner, a prototype the lab does not expand/) });
+  });
+
+  it('refuses an EXTERNPROTO clearly, at its line, when nothing else animates', () => {
+    const text = '#VRML V2.0 utf8\n\nEXTERNPROTO Spinner [ ] "spinner.wrl#Spinner"\nSpinner { }\n';
+    expect(readTracks(text)).toMatchObject({ ok: false, line: 3, error: expect.stringMatching(/^line 3: EXTERNPROTO Spinner is defined in another file, which the lab does not load/) });
+  });
+});
