@@ -39,7 +39,7 @@ export interface GimbalLabApi {
   importText(text: string, options?: ImportOptions): ImportResult;
   /** The same for bytes (a .glb, or any of the text formats as UTF-8); an array of byte values works too. */
   importBytes(bytes: Uint8Array | ArrayBuffer | number[], options?: ImportOptions): ImportResult;
-  /** What the last successful import read: tracks, keys kept, worst error, near-lock stretches, angle jumps. */
+  /** What the last import read (null after a failed one): tracks, keys kept, worst error, near-lock stretches, angle jumps. */
   lastImport(): ImportReport | null;
   stats(): {
     framesRendered: number; frameCpuMs: number[]; views: Record<string, { triangles: number; calls: number; lines: number }>;

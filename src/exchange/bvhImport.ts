@@ -33,6 +33,8 @@ export interface BvhJoint {
   readonly order: EulerOrder | null;
   /** Index of each rotation channel (first, second, third) in a frame line; empty without rotation. */
   readonly columns: readonly number[];
+  /** How many position channels it has (Xposition…): root motion at the root, not used by the lab. */
+  readonly positions: number;
 }
 
 export interface BvhMotion {
@@ -104,6 +106,7 @@ export function parseBvh(text: string): BvhMotion {
     const open = next();
     if (!open || open.words[0] !== '{') throw new ParseError(`expected “{” after ${header.words.join(' ')}`, open?.line ?? lastLine);
     let columns: number[] = [];
+    let positions = 0;
     let order: EulerOrder | null = null;
     for (;;) {
       const line = next();
@@ -127,7 +130,9 @@ export function parseBvh(text: string): BvhMotion {
           if (axis) {
             axes.push(axis);
             columns.push(channelCount + i);
-          } else if (!POSITIONS.has(channel)) {
+          } else if (POSITIONS.has(channel)) {
+            positions++;
+          } else {
             throw new ParseError(`unknown channel “${channel.slice(0, 24)}”; expected Xposition … Zrotation`, line.line);
           }
         });
@@ -143,7 +148,7 @@ export function parseBvh(text: string): BvhMotion {
         throw new ParseError(`expected OFFSET, CHANNELS, JOINT, End Site or “}”, got “${word.slice(0, 24)}”`, line.line);
       }
     }
-    if (!isEnd) joints[slot] = { name, line: header.line, depth, order, columns };
+    if (!isEnd) joints[slot] = { name, line: header.line, depth, order, columns, positions };
   };
   const root = expectWord('ROOT', 'ROOT and the root joint’s name');
   joint(root, 0);

@@ -1,4 +1,4 @@
-// glTF 2.0 animations (.gltf JSON with embedded buffers, or .glb), read as rotation tracks: one
+// glTF 2.0 animations (.gltf JSON with its buffers, or .glb), read as rotation tracks: one
 // per channel that targets a node's rotation.
 //
 // Samplers (glTF 2.0 §3.11): LINEAR keys are slerped (the short way), STEP keys hold their
@@ -13,7 +13,8 @@
 // Z-up axes (basis.ts). A glb exported by the lab keeps its bodies under a "Z-up to Y-up"
 // root, so its rotations come back unchanged.
 // Quaternions: glTF stores x, y, z, w; ours are [w, (x, y, z)].
-// Errors name the byte offset (glb container) or the JSON path (the document).
+// Buffers: a glb's binary chunk, data: URIs, or other files given with the .gltf (its .bin),
+// matched by name. Errors name the byte offset (glb container) or the JSON path (the document).
 import { fromMatrix, IDENTITY, multiply, normalize, quat, type Quat } from '../math';
 import { labFromYUpParent, reexpress } from './basis';
 import { jsonErrorLine } from './jsonError';
@@ -50,8 +51,10 @@ export interface GltfTrack {
 
 export interface GltfAnimations {
   readonly tracks: readonly GltfTrack[];
-  /** Channels not read (translation, scale, weights), in words. */
+  /** Channels not read that the lab cannot use: rotation channels without a node, in words. */
   readonly ignored: readonly string[];
+  /** Channels that animate what the lab does not (translation, scale, morph weights), in words. */
+  readonly unused: readonly string[];
 }
 
 /** Samples per CUBICSPLINE interval (besides the keys): 8 follow the cubic to a fraction of a degree. */
@@ -62,6 +65,9 @@ export const STEP_EDGE_S = 1e-3;
 export const MAX_GLTF_KEYS = 1_000_000;
 /** Largest file read. */
 export const MAX_GLTF_BYTES = 64 * 1024 * 1024;
+
+/** A rotation channel whose target names no node (allowed by extensions): nothing to turn. */
+const NO_NODE = 'rotation without a node';
 
 const GLB_MAGIC = 0x46546c67;
 const CHUNK_JSON = 0x4e4f534a;
@@ -111,11 +117,38 @@ function readGlb(bytes: Uint8Array): { json: string; bin: Uint8Array | null } {
   return { json, bin };
 }
 
+/** The other files given with a .gltf (its .bin buffers), by file name. */
+export type GltfResources = ReadonlyMap<string, Uint8Array>;
+
+/** A relative URI's file name as given beside the .gltf: percent-decoded, without ./ or folders. */
+export function resourceName(uri: string): string {
+  let path = uri.split(/[?#]/, 1)[0]!;
+  try {
+    path = decodeURIComponent(path);
+  } catch {
+    // A stray % stays as written.
+  }
+  return path.slice(path.lastIndexOf('/') + 1);
+}
+
+/** A buffer in another file: looked up among `resources` by its path, then by its file name alone. */
+function externalBuffer(uri: string, resources: GltfResources, where: string): Uint8Array {
+  if (/^[a-z][a-z0-9+.-]*:/i.test(uri)) {
+    throw new GltfError(`the buffer is at ${quoteUri(uri)}, which the lab does not fetch; give the file itself with the .gltf`, where);
+  }
+  const found = resources.get(uri) ?? resources.get(resourceName(uri));
+  if (found) return found;
+  const given = resources.size > 0 ? `; the files given with it are ${[...resources.keys()].map(quoteUri).join(', ')}` : '';
+  throw new GltfError(`the buffer is in another file, ${quoteUri(resourceName(uri))}, which was not given: pick or drop it together with the .gltf (or use a .glb)${given}`, where);
+}
+
+function quoteUri(uri: string): string {
+  return `“${uri.length > 60 ? `${uri.slice(0, 60)}…` : uri}”`;
+}
+
 function decodeDataUri(uri: string, where: string): Uint8Array {
   const match = /^data:[^,]*;base64,(.*)$/s.exec(uri);
-  if (!match) {
-    throw new GltfError(`the buffer is in another file (${uri.slice(0, 40)}); only .glb files and .gltf files with embedded buffers are read`, where);
-  }
+  if (!match) throw new GltfError('the embedded buffer is a data: URI that is not base64', where);
   let text: string;
   try {
     text = atob(match[1]!.replace(/\s/g, ''));
@@ -133,6 +166,7 @@ class Document {
   constructor(
     readonly root: Json,
     private readonly bin: Uint8Array | null,
+    private readonly resources: GltfResources,
   ) {}
 
   array(path: string, value: unknown): unknown[] {
@@ -162,7 +196,9 @@ class Document {
     const where = `buffers[${index}]`;
     const byteLength = this.count(buffer.byteLength, `${where}.byteLength`, MAX_GLTF_BYTES);
     let data: Uint8Array;
-    if (typeof buffer.uri === 'string') data = decodeDataUri(buffer.uri, `${where}.uri`);
+    if (typeof buffer.uri === 'string') {
+      data = buffer.uri.startsWith('data:') ? decodeDataUri(buffer.uri, `${where}.uri`) : externalBuffer(buffer.uri, this.resources, `${where}.uri`);
+    }
     else if (index === 0 && this.bin) data = this.bin;
     else throw new GltfError('this buffer has no uri and there is no glb binary chunk for it', where);
     if (data.length < byteLength) throw new GltfError(`byteLength is ${byteLength} but the data holds ${data.length} bytes`, `${where}.byteLength`);
@@ -288,7 +324,7 @@ function frames(times: Float64Array, values: Float64Array, interpolation: GltfIn
   return { times: outTimes, values: outValues };
 }
 
-function parseDocument(data: Uint8Array | string): Document {
+function parseDocument(data: Uint8Array | string, resources: GltfResources): Document {
   let text: string;
   let bin: Uint8Array | null = null;
   if (typeof data === 'string') {
@@ -312,12 +348,15 @@ function parseDocument(data: Uint8Array | string): Document {
   if (!isObject(root)) throw new GltfError('the document must be a JSON object', '$');
   if (!isObject(root.asset) || typeof root.asset.version !== 'string') throw new GltfError('a glTF needs asset.version', 'asset');
   if (!/^2\./.test(root.asset.version)) throw new GltfError(`this is glTF ${root.asset.version}; only glTF 2 is read`, 'asset.version');
-  return new Document(root, bin);
+  return new Document(root, bin, resources);
 }
 
-/** Every rotation channel of every animation. Throws GltfError naming where. */
-export function readGltfAnimations(data: Uint8Array | string): GltfAnimations {
-  const doc = parseDocument(data);
+/**
+ * Every rotation channel of every animation; buffers in other files are taken from `resources`
+ * (by name). Throws GltfError naming where.
+ */
+export function readGltfAnimations(data: Uint8Array | string, resources: GltfResources = new Map()): GltfAnimations {
+  const doc = parseDocument(data, resources);
   const nodes = doc.array('nodes', doc.root.nodes);
   const parentOf = new Map<number, number>();
   nodes.forEach((node, i) => {
@@ -356,7 +395,7 @@ export function readGltfAnimations(data: Uint8Array | string): GltfAnimations {
         return;
       }
       if (channel.target.node === undefined) {
-        ignoredPaths.set('rotation without a node', (ignoredPaths.get('rotation without a node') ?? 0) + 1);
+        ignoredPaths.set(NO_NODE, (ignoredPaths.get(NO_NODE) ?? 0) + 1);
         return;
       }
       const node = doc.item('nodes', channel.target.node, `${where}.target.node`);
@@ -400,6 +439,8 @@ export function readGltfAnimations(data: Uint8Array | string): GltfAnimations {
       });
     });
   });
-  const ignored = [...ignoredPaths].map(([p, n]) => `${n} ${p} channel${n === 1 ? '' : 's'}`);
-  return { tracks, ignored: ignored.length ? [`channels that do not turn a node: ${ignored.join(', ')}`] : [] };
+  const count = (p: string, n: number) => `${n} ${p} channel${n === 1 ? '' : 's'}`;
+  const unused = [...ignoredPaths].filter(([p]) => p !== NO_NODE).map(([p, n]) => `${count(p, n)}${p === 'translation' ? ' (positions, root motion)' : ''}`);
+  const ignored = ignoredPaths.has(NO_NODE) ? [count(NO_NODE, ignoredPaths.get(NO_NODE)!)] : [];
+  return { tracks, ignored, unused };
 }

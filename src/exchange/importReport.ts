@@ -36,7 +36,7 @@ export function describeImport(report: ImportReport): [string, string][] {
       : `all ${report.kept}, as in the file (tracks of ${LONG_TRACK_FRAMES} keys or fewer are not reduced)`,
   ]);
   const singular = isProperEuler(report.order) ? '0° or 180°' : '±90°';
-  lines.push(['Euler angles', `${report.frame} ${report.order}; lock when the middle angle is ${singular}`]);
+  lines.push(['Euler angles', `${report.frame} ${report.order}, ${report.orderReason}; lock when the middle angle is ${singular}`]);
   lines.push([
     'Near lock',
     report.nearLock.length === 0
@@ -50,6 +50,7 @@ export function describeImport(report: ImportReport): [string, string][] {
       ? 'none: the angle curves are continuous'
       : `${jumps.join('; ')}${report.eulerFilter ? ' — removed by the Euler filter' : ' — the Euler filter removes them'}`,
   ]);
+  if (report.unused.length > 0) lines.push(['Not used', `${report.unused.join('; ')} — the lab animates orientations`]);
   for (const item of report.ignored) lines.push(['Ignored', item]);
   for (const note of report.notes) lines.push(['Note', note]);
   return lines;

@@ -5,12 +5,12 @@
 // the file again: readTracks (parse, may be slow for a big file) and buildImport (fast).
 // Neither throws: problems come back as values naming the line (or glTF's byte offset or JSON
 // path), and nothing changes until the caller applies the scene input.
-import { fromEuler, toEuler, type EulerFrame, type EulerOrder, type Quat } from '../math';
+import { angleBetween, fromEuler, toEuler, type EulerFrame, type EulerOrder, type Quat } from '../math';
 import { DEG, MAX_KEYS, MIN_KEYS, toDegrees, type Degrees3 } from '../model/scene';
 import type { SceneInput } from '../model/sceneInput';
 import { jointAngles, looksLikeBvh, parseBvh, type BvhJoint, type BvhMotion } from './bvhImport';
 import { angleJumps, eulerFilter, type AngleJump } from '../model/eulerFilter';
-import { GltfError, MAX_GLTF_BYTES, readGltfAnimations, type GltfTrack } from './gltfImport';
+import { GltfError, MAX_GLTF_BYTES, readGltfAnimations, type GltfResources, type GltfTrack } from './gltfImport';
 import { reduceKeys, toleranceForKeys, type Frame } from './keyReduction';
 import { nearLockSpans, type LockSpan } from '../model/lockSpans';
 import { ParseError, type Encoding } from './sceneGraph';
@@ -29,6 +29,10 @@ export const MIN_TOLERANCE_DEG = 0.001;
 export const MAX_TOLERANCE_DEG = 45;
 /** Tracks with more frames than this are sampled data, not hand-set keys: they are reduced. */
 export const LONG_TRACK_FRAMES = 32;
+/** Names of the keys track in the lab's own exports (worldExport.ts, gltfExport.ts). */
+const LAB_KEYS = { world: 'OI', worldTarget: 'SLERP_BODY.set_rotation', gltfNode: 'SLERP', gltfAnimation: 'Gimbal Lab' } as const;
+/** A track whose frames turn less than this in all (degrees) does not move: far below what the stage shows. */
+export const STILL_DEG = 0.01;
 
 export interface TrackSource {
   readonly label: string;
@@ -38,6 +42,8 @@ export interface TrackSource {
   readonly unusable: string | null;
   /** Line (1-based) for text formats, 0 otherwise. */
   readonly line: number;
+  /** True when the track does not move (its frames all within STILL_DEG of each other): a stand pose, a fixed root. */
+  readonly still: boolean;
 }
 
 interface Candidate extends TrackSource {
@@ -49,12 +55,18 @@ interface Candidate extends TrackSource {
   /** How time was read, in words. */
   readonly timing: string;
   readonly notes: readonly string[];
+  /** How far the track moves in all (degrees): the turn along its frames, or for BVH the angles' travel. */
+  readonly motion: number;
+  /** The keys of a world or glb the lab exported (OI → SLERP_BODY, node SLERP): the default, so an export comes back as it left. */
+  readonly labKeys: boolean;
 }
 
 export interface ParsedFile {
   readonly format: ImportFormat;
   readonly tracks: readonly Candidate[];
   readonly ignored: readonly string[];
+  /** What the file animates that the lab does not (positions, scale, root motion), in words. */
+  readonly unused: readonly string[];
   readonly notes: readonly string[];
 }
 
@@ -76,6 +88,8 @@ export interface ImportReport {
   readonly label: string;
   readonly order: EulerOrder;
   readonly frame: EulerFrame;
+  /** Why the import uses that order and frame, in words. */
+  readonly orderReason: string;
   /** Frames read from the track, and keys kept. */
   readonly frames: number;
   readonly kept: number;
@@ -90,6 +104,8 @@ export interface ImportReport {
   readonly jumps: readonly AngleJump[];
   readonly timing: string;
   readonly ignored: readonly string[];
+  readonly unused: readonly string[];
+  /** The chosen track's notes and the file's, each once. */
   readonly notes: readonly string[];
 }
 
@@ -102,6 +118,23 @@ function plural(n: number, word: string): string {
 }
 
 const fmt = (value: number, digits = 3) => String(+value.toFixed(digits));
+
+/** The turn along a quaternion track, frame to frame (degrees). */
+function quatMotion(values: readonly Quat[]): number {
+  let total = 0;
+  for (let i = 1; i < values.length; i++) total += angleBetween(values[i - 1]!, values[i]!);
+  return total / DEG;
+}
+
+/** How far a joint's three angles travel, frame to frame (degrees): enough to rank joints and find still ones. */
+function angleMotion(angles: readonly Degrees3[]): number {
+  let total = 0;
+  for (let i = 1; i < angles.length; i++) {
+    const a = angles[i - 1]!, b = angles[i]!;
+    total += Math.abs(b[0] - a[0]) + Math.abs(b[1] - a[1]) + Math.abs(b[2] - a[2]);
+  }
+  return total;
+}
 
 function quatFrames(times: readonly number[], values: readonly Quat[]) {
   return (order: EulerOrder, frame: EulerFrame) => ({
@@ -123,6 +156,9 @@ function brokenCandidate(track: BrokenTrack): Candidate {
     sampled: false,
     timing: '',
     notes: [],
+    motion: 0,
+    still: false,
+    labKeys: false,
     frames: () => ({ times: [], q: null, euler: null }),
   };
 }
@@ -137,18 +173,21 @@ function worldCandidates(tracks: readonly InterpolatorTrack[]): Candidate[] {
     const timing = track.clock
       ? `key × the cycleInterval of TimeSensor ${track.clock} (${fmt(track.cycleInterval)} s)`
       : 'no TimeSensor is routed in, so each key is a fraction of 1 s';
-    const notes: string[] = [];
+    const notes: string[] = [...track.notes];
     if (track.kind === 'orientation' && track.reexpressed) notes.push(`rotations re-expressed from the file's Y-up axes (the parents of ${track.target}) in the lab's Z-up axes`);
     if (track.kind === 'orientation' && !track.target) notes.push('routed nowhere, so its rotations are read in the lab’s axes as written');
     return {
       label: `${type} ${name} (${plural(track.times.length, 'key')}, ${clock}${target})`,
       name: track.name,
-      unusable: track.kind === 'position' ? 'the lab animates orientations; a PositionInterpolator is read and checked only' : null,
+      unusable: track.kind === 'position' ? 'not used: the lab animates orientations (a PositionInterpolator is read and checked only)' : null,
       line: track.line,
       bvhOrder: null,
       sampled: false,
       timing,
       notes,
+      motion: track.kind === 'orientation' ? quatMotion(track.values) : 0,
+      labKeys: track.name === LAB_KEYS.world && track.target === LAB_KEYS.worldTarget,
+      still: track.kind === 'orientation' && quatMotion(track.values) < STILL_DEG,
       frames: track.kind === 'orientation' ? quatFrames(track.times, track.values) : () => ({ times: track.times, q: null, euler: null }),
     } satisfies Candidate;
   });
@@ -171,6 +210,9 @@ function gltfCandidates(tracks: readonly GltfTrack[]): Candidate[] {
       sampled: track.interpolation !== 'LINEAR',
       timing: 'glTF times in seconds',
       notes,
+      motion: quatMotion(track.values),
+      still: quatMotion(track.values) < STILL_DEG,
+      labKeys: track.nodeName === LAB_KEYS.gltfNode && track.animationName === LAB_KEYS.gltfAnimation,
       frames: quatFrames(track.times, track.values),
     };
   });
@@ -178,7 +220,9 @@ function gltfCandidates(tracks: readonly GltfTrack[]): Candidate[] {
 
 function bvhCandidates(motion: BvhMotion): Candidate[] {
   const times = Array.from({ length: motion.frameCount }, (_, f) => f * motion.frameTime);
-  return motion.joints.map((joint: BvhJoint) => ({
+  return motion.joints.map((joint: BvhJoint) => {
+    const travel = joint.order ? angleMotion(jointAngles(motion, joint)) : 0;
+    return {
     label: `joint ${joint.name} (${joint.order ? `intrinsic ${joint.order}` : 'no rotation channels'}, ${plural(motion.frameCount, 'frame')})`,
     name: joint.name,
     unusable: joint.order ? null : 'this joint has no rotation channels',
@@ -187,8 +231,19 @@ function bvhCandidates(motion: BvhMotion): Candidate[] {
     sampled: false,
     timing: `frame × Frame Time (${fmt(motion.frameTime, 6)} s)`,
     notes: ['the joint’s rotation relative to its parent, in the file’s own axes and channel order'],
+    motion: travel,
+    still: joint.order !== null && travel < STILL_DEG,
+    labKeys: false,
     frames: () => ({ times, q: null, euler: jointAngles(motion, joint) }),
-  }));
+    };
+  });
+}
+
+/** Position channels, by joint: the root's are root motion. The lab animates orientations. */
+function bvhUnused(motion: BvhMotion): string[] {
+  return motion.joints
+    .filter((j) => j.positions > 0)
+    .map((j) => `${plural(j.positions, 'position channel')} of joint ${j.name}${j.depth === 0 ? ' (root motion)' : ''}`);
 }
 
 function failure(error: unknown): ReadResult & { ok: false } {
@@ -200,15 +255,40 @@ function failure(error: unknown): ReadResult & { ok: false } {
   return { ok: false, error: `the file could not be read: ${String(error)}`, line: 0 };
 }
 
-/** Reads every track of a file (text or bytes). Never throws. */
-export function readTracks(data: string | Uint8Array): ReadResult {
+/** One file of several given at once (a .gltf with its .bin): its name and bytes. */
+export interface NamedFile {
+  readonly name: string;
+  readonly bytes: Uint8Array;
+}
+
+/** Files that only ever accompany a model: buffers and images. */
+const RESOURCE_FILE = /\.(bin|png|jpe?g|webp|ktx2|dds|gif)$/i;
+
+/**
+ * Reads files given together: one model (world, glTF, BVH) and the files its buffers are in
+ * (a .gltf's .bin), matched by name. Never throws.
+ */
+export function readFiles(files: readonly NamedFile[]): ReadResult & { readonly name?: string } {
+  if (!Array.isArray(files) || files.length === 0) return { ok: false, error: 'no file was given', line: 0 };
+  const models = files.filter((f) => !RESOURCE_FILE.test(f.name));
+  if (models.length !== 1) {
+    return models.length === 0
+      ? { ok: false, error: `only buffers or images were given (${files.map((f) => f.name).join(', ')}); give the .gltf with them`, line: 0 }
+      : { ok: false, error: `${models.length} models were given (${models.map((f) => f.name).join(', ')}); give one at a time, with its .bin files`, line: 0 };
+  }
+  const resources = new Map(files.filter((f) => f !== models[0]).map((f) => [f.name, f.bytes] as const));
+  return { ...readTracks(models[0]!.bytes, resources), name: models[0]!.name };
+}
+
+/** Reads every track of a file (text or bytes); a .gltf's buffers in other files come from `resources`. Never throws. */
+export function readTracks(data: string | Uint8Array, resources: GltfResources = new Map()): ReadResult {
   try {
     if (typeof data !== 'string' && !(data instanceof Uint8Array)) return { ok: false, error: `expected text or bytes, got ${typeof data}`, line: 0 };
     const size = typeof data === 'string' ? data.length : data.byteLength;
     if (size > MAX_IMPORT_BYTES) return { ok: false, error: `the file is ${size} bytes; at most ${MAX_IMPORT_BYTES} are read`, line: 0 };
     let text: string;
     if (typeof data === 'string') text = data;
-    else if (data.length >= 4 && data[0] === 0x67 && data[1] === 0x6c && data[2] === 0x54 && data[3] === 0x46) return fromGltf(data);
+    else if (data.length >= 4 && data[0] === 0x67 && data[1] === 0x6c && data[2] === 0x54 && data[3] === 0x46) return fromGltf(data, resources);
     else {
       try {
         text = new TextDecoder('utf-8', { fatal: true }).decode(data);
@@ -217,12 +297,12 @@ export function readTracks(data: string | Uint8Array): ReadResult {
       }
     }
     const start = text.slice(0, 200).replace(/^\uFEFF/, '').trimStart();
-    if (start.startsWith('{')) return fromGltf(text);
+    if (start.startsWith('{')) return fromGltf(text, resources);
     if (looksLikeBvh(text)) {
       const motion = parseBvh(text);
       const tracks = bvhCandidates(motion);
       if (!tracks.some((t) => !t.unusable)) return { ok: false, error: 'no joint of this BVH file has rotation channels', line: 1 };
-      return { ok: true, file: { format: 'BVH', tracks, ignored: motion.joints.some((j) => j.columns.length > 0) ? ['position channels (the lab animates orientations)'] : [], notes: [] } };
+      return { ok: true, file: { format: 'BVH', tracks, ignored: [], unused: bvhUnused(motion), notes: [] } };
     }
     const graph = looksLikeXml(text) ? parseX3dXml(text) : parseClassic(text);
     const animation = readAnimation(graph);
@@ -235,24 +315,32 @@ export function readTracks(data: string | Uint8Array): ReadResult {
       const lines = text.split('\n').length;
       return { ok: false, error: `line ${lines}: expected an OrientationInterpolator or PositionInterpolator node, but found none`, line: lines };
     }
-    return { ok: true, file: { format: graph.encoding, tracks, ignored, notes: animation.notes } };
+    const unused = animation.tracks.filter((t) => t.kind === 'position').map((t) => `PositionInterpolator ${t.name ?? `on line ${t.line}`} (line ${t.line}): positions`);
+    return { ok: true, file: { format: graph.encoding, tracks, ignored, unused, notes: animation.notes } };
   } catch (error) {
     return failure(error);
   }
 }
 
-function fromGltf(data: string | Uint8Array): ReadResult {
-  const animations = readGltfAnimations(data);
+function fromGltf(data: string | Uint8Array, resources: GltfResources): ReadResult {
+  const animations = readGltfAnimations(data, resources);
   if (animations.tracks.length === 0) {
     return { ok: false, error: 'animations: this glTF has no channel that turns a node (rotation)', line: 0, where: 'animations' };
   }
-  return { ok: true, file: { format: 'glTF', tracks: gltfCandidates(animations.tracks), ignored: animations.ignored, notes: [] } };
+  return { ok: true, file: { format: 'glTF', tracks: gltfCandidates(animations.tracks), ignored: animations.ignored, unused: animations.unused, notes: [] } };
 }
 
 function pick(file: ParsedFile, choice: number | string | undefined): number | string {
   if (choice === undefined) {
-    const first = file.tracks.findIndex((t) => !t.unusable);
-    return first >= 0 ? first : `none of the ${plural(file.tracks.length, 'track')} is an orientation the lab can animate`;
+    // The lab's own keys in its exports; else the track that moves most (the first of equals),
+    // not a fixed root or a stand pose.
+    const lab = file.tracks.findIndex((t) => t.labKeys && !t.unusable);
+    if (lab >= 0) return lab;
+    let best = -1;
+    file.tracks.forEach((t, i) => {
+      if (!t.unusable && (best < 0 || t.motion > file.tracks[best]!.motion)) best = i;
+    });
+    return best >= 0 ? best : `none of the ${plural(file.tracks.length, 'track')} is an orientation the lab can animate`;
   }
   if (typeof choice === 'number') {
     if (!Number.isInteger(choice) || choice < 0 || choice >= file.tracks.length) return `there is no track ${choice}; the file has ${file.tracks.length} (0 to ${file.tracks.length - 1})`;
@@ -312,11 +400,14 @@ export function buildImport(file: ParsedFile, current: { order: EulerOrder; fram
   const keptTimes = kept.map((f) => f.time);
   const report: ImportReport = {
     format: file.format,
-    tracks: file.tracks.map(({ label, name, unusable, line }) => ({ label, name, unusable, line })),
+    tracks: file.tracks.map(({ label, name, unusable, line, still }) => ({ label, name, unusable, line, still })),
     track: index,
     label: track.label,
     order,
     frame,
+    orderReason: track.bvhOrder
+      ? 'the joint’s own channel order in the file, read left to right as intrinsic angles'
+      : 'kept from the scene that was open: the file holds quaternions, which have no Euler order (change it on the Rig tab)',
     frames: n,
     kept: kept.length,
     reduced: reduce,
@@ -327,7 +418,8 @@ export function buildImport(file: ParsedFile, current: { order: EulerOrder; fram
     jumps,
     timing: track.timing,
     ignored: file.ignored,
-    notes: [...track.notes, ...file.notes],
+    unused: file.unused,
+    notes: [...new Set([...track.notes, ...file.notes])],
   };
   const span = keptTimes[keptTimes.length - 1]! - keptTimes[0]!;
   const how = reduce

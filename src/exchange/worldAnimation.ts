@@ -37,6 +37,8 @@ interface TrackBase {
   readonly times: readonly number[];
   /** Where value_changed is routed, such as "Body.set_rotation"; null when nowhere. */
   readonly target: string | null;
+  /** What is worth knowing about this track alone (its TimeSensor's loop, keys past 0…1), in words. */
+  readonly notes: readonly string[];
 }
 
 export interface OrientationTrack extends TrackBase {
@@ -69,7 +71,7 @@ export interface WorldAnimation {
   readonly tracks: readonly InterpolatorTrack[];
   /** What was read past, in words (node types with counts, fields, statements, ROUTEs). */
   readonly ignored: readonly string[];
-  /** Other things worth knowing, in words. */
+  /** Other things worth knowing about the whole file, in words (each track has its own notes). */
   readonly notes: readonly string[];
 }
 
@@ -195,8 +197,9 @@ function explainNoTrack(graph: SceneGraph): void {
  * axes. Marks the ROUTEs it uses in `used`. Throws ParseError with the line of its first problem.
  */
 function readTrack(
-  graph: SceneGraph, node: GraphNode, used: Set<number>, notes: string[], parentWorld: (node: GraphNode) => Quat,
+  graph: SceneGraph, node: GraphNode, used: Set<number>, parentWorld: (node: GraphNode) => Quat,
 ): OrientationTrack | PositionTrack {
+  const notes: string[] = [];
   const type = node.type as InterpolatorType;
   const { fractions, values } = readKeys(node, type, graph.angleUnit);
   const label = node.def ? `${type} ${node.def}` : `the ${type} on line ${node.line}`;
@@ -232,12 +235,12 @@ function readTrack(
     notes.push(`${label} has keys outside 0…1, which its TimeSensor never reaches; the lab plays them all`);
   }
   if (type === 'PositionInterpolator') {
-    return { kind: 'position', name: node.def, line: node.line, fractions, cycleInterval, clock, times, target, values: values as Vec3[] };
+    return { kind: 'position', name: node.def, line: node.line, fractions, cycleInterval, clock, times, target, notes, values: values as Vec3[] };
   }
   const quats = values as Quat[];
   const f = frame as Quat | null;
   return {
-    kind: 'orientation', name: node.def, line: node.line, fractions, cycleInterval, clock, times, target,
+    kind: 'orientation', name: node.def, line: node.line, fractions, cycleInterval, clock, times, target, notes,
     values: f ? quats.map((q) => reexpress(q, f)) : quats,
     reexpressed: f !== null && Math.abs(Math.abs(f.w) - 1) > SAME_AXES,
   };
@@ -288,7 +291,7 @@ export function readAnimation(graph: SceneGraph): WorldAnimation {
   for (const node of order) {
     if (!(node.type in INTERPOLATORS)) continue;
     try {
-      tracks.push(readTrack(graph, node, used, notes, parentWorld));
+      tracks.push(readTrack(graph, node, used, parentWorld));
     } catch (error) {
       if (!(error instanceof ParseError)) throw error;
       tracks.push({ kind: 'broken', type: node.type, name: node.def, line: node.line, error: error.message, errorLine: error.line });

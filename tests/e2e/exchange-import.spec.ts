@@ -1,9 +1,14 @@
 // Importing from the Share panel: BVH motion capture with its lock and jump report and the
 // Euler filter, glTF tracks to pick from, the reduction tolerance, and errors that change nothing.
+import { readFileSync } from 'node:fs';
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
 import { fromEuler, toEuler } from '../../src/math';
 import { writeBvh, writeGlb } from '../unit/exchange/fixtures';
+
+/** A real file from tests/fixtures (see its README for origin and licence), as Playwright gives files. */
+const fixture = (path: string) => ({ name: path.slice(path.lastIndexOf('/') + 1), mimeType: 'application/octet-stream', buffer: readFileSync(new URL(`../fixtures/${path}`, import.meta.url)) });
+const TRIANGLE = ['AnimatedTriangle.gltf', 'AnimatedTriangle_geometry.bin', 'AnimatedTriangle_animation.bin'].map((f) => `gltf-sample-assets/AnimatedTriangle/${f}`);
 
 const DEG = Math.PI / 180;
 const SHOTS = process.env.E2E_SCREENSHOTS;
@@ -40,7 +45,8 @@ test('a BVH file imports one joint in its own channel order, with where it nears
   await app.open();
   const panel = await share(page);
   await panel.getByLabel(/Import from a file/).setInputFiles({ name: 'walk.bvh', mimeType: 'text/plain', buffer: Buffer.from(mocap()) });
-  await expect(page.locator('#status')).toHaveText(/Imported joint Hips from BVH: \d+ of 600 frames kept, worst error 0\.\d+° \(tolerance 0\.5°\)/);
+  // Spine moves most, so it is the default track.
+  await expect(page.locator('#status')).toHaveText(/Imported joint Spine from BVH: \d+ of 600 frames kept, worst error 0\.\d+° \(tolerance 0\.5°\)/);
   const track = panel.getByRole('combobox', { name: 'Track' });
   await expect(track.getByRole('option')).toHaveText([/^joint Hips \(intrinsic ZXY, 600 frames\)/, /^joint Spine \(intrinsic ZXY, 600 frames\)/]);
   await track.selectOption({ label: 'joint Spine (intrinsic ZXY, 600 frames)' });
@@ -78,7 +84,7 @@ test('a reduction tolerance that is not a number, or that keeps too many keys, i
   await app.open();
   const panel = await share(page);
   await panel.getByLabel(/Import from a file/).setInputFiles({ name: 'walk.bvh', mimeType: 'text/plain', buffer: Buffer.from(mocap()) });
-  await expect(page.locator('#status')).toHaveText(/Imported joint Hips/);
+  await expect(page.locator('#status')).toHaveText(/Imported joint Spine/);
   const before = await app.state();
   const tolerance = panel.getByRole('spinbutton', { name: /Reduction tolerance/ });
   await tolerance.fill('0');
@@ -135,4 +141,55 @@ test('the Share panel with an import report has no accessibility violations', as
   await panel.getByLabel(/Import from a file/).setInputFiles({ name: 'walk.bvh', mimeType: 'text/plain', buffer: Buffer.from(mocap()) });
   await expect(panel.getByRole('list', { name: 'What was read' })).toBeVisible();
   expect(await app.axe()).toEqual([]);
+});
+
+test('a .gltf with its .bin files imports when they are picked or dropped together; without them the error names the file and the old report goes', async ({ app, page }) => {
+  await app.open();
+  const panel = await share(page);
+  const input = panel.getByLabel(/Import from a file/);
+  await input.setInputFiles(TRIANGLE.map(fixture));
+  await expect(page.locator('#status')).toHaveText(/Imported node 0 rotation, animation 0 from glTF: 5 keys, over 1 s/);
+  expect((await app.state()).keyframes.map((k) => k.time)).toEqual([0, 0.25, 0.5, 0.75, 1]);
+  // The last segment crosses the sign flip: the lab, like players, goes on round to 360°.
+  const q = await page.evaluate(() => window.gimbalLab.sample(0.875).slerp);
+  const half = (7 * Math.PI) / 8;
+  expect(Math.abs(Math.abs(q.w * Math.cos(half) - q.y * Math.sin(half)) - 1)).toBeLessThan(1e-9);
+  const report = panel.getByRole('list', { name: 'What was read' });
+  await expect(report).toContainText('kept from the scene that was open');
+
+  // The .gltf alone: refused, naming the missing buffer; the previous file's list and report are cleared.
+  const before = await app.state();
+  await input.setInputFiles([fixture(TRIANGLE[0]!)]);
+  await expect(panel.locator('#share-import-error')).toHaveText(/the buffer is in another file, “AnimatedTriangle_animation\.bin”, which was not given/);
+  await expect(panel.getByRole('combobox', { name: 'Track' })).toBeHidden();
+  await expect(report).toBeHidden();
+  expect(await page.evaluate(() => window.gimbalLab.lastImport())).toBeNull();
+  expect(await app.state()).toEqual(before);
+
+  // Dropped together on the Import section.
+  await page.evaluate(async (files) => {
+    const transfer = new DataTransfer();
+    for (const f of files) transfer.items.add(new File([new Uint8Array(f.bytes)], f.name));
+    const section = document.getElementById('share-import-text')!.closest('section')!;
+    section.dispatchEvent(new DragEvent('drop', { dataTransfer: transfer, bubbles: true, cancelable: true }));
+  }, TRIANGLE.map((p) => { const f = fixture(p); return { name: f.name, bytes: [...f.buffer] }; }));
+  await expect(panel.locator('#share-import-error')).toHaveText('');
+  await expect(report).toContainText('Read: node 0 rotation, animation 0 (5 keys, LINEAR) from glTF');
+});
+
+test('each new file starts at the default tolerance, and a track that does not move is marked', async ({ app, page }) => {
+  await app.open();
+  const panel = await share(page);
+  await panel.getByLabel(/Import from a file/).setInputFiles({ name: 'walk.bvh', mimeType: 'text/plain', buffer: Buffer.from(mocap()) });
+  const tolerance = panel.getByRole('spinbutton', { name: /Reduction tolerance/ });
+  await tolerance.fill('3');
+  await tolerance.press('Enter');
+  await expect(panel.getByRole('list', { name: 'What was read' })).toContainText(/tolerance 3°/);
+  const still = writeBvh([{ name: 'Root', order: 'ZXY', parent: -1 }, { name: 'Arm', order: 'ZXY', parent: 0 }], 1 / 30,
+    Array.from({ length: 60 }, (_, f) => [0, 0, 0, 5, 5, 5, 90 * Math.sin(f / 20), 0, 0]));
+  await panel.getByLabel(/Import from a file/).setInputFiles({ name: 'still.bvh', mimeType: 'text/plain', buffer: Buffer.from(still) });
+  await expect(page.locator('#status')).toHaveText(/Imported joint Arm from BVH: .*\(tolerance 0\.5°\)/);
+  await expect(tolerance).toHaveValue('0.5');
+  await expect(panel.getByRole('combobox', { name: 'Track' }).getByRole('option')).toHaveText([/^joint Root .* — does not move$/, /^joint Arm \(intrinsic ZXY, 60 frames\)$/]);
+  await expect(panel.getByRole('list', { name: 'What was read' })).toContainText('Not used: 3 position channels of joint Root (root motion)');
 });

@@ -6,8 +6,8 @@ import { button, el, setText } from '../../dom/el';
 import { describeImport } from '../../exchange/importReport';
 import type { ImportResult } from '../../exchange/importResult';
 import {
-  buildImport, DEFAULT_TOLERANCE_DEG, MAX_IMPORT_BYTES, MAX_TOLERANCE_DEG, MIN_TOLERANCE_DEG, readTracks,
-  type ImportOptions, type ImportReport, type ParsedFile,
+  buildImport, DEFAULT_TOLERANCE_DEG, MAX_IMPORT_BYTES, MAX_TOLERANCE_DEG, MIN_TOLERANCE_DEG, readFiles, readTracks,
+  type ImportOptions, type ImportReport, type NamedFile, type ParsedFile, type ReadResult, type TrackSource,
 } from '../../exchange/trackImport';
 import type { Commands } from '../../model/commands';
 import type { Store } from '../../model/store';
@@ -26,6 +26,12 @@ DEF OI OrientationInterpolator {
   ]
 }
 `;
+
+/** A track as the picker lists it: why it cannot be used, or that it does not move. */
+function trackOptionText(t: TrackSource): string {
+  if (t.unusable) return `${t.label} — ${t.unusable}`;
+  return t.still ? `${t.label} — does not move` : t.label;
+}
 
 function failed(r: { error: string; line: number; where?: string }): ImportResult {
   return r.where === undefined ? { ok: false, error: r.error, line: r.line } : { ok: false, error: r.error, line: r.line, where: r.where };
@@ -83,17 +89,41 @@ class ImportResultBox {
     this.filter.checked = r.eulerFilter;
   }
 
-  show(r: ImportReport): void {
-    this.element.hidden = false;
+  /** Hidden and empty: no file is loaded. */
+  clear(): void {
+    this.element.hidden = true;
+    this.track.replaceChildren();
+    this.report.replaceChildren();
+    this.tolerance.value = String(DEFAULT_TOLERANCE_DEG);
+    this.setToleranceError('');
+  }
+
+  private listTracks(tracks: readonly TrackSource[]): void {
     this.track.replaceChildren(
-      ...r.tracks.map((t, i) => {
-        const option = el('option', undefined, t.unusable ? `${t.label} — ${t.unusable}` : t.label);
+      ...tracks.map((t, i) => {
+        const option = el('option', undefined, trackOptionText(t));
         option.value = String(i);
         option.disabled = t.unusable !== null;
         return option;
       }),
     );
-    this.track.disabled = r.tracks.length < 2;
+    this.track.disabled = tracks.length < 2;
+  }
+
+  /** A file read whose chosen track could not be built: its tracks and the tolerance, no report. */
+  showTracks(file: ParsedFile, options: ImportOptions): void {
+    this.element.hidden = false;
+    this.listTracks(file.tracks);
+    const first = file.tracks.findIndex((t) => !t.unusable);
+    this.track.value = String(typeof options.track === 'number' ? options.track : Math.max(first, 0));
+    this.tolerance.value = String(options.toleranceDeg ?? DEFAULT_TOLERANCE_DEG);
+    this.tolerance.disabled = false;
+    this.report.replaceChildren();
+  }
+
+  show(r: ImportReport): void {
+    this.element.hidden = false;
+    this.listTracks(r.tracks);
     this.sync(r);
     this.setToleranceError('');
     this.tolerance.disabled = !r.reduced;
@@ -147,22 +177,44 @@ export class ImportSection {
     const label = el('label', 'share-file');
     const input = el('input');
     input.type = 'file';
-    input.accept = '.wrl,.x3dv,.x3d,.gltf,.glb,.bvh,.txt,model/vrml,model/x3d+vrml,model/x3d+xml,model/gltf+json,model/gltf-binary,text/plain';
-    label.append(document.createTextNode('Import from a file '), input);
-    input.addEventListener('change', async () => {
-      const file = input.files?.[0];
+    input.multiple = true;
+    input.accept = '.wrl,.x3dv,.x3d,.gltf,.glb,.bin,.bvh,.txt,model/vrml,model/x3d+vrml,model/x3d+xml,model/gltf+json,model/gltf-binary,application/octet-stream,text/plain';
+    label.append(document.createTextNode('Import from a file (or several at once: a .gltf with its .bin files) '), input);
+    input.addEventListener('change', () => {
+      const files = [...(input.files ?? [])];
       input.value = '';
-      if (!file) return;
-      if (file.size > MAX_IMPORT_BYTES) {
-        this.showError(`${file.name} is ${file.size} bytes; at most ${MAX_IMPORT_BYTES} are read, so it was not opened.`);
-        return;
-      }
-      const bytes = new Uint8Array(await file.arrayBuffer());
-      const binary = /\.glb$/i.test(file.name) || (bytes[0] === 0x67 && bytes[1] === 0x6c && bytes[2] === 0x54 && bytes[3] === 0x46);
-      this.area.value = !binary && bytes.length <= SHOW_TEXT_BYTES ? new TextDecoder().decode(bytes) : '';
-      this.run(bytes);
+      void this.openFiles(files);
+    });
+    // Files dropped anywhere on the section are read the same way.
+    this.element.addEventListener('dragover', (event) => {
+      if (!event.dataTransfer?.types.includes('Files')) return;
+      event.preventDefault();
+      event.dataTransfer.dropEffect = 'copy';
+    });
+    this.element.addEventListener('drop', (event) => {
+      const files = [...(event.dataTransfer?.files ?? [])];
+      if (files.length === 0) return;
+      event.preventDefault();
+      void this.openFiles(files);
     });
     return label;
+  }
+
+  /** Reads files picked or dropped together (one model and its buffers) and imports the model. */
+  private async openFiles(files: readonly File[]): Promise<void> {
+    if (files.length === 0) return;
+    const big = files.find((f) => f.size > MAX_IMPORT_BYTES);
+    if (big) {
+      this.forgetFile();
+      this.showError(`${big.name} is ${big.size} bytes; at most ${MAX_IMPORT_BYTES} are read, so it was not opened.`);
+      return;
+    }
+    const named: NamedFile[] = await Promise.all(files.map(async (f) => ({ name: f.name, bytes: new Uint8Array(await f.arrayBuffer()) })));
+    const read = readFiles(named);
+    const main = named.find((f) => f.name === read.name);
+    const binary = !main || /\.glb$/i.test(main.name) || (main.bytes[0] === 0x67 && main.bytes[1] === 0x6c && main.bytes[2] === 0x54 && main.bytes[3] === 0x46);
+    this.area.value = !binary && main.bytes.length <= SHOW_TEXT_BYTES ? new TextDecoder().decode(main.bytes) : '';
+    this.finish(this.importRead(read, this.newFileOptions()));
   }
 
   private listenToChoices(): void {
@@ -183,8 +235,40 @@ export class ImportSection {
 
   /** Reads `data` and applies its track with `options`: window.gimbalLab.importText/importBytes. */
   importData(data: string | Uint8Array, options: ImportOptions = {}): ImportResult {
-    const read = readTracks(data);
-    return read.ok ? this.apply(read.file, options) : failed(read);
+    return this.importRead(readTracks(data), options);
+  }
+
+  /**
+   * Applies a newly read file. A file that cannot be read clears the previous file's track list
+   * and report; one that reads but whose track cannot be built shows its own track list, so the
+   * student can pick another track or tolerance.
+   */
+  private importRead(read: ReadResult, options: ImportOptions): ImportResult {
+    if (!read.ok) {
+      this.forgetFile();
+      return failed(read);
+    }
+    const outcome = this.apply(read.file, options);
+    if (!outcome.ok) {
+      this.forgetFile();
+      this.parsed = read.file;
+      this.choice = { ...options };
+      this.result.showTracks(read.file, options);
+    }
+    return outcome;
+  }
+
+  /** The previous file is gone: no track list, no report, nothing to re-import. */
+  private forgetFile(): void {
+    this.parsed = null;
+    this.choice = {};
+    this.lastReport = null;
+    this.result.clear();
+  }
+
+  /** Options for a file just opened: the default tolerance (each file starts afresh), the filter as set. */
+  private newFileOptions(): ImportOptions {
+    return { toleranceDeg: DEFAULT_TOLERANCE_DEG, eulerFilter: this.result.filter.checked };
   }
 
   /** Builds the scene input for `file` with `options` and applies it: one undo step. */
@@ -205,10 +289,13 @@ export class ImportSection {
     return { ok: true };
   }
 
-  private run(data: string | Uint8Array): void {
-    const outcome = this.importData(data, { toleranceDeg: this.result.toleranceValue() ?? DEFAULT_TOLERANCE_DEG, eulerFilter: this.result.filter.checked });
+  private finish(outcome: ImportResult): void {
     this.showError(outcome.ok ? '' : outcome.error);
     if (!outcome.ok) this.commands.notify(`Import failed: ${outcome.error}`);
+  }
+
+  private run(data: string | Uint8Array): void {
+    this.finish(this.importData(data, this.newFileOptions()));
   }
 
   /** Re-imports the file read last with the choices now in the controls. */
@@ -216,7 +303,8 @@ export class ImportSection {
     if (!this.parsed) return;
     const outcome = this.apply(this.parsed, { ...this.choice, ...options });
     this.result.setToleranceError(outcome.ok ? '' : outcome.error);
-    if (!outcome.ok) {
+    if (outcome.ok) this.showError('');
+    else {
       this.commands.notify(`Import failed: ${outcome.error}`);
       if (this.lastReport) this.result.sync(this.lastReport);
     }

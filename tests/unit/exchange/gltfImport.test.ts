@@ -21,13 +21,14 @@ const SPEC: GltfSpec = {
 
 describe('reading glTF animations', () => {
   it('reads a LINEAR rotation channel of a .glb, re-expressed from Y-up in the lab’s Z-up axes', () => {
-    const { tracks, ignored } = readGltfAnimations(writeGlb(SPEC));
+    const { tracks, ignored, unused } = readGltfAnimations(writeGlb(SPEC));
     expect(tracks).toHaveLength(1);
     const [track] = tracks;
     expect(track).toMatchObject({ nodeName: 'Plane', animationName: 'Turn', interpolation: 'LINEAR', keyCount: 3, times: [0, 1, 2], reexpressed: true });
     // glTF's up (y) is the lab's z.
     expect(angleBetween(track!.values[1]!, fromAxisAngle(vec3(0, 0, 1), Math.PI / 2))).toBeLessThan(1e-6);
-    expect(ignored).toEqual(['channels that do not turn a node: 1 translation channel']);
+    expect(ignored).toEqual([]);
+    expect(unused).toEqual(['1 translation channel (positions, root motion)']);
   });
 
   it('reads the same from a .gltf with its buffer embedded', () => {
@@ -78,7 +79,7 @@ describe('reading glTF animations', () => {
     ['a sampler pointing nowhere', () => { const j = JSON.parse(writeGltfJson(SPEC)); j.animations[0].samplers[0].output = 99; return JSON.stringify(j); }, /^animations\[0\]\.samplers\[0\]\.output: accessors\[99\] does not exist/],
     ['times that go back', () => writeGlb({ nodes: [{}], channels: [{ node: 0, times: [0, 2, 1], values: [0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1] }] }), /^animations\[0\]\.samplers\[0\]\.input: times must increase: time 2/],
     ['an accessor past its view', () => { const j = JSON.parse(writeGltfJson(SPEC)); j.accessors[1].count = 1000; return JSON.stringify(j); }, /^accessors\[1\]: 1000 elements from byte 0 do not fit/],
-    ['an external buffer', () => { const j = JSON.parse(writeGltfJson(SPEC)); j.buffers[0].uri = 'anim.bin'; return JSON.stringify(j); }, /^buffers\[0\]\.uri: the buffer is in another file \(anim\.bin\)/],
+    ['an external buffer', () => { const j = JSON.parse(writeGltfJson(SPEC)); j.buffers[0].uri = 'anim.bin'; return JSON.stringify(j); }, /^buffers\[0\]\.uri: the buffer is in another file, “anim\.bin”, which was not given: pick or drop it together with the \.gltf/],
     ['a node hierarchy with a loop', () => { const j = JSON.parse(writeGltfJson(SPEC)); j.nodes[1].children = [0]; return JSON.stringify(j); }, /the node hierarchy loops/],
   ];
   it.each(errors)('names the byte offset or JSON path for %s, and imports nothing', (_what, make, message) => {
