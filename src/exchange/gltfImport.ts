@@ -6,8 +6,9 @@
 // each (in that order), and between keys k and k+1, with d = t_{k+1} − t_k and s ∈ [0, 1],
 //   p(s) = (2s³ − 3s² + 1) v_k + d (s³ − 2s² + s) b_k + (−2s³ + 3s²) v_{k+1} + d (s³ − s²) a_{k+1},
 // normalised. The lab interpolates keys by SLERP or Euler angles, so STEP and CUBICSPLINE are
-// sampled into frames (each STEP value held until just before the next key; CUBICSPLINE at
-// CUBIC_SAMPLES points per interval), which keyframe reduction then thins.
+// sampled into frames (each STEP value held until just before the next key; CUBICSPLINE where
+// slerp between samples strays from the cubic by more than CUBIC_FIT_RAD), which keyframe
+// reduction then thins; the import's error is then measured against the cubic itself.
 //
 // Axes: glTF is Y-up; a node's rotation is in its parent's axes, re-expressed in the lab's
 // Z-up axes (basis.ts). A glb exported by the lab keeps its bodies under a "Z-up to Y-up"
@@ -15,7 +16,7 @@
 // Quaternions: glTF stores x, y, z, w; ours are [w, (x, y, z)].
 // Buffers: a glb's binary chunk, data: URIs, or other files given with the .gltf (its .bin),
 // matched by name. Errors name the byte offset (glb container) or the JSON path (the document).
-import { fromMatrix, IDENTITY, multiply, normalize, quat, type Quat } from '../math';
+import { angleBetween, fromMatrix, IDENTITY, multiply, normalize, quat, slerp, type Quat } from '../math';
 import { labFromYUpParent, reexpress } from './basis';
 import { jsonErrorLine } from './jsonError';
 
@@ -47,6 +48,8 @@ export interface GltfTrack {
   /** In the lab's axes. */
   readonly values: readonly Quat[];
   readonly reexpressed: boolean;
+  /** CUBICSPLINE: the curve itself at time t (s, in the keys' range), in the lab's axes; null otherwise. */
+  readonly curve: ((time: number) => Quat) | null;
 }
 
 export interface GltfAnimations {
@@ -57,8 +60,17 @@ export interface GltfAnimations {
   readonly unused: readonly string[];
 }
 
-/** Samples per CUBICSPLINE interval (besides the keys): 8 follow the cubic to a fraction of a degree. */
-export const CUBIC_SAMPLES = 8;
+/**
+ * How closely the CUBICSPLINE samples follow the cubic (rad): slerp between neighbouring samples
+ * stays this near the curve at the probes, far below the smallest reduction tolerance (0.001°).
+ */
+export const CUBIC_FIT_RAD = 2e-6;
+/** Halvings of a key interval at most while sampling a cubic: 2¹⁰ samples, far past any smooth curve's need. */
+const CUBIC_MAX_DEPTH = 10;
+/** Probes inside each piece when checking the fit: 3 catch a bulge between samples. */
+const CUBIC_PROBES = 3;
+/** Samples of one cubic track at most (then the fit is left looser; the error is still measured on the curve): a hostile file stays quick. */
+export const MAX_CUBIC_FRAMES = 10_000;
 /** A STEP value is held until this long before the next key (s), or a tenth of the interval if shorter. */
 export const STEP_EDGE_S = 1e-3;
 /** Most keys read from one sampler: motion capture at 120 Hz for over two hours. */
@@ -285,6 +297,47 @@ function cubicAt(values: Float64Array, k: number, s: number, d: number): [number
   return out;
 }
 
+/** The CUBICSPLINE curve at time t (s): the Hermite cubic of its key interval, normalised (glTF 2.0 §3.11). */
+function cubicCurve(times: Float64Array, values: Float64Array, where: string): (time: number) => Quat {
+  const n = times.length;
+  return (time: number) => {
+    let k = 0;
+    let hi = n - 1;
+    if (time >= times[n - 1]!) return quatAt(values, 3 * (n - 1) + 1, where);
+    if (time <= times[0]!) return quatAt(values, 1, where);
+    while (hi - k > 1) {
+      const mid = (k + hi) >> 1;
+      if (times[mid]! <= time) k = mid; else hi = mid;
+    }
+    const d = times[k + 1]! - times[k]!;
+    const [x, y, z, w] = cubicAt(values, k, (time - times[k]!) / d, d);
+    if (x === 0 && y === 0 && z === 0 && w === 0) throw new GltfError(`the spline passes through zero between keys ${k} and ${k + 1}`, where);
+    return normalize(quat(w, x, y, z));
+  };
+}
+
+/**
+ * Samples of `curve` from t0 to t1 (t0 excluded, t1 included) such that slerp between neighbours
+ * is within CUBIC_FIT_RAD of the curve at the probes: halving each piece until it fits.
+ */
+function sampleCurve(curve: (t: number) => Quat, t0: number, q0: Quat, t1: number, q1: Quat, depth: number, out: { times: number[]; values: Quat[] }): void {
+  let fits = true;
+  for (let p = 1; p <= CUBIC_PROBES && fits; p++) {
+    const u = p / (CUBIC_PROBES + 1);
+    fits = angleBetween(slerp(q0, q1, u), curve(t0 + u * (t1 - t0))) <= CUBIC_FIT_RAD;
+  }
+  // At least one halving: the probes alone could miss a curve that leaves and comes back.
+  if ((!fits || depth === 0) && depth < CUBIC_MAX_DEPTH && out.times.length < MAX_CUBIC_FRAMES) {
+    const tm = (t0 + t1) / 2;
+    const qm = curve(tm);
+    sampleCurve(curve, t0, q0, tm, qm, depth + 1, out);
+    sampleCurve(curve, tm, qm, t1, q1, depth + 1, out);
+    return;
+  }
+  out.times.push(t1);
+  out.values.push(q1);
+}
+
 /** The sampler's frames: keys for LINEAR, holds for STEP, samples of the cubic for CUBICSPLINE. */
 function frames(times: Float64Array, values: Float64Array, interpolation: GltfInterpolation, where: string): { times: number[]; values: Quat[] } {
   const n = times.length;
@@ -307,19 +360,12 @@ function frames(times: Float64Array, values: Float64Array, interpolation: GltfIn
       }
     }
   } else {
-    for (let k = 0; k < n; k++) {
-      outTimes.push(times[k]!);
-      outValues.push(quatAt(values, 3 * k + 1, where));
-      if (k + 1 === n) break;
-      const d = times[k + 1]! - times[k]!;
-      for (let j = 1; j <= CUBIC_SAMPLES; j++) {
-        const s = j / (CUBIC_SAMPLES + 1);
-        const [x, y, z, w] = cubicAt(values, k, s, d);
-        if (x === 0 && y === 0 && z === 0 && w === 0) throw new GltfError(`the spline passes through zero between keys ${k} and ${k + 1}`, where);
-        outTimes.push(times[k]! + s * d);
-        outValues.push(normalize(quat(w, x, y, z)));
-      }
+    const curve = cubicCurve(times, values, where);
+    const out = { times: [times[0]!], values: [quatAt(values, 1, where)] };
+    for (let k = 0; k + 1 < n; k++) {
+      sampleCurve(curve, times[k]!, out.values[out.values.length - 1]!, times[k + 1]!, quatAt(values, 3 * (k + 1) + 1, where), 0, out);
     }
+    return out;
   }
   return { times: outTimes, values: outValues };
 }
@@ -424,6 +470,7 @@ export function readGltfAnimations(data: Uint8Array | string, resources: GltfRes
       }
       const sampled = frames(input.values, output.values, interpolation, `${samplerWhere}.output`);
       const frame = labFromYUpParent(parentWorld(nodeIndex));
+      const cubic = interpolation === 'CUBICSPLINE' ? cubicCurve(input.values, output.values, `${samplerWhere}.output`) : null;
       const identity = Math.abs(Math.abs(frame.w) - 1) < 1e-15;
       tracks.push({
         node: nodeIndex,
@@ -436,6 +483,7 @@ export function readGltfAnimations(data: Uint8Array | string, resources: GltfRes
         times: sampled.times,
         values: sampled.values.map((q) => reexpress(q, frame)),
         reexpressed: !identity,
+        curve: cubic ? (t) => reexpress(cubic(t), frame) : null,
       });
     });
   });

@@ -108,3 +108,36 @@ export function toleranceForKeys(frames: readonly Frame[], order: EulerOrder, fr
   }
   return high;
 }
+
+/** Probes inside each frame interval when measuring against a continuous curve: 4 find the bulge of a cubic piece. */
+const CURVE_PROBES = 4;
+
+/**
+ * Largest angle (rad) between the kept keys played back (SLERP and Euler angles, as errorAt) and
+ * `curve`, the continuous track the frames were sampled from (a glTF cubic): at every frame and
+ * at CURVE_PROBES points inside each interval between frames.
+ */
+export function curveError(
+  frames: readonly Frame[], kept: readonly number[], order: EulerOrder, frame: EulerFrame, curve: (time: number) => Quat,
+): number {
+  let worst = 0;
+  for (let s = 0; s + 1 < kept.length; s++) {
+    const a = frames[kept[s]!]!;
+    const b = frames[kept[s + 1]!]!;
+    const at = (t: number): number => {
+      const u = (t - a.time) / (b.time - a.time);
+      const angles: [number, number, number] = [
+        (a.euler[0] + (b.euler[0] - a.euler[0]) * u) * DEG,
+        (a.euler[1] + (b.euler[1] - a.euler[1]) * u) * DEG,
+        (a.euler[2] + (b.euler[2] - a.euler[2]) * u) * DEG,
+      ];
+      const q = curve(t);
+      return Math.max(angleBetween(slerp(a.q, b.q, u), q), angleBetween(fromEuler(angles, order, frame), q));
+    };
+    for (let k = kept[s]!; k < kept[s + 1]!; k++) {
+      const t0 = frames[k]!.time, t1 = frames[k + 1]!.time;
+      for (let p = 0; p < CURVE_PROBES + 1; p++) worst = Math.max(worst, at(t0 + ((t1 - t0) * p) / (CURVE_PROBES + 1)));
+    }
+  }
+  return worst;
+}

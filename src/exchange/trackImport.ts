@@ -10,8 +10,8 @@ import { DEG, MAX_KEYS, MIN_KEYS, toDegrees, type Degrees3 } from '../model/scen
 import type { SceneInput } from '../model/sceneInput';
 import { jointAngles, looksLikeBvh, parseBvh, type BvhJoint, type BvhMotion } from './bvhImport';
 import { angleJumps, eulerFilter, type AngleJump } from '../model/eulerFilter';
-import { GltfError, MAX_GLTF_BYTES, readGltfAnimations, type GltfResources, type GltfTrack } from './gltfImport';
-import { reduceKeys, toleranceForKeys, type Frame } from './keyReduction';
+import { CUBIC_FIT_RAD, GltfError, STEP_EDGE_S, MAX_GLTF_BYTES, readGltfAnimations, type GltfResources, type GltfTrack } from './gltfImport';
+import { curveError, reduceKeys, toleranceForKeys, type Frame } from './keyReduction';
 import { nearLockSpans, type LockSpan } from '../model/lockSpans';
 import { ParseError, type Encoding } from './sceneGraph';
 import { parseClassic } from './vrmlSyntax';
@@ -52,6 +52,8 @@ interface Candidate extends TrackSource {
   readonly bvhOrder: EulerOrder | null;
   /** Sampled (STEP, CUBICSPLINE): always reduced. */
   readonly sampled: boolean;
+  /** The continuous track the frames sample (a glTF cubic), in the scene's axes; null when the frames are the track. */
+  readonly curve: ((time: number) => Quat) | null;
   /** How time was read, in words. */
   readonly timing: string;
   readonly notes: readonly string[];
@@ -156,6 +158,7 @@ function brokenCandidate(track: BrokenTrack): Candidate {
     sampled: false,
     timing: '',
     notes: [],
+    curve: null,
     motion: 0,
     still: false,
     labKeys: false,
@@ -185,6 +188,7 @@ function worldCandidates(tracks: readonly InterpolatorTrack[]): Candidate[] {
       sampled: false,
       timing,
       notes,
+      curve: null,
       motion: track.kind === 'orientation' ? quatMotion(track.values) : 0,
       labKeys: track.name === LAB_KEYS.world && track.target === LAB_KEYS.worldTarget,
       still: track.kind === 'orientation' && quatMotion(track.values) < STILL_DEG,
@@ -198,8 +202,10 @@ function gltfCandidates(tracks: readonly GltfTrack[]): Candidate[] {
     const node = track.nodeName ? `node “${track.nodeName}”` : `node ${track.node}`;
     const animation = track.animationName ? `animation “${track.animationName}”` : `animation ${track.animation}`;
     const notes: string[] = [];
-    if (track.interpolation === 'STEP') notes.push('STEP: each value is held until just before the next key (the lab interpolates; it cannot jump)');
-    if (track.interpolation === 'CUBICSPLINE') notes.push('CUBICSPLINE: the cubic is sampled between keys, then reduced to SLERP keys');
+    if (track.interpolation === 'STEP') {
+      notes.push(`STEP: each value is held, then turns to the next in the last ${STEP_EDGE_S * 1000} ms before it (or a tenth of a shorter interval): the lab's keys cannot share a time, so it cannot jump; the worst error is measured on the held values`);
+    }
+    if (track.interpolation === 'CUBICSPLINE') notes.push('CUBICSPLINE: the cubic is sampled between keys, reduced to SLERP keys, and the worst error measured against the cubic itself');
     if (track.reexpressed) notes.push('rotations re-expressed from glTF’s Y-up axes (the node’s parents) in the lab’s Z-up axes');
     return {
       label: `${node} rotation, ${animation} (${plural(track.keyCount, 'key')}, ${track.interpolation})`,
@@ -210,6 +216,7 @@ function gltfCandidates(tracks: readonly GltfTrack[]): Candidate[] {
       sampled: track.interpolation !== 'LINEAR',
       timing: 'glTF times in seconds',
       notes,
+      curve: track.curve,
       motion: quatMotion(track.values),
       still: quatMotion(track.values) < STILL_DEG,
       labKeys: track.nodeName === LAB_KEYS.gltfNode && track.animationName === LAB_KEYS.gltfAnimation,
@@ -231,6 +238,7 @@ function bvhCandidates(motion: BvhMotion): Candidate[] {
     sampled: false,
     timing: `frame × Frame Time (${fmt(motion.frameTime, 6)} s)`,
     notes: ['the joint’s rotation relative to its parent, in the file’s own axes and channel order'],
+    curve: null,
     motion: travel,
     still: joint.order !== null && travel < STILL_DEG,
     labKeys: false,
@@ -377,7 +385,11 @@ export function buildImport(file: ParsedFile, current: { order: EulerOrder; fram
   }));
   const reduce = track.sampled || n > LONG_TRACK_FRAMES;
   const toleranceRad = tolerance * DEG;
-  const reduction = reduce ? reduceKeys(frames, order, frame, toleranceRad) : { kept: frames.map((_, i) => i), worstError: 0 };
+  // A cubic's frames follow it within CUBIC_FIT_RAD: reduce within what is left, then measure on the curve itself.
+  const curve = track.curve;
+  const reduceTo = curve ? Math.max(toleranceRad - CUBIC_FIT_RAD, toleranceRad / 2) : toleranceRad;
+  const reduced = reduce ? reduceKeys(frames, order, frame, reduceTo) : { kept: frames.map((_, i) => i), worstError: 0 };
+  const reduction = curve ? { kept: reduced.kept, worstError: Math.max(reduced.worstError, curveError(frames, reduced.kept, order, frame, curve)) } : reduced;
   if (reduction.kept.length > MAX_KEYS) {
     const needed = toleranceForKeys(frames, order, frame, MAX_KEYS, toleranceRad) / DEG;
     return {

@@ -123,7 +123,7 @@ test('a glTF with several animated nodes lets the student pick one, and a broken
   expect((await app.state()).keyframes.map((k) => k.time)).toEqual([0, 1, 2]);
   const track = panel.getByRole('combobox', { name: 'Track' });
   await track.selectOption({ index: 1 });
-  await expect(page.locator('#status')).toHaveText(/Imported node “Head” rotation, animation “Nod” from glTF: \d+ of 19 frames kept/);
+  await expect(page.locator('#status')).toHaveText(/Imported node “Head” rotation, animation “Nod” from glTF: \d+ of \d+ frames kept/);
   await expect(panel.getByRole('list', { name: 'What was read' })).toContainText('CUBICSPLINE: the cubic is sampled between keys');
   await shot(page, 'share-gltf-tracks');
 

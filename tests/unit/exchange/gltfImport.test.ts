@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { angleBetween, conjugate, fromAxisAngle, normalize, quat, slerp, vec3, type Quat } from '../../../src/math';
-import { CUBIC_SAMPLES, readGltfAnimations } from '../../../src/exchange/gltfImport';
+import { CUBIC_FIT_RAD, readGltfAnimations } from '../../../src/exchange/gltfImport';
 import { buildImport, readTracks } from '../../../src/exchange/trackImport';
 import { Y_UP_FROM_LAB, reexpress } from '../../../src/exchange/basis';
 import { defaultScene } from '../../../src/model/scene';
@@ -56,19 +56,65 @@ describe('reading glTF animations', () => {
     expect(angleBetween(track.values[2]!, track.values[1]!)).toBeGreaterThan(1.5);
   });
 
-  it('samples a CUBICSPLINE by the spec’s Hermite formula (in-tangent, value, out-tangent per key)', () => {
+  it('samples a CUBICSPLINE by the spec’s Hermite formula (in-tangent, value, out-tangent per key), as finely as it needs', () => {
     const a = aboutY(0);
     const b = aboutY(90);
     // Tangents of the slerp's chord (b − a per second): the cubic then follows the straight chord, normalised.
     const t = [b.x - a.x, b.y - a.y, b.z - a.z, b.w - a.w];
     const spec: GltfSpec = { nodes: [{}], channels: [{ node: 0, times: [0, 1], values: [...t, ...xyzw(a), ...t, ...t, ...xyzw(b), ...t], interpolation: 'CUBICSPLINE' }] };
     const track = readGltfAnimations(writeGlb(spec)).tracks[0]!;
-    expect(track.times).toHaveLength(2 + CUBIC_SAMPLES);
-    const mid = track.values[1 + CUBIC_SAMPLES / 2 - 1]!;
-    const s = track.times[1 + CUBIC_SAMPLES / 2 - 1]!;
-    // Linear chord a + s(b − a), normalised: NLERP.
-    const nlerp = normalize(quat(a.w + s * (b.w - a.w), a.x + s * (b.x - a.x), a.y + s * (b.y - a.y), a.z + s * (b.z - a.z)));
-    expect(angleBetween(mid, reexpress(nlerp, conjugate(Y_UP_FROM_LAB)))).toBeLessThan(1e-6);
+    expect(track.times.length).toBeGreaterThan(2);
+    // Every sample, and the curve between samples, is the chord a + s(b − a) normalised: NLERP.
+    const nlerp = (s: number) => reexpress(normalize(quat(a.w + s * (b.w - a.w), a.x + s * (b.x - a.x), a.y + s * (b.y - a.y), a.z + s * (b.z - a.z))), conjugate(Y_UP_FROM_LAB));
+    track.times.forEach((s, i) => expect(angleBetween(track.values[i]!, nlerp(s))).toBeLessThan(1e-6));
+    for (let k = 0; k <= 100; k++) expect(angleBetween(track.curve!(k / 100), nlerp(k / 100))).toBeLessThan(1e-6);
+    // Slerp between neighbouring samples stays within CUBIC_FIT_RAD of the cubic.
+    let worst = 0;
+    for (let i = 1; i < track.times.length; i++) {
+      for (let p = 1; p < 8; p++) {
+        const u = p / 8;
+        const time = track.times[i - 1]! + u * (track.times[i]! - track.times[i - 1]!);
+        worst = Math.max(worst, angleBetween(slerp(track.values[i - 1]!, track.values[i]!, u), nlerp(time)));
+      }
+    }
+    expect(worst).toBeLessThan(2 * CUBIC_FIT_RAD);
+  });
+
+  it('measures a CUBICSPLINE import’s worst error against the continuous cubic, not its samples', () => {
+    // Keys 0°, 90°, 20° about y with large tangents: the cubic bulges between keys.
+    const keys = [0, 90, 20].map(aboutY);
+    const tangent = [0, 3, 0, 0];
+    const values = keys.flatMap((q) => [...tangent, ...xyzw(q), ...tangent]);
+    const spec: GltfSpec = { nodes: [{}], channels: [{ node: 0, times: [0, 1, 2], values, interpolation: 'CUBICSPLINE' }] };
+    const read = readTracks(writeGlb(spec));
+    if (!read.ok) throw new Error(read.error);
+    const hermite = (time: number): Quat => {
+      // An independent evaluation of glTF 2.0's formula, for the check.
+      const k = Math.min(1, Math.floor(time));
+      const s = time - k;
+      const h = [2 * s ** 3 - 3 * s ** 2 + 1, s ** 3 - 2 * s ** 2 + s, -2 * s ** 3 + 3 * s ** 2, s ** 3 - s ** 2];
+      const v0 = xyzw(keys[k]!), v1 = xyzw(keys[k + 1]!);
+      const c = [0, 1, 2, 3].map((i) => h[0]! * v0[i]! + h[1]! * tangent[i]! + h[2]! * v1[i]! + h[3]! * tangent[i]!);
+      return reexpress(normalize(quat(c[3]!, c[0]!, c[1]!, c[2]!)), conjugate(Y_UP_FROM_LAB));
+    };
+    for (const toleranceDeg of [0.05, 0.5, 5]) {
+      const built = buildImport(read.file, defaultScene(), { toleranceDeg });
+      if (!built.ok) throw new Error(built.error);
+      const keysIn = built.input.keyframes!;
+      const kq = keysIn.map((k) => quat(k.q!.w, k.q!.x, k.q!.y, k.q!.z));
+      let worst = 0;
+      for (let j = 0; j <= 4000; j++) {
+        const time = (2 * j) / 4000;
+        let i = 1;
+        while (i < keysIn.length - 1 && keysIn[i]!.time < time) i++;
+        const u = (time - keysIn[i - 1]!.time) / (keysIn[i]!.time - keysIn[i - 1]!.time);
+        worst = Math.max(worst, angleBetween(slerp(kq[i - 1]!, kq[i]!, u), hermite(time)));
+      }
+      const worstDeg = (worst * 180) / Math.PI;
+      // The report's figure is the continuous curve's (SLERP and Euler playback), within the tolerance.
+      expect(built.report.worstErrorDeg).toBeGreaterThanOrEqual(worstDeg - 1e-4);
+      expect(built.report.worstErrorDeg).toBeLessThanOrEqual(toleranceDeg * 1.0001);
+    }
   });
 
   const errors: [string, () => Uint8Array | string, RegExp][] = [
