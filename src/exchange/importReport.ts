@@ -29,6 +29,9 @@ function jumpText(jumps: readonly AngleJump[], kind: AngleJump['kind']): string 
 
 export function describeImport(report: ImportReport): [string, string][] {
   const lines: [string, string][] = [['Read', `${report.label} from ${report.format}`], ['Timing', report.timing]];
+  if (report.window) {
+    lines.push(['Time window', `${sec(report.window.start)}–${sec(report.window.end)} of the clip's ${sec(report.clip.start)}–${sec(report.clip.end)}`]);
+  }
   lines.push([
     'Keys',
     report.reduced

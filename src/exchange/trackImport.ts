@@ -44,6 +44,8 @@ export interface TrackSource {
   readonly line: number;
   /** True when the track does not move (its frames all within STILL_DEG of each other): a stand pose, a fixed root. */
   readonly still: boolean;
+  /** Its first and last time (s). */
+  readonly clip: TimeWindow;
 }
 
 interface Candidate extends TrackSource {
@@ -76,11 +78,19 @@ export type ReadResult =
   | { readonly ok: true; readonly file: ParsedFile }
   | { readonly ok: false; readonly error: string; readonly line: number; readonly where?: string };
 
+/** A stretch of a track's time (s, the file's own times): the part of a long clip to import. */
+export interface TimeWindow {
+  readonly start: number;
+  readonly end: number;
+}
+
 export interface ImportOptions {
-  /** The track's index in the file's list, or its name. Default: the first the lab can animate. */
+  /** The track's index in the file's list, or its name. Default: the lab's own keys, else the track that moves most. */
   readonly track?: number | string;
   readonly toleranceDeg?: number;
   readonly eulerFilter?: boolean;
+  /** Only the frames in this window (a clip too long for the lab's 256 keys); default the whole track. */
+  readonly window?: TimeWindow;
 }
 
 export interface ImportReport {
@@ -92,7 +102,10 @@ export interface ImportReport {
   readonly frame: EulerFrame;
   /** Why the import uses that order and frame, in words. */
   readonly orderReason: string;
-  /** Frames read from the track, and keys kept. */
+  /** The whole track's first and last time (s), and the window imported (null: all of it). */
+  readonly clip: TimeWindow;
+  readonly window: TimeWindow | null;
+  /** Frames read from the track (in the window), and keys kept. */
   readonly frames: number;
   readonly kept: number;
   readonly reduced: boolean;
@@ -120,6 +133,11 @@ function plural(n: number, word: string): string {
 }
 
 const fmt = (value: number, digits = 3) => String(+value.toFixed(digits));
+
+/** First and last of a track's times (0 to 0 when it has none). */
+function clipOf(times: readonly number[]): TimeWindow {
+  return { start: times[0] ?? 0, end: times[times.length - 1] ?? 0 };
+}
 
 /** The turn along a quaternion track, frame to frame (degrees). */
 function quatMotion(values: readonly Quat[]): number {
@@ -159,6 +177,7 @@ function brokenCandidate(track: BrokenTrack): Candidate {
     timing: '',
     notes: [],
     curve: null,
+    clip: { start: 0, end: 0 },
     motion: 0,
     still: false,
     labKeys: false,
@@ -189,6 +208,7 @@ function worldCandidates(tracks: readonly InterpolatorTrack[]): Candidate[] {
       timing,
       notes,
       curve: null,
+      clip: clipOf(track.times),
       motion: track.kind === 'orientation' ? quatMotion(track.values) : 0,
       labKeys: track.name === LAB_KEYS.world && track.target === LAB_KEYS.worldTarget,
       still: track.kind === 'orientation' && quatMotion(track.values) < STILL_DEG,
@@ -217,6 +237,7 @@ function gltfCandidates(tracks: readonly GltfTrack[]): Candidate[] {
       timing: 'glTF times in seconds',
       notes,
       curve: track.curve,
+      clip: clipOf(track.times),
       motion: quatMotion(track.values),
       still: quatMotion(track.values) < STILL_DEG,
       labKeys: track.nodeName === LAB_KEYS.gltfNode && track.animationName === LAB_KEYS.gltfAnimation,
@@ -239,6 +260,7 @@ function bvhCandidates(motion: BvhMotion): Candidate[] {
     timing: `frame × Frame Time (${fmt(motion.frameTime, 6)} s)`,
     notes: ['the joint’s rotation relative to its parent, in the file’s own axes and channel order'],
     curve: null,
+    clip: clipOf(times),
     motion: travel,
     still: joint.order !== null && travel < STILL_DEG,
     labKeys: false,
@@ -338,6 +360,31 @@ function fromGltf(data: string | Uint8Array, resources: GltfResources): ReadResu
   return { ok: true, file: { format: 'glTF', tracks: gltfCandidates(animations.tracks), ignored: animations.ignored, unused: animations.unused, notes: [] } };
 }
 
+/** A window's share of a clip that fits: the keys needed grow about as the time, less a margin for busier stretches. */
+const WINDOW_MARGIN = 0.8;
+
+/** The frames within `window` (both ends included), or why there are too few. */
+function windowed<T extends { times: readonly number[]; euler: readonly Degrees3[] | null; q: readonly Quat[] | null }>(
+  all: T, window: TimeWindow,
+): { times: readonly number[]; euler: readonly Degrees3[] | null; q: readonly Quat[] | null } | string {
+  const { start, end } = window;
+  if (typeof start !== 'number' || typeof end !== 'number' || !Number.isFinite(start) || !Number.isFinite(end) || !(start < end)) {
+    return `a time window runs from a start to a later end (s), got ${String(start)} to ${String(end)}`;
+  }
+  const first = all.times.findIndex((t) => t >= start);
+  let last = -1;
+  for (let i = all.times.length - 1; i >= 0; i--) if (all.times[i]! <= end) { last = i; break; }
+  const count = first < 0 ? 0 : Math.max(0, last - first + 1);
+  if (count < MIN_KEYS) {
+    return `the window ${fmt(start)}–${fmt(end)} s holds ${count} frames of this track (${fmt(all.times[0] ?? 0)}–${fmt(all.times[all.times.length - 1] ?? 0)} s); at least ${MIN_KEYS} are needed`;
+  }
+  return {
+    times: all.times.slice(first, last + 1),
+    euler: all.euler ? all.euler.slice(first, last + 1) : null,
+    q: all.q ? all.q.slice(first, last + 1) : null,
+  };
+}
+
 function pick(file: ParsedFile, choice: number | string | undefined): number | string {
   if (choice === undefined) {
     // The lab's own keys in its exports; else the track that moves most (the first of equals),
@@ -371,7 +418,11 @@ export function buildImport(file: ParsedFile, current: { order: EulerOrder; fram
   if (track.unusable) return { ok: false, error: `${at}${track.label}: ${track.unusable}`, line: track.line };
   const order = track.bvhOrder ?? current.order;
   const frame: EulerFrame = track.bvhOrder ? 'intrinsic' : current.frame;
-  const raw = track.frames(order, frame);
+  const all = track.frames(order, frame);
+  const clip = track.clip;
+  const cut = options.window === undefined ? all : windowed(all, options.window);
+  if (typeof cut === 'string') return { ok: false, error: `${at}${cut}`, line: track.line };
+  const raw = cut;
   const n = raw.times.length;
   if (n < MIN_KEYS) return { ok: false, error: `${at}the lab needs at least ${MIN_KEYS} keys, ${track.label} has ${n}`, line: track.line };
   const rawAngles = raw.euler!;
@@ -392,9 +443,11 @@ export function buildImport(file: ParsedFile, current: { order: EulerOrder; fram
   const reduction = curve ? { kept: reduced.kept, worstError: Math.max(reduced.worstError, curveError(frames, reduced.kept, order, frame, curve)) } : reduced;
   if (reduction.kept.length > MAX_KEYS) {
     const needed = toleranceForKeys(frames, order, frame, MAX_KEYS, toleranceRad) / DEG;
+    const span = raw.times[n - 1]! - raw.times[0]!;
+    const fits = Math.floor(((span * MAX_KEYS) / reduction.kept.length) * WINDOW_MARGIN * 10) / 10;
     return {
       ok: false,
-      error: `${at}within ${fmt(tolerance)}° this track needs ${reduction.kept.length} keys; the lab holds ${MAX_KEYS}. A tolerance of ${fmt(Math.ceil(needed * 100) / 100, 2)}° keeps it within ${MAX_KEYS}.`,
+      error: `${at}within ${fmt(tolerance)}° this track needs ${reduction.kept.length} keys; the lab holds ${MAX_KEYS}. A tolerance of ${fmt(Math.ceil(needed * 100) / 100, 2)}° keeps it within ${MAX_KEYS}, or import a time window of about ${fmt(fits, 1)} s of its ${fmt(span)} s.`,
       line: track.line,
     };
   }
@@ -412,11 +465,13 @@ export function buildImport(file: ParsedFile, current: { order: EulerOrder; fram
   const keptTimes = kept.map((f) => f.time);
   const report: ImportReport = {
     format: file.format,
-    tracks: file.tracks.map(({ label, name, unusable, line, still }) => ({ label, name, unusable, line, still })),
+    tracks: file.tracks.map(({ label, name, unusable, line, still, clip }) => ({ label, name, unusable, line, still, clip })),
     track: index,
     label: track.label,
     order,
     frame,
+    clip,
+    window: options.window === undefined ? null : { start: raw.times[0]!, end: raw.times[n - 1]! },
     orderReason: track.bvhOrder
       ? 'the joint’s own channel order in the file, read left to right as intrinsic angles'
       : 'kept from the scene that was open: the file holds quaternions, which have no Euler order (change it on the Rig tab)',
@@ -437,6 +492,7 @@ export function buildImport(file: ParsedFile, current: { order: EulerOrder; fram
   const how = reduce
     ? `${kept.length} of ${n} frames kept, worst error ${fmt(report.worstErrorDeg, 2)}° (tolerance ${fmt(tolerance)}°)`
     : plural(kept.length, 'key');
-  const summary = `Imported ${track.label.replace(/ \(.*$/, '')} from ${file.format}: ${how}, over ${fmt(span)} s`;
+  const part = report.window ? ` (the window ${fmt(report.window.start)}–${fmt(report.window.end)} s of ${fmt(clip.start)}–${fmt(clip.end)} s)` : '';
+  const summary = `Imported ${track.label.replace(/ \(.*$/, '')} from ${file.format}: ${how}, over ${fmt(span)} s${part}`;
   return { ok: true, input, summary, report };
 }

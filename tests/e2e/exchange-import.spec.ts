@@ -97,7 +97,7 @@ test('a reduction tolerance that is not a number, or that keeps too many keys, i
   const spine = await app.state();
   await tolerance.fill('0.001');
   await tolerance.press('Enter');
-  await expect(panel.locator('#share-import-tolerance-error')).toHaveText(/needs \d+ keys; the lab holds 256\. A tolerance of [\d.]+° keeps it within 256\./);
+  await expect(panel.locator('#share-import-tolerance-error')).toHaveText(/needs \d+ keys; the lab holds 256\. A tolerance of [\d.]+° keeps it within 256, or import a time window of about [\d.]+ s/);
   expect(await app.state()).toEqual(spine);
   await expect(tolerance).toHaveValue('0.5');
   await shot(page, 'share-tolerance-error');
@@ -192,4 +192,32 @@ test('each new file starts at the default tolerance, and a track that does not m
   await expect(tolerance).toHaveValue('0.5');
   await expect(panel.getByRole('combobox', { name: 'Track' }).getByRole('option')).toHaveText([/^joint Root .* — does not move$/, /^joint Arm \(intrinsic ZXY, 60 frames\)$/]);
   await expect(panel.getByRole('list', { name: 'What was read' })).toContainText('Not used: 3 position channels of joint Root (root motion)');
+});
+
+test('a clip too long for 256 keys keeps its track list, and a time window of it imports, shown on a strip of the whole clip', async ({ app, page }) => {
+  await app.open();
+  const panel = await share(page);
+  const frames = Array.from({ length: 3600 }, (_, f) => {
+    const t = f / 60;
+    return [0, 0, 0, 60 * Math.sin(3.1 * t), 40 * Math.sin(2.3 * t + 1), 70 * Math.sin(1.7 * t)];
+  });
+  const dance = writeBvh([{ name: 'Dancer', order: 'ZXY', parent: -1 }], 1 / 60, frames);
+  const before = await app.state();
+  await panel.getByLabel(/Import from a file/).setInputFiles({ name: 'dance.bvh', mimeType: 'text/plain', buffer: Buffer.from(dance) });
+  await expect(panel.locator('#share-import-error')).toHaveText(/needs \d+ keys; the lab holds 256\. .* or import a time window of about [\d.]+ s of its 59\.983 s\./);
+  expect(await app.state()).toEqual(before);
+  await expect(panel.getByRole('combobox', { name: 'Track' })).toBeVisible();
+  const strip = panel.getByRole('img', { name: /^Clip 0–59\.983 s/ });
+  await expect(strip).toHaveAttribute('aria-label', 'Clip 0–59.983 s: all imported');
+  await panel.getByRole('spinbutton', { name: 'Window start' }).fill('10');
+  await panel.getByRole('spinbutton', { name: 'Window end' }).fill('14');
+  await panel.getByRole('spinbutton', { name: 'Window end' }).press('Enter');
+  await expect(page.locator('#status')).toHaveText(/Imported joint Dancer from BVH: \d+ of 241 frames kept.*\(the window 10–14 s of 0–59\.983 s\)/);
+  await expect(strip).toHaveAttribute('aria-label', 'Clip 0–59.983 s: the window 10–14 s imported');
+  await expect(panel.getByRole('list', { name: 'What was read' })).toContainText("Time window: 10 s–14 s of the clip's 0 s–59.983 s");
+  const keys = (await app.state()).keyframes;
+  expect(keys[0]!.time).toBeCloseTo(10, 6);
+  expect(keys.at(-1)!.time).toBeCloseTo(14, 6);
+  await panel.getByRole('button', { name: 'Whole clip' }).click();
+  await expect(panel.locator('#share-import-tolerance-error')).toHaveText(/needs \d+ keys/);
 });

@@ -7,10 +7,11 @@ import { describeImport } from '../../exchange/importReport';
 import type { ImportResult } from '../../exchange/importResult';
 import {
   buildImport, DEFAULT_TOLERANCE_DEG, MAX_IMPORT_BYTES, MAX_TOLERANCE_DEG, MIN_TOLERANCE_DEG, readFiles, readTracks,
-  type ImportOptions, type ImportReport, type NamedFile, type ParsedFile, type ReadResult, type TrackSource,
+  type ImportOptions, type ImportReport, type NamedFile, type ParsedFile, type ReadResult, type TimeWindow, type TrackSource,
 } from '../../exchange/trackImport';
 import type { Commands } from '../../model/commands';
 import type { Store } from '../../model/store';
+import { ImportWindow } from './importWindow';
 import { section } from './section';
 
 /** Files up to this size are shown in the text field after reading; bigger ones are not. */
@@ -45,6 +46,9 @@ class ImportResultBox {
   readonly toleranceError = el('p', 'field-error');
   readonly filter = el('input');
   private readonly report = el('ul', 'share-report');
+  /** Set by the section: a window was chosen (null: the whole clip). */
+  onWindow: (chosen: TimeWindow | null) => void = () => {};
+  readonly timeWindow = new ImportWindow((chosen) => this.onWindow(chosen));
 
   constructor() {
     this.element.hidden = true;
@@ -69,7 +73,7 @@ class ImportResultBox {
     const reportTitle = el('h4', 'share-report-title', 'What was read');
     reportTitle.id = 'share-import-report-title';
     this.report.setAttribute('aria-labelledby', reportTitle.id);
-    this.element.append(trackLabel, this.track, options, this.toleranceError, reportTitle, this.report);
+    this.element.append(trackLabel, this.track, options, this.toleranceError, this.timeWindow.element, reportTitle, this.report);
   }
 
   /** The tolerance typed, or null when it is not a number of degrees in range. */
@@ -118,6 +122,8 @@ class ImportResultBox {
     this.track.value = String(typeof options.track === 'number' ? options.track : Math.max(first, 0));
     this.tolerance.value = String(options.toleranceDeg ?? DEFAULT_TOLERANCE_DEG);
     this.tolerance.disabled = false;
+    const track = file.tracks[Number(this.track.value)];
+    if (track) this.timeWindow.show(track.clip, options.window ?? null);
     this.report.replaceChildren();
   }
 
@@ -125,6 +131,7 @@ class ImportResultBox {
     this.element.hidden = false;
     this.listTracks(r.tracks);
     this.sync(r);
+    this.timeWindow.show(r.clip, r.window);
     this.setToleranceError('');
     this.tolerance.disabled = !r.reduced;
     this.report.replaceChildren(
@@ -226,6 +233,7 @@ export class ImportSection {
       else this.reapply({ toleranceDeg: value });
     });
     filter.addEventListener('change', () => this.reapply({ eulerFilter: filter.checked }));
+    this.result.onWindow = (chosen) => this.reapply({ window: chosen ?? undefined });
   }
 
   private showError(message: string): void {

@@ -2,7 +2,9 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { angleBetween, fromAxisAngle, fromEuler, slerp, toEuler, vec3, type Quat } from '../../../src/math';
 import { reduceKeys, toleranceForKeys, type Frame } from '../../../src/exchange/keyReduction';
-import { DEG, toDegrees, type Degrees3 } from '../../../src/model/scene';
+import { DEG, defaultScene, toDegrees, type Degrees3 } from '../../../src/model/scene';
+import { buildImport, readTracks } from '../../../src/exchange/trackImport';
+import { writeBvh } from './fixtures';
 
 function frameOf(time: number, q: Quat): Frame {
   return { time, q, euler: toDegrees(toEuler(q, 'XYZ').angles as [number, number, number]) as Degrees3 };
@@ -76,5 +78,42 @@ describe('keyframe reduction', () => {
       }),
       { numRuns: 200 },
     );
+  });
+});
+
+describe('a time window of a clip too long for the lab', () => {
+  // 60 s at 30 Hz of a joint that never rests: far more than 256 keys at 0.5°.
+  const frames = Array.from({ length: 1800 }, (_, f) => {
+    const t = f / 30;
+    return [0, 0, 0, 40 * Math.sin(2.1 * t), 30 * Math.sin(1.3 * t + 1), 50 * Math.sin(0.7 * t)];
+  });
+  const bvh = writeBvh([{ name: 'Dancer', order: 'ZXY', parent: -1 }], 1 / 30, frames);
+
+  it('says which tolerance fits, and about how long a window does', () => {
+    const read = readTracks(bvh);
+    if (!read.ok) throw new Error(read.error);
+    const built = buildImport(read.file, defaultScene(), { toleranceDeg: 0.05 });
+    expect(built).toMatchObject({ ok: false, error: expect.stringMatching(/needs \d+ keys; the lab holds 256\. A tolerance of [\d.]+° keeps it within 256, or import a time window of about [\d.]+ s of its 59\.967 s\./) });
+  });
+
+  it('imports the frames in the window, its times as in the file, and reports the window and the clip', () => {
+    const read = readTracks(bvh);
+    if (!read.ok) throw new Error(read.error);
+    const built = buildImport(read.file, defaultScene(), { toleranceDeg: 0.05, window: { start: 10, end: 15 } });
+    if (!built.ok) throw new Error(built.error);
+    const times = built.input.keyframes!.map((k) => k.time);
+    expect(times[0]).toBeCloseTo(10, 9);
+    expect(times[times.length - 1]).toBeCloseTo(15, 9);
+    expect(built.report.window).toEqual({ start: times[0], end: times[times.length - 1] });
+    expect(built.report.clip).toEqual({ start: 0, end: 1799 / 30 });
+    expect(built.report.frames).toBe(151);
+    expect(built.summary).toMatch(/\(the window 10–15 s of 0–59\.967 s\)$/);
+  });
+
+  it('refuses a window that is backwards or holds fewer than two frames', () => {
+    const read = readTracks(bvh);
+    if (!read.ok) throw new Error(read.error);
+    expect(buildImport(read.file, defaultScene(), { window: { start: 5, end: 5 } })).toMatchObject({ ok: false, error: expect.stringMatching(/runs from a start to a later end/) });
+    expect(buildImport(read.file, defaultScene(), { window: { start: 70, end: 80 } })).toMatchObject({ ok: false, error: expect.stringMatching(/the window 70–80 s holds 0 frames of this track \(0–59\.967 s\); at least 2 are needed/) });
   });
 });
