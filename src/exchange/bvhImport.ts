@@ -19,8 +19,8 @@
 // intrinsic order ZXY. Each joint turns relative to its parent. The file's axes are kept (most
 // motion capture is Y-up): the angles and their order are the lesson, and re-expressing them in
 // the lab's Z-up axes would rename the axes and so change the order and the angles shown.
-import type { EulerOrder } from '../math';
-import type { Degrees3 } from '../model/scene';
+import { fromEuler, IDENTITY, multiply, type EulerOrder, type Quat } from '../math';
+import { DEG, type Degrees3 } from '../model/scene';
 import { ParseError } from './sceneGraph';
 
 export interface BvhJoint {
@@ -35,6 +35,8 @@ export interface BvhJoint {
   readonly columns: readonly number[];
   /** How many position channels it has (Xposition…): root motion at the root, not used by the lab. */
   readonly positions: number;
+  /** Index of its parent joint in `joints`, −1 for a root. */
+  readonly parent: number;
 }
 
 export interface BvhMotion {
@@ -93,7 +95,7 @@ export function parseBvh(text: string): BvhMotion {
   const joints: (BvhJoint | null)[] = [];
   let channelCount = 0;
   /** The lines of one joint's block, after its ROOT/JOINT line; recursion depth is the skeleton's. */
-  const joint = (header: Line, depth: number): void => {
+  const joint = (header: Line, depth: number, parent: number): void => {
     if (depth > 200) throw new ParseError('joints are nested more than 200 deep', header.line);
     const isEnd = header.words[0] === 'End';
     const name = isEnd ? 'End Site' : header.words.slice(1).join(' ');
@@ -143,18 +145,18 @@ export function parseBvh(text: string): BvhMotion {
         } else columns = [];
       } else if (word === 'JOINT' || (word === 'End' && line.words[1] === 'Site')) {
         if (isEnd) throw new ParseError('an End Site has no joints inside', line.line);
-        joint(line, depth + 1);
+        joint(line, depth + 1, isEnd ? parent : slot);
       } else {
         throw new ParseError(`expected OFFSET, CHANNELS, JOINT, End Site or “}”, got “${word.slice(0, 24)}”`, line.line);
       }
     }
-    if (!isEnd) joints[slot] = { name, line: header.line, depth, order, columns, positions };
+    if (!isEnd) joints[slot] = { name, line: header.line, depth, order, columns, positions, parent };
   };
   const root = expectWord('ROOT', 'ROOT and the root joint’s name');
-  joint(root, 0);
+  joint(root, 0, -1);
   let line = next();
   while (line && line.words[0] === 'ROOT') {
-    joint(line, 0);
+    joint(line, 0, -1);
     line = next();
   }
   if (!line || line.words[0] !== 'MOTION') throw new ParseError('expected MOTION after the hierarchy', line?.line ?? lastLine);
@@ -196,6 +198,26 @@ export function parseBvh(text: string): BvhMotion {
 }
 
 /** One joint's rotation channels, frame by frame, in degrees (its order's first, second, third angle). */
+/**
+ * A joint's world orientation in each frame, in the file's axes: its parents' rotations and its
+ * own composed, root first (q = q_root · … · q_parent · q_joint; offsets only move, never turn).
+ */
+export function jointWorld(motion: BvhMotion, joint: BvhJoint): Quat[] {
+  const chain: BvhJoint[] = [];
+  for (let j: BvhJoint | undefined = joint; j; j = j.parent >= 0 ? motion.joints[j.parent] : undefined) chain.unshift(j);
+  const angles = chain.map((j) => (j.order ? jointAngles(motion, j) : null));
+  const out: Quat[] = [];
+  for (let f = 0; f < motion.frameCount; f++) {
+    let q = IDENTITY;
+    chain.forEach((j, k) => {
+      const a = angles[k]?.[f];
+      if (a && j.order) q = multiply(q, fromEuler([a[0] * DEG, a[1] * DEG, a[2] * DEG], j.order, 'intrinsic'));
+    });
+    out.push(q);
+  }
+  return out;
+}
+
 export function jointAngles(motion: BvhMotion, joint: BvhJoint): Degrees3[] {
   const [a, b, c] = joint.columns as [number, number, number];
   const out: Degrees3[] = [];

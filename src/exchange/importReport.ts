@@ -32,6 +32,7 @@ export function describeImport(report: ImportReport): [string, string][] {
   if (report.window) {
     lines.push(['Time window', `${sec(report.window.start)}–${sec(report.window.end)} of the clip's ${sec(report.clip.start)}–${sec(report.clip.end)}`]);
   }
+  lines.push(['Rotation', report.spaceText]);
   lines.push([
     'Keys',
     report.reduced

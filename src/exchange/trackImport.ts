@@ -8,7 +8,7 @@
 import { angleBetween, fromEuler, toEuler, type EulerFrame, type EulerOrder, type Quat } from '../math';
 import { DEG, MAX_KEYS, MIN_KEYS, toDegrees, type Degrees3 } from '../model/scene';
 import type { SceneInput } from '../model/sceneInput';
-import { jointAngles, looksLikeBvh, parseBvh, type BvhJoint, type BvhMotion } from './bvhImport';
+import { jointAngles, jointWorld, looksLikeBvh, parseBvh, type BvhJoint, type BvhMotion } from './bvhImport';
 import { angleJumps, eulerFilter, type AngleJump } from '../model/eulerFilter';
 import { CUBIC_FIT_RAD, GltfError, STEP_EDGE_S, MAX_GLTF_BYTES, readGltfAnimations, type GltfResources, type GltfTrack } from './gltfImport';
 import { curveError, reduceKeys, toleranceForKeys, type Frame } from './keyReduction';
@@ -46,6 +46,9 @@ export interface TrackSource {
   readonly still: boolean;
   /** Its first and last time (s). */
   readonly clip: TimeWindow;
+  /** Depth in the file's hierarchy (BVH joints; 0 otherwise), and the joints from the root to it. */
+  readonly depth: number;
+  readonly chain: readonly string[];
 }
 
 interface Candidate extends TrackSource {
@@ -63,6 +66,8 @@ interface Candidate extends TrackSource {
   readonly motion: number;
   /** The keys of a world or glb the lab exported (OI → SLERP_BODY, node SLERP): the default, so an export comes back as it left. */
   readonly labKeys: boolean;
+  /** A BVH joint's world orientation, frame by frame (its parent chain composed); null for other tracks. */
+  readonly world: (() => { times: readonly number[]; euler: readonly Degrees3[]; q: readonly Quat[] }) | null;
 }
 
 export interface ParsedFile {
@@ -91,7 +96,11 @@ export interface ImportOptions {
   readonly eulerFilter?: boolean;
   /** Only the frames in this window (a clip too long for the lab's 256 keys); default the whole track. */
   readonly window?: TimeWindow;
+  /** 'local' (default): the rotation relative to the parent; 'world': a BVH joint's parent chain composed. */
+  readonly space?: RotationSpace;
 }
+
+export type RotationSpace = 'local' | 'world';
 
 export interface ImportReport {
   readonly format: ImportFormat;
@@ -102,6 +111,10 @@ export interface ImportReport {
   readonly frame: EulerFrame;
   /** Why the import uses that order and frame, in words. */
   readonly orderReason: string;
+  /** Which rotation was imported: relative to the parent, or the parent chain composed (BVH). */
+  readonly space: RotationSpace;
+  /** That in words. */
+  readonly spaceText: string;
   /** The whole track's first and last time (s), and the window imported (null: all of it). */
   readonly clip: TimeWindow;
   readonly window: TimeWindow | null;
@@ -177,7 +190,10 @@ function brokenCandidate(track: BrokenTrack): Candidate {
     timing: '',
     notes: [],
     curve: null,
-    clip: { start: 0, end: 0 },
+    depth: 0,
+      chain: [],
+      world: null,
+      clip: { start: 0, end: 0 },
     motion: 0,
     still: false,
     labKeys: false,
@@ -208,6 +224,9 @@ function worldCandidates(tracks: readonly InterpolatorTrack[]): Candidate[] {
       timing,
       notes,
       curve: null,
+      depth: 0,
+      chain: [],
+      world: null,
       clip: clipOf(track.times),
       motion: track.kind === 'orientation' ? quatMotion(track.values) : 0,
       labKeys: track.name === LAB_KEYS.world && track.target === LAB_KEYS.worldTarget,
@@ -237,6 +256,9 @@ function gltfCandidates(tracks: readonly GltfTrack[]): Candidate[] {
       timing: 'glTF times in seconds',
       notes,
       curve: track.curve,
+      depth: 0,
+      chain: [],
+      world: null,
       clip: clipOf(track.times),
       motion: quatMotion(track.values),
       still: quatMotion(track.values) < STILL_DEG,
@@ -261,12 +283,25 @@ function bvhCandidates(motion: BvhMotion): Candidate[] {
     notes: ['the joint’s rotation relative to its parent, in the file’s own axes and channel order'],
     curve: null,
     clip: clipOf(times),
+    depth: joint.depth,
+    chain: chainOf(motion, joint),
+    world: joint.order ? () => {
+      const q = jointWorld(motion, joint);
+      return { times, q, euler: q.map((r) => toDegrees(toEuler(r, joint.order!, 'intrinsic').angles as [number, number, number]) as Degrees3) };
+    } : null,
     motion: travel,
     still: joint.order !== null && travel < STILL_DEG,
     labKeys: false,
     frames: () => ({ times, q: null, euler: jointAngles(motion, joint) }),
     };
   });
+}
+
+/** The joints from the root to `joint`, by name. */
+function chainOf(motion: BvhMotion, joint: BvhJoint): string[] {
+  const names: string[] = [];
+  for (let j: BvhJoint | undefined = joint; j; j = j.parent >= 0 ? motion.joints[j.parent] : undefined) names.unshift(j.name);
+  return names;
 }
 
 /** Position channels, by joint: the root's are root motion. The lab animates orientations. */
@@ -360,6 +395,18 @@ function fromGltf(data: string | Uint8Array, resources: GltfResources): ReadResu
   return { ok: true, file: { format: 'glTF', tracks: gltfCandidates(animations.tracks), ignored: animations.ignored, unused: animations.unused, notes: [] } };
 }
 
+/** Which rotation a track's keys are, in words. */
+function spaceText(track: Candidate, space: RotationSpace): string {
+  if (space === 'world') {
+    return track.chain.length > 1
+      ? `world orientation: the parent chain composed (${track.chain.join(' → ')}), in the file's axes`
+      : 'world orientation, which for a root joint is its own rotation';
+  }
+  return track.world
+    ? 'local: relative to its parent joint (the file’s channels); its world orientation is offered beside it'
+    : 'the node’s own rotation, as the file animates it';
+}
+
 /** A window's share of a clip that fits: the keys needed grow about as the time, less a margin for busier stretches. */
 const WINDOW_MARGIN = 0.8;
 
@@ -418,7 +465,12 @@ export function buildImport(file: ParsedFile, current: { order: EulerOrder; fram
   if (track.unusable) return { ok: false, error: `${at}${track.label}: ${track.unusable}`, line: track.line };
   const order = track.bvhOrder ?? current.order;
   const frame: EulerFrame = track.bvhOrder ? 'intrinsic' : current.frame;
-  const all = track.frames(order, frame);
+  const space = options.space ?? 'local';
+  if (space !== 'local' && space !== 'world') return { ok: false, error: `the rotation is 'local' or 'world', got ${JSON.stringify(space)}`, line: 0 };
+  if (space === 'world' && !track.world) {
+    return { ok: false, error: `${at}${track.label}: a world orientation is composed for BVH joints only; this track is read as the file gives it`, line: track.line };
+  }
+  const all = space === 'world' ? track.world!() : track.frames(order, frame);
   const clip = track.clip;
   const cut = options.window === undefined ? all : windowed(all, options.window);
   if (typeof cut === 'string') return { ok: false, error: `${at}${cut}`, line: track.line };
@@ -465,14 +517,18 @@ export function buildImport(file: ParsedFile, current: { order: EulerOrder; fram
   const keptTimes = kept.map((f) => f.time);
   const report: ImportReport = {
     format: file.format,
-    tracks: file.tracks.map(({ label, name, unusable, line, still, clip }) => ({ label, name, unusable, line, still, clip })),
+    tracks: file.tracks.map(({ label, name, unusable, line, still, clip, depth, chain }) => ({ label, name, unusable, line, still, clip, depth, chain })),
     track: index,
     label: track.label,
     order,
     frame,
     clip,
     window: options.window === undefined ? null : { start: raw.times[0]!, end: raw.times[n - 1]! },
-    orderReason: track.bvhOrder
+    space,
+    spaceText: spaceText(track, space),
+    orderReason: track.bvhOrder && space === 'world'
+      ? 'the joint’s own channel order in the file; the angles are those of its world orientation, not the file’s channels'
+      : track.bvhOrder
       ? 'the joint’s own channel order in the file, read left to right as intrinsic angles'
       : 'kept from the scene that was open: the file holds quaternions, which have no Euler order (change it on the Rig tab)',
     frames: n,

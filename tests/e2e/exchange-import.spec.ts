@@ -48,8 +48,8 @@ test('a BVH file imports one joint in its own channel order, with where it nears
   // Spine moves most, so it is the default track.
   await expect(page.locator('#status')).toHaveText(/Imported joint Spine from BVH: \d+ of 600 frames kept, worst error 0\.\d+° \(tolerance 0\.5°\)/);
   const track = panel.getByRole('combobox', { name: 'Track' });
-  await expect(track.getByRole('option')).toHaveText([/^joint Hips \(intrinsic ZXY, 600 frames\)/, /^joint Spine \(intrinsic ZXY, 600 frames\)/]);
-  await track.selectOption({ label: 'joint Spine (intrinsic ZXY, 600 frames)' });
+  await expect(track.getByRole('option')).toHaveText([/^joint Hips \(intrinsic ZXY, 600 frames\)/, /^\u2003joint Spine \(intrinsic ZXY, 600 frames\)/]);
+  await track.selectOption({ index: 1 }); // Spine, indented under Hips
   const report = panel.getByRole('list', { name: 'What was read' });
   await expect(report).toContainText('Read: joint Spine (intrinsic ZXY, 600 frames) from BVH');
   await expect(report).toContainText(/Near lock: within 10° of lock once: [\d.]+ s–[\d.]+ s \(closest [\d.]+° at [\d.]+ s\)/);
@@ -190,8 +190,14 @@ test('each new file starts at the default tolerance, and a track that does not m
   await panel.getByLabel(/Import from a file/).setInputFiles({ name: 'still.bvh', mimeType: 'text/plain', buffer: Buffer.from(still) });
   await expect(page.locator('#status')).toHaveText(/Imported joint Arm from BVH: .*\(tolerance 0\.5°\)/);
   await expect(tolerance).toHaveValue('0.5');
-  await expect(panel.getByRole('combobox', { name: 'Track' }).getByRole('option')).toHaveText([/^joint Root .* — does not move$/, /^joint Arm \(intrinsic ZXY, 60 frames\)$/]);
-  await expect(panel.getByRole('list', { name: 'What was read' })).toContainText('Not used: 3 position channels of joint Root (root motion)');
+  await expect(panel.getByRole('combobox', { name: 'Track' }).getByRole('option')).toHaveText([/^joint Root .* — does not move$/, /^\u2003joint Arm \(intrinsic ZXY, 60 frames\)$/]);
+  const report = panel.getByRole('list', { name: 'What was read' });
+  await expect(report).toContainText('Not used: 3 position channels of joint Root (root motion)');
+  await expect(report).toContainText('Rotation: local: relative to its parent joint');
+  // Arm's world orientation: Root's fixed 5° turns composed with Arm's own.
+  await panel.getByRole('combobox', { name: 'Rotation' }).selectOption('world');
+  await expect(report).toContainText("Rotation: world orientation: the parent chain composed (Root → Arm), in the file's axes");
+  expect((await page.evaluate(() => window.gimbalLab.lastImport()))!.space).toBe('world');
 });
 
 test('a clip too long for 256 keys keeps its track list, and a time window of it imports, shown on a strip of the whole clip', async ({ app, page }) => {

@@ -28,10 +28,14 @@ DEF OI OrientationInterpolator {
 }
 `;
 
-/** A track as the picker lists it: why it cannot be used, or that it does not move. */
+/** Indentation per level of a skeleton in the track list (an em space: option text keeps no markup). */
+const INDENT = '\u2003';
+
+/** A track as the picker lists it, indented by its depth in the file's hierarchy: why it cannot be used, or that it does not move. */
 function trackOptionText(t: TrackSource): string {
-  if (t.unusable) return `${t.label} — ${t.unusable}`;
-  return t.still ? `${t.label} — does not move` : t.label;
+  const label = INDENT.repeat(t.depth) + t.label;
+  if (t.unusable) return `${label} — ${t.unusable}`;
+  return t.still ? `${label} — does not move` : label;
 }
 
 function failed(r: { error: string; line: number; where?: string }): ImportResult {
@@ -45,6 +49,9 @@ class ImportResultBox {
   readonly tolerance = el('input', 'share-tolerance');
   readonly toleranceError = el('p', 'field-error');
   readonly filter = el('input');
+  /** Local rotation or world orientation (BVH joints). */
+  readonly space = el('select', 'share-space');
+  private readonly spaceLabel = el('label', 'share-inline', 'Rotation ');
   private readonly report = el('ul', 'share-report');
   /** Set by the section: a window was chosen (null: the whole clip). */
   onWindow: (chosen: TimeWindow | null) => void = () => {};
@@ -69,11 +76,25 @@ class ImportResultBox {
     this.filter.id = 'share-import-filter';
     filterLabel.append(this.filter, document.createTextNode(' Euler filter: make the angle curves continuous'));
     const options = el('div', 'share-row share-options');
-    options.append(toleranceLabel, filterLabel);
+    options.append(toleranceLabel, filterLabel, this.spaceChoice());
     const reportTitle = el('h4', 'share-report-title', 'What was read');
     reportTitle.id = 'share-import-report-title';
     this.report.setAttribute('aria-labelledby', reportTitle.id);
     this.element.append(trackLabel, this.track, options, this.toleranceError, this.timeWindow.element, reportTitle, this.report);
+  }
+
+  /** The Rotation picker: a joint's local rotation or its world orientation (its parents composed). */
+  private spaceChoice(): HTMLElement {
+    this.space.id = 'share-import-space';
+    this.spaceLabel.htmlFor = this.space.id;
+    for (const [value, text] of [['local', 'local: relative to its parent'], ['world', 'world: the parent chain composed']] as const) {
+      const option = el('option', undefined, text);
+      option.value = value;
+      this.space.append(option);
+    }
+    this.spaceLabel.append(this.space);
+    this.spaceLabel.hidden = true;
+    return this.spaceLabel;
   }
 
   /** The tolerance typed, or null when it is not a number of degrees in range. */
@@ -89,6 +110,8 @@ class ImportResultBox {
 
   sync(r: ImportReport): void {
     this.track.value = String(r.track);
+    this.space.value = r.space;
+    this.spaceLabel.hidden = (r.tracks[r.track]?.chain.length ?? 0) === 0;
     this.tolerance.value = String(r.toleranceDeg);
     this.filter.checked = r.eulerFilter;
   }
@@ -122,6 +145,7 @@ class ImportResultBox {
     this.track.value = String(typeof options.track === 'number' ? options.track : Math.max(first, 0));
     this.tolerance.value = String(options.toleranceDeg ?? DEFAULT_TOLERANCE_DEG);
     this.tolerance.disabled = false;
+    this.space.value = options.space ?? 'local';
     const track = file.tracks[Number(this.track.value)];
     if (track) this.timeWindow.show(track.clip, options.window ?? null);
     this.report.replaceChildren();
@@ -234,6 +258,7 @@ export class ImportSection {
     });
     filter.addEventListener('change', () => this.reapply({ eulerFilter: filter.checked }));
     this.result.onWindow = (chosen) => this.reapply({ window: chosen ?? undefined });
+    this.result.space.addEventListener('change', () => this.reapply({ space: this.result.space.value === 'world' ? 'world' : 'local' }));
   }
 
   private showError(message: string): void {

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { angleBetween, fromEuler } from '../../../src/math';
+import { angleBetween, fromAxisAngle, fromEuler, multiply, quat, vec3 } from '../../../src/math';
 import { jointAngles, parseBvh } from '../../../src/exchange/bvhImport';
 import { buildImport, readTracks } from '../../../src/exchange/trackImport';
 import { DEG, defaultScene } from '../../../src/model/scene';
@@ -79,5 +79,35 @@ describe('reading BVH motion capture', () => {
     expect(read.error).toMatch(message);
     expect(read.line).toBe(line);
     expect(read.error).toMatch(new RegExp(`^line ${line}: `));
+  });
+});
+
+describe('a joint’s world orientation', () => {
+  // Hips turns 90° about z, Spine 30° about x below it; Spine's world orientation is Rz(90°)·Rx(30°).
+  const bvh = writeBvh([{ name: 'Hips', order: 'ZXY', parent: -1 }, { name: 'Spine', order: 'ZXY', parent: 0 }], 0.5,
+    [[0, 0, 0, 0, 0, 0, 0, 0, 0], [0, 0, 0, 90, 0, 0, 0, 30, 0]]);
+
+  it('composes the parent chain, says so, and keeps the joint’s order for its angles', () => {
+    const read = readTracks(bvh);
+    if (!read.ok) throw new Error(read.error);
+    const built = buildImport(read.file, defaultScene(), { track: 'Spine', space: 'world' });
+    if (!built.ok) throw new Error(built.error);
+    const q = built.input.keyframes![1]!.q!;
+    const expected = multiply(fromAxisAngle(vec3(0, 0, 1), Math.PI / 2), fromAxisAngle(vec3(1, 0, 0), Math.PI / 6));
+    expect(angleBetween(quat(q.w, q.x, q.y, q.z), expected)).toBeLessThan(1e-12);
+    expect(built.report.space).toBe('world');
+    expect(built.report.spaceText).toBe("world orientation: the parent chain composed (Hips → Spine), in the file's axes");
+    expect(built.report.orderReason).toMatch(/world orientation, not the file’s channels/);
+    expect(built.report.tracks.map((t) => [t.depth, t.chain])).toEqual([[0, ['Hips']], [1, ['Hips', 'Spine']]]);
+    const local = buildImport(read.file, defaultScene(), { track: 'Spine' });
+    if (!local.ok) throw new Error(local.error);
+    expect(local.report.spaceText).toMatch(/^local: relative to its parent joint/);
+    expect(local.input.keyframes![1]!.euler).toEqual([0, 30, 0]);
+  });
+
+  it('is refused for a track that is not a BVH joint', () => {
+    const read = readTracks('DEF OI OrientationInterpolator { key [ 0 1 ] keyValue [ 0 0 1 0, 0 0 1 1 ] }');
+    if (!read.ok) throw new Error(read.error);
+    expect(buildImport(read.file, defaultScene(), { space: 'world' })).toMatchObject({ ok: false, error: expect.stringMatching(/world orientation is composed for BVH joints only/) });
   });
 });
