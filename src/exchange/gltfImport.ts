@@ -1,4 +1,4 @@
-// glTF 2.0 animations (.gltf JSON with embedded buffers, or .glb), read as rotation tracks: one
+// glTF 2.0 animations (.gltf JSON with its buffers, or .glb), read as rotation tracks: one
 // per channel that targets a node's rotation.
 //
 // Samplers (glTF 2.0 §3.11): LINEAR keys are slerped (the short way), STEP keys hold their
@@ -6,15 +6,17 @@
 // each (in that order), and between keys k and k+1, with d = t_{k+1} − t_k and s ∈ [0, 1],
 //   p(s) = (2s³ − 3s² + 1) v_k + d (s³ − 2s² + s) b_k + (−2s³ + 3s²) v_{k+1} + d (s³ − s²) a_{k+1},
 // normalised. The lab interpolates keys by SLERP or Euler angles, so STEP and CUBICSPLINE are
-// sampled into frames (each STEP value held until just before the next key; CUBICSPLINE at
-// CUBIC_SAMPLES points per interval), which keyframe reduction then thins.
+// sampled into frames (each STEP value held until just before the next key; CUBICSPLINE where
+// slerp between samples strays from the cubic by more than CUBIC_FIT_RAD), which keyframe
+// reduction then thins; the import's error is then measured against the cubic itself.
 //
 // Axes: glTF is Y-up; a node's rotation is in its parent's axes, re-expressed in the lab's
 // Z-up axes (basis.ts). A glb exported by the lab keeps its bodies under a "Z-up to Y-up"
 // root, so its rotations come back unchanged.
 // Quaternions: glTF stores x, y, z, w; ours are [w, (x, y, z)].
-// Errors name the byte offset (glb container) or the JSON path (the document).
-import { fromMatrix, IDENTITY, multiply, normalize, quat, type Quat } from '../math';
+// Buffers: a glb's binary chunk, data: URIs, or other files given with the .gltf (its .bin),
+// matched by name. Errors name the byte offset (glb container) or the JSON path (the document).
+import { angleBetween, fromMatrix, IDENTITY, multiply, normalize, quat, slerp, type Quat } from '../math';
 import { labFromYUpParent, reexpress } from './basis';
 import { jsonErrorLine } from './jsonError';
 
@@ -46,22 +48,38 @@ export interface GltfTrack {
   /** In the lab's axes. */
   readonly values: readonly Quat[];
   readonly reexpressed: boolean;
+  /** CUBICSPLINE: the curve itself at time t (s, in the keys' range), in the lab's axes; null otherwise. */
+  readonly curve: ((time: number) => Quat) | null;
 }
 
 export interface GltfAnimations {
   readonly tracks: readonly GltfTrack[];
-  /** Channels not read (translation, scale, weights), in words. */
+  /** Channels not read that the lab cannot use: rotation channels without a node, in words. */
   readonly ignored: readonly string[];
+  /** Channels that animate what the lab does not (translation, scale, morph weights), in words. */
+  readonly unused: readonly string[];
 }
 
-/** Samples per CUBICSPLINE interval (besides the keys): 8 follow the cubic to a fraction of a degree. */
-export const CUBIC_SAMPLES = 8;
+/**
+ * How closely the CUBICSPLINE samples follow the cubic (rad): slerp between neighbouring samples
+ * stays this near the curve at the probes, far below the smallest reduction tolerance (0.001°).
+ */
+export const CUBIC_FIT_RAD = 2e-6;
+/** Halvings of a key interval at most while sampling a cubic: 2¹⁰ samples, far past any smooth curve's need. */
+const CUBIC_MAX_DEPTH = 10;
+/** Probes inside each piece when checking the fit: 3 catch a bulge between samples. */
+const CUBIC_PROBES = 3;
+/** Samples of one cubic track at most (then the fit is left looser; the error is still measured on the curve): a hostile file stays quick. */
+export const MAX_CUBIC_FRAMES = 10_000;
 /** A STEP value is held until this long before the next key (s), or a tenth of the interval if shorter. */
 export const STEP_EDGE_S = 1e-3;
 /** Most keys read from one sampler: motion capture at 120 Hz for over two hours. */
 export const MAX_GLTF_KEYS = 1_000_000;
 /** Largest file read. */
 export const MAX_GLTF_BYTES = 64 * 1024 * 1024;
+
+/** A rotation channel whose target names no node (allowed by extensions): nothing to turn. */
+const NO_NODE = 'rotation without a node';
 
 const GLB_MAGIC = 0x46546c67;
 const CHUNK_JSON = 0x4e4f534a;
@@ -111,11 +129,38 @@ function readGlb(bytes: Uint8Array): { json: string; bin: Uint8Array | null } {
   return { json, bin };
 }
 
+/** The other files given with a .gltf (its .bin buffers), by file name. */
+export type GltfResources = ReadonlyMap<string, Uint8Array>;
+
+/** A relative URI's file name as given beside the .gltf: percent-decoded, without ./ or folders. */
+export function resourceName(uri: string): string {
+  let path = uri.split(/[?#]/, 1)[0]!;
+  try {
+    path = decodeURIComponent(path);
+  } catch {
+    // A stray % stays as written.
+  }
+  return path.slice(path.lastIndexOf('/') + 1);
+}
+
+/** A buffer in another file: looked up among `resources` by its path, then by its file name alone. */
+function externalBuffer(uri: string, resources: GltfResources, where: string): Uint8Array {
+  if (/^[a-z][a-z0-9+.-]*:/i.test(uri)) {
+    throw new GltfError(`the buffer is at ${quoteUri(uri)}, which the lab does not fetch; give the file itself with the .gltf`, where);
+  }
+  const found = resources.get(uri) ?? resources.get(resourceName(uri));
+  if (found) return found;
+  const given = resources.size > 0 ? `; the files given with it are ${[...resources.keys()].map(quoteUri).join(', ')}` : '';
+  throw new GltfError(`the buffer is in another file, ${quoteUri(resourceName(uri))}, which was not given: pick or drop it together with the .gltf (or use a .glb)${given}`, where);
+}
+
+function quoteUri(uri: string): string {
+  return `“${uri.length > 60 ? `${uri.slice(0, 60)}…` : uri}”`;
+}
+
 function decodeDataUri(uri: string, where: string): Uint8Array {
   const match = /^data:[^,]*;base64,(.*)$/s.exec(uri);
-  if (!match) {
-    throw new GltfError(`the buffer is in another file (${uri.slice(0, 40)}); only .glb files and .gltf files with embedded buffers are read`, where);
-  }
+  if (!match) throw new GltfError('the embedded buffer is a data: URI that is not base64', where);
   let text: string;
   try {
     text = atob(match[1]!.replace(/\s/g, ''));
@@ -133,6 +178,7 @@ class Document {
   constructor(
     readonly root: Json,
     private readonly bin: Uint8Array | null,
+    private readonly resources: GltfResources,
   ) {}
 
   array(path: string, value: unknown): unknown[] {
@@ -162,7 +208,9 @@ class Document {
     const where = `buffers[${index}]`;
     const byteLength = this.count(buffer.byteLength, `${where}.byteLength`, MAX_GLTF_BYTES);
     let data: Uint8Array;
-    if (typeof buffer.uri === 'string') data = decodeDataUri(buffer.uri, `${where}.uri`);
+    if (typeof buffer.uri === 'string') {
+      data = buffer.uri.startsWith('data:') ? decodeDataUri(buffer.uri, `${where}.uri`) : externalBuffer(buffer.uri, this.resources, `${where}.uri`);
+    }
     else if (index === 0 && this.bin) data = this.bin;
     else throw new GltfError('this buffer has no uri and there is no glb binary chunk for it', where);
     if (data.length < byteLength) throw new GltfError(`byteLength is ${byteLength} but the data holds ${data.length} bytes`, `${where}.byteLength`);
@@ -249,6 +297,47 @@ function cubicAt(values: Float64Array, k: number, s: number, d: number): [number
   return out;
 }
 
+/** The CUBICSPLINE curve at time t (s): the Hermite cubic of its key interval, normalised (glTF 2.0 §3.11). */
+function cubicCurve(times: Float64Array, values: Float64Array, where: string): (time: number) => Quat {
+  const n = times.length;
+  return (time: number) => {
+    let k = 0;
+    let hi = n - 1;
+    if (time >= times[n - 1]!) return quatAt(values, 3 * (n - 1) + 1, where);
+    if (time <= times[0]!) return quatAt(values, 1, where);
+    while (hi - k > 1) {
+      const mid = (k + hi) >> 1;
+      if (times[mid]! <= time) k = mid; else hi = mid;
+    }
+    const d = times[k + 1]! - times[k]!;
+    const [x, y, z, w] = cubicAt(values, k, (time - times[k]!) / d, d);
+    if (x === 0 && y === 0 && z === 0 && w === 0) throw new GltfError(`the spline passes through zero between keys ${k} and ${k + 1}`, where);
+    return normalize(quat(w, x, y, z));
+  };
+}
+
+/**
+ * Samples of `curve` from t0 to t1 (t0 excluded, t1 included) such that slerp between neighbours
+ * is within CUBIC_FIT_RAD of the curve at the probes: halving each piece until it fits.
+ */
+function sampleCurve(curve: (t: number) => Quat, t0: number, q0: Quat, t1: number, q1: Quat, depth: number, out: { times: number[]; values: Quat[] }): void {
+  let fits = true;
+  for (let p = 1; p <= CUBIC_PROBES && fits; p++) {
+    const u = p / (CUBIC_PROBES + 1);
+    fits = angleBetween(slerp(q0, q1, u), curve(t0 + u * (t1 - t0))) <= CUBIC_FIT_RAD;
+  }
+  // At least one halving: the probes alone could miss a curve that leaves and comes back.
+  if ((!fits || depth === 0) && depth < CUBIC_MAX_DEPTH && out.times.length < MAX_CUBIC_FRAMES) {
+    const tm = (t0 + t1) / 2;
+    const qm = curve(tm);
+    sampleCurve(curve, t0, q0, tm, qm, depth + 1, out);
+    sampleCurve(curve, tm, qm, t1, q1, depth + 1, out);
+    return;
+  }
+  out.times.push(t1);
+  out.values.push(q1);
+}
+
 /** The sampler's frames: keys for LINEAR, holds for STEP, samples of the cubic for CUBICSPLINE. */
 function frames(times: Float64Array, values: Float64Array, interpolation: GltfInterpolation, where: string): { times: number[]; values: Quat[] } {
   const n = times.length;
@@ -271,24 +360,17 @@ function frames(times: Float64Array, values: Float64Array, interpolation: GltfIn
       }
     }
   } else {
-    for (let k = 0; k < n; k++) {
-      outTimes.push(times[k]!);
-      outValues.push(quatAt(values, 3 * k + 1, where));
-      if (k + 1 === n) break;
-      const d = times[k + 1]! - times[k]!;
-      for (let j = 1; j <= CUBIC_SAMPLES; j++) {
-        const s = j / (CUBIC_SAMPLES + 1);
-        const [x, y, z, w] = cubicAt(values, k, s, d);
-        if (x === 0 && y === 0 && z === 0 && w === 0) throw new GltfError(`the spline passes through zero between keys ${k} and ${k + 1}`, where);
-        outTimes.push(times[k]! + s * d);
-        outValues.push(normalize(quat(w, x, y, z)));
-      }
+    const curve = cubicCurve(times, values, where);
+    const out = { times: [times[0]!], values: [quatAt(values, 1, where)] };
+    for (let k = 0; k + 1 < n; k++) {
+      sampleCurve(curve, times[k]!, out.values[out.values.length - 1]!, times[k + 1]!, quatAt(values, 3 * (k + 1) + 1, where), 0, out);
     }
+    return out;
   }
   return { times: outTimes, values: outValues };
 }
 
-function parseDocument(data: Uint8Array | string): Document {
+function parseDocument(data: Uint8Array | string, resources: GltfResources): Document {
   let text: string;
   let bin: Uint8Array | null = null;
   if (typeof data === 'string') {
@@ -312,12 +394,15 @@ function parseDocument(data: Uint8Array | string): Document {
   if (!isObject(root)) throw new GltfError('the document must be a JSON object', '$');
   if (!isObject(root.asset) || typeof root.asset.version !== 'string') throw new GltfError('a glTF needs asset.version', 'asset');
   if (!/^2\./.test(root.asset.version)) throw new GltfError(`this is glTF ${root.asset.version}; only glTF 2 is read`, 'asset.version');
-  return new Document(root, bin);
+  return new Document(root, bin, resources);
 }
 
-/** Every rotation channel of every animation. Throws GltfError naming where. */
-export function readGltfAnimations(data: Uint8Array | string): GltfAnimations {
-  const doc = parseDocument(data);
+/**
+ * Every rotation channel of every animation; buffers in other files are taken from `resources`
+ * (by name). Throws GltfError naming where.
+ */
+export function readGltfAnimations(data: Uint8Array | string, resources: GltfResources = new Map()): GltfAnimations {
+  const doc = parseDocument(data, resources);
   const nodes = doc.array('nodes', doc.root.nodes);
   const parentOf = new Map<number, number>();
   nodes.forEach((node, i) => {
@@ -356,7 +441,7 @@ export function readGltfAnimations(data: Uint8Array | string): GltfAnimations {
         return;
       }
       if (channel.target.node === undefined) {
-        ignoredPaths.set('rotation without a node', (ignoredPaths.get('rotation without a node') ?? 0) + 1);
+        ignoredPaths.set(NO_NODE, (ignoredPaths.get(NO_NODE) ?? 0) + 1);
         return;
       }
       const node = doc.item('nodes', channel.target.node, `${where}.target.node`);
@@ -385,6 +470,7 @@ export function readGltfAnimations(data: Uint8Array | string): GltfAnimations {
       }
       const sampled = frames(input.values, output.values, interpolation, `${samplerWhere}.output`);
       const frame = labFromYUpParent(parentWorld(nodeIndex));
+      const cubic = interpolation === 'CUBICSPLINE' ? cubicCurve(input.values, output.values, `${samplerWhere}.output`) : null;
       const identity = Math.abs(Math.abs(frame.w) - 1) < 1e-15;
       tracks.push({
         node: nodeIndex,
@@ -397,9 +483,12 @@ export function readGltfAnimations(data: Uint8Array | string): GltfAnimations {
         times: sampled.times,
         values: sampled.values.map((q) => reexpress(q, frame)),
         reexpressed: !identity,
+        curve: cubic ? (t) => reexpress(cubic(t), frame) : null,
       });
     });
   });
-  const ignored = [...ignoredPaths].map(([p, n]) => `${n} ${p} channel${n === 1 ? '' : 's'}`);
-  return { tracks, ignored: ignored.length ? [`channels that do not turn a node: ${ignored.join(', ')}`] : [] };
+  const count = (p: string, n: number) => `${n} ${p} channel${n === 1 ? '' : 's'}`;
+  const unused = [...ignoredPaths].filter(([p]) => p !== NO_NODE).map(([p, n]) => `${count(p, n)}${p === 'translation' ? ' (positions, root motion)' : ''}`);
+  const ignored = ignoredPaths.has(NO_NODE) ? [count(NO_NODE, ignoredPaths.get(NO_NODE)!)] : [];
+  return { tracks, ignored, unused };
 }

@@ -5,17 +5,17 @@
 // the file again: readTracks (parse, may be slow for a big file) and buildImport (fast).
 // Neither throws: problems come back as values naming the line (or glTF's byte offset or JSON
 // path), and nothing changes until the caller applies the scene input.
-import { fromEuler, toEuler, type EulerFrame, type EulerOrder, type Quat } from '../math';
+import { angleBetween, fromEuler, toEuler, type EulerFrame, type EulerOrder, type Quat } from '../math';
 import { DEG, MAX_KEYS, MIN_KEYS, toDegrees, type Degrees3 } from '../model/scene';
 import type { SceneInput } from '../model/sceneInput';
-import { jointAngles, looksLikeBvh, parseBvh, type BvhJoint, type BvhMotion } from './bvhImport';
+import { jointAngles, jointWorld, looksLikeBvh, parseBvh, type BvhJoint, type BvhMotion } from './bvhImport';
 import { angleJumps, eulerFilter, type AngleJump } from '../model/eulerFilter';
-import { GltfError, MAX_GLTF_BYTES, readGltfAnimations, type GltfTrack } from './gltfImport';
-import { reduceKeys, toleranceForKeys, type Frame } from './keyReduction';
+import { CUBIC_FIT_RAD, GltfError, STEP_EDGE_S, MAX_GLTF_BYTES, readGltfAnimations, type GltfResources, type GltfTrack } from './gltfImport';
+import { curveError, reduceKeys, toleranceForKeys, type Frame } from './keyReduction';
 import { nearLockSpans, type LockSpan } from '../model/lockSpans';
 import { ParseError, type Encoding } from './sceneGraph';
 import { parseClassic } from './vrmlSyntax';
-import { readAnimation, type InterpolatorTrack } from './worldAnimation';
+import { readAnimation, type BrokenTrack, type InterpolatorTrack } from './worldAnimation';
 import { looksLikeXml, parseX3dXml } from './x3dXml';
 
 export type ImportFormat = Encoding | 'glTF' | 'BVH';
@@ -29,6 +29,10 @@ export const MIN_TOLERANCE_DEG = 0.001;
 export const MAX_TOLERANCE_DEG = 45;
 /** Tracks with more frames than this are sampled data, not hand-set keys: they are reduced. */
 export const LONG_TRACK_FRAMES = 32;
+/** Names of the keys track in the lab's own exports (worldExport.ts, gltfExport.ts). */
+const LAB_KEYS = { world: 'OI', worldTarget: 'SLERP_BODY.set_rotation', gltfNode: 'SLERP', gltfAnimation: 'Gimbal Lab' } as const;
+/** A track whose frames turn less than this in all (degrees) does not move: far below what the stage shows. */
+export const STILL_DEG = 0.01;
 
 export interface TrackSource {
   readonly label: string;
@@ -38,6 +42,13 @@ export interface TrackSource {
   readonly unusable: string | null;
   /** Line (1-based) for text formats, 0 otherwise. */
   readonly line: number;
+  /** True when the track does not move (its frames all within STILL_DEG of each other): a stand pose, a fixed root. */
+  readonly still: boolean;
+  /** Its first and last time (s). */
+  readonly clip: TimeWindow;
+  /** Depth in the file's hierarchy (BVH joints; 0 otherwise), and the joints from the root to it. */
+  readonly depth: number;
+  readonly chain: readonly string[];
 }
 
 interface Candidate extends TrackSource {
@@ -46,15 +57,25 @@ interface Candidate extends TrackSource {
   readonly bvhOrder: EulerOrder | null;
   /** Sampled (STEP, CUBICSPLINE): always reduced. */
   readonly sampled: boolean;
+  /** The continuous track the frames sample (a glTF cubic), in the scene's axes; null when the frames are the track. */
+  readonly curve: ((time: number) => Quat) | null;
   /** How time was read, in words. */
   readonly timing: string;
   readonly notes: readonly string[];
+  /** How far the track moves in all (degrees): the turn along its frames, or for BVH the angles' travel. */
+  readonly motion: number;
+  /** The keys of a world or glb the lab exported (OI → SLERP_BODY, node SLERP): the default, so an export comes back as it left. */
+  readonly labKeys: boolean;
+  /** A BVH joint's world orientation, frame by frame (its parent chain composed); null for other tracks. */
+  readonly world: (() => { times: readonly number[]; euler: readonly Degrees3[]; q: readonly Quat[] }) | null;
 }
 
 export interface ParsedFile {
   readonly format: ImportFormat;
   readonly tracks: readonly Candidate[];
   readonly ignored: readonly string[];
+  /** What the file animates that the lab does not (positions, scale, root motion), in words. */
+  readonly unused: readonly string[];
   readonly notes: readonly string[];
 }
 
@@ -62,12 +83,24 @@ export type ReadResult =
   | { readonly ok: true; readonly file: ParsedFile }
   | { readonly ok: false; readonly error: string; readonly line: number; readonly where?: string };
 
+/** A stretch of a track's time (s, the file's own times): the part of a long clip to import. */
+export interface TimeWindow {
+  readonly start: number;
+  readonly end: number;
+}
+
 export interface ImportOptions {
-  /** The track's index in the file's list, or its name. Default: the first the lab can animate. */
+  /** The track's index in the file's list, or its name. Default: the lab's own keys, else the track that moves most. */
   readonly track?: number | string;
   readonly toleranceDeg?: number;
   readonly eulerFilter?: boolean;
+  /** Only the frames in this window (a clip too long for the lab's 256 keys); default the whole track. */
+  readonly window?: TimeWindow;
+  /** 'local' (default): the rotation relative to the parent; 'world': a BVH joint's parent chain composed. */
+  readonly space?: RotationSpace;
 }
+
+export type RotationSpace = 'local' | 'world';
 
 export interface ImportReport {
   readonly format: ImportFormat;
@@ -76,7 +109,16 @@ export interface ImportReport {
   readonly label: string;
   readonly order: EulerOrder;
   readonly frame: EulerFrame;
-  /** Frames read from the track, and keys kept. */
+  /** Why the import uses that order and frame, in words. */
+  readonly orderReason: string;
+  /** Which rotation was imported: relative to the parent, or the parent chain composed (BVH). */
+  readonly space: RotationSpace;
+  /** That in words. */
+  readonly spaceText: string;
+  /** The whole track's first and last time (s), and the window imported (null: all of it). */
+  readonly clip: TimeWindow;
+  readonly window: TimeWindow | null;
+  /** Frames read from the track (in the window), and keys kept. */
   readonly frames: number;
   readonly kept: number;
   readonly reduced: boolean;
@@ -90,6 +132,8 @@ export interface ImportReport {
   readonly jumps: readonly AngleJump[];
   readonly timing: string;
   readonly ignored: readonly string[];
+  readonly unused: readonly string[];
+  /** The chosen track's notes and the file's, each once. */
   readonly notes: readonly string[];
 }
 
@@ -103,6 +147,28 @@ function plural(n: number, word: string): string {
 
 const fmt = (value: number, digits = 3) => String(+value.toFixed(digits));
 
+/** First and last of a track's times (0 to 0 when it has none). */
+function clipOf(times: readonly number[]): TimeWindow {
+  return { start: times[0] ?? 0, end: times[times.length - 1] ?? 0 };
+}
+
+/** The turn along a quaternion track, frame to frame (degrees). */
+function quatMotion(values: readonly Quat[]): number {
+  let total = 0;
+  for (let i = 1; i < values.length; i++) total += angleBetween(values[i - 1]!, values[i]!);
+  return total / DEG;
+}
+
+/** How far a joint's three angles travel, frame to frame (degrees): enough to rank joints and find still ones. */
+function angleMotion(angles: readonly Degrees3[]): number {
+  let total = 0;
+  for (let i = 1; i < angles.length; i++) {
+    const a = angles[i - 1]!, b = angles[i]!;
+    total += Math.abs(b[0] - a[0]) + Math.abs(b[1] - a[1]) + Math.abs(b[2] - a[2]);
+  }
+  return total;
+}
+
 function quatFrames(times: readonly number[], values: readonly Quat[]) {
   return (order: EulerOrder, frame: EulerFrame) => ({
     times,
@@ -111,8 +177,33 @@ function quatFrames(times: readonly number[], values: readonly Quat[]) {
   });
 }
 
+/** A broken interpolator in the list: shown, not animatable, its error and line said. */
+function brokenCandidate(track: BrokenTrack): Candidate {
+  const name = track.name ?? `on line ${track.line}`;
+  return {
+    label: `${track.type} ${name} (skipped: it cannot be read, line ${track.errorLine})`,
+    name: track.name,
+    unusable: `skipped, it cannot be read: line ${track.errorLine}: ${track.error}`,
+    line: track.line,
+    bvhOrder: null,
+    sampled: false,
+    timing: '',
+    notes: [],
+    curve: null,
+    depth: 0,
+      chain: [],
+      world: null,
+      clip: { start: 0, end: 0 },
+    motion: 0,
+    still: false,
+    labKeys: false,
+    frames: () => ({ times: [], q: null, euler: null }),
+  };
+}
+
 function worldCandidates(tracks: readonly InterpolatorTrack[]): Candidate[] {
   return tracks.map((track) => {
+    if (track.kind === 'broken') return brokenCandidate(track);
     const type = track.kind === 'orientation' ? 'OrientationInterpolator' : 'PositionInterpolator';
     const name = track.name ?? `on line ${track.line}`;
     const clock = track.clock ? `TimeSensor ${track.clock}, ${fmt(track.cycleInterval)} s` : 'no TimeSensor: 1 s';
@@ -120,18 +211,26 @@ function worldCandidates(tracks: readonly InterpolatorTrack[]): Candidate[] {
     const timing = track.clock
       ? `key × the cycleInterval of TimeSensor ${track.clock} (${fmt(track.cycleInterval)} s)`
       : 'no TimeSensor is routed in, so each key is a fraction of 1 s';
-    const notes: string[] = [];
+    const notes: string[] = [...track.notes];
     if (track.kind === 'orientation' && track.reexpressed) notes.push(`rotations re-expressed from the file's Y-up axes (the parents of ${track.target}) in the lab's Z-up axes`);
     if (track.kind === 'orientation' && !track.target) notes.push('routed nowhere, so its rotations are read in the lab’s axes as written');
     return {
       label: `${type} ${name} (${plural(track.times.length, 'key')}, ${clock}${target})`,
       name: track.name,
-      unusable: track.kind === 'position' ? 'the lab animates orientations; a PositionInterpolator is read and checked only' : null,
+      unusable: track.kind === 'position' ? 'not used: the lab animates orientations (a PositionInterpolator is read and checked only)' : null,
       line: track.line,
       bvhOrder: null,
       sampled: false,
       timing,
       notes,
+      curve: null,
+      depth: 0,
+      chain: [],
+      world: null,
+      clip: clipOf(track.times),
+      motion: track.kind === 'orientation' ? quatMotion(track.values) : 0,
+      labKeys: track.name === LAB_KEYS.world && track.target === LAB_KEYS.worldTarget,
+      still: track.kind === 'orientation' && quatMotion(track.values) < STILL_DEG,
       frames: track.kind === 'orientation' ? quatFrames(track.times, track.values) : () => ({ times: track.times, q: null, euler: null }),
     } satisfies Candidate;
   });
@@ -142,8 +241,10 @@ function gltfCandidates(tracks: readonly GltfTrack[]): Candidate[] {
     const node = track.nodeName ? `node “${track.nodeName}”` : `node ${track.node}`;
     const animation = track.animationName ? `animation “${track.animationName}”` : `animation ${track.animation}`;
     const notes: string[] = [];
-    if (track.interpolation === 'STEP') notes.push('STEP: each value is held until just before the next key (the lab interpolates; it cannot jump)');
-    if (track.interpolation === 'CUBICSPLINE') notes.push('CUBICSPLINE: the cubic is sampled between keys, then reduced to SLERP keys');
+    if (track.interpolation === 'STEP') {
+      notes.push(`STEP: each value is held, then turns to the next in the last ${STEP_EDGE_S * 1000} ms before it (or a tenth of a shorter interval): the lab's keys cannot share a time, so it cannot jump; the worst error is measured on the held values`);
+    }
+    if (track.interpolation === 'CUBICSPLINE') notes.push('CUBICSPLINE: the cubic is sampled between keys, reduced to SLERP keys, and the worst error measured against the cubic itself');
     if (track.reexpressed) notes.push('rotations re-expressed from glTF’s Y-up axes (the node’s parents) in the lab’s Z-up axes');
     return {
       label: `${node} rotation, ${animation} (${plural(track.keyCount, 'key')}, ${track.interpolation})`,
@@ -154,6 +255,14 @@ function gltfCandidates(tracks: readonly GltfTrack[]): Candidate[] {
       sampled: track.interpolation !== 'LINEAR',
       timing: 'glTF times in seconds',
       notes,
+      curve: track.curve,
+      depth: 0,
+      chain: [],
+      world: null,
+      clip: clipOf(track.times),
+      motion: quatMotion(track.values),
+      still: quatMotion(track.values) < STILL_DEG,
+      labKeys: track.nodeName === LAB_KEYS.gltfNode && track.animationName === LAB_KEYS.gltfAnimation,
       frames: quatFrames(track.times, track.values),
     };
   });
@@ -161,7 +270,9 @@ function gltfCandidates(tracks: readonly GltfTrack[]): Candidate[] {
 
 function bvhCandidates(motion: BvhMotion): Candidate[] {
   const times = Array.from({ length: motion.frameCount }, (_, f) => f * motion.frameTime);
-  return motion.joints.map((joint: BvhJoint) => ({
+  return motion.joints.map((joint: BvhJoint) => {
+    const travel = joint.order ? angleMotion(jointAngles(motion, joint)) : 0;
+    return {
     label: `joint ${joint.name} (${joint.order ? `intrinsic ${joint.order}` : 'no rotation channels'}, ${plural(motion.frameCount, 'frame')})`,
     name: joint.name,
     unusable: joint.order ? null : 'this joint has no rotation channels',
@@ -170,8 +281,34 @@ function bvhCandidates(motion: BvhMotion): Candidate[] {
     sampled: false,
     timing: `frame × Frame Time (${fmt(motion.frameTime, 6)} s)`,
     notes: ['the joint’s rotation relative to its parent, in the file’s own axes and channel order'],
+    curve: null,
+    clip: clipOf(times),
+    depth: joint.depth,
+    chain: chainOf(motion, joint),
+    world: joint.order ? () => {
+      const q = jointWorld(motion, joint);
+      return { times, q, euler: q.map((r) => toDegrees(toEuler(r, joint.order!, 'intrinsic').angles as [number, number, number]) as Degrees3) };
+    } : null,
+    motion: travel,
+    still: joint.order !== null && travel < STILL_DEG,
+    labKeys: false,
     frames: () => ({ times, q: null, euler: jointAngles(motion, joint) }),
-  }));
+    };
+  });
+}
+
+/** The joints from the root to `joint`, by name. */
+function chainOf(motion: BvhMotion, joint: BvhJoint): string[] {
+  const names: string[] = [];
+  for (let j: BvhJoint | undefined = joint; j; j = j.parent >= 0 ? motion.joints[j.parent] : undefined) names.unshift(j.name);
+  return names;
+}
+
+/** Position channels, by joint: the root's are root motion. The lab animates orientations. */
+function bvhUnused(motion: BvhMotion): string[] {
+  return motion.joints
+    .filter((j) => j.positions > 0)
+    .map((j) => `${plural(j.positions, 'position channel')} of joint ${j.name}${j.depth === 0 ? ' (root motion)' : ''}`);
 }
 
 function failure(error: unknown): ReadResult & { ok: false } {
@@ -183,15 +320,40 @@ function failure(error: unknown): ReadResult & { ok: false } {
   return { ok: false, error: `the file could not be read: ${String(error)}`, line: 0 };
 }
 
-/** Reads every track of a file (text or bytes). Never throws. */
-export function readTracks(data: string | Uint8Array): ReadResult {
+/** One file of several given at once (a .gltf with its .bin): its name and bytes. */
+export interface NamedFile {
+  readonly name: string;
+  readonly bytes: Uint8Array;
+}
+
+/** Files that only ever accompany a model: buffers and images. */
+const RESOURCE_FILE = /\.(bin|png|jpe?g|webp|ktx2|dds|gif)$/i;
+
+/**
+ * Reads files given together: one model (world, glTF, BVH) and the files its buffers are in
+ * (a .gltf's .bin), matched by name. Never throws.
+ */
+export function readFiles(files: readonly NamedFile[]): ReadResult & { readonly name?: string } {
+  if (!Array.isArray(files) || files.length === 0) return { ok: false, error: 'no file was given', line: 0 };
+  const models = files.filter((f) => !RESOURCE_FILE.test(f.name));
+  if (models.length !== 1) {
+    return models.length === 0
+      ? { ok: false, error: `only buffers or images were given (${files.map((f) => f.name).join(', ')}); give the .gltf with them`, line: 0 }
+      : { ok: false, error: `${models.length} models were given (${models.map((f) => f.name).join(', ')}); give one at a time, with its .bin files`, line: 0 };
+  }
+  const resources = new Map(files.filter((f) => f !== models[0]).map((f) => [f.name, f.bytes] as const));
+  return { ...readTracks(models[0]!.bytes, resources), name: models[0]!.name };
+}
+
+/** Reads every track of a file (text or bytes); a .gltf's buffers in other files come from `resources`. Never throws. */
+export function readTracks(data: string | Uint8Array, resources: GltfResources = new Map()): ReadResult {
   try {
     if (typeof data !== 'string' && !(data instanceof Uint8Array)) return { ok: false, error: `expected text or bytes, got ${typeof data}`, line: 0 };
     const size = typeof data === 'string' ? data.length : data.byteLength;
     if (size > MAX_IMPORT_BYTES) return { ok: false, error: `the file is ${size} bytes; at most ${MAX_IMPORT_BYTES} are read`, line: 0 };
     let text: string;
     if (typeof data === 'string') text = data;
-    else if (data.length >= 4 && data[0] === 0x67 && data[1] === 0x6c && data[2] === 0x54 && data[3] === 0x46) return fromGltf(data);
+    else if (data.length >= 4 && data[0] === 0x67 && data[1] === 0x6c && data[2] === 0x54 && data[3] === 0x46) return fromGltf(data, resources);
     else {
       try {
         text = new TextDecoder('utf-8', { fatal: true }).decode(data);
@@ -200,38 +362,87 @@ export function readTracks(data: string | Uint8Array): ReadResult {
       }
     }
     const start = text.slice(0, 200).replace(/^\uFEFF/, '').trimStart();
-    if (start.startsWith('{')) return fromGltf(text);
+    if (start.startsWith('{')) return fromGltf(text, resources);
     if (looksLikeBvh(text)) {
       const motion = parseBvh(text);
       const tracks = bvhCandidates(motion);
       if (!tracks.some((t) => !t.unusable)) return { ok: false, error: 'no joint of this BVH file has rotation channels', line: 1 };
-      return { ok: true, file: { format: 'BVH', tracks, ignored: motion.joints.some((j) => j.columns.length > 0) ? ['position channels (the lab animates orientations)'] : [], notes: [] } };
+      return { ok: true, file: { format: 'BVH', tracks, ignored: [], unused: bvhUnused(motion), notes: [] } };
     }
     const graph = looksLikeXml(text) ? parseX3dXml(text) : parseClassic(text);
     const animation = readAnimation(graph);
     const tracks = worldCandidates(animation.tracks);
+    const broken = animation.tracks.filter((t) => t.kind === 'broken');
+    const ignored = broken.length > 0
+      ? [...animation.ignored, `${plural(broken.length, 'interpolator')} that cannot be read, skipped: ${broken.map((t) => `${t.name ?? t.type} (line ${t.line}; line ${t.errorLine}: ${t.error})`).join('; ')}`]
+      : animation.ignored;
     if (tracks.length === 0) {
       const lines = text.split('\n').length;
       return { ok: false, error: `line ${lines}: expected an OrientationInterpolator or PositionInterpolator node, but found none`, line: lines };
     }
-    return { ok: true, file: { format: graph.encoding, tracks, ignored: animation.ignored, notes: animation.notes } };
+    const unused = animation.tracks.filter((t) => t.kind === 'position').map((t) => `PositionInterpolator ${t.name ?? `on line ${t.line}`} (line ${t.line}): positions`);
+    return { ok: true, file: { format: graph.encoding, tracks, ignored, unused, notes: animation.notes } };
   } catch (error) {
     return failure(error);
   }
 }
 
-function fromGltf(data: string | Uint8Array): ReadResult {
-  const animations = readGltfAnimations(data);
+function fromGltf(data: string | Uint8Array, resources: GltfResources): ReadResult {
+  const animations = readGltfAnimations(data, resources);
   if (animations.tracks.length === 0) {
     return { ok: false, error: 'animations: this glTF has no channel that turns a node (rotation)', line: 0, where: 'animations' };
   }
-  return { ok: true, file: { format: 'glTF', tracks: gltfCandidates(animations.tracks), ignored: animations.ignored, notes: [] } };
+  return { ok: true, file: { format: 'glTF', tracks: gltfCandidates(animations.tracks), ignored: animations.ignored, unused: animations.unused, notes: [] } };
+}
+
+/** Which rotation a track's keys are, in words. */
+function spaceText(track: Candidate, space: RotationSpace): string {
+  if (space === 'world') {
+    return track.chain.length > 1
+      ? `world orientation: the parent chain composed (${track.chain.join(' → ')}), in the file's axes`
+      : 'world orientation, which for a root joint is its own rotation';
+  }
+  return track.world
+    ? 'local: relative to its parent joint (the file’s channels); its world orientation is offered beside it'
+    : 'the node’s own rotation, as the file animates it';
+}
+
+/** A window's share of a clip that fits: the keys needed grow about as the time, less a margin for busier stretches. */
+const WINDOW_MARGIN = 0.8;
+
+/** The frames within `window` (both ends included), or why there are too few. */
+function windowed<T extends { times: readonly number[]; euler: readonly Degrees3[] | null; q: readonly Quat[] | null }>(
+  all: T, window: TimeWindow,
+): { times: readonly number[]; euler: readonly Degrees3[] | null; q: readonly Quat[] | null } | string {
+  const { start, end } = window;
+  if (typeof start !== 'number' || typeof end !== 'number' || !Number.isFinite(start) || !Number.isFinite(end) || !(start < end)) {
+    return `a time window runs from a start to a later end (s), got ${String(start)} to ${String(end)}`;
+  }
+  const first = all.times.findIndex((t) => t >= start);
+  let last = -1;
+  for (let i = all.times.length - 1; i >= 0; i--) if (all.times[i]! <= end) { last = i; break; }
+  const count = first < 0 ? 0 : Math.max(0, last - first + 1);
+  if (count < MIN_KEYS) {
+    return `the window ${fmt(start)}–${fmt(end)} s holds ${count} frames of this track (${fmt(all.times[0] ?? 0)}–${fmt(all.times[all.times.length - 1] ?? 0)} s); at least ${MIN_KEYS} are needed`;
+  }
+  return {
+    times: all.times.slice(first, last + 1),
+    euler: all.euler ? all.euler.slice(first, last + 1) : null,
+    q: all.q ? all.q.slice(first, last + 1) : null,
+  };
 }
 
 function pick(file: ParsedFile, choice: number | string | undefined): number | string {
   if (choice === undefined) {
-    const first = file.tracks.findIndex((t) => !t.unusable);
-    return first >= 0 ? first : `none of the ${plural(file.tracks.length, 'track')} is an orientation the lab can animate`;
+    // The lab's own keys in its exports; else the track that moves most (the first of equals),
+    // not a fixed root or a stand pose.
+    const lab = file.tracks.findIndex((t) => t.labKeys && !t.unusable);
+    if (lab >= 0) return lab;
+    let best = -1;
+    file.tracks.forEach((t, i) => {
+      if (!t.unusable && (best < 0 || t.motion > file.tracks[best]!.motion)) best = i;
+    });
+    return best >= 0 ? best : `none of the ${plural(file.tracks.length, 'track')} is an orientation the lab can animate`;
   }
   if (typeof choice === 'number') {
     if (!Number.isInteger(choice) || choice < 0 || choice >= file.tracks.length) return `there is no track ${choice}; the file has ${file.tracks.length} (0 to ${file.tracks.length - 1})`;
@@ -254,7 +465,16 @@ export function buildImport(file: ParsedFile, current: { order: EulerOrder; fram
   if (track.unusable) return { ok: false, error: `${at}${track.label}: ${track.unusable}`, line: track.line };
   const order = track.bvhOrder ?? current.order;
   const frame: EulerFrame = track.bvhOrder ? 'intrinsic' : current.frame;
-  const raw = track.frames(order, frame);
+  const space = options.space ?? 'local';
+  if (space !== 'local' && space !== 'world') return { ok: false, error: `the rotation is 'local' or 'world', got ${JSON.stringify(space)}`, line: 0 };
+  if (space === 'world' && !track.world) {
+    return { ok: false, error: `${at}${track.label}: a world orientation is composed for BVH joints only; this track is read as the file gives it`, line: track.line };
+  }
+  const all = space === 'world' ? track.world!() : track.frames(order, frame);
+  const clip = track.clip;
+  const cut = options.window === undefined ? all : windowed(all, options.window);
+  if (typeof cut === 'string') return { ok: false, error: `${at}${cut}`, line: track.line };
+  const raw = cut;
   const n = raw.times.length;
   if (n < MIN_KEYS) return { ok: false, error: `${at}the lab needs at least ${MIN_KEYS} keys, ${track.label} has ${n}`, line: track.line };
   const rawAngles = raw.euler!;
@@ -268,12 +488,18 @@ export function buildImport(file: ParsedFile, current: { order: EulerOrder; fram
   }));
   const reduce = track.sampled || n > LONG_TRACK_FRAMES;
   const toleranceRad = tolerance * DEG;
-  const reduction = reduce ? reduceKeys(frames, order, frame, toleranceRad) : { kept: frames.map((_, i) => i), worstError: 0 };
+  // A cubic's frames follow it within CUBIC_FIT_RAD: reduce within what is left, then measure on the curve itself.
+  const curve = track.curve;
+  const reduceTo = curve ? Math.max(toleranceRad - CUBIC_FIT_RAD, toleranceRad / 2) : toleranceRad;
+  const reduced = reduce ? reduceKeys(frames, order, frame, reduceTo) : { kept: frames.map((_, i) => i), worstError: 0 };
+  const reduction = curve ? { kept: reduced.kept, worstError: Math.max(reduced.worstError, curveError(frames, reduced.kept, order, frame, curve)) } : reduced;
   if (reduction.kept.length > MAX_KEYS) {
     const needed = toleranceForKeys(frames, order, frame, MAX_KEYS, toleranceRad) / DEG;
+    const span = raw.times[n - 1]! - raw.times[0]!;
+    const fits = Math.floor(((span * MAX_KEYS) / reduction.kept.length) * WINDOW_MARGIN * 10) / 10;
     return {
       ok: false,
-      error: `${at}within ${fmt(tolerance)}° this track needs ${reduction.kept.length} keys; the lab holds ${MAX_KEYS}. A tolerance of ${fmt(Math.ceil(needed * 100) / 100, 2)}° keeps it within ${MAX_KEYS}.`,
+      error: `${at}within ${fmt(tolerance)}° this track needs ${reduction.kept.length} keys; the lab holds ${MAX_KEYS}. A tolerance of ${fmt(Math.ceil(needed * 100) / 100, 2)}° keeps it within ${MAX_KEYS}, or import a time window of about ${fmt(fits, 1)} s of its ${fmt(span)} s.`,
       line: track.line,
     };
   }
@@ -291,11 +517,20 @@ export function buildImport(file: ParsedFile, current: { order: EulerOrder; fram
   const keptTimes = kept.map((f) => f.time);
   const report: ImportReport = {
     format: file.format,
-    tracks: file.tracks.map(({ label, name, unusable, line }) => ({ label, name, unusable, line })),
+    tracks: file.tracks.map(({ label, name, unusable, line, still, clip, depth, chain }) => ({ label, name, unusable, line, still, clip, depth, chain })),
     track: index,
     label: track.label,
     order,
     frame,
+    clip,
+    window: options.window === undefined ? null : { start: raw.times[0]!, end: raw.times[n - 1]! },
+    space,
+    spaceText: spaceText(track, space),
+    orderReason: track.bvhOrder && space === 'world'
+      ? 'the joint’s own channel order in the file; the angles are those of its world orientation, not the file’s channels'
+      : track.bvhOrder
+      ? 'the joint’s own channel order in the file, read left to right as intrinsic angles'
+      : 'kept from the scene that was open: the file holds quaternions, which have no Euler order (change it on the Rig tab)',
     frames: n,
     kept: kept.length,
     reduced: reduce,
@@ -306,12 +541,14 @@ export function buildImport(file: ParsedFile, current: { order: EulerOrder; fram
     jumps,
     timing: track.timing,
     ignored: file.ignored,
-    notes: [...track.notes, ...file.notes],
+    unused: file.unused,
+    notes: [...new Set([...track.notes, ...file.notes])],
   };
   const span = keptTimes[keptTimes.length - 1]! - keptTimes[0]!;
   const how = reduce
     ? `${kept.length} of ${n} frames kept, worst error ${fmt(report.worstErrorDeg, 2)}° (tolerance ${fmt(tolerance)}°)`
     : plural(kept.length, 'key');
-  const summary = `Imported ${track.label.replace(/ \(.*$/, '')} from ${file.format}: ${how}, over ${fmt(span)} s`;
+  const part = report.window ? ` (the window ${fmt(report.window.start)}–${fmt(report.window.end)} s of ${fmt(clip.start)}–${fmt(clip.end)} s)` : '';
+  const summary = `Imported ${track.label.replace(/ \(.*$/, '')} from ${file.format}: ${how}, over ${fmt(span)} s${part}`;
   return { ok: true, input, summary, report };
 }

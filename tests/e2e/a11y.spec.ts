@@ -17,13 +17,19 @@ test.describe('axe finds no violations', () => {
       await expect(page.locator('#panel-lesson [aria-busy="true"]')).toHaveCount(0);
       expect(await app.axe(['#lessons-nav', '#panel-lesson']), lesson.id).toEqual([]);
     }
-    // An answered question: a wrong verdict, its hint, the locked fields and "Next question".
+    // A question answered wrong twice: verdicts, hints, the worked solution, the locked fields and "Next question".
     const fields = task.locator('.task-input');
     for (let f = 0; f < (await fields.count()); f++) await fields.nth(f).fill('0');
     const groups = task.getByRole('group');
     for (let g = 0; g < (await groups.count()); g++) await groups.nth(g).getByRole('radio').first().check();
     await task.getByRole('button', { name: 'Check' }).click();
+    // A first wrong answer: the same question again, with its verdict and a hint.
+    await expect(task.getByRole('button', { name: 'Check again' })).toBeVisible();
+    expect(await app.axe()).toEqual([]);
+    // The second: the worked solution and "Next question".
+    await task.getByRole('button', { name: 'Check again' }).click();
     await expect(task.getByRole('button', { name: 'Next question' })).toBeVisible();
+    await expect(task.getByLabel('Worked solution')).toBeVisible();
     expect(await app.axe()).toEqual([]);
   });
 
