@@ -256,8 +256,10 @@ export async function generate() {
     const list = names.get(s.table);
     const rows = [];
     for (let i = 0; i < list.length; i += 2) rows.push(`  ${list[i]}, ${list[i + 1]},`);
+    // Not frozen (the type is readonly): V8 loads from a frozen array's elements by a slower
+    // path, which cost fromEuler and toEuler about a tenth of their time.
     return `/** ${s.doc} kernels by slot (order index · 2 + extrinsic). */\n`
-      + `export const ${s.table}: readonly (typeof ${list[0]})[] = Object.freeze([\n${rows.join('\n')}\n]);`;
+      + `export const ${s.table}: readonly (typeof ${list[0]})[] = [\n${rows.join('\n')}\n];`;
   });
 
   return [

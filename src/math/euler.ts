@@ -29,29 +29,35 @@ function slotOf(order: EulerOrder, frame: EulerFrame, fn: string): number {
   return orderIndex(order, fn) * 2 + (isExtrinsic(frame, fn) ? 1 : 0);
 }
 
-/** Index into EULER_ORDERS; a switch on interned strings is faster than a keyed lookup. */
+/**
+ * Index into EULER_ORDERS by order name. A keyed load is a few bytes of bytecode where a
+ * switch over the 12 names is 130, and V8 inlines by bytecode size: with the switch, toEuler
+ * and its kernel only just fitted its inlining budget, and as often not.
+ */
+const ORDER_INDEX: Readonly<Record<string, number>> = Object.freeze(Object.fromEntries(EULER_ORDERS.map((order, i) => [order, i])));
+
+/** Index into EULER_ORDERS; RangeError on anything but one of the 12 order names. */
 function orderIndex(order: EulerOrder, fn: string): number {
-  switch (order) {
-    case 'XYZ': return 0;
-    case 'XZY': return 1;
-    case 'YXZ': return 2;
-    case 'YZX': return 3;
-    case 'ZXY': return 4;
-    case 'ZYX': return 5;
-    case 'XYX': return 6;
-    case 'XZX': return 7;
-    case 'YXY': return 8;
-    case 'YZY': return 9;
-    case 'ZXZ': return 10;
-    case 'ZYZ': return 11;
-    default:
-      throw new RangeError(`${fn}: unknown Euler order ${JSON.stringify(order)}; expected one of ${EULER_ORDERS.join(' ')}`);
-  }
+  // typeof: inherited names (constructor, __proto__) are not numbers; non-strings never match.
+  const i = typeof order === 'string' ? ORDER_INDEX[order] : undefined;
+  return typeof i === 'number' ? i : unknownOrder(order, fn);
+}
+
+/**
+ * The errors are thrown out of line: V8 inlines a function by its bytecode size, and the
+ * messages would double that of orderIndex and isExtrinsic, which every conversion runs.
+ */
+function unknownOrder(order: unknown, fn: string): never {
+  throw new RangeError(`${fn}: unknown Euler order ${JSON.stringify(order)}; expected one of ${EULER_ORDERS.join(' ')}`);
 }
 
 function isExtrinsic(frame: EulerFrame, fn: string): boolean {
   if (frame === 'intrinsic') return false;
-  if (frame === 'extrinsic') return true;
+  if (frame !== 'extrinsic') unknownFrame(frame, fn);
+  return true;
+}
+
+function unknownFrame(frame: unknown, fn: string): never {
   throw new RangeError(`${fn}: unknown Euler frame ${JSON.stringify(frame)}; expected 'intrinsic' or 'extrinsic'`);
 }
 

@@ -804,7 +804,7 @@ function toZYZe(q: Quat): EulerResult {
 }
 
 /** fromEuler kernels by slot (order index · 2 + extrinsic). */
-export const FROM_EULER: readonly (typeof fromXYZi)[] = Object.freeze([
+export const FROM_EULER: readonly (typeof fromXYZi)[] = [
   fromXYZi, fromXYZe,
   fromXZYi, fromXZYe,
   fromYXZi, fromYXZe,
@@ -817,10 +817,10 @@ export const FROM_EULER: readonly (typeof fromXYZi)[] = Object.freeze([
   fromYZYi, fromYZYe,
   fromZXZi, fromZXZe,
   fromZYZi, fromZYZe,
-]);
+];
 
 /** toEuler kernels by slot (order index · 2 + extrinsic). */
-export const TO_EULER: readonly (typeof toXYZi)[] = Object.freeze([
+export const TO_EULER: readonly (typeof toXYZi)[] = [
   toXYZi, toXYZe,
   toXZYi, toXZYe,
   toYXZi, toYXZe,
@@ -833,4 +833,4 @@ export const TO_EULER: readonly (typeof toXYZi)[] = Object.freeze([
   toYZYi, toYZYe,
   toZXZi, toZXZe,
   toZYZi, toZYZe,
-]);
+];

@@ -200,8 +200,38 @@ export function scaledToUnit(q: Quat): Quat {
   return { w: q.w / n, x: q.x / n, y: q.y / n, z: q.z / n };
 }
 
-/** atan2 with the result in (−π, π]: atan2(−0, x < 0) gives −π, which is folded to π. */
+/**
+ * π − Math.PI (fdlibm's pi_lo): the part of π that the double Math.PI leaves out, which
+ * atan2 adds back for x < 0.
+ */
+const PI_LO = 1.2246467991473532e-16;
+
+/**
+ * atan2Open takes the quotient path for x < 0 while |y/x| is in [1/ATAN_RATIO_MAX,
+ * ATAN_RATIO_MAX]: fdlibm special-cases only ratios beyond 2^±60, and inside 2^±50 the result
+ * stays at least 4 ulps inside ±π, so it needs no folding.
+ */
+const ATAN_RATIO_MAX = 1125899906842624; // 2^50
+
+/**
+ * atan2 with the result in (−π, π]: atan2(−0, x < 0) gives −π, which is folded to π.
+ *
+ * The same bits as Math.atan2, at the cost of one atan and a division: V8's atan2 is fdlibm's,
+ * which for finite x > 0 returns atan(y/x), and for x < 0 π − (atan|y/x| − pi_lo) or its
+ * negation; its checks for the other cases (ratios beyond 2^±60, zeros, infinities) cost
+ * more than half again an atan, so only those cases go to Math.atan2 (atan2Rare).
+ */
 export function atan2Open(y: number, x: number): number {
+  const t = y / x;
+  if (x > 0 && x < Infinity) return Math.atan(t);
+  const u = Math.abs(t);
+  if (!(x < 0 && u <= ATAN_RATIO_MAX && u * ATAN_RATIO_MAX >= 1)) return atan2Rare(y, x);
+  const z = Math.atan(u) - PI_LO;
+  return y > 0 ? Math.PI - z : z - Math.PI;
+}
+
+/** Math.atan2 folded to (−π, π], for the cases atan2Open does not compute itself (out of line). */
+function atan2Rare(y: number, x: number): number {
   const a = Math.atan2(y, x);
   return a === -Math.PI ? Math.PI : a;
 }
