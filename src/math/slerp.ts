@@ -58,32 +58,33 @@ const HUGE_SQUARES = 1e150;
  * allocates it.
  */
 export function slerpCore(a: Quat, b: Quat, t: number, shortest: boolean): Quat {
-  const aw = a.w, ax = a.x, ay = a.y, az = a.z, bw = b.w, bx = b.x, by = b.y, bz = b.z;
+  const aw = a.w, ax = a.x, ay = a.y, az = a.z;
+  // For a·b < 0 the short arc goes to −b (shortest), the long one to b (direct). Negating b
+  // is exact and makes σ and δ those of the pair (a, −b), −δ and −σ bit for bit, so one
+  // branch here serves where the arc's formula would otherwise branch on the sign thrice.
+  const obtuse = aw * b.w + ax * b.x + ay * b.y + az * b.z < 0;
+  const k = shortest && obtuse ? -1 : 1;
+  const bw = k * b.w, bx = k * b.x, by = k * b.y, bz = k * b.z;
   const sw = bw + aw, sx = bx + ax, sy = by + ay, sz = bz + az;
   const dw = bw - aw, dx = bx - ax, dy = by - ay, dz = bz - az;
   const ss = sw * sw + sx * sx + sy * sy + sz * sz, dd = dw * dw + dx * dx + dy * dy + dz * dz;
   const n2 = ss + dd, sd = sw * dw + sx * dx + sy * dy + sz * dz; // sd = ‖b‖² − ‖a‖²
-  // For a·b < 0 the short arc goes to −b (shortest), the long one to b (direct).
-  const obtuse = aw * bw + ax * bx + ay * by + az * bz < 0;
   if (n2 > TINY_SQUARES && n2 < HUGE_SQUARES && Math.abs(sd) <= SAME_LENGTH * n2
     && ss * dd > 0 && t >= 0 && t <= 1 && (shortest || !obtuse)) {
-    return shortArc(sw, sx, sy, sz, dw, dx, dy, dz, ss, dd, t, obtuse);
+    return shortArc(sw, sx, sy, sz, dw, dx, dy, dz, ss, dd, t);
   }
   return slerpGeneral(a, b, t, shortest);
 }
 
-/**
- * cos θ σ̂ + sin θ δ̂ with θ = (2t − 1)h, h = atan(‖δ‖/‖σ‖) ≤ π/4 (up to rounding); when
- * `flip`, the same for the pair (a, −b), whose σ and δ are −δ and −σ.
- */
+/** cos θ σ̂ + sin θ δ̂ with θ = (2t − 1)h, h = atan(‖δ‖/‖σ‖) ≤ π/4 (up to rounding). */
 function shortArc(
   sw: number, sx: number, sy: number, sz: number, dw: number, dx: number, dy: number, dz: number,
-  ss: number, dd: number, t: number, flip: boolean,
+  ss: number, dd: number, t: number,
 ): Quat {
   const nS = Math.sqrt(ss), nD = Math.sqrt(dd);
-  const s = Math.sin((2 * t - 1) * Math.atan(flip ? nS / nD : nD / nS));
+  const s = Math.sin((2 * t - 1) * Math.atan(nD / nS));
   const c = Math.sqrt(1 - s * s); // cos θ, θ within about ±π/4: no cancellation
-  const kS = (flip ? -s : c) / nS, kD = (flip ? -c : s) / nD;
+  const kS = c / nS, kD = s / nD;
   return { w: kS * sw + kD * dw, x: kS * sx + kD * dx, y: kS * sy + kD * dy, z: kS * sz + kD * dz };
 }
 
