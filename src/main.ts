@@ -129,6 +129,7 @@ installTestApi({
   frameCpuMs: () => [...(host?.frameCpuMs ?? [])],
   viewCosts: () => ({ ...(host?.viewCosts ?? {}) }),
   compileMs: () => host?.compileMs ?? 0,
+  pixelRatio: () => host?.pixelRatio ?? 0,
   importData: (data, options) => share.importData(data, options),
   lastImport: () => share.lastImport(),
   lessons: { task: () => lessons?.task() ?? null, completed: () => lessons?.completed() ?? [] },

@@ -45,6 +45,12 @@ export interface GimbalLabApi {
     framesRendered: number; frameCpuMs: number[]; views: Record<string, { triangles: number; calls: number; lines: number }>;
     /** Time spent compiling shader programs before the first frames. */
     compileMs: number;
+    /**
+     * The pixel ratio (drawing-buffer pixels per CSS pixel) the 3D views were last drawn at:
+     * the still ratio when standing still, less while moving on a machine that cannot keep up
+     * (0 without WebGL).
+     */
+    pixelRatio: number;
   };
 }
 
@@ -64,6 +70,7 @@ export interface TestApiDeps {
   frameCpuMs(): number[];
   viewCosts(): Record<string, { triangles: number; calls: number; lines: number }>;
   compileMs(): number;
+  pixelRatio(): number;
   importData(data: string | Uint8Array, options?: ImportOptions): ImportResult;
   lastImport(): ImportReport | null;
   /** The lesson panel's task and the completed lessons. */
@@ -71,7 +78,7 @@ export interface TestApiDeps {
 }
 
 export function installTestApi({
-  store, commands, ready, framesRendered, frameCpuMs, viewCosts, compileMs, importData, lastImport, lessons,
+  store, commands, ready, framesRendered, frameCpuMs, viewCosts, compileMs, pixelRatio, importData, lastImport, lessons,
 }: TestApiDeps): GimbalLabApi {
   const api: GimbalLabApi = {
     ready,
@@ -125,7 +132,7 @@ export function installTestApi({
       return report === null ? null : JSON.parse(JSON.stringify(report));
     },
     stats() {
-      return { framesRendered: framesRendered(), frameCpuMs: frameCpuMs(), views: viewCosts(), compileMs: compileMs() };
+      return { framesRendered: framesRendered(), frameCpuMs: frameCpuMs(), views: viewCosts(), compileMs: compileMs(), pixelRatio: pixelRatio() };
     },
   };
   window.gimbalLab = api;

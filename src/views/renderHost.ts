@@ -1,17 +1,21 @@
 // One WebGLRenderer for every 3D view: a single canvas behind the view regions, each view
 // drawn into its element's rectangle with the scissor test. Drawing is on demand: a frame
 // is rendered only after requestRender() (store changes, resizes, camera moves), so a
-// paused, untouched app renders nothing.
+// paused, untouched app renders nothing. While the picture moves, the drawing resolution
+// adapts to the frame interval (drawingResolution.ts); when it stops, one more frame is
+// drawn, at full resolution, if the last was drawn below it.
 import * as THREE from 'three';
 import type { AppState, Store } from '../model/store';
+import { DrawingResolution, SETTLE_MS } from './drawingResolution';
 import { onSchemeChange, paletteFor, type ViewPalette } from './palette';
 
 /** How many recent frame timings to keep. */
 const CPU_SAMPLES = 600;
 /**
  * Still frames are supersampled (a cheap antialiasing that costs nothing while nothing
- * moves); while playing, frames are drawn at the display's own resolution so software GL
- * keeps up. No MSAA: with SwiftShader it doubles the cost of every frame.
+ * moves); while playing, frames are drawn at most at the display's own resolution, and less
+ * when the measured frame interval says so (drawingResolution.ts), so software GL keeps up on
+ * high-density screens. No MSAA: with SwiftShader it doubles the cost of every frame.
  */
 const stillPixelRatio = () => Math.min(2, window.devicePixelRatio * 1.5);
 const playingPixelRatio = () => Math.min(2, window.devicePixelRatio);
@@ -48,6 +52,10 @@ export class RenderHost {
   private resolveFirstFrame!: () => void;
   private readonly views: View[] = [];
   private scheduled = false;
+  /** When the pending frame was first asked for (performance.now()). */
+  private requestedAt = 0;
+  private readonly resolution = new DrawingResolution();
+  private settleTimer: ReturnType<typeof setTimeout> | undefined;
   private contextLost = false;
   private readonly resizeObserver: ResizeObserver;
 
@@ -95,8 +103,28 @@ export class RenderHost {
   requestRender = (): void => {
     if (this.scheduled) return;
     this.scheduled = true;
+    this.requestedAt = performance.now();
     requestAnimationFrame(this.frame);
   };
+
+  /** The pixel ratio of the last frame drawn (lower than the still one while moving on a slow machine). */
+  get pixelRatio(): number {
+    return this.renderer.getPixelRatio();
+  }
+
+  /**
+   * The frame's pixel ratio; a frame drawn below the still ratio is followed, once nothing
+   * has asked for a frame for SETTLE_MS, by one at full resolution (so a still picture is sharp).
+   */
+  private pixelRatioFor(state: AppState, now: number): number {
+    const full = stillPixelRatio();
+    const ratio = this.resolution.frame({
+      now, requestedAt: this.requestedAt, playing: state.playing, full, cap: state.playing ? playingPixelRatio() : full,
+    });
+    clearTimeout(this.settleTimer);
+    this.settleTimer = ratio < full ? setTimeout(this.requestRender, SETTLE_MS) : undefined;
+    return ratio;
+  }
 
   private readonly frame = (): void => {
     this.scheduled = false;
@@ -107,7 +135,7 @@ export class RenderHost {
     const host = this.canvas.getBoundingClientRect();
     const width = Math.max(1, Math.round(host.width));
     const height = Math.max(1, Math.round(host.height));
-    const ratio = state.playing ? playingPixelRatio() : stillPixelRatio();
+    const ratio = this.pixelRatioFor(state, started);
     if (this.renderer.getPixelRatio() !== ratio) this.renderer.setPixelRatio(ratio);
     const size = this.renderer.getSize(new THREE.Vector2());
     if (size.x !== width || size.y !== height) this.renderer.setSize(width, height, false);

@@ -1,0 +1,101 @@
+// Adaptive drawing resolution for the render host: while the picture moves (playing, a drag,
+// a camera orbit), the pixel ratio follows the measured frame interval, stepping down when
+// frames are slow and back up, with hysteresis, when they keep up; when the picture stands
+// still it is drawn at full resolution again. Pure logic on the times it is given (no clock,
+// no DOM), so it is tested on its own; renderHost.ts feeds it and applies the ratio.
+
+/** The frame time to hold: one frame of a 60 Hz display. */
+export const FRAME_BUDGET_MS = 1000 / 60;
+/** A frame that starts within this long of the one before continues the same motion. */
+export const MOTION_GAP_MS = 100;
+/**
+ * How long after the last frame drawn below full resolution the host draws one at full
+ * resolution (longer than MOTION_GAP_MS, so that frame counts as still).
+ */
+export const SETTLE_MS = 150;
+/** Frame intervals per decision: enough that one late frame (a GC, a layout) decides nothing. */
+const WINDOW = 6;
+/** A window whose median interval exceeds this is too slow: one step down. */
+const SLOW_MS = 1.25 * FRAME_BUDGET_MS;
+/** A window whose median is at most this keeps up (vsync jitter included). */
+const KEEPS_UP_MS = 1.1 * FRAME_BUDGET_MS;
+/** Each step scales the pixel ratio by this: about 28% fewer pixels a step down. */
+const STEP = 0.85;
+/**
+ * A step down goes at most this far at once: the pixel ratio that would hold the budget if a
+ * frame's time were all fill (time ∝ pixels ∝ ratio²), so a frame of 4× the budget halves the
+ * ratio in one window instead of four.
+ */
+const MAX_STEP_DOWN = 0.5;
+/** The least pixel ratio drawn while moving: a quarter of the pixels of a standard screen. */
+export const MIN_PIXEL_RATIO = 0.5;
+/** Windows that must keep up before a step up (about 0.8 s at 60 fps)… */
+const UP_AFTER_WINDOWS = 6;
+/** …doubled each time a step up proves too slow, up to this many (hysteresis, no flicker). */
+const MAX_UP_AFTER_WINDOWS = 48;
+
+/** What the host knows at the start of a frame. */
+export interface FrameInput {
+  /** The frame's start (ms, any monotonic clock). */
+  readonly now: number;
+  /** When this frame was first asked for (requestRender), on the same clock. */
+  readonly requestedAt: number;
+  /** True while playing: every frame is then part of a motion. */
+  readonly playing: boolean;
+  /** The pixel ratio of a still picture (full sharpness). */
+  readonly full: number;
+  /** The most this motion may draw at (playing draws at most at the display's own ratio). */
+  readonly cap: number;
+}
+
+export class DrawingResolution {
+  /** The pixel ratio motion draws at, adapted to the measured frame intervals. */
+  private level = Infinity;
+  private lastFrame = -Infinity;
+  private intervals: number[] = [];
+  private keptUp = 0;
+  private upAfter = UP_AFTER_WINDOWS;
+  private lastStepWasUp = false;
+
+  /** The pixel ratio to draw the frame at; call once per drawn frame. */
+  frame({ now, requestedAt, playing, full, cap }: FrameInput): number {
+    const moving = playing || now - this.lastFrame < MOTION_GAP_MS;
+    const ratio = Math.max(Math.min(MIN_PIXEL_RATIO, full), Math.min(cap, full, this.level));
+    if (moving) {
+      // From the later of the previous frame and the request: a sparse drag is not slow.
+      this.intervals.push(now - Math.max(this.lastFrame, requestedAt));
+      if (this.intervals.length >= WINDOW) this.decide(ratio, full);
+    } else {
+      this.intervals = [];
+    }
+    this.lastFrame = now;
+    return moving ? ratio : full;
+  }
+
+  /** The motion level now (Infinity until motion first needed less than full). */
+  get motionLevel(): number {
+    return this.level;
+  }
+
+  /** One window's verdict: a step down, a step towards a step up, or nothing. */
+  private decide(drawn: number, full: number): void {
+    const sorted = [...this.intervals].sort((a, b) => a - b);
+    const median = sorted[Math.floor(sorted.length / 2)]!;
+    this.intervals = [];
+    if (median > SLOW_MS && drawn > MIN_PIXEL_RATIO) {
+      if (this.lastStepWasUp) this.upAfter = Math.min(MAX_UP_AFTER_WINDOWS, this.upAfter * 2);
+      const factor = Math.max(MAX_STEP_DOWN, Math.min(STEP, Math.sqrt(FRAME_BUDGET_MS / median)));
+      this.level = Math.max(MIN_PIXEL_RATIO, drawn * factor);
+      this.lastStepWasUp = false;
+      this.keptUp = 0;
+    } else if (median <= KEEPS_UP_MS && this.level < full) {
+      this.lastStepWasUp = false; // the last step up (if it was one) held
+      if (++this.keptUp < this.upAfter) return;
+      this.level = this.level / STEP >= full * 0.99 ? Infinity : this.level / STEP;
+      this.lastStepWasUp = true;
+      this.keptUp = 0;
+    } else {
+      this.keptUp = 0;
+    }
+  }
+}

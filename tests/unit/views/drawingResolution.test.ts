@@ -1,0 +1,68 @@
+import { describe, expect, it } from 'vitest';
+import { DrawingResolution, FRAME_BUDGET_MS, MIN_PIXEL_RATIO, MOTION_GAP_MS } from '../../../src/views/drawingResolution';
+
+/** Drives the controller like the render host: frames `every` ms apart, each asked for by the one before. */
+function play(res: DrawingResolution, start: number, frames: number, every: (ratio: number) => number, full = 2, cap = 2) {
+  let now = start, ratio = full;
+  const ratios: number[] = [];
+  for (let i = 0; i < frames; i++) {
+    ratio = res.frame({ now, requestedAt: now - every(ratio) + 1, playing: true, full, cap });
+    ratios.push(ratio);
+    now += every(ratio);
+  }
+  return { now, ratios };
+}
+
+/** A frame time all fill, ∝ ratio²: 66.7 ms at ratio 2 (the app at devicePixelRatio 2 today), the budget at 1. */
+const fillBound = (ratio: number) => Math.max(FRAME_BUDGET_MS, FRAME_BUDGET_MS * ratio * ratio);
+
+describe('DrawingResolution', () => {
+  it('draws still frames, and motion that keeps up, at full resolution', () => {
+    const res = new DrawingResolution();
+    expect(res.frame({ now: 0, requestedAt: 0, playing: false, full: 1.5, cap: 1.5 })).toBe(1.5);
+    const { ratios } = play(res, 1000, 120, () => FRAME_BUDGET_MS, 1.5, 1.5);
+    expect(new Set(ratios)).toEqual(new Set([1.5]));
+  });
+
+  it('plays at most at the cap (the display ratio) and returns to full when still', () => {
+    const res = new DrawingResolution();
+    const { now, ratios } = play(res, 0, 30, () => FRAME_BUDGET_MS, 1.5, 1);
+    expect(Math.max(...ratios)).toBe(1);
+    expect(res.frame({ now: now + MOTION_GAP_MS + 50, requestedAt: now + MOTION_GAP_MS + 40, playing: false, full: 1.5, cap: 1.5 })).toBe(1.5);
+  });
+
+  it('steps down until the frame time holds the budget, and no further', () => {
+    const res = new DrawingResolution();
+    const { ratios } = play(res, 0, 200, fillBound);
+    const last = ratios.at(-1)!;
+    expect(last).toBeLessThanOrEqual(1.25);
+    expect(last).toBeGreaterThanOrEqual(MIN_PIXEL_RATIO);
+    // Settled: the last 100 frames hold one ratio or step between neighbours only rarely.
+    const changes = ratios.slice(100).filter((r, i, a) => i > 0 && r !== a[i - 1]).length;
+    expect(changes).toBeLessThanOrEqual(4);
+  });
+
+  it('goes no lower than MIN_PIXEL_RATIO however slow the frames', () => {
+    const res = new DrawingResolution();
+    const { ratios } = play(res, 0, 200, () => 10 * FRAME_BUDGET_MS);
+    expect(Math.min(...ratios)).toBe(MIN_PIXEL_RATIO);
+  });
+
+  it('steps back up when frames become fast again', () => {
+    const res = new DrawingResolution();
+    const slow = play(res, 0, 40, () => 4 * FRAME_BUDGET_MS);
+    expect(slow.ratios.at(-1)!).toBeLessThan(2);
+    const fast = play(res, slow.now, 600, () => FRAME_BUDGET_MS);
+    expect(fast.ratios.at(-1)).toBe(2);
+  });
+
+  it('does not take a sparse drag (frames asked for late) for a slow machine', () => {
+    const res = new DrawingResolution();
+    let now = 0;
+    for (let i = 0; i < 100; i++) {
+      // A pointer move every 40 ms, each drawn 10 ms after it was asked for.
+      expect(res.frame({ now, requestedAt: now - 10, playing: false, full: 2, cap: 2 })).toBe(2);
+      now += 40;
+    }
+  });
+});
