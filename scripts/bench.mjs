@@ -2,7 +2,13 @@
 //   part 1: the math core against three.js and gl-matrix (speed ratios, slerp accuracy)
 //   part 2: the built app in headless Chromium at 1280×720 (frame interval, frame CPU time,
 //           time to ready, JS size, transfer, idle frames, heap growth while playing)
-// Flags: --math-only, --browser-only, --quick (30 s of playback instead of 120 s for heap).
+//   part 3: the app where users meet it beyond that — devicePixelRatio 2 at 1280×720,
+//           presenter mode at 1920×1080, the CPU throttled 4× (CDP) — each beside a bare
+//           three.js page measured in the same conditions right after it
+// Flags: --math-only, --browser-only, --quick (30 s of playback instead of 120 s for heap),
+// --conditions-only (part 3 alone).
+// BENCH_PORT (default 4390; the reference page uses the next port) and BENCH_DIST (default
+// dist) let several checkouts on one machine run the benchmark without sharing a server.
 import { build } from 'vite';
 import { spawnSync } from 'node:child_process';
 import { copyFileSync, mkdirSync, readFileSync, readdirSync, statSync } from 'node:fs';
@@ -13,6 +19,10 @@ import { join, resolve } from 'node:path';
 const args = new Set(process.argv.slice(2));
 const ROOT = resolve(import.meta.dirname, '..');
 const OUT = join(ROOT, 'node_modules', '.cache', 'gimbal-bench');
+const PORT = Number(process.env.BENCH_PORT ?? 4390);
+const REFERENCE_PORT = PORT + 1;
+const DIST = resolve(ROOT, process.env.BENCH_DIST ?? 'dist');
+const VIEWPORT = { width: 1280, height: 720 };
 
 async function mathPart() {
   mkdirSync(OUT, { recursive: true });
@@ -63,27 +73,103 @@ function frameIntervals(page, ms) {
  * N lit tori of 1024 triangles each on a full-window canvas. The app's frame interval is
  * only meaningful next to this (a loaded or slower machine slows both).
  */
-async function referenceFrames(browser, startServer) {
+async function startReference(startServer) {
   const dir = join(OUT, 'reference');
   mkdirSync(dir, { recursive: true });
   copyFileSync(join(ROOT, 'bench', 'reference.html'), join(dir, 'index.html'));
   for (const f of ['three.module.js', 'three.core.js']) copyFileSync(join(ROOT, 'node_modules', 'three', 'build', f), join(dir, f));
-  const port = 4391;
-  const server = await startServer(port, dir);
-  const out = [];
+  return startServer(REFERENCE_PORT, dir);
+}
+
+/**
+ * The reference page's frame interval (median, p95) with `tori` tori, in a fresh context of
+ * the given conditions: viewport, deviceScaleFactor (the page then draws at that ratio), and
+ * a CPU throttling rate (1: none).
+ */
+async function referenceFrames(browser, { tori = 4, viewport = VIEWPORT, deviceScaleFactor = 1, cpuRate = 1 } = {}) {
+  const context = await browser.newContext({ viewport, deviceScaleFactor });
   try {
-    for (const tori of [1, 2, 4, 8]) {
-      const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
-      await page.goto(`http://127.0.0.1:${port}/?tori=${tori}`);
-      await page.waitForTimeout(1000);
-      const intervals = await frameIntervals(page, 4000);
-      out.push({ tori, median: percentile(intervals, 50), p95: percentile(intervals, 95) });
-      await page.close();
-    }
+    const page = await context.newPage();
+    if (cpuRate !== 1) await (await context.newCDPSession(page)).send('Emulation.setCPUThrottlingRate', { rate: cpuRate });
+    await page.goto(`http://127.0.0.1:${REFERENCE_PORT}/?tori=${tori}&ratio=device`);
+    await page.waitForTimeout(1000);
+    const intervals = await frameIntervals(page, 4000);
+    return { tori, median: percentile(intervals, 50), p95: percentile(intervals, 95) };
   } finally {
-    server.close();
+    await context.close();
   }
-  return out;
+}
+
+/**
+ * Intervals between the app's rendered frames over `ms` of playback, measured in the page,
+ * after `settleMs` of playing first (the adaptive drawing resolution finds its level), and
+ * the pixel ratio the last frame was drawn at. Leaves the app playing.
+ */
+function playingFrames(page, ms, settleMs = 0) {
+  return page.evaluate(async ({ ms, settleMs }) => {
+    window.gimbalLab.play();
+    const wait = (t) => new Promise((ok) => {
+      const start = performance.now();
+      const tick = () => (performance.now() - start < t ? requestAnimationFrame(tick) : ok());
+      requestAnimationFrame(tick);
+    });
+    await wait(settleMs);
+    const stamps = [];
+    let lastCount = window.gimbalLab.stats().framesRendered;
+    const start = performance.now();
+    await new Promise((ok) => {
+      const tick = (now) => {
+        const count = window.gimbalLab.stats().framesRendered;
+        if (count !== lastCount) stamps.push(now);
+        lastCount = count;
+        if (now - start < ms) requestAnimationFrame(tick);
+        else ok();
+      };
+      requestAnimationFrame(tick);
+    });
+    const { frameCpuMs, views, pixelRatio } = window.gimbalLab.stats();
+    const intervals = stamps.slice(1).map((t, i) => t - stamps[i]).sort((a, b) => a - b);
+    return { intervals, cpu: [...(frameCpuMs ?? [])].sort((a, b) => a - b), views, pixelRatio };
+  }, { ms, settleMs });
+}
+
+/** The pixel ratio of the frame drawn once the paused app has stood still for a moment. */
+function stillPixelRatio(page) {
+  return page.evaluate(async () => {
+    window.gimbalLab.pause();
+    await new Promise((ok) => setTimeout(ok, 600));
+    return window.gimbalLab.stats().pixelRatio;
+  });
+}
+
+/**
+ * One condition users meet (part 3): a fresh context with the viewport, deviceScaleFactor and
+ * CPU throttling given, the app opened (time to ready on the page clock), optionally put in
+ * presenter mode, then played: frame interval after a second of playing, the pixel ratio
+ * while playing and once still. The reference page follows in the same conditions.
+ */
+async function condition(browser, name, { viewport = VIEWPORT, deviceScaleFactor = 1, cpuRate = 1, presenter = false }) {
+  const context = await browser.newContext({ viewport, deviceScaleFactor });
+  let app;
+  try {
+    const page = await context.newPage();
+    if (cpuRate !== 1) await (await context.newCDPSession(page)).send('Emulation.setCPUThrottlingRate', { rate: cpuRate });
+    await page.goto(`http://127.0.0.1:${PORT}/`);
+    await page.waitForFunction(() => window.gimbalLab !== undefined);
+    await page.evaluate(() => window.gimbalLab.ready);
+    const readyMs = await page.evaluate(() => performance.now());
+    if (presenter) {
+      await page.keyboard.press('p');
+      await page.getByRole('button', { name: 'Leave presenter mode' }).waitFor();
+    }
+    const playing = await playingFrames(page, 5000, 1000);
+    const still = await stillPixelRatio(page);
+    app = { readyMs, ...playing, still };
+  } finally {
+    await context.close();
+  }
+  const reference = await referenceFrames(browser, { viewport, deviceScaleFactor, cpuRate });
+  return { name, app, reference };
 }
 
 function fileSizes(dir) {
@@ -105,8 +191,8 @@ async function browserPart() {
     console.log(HOW_TO_GET_ONE);
     return;
   }
-  const dist = join(ROOT, 'dist');
-  await build({ root: ROOT, logLevel: 'warn' });
+  const dist = DIST;
+  await build({ root: ROOT, logLevel: 'warn', build: { outDir: dist, emptyOutDir: true } });
 
   // Initial JS: the entry script and its static imports (modulepreload), gzip-compressed.
   const html = readFileSync(join(dist, 'index.html'), 'utf8');
@@ -115,10 +201,27 @@ async function browserPart() {
   const allJs = fileSizes(dist).filter((f) => f.endsWith('.js'));
   const allJsGzip = allJs.reduce((sum, f) => sum + gzipSync(readFileSync(f)).length, 0);
 
-  const port = 4390;
-  const server = await startServer(port, dist);
+  const server = await startServer(PORT, dist);
+  const reference = await startReference(startServer);
   const browser = await chromium.launch({ executablePath: found.path, args: LAUNCH_ARGS });
   try {
+    if (!args.has('--conditions-only')) await basePart(browser, { initialGzip, allJsGzip });
+    await conditionsPart(browser);
+  } finally {
+    await browser.close();
+    server.close();
+    reference.close();
+  }
+}
+
+const kb = (n) => `${(n / 1024).toFixed(1)} KB`;
+const ms = (n) => `${n.toFixed(2)} ms`;
+const row = (what, value, budget) => console.log(`  ${what.padEnd(40)} ${value.padStart(12)}   ${budget}`);
+const load = () => loadavg().map((l) => l.toFixed(2)).join(' ');
+
+/** Part 2: the app at 1280×720 on a standard screen, then the reference series of 1–8 tori. */
+async function basePart(browser, { initialGzip, allJsGzip }) {
+  {
     const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
     let transfer = 0;
     page.on('response', async (response) => {
@@ -130,7 +233,7 @@ async function browserPart() {
     });
     const cdp = await page.context().newCDPSession(page);
     const t0 = Date.now();
-    await page.goto(`http://127.0.0.1:${port}/`);
+    await page.goto(`http://127.0.0.1:${PORT}/`);
     await page.waitForFunction(() => window.gimbalLab !== undefined);
     await page.evaluate(() => window.gimbalLab.ready);
     const readyMs = await page.evaluate(() => performance.now());
@@ -159,26 +262,8 @@ async function browserPart() {
     });
 
     // Playing: intervals between rendered frames over 5 s, measured in the page.
-    const playing = await page.evaluate(async () => {
-      window.gimbalLab.play();
-      const stamps = [];
-      let lastCount = window.gimbalLab.stats().framesRendered;
-      const start = performance.now();
-      await new Promise((ok) => {
-        const tick = (now) => {
-          const count = window.gimbalLab.stats().framesRendered;
-          if (count !== lastCount) stamps.push(now);
-          lastCount = count;
-          if (now - start < 5000) requestAnimationFrame(tick);
-          else ok();
-        };
-        requestAnimationFrame(tick);
-      });
-      const { frameCpuMs, views } = window.gimbalLab.stats();
-      return { stamps, cpu: frameCpuMs ?? [], views };
-    });
-    const intervals = playing.stamps.slice(1).map((t, i) => t - playing.stamps[i]).sort((a, b) => a - b);
-    const cpu = [...playing.cpu].sort((a, b) => a - b);
+    const playing = await playingFrames(page, 5000);
+    const { intervals, cpu } = playing;
 
     // Heap growth: garbage-collected heap before and after a long playback.
     const seconds = args.has('--quick') ? 30 : 120;
@@ -197,13 +282,11 @@ async function browserPart() {
     await cdp.send('HeapProfiler.collectGarbage');
     const heapAfter = (await cdp.send('Runtime.getHeapUsage')).usedSize;
 
-    const kb = (n) => `${(n / 1024).toFixed(1)} KB`;
-    const ms = (n) => `${n.toFixed(2)} ms`;
-    const row = (what, value, budget) => console.log(`  ${what.padEnd(40)} ${value.padStart(12)}   ${budget}`);
-    console.log(`\nBrowser (headless Chromium, 1280×720, all views visible; load average ${loadavg().map((l) => l.toFixed(2)).join(' ')})`);
+    console.log(`\nBrowser (headless Chromium, 1280×720, all views visible; load average ${load()})`);
     row('frame interval while playing, median', ms(percentile(intervals, 50)), 'budget ≤ 16.7 ms');
     row('frame interval while playing, p95', ms(percentile(intervals, 95)), '');
     row('frames measured', String(intervals.length + 1), '');
+    row('pixel ratio drawn at the end', playing.pixelRatio.toFixed(2), '');
     row('CPU time of one frame (update+render), median', ms(percentile(cpu, 50)), '');
     row('CPU time of one frame, p95', ms(percentile(cpu, 95)), '');
     for (const [view, cost] of Object.entries(playing.views ?? {})) {
@@ -221,13 +304,36 @@ async function browserPart() {
     row('total transfer on load (uncompressed)', kb(transfer), '');
     row('frames rendered in 2 s paused and idle', String(idleFrames), 'budget 0');
     row(`heap growth over ${seconds} s of playback`, kb(heapAfter - heapBefore), 'budget ≤ 5 MB');
+    await page.close();
     console.log('\nReference now, same browser: a bare three.js page of N lit tori (1024 triangles each), 1280×720');
-    for (const r of await referenceFrames(browser, startServer)) {
+    for (const tori of [1, 2, 4, 8]) {
+      const r = await referenceFrames(browser, { tori });
       row(`  ${r.tori} tori: frame interval median, p95`, `${ms(r.median)}, ${ms(r.p95)}`, '');
     }
-  } finally {
-    await browser.close();
-    server.close();
+  }
+}
+
+/** The conditions of part 3, one after the other, each with its reference (4 tori, same conditions). */
+const CONDITIONS = [
+  { name: 'devicePixelRatio 2, 1280×720', deviceScaleFactor: 2, budget: 'budget median ≤ 16.7, p95 ≤ 33 ms' },
+  { name: 'presenter mode, 1920×1080', viewport: { width: 1920, height: 1080 }, presenter: true, budget: 'budget median ≤ 16.7, p95 ≤ 33 ms' },
+  { name: 'CPU throttled 4× (CDP), 1280×720', cpuRate: 4, budget: 'budget median ≤ 33 ms, ready ≤ 3000 ms' },
+];
+
+/** Part 3: where users meet the app beyond a standard screen, each beside the bare three.js page. */
+async function conditionsPart(browser) {
+  for (const { name, budget, ...options } of CONDITIONS) {
+    const loadBefore = load();
+    const { app, reference } = await condition(browser, name, options);
+    console.log(`\n${name} (load average ${loadBefore} before, ${load()} after)`);
+    row('navigation to ready (page clock)', ms(app.readyMs), budget.includes('ready') ? 'budget ≤ 3000 ms' : '');
+    row('frame interval while playing, median', ms(percentile(app.intervals, 50)), budget.split(',')[0].replace('budget median', 'budget'));
+    row('frame interval while playing, p95', ms(percentile(app.intervals, 95)), budget.includes('p95') ? 'budget ≤ 33 ms' : '');
+    row('frames measured (after 1 s of playing)', String(app.intervals.length + 1), '');
+    row('CPU time of one frame, median', ms(percentile(app.cpu, 50)), '');
+    row('pixel ratio while playing (last frame)', app.pixelRatio.toFixed(2), '');
+    row('pixel ratio once still', app.still.toFixed(2), 'full sharpness');
+    row('reference, 4 tori: frame interval median, p95', `${ms(reference.median)}, ${ms(reference.p95)}`, 'same conditions');
   }
 }
 
