@@ -58,6 +58,45 @@ export function label(text: string, className: string, center: [number, number] 
   return object;
 }
 
+/**
+ * The labels of a rebuilt set (the keys K1…Kn, say), kept in `group` by class and text: a
+ * rebuild takes the labels it needs, moving those it had, and `end` drops the rest. A drag
+ * rebuilds every step; new labels each time meant new DOM elements and their layout each step.
+ */
+export class LabelPool {
+  private readonly labels = new Map<string, CSS2DObject>();
+  private readonly taken = new Set<string>();
+
+  constructor(private readonly group: THREE.Object3D) {}
+
+  /** Starts a rebuild: every label is up for dropping until taken again. */
+  begin(): void {
+    this.taken.clear();
+  }
+
+  /** The label with this text and class (made as `label` makes it, the first time). */
+  take(text: string, className: string, center: [number, number], priority: number): CSS2DObject {
+    const key = `${className}\n${text}`;
+    let tag = this.labels.get(key);
+    if (!tag) {
+      tag = label(text, className, center, priority);
+      this.labels.set(key, tag);
+      this.group.add(tag);
+    }
+    this.taken.add(key);
+    return tag;
+  }
+
+  /** Ends a rebuild: labels not taken since `begin` leave the group (and the page). */
+  end(): void {
+    for (const [key, tag] of this.labels) {
+      if (this.taken.has(key)) continue;
+      this.group.remove(tag);
+      this.labels.delete(key);
+    }
+  }
+}
+
 /** A toolbar inside a view: pointer and wheel events stop here, so pressing a button does not orbit. */
 export function toolbar(element: HTMLElement, name: string): HTMLElement {
   const bar = document.createElement('div');
@@ -105,9 +144,8 @@ export function thickSegments(widthPx: number, dash?: [number, number]): ThickLi
 export function setSegments(line: ThickLine, positions: Float32Array): void {
   const data = line.userData.thickLine as ThickLineData;
   data.positions = positions;
-  line.geometry.dispose();
-  line.geometry = prismGeometry(positions, data.radius * (data.scale ?? 1), data.dash);
-  line.visible = line.geometry.index !== null && line.geometry.index.count > 0;
+  const drawn = writePrisms(line, positions, data.radius * (data.scale ?? 1), data.dash);
+  line.visible = drawn > 0;
 }
 
 /**
@@ -121,18 +159,102 @@ export function setThickness(line: ThickLine, scale: number): void {
   if (data.positions) setSegments(line, data.positions);
 }
 
+/** Vertices and indices of one segment's prism. */
+const PRISM_VERTICES = 6;
+const PRISM_INDICES = 18;
+/** The prism's three edges around its axis: (cos, sin) of 0°, 120°, 240°. */
+const PRISM_CORNERS = [0, 1, 2].map((k) => [Math.cos((2 * Math.PI * k) / 3), Math.sin((2 * Math.PI * k) / 3)] as const);
+
+/**
+ * A geometry with room for `capacity` items of `vertices` vertices and `indices` indices:
+ * position, normal and index buffers that later writes fill in place (three cannot resize a
+ * buffer, so a write that needs more room makes a new geometry, with room to spare).
+ */
+function roomyGeometry(capacity: number, vertices: number, indices: number, uv: boolean): THREE.BufferGeometry {
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(capacity * vertices * 3), 3));
+  // Unlit, but with normals like every other unlit mesh: three compiles a program per set of attributes.
+  geometry.setAttribute('normal', new THREE.BufferAttribute(new Float32Array(capacity * vertices * 3), 3));
+  if (uv) geometry.setAttribute('uv', new THREE.BufferAttribute(new Float32Array(capacity * vertices * 2), 2));
+  geometry.setIndex(new THREE.BufferAttribute(new Uint32Array(capacity * indices), 1));
+  geometry.userData.capacity = capacity;
+  return geometry;
+}
+
+/** The mesh's geometry if it has room for `count` items, else a new one with twice the room. */
+function geometryWithRoom(mesh: THREE.Mesh, count: number, vertices: number, indices: number, uv = false): THREE.BufferGeometry {
+  const capacity = (mesh.geometry.userData.capacity as number | undefined) ?? -1;
+  if (count <= capacity && mesh.geometry.getAttribute('normal') !== undefined) return mesh.geometry;
+  mesh.geometry.dispose();
+  mesh.geometry = roomyGeometry(Math.max(4, 2 * count), vertices, indices, uv);
+  return mesh.geometry;
+}
+
+/** How many of the geometry's vertices are drawn: those written last, for one written in place. */
+export function drawnVertexCount(geometry: THREE.BufferGeometry): number {
+  return (geometry.userData.vertexCount as number | undefined) ?? geometry.getAttribute('position')?.count ?? 0;
+}
+
+/** After an in-place write: upload just the part written, draw just that, fit the bounds to it. */
+function finishWrite(geometry: THREE.BufferGeometry, vertexFloats: number, indexCount: number, all: boolean): void {
+  const position = geometry.getAttribute('position') as THREE.BufferAttribute;
+  const index = geometry.index!;
+  const written = all ? (['position', 'normal', 'uv'] as const) : (['position'] as const);
+  for (const name of written) {
+    const attribute = geometry.getAttribute(name) as THREE.BufferAttribute | undefined;
+    if (!attribute) continue;
+    attribute.clearUpdateRanges();
+    attribute.addUpdateRange(0, (vertexFloats / 3) * attribute.itemSize);
+    attribute.needsUpdate = true;
+  }
+  index.clearUpdateRanges();
+  index.addUpdateRange(0, indexCount);
+  index.needsUpdate = true;
+  geometry.setDrawRange(0, indexCount);
+  geometry.userData.vertexCount = vertexFloats / 3;
+  geometry.boundingSphere = boundsOf(position.array as Float32Array, vertexFloats, geometry.boundingSphere ?? new THREE.Sphere());
+  geometry.boundingBox = null;
+}
+
+/** The bounding sphere of the first `floats` / 3 points (centre of their box), into `out`. */
+function boundsOf(points: Float32Array, floats: number, out: THREE.Sphere): THREE.Sphere {
+  if (floats === 0) return out.set(out.center.set(0, 0, 0), 0);
+  let minX = Infinity, minY = Infinity, minZ = Infinity, maxX = -Infinity, maxY = -Infinity, maxZ = -Infinity;
+  for (let i = 0; i < floats; i += 3) {
+    const x = points[i]!, y = points[i + 1]!, z = points[i + 2]!;
+    if (x < minX) minX = x;
+    if (x > maxX) maxX = x;
+    if (y < minY) minY = y;
+    if (y > maxY) maxY = y;
+    if (z < minZ) minZ = z;
+    if (z > maxZ) maxZ = z;
+  }
+  out.center.set((minX + maxX) / 2, (minY + maxY) / 2, (minZ + maxZ) / 2);
+  let r2 = 0;
+  for (let i = 0; i < floats; i += 3) {
+    const dx = points[i]! - out.center.x, dy = points[i + 1]! - out.center.y, dz = points[i + 2]! - out.center.z;
+    r2 = Math.max(r2, dx * dx + dy * dy + dz * dz);
+  }
+  out.radius = Math.sqrt(r2);
+  return out;
+}
+
+const prismA = new THREE.Vector3(), prismB = new THREE.Vector3(), prismD = new THREE.Vector3();
+const prismU = new THREE.Vector3(), prismV = new THREE.Vector3(), prismHelper = new THREE.Vector3();
+
 /**
  * A triangular prism around each segment (six triangles): seen from any side it is between
  * 1.5 and 1.7 radii wide, and it costs three quarters of a square prism in software GL.
+ * Written into the line's geometry in place (a drag rebuilds paths every step); returns how
+ * many segments were drawn (zero-length ones and dash gaps are not).
  */
-function prismGeometry(positions: Float32Array, radius: number, dash?: [number, number]): THREE.BufferGeometry {
+function writePrisms(line: ThickLine, positions: Float32Array, radius: number, dash?: [number, number]): number {
   const count = Math.floor(positions.length / 6);
-  const vertices: number[] = [];
-  const indices: number[] = [];
-  const a = new THREE.Vector3(), b = new THREE.Vector3(), d = new THREE.Vector3();
-  const u = new THREE.Vector3(), v = new THREE.Vector3(), helper = new THREE.Vector3();
-  const corners = [0, 1, 2].map((k) => [Math.cos((2 * Math.PI * k) / 3), Math.sin((2 * Math.PI * k) / 3)] as const);
-  let travelled = 0;
+  const geometry = geometryWithRoom(line, count, PRISM_VERTICES, PRISM_INDICES);
+  const vertices = geometry.getAttribute('position').array as Float32Array;
+  const indices = geometry.index!.array as Uint32Array;
+  const a = prismA, b = prismB, d = prismD, u = prismU, v = prismV, helper = prismHelper;
+  let travelled = 0, drawn = 0;
   for (let i = 0; i < count; i++) {
     a.fromArray(positions, 6 * i);
     b.fromArray(positions, 6 * i + 3);
@@ -146,21 +268,25 @@ function prismGeometry(positions: Float32Array, radius: number, dash?: [number, 
     helper.set(Math.abs(d.x) < 0.9 ? 1 : 0, Math.abs(d.x) < 0.9 ? 0 : 1, 0);
     u.crossVectors(d, helper).normalize().multiplyScalar(radius);
     v.crossVectors(d, u);
-    const base = vertices.length / 3;
+    const base = drawn * PRISM_VERTICES;
+    let o = base * 3;
     for (const p of [a, b]) {
-      for (const [c, s] of corners) vertices.push(p.x + c * u.x + s * v.x, p.y + c * u.y + s * v.y, p.z + c * u.z + s * v.z);
+      for (const [c, s] of PRISM_CORNERS) {
+        vertices[o++] = p.x + c * u.x + s * v.x;
+        vertices[o++] = p.y + c * u.y + s * v.y;
+        vertices[o++] = p.z + c * u.z + s * v.z;
+      }
     }
+    let n = drawn * PRISM_INDICES;
     for (let k = 0; k < 3; k++) {
       const k1 = (k + 1) % 3;
-      indices.push(base + k, base + 3 + k, base + 3 + k1, base + k, base + 3 + k1, base + k1);
+      indices[n++] = base + k; indices[n++] = base + 3 + k; indices[n++] = base + 3 + k1;
+      indices[n++] = base + k; indices[n++] = base + 3 + k1; indices[n++] = base + k1;
     }
+    drawn++;
   }
-  const geometry = new THREE.BufferGeometry();
-  geometry.setAttribute('position', new THREE.Float32BufferAttribute(vertices, 3));
-  geometry.setIndex(indices);
-  // Unlit, but with normals like every other unlit mesh: three compiles a program per set of attributes.
-  geometry.computeVertexNormals();
-  return geometry;
+  finishWrite(geometry, drawn * PRISM_VERTICES * 3, drawn * PRISM_INDICES, false);
+  return drawn;
 }
 
 /** A polyline (x,y,z triples) as segment pairs for setSegments. */
@@ -251,6 +377,39 @@ export function dotsGeometry(points: readonly (readonly [number, number, number]
   if (points.length === 0) return new THREE.BufferGeometry();
   const dot = new THREE.SphereGeometry(radius, 8, 5);
   return mergeGeometries(points.map((p) => dot.clone().translate(p[0], p[1], p[2])))!;
+}
+
+/** The unit dot that setDots places and scales: the sphere dotsGeometry merges copies of. */
+const UNIT_DOT = new THREE.SphereGeometry(1, 8, 5);
+
+/**
+ * The mesh's geometry becomes a dot of `radius` at each point (what dotsGeometry builds),
+ * written in place where it has room (a drag moves the key dots every step).
+ */
+export function setDots(mesh: THREE.Mesh, points: readonly (readonly [number, number, number])[], radius: number): void {
+  const dotPosition = UNIT_DOT.getAttribute('position').array as Float32Array;
+  const dotNormal = UNIT_DOT.getAttribute('normal').array;
+  const dotUv = UNIT_DOT.getAttribute('uv').array;
+  const dotIndex = UNIT_DOT.index!.array;
+  const vertices = dotPosition.length / 3;
+  const geometry = geometryWithRoom(mesh, points.length, vertices, dotIndex.length, true);
+  const position = geometry.getAttribute('position').array as Float32Array;
+  const normal = geometry.getAttribute('normal').array as Float32Array;
+  const uv = geometry.getAttribute('uv').array as Float32Array;
+  const index = geometry.index!.array as Uint32Array;
+  points.forEach(([x, y, z], k) => {
+    const v = k * vertices;
+    for (let i = 0; i < dotPosition.length; i += 3) {
+      position[3 * v + i] = x + radius * dotPosition[i]!;
+      position[3 * v + i + 1] = y + radius * dotPosition[i + 1]!;
+      position[3 * v + i + 2] = z + radius * dotPosition[i + 2]!;
+    }
+    normal.set(dotNormal, 3 * v);
+    uv.set(dotUv, 2 * v);
+    for (let i = 0; i < dotIndex.length; i++) index[k * dotIndex.length + i] = v + dotIndex[i]!;
+  });
+  finishWrite(geometry, points.length * vertices * 3, points.length * dotIndex.length, true);
+  mesh.visible = points.length > 0;
 }
 
 /**

@@ -18,7 +18,7 @@ import { LABEL_PRIORITY } from '../labelLayer';
 import { unlitMaterial } from '../materials';
 import { faint } from '../palette';
 import { View3D } from '../view3d';
-import { addLights, dotsGeometry, label, orbitControls, paintAxes, setSegments, setThickness, shellDisc, thickSegments, wireSphere, worldAxes, type ThickLine } from '../viewKit';
+import { addLights, drawnVertexCount, label, LabelPool, setDots, orbitControls, paintAxes, setSegments, setThickness, shellDisc, thickSegments, wireSphere, worldAxes, type ThickLine } from '../viewKit';
 import { keyRepresentatives, projectS3, s3Segments } from './s3Coordinates';
 import { SphereLegend } from './sphereLegend';
 
@@ -86,6 +86,7 @@ class SphereView extends View3D {
   private readonly selectedKey = new THREE.Mesh(new THREE.SphereGeometry(KEY_RADIUS * 1.5, 10, 6), unlitMaterial());
   private keyPoints: (readonly [number, number, number] | null)[] = [];
   private readonly keyLabels = new THREE.Group();
+  private readonly keyLabelPool = new LabelPool(this.keyLabels);
   /** The two compared methods, and SLERP's arcs as a thin reference when SLERP is not compared. */
   private readonly tracks: [Track, Track, Track];
   private readonly playheads: [Playhead, Playhead] = [makePlayhead(PLAYHEAD_RADII[0]), makePlayhead(PLAYHEAD_RADII[1])];
@@ -196,7 +197,7 @@ class SphereView extends View3D {
    * per key, whether a path reaches it as −K.
    */
   private rebuildKeys(scene: Scene, reps: readonly Quat[], mode: SphereMode, antipodes: boolean): boolean[] {
-    this.keyLabels.clear();
+    this.keyLabelPool.begin();
     const perSegment = pathSamples(scene);
     const reachedAsAntipode = reps.map((q, i) =>
       this.tracks.slice(0, 2).some((track) => {
@@ -215,13 +216,13 @@ class SphereView extends View3D {
         dots[antipode ? 1 : 0]!.push(p);
         if (!antipode) this.keyPoints[i] = p;
         const tag = antipode
-          ? label(`−K${i + 1}`, 'view-label-antipode', [-0.15, 1.1], LABEL_PRIORITY.antipode)
-          : label(`K${i + 1}`, 'view-label-key', [-0.15, 1.1], LABEL_PRIORITY.key);
+          ? this.keyLabelPool.take(`−K${i + 1}`, 'view-label-antipode', [-0.15, 1.1], LABEL_PRIORITY.antipode)
+          : this.keyLabelPool.take(`K${i + 1}`, 'view-label-key', [-0.15, 1.1], LABEL_PRIORITY.key);
         tag.position.set(...p);
         tag.userData.key = i;
-        this.keyLabels.add(tag);
       }
     });
+    this.keyLabelPool.end();
     this.keyDots = dots;
     this.drawKeyDots();
     return reachedAsAntipode;
@@ -229,9 +230,7 @@ class SphereView extends View3D {
 
   private drawKeyDots(): void {
     for (const [mesh, points] of [[this.keyMesh, this.keyDots[0]!], [this.antipodeKeyMesh, this.keyDots[1]!]] as const) {
-      mesh.geometry.dispose();
-      mesh.geometry = dotsGeometry(points, KEY_RADIUS * this.markerScale);
-      mesh.visible = points.length > 0;
+      setDots(mesh, points, KEY_RADIUS * this.markerScale);
     }
   }
 
@@ -264,7 +263,8 @@ class SphereView extends View3D {
     for (const mesh of [...this.tracks.map((t) => t.line), this.keyMesh, this.antipodeKeyMesh]) {
       const position = mesh.geometry.getAttribute('position');
       if (!mesh.visible || !position) continue;
-      for (let i = 0; i < position.count; i++) box.expandByPoint(p.fromBufferAttribute(position, i));
+      const count = drawnVertexCount(mesh.geometry);
+      for (let i = 0; i < count; i++) box.expandByPoint(p.fromBufferAttribute(position, i));
     }
     const sphere = box.getBoundingSphere(new THREE.Sphere());
     sphere.radius = Math.max(sphere.radius, MIN_FRAME_RADIUS);

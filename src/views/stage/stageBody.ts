@@ -12,7 +12,7 @@ import { BODY_HALF_LENGTH, createBody, paintBody } from '../bodyModel';
 import { LABEL_PRIORITY } from '../labelLayer';
 import { unlitMaterial } from '../materials';
 import { faint, type ViewPalette } from '../palette';
-import { dotsGeometry, label, paintAxes, setSegments, shellDisc, thickSegments, wireSphere, worldAxes, type ThickLine } from '../viewKit';
+import { label, LabelPool, paintAxes, setDots, setSegments, shellDisc, thickSegments, wireSphere, worldAxes, type ThickLine } from '../viewKit';
 
 /** Radius of the sphere the nose tips trace (the body is scaled to sit just inside it). */
 export const TRACE_RADIUS = 1.1;
@@ -52,7 +52,10 @@ export class StageBody {
   private readonly topTrace: ThickLine = thickSegments(OTHER_TRACE_WIDTH_PX + 0.5, TOP_DASH);
   private readonly topTip = new THREE.Mesh(new THREE.SphereGeometry(0.045, 8, 5), unlitMaterial());
   private methods: [Method, Method] = ['euler', 'slerp'];
+  /** The key dots (one mesh, written in place) and their labels. */
   private readonly keyDots = new THREE.Group();
+  private readonly keyDotMesh: THREE.Mesh;
+  private readonly keyLabels = new LabelPool(this.keyDots);
   private readonly selectedDot: THREE.Mesh;
   private keyPoints: Vec3[] = [];
   private readonly name: CSS2DObject = label('', 'view-label-method', [0.5, 1], LABEL_PRIORITY.method);
@@ -63,6 +66,8 @@ export class StageBody {
     this.body.scale.setScalar(BODY_SCALE);
     this.selectedDot = new THREE.Mesh(new THREE.SphereGeometry(marks.radius * 1.6, 10, 6), marks.selected);
     this.selectedDot.visible = false;
+    this.keyDotMesh = new THREE.Mesh(new THREE.BufferGeometry(), marks.material);
+    this.keyDots.add(this.keyDotMesh);
     this.name.position.set(0, 0, TRACE_RADIUS + 0.2);
     this.axes = worldAxes(TRACE_RADIUS, TRACE_RADIUS + 0.35, axisNames ? ['x', 'y', 'z'] : null);
     this.group.add(this.shell, this.wire, this.axes, this.body, this.trace, this.otherTrace, this.tip, this.topTrace, this.topTip, this.keyDots, this.selectedDot, this.name);
@@ -76,16 +81,15 @@ export class StageBody {
     setSegments(this.otherTrace, traces.otherNose);
     this.name.element.textContent = METHOD_LABELS[method];
     this.name.element.style.setProperty('--method-color', `var(--m-${method}, ${METHOD_CSS[method]})`);
-    for (const child of this.keyDots.children) if (child instanceof THREE.Mesh) child.geometry.dispose();
-    this.keyDots.clear();
     const points = scene.keyframes.map((key) => rotate(key.q, NOSE));
-    this.keyDots.add(new THREE.Mesh(dotsGeometry(points.map((p) => [p.x, p.y, p.z] as const), this.marks.radius), this.marks.material));
+    setDots(this.keyDotMesh, points.map((p) => [p.x, p.y, p.z] as const), this.marks.radius);
+    this.keyLabels.begin();
     points.forEach((p, k) => {
-      const tag = label(`K${k + 1}`, 'view-label-key', [-0.2, 1.1], LABEL_PRIORITY.key);
+      const tag = this.keyLabels.take(`K${k + 1}`, 'view-label-key', [-0.2, 1.1], LABEL_PRIORITY.key);
       tag.position.set(p.x, p.y, p.z);
       tag.userData.key = k;
-      this.keyDots.add(tag);
     });
+    this.keyLabels.end();
     this.keyPoints = points;
   }
 
