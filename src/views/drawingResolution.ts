@@ -49,7 +49,7 @@ export interface FrameInput {
 }
 
 export class DrawingResolution {
-  /** The pixel ratio motion draws at, adapted to the measured frame intervals. */
+  /** The pixel ratio motion draws at, adapted to the measured frame intervals (Infinity: the cap). */
   private level = Infinity;
   private lastFrame = -Infinity;
   private intervals: number[] = [];
@@ -70,11 +70,6 @@ export class DrawingResolution {
     }
     this.lastFrame = now;
     return moving ? ratio : full;
-  }
-
-  /** The motion level now (Infinity until motion first needed less than full). */
-  get motionLevel(): number {
-    return this.level;
   }
 
   /** One window's verdict: a step down, a step towards a step up, or nothing. */
