@@ -29,6 +29,12 @@ const STEP = 0.85;
 const MAX_STEP_DOWN = 0.5;
 /** The least pixel ratio drawn while moving: a quarter of the pixels of a standard screen. */
 export const MIN_PIXEL_RATIO = 0.5;
+/**
+ * A step down that leaves the median above this share of the one before it did not pay: the
+ * frames are held up by something else (scripts, a loaded machine), so the step is undone
+ * and the ratio stays until frames keep up again or the motion ends.
+ */
+const NO_GAIN = 0.9;
 /** Windows that must keep up before a step up (about 0.8 s at 60 fps)… */
 const UP_AFTER_WINDOWS = 6;
 /** …doubled each time a step up proves too slow, up to this many (hysteresis, no flicker). */
@@ -56,6 +62,10 @@ export class DrawingResolution {
   private keptUp = 0;
   private upAfter = UP_AFTER_WINDOWS;
   private lastStepWasUp = false;
+  /** The last step down: the median before it and the level it left; null when none is on trial. */
+  private lastDown: { median: number; level: number } | null = null;
+  /** A step down did not pay: no more until frames keep up or the motion ends. */
+  private stalled = false;
 
   /** The pixel ratio to draw the frame at; call once per drawn frame. */
   frame({ now, requestedAt, playing, full, cap }: FrameInput): number {
@@ -67,6 +77,8 @@ export class DrawingResolution {
       if (this.intervals.length >= WINDOW) this.decide(ratio, full);
     } else {
       this.intervals = [];
+      this.lastDown = null;
+      this.stalled = false;
     }
     this.lastFrame = now;
     return moving ? ratio : full;
@@ -77,13 +89,22 @@ export class DrawingResolution {
     const sorted = [...this.intervals].sort((a, b) => a - b);
     const median = sorted[Math.floor(sorted.length / 2)]!;
     this.intervals = [];
-    if (median > SLOW_MS && drawn > MIN_PIXEL_RATIO) {
+    if (median > SLOW_MS) {
+      this.keptUp = 0;
+      if (this.stalled || drawn <= MIN_PIXEL_RATIO) return;
+      if (this.lastDown && median > NO_GAIN * this.lastDown.median) {
+        this.level = this.lastDown.level;
+        this.stalled = true;
+        return;
+      }
       if (this.lastStepWasUp) this.upAfter = Math.min(MAX_UP_AFTER_WINDOWS, this.upAfter * 2);
       const factor = Math.max(MAX_STEP_DOWN, Math.min(STEP, Math.sqrt(FRAME_BUDGET_MS / median)));
+      this.lastDown = { median, level: this.level };
       this.level = Math.max(MIN_PIXEL_RATIO, drawn * factor);
       this.lastStepWasUp = false;
-      this.keptUp = 0;
     } else if (median <= KEEPS_UP_MS && this.level < full) {
+      this.lastDown = null;
+      this.stalled = false;
       this.lastStepWasUp = false; // the last step up (if it was one) held
       if (++this.keptUp < this.upAfter) return;
       this.level = this.level / STEP >= full * 0.99 ? Infinity : this.level / STEP;

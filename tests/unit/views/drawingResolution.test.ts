@@ -42,15 +42,24 @@ describe('DrawingResolution', () => {
     expect(changes).toBeLessThanOrEqual(4);
   });
 
-  it('goes no lower than MIN_PIXEL_RATIO however slow the frames', () => {
+  it('goes no lower than MIN_PIXEL_RATIO however slow the frames, while lowering helps', () => {
     const res = new DrawingResolution();
-    const { ratios } = play(res, 0, 200, () => 10 * FRAME_BUDGET_MS);
+    const { ratios } = play(res, 0, 200, (r) => 40 * FRAME_BUDGET_MS * r * r);
     expect(Math.min(...ratios)).toBe(MIN_PIXEL_RATIO);
+    expect(ratios.at(-1)).toBe(MIN_PIXEL_RATIO);
+  });
+
+  it('keeps the resolution when lowering it does not make frames faster (held up by something else)', () => {
+    const res = new DrawingResolution();
+    const { ratios } = play(res, 0, 200, () => 3 * FRAME_BUDGET_MS);
+    // One step down on trial, undone when it gains nothing; then the full ratio stays.
+    expect(ratios.at(-1)).toBe(2);
+    expect(ratios.filter((r) => r < 2).length).toBeLessThanOrEqual(6);
   });
 
   it('steps back up when frames become fast again', () => {
     const res = new DrawingResolution();
-    const slow = play(res, 0, 40, () => 4 * FRAME_BUDGET_MS);
+    const slow = play(res, 0, 40, (r) => 2 * fillBound(r));
     expect(slow.ratios.at(-1)!).toBeLessThan(2);
     const fast = play(res, slow.now, 600, () => FRAME_BUDGET_MS);
     expect(fast.ratios.at(-1)).toBe(2);
