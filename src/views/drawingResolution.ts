@@ -34,7 +34,7 @@ export const MIN_PIXEL_RATIO = 0.5;
  * frames are held up by something else (scripts, a loaded machine), so the step is undone
  * and the ratio stays until frames keep up again or the motion ends.
  */
-const NO_GAIN = 0.9;
+const NO_GAIN = 0.95;
 /** Windows that must keep up before a step up (about 0.8 s at 60 fps)… */
 const UP_AFTER_WINDOWS = 6;
 /** …doubled each time a step up proves too slow, up to this many (hysteresis, no flicker). */
@@ -66,6 +66,8 @@ export class DrawingResolution {
   private lastDown: { median: number; level: number } | null = null;
   /** A step down did not pay: no more until frames keep up or the motion ends. */
   private stalled = false;
+  /** The window right after a change of level is not judged: it holds the resize and its first frames. */
+  private settling = false;
 
   /** The pixel ratio to draw the frame at; call once per drawn frame. */
   frame({ now, requestedAt, playing, full, cap }: FrameInput): number {
@@ -84,11 +86,22 @@ export class DrawingResolution {
     return moving ? ratio : full;
   }
 
-  /** One window's verdict: a step down, a step towards a step up, or nothing. */
+  /** One window's verdict (none for the window right after a change of level). */
   private decide(drawn: number, full: number): void {
     const sorted = [...this.intervals].sort((a, b) => a - b);
     const median = sorted[Math.floor(sorted.length / 2)]!;
     this.intervals = [];
+    if (this.settling) {
+      this.settling = false;
+      return;
+    }
+    const level = this.level;
+    this.judge(median, drawn, full);
+    if (this.level !== level) this.settling = true;
+  }
+
+  /** A step down, a step towards a step up, or nothing, for one window's median interval. */
+  private judge(median: number, drawn: number, full: number): void {
     if (median > SLOW_MS) {
       this.keptUp = 0;
       if (this.stalled || drawn <= MIN_PIXEL_RATIO) return;

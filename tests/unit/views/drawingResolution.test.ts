@@ -54,7 +54,7 @@ describe('DrawingResolution', () => {
     const { ratios } = play(res, 0, 200, () => 3 * FRAME_BUDGET_MS);
     // One step down on trial, undone when it gains nothing; then the full ratio stays.
     expect(ratios.at(-1)).toBe(2);
-    expect(ratios.filter((r) => r < 2).length).toBeLessThanOrEqual(6);
+    expect(ratios.filter((r) => r < 2).length).toBeLessThanOrEqual(12); // the trial: two windows
   });
 
   it('steps back up when frames become fast again', () => {
