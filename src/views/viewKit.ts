@@ -4,7 +4,6 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
-import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js';
 import { lineMaterial, unlitMaterial } from './materials';
 import { LABEL_PRIORITY } from './labelLayer';
 import type { ViewPalette } from './palette';
@@ -372,19 +371,12 @@ export function shellDisc(radius: number): THREE.Mesh<THREE.CircleGeometry, THRE
   return disc;
 }
 
-/** Small spheres at `points`, merged into one geometry: one draw call for all of them. */
-export function dotsGeometry(points: readonly (readonly [number, number, number])[], radius: number): THREE.BufferGeometry {
-  if (points.length === 0) return new THREE.BufferGeometry();
-  const dot = new THREE.SphereGeometry(radius, 8, 5);
-  return mergeGeometries(points.map((p) => dot.clone().translate(p[0], p[1], p[2])))!;
-}
-
-/** The unit dot that setDots places and scales: the sphere dotsGeometry merges copies of. */
+/** The unit dot that setDots places and scales: a sphere of 8 × 5 segments, as few as reads as round. */
 const UNIT_DOT = new THREE.SphereGeometry(1, 8, 5);
 
 /**
- * The mesh's geometry becomes a dot of `radius` at each point (what dotsGeometry builds),
- * written in place where it has room (a drag moves the key dots every step).
+ * The mesh's geometry becomes a dot of `radius` at each point, all in one geometry, written
+ * in place where it has room (a drag moves the key dots every step).
  */
 export function setDots(mesh: THREE.Mesh, points: readonly (readonly [number, number, number])[], radius: number): void {
   const dotPosition = UNIT_DOT.getAttribute('position').array as Float32Array;
