@@ -57,6 +57,12 @@ export interface GimbalLabApi {
     framesRendered: number; frameCpuMs: number[]; views: Record<string, { triangles: number; calls: number; lines: number }>;
     /** Time spent compiling shader programs before the first frames. */
     compileMs: number;
+    /**
+     * The pixel ratio (drawing-buffer pixels per CSS pixel) the 3D views were last drawn at:
+     * the still ratio when standing still, less while moving on a machine that cannot keep up
+     * (0 without WebGL).
+     */
+    pixelRatio: number;
   };
 }
 
@@ -76,6 +82,7 @@ export interface TestApiDeps {
   frameCpuMs(): number[];
   viewCosts(): Record<string, { triangles: number; calls: number; lines: number }>;
   compileMs(): number;
+  pixelRatio(): number;
   importData(data: string | Uint8Array, options?: ImportOptions): ImportResult;
   lastImport(): ImportReport | null;
   /** The lesson panel's task and the completed lessons. */
@@ -87,7 +94,7 @@ export interface TestApiDeps {
 }
 
 export function installTestApi({
-  store, commands, ready, framesRendered, frameCpuMs, viewCosts, compileMs, importData, lastImport, lessons, reset, check,
+  store, commands, ready, framesRendered, frameCpuMs, viewCosts, compileMs, pixelRatio, importData, lastImport, lessons, reset, check,
 }: TestApiDeps): GimbalLabApi {
   const api: GimbalLabApi = {
     ready,
@@ -143,7 +150,7 @@ export function installTestApi({
     },
     reset,
     stats() {
-      return { framesRendered: framesRendered(), frameCpuMs: frameCpuMs(), views: viewCosts(), compileMs: compileMs() };
+      return { framesRendered: framesRendered(), frameCpuMs: frameCpuMs(), views: viewCosts(), compileMs: compileMs(), pixelRatio: pixelRatio() };
     },
   };
   window.gimbalLab = api;

@@ -8,8 +8,8 @@ import {
   type EulerFrame, type EulerOrder, type Quat, type Vec3,
 } from '../../src/math';
 
-const DEG = Math.PI / 180;
-const AXIS = { x: vec3(1, 0, 0), y: vec3(0, 1, 0), z: vec3(0, 0, 1) } as const;
+export const DEG = Math.PI / 180;
+export const AXIS = { x: vec3(1, 0, 0), y: vec3(0, 1, 0), z: vec3(0, 0, 1) } as const;
 type Letter = keyof typeof AXIS;
 
 /** A field to fill: a number by its label, a radio option in a group, or a list box option. */
@@ -23,7 +23,7 @@ export function numbers(text: string): number[] {
   return [...text.replace(/−/g, '-').matchAll(/-?\d+(?:\.\d+)?/g)].map((m) => Number(m[0]));
 }
 
-function tuple(text: string, after: string, count: number): number[] {
+export function tuple(text: string, after: string, count: number): number[] {
   const start = text.indexOf(after);
   if (start < 0) throw new Error(`"${after}" not in: ${text}`);
   const open = text.indexOf('(', start);
@@ -33,7 +33,7 @@ function tuple(text: string, after: string, count: number): number[] {
   return values;
 }
 
-const q4 = (v: number[]): Quat => quat(v[0]!, v[1]!, v[2]!, v[3]!);
+export const q4 = (v: number[]): Quat => quat(v[0]!, v[1]!, v[2]!, v[3]!);
 const fixed = (v: number, digits = 4) => Number(v.toFixed(digits));
 const signedAxis = (v: Vec3) => {
   const c = [v.x, v.y, v.z];
@@ -42,7 +42,7 @@ const signedAxis = (v: Vec3) => {
 };
 const rad3 = (d: number[]) => [d[0]! * DEG, d[1]! * DEG, d[2]! * DEG] as const;
 
-function match(text: string, pattern: RegExp): RegExpMatchArray {
+export function match(text: string, pattern: RegExp): RegExpMatchArray {
   const m = text.replace(/−/g, '-').match(pattern);
   if (!m) throw new Error(`${pattern} does not match: ${text}`);
   return m;

@@ -1,0 +1,106 @@
+// What a student who wants the ✓ without the idea does with a question: puts its numbers into
+// the lab (as keys, an order, a playhead), as the old hints told them to, so that every readout,
+// figure and description could compute the answer for them. Parsed from the question text with
+// the same patterns as the solvers; each setup goes through window.gimbalLab like a test would.
+import type { Page } from '@playwright/test';
+import { fromAxisAngle, multiply, type Quat } from '../../src/math';
+import { AXIS, DEG, match, numbers, q4, tuple } from './lessonSolvers';
+
+type Letter = keyof typeof AXIS;
+type SceneInput = Parameters<Window['gimbalLab']['setScene']>[0];
+
+const plain = (q: Quat) => ({ w: q.w, x: q.x, y: q.y, z: q.z });
+const IDENTITY = { w: 1, x: 0, y: 0, z: 0 };
+const turn = (sign: string, degrees: string, axis: string) => fromAxisAngle(AXIS[axis as Letter], (sign === '-' ? -1 : 1) * Number(degrees) * DEG);
+
+/** The scene (or scenes, applied in turn) that puts the question's numbers into the lab. */
+export const LAB_SETUPS: Record<string, (question: string) => SceneInput[]> = {
+  tweening(question) {
+    const [, cycle, at] = match(question, /cycleInterval ([\d.]+) s.*At t = ([\d.]+) s/);
+    return [{ time: (Number(at) % Number(cycle)) / Number(cycle) }];
+  },
+  'euler-order'(question) {
+    const [, frame, order, given] = match(question, /given as (intrinsic|extrinsic) ([XYZ]{3}) with \(a, b, c\) = \(([^)]*)\)/);
+    const [, , targetFrame, targetOrder] = match(question, /of (the same pose|the inverse pose).* in (intrinsic|extrinsic) ([XYZ]{3})\./);
+    const angles = numbers(given!) as [number, number, number];
+    return [
+      { order: order as 'XYZ', frame: frame as 'intrinsic', keyframes: [{ time: 0, euler: [0, 0, 0] }, { time: 2, euler: angles }], time: 2 },
+      { order: targetOrder as 'XYZ', frame: targetFrame as 'intrinsic' },
+    ];
+  },
+  'gimbal-lock'() {
+    return [{ time: 2 }];
+  },
+  'axis-angle'(question) {
+    const [, s1, a1, x1, s2, a2, x2, about] = match(question, /turns ([+-])(\d+)° about ([xyz]) .*then ([+-])(\d+)° about ([xyz]) \((the body|the fixed)/);
+    const q1 = turn(s1!, a1!, x1!);
+    const q2 = turn(s2!, a2!, x2!);
+    const q = about === 'the body' ? multiply(q1, q2) : multiply(q2, q1);
+    return [{ keyframes: [{ time: 0, q: IDENTITY }, { time: 2, q: plain(q) }], time: 2 }];
+  },
+  'quaternion-algebra'(question) {
+    return [{ keyframes: [{ time: 0, q: plain(q4(tuple(question, 'q₁ =', 4))) }, { time: 2, q: plain(q4(tuple(question, 'p =', 4))) }], time: 2 }];
+  },
+  'quaternion-rotation'(question) {
+    return [{ keyframes: [{ time: 0, q: IDENTITY }, { time: 2, q: plain(q4(tuple(question, 'q =', 4))) }], time: 2 }];
+  },
+  composition(question) {
+    const [, s1, a1, x1, s2, a2, x2, about] = match(question, /q₁ is a turn of ([+-])(\d+)° about ([xyz]); q₂ is a turn of ([+-])(\d+)° about ([xyz])\. .* about the (fixed world|body's own)/);
+    const q1 = turn(s1!, a1!, x1!);
+    const q2 = turn(s2!, a2!, x2!);
+    const q = about === 'fixed world' ? multiply(q2, q1) : multiply(q1, q2);
+    return [{ keyframes: [{ time: 0, q: IDENTITY }, { time: 1, q: plain(q1) }, { time: 2, q: plain(q) }], time: 2 }];
+  },
+  'double-cover'(question) {
+    const [, letter, rate, at] = match(question, /about ([xyz]) at (\d+)°\/s.*At t = ([\d.]+) s/);
+    // Keys every 90° of the body's turn, each quaternion followed on from the last (the direct path).
+    const keyframes = Array.from({ length: 9 }, (_, k) => ({ time: (90 * k) / Number(rate), q: plain(fromAxisAngle(AXIS[letter as Letter], 90 * k * DEG)) }));
+    return [{ keyframes, compare: ['slerp', 'squad'], slerpPath: 'direct', time: Number(at) }];
+  },
+  'quaternion-matrix'() {
+    return [];
+  },
+  sphere(question) {
+    return [{ keyframes: [{ time: 0, q: IDENTITY }, { time: 2, q: plain(q4(tuple(question, 'q =', 4))) }], time: 2 }];
+  },
+  'slerp-vs-euler'(question) {
+    const q0 = q4(tuple(question, 'q₀ =', 4));
+    const q1 = q4(tuple(question, 'q₁ =', 4));
+    const [, u] = match(question, /at u = ([\d.]+)/);
+    return [{ keyframes: [{ time: 0, q: plain(q0) }, { time: 1, q: plain(q1) }], compare: ['euler', 'slerp'], slerpPath: 'direct', time: Number(u) }];
+  },
+  nlerp(question) {
+    const [, theta, u] = match(question, /Two keys (\d+)° apart .* u = ([\d.]+)/);
+    return [{ keyframes: [{ time: 0, q: IDENTITY }, { time: 1, q: plain(fromAxisAngle(AXIS.y, Number(theta) * DEG)) }], compare: ['nlerp', 'slerp'], slerpPath: 'shortest', time: Number(u) }];
+  },
+  'several-keys'(question) {
+    let q: Quat = { w: 1, x: 0, y: 0, z: 0 };
+    let time = 0;
+    const keyframes = [{ time: 0, q: IDENTITY }];
+    for (const [, a, axis, s] of question.matchAll(/(\d+)° about (?:the body's )?([xyz]) in ([\d.]+) s/g)) {
+      q = multiply(q, fromAxisAngle(AXIS[axis as Letter], Number(a) * DEG));
+      time += Number(s);
+      keyframes.push({ time, q: plain(q) });
+    }
+    return [{ keyframes, compare: ['slerp', 'squad'], slerpPath: 'shortest', time: keyframes[1]!.time }];
+  },
+  'lock-everywhere'() {
+    return [];
+  },
+};
+
+/** Everything the page says: its text, accessible names and values, typeset formulas' sources, field contents. */
+export async function harvest(page: Page): Promise<string> {
+  return page.evaluate(() => {
+    const texts = [document.body.innerText];
+    const visible = (el: Element) => el.closest('[hidden], .is-held') === null && (el as HTMLElement).offsetParent !== null;
+    for (const el of document.querySelectorAll('[aria-label], [aria-valuetext], [title]')) {
+      if (!visible(el)) continue;
+      texts.push(el.getAttribute('aria-label') ?? '', el.getAttribute('aria-valuetext') ?? '', el.getAttribute('title') ?? '');
+    }
+    for (const el of document.querySelectorAll('annotation')) if (visible(el.closest('.katex') ?? el)) texts.push(el.textContent ?? '');
+    for (const el of document.querySelectorAll('input')) if (visible(el)) texts.push(el.value);
+    for (const el of document.querySelectorAll('.view-live, .view-alert')) texts.push(el.textContent ?? '');
+    return texts.join('\n');
+  });
+}

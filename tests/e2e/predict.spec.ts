@@ -1,0 +1,93 @@
+// Predict, then see: while a question is open nothing on the page answers it, even after the
+// student has put the question's numbers into the lab. For every lesson, a copier sets the lab
+// up as the old hints said (labSetups.ts), reads everything the page says on every tab, finds no
+// number that answers the question, types the closest it could read, and does not get it right;
+// once the question is answered the same displays show the value again (so the check can fail).
+// Reasoning from the question text alone completes every task: lessons.spec.ts.
+import { test as base, expect, type Page } from '@playwright/test';
+import { LESSONS } from '../../src/lessons/catalogue';
+import { harvest, LAB_SETUPS } from './labSetups';
+import { fillAnswer, numbers, SOLVERS, submit, taskRegion, type Fill } from './lessonSolvers';
+
+/** Lessons whose answer a display states once the question is answered (the held values come back). */
+const REVEAL_SHOWS = new Set(['euler-order', 'gimbal-lock', 'axis-angle', 'composition', 'double-cover', 'quaternion-rotation']);
+const SEEDS = [7, 1234];
+const TABS = ['Rig', 'Keyframes', 'Readouts', 'Lesson'] as const;
+
+/** How close a number on the page must be to an answer to give it away (the panels round to these). */
+const giveaway = (answer: number) => (Math.abs(answer) < 2 ? 0.0011 : 0.051);
+
+function leaks(text: string, question: string, fills: readonly Fill[]): string[] {
+  const inQuestion = new Set(numbers(question));
+  const shown = numbers(text).filter((n) => !inQuestion.has(n));
+  const found: string[] = [];
+  for (const fill of fills) {
+    if (!('value' in fill) || Math.abs(fill.value) < 0.01) continue;
+    const hit = shown.find((n) => Math.abs(n - fill.value) <= giveaway(fill.value));
+    if (hit !== undefined) found.push(`${fill.label} = ${fill.value} shown as ${hit}`);
+  }
+  return found;
+}
+
+/** Everything on every tab, after the lab has been set up; the key editor with key 2 selected. */
+async function readEverything(page: Page): Promise<string> {
+  const parts: string[] = [];
+  for (const tab of TABS) {
+    await page.getByRole('tab', { name: tab, exact: true }).click();
+    if (tab === 'Keyframes') await page.locator('#ke-key-1').click();
+    // Readouts typeset on the next animation frames (and KaTeX may still be loading).
+    if (tab === 'Readouts') await expect(page.locator('.readout-formula').first()).not.toBeEmpty();
+    await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+    parts.push(await harvest(page));
+  }
+  return parts.join('\n');
+}
+
+base.describe('while a question is open, nothing on screen answers it', () => {
+  base.describe.configure({ mode: 'serial' });
+  let page: Page;
+  const errors: string[] = [];
+  base.beforeAll(async ({ browser }, info) => {
+    page = await browser.newPage({ baseURL: info.project.use.baseURL, viewport: { width: 1280, height: 720 } });
+    page.on('console', (message) => message.type() === 'error' && errors.push(message.text()));
+    page.on('pageerror', (error) => errors.push(error.message));
+    await page.goto('./');
+    await page.evaluate(() => window.gimbalLab.ready);
+  });
+  base.afterEach(() => expect(errors).toEqual([]));
+  base.afterAll(() => page.close());
+
+  for (const lesson of LESSONS) {
+    base(`${lesson.id}: a copier who sets the question up in the lab reads no answer, and does not get it right`, async () => {
+      base.setTimeout(120_000);
+      for (const seed of SEEDS) {
+        await page.evaluate(() => window.gimbalLab.reset());
+        await page.getByRole('navigation', { name: 'Lessons' }).getByRole('button', { name: new RegExp(`— ${lesson.title.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}$`) }).click();
+        await page.evaluate((s) => window.gimbalLab.setScene({ seed: s }), seed);
+        const { question } = (await page.evaluate(() => window.gimbalLab.getState().task))!;
+        const fills = SOLVERS[lesson.id]!(question);
+        for (const scene of LAB_SETUPS[lesson.id]!(question)) await page.evaluate((s) => window.gimbalLab.setScene(s), scene);
+        const text = await readEverything(page);
+        expect(leaks(text, question, fills), `${lesson.id}, seed ${seed}`).toEqual([]);
+
+        // The copier types the closest numbers it could read (and the right choices, as a guess would).
+        const shown = numbers(text);
+        const copied = fills.map((f) => ('value' in f ? { label: f.label, value: shown.reduce((a, b) => (Math.abs(b - f.value) < Math.abs(a - f.value) ? b : a), 0) } : f));
+        const numeric = fills.some((f) => 'value' in f && Math.abs(f.value) >= 0.01);
+        await page.getByRole('tab', { name: 'Lesson', exact: true }).click();
+        await fillAnswer(page, copied);
+        await submit(page);
+        if (numeric) expect((await page.evaluate(() => window.gimbalLab.getState().task))!.verdict, `${lesson.id}, seed ${seed}`).not.toBe('right');
+        if ((await page.evaluate(() => window.gimbalLab.getState().task))!.phase === 'asking') await submit(page);
+        expect((await page.evaluate(() => window.gimbalLab.getState().task))!.done).toBe(false);
+
+        // Answered: the held displays give their values again (this check could fail).
+        if (REVEAL_SHOWS.has(lesson.id)) {
+          for (const scene of LAB_SETUPS[lesson.id]!(question)) await page.evaluate((s) => window.gimbalLab.setScene(s), scene);
+          expect(leaks(await readEverything(page), question, fills).length, `${lesson.id}: after the answer`).toBeGreaterThan(0);
+        }
+      }
+      await expect(taskRegion(page)).toBeVisible();
+    });
+  }
+});
