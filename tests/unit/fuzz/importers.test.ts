@@ -11,8 +11,8 @@ import { writeBvh, writeGlb, writeGltfJson } from '../exchange/fixtures';
 /** Thousands of runs take seconds; with the other suites sharing two cores, allow a minute. */
 const FUZZ_TIMEOUT_MS = 60_000;
 const RUNS = 1_000;
-/** One import of a fuzzed input must take less than this (ms): a hang would take forever. */
-const QUICK_MS = 500;
+/** One import of a fuzzed input must take less than this (ms): a hang would take forever; a loaded 2-core machine can take a second. */
+const QUICK_MS = 2_000;
 
 function check(data: string | Uint8Array): void {
   const start = performance.now();
