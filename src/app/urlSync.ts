@@ -4,7 +4,7 @@
 // format is src/model/urlState.ts.
 import type { Commands } from '../model/commands';
 import type { AppState, Store } from '../model/store';
-import { encodeScene, sceneFromHash } from '../model/urlState';
+import { sceneFromHash, stateHash } from '../model/urlState';
 
 /** The hash follows changes at most this often, so playback does not flood the history API. */
 export const HASH_UPDATE_MS = 250;
@@ -25,8 +25,7 @@ export interface UrlSyncOptions {
  * address bar, untouched, until the student changes the scene, so it can be read and mended.
  */
 export function mountUrlSync(store: Store, commands: Commands, { onNotice }: UrlSyncOptions): UrlSync {
-  const hashOf = (state: AppState) =>
-    `#${encodeScene(state.scene, state.time, { lesson: state.session.lesson, seed: state.session.linkSeed })}`;
+  const hashOf = (state: AppState) => `#${stateHash(state)}`;
   let written = '';
   /** A bad link is in the address bar: leave it there until the scene changes. */
   let holding = false;

@@ -155,7 +155,7 @@ export const axisAngle: Lesson = {
     { caption: `Euler's theorem: the end result is one turn of ${fmt(deg(PRESET_TURN.angle), 0)}° about the diagonal ${presetAxis}.`, time: 2 },
   ],
   task: {
-    withhold: ['quaternion'],
+    withhold: ['quaternion', 'path-measures'],
     prompt: 'Two turns in a row are one turn: find its axis and angle, twice in a row.',
     rounds: 2,
     make: axisAngleChallenge,

@@ -158,7 +158,7 @@ export const composition: Lesson = {
     { caption: 'Then q₂: a quarter turn about the body\'s own x (the nose): the composite is q₁q₂.', time: 2 },
   ],
   task: {
-    withhold: ['quaternion', 'matrix', 'quaternion-algebra'],
+    withhold: ['quaternion', 'matrix', 'quaternion-algebra', 'path-measures'],
     prompt: 'Predict the product of two turns, and the pose the body ends in, twice in a row.',
     rounds: 2,
     make: compositionChallenge,

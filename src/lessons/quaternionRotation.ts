@@ -214,7 +214,7 @@ export const quaternionRotation: Lesson = {
     { caption: 'q v q̄ turns x to y; the lecture\'s q̄ v q would turn it to −y.', time: 2 },
   ],
   task: {
-    withhold: ['quaternion-algebra'],
+    withhold: ['quaternion-algebra', 'matrix'],
     prompt: 'Rotate a vector with a quaternion sandwich, q v q̄ or the lecture\'s q̄ v q.',
     rounds: 1,
     make: rotateChallenge,

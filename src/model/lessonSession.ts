@@ -25,7 +25,7 @@ export const WITHHELD_FACTS = [
   'euler-angles',
   /** Products, inverses and conjugates of quaternions (the readouts' calculator). */
   'quaternion-algebra',
-  /** The quaternion and axis-angle of the orientation on show (readouts). */
+  /** The quaternion and axis-angle of the orientation on show (readouts, the key editor). */
   'quaternion',
   /** The rotation matrix of the orientation on show (readouts). */
   'matrix',
@@ -106,10 +106,20 @@ export interface LessonRules {
  * the lab computed (a new order, a quaternion's angles), or for what survives the lock the rig
  * is in (at lock the computed angles carry the surviving combination in the first angle).
  */
-export function rigAnglesHeld(session: LessonSession, scene: Scene, locked: boolean): boolean {
+export function rigAnglesHeld(session: LessonSession, scene: Scene, locked: boolean, time: number): boolean {
+  if (betweenKeysHeld(session, scene, time)) return true;
   const computed = scene.compare[0] !== 'euler' || scene.keyframes.some((k) => k.derived === true);
   if (!computed) return false;
   return isWithheld(session, 'euler-angles') || (locked && isWithheld(session, 'lock-combination'));
+}
+
+/**
+ * True when the open question asks for a value along an interpolation and the playhead is
+ * between keys: then every number describing the orientation there (angles, quaternion,
+ * matrix) would answer it.
+ */
+export function betweenKeysHeld(session: LessonSession, scene: Scene, time: number): boolean {
+  return isWithheld(session, 'interpolation') && !scene.keyframes.some((k) => k.time === time);
 }
 
 /** The placeholder a panel shows in place of a withheld value. */

@@ -47,6 +47,11 @@ export function encodeScene(scene: Scene, time: number, session: LinkSession = {
   return parts.map(([name, value]) => `${name}=${value}`).join('&');
 }
 
+/** The hash of the whole state a link carries: the scene, the playhead, the open lesson and its question's seed. */
+export function stateHash(state: { readonly scene: Scene; readonly time: number; readonly session: { readonly lesson: string; readonly linkSeed: number } }): string {
+  return encodeScene(state.scene, state.time, { lesson: state.session.lesson, seed: state.session.linkSeed });
+}
+
 export type HashResult = { ok: true; input: SceneInput } | { ok: false; error: string };
 
 class HashError extends Error {}

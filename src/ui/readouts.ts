@@ -14,7 +14,7 @@ import { eulerOf, orientationAt } from '../model/sampling';
 import { DEG, type Scene } from '../model/scene';
 import { METHOD_LABELS } from '../text/methods';
 import type { AppState, Store } from '../model/store';
-import { isWithheld, WITHHELD_TEXT, type LessonSession } from '../model/lessonSession';
+import { betweenKeysHeld, isWithheld, WITHHELD_TEXT, type LessonSession } from '../model/lessonSession';
 import { METHOD_CSS } from '../theme';
 
 /** While playing, readouts refresh about ten times a second: faster is unreadable anyway. */
@@ -144,7 +144,8 @@ function renderBlock(block: MethodBlock, slot: 0 | 1, scene: Scene, time: number
   block.eulerLabel.firstChild!.textContent = `Euler angles, ${scene.frame} ${scene.order}`;
   const combination = lockMeasure([euler.angles[0] * DEG, euler.angles[1] * DEG, euler.angles[2] * DEG], scene.order, scene.frame).combination;
   // While a lesson's question asks for one of these, it is held back until the answer is checked.
-  const held = (fact: Parameters<typeof isWithheld>[1]) => isWithheld(session, fact);
+  const between = betweenKeysHeld(session, scene, time);
+  const held = (fact: Parameters<typeof isWithheld>[1]) => between || isWithheld(session, fact);
   const lockText = held('lock-combination') ? `(gimbal lock: ${WITHHELD_TEXT})` : `(gimbal lock: only ${combinationText(combination)} is determined)`;
   block.lockNote.textContent = euler.locked ? lockText : '';
   typeset(block.formulas.euler, held('euler-angles') || (euler.locked && held('lock-combination')) ? WITHHELD_TEX : eulerTex(euler.angles));
@@ -190,7 +191,7 @@ export function mountReadouts(panel: HTMLElement, store: Store, options: Readout
     scheduled = false;
     if (root.closest('[hidden]') !== null) return;
     const state: AppState = store.get();
-    if (drawn && drawn.scene === state.scene && drawn.time === state.time && drawn.session.phase === state.session.phase && drawn.session.withhold === state.session.withhold) return;
+    if (drawn && drawn.scene === state.scene && drawn.time === state.time && drawn.session === state.session) return;
     const now = performance.now();
     if (state.playing && now - lastDraw < READOUT_MIN_INTERVAL_MS) {
       schedule(READOUT_MIN_INTERVAL_MS - (now - lastDraw));

@@ -352,7 +352,7 @@ export function mountRigControls(panel: HTMLElement, store: Store, commands: Com
       ? 'the selected one'
       : rigOnTarget(state) ? 'the one at the playhead' : 'the one nearest the playhead; changing an angle moves the playhead onto it';
     editing.textContent = `Editing keyframe ${rigEditTarget(state) + 1} (${why}).`;
-    const anglesHeld = rigAnglesHeld(state.session, state.scene, rig.locked);
+    const anglesHeld = rigAnglesHeld(state.session, state.scene, rig.locked, state.time);
     for (const control of controls) control.show(rig, false, anglesHeld);
     lock.show(rig, isWithheld(state.session, 'lock-combination'));
     picker.show(state);

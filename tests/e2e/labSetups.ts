@@ -3,7 +3,7 @@
 // figure and description could compute the answer for them. Parsed from the question text with
 // the same patterns as the solvers; each setup goes through window.gimbalLab like a test would.
 import type { Page } from '@playwright/test';
-import { fromAxisAngle, multiply, type Quat } from '../../src/math';
+import { conjugate, fromAxisAngle, fromEuler, multiply, type EulerFrame, type EulerOrder, type Quat } from '../../src/math';
 import { AXIS, DEG, match, numbers, q4, tuple } from './lessonSolvers';
 
 type Letter = keyof typeof AXIS;
@@ -21,10 +21,13 @@ export const LAB_SETUPS: Record<string, (question: string) => SceneInput[]> = {
   },
   'euler-order'(question) {
     const [, frame, order, given] = match(question, /given as (intrinsic|extrinsic) ([XYZ]{3}) with \(a, b, c\) = \(([^)]*)\)/);
-    const [, , targetFrame, targetOrder] = match(question, /of (the same pose|the inverse pose).* in (intrinsic|extrinsic) ([XYZ]{3})\./);
+    const [, which, targetFrame, targetOrder] = match(question, /of (the same pose|the inverse pose).* in (intrinsic|extrinsic) ([XYZ]{3})\./);
     const angles = numbers(given!) as [number, number, number];
+    const pose = fromEuler([angles[0] * DEG, angles[1] * DEG, angles[2] * DEG], order as EulerOrder, frame as EulerFrame);
+    // The inverse pose is entered as the conjugate quaternion (the lab then computes its angles).
+    const key = which === 'the same pose' ? { time: 2, euler: angles } : { time: 2, q: plain(conjugate(pose)) };
     return [
-      { order: order as 'XYZ', frame: frame as 'intrinsic', keyframes: [{ time: 0, euler: [0, 0, 0] }, { time: 2, euler: angles }], time: 2 },
+      { order: order as 'XYZ', frame: frame as 'intrinsic', keyframes: [{ time: 0, euler: [0, 0, 0] }, key], time: 2 },
       { order: targetOrder as 'XYZ', frame: targetFrame as 'intrinsic' },
     ];
   },
@@ -82,7 +85,8 @@ export const LAB_SETUPS: Record<string, (question: string) => SceneInput[]> = {
       time += Number(s);
       keyframes.push({ time, q: plain(q) });
     }
-    return [{ keyframes, compare: ['slerp', 'squad'], slerpPath: 'shortest', time: keyframes[1]!.time }];
+    // The speeds are the plots' business: the playhead stays at rest.
+    return [{ keyframes, compare: ['slerp', 'squad'], slerpPath: 'shortest', time: 0 }];
   },
   'lock-everywhere'() {
     return [];
@@ -92,14 +96,18 @@ export const LAB_SETUPS: Record<string, (question: string) => SceneInput[]> = {
 /** Everything the page says: its text, accessible names and values, typeset formulas' sources, field contents. */
 export async function harvest(page: Page): Promise<string> {
   return page.evaluate(() => {
-    const texts = [document.body.innerText];
-    const visible = (el: Element) => el.closest('[hidden], .is-held') === null && (el as HTMLElement).offsetParent !== null;
+    // The header is navigation (lesson numbers, buttons), never a value of the scene.
+    const header = document.querySelector<HTMLElement>('.app-header');
+    const texts = [document.body.innerText.replace(header?.innerText ?? '', '')];
+    const visible = (el: Element) =>
+      el.closest('[hidden], .is-held, .app-header') === null && (el as HTMLElement).offsetParent !== null;
     for (const el of document.querySelectorAll('[aria-label], [aria-valuetext], [title]')) {
       if (!visible(el)) continue;
       texts.push(el.getAttribute('aria-label') ?? '', el.getAttribute('aria-valuetext') ?? '', el.getAttribute('title') ?? '');
     }
     for (const el of document.querySelectorAll('annotation')) if (visible(el.closest('.katex') ?? el)) texts.push(el.textContent ?? '');
-    for (const el of document.querySelectorAll('input')) if (visible(el)) texts.push(el.value);
+    // Field contents; a slider's position is a picture, like the rings it turns (what it says is its aria-valuetext).
+    for (const el of document.querySelectorAll('input:not([type="range"])')) if (visible(el)) texts.push((el as HTMLInputElement).value);
     for (const el of document.querySelectorAll('.view-live, .view-alert')) texts.push(el.textContent ?? '');
     return texts.join('\n');
   });

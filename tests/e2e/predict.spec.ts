@@ -12,25 +12,43 @@ import { fillAnswer, numbers, SOLVERS, submit, taskRegion, type Fill } from './l
 /** Lessons whose answer a display states once the question is answered (the held values come back). */
 const REVEAL_SHOWS = new Set(['euler-order', 'gimbal-lock', 'axis-angle', 'composition', 'double-cover', 'quaternion-rotation']);
 const SEEDS = [7, 1234];
+/** Answers in a unit of their own: only a number shown in that unit gives them away (an angle is not a speed). */
+const UNITS: Record<string, string> = { 'several-keys': '°/s' };
 const TABS = ['Rig', 'Keyframes', 'Readouts', 'Lesson'] as const;
 
 /** How close a number on the page must be to an answer to give it away (the panels round to these). */
 const giveaway = (answer: number) => (Math.abs(answer) < 2 ? 0.0011 : 0.051);
 
-function leaks(text: string, question: string, fills: readonly Fill[]): string[] {
-  const inQuestion = new Set(numbers(question));
-  const shown = numbers(text).filter((n) => !inQuestion.has(n));
+/**
+ * The answers the page gives away, each with the words around it. Numbers in the question and
+ * in the lesson's prose (`allowed`: its worked examples) are not the app answering.
+ */
+function leaks(text: string, allowed: string, fills: readonly Fill[], unit = ''): string[] {
+  const inQuestion = new Set(numbers(allowed));
+  const plain = text.replace(/−/g, '-');
   const found: string[] = [];
   for (const fill of fills) {
     if (!('value' in fill) || Math.abs(fill.value) < 0.01) continue;
-    const hit = shown.find((n) => Math.abs(n - fill.value) <= giveaway(fill.value));
-    if (hit !== undefined) found.push(`${fill.label} = ${fill.value} shown as ${hit}`);
+    // (Numbers followed by × are the speed picker's factors, and K6 is a key's name, not values of the scene.)
+    for (const m of plain.matchAll(/(?<![A-Za-z\d.])-?\d+(?:\.\d+)?(?!\d|\.\d|×)/g)) {
+      const n = Number(m[0]);
+      if (inQuestion.has(n) || Math.abs(n - fill.value) > giveaway(fill.value)) continue;
+      if (unit && !plain.startsWith(unit, m.index! + m[0].length)) continue;
+      found.push(`${fill.label} = ${fill.value} shown in "${plain.slice(Math.max(0, m.index! - 50), m.index! + 20).replace(/\s+/g, ' ')}"`);
+      break;
+    }
   }
   return found;
 }
 
 /** Everything on every tab, after the lab has been set up; the key editor with key 2 selected. */
 async function readEverything(page: Page): Promise<string> {
+  // The views draw (and label) the new scene on their next frames: wait for two of them.
+  await page.evaluate(async () => {
+    const start = window.gimbalLab.stats().framesRendered;
+    const deadline = performance.now() + 3000;
+    while (window.gimbalLab.stats().framesRendered < start + 2 && performance.now() < deadline) await new Promise(requestAnimationFrame);
+  });
   const parts: string[] = [];
   for (const tab of TABS) {
     await page.getByRole('tab', { name: tab, exact: true }).click();
@@ -68,23 +86,39 @@ base.describe('while a question is open, nothing on screen answers it', () => {
         const fills = SOLVERS[lesson.id]!(question);
         for (const scene of LAB_SETUPS[lesson.id]!(question)) await page.evaluate((s) => window.gimbalLab.setScene(s), scene);
         const text = await readEverything(page);
-        expect(leaks(text, question, fills), `${lesson.id}, seed ${seed}`).toEqual([]);
+        const prose = await page.locator('.lesson-body').evaluate((body) =>
+          [...body.children].filter((e) => !e.classList.contains('lesson-widget')).map((e) => `${(e as HTMLElement).innerText} ${[...e.querySelectorAll('annotation')].map((a) => a.textContent).join(' ')}`).join('\n'),
+        );
+        // The times the copier gave its own keys and playhead are its numbers, not the app's.
+        const times = LAB_SETUPS[lesson.id]!(question).flatMap((scene) => [scene.time ?? 0, ...(scene.keyframes ?? []).map((k) => k.time)]);
+        const allowed = `${question}\n${prose}\n${times.join(' ')}`;
+        expect(leaks(text, allowed, fills, UNITS[lesson.id]), `${lesson.id}, seed ${seed}`).toEqual([]);
 
-        // The copier types the closest numbers it could read (and the right choices, as a guess would).
-        const shown = numbers(text);
+        // The copier types the closest numbers the app showed (not the question's own, which it
+        // did not need the app for), and the right choices, as a lucky guess would.
+        const given = new Set(numbers(allowed));
+        const unit = UNITS[lesson.id] ?? '';
+        const shown = [...text.replace(/−/g, '-').matchAll(/-?\d+(?:\.\d+)?/g)]
+          .filter((m) => !unit || text.replace(/−/g, '-').startsWith(unit, m.index! + m[0].length))
+          .map((m) => Number(m[0]))
+          .filter((n) => !given.has(n));
         const copied = fills.map((f) => ('value' in f ? { label: f.label, value: shown.reduce((a, b) => (Math.abs(b - f.value) < Math.abs(a - f.value) ? b : a), 0) } : f));
         const numeric = fills.some((f) => 'value' in f && Math.abs(f.value) >= 0.01);
+        // (A task of choices only gives a copier no number to copy: the leak check above is its test.)
+        if (!numeric) continue;
         await page.getByRole('tab', { name: 'Lesson', exact: true }).click();
         await fillAnswer(page, copied);
         await submit(page);
-        if (numeric) expect((await page.evaluate(() => window.gimbalLab.getState().task))!.verdict, `${lesson.id}, seed ${seed}`).not.toBe('right');
-        if ((await page.evaluate(() => window.gimbalLab.getState().task))!.phase === 'asking') await submit(page);
-        expect((await page.evaluate(() => window.gimbalLab.getState().task))!.done).toBe(false);
+        expect((await page.evaluate(() => window.gimbalLab.getState().task))!.verdict, `${lesson.id}, seed ${seed}`).not.toBe('right');
+        await submit(page);
+        expect((await page.evaluate(() => window.gimbalLab.getState().task))!).toMatchObject({ phase: 'answered', done: false });
 
         // Answered: the held displays give their values again (this check could fail).
-        if (REVEAL_SHOWS.has(lesson.id)) {
+        // (Only where the answer has a number of its own: some answers are the question's numbers rearranged.)
+        const own = fills.some((f) => 'value' in f && Math.abs(f.value) >= 0.01 && ![...given].some((n) => Math.abs(n - f.value) <= giveaway(f.value)));
+        if (REVEAL_SHOWS.has(lesson.id) && own) {
           for (const scene of LAB_SETUPS[lesson.id]!(question)) await page.evaluate((s) => window.gimbalLab.setScene(s), scene);
-          expect(leaks(await readEverything(page), question, fills).length, `${lesson.id}: after the answer`).toBeGreaterThan(0);
+          expect(leaks(await readEverything(page), allowed, fills).length, `${lesson.id}: after the answer`).toBeGreaterThan(0);
         }
       }
       await expect(taskRegion(page)).toBeVisible();

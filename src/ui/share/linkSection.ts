@@ -4,7 +4,7 @@
 import { button, el } from '../../dom/el';
 import type { Commands } from '../../model/commands';
 import type { AppState, Store } from '../../model/store';
-import { encodeScene } from '../../model/urlState';
+import { stateHash } from '../../model/urlState';
 import { section } from './section';
 
 /** While playing, the Link box follows the playhead at most this often. */
@@ -39,13 +39,12 @@ export class LinkSection {
   }
 
   private link(): string {
-    const { scene, time } = this.store.get();
-    return `${location.href.split('#')[0]}#${encodeScene(scene, time)}`;
+    return `${location.href.split('#')[0]}#${stateHash(this.store.get())}`;
   }
 
   /** Keeps the Link box on the current scene and playhead (throttled while they change quickly). */
   private follow(state: AppState, previous: AppState): void {
-    if (state.scene === previous.scene && state.time === previous.time) return;
+    if (state.scene === previous.scene && state.time === previous.time && state.session.lesson === previous.session.lesson && state.session.linkSeed === previous.session.linkSeed) return;
     if (this.timer !== null) return;
     this.timer = setTimeout(() => {
       this.timer = null;

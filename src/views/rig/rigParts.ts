@@ -186,8 +186,11 @@ export class RigParts {
     this.bearingMaterial.color.setHex(palette.wire);
   }
 
-  /** Poses the rings for `rig`'s angles; the lock highlight and the weak axis come from `lockState`. */
-  pose(rig: RigState, lockState: RigState): void {
+  /**
+   * Poses the rings for `rig`'s angles; the lock highlight and the weak axis come from `lockState`.
+   * `anglesHeld`: a lesson's open question asks for these angles, so the ring labels do not say them.
+   */
+  pose(rig: RigState, lockState: RigState, anglesHeld = false): void {
     const palette = this.palette!;
     const radians = [rig.angles[0] * DEG, rig.angles[1] * DEG, rig.angles[2] * DEG] as const;
     const rotations = ringRotations(radians, rig.order, rig.frame);
@@ -211,7 +214,7 @@ export class RigParts {
       // The ring's letter sits on its hoop halfway between its own pins and its child's.
       const across = axisVector(spec.hoopNormal).cross(axis);
       ring.label.object.position.copy(axis).addScaledVector(across, TAG_SIDE[k as 0 | 1 | 2]).setLength(RING_RADII[k as 0 | 1 | 2] + 0.2);
-      ring.label.element.textContent = `${ANGLE_NAMES[spec.angle]} ${fmt(rig.angles[spec.angle], 0)}°`;
+      ring.label.element.textContent = `${ANGLE_NAMES[spec.angle]} ${anglesHeld ? '?' : `${fmt(rig.angles[spec.angle], 0)}°`}`;
       ring.label.element.style.color = cssColor(color);
       ring.label.element.classList.toggle('is-locked', lit);
     });

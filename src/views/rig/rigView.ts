@@ -163,7 +163,7 @@ class RigView extends View3D {
     }
     const held = isWithheld(state.session, 'lock-combination');
     const rig = rigState(state.scene, state.time);
-    const anglesHeld = rigAnglesHeld(state.session, state.scene, rig.locked);
+    const anglesHeld = rigAnglesHeld(state.session, state.scene, rig.locked, state.time);
     if (state.scene === this.lastScene && state.time === this.lastTime && held === this.held && anglesHeld === this.anglesHeld) return;
     this.lastScene = state.scene;
     this.lastTime = state.time;
@@ -181,7 +181,7 @@ class RigView extends View3D {
 
   /** Draws `rig`'s angles; the lock highlight, banner and weak axis come from `lockState`. */
   private show(rig: RigState, lockState: RigState): void {
-    this.parts.pose(rig, lockState);
+    this.parts.pose(rig, lockState, this.anglesHeld);
     this.overlay.show(rig, lockState.locked, lockState, this.palette, this.held, this.anglesHeld);
     this.labelsDirty = true;
   }
@@ -218,11 +218,11 @@ export function mountGimbalRig(
   host: RenderHost | null,
 ): GimbalRig {
   let last = '';
-  const narrator = new ViewNarrator(element, 'rig', rigNarration(), ['lock-combination', 'euler-angles'], true);
+  const narrator = new ViewNarrator(element, 'rig', rigNarration(), ['lock-combination', 'euler-angles', 'interpolation'], true);
   const describe = () => {
     const { scene, time, session } = state.get();
     const rig = rigState(scene, time);
-    const text = describeRig(rig, isWithheld(session, 'lock-combination'), rigAnglesHeld(session, scene, rig.locked));
+    const text = describeRig(rig, isWithheld(session, 'lock-combination'), rigAnglesHeld(session, scene, rig.locked, time));
     if (text !== last) element.setAttribute('aria-label', (last = text));
     narrator.update(state.get());
   };

@@ -76,7 +76,7 @@ class StageView extends View3D {
     this.narrator = new ViewNarrator(element, 'stage', {
       live: (state) => stageLive(state.scene, state.time, NOSE),
       full: (state) => stageFull(state.scene, state.time, NOSE, this.layout),
-    }, ['quaternion', 'path-measures']);
+    }, ['quaternion', 'path-measures', 'interpolation', 'lock-combination']);
     bar.append(this.layoutButton, button('Reset view', () => this.placeCamera(), { label: 'Reset the stage camera' }), this.narrator.toggle);
     this.placeCamera();
     this.controls.saveState();
