@@ -69,7 +69,7 @@ function lockChallenge(random: Random): Challenge {
   };
   return {
     question: [
-      p(`The rig now shows ${frame} ${order} with a = ${degText(a, 0)}, b = ${degText(b, 0)}, c = ${degText(c, 0)}: locked. Which combination of a and c is all that is left, and what is its value?`),
+      p(`At key 2 (2 s on the timeline) the rig shows ${frame} ${order} with a = ${degText(a, 0)}, b = ${degText(b, 0)}, c = ${degText(c, 0)}: locked. Which combination of a and c is all that is left, and what is its value?`),
     ],
     situation: pose,
     fields: [

@@ -60,7 +60,8 @@ export function createLessonCommands({ store, commands, progress, onUnknownLesso
     const myScene = before.scene === before.session.lessonScene ? before.session.myScene : before.scene;
     const situation = rules.situation(before.session, opened) as SceneInput | undefined;
     commands.setScene(
-      { ...lesson.preset, time: lesson.steps[opened.step]?.time ?? lesson.preset.time, ...situation },
+      // The question's scene, at the step's moment (a presenter's step 1 starts at its own time).
+      { ...lesson.preset, ...situation, time: lesson.steps[opened.step]?.time ?? lesson.preset.time },
       `Lesson ${lessonIndex(lesson.id) + 1}: ${lesson.title}`,
       (scene) => withLinkSeed(Object.freeze({ ...opened, myScene, lessonScene: scene })),
     );

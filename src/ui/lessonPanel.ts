@@ -101,7 +101,8 @@ class LessonNav {
       done.setAttribute('aria-hidden', 'true');
       const b = button('', () => open(lesson.id), { className: 'lesson-link', title: `Lesson ${i + 1}: ${lesson.title}` });
       b.dataset.lesson = lesson.id;
-      b.append(el('span', 'lesson-number', String(i + 1)), el('span', 'lesson-short', lesson.short), done);
+      // The full title shows where the lessons fold into a menu (phones, tablets); the header row has room for a word.
+      b.append(el('span', 'lesson-number', String(i + 1)), el('span', 'lesson-short', lesson.short), el('span', 'lesson-full', lesson.title), done);
       return { button: b, done, lesson, number: i + 1 };
     });
     nav.replaceChildren(...this.buttons.map((b) => b.button));

@@ -76,7 +76,7 @@ class RigOverlay {
     this.keys.show(rig, anglesHeld);
     this.banner.classList.toggle('is-locked', locked);
     this.banner.textContent = locked
-      ? `Gimbal lock: ${held ? 'which of a + c, a − c counts?' : `only ${combinationText(lockState.measure.combination)} counts`}, 3 → 2 degrees of freedom`
+      ? `Gimbal lock: ${held ? 'one combination of a and c counts (which one? predict first)' : `only ${combinationText(lockState.measure.combination)} counts`}, 3 → 2 degrees of freedom`
       : `Lock gauge ${formatSpan(lockState.measure.span)}`;
   }
 }
