@@ -154,12 +154,12 @@ class StageView extends View3D {
     this.legend.replaceChildren(
       ...(overlay
         ? [
-            legendItem('legend-mark', METHOD_CSS[compare[0]], `solid: ${METHOD_LABELS[compare[0]]}`),
-            legendItem('legend-mark', METHOD_CSS[compare[1]], `ghost: ${METHOD_LABELS[compare[1]]}`),
+            legendItem('legend-mark', `var(--m-${compare[0]}, ${METHOD_CSS[compare[0]]})`, `solid: ${METHOD_LABELS[compare[0]]}`),
+            legendItem('legend-mark', `var(--m-${compare[1]}, ${METHOD_CSS[compare[1]]})`, `ghost: ${METHOD_LABELS[compare[1]]}`),
           ]
         : []),
-      legendItem('legend-mark', '#e6edf3', 'nose path'),
-      legendItem('legend-mark legend-mark-faint legend-mark-dashed', '#e6edf3', 'top (fin) path'),
+      legendItem('legend-mark', 'var(--view-ink)', 'nose path'),
+      legendItem('legend-mark legend-mark-faint legend-mark-dashed', 'var(--view-ink)', 'top (fin) path'),
     );
     this.builtLayout = this.layout;
     this.labelsDirty = true;
