@@ -108,6 +108,7 @@ const lessonsLoaded = import('./ui/lessonUi').then(({ mountLessonUi }) => {
   lessons = mountLessonUi({
     store, commands, nav: $('lessons-nav'), panel: tabs.panels.lesson!, progress,
     showPanel: () => tabs.select('lesson'), views: $('views'), actions: $('header-actions'), header, app: $('app'),
+    offerCheck: () => tabs.select('check'),
     onUnknownLesson: (id) => share.showLinkNotice(`This scene names a lesson "${id}" that this Gimbal Lab does not have, so no lesson was opened.`),
   });
 });

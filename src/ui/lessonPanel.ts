@@ -54,6 +54,8 @@ export interface LessonDeps {
   showPanel(): void;
   /** The scene names a lesson id that is not one of ours (a link, setScene): say so. */
   onUnknownLesson?(id: string): void;
+  /** Brings up the concept check (offered before the first lesson and after the last). */
+  offerCheck?(): void;
 }
 
 function sameContent(a: Scene, b: Scene): boolean {
@@ -130,6 +132,7 @@ class LessonPanel implements LessonController {
   private readonly progressLine = el('p', 'lesson-progress');
   private stepButtons: HTMLButtonElement[] = [];
   private backButton: HTMLButtonElement | null = null;
+  private afterCheck: HTMLButtonElement | null = null;
   private readonly nav: LessonNav;
   private readonly card: TaskCard;
   readonly commands: LessonCommands;
@@ -195,7 +198,12 @@ class LessonPanel implements LessonController {
   }
 
   private renderProgress(): void {
-    setText(this.progressLine, `${this.completed().length} of ${LESSONS.length} lessons done (kept in this browser).`);
+    const done = this.completed().length;
+    setText(this.progressLine, `${done} of ${LESSONS.length} lessons done (kept in this browser).`);
+    // After the last lesson: the concept check again, to see what was learned.
+    this.afterCheck ??= button('Take the after-check', () => this.deps.offerCheck?.(), { className: 'lesson-offer-check' });
+    this.afterCheck.hidden = done < LESSONS.length || !this.deps.offerCheck;
+    if (!this.afterCheck.isConnected) this.progressLine.after(this.afterCheck);
   }
 
   private intro(): void {
@@ -205,6 +213,12 @@ class LessonPanel implements LessonController {
       el('p', undefined, `${LESSONS.length} short lessons follow the lecture "Animation and Quaternions", from keyframes to SQUAD. Each switches the views to a scene of its own and asks questions with fresh numbers: predict, press Check, and the app shows what happens and why. Pick one in the header, or start with the first.`),
       button(`Start lesson 1: ${LESSONS[0]!.title}`, () => this.open(LESSONS[0]!.id), { className: 'lesson-start' }),
     );
+    if (this.deps.offerCheck) {
+      intro.append(
+        el('p', undefined, 'Before you start, you may take a short concept check (16 predictions, no grades): after the lessons, a second one shows what you learned. Skip it if you like.'),
+        button('Take the concept check first', () => this.deps.offerCheck?.(), { className: 'lesson-offer-check' }),
+      );
+    }
     this.article.replaceChildren(intro, this.footer);
   }
 

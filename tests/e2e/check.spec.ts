@@ -42,10 +42,15 @@ test('a student takes the before-check, does two lessons, takes the after-check 
   test.setTimeout(120_000);
   await app.open();
   expect((await app.state()).check).toMatchObject({ phase: 'idle', pre: null, post: null, total: ITEM_COUNT });
-  await openCheck(page);
+  // The Lesson panel offers the check before the first lesson.
+  await page.getByRole('tabpanel', { name: 'Lesson' }).getByRole('button', { name: 'Take the concept check first' }).click();
   const panel = page.locator('#panel-check');
   await panel.getByRole('button', { name: 'Take the before-check' }).click();
   expect((await app.state()).check).toMatchObject({ phase: 'before', item: 0, answered: 0 });
+  // While it runs the lab waits: no view, timeline or other panel can be set up to answer an item.
+  await expect(page.getByTestId('view-gimbal')).toBeHidden();
+  await expect(page.getByRole('button', { name: 'Play' })).toBeHidden();
+  await expect(page.getByRole('tab', { name: 'Readouts' })).toBeHidden();
   // Keyboard: the item's heading has focus; Tab reaches the radio group, arrows choose.
   await expect(panel.getByRole('heading', { name: `Item 1 of ${ITEM_COUNT}` })).toBeFocused();
   await page.keyboard.press('Tab');

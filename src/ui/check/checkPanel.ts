@@ -15,6 +15,8 @@ import { resultsView } from './results';
 import './check.css';
 
 export const CHECK_STORAGE_KEY = 'gimbal-lab.check.v1';
+/** The class on <html> while a check runs: the views, the timeline and the other panels wait. */
+export const CHECK_RUNNING_CLASS = 'check-running';
 
 export interface ConceptCheckDeps {
   /** Opens a lesson (from "Lessons to revisit"). */
@@ -105,6 +107,8 @@ class CheckPanel implements ConceptCheck {
     const main = this.main;
     if (!main) return;
     const current = this.state.current;
+    // While a check runs the lab waits (check.css): nothing on screen can be set up to answer an item.
+    document.documentElement.classList.toggle(CHECK_RUNNING_CLASS, current !== null);
     if (current) {
       const view = this.takingView(current);
       main.replaceChildren(view.element);
