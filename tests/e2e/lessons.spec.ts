@@ -234,6 +234,17 @@ base.describe('every lesson, on one page', () => {
     await expect.poll(async () => (await task(page)).question).toBe(first.question);
   });
 
+  base('leaving a lesson and coming back asks its open question again; Restart asks a fresh one', async () => {
+    await openLesson(page, 'Gimbal lock', 61);
+    const open = (await task(page)).question;
+    await lessonButton(page, 'Quaternion algebra').click();
+    expect((await task(page)).lesson).toBe('quaternion-algebra');
+    await lessonButton(page, 'Gimbal lock').click();
+    expect(await task(page)).toMatchObject({ lesson: 'gimbal-lock', question: open, phase: 'asking' });
+    await panel(page).getByRole('button', { name: 'Restart this lesson' }).click();
+    expect((await task(page)).question).not.toBe(open);
+  });
+
   base('neither a reload nor an undo brings an answered question back', async () => {
     await openLesson(page, 'Quaternion ↔ matrix', 55);
     const answered = (await task(page)).question;
