@@ -50,8 +50,8 @@ export interface DataTable {
   setCaption(text: string): void;
 }
 
-/** A table with a caption and column headers; rows are replaced as a whole. */
-export function dataTable(caption: string, columns: readonly string[], className = 'lesson-table'): DataTable {
+/** A table with a caption, column headers (scope="col") and an empty body. */
+export function tableShell(caption: string, columns: readonly string[], className: string) {
   const element = el('table', className);
   const captionElement = el('caption', undefined, caption);
   const head = el('tr');
@@ -64,6 +64,12 @@ export function dataTable(caption: string, columns: readonly string[], className
   thead.append(head);
   const body = el('tbody');
   element.append(captionElement, thead, body);
+  return { element, captionElement, body };
+}
+
+/** A table with a caption and column headers; rows are replaced as a whole. */
+export function dataTable(caption: string, columns: readonly string[], className = 'lesson-table'): DataTable {
+  const { element, captionElement, body } = tableShell(caption, columns, className);
   return {
     element,
     setCaption: (text) => setText(captionElement, text),

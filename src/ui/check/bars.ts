@@ -1,6 +1,6 @@
 // Before/after bars per concept, as a table (a caption, a row per concept, the numbers as
 // text) with the bars drawn beside the numbers and hidden from screen readers.
-import { el } from '../../dom/el';
+import { el, tableShell } from '../../dom/el';
 import { CONCEPTS, type ConceptId } from '../../check/concepts';
 
 /** A fraction as a whole percentage, or a dash when that check was not taken. */
@@ -25,16 +25,7 @@ function barCell(value: number | null, kind: 'pre' | 'post'): HTMLTableCellEleme
 }
 
 export function conceptBars(caption: string, perConcept: Readonly<Record<ConceptId, { pre: number | null; post: number | null }>>): HTMLTableElement {
-  const table = el('table', 'check-bars');
-  const head = el('tr');
-  for (const text of ['Concept', 'Before', 'After']) {
-    const th = el('th', undefined, text);
-    th.scope = 'col';
-    head.append(th);
-  }
-  const thead = el('thead');
-  thead.append(head);
-  const body = el('tbody');
+  const { element: table, body } = tableShell(caption, ['Concept', 'Before', 'After'], 'check-bars');
   for (const concept of CONCEPTS) {
     const row = el('tr');
     const th = el('th', undefined, concept.title);
@@ -42,6 +33,5 @@ export function conceptBars(caption: string, perConcept: Readonly<Record<Concept
     row.append(th, barCell(perConcept[concept.id].pre, 'pre'), barCell(perConcept[concept.id].post, 'post'));
     body.append(row);
   }
-  table.append(el('caption', undefined, caption), thead, body);
   return table;
 }
