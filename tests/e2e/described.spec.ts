@@ -72,6 +72,8 @@ test.describe('the views in words', () => {
       order: 'XYZ', frame: 'intrinsic', compare: ['euler', 'slerp'], time: 0,
       keyframes: [{ time: 0, euler: [0, 0, 0] }, { time: 2, euler: [0, 88, 0] }, { time: 4, euler: [0, 0, 0] }],
     });
+    // Every view has said the new scene once it settled (slow under load): only then listen.
+    await expect(live(page, 'view-plots')).toContainText('44°/s');
     await page.waitForTimeout(1000);
     await page.evaluate(() => {
       const said: string[] = [];
