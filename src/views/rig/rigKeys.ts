@@ -69,7 +69,8 @@ export class RingKeys {
       slider.setAttribute('aria-label', ringSliderName(rig, ringOfAngle(rig.rings, angle)));
       slider.setAttribute('aria-valuemin', String(range.min));
       slider.setAttribute('aria-valuemax', String(range.max));
-      slider.setAttribute('aria-valuenow', String(rig.angles[angle]));
+      // A plain decimal: a value such as 1.2e-14 (rounding near zero) is not a valid aria-valuenow.
+      slider.setAttribute('aria-valuenow', String(Number(rig.angles[angle].toFixed(6))));
       // A lesson's open question may ask for these angles: then the slider does not say them.
       slider.setAttribute('aria-valuetext', held ? WITHHELD_TEXT : `${fmt(rig.angles[angle], 1)}°`);
     });
