@@ -7,11 +7,11 @@ import { lessonById, lessonIndex, LESSONS } from './catalogue';
 import {
   challengeFor, closeSession, moreHints, nextQuestion, openSession, submitAnswer, taskSnapshot, type OpenOptions,
 } from './session';
+import { nextSeed } from './random';
 import type { Answer, Lesson, TaskSnapshot } from './types';
 import type { SceneInput } from '../model/sceneInput';
 import type { Commands } from '../model/commands';
 import type { LessonRules, LessonSession } from '../model/lessonSession';
-import { nextSeed } from './random';
 import type { Progress } from '../model/progress';
 import type { Store } from '../model/store';
 

@@ -233,8 +233,8 @@ class KeyframeEditor {
   /** An error from the last add/delete, shown until the scene or selection changes. */
   private actionError = '';
   private shownScene: Scene | null = null;
-  private shownPhase: LessonSession['phase'] | null = null;
-  private shownWithhold: LessonSession['withhold'] | null = null;
+  /** The lesson session last rendered: what an open question withholds changes what the fields show. */
+  private shownSession: LessonSession | null = null;
   private shownSelected: number | null | undefined;
 
   constructor(
@@ -464,7 +464,7 @@ class KeyframeEditor {
   }
 
   private render(state: AppState): void {
-    const sceneChanged = state.scene !== this.shownScene || state.session.phase !== this.shownPhase || state.session.withhold !== this.shownWithhold;
+    const sceneChanged = state.scene !== this.shownScene || state.session !== this.shownSession;
     const countChanged = !this.shownScene || this.shownScene.keyframes.length !== state.scene.keyframes.length;
     const selectionChanged = state.selected !== this.shownSelected || countChanged;
     if (sceneChanged || selectionChanged) {
@@ -474,8 +474,7 @@ class KeyframeEditor {
     }
     this.renderActions(state);
     this.shownScene = state.scene;
-    this.shownPhase = state.session.phase;
-    this.shownWithhold = state.session.withhold;
+    this.shownSession = state.session;
     this.shownSelected = state.selected;
   }
 }

@@ -132,7 +132,7 @@ class LessonPanel implements LessonController {
   private readonly progressLine = el('p', 'lesson-progress');
   private stepButtons: HTMLButtonElement[] = [];
   private backButton: HTMLButtonElement | null = null;
-  private afterCheck: HTMLButtonElement | null = null;
+  private readonly afterCheck = button('Take the after-check', () => this.deps.offerCheck?.(), { className: 'lesson-offer-check' });
   private readonly nav: LessonNav;
   private readonly card: TaskCard;
   readonly commands: LessonCommands;
@@ -149,7 +149,7 @@ class LessonPanel implements LessonController {
       progress.reset();
       commands.notify('Lesson progress reset');
     });
-    this.footer.append(this.progressLine, reset);
+    this.footer.append(this.progressLine, this.afterCheck, reset);
     progress.subscribe(() => {
       this.nav.render(store.get().session.lesson);
       this.renderProgress();
@@ -201,9 +201,7 @@ class LessonPanel implements LessonController {
     const done = this.completed().length;
     setText(this.progressLine, `${done} of ${LESSONS.length} lessons done (kept in this browser).`);
     // After the last lesson: the concept check again, to see what was learned.
-    this.afterCheck ??= button('Take the after-check', () => this.deps.offerCheck?.(), { className: 'lesson-offer-check' });
     this.afterCheck.hidden = done < LESSONS.length || !this.deps.offerCheck;
-    if (!this.afterCheck.isConnected) this.progressLine.after(this.afterCheck);
   }
 
   private intro(): void {

@@ -23,20 +23,25 @@ const giveaway = (answer: number) => (Math.abs(answer) < 2 ? 0.0011 : 0.051);
  * The answers the page gives away, each with the words around it. Numbers in the question and
  * in the lesson's prose (`allowed`: its worked examples) are not the app answering.
  */
+/**
+ * The numbers the page shows that are values (numbers followed by × are the speed picker's
+ * factors, and K6 is a key's name), in `unit` when one is given, each with the words around it.
+ */
+function shownNumbers(text: string, unit = ''): { value: number; context: string }[] {
+  const plain = text.replace(/−/g, '-');
+  return [...plain.matchAll(/(?<![A-Za-z\d.])-?\d+(?:\.\d+)?(?!\d|\.\d|×)/g)]
+    .filter((m) => !unit || plain.startsWith(unit, m.index! + m[0].length))
+    .map((m) => ({ value: Number(m[0]), context: plain.slice(Math.max(0, m.index! - 50), m.index! + 20).replace(/\s+/g, ' ') }));
+}
+
 function leaks(text: string, allowed: string, fills: readonly Fill[], unit = ''): string[] {
   const inQuestion = new Set(numbers(allowed));
-  const plain = text.replace(/−/g, '-');
+  const shown = shownNumbers(text, unit).filter((n) => !inQuestion.has(n.value));
   const found: string[] = [];
   for (const fill of fills) {
     if (!('value' in fill) || Math.abs(fill.value) < 0.01) continue;
-    // (Numbers followed by × are the speed picker's factors, and K6 is a key's name, not values of the scene.)
-    for (const m of plain.matchAll(/(?<![A-Za-z\d.])-?\d+(?:\.\d+)?(?!\d|\.\d|×)/g)) {
-      const n = Number(m[0]);
-      if (inQuestion.has(n) || Math.abs(n - fill.value) > giveaway(fill.value)) continue;
-      if (unit && !plain.startsWith(unit, m.index! + m[0].length)) continue;
-      found.push(`${fill.label} = ${fill.value} shown in "${plain.slice(Math.max(0, m.index! - 50), m.index! + 20).replace(/\s+/g, ' ')}"`);
-      break;
-    }
+    const hit = shown.find((n) => Math.abs(n.value - fill.value) <= giveaway(fill.value));
+    if (hit) found.push(`${fill.label} = ${fill.value} shown in "${hit.context}"`);
   }
   return found;
 }
@@ -97,11 +102,7 @@ base.describe('while a question is open, nothing on screen answers it', () => {
         // The copier types the closest numbers the app showed (not the question's own, which it
         // did not need the app for), and the right choices, as a lucky guess would.
         const given = new Set(numbers(allowed));
-        const unit = UNITS[lesson.id] ?? '';
-        const shown = [...text.replace(/−/g, '-').matchAll(/-?\d+(?:\.\d+)?/g)]
-          .filter((m) => !unit || text.replace(/−/g, '-').startsWith(unit, m.index! + m[0].length))
-          .map((m) => Number(m[0]))
-          .filter((n) => !given.has(n));
+        const shown = shownNumbers(text, UNITS[lesson.id]).map((n) => n.value).filter((n) => !given.has(n));
         const copied = fills.map((f) => ('value' in f ? { label: f.label, value: shown.reduce((a, b) => (Math.abs(b - f.value) < Math.abs(a - f.value) ? b : a), 0) } : f));
         const numeric = fills.some((f) => 'value' in f && Math.abs(f.value) >= 0.01);
         // (A task of choices only gives a copier no number to copy: the leak check above is its test.)

@@ -5,7 +5,7 @@
 // first wrong answer the same question stays open for a second try; after the second the worked
 // solution is shown; the verdict never states the value before that.
 import { button, el, setText } from '../../dom/el';
-import { challengeFor } from '../../lessons/session';
+import { ASK, challengeFor } from '../../lessons/session';
 import { lessonById } from '../../lessons/catalogue';
 import { fitFormulas, forgetFormulas, renderBlocks, renderInline } from '../../lessons/text';
 import type { LessonCommands } from '../../lessons/sessionCommands';
@@ -14,7 +14,6 @@ import type { LessonSession } from '../../model/lessonSession';
 import type { Progress } from '../../model/progress';
 import type { Store } from '../../model/store';
 import { answerControl, type FieldControl } from './answerFields';
-import { ASK } from '../../lessons/session';
 
 const HINT_LEADS = ['Look: ', 'Try: ', 'Then: '] as const;
 

@@ -91,6 +91,8 @@ class RigView extends View3D {
   /** Whether the open question asks which combination survives a lock (then the banner does not say). */
   private held = false;
   private anglesHeld = false;
+  /** The lesson session last drawn: an open question decides what the labels and banner may say. */
+  private lastSession: AppState['session'] | null = null;
   private shown: RigState | null = null;
   private turn: TurnAnimation | null = null;
 
@@ -161,14 +163,13 @@ class RigView extends View3D {
       this.show(rigStateOf(start.order, start.frame, { angles: turning, locked: false }), start);
       return;
     }
-    const held = isWithheld(state.session, 'lock-combination');
-    const rig = rigState(state.scene, state.time);
-    const anglesHeld = rigAnglesHeld(state.session, state.scene, rig.locked, state.time);
-    if (state.scene === this.lastScene && state.time === this.lastTime && held === this.held && anglesHeld === this.anglesHeld) return;
+    if (state.scene === this.lastScene && state.time === this.lastTime && state.session === this.lastSession) return;
     this.lastScene = state.scene;
     this.lastTime = state.time;
-    this.held = held;
-    this.anglesHeld = anglesHeld;
+    this.lastSession = state.session;
+    const rig = rigState(state.scene, state.time);
+    this.held = isWithheld(state.session, 'lock-combination');
+    this.anglesHeld = rigAnglesHeld(state.session, state.scene, rig.locked, state.time);
     this.show(rig, rig);
     this.shown = rig;
   }
