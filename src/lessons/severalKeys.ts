@@ -229,7 +229,7 @@ export const severalKeys: Lesson = {
   ],
   task: {
     withhold: ['interpolation', 'path-measures'],
-    prompt: 'Predict where piecewise SLERP\'s speed changes most and by how much, and how smooth SQUAD is at the keys.',
+    prompt: 'Predict where piecewise SLERP\'s angular speed changes more, by how much, and whether the axis it turns about changes there too.',
     rounds: 1,
     make: squadChallenge,
   },
