@@ -1,25 +1,37 @@
-// Colours used across the app. Axes are x red, y green, z blue everywhere (rings, gizmos,
-// readouts); the four methods have hues distinct from the axes. CSS custom properties of
-// the same names live in styles.css, so DOM and WebGL agree.
+// Colours, from the one table of src/colors.json: each scheme's colours by name. The CSS custom
+// properties (--name, generated into src/colors.css) and the WebGL colours both come from it,
+// so DOM, views and exports agree. Axes are x red, y green, z blue everywhere; the four methods
+// have hues distinct from the axes; the lock yellow is the same in both schemes.
+import table from './colors.json';
 import type { Method } from './math';
 
-export const AXIS_COLORS = { x: 0xf0524f, y: 0x3fc55b, z: 0x4c8dff } as const;
-export const AXIS_CSS = { x: '#f0524f', y: '#3fc55b', z: '#4c8dff' } as const;
+export type Scheme = 'dark' | 'light';
+export type ColorName = keyof typeof table.schemes.dark;
 
-export const METHOD_COLORS: Readonly<Record<Method, number>> = {
-  euler: 0xff9f1c,
-  slerp: 0xd070ff,
-  nlerp: 0xf2d94e,
-  squad: 0x2ed8d8,
+const SCHEMES: Readonly<Record<Scheme, Readonly<Record<ColorName, string>>>> = table.schemes;
+
+/** The colour `name` of `scheme` as CSS text ("#rrggbb" or "rgb(… / a)"). */
+export function cssColor(scheme: Scheme, name: ColorName): string {
+  return SCHEMES[scheme][name];
+}
+
+/** The colour `name` of `scheme` as a number for three.js; only opaque "#rrggbb" colours have one. */
+export function hexColor(scheme: Scheme, name: ColorName): number {
+  const css = SCHEMES[scheme][name];
+  if (!/^#[0-9a-f]{6}$/i.test(css)) throw new TypeError(`colour ${name} (${css}) is not an opaque #rrggbb colour`);
+  return parseInt(css.slice(1), 16);
+}
+
+/** The page's value of colour `name`: its custom property, for DOM styles (follows the scheme). */
+export const cssVar = (name: ColorName): string => `var(--${name})`;
+
+export const methodVar = (method: Method): string => cssVar(`m-${method}`);
+export const axisVar = (axis: 'x' | 'y' | 'z'): string => cssVar(`axis-${axis}`);
+
+/** Files the lab writes carry the projector (dark) scheme's method colours, whatever the page shows. */
+export const EXPORT_METHOD_COLORS: Readonly<Record<Method, number>> = {
+  euler: hexColor('dark', 'm-euler'),
+  slerp: hexColor('dark', 'm-slerp'),
+  nlerp: hexColor('dark', 'm-nlerp'),
+  squad: hexColor('dark', 'm-squad'),
 };
-
-export const METHOD_CSS: Readonly<Record<Method, string>> = {
-  euler: '#ff9f1c',
-  slerp: '#d070ff',
-  nlerp: '#f2d94e',
-  squad: '#2ed8d8',
-};
-
-/** The colour used for "locked" highlights on the rig and in the UI. */
-export const LOCK_COLOR = 0xffe14d;
-export const VIEW_BACKGROUND = 0x14181f;

@@ -17,7 +17,7 @@ import { GLTFExporter } from 'three/addons/exporters/GLTFExporter.js';
 import { dot, negate, type Quat } from '../math';
 import type { Scene } from '../model/scene';
 import { METHOD_LABELS } from '../text/methods';
-import { METHOD_COLORS } from '../theme';
+import { EXPORT_METHOD_COLORS } from '../theme';
 import { Y_UP_FROM_LAB } from './basis';
 import { BODY_PARTS, PART_COLORS, type BodyPart } from './bodyShape';
 import { buildWorld, worldMethods } from './worldExport';
@@ -103,7 +103,7 @@ export async function exportGlb(scene: Scene): Promise<GlbExport> {
     const stand = new THREE.Group();
     stand.name = `${label} stand`;
     stand.position.set(0, (i - (methods.length - 1) / 2) * -SPACING, 0);
-    const b = body(label, METHOD_COLORS[method]);
+    const b = body(label, EXPORT_METHOD_COLORS[method]);
     stand.add(b);
     yUp.add(stand);
     const track = world.bodies.find((w) => w.method === method)!;

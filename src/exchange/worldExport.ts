@@ -20,7 +20,7 @@ import { fromMatrix, rotate, type Method, type Quat } from '../math';
 import { keyRange, type Scene } from '../model/scene';
 import { METHOD_LABELS } from '../text/methods';
 import { exactNumber as num } from '../model/exactNumber';
-import { METHOD_COLORS } from '../theme';
+import { EXPORT_METHOD_COLORS } from '../theme';
 import { bakeMethod, BAKE_TOLERANCE_RAD } from './bake';
 import { Y_UP_FROM_LAB, Y_UP_FROM_LAB_AXIS_ANGLE } from './basis';
 import { BODY_PARTS, PART_COLORS, rgb, type BodyPart } from './bodyShape';
@@ -268,7 +268,7 @@ function partLines(w: Writer, part: BodyPart, paint: number): string[] {
 }
 
 function bodyLines(w: Writer, body: WorldBody): string[] {
-  const paint = METHOD_COLORS[body.method];
+  const paint = EXPORT_METHOD_COLORS[body.method];
   const parts = BODY_PARTS.flatMap((part) => partLines(w, part, paint));
   return [
     ...w.open('Transform', [['translation', `0 ${num(body.offset)} 0`]]),

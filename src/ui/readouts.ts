@@ -15,7 +15,7 @@ import { DEG, type Scene } from '../model/scene';
 import { METHOD_LABELS } from '../text/methods';
 import type { AppState, Store } from '../model/store';
 import { betweenKeysHeld, isWithheld, WITHHELD_TEXT, type LessonSession } from '../model/lessonSession';
-import { METHOD_CSS } from '../theme';
+import { methodVar } from '../theme';
 
 /** While playing, readouts refresh about ten times a second: faster is unreadable anyway. */
 const READOUT_MIN_INTERVAL_MS = 100;
@@ -137,7 +137,7 @@ function renderBlock(block: MethodBlock, slot: 0 | 1, scene: Scene, time: number
   if (block.method !== method) {
     block.method = method;
     block.heading.textContent = `${slot === 0 ? 'First' : 'Second'} method: ${METHOD_LABELS[method]}`;
-    block.section.style.setProperty('--method-color', `var(--m-${method}, ${METHOD_CSS[method]})`);
+    block.section.style.setProperty('--method-color', methodVar(method));
   }
   const q = orientationAt(scene, method, time);
   const euler = eulerOf(scene, method, time);

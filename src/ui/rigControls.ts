@@ -16,7 +16,7 @@ import { el } from '../dom/el';
 import { parseNumber, refusal } from '../dom/numberField';
 import { fmt } from '../text/format';
 import { formatSpan, lockedRingsText, lockMessage, lostAxisTurnText, orderChangeText, ringRoles, singularText } from '../text/rigText';
-import { AXIS_CSS } from '../theme';
+import { axisVar } from '../theme';
 import { mountReadouts } from './readouts';
 
 const KEY_STEP_DEG = 1;
@@ -184,7 +184,7 @@ class AngleControl {
     const name = `${ANGLE_NAMES[this.i]} about ${axis} (${RING_NAMES[ringIndex]} ring)`;
     this.caption.textContent = name;
     this.field.setAttribute('aria-label', `${name}, degrees`);
-    this.row.style.setProperty('--ring-color', `var(--axis-${axis}, ${AXIS_CSS[axis]})`);
+    this.row.style.setProperty('--ring-color', axisVar(axis));
     const range = angleRange(rig.order, this.i);
     this.slider.min = String(range.min);
     this.slider.max = String(range.max);

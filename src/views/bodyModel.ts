@@ -14,16 +14,18 @@
 import * as THREE from 'three';
 import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js';
 import { litMaterial } from './materials';
+import { hexColor } from '../theme';
 
 /** Half the body's length along x, for placing it inside rings or on a stage. */
 export const BODY_HALF_LENGTH = 1;
 
+/** The body's paint (the same in both schemes), from the colour table. */
 export const BODY_COLORS = {
-  fuselage: 0xe8ecf1,
-  nose: 0xff6fa5,
-  wing: 0xb3bfcc,
-  canopy: 0x1d3550,
-  fin: 0xe8ecf1,
+  fuselage: hexColor('dark', 'body-fuselage'),
+  nose: hexColor('dark', 'body-nose'),
+  wing: hexColor('dark', 'body-wing'),
+  canopy: hexColor('dark', 'body-canopy'),
+  fin: hexColor('dark', 'body-fin'),
 } as const;
 
 /** Round parts: segments around (enough for a smooth outline at a few hundred pixels). */

@@ -1,13 +1,13 @@
 // The 3D views' colours for the page's colour scheme: the dark views of a projector room, or
 // light views that match the panels of a light page. The DOM uses the same colours through
-// the CSS custom properties of src/styles.css. A faint colour ("30% of the wire colour") is
+// the CSS custom properties generated from the same table (src/colors.css). A faint colour ("30% of the wire colour") is
 // mixed with the flat background once, instead of blended every frame: the views' background
 // is a single colour, so an opaque mixed colour looks the same and keeps to one shader.
 import * as THREE from 'three';
 import type { Method } from '../math';
-import { AXIS_COLORS, LOCK_COLOR, METHOD_COLORS, VIEW_BACKGROUND } from '../theme';
+import { hexColor, type Scheme } from '../theme';
 
-export type Scheme = 'dark' | 'light';
+export type { Scheme } from '../theme';
 
 export interface ViewPalette {
   readonly scheme: Scheme;
@@ -26,32 +26,25 @@ export interface ViewPalette {
   readonly methods: Readonly<Record<Method, number>>;
 }
 
-const DARK: ViewPalette = {
-  scheme: 'dark',
-  background: VIEW_BACKGROUND,
-  wire: 0x8b98a8,
-  key: 0xffffff,
-  antipodeKey: 0xa8b3bf,
-  shell: 0x9fb4cc,
-  body: 0xe8ecf1,
-  lock: LOCK_COLOR,
-  axes: AXIS_COLORS,
-  methods: METHOD_COLORS,
-};
+/** A scheme's view colours, from the colour table (src/colors.json). */
+function palette(scheme: Scheme): ViewPalette {
+  const c = (name: Parameters<typeof hexColor>[1]) => hexColor(scheme, name);
+  return {
+    scheme,
+    background: c('view-bg'),
+    wire: c('gl-wire'),
+    key: c('gl-key'),
+    antipodeKey: c('gl-antipode-key'),
+    shell: c('gl-shell'),
+    body: c('gl-body'),
+    lock: c('lock'),
+    axes: { x: c('axis-x'), y: c('axis-y'), z: c('axis-z') },
+    methods: { euler: c('m-euler'), slerp: c('m-slerp'), nlerp: c('m-nlerp'), squad: c('m-squad') },
+  };
+}
 
-/** The light scheme's colours are the page's light-scheme CSS colours (src/styles.css): dark enough on white. */
-const LIGHT: ViewPalette = {
-  scheme: 'light',
-  background: 0xf3f5f8,
-  wire: 0x6e7781,
-  key: 0x1f2328,
-  antipodeKey: 0x6e7781,
-  shell: 0x0550ae,
-  body: 0x8c96a3,
-  lock: LOCK_COLOR,
-  axes: { x: 0xc2221f, y: 0x1a7f37, z: 0x0b57d0 },
-  methods: { euler: 0xa85400, slerp: 0x8a2fc4, nlerp: 0x7d6500, squad: 0x0a7474 },
-};
+const DARK = palette('dark');
+const LIGHT = palette('light');
 
 export function paletteFor(scheme: Scheme): ViewPalette {
   return scheme === 'light' ? LIGHT : DARK;

@@ -4,6 +4,7 @@ import { button, el, setText } from '../../dom/el';
 import { exportWorld, WORLD_FILES, type WorldFormat } from '../../exchange/worldExport';
 import type { Commands } from '../../model/commands';
 import type { Store } from '../../model/store';
+import { cssColor } from '../../theme';
 import { download, section } from './section';
 
 export class ExportSection {
@@ -94,7 +95,7 @@ function viewsPng(): string {
   const g = out.getContext('2d');
   if (!g) throw new Error('no 2D canvas available');
   g.scale(scale, scale);
-  g.fillStyle = getComputedStyle(document.documentElement).getPropertyValue('--bg').trim() || '#0d1117';
+  g.fillStyle = getComputedStyle(document.documentElement).getPropertyValue('--bg').trim() || cssColor('dark', 'bg');
   g.fillRect(0, 0, box.width, box.height);
   for (const view of views.querySelectorAll<HTMLElement>('.view')) {
     const r = view.getBoundingClientRect();
@@ -107,7 +108,7 @@ function viewsPng(): string {
     if (r.width < 2 || r.height < 2) continue;
     g.drawImage(canvas, r.left - box.left, r.top - box.top, r.width, r.height);
   }
-  g.fillStyle = getComputedStyle(document.documentElement).getPropertyValue('--text').trim() || '#e6edf3';
+  g.fillStyle = getComputedStyle(document.documentElement).getPropertyValue('--text').trim() || cssColor('dark', 'text');
   g.font = `600 ${Math.round(15 * (parseFloat(getComputedStyle(document.documentElement).fontSize) / 15))}px system-ui, sans-serif`;
   g.textBaseline = 'top';
   for (const title of views.querySelectorAll<HTMLElement>('.view-title')) {

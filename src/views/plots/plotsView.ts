@@ -16,17 +16,15 @@ import type { AppState } from '../../model/store';
 import { el } from '../../dom/el';
 import { fmt, fmtSeconds } from '../../text/format';
 import { METHOD_LABELS } from '../../text/methods';
-import { AXIS_CSS, METHOD_CSS } from '../../theme';
+import { cssColor, methodVar, type ColorName } from '../../theme';
 import { currentScheme, onSchemeChange, type Scheme } from '../palette';
 import { plotsFull, plotsLive } from '../../text/viewText';
 import { ViewNarrator } from '../viewNarrator';
 
-/** A colour of the page's scheme (src/styles.css), for the canvas the plots draw on. */
-function schemeColor(name: string, fallback: string): string {
-  return getComputedStyle(document.documentElement).getPropertyValue(name).trim() || fallback;
-}
-const methodColor = (m: Method) => schemeColor(`--m-${m}`, METHOD_CSS[m]);
-const axisColor = (a: Axis3) => schemeColor(`--axis-${a}`, AXIS_CSS[a]);
+/** A colour of the page's scheme (the colour table), for the canvas the plots draw on. */
+const schemeColor = (name: ColorName): string => cssColor(currentScheme(), name);
+const methodColor = (m: Method) => schemeColor(`m-${m}`);
+const axisColor = (a: Axis3) => schemeColor(`axis-${a}`);
 import type { StateSource, ViewIntents } from '../intents';
 import { axisStyleKey, chartOptions, eulerData, keySpan, makeChart, MIN_CHART_HEIGHT, MIN_CHART_WIDTH, speedData, type Chart } from './plotCharts';
 
@@ -119,8 +117,8 @@ class PlotText {
     const shown = (text: string) => (held ? WITHHELD_TEXT : text);
     const rows: [string, string, string?][] = [
       // Words in the method's colour for the page's scheme (styles.css --m-*), readable on the light plots too.
-      [`${names[0]} turns`, shown(fmtDeg(pathLength(paths[0]!))), `var(--m-${m0}, ${METHOD_CSS[m0]})`],
-      [`${names[1]} turns`, shown(fmtDeg(pathLength(paths[1]!))), `var(--m-${m1}, ${METHOD_CSS[m1]})`],
+      [`${names[0]} turns`, shown(fmtDeg(pathLength(paths[0]!))), methodVar(m0)],
+      [`${names[1]} turns`, shown(fmtDeg(pathLength(paths[1]!))), methodVar(m1)],
       ['Geodesic total', shown(fmtDeg(geodesicTotal(scene)))],
       ['Most apart', shown(`${fmtDeg(apart.angle)} at ${fmtSeconds(apart.time)}`)],
     ];

@@ -7,7 +7,7 @@ import type { SphereMode, ViewOptions } from '../../model/store';
 import { button, el } from '../../dom/el';
 import { METHOD_LABELS } from '../../text/methods';
 import { LEGEND_TOGGLE } from '../../text/viewText';
-import { METHOD_CSS } from '../../theme';
+import { cssVar, methodVar } from '../../theme';
 import { toolbar } from '../viewKit';
 
 type MarkKind = 'line' | 'faint' | 'dot' | 'ring';
@@ -81,16 +81,16 @@ export class SphereLegend {
     const [m0, m1] = scene.compare;
     const stereographic = mode === 'stereographic';
     this.list.replaceChildren(
-      item('line', METHOD_CSS[m0], `${METHOD_LABELS[m0]} path`),
-      item('line', METHOD_CSS[m1], `${METHOD_LABELS[m1]} path`),
-      ...(withReference ? [item('faint', METHOD_CSS.slerp, 'SLERP arcs')] : []),
+      item('line', methodVar(m0), `${METHOD_LABELS[m0]} path`),
+      item('line', methodVar(m1), `${METHOD_LABELS[m1]} path`),
+      ...(withReference ? [item('faint', methodVar('slerp'), 'SLERP arcs')] : []),
       item('dot', undefined, `K1…K${scene.keyframes.length} keyframes`),
-      item('dot', METHOD_CSS[m0], 'now (playhead)'),
+      item('dot', methodVar(m0), 'now (playhead)'),
       ...(stereographic
-        ? [item('ring', undefined, 'sphere: 180° turns'), item('dot', '#ffffff', 'centre: identity')]
+        ? [item('ring', undefined, 'sphere: 180° turns'), item('dot', cssVar('gl-key'), 'centre: identity')]
         : [item('ring', undefined, 'ball: w ≥ 0 halves'), item('ring', undefined, 'rim: 180° turns')]),
-      ...(antipodes ? [item('faint', '#c9d1d9', stereographic ? 'faint: −q, same turns' : 'faint: −q, reflected')] : []),
-      ...(!antipodes && stereographic && reachedAsAntipode ? [item('dot', '#a8b3bf', '−K: reached as −q')] : []),
+      ...(antipodes ? [item('faint', cssVar('view-line'), stereographic ? 'faint: −q, same turns' : 'faint: −q, reflected')] : []),
+      ...(!antipodes && stereographic && reachedAsAntipode ? [item('dot', cssVar('gl-antipode-key'), '−K: reached as −q')] : []),
     );
     this.stereo.setAttribute('aria-pressed', String(stereographic));
     this.ball.setAttribute('aria-pressed', String(!stereographic));

@@ -7,7 +7,7 @@ import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import { rotate, type Method, type Quat, type Vec3 } from '../../math';
 import type { Scene } from '../../model/scene';
 import { METHOD_LABELS } from '../../text/methods';
-import { METHOD_CSS } from '../../theme';
+import { methodVar } from '../../theme';
 import { BODY_HALF_LENGTH, createBody, paintBody } from '../bodyModel';
 import { LABEL_PRIORITY } from '../labelLayer';
 import { unlitMaterial } from '../materials';
@@ -80,7 +80,7 @@ export class StageBody {
     setSegments(this.topTrace, traces.top);
     setSegments(this.otherTrace, traces.otherNose);
     this.name.element.textContent = METHOD_LABELS[method];
-    this.name.element.style.setProperty('--method-color', `var(--m-${method}, ${METHOD_CSS[method]})`);
+    this.name.element.style.setProperty('--method-color', methodVar(method));
     const points = scene.keyframes.map((key) => rotate(key.q, NOSE));
     setDots(this.keyDotMesh, points.map((p) => [p.x, p.y, p.z] as const), this.marks.radius);
     this.keyLabels.begin();

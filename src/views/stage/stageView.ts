@@ -13,7 +13,7 @@ import { DEG, type Scene } from '../../model/scene';
 import type { AppState } from '../../model/store';
 import { button, el } from '../../dom/el';
 import { colorName, METHOD_LABELS } from '../../text/methods';
-import { METHOD_CSS } from '../../theme';
+import { methodVar } from '../../theme';
 import { unlitMaterial } from '../materials';
 import { stageFull, stageLive } from '../../text/viewText';
 import { View3D } from '../view3d';
@@ -154,8 +154,8 @@ class StageView extends View3D {
     this.legend.replaceChildren(
       ...(overlay
         ? [
-            legendItem('legend-mark', `var(--m-${compare[0]}, ${METHOD_CSS[compare[0]]})`, `solid: ${METHOD_LABELS[compare[0]]}`),
-            legendItem('legend-mark', `var(--m-${compare[1]}, ${METHOD_CSS[compare[1]]})`, `ghost: ${METHOD_LABELS[compare[1]]}`),
+            legendItem('legend-mark', methodVar(compare[0]), `solid: ${METHOD_LABELS[compare[0]]}`),
+            legendItem('legend-mark', methodVar(compare[1]), `ghost: ${METHOD_LABELS[compare[1]]}`),
           ]
         : []),
       legendItem('legend-mark', 'var(--view-ink)', 'nose path'),
