@@ -2,7 +2,7 @@
 // numbers written the way questions write them (plain text, so a screen reader and a test
 // read the same digits).
 import { angleBetween, fromAxisAngle, fromEuler, quat, rotate, vec3, type Method, type Quat, type Vec3 } from '../math';
-import { orientationAt } from '../model/sampling';
+import { orientationAtPlayhead } from '../model/sampling';
 import type { AppState } from '../model/store';
 import { fmt } from '../text/format';
 import type { Answer, ChoiceField, NumberField, Preset } from './types';
@@ -18,7 +18,7 @@ export function quaternionMethod(state: AppState): Exclude<Method, 'euler'> {
 }
 
 export function currentQuat(state: AppState): Quat {
-  return orientationAt(state.scene, quaternionMethod(state), state.time);
+  return orientationAtPlayhead(state.scene, quaternionMethod(state), state.time);
 }
 
 export const X = vec3(1, 0, 0);

@@ -4,7 +4,7 @@
 // each of the 24 order/frame pairs is from its lock.
 import { EULER_ORDERS, fromEuler, isProperEuler, toEuler, type EulerFrame, type EulerOrder } from '../math';
 import { dataTable, el } from '../dom/el';
-import { orientationAt } from '../model/sampling';
+import { orientationAtPlayhead } from '../model/sampling';
 import type { AppState } from '../model/store';
 import { fmt } from '../text/format';
 import { axisTurn, choiceField, deg, DEGREE, quatText } from './format';
@@ -107,7 +107,7 @@ function lockTable(): LessonWidget {
   return {
     element,
     update(state: AppState) {
-      const q = orientationAt(state.scene, 'slerp', state.time);
+      const q = orientationAtPlayhead(state.scene, 'slerp', state.time);
       const signature = quatText(q, 4);
       if (signature === shown) return;
       shown = signature;

@@ -18,8 +18,15 @@ export interface RigState {
   readonly rings: readonly [RingSpec, RingSpec, RingSpec];
 }
 
+/** The rig state of the last time asked about, per scene: the rig view, its keys, its drag and the Rig panel share it. */
+const latest = new WeakMap<Scene, { readonly time: number; readonly rig: RigState }>();
+
 export function rigState(scene: Scene, time: number): RigState {
-  return rigStateOf(scene.order, scene.frame, gimbalAt(scene, time));
+  const cached = latest.get(scene);
+  if (cached?.time === time) return cached.rig;
+  const rig = rigStateOf(scene.order, scene.frame, gimbalAt(scene, time));
+  latest.set(scene, { time, rig });
+  return rig;
 }
 
 export function rigStateOf(order: EulerOrder, frame: EulerFrame, gimbal: { angles: Degrees3; locked: boolean }): RigState {

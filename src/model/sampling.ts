@@ -76,7 +76,39 @@ export function eulerOf(scene: Scene, method: Method, time: number, order: Euler
   return { angles: toDegrees(angles as Angles), locked: gimbalLock };
 }
 
-/** What the gimbal rig shows: the first compared method at the playhead. */
-export function gimbalAt(scene: Scene, time: number): { angles: Degrees3; locked: boolean } {
-  return eulerOf(scene, scene.compare[0], time);
+/**
+ * The last time asked about at the playhead, per scene. Every view, panel, description and the
+ * test API read the orientations of one change at the playhead: worked out once here, not by
+ * each of them. A new scene or time starts afresh (a scene is replaced, never changed).
+ */
+interface Playhead {
+  readonly time: number;
+  readonly quats: Partial<Record<Method, Quat>>;
+  gimbal?: { readonly angles: Degrees3; readonly locked: boolean };
+}
+const playheads = new WeakMap<Scene, Playhead>();
+
+function playheadOf(scene: Scene, time: number): Playhead {
+  let playhead = playheads.get(scene);
+  if (playhead?.time !== time) {
+    playhead = { time, quats: {} };
+    playheads.set(scene, playhead);
+  }
+  return playhead;
+}
+
+/** orientationAt for the playhead's time: the same value, computed once per change of scene or time. */
+export function orientationAtPlayhead(scene: Scene, method: Method, time: number): Quat {
+  const playhead = playheadOf(scene, time);
+  return (playhead.quats[method] ??= orientationAt(scene, method, time));
+}
+
+/** What the gimbal rig shows: the first compared method at the playhead (computed once per change; frozen, shared). */
+export function gimbalAt(scene: Scene, time: number): { readonly angles: Degrees3; readonly locked: boolean } {
+  const playhead = playheadOf(scene, time);
+  if (!playhead.gimbal) {
+    const { angles, locked } = eulerOf(scene, scene.compare[0], time);
+    playhead.gimbal = Object.freeze({ angles: Object.freeze([...angles] as [number, number, number]), locked });
+  }
+  return playhead.gimbal;
 }

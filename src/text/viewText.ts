@@ -8,7 +8,7 @@ import { NEAR_LOCK_DEG } from '../model/lockSpans';
 import { angularSpeed, geodesicTotal, largestSeparation, lockSpansOf, nearestSampleIndex, pathLength, samplePath, sampleTimes } from '../model/paths';
 import { ANGLE_NAMES, AXIS_NAMES, RING_NAMES } from '../model/rigRings';
 import type { RigState } from '../model/rigState';
-import { orientationAt } from '../model/sampling';
+import { orientationAtPlayhead } from '../model/sampling';
 import { DEG, type Scene } from '../model/scene';
 import type { SphereMode } from '../model/store';
 import { fmt, fmtSeconds } from './format';
@@ -179,8 +179,8 @@ function keyGaps(scene: Scene): string {
 function sphereHeads(scene: Scene, time: number): string {
   const identity: Quat = { w: 1, x: 0, y: 0, z: 0 };
   const [m0, m1] = scene.compare;
-  const q0 = orientationAt(scene, m0, time);
-  const q1 = orientationAt(scene, m1, time);
+  const q0 = orientationAtPlayhead(scene, m0, time);
+  const q1 = orientationAtPlayhead(scene, m1, time);
   return (
     `The playhead is ${playheadText(scene, time)}; there ${METHOD_LABELS[m0]} is turned ${degOf(angleBetween(identity, q0))} from the identity (the centre), ` +
     `${METHOD_LABELS[m1]} ${degOf(angleBetween(identity, q1))}, the two ${degOf(angleBetween(q0, q1))} apart`
@@ -230,12 +230,12 @@ export function noseText(v: Vec3): string {
 }
 
 function noses(scene: Scene, time: number, nose: Vec3): [string, string] {
-  return scene.compare.map((m) => `${METHOD_LABELS[m]}: nose ${noseText(rotate(orientationAt(scene, m, time), nose))}`) as [string, string];
+  return scene.compare.map((m) => `${METHOD_LABELS[m]}: nose ${noseText(rotate(orientationAtPlayhead(scene, m, time), nose))}`) as [string, string];
 }
 
 export function stageLive(scene: Scene, time: number, nose: Vec3): string {
   const [m0, m1] = scene.compare;
-  const apart = angleBetween(orientationAt(scene, m0, time), orientationAt(scene, m1, time));
+  const apart = angleBetween(orientationAtPlayhead(scene, m0, time), orientationAtPlayhead(scene, m1, time));
   const [n0, n1] = noses(scene, time, nose);
   return `Stage ${playheadText(scene, time)}: ${n0}; ${n1}; the bodies are ${degOf(apart)} apart.`;
 }

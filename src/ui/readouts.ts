@@ -10,7 +10,7 @@ import { toAxisAngle, toMatrix, type Method, type Quat } from '../math';
 import { combinationText } from '../text/rigText';
 import { texMatrix, texNum, texSigned } from '../text/format';
 import { lockMeasure } from '../model/lockGauge';
-import { eulerOf, orientationAt } from '../model/sampling';
+import { eulerOf, orientationAtPlayhead } from '../model/sampling';
 import { DEG, type Scene } from '../model/scene';
 import { METHOD_LABELS } from '../text/methods';
 import type { AppState, Store } from '../model/store';
@@ -139,7 +139,7 @@ function renderBlock(block: MethodBlock, slot: 0 | 1, scene: Scene, time: number
     block.heading.textContent = `${slot === 0 ? 'First' : 'Second'} method: ${METHOD_LABELS[method]}`;
     block.section.style.setProperty('--method-color', methodVar(method));
   }
-  const q = orientationAt(scene, method, time);
+  const q = orientationAtPlayhead(scene, method, time);
   const euler = eulerOf(scene, method, time);
   block.eulerLabel.firstChild!.textContent = `Euler angles, ${scene.frame} ${scene.order}`;
   const combination = lockMeasure([euler.angles[0] * DEG, euler.angles[1] * DEG, euler.angles[2] * DEG], scene.order, scene.frame).combination;

@@ -9,7 +9,7 @@ import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { sameHemisphere, signContinuous, type Method, type Quat } from '../../math';
 import { nearestSampleIndex, samplePath, samplesPerSegmentOf } from '../../model/paths';
-import { orientationAt } from '../../model/sampling';
+import { orientationAtPlayhead } from '../../model/sampling';
 import type { Scene } from '../../model/scene';
 import type { AppState, SphereMode } from '../../model/store';
 import { colorName, METHOD_LABELS } from '../../text/methods';
@@ -368,7 +368,7 @@ class SphereView extends View3D {
     this.playheads.forEach((playhead, i) => {
       const track = this.tracks[i]!;
       // Same sign as the drawn path, so the dot sits on its curve.
-      const q = sameHemisphere(track.lifted[index]!, orientationAt(s, track.method, state.time));
+      const q = sameHemisphere(track.lifted[index]!, orientationAtPlayhead(s, track.method, state.time));
       playhead.dot.visible = projectS3(q, state.view.sphereMode, false, point);
       playhead.dot.position.set(point[0]!, point[1]!, point[2]!);
       playhead.antipodeDot.visible = state.view.antipodes && projectS3(q, state.view.sphereMode, true, point);

@@ -8,7 +8,7 @@ import * as THREE from 'three';
 import type { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { angleBetween, type Method } from '../../math';
 import { noseTrace, pathLength, samplePath, samplesPerSegmentOf } from '../../model/paths';
-import { orientationAt } from '../../model/sampling';
+import { orientationAtPlayhead } from '../../model/sampling';
 import { DEG, type Scene } from '../../model/scene';
 import type { AppState } from '../../model/store';
 import { button, el } from '../../dom/el';
@@ -168,7 +168,7 @@ class StageView extends View3D {
   /** Turns both bodies to the playhead; returns the angle between them. */
   private pose(state: AppState): number {
     const s = state.scene;
-    const qs = s.compare.map((m) => orientationAt(s, m, state.time));
+    const qs = s.compare.map((m) => orientationAtPlayhead(s, m, state.time));
     this.bodies.forEach((body, i) => body.pose(qs[i]!));
     return angleBetween(qs[0]!, qs[1]!);
   }
