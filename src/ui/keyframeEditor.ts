@@ -15,6 +15,7 @@ import { NumberField, refusal } from '../dom/numberField';
 import { combinationText } from '../text/rigText';
 import { fieldNumber } from '../text/format';
 import './keyframeEditor.css';
+import { panelFrames } from './frameScheduler';
 
 type Mode = 'euler' | 'axis' | 'quat';
 
@@ -247,10 +248,9 @@ class KeyframeEditor {
     root.append(this.caption, this.columns, this.list, this.buildActions(), this.actionNote, this.detail.element);
     panel.append(root);
     this.buildList();
-    store.subscribe((state, previous) => {
-      if (state.scene !== previous.scene || state.selected !== previous.selected || state.time !== previous.time || state.session !== previous.session) this.render(state);
+    panelFrames(store).add(root, (state, drawn) => {
+      if (!drawn || state.scene !== drawn.scene || state.selected !== drawn.selected || state.time !== drawn.time || state.session !== drawn.session) this.render(state);
     });
-    this.render(store.get());
   }
 
   private buildList(): void {

@@ -16,6 +16,7 @@ import type { Scene } from '../model/scene';
 import type { AppState, Store } from '../model/store';
 import { TaskCard } from './lessons/taskCard';
 import './lessonPanel.css';
+import { panelFrames } from './frameScheduler';
 
 /** While playing, the lesson's widgets redraw at most this often (their formulas are typeset). */
 const WIDGET_INTERVAL_MS = 100;
@@ -126,7 +127,8 @@ class LessonPanel implements LessonController {
   private readonly listeners = new Set<(position: LessonPosition) => void>();
   private shownLesson: string | null = null;
   private widgets: PlacedWidget[] = [];
-  private widgetTimer: ReturnType<typeof setTimeout> | null = null;
+  /** Removes the open lesson's figures from the frame scheduler. */
+  private dropWidgets: (() => void) | null = null;
   private readonly article = el('article', 'lesson');
   private readonly footer = el('footer', 'lesson-footer');
   private readonly progressLine = el('p', 'lesson-progress');
@@ -240,6 +242,8 @@ class LessonPanel implements LessonController {
 
   private build(lesson: Lesson | undefined): void {
     forgetFormulas(this.article);
+    this.dropWidgets?.();
+    this.dropWidgets = null;
     this.widgets = [];
     this.stepButtons = [];
     this.backButton = null;
@@ -265,9 +269,18 @@ class LessonPanel implements LessonController {
     actions.append(this.backButton, button('Restart this lesson', () => this.commands.restart(lesson.id)));
     // Teaching order: the idea and its figures first, then the task that asks about it.
     this.article.replaceChildren(head, body, this.card.element, this.stepsSection(lesson), actions, this.footer);
-    const state = this.deps.store.get();
-    this.card.render(state.session);
-    for (const w of this.widgets) this.updateWidget(w, state);
+    this.card.render(this.deps.store.get().session);
+    // The figures draw with the panels' frames: at most every WIDGET_INTERVAL_MS while playing, not while hidden.
+    if (widgets.length > 0) {
+      this.dropWidgets = panelFrames(this.deps.store).add(
+        body,
+        (state, drawn) => {
+          if (drawn && state.scene === drawn.scene && state.time === drawn.time && state.playing === drawn.playing && state.session === drawn.session) return;
+          for (const w of this.widgets) this.updateWidget(w, state);
+        },
+        { playingIntervalMs: WIDGET_INTERVAL_MS },
+      );
+    }
     fitFormulas(body);
   }
 
@@ -304,20 +317,6 @@ class LessonPanel implements LessonController {
     if (!held) widget.update(state);
   }
 
-  private updateWidgets(state: AppState): void {
-    if (this.widgets.length === 0) return;
-    if (!state.playing) {
-      for (const w of this.widgets) this.updateWidget(w, state);
-      return;
-    }
-    if (this.widgetTimer !== null) return;
-    this.widgetTimer = setTimeout(() => {
-      this.widgetTimer = null;
-      const now = this.deps.store.get();
-      for (const w of this.widgets) this.updateWidget(w, now);
-    }, WIDGET_INTERVAL_MS);
-  }
-
   private sync(state: AppState, previous: AppState | null): void {
     const { session } = state;
     const moved = previous === null || session.lesson !== previous.session.lesson || session.step !== previous.session.step;
@@ -329,9 +328,6 @@ class LessonPanel implements LessonController {
       this.card.render(session);
     }
     this.renderSteps(session.step);
-    if (previous === null || state.scene !== previous.scene || state.time !== previous.time || state.playing !== previous.playing || session !== previous.session) {
-      this.updateWidgets(state);
-    }
     this.renderBack(state);
     if (moved) this.announce();
   }

@@ -16,6 +16,7 @@ import { METHOD_LABELS } from '../text/methods';
 import type { AppState, Store } from '../model/store';
 import { betweenKeysHeld, isWithheld, WITHHELD_TEXT, type LessonSession } from '../model/lessonSession';
 import { methodVar } from '../theme';
+import { panelFrames } from './frameScheduler';
 
 /** While playing, readouts refresh about ten times a second: faster is unreadable anyway. */
 const READOUT_MIN_INTERVAL_MS = 100;
@@ -183,36 +184,14 @@ export function mountReadouts(panel: HTMLElement, store: Store, options: Readout
   const resized = new ResizeObserver(fit);
   for (const box of boxes) resized.observe(box);
 
-  let drawn: { scene: Scene; time: number; session: LessonSession } | null = null;
-  let scheduled = false;
-  let lastDraw = -Infinity;
-
-  const draw = (): void => {
-    scheduled = false;
-    if (root.closest('[hidden]') !== null) return;
-    const state: AppState = store.get();
-    if (drawn && drawn.scene === state.scene && drawn.time === state.time && drawn.session === state.session) return;
-    const now = performance.now();
-    if (state.playing && now - lastDraw < READOUT_MIN_INTERVAL_MS) {
-      schedule(READOUT_MIN_INTERVAL_MS - (now - lastDraw));
-      return;
-    }
-    lastDraw = now;
-    drawn = { scene: state.scene, time: state.time, session: state.session };
-    for (const { slot, block } of blocks) renderBlock(block, slot, state.scene, state.time, state.session);
-    fit();
-  };
-
-  function schedule(delayMs = 0): void {
-    if (scheduled) return;
-    scheduled = true;
-    if (delayMs > 0) setTimeout(() => requestAnimationFrame(draw), delayMs);
-    else requestAnimationFrame(draw);
-  }
-
-  store.subscribe(() => schedule());
-  // The readouts sit in a tab panel: draw when it is shown.
-  const tab = panel.closest('[role="tabpanel"]') ?? panel;
-  new MutationObserver(() => schedule()).observe(tab, { attributes: true, attributeFilter: ['hidden'] });
-  schedule();
+  // Drawn once a frame at most (less often while playing), and only while the panel is shown.
+  panelFrames(store).add(
+    root,
+    (state, drawn) => {
+      if (drawn && drawn.scene === state.scene && drawn.time === state.time && drawn.session === state.session) return;
+      for (const { slot, block } of blocks) renderBlock(block, slot, state.scene, state.time, state.session);
+      fit();
+    },
+    { playingIntervalMs: READOUT_MIN_INTERVAL_MS },
+  );
 }

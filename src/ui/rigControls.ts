@@ -17,6 +17,7 @@ import { parseNumber, refusal } from '../dom/numberField';
 import { fmt } from '../text/format';
 import { formatSpan, lockedRingsText, lockMessage, lostAxisTurnText, orderChangeText, ringRoles, singularText } from '../text/rigText';
 import { axisVar } from '../theme';
+import { panelFrames } from './frameScheduler';
 import { mountReadouts } from './readouts';
 
 const KEY_STEP_DEG = 1;
@@ -337,13 +338,13 @@ export function mountRigControls(panel: HTMLElement, store: Store, commands: Com
   mountReadouts(readouts, store, { slots: [0], idPrefix: 'rig-readout', title: 'The rig\'s pose in other notations' });
 
   let last: { scene: AppState['scene']; time: number; selected: number | null; held: boolean } | null = null;
-  const render = (state: AppState, force = false) => {
+  const render = (state: AppState) => {
     const held = isWithheld(state.session, 'lock-combination') || isWithheld(state.session, 'euler-angles');
-    if (!force && last && state.scene === last.scene && state.time === last.time && state.selected === last.selected && held === last.held) return;
+    if (last && state.scene === last.scene && state.time === last.time && state.selected === last.selected && held === last.held) return;
     const orderChanged = !last || state.scene.order !== last.scene.order || state.scene.frame !== last.scene.frame;
     last = { scene: state.scene, time: state.time, selected: state.selected, held };
     const rig = rigState(state.scene, state.time);
-    if (orderChanged || force) {
+    if (orderChanged) {
       const roles = ringRoles(rig.order, rig.frame);
       picker.formula.textContent = roles.formula;
       for (const control of controls) control.showOrder(rig, roles);
@@ -357,6 +358,5 @@ export function mountRigControls(panel: HTMLElement, store: Store, commands: Com
     lock.show(rig, isWithheld(state.session, 'lock-combination'));
     picker.show(state);
   };
-  render(store.get(), true);
-  store.subscribe((state) => render(state));
+  panelFrames(store).add(root, (state) => render(state));
 }
