@@ -1,0 +1,106 @@
+// A lesson document as data (docs/lesson-format.md): what parseLessonDocument reads from a
+// file and serializeLessonDocument writes back. Plain JSON-like values only, so a document
+// can be kept, compared, sent in a link and edited by the authoring UI; compile.ts turns one
+// into the Lesson the panel, the session and the presenter use.
+import type { EulerFrame, EulerOrder } from '../../math';
+import type { WithheldFact } from '../../model/lessonSession';
+import type { SceneInput } from '../../model/sceneInput';
+import type { ViewOptions } from '../../model/store';
+import type { ViewId } from '../types';
+
+/** A text block of the document: as written, cross-references unresolved. */
+export type DocBlock =
+  | { readonly kind: 'p'; readonly text: string }
+  | { readonly kind: 'math'; readonly tex: string }
+  | { readonly kind: 'list'; readonly items: readonly string[] }
+  | { readonly kind: 'figure'; readonly name: string; readonly params: Readonly<Record<string, string>> };
+
+export interface DocStep {
+  readonly caption: string;
+  readonly time: number;
+  readonly order?: EulerOrder;
+  readonly frame?: EulerFrame;
+}
+
+export type DocNumberField = {
+  readonly kind: 'number';
+  readonly id: string;
+  readonly label: string;
+  readonly unit?: string;
+  readonly tolerance: number;
+  readonly period?: number;
+};
+
+export type DocChoiceField = {
+  readonly kind: 'choice';
+  readonly id: string;
+  readonly label: string;
+  readonly options: readonly { readonly value: string; readonly label: string }[];
+};
+
+export type DocField = DocNumberField | DocChoiceField;
+
+/** A value in an answer or a scene template: an expression (a string) or a literal number. */
+export type DocExpr = string | number;
+
+export interface DocMistake {
+  readonly answer: Readonly<Record<string, DocExpr>>;
+  readonly feedback: string;
+  readonly when?: string;
+}
+
+/** A scene whose values may be expressions: any string starting with "=" is computed. */
+export type DocSceneTemplate = { readonly [key: string]: DocSceneValue };
+export type DocSceneValue = number | string | boolean | readonly DocSceneValue[] | DocSceneTemplate;
+
+export interface DocTemplate {
+  /** name → expression, in order (each may use the names before it). */
+  readonly params: readonly (readonly [string, string])[];
+  readonly where?: readonly string[];
+  readonly tries?: number;
+  readonly question: string;
+  readonly fields: readonly DocField[];
+  readonly solutions: readonly Readonly<Record<string, DocExpr>>[];
+  readonly mistakes?: readonly DocMistake[];
+  readonly hints: readonly string[];
+  readonly working?: readonly string[];
+  readonly explanation: string;
+  readonly situation?: DocSceneTemplate;
+  readonly reveal?: DocSceneTemplate;
+  readonly revealView?: Partial<Pick<ViewOptions, 'antipodes' | 'sphereMode'>>;
+}
+
+export interface DocTask {
+  readonly prompt: string;
+  readonly withhold: readonly WithheldFact[];
+  readonly rounds: number;
+  /** A registered TypeScript question maker (src/lessons/doc/generators.ts) … */
+  readonly generator?: string;
+  /** … or a template in the expression language: exactly one of the two. */
+  readonly template?: DocTemplate;
+}
+
+export interface LessonDocument {
+  readonly id: string;
+  /** Place in the catalogue (built-in lessons); the shown number is its rank. */
+  readonly order?: number;
+  readonly title: string;
+  readonly short: string;
+  readonly slides: string;
+  readonly views: readonly ViewId[];
+  readonly preset: SceneInput;
+  readonly view?: Partial<Pick<ViewOptions, 'antipodes' | 'sphereMode'>>;
+  readonly steps: readonly DocStep[];
+  readonly task: DocTask;
+  readonly text: readonly DocBlock[];
+}
+
+/** One problem found in a document: where, which field, and what is wrong. */
+export interface DocumentError {
+  readonly file: string;
+  /** 1-based line in the file. */
+  readonly line: number;
+  /** The field's path, e.g. "steps[1].time", "task.template.params.b", "text". */
+  readonly field: string;
+  readonly message: string;
+}
