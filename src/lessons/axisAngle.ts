@@ -12,7 +12,7 @@ import {
   snapByRotation, vecText, X,
 } from './format';
 import type { Random } from './random';
-import { figure, math, p, type Answer, type Challenge, type Lesson, type LessonWidget } from './types';
+import { figure, math, p, type Answer, type Challenge, type LessonParts, type LessonWidget, type Preset } from './types';
 
 /** Typed axes (two decimals) and angles (a degree) land within this of the exact turn. */
 const SAME_TURN_RAD = rad(1.5);
@@ -51,7 +51,7 @@ interface Turn {
 
 const turnText = (t: Turn) => `${t.degrees > 0 ? '+' : '−'}${Math.abs(t.degrees)}° about ${AXIS_LETTERS[t.axis]}`;
 
-function axisAngleChallenge(random: Random): Challenge {
+function axisAngleChallenge(random: Random, _round: number, preset: Preset): Challenge {
   let first: Turn, second: Turn, body: boolean, q1: Quat, q2: Quat, q: Quat;
   // Not the preset's own key 2, whose axis and angle the lesson states.
   do {
@@ -62,7 +62,7 @@ function axisAngleChallenge(random: Random): Challenge {
     q2 = axisTurn(second.axis, second.degrees);
     // About a body axis the second turn multiplies on the right, about a world axis on the left.
     q = body ? multiply(q1, q2) : multiply(q2, q1);
-  } while (alreadyShown(q, presetQuats(axisAngle.preset)));
+  } while (alreadyShown(q, presetQuats(preset)));
   const other = body ? multiply(q2, q1) : multiply(q1, q2);
   const { axis, angle } = toAxisAngle(q);
   const solution = axisAngleAnswer(axis, deg(angle));
@@ -125,39 +125,10 @@ function rodriguesWidget(): LessonWidget {
 const PRESET_TURN = toAxisAngle(fromEuler([Math.PI / 2, 0, Math.PI / 2], 'XYZ', 'intrinsic'));
 const presetAxis = vecText(PRESET_TURN.axis, 3);
 
-export const axisAngle: Lesson = {
-  id: 'axis-angle',
-  title: "Euler's theorem and axis-angle",
-  short: 'Axis',
-  slides: 'slides 16–17',
-  text: [
-    p('Euler\'s theorem: any displacement of a rigid body that keeps one point fixed is a single rotation about some axis through that point. However many turns an orientation was built from, one unit axis $n$ and one angle $\\theta$ describe it: four numbers, with one constraint, $|n| = 1$.'),
-    p('Rotating a vector $v$ by $\\theta$ about $n$ (slide 17): split $v$ into its part along the axis, $v_\\parallel = (n\\cdot v)\\,n$, which stays, and its part across, $v_\\perp = v - v_\\parallel$, which turns by $\\theta$ in the plane perpendicular to $n$: $R(v_\\perp) = v_\\perp\\cos\\theta + (n\\times v)\\sin\\theta$ (because $n \\times v_\\perp = n \\times v$). The sum is the Rodrigues formula:'),
-    math('R(v) = v\\cos\\theta + n\\,(n\\cdot v)(1-\\cos\\theta) + (n\\times v)\\sin\\theta'),
-    figure(rodriguesWidget, ['quaternion']),
-    p(`Key 2 is built from two Euler turns of 90° (about $x$, then about the new $z$), yet it is one turn of ${fmt(deg(PRESET_TURN.angle), 0)}° about the diagonal ${presetAxis}. SLERP turns about that one axis all the way; the Euler path, which changes all three angles at once, each linearly in time, does not.`),
-  ],
-  preset: {
-    order: 'XYZ',
-    frame: 'intrinsic',
-    keyframes: [
-      { time: 0, euler: [0, 0, 0] },
-      { time: 2, euler: [90, 0, 90] },
-    ],
-    compare: ['euler', 'slerp'],
-    slerpPath: 'shortest',
-    time: 2,
+/** What documents/axis-angle.md places by name: its figures (with what each holds back) and its question maker. */
+export const axisAngleParts: LessonParts = {
+  figures: {
+    'rodrigues': figure(rodriguesWidget, ['quaternion']),
   },
-  views: ['stage', 'sphere'],
-  steps: [
-    { caption: 'Key 2 is two Euler turns: 90° about x, then 90° about the new z.', time: 2 },
-    { caption: 'SLERP turns about one fixed axis all the way; the Euler path does not.', time: 1 },
-    { caption: `Euler's theorem: the end result is one turn of ${fmt(deg(PRESET_TURN.angle), 0)}° about the diagonal ${presetAxis}.`, time: 2 },
-  ],
-  task: {
-    withhold: ['quaternion', 'path-measures'],
-    prompt: 'Two turns in a row are one turn: find its axis and angle, twice in a row.',
-    rounds: 2,
-    make: axisAngleChallenge,
-  },
+  generators: { 'axis-angle': axisAngleChallenge },
 };

@@ -1,38 +1,35 @@
-// The lessons in teaching order, following the lecture "Animation and Quaternions" slide by
-// slide (each lesson names its slides), with four lessons of our own where the lecture leaves
-// an idea implicit: no order escapes the lock, composition, the double cover, and NLERP.
-import { axisAngle } from './axisAngle';
-import { composition } from './composition';
-import { doubleCover } from './doubleCover';
-import { eulerOrder } from './eulerOrder';
-import { gimbalLock } from './gimbalLock';
-import { lockEverywhere } from './lockEverywhere';
-import { nlerp } from './nlerp';
-import { quaternionAlgebra } from './quaternionAlgebra';
-import { quaternionMatrix } from './quaternionMatrix';
-import { quaternionRotation } from './quaternionRotation';
-import { severalKeys } from './severalKeys';
-import { slerpVsEuler } from './slerpVsEuler';
-import { sphere } from './sphere';
-import { tweening } from './tweening';
+// The lessons in teaching order, read from their documents (src/lessons/documents/*.md, the
+// format in docs/lesson-format.md): the folder is the list, each document's `order:` its
+// place. They follow the lecture "Animation and Quaternions" slide by slide (each names its
+// slides), with four lessons of our own where the lecture leaves an idea implicit: no order
+// escapes the lock, composition, the double cover, and NLERP. The build checks every
+// document first (build/lessonCheckPlugin.ts), so a bad one never gets this far.
+import { readCatalogue } from './doc/check';
+import { compileLessonDocument, type LessonRef } from './doc/compile';
+import type { LessonDocument } from './doc/document';
+import { REGISTRY } from './doc/registry';
+import { errorLine } from './doc/schema';
 import type { Lesson } from './types';
 
-export const LESSONS: readonly Lesson[] = Object.freeze([
-  tweening,
-  eulerOrder,
-  gimbalLock,
-  lockEverywhere,
-  axisAngle,
-  quaternionAlgebra,
-  quaternionRotation,
-  composition,
-  doubleCover,
-  quaternionMatrix,
-  sphere,
-  slerpVsEuler,
-  nlerp,
-  severalKeys,
-]);
+const FILES = import.meta.glob<string>('./documents/*.md', { query: '?raw', import: 'default', eager: true });
+
+function load(): readonly LessonDocument[] {
+  const files = Object.entries(FILES).map(([path, text]) => ({ file: `src/lessons/documents/${path.split('/').pop()}`, text }));
+  const { documents, errors } = readCatalogue(files, REGISTRY);
+  if (errors.length > 0) throw new Error(`The lesson documents have errors:\n${errors.map(errorLine).join('\n')}`);
+  return documents;
+}
+
+/** The built-in lessons' documents, in teaching order. */
+export const DOCUMENTS: readonly LessonDocument[] = Object.freeze(load());
+
+/** Number (1-based rank) and title of a built-in lesson, for references by id. */
+export const catalogueRef: LessonRef = (id) => {
+  const i = DOCUMENTS.findIndex((d) => d.id === id);
+  return i < 0 ? undefined : { number: i + 1, title: DOCUMENTS[i]!.title };
+};
+
+export const LESSONS: readonly Lesson[] = Object.freeze(DOCUMENTS.map((d) => compileLessonDocument(d, REGISTRY, catalogueRef)));
 
 export function lessonById(id: string): Lesson | undefined {
   return LESSONS.find((lesson) => lesson.id === id);

@@ -10,7 +10,7 @@ import {
   alreadyShown, AXIS_LETTERS, axisTurn, bodyAxisAfter, choiceField, quatAnswer, quatFields, SIGNED_AXES, X, Z,
 } from './format';
 import type { Random } from './random';
-import { figure, math, p, type Answer, type Challenge, type Lesson, type LessonWidget } from './types';
+import { figure, math, p, type Answer, type Challenge, type LessonParts, type LessonWidget } from './types';
 
 interface Turn {
   readonly axis: 0 | 1 | 2;
@@ -121,46 +121,10 @@ function bothWaysWidget(): LessonWidget {
 const Q1 = DEMO_Q1;
 const BOTH = compose(DEMO_Q1, DEMO_Q2, 'body');
 
-export const composition: Lesson = {
-  id: 'composition',
-  title: 'Composing rotations',
-  short: 'Compose',
-  slides: 'slide 23',
-  text: [
-    p('Turn by $q_1$, then by $q_2$. With this lab\'s $v\' = q\\,v\\,\\bar q$ and $\\overline{q_2 q_1} = \\bar q_1 \\bar q_2$ (slide 19):'),
-    math('q_2\\,(q_1\\,v\\,\\bar q_1)\\,\\bar q_2 = (q_2 q_1)\\,v\\,\\overline{(q_2 q_1)}'),
-    p('So the composite is $q_2 q_1$: read from right to left, "$q_1$, then $q_2$", like matrices acting on column vectors, $M_2 M_1 v$.'),
-    p('Slide 23 proves "rotation by $q_1$ and then by $q_2$ is $q_1 q_2$" with the lecture\'s $\\bar q\\,v\\,q$: $\\bar q_2(\\bar q_1 v q_1)q_2 = \\overline{(q_1q_2)}\\,v\\,(q_1q_2)$. That is right for its sandwich, which turns the other way (lesson 7). The two conventions read products in opposite directions; mixing them is a classic bug.'),
-    p('The same slide then claims the angles add, $\\theta_1 + \\theta_2$. That holds only for two turns about one common axis. Its proof multiplies $[\\cos\\tfrac{\\theta_1}{2}, n_1\\sin\\tfrac{\\theta_1}{2}]\\,[\\cos\\tfrac{\\theta_2}{2}, n_2\\sin\\tfrac{\\theta_2}{2}]$ and writes the vector part as one $n$ times a sum of sines; the product rule gives'),
-    math('n_1\\sin\\tfrac{\\theta_1}{2}\\cos\\tfrac{\\theta_2}{2} + n_2\\cos\\tfrac{\\theta_1}{2}\\sin\\tfrac{\\theta_2}{2} + (n_1 \\times n_2)\\sin\\tfrac{\\theta_1}{2}\\sin\\tfrac{\\theta_2}{2}'),
-    p('Only with $n_1 = n_2 = n$ does the cross term vanish and the rest collapse to $n\\sin\\tfrac{\\theta_1 + \\theta_2}{2}$ (and the scalar part, $\\cos\\tfrac{\\theta_1}{2}\\cos\\tfrac{\\theta_2}{2} - \\sin\\tfrac{\\theta_1}{2}\\sin\\tfrac{\\theta_2}{2}\\,(n_1\\cdot n_2)$, to $\\cos\\tfrac{\\theta_1+\\theta_2}{2}$). Two turns about different axes are one turn about a third axis, by an angle that is not the sum.'),
-    p('Which axis the second turn is about matters too. About a fixed world axis, $q_2$ acts on the whole pose $q_1$ made: $q_2 q_1$, on the left. About the body\'s own axis, that axis is where $q_1$ carried the world axis, the turn about it is $q_1 q_2 \\bar q_1$, and'),
-    math('(q_1 q_2 \\bar q_1)\\,q_1 = q_1 q_2'),
-    p('on the right. So intrinsic angles (about the body\'s moved axes) compose on the right, extrinsic ones (about the world axes) on the left, and matrices alike: intrinsic XYZ is $R_x(a)R_y(b)R_z(c)$, extrinsic XYZ is $R_z(c)R_y(b)R_x(a)$.'),
-    figure(bothWaysWidget, ['quaternion']),
-  ],
-  preset: {
-    order: 'XYZ',
-    frame: 'intrinsic',
-    keyframes: [
-      { time: 0, euler: [0, 0, 0] },
-      { time: 1, q: { w: Q1.w, x: Q1.x, y: Q1.y, z: Q1.z } },
-      { time: 2, q: { w: BOTH.w, x: BOTH.x, y: BOTH.y, z: BOTH.z } },
-    ],
-    compare: ['euler', 'slerp'],
-    slerpPath: 'shortest',
-    time: 0,
+/** What documents/composition.md places by name: its figures (with what each holds back) and its question maker. */
+export const compositionParts: LessonParts = {
+  figures: {
+    'both-ways': figure(bothWaysWidget, ['quaternion']),
   },
-  views: ['stage', 'gimbal'],
-  steps: [
-    { caption: 'At rest: the nose along x, the fin along z.', time: 0 },
-    { caption: 'q₁: a quarter turn about z. The nose now points along y, the wing along −x.', time: 1 },
-    { caption: 'Then q₂: a quarter turn about the body\'s own x (the nose): the composite is q₁q₂.', time: 2 },
-  ],
-  task: {
-    withhold: ['quaternion', 'matrix', 'quaternion-algebra', 'path-measures'],
-    prompt: 'Predict the product of two turns, and the pose the body ends in, twice in a row.',
-    rounds: 2,
-    make: compositionChallenge,
-  },
+  generators: { 'composition': compositionChallenge },
 };

@@ -8,7 +8,7 @@ import { fmt } from '../text/format';
 import { AXES, AXIS_LETTERS, num, numberField, rad } from './format';
 import { distinctMistakes } from './judge';
 import type { Random } from './random';
-import { figure, math, p, type Challenge, type Lesson, type LessonWidget } from './types';
+import { figure, math, p, type Challenge, type LessonParts, type LessonWidget } from './types';
 
 /** The quaternion of a steady turn after θ degrees, followed continuously from +1: [cos θ/2, n sin θ/2]. */
 export function followedQuaternion(thetaDeg: number): { w: number; s: number } {
@@ -135,42 +135,10 @@ function dialsWidget(): LessonWidget {
 
 const RATE = 90;
 
-export const doubleCover: Lesson = {
-  id: 'double-cover',
-  title: 'The double cover: 720°',
-  short: '720°',
-  slides: 'slide 23',
-  text: [
-    p('$q$ and $-q$ are one orientation: the two signs cancel in the sandwich, $(-q)\\,v\\,\\overline{(-q)} = q\\,v\\,\\bar q$. So every orientation has exactly two unit quaternions, antipodes on the sphere $S^3$. In axis-angle form: turning by $\\theta$ about $n$ and by $\\theta - 360°$ about $n$ are the same orientation, and their quaternions are $q$ and'),
-    math('\\left[\\cos\\left(\\tfrac{\\theta}{2} - 180°\\right),\\ n\\sin\\left(\\tfrac{\\theta}{2} - 180°\\right)\\right] = -q'),
-    p('Follow $q = [\\cos\\frac{\\theta}{2}, n\\sin\\frac{\\theta}{2}]$ while the body turns steadily about one axis. After one full turn the body is back where it started, but $q = -1$; only after 720° is $q$ back at $+1$. The dials show both.'),
-    figure(dialsWidget, ['quaternion']),
-    p('This is not bookkeeping. In the plate (or belt) trick, hold a plate flat on your palm and turn it one full turn about the vertical, passing it under your arm: your arm ends twisted. Keep turning the same way for a second full turn, over your arm this time, and the arm comes out straight. A motion from rest back to rest that turns once cannot be shrunk to standing still; one that turns twice can. The quaternion remembers which: the path ends at $-1$, or at $+1$.'),
-    p('Why both signs exist: a unit quaternion holds the half angle, so a closed 360° turn of the body lifts to half a great circle of $S^3$, from $q$ to $-q$; only a second full turn closes the circle. Interpolation must therefore choose, for every key, between $q$ and $-q$: the nearer one gives the short way round (lesson 12). The preset turns the body twice about $z$; the S³ view shows $q$ going out through $-1$ (at infinity in the stereographic view) and coming back.'),
-  ],
-  preset: {
-    order: 'XYZ',
-    frame: 'intrinsic',
-    keyframes: Array.from({ length: 9 }, (_, k) => {
-      const q = fromAxisAngle(AXES[2]!, rad(90 * k));
-      return { time: (90 * k) / RATE, q: { w: q.w, x: q.x, y: q.y, z: q.z } };
-    }),
-    compare: ['slerp', 'squad'],
-    slerpPath: 'direct',
-    time: 0,
+/** What documents/double-cover.md places by name: its figures (with what each holds back) and its question maker. */
+export const doubleCoverParts: LessonParts = {
+  figures: {
+    'double-cover-dials': figure(dialsWidget, ['quaternion']),
   },
-  view: { antipodes: true, sphereMode: 'stereographic' },
-  views: ['stage', 'sphere'],
-  steps: [
-    { caption: 'At rest: q = +1, the centre of the S³ view.', time: 0 },
-    { caption: 'Half a turn: q = (0, 0, 0, 1) = k, on the unit sphere of the view.', time: 2 },
-    { caption: 'One full turn: the body is back, but q = −1 (at infinity in the view).', time: 4 },
-    { caption: 'Two full turns: only now is q back at +1.', time: 8 },
-  ],
-  task: {
-    withhold: ['quaternion', 'interpolation'],
-    prompt: 'Follow a steadily turning body\'s quaternion past one full turn.',
-    rounds: 1,
-    make: doubleCoverChallenge,
-  },
+  generators: { 'double-cover': doubleCoverChallenge },
 };

@@ -10,7 +10,7 @@ import type { AppState } from '../model/store';
 import { fmt, texMatrix, texNum } from '../text/format';
 import { angleField, degText, rad, snapByRotation } from './format';
 import type { Random } from './random';
-import { figure, list, math, p, type Answer, type Challenge, type Lesson, type LessonWidget } from './types';
+import { figure, math, p, type Answer, type Challenge, type LessonParts, type LessonWidget } from './types';
 
 export const ORDER_ANGLES: Degrees3 = [30, 45, 30];
 const TAIT_BRYAN: readonly EulerOrder[] = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'];
@@ -185,49 +185,11 @@ const RX = '\\begin{pmatrix} 1 & 0 & 0 \\\\ 0 & \\cos a & -\\sin a \\\\ 0 & \\si
 const RY = '\\begin{pmatrix} \\cos b & 0 & \\sin b \\\\ 0 & 1 & 0 \\\\ -\\sin b & 0 & \\cos b \\end{pmatrix}';
 const RZ = '\\begin{pmatrix} \\cos c & -\\sin c & 0 \\\\ \\sin c & \\cos c & 0 \\\\ 0 & 0 & 1 \\end{pmatrix}';
 
-export const eulerOrder: Lesson = {
-  id: 'euler-order',
-  title: 'Euler angles, and why order matters',
-  short: 'Order',
-  slides: 'slides 11–14',
-  text: [
-    p('Three angles can describe any orientation: turn about one axis, then a second, then a third (the lecture\'s x-, y- and z-roll). The angles alone are not enough: the order of the turns, and whether each turns about the body\'s own moved axes (intrinsic) or the fixed world axes (extrinsic), are part of the description, because rotations do not commute.'),
-    p('The lecture\'s matrices on slide 13 are written for row vectors, $v\' = vR$: its $R_x(\\alpha)$ has $+\\sin\\alpha$ above the diagonal. This lab uses column vectors, $v\' = Mv$, and its matrices are the transposes. The lecture\'s $\\alpha, \\beta, \\gamma$ are this lab\'s $a, b, c$, everywhere: $a$ is the angle of the order\'s first axis, $b$ the middle, $c$ the last.'),
-    math(`R_x(a) = ${RX}`),
-    math(`R_y(b) = ${RY}`),
-    math(`R_z(c) = ${RZ}`),
-    p('Transposing a product reverses it. Slide 14\'s $R = R_z R_y R_x$, written for row vectors, is the transpose of $R_x R_y R_z$ in column form:'),
-    math('\\begin{aligned} R_{\\text{slide 14}} &= R_z^{\\mathsf T}(c)\\,R_y^{\\mathsf T}(b)\\,R_x^{\\mathsf T}(a) \\\\ &= \\big(R_x(a)\\,R_y(b)\\,R_z(c)\\big)^{\\mathsf T} = M^{\\mathsf T} \\end{aligned}'),
-    p('So the slide\'s $v\' = vR$ is this lab\'s $v\' = Mv$, and this $M$ is what the lab calls intrinsic XYZ: turn by $a$ about $x$, then by $b$ about the body\'s new $y$, then by $c$ about its newest $z$. Below, key 2\'s angles as the three matrices of the scene\'s order (change the order in the Rig panel and they follow).'),
-    figure(matricesWidget, ['euler-angles']),
-    p('Read the same product from the right and every turn is about a fixed world axis: first $c$ about $z$, then $b$ about $y$, then $a$ about $x$. So intrinsic XYZ with $(a, b, c)$ is extrinsic ZYX with $(c, b, a)$, and in general intrinsic ABC is extrinsic CBA with the angles reversed. Any other reading of the same three numbers is another pose:'),
-    figure(orderTable, ['euler-angles']),
-    list(
-      'Extrinsic XYZ is $R_z(c)\\,R_y(b)\\,R_x(a)$: the same axes, multiplied from the other end.',
-      'The inverse undoes the last turn first: $\\big(R_x(a)R_y(b)R_z(c)\\big)^{-1} = R_z(-c)\\,R_y(-b)\\,R_x(-a)$.',
-    ),
-  ],
-  preset: {
-    order: 'XYZ',
-    frame: 'intrinsic',
-    keyframes: [
-      { time: 0, euler: [0, 0, 0] },
-      { time: 2, euler: [...ORDER_ANGLES] as [number, number, number] },
-    ],
-    compare: ['euler', 'slerp'],
-    slerpPath: 'shortest',
-    time: 2,
+/** What documents/euler-order.md places by name: its figures (with what each holds back) and its question maker. */
+export const eulerOrderParts: LessonParts = {
+  figures: {
+    'order-matrices': figure(matricesWidget, ['euler-angles']),
+    'order-table': figure(orderTable, ['euler-angles']),
   },
-  views: ['gimbal', 'stage'],
-  steps: [
-    { caption: 'Key 2 holds a = 30°, b = 45°, c = 30°, read as intrinsic XYZ: M = Rx(a)·Ry(b)·Rz(c).', time: 2 },
-    { caption: 'Half way: the rig turns each ring by half its angle.', time: 1 },
-    { caption: 'Read in another order, the same three numbers would end somewhere else: rotations do not commute.', time: 2 },
-  ],
-  task: {
-    withhold: ['euler-angles'],
-    prompt: 'Rewrite a pose (or its inverse) in another order or frame: the product of the three turns must stay the same.',
-    rounds: 2,
-    make: orderChallenge,
-  },
+  generators: { 'euler-order': orderChallenge },
 };

@@ -12,7 +12,7 @@ import { combinationText } from '../text/rigText';
 import { fmt, texMatrix, texNum } from '../text/format';
 import { angleField, choiceField, degText, rad } from './format';
 import type { Random } from './random';
-import { figure, list, math, p, type Challenge, type Lesson, type LessonWidget } from './types';
+import { figure, list, math, p, type Challenge, type LessonParts, type LessonWidget } from './types';
 
 export type Combination = 'a+c' | 'a-c';
 
@@ -125,46 +125,10 @@ function lockWidget(): LessonWidget {
   };
 }
 
-export const gimbalLock: Lesson = {
-  id: 'gimbal-lock',
-  title: 'Gimbal lock',
-  short: 'Lock',
-  slides: 'slides 14–15',
-  text: [
-    p('A gimbal is three nested rings, one per Euler angle. In intrinsic XYZ the outer ring turns about $x$ by $a$, the middle ring about its $y$ by $b$, the inner ring about its $z$ by $c$. Slide 14 multiplies out the three turns and sets $\\beta = \\pi/2$, i.e. $b = 90°$. In column form (the transpose of the slide\'s matrix) that is'),
-    math('M(a, 90°, c) = \\begin{pmatrix} 0 & 0 & 1 \\\\ \\sin\\theta & \\cos\\theta & 0 \\\\ -\\cos\\theta & \\sin\\theta & 0 \\end{pmatrix}, \\qquad \\theta = a + c'),
-    p('$a$ and $c$ appear only through their sum (slide 14: "where $\\theta = \\alpha + \\gamma$, so one degree of freedom is lost"): the middle turn has laid the inner ring\'s axis onto the outer ring\'s, so both turn the body about the same axis, and no ring can turn it about the third. The matrix is still a perfectly good rotation: the lock is in the description by angles, not in the orientation. Below, the matrix at the playhead.'),
-    figure(lockWidget, ['lock-combination', 'euler-angles']),
-    p('Which combination survives depends on the order, the frame and the middle angle:'),
-    list(
-      'Tait–Bryan orders lock at $b = \\pm 90°$. For the cyclic orders XYZ, YZX, ZXY in the intrinsic frame, $a + c$ survives at $b = +90°$ and $a - c$ at $b = -90°$.',
-      'The other three (XZY, YXZ, ZYX) swap the two; so does the extrinsic frame, and so does the sign of $b$. Two swaps cancel.',
-      'Proper Euler orders (XYX, XZX, YXY, YZY, ZXZ, ZYZ) lock at $b = 0°$, where $a + c$ survives, and at $b = 180°$, where $a - c$ does, in either frame.',
-    ),
-    p('Why: at $b = +90°$ in intrinsic XYZ the middle turn carries the inner axis $z$ onto $+x$, the outer axis pointing the same way, so the two turns add; at $-90°$ it lands on $-x$ and they subtract. The lecture\'s own OrientationInterpolator, a quarter turn about $-y$, ends exactly at this lock in XYZ: $b = -90°$.'),
-  ],
-  preset: {
-    order: 'XYZ',
-    frame: 'intrinsic',
-    keyframes: [
-      { time: 0, euler: [0, 0, 0] },
-      { time: 2, euler: [40, 90, 30] },
-    ],
-    compare: ['euler', 'slerp'],
-    slerpPath: 'shortest',
-    time: 0,
+/** What documents/gimbal-lock.md places by name: its figures (with what each holds back) and its question maker. */
+export const gimbalLockParts: LessonParts = {
+  figures: {
+    'lock-matrix': figure(lockWidget, ['lock-combination', 'euler-angles']),
   },
-  views: ['gimbal', 'stage'],
-  steps: [
-    { caption: 'Three rings, three angles, in the order the rig names: a on one ring, b on the middle ring, c on the third.', time: 0 },
-    { caption: 'Three quarters of the way: the middle ring nears its singular angle (±90°; for proper orders such as ZXZ, 0° or 180°), and the outer and inner rings swing towards one axis.', time: 1.5 },
-    { caption: 'Key 2, locked: the outer and inner rings share an axis, no ring turns the body about the lost axis (the arrow), and only one combination of a and c is left. 3 degrees of freedom became 2.', time: 2 },
-  ],
-  task: {
-    withhold: ['lock-combination', 'euler-angles'],
-    prompt: 'Predict which combination of a and c survives a lock, and its value, for a fresh order, frame and middle angle, three times in a row; the rig then shows it.',
-    // Three in a row: the combination is one of two, so a guess passes a round half the time.
-    rounds: 3,
-    make: lockChallenge,
-  },
+  generators: { 'gimbal-lock': lockChallenge },
 };

@@ -10,7 +10,7 @@ import { fmt } from '../text/format';
 import { axisTurn, choiceField, deg, DEGREE, quatText } from './format';
 import { multiply } from '../math';
 import type { Random } from './random';
-import { figure, list, p, type Answer, type Challenge, type Lesson, type LessonWidget } from './types';
+import { figure, p, type Answer, type Challenge, type LessonParts, type LessonWidget } from './types';
 
 /** The preset's key 2, locked in intrinsic XYZ (b = 90°). */
 export const KEY2_XYZ: readonly [number, number, number] = [30, 90, 0];
@@ -123,44 +123,10 @@ function lockTable(): LessonWidget {
 
 const NOSE_UP_ROLLED = multiply(axisTurn(1, -90), axisTurn(0, 90));
 
-export const lockEverywhere: Lesson = {
-  id: 'lock-everywhere',
-  title: 'No order escapes the lock',
-  short: 'Orders',
-  slides: 'after slide 15',
-  text: [
-    p('Gimbal lock is not a fault of XYZ. Every order of three turns locks somewhere; choosing another order only moves the lock to other poses. Where it lies follows from the rings: the lock comes when the middle turn lays the last turn\'s axis onto the first one\'s.'),
-    list(
-      'Intrinsic ABC (Tait–Bryan) locks when the body\'s own C axis points along the world A axis, either way: $b = \\pm 90°$. Intrinsic XYZ locks with the fin ($z$) along world $x$.',
-      'Extrinsic ABC is intrinsic CBA with the angles reversed, so it locks when the body\'s A axis points along world C.',
-      'A proper order ABA locks when the body\'s A axis points along world A: $b = 0°$ or $180°$. The identity itself is locked in every proper order.',
-    ),
-    p(`Aircraft use yaw, pitch and roll (intrinsic ZYX): the lock is the nose straight up or straight down (body $x$ along world $z$), a pose few aircraft fly, but a camera looking straight up meets it at once. Below, for the pose at the playhead, how far each order's middle angle is from its lock. Key 2 is locked in XYZ and ${fmt(KEY2_ZYX_GAP, 0)}° from the lock in ZYX; key 3, nose up and rolled, is the other way round.`),
-    figure(lockTable, ['lock-combination']),
-    p('No order escapes. Three angles, each running round a full turn, make a 3-torus (a cube whose opposite faces are glued), and a map from the 3-torus onto all orientations cannot be smooth and free of folds everywhere: it would then be a covering map, and a covering keeps loops that do not shrink from shrinking. On the torus a loop that does not shrink still does not when taken twice; among orientations every loop taken twice shrinks to nothing (a 360° turn does not shrink away, a 720° one does: lesson 9). So every three-angle description, whatever its order, has poses where it folds and loses a degree of freedom. Quaternions avoid the problem by using four numbers with one constraint, $w^2 + x^2 + y^2 + z^2 = 1$.'),
-  ],
-  preset: {
-    order: 'XYZ',
-    frame: 'intrinsic',
-    keyframes: [
-      { time: 0, euler: [0, 0, 0] },
-      { time: 2, euler: [...KEY2_XYZ] },
-      { time: 4, q: { w: NOSE_UP_ROLLED.w, x: NOSE_UP_ROLLED.x, y: NOSE_UP_ROLLED.y, z: NOSE_UP_ROLLED.z } },
-    ],
-    compare: ['euler', 'slerp'],
-    slerpPath: 'shortest',
-    time: 0,
+/** What documents/lock-everywhere.md places by name: its figures (with what each holds back) and its question maker. */
+export const lockEverywhereParts: LessonParts = {
+  figures: {
+    'lock-table': figure(lockTable, ['lock-combination']),
   },
-  views: ['gimbal', 'stage'],
-  steps: [
-    { caption: 'At rest nothing is locked in Tait–Bryan orders; every proper order (ZXZ, …) is locked here.', time: 0, order: 'XYZ', frame: 'intrinsic' },
-    { caption: `Key 2: the fin points along world x, the XYZ lock. In ZYX the same pose is ${fmt(KEY2_ZYX_GAP, 0)}° from its lock.`, time: 2, order: 'XYZ', frame: 'intrinsic' },
-    { caption: 'Key 3: nose straight up, and the rig now in ZYX (yaw–pitch–roll): locked. Another order only moves the lock.', time: 4, order: 'ZYX', frame: 'intrinsic' },
-  ],
-  task: {
-    withhold: ['lock-combination'],
-    prompt: 'Find where several orders lock: which body axis has to lie along which world axis.',
-    rounds: 1,
-    make: lockChallenge,
-  },
+  generators: { 'lock-everywhere': lockChallenge },
 };

@@ -8,7 +8,7 @@ import type { AppState } from '../model/store';
 import { fmt } from '../text/format';
 import { choiceField, deg, length, numberField, rad, scale } from './format';
 import type { Random } from './random';
-import { figure, math, p, type Challenge, type Lesson, type LessonWidget } from './types';
+import { figure, math, p, type Challenge, type LessonParts, type LessonWidget } from './types';
 
 /** The angle (degrees) NLERP has turned at u between keys θ degrees apart: 2 atan(u sin φ / (1 − u + u cos φ)), φ = θ/2. */
 export function nlerpTurned(thetaDeg: number, u: number): number {
@@ -146,44 +146,11 @@ function errorTable(): LessonWidget {
   return { element, update() {} };
 }
 
-export const nlerp: Lesson = {
-  id: 'nlerp',
-  title: 'NLERP against SLERP',
-  short: 'NLERP',
-  slides: 'after slide 32',
-  text: [
-    p('NLERP blends the two quaternions in a straight line and normalises the result:'),
-    math('\\operatorname{nlerp}(q_0, q_1; u) = \\frac{(1-u)\\,q_0 + u\\,q_1}{\\|(1-u)\\,q_0 + u\\,q_1\\|}'),
-    p('The straight blend runs along the chord from $q_0$ to $q_1$; normalising pushes each point out along its ray from the centre, onto the same great-circle arc that SLERP follows. Same path, same end points, but not at the same speed: equal steps along the chord are unequal steps along the arc, the middle ones longest. With $\\varphi = \\theta/2$ the arc between the keys, NLERP has turned'),
-    math('\\begin{aligned} \\theta_{\\text{nlerp}}(u) &= 2\\arctan\\frac{u\\sin\\varphi}{(1-u) + u\\cos\\varphi} \\\\ \\text{against}\\quad \\theta_{\\text{slerp}}(u) &= u\\,\\theta \\end{aligned}'),
-    p('So NLERP lags in the first half and leads in the second, by the same amount; the plots show its angular speed peaking in the middle of each segment. Below, the gap for keys 1 and 2 of the scene.'),
-    figure(leadWidget, ['interpolation']),
-    p('When is NLERP good enough? The gap grows fast with the angle between the keys:'),
-    figure(errorTable, ['interpolation']),
-    p('For keys a few degrees apart (dense keyframes, blending animation poses, skinning) the gap is far below what anyone can see, and NLERP is cheaper (no trigonometry) and extends to weighted averages of several quaternions. For keys far apart, or where an even angular speed matters (a camera pan), SLERP is the right tool. Both need the same sign flip for the short way round.'),
-  ],
-  preset: {
-    order: 'XYZ',
-    frame: 'intrinsic',
-    keyframes: [
-      { time: 0, euler: [0, 0, 0] },
-      { time: 2, euler: [0, 0, PRESET_TURN_DEG] },
-    ],
-    compare: ['slerp', 'nlerp'],
-    slerpPath: 'shortest',
-    time: 0,
+/** What documents/nlerp.md places by name: its figures (with what each holds back) and its question maker. */
+export const nlerpParts: LessonParts = {
+  figures: {
+    'nlerp-lead': figure(leadWidget, ['interpolation']),
+    'nlerp-error-table': figure(errorTable, ['interpolation']),
   },
-  views: ['stage', 'plots'],
-  steps: [
-    { caption: 'Two keys 150° apart: violet SLERP, yellow NLERP, on the same arc.', time: 0 },
-    { caption: 'A quarter of the way: NLERP lags behind SLERP.', time: 0.5 },
-    { caption: 'Half way they meet; NLERP is at its fastest.', time: 1 },
-    { caption: 'Three quarters: NLERP is ahead, by the same amount it lagged.', time: 1.5 },
-  ],
-  task: {
-    withhold: ['interpolation', 'path-measures'],
-    prompt: 'Predict whether NLERP is ahead of or behind SLERP at a point of a segment, and by how much.',
-    rounds: 1,
-    make: nlerpChallenge,
-  },
+  generators: { 'nlerp': nlerpChallenge },
 };

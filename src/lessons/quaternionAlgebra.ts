@@ -7,7 +7,7 @@ import { TexSlot } from '../dom/tex';
 import { texNum, texQuat } from '../text/format';
 import { quatAnswer, quatFields, quatText, readQuat } from './format';
 import type { Random } from './random';
-import { figure, list, math, p, type Challenge, type Lesson, type LessonWidget } from './types';
+import { figure, math, p, type Challenge, type LessonParts, type LessonWidget } from './types';
 
 /** Largest |component| the calculator accepts: beyond it products overflow into meaningless numbers. */
 const MAX_COMPONENT = 1e6;
@@ -127,48 +127,10 @@ function calculator(): LessonWidget {
   return { element, update() {} };
 }
 
-export const quaternionAlgebra: Lesson = {
-  id: 'quaternion-algebra',
-  title: 'Quaternion algebra',
-  short: 'ijk',
-  slides: 'slides 18–20',
-  text: [
-    p('Hamilton\'s quaternions (1843) are numbers $q = w + xi + yj + zk$, or $[s, v]$: a scalar and a 3D vector. The units multiply as $i^2 = j^2 = k^2 = ijk = -1$, so $ij = k$ but $ji = -k$. The product of two quaternions is'),
-    math('[s_1, v_1]\\,[s_2, v_2] = [\\,s_1 s_2 - v_1\\cdot v_2,\\ \\ s_1 v_2 + s_2 v_1 + v_1\\times v_2\\,]'),
-    p('Only the cross product $v_1 \\times v_2$ changes sign when the factors swap, so the order matters exactly when the vector parts are not parallel.'),
-    list(
-      'Conjugate: $\\bar q = [s, -v]$, and $\\overline{q_1 q_2} = \\bar q_2\\,\\bar q_1$.',
-      'Norm: $\\|q\\|^2 = q\\bar q = s^2 + |v|^2$, and $\\|q_1 q_2\\| = \\|q_1\\|\\,\\|q_2\\|$.',
-      'Inverse: $q^{-1} = \\bar q / \\|q\\|^2$; for a unit quaternion it is just the conjugate.',
-      'Special cases (slide 20): scalars $[c, 0]$ multiply like numbers; $[x, (y, 0, 0)]$ multiply like the complex numbers $x + yi$; vectors $[0, v]$ multiply as $[0, u][0, v] = [-u\\cdot v,\\ u \\times v]$.',
-    ),
-    p('The calculator applies these rules to any two quaternions you type.'),
-    figure(calculator, ['quaternion-algebra']),
-  ],
-  preset: {
-    order: 'XYZ',
-    frame: 'intrinsic',
-    keyframes: [
-      { time: 0, q: { w: 1, x: 0, y: 0, z: 0 } },
-      { time: 1, q: { w: 0, x: 1, y: 0, z: 0 } },
-      { time: 2, q: { w: 0, x: 0, y: 1, z: 0 } },
-      { time: 3, q: { w: 0, x: 0, y: 0, z: 1 } },
-    ],
-    compare: ['euler', 'slerp'],
-    slerpPath: 'shortest',
-    time: 0,
+/** What documents/quaternion-algebra.md places by name: its figures (with what each holds back) and its question maker. */
+export const quaternionAlgebraParts: LessonParts = {
+  figures: {
+    'quaternion-calculator': figure(calculator, ['quaternion-algebra']),
   },
-  views: ['stage', 'sphere'],
-  steps: [
-    { caption: 'i · j = k, but j · i = −k: the order of a product matters.', time: 0 },
-    { caption: 'The unit quaternion i is a half turn about x (slide 28).', time: 1 },
-    { caption: 'j is a half turn about y.', time: 2 },
-    { caption: 'k is a half turn about z; and |q₁ q₂| = |q₁| |q₂| for any two.', time: 3 },
-  ],
-  task: {
-    withhold: ['quaternion-algebra', 'quaternion'],
-    prompt: 'Solve a quaternion equation: which side the inverse goes on is the point.',
-    rounds: 1,
-    make: solveChallenge,
-  },
+  generators: { 'quaternion-algebra': solveChallenge },
 };

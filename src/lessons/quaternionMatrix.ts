@@ -10,7 +10,7 @@ import { METHOD_LABELS } from '../text/methods';
 import { fmt, texMatrix, texNum, texQuat } from '../text/format';
 import { alreadyShown, currentQuat, length, presetQuats, quatAnswer, quatFields, quatText, quaternionMethod, rad, readQuat, scale } from './format';
 import type { Random } from './random';
-import { figure, math, p, type Challenge, type Lesson, type LessonWidget } from './types';
+import { figure, math, p, type Challenge, type LessonParts, type LessonWidget, type Preset } from './types';
 
 const HALF = Math.SQRT1_2;
 /** Below this 4w the w-first formula's division is numerically meaningless. */
@@ -33,14 +33,14 @@ const AXES = [
 ];
 const ANGLES = [60, 90, 120, 150, -60, -90, 135] as const;
 
-function matrixChallenge(random: Random, round: number): Challenge {
+function matrixChallenge(random: Random, round: number, preset: Preset): Challenge {
   const halfTurn = round >= 1;
   let exact: Quat;
   // Not one of the preset's keys, whose matrices and quaternions the lesson shows.
   do {
     const raw = random.pick(AXES);
     exact = fromAxisAngle(scale(raw, 1 / length(raw)), rad(halfTurn ? 180 : random.pick(ANGLES)));
-  } while (alreadyShown(exact, presetQuats(quaternionMatrix.preset)));
+  } while (alreadyShown(exact, presetQuats(preset)));
   // The question shows M to three decimals, which moves the quaternion by far less than the tolerance.
   const m = toMatrix(exact).map((v) => Math.round(v * 1000) / 1000 + 0) as unknown as Mat3;
   const q = exact;
@@ -122,46 +122,10 @@ function matrixWidget(): LessonWidget {
   };
 }
 
-export const quaternionMatrix: Lesson = {
-  id: 'quaternion-matrix',
-  title: 'Quaternion ↔ matrix',
-  short: 'Matrix',
-  slides: 'slides 24–28',
-  text: [
-    p('Writing $q\\,v\\,\\bar q$ out for $v = (v_x, v_y, v_z)$ gives a linear map (slide 24 derives its first row from the Rodrigues formula), so a unit quaternion $q = [w, (x, y, z)]$ has a rotation matrix for column vectors, $v\' = Mv$ (slide 25):'),
-    math('M = \\begin{pmatrix} 1-2y^2-2z^2 & 2xy-2wz & 2xz+2wy \\\\ 2xy+2wz & 1-2x^2-2z^2 & 2yz-2wx \\\\ 2xz-2wy & 2yz+2wx & 1-2x^2-2y^2 \\end{pmatrix}'),
-    p('Slide 24 writes the rotation as $\\bar q\\,v\\,q$, but these are the rows of $q\\,v\\,\\bar q$ (lesson 7); with $\\bar q\\,v\\,q$ the matrix would be the transpose. And $q$ and $-q$ give the same $M$: every entry is a product of two components.'),
-    p('Going back (slide 26), the trace gives $w$ first, then the differences across the diagonal give the rest:'),
-    math('\\begin{gathered} 4w^2 = 1 + M_{11} + M_{22} + M_{33}, \\\\ x = \\frac{M_{32} - M_{23}}{4w}, \\quad y = \\frac{M_{13} - M_{31}}{4w}, \\quad z = \\frac{M_{21} - M_{12}}{4w} \\end{gathered}'),
-    p('The slide writes $M_{22} - M_{33} = 4wx$, a slip: the difference that equals $4wx$ is $M_{32} - M_{23}$. Taking the positive root picks $w \\ge 0$: of the two quaternions $\\pm q$ of the matrix, the formula returns the one with $w \\ge 0$.'),
-    p('At a half turn $w = 0$ and the formula divides by zero. The quaternions $i, j, k$ are half turns about $x, y, z$ (slide 28), and so are $-i, -j, -k$: $\\operatorname{diag}(1, -1, -1)$ is both $i$ and $-i$. Robust code starts from the largest of $4w^2$, $4x^2 = 1 + M_{11} - M_{22} - M_{33}$, $4y^2$, $4z^2$ and fixes the sign by making that component positive.'),
-    figure(matrixWidget, ['quaternion']),
-    p('The keys are the lecture\'s examples (slide 27): no turn; $-90°$ about $z$, $q = (1/\\sqrt2, 0, 0, -1/\\sqrt2)$; $90°$ about $x$, $q = (1/\\sqrt2, 1/\\sqrt2, 0, 0)$; and the half turn $i$.'),
-  ],
-  preset: {
-    order: 'XYZ',
-    frame: 'intrinsic',
-    keyframes: [
-      { time: 0, q: { w: 1, x: 0, y: 0, z: 0 } },
-      { time: 1, q: { w: HALF, x: 0, y: 0, z: -HALF } },
-      { time: 2, q: { w: HALF, x: HALF, y: 0, z: 0 } },
-      { time: 3, q: { w: 0, x: 1, y: 0, z: 0 } },
-    ],
-    compare: ['euler', 'slerp'],
-    slerpPath: 'shortest',
-    time: 0,
+/** What documents/quaternion-matrix.md places by name: its figures (with what each holds back) and its question maker. */
+export const quaternionMatrixParts: LessonParts = {
+  figures: {
+    'quaternion-matrix': figure(matrixWidget, ['quaternion']),
   },
-  views: ['stage', 'gimbal'],
-  steps: [
-    { caption: 'n = (0, 1, 0), θ = 0: q = (1, 0, 0, 0) and M is the identity.', time: 0 },
-    { caption: 'n = (0, 0, 1), θ = −90°: q = (1/√2, 0, 0, −1/√2); M sends x to −y.', time: 1 },
-    { caption: 'n = (1, 0, 0), θ = 90°: q = (1/√2, 1/√2, 0, 0); M sends y to z.', time: 2 },
-    { caption: 'q = i: a half turn about x, M = diag(1, −1, −1), and w = 0: the w-first formula divides by zero.', time: 3 },
-  ],
-  task: {
-    withhold: ['quaternion'],
-    prompt: 'Read a quaternion off a rotation matrix; the second question is a half turn.',
-    rounds: 2,
-    make: matrixChallenge,
-  },
+  generators: { 'quaternion-matrix': matrixChallenge },
 };

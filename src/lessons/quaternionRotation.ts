@@ -8,7 +8,7 @@ import type { AppState } from '../model/store';
 import { fmt, texQuat } from '../text/format';
 import { alreadyShown, deg, dot3, length, presetQuats, quatText, rad, readVec, scale, sub, vecText, vectorAnswer, vectorFields } from './format';
 import type { Random } from './random';
-import { figure, math, p, type Challenge, type Lesson, type LessonWidget } from './types';
+import { figure, math, p, type Challenge, type LessonParts, type LessonWidget, type Preset } from './types';
 
 const HALF = Math.SQRT1_2;
 /** Key 2 of the preset: a quarter turn about z, q = [cos 45°, (0, 0, sin 45°)]. */
@@ -28,7 +28,7 @@ const AXES: readonly Vec3[] = [
 ];
 const ANGLES = [60, 90, 120, 180, -90, 90, 120] as const;
 
-function rotateChallenge(random: Random): Challenge {
+function rotateChallenge(random: Random, _round: number, preset: Preset): Challenge {
   let n: Vec3, theta: number, q: Quat;
   // Not key 2 of the preset, whose sandwiches the lesson's figure shows.
   do {
@@ -36,7 +36,7 @@ function rotateChallenge(random: Random): Challenge {
     n = scale(axisRaw, 1 / length(axisRaw));
     theta = random.pick(ANGLES);
     q = fromAxisAngle(n, rad(theta));
-  } while (alreadyShown(q, presetQuats(quaternionRotation.preset)));
+  } while (alreadyShown(q, presetQuats(preset)));
   let v: Vec3;
   // v not along the axis (it would not turn) and not across it only (the split would not matter).
   do v = vec3(random.int(-2, 2), random.int(-2, 2), random.int(-2, 2));
@@ -178,45 +178,11 @@ function trapWidget(): LessonWidget {
   };
 }
 
-export const quaternionRotation: Lesson = {
-  id: 'quaternion-rotation',
-  title: 'Rotating with quaternions',
-  short: 'Rotate',
-  slides: 'slides 21–23',
-  text: [
-    p('A turn by $\\theta$ about the unit axis $n$ is the unit quaternion with half the angle, and it turns a vector $v$, written as the pure quaternion $[0, v]$, by a sandwich:'),
-    math('q = \\left[\\cos\\tfrac{\\theta}{2},\\ n\\sin\\tfrac{\\theta}{2}\\right], \\qquad v\' = q\\,v\\,q^{-1} = q\\,v\\,\\bar q'),
-    p('"Each side contributes half the angle" holds for the part of $v$ across the axis only. Split $v = v_\\parallel + v_\\perp$. The part along the axis commutes with $q$, so $q\\,v_\\parallel\\,\\bar q = v_\\parallel$: it does not turn at all, and $q\\,v_\\parallel$ alone is not even a vector (it has a scalar part). The part across the axis satisfies $v_\\perp \\bar q = q\\,v_\\perp$, so'),
-    math('\\begin{aligned} q\\,v_\\perp &= v_\\perp\\cos\\tfrac{\\theta}{2} + (n\\times v_\\perp)\\sin\\tfrac{\\theta}{2} \\\\ q\\,v_\\perp\\,\\bar q = q^2 v_\\perp &= v_\\perp\\cos\\theta + (n\\times v_\\perp)\\sin\\theta \\end{aligned}'),
-    figure(halfAngleWidget, ['quaternion-algebra']),
-    p('The lecture writes the rotation the other way round, $R_q(v) = q^{-1} v\\, q = \\bar q\\, v\\, q$: on slide 21, twice on slide 23 (the proof that $v$ is invariant under turns about itself, and the composition proof) and on slide 24. Expanded honestly, that is the Rodrigues formula with $-\\theta$:'),
-    math('\\bar q\\,v\\,q = v\\cos\\theta + n\\,(n\\cdot v)(1-\\cos\\theta) - (n\\times v)\\sin\\theta'),
-    p('Slide 21\'s last line, with $+(n\\times v)\\sin\\theta$, is the expansion of $q\\,v\\,\\bar q$, and so are the matrices on slides 24–25 (lesson 10). So $\\bar q\\,v\\,q$ turns by $-\\theta$: the same axis, the other way round. This lab uses $q\\,v\\,\\bar q$ throughout. Below, both sandwiches for key 2.'),
-    figure(trapWidget, ['quaternion-algebra']),
-    p('The consequence is the order of composition (slide 23): with $\\bar q\\,v\\,q$, "$q_1$, then $q_2$" is $q_1 q_2$; with $q\\,v\\,\\bar q$ it is $q_2 q_1$ (next lesson). Slide 23 also says that turning by $\\theta$ about $n$ and by $-\\theta$ about $-n$ are the same, and proves it with the line $[\\cos\\tfrac{\\theta}{2}, -n\\sin\\tfrac{\\theta}{2}] = [\\cos\\tfrac{\\theta}{2}, n\\sin\\tfrac{\\theta}{2}]$. As written that is false: its left side is $\\bar q$, the turn by $-\\theta$ about $n$. The true statement puts both signs in: $[\\cos(-\\tfrac{\\theta}{2}), -n\\sin(-\\tfrac{\\theta}{2})] = [\\cos\\tfrac{\\theta}{2}, n\\sin\\tfrac{\\theta}{2}]$, the same quaternion $q$, not $-q$ ($-q$ is the turn by $\\theta - 360°$, lesson 9).'),
-    p('The slide\'s proof that $v$ is invariant under turns about itself has a sign slip in its middle step. With $q = [s, c\\,v]$, the product rule gives $[s, -c\\,v]\\,[0, v] = [c\\,(v\\cdot v),\\ s\\,v]$, not $[-c\\,v\\cdot v,\\ s\\,v]$; only with the plus sign does the last step come out as $[0,\\ (s^2 + c^2\\,v\\cdot v)\\,v] = [0, v]$.'),
-  ],
-  preset: {
-    order: 'XYZ',
-    frame: 'intrinsic',
-    keyframes: [
-      { time: 0, q: { w: 1, x: 0, y: 0, z: 0 } },
-      { time: 2, q: { w: HALF, x: 0, y: 0, z: HALF } },
-    ],
-    compare: ['euler', 'slerp'],
-    slerpPath: 'shortest',
-    time: 2,
+/** What documents/quaternion-rotation.md places by name: its figures (with what each holds back) and its question maker. */
+export const quaternionRotationParts: LessonParts = {
+  figures: {
+    'half-angle': figure(halfAngleWidget, ['quaternion-algebra']),
+    'sandwich-trap': figure(trapWidget, ['quaternion-algebra']),
   },
-  views: ['stage', 'sphere'],
-  steps: [
-    { caption: 'A quarter turn about z: q = [cos 45°, (0, 0, sin 45°)], half the angle in the quaternion.', time: 2 },
-    { caption: 'Half way, the quaternion has moved half way along its arc on S³.', time: 1 },
-    { caption: 'q v q̄ turns x to y; the lecture\'s q̄ v q would turn it to −y.', time: 2 },
-  ],
-  task: {
-    withhold: ['quaternion-algebra', 'matrix'],
-    prompt: 'Rotate a vector with a quaternion sandwich, q v q̄ or the lecture\'s q̄ v q.',
-    rounds: 1,
-    make: rotateChallenge,
-  },
+  generators: { 'quaternion-rotation': rotateChallenge },
 };

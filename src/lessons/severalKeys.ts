@@ -10,7 +10,7 @@ import { fmt } from '../text/format';
 import { AXIS_LETTERS, axisTurn, choiceField, deg, length, num, numberField, sub } from './format';
 import type { Random } from './random';
 import { sceneTable } from './widgets';
-import { figure, math, p, type Challenge, type Lesson, type LessonWidget } from './types';
+import { figure, math, p, type Challenge, type LessonParts, type LessonWidget } from './types';
 
 /** Half-width of the finite difference around a key, as a fraction of the shorter segment. */
 const PROBE_FRACTION = 1e-4;
@@ -194,43 +194,11 @@ function jumpTable(): LessonWidget {
   });
 }
 
-export const severalKeys: Lesson = {
-  id: 'several-keys',
-  title: 'Several keyframes: SLERP against SQUAD',
-  short: 'SQUAD',
-  slides: 'slide 33',
-  text: [
-    p('With more than two keys, SLERP runs key to key, one great-circle arc after another. Each arc has its own constant angular velocity, so at an interior key the angular velocity can jump: the body may change its speed, its direction of turning, or both (a key that continues about the same axis changes the speed only). The lecture (slide 33): "spherical linear interpolation between multiple orientations generates discontinuities in the derivative at the interpolated points", like straight lines between positions; splines smooth those.'),
-    p('SQUAD is a spline on $S^3$. Between keys $q_i$ and $q_{i+1}$ it blends two SLERPs, towards inner control points $s_i$ chosen from the neighbouring keys:'),
-    math('\\begin{aligned} \\operatorname{squad}(u) = \\operatorname{slerp}\\big(&\\operatorname{slerp}(q_i, q_{i+1}; u), \\\\ &\\operatorname{slerp}(s_i, s_{i+1}; u);\\ 2u(1-u)\\big) \\end{aligned}'),
-    p('With the control points chosen from the neighbours, the curve arrives at and leaves each key with the same angular velocity, direction and magnitude: SQUAD is a C¹ spline. It is not C²: its angular acceleration still jumps at the keys, as the plot shows. (Shoemake\'s $s_i = q_i \\exp\\!\\big(-\\tfrac14(\\log(q_i^{-1}q_{i+1}) + \\log(q_i^{-1}q_{i-1}))\\big)$ is C¹ only for evenly spaced keys; this lab scales the tangents by the segment durations, so the velocity stays continuous for unevenly spaced keys too, as VRML keys usually are.)'),
-    figure(accelerationWidget, ['interpolation']),
-    figure(jumpTable, ['interpolation']),
-    p('The price: SQUAD is no longer the shortest path between two keys; it bends a little around each one. Watch the angular-speed plot: SLERP steps, SQUAD bends.'),
-  ],
-  preset: {
-    order: 'XYZ',
-    frame: 'intrinsic',
-    keyframes: [
-      { time: 0, euler: [0, 0, 0] },
-      { time: 1, euler: [80, 0, 0] },
-      { time: 3, euler: [80, 60, 0] },
-      { time: 4, euler: [0, 60, 90] },
-    ],
-    compare: ['slerp', 'squad'],
-    slerpPath: 'shortest',
-    time: 0,
+/** What documents/several-keys.md places by name: its figures (with what each holds back) and its question maker. */
+export const severalKeysParts: LessonParts = {
+  figures: {
+    'key-acceleration': figure(accelerationWidget, ['interpolation']),
+    'key-jump-table': figure(jumpTable, ['interpolation']),
   },
-  views: ['plots', 'stage'],
-  steps: [
-    { caption: 'Four keys, unevenly spaced: violet is piecewise SLERP, cyan is SQUAD.', time: 0 },
-    { caption: 'At key 2 SLERP turns a corner: its angular speed steps. SQUAD\'s velocity is continuous there.', time: 1 },
-    { caption: 'At key 3 again. SQUAD is C¹, not C²: its angular acceleration jumps at the keys.', time: 3 },
-  ],
-  task: {
-    withhold: ['interpolation', 'path-measures'],
-    prompt: 'Predict where piecewise SLERP\'s angular speed changes more, by how much, and whether the axis it turns about changes there too.',
-    rounds: 1,
-    make: squadChallenge,
-  },
+  generators: { 'several-keys': squadChallenge },
 };

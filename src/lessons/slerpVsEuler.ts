@@ -12,7 +12,7 @@ import { deg, length, numberField, quatText, rad, scale } from './format';
 import { distinctMistakes } from './judge';
 import type { Random } from './random';
 import { sceneTable } from './widgets';
-import { figure, math, p, type Challenge, type Lesson, type LessonWidget, type WidgetContext } from './types';
+import { figure, math, p, type Challenge, type LessonParts, type LessonWidget, type WidgetContext } from './types';
 
 /** Samples per segment for path length and speed: enough for 0.1° accuracy on these turns. */
 const SAMPLES = 240;
@@ -223,47 +223,11 @@ function comparisonTable(): LessonWidget {
   );
 }
 
-export const slerpVsEuler: Lesson = {
-  id: 'slerp-vs-euler',
-  title: 'SLERP, derived',
-  short: 'SLERP',
-  slides: 'slides 31–32',
-  text: [
-    p('The obvious way to tween two orientations is to tween their Euler angles, each linearly (slide 12). The body does arrive at the right key, but on the way it follows whatever path the rings trace: usually a detour, at a speed that rises and falls (orange in the stage and the plots).'),
-    p('Slides 31–32 instead look for the point $q(u)$ on the great circle through $q_0$ and $q_1$ as a blend $q(u) = \\alpha(u)\\,q_0 + \\beta(u)\\,q_1$, with $\\cos\\varphi = \\langle q_0, q_1\\rangle$, under two conditions: $q(u)$ stays on the unit sphere, and its angle from $q_0$ grows evenly, as $u\\varphi$:'),
-    math('\\begin{aligned} 1 = \\|q(u)\\|^2 &= \\alpha^2 + \\beta^2 + 2\\alpha\\beta\\cos\\varphi \\\\ \\cos u\\varphi = \\langle q_0, q(u)\\rangle &= \\alpha + \\beta\\cos\\varphi \\end{aligned}'),
-    p('The second gives $\\alpha = \\cos u\\varphi - \\beta\\cos\\varphi$. Put into the first, the two terms in $\\beta\\cos\\varphi\\cos u\\varphi$ cancel, leaving'),
-    math('1 = \\cos^2 u\\varphi + \\beta^2\\,(1 - \\cos^2\\varphi), \\quad\\text{so}\\quad \\beta^2 \\sin^2\\varphi = \\sin^2 u\\varphi'),
-    p('Slide 32\'s intermediate equation, $\\beta^2\\cos^2\\varphi + \\beta\\cos\\varphi\\,(1 - 2\\cos u\\varphi) - 1 = 0$, is a slip (at $\\varphi = 90°$ it reads $-1 = 0$), but its result is right:'),
-    p('The right-hand form needs a power of a quaternion. For a unit $q = [\\cos\\varphi, n\\sin\\varphi]$, $\\log q = n\\varphi$ and $\\exp(n\\varphi) = [\\cos\\varphi, n\\sin\\varphi]$, so $q^u = \\exp(u\\log q) = [\\cos u\\varphi,\\ n\\sin u\\varphi]$: the same axis, a fraction $u$ of the arc. With $q = q_0^{-1} q_1$, whose arc is the $\\varphi$ between the keys:'),
-    math('\\begin{gathered} \\beta(u) = \\frac{\\sin u\\varphi}{\\sin\\varphi}, \\quad \\alpha(u) = \\frac{\\sin (1-u)\\varphi}{\\sin\\varphi} \\\\ \\operatorname{slerp}(q_0, q_1; u) = \\alpha\\,q_0 + \\beta\\,q_1 = q_0\\,(q_0^{-1} q_1)^u \\end{gathered}'),
-    figure(weightsWidget, ['interpolation', 'path-measures']),
-    p('The long arc: $q_1$ and $-q_1$ are the same orientation, but on $S^3$ one of them is nearer to $q_0$. If $q_0 \\cdot q_1 < 0$ then $\\varphi > 90°$, and the formula as written takes the long arc, a turn of $360° - \\theta$ instead of $\\theta$, in both of its forms: $q_0^{-1} q_1$ then has $w < 0$, and its power walks the long way round too. Players (VRML, X3D, glTF) flip $q_1$ first, the "shortest" path; "direct" keeps the formula as written.'),
-    p('Euler angles have a long way of their own: from $c = 160°$ to $c = -160°$ they turn 320° backwards, where 40° forwards would do (keys 2 and 3 below).'),
-    figure(comparisonTable, ['interpolation', 'path-measures']),
-  ],
-  preset: {
-    order: 'XYZ',
-    frame: 'intrinsic',
-    keyframes: [
-      { time: 0, euler: [0, 0, 0] },
-      { time: 2, euler: [100, 50, 160] },
-      { time: 4, euler: [100, 50, -160] },
-    ],
-    compare: ['euler', 'slerp'],
-    slerpPath: 'shortest',
-    time: 0,
+/** What documents/slerp-vs-euler.md places by name: its figures (with what each holds back) and its question maker. */
+export const slerpVsEulerParts: LessonParts = {
+  figures: {
+    'slerp-weights': figure(weightsWidget, ['interpolation', 'path-measures']),
+    'slerp-euler-table': figure(comparisonTable, ['interpolation', 'path-measures']),
   },
-  views: ['stage', 'plots'],
-  steps: [
-    { caption: 'Same keys, two methods: orange interpolates Euler angles, violet is SLERP.', time: 0 },
-    { caption: 'Half way to key 2: SLERP is on the geodesic, at constant speed; the Euler body is off on a detour.', time: 1 },
-    { caption: 'Keys 2 → 3: the Euler angle c runs from 160° down to −160°, the long way round; SLERP turns 40°.', time: 3 },
-  ],
-  task: {
-    withhold: ['interpolation', 'path-measures', 'quaternion'],
-    prompt: 'Compute SLERP\'s weights α(u), β(u) the lecture\'s way, and how far the formula as written turns the body.',
-    rounds: 1,
-    make: slerpChallenge,
-  },
+  generators: { 'slerp-vs-euler': slerpChallenge },
 };

@@ -7,7 +7,7 @@ import { fmt } from '../text/format';
 import { alreadyShown, length, presetQuats, quatText, rad, readVec, scale, sub, vectorAnswer, vectorFields } from './format';
 import type { Random } from './random';
 import { sceneTable } from './widgets';
-import { figure, list, math, p, type Challenge, type Lesson, type LessonWidget } from './types';
+import { figure, math, p, type Challenge, type LessonParts, type LessonWidget, type Preset } from './types';
 
 /** Distance from the origin of q's stereographic image from −1: |v| / (1 + w) = tan(θ/4). */
 export function stereographicRadius(q: Quat): number {
@@ -33,13 +33,13 @@ const AXES = [
 ];
 const ANGLES = [60, 90, 120, 150, 210, 240, 270] as const;
 
-function sphereChallenge(random: Random): Challenge {
+function sphereChallenge(random: Random, _round: number, preset: Preset): Challenge {
   let q: Quat;
   // Not one of the preset's keys, whose images the lesson's table lists.
   do {
     const raw = random.pick(AXES);
     q = fromAxisAngle(scale(raw, 1 / length(raw)), rad(random.pick(ANGLES)));
-  } while (alreadyShown(q, presetQuats(sphere.preset)));
+  } while (alreadyShown(q, presetQuats(preset)));
   const image = stereographic(q);
   const far = stereographic(negate(q));
   const v = vec3(q.x, q.y, q.z);
@@ -168,48 +168,11 @@ function radiusTable(): LessonWidget {
   );
 }
 
-export const sphere: Lesson = {
-  id: 'sphere',
-  title: 'The 4D sphere and geodesics',
-  short: 'S³',
-  slides: 'slide 30 (and 23)',
-  text: [
-    p('Unit quaternions satisfy $w^2 + x^2 + y^2 + z^2 = 1$: "they all lie on the surface of a unit sphere in 4D space" (slide 23), $S^3$. It has three degrees of freedom, like orientations, and every orientation appears on it twice, as $q$ and $-q$.'),
-    p('On the ordinary sphere a great circle divides the surface into two equal halves (slide 30). On $S^3$ a great circle is $S^3$ cut by a 2-plane through the centre, and it divides nothing: one dimension too few. What carries over is the path: through two points $q_0 \\neq \\pm q_1$ passes exactly one great circle, and its short arc is the shortest path on $S^3$ between them. The long arc is a geodesic too, just not the shortest: it is the one direct SLERP takes when $q_0 \\cdot q_1 < 0$ (lesson 12).'),
-    p('Four dimensions do not fit on a screen, so the S³ view projects. Warm up one dimension down: project the circle from its point $-1$ onto the line through its centre.'),
-    figure(circleWidget, ['quaternion']),
-    p('A point at angle $\\varphi$ lands at $t = \\sin\\varphi / (1 + \\cos\\varphi) = \\tan(\\varphi/2)$, and the opposite point at $-1/t$. One dimension up, the ordinary sphere $S^2$ is projected the same way from its south pole onto its equator plane: circles through the pole become straight lines, the others circles, and the equator stays where it is. One more, $S^3$ is projected from $-1$ into space:'),
-    math('\\begin{aligned} q = [w, v] \\;&\\mapsto\\; p = \\frac{v}{1 + w}, \\qquad |p| = \\tan\\frac{\\theta}{4} \\\\ -q \\;&\\mapsto\\; \\frac{-v}{1 - w} = -\\frac{p}{|p|^2} \\end{aligned}'),
-    list(
-      'The identity sits at the origin; turns under 180° ($w > 0$) fill the unit ball, turns past 180° ($w < 0$) lie outside it, and $-1$ goes to infinity.',
-      'The antipode of a point $p$ is $-p/|p|^2$: inverted in the unit sphere and reflected through the centre (on the circle, $-1/t$). So $q$ inside the ball means $-q$ outside.',
-      'Great circles come out as circles or straight lines; those through $\\pm 1$ (turns about one axis from rest) are straight lines through the origin. Lengths are not kept: the far side is stretched without bound.',
-    ),
-    figure(radiusTable, ['quaternion']),
-  ],
-  preset: {
-    order: 'XYZ',
-    frame: 'intrinsic',
-    keyframes: [
-      { time: 0, euler: [0, 0, 0] },
-      { time: 2, euler: [0, 0, 150] },
-      { time: 4, euler: [120, 30, 20] },
-    ],
-    compare: ['euler', 'slerp'],
-    slerpPath: 'shortest',
-    time: 0,
+/** What documents/sphere.md places by name: its figures (with what each holds back) and its question maker. */
+export const sphereParts: LessonParts = {
+  figures: {
+    'great-circle': figure(circleWidget, ['quaternion']),
+    'sphere-radius-table': figure(radiusTable, ['quaternion']),
   },
-  view: { antipodes: true, sphereMode: 'stereographic' },
-  views: ['sphere', 'stage'],
-  steps: [
-    { caption: 'The identity is the centre of the projection; key 2, a turn about z, lies on a straight line through it.', time: 0 },
-    { caption: 'SLERP follows a great circle: a straight line or a circle in the projection.', time: 2 },
-    { caption: 'The Euler path (orange) leaves the great circle; each faint point −q sits at −p/|p|² of its q.', time: 3 },
-  ],
-  task: {
-    withhold: ['quaternion'],
-    prompt: 'Project a quaternion and its antipode into the S³ view.',
-    rounds: 1,
-    make: sphereChallenge,
-  },
+  generators: { 'sphere': sphereChallenge },
 };

@@ -8,7 +8,7 @@ import { fmt } from '../text/format';
 import { angleField, numberField, num } from './format';
 import { distinctMistakes } from './judge';
 import type { Random } from './random';
-import { figure, math, p, type Challenge, type Lesson, type LessonWidget } from './types';
+import { figure, p, type Challenge, type LessonParts, type LessonWidget } from './types';
 
 /** The lecture's PositionInterpolator: key [0 0.5 1], keyValue [0 0 .5, 0 2 .5, 0 0 .5]: y 0 → 2 → 0. */
 export const BOUNCE_KEYS = [0, 0.5, 1] as const;
@@ -131,42 +131,10 @@ function bounceWidget(): LessonWidget {
   };
 }
 
-export const tweening: Lesson = {
-  id: 'tweening',
-  title: 'Keyframes and tweening',
-  short: 'Tween',
-  slides: 'slides 7–10',
-  text: [
-    p('An animator sets a few key poses; the computer fills in every frame between them. Filling in is called tweening ("in between"), and it is interpolation: a key is a moment and a value, and the value at any other moment is computed from the keys around it.'),
-    p('In VRML the clock is a TimeSensor. With cycleInterval $T$ it sends the fraction of its current cycle, from 0 to 1, to an interpolator\'s set_fraction. So an interpolator\'s key values are fractions of that cycle, not seconds: key 0.5 is half way through, whatever $T$ is. With loop TRUE the fraction starts again at 0 every $T$ seconds:'),
-    math('f = \\frac{(t - t_{\\text{start}}) \\bmod T}{T}'),
-    p('The lecture\'s bouncing ball is a PositionInterpolator with key [0 0.5 1] and keyValue [0 0 .5, 0 2 .5, 0 0 .5]: $x = 0$ and $z = 0.5$ throughout, while the height $y$ goes $0 \\to 2 \\to 0$. Between two keys $f_0 < f < f_1$ the value is blended linearly:'),
-    math('u = \\frac{f - f_0}{f_1 - f_0}, \\qquad y = (1-u)\\,y_0 + u\\,y_1'),
-    figure(bounceWidget, ['interpolation']),
-    p('Its OrientationInterpolator has key [0 1] and keyValue [0 0 1 0, 0 −1 0 1.570796]. Each keyValue is four numbers: a unit axis and an angle in radians, here no turn and then a quarter turn ($1.570796 \\approx \\pi/2$) about $-y$. The lecture labels these four numbers "quaternion", but they are an axis and an angle. The quaternion of the second key is $[\\cos 45°, (0, -\\sin 45°, 0)] \\approx (0.707, 0, -0.707, 0)$; a player converts each keyValue to that form and interpolates the quaternions (lesson 12).'),
-    p('The views play that turn over one cycle: this lesson\'s timeline runs from fraction 0 to 1 (shown as 0 to 1 s). Both methods agree here, because the turn is about one fixed axis.'),
-  ],
-  preset: {
-    order: 'YXZ',
-    frame: 'intrinsic',
-    keyframes: [
-      { time: 0, euler: [0, 0, 0] },
-      { time: 1, euler: [-90, 0, 0] },
-    ],
-    compare: ['euler', 'slerp'],
-    slerpPath: 'shortest',
-    time: 0,
+/** What documents/tweening.md places by name: its figures (with what each holds back) and its question maker. */
+export const tweeningParts: LessonParts = {
+  figures: {
+    'euler-bounce': figure(bounceWidget, ['interpolation']),
   },
-  views: ['stage', 'plots'],
-  steps: [
-    { caption: 'Two keys: at fraction 0 the body has no rotation, at fraction 1 it has turned 90° about −y.', time: 0 },
-    { caption: 'Half way through the cycle: the ball is at its top key (y = 2) and the body has turned 45°.', time: 0.5 },
-    { caption: 'The end of the cycle: nothing between the keys was stored, all of it was tweened.', time: 1 },
-  ],
-  task: {
-    withhold: ['interpolation', 'quaternion', 'path-measures'],
-    prompt: 'Work out a tweened value at a moment given in seconds: the keys are fractions of the TimeSensor\'s cycle.',
-    rounds: 1,
-    make: tweenChallenge,
-  },
+  generators: { 'tweening': tweenChallenge },
 };

@@ -42,7 +42,7 @@ export type TextBlock = Exclude<Block, { kind: 'figure' }>;
 export const p = (text: string): TextBlock => ({ kind: 'p', text });
 export const math = (tex: string): TextBlock => ({ kind: 'math', tex });
 export const list = (...items: string[]): TextBlock => ({ kind: 'list', items });
-export const figure = (make: (context: WidgetContext) => LessonWidget, holds: readonly WithheldFact[] = []): Block => ({ kind: 'figure', make, holds });
+export const figure = (make: (context: WidgetContext) => LessonWidget, holds: readonly WithheldFact[] = []): FigureBlock => ({ kind: 'figure', make, holds });
 
 export type ViewId = 'gimbal' | 'sphere' | 'stage' | 'plots';
 
@@ -124,6 +124,21 @@ export interface Task {
   readonly rounds: number;
   /** The question drawn from `random` (fresh per attempt); `round` = right answers in a row so far. */
   make(random: Random, round: number): Challenge;
+}
+
+/** Makes a question of a built-in lesson (named in its document's task as `generator:`); gets the lesson's preset. */
+export type Generator = (random: Random, round: number, preset: Preset) => Challenge;
+
+/** A lesson's own figure: its widget factory and what it states (held back while a question asks for one of these). */
+export type FigureBlock = Extract<Block, { kind: 'figure' }>;
+
+/**
+ * The TypeScript side of a built-in lesson, by name: figures its document places with
+ * "::: figure <name>", question makers its task names with `generator:`.
+ */
+export interface LessonParts {
+  readonly figures: Readonly<Record<string, FigureBlock>>;
+  readonly generators: Readonly<Record<string, Generator>>;
 }
 
 /** A preset is a complete scene (order, frame, keys, methods, path, time); lesson and seed are set on opening. */

@@ -20,7 +20,8 @@ import { nlerpLead, nlerpTurned } from '../../../src/lessons/nlerp';
 import { accelerationJump, velocityJump } from '../../../src/lessons/severalKeys';
 import { bounceY, cycleFraction } from '../../../src/lessons/tweening';
 import { compose } from '../../../src/lessons/composition';
-import { severalKeys } from '../../../src/lessons/severalKeys';
+import { lessonById } from '../../../src/lessons/catalogue';
+const severalKeys = lessonById('several-keys')!;
 import { defaultScene } from '../../../src/model/scene';
 import { applySceneInput } from '../../../src/model/sceneInput';
 

@@ -1,0 +1,632 @@
+// Reading a lesson document (docs/lesson-format.md): the YAML header is parsed with the
+// `yaml` package (so every node knows its line), every field is checked, and the Markdown
+// text is split into blocks. Bad input gives errors naming the file, the line and the
+// field; nothing throws. serializeLessonDocument writes a document back as text.
+import { Document, isMap, isSeq, LineCounter, parseDocument, visit, type Node as YamlNode } from 'yaml';
+import { EULER_ORDERS, type EulerFrame, type EulerOrder } from '../../math';
+import { WITHHELD_FACTS, type WithheldFact } from '../../model/lessonSession';
+import { applySceneInput, type SceneInput } from '../../model/sceneInput';
+import { defaultScene, keyRange } from '../../model/scene';
+import type { ViewId } from '../types';
+import type {
+  DocBlock, DocField, DocMistake, DocSceneTemplate, DocStep, DocTask, DocTemplate, DocumentError, LessonDocument,
+} from './document';
+import { checkPlaceholders, ExprError, MAX_EXPR_LENGTH, parseExpr } from './expr';
+import { LESSON_REF, parseBlocks, refsIn, serializeBlocks } from './markdown';
+import { seededRandom } from '../random';
+import { templateMaker, TemplateError } from './template';
+
+/** What the reader must know of the registries: figure names with their parameters, generator names. */
+export interface RegistryNames {
+  readonly figures: ReadonlyMap<string, { readonly params: readonly string[]; check?(params: Readonly<Record<string, string>>): string | null }>;
+  readonly generators: ReadonlySet<string>;
+  /** The lesson ids a reference may name; without it references are not checked. */
+  readonly lessons?: ReadonlySet<string>;
+}
+
+/** Seeds a template is tried with when its document is read: a template that fails for one of them is refused. */
+export const TRIAL_SEEDS = 20;
+
+export const LESSON_ID = /^[a-z0-9-]{1,40}$/;
+export const FIELD_ID = /^[a-z][a-zA-Z0-9_]{0,30}$/;
+const PARAM_NAME = /^[A-Za-z_][A-Za-z0-9_]{0,30}$/;
+export const VIEWS: readonly ViewId[] = ['gimbal', 'sphere', 'stage', 'plots'];
+
+/** Bounds: a document larger than these is surely not a lesson (and could hang a student's page). */
+export const LIMITS = {
+  documentChars: 200_000,
+  blocks: 200,
+  textChars: 4000,
+  listItems: 30,
+  steps: 20,
+  captionChars: 400,
+  titleChars: 80,
+  shortChars: 12,
+  slidesChars: 40,
+  promptChars: 400,
+  params: 40,
+  where: 20,
+  fields: 8,
+  options: 12,
+  solutions: 8,
+  mistakes: 12,
+  hints: 8,
+  working: 12,
+  figureParamChars: 400,
+  rounds: 10,
+  tries: 1000,
+} as const;
+
+/** Refused in TeX: links, raw HTML, images and macro definitions (KaTeX's trust is off; these are refused before it). */
+const BAD_TEX = /\\(?:href|url|html\w*|includegraphics|def|gdef|edef|xdef|let|newcommand|renewcommand|providecommand)\b/;
+/** Anything that looks like an HTML tag or comment. */
+const HTML = /<[a-zA-Z!/?]/;
+
+type Path = readonly (string | number)[];
+
+export const pathText = (path: Path): string =>
+  path.reduce<string>((s, p) => (typeof p === 'number' ? `${s}[${p}]` : s ? `${s}.${p}` : p), '');
+
+function describe(value: unknown): string {
+  if (typeof value === 'string') return JSON.stringify(value.length > 40 ? value.slice(0, 40) + '…' : value);
+  if (Array.isArray(value)) return `a list of ${value.length}`;
+  if (value === null || value === undefined) return 'nothing';
+  return typeof value === 'object' ? 'a mapping' : String(value);
+}
+
+const isRecord = (v: unknown): v is Record<string, unknown> => typeof v === 'object' && v !== null && !Array.isArray(v);
+
+/** The checks, with errors collected and placed on the line of the node they are about. */
+class Checker {
+  readonly errors: DocumentError[] = [];
+  constructor(
+    readonly file: string,
+    private readonly doc: Document | null,
+    private readonly counter: LineCounter | null,
+    /** File line of the header's first line. */
+    private readonly offset: number,
+  ) {}
+
+  lineOf(path: Path): number {
+    if (!this.doc || !this.counter) return this.offset;
+    for (let p = path.length; p >= 0; p--) {
+      const node = path.length === 0 ? this.doc.contents : (this.doc.getIn(path.slice(0, p), true) as YamlNode | undefined);
+      const range = (node as { range?: [number, number, number] } | undefined)?.range;
+      if (range) return this.counter.linePos(range[0]).line + this.offset - 1;
+      if (p === 0) break;
+    }
+    return this.offset;
+  }
+
+  err(path: Path, message: string, line?: number): void {
+    if (this.errors.length >= 100) return;
+    this.errors.push({ file: this.file, line: line ?? this.lineOf(path), field: pathText(path) || 'header', message });
+  }
+
+  record(value: unknown, path: Path, required: readonly string[], optional: readonly string[]): Record<string, unknown> | null {
+    if (!isRecord(value)) {
+      this.err(path, `must be a mapping of fields, got ${describe(value)}`);
+      return null;
+    }
+    for (const key of Object.keys(value)) {
+      if (!required.includes(key) && !optional.includes(key)) {
+        this.err([...path, key], `unknown field ${JSON.stringify(key)}; expected ${[...required, ...optional].join(', ')}`);
+      }
+    }
+    for (const key of required) if (!(key in value)) this.err(path, `the field ${key} is missing`);
+    return value;
+  }
+
+  text(value: unknown, path: Path, max: number, options: { empty?: boolean; tex?: boolean } = {}): string | null {
+    if (typeof value === 'number' || typeof value === 'boolean') value = String(value);
+    if (typeof value !== 'string') {
+      this.err(path, `must be text, got ${describe(value)}`);
+      return null;
+    }
+    if (!options.empty && value.trim() === '') this.err(path, 'must not be empty');
+    else if (value.length > max) this.err(path, `is ${value.length} characters long; at most ${max}`);
+    else if (!this.safe(value, path, options.tex ?? true)) return null;
+    return value;
+  }
+
+  /** No HTML, no dangerous TeX, $ signs paired, lesson references well formed. */
+  safe(value: string, path: Path, tex: boolean, line?: number): boolean {
+    if (HTML.test(value)) {
+      this.err(path, `HTML is not allowed in a lesson (found “${HTML.exec(value)![0]}”)`, line);
+      return false;
+    }
+    if (BAD_TEX.test(value)) {
+      this.err(path, `the TeX command ${BAD_TEX.exec(value)![0]} is not allowed in a lesson`, line);
+      return false;
+    }
+    if (tex && (value.split('$').length - 1) % 2 === 1) {
+      this.err(path, 'a $ opens inline TeX that is not closed with another $', line);
+      return false;
+    }
+    for (const m of value.matchAll(/\]\(lesson:([^)\s]*)\)?/g)) {
+      if (!LESSON_ID.test(m[1]!) || !m[0].endsWith(')')) {
+        this.err(path, `“${m[0].slice(0, 60)}” is not a lesson reference: write [](lesson:some-id)`, line);
+        return false;
+      }
+    }
+    return true;
+  }
+
+  number(value: unknown, path: Path, min: number, max: number, integer = false): number | null {
+    if (typeof value !== 'number' || !Number.isFinite(value)) {
+      this.err(path, `must be a number, got ${describe(value)}`);
+      return null;
+    }
+    if (value < min || value > max) {
+      this.err(path, `must lie from ${min} to ${max}, got ${value}`);
+      return null;
+    }
+    if (integer && !Number.isInteger(value)) {
+      this.err(path, `must be a whole number, got ${value}`);
+      return null;
+    }
+    return value;
+  }
+
+  oneOf<T extends string>(value: unknown, path: Path, options: readonly T[], what: string): T | null {
+    if (typeof value !== 'string' || !options.includes(value as T)) {
+      this.err(path, `${describe(value)} is not ${what}; expected one of ${options.join(', ')}`);
+      return null;
+    }
+    return value as T;
+  }
+
+  list(value: unknown, path: Path, min: number, max: number): unknown[] | null {
+    if (!Array.isArray(value)) {
+      this.err(path, `must be a list, got ${describe(value)}`);
+      return null;
+    }
+    if (value.length < min || value.length > max) {
+      this.err(path, `must hold ${min === max ? min : `${min} to ${max}`} items, got ${value.length}`);
+      return null;
+    }
+    return value;
+  }
+
+  expr(value: unknown, path: Path): string | number | null {
+    if (typeof value === 'number' && Number.isFinite(value)) return value;
+    if (typeof value === 'boolean') return String(value);
+    if (typeof value !== 'string') {
+      this.err(path, `must be an expression, got ${describe(value)}`);
+      return null;
+    }
+    try {
+      parseExpr(value);
+      return value;
+    } catch (error) {
+      this.err(path, `“${value.slice(0, 60)}”: ${(error as Error).message}`);
+      return null;
+    }
+  }
+
+  template(value: unknown, path: Path, max: number): string | null {
+    const text = this.text(value, path, max);
+    if (text === null) return null;
+    try {
+      checkPlaceholders(text);
+    } catch (error) {
+      this.err(path, (error as ExprError).message);
+      return null;
+    }
+    return text;
+  }
+}
+
+function checkView(c: Checker, value: unknown, path: Path): LessonDocument['view'] | null {
+  const r = c.record(value, path, [], ['antipodes', 'sphereMode']);
+  if (!r) return null;
+  const out: { antipodes?: boolean; sphereMode?: 'stereographic' | 'ball' } = {};
+  if ('antipodes' in r) {
+    if (typeof r.antipodes !== 'boolean') c.err([...path, 'antipodes'], `must be true or false, got ${describe(r.antipodes)}`);
+    else out.antipodes = r.antipodes;
+  }
+  if ('sphereMode' in r) {
+    const mode = c.oneOf(r.sphereMode, [...path, 'sphereMode'], ['stereographic', 'ball'] as const, 'a sphere mode');
+    if (mode) out.sphereMode = mode;
+  }
+  return out;
+}
+
+function checkScene(c: Checker, value: unknown, path: Path, complete: boolean): SceneInput | null {
+  const r = c.record(value, path, complete ? ['order', 'frame', 'keyframes', 'compare'] : [], ['order', 'frame', 'keyframes', 'compare', 'slerpPath', 'time']);
+  if (!r) return null;
+  if (Array.isArray(r.keyframes) && r.keyframes.length > 16) {
+    c.err([...path, 'keyframes'], `a lesson's scene holds at most 16 keys, got ${r.keyframes.length}`);
+    return null;
+  }
+  try {
+    const { scene, time } = applySceneInput(r, defaultScene(), 0);
+    const { start, end } = keyRange(scene);
+    if (r.time !== undefined && (time < start || time > end)) c.err([...path, 'time'], `must lie within the keys' times, ${start} to ${end} s`);
+  } catch (error) {
+    // The scene check names the field first ("keyframes[1].time must …"): point at it when it can be found.
+    const message = (error as Error).message;
+    const head = /^([a-zA-Z]+)(?:\[(\d+)\])?/.exec(message);
+    const sub: Path = head && head[1]! in r ? (head[2] !== undefined ? [head[1]!, Number(head[2])] : [head[1]!]) : [];
+    c.err([...path, ...sub], message);
+    return null;
+  }
+  return r as SceneInput;
+}
+
+/** A scene template: literal values, or "=expression" strings (checked to parse). */
+function checkSceneTemplate(c: Checker, value: unknown, path: Path): DocSceneTemplate | null {
+  const r = c.record(value, path, [], ['order', 'frame', 'keyframes', 'compare', 'slerpPath', 'time']);
+  if (!r) return null;
+  let ok = true;
+  const walk = (v: unknown, p: Path, depth: number): void => {
+    if (depth > 6) {
+      c.err(p, 'nested too deeply');
+      ok = false;
+    } else if (typeof v === 'string' && v.startsWith('=')) {
+      if (c.expr(v.slice(1), p) === null) ok = false;
+    } else if (Array.isArray(v)) {
+      if (v.length > 16) {
+        c.err(p, 'at most 16 items');
+        ok = false;
+      } else v.forEach((x, i) => walk(x, [...p, i], depth + 1));
+    } else if (isRecord(v)) {
+      for (const [k, x] of Object.entries(v)) walk(x, [...p, k], depth + 1);
+    } else if (typeof v === 'string') {
+      if (v.length > 40) {
+        c.err(p, 'too long for a scene value');
+        ok = false;
+      }
+    } else if (typeof v !== 'number' && typeof v !== 'boolean') {
+      c.err(p, `must be a number, a word or an =expression, got ${describe(v)}`);
+      ok = false;
+    }
+  };
+  walk(r, path, 0);
+  return ok ? (r as DocSceneTemplate) : null;
+}
+
+function checkField(c: Checker, value: unknown, path: Path): DocField | null {
+  if (!isRecord(value)) {
+    c.err(path, `must be a mapping, got ${describe(value)}`);
+    return null;
+  }
+  const kind = c.oneOf(value.kind, [...path, 'kind'], ['number', 'choice'] as const, 'a field kind');
+  if (kind === 'number') {
+    const r = c.record(value, path, ['kind', 'id', 'label', 'tolerance'], ['unit', 'period']);
+    if (!r) return null;
+    const id = typeof r.id === 'string' && FIELD_ID.test(r.id) ? r.id : (c.err([...path, 'id'], `${describe(r.id)} is not a field id (a letter, then letters, digits or _)`), null);
+    const label = c.text(r.label, [...path, 'label'], 60);
+    const tolerance = c.number(r.tolerance, [...path, 'tolerance'], 0, 1e6);
+    const unit = r.unit === undefined ? undefined : c.text(r.unit, [...path, 'unit'], 12);
+    const period = r.period === undefined ? undefined : c.number(r.period, [...path, 'period'], 1e-9, 1e6);
+    if (id === null || label === null || tolerance === null || unit === null || period === null) return null;
+    return { kind, id, label, tolerance, ...(unit !== undefined ? { unit } : {}), ...(period !== undefined ? { period } : {}) };
+  }
+  if (kind === 'choice') {
+    const r = c.record(value, path, ['kind', 'id', 'label', 'options'], []);
+    if (!r) return null;
+    const id = typeof r.id === 'string' && FIELD_ID.test(r.id) ? r.id : (c.err([...path, 'id'], `${describe(r.id)} is not a field id`), null);
+    const label = c.text(r.label, [...path, 'label'], 60);
+    const raw = c.list(r.options, [...path, 'options'], 2, LIMITS.options);
+    if (id === null || label === null || raw === null) return null;
+    const options: { value: string; label: string }[] = [];
+    raw.forEach((o, i) => {
+      const p = [...path, 'options', i];
+      const or = c.record(o, p, ['value', 'label'], []);
+      if (!or) return;
+      const v = c.text(or.value, [...p, 'value'], 40);
+      const l = c.text(or.label, [...p, 'label'], 120);
+      if (v === null || l === null) return;
+      if (options.some((x) => x.value === v)) c.err([...p, 'value'], `the value ${describe(v)} is given twice`);
+      else options.push({ value: v, label: l });
+    });
+    return options.length === raw.length ? { kind, id, label, options } : null;
+  }
+  return null;
+}
+
+function checkAnswer(c: Checker, value: unknown, path: Path, fields: readonly DocField[]): Record<string, string | number> | null {
+  if (!isRecord(value)) {
+    c.err(path, `must map field ids to expressions, got ${describe(value)}`);
+    return null;
+  }
+  const out: Record<string, string | number> = {};
+  let ok = true;
+  for (const [key, v] of Object.entries(value)) {
+    if (!fields.some((f) => f.id === key)) {
+      c.err([...path, key], `there is no field ${JSON.stringify(key)}; the fields are ${fields.map((f) => f.id).join(', ')}`);
+      ok = false;
+      continue;
+    }
+    const e = c.expr(v, [...path, key]);
+    if (e === null) ok = false;
+    else out[key] = e;
+  }
+  return ok ? out : null;
+}
+
+function checkTemplate(c: Checker, value: unknown, path: Path): DocTemplate | null {
+  const r = c.record(value, path, ['params', 'question', 'fields', 'solutions', 'hints', 'explanation'], [
+    'where', 'tries', 'mistakes', 'working', 'situation', 'reveal', 'revealView',
+  ]);
+  if (!r) return null;
+  const errorsBefore = c.errors.length;
+  const params: [string, string][] = [];
+  if (!isRecord(r.params)) c.err([...path, 'params'], `must map names to expressions, got ${describe(r.params)}`);
+  else {
+    const entries = Object.entries(r.params);
+    if (entries.length > LIMITS.params) c.err([...path, 'params'], `at most ${LIMITS.params} params, got ${entries.length}`);
+    for (const [name, v] of entries.slice(0, LIMITS.params)) {
+      if (!PARAM_NAME.test(name)) c.err([...path, 'params', name], `${describe(name)} is not a name (a letter or _, then letters, digits or _)`);
+      const e = c.expr(v, [...path, 'params', name]);
+      if (e !== null) params.push([name, String(e)]);
+    }
+  }
+  const where = r.where === undefined ? undefined : (c.list(r.where, [...path, 'where'], 0, LIMITS.where) ?? []).map((w, i) => c.expr(w, [...path, 'where', i]));
+  const tries = r.tries === undefined ? undefined : c.number(r.tries, [...path, 'tries'], 1, LIMITS.tries, true);
+  const question = c.template(r.question, [...path, 'question'], LIMITS.textChars);
+  const rawFields = c.list(r.fields, [...path, 'fields'], 1, LIMITS.fields) ?? [];
+  const fields = rawFields.map((f, i) => checkField(c, f, [...path, 'fields', i])).filter((f): f is DocField => f !== null);
+  fields.forEach((f, i) => {
+    if (fields.findIndex((g) => g.id === f.id) !== i) c.err([...path, 'fields', i, 'id'], `the field id ${f.id} is used twice`);
+  });
+  const solutions = (c.list(r.solutions, [...path, 'solutions'], 1, LIMITS.solutions) ?? []).map((s, i) => {
+    const answer = checkAnswer(c, s, [...path, 'solutions', i], fields);
+    if (answer) for (const f of fields) if (!(f.id in answer)) c.err([...path, 'solutions', i], `gives no value for the field ${f.id}`);
+    return answer;
+  });
+  const mistakes = r.mistakes === undefined ? undefined : (c.list(r.mistakes, [...path, 'mistakes'], 0, LIMITS.mistakes) ?? []).map((m, i): DocMistake | null => {
+    const p = [...path, 'mistakes', i];
+    const mr = c.record(m, p, ['answer', 'feedback'], ['when']);
+    if (!mr) return null;
+    const answer = checkAnswer(c, mr.answer, [...p, 'answer'], fields);
+    const feedback = c.template(mr.feedback, [...p, 'feedback'], 1000);
+    const when = mr.when === undefined ? undefined : c.expr(mr.when, [...p, 'when']);
+    if (!answer || feedback === null || when === null) return null;
+    return { answer, feedback, ...(when !== undefined ? { when: String(when) } : {}) };
+  });
+  const texts = (key: string, max: number, min = 0) =>
+    (c.list(r[key], [...path, key], min, max) ?? []).map((h, i) => c.template(h, [...path, key, i], 1000));
+  const hints = texts('hints', LIMITS.hints, 1);
+  const working = r.working === undefined ? undefined : texts('working', LIMITS.working);
+  const explanation = c.template(r.explanation, [...path, 'explanation'], 1000);
+  const situation = r.situation === undefined ? undefined : checkSceneTemplate(c, r.situation, [...path, 'situation']);
+  const reveal = r.reveal === undefined ? undefined : checkSceneTemplate(c, r.reveal, [...path, 'reveal']);
+  const revealView = r.revealView === undefined ? undefined : checkView(c, r.revealView, [...path, 'revealView']);
+  if (c.errors.length > errorsBefore) return null;
+  return {
+    params,
+    ...(where !== undefined ? { where: where as string[] } : {}),
+    ...(tries != null ? { tries } : {}),
+    question: question!,
+    fields,
+    solutions: solutions as Record<string, string | number>[],
+    ...(mistakes !== undefined ? { mistakes: mistakes as DocMistake[] } : {}),
+    hints: hints as string[],
+    ...(working !== undefined ? { working: working as string[] } : {}),
+    explanation: explanation!,
+    ...(situation ? { situation } : {}),
+    ...(reveal ? { reveal } : {}),
+    ...(revealView ? { revealView } : {}),
+  };
+}
+
+/** "solutions[0].value" → ["solutions", 0, "value"]. */
+function fieldPath(field: string): Path {
+  return field.split(/[.[\]]+/).filter((p) => p !== '').map((p) => (/^\d+$/.test(p) ? Number(p) : p));
+}
+
+/** Draws the template's question for a few seeds: its expressions must evaluate and its scenes be valid. */
+function tryTemplate(c: Checker, template: DocTemplate): void {
+  const make = templateMaker(template);
+  const base = ['task', 'template'];
+  for (let seed = 1; seed <= TRIAL_SEEDS; seed++) {
+    try {
+      const challenge = make(seededRandom(seed), 0);
+      for (const key of ['situation', 'reveal'] as const) {
+        const scene = challenge[key];
+        if (!scene) continue;
+        try {
+          applySceneInput(scene, defaultScene(), 0);
+        } catch (error) {
+          c.err([...base, key], `with the numbers of seed ${seed}: ${(error as Error).message}`);
+          return;
+        }
+      }
+    } catch (error) {
+      if (error instanceof TemplateError) c.err([...base, ...fieldPath(error.field)], `${error.message.slice(error.field.length + 2)} (seed ${seed})`);
+      else c.err(base, `with the numbers of seed ${seed}: ${(error as Error).message}`);
+      return;
+    }
+  }
+}
+
+function checkTask(c: Checker, value: unknown, names: RegistryNames): DocTask | null {
+  const path = ['task'];
+  const r = c.record(value, path, ['prompt', 'withhold', 'rounds'], ['generator', 'template']);
+  if (!r) return null;
+  const prompt = c.text(r.prompt, [...path, 'prompt'], LIMITS.promptChars);
+  const withhold = (c.list(r.withhold, [...path, 'withhold'], 0, WITHHELD_FACTS.length) ?? []).map((w, i) =>
+    c.oneOf(w, [...path, 'withhold', i], WITHHELD_FACTS, 'something a question can withhold'),
+  );
+  const rounds = c.number(r.rounds, [...path, 'rounds'], 1, LIMITS.rounds, true);
+  let generator: string | undefined;
+  let template: DocTemplate | undefined;
+  if ((r.generator === undefined) === (r.template === undefined)) {
+    c.err(path, 'needs exactly one of generator (a registered question maker) and template');
+    return null;
+  }
+  if (r.generator !== undefined) {
+    if (typeof r.generator !== 'string' || !names.generators.has(r.generator)) {
+      c.err([...path, 'generator'], `${describe(r.generator)} is not a registered question maker; known: ${[...names.generators].join(', ')}`);
+      return null;
+    }
+    generator = r.generator;
+  } else {
+    template = checkTemplate(c, r.template, [...path, 'template']) ?? undefined;
+    if (!template) return null;
+  }
+  if (prompt === null || rounds === null || withhold.includes(null)) return null;
+  if (template) tryTemplate(c, template);
+  return { prompt, withhold: withhold as WithheldFact[], rounds, ...(generator ? { generator } : {}), ...(template ? { template } : {}) };
+}
+
+function checkSteps(c: Checker, value: unknown, preset: SceneInput | null): DocStep[] {
+  const raw = c.list(value, ['steps'], 1, LIMITS.steps) ?? [];
+  const times = preset?.keyframes?.map((k) => k.time) ?? [];
+  const [start, end] = times.length ? [Math.min(...times), Math.max(...times)] : [-Infinity, Infinity];
+  return raw.flatMap((s, i) => {
+    const path = ['steps', i];
+    const r = c.record(s, path, ['caption', 'time'], ['order', 'frame']);
+    if (!r) return [];
+    const caption = c.text(r.caption, [...path, 'caption'], LIMITS.captionChars);
+    const time = c.number(r.time, [...path, 'time'], -1e6, 1e6);
+    if (time !== null && (time < start || time > end)) c.err([...path, 'time'], `must lie within the preset's keys, ${start} to ${end} s, got ${time}`);
+    const order = r.order === undefined ? undefined : c.oneOf(r.order, [...path, 'order'], EULER_ORDERS, 'an Euler order');
+    const frame = r.frame === undefined ? undefined : c.oneOf(r.frame, [...path, 'frame'], ['intrinsic', 'extrinsic'] as const, 'a frame');
+    if (caption === null || time === null || order === null || frame === null) return [];
+    return [{ caption, time, ...(order ? { order: order as EulerOrder } : {}), ...(frame ? { frame: frame as EulerFrame } : {}) }];
+  });
+}
+
+function checkText(c: Checker, body: string, firstLine: number, names: RegistryNames): DocBlock[] {
+  const { blocks, problems, lines } = parseBlocks(body);
+  for (const p of problems) c.err(['text'], p.message, firstLine + p.line);
+  if (blocks.length === 0) c.err(['text'], 'the lesson has no text after the header', firstLine);
+  if (blocks.length > LIMITS.blocks) c.err(['text'], `at most ${LIMITS.blocks} blocks, got ${blocks.length}`, firstLine);
+  blocks.slice(0, LIMITS.blocks).forEach((b, i) => {
+    const line = firstLine + lines[i]!;
+    const strings = b.kind === 'p' ? [b.text] : b.kind === 'list' ? b.items : b.kind === 'math' ? [b.tex] : Object.values(b.params);
+    for (const s of strings) {
+      if (s.length > LIMITS.textChars) c.err(['text'], `a block of ${s.length} characters; at most ${LIMITS.textChars}`, line);
+      else c.safe(s, ['text'], b.kind === 'p' || b.kind === 'list', line);
+    }
+    if (names.lessons && b.kind !== 'math' && b.kind !== 'figure') {
+      for (const s of strings) for (const id of refsIn(s)) if (!names.lessons.has(id)) c.err(['text'], `[](lesson:${id}): there is no lesson ${JSON.stringify(id)}`, line);
+    }
+    if (b.kind === 'math' && /(^|\n)\s*\$\$\s*($|\n)/.test(b.tex)) c.err(['text'], 'a display formula cannot hold a $$ line', line);
+    if (b.kind === 'list' && b.items.length > LIMITS.listItems) c.err(['text'], `a list of at most ${LIMITS.listItems} items`, line);
+    if (b.kind === 'figure') {
+      const figure = names.figures.get(b.name);
+      if (!figure) c.err(['text'], `there is no figure called ${JSON.stringify(b.name)}; known: ${[...names.figures.keys()].join(', ')}`, line);
+      else {
+        for (const key of Object.keys(b.params)) {
+          if (key !== 'holds' && !figure.params.includes(key)) {
+            c.err(['text'], `the figure ${b.name} takes no parameter ${key}${figure.params.length ? ` (it takes ${figure.params.join(', ')})` : ''}`, line);
+          }
+        }
+        const problem = figure.check?.(b.params);
+        if (problem) c.err(['text'], problem, line);
+        if (b.params.holds !== undefined) {
+          for (const h of b.params.holds.split(',').filter((x) => x !== '')) {
+            if (!(WITHHELD_FACTS as readonly string[]).includes(h)) c.err(['text'], `holds: ${JSON.stringify(h)} is not one of ${WITHHELD_FACTS.join(', ')}`, line);
+          }
+        }
+      }
+    }
+  });
+  return blocks;
+}
+
+export type ReadResult =
+  | { readonly ok: true; readonly document: LessonDocument }
+  | { readonly ok: false; readonly errors: readonly DocumentError[] };
+
+/** The document in `text`, checked field by field (references to other lessons are checked by the compiler). */
+export function readLessonDocument(text: unknown, file: string, names: RegistryNames): ReadResult {
+  const fail = (line: number, field: string, message: string): ReadResult => ({ ok: false, errors: [{ file, line, field, message }] });
+  if (typeof text !== 'string') return fail(1, 'file', 'a lesson document is text');
+  if (text.length > LIMITS.documentChars) return fail(1, 'file', `the document is ${text.length} characters long; at most ${LIMITS.documentChars}`);
+  const lines = text.replace(/^\uFEFF/, '').split(/\r?\n/);
+  if (lines[0]?.trim() !== '---') return fail(1, 'header', 'a lesson document starts with a line "---", then its header');
+  const close = lines.findIndex((l, i) => i > 0 && l.trim() === '---');
+  if (close < 0) return fail(1, 'header', 'the header is not closed by a line "---"');
+  const header = lines.slice(1, close).join('\n');
+  const counter = new LineCounter();
+  let doc: Document;
+  try {
+    doc = parseDocument(header, { lineCounter: counter, prettyErrors: true, uniqueKeys: true, strict: true });
+  } catch (error) {
+    return fail(2, 'header', `YAML: ${(error as Error).message}`);
+  }
+  const c = new Checker(file, doc, counter, 2);
+  for (const e of doc.errors) c.err([], `YAML: ${e.message.split('\n')[0]}`, (e.linePos?.[0]?.line ?? 1) + 1);
+  if (c.errors.length) return { ok: false, errors: c.errors };
+  let data: unknown;
+  try {
+    data = doc.toJS({ maxAliasCount: 50 });
+  } catch (error) {
+    return fail(2, 'header', `YAML: ${(error as Error).message}`);
+  }
+  const r = c.record(data, [], ['id', 'title', 'short', 'slides', 'views', 'preset', 'steps', 'task'], ['order', 'view']);
+  if (!r) return { ok: false, errors: c.errors };
+  const id = typeof r.id === 'string' && LESSON_ID.test(r.id) ? r.id : (c.err(['id'], `${describe(r.id)} is not a lesson id (1 to 40 of a–z, 0–9 and -)`), null);
+  const order = r.order === undefined ? undefined : c.number(r.order, ['order'], 1, 10_000, true);
+  const title = c.text(r.title, ['title'], LIMITS.titleChars);
+  const short = c.text(r.short, ['short'], LIMITS.shortChars);
+  const slides = c.text(r.slides, ['slides'], LIMITS.slidesChars, { empty: true });
+  const views = (c.list(r.views, ['views'], 1, 4) ?? []).map((v, i) => c.oneOf(v, ['views', i], VIEWS, 'a view'));
+  views.forEach((v, i) => {
+    if (v && views.indexOf(v) !== i) c.err(['views', i], `the view ${v} is named twice`);
+  });
+  const preset = checkScene(c, r.preset, ['preset'], true);
+  const view = r.view === undefined ? undefined : checkView(c, r.view, ['view']);
+  const steps = checkSteps(c, r.steps, preset);
+  const task = checkTask(c, r.task, names);
+  const blocks = checkText(c, lines.slice(close + 1).join('\n'), close + 2, names);
+  if (c.errors.length) return { ok: false, errors: c.errors };
+  const document: LessonDocument = {
+    id: id!,
+    ...(order != null ? { order } : {}),
+    title: title!,
+    short: short!,
+    slides: slides!,
+    views: views as ViewId[],
+    preset: preset!,
+    ...(view ? { view } : {}),
+    steps,
+    task: task!,
+    text: blocks,
+  };
+  return { ok: true, document };
+}
+
+/** Errors as the build prints them: "file:line: field: message". */
+export const errorLine = (e: DocumentError): string => `${e.file}:${e.line}: ${e.field}: ${e.message}`;
+
+/** The document as text: the header in YAML (short lists and keys on one line), then the Markdown. */
+export function serializeLessonDocument(document: LessonDocument): string {
+  const { text, ...header } = document;
+  const task = header.task.template
+    ? { ...header.task, template: { ...header.task.template, params: Object.fromEntries(header.task.template.params) } }
+    : header.task;
+  const ordered = {
+    id: header.id,
+    ...(header.order !== undefined ? { order: header.order } : {}),
+    title: header.title,
+    short: header.short,
+    slides: header.slides,
+    views: header.views,
+    preset: header.preset,
+    ...(header.view ? { view: header.view } : {}),
+    steps: header.steps,
+    task,
+  };
+  const doc = new Document(ordered, { aliasDuplicateObjects: false });
+  visit(doc, {
+    Seq(_, node) {
+      if (node.items.every((x) => !isMap(x) && !isSeq(x))) node.flow = true;
+    },
+    Map(_, node, path) {
+      // Small mappings in a list (keys, options) read best on one line each.
+      const small = node.items.every((pair) => !isMap(pair.value) && !(isSeq(pair.value) && pair.value.items.some((x) => isMap(x) || isSeq(x))));
+      if (isSeq(path[path.length - 1]) && small && JSON.stringify(node.toJSON()).length < 72) node.flow = true;
+    },
+  });
+  const head = doc.toString({ lineWidth: 0, defaultStringType: 'PLAIN', defaultKeyType: 'PLAIN' });
+  return `---\n${head}---\n${serializeBlocks(text)}\n`;
+}
+
+// The reference pattern is shared with the compiler; re-exported for the authoring UI.
+export { LESSON_REF, MAX_EXPR_LENGTH };

@@ -1,0 +1,154 @@
+// A task template (docs/lesson-format.md) made into a question maker: draw the params in
+// order from the question's random stream, reject draws that break a `where` constraint (a
+// bounded number of times, then a clear error), and fill the question, fields, solutions,
+// mistakes, hints, working, explanation and scenes from them. Only the expression language
+// of ./expr.ts is evaluated; never eval.
+import { distinctMistakes } from '../judge';
+import type { Random } from '../random';
+import type { Answer, AnswerField, Challenge, Mistake, TextBlock } from '../types';
+import type { SceneInput } from '../../model/sceneInput';
+import type { DocExpr, DocSceneTemplate, DocSceneValue, DocTemplate } from './document';
+import { evaluateExpr, ExprError, fillPlaceholders, formatValue, parseExpr, typeName, type Expr, type Scope, type Value } from './expr';
+import { parseBlocks } from './markdown';
+
+export const DEFAULT_TRIES = 200;
+
+/** A problem in a template, with the field it is about (e.g. "params.b", "solutions[0].value"). */
+export class TemplateError extends Error {
+  constructor(readonly field: string, message: string) {
+    super(`${field}: ${message}`);
+  }
+}
+
+function exprOf(field: string, text: string): Expr {
+  try {
+    return parseExpr(text);
+  } catch (error) {
+    throw new TemplateError(field, `“${text.slice(0, 60)}”: ${(error as Error).message}`);
+  }
+}
+
+function run<T>(field: string, f: () => T): T {
+  try {
+    return f();
+  } catch (error) {
+    if (error instanceof ExprError) throw new TemplateError(field, error.message);
+    throw error;
+  }
+}
+
+function value(field: string, e: DocExpr, scope: Scope): Value {
+  if (typeof e === 'number') return e;
+  return run(field, () => evaluateExpr(exprOf(field, e), scope));
+}
+
+function fill(field: string, text: string, scope: Scope): string {
+  return run(field, () => fillPlaceholders(text, scope));
+}
+
+/** Text with placeholders, as question blocks (paragraphs, formulas, lists). */
+function blocks(field: string, text: string, scope: Scope): TextBlock[] {
+  return parseBlocks(text, { figures: false }).blocks.map((b): TextBlock => {
+    if (b.kind === 'p') return { kind: 'p', text: fill(field, b.text, scope) };
+    if (b.kind === 'math') return { kind: 'math', tex: fill(field, b.tex, scope) };
+    if (b.kind === 'list') return { kind: 'list', items: b.items.map((item) => fill(field, item, scope)) };
+    throw new TemplateError(field, 'figures cannot stand in a question');
+  });
+}
+
+function answerOf(field: string, given: Readonly<Record<string, DocExpr>>, fields: readonly AnswerField[], scope: Scope): Answer {
+  const out: Record<string, number | string> = {};
+  for (const [id, e] of Object.entries(given)) {
+    const f = fields.find((x) => x.id === id);
+    const v = value(`${field}.${id}`, e, scope);
+    if (f?.kind === 'choice') {
+      if (typeof v !== 'string' || !f.options.some((o) => o.value === v)) {
+        throw new TemplateError(`${field}.${id}`, `gives ${typeof v === 'string' ? JSON.stringify(v) : typeName(v)}, not one of the options ${f.options.map((o) => o.value).join(', ')}`);
+      }
+      out[id] = v;
+    } else {
+      if (typeof v !== 'number') throw new TemplateError(`${field}.${id}`, `must give a number, got ${typeName(v)}`);
+      out[id] = v;
+    }
+  }
+  return out;
+}
+
+/** A scene value computed: "=expr" strings evaluated, quaternions as {w, x, y, z}, vectors as [x, y, z]. */
+function sceneValue(field: string, v: DocSceneValue, scope: Scope): unknown {
+  if (typeof v === 'string' && v.startsWith('=')) return plain(value(field, v.slice(1), scope));
+  if (Array.isArray(v)) return v.map((x, i) => sceneValue(`${field}[${i}]`, x, scope));
+  if (typeof v === 'object' && v !== null) {
+    return Object.fromEntries(Object.entries(v as DocSceneTemplate).map(([k, x]) => [k, sceneValue(`${field}.${k}`, x, scope)]));
+  }
+  return v;
+}
+
+function plain(v: Value): unknown {
+  if (Array.isArray(v)) return v.map(plain);
+  if (typeof v === 'object' && v !== null) {
+    const o = v as { kind: string; v?: { x: number; y: number; z: number }; q?: { w: number; x: number; y: number; z: number }; m?: readonly number[] };
+    if (o.kind === 'vec') return [o.v!.x, o.v!.y, o.v!.z];
+    if (o.kind === 'quat') return { w: o.q!.w, x: o.q!.x, y: o.q!.y, z: o.q!.z };
+    return [...o.m!];
+  }
+  return v;
+}
+
+/** The params of one question: drawn in order, redrawn while a constraint fails. */
+export function drawParams(template: DocTemplate, random: Random): Map<string, Value> {
+  const params = template.params.map(([name, text]) => [name, exprOf(`params.${name}`, text)] as const);
+  const where = (template.where ?? []).map((text, i) => exprOf(`where[${i}]`, text));
+  const tries = template.tries ?? DEFAULT_TRIES;
+  let failed = -1;
+  for (let attempt = 0; attempt < tries; attempt++) {
+    const vars = new Map<string, Value>();
+    const scope: Scope = { vars, random };
+    for (const [name, e] of params) vars.set(name, run(`params.${name}`, () => evaluateExpr(e, scope)));
+    failed = where.findIndex((e, i) => {
+      const ok = run(`where[${i}]`, () => evaluateExpr(e, { vars }));
+      if (typeof ok !== 'boolean') throw new TemplateError(`where[${i}]`, `must be true or false, got ${typeName(ok)}`);
+      return !ok;
+    });
+    if (failed < 0) return vars;
+  }
+  throw new TemplateError(`where[${failed}]`, `“${template.where![failed]!.slice(0, 60)}”: no draw satisfied it in ${tries} tries`);
+}
+
+/** The question maker of a template. */
+export function templateMaker(template: DocTemplate): (random: Random, round: number) => Challenge {
+  return (random, round) => {
+    const vars = drawParams(template, random);
+    vars.set('round', round);
+    const scope: Scope = { vars };
+    const fields: AnswerField[] = template.fields.map((f) => ({ ...f }));
+    const solutions = template.solutions.map((s, i) => answerOf(`solutions[${i}]`, s, fields, scope));
+    const mistakes: Mistake[] = (template.mistakes ?? []).flatMap((m, i) => {
+      if (m.when !== undefined) {
+        const w = value(`mistakes[${i}].when`, m.when, scope);
+        if (typeof w !== 'boolean') throw new TemplateError(`mistakes[${i}].when`, `must be true or false, got ${typeName(w)}`);
+        if (!w) return [];
+      }
+      return [{ answer: answerOf(`mistakes[${i}].answer`, m.answer, fields, scope), feedback: fill(`mistakes[${i}].feedback`, m.feedback, scope) }];
+    });
+    const scene = (field: string, t: DocSceneTemplate | undefined): SceneInput | undefined =>
+      t === undefined ? undefined : (sceneValue(field, t, scope) as SceneInput);
+    const situation = scene('situation', template.situation);
+    const reveal = scene('reveal', template.reveal);
+    return {
+      question: blocks('question', template.question, scope),
+      fields,
+      solutions,
+      mistakes: distinctMistakes(fields, solutions, mistakes),
+      explanation: fill('explanation', template.explanation, scope),
+      hints: template.hints.map((h, i) => fill(`hints[${i}]`, h, scope)),
+      ...(template.working ? { working: template.working.flatMap((w, i) => blocks(`working[${i}]`, w, scope)) } : {}),
+      ...(situation ? { situation } : {}),
+      ...(reveal ? { reveal } : {}),
+      ...(template.revealView ? { revealView: template.revealView } : {}),
+    };
+  };
+}
+
+/** The params of a question as text (for tests and the authoring preview). */
+export const paramsText = (vars: ReadonlyMap<string, Value>): string => [...vars].map(([k, v]) => `${k} = ${formatValue(v)}`).join(', ');
