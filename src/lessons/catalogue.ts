@@ -4,32 +4,22 @@
 // slides), with four lessons of our own where the lecture leaves an idea implicit: no order
 // escapes the lock, composition, the double cover, and NLERP. The build checks every
 // document first (build/lessonCheckPlugin.ts), so a bad one never gets this far.
-import { readCatalogue } from './doc/check';
-import { compileLessonDocument, type LessonRef } from './doc/compile';
+import type { LessonRef } from './doc/compile';
 import type { LessonDocument } from './doc/document';
-import { REGISTRY } from './doc/registry';
-import { errorLine } from './doc/schema';
+import { buildLibrary } from './doc/library';
 import type { Lesson } from './types';
 
 const FILES = import.meta.glob<string>('./documents/*.md', { query: '?raw', import: 'default', eager: true });
 
-function load(): readonly LessonDocument[] {
-  const files = Object.entries(FILES).map(([path, text]) => ({ file: `src/lessons/documents/${path.split('/').pop()}`, text }));
-  const { documents, errors } = readCatalogue(files, REGISTRY);
-  if (errors.length > 0) throw new Error(`The lesson documents have errors:\n${errors.map(errorLine).join('\n')}`);
-  return documents;
-}
+const library = buildLibrary(Object.entries(FILES).map(([path, text]) => ({ file: `src/lessons/documents/${path.split('/').pop()}`, text })));
 
 /** The built-in lessons' documents, in teaching order. */
-export const DOCUMENTS: readonly LessonDocument[] = Object.freeze(load());
+export const DOCUMENTS: readonly LessonDocument[] = library.documents;
 
 /** Number (1-based rank) and title of a built-in lesson, for references by id. */
-export const catalogueRef: LessonRef = (id) => {
-  const i = DOCUMENTS.findIndex((d) => d.id === id);
-  return i < 0 ? undefined : { number: i + 1, title: DOCUMENTS[i]!.title };
-};
+export const catalogueRef: LessonRef = library.ref;
 
-export const LESSONS: readonly Lesson[] = Object.freeze(DOCUMENTS.map((d) => compileLessonDocument(d, REGISTRY, catalogueRef)));
+export const LESSONS: readonly Lesson[] = library.lessons;
 
 export function lessonById(id: string): Lesson | undefined {
   return LESSONS.find((lesson) => lesson.id === id);

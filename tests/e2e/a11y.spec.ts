@@ -1,7 +1,7 @@
 // Accessibility across the app: axe on every lesson, in presenter mode and in both colour
 // schemes; reduced motion; every panel's controls reachable by keyboard with visible focus.
 import { test, expect } from './fixtures';
-import { LESSONS } from '../../src/lessons/catalogue';
+import { LESSONS } from './catalogue';
 
 const LESSON_COUNT = LESSONS.length;
 

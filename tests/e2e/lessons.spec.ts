@@ -4,24 +4,11 @@
 // One page is shared by the serial block (lessons reset through the navigation and setScene).
 import { test as base, type Browser, type Page } from '@playwright/test';
 import { test, expect } from './fixtures';
+import { LESSONS as CATALOGUE } from './catalogue';
 import { answerRight, fillAnswer, nextQuestion, SOLVERS, submit, taskRegion } from './lessonSolvers';
 
-const LESSONS = [
-  { id: 'tweening', title: 'Keyframes and tweening' },
-  { id: 'euler-order', title: 'Euler angles, and why order matters' },
-  { id: 'gimbal-lock', title: 'Gimbal lock' },
-  { id: 'lock-everywhere', title: 'No order escapes the lock' },
-  { id: 'axis-angle', title: "Euler's theorem and axis-angle" },
-  { id: 'quaternion-algebra', title: 'Quaternion algebra' },
-  { id: 'quaternion-rotation', title: 'Rotating with quaternions' },
-  { id: 'composition', title: 'Composing rotations' },
-  { id: 'double-cover', title: 'The double cover: 720°' },
-  { id: 'quaternion-matrix', title: 'Quaternion ↔ matrix' },
-  { id: 'sphere', title: 'The 4D sphere and geodesics' },
-  { id: 'slerp-vs-euler', title: 'SLERP, derived' },
-  { id: 'nlerp', title: 'NLERP against SLERP' },
-  { id: 'several-keys', title: 'Several keyframes: SLERP against SQUAD' },
-] as const;
+/** Every lesson of the documents folder, in teaching order (id and title from its header). */
+const LESSONS = CATALOGUE.map(({ id, title }) => ({ id, title }));
 
 const escape = (text: string) => text.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
 const nav = (page: Page) => page.getByRole('navigation', { name: 'Lessons' });

@@ -5,7 +5,7 @@
 // once the question is answered the same displays show the value again (so the check can fail).
 // Reasoning from the question text alone completes every task: lessons.spec.ts.
 import { test as base, expect, type Page } from '@playwright/test';
-import { LESSONS } from '../../src/lessons/catalogue';
+import { LESSONS } from './catalogue';
 import { harvest, LAB_SETUPS } from './labSetups';
 import { fillAnswer, numbers, SOLVERS, submit, taskRegion, type Fill } from './lessonSolvers';
 

@@ -1,5 +1,5 @@
 import { test, expect } from './fixtures';
-import { LESSONS } from '../../src/lessons/catalogue';
+import { LESSONS } from './catalogue';
 
 const isPresenter = (page: import('@playwright/test').Page) => page.evaluate(() => document.documentElement.classList.contains('presenter'));
 

@@ -8,7 +8,7 @@ import type { Random } from '../random';
 import type { Answer, AnswerField, Challenge, Mistake, TextBlock } from '../types';
 import type { SceneInput } from '../../model/sceneInput';
 import type { DocExpr, DocSceneTemplate, DocSceneValue, DocTemplate } from './document';
-import { evaluateExpr, ExprError, fillPlaceholders, formatValue, parseExpr, typeName, type Expr, type Scope, type Value } from './expr';
+import { evaluateExpr, ExprError, fillPlaceholders, formatValue, namesIn, parseExpr, typeName, type Expr, type Scope, type Value } from './expr';
 import { parseBlocks } from './markdown';
 
 export const DEFAULT_TRIES = 200;
@@ -95,21 +95,33 @@ function plain(v: Value): unknown {
   return v;
 }
 
-/** The params of one question: drawn in order, redrawn while a constraint fails. */
+/**
+ * The params of one question: drawn in order, redrawn while a constraint fails. Each `where`
+ * is checked as soon as every name it uses is drawn, so later params never see a draw that
+ * is already refused (e.g. a division by sin φ with φ = 0).
+ */
 export function drawParams(template: DocTemplate, random: Random): Map<string, Value> {
   const params = template.params.map(([name, text]) => [name, exprOf(`params.${name}`, text)] as const);
   const where = (template.where ?? []).map((text, i) => exprOf(`where[${i}]`, text));
+  const names = new Set(params.map(([name]) => name));
+  // The index of the param after which each constraint can be checked (-1: before any).
+  const after = where.map((e) => Math.max(-1, ...[...namesIn(e)].filter((n) => names.has(n)).map((n) => params.findIndex(([p]) => p === n))));
   const tries = template.tries ?? DEFAULT_TRIES;
   let failed = -1;
+  const holds = (i: number, vars: Map<string, Value>): boolean => {
+    const ok = run(`where[${i}]`, () => evaluateExpr(where[i]!, { vars }));
+    if (typeof ok !== 'boolean') throw new TemplateError(`where[${i}]`, `must be true or false, got ${typeName(ok)}`);
+    return ok;
+  };
   for (let attempt = 0; attempt < tries; attempt++) {
     const vars = new Map<string, Value>();
     const scope: Scope = { vars, random };
-    for (const [name, e] of params) vars.set(name, run(`params.${name}`, () => evaluateExpr(e, scope)));
-    failed = where.findIndex((e, i) => {
-      const ok = run(`where[${i}]`, () => evaluateExpr(e, { vars }));
-      if (typeof ok !== 'boolean') throw new TemplateError(`where[${i}]`, `must be true or false, got ${typeName(ok)}`);
-      return !ok;
-    });
+    failed = where.findIndex((_, i) => after[i] === -1 && !holds(i, vars));
+    for (let k = 0; k < params.length && failed < 0; k++) {
+      const [name, e] = params[k]!;
+      vars.set(name, run(`params.${name}`, () => evaluateExpr(e, scope)));
+      failed = where.findIndex((_, i) => after[i] === k && !holds(i, vars));
+    }
     if (failed < 0) return vars;
   }
   throw new TemplateError(`where[${failed}]`, `“${template.where![failed]!.slice(0, 60)}”: no draw satisfied it in ${tries} tries`);
