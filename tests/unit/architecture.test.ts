@@ -141,6 +141,36 @@ describe('the layers of src/', () => {
     expect(importers.map((source) => relative(SRC, source.fileName))).toEqual(['main.ts']);
   });
 
+  it('keep the lesson format free of the DOM, so documents are checked at build time as in the page', () => {
+    // Figures (the registry and its generic widgets) build DOM; reading, checking and compiling a document does not.
+    const core = ['document', 'expr', 'markdown', 'schema', 'template', 'check', 'folders', 'compile', 'library', 'parse'];
+    const inCore = files.filter((source) => core.some((name) => source.fileName === join(SRC, 'lessons', 'doc', `${name}.ts`)));
+    expect(inCore.length).toBe(core.length);
+    // "document" is the format's own word here (a lesson document); the DOM's document is used through its methods.
+    const DOM = /\b(window|document\.(?:createElement\w*|createTextNode|createDocumentFragment|body|querySelector\w*|getElementById)|localStorage|sessionStorage|location|history|navigator|setTimeout|setInterval|requestAnimationFrame|performance|Date\.now|new Date)\b/;
+    const problems = inCore.flatMap((source) => {
+      const match = DOM.exec(codeOnly(source));
+      const dom = importsOf(source).filter((target) => ['dom', 'ui', 'views'].includes(layerOf(`${target}.ts`)));
+      return [...(match ? [`${relative(SRC, source.fileName)} uses ${match[0]}`] : []), ...dom.map((t) => `${relative(SRC, source.fileName)} imports ${relative(SRC, t)}`)];
+    });
+    expect(problems).toEqual([]);
+  });
+
+  it('never evaluate text as code: no eval or Function anywhere in src/', () => {
+    const problems = files.flatMap((source) => {
+      const match = /\beval\s*\(|\bnew\s+Function\b|\bFunction\s*\(/.exec(codeOnly(source));
+      return match ? [`${relative(SRC, source.fileName)} uses ${match[0]}`] : [];
+    });
+    expect(problems).toEqual([]);
+  });
+
+  it('keep lesson texts in the documents: no TypeScript file defines a Lesson or lists the lessons by hand', () => {
+    const problems = files
+      .filter((source) => layerOf(source.fileName) === 'lessons')
+      .flatMap((source) => (/:\s*Lesson\s*=|Lesson\[\]\s*=\s*(?:Object\.freeze\()?\[/.test(codeOnly(source)) ? [relative(SRC, source.fileName)] : []));
+    expect(problems).toEqual([]);
+  });
+
   it(`build the UI and the views from functions of at most about ${MAX_FUNCTION_LINES} lines`, () => {
     const problems = files.filter((source) => ['ui', 'views'].includes(layerOf(source.fileName))).flatMap(longFunctions);
     expect(problems).toEqual([]);

@@ -551,7 +551,7 @@ export function readLessonDocument(text: unknown, file: string, names: RegistryN
     return fail(2, 'header', `YAML: ${(error as Error).message}`);
   }
   const c = new Checker(file, doc, counter, 2);
-  for (const e of doc.errors) c.err([], `YAML: ${e.message.split('\n')[0]}`, (e.linePos?.[0]?.line ?? 1) + 1);
+  for (const e of doc.errors) c.err([], `YAML: ${e.message.split('\n')[0]!.replace(/ at line \d+, column \d+:?$/, '')}`, (e.linePos?.[0]?.line ?? 1) + 1);
   if (c.errors.length) return { ok: false, errors: c.errors };
   let data: unknown;
   try {

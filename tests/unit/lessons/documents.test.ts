@@ -75,6 +75,22 @@ describe('the lesson folders', () => {
   });
 });
 
+describe('docs/lesson-format.md', () => {
+  it('holds a complete example that is a valid lesson', () => {
+    const doc = readFileSync(join(ROOT, 'docs/lesson-format.md'), 'utf8');
+    const example = /```markdown\n([\s\S]*?)\n```\n/.exec(doc)![1]!;
+    const result = parseLessonDocument(example, 'lesson-format.md');
+    expect(result.ok, JSON.stringify(!result.ok && result.errors)).toBe(true);
+    if (!result.ok) return;
+    const c = result.lesson.task.make(questionRandom(5, result.lesson.id), 0);
+    expect(judge(c, c.solutions[0]!).correct).toBe(true);
+    expect(result.lesson.text.filter((b) => b.kind === 'figure').map((b) => (b as { holds: readonly string[] }).holds)).toEqual([
+      ['lock-combination', 'euler-angles'],
+      ['interpolation', 'quaternion'],
+    ]);
+  });
+});
+
 describe('serialize and parse', () => {
   it.each([...DOCS, ...TEMPLATES].map((f) => [f.file, f] as const))('%s round-trips', (_, f) => {
     const first = readLessonDocument(f.text, f.file, names);
