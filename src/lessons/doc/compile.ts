@@ -12,13 +12,17 @@ import { templateMaker } from './template';
 /** What a reference to another lesson reads: its number (rank in the catalogue) and title. */
 export type LessonRef = (id: string) => { readonly number: number; readonly title: string } | undefined;
 
-/** "[](lesson:id)" reads "lesson 7: Title"; a label of its own has # for the number. */
+/**
+ * "[](lesson:id)" reads "lesson 7: Title"; a label of its own has # for the number. A lesson
+ * outside the catalogue (number 0: opened from a file or a link) is named by its title alone.
+ */
 export function refText(ref: LessonRef): (id: string, label: string) => string {
   return (id, label) => {
     const found = ref(id);
-    const number = found ? String(found.number) : '?';
-    if (label === '') return found ? `lesson ${number}: ${found.title}` : `lesson ${id}`;
-    return label.replace(/#/g, number);
+    if (!found) return label === '' ? `lesson ${id}` : label.replace(/#/g, '?');
+    if (found.number === 0) return label === '' ? `“${found.title}”` : label.replace(/lesson #|#/g, `“${found.title}”`);
+    if (label === '') return `lesson ${found.number}: ${found.title}`;
+    return label.replace(/#/g, String(found.number));
   };
 }
 

@@ -323,3 +323,26 @@ describe('every task over 200 seeds', () => {
     }
   });
 });
+
+describe('references by id', () => {
+  it('read "lesson N: Title", or the label with # for the number; a lesson outside the catalogue by its title', async () => {
+    const { refText } = await import('../../../src/lessons/doc/compile');
+    const name = refText((id) => (id === 'a' ? { number: 7, title: 'Rotating' } : id === 'me' ? { number: 0, title: 'Mine' } : undefined));
+    expect(name('a', '')).toBe('lesson 7: Rotating');
+    expect(name('a', 'lesson #')).toBe('lesson 7');
+    expect(name('me', '')).toBe('“Mine”');
+    expect(name('me', 'see lesson #')).toBe('see “Mine”');
+  });
+});
+
+describe('the template library', () => {
+  it('offers every example document with its id and title, each a valid lesson', async () => {
+    const { TEMPLATE_FILES } = await import('../../../src/lessons/templateLibrary');
+    expect(TEMPLATE_FILES.map((t) => `src/lessons/templates/${t.id}.md`)).toEqual(TEMPLATES.map((f) => f.file).sort());
+    for (const t of TEMPLATE_FILES) {
+      const result = parseLessonDocument(t.text, `${t.id}.md`);
+      expect(result.ok).toBe(true);
+      if (result.ok) expect(result.lesson.title).toBe(t.title);
+    }
+  });
+});
