@@ -18,13 +18,13 @@ export function declaredIds(files: readonly LessonFile[]): Set<string> {
 export function readCatalogue(
   files: readonly LessonFile[],
   names: RegistryNames,
-  options: { needOrder?: boolean; known?: ReadonlySet<string> } = {},
+  options: { needOrder?: boolean; known?: ReadonlySet<string>; trial?: boolean } = {},
 ): { documents: LessonDocument[]; errors: DocumentError[] } {
   const lessons = new Set([...declaredIds(files), ...(options.known ?? [])]);
   const errors: DocumentError[] = [];
   const read: { file: string; document: LessonDocument }[] = [];
   for (const f of files) {
-    const result = readLessonDocument(f.text, f.file, { ...names, lessons });
+    const result = readLessonDocument(f.text, f.file, { ...names, lessons }, { trial: options.trial ?? true });
     if (result.ok) read.push({ file: f.file, document: result.document });
     else errors.push(...result.errors);
   }

@@ -674,10 +674,25 @@ export function namesIn(tree: Expr): Set<string> {
   return found;
 }
 
+/** Parsed expressions by text: a template asks the same ones for every question. */
+const parsed = new Map<string, Expr>();
+const MAX_CACHED = 4000;
+
+/** parseExpr, remembered (trees are never changed once built). */
+export function parseExprCached(text: string): Expr {
+  let tree = parsed.get(text);
+  if (!tree) {
+    tree = parseExpr(text);
+    if (parsed.size >= MAX_CACHED) parsed.clear();
+    parsed.set(text, tree);
+  }
+  return tree;
+}
+
 /** Parses and evaluates `text`, with an error that quotes it. */
 export function evaluateText(text: string, scope: Scope): Value {
   try {
-    return evaluateExpr(parseExpr(text), scope);
+    return evaluateExpr(parseExprCached(text), scope);
   } catch (error) {
     if (error instanceof ExprError) throw new ExprError(`“${text.length > 60 ? text.slice(0, 60) + '…' : text}”: ${error.message}`);
     throw error;

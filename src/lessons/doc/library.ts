@@ -15,9 +15,12 @@ export interface Library {
   readonly ref: LessonRef;
 }
 
-/** The catalogue of `files`; throws with every error (file:line: field: message) if one is bad. */
+/**
+ * The catalogue of `files`; throws with every error (file:line: field: message) if one is bad.
+ * Templates are not tried here: the build's check (and the unit tests) did that for these files.
+ */
 export function buildLibrary(files: readonly LessonFile[]): Library {
-  const { documents, errors } = readCatalogue(files, REGISTRY);
+  const { documents, errors } = readCatalogue(files, REGISTRY, { trial: false });
   if (errors.length > 0) throw new Error(`The lesson documents have errors:\n${errors.map(errorLine).join('\n')}`);
   const ref: LessonRef = (id) => {
     const i = documents.findIndex((d) => d.id === id);

@@ -442,7 +442,7 @@ function tryTemplate(c: Checker, template: DocTemplate): void {
   }
 }
 
-function checkTask(c: Checker, value: unknown, names: RegistryNames): DocTask | null {
+function checkTask(c: Checker, value: unknown, names: RegistryNames, trial: boolean): DocTask | null {
   const path = ['task'];
   const r = c.record(value, path, ['prompt', 'withhold', 'rounds'], ['generator', 'template']);
   if (!r) return null;
@@ -468,7 +468,7 @@ function checkTask(c: Checker, value: unknown, names: RegistryNames): DocTask | 
     if (!template) return null;
   }
   if (prompt === null || rounds === null || withhold.includes(null)) return null;
-  if (template) tryTemplate(c, template);
+  if (template && trial) tryTemplate(c, template);
   return { prompt, withhold: withhold as WithheldFact[], rounds, ...(generator ? { generator } : {}), ...(template ? { template } : {}) };
 }
 
@@ -529,12 +529,17 @@ function checkText(c: Checker, body: string, firstLine: number, names: RegistryN
   return blocks;
 }
 
+export interface ReadOptions {
+  /** Try each template with TRIAL_SEEDS seeds (default true); the built-in catalogue skips it at run time, the build has done it. */
+  readonly trial?: boolean;
+}
+
 export type ReadResult =
   | { readonly ok: true; readonly document: LessonDocument }
   | { readonly ok: false; readonly errors: readonly DocumentError[] };
 
 /** The document in `text`, checked field by field (references to other lessons are checked by the compiler). */
-export function readLessonDocument(text: unknown, file: string, names: RegistryNames): ReadResult {
+export function readLessonDocument(text: unknown, file: string, names: RegistryNames, options: ReadOptions = {}): ReadResult {
   const fail = (line: number, field: string, message: string): ReadResult => ({ ok: false, errors: [{ file, line, field, message }] });
   if (typeof text !== 'string') return fail(1, 'file', 'a lesson document is text');
   if (text.length > LIMITS.documentChars) return fail(1, 'file', `the document is ${text.length} characters long; at most ${LIMITS.documentChars}`);
@@ -573,7 +578,7 @@ export function readLessonDocument(text: unknown, file: string, names: RegistryN
   const preset = checkScene(c, r.preset, ['preset'], true);
   const view = r.view === undefined ? undefined : checkView(c, r.view, ['view']);
   const steps = checkSteps(c, r.steps, preset);
-  const task = checkTask(c, r.task, names);
+  const task = checkTask(c, r.task, names, options.trial ?? true);
   const blocks = checkText(c, lines.slice(close + 1).join('\n'), close + 2, names);
   if (c.errors.length) return { ok: false, errors: c.errors };
   const document: LessonDocument = {

@@ -8,7 +8,7 @@ import type { Random } from '../random';
 import type { Answer, AnswerField, Challenge, Mistake, TextBlock } from '../types';
 import type { SceneInput } from '../../model/sceneInput';
 import type { DocExpr, DocSceneTemplate, DocSceneValue, DocTemplate } from './document';
-import { evaluateExpr, ExprError, fillPlaceholders, formatValue, namesIn, parseExpr, typeName, type Expr, type Scope, type Value } from './expr';
+import { evaluateExpr, ExprError, fillPlaceholders, formatValue, namesIn, parseExprCached, typeName, type Expr, type Scope, type Value } from './expr';
 import { parseBlocks } from './markdown';
 
 export const DEFAULT_TRIES = 200;
@@ -22,7 +22,7 @@ export class TemplateError extends Error {
 
 function exprOf(field: string, text: string): Expr {
   try {
-    return parseExpr(text);
+    return parseExprCached(text);
   } catch (error) {
     throw new TemplateError(field, `“${text.slice(0, 60)}”: ${(error as Error).message}`);
   }
