@@ -28,18 +28,19 @@ function exprOf(field: string, text: string): Expr {
   }
 }
 
-function run<T>(field: string, f: () => T): T {
+/** Runs f; an expression's error becomes a TemplateError on `field` that quotes the expression (when given). */
+function run<T>(field: string, f: () => T, text?: string): T {
   try {
     return f();
   } catch (error) {
-    if (error instanceof ExprError) throw new TemplateError(field, error.message);
+    if (error instanceof ExprError) throw new TemplateError(field, text === undefined ? error.message : `“${text.slice(0, 60)}”: ${error.message}`);
     throw error;
   }
 }
 
 function value(field: string, e: DocExpr, scope: Scope): Value {
   if (typeof e === 'number') return e;
-  return run(field, () => evaluateExpr(exprOf(field, e), scope));
+  return run(field, () => evaluateExpr(exprOf(field, e), scope), e);
 }
 
 function fill(field: string, text: string, scope: Scope): string {
@@ -109,7 +110,7 @@ export function drawParams(template: DocTemplate, random: Random): Map<string, V
   const tries = template.tries ?? DEFAULT_TRIES;
   let failed = -1;
   const holds = (i: number, vars: Map<string, Value>): boolean => {
-    const ok = run(`where[${i}]`, () => evaluateExpr(where[i]!, { vars }));
+    const ok = run(`where[${i}]`, () => evaluateExpr(where[i]!, { vars }), template.where![i]);
     if (typeof ok !== 'boolean') throw new TemplateError(`where[${i}]`, `must be true or false, got ${typeName(ok)}`);
     return ok;
   };
@@ -119,7 +120,7 @@ export function drawParams(template: DocTemplate, random: Random): Map<string, V
     failed = where.findIndex((_, i) => after[i] === -1 && !holds(i, vars));
     for (let k = 0; k < params.length && failed < 0; k++) {
       const [name, e] = params[k]!;
-      vars.set(name, run(`params.${name}`, () => evaluateExpr(e, scope)));
+      vars.set(name, run(`params.${name}`, () => evaluateExpr(e, scope), template.params[k]![1]));
       failed = where.findIndex((_, i) => after[i] === k && !holds(i, vars));
     }
     if (failed < 0) return vars;

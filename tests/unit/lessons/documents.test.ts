@@ -161,6 +161,15 @@ describe('errors name the file, the line and the field', () => {
     }
   });
 
+  it('an expression that fails when evaluated names itself', () => {
+    const result = broken('gimbal-lock', (t) => t.replace('      frame: pick(["intrinsic", "extrinsic"])', '      frame: pick(90)'));
+    expect(result.ok).toBe(false);
+    if (!result.ok) {
+      expect(result.errors[0]).toMatchObject({ line: lineOf(gimbal, '      frame: pick('), field: 'task.template.params.frame' });
+      expect(result.errors[0]!.message).toBe('“pick(90)”: pick needs a list, got a number (seed 1)');
+    }
+  });
+
   it('a YAML syntax error and a missing header', () => {
     const result = broken('gimbal-lock', (t) => t.replace('title: Gimbal lock', 'title: [Gimbal lock'));
     expect(result.ok).toBe(false);
