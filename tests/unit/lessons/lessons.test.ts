@@ -1,3 +1,5 @@
+import { readdirSync } from 'node:fs';
+import { resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import katex from 'katex';
 import { LESSONS } from '../../../src/lessons/catalogue';
@@ -7,22 +9,8 @@ import type { Block, Lesson } from '../../../src/lessons/types';
 import { defaultScene, keyRange } from '../../../src/model/scene';
 import { applySceneInput } from '../../../src/model/sceneInput';
 
-const TITLES = [
-  'Keyframes and tweening',
-  'Euler angles, and why order matters',
-  'Gimbal lock',
-  'No order escapes the lock',
-  "Euler's theorem and axis-angle",
-  'Quaternion algebra',
-  'Rotating with quaternions',
-  'Composing rotations',
-  'The double cover: 720°',
-  'Quaternion ↔ matrix',
-  'The 4D sphere and geodesics',
-  'SLERP, derived',
-  'NLERP against SLERP',
-  'Several keyframes: SLERP against SQUAD',
-];
+/** The lessons folder: one document per lesson (the catalogue is read from it, never listed by hand). */
+const DOCUMENT_FILES = readdirSync(resolve(__dirname, '../../../src/lessons/documents')).filter((name) => name.endsWith('.md'));
 
 /** The lecture's slides each lesson follows: in teaching order, the first slide never goes back. */
 function firstSlide(lesson: Lesson): number {
@@ -46,8 +34,9 @@ function texOf(blocks: readonly Block[]): string[] {
 const each = LESSONS.map((l) => [l.id, l] as const);
 
 describe('the lesson catalogue', () => {
-  it('has fourteen lessons in the lecture\'s order, with unique slug ids', () => {
-    expect(LESSONS.map((l) => l.title)).toEqual(TITLES);
+  it('has every lesson of the documents folder in the lecture\'s order, with unique slug ids and titles', () => {
+    expect(LESSONS.map((l) => `${l.id}.md`).sort()).toEqual([...DOCUMENT_FILES].sort());
+    expect(new Set(LESSONS.map((l) => l.title)).size).toBe(LESSONS.length);
     const ids = LESSONS.map((l) => l.id);
     expect(new Set(ids).size).toBe(ids.length);
     for (const id of ids) expect(id).toMatch(/^[a-z0-9-]{1,40}$/);
