@@ -1,38 +1,25 @@
-// The lessons in teaching order, following the lecture "Animation and Quaternions" slide by
-// slide (each lesson names its slides), with four lessons of our own where the lecture leaves
-// an idea implicit: no order escapes the lock, composition, the double cover, and NLERP.
-import { axisAngle } from './axisAngle';
-import { composition } from './composition';
-import { doubleCover } from './doubleCover';
-import { eulerOrder } from './eulerOrder';
-import { gimbalLock } from './gimbalLock';
-import { lockEverywhere } from './lockEverywhere';
-import { nlerp } from './nlerp';
-import { quaternionAlgebra } from './quaternionAlgebra';
-import { quaternionMatrix } from './quaternionMatrix';
-import { quaternionRotation } from './quaternionRotation';
-import { severalKeys } from './severalKeys';
-import { slerpVsEuler } from './slerpVsEuler';
-import { sphere } from './sphere';
-import { tweening } from './tweening';
+// The lessons in teaching order, read from their documents (src/lessons/documents/*.md, the
+// format in docs/lesson-format.md): the folder is the list, each document's `order:` its
+// place. They follow the lecture "Animation and Quaternions" slide by slide (each names its
+// slides), with four lessons of our own where the lecture leaves an idea implicit: no order
+// escapes the lock, composition, the double cover, and NLERP. The build checks every
+// document first (build/lessonCheckPlugin.ts), so a bad one never gets this far.
+import type { LessonRef } from './doc/compile';
+import type { LessonDocument } from './doc/document';
+import { buildLibrary } from './doc/library';
 import type { Lesson } from './types';
 
-export const LESSONS: readonly Lesson[] = Object.freeze([
-  tweening,
-  eulerOrder,
-  gimbalLock,
-  lockEverywhere,
-  axisAngle,
-  quaternionAlgebra,
-  quaternionRotation,
-  composition,
-  doubleCover,
-  quaternionMatrix,
-  sphere,
-  slerpVsEuler,
-  nlerp,
-  severalKeys,
-]);
+const FILES = import.meta.glob<string>('./documents/*.md', { query: '?raw', import: 'default', eager: true });
+
+const library = buildLibrary(Object.entries(FILES).map(([path, text]) => ({ file: `src/lessons/documents/${path.split('/').pop()}`, text })));
+
+/** The built-in lessons' documents, in teaching order. */
+export const DOCUMENTS: readonly LessonDocument[] = library.documents;
+
+/** Number (1-based rank) and title of a built-in lesson, for references by id. */
+export const catalogueRef: LessonRef = library.ref;
+
+export const LESSONS: readonly Lesson[] = library.lessons;
 
 export function lessonById(id: string): Lesson | undefined {
   return LESSONS.find((lesson) => lesson.id === id);
