@@ -181,7 +181,7 @@ function quatFrames(times: readonly number[], values: readonly Quat[]) {
 function brokenCandidate(track: BrokenTrack): Candidate {
   const name = track.name ?? `on line ${track.line}`;
   return {
-    label: `${track.type} ${name} (skipped: it cannot be read, line ${track.errorLine})`,
+    label: `${track.type} ${name} (skipped: it cannot be read, line ${track.errorLine})${track.scope ? ` ${track.scope}` : ''}`,
     name: track.name,
     unusable: `skipped, it cannot be read: line ${track.errorLine}: ${track.error}`,
     line: track.line,
@@ -215,7 +215,7 @@ function worldCandidates(tracks: readonly InterpolatorTrack[]): Candidate[] {
     if (track.kind === 'orientation' && track.reexpressed) notes.push(`rotations re-expressed from the file's Y-up axes (the parents of ${track.target}) in the lab's Z-up axes`);
     if (track.kind === 'orientation' && !track.target) notes.push('routed nowhere, so its rotations are read in the lab’s axes as written');
     return {
-      label: `${type} ${name} (${plural(track.times.length, 'key')}, ${clock}${target})`,
+      label: `${type} ${name} (${plural(track.times.length, 'key')}, ${clock}${target})${track.scope ? ` ${track.scope}` : ''}`,
       name: track.name,
       unusable: track.kind === 'position' ? 'not used: the lab animates orientations (a PositionInterpolator is read and checked only)' : null,
       line: track.line,

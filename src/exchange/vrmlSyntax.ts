@@ -1,5 +1,6 @@
 // The classic (curly-brace) encoding of VRML97 and X3D, read into a SceneGraph: nodes with
-// DEF/USE, fields, ROUTE, PROTO/EXTERNPROTO (skipped), EXPORT/IMPORT, and X3D's PROFILE,
+// DEF/USE, fields, ROUTE, PROTO (interface, body and IS connections, each body with its own DEF
+// names and ROUTEs: protoExpand.ts expands the instances), EXTERNPROTO, EXPORT/IMPORT, and X3D's PROFILE,
 // COMPONENT, META and UNIT statements. Field types are not known here (they belong to the
 // node types), so a value is read by its shape: numbers, strings and words in a row, a
 // bracketed list, or a node. That is enough to walk past any node, known or not.
@@ -11,8 +12,9 @@
 //
 // Commas count as white space; # starts a comment to the line's end.
 import {
-  INTERPOLATOR_TYPES, MAX_FIELD_VALUES, MAX_NESTING, MAX_TEXT_LENGTH, ParseError, quoteToken,
-  type Atom, type Encoding, type GraphField, type GraphNode, type GraphRoute, type Prototype, type SceneGraph,
+  firstInterpolatorIn, MAX_FIELD_VALUES, MAX_NESTING, MAX_TEXT_LENGTH, ParseError, quoteToken,
+  type Atom, type Encoding, type GraphField, type GraphNode, type GraphRoute, type IsConnection, type ProtoFieldDeclaration,
+  type Prototype, type SceneGraph,
 } from './sceneGraph';
 
 type TokenKind = 'word' | 'number' | 'string' | '{' | '}' | '[' | ']';
@@ -131,15 +133,24 @@ interface MutableNode {
   line: number;
   fields: Map<string, GraphField>;
   children: GraphNode[];
+  is?: Map<string, IsConnection>;
 }
+
+/** What DEF names, ROUTEs and prototypes belong to: the file, or one prototype's body. */
+interface Scope {
+  readonly defs: Map<string, GraphNode>;
+  readonly routes: GraphRoute[];
+  readonly protos: Prototype[];
+}
+
+const newScope = (): Scope => ({ defs: new Map(), routes: [], protos: [] });
 
 class ClassicParser {
   private at = 0;
   private depth = 0;
-  private readonly routes: GraphRoute[] = [];
-  private readonly defs = new Map<string, GraphNode>();
+  private readonly file: Scope = newScope();
+  private scope: Scope = this.file;
   private readonly skipped: string[] = [];
-  private readonly prototypes: Prototype[] = [];
   private angleUnit = 1;
 
   private readonly tokens: Token[];
@@ -183,7 +194,8 @@ class ClassicParser {
   parseFile(): SceneGraph {
     const roots: GraphNode[] = [];
     while (this.peek()) this.statement(roots, true);
-    return { encoding: this.encoding, roots, routes: this.routes, defs: this.defs, angleUnit: this.angleUnit, skipped: this.skipped, prototypes: this.prototypes };
+    const { routes, defs, protos } = this.file;
+    return { encoding: this.encoding, roots, routes, defs, angleUnit: this.angleUnit, skipped: this.skipped, prototypes: protos };
   }
 
   /** One statement: a node (added to `into`), a ROUTE, a prototype, or an X3D header statement. */
@@ -280,51 +292,92 @@ class ClassicParser {
     const to = this.expect('word', 'TO between the two ends of a ROUTE');
     if (to.text !== 'TO') throw new ParseError(`expected TO between the two ends of a ROUTE, got ${quoteToken(to.text)}`, to.line);
     const [toNode, toField] = this.dotted('a node and its input after TO, such as OI.set_fraction');
-    this.routes.push({ fromNode, fromField, toNode, toField, line });
+    this.scope.routes.push({ fromNode, fromField, toNode, toField, line });
   }
 
   /**
-   * PROTO and EXTERNPROTO declarations are read past, not expanded: their instances count as
-   * unknown nodes. The first interpolator inside a PROTO's body is noted, so the report can say
-   * where it is and why it is not read.
+   * PROTO name [ interface ] { body } and EXTERNPROTO name [ interface ] url. The body is read
+   * in a scope of its own (its DEF names, ROUTEs and prototypes belong to it); its fields may
+   * be connected to the interface with IS. An EXTERNPROTO's definition is in another file.
    */
   private prototype(): void {
     const token = this.next('PROTO');
     const keyword = token.text;
+    const external = keyword === 'EXTERNPROTO';
     const name = this.name(`a name after ${keyword}`).text;
-    this.skipBalanced('[', ']', `the field list of ${keyword} ${name}`);
-    let interpolator: Token | null = null;
-    if (keyword === 'PROTO') {
-      interpolator = this.skipBalanced('{', '}', `the body of PROTO ${name}`);
+    const fields = this.protoInterface(keyword, name);
+    let body: GraphNode[] = [];
+    let inner = newScope();
+    if (!external) {
+      const open = this.expect('{', `“{” to open the body of PROTO ${name}`);
+      this.deeper(open.line);
+      const outer = this.scope;
+      this.scope = inner;
+      for (;;) {
+        const next = this.peek();
+        if (!next) throw new ParseError(`the body of PROTO ${name} opened here is never closed with “}”`, open.line);
+        if (next.kind === '}') {
+          this.at++;
+          break;
+        }
+        this.statement(body, false);
+      }
+      this.scope = outer;
+      this.depth--;
     } else if (this.peek()?.kind === '[') {
       this.skipBalanced('[', ']', `the URLs of EXTERNPROTO ${name}`);
+      body = [];
+      inner = newScope();
     } else {
       this.expect('string', `the URL of EXTERNPROTO ${name}`);
     }
-    this.skipped.push(`${keyword} ${name} (line ${token.line})`);
-    this.prototypes.push({
-      keyword, name, line: token.line, external: keyword === 'EXTERNPROTO',
-      interpolator: interpolator ? { type: interpolator.text, line: interpolator.line } : null,
+    const interpolator = firstInterpolatorIn([...body, ...inner.protos.flatMap((p) => p.body)]);
+    this.scope.protos.push({
+      keyword, name, line: token.line, external,
+      interpolator: interpolator ? { type: interpolator.type, line: interpolator.line } : null,
+      fields, body, routes: inner.routes, defs: inner.defs, protos: inner.protos,
     });
   }
 
-  /**
-   * Skips from an opening token to its matching close, counting (not recursing), so any depth is
-   * cheap. Returns the first interpolator type name met on the way, or null.
-   */
-  private skipBalanced(open: TokenKind, close: TokenKind, what: string): Token | null {
+  /** [ field SFTime rate 1  eventIn SFFloat set_fraction … ]: a PROTO's fields have defaults, an EXTERNPROTO's do not. */
+  private protoInterface(keyword: string, name: string): ProtoFieldDeclaration[] {
+    const open = this.expect('[', `“[” to open the field list of ${keyword} ${name}`);
+    const fields: ProtoFieldDeclaration[] = [];
+    const seen = new Set<string>();
+    for (;;) {
+      const token = this.next(`a field declaration or “]” in ${keyword} ${name}`);
+      if (token.kind === ']') break;
+      if (token.kind !== 'word' || !DECLARATIONS.has(token.text)) {
+        throw new ParseError(`expected a field declaration (field, exposedField, eventIn, eventOut…) or “]” in ${keyword} ${name} (opened on line ${open.line}), got ${quoteToken(token.text)}`, token.line);
+      }
+      const type = this.name(`a field type after ${token.text}, such as SFRotation`).text;
+      const field = this.name('a field name');
+      if (seen.has(field.text)) throw new ParseError(`${field.text} is declared twice in ${keyword} ${name}`, field.line);
+      seen.add(field.text);
+      let value: GraphField | null = null;
+      if (keyword === 'PROTO' && DECLARATIONS_WITH_VALUE.has(token.text)) {
+        // A default's nodes are copied into each instance; their DEF names are their own.
+        const outer = this.scope;
+        this.scope = newScope();
+        value = this.fieldValue(field, `${keyword} ${name}`, []);
+        this.scope = outer;
+      }
+      fields.push({ access: token.text, type, name: field.text, line: field.line, value });
+    }
+    return fields;
+  }
+
+  /** Skips from an opening token to its matching close, counting (not recursing), so any depth is cheap. */
+  private skipBalanced(open: TokenKind, close: TokenKind, what: string): void {
     const first = this.expect(open, `“${open}” to open ${what}`);
     let depth = 1;
-    let interpolator: Token | null = null;
     while (depth > 0) {
       this.lexer.fill(this.at + 1);
       const token = this.tokens[this.at++];
       if (!token) throw new ParseError(`${what} opened here is never closed with “${close}”`, first.line);
       if (token.kind === open) depth++;
       else if (token.kind === close) depth--;
-      else if (!interpolator && token.kind === 'word' && INTERPOLATOR_TYPES.has(token.text)) interpolator = token;
     }
-    return interpolator;
   }
 
   /** DEF name Type { … }, USE name, Type { … }, or NULL (returned as null). */
@@ -333,8 +386,11 @@ class ClassicParser {
     if (token.kind === 'word' && token.text === 'NULL') return null;
     if (token.kind === 'word' && token.text === 'USE') {
       const name = this.name('a DEF name after USE');
-      const node = this.defs.get(name.text);
-      if (!node) throw new ParseError(`USE ${name.text} names no node: DEF ${name.text} must come before it`, name.line);
+      const node = this.scope.defs.get(name.text);
+      if (!node) {
+        const where = this.scope === this.file ? '' : ' in the same prototype body';
+        throw new ParseError(`USE ${name.text} names no node: DEF ${name.text} must come before it${where}`, name.line);
+      }
       return node;
     }
     let def: string | null = null;
@@ -346,7 +402,7 @@ class ClassicParser {
       throw new ParseError(`expected ${def ? `a node after DEF ${def}` : expected}, such as Transform { … }, got ${quoteToken(token.text)}`, token.line);
     }
     const node = this.nodeBody(token.text, def, token.line);
-    if (def !== null) this.defs.set(def, node);
+    if (def !== null) this.scope.defs.set(def, node);
     return node;
   }
 
@@ -372,11 +428,23 @@ class ClassicParser {
         continue;
       }
       if (!IDENTIFIER.test(token.text)) throw new ParseError(`expected a field name in ${type}, got ${quoteToken(token.text)}`, token.line);
-      if (node.fields.has(token.text)) throw new ParseError(`${token.text} is given twice in this ${type}`, token.line);
+      if (node.fields.has(token.text) || node.is?.has(token.text)) throw new ParseError(`${token.text} is given twice in this ${type}`, token.line);
+      if (this.peek()?.text === 'IS') {
+        this.connect(node, token);
+        continue;
+      }
       node.fields.set(token.text, this.fieldValue(token, type, node.children));
     }
     this.depth--;
     return node;
+  }
+
+  /** nodeField IS protoField: only inside a prototype's body. */
+  private connect(node: MutableNode, field: Token): void {
+    const is = this.next('IS');
+    if (this.scope === this.file) throw new ParseError(`${field.text} IS … connects a field to a prototype's interface, so it belongs inside a PROTO's body`, is.line);
+    const protoField = this.name('a prototype field after IS');
+    (node.is ??= new Map()).set(field.text, { protoField: protoField.text, line: protoField.line });
   }
 
   /** field SFFloat speed 1 (Scripts, shaders): the type and name, then a value where one belongs. */
@@ -384,8 +452,7 @@ class ClassicParser {
     this.name(`a field type after ${keyword.text}, such as SFFloat`);
     const name = this.name('a field name');
     if (this.peek()?.text === 'IS') {
-      this.at++;
-      this.name('a prototype field after IS');
+      this.connect(node, name);
       return;
     }
     if (!DECLARATIONS_WITH_VALUE.has(keyword.text)) return;
@@ -435,9 +502,6 @@ class ClassicParser {
     } else if (start.kind === 'word' && (start.text === 'TRUE' || start.text === 'FALSE')) {
       atoms.push({ kind: 'word', text: start.text, line: start.line });
       this.at++;
-    } else if (start.kind === 'word' && start.text === 'IS') {
-      this.at++;
-      this.name('a prototype field after IS');
     } else if (start.kind === 'word') {
       addNode(this.node(`a value for ${field.text}`));
     } else {

@@ -19,12 +19,15 @@
 // identity, as players read it; a zero axis with a non-zero angle is refused.
 import { fromAxisAngle, IDENTITY, multiply, type Quat, type Vec3 } from '../math';
 import { labFromYUpParent, reexpress } from './basis';
-import { ParseError, quoteToken, type Atom, type GraphField, type GraphNode, type SceneGraph } from './sceneGraph';
+import { expandPrototypes } from './protoExpand';
+import { ParseError, quoteToken, type Atom, type GraphField, type GraphNode, type InstanceScope, type SceneGraph } from './sceneGraph';
 import { toNumber } from './vrmlSyntax';
 
 interface TrackBase {
-  /** The DEF name, or null when the node has none. */
+  /** The DEF name (inside a prototype instance, the instance's path and the DEF name: Rotor@40.I), or null when the node has none. */
   readonly name: string | null;
+  /** Inside a prototype instance: which one, in words; null outside prototypes. */
+  readonly scope: string | null;
   /** Line of the node, 1-based. */
   readonly line: number;
   /** The keys as written: fractions of the cycle. */
@@ -59,6 +62,7 @@ export interface BrokenTrack {
   readonly kind: 'broken';
   readonly type: string;
   readonly name: string | null;
+  readonly scope: string | null;
   readonly line: number;
   /** What is wrong, and the line where it is. */
   readonly error: string;
@@ -172,24 +176,40 @@ function countLabel(counts: Map<string, number>): string {
 }
 
 /**
- * When a world offers no track, a prototype may say why, at its line: an interpolator inside it
- * (not expanded), or an EXTERNPROTO (defined in another file, not loaded). Throws if so.
+ * When a world offers no track, a prototype may say why, at its line: an interpolator inside one
+ * that is never instanced, or an EXTERNPROTO (defined in another file, not loaded). Throws if so.
  */
 function explainNoTrack(graph: SceneGraph): void {
-  const inside = graph.prototypes.find((p) => p.interpolator);
-  if (inside) {
+  const unused = graph.expansion?.unused[0];
+  if (unused) {
     throw new ParseError(
-      `the ${inside.interpolator!.type} on line ${inside.interpolator!.line} is inside ${inside.keyword} ${inside.name}, a prototype the lab does not expand; only interpolators outside prototypes are read`,
-      inside.line,
+      `the ${unused.interpolator!.type} on line ${unused.interpolator!.line} is inside ${unused.keyword} ${unused.name}, which this world declares but never instances; a player plays only instances`,
+      unused.line,
     );
   }
-  const external = graph.prototypes.find((p) => p.external);
+  const external = findExternal(graph.prototypes);
   if (external) {
     throw new ParseError(
-      `${external.keyword} ${external.name} is defined in another file, which the lab does not load; no interpolator is found outside it`,
+      `${external.keyword} ${external.name} is defined in another file, which the lab does not load (it is not expanded); no interpolator is found outside it`,
       external.line,
     );
   }
+}
+
+function findExternal(protos: SceneGraph['prototypes']): SceneGraph['prototypes'][number] | null {
+  for (const p of protos) {
+    if (p.external) return p;
+    const inner = findExternal(p.protos);
+    if (inner) return inner;
+  }
+  return null;
+}
+
+/** A node's name for picking, and its instance in words. */
+function naming(node: GraphNode): { name: string | null; scope: string | null } {
+  const where: InstanceScope | undefined = node.scope;
+  if (!where) return { name: node.def, scope: null };
+  return { name: node.def ? `${where.path}.${node.def}` : null, scope: where.text };
 }
 
 /**
@@ -202,14 +222,15 @@ function readTrack(
   const notes: string[] = [];
   const type = node.type as InterpolatorType;
   const { fractions, values } = readKeys(node, type, graph.angleUnit);
-  const label = node.def ? `${type} ${node.def}` : `the ${type} on line ${node.line}`;
+  const { name, scope } = naming(node);
+  const label = name ? `${type} ${name}` : `the ${type} on line ${node.line}`;
   let cycleInterval = 1;
   let clock: string | null = null;
   let target: string | null = null;
   let frame: Quat | null = null;
   graph.routes.forEach((route, index) => {
-    const from = graph.defs.get(route.fromNode);
-    const to = graph.defs.get(route.toNode);
+    const from = route.from ?? graph.defs.get(route.fromNode);
+    const to = route.to ?? graph.defs.get(route.toNode);
     if (to === node && route.toField === 'set_fraction' && from?.type === 'TimeSensor' && route.fromField === 'fraction_changed') {
       used.add(index);
       if (clock !== null) {
@@ -222,6 +243,8 @@ function readTrack(
       if (!(cycleInterval > 0)) throw new ParseError(`TimeSensor ${clock} has cycleInterval ${cycleInterval}; it must be positive`, interval!.line);
       const loop = from.fields.get('loop');
       if (loop && bool(loop.atoms) === false) notes.push(`TimeSensor ${clock} has loop FALSE: a player runs its cycle once`);
+    } else if (to === node && from && /^(set_)?(keyValue|key)$/.test(route.toField)) {
+      notes.push(`${from.type} ${from.def ?? `on line ${from.line}`} sets the ${route.toField.replace(/^set_/, '')} of ${label} while playing (ROUTE on line ${route.line}); the lab reads it as written`);
     } else if (from === node && route.fromField === 'value_changed' && to) {
       used.add(index);
       if (target !== null) return;
@@ -235,19 +258,20 @@ function readTrack(
     notes.push(`${label} has keys outside 0…1, which its TimeSensor never reaches; the lab plays them all`);
   }
   if (type === 'PositionInterpolator') {
-    return { kind: 'position', name: node.def, line: node.line, fractions, cycleInterval, clock, times, target, notes, values: values as Vec3[] };
+    return { kind: 'position', name, scope, line: node.line, fractions, cycleInterval, clock, times, target, notes, values: values as Vec3[] };
   }
   const quats = values as Quat[];
   const f = frame as Quat | null;
   return {
-    kind: 'orientation', name: node.def, line: node.line, fractions, cycleInterval, clock, times, target, notes,
+    kind: 'orientation', name, scope, line: node.line, fractions, cycleInterval, clock, times, target, notes,
     values: f ? quats.map((q) => reexpress(q, f)) : quats,
     reexpressed: f !== null && Math.abs(Math.abs(f.w) - 1) > SAME_AXES,
   };
 }
 
 /** The animation a world plays. Throws ParseError with the line of the problem when it offers no track. */
-export function readAnimation(graph: SceneGraph): WorldAnimation {
+export function readAnimation(parsed: SceneGraph): WorldAnimation {
+  const graph = expandPrototypes(parsed);
   // Every node once, with its first parent (where it is DEF'd; a USE elsewhere shares it).
   const parent = new Map<GraphNode, GraphNode | null>();
   const order: GraphNode[] = [];
@@ -294,7 +318,7 @@ export function readAnimation(graph: SceneGraph): WorldAnimation {
       tracks.push(readTrack(graph, node, used, parentWorld));
     } catch (error) {
       if (!(error instanceof ParseError)) throw error;
-      tracks.push({ kind: 'broken', type: node.type, name: node.def, line: node.line, error: error.message, errorLine: error.line });
+      tracks.push({ kind: 'broken', type: node.type, ...naming(node), line: node.line, error: error.message, errorLine: error.line });
     }
   }
   const readable = tracks.filter((t) => t.kind !== 'broken');
@@ -302,13 +326,21 @@ export function readAnimation(graph: SceneGraph): WorldAnimation {
   // Nothing to offer: the first broken interpolator's error, else why none was found.
   if (readable.length === 0 && broken) throw new ParseError(broken.error, broken.errorLine);
   if (readable.length === 0) explainNoTrack(graph);
-  for (const p of graph.prototypes) {
-    if (p.interpolator) ignored.push(`the ${p.interpolator.type} on line ${p.interpolator.line}, inside ${p.keyword} ${p.name} (line ${p.line}): the lab does not expand prototypes`);
+  const expansion = graph.expansion!;
+  for (const p of expansion.unused) {
+    ignored.push(`the ${p.interpolator!.type} on line ${p.interpolator!.line}, inside ${p.keyword} ${p.name} (line ${p.line}), which is never instanced`);
   }
+  for (const [name, count] of expansion.external) {
+    ignored.push(`${count === 1 ? 'an instance' : `${count} instances`} of ${name}, an EXTERNPROTO defined in another file, which the lab does not load`);
+  }
+  if (expansion.unknownFields.length > 0) ignored.push(`instance fields not in their prototype's interface: ${expansion.unknownFields.join('; ')}`);
+  if (expansion.instances.size > 0) notes.push(`prototypes expanded as players expand them: ${countLabel(new Map(expansion.instances))}`);
   graph.routes.forEach((route, index) => {
     if (used.has(index)) return;
-    if (!graph.defs.has(route.fromNode) || !graph.defs.has(route.toNode)) {
-      const missing = graph.defs.has(route.fromNode) ? route.toNode : route.fromNode;
+    const fromKnown = route.from ?? graph.defs.get(route.fromNode);
+    const toKnown = route.to ?? graph.defs.get(route.toNode);
+    if (!fromKnown || !toKnown) {
+      const missing = fromKnown ? route.toNode : route.fromNode;
       ignored.push(`the ROUTE on line ${route.line}, whose node ${missing} is not defined in this file`);
     } else {
       unusedRoutes.push(route.line);

@@ -1,6 +1,8 @@
 // The XML encoding of X3D, read into the same SceneGraph as the classic encoding: elements
 // are nodes (DEF, USE and containerField attributes aside, each attribute is a field), and
-// ROUTE, EXPORT, IMPORT, ProtoDeclare and the head's unit elements are statements.
+// ROUTE, EXPORT, IMPORT, ProtoDeclare (interface, body and <IS><connect/></IS>, each body with
+// its own DEF names and ROUTEs; protoExpand.ts expands the ProtoInstances) and the head's unit
+// elements are statements.
 //
 //   <X3D profile='Interchange' version='3.3'><Scene>
 //     <TimeSensor DEF='Clock' cycleInterval='4' loop='true'/>
@@ -12,8 +14,9 @@
 // predefined entities and character references, comments, CDATA, processing instructions and
 // a DOCTYPE (whose entity declarations are not expanded, so no "billion laughs").
 import {
-  INTERPOLATOR_TYPES, MAX_NESTING, MAX_TEXT_LENGTH, ParseError, quoteToken,
-  type Atom, type GraphField, type GraphNode, type GraphRoute, type Prototype, type SceneGraph,
+  firstInterpolatorIn, MAX_NESTING, MAX_TEXT_LENGTH, ParseError, quoteToken,
+  type Atom, type GraphField, type GraphNode, type GraphRoute, type IsConnection, type ProtoFieldDeclaration,
+  type Prototype, type SceneGraph,
 } from './sceneGraph';
 
 interface Element {
@@ -189,22 +192,19 @@ function atomsOf(value: string, line: number): Atom[] {
   return atoms;
 }
 
-/** The first interpolator element inside a prototype declaration (depth first), or null. */
-function firstInterpolator(element: Element): Element | null {
-  const stack = [...element.children].reverse();
-  while (stack.length > 0) {
-    const e = stack.pop()!;
-    if (INTERPOLATOR_TYPES.has(e.name)) return e;
-    for (let i = e.children.length - 1; i >= 0; i--) stack.push(e.children[i]!);
-  }
-  return null;
+/** What DEF names, ROUTEs and prototypes belong to: the scene, or one ProtoBody. */
+interface Scope {
+  readonly defs: Map<string, GraphNode>;
+  readonly routes: GraphRoute[];
+  readonly protos: Prototype[];
 }
 
+const newScope = (): Scope => ({ defs: new Map(), routes: [], protos: [] });
+
 class GraphBuilder {
-  readonly routes: GraphRoute[] = [];
-  readonly defs = new Map<string, GraphNode>();
+  readonly file: Scope = newScope();
+  scope: Scope = this.file;
   readonly skipped: string[] = [];
-  readonly prototypes: Prototype[] = [];
   angleUnit = 1;
 
   attribute(element: Element, name: string): string {
@@ -226,7 +226,7 @@ class GraphBuilder {
   statement(element: Element, into: GraphNode[]): void {
     switch (element.name) {
       case 'ROUTE':
-        this.routes.push({
+        this.scope.routes.push({
           fromNode: this.attribute(element, 'fromNode'),
           fromField: this.attribute(element, 'fromField'),
           toNode: this.attribute(element, 'toNode'),
@@ -241,39 +241,110 @@ class GraphBuilder {
         this.skipped.push('IMPORT (nodes of Inline files are not loaded)');
         return;
       case 'ProtoDeclare':
-      case 'ExternProtoDeclare': {
-        const name = element.attributes.get('name')?.value.trim() ?? '';
-        this.skipped.push(`${`${element.name} ${name}`.trim()} (line ${element.line})`);
-        const inside = firstInterpolator(element);
-        this.prototypes.push({
-          keyword: element.name, name, line: element.line, external: element.name === 'ExternProtoDeclare',
-          interpolator: inside ? { type: inside.name, line: inside.line } : null,
-        });
+      case 'ExternProtoDeclare':
+        this.scope.protos.push(this.prototype(element));
         return;
-      }
     }
     if (FIELD_ELEMENTS.has(element.name)) return;
     into.push(this.node(element));
   }
 
+  /** <ProtoDeclare name> with <ProtoInterface> fields and a <ProtoBody>; <ExternProtoDeclare name url> with fields only. */
+  prototype(element: Element): Prototype {
+    const keyword = element.name;
+    const external = keyword === 'ExternProtoDeclare';
+    const name = this.attribute(element, 'name');
+    const declarations = external ? element.children.filter((c) => c.name === 'field') : element.children.find((c) => c.name === 'ProtoInterface')?.children.filter((c) => c.name === 'field') ?? [];
+    const seen = new Set<string>();
+    const fields: ProtoFieldDeclaration[] = declarations.map((field) => {
+      const fieldName = this.attribute(field, 'name');
+      if (seen.has(fieldName)) throw new ParseError(`the field ${fieldName} is declared twice in ${keyword} ${name}`, field.line);
+      seen.add(fieldName);
+      return {
+        access: field.attributes.get('accessType')?.value.trim() ?? 'inputOutput',
+        type: field.attributes.get('type')?.value.trim() ?? '',
+        name: fieldName,
+        line: field.line,
+        value: external ? null : this.fieldValue(field, fieldName, []),
+      };
+    });
+    const inner = newScope();
+    const body: GraphNode[] = [];
+    if (!external) {
+      const bodyElement = element.children.find((c) => c.name === 'ProtoBody');
+      if (!bodyElement) throw new ParseError(`<ProtoDeclare name='${name}'> has no <ProtoBody>`, element.line);
+      const outer = this.scope;
+      this.scope = inner;
+      for (const child of bodyElement.children) this.statement(child, body);
+      this.scope = outer;
+    }
+    const interpolator = firstInterpolatorIn([...body, ...inner.protos.flatMap((p) => p.body)]);
+    return {
+      keyword, name, line: element.line, external,
+      interpolator: interpolator ? { type: interpolator.type, line: interpolator.line } : null,
+      fields, body, routes: inner.routes, defs: inner.defs, protos: inner.protos,
+    };
+  }
+
+  /** A <field> default or a <fieldValue>: its value attribute, or the nodes inside it (their DEF names their own when a default). */
+  fieldValue(element: Element, name: string, into: GraphNode[]): GraphField {
+    const value = element.attributes.get('value');
+    const nodes: GraphNode[] = [];
+    const isDefault = element.name === 'field';
+    const outer = this.scope;
+    if (isDefault) this.scope = newScope();
+    for (const child of element.children) if (!FIELD_ELEMENTS.has(child.name)) this.statement(child, nodes);
+    this.scope = outer;
+    into.push(...nodes);
+    if (!value && nodes.length === 0 && element.children.length === 0 && isDefault) {
+      const access = element.attributes.get('accessType')?.value.trim();
+      // inputOnly and outputOnly fields hold no value; an MFNode/SFNode default may be empty.
+      if (access === 'inputOnly' || access === 'outputOnly') return { name, line: element.line, atoms: [], nodes: [] };
+    }
+    return { name, line: value?.line ?? element.line, atoms: value ? atomsOf(value.value, value.line) : [], nodes };
+  }
+
+  /** <IS><connect nodeField protoField/></IS>: only inside a ProtoBody. */
+  connections(element: Element, into: Map<string, IsConnection>): void {
+    if (this.scope === this.file) throw new ParseError('<IS> connects fields to a prototype’s interface, so it belongs inside a <ProtoBody>', element.line);
+    for (const connect of element.children) {
+      if (connect.name !== 'connect') continue;
+      const nodeField = this.attribute(connect, 'nodeField');
+      if (into.has(nodeField)) throw new ParseError(`the field ${nodeField} is connected twice in this <IS>`, connect.line);
+      into.set(nodeField, { protoField: this.attribute(connect, 'protoField'), line: connect.line });
+    }
+  }
+
   node(element: Element): GraphNode {
     const use = element.attributes.get('USE');
     if (use) {
-      const node = this.defs.get(use.value.trim());
-      if (!node) throw new ParseError(`USE='${use.value}' names no node: DEF='${use.value}' must come before it`, use.line);
+      const node = this.scope.defs.get(use.value.trim());
+      if (!node) {
+        const where = this.scope === this.file ? '' : ' in the same ProtoBody';
+        throw new ParseError(`USE='${use.value}' names no node: DEF='${use.value}' must come before it${where}`, use.line);
+      }
       return node;
     }
-    const type = element.name === 'ProtoInstance' ? (element.attributes.get('name')?.value ?? 'ProtoInstance') : element.name;
+    const instance = element.name === 'ProtoInstance';
+    const type = instance ? this.attribute(element, 'name') : element.name;
     const fields = new Map<string, GraphField>();
     for (const [name, { value, line }] of element.attributes) {
-      if (NOT_FIELDS.has(name) || name.includes(':')) continue;
+      if (NOT_FIELDS.has(name) || name.includes(':') || (instance && name === 'name')) continue;
       fields.set(name, { name, line, atoms: atomsOf(value, line), nodes: [] });
     }
     const children: GraphNode[] = [];
-    for (const child of element.children) this.statement(child, children);
+    const is = new Map<string, IsConnection>();
+    for (const child of element.children) {
+      if (child.name === 'IS') this.connections(child, is);
+      else if (instance && child.name === 'fieldValue') {
+        const name = this.attribute(child, 'name');
+        if (fields.has(name)) throw new ParseError(`the field ${name} is given twice in <ProtoInstance name='${type}'>`, child.line);
+        fields.set(name, this.fieldValue(child, name, children));
+      } else this.statement(child, children);
+    }
     const def = element.attributes.get('DEF')?.value.trim() || null;
-    const node: GraphNode = { type, def, line: element.line, fields, children };
-    if (def !== null) this.defs.set(def, node);
+    const node: GraphNode = is.size > 0 ? { type, def, line: element.line, fields, children, is } : { type, def, line: element.line, fields, children };
+    if (def !== null) this.scope.defs.set(def, node);
     return node;
   }
 }
@@ -301,5 +372,6 @@ export function parseX3dXml(text: string): SceneGraph {
     } else throw new ParseError(`expected <head> or <Scene> inside <X3D>, got <${child.name}>`, child.line);
   }
   if (!scene) throw new ParseError('this X3D file has no <Scene>', root.line);
-  return { encoding: 'X3D XML', roots, routes: builder.routes, defs: builder.defs, angleUnit: builder.angleUnit, skipped: builder.skipped, prototypes: builder.prototypes };
+  const { routes, defs, protos } = builder.file;
+  return { encoding: 'X3D XML', roots, routes, defs, angleUnit: builder.angleUnit, skipped: builder.skipped, prototypes: protos };
 }

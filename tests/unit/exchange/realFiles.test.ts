@@ -32,11 +32,42 @@ describe('Xj3D test worlds', () => {
     }
   });
 
-  it('proto_route.wrl: its only interpolator is inside a PROTO, said at the prototype’s line', () => {
-    expect(readTracks(fixture('xj3d/proto_route.wrl'))).toMatchObject({
-      ok: false, line: 3,
-      error: 'line 3: the PositionInterpolator on line 19 is inside PROTO MoveyBox, a prototype the lab does not expand; only interpolators outside prototypes are read',
+  it('proto_route.wrl: the PROTO is expanded; its only interpolator is a PositionInterpolator, listed and not used', () => {
+    const read = readTracks(fixture('xj3d/proto_route.wrl'));
+    if (!read.ok) throw new Error(read.error);
+    expect(read.file.tracks.map((t) => [t.name, t.line, t.unusable !== null])).toEqual([['MoveyBox@33.Mover', 19, true]]);
+    expect(read.file.tracks[0]!.label).toBe('PositionInterpolator MoveyBox@33.Mover (3 keys, TimeSensor Time, 5 s → Trans.set_translation) in PROTO MoveyBox (the instance on line 33)');
+    expect(read.file.unused).toEqual(['PositionInterpolator MoveyBox@33.Mover (line 19): positions']);
+    expect(buildImport(read.file, defaultScene())).toMatchObject({ ok: false, error: expect.stringMatching(/none of the 1 track is an orientation/) });
+  });
+
+  it('Rotor.x3d (the X3D specification’s rotor): the ProtoDeclare is expanded, its rate default 1 s reaches the TimeSensor by IS', () => {
+    const read = readTracks(fixture('xj3d/Rotor.x3d'));
+    if (!read.ok) throw new Error(read.error);
+    expect(read.file.tracks.map((t) => t.label)).toEqual(['OrientationInterpolator Rotor@44.I (5 keys, TimeSensor T, 1 s → F.set_rotation) in ProtoDeclare Rotor (the instance on line 44)']);
+    const built = buildImport(read.file, defaultScene());
+    if (!built.ok) throw new Error(built.error);
+    expect(built.input.keyframes!.map((k) => k.time)).toEqual([0, 0.25, 0.5, 0.75, 1]);
+    expect(built.report.notes).toContain('prototypes expanded as players expand them: Rotor');
+    // F is a root Transform: turns about the file's y are turns about the lab's z.
+    const scene = applySceneInput(built.input, defaultScene(), 0).scene;
+    expect(angleBetween(orientationAt(scene, 'slerp', 0.375), fromAxisAngle(vec3(0, 0, 1), (1.57 + 3.14) / 2))).toBeLessThan(1e-9);
+  });
+
+  it('Chopper.x3d: its Rotor is an ExternProtoDeclare (another file), refused at its line', () => {
+    expect(readTracks(fixture('xj3d/Chopper.x3d'))).toMatchObject({
+      ok: false, line: 16, error: expect.stringMatching(/^line 16: ExternProtoDeclare Rotor is defined in another file, which the lab does not load/),
     });
+  });
+
+  it('NancyPrototypes.wrl (H-Anim 1.1 with Joint prototypes): interpolators routed to Joint instances reach the Transform inside by IS', () => {
+    const read = readTracks(fixture('xj3d/NancyPrototypes.wrl'));
+    if (!read.ok) throw new Error(read.error);
+    const orientations = read.file.tracks.filter((t) => t.unusable === null);
+    expect(orientations.length).toBe(68);
+    const knee = read.file.tracks.find((t) => t.name === 'r_kneeRotInterp_BasicWalk')!;
+    expect(knee.label).toMatch(/→ hanim_r_knee\.rotation\)$/);
+    expect(read.file.notes).toEqual(['prototypes expanded as players expand them: Joint ×17, Segment ×16, Humanoid']);
   });
 });
 

@@ -33,7 +33,7 @@ EXPORT Body AS Plane`);
     expect(graph.defs.get('Clock')!.fields.get('cycleInterval')!.atoms.map((a) => a.text)).toEqual(['4']);
   });
 
-  it('walks past unknown nodes, Script fields, PROTO and EXTERNPROTO declarations, and notes them', () => {
+  it('walks past unknown nodes and Script fields, and reads PROTO and EXTERNPROTO declarations', () => {
     const graph = parseClassic(`#VRML V2.0 utf8
 PROTO Robot [ field SFFloat speed 1 ] { Transform { children [ ] } }
 EXTERNPROTO Light2 [ ] "light.wrl#Light2"
@@ -41,7 +41,9 @@ Robot { speed 2 }
 DEF S Script { field SFNode n NULL eventIn SFFloat set_x url "javascript: function set_x(v) { }" }
 Anchor { url [ "a.wrl" "b.wrl" ] children [ USE S ] }`);
     expect(graph.encoding).toBe('VRML97');
-    expect(graph.skipped).toEqual(['PROTO Robot (line 2)', 'EXTERNPROTO Light2 (line 3)']);
+    expect(graph.skipped).toEqual([]);
+    expect(graph.prototypes.map((p) => [p.keyword, p.name, p.line, p.external, p.fields.map((f) => f.name), p.body.map((n) => n.type)]))
+      .toEqual([['PROTO', 'Robot', 2, false, ['speed'], ['Transform']], ['EXTERNPROTO', 'Light2', 3, true, [], []]]);
     expect(graph.roots.map((n) => n.type)).toEqual(['Robot', 'Script', 'Anchor']);
     expect(graph.roots[2]!.children[0]).toBe(graph.defs.get('S'));
   });

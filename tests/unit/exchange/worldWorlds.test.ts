@@ -260,7 +260,24 @@ ${spin}`;
     expect(buildImport(read.file, defaultScene(), { track: 'Broken' })).toMatchObject({ ok: false, line: 2, error: expect.stringMatching(/^line 2: .*skipped/) });
   });
 
-  it('says an interpolator inside a PROTO is not expanded, at the prototype’s line', () => {
+  it('says an interpolator inside a PROTO that is never instanced, at the prototype’s line', () => {
+    const text = `#VRML V2.0 utf8
+PROTO Spinner [ field SFTime cycle 1 ] {
+  Group { children [
+    DEF Inner OrientationInterpolator { key [ 0 1 ] keyValue [ 0 0 1 0, 0 0 1 1 ] }
+  ] }
+}
+`;
+    expect(readTracks(text)).toMatchObject({
+      ok: false, line: 2,
+      error: 'line 2: the OrientationInterpolator on line 4 is inside PROTO Spinner, which this world declares but never instances; a player plays only instances',
+    });
+    const read = readTracks(`${text}${spin}`);
+    if (!read.ok) throw new Error(read.error);
+    expect(read.file.ignored.join(' ')).toMatch(/the OrientationInterpolator on line 4, inside PROTO Spinner \(line 2\), which is never instanced/);
+  });
+
+  it('expands an instanced PROTO and an X3D XML ProtoInstance: the interpolator inside is a track', () => {
     const text = `#VRML V2.0 utf8
 PROTO Spinner [ field SFTime cycle 1 ] {
   Group { children [
@@ -269,25 +286,21 @@ PROTO Spinner [ field SFTime cycle 1 ] {
 }
 Spinner { }
 `;
-    expect(readTracks(text)).toMatchObject({
-      ok: false, line: 2,
-      error: 'line 2: the OrientationInterpolator on line 4 is inside PROTO Spinner, a prototype the lab does not expand; only interpolators outside prototypes are read',
-    });
-    const read = readTracks(`${text}${spin}`);
+    const read = readTracks(text);
     if (!read.ok) throw new Error(read.error);
-    expect(read.file.ignored.join(' ')).toMatch(/the OrientationInterpolator on line 4, inside PROTO Spinner \(line 2\): the lab does not expand prototypes/);
-  });
-
-  it('says the same of an X3D XML ProtoDeclare', () => {
+    expect(read.file.tracks.map((t) => t.name)).toEqual(['Spinner@7.Inner']);
     const xml = `<X3D profile='Immersive' version='3.3'><Scene>
 <ProtoDeclare name='Spinner'>
   <ProtoBody>
     <OrientationInterpolator DEF='Inner' key='0 1' keyValue='0 0 1 0, 0 0 1 1'/>
   </ProtoBody>
 </ProtoDeclare>
-<ProtoInstance name='Spinner'/>
+<ProtoInstance DEF='S1' name='Spinner'/>
 </Scene></X3D>`;
-    expect(readTracks(xml)).toMatchObject({ ok: false, line: 2, error: expect.stringMatching(/^line 2: the OrientationInterpolator on line 4 is inside ProtoDeclare Spinner, a prototype the lab does not expand/) });
+    const readXml = readTracks(xml);
+    if (!readXml.ok) throw new Error(readXml.error);
+    expect(readXml.file.tracks.map((t) => [t.name, t.line])).toEqual([['S1.Inner', 4]]);
+    expect(readXml.file.tracks[0]!.label).toMatch(/in ProtoDeclare Spinner S1 \(the instance on line 7\)$/);
   });
 
   it('refuses an EXTERNPROTO clearly, at its line, when nothing else animates', () => {

@@ -40,7 +40,8 @@ describe('parseX3dXml', () => {
     const key = graph.defs.get('OI')!.fields.get('key')!;
     expect(key.atoms.map((a) => [a.text, a.line])).toEqual([['0', 11], ['0.5', 11], ['1', 12]]);
     expect(graph.routes[0]).toEqual({ fromNode: 'Clock', fromField: 'fraction_changed', toNode: 'OI', toField: 'set_fraction', line: 13 });
-    expect(graph.skipped).toEqual(['ProtoDeclare Robot (line 15)']);
+    expect(graph.skipped).toEqual([]);
+    expect(graph.prototypes.map((p) => [p.keyword, p.name, p.line, p.body.map((n) => n.type)])).toEqual([['ProtoDeclare', 'Robot', 15, ['Group']]]);
   });
 
   it('tells XML from the classic encoding by its first character', () => {

@@ -3,6 +3,7 @@
 // inputs are refused quickly.
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
+import { readFileSync } from 'node:fs';
 import { buildImport, readTracks, type ReadResult } from '../../../src/exchange/trackImport';
 import { applySceneInput } from '../../../src/model/sceneInput';
 import { defaultScene } from '../../../src/model/scene';
@@ -64,6 +65,23 @@ const xmlFragments = fc.constantFrom(
   "<Group USE='T'/>", '<!--', '-->', '<![CDATA[', ']]>', '<?xml version="1.0"?>', '<!DOCTYPE X3D [ <!ENTITY a "aaaa"> ]>', '&a;', '&amp;', '&#x41;', '&#0;',
   "'", '"', '<', '>', '=', ' ', '\n', 'key', "key='1e999'", '<ProtoDeclare>', '<Script>',
 );
+/** Pieces of classic worlds with prototypes: declarations, IS, instances, nested and recursive uses, EXTERNPROTO. */
+const protoFragments = fc.constantFrom(
+  'PROTO P [ field SFTime rate 1 field MFRotation turns [ 0 1 0 0, 0 1 0 1 ] eventOut SFRotation out ] {', 'PROTO Q [ exposedField SFRotation rotation 0 0 1 0 ] {',
+  'PROTO P [ ] {', 'EXTERNPROTO E [ field SFTime rate ] "e.wrl#E"', '}', '{', '[', ']', 'DEF T TimeSensor { cycleInterval IS rate loop TRUE }',
+  'DEF I OrientationInterpolator { key [ 0 1 ] keyValue IS turns value_changed IS out }', 'DEF F Transform { rotation IS rotation children [ ] }',
+  'ROUTE T.fraction_changed TO I.set_fraction', 'ROUTE I.value_changed TO F.set_rotation', 'ROUTE A.out TO X.set_rotation', 'ROUTE O.value_changed TO A.set_rotation',
+  'DEF A P { rate 2 }', 'P { }', 'Q { }', 'DEF A Q { }', 'E { rate 3 }', 'USE A', 'DEF X Transform { }', 'P { children P { } }', 'Group { children [ P { } Q { } ] }',
+  'DEF O OrientationInterpolator { key [ 0 1 ] keyValue [ 0 0 1 0, 0 0 1 2 ] }', 'IS', 'rate IS rate', 'turns', '0 1 0 1', ' ', '\n',
+);
+const protoXmlFragments = fc.constantFrom(
+  "<ProtoDeclare name='P'>", '</ProtoDeclare>', '<ProtoInterface>', '</ProtoInterface>', '<ProtoBody>', '</ProtoBody>',
+  "<field name='rate' type='SFTime' accessType='initializeOnly' value='2'/>", "<field name='kids' type='MFNode' accessType='initializeOnly'>", '</field>',
+  "<TimeSensor DEF='T' loop='true'>", '</TimeSensor>', '<IS>', '</IS>', "<connect nodeField='cycleInterval' protoField='rate'/>", "<connect nodeField='children' protoField='kids'/>",
+  "<OrientationInterpolator DEF='I' key='0 1' keyValue='0 1 0 0, 0 1 0 1'/>", "<ROUTE fromNode='T' fromField='fraction_changed' toNode='I' toField='set_fraction'/>",
+  "<ProtoInstance name='P'>", "<ProtoInstance DEF='A' name='P'/>", '</ProtoInstance>', "<fieldValue name='rate' value='3'/>", "<fieldValue name='kids'>", '</fieldValue>',
+  "<ExternProtoDeclare name='E' url='\"e.x3d#E\"'/>", "<ProtoInstance name='E'/>", "<Transform DEF='X'>", '</Transform>', '<X3D><Scene>', '</Scene></X3D>', ' ',
+);
 const bvhFragments = fc.constantFrom(
   'HIERARCHY\n', 'ROOT Hips\n', 'JOINT J\n', 'End Site\n', '{\n', '}\n', 'OFFSET 0 0 0\n', 'CHANNELS 3 Zrotation Xrotation Yrotation\n',
   'CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n', 'CHANNELS 2 Xrotation\n', 'MOTION\n', 'Frames: 2\n', 'Frames: 1e9\n',
@@ -89,6 +107,13 @@ describe('importing files from outside', () => {
     fc.assert(fc.property(fc.array(xmlFragments, { maxLength: 40 }), (parts) => check(parts.join(''))), { numRuns: RUNS });
   }, FUZZ_TIMEOUT_MS);
 
+  it(`never throws on ${RUNS} structured classic worlds with prototypes, nor on ${RUNS} XML ones, nor on mutated real prototype worlds`, () => {
+    fc.assert(fc.property(fc.array(protoFragments, { maxLength: 40 }), (parts) => check(`#VRML V2.0 utf8\n${parts.join(' ')}`)), { numRuns: RUNS });
+    fc.assert(fc.property(fc.array(protoXmlFragments, { maxLength: 40 }), (parts) => check(`<X3D><Scene>${parts.join('')}</Scene></X3D>`)), { numRuns: RUNS });
+    const rotor = new Uint8Array(readFileSync(new URL('../../fixtures/xj3d/Rotor.x3d', import.meta.url)));
+    fc.assert(fc.property(mutated(rotor), (bytes) => check(bytes)), { numRuns: RUNS / 2 });
+  }, FUZZ_TIMEOUT_MS);
+
   it('never throws on random bytes', () => {
     fc.assert(fc.property(fc.uint8Array({ maxLength: 300 }), (bytes) => check(bytes)), { numRuns: RUNS });
   }, FUZZ_TIMEOUT_MS);
@@ -102,6 +127,12 @@ describe('huge and hostile files', () => {
     ['an XML entity bomb', () => `<!DOCTYPE X3D [ ${Array.from({ length: 10 }, (_, i) => `<!ENTITY e${i} "${`&e${i - 1};`.repeat(10)}">`).join(' ')} ]><X3D><Scene><WorldInfo title='&e9;'/></Scene></X3D>`, /unknown entity/],
     ['a BVH claiming a billion frames', () => BVH.replace('Frames: 2', 'Frames: 1000000000'), /at most \d+ are read/],
     ['a glTF accessor claiming a billion keys', () => { const j = JSON.parse(GLTF); j.accessors[0].count = 1e9; return JSON.stringify(j); }, /more than the \d+ read/],
+    ['prototypes that multiply (each holds ten of the one before, six deep)', () => {
+      let text = '#VRML V2.0 utf8\nPROTO L0 [ ] { Group { } }\n';
+      for (let i = 1; i <= 6; i++) text += `PROTO L${i} [ ] { Group { children [ ${`L${i - 1} { } `.repeat(10)}] } }\n`;
+      return `${text}L6 { }\n`;
+    }, /expanding the prototypes makes more than \d+ nodes/],
+    ['a prototype that contains itself', () => '#VRML V2.0 utf8\nPROTO P [ ] { Group { children [ P { } ] } }\nP { }\n', /instanced inside its own body/],
     ['an interpolator of 2 million keys', () => `OrientationInterpolator { key [ ${'0 '.repeat(2_000_000)}] keyValue [ ] }`, /key holds more than 400000 values/],
   ];
   it.each(cases)('refuses %s quickly, naming why', (_what, make, message) => {
