@@ -50,6 +50,27 @@ export interface GltfTrack {
   readonly reexpressed: boolean;
   /** CUBICSPLINE: the curve itself at time t (s, in the keys' range), in the lab's axes; null otherwise. */
   readonly curve: ((time: number) => Quat) | null;
+  /** Depth in the node hierarchy (0 for a root), and the node names from the root to it. */
+  readonly depth: number;
+  readonly chain: readonly string[];
+  /** The node's world orientation (see worldTrack), computed on demand. */
+  readonly world: () => GltfWorld;
+}
+
+/**
+ * A node's world orientation over its animation: the parent chain composed, root first,
+ * W(t) = R_root(t) · … · R_parent(t) · q(t), each node's rotation at t as a player plays it (its
+ * channel in the same animation, LINEAR slerped the short way, STEP held, CUBICSPLINE on the
+ * cubic; its static rotation when it has none), in the lab's axes. Sampled at every key time of
+ * the chain's channels and between them until slerp between samples is within CUBIC_FIT_RAD
+ * of W: a product of slerps is not a slerp.
+ */
+export interface GltfWorld {
+  readonly times: readonly number[];
+  readonly values: readonly Quat[];
+  readonly curve: (time: number) => Quat;
+  /** The animated nodes of the chain (the node itself included), by name or index. */
+  readonly animated: readonly string[];
 }
 
 export interface GltfAnimations {
@@ -316,6 +337,24 @@ function cubicCurve(times: Float64Array, values: Float64Array, where: string): (
   };
 }
 
+/** A sampler as players play it at time t (s, clamped to its keys), in the file's axes: LINEAR slerped the short way, STEP held, CUBICSPLINE the cubic. */
+function samplerAt(times: Float64Array, values: Float64Array, interpolation: GltfInterpolation, where: string): (time: number) => Quat {
+  if (interpolation === 'CUBICSPLINE') return cubicCurve(times, values, where);
+  const n = times.length;
+  return (time: number) => {
+    if (time <= times[0]!) return quatAt(values, 0, where);
+    if (time >= times[n - 1]!) return quatAt(values, n - 1, where);
+    let k = 0;
+    let hi = n - 1;
+    while (hi - k > 1) {
+      const mid = (k + hi) >> 1;
+      if (times[mid]! <= time) k = mid; else hi = mid;
+    }
+    if (interpolation === 'STEP') return quatAt(values, k, where);
+    return slerp(quatAt(values, k, where), quatAt(values, k + 1, where), (time - times[k]!) / (times[k + 1]! - times[k]!), 'shortest');
+  };
+}
+
 /**
  * Samples of `curve` from t0 to t1 (t0 excluded, t1 included) such that slerp between neighbours
  * is within CUBIC_FIT_RAD of the curve at the probes: halving each piece until it fits.
@@ -426,12 +465,44 @@ export function readGltfAnimations(data: Uint8Array | string, resources: GltfRes
     return q;
   };
 
+  /** The nodes from the root to `index`. */
+  const chainOf = (index: number): number[] => {
+    const chain = [index];
+    for (let up = parentOf.get(index); up !== undefined; up = parentOf.get(up)) chain.unshift(up);
+    return chain;
+  };
+  const nameOf = (index: number) => {
+    const name = (nodes[index] as Json).name;
+    return typeof name === 'string' && name !== '' ? name : `node ${index}`;
+  };
+  const toLab = labFromYUpParent(IDENTITY);
+
   const tracks: GltfTrack[] = [];
   const ignoredPaths = new Map<string, number>();
   doc.array('animations', doc.root.animations).forEach((animation, a) => {
     const path = `animations[${a}]`;
     if (!isObject(animation)) throw new GltfError('an animation must be an object', path);
     const samplers = doc.array(`${path}.samplers`, animation.samplers);
+    /** This animation's rotation channels, by node: as played, in the file's axes, with their frame times. */
+    const played = new Map<number, { at: (t: number) => Quat; times: readonly number[] }>();
+    const worldOf = (nodeIndex: number): GltfWorld => {
+      const chain = chainOf(nodeIndex);
+      const animated = chain.filter((i) => played.has(i));
+      const keyTimes = [...new Set(animated.flatMap((i) => played.get(i)!.times))].sort((x, y) => x - y);
+      const statics = chain.map((i) => nodeRotation(nodes[i] as Json, `nodes[${i}]`));
+      const curve = (t: number): Quat => {
+        let q = IDENTITY;
+        chain.forEach((i, k) => {
+          q = multiply(q, played.get(i)?.at(t) ?? statics[k]!);
+        });
+        return reexpress(q, toLab);
+      };
+      const out = { times: [keyTimes[0]!], values: [curve(keyTimes[0]!)] };
+      for (let k = 0; k + 1 < keyTimes.length; k++) {
+        sampleCurve(curve, keyTimes[k]!, out.values[out.values.length - 1]!, keyTimes[k + 1]!, curve(keyTimes[k + 1]!), 0, out);
+      }
+      return { times: out.times, values: out.values, curve, animated: animated.map(nameOf) };
+    };
     doc.array(`${path}.channels`, animation.channels).forEach((channel, c) => {
       const where = `${path}.channels[${c}]`;
       if (!isObject(channel) || !isObject(channel.target)) throw new GltfError('a channel needs a target', where);
@@ -469,6 +540,7 @@ export function readGltfAnimations(data: Uint8Array | string, resources: GltfRes
         }
       }
       const sampled = frames(input.values, output.values, interpolation, `${samplerWhere}.output`);
+      if (!played.has(nodeIndex)) played.set(nodeIndex, { at: samplerAt(input.values, output.values, interpolation, `${samplerWhere}.output`), times: sampled.times });
       const frame = labFromYUpParent(parentWorld(nodeIndex));
       const cubic = interpolation === 'CUBICSPLINE' ? cubicCurve(input.values, output.values, `${samplerWhere}.output`) : null;
       const identity = Math.abs(Math.abs(frame.w) - 1) < 1e-15;
@@ -484,6 +556,9 @@ export function readGltfAnimations(data: Uint8Array | string, resources: GltfRes
         values: sampled.values.map((q) => reexpress(q, frame)),
         reexpressed: !identity,
         curve: cubic ? (t) => reexpress(cubic(t), frame) : null,
+        depth: chainOf(nodeIndex).length - 1,
+        chain: chainOf(nodeIndex).map(nameOf),
+        world: () => worldOf(nodeIndex),
       });
     });
   });

@@ -66,8 +66,21 @@ interface Candidate extends TrackSource {
   readonly motion: number;
   /** The keys of a world or glb the lab exported (OI → SLERP_BODY, node SLERP): the default, so an export comes back as it left. */
   readonly labKeys: boolean;
-  /** A BVH joint's world orientation, frame by frame (its parent chain composed); null for other tracks. */
-  readonly world: (() => { times: readonly number[]; euler: readonly Degrees3[]; q: readonly Quat[] }) | null;
+  /**
+   * The world orientation, frame by frame (the parent chain composed): BVH joints, glTF nodes
+   * (sampled where parents animate, `curve` the continuous product); null for other tracks.
+   */
+  readonly world: ((order: EulerOrder, frame: EulerFrame) => WorldFrames) | null;
+}
+
+interface WorldFrames {
+  readonly times: readonly number[];
+  readonly euler: readonly Degrees3[];
+  readonly q: readonly Quat[];
+  /** Set when the frames sample a continuous curve (glTF): reduce, and measure on the curve. */
+  readonly curve: ((time: number) => Quat) | null;
+  /** In words: what was composed and how it was sampled. */
+  readonly note: string | null;
 }
 
 export interface ParsedFile {
@@ -256,9 +269,19 @@ function gltfCandidates(tracks: readonly GltfTrack[]): Candidate[] {
       timing: 'glTF times in seconds',
       notes,
       curve: track.curve,
-      depth: 0,
-      chain: [],
-      world: null,
+      depth: track.depth,
+      chain: track.chain,
+      world: (order: EulerOrder, frame: EulerFrame) => {
+        const world = track.world();
+        const parents = world.animated.filter((n) => n !== track.chain[track.chain.length - 1]);
+        return {
+          times: world.times,
+          q: world.values,
+          euler: world.values.map((q) => toDegrees(toEuler(q, order, frame).angles as [number, number, number]) as Degrees3),
+          curve: world.curve,
+          note: `world orientation: ${parents.length > 0 ? `the animated parents (${parents.join(', ')}) played at the same times as this node` : 'no parent is animated, so its parents turn it by their fixed rotations'}, sampled at ${plural(world.times.length, 'time')} (every key of the chain, and between them until slerp is within ${CUBIC_FIT_RAD} rad of the product), and reduced; the worst error is measured on the product itself`,
+        };
+      },
       clip: clipOf(track.times),
       motion: quatMotion(track.values),
       still: quatMotion(track.values) < STILL_DEG,
@@ -287,7 +310,7 @@ function bvhCandidates(motion: BvhMotion): Candidate[] {
     chain: chainOf(motion, joint),
     world: joint.order ? () => {
       const q = jointWorld(motion, joint);
-      return { times, q, euler: q.map((r) => toDegrees(toEuler(r, joint.order!, 'intrinsic').angles as [number, number, number]) as Degrees3) };
+      return { times, q, euler: q.map((r) => toDegrees(toEuler(r, joint.order!, 'intrinsic').angles as [number, number, number]) as Degrees3), curve: null, note: null };
     } : null,
     motion: travel,
     still: joint.order !== null && travel < STILL_DEG,
@@ -397,14 +420,17 @@ function fromGltf(data: string | Uint8Array, resources: GltfResources): ReadResu
 
 /** Which rotation a track's keys are, in words. */
 function spaceText(track: Candidate, space: RotationSpace): string {
+  const bvh = track.bvhOrder !== null;
+  const axes = bvh ? 'in the file\'s axes' : 'in the lab\'s axes';
   if (space === 'world') {
     return track.chain.length > 1
-      ? `world orientation: the parent chain composed (${track.chain.join(' → ')}), in the file's axes`
-      : 'world orientation, which for a root joint is its own rotation';
+      ? `world orientation: the parent chain composed (${track.chain.join(' → ')}), ${axes}`
+      : `world orientation, which for a root ${bvh ? 'joint' : 'node'} is its own rotation`;
   }
-  return track.world
+  if (!track.world) return 'the node’s own rotation, as the file animates it';
+  return bvh
     ? 'local: relative to its parent joint (the file’s channels); its world orientation is offered beside it'
-    : 'the node’s own rotation, as the file animates it';
+    : 'local: the node’s rotation relative to its parent, as the channel animates it (re-expressed in the lab’s axes); its world orientation is offered beside it';
 }
 
 /** A window's share of a clip that fits: the keys needed grow about as the time, less a margin for busier stretches. */
@@ -468,9 +494,10 @@ export function buildImport(file: ParsedFile, current: { order: EulerOrder; fram
   const space = options.space ?? 'local';
   if (space !== 'local' && space !== 'world') return { ok: false, error: `the rotation is 'local' or 'world', got ${JSON.stringify(space)}`, line: 0 };
   if (space === 'world' && !track.world) {
-    return { ok: false, error: `${at}${track.label}: a world orientation is composed for BVH joints only; this track is read as the file gives it`, line: track.line };
+    return { ok: false, error: `${at}${track.label}: a world orientation is composed for BVH joints and glTF nodes; this track is read as the file gives it`, line: track.line };
   }
-  const all = space === 'world' ? track.world!() : track.frames(order, frame);
+  const world = space === 'world' ? track.world!(order, frame) : null;
+  const all = world ?? track.frames(order, frame);
   const clip = track.clip;
   const cut = options.window === undefined ? all : windowed(all, options.window);
   if (typeof cut === 'string') return { ok: false, error: `${at}${cut}`, line: track.line };
@@ -486,10 +513,10 @@ export function buildImport(file: ParsedFile, current: { order: EulerOrder; fram
     euler: angles[i]!,
     q: raw.q ? raw.q[i]! : fromEuler([angles[i]![0] * DEG, angles[i]![1] * DEG, angles[i]![2] * DEG], order, frame),
   }));
-  const reduce = track.sampled || n > LONG_TRACK_FRAMES;
+  const curve = world ? world.curve : track.curve;
+  const reduce = track.sampled || n > LONG_TRACK_FRAMES || curve !== null;
   const toleranceRad = tolerance * DEG;
   // A cubic's frames follow it within CUBIC_FIT_RAD: reduce within what is left, then measure on the curve itself.
-  const curve = track.curve;
   const reduceTo = curve ? Math.max(toleranceRad - CUBIC_FIT_RAD, toleranceRad / 2) : toleranceRad;
   const reduced = reduce ? reduceKeys(frames, order, frame, reduceTo) : { kept: frames.map((_, i) => i), worstError: 0 };
   const reduction = curve ? { kept: reduced.kept, worstError: Math.max(reduced.worstError, curveError(frames, reduced.kept, order, frame, curve)) } : reduced;
@@ -542,7 +569,7 @@ export function buildImport(file: ParsedFile, current: { order: EulerOrder; fram
     timing: track.timing,
     ignored: file.ignored,
     unused: file.unused,
-    notes: [...new Set([...track.notes, ...file.notes])],
+    notes: [...new Set([...track.notes, ...(world?.note ? [world.note] : []), ...file.notes])],
   };
   const span = keptTimes[keptTimes.length - 1]! - keptTimes[0]!;
   const how = reduce

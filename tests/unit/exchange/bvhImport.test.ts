@@ -105,9 +105,9 @@ describe('a joint’s world orientation', () => {
     expect(local.input.keyframes![1]!.euler).toEqual([0, 30, 0]);
   });
 
-  it('is refused for a track that is not a BVH joint', () => {
+  it('is refused for a VRML or X3D track (neither a BVH joint nor a glTF node)', () => {
     const read = readTracks('DEF OI OrientationInterpolator { key [ 0 1 ] keyValue [ 0 0 1 0, 0 0 1 1 ] }');
     if (!read.ok) throw new Error(read.error);
-    expect(buildImport(read.file, defaultScene(), { space: 'world' })).toMatchObject({ ok: false, error: expect.stringMatching(/world orientation is composed for BVH joints only/) });
+    expect(buildImport(read.file, defaultScene(), { space: 'world' })).toMatchObject({ ok: false, error: expect.stringMatching(/world orientation is composed for BVH joints and glTF nodes/) });
   });
 });

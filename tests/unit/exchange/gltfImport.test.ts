@@ -1,5 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { angleBetween, conjugate, fromAxisAngle, normalize, quat, slerp, vec3, type Quat } from '../../../src/math';
+import { angleBetween, conjugate, fromAxisAngle, multiply, normalize, quat, slerp, vec3, type Quat } from '../../../src/math';
+import { orientationAt } from '../../../src/model/sampling';
+import { applySceneInput } from '../../../src/model/sceneInput';
 import { CUBIC_FIT_RAD, readGltfAnimations } from '../../../src/exchange/gltfImport';
 import { buildImport, readTracks } from '../../../src/exchange/trackImport';
 import { Y_UP_FROM_LAB, reexpress } from '../../../src/exchange/basis';
@@ -147,5 +149,70 @@ describe('reading glTF animations', () => {
     expect(built.report.kept).toBeLessThan(120);
     expect(built.report.worstErrorDeg).toBeLessThanOrEqual(0.5);
     expect(built.summary).toMatch(/of 601 frames kept, worst error 0\.\d+° \(tolerance 0\.5°\)/);
+  });
+});
+
+describe('a glTF node’s world orientation', () => {
+  // A (rest turn 90° about y) animated about x at 0, 1, 2 s; its child B animated about z at 0, 0.5, 2 s.
+  const s = Math.SQRT1_2;
+  const WORLD_SPEC: GltfSpec = {
+    nodes: [{ name: 'A', children: [1], rotation: [0, s, 0, s] }, { name: 'B' }],
+    channels: [
+      { node: 0, times: [0, 1, 2], values: [0, 0, 0, 1, Math.sin(0.5), 0, 0, Math.cos(0.5), Math.sin(1), 0, 0, Math.cos(1)] },
+      { node: 1, times: [0, 0.5, 2], values: [0, 0, 0, 1, 0, 0, Math.sin(0.6), Math.cos(0.6), 0, 0, Math.sin(1.2), Math.cos(1.2)] },
+    ],
+  };
+  /** What a player shows: A's channel slerped, times B's, in the Y-up world, seen in the lab's axes. */
+  const playerWorld = (t: number): Quat => {
+    const seg = (times: number[], qs: Quat[]) => {
+      if (t >= times[times.length - 1]!) return qs[qs.length - 1]!;
+      let k = 0;
+      while (times[k + 1]! <= t) k++;
+      return slerp(qs[k]!, qs[k + 1]!, (t - times[k]!) / (times[k + 1]! - times[k]!));
+    };
+    const a = seg([0, 1, 2], [0, 1, 2].map((i) => fromAxisAngle(vec3(1, 0, 0), i)));
+    const b = seg([0, 0.5, 2], [0, 1.2, 2.4].map((angle) => fromAxisAngle(vec3(0, 0, 1), angle)));
+    const q = normalize(multiply(a, b));
+    return reexpress(q, conjugate(Y_UP_FROM_LAB));
+  };
+
+  it('composes the parent chain, animated parents played at the same times, and plays within the reported error of what a player shows', () => {
+    const read = readTracks(writeGltfJson(WORLD_SPEC));
+    if (!read.ok) throw new Error(read.error);
+    expect(read.file.tracks.map((t) => [t.depth, t.chain])).toEqual([[0, ['A']], [1, ['A', 'B']]]);
+    const built = buildImport(read.file, defaultScene(), { track: 'B', space: 'world', toleranceDeg: 0.01, eulerFilter: true });
+    if (!built.ok) throw new Error(built.error);
+    expect(built.report.spaceText).toBe('world orientation: the parent chain composed (A → B), in the lab\'s axes');
+    expect(built.report.notes.join(' ')).toMatch(/the animated parents \(A\) played at the same times as this node/);
+    expect(built.report.worstErrorDeg).toBeLessThanOrEqual(0.01);
+    const scene = applySceneInput(built.input, defaultScene(), 0).scene;
+    let worst = 0;
+    for (let i = 0; i <= 400; i++) {
+      const t = (2 * i) / 400;
+      worst = Math.max(worst, angleBetween(orientationAt(scene, 'slerp', t), playerWorld(t)));
+    }
+    expect(worst).toBeLessThanOrEqual((built.report.worstErrorDeg * Math.PI) / 180 + 1e-9);
+    expect(worst).toBeGreaterThan(0); // a product of slerps is not a slerp: the lab's keys approximate it
+    // Sampled at the keys of both channels (and between), each sample the product itself.
+    const world = readGltfAnimations(writeGltfJson(WORLD_SPEC)).tracks[1]!.world();
+    expect(world.animated).toEqual(['A', 'B']);
+    for (const t of [0, 0.5, 1, 2]) expect(world.times).toContain(t);
+    world.times.forEach((t, i) => expect(angleBetween(world.values[i]!, playerWorld(t))).toBeLessThan(1e-6));
+  });
+
+  it('for a node whose parents do not move, is the fixed parent turn times its own, and differs from the local rotation by it', () => {
+    const spec: GltfSpec = { nodes: WORLD_SPEC.nodes, channels: [WORLD_SPEC.channels[1]!] };
+    const read = readTracks(writeGltfJson(spec));
+    if (!read.ok) throw new Error(read.error);
+    const world = buildImport(read.file, defaultScene(), { space: 'world' });
+    const local = buildImport(read.file, defaultScene(), { space: 'local' });
+    if (!world.ok || !local.ok) throw new Error('import failed');
+    expect(world.report.notes.join(' ')).toMatch(/no parent is animated, so its parents turn it by their fixed rotations/);
+    expect(local.report.spaceText).toMatch(/^local: the node’s rotation relative to its parent/);
+    const rest = reexpress(fromAxisAngle(vec3(0, 1, 0), Math.PI / 2), conjugate(Y_UP_FROM_LAB));
+    const last = world.input.keyframes!.at(-1)!.q as Quat;
+    expect(angleBetween(last, reexpress(multiply(fromAxisAngle(vec3(0, 1, 0), Math.PI / 2), fromAxisAngle(vec3(0, 0, 1), 2.4)), conjugate(Y_UP_FROM_LAB)))).toBeLessThan(1e-6);
+    expect(angleBetween(last, local.input.keyframes!.at(-1)!.q as Quat)).toBeGreaterThan(1);
+    expect(angleBetween(world.input.keyframes![0]!.q as Quat, rest)).toBeLessThan(1e-6);
   });
 });
