@@ -1,7 +1,9 @@
 // A real X3D browser for the exchange tests: X_ITE (npm x_ite), served by the test itself from
 // node_modules through page.route, in a page of its own. `playWorld` loads a VRML97 or X3D
 // text and records, frame by frame while its own TimeSensor runs, the TimeSensor's fraction
-// and the rotation of each named Transform.
+// and the rotation of each named Transform. A node inside a prototype instance is named by a
+// path: the instance (its DEF name, or `@2` for the scene's third root node), then DEF names
+// inside its body, joined by `/` (`@0/T`: the TimeSensor T of the first root's instance).
 import { readFile } from 'node:fs/promises';
 import { extname, join, normalize } from 'node:path';
 import type { BrowserContext, Page } from '@playwright/test';
@@ -29,7 +31,7 @@ export interface Player {
    * Loads the world and records whole cycles of its TimeSensor `clock`, as many as it takes
    * to have `minSamples` frames (software rendering may draw only a few frames a second).
    */
-  playWorld(text: string, clock: string, transforms: readonly string[], minSamples?: number): Promise<PlayerSample[]>;
+  playWorld(text: string, clock: string, transforms: readonly string[], minSamples?: number, startClock?: boolean): Promise<PlayerSample[]>;
   /** A Transform's rotation field as loaded (w, x, y, z). */
   rotationOf(name: string): Promise<[number, number, number, number]>;
 }
@@ -64,19 +66,28 @@ export async function openPlayer(context: BrowserContext): Promise<Player> {
   return {
     page,
     messages,
-    async playWorld(text, clock, transforms, minSamples = 12) {
+    async playWorld(text, clock, transforms, minSamples = 12, startClock = false) {
       // A page in the background gets few animation frames; the player must be in front.
       await page.bringToFront();
       return page.evaluate(
-        async ({ text, clock, transforms, minSamples }) => {
+        async ({ text, clock, transforms, minSamples, startClock }) => {
           // X_ITE's scripting interface (SAI): the browser of the <x3d-canvas>, a scene from text.
           const X3D = (window as unknown as { X3D: any }).X3D;
           await X3D();
           const browser = X3D.getBrowser('x3d-canvas');
           const scene = await browser.createX3DFromString(text);
           await browser.replaceWorld(scene);
-          const sensor = scene.getNamedNode(clock);
-          const nodes = transforms.map((name: string) => [name, scene.getNamedNode(name)] as const);
+          // A node by path: the first step in the scene, each later one in the body of the prototype instance before it.
+          const resolve = (path: string) => {
+            const [first, ...inner] = path.split('/');
+            let node = first!.startsWith('@') ? scene.rootNodes[Number(first!.slice(1))] : scene.getNamedNode(first);
+            for (const name of inner) node = node.getValue().getBody().getNamedNode(name);
+            return node;
+          };
+          const sensor = resolve(clock);
+          const nodes = transforms.map((name: string) => [name, resolve(name)] as const);
+          // A world that starts its clock on a touch (startTime from a TouchSensor): start it now, as a touch would.
+          if (startClock) sensor.startTime = Date.now() / 1000; // X3D times are seconds since 1970
           const quat = (r: { x: number; y: number; z: number; angle: number }): [number, number, number, number] => {
             const n = Math.hypot(r.x, r.y, r.z) || 1;
             const s = Math.sin(r.angle / 2) / n;
@@ -107,7 +118,7 @@ export async function openPlayer(context: BrowserContext): Promise<Player> {
           });
           return samples;
         },
-        { text, clock, transforms: [...transforms], minSamples },
+        { text, clock, transforms: [...transforms], minSamples, startClock },
       );
     },
     async rotationOf(name) {
