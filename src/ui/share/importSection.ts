@@ -49,7 +49,7 @@ class ImportResultBox {
   readonly tolerance = el('input', 'share-tolerance');
   readonly toleranceError = el('p', 'field-error');
   readonly filter = el('input');
-  /** Local rotation or world orientation (BVH joints). */
+  /** Local rotation or world orientation (BVH joints, glTF nodes). */
   readonly space = el('select', 'share-space');
   private readonly spaceLabel = el('label', 'share-inline', 'Rotation ');
   private readonly report = el('ul', 'share-report');
