@@ -73,6 +73,7 @@ export interface GltfWorld {
   readonly animated: readonly string[];
 }
 
+/** Every rotation channel, in the file's hierarchy order (a parent before its children), then by animation and channel. */
 export interface GltfAnimations {
   readonly tracks: readonly GltfTrack[];
   /** Channels not read that the lab cannot use: rotation channels without a node, in words. */
@@ -562,6 +563,15 @@ export function readGltfAnimations(data: Uint8Array | string, resources: GltfRes
       });
     });
   });
+  // The file's hierarchy order (depth first from the roots, children as listed), so the track list shows a skeleton as a tree.
+  const rank = new Map<number, number>();
+  const visit = (i: number) => {
+    if (rank.has(i)) return;
+    rank.set(i, rank.size);
+    for (const child of doc.array(`nodes[${i}].children`, (nodes[i] as Json).children)) visit(child as number);
+  };
+  nodes.forEach((_, i) => { if (!parentOf.has(i)) visit(i); });
+  tracks.sort((x, y) => (rank.get(x.node) ?? 0) - (rank.get(y.node) ?? 0) || x.animation - y.animation || x.channel - y.channel);
   const count = (p: string, n: number) => `${n} ${p} channel${n === 1 ? '' : 's'}`;
   const unused = [...ignoredPaths].filter(([p]) => p !== NO_NODE).map(([p, n]) => `${count(p, n)}${p === 'translation' ? ' (positions, root motion)' : ''}`);
   const ignored = ignoredPaths.has(NO_NODE) ? [count(NO_NODE, ignoredPaths.get(NO_NODE)!)] : [];

@@ -24,7 +24,7 @@ import {
 /** Deepest nesting of instances inside prototype bodies. */
 export const MAX_PROTO_DEPTH = 32;
 /** Most nodes copied by expanding prototypes: far past real worlds, well short of exhausting memory. */
-export const MAX_EXPANDED_NODES = 200_000;
+export const MAX_EXPANDED_NODES = 50_000;
 
 /** A field of a node, or of an instance's interface, that events reach. */
 interface Endpoint {

@@ -216,3 +216,17 @@ describe('a glTF node’s world orientation', () => {
     expect(angleBetween(world.input.keyframes![0]!.q as Quat, rest)).toBeLessThan(1e-6);
   });
 });
+
+describe('the track list of a glTF', () => {
+  it('follows the file’s hierarchy (a parent before its children, indented by depth), whatever the channels’ order', () => {
+    const spec: GltfSpec = {
+      nodes: [{ name: 'Hand' }, { name: 'Shoulder', children: [2] }, { name: 'Elbow', children: [0] }],
+      channels: [0, 2, 1].map((node) => ({ node, times: [0, 1], values: [0, 0, 0, 1, 0, 0, 0.6, 0.8] })),
+    };
+    const read = readTracks(writeGltfJson(spec));
+    if (!read.ok) throw new Error(read.error);
+    expect(read.file.tracks.map((t) => [t.name, t.depth, t.chain.join(' → ')])).toEqual([
+      ['Shoulder', 0, 'Shoulder'], ['Elbow', 1, 'Shoulder → Elbow'], ['Hand', 2, 'Shoulder → Elbow → Hand'],
+    ]);
+  });
+});

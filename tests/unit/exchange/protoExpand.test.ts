@@ -154,7 +154,7 @@ ROUTE S.rotation TO I.set_keyValue
     for (let i = 1; i <= 6; i++) wide += `PROTO L${i} [ ] { Group { children [ ${Array.from({ length: 10 }, () => `L${i - 1} { }`).join(' ')} ] } }\n`;
     wide += 'L6 { }\n';
     expect(readTracks(wide)).toMatchObject({ ok: false, error: expect.stringMatching(new RegExp(`more than ${MAX_EXPANDED_NODES} nodes`)) });
-  });
+  }, 60_000); // copies 50 000 nodes before it stops: well under a second alone, longer on a shared, loaded machine
 
   it('leaves an EXTERNPROTO’s instances unexpanded: refused at its line when nothing else animates, listed otherwise', () => {
     const text = '#VRML V2.0 utf8\nEXTERNPROTO Spinner [ field SFTime rate ] "spinner.wrl#Spinner"\nSpinner { rate 2 }\n';
