@@ -360,7 +360,7 @@ function samplerAt(times: Float64Array, values: Float64Array, interpolation: Glt
  * Samples of `curve` from t0 to t1 (t0 excluded, t1 included) such that slerp between neighbours
  * is within CUBIC_FIT_RAD of the curve at the probes: halving each piece until it fits.
  */
-function sampleCurve(curve: (t: number) => Quat, t0: number, q0: Quat, t1: number, q1: Quat, depth: number, out: { times: number[]; values: Quat[] }): void {
+export function sampleCurve(curve: (t: number) => Quat, t0: number, q0: Quat, t1: number, q1: Quat, depth: number, out: { times: number[]; values: Quat[] }): void {
   let fits = true;
   for (let p = 1; p <= CUBIC_PROBES && fits; p++) {
     const u = p / (CUBIC_PROBES + 1);

@@ -238,8 +238,8 @@ function worldCandidates(tracks: readonly InterpolatorTrack[]): Candidate[] {
       notes,
       curve: null,
       depth: 0,
-      chain: [],
-      world: null,
+      chain: track.kind === 'orientation' ? track.chain : [],
+      world: track.kind === 'orientation' && track.world ? worldFrames(track.world, 'Transforms', 'the clocks taken to start together') : null,
       clip: clipOf(track.times),
       motion: track.kind === 'orientation' ? quatMotion(track.values) : 0,
       labKeys: track.name === LAB_KEYS.world && track.target === LAB_KEYS.worldTarget,
@@ -247,6 +247,24 @@ function worldCandidates(tracks: readonly InterpolatorTrack[]): Candidate[] {
       frames: track.kind === 'orientation' ? quatFrames(track.times, track.values) : () => ({ times: track.times, q: null, euler: null }),
     } satisfies Candidate;
   });
+}
+
+/** A world orientation (glTF node, VRML/X3D Transform) as frames in an order and frame, with what it composed in words. */
+function worldFrames(
+  compute: () => { times: readonly number[]; values: readonly Quat[]; curve: (t: number) => Quat; animated: readonly string[] },
+  what: string, timing: string | null,
+): (order: EulerOrder, frame: EulerFrame) => WorldFrames {
+  return (order, frame) => {
+    const world = compute();
+    const parents = world.animated.slice(0, -1);
+    return {
+      times: world.times,
+      q: world.values,
+      euler: world.values.map((q) => toDegrees(toEuler(q, order, frame).angles as [number, number, number]) as Degrees3),
+      curve: world.curve,
+      note: `world orientation: ${parents.length > 0 ? `the animated parents (${parents.join(', ')}) played at the same times as this one${timing ? ` (${timing})` : ''}` : `no parent is animated, so the parent ${what} turn it by their fixed rotations`}, sampled at ${plural(world.times.length, 'time')} (every key of the chain, and between them until slerp is within ${CUBIC_FIT_RAD} rad of the product), and reduced; the worst error is measured on the product itself`,
+    };
+  };
 }
 
 function gltfCandidates(tracks: readonly GltfTrack[]): Candidate[] {
@@ -271,17 +289,7 @@ function gltfCandidates(tracks: readonly GltfTrack[]): Candidate[] {
       curve: track.curve,
       depth: track.depth,
       chain: track.chain,
-      world: (order: EulerOrder, frame: EulerFrame) => {
-        const world = track.world();
-        const parents = world.animated.filter((n) => n !== track.chain[track.chain.length - 1]);
-        return {
-          times: world.times,
-          q: world.values,
-          euler: world.values.map((q) => toDegrees(toEuler(q, order, frame).angles as [number, number, number]) as Degrees3),
-          curve: world.curve,
-          note: `world orientation: ${parents.length > 0 ? `the animated parents (${parents.join(', ')}) played at the same times as this node` : 'no parent is animated, so its parents turn it by their fixed rotations'}, sampled at ${plural(world.times.length, 'time')} (every key of the chain, and between them until slerp is within ${CUBIC_FIT_RAD} rad of the product), and reduced; the worst error is measured on the product itself`,
-        };
-      },
+      world: worldFrames(track.world, 'nodes', null),
       clip: clipOf(track.times),
       motion: quatMotion(track.values),
       still: quatMotion(track.values) < STILL_DEG,
@@ -430,7 +438,7 @@ function spaceText(track: Candidate, space: RotationSpace): string {
   if (!track.world) return 'the node’s own rotation, as the file animates it';
   return bvh
     ? 'local: relative to its parent joint (the file’s channels); its world orientation is offered beside it'
-    : 'local: the node’s rotation relative to its parent, as the channel animates it (re-expressed in the lab’s axes); its world orientation is offered beside it';
+    : 'local: the node’s rotation relative to its parent, as the file animates it (re-expressed in the lab’s axes); its world orientation is offered beside it';
 }
 
 /** A window's share of a clip that fits: the keys needed grow about as the time, less a margin for busier stretches. */
@@ -494,7 +502,7 @@ export function buildImport(file: ParsedFile, current: { order: EulerOrder; fram
   const space = options.space ?? 'local';
   if (space !== 'local' && space !== 'world') return { ok: false, error: `the rotation is 'local' or 'world', got ${JSON.stringify(space)}`, line: 0 };
   if (space === 'world' && !track.world) {
-    return { ok: false, error: `${at}${track.label}: a world orientation is composed for BVH joints and glTF nodes; this track is read as the file gives it`, line: track.line };
+    return { ok: false, error: `${at}${track.label}: a world orientation is composed for BVH joints, glTF nodes and interpolators routed to a Transform's rotation; this track is read as the file gives it`, line: track.line };
   }
   const world = space === 'world' ? track.world!(order, frame) : null;
   const all = world ?? track.frames(order, frame);

@@ -17,8 +17,9 @@
 // angle) about (x, y, z), the quaternion [cos θ/2, n sin θ/2] (conventions in
 // src/math/types.ts); θ > π keeps its sign (−q's way of writing the same turn). `0 0 0 0` is the
 // identity, as players read it; a zero axis with a non-zero angle is refused.
-import { fromAxisAngle, IDENTITY, multiply, type Quat, type Vec3 } from '../math';
+import { fromAxisAngle, IDENTITY, multiply, slerp, type Quat, type Vec3 } from '../math';
 import { labFromYUpParent, reexpress } from './basis';
+import { sampleCurve } from './gltfImport';
 import { expandPrototypes } from './protoExpand';
 import { ParseError, quoteToken, type Atom, type GraphField, type GraphNode, type InstanceScope, type SceneGraph } from './sceneGraph';
 import { toNumber } from './vrmlSyntax';
@@ -50,6 +51,26 @@ export interface OrientationTrack extends TrackBase {
   readonly values: readonly Quat[];
   /** True when the values were turned from the file's axes into the lab's. */
   readonly reexpressed: boolean;
+  /** The Transforms from the world's root to the one it turns (DEF names, or Transform@line); empty when it turns none. */
+  readonly chain: readonly string[];
+  /** The turned Transform's world orientation over the track (see worldOrientation); null when it turns no Transform. */
+  readonly world: (() => WorldOrientation) | null;
+}
+
+/**
+ * A Transform's world orientation while an interpolator turns it: its parents' rotations
+ * composed, root first, W(t) = R_root(t) · … · R_parent(t) · q(t), each parent's rotation that of
+ * the interpolator routed to it at the same time (its TimeSensor's cycle, looping if it loops;
+ * the clocks taken to start together, as at a world's load), or its fixed rotation; in the lab's
+ * axes. Sampled at every key time of the chain and between them until slerp is within
+ * CUBIC_FIT_RAD of W (a product of slerps is not a slerp).
+ */
+export interface WorldOrientation {
+  readonly times: readonly number[];
+  readonly values: readonly Quat[];
+  readonly curve: (time: number) => Quat;
+  /** The Transforms of the chain that an interpolator turns (the track's own included). */
+  readonly animated: readonly string[];
 }
 
 export interface PositionTrack extends TrackBase {
@@ -216,8 +237,15 @@ function naming(node: GraphNode): { name: string | null; scope: string | null } 
  * One interpolator's track: its keys, timed by the TimeSensor routed in, its values in the lab's
  * axes. Marks the ROUTEs it uses in `used`. Throws ParseError with the line of its first problem.
  */
+/** What the world-orientation pass needs of a track: the Transform it turns, its values as written, whether its clock loops. */
+interface TrackExtras {
+  readonly turned: GraphNode | null;
+  readonly raw: readonly Quat[];
+  readonly loop: boolean;
+}
+
 function readTrack(
-  graph: SceneGraph, node: GraphNode, used: Set<number>, parentWorld: (node: GraphNode) => Quat,
+  graph: SceneGraph, node: GraphNode, used: Set<number>, parentWorld: (node: GraphNode) => Quat, extras: Map<OrientationTrack, TrackExtras>,
 ): OrientationTrack | PositionTrack {
   const notes: string[] = [];
   const type = node.type as InterpolatorType;
@@ -228,6 +256,8 @@ function readTrack(
   let clock: string | null = null;
   let target: string | null = null;
   let frame: Quat | null = null;
+  let turned: GraphNode | null = null;
+  let loops = false;
   graph.routes.forEach((route, index) => {
     const from = route.from ?? graph.defs.get(route.fromNode);
     const to = route.to ?? graph.defs.get(route.toNode);
@@ -242,6 +272,7 @@ function readTrack(
       cycleInterval = interval ? single(interval, `the cycleInterval of TimeSensor ${clock}`) : 1;
       if (!(cycleInterval > 0)) throw new ParseError(`TimeSensor ${clock} has cycleInterval ${cycleInterval}; it must be positive`, interval!.line);
       const loop = from.fields.get('loop');
+      loops = loop !== undefined && bool(loop.atoms) === true;
       if (loop && bool(loop.atoms) === false) notes.push(`TimeSensor ${clock} has loop FALSE: a player runs its cycle once`);
     } else if (to === node && from && /^(set_)?(keyValue|key)$/.test(route.toField)) {
       notes.push(`${from.type} ${from.def ?? `on line ${from.line}`} sets the ${route.toField.replace(/^set_/, '')} of ${label} while playing (ROUTE on line ${route.line}); the lab reads it as written`);
@@ -251,6 +282,7 @@ function readTrack(
       target = `${route.toNode}.${route.toField}`;
       const field = route.toField.replace(/^set_/, '');
       if (type === 'OrientationInterpolator' && (field === 'rotation' || field === 'orientation')) frame = labFromYUpParent(parentWorld(to));
+      if (type === 'OrientationInterpolator' && field === 'rotation' && to.type === 'Transform') turned = to;
     }
   });
   const times = fractions.map((f) => f * cycleInterval);
@@ -262,11 +294,15 @@ function readTrack(
   }
   const quats = values as Quat[];
   const f = frame as Quat | null;
-  return {
+  const track: OrientationTrack = {
     kind: 'orientation', name, scope, line: node.line, fractions, cycleInterval, clock, times, target, notes,
     values: f ? quats.map((q) => reexpress(q, f)) : quats,
     reexpressed: f !== null && Math.abs(Math.abs(f.w) - 1) > SAME_AXES,
+    chain: [],
+    world: null,
   };
+  extras.set(track, { turned, raw: quats, loop: loops });
+  return track;
 }
 
 /** The animation a world plays. Throws ParseError with the line of the problem when it offers no track. */
@@ -312,15 +348,17 @@ export function readAnimation(parsed: SceneGraph): WorldAnimation {
   const used = new Set<number>();
   const unusedRoutes: number[] = [];
   const tracks: InterpolatorTrack[] = [];
+  const extras = new Map<OrientationTrack, TrackExtras>();
   for (const node of order) {
     if (!(node.type in INTERPOLATORS)) continue;
     try {
-      tracks.push(readTrack(graph, node, used, parentWorld));
+      tracks.push(readTrack(graph, node, used, parentWorld, extras));
     } catch (error) {
       if (!(error instanceof ParseError)) throw error;
       tracks.push({ kind: 'broken', type: node.type, ...naming(node), line: node.line, error: error.message, errorLine: error.line });
     }
   }
+  withWorldOrientations(tracks, extras, parent, graph.angleUnit);
   const readable = tracks.filter((t) => t.kind !== 'broken');
   const broken = tracks.find((t): t is BrokenTrack => t.kind === 'broken');
   // Nothing to offer: the first broken interpolator's error, else why none was found.
@@ -350,4 +388,69 @@ export function readAnimation(parsed: SceneGraph): WorldAnimation {
     ignored.push(`${unusedRoutes.length} ROUTE${unusedRoutes.length === 1 ? '' : 's'} not timing or carrying an interpolator (line${unusedRoutes.length === 1 ? '' : 's'} ${unusedRoutes.join(', ')})`);
   }
   return { tracks, ignored, notes };
+}
+
+/** A Transform's name in a chain: its DEF name (with its instance's path), or Transform@line. */
+function transformName(node: GraphNode): string {
+  return naming(node).name ?? `${node.type}@${node.line}`;
+}
+
+/** An interpolator's value at time t (s) as a player plays it: its keys slerped the short way, its cycle repeating if its clock loops. */
+function playedAt(track: OrientationTrack, raw: readonly Quat[], loop: boolean, time: number): Quat {
+  let f = time / track.cycleInterval;
+  if (loop && f > 1) f -= Math.floor(f);
+  const keys = track.fractions;
+  const n = keys.length;
+  if (f <= keys[0]!) return raw[0]!;
+  if (f >= keys[n - 1]!) return raw[n - 1]!;
+  let k = 0;
+  while (keys[k + 1]! <= f) k++;
+  return slerp(raw[k]!, raw[k + 1]!, (f - keys[k]!) / (keys[k + 1]! - keys[k]!), 'shortest');
+}
+
+/** Gives each orientation track that turns a Transform its chain and world orientation (replacing it in `tracks`). */
+function withWorldOrientations(
+  tracks: InterpolatorTrack[], extras: ReadonlyMap<OrientationTrack, TrackExtras>, parent: ReadonlyMap<GraphNode, GraphNode | null>, angleUnit: number,
+): void {
+  const byTransform = new Map<GraphNode, OrientationTrack>();
+  for (const [track, extra] of extras) if (extra.turned && !byTransform.has(extra.turned)) byTransform.set(extra.turned, track);
+  const toLab = labFromYUpParent(IDENTITY);
+  tracks.forEach((track, index) => {
+    if (track.kind !== 'orientation') return;
+    const own = extras.get(track)!;
+    if (!own.turned) return;
+    const chain: GraphNode[] = [own.turned];
+    for (let up = parent.get(own.turned) ?? null; up; up = parent.get(up) ?? null) if (up.type === 'Transform') chain.unshift(up);
+    const world = (): WorldOrientation => {
+      const players = chain.map((n) => (n === own.turned ? track : byTransform.get(n) ?? null));
+      const statics = chain.map((n) => rotationOf(n, angleUnit));
+      const curve = (t: number): Quat => {
+        let q = IDENTITY;
+        chain.forEach((_, k) => {
+          const p = players[k];
+          q = multiply(q, p ? playedAt(p, extras.get(p)!.raw, p === track ? false : extras.get(p)!.loop, t) : statics[k]!);
+        });
+        return reexpress(q, toLab);
+      };
+      const t0 = track.times[0]!, t1 = track.times[track.times.length - 1]!;
+      const keyTimes = new Set<number>(track.times);
+      for (const p of players) {
+        if (!p || p === track) continue;
+        const cycle = p.cycleInterval;
+        const loop = extras.get(p)!.loop;
+        for (let start = 0; start <= t1; start += cycle) {
+          for (const f of p.fractions) {
+            const t = start + f * cycle;
+            if (t > t0 && t < t1) keyTimes.add(t);
+          }
+          if (!loop || keyTimes.size > 100_000) break;
+        }
+      }
+      const times = [...keyTimes].sort((a, b) => a - b);
+      const out = { times: [times[0]!], values: [curve(times[0]!)] };
+      for (let k = 0; k + 1 < times.length; k++) sampleCurve(curve, times[k]!, out.values[out.values.length - 1]!, times[k + 1]!, curve(times[k + 1]!), 0, out);
+      return { times: out.times, values: out.values, curve, animated: chain.filter((n, k) => players[k]).map(transformName) };
+    };
+    tracks[index] = { ...track, chain: chain.map(transformName), world };
+  });
 }

@@ -168,7 +168,7 @@ test('a chain whose parent and child both turn, at different key times: the worl
   // The Euler filter keeps the angles continuous, so the reported worst error is that of the reduction (not of a wrap at ±180°).
   const report = await importFile(page, 'chain.glb', data, 'Elbow', 'world', true);
   expect(report.worstErrorDeg).toBeLessThanOrEqual(report.toleranceDeg);
-  expect(report.notes.join(' ')).toMatch(/the animated parents \(Shoulder\) played at the same times as this node/);
+  expect(report.notes.join(' ')).toMatch(/the animated parents \(Shoulder\) played at the same times as this one/);
   const lab = await labAt(page, times);
   const errors = played.map((p, i) => angleBetween(p, inFile(lab[i]!)));
   console.log(`GLTFLoader two animated joints, Elbow's world orientation against the import: max error ${Math.max(...errors)} rad (reported ${report.worstErrorDeg}°, ${report.kept} keys of ${report.frames} samples)`);

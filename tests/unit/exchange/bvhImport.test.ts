@@ -108,6 +108,6 @@ describe('a joint’s world orientation', () => {
   it('is refused for a VRML or X3D track (neither a BVH joint nor a glTF node)', () => {
     const read = readTracks('DEF OI OrientationInterpolator { key [ 0 1 ] keyValue [ 0 0 1 0, 0 0 1 1 ] }');
     if (!read.ok) throw new Error(read.error);
-    expect(buildImport(read.file, defaultScene(), { space: 'world' })).toMatchObject({ ok: false, error: expect.stringMatching(/world orientation is composed for BVH joints and glTF nodes/) });
+    expect(buildImport(read.file, defaultScene(), { space: 'world' })).toMatchObject({ ok: false, error: expect.stringMatching(/world orientation is composed for BVH joints, glTF nodes and interpolators routed to a Transform's rotation/) });
   });
 });

@@ -183,7 +183,7 @@ describe('a glTF node’s world orientation', () => {
     const built = buildImport(read.file, defaultScene(), { track: 'B', space: 'world', toleranceDeg: 0.01, eulerFilter: true });
     if (!built.ok) throw new Error(built.error);
     expect(built.report.spaceText).toBe('world orientation: the parent chain composed (A → B), in the lab\'s axes');
-    expect(built.report.notes.join(' ')).toMatch(/the animated parents \(A\) played at the same times as this node/);
+    expect(built.report.notes.join(' ')).toMatch(/the animated parents \(A\) played at the same times as this one/);
     expect(built.report.worstErrorDeg).toBeLessThanOrEqual(0.01);
     const scene = applySceneInput(built.input, defaultScene(), 0).scene;
     let worst = 0;
@@ -207,7 +207,7 @@ describe('a glTF node’s world orientation', () => {
     const world = buildImport(read.file, defaultScene(), { space: 'world' });
     const local = buildImport(read.file, defaultScene(), { space: 'local' });
     if (!world.ok || !local.ok) throw new Error('import failed');
-    expect(world.report.notes.join(' ')).toMatch(/no parent is animated, so its parents turn it by their fixed rotations/);
+    expect(world.report.notes.join(' ')).toMatch(/no parent is animated, so the parent nodes turn it by their fixed rotations/);
     expect(local.report.spaceText).toMatch(/^local: the node’s rotation relative to its parent/);
     const rest = reexpress(fromAxisAngle(vec3(0, 1, 0), Math.PI / 2), conjugate(Y_UP_FROM_LAB));
     const last = world.input.keyframes!.at(-1)!.q as Quat;

@@ -1,7 +1,9 @@
 // Prototypes expanded as players expand them: IS connections, defaults and overrides, events
 // through the interface, nested prototypes, DEF names per instance, and the limits.
 import { describe, expect, it } from 'vitest';
-import { angleBetween, fromAxisAngle, vec3 } from '../../../src/math';
+import { angleBetween, conjugate, fromAxisAngle, multiply, slerp, vec3 } from '../../../src/math';
+import { reexpress, Y_UP_FROM_LAB } from '../../../src/exchange/basis';
+import { CUBIC_FIT_RAD } from '../../../src/exchange/gltfImport';
 import { expandPrototypes, MAX_EXPANDED_NODES, MAX_PROTO_DEPTH } from '../../../src/exchange/protoExpand';
 import { buildImport, readTracks, type ImportBuild } from '../../../src/exchange/trackImport';
 import { parseClassic } from '../../../src/exchange/vrmlSyntax';
@@ -222,5 +224,46 @@ describe('ProtoDeclare and ProtoInstance (XML encoding)', () => {
     expect([...proto.body[1]!.is!]).toEqual([['cycleInterval', { protoField: 'rate', line: 8 }]]);
     expect(proto.routes.length).toBe(2);
     expect(graph.defs.has('I')).toBe(false);
+  });
+});
+
+describe('a VRML/X3D Transform’s world orientation', () => {
+  // Arm (rest 90° about z) turned about x by one interpolator over 2 s (looping), Elbow inside it
+  // turned about y by another over 1 s: Elbow's world orientation is Arm's turn at the same time times its own.
+  const WORLD = `#VRML V2.0 utf8
+DEF Arm Transform { rotation 0 0 1 1.5707963267948966 children [
+  DEF Elbow Transform { }
+] }
+DEF ArmClock TimeSensor { cycleInterval 2 loop TRUE }
+DEF ElbowClock TimeSensor { cycleInterval 1 loop TRUE }
+DEF ArmTurn OrientationInterpolator { key [ 0 0.5 1 ] keyValue [ 1 0 0 0, 1 0 0 1, 1 0 0 2 ] }
+DEF ElbowTurn OrientationInterpolator { key [ 0 0.3 1 ] keyValue [ 0 1 0 0, 0 1 0 0.6, 0 1 0 1.8 ] }
+ROUTE ArmClock.fraction_changed TO ArmTurn.set_fraction
+ROUTE ElbowClock.fraction_changed TO ElbowTurn.set_fraction
+ROUTE ArmTurn.value_changed TO Arm.set_rotation
+ROUTE ElbowTurn.value_changed TO Elbow.set_rotation
+`;
+  it('composes the Transforms from the root, each turned by its interpolator at the same time, and plays within the reported error', () => {
+    const file = read(WORLD);
+    expect(file.tracks.map((t) => [t.name, t.chain.join(' → ')])).toEqual([['ArmTurn', 'Arm'], ['ElbowTurn', 'Arm → Elbow']]);
+    const b = buildImport(file, defaultScene(), { track: 'ElbowTurn', space: 'world', toleranceDeg: 0.01, eulerFilter: true });
+    if (!b.ok) throw new Error(b.error);
+    expect(b.report.spaceText).toBe('world orientation: the parent chain composed (Arm → Elbow), in the lab\'s axes');
+    expect(b.report.notes.join(' ')).toMatch(/the animated parents \(Arm\) played at the same times as this one \(the clocks taken to start together\)/);
+    const player = (t: number) => {
+      const arm = t <= 1 ? slerp(fromAxisAngle(vec3(1, 0, 0), 0), fromAxisAngle(vec3(1, 0, 0), 1), t) : fromAxisAngle(vec3(1, 0, 0), 1);
+      const elbow = t <= 0.3 ? fromAxisAngle(vec3(0, 1, 0), 2 * t) : slerp(fromAxisAngle(vec3(0, 1, 0), 0.6), fromAxisAngle(vec3(0, 1, 0), 1.8), (t - 0.3) / 0.7);
+      return reexpress(multiply(arm, elbow), conjugate(Y_UP_FROM_LAB));
+    };
+    const scene = applySceneInput(b.input, defaultScene(), 0).scene;
+    let worst = 0;
+    for (let i = 0; i <= 200; i++) worst = Math.max(worst, angleBetween(orientationAt(scene, 'slerp', i / 200), player(i / 200)));
+    // The reported figure is measured at the samples and 4 points between each pair: here within 1e-7 rad of the worst anywhere.
+    expect(worst).toBeLessThanOrEqual((b.report.worstErrorDeg * Math.PI) / 180 + CUBIC_FIT_RAD);
+    expect(b.report.worstErrorDeg).toBeLessThanOrEqual(0.01);
+    // The parent's rest turn (90° about z) is replaced by its interpolator, as players do.
+    const local = buildImport(file, defaultScene(), { track: 'ElbowTurn' });
+    if (!local.ok) throw new Error(local.error);
+    expect(angleBetween(local.input.keyframes!.at(-1)!.q as never, b.input.keyframes!.at(-1)!.q as never)).toBeGreaterThan(0.5);
   });
 });
