@@ -577,7 +577,8 @@ export function buildImport(file: ParsedFile, current: { order: EulerOrder; fram
     timing: track.timing,
     ignored: file.ignored,
     unused: file.unused,
-    notes: [...new Set([...track.notes, ...(world?.note ? [world.note] : []), ...file.notes])],
+    // The local values' re-expression says nothing of a world orientation, which says its own.
+    notes: [...new Set([...(world ? track.notes.filter((n) => !n.startsWith('rotations re-expressed')) : track.notes), ...(world?.note ? [world.note] : []), ...file.notes])],
   };
   const span = keptTimes[keptTimes.length - 1]! - keptTimes[0]!;
   const how = reduce

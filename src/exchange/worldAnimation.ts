@@ -60,8 +60,9 @@ export interface OrientationTrack extends TrackBase {
 /**
  * A Transform's world orientation while an interpolator turns it: its parents' rotations
  * composed, root first, W(t) = R_root(t) · … · R_parent(t) · q(t), each parent's rotation that of
- * the interpolator routed to it at the same time (its TimeSensor's cycle, looping if it loops;
- * the clocks taken to start together, as at a world's load), or its fixed rotation; in the lab's
+ * the interpolator routed to it at the same time (the one on the same TimeSensor when several
+ * are; its cycle, looping if it loops; the clocks taken to start together, as at a world's load),
+ * or its fixed rotation; in the lab's
  * axes. Sampled at every key time of the chain and between them until slerp is within
  * CUBIC_FIT_RAD of W (a product of slerps is not a slerp).
  */
@@ -412,8 +413,14 @@ function playedAt(track: OrientationTrack, raw: readonly Quat[], loop: boolean, 
 function withWorldOrientations(
   tracks: InterpolatorTrack[], extras: ReadonlyMap<OrientationTrack, TrackExtras>, parent: ReadonlyMap<GraphNode, GraphNode | null>, angleUnit: number,
 ): void {
-  const byTransform = new Map<GraphNode, OrientationTrack>();
-  for (const [track, extra] of extras) if (extra.turned && !byTransform.has(extra.turned)) byTransform.set(extra.turned, track);
+  // Several interpolators may turn one Transform (an H-Anim figure's stand, walk and run): a
+  // parent is played by the one on the same TimeSensor, else the first.
+  const byTransform = new Map<GraphNode, OrientationTrack[]>();
+  for (const [track, extra] of extras) if (extra.turned) byTransform.set(extra.turned, [...(byTransform.get(extra.turned) ?? []), track]);
+  const turning = (n: GraphNode, track: OrientationTrack): OrientationTrack | null => {
+    const list = byTransform.get(n);
+    return list ? list.find((p) => p.clock !== null && p.clock === track.clock) ?? list[0]! : null;
+  };
   const toLab = labFromYUpParent(IDENTITY);
   tracks.forEach((track, index) => {
     if (track.kind !== 'orientation') return;
@@ -422,7 +429,7 @@ function withWorldOrientations(
     const chain: GraphNode[] = [own.turned];
     for (let up = parent.get(own.turned) ?? null; up; up = parent.get(up) ?? null) if (up.type === 'Transform') chain.unshift(up);
     const world = (): WorldOrientation => {
-      const players = chain.map((n) => (n === own.turned ? track : byTransform.get(n) ?? null));
+      const players = chain.map((n) => (n === own.turned ? track : turning(n, track)));
       const statics = chain.map((n) => rotationOf(n, angleUnit));
       const curve = (t: number): Quat => {
         let q = IDENTITY;

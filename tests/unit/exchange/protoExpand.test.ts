@@ -266,4 +266,15 @@ ROUTE ElbowTurn.value_changed TO Elbow.set_rotation
     if (!local.ok) throw new Error(local.error);
     expect(angleBetween(local.input.keyframes!.at(-1)!.q as never, b.input.keyframes!.at(-1)!.q as never)).toBeGreaterThan(0.5);
   });
+
+  it('plays a parent turned by several interpolators by the one on the same TimeSensor', () => {
+    const text = WORLD
+      .replace('DEF ArmTurn', 'DEF Hold TimeSensor { cycleInterval 5 loop TRUE }\nDEF ArmHold OrientationInterpolator { key [ 0 1 ] keyValue [ 0 0 1 3, 0 0 1 3 ] }\nROUTE Hold.fraction_changed TO ArmHold.set_fraction\nROUTE ArmHold.value_changed TO Arm.set_rotation\nDEF ArmTurn')
+      .replace('ROUTE ArmClock.fraction_changed TO ArmTurn.set_fraction', 'ROUTE ElbowClock.fraction_changed TO ArmTurn.set_fraction');
+    const b = buildImport(read(text), defaultScene(), { track: 'ElbowTurn', space: 'world' });
+    if (!b.ok) throw new Error(b.error);
+    // ArmTurn now runs on the elbow's 1 s clock: at 1 s it has turned 2 rad about x.
+    const expected = reexpress(multiply(fromAxisAngle(vec3(1, 0, 0), 2), fromAxisAngle(vec3(0, 1, 0), 1.8)), conjugate(Y_UP_FROM_LAB));
+    expect(angleBetween(b.input.keyframes!.at(-1)!.q as never, expected)).toBeLessThan(1e-9);
+  });
 });

@@ -104,3 +104,18 @@ describe('glTF Sample Assets: AnimatedTriangle, a .gltf with separate .bin files
     expect(read.ok).toBe(true);
   });
 });
+
+describe('NancyPrototypes.wrl: a joint’s world orientation', () => {
+  it('plays each parent joint by its interpolator on the same TimeSensor (stand, walk, run and jump all turn the same joints)', () => {
+    const read = readTracks(fixture('xj3d/NancyPrototypes.wrl'));
+    if (!read.ok) throw new Error(read.error);
+    const built = buildImport(read.file, defaultScene(), { track: 'r_kneeRotInterp_BasicWalk', space: 'world', eulerFilter: true });
+    if (!built.ok) throw new Error(built.error);
+    expect(built.report.spaceText).toBe('world orientation: the parent chain composed (Humanoid.HumanoidTransform → hanim_HumanoidRoot.JointTransform → hanim_sacroiliac.JointTransform → hanim_r_hip.JointTransform → hanim_r_knee.JointTransform), in the lab\'s axes');
+    const note = built.report.notes.find((n) => n.startsWith('world orientation'))!;
+    expect(note).toMatch(/^world orientation: the animated parents \(hanim_HumanoidRoot\.JointTransform, hanim_sacroiliac\.JointTransform, hanim_r_hip\.JointTransform\) played at the same times as this one/);
+    // Stand, walk, run and jump interpolators all turn the hip; the walk's (the same TimeSensor as the knee's) is played.
+    expect(built.report.worstErrorDeg).toBeLessThanOrEqual(0.5);
+    expect(built.report.notes.some((n) => n.startsWith('rotations re-expressed'))).toBe(false);
+  });
+});
