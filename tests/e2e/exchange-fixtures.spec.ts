@@ -91,6 +91,26 @@ test.describe('real worlds with prototypes in X_ITE', () => {
   }
 });
 
+test('H-Anim Nancy: the right knee’s world orientation (five Transforms through the Joint PROTOs, three of them walking) plays in X_ITE as the lab imports it', async ({ app, page, context }) => {
+  test.slow();
+  await app.open();
+  const data = await fixture('xj3d/NancyPrototypes.wrl');
+  const report = await importFile(page, 'NancyPrototypes.wrl', data, 'r_kneeRotInterp_BasicWalk', 'world', true);
+  const chain = ['Humanoid/HumanoidTransform', 'hanim_HumanoidRoot/JointTransform', 'hanim_sacroiliac/JointTransform', 'hanim_r_hip/JointTransform', 'hanim_r_knee/JointTransform'];
+  expect(report.spaceText).toBe(`world orientation: the parent chain composed (${chain.map((c) => c.replace('/', '.')).join(' → ')}), in the lab's axes`);
+  expect(report.worstErrorDeg).toBeLessThanOrEqual(report.toleranceDeg);
+  const player = await openPlayer(context);
+  const samples = await player.playWorld(data.toString('utf8'), 'Walk_Time', chain, 12, true);
+  const lab = await labAt(page, samples.map((s) => s.fraction * 2));
+  const worlds = samples.map((s) => chain.reduce<Q>((q, c) => mul(q, s.rotations[c]!), [1, 0, 0, 0]));
+  const errors = worlds.map((w, i) => angleBetween(w, inFile(lab[i]!)));
+  console.log(`X_ITE Nancy right knee world orientation against the import: max error ${Math.max(...errors)} rad over ${samples.length} frames (reported ${report.worstErrorDeg}°)`);
+  expect(Math.max(...errors)).toBeLessThan((report.worstErrorDeg * Math.PI) / 180 + KEYS_TOLERANCE_RAD);
+  // The parents walk too: the world orientation is not the knee's own rotation.
+  expect(Math.max(...samples.map((s, i) => angleBetween(worlds[i]!, s.rotations[chain[4]!]!)))).toBeGreaterThan(0.05);
+  await player.page.close();
+});
+
 test.describe('a real glTF skin in three’s GLTFLoader and AnimationMixer', () => {
   test('RiggedSimple: the child joint’s local rotation and its world orientation (animated parent) play as the lab imports them', async ({ app, page }) => {
     test.slow();
