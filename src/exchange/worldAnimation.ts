@@ -17,14 +17,18 @@
 // angle) about (x, y, z), the quaternion [cos θ/2, n sin θ/2] (conventions in
 // src/math/types.ts); θ > π keeps its sign (−q's way of writing the same turn). `0 0 0 0` is the
 // identity, as players read it; a zero axis with a non-zero angle is refused.
-import { fromAxisAngle, IDENTITY, multiply, type Quat, type Vec3 } from '../math';
+import { fromAxisAngle, IDENTITY, multiply, slerp, type Quat, type Vec3 } from '../math';
 import { labFromYUpParent, reexpress } from './basis';
-import { ParseError, quoteToken, type Atom, type GraphField, type GraphNode, type SceneGraph } from './sceneGraph';
+import { sampleCurve } from './gltfImport';
+import { expandPrototypes } from './protoExpand';
+import { ParseError, quoteToken, type Atom, type GraphField, type GraphNode, type InstanceScope, type SceneGraph } from './sceneGraph';
 import { toNumber } from './vrmlSyntax';
 
 interface TrackBase {
-  /** The DEF name, or null when the node has none. */
+  /** The DEF name (inside a prototype instance, the instance's path and the DEF name: Rotor@40.I), or null when the node has none. */
   readonly name: string | null;
+  /** Inside a prototype instance: which one, in words; null outside prototypes. */
+  readonly scope: string | null;
   /** Line of the node, 1-based. */
   readonly line: number;
   /** The keys as written: fractions of the cycle. */
@@ -47,6 +51,27 @@ export interface OrientationTrack extends TrackBase {
   readonly values: readonly Quat[];
   /** True when the values were turned from the file's axes into the lab's. */
   readonly reexpressed: boolean;
+  /** The Transforms from the world's root to the one it turns (DEF names, or Transform@line); empty when it turns none. */
+  readonly chain: readonly string[];
+  /** The turned Transform's world orientation over the track (see worldOrientation); null when it turns no Transform. */
+  readonly world: (() => WorldOrientation) | null;
+}
+
+/**
+ * A Transform's world orientation while an interpolator turns it: its parents' rotations
+ * composed, root first, W(t) = R_root(t) · … · R_parent(t) · q(t), each parent's rotation that of
+ * the interpolator routed to it at the same time (the one on the same TimeSensor when several
+ * are; its cycle, looping if it loops; the clocks taken to start together, as at a world's load),
+ * or its fixed rotation; in the lab's
+ * axes. Sampled at every key time of the chain and between them until slerp is within
+ * CUBIC_FIT_RAD of W (a product of slerps is not a slerp).
+ */
+export interface WorldOrientation {
+  readonly times: readonly number[];
+  readonly values: readonly Quat[];
+  readonly curve: (time: number) => Quat;
+  /** The Transforms of the chain that an interpolator turns (the track's own included). */
+  readonly animated: readonly string[];
 }
 
 export interface PositionTrack extends TrackBase {
@@ -59,6 +84,7 @@ export interface BrokenTrack {
   readonly kind: 'broken';
   readonly type: string;
   readonly name: string | null;
+  readonly scope: string | null;
   readonly line: number;
   /** What is wrong, and the line where it is. */
   readonly error: string;
@@ -172,44 +198,70 @@ function countLabel(counts: Map<string, number>): string {
 }
 
 /**
- * When a world offers no track, a prototype may say why, at its line: an interpolator inside it
- * (not expanded), or an EXTERNPROTO (defined in another file, not loaded). Throws if so.
+ * When a world offers no track, a prototype may say why, at its line: an interpolator inside one
+ * that is never instanced, or an EXTERNPROTO (defined in another file, not loaded). Throws if so.
  */
 function explainNoTrack(graph: SceneGraph): void {
-  const inside = graph.prototypes.find((p) => p.interpolator);
-  if (inside) {
+  const unused = graph.expansion?.unused[0];
+  if (unused) {
     throw new ParseError(
-      `the ${inside.interpolator!.type} on line ${inside.interpolator!.line} is inside ${inside.keyword} ${inside.name}, a prototype the lab does not expand; only interpolators outside prototypes are read`,
-      inside.line,
+      `the ${unused.interpolator!.type} on line ${unused.interpolator!.line} is inside ${unused.keyword} ${unused.name}, which this world declares but never instances; a player plays only instances`,
+      unused.line,
     );
   }
-  const external = graph.prototypes.find((p) => p.external);
+  const external = findExternal(graph.prototypes);
   if (external) {
     throw new ParseError(
-      `${external.keyword} ${external.name} is defined in another file, which the lab does not load; no interpolator is found outside it`,
+      `${external.keyword} ${external.name} is defined in another file, which the lab does not load (it is not expanded); no interpolator is found outside it`,
       external.line,
     );
   }
+}
+
+function findExternal(protos: SceneGraph['prototypes']): SceneGraph['prototypes'][number] | null {
+  for (const p of protos) {
+    if (p.external) return p;
+    const inner = findExternal(p.protos);
+    if (inner) return inner;
+  }
+  return null;
+}
+
+/** A node's name for picking, and its instance in words. */
+function naming(node: GraphNode): { name: string | null; scope: string | null } {
+  const where: InstanceScope | undefined = node.scope;
+  if (!where) return { name: node.def, scope: null };
+  return { name: node.def ? `${where.path}.${node.def}` : null, scope: where.text };
 }
 
 /**
  * One interpolator's track: its keys, timed by the TimeSensor routed in, its values in the lab's
  * axes. Marks the ROUTEs it uses in `used`. Throws ParseError with the line of its first problem.
  */
+/** What the world-orientation pass needs of a track: the Transform it turns, its values as written, whether its clock loops. */
+interface TrackExtras {
+  readonly turned: GraphNode | null;
+  readonly raw: readonly Quat[];
+  readonly loop: boolean;
+}
+
 function readTrack(
-  graph: SceneGraph, node: GraphNode, used: Set<number>, parentWorld: (node: GraphNode) => Quat,
+  graph: SceneGraph, node: GraphNode, used: Set<number>, parentWorld: (node: GraphNode) => Quat, extras: Map<OrientationTrack, TrackExtras>,
 ): OrientationTrack | PositionTrack {
   const notes: string[] = [];
   const type = node.type as InterpolatorType;
   const { fractions, values } = readKeys(node, type, graph.angleUnit);
-  const label = node.def ? `${type} ${node.def}` : `the ${type} on line ${node.line}`;
+  const { name, scope } = naming(node);
+  const label = name ? `${type} ${name}` : `the ${type} on line ${node.line}`;
   let cycleInterval = 1;
   let clock: string | null = null;
   let target: string | null = null;
   let frame: Quat | null = null;
+  let turned: GraphNode | null = null;
+  let loops = false;
   graph.routes.forEach((route, index) => {
-    const from = graph.defs.get(route.fromNode);
-    const to = graph.defs.get(route.toNode);
+    const from = route.from ?? graph.defs.get(route.fromNode);
+    const to = route.to ?? graph.defs.get(route.toNode);
     if (to === node && route.toField === 'set_fraction' && from?.type === 'TimeSensor' && route.fromField === 'fraction_changed') {
       used.add(index);
       if (clock !== null) {
@@ -221,13 +273,17 @@ function readTrack(
       cycleInterval = interval ? single(interval, `the cycleInterval of TimeSensor ${clock}`) : 1;
       if (!(cycleInterval > 0)) throw new ParseError(`TimeSensor ${clock} has cycleInterval ${cycleInterval}; it must be positive`, interval!.line);
       const loop = from.fields.get('loop');
+      loops = loop !== undefined && bool(loop.atoms) === true;
       if (loop && bool(loop.atoms) === false) notes.push(`TimeSensor ${clock} has loop FALSE: a player runs its cycle once`);
+    } else if (to === node && from && /^(set_)?(keyValue|key)$/.test(route.toField)) {
+      notes.push(`${from.type} ${from.def ?? `on line ${from.line}`} sets the ${route.toField.replace(/^set_/, '')} of ${label} while playing (ROUTE on line ${route.line}); the lab reads it as written`);
     } else if (from === node && route.fromField === 'value_changed' && to) {
       used.add(index);
       if (target !== null) return;
       target = `${route.toNode}.${route.toField}`;
       const field = route.toField.replace(/^set_/, '');
       if (type === 'OrientationInterpolator' && (field === 'rotation' || field === 'orientation')) frame = labFromYUpParent(parentWorld(to));
+      if (type === 'OrientationInterpolator' && field === 'rotation' && to.type === 'Transform') turned = to;
     }
   });
   const times = fractions.map((f) => f * cycleInterval);
@@ -235,19 +291,24 @@ function readTrack(
     notes.push(`${label} has keys outside 0…1, which its TimeSensor never reaches; the lab plays them all`);
   }
   if (type === 'PositionInterpolator') {
-    return { kind: 'position', name: node.def, line: node.line, fractions, cycleInterval, clock, times, target, notes, values: values as Vec3[] };
+    return { kind: 'position', name, scope, line: node.line, fractions, cycleInterval, clock, times, target, notes, values: values as Vec3[] };
   }
   const quats = values as Quat[];
   const f = frame as Quat | null;
-  return {
-    kind: 'orientation', name: node.def, line: node.line, fractions, cycleInterval, clock, times, target, notes,
+  const track: OrientationTrack = {
+    kind: 'orientation', name, scope, line: node.line, fractions, cycleInterval, clock, times, target, notes,
     values: f ? quats.map((q) => reexpress(q, f)) : quats,
     reexpressed: f !== null && Math.abs(Math.abs(f.w) - 1) > SAME_AXES,
+    chain: [],
+    world: null,
   };
+  extras.set(track, { turned, raw: quats, loop: loops });
+  return track;
 }
 
 /** The animation a world plays. Throws ParseError with the line of the problem when it offers no track. */
-export function readAnimation(graph: SceneGraph): WorldAnimation {
+export function readAnimation(parsed: SceneGraph): WorldAnimation {
+  const graph = expandPrototypes(parsed);
   // Every node once, with its first parent (where it is DEF'd; a USE elsewhere shares it).
   const parent = new Map<GraphNode, GraphNode | null>();
   const order: GraphNode[] = [];
@@ -288,27 +349,37 @@ export function readAnimation(graph: SceneGraph): WorldAnimation {
   const used = new Set<number>();
   const unusedRoutes: number[] = [];
   const tracks: InterpolatorTrack[] = [];
+  const extras = new Map<OrientationTrack, TrackExtras>();
   for (const node of order) {
     if (!(node.type in INTERPOLATORS)) continue;
     try {
-      tracks.push(readTrack(graph, node, used, parentWorld));
+      tracks.push(readTrack(graph, node, used, parentWorld, extras));
     } catch (error) {
       if (!(error instanceof ParseError)) throw error;
-      tracks.push({ kind: 'broken', type: node.type, name: node.def, line: node.line, error: error.message, errorLine: error.line });
+      tracks.push({ kind: 'broken', type: node.type, ...naming(node), line: node.line, error: error.message, errorLine: error.line });
     }
   }
+  withWorldOrientations(tracks, extras, parent, graph.angleUnit);
   const readable = tracks.filter((t) => t.kind !== 'broken');
   const broken = tracks.find((t): t is BrokenTrack => t.kind === 'broken');
   // Nothing to offer: the first broken interpolator's error, else why none was found.
   if (readable.length === 0 && broken) throw new ParseError(broken.error, broken.errorLine);
   if (readable.length === 0) explainNoTrack(graph);
-  for (const p of graph.prototypes) {
-    if (p.interpolator) ignored.push(`the ${p.interpolator.type} on line ${p.interpolator.line}, inside ${p.keyword} ${p.name} (line ${p.line}): the lab does not expand prototypes`);
+  const expansion = graph.expansion!;
+  for (const p of expansion.unused) {
+    ignored.push(`the ${p.interpolator!.type} on line ${p.interpolator!.line}, inside ${p.keyword} ${p.name} (line ${p.line}), which is never instanced`);
   }
+  for (const [name, count] of expansion.external) {
+    ignored.push(`${count === 1 ? 'an instance' : `${count} instances`} of ${name}, an EXTERNPROTO defined in another file, which the lab does not load`);
+  }
+  if (expansion.unknownFields.length > 0) ignored.push(`instance fields not in their prototype's interface: ${expansion.unknownFields.join('; ')}`);
+  if (expansion.instances.size > 0) notes.push(`prototypes expanded as players expand them: ${countLabel(new Map(expansion.instances))}`);
   graph.routes.forEach((route, index) => {
     if (used.has(index)) return;
-    if (!graph.defs.has(route.fromNode) || !graph.defs.has(route.toNode)) {
-      const missing = graph.defs.has(route.fromNode) ? route.toNode : route.fromNode;
+    const fromKnown = route.from ?? graph.defs.get(route.fromNode);
+    const toKnown = route.to ?? graph.defs.get(route.toNode);
+    if (!fromKnown || !toKnown) {
+      const missing = fromKnown ? route.toNode : route.fromNode;
       ignored.push(`the ROUTE on line ${route.line}, whose node ${missing} is not defined in this file`);
     } else {
       unusedRoutes.push(route.line);
@@ -318,4 +389,75 @@ export function readAnimation(graph: SceneGraph): WorldAnimation {
     ignored.push(`${unusedRoutes.length} ROUTE${unusedRoutes.length === 1 ? '' : 's'} not timing or carrying an interpolator (line${unusedRoutes.length === 1 ? '' : 's'} ${unusedRoutes.join(', ')})`);
   }
   return { tracks, ignored, notes };
+}
+
+/** A Transform's name in a chain: its DEF name (with its instance's path), or Transform@line. */
+function transformName(node: GraphNode): string {
+  return naming(node).name ?? `${node.type}@${node.line}`;
+}
+
+/** An interpolator's value at time t (s) as a player plays it: its keys slerped the short way, its cycle repeating if its clock loops. */
+function playedAt(track: OrientationTrack, raw: readonly Quat[], loop: boolean, time: number): Quat {
+  let f = time / track.cycleInterval;
+  if (loop && f > 1) f -= Math.floor(f);
+  const keys = track.fractions;
+  const n = keys.length;
+  if (f <= keys[0]!) return raw[0]!;
+  if (f >= keys[n - 1]!) return raw[n - 1]!;
+  let k = 0;
+  while (keys[k + 1]! <= f) k++;
+  return slerp(raw[k]!, raw[k + 1]!, (f - keys[k]!) / (keys[k + 1]! - keys[k]!), 'shortest');
+}
+
+/** Gives each orientation track that turns a Transform its chain and world orientation (replacing it in `tracks`). */
+function withWorldOrientations(
+  tracks: InterpolatorTrack[], extras: ReadonlyMap<OrientationTrack, TrackExtras>, parent: ReadonlyMap<GraphNode, GraphNode | null>, angleUnit: number,
+): void {
+  // Several interpolators may turn one Transform (an H-Anim figure's stand, walk and run): a
+  // parent is played by the one on the same TimeSensor, else the first.
+  const byTransform = new Map<GraphNode, OrientationTrack[]>();
+  for (const [track, extra] of extras) if (extra.turned) byTransform.set(extra.turned, [...(byTransform.get(extra.turned) ?? []), track]);
+  const turning = (n: GraphNode, track: OrientationTrack): OrientationTrack | null => {
+    const list = byTransform.get(n);
+    return list ? list.find((p) => p.clock !== null && p.clock === track.clock) ?? list[0]! : null;
+  };
+  const toLab = labFromYUpParent(IDENTITY);
+  tracks.forEach((track, index) => {
+    if (track.kind !== 'orientation') return;
+    const own = extras.get(track)!;
+    if (!own.turned) return;
+    const chain: GraphNode[] = [own.turned];
+    for (let up = parent.get(own.turned) ?? null; up; up = parent.get(up) ?? null) if (up.type === 'Transform') chain.unshift(up);
+    const world = (): WorldOrientation => {
+      const players = chain.map((n) => (n === own.turned ? track : turning(n, track)));
+      const statics = chain.map((n) => rotationOf(n, angleUnit));
+      const curve = (t: number): Quat => {
+        let q = IDENTITY;
+        chain.forEach((_, k) => {
+          const p = players[k];
+          q = multiply(q, p ? playedAt(p, extras.get(p)!.raw, p === track ? false : extras.get(p)!.loop, t) : statics[k]!);
+        });
+        return reexpress(q, toLab);
+      };
+      const t0 = track.times[0]!, t1 = track.times[track.times.length - 1]!;
+      const keyTimes = new Set<number>(track.times);
+      for (const p of players) {
+        if (!p || p === track) continue;
+        const cycle = p.cycleInterval;
+        const loop = extras.get(p)!.loop;
+        for (let start = 0; start <= t1; start += cycle) {
+          for (const f of p.fractions) {
+            const t = start + f * cycle;
+            if (t > t0 && t < t1) keyTimes.add(t);
+          }
+          if (!loop || keyTimes.size > 100_000) break;
+        }
+      }
+      const times = [...keyTimes].sort((a, b) => a - b);
+      const out = { times: [times[0]!], values: [curve(times[0]!)] };
+      for (let k = 0; k + 1 < times.length; k++) sampleCurve(curve, times[k]!, out.values[out.values.length - 1]!, times[k + 1]!, curve(times[k + 1]!), 0, out);
+      return { times: out.times, values: out.values, curve, animated: chain.filter((n, k) => players[k]).map(transformName) };
+    };
+    tracks[index] = { ...track, chain: chain.map(transformName), world };
+  });
 }
