@@ -32,12 +32,20 @@ export function mountViewSwitcher(views: HTMLElement, lessons: LessonController)
   }
   show('gimbal');
 
+  // With a lesson open a phone puts the lesson right after its view (styles.css, .lesson-open);
+  // a lesson opened later starts at its title, just below the view.
   let lesson: string | undefined;
+  let started = false;
   lessons.subscribe((at) => {
     if (at.lesson?.id === lesson) return;
     lesson = at.lesson?.id;
+    views.parentElement?.classList.toggle('lesson-open', lesson !== undefined);
     const first = at.lesson?.views[0];
     if (first) show(first);
+    if (started && lesson !== undefined && getComputedStyle(views).position === 'sticky') {
+      requestAnimationFrame(() => document.getElementById('lesson-title')?.scrollIntoView({ block: 'start' }));
+    }
+    started = true;
   });
 }
 

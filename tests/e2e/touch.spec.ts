@@ -1,29 +1,13 @@
-// Touch on a phone: one finger turns a ring of the rig, orbits a view's camera, and scrubs
-// the timeline (the scrubber and the plots). Touches go in through the browser's own input
-// pipeline (CDP Input.dispatchTouchEvent), so the page sees what a finger makes: touch
-// events and pointer events of pointerType "touch".
-import type { CDPSession, Page } from '@playwright/test';
+// Touch on a phone, where the page scrolls: one finger on a view scrolls the page (and says
+// that two fingers turn it), two fingers turn a ring of the rig or orbit a view's camera, and
+// one finger scrubs the timeline (the scrubber and the plots). Touches go in through the
+// browser's own input pipeline (./touchInput.ts).
+import type { Page } from '@playwright/test';
 import { outerRingPoint } from './rigScreen';
+import { drag, swipe, twoFingers } from './touchInput';
 import { test, expect, THREE_KEYS } from './fixtures';
 
 test.use({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true, colorScheme: 'dark' });
-
-/** Moves in a drag: enough for the browser to see a drag, not a tap. */
-const DRAG_STEPS = 8;
-
-interface Point { readonly x: number; readonly y: number }
-
-/** One finger down at `from`, along to `to` in steps, and up. */
-async function swipe(cdp: CDPSession, from: Point, to: Point): Promise<void> {
-  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: from.x, y: from.y }] });
-  for (let i = 1; i <= DRAG_STEPS; i++) {
-    const f = i / DRAG_STEPS;
-    await cdp.send('Input.dispatchTouchEvent', {
-      type: 'touchMove', touchPoints: [{ x: from.x + (to.x - from.x) * f, y: from.y + (to.y - from.y) * f }],
-    });
-  }
-  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
-}
 
 async function setScene(page: Page, scene: object): Promise<void> {
   await page.evaluate((s) => window.gimbalLab.setScene(s as Parameters<typeof window.gimbalLab.setScene>[0]), scene);
@@ -48,7 +32,7 @@ async function recordPointerTypes(page: Page, selector: string): Promise<void> {
 const pointerTypes = (page: Page) => page.evaluate(() => (window as unknown as { pointerTypes: string[] }).pointerTypes);
 
 test.describe('touch on a phone', () => {
-  test('a finger on a ring turns it (one undo step), and the camera stays', async ({ app, page }) => {
+  test('two fingers on a ring turn it (one undo step), and the camera stays', async ({ app, page }) => {
     await app.open();
     await page.evaluate(() => window.gimbalLab.setScene({ order: 'XYZ', keyframes: [{ time: 0, euler: [0, 0, 0] }, { time: 1, euler: [10, 20, 30] }], time: 0 }));
     const view = await showView(page, 'Rig', 'view-gimbal');
@@ -57,8 +41,11 @@ test.describe('touch on a phone', () => {
     const box = (await view.boundingBox())!;
     const at = outerRingPoint(box);
     const cdp = await page.context().newCDPSession(page);
-    await swipe(cdp, at, { x: at.x, y: at.y + 50 });
-    expect(await pointerTypes(page)).toEqual(['touch']);
+    const scrolled = await page.evaluate(() => scrollY);
+    // Two fingers along the hoop, the first on it.
+    await drag(cdp, [at, { x: at.x + 30, y: at.y }], { x: 0, y: 50 });
+    expect(await pointerTypes(page)).toEqual(['touch', 'touch']);
+    expect(await page.evaluate(() => scrollY)).toBe(scrolled);
     await expect.poll(async () => (await app.state()).keyframes[0]!.euler[0]).toBeGreaterThan(5);
     const [a, b, c] = (await app.state()).keyframes[0]!.euler;
     expect([b, c]).toEqual([0, 0]);
@@ -67,7 +54,7 @@ test.describe('touch on a phone', () => {
     expect((await app.state()).keyframes[0]!.euler).toEqual([0, 0, 0]);
   });
 
-  test('a finger on the stage orbits its camera and changes nothing in the scene', async ({ app, page }) => {
+  test('two fingers on the stage orbit its camera and change nothing in the scene', async ({ app, page }) => {
     await app.open();
     await setScene(page, THREE_KEYS);
     const view = await showView(page, 'Stage', 'view-stage');
@@ -80,15 +67,45 @@ test.describe('touch on a phone', () => {
     const frames = await page.evaluate(() => window.gimbalLab.stats().framesRendered);
     await recordPointerTypes(page, '#view-stage');
     const cdp = await page.context().newCDPSession(page);
+    const scrolled = await page.evaluate(() => scrollY);
     // Across the middle of the view, clear of its toolbar and legend.
-    await swipe(cdp, { x: box.x + box.width * 0.3, y: box.y + box.height * 0.45 }, { x: box.x + box.width * 0.7, y: box.y + box.height * 0.45 });
-    expect(await pointerTypes(page)).toEqual(['touch']);
+    await twoFingers(cdp, { x: box.x + box.width * 0.3, y: box.y + box.height * 0.45 }, { x: box.width * 0.4, y: 0 });
+    expect(await pointerTypes(page)).toEqual(['touch', 'touch']);
+    expect(await page.evaluate(() => scrollY)).toBe(scrolled);
     // The camera moved: frames were drawn for it, and the view looks different.
     await expect.poll(() => page.evaluate(() => window.gimbalLab.stats().framesRendered)).toBeGreaterThan(frames);
     await expect.poll(async () => Buffer.compare(await view.screenshot(), still)).not.toBe(0);
     const after = await app.state();
     expect(after.keyframes).toEqual(before.keyframes);
     expect(after.time).toBe(before.time);
+  });
+
+  test('one finger on a view scrolls the page, turns nothing, and says that two fingers turn it', async ({ app, page }) => {
+    await app.open();
+    await setScene(page, THREE_KEYS);
+    const cdp = await page.context().newCDPSession(page);
+    for (const [name, id, words] of [['Rig', 'view-gimbal', 'Two fingers turn a ring or the view'], ['Stage', 'view-stage', 'Two fingers turn the view']] as const) {
+      const view = await showView(page, name, id);
+      await page.evaluate(() => scrollTo(0, 0));
+      const box = (await view.boundingBox())!;
+      const before = await app.state();
+      const shot = await view.screenshot();
+      const hint = view.locator('.view-touch-hint');
+      await expect(hint).toBeHidden();
+      // Upwards from low in the view, through the rig's rings (or the stage's bodies).
+      const at = id === 'view-gimbal' ? outerRingPoint(box) : { x: box.x + box.width * 0.3, y: box.y + box.height * 0.45 };
+      await swipe(cdp, at, { x: at.x, y: at.y - 150 });
+      await expect.poll(() => page.evaluate(() => scrollY)).toBeGreaterThan(60);
+      await expect(hint).toHaveText(words);
+      await expect(hint).toBeVisible();
+      const after = await app.state();
+      expect(after.keyframes).toEqual(before.keyframes);
+      expect(after.time).toBe(before.time);
+      // The camera did not move: the view looks as it did (the hint aside) once the hint is gone.
+      await expect(hint).toBeHidden();
+      await page.evaluate(() => scrollTo(0, 0));
+      await expect.poll(async () => Buffer.compare(await view.screenshot(), shot)).toBe(0);
+    }
   });
 
   test('a finger scrubs the timeline, and seeks on the plots', async ({ app, page }) => {

@@ -110,7 +110,20 @@ export class TaskCard {
     this.renderStatus();
     this.renderHints(challenge.hints, session);
     // Focus follows the verdict: Next after a final one, the first field for a second try.
-    if (before && before.phase === 'asking' && !asking) this.next.focus();
+    // The verdict and what it reveals are brought into view (on a phone, below the pinned view).
+    if (before && before.phase === 'asking' && !asking) {
+      this.next.focus({ preventScroll: true });
+      this.revealInView();
+    } else if (before && before.phase === 'asking' && session.verdict === 'retry' && before.feedback !== session.feedback) {
+      this.revealInView();
+    }
+  }
+
+  /** Scrolls the least that shows the verdict, the worked solution and Next together. */
+  private revealInView(): void {
+    const end = this.solution.hidden ? this.feedback : this.solution;
+    const behavior = matchMedia('(prefers-reduced-motion: reduce)').matches ? 'auto' : 'smooth';
+    end.scrollIntoView({ block: 'nearest', behavior });
   }
 
   renderStatus(): void {

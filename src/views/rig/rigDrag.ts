@@ -1,18 +1,22 @@
 // Turning a ring by dragging it: a press on a hoop starts a gesture (one undo step), the
 // pointer's travel along the hoop's on-screen direction of motion becomes the ring's angle,
-// and the release ends the gesture. The angle goes through ViewIntents.setRigAngle, like the
+// and the release ends the gesture. Where one finger scrolls the page (./touchGestures.ts),
+// a ring turns under two fingers: the drag follows the finger that is on it. The angle goes through ViewIntents.setRigAngle, like the
 // rig panel's sliders; the camera stays still while a ring is held.
 import * as THREE from 'three';
 import { rigState } from '../../model/rigState';
 import { DEG } from '../../model/scene';
 import type { GestureId } from '../../model/store';
 import type { StateSource, ViewIntents } from '../intents';
+import { fingerScrolls } from '../touchGestures';
 import { axisVector, type Ring } from './rigParts';
 
 /** Ring drags: screen pixels per radian never fall below this, so a hoop seen edge-on still turns. */
 const MIN_DRAG_PX_PER_RAD = 90;
 /** Angles from a drag are stored to this many decimals: finer than a pixel, tidy in the fields. */
 const DRAG_DECIMALS = 2;
+
+interface ScreenPoint { readonly clientX: number; readonly clientY: number }
 
 interface Drag {
   readonly pointerId: number;
@@ -27,6 +31,8 @@ interface Drag {
 
 export class RingDrag {
   private drag: Drag | null = null;
+  /** Fingers on the view where one finger scrolls the page: where each is now. */
+  private readonly fingers = new Map<number, ScreenPoint>();
   private readonly raycaster = new THREE.Raycaster();
 
   constructor(
@@ -45,12 +51,12 @@ export class RingDrag {
     element.addEventListener('pointercancel', this.onPointerUp);
   }
 
-  private pointer(event: PointerEvent): THREE.Vector2 {
+  private pointer(event: ScreenPoint): THREE.Vector2 {
     const rect = this.element.getBoundingClientRect();
     return new THREE.Vector2(((event.clientX - rect.left) / rect.width) * 2 - 1, -((event.clientY - rect.top) / rect.height) * 2 + 1);
   }
 
-  private hitRing(event: PointerEvent): { ring: 0 | 1 | 2; point: THREE.Vector3 } | null {
+  private hitRing(event: ScreenPoint): { ring: 0 | 1 | 2; point: THREE.Vector3 } | null {
     this.raycaster.setFromCamera(this.pointer(event), this.camera);
     const hits = this.raycaster.intersectObjects(this.rings.map((r) => r.mesh), false);
     const first = hits[0];
@@ -80,7 +86,16 @@ export class RingDrag {
 
   private readonly onPointerDown = (event: PointerEvent): void => {
     if (event.button !== 0 || this.drag || !this.enabled()) return;
-    const hit = this.hitRing(event);
+    let grab: { pointerId: number; at: ScreenPoint } = { pointerId: event.pointerId, at: event };
+    if (event.pointerType === 'touch' && fingerScrolls(this.element)) {
+      // One finger is the page's: the second finger decides, and the finger on a ring drags it.
+      this.fingers.set(event.pointerId, { clientX: event.clientX, clientY: event.clientY });
+      if (this.fingers.size !== 2) return;
+      const onRing = [...this.fingers].find(([, at]) => this.hitRing(at) !== null);
+      if (!onRing) return;
+      grab = { pointerId: onRing[0], at: onRing[1] };
+    }
+    const hit = this.hitRing(grab.at);
     if (!hit) return;
     // The press turns a ring, so the camera stays still.
     event.stopImmediatePropagation();
@@ -93,14 +108,15 @@ export class RingDrag {
     const gesture = this.intents.beginGesture();
     const startAngle = rig.angles[spec.angle];
     this.drag = {
-      pointerId: event.pointerId, angleIndex: spec.angle, startAngle, startX: event.clientX, startY: event.clientY,
+      pointerId: grab.pointerId, angleIndex: spec.angle, startAngle, startX: grab.at.clientX, startY: grab.at.clientY,
       direction, pxPerRad, gesture,
     };
-    this.element.setPointerCapture(event.pointerId);
+    this.element.setPointerCapture(grab.pointerId);
     this.element.classList.add('is-dragging-ring');
   };
 
   private readonly onPointerMove = (event: PointerEvent): void => {
+    if (this.fingers.has(event.pointerId)) this.fingers.set(event.pointerId, { clientX: event.clientX, clientY: event.clientY });
     const drag = this.drag;
     if (!drag) {
       if (event.pointerType === 'mouse' && event.buttons === 0) this.element.classList.toggle('is-over-ring', this.hitRing(event) !== null);
@@ -113,6 +129,7 @@ export class RingDrag {
   };
 
   private readonly onPointerUp = (event: PointerEvent): void => {
+    this.fingers.delete(event.pointerId);
     const drag = this.drag;
     if (!drag || event.pointerId !== drag.pointerId) return;
     this.drag = null;

@@ -17,6 +17,7 @@ import { lockPassStep, lockPassText, rigFull, rigLive, ringGapDeg } from '../../
 import { ViewNarrator, type Narration } from '../viewNarrator';
 import type { StateSource, ViewIntents } from '../intents';
 import type { RenderHost } from '../renderHost';
+import { cooperativeTouch } from '../touchGestures';
 import { View3D } from '../view3d';
 import { orbitControls } from '../viewKit';
 import { RingDrag } from './rigDrag';
@@ -107,6 +108,7 @@ class RigView extends View3D {
     this.overlay = new RigOverlay(element, () => this.resetView(), describe, (lines, hint) => new RingKeys(lines, hint, state, intents, free));
     new RingDrag(element, this.camera, this.parts.rings, state, intents, free);
     this.controls = orbitControls(this.camera, element, 4, 18, this.cameraMoved);
+    cooperativeTouch(element, this.controls, 'rig');
   }
 
   protected override resized(width: number, height: number): void {

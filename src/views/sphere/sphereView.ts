@@ -17,6 +17,7 @@ import type { ViewIntents } from '../intents';
 import { LABEL_PRIORITY, type MergeTag } from '../labelLayer';
 import { unlitMaterial } from '../materials';
 import { faint } from '../palette';
+import { cooperativeTouch } from '../touchGestures';
 import { View3D } from '../view3d';
 import { addLights, drawnVertexCount, label, LabelPool, setDots, orbitControls, paintAxes, setSegments, setThickness, shellDisc, thickSegments, wireSphere, worldAxes, type ThickLine } from '../viewKit';
 import { keyRepresentatives, projectS3, s3Segments } from './s3Coordinates';
@@ -110,6 +111,7 @@ class SphereView extends View3D {
     setSegments(this.origin, new Float32Array([-a, 0, 0, a, 0, 0, 0, -a, 0, 0, a, 0, 0, 0, -a, 0, 0, a]));
     this.origin.add(label('identity', 'view-label-note', [-0.2, -0.2], LABEL_PRIORITY.note));
     this.controls = orbitControls(this.camera, element, 1.2, 14, this.cameraMoved);
+    cooperativeTouch(element, this.controls);
     // The unit sphere: in stereographic mode the 180° turns (w = 0); in the ball its boundary.
     this.scene.add(this.shell, this.wire, this.axes, this.origin);
     // Nothing here is lit, but three keys its shader programs on the scene's lights: with the

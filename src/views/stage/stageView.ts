@@ -16,6 +16,7 @@ import { colorName, METHOD_LABELS } from '../../text/methods';
 import { METHOD_CSS } from '../../theme';
 import { unlitMaterial } from '../materials';
 import { stageFull, stageLive } from '../../text/viewText';
+import { cooperativeTouch } from '../touchGestures';
 import { View3D } from '../view3d';
 import { ViewNarrator } from '../viewNarrator';
 import { addLights, orbitControls, polylineSegments, toolbar } from '../viewKit';
@@ -64,6 +65,7 @@ class StageView extends View3D {
     addLights(this.scene);
     this.camera.up.set(0, 0, 1);
     this.controls = orbitControls(this.camera, element, 2, 16, this.cameraMoved);
+    cooperativeTouch(element, this.controls);
     this.marks = { radius: 0.04, material: unlitMaterial(), selected: unlitMaterial() };
     const marks = this.marks;
     this.bodies = [new StageBody(true, marks), new StageBody(false, marks)];

@@ -1,0 +1,24 @@
+// Fingers on the page through the browser's own input pipeline (CDP Input.dispatchTouchEvent),
+// so the page sees what fingers make: touch events, pointer events of pointerType "touch",
+// and the browser's own scrolling where touch-action lets it scroll.
+import type { CDPSession } from '@playwright/test';
+
+export interface Point { readonly x: number; readonly y: number }
+
+/** Moves in a drag: enough for the browser to see a drag, not a tap. */
+const DRAG_STEPS = 8;
+
+/** Fingers down at `from` (one point per finger), all moved by `by` in steps, and up. */
+export async function drag(cdp: CDPSession, from: readonly Point[], by: Point): Promise<void> {
+  const at = (f: number) => from.map((p, id) => ({ x: p.x + by.x * f, y: p.y + by.y * f, id }));
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: at(0) });
+  for (let i = 1; i <= DRAG_STEPS; i++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: at(i / DRAG_STEPS) });
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+}
+
+/** One finger from `from` to `to`. */
+export const swipe = (cdp: CDPSession, from: Point, to: Point) => drag(cdp, [from], { x: to.x - from.x, y: to.y - from.y });
+
+/** Two fingers side by side (`gap` px apart, across) around `centre`, moved together by `by`. */
+export const twoFingers = (cdp: CDPSession, centre: Point, by: Point, gap = 24) =>
+  drag(cdp, [{ x: centre.x - gap / 2, y: centre.y }, { x: centre.x + gap / 2, y: centre.y }], by);
