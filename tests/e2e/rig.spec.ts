@@ -1,7 +1,7 @@
 import {
   EULER_FRAMES, EULER_ORDERS, lockedCombination, singularMiddleAngles, type EulerFrame, type EulerOrder,
 } from '../../src/math';
-import { outerRingPoint } from './rigScreen';
+import { outerRingPoint, rigBand } from './rigScreen';
 import { test, expect } from './fixtures';
 import type { Page } from '@playwright/test';
 
@@ -187,7 +187,7 @@ test.describe('the gimbal rig', () => {
     const view = page.getByTestId('view-gimbal');
     await view.getByRole('button', { name: 'Reset view' }).click();
     const box = (await view.boundingBox())!;
-    const { x, y } = outerRingPoint(box);
+    const { x, y } = outerRingPoint(box, await rigBand(view));
     await page.mouse.move(x, y);
     await page.mouse.down();
     // The moves arrive in one task, as a quick drag would: a busy test machine can space real

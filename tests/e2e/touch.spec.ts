@@ -3,7 +3,7 @@
 // one finger scrubs the timeline (the scrubber and the plots). Touches go in through the
 // browser's own input pipeline (./touchInput.ts).
 import type { Page } from '@playwright/test';
-import { outerRingPoint } from './rigScreen';
+import { outerRingPoint, rigBand } from './rigScreen';
 import { drag, swipe, twoFingers } from './touchInput';
 import { test, expect, THREE_KEYS } from './fixtures';
 
@@ -39,7 +39,7 @@ test.describe('touch on a phone', () => {
     await view.getByRole('button', { name: 'Reset view' }).click();
     await recordPointerTypes(page, '#view-gimbal');
     const box = (await view.boundingBox())!;
-    const at = outerRingPoint(box);
+    const at = outerRingPoint(box, await rigBand(view));
     const cdp = await page.context().newCDPSession(page);
     const scrolled = await page.evaluate(() => scrollY);
     // Two fingers along the hoop, the first on it.
@@ -93,7 +93,7 @@ test.describe('touch on a phone', () => {
       const hint = view.locator('.view-touch-hint');
       await expect(hint).toBeHidden();
       // Upwards from low in the view, through the rig's rings (or the stage's bodies).
-      const at = id === 'view-gimbal' ? outerRingPoint(box) : { x: box.x + box.width * 0.3, y: box.y + box.height * 0.45 };
+      const at = id === 'view-gimbal' ? outerRingPoint(box, await rigBand(view)) : { x: box.x + box.width * 0.3, y: box.y + box.height * 0.45 };
       await swipe(cdp, at, { x: at.x, y: at.y - 150 });
       await expect.poll(() => page.evaluate(() => scrollY)).toBeGreaterThan(60);
       await expect(hint).toHaveText(words);

@@ -108,9 +108,15 @@ class PlotText {
     );
     const colors = angleColors(scene);
     // Short, so that it takes one line at 1280 px (two with the near-lock key) and the chart keeps its height.
-    this.eulerCaption.replaceChildren(`${scene.frame} ${scene.order}: `);
-    axisLetters(scene).forEach((letter, k) => this.eulerCaption.append(swatch(colors[k]!, false), ` ${ORDINALS[k]} (${letter.toUpperCase()})  `));
-    if (nearLock(scene).length > 0) this.eulerCaption.append(swatch(LOCK_BAND, false), ` near lock (b within ${NEAR_LOCK_DEG}° of ${singularText(scene.order).replaceAll('b = ', '')})`);
+    // One item per series, so that a short view can list them beside the chart (plots.css).
+    const item = (...parts: (Node | string)[]) => {
+      const span = el('span', 'plot-caption-item');
+      span.append(...parts);
+      return span;
+    };
+    this.eulerCaption.replaceChildren(item(`${scene.frame} ${scene.order}: `));
+    axisLetters(scene).forEach((letter, k) => this.eulerCaption.append(item(swatch(colors[k]!, false), ` ${ORDINALS[k]} (${letter.toUpperCase()})  `)));
+    if (nearLock(scene).length > 0) this.eulerCaption.append(item(swatch(LOCK_BAND, false), ` near lock (b within ${NEAR_LOCK_DEG}° of ${singularText(scene.order).replaceAll('b = ', '')})`));
     this.eulerFigure.setAttribute(
       'aria-label',
       `The three ${scene.order} Euler angles against time for ${names[0]} (solid) and ${names[1]} (dashed). Click or drag to move the playhead.`,

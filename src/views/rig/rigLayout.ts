@@ -13,6 +13,8 @@ export const RIG_CAMERA_FOV_DEG = 38;
 export const RIG_CAMERA_POSITION = [3.4, -5.85, 3.0] as const;
 /** The rig is drawn this many pixels right of the view's centre, clear of its angle legend. */
 export const RIG_VIEW_SHIFT_PX = 45;
+/** The view's top row (its title and buttons), kept clear when the banner's band is kept. */
+const RIG_TOP_PX = 34;
 /** How far the rig reaches from its centre: the outer ring and its pins. */
 const RIG_REACH = RING_RADII[0] + STAND_PIN;
 /** Room left beside the rig when a narrow view is fitted to it. */
@@ -21,11 +23,20 @@ const RIG_FIT_MARGIN = 1.08;
 /**
  * The camera's distance from the rig's centre in a view of this size (CSS px): the default
  * camera's, or farther where the view is too narrow for the outer ring and its pins
- * (presenter mode, a phone).
+ * (presenter mode, a phone), or too short once `band` px at the foot are kept for the lock
+ * banner (the rig is drawn in the room above it, see rigViewOffset).
  */
-export function rigCameraDistance(width: number, height: number): number {
+export function rigCameraDistance(width: number, height: number, band = 0): number {
   const halfWidth = Math.max(1, width / 2 - RIG_VIEW_SHIFT_PX);
-  const tanHalf = Math.tan(((RIG_CAMERA_FOV_DEG / 2) * Math.PI) / 180) * (halfWidth / Math.max(1, height / 2));
+  const tan = Math.tan(((RIG_CAMERA_FOV_DEG / 2) * Math.PI) / 180);
+  const tanHalf = tan * (halfWidth / Math.max(1, height / 2));
   const needed = (RIG_REACH * RIG_FIT_MARGIN) / Math.sin(Math.atan(tanHalf));
-  return Math.max(Math.hypot(...RIG_CAMERA_POSITION), needed);
+  const room = Math.max(0.2, (height - band - RIG_TOP_PX) / Math.max(1, height));
+  const neededTall = band > 0 ? (RIG_REACH * RIG_FIT_MARGIN) / Math.sin(Math.atan(tan * room)) : 0;
+  return Math.max(Math.hypot(...RIG_CAMERA_POSITION), needed, neededTall);
+}
+
+/** How far (px) the drawing is offset in x and y: right of the legend, and up out of the banner's band (below the top row). */
+export function rigViewOffset(band = 0): { x: number; y: number } {
+  return { x: -RIG_VIEW_SHIFT_PX, y: band > 0 ? (band - RIG_TOP_PX) / 2 : 0 };
 }

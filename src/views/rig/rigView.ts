@@ -22,7 +22,7 @@ import { View3D } from '../view3d';
 import { orbitControls } from '../viewKit';
 import { RingDrag } from './rigDrag';
 import { RingKeys } from './rigKeys';
-import { rigCameraDistance, RIG_CAMERA_FOV_DEG, RIG_CAMERA_POSITION, RIG_VIEW_SHIFT_PX } from './rigLayout';
+import { rigCameraDistance, rigViewOffset, RIG_CAMERA_FOV_DEG, RIG_CAMERA_POSITION } from './rigLayout';
 import type { ViewPalette } from '../palette';
 import { axisColor, cssColor, RigParts } from './rigParts';
 
@@ -31,6 +31,8 @@ const DEFAULT_CAMERA = new THREE.Vector3(...RIG_CAMERA_POSITION);
 /** Duration of the "turn about the lost axis" animation, and how long its end pose stays. */
 const TURN_MS = 1600;
 const TURN_HOLD_MS = 1200;
+/** The banner's distance from the view's foot and from the rig above it. */
+const BANNER_GAP_PX = 14;
 
 interface TurnAnimation {
   readonly path: readonly Degrees3[];
@@ -43,7 +45,7 @@ interface TurnAnimation {
 /** The DOM over the rig: order caption, one legend line per angle (also its ring's keyboard slider), the lock banner, Reset view and Describe. */
 class RigOverlay {
   private readonly caption = el('p', 'rig-order-caption');
-  private readonly banner = el('p', 'rig-banner');
+  readonly banner = el('p', 'rig-banner');
   private readonly legend: HTMLElement[] = [];
   private readonly keys: RingKeys;
   private orderKey = '';
@@ -88,6 +90,8 @@ class RigView extends View3D {
   private readonly parts: RigParts;
   private readonly overlay: RigOverlay;
   private lastScene: Scene | null = null;
+  /** Pixels kept at the foot for the lock banner (its height and its gaps). */
+  private band = 0;
   private lastTime = NaN;
   /** Whether the open question asks which combination survives a lock (then the banner does not say). */
   private held = false;
@@ -108,20 +112,30 @@ class RigView extends View3D {
     this.overlay = new RigOverlay(element, () => this.resetView(), describe, (lines, hint) => new RingKeys(lines, hint, state, intents, free));
     new RingDrag(element, this.camera, this.parts.rings, state, intents, free);
     this.controls = orbitControls(this.camera, element, 4, 18, this.cameraMoved);
+    // The lock banner has a band of its own at the foot: the rig is drawn in the room above.
+    new ResizeObserver(() => {
+      const band = Math.ceil(this.overlay.banner.offsetHeight) + BANNER_GAP_PX;
+      if (band === this.band) return;
+      this.band = band;
+      element.dataset.band = String(band);
+      this.resized(this.size.width, this.size.height);
+      this.cameraMoved();
+    }).observe(this.overlay.banner);
     cooperativeTouch(element, this.controls, 'rig');
   }
 
   protected override resized(width: number, height: number): void {
     this.camera.aspect = width / height;
     // The rig's centre moves right, clear of the legend on the left.
-    this.camera.setViewOffset(width, height, -RIG_VIEW_SHIFT_PX, 0, width, height);
+    const offset = rigViewOffset(this.band);
+    this.camera.setViewOffset(width, height, offset.x, offset.y, width, height);
     // A tall, narrow view (presenter mode) moves the camera back until the outer ring fits its width.
     this.camera.position.setLength(this.fitDistance());
     this.controls.update();
   }
 
   private fitDistance(): number {
-    return rigCameraDistance(this.size.width, this.size.height);
+    return rigCameraDistance(this.size.width, this.size.height, this.band);
   }
 
   resetView(): void {

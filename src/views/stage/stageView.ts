@@ -20,22 +20,13 @@ import { cooperativeTouch } from '../touchGestures';
 import { View3D } from '../view3d';
 import { ViewNarrator } from '../viewNarrator';
 import { addLights, orbitControls, polylineSegments, toolbar } from '../viewKit';
+import { FOV_DEG, SIDE_OFFSET, stageFit, type StageLayout } from './stageFit';
 import { NOSE, StageBody, TOP, type KeyMarks } from './stageBody';
 
-type StageLayout = 'side' | 'overlay';
 
 /** Trace samples per key-to-key segment: on a sphere a few hundred pixels across, 24 chords are within a tenth of a pixel of the curve. */
 const TRACE_SAMPLES_PER_SEGMENT = 24;
-/** Centre distance of each body from the middle when side by side. */
-const SIDE_OFFSET = 1.3;
 const VIEW_DIRECTION = new THREE.Vector3(0.42, -1, 0.5).normalize();
-const CAMERA_DISTANCE: Readonly<Record<StageLayout, number>> = { side: 6.4, overlay: 4.4 };
-/** Distance × aspect that keeps the spheres' full width in view (fov 35°): narrow views back off. */
-const FIT_WIDTH: Readonly<Record<StageLayout, number>> = { side: 9.8, overlay: 5.6 };
-
-function fitDistance(layout: StageLayout, aspect: number): number {
-  return Math.max(CAMERA_DISTANCE[layout], FIT_WIDTH[layout] / Math.max(aspect, 0.1));
-}
 
 function legendItem(className: string, color: string, text: string): HTMLLIElement {
   const li = el('li');
@@ -47,7 +38,7 @@ function legendItem(className: string, color: string, text: string): HTMLLIEleme
 }
 
 class StageView extends View3D {
-  readonly camera = new THREE.PerspectiveCamera(35, 1.5, 0.1, 100);
+  readonly camera = new THREE.PerspectiveCamera(FOV_DEG, 1.5, 0.1, 100);
   private readonly controls: OrbitControls;
   private readonly bodies: [StageBody, StageBody];
   private readonly legend = el('ul', 'view-legend view-legend-bottom');
@@ -90,7 +81,7 @@ class StageView extends View3D {
 
   private placeCamera(): void {
     this.controls.target.set(0, 0, 0);
-    this.camera.position.copy(VIEW_DIRECTION).multiplyScalar(fitDistance(this.layout, this.size.width / Math.max(1, this.size.height)));
+    this.camera.position.copy(VIEW_DIRECTION).multiplyScalar(stageFit(this.layout, this.size.width, this.size.height).distance);
     this.camera.lookAt(0, 0, 0);
     this.controls.update();
     this.cameraMoved();
@@ -105,8 +96,10 @@ class StageView extends View3D {
 
   /** A new shape (presenter mode, a resized window): keep the orbit, refit the distance. */
   protected override resized(width: number, height: number): void {
-    this.camera.position.setLength(fitDistance(this.layout, width / Math.max(1, height)));
+    this.camera.position.setLength(stageFit(this.layout, width, height).distance);
     this.controls.update();
+    // The bodies' line apart follows the view's shape.
+    this.builtLayout = null;
   }
 
   protected paint(): void {
@@ -145,10 +138,14 @@ class StageView extends View3D {
   /** Side by side along the camera's right-hand direction at home, so the two sit left and right. */
   private arrange(compare: readonly [Method, Method]): void {
     const right = new THREE.Vector3().crossVectors(VIEW_DIRECTION, this.camera.up).normalize().negate();
+    const up = new THREE.Vector3().crossVectors(right, VIEW_DIRECTION.clone().negate()).normalize();
+    const { angle } = stageFit(this.layout, this.size.width, this.size.height);
+    // From the first body to the second: rightwards, and down by `angle`.
+    const apart = right.multiplyScalar(Math.cos(angle)).addScaledVector(up, -Math.sin(angle));
     const overlay = this.layout === 'overlay';
     this.bodies.forEach((body, i) => {
       if (overlay) body.group.position.set(0, 0, 0);
-      else body.group.position.copy(right).multiplyScalar(i === 0 ? -SIDE_OFFSET : SIDE_OFFSET);
+      else body.group.position.copy(apart).multiplyScalar(i === 0 ? -SIDE_OFFSET : SIDE_OFFSET);
       body.setSideBySide(!overlay);
     });
     this.bodies[1].setGhost(overlay);

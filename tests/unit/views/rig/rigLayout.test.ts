@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { rigCameraDistance, RIG_CAMERA_FOV_DEG, RIG_CAMERA_POSITION, RIG_VIEW_SHIFT_PX, RING_RADII, STAND_PIN } from '../../../../src/views/rig/rigLayout';
+import { rigCameraDistance, rigViewOffset, RIG_CAMERA_FOV_DEG, RIG_CAMERA_POSITION, RIG_VIEW_SHIFT_PX, RING_RADII, STAND_PIN } from '../../../../src/views/rig/rigLayout';
 
 const DEFAULT_DISTANCE = Math.hypot(...RIG_CAMERA_POSITION);
 
@@ -27,5 +27,14 @@ describe('rigCameraDistance', () => {
 
   it('grows as the view narrows', () => {
     expect(rigCameraDistance(400, 800)).toBeGreaterThan(rigCameraDistance(600, 800));
+  });
+});
+
+describe('the lock banner band', () => {
+  it('moves the camera back so the rig fits above the band, and the drawing up', () => {
+    expect(rigCameraDistance(430, 290, 80)).toBeGreaterThan(rigCameraDistance(430, 290));
+    expect(rigCameraDistance(430, 290, 0)).toBe(rigCameraDistance(430, 290));
+    expect(rigViewOffset(80).y).toBeGreaterThan(0);
+    expect(rigViewOffset(0)).toEqual({ x: -RIG_VIEW_SHIFT_PX, y: 0 });
   });
 });
