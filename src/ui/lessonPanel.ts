@@ -252,8 +252,9 @@ class LessonPanel implements LessonController {
     title.id = 'lesson-title';
     // The idea comes first; a teacher (or a student coming back) can go straight to the task.
     const toTask = button('Go to the task', () => {
-      this.card.element.scrollIntoView({ block: 'start', behavior: matchMedia('(prefers-reduced-motion: reduce)').matches ? 'auto' : 'smooth' });
+      // Focus first: its own scroll would cut the smooth one short, leaving the heading out of sight.
       this.card.focusFirst();
+      this.card.element.scrollIntoView({ block: 'start', behavior: matchMedia('(prefers-reduced-motion: reduce)').matches ? 'auto' : 'smooth' });
     }, { className: 'lesson-to-task' });
     head.append(el('p', 'lesson-kicker', `Lesson ${lessonIndex(lesson.id) + 1} of ${LESSONS.length} · ${lesson.slides}`), title, toTask);
     const body = el('div', 'lesson-body');

@@ -1,5 +1,7 @@
-// Accessibility across the app: axe on every lesson, in presenter mode and in both colour
-// schemes; reduced motion; every panel's controls reachable by keyboard with visible focus.
+// Accessibility across the app: axe on every lesson, in presenter mode, in both colour
+// schemes, and at four screens (1280×720, presenter 1920×1080, a phone, a sideways tablet)
+// with three lessons asking and answered; reduced motion; every panel's controls reachable by
+// keyboard with visible focus.
 import { test, expect } from './fixtures';
 import { LESSONS } from '../../src/lessons/catalogue';
 
@@ -88,3 +90,43 @@ test('Tab reaches every control, each with an accessible name and a visible focu
   }
   expect(seen.size).toBeGreaterThan(15);
 });
+
+/** The screens axe checks, each with three lessons asking and answered: a desktop, presenter mode, a phone and a tablet held sideways. */
+const SCREENS = [
+  { name: 'a desktop (1280×720)', viewport: { width: 1280, height: 720 }, touch: false, presenter: false },
+  { name: 'presenter mode (1920×1080)', viewport: { width: 1920, height: 1080 }, touch: false, presenter: true },
+  { name: 'a phone (390×844)', viewport: { width: 390, height: 844 }, touch: true, presenter: false },
+  { name: 'a tablet held sideways (1024×768)', viewport: { width: 1024, height: 768 }, touch: true, presenter: false },
+] as const;
+
+for (const screen of SCREENS) {
+  test.describe(`axe finds no violations on ${screen.name}`, () => {
+    test.use({ viewport: screen.viewport, hasTouch: screen.touch });
+
+    test('in three lessons, asking and after a wrong answer', async ({ app, page }) => {
+      test.setTimeout(150_000);
+      await app.open();
+      if (screen.presenter) {
+        await page.getByRole('button', { name: 'Presenter mode' }).click();
+        await expect(page.locator('html')).toHaveClass(/presenter/);
+      }
+      for (const id of ['gimbal-lock', 'slerp-vs-euler', 'double-cover']) {
+        await page.evaluate((lesson) => window.gimbalLab.setScene({ lesson }), id);
+        if (screen.presenter) {
+          const task = page.getByRole('button', { name: 'Task' });
+          if ((await task.getAttribute('aria-pressed')) !== 'true') await task.click();
+        }
+        const region = page.getByRole('region', { name: 'Your task' });
+        await expect(region).toBeVisible();
+        expect(await app.axe(), `${id}, asking`).toEqual([]);
+        const fields = region.locator('.task-input');
+        for (let f = 0; f < (await fields.count()); f++) await fields.nth(f).fill('0');
+        const groups = region.getByRole('group');
+        for (let g = 0; g < (await groups.count()); g++) await groups.nth(g).getByRole('radio').first().check();
+        await region.getByRole('button', { name: 'Check' }).click();
+        await expect(region.getByRole('button', { name: 'Check again' })).toBeVisible();
+        expect(await app.axe(), `${id}, after a wrong answer`).toEqual([]);
+      }
+    });
+  });
+}
