@@ -113,7 +113,7 @@ for (const screen of SCREENS) {
       for (const id of ['gimbal-lock', 'slerp-vs-euler', 'double-cover']) {
         await page.evaluate((lesson) => window.gimbalLab.setScene({ lesson }), id);
         if (screen.presenter) {
-          const task = page.getByRole('button', { name: 'Task' });
+          const task = page.getByRole('button', { name: /task beside the views/ });
           if ((await task.getAttribute('aria-pressed')) !== 'true') await task.click();
         }
         const region = page.getByRole('region', { name: 'Your task' });

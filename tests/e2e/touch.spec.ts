@@ -89,7 +89,9 @@ test.describe('touch on a phone', () => {
       await page.evaluate(() => scrollTo(0, 0));
       const box = (await view.boundingBox())!;
       const before = await app.state();
-      const shot = await view.screenshot();
+      // Let the view's last frame be drawn: a camera turned by the swipe would draw more.
+      await page.evaluate(() => new Promise<void>((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve()))));
+      const frames = await page.evaluate(() => window.gimbalLab.stats().framesRendered);
       const hint = view.locator('.view-touch-hint');
       await expect(hint).toBeHidden();
       // Upwards from low in the view, through the rig's rings (or the stage's bodies).
@@ -101,10 +103,9 @@ test.describe('touch on a phone', () => {
       const after = await app.state();
       expect(after.keyframes).toEqual(before.keyframes);
       expect(after.time).toBe(before.time);
-      // The camera did not move: the view looks as it did (the hint aside) once the hint is gone.
+      // The camera did not move: nothing was drawn for it.
       await expect(hint).toBeHidden();
-      await page.evaluate(() => scrollTo(0, 0));
-      await expect.poll(async () => Buffer.compare(await view.screenshot(), shot)).toBe(0);
+      expect(await page.evaluate(() => window.gimbalLab.stats().framesRendered)).toBe(frames);
     }
   });
 
