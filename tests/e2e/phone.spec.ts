@@ -46,8 +46,11 @@ test('a lesson opened on a phone shows its text under its view; the task and the
   await swipe(cdp, { x: box.x + box.width * 0.6, y: box.y + box.height * 0.8 }, { x: box.x + box.width * 0.6, y: box.y + box.height * 0.2 });
   await expect.poll(() => page.evaluate(() => scrollY)).toBeGreaterThan(100);
   expect((await app.state()).keyframes).toEqual(pose);
-  await page.mouse.wheel(0, 700);
-  await expect.poll(() => page.evaluate(() => scrollY)).toBeGreaterThan(500);
+  // Then a swipe on the text below the view.
+  await expect.poll(async () => shownFraction((await rig.boundingBox())!)).toBe(1);
+  const after = await page.evaluate(() => scrollY);
+  await swipe(cdp, { x: 200, y: 820 }, { x: 200, y: 470 });
+  await expect.poll(() => page.evaluate(() => scrollY)).toBeGreaterThan(after + 200);
   const pinned = (await rig.boundingBox())!;
   expect(pinned.y).toBeGreaterThanOrEqual(0);
   expect(pinned.height).toBeGreaterThan(300);

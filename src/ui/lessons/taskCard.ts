@@ -121,9 +121,12 @@ export class TaskCard {
 
   /** Scrolls the least that shows the verdict, the worked solution and Next together. */
   private revealInView(): void {
-    const end = this.solution.hidden ? this.feedback : this.solution;
-    const behavior = matchMedia('(prefers-reduced-motion: reduce)').matches ? 'auto' : 'smooth';
-    end.scrollIntoView({ block: 'nearest', behavior });
+    // After this frame's layout: the reveal may still change what sits above the card.
+    requestAnimationFrame(() => {
+      const end = this.solution.hidden ? this.feedback : this.solution;
+      const behavior = matchMedia('(prefers-reduced-motion: reduce)').matches ? 'auto' : 'smooth';
+      end.scrollIntoView({ block: 'nearest', behavior });
+    });
   }
 
   renderStatus(): void {
