@@ -12,6 +12,8 @@ import {
   snapByRotation, vecText, X,
 } from './format';
 import type { Random } from './random';
+import { rodriguesChallenge } from './traps/rodrigues';
+import { byRound } from './traps/rounds';
 import { figure, math, p, type Answer, type Challenge, type Lesson, type LessonWidget } from './types';
 
 /** Typed axes (two decimals) and angles (a degree) land within this of the exact turn. */
@@ -156,8 +158,8 @@ export const axisAngle: Lesson = {
   ],
   task: {
     withhold: ['quaternion', 'path-measures'],
-    prompt: 'Two turns in a row are one turn: find its axis and angle, twice in a row.',
-    rounds: 2,
-    make: axisAngleChallenge,
+    prompt: 'Two turns in a row are one turn: find its axis and angle, twice in a row; then turn a vector with Rodrigues\' formula, through its parts along and across the axis.',
+    rounds: 3,
+    make: byRound(axisAngleChallenge, axisAngleChallenge, rodriguesChallenge),
   },
 };

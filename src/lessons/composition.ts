@@ -10,6 +10,8 @@ import {
   alreadyShown, AXIS_LETTERS, axisTurn, bodyAxisAfter, choiceField, quatAnswer, quatFields, SIGNED_AXES, X, Z,
 } from './format';
 import type { Random } from './random';
+import { compositionErrors } from './traps/errors';
+import { byRound } from './traps/rounds';
 import { figure, math, p, type Answer, type Challenge, type Lesson, type LessonWidget } from './types';
 
 interface Turn {
@@ -159,8 +161,8 @@ export const composition: Lesson = {
   ],
   task: {
     withhold: ['quaternion', 'matrix', 'quaternion-algebra', 'path-measures'],
-    prompt: 'Predict the product of two turns, and the pose the body ends in, twice in a row.',
-    rounds: 2,
-    make: compositionChallenge,
+    prompt: 'Predict the product of two turns, and the pose the body ends in, twice in a row; then find where slide 23\'s proof goes wrong.',
+    rounds: 3,
+    make: byRound(compositionChallenge, compositionChallenge, compositionErrors),
   },
 };

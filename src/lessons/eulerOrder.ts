@@ -10,6 +10,8 @@ import type { AppState } from '../model/store';
 import { fmt, texMatrix, texNum } from '../text/format';
 import { angleField, degText, rad, snapByRotation } from './format';
 import type { Random } from './random';
+import { byRound } from './traps/rounds';
+import { rowVectorChallenge } from './traps/rowVectors';
 import { figure, list, math, p, type Answer, type Challenge, type Lesson, type LessonWidget } from './types';
 
 export const ORDER_ANGLES: Degrees3 = [30, 45, 30];
@@ -226,8 +228,8 @@ export const eulerOrder: Lesson = {
   ],
   task: {
     withhold: ['euler-angles'],
-    prompt: 'Rewrite a pose (or its inverse) in another order or frame: the product of the three turns must stay the same.',
-    rounds: 2,
-    make: orderChallenge,
+    prompt: 'Rewrite a pose (or its inverse) in another order or frame: the product of the three turns must stay the same. The last question multiplies a row vector by the slides\' matrices.',
+    rounds: 3,
+    make: byRound(orderChallenge, orderChallenge, rowVectorChallenge),
   },
 };

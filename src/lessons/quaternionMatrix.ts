@@ -10,6 +10,8 @@ import { METHOD_LABELS } from '../text/methods';
 import { fmt, texMatrix, texNum, texQuat } from '../text/format';
 import { alreadyShown, currentQuat, length, presetQuats, quatAnswer, quatFields, quatText, quaternionMethod, rad, readQuat, scale } from './format';
 import type { Random } from './random';
+import { matrixSlipError } from './traps/errors';
+import { byRound } from './traps/rounds';
 import { figure, math, p, type Challenge, type Lesson, type LessonWidget } from './types';
 
 const HALF = Math.SQRT1_2;
@@ -160,8 +162,8 @@ export const quaternionMatrix: Lesson = {
   ],
   task: {
     withhold: ['quaternion'],
-    prompt: 'Read a quaternion off a rotation matrix; the second question is a half turn.',
-    rounds: 2,
-    make: matrixChallenge,
+    prompt: 'Read a quaternion off a rotation matrix; the second question is a half turn, the third finds slide 26\'s false line.',
+    rounds: 3,
+    make: byRound(matrixChallenge, matrixChallenge, matrixSlipError),
   },
 };

@@ -8,6 +8,8 @@ import type { AppState } from '../model/store';
 import { fmt, texQuat } from '../text/format';
 import { alreadyShown, deg, dot3, length, presetQuats, quatText, rad, readVec, scale, sub, vecText, vectorAnswer, vectorFields } from './format';
 import type { Random } from './random';
+import { rotationErrors } from './traps/errors';
+import { byRound } from './traps/rounds';
 import { figure, math, p, type Challenge, type Lesson, type LessonWidget } from './types';
 
 const HALF = Math.SQRT1_2;
@@ -215,8 +217,8 @@ export const quaternionRotation: Lesson = {
   ],
   task: {
     withhold: ['quaternion-algebra', 'matrix'],
-    prompt: 'Rotate a vector with a quaternion sandwich, q v q̄ or the lecture\'s q̄ v q.',
-    rounds: 1,
-    make: rotateChallenge,
+    prompt: 'Rotate a vector with a quaternion sandwich, q v q̄ or the lecture\'s q̄ v q; then find the false line in a derivation from the slides.',
+    rounds: 2,
+    make: byRound(rotateChallenge, rotationErrors),
   },
 };

@@ -11,6 +11,8 @@ import { fmt } from '../text/format';
 import { deg, length, numberField, quatText, rad, scale } from './format';
 import { distinctMistakes } from './judge';
 import type { Random } from './random';
+import { headlineChallenge } from './traps/headline';
+import { byRound } from './traps/rounds';
 import { sceneTable } from './widgets';
 import { figure, math, p, type Challenge, type Lesson, type LessonWidget, type WidgetContext } from './types';
 
@@ -262,8 +264,8 @@ export const slerpVsEuler: Lesson = {
   ],
   task: {
     withhold: ['interpolation', 'path-measures', 'quaternion'],
-    prompt: 'Compute SLERP\'s weights α(u), β(u) the lecture\'s way, and how far the formula as written turns the body.',
-    rounds: 1,
-    make: slerpChallenge,
+    prompt: 'Compute SLERP\'s weights α(u), β(u) the lecture\'s way, and how far the formula as written turns the body; then predict the Euler detour before you play it.',
+    rounds: 2,
+    make: byRound(slerpChallenge, headlineChallenge),
   },
 };

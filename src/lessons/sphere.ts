@@ -6,6 +6,8 @@ import { el, setText, svg } from '../dom/el';
 import { fmt } from '../text/format';
 import { alreadyShown, length, presetQuats, quatText, rad, readVec, scale, sub, vectorAnswer, vectorFields } from './format';
 import type { Random } from './random';
+import { longArcChallenge } from './traps/longArc';
+import { byRound } from './traps/rounds';
 import { sceneTable } from './widgets';
 import { figure, list, math, p, type Challenge, type Lesson, type LessonWidget } from './types';
 
@@ -208,8 +210,8 @@ export const sphere: Lesson = {
   ],
   task: {
     withhold: ['quaternion'],
-    prompt: 'Project a quaternion and its antipode into the S³ view.',
-    rounds: 1,
-    make: sphereChallenge,
+    prompt: 'Project a quaternion and its antipode into the S³ view; then follow SLERP along the long arc.',
+    rounds: 2,
+    make: byRound(sphereChallenge, longArcChallenge),
   },
 };

@@ -100,7 +100,9 @@ describe.each(each)('the %s task', (id, lesson) => {
     challenges.forEach((challenge, i) => {
       for (const cheap of cheapAnswers(challenge)) expect(judge(challenge, cheap).correct, `${id}: ${JSON.stringify(cheap)}`).toBe(false);
       expect(judge(challenge, wrongEverywhere(challenge)).correct).toBe(false);
-      const neighbour = challenges[(i + 1) % challenges.length]!;
+      // The next question of the same kind (a task may ask several kinds, with other fields).
+      const kind = (c: Challenge) => c.fields.map((f) => f.id).join();
+      const neighbour = [...challenges.slice(i + 1), ...challenges.slice(0, i + 1)].find((c) => kind(c) === kind(challenge))!;
       if (judge(challenge, neighbour.solutions[0]!).correct) passedByNeighbour++;
     });
     // Copying the answer to someone else's numbers almost never passes the whole task.
