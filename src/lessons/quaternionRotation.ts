@@ -8,6 +8,7 @@ import type { AppState } from '../model/store';
 import { fmt, texQuat } from '../text/format';
 import { alreadyShown, deg, dot3, length, presetQuats, quatText, rad, readVec, scale, sub, vecText, vectorAnswer, vectorFields } from './format';
 import type { Random } from './random';
+import { guessArrowWidget } from './figures/guessArrow';
 import { rotationErrors } from './traps/errors';
 import { byRound } from './traps/rounds';
 import { figure, math, p, type Challenge, type Lesson, type LessonWidget } from './types';
@@ -191,6 +192,7 @@ export const quaternionRotation: Lesson = {
     p('"Each side contributes half the angle" holds for the part of $v$ across the axis only. Split $v = v_\\parallel + v_\\perp$. The part along the axis commutes with $q$, so $q\\,v_\\parallel\\,\\bar q = v_\\parallel$: it does not turn at all, and $q\\,v_\\parallel$ alone is not even a vector (it has a scalar part). The part across the axis satisfies $v_\\perp \\bar q = q\\,v_\\perp$, so'),
     math('\\begin{aligned} q\\,v_\\perp &= v_\\perp\\cos\\tfrac{\\theta}{2} + (n\\times v_\\perp)\\sin\\tfrac{\\theta}{2} \\\\ q\\,v_\\perp\\,\\bar q = q^2 v_\\perp &= v_\\perp\\cos\\theta + (n\\times v_\\perp)\\sin\\theta \\end{aligned}'),
     figure(halfAngleWidget, ['quaternion-algebra']),
+    figure(guessArrowWidget),
     p('The lecture writes the rotation the other way round, $R_q(v) = q^{-1} v\\, q = \\bar q\\, v\\, q$: on slide 21, twice on slide 23 (the proof that $v$ is invariant under turns about itself, and the composition proof) and on slide 24. Expanded honestly, that is the Rodrigues formula with $-\\theta$:'),
     math('\\bar q\\,v\\,q = v\\cos\\theta + n\\,(n\\cdot v)(1-\\cos\\theta) - (n\\times v)\\sin\\theta'),
     p('Slide 21\'s last line, with $+(n\\times v)\\sin\\theta$, is the expansion of $q\\,v\\,\\bar q$, and so are the matrices on slides 24–25 (lesson 10). So $\\bar q\\,v\\,q$ turns by $-\\theta$: the same axis, the other way round. This lab uses $q\\,v\\,\\bar q$ throughout. Below, both sandwiches for key 2.'),

@@ -11,6 +11,7 @@ import { fmt } from '../text/format';
 import { deg, length, numberField, quatText, rad, scale } from './format';
 import { distinctMistakes } from './judge';
 import type { Random } from './random';
+import { arcSliceWidget } from './figures/arcSlice';
 import { headlineChallenge } from './traps/headline';
 import { byRound } from './traps/rounds';
 import { sceneTable } from './widgets';
@@ -240,6 +241,7 @@ export const slerpVsEuler: Lesson = {
     p('The right-hand form needs a power of a quaternion. For a unit $q = [\\cos\\varphi, n\\sin\\varphi]$, $\\log q = n\\varphi$ and $\\exp(n\\varphi) = [\\cos\\varphi, n\\sin\\varphi]$, so $q^u = \\exp(u\\log q) = [\\cos u\\varphi,\\ n\\sin u\\varphi]$: the same axis, a fraction $u$ of the arc. With $q = q_0^{-1} q_1$, whose arc is the $\\varphi$ between the keys:'),
     math('\\begin{gathered} \\beta(u) = \\frac{\\sin u\\varphi}{\\sin\\varphi}, \\quad \\alpha(u) = \\frac{\\sin (1-u)\\varphi}{\\sin\\varphi} \\\\ \\operatorname{slerp}(q_0, q_1; u) = \\alpha\\,q_0 + \\beta\\,q_1 = q_0\\,(q_0^{-1} q_1)^u \\end{gathered}'),
     figure(weightsWidget, ['interpolation', 'path-measures']),
+    figure(arcSliceWidget, ['interpolation', 'path-measures', 'quaternion']),
     p('The long arc: $q_1$ and $-q_1$ are the same orientation, but on $S^3$ one of them is nearer to $q_0$. If $q_0 \\cdot q_1 < 0$ then $\\varphi > 90°$, and the formula as written takes the long arc, a turn of $360° - \\theta$ instead of $\\theta$, in both of its forms: $q_0^{-1} q_1$ then has $w < 0$, and its power walks the long way round too. Players (VRML, X3D, glTF) flip $q_1$ first, the "shortest" path; "direct" keeps the formula as written.'),
     p('Euler angles have a long way of their own: from $c = 160°$ to $c = -160°$ they turn 320° backwards, where 40° forwards would do (keys 2 and 3 below).'),
     figure(comparisonTable, ['interpolation', 'path-measures']),

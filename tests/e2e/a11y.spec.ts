@@ -2,6 +2,8 @@
 // schemes; reduced motion; every panel's controls reachable by keyboard with visible focus.
 import { test, expect } from './fixtures';
 import { LESSONS } from '../../src/lessons/catalogue';
+import { fillAnswer, nextQuestion, solve, submit } from './lessonSolvers';
+import { TRAPS, trapFor } from './trapSolvers';
 
 const LESSON_COUNT = LESSONS.length;
 
@@ -87,4 +89,71 @@ test('Tab reaches every control, each with an accessible name and a visible focu
     expect(info.onScreen, `${info.key} is visible when focused`).toBe(true);
   }
   expect(seen.size).toBeGreaterThan(15);
+});
+
+test.describe('the trap questions and the prediction figures', () => {
+  test('every trap question passes axe, asking and after a wrong answer', async ({ app, page }) => {
+    test.setTimeout(240_000);
+    await app.open();
+    const task = page.getByRole('region', { name: 'Your task' });
+    for (const lesson of LESSONS) {
+      const traps = TRAPS.filter((t) => t.lesson === lesson.id);
+      if (traps.length === 0) continue;
+      await page.evaluate(() => window.gimbalLab.reset());
+      await page.getByRole('navigation', { name: /Lessons/ }).getByRole('button', { name: new RegExp(`— ${lesson.title.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}$`) }).click();
+      await page.evaluate(() => window.gimbalLab.setScene({ seed: 5 }));
+      for (let r = 0; r < traps[0]!.round; r++) {
+        await fillAnswer(page, solve(lesson.id, (await app.state()).task!.question));
+        await submit(page);
+        await nextQuestion(page);
+      }
+      expect(trapFor(lesson.id, (await app.state()).task!.question), lesson.id).toBeDefined();
+      expect(await app.axe(['#panel-lesson']), `${lesson.id}: asking`).toEqual([]);
+      await task.getByRole('button', { name: 'Check' }).click();
+      await expect(task.getByRole('button', { name: 'Check again' })).toBeVisible();
+      expect(await app.axe(['#panel-lesson']), `${lesson.id}: after a wrong answer`).toEqual([]);
+    }
+  });
+
+  test('the guess arrow turns by keyboard, Show reveals the truth, and reduced motion jumps there', async ({ app, page }) => {
+    await page.emulateMedia({ reducedMotion: 'reduce' });
+    await app.open();
+    await page.getByRole('navigation', { name: /Lessons/ }).getByRole('button', { name: /— Rotating with quaternions$/ }).click();
+    const guess = page.getByRole('slider', { name: /Your guess for q v q̄/ });
+    await guess.focus();
+    const before = Number(await guess.getAttribute('aria-valuenow'));
+    await page.keyboard.press('Shift+ArrowUp');
+    await page.keyboard.press('ArrowUp');
+    expect(Number(await guess.getAttribute('aria-valuenow'))).toBe((before + 16) % 360);
+    await expect(guess).toHaveAttribute('aria-valuetext', /° from x/);
+    const figure = page.locator('.guess-arrow');
+    await figure.getByRole('button', { name: 'Show' }).click();
+    await expect(figure.locator('.guess-result')).toHaveText(/points at \d+° from x.*Your guess is \d+° off/);
+    // No sweep under reduced motion: the true arrow is at its end at once.
+    await expect(figure.locator('.svg-vec-full').first()).toBeVisible();
+    await figure.getByRole('button', { name: 'Another example' }).click();
+    await expect(figure.locator('.guess-result')).toHaveText('');
+    expect(await app.axe(['.guess-arrow'])).toEqual([]);
+  });
+
+  test('the slice through q₀ and q₁ is held while the question asks, then moves u and switches arcs', async ({ app, page }) => {
+    await app.open();
+    await page.getByRole('navigation', { name: /Lessons/ }).getByRole('button', { name: /— SLERP, derived$/ }).click();
+    const figure = page.locator('.arc-slice');
+    await expect(figure.locator('xpath=ancestor-or-self::*[contains(@class, "is-held")]')).toHaveCount(1);
+    await fillAnswer(page, solve('slerp-vs-euler', (await app.state()).task!.question));
+    await submit(page);
+    await expect(figure.locator('xpath=ancestor-or-self::*[contains(@class, "is-held")]')).toHaveCount(0);
+    const caption = figure.locator('figcaption');
+    const slider = figure.getByRole('slider', { name: 'u' });
+    await slider.focus();
+    await page.keyboard.press('End');
+    await expect(caption).toHaveText(/At u = 1\.00/);
+    const toggle = figure.getByRole('button', { name: 'Take −q₁' });
+    const arc = (await caption.textContent())!.includes('long arc');
+    await toggle.click();
+    await expect(toggle).toHaveAttribute('aria-pressed', 'true');
+    await expect(caption).toHaveText(arc ? /the short arc/ : /the long arc/);
+    expect(await app.axe(['.arc-slice'])).toEqual([]);
+  });
 });

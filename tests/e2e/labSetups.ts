@@ -5,6 +5,7 @@
 import type { Page } from '@playwright/test';
 import { conjugate, fromAxisAngle, fromEuler, multiply, type EulerFrame, type EulerOrder, type Quat } from '../../src/math';
 import { AXIS, DEG, match, numbers, q4, tuple } from './lessonSolvers';
+import { trapFor } from './trapSolvers';
 
 type Letter = keyof typeof AXIS;
 type SceneInput = Parameters<Window['gimbalLab']['setScene']>[0];
@@ -93,14 +94,23 @@ export const LAB_SETUPS: Record<string, (question: string) => SceneInput[]> = {
   },
 };
 
+/** The copier's setup for a lesson's question, its trap's when it is one (./trapSolvers.ts). */
+export function labSetup(id: string, question: string): SceneInput[] {
+  return (trapFor(id, question)?.setup ?? LAB_SETUPS[id]!)(question);
+}
+
 /** Everything the page says: its text, accessible names and values, typeset formulas' sources, field contents. */
-export async function harvest(page: Page): Promise<string> {
-  return page.evaluate(() => {
-    // The header is navigation (lesson numbers, buttons), never a value of the scene.
+export async function harvest(page: Page, withoutTask = false): Promise<string> {
+  return page.evaluate((skipTask) => {
+    // The header is navigation (lesson numbers, buttons), never a value of the scene; the task
+    // card (skipped on request) is the question and its options.
     const header = document.querySelector<HTMLElement>('.app-header');
-    const texts = [document.body.innerText.replace(header?.innerText ?? '', '')];
-    const visible = (el: Element) =>
-      el.closest('[hidden], .is-held, .app-header') === null && (el as HTMLElement).offsetParent !== null;
+    const task = document.querySelector<HTMLElement>('[aria-labelledby="lesson-task-title"]');
+    let body = document.body.innerText.replace(header?.innerText ?? '', '');
+    if (skipTask && task) body = body.replace(task.innerText, '');
+    const texts = [body];
+    const skipped = skipTask ? '[hidden], .is-held, .app-header, [aria-labelledby="lesson-task-title"]' : '[hidden], .is-held, .app-header';
+    const visible = (el: Element) => el.closest(skipped) === null && (el as HTMLElement).offsetParent !== null;
     for (const el of document.querySelectorAll('[aria-label], [aria-valuetext], [title]')) {
       if (!visible(el)) continue;
       texts.push(el.getAttribute('aria-label') ?? '', el.getAttribute('aria-valuetext') ?? '', el.getAttribute('title') ?? '');
@@ -110,5 +120,5 @@ export async function harvest(page: Page): Promise<string> {
     for (const el of document.querySelectorAll('input:not([type="range"])')) if (visible(el)) texts.push((el as HTMLInputElement).value);
     for (const el of document.querySelectorAll('.view-live, .view-alert')) texts.push(el.textContent ?? '');
     return texts.join('\n');
-  });
+  }, withoutTask);
 }

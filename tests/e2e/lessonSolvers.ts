@@ -7,6 +7,7 @@ import {
   angleBetween, conjugate, dot, fromAxisAngle, fromEuler, interpolate, inverse, multiply, quat, rotate, toAxisAngle, toEuler, vec3,
   type EulerFrame, type EulerOrder, type Quat, type Vec3,
 } from '../../src/math';
+import { trapFor } from './trapSolvers';
 
 export const DEG = Math.PI / 180;
 export const AXIS = { x: vec3(1, 0, 0), y: vec3(0, 1, 0), z: vec3(0, 0, 1) } as const;
@@ -201,6 +202,11 @@ export const SOLVERS: Record<string, (question: string) => Fill[]> = {
   },
 };
 
+/** The answer to a lesson's question: its trap's when the question is one of the traps (./trapSolvers.ts). */
+export function solve(id: string, question: string): Fill[] {
+  return (trapFor(id, question)?.solve ?? SOLVERS[id]!)(question);
+}
+
 const taskRegion = (page: Page) => page.getByRole('region', { name: 'Your task' });
 
 /** Types the fills into the task's fields, through their labels. */
@@ -226,7 +232,7 @@ export { taskRegion };
 /** Answers the open question the intended way (computed from its text alone) and checks it. */
 export async function answerRight(page: Page, id: string): Promise<Fill[]> {
   const task = await page.evaluate(() => window.gimbalLab.getState().task);
-  const fills = SOLVERS[id]!(task!.question);
+  const fills = solve(id, task!.question);
   await fillAnswer(page, fills);
   await submit(page);
   await expect(taskRegion(page).locator('.task-feedback')).toHaveText(/^Right\./);

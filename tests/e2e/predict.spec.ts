@@ -6,12 +6,15 @@
 // Reasoning from the question text alone completes every task: lessons.spec.ts.
 import { test as base, expect, type Page } from '@playwright/test';
 import { LESSONS } from '../../src/lessons/catalogue';
-import { harvest, LAB_SETUPS } from './labSetups';
-import { fillAnswer, numbers, SOLVERS, submit, taskRegion, type Fill } from './lessonSolvers';
+import { harvest, labSetup } from './labSetups';
+import { fillAnswer, nextQuestion, numbers, solve, submit, taskRegion, type Fill } from './lessonSolvers';
+import { TRAPS } from './trapSolvers';
 
 /** Lessons whose answer a display states once the question is answered (the held values come back). */
 const REVEAL_SHOWS = new Set(['euler-order', 'gimbal-lock', 'axis-angle', 'composition', 'double-cover', 'quaternion-rotation']);
 const SEEDS = [7, 1234];
+/** Trap questions whose answer the plots state once it is answered (the path lengths are the reveal). */
+const TRAP_REVEAL_SHOWS = new Set(['the Euler detour']);
 /** Answers in a unit of their own: only a number shown in that unit gives them away (an angle is not a speed). */
 const UNITS: Record<string, string> = { 'several-keys': '°/s' };
 const TABS = ['Rig', 'Keyframes', 'Readouts', 'Lesson'] as const;
@@ -27,27 +30,48 @@ const giveaway = (answer: number) => (Math.abs(answer) < 2 ? 0.0011 : 0.051);
  * The numbers the page shows that are values (numbers followed by × are the speed picker's
  * factors, and K6 is a key's name), in `unit` when one is given, each with the words around it.
  */
-function shownNumbers(text: string, unit = ''): { value: number; context: string }[] {
+function shownNumbers(text: string, unit = ''): { value: number; decimals: number; context: string }[] {
   const plain = text.replace(/−/g, '-');
   return [...plain.matchAll(/(?<![A-Za-z\d.])-?\d+(?:\.\d+)?(?!\d|\.\d|×)/g)]
     .filter((m) => !unit || plain.startsWith(unit, m.index! + m[0].length))
-    .map((m) => ({ value: Number(m[0]), context: plain.slice(Math.max(0, m.index! - 50), m.index! + 20).replace(/\s+/g, ' ') }));
+    .map((m) => ({ value: Number(m[0]), decimals: m[0].split('.')[1]?.length ?? 0, context: plain.slice(Math.max(0, m.index! - 50), m.index! + 20).replace(/\s+/g, ' ') }));
 }
 
+/** The numbers of the question and prose, with either sign: typeset, a minus sign is a glyph of its own. */
+const givenNumbers = (allowed: string) => new Set(numbers(allowed).flatMap((n) => [n, -n]));
+
 function leaks(text: string, allowed: string, fills: readonly Fill[], unit = ''): string[] {
-  const inQuestion = new Set(numbers(allowed));
+  const inQuestion = givenNumbers(allowed);
   const shown = shownNumbers(text, unit).filter((n) => !inQuestion.has(n.value));
   const found: string[] = [];
   for (const fill of fills) {
     if (!('value' in fill) || Math.abs(fill.value) < 0.01) continue;
-    const hit = shown.find((n) => Math.abs(n.value - fill.value) <= giveaway(fill.value));
+    // A whole number of degrees (or more) rounds the answer to its last digit: 194° gives 194.4° away.
+    const hit = shown.find((n) => Math.abs(n.value - fill.value) <= Math.max(giveaway(fill.value), n.decimals === 0 && Math.abs(fill.value) >= 20 ? 0.5 : 0));
     if (hit) found.push(`${fill.label} = ${fill.value} shown in "${hit.context}"`);
   }
   return found;
 }
 
+/**
+ * The right choices the page states outside the task card: an option's words said by a
+ * readout, a figure or a view (not by the question or the lesson's prose).
+ */
+function choiceLeaks(text: string, allowed: string, fills: readonly Fill[]): string[] {
+  const flat = (t: string) => t.replace(/\s+/g, ' ').toLowerCase();
+  const page = flat(text);
+  const given = flat(allowed);
+  return fills.flatMap((fill) => {
+    if ('value' in fill) return [];
+    const words = flat(fill.option);
+    // Short options (a key's name, "+x", "a + c") are everywhere; only phrases can give a choice away.
+    if (words.length < 12 || given.includes(words)) return [];
+    return page.includes(words) ? [`${'group' in fill ? fill.group : fill.select}: "${fill.option}" shown`] : [];
+  });
+}
+
 /** Everything on every tab, after the lab has been set up; the key editor with key 2 selected. */
-async function readEverything(page: Page): Promise<string> {
+async function readEverything(page: Page, withoutTask = false): Promise<string> {
   // The views draw (and label) the new scene on their next frames: wait for two of them.
   await page.evaluate(async () => {
     const start = window.gimbalLab.stats().framesRendered;
@@ -61,9 +85,69 @@ async function readEverything(page: Page): Promise<string> {
     // Readouts typeset on the next animation frames (and KaTeX may still be loading).
     if (tab === 'Readouts') await expect(page.locator('.readout-formula').first()).not.toBeEmpty();
     await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
-    parts.push(await harvest(page));
+    parts.push(await harvest(page, withoutTask));
   }
   return parts.join('\n');
+}
+
+/** Opens `lesson` on `seed`, and answers its first `round` questions right (as lessons.spec does). */
+async function openAt(page: Page, lesson: (typeof LESSONS)[number], seed: number, round: number): Promise<string> {
+  await page.evaluate(() => window.gimbalLab.reset());
+  await page.getByRole('navigation', { name: 'Lessons' }).getByRole('button', { name: new RegExp(`— ${lesson.title.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}$`) }).click();
+  await page.evaluate((s) => window.gimbalLab.setScene({ seed: s }), seed);
+  for (let r = 0; r < round; r++) {
+    const { question } = (await page.evaluate(() => window.gimbalLab.getState().task))!;
+    await page.getByRole('tab', { name: 'Lesson', exact: true }).click();
+    await fillAnswer(page, solve(lesson.id, question));
+    await submit(page);
+    await expect(taskRegion(page).locator('.task-feedback')).toHaveText(/^Right\./);
+    await nextQuestion(page);
+  }
+  return (await page.evaluate(() => window.gimbalLab.getState().task))!.question;
+}
+
+/**
+ * The copier on the open question: sets it up in the lab, reads everything, finds no answer,
+ * types the closest numbers it read and is not right (twice); then, where `revealShows`, the
+ * same read finds the answer once the question is answered.
+ */
+async function copyCheck(page: Page, id: string, question: string, what: string, revealShows: boolean): Promise<void> {
+  const fills = solve(id, question);
+  const setups = labSetup(id, question);
+  for (const scene of setups) await page.evaluate((s) => window.gimbalLab.setScene(s), scene);
+  const text = await readEverything(page);
+  const prose = await page.locator('.lesson-body').evaluate((body) =>
+    [...body.children].filter((e) => !e.classList.contains('lesson-widget')).map((e) => `${(e as HTMLElement).innerText} ${[...e.querySelectorAll('annotation')].map((a) => a.textContent).join(' ')}`).join('\n'),
+  );
+  // The times the copier gave its own keys and playhead are its numbers, not the app's.
+  const times = setups.flatMap((scene) => [scene.time ?? 0, ...(scene.keyframes ?? []).map((k) => k.time)]);
+  const allowed = `${question}\n${prose}\n${times.join(' ')}`;
+  expect(leaks(text, allowed, fills, UNITS[id]), what).toEqual([]);
+  // The right choices, in words, outside the task card.
+  expect(choiceLeaks(await readEverything(page, true), allowed, fills), what).toEqual([]);
+
+  // The copier types the closest numbers the app showed (not the question's own, which it
+  // did not need the app for), and the right choices, as a lucky guess would.
+  const given = givenNumbers(allowed);
+  const shown = shownNumbers(text, UNITS[id]).map((n) => n.value).filter((n) => !given.has(n));
+  const copied = fills.map((f) => ('value' in f ? { label: f.label, value: shown.reduce((a, b) => (Math.abs(b - f.value) < Math.abs(a - f.value) ? b : a), 0) } : f));
+  const numeric = fills.some((f) => 'value' in f && Math.abs(f.value) >= 0.01);
+  // (A task of choices only gives a copier no number to copy: the two leak checks above are its test.)
+  if (!numeric) return;
+  await page.getByRole('tab', { name: 'Lesson', exact: true }).click();
+  await fillAnswer(page, copied);
+  await submit(page);
+  expect((await page.evaluate(() => window.gimbalLab.getState().task))!.verdict, what).not.toBe('right');
+  await submit(page);
+  expect((await page.evaluate(() => window.gimbalLab.getState().task))!).toMatchObject({ phase: 'answered', done: false });
+
+  // Answered: the held displays give their values again (this check could fail).
+  // (Only where the answer has a number of its own: some answers are the question's numbers rearranged.)
+  const own = fills.some((f) => 'value' in f && Math.abs(f.value) >= 0.01 && ![...given].some((n) => Math.abs(n - f.value) <= giveaway(f.value)));
+  if (revealShows && own) {
+    for (const scene of setups) await page.evaluate((s) => window.gimbalLab.setScene(s), scene);
+    expect(leaks(await readEverything(page), allowed, fills).length, `${what}: after the answer`).toBeGreaterThan(0);
+  }
 }
 
 base.describe('while a question is open, nothing on screen answers it', () => {
@@ -84,45 +168,30 @@ base.describe('while a question is open, nothing on screen answers it', () => {
     base(`${lesson.id}: a copier who sets the question up in the lab reads no answer, and does not get it right`, async () => {
       base.setTimeout(120_000);
       for (const seed of SEEDS) {
-        await page.evaluate(() => window.gimbalLab.reset());
-        await page.getByRole('navigation', { name: 'Lessons' }).getByRole('button', { name: new RegExp(`— ${lesson.title.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}$`) }).click();
-        await page.evaluate((s) => window.gimbalLab.setScene({ seed: s }), seed);
-        const { question } = (await page.evaluate(() => window.gimbalLab.getState().task))!;
-        const fills = SOLVERS[lesson.id]!(question);
-        for (const scene of LAB_SETUPS[lesson.id]!(question)) await page.evaluate((s) => window.gimbalLab.setScene(s), scene);
-        const text = await readEverything(page);
-        const prose = await page.locator('.lesson-body').evaluate((body) =>
-          [...body.children].filter((e) => !e.classList.contains('lesson-widget')).map((e) => `${(e as HTMLElement).innerText} ${[...e.querySelectorAll('annotation')].map((a) => a.textContent).join(' ')}`).join('\n'),
-        );
-        // The times the copier gave its own keys and playhead are its numbers, not the app's.
-        const times = LAB_SETUPS[lesson.id]!(question).flatMap((scene) => [scene.time ?? 0, ...(scene.keyframes ?? []).map((k) => k.time)]);
-        const allowed = `${question}\n${prose}\n${times.join(' ')}`;
-        expect(leaks(text, allowed, fills, UNITS[lesson.id]), `${lesson.id}, seed ${seed}`).toEqual([]);
-
-        // The copier types the closest numbers the app showed (not the question's own, which it
-        // did not need the app for), and the right choices, as a lucky guess would.
-        const given = new Set(numbers(allowed));
-        const shown = shownNumbers(text, UNITS[lesson.id]).map((n) => n.value).filter((n) => !given.has(n));
-        const copied = fills.map((f) => ('value' in f ? { label: f.label, value: shown.reduce((a, b) => (Math.abs(b - f.value) < Math.abs(a - f.value) ? b : a), 0) } : f));
-        const numeric = fills.some((f) => 'value' in f && Math.abs(f.value) >= 0.01);
-        // (A task of choices only gives a copier no number to copy: the leak check above is its test.)
-        if (!numeric) continue;
-        await page.getByRole('tab', { name: 'Lesson', exact: true }).click();
-        await fillAnswer(page, copied);
-        await submit(page);
-        expect((await page.evaluate(() => window.gimbalLab.getState().task))!.verdict, `${lesson.id}, seed ${seed}`).not.toBe('right');
-        await submit(page);
-        expect((await page.evaluate(() => window.gimbalLab.getState().task))!).toMatchObject({ phase: 'answered', done: false });
-
-        // Answered: the held displays give their values again (this check could fail).
-        // (Only where the answer has a number of its own: some answers are the question's numbers rearranged.)
-        const own = fills.some((f) => 'value' in f && Math.abs(f.value) >= 0.01 && ![...given].some((n) => Math.abs(n - f.value) <= giveaway(f.value)));
-        if (REVEAL_SHOWS.has(lesson.id) && own) {
-          for (const scene of LAB_SETUPS[lesson.id]!(question)) await page.evaluate((s) => window.gimbalLab.setScene(s), scene);
-          expect(leaks(await readEverything(page), allowed, fills).length, `${lesson.id}: after the answer`).toBeGreaterThan(0);
-        }
+        const question = await openAt(page, lesson, seed, 0);
+        await copyCheck(page, lesson.id, question, `${lesson.id}, seed ${seed}`, REVEAL_SHOWS.has(lesson.id));
       }
       await expect(taskRegion(page)).toBeVisible();
+    });
+  }
+
+  // The trap questions come in later rounds: reach each by answering the rounds before it, on
+  // seeds until every kind of that round has been met.
+  for (const lesson of LESSONS) {
+    const traps = TRAPS.filter((t) => t.lesson === lesson.id);
+    if (traps.length === 0) continue;
+    base(`${lesson.id}: its trap questions (${traps.map((t) => t.name).join('; ')}) are not copied either`, async () => {
+      base.setTimeout(240_000);
+      const met = new Set<string>();
+      for (let seed = 11; met.size < traps.length && seed < 11 + 40; seed++) {
+        const question = await openAt(page, lesson, seed, traps[0]!.round);
+        const trap = traps.find((t) => t.matches(question));
+        expect(trap, `${lesson.id}, seed ${seed}: round ${traps[0]!.round} asks a trap: ${question}`).toBeDefined();
+        if (met.has(trap!.name)) continue;
+        met.add(trap!.name);
+        await copyCheck(page, lesson.id, question, `${trap!.name}, seed ${seed}`, TRAP_REVEAL_SHOWS.has(trap!.name));
+      }
+      expect([...met].sort()).toEqual(traps.map((t) => t.name).sort());
     });
   }
 });

@@ -9,6 +9,7 @@ import type { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { angleBetween, type Method } from '../../math';
 import { noseTrace, pathLength, samplePath, samplesPerSegmentOf } from '../../model/paths';
 import { orientationAt } from '../../model/sampling';
+import { betweenKeysHeld, isWithheld, WITHHELD_TEXT } from '../../model/lessonSession';
 import { DEG, type Scene } from '../../model/scene';
 import type { AppState } from '../../model/store';
 import { button, el } from '../../dom/el';
@@ -175,11 +176,15 @@ class StageView extends View3D {
 
   private words(state: AppState, apart: number): string {
     const [a, b] = state.scene.compare;
+    // An open question about the paths (their lengths, or where the bodies are between keys) holds those numbers back.
+    const apartText = betweenKeysHeld(state.session, state.scene, state.time) ? `an angle apart (${WITHHELD_TEXT})` : `${(apart / DEG).toFixed(0)}° apart`;
+    const lengths = isWithheld(state.session, 'path-measures')
+      ? `${METHOD_LABELS[a]} and ${METHOD_LABELS[b]} each turn some angle (${WITHHELD_TEXT})`
+      : `${METHOD_LABELS[a]} turns ${(this.lengths[0] / DEG).toFixed(0)}°, ${METHOD_LABELS[b]} ${(this.lengths[1] / DEG).toFixed(0)}°`;
     return (
       `Stage: ${METHOD_LABELS[a]} (${colorName(a)}) and ${METHOD_LABELS[b]} (${colorName(b)}) bodies ` +
       `${this.layout === 'side' ? 'side by side' : `overlaid, ${METHOD_LABELS[b]} as a ghost`} at t = ${state.time.toFixed(2)} s, ` +
-      `${(apart / DEG).toFixed(0)}° apart; nose paths on a sphere: ${METHOD_LABELS[a]} turns ${(this.lengths[0] / DEG).toFixed(0)}°, ` +
-      `${METHOD_LABELS[b]} ${(this.lengths[1] / DEG).toFixed(0)}°`
+      `${apartText}; nose paths on a sphere: ${lengths}`
     );
   }
 }
