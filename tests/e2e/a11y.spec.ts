@@ -109,6 +109,13 @@ test.describe('the trap questions and the prediction figures', () => {
       }
       expect(trapFor(lesson.id, (await app.state()).task!.question), lesson.id).toBeDefined();
       expect(await app.axe(['#panel-lesson']), `${lesson.id}: asking`).toEqual([]);
+      // A wrong answer: zeros, and Line 1 (never the false line) or the first option.
+      const fields = task.locator('.task-input');
+      for (let f = 0; f < (await fields.count()); f++) await fields.nth(f).fill('0');
+      const groups = task.getByRole('group');
+      for (let g = 0; g < (await groups.count()); g++) await groups.nth(g).getByRole('radio').first().check();
+      const lists = task.locator('select');
+      for (let l = 0; l < (await lists.count()); l++) await lists.nth(l).selectOption({ index: 1 });
       await task.getByRole('button', { name: 'Check' }).click();
       await expect(task.getByRole('button', { name: 'Check again' })).toBeVisible();
       expect(await app.axe(['#panel-lesson']), `${lesson.id}: after a wrong answer`).toEqual([]);
