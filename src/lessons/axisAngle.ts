@@ -13,6 +13,8 @@ import {
 } from './format';
 import type { Random } from './random';
 import { figure, math, p, type Answer, type Challenge, type LessonParts, type LessonWidget, type Preset } from './types';
+import { rodriguesChallenge } from './traps/rodrigues';
+import { byRound } from './traps/rounds';
 
 /** Typed axes (two decimals) and angles (a degree) land within this of the exact turn. */
 const SAME_TURN_RAD = rad(1.5);
@@ -130,5 +132,5 @@ export const axisAngleParts: LessonParts = {
   figures: {
     'rodrigues': figure(rodriguesWidget, ['quaternion']),
   },
-  generators: { 'axis-angle': axisAngleChallenge },
+  generators: { 'axis-angle': byRound(axisAngleChallenge, axisAngleChallenge, rodriguesChallenge) },
 };

@@ -11,6 +11,8 @@ import {
 } from './format';
 import type { Random } from './random';
 import { figure, math, p, type Answer, type Challenge, type LessonParts, type LessonWidget } from './types';
+import { compositionErrors } from './traps/errors';
+import { byRound } from './traps/rounds';
 
 interface Turn {
   readonly axis: 0 | 1 | 2;
@@ -126,5 +128,5 @@ export const compositionParts: LessonParts = {
   figures: {
     'both-ways': figure(bothWaysWidget, ['quaternion']),
   },
-  generators: { 'composition': compositionChallenge },
+  generators: { 'composition': byRound(compositionChallenge, compositionChallenge, compositionErrors) },
 };

@@ -11,6 +11,8 @@ import { fmt, texMatrix, texNum } from '../text/format';
 import { angleField, degText, rad, snapByRotation } from './format';
 import type { Random } from './random';
 import { figure, math, p, type Answer, type Challenge, type LessonParts, type LessonWidget } from './types';
+import { byRound } from './traps/rounds';
+import { rowVectorChallenge } from './traps/rowVectors';
 
 export const ORDER_ANGLES: Degrees3 = [30, 45, 30];
 const TAIT_BRYAN: readonly EulerOrder[] = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'];
@@ -191,5 +193,5 @@ export const eulerOrderParts: LessonParts = {
     'order-matrices': figure(matricesWidget, ['euler-angles']),
     'order-table': figure(orderTable, ['euler-angles']),
   },
-  generators: { 'euler-order': orderChallenge },
+  generators: { 'euler-order': byRound(orderChallenge, orderChallenge, rowVectorChallenge) },
 };

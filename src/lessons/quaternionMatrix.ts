@@ -11,6 +11,8 @@ import { fmt, texMatrix, texNum, texQuat } from '../text/format';
 import { alreadyShown, currentQuat, length, presetQuats, quatAnswer, quatFields, quatText, quaternionMethod, rad, readQuat, scale } from './format';
 import type { Random } from './random';
 import { figure, math, p, type Challenge, type LessonParts, type LessonWidget, type Preset } from './types';
+import { matrixSlipError } from './traps/errors';
+import { byRound } from './traps/rounds';
 
 const HALF = Math.SQRT1_2;
 /** Below this 4w the w-first formula's division is numerically meaningless. */
@@ -127,5 +129,5 @@ export const quaternionMatrixParts: LessonParts = {
   figures: {
     'quaternion-matrix': figure(matrixWidget, ['quaternion']),
   },
-  generators: { 'quaternion-matrix': matrixChallenge },
+  generators: { 'quaternion-matrix': byRound(matrixChallenge, matrixChallenge, matrixSlipError) },
 };

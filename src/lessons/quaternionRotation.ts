@@ -9,6 +9,9 @@ import { fmt, texQuat } from '../text/format';
 import { alreadyShown, deg, dot3, length, presetQuats, quatText, rad, readVec, scale, sub, vecText, vectorAnswer, vectorFields } from './format';
 import type { Random } from './random';
 import { figure, math, p, type Challenge, type LessonParts, type LessonWidget, type Preset } from './types';
+import { guessArrowWidget } from './figures/guessArrow';
+import { rotationErrors } from './traps/errors';
+import { byRound } from './traps/rounds';
 
 const HALF = Math.SQRT1_2;
 /** Key 2 of the preset: a quarter turn about z, q = [cos 45°, (0, 0, sin 45°)]. */
@@ -183,6 +186,7 @@ export const quaternionRotationParts: LessonParts = {
   figures: {
     'half-angle': figure(halfAngleWidget, ['quaternion-algebra']),
     'sandwich-trap': figure(trapWidget, ['quaternion-algebra']),
+    'guess-arrow': figure(guessArrowWidget),
   },
-  generators: { 'quaternion-rotation': rotateChallenge },
+  generators: { 'quaternion-rotation': byRound(rotateChallenge, rotationErrors) },
 };

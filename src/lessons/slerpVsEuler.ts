@@ -13,6 +13,9 @@ import { distinctMistakes } from './judge';
 import type { Random } from './random';
 import { sceneTable } from './widgets';
 import { figure, math, p, type Challenge, type LessonParts, type LessonWidget, type WidgetContext } from './types';
+import { arcSliceWidget } from './figures/arcSlice';
+import { headlineChallenge } from './traps/headline';
+import { byRound } from './traps/rounds';
 
 /** Samples per segment for path length and speed: enough for 0.1° accuracy on these turns. */
 const SAMPLES = 240;
@@ -227,7 +230,8 @@ function comparisonTable(): LessonWidget {
 export const slerpVsEulerParts: LessonParts = {
   figures: {
     'slerp-weights': figure(weightsWidget, ['interpolation', 'path-measures']),
+    'arc-slice': figure(arcSliceWidget, ['interpolation', 'path-measures', 'quaternion']),
     'slerp-euler-table': figure(comparisonTable, ['interpolation', 'path-measures']),
   },
-  generators: { 'slerp-vs-euler': slerpChallenge },
+  generators: { 'slerp-vs-euler': byRound(slerpChallenge, headlineChallenge) },
 };

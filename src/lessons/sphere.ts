@@ -8,6 +8,8 @@ import { alreadyShown, length, presetQuats, quatText, rad, readVec, scale, sub, 
 import type { Random } from './random';
 import { sceneTable } from './widgets';
 import { figure, math, p, type Challenge, type LessonParts, type LessonWidget, type Preset } from './types';
+import { longArcChallenge } from './traps/longArc';
+import { byRound } from './traps/rounds';
 
 /** Distance from the origin of q's stereographic image from −1: |v| / (1 + w) = tan(θ/4). */
 export function stereographicRadius(q: Quat): number {
@@ -174,5 +176,5 @@ export const sphereParts: LessonParts = {
     'great-circle': figure(circleWidget, ['quaternion']),
     'sphere-radius-table': figure(radiusTable, ['quaternion']),
   },
-  generators: { 'sphere': sphereChallenge },
+  generators: { 'sphere': byRound(sphereChallenge, longArcChallenge) },
 };

@@ -220,9 +220,9 @@ describe('template tasks over 200 seeds, solutions verified independently', () =
     }
   });
 
-  it('slerp-vs-euler: the weights and the turn of the formula as written', () => {
+  it('slerp-vs-euler, its weights round: the weights and the turn of the formula as written', () => {
     const lesson = LESSONS.find((l) => l.id === 'slerp-vs-euler')!;
-    for (const c of challenges(lesson)) {
+    for (const c of challenges(lesson).filter((q) => q.fields.some((f) => f.id === 'alpha'))) {
       const [k0, k1] = c.reveal!.keyframes!;
       const q0 = qOf(k0!), q1 = qOf(k1!);
       const u = c.reveal!.time!;
