@@ -5,6 +5,7 @@ import './styles.css';
 
 performance.mark('gimbal:main');
 import { startClock } from './app/clock';
+import { lessonStorage } from './app/lessonStorage';
 import { loadSavedScene, startSaving } from './app/persistence';
 import { forgetProgress, storedProgress } from './app/progressStorage';
 import { mountUrlSync } from './app/urlSync';
@@ -12,7 +13,9 @@ import { createCommands } from './model/commands';
 import { defaultScene } from './model/scene';
 import { applySceneInput, type SessionInput } from './model/sceneInput';
 import { clampTime, initialState, Store, type AppState } from './model/store';
+import { lessonLinkKind } from './lessons/lessonLink';
 import { installTestApi } from './testApi';
+import type { Authoring } from './ui/authoring/authoring';
 import type { ConceptCheck } from './ui/check/checkPanel';
 import type { LessonController } from './ui/lessonPanel';
 import { mountLessonsMenu } from './ui/smallScreens';
@@ -101,16 +104,21 @@ const share = mountShare({
   store, commands, panel: tabs.panels.share!, actions: $('header-actions'), app: $('app'),
   showPanel: () => tabs.select('share'), whenShown: (mount) => tabs.whenShown('share', mount), requestRender: host?.requestRender,
 });
-mountUrlSync(store, commands, { onNotice: share.showLinkNotice });
+// A lesson or collection link is opened by the lessons chunk; the URL sync writes the scene's hash over it meanwhile.
+const linkAtStart = lessonLinkKind(location.hash) ? location.hash : null;
+mountUrlSync(store, commands, { onNotice: share.showLinkNotice, opensElsewhere: (hash) => lessonLinkKind(hash) !== null });
 // The lessons (and presenter mode, which walks them) load right after start-up.
 let lessons: LessonController | null = null;
+let authoring: Authoring | null = null;
+const keptLessons = lessonStorage();
 const lessonsLoaded = import('./ui/lessonUi').then(({ mountLessonUi }) => {
-  lessons = mountLessonUi({
+  ({ lessons, authoring } = mountLessonUi({
     store, commands, nav: $('lessons-nav'), panel: tabs.panels.lesson!, progress,
     showPanel: () => tabs.select('lesson'), views: $('views'), actions: $('header-actions'), header, app: $('app'),
     offerCheck: () => tabs.select('check'),
     onUnknownLesson: (id) => share.showLinkNotice(`This scene names a lesson "${id}" that this Gimbal Lab does not have, so no lesson was opened.`),
-  });
+    lessonStorage: keptLessons, linkAtStart,
+  }));
 });
 const rig = mountGimbalRig($('view-gimbal'), store, intents, host);
 // Panels that are not on screen are loaded after start-up and built when first shown.
@@ -150,6 +158,8 @@ installTestApi({
 /** A fresh page's state without a reload (window.gimbalLab.reset): resolves once it is drawn. */
 async function resetApp(): Promise<void> {
   check?.reset();
+  authoring?.reset();
+  keptLessons.forget();
   progress.reset();
   saving.forget();
   forgetProgress();

@@ -17,6 +17,8 @@ export interface UrlSync {
 export interface UrlSyncOptions {
   /** Told, in plain words, when a link cannot be opened or was opened with something left out. */
   readonly onNotice: (message: string) => void;
+  /** Hashes another part of the app opens (a lesson link): left alone here. */
+  readonly opensElsewhere?: (hash: string) => boolean;
 }
 
 /**
@@ -24,7 +26,7 @@ export interface UrlSyncOptions {
  * history.replaceState (no history entries). A link that cannot be opened stays in the
  * address bar, untouched, until the student changes the scene, so it can be read and mended.
  */
-export function mountUrlSync(store: Store, commands: Commands, { onNotice }: UrlSyncOptions): UrlSync {
+export function mountUrlSync(store: Store, commands: Commands, { onNotice, opensElsewhere }: UrlSyncOptions): UrlSync {
   const hashOf = (state: AppState) => `#${stateHash(state)}`;
   let written = '';
   /** A bad link is in the address bar: leave it there until the scene changes. */
@@ -43,6 +45,7 @@ export function mountUrlSync(store: Store, commands: Commands, { onNotice }: Url
     if (hash === '' || hash === '#') return;
     // A plain fragment such as the skip link's #side names an element, not a scene.
     if (document.getElementById(hash.slice(1)) !== null) return;
+    if (opensElsewhere?.(hash)) return;
     // A reload: the saved scene (app/persistence.ts) is already this one; no new undo step.
     if (hash === hashOf(store.get())) return;
     const result = sceneFromHash(hash);

@@ -8,7 +8,7 @@
 // towards the streak, so a choice between two options cannot be passed by trying both.
 import { judge } from './judge';
 import { freshSeed, nextSeed, questionRandom } from './random';
-import { lessonById } from './catalogue';
+import { findLesson } from './library';
 import { blocksToText } from './text';
 import type { Answer, Challenge, Lesson, NumberField, TaskSnapshot } from './types';
 import { emptySession, NO_WITHHOLDING, type LessonSession, type ParkedQuestion } from '../model/lessonSession';
@@ -19,24 +19,26 @@ export const TRIES_PER_QUESTION = 2;
 export const ASK = 'Answer, then press Check.';
 const PRACTICE_NOTE = 'You answered this question before in this browser, so it is practice: it does not count towards the task.';
 
-/** The question on show, computed once per (lesson, seed, round). */
-const challenges = new Map<string, Challenge>();
+/** The question on show, computed once per (lesson, seed, round); per lesson object, so an edited lesson asks afresh. */
+const challenges = new WeakMap<Lesson, Map<string, Challenge>>();
 const CHALLENGE_CACHE = 64;
 
 export function challengeFor(lesson: Lesson, seed: number, round: number): Challenge {
-  const key = `${lesson.id}:${seed}:${round}`;
-  let challenge = challenges.get(key);
+  const key = `${seed}:${round}`;
+  let cache = challenges.get(lesson);
+  if (!cache) challenges.set(lesson, (cache = new Map()));
+  let challenge = cache.get(key);
   if (!challenge) {
     challenge = lesson.task.make(questionRandom(seed, lesson.id), round);
-    if (challenges.size >= CHALLENGE_CACHE) challenges.delete(challenges.keys().next().value!);
-    challenges.set(key, challenge);
+    if (cache.size >= CHALLENGE_CACHE) cache.delete(cache.keys().next().value!);
+    cache.set(key, challenge);
   }
   return challenge;
 }
 
 /** The open lesson's question, or null when no lesson (of ours) is open. */
 export function currentChallenge(session: LessonSession): Challenge | null {
-  const lesson = lessonById(session.lesson);
+  const lesson = findLesson(session.lesson);
   return lesson ? challengeFor(lesson, session.seed, session.round) : null;
 }
 
@@ -187,7 +189,7 @@ export function workedSolution(challenge: Challenge): string {
 
 /** What window.gimbalLab.getState().task reports. */
 export function taskSnapshot(session: LessonSession): TaskSnapshot | null {
-  const lesson = lessonById(session.lesson);
+  const lesson = findLesson(session.lesson);
   if (!lesson) return null;
   const challenge = challengeFor(lesson, session.seed, session.round);
   return {

@@ -3,7 +3,8 @@
 // presenter step. Each computes the new session with ./session.ts and puts it in the store
 // together with any scene change, so every panel sees one consistent change. The lesson panel
 // and presenter mode only render what the store holds.
-import { lessonById, lessonIndex, LESSONS } from './catalogue';
+import { LESSONS } from './catalogue';
+import { findLesson, isBuiltIn, lessonName, neighbourLesson } from './library';
 import {
   challengeFor, closeSession, moreHints, nextQuestion, openSession, submitAnswer, taskSnapshot, type OpenOptions,
 } from './session';
@@ -51,7 +52,7 @@ function withLinkSeed(session: LessonSession): LessonSession {
 
 export function createLessonCommands({ store, commands, progress, onUnknownLesson, moveTo = commands.seek }: LessonCommandDeps): LessonCommands {
   const session = () => store.get().session;
-  const openLesson = () => lessonById(session().lesson);
+  const openLesson = () => findLesson(session().lesson);
   const put = (next: LessonSession) => commands.setSession(withLinkSeed(next));
 
   const openWith = (lesson: Lesson, options: OpenOptions): void => {
@@ -62,7 +63,7 @@ export function createLessonCommands({ store, commands, progress, onUnknownLesso
     commands.setScene(
       // The question's scene, at the step's moment (a presenter's step 1 starts at its own time).
       { ...lesson.preset, ...situation, time: lesson.steps[opened.step]?.time ?? lesson.preset.time },
-      `Lesson ${lessonIndex(lesson.id) + 1}: ${lesson.title}`,
+      `${lessonName(lesson)}: ${lesson.title}`,
       (scene) => withLinkSeed(Object.freeze({ ...opened, myScene, lessonScene: scene })),
     );
     // Each lesson's own view options; those it does not set go back to the defaults.
@@ -71,7 +72,7 @@ export function createLessonCommands({ store, commands, progress, onUnknownLesso
 
   const rules: LessonRules = {
     situation(before, after) {
-      const lesson = lessonById(after.lesson);
+      const lesson = findLesson(after.lesson);
       if (!lesson || after.phase !== 'asking') return undefined;
       if (before.lesson === after.lesson && before.seed === after.seed && before.round === after.round) return undefined;
       return challengeFor(lesson, after.seed, after.round).situation;
@@ -79,7 +80,7 @@ export function createLessonCommands({ store, commands, progress, onUnknownLesso
     apply(current, input) {
       const id = input.lesson ?? current.lesson;
       if (id === '') return withLinkSeed(closeSession(current));
-      const lesson = lessonById(id);
+      const lesson = findLesson(id);
       if (!lesson) {
         onUnknownLesson?.(id);
         return withLinkSeed(closeSession(current));
@@ -97,12 +98,12 @@ export function createLessonCommands({ store, commands, progress, onUnknownLesso
   const lessonCommands: LessonCommands = {
     rules,
     open(id, step = 0) {
-      const lesson = lessonById(id);
+      const lesson = findLesson(id);
       if (!lesson) throw new RangeError(`no lesson with id ${JSON.stringify(id)}`);
       openWith(lesson, { step });
     },
     restart(id) {
-      const lesson = lessonById(id);
+      const lesson = findLesson(id);
       if (!lesson) throw new RangeError(`no lesson with id ${JSON.stringify(id)}`);
       openWith(lesson, { restart: true });
     },
@@ -115,7 +116,7 @@ export function createLessonCommands({ store, commands, progress, onUnknownLesso
       progress.markAnswered(lesson.id, asked.seed);
       const { reveal, revealView } = challengeFor(lesson, asked.seed, asked.round);
       if (final && reveal) {
-        commands.setScene(reveal, `Lesson ${lessonIndex(lesson.id) + 1}: the answer shown`, (scene) =>
+        commands.setScene(reveal, `${lessonName(lesson)}: the answer shown`, (scene) =>
           withLinkSeed(Object.freeze({ ...next, lessonScene: scene })),
         );
       } else {
@@ -125,7 +126,7 @@ export function createLessonCommands({ store, commands, progress, onUnknownLesso
       if (!justDone) return;
       const everDone = progress.isDone(lesson.id);
       progress.markDone(lesson.id);
-      if (!everDone) commands.notify(`Lesson ${lessonIndex(lesson.id) + 1} done: ${lesson.title}`);
+      if (!everDone) commands.notify(`${lessonName(lesson)} done: ${lesson.title}`);
     },
     nextQuestion() {
       const lesson = openLesson();
@@ -133,7 +134,7 @@ export function createLessonCommands({ store, commands, progress, onUnknownLesso
       const next = nextQuestion(session(), lesson);
       const situation = rules.situation(session(), next);
       if (situation === undefined) put(next);
-      else commands.setScene(situation, `Lesson ${lessonIndex(lesson.id) + 1}: the next question`, (scene) => withLinkSeed(Object.freeze({ ...next, lessonScene: scene })));
+      else commands.setScene(situation, `${lessonName(lesson)}: the next question`, (scene) => withLinkSeed(Object.freeze({ ...next, lessonScene: scene })));
     },
     moreHints() {
       const lesson = openLesson();
@@ -160,7 +161,7 @@ export function createLessonCommands({ store, commands, progress, onUnknownLesso
         lessonCommands.goToStep(target);
         return;
       }
-      const next = LESSONS[lessonIndex(lesson.id) + direction];
+      const next = neighbourLesson(lesson.id, direction);
       if (next) lessonCommands.open(next.id, direction > 0 ? 0 : next.steps.length - 1);
     },
     backToMyScene() {
@@ -169,7 +170,7 @@ export function createLessonCommands({ store, commands, progress, onUnknownLesso
       commands.replaceScene(myScene, 'Back to my scene', { playing: false, session: Object.freeze({ ...session(), lessonScene: null }) });
     },
     task: () => taskSnapshot(session()),
-    completed: () => progress.done().filter((id) => lessonById(id) !== undefined),
+    completed: () => progress.done().filter((id) => isBuiltIn(id)),
   };
   return lessonCommands;
 }

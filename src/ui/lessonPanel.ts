@@ -4,7 +4,8 @@
 // (src/model/lessonSession.ts); what the student does goes through the lesson commands
 // (src/lessons/sessionCommands.ts). Opening a lesson applies its preset, one undo step; the
 // scene the student had is kept in the session as "my scene", one button away.
-import { LESSONS, lessonById, lessonIndex } from '../lessons/catalogue';
+import { LESSONS, lessonIndex } from '../lessons/catalogue';
+import { findLesson } from '../lessons/library';
 import { button, el, setText } from '../dom/el';
 import { fitFormulas, forgetFormulas, renderBlocks, type PlacedWidget } from '../lessons/text';
 import { isWithheld, WITHHELD_TEXT } from '../model/lessonSession';
@@ -163,7 +164,7 @@ class LessonPanel implements LessonController {
 
   position(): LessonPosition {
     const { lesson: id, step } = this.deps.store.get().session;
-    return { lesson: lessonById(id), index: lessonIndex(id), step };
+    return { lesson: findLesson(id), index: lessonIndex(id), step };
   }
 
   subscribe(listener: (position: LessonPosition) => void): () => void {
@@ -255,7 +256,9 @@ class LessonPanel implements LessonController {
       this.card.element.scrollIntoView({ block: 'start', behavior: matchMedia('(prefers-reduced-motion: reduce)').matches ? 'auto' : 'smooth' });
       this.card.focusFirst();
     }, { className: 'lesson-to-task' });
-    head.append(el('p', 'lesson-kicker', `Lesson ${lessonIndex(lesson.id) + 1} of ${LESSONS.length} · ${lesson.slides}`), title, toTask);
+    const index = lessonIndex(lesson.id);
+    const kicker = index >= 0 ? `Lesson ${index + 1} of ${LESSONS.length} · ${lesson.slides}` : `A teacher's lesson${lesson.slides ? ` · ${lesson.slides}` : ''}`;
+    head.append(el('p', 'lesson-kicker', kicker), title, toTask);
     const body = el('div', 'lesson-body');
     const { fragment, widgets } = renderBlocks(lesson.text, { commands: this.deps.commands });
     body.append(el('h3', 'lesson-text-title', 'The idea'), fragment);
@@ -323,7 +326,7 @@ class LessonPanel implements LessonController {
     const moved = previous === null || session.lesson !== previous.session.lesson || session.step !== previous.session.step;
     if (session.lesson !== this.shownLesson) {
       this.shownLesson = session.lesson;
-      this.build(lessonById(session.lesson));
+      this.build(findLesson(session.lesson));
       this.nav.render(session.lesson);
     } else {
       this.card.render(session);

@@ -146,10 +146,10 @@ export function mountPresenter({ store, commands, lessons, actions, header, app 
       return;
     }
     const stepCount = at.lesson.steps.length;
-    setText(where, `${at.index + 1}/${LESSONS.length} ${at.lesson.title}`);
+    setText(where, at.index < 0 ? at.lesson.title : `${at.index + 1}/${LESSONS.length} ${at.lesson.title}`);
     setText(caption, `Step ${at.step + 1} of ${stepCount}: ${at.lesson.steps[at.step]?.caption ?? ''}`);
-    previous.disabled = at.index === 0 && at.step === 0;
-    next.disabled = at.index === LESSONS.length - 1 && at.step === stepCount - 1;
+    previous.disabled = at.index <= 0 && at.step === 0;
+    next.disabled = (at.index < 0 || at.index === LESSONS.length - 1) && at.step === stepCount - 1;
   };
   lessons.subscribe(renderCaption);
   renderCaption(lessons.position());

@@ -1,18 +1,14 @@
 // The task templates a teacher builds a task from in the lesson editor: five kinds of
-// question, each drawing its fresh numbers from ranges the teacher sets, and each checked
-// with the math module (never with text the app shows). A template makes ordinary
-// Challenges (../types.ts), so a teacher's lesson runs in the same session, judge, hints,
-// second try and worked solution as the built-in lessons.
-import {
-  conjugate, fromAxisAngle, lockedCombination, multiply, quat, rotate, toEuler, toMatrix, vec3,
-  EULER_ORDERS, type EulerOrder, type Quat, type Vec3,
-} from '../../math';
-import { deg, rad } from '../format';
-import type { Random } from '../random';
-import { math, p, type Challenge, type Mistake, type NumberField } from '../types';
+// question, each written as a template of the lesson format (docs/lesson-format.md, "Tasks as
+// templates") whose fresh numbers come from ranges the teacher sets. The answers are
+// expressions of the lessons' expression language over the drawn numbers, so a teacher's
+// lesson is checked by the same math as the built-in ones, and runs in the same session,
+// judge, hints, second try and worked solution.
+import type { EulerOrder } from '../../math';
+import type { DocTask, DocTemplate } from '../doc/document';
 import type { WithheldFact } from '../../model/lessonSession';
 
-/** A range the teacher sets for one fresh number: drawn in steps of `step` from [min, max]. */
+/** A range the teacher sets for one kind of fresh number: drawn in steps of `step` from [min, max]. */
 export interface RangeSpec {
   readonly id: string;
   readonly label: string;
@@ -27,12 +23,19 @@ export interface RangeSpec {
 }
 
 export interface VariantSpec {
-  readonly id: string;
   readonly label: string;
   readonly choices: readonly { readonly value: string; readonly label: string }[];
 }
 
 export type Ranges = Readonly<Record<string, readonly [number, number]>>;
+
+/** What the editor keeps of a task built from a template, to edit it again. */
+export interface TaskChoice {
+  readonly template: TemplateId;
+  readonly ranges: Ranges;
+  readonly variant: string;
+  readonly rounds: number;
+}
 
 export interface TaskTemplate {
   readonly id: TemplateId;
@@ -43,31 +46,37 @@ export interface TaskTemplate {
   readonly ranges: readonly RangeSpec[];
   readonly variant?: VariantSpec;
   readonly withhold: readonly WithheldFact[];
-  make(random: Random, ranges: Ranges, variant: string, order: EulerOrder): Challenge;
+  /** The template with the teacher's ranges (each checked with rangeProblem first). */
+  template(range: (id: string) => Draw, variant: string, order: EulerOrder): DocTemplate;
 }
 
-export const TEMPLATE_IDS = ['euler-at-time', 'lock-survivor', 'quaternion-product', 'slerp-at-u', 'which-order-locks'] as const;
+/** A range as expressions: `draw` draws from it in its steps. */
+export interface Draw {
+  readonly draw: string;
+  readonly min: number;
+  readonly max: number;
+}
+
+export const TEMPLATE_IDS = ['euler-at-time', 'lock-combination', 'quaternion-product', 'slerp-weights', 'which-order-locks'] as const;
 export type TemplateId = (typeof TEMPLATE_IDS)[number];
 
-/** A number from `range` in steps of `step` (both ends included). */
-function draw(random: Random, [min, max]: readonly [number, number], step: number): number {
+export const MIN_ROUNDS = 1;
+export const MAX_ROUNDS = 10;
+
+const literal = (x: number): string => String(Number(x.toFixed(6)));
+
+/** An expression drawing a number from [min, max] in steps of `step`, both ends included. */
+export function drawExpression(min: number, max: number, step: number): string {
   const count = Math.max(0, Math.floor((max - min) / step + 1e-9));
-  return Number((min + step * random.int(0, count)).toFixed(6));
+  return `round(${literal(min)} + ${literal(step)} * int(0, ${count}), 6)`;
 }
 
-const angleField = (id: string, label: string): NumberField => ({ kind: 'number', id, label, unit: '°', tolerance: 0.5, period: 360 });
-const numberField = (id: string, label: string, tolerance = 0.005): NumberField => ({ kind: 'number', id, label, tolerance });
-const n = (value: number, digits = 3): string => String(Number(value.toFixed(digits))).replace('-', '−');
-const AXIS_NAMES = ['x', 'y', 'z'] as const;
-const UNIT_AXES: readonly Vec3[] = [vec3(1, 0, 0), vec3(0, 1, 0), vec3(0, 0, 1)];
-
-/** Range lookup with the template's default when the teacher set none. */
-function rangeOf(template: TaskTemplate, ranges: Ranges, id: string): readonly [number, number] {
-  const spec = template.ranges.find((r) => r.id === id)!;
-  return ranges[id] ?? [spec.min, spec.max];
-}
-
-const stepOf = (template: TaskTemplate, id: string) => template.ranges.find((r) => r.id === id)!.step;
+const angleField = (id: string, label: string) => ({ kind: 'number' as const, id, label, unit: '°', tolerance: 0.5, period: 360 });
+const numberField = (id: string, label: string, tolerance = 0.01) => ({ kind: 'number' as const, id, label, tolerance });
+const AXIS_PARAMS: readonly (readonly [string, string])[] = [
+  ['axisName', 'pick(["x", "y", "z"])'],
+  ['axis', 'axisName == "x" ? vec(1, 0, 0) : axisName == "y" ? vec(0, 1, 0) : vec(0, 0, 1)'],
+];
 
 const eulerAtTime: TaskTemplate = {
   id: 'euler-at-time',
@@ -79,169 +88,162 @@ const eulerAtTime: TaskTemplate = {
     { id: 'time', label: 'Time of the question', unit: 's', min: 0.5, max: 3.5, step: 0.5, lowest: 0.1, highest: 3.9 },
   ],
   withhold: ['euler-angles', 'interpolation'],
-  make(random, ranges, _variant, order) {
-    const angles = rangeOf(this, ranges, 'angle');
-    const a = [0, 1, 2].map(() => draw(random, angles, stepOf(this, 'angle')));
-    const b = [0, 1, 2].map(() => draw(random, angles, stepOf(this, 'angle')));
-    const t = draw(random, rangeOf(this, ranges, 'time'), stepOf(this, 'time'));
-    const u = t / 4;
-    const names = [...order].map((axis, i) => `angle ${i + 1} (about ${axis})`);
-    const fields = names.map((label, i) => angleField(`a${i}`, label));
-    const at = a.map((v, i) => v + (b[i]! - v) * u);
-    const solution = Object.fromEntries(at.map((v, i) => [`a${i}`, v]));
-    const mistakes: Mistake[] = [
-      { answer: Object.fromEntries(a.map((v, i) => [`a${i}`, v + (b[i]! - v) * (1 - u)])), feedback: 'That is the time counted from the second key: at u = t/4 the first key weighs 1 − u.' },
-      { answer: Object.fromEntries(a.map((v, i) => [`a${i}`, v + (b[i]! - v) * t])), feedback: 'That uses the time in seconds as the fraction: the keys are 4 s apart, so the fraction is u = t / 4.' },
+  template(range, _variant, order) {
+    const angle = range('angle').draw;
+    const keys = [
+      { time: 0, euler: '=[a1, a2, a3]' },
+      { time: 4, euler: '=[b1, b2, b3]' },
     ];
-    const triple = (v: number[]) => v.map((x) => `${n(x)}°`).join(', ');
     return {
-      question: [
-        p(`Key 1 at 0 s has the Euler angles (${triple(a)}), key 2 at 4 s has (${triple(b)}), both in the order ${order}. The Euler method interpolates each angle on its own.`),
-        p(`Which three angles does it show at t = ${n(t)} s?`),
+      params: [
+        ['order', JSON.stringify(order)],
+        ...['a1', 'a2', 'a3', 'b1', 'b2', 'b3'].map((name) => [name, angle] as const),
+        ['t', range('time').draw],
+        ['u', 't / 4'],
+        ['r1', 'a1 + (b1 - a1) * u'], ['r2', 'a2 + (b2 - a2) * u'], ['r3', 'a3 + (b3 - a3) * u'],
       ],
-      fields,
-      solutions: [solution],
-      mistakes,
-      explanation: 'The Euler method blends each angle linearly: angle = a₁ + (a₂ − a₁) u with u = t / 4, every angle with the same u.',
+      where: ['abs(b1 - a1) + abs(b2 - a2) + abs(b3 - a3) >= 30'],
+      question: 'Key 1 at 0 s has the Euler angles ({degText(a1, 0)}, {degText(a2, 0)}, {degText(a3, 0)}), key 2 at 4 s has ({degText(b1, 0)}, {degText(b2, 0)}, {degText(b3, 0)}), both in the order {order}. The Euler method interpolates each angle on its own. Which three angles does it show at t = {num(t, 2)} s?',
+      fields: [angleField('a1', `Angle 1 (about ${order[0]})`), angleField('a2', `Angle 2 (about ${order[1]})`), angleField('a3', `Angle 3 (about ${order[2]})`)],
+      solutions: [{ a1: 'r1', a2: 'r2', a3: 'r3' }],
+      mistakes: [
+        { answer: { a1: 'b1 + (a1 - b1) * u', a2: 'b2 + (a2 - b2) * u', a3: 'b3 + (a3 - b3) * u' }, feedback: 'That counts the fraction from the second key: at u = t / 4 the first key weighs 1 − u.' },
+      ],
       hints: ['Work out the fraction of the way from key 1 to key 2 first: the keys are 4 s apart.', 'Then move each angle that fraction of the way: a₁ + (a₂ − a₁) u.'],
-      working: [math(`u = ${n(t)} / 4 = ${n(u)}`), p(`Each angle: a₁ + (a₂ − a₁) · ${n(u)}.`)],
-      situation: { order, keyframes: [{ time: 0, euler: [a[0]!, a[1]!, a[2]!] }, { time: 4, euler: [b[0]!, b[1]!, b[2]!] }], compare: ['euler', 'slerp'], time: 0 },
-      reveal: { order, keyframes: [{ time: 0, euler: [a[0]!, a[1]!, a[2]!] }, { time: 4, euler: [b[0]!, b[1]!, b[2]!] }], compare: ['euler', 'slerp'], time: t },
+      working: ['u = {num(t, 2)} / 4 = {num(u, 3)}; each angle is a₁ + (a₂ − a₁) · {num(u, 3)}.'],
+      explanation: 'The Euler method blends each angle linearly, a₁ + (a₂ − a₁) u with u = t / 4, every angle with the same u.',
+      situation: { order: '=order', frame: 'intrinsic', keyframes: keys, compare: ['euler', 'slerp'], time: 0 },
+      reveal: { order: '=order', frame: 'intrinsic', keyframes: keys, compare: ['euler', 'slerp'], time: '=t' },
     };
   },
 };
 
-const TAIT_BRYAN = EULER_ORDERS.filter((o) => new Set(o).size === 3);
-
-const lockSurvivor: TaskTemplate = {
-  id: 'lock-survivor',
+const lockCombination: TaskTemplate = {
+  id: 'lock-combination',
   title: 'What survives a lock',
-  description: 'A pose at gimbal lock; the student says which combination of the outer angles survives and its value.',
+  description: 'A pose at gimbal lock; the student says which combination of the outer angles survives, and its value.',
   prompt: 'At gimbal lock, say which combination of the first and third angles still counts, and its value.',
   ranges: [{ id: 'angle', label: 'First and third angles', unit: '°', min: -60, max: 60, step: 5, lowest: -170, highest: 170 }],
   withhold: ['lock-combination', 'euler-angles'],
-  make(random, ranges) {
-    const order = random.pick(TAIT_BRYAN);
-    const middle = random.pick([90, -90]);
-    const range = rangeOf(this, ranges, 'angle');
-    let a: number, c: number;
-    do {
-      a = draw(random, range, stepOf(this, 'angle'));
-      c = draw(random, range, stepOf(this, 'angle'));
-    } while (a === c || a === -c);
-    const survivor = lockedCombination(order, rad(middle), 'intrinsic')!;
-    const value = survivor === 'a+c' ? a + c : a - c;
-    const other = survivor === 'a+c' ? 'a-c' : 'a+c';
-    const label = (s: string) => (s === 'a+c' ? 'a + c' : 'a − c');
+  template(range) {
+    const pose = { order: '=order', frame: '=frame', keyframes: [{ time: 0, euler: [0, 0, 0] }, { time: 2, euler: '=[a, b, c]' }], compare: ['euler', 'slerp'], time: 2 };
     return {
-      question: [
-        p(`The rig is in the order ${order} (intrinsic) with the angles a = ${n(a)}°, b = ${n(middle)}°, c = ${n(c)}°: the middle angle is at ${n(middle)}°, so the first and third rings turn about the same axis.`),
-        p('Which combination of a and c still changes the orientation, and what is its value?'),
+      params: [
+        ['order', 'pick(taitBryanOrders())'],
+        ['frame', 'pick(["intrinsic", "extrinsic"])'],
+        ['b', 'pick([90, -90])'],
+        ['a', range('angle').draw],
+        ['c', range('angle').draw],
+        ['combination', 'lockedCombination(order, b, frame)'],
+        ['value', 'combination == "a+c" ? a + c : a - c'],
       ],
+      where: ['abs(abs(a) - abs(c)) >= 10'],
+      question: 'At key 2 (2 s on the timeline) the rig shows {frame} {order} with a = {degText(a, 0)}, b = {degText(b, 0)}, c = {degText(c, 0)}: locked. Which combination of a and c is all that is left, and what is its value?',
       fields: [
-        { kind: 'choice', id: 'which', label: 'The combination that survives', options: [{ value: 'a+c', label: 'a + c' }, { value: 'a-c', label: 'a − c' }] },
+        { kind: 'choice', id: 'combination', label: 'What is left', options: [{ value: 'a+c', label: 'a + c' }, { value: 'a-c', label: 'a − c' }] },
         angleField('value', 'Its value'),
       ],
-      solutions: [{ which: survivor, value }],
-      mistakes: [{ answer: { which: other, value: other === 'a+c' ? a + c : a - c }, feedback: `The two rings turn about the same axis, but in ${order} at b = ${n(middle)}° one of them turns the other way.` }],
-      explanation: `In ${order} at b = ${n(middle)}° the first and third axes line up ${survivor === 'a+c' ? 'the same way' : 'opposite ways'}, so only ${label(survivor)} changes the orientation.`,
-      hints: ['Write the rotation as R₁(a) R₂(b) R₃(c) and put the middle angle at its lock value.', 'Check whether the third axis, carried by the middle turn, ends up along the first axis or against it.'],
-      working: [p(`With b = ${n(middle)}° the third axis lies ${survivor === 'a+c' ? 'along' : 'against'} the first, so the turn is one turn by ${label(survivor)} = ${n(value)}°.`)],
-      situation: { order, frame: 'intrinsic', keyframes: [{ time: 0, euler: [0, 0, 0] }, { time: 2, euler: [a, middle, c] }], compare: ['euler', 'slerp'], time: 2 },
+      solutions: [{ combination: 'combination', value: 'value' }],
+      mistakes: [{ answer: { combination: 'combination == "a+c" ? "a-c" : "a+c"', value: 'combination == "a+c" ? a - c : a + c' }, feedback: 'Check the rule: cyclic or not, the frame, and the sign of b each swap it.' }],
+      hints: ['Is the order cyclic (XYZ, YZX, ZXY) or not? Is the frame intrinsic or extrinsic? Is b +90° or −90°?', 'With b at ±90° the first and third rings turn about one axis: the same way or opposite ways.'],
+      working: ['{combination == "a+c" ? "a + c" : "a − c"} survives in {frame} {order} at b = {degText(b, 0)}: its value is {degText(value, 0)}.'],
+      explanation: 'At this middle angle the inner ring\'s axis lies along the outer ring\'s axis, so only one combination of a and c still turns the body.',
+      situation: pose,
+      reveal: pose,
     };
   },
 };
 
-const pure = (v: Vec3): Quat => quat(0, v.x, v.y, v.z);
-
-function productChallenge(template: TaskTemplate, random: Random, ranges: Ranges): Challenge {
-  const range = rangeOf(template, ranges, 'component');
-  const pick = () => draw(random, range, 1);
-  const a = quat(pick(), pick(), pick(), pick());
-  const b = quat(pick(), pick(), pick(), pick());
-  const ab = multiply(a, b);
-  const ba = multiply(b, a);
-  const q = (x: Quat) => `(${n(x.w)}, ${n(x.x)}, ${n(x.y)}, ${n(x.z)})`;
-  const fields = ['w', 'x', 'y', 'z'].map((c) => numberField(c, `${c} of the product`));
-  const as = (x: Quat) => ({ w: x.w, x: x.x, y: x.y, z: x.z });
+function productTemplate(range: (id: string) => Draw): DocTemplate {
+  const c = range('component');
+  const whole = `int(${literal(Math.ceil(c.min))}, ${literal(Math.floor(c.max))})`;
   return {
-    question: [p(`Let a = ${q(a)} and b = ${q(b)}, written (w, x, y, z). What is the Hamilton product a b?`)],
-    fields,
-    solutions: [as(ab)],
-    mistakes: [{ answer: as(ba), feedback: 'That is b a: the product of quaternions depends on the order, and the cross product changes sign.' }],
-    explanation: 'a b = [w₁w₂ − v₁·v₂, w₁v₂ + w₂v₁ + v₁ × v₂], and the cross product makes the order matter.',
+    params: [
+      ['a', `quat(${whole}, ${whole}, ${whole}, ${whole})`],
+      ['b', `quat(${whole}, ${whole}, ${whole}, ${whole})`],
+      ['p', 'a * b'],
+      ['r', 'b * a'],
+    ],
+    where: ['norm(cross(vec(a.x, a.y, a.z), vec(b.x, b.y, b.z))) > 0'],
+    question: 'Let a = {quatText(a, 0)} and b = {quatText(b, 0)}, written (w, x, y, z). What is the Hamilton product a b?',
+    fields: ['w', 'x', 'y', 'z'].map((k) => numberField(k, `${k} of a b`)),
+    solutions: [{ w: 'p.w', x: 'p.x', y: 'p.y', z: 'p.z' }],
+    mistakes: [{ answer: { w: 'r.w', x: 'r.x', y: 'r.y', z: 'r.z' }, feedback: 'That is b a: the product of quaternions depends on the order, and the cross product changes sign.' }],
     hints: ['Split each quaternion into its scalar w and its vector (x, y, z).', 'Use a b = [w₁w₂ − v₁·v₂, w₁v₂ + w₂v₁ + v₁ × v₂].'],
-    working: [math('ab = [w_1w_2 - \\mathbf v_1\\cdot\\mathbf v_2,\\; w_1\\mathbf v_2 + w_2\\mathbf v_1 + \\mathbf v_1\\times\\mathbf v_2]')],
+    working: ['a b = [w₁w₂ − v₁·v₂, w₁v₂ + w₂v₁ + v₁ × v₂] = {quatText(p, 0)}.'],
+    explanation: 'a b = [w₁w₂ − v₁·v₂, w₁v₂ + w₂v₁ + v₁ × v₂]; the cross product makes the order matter.',
   };
 }
 
-function turnQuestion(template: TaskTemplate, random: Random, ranges: Ranges) {
-  const axis = random.int(0, 2);
-  const angle = draw(random, rangeOf(template, ranges, 'angle'), stepOf(template, 'angle'));
-  return { axis, angle, q: fromAxisAngle(UNIT_AXES[axis]!, rad(angle)) };
-}
-
-function sandwichChallenge(template: TaskTemplate, random: Random, ranges: Ranges): Challenge {
-  const { axis, angle, q } = turnQuestion(template, random, ranges);
-  let v: Vec3;
-  do v = vec3(random.int(-2, 2), random.int(-2, 2), random.int(-2, 2));
-  while ([v.x, v.y, v.z].filter((c, i) => i !== axis && c !== 0).length === 0);
-  const right = rotate(q, v);
-  const back = rotate(conjugate(q), v);
-  const as = (x: Vec3) => ({ x: x.x, y: x.y, z: x.z });
+function sandwichTemplate(range: (id: string) => Draw): DocTemplate {
   return {
-    question: [p(`q turns by ${n(angle)}° about the ${AXIS_NAMES[axis]} axis. Where does q v q̄ take v = (${n(v.x)}, ${n(v.y)}, ${n(v.z)})?`)],
-    fields: ['x', 'y', 'z'].map((c) => numberField(c, `${c} of q v q̄`, 0.01)),
-    solutions: [as(right)],
-    mistakes: [{ answer: as(back), feedback: 'That is q̄ v q: it turns the other way, by minus the angle.' }],
-    explanation: `q v q̄ turns v by the full ${n(angle)}° about the axis (each side contributes half), leaving the part along the axis alone.`,
-    hints: ['Keep the part of v along the axis; only the part across it turns.', `Turn the part across the axis by ${n(angle)}°, counter-clockwise seen from the tip of the axis.`],
-    working: [math(`q = [\\cos ${n(angle / 2)}^\\circ,\\; \\sin ${n(angle / 2)}^\\circ\\, \\mathbf ${AXIS_NAMES[axis]}]`)],
+    params: [
+      ...AXIS_PARAMS,
+      ['angle', range('angle').draw],
+      ['q', 'axisAngle(axis, angle)'],
+      ['v', 'vec(int(-2, 2), int(-2, 2), int(-2, 2))'],
+      ['r', 'rotate(q, v)'],
+      ['back', 'rotate(conj(q), v)'],
+    ],
+    where: ['norm(cross(axis, v)) > 0.5', 'abs(angle) > 0', 'norm(r - back) > 0.1'],
+    question: 'q turns by {degText(angle, 0)} about the {axisName} axis. Where does q v q̄ take v = {vecText(v, 0)}?',
+    fields: ['x', 'y', 'z'].map((k) => numberField(k, `${k} of q v q̄`)),
+    solutions: [{ x: 'r.x', y: 'r.y', z: 'r.z' }],
+    mistakes: [{ answer: { x: 'back.x', y: 'back.y', z: 'back.z' }, feedback: 'That is q̄ v q: it turns the other way, by minus the angle.' }],
+    hints: ['The part of v along the axis stays; only the part across it turns.', 'Turn the part across the axis by the angle, counter-clockwise seen from the tip of the axis.'],
+    working: ['q = [cos {degText(angle / 2, 1)}, sin {degText(angle / 2, 1)} {axisName}], and q v q̄ = {vecText(r, 3)}.'],
+    explanation: 'q v q̄ turns v by the whole angle about the axis (each side turns it by half), and leaves the part along the axis alone.',
   };
 }
 
-function matrixChallenge(template: TaskTemplate, random: Random, ranges: Ranges): Challenge {
-  const { axis, angle, q } = turnQuestion(template, random, ranges);
-  const row = random.int(0, 2);
-  let col = random.int(0, 2);
-  if (row === axis && col === axis) col = (col + 1) % 3;
-  const m = toMatrix(q);
-  const entry = m[row * 3 + col]!;
-  const transposed = m[col * 3 + row]!;
+function matrixTemplate(range: (id: string) => Draw): DocTemplate {
   return {
-    question: [p(`q turns by ${n(angle)}° about the ${AXIS_NAMES[axis]} axis. What is the entry in row ${row + 1}, column ${col + 1} of its rotation matrix R (columns are the images of x, y, z)?`)],
-    fields: [numberField('entry', `R${row + 1}${col + 1}`, 0.01)],
-    solutions: [{ entry }],
-    mistakes: row === col || Math.abs(transposed - entry) < 0.01 ? [] : [{ answer: { entry: transposed }, feedback: 'That is the entry of the transposed matrix, the opposite turn: column j of R is where axis j goes.' }],
-    explanation: `Column ${col + 1} of R is where the ${AXIS_NAMES[col]} axis goes; the entry is its ${AXIS_NAMES[row]} coordinate.`,
-    hints: [`Find where the ${AXIS_NAMES[col]} axis goes under the turn.`, `Then read off its ${AXIS_NAMES[row]} coordinate.`],
-    working: [p(`The ${AXIS_NAMES[col]} axis goes to a point whose ${AXIS_NAMES[row]} coordinate is R${row + 1}${col + 1}.`)],
+    params: [
+      ...AXIS_PARAMS,
+      ['angle', range('angle').draw],
+      ['q', 'axisAngle(axis, angle)'],
+      ['m', 'matrix(q)'],
+      ['row', 'int(1, 3)'],
+      ['col', 'int(1, 3)'],
+      ['value', 'entry(m, row, col)'],
+      ['swapped', 'entry(m, col, row)'],
+      ['colName', 'col == 1 ? "x" : col == 2 ? "y" : "z"'],
+      ['rowName', 'row == 1 ? "x" : row == 2 ? "y" : "z"'],
+    ],
+    where: ['abs(value) > 0.01 || abs(swapped) > 0.01', 'abs(angle) > 0'],
+    question: 'q turns by {degText(angle, 0)} about the {axisName} axis. What is the entry in row {row}, column {col} of its rotation matrix R (whose columns are the images of x, y and z)?',
+    fields: [numberField('entry', 'The entry')],
+    solutions: [{ entry: 'value' }],
+    mistakes: [{ answer: { entry: 'swapped' }, feedback: 'That is the entry of the transposed matrix, the opposite turn: column j of R is where axis j goes.', when: 'abs(value - swapped) > 0.01' }],
+    hints: ['Column j of R is where the j-th axis goes.', 'Turn that axis by the angle about the rotation axis and read off the coordinate of the row.'],
+    working: ['The {colName} axis goes to the column {col} of R; its {rowName} coordinate is {num(value, 3)}.'],
+    explanation: 'Column j of R is where the j-th axis goes under the turn; the entry is its coordinate along the row\'s axis.',
   };
 }
 
 const quaternionProduct: TaskTemplate = {
   id: 'quaternion-product',
   title: 'A product, q v q̄ or a matrix entry',
-  description: 'Quaternion algebra: the Hamilton product of two quaternions, a vector turned by q v q̄, or one entry of the rotation matrix.',
+  description: 'Quaternion algebra by hand: the Hamilton product of two quaternions, a vector turned by q v q̄, or one entry of the rotation matrix.',
   prompt: 'Work out the quaternion algebra by hand.',
   ranges: [
-    { id: 'component', label: 'Components of the product (whole numbers)', unit: '', min: -2, max: 2, step: 1, lowest: -9, highest: 9 },
+    { id: 'component', label: 'Components of a and b (whole numbers)', unit: '', min: -2, max: 2, step: 1, lowest: -9, highest: 9 },
     { id: 'angle', label: 'Turn angle (q v q̄, matrix)', unit: '°', min: 30, max: 180, step: 30, lowest: -180, highest: 180 },
   ],
   variant: {
-    id: 'kind', label: 'Question',
-    choices: [{ value: 'product', label: 'The product a b' }, { value: 'sandwich', label: 'q v q̄' }, { value: 'matrix', label: 'A matrix entry' }],
+    label: 'Question',
+    choices: [{ value: 'product', label: 'The product a b' }, { value: 'sandwich', label: 'A vector turned: q v q̄' }, { value: 'matrix', label: 'An entry of the matrix' }],
   },
   withhold: ['quaternion-algebra', 'quaternion', 'matrix'],
-  make(random, ranges, variant) {
-    if (variant === 'sandwich') return sandwichChallenge(this, random, ranges);
-    if (variant === 'matrix') return matrixChallenge(this, random, ranges);
-    return productChallenge(this, random, ranges);
+  template(range, variant) {
+    if (variant === 'sandwich') return sandwichTemplate(range);
+    if (variant === 'matrix') return matrixTemplate(range);
+    return productTemplate(range);
   },
 };
 
-const slerpAtU: TaskTemplate = {
-  id: 'slerp-at-u',
+const slerpWeights: TaskTemplate = {
+  id: 'slerp-weights',
   title: 'SLERP weights or the angle turned',
   description: 'From the identity to a turn about an axis: the angle SLERP has turned at u, or its two weights.',
   prompt: 'Predict SLERP between two keys at a fraction u of the way.',
@@ -249,92 +251,128 @@ const slerpAtU: TaskTemplate = {
     { id: 'angle', label: 'Turn between the keys', unit: '°', min: 40, max: 160, step: 10, lowest: 10, highest: 179 },
     { id: 'u', label: 'Fraction u', unit: '', min: 0.1, max: 0.9, step: 0.1, lowest: 0.05, highest: 0.95 },
   ],
-  variant: { id: 'kind', label: 'Question', choices: [{ value: 'angle', label: 'The angle turned at u' }, { value: 'weights', label: 'The two SLERP weights' }] },
+  variant: { label: 'Question', choices: [{ value: 'angle', label: 'The angle turned at u' }, { value: 'weights', label: 'The two SLERP weights' }] },
   withhold: ['interpolation', 'path-measures'],
-  make(random, ranges, variant) {
-    const axis = random.int(0, 2);
-    const angle = draw(random, rangeOf(this, ranges, 'angle'), stepOf(this, 'angle'));
-    const u = draw(random, rangeOf(this, ranges, 'u'), stepOf(this, 'u'));
-    const q1 = fromAxisAngle(UNIT_AXES[axis]!, rad(angle));
-    const omega = rad(angle) / 2;
-    const w0 = Math.sin((1 - u) * omega) / Math.sin(omega);
-    const w1 = Math.sin(u * omega) / Math.sin(omega);
-    const keys = { keyframes: [{ time: 0, q: { w: 1, x: 0, y: 0, z: 0 } }, { time: 4, q: { w: q1.w, x: q1.x, y: q1.y, z: q1.z } }], compare: ['slerp', 'euler'] as ['slerp', 'euler'] };
-    const lead = p(`Key 1 is the identity; key 2 turns by ${n(angle)}° about the ${AXIS_NAMES[axis]} axis. SLERP runs from key 1 (u = 0) to key 2 (u = 1).`);
-    const common = { situation: { ...keys, time: 0 }, reveal: { ...keys, time: 4 * u } };
+  template(range, variant) {
+    const keys = [{ time: 0, q: { w: 1, x: 0, y: 0, z: 0 } }, { time: 4, q: '=q1' }];
+    const params: [string, string][] = [
+      ...AXIS_PARAMS.map(([a, b]) => [a, b] as [string, string]),
+      ['angle', range('angle').draw],
+      ['u', range('u').draw],
+      ['q1', 'axisAngle(axis, angle)'],
+      ['w0', 'sin((1 - u) * angle / 2) / sin(angle / 2)'],
+      ['w1', 'sin(u * angle / 2) / sin(angle / 2)'],
+    ];
+    const lead = 'Key 1 (at 0 s) is the identity; key 2 (at 4 s) turns by {degText(angle, 0)} about the {axisName} axis. SLERP runs from key 1 (u = 0) to key 2 (u = 1).';
+    const scenes = {
+      situation: { keyframes: keys, compare: ['slerp', 'euler'], time: 0 },
+      reveal: { keyframes: keys, compare: ['slerp', 'euler'], time: '=4 * u' },
+    };
     if (variant === 'weights') {
       return {
-        ...common,
-        question: [lead, p(`At u = ${n(u)}, SLERP is w₀ q₀ + w₁ q₁. What are the weights w₀ and w₁?`)],
-        fields: [numberField('w0', 'w₀', 0.01), numberField('w1', 'w₁', 0.01)],
-        solutions: [{ w0, w1 }],
-        mistakes: [{ answer: { w0: 1 - u, w1: u }, feedback: 'Those are the weights of a straight line (LERP): SLERP weighs by sines of angles on the sphere, and its weights add up to more than 1.' }],
-        explanation: 'The weights are sin((1 − u)Ω)/sin Ω and sin(uΩ)/sin Ω, where Ω is the angle between the quaternions on S³: half the turn.',
-        hints: ['Ω is the angle between q₀ and q₁ as unit vectors in 4-D: half the turn between the keys.', 'w₀ = sin((1 − u)Ω)/sin Ω, w₁ = sin(uΩ)/sin Ω.'],
-        working: [math(`\\Omega = ${n(angle / 2)}^\\circ,\\quad w_0 = \\frac{\\sin(${n(1 - u)}\\,\\Omega)}{\\sin\\Omega},\\quad w_1 = \\frac{\\sin(${n(u)}\\,\\Omega)}{\\sin\\Omega}`)],
+        ...scenes,
+        params,
+        question: `${lead} At u = {num(u, 2)}, SLERP is w₀ q₀ + w₁ q₁. What are the weights w₀ and w₁?`,
+        fields: [numberField('w0', 'w₀'), numberField('w1', 'w₁')],
+        solutions: [{ w0: 'w0', w1: 'w1' }],
+        mistakes: [{ answer: { w0: '1 - u', w1: 'u' }, feedback: 'Those are the weights of a straight line (LERP): SLERP weighs by sines of angles on the sphere, and its weights add up to more than 1.' }],
+        hints: ['Ω is the angle between q₀ and q₁ as unit vectors in 4-D: half the turn between the keys.', 'w₀ = sin((1 − u)Ω) / sin Ω and w₁ = sin(uΩ) / sin Ω.'],
+        working: ['Ω = {degText(angle / 2, 1)}; w₀ = sin({num(1 - u, 2)} Ω) / sin Ω = {num(w0, 3)}, w₁ = sin({num(u, 2)} Ω) / sin Ω = {num(w1, 3)}.'],
+        explanation: 'The weights are sin((1 − u)Ω) / sin Ω and sin(uΩ) / sin Ω, where Ω, the angle between the quaternions on S³, is half the turn.',
       };
     }
     return {
-      ...common,
-      question: [lead, p(`How far has the body turned at u = ${n(u)}?`)],
-      fields: [{ ...angleField('turned', 'Angle turned'), period: undefined }],
-      solutions: [{ turned: u * angle }],
-      mistakes: [{ answer: { turned: u * angle / 2 }, feedback: 'That is the angle on S³, half the turn: the body turns twice the angle its quaternion moves.' }],
-      explanation: 'SLERP moves at a constant speed along the great circle, so the body turns the fraction u of the whole turn.',
+      ...scenes,
+      params,
+      question: `${lead} How far has the body turned at u = {num(u, 2)}?`,
+      fields: [{ kind: 'number', id: 'turned', label: 'Angle turned', unit: '°', tolerance: 0.5 }],
+      solutions: [{ turned: 'u * angle' }],
+      mistakes: [{ answer: { turned: 'u * angle / 2' }, feedback: 'That is the angle on S³, half the turn: the body turns twice the angle its quaternion moves.' }],
       hints: ['SLERP runs at a constant angular speed.', 'So the angle turned is the fraction u of the whole turn between the keys.'],
-      working: [math(`${n(u)} \\times ${n(angle)}^\\circ`)],
+      working: ['{num(u, 2)} × {degText(angle, 0)} = {degText(u * angle, 1)}.'],
+      explanation: 'SLERP moves at a constant speed along the great circle, so the body has turned the fraction u of the whole turn.',
     };
   },
 };
-
-const PROPER = EULER_ORDERS.filter((o) => new Set(o).size === 2);
 
 const whichOrderLocks: TaskTemplate = {
   id: 'which-order-locks',
   title: 'Which order locks for a pose',
-  description: 'A single turn about an axis; the student picks the Euler order that is at gimbal lock in that pose.',
+  description: 'A single turn about one axis; the student picks, of four Euler orders, the one at gimbal lock in that pose.',
   prompt: 'Find the Euler order that is at gimbal lock for the pose.',
   ranges: [{ id: 'angle', label: 'Turn angle (for orders like XYX)', unit: '°', min: 20, max: 160, step: 10, lowest: 5, highest: 175 }],
   withhold: ['lock-combination', 'euler-angles'],
-  make(random, ranges) {
-    const properLock = random.next() < 0.5;
-    const locked = random.pick(properLock ? PROPER : TAIT_BRYAN);
-    const axisLetter = properLock ? locked[0]! : locked[1]!;
-    const axis = 'XYZ'.indexOf(axisLetter);
-    const angle = properLock ? draw(random, rangeOf(this, ranges, 'angle'), stepOf(this, 'angle')) * random.sign() : random.pick([90, -90]);
-    const pose = fromAxisAngle(UNIT_AXES[axis]!, rad(angle));
-    const free = random.shuffle(EULER_ORDERS.filter((o) => o !== locked && !toEuler(pose, o).gimbalLock)).slice(0, 3);
-    const options = random.shuffle([locked, ...free]).map((o) => ({ value: o, label: o }));
+  template(range) {
     return {
-      question: [
-        p(`The body is turned by ${n(angle)}° about the ${axisLetter} axis, and by nothing else. Which of these Euler orders (intrinsic) is at gimbal lock in this pose?`),
+      params: [
+        ['proper', 'chance(0.5)'],
+        ['locked', 'pick(proper ? properOrders() : taitBryanOrders())'],
+        ['axisName', 'proper ? locked[0] : locked[1]'],
+        ['axis', 'axisName == "X" ? vec(1, 0, 0) : axisName == "Y" ? vec(0, 1, 0) : vec(0, 0, 1)'],
+        ['angle', `proper ? sign() * ${range('angle').draw} : pick([90, -90])`],
+        ['pose', 'axisAngle(axis, angle)'],
+        ['o2', 'pick(orders())'],
+        ['o3', 'pick(orders())'],
+        ['o4', 'pick(orders())'],
+        ['slots', 'shuffle([locked, o2, o3, o4])'],
+        ['answer', '["A", "B", "C", "D"][indexOf(slots, locked)]'],
       ],
-      fields: [{ kind: 'choice', id: 'order', label: 'The order at lock', options }],
-      solutions: [{ order: locked }],
-      mistakes: [],
-      explanation: properLock
-        ? `In ${locked} the first and last axes are both ${axisLetter}: a turn about ${axisLetter} alone leaves the middle angle at 0°, where an order like ${locked} locks.`
-        : `In ${locked} the middle axis is ${axisLetter}: its angle is ${n(angle)}°, where an order with three different axes locks.`,
-      hints: ['An order with three different axes locks when its middle angle is ±90°; one like XYX locks at 0° or 180°.', `Find the middle angle of each order for a turn about ${axisLetter} alone.`],
-      working: [p(`Expressed in ${locked}, the pose has the middle angle ${n(deg(Math.abs(toEuler(pose, locked).angles[1])))}°.`)],
-      situation: { order: 'XYZ', keyframes: [{ time: 0, euler: [0, 0, 0] }, { time: 2, q: { w: pose.w, x: pose.x, y: pose.y, z: pose.z } }], compare: ['slerp', 'euler'], time: 2 },
+      where: [
+        '!locksAt(o2, "intrinsic", pose) && !locksAt(o3, "intrinsic", pose) && !locksAt(o4, "intrinsic", pose)',
+        'o2 != o3 && o2 != o4 && o3 != o4',
+      ],
+      question: 'The body is turned by {degText(angle, 0)} about the {axisName} axis, and by nothing else. Which of these Euler orders (intrinsic) is at gimbal lock in this pose? A: {slots[0]}, B: {slots[1]}, C: {slots[2]}, D: {slots[3]}.',
+      fields: [{ kind: 'choice', id: 'order', label: 'The order at lock', options: ['A', 'B', 'C', 'D'].map((v) => ({ value: v, label: v })) }],
+      solutions: [{ order: 'answer' }],
+      hints: ['An order with three different axes locks when its middle angle is ±90°; one like XYX locks at 0° or 180°.', 'For a turn about one axis alone, find each order\'s middle angle: is that axis its middle axis, or its first and last?'],
+      working: ['{locked}: {proper ? "its first and last axes are both " + axisName + ", and a turn about " + axisName + " alone leaves its middle angle at 0°" : "its middle axis is " + axisName + ", turned by " + degText(angle, 0)}.'],
+      explanation: 'An order with three different axes locks at a middle angle of ±90°, one like XYX at 0° or 180°; only one of the four is there.',
+      situation: { order: 'XYZ', keyframes: [{ time: 0, q: { w: 1, x: 0, y: 0, z: 0 } }, { time: 2, q: '=pose' }], compare: ['slerp', 'euler'], time: 2 },
     };
   },
 };
 
-export const TASK_TEMPLATES: readonly TaskTemplate[] = Object.freeze([eulerAtTime, lockSurvivor, quaternionProduct, slerpAtU, whichOrderLocks]);
+export const TASK_TEMPLATES: readonly TaskTemplate[] = Object.freeze([eulerAtTime, lockCombination, quaternionProduct, slerpWeights, whichOrderLocks]);
 
 export function templateById(id: string): TaskTemplate | undefined {
   return TASK_TEMPLATES.find((t) => t.id === id);
 }
 
+const show = (x: number) => literal(x).replace('-', '−');
+
 /** Why a range the teacher typed cannot make fair questions, or null when it can. */
 export function rangeProblem(spec: RangeSpec, range: readonly [number, number]): string | null {
   const [min, max] = range;
   if (!Number.isFinite(min) || !Number.isFinite(max)) return 'Both ends must be numbers.';
-  if (min < spec.lowest || max > spec.highest) return `Keep it within ${n(spec.lowest)} … ${n(spec.highest)}${spec.unit}.`;
+  if (min < spec.lowest || max > spec.highest) return `Keep it within ${show(spec.lowest)} … ${show(spec.highest)}${spec.unit}.`;
   if (min > max) return 'The lowest value is above the highest.';
-  if (max - min < spec.step) return `Leave room for fresh numbers: at least ${n(spec.step)}${spec.unit} between the ends.`;
+  if (max - min < spec.step) return `Leave room for fresh numbers: at least ${show(spec.step)}${spec.unit} between the ends.`;
   return null;
 }
 
+/** The default choice for a template: its ranges as the editor starts them. */
+export function defaultChoice(id: TemplateId, rounds = 3): TaskChoice {
+  const template = templateById(id)!;
+  return {
+    template: id,
+    ranges: Object.fromEntries(template.ranges.map((r) => [r.id, [r.min, r.max] as const])),
+    variant: template.variant?.choices[0]!.value ?? '',
+    rounds,
+  };
+}
+
+/** The task of the lesson format for a choice (ranges already checked). */
+export function buildTask(choice: TaskChoice, order: EulerOrder): DocTask {
+  const template = templateById(choice.template)!;
+  const range = (id: string): Draw => {
+    const spec = template.ranges.find((r) => r.id === id)!;
+    const [min, max] = choice.ranges[id] ?? [spec.min, spec.max];
+    return { draw: drawExpression(min, max, spec.step), min, max };
+  };
+  return {
+    prompt: template.prompt,
+    withhold: template.withhold,
+    rounds: Math.min(MAX_ROUNDS, Math.max(MIN_ROUNDS, Math.round(choice.rounds))),
+    template: template.template(range, choice.variant, order),
+  };
+}

@@ -6,7 +6,7 @@
 // solution is shown; the verdict never states the value before that.
 import { button, el, setText } from '../../dom/el';
 import { ASK, challengeFor } from '../../lessons/session';
-import { lessonById } from '../../lessons/catalogue';
+import { findLesson } from '../../lessons/library';
 import { fitFormulas, forgetFormulas, renderBlocks, renderInline } from '../../lessons/text';
 import type { LessonCommands } from '../../lessons/sessionCommands';
 import type { Answer } from '../../lessons/types';
@@ -78,7 +78,7 @@ export class TaskCard {
     if (session === this.shown) return;
     const before = this.shown;
     this.shown = session;
-    const lesson = lessonById(session.lesson);
+    const lesson = findLesson(session.lesson);
     if (!lesson) return;
     const key = `${session.lesson}:${session.seed}:${session.round}`;
     const challenge = challengeFor(lesson, session.seed, session.round);
@@ -115,7 +115,7 @@ export class TaskCard {
 
   renderStatus(): void {
     const session = this.shown;
-    const lesson = session && lessonById(session.lesson);
+    const lesson = session && findLesson(session.lesson);
     if (!session || !lesson) return;
     const rounds = lesson.task.rounds;
     const streak = rounds > 1 ? ` · ${session.streak} of ${rounds} right in a row` : '';

@@ -1,0 +1,44 @@
+// Every lesson the app can open: the built-in ones of the catalogue, and the guests — lessons
+// a teacher wrote in the app, or opened from a file or a link — registered while the page
+// runs. The session, the lesson panel and presenter mode look lessons up here. A guest never
+// shadows a built-in lesson: an id of the catalogue stays the catalogue's.
+import { lessonById, lessonIndex, LESSONS } from './catalogue';
+import type { Lesson } from './types';
+
+const guests = new Map<string, Lesson>();
+
+/** The lesson with this id: a built-in one, else a guest; undefined when there is none. */
+export function findLesson(id: string): Lesson | undefined {
+  return lessonById(id) ?? guests.get(id);
+}
+
+export function isBuiltIn(id: string): boolean {
+  return lessonById(id) !== undefined;
+}
+
+/** Registers (or replaces) a guest lesson; refuses an id of the catalogue. */
+export function addGuestLesson(lesson: Lesson): void {
+  if (isBuiltIn(lesson.id)) throw new RangeError(`the id "${lesson.id}" belongs to a built-in lesson`);
+  guests.set(lesson.id, lesson);
+}
+
+export function removeGuestLesson(id: string): void {
+  guests.delete(id);
+}
+
+/** Forgets every guest (window.gimbalLab.reset). */
+export function clearGuestLessons(): void {
+  guests.clear();
+}
+
+/** How a lesson is named in undo steps and notices: "Lesson 3" for ours, "Your lesson" for a guest. */
+export function lessonName(lesson: Lesson): string {
+  const index = lessonIndex(lesson.id);
+  return index >= 0 ? `Lesson ${index + 1}` : 'Lesson';
+}
+
+/** The built-in lesson after (+1) or before (−1) this one; none for a guest. */
+export function neighbourLesson(id: string, direction: 1 | -1): Lesson | undefined {
+  const index = lessonIndex(id);
+  return index < 0 ? undefined : LESSONS[index + direction];
+}

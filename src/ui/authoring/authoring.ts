@@ -1,0 +1,393 @@
+// Authoring in the app, around the Lesson panel: "My lessons" (kept in this browser), the
+// lesson editor, "Try as a student", sharing a lesson or a collection by link (the document
+// inside the URL's hash, ../../lessons/lessonLink.ts) or as a file, opening one from a file or
+// a link, and the printed handout. A lesson from a link or a file is untrusted input: the
+// format's parser refuses a broken one with the reason next to the control, and the student's
+// own scene and progress stay as they were (the scene comes back on leaving the lesson).
+import { button, el, setText } from '../../dom/el';
+import { parseCollection, serializeCollection, COLLECTION_EXTENSION, LESSON_EXTENSION, fileStem, type Collection } from '../../lessons/authoring/collection';
+import { parseDocument } from '../../lessons/authoring/documents';
+import { draftFromDocument, type LessonDraft } from '../../lessons/authoring/draft';
+import {
+  dropLesson, freeId, keepLesson, parseSavedLessons, serializeSavedLessons, type LessonOrigin, type SavedLesson,
+} from '../../lessons/authoring/savedLessons';
+import type { TaskChoice } from '../../lessons/authoring/taskTemplates';
+import { decodeLessonLink, encodeLessonLink, lessonLinkKind, MAX_LINK_CHARS, MAX_UNPACKED_CHARS } from '../../lessons/lessonLink';
+import { addGuestLesson, clearGuestLessons, findLesson, isBuiltIn } from '../../lessons/library';
+import type { Lesson } from '../../lessons/types';
+import type { Commands } from '../../model/commands';
+import type { Store } from '../../model/store';
+import type { LessonController } from '../lessonPanel';
+import { printHandout } from './handout';
+import { LessonEditor } from './lessonEditor';
+import { OpenedBanner } from './openedBanner';
+import { MyLessonsList } from './myLessonsList';
+import './authoring.css';
+
+export interface LessonStore {
+  read(): string | null;
+  write(record: string): boolean;
+  forget(): void;
+}
+
+export interface AuthoringDeps {
+  readonly store: Store;
+  readonly commands: Commands;
+  /** The Lesson tab's panel: the editor and "My lessons" live beside the lesson. */
+  readonly panel: HTMLElement;
+  readonly storage: LessonStore;
+  /** The page's hash at start-up, when it was a lesson or collection link (the URL sync has replaced it since). */
+  readonly linkAtStart: string | null;
+}
+
+export interface Authoring {
+  /** Builds the editor, "My lessons" and the banner into the Lesson panel, once the panel is mounted. */
+  attach(lessons: LessonController): void;
+  /** Forgets the kept lessons and closes the editor (window.gimbalLab.reset). */
+  reset(): void;
+}
+
+export type OpenResult = { ok: true; lessons: Lesson[] } | { ok: false; error: string };
+
+/** The largest file a lesson or collection may be: what a link may unpack to. */
+const MAX_FILE_BYTES = MAX_UNPACKED_CHARS * 3;
+
+function download(name: string, text: string, type: string): void {
+  const url = URL.createObjectURL(new Blob([text], { type }));
+  const a = el('a');
+  a.href = url;
+  a.download = name;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 1000);
+}
+
+class AuthoringUi implements Authoring {
+  private saved: SavedLesson[];
+  private editor!: LessonEditor;
+  private list!: MyLessonsList;
+  private banner!: OpenedBanner;
+  private article!: HTMLElement;
+  /** The kept lesson the editor edits (its id before any rename), or null for a new one. */
+  private editing: string | null = null;
+  private trying = false;
+
+  private lessons!: LessonController;
+
+  constructor(private readonly deps: AuthoringDeps) {
+    this.saved = parseSavedLessons(deps.storage.read());
+    for (const entry of this.saved) this.register(entry.text, entry.id);
+  }
+
+  /** Builds the editor, "My lessons" and the banner into the Lesson panel (after the panel has built its article). */
+  attach(lessons: LessonController): void {
+    const { deps } = this;
+    this.lessons = lessons;
+    this.article = deps.panel.querySelector<HTMLElement>(':scope > article.lesson')!;
+    this.editor = new LessonEditor(deps.store, deps.commands, {
+      save: (draft, text) => void this.save(draft, text),
+      tryAsStudent: (draft, text) => this.tryAsStudent(draft, text),
+      shareLink: (draft, text) => this.lessonLink(text, draft.title),
+      download: (draft, text) => download(`${fileStem(draft.id)}${LESSON_EXTENSION}`, text, 'text/markdown'),
+      print: (_draft, text) => this.printText(text),
+      close: () => this.closeEditor(),
+    });
+    this.banner = new OpenedBanner(deps.store, lessons, {
+      backToEditing: () => this.backToEditing(),
+      leave: () => {
+        this.banner.setCollection(null);
+        this.leaveLesson();
+      },
+      print: (id) => this.printLesson(id),
+      isTrying: () => this.trying,
+    });
+    this.list = new MyLessonsList({
+      newLesson: () => this.newLesson(),
+      open: (id) => lessons.open(id),
+      edit: (id) => this.edit(id),
+      duplicate: (id) => this.duplicate(id),
+      remove: (id) => this.remove(id),
+      restore: (entry) => this.restore(entry),
+      openFile: (file) => this.openFile(file),
+      shareCollection: (title) => this.collectionLink(title),
+      downloadCollection: (title) => this.downloadCollection(title),
+    });
+    deps.panel.prepend(this.banner.element);
+    deps.panel.append(this.editor.element, this.list.element);
+    this.renderList();
+    if (deps.linkAtStart) void this.openLink(deps.linkAtStart);
+    window.addEventListener('hashchange', () => {
+      if (lessonLinkKind(location.hash)) void this.openLink(location.hash);
+    });
+  }
+
+  reset(): void {
+    this.deps.storage.forget();
+    this.saved = [];
+    clearGuestLessons();
+    this.banner.setCollection(null);
+    this.trying = false;
+    this.editing = null;
+    this.showEditor(false);
+    this.renderList();
+  }
+
+  /** Compiles a document and registers it as a guest lesson under `id` (its own id when absent). */
+  private register(text: string, id?: string): Lesson | null {
+    const parsed = parseDocument(text, `${id ?? 'lesson'}${LESSON_EXTENSION}`);
+    if (!parsed.ok) return null;
+    const lesson = id && id !== parsed.lesson.id ? { ...parsed.lesson, id } : parsed.lesson;
+    if (isBuiltIn(lesson.id)) return null;
+    addGuestLesson(lesson);
+    return lesson;
+  }
+
+  private store(entries: SavedLesson[]): void {
+    this.saved = entries;
+    if (!this.deps.storage.write(serializeSavedLessons(entries))) {
+      this.list.say('This browser did not let the lessons be kept (storage full or switched off): they last until the page closes. Download them as files to keep them.', true);
+    }
+    this.renderList();
+  }
+
+  private renderList(): void {
+    this.list.render(this.saved);
+  }
+
+  private showEditor(on: boolean): void {
+    this.editor.element.hidden = !on;
+    this.article.hidden = on;
+    this.list.element.hidden = on;
+    this.banner.element.hidden = on || !this.banner.hasContent();
+  }
+
+  private taken = (id: string): boolean => isBuiltIn(id) || this.saved.some((l) => l.id === id);
+
+  private newLesson(): void {
+    this.editing = null;
+    this.lessons.showPanel();
+    this.editor.startNew(this.taken);
+    this.showEditor(true);
+    this.editor.focus();
+  }
+
+  private edit(id: string): void {
+    const entry = this.saved.find((l) => l.id === id);
+    const parsed = entry && parseDocument(entry.text, `${id}${LESSON_EXTENSION}`);
+    if (!entry || !parsed || !parsed.ok) {
+      this.list.say(`The lesson "${id}" could not be read for editing.`, true);
+      return;
+    }
+    this.editing = id;
+    this.editor.edit(draftFromDocument({ ...parsed.document, id }, entry.text, entry.task));
+    this.showEditor(true);
+    this.editor.focus();
+  }
+
+  private save(draft: LessonDraft, text: string): boolean {
+    if (isBuiltIn(draft.id)) {
+      this.editor.setStatus(`The id "${draft.id}" belongs to a built-in lesson: pick another.`);
+      return false;
+    }
+    const clash = this.saved.find((l) => l.id === draft.id && l.id !== this.editing);
+    if (clash) {
+      this.editor.setStatus(`You already keep a lesson with the id "${draft.id}" (${clash.title}): pick another id.`);
+      return false;
+    }
+    const entry: SavedLesson = { id: draft.id, title: draft.title, text, origin: 'mine', savedAt: Date.now(), ...(draft.choice ? { task: draft.choice } : {}) };
+    const kept = keepLesson(this.editing ? dropLesson(this.saved, this.editing) : this.saved, entry);
+    if (!kept.ok) {
+      this.editor.setStatus(kept.error);
+      return false;
+    }
+    this.editing = draft.id;
+    this.store(kept.lessons);
+    this.register(text);
+    this.editor.setStatus(`Saved "${draft.title}" to My lessons (kept in this browser).`);
+    return true;
+  }
+
+  private tryAsStudent(draft: LessonDraft, text: string): void {
+    const lesson = this.register(text);
+    if (!lesson) {
+      this.editor.setStatus(`The id "${draft.id}" belongs to a built-in lesson: pick another to try it.`);
+      return;
+    }
+    this.trying = true;
+    this.showEditor(false);
+    this.lessons.commands.restart(lesson.id);
+    this.lessons.showPanel();
+    this.banner.render();
+    this.banner.focus();
+  }
+
+  private backToEditing(): void {
+    this.trying = false;
+    this.leaveLesson();
+    this.showEditor(true);
+    this.editor.focus();
+  }
+
+  /** Closes the open lesson and brings back the scene from before it. */
+  private leaveLesson(): void {
+    this.lessons.commands.backToMyScene();
+    this.deps.commands.setLesson('');
+  }
+
+  private closeEditor(): void {
+    this.editing = null;
+    this.showEditor(false);
+    this.list.focusNew();
+  }
+
+  private duplicate(id: string): void {
+    const entry = this.saved.find((l) => l.id === id);
+    const parsed = entry && parseDocument(entry.text, `${id}${LESSON_EXTENSION}`);
+    if (!entry || !parsed?.ok) return;
+    const copyId = freeId(`${id}-copy`, this.taken);
+    this.editing = null;
+    this.editor.edit({ ...draftFromDocument({ ...parsed.document, id: copyId }, entry.text, entry.task), id: copyId, title: `${entry.title} (copy)` });
+    this.showEditor(true);
+    this.editor.setStatus('A copy: change what you like, then save it.');
+    this.editor.focus();
+  }
+
+  private remove(id: string): SavedLesson | null {
+    const entry = this.saved.find((l) => l.id === id) ?? null;
+    if (entry) this.store(dropLesson(this.saved, id));
+    return entry;
+  }
+
+  private restore(entry: SavedLesson): void {
+    const kept = keepLesson(this.saved, entry);
+    if (kept.ok) this.store(kept.lessons);
+    this.register(entry.text, entry.id);
+  }
+
+  private async lessonLink(text: string, title: string): Promise<string | null> {
+    const encoded = await encodeLessonLink('lesson', text, location.href);
+    if (!encoded.ok) {
+      this.editor.linkMessage(`This lesson does not fit in a link: ${encoded.error}. Use Download file and send the file.`, true);
+      return null;
+    }
+    void navigator.clipboard?.writeText(encoded.link).catch(() => undefined);
+    this.editor.linkMessage(`The link to "${title}" is below (${encoded.link.length} of at most ${MAX_LINK_CHARS} characters); it holds the whole lesson, so no server sees it.`, false);
+    return encoded.link;
+  }
+
+  private collection(title: string): Collection | null {
+    const mine = this.saved.filter((l) => l.origin === 'mine');
+    if (mine.length === 0) return null;
+    return { title, lessons: [...mine].reverse().map((l) => l.text) };
+  }
+
+  private async collectionLink(title: string): Promise<string | null> {
+    const collection = this.collection(title);
+    if (!collection) {
+      this.list.say('Write or save a lesson first: the collection is made of your own lessons.', true);
+      return null;
+    }
+    const encoded = await encodeLessonLink('collection', serializeCollection(collection), location.href);
+    if (!encoded.ok) {
+      this.list.say(`These lessons do not fit in one link: ${encoded.error}. Use Download collection and send the file.`, true);
+      return null;
+    }
+    this.list.say(`The link to the collection "${title}" (${collection.lessons.length} lessons, ${encoded.link.length} of at most ${MAX_LINK_CHARS} characters) is below.`, false);
+    return encoded.link;
+  }
+
+  private downloadCollection(title: string): void {
+    const collection = this.collection(title);
+    if (!collection) {
+      this.list.say('Write or save a lesson first: the collection is made of your own lessons.', true);
+      return;
+    }
+    download(`${fileStem(title)}${COLLECTION_EXTENSION}`, serializeCollection(collection), 'application/json');
+  }
+
+  private async openLink(hash: string): Promise<void> {
+    const decoded = await decodeLessonLink(hash);
+    const result: OpenResult = decoded.ok
+      ? decoded.kind === 'lesson' ? this.openLessonText(decoded.text, 'the link') : this.openCollectionText(decoded.text)
+      : { ok: false, error: decoded.error };
+    if (!result.ok) {
+      this.banner.say(`This link could not be opened: ${result.error}. Nothing of your scene or progress changed.`);
+      this.lessons.showPanel();
+    }
+  }
+
+  private async openFile(file: File): Promise<OpenResult> {
+    if (file.size > MAX_FILE_BYTES) return { ok: false, error: `"${file.name}" is ${file.size} bytes, more than a lesson file may be (${MAX_FILE_BYTES})` };
+    const text = await file.text();
+    const isCollection = file.name.endsWith('.json') || text.trimStart().startsWith('{');
+    return isCollection ? this.openCollectionText(text) : this.openLessonText(text, `"${file.name}"`);
+  }
+
+  /** Keeps a lesson from outside under an id of its own (never one of ours, never over a teacher's lesson). */
+  private adopt(text: string, file: string, origin: LessonOrigin): { ok: true; lesson: Lesson; entry: SavedLesson } | { ok: false; error: string } {
+    const parsed = parseDocument(text, file);
+    if (!parsed.ok) {
+      const first = parsed.errors[0];
+      const more = parsed.errors.length > 1 ? ` (and ${parsed.errors.length - 1} more)` : '';
+      return { ok: false, error: first ? `${first.file}:${first.line}: ${first.field}: ${first.message}${more}` : 'it is not a lesson document' };
+    }
+    const same = this.saved.find((l) => l.text === text);
+    const taken = (id: string) => isBuiltIn(id) || this.saved.some((l) => l.id === id && l.text !== text);
+    const id = same?.id ?? freeId(parsed.lesson.id, taken);
+    const lesson = { ...parsed.lesson, id };
+    return { ok: true, lesson, entry: { id, title: lesson.title, text, origin: same?.origin ?? origin, savedAt: Date.now(), ...(same?.task ? { task: same.task as TaskChoice } : {}) } };
+  }
+
+  private openLessonText(text: string, from: string): OpenResult {
+    const adopted = this.adopt(text, from, 'opened');
+    if (!adopted.ok) return adopted;
+    this.keepOpened([adopted.entry]);
+    addGuestLesson(adopted.lesson);
+    this.banner.setCollection(null);
+    this.lessons.open(adopted.lesson.id);
+    return { ok: true, lessons: [adopted.lesson] };
+  }
+
+  private openCollectionText(text: string): OpenResult {
+    const parsed = parseCollection(text);
+    if (!parsed.ok) return parsed;
+    const lessons: Lesson[] = [];
+    const entries: SavedLesson[] = [];
+    for (const [i, lessonText] of parsed.collection.lessons.entries()) {
+      const adopted = this.adopt(lessonText, `lesson ${i + 1} of the collection`, 'opened');
+      if (!adopted.ok) return { ok: false, error: adopted.error };
+      if (lessons.some((l) => l.id === adopted.lesson.id)) return { ok: false, error: `lesson ${i + 1} of the collection repeats the id "${adopted.lesson.id}"` };
+      lessons.push(adopted.lesson);
+      entries.push(adopted.entry);
+    }
+    this.keepOpened(entries);
+    for (const lesson of lessons) addGuestLesson(lesson);
+    this.banner.setCollection({ title: parsed.collection.title, ids: lessons.map((l) => l.id) });
+    this.lessons.open(lessons[0]!.id);
+    return { ok: true, lessons };
+  }
+
+  private keepOpened(entries: SavedLesson[]): void {
+    let list = this.saved;
+    for (const entry of entries) {
+      const kept = keepLesson(list, entry);
+      if (kept.ok) list = kept.lessons;
+    }
+    this.store(list);
+  }
+
+  private printText(text: string): void {
+    const parsed = parseDocument(text, 'handout');
+    if (parsed.ok) printHandout(parsed.lesson);
+  }
+
+  private printLesson(id: string): void {
+    const lesson = findLesson(id);
+    if (lesson) printHandout(lesson);
+  }
+}
+
+export function mountAuthoring(deps: AuthoringDeps): Authoring {
+  return new AuthoringUi(deps);
+}

@@ -1,0 +1,464 @@
+// The lesson editor: a teacher writes a lesson in the app, without code. It starts from the
+// current scene (its keys, order, frame and methods become the preset); the teacher gives a
+// title and id, writes the text (Markdown with $…$ TeX) beside a live preview, picks the
+// views, records steps from the playhead, inserts figures from the registry and builds a task
+// from a template with ranges for its fresh numbers. Every change is checked by the lesson
+// format's parser; each error shows next to the control it names, with its line.
+import { button, el, setText } from '../../dom/el';
+import { fitFormulas, forgetFormulas, renderBlocks } from '../../lessons/text';
+import { draftText, errorText, partOf, VIEW_NAMES, type DraftPart, type LessonDraft } from '../../lessons/authoring/draft';
+import { figureChoices, parseDocument, type ParsedLesson } from '../../lessons/authoring/documents';
+import { slugOf } from '../../lessons/authoring/savedLessons';
+import { defaultChoice, MAX_ROUNDS, MIN_ROUNDS, rangeProblem, TASK_TEMPLATES, templateById, type TaskChoice, type TemplateId } from '../../lessons/authoring/taskTemplates';
+import type { ViewId } from '../../lessons/types';
+import type { Commands } from '../../model/commands';
+import { sceneToInput } from '../../model/sceneInput';
+import type { Store } from '../../model/store';
+
+/** The preview follows the typing after this pause, so each key press does not typeset the page. */
+const PREVIEW_DELAY_MS = 250;
+const VIEW_IDS: readonly ViewId[] = ['gimbal', 'sphere', 'stage', 'plots'];
+
+export interface EditorActions {
+  save(draft: LessonDraft, text: string): void;
+  tryAsStudent(draft: LessonDraft, text: string): void;
+  shareLink(draft: LessonDraft, text: string): Promise<string | null>;
+  download(draft: LessonDraft, text: string): void;
+  print(draft: LessonDraft, text: string): void;
+  close(): void;
+}
+
+let fieldCount = 0;
+const fieldId = (name: string) => `lesson-editor-${name}-${++fieldCount}`;
+
+/** A labelled control with its error line beside it (aria-describedby). */
+function labelled<T extends HTMLElement>(text: string, control: T, hint?: string): { row: HTMLElement; control: T; error: HTMLElement } {
+  const row = el('div', 'editor-row');
+  const id = fieldId('control');
+  control.id = id;
+  const label = el('label', undefined, text);
+  label.htmlFor = id;
+  const error = el('p', 'editor-error');
+  error.id = `${id}-error`;
+  error.setAttribute('aria-live', 'polite');
+  const described = [error.id];
+  row.append(label);
+  if (hint) {
+    const hintLine = el('p', 'editor-hint', hint);
+    hintLine.id = `${id}-hint`;
+    described.push(hintLine.id);
+    row.append(hintLine);
+  }
+  control.setAttribute('aria-describedby', described.join(' '));
+  row.append(control, error);
+  return { row, control, error };
+}
+
+function input(type: string, value = ''): HTMLInputElement {
+  const i = el('input');
+  i.type = type;
+  i.value = value;
+  return i;
+}
+
+function showError(error: HTMLElement, control: HTMLElement | null, message: string): void {
+  setText(error, message);
+  if (control) {
+    if (message) control.setAttribute('aria-invalid', 'true');
+    else control.removeAttribute('aria-invalid');
+  }
+}
+
+export class LessonEditor {
+  readonly element = el('section', 'lesson-editor');
+  private draft!: LessonDraft;
+  private idEdited = false;
+  private last: ParsedLesson | null = null;
+  private lastText = '';
+  private previewTimer: ReturnType<typeof setTimeout> | null = null;
+  private readonly heading = el('h2', 'editor-title', 'New lesson');
+  private readonly title = labelled('Title', input('text'));
+  private readonly lessonId = labelled('Id (in links and progress)', input('text'), 'Lower-case letters, digits and hyphens.');
+  private readonly text = labelled('Text (Markdown, $…$ for TeX)', el('textarea'), 'Blank lines separate paragraphs; $$ on its own lines for a display formula; "- " starts a list item.');
+  private readonly preview = el('div', 'editor-preview lesson-body');
+  private readonly viewsBox = el('fieldset', 'editor-views');
+  private readonly viewsError = el('p', 'editor-error');
+  private readonly viewBoxes = new Map<ViewId, HTMLInputElement>();
+  private readonly presetLine = el('p', 'editor-preset');
+  private readonly presetError = el('p', 'editor-error');
+  private readonly caption = labelled('Step caption', input('text'), 'Record step keeps this caption with the playhead time.');
+  private readonly stepList = el('ol', 'editor-steps');
+  private readonly stepsError = el('p', 'editor-error');
+  private readonly figure = labelled('Figure', el('select'));
+  private readonly figureNote = el('p', 'editor-hint');
+  private readonly template = labelled('Task template', el('select'));
+  private readonly templateNote = el('p', 'editor-hint');
+  private readonly variant = labelled('Question', el('select'));
+  private readonly rangeBox = el('div', 'editor-ranges');
+  private readonly rounds = labelled('Rounds (right answers in a row)', input('number', '3'));
+  private readonly taskError = el('p', 'editor-error');
+  private readonly status = el('p', 'editor-status');
+  private readonly linkOut = labelled('Link to this lesson', input('text'), 'Links hold up to 8 000 characters; a longer lesson goes as a file.');
+  private rangeInputs: { id: string; min: HTMLInputElement; max: HTMLInputElement; error: HTMLElement }[] = [];
+
+  constructor(private readonly store: Store, private readonly commands: Commands, private readonly actions: EditorActions) {
+    this.element.setAttribute('aria-labelledby', (this.heading.id = fieldId('heading')));
+    this.element.hidden = true;
+    this.element.append(this.heading, this.basics(), this.textSection(), this.sceneSection(), this.taskSection(), this.actionBar());
+  }
+
+  /** Starts a new lesson from the current scene. */
+  startNew(takenId: (id: string) => boolean): void {
+    const { scene, time } = this.store.get();
+    let id = 'my-lesson';
+    for (let i = 2; takenId(id); i++) id = `my-lesson-${i}`;
+    this.idEdited = false;
+    this.load({
+      id, title: '', text: 'What this lesson is about, with $q = [\\cos\\frac{\\theta}{2}, \\sin\\frac{\\theta}{2}\\,\\mathbf n]$ where a formula helps.',
+      views: ['gimbal', 'sphere'], steps: [], preset: sceneToInput(scene, time), choice: defaultChoice('lock-combination'), customTask: null,
+    }, 'New lesson');
+  }
+
+  /** Edits a kept lesson again. */
+  edit(draft: LessonDraft): void {
+    this.idEdited = true;
+    this.load(draft, `Edit: ${draft.title}`);
+  }
+
+  focus(): void {
+    this.title.control.focus();
+  }
+
+  private load(draft: LessonDraft, heading: string): void {
+    this.draft = draft;
+    setText(this.heading, heading);
+    this.title.control.value = draft.title;
+    this.lessonId.control.value = draft.id;
+    this.text.control.value = draft.text;
+    for (const [id, box] of this.viewBoxes) box.checked = draft.views.includes(id);
+    this.linkOut.control.value = '';
+    showError(this.linkOut.error, this.linkOut.control, '');
+    this.renderPreset();
+    this.renderSteps();
+    this.renderTask();
+    this.check();
+  }
+
+  private basics(): HTMLElement {
+    const box = el('div', 'editor-basics');
+    this.title.control.maxLength = 80;
+    this.title.control.addEventListener('input', () => {
+      if (!this.idEdited) this.lessonId.control.value = slugOf(this.title.control.value);
+      this.changed();
+    });
+    this.lessonId.control.maxLength = 40;
+    this.lessonId.control.spellcheck = false;
+    this.lessonId.control.addEventListener('input', () => {
+      this.idEdited = true;
+      this.changed();
+    });
+    box.append(this.title.row, this.lessonId.row);
+    return box;
+  }
+
+  private textSection(): HTMLElement {
+    const section = el('section', 'editor-section editor-text');
+    const area = this.text.control;
+    area.rows = 9;
+    area.spellcheck = true;
+    area.addEventListener('input', () => this.changed());
+    const previewHead = el('h3', undefined, 'Preview');
+    previewHead.id = fieldId('preview');
+    this.preview.setAttribute('aria-labelledby', previewHead.id);
+    this.preview.setAttribute('role', 'region');
+    section.append(el('h3', undefined, 'Text'), this.text.row, this.figureRow(), previewHead, this.preview);
+    return section;
+  }
+
+  private figureRow(): HTMLElement {
+    const select = this.figure.control;
+    for (const choice of figureChoices()) select.append(new Option(`${choice.name} — ${choice.description}`, choice.name));
+    const describe = () => setText(this.figureNote, figureChoices().find((c) => c.name === select.value)?.description ?? '');
+    select.addEventListener('change', describe);
+    describe();
+    const insert = button('Insert figure', () => this.insertFigure());
+    const row = el('div', 'editor-inline');
+    row.append(this.figure.row, insert);
+    return row;
+  }
+
+  private insertFigure(): void {
+    const choice = figureChoices().find((c) => c.name === this.figure.control.value);
+    if (!choice) return;
+    const area = this.text.control;
+    const at = area.selectionEnd ?? area.value.length;
+    const before = area.value.slice(0, at).replace(/\s*$/, '');
+    const after = area.value.slice(at).replace(/^\s*/, '');
+    const line = `::: figure ${choice.directive}`;
+    area.value = `${before}${before ? '\n\n' : ''}${line}\n\n${after}`;
+    area.focus();
+    const caret = before.length + (before ? 2 : 0) + line.length;
+    area.setSelectionRange(caret, caret);
+    this.changed();
+  }
+
+  private sceneSection(): HTMLElement {
+    const section = el('section', 'editor-section');
+    const legend = el('legend', undefined, 'Views (one or two)');
+    this.viewsBox.append(legend);
+    for (const id of VIEW_IDS) {
+      const label = el('label', 'editor-check');
+      const box = input('checkbox');
+      box.addEventListener('change', () => this.changed());
+      this.viewBoxes.set(id, box);
+      label.append(box, ` ${VIEW_NAMES[id]}`);
+      this.viewsBox.append(label);
+    }
+    this.viewsBox.append(this.viewsError);
+    const usePreset = button('Use the current scene', () => {
+      const { scene, time } = this.store.get();
+      this.draft = { ...this.draft, preset: sceneToInput(scene, time) };
+      this.renderPreset();
+      this.changed();
+    });
+    const record = button('Record step', () => this.recordStep());
+    this.caption.control.maxLength = 400;
+    this.caption.control.addEventListener('keydown', (event) => {
+      if (event.key === 'Enter') {
+        event.preventDefault();
+        this.recordStep();
+      }
+    });
+    const stepsHead = el('h3', undefined, 'Steps');
+    stepsHead.id = fieldId('steps');
+    this.stepList.setAttribute('aria-labelledby', stepsHead.id);
+    section.append(el('h3', undefined, 'Scene'), this.presetLine, usePreset, this.presetError, this.viewsBox, stepsHead, this.caption.row, record, this.stepList, this.stepsError);
+    return section;
+  }
+
+  private renderPreset(): void {
+    const p = this.draft.preset;
+    setText(this.presetLine, `Preset: ${p.keyframes?.length ?? 0} keys, ${p.frame ?? 'intrinsic'} ${p.order ?? 'XYZ'}, comparing ${(p.compare ?? []).join(' and ')} (the scene when you started).`);
+  }
+
+  private recordStep(): void {
+    const caption = this.caption.control.value.trim();
+    if (caption === '') {
+      showError(this.caption.error, this.caption.control, 'Write the caption first: what the class should see at this moment.');
+      this.caption.control.focus();
+      return;
+    }
+    showError(this.caption.error, this.caption.control, '');
+    const time = Number(this.store.get().time.toFixed(3));
+    this.draft = { ...this.draft, steps: [...this.draft.steps, { caption, time }] };
+    this.caption.control.value = '';
+    this.renderSteps();
+    this.changed();
+    this.commands.notify(`Step ${this.draft.steps.length} recorded at ${time} s`);
+  }
+
+  private renderSteps(): void {
+    this.stepList.replaceChildren(
+      ...this.draft.steps.map((step, i) => {
+        const li = el('li');
+        const remove = button('Remove', () => {
+          this.draft = { ...this.draft, steps: this.draft.steps.filter((_, j) => j !== i) };
+          this.renderSteps();
+          this.changed();
+        }, { label: `Remove step ${i + 1}` });
+        li.append(el('span', undefined, `${step.caption} (at ${step.time} s) `), remove);
+        return li;
+      }),
+    );
+    if (this.draft.steps.length === 0) this.stepList.append(el('li', 'editor-hint', 'No steps yet: move the playhead, write a caption, press Record step.'));
+  }
+
+  private taskSection(): HTMLElement {
+    const section = el('section', 'editor-section editor-task');
+    for (const t of TASK_TEMPLATES) this.template.control.append(new Option(t.title, t.id));
+    this.template.control.addEventListener('change', () => {
+      const rounds = this.draft.choice?.rounds ?? 3;
+      this.draft = { ...this.draft, choice: defaultChoice(this.template.control.value as TemplateId, rounds), customTask: null };
+      this.renderTask();
+      this.changed();
+    });
+    this.variant.control.addEventListener('change', () => this.readTask());
+    this.rounds.control.min = String(MIN_ROUNDS);
+    this.rounds.control.max = String(MAX_ROUNDS);
+    this.rounds.control.addEventListener('input', () => this.readTask());
+    section.append(el('h3', undefined, 'Task'), this.template.row, this.templateNote, this.variant.row, this.rangeBox, this.rounds.row, this.taskError);
+    return section;
+  }
+
+  private renderTask(): void {
+    const choice = this.draft.choice;
+    const template = choice ? templateById(choice.template) : undefined;
+    this.template.control.disabled = false;
+    if (!choice || !template) {
+      setText(this.templateNote, 'This lesson\'s task was written by hand in its file; it is kept as written. Pick a template to replace it.');
+      this.variant.row.hidden = true;
+      this.rangeBox.replaceChildren();
+      this.rangeInputs = [];
+      this.rounds.control.value = String(this.draft.customTask?.rounds ?? 3);
+      return;
+    }
+    this.template.control.value = template.id;
+    setText(this.templateNote, template.description);
+    this.variant.row.hidden = !template.variant;
+    this.variant.control.replaceChildren(...(template.variant?.choices ?? []).map((c) => new Option(c.label, c.value)));
+    if (template.variant) this.variant.control.value = choice.variant;
+    this.rounds.control.value = String(choice.rounds);
+    this.renderRanges(choice);
+  }
+
+  private renderRanges(choice: TaskChoice): void {
+    const template = templateById(choice.template)!;
+    this.rangeInputs = template.ranges.map((spec) => {
+      const [lo, hi] = choice.ranges[spec.id] ?? [spec.min, spec.max];
+      const group = el('fieldset', 'editor-range');
+      group.append(el('legend', undefined, `${spec.label}${spec.unit ? ` (${spec.unit})` : ''}: fresh numbers from`));
+      const min = labelled('Lowest', input('number', String(lo)));
+      const max = labelled('Highest', input('number', String(hi)));
+      for (const box of [min.control, max.control]) {
+        box.step = String(spec.step);
+        box.addEventListener('input', () => this.readTask());
+      }
+      const error = el('p', 'editor-error');
+      error.setAttribute('aria-live', 'polite');
+      error.id = fieldId('range-error');
+      min.control.setAttribute('aria-describedby', `${min.error.id} ${error.id}`);
+      max.control.setAttribute('aria-describedby', `${max.error.id} ${error.id}`);
+      group.append(min.row, max.row, error);
+      return { id: spec.id, min: min.control, max: max.control, error, group };
+    }).map(({ group, ...rest }) => {
+      this.rangeBox.append(group);
+      return rest;
+    });
+    this.rangeBox.replaceChildren(...this.rangeBox.children);
+  }
+
+  /** Reads the task controls; a range or round count that cannot work keeps the last good task and says why. */
+  private readTask(): void {
+    const choice = this.draft.choice;
+    if (!choice) return;
+    const template = templateById(choice.template)!;
+    let ok = true;
+    const ranges: Record<string, readonly [number, number]> = {};
+    for (const { id, min, max, error } of this.rangeInputs) {
+      const spec = template.ranges.find((r) => r.id === id)!;
+      const range = [min.valueAsNumber, max.valueAsNumber] as const;
+      const problem = rangeProblem(spec, range);
+      setText(error, problem ?? '');
+      for (const box of [min, max]) if (problem) box.setAttribute('aria-invalid', 'true'); else box.removeAttribute('aria-invalid');
+      if (problem) ok = false;
+      else ranges[id] = range;
+    }
+    const rounds = this.rounds.control.valueAsNumber;
+    const roundsOk = Number.isInteger(rounds) && rounds >= MIN_ROUNDS && rounds <= MAX_ROUNDS;
+    showError(this.rounds.error, this.rounds.control, roundsOk ? '' : `A whole number from ${MIN_ROUNDS} to ${MAX_ROUNDS}.`);
+    if (!ok || !roundsOk) {
+      setText(this.status, 'Fix the marked task settings: the lesson keeps its last good task meanwhile.');
+      return;
+    }
+    this.draft = { ...this.draft, choice: { ...choice, ranges, rounds, variant: template.variant ? this.variant.control.value : '' } };
+    this.changed();
+  }
+
+  private actionBar(): HTMLElement {
+    const bar = el('div', 'editor-actions');
+    const current = () => ({ draft: this.draft, text: this.lastText });
+    const whenValid = (run: (draft: LessonDraft, text: string) => void) => () => {
+      this.check();
+      if (!this.last?.ok) {
+        setText(this.status, 'The lesson has errors, marked next to their fields: fix them first.');
+        return;
+      }
+      const { draft, text } = current();
+      run(draft, text);
+    };
+    const share = button('Make a link', whenValid((draft, text) => void this.makeLink(draft, text)));
+    this.linkOut.control.readOnly = true;
+    this.linkOut.row.hidden = true;
+    bar.append(
+      button('Save to my lessons', whenValid(this.actions.save)),
+      button('Try as a student', whenValid(this.actions.tryAsStudent), { className: 'editor-try' }),
+      share,
+      button('Download file', whenValid(this.actions.download)),
+      button('Print handout', whenValid(this.actions.print)),
+      button('Close editor', () => this.actions.close()),
+    );
+    const wrap = el('div', 'editor-footer');
+    this.status.setAttribute('role', 'status');
+    wrap.append(bar, this.status, this.linkOut.row);
+    return wrap;
+  }
+
+  private async makeLink(draft: LessonDraft, text: string): Promise<void> {
+    this.linkOut.row.hidden = false;
+    const link = await this.actions.shareLink(draft, text);
+    this.linkOut.control.value = link ?? '';
+    if (link) {
+      showError(this.linkOut.error, this.linkOut.control, '');
+      this.linkOut.control.select();
+    }
+  }
+
+  /** Said next to the link box (too long, or copied). */
+  linkMessage(message: string, isError: boolean): void {
+    this.linkOut.row.hidden = false;
+    if (isError) showError(this.linkOut.error, this.linkOut.control, message);
+    else setText(this.status, message);
+  }
+
+  setStatus(message: string): void {
+    setText(this.status, message);
+  }
+
+  private changed(): void {
+    const views = VIEW_IDS.filter((id) => this.viewBoxes.get(id)!.checked);
+    this.draft = { ...this.draft, title: this.title.control.value, id: this.lessonId.control.value.trim(), text: this.text.control.value, views };
+    if (this.previewTimer !== null) clearTimeout(this.previewTimer);
+    this.previewTimer = setTimeout(() => {
+      this.previewTimer = null;
+      this.check();
+    }, PREVIEW_DELAY_MS);
+  }
+
+  /** Checks the draft with the format's parser: errors next to their fields, the preview from the compiled lesson. */
+  private check(): void {
+    if (this.previewTimer !== null) {
+      clearTimeout(this.previewTimer);
+      this.previewTimer = null;
+    }
+    const views = this.draft.views;
+    const { text, textLine } = draftText(this.draft);
+    this.lastText = text;
+    const result = parseDocument(text, `${this.draft.id || 'lesson'}.lesson.md`);
+    this.last = result;
+    const byPart = new Map<DraftPart, string[]>();
+    if (!result.ok) for (const e of result.errors) byPart.set(partOf(e, textLine), [...(byPart.get(partOf(e, textLine)) ?? []), errorText(e, textLine)]);
+    if (views.length > 2) byPart.set('views', ['Pick one or two views: presenter mode shows them large.', ...(byPart.get('views') ?? [])]);
+    const say = (part: DraftPart) => (byPart.get(part) ?? []).join(' · ');
+    showError(this.title.error, this.title.control, say('title'));
+    showError(this.lessonId.error, this.lessonId.control, say('id'));
+    showError(this.text.error, this.text.control, say('text'));
+    setText(this.viewsError, say('views'));
+    setText(this.stepsError, say('steps'));
+    setText(this.presetError, say('preset'));
+    setText(this.taskError, say('task'));
+    if (result.ok && views.length <= 2) {
+      this.renderPreview(result);
+      setText(this.status, 'No errors: the lesson is ready to try, save or share.');
+    } else {
+      if (result.ok) this.last = { ok: false, errors: [] };
+      setText(this.status, `${byPart.size === 0 ? 'The lesson' : [...byPart.keys()].join(', ')}: see the messages next to the fields.`);
+    }
+  }
+
+  private renderPreview(result: Extract<ParsedLesson, { ok: true }>): void {
+    forgetFormulas(this.preview);
+    const { fragment } = renderBlocks(result.lesson.text, { commands: this.commands });
+    this.preview.replaceChildren(el('h4', 'editor-preview-title', result.lesson.title), fragment);
+    fitFormulas(this.preview);
+  }
+}
