@@ -5,6 +5,7 @@
 // as the teacher typed it), which the format's parser checks and compiles; errors come back
 // with the line and field they name, so the editor shows each next to its control.
 import type { EulerOrder } from '../../math';
+import type { Scene } from '../../model/scene';
 import type { SceneInput } from '../../model/sceneInput';
 import type { ViewId } from '../types';
 import type { DocStep, DocTask, DocumentError, LessonDocument } from '../doc/document';
@@ -32,6 +33,20 @@ const SHORT = 12;
 function shortOf(title: string): string {
   const first = title.trim().split(/\s+/)[0] ?? '';
   return (first.length > 0 ? first : 'Lesson').slice(0, SHORT);
+}
+
+/** The preset a lesson starts from: the scene on show, each key as it was made (Euler angles as entered, or its quaternion). */
+export function presetOf(scene: Scene, time: number): SceneInput {
+  return {
+    order: scene.order,
+    frame: scene.frame,
+    compare: [scene.compare[0], scene.compare[1]],
+    slerpPath: scene.slerpPath,
+    time,
+    keyframes: scene.keyframes.map((k) =>
+      k.derived ? { time: k.time, q: { w: k.q.w, x: k.q.x, y: k.q.y, z: k.q.z } } : { time: k.time, euler: [k.euler[0], k.euler[1], k.euler[2]] },
+    ),
+  };
 }
 
 /** The document a draft stands for, its text left out (the teacher's Markdown is kept as typed). */

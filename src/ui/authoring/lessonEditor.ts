@@ -6,13 +6,12 @@
 // format's parser; each error shows next to the control it names, with its line.
 import { button, el, setText } from '../../dom/el';
 import { fitFormulas, forgetFormulas, renderBlocks } from '../../lessons/text';
-import { draftText, errorText, partOf, VIEW_NAMES, type DraftPart, type LessonDraft } from '../../lessons/authoring/draft';
+import { draftText, errorText, partOf, presetOf, VIEW_NAMES, type DraftPart, type LessonDraft } from '../../lessons/authoring/draft';
 import { figureChoices, parseDocument, type ParsedLesson } from '../../lessons/authoring/documents';
 import { slugOf } from '../../lessons/authoring/savedLessons';
 import { defaultChoice, MAX_ROUNDS, MIN_ROUNDS, rangeProblem, TASK_TEMPLATES, templateById, type TaskChoice, type TemplateId } from '../../lessons/authoring/taskTemplates';
 import type { ViewId } from '../../lessons/types';
 import type { Commands } from '../../model/commands';
-import { sceneToInput } from '../../model/sceneInput';
 import type { Store } from '../../model/store';
 
 /** The preview follows the typing after this pause, so each key press does not typeset the page. */
@@ -115,7 +114,7 @@ export class LessonEditor {
     this.idEdited = false;
     this.load({
       id, title: '', text: 'What this lesson is about, with $q = [\\cos\\frac{\\theta}{2}, \\sin\\frac{\\theta}{2}\\,\\mathbf n]$ where a formula helps.',
-      views: ['gimbal', 'sphere'], steps: [], preset: sceneToInput(scene, time), choice: defaultChoice('lock-combination'), customTask: null,
+      views: ['gimbal', 'sphere'], steps: [], preset: presetOf(scene, time), choice: defaultChoice('lock-combination'), customTask: null,
     }, 'New lesson');
   }
 
@@ -217,7 +216,7 @@ export class LessonEditor {
     this.viewsBox.append(this.viewsError);
     const usePreset = button('Use the current scene', () => {
       const { scene, time } = this.store.get();
-      this.draft = { ...this.draft, preset: sceneToInput(scene, time) };
+      this.draft = { ...this.draft, preset: presetOf(scene, time) };
       this.renderPreset();
       this.changed();
     });

@@ -1,0 +1,215 @@
+// Authoring in the app, tried as a new user would: a teacher (one browser context) writes a
+// lesson with a checked task through the editor's labels and the keyboard, tries it as a
+// student, saves it and shares it as a link; a student in another context opens the link,
+// works through the task (the answers computed from the question's text with the math
+// module) and completes it. Broken links and files are refused with a reason and lose
+// nothing; a collection link opens its lessons in order; the editor is axe-clean.
+import type { Browser, BrowserContext, Page } from '@playwright/test';
+import { angleBetween, fromEuler, type EulerFrame, type EulerOrder } from '../../src/math';
+import { expect, runAxe, test } from './fixtures';
+
+const DEG = Math.PI / 180;
+const TITLE = 'Locks by hand';
+const TEXT = 'At a lock the middle ring lines up the other two: only $a + c$ or $a - c$ is left.\n\n$$q = [\\cos\\tfrac{\\theta}{2}, \\sin\\tfrac{\\theta}{2}\\,\\mathbf n]$$\n\n- Tait–Bryan orders lock at $b = \\pm 90°$.';
+
+interface Opened { context: BrowserContext; page: Page; errors: string[] }
+
+async function openApp(browser: Browser, url = './', viewport = { width: 1280, height: 720 }): Promise<Opened> {
+  const context = await browser.newContext({ viewport, baseURL: test.info().project.use.baseURL });
+  const page = await context.newPage();
+  const errors: string[] = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto(url);
+  await page.waitForFunction(() => window.gimbalLab !== undefined);
+  await page.evaluate(() => window.gimbalLab.ready);
+  return { context, page, errors };
+}
+
+const lessonPanel = (page: Page) => page.getByRole('tabpanel', { name: 'Lesson' });
+const editor = (page: Page) => page.getByRole('region', { name: /^(New lesson|Edit: )/ });
+const taskRegion = (page: Page) => page.getByRole('region', { name: 'Your task' });
+
+/** The lock question answered from its text alone: the combination that keeps the pose, and its value. */
+function lockAnswer(question: string): { combination: string; value: number } {
+  const m = /shows (intrinsic|extrinsic) ([XYZ]{3}) with a = ([-−]?\d+)°, b = ([-−]?\d+)°, c = ([-−]?\d+)°/.exec(question);
+  if (!m) throw new Error(`not a lock question: ${question}`);
+  const [a, b, c] = [m[3]!, m[4]!, m[5]!].map((s) => Number(s.replace('−', '-')));
+  const pose = (x: number, y: number, z: number) => fromEuler([x * DEG, y * DEG, z * DEG], m[2] as EulerOrder, m[1] as EulerFrame);
+  const sum = angleBetween(pose(a!, b!, c!), pose(a! + 7, b!, c! - 7)) < 1e-9;
+  return { combination: sum ? 'a + c' : 'a − c', value: sum ? a! + c! : a! - c! };
+}
+
+async function answerLock(page: Page, wrong = false): Promise<void> {
+  const { question } = (await page.evaluate(() => window.gimbalLab.getState().task))!;
+  const { combination, value } = lockAnswer(question);
+  const task = taskRegion(page);
+  await task.getByRole('group', { name: 'What is left' }).getByRole('radio', { name: combination, exact: true }).check();
+  await task.getByLabel('Its value', { exact: true }).fill(String(wrong ? value + 25 : value));
+  await task.getByRole('button', { name: /^Check/ }).click();
+}
+
+/** The teacher writes the lesson through the editor's labels (the keyboard for the buttons). */
+async function writeLesson(page: Page, title: string, rounds: number): Promise<void> {
+  await page.getByRole('tab', { name: 'Lesson' }).click();
+  const newLesson = lessonPanel(page).getByRole('button', { name: 'New lesson' });
+  await newLesson.focus();
+  await page.keyboard.press('Enter');
+  const form = editor(page);
+  await expect(form).toBeVisible();
+  await form.getByLabel('Title').fill(title);
+  await form.getByLabel(/^Text/).fill(TEXT);
+  await form.getByRole('checkbox', { name: 'S³ sphere' }).uncheck();
+  await form.getByRole('checkbox', { name: 'Stage' }).check();
+  await form.getByLabel('Step caption').fill('The rig at rest: three rings, three angles.');
+  await form.getByRole('button', { name: 'Record step' }).press('Enter');
+  await page.getByRole('button', { name: /^Go to K2 at/ }).click();
+  await form.getByLabel('Step caption').fill('Key 2: watch which rings line up.');
+  await form.getByLabel('Step caption').press('Enter');
+  await form.getByLabel('Task template').selectOption({ label: 'What survives a lock' });
+  await form.getByLabel('Rounds (right answers in a row)').fill(String(rounds));
+}
+
+test.describe('authoring', () => {
+  test('a teacher writes a lesson with a checked task and shares it as a link; a student opens it and completes it', async ({ browser }) => {
+    const teacher = await openApp(browser);
+    const page = teacher.page;
+    await writeLesson(page, TITLE, 2);
+    const form = editor(page);
+    await expect(form.getByLabel('Id (in links and progress)')).toHaveValue('locks-by-hand');
+    // The live preview renders the text through the lesson renderer (KaTeX for the formulas).
+    await expect(form.getByRole('region', { name: 'Preview' }).locator('.katex').first()).toBeVisible();
+    await expect(form.getByRole('region', { name: 'Preview' })).toContainText('At a lock the middle ring lines up');
+    // Two recorded steps, at the playhead's times.
+    await expect(form.getByRole('list', { name: 'Steps' }).getByRole('listitem')).toHaveText([/at 0 s/, /at 2 s/]);
+    // A range that cannot work says why next to it, and keeps the last good task.
+    const range = form.getByRole('group', { name: /First and third angles/ });
+    await range.getByLabel('Highest').fill('999');
+    await expect(range).toContainText('Keep it within −170 … 170°.');
+    await expect(range.getByLabel('Highest')).toHaveAttribute('aria-invalid', 'true');
+    await range.getByLabel('Highest').fill('50');
+    await range.getByLabel('Lowest').fill('-50');
+    await expect(range.locator('.editor-error')).toHaveText('');
+    // An error of the document shows next to the field it names: a title too long for the format.
+    await form.getByLabel('Id (in links and progress)').fill('Not an id!');
+    await expect(form.getByLabel('Id (in links and progress)')).toHaveAttribute('aria-invalid', 'true');
+    await expect(form.locator('.editor-error').filter({ hasText: /line \d+ of the document, id:/ })).toBeVisible();
+    await form.getByLabel('Id (in links and progress)').fill('locks-by-hand');
+    await expect(form.getByRole('status')).toHaveText(/No errors/);
+
+    // Try as a student: the normal lesson panel, a question with fresh numbers, Check, a second try, then back.
+    await form.getByRole('button', { name: 'Try as a student' }).click();
+    await expect(lessonPanel(page).getByRole('heading', { name: TITLE, level: 2 })).toBeVisible();
+    await expect(taskRegion(page)).toBeVisible();
+    await answerLock(page, true);
+    await expect.poll(async () => (await page.evaluate(() => window.gimbalLab.getState().task))?.verdict).toBe('retry');
+    await answerLock(page);
+    await expect(taskRegion(page).locator('.task-feedback')).toHaveText(/^Right\./);
+    await lessonPanel(page).getByRole('button', { name: 'Back to editing' }).click();
+    await expect(editor(page)).toBeVisible();
+    expect((await page.evaluate(() => window.gimbalLab.getState())).lesson).toBe('');
+
+    // Saved in this browser, and shared as a link.
+    await form.getByRole('button', { name: 'Save to my lessons' }).click();
+    await expect(form.getByRole('status')).toHaveText(/Saved "Locks by hand"/);
+    await form.getByRole('button', { name: 'Make a link' }).click();
+    const linkBox = form.getByLabel('Link to this lesson');
+    await expect(linkBox).toHaveValue(/#lesson=1\.[0-9a-f]{8}\./);
+    const link = await linkBox.inputValue();
+    expect(link.length).toBeLessThanOrEqual(8000);
+    await form.getByRole('button', { name: 'Close editor' }).click();
+    await expect(lessonPanel(page).getByRole('region', { name: 'My lessons' }).getByText(TITLE)).toBeVisible();
+    expect(teacher.errors).toEqual([]);
+
+    // The student, in another browser context, with a scene of their own first.
+    const student = await openApp(browser);
+    const mine = { order: 'ZYX' as const, keyframes: [{ time: 0, euler: [10, 20, 30] as [number, number, number] }, { time: 3, euler: [40, 50, 60] as [number, number, number] }], time: 1 };
+    await student.page.evaluate((scene) => window.gimbalLab.setScene(scene), mine);
+    const before = await student.page.evaluate(() => window.gimbalLab.getState().keyframes);
+    await student.page.goto(new URL(link).hash ? `./${new URL(link).hash}` : link);
+    await student.page.evaluate(() => window.gimbalLab.ready);
+    const s = student.page;
+    await expect(lessonPanel(s).getByRole('heading', { name: TITLE, level: 2 })).toBeVisible();
+    await expect(lessonPanel(s)).toContainText('At a lock the middle ring lines up');
+    for (let round = 1; round <= 2; round++) {
+      await answerLock(s);
+      await expect(taskRegion(s).locator('.task-feedback')).toHaveText(/^Right\./);
+      if (round < 2) await taskRegion(s).getByRole('button', { name: /Next question|Another question/ }).click();
+    }
+    await expect.poll(async () => (await s.evaluate(() => window.gimbalLab.getState().task))?.done).toBe(true);
+    // Leaving the lesson brings the student's own scene back.
+    await lessonPanel(s).getByRole('button', { name: 'Leave this lesson' }).click();
+    await expect.poll(async () => (await s.evaluate(() => window.gimbalLab.getState().keyframes))).toEqual(before);
+    expect(student.errors).toEqual([]);
+    await teacher.context.close();
+    await student.context.close();
+  });
+
+  test('a broken link and a broken file are refused with a reason, and the student loses nothing', async ({ browser }) => {
+    const { page, errors, context } = await openApp(browser);
+    await page.evaluate(() => window.gimbalLab.setScene({ order: 'YXZ', keyframes: [{ time: 0, euler: [5, 6, 7] }, { time: 2, euler: [50, 60, 70] }], lesson: 'tweening' }));
+    const before = await page.evaluate(() => window.gimbalLab.getState());
+    await page.evaluate(() => { location.hash = '#lesson=1.0badc0de.AAAAAAAA'; });
+    await expect(lessonPanel(page).getByRole('alert')).toHaveText(/This link could not be opened: the link is damaged.*Nothing of your scene or progress changed/);
+    const after = await page.evaluate(() => window.gimbalLab.getState());
+    expect({ keys: after.keyframes, lesson: after.lesson, progress: after.progress }).toEqual({ keys: before.keyframes, lesson: before.lesson, progress: before.progress });
+    // A file that is no lesson: the parser's reason (file, line, field) next to the picker.
+    const picker = lessonPanel(page).getByLabel(/Open a lesson or collection file/);
+    await picker.setInputFiles({ name: 'broken.lesson.md', mimeType: 'text/markdown', buffer: Buffer.from('---\nid: Broken Id\ntitle: 5\n---\nText\n') });
+    await expect(lessonPanel(page).locator('#my-lessons-file-error')).toHaveText(/"broken\.lesson\.md" could not be opened: .*:\d+: .+Nothing of your scene or progress changed/);
+    await expect(picker).toHaveAttribute('aria-invalid', 'true');
+    const still = await page.evaluate(() => window.gimbalLab.getState());
+    expect({ keys: still.keyframes, lesson: still.lesson }).toEqual({ keys: before.keyframes, lesson: before.lesson });
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  test('a collection link opens its lessons in order', async ({ browser }) => {
+    const teacher = await openApp(browser);
+    const page = teacher.page;
+    for (const title of ['First of two', 'Second of two']) {
+      await writeLesson(page, title, 1);
+      await editor(page).getByRole('button', { name: 'Save to my lessons' }).click();
+      await editor(page).getByRole('button', { name: 'Close editor' }).click();
+    }
+    const mine = lessonPanel(page).getByRole('region', { name: 'My lessons' });
+    await mine.getByLabel('Collection title').fill('Week 3');
+    await mine.getByRole('button', { name: 'Make a collection link' }).click();
+    const link = await mine.getByLabel('Link to the collection').inputValue();
+    expect(link).toMatch(/#collection=1\./);
+    const student = await openApp(browser, `./${new URL(link).hash}`);
+    const s = student.page;
+    const nav = s.getByRole('navigation', { name: 'Collection: Week 3' });
+    await expect(nav).toContainText('Week 3: lesson 1 of 2');
+    await expect(lessonPanel(s).getByRole('heading', { name: 'First of two', level: 2 })).toBeVisible();
+    await nav.getByRole('button', { name: /^Next in the collection/ }).click();
+    await expect(lessonPanel(s).getByRole('heading', { name: 'Second of two', level: 2 })).toBeVisible();
+    await expect(nav).toContainText('Week 3: lesson 2 of 2');
+    expect([...teacher.errors, ...student.errors]).toEqual([]);
+    await teacher.context.close();
+    await student.context.close();
+  });
+
+  test('the editor is axe-clean and looks right at 1280×720, on a phone and as a printed handout', async ({ browser }) => {
+    const { page, errors, context } = await openApp(browser);
+    await writeLesson(page, TITLE, 2);
+    await expect(editor(page).getByRole('status')).toHaveText(/No errors/);
+    expect(await runAxe(page, ['#side'])).toEqual([]);
+    await page.screenshot({ path: test.info().outputPath('editor-1280.png') });
+    await page.setViewportSize({ width: 390, height: 844 });
+    await editor(page).getByLabel('Title').scrollIntoViewIfNeeded();
+    await page.screenshot({ path: test.info().outputPath('editor-phone.png') });
+    await page.setViewportSize({ width: 1280, height: 720 });
+    await page.evaluate(() => { window.print = () => undefined; });
+    await editor(page).getByRole('button', { name: 'Print handout' }).click();
+    await page.emulateMedia({ media: 'print' });
+    const handout = page.locator('#lesson-handout');
+    await expect(handout).toBeVisible();
+    await expect(handout.locator('h1')).toHaveText(TITLE);
+    await expect(handout.locator('.handout-line')).toHaveCount(2);
+    await expect(page.locator('#app')).toBeHidden();
+    await page.screenshot({ path: test.info().outputPath('handout-print.png'), fullPage: true });
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+});
