@@ -79,6 +79,8 @@ export function mountUrlSync(store: Store, commands: Commands, { onNotice, opens
   window.addEventListener('hashchange', () => {
     // Our own writes use replaceState (no event); this is a link pasted or typed in this tab.
     if (location.hash === hashOf(store.get())) return;
+    // A lesson link stays in the address bar until the lesson it opens changes the scene.
+    if (opensElsewhere?.(location.hash)) return;
     open(location.hash, false);
     write();
   });

@@ -104,7 +104,10 @@ class AuthoringUi implements Authoring {
     });
     this.list = new MyLessonsList({
       newLesson: () => this.newLesson(),
-      open: (id) => lessons.open(id),
+      open: (id) => {
+        if (findLesson(id)) lessons.open(id);
+        else this.list.say(`The lesson "${id}" could not be read: it is no longer a valid lesson document.`, true);
+      },
       edit: (id) => this.edit(id),
       duplicate: (id) => this.duplicate(id),
       remove: (id) => this.remove(id),

@@ -312,28 +312,26 @@ export class LessonEditor {
 
   private renderRanges(choice: TaskChoice): void {
     const template = templateById(choice.template)!;
+    const groups: HTMLElement[] = [];
     this.rangeInputs = template.ranges.map((spec) => {
       const [lo, hi] = choice.ranges[spec.id] ?? [spec.min, spec.max];
       const group = el('fieldset', 'editor-range');
       group.append(el('legend', undefined, `${spec.label}${spec.unit ? ` (${spec.unit})` : ''}: fresh numbers from`));
       const min = labelled('Lowest', input('number', String(lo)));
       const max = labelled('Highest', input('number', String(hi)));
-      for (const box of [min.control, max.control]) {
-        box.step = String(spec.step);
-        box.addEventListener('input', () => this.readTask());
-      }
       const error = el('p', 'editor-error');
       error.setAttribute('aria-live', 'polite');
       error.id = fieldId('range-error');
-      min.control.setAttribute('aria-describedby', `${min.error.id} ${error.id}`);
-      max.control.setAttribute('aria-describedby', `${max.error.id} ${error.id}`);
+      for (const field of [min, max]) {
+        field.control.step = String(spec.step);
+        field.control.addEventListener('input', () => this.readTask());
+        field.control.setAttribute('aria-describedby', `${field.error.id} ${error.id}`);
+      }
       group.append(min.row, max.row, error);
-      return { id: spec.id, min: min.control, max: max.control, error, group };
-    }).map(({ group, ...rest }) => {
-      this.rangeBox.append(group);
-      return rest;
+      groups.push(group);
+      return { id: spec.id, min: min.control, max: max.control, error };
     });
-    this.rangeBox.replaceChildren(...this.rangeBox.children);
+    this.rangeBox.replaceChildren(...groups);
   }
 
   /** Reads the task controls; a range or round count that cannot work keeps the last good task and says why. */
