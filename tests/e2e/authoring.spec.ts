@@ -71,6 +71,9 @@ async function writeLesson(page: Page, title: string, rounds: number): Promise<v
 }
 
 test.describe('authoring', () => {
+  // Two browser contexts and a lesson written field by field: more than the default minute on a busy machine.
+  test.describe.configure({ timeout: 180_000 });
+
   test('a teacher writes a lesson with a checked task and shares it as a link; a student opens it and completes it', async ({ browser }) => {
     const teacher = await openApp(browser);
     const page = teacher.page;
@@ -89,7 +92,7 @@ test.describe('authoring', () => {
     await expect(range.getByLabel('Highest')).toHaveAttribute('aria-invalid', 'true');
     await range.getByLabel('Highest').fill('50');
     await range.getByLabel('Lowest').fill('-50');
-    await expect(range.locator('.editor-error')).toHaveText('');
+    await expect(range.locator('.editor-error')).toHaveText(['', '', '']);
     // An error of the document shows next to the field it names: a title too long for the format.
     await form.getByLabel('Id (in links and progress)').fill('Not an id!');
     await expect(form.getByLabel('Id (in links and progress)')).toHaveAttribute('aria-invalid', 'true');

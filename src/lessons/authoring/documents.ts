@@ -1,6 +1,7 @@
 // The lesson format's parser and serializer (src/lessons/doc/), in the one place the
 // authoring uses them: a teacher's draft, a file and a link are all read through here.
 import { parseLessonDocument, serializeLessonDocument } from '../doc/parse';
+import { REGISTRY } from '../doc/registry';
 import type { DocumentError, LessonDocument } from '../doc/document';
 import type { Lesson } from '../types';
 
@@ -34,6 +35,15 @@ const GENERIC_FIGURES: readonly FigureChoice[] = [
   { name: 'slider', description: 'a slider for the playhead over the keys\' time range', directive: 'slider label="Time"' },
 ];
 
+let choices: readonly FigureChoice[] | null = null;
+
+/** The registry's figures: the generic ones first, then each built-in lesson's own (no parameters). */
 export function figureChoices(): readonly FigureChoice[] {
-  return GENERIC_FIGURES;
+  choices ??= [
+    ...GENERIC_FIGURES.filter((f) => REGISTRY.figures.has(f.name)),
+    ...[...REGISTRY.figures.keys()]
+      .filter((name) => !GENERIC_FIGURES.some((f) => f.name === name))
+      .map((name) => ({ name, description: 'a figure of a built-in lesson, as it shows there', directive: name })),
+  ];
+  return choices;
 }

@@ -306,8 +306,9 @@ const whichOrderLocks: TaskTemplate = {
     return {
       params: [
         ['proper', 'chance(0.5)'],
-        ['locked', 'pick(proper ? properOrders() : taitBryanOrders())'],
-        ['axisName', 'proper ? locked[0] : locked[1]'],
+        ['axisName', 'pick(["X", "Y", "Z"])'],
+        // The orders that lock for a turn about that axis alone: first and last axis it (XYX…), or middle axis it (XYZ…).
+        ['locked', 'pick(proper ? (axisName == "X" ? ["XYX", "XZX"] : axisName == "Y" ? ["YXY", "YZY"] : ["ZXZ", "ZYZ"]) : (axisName == "X" ? ["YXZ", "ZXY"] : axisName == "Y" ? ["XYZ", "ZYX"] : ["XZY", "YZX"]))'],
         ['axis', 'axisName == "X" ? vec(1, 0, 0) : axisName == "Y" ? vec(0, 1, 0) : vec(0, 0, 1)'],
         ['angle', `proper ? sign() * ${range('angle').draw} : pick([90, -90])`],
         ['pose', 'axisAngle(axis, angle)'],
