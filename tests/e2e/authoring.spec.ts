@@ -188,6 +188,10 @@ test.describe('authoring', () => {
     await nav.getByRole('button', { name: /^Next in the collection/ }).click();
     await expect(lessonPanel(s).getByRole('heading', { name: 'Second of two', level: 2 })).toBeVisible();
     await expect(nav).toContainText('Week 3: lesson 2 of 2');
+    // reset() forgets the teacher's kept lessons, in the page and in local storage.
+    await page.evaluate(() => window.gimbalLab.reset());
+    await expect(mine.getByRole('listitem')).toHaveText(['None yet.']);
+    expect(await page.evaluate(() => localStorage.getItem('gimbal-lab.lessons.v1'))).toBeNull();
     expect([...teacher.errors, ...student.errors]).toEqual([]);
     await teacher.context.close();
     await student.context.close();
