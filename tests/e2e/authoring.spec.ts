@@ -188,6 +188,18 @@ test.describe('authoring', () => {
     await nav.getByRole('button', { name: /^Next in the collection/ }).click();
     await expect(lessonPanel(s).getByRole('heading', { name: 'Second of two', level: 2 })).toBeVisible();
     await expect(nav).toContainText('Week 3: lesson 2 of 2');
+    // Duplicate, then delete with a confirmation, and Undo brings it back.
+    await mine.getByRole('button', { name: 'Duplicate First of two' }).click();
+    await expect(editor(page).getByLabel('Title')).toHaveValue('First of two (copy)');
+    await expect(editor(page).getByLabel('Id (in links and progress)')).toHaveValue('first-of-two-copy');
+    await editor(page).getByRole('button', { name: 'Save to my lessons' }).click();
+    await editor(page).getByRole('button', { name: 'Close editor' }).click();
+    await expect(mine.locator('.my-lesson-title')).toHaveText(['First of two (copy)', 'Second of two', 'First of two']);
+    await mine.getByRole('button', { name: 'Delete First of two (copy)' }).click();
+    await mine.getByRole('button', { name: 'Yes, delete' }).click();
+    await expect(mine.locator('.my-lesson-title')).toHaveText(['Second of two', 'First of two']);
+    await mine.getByRole('button', { name: 'Undo' }).click();
+    await expect(mine.locator('.my-lesson-title')).toHaveText(['First of two (copy)', 'Second of two', 'First of two']);
     // reset() forgets the teacher's kept lessons, in the page and in local storage.
     await page.evaluate(() => window.gimbalLab.reset());
     await expect(mine.getByRole('listitem')).toHaveText(['None yet.']);
