@@ -6,8 +6,9 @@
 // format's parser; each error shows next to the control it names, with its line.
 import { button, el, setText } from '../../dom/el';
 import { fitFormulas, forgetFormulas, renderBlocks } from '../../lessons/text';
-import { draftText, errorText, partOf, presetOf, VIEW_NAMES, type DraftPart, type LessonDraft } from '../../lessons/authoring/draft';
+import { draftFromDocument, draftText, errorText, partOf, presetOf, VIEW_NAMES, type DraftPart, type LessonDraft } from '../../lessons/authoring/draft';
 import { figureChoices, parseDocument, type ParsedLesson } from '../../lessons/authoring/documents';
+import { EXAMPLE_LESSONS } from '../../lessons/authoring/examples';
 import { slugOf } from '../../lessons/authoring/savedLessons';
 import { defaultChoice, MAX_ROUNDS, MIN_ROUNDS, rangeProblem, TASK_TEMPLATES, templateById, type TaskChoice, type TemplateId } from '../../lessons/authoring/taskTemplates';
 import type { ViewId } from '../../lessons/types';
@@ -90,6 +91,7 @@ export class LessonEditor {
   private readonly stepsError = el('p', 'editor-error');
   private readonly figure = labelled('Figure', el('select'));
   private readonly figureNote = el('p', 'editor-hint');
+  private readonly example = labelled('Or start from an example lesson', el('select'), 'Its text, scene and task (kept as written) replace what is in the editor.');
   private readonly template = labelled('Task template', el('select'));
   private readonly templateNote = el('p', 'editor-hint');
   private readonly variant = labelled('Question', el('select'));
@@ -156,8 +158,26 @@ export class LessonEditor {
       this.idEdited = true;
       this.changed();
     });
-    box.append(this.title.row, this.lessonId.row);
+    for (const ex of EXAMPLE_LESSONS) this.example.control.append(new Option(ex.title, ex.file));
+    const load = button('Load example', () => this.loadExample());
+    const row = el('div', 'editor-inline');
+    row.append(this.example.row, load);
+    box.append(this.title.row, this.lessonId.row, row);
     return box;
+  }
+
+  private loadExample(): void {
+    const example = EXAMPLE_LESSONS.find((e) => e.file === this.example.control.value);
+    const parsed = example && parseDocument(example.text, example.file);
+    if (!example || !parsed?.ok) {
+      showError(this.example.error, this.example.control, 'This example could not be read.');
+      return;
+    }
+    showError(this.example.error, this.example.control, '');
+    const id = this.draft.id;
+    this.load({ ...draftFromDocument(parsed.document, example.text), id, title: parsed.document.title }, this.heading.textContent ?? 'New lesson');
+    this.idEdited = true;
+    setText(this.status, `Loaded the example "${parsed.document.title}": change what you like.`);
   }
 
   private textSection(): HTMLElement {
@@ -337,7 +357,14 @@ export class LessonEditor {
   /** Reads the task controls; a range or round count that cannot work keeps the last good task and says why. */
   private readTask(): void {
     const choice = this.draft.choice;
-    if (!choice) return;
+    const rounds = this.rounds.control.valueAsNumber;
+    const roundsOk = Number.isInteger(rounds) && rounds >= MIN_ROUNDS && rounds <= MAX_ROUNDS;
+    showError(this.rounds.error, this.rounds.control, roundsOk ? '' : `A whole number from ${MIN_ROUNDS} to ${MAX_ROUNDS}.`);
+    if (!choice) {
+      if (roundsOk && this.draft.customTask) this.draft = { ...this.draft, customTask: { ...this.draft.customTask, rounds } };
+      if (roundsOk) this.changed();
+      return;
+    }
     const template = templateById(choice.template)!;
     let ok = true;
     const ranges: Record<string, readonly [number, number]> = {};
@@ -350,9 +377,6 @@ export class LessonEditor {
       if (problem) ok = false;
       else ranges[id] = range;
     }
-    const rounds = this.rounds.control.valueAsNumber;
-    const roundsOk = Number.isInteger(rounds) && rounds >= MIN_ROUNDS && rounds <= MAX_ROUNDS;
-    showError(this.rounds.error, this.rounds.control, roundsOk ? '' : `A whole number from ${MIN_ROUNDS} to ${MAX_ROUNDS}.`);
     if (!ok || !roundsOk) {
       setText(this.status, 'Fix the marked task settings: the lesson keeps its last good task meanwhile.');
       return;

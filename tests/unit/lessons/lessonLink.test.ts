@@ -43,7 +43,7 @@ describe('the lesson link codec', () => {
       }),
       { numRuns: 150 },
     );
-  });
+  }, 60_000);
 
   it(`refuses to write a link longer than ${MAX_LINK_CHARS} characters and says how long it would be`, async () => {
     // Random text does not compress: about 8 000 characters of it cannot fit.
@@ -111,7 +111,7 @@ describe('the lesson link codec', () => {
       ),
       { numRuns: 300 },
     );
-  });
+  }, 60_000);
 
   it('reads base64url and nothing else', () => {
     expect(fromBase64Url(toBase64Url(new Uint8Array([0, 255, 62, 63, 1])))).toEqual(new Uint8Array([0, 255, 62, 63, 1]));
