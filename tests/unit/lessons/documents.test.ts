@@ -75,6 +75,22 @@ describe('the lesson folders', () => {
   });
 });
 
+describe('docs/lesson-format.md', () => {
+  it('holds a complete example that is a valid lesson', () => {
+    const doc = readFileSync(join(ROOT, 'docs/lesson-format.md'), 'utf8');
+    const example = /```markdown\n([\s\S]*?)\n```\n/.exec(doc)![1]!;
+    const result = parseLessonDocument(example, 'lesson-format.md');
+    expect(result.ok, JSON.stringify(!result.ok && result.errors)).toBe(true);
+    if (!result.ok) return;
+    const c = result.lesson.task.make(questionRandom(5, result.lesson.id), 0);
+    expect(judge(c, c.solutions[0]!).correct).toBe(true);
+    expect(result.lesson.text.filter((b) => b.kind === 'figure').map((b) => (b as { holds: readonly string[] }).holds)).toEqual([
+      ['lock-combination', 'euler-angles'],
+      ['interpolation', 'quaternion'],
+    ]);
+  });
+});
+
 describe('serialize and parse', () => {
   it.each([...DOCS, ...TEMPLATES].map((f) => [f.file, f] as const))('%s round-trips', (_, f) => {
     const first = readLessonDocument(f.text, f.file, names);
@@ -142,6 +158,15 @@ describe('errors name the file, the line and the field', () => {
     if (!never.ok) {
       expect(never.errors[0]).toMatchObject({ line: lineOf(gimbal, '      - abs(abs(a)'), field: 'task.template.where[0]' });
       expect(never.errors[0]!.message).toMatch(/no draw satisfied it in 200 tries/);
+    }
+  });
+
+  it('an expression that fails when evaluated names itself', () => {
+    const result = broken('gimbal-lock', (t) => t.replace('      frame: pick(["intrinsic", "extrinsic"])', '      frame: pick(90)'));
+    expect(result.ok).toBe(false);
+    if (!result.ok) {
+      expect(result.errors[0]).toMatchObject({ line: lineOf(gimbal, '      frame: pick('), field: 'task.template.params.frame' });
+      expect(result.errors[0]!.message).toBe('“pick(90)”: pick needs a list, got a number (seed 1)');
     }
   });
 
@@ -304,6 +329,29 @@ describe('every task over 200 seeds', () => {
       }
       for (const m of c.mistakes) expect(judge(c, m.answer).correct).toBe(false);
       for (const scene of [c.situation, c.reveal]) if (scene) expect(() => applySceneInput(scene, defaultScene(), 0)).not.toThrow();
+    }
+  });
+});
+
+describe('references by id', () => {
+  it('read "lesson N: Title", or the label with # for the number; a lesson outside the catalogue by its title', async () => {
+    const { refText } = await import('../../../src/lessons/doc/compile');
+    const name = refText((id) => (id === 'a' ? { number: 7, title: 'Rotating' } : id === 'me' ? { number: 0, title: 'Mine' } : undefined));
+    expect(name('a', '')).toBe('lesson 7: Rotating');
+    expect(name('a', 'lesson #')).toBe('lesson 7');
+    expect(name('me', '')).toBe('“Mine”');
+    expect(name('me', 'see lesson #')).toBe('see “Mine”');
+  });
+});
+
+describe('the template library', () => {
+  it('offers every example document with its id and title, each a valid lesson', async () => {
+    const { TEMPLATE_FILES } = await import('../../../src/lessons/templateLibrary');
+    expect(TEMPLATE_FILES.map((t) => `src/lessons/templates/${t.id}.md`)).toEqual(TEMPLATES.map((f) => f.file).sort());
+    for (const t of TEMPLATE_FILES) {
+      const result = parseLessonDocument(t.text, `${t.id}.md`);
+      expect(result.ok).toBe(true);
+      if (result.ok) expect(result.lesson.title).toBe(t.title);
     }
   });
 });
