@@ -1,3 +1,4 @@
+import { availableParallelism } from 'node:os';
 import { defineConfig } from '@playwright/test';
 // @ts-expect-error -- plain ES module shared with the scripts, no types needed
 import { findBrowser, LAUNCH_ARGS, HOW_TO_GET_ONE } from './scripts/find-browser.mjs';
@@ -14,7 +15,8 @@ export default defineConfig({
   timeout: 60_000,
   expect: { timeout: 10_000 },
   fullyParallel: true,
-  workers: process.env.CI ? 2 : 2,
+  // One worker per core: each drives a browser that draws WebGL in software, so more only queue.
+  workers: availableParallelism(),
   retries: 0,
   reporter: [['list']],
   // Runs on another port (another checkout or build) keep their results apart.

@@ -7,6 +7,7 @@ performance.mark('gimbal:main');
 import { startClock } from './app/clock';
 import { loadSavedScene, startSaving } from './app/persistence';
 import { forgetProgress, storedProgress } from './app/progressStorage';
+import { runResetHooks } from './dom/resetHooks';
 import { mountUrlSync } from './app/urlSync';
 import { createCommands } from './model/commands';
 import { defaultScene } from './model/scene';
@@ -28,7 +29,8 @@ import { RenderHost } from './views/renderHost';
 import { mountGimbalRig } from './views/rig/rigView';
 import { createSphereProjection } from './views/sphere/sphereView';
 import { createStage } from './views/stage/stageView';
-import { hasWebGL2 } from './views/webglSupport';
+import { resetNarrators } from './views/viewNarrator';
+import { webgl2Context } from './views/webglSupport';
 
 const $ = (id: string) => document.getElementById(id) as HTMLElement;
 
@@ -78,7 +80,9 @@ mountStatus($('status'), store);
 
 let host: RenderHost | null = null;
 try {
-  if (hasWebGL2()) host = new RenderHost($('gl') as HTMLCanvasElement, store);
+  const canvas = $('gl') as HTMLCanvasElement;
+  const context = webgl2Context(canvas);
+  if (context) host = new RenderHost(canvas, context, store);
 } catch (error) {
   console.warn('WebGL unavailable:', error);
 }
@@ -92,6 +96,8 @@ if (!host) {
 registerOffline();
 
 const firstFrames: Promise<void>[] = [];
+/** Each part that `ready` waits for leaves a mark when it is done (gimbal:ready-part-N, for the benchmark). */
+const marked = (part: Promise<unknown>, index: number): Promise<void> => part.then(() => void performance.mark(`gimbal:ready-part-${index}`));
 if (host) firstFrames.push(host.firstFrame);
 
 // Views and panels mount here, each into its own element.
@@ -101,7 +107,7 @@ const share = mountShare({
   store, commands, panel: tabs.panels.share!, actions: $('header-actions'), app: $('app'),
   showPanel: () => tabs.select('share'), whenShown: (mount) => tabs.whenShown('share', mount), requestRender: host?.requestRender,
 });
-mountUrlSync(store, commands, { onNotice: share.showLinkNotice });
+const urlSync = mountUrlSync(store, commands, { onNotice: share.showLinkNotice });
 // The lessons (and presenter mode, which walks them) load right after start-up.
 let lessons: LessonController | null = null;
 const lessonsLoaded = import('./ui/lessonUi').then(({ mountLessonUi }) => {
@@ -115,15 +121,38 @@ const lessonsLoaded = import('./ui/lessonUi').then(({ mountLessonUi }) => {
 const rig = mountGimbalRig($('view-gimbal'), store, intents, host);
 // Panels that are not on screen are loaded after start-up and built when first shown.
 const panels = import('./ui/sidePanels');
-tabs.whenShown('rig', (panel) => void panels.then((m) => m.mountRigControls(panel, store, commands, { playTurn: rig.playTurn })));
-tabs.whenShown('readouts', (panel) => void panels.then((m) => m.mountReadouts(panel, store)));
-tabs.whenShown('keys', (panel) => void panels.then((m) => m.mountKeyframeEditor(panel, store, commands)));
+type SidePanels = typeof import('./ui/sidePanels');
+/** Builds a side panel once its chunk is in; returns what takes it down (reset builds it anew on next show). */
+const sidePanel = (mount: (m: SidePanels, panel: HTMLElement) => () => void) => (panel: HTMLElement) => {
+  let unmount: (() => void) | null = null;
+  let gone = false;
+  void panels.then((m) => {
+    if (!gone) unmount = mount(m, panel);
+  });
+  return () => {
+    gone = true;
+    unmount?.();
+  };
+};
+tabs.whenShown('rig', sidePanel((m, panel) => m.mountRigControls(panel, store, commands, { playTurn: rig.playTurn })));
+tabs.whenShown('readouts', sidePanel((m, panel) => m.mountReadouts(panel, store)));
+tabs.whenShown('keys', sidePanel((m, panel) => m.mountKeyframeEditor(panel, store, commands)));
 // The concept check: a chunk of its own, loaded after start-up, built when its tab is first shown.
 let check: ConceptCheck | null = null;
 const checkLoaded = import('./ui/check/checkPanel').then(({ createConceptCheck }) => {
   check = createConceptCheck({ openLesson: (id) => lessons?.open(id) });
 });
-tabs.whenShown('check', (panel) => void checkLoaded.then(() => check?.mount(panel)));
+tabs.whenShown('check', (panel) => {
+  let unmount: (() => void) | null = null;
+  let gone = false;
+  void checkLoaded.then(() => {
+    if (!gone) unmount = check?.mount(panel) ?? null;
+  });
+  return () => {
+    gone = true;
+    unmount?.();
+  };
+});
 mountTimeline($('timeline'), store, commands);
 mountUndoRedo($('header-actions'), store, commands);
 firstFrames.push(mountPlots($('view-plots'), store, intents).firstDraw);
@@ -134,7 +163,7 @@ performance.mark('gimbal:mounted');
 installTestApi({
   store,
   commands,
-  ready: Promise.all([...firstFrames, share.loaded, panels, lessonsLoaded, checkLoaded]).then(() => undefined),
+  ready: Promise.all([...firstFrames, share.loaded, panels, lessonsLoaded, checkLoaded].map(marked)).then(() => undefined),
   framesRendered: () => host?.framesRendered ?? 0,
   frameCpuMs: () => [...(host?.frameCpuMs ?? [])],
   viewCosts: () => ({ ...(host?.viewCosts ?? {}) }),
@@ -153,8 +182,23 @@ async function resetApp(): Promise<void> {
   progress.reset();
   saving.forget();
   forgetProgress();
+  // Before the store's reset, so each view's words for the fresh state are written in place, as at start-up.
+  resetNarrators();
   store.reset(initialState());
-  tabs.select('lesson');
+  share.reset();
+  tabs.reset();
   host?.resetViews();
+  runResetHooks();
+  urlSync.reset();
+  // Nothing focused, nothing scrolled, as a page just loaded; Tab starts again from the top
+  // (the browser's sequential focus starting point follows a focused element that is removed).
+  const top = document.createElement('span');
+  top.tabIndex = -1;
+  document.body.prepend(top);
+  top.focus({ preventScroll: true });
+  top.remove();
+  if (document.activeElement instanceof HTMLElement) document.activeElement.blur();
+  for (const element of document.querySelectorAll('*')) if (element.scrollTop || element.scrollLeft) element.scrollTo(0, 0);
+  window.scrollTo(0, 0);
   await new Promise<void>((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve())));
 }

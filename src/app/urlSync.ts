@@ -12,6 +12,8 @@ export const HASH_UPDATE_MS = 250;
 export interface UrlSync {
   /** The link to the current scene, as it would be shared. */
   link(): string;
+  /** Writes the current scene's hash now, dropping a held bad link and a pending write (window.gimbalLab.reset). */
+  reset(): void;
 }
 
 export interface UrlSyncOptions {
@@ -80,5 +82,13 @@ export function mountUrlSync(store: Store, commands: Commands, { onNotice }: Url
     write();
   });
 
-  return { link: () => `${location.href.split('#')[0]}${hashOf(store.get())}` };
+  return {
+    link: () => `${location.href.split('#')[0]}${hashOf(store.get())}`,
+    reset() {
+      if (timer !== null) clearTimeout(timer);
+      timer = null;
+      holding = false;
+      write();
+    },
+  };
 }

@@ -247,10 +247,20 @@ class KeyframeEditor {
     root.append(this.caption, this.columns, this.list, this.buildActions(), this.actionNote, this.detail.element);
     panel.append(root);
     this.buildList();
-    store.subscribe((state, previous) => {
+    this.unsubscribe = store.subscribe((state, previous) => {
       if (state.scene !== previous.scene || state.selected !== previous.selected || state.time !== previous.time || state.session !== previous.session) this.render(state);
     });
     this.render(store.get());
+    this.root = root;
+  }
+
+  private readonly unsubscribe: () => void;
+  private readonly root: HTMLElement;
+
+  /** Takes the editor out of its panel and stops it following the store. */
+  unmount(): void {
+    this.unsubscribe();
+    this.root.remove();
   }
 
   private buildList(): void {
@@ -479,6 +489,8 @@ class KeyframeEditor {
   }
 }
 
-export function mountKeyframeEditor(panel: HTMLElement, store: Store, commands: Commands): void {
-  new KeyframeEditor(panel, store, commands);
+/** Builds the editor into `panel`; returns what takes it down again. */
+export function mountKeyframeEditor(panel: HTMLElement, store: Store, commands: Commands): () => void {
+  const editor = new KeyframeEditor(panel, store, commands);
+  return () => editor.unmount();
 }

@@ -4,6 +4,7 @@
 // lesson, and Escape leaves. "Full screen" asks the browser, which may refuse. The lesson's
 // task can stand beside the views ("Task", on by default on wide screens), so a class can
 // predict before the teacher presses Check.
+import { onReset } from '../dom/resetHooks';
 import { LESSONS } from '../lessons/catalogue';
 import { button, el, setText } from '../dom/el';
 import type { Commands } from '../model/commands';
@@ -54,7 +55,8 @@ function presenterBar(lessons: LessonController, leave: () => void, toggleFullSc
 /** "Task": the lesson's task beside the views, or not. */
 function taskToggle(lessons: LessonController): HTMLButtonElement {
   const root = document.documentElement;
-  let shown = window.innerWidth >= TASK_COLUMN_MIN_WIDTH_PX;
+  const initially = () => window.innerWidth >= TASK_COLUMN_MIN_WIDTH_PX;
+  let shown = initially();
   const toggle = button('Task', () => {
     shown = !shown;
     render();
@@ -65,6 +67,10 @@ function taskToggle(lessons: LessonController): HTMLButtonElement {
     toggle.setAttribute('aria-pressed', String(shown));
   };
   render();
+  onReset(() => {
+    shown = initially();
+    render();
+  });
   return toggle;
 }
 

@@ -163,7 +163,8 @@ export interface ReadoutOptions {
 }
 
 /** Mounts the readouts into `panel`; they are typeset only while their tab panel is shown. */
-export function mountReadouts(panel: HTMLElement, store: Store, options: ReadoutOptions = {}): void {
+/** Mounts the readouts into `panel`; returns what takes them down again. */
+export function mountReadouts(panel: HTMLElement, store: Store, options: ReadoutOptions = {}): () => void {
   const { slots = [0, 1], idPrefix = 'readout', title: titleText = 'Readouts at the playhead' } = options;
   const root = document.createElement('div');
   root.className = 'readouts';
@@ -187,9 +188,10 @@ export function mountReadouts(panel: HTMLElement, store: Store, options: Readout
   let scheduled = false;
   let lastDraw = -Infinity;
 
+  let gone = false;
   const draw = (): void => {
     scheduled = false;
-    if (root.closest('[hidden]') !== null) return;
+    if (gone || root.closest('[hidden]') !== null) return;
     const state: AppState = store.get();
     if (drawn && drawn.scene === state.scene && drawn.time === state.time && drawn.session === state.session) return;
     const now = performance.now();
@@ -210,9 +212,17 @@ export function mountReadouts(panel: HTMLElement, store: Store, options: Readout
     else requestAnimationFrame(draw);
   }
 
-  store.subscribe(() => schedule());
+  const unsubscribe = store.subscribe(() => schedule());
   // The readouts sit in a tab panel: draw when it is shown.
   const tab = panel.closest('[role="tabpanel"]') ?? panel;
-  new MutationObserver(() => schedule()).observe(tab, { attributes: true, attributeFilter: ['hidden'] });
+  const shown = new MutationObserver(() => schedule());
+  shown.observe(tab, { attributes: true, attributeFilter: ['hidden'] });
   schedule();
+  return () => {
+    gone = true;
+    unsubscribe();
+    shown.disconnect();
+    resized.disconnect();
+    root.remove();
+  };
 }

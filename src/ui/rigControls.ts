@@ -317,7 +317,8 @@ class LockBox {
   }
 }
 
-export function mountRigControls(panel: HTMLElement, store: Store, commands: Commands, options: RigControlsOptions = {}): void {
+/** Builds the rig's controls into `panel`; returns what takes them down again. */
+export function mountRigControls(panel: HTMLElement, store: Store, commands: Commands, options: RigControlsOptions = {}): () => void {
   const root = el('section', 'rig-panel');
   root.setAttribute('aria-labelledby', 'rig-panel-title');
   const title = el('h2', 'panel-title', 'Gimbal rig');
@@ -334,7 +335,7 @@ export function mountRigControls(panel: HTMLElement, store: Store, commands: Com
   const readouts = el('div', 'rig-readouts');
   root.append(title, picker.row, picker.formula, picker.notice, editing, angles, lock.element, readouts);
   panel.append(root);
-  mountReadouts(readouts, store, { slots: [0], idPrefix: 'rig-readout', title: 'The rig\'s pose in other notations' });
+  const unmountReadouts = mountReadouts(readouts, store, { slots: [0], idPrefix: 'rig-readout', title: 'The rig\'s pose in other notations' });
 
   let last: { scene: AppState['scene']; time: number; selected: number | null; held: boolean } | null = null;
   const render = (state: AppState, force = false) => {
@@ -358,5 +359,10 @@ export function mountRigControls(panel: HTMLElement, store: Store, commands: Com
     picker.show(state);
   };
   render(store.get(), true);
-  store.subscribe((state) => render(state));
+  const unsubscribe = store.subscribe((state) => render(state));
+  return () => {
+    unsubscribe();
+    unmountReadouts();
+    root.remove();
+  };
 }

@@ -20,7 +20,7 @@ export interface ShareDeps {
   /** Selects the Share tab. */
   showPanel(): void;
   /** Calls `mount` when the Share tab is first shown (its import and export are built then, or on first use). */
-  whenShown(mount: () => void): void;
+  whenShown(mount: () => () => void): void;
   /** Asks the 3D views to draw now (for the PNG); absent without WebGL. */
   readonly requestRender?: () => void;
 }
@@ -31,6 +31,8 @@ export interface Share {
   /** The last successful import's report, or null. */
   lastImport(): ImportReport | null;
   showLinkNotice(message: string): void;
+  /** Back to a fresh page's panel: no notice, import and export built anew when next shown or used (window.gimbalLab.reset). */
+  reset(): void;
   /** Resolves when import and export are loaded (window.gimbalLab.ready waits for it). */
   readonly loaded: Promise<void>;
 }
@@ -41,16 +43,27 @@ export function mountShare({ store, commands, panel, actions, app, showPanel, wh
   type Sections = typeof import('./share/exchangeSections');
   let sections: Sections | null = null;
   let imports: ImportSection | null = null;
+  let built: HTMLElement[] = [];
   const build = (): ImportSection | null => {
     if (imports || !sections) return imports;
     imports = new sections.ImportSection(store, commands);
-    panel.append(imports.element, new sections.ExportSection(store, commands, requestRender).element);
+    built = [imports.element, new sections.ExportSection(store, commands, requestRender).element];
+    panel.append(...built);
     return imports;
+  };
+  const takeDown = () => {
+    for (const element of built) element.remove();
+    built = [];
+    imports = null;
   };
   let shown = false;
   whenShown(() => {
     shown = true;
     build();
+    return () => {
+      shown = false;
+      takeDown();
+    };
   });
   const loaded = import('./share/exchangeSections').then((module) => {
     sections = module;
@@ -63,6 +76,10 @@ export function mountShare({ store, commands, panel, actions, app, showPanel, wh
     },
     lastImport: () => imports?.lastReport ?? null,
     showLinkNotice: (message) => link.showNotice(message),
+    reset() {
+      link.reset();
+      takeDown();
+    },
     loaded,
   };
 }

@@ -3,6 +3,7 @@
 // the render host skips them), and a button that folds the header's lessons into a menu.
 // On a desktop both are hidden and change nothing.
 import { button, el } from '../dom/el';
+import { onReset } from '../dom/resetHooks';
 import type { ViewId } from '../lessons/types';
 import type { LessonController } from './lessonPanel';
 
@@ -33,6 +34,10 @@ export function mountViewSwitcher(views: HTMLElement, lessons: LessonController)
   show('gimbal');
 
   let lesson: string | undefined;
+  onReset(() => {
+    lesson = undefined;
+    show('gimbal');
+  });
   lessons.subscribe((at) => {
     if (at.lesson?.id === lesson) return;
     lesson = at.lesson?.id;
@@ -57,6 +62,7 @@ export function mountLessonsMenu(header: HTMLElement, nav: HTMLElement): void {
     header.classList.toggle('lessons-open', open);
     toggle.setAttribute('aria-expanded', String(open));
   }
+  onReset(() => setOpen(false));
   // Picking a lesson closes the menu; so do a press outside the header and Escape inside it.
   nav.addEventListener('click', (event) => {
     if ((event.target as Element).closest('button')) setOpen(false);

@@ -5,15 +5,55 @@ export interface TabSpec {
   readonly label: string;
 }
 
+/** Takes down what a mount built (its elements, subscriptions and observers). */
+export type Unmount = () => void;
+
 export interface Tabs {
   readonly panels: Readonly<Record<string, HTMLElement>>;
   select(id: string): void;
   /**
    * Builds a panel's content when it is first shown (at once if it is showing): what is not
-   * on screen costs nothing at start-up.
+   * on screen costs nothing at start-up. A mount that returns an Unmount is taken down by
+   * reset() and built again when its panel is next shown.
    */
-  whenShown(id: string, mount: (panel: HTMLElement) => void): void;
+  whenShown(id: string, mount: (panel: HTMLElement) => void | Unmount): void;
+  /** Back to a fresh page's panels (window.gimbalLab.reset): the first tab, each panel built anew when shown. */
+  reset(): void;
   readonly element: HTMLElement;
+}
+
+type Mount = (panel: HTMLElement) => void | Unmount;
+
+/** Panels built on first show; those whose mount returned an Unmount are taken down by reset() and wait to be shown again. */
+class LazyMounts {
+  private readonly pending = new Map<string, Mount>();
+  private readonly mounted = new Map<string, { mount: Mount; unmount: Unmount }>();
+
+  /** Registers `mount` for panel `id`; builds it at once into `showing` (the panel, when it is on screen). */
+  add(id: string, mount: Mount, showing: HTMLElement | null): void {
+    if (showing) this.run(id, mount, showing);
+    else this.pending.set(id, mount);
+  }
+
+  shown(id: string, panel: HTMLElement): void {
+    const mount = this.pending.get(id);
+    if (!mount) return;
+    this.pending.delete(id);
+    this.run(id, mount, panel);
+  }
+
+  reset(): void {
+    for (const [id, { mount, unmount }] of this.mounted) {
+      unmount();
+      this.pending.set(id, mount);
+    }
+    this.mounted.clear();
+  }
+
+  private run(id: string, mount: Mount, panel: HTMLElement): void {
+    const unmount = mount(panel);
+    if (unmount) this.mounted.set(id, { mount, unmount });
+  }
 }
 
 export function mountTabs(container: HTMLElement, specs: readonly TabSpec[], label: string): Tabs {
@@ -23,7 +63,7 @@ export function mountTabs(container: HTMLElement, specs: readonly TabSpec[], lab
   list.setAttribute('aria-label', label);
   const panels: Record<string, HTMLElement> = {};
   const buttons: HTMLButtonElement[] = [];
-  const pending = new Map<string, (panel: HTMLElement) => void>();
+  const lazy = new LazyMounts();
   let selected = '';
 
   for (const spec of specs) {
@@ -65,11 +105,7 @@ export function mountTabs(container: HTMLElement, specs: readonly TabSpec[], lab
 
   function select(id: string): void {
     selected = id;
-    const mount = pending.get(id);
-    if (mount) {
-      pending.delete(id);
-      mount(panels[id]!);
-    }
+    lazy.shown(id, panels[id]!);
     for (const button of buttons) {
       const on = button.dataset.tab === id;
       button.setAttribute('aria-selected', String(on));
@@ -80,9 +116,11 @@ export function mountTabs(container: HTMLElement, specs: readonly TabSpec[], lab
 
   container.append(list, ...Object.values(panels));
   select(specs[0]!.id);
-  const whenShown = (id: string, mount: (panel: HTMLElement) => void) => {
-    if (id === selected) mount(panels[id]!);
-    else pending.set(id, mount);
+  const whenShown = (id: string, mount: Mount) => lazy.add(id, mount, id === selected ? panels[id]! : null);
+  const reset = () => {
+    lazy.reset();
+    for (const panel of Object.values(panels)) panel.scrollTop = 0;
+    select(specs[0]!.id);
   };
-  return { panels, select, whenShown, element: list };
+  return { panels, select, whenShown, reset, element: list };
 }

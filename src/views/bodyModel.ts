@@ -97,9 +97,14 @@ function bodyGeometry(): { geometry: THREE.BufferGeometry; painted: Uint8Array }
 
 export type Body = THREE.Mesh<THREE.BufferGeometry, THREE.MeshLambertMaterial>;
 
+/** The airplane's geometry, built once: every body is a copy (building it costs far more than copying it). */
+let built: { geometry: THREE.BufferGeometry; painted: Uint8Array } | null = null;
+
 /** A new airplane (its own geometry, so it can be painted on its own), in the body frame documented above. */
 export function createBody(): Body {
-  const { geometry, painted } = bodyGeometry();
+  built ??= bodyGeometry();
+  const geometry = built.geometry.clone();
+  const painted = built.painted;
   const body = new THREE.Mesh(geometry, litMaterial(0xffffff));
   body.name = 'body';
   body.userData.painted = painted;

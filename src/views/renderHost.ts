@@ -61,13 +61,15 @@ export class RenderHost {
   private contextLost = false;
   private readonly resizeObserver: ResizeObserver;
 
+  /** `context`: the canvas's WebGL 2 context, made with webglSupport's CONTEXT_ATTRIBUTES. */
   constructor(
     private readonly canvas: HTMLCanvasElement,
+    context: WebGL2RenderingContext,
     private readonly store: Store,
   ) {
     this.firstFrame = new Promise((resolve) => (this.resolveFirstFrame = resolve));
-    // Throws when WebGL is unavailable; main.ts catches and says so.
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: false, alpha: true, powerPreference: 'high-performance' });
+    // Throws when the context cannot be used; main.ts catches and says so.
+    this.renderer = new THREE.WebGLRenderer({ canvas, context, antialias: false, alpha: true, powerPreference: 'high-performance' });
     this.renderer.setPixelRatio(stillPixelRatio());
     this.renderer.setClearColor(0x000000, 0);
     this.renderer.autoClear = false;

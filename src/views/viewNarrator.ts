@@ -47,6 +47,19 @@ const MIN_PANEL_PX = 48;
 let nextId = 0;
 /** The narrator whose changes are spoken. */
 let speaking: ViewNarrator | null = null;
+/** Every narrator, and the one that spoke first (a fresh page's speaker). */
+const narrators: ViewNarrator[] = [];
+let firstSpeaker: ViewNarrator | null = null;
+
+/**
+ * Every view's words as on a fresh page (window.gimbalLab.reset): full descriptions closed,
+ * nothing pending, the first speaker speaking; the next update writes the words in place
+ * without announcing them, as at start-up.
+ */
+export function resetNarrators(): void {
+  for (const narrator of narrators) narrator.reset();
+  firstSpeaker?.speakNow();
+}
 
 export class ViewNarrator {
   /** The Describe button; the view puts it in its toolbar or overlay. */
@@ -73,7 +86,11 @@ export class ViewNarrator {
       this.alertRegion.setAttribute('aria-live', 'polite');
       host.append(this.alertRegion);
     }
-    if (speaksFirst || speaking === null) this.speak();
+    if (speaksFirst || speaking === null) {
+      this.speak();
+      firstSpeaker = this;
+    }
+    narrators.push(this);
     // The view the student works in is the one that speaks (capture: toolbars stop pointer events).
     host.addEventListener('focusin', () => this.speak());
     host.addEventListener('pointerdown', () => this.speak(), { capture: true });
@@ -144,6 +161,21 @@ export class ViewNarrator {
     if (!bar) return;
     const room = bar.getBoundingClientRect().top - this.panel.getBoundingClientRect().top - TOOLBAR_GAP_PX;
     this.panel.style.maxHeight = `${Math.max(MIN_PANEL_PX, Math.floor(room))}px`;
+  }
+
+  reset(): void {
+    if (this.timer !== null) clearTimeout(this.timer);
+    this.timer = null;
+    this.latest = null;
+    this.refreshed = 0;
+    if (this.alertRegion) this.alertRegion.textContent = '';
+    this.panel.hidden = true;
+    this.panel.style.maxHeight = '';
+    this.toggle.setAttribute('aria-expanded', 'false');
+  }
+
+  speakNow(): void {
+    this.speak();
   }
 
   /** Makes this view the one whose changes are spoken. */

@@ -1,6 +1,6 @@
 // Shared Playwright fixtures. Every test fails on a console error, an uncaught exception or
 // an unhandled rejection in the page. `app` is a page object over window.gimbalLab.
-import { test as base, expect, type Browser, type Page } from '@playwright/test';
+import { test as base, expect, type BrowserContext, type BrowserContextOptions, type Page, type TestInfo } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 
@@ -29,7 +29,11 @@ export async function runAxe(page: Page, include: string[] = []): Promise<AxeVio
 
 export interface AppPage {
   readonly page: Page;
-  /** Opens the app (optionally with a URL hash) and waits until every view has drawn. */
+  /**
+   * Opens the app (optionally with a URL hash) and waits until every view has drawn. On a
+   * shared page (the default) the app is already open in a fresh state, so without a hash this
+   * only waits for it; with a hash it loads the page with that hash.
+   */
   open(hash?: string): Promise<void>;
   state(): Promise<ReturnType<Window['gimbalLab']['getState']>>;
   /** Runs axe on the page, or on the elements matching `include`, and returns the violations (WCAG 2.x A and AA rules). */
@@ -59,53 +63,173 @@ async function load(page: Page, hash = ''): Promise<void> {
   await page.evaluate(() => window.gimbalLab.ready);
 }
 
-interface SharedPage { page: Page; errors: string[]; loaded: boolean }
+/**
+ * What a fresh page shows, in the terms a test can see: the state, the address, the storage
+ * the app owns, the page's classes, focus, scroll, open dialogs, the selected tab, and every
+ * visible control's value and pressed/expanded/selected/checked state, and which panels are built. reset() must bring the
+ * page back to the fingerprint it had when it was first loaded.
+ */
+function freshFingerprint(): Record<string, unknown> {
+  const visible = (e: Element) => (e as HTMLElement).checkVisibility?.() ?? true;
+  const name = (e: Element) => e.id || e.getAttribute('aria-label') || e.getAttribute('name') || (e.textContent ?? '').trim().slice(0, 40) || e.tagName;
+  const controls = [...document.querySelectorAll('input, select, textarea')].filter(visible).map((e) => {
+    const c = e as HTMLInputElement;
+    return `${name(e)}=${c.type === 'checkbox' || c.type === 'radio' ? c.checked : c.value}${c.disabled ? ' (disabled)' : ''}`;
+  });
+  const attrs = ['aria-pressed', 'aria-expanded', 'aria-selected', 'aria-checked', 'aria-current', 'aria-invalid'];
+  const states = [...document.querySelectorAll(attrs.map((a) => `[${a}]`).join(','))].filter(visible).map((e) => `${name(e)}: ${attrs.filter((a) => e.hasAttribute(a)).map((a) => `${a}=${e.getAttribute(a)}`).join(' ')}`);
+  const scrolled = [...document.querySelectorAll('*')].filter((e) => e.scrollTop > 0 || e.scrollLeft > 0).map(name);
+  return {
+    state: window.gimbalLab.getState(),
+    hash: location.hash,
+    status: document.getElementById('status')?.textContent ?? '',
+    storage: Object.keys(localStorage).filter((k) => k.startsWith('gimbal-lab')).sort(),
+    session: Object.keys(sessionStorage).filter((k) => k.startsWith('gimbal-lab')).sort(),
+    htmlClass: document.documentElement.className,
+    focus: document.activeElement === document.body || document.activeElement === null ? 'body' : name(document.activeElement),
+    scroll: [window.scrollX, window.scrollY, ...scrolled],
+    dialogs: document.querySelectorAll('dialog[open], :popover-open').length,
+    // Panels built on first show are built anew after a reset: how many elements each holds now.
+    panels: [...document.querySelectorAll('[role="tabpanel"]')].map((p) => `${p.id}: ${p.childElementCount}`),
+    controls,
+    states,
+  };
+}
 
-export const test = base.extend<{ app: AppPage; pageErrors: string[]; apiApp: AppPage }, { sharedPage: SharedPage }>({
+/** The test's browser-context options, which a shared page must have been opened with. */
+interface ContextOptionsUsed {
+  viewport: { width: number; height: number } | null;
+  hasTouch: boolean; isMobile: boolean; deviceScaleFactor: number | undefined; locale: string | undefined;
+  colorScheme: 'light' | 'dark' | 'no-preference' | null; reducedMotion: 'reduce' | 'no-preference' | null;
+  forcedColors: 'active' | 'none' | null; contrast: 'more' | 'no-preference' | null;
+  baseURL: string | undefined; contextOptions: BrowserContextOptions;
+}
+
+interface SharedPage { key: string; options: ContextOptionsUsed; context: BrowserContext; page: Page; errors: string[]; fresh: Record<string, unknown> | null }
+
+/** The worker's shared pages: one at a time, opened again when a test needs other context options. */
+interface PagePool { current: SharedPage | null }
+
+/** Playwright ends a test on failure with the worker, and its shared page with it. */
+const passed = (info: TestInfo) => info.status === info.expectedStatus;
+
+export interface GimbalFixtures {
   /**
-   * One page per worker for tests that only talk to window.gimbalLab and set the whole scene
-   * they need first (through `apiApp`): opening the app costs 2–5 s a test here.
+   * Opt out of the worker's shared page: the test gets a page (and context) of its own. Use it
+   * where start-up, the URL, storage, the browser context (permissions, offline) or something
+   * reset() cannot undo (page.addInitScript, page.clock, page.route) is what the test is about.
    */
-  sharedPage: [
-    async ({ browser }: { browser: Browser }, use, workerInfo) => {
-      const { viewport, baseURL } = workerInfo.project.use;
-      const context = await browser.newContext({ viewport: viewport ?? { width: 1280, height: 720 }, baseURL });
-      const page = await context.newPage();
-      const shared: SharedPage = { page, errors: [], loaded: false };
-      await watchErrors(page, shared.errors);
-      await use(shared);
-      await context.close();
+  freshPage: boolean;
+  app: AppPage;
+  pageErrors: string[];
+  /** The same as `app` (kept for specs written when only some tests shared a page). */
+  apiApp: AppPage;
+}
+
+export const test = base.extend<GimbalFixtures, { pagePool: PagePool }>({
+  freshPage: [false, { option: true }],
+  pagePool: [
+    async ({}, use) => {
+      const pool: PagePool = { current: null };
+      await use(pool);
+      await pool.current?.context.close();
     },
     { scope: 'worker' },
   ],
   /**
-   * The app on the worker's shared page: open() loads it once, and later only stops playback;
-   * each test sets its own scene. Fails the test on errors logged while it ran.
+   * The page a test drives. By default the worker's shared page with the app open and reset
+   * (window.gimbalLab.reset) after each test, and checked to be as fresh as a new page; with
+   * `freshPage` (or a test's own context options, such as a phone viewport, differing from
+   * the last test's) a new one. The fresh-state check fails the test that left something behind.
    */
-  apiApp: async ({ sharedPage }, use) => {
-    sharedPage.errors.length = 0;
-    const { page } = sharedPage;
+  page: async (
+    { browser, pagePool, freshPage, viewport, hasTouch, isMobile, deviceScaleFactor, locale, colorScheme, reducedMotion, forcedColors, contrast, baseURL, contextOptions },
+    use,
+    testInfo,
+  ) => {
+    const options: ContextOptionsUsed = { viewport, hasTouch, isMobile, deviceScaleFactor, locale, colorScheme, reducedMotion, forcedColors, contrast, baseURL, contextOptions };
+    const newContext = () => browser.newContext({ ...contextOptions, viewport, hasTouch, isMobile, deviceScaleFactor, locale, colorScheme, reducedMotion, forcedColors, contrast, baseURL });
+    if (freshPage) {
+      const context = await newContext();
+      const page = await context.newPage();
+      const errors: string[] = [];
+      await watchErrors(page, errors);
+      testInfoPages.set(page, { errors, shared: null });
+      await use(page);
+      await context.close();
+      if (passed(testInfo)) expect(errors, 'the page logged errors').toEqual([]);
+      return;
+    }
+    const key = JSON.stringify(options);
+    if (pagePool.current?.key !== key) {
+      await pagePool.current?.context.close();
+      const context = await newContext();
+      const page = await context.newPage();
+      pagePool.current = { key, options, context, page, errors: [], fresh: null };
+      await watchErrors(page, pagePool.current.errors);
+    }
+    const shared = pagePool.current;
+    shared.errors.length = 0;
+    testInfoPages.set(shared.page, { errors: shared.errors, shared });
+    await use(shared.page);
+    if (!passed(testInfo)) return;
+    expect(shared.errors, 'the page logged errors').toEqual([]);
+    await tidyShared(shared);
+  },
+  // A test that asks for `context` gets its page's (on a shared page, the shared one: a test
+  // that changes the context, say its permissions or offline state, uses `freshPage`).
+  context: async ({ page }, use) => {
+    await use(page.context());
+  },
+  pageErrors: async ({ page }, use) => {
+    await use(testInfoPages.get(page)!.errors);
+  },
+  app: async ({ page }, use) => {
+    const { shared } = testInfoPages.get(page)!;
     await use(
       appPage(page, async (hash = '') => {
-        if (!sharedPage.loaded || hash) await load(page, hash);
-        sharedPage.loaded = true;
-        await page.evaluate(() => window.gimbalLab.pause());
+        if (shared && shared.fresh && !hash && (await onApp(page))) return;
+        await load(page, hash);
+        if (shared && !hash && !shared.fresh) shared.fresh = await page.evaluate(freshFingerprint);
       }),
     );
-    expect(sharedPage.errors, 'the page logged errors').toEqual([]);
   },
-
-  pageErrors: async ({ page }, use) => {
-    const errors: string[] = [];
-    await watchErrors(page, errors);
-    await use(errors);
-    expect(errors, 'the page logged errors').toEqual([]);
-  },
-  app: async ({ page, pageErrors }, use) => {
-    void pageErrors;
-    await use(appPage(page, (hash) => load(page, hash)));
+  apiApp: async ({ app }, use) => {
+    await use(app);
   },
 });
+
+const testInfoPages = new WeakMap<Page, { errors: string[]; shared: SharedPage | null }>();
+
+/** Whether the page shows the app (at the site's root, with its test API ready). */
+async function onApp(page: Page): Promise<boolean> {
+  return page.evaluate(() => window.gimbalLab !== undefined && location.pathname.endsWith('/') && !location.pathname.includes('/sub/')).catch(() => false);
+}
+
+/**
+ * After a test on a shared page: undoes what Playwright set on the page (media emulation, the
+ * viewport, routes, held keys), then resets the app and checks it is as fresh as a new page.
+ * A page that left the app (another address, a reload with a hash) is loaded afresh by the next open().
+ */
+async function tidyShared(shared: SharedPage): Promise<void> {
+  const { page, options } = shared;
+  await page.emulateMedia({ media: null, colorScheme: options.colorScheme, reducedMotion: options.reducedMotion, forcedColors: options.forcedColors, contrast: options.contrast });
+  if (options.viewport && JSON.stringify(page.viewportSize()) !== JSON.stringify(options.viewport)) await page.setViewportSize(options.viewport);
+  await page.unrouteAll({ behavior: 'ignoreErrors' });
+  for (const key of ['Shift', 'Control', 'Alt', 'Meta']) await page.keyboard.up(key);
+  await shared.context.clearPermissions();
+  if (!shared.fresh || !(await onApp(page))) {
+    shared.fresh = null;
+    return;
+  }
+  await page.evaluate(() => window.gimbalLab.reset());
+  const now = await page.evaluate(freshFingerprint);
+  if (JSON.stringify(now) !== JSON.stringify(shared.fresh)) {
+    const before = shared.fresh;
+    shared.fresh = null;
+    expect(now, 'reset() left the shared page as a fresh page has it (else the test changed something reset() does not undo: use freshPage)').toEqual(before);
+  }
+}
 
 /** The default scene's three keys, set explicitly so a test does not depend on the default. */
 export const THREE_KEYS = {

@@ -134,32 +134,36 @@ test.describe('layout at 1280×720', () => {
     }
   });
 
-  test('the same notice twice is shown once, and said again', async ({ app, page }) => {
-    // Time flows as usual; the clock lets the test jump past the quiet time without waiting.
-    await page.clock.install();
-    await app.open();
-    await page.evaluate(() => window.gimbalLab.setScene({ keyframes: [0, 1, 2, 3].map((t) => ({ time: t, euler: [10 * t, 0, 0] as [number, number, number] })) }));
-    await page.getByRole('tab', { name: 'Keyframes' }).click();
-    const status = page.locator('#status');
-    await page.getByRole('option').nth(1).click();
-    await page.getByRole('button', { name: /^Delete/ }).click();
-    await expect(status).toHaveText(/delete/i);
-    const said = await status.textContent();
-    // Record what the live region goes through: a repeat clears it and sets the words again.
-    await page.evaluate(() => {
-      const texts: string[] = [];
-      (window as unknown as { statusTexts: string[] }).statusTexts = texts;
-      new MutationObserver(() => texts.push(document.getElementById('status')!.textContent ?? '')).observe(document.getElementById('status')!, {
-        childList: true, characterData: true, subtree: true,
+  test.describe(() => {
+    // page.clock replaces the page's timers from start-up on, and stays with the page: a page of its own.
+    test.use({ freshPage: true });
+    test('the same notice twice is shown once, and said again', async ({ app, page }) => {
+      // Time flows as usual; the clock lets the test jump past the quiet time without waiting.
+      await page.clock.install();
+      await app.open();
+      await page.evaluate(() => window.gimbalLab.setScene({ keyframes: [0, 1, 2, 3].map((t) => ({ time: t, euler: [10 * t, 0, 0] as [number, number, number] })) }));
+      await page.getByRole('tab', { name: 'Keyframes' }).click();
+      const status = page.locator('#status');
+      await page.getByRole('option').nth(1).click();
+      await page.getByRole('button', { name: /^Delete/ }).click();
+      await expect(status).toHaveText(/delete/i);
+      const said = await status.textContent();
+      // Record what the live region goes through: a repeat clears it and sets the words again.
+      await page.evaluate(() => {
+        const texts: string[] = [];
+        (window as unknown as { statusTexts: string[] }).statusTexts = texts;
+        new MutationObserver(() => texts.push(document.getElementById('status')!.textContent ?? '')).observe(document.getElementById('status')!, {
+          childList: true, characterData: true, subtree: true,
+        });
       });
+      // Past the quiet time that keeps one drag's steps to one notice.
+      await page.clock.fastForward(2000);
+      await page.getByRole('option').nth(1).click();
+      await page.getByRole('button', { name: /^Delete/ }).click();
+      await expect.poll(() => page.evaluate(() => (window as unknown as { statusTexts: string[] }).statusTexts)).toEqual(['', said]);
+      await expect(status).toHaveText(said!);
+      await expect(page.locator('#status')).toHaveCount(1);
     });
-    // Past the quiet time that keeps one drag's steps to one notice.
-    await page.clock.fastForward(2000);
-    await page.getByRole('option').nth(1).click();
-    await page.getByRole('button', { name: /^Delete/ }).click();
-    await expect.poll(() => page.evaluate(() => (window as unknown as { statusTexts: string[] }).statusTexts)).toEqual(['', said]);
-    await expect(status).toHaveText(said!);
-    await expect(page.locator('#status')).toHaveCount(1);
   });
 });
 

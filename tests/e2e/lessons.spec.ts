@@ -1,8 +1,8 @@
 // The lessons through the UI: every lesson completed the way a student who understood it would
 // (reading the question's numbers off the page, computing the answer, typing it into the
 // labelled fields), the cheap moves that complete nothing, and getState().task and progress.
-// One page is shared by the serial block (lessons reset through the navigation and setScene).
-import { test as base, type Browser, type Page } from '@playwright/test';
+// Each test starts from the worker's shared page, reset (see fixtures.ts).
+import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
 import { answerRight, fillAnswer, nextQuestion, SOLVERS, submit, taskRegion } from './lessonSolvers';
 
@@ -30,18 +30,6 @@ const panel = (page: Page) => page.getByRole('tabpanel', { name: 'Lesson' });
 const state = (page: Page) => page.evaluate(() => window.gimbalLab.getState());
 const task = async (page: Page) => (await state(page)).task!;
 
-async function openShared(browser: Browser, baseURL: string | undefined, errors: string[]): Promise<Page> {
-  const page = await browser.newPage({ baseURL, viewport: { width: 1280, height: 720 } });
-  page.on('console', (message) => {
-    if (message.type() === 'error') errors.push(`console.error: ${message.text()}`);
-  });
-  page.on('pageerror', (error) => errors.push(`uncaught: ${error.message}`));
-  await page.goto('./');
-  await page.waitForFunction(() => window.gimbalLab !== undefined);
-  await page.evaluate(() => window.gimbalLab.ready);
-  return page;
-}
-
 /** Opens a lesson from the header and fixes its seed, so the run is repeatable. */
 async function openLesson(page: Page, title: string, seed: number): Promise<void> {
   await lessonButton(page, title).click();
@@ -51,22 +39,9 @@ async function openLesson(page: Page, title: string, seed: number): Promise<void
 }
 
 
-base.describe('every lesson, on one page', () => {
-  base.describe.configure({ mode: 'serial' });
-  let page: Page;
-  const errors: string[] = [];
-
-  base.beforeAll(async ({ browser }, info) => {
-    page = await openShared(browser, info.project.use.baseURL, errors);
-  });
-  base.afterEach(() => {
-    expect(errors, 'the page logged errors').toEqual([]);
-  });
-  base.afterAll(async () => {
-    await page.close();
-  });
-
-  base('the Lessons navigation has the fourteen lessons in order, named with their titles, and fits the header at 1280 px', async () => {
+test.describe('every lesson', () => {
+  test.beforeEach(async ({ app }) => app.open());
+  test('the Lessons navigation has the fourteen lessons in order, named with their titles, and fits the header at 1280 px', async ({ page }) => {
     const buttons = nav(page).getByRole('button');
     await expect(buttons).toHaveCount(LESSONS.length);
     for (const [i, lesson] of LESSONS.entries()) {
@@ -85,7 +60,7 @@ base.describe('every lesson, on one page', () => {
   });
 
   for (const [i, lesson] of LESSONS.entries()) {
-    base(`lesson ${i + 1}, ${lesson.title}: the idea first, then its task, completed by predicting right`, async () => {
+    test(`lesson ${i + 1}, ${lesson.title}: the idea first, then its task, completed by predicting right`, async ({ page }) => {
       await openLesson(page, lesson.title, 4200 + i);
       await expect(panel(page).getByRole('heading', { name: lesson.title, level: 2 })).toBeVisible();
       await expect(panel(page).getByText(`Lesson ${i + 1} of ${LESSONS.length}`)).toBeVisible();
@@ -125,8 +100,8 @@ base.describe('every lesson, on one page', () => {
     });
   }
 
-  base('the cheap moves complete no task: playing, scrubbing, menu changes, identical keys, two keys, empty and guessed answers', async () => {
-    base.setTimeout(90_000);
+  test('the cheap moves complete no task: playing, scrubbing, menu changes, identical keys, two keys, empty and guessed answers', async ({ page }) => {
+    test.setTimeout(90_000);
     await panel(page).getByRole('button', { name: 'Reset progress' }).click();
     for (const [i, lesson] of LESSONS.entries()) {
       await openLesson(page, lesson.title, 900 + i);
@@ -170,7 +145,7 @@ base.describe('every lesson, on one page', () => {
     expect((await state(page)).progress).toEqual([]);
   });
 
-  base('trying every option in turn does not complete a choice task: a right second try does not count', async () => {
+  test('trying every option in turn does not complete a choice task: a right second try does not count', async ({ page }) => {
     await openLesson(page, 'No order escapes the lock', 77);
     for (let option = 1; option <= 9; option++) {
       const selects = taskRegion(page).locator('select');
@@ -193,7 +168,7 @@ base.describe('every lesson, on one page', () => {
     expect((await task(page)).streak).toBe(0);
   });
 
-  base('getState().task follows a lesson through the API: answers, hints, fresh numbers, and the seed repeats a question', async () => {
+  test('getState().task follows a lesson through the API: answers, hints, fresh numbers, and the seed repeats a question', async ({ page }) => {
     await page.evaluate(() => window.gimbalLab.setScene({ lesson: 'tweening', seed: 11 }));
     const first = await task(page);
     expect(first).toMatchObject({ lesson: 'tweening', attempt: 1, phase: 'asking', rounds: 1 });
@@ -234,7 +209,7 @@ base.describe('every lesson, on one page', () => {
     await expect.poll(async () => (await task(page)).question).toBe(first.question);
   });
 
-  base('leaving a lesson and coming back asks its open question again; Restart asks a fresh one', async () => {
+  test('leaving a lesson and coming back asks its open question again; Restart asks a fresh one', async ({ page }) => {
     await openLesson(page, 'Gimbal lock', 61);
     const open = (await task(page)).question;
     await lessonButton(page, 'Quaternion algebra').click();
@@ -245,7 +220,7 @@ base.describe('every lesson, on one page', () => {
     expect((await task(page)).question).not.toBe(open);
   });
 
-  base('neither a reload nor an undo brings an answered question back', async () => {
+  test('neither a reload nor an undo brings an answered question back', async ({ page }) => {
     await openLesson(page, 'Quaternion ↔ matrix', 55);
     const answered = (await task(page)).question;
     await taskRegion(page).getByLabel('q w', { exact: true }).fill('1');
@@ -272,7 +247,7 @@ base.describe('every lesson, on one page', () => {
     expect([answered, second]).not.toContain(after);
   });
 
-  base('a typed expression counts as a number; a broken one is flagged beside its field and spends no attempt', async () => {
+  test('a typed expression counts as a number; a broken one is flagged beside its field and spends no attempt', async ({ page }) => {
     await openLesson(page, 'Keyframes and tweening', 31);
     const height = taskRegion(page).getByLabel('Ball height y');
     await height.fill('sqrt(2');
@@ -291,7 +266,7 @@ base.describe('every lesson, on one page', () => {
     await expect(taskRegion(page).locator('.task-feedback')).toHaveText(/^Right\./);
   });
 
-  base('display formulas fit the panel, or scroll behind a visible edge', async () => {
+  test('display formulas fit the panel, or scroll behind a visible edge', async ({ page }) => {
     for (const lesson of LESSONS) {
       await lessonButton(page, lesson.title).click();
       await expect(panel(page).locator('[aria-busy="true"]')).toHaveCount(0);
@@ -304,7 +279,7 @@ base.describe('every lesson, on one page', () => {
     }
   });
 
-  base('the quaternion calculator waits while its question is open, then computes i·j = k, j·i = −k, and flags a bad field beside it', async () => {
+  test('the quaternion calculator waits while its question is open, then computes i·j = k, j·i = −k, and flags a bad field beside it', async ({ page }) => {
     await lessonButton(page, 'Quaternion algebra').click();
     // While the question is open the calculator, which would answer it, is held back.
     await expect(panel(page).getByText(/This figure works out what the question asks/)).toBeVisible();
@@ -324,7 +299,7 @@ base.describe('every lesson, on one page', () => {
     await expect(w).toHaveAttribute('aria-invalid', 'false');
   });
 
-  base('step buttons move the playhead to each step of the lesson', async () => {
+  test('step buttons move the playhead to each step of the lesson', async ({ page }) => {
     await lessonButton(page, 'Gimbal lock').click();
     const steps = panel(page).getByRole('region', { name: 'Steps' }).getByRole('button');
     await expect(steps).toHaveCount(3);
@@ -333,7 +308,7 @@ base.describe('every lesson, on one page', () => {
     await expect(steps.nth(2)).toHaveAttribute('aria-current', 'step');
   });
 
-  base('a preset never loses my scene: "Back to my scene" and Undo both bring it back, and the question stays', async () => {
+  test('a preset never loses my scene: "Back to my scene" and Undo both bring it back, and the question stays', async ({ page }) => {
     const mine = { lesson: '', keyframes: [{ time: 0, euler: [10, 20, 30] as [number, number, number] }, { time: 3, euler: [40, 50, 60] as [number, number, number] }] };
     await page.evaluate((scene) => window.gimbalLab.setScene(scene), mine);
     await lessonButton(page, 'Gimbal lock').click();
@@ -368,10 +343,14 @@ test.describe('lesson progress', () => {
     await expect(lessonButton(page, 'Keyframes and tweening')).not.toHaveAccessibleName(/\(done\)/);
   });
 
-  test('corrupt progress in storage counts as fresh progress', async ({ app, page }) => {
-    await page.addInitScript(() => localStorage.setItem('gimbal-lab.progress.v1', '{"version":1,"done":[1,2,'));
-    await app.open();
-    await expect(panel(page).getByText(`0 of ${LESSONS.length} lessons done`)).toBeVisible();
-    expect((await app.state()).progress).toEqual([]);
+  test.describe('at start-up', () => {
+    // What start-up makes of stored progress is the subject: a page of its own, storage set before it loads.
+    test.use({ freshPage: true });
+    test('corrupt progress in storage counts as fresh progress', async ({ app, page }) => {
+      await page.addInitScript(() => localStorage.setItem('gimbal-lab.progress.v1', '{"version":1,"done":[1,2,'));
+      await app.open();
+      await expect(panel(page).getByText(`0 of ${LESSONS.length} lessons done`)).toBeVisible();
+      expect((await app.state()).progress).toEqual([]);
+    });
   });
 });

@@ -4,7 +4,8 @@
 // number that answers the question, types the closest it could read, and does not get it right;
 // once the question is answered the same displays show the value again (so the check can fail).
 // Reasoning from the question text alone completes every task: lessons.spec.ts.
-import { test as base, expect, type Page } from '@playwright/test';
+import type { Page } from '@playwright/test';
+import { test, expect } from './fixtures';
 import { LESSONS } from '../../src/lessons/catalogue';
 import { harvest, LAB_SETUPS } from './labSetups';
 import { fillAnswer, numbers, SOLVERS, submit, taskRegion, type Fill } from './lessonSolvers';
@@ -66,23 +67,12 @@ async function readEverything(page: Page): Promise<string> {
   return parts.join('\n');
 }
 
-base.describe('while a question is open, nothing on screen answers it', () => {
-  base.describe.configure({ mode: 'serial' });
-  let page: Page;
-  const errors: string[] = [];
-  base.beforeAll(async ({ browser }, info) => {
-    page = await browser.newPage({ baseURL: info.project.use.baseURL, viewport: { width: 1280, height: 720 } });
-    page.on('console', (message) => message.type() === 'error' && errors.push(message.text()));
-    page.on('pageerror', (error) => errors.push(error.message));
-    await page.goto('./');
-    await page.evaluate(() => window.gimbalLab.ready);
-  });
-  base.afterEach(() => expect(errors).toEqual([]));
-  base.afterAll(() => page.close());
+test.describe('while a question is open, nothing on screen answers it', () => {
+  test.beforeEach(async ({ app }) => app.open());
 
   for (const lesson of LESSONS) {
-    base(`${lesson.id}: a copier who sets the question up in the lab reads no answer, and does not get it right`, async () => {
-      base.setTimeout(120_000);
+    test(`${lesson.id}: a copier who sets the question up in the lab reads no answer, and does not get it right`, async ({ page }) => {
+      test.setTimeout(120_000);
       for (const seed of SEEDS) {
         await page.evaluate(() => window.gimbalLab.reset());
         await page.getByRole('navigation', { name: 'Lessons' }).getByRole('button', { name: new RegExp(`— ${lesson.title.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}$`) }).click();

@@ -63,68 +63,80 @@ test('the scene and playhead survive a reload', async ({ app, page }) => {
   expect(after.time).toBe(before.time);
 });
 
-test('a corrupt saved scene is ignored', async ({ app, page }) => {
-  await page.addInitScript(() => {
-    localStorage.setItem('gimbal-lab:scene', '{"version":1,"scene":{"order":"<img src=x onerror=alert(1)>"}}');
+test.describe(() => {
+  // What start-up makes of storage set before the page loads (an init script stays with a page): a page of its own.
+  test.use({ freshPage: true });
+  test('a corrupt saved scene is ignored', async ({ app, page }) => {
+    await page.addInitScript(() => {
+      localStorage.setItem('gimbal-lab:scene', '{"version":1,"scene":{"order":"<img src=x onerror=alert(1)>"}}');
+    });
+    await app.open();
+    const state = await app.state();
+    expect(state.order).toBe('XYZ');
+    await expect(page.locator('img[src="x"]')).toHaveCount(0);
   });
-  await app.open();
-  const state = await app.state();
-  expect(state.order).toBe('XYZ');
-  await expect(page.locator('img[src="x"]')).toHaveCount(0);
 });
 
-test('without WebGL the page says so and the rest still works', async ({ app, page }) => {
-  await page.addInitScript(() => {
-    const original = HTMLCanvasElement.prototype.getContext;
-    HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
-      if (type.startsWith('webgl')) return null;
-      return original.call(this, type as '2d', ...(rest as []));
-    } as typeof original;
+test.describe(() => {
+  // A page whose canvas never gives a WebGL context, from start-up on: a page of its own.
+  test.use({ freshPage: true });
+  test('without WebGL the page says so and the rest still works', async ({ app, page }) => {
+    await page.addInitScript(() => {
+      const original = HTMLCanvasElement.prototype.getContext;
+      HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
+        if (type.startsWith('webgl')) return null;
+        return original.call(this, type as '2d', ...(rest as []));
+      } as typeof original;
+    });
+    await app.open();
+    await expect(page.getByRole('alert')).toContainText('WebGL');
+    await page.evaluate(() => window.gimbalLab.setScene({ keyframes: [{ time: 0, euler: [0, 90, 0] }, { time: 1, euler: [0, 0, 0] }] }));
+    expect((await app.state()).gimbal.locked).toBe(true);
   });
-  await app.open();
-  await expect(page.getByRole('alert')).toContainText('WebGL');
-  await page.evaluate(() => window.gimbalLab.setScene({ keyframes: [{ time: 0, euler: [0, 90, 0] }, { time: 1, euler: [0, 0, 0] }] }));
-  expect((await app.state()).gimbal.locked).toBe(true);
 });
 
-test('a lost WebGL context is restored and redrawn', async ({ app, page }) => {
-  await app.open();
-  const before = await page.evaluate(() => window.gimbalLab.stats().framesRendered);
-  await page.evaluate(async () => {
-    const canvas = document.getElementById('gl') as HTMLCanvasElement;
-    const gl = canvas.getContext('webgl2')!;
-    const ext = gl.getExtension('WEBGL_lose_context')!;
-    const lost = new Promise((ok) => canvas.addEventListener('webglcontextlost', ok, { once: true }));
-    ext.loseContext();
-    await lost;
-    // Restoring is allowed only once the loss has been fully dispatched: give it a frame.
-    await new Promise((ok) => requestAnimationFrame(ok));
-    const restored = new Promise((ok) => canvas.addEventListener('webglcontextrestored', ok, { once: true }));
-    ext.restoreContext();
-    await restored;
+test.describe(() => {
+  // The page's WebGL context is lost and restored: a page of its own.
+  test.use({ freshPage: true });
+  test('a lost WebGL context is restored and redrawn', async ({ app, page }) => {
+    await app.open();
+    const before = await page.evaluate(() => window.gimbalLab.stats().framesRendered);
+    await page.evaluate(async () => {
+      const canvas = document.getElementById('gl') as HTMLCanvasElement;
+      const gl = canvas.getContext('webgl2')!;
+      const ext = gl.getExtension('WEBGL_lose_context')!;
+      const lost = new Promise((ok) => canvas.addEventListener('webglcontextlost', ok, { once: true }));
+      ext.loseContext();
+      await lost;
+      // Restoring is allowed only once the loss has been fully dispatched: give it a frame.
+      await new Promise((ok) => requestAnimationFrame(ok));
+      const restored = new Promise((ok) => canvas.addEventListener('webglcontextrestored', ok, { once: true }));
+      ext.restoreContext();
+      await restored;
+    });
+    // Seek (which schedules a render), then read the canvas in a later callback of the same
+    // animation frame, before the browser composites and clears the drawing buffer.
+    const painted = await page.evaluate(
+      () =>
+        new Promise<boolean>((resolve) => {
+          window.gimbalLab.seek(0.5);
+          requestAnimationFrame(() => {
+            const canvas = document.getElementById('gl') as HTMLCanvasElement;
+            const copy = document.createElement('canvas');
+            copy.width = 64;
+            copy.height = 64;
+            const ctx = copy.getContext('2d')!;
+            ctx.drawImage(canvas, 0, 0, 64, 64);
+            const data = ctx.getImageData(0, 0, 64, 64).data;
+            let opaque = 0;
+            for (let i = 3; i < data.length; i += 4) if (data[i]! > 0) opaque++;
+            resolve(opaque > 100);
+          });
+        }),
+    );
+    expect(await page.evaluate(() => window.gimbalLab.stats().framesRendered)).toBeGreaterThan(before);
+    expect(painted).toBe(true);
   });
-  // Seek (which schedules a render), then read the canvas in a later callback of the same
-  // animation frame, before the browser composites and clears the drawing buffer.
-  const painted = await page.evaluate(
-    () =>
-      new Promise<boolean>((resolve) => {
-        window.gimbalLab.seek(0.5);
-        requestAnimationFrame(() => {
-          const canvas = document.getElementById('gl') as HTMLCanvasElement;
-          const copy = document.createElement('canvas');
-          copy.width = 64;
-          copy.height = 64;
-          const ctx = copy.getContext('2d')!;
-          ctx.drawImage(canvas, 0, 0, 64, 64);
-          const data = ctx.getImageData(0, 0, 64, 64).data;
-          let opaque = 0;
-          for (let i = 3; i < data.length; i += 4) if (data[i]! > 0) opaque++;
-          resolve(opaque > 100);
-        });
-      }),
-  );
-  expect(await page.evaluate(() => window.gimbalLab.stats().framesRendered)).toBeGreaterThan(before);
-  expect(painted).toBe(true);
 });
 
 test('the built page carries a Content-Security-Policy without inline scripts or eval', async ({ page }) => {
@@ -136,19 +148,23 @@ test('the built page carries a Content-Security-Policy without inline scripts or
   expect(await page.locator('script:not([src])').count()).toBe(0);
 });
 
-test('works from a sub-folder and offline after the first visit', async ({ page, context }) => {
-  await page.goto('/sub/folder/');
-  await page.evaluate(() => window.gimbalLab.ready);
-  await page.evaluate(async () => {
-    await navigator.serviceWorker.ready;
+test.describe(() => {
+  // Another address, a service worker taking control and the context offline: a page and context of its own.
+  test.use({ freshPage: true });
+  test('works from a sub-folder and offline after the first visit', async ({ page, context }) => {
+    await page.goto('/sub/folder/');
+    await page.evaluate(() => window.gimbalLab.ready);
+    await page.evaluate(async () => {
+      await navigator.serviceWorker.ready;
+    });
+    // Reload once so the page is controlled by the worker, then cut the network.
+    await page.reload();
+    await page.evaluate(() => window.gimbalLab.ready);
+    await expect.poll(() => page.evaluate(() => navigator.serviceWorker.controller !== null)).toBe(true);
+    await context.setOffline(true);
+    await page.reload();
+    await page.evaluate(() => window.gimbalLab.ready);
+    expect((await page.evaluate(() => window.gimbalLab.getState())).keyframes.length).toBeGreaterThanOrEqual(2);
+    await context.setOffline(false);
   });
-  // Reload once so the page is controlled by the worker, then cut the network.
-  await page.reload();
-  await page.evaluate(() => window.gimbalLab.ready);
-  await expect.poll(() => page.evaluate(() => navigator.serviceWorker.controller !== null)).toBe(true);
-  await context.setOffline(true);
-  await page.reload();
-  await page.evaluate(() => window.gimbalLab.ready);
-  expect((await page.evaluate(() => window.gimbalLab.getState())).keyframes.length).toBeGreaterThanOrEqual(2);
-  await context.setOffline(false);
 });

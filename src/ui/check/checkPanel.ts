@@ -26,7 +26,8 @@ export interface ConceptCheckDeps {
 }
 
 export interface ConceptCheck {
-  mount(panel: HTMLElement): void;
+  /** Builds the check's panel into `panel`; returns what takes it down again. */
+  mount(panel: HTMLElement): () => void;
   /** What window.gimbalLab.getState().check reports. */
   snapshot(): CheckSnapshot;
   /** Forgets every check and the class view, and clears the stored state (a fresh page's check). */
@@ -65,11 +66,22 @@ class CheckPanel implements ConceptCheck {
     this.state = read(storage);
   }
 
-  mount(panel: HTMLElement): void {
-    this.main = el('div', 'check-main');
-    this.classBox = classView().element;
-    panel.append(el('h2', 'panel-title', 'Concept check'), this.main, this.classBox);
+  mount(panel: HTMLElement): () => void {
+    const title = el('h2', 'panel-title', 'Concept check');
+    const main = el('div', 'check-main');
+    const classBox = classView().element;
+    this.main = main;
+    this.classBox = classBox;
+    panel.append(title, main, classBox);
     this.render('none');
+    return () => {
+      title.remove();
+      main.remove();
+      this.classBox?.remove();
+      this.main = null;
+      this.classBox = null;
+      document.documentElement.classList.remove(CHECK_RUNNING_CLASS);
+    };
   }
 
   reset(): void {

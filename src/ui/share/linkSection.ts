@@ -74,6 +74,15 @@ export class LinkSection {
     app.append(this.notice);
   }
 
+  /** Back to a fresh page's: the notice hidden, the field on the current link (window.gimbalLab.reset). */
+  reset(): void {
+    if (this.timer !== null) clearTimeout(this.timer);
+    this.timer = null;
+    this.notice.hidden = true;
+    this.noticeText.textContent = '';
+    this.field.value = this.link();
+  }
+
   /** A link that could not be opened, in plain words, until dismissed. */
   showNotice(message: string): void {
     this.noticeText.textContent = message;

@@ -71,6 +71,15 @@ export class SphereLegend {
     bar.append(this.stereo, this.ball, this.antipode, button('Reset view', resetView, { label: 'Reset the S³ camera' }), this.fold, ...actions.extra);
   }
 
+  /** Folded or not as on a fresh page (window.gimbalLab.reset); true if that changed it. */
+  reset(): boolean {
+    const folded = window.matchMedia(FOLDED_BELOW).matches;
+    if (this.list.hidden === folded) return false;
+    this.list.hidden = folded;
+    this.fold.setAttribute('aria-pressed', String(!folded));
+    return true;
+  }
+
   private setFolded(folded: boolean, done: () => void): void {
     this.list.hidden = folded;
     this.fold.setAttribute('aria-pressed', String(!folded));

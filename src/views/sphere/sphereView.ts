@@ -325,6 +325,7 @@ class SphereView extends View3D {
 
   /** Looks along `direction` at the content's bounding sphere, centred in the free part of the view and filling FRAME_FILL of it. */
   resetView(): void {
+    this.legend.reset();
     this.frame(HOME_DIRECTION);
   }
 

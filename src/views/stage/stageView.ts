@@ -82,8 +82,10 @@ class StageView extends View3D {
     this.controls.saveState();
   }
 
+  /** The camera home and the bodies side by side, as on a fresh page. */
   resetView(): void {
-    this.placeCamera();
+    if (this.layout !== 'side') this.setLayout('side');
+    else this.placeCamera();
   }
 
   private placeCamera(): void {
