@@ -223,6 +223,7 @@ async function tidyShared(shared: SharedPage): Promise<void> {
     return;
   }
   await page.evaluate(() => window.gimbalLab.reset());
+  expect(shared.errors, 'the page logged errors while it was reset').toEqual([]);
   const now = await page.evaluate(freshFingerprint);
   if (JSON.stringify(now) !== JSON.stringify(shared.fresh)) {
     const before = shared.fresh;

@@ -199,6 +199,8 @@ test.describe('the layout audit', () => {
     expect(result.clipped.join('\n')).toContain('A button too wide');
     expect(result.overflowing.join('\n')).toMatch(/content \d+ px wide in 60 px/);
     expect(result.textOnControl.join('\n')).toMatch(/"Second"/);
+    // The planted elements are the test's, not the app's: reset() does not know them.
+    await page.evaluate(() => document.getElementById('audit-fixture')!.remove());
   });
 });
 

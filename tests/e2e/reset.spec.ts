@@ -34,3 +34,35 @@ test('reset() returns the page to a fresh start without a reload', async ({ app,
   const stored = await page.evaluate(() => Object.keys(window.localStorage).sort());
   expect(stored).toEqual(['unrelated']);
 });
+
+test('reset() also puts back what the panels and views keep of their own', async ({ app, page }) => {
+  await app.open();
+  const freshHash = await page.evaluate(() => location.hash);
+  // The key editor in quaternion mode, the stage overlaid, a view's words open, the import field typed in.
+  await page.evaluate(() => window.gimbalLab.setScene({ keyframes: [{ time: 0, euler: [0, 0, 0] }, { time: 3, euler: [10, 20, 30] }] }));
+  await page.getByRole('tab', { name: 'Keyframes' }).click();
+  await page.getByRole('listbox', { name: 'Keyframes' }).getByRole('option').nth(1).click();
+  await page.getByRole('radio', { name: 'Quaternion' }).check();
+  const overlay = page.getByTestId('view-stage').getByRole('button', { name: 'Overlay the two bodies (solid and ghost)' });
+  await overlay.click();
+  await expect(overlay).toHaveAttribute('aria-pressed', 'true');
+  const describe = page.getByRole('button', { name: 'Describe the plots in words' });
+  await describe.click();
+  await expect(describe).toHaveAttribute('aria-expanded', 'true');
+  await page.getByRole('tab', { name: 'Share' }).click();
+  await expect.poll(() => page.evaluate(() => location.hash)).not.toBe(freshHash);
+
+  await page.evaluate(() => window.gimbalLab.reset());
+
+  await expect.poll(() => page.evaluate(() => location.hash)).toBe(freshHash);
+  await expect(overlay).toHaveAttribute('aria-pressed', 'false');
+  await expect(describe).toHaveAttribute('aria-expanded', 'false');
+  await expect(page.getByRole('region', { name: 'Plots in words' })).toBeHidden();
+  expect(await page.evaluate(() => document.activeElement === document.body)).toBe(true);
+  // The editor is built anew when shown: no key selected, and a key opens in Euler angles again.
+  await page.getByRole('tab', { name: 'Keyframes' }).click();
+  await expect(page.getByRole('listbox', { name: 'Keyframes' }).getByRole('option', { selected: true })).toHaveCount(0);
+  await page.getByRole('listbox', { name: 'Keyframes' }).getByRole('option').nth(1).click();
+  await expect(page.getByRole('radio', { name: /^Euler/ })).toBeChecked();
+  await expect(page.getByRole('radio', { name: 'Quaternion' })).not.toBeChecked();
+});
