@@ -248,9 +248,19 @@ class KeyframeEditor {
     root.append(this.caption, this.columns, this.list, this.buildActions(), this.actionNote, this.detail.element);
     panel.append(root);
     this.buildList();
-    panelFrames(store).add(root, (state, drawn) => {
+    this.unsubscribe = panelFrames(store).add(root, (state, drawn) => {
       if (!drawn || state.scene !== drawn.scene || state.selected !== drawn.selected || state.time !== drawn.time || state.session !== drawn.session) this.render(state);
     });
+    this.root = root;
+  }
+
+  private readonly unsubscribe: () => void;
+  private readonly root: HTMLElement;
+
+  /** Takes the editor out of its panel and out of the panels' frames. */
+  unmount(): void {
+    this.unsubscribe();
+    this.root.remove();
   }
 
   private buildList(): void {
@@ -479,6 +489,8 @@ class KeyframeEditor {
   }
 }
 
-export function mountKeyframeEditor(panel: HTMLElement, store: Store, commands: Commands): void {
-  new KeyframeEditor(panel, store, commands);
+/** Builds the editor into `panel`; returns what takes it down again. */
+export function mountKeyframeEditor(panel: HTMLElement, store: Store, commands: Commands): () => void {
+  const editor = new KeyframeEditor(panel, store, commands);
+  return () => editor.unmount();
 }

@@ -164,7 +164,8 @@ export interface ReadoutOptions {
 }
 
 /** Mounts the readouts into `panel`; they are typeset only while their tab panel is shown. */
-export function mountReadouts(panel: HTMLElement, store: Store, options: ReadoutOptions = {}): void {
+/** Mounts the readouts into `panel`; returns what takes them down again. */
+export function mountReadouts(panel: HTMLElement, store: Store, options: ReadoutOptions = {}): () => void {
   const { slots = [0, 1], idPrefix = 'readout', title: titleText = 'Readouts at the playhead' } = options;
   const root = document.createElement('div');
   root.className = 'readouts';
@@ -185,7 +186,7 @@ export function mountReadouts(panel: HTMLElement, store: Store, options: Readout
   for (const box of boxes) resized.observe(box);
 
   // Drawn once a frame at most (less often while playing), and only while the panel is shown.
-  panelFrames(store).add(
+  const unschedule = panelFrames(store).add(
     root,
     (state, drawn) => {
       if (drawn && drawn.scene === state.scene && drawn.time === state.time && drawn.session === state.session) return;
@@ -194,4 +195,9 @@ export function mountReadouts(panel: HTMLElement, store: Store, options: Readout
     },
     { playingIntervalMs: READOUT_MIN_INTERVAL_MS },
   );
+  return () => {
+    unschedule();
+    resized.disconnect();
+    root.remove();
+  };
 }

@@ -4,7 +4,8 @@
 // number that answers the question, types the closest it could read, and does not get it right;
 // once the question is answered the same displays show the value again (so the check can fail).
 // Reasoning from the question text alone completes every task: lessons.spec.ts.
-import { test as base, expect, type Page } from '@playwright/test';
+import type { Page } from '@playwright/test';
+import { test, expect } from './fixtures';
 import { LESSONS } from './catalogue';
 import { harvest, labSetup } from './labSetups';
 import { fillAnswer, nextQuestion, numbers, solve, submit, taskRegion, type Fill } from './lessonSolvers';
@@ -150,23 +151,12 @@ async function copyCheck(page: Page, id: string, question: string, what: string,
   }
 }
 
-base.describe('while a question is open, nothing on screen answers it', () => {
-  base.describe.configure({ mode: 'serial' });
-  let page: Page;
-  const errors: string[] = [];
-  base.beforeAll(async ({ browser }, info) => {
-    page = await browser.newPage({ baseURL: info.project.use.baseURL, viewport: { width: 1280, height: 720 } });
-    page.on('console', (message) => message.type() === 'error' && errors.push(message.text()));
-    page.on('pageerror', (error) => errors.push(error.message));
-    await page.goto('./');
-    await page.evaluate(() => window.gimbalLab.ready);
-  });
-  base.afterEach(() => expect(errors).toEqual([]));
-  base.afterAll(() => page.close());
+test.describe('while a question is open, nothing on screen answers it', () => {
+  test.beforeEach(async ({ app }) => app.open());
 
   for (const lesson of LESSONS) {
-    base(`${lesson.id}: a copier who sets the question up in the lab reads no answer, and does not get it right`, async () => {
-      base.setTimeout(120_000);
+    test(`${lesson.id}: a copier who sets the question up in the lab reads no answer, and does not get it right`, async ({ page }) => {
+      test.setTimeout(120_000);
       for (const seed of SEEDS) {
         const question = await openAt(page, lesson, seed, 0);
         await copyCheck(page, lesson.id, question, `${lesson.id}, seed ${seed}`, REVEAL_SHOWS.has(lesson.id));
@@ -180,8 +170,8 @@ base.describe('while a question is open, nothing on screen answers it', () => {
   for (const lesson of LESSONS) {
     const traps = TRAPS.filter((t) => t.lesson === lesson.id);
     if (traps.length === 0) continue;
-    base(`${lesson.id}: its trap questions (${traps.map((t) => t.name).join('; ')}) are not copied either`, async () => {
-      base.setTimeout(240_000);
+    test(`${lesson.id}: its trap questions (${traps.map((t) => t.name).join('; ')}) are not copied either`, async ({ page }) => {
+      test.setTimeout(240_000);
       const met = new Set<string>();
       for (let seed = 11; met.size < traps.length && seed < 11 + 40; seed++) {
         const question = await openAt(page, lesson, seed, traps[0]!.round);
