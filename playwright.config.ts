@@ -22,6 +22,8 @@ export default defineConfig({
   use: {
     baseURL: `http://127.0.0.1:${PORT}/`,
     viewport: { width: 1280, height: 720 },
+    // The app speaks the browser's language (src/app/locale.ts): the specs run in English unless they choose another.
+    locale: 'en-US',
     launchOptions: { executablePath: browser.path, args: LAUNCH_ARGS as string[] },
     // Recording a trace costs about a fifth of the suite's time; E2E_TRACE=1 keeps one for each failed test.
     trace: process.env.E2E_TRACE ? 'retain-on-failure' : 'off',

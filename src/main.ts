@@ -1,10 +1,13 @@
 // Wires the app: one store, named commands, the browser adapters (playback clock, local
 // storage, the URL), the views and the panels. Data flows one way: input → command → store →
 // views (docs/architecture.md); views ask for the little they may through ViewIntents.
+import './app/startLanguage';
 import './styles.css';
 
 performance.mark('gimbal:main');
 import { startClock } from './app/clock';
+import { switchLocale, takeHandoff } from './app/language';
+import { t } from './i18n';
 import { loadSavedScene, startSaving } from './app/persistence';
 import { forgetProgress, storedProgress } from './app/progressStorage';
 import { mountUrlSync } from './app/urlSync';
@@ -15,6 +18,8 @@ import { clampTime, initialState, Store, type AppState } from './model/store';
 import { installTestApi } from './testApi';
 import type { ConceptCheck } from './ui/check/checkPanel';
 import type { LessonController } from './ui/lessonPanel';
+import { mountLanguageMenu } from './ui/languageMenu';
+import { translatePage } from './ui/pageText';
 import { mountLessonsMenu } from './ui/smallScreens';
 import { mountShare } from './ui/sharePanel';
 import { mountStatus } from './ui/status';
@@ -31,6 +36,7 @@ import { createStage } from './views/stage/stageView';
 import { hasWebGL2 } from './views/webglSupport';
 
 const $ = (id: string) => document.getElementById(id) as HTMLElement;
+translatePage();
 
 /** The scene (and open lesson) the student left last time, if local storage holds a usable one. */
 function restoredState(): { state: AppState; lesson: SessionInput } {
@@ -44,8 +50,11 @@ function restoredState(): { state: AppState; lesson: SessionInput } {
   }
 }
 
-const restored = restoredState();
+// A switch of language reloads the page and hands the state over (app/language.ts).
+const handoff = takeHandoff();
+const restored = handoff ? { state: handoff.state, lesson: {} } : restoredState();
 const store = new Store(restored.state);
+if (handoff) store.restoreHistory(handoff.past, handoff.future);
 const commands = createCommands(store);
 // The saved lesson opens once the lessons are loaded (commands keep it until then).
 if (restored.lesson.lesson) commands.setLessonInput(restored.lesson);
@@ -65,15 +74,16 @@ const progress = storedProgress();
 const tabs = mountTabs(
   $('side'),
   [
-    { id: 'lesson', label: 'Lesson' },
-    { id: 'rig', label: 'Rig' },
-    { id: 'keys', label: 'Keyframes' },
-    { id: 'readouts', label: 'Readouts' },
-    { id: 'share', label: 'Share' },
-    { id: 'check', label: 'Check' },
+    { id: 'lesson', label: t('tabs.lesson') },
+    { id: 'rig', label: t('tabs.rig') },
+    { id: 'keys', label: t('tabs.keys') },
+    { id: 'readouts', label: t('tabs.readouts') },
+    { id: 'share', label: t('tabs.share') },
+    { id: 'check', label: t('tabs.check') },
   ],
-  'Panels',
+  t('tabs.label'),
 );
+if (handoff && tabs.panels[handoff.tab]) tabs.select(handoff.tab);
 mountStatus($('status'), store);
 
 let host: RenderHost | null = null;
@@ -84,9 +94,7 @@ try {
 }
 if (!host) {
   const message = $('webgl-message');
-  message.textContent =
-    'This browser cannot draw 3D (WebGL is unavailable or switched off), so the rig, the S³ view and the stage stay empty. ' +
-    'The lessons, the keyframe editor, the plots and every numeric readout still work.';
+  message.textContent = t('app.noWebgl');
   message.hidden = false;
 }
 registerOffline();
@@ -101,7 +109,7 @@ const share = mountShare({
   store, commands, panel: tabs.panels.share!, actions: $('header-actions'), app: $('app'),
   showPanel: () => tabs.select('share'), whenShown: (mount) => tabs.whenShown('share', mount), requestRender: host?.requestRender,
 });
-mountUrlSync(store, commands, { onNotice: share.showLinkNotice });
+mountUrlSync(store, commands, { onNotice: share.showLinkNotice, onLanguage: (locale) => switchLocale(locale, store, tabs.current()) });
 // The lessons (and presenter mode, which walks them) load right after start-up.
 let lessons: LessonController | null = null;
 const lessonsLoaded = import('./ui/lessonUi').then(({ mountLessonUi }) => {
@@ -109,7 +117,7 @@ const lessonsLoaded = import('./ui/lessonUi').then(({ mountLessonUi }) => {
     store, commands, nav: $('lessons-nav'), panel: tabs.panels.lesson!, progress,
     showPanel: () => tabs.select('lesson'), views: $('views'), actions: $('header-actions'), header, app: $('app'),
     offerCheck: () => tabs.select('check'),
-    onUnknownLesson: (id) => share.showLinkNotice(`This scene names a lesson "${id}" that this Gimbal Lab does not have, so no lesson was opened.`),
+    onUnknownLesson: (id) => share.showLinkNotice(t('app.unknownLesson', { id })),
   });
 });
 const rig = mountGimbalRig($('view-gimbal'), store, intents, host);
@@ -126,6 +134,7 @@ const checkLoaded = import('./ui/check/checkPanel').then(({ createConceptCheck }
 tabs.whenShown('check', (panel) => void checkLoaded.then(() => check?.mount(panel)));
 mountTimeline($('timeline'), store, commands);
 mountUndoRedo($('header-actions'), store, commands);
+mountLanguageMenu($('header-actions'), (locale) => switchLocale(locale, store, tabs.current()));
 firstFrames.push(mountPlots($('view-plots'), store, intents).firstDraw);
 if (host) host.add(createSphereProjection($('view-sphere'), intents, host.requestRender));
 if (host) host.add(createStage($('view-stage'), host.requestRender));

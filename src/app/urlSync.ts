@@ -4,7 +4,8 @@
 // format is src/model/urlState.ts.
 import type { Commands } from '../model/commands';
 import type { AppState, Store } from '../model/store';
-import { sceneFromHash, stateHash } from '../model/urlState';
+import { getLocale, isLocale, t, type Locale } from '../i18n';
+import { langFromHash, sceneFromHash, stateHash, withLang } from '../model/urlState';
 
 /** The hash follows changes at most this often, so playback does not flood the history API. */
 export const HASH_UPDATE_MS = 250;
@@ -17,6 +18,8 @@ export interface UrlSync {
 export interface UrlSyncOptions {
   /** Told, in plain words, when a link cannot be opened or was opened with something left out. */
   readonly onNotice: (message: string) => void;
+  /** A link pasted into this tab asks for another language the app speaks. */
+  readonly onLanguage?: (locale: Locale) => void;
 }
 
 /**
@@ -24,8 +27,8 @@ export interface UrlSyncOptions {
  * history.replaceState (no history entries). A link that cannot be opened stays in the
  * address bar, untouched, until the student changes the scene, so it can be read and mended.
  */
-export function mountUrlSync(store: Store, commands: Commands, { onNotice }: UrlSyncOptions): UrlSync {
-  const hashOf = (state: AppState) => `#${stateHash(state)}`;
+export function mountUrlSync(store: Store, commands: Commands, { onNotice, onLanguage }: UrlSyncOptions): UrlSync {
+  const hashOf = (state: AppState) => `#${stateHash(state, getLocale())}`;
   let written = '';
   /** A bad link is in the address bar: leave it there until the scene changes. */
   let holding = false;
@@ -44,16 +47,15 @@ export function mountUrlSync(store: Store, commands: Commands, { onNotice }: Url
     // A plain fragment such as the skip link's #side names an element, not a scene.
     if (document.getElementById(hash.slice(1)) !== null) return;
     // A reload: the saved scene (app/persistence.ts) is already this one; no new undo step.
-    if (hash === hashOf(store.get())) return;
+    if (withLang(hash, getLocale()) === hashOf(store.get())) return;
     const result = sceneFromHash(hash);
     if (result.ok) {
-      commands.replaceScene(result.scene, 'Open shared link', { time: result.time, playing: false }, result.session);
-      if (result.warnings.length > 0) onNotice(`This link was opened, but ${result.warnings.join('; and ')}.`);
+      commands.replaceScene(result.scene, t('link.openLabel'), { time: result.time, playing: false }, result.session);
+      if (result.warnings.length > 0) onNotice(t('link.openedBut', { warnings: result.warnings.join(t('link.warningJoin')) }));
       return;
     }
     holding = true;
-    const shown = atStart ? 'The lab shows its default scene' : 'The scene you had stays as it was';
-    onNotice(`This link could not be opened: ${result.error}. ${shown}; the link stays in the address bar until you change the scene.`);
+    onNotice(t('link.notOpened', { error: result.error, atStart: atStart ? 'yes' : 'no' }));
   };
 
   open(location.hash, true);
@@ -76,8 +78,10 @@ export function mountUrlSync(store: Store, commands: Commands, { onNotice }: Url
   window.addEventListener('hashchange', () => {
     // Our own writes use replaceState (no event); this is a link pasted or typed in this tab.
     if (location.hash === hashOf(store.get())) return;
+    const lang = langFromHash(location.hash);
     open(location.hash, false);
     write();
+    if (isLocale(lang) && lang !== getLocale()) onLanguage?.(lang);
   });
 
   return { link: () => `${location.href.split('#')[0]}${hashOf(store.get())}` };

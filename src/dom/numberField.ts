@@ -1,6 +1,7 @@
 // Reading numbers people type, and a labelled numeric field. These only parse text into a
 // number: whether the number is acceptable (a range, a key order) is for the command it is
 // given to, whose RangeError/TypeError message the field then shows (see showError).
+import { normalizeNumerals, t } from '../i18n';
 import { fieldNumber } from '../text/format';
 
 /** A decimal number, optionally signed (ASCII or Unicode minus), optional exponent, optional unit. */
@@ -12,18 +13,21 @@ const INFINITY = /^[+\-−]?(infinity|∞)$/i;
 export type Parsed = { readonly ok: true; readonly value: number } | { readonly ok: false; readonly error: string };
 
 /**
- * Reads a typed number; `unit` (e.g. "°") may follow it. `empty` is what to ask for when
- * nothing was typed ("Enter a number.").
+ * Reads a typed number, written the page locale's way (a decimal comma in Spanish; grouping is
+ * refused, never guessed: src/i18n normalizeNumerals); `unit` (e.g. "°") may follow it. `empty`
+ * is what to ask for when nothing was typed ("Enter a number.").
  */
 export function parseNumber(text: string, options: { unit?: string; empty?: string } = {}): Parsed {
-  let t = text.trim();
-  if (options.unit && t.endsWith(options.unit)) t = t.slice(0, -options.unit.length).trim();
-  if (t === '') return { ok: false, error: options.empty ?? 'Enter a number.' };
-  const shown = t.length > 24 ? `${t.slice(0, 24)}…` : t;
-  if (INFINITY.test(t)) return { ok: false, error: `${shown} is not a finite number.` };
-  if (!NUMBER.test(t)) return { ok: false, error: `“${shown}” is not a number.` };
-  const value = Number(t.replace(/−/g, '-'));
-  if (!Number.isFinite(value)) return { ok: false, error: `${shown} is too large: it is not a finite number.` };
+  let typed = text.trim();
+  if (options.unit && typed.endsWith(options.unit)) typed = typed.slice(0, -options.unit.length).trim();
+  if (typed === '') return { ok: false, error: options.empty ?? t('number.empty') };
+  const shown = typed.length > 24 ? `${typed.slice(0, 24)}…` : typed;
+  if (INFINITY.test(typed)) return { ok: false, error: t('number.notFinite', { text: shown }) };
+  const numeral = normalizeNumerals(typed);
+  if (!numeral.ok) return { ok: false, error: numeral.error };
+  if (!NUMBER.test(numeral.text)) return { ok: false, error: t('number.notNumber', { text: shown }) };
+  const value = Number(numeral.text.replace(/−/g, '-'));
+  if (!Number.isFinite(value)) return { ok: false, error: t('number.tooLarge', { text: shown }) };
   return { ok: true, value };
 }
 
@@ -145,7 +149,7 @@ export class NumberField {
   /** The field's number: the exact stored value while the text is as shown. */
   read(): Parsed {
     const text = this.input.value.trim();
-    if (this.held && text === '') return { ok: false, error: 'type a value: the lab shows this one after you check your answer' };
+    if (this.held && text === '') return { ok: false, error: t('number.held') };
     if (text === this.shownText) return { ok: true, value: this.shown };
     return parseNumber(text, { unit: this.spec.unit || undefined });
   }

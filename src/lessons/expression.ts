@@ -1,7 +1,10 @@
-// What a student may type into a task's number field: a decimal ("0.707", "−0,5") or a small
+// What a student may type into a task's number field: a decimal ("0.707"; "−0,5" in a locale
+// with a decimal comma, src/i18n normalizeNumerals) or a small
 // arithmetic expression ("sqrt(2)/2", "cos(30)", "1/sqrt(3)", "2*sin(45)^2"). Trigonometric
 // functions take and give DEGREES, like the rest of the UI. A tiny recursive-descent parser:
 // nothing typed is ever evaluated as code.
+
+import { normalizeNumerals, t } from '../i18n';
 
 export class ExpressionError extends Error {}
 
@@ -30,7 +33,7 @@ function tokenize(text: string): Token[] {
       i++;
     } else if (/[0-9.]/.test(ch)) {
       const match = /^(?:\d+\.?\d*|\.\d+)(?:e[+-]?\d+)?/i.exec(text.slice(i));
-      if (!match) throw new ExpressionError(`“${ch}” does not start a number`);
+      if (!match) throw new ExpressionError(t('expression.badNumber', { ch }));
       tokens.push({ kind: 'num', value: Number(match[0]) });
       i += match[0].length;
     } else if (/[a-z]/i.test(ch)) {
@@ -41,7 +44,7 @@ function tokenize(text: string): Token[] {
       tokens.push(ch === 'π' ? { kind: 'name', name: 'pi' } : { kind: 'op', op: ch });
       i++;
     } else {
-      throw new ExpressionError(`“${ch}” is not part of a number or an expression`);
+      throw new ExpressionError(t('expression.badCharacter', { ch }));
     }
   }
   return tokens;
@@ -54,20 +57,20 @@ export function evaluate(input: string): number {
     .replace(/[−–]/g, '-')
     .replace(/[×·]/g, '*')
     .replace(/÷/g, '/')
-    .replace(/°/g, '')
-    // A decimal comma, as many students write it, when the text has no point of its own.
-    .replace(/^([+-]?\d+),(\d+)$/, '$1.$2');
-  if (text === '') throw new ExpressionError('type a number');
-  if (text.length > MAX_LENGTH) throw new ExpressionError('that is too long for an answer');
-  const tokens = tokenize(text);
+    .replace(/°/g, '');
+  if (text === '') throw new ExpressionError(t('expression.empty'));
+  if (text.length > MAX_LENGTH) throw new ExpressionError(t('expression.tooLong'));
+  const numerals = normalizeNumerals(text);
+  if (!numerals.ok) throw new ExpressionError(numerals.error);
+  const tokens = tokenize(numerals.text);
   let at = 0;
   const peek = () => tokens[at];
   const isOp = (op: string) => {
-    const t = peek();
-    return t?.kind === 'op' && t.op === op;
+    const token = peek();
+    return token?.kind === 'op' && token.op === op;
   };
   const expect = (op: string) => {
-    if (!isOp(op)) throw new ExpressionError(`“${op}” expected`);
+    if (!isOp(op)) throw new ExpressionError(t('expression.expected', { op }));
     at++;
   };
 
@@ -109,22 +112,22 @@ export function evaluate(input: string): number {
     return base;
   };
   const atom = (): number => {
-    const t = peek();
-    if (!t) throw new ExpressionError('the expression ends too early');
+    const token = peek();
+    if (!token) throw new ExpressionError(t('expression.endsEarly'));
     at++;
-    if (t.kind === 'num') return t.value;
-    if (t.kind === 'op') {
-      if (t.op === '(') {
+    if (token.kind === 'num') return token.value;
+    if (token.kind === 'op') {
+      if (token.op === '(') {
         const value = sum();
         expect(')');
         return value;
       }
-      if (t.op === '√') return Math.sqrt(atom());
-      throw new ExpressionError(`“${t.op}” cannot stand here`);
+      if (token.op === '√') return Math.sqrt(atom());
+      throw new ExpressionError(t('expression.misplaced', { op: token.op }));
     }
-    if (t.name === 'pi') return Math.PI;
-    const fn = FUNCTIONS[t.name];
-    if (!fn) throw new ExpressionError(`“${t.name}” is not a known function (try sqrt, sin, cos, tan, asin, acos, atan)`);
+    if (token.name === 'pi') return Math.PI;
+    const fn = FUNCTIONS[token.name];
+    if (!fn) throw new ExpressionError(t('expression.unknownFunction', { name: token.name }));
     expect('(');
     const value = sum();
     expect(')');
@@ -132,7 +135,7 @@ export function evaluate(input: string): number {
   };
 
   const value = sum();
-  if (at < tokens.length) throw new ExpressionError('there is something left over at the end');
-  if (!Number.isFinite(value)) throw new ExpressionError('that has no finite value');
+  if (at < tokens.length) throw new ExpressionError(t('expression.leftOver'));
+  if (!Number.isFinite(value)) throw new ExpressionError(t('expression.notFinite'));
   return value;
 }

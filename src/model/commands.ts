@@ -1,6 +1,7 @@
 // Named commands: the only way the UI changes the store. Each validates its input and
 // throws a RangeError/TypeError naming the problem, leaving the state as it was; a field
 // shows that message as it is (the UI only parses text into numbers).
+import { t } from '../i18n';
 import { fromAxisAngle, normalize, toEuler, vec3, type EulerFrame, type EulerOrder, type Method, type Quat, type Vec3 } from '../math';
 import { angleRange, fitAngle } from './angleRange';
 import { rigEditTarget } from './rigEditing';
@@ -67,7 +68,7 @@ export function createCommands(store: Store) {
      * and seed go to the lesson session (not undoable). `session`, from the lessons, replaces
      * the session in the same change, given the new scene.
      */
-    setScene(input: unknown, label = 'Set scene', session?: (scene: Scene) => LessonSession): void {
+    setScene(input: unknown, label = t('command.setScene'), session?: (scene: Scene) => LessonSession): void {
       const applied = applySceneInput(input, scene(), store.get().time);
       let { scene: next, time } = applied;
       const before = store.get().session;
@@ -99,17 +100,17 @@ export function createCommands(store: Store) {
 
     setOrder(order: EulerOrder, frame: EulerFrame = scene().frame): void {
       const { scene: next } = applySceneInput({ order, frame }, scene(), store.get().time);
-      store.commitScene(next, { label: `Euler order ${frame} ${order}` });
+      store.commitScene(next, { label: t('command.order', { frame, order }) });
     },
 
     setCompare(first: Method, second: Method): void {
       const compare = Object.freeze([checkMethod(first), checkMethod(second)] as const);
-      store.commitScene(Object.freeze({ ...scene(), compare }), { label: `Compare ${first} with ${second}` });
+      store.commitScene(Object.freeze({ ...scene(), compare }), { label: t('command.compare', { first, second }) });
     },
 
     setSlerpPath(slerpPath: SlerpPath): void {
       if (slerpPath !== 'shortest' && slerpPath !== 'direct') throw new RangeError(`unknown slerp path ${String(slerpPath)}`);
-      store.commitScene(Object.freeze({ ...scene(), slerpPath }), { label: `SLERP path ${slerpPath}` });
+      store.commitScene(Object.freeze({ ...scene(), slerpPath }), { label: t('command.slerpPath', { path: slerpPath }) });
     },
 
     /** Opens the lesson `lesson` ('' closes it) without its preset, as setScene({ lesson }) does. */
@@ -126,36 +127,36 @@ export function createCommands(store: Store) {
     /** Adds a key at `time` (default: the playhead) holding the first method's orientation there. */
     addKeyframe(time: number = store.get().time): number {
       const s = scene();
-      if (s.keyframes.length >= MAX_KEYS) throw new RangeError(`a scene holds at most ${MAX_KEYS} keyframes`);
+      if (s.keyframes.length >= MAX_KEYS) throw new RangeError(t('command.tooManyKeys', { max: MAX_KEYS }));
       checkNumber(time, 'time', MAX_ABS_TIME);
-      let t = time;
-      if (s.keyframes.some((k) => k.time === t)) {
+      let at = time;
+      if (s.keyframes.some((k) => k.time === at)) {
         // On an existing key: put the new one halfway to the next (or one second after the last).
-        const i = s.keyframes.findIndex((k) => k.time === t);
+        const i = s.keyframes.findIndex((k) => k.time === at);
         const next = s.keyframes[i + 1];
-        t = next ? (t + next.time) / 2 : t + 1;
+        at = next ? (at + next.time) / 2 : at + 1;
       }
       const q = orientationAt(s, s.compare[0], time);
-      const key = keyFromQuat(t, q, s.order, s.frame);
+      const key = keyFromQuat(at, q, s.order, s.frame);
       const keys = [...s.keyframes, key].sort((a, b) => a.time - b.time);
       const index = keys.indexOf(key);
-      store.commitScene(withKeys(s, keys), { label: `Add keyframe ${index + 1}` }, { selected: index, time: t });
+      store.commitScene(withKeys(s, keys), { label: t('command.addKey', { n: index + 1 }) }, { selected: index, time: at });
       return index;
     },
 
     deleteKeyframe(index: number): void {
       const s = scene();
       keyAt(s, index);
-      if (s.keyframes.length <= MIN_KEYS) throw new RangeError(`a scene needs at least ${MIN_KEYS} keyframes`);
+      if (s.keyframes.length <= MIN_KEYS) throw new RangeError(t('command.tooFewKeys', { min: MIN_KEYS }));
       const keys = s.keyframes.filter((_, i) => i !== index);
-      store.commitScene(withKeys(s, keys), { label: `Delete keyframe ${index + 1}` }, { selected: null });
+      store.commitScene(withKeys(s, keys), { label: t('command.deleteKey', { n: index + 1 }) }, { selected: null });
     },
 
     setKeyTime(index: number, time: number): void {
       const s = scene();
       const key = keyAt(s, index);
       checkKeyTime(s, index, time);
-      store.commitScene(replaceKey(s, index, { ...key, time }), { label: `Time of keyframe ${index + 1}` });
+      store.commitScene(replaceKey(s, index, { ...key, time }), { label: t('command.keyTime', { n: index + 1 }) });
     },
 
     /** Euler angles in degrees, in the scene's order and frame; kept as entered. */
@@ -164,7 +165,7 @@ export function createCommands(store: Store) {
       const key = keyAt(s, index);
       const angles = checkDegrees3(euler, 'Euler angles', ['angle a', 'angle b', 'angle c']);
       store.commitScene(replaceKey(s, index, keyFromEuler(key.time, angles, s.order, s.frame)), {
-        label: `Euler angles of keyframe ${index + 1}`,
+        label: t('command.keyEuler', { n: index + 1 }),
       });
     },
 
@@ -174,7 +175,7 @@ export function createCommands(store: Store) {
       const key = keyAt(s, index);
       const unit = checkQuat(q, 'quaternion');
       store.commitScene(replaceKey(s, index, keyFromQuat(key.time, unit, s.order, s.frame)), {
-        label: `Quaternion of keyframe ${index + 1}`,
+        label: t('command.keyQuat', { n: index + 1 }),
       });
     },
 
@@ -183,10 +184,10 @@ export function createCommands(store: Store) {
       const key = keyAt(s, index);
       const [x, y, z] = (['x', 'y', 'z'] as const).map((c) => checkNumber(axis[c], `axis ${c}`, MAX_ABS_COMPONENT));
       checkNumber(angleDeg, 'angle', MAX_ABS_DEGREES);
-      if (x === 0 && y === 0 && z === 0) throw new RangeError('the zero vector has no direction: give the axis a non-zero component');
+      if (x === 0 && y === 0 && z === 0) throw new RangeError(t('command.zeroAxis'));
       const q = fromAxisAngle(vec3(x!, y!, z!), angleDeg * DEG);
       store.commitScene(replaceKey(s, index, keyFromQuat(key.time, normalize(q), s.order, s.frame)), {
-        label: `Axis-angle of keyframe ${index + 1}`,
+        label: t('command.keyAxisAngle', { n: index + 1 }),
       });
     },
 

@@ -3,6 +3,7 @@
 // store beside the scene and outside the undo history: undoing a key edit never brings an
 // answered question back, and answering never adds an undo step. The task's rules (what a
 // submission does) are src/lessons/session.ts; this module only says what the slice holds.
+import { t } from '../i18n';
 import type { Scene } from './scene';
 
 /** 'asking' while the question is open (nothing on screen may answer it), 'answered' after the verdict. */
@@ -122,5 +123,5 @@ export function betweenKeysHeld(session: LessonSession, scene: Scene, time: numb
   return isWithheld(session, 'interpolation') && !scene.keyframes.some((k) => k.time === time);
 }
 
-/** The placeholder a panel shows in place of a withheld value. */
-export const WITHHELD_TEXT = 'predict first';
+/** The placeholder a panel shows in place of a withheld value (in the page's language, chosen before this module loads). */
+export const WITHHELD_TEXT = t('withheld.text');

@@ -6,6 +6,7 @@
 // slice beside the scene, outside the history. Listeners run after a change, never inside it:
 // a listener that changes the store queues that change's notification until every listener
 // has seen the first one, so all listeners see the states in the order they happened.
+import { t } from '../i18n';
 import { emptySession, type LessonSession } from './lessonSession';
 import { defaultScene, keyRange, type Scene } from './scene';
 
@@ -69,7 +70,7 @@ export function clampTime(scene: Scene, time: number): number {
   return Math.min(end, Math.max(start, time));
 }
 
-interface HistoryEntry {
+export interface HistoryEntry {
   readonly scene: Scene;
   readonly label: string;
 }
@@ -164,6 +165,17 @@ export class Store {
     this.set(next);
   }
 
+  /** The undo and redo steps, oldest first (handed over when the page reloads in another language). */
+  steps(): { readonly past: readonly HistoryEntry[]; readonly future: readonly HistoryEntry[] } {
+    return { past: [...this.past], future: [...this.future] };
+  }
+
+  /** Puts back the undo and redo steps `history` gave (at start-up, before anything changed). */
+  restoreHistory(past: readonly HistoryEntry[], future: readonly HistoryEntry[]): void {
+    this.past.splice(0, this.past.length, ...past.slice(-HISTORY_LIMIT));
+    this.future.splice(0, this.future.length, ...future.slice(-HISTORY_LIMIT));
+  }
+
   canUndo(): boolean {
     return this.past.length > 0;
   }
@@ -185,7 +197,7 @@ export class Store {
     if (!entry) return false;
     this.future.push({ scene: this.state.scene, label: entry.label });
     this.gesture = null;
-    this.restore(entry.scene, `Undone: ${entry.label}`);
+    this.restore(entry.scene, t('history.undone', { label: entry.label }));
     return true;
   }
 
@@ -194,7 +206,7 @@ export class Store {
     if (!entry) return false;
     this.past.push({ scene: this.state.scene, label: entry.label });
     this.gesture = null;
-    this.restore(entry.scene, `Redone: ${entry.label}`);
+    this.restore(entry.scene, t('history.redone', { label: entry.label }));
     return true;
   }
 

@@ -11,6 +11,8 @@
 // itself is validated by applySceneInput, the one place outside input is checked. Pure: the
 // page's address bar is kept in step by src/app/urlSync.ts.
 import { exactNumber as num } from './exactNumber';
+import { LANG_TAG } from './langTag';
+export { langFromHash, withLang } from './langTag';
 import { defaultScene, toRadians, type Scene } from './scene';
 import { angleBetween, fromEuler } from '../math';
 import { applySceneInput, checkDegrees3, checkFrame, checkOrder, checkQuat, SAME_ROTATION_RAD, type SceneInput, type SessionInput } from './sceneInput';
@@ -19,7 +21,7 @@ export const HASH_VERSION = 1;
 /** Longer hashes are not ours: MAX_KEYS (256) keys with full-precision numbers need about 32 000 characters. */
 export const MAX_HASH_LENGTH = 64_000;
 
-const FIELDS = ['v', 'order', 'frame', 'compare', 'path', 'time', 'lesson', 'seed', 'keys'] as const;
+const FIELDS = ['v', 'order', 'frame', 'compare', 'path', 'time', 'lesson', 'seed', 'keys', 'lang'] as const;
 type Field = (typeof FIELDS)[number];
 const NUMBER = /^-?(?:\d+\.?\d*|\.\d+)(?:e[+-]?\d+)?$/;
 
@@ -29,7 +31,7 @@ export interface LinkSession {
   readonly seed: number;
 }
 
-export function encodeScene(scene: Scene, time: number, session: LinkSession = { lesson: '', seed: 0 }): string {
+export function encodeScene(scene: Scene, time: number, session: LinkSession = { lesson: '', seed: 0 }, lang = ''): string {
   const keys = scene.keyframes
     .map((k) => `${num(k.time)}:${k.euler.map(num).join(',')}:${[k.q.w, k.q.x, k.q.y, k.q.z].map(num).join(',')}`)
     .join(';');
@@ -44,12 +46,16 @@ export function encodeScene(scene: Scene, time: number, session: LinkSession = {
     ['seed', String(session.seed)],
     ['keys', keys],
   ];
+  if (lang !== '') parts.push(['lang', lang]);
   return parts.map(([name, value]) => `${name}=${value}`).join('&');
 }
 
-/** The hash of the whole state a link carries: the scene, the playhead, the open lesson and its question's seed. */
-export function stateHash(state: { readonly scene: Scene; readonly time: number; readonly session: { readonly lesson: string; readonly linkSeed: number } }): string {
-  return encodeScene(state.scene, state.time, { lesson: state.session.lesson, seed: state.session.linkSeed });
+/** The hash of the whole state a link carries: the scene, the playhead, the open lesson and its question's seed, and the language (`lang`). */
+export function stateHash(
+  state: { readonly scene: Scene; readonly time: number; readonly session: { readonly lesson: string; readonly linkSeed: number } },
+  lang = '',
+): string {
+  return encodeScene(state.scene, state.time, { lesson: state.session.lesson, seed: state.session.linkSeed }, lang);
 }
 
 export type HashResult = { ok: true; input: SceneInput } | { ok: false; error: string };
@@ -106,6 +112,8 @@ export function decodeHash(hash: string): HashResult {
       if (!/^\d{1,10}$/.test(seed)) throw new HashError(`seed is not a whole number: “${seed.slice(0, 30)}”`);
       input.seed = Number(seed);
     }
+    const lang = values.get('lang');
+    if (lang !== undefined && !LANG_TAG.test(lang)) throw new HashError(`lang is not a language tag: “${lang.slice(0, 30)}”`);
     const keys = values.get('keys');
     if (keys === undefined) throw new HashError('the link has no keyframes');
     input.keyframes = keys.split(';').map((key, i) => {

@@ -1,17 +1,20 @@
 // Numbers as the app writes them, in prose, in TeX and in input fields. One place, so a value
-// reads the same in a lesson, a readout, a view's label and an aria-label.
+// reads the same in a lesson, a readout, a view's label and an aria-label. Numbers follow the
+// page's locale (src/i18n): "0.50" in English, "0,50" in Spanish; a list of them is separated by
+// a semicolon where the comma is the decimal mark.
+import { decimalMark, formatDecimal, listSeparator, t } from '../i18n';
 import type { Mat3, Quat, Vec3 } from '../math';
 
-/** For prose and labels: fixed digits, a true minus sign "−", never "−0". */
+/** For prose and labels: fixed digits in the locale's way, a true minus sign "−", never "−0". */
 export function fmt(value: number, digits = 2): string {
-  const text = value.toFixed(digits);
-  return Number(text) === 0 ? (0).toFixed(digits) : text.replace('-', '−');
+  return formatDecimal(value, digits);
 }
 
-/** For TeX: fixed digits, an ASCII minus (TeX sets it as a minus), never "-0". */
+/** For TeX: fixed digits, an ASCII minus (TeX sets it as a minus), never "-0"; a decimal comma as {,} (no space after it). */
 export function texNum(value: number, digits = 3): string {
   const text = value.toFixed(digits);
-  return Number(text) === 0 ? (0).toFixed(digits) : text;
+  const plain = Number(text) === 0 ? (0).toFixed(digits) : text;
+  return decimalMark() === ',' ? plain.replace('.', '{,}') : plain;
 }
 
 /** For TeX sums: "+ 0.500" or "- 0.500", so terms line up. */
@@ -24,20 +27,26 @@ export function texSigned(value: number, digits: number): string {
 export function fieldNumber(value: number, digits: number, trim = true): string {
   const text = value.toFixed(digits);
   const trimmed = trim && text.includes('.') ? text.replace(/\.?0+$/, '') : text;
-  return /^-0(\.0*)?$/.test(trimmed) ? trimmed.slice(1) : trimmed;
+  const plain = /^-0(\.0*)?$/.test(trimmed) ? trimmed.slice(1) : trimmed;
+  return decimalMark() === ',' ? plain.replace('.', ',') : plain;
 }
 
-/** Seconds on the timeline: "1.50 s". */
+/** Seconds on the timeline: "1.50 s" ("1,50 s" in Spanish). */
 export function fmtSeconds(seconds: number): string {
-  return `${seconds.toFixed(2)} s`;
+  return t('units.seconds', { value: fmt(seconds, 2) });
+}
+
+/** Between the numbers of a TeX tuple: ",\ " (";\ " where the comma is the decimal mark). */
+function texSep(): string {
+  return `${listSeparator()}\\ `;
 }
 
 export function texQuat(q: Quat, digits = 3): string {
-  return `[${texNum(q.w, digits)},\\ (${texNum(q.x, digits)},\\ ${texNum(q.y, digits)},\\ ${texNum(q.z, digits)})]`;
+  return `[${texNum(q.w, digits)}${texSep()}(${texNum(q.x, digits)}${texSep()}${texNum(q.y, digits)}${texSep()}${texNum(q.z, digits)})]`;
 }
 
 export function texVec(v: Vec3, digits = 3): string {
-  return `(${texNum(v.x, digits)},\\ ${texNum(v.y, digits)},\\ ${texNum(v.z, digits)})`;
+  return `(${texNum(v.x, digits)}${texSep()}${texNum(v.y, digits)}${texSep()}${texNum(v.z, digits)})`;
 }
 
 export function texMatrix(m: Mat3, digits = 3, brackets: 'pmatrix' | 'bmatrix' = 'pmatrix'): string {
@@ -46,9 +55,11 @@ export function texMatrix(m: Mat3, digits = 3, brackets: 'pmatrix' | 'bmatrix' =
 }
 
 export function textVec(v: Vec3, digits = 2): string {
-  return `(${fmt(v.x, digits)}, ${fmt(v.y, digits)}, ${fmt(v.z, digits)})`;
+  const sep = `${listSeparator()} `;
+  return `(${fmt(v.x, digits)}${sep}${fmt(v.y, digits)}${sep}${fmt(v.z, digits)})`;
 }
 
 export function textQuat(q: Quat, digits = 3): string {
-  return `(${fmt(q.w, digits)}, ${fmt(q.x, digits)}, ${fmt(q.y, digits)}, ${fmt(q.z, digits)})`;
+  const sep = `${listSeparator()} `;
+  return `(${fmt(q.w, digits)}${sep}${fmt(q.x, digits)}${sep}${fmt(q.y, digits)}${sep}${fmt(q.z, digits)})`;
 }

@@ -3,6 +3,7 @@
 // demand (its Describe button), for the rig, the S³ view, the stage and the plots; and the
 // line said once when playback passes near gimbal lock. Pure: the views call these with
 // the state and put the words on the page. Angles in the words are DEGREES.
+import { t } from '../i18n';
 import { angleBetween, keySegment, rotate, type Method, type Quat, type Vec3 } from '../math';
 import { NEAR_LOCK_DEG } from '../model/lockSpans';
 import { angularSpeed, geodesicTotal, largestSeparation, lockSpansOf, nearestSampleIndex, pathLength, samplePath, sampleTimes } from '../model/paths';
@@ -315,26 +316,30 @@ export function plotsFull(scene: Scene, time: number): string {
 
 export type ViewName = 'rig' | 'sphere' | 'stage' | 'plots';
 
-const VIEW_NAMES: Readonly<Record<ViewName, string>> = { rig: 'the gimbal rig', sphere: 'the S³ view', stage: 'the stage', plots: 'the plots' };
-
 /** The Describe button (its visible text, its accessible name) and the region of the full description. */
 export function describeWords(view: ViewName): { text: string; label: string; region: string } {
-  const name = VIEW_NAMES[view];
-  return { text: 'Describe', label: `Describe ${name} in words`, region: `${name[4]!.toUpperCase()}${name.slice(5)} in words` };
+  return { text: t('view.describe'), label: t('view.describeLabel', { view }), region: t('view.describeRegion', { view }) };
 }
 
 /** The S³ legend's fold button. */
-export const LEGEND_TOGGLE = { text: 'Legend', label: 'Show the legend' } as const;
+export const LEGEND_TOGGLE = {
+  get text() {
+    return t('sphere.legendToggle');
+  },
+  get label() {
+    return t('sphere.legendToggleLabel');
+  },
+};
 
 /** The accessible name of the keyboard control of rig ring k: "Outer ring a, about x". */
 export function ringSliderName(rig: RigState, k: 0 | 1 | 2): string {
   const ring = rig.rings[k];
   const ringName = RING_NAMES[k];
-  return `${ringName[0]!.toUpperCase()}${ringName.slice(1)} ring ${ANGLE_NAMES[ring.angle]}, about ${AXIS_NAMES[ring.axis]}`;
+  return t('rig.ringSlider', { ring: String(k), angle: ANGLE_NAMES[ring.angle], axis: AXIS_NAMES[ring.axis] });
 }
 
 /** How to turn a ring from the keyboard (the rig's ring controls' description). */
-export const RING_KEYS_HINT = 'Arrow keys turn the ring 1°, Shift with an arrow 15°.';
+export const RING_KEYS_HINT = t('rig.ringKeys');
 
 /** At most this many runs are written out in a merged label; the rest are counted. */
 const MAX_LABEL_RUNS = 3;
@@ -354,5 +359,5 @@ export function keyRunsLabel(prefix: string, indices: readonly number[]): string
   const name = ([a, b]: [number, number]) => (a === b ? `${prefix}${a + 1}` : `${prefix}${a + 1}${b === a + 1 ? ', ' : '–'}${prefix}${b + 1}`);
   const shown = runs.slice(0, MAX_LABEL_RUNS).map(name).join(', ');
   const rest = runs.slice(MAX_LABEL_RUNS).reduce((n, [a, b]) => n + b - a + 1, 0);
-  return rest > 0 ? `${shown} and ${rest} more` : shown;
+  return rest > 0 ? t('view.moreKeys', { shown, rest }) : shown;
 }

@@ -13,15 +13,22 @@ import { ANGLE_NAMES } from '../model/rigRings';
 import { el } from '../dom/el';
 import { NumberField, refusal } from '../dom/numberField';
 import { combinationText } from '../text/rigText';
-import { fieldNumber } from '../text/format';
+import { fieldNumber, fmtSeconds } from '../text/format';
+import { listSeparator, t } from '../i18n';
 import './keyframeEditor.css';
 
 type Mode = 'euler' | 'axis' | 'quat';
 
 const MODE_LABELS: Readonly<Record<Mode, string>> = {
-  euler: 'Euler angles',
-  axis: 'Axis-angle',
-  quat: 'Quaternion',
+  get euler() {
+    return t('method.euler');
+  },
+  get axis() {
+    return t('editor.mode.axis');
+  },
+  get quat() {
+    return t('editor.mode.quat');
+  },
 };
 
 /**
@@ -90,15 +97,14 @@ function formatNorm(size: number): string {
 function lockText(scene: Scene, key: Keyframe, held: boolean): string {
   const middle = toEuler(key.q, scene.order, scene.frame).angles[1];
   const combination = lockedCombination(scene.order, middle, scene.frame) ?? 'a+c';
-  const what = held ? `one combination of a and c matters (which? ${WITHHELD_TEXT})` : `only ${combinationText(combination)} matters`;
-  return `Gimbal lock: at this b ${what}; the rig has lost a degree of freedom.`;
+  return held ? t('editor.lockHeld', { withheld: WITHHELD_TEXT }) : t('editor.lock', { combination: combinationText(combination) });
 }
 
 /** The fields that edit the selected key: time, and the orientation in three notations. */
 class KeyDetail {
   readonly element = el('section', 'ke-detail');
   readonly title = el('h2', 'ke-title');
-  readonly hint = el('p', 'ke-hint', 'Select a key in the list (click it, or focus the list and use ↑/↓) to edit its time and orientation.');
+  readonly hint = el('p', 'ke-hint', t('editor.hint'));
   readonly body = el('div', 'ke-body');
   readonly timeLabel = span('', '');
   readonly timeField: NumberField;
@@ -120,21 +126,21 @@ class KeyDetail {
       id: 'ke-time', label: [this.timeLabel], unit: 's', digits: DIGITS.time, trim: true, onCommit: () => editor.commitTime(),
     });
     this.eulerFields = ANGLE_NAMES.map((name, i) => new NumberField({
-      id: `ke-euler-${i}`, label: [span('ke-greek', name), span('ke-about', ' about '), this.eulerLabels[i]!],
+      id: `ke-euler-${i}`, label: [span('ke-greek', name), span('ke-about', ` ${t('editor.about')} `), this.eulerLabels[i]!],
       unit: '°', digits: DIGITS.euler, trim: true, onCommit: (f) => editor.commitEuler(f),
     }));
     this.axisFields = [
       ...(['x', 'y', 'z'] as const).map((c) => new NumberField({
-        id: `ke-axis-${c}`, label: [span('ke-about', 'axis '), span(axisClass(c), c)],
+        id: `ke-axis-${c}`, label: [span('ke-about', `${t('editor.axis')} `), span(axisClass(c), c)],
         unit: '', digits: DIGITS.axis, trim: false, onCommit: (f) => editor.commitAxis(f),
       })),
       new NumberField({
-        id: 'ke-angle', label: [span('ke-about', 'angle '), span('ke-greek', 'θ')],
+        id: 'ke-angle', label: [span('ke-about', `${t('editor.angle')} `), span('ke-greek', 'θ')],
         unit: '°', digits: DIGITS.angle, trim: false, onCommit: (f) => editor.commitAxis(f),
       }),
     ];
     this.quatFields = (['w', 'x', 'y', 'z'] as const).map((c) => new NumberField({
-      id: `ke-quat-${c}`, label: [span('visually-hidden', 'quaternion '), span(c === 'w' ? 'ke-greek' : axisClass(c), c)],
+      id: `ke-quat-${c}`, label: [span('visually-hidden', `${t('editor.quaternionWord')} `), span(c === 'w' ? 'ke-greek' : axisClass(c), c)],
       unit: '', digits: DIGITS.quat, trim: false, onCommit: (f) => editor.commitQuat(f),
     }));
     this.build();
@@ -147,8 +153,8 @@ class KeyDetail {
   private build(): void {
     const timeRow = el('div', 'ke-time-row');
     timeRow.append(this.timeField.wrapper);
-    const axisLegend = el('legend', undefined, 'Axis (any length) and angle θ');
-    const quatLegend = el('legend', undefined, 'Quaternion w + xi + yj + zk (normalised on entry)');
+    const axisLegend = el('legend', undefined, t('editor.axisLegend'));
+    const quatLegend = el('legend', undefined, t('editor.quatLegend'));
     this.axisNote.setAttribute('aria-live', 'polite');
     this.quatNote.setAttribute('aria-live', 'polite');
     this.sets.set('euler', fieldSet('ke-set-euler', this.eulerLegend, this.eulerFields, [this.lockNote]));
@@ -166,7 +172,7 @@ class KeyDetail {
   /** Native radios, styled as a segmented control. */
   private modeSwitch(): HTMLFieldSetElement {
     const group = el('fieldset', 'ke-modes');
-    group.append(el('legend', 'visually-hidden', 'Edit the orientation as'));
+    group.append(el('legend', 'visually-hidden', t('editor.modes')));
     for (const m of ['euler', 'axis', 'quat'] as const) {
       const label = el('label', 'ke-mode');
       const radio = el('input');
@@ -197,15 +203,15 @@ class KeyDetail {
     this.hint.hidden = key !== undefined;
     this.body.hidden = key === undefined;
     if (!key || selected === null) {
-      this.title.textContent = 'Edit a key';
+      this.title.textContent = t('editor.editKey');
       return;
     }
-    this.title.textContent = `K${selected + 1} at ${fieldNumber(key.time, 3)} s`;
-    this.timeLabel.textContent = `Time of K${selected + 1}`;
+    this.title.textContent = t('editor.title', { n: selected + 1, time: fieldNumber(key.time, 3) });
+    this.timeLabel.textContent = t('editor.timeOf', { n: selected + 1 });
     this.timeField.show(key.time);
     const order = scene.order;
-    this.eulerLegend.textContent = `Degrees, ${scene.frame} ${order}, kept as entered`;
-    this.eulerModeText.textContent = `Euler ${order}`;
+    this.eulerLegend.textContent = t('editor.eulerLegend', { order: t('order.caption', { frame: scene.frame, order }) });
+    this.eulerModeText.textContent = t('editor.eulerMode', { order });
     this.eulerLabels.forEach((label, i) => {
       label.className = axisClass(order[i]!);
       label.textContent = order[i]!;
@@ -259,7 +265,7 @@ class KeyframeEditor {
     const list = this.list;
     list.id = 'ke-list';
     list.setAttribute('role', 'listbox');
-    list.setAttribute('aria-label', 'Keyframes');
+    list.setAttribute('aria-label', t('tabs.keys'));
     list.setAttribute('aria-describedby', this.caption.id);
     list.tabIndex = 0;
     list.addEventListener('click', (event) => {
@@ -300,7 +306,7 @@ class KeyframeEditor {
     this.addButton.type = 'button';
     const icon = span('ke-icon', '+');
     icon.setAttribute('aria-hidden', 'true');
-    this.addButton.append(icon, 'Add at playhead ', this.addTime);
+    this.addButton.append(icon, `${t('editor.add')} `, this.addTime);
     this.deleteButton.type = 'button';
     this.actionNote.id = 'ke-action-note';
     this.actionNote.setAttribute('aria-live', 'polite');
@@ -376,7 +382,7 @@ class KeyframeEditor {
     const { axis, angle } = toAxisAngle(key.q);
     const shown = [axis.x, axis.y, axis.z, (angle * 180) / Math.PI].map((v) => fieldNumber(v, DIGITS.axis));
     const typed = entered.map((v) => fieldNumber(v, DIGITS.axis));
-    return shown.every((s, i) => s === typed[i]) ? '' : 'Shown as the same rotation with a unit axis and θ between 0° and 180°.';
+    return shown.every((s, i) => s === typed[i]) ? '' : t('editor.axisShown');
   }
 
   // ---- list and actions --------------------------------------------------------------------
@@ -401,7 +407,7 @@ class KeyframeEditor {
   private deleteSelected(): void {
     this.runAction(() => {
       const { selected } = this.store.get();
-      if (selected === null) throw new RangeError('select a key first, then delete it');
+      if (selected === null) throw new RangeError(t('editor.selectFirst'));
       this.commands.deleteKeyframe(selected);
       this.selectKey(Math.min(selected, this.store.get().scene.keyframes.length - 1));
     });
@@ -412,10 +418,10 @@ class KeyframeEditor {
   private renderList(state: AppState): void {
     const { scene, selected } = state;
     const order = scene.order;
-    this.caption.textContent = `${scene.keyframes.length} keys (${MIN_KEYS}–${MAX_KEYS}). Euler angles in degrees, as entered, ${scene.frame} ${order}.`;
+    this.caption.textContent = t('editor.caption', { count: scene.keyframes.length, min: MIN_KEYS, max: MAX_KEYS, order: t('order.caption', { frame: scene.frame, order }) });
     this.columns.replaceChildren(
-      span('ke-k', 'Key'),
-      span('ke-t', 'Time (s)'),
+      span('ke-k', t('editor.key')),
+      span('ke-t', t('editor.time')),
       ...ANGLE_NAMES.map((name, i) => {
         const head = span('ke-a', '');
         head.append(span('ke-greek', name), ' ', span(axisClass(order[i]!), order[i]!));
@@ -438,12 +444,12 @@ class KeyframeEditor {
     const angles = key.euler.map((v) => (held && key.derived ? '?' : fieldNumber(v, 1, false)));
     option.setAttribute(
       'aria-label',
-      `K${i + 1}, ${fieldNumber(key.time, 2, false)} s, ${angles.map((v, j) => `${ANGLE_NAMES[j]} ${v}°`).join(', ')}${locked ? ', gimbal lock' : ''}`,
+      t('editor.option', { n: i + 1, time: fieldNumber(key.time, 2, false), angles: angles.map((v, j) => `${ANGLE_NAMES[j]} ${v}°`).join(`${listSeparator()} `), locked: locked ? 'yes' : 'no' }),
     );
     option.append(span('ke-k', `K${i + 1}`), span('ke-t', fieldNumber(key.time, 2, false)), ...angles.map((v) => span('ke-a', v)));
     if (locked) {
-      const badge = span('ke-badge', 'lock');
-      badge.title = 'Gimbal lock: one degree of freedom lost';
+      const badge = span('ke-badge', t('editor.badge'));
+      badge.title = t('editor.badgeTitle');
       option.append(badge);
     }
     return option;
@@ -451,14 +457,14 @@ class KeyframeEditor {
 
   private renderActions(state: AppState): void {
     const count = state.scene.keyframes.length;
-    this.addTime.textContent = `(${state.time.toFixed(2)} s)`;
+    this.addTime.textContent = `(${fmtSeconds(state.time)})`;
     const addBlocked = count >= MAX_KEYS;
     this.addButton.setAttribute('aria-disabled', String(addBlocked));
     const deleteReason =
-      count <= MIN_KEYS ? `A scene needs at least ${MIN_KEYS} keys, so none can be deleted.` : state.selected === null ? 'Select a key to delete it.' : '';
+      count <= MIN_KEYS ? t('editor.cannotDelete', { min: MIN_KEYS }) : state.selected === null ? t('editor.selectToDelete') : '';
     this.deleteButton.setAttribute('aria-disabled', String(deleteReason !== ''));
-    this.deleteButton.textContent = state.selected === null ? 'Delete key' : `Delete K${state.selected + 1}`;
-    const reasons = [addBlocked ? `A scene holds at most ${MAX_KEYS} keys.` : '', count <= MIN_KEYS ? deleteReason : ''].filter(Boolean);
+    this.deleteButton.textContent = state.selected === null ? t('editor.deleteKey') : t('editor.deleteK', { n: state.selected + 1 });
+    const reasons = [addBlocked ? t('editor.tooMany', { max: MAX_KEYS }) : '', count <= MIN_KEYS ? deleteReason : ''].filter(Boolean);
     this.actionNote.classList.toggle('field-error', this.actionError !== '');
     this.actionNote.textContent = this.actionError || reasons.join(' ');
   }

@@ -4,6 +4,7 @@
 // (src/model/lessonSession.ts); what the student does goes through the lesson commands
 // (src/lessons/sessionCommands.ts). Opening a lesson applies its preset, one undo step; the
 // scene the student had is kept in the session as "my scene", one button away.
+import { t } from '../i18n';
 import { LESSONS, lessonById, lessonIndex } from '../lessons/catalogue';
 import { button, el, setText } from '../dom/el';
 import { fitFormulas, forgetFormulas, renderBlocks, type PlacedWidget } from '../lessons/text';
@@ -132,7 +133,7 @@ class LessonPanel implements LessonController {
   private readonly progressLine = el('p', 'lesson-progress');
   private stepButtons: HTMLButtonElement[] = [];
   private backButton: HTMLButtonElement | null = null;
-  private readonly afterCheck = button('Take the after-check', () => this.deps.offerCheck?.(), { className: 'lesson-offer-check' });
+  private readonly afterCheck = button(t('lesson.afterCheck'), () => this.deps.offerCheck?.(), { className: 'lesson-offer-check' });
   private readonly nav: LessonNav;
   private readonly card: TaskCard;
   readonly commands: LessonCommands;
@@ -145,9 +146,9 @@ class LessonPanel implements LessonController {
     this.nav = new LessonNav(deps.nav, progress, (id) => this.open(id));
     this.card = new TaskCard(store, this.commands, progress);
     deps.panel.replaceChildren(this.article);
-    const reset = button('Reset progress', () => {
+    const reset = button(t('lesson.resetProgress'), () => {
       progress.reset();
-      commands.notify('Lesson progress reset');
+      commands.notify(t('lesson.progressReset'));
     });
     this.footer.append(this.progressLine, this.afterCheck, reset);
     progress.subscribe(() => {
@@ -199,7 +200,7 @@ class LessonPanel implements LessonController {
 
   private renderProgress(): void {
     const done = this.completed().length;
-    setText(this.progressLine, `${done} of ${LESSONS.length} lessons done (kept in this browser).`);
+    setText(this.progressLine, t('lesson.progress', { done, total: LESSONS.length }));
     // After the last lesson: the concept check again, to see what was learned.
     this.afterCheck.hidden = done < LESSONS.length || !this.deps.offerCheck;
   }
@@ -207,14 +208,14 @@ class LessonPanel implements LessonController {
   private intro(): void {
     const intro = el('div', 'lesson-intro');
     intro.append(
-      el('h2', undefined, 'Lessons'),
-      el('p', undefined, `${LESSONS.length} short lessons follow the lecture "Animation and Quaternions", from keyframes to SQUAD. Each switches the views to a scene of its own and asks questions with fresh numbers: predict, press Check, and the app shows what happens and why. Pick one in the header, or start with the first.`),
-      button(`Start lesson 1: ${LESSONS[0]!.title}`, () => this.open(LESSONS[0]!.id), { className: 'lesson-start' }),
+      el('h2', undefined, t('page.lessonsNav')),
+      el('p', undefined, t('lesson.intro', { count: LESSONS.length })),
+      button(t('lesson.start', { title: LESSONS[0]!.title }), () => this.open(LESSONS[0]!.id), { className: 'lesson-start' }),
     );
     if (this.deps.offerCheck) {
       intro.append(
-        el('p', undefined, 'Before you start, you may take a short concept check (16 predictions, no grades): after the lessons, a second one shows what you learned. Skip it if you like.'),
-        button('Take the concept check first', () => this.deps.offerCheck?.(), { className: 'lesson-offer-check' }),
+        el('p', undefined, t('lesson.checkOffer')),
+        button(t('lesson.checkFirst'), () => this.deps.offerCheck?.(), { className: 'lesson-offer-check' }),
       );
     }
     this.article.replaceChildren(intro, this.footer);
@@ -224,7 +225,7 @@ class LessonPanel implements LessonController {
   private stepsSection(lesson: Lesson): HTMLElement {
     const steps = el('section', 'lesson-steps');
     steps.setAttribute('aria-labelledby', 'lesson-steps-title');
-    const title = el('h3', undefined, 'Steps');
+    const title = el('h3', undefined, t('lesson.steps'));
     title.id = 'lesson-steps-title';
     const ol = el('ol');
     this.stepButtons = lesson.steps.map((s, i) => {
@@ -251,18 +252,18 @@ class LessonPanel implements LessonController {
     const title = el('h2', 'lesson-title', lesson.title);
     title.id = 'lesson-title';
     // The idea comes first; a teacher (or a student coming back) can go straight to the task.
-    const toTask = button('Go to the task', () => {
+    const toTask = button(t('lesson.toTask'), () => {
       this.card.element.scrollIntoView({ block: 'start', behavior: matchMedia('(prefers-reduced-motion: reduce)').matches ? 'auto' : 'smooth' });
       this.card.focusFirst();
     }, { className: 'lesson-to-task' });
-    head.append(el('p', 'lesson-kicker', `Lesson ${lessonIndex(lesson.id) + 1} of ${LESSONS.length} · ${lesson.slides}`), title, toTask);
+    head.append(el('p', 'lesson-kicker', t('lesson.kicker', { n: lessonIndex(lesson.id) + 1, total: LESSONS.length, slides: lesson.slides })), title, toTask);
     const body = el('div', 'lesson-body');
     const { fragment, widgets } = renderBlocks(lesson.text, { commands: this.deps.commands });
-    body.append(el('h3', 'lesson-text-title', 'The idea'), fragment);
+    body.append(el('h3', 'lesson-text-title', t('lesson.idea')), fragment);
     this.widgets = widgets;
     const actions = el('div', 'lesson-actions');
-    this.backButton = button('Back to my scene', () => this.commands.backToMyScene());
-    actions.append(this.backButton, button('Restart this lesson', () => this.commands.restart(lesson.id)));
+    this.backButton = button(t('lesson.back'), () => this.commands.backToMyScene());
+    actions.append(this.backButton, button(t('lesson.restart'), () => this.commands.restart(lesson.id)));
     // Teaching order: the idea and its figures first, then the task that asks about it.
     this.article.replaceChildren(head, body, this.card.element, this.stepsSection(lesson), actions, this.footer);
     const state = this.deps.store.get();
@@ -295,7 +296,7 @@ class LessonPanel implements LessonController {
       element.classList.toggle('is-held', held);
       let note = element.querySelector<HTMLElement>(':scope > .widget-held-note');
       if (held && !note) {
-        note = el('p', 'widget-held-note', `This figure works out what the question asks: ${WITHHELD_TEXT}, then press Check and it shows it.`);
+        note = el('p', 'widget-held-note', t('lesson.figureHeld', { withheld: WITHHELD_TEXT }));
         element.prepend(note);
       }
       if (note) note.hidden = !held;

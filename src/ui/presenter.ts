@@ -4,6 +4,7 @@
 // lesson, and Escape leaves. "Full screen" asks the browser, which may refuse. The lesson's
 // task can stand beside the views ("Task", on by default on wide screens), so a class can
 // predict before the teacher presses Check.
+import { t } from '../i18n';
 import { LESSONS } from '../lessons/catalogue';
 import { button, el, setText } from '../dom/el';
 import type { Commands } from '../model/commands';
@@ -36,15 +37,15 @@ export interface PresenterDeps {
 function presenterBar(lessons: LessonController, leave: () => void, toggleFullScreen: () => void) {
   const bar = el('div', 'presenter-bar');
   bar.setAttribute('role', 'group');
-  bar.setAttribute('aria-label', 'Presenter controls');
-  const previous = button('◀ Previous', () => lessons.go(-1), { className: 'presenter-prev' });
+  bar.setAttribute('aria-label', t('presenter.controls'));
+  const previous = button(t('presenter.previous'), () => lessons.go(-1), { className: 'presenter-prev' });
   previous.setAttribute('aria-keyshortcuts', 'PageUp ArrowLeft');
-  const next = button('Next ▶', () => lessons.go(1), { className: 'presenter-next' });
+  const next = button(t('presenter.next'), () => lessons.go(1), { className: 'presenter-next' });
   next.setAttribute('aria-keyshortcuts', 'PageDown ArrowRight');
   const where = el('p', 'presenter-where');
-  const fullScreen = button('Full screen', toggleFullScreen, { className: 'presenter-fullscreen', pressed: false });
+  const fullScreen = button(t('presenter.fullScreen'), toggleFullScreen, { className: 'presenter-fullscreen', pressed: false });
   // Short on screen, so the lesson's title fits; the full name for assistive technology.
-  const leaveButton = button('Leave', leave, { className: 'presenter-leave', label: 'Leave presenter mode' });
+  const leaveButton = button(t('presenter.leave'), leave, { className: 'presenter-leave', label: t('presenter.leaveLabel') });
   leaveButton.setAttribute('aria-keyshortcuts', 'Escape');
   bar.append(previous, where, next, taskToggle(lessons), fullScreen, leaveButton);
   bar.hidden = true;
@@ -55,11 +56,11 @@ function presenterBar(lessons: LessonController, leave: () => void, toggleFullSc
 function taskToggle(lessons: LessonController): HTMLButtonElement {
   const root = document.documentElement;
   let shown = window.innerWidth >= TASK_COLUMN_MIN_WIDTH_PX;
-  const toggle = button('Task', () => {
+  const toggle = button(t('presenter.task'), () => {
     shown = !shown;
     render();
     if (shown) lessons.showPanel();
-  }, { className: 'presenter-task-toggle', label: 'Show the lesson\'s task beside the views' });
+  }, { className: 'presenter-task-toggle', label: t('presenter.taskLabel') });
   const render = () => {
     root.classList.toggle(PRESENTER_TASK_CLASS, shown);
     toggle.setAttribute('aria-pressed', String(shown));
@@ -73,10 +74,10 @@ async function toggleFullScreen(root: HTMLElement, commands: Commands): Promise<
   try {
     if (document.fullscreenElement) await document.exitFullscreen();
     else if (root.requestFullscreen) await root.requestFullscreen();
-    else commands.notify('This browser has no full-screen mode; use its own (often F11).');
+    else commands.notify(t('presenter.noFullScreen'));
   } catch {
     // The browser said no (no user gesture, a policy, an iframe).
-    commands.notify('The browser did not allow full screen; its own full-screen key (often F11) works too.');
+    commands.notify(t('presenter.fullScreenRefused'));
   }
 }
 
@@ -117,8 +118,8 @@ function listenForKeys(store: Store, lessons: LessonController, setPresenter: (o
 export function mountPresenter({ store, commands, lessons, actions, header, app }: PresenterDeps): void {
   const root = document.documentElement;
   const setPresenter = (on: boolean) => commands.setView({ presenter: on });
-  const toggle = button('Presenter mode', () => setPresenter(!store.get().view.presenter), {
-    className: 'presenter-toggle', pressed: false, title: 'Presenter mode (P)',
+  const toggle = button(t('presenter.mode'), () => setPresenter(!store.get().view.presenter), {
+    className: 'presenter-toggle', pressed: false, title: t('presenter.modeTitle'),
   });
   toggle.setAttribute('aria-keyshortcuts', 'P');
   // First among the header's actions (the others mount before the lessons load).
@@ -131,7 +132,7 @@ export function mountPresenter({ store, commands, lessons, actions, header, app 
   app.prepend(caption);
   document.addEventListener('fullscreenchange', () => {
     fullScreen.setAttribute('aria-pressed', String(document.fullscreenElement !== null));
-    setText(fullScreen, document.fullscreenElement ? 'Exit full screen' : 'Full screen');
+    setText(fullScreen, document.fullscreenElement ? t('presenter.exitFullScreen') : t('presenter.fullScreen'));
   });
 
   const renderCaption = (at: LessonPosition) => {
@@ -139,15 +140,15 @@ export function mountPresenter({ store, commands, lessons, actions, header, app 
     root.dataset.presenterViews = views.join(' ');
     root.dataset.presenterCount = String(views.length);
     if (!at.lesson) {
-      setText(where, 'No lesson open');
-      setText(caption, 'Press Next (or Page Down) to start lesson 1.');
+      setText(where, t('presenter.noLesson'));
+      setText(caption, t('presenter.startHint'));
       previous.disabled = true;
       next.disabled = false;
       return;
     }
     const stepCount = at.lesson.steps.length;
     setText(where, `${at.index + 1}/${LESSONS.length} ${at.lesson.title}`);
-    setText(caption, `Step ${at.step + 1} of ${stepCount}: ${at.lesson.steps[at.step]?.caption ?? ''}`);
+    setText(caption, t('presenter.step', { n: at.step + 1, total: stepCount, caption: at.lesson.steps[at.step]?.caption ?? '' }));
     previous.disabled = at.index === 0 && at.step === 0;
     next.disabled = at.index === LESSONS.length - 1 && at.step === stepCount - 1;
   };

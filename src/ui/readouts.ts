@@ -6,6 +6,7 @@
 // the panel is scaled down to fit, down to MIN_FIT; past that it scrolls, with a cue.
 import { typeset as typesetTex } from '../dom/tex';
 import './readouts.css';
+import { listSeparator, t } from '../i18n';
 import { toAxisAngle, toMatrix, type Method, type Quat } from '../math';
 import { combinationText } from '../text/rigText';
 import { texMatrix, texNum, texSigned } from '../text/format';
@@ -34,8 +35,9 @@ export function quatTex(q: Quat): string {
 
 export function axisAngleTex(q: Quat): string {
   const { axis, angle } = toAxisAngle(q);
-  if (angle < NO_ROTATION) return `\\theta = 0^\\circ\\ \\text{(no rotation, any axis)}`;
-  return `\\theta = ${texNum(angle / DEG, 1)}^\\circ,\\ \\mathbf{n} = (${[axis.x, axis.y, axis.z].map((v) => texNum(v, 3)).join(',\\ ')})`;
+  if (angle < NO_ROTATION) return `\\theta = 0^\\circ\\ \\text{(${t('readouts.noRotation')})}`;
+  const sep = `${listSeparator()}\\ `;
+  return `\\theta = ${texNum(angle / DEG, 1)}^\\circ${sep}\\mathbf{n} = (${[axis.x, axis.y, axis.z].map((v) => texNum(v, 3)).join(sep)})`;
 }
 
 /** What a readout shows in place of a value the open question asks for. */
@@ -76,13 +78,13 @@ function makeBlock(slot: 0 | 1, idPrefix: string): MethodBlock {
     list.append(dt, dd);
     return { dt, dd };
   };
-  const euler = row('Euler angles');
+  const euler = row(t('method.euler'));
   const lockNote = document.createElement('span');
   lockNote.className = 'readout-lock';
   euler.dt.append(' ', lockNote);
-  const quat = row('Quaternion (w, x, y, z)');
-  const axis = row('Axis–angle');
-  const matrix = row('Rotation matrix (v′ = M v)');
+  const quat = row(t('readouts.quaternion'));
+  const axis = row(t('readouts.axisAngle'));
+  const matrix = row(t('readouts.matrix'));
   section.append(heading, list);
   return {
     section,
@@ -141,12 +143,12 @@ function renderBlock(block: MethodBlock, slot: 0 | 1, scene: Scene, time: number
   }
   const q = orientationAt(scene, method, time);
   const euler = eulerOf(scene, method, time);
-  block.eulerLabel.firstChild!.textContent = `Euler angles, ${scene.frame} ${scene.order}`;
+  block.eulerLabel.firstChild!.textContent = t('readouts.eulerOrder', { order: t('order.caption', { frame: scene.frame, order: scene.order }) });
   const combination = lockMeasure([euler.angles[0] * DEG, euler.angles[1] * DEG, euler.angles[2] * DEG], scene.order, scene.frame).combination;
   // While a lesson's question asks for one of these, it is held back until the answer is checked.
   const between = betweenKeysHeld(session, scene, time);
   const held = (fact: Parameters<typeof isWithheld>[1]) => between || isWithheld(session, fact);
-  const lockText = held('lock-combination') ? `(gimbal lock: ${WITHHELD_TEXT})` : `(gimbal lock: only ${combinationText(combination)} is determined)`;
+  const lockText = held('lock-combination') ? t('readouts.lockHeld', { withheld: WITHHELD_TEXT }) : t('readouts.lock', { combination: combinationText(combination) });
   block.lockNote.textContent = euler.locked ? lockText : '';
   typeset(block.formulas.euler, held('euler-angles') || (euler.locked && held('lock-combination')) ? WITHHELD_TEX : eulerTex(euler.angles));
   typeset(block.formulas.quat, held('quaternion') ? WITHHELD_TEX : quatTex(q));
@@ -164,7 +166,7 @@ export interface ReadoutOptions {
 
 /** Mounts the readouts into `panel`; they are typeset only while their tab panel is shown. */
 export function mountReadouts(panel: HTMLElement, store: Store, options: ReadoutOptions = {}): void {
-  const { slots = [0, 1], idPrefix = 'readout', title: titleText = 'Readouts at the playhead' } = options;
+  const { slots = [0, 1], idPrefix = 'readout', title: titleText = t('readouts.title') } = options;
   const root = document.createElement('div');
   root.className = 'readouts';
   const title = document.createElement(slots.length > 1 ? 'h2' : 'h3');
@@ -172,7 +174,7 @@ export function mountReadouts(panel: HTMLElement, store: Store, options: Readout
   title.textContent = titleText;
   const note = document.createElement('p');
   note.className = 'field-notice';
-  note.textContent = 'Hamilton quaternions, scalar first; active rotations v′ = q v q⁻¹; matrices act on column vectors.';
+  note.textContent = t('readouts.conventions');
   const blocks = slots.map((slot) => ({ slot, block: makeBlock(slot, idPrefix) }));
   root.append(title, note, ...blocks.map((b) => b.block.section));
   panel.append(root);

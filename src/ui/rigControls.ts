@@ -2,6 +2,7 @@
 // the lock gauge, the lock message and the "try to turn about the lost axis" action.
 // Changes go through commands only (commands.setRigAngle picks the keyframe being edited).
 import './rig.css';
+import { t } from '../i18n';
 import { EULER_ORDERS, isProperEuler, type EulerFrame, type EulerOrder } from '../math';
 import type { Commands } from '../model/commands';
 import { angleRange, fitAngle } from '../model/angleRange';
@@ -14,7 +15,7 @@ import type { AppState, GestureId, Store } from '../model/store';
 import { isWithheld, rigAnglesHeld, WITHHELD_TEXT } from '../model/lessonSession';
 import { el } from '../dom/el';
 import { parseNumber, refusal } from '../dom/numberField';
-import { fmt } from '../text/format';
+import { fieldNumber, fmt } from '../text/format';
 import { formatSpan, lockedRingsText, lockMessage, lostAxisTurnText, orderChangeText, ringRoles, singularText } from '../text/rigText';
 import { AXIS_CSS } from '../theme';
 import { mountReadouts } from './readouts';
@@ -149,7 +150,7 @@ class AngleControl {
   }
 
   private commitField(): void {
-    const parsed = parseNumber(this.field.value, { unit: '°', empty: 'Enter an angle in degrees, for example 45.' });
+    const parsed = parseNumber(this.field.value, { unit: '°', empty: t('rig.enterAngle') });
     if (!parsed.ok) {
       this.error.textContent = parsed.error;
       this.field.setAttribute('aria-invalid', 'true');
@@ -181,14 +182,14 @@ class AngleControl {
   showOrder(rig: RigState, roles: ReturnType<typeof ringRoles>): void {
     const ringIndex = ringOfAngle(rig.rings, this.i);
     const axis = AXIS_NAMES[rig.rings[ringIndex].axis];
-    const name = `${ANGLE_NAMES[this.i]} about ${axis} (${RING_NAMES[ringIndex]} ring)`;
+    const name = t('rig.ringCaption', { angle: ANGLE_NAMES[this.i], axis, ring: String(ringIndex) });
     this.caption.textContent = name;
-    this.field.setAttribute('aria-label', `${name}, degrees`);
+    this.field.setAttribute('aria-label', t('rig.fieldLabel', { name }));
     this.row.style.setProperty('--ring-color', `var(--axis-${axis}, ${AXIS_CSS[axis]})`);
     const range = angleRange(rig.order, this.i);
     this.slider.min = String(range.min);
     this.slider.max = String(range.max);
-    this.role.textContent = roles.rings[ringIndex] + (this.i === 1 ? ` Lock at ${singularText(rig.order)}.` : '');
+    this.role.textContent = roles.rings[ringIndex] + (this.i === 1 ? ` ${t('rig.lockAt', { singular: singularText(rig.order) })}` : '');
   }
 
   /** `held`: a lesson's open question asks for this value; the field and slider do not say it. */
@@ -199,9 +200,9 @@ class AngleControl {
     this.shown = value;
     this.held = held;
     this.slider.value = String(value);
-    this.slider.setAttribute('aria-valuetext', held ? WITHHELD_TEXT : `${fmt(value, 1)} degrees`);
+    this.slider.setAttribute('aria-valuetext', held ? WITHHELD_TEXT : t('rig.degrees', { value: fmt(value, 1) }));
     this.field.placeholder = held ? WITHHELD_TEXT : '';
-    if (!this.dirty) this.field.value = held ? '' : String(Number(value.toFixed(2)));
+    if (!this.dirty) this.field.value = held ? '' : fieldNumber(value, 2);
   }
 }
 
@@ -215,9 +216,9 @@ class OrderPicker {
 
   constructor(private readonly store: Store, private readonly commands: Commands) {
     const orderLabel = el('label', 'rig-select');
-    orderLabel.append('Euler order ', this.order);
+    orderLabel.append(`${t('rig.order')} `, this.order);
     this.order.id = 'rig-order';
-    for (const [group, proper] of [['Tait–Bryan (lock at b = ±90°)', false], ['Proper Euler (lock at b = 0° or 180°)', true]] as const) {
+    for (const [group, proper] of [[t('rig.taitBryan'), false], [t('rig.properEuler'), true]] as const) {
       const optgroup = el('optgroup');
       optgroup.label = group;
       for (const order of EULER_ORDERS.filter((o) => isProperEuler(o) === proper)) {
@@ -228,10 +229,10 @@ class OrderPicker {
       this.order.append(optgroup);
     }
     const frameLabel = el('label', 'rig-select');
-    frameLabel.append('Frame ', this.frame);
+    frameLabel.append(`${t('rig.frame')} `, this.frame);
     this.frame.id = 'rig-frame';
     for (const frame of ['intrinsic', 'extrinsic'] as const) {
-      const option = el('option', undefined, frame === 'intrinsic' ? 'intrinsic (moved axes)' : 'extrinsic (world axes)');
+      const option = el('option', undefined, t('rig.frameOption', { frame }));
       option.value = frame;
       this.frame.append(option);
     }
@@ -274,20 +275,20 @@ class LockBox {
   private readonly turnResult = el('p', 'rig-turn-result');
 
   constructor(private readonly store: Store, private readonly options: RigControlsOptions) {
-    const gaugeLabel = el('label', 'rig-gauge-label', 'How well the rings still reach every direction');
+    const gaugeLabel = el('label', 'rig-gauge-label', t('rig.gaugeLabel'));
     this.meter.id = 'rig-gauge';
     gaugeLabel.htmlFor = this.meter.id;
     Object.assign(this.meter, { min: 0, max: 1, low: 0.15, high: 0.5, optimum: 1 });
     const gaugeRow = el('div', 'rig-gauge-row');
     gaugeRow.append(this.meter, this.gaugeValue);
     this.message.setAttribute('role', 'status');
-    const turnButton = el('button', 'rig-turn', 'Try to turn about the lost axis');
+    const turnButton = el('button', 'rig-turn', t('rig.turn'));
     turnButton.type = 'button';
     turnButton.setAttribute('aria-describedby', 'rig-turn-hint');
     this.turnResult.setAttribute('aria-live', 'polite');
     const turnHint = el(
       'p', 'field-notice',
-      `Turns the body ${LOST_AXIS_TURN_DEG}° about the white arrow, the direction no single ring turns it about well, and shows what the rings must do.`,
+      t('rig.turnTitle', { degrees: LOST_AXIS_TURN_DEG }),
     );
     turnHint.id = 'rig-turn-hint';
     turnButton.addEventListener('click', () => this.turn());
@@ -306,10 +307,10 @@ class LockBox {
     const m = rig.measure;
     this.meter.value = m.span;
     this.gaugeValue.textContent = formatSpan(m.span);
-    this.meter.setAttribute('aria-valuetext', `${formatSpan(m.span)}${rig.locked ? ', gimbal locked' : ''}`);
+    this.meter.setAttribute('aria-valuetext', rig.locked ? t('rig.meterLocked', { span: formatSpan(m.span) }) : formatSpan(m.span));
     this.gaugeNote.textContent = rig.locked
-      ? 'No speed of the rings turns the body about the lost axis.'
-      : `To turn the body at 1°/s about its weakest direction, the rings must turn at ${m.rateGain < 10 ? m.rateGain.toFixed(1) : Math.round(m.rateGain)}°/s.`;
+      ? t('rig.noSpeed')
+      : t('rig.rate', { rate: m.rateGain < 10 ? fmt(m.rateGain, 1) : String(Math.round(m.rateGain)) });
     this.message.textContent = lockMessage(rig, held) ?? '';
     this.lockedRings.hidden = !rig.locked;
     this.lockedRings.textContent = rig.locked ? lockedRingsText(rig) : '';
@@ -320,13 +321,13 @@ class LockBox {
 export function mountRigControls(panel: HTMLElement, store: Store, commands: Commands, options: RigControlsOptions = {}): void {
   const root = el('section', 'rig-panel');
   root.setAttribute('aria-labelledby', 'rig-panel-title');
-  const title = el('h2', 'panel-title', 'Gimbal rig');
+  const title = el('h2', 'panel-title', t('view.rig.title'));
   title.id = 'rig-panel-title';
   const picker = new OrderPicker(store, commands);
   const editing = el('p', 'rig-editing');
   editing.id = 'rig-editing';
   const angles = el('fieldset', 'rig-angles');
-  angles.append(el('legend', undefined, 'Angles, in degrees'));
+  angles.append(el('legend', undefined, t('rig.anglesLegend')));
   const controls = ([0, 1, 2] as const).map((i) => new AngleControl(i, store, commands));
   for (const control of controls) angles.append(control.row);
   const lock = new LockBox(store, options);
@@ -334,7 +335,7 @@ export function mountRigControls(panel: HTMLElement, store: Store, commands: Com
   const readouts = el('div', 'rig-readouts');
   root.append(title, picker.row, picker.formula, picker.notice, editing, angles, lock.element, readouts);
   panel.append(root);
-  mountReadouts(readouts, store, { slots: [0], idPrefix: 'rig-readout', title: 'The rig\'s pose in other notations' });
+  mountReadouts(readouts, store, { slots: [0], idPrefix: 'rig-readout', title: t('rig.otherNotations') });
 
   let last: { scene: AppState['scene']; time: number; selected: number | null; held: boolean } | null = null;
   const render = (state: AppState, force = false) => {
@@ -349,9 +350,9 @@ export function mountRigControls(panel: HTMLElement, store: Store, commands: Com
       for (const control of controls) control.showOrder(rig, roles);
     }
     const why = state.selected !== null
-      ? 'the selected one'
-      : rigOnTarget(state) ? 'the one at the playhead' : 'the one nearest the playhead; changing an angle moves the playhead onto it';
-    editing.textContent = `Editing keyframe ${rigEditTarget(state) + 1} (${why}).`;
+      ? 'selected'
+      : rigOnTarget(state) ? 'playhead' : 'nearest';
+    editing.textContent = t('rig.editing', { n: rigEditTarget(state) + 1, why });
     const anglesHeld = rigAnglesHeld(state.session, state.scene, rig.locked, state.time);
     for (const control of controls) control.show(rig, false, anglesHeld);
     lock.show(rig, isWithheld(state.session, 'lock-combination'));

@@ -3,23 +3,19 @@
 // the render host skips them), and a button that folds the header's lessons into a menu.
 // On a desktop both are hidden and change nothing.
 import { button, el } from '../dom/el';
+import { t } from '../i18n';
 import type { ViewId } from '../lessons/types';
 import type { LessonController } from './lessonPanel';
 
-const VIEWS: readonly { id: ViewId; text: string; title: string }[] = [
-  { id: 'gimbal', text: 'Rig', title: 'Show the gimbal rig' },
-  { id: 'sphere', text: 'S³', title: 'Show the S³ projection' },
-  { id: 'stage', text: 'Stage', title: 'Show the stage' },
-  { id: 'plots', text: 'Plots', title: 'Show the plots' },
-];
+const VIEWS: readonly ViewId[] = ['gimbal', 'sphere', 'stage', 'plots'];
 
 /** The view switcher, placed before the views; opening a lesson shows its first view. */
 export function mountViewSwitcher(views: HTMLElement, lessons: LessonController): void {
   const bar = el('div', 'view-switcher');
   bar.setAttribute('role', 'group');
-  bar.setAttribute('aria-label', 'Views');
-  const buttons = VIEWS.map(({ id, text, title }) => {
-    const b = button(text, () => show(id), { pressed: false, title });
+  bar.setAttribute('aria-label', t('views.switcher'));
+  const buttons = VIEWS.map((id) => {
+    const b = button(t('views.switch', { view: id }), () => show(id), { pressed: false, title: t('views.switchTitle', { view: id }) });
     b.dataset.view = id;
     return b;
   });
@@ -43,7 +39,7 @@ export function mountViewSwitcher(views: HTMLElement, lessons: LessonController)
 
 /** A "Lessons" button that folds the lessons' navigation into a menu on a narrow header. */
 export function mountLessonsMenu(header: HTMLElement, nav: HTMLElement): void {
-  const toggle = button('Lessons', () => setOpen(!header.classList.contains('lessons-open')), {
+  const toggle = button(t('page.lessonsNav'), () => setOpen(!header.classList.contains('lessons-open')), {
     className: 'lessons-menu-toggle',
   });
   toggle.setAttribute('aria-expanded', 'false');

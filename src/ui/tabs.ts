@@ -8,6 +8,8 @@ export interface TabSpec {
 export interface Tabs {
   readonly panels: Readonly<Record<string, HTMLElement>>;
   select(id: string): void;
+  /** The id of the tab on show. */
+  current(): string;
   /**
    * Builds a panel's content when it is first shown (at once if it is showing): what is not
    * on screen costs nothing at start-up.
@@ -84,5 +86,5 @@ export function mountTabs(container: HTMLElement, specs: readonly TabSpec[], lab
     if (id === selected) mount(panels[id]!);
     else pending.set(id, mount);
   };
-  return { panels, select, whenShown, element: list };
+  return { panels, select, current: () => selected, whenShown, element: list };
 }

@@ -10,6 +10,7 @@ import type { AppState, Store } from '../model/store';
 import { isFreeForShortcut } from './keyboard';
 import { el } from '../dom/el';
 import { fmtSeconds } from '../text/format';
+import { t } from '../i18n';
 import './timeline.css';
 
 /** ←/→ move the playhead by this fraction of the key range: 30 presses cross it. */
@@ -26,24 +27,28 @@ const FALLBACK_LABEL_PX = 13;
 const SPEEDS: readonly number[] = [0.25, 0.5, 1, 2, 4];
 
 const PATH_LABELS: Readonly<Record<SlerpPath, string>> = {
-  shortest: 'shortest',
-  direct: 'direct, no flip',
+  get shortest() {
+    return t('timeline.path.shortest');
+  },
+  get direct() {
+    return t('timeline.path.direct');
+  },
 };
 
 function formatSpeed(speed: number): string {
-  return `${speed}×`;
+  return t('timeline.speedValue', { speed });
 }
 
 /** Where the playhead goes for ←/→ (a fraction of the range) or to the previous/next key. */
 function keyIndexFrom(times: readonly number[], time: number, direction: -1 | 1): number {
   if (direction < 0) {
     let index = 0;
-    times.forEach((t, i) => {
-      if (t < time - ON_KEY_S) index = i;
+    times.forEach((at, i) => {
+      if (at < time - ON_KEY_S) index = i;
     });
     return index;
   }
-  const index = times.findIndex((t) => t > time + ON_KEY_S);
+  const index = times.findIndex((at) => at > time + ON_KEY_S);
   return index < 0 ? times.length - 1 : index;
 }
 
@@ -57,10 +62,10 @@ class Timeline {
   private readonly now = el('span', 'tl-now');
   private readonly end = el('span', 'tl-end');
   private readonly loop = el('button', 'tl-button tl-loop');
-  private readonly speed = select('Speed', SPEEDS.map((s) => [String(s), formatSpeed(s)]));
-  private readonly first = select('First method', METHODS.map((m) => [m, METHOD_LABELS[m]]));
-  private readonly second = select('Second method', METHODS.map((m) => [m, METHOD_LABELS[m]]));
-  private readonly path = select('SLERP path', (['shortest', 'direct'] as const).map((p) => [p, PATH_LABELS[p]]));
+  private readonly speed = select(t('timeline.speed'), SPEEDS.map((s) => [String(s), formatSpeed(s)]));
+  private readonly first = select(t('timeline.firstMethod'), METHODS.map((m) => [m, METHOD_LABELS[m]]));
+  private readonly second = select(t('timeline.secondMethod'), METHODS.map((m) => [m, METHOD_LABELS[m]]));
+  private readonly path = select(t('timeline.path'), (['shortest', 'direct'] as const).map((p) => [p, PATH_LABELS[p]]));
 
   constructor(container: HTMLElement, private readonly store: Store, private readonly commands: Commands) {
     container.classList.add('tl');
@@ -87,8 +92,8 @@ class Timeline {
     });
     this.playIcon.setAttribute('aria-hidden', 'true');
     this.play.append(this.playIcon, this.playLabel);
-    const prev = iconButton(ICONS.prev, 'Previous key');
-    const next = iconButton(ICONS.next, 'Next key');
+    const prev = iconButton(ICONS.prev, t('timeline.previousKey'));
+    const next = iconButton(ICONS.next, t('timeline.nextKey'));
     this.play.addEventListener('click', () => this.togglePlay());
     prev.addEventListener('click', () => this.stepKey(-1));
     next.addEventListener('click', () => this.stepKey(1));
@@ -102,7 +107,7 @@ class Timeline {
     const range = this.range;
     range.type = 'range';
     range.step = 'any';
-    range.setAttribute('aria-label', 'Playhead time');
+    range.setAttribute('aria-label', t('timeline.playhead'));
     range.addEventListener('input', () => this.commands.seek(Number(range.value)));
     range.addEventListener('keydown', (event) => {
       if (event.altKey || event.ctrlKey || event.metaKey) return;
@@ -130,7 +135,7 @@ class Timeline {
     this.loop.type = 'button';
     const loopIcon = el('span', 'tl-icon', '⟲');
     loopIcon.setAttribute('aria-hidden', 'true');
-    this.loop.append(loopIcon, ' Loop');
+    this.loop.append(loopIcon, ` ${t('timeline.loop')}`);
     this.loop.addEventListener('click', () => this.commands.setLoop(!this.store.get().loop));
     this.speed.select.classList.add('tl-speed');
     this.speed.select.addEventListener('change', () => this.commands.setSpeed(Number(this.speed.select.value)));
@@ -142,15 +147,15 @@ class Timeline {
   private methods(): HTMLElement {
     const { first, second, path, commands, store } = this;
     path.label.classList.add('tl-path');
-    path.select.title = 'Shortest: flip a key to −q when that is nearer (the usual choice). Direct: no sign flip, so SLERP may take the long way round (the double cover).';
+    path.select.title = t('timeline.path.title');
     first.select.addEventListener('change', () => commands.setCompare(first.select.value as Method, store.get().scene.compare[1]));
     second.select.addEventListener('change', () => commands.setCompare(store.get().scene.compare[0], second.select.value as Method));
     path.select.addEventListener('change', () => commands.setSlerpPath(path.select.value as SlerpPath));
-    const versus = el('span', 'tl-vs', 'vs');
+    const versus = el('span', 'tl-vs', t('timeline.versus'));
     versus.setAttribute('aria-hidden', 'true');
     const methods = el('div', 'tl-methods');
     methods.setAttribute('role', 'group');
-    methods.setAttribute('aria-label', 'Compared methods');
+    methods.setAttribute('aria-label', t('timeline.comparedMethods'));
     methods.append(first.label, versus, second.label, path.label);
     return methods;
   }
@@ -220,14 +225,14 @@ class Timeline {
     this.markers.replaceChildren(
       ...scene.keyframes.map((key, i) => {
         const labelled = i % stride === 0;
-        const marker = labelled ? el('button', 'tl-marker', `K${i + 1}`) : el('button', 'tl-marker tl-marker-tick');
+        const marker = labelled ? el('button', 'tl-marker', t('key.short', { n: i + 1 })) : el('button', 'tl-marker tl-marker-tick');
         marker.type = 'button';
         // The previous/next buttons and the key list reach every key by keyboard; markers
         // are a pointer shortcut and stay out of the tab order so Tab is not 32 stops long.
         marker.tabIndex = -1;
         marker.dataset.index = String(i);
         marker.style.setProperty('--at', String(span > 0 ? (key.time - start) / span : 0));
-        marker.setAttribute('aria-label', `Go to K${i + 1} at ${fmtSeconds(key.time)}`);
+        marker.setAttribute('aria-label', t('timeline.goToKey', { n: i + 1, time: fmtSeconds(key.time) }));
         return marker;
       }),
     );
@@ -268,7 +273,7 @@ class Timeline {
     if (sceneChanged || state.time !== previous.time) this.renderTime(state);
     if (!previous || state.playing !== previous.playing) {
       this.playIcon.replaceChildren(svgIcon(state.playing ? ICONS.pause : ICONS.play));
-      this.playLabel.textContent = state.playing ? 'Pause' : 'Play';
+      this.playLabel.textContent = state.playing ? t('timeline.pause') : t('timeline.play');
       this.play.classList.toggle('tl-playing', state.playing);
     }
     if (!previous || state.loop !== previous.loop) this.loop.setAttribute('aria-pressed', String(state.loop));

@@ -3,6 +3,7 @@
 // applies instead, so typing is never undone by the scene's history.
 import type { Commands } from '../model/commands';
 import type { Store } from '../model/store';
+import { t } from '../i18n';
 import { isTextEntry } from './keyboard';
 import './undoRedo.css';
 
@@ -10,10 +11,10 @@ export function mountUndoRedo(container: HTMLElement, store: Store, commands: Co
   const group = document.createElement('div');
   group.className = 'undo-redo';
   group.setAttribute('role', 'group');
-  group.setAttribute('aria-label', 'History');
+  group.setAttribute('aria-label', t('history.group'));
 
-  const undo = makeButton('Undo', '↶');
-  const redo = makeButton('Redo', '↷');
+  const undo = makeButton(t('history.undo'), '↶');
+  const redo = makeButton(t('history.redo'), '↷');
   undo.addEventListener('click', () => commands.undo());
   redo.addEventListener('click', () => commands.redo());
   group.append(undo, redo);
@@ -22,8 +23,8 @@ export function mountUndoRedo(container: HTMLElement, store: Store, commands: Co
   const render = () => {
     const undoLabel = store.undoLabel();
     const redoLabel = store.redoLabel();
-    setEnabled(undo, store.canUndo(), undoLabel ? `Undo: ${undoLabel} (Ctrl+Z)` : 'Nothing to undo');
-    setEnabled(redo, store.canRedo(), redoLabel ? `Redo: ${redoLabel} (Ctrl+Shift+Z)` : 'Nothing to redo');
+    setEnabled(undo, store.canUndo(), undoLabel ? t('history.undoTitle', { label: undoLabel }) : t('history.nothingToUndo'));
+    setEnabled(redo, store.canRedo(), redoLabel ? t('history.redoTitle', { label: redoLabel }) : t('history.nothingToRedo'));
   };
   store.subscribe((state, previous) => {
     if (state.scene !== previous.scene) render();

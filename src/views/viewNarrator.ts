@@ -10,6 +10,7 @@
 // rebuilt only after SETTLE_MS without a change, and changed only when they differ.
 import { button, el, setText } from '../dom/el';
 import type { AppState } from '../model/store';
+import { t } from '../i18n';
 import { isWithheld, type WithheldFact } from '../model/lessonSession';
 import { describeWords, type ViewName } from '../text/viewText';
 
@@ -28,7 +29,7 @@ export interface Narration {
 }
 
 /** What a view says while the open question asks for something its description would state. */
-export const HELD_WORDS = 'This view is described after you check your answer: the open question asks for what its description would say.';
+export const HELD_WORDS = t('view.heldWords');
 
 /** The narration, or — while a lesson's open question asks for one of `holds` — the words that say it waits. */
 export function withholding(narration: Narration, holds: readonly WithheldFact[]): Narration {

@@ -11,25 +11,27 @@ const SRC = resolve(__dirname, '../../src');
 /** What each layer may import (besides itself and packages). A file at src/ is its own layer, named by its file. */
 const ALLOWED: Readonly<Record<string, readonly string[]>> = {
   math: [],
-  model: ['math'],
-  text: ['math', 'model'],
-  dom: ['text'],
-  theme: ['math'],
-  exchange: ['math', 'model', 'text', 'theme'],
-  views: ['math', 'model', 'text', 'dom', 'theme'],
-  lessons: ['math', 'model', 'text', 'dom', 'theme'],
-  app: ['math', 'model'],
-  /** The concept check's items and scoring: pure, on the math alone. */
-  check: ['math'],
-  ui: ['math', 'model', 'text', 'dom', 'theme', 'lessons', 'exchange', 'check'],
-  testApi: ['math', 'model', 'exchange', 'lessons', 'check'],
+  /** The words in every language (catalogues, the locale, numbers written and read): pure, on nothing. */
+  i18n: [],
+  model: ['i18n', 'math'],
+  text: ['i18n', 'math', 'model'],
+  dom: ['i18n', 'text'],
+  theme: ['i18n', 'math'],
+  exchange: ['i18n', 'math', 'model', 'text', 'theme'],
+  views: ['i18n', 'math', 'model', 'text', 'dom', 'theme'],
+  lessons: ['i18n', 'math', 'model', 'text', 'dom', 'theme'],
+  app: ['i18n', 'math', 'model'],
+  /** The concept check's items and scoring: pure, on the math (and its words) alone. */
+  check: ['i18n', 'math'],
+  ui: ['i18n', 'math', 'model', 'text', 'dom', 'theme', 'lessons', 'exchange', 'check'],
+  testApi: ['i18n', 'math', 'model', 'exchange', 'lessons', 'check'],
   offline: [],
-  main: ['math', 'model', 'text', 'dom', 'theme', 'exchange', 'views', 'lessons', 'app', 'ui', 'testApi', 'offline', 'check'],
+  main: ['i18n', 'math', 'model', 'text', 'dom', 'theme', 'exchange', 'views', 'lessons', 'app', 'ui', 'testApi', 'offline', 'check'],
 };
 
 /** Browser I/O and clocks: none of it in the pure layers. */
 const IMPURE = /\b(window|document|localStorage|sessionStorage|location|history|navigator|setTimeout|setInterval|requestAnimationFrame|performance|Date\.now|new Date)\b/;
-const PURE_LAYERS = ['math', 'model', 'check'];
+const PURE_LAYERS = ['math', 'model', 'check', 'i18n'];
 /** "About 80 lines": the longest a function in src/ui and src/views may be. */
 const MAX_FUNCTION_LINES = 80;
 

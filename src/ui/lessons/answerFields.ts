@@ -4,6 +4,7 @@
 import { el, setText } from '../../dom/el';
 import { ExpressionError, evaluate } from '../../lessons/expression';
 import type { AnswerField } from '../../lessons/types';
+import { t } from '../../i18n';
 
 /** Choices with more options than this are a list box; fewer are radio buttons. */
 const MAX_RADIO_OPTIONS = 4;
@@ -115,7 +116,7 @@ export function choiceControl(field: Extract<AnswerField, { kind: 'choice' }>): 
     element: set,
     read() {
       const chosen = radios.find((r) => r.checked);
-      return chosen ? { value: chosen.value } : { error: 'choose one' };
+      return chosen ? { value: chosen.value } : { error: t('task.chooseOne') };
     },
     setError: (message) => setText(error, message),
     focus: () => (radios.find((r) => r.checked) ?? radios[0])?.focus(),

@@ -13,9 +13,8 @@ import type { Answer } from '../../lessons/types';
 import type { LessonSession } from '../../model/lessonSession';
 import type { Progress } from '../../model/progress';
 import type { Store } from '../../model/store';
+import { t } from '../../i18n';
 import { answerControl, type FieldControl } from './answerFields';
-
-const HINT_LEADS = ['Look: ', 'Try: ', 'Then: '] as const;
 
 export class TaskCard {
   readonly element = el('section', 'lesson-task');
@@ -23,7 +22,7 @@ export class TaskCard {
   private readonly prompt = el('p', 'task-prompt');
   private readonly question = el('div', 'task-question');
   private readonly fields = el('div', 'task-fields');
-  private readonly check = el('button', 'task-check', 'Check');
+  private readonly check = el('button', 'task-check', t('task.check'));
   private readonly hint: HTMLButtonElement;
   private readonly next: HTMLButtonElement;
   private readonly hints = el('ol', 'task-hints');
@@ -39,14 +38,14 @@ export class TaskCard {
     private readonly lessons: LessonCommands,
     private readonly progress: Progress,
   ) {
-    this.hint = button('Hint', () => lessons.moreHints(), { className: 'task-hint' });
-    this.next = button('Next question', () => {
+    this.hint = button(t('task.hint'), () => lessons.moreHints(), { className: 'task-hint' });
+    this.next = button(t('task.next'), () => {
       lessons.nextQuestion();
       this.controls[0]?.focus();
     }, { className: 'task-next' });
     this.element.setAttribute('aria-labelledby', 'lesson-task-title');
     const head = el('div', 'task-head');
-    const title = el('h3', 'task-title', 'Your task');
+    const title = el('h3', 'task-title', t('task.title'));
     title.id = 'lesson-task-title';
     head.append(title, this.status);
     const form = el('form', 'task-form');
@@ -60,10 +59,10 @@ export class TaskCard {
       event.preventDefault();
       this.submit();
     });
-    this.hints.setAttribute('aria-label', 'Hints');
+    this.hints.setAttribute('aria-label', t('task.hints'));
     this.feedback.id = 'lesson-task-feedback';
     this.feedback.setAttribute('aria-live', 'polite');
-    this.solution.setAttribute('aria-label', 'Worked solution');
+    this.solution.setAttribute('aria-label', t('task.solution'));
     this.element.append(head, this.prompt, this.question, form, this.feedback, this.solution, this.hints);
   }
 
@@ -94,9 +93,9 @@ export class TaskCard {
     const asking = session.phase === 'asking';
     for (const c of this.controls) c.setEnabled(asking);
     this.check.hidden = !asking;
-    setText(this.check, session.verdict === 'retry' ? 'Check again' : 'Check');
+    setText(this.check, session.verdict === 'retry' ? t('task.checkAgain') : t('task.check'));
     this.next.hidden = asking;
-    setText(this.next, session.done ? 'Another question' : 'Next question');
+    setText(this.next, session.done ? t('task.another') : t('task.next'));
     setText(this.feedback, session.feedback === ASK ? '' : session.feedback);
     this.feedback.classList.toggle('is-right', session.verdict === 'right');
     this.feedback.classList.toggle('is-wrong', session.verdict === 'wrong' || session.verdict === 'retry');
@@ -118,17 +117,18 @@ export class TaskCard {
     const lesson = session && lessonById(session.lesson);
     if (!session || !lesson) return;
     const rounds = lesson.task.rounds;
-    const streak = rounds > 1 ? ` · ${session.streak} of ${rounds} right in a row` : '';
-    const before = !session.done && this.progress.isDone(lesson.id) ? ' · done before' : '';
-    const practice = session.practice ? ' · practice' : '';
-    const second = session.phase === 'asking' && session.tries > 0 ? ' · second try' : '';
-    setText(this.status, session.done ? '✓ Done' : `Question ${session.attempt + 1}${second}${streak}${practice}${before}`);
+    const parts = [t('task.question', { n: session.attempt + 1 })];
+    if (session.phase === 'asking' && session.tries > 0) parts.push(t('task.secondTry'));
+    if (rounds > 1) parts.push(t('task.streak', { streak: session.streak, rounds }));
+    if (session.practice) parts.push(t('task.practice'));
+    if (!session.done && this.progress.isDone(lesson.id)) parts.push(t('task.doneBefore'));
+    setText(this.status, session.done ? t('task.done') : parts.join(' · '));
     this.status.classList.toggle('is-done', session.done);
   }
 
   private renderHints(all: readonly string[], session: LessonSession): void {
     const shown = all.slice(0, session.hintsShown);
-    this.hints.replaceChildren(...shown.map((h, i) => el('li', undefined, `${HINT_LEADS[Math.min(i, 2)]}${h}`)));
+    this.hints.replaceChildren(...shown.map((h, i) => el('li', undefined, t('task.hintLead', { step: String(Math.min(i, 2)), hint: h }))));
     this.hints.hidden = shown.length === 0;
     this.hint.disabled = session.hintsShown >= all.length || session.phase === 'answered';
   }

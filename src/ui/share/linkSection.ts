@@ -4,6 +4,7 @@
 import { button, el } from '../../dom/el';
 import type { Commands } from '../../model/commands';
 import type { AppState, Store } from '../../model/store';
+import { getLocale } from '../../i18n';
 import { stateHash } from '../../model/urlState';
 import { section } from './section';
 
@@ -39,7 +40,7 @@ export class LinkSection {
   }
 
   private link(): string {
-    return `${location.href.split('#')[0]}#${stateHash(this.store.get())}`;
+    return `${location.href.split('#')[0]}#${stateHash(this.store.get(), getLocale())}`;
   }
 
   /** Keeps the Link box on the current scene and playhead (throttled while they change quickly). */

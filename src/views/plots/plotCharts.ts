@@ -6,6 +6,10 @@ import type { Method } from '../../math';
 import { angularSpeed, eulerSeries, samplePath, sampleTimes } from '../../model/paths';
 import { DEG, keyRange, type Scene } from '../../model/scene';
 import { el } from '../../dom/el';
+import { formatNumber, t } from '../../i18n';
+
+/** A time tick (0.25, 1, 2.5) as the locale writes it, with no more decimals than it has. */
+const formatTick = (value: number) => formatNumber(value);
 
 /** What the axes look like when the stylesheet's properties cannot be read (the dark scheme's values). */
 const FALLBACK_AXIS = { px: 13, stroke: '#c9d1d9', grid: 'rgba(201, 209, 217, 0.14)' } as const;
@@ -56,7 +60,7 @@ function axes(upper: boolean, { px, stroke, grid }: AxisStyle): uPlot.Axis[] {
       // Time labels ("0.25 s") are about 3.5 em wide: ticks at least X_TICK_SPACE_EM apart never run together.
       stroke, font, size: upper ? 6 : 2.2 * px, space: X_TICK_SPACE_EM * px,
       grid: { stroke: grid }, ticks: { stroke: grid, size: upper ? 4 : 6 },
-      values: (_u, splits) => splits.map((v) => (upper ? '' : `${v} s`)),
+      values: (_u, splits) => splits.map((v) => (upper ? '' : t('units.seconds', { value: formatTick(v) }))),
     },
     {
       stroke, font, size: 3.7 * px, labelFont: font, labelSize: 1.35 * px, space: Y_TICK_SPACE_EM * px,

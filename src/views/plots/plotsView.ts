@@ -6,6 +6,7 @@
 import type uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 import './plots.css';
+import { t } from '../../i18n';
 import type { Method } from '../../math';
 import { NEAR_LOCK_DEG } from '../../model/lockSpans';
 import { angularSpeed, geodesicTotal, largestSeparation, lockSpansOf, pathLength, samplePath } from '../../model/paths';
@@ -33,7 +34,8 @@ import { axisStyleKey, chartOptions, eulerData, keySpan, makeChart, MIN_CHART_HE
 /** The second compared method is dashed in both plots, so the two stay apart also without colour. */
 const SECOND_DASH = [7, 5];
 type Axis3 = 'x' | 'y' | 'z';
-const ORDINALS = ['1st', '2nd', '3rd'] as const;
+/** "1st", "2nd", "3rd" in the page's language. */
+const ordinal = (k: number) => t('plots.ordinal', { k: String(k) });
 
 const fmtDeg = (rad: number) => `${fmt(rad / DEG, 1)}°`;
 
@@ -80,7 +82,7 @@ function angleSeries(scene: Scene): uPlot.Series[] {
   const letters = axisLetters(scene);
   return [0, 1].flatMap((i) =>
     [0, 1, 2].map((k) => ({
-      label: `${METHOD_LABELS[scene.compare[i]!]}, ${ORDINALS[k]} angle (${letters[k]!.toUpperCase()})`,
+      label: t('plots.seriesAngle', { method: METHOD_LABELS[scene.compare[i]!], ordinal: ordinal(k), axis: letters[k]!.toUpperCase() }),
       stroke: colors[k]!, width: i === 0 ? 2.5 : 2, ...(i === 1 ? { dash: SECOND_DASH } : {}), points: { show: false }, spanGaps: false,
     })),
   );
@@ -98,31 +100,27 @@ class PlotText {
   show(scene: Scene, held = false): void {
     const [m0, m1] = scene.compare;
     const names = [METHOD_LABELS[m0], METHOD_LABELS[m1]] as const;
-    this.legend.replaceChildren(swatch(methodColor(m0), false), ` ${names[0]} (solid)  `, swatch(methodColor(m1), true), ` ${names[1]} (dashed)`);
+    this.legend.replaceChildren(swatch(methodColor(m0), false), ` ${t('plots.solid', { method: names[0] })}  `, swatch(methodColor(m1), true), ` ${t('plots.dashed', { method: names[1] })}`);
     const paths = scene.compare.map((m) => samplePath(scene, m));
     const speeds = paths.map((p) => angularSpeed(p).radPerSecond);
-    const range = (s: Float64Array) => (held ? `(${WITHHELD_TEXT})` : `${(Math.min(...s) / DEG).toFixed(0)} to ${(Math.max(...s) / DEG).toFixed(0)} °/s`);
-    this.speedFigure.setAttribute(
-      'aria-label',
-      `Angular speed against time: ${names[0]} from ${range(speeds[0]!)}, ${names[1]} from ${range(speeds[1]!)}. Click or drag to move the playhead.`,
-    );
+    const range = (s: Float64Array) => (held ? `(${WITHHELD_TEXT})` : t('plots.speedRange', { from: fmt(Math.min(...s) / DEG, 0), to: fmt(Math.max(...s) / DEG, 0) }));
+    this.speedFigure.setAttribute('aria-label', t('plots.speedLabel', { first: names[0], firstRange: range(speeds[0]!), second: names[1], secondRange: range(speeds[1]!) }));
     const colors = angleColors(scene);
     // Short, so that it takes one line at 1280 px (two with the near-lock key) and the chart keeps its height.
-    this.eulerCaption.replaceChildren(`${scene.frame} ${scene.order}: `);
-    axisLetters(scene).forEach((letter, k) => this.eulerCaption.append(swatch(colors[k]!, false), ` ${ORDINALS[k]} (${letter.toUpperCase()})  `));
-    if (nearLock(scene).length > 0) this.eulerCaption.append(swatch(LOCK_BAND, false), ` near lock (b within ${NEAR_LOCK_DEG}° of ${singularText(scene.order).replaceAll('b = ', '')})`);
-    this.eulerFigure.setAttribute(
-      'aria-label',
-      `The three ${scene.order} Euler angles against time for ${names[0]} (solid) and ${names[1]} (dashed). Click or drag to move the playhead.`,
-    );
+    this.eulerCaption.replaceChildren(`${t('order.caption', { frame: scene.frame, order: scene.order })}: `);
+    axisLetters(scene).forEach((letter, k) => this.eulerCaption.append(swatch(colors[k]!, false), ` ${ordinal(k)} (${letter.toUpperCase()})  `));
+    if (nearLock(scene).length > 0) {
+      this.eulerCaption.append(swatch(LOCK_BAND, false), ` ${t('plots.nearLock', { degrees: NEAR_LOCK_DEG, singular: singularText(scene.order).replaceAll('b = ', '') })}`);
+    }
+    this.eulerFigure.setAttribute('aria-label', t('plots.eulerLabel', { order: scene.order, first: names[0], second: names[1] }));
     const apart = largestSeparation(paths[0]!, paths[1]!);
     const shown = (text: string) => (held ? WITHHELD_TEXT : text);
     const rows: [string, string, string?][] = [
       // Words in the method's colour for the page's scheme (styles.css --m-*), readable on the light plots too.
-      [`${names[0]} turns`, shown(fmtDeg(pathLength(paths[0]!))), `var(--m-${m0}, ${METHOD_CSS[m0]})`],
-      [`${names[1]} turns`, shown(fmtDeg(pathLength(paths[1]!))), `var(--m-${m1}, ${METHOD_CSS[m1]})`],
-      ['Geodesic total', shown(fmtDeg(geodesicTotal(scene)))],
-      ['Most apart', shown(`${fmtDeg(apart.angle)} at ${fmtSeconds(apart.time)}`)],
+      [t('plots.turns', { method: names[0] }), shown(fmtDeg(pathLength(paths[0]!))), `var(--m-${m0}, ${METHOD_CSS[m0]})`],
+      [t('plots.turns', { method: names[1] }), shown(fmtDeg(pathLength(paths[1]!))), `var(--m-${m1}, ${METHOD_CSS[m1]})`],
+      [t('plots.geodesic'), shown(fmtDeg(geodesicTotal(scene)))],
+      [t('plots.apart'), shown(t('plots.apartValue', { angle: fmtDeg(apart.angle), time: fmtSeconds(apart.time) }))],
     ];
     this.numbers.replaceChildren(
       ...rows.map(([term, value, color]) => {
@@ -192,7 +190,7 @@ class Plots {
     this.speed?.plot.destroy();
     this.euler?.plot.destroy();
     this.speed = this.chart(this.speedBox, '|ω| (°/s)', methodSeries(scene.compare), true, speedData(scene, scene.compare));
-    this.euler = this.chart(this.eulerBox, 'angle (°)', angleSeries(scene), false, eulerData(scene, scene.compare));
+    this.euler = this.chart(this.eulerBox, t('plots.angleAxis'), angleSeries(scene), false, eulerData(scene, scene.compare));
     const axes = axisStyleKey(this.speedBox);
     this.builtFor = { scene, compare: scene.compare, order: `${scene.frame} ${scene.order}`, scheme: currentScheme(), axes };
     // The size the canvas axes were drawn at, for tests (canvas text cannot be measured in the DOM).
@@ -228,7 +226,7 @@ class Plots {
     const [a, b] = this.state.get().scene.compare;
     this.element.setAttribute(
       'aria-label',
-      `Plots: angular speed and Euler angles against time for ${METHOD_LABELS[a]} and ${METHOD_LABELS[b]}; playhead at t = ${fmtSeconds(time)}`,
+      t('plots.label', { first: METHOD_LABELS[a], second: METHOD_LABELS[b], time: fmtSeconds(time) }),
     );
   }
 

@@ -5,7 +5,8 @@
 // draws exactly the angles of getState().gimbal (gimbalAt).
 import * as THREE from 'three';
 import type { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { ANGLE_NAMES, AXIS_NAMES, RING_NAMES } from '../../model/rigRings';
+import { t } from '../../i18n';
+import { ANGLE_NAMES, AXIS_NAMES } from '../../model/rigRings';
 import { rigState, rigStateOf, type RigState } from '../../model/rigState';
 import type { Degrees3, Scene } from '../../model/scene';
 import type { AppState } from '../../model/store';
@@ -49,7 +50,7 @@ class RigOverlay {
 
   constructor(element: HTMLElement, resetView: () => void, describe: HTMLButtonElement, keys: (lines: HTMLElement[], hint: HTMLElement) => RingKeys) {
     const overlay = el('div', 'rig-overlay');
-    const reset = button('Reset view', resetView, { className: 'rig-reset' });
+    const reset = button(t('view.reset'), resetView, { className: 'rig-reset' });
     const actions = el('div', 'rig-actions');
     actions.append(reset, describe);
     // Overlay controls keep their pointer events from the orbit controls and ring drags.
@@ -64,20 +65,21 @@ class RigOverlay {
 
   show(rig: RigState, locked: boolean, lockState: RigState, palette: ViewPalette, held = false, anglesHeld = false): void {
     const orderKey = `${rig.frame} ${rig.order}`;
-    if (orderKey !== this.orderKey) this.caption.textContent = this.orderKey = orderKey;
+    if (orderKey !== this.orderKey) this.caption.textContent = t('order.caption', { frame: rig.frame, order: rig.order });
+    this.orderKey = orderKey;
     rig.rings.forEach((spec, k) => {
       const lit = locked && k !== 1;
       const line = this.legend[spec.angle]!;
       line.textContent = `${ANGLE_NAMES[spec.angle]} = ${anglesHeld ? '?' : `${fmt(rig.angles[spec.angle], 1)}°`} (${AXIS_NAMES[spec.axis]})`;
       line.style.color = cssColor(lit ? palette.lock : axisColor(palette, spec.axis));
-      line.title = `${RING_NAMES[k]} ring, about ${AXIS_NAMES[spec.axis]}`;
+      line.title = t('rig.ringTitle', { ring: String(k), axis: AXIS_NAMES[spec.axis] });
       line.classList.toggle('is-locked', lit);
     });
     this.keys.show(rig, anglesHeld);
     this.banner.classList.toggle('is-locked', locked);
     this.banner.textContent = locked
-      ? `Gimbal lock: ${held ? 'one combination of a and c counts (which one? predict first)' : `only ${combinationText(lockState.measure.combination)} counts`}, 3 → 2 degrees of freedom`
-      : `Lock gauge ${formatSpan(lockState.measure.span)}`;
+      ? held ? t('rig.bannerHeld') : t('rig.banner', { combination: combinationText(lockState.measure.combination) })
+      : t('rig.gauge', { span: formatSpan(lockState.measure.span) });
   }
 }
 

@@ -7,6 +7,7 @@ import type { SphereMode, ViewOptions } from '../../model/store';
 import { button, el } from '../../dom/el';
 import { METHOD_LABELS } from '../../text/methods';
 import { LEGEND_TOGGLE } from '../../text/viewText';
+import { t } from '../../i18n';
 import { METHOD_CSS } from '../../theme';
 import { toolbar } from '../viewKit';
 
@@ -60,15 +61,15 @@ export class SphereLegend {
     this.list.id = 'sphere-legend';
     this.list.hidden = window.matchMedia(FOLDED_BELOW).matches;
     element.append(this.list);
-    const bar = toolbar(element, 'S³ view options');
-    this.stereo = button('Stereographic', () => setView({ sphereMode: 'stereographic' }), { pressed: true, label: 'Stereographic projection from −1' });
-    this.ball = button('Ball w ≥ 0', () => setView({ sphereMode: 'ball' }), { pressed: false, label: 'The w ≥ 0 ball' });
-    this.antipode = button('Show −q', () => setView({ antipodes: !antipodesShown() }), { pressed: false, label: 'Show the antipodes −q' });
+    const bar = toolbar(element, t('sphere.options'));
+    this.stereo = button(t('sphere.stereo'), () => setView({ sphereMode: 'stereographic' }), { pressed: true, label: t('sphere.stereoLabel') });
+    this.ball = button(t('sphere.ball'), () => setView({ sphereMode: 'ball' }), { pressed: false, label: t('sphere.ballLabel') });
+    this.antipode = button(t('sphere.antipodes'), () => setView({ antipodes: !antipodesShown() }), { pressed: false, label: t('sphere.antipodesLabel') });
     this.fold = button(LEGEND_TOGGLE.text, () => this.setFolded(!this.list.hidden, actions.folded), {
       pressed: !this.list.hidden, label: LEGEND_TOGGLE.label,
     });
     this.fold.setAttribute('aria-controls', this.list.id);
-    bar.append(this.stereo, this.ball, this.antipode, button('Reset view', resetView, { label: 'Reset the S³ camera' }), this.fold, ...actions.extra);
+    bar.append(this.stereo, this.ball, this.antipode, button(t('view.reset'), resetView, { label: t('sphere.resetLabel') }), this.fold, ...actions.extra);
   }
 
   private setFolded(folded: boolean, done: () => void): void {
@@ -81,16 +82,16 @@ export class SphereLegend {
     const [m0, m1] = scene.compare;
     const stereographic = mode === 'stereographic';
     this.list.replaceChildren(
-      item('line', METHOD_CSS[m0], `${METHOD_LABELS[m0]} path`),
-      item('line', METHOD_CSS[m1], `${METHOD_LABELS[m1]} path`),
-      ...(withReference ? [item('faint', METHOD_CSS.slerp, 'SLERP arcs')] : []),
-      item('dot', undefined, `K1…K${scene.keyframes.length} keyframes`),
-      item('dot', METHOD_CSS[m0], 'now (playhead)'),
+      item('line', METHOD_CSS[m0], t('sphere.legend.path', { method: METHOD_LABELS[m0] })),
+      item('line', METHOD_CSS[m1], t('sphere.legend.path', { method: METHOD_LABELS[m1] })),
+      ...(withReference ? [item('faint', METHOD_CSS.slerp, t('sphere.legend.arcs'))] : []),
+      item('dot', undefined, t('sphere.legend.keys', { count: scene.keyframes.length })),
+      item('dot', METHOD_CSS[m0], t('sphere.legend.now')),
       ...(stereographic
-        ? [item('ring', undefined, 'sphere: 180° turns'), item('dot', '#ffffff', 'centre: identity')]
-        : [item('ring', undefined, 'ball: w ≥ 0 halves'), item('ring', undefined, 'rim: 180° turns')]),
-      ...(antipodes ? [item('faint', '#c9d1d9', stereographic ? 'faint: −q, same turns' : 'faint: −q, reflected')] : []),
-      ...(!antipodes && stereographic && reachedAsAntipode ? [item('dot', '#a8b3bf', '−K: reached as −q')] : []),
+        ? [item('ring', undefined, t('sphere.legend.sphere')), item('dot', '#ffffff', t('sphere.legend.centre'))]
+        : [item('ring', undefined, t('sphere.legend.ball')), item('ring', undefined, t('sphere.legend.rim'))]),
+      ...(antipodes ? [item('faint', '#c9d1d9', stereographic ? t('sphere.legend.faintSame') : t('sphere.legend.faintReflected'))] : []),
+      ...(!antipodes && stereographic && reachedAsAntipode ? [item('dot', '#a8b3bf', t('sphere.legend.reached'))] : []),
     );
     this.stereo.setAttribute('aria-pressed', String(stereographic));
     this.ball.setAttribute('aria-pressed', String(!stereographic));

@@ -23,6 +23,8 @@ import { keyRepresentatives, projectS3, s3Segments } from './s3Coordinates';
 import { SphereLegend } from './sphereLegend';
 import { sphereFull, sphereLive } from '../../text/viewText';
 import { ViewNarrator } from '../viewNarrator';
+import { t } from '../../i18n';
+import { fmtSeconds } from '../../text/format';
 
 /** Home camera direction: z up as in the other views, a three-quarter view. */
 const HOME_DIRECTION = new THREE.Vector3(1.55, -3.3, 1.45).normalize();
@@ -108,7 +110,7 @@ class SphereView extends View3D {
     this.camera.lookAt(0, 0, 0);
     const a = IDENTITY_ARM;
     setSegments(this.origin, new Float32Array([-a, 0, 0, a, 0, 0, 0, -a, 0, 0, a, 0, 0, 0, -a, 0, 0, a]));
-    this.origin.add(label('identity', 'view-label-note', [-0.2, -0.2], LABEL_PRIORITY.note));
+    this.origin.add(label(t('sphere.identity'), 'view-label-note', [-0.2, -0.2], LABEL_PRIORITY.note));
     this.controls = orbitControls(this.camera, element, 1.2, 14, this.cameraMoved);
     // The unit sphere: in stereographic mode the 180° turns (w = 0); in the ball its boundary.
     this.scene.add(this.shell, this.wire, this.axes, this.origin);
@@ -384,15 +386,10 @@ function pathSamples(scene: Scene): number {
 
 function describeSphere(state: AppState): string {
   const s = state.scene;
-  const mode =
-    state.view.sphereMode === 'stereographic'
-      ? 'stereographic projection from −1 (identity at the centre, 180° turns on the unit sphere)'
-      : 'the w ≥ 0 ball (180° turns on its rim)';
-  return (
-    `S³ projection, ${mode}: ${s.keyframes.length} keyframes; ${METHOD_LABELS[s.compare[0]]} path (${colorName(s.compare[0])}) and ` +
-    `${METHOD_LABELS[s.compare[1]]} path (${colorName(s.compare[1])}); playhead at t = ${state.time.toFixed(2)} s; ` +
-    `antipodes −q ${state.view.antipodes ? 'shown' : 'hidden'}`
-  );
+  return t('sphere.words', {
+    mode: state.view.sphereMode, count: s.keyframes.length, first: METHOD_LABELS[s.compare[0]], firstColor: colorName(s.compare[0]),
+    second: METHOD_LABELS[s.compare[1]], secondColor: colorName(s.compare[1]), time: fmtSeconds(state.time), antipodes: state.view.antipodes ? 'yes' : 'no',
+  });
 }
 
 export function createSphereProjection(element: HTMLElement, intents: ViewIntents, requestRender: () => void): View3D {

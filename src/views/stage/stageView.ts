@@ -12,6 +12,8 @@ import { orientationAt } from '../../model/sampling';
 import { DEG, type Scene } from '../../model/scene';
 import type { AppState } from '../../model/store';
 import { button, el } from '../../dom/el';
+import { t } from '../../i18n';
+import { fmt, fmtSeconds } from '../../text/format';
 import { colorName, METHOD_LABELS } from '../../text/methods';
 import { METHOD_CSS } from '../../theme';
 import { unlitMaterial } from '../materials';
@@ -69,15 +71,15 @@ class StageView extends View3D {
     this.bodies = [new StageBody(true, marks), new StageBody(false, marks)];
     for (const body of this.bodies) this.scene.add(body.group);
     element.append(this.legend);
-    const bar = toolbar(element, 'Stage options');
-    this.layoutButton = button('Overlay', () => this.setLayout(this.layout === 'side' ? 'overlay' : 'side'), {
-      pressed: false, label: 'Overlay the two bodies (solid and ghost)',
+    const bar = toolbar(element, t('stage.options'));
+    this.layoutButton = button(t('stage.overlay'), () => this.setLayout(this.layout === 'side' ? 'overlay' : 'side'), {
+      pressed: false, label: t('stage.overlayLabel'),
     });
     this.narrator = new ViewNarrator(element, 'stage', {
       live: (state) => stageLive(state.scene, state.time, NOSE),
       full: (state) => stageFull(state.scene, state.time, NOSE, this.layout),
     }, ['quaternion', 'path-measures', 'interpolation', 'lock-combination']);
-    bar.append(this.layoutButton, button('Reset view', () => this.placeCamera(), { label: 'Reset the stage camera' }), this.narrator.toggle);
+    bar.append(this.layoutButton, button(t('view.reset'), () => this.placeCamera(), { label: t('stage.resetLabel') }), this.narrator.toggle);
     this.placeCamera();
     this.controls.saveState();
   }
@@ -154,12 +156,12 @@ class StageView extends View3D {
     this.legend.replaceChildren(
       ...(overlay
         ? [
-            legendItem('legend-mark', `var(--m-${compare[0]}, ${METHOD_CSS[compare[0]]})`, `solid: ${METHOD_LABELS[compare[0]]}`),
-            legendItem('legend-mark', `var(--m-${compare[1]}, ${METHOD_CSS[compare[1]]})`, `ghost: ${METHOD_LABELS[compare[1]]}`),
+            legendItem('legend-mark', `var(--m-${compare[0]}, ${METHOD_CSS[compare[0]]})`, t('stage.solid', { method: METHOD_LABELS[compare[0]] })),
+            legendItem('legend-mark', `var(--m-${compare[1]}, ${METHOD_CSS[compare[1]]})`, t('stage.ghost', { method: METHOD_LABELS[compare[1]] })),
           ]
         : []),
-      legendItem('legend-mark', 'var(--view-ink)', 'nose path'),
-      legendItem('legend-mark legend-mark-faint legend-mark-dashed', 'var(--view-ink)', 'top (fin) path'),
+      legendItem('legend-mark', 'var(--view-ink)', t('stage.nosePath')),
+      legendItem('legend-mark legend-mark-faint legend-mark-dashed', 'var(--view-ink)', t('stage.topPath')),
     );
     this.builtLayout = this.layout;
     this.labelsDirty = true;
@@ -175,12 +177,11 @@ class StageView extends View3D {
 
   private words(state: AppState, apart: number): string {
     const [a, b] = state.scene.compare;
-    return (
-      `Stage: ${METHOD_LABELS[a]} (${colorName(a)}) and ${METHOD_LABELS[b]} (${colorName(b)}) bodies ` +
-      `${this.layout === 'side' ? 'side by side' : `overlaid, ${METHOD_LABELS[b]} as a ghost`} at t = ${state.time.toFixed(2)} s, ` +
-      `${(apart / DEG).toFixed(0)}° apart; nose paths on a sphere: ${METHOD_LABELS[a]} turns ${(this.lengths[0] / DEG).toFixed(0)}°, ` +
-      `${METHOD_LABELS[b]} ${(this.lengths[1] / DEG).toFixed(0)}°`
-    );
+    return t('stage.words', {
+      first: METHOD_LABELS[a], firstColor: colorName(a), second: METHOD_LABELS[b], secondColor: colorName(b),
+      overlaid: this.layout === 'side' ? 'no' : 'yes', time: fmtSeconds(state.time), apart: fmt(apart / DEG, 0),
+      firstTurns: fmt(this.lengths[0] / DEG, 0), secondTurns: fmt(this.lengths[1] / DEG, 0),
+    });
   }
 }
 

@@ -11,7 +11,7 @@ import { decodeHash, encodeScene, sceneFromHash } from '../../../src/model/urlSt
 
 describe('an answer field reads', () => {
   it.each([
-    ['0.707', 0.707], ['−0.5', -0.5], ['-0,25', -0.25], ['  3 ', 3], ['1e-3', 0.001], ['.5', 0.5],
+    ['0.707', 0.707], ['−0.5', -0.5], ['  3 ', 3], ['1e-3', 0.001], ['.5', 0.5],
     ['sqrt(2)/2', Math.SQRT1_2], ['√3', Math.sqrt(3)], ['cos(60)', 0.5], ['2*sin(30)^2', 0.5], ['1/sqrt(3)', 1 / Math.sqrt(3)],
     ['acos(0.5)', 60], ['atan(1)', 45], ['-(1 + 2) * 3', -9], ['2^-1', 0.5], ['pi/2', Math.PI / 2], ['45°', 45], ['3×4', 12],
   ])('%s as %d', (text, value) => {

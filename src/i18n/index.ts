@@ -1,0 +1,141 @@
+// The app's words in every language: one catalogue of ICU MessageFormat messages per locale
+// (./messages/<locale>.json, formatted by FormatJS's intl-messageformat, so plurals, numbers
+// and selects follow the locale's own rules), the current locale, and numbers written and
+// read the locale's way. A key missing from a catalogue falls back to English (the unit test
+// tests/unit/i18n/catalogue.test.ts keeps every catalogue complete). Pure: the locale is
+// chosen by src/app/language.ts before anything is drawn. See docs/i18n.md.
+import { IntlMessageFormat } from 'intl-messageformat';
+import en from './messages/en.json';
+import es from './messages/es.json';
+import { pseudoCatalogue } from './pseudo';
+
+export type MessageKey = keyof typeof en;
+export type MessageValues = Readonly<Record<string, string | number>>;
+
+/** Every language the app speaks; en-XA is the pseudo-locale made from English, for tests. */
+export const LOCALES = ['en', 'es', 'en-XA'] as const;
+export type Locale = (typeof LOCALES)[number];
+export const DEFAULT_LOCALE: Locale = 'en';
+
+/** Each language's name in itself, for the language menu. */
+export const LOCALE_NAMES: Readonly<Record<Locale, string>> = { en: 'English', es: 'Español', 'en-XA': '[Þšéûðö]' };
+
+const CATALOGUES: Readonly<Record<Exclude<Locale, 'en-XA'>, Readonly<Record<string, string>>>> = { en, es };
+let pseudo: Record<string, string> | null = null;
+
+let current: Locale = DEFAULT_LOCALE;
+const compiled = new Map<string, IntlMessageFormat>();
+
+export function isLocale(value: unknown): value is Locale {
+  return typeof value === 'string' && (LOCALES as readonly string[]).includes(value);
+}
+
+/** The first of the browser's languages (navigator.languages) the app speaks, else English. */
+export function matchLocale(preferred: readonly string[]): Locale {
+  for (const tag of preferred) {
+    if (isLocale(tag)) return tag;
+    const base = tag.toLowerCase().split('-')[0];
+    const found = LOCALES.find((l) => l.toLowerCase() === base);
+    if (found) return found;
+  }
+  return DEFAULT_LOCALE;
+}
+
+export function setLocale(locale: Locale): void {
+  if (!isLocale(locale)) throw new RangeError(`unknown locale “${String(locale)}”`);
+  if (locale === current) return;
+  current = locale;
+  compiled.clear();
+  numberFormats.clear();
+}
+
+export function getLocale(): Locale {
+  return current;
+}
+
+/** The catalogue of a locale, as written (en-XA generated from English). */
+export function catalogue(locale: Locale): Readonly<Record<string, string>> {
+  if (locale === 'en-XA') return (pseudo ??= pseudoCatalogue(en));
+  return CATALOGUES[locale];
+}
+
+/** The locale whose number conventions a locale uses (the pseudo-locale writes numbers as English does). */
+export function numberLocale(locale: Locale = current): string {
+  return locale === 'en-XA' ? 'en' : locale;
+}
+
+/** The message `key` in the current language, its placeholders filled from `values`. */
+export function t(key: MessageKey, values?: MessageValues): string {
+  let format = compiled.get(key);
+  if (!format) {
+    const own = catalogue(current)[key];
+    const source = own ?? en[key];
+    if (source === undefined) throw new RangeError(`no message “${key}”`);
+    format = new IntlMessageFormat(source, own === undefined ? 'en' : numberLocale());
+    compiled.set(key, format);
+  }
+  return String(format.format(values as Record<string, string | number> | undefined));
+}
+
+const numberFormats = new Map<string, Intl.NumberFormat>();
+
+/** `value` with exactly `digits` decimals in the current locale, no grouping, a true minus “−”, never “−0”. */
+export function formatDecimal(value: number, digits: number): string {
+  const id = String(digits);
+  let format = numberFormats.get(id);
+  if (!format) {
+    format = new Intl.NumberFormat(numberLocale(), { minimumFractionDigits: digits, maximumFractionDigits: digits, useGrouping: false });
+    numberFormats.set(id, format);
+  }
+  const text = format.format(value === 0 ? 0 : value);
+  return Number(value.toFixed(digits)) === 0 ? format.format(0) : text.replace(/^[-\u2212]/, '−');
+}
+
+/** `value` as the locale writes it, with as many decimals as it needs (at most `maxDigits`), no grouping. */
+export function formatNumber(value: number, maxDigits = 6): string {
+  return new Intl.NumberFormat(numberLocale(), { maximumFractionDigits: maxDigits, useGrouping: false }).format(value).replace(/^-/, '−');
+}
+
+/** The current locale's decimal mark: "." or ",". */
+export function decimalMark(locale: Locale = current): '.' | ',' {
+  const part = new Intl.NumberFormat(numberLocale(locale)).formatToParts(1.5).find((p) => p.type === 'decimal');
+  return part?.value === ',' ? ',' : '.';
+}
+
+/** Between the numbers of a list such as (0.5, 0.5, 0.5): a comma, or a semicolon where the comma is the decimal mark. */
+export function listSeparator(): string {
+  return decimalMark() === ',' ? ';' : ',';
+}
+
+export type NumeralResult = { readonly ok: true; readonly text: string } | { readonly ok: false; readonly error: string };
+
+/**
+ * Rewrites every numeral a student typed in `text` with a decimal point, the way the current
+ * locale writes it, never guessing: a decimal comma is read in a locale that uses one (in
+ * Spanish "1,5" is 1.5); in English "1,5" is refused with a message saying how to write it;
+ * anything that looks like thousands grouping ("1.234,5", "1,500", in Spanish "1.500") is
+ * refused rather than guessed.
+ */
+export function normalizeNumerals(text: string): NumeralResult {
+  const comma = decimalMark() === ',';
+  let error: string | null = null;
+  const out = text.replace(/\d[\d.,]*|[.,]\d[\d.,]*/g, (run) => {
+    if (error !== null) return run;
+    const marks = run.replace(/\d/g, '');
+    if (marks.length === 0) return run;
+    const point = run.replace(/,/g, '.');
+    if (marks.length > 1) {
+      error = t('number.grouping', { text: run });
+      return run;
+    }
+    const grouped = /^\d{1,3}[.,]\d{3}$/.test(run);
+    if (marks === ',') {
+      if (comma) return point;
+      error = grouped ? t('number.grouping', { text: run }) : t('number.decimalPoint', { text: run, example: point });
+      return run;
+    }
+    if (comma && grouped) error = t('number.ambiguousPoint', { text: run, decimal: run.replace('.', ','), whole: run.replace('.', '') });
+    return run;
+  });
+  return error === null ? { ok: true, text: out } : { ok: false, error };
+}
