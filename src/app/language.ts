@@ -69,6 +69,8 @@ export function takeHandoff(): { state: AppState; past: HistoryEntry[]; future: 
     const session: LessonSession = {
       ...emptySession(),
       ...handoff.session,
+      // "Answer, then press Check" was said in the old language; the task card says nothing until a verdict.
+      ...(handoff.session.verdict === 'none' ? { feedback: '' } : {}),
       myScene: handoff.session.myScene && sceneOf(handoff.session.myScene),
       lessonScene: handoff.session.lessonScene && sceneOf(handoff.session.lessonScene),
     };

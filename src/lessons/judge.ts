@@ -1,6 +1,7 @@
 // Checking a submitted answer against a question: accepted answers first, then the typical
 // mistakes the question knows, then which fields are off. Pure; the lesson panel shows the
 // verdict and the unit tests drive it directly. No verdict ever states the value asked for.
+import { numberLocale, t } from '../i18n';
 import type { Answer, AnswerField, Challenge, Mistake, NumberField } from './types';
 
 export interface Verdict {
@@ -32,28 +33,26 @@ export function matches(fields: readonly AnswerField[], answer: Answer, target: 
   return fieldsOff(fields, answer, target).length === 0;
 }
 
+/** "a, b and c" in the page's language (Intl.ListFormat). */
 function listLabels(labels: string[]): string {
-  if (labels.length <= 1) return labels.join('');
-  return `${labels.slice(0, -1).join(', ')} and ${labels[labels.length - 1]}`;
+  return new Intl.ListFormat(numberLocale(), { style: 'long', type: 'conjunction' }).format(labels);
 }
 
 export function judge(challenge: Challenge, raw: Answer): Verdict {
   const answer = challenge.canonical ? challenge.canonical(raw) : raw;
   const { fields } = challenge;
   if (challenge.solutions.some((s) => matches(fields, answer, s))) {
-    return { correct: true, feedback: `Right. ${challenge.explanation}` };
+    return { correct: true, feedback: t('judge.right', { explanation: challenge.explanation }) };
   }
   const comment = challenge.comment ? ` ${challenge.comment(raw)}` : '';
   const mistake = challenge.mistakes.find((m) => matches(fields, answer, m.answer));
-  if (mistake) return { correct: false, feedback: `Not quite. ${mistake.feedback}${comment}` };
+  if (mistake) return { correct: false, feedback: t('judge.mistake', { feedback: mistake.feedback, comment }) };
   // Compare with the accepted answer it comes closest to, and name what is off.
   const offs = challenge.solutions.map((s) => fieldsOff(fields, answer, s));
   const fewest = offs.reduce((a, b) => (b.length < a.length ? b : a));
   const labels = fewest.map((id) => fields.find((f) => f.id === id)!.label);
   const right = fields.length - fewest.length;
-  const verb = labels.length === 1 ? 'is' : 'are';
-  const rest = right > 0 ? ` The other${right === 1 ? '' : 's'} ${right === 1 ? 'is' : 'are'} right.` : '';
-  return { correct: false, feedback: `Not quite: ${listLabels(labels)} ${verb} off.${rest}${comment}` };
+  return { correct: false, feedback: t('judge.off', { labels: listLabels(labels), count: labels.length, right, comment }) };
 }
 
 /**

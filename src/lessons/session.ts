@@ -6,6 +6,7 @@
 // student tries the same question again (the verdict names what is off, never the value); after
 // the second the worked solution of that question is shown. Only a first-try right answer counts
 // towards the streak, so a choice between two options cannot be passed by trying both.
+import { t } from '../i18n';
 import { judge } from './judge';
 import { freshSeed, nextSeed, questionRandom } from './random';
 import { lessonById } from './catalogue';
@@ -16,8 +17,8 @@ import { emptySession, NO_WITHHOLDING, type LessonSession, type ParkedQuestion }
 /** Wrong tries on one question before its worked solution is shown. */
 export const TRIES_PER_QUESTION = 2;
 
-export const ASK = 'Answer, then press Check.';
-const PRACTICE_NOTE = 'You answered this question before in this browser, so it is practice: it does not count towards the task.';
+export const ASK = t('session.ask');
+const PRACTICE_NOTE = t('session.practice');
 
 /** The question on show, computed once per (lesson, seed, round). */
 const challenges = new Map<string, Challenge>();
@@ -116,7 +117,7 @@ export function submitAnswer(session: LessonSession, lesson: Lesson, answer: Ans
     const firstTry = session.tries === 0 && !session.practice;
     const streak = firstTry ? session.streak + 1 : session.streak;
     const justDone = firstTry && !session.done && streak >= lesson.task.rounds;
-    const second = session.tries > 0 ? ' (on the second try, so the streak starts again with the next question)' : '';
+    const second = session.tries > 0 ? ` ${t('session.secondTry')}` : '';
     return {
       session: Object.freeze({
         ...session, streak, done: session.done || justDone, phase: 'answered', verdict: 'right',
@@ -133,7 +134,7 @@ export function submitAnswer(session: LessonSession, lesson: Lesson, answer: Ans
     return {
       session: Object.freeze({
         ...session, tries, wrong, hintsShown, streak: 0, verdict: 'retry',
-        feedback: `${verdict.feedback} Try this question once more.${practice}`,
+        feedback: `${verdict.feedback} ${t('session.onceMore')}${practice}`,
       }),
       final: false,
       justDone: false,
@@ -182,7 +183,7 @@ export function workedSolution(challenge: Challenge): string {
   const solution = challenge.solutions[0] ?? {};
   const values = challenge.fields.map((f) => `${f.label}: ${valueText(f, solution[f.id])}`).join('; ');
   const steps = challenge.working ? `${blocksToText(challenge.working)} ` : '';
-  return `Worked solution. ${steps}The answer — ${values}. ${challenge.explanation}`;
+  return t('session.worked', { steps, values, explanation: challenge.explanation });
 }
 
 /** What window.gimbalLab.getState().task reports. */

@@ -1,5 +1,6 @@
 // Export: the scene as playable VRML97 / X3D worlds (src/exchange/worldExport.ts), as a glTF
 // binary (loaded on demand), and a PNG of the views.
+import { t } from '../../i18n';
 import { button, el, setText } from '../../dom/el';
 import { exportWorld, WORLD_FILES, type WorldFormat } from '../../exchange/worldExport';
 import type { Commands } from '../../model/commands';
@@ -7,7 +8,7 @@ import type { Store } from '../../model/store';
 import { download, section } from './section';
 
 export class ExportSection {
-  readonly element = section('Export', 'share-export-title');
+  readonly element = section(t('share.export'), 'share-export-title');
   private readonly note = el('p', 'field-notice share-export-note');
   private readonly out = el('textarea', 'share-text');
 
@@ -20,17 +21,17 @@ export class ExportSection {
     const help = el(
       'p',
       'share-help',
-      'A complete world that VRML and X3D browsers play as the lab does (its TimeSensor drives the keys; the Z-up lab is turned to Y-up), or the bodies animated in a glTF file that Blender and glTF viewers open.',
+      t('share.exportHelp'),
     );
     const row = el('div', 'share-row');
     const worlds = (Object.keys(WORLD_FILES) as WorldFormat[]).map((format) =>
-      button(`Export ${WORLD_FILES[format].label} (${WORLD_FILES[format].name.replace(/^.*\./, '.')})`, () => this.exportText(format)),
+      button(t('share.exportFormat', { format: WORLD_FILES[format].label, extension: WORLD_FILES[format].name.replace(/^.*\./, '.') }), () => this.exportText(format)),
     );
-    const glb = button('Export glTF (.glb)');
+    const glb = button(t('share.exportFormat', { format: 'glTF', extension: '.glb' }));
     glb.addEventListener('click', () => void this.exportGlb(glb));
-    row.append(...worlds, glb, button('Save PNG of the views', () => this.savePng()));
+    row.append(...worlds, glb, button(t('share.savePng'), () => this.savePng()));
     this.note.setAttribute('aria-live', 'polite');
-    const label = el('label', 'share-label', 'Exported text');
+    const label = el('label', 'share-label', t('share.exportedText'));
     this.out.id = 'share-export-text';
     this.out.rows = 7;
     this.out.readOnly = true;
@@ -56,7 +57,7 @@ export class ExportSection {
       setText(this.note, summary);
       this.commands.notify(summary);
     } catch (error) {
-      this.commands.notify(`glTF export failed: ${error instanceof Error ? error.message : String(error)}`);
+      this.commands.notify(t('share.glbFailed', { error: error instanceof Error ? error.message : String(error) }));
     } finally {
       glb.disabled = false;
     }
@@ -74,9 +75,9 @@ export class ExportSection {
         document.body.append(a);
         a.click();
         a.remove();
-        this.commands.notify('Saved a PNG of the views');
+        this.commands.notify(t('share.pngSaved'));
       } catch (error) {
-        this.commands.notify(`The PNG could not be made: ${error instanceof Error ? error.message : String(error)}`);
+        this.commands.notify(t('share.pngFailed', { error: error instanceof Error ? error.message : String(error) }));
       }
     });
   }

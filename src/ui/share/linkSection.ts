@@ -4,7 +4,7 @@
 import { button, el } from '../../dom/el';
 import type { Commands } from '../../model/commands';
 import type { AppState, Store } from '../../model/store';
-import { getLocale } from '../../i18n';
+import { getLocale, t } from '../../i18n';
 import { stateHash } from '../../model/urlState';
 import { section } from './section';
 
@@ -12,7 +12,7 @@ import { section } from './section';
 const LINK_REFRESH_MS = 250;
 
 export class LinkSection {
-  readonly element = section('Link to this scene', 'share-link-title');
+  readonly element = section(t('share.linkTitle'), 'share-link-title');
   private readonly field = el('input', 'share-link');
   private readonly notice = el('div', 'link-notice');
   private readonly noticeText = el('p');
@@ -25,10 +25,10 @@ export class LinkSection {
     app: HTMLElement,
     private readonly showPanel: () => void,
   ) {
-    const copy = button('Copy link', () => void this.copy(), { title: 'Copy a link that opens exactly this scene' });
+    const copy = button(t('share.copy'), () => void this.copy(), { title: t('share.copyTitle') });
     actions.append(copy);
-    const help = el('p', 'share-help', 'The address bar always holds the whole scene: keys, order, methods, time and lesson. Anyone opening the link sees exactly this.');
-    const label = el('label', 'share-label', 'Link');
+    const help = el('p', 'share-help', t('share.linkHelp'));
+    const label = el('label', 'share-label', t('share.link'));
     this.field.type = 'text';
     this.field.readOnly = true;
     this.field.id = 'share-link-field';
@@ -58,20 +58,20 @@ export class LinkSection {
     this.field.value = link;
     try {
       await navigator.clipboard.writeText(link);
-      this.commands.notify('Link copied: it opens exactly this scene');
+      this.commands.notify(t('share.copied'));
     } catch {
       // No clipboard (permission, old browser): show the link selected, ready for Ctrl+C.
       this.showPanel();
       this.field.focus();
       this.field.select();
-      this.commands.notify('The browser did not allow copying: the link is selected in the Share panel, press Ctrl+C');
+      this.commands.notify(t('share.copyRefused'));
     }
   }
 
   private buildNotice(app: HTMLElement): void {
     this.notice.setAttribute('role', 'alert');
     this.notice.hidden = true;
-    this.notice.append(this.noticeText, button('Dismiss', () => (this.notice.hidden = true)));
+    this.notice.append(this.noticeText, button(t('share.dismiss'), () => (this.notice.hidden = true)));
     app.append(this.notice);
   }
 

@@ -1,0 +1,224 @@
+// Other languages: Spanish chosen in the header (the page speaks it, keeps the scene, the undo
+// history and the lesson, and the link keeps lang=es), a lesson answered with a decimal comma,
+// and the layout audit in Spanish and in the pseudo-locale en-XA (every word accented and about
+// 40 % longer) at 1280×720, presenter 1920×1080, on a phone and on a tablet.
+import type { Page, TestInfo } from '@playwright/test';
+import { test, expect } from './fixtures';
+import { audit, type AuditOptions, type AuditResult } from './layoutAudit';
+
+const DESKTOP: AuditOptions = { minPx: 13, viewMinPx: 13 };
+const PRESENTER: AuditOptions = { minPx: 20, viewMinPx: 20 };
+const HANDHELD: AuditOptions = { minPx: 13, viewMinPx: 13 };
+
+async function settled(page: Page): Promise<void> {
+  await expect(page.locator('[aria-busy="true"]')).toHaveCount(0);
+  await page.evaluate(() => new Promise<void>((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve()))));
+}
+
+async function ready(page: Page): Promise<void> {
+  await page.waitForFunction(() => window.gimbalLab !== undefined);
+  await page.evaluate(() => window.gimbalLab.ready);
+}
+
+function problems(result: AuditResult, where: string): string[] {
+  return [
+    ...result.small.map((p) => `${where}: small text ${p}`),
+    ...result.clipped.map((p) => `${where}: ${p}`),
+    ...result.overflowing.map((p) => `${where}: overflows: ${p}`),
+    ...result.textOnControl.map((p) => `${where}: ${p}`),
+    ...result.textOnText.map((p) => `${where}: ${p}`),
+    ...result.controlOnControl.map((p) => `${where}: ${p}`),
+  ];
+}
+
+async function shoot(page: Page, testInfo: TestInfo, name: string, fullPage = false): Promise<void> {
+  const path = testInfo.outputPath(`${name}.png`);
+  await page.screenshot({ path, fullPage });
+  await testInfo.attach(name, { path, contentType: 'image/png' });
+}
+
+/** Opens lesson `index` from the header (through its menu where the header folds it). */
+async function openLesson(page: Page, index: number): Promise<void> {
+  const menu = page.locator('.lessons-menu-toggle');
+  if ((await menu.isVisible()) && (await menu.getAttribute('aria-expanded')) !== 'true') await menu.click();
+  const button = page.locator('#lessons-nav button').nth(index);
+  if (await button.isVisible()) await button.click();
+  else await button.evaluate((b: HTMLButtonElement) => b.click());
+  await expect(button).toHaveAttribute('aria-current', 'true');
+  await settled(page);
+}
+
+test.describe('Spanish, chosen in the header', () => {
+  test('the page speaks Spanish, keeps the scene, its history and the lesson, and the link keeps lang=es', async ({ app, page }) => {
+    test.setTimeout(120_000);
+    await app.open();
+    await expect(page.locator('html')).toHaveAttribute('lang', 'en');
+    // Something to keep: a lesson open, and an undoable change of the scene.
+    await page.locator('#lessons-nav button').nth(1).click();
+    await page.getByRole('tab', { name: 'Keyframes' }).click();
+    await page.getByRole('button', { name: /^Add at playhead/ }).click();
+    const before = await app.state();
+    await expect(page.getByRole('button', { name: 'Undo' })).toHaveAttribute('aria-disabled', 'false');
+
+    // The language menu is a labelled select, used from the keyboard.
+    const select = page.getByRole('combobox', { name: 'Language' });
+    await select.focus();
+    await Promise.all([page.waitForEvent('load'), select.selectOption('es')]);
+    await ready(page);
+
+    await expect(page.locator('html')).toHaveAttribute('lang', 'es');
+    await expect(page.getByRole('combobox', { name: 'Idioma' })).toHaveValue('es');
+    await expect(page.getByRole('tab', { name: 'Lección' })).toBeVisible();
+    await expect(page.getByRole('button', { name: 'Reproducir' })).toBeVisible();
+    await expect(page.getByRole('heading', { name: 'Cardán', exact: true })).toBeVisible();
+    // The tab on show, the scene and the open lesson came through; so did the undo step.
+    await expect(page.getByRole('tab', { name: 'Fotogramas clave' })).toHaveAttribute('aria-selected', 'true');
+    const after = await app.state();
+    expect(after.keyframes).toEqual(before.keyframes);
+    expect(after.time).toBe(before.time);
+    expect(after.lesson).toBe(before.lesson);
+    expect(after.lesson).not.toBe('');
+    expect(after.task?.question).toBe(before.task?.question);
+    const undo = page.getByRole('button', { name: 'Deshacer' });
+    await expect(undo).toHaveAttribute('aria-disabled', 'false');
+    // Numbers follow the locale: a decimal comma in the time readout.
+    await expect(page.locator('.tl-end')).toHaveText(/\d,\d\d s/);
+
+    // The address bar and the Link box keep the language.
+    await expect.poll(() => page.evaluate(() => location.hash)).toMatch(/&lang=es$/);
+    await page.getByRole('tab', { name: 'Compartir' }).click();
+    const link = page.locator('#panel-share').getByRole('textbox').first();
+    await expect(link).toHaveValue(/&lang=es$/);
+    // Undo still works, with its words in Spanish.
+    await undo.click();
+    await expect(page.locator('#status')).toHaveText(/^Deshecho: /);
+    expect((await app.state()).keyframes.length).toBe(before.keyframes.length - 1);
+  });
+
+  test('a link with lang=es opens in Spanish; the choice is remembered for the next visit', async ({ app, page, context }) => {
+    // Three page loads.
+    test.setTimeout(180_000);
+    await app.open();
+    const hash = await page.evaluate(() => location.hash.replace(/&lang=[^&]*/, ''));
+    const shared = await context.newPage();
+    await shared.goto(`./${hash}&lang=es`);
+    await ready(shared);
+    await expect(shared.locator('html')).toHaveAttribute('lang', 'es');
+    await expect(shared.getByRole('tab', { name: 'Lección' })).toBeVisible();
+    await Promise.all([shared.waitForEvent('load'), shared.getByRole('combobox', { name: 'Idioma' }).selectOption('en-XA')]);
+    await ready(shared);
+    await expect(shared.locator('html')).toHaveAttribute('lang', 'en-XA');
+    await shared.close();
+    // A visit without a language in its link speaks the one chosen last.
+    const next = await context.newPage();
+    await next.goto('./');
+    await ready(next);
+    await expect(next.locator('html')).toHaveAttribute('lang', 'en-XA');
+    await expect(next.locator('#tab-lesson')).toHaveText(/^\[Ļéšš/);
+    await next.close();
+  });
+});
+
+test.describe('a browser that prefers Spanish', () => {
+  test.use({ locale: 'es-ES' });
+
+  test('a lesson is answered with a decimal comma, judged, and completed', async ({ app, page }) => {
+    test.setTimeout(120_000);
+    await app.open();
+    await expect(page.locator('html')).toHaveAttribute('lang', 'es');
+    await openLesson(page, 0);
+    const task = page.getByRole('region', { name: 'Su tarea' });
+    await expect(task.getByRole('button', { name: 'Comprobar' })).toBeVisible();
+    // In English "0,5" is refused with a message; in Spanish it is 0.5. Grouping is never guessed.
+    const height = task.getByLabel('Ball height y', { exact: true });
+    await height.fill('1.234,5');
+    await task.getByRole('button', { name: 'Comprobar' }).click();
+    await expect(task.locator('.field-error').first()).toContainText('separador de miles');
+    for (let round = 0; round < 10; round++) {
+      const { task: snapshot } = await app.state();
+      if (snapshot!.done) break;
+      const question = snapshot!.question.replace(/−/g, '-');
+      // The question's numbers are written the Spanish way (a decimal comma).
+      const m = question.match(/cycleInterval ([\d,]+) s.*t = ([\d,]+) s/);
+      expect(m, question).not.toBeNull();
+      const cycle = Number(m![1]!.replace(',', '.'));
+      const at = Number(m![2]!.replace(',', '.'));
+      const f = (at % cycle) / cycle;
+      const y = f <= 0.5 ? 4 * f : 4 * (1 - f);
+      const comma = (v: number, digits: number) => v.toFixed(digits).replace('.', ',');
+      await height.fill(comma(y, 4));
+      await task.getByLabel('Body turned', { exact: true }).fill(comma(90 * f, 2));
+      await task.getByRole('button', { name: 'Comprobar' }).click();
+      await expect(task.locator('.task-feedback')).toHaveText(/^Correcto\./);
+      if ((await app.state()).task!.done) break;
+      await task.getByRole('button', { name: /Siguiente pregunta|Otra pregunta/ }).click();
+    }
+    expect((await app.state()).task!.done).toBe(true);
+    await expect(task.locator('.task-status')).toHaveText('✓ Hecha');
+  });
+});
+
+/** The lessons the layout is audited on in each language: the first, the gimbal lock, SLERP against Euler. */
+const AUDITED_LESSONS = [0, 2, 7];
+
+for (const locale of ['es', 'en-XA'] as const) {
+  test.describe(`layout in ${locale}`, () => {
+    test.beforeEach(async ({ page }) => {
+      await page.addInitScript((chosen) => localStorage.setItem('gimbal-lab:language', chosen), locale);
+    });
+
+    test('1280×720: lessons and panels, text at least 13 px, nothing cut off or on a control', async ({ app, page }, testInfo) => {
+      test.setTimeout(180_000);
+      await app.open();
+      await expect(page.locator('html')).toHaveAttribute('lang', locale);
+      const found: string[] = [];
+      for (const i of AUDITED_LESSONS) {
+        await openLesson(page, i);
+        await shoot(page, testInfo, `${locale}-desktop-lesson-${i + 1}`);
+        found.push(...problems(await audit(page, DESKTOP), `${locale}, lesson ${i + 1}`));
+      }
+      await page.evaluate(() => window.gimbalLab.setScene({ keyframes: [{ time: 0, euler: [-30, 90, 10] }, { time: 1, euler: [30, 90, -170] }], time: 0 }));
+      for (const tab of ['rig', 'keys', 'readouts', 'share', 'check']) {
+        await page.locator(`#tab-${tab}`).click();
+        if (tab === 'keys') await page.getByRole('option').first().click();
+        await settled(page);
+        await shoot(page, testInfo, `${locale}-desktop-panel-${tab}`);
+        found.push(...problems(await audit(page, DESKTOP), `${locale}, the ${tab} panel`));
+      }
+      expect(found).toEqual([]);
+    });
+
+    test('presenter mode at 1920×1080: text at least 20 px, nothing cut off', async ({ app, page }, testInfo) => {
+      test.setTimeout(120_000);
+      await page.setViewportSize({ width: 1920, height: 1080 });
+      await app.open();
+      await page.keyboard.press('p');
+      await expect(page.locator('html')).toHaveClass(/presenter/);
+      const found: string[] = [];
+      for (const i of AUDITED_LESSONS) {
+        await openLesson(page, i);
+        await shoot(page, testInfo, `${locale}-presenter-lesson-${i + 1}`);
+        found.push(...problems(await audit(page, PRESENTER), `${locale}, presenter, lesson ${i + 1}`));
+      }
+      expect(found).toEqual([]);
+    });
+
+    for (const [device, width, height] of [['phone', 390, 844], ['tablet', 1024, 768]] as const) {
+      test.describe(`on a ${device} (${width}×${height})`, () => {
+        test.use({ viewport: { width, height }, hasTouch: true, isMobile: true });
+
+        test('lessons fit the width, nothing cut off or on a control', async ({ app, page }, testInfo) => {
+          test.setTimeout(120_000);
+          await app.open();
+          const found: string[] = [];
+          for (const i of AUDITED_LESSONS) {
+            await openLesson(page, i);
+            await shoot(page, testInfo, `${locale}-${device}-lesson-${i + 1}`, true);
+            found.push(...problems(await audit(page, HANDHELD), `${locale}, ${device}, lesson ${i + 1}`));
+          }
+          expect(found).toEqual([]);
+        });
+      });
+    }
+  });
+}
