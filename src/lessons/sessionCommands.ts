@@ -3,6 +3,7 @@
 // presenter step. Each computes the new session with ./session.ts and puts it in the store
 // together with any scene change, so every panel sees one consistent change. The lesson panel
 // and presenter mode only render what the store holds.
+import { t } from '../i18n';
 import { lessonById, lessonIndex, LESSONS } from './catalogue';
 import {
   challengeFor, closeSession, moreHints, nextQuestion, openSession, submitAnswer, taskSnapshot, type OpenOptions,
@@ -62,7 +63,7 @@ export function createLessonCommands({ store, commands, progress, onUnknownLesso
     commands.setScene(
       // The question's scene, at the step's moment (a presenter's step 1 starts at its own time).
       { ...lesson.preset, ...situation, time: lesson.steps[opened.step]?.time ?? lesson.preset.time },
-      `Lesson ${lessonIndex(lesson.id) + 1}: ${lesson.title}`,
+      t('lesson.opened', { n: lessonIndex(lesson.id) + 1, title: lesson.title }),
       (scene) => withLinkSeed(Object.freeze({ ...opened, myScene, lessonScene: scene })),
     );
     // Each lesson's own view options; those it does not set go back to the defaults.
@@ -115,7 +116,7 @@ export function createLessonCommands({ store, commands, progress, onUnknownLesso
       progress.markAnswered(lesson.id, asked.seed);
       const { reveal, revealView } = challengeFor(lesson, asked.seed, asked.round);
       if (final && reveal) {
-        commands.setScene(reveal, `Lesson ${lessonIndex(lesson.id) + 1}: the answer shown`, (scene) =>
+        commands.setScene(reveal, t('lesson.answerShown', { n: lessonIndex(lesson.id) + 1 }), (scene) =>
           withLinkSeed(Object.freeze({ ...next, lessonScene: scene })),
         );
       } else {
@@ -125,7 +126,7 @@ export function createLessonCommands({ store, commands, progress, onUnknownLesso
       if (!justDone) return;
       const everDone = progress.isDone(lesson.id);
       progress.markDone(lesson.id);
-      if (!everDone) commands.notify(`Lesson ${lessonIndex(lesson.id) + 1} done: ${lesson.title}`);
+      if (!everDone) commands.notify(t('lesson.done', { n: lessonIndex(lesson.id) + 1, title: lesson.title }));
     },
     nextQuestion() {
       const lesson = openLesson();
@@ -133,7 +134,7 @@ export function createLessonCommands({ store, commands, progress, onUnknownLesso
       const next = nextQuestion(session(), lesson);
       const situation = rules.situation(session(), next);
       if (situation === undefined) put(next);
-      else commands.setScene(situation, `Lesson ${lessonIndex(lesson.id) + 1}: the next question`, (scene) => withLinkSeed(Object.freeze({ ...next, lessonScene: scene })));
+      else commands.setScene(situation, t('lesson.nextQuestion', { n: lessonIndex(lesson.id) + 1 }), (scene) => withLinkSeed(Object.freeze({ ...next, lessonScene: scene })));
     },
     moreHints() {
       const lesson = openLesson();
@@ -166,7 +167,7 @@ export function createLessonCommands({ store, commands, progress, onUnknownLesso
     backToMyScene() {
       const { myScene } = session();
       if (!myScene) return;
-      commands.replaceScene(myScene, 'Back to my scene', { playing: false, session: Object.freeze({ ...session(), lessonScene: null }) });
+      commands.replaceScene(myScene, t('lesson.back'), { playing: false, session: Object.freeze({ ...session(), lessonScene: null }) });
     },
     task: () => taskSnapshot(session()),
     completed: () => progress.done().filter((id) => lessonById(id) !== undefined),

@@ -2,6 +2,7 @@
 // them, one item at a time with no verdict until the end; then the results; and the teacher's
 // class view. The state lives in local storage under a versioned key; the pure logic is
 // src/check. main.ts loads this chunk after start-up and mounts it when the tab is first shown.
+import { t } from '../../i18n';
 import { button, el, setText } from '../../dom/el';
 import { ITEMS, ITEM_COUNT, shuffledOptions } from '../../check/items';
 import {
@@ -53,7 +54,14 @@ function read(storage: Storage | null): CheckState {
 const optionsFor = (current: InProgress, slot: number) =>
   shuffledOptions(ITEMS[current.form][slot]!, seededRandom((current.seed ^ Math.imul(slot + 1, 0x9e3779b1)) >>> 0));
 
-const PHASE_NAME: Record<CheckPhase, string> = { before: 'Before-check', after: 'After-check' };
+const PHASE_NAME: Record<CheckPhase, string> = {
+  get before() {
+    return t('check.before');
+  },
+  get after() {
+    return t('check.after');
+  },
+};
 
 /** The check's state, its storage and its panel; the panel is built on first show. */
 class CheckPanel implements ConceptCheck {
@@ -68,7 +76,7 @@ class CheckPanel implements ConceptCheck {
   mount(panel: HTMLElement): void {
     this.main = el('div', 'check-main');
     this.classBox = classView().element;
-    panel.append(el('h2', 'panel-title', 'Concept check'), this.main, this.classBox);
+    panel.append(el('h2', 'panel-title', t('check.title')), this.main, this.classBox);
     this.render('none');
   }
 
@@ -125,7 +133,7 @@ class CheckPanel implements ConceptCheck {
     box.setAttribute('aria-label', PHASE_NAME[current.phase]);
     const progress = el('p', 'check-progress');
     const showProgress = (c: InProgress) =>
-      setText(progress, `${PHASE_NAME[c.phase]} · ${c.answers.filter((a) => a !== null).length} of ${ITEM_COUNT} answered (an unanswered item counts as missed). Answers are shown at the end.`);
+      setText(progress, t('check.progress', { phase: PHASE_NAME[c.phase], answered: c.answers.filter((a) => a !== null).length, total: ITEM_COUNT }));
     showProgress(current);
     const slot = current.index;
     const view = itemView(ITEMS[current.form][slot]!, { index: slot, total: ITEM_COUNT }, optionsFor(current, slot), current.answers[slot] ?? null, (id) => {
@@ -135,13 +143,13 @@ class CheckPanel implements ConceptCheck {
       if (this.state.current) showProgress(this.state.current);
     });
     const nav = el('div', 'check-row');
-    const previous = button('Previous item', () => this.update(goTo(this.state, slot - 1), 'item'));
+    const previous = button(t('check.previous'), () => this.update(goTo(this.state, slot - 1), 'item'));
     previous.disabled = slot === 0;
     nav.append(previous);
-    if (slot < ITEM_COUNT - 1) nav.append(button('Next item', () => this.update(goTo(this.state, slot + 1), 'item')));
+    if (slot < ITEM_COUNT - 1) nav.append(button(t('check.next'), () => this.update(goTo(this.state, slot + 1), 'item')));
     nav.append(
-      button('Finish the check', () => this.update(finish(this.state), 'results'), { className: 'check-finish' }),
-      button('Stop and discard this check', () => this.update(cancel(this.state))),
+      button(t('check.finish'), () => this.update(finish(this.state), 'results'), { className: 'check-finish' }),
+      button(t('check.discard'), () => this.update(cancel(this.state))),
     );
     box.append(progress, view.element, nav);
     return { element: box, focus: view.focus };
@@ -154,15 +162,15 @@ class CheckPanel implements ConceptCheck {
     const begin = (phase: CheckPhase) => this.update(start(this.state, phase, freshSeed()), 'item');
     if (!record.before && !record.after && !skippedBefore) {
       offer.append(
-        el('p', undefined, `Before the lessons: ${ITEM_COUNT} short predictions about rotations, to see what you already think. It is not graded, and no answer is shown until you finish.`),
-        rowOf(button('Take the before-check', () => begin('before')), button('Skip the before-check', () => this.update(skipBefore(this.state)))),
+        el('p', undefined, t('check.beforeIntro', { count: ITEM_COUNT })),
+        rowOf(button(t('check.takeBefore'), () => begin('before')), button(t('check.skipBefore'), () => this.update(skipBefore(this.state)))),
       );
     } else {
       offer.append(
-        el('p', undefined, `After the lessons (or whenever you choose): the after-check asks about the same ideas with different items.${record.before ? '' : ' Without a before-check there is no gain to show.'}`),
+        el('p', undefined, t('check.afterIntro', { before: record.before ? 'yes' : 'no' })),
         rowOf(
-          button(record.after ? 'Retake the after-check' : 'Take the after-check', () => begin('after')),
-          ...(record.before ? [] : [button('Take the before-check after all', () => begin('before'))]),
+          button(record.after ? t('check.retakeAfter') : t('lesson.afterCheck'), () => begin('after')),
+          ...(record.before ? [] : [button(t('check.beforeAfterAll'), () => begin('before'))]),
         ),
       );
     }
