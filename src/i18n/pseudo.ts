@@ -40,9 +40,23 @@ function transform(elements: MessageFormatElement[]): MessageFormatElement[] {
   });
 }
 
-/** The en-XA form of one ICU message: same arguments and syntax, pseudo text. */
+/** Whether a message's own text holds a word (two letters or more), not only symbols and units ("K{n}", "{value} s"). */
+function hasWords(elements: MessageFormatElement[]): boolean {
+  return elements.some((element) => {
+    if (element.type === TYPE.literal) return /[A-Za-z]{2}/.test(element.value);
+    if (element.type === TYPE.plural || element.type === TYPE.select) return Object.values(element.options).some((o) => hasWords(o.value));
+    if (element.type === TYPE.tag) return hasWords(element.children);
+    return false;
+  });
+}
+
+/**
+ * The en-XA form of one ICU message: same arguments and syntax, pseudo text. Symbols and units
+ * ("K{n}", "{value} s", "{speed, number}×") are the same in every language and stay as they are.
+ */
 export function pseudoMessage(message: string): string {
-  return `[${printAST(transform(parse(message)))}]`;
+  const ast = parse(message);
+  return hasWords(ast) ? `[${printAST(transform(ast))}]` : message;
 }
 
 export function pseudoCatalogue(source: Readonly<Record<string, string>>): Record<string, string> {

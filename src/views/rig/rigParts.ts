@@ -2,6 +2,7 @@
 // axis, a tag), the stand's bearings, the weak (in lock: lost) axis as a double arrow, and a
 // world-axes gizmo in a corner. Built once; `pose` places them for a rig state. Which ring
 // turns about what: model/rigRings.ts. Sizes: ./rigLayout.ts.
+import { t } from '../../i18n';
 import * as THREE from 'three';
 import { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js';
@@ -232,6 +233,6 @@ export class RigParts {
     this.weakAxis.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), new THREE.Vector3(n.x, n.y, n.z));
     // Nearer the lock, stronger: from 45% to the full key colour.
     this.weakMaterial.color.setHex(faint(palette, palette.key, 0.45 + 0.55 * (1 - measure.span / WEAK_AXIS_SHOW_BELOW)));
-    this.weakLabel.element.textContent = state.locked ? 'lost axis' : 'weakest direction';
+    this.weakLabel.element.textContent = state.locked ? t('rig.lostAxisLabel') : t('rig.weakestLabel');
   }
 }

@@ -80,6 +80,10 @@ describe('the pseudo-locale en-XA', () => {
     expect(pseudo.length).toBeGreaterThanOrEqual(Math.round(message.length * 1.35));
     expect(pseudo).not.toMatch(/[a-z]{2}/);
   });
+  it('leaves symbols and units as they are', () => {
+    expect(pseudoMessage('K{n}')).toBe('K{n}');
+    expect(pseudoMessage('{value} s')).toBe('{value} s');
+  });
   it('keeps placeholders, plurals and selects intact', () => {
     const message = '{count, plural, one {# key} other {# keys}} at {time} ({kind, select, a {A} other {B}})';
     const pseudo = pseudoMessage(message);
