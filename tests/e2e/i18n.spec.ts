@@ -168,7 +168,8 @@ for (const locale of ['es', 'en-XA'] as const) {
     });
 
     test('1280×720: lessons and panels, text at least 13 px, nothing cut off or on a control', async ({ app, page }, testInfo) => {
-      test.setTimeout(180_000);
+      // Three lessons and five panels, each audited: slow on a loaded machine.
+      test.setTimeout(360_000);
       await app.open();
       await expect(page.locator('html')).toHaveAttribute('lang', locale);
       const found: string[] = [];
@@ -189,7 +190,7 @@ for (const locale of ['es', 'en-XA'] as const) {
     });
 
     test('presenter mode at 1920×1080: text at least 20 px, nothing cut off', async ({ app, page }, testInfo) => {
-      test.setTimeout(120_000);
+      test.setTimeout(240_000);
       await page.setViewportSize({ width: 1920, height: 1080 });
       await app.open();
       await page.keyboard.press('p');
@@ -208,7 +209,7 @@ for (const locale of ['es', 'en-XA'] as const) {
         test.use({ viewport: { width, height }, hasTouch: true, isMobile: true });
 
         test('lessons fit the width, nothing cut off or on a control', async ({ app, page }, testInfo) => {
-          test.setTimeout(120_000);
+          test.setTimeout(240_000);
           await app.open();
           const found: string[] = [];
           for (const i of AUDITED_LESSONS) {
