@@ -72,7 +72,7 @@ test.describe('Spanish, chosen in the header', () => {
     await expect(page.getByRole('button', { name: 'Reproducir' })).toBeVisible();
     await expect(page.getByRole('heading', { name: 'Cardán', exact: true })).toBeVisible();
     // The tab on show, the scene and the open lesson came through; so did the undo step.
-    await expect(page.getByRole('tab', { name: 'Fotogramas clave' })).toHaveAttribute('aria-selected', 'true');
+    await expect(page.getByRole('tab', { name: 'Claves' })).toHaveAttribute('aria-selected', 'true');
     const after = await app.state();
     expect(after.keyframes).toEqual(before.keyframes);
     expect(after.time).toBe(before.time);
