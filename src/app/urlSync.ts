@@ -4,7 +4,8 @@
 // format is src/model/urlState.ts.
 import type { Commands } from '../model/commands';
 import type { AppState, Store } from '../model/store';
-import { sceneFromHash, stateHash } from '../model/urlState';
+import { getLocale, isLocale, t, type Locale } from '../i18n';
+import { langFromHash, sceneFromHash, stateHash, withLang } from '../model/urlState';
 
 /** The hash follows changes at most this often, so playback does not flood the history API. */
 export const HASH_UPDATE_MS = 250;
@@ -21,6 +22,8 @@ export interface UrlSyncOptions {
   readonly onNotice: (message: string) => void;
   /** Hashes another part of the app opens (a lesson link): left alone here. */
   readonly opensElsewhere?: (hash: string) => boolean;
+  /** A link pasted into this tab asks for another language the app speaks. */
+  readonly onLanguage?: (locale: Locale) => void;
 }
 
 /**
@@ -28,8 +31,8 @@ export interface UrlSyncOptions {
  * history.replaceState (no history entries). A link that cannot be opened stays in the
  * address bar, untouched, until the student changes the scene, so it can be read and mended.
  */
-export function mountUrlSync(store: Store, commands: Commands, { onNotice, opensElsewhere }: UrlSyncOptions): UrlSync {
-  const hashOf = (state: AppState) => `#${stateHash(state)}`;
+export function mountUrlSync(store: Store, commands: Commands, { onNotice, opensElsewhere, onLanguage }: UrlSyncOptions): UrlSync {
+  const hashOf = (state: AppState) => `#${stateHash(state, getLocale())}`;
   let written = '';
   /** A bad link is in the address bar: leave it there until the scene changes. */
   let holding = false;
@@ -49,16 +52,15 @@ export function mountUrlSync(store: Store, commands: Commands, { onNotice, opens
     if (document.getElementById(hash.slice(1)) !== null) return;
     if (opensElsewhere?.(hash)) return;
     // A reload: the saved scene (app/persistence.ts) is already this one; no new undo step.
-    if (hash === hashOf(store.get())) return;
+    if (withLang(hash, getLocale()) === hashOf(store.get())) return;
     const result = sceneFromHash(hash);
     if (result.ok) {
-      commands.replaceScene(result.scene, 'Open shared link', { time: result.time, playing: false }, result.session);
-      if (result.warnings.length > 0) onNotice(`This link was opened, but ${result.warnings.join('; and ')}.`);
+      commands.replaceScene(result.scene, t('link.openLabel'), { time: result.time, playing: false }, result.session);
+      if (result.warnings.length > 0) onNotice(t('link.openedBut', { warnings: result.warnings.join(t('link.warningJoin')) }));
       return;
     }
     holding = true;
-    const shown = atStart ? 'The lab shows its default scene' : 'The scene you had stays as it was';
-    onNotice(`This link could not be opened: ${result.error}. ${shown}; the link stays in the address bar until you change the scene.`);
+    onNotice(t('link.notOpened', { error: result.error, atStart: atStart ? 'yes' : 'no' }));
   };
 
   open(location.hash, true);
@@ -83,8 +85,10 @@ export function mountUrlSync(store: Store, commands: Commands, { onNotice, opens
     if (location.hash === hashOf(store.get())) return;
     // A lesson link stays in the address bar until the lesson it opens changes the scene.
     if (opensElsewhere?.(location.hash)) return;
+    const lang = langFromHash(location.hash);
     open(location.hash, false);
     write();
+    if (isLocale(lang) && lang !== getLocale()) onLanguage?.(lang);
   });
 
   return {

@@ -4,6 +4,7 @@
 // shadows a built-in lesson: an id of the catalogue stays the catalogue's.
 import { lessonById, lessonIndex, LESSONS } from './catalogue';
 import type { Lesson } from './types';
+import { t } from '../i18n';
 
 const guests = new Map<string, Lesson>();
 
@@ -34,7 +35,7 @@ export function clearGuestLessons(): void {
 /** How a lesson is named in undo steps and notices: "Lesson 3" for ours, "Your lesson" for a guest. */
 export function lessonName(lesson: Lesson): string {
   const index = lessonIndex(lesson.id);
-  return index >= 0 ? `Lesson ${index + 1}` : 'Lesson';
+  return t('lesson.name', { n: index >= 0 ? index + 1 : 0 });
 }
 
 /** The built-in lesson after (+1) or before (−1) this one; none for a guest. */

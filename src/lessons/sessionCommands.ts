@@ -3,6 +3,7 @@
 // presenter step. Each computes the new session with ./session.ts and puts it in the store
 // together with any scene change, so every panel sees one consistent change. The lesson panel
 // and presenter mode only render what the store holds.
+import { t } from '../i18n';
 import { LESSONS } from './catalogue';
 import { findLesson, isBuiltIn, lessonName, neighbourLesson } from './library';
 import {
@@ -63,7 +64,7 @@ export function createLessonCommands({ store, commands, progress, onUnknownLesso
     commands.setScene(
       // The question's scene, at the step's moment (a presenter's step 1 starts at its own time).
       { ...lesson.preset, ...situation, time: lesson.steps[opened.step]?.time ?? lesson.preset.time },
-      `${lessonName(lesson)}: ${lesson.title}`,
+      t('lesson.opened', { name: lessonName(lesson), title: lesson.title }),
       (scene) => withLinkSeed(Object.freeze({ ...opened, myScene, lessonScene: scene })),
     );
     // Each lesson's own view options; those it does not set go back to the defaults.
@@ -116,7 +117,7 @@ export function createLessonCommands({ store, commands, progress, onUnknownLesso
       progress.markAnswered(lesson.id, asked.seed);
       const { reveal, revealView } = challengeFor(lesson, asked.seed, asked.round);
       if (final && reveal) {
-        commands.setScene(reveal, `${lessonName(lesson)}: the answer shown`, (scene) =>
+        commands.setScene(reveal, t('lesson.answerShown', { name: lessonName(lesson) }), (scene) =>
           withLinkSeed(Object.freeze({ ...next, lessonScene: scene })),
         );
       } else {
@@ -126,7 +127,7 @@ export function createLessonCommands({ store, commands, progress, onUnknownLesso
       if (!justDone) return;
       const everDone = progress.isDone(lesson.id);
       progress.markDone(lesson.id);
-      if (!everDone) commands.notify(`${lessonName(lesson)} done: ${lesson.title}`);
+      if (!everDone) commands.notify(t('lesson.done', { name: lessonName(lesson), title: lesson.title }));
     },
     nextQuestion() {
       const lesson = openLesson();
@@ -134,7 +135,7 @@ export function createLessonCommands({ store, commands, progress, onUnknownLesso
       const next = nextQuestion(session(), lesson);
       const situation = rules.situation(session(), next);
       if (situation === undefined) put(next);
-      else commands.setScene(situation, `${lessonName(lesson)}: the next question`, (scene) => withLinkSeed(Object.freeze({ ...next, lessonScene: scene })));
+      else commands.setScene(situation, t('lesson.nextQuestion', { name: lessonName(lesson) }), (scene) => withLinkSeed(Object.freeze({ ...next, lessonScene: scene })));
     },
     moreHints() {
       const lesson = openLesson();
@@ -167,7 +168,7 @@ export function createLessonCommands({ store, commands, progress, onUnknownLesso
     backToMyScene() {
       const { myScene } = session();
       if (!myScene) return;
-      commands.replaceScene(myScene, 'Back to my scene', { playing: false, session: Object.freeze({ ...session(), lessonScene: null }) });
+      commands.replaceScene(myScene, t('lesson.back'), { playing: false, session: Object.freeze({ ...session(), lessonScene: null }) });
     },
     task: () => taskSnapshot(session()),
     completed: () => progress.done().filter((id) => isBuiltIn(id)),

@@ -4,6 +4,7 @@
 // (src/model/lessonSession.ts); what the student does goes through the lesson commands
 // (src/lessons/sessionCommands.ts). Opening a lesson applies its preset, one undo step; the
 // scene the student had is kept in the session as "my scene", one button away.
+import { t } from '../i18n';
 import { LESSONS, lessonIndex } from '../lessons/catalogue';
 import { findLesson } from '../lessons/library';
 import { button, el, setText } from '../dom/el';
@@ -103,7 +104,7 @@ class LessonNav {
     this.buttons = LESSONS.map((lesson, i) => {
       const done = el('span', 'lesson-done');
       done.setAttribute('aria-hidden', 'true');
-      const b = button('', () => open(lesson.id), { className: 'lesson-link', title: `Lesson ${i + 1}: ${lesson.title}` });
+      const b = button('', () => open(lesson.id), { className: 'lesson-link', title: t('lesson.opened', { n: i + 1, title: lesson.title }) });
       b.dataset.lesson = lesson.id;
       // The full title shows where the lessons fold into a menu (phones, tablets); the header row has room for a word.
       b.append(el('span', 'lesson-number', String(i + 1)), el('span', 'lesson-short', lesson.short), el('span', 'lesson-full', lesson.title), done);
@@ -135,7 +136,7 @@ class LessonPanel implements LessonController {
   private readonly progressLine = el('p', 'lesson-progress');
   private stepButtons: HTMLButtonElement[] = [];
   private backButton: HTMLButtonElement | null = null;
-  private readonly afterCheck = button('Take the after-check', () => this.deps.offerCheck?.(), { className: 'lesson-offer-check' });
+  private readonly afterCheck = button(t('lesson.afterCheck'), () => this.deps.offerCheck?.(), { className: 'lesson-offer-check' });
   private readonly nav: LessonNav;
   private readonly card: TaskCard;
   readonly commands: LessonCommands;
@@ -148,9 +149,9 @@ class LessonPanel implements LessonController {
     this.nav = new LessonNav(deps.nav, progress, (id) => this.open(id));
     this.card = new TaskCard(store, this.commands, progress);
     deps.panel.replaceChildren(this.article);
-    const reset = button('Reset progress', () => {
+    const reset = button(t('lesson.resetProgress'), () => {
       progress.reset();
-      commands.notify('Lesson progress reset');
+      commands.notify(t('lesson.progressReset'));
     });
     this.footer.append(this.progressLine, this.afterCheck, reset);
     progress.subscribe(() => {
@@ -202,7 +203,7 @@ class LessonPanel implements LessonController {
 
   private renderProgress(): void {
     const done = this.completed().length;
-    setText(this.progressLine, `${done} of ${LESSONS.length} lessons done (kept in this browser).`);
+    setText(this.progressLine, t('lesson.progress', { done, total: LESSONS.length }));
     // After the last lesson: the concept check again, to see what was learned.
     this.afterCheck.hidden = done < LESSONS.length || !this.deps.offerCheck;
   }
@@ -210,14 +211,14 @@ class LessonPanel implements LessonController {
   private intro(): void {
     const intro = el('div', 'lesson-intro');
     intro.append(
-      el('h2', undefined, 'Lessons'),
-      el('p', undefined, `${LESSONS.length} short lessons follow the lecture "Animation and Quaternions", from keyframes to SQUAD. Each switches the views to a scene of its own and asks questions with fresh numbers: predict, press Check, and the app shows what happens and why. Pick one in the header, or start with the first.`),
-      button(`Start lesson 1: ${LESSONS[0]!.title}`, () => this.open(LESSONS[0]!.id), { className: 'lesson-start' }),
+      el('h2', undefined, t('page.lessonsNav')),
+      el('p', undefined, t('lesson.intro', { count: LESSONS.length })),
+      button(t('lesson.start', { title: LESSONS[0]!.title }), () => this.open(LESSONS[0]!.id), { className: 'lesson-start' }),
     );
     if (this.deps.offerCheck) {
       intro.append(
-        el('p', undefined, 'Before you start, you may take a short concept check (16 predictions, no grades): after the lessons, a second one shows what you learned. Skip it if you like.'),
-        button('Take the concept check first', () => this.deps.offerCheck?.(), { className: 'lesson-offer-check' }),
+        el('p', undefined, t('lesson.checkOffer')),
+        button(t('lesson.checkFirst'), () => this.deps.offerCheck?.(), { className: 'lesson-offer-check' }),
       );
     }
     this.article.replaceChildren(intro, this.footer);
@@ -227,7 +228,7 @@ class LessonPanel implements LessonController {
   private stepsSection(lesson: Lesson): HTMLElement {
     const steps = el('section', 'lesson-steps');
     steps.setAttribute('aria-labelledby', 'lesson-steps-title');
-    const title = el('h3', undefined, 'Steps');
+    const title = el('h3', undefined, t('lesson.steps'));
     title.id = 'lesson-steps-title';
     const ol = el('ol');
     this.stepButtons = lesson.steps.map((s, i) => {
@@ -256,21 +257,23 @@ class LessonPanel implements LessonController {
     const title = el('h2', 'lesson-title', lesson.title);
     title.id = 'lesson-title';
     // The idea comes first; a teacher (or a student coming back) can go straight to the task.
-    const toTask = button('Go to the task', () => {
+    const toTask = button(t('lesson.toTask'), () => {
       // Focus first: its own scroll would cut the smooth one short, leaving the heading out of sight.
       this.card.focusFirst();
       this.card.element.scrollIntoView({ block: 'start', behavior: matchMedia('(prefers-reduced-motion: reduce)').matches ? 'auto' : 'smooth' });
     }, { className: 'lesson-to-task' });
     const index = lessonIndex(lesson.id);
-    const kicker = index >= 0 ? `Lesson ${index + 1} of ${LESSONS.length} · ${lesson.slides}` : `A teacher's lesson${lesson.slides ? ` · ${lesson.slides}` : ''}`;
+    const kicker = index >= 0
+      ? t('lesson.kicker', { n: index + 1, total: LESSONS.length, slides: lesson.slides })
+      : lesson.slides ? t('lesson.kickerGuestSlides', { slides: lesson.slides }) : t('lesson.kickerGuest');
     head.append(el('p', 'lesson-kicker', kicker), title, toTask);
     const body = el('div', 'lesson-body');
     const { fragment, widgets } = renderBlocks(lesson.text, { commands: this.deps.commands });
-    body.append(el('h3', 'lesson-text-title', 'The idea'), fragment);
+    body.append(el('h3', 'lesson-text-title', t('lesson.idea')), fragment);
     this.widgets = widgets;
     const actions = el('div', 'lesson-actions');
-    this.backButton = button('Back to my scene', () => this.commands.backToMyScene());
-    actions.append(this.backButton, button('Restart this lesson', () => this.commands.restart(lesson.id)));
+    this.backButton = button(t('lesson.back'), () => this.commands.backToMyScene());
+    actions.append(this.backButton, button(t('lesson.restart'), () => this.commands.restart(lesson.id)));
     // Teaching order: the idea and its figures first, then the task that asks about it.
     this.article.replaceChildren(head, body, this.card.element, this.stepsSection(lesson), actions, this.footer);
     this.card.render(this.deps.store.get().session);
@@ -312,7 +315,7 @@ class LessonPanel implements LessonController {
       element.classList.toggle('is-held', held);
       let note = element.querySelector<HTMLElement>(':scope > .widget-held-note');
       if (held && !note) {
-        note = el('p', 'widget-held-note', `This figure works out what the question asks: ${WITHHELD_TEXT}, then press Check and it shows it.`);
+        note = el('p', 'widget-held-note', t('lesson.figureHeld', { withheld: WITHHELD_TEXT }));
         element.prepend(note);
       }
       if (note) note.hidden = !held;

@@ -11,6 +11,8 @@ export type Unmount = () => void;
 export interface Tabs {
   readonly panels: Readonly<Record<string, HTMLElement>>;
   select(id: string): void;
+  /** The id of the tab on show. */
+  current(): string;
   /**
    * Builds a panel's content when it is first shown (at once if it is showing): what is not
    * on screen costs nothing at start-up. A mount that returns an Unmount is taken down by
@@ -122,5 +124,5 @@ export function mountTabs(container: HTMLElement, specs: readonly TabSpec[], lab
     for (const panel of Object.values(panels)) panel.scrollTop = 0;
     select(specs[0]!.id);
   };
-  return { panels, select, whenShown, reset, element: list };
+  return { panels, select, current: () => selected, whenShown, reset, element: list };
 }

@@ -13,6 +13,8 @@ import { betweenKeysHeld, isWithheld, WITHHELD_TEXT } from '../../model/lessonSe
 import { DEG, type Scene } from '../../model/scene';
 import type { AppState } from '../../model/store';
 import { button, el } from '../../dom/el';
+import { t } from '../../i18n';
+import { fmt, fmtSeconds } from '../../text/format';
 import { colorName, METHOD_LABELS } from '../../text/methods';
 import { methodVar } from '../../theme';
 import { unlitMaterial } from '../materials';
@@ -63,15 +65,15 @@ class StageView extends View3D {
     this.bodies = [new StageBody(true, marks), new StageBody(false, marks)];
     for (const body of this.bodies) this.scene.add(body.group);
     element.append(this.legend);
-    const bar = toolbar(element, 'Stage options');
-    this.layoutButton = button('Overlay', () => this.setLayout(this.layout === 'side' ? 'overlay' : 'side'), {
-      pressed: false, label: 'Overlay the two bodies (solid and ghost)',
+    const bar = toolbar(element, t('stage.options'));
+    this.layoutButton = button(t('stage.overlay'), () => this.setLayout(this.layout === 'side' ? 'overlay' : 'side'), {
+      pressed: false, label: t('stage.overlayLabel'),
     });
     this.narrator = new ViewNarrator(element, 'stage', {
       live: (state) => stageLive(state.scene, state.time, NOSE),
       full: (state) => stageFull(state.scene, state.time, NOSE, this.layout),
     }, ['quaternion', 'path-measures', 'interpolation', 'lock-combination']);
-    bar.append(this.layoutButton, button('Reset view', () => this.placeCamera(), { label: 'Reset the stage camera' }), this.narrator.toggle);
+    bar.append(this.layoutButton, button(t('view.reset'), () => this.placeCamera(), { label: t('stage.resetLabel') }), this.narrator.toggle);
     this.placeCamera();
     this.controls.saveState();
   }
@@ -156,12 +158,12 @@ class StageView extends View3D {
     this.legend.replaceChildren(
       ...(overlay
         ? [
-            legendItem('legend-mark', methodVar(compare[0]), `solid: ${METHOD_LABELS[compare[0]]}`),
-            legendItem('legend-mark', methodVar(compare[1]), `ghost: ${METHOD_LABELS[compare[1]]}`),
+            legendItem('legend-mark', methodVar(compare[0]), t('stage.solid', { method: METHOD_LABELS[compare[0]] })),
+            legendItem('legend-mark', methodVar(compare[1]), t('stage.ghost', { method: METHOD_LABELS[compare[1]] })),
           ]
         : []),
-      legendItem('legend-mark', 'var(--view-ink)', 'nose path'),
-      legendItem('legend-mark legend-mark-faint legend-mark-dashed', 'var(--view-ink)', 'top (fin) path'),
+      legendItem('legend-mark', 'var(--view-ink)', t('stage.nosePath')),
+      legendItem('legend-mark legend-mark-faint legend-mark-dashed', 'var(--view-ink)', t('stage.topPath')),
     );
     this.builtLayout = this.layout;
     this.labelsDirty = true;
@@ -178,15 +180,16 @@ class StageView extends View3D {
   private words(state: AppState, apart: number): string {
     const [a, b] = state.scene.compare;
     // An open question about the paths (their lengths, or where the bodies are between keys) holds those numbers back.
-    const apartText = betweenKeysHeld(state.session, state.scene, state.time) ? `an angle apart (${WITHHELD_TEXT})` : `${(apart / DEG).toFixed(0)}° apart`;
+    const apartText = betweenKeysHeld(state.session, state.scene, state.time)
+      ? t('stage.apartHeld', { held: WITHHELD_TEXT })
+      : t('stage.apart', { angle: fmt(apart / DEG, 0) });
     const lengths = isWithheld(state.session, 'path-measures')
-      ? `${METHOD_LABELS[a]} and ${METHOD_LABELS[b]} each turn some angle (${WITHHELD_TEXT})`
-      : `${METHOD_LABELS[a]} turns ${(this.lengths[0] / DEG).toFixed(0)}°, ${METHOD_LABELS[b]} ${(this.lengths[1] / DEG).toFixed(0)}°`;
-    return (
-      `Stage: ${METHOD_LABELS[a]} (${colorName(a)}) and ${METHOD_LABELS[b]} (${colorName(b)}) bodies ` +
-      `${this.layout === 'side' ? 'side by side' : `overlaid, ${METHOD_LABELS[b]} as a ghost`} at t = ${state.time.toFixed(2)} s, ` +
-      `${apartText}; nose paths on a sphere: ${lengths}`
-    );
+      ? t('stage.lengthsHeld', { first: METHOD_LABELS[a], second: METHOD_LABELS[b], held: WITHHELD_TEXT })
+      : t('stage.lengths', { first: METHOD_LABELS[a], second: METHOD_LABELS[b], firstTurns: fmt(this.lengths[0] / DEG, 0), secondTurns: fmt(this.lengths[1] / DEG, 0) });
+    return t('stage.words', {
+      first: METHOD_LABELS[a], firstColor: colorName(a), second: METHOD_LABELS[b], secondColor: colorName(b),
+      overlaid: this.layout === 'side' ? 'no' : 'yes', time: fmtSeconds(state.time), apart: apartText, lengths,
+    });
   }
 }
 
