@@ -6,7 +6,7 @@
 // and what the views say afterwards are read from the tree too.
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
-import { SOLVERS, type Fill } from './lessonSolvers';
+import { solve, type Fill } from './lessonSolvers';
 
 /** The whole page as the accessibility tree has it. */
 const tree = (page: Page) => page.locator('body').ariaSnapshot({ mode: 'ai' });
@@ -72,7 +72,8 @@ async function openByKeyboard(page: Page, name: RegExp): Promise<void> {
 async function completeTask(page: Page, id: string): Promise<number> {
   for (let round = 1; round <= 6; round++) {
     const words = await taskWords(page);
-    const fills = SOLVERS[id]!(words.join(' '));
+    // Each round's question as read; a trap round (the headline comparison) has its own reasoner.
+    const fills = solve(id, words.join(' '));
     await answerByKeyboard(page, fills);
     await tabTo(page, /button "Check"/);
     await page.keyboard.press('Enter');
@@ -99,13 +100,13 @@ test.describe('with the keyboard and the accessibility tree only', () => {
     expect(await tree(page)).toMatch(/Gimbal lock: only a [+−] c counts/);
   });
 
-  test('the SLERP lesson: weights and angle computed from the question as read, and the plots say the lengths', async ({ app, page }) => {
+  test('the SLERP lesson: weights and angle, then the Euler detour, computed from the questions as read, and the plots say the lengths', async ({ app, page }) => {
     test.setTimeout(120_000);
     await app.open();
     await openByKeyboard(page, /button "12 SLERP — SLERP, derived"/);
     const words = (await taskWords(page)).join(' ');
     expect(words).toMatch(/q₀ = \(.*\) and q₁ = \(.*\)/);
-    expect(await completeTask(page, 'slerp-vs-euler')).toBe(1);
+    expect(await completeTask(page, 'slerp-vs-euler')).toBe(2);
     // With the question answered, the plots' numbers are no longer held back.
     await expect.poll(() => tree(page)).toMatch(/term[^:\n]*: SLERP turns\s*\n\s*- definition[^:\n]*: [\d.]+°/);
   });

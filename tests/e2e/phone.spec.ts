@@ -10,7 +10,7 @@ test.use({ viewport: { width: 390, height: 844 }, hasTouch: true });
 
 test('the Lessons menu names each lesson by its title', async ({ app, page }) => {
   await app.open();
-  await page.getByRole('button', { name: 'Lessons' }).click();
+  await page.getByRole('button', { name: 'Lessons', exact: true }).click();
   const nav = page.getByRole('navigation', { name: 'Lessons' });
   const lock = nav.getByRole('button', { name: /— Gimbal lock$/ });
   await expect(lock).toBeVisible();
@@ -27,7 +27,7 @@ function shownFraction(box: { y: number; height: number }, top = 0, bottom = 844
 
 test('a lesson opened on a phone shows its text under its view; the task and the verdict come into sight below the pinned view', async ({ app, page }) => {
   await app.open();
-  await page.getByRole('button', { name: 'Lessons' }).tap();
+  await page.getByRole('button', { name: 'Lessons', exact: true }).tap();
   await page.getByRole('navigation', { name: 'Lessons' }).getByRole('button', { name: /— Gimbal lock$/ }).tap();
   const rig = page.getByTestId('view-gimbal');
   const title = page.getByRole('heading', { name: 'Gimbal lock', level: 2 });

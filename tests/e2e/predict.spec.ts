@@ -117,7 +117,7 @@ async function copyCheck(page: Page, id: string, question: string, what: string,
   const setups = labSetup(id, question);
   for (const scene of setups) await page.evaluate((s) => window.gimbalLab.setScene(s), scene);
   const text = await readEverything(page);
-  const prose = await page.locator('.lesson-body').evaluate((body) =>
+  const prose = await page.locator('article.lesson > .lesson-body').evaluate((body) =>
     [...body.children].filter((e) => !e.classList.contains('lesson-widget')).map((e) => `${(e as HTMLElement).innerText} ${[...e.querySelectorAll('annotation')].map((a) => a.textContent).join(' ')}`).join('\n'),
   );
   // The times the copier gave its own keys and playhead are its numbers, not the app's.

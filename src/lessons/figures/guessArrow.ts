@@ -11,7 +11,7 @@ import type { LessonWidget } from '../types';
 
 const SIZE = 180;
 const C = SIZE / 2;
-const R = 66;
+const R = 56;
 const Z = vec3(0, 0, 1);
 
 interface Example {
@@ -93,14 +93,16 @@ export function guessArrowWidget(): LessonWidget {
     const tip = point(angle);
     arrow.setAttribute('x2', String(tip.x));
     arrow.setAttribute('y2', String(tip.y));
-    const at = point(angle, R + 15);
+    // Beyond the handle (r 9) at the tip, so the words never sit on it.
+    const at = point(angle, R + 24);
     text.setAttribute('x', String(at.x));
     text.setAttribute('y', String(at.y + 4));
     text.setAttribute('text-anchor', 'middle');
     text.textContent = words;
   };
   const drawGuess = () => {
-    place(guessArrow, guessLabel, guess, 'guess');
+    // Near v the two words would pile up: the handle on the open arrow says which is the guess.
+    place(guessArrow, guessLabel, guess, directionGap(guess, example().from) < 30 ? '' : 'guess');
     const tip = point(guess);
     handle.setAttribute('cx', String(tip.x));
     handle.setAttribute('cy', String(tip.y));
