@@ -2,7 +2,7 @@
 // properties (--name, generated into src/colors.css) and the WebGL colours both come from it,
 // so DOM, views and exports agree. Axes are x red, y green, z blue everywhere; the four methods
 // have hues distinct from the axes; the lock yellow is the same in both schemes.
-import table from './colors.json';
+import table from './colors.json' with { type: 'json' };
 import type { Method } from './math';
 
 export type Scheme = 'dark' | 'light';

@@ -5,8 +5,8 @@
 // tests/unit/i18n/catalogue.test.ts keeps every catalogue complete). Pure: the locale is
 // chosen by src/app/language.ts before anything is drawn. See docs/i18n.md.
 import { IntlMessageFormat } from 'intl-messageformat';
-import en from './messages/en.json';
-import es from './messages/es.json';
+import en from './messages/en.json' with { type: 'json' };
+import es from './messages/es.json' with { type: 'json' };
 import { pseudoCatalogue } from './pseudo';
 
 export type MessageKey = keyof typeof en;
