@@ -104,7 +104,7 @@ class LessonNav {
     this.buttons = LESSONS.map((lesson, i) => {
       const done = el('span', 'lesson-done');
       done.setAttribute('aria-hidden', 'true');
-      const b = button('', () => open(lesson.id), { className: 'lesson-link', title: t('lesson.opened', { n: i + 1, title: lesson.title }) });
+      const b = button('', () => open(lesson.id), { className: 'lesson-link', title: t('lesson.opened', { name: t('lesson.name', { n: i + 1 }), title: lesson.title }) });
       b.dataset.lesson = lesson.id;
       // The full title shows where the lessons fold into a menu (phones, tablets); the header row has room for a word.
       b.append(el('span', 'lesson-number', String(i + 1)), el('span', 'lesson-short', lesson.short), el('span', 'lesson-full', lesson.title), done);
