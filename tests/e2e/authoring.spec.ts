@@ -178,8 +178,9 @@ test.describe('authoring', () => {
     const mine = lessonPanel(page).getByRole('region', { name: 'My lessons' });
     await mine.getByLabel('Collection title').fill('Week 3');
     await mine.getByRole('button', { name: 'Make a collection link' }).click();
+    // The link is packed asynchronously (CompressionStream): it appears once packed.
+    await expect(mine.getByLabel('Link to the collection')).toHaveValue(/#collection=1\./);
     const link = await mine.getByLabel('Link to the collection').inputValue();
-    expect(link).toMatch(/#collection=1\./);
     const student = await openApp(browser, `./${new URL(link).hash}`);
     const s = student.page;
     const nav = s.getByRole('navigation', { name: 'Collection: Week 3' });

@@ -6,6 +6,10 @@ import type { Page, TestInfo } from '@playwright/test';
 import { test, expect } from './fixtures';
 import { audit, type AuditOptions, type AuditResult } from './layoutAudit';
 
+// The language is the subject here: it is kept in storage and the link, and switching it reloads
+// the page, so every test has a page of its own.
+test.use({ freshPage: true });
+
 const DESKTOP: AuditOptions = { minPx: 13, viewMinPx: 13 };
 const PRESENTER: AuditOptions = { minPx: 20, viewMinPx: 20 };
 const HANDHELD: AuditOptions = { minPx: 13, viewMinPx: 13 };

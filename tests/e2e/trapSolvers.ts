@@ -209,7 +209,7 @@ export const TRAPS: readonly Trap[] = [
     name: 'the Euler detour',
     lesson: 'slerp-vs-euler',
     round: 1,
-    matches: (q) => q.startsWith('Before you play it'),
+    matches: (q) => q.includes('Before you play it: key 1'),
     solve(q) {
       const k1 = after(q, 'key 1 is intrinsic XYZ (a, b, c) =', 3);
       const k2 = after(q, 'two seconds later, is', 3);
