@@ -92,7 +92,7 @@ test.describe('layout at 1280×720', () => {
     await page.evaluate(() => window.gimbalLab.setScene({ keyframes: [{ time: 0, euler: [-30, 90, 10] }, { time: 1, euler: [30, 90, -170] }], time: 0 }));
     for (const tab of ['Rig', 'Keyframes', 'Readouts', 'Share']) {
       await page.getByRole('tab', { name: tab }).click();
-      if (tab === 'Keyframes') await page.getByRole('option').first().click();
+      if (tab === 'Keyframes') await page.locator('#ke-list').getByRole('option').first().click();
       await settled(page);
       await shoot(page, testInfo, `desktop-panel-${tab.toLowerCase()}`);
       found.push(...problems(await audit(page, DESKTOP), `the ${tab} panel`));
@@ -144,7 +144,7 @@ test.describe('layout at 1280×720', () => {
       await page.evaluate(() => window.gimbalLab.setScene({ keyframes: [0, 1, 2, 3].map((t) => ({ time: t, euler: [10 * t, 0, 0] as [number, number, number] })) }));
       await page.getByRole('tab', { name: 'Keyframes' }).click();
       const status = page.locator('#status');
-      await page.getByRole('option').nth(1).click();
+      await page.locator('#ke-list').getByRole('option').nth(1).click();
       await page.getByRole('button', { name: /^Delete/ }).click();
       await expect(status).toHaveText(/delete/i);
       const said = await status.textContent();
@@ -158,7 +158,7 @@ test.describe('layout at 1280×720', () => {
       });
       // Past the quiet time that keeps one drag's steps to one notice.
       await page.clock.fastForward(2000);
-      await page.getByRole('option').nth(1).click();
+      await page.locator('#ke-list').getByRole('option').nth(1).click();
       await page.getByRole('button', { name: /^Delete/ }).click();
       await expect.poll(() => page.evaluate(() => (window as unknown as { statusTexts: string[] }).statusTexts)).toEqual(['', said]);
       await expect(status).toHaveText(said!);
