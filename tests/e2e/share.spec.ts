@@ -2,6 +2,9 @@ import { readFile } from 'node:fs/promises';
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
 
+// Links and the address bar are the subject here: every test has a page of its own.
+test.use({ freshPage: true });
+
 const LECTURE_OI = `#VRML V2.0 utf8
 DEF OI OrientationInterpolator {
   key [ 0 1 ]

@@ -1,5 +1,8 @@
 import { test, expect } from './fixtures';
 
+// The page as it starts is the subject here (no frames while idle): every test has a page of its own.
+test.use({ freshPage: true });
+
 test.describe('the page shell', () => {
   test('loads with every view region labelled and the test API ready', async ({ app, page }) => {
     await app.open();
