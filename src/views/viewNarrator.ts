@@ -26,6 +26,8 @@ export interface Narration {
   full(state: AppState): string;
   /** Words to say at once, even while playing (a pass near the lock), or null. */
   alert?(state: AppState): string | null;
+  /** Whether an open question holds the words back: then they change at once, not once settled. */
+  held?(state: AppState): boolean;
 }
 
 /** What a view says while the open question asks for something its description would state. */
@@ -38,6 +40,7 @@ export function withholding(narration: Narration, holds: readonly WithheldFact[]
     live: (state) => (held(state) ? HELD_WORDS : narration.live(state)),
     full: (state) => (held(state) ? HELD_WORDS : narration.full(state)),
     ...(narration.alert ? { alert: (state: AppState) => (held(state) ? null : narration.alert!(state)) } : {}),
+    held,
   };
 }
 
@@ -125,6 +128,12 @@ export class ViewNarrator {
     }
     if (this.timer !== null) clearTimeout(this.timer);
     this.timer = null;
+    // A question just opened (or its numbers were just put in): words written for the state
+    // before must not stay on show until the next settle, so the held words come at once.
+    if (this.narration.held?.(state)) {
+      this.settle();
+      return;
+    }
     if (state.playing) {
       this.refreshWhilePlaying();
       return;

@@ -172,9 +172,6 @@ test.describe('while a question is open, nothing on screen answers it', () => {
     if (traps.length === 0) continue;
     test(`${lesson.id}: its trap questions (${traps.map((t) => t.name).join('; ')}) are not copied either`, async ({ page }) => {
       test.setTimeout(240_000);
-      // Open leak, found by this test and not yet fixed: with the angle-sum question's numbers put in
-      // as keys, the S³ view's words give the key-to-key turn (seed 15).
-      test.fixme(lesson.id === 'composition', 'composition: the S³ description states the key-to-key turn the angle-sum question asks for');
       const met = new Set<string>();
       for (let seed = 11; met.size < traps.length && seed < 11 + 40; seed++) {
         const question = await openAt(page, lesson, seed, traps[0]!.round);
