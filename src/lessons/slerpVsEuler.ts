@@ -8,7 +8,7 @@ import { orientationAt } from '../model/sampling';
 import type { Scene, SlerpPath } from '../model/scene';
 import type { AppState } from '../model/store';
 import { fmt } from '../text/format';
-import { deg, length, numberField, quatText, rad, scale } from './format';
+import { deg, directArcScene, length, numberField, quatText, rad, scale } from './format';
 import { distinctMistakes } from './judge';
 import type { Random } from './random';
 import { sceneTable } from './widgets';
@@ -109,15 +109,7 @@ function slerpChallenge(random: Random): Challenge {
       'α(u) = sin((1 − u)φ)/sin φ and β(u) = sin(uφ)/sin φ; the rotation angle is twice the arc, 2φ.',
       'Checks: α + β > 1 inside the arc (the chord is shorter than the arc), and with cos φ < 0 the direct formula goes the long way, so the turn is more than 180°.',
     ],
-    reveal: {
-      keyframes: [
-        { time: 0, q: { w: q0.w, x: q0.x, y: q0.y, z: q0.z } },
-        { time: 1, q: { w: q1.w, x: q1.x, y: q1.y, z: q1.z } },
-      ],
-      compare: ['euler', 'slerp'],
-      slerpPath: 'direct',
-      time: u,
-    },
+    reveal: directArcScene(q0, q1, u),
     revealView: { antipodes: false },
   };
 }

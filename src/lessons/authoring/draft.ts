@@ -6,7 +6,7 @@
 // with the line and field they name, so the editor shows each next to its control.
 import type { EulerOrder } from '../../math';
 import type { Scene } from '../../model/scene';
-import type { SceneInput } from '../../model/sceneInput';
+import { sceneToInput, type SceneInput } from '../../model/sceneInput';
 import type { ViewId } from '../types';
 import type { DocStep, DocTask, DocumentError, LessonDocument } from '../doc/document';
 import { serializeDocument } from './documents';
@@ -37,15 +37,10 @@ function shortOf(title: string): string {
 
 /** The preset a lesson starts from: the scene on show, each key as it was made (Euler angles as entered, or its quaternion). */
 export function presetOf(scene: Scene, time: number): SceneInput {
+  const input = sceneToInput(scene, time);
   return {
-    order: scene.order,
-    frame: scene.frame,
-    compare: [scene.compare[0], scene.compare[1]],
-    slerpPath: scene.slerpPath,
-    time,
-    keyframes: scene.keyframes.map((k) =>
-      k.derived ? { time: k.time, q: { w: k.q.w, x: k.q.x, y: k.q.y, z: k.q.z } } : { time: k.time, euler: [k.euler[0], k.euler[1], k.euler[2]] },
-    ),
+    ...input,
+    keyframes: input.keyframes.map(({ time: t, euler, q }, i) => (scene.keyframes[i]!.derived ? { time: t, q } : { time: t, euler })),
   };
 }
 

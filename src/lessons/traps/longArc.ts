@@ -2,7 +2,7 @@
 // arc φ (cos φ = q₀·q₁) is more than 90°, and the body turns 2uφ by u, past 180° in all: the
 // long way round. With −q₁ (the "shortest" path) it would have turned 2u(180° − φ).
 import { dot, fromAxisAngle, negate, vec3, type Quat } from '../../math';
-import { deg, length, num, numberField, quatText, rad, scale } from '../format';
+import { deg, directArcScene, length, num, numberField, quatText, rad, scale } from '../format';
 import { distinctMistakes } from '../judge';
 import type { Random } from '../random';
 import { p, type Challenge } from '../types';
@@ -54,15 +54,7 @@ export function longArcChallenge(random: Random): Challenge {
       p(`cos φ = q₀·q₁ = ${num(dot(q0, q1), 4)}, so φ = ${num(phi, 2)}°, more than 90°: the formula as written goes the long way.`),
       p(`By u = ${u} the quaternion has gone uφ = ${num(u * phi, 2)}° along its arc, so the body has turned 2uφ = ${num(direct, 2)}°. With −q₁ the arc is 180° − φ = ${num(180 - phi, 2)}°, and the body would have turned ${num(shortest, 2)}°.`),
     ],
-    reveal: {
-      keyframes: [
-        { time: 0, q: { w: q0.w, x: q0.x, y: q0.y, z: q0.z } },
-        { time: 1, q: { w: q1.w, x: q1.x, y: q1.y, z: q1.z } },
-      ],
-      compare: ['euler', 'slerp'],
-      slerpPath: 'direct',
-      time: u,
-    },
+    reveal: directArcScene(q0, q1, u),
     withhold: ['quaternion', 'interpolation', 'path-measures'],
   };
 }
