@@ -1,5 +1,6 @@
 // The build's check of the lesson documents (docs/lesson-format.md): every file in
-// src/lessons/documents/ (the catalogue) and src/lessons/templates/ (the authoring's starting
+// src/lessons/documents/ (the catalogue, and the translations beside its documents, each
+// checked against its base document) and src/lessons/templates/ (the authoring's starting
 // points) is read with the same schema the app uses, and any error fails the build as
 // "file:line: field: message". Runs when the dev server starts and at every build.
 import { readdirSync, readFileSync } from 'node:fs';

@@ -8,12 +8,13 @@ import type { LessonDocument } from './document';
 import { resolveRefs } from './markdown';
 import type { Registry } from './registry';
 import { templateMaker } from './template';
+import { t } from '../../i18n';
 
 /** What a reference to another lesson reads: its number (rank in the catalogue) and title. */
 export type LessonRef = (id: string) => { readonly number: number; readonly title: string } | undefined;
 
 /**
- * "[](lesson:id)" reads "lesson 7: Title"; a label of its own has # for the number. A lesson
+ * "[](lesson:id)" reads "lesson 7: Title" (in the page's language); a label of its own has # for the number. A lesson
  * outside the catalogue (number 0: opened from a file or a link) is named by its title alone.
  */
 export function refText(ref: LessonRef): (id: string, label: string) => string {
@@ -21,7 +22,7 @@ export function refText(ref: LessonRef): (id: string, label: string) => string {
     const found = ref(id);
     if (!found) return label === '' ? `lesson ${id}` : label.replace(/#/g, '?');
     if (found.number === 0) return label === '' ? `“${found.title}”` : label.replace(/lesson #|#/g, `“${found.title}”`);
-    if (label === '') return `lesson ${found.number}: ${found.title}`;
+    if (label === '') return t('lesson.ref', { n: found.number, title: found.title });
     return label.replace(/#/g, String(found.number));
   };
 }

@@ -77,7 +77,7 @@ function describe(value: unknown): string {
 const isRecord = (v: unknown): v is Record<string, unknown> => typeof v === 'object' && v !== null && !Array.isArray(v);
 
 /** The checks, with errors collected and placed on the line of the node they are about. */
-class Checker {
+export class Checker {
   readonly errors: DocumentError[] = [];
   constructor(
     readonly file: string,
@@ -418,7 +418,7 @@ function fieldPath(field: string): Path {
 }
 
 /** Draws the template's question for a few seeds: its expressions must evaluate and its scenes be valid. */
-function tryTemplate(c: Checker, template: DocTemplate): void {
+export function tryTemplate(c: Checker, template: DocTemplate): void {
   const make = templateMaker(template);
   const base = ['task', 'template'];
   for (let seed = 1; seed <= TRIAL_SEEDS; seed++) {
@@ -490,7 +490,7 @@ function checkSteps(c: Checker, value: unknown, preset: SceneInput | null): DocS
   });
 }
 
-function checkText(c: Checker, body: string, firstLine: number, names: RegistryNames): DocBlock[] {
+export function checkText(c: Checker, body: string, firstLine: number, names: RegistryNames): DocBlock[] {
   const { blocks, problems, lines } = parseBlocks(body);
   for (const p of problems) c.err(['text'], p.message, firstLine + p.line);
   if (blocks.length === 0) c.err(['text'], 'the lesson has no text after the header', firstLine);
@@ -538,9 +538,14 @@ export type ReadResult =
   | { readonly ok: true; readonly document: LessonDocument }
   | { readonly ok: false; readonly errors: readonly DocumentError[] };
 
-/** The document in `text`, checked field by field (references to other lessons are checked by the compiler). */
-export function readLessonDocument(text: unknown, file: string, names: RegistryNames, options: ReadOptions = {}): ReadResult {
-  const fail = (line: number, field: string, message: string): ReadResult => ({ ok: false, errors: [{ file, line, field, message }] });
+/** A document's header read as YAML (with line numbers) and the text after it, or the errors found. */
+export type HeaderResult =
+  | { readonly ok: true; readonly checker: Checker; readonly data: unknown; readonly body: string; readonly bodyLine: number }
+  | { readonly ok: false; readonly errors: readonly DocumentError[] };
+
+/** Splits a document into its YAML header (parsed, each node knowing its line) and its text. */
+export function readHeader(text: unknown, file: string): HeaderResult {
+  const fail = (line: number, field: string, message: string): HeaderResult => ({ ok: false, errors: [{ file, line, field, message }] });
   if (typeof text !== 'string') return fail(1, 'file', 'a lesson document is text');
   if (text.length > LIMITS.documentChars) return fail(1, 'file', `the document is ${text.length} characters long; at most ${LIMITS.documentChars}`);
   const lines = text.replace(/^\uFEFF/, '').split(/\r?\n/);
@@ -564,6 +569,14 @@ export function readLessonDocument(text: unknown, file: string, names: RegistryN
   } catch (error) {
     return fail(2, 'header', `YAML: ${(error as Error).message}`);
   }
+  return { ok: true, checker: c, data, body: lines.slice(close + 1).join('\n'), bodyLine: close + 2 };
+}
+
+/** The document in `text`, checked field by field (references to other lessons are checked by the compiler). */
+export function readLessonDocument(text: unknown, file: string, names: RegistryNames, options: ReadOptions = {}): ReadResult {
+  const head = readHeader(text, file);
+  if (!head.ok) return head;
+  const { checker: c, data } = head;
   const r = c.record(data, [], ['id', 'title', 'short', 'slides', 'views', 'preset', 'steps', 'task'], ['order', 'view']);
   if (!r) return { ok: false, errors: c.errors };
   const id = typeof r.id === 'string' && LESSON_ID.test(r.id) ? r.id : (c.err(['id'], `${describe(r.id)} is not a lesson id (1 to 40 of a–z, 0–9 and -)`), null);
@@ -579,7 +592,7 @@ export function readLessonDocument(text: unknown, file: string, names: RegistryN
   const view = r.view === undefined ? undefined : checkView(c, r.view, ['view']);
   const steps = checkSteps(c, r.steps, preset);
   const task = checkTask(c, r.task, names, options.trial ?? true);
-  const blocks = checkText(c, lines.slice(close + 1).join('\n'), close + 2, names);
+  const blocks = checkText(c, head.body, head.bodyLine, names);
   if (c.errors.length) return { ok: false, errors: c.errors };
   const document: LessonDocument = {
     id: id!,

@@ -11,6 +11,7 @@ import {
 } from '../../../src/math';
 import { DOCUMENTS, LESSONS } from '../../../src/lessons/catalogue';
 import { checkLessonFolders } from '../../../src/lessons/doc/folders';
+import { splitLessonFiles } from '../../../src/lessons/doc/locale';
 import { parseLessonDocument, serializeLessonDocument } from '../../../src/lessons/doc/parse';
 import { REGISTRY } from '../../../src/lessons/doc/registry';
 import { readLessonDocument } from '../../../src/lessons/doc/schema';
@@ -26,7 +27,9 @@ const files = (folder: string) =>
   readdirSync(join(ROOT, folder))
     .filter((n) => n.endsWith('.md'))
     .map((n) => ({ file: `${folder}/${n}`, text: readFileSync(join(ROOT, folder, n), 'utf8') }));
-const DOCS = files('src/lessons/documents');
+/** The folder as the build reads it (base documents and their translations), and the base documents alone. */
+const FOLDER = files('src/lessons/documents');
+const DOCS = splitLessonFiles(FOLDER).bases;
 const TEMPLATES = files('src/lessons/templates');
 const DEG = Math.PI / 180;
 const SEEDS = Array.from({ length: 200 }, (_, i) => 17 + 104729 * i);
@@ -45,7 +48,7 @@ const challenges = (lesson: Lesson): Challenge[] =>
 
 describe('the lesson folders', () => {
   it('hold no errors (the check the build runs)', () => {
-    expect(checkLessonFolders(DOCS, TEMPLATES)).toEqual([]);
+    expect(checkLessonFolders(FOLDER, TEMPLATES)).toEqual([]);
   });
 
   it('are the catalogue: one lesson per document, in the order their headers give, ids as the file names', () => {

@@ -9,8 +9,8 @@ import type { Block, Lesson } from '../../../src/lessons/types';
 import { defaultScene, keyRange } from '../../../src/model/scene';
 import { applySceneInput } from '../../../src/model/sceneInput';
 
-/** The lessons folder: one document per lesson (the catalogue is read from it, never listed by hand). */
-const DOCUMENT_FILES = readdirSync(resolve(__dirname, '../../../src/lessons/documents')).filter((name) => name.endsWith('.md'));
+/** The lessons folder: one document per lesson (the catalogue is read from it, never listed by hand), and its translations (<id>.<locale>.md). */
+const DOCUMENT_FILES = readdirSync(resolve(__dirname, '../../../src/lessons/documents')).filter((name) => /^[a-z0-9-]+\.md$/.test(name));
 
 /** The lecture's slides each lesson follows: in teaching order, the first slide never goes back. */
 function firstSlide(lesson: Lesson): number {

@@ -1,0 +1,224 @@
+// The lessons' translations (docs/lesson-format.md, "Lessons in other languages"): every
+// <id>.<locale>.md reads clean against its base document and holds only words (the same
+// figures, steps, fields, hints and formulas; the base's data); its template asks the base's
+// numbers for every seed; a bad translation fails with its file, line and field; the catalogue
+// in a language takes each lesson's translation and falls back to the base document.
+import { readdirSync, readFileSync } from 'node:fs';
+import { join, resolve } from 'node:path';
+import fc from 'fast-check';
+import { afterEach, describe, expect, it } from 'vitest';
+import { setLocale } from '../../../src/i18n';
+import { readCatalogue } from '../../../src/lessons/doc/check';
+import type { DocBlock, LessonDocument } from '../../../src/lessons/doc/document';
+import { checkPlaceholders, namesIn } from '../../../src/lessons/doc/expr';
+import { checkLessonFolders } from '../../../src/lessons/doc/folders';
+import { buildLibrary } from '../../../src/lessons/doc/library';
+import { readTranslation, splitLessonFiles, TRANSLATION_LOCALES } from '../../../src/lessons/doc/locale';
+import { REGISTRY } from '../../../src/lessons/doc/registry';
+import { errorLine } from '../../../src/lessons/doc/schema';
+import { judge } from '../../../src/lessons/judge';
+import { questionRandom } from '../../../src/lessons/random';
+import { blocksToText } from '../../../src/lessons/text';
+
+const ROOT = resolve(__dirname, '../../..');
+const folder = (name: string) =>
+  readdirSync(join(ROOT, name))
+    .filter((n) => n.endsWith('.md'))
+    .sort()
+    .map((n) => ({ file: `${name}/${n}`, text: readFileSync(join(ROOT, name, n), 'utf8') }));
+const FILES = folder('src/lessons/documents');
+const TEMPLATES = folder('src/lessons/templates');
+const { bases, translations } = splitLessonFiles(FILES);
+const BASES = readCatalogue(bases, REGISTRY).documents;
+const names = { ...REGISTRY, lessons: new Set(BASES.map((d) => d.id)) };
+const baseOf = (id: string) => BASES.find((d) => d.id === id)!;
+
+function translated(file: { file: string; text: string; id: string; locale: string }): LessonDocument {
+  const result = readTranslation(file.text, file.file, file.locale, baseOf(file.id), names, { trial: false });
+  if (!result.ok) throw new Error(result.errors.map(errorLine).join('\n'));
+  return result.document;
+}
+
+const figureNames = (blocks: readonly DocBlock[]) => blocks.flatMap((b) => (b.kind === 'figure' ? [b.name] : []));
+const spanish = translations.filter((t) => t.locale === 'es');
+
+afterEach(() => setLocale('en'));
+
+describe('the translations', () => {
+  it('are into languages the app speaks, each of a lesson of the catalogue', () => {
+    expect(TRANSLATION_LOCALES).toEqual(['es']);
+    for (const t of translations) {
+      expect(TRANSLATION_LOCALES, t.file).toContain(t.locale);
+      expect(BASES.map((d) => d.id), t.file).toContain(t.id);
+    }
+  });
+
+  it('cover every lesson in Spanish', () => {
+    expect(spanish.map((t) => t.id).sort()).toEqual(BASES.map((d) => d.id).sort());
+  });
+
+  it.each(spanish.map((t) => [t.file, t] as const))('%s: only words; the data, figures, steps and placeholders are the base document\'s', (_, t) => {
+    const base = baseOf(t.id);
+    const doc = translated(t);
+    // Data from the base.
+    expect(doc.preset).toEqual(base.preset);
+    expect(doc.views).toEqual(base.views);
+    expect(doc.order).toBe(base.order);
+    expect(doc.steps.map(({ caption: _c, ...s }) => s)).toEqual(base.steps.map(({ caption: _c, ...s }) => s));
+    expect({ ...doc.task, prompt: '', template: undefined }).toEqual({ ...base.task, prompt: '', template: undefined });
+    expect(figureNames(doc.text)).toEqual(figureNames(base.text));
+    // Words of its own.
+    expect(doc.title).not.toBe(base.title);
+    expect(doc.task.prompt).not.toBe(base.task.prompt);
+    doc.steps.forEach((s, i) => expect(s.caption).not.toBe(base.steps[i]!.caption));
+    expect(blocksToText(doc.text.filter((b) => b.kind === 'p'))).not.toEqual(blocksToText(base.text.filter((b) => b.kind === 'p')));
+    const template = doc.task.template;
+    if (!template) return;
+    const b = base.task.template!;
+    expect(template.params).toEqual(b.params);
+    expect(template.solutions).toEqual(b.solutions);
+    expect(template.fields.map((f) => ({ ...f, label: '', ...(f.kind === 'choice' ? { options: f.options.map((o) => o.value) } : {}) }))).toEqual(
+      b.fields.map((f) => ({ ...f, label: '', ...(f.kind === 'choice' ? { options: f.options.map((o) => o.value) } : {}) })),
+    );
+    expect(template.hints.length).toBe(b.hints.length);
+    expect(template.working?.length).toBe(b.working?.length);
+    expect(template.mistakes?.map((m) => m.answer)).toEqual(b.mistakes?.map((m) => m.answer));
+    const known = new Set([...b.params.map(([n]) => n), 'round']);
+    for (const text of [template.question, template.explanation, ...template.hints, ...(template.working ?? []), ...(template.mistakes ?? []).map((m) => m.feedback)]) {
+      for (const e of checkPlaceholders(text)) for (const n of namesIn(e)) expect(known, text).toContain(n);
+    }
+  });
+});
+
+describe('a translated template', () => {
+  const templated = spanish.filter((t) => baseOf(t.id).task.template);
+
+  it('exists: gimbal-lock asks its question in Spanish', () => {
+    expect(templated.map((t) => t.id)).toContain('gimbal-lock');
+  });
+
+  it.each(templated.map((t) => [t.file, t] as const))('%s asks the base\'s numbers and answers for every seed, in its own words', (_, t) => {
+    setLocale('es');
+    const es = buildLibrary(FILES, 'es').lessons.find((l) => l.id === t.id)!;
+    const en = buildLibrary(FILES, 'en').lessons.find((l) => l.id === t.id)!;
+    fc.assert(
+      fc.property(fc.integer({ min: 1, max: 2 ** 31 - 1 }), fc.nat({ max: 9 }), (seed, round) => {
+        const mine = es.task.make(questionRandom(seed, es.id), round);
+        const theirs = en.task.make(questionRandom(seed, en.id), round);
+        expect(mine.solutions).toEqual(theirs.solutions);
+        expect(mine.mistakes.map((m) => m.answer)).toEqual(theirs.mistakes.map((m) => m.answer));
+        expect(mine.situation).toEqual(theirs.situation);
+        expect(mine.reveal).toEqual(theirs.reveal);
+        expect(mine.fields.map((f) => f.id)).toEqual(theirs.fields.map((f) => f.id));
+        expect(mine.hints.length).toBe(theirs.hints.length);
+        expect(blocksToText(mine.question)).not.toBe(blocksToText(theirs.question));
+        expect(judge(mine, mine.solutions[0]!).correct).toBe(true);
+        for (const m of mine.mistakes) expect(judge(mine, m.answer).correct).toBe(false);
+      }),
+      { numRuns: 300 },
+    );
+  });
+
+  it('gimbal-lock: names the frame in Spanish and writes no English', () => {
+    setLocale('es');
+    const lesson = buildLibrary(FILES, 'es').lessons.find((l) => l.id === 'gimbal-lock')!;
+    for (let seed = 1; seed <= 60; seed++) {
+      const c = lesson.task.make(questionRandom(seed, lesson.id), 0);
+      const text = [blocksToText(c.question), c.explanation, ...c.hints, blocksToText(c.working ?? []), ...c.mistakes.map((m) => m.feedback)].join(' ');
+      expect(text).toMatch(/ (intrínseco|extrínseco) con a = /);
+      expect(text).not.toMatch(/\b(the|and|intrinsic|extrinsic|survives|swap)\b/);
+    }
+  });
+});
+
+describe('the catalogue in a language', () => {
+  it('takes each lesson\'s translation, numbers and titles its references in that language', () => {
+    setLocale('es');
+    const library = buildLibrary(FILES, 'es');
+    expect(library.lessons.map((l) => l.id)).toEqual(BASES.map((d) => d.id));
+    expect(library.lessons.find((l) => l.id === 'gimbal-lock')!.title).toBe('Bloqueo de cardán');
+    const n = library.lessons.findIndex((l) => l.id === 'gimbal-lock') + 1;
+    expect(library.ref('gimbal-lock')).toEqual({ number: n, title: 'Bloqueo de cardán' });
+    const withRef = library.lessons.flatMap((l) => l.text).map((b) => (b.kind === 'p' ? b.text : b.kind === 'list' ? b.items.join(' ') : ''));
+    expect(withRef.join(' ')).toMatch(/lección \d+: /);
+    expect(withRef.join(' ')).not.toMatch(/lesson \d+: /);
+  });
+
+  it('falls back to the base document, lesson by lesson, where a translation is missing', () => {
+    const without = FILES.filter((f) => !f.file.endsWith('/gimbal-lock.es.md'));
+    const library = buildLibrary(without, 'es');
+    expect(library.lessons.find((l) => l.id === 'gimbal-lock')!.title).toBe('Gimbal lock');
+    expect(library.lessons.find((l) => l.id === 'tweening')!.title).not.toBe(baseOf('tweening').title);
+  });
+
+  it('in English, and in the pseudo-locale, is the base documents', () => {
+    for (const locale of ['en', 'en-XA']) {
+      expect(buildLibrary(FILES, locale).lessons.map((l) => l.title)).toEqual(BASES.map((d) => d.title));
+    }
+  });
+});
+
+/** The folder check with gimbal-lock.es.md edited: the errors it gives. */
+function check(edit: (text: string) => string, file = 'src/lessons/documents/gimbal-lock.es.md'): string[] {
+  return checkLessonFolders(FILES.map((f) => (f.file === file ? { ...f, text: edit(f.text) } : f)), TEMPLATES);
+}
+const GIMBAL = FILES.find((f) => f.file.endsWith('/gimbal-lock.es.md'))!.text;
+const lineOf = (needle: string) => GIMBAL.split('\n').findIndex((l) => l.includes(needle)) + 1;
+const AT = 'src/lessons/documents/gimbal-lock.es.md';
+
+describe('a translation that does not fit its base fails the build, naming the file, line and field', () => {
+  it('a figure the base does not have', () => {
+    expect(check((t) => t.replace('::: figure lock-matrix', '::: figure lock-table'))).toEqual([
+      `${AT}:${lineOf('::: figure lock-matrix')}: text: the figure lock-table is not the base document's figure 1, lock-matrix: a translation keeps the figures in their order`,
+    ]);
+    expect(check((t) => `${t}\n::: figure lock-matrix\n`)[0]).toMatch(new RegExp(`^${AT}:\\d+: text: the figure lock-matrix is not in the base document \\(it has 1 figure\\)$`));
+    expect(check((t) => t.replace('::: figure lock-matrix', ''))[0]).toMatch(/: text: the figure lock-matrix of the base document is missing/);
+  });
+
+  it('a step more than the base has, or a time of its own', () => {
+    expect(check((t) => t.replace('steps:\n', 'steps:\n  - caption: Una más.\n'))).toEqual([`${AT}:${lineOf('steps:') + 1}: steps: the base document has 3 steps, this translation 4`]);
+    expect(check((t) => t.replace('  - caption: "Tres anillos', '  - time: 1\n    caption: "Tres anillos'))[0]).toBe(
+      `${AT}:${lineOf('  - caption: "Tres anillos')}: steps[0].time: unknown field "time"; expected caption`,
+    );
+  });
+
+  it('a hint more or less than the base has', () => {
+    expect(check((t) => t.replace('    hints:\n', '    hints:\n      - Una pista más.\n'))).toEqual([
+      `${AT}:${lineOf('    hints:') + 1}: task.template.hints: the base document has 3 hints, this translation 4`,
+    ]);
+  });
+
+  it('a placeholder the base does not have', () => {
+    expect(check((t) => t.replace('c = {degText(c, 0)}: bloqueado', 'c = {degText(gamma, 0)}: bloqueado'))).toEqual([
+      `${AT}:${lineOf('    question:')}: task.template.question: the placeholder uses gamma, which the base document's template does not have (its params: ${baseOf('gimbal-lock').task.template!.params.map(([n]) => n).join(', ')}, round)`,
+    ]);
+  });
+
+  it('data of its own: a field id, an option value, the preset', () => {
+    expect(check((t) => t.replace('      - { id: value, label: Su valor }', '      - { id: amount, label: Su valor }'))[0]).toMatch(
+      new RegExp(`^${AT}:${lineOf('id: value, label: Su valor')}: task.template.fields\\[1\\].id: the base document's field 2 is value`),
+    );
+    expect(check((t) => t.replace('{ value: a-c, label: a − c }', '{ value: a_c, label: a − c }'))[0]).toMatch(/task\.template\.fields\[0\]\.options\[1\]\.value: the base document's option 2 is a-c/);
+    expect(check((t) => t.replace('short: Bloqueo', 'short: Bloqueo\npreset: { order: XYZ }'))[0]).toMatch(/: preset: unknown field "preset"/);
+  });
+
+  it('TeX changed (only \\text{…} may be translated)', () => {
+    expect(check((t) => t.replace('\\qquad \\theta = a + c', '\\qquad \\theta = a - c'))).toEqual([
+      `${AT}:${lineOf('$$')}: text: display formula 1 is not the base document's: TeX stays as it is (only the words in \\text{…} are translated)`,
+    ]);
+  });
+
+  it('a language the app does not speak, a lesson that does not exist, a wrong id or locale in the header', () => {
+    const extra = (file: string) => checkLessonFolders([...FILES, { file, text: GIMBAL }], TEMPLATES);
+    expect(extra('src/lessons/documents/gimbal-lock.fr.md')).toEqual([
+      'src/lessons/documents/gimbal-lock.fr.md:1: file: fr is not a language lessons are translated into (es; add it to src/i18n first)',
+    ]);
+    expect(extra('src/lessons/documents/nowhere.es.md')).toEqual(['src/lessons/documents/nowhere.es.md:1: file: there is no base document nowhere.md for this translation']);
+    expect(check((t) => t.replace('locale: es', 'locale: fr'))).toEqual([`${AT}:${lineOf('locale: es')}: locale: the file is a translation into es: locale: es`]);
+  });
+
+  it('a template\'s words that fail for a seed (the build tries 20)', () => {
+    const errors = check((t) => t.replace('{degText(a, 0)}, b =', '{degText(a, frame)}, b ='));
+    expect(errors[0]).toMatch(new RegExp(`^${AT}:${lineOf('    question:')}: task.template.question: .*degText.*\\(seed 1\\)$`));
+  });
+});
