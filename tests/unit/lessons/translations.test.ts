@@ -9,6 +9,7 @@ import fc from 'fast-check';
 import { afterEach, describe, expect, it } from 'vitest';
 import { setLocale } from '../../../src/i18n';
 import { readCatalogue } from '../../../src/lessons/doc/check';
+import { refText } from '../../../src/lessons/doc/compile';
 import type { DocBlock, LessonDocument } from '../../../src/lessons/doc/document';
 import { checkPlaceholders, namesIn } from '../../../src/lessons/doc/expr';
 import { checkLessonFolders } from '../../../src/lessons/doc/folders';
@@ -18,7 +19,8 @@ import { REGISTRY } from '../../../src/lessons/doc/registry';
 import { errorLine } from '../../../src/lessons/doc/schema';
 import { judge } from '../../../src/lessons/judge';
 import { questionRandom } from '../../../src/lessons/random';
-import { blocksToText } from '../../../src/lessons/text';
+import { blocksToText, splitInlineMath } from '../../../src/lessons/text';
+import katex from 'katex';
 
 const ROOT = resolve(__dirname, '../../..');
 const folder = (name: string) =>
@@ -90,6 +92,20 @@ describe('the translations', () => {
   });
 });
 
+describe('the Spanish lessons typeset', () => {
+  it('every formula, inline and displayed, with its translated \\text{…}, in KaTeX without a warning', () => {
+    const warnings: string[] = [];
+    for (const t of spanish) {
+      for (const b of translated(t).text) {
+        const texts = b.kind === 'p' ? [b.text] : b.kind === 'list' ? b.items : [];
+        const tex = b.kind === 'math' ? [b.tex] : texts.flatMap((x) => splitInlineMath(x).filter((_, i) => i % 2 === 1));
+        for (const x of tex) katex.renderToString(x, { throwOnError: true, strict: (code: string) => (warnings.push(`${t.file}: ${code}: ${x}`), 'ignore') });
+      }
+    }
+    expect(warnings).toEqual([]);
+  });
+});
+
 describe('a translated template', () => {
   const templated = spanish.filter((t) => baseOf(t.id).task.template);
 
@@ -140,8 +156,13 @@ describe('the catalogue in a language', () => {
     const n = library.lessons.findIndex((l) => l.id === 'gimbal-lock') + 1;
     expect(library.ref('gimbal-lock')).toEqual({ number: n, title: 'Bloqueo de cardán' });
     const withRef = library.lessons.flatMap((l) => l.text).map((b) => (b.kind === 'p' ? b.text : b.kind === 'list' ? b.items.join(' ') : ''));
-    expect(withRef.join(' ')).toMatch(/lección \d+: /);
-    expect(withRef.join(' ')).not.toMatch(/lesson \d+: /);
+    const composition = library.lessons.find((l) => l.id === 'composition')!;
+    const rotation = library.lessons.findIndex((l) => l.id === 'quaternion-rotation') + 1;
+    expect(blocksToText(composition.text)).toContain(`(lección ${rotation})`);
+    expect(withRef.join(' ')).not.toMatch(/\blesson\b/);
+    // A reference without a label of its own reads in the page's language, with the title shown there.
+    const name = refText(library.ref);
+    expect(name('gimbal-lock', '')).toBe(`lección ${n}: Bloqueo de cardán`);
   });
 
   it('falls back to the base document, lesson by lesson, where a translation is missing', () => {
