@@ -5,6 +5,9 @@
 import type { Page, TestInfo } from '@playwright/test';
 import { test, expect } from './fixtures';
 import { audit, type AuditOptions, type AuditResult } from './layoutAudit';
+import { LESSONS } from './catalogue';
+import { fillAnswer, lockedAnswer, match } from './lessonSolvers';
+import type { EulerFrame, EulerOrder } from '../../src/math';
 
 // The language is the subject here: it is kept in storage and the link, and switching it reloads
 // the page, so every test has a page of its own.
@@ -232,3 +235,66 @@ for (const locale of ['es', 'en-XA'] as const) {
     }
   });
 }
+
+test.describe('a lesson in its Spanish words', () => {
+  test.use({ locale: 'es-ES' });
+
+  test('gimbal lock: the prose and the task in Spanish, completed with a decimal comma; English prose again after switching back', async ({ app, page }) => {
+    test.setTimeout(180_000);
+    await app.open();
+    await expect(page.locator('html')).toHaveAttribute('lang', 'es');
+    await openLesson(page, LESSONS.findIndex((l) => l.id === 'gimbal-lock'));
+    const panel = page.locator('#panel-lesson');
+    await expect(page.getByRole('heading', { name: 'Bloqueo de cardán', level: 2 })).toBeVisible();
+    await expect(panel).toContainText('Un cardán son tres anillos anidados, uno por cada ángulo de Euler.');
+    await expect(panel).toContainText('Los órdenes de Euler propios (XYX, XZX, YXY, YZY, ZXZ, ZYZ) se bloquean en');
+    await expect(panel).not.toContainText('A gimbal is three nested rings');
+    await expect(panel.locator('.katex').first()).toBeVisible();
+
+    const task = page.getByRole('region', { name: 'Su tarea' });
+    await expect(task).toContainText('Predice qué combinación de a y c sobrevive a un bloqueo');
+    const check = task.getByRole('button', { name: 'Comprobar' });
+    const feedback = task.locator('.task-feedback');
+    /** The open question, read in Spanish, and its answer worked out with src/math (lessonSolvers.ts). */
+    const answer = async () => {
+      const question = (await app.state()).task!.question;
+      expect(question).toMatch(/^En la clave 2 \(2 s en la línea de tiempo\) el cardán muestra /);
+      const [, order, frame, a, b, c] = match(question, /muestra ([XYZ]{3}) (intrínseco|extrínseco) con a = (-?\d+)°, b = (-?\d+)°, c = (-?\d+)°: bloqueado\./);
+      const english = (frame === 'intrínseco' ? 'intrinsic' : 'extrinsic') as EulerFrame;
+      return { ...lockedAnswer(english, order as EulerOrder, [Number(a), Number(b), Number(c)]), a: Number(a), c: Number(c) };
+    };
+
+    // The other combination first (the typical mistake): it is answered in Spanish, and so is the hint.
+    const first = await answer();
+    const other = first.sum ? first.a - first.c : first.a + first.c;
+    await fillAnswer(page, [{ group: 'Lo que queda', option: first.sum ? 'a − c' : 'a + c' }], task);
+    await task.getByLabel('Su valor', { exact: true }).fill(`${other},0`);
+    await check.click();
+    await expect(feedback).toContainText('Repasa la regla');
+    await task.getByRole('button', { name: 'Pista' }).click();
+    await expect(task).toContainText(/¿El orden es cíclico|Un orden de Euler propio/);
+
+    for (let round = 0; round < 10; round++) {
+      const { sum, value } = await answer();
+      await fillAnswer(page, [{ group: 'Lo que queda', option: sum ? 'a + c' : 'a − c' }], task);
+      // The value with a decimal comma, as a Spanish student writes it.
+      await task.getByLabel('Su valor', { exact: true }).fill(`${value},0`);
+      await check.click();
+      await expect(feedback).toHaveText(/^Correcto\. Con b = .* el eje del anillo interior queda a lo largo del eje del anillo exterior/);
+      if ((await app.state()).task!.done) break;
+      await task.getByRole('button', { name: /Siguiente pregunta|Otra pregunta/ }).click();
+    }
+    expect((await app.state()).task!.done).toBe(true);
+    await expect(task.locator('.task-status')).toHaveText('✓ Hecha');
+
+    // Back to English: the same lesson, in its English words.
+    const select = page.getByRole('combobox', { name: 'Idioma' });
+    await Promise.all([page.waitForEvent('load'), select.selectOption('en')]);
+    await ready(page);
+    await expect(page.locator('html')).toHaveAttribute('lang', 'en');
+    await expect(page.getByRole('heading', { name: 'Gimbal lock', level: 2 })).toBeVisible();
+    await expect(panel).toContainText('A gimbal is three nested rings, one per Euler angle.');
+    await expect(panel).not.toContainText('Un cardán son tres anillos');
+    await expect(page.getByRole('region', { name: 'Your task' })).toContainText('Predict which combination of a and c survives a lock');
+  });
+});

@@ -2,7 +2,7 @@
 // question on the page (window.gimbalLab reports the same text), the answer is computed here
 // from src/math, independently of the lessons' own question generators, and typed into the
 // fields by their labels.
-import { expect, type Page } from '@playwright/test';
+import { expect, type Locator, type Page } from '@playwright/test';
 import {
   angleBetween, conjugate, dot, fromAxisAngle, fromEuler, interpolate, inverse, multiply, quat, rotate, toAxisAngle, toEuler, vec3,
   type EulerFrame, type EulerOrder, type Quat, type Vec3,
@@ -49,6 +49,15 @@ export function match(text: string, pattern: RegExp): RegExpMatchArray {
   return m;
 }
 
+/** What a lock at the Euler angles `degrees` leaves: a + c (sum) or a − c, and its value in degrees. */
+export function lockedAnswer(frame: EulerFrame, order: EulerOrder, degrees: readonly [number, number, number]): { sum: boolean; value: number } {
+  const [a, b, c] = degrees;
+  const base = fromEuler([a * DEG, b * DEG, c * DEG], order, frame);
+  // If turning a forward and c back keeps the pose, only their sum is left.
+  const sum = angleBetween(base, fromEuler([(a + 0.2) * DEG, b * DEG, (c - 0.2) * DEG], order, frame)) < 1e-9;
+  return { sum, value: sum ? a + c : a - c };
+}
+
 /** The answers, lesson by lesson, as a function of the question text. */
 export const SOLVERS: Record<string, (question: string) => Fill[]> = {
   tweening(question) {
@@ -67,13 +76,10 @@ export const SOLVERS: Record<string, (question: string) => Fill[]> = {
   },
   'gimbal-lock'(question) {
     const [, frame, order, a, b, c] = match(question, /shows (intrinsic|extrinsic) ([XYZ]{3}) with a = (-?\d+)°, b = (-?\d+)°, c = (-?\d+)°/);
-    const [A, B, C] = [Number(a) * DEG, Number(b) * DEG, Number(c) * DEG];
-    const base = fromEuler([A, B, C], order as EulerOrder, frame as EulerFrame);
-    // If turning a forward and c back keeps the pose, only their sum is left.
-    const sum = angleBetween(base, fromEuler([A + 0.2, B, C - 0.2], order as EulerOrder, frame as EulerFrame)) < 1e-9;
+    const { sum, value } = lockedAnswer(frame as EulerFrame, order as EulerOrder, [Number(a), Number(b), Number(c)]);
     return [
       { group: 'What is left', option: sum ? 'a + c' : 'a − c' },
-      { label: 'Its value', value: sum ? Number(a) + Number(c) : Number(a) - Number(c) },
+      { label: 'Its value', value },
     ];
   },
   'lock-everywhere'(question) {
@@ -209,9 +215,8 @@ export function solve(id: string, question: string): Fill[] {
 
 const taskRegion = (page: Page) => page.getByRole('region', { name: 'Your task' });
 
-/** Types the fills into the task's fields, through their labels. */
-export async function fillAnswer(page: Page, fills: readonly Fill[]): Promise<void> {
-  const task = taskRegion(page);
+/** Types the fills into the task's fields, through their labels (`task`: the task's region, named in another language). */
+export async function fillAnswer(page: Page, fills: readonly Fill[], task: Locator = taskRegion(page)): Promise<void> {
   for (const fill of fills) {
     if ('label' in fill) await task.getByLabel(fill.label, { exact: true }).fill(String(fill.value));
     else if ('group' in fill) await task.getByRole('group', { name: fill.group }).getByRole('radio', { name: fill.option, exact: true }).check();
