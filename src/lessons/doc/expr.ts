@@ -9,6 +9,7 @@ import {
   type Vec3,
 } from '../../math';
 import { fmt, texNum } from '../../text/format';
+import { decimalMark, listSeparator } from '../../i18n';
 import type { Random } from '../random';
 
 export type Value =
@@ -273,10 +274,11 @@ function frame(v: Value, what: string): EulerFrame {
 const vadd = (a: Vec3, b: Vec3, s = 1): Vec3 => vec3(a.x + s * b.x, a.y + s * b.y, a.z + s * b.z);
 const qadd = (a: Quat, b: Quat, s = 1): Quat => quat(a.w + s * b.w, a.x + s * b.x, a.y + s * b.y, a.z + s * b.z);
 
-/** Text as questions print it: up to `digits` decimals, trailing zeros dropped, a true minus. */
+/** Text as questions print it: up to `digits` decimals, trailing zeros dropped, a true minus, the locale's decimal mark. */
 export function numText(value: number, digits = 3): string {
   const text = fmt(value, digits);
-  return text.includes('.') ? text.replace(/\.?0+$/, '') : text;
+  const mark = decimalMark();
+  return text.includes(mark) ? text.replace(mark === ',' ? /,?0+$/ : /\.?0+$/, '') : text;
 }
 
 /** A value as a placeholder prints it. */
@@ -284,10 +286,12 @@ export function formatValue(v: Value): string {
   if (typeof v === 'number') return numText(v);
   if (typeof v === 'string') return v;
   if (typeof v === 'boolean') return v ? 'yes' : 'no';
-  if (isList(v)) return v.map(formatValue).join(', ');
-  if (isVec(v)) return `(${numText(v.v.x)}, ${numText(v.v.y)}, ${numText(v.v.z)})`;
-  if (isQuat(v)) return `(${numText(v.q.w)}, ${numText(v.q.x)}, ${numText(v.q.y)}, ${numText(v.q.z)})`;
-  return [0, 3, 6].map((r) => `(${(v as { readonly m: Mat3 }).m.slice(r, r + 3).map((x: number) => numText(x)).join(', ')})`).join(', ');
+  // Between numbers a comma, or a semicolon where the comma is the decimal mark: (0,5; 0,5; 0,71).
+  const sep = `${listSeparator()} `;
+  if (isList(v)) return v.map(formatValue).join(sep);
+  if (isVec(v)) return `(${[v.v.x, v.v.y, v.v.z].map((x) => numText(x)).join(sep)})`;
+  if (isQuat(v)) return `(${[v.q.w, v.q.x, v.q.y, v.q.z].map((x) => numText(x)).join(sep)})`;
+  return [0, 3, 6].map((r) => `(${(v as { readonly m: Mat3 }).m.slice(r, r + 3).map((x: number) => numText(x)).join(sep)})`).join(sep);
 }
 
 type Fn = (args: readonly Value[], random: Random | null) => Value;

@@ -147,6 +147,18 @@ describe('a translated template', () => {
   });
 });
 
+describe('placeholders in Spanish', () => {
+  it('write numbers with a decimal comma, trailing zeros dropped, and lists of them with semicolons', async () => {
+    const { fillPlaceholders, quatValue, vecValue } = await import('../../../src/lessons/doc/expr');
+    const { quat, vec3 } = await import('../../../src/math');
+    const vars = new Map([['u', 0.7], ['n', 3], ['q', quatValue(quat(0.5, 0.5, -0.5, 0.5))], ['v', vecValue(vec3(1.25, 0, -2))]] as const);
+    const text = 'u = {u}, n = {n}, q = {q}, v = {v}, {num(u, 2)}, {degText(-12.5, 1)}';
+    expect(fillPlaceholders(text, { vars: new Map(vars) })).toBe('u = 0.7, n = 3, q = (0.5, 0.5, −0.5, 0.5), v = (1.25, 0, −2), 0.7, −12.5°');
+    setLocale('es');
+    expect(fillPlaceholders(text, { vars: new Map(vars) })).toBe('u = 0,7, n = 3, q = (0,5; 0,5; −0,5; 0,5), v = (1,25; 0; −2), 0,7, −12,5°');
+  });
+});
+
 describe('the catalogue in a language', () => {
   it('takes each lesson\'s translation, numbers and titles its references in that language', () => {
     setLocale('es');
