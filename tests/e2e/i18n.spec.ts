@@ -252,7 +252,7 @@ test.describe('a lesson in its Spanish words', () => {
     await expect(panel.locator('.katex').first()).toBeVisible();
 
     const task = page.getByRole('region', { name: 'Su tarea' });
-    await expect(task).toContainText('Predice qué combinación de a y c sobrevive a un bloqueo');
+    await expect(task).toContainText('Prediga qué combinación de a y c sobrevive a un bloqueo');
     const check = task.getByRole('button', { name: 'Comprobar' });
     const feedback = task.locator('.task-feedback');
     /** The open question, read in Spanish, and its answer worked out with src/math (lessonSolvers.ts). */
@@ -270,7 +270,7 @@ test.describe('a lesson in its Spanish words', () => {
     await fillAnswer(page, [{ group: 'Lo que queda', option: first.sum ? 'a − c' : 'a + c' }], task);
     await task.getByLabel('Su valor', { exact: true }).fill(`${other},0`);
     await check.click();
-    await expect(feedback).toContainText('Repasa la regla');
+    await expect(feedback).toContainText('Repase la regla');
     await task.getByRole('button', { name: 'Pista' }).click();
     await expect(task).toContainText(/¿El orden es cíclico|Un orden de Euler propio/);
 
