@@ -255,3 +255,30 @@ describe('a translation that does not fit its base fails the build, naming the f
     expect(errors[0]).toMatch(new RegExp(`^${AT}:${lineOf('    question:')}: task.template.question: .*degText.*\\(seed 1\\)$`));
   });
 });
+
+describe('reading a translation never throws', () => {
+  const edit = fc.record({ at: fc.nat(), cut: fc.nat({ max: 40 }), insert: fc.constantFrom('', '\n', ': ', '- ', '$', '$$', '{', '}', '{gamma}', '::: figure lock-table', '<b>', 'time: 1', '  - caption: x\n', '"') });
+  it('on mutations of the Spanish documents: each is read or refused with errors naming a line and a field', () => {
+    fc.assert(
+      fc.property(fc.constantFrom(...spanish), fc.array(edit, { minLength: 1, maxLength: 4 }), (t, edits) => {
+        let text = t.text;
+        for (const e of edits) {
+          const i = e.at % (text.length + 1);
+          text = text.slice(0, i) + e.insert + text.slice(i + e.cut);
+        }
+        const result = readTranslation(text, t.file, t.locale, baseOf(t.id), names, { trial: false });
+        if (result.ok) {
+          expect(result.document.preset).toEqual(baseOf(t.id).preset);
+          expect(figureNames(result.document.text)).toEqual(figureNames(baseOf(t.id).text));
+        } else {
+          for (const e of result.errors) {
+            expect(e.file).toBe(t.file);
+            expect(e.line).toBeGreaterThanOrEqual(1);
+            expect(e.field.length).toBeGreaterThan(0);
+          }
+        }
+      }),
+      { numRuns: 200 },
+    );
+  });
+});
