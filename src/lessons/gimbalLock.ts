@@ -12,6 +12,7 @@ import { combinationText } from '../text/rigText';
 import { fmt, texMatrix, texNum } from '../text/format';
 import { angleField, choiceField, degText, rad } from './format';
 import type { Random } from './random';
+import { rigSketchWidget } from './figures/rigSketch';
 import { figure, list, math, p, type Challenge, type LessonParts, type LessonWidget } from './types';
 
 export type Combination = 'a+c' | 'a-c';
@@ -129,6 +130,8 @@ function lockWidget(): LessonWidget {
 export const gimbalLockParts: LessonParts = {
   figures: {
     'lock-matrix': figure(lockWidget, ['lock-combination', 'euler-angles']),
+    // The sketch says the angles and, in lock, which combination is left: held like the matrix.
+    'lock-rig-sketch': figure(rigSketchWidget, ['lock-combination', 'euler-angles']),
   },
   generators: { 'gimbal-lock': lockChallenge },
 };
