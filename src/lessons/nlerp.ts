@@ -2,7 +2,8 @@
 // every point on the same great-circle arc as SLERP, but not at constant speed: behind SLERP
 // in the first half, ahead in the second. How much, and when it matters.
 import { angleBetween, fromAxisAngle, vec3 } from '../math';
-import { dataTable, el, setText, svg } from '../dom/el';
+import { el, setText, svg } from '../dom/el';
+import { smallPlot } from './figures/smallPlot';
 import type { Scene } from '../model/scene';
 import type { AppState } from '../model/store';
 import { fmt } from '../text/format';
@@ -138,19 +139,41 @@ function leadWidget(): LessonWidget {
 
 const TURNS = [5, 15, 30, 60, 90, 120, 180] as const;
 
-function errorTable(): LessonWidget {
-  const table = dataTable('Largest gap between NLERP and SLERP, by the angle between two keys', ['Keys apart', 'Largest gap', 'Relative to the turn']);
-  table.setRows(TURNS.map((t) => [`${t}°`, `${fmt(worstLead(t), 3)}°`, `${fmt((100 * worstLead(t)) / t, 2)}%`]));
-  const element = el('figure', 'lesson-figure');
-  element.append(table.element);
-  return { element, update() {} };
+/** The largest gap (degrees) against the angle between the keys, 0° to 180°: the curve the table's rows sit on. */
+export function gapCurve(steps = 36): [number, number][] {
+  return Array.from({ length: steps + 1 }, (_, i) => (180 * i) / steps).map((t) => [t, t === 0 ? 0 : worstLead(t)] as [number, number]);
+}
+
+/** How the largest gap grows with the angle between the keys: a plot, its rows (the old table) under it. */
+function errorPlot(): LessonWidget {
+  const plot = smallPlot({
+    axisLabel: 'angle between the two keys',
+    unit: '°',
+    legend: [{ className: 'svg-curve svg-nlerp', label: 'largest gap, NLERP against SLERP (dots: the rows of the numbers)' }],
+    tableCaption: 'Largest gap between NLERP and SLERP, by the angle between two keys',
+    columns: ['Keys apart', 'Largest gap', 'Relative to the turn'],
+  });
+  const at = (t: number) => `${fmt(worstLead(t), worstLead(t) < 0.01 ? 4 : worstLead(t) < 1 ? 2 : 1)}° at ${t}°`;
+  plot.draw({
+    series: [
+      { className: 'svg-curve svg-nlerp', points: gapCurve() },
+      { className: 'svg-curve svg-nlerp', points: TURNS.map((t) => [t, worstLead(t)] as [number, number]), dotsOnly: true },
+    ],
+    xRange: [0, 180],
+    xEnds: ['0°', '180°'],
+    caption: `The largest gap between NLERP and SLERP grows roughly with the cube of the angle between the keys (twice the angle, about 8 times the gap): ${at(15)}, ${at(60)}, ${at(90)}, ${at(180)} (${fmt((100 * worstLead(180)) / 180, 1)}% of the turn). The dots are the rows of the numbers under the plot.`,
+    rows: TURNS.map((t) => [`${t}°`, `${fmt(worstLead(t), 3)}°`, `${fmt((100 * worstLead(t)) / t, 2)}%`]),
+  });
+  return { element: plot.element, update() {} };
 }
 
 /** What documents/nlerp.md places by name: its figures (with what each holds back) and its question maker. */
 export const nlerpParts: LessonParts = {
   figures: {
     'nlerp-lead': figure(leadWidget, ['interpolation']),
-    'nlerp-error-table': figure(errorTable, ['interpolation']),
+    'nlerp-error-plot': figure(errorPlot, ['interpolation']),
+    // The old name of the same figure (the table became this plot, the table its numbers), for documents that name it.
+    'nlerp-error-table': figure(errorPlot, ['interpolation']),
   },
   generators: { 'nlerp': nlerpChallenge },
 };

@@ -9,7 +9,7 @@ import type { AppState } from '../model/store';
 import { fmt } from '../text/format';
 import { AXIS_LETTERS, axisTurn, choiceField, deg, length, num, numberField, sub } from './format';
 import type { Random } from './random';
-import { sceneTable } from './widgets';
+import { smallPlot } from './figures/smallPlot';
 import { figure, math, p, type Challenge, type LessonParts, type LessonWidget } from './types';
 
 /** Half-width of the finite difference around a key, as a fraction of the shorter segment. */
@@ -182,23 +182,83 @@ function accelerationWidget(): LessonWidget {
   };
 }
 
-function jumpTable(): LessonWidget {
-  return sceneTable('At each interior key: jump in angular velocity (°/s), and in angular acceleration (°/s²)', ['Key', 'SLERP Δω', 'SQUAD Δω', 'SQUAD Δα'], (scene) => {
-    const rows = interior(scene).map((i) => [
-      `${i + 1} (${fmt(scene.keyframes[i]!.time)} s)`,
-      fmt(velocityJump(scene, 'slerp', i), 1),
-      fmt(velocityJump(scene, 'squad', i), 1),
-      fmt(accelerationJump(scene, 'squad', i), 0),
-    ]);
-    return rows.length > 0 ? rows : [['Two keys have no interior key: add one.']];
+/** Samples per segment of the speed plot. */
+const SPEED_SAMPLES = 24;
+
+/**
+ * Angular speed |ω| against time (degrees per second), segment by segment: every difference
+ * stays inside its segment, so a step at a key is drawn as a step and never blurred into a ramp.
+ */
+export function speedCurve(scene: Scene, method: Method): [number, number][] {
+  const keys = scene.keyframes;
+  const points: [number, number][] = [];
+  for (let s = 0; s + 1 < keys.length; s++) {
+    const a = keys[s]!.time, b = keys[s + 1]!.time;
+    const h = (b - a) * PROBE_FRACTION * 10;
+    for (let i = 0; i <= SPEED_SAMPLES; i++) {
+      const t = a + ((b - a) * i) / SPEED_SAMPLES;
+      const t0 = Math.max(a, t - h), t1 = Math.min(b, t0 + 2 * h);
+      points.push([t, deg(length(omega(scene, method, t1 - 2 * h, t1)))]);
+    }
+  }
+  return points;
+}
+
+/** Angular speed against time, SLERP and SQUAD, keys marked; its numbers (the jumps at the keys) in a table under it. */
+function speedPlot(): LessonWidget {
+  const plot = smallPlot({
+    axisLabel: 'time (keys K1, K2, … marked)',
+    unit: '°/s',
+    legend: [
+      { className: 'svg-curve small-plot-slerp', label: 'SLERP |ω|' },
+      { className: 'svg-curve svg-squad', label: 'SQUAD |ω|', dashed: true },
+    ],
+    tableCaption: 'At each interior key: SLERP\'s speed before → after (°/s), the jump in angular velocity (°/s), and SQUAD\'s jump in angular acceleration (°/s²)',
+    columns: ['Key', 'SLERP speed', 'SLERP |Δω|', 'SQUAD |Δω|', 'SQUAD |Δα|'],
   });
+  let shown: Scene | null = null;
+  return {
+    element: plot.element,
+    update(state: AppState) {
+      if (state.scene === shown) return;
+      shown = state.scene;
+      const scene = state.scene;
+      const { start, end } = keyRange(scene);
+      const inner = interior(scene);
+      const steps = inner.map((i) => ({ i, ...speedsAround(scene, 'slerp', i) }));
+      const said = steps.map(({ i, before, after }) => `key ${i + 1}: ${fmt(before, 0)} → ${fmt(after, 0)}°/s`).join(', ');
+      plot.draw({
+        series: [
+          { className: 'svg-curve small-plot-slerp', points: speedCurve(scene, 'slerp') },
+          { className: 'svg-curve svg-squad', points: speedCurve(scene, 'squad'), dashed: true },
+        ],
+        marks: scene.keyframes.map((k, i) => ({ x: k.time, label: `K${i + 1}` })),
+        xRange: [start, end],
+        xEnds: [`${fmt(start)} s`, `${fmt(end)} s`],
+        caption: inner.length === 0
+          ? 'Angular speed against time, SLERP and SQUAD. Two keys have no interior key: add one to see a step.'
+          : `Angular speed against time. Piecewise SLERP (violet) is constant on each segment and steps at the interior keys (${said}); SQUAD (cyan, dashed) passes through them without a step.`,
+        rows: inner.length === 0
+          ? [['Two keys have no interior key: add one.']]
+          : steps.map(({ i, before, after }) => [
+            `${i + 1} (${fmt(scene.keyframes[i]!.time)} s)`,
+            `${fmt(before, 1)} → ${fmt(after, 1)}`,
+            fmt(velocityJump(scene, 'slerp', i), 1),
+            fmt(velocityJump(scene, 'squad', i), 1),
+            fmt(accelerationJump(scene, 'squad', i), 0),
+          ]),
+      });
+    },
+  };
 }
 
 /** What documents/several-keys.md places by name: its figures (with what each holds back) and its question maker. */
 export const severalKeysParts: LessonParts = {
   figures: {
     'key-acceleration': figure(accelerationWidget, ['interpolation']),
-    'key-jump-table': figure(jumpTable, ['interpolation']),
+    'key-speed-plot': figure(speedPlot, ['interpolation']),
+    // The old name of the same figure (the jump table became this plot, the table its numbers), for documents that name it.
+    'key-jump-table': figure(speedPlot, ['interpolation']),
   },
   generators: { 'several-keys': squadChallenge },
 };
