@@ -119,6 +119,8 @@ export async function harvest(page: Page, withoutTask = false): Promise<string> 
     // Field contents; a slider's position is a picture, like the rings it turns (what it says is its aria-valuetext).
     for (const el of document.querySelectorAll('input:not([type="range"])')) if (visible(el)) texts.push((el as HTMLInputElement).value);
     for (const el of document.querySelectorAll('.view-live, .view-alert')) texts.push(el.textContent ?? '');
+    // What a closed disclosure holds is one click away (a plot's numbers): the copier opens it.
+    for (const el of document.querySelectorAll('details:not([open])')) if (visible(el)) texts.push(el.textContent ?? '');
     return texts.join('\n');
   }, withoutTask);
 }

@@ -16,9 +16,19 @@ const REVEAL_SHOWS = new Set(['euler-order', 'gimbal-lock', 'axis-angle', 'compo
 const SEEDS = [7, 1234];
 /** Trap questions whose answer the plots state once it is answered (the path lengths are the reveal). */
 const TRAP_REVEAL_SHOWS = new Set(['the Euler detour']);
-/** Answers in a unit of their own: only a number shown in that unit gives them away (an angle is not a speed). */
-const UNITS: Record<string, string> = { 'several-keys': '°/s' };
 const TABS = ['Rig', 'Keyframes', 'Readouts', 'Lesson'] as const;
+
+/**
+ * Answers that are rates. The copier reads every number the page shows, in any unit (a table
+ * cell without one, °/s, an angle), so a display that says the answer in another form is caught;
+ * but beside the answer the page shows angles, and one of them may equal it by chance (b = 70°
+ * beside a change of 70°/s). A number that gives a rate away is one that follows the rate: so the
+ * copier also sets up the same question with every duration doubled, and a number counts only
+ * when, in that lab, the page also shows the halved answer. An angle stays where it was.
+ */
+const RATE_TWINS: Record<string, (question: string) => string> = {
+  'several-keys': (question) => question.replace(/ in ([\d.]+) s\b/g, (_, seconds: string) => ` in ${Number(seconds) * 2} s`),
+};
 
 /** How close a number on the page must be to an answer to give it away (the panels round to these). */
 const giveaway = (answer: number) => (Math.abs(answer) < 2 ? 0.0011 : 0.051);
@@ -29,27 +39,26 @@ const giveaway = (answer: number) => (Math.abs(answer) < 2 ? 0.0011 : 0.051);
  */
 /**
  * The numbers the page shows that are values (numbers followed by × are the speed picker's
- * factors, and K6 is a key's name), in `unit` when one is given, each with the words around it.
+ * factors, and K6 is a key's name), in any unit or none, each with the words around it.
  */
-function shownNumbers(text: string, unit = ''): { value: number; decimals: number; context: string }[] {
+function shownNumbers(text: string): { value: number; decimals: number; context: string }[] {
   const plain = text.replace(/−/g, '-');
   return [...plain.matchAll(/(?<![A-Za-z\d.])-?\d+(?:\.\d+)?(?!\d|\.\d|×)/g)]
-    .filter((m) => !unit || plain.startsWith(unit, m.index! + m[0].length))
     .map((m) => ({ value: Number(m[0]), decimals: m[0].split('.')[1]?.length ?? 0, context: plain.slice(Math.max(0, m.index! - 50), m.index! + 20).replace(/\s+/g, ' ') }));
 }
 
 /** The numbers of the question and prose, with either sign: typeset, a minus sign is a glyph of its own. */
 const givenNumbers = (allowed: string) => new Set(numbers(allowed).flatMap((n) => [n, -n]));
 
-function leaks(text: string, allowed: string, fills: readonly Fill[], unit = ''): string[] {
+function leaks(text: string, allowed: string, fills: readonly Fill[], counts: (shown: number) => boolean = () => true): string[] {
   const inQuestion = givenNumbers(allowed);
-  const shown = shownNumbers(text, unit).filter((n) => !inQuestion.has(n.value));
+  const shown = shownNumbers(text).filter((n) => !inQuestion.has(n.value) && counts(n.value));
   const found: string[] = [];
   for (const fill of fills) {
     if (!('value' in fill) || Math.abs(fill.value) < 0.01) continue;
     // A whole number of degrees (or more) rounds the answer to its last digit: 194° gives 194.4° away.
-    const hit = shown.find((n) => Math.abs(n.value - fill.value) <= Math.max(giveaway(fill.value), n.decimals === 0 && Math.abs(fill.value) >= 20 ? 0.5 : 0));
-    if (hit) found.push(`${fill.label} = ${fill.value} shown in "${hit.context}"`);
+    const hits = shown.filter((n) => Math.abs(n.value - fill.value) <= Math.max(giveaway(fill.value), n.decimals === 0 && Math.abs(fill.value) >= 20 ? 0.5 : 0));
+    if (hits.length > 0) found.push(`${fill.label} = ${fill.value} shown in ${hits.slice(0, 3).map((hit) => `"${hit.context}"`).join(', ')}`);
   }
   return found;
 }
@@ -123,14 +132,35 @@ async function copyCheck(page: Page, id: string, question: string, what: string,
   // The times the copier gave its own keys and playhead are its numbers, not the app's.
   const times = setups.flatMap((scene) => [scene.time ?? 0, ...(scene.keyframes ?? []).map((k) => k.time)]);
   const allowed = `${question}\n${prose}\n${times.join(' ')}`;
-  expect(leaks(text, allowed, fills, UNITS[id]), what).toEqual([]);
   // The right choices, in words, outside the task card.
   expect(choiceLeaks(await readEverything(page, true), allowed, fills), what).toEqual([]);
+  const given = givenNumbers(allowed);
+  let shown = shownNumbers(text).map((n) => n.value).filter((n) => !given.has(n));
+  const twin = RATE_TWINS[id] && !TRAPS.some((t) => t.lesson === id && t.matches(question)) ? RATE_TWINS[id](question) : null;
+  if (twin === null) {
+    expect(leaks(text, allowed, fills), what).toEqual([]);
+  } else {
+    // The same question with its durations doubled: every rate halves, nothing else moves.
+    expect(twin, `${what}: the twin question`).not.toBe(question);
+    const twinFills = solve(id, twin);
+    const twinSetups = labSetup(id, twin);
+    for (const scene of twinSetups) await page.evaluate((s) => window.gimbalLab.setScene(s), scene);
+    const twinText = await readEverything(page);
+    const twinTimes = twinSetups.flatMap((scene) => [scene.time ?? 0, ...(scene.keyframes ?? []).map((k) => k.time)]);
+    const twinAllowed = `${twin}\n${prose}\n${twinTimes.join(' ')}`;
+    const twinShown = shownNumbers(twinText).map((n) => n.value).filter((n) => !givenNumbers(twinAllowed).has(n));
+    // The twin's answers are the rates halved; a number read in the first lab is a rate if its half is read in the twin's.
+    fills.forEach((fill, i) => {
+      const other = twinFills[i]!;
+      if ('value' in fill && 'value' in other) expect(other.value, `${what}: the twin's ${fill.label}`).toBeCloseTo(fill.value / 2, 2);
+    });
+    const isRate = (n: number) => twinShown.some((m) => Math.abs(m - n / 2) <= Math.max(giveaway(n / 2), Number.isInteger(n) ? 0.5 : 0));
+    expect(leaks(text, allowed, fills, isRate), what).toEqual([]);
+    shown = shown.filter(isRate);
+  }
 
   // The copier types the closest numbers the app showed (not the question's own, which it
   // did not need the app for), and the right choices, as a lucky guess would.
-  const given = givenNumbers(allowed);
-  const shown = shownNumbers(text, UNITS[id]).map((n) => n.value).filter((n) => !given.has(n));
   const copied = fills.map((f) => ('value' in f ? { label: f.label, value: shown.reduce((a, b) => (Math.abs(b - f.value) < Math.abs(a - f.value) ? b : a), 0) } : f));
   const numeric = fills.some((f) => 'value' in f && Math.abs(f.value) >= 0.01);
   // (A task of choices only gives a copier no number to copy: the two leak checks above are its test.)
