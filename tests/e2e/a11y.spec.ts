@@ -204,4 +204,39 @@ test.describe('the trap questions and the prediction figures', () => {
     await expect(caption).toHaveText(arc ? /the short arc/ : /the long arc/);
     expect(await app.axe(['.arc-slice'])).toEqual([]);
   });
+
+  test('the small rig beside the lock matrix is held while the question asks, then its b slider locks it by keyboard', async ({ app, page }) => {
+    await app.open();
+    await page.getByRole('navigation', { name: /Lessons/ }).getByRole('button', { name: /— Gimbal lock$/ }).click();
+    const figure = page.locator('.rig-sketch');
+    await expect(figure.locator('xpath=ancestor-or-self::*[contains(@class, "is-held")]')).toHaveCount(1);
+    await fillAnswer(page, solve('gimbal-lock', (await app.state()).task!.question));
+    await submit(page);
+    await expect(figure.locator('xpath=ancestor-or-self::*[contains(@class, "is-held")]')).toHaveCount(0);
+    // An order that locks at b = ±90°, away from the lock, so b's keys walk into it.
+    await page.evaluate(() => window.gimbalLab.setScene({ order: 'XYZ', frame: 'intrinsic', keyframes: [{ time: 0, euler: [0, 0, 0] }, { time: 2, euler: [30, 60, 20] }], time: 2 }));
+    const caption = figure.locator('figcaption');
+    await expect(caption).toHaveText(/axes are 30\.0° apart/);
+    const b = figure.getByRole('slider', { name: 'b', exact: true });
+    await b.focus();
+    await page.keyboard.press('End');
+    await expect(caption).toHaveText(/Locked: .*only a \+ c is left/);
+    expect((await app.state()).gimbal).toMatchObject({ locked: true });
+    expect((await app.state()).gimbal.angles[1]).toBeCloseTo(90, 6);
+    await expect(b).toHaveAttribute('aria-valuetext', '90.0°');
+    expect(await app.axe(['.rig-sketch'])).toEqual([]);
+  });
+
+  test('the small plots keep their numbers as a table a click away', async ({ app, page }) => {
+    await app.open();
+    await page.getByRole('navigation', { name: /Lessons/ }).getByRole('button', { name: /— NLERP against SLERP$/ }).click();
+    const figure = page.locator('.small-plot');
+    await fillAnswer(page, solve('nlerp', (await app.state()).task!.question));
+    await submit(page);
+    await expect(figure.getByRole('img')).toHaveAccessibleName(/largest gap between NLERP and SLERP grows/);
+    await figure.getByText('The numbers', { exact: true }).click();
+    await expect(figure.getByRole('table')).toBeVisible();
+    await expect(figure.getByRole('rowheader', { name: '180°' })).toBeVisible();
+    expect(await app.axe(['.small-plot'])).toEqual([]);
+  });
 });

@@ -99,15 +99,18 @@ export function sketchOf(angles: Degrees3, order: EulerOrder, frame: EulerFrame)
   return { rings, gapDeg, aligned: gapDeg < ALIGNED_DEG, alignment: measure.alignment, weakAxis: measure.weakAxis };
 }
 
-/** Front and back halves of a hoop as SVG paths (the back one is drawn faint and dashed). */
-function hoopPaths(hoop: readonly Vec3[]): { front: string; back: string } {
+/**
+ * A hoop as SVG paths: its part well behind the centre (drawn faint and dashed) and the rest. A hoop
+ * seen nearly face-on has no part well behind, and is drawn whole.
+ */
+function hoopPaths(hoop: readonly Vec3[], radius: number): { front: string; back: string } {
   let front = '';
   let back = '';
   for (let i = 1; i < hoop.length; i++) {
     const a = project(hoop[i - 1]!);
     const b = project(hoop[i]!);
     const segment = `M${a.x.toFixed(1)} ${a.y.toFixed(1)}L${b.x.toFixed(1)} ${b.y.toFixed(1)}`;
-    if (a.depth + b.depth >= 0) front += segment;
+    if (a.depth + b.depth >= -0.6 * radius) front += segment;
     else back += segment;
   }
   return { front, back };
@@ -196,7 +199,7 @@ export function rigSketchWidget(context: WidgetContext): LessonWidget {
       sketch.rings.forEach((ring, k) => {
         const lit = sketch.aligned && k !== 1;
         const colour = lit ? cssVar('lock') : axisVar(ring.axisName as 'x' | 'y' | 'z');
-        const { front, back } = hoopPaths(ring.hoop);
+        const { front, back } = hoopPaths(ring.hoop, RADII[k]!);
         fronts[k]!.setAttribute('d', front);
         backs[k]!.setAttribute('d', back);
         // Lines and words of the locked pair in the text colour: the yellow hoops mark the lock, and yellow words are faint on a light panel.
