@@ -42,10 +42,10 @@ export interface SmallPlot {
 }
 
 const W = 300;
-const H = 150;
+const H = 156;
 const PAD_L = 44;
 const PAD_R = 10;
-const PAD_T = 10;
+const PAD_T = 20;
 const PAD_B = 36;
 
 let plots = 0;
@@ -70,7 +70,8 @@ export function smallPlot(options: SmallPlotOptions): SmallPlot {
   const picture = svg('svg', { viewBox: `0 0 ${W} ${H}`, class: 'lesson-svg small-plot-svg', role: 'img', 'aria-labelledby': caption.id });
   const marks = svg('g');
   const curves = svg('g');
-  const top = svg('text', { x: PAD_L - 4, y: PAD_T + 5, 'text-anchor': 'end', class: 'svg-label svg-small' });
+  // The top value sits above the plot, from the y axis rightwards: a wide number never runs off the left edge.
+  const top = svg('text', { x: PAD_L - 6, y: PAD_T - 6, 'text-anchor': 'start', class: 'svg-label svg-small' });
   const bottom = svg('text', { x: PAD_L - 4, y: H - PAD_B + 4, 'text-anchor': 'end', class: 'svg-label svg-small' });
   const left = svg('text', { x: PAD_L, y: H - PAD_B + 14, 'text-anchor': 'middle', class: 'svg-label svg-small' });
   const right = svg('text', { x: W - PAD_R - 6, y: H - PAD_B + 14, 'text-anchor': 'middle', class: 'svg-label svg-small' });
