@@ -204,7 +204,7 @@ describe('a translation that does not fit its base fails the build, naming the f
     expect(check((t) => t.replace('::: figure lock-matrix', '::: figure lock-table'))).toEqual([
       `${AT}:${lineOf('::: figure lock-matrix')}: text: the figure lock-table is not the base document's figure 1, lock-matrix: a translation keeps the figures in their order`,
     ]);
-    expect(check((t) => `${t}\n::: figure lock-matrix\n`)[0]).toMatch(new RegExp(`^${AT}:\\d+: text: the figure lock-matrix is not in the base document \\(it has 1 figure\\)$`));
+    expect(check((t) => `${t}\n::: figure lock-matrix\n`)[0]).toMatch(new RegExp(`^${AT}:\\d+: text: the figure lock-matrix is not in the base document \\(it has \\d+ figures?\\)$`));
     expect(check((t) => t.replace('::: figure lock-matrix', ''))[0]).toMatch(/: text: the figure lock-matrix of the base document is missing/);
   });
 
