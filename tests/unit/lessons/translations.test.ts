@@ -205,7 +205,7 @@ describe('a translation that does not fit its base fails the build, naming the f
       `${AT}:${lineOf('::: figure lock-matrix')}: text: the figure lock-table is not the base document's figure 1, lock-matrix: a translation keeps the figures in their order`,
     ]);
     expect(check((t) => `${t}\n::: figure lock-matrix\n`)[0]).toMatch(new RegExp(`^${AT}:\\d+: text: the figure lock-matrix is not in the base document \\(it has \\d+ figures?\\)$`));
-    expect(check((t) => t.replace('::: figure lock-matrix', ''))[0]).toMatch(/: text: the figure lock-matrix of the base document is missing/);
+    expect(check((t) => t.replace('::: figure lock-rig-sketch', ''))[0]).toMatch(/: text: the figure lock-rig-sketch of the base document is missing/);
   });
 
   it('a step more than the base has, or a time of its own', () => {
