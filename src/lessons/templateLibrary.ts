@@ -1,6 +1,7 @@
-// The example documents the authoring offers as starting points (src/lessons/templates/*.md):
-// one per kind of question. Their text, id and title; open one with parseLessonDocument.
-// The build checks them with the catalogue (build/lessonCheckPlugin.ts).
+// The example documents the authoring offers (src/lessons/templates/*.md): one per kind of
+// question the lesson editor builds a task from (authoring/taskTemplates.ts fills in their
+// ranges). Their text, id and title; open one with parseLessonDocument. The build checks
+// them with the catalogue (build/lessonCheckPlugin.ts).
 const FILES = import.meta.glob<string>('./templates/*.md', { query: '?raw', import: 'default', eager: true });
 
 export interface TemplateFile {

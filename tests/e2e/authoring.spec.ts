@@ -66,7 +66,7 @@ async function writeLesson(page: Page, title: string, rounds: number): Promise<v
   await page.getByRole('button', { name: /^Go to K2 at/ }).click();
   await form.getByLabel('Step caption').fill('Key 2: watch which rings line up.');
   await form.getByLabel('Step caption').press('Enter');
-  await form.getByLabel('Task template').selectOption({ label: 'What survives a lock' });
+  await form.getByLabel('Task template').selectOption({ label: 'Which combination survives a lock' });
   await form.getByLabel('Rounds (right answers in a row)').fill(String(rounds));
 }
 

@@ -4,7 +4,6 @@
 // draft becomes the document's text (the header written by the format's serializer, the text
 // as the teacher typed it), which the format's parser checks and compiles; errors come back
 // with the line and field they name, so the editor shows each next to its control.
-import type { EulerOrder } from '../../math';
 import type { Scene } from '../../model/scene';
 import { sceneToInput, type SceneInput } from '../../model/sceneInput';
 import type { ViewId } from '../types';
@@ -46,8 +45,7 @@ export function presetOf(scene: Scene, time: number): SceneInput {
 
 /** The document a draft stands for, its text left out (the teacher's Markdown is kept as typed). */
 export function draftDocument(draft: LessonDraft): LessonDocument {
-  const order = (draft.preset.order ?? 'XYZ') as EulerOrder;
-  const task = draft.customTask ?? (draft.choice ? buildTask(draft.choice, order) : { prompt: '', withhold: [], rounds: 1 });
+  const task = draft.customTask ?? (draft.choice ? buildTask(draft.choice) : { prompt: '', withhold: [], rounds: 1 });
   return {
     id: draft.id,
     title: draft.title,

@@ -29,6 +29,8 @@ export type DocNumberField = {
   readonly unit?: string;
   readonly tolerance: number;
   readonly period?: number;
+  /** Asked only when this expression over the params is true (a template asking different things per question). */
+  readonly when?: string;
 };
 
 export type DocChoiceField = {
@@ -36,6 +38,7 @@ export type DocChoiceField = {
   readonly id: string;
   readonly label: string;
   readonly options: readonly { readonly value: string; readonly label: string }[];
+  readonly when?: string;
 };
 
 export type DocField = DocNumberField | DocChoiceField;

@@ -293,23 +293,25 @@ function checkField(c: Checker, value: unknown, path: Path): DocField | null {
   }
   const kind = c.oneOf(value.kind, [...path, 'kind'], ['number', 'choice'] as const, 'a field kind');
   if (kind === 'number') {
-    const r = c.record(value, path, ['kind', 'id', 'label', 'tolerance'], ['unit', 'period']);
+    const r = c.record(value, path, ['kind', 'id', 'label', 'tolerance'], ['unit', 'period', 'when']);
     if (!r) return null;
+    const when = fieldWhen(c, r.when, path);
     const id = typeof r.id === 'string' && FIELD_ID.test(r.id) ? r.id : (c.err([...path, 'id'], `${describe(r.id)} is not a field id (a letter, then letters, digits or _)`), null);
     const label = c.text(r.label, [...path, 'label'], 60);
     const tolerance = c.number(r.tolerance, [...path, 'tolerance'], 0, 1e6);
     const unit = r.unit === undefined ? undefined : c.text(r.unit, [...path, 'unit'], 12);
     const period = r.period === undefined ? undefined : c.number(r.period, [...path, 'period'], 1e-9, 1e6);
-    if (id === null || label === null || tolerance === null || unit === null || period === null) return null;
-    return { kind, id, label, tolerance, ...(unit !== undefined ? { unit } : {}), ...(period !== undefined ? { period } : {}) };
+    if (id === null || label === null || tolerance === null || unit === null || period === null || when === null) return null;
+    return { kind, id, label, tolerance, ...(unit !== undefined ? { unit } : {}), ...(period !== undefined ? { period } : {}), ...(when !== undefined ? { when } : {}) };
   }
   if (kind === 'choice') {
-    const r = c.record(value, path, ['kind', 'id', 'label', 'options'], []);
+    const r = c.record(value, path, ['kind', 'id', 'label', 'options'], ['when']);
     if (!r) return null;
+    const when = fieldWhen(c, r.when, path);
     const id = typeof r.id === 'string' && FIELD_ID.test(r.id) ? r.id : (c.err([...path, 'id'], `${describe(r.id)} is not a field id`), null);
     const label = c.text(r.label, [...path, 'label'], 60);
     const raw = c.list(r.options, [...path, 'options'], 2, LIMITS.options);
-    if (id === null || label === null || raw === null) return null;
+    if (id === null || label === null || raw === null || when === null) return null;
     const options: { value: string; label: string }[] = [];
     raw.forEach((o, i) => {
       const p = [...path, 'options', i];
@@ -321,9 +323,16 @@ function checkField(c: Checker, value: unknown, path: Path): DocField | null {
       if (options.some((x) => x.value === v)) c.err([...p, 'value'], `the value ${describe(v)} is given twice`);
       else options.push({ value: v, label: l });
     });
-    return options.length === raw.length ? { kind, id, label, options } : null;
+    return options.length === raw.length ? { kind, id, label, options, ...(when !== undefined ? { when } : {}) } : null;
   }
   return null;
+}
+
+/** A field's `when`: the expression that says whether a question asks the field (absent: always). */
+function fieldWhen(c: Checker, value: unknown, path: Path): string | undefined | null {
+  if (value === undefined) return undefined;
+  const when = c.expr(value, [...path, 'when']);
+  return when === null ? null : String(when);
 }
 
 function checkAnswer(c: Checker, value: unknown, path: Path, fields: readonly DocField[]): Record<string, string | number> | null {

@@ -61,6 +61,8 @@ function answerOf(field: string, given: Readonly<Record<string, DocExpr>>, field
   const out: Record<string, number | string> = {};
   for (const [id, e] of Object.entries(given)) {
     const f = fields.find((x) => x.id === id);
+    // A field this question does not ask (its `when` is false) takes no answer.
+    if (!f) continue;
     const v = value(`${field}.${id}`, e, scope);
     if (f?.kind === 'choice') {
       if (typeof v !== 'string' || !f.options.some((o) => o.value === v)) {
@@ -134,7 +136,14 @@ export function templateMaker(template: DocTemplate): (random: Random, round: nu
     const vars = drawParams(template, random);
     vars.set('round', round);
     const scope: Scope = { vars };
-    const fields: AnswerField[] = template.fields.map((f) => ({ ...f }));
+    const fields: AnswerField[] = template.fields.flatMap((f, i) => {
+      const { when, ...field } = f;
+      if (when === undefined) return [field];
+      const asked = value(`fields[${i}].when`, when, scope);
+      if (typeof asked !== 'boolean') throw new TemplateError(`fields[${i}].when`, `must be true or false, got ${typeName(asked)}`);
+      return asked ? [field] : [];
+    });
+    if (fields.length === 0) throw new TemplateError('fields', 'no field is asked for these numbers (every `when` is false)');
     const solutions = template.solutions.map((s, i) => answerOf(`solutions[${i}]`, s, fields, scope));
     const mistakes: Mistake[] = (template.mistakes ?? []).flatMap((m, i) => {
       if (m.when !== undefined) {
@@ -142,7 +151,10 @@ export function templateMaker(template: DocTemplate): (random: Random, round: nu
         if (typeof w !== 'boolean') throw new TemplateError(`mistakes[${i}].when`, `must be true or false, got ${typeName(w)}`);
         if (!w) return [];
       }
-      return [{ answer: answerOf(`mistakes[${i}].answer`, m.answer, fields, scope), feedback: fill(`mistakes[${i}].feedback`, m.feedback, scope) }];
+      const answer = answerOf(`mistakes[${i}].answer`, m.answer, fields, scope);
+      // A mistake about fields this question does not ask is no mistake here.
+      if (Object.keys(answer).length === 0) return [];
+      return [{ answer, feedback: fill(`mistakes[${i}].feedback`, m.feedback, scope) }];
     });
     const scene = (field: string, t: DocSceneTemplate | undefined): SceneInput | undefined =>
       t === undefined ? undefined : (sceneValue(field, t, scope) as SceneInput);

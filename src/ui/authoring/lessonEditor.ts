@@ -8,9 +8,9 @@ import { button, el, setText } from '../../dom/el';
 import { fitFormulas, forgetFormulas, renderBlocks } from '../../lessons/text';
 import { draftFromDocument, draftText, errorText, partOf, presetOf, VIEW_NAMES, type DraftPart, type LessonDraft } from '../../lessons/authoring/draft';
 import { figureChoices, parseDocument, type ParsedLesson } from '../../lessons/authoring/documents';
-import { EXAMPLE_LESSONS } from '../../lessons/authoring/examples';
 import { slugOf } from '../../lessons/authoring/savedLessons';
 import { defaultChoice, MAX_ROUNDS, MIN_ROUNDS, rangeProblem, TASK_TEMPLATES, templateById, type TaskChoice, type TemplateId } from '../../lessons/authoring/taskTemplates';
+import { TEMPLATE_FILES } from '../../lessons/templateLibrary';
 import type { ViewId } from '../../lessons/types';
 import type { Commands } from '../../model/commands';
 import type { Store } from '../../model/store';
@@ -91,7 +91,7 @@ export class LessonEditor {
   private readonly stepsError = el('p', 'editor-error');
   private readonly figure = labelled('Figure', el('select'));
   private readonly figureNote = el('p', 'editor-hint');
-  private readonly example = labelled('Or start from an example lesson', el('select'), 'Its text, scene and task (kept as written) replace what is in the editor.');
+  private readonly example = labelled('Or start from an example lesson', el('select'), 'Its text, scene and task replace what is in the editor; the task keeps its template, so its ranges can be changed below.');
   private readonly template = labelled('Task template', el('select'));
   private readonly templateNote = el('p', 'editor-hint');
   private readonly variant = labelled('Question', el('select'));
@@ -158,7 +158,7 @@ export class LessonEditor {
       this.idEdited = true;
       this.changed();
     });
-    for (const ex of EXAMPLE_LESSONS) this.example.control.append(new Option(ex.title, ex.file));
+    for (const ex of TEMPLATE_FILES) this.example.control.append(new Option(ex.title, ex.id));
     const load = button('Load example', () => this.loadExample());
     const row = el('div', 'editor-inline');
     row.append(this.example.row, load);
@@ -167,15 +167,18 @@ export class LessonEditor {
   }
 
   private loadExample(): void {
-    const example = EXAMPLE_LESSONS.find((e) => e.file === this.example.control.value);
-    const parsed = example && parseDocument(example.text, example.file);
+    const example = TEMPLATE_FILES.find((e) => e.id === this.example.control.value);
+    const parsed = example && parseDocument(example.text, `src/lessons/templates/${example.id}.md`);
     if (!example || !parsed?.ok) {
       showError(this.example.error, this.example.control, 'This example could not be read.');
       return;
     }
     showError(this.example.error, this.example.control, '');
     const id = this.draft.id;
-    this.load({ ...draftFromDocument(parsed.document, example.text), id, title: parsed.document.title }, this.heading.textContent ?? 'New lesson');
+    // Each example is the document of one of the task templates: its task stays that template, with the document's ranges.
+    const template = templateById(example.id);
+    const choice = template ? defaultChoice(template.id) : undefined;
+    this.load({ ...draftFromDocument(parsed.document, example.text, choice), id, title: parsed.document.title }, this.heading.textContent ?? 'New lesson');
     this.idEdited = true;
     setText(this.status, `Loaded the example "${parsed.document.title}": change what you like.`);
   }
@@ -296,7 +299,7 @@ export class LessonEditor {
     const section = el('section', 'editor-section editor-task');
     for (const t of TASK_TEMPLATES) this.template.control.append(new Option(t.title, t.id));
     this.template.control.addEventListener('change', () => {
-      const rounds = this.draft.choice?.rounds ?? 3;
+      const rounds = this.draft.choice?.rounds ?? this.draft.customTask?.rounds;
       this.draft = { ...this.draft, choice: defaultChoice(this.template.control.value as TemplateId, rounds), customTask: null };
       this.renderTask();
       this.changed();

@@ -7,7 +7,7 @@ import { join, resolve } from 'node:path';
 import { quat as glQuat, vec3 as glVec3 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import {
-  angleBetween, dot, fromEuler, isProperEuler, norm, quat, rotate, toEuler, toMatrix, vec3, type EulerFrame, type EulerOrder, type Quat,
+  angleBetween, dot, fromAxisAngle, fromEuler, isProperEuler, norm, quat, rotate, slerp, toEuler, toMatrix, vec3, type EulerFrame, type EulerOrder, type Quat,
 } from '../../../src/math';
 import { DOCUMENTS, LESSONS } from '../../../src/lessons/catalogue';
 import { checkLessonFolders } from '../../../src/lessons/doc/folders';
@@ -70,7 +70,7 @@ describe('the lesson folders', () => {
 
   it('offer one template for each kind of question the authoring lists', () => {
     expect(TEMPLATES.map((f) => f.file.split('/').pop()).sort()).toEqual(
-      ['euler-at-time.md', 'lock-combination.md', 'quaternion-product.md', 'rotate-vector.md', 'slerp-weights.md', 'which-order-locks.md'],
+      ['euler-at-time.md', 'lock-combination.md', 'quaternion-product.md', 'slerp-weights.md', 'which-order-locks.md'],
     );
   });
 });
@@ -248,33 +248,33 @@ describe('template tasks over 200 seeds, solutions verified independently', () =
     }
   });
 
-  it('quaternion-product (template): the Hamilton product, against gl-matrix', () => {
+  it('quaternion-product (template): the product against gl-matrix, q v q̄ against gl-matrix, the matrix entry against toMatrix', () => {
+    const asked = new Set<string>();
     for (const c of challenges(templateLesson('quaternion-product'))) {
-      const [q1, q2] = [...blocksToText(c.question).matchAll(/\(([^)]*)\)/g)].map((m) => m[1]!.split(', ').map((x) => Number(x.replace('−', '-')))).filter((t) => t.every(Number.isFinite));
-      const out = glQuat.multiply(glQuat.create(), glQuat.fromValues(q1![1]!, q1![2]!, q1![3]!, q1![0]!), glQuat.fromValues(q2![1]!, q2![2]!, q2![3]!, q2![0]!));
-      const s = c.solutions[0]!;
-      // The question prints three decimals: the product of the printed numbers is within rounding.
-      for (const [k, i] of [['w', 3], ['x', 0], ['y', 1], ['z', 2]] as const) expect(Math.abs((s[k] as number) - out[i]!)).toBeLessThan(0.004);
-    }
-  });
-
-  it('rotate-vector (template): q v q̄ against gl-matrix, and the matrix entry against toMatrix', () => {
-    const lesson = templateLesson('rotate-vector');
-    for (const seed of SEEDS) {
-      const c = lesson.task.make(questionRandom(seed, lesson.id), 0);
       const text = blocksToText(c.question);
-      const [qs, vs] = [...text.matchAll(/\(([^)]*)\)/g)].map((m) => m[1]!.split(', ').map((x) => Number(x.replace('−', '-')))).filter((t) => t.every(Number.isFinite));
-      const [, row, col] = /row (\d), column (\d)/.exec(text)!.map(Number);
-      const q = quat(qs![0]!, qs![1]!, qs![2]!, qs![3]!);
-      const v = glVec3.transformQuat(glVec3.create(), glVec3.fromValues(vs![0]!, vs![1]!, vs![2]!), glq(q));
       const s = c.solutions[0]!;
-      expect(Math.abs((s.x as number) - v[0]!)).toBeLessThan(0.01);
-      expect(Math.abs((s.y as number) - v[1]!)).toBeLessThan(0.01);
-      expect(Math.abs((s.z as number) - v[2]!)).toBeLessThan(0.01);
-      expect(Math.abs((s.entry as number) - toMatrix(q)[(row! - 1) * 3 + col! - 1]!)).toBeLessThan(0.01);
-      const r = rotate(q, vec3(vs![0]!, vs![1]!, vs![2]!));
-      expect(Math.abs((s.x as number) - r.x)).toBeLessThan(0.01);
+      const ids = c.fields.map((f) => f.id).join(',');
+      asked.add(ids);
+      const axis = /about the ([xyz]) axis/.exec(text)?.[1];
+      const q = axis ? fromAxisAngle({ x: vec3(1, 0, 0), y: vec3(0, 1, 0), z: vec3(0, 0, 1) }[axis]!, Number(/turns by ([-−]?\d+)°/.exec(text)![1]!.replace('−', '-')) * DEG) : null;
+      const tuples = [...text.matchAll(/\(([^)]*)\)/g)].map((m) => m[1]!.split(', ').map((x) => Number(x.replace('−', '-')))).filter((t) => t.length > 1 && t.every(Number.isFinite));
+      if (ids === 'w,x,y,z') {
+        const [a, b] = tuples;
+        const out = glQuat.multiply(glQuat.create(), glQuat.fromValues(a![1]!, a![2]!, a![3]!, a![0]!), glQuat.fromValues(b![1]!, b![2]!, b![3]!, b![0]!));
+        for (const [k, i] of [['w', 3], ['x', 0], ['y', 1], ['z', 2]] as const) expect(Math.abs((s[k] as number) - out[i]!)).toBeLessThan(1e-9);
+      } else if (ids === 'vx,vy,vz') {
+        const v = tuples[tuples.length - 1]!;
+        const out = glVec3.transformQuat(glVec3.create(), glVec3.fromValues(v[0]!, v[1]!, v[2]!), glq(q!));
+        for (const [k, i] of [['vx', 0], ['vy', 1], ['vz', 2]] as const) expect(Math.abs((s[k] as number) - out[i]!)).toBeLessThan(1e-6);
+      } else {
+        expect(ids).toBe('entry');
+        const [, row, col] = /row (\d), column (\d)/.exec(text)!.map(Number);
+        expect(Math.abs((s.entry as number) - toMatrix(q!)[(row! - 1) * 3 + col! - 1]!)).toBeLessThan(1e-9);
+      }
+      // Only the asked fields are judged: the answer of a question is its fields' values, nothing else.
+      expect(Object.keys(s).sort()).toEqual(c.fields.map((f) => f.id).sort());
     }
+    expect([...asked].sort()).toEqual(['entry', 'vx,vy,vz', 'w,x,y,z']);
   });
 
   it('euler-at-time (template): the angles give the SLERP orientation at that time', () => {
@@ -297,24 +297,36 @@ describe('template tasks over 200 seeds, solutions verified independently', () =
     }
   });
 
-  it('which-order-locks (template): the pose is at ±90° in the answer\'s order', () => {
+  it('which-order-locks (template): of the four orders only the answer\'s is at a lock for the pose', () => {
     for (const c of challenges(templateLesson('which-order-locks'))) {
       const pose = qOf(c.reveal!.keyframes![1]!);
-      const order = c.solutions[0]!.order as EulerOrder;
-      expect(Math.abs(Math.abs(toEuler(pose, order, 'intrinsic').angles[1]) - Math.PI / 2)).toBeLessThan(1e-6);
+      const text = blocksToText(c.question);
+      const orders = /A: ([XYZ]{3}), B: ([XYZ]{3}), C: ([XYZ]{3}), D: ([XYZ]{3})/.exec(text)!.slice(1) as EulerOrder[];
+      const locked = orders.map((o) => toEuler(pose, o, 'intrinsic').gimbalLock);
+      expect(locked.filter(Boolean)).toHaveLength(1);
+      expect(c.solutions[0]).toEqual({ order: 'ABCD'[locked.indexOf(true)] });
+      // The rig shows the pose in an order that is not at its lock while asking.
+      expect(toEuler(pose, c.situation!.order!, 'intrinsic').gimbalLock).toBe(false);
     }
   });
 
-  it('slerp-weights (template): α q₀ + β q₁ is the math module\'s slerp, and the turn so far is u of the whole', () => {
+  it('slerp-weights (template): w₀ q₀ + w₁ q₁ is the math module\'s slerp, and the turn so far is u of the whole', () => {
+    const asked = new Set<string>();
     for (const c of challenges(templateLesson('slerp-weights'))) {
       const [k0, k1] = c.reveal!.keyframes!;
       const q0 = qOf(k0!), q1 = qOf(k1!);
-      const u = c.reveal!.time!;
-      const { alpha, beta, turned } = c.solutions[0] as { alpha: number; beta: number; turned: number };
-      const p = quat(alpha * q0.w + beta * q1.w, alpha * q0.x + beta * q1.x, alpha * q0.y + beta * q1.y, alpha * q0.z + beta * q1.z);
-      expect(norm(p)).toBeCloseTo(1, 9);
-      expect(turned).toBeCloseTo((u * angleBetween(q0, q1)) / DEG, 6);
+      const u = c.reveal!.time! / 4;
+      const s = c.solutions[0]!;
+      asked.add(Object.keys(s).sort().join(','));
+      if ('turned' in s) expect(s.turned as number).toBeCloseTo((u * angleBetween(q0, q1)) / DEG, 6);
+      else {
+        const { w0, w1 } = s as { w0: number; w1: number };
+        const p = quat(w0 * q0.w + w1 * q1.w, w0 * q0.x + w1 * q1.x, w0 * q0.y + w1 * q1.y, w0 * q0.z + w1 * q1.z);
+        expect(angleBetween(p, slerp(q0, q1, u))).toBeLessThan(1e-9);
+        expect(norm(p)).toBeCloseTo(1, 9);
+      }
     }
+    expect([...asked].sort()).toEqual(['turned', 'w0,w1']);
   });
 });
 

@@ -1,7 +1,8 @@
-// The editor's task templates, run as a teacher's lesson: each template (and each of its
-// variants) is written into a lesson document, parsed and compiled by the lesson format, and
-// asked over many seeds; every question's accepted answer is checked with the math module
-// from the question's own numbers, and every drawn number stays inside the teacher's range.
+// The editor's task templates, run as a teacher's lesson: each template is an example document
+// (src/lessons/templates/) whose ranges the builder fills in; the draft is written into a
+// lesson document, parsed and compiled by the lesson format, and asked over many seeds; every
+// question's accepted answer is checked with the math module from the question's own numbers,
+// and every drawn number stays inside the teacher's range.
 import { describe, expect, it } from 'vitest';
 import {
   angleBetween, fromAxisAngle, fromEuler, multiply, quat, rotate, slerp, toEuler, toMatrix, vec3, EULER_ORDERS,
@@ -9,7 +10,9 @@ import {
 } from '../../../src/math';
 import { parseDocument } from '../../../src/lessons/authoring/documents';
 import { draftText, presetOf, type LessonDraft } from '../../../src/lessons/authoring/draft';
-import { defaultChoice, drawExpression, rangeProblem, TASK_TEMPLATES, type TaskChoice } from '../../../src/lessons/authoring/taskTemplates';
+import { ANY_VARIANT, buildTask, defaultChoice, drawExpression, drawRange, rangeProblem, TASK_TEMPLATES, TEMPLATE_IDS, type TaskChoice } from '../../../src/lessons/authoring/taskTemplates';
+import { parseLessonDocument } from '../../../src/lessons/doc/parse';
+import { TEMPLATE_FILES } from '../../../src/lessons/templateLibrary';
 import { questionRandom } from '../../../src/lessons/random';
 import { blocksToText } from '../../../src/lessons/text';
 import type { Answer, Challenge } from '../../../src/lessons/types';
@@ -17,6 +20,7 @@ import { defaultScene } from '../../../src/model/scene';
 
 const DEG = Math.PI / 180;
 const SEEDS = 120;
+const fix = (x: number) => Number(x.toFixed(6));
 const num = (s: string) => Number(s.replace(/−/g, '-'));
 const NUM = '([-−]?\\d+(?:\\.\\d+)?)';
 
@@ -52,16 +56,18 @@ function near(answer: Answer, expected: Record<string, number | string>, toleran
 const AXES: Record<string, Vec3> = { x: vec3(1, 0, 0), y: vec3(0, 1, 0), z: vec3(0, 0, 1), X: vec3(1, 0, 0), Y: vec3(0, 1, 0), Z: vec3(0, 0, 1) };
 
 describe('the task templates', () => {
-  it('Euler angles at a time: each angle moves the fraction t/4 of the way, inside the range', () => {
-    const choice = { ...defaultChoice('euler-at-time'), ranges: { angle: [-40, 40], time: [1, 3] } } as TaskChoice;
+  it('Euler angles at a time: the SLERP orientation read in the asked order, the key and the time inside the ranges', () => {
+    const choice = { ...defaultChoice('euler-at-time'), ranges: { angle: [-40, 40], time: [0.5, 1] } } as TaskChoice;
     for (const { challenge, text } of questions(choice)) {
-      const m = new RegExp(`\\(${NUM}°, ${NUM}°, ${NUM}°\\), key 2 at 4 s has \\(${NUM}°, ${NUM}°, ${NUM}°\\).* t = ${NUM} s`).exec(text)!;
-      const [a1, a2, a3, b1, b2, b3, t] = m.slice(1).map(num) as number[];
-      for (const v of [a1, a2, a3, b1, b2, b3]) expect(Math.abs(v!)).toBeLessThanOrEqual(40);
-      expect(t).toBeGreaterThanOrEqual(1);
-      expect(t).toBeLessThanOrEqual(3);
-      const u = t! / 4;
-      near(challenge.solutions[0]!, { a1: a1! + (b1! - a1!) * u, a2: a2! + (b2! - a2!) * u, a3: a3! + (b3! - a3!) * u });
+      const m = new RegExp(`and \\(${NUM}, ${NUM}, ${NUM}\\) \\(degrees\\).* intrinsic ([XYZ]{3}) angles a, b, c of the body at ${NUM} s`).exec(text)!;
+      const [kx, ky, kz] = m.slice(1, 4).map(num) as [number, number, number];
+      const t = num(m[5]!);
+      for (const v of [kx, ky, kz]) expect(Math.abs(v)).toBeLessThanOrEqual(40);
+      expect(t).toBeGreaterThanOrEqual(0.5);
+      expect(t).toBeLessThanOrEqual(1);
+      const want = slerp(quat(1, 0, 0, 0), fromEuler([kx * DEG, ky * DEG, kz * DEG], 'XYZ'), t / 2);
+      const s = challenge.solutions[0] as { a: number; b: number; c: number };
+      expect(angleBetween(fromEuler([s.a * DEG, s.b * DEG, s.c * DEG], m[4] as EulerOrder), want)).toBeLessThan(1e-6);
     }
   });
 
@@ -77,9 +83,11 @@ describe('the task templates', () => {
   });
 
   it('a product: the Hamilton product of the two quaternions the question gives', () => {
-    for (const { challenge, text } of questions(defaultChoice('quaternion-product'))) {
+    for (const { challenge, text } of questions({ ...defaultChoice('quaternion-product'), variant: 'product', ranges: { component: [-3, 1], angle: [30, 180] } })) {
       const m = new RegExp(`a = \\(${NUM}, ${NUM}, ${NUM}, ${NUM}\\) and b = \\(${NUM}, ${NUM}, ${NUM}, ${NUM}\\)`).exec(text)!;
       const [aw, ax, ay, az, bw, bx, by, bz] = m.slice(1).map(num) as number[];
+      for (const c of [aw, ax, ay, az, bw, bx, by, bz]) expect(c! >= -3 && c! <= 1).toBe(true);
+      expect(challenge.fields.map((f) => f.id)).toEqual(['w', 'x', 'y', 'z']);
       const p = multiply(quat(aw!, ax!, ay!, az!), quat(bw!, bx!, by!, bz!));
       near(challenge.solutions[0]!, { w: p.w, x: p.x, y: p.y, z: p.z });
     }
@@ -89,7 +97,7 @@ describe('the task templates', () => {
     for (const { challenge, text } of questions({ ...defaultChoice('quaternion-product'), variant: 'sandwich' })) {
       const m = new RegExp(`turns by ${NUM}° about the ([xyz]) axis. Where does q v q̄ take v = \\(${NUM}, ${NUM}, ${NUM}\\)`).exec(text)!;
       const r = rotate(fromAxisAngle(AXES[m[2]!]!, num(m[1]!) * DEG), vec3(num(m[3]!), num(m[4]!), num(m[5]!)));
-      near(challenge.solutions[0]!, { x: r.x, y: r.y, z: r.z }, 1e-9);
+      near(challenge.solutions[0]!, { vx: r.x, vy: r.y, vz: r.z }, 1e-9);
     }
   });
 
@@ -104,6 +112,7 @@ describe('the task templates', () => {
   it('SLERP: the angle turned is u times the turn, and the weights rebuild SLERP', () => {
     for (const variant of ['angle', 'weights']) {
       for (const { challenge, text } of questions({ ...defaultChoice('slerp-weights'), variant })) {
+        expect(challenge.fields.map((f) => f.id)).toEqual(variant === 'angle' ? ['turned'] : ['w0', 'w1']);
         const m = new RegExp(`turns by ${NUM}° about the ([xyz]) axis.* At u = ${NUM}|turns by ${NUM}° about the ([xyz]) axis.* at u = ${NUM}`).exec(text)!;
         const [angle, axis, u] = m[1] ? [num(m[1]), m[2]!, num(m[3]!)] : [num(m[4]!), m[5]!, num(m[6]!)];
         const q1 = fromAxisAngle(AXES[axis]!, angle * DEG);
@@ -130,6 +139,8 @@ describe('the task templates', () => {
 
   it('draw numbers in the range\'s steps, both ends included, and say why a range cannot work', () => {
     expect(drawExpression(-60, 60, 5)).toBe('round(-60 + 5 * int(0, 24), 6)');
+    expect(drawRange('round(-60 + 5 * int(0, 24), 6)')).toEqual({ min: -60, max: 60, step: 5 });
+    expect(drawRange('sign() * int(1, 17) * 5')).toBeNull();
     const spec = TASK_TEMPLATES[1]!.ranges[0]!;
     expect(rangeProblem(spec, [-50, 50])).toBeNull();
     expect(rangeProblem(spec, [-50, 999])).toMatch(/Keep it within −170 … 170°/);
@@ -137,5 +148,43 @@ describe('the task templates', () => {
     expect(rangeProblem(spec, [10, 12])).toMatch(/Leave room for fresh numbers/);
     expect(rangeProblem(spec, [Number.NaN, 12])).toMatch(/Both ends must be numbers/);
     expect(EULER_ORDERS).toHaveLength(12);
+  });
+
+  it('are the example documents: the document\'s own choice builds the document\'s task, and a choice changes only its draws and its pick', () => {
+    expect(TASK_TEMPLATES.map((t) => t.id)).toEqual([...TEMPLATE_IDS]);
+    expect(TEMPLATE_FILES.map((f) => f.id)).toEqual([...TEMPLATE_IDS]);
+    for (const template of TASK_TEMPLATES) {
+      const parsed = parseLessonDocument(template.file.text, `${template.id}.md`);
+      if (!parsed.ok) throw new Error(JSON.stringify(parsed.errors));
+      expect(template.title).toBe(parsed.document.title);
+      expect(buildTask(defaultChoice(template.id))).toEqual(parsed.document.task);
+      // Narrowed ranges and a pinned question touch only the params the kind names.
+      const choice: TaskChoice = {
+        ...defaultChoice(template.id, 5),
+        ranges: Object.fromEntries(template.ranges.map((r) => [r.id, [r.min, fix(r.min + r.step)] as const])),
+        variant: template.variant?.choices[1]!.value ?? '',
+      };
+      const built = buildTask(choice);
+      expect(built.rounds).toBe(5);
+      const named = new Set([...template.ranges.flatMap((r) => r.params), ...(template.variant ? [template.variant.param] : [])]);
+      built.template!.params.forEach(([name, e], i) => {
+        const [writtenName, written] = parsed.document.task.template!.params[i]!;
+        expect(name).toBe(writtenName);
+        if (!named.has(name)) expect(e).toBe(written);
+      });
+      for (const r of template.ranges) for (const name of r.params) expect(drawRange(built.template!.params.find(([n]) => n === name)![1])).toEqual({ min: r.min, max: fix(r.min + r.step), step: r.step });
+      if (template.variant) {
+        expect(template.variant.choices[0]!.value).toBe(ANY_VARIANT);
+        expect(built.template!.params.find(([n]) => n === template.variant!.param)![1]).toBe(JSON.stringify(template.variant.choices[1]!.value));
+      }
+      // Every range the editor allows at its narrowest still makes questions (the schema draws 20 seeds).
+      for (const ends of ['lowest', 'highest'] as const) {
+        const narrow: TaskChoice = {
+          ...defaultChoice(template.id),
+          ranges: Object.fromEntries(template.ranges.map((r) => [r.id, ends === 'lowest' ? [r.lowest, fix(r.lowest + r.step)] as const : [fix(r.highest - r.step), r.highest] as const])),
+        };
+        expect(() => compile(narrow), `${template.id} at its ${ends} range`).not.toThrow();
+      }
+    }
   });
 });
