@@ -7,13 +7,14 @@
 import { button, el, setText } from '../../dom/el';
 import { parseCollection, serializeCollection, COLLECTION_EXTENSION, LESSON_EXTENSION, fileStem, type Collection } from '../../lessons/authoring/collection';
 import { parseDocument } from '../../lessons/authoring/documents';
+import type { DocumentError } from '../../lessons/doc/document';
 import { draftFromDocument, type LessonDraft } from '../../lessons/authoring/draft';
 import {
   dropLesson, freeId, keepLesson, parseSavedLessons, serializeSavedLessons, type LessonOrigin, type SavedLesson,
 } from '../../lessons/authoring/savedLessons';
 import type { TaskChoice } from '../../lessons/authoring/taskTemplates';
 import { decodeLessonLink, encodeLessonLink, lessonLinkKind, MAX_LINK_CHARS, MAX_UNPACKED_CHARS } from '../../lessons/lessonLink';
-import { addGuestLesson, clearGuestLessons, findLesson, isBuiltIn } from '../../lessons/library';
+import { addGuestLesson, clearGuestLessons, findLesson, isBuiltIn, removeGuestLesson, setGuestSource } from '../../lessons/library';
 import type { Lesson } from '../../lessons/types';
 import type { Commands } from '../../model/commands';
 import type { Store } from '../../model/store';
@@ -52,6 +53,13 @@ export type OpenResult = { ok: true; lessons: Lesson[] } | { ok: false; error: s
 /** The largest file a lesson or collection may be: what a link may unpack to. */
 const MAX_FILE_BYTES = MAX_UNPACKED_CHARS * 3;
 
+/** A refused document's reason: its first error, where and what, and how many more. */
+function reasonOf(errors: readonly DocumentError[]): string {
+  const first = errors[0];
+  const more = errors.length > 1 ? ` (and ${errors.length - 1} more)` : '';
+  return first ? `${first.file}:${first.line}: ${first.field}: ${first.message}${more}` : 'it is not a lesson document';
+}
+
 function download(name: string, text: string, type: string): void {
   const url = URL.createObjectURL(new Blob([text], { type }));
   const a = el('a');
@@ -65,6 +73,8 @@ function download(name: string, text: string, type: string): void {
 
 class AuthoringUi implements Authoring {
   private saved: SavedLesson[];
+  /** Why a kept lesson could not be compiled, by its text (each kept text is parsed at most once). */
+  private readonly refused = new Map<string, string>();
   private editor!: LessonEditor;
   private list!: MyLessonsList;
   private banner!: OpenedBanner;
@@ -76,8 +86,28 @@ class AuthoringUi implements Authoring {
   private lessons!: LessonController;
 
   constructor(private readonly deps: AuthoringDeps) {
+    // Only the record is read at start-up; each kept lesson is compiled when it is first looked up.
     this.saved = parseSavedLessons(deps.storage.read());
-    for (const entry of this.saved) this.register(entry.text, entry.id);
+    setGuestSource((id) => this.compileKept(id));
+  }
+
+  /** A kept lesson compiled (for the library, when first looked up); undefined when none is kept under the id or it is broken. */
+  private compileKept(id: string): Lesson | undefined {
+    const entry = this.saved.find((l) => l.id === id);
+    if (!entry || this.refused.has(entry.text)) return undefined;
+    const parsed = parseDocument(entry.text, `${id}${LESSON_EXTENSION}`);
+    if (!parsed.ok) {
+      this.refused.set(entry.text, reasonOf(parsed.errors));
+      return undefined;
+    }
+    return { ...parsed.lesson, id };
+  }
+
+  /** Why a kept lesson cannot be opened: its first error, or null when it can. */
+  private refusal(id: string): string | null {
+    if (findLesson(id)) return null;
+    const entry = this.saved.find((l) => l.id === id);
+    return entry ? this.refused.get(entry.text) ?? 'it is not a lesson document' : 'it is no longer kept in this browser';
   }
 
   /** Builds the editor, "My lessons" and the banner into the Lesson panel (after the panel has built its article). */
@@ -105,8 +135,9 @@ class AuthoringUi implements Authoring {
     this.list = new MyLessonsList({
       newLesson: () => this.newLesson(),
       open: (id) => {
-        if (findLesson(id)) lessons.open(id);
-        else this.list.say(`The lesson "${id}" could not be read: it is no longer a valid lesson document.`, true);
+        const refusal = this.refusal(id);
+        if (refusal === null) lessons.open(id);
+        else this.list.say(`The lesson "${id}" could not be opened: ${refusal}.`, true);
       },
       edit: (id) => this.edit(id),
       duplicate: (id) => this.duplicate(id),
@@ -128,6 +159,7 @@ class AuthoringUi implements Authoring {
   reset(): void {
     this.deps.storage.forget();
     this.saved = [];
+    this.refused.clear();
     clearGuestLessons();
     this.banner.setCollection(null);
     this.trying = false;
@@ -179,7 +211,7 @@ class AuthoringUi implements Authoring {
     const entry = this.saved.find((l) => l.id === id);
     const parsed = entry && parseDocument(entry.text, `${id}${LESSON_EXTENSION}`);
     if (!entry || !parsed || !parsed.ok) {
-      this.list.say(`The lesson "${id}" could not be read for editing.`, true);
+      this.list.say(`The lesson "${id}" could not be read for editing: ${parsed && !parsed.ok ? reasonOf(parsed.errors) : 'it is no longer kept in this browser'}.`, true);
       return;
     }
     this.editing = id;
@@ -258,7 +290,11 @@ class AuthoringUi implements Authoring {
 
   private remove(id: string): SavedLesson | null {
     const entry = this.saved.find((l) => l.id === id) ?? null;
-    if (entry) this.store(dropLesson(this.saved, id));
+    if (entry) {
+      this.store(dropLesson(this.saved, id));
+      // A deleted lesson that is not open leaves the library too (Undo registers it again).
+      if (this.deps.store.get().session.lesson !== id) removeGuestLesson(id);
+    }
     return entry;
   }
 
@@ -330,11 +366,7 @@ class AuthoringUi implements Authoring {
   /** Keeps a lesson from outside under an id of its own (never one of ours, never over a teacher's lesson). */
   private adopt(text: string, file: string, origin: LessonOrigin): { ok: true; lesson: Lesson; entry: SavedLesson } | { ok: false; error: string } {
     const parsed = parseDocument(text, file);
-    if (!parsed.ok) {
-      const first = parsed.errors[0];
-      const more = parsed.errors.length > 1 ? ` (and ${parsed.errors.length - 1} more)` : '';
-      return { ok: false, error: first ? `${first.file}:${first.line}: ${first.field}: ${first.message}${more}` : 'it is not a lesson document' };
-    }
+    if (!parsed.ok) return { ok: false, error: reasonOf(parsed.errors) };
     const same = this.saved.find((l) => l.text === text);
     const taken = (id: string) => isBuiltIn(id) || this.saved.some((l) => l.id === id && l.text !== text);
     const id = same?.id ?? freeId(parsed.lesson.id, taken);
