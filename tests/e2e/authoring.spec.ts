@@ -3,7 +3,11 @@
 // student, saves it and shares it as a link; a student in another context opens the link,
 // works through the task (the answers computed from the question's text with the math
 // module) and completes it. Broken links and files are refused with a reason and lose
-// nothing; a collection link opens its lessons in order; the editor is axe-clean.
+// nothing; a collection link opens its lessons in order; a kept lesson is edited, saved and
+// still changed after a reload (and a deleted one comes back with Undo); a lesson file dropped
+// on the app opens (a broken one is refused with its reason); "Try as a student" runs in
+// presenter mode as a student gets it; the editor is axe-clean.
+import { readFileSync } from 'node:fs';
 import type { Browser, BrowserContext, Page } from '@playwright/test';
 import { angleBetween, fromEuler, type EulerFrame, type EulerOrder } from '../../src/math';
 import { expect, runAxe, test } from './fixtures';
@@ -26,6 +30,12 @@ async function openApp(browser: Browser, url = './', viewport = { width: 1280, h
   return { context, page, errors };
 }
 
+const LESSONS_KEY = 'gimbal-lab.lessons.v1';
+/** A valid lesson document of our own: the lock example under another id and title. */
+const DROPPED = readFileSync(new URL('../../src/lessons/templates/lock-combination.md', import.meta.url), 'utf8')
+  .replace(/^id: .*$/m, 'id: dropped-lock')
+  .replace(/^title: .*$/m, 'title: A dropped lesson');
+
 const lessonPanel = (page: Page) => page.getByRole('tabpanel', { name: 'Lesson' });
 const editor = (page: Page) => page.getByRole('region', { name: /^(New lesson|Edit: )/ });
 const taskRegion = (page: Page) => page.getByRole('region', { name: 'Your task' });
@@ -47,6 +57,23 @@ async function answerLock(page: Page, wrong = false): Promise<void> {
   await task.getByRole('group', { name: 'What is left' }).getByRole('radio', { name: combination, exact: true }).check();
   await task.getByLabel('Its value', { exact: true }).fill(String(wrong ? value + 25 : value));
   await task.getByRole('button', { name: /^Check/ }).click();
+}
+
+/** Drops a file on the lesson file zone as a user's drag sends it: dragenter, dragover, drop, with the file in a DataTransfer. */
+async function dropFile(page: Page, name: string, text: string): Promise<void> {
+  const zone = lessonPanel(page).locator('.my-lessons-file');
+  const data = await page.evaluateHandle(([n, t]) => {
+    const transfer = new DataTransfer();
+    transfer.items.add(new File([t], n, { type: 'text/markdown' }));
+    return transfer;
+  }, [name, text] as const);
+  await zone.dispatchEvent('dragenter', { dataTransfer: data });
+  await zone.dispatchEvent('dragover', { dataTransfer: data });
+  // The zone takes the drag (dragover's default refused, so the browser lets the file drop) and shows it.
+  await expect(zone).toHaveClass(/is-dropping/);
+  await zone.dispatchEvent('drop', { dataTransfer: data });
+  await expect(zone).not.toHaveClass(/is-dropping/);
+  await data.dispose();
 }
 
 /** The teacher writes the lesson through the editor's labels (the keyboard for the buttons). */
@@ -208,6 +235,159 @@ test.describe('authoring', () => {
     expect([...teacher.errors, ...student.errors]).toEqual([]);
     await teacher.context.close();
     await student.context.close();
+  });
+
+  test('a kept lesson is edited, saved and still changed after a reload; Undo brings a deleted one back; a broken one is refused with its reason', async ({ browser }) => {
+    const { page, errors, context } = await openApp(browser);
+    await writeLesson(page, TITLE, 2);
+    let form = editor(page);
+    await form.getByRole('button', { name: 'Save to my lessons' }).click();
+    await expect(form.getByRole('status')).toHaveText(/Saved "Locks by hand"/);
+    await form.getByRole('button', { name: 'Close editor' }).click();
+
+    // After a reload the kept lesson is listed; Edit opens it with its task still a template with its ranges.
+    await page.reload();
+    await page.evaluate(() => window.gimbalLab.ready);
+    await page.getByRole('tab', { name: 'Lesson' }).click();
+    const mine = lessonPanel(page).getByRole('region', { name: 'My lessons' });
+    await mine.getByRole('button', { name: `Edit ${TITLE}` }).click();
+    form = editor(page);
+    await expect(form.getByRole('heading', { name: `Edit: ${TITLE}` })).toBeVisible();
+    await expect(form.getByLabel('Task template')).toHaveValue('lock-combination');
+    await form.getByLabel('Title').fill('Locks by hand, revised');
+    // The id stays the kept lesson's (links and progress use it).
+    await expect(form.getByLabel('Id (in links and progress)')).toHaveValue('locks-by-hand');
+    await form.getByLabel(/^Text/).fill(`${TEXT}\n\nA paragraph added on the second day.`);
+    const range = form.getByRole('group', { name: /First and third angles/ });
+    await range.getByLabel('Lowest').fill('-40');
+    await range.getByLabel('Highest').fill('40');
+    await form.getByLabel('Rounds (right answers in a row)').fill('4');
+    await expect(form.getByRole('status')).toHaveText(/No errors/);
+    await form.getByRole('button', { name: 'Save to my lessons' }).click();
+    await expect(form.getByRole('status')).toHaveText(/Saved "Locks by hand, revised"/);
+    await form.getByRole('button', { name: 'Close editor' }).click();
+
+    await page.reload();
+    await page.evaluate(() => window.gimbalLab.ready);
+    await page.getByRole('tab', { name: 'Lesson' }).click();
+    // One lesson, changed (not a second one beside the old).
+    await expect(mine.locator('.my-lesson-title')).toHaveText(['Locks by hand, revised']);
+    await mine.getByRole('button', { name: 'Edit Locks by hand, revised' }).click();
+    await expect(form.getByLabel('Title')).toHaveValue('Locks by hand, revised');
+    await expect(form.getByLabel(/^Text/)).toHaveValue(/A paragraph added on the second day\.\s*$/);
+    await expect(range.getByLabel('Lowest')).toHaveValue('-40');
+    await expect(range.getByLabel('Highest')).toHaveValue('40');
+    await expect(form.getByLabel('Rounds (right answers in a row)')).toHaveValue('4');
+    await form.getByRole('button', { name: 'Close editor' }).click();
+    // Opened, it is the changed lesson, its questions drawn from the new range.
+    await mine.getByRole('button', { name: 'Open Locks by hand, revised' }).click();
+    await expect(lessonPanel(page).getByRole('heading', { name: 'Locks by hand, revised', level: 2 })).toBeVisible();
+    await expect(lessonPanel(page)).toContainText('A paragraph added on the second day.');
+    const question = (await page.evaluate(() => window.gimbalLab.getState().task))!.question;
+    const [, a, c] = /a = ([-−]?\d+)°, b = [-−]?\d+°, c = ([-−]?\d+)°/.exec(question)!.map((x) => Number(x.replace('−', '-')));
+    expect(Math.abs(a!)).toBeLessThanOrEqual(40);
+    expect(Math.abs(c!)).toBeLessThanOrEqual(40);
+    await lessonPanel(page).getByRole('button', { name: 'Leave this lesson' }).click();
+
+    // Delete asks first; Undo brings it back, in the list and in storage (it is there after a reload).
+    await mine.getByRole('button', { name: 'Delete Locks by hand, revised' }).click();
+    await mine.getByRole('button', { name: 'Yes, delete' }).click();
+    await expect(mine.getByRole('listitem').first()).toHaveText('None yet.');
+    expect(await page.evaluate((key) => JSON.parse(localStorage.getItem(key)!).lessons.length, LESSONS_KEY)).toBe(0);
+    await mine.getByRole('button', { name: 'Undo' }).click();
+    await expect(mine.locator('.my-lesson-title')).toHaveText(['Locks by hand, revised']);
+
+    // A kept lesson that no longer reads as a lesson (written by hand into storage) is listed, and refused with the parser's reason.
+    await page.evaluate((key) => {
+      const record = JSON.parse(localStorage.getItem(key)!);
+      record.lessons.push({ id: 'broken-one', title: 'Broken one', text: '---\nid: broken-one\ntitle: 5\n---\nText\n', origin: 'mine', savedAt: 1 });
+      localStorage.setItem(key, JSON.stringify(record));
+    }, LESSONS_KEY);
+    await page.reload();
+    await page.evaluate(() => window.gimbalLab.ready);
+    await page.getByRole('tab', { name: 'Lesson' }).click();
+    await expect(mine.locator('.my-lesson-title')).toHaveText(['Locks by hand, revised', 'Broken one']);
+    const before = await page.evaluate(() => window.gimbalLab.getState());
+    await mine.getByRole('button', { name: 'Open Broken one' }).click();
+    await expect(mine.getByRole('status')).toHaveText(/The lesson "broken-one" could not be opened: broken-one\.lesson\.md:\d+: \w+: .+/);
+    await mine.getByRole('button', { name: 'Edit Broken one' }).click();
+    await expect(mine.getByRole('status')).toHaveText(/could not be read for editing: broken-one\.lesson\.md:\d+: /);
+    const after = await page.evaluate(() => window.gimbalLab.getState());
+    expect({ keys: after.keyframes, lesson: after.lesson }).toEqual({ keys: before.keyframes, lesson: before.lesson });
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  test('a lesson file dropped on the app opens; a broken one is refused with its reason and nothing is lost', async ({ browser }) => {
+    const { page, errors, context } = await openApp(browser);
+    await page.evaluate(() => window.gimbalLab.setScene({ order: 'YXZ', keyframes: [{ time: 0, euler: [5, 6, 7] }, { time: 2, euler: [50, 60, 70] }] }));
+    const mine = await page.evaluate(() => window.gimbalLab.getState().keyframes);
+    await page.getByRole('tab', { name: 'Lesson' }).click();
+    await dropFile(page, 'dropped-lock.lesson.md', DROPPED);
+    await expect(lessonPanel(page).getByRole('heading', { name: 'A dropped lesson', level: 2 })).toBeVisible();
+    await expect(taskRegion(page)).toBeVisible();
+    await expect(lessonPanel(page).locator('#my-lessons-file-error')).toHaveText('');
+    const kept = await page.evaluate((key) => localStorage.getItem(key), LESSONS_KEY);
+    expect(JSON.parse(kept!).lessons.map((l: { id: string; origin: string }) => `${l.id} ${l.origin}`)).toEqual(['dropped-lock opened']);
+
+    // A broken file: the reason (file, line, field) next to the file control; the open lesson, the scene, progress and kept lessons stay.
+    const before = await page.evaluate(() => window.gimbalLab.getState());
+    await dropFile(page, 'broken.lesson.md', DROPPED.replace(/^views: .*$/m, 'views: [gimbal, telescope]'));
+    await expect(lessonPanel(page).locator('#my-lessons-file-error')).toHaveText(/^"broken\.lesson\.md" could not be opened: .*:\d+: views\[1\]: .+Nothing of your scene or progress changed\.$/);
+    await expect(lessonPanel(page).getByLabel(/Open a lesson or collection file/)).toHaveAttribute('aria-invalid', 'true');
+    const after = await page.evaluate(() => window.gimbalLab.getState());
+    expect({ keys: after.keyframes, lesson: after.lesson, progress: after.progress, task: after.task?.question })
+      .toEqual({ keys: before.keyframes, lesson: before.lesson, progress: before.progress, task: before.task?.question });
+    expect(await page.evaluate((key) => localStorage.getItem(key), LESSONS_KEY)).toBe(kept);
+    // Leaving the dropped lesson gives the student's own scene back.
+    await lessonPanel(page).getByRole('button', { name: 'Leave this lesson' }).click();
+    await expect.poll(async () => page.evaluate(() => window.gimbalLab.getState().keyframes)).toEqual(mine);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  test('"Try as a student" runs in presenter mode as a student gets it: PageDown and PageUp walk its steps, the task is answered there', async ({ browser }) => {
+    const { page, errors, context } = await openApp(browser, './', { width: 1920, height: 1080 });
+    await writeLesson(page, TITLE, 1);
+    await editor(page).getByRole('button', { name: 'Try as a student' }).click();
+    await expect(lessonPanel(page).getByRole('heading', { name: TITLE, level: 2 })).toBeVisible();
+    // The class sees what a student sees: presenter mode, the lesson's views large, its steps from the start.
+    await page.keyboard.press('p');
+    await expect.poll(() => page.evaluate(() => document.documentElement.classList.contains('presenter'))).toBe(true);
+    const caption = page.locator('.presenter-caption');
+    await expect(caption).toHaveText(/^Step 1 of 2: The rig at rest/);
+    await expect(page.locator('.presenter-where')).toContainText(TITLE);
+    await page.keyboard.press('PageDown');
+    await expect(caption).toHaveText(/^Step 2 of 2: Key 2: watch which rings line up\./);
+    await expect.poll(async () => (await page.evaluate(() => window.gimbalLab.getState())).time).toBe(2);
+    await page.keyboard.press('PageUp');
+    await expect(caption).toHaveText(/^Step 1 of 2: /);
+    await page.keyboard.press('ArrowRight');
+    await expect(caption).toHaveText(/^Step 2 of 2: /);
+    // The task stands beside the views on a wide screen; the class answers it there, and PageDown still steps from an answer field.
+    const task = taskRegion(page);
+    await expect(task).toBeVisible();
+    await task.getByLabel('Its value', { exact: true }).focus();
+    await page.keyboard.press('PageUp');
+    await expect(caption).toHaveText(/^Step 1 of 2: /);
+    await page.screenshot({ path: test.info().outputPath('try-presenter-1920.png') });
+    await answerLock(page, true);
+    await expect.poll(async () => (await page.evaluate(() => window.gimbalLab.getState().task))?.verdict).toBe('retry');
+    await answerLock(page);
+    await expect(task.locator('.task-feedback')).toHaveText(/^Right\./);
+    // Right on the second try does not count as understood: a fresh question, right at once, completes it.
+    expect((await page.evaluate(() => window.gimbalLab.getState().task))?.done).toBe(false);
+    await task.getByRole('button', { name: /Next question|Another question/ }).click();
+    await answerLock(page);
+    await expect.poll(async () => (await page.evaluate(() => window.gimbalLab.getState().task))?.done).toBe(true);
+    // Escape leaves presenter mode; Back to editing returns to the editor with the scene from before.
+    await page.keyboard.press('Escape');
+    await expect.poll(() => page.evaluate(() => document.documentElement.classList.contains('presenter'))).toBe(false);
+    await lessonPanel(page).getByRole('button', { name: 'Back to editing' }).click();
+    await expect(editor(page)).toBeVisible();
+    expect((await page.evaluate(() => window.gimbalLab.getState())).lesson).toBe('');
+    expect(errors).toEqual([]);
+    await context.close();
   });
 
   test('the editor is axe-clean and looks right at 1280×720, on a phone and as a printed handout', async ({ browser }) => {

@@ -50,7 +50,8 @@ export function draftDocument(draft: LessonDraft): LessonDocument {
     id: draft.id,
     title: draft.title,
     short: shortOf(draft.title),
-    slides: 'a teacher\'s lesson',
+    // No slides of the lecture: the kicker says "A teacher's lesson" by itself.
+    slides: '',
     views: draft.views,
     preset: draft.preset,
     steps: draft.steps,

@@ -23,6 +23,8 @@ export interface RangeSpec {
   readonly highest: number;
   /** The document's params drawn from this range. */
   readonly params: readonly string[];
+  /** The questions (variant values) that use it, when not all do. */
+  readonly asks?: readonly string[];
 }
 
 export interface VariantSpec {
@@ -119,8 +121,8 @@ const KINDS: Readonly<Record<TemplateId, KindSpec>> = {
   'quaternion-product': {
     description: 'Quaternion algebra by hand: the Hamilton product of two quaternions, a vector turned by q v q̄, or one entry of the rotation matrix.',
     ranges: [
-      { id: 'component', label: 'Components of a and b (whole numbers)', unit: '', lowest: -9, highest: 9, params: ['aw', 'ax', 'ay', 'az', 'bw', 'bx', 'by', 'bz'] },
-      { id: 'angle', label: 'Turn angle (q v q̄, matrix)', unit: '°', lowest: -180, highest: 180, params: ['angle'] },
+      { id: 'component', label: 'Components of a and b (whole numbers)', unit: '', lowest: -9, highest: 9, params: ['aw', 'ax', 'ay', 'az', 'bw', 'bx', 'by', 'bz'], asks: ['product'] },
+      { id: 'angle', label: 'Turn angle (q v q̄, matrix)', unit: '°', lowest: -180, highest: 180, params: ['angle'], asks: ['sandwich', 'matrix'] },
     ],
     variant: {
       label: 'Question',
@@ -167,6 +169,11 @@ export const TASK_TEMPLATES: readonly TaskTemplate[] = Object.freeze(TEMPLATE_ID
 
 export function templateById(id: string): TaskTemplate | undefined {
   return TASK_TEMPLATES.find((t) => t.id === id);
+}
+
+/** Whether a range matters for the question picked (every range does for ANY_VARIANT). */
+export function rangeUsed(spec: RangeSpec, variant: string): boolean {
+  return !spec.asks || variant === ANY_VARIANT || spec.asks.includes(variant);
 }
 
 const show = (x: number) => literal(x).replace('-', '−');

@@ -9,7 +9,7 @@ import { fitFormulas, forgetFormulas, renderBlocks } from '../../lessons/text';
 import { draftFromDocument, draftText, errorText, partOf, presetOf, VIEW_NAMES, type DraftPart, type LessonDraft } from '../../lessons/authoring/draft';
 import { figureChoices, parseDocument, type ParsedLesson } from '../../lessons/authoring/documents';
 import { slugOf } from '../../lessons/authoring/savedLessons';
-import { defaultChoice, MAX_ROUNDS, MIN_ROUNDS, rangeProblem, TASK_TEMPLATES, templateById, type TaskChoice, type TemplateId } from '../../lessons/authoring/taskTemplates';
+import { defaultChoice, MAX_ROUNDS, MIN_ROUNDS, rangeProblem, rangeUsed, TASK_TEMPLATES, templateById, type TaskChoice, type TemplateId } from '../../lessons/authoring/taskTemplates';
 import { TEMPLATE_FILES } from '../../lessons/templateLibrary';
 import type { ViewId } from '../../lessons/types';
 import type { Commands } from '../../model/commands';
@@ -100,7 +100,7 @@ export class LessonEditor {
   private readonly taskError = el('p', 'editor-error');
   private readonly status = el('p', 'editor-status');
   private readonly linkOut = labelled('Link to this lesson', input('text'), 'Links hold up to 8 000 characters; a longer lesson goes as a file.');
-  private rangeInputs: { id: string; min: HTMLInputElement; max: HTMLInputElement; error: HTMLElement }[] = [];
+  private rangeInputs: { id: string; group: HTMLElement; min: HTMLInputElement; max: HTMLInputElement; error: HTMLElement }[] = [];
 
   constructor(private readonly store: Store, private readonly commands: Commands, private readonly actions: EditorActions) {
     this.element.setAttribute('aria-labelledby', (this.heading.id = fieldId('heading')));
@@ -352,9 +352,19 @@ export class LessonEditor {
       }
       group.append(min.row, max.row, error);
       groups.push(group);
-      return { id: spec.id, min: min.control, max: max.control, error };
+      return { id: spec.id, group, min: min.control, max: max.control, error };
     });
     this.rangeBox.replaceChildren(...groups);
+    this.showUsedRanges(choice.variant);
+  }
+
+  /** Hides the ranges the picked question does not draw from (the product's components for q v q̄). */
+  private showUsedRanges(variant: string): void {
+    const template = this.draft.choice ? templateById(this.draft.choice.template) : undefined;
+    for (const { id, group } of this.rangeInputs) {
+      const spec = template?.ranges.find((r) => r.id === id);
+      group.hidden = spec !== undefined && !rangeUsed(spec, variant);
+    }
   }
 
   /** Reads the task controls; a range or round count that cannot work keeps the last good task and says why. */
@@ -369,10 +379,18 @@ export class LessonEditor {
       return;
     }
     const template = templateById(choice.template)!;
+    const variant = template.variant ? this.variant.control.value : '';
+    this.showUsedRanges(variant);
     let ok = true;
     const ranges: Record<string, readonly [number, number]> = {};
     for (const { id, min, max, error } of this.rangeInputs) {
       const spec = template.ranges.find((r) => r.id === id)!;
+      const kept = choice.ranges[id] ?? [spec.min, spec.max];
+      if (!rangeUsed(spec, variant)) {
+        // A range the question does not draw from keeps its last good value, unchecked and out of sight.
+        ranges[id] = rangeProblem(spec, [min.valueAsNumber, max.valueAsNumber]) === null ? [min.valueAsNumber, max.valueAsNumber] : kept;
+        continue;
+      }
       const range = [min.valueAsNumber, max.valueAsNumber] as const;
       const problem = rangeProblem(spec, range);
       setText(error, problem ?? '');
@@ -384,7 +402,7 @@ export class LessonEditor {
       setText(this.status, 'Fix the marked task settings: the lesson keeps its last good task meanwhile.');
       return;
     }
-    this.draft = { ...this.draft, choice: { ...choice, ranges, rounds, variant: template.variant ? this.variant.control.value : '' } };
+    this.draft = { ...this.draft, choice: { ...choice, ranges, rounds, variant } };
     this.changed();
   }
 

@@ -10,7 +10,7 @@ import {
 } from '../../../src/math';
 import { parseDocument } from '../../../src/lessons/authoring/documents';
 import { draftText, presetOf, type LessonDraft } from '../../../src/lessons/authoring/draft';
-import { ANY_VARIANT, buildTask, defaultChoice, drawExpression, drawRange, rangeProblem, TASK_TEMPLATES, TEMPLATE_IDS, type TaskChoice } from '../../../src/lessons/authoring/taskTemplates';
+import { ANY_VARIANT, buildTask, defaultChoice, drawExpression, drawRange, rangeProblem, rangeUsed, TASK_TEMPLATES, TEMPLATE_IDS, type TaskChoice } from '../../../src/lessons/authoring/taskTemplates';
 import { parseLessonDocument } from '../../../src/lessons/doc/parse';
 import { TEMPLATE_FILES } from '../../../src/lessons/templateLibrary';
 import { questionRandom } from '../../../src/lessons/random';
@@ -148,6 +148,10 @@ describe('the task templates', () => {
     expect(rangeProblem(spec, [10, 12])).toMatch(/Leave room for fresh numbers/);
     expect(rangeProblem(spec, [Number.NaN, 12])).toMatch(/Both ends must be numbers/);
     expect(EULER_ORDERS).toHaveLength(12);
+    // The product's components matter only when the product is asked; every range matters for "any".
+    const [component, angle] = TASK_TEMPLATES.find((t) => t.id === 'quaternion-product')!.ranges;
+    expect([ANY_VARIANT, 'product', 'sandwich', 'matrix'].map((v) => rangeUsed(component!, v))).toEqual([true, true, false, false]);
+    expect([ANY_VARIANT, 'product', 'sandwich', 'matrix'].map((v) => rangeUsed(angle!, v))).toEqual([true, false, true, true]);
   });
 
   it('are the example documents: the document\'s own choice builds the document\'s task, and a choice changes only its draws and its pick', () => {
