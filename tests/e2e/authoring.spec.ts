@@ -76,6 +76,21 @@ async function dropFile(page: Page, name: string, text: string): Promise<void> {
   await data.dispose();
 }
 
+/** Saves the lesson in the editor to My lessons and closes the editor. */
+async function saveAndClose(page: Page, title: string): Promise<void> {
+  const form = editor(page);
+  await form.getByRole('button', { name: 'Save to my lessons' }).click();
+  await expect(form.getByRole('status')).toHaveText(`Saved "${title}" to My lessons (kept in this browser).`);
+  await form.getByRole('button', { name: 'Close editor' }).click();
+}
+
+/** Reloads the page (what the browser keeps stays) and shows the Lesson tab again. */
+async function reloadToLessons(page: Page): Promise<void> {
+  await page.reload();
+  await page.evaluate(() => window.gimbalLab.ready);
+  await page.getByRole('tab', { name: 'Lesson' }).click();
+}
+
 /** The teacher writes the lesson through the editor's labels (the keyboard for the buttons). */
 async function writeLesson(page: Page, title: string, rounds: number): Promise<void> {
   await page.getByRole('tab', { name: 'Lesson' }).click();
@@ -240,18 +255,13 @@ test.describe('authoring', () => {
   test('a kept lesson is edited, saved and still changed after a reload; Undo brings a deleted one back; a broken one is refused with its reason', async ({ browser }) => {
     const { page, errors, context } = await openApp(browser);
     await writeLesson(page, TITLE, 2);
-    let form = editor(page);
-    await form.getByRole('button', { name: 'Save to my lessons' }).click();
-    await expect(form.getByRole('status')).toHaveText(/Saved "Locks by hand"/);
-    await form.getByRole('button', { name: 'Close editor' }).click();
+    await saveAndClose(page, TITLE);
 
     // After a reload the kept lesson is listed; Edit opens it with its task still a template with its ranges.
-    await page.reload();
-    await page.evaluate(() => window.gimbalLab.ready);
-    await page.getByRole('tab', { name: 'Lesson' }).click();
+    await reloadToLessons(page);
     const mine = lessonPanel(page).getByRole('region', { name: 'My lessons' });
     await mine.getByRole('button', { name: `Edit ${TITLE}` }).click();
-    form = editor(page);
+    const form = editor(page);
     await expect(form.getByRole('heading', { name: `Edit: ${TITLE}` })).toBeVisible();
     await expect(form.getByLabel('Task template')).toHaveValue('lock-combination');
     await form.getByLabel('Title').fill('Locks by hand, revised');
@@ -263,13 +273,9 @@ test.describe('authoring', () => {
     await range.getByLabel('Highest').fill('40');
     await form.getByLabel('Rounds (right answers in a row)').fill('4');
     await expect(form.getByRole('status')).toHaveText(/No errors/);
-    await form.getByRole('button', { name: 'Save to my lessons' }).click();
-    await expect(form.getByRole('status')).toHaveText(/Saved "Locks by hand, revised"/);
-    await form.getByRole('button', { name: 'Close editor' }).click();
+    await saveAndClose(page, 'Locks by hand, revised');
 
-    await page.reload();
-    await page.evaluate(() => window.gimbalLab.ready);
-    await page.getByRole('tab', { name: 'Lesson' }).click();
+    await reloadToLessons(page);
     // One lesson, changed (not a second one beside the old).
     await expect(mine.locator('.my-lesson-title')).toHaveText(['Locks by hand, revised']);
     await mine.getByRole('button', { name: 'Edit Locks by hand, revised' }).click();
@@ -303,9 +309,7 @@ test.describe('authoring', () => {
       record.lessons.push({ id: 'broken-one', title: 'Broken one', text: '---\nid: broken-one\ntitle: 5\n---\nText\n', origin: 'mine', savedAt: 1 });
       localStorage.setItem(key, JSON.stringify(record));
     }, LESSONS_KEY);
-    await page.reload();
-    await page.evaluate(() => window.gimbalLab.ready);
-    await page.getByRole('tab', { name: 'Lesson' }).click();
+    await reloadToLessons(page);
     await expect(mine.locator('.my-lesson-title')).toHaveText(['Locks by hand, revised', 'Broken one']);
     const before = await page.evaluate(() => window.gimbalLab.getState());
     await mine.getByRole('button', { name: 'Open Broken one' }).click();

@@ -191,4 +191,15 @@ describe('the task templates', () => {
       }
     }
   });
+
+  it('a field\'s when is checked: an expression that does not parse, or gives no boolean, is refused naming the field', () => {
+    const text = TEMPLATE_FILES.find((f) => f.id === 'quaternion-product')!.text;
+    const broken = (when: string) => {
+      const result = parseLessonDocument(text.replace(`id: w, label: w of a b, tolerance: 0.01, when: 'ask == "product"'`, `id: w, label: w of a b, tolerance: 0.01, when: '${when}'`), 'qp.md');
+      expect(result.ok).toBe(false);
+      return result.ok ? '' : result.errors.map((e) => `${e.field}: ${e.message}`).join('\n');
+    };
+    expect(broken('ask ==')).toMatch(/task\.template\.fields\[0\]\.when: /);
+    expect(broken('ask')).toMatch(/fields\[0\]\.when: must be true or false, got a string/);
+  });
 });
