@@ -394,6 +394,25 @@ test.describe('authoring', () => {
     await context.close();
   });
 
+  test('the preview shows the text as soon as it reads, while other parts still need work', async ({ browser }) => {
+    const { page, errors, context } = await openApp(browser);
+    await page.getByRole('tab', { name: 'Lesson' }).click();
+    await lessonPanel(page).getByRole('button', { name: 'New lesson' }).click();
+    const form = editor(page);
+    await form.getByLabel(/^Text/).fill(TEXT);
+    // No title and no steps yet: those say so next to their fields, and the text previews all the same.
+    await expect(form.locator('.editor-error').filter({ hasText: /steps: must hold 1 to 20 items/ })).toBeVisible();
+    const preview = form.getByRole('region', { name: 'Preview' });
+    await expect(preview).toContainText('At a lock the middle ring lines up');
+    await expect(preview.locator('.katex').first()).toBeVisible();
+    // Text that does not read keeps its error next to the text, and the preview its last good text.
+    await form.getByLabel(/^Text/).fill(`${TEXT}\n\n::: figure no-such-figure`);
+    await expect(form.locator('.editor-error').filter({ hasText: /line \d+ of the text, text: .*no-such-figure/ })).toBeVisible();
+    await expect(preview).toContainText('At a lock the middle ring lines up');
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
   test('the editor is axe-clean and looks right at 1280×720, on a phone and as a printed handout', async ({ browser }) => {
     const { page, errors, context } = await openApp(browser);
     await writeLesson(page, TITLE, 2);

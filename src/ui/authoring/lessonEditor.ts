@@ -493,8 +493,22 @@ export class LessonEditor {
       setText(this.status, 'No errors: the lesson is ready to try, save or share.');
     } else {
       if (result.ok) this.last = { ok: false, errors: [] };
+      // The text previews as soon as it reads, while other parts (no steps yet, a range) still need work.
+      const textOnly = byPart.has('text') ? null : this.textPreview();
+      if (textOnly) this.renderPreview(textOnly);
       setText(this.status, `${byPart.size === 0 ? 'The lesson' : [...byPart.keys()].join(', ')}: see the messages next to the fields.`);
     }
+  }
+
+  /** The draft's text in a lesson whose other parts are stand-ins that read (one step, one view, a template task), or null when even that fails. */
+  private textPreview(): Extract<ParsedLesson, { ok: true }> | null {
+    const d = this.draft;
+    const stand: LessonDraft = {
+      ...d, id: 'preview', title: (d.title.trim() || 'Untitled lesson').slice(0, 80), views: ['gimbal'],
+      steps: [{ caption: 'Preview', time: d.preset.keyframes?.[0]?.time ?? 0 }], choice: defaultChoice('lock-combination'), customTask: null,
+    };
+    const parsed = parseDocument(draftText(stand).text, 'preview.lesson.md');
+    return parsed.ok ? parsed : null;
   }
 
   private renderPreview(result: Extract<ParsedLesson, { ok: true }>): void {
