@@ -293,6 +293,9 @@ test.describe('authoring', () => {
     const [, a, c] = /a = ([-−]?\d+)°, b = [-−]?\d+°, c = ([-−]?\d+)°/.exec(question)!.map((x) => Number(x.replace('−', '-')));
     expect(Math.abs(a!)).toBeLessThanOrEqual(40);
     expect(Math.abs(c!)).toBeLessThanOrEqual(40);
+    // A reload comes back to the open kept lesson: compiled when the page asks for it.
+    await reloadToLessons(page);
+    await expect(lessonPanel(page).getByRole('heading', { name: 'Locks by hand, revised', level: 2 })).toBeVisible();
     await lessonPanel(page).getByRole('button', { name: 'Leave this lesson' }).click();
 
     // Delete asks first; Undo brings it back, in the list and in storage (it is there after a reload).

@@ -32,6 +32,8 @@ export class OpenedBanner {
     this.element.append(this.message, this.body);
     this.element.hidden = true;
     store.select((state) => state.session.lesson, () => this.render());
+    // A page that comes back to a guest lesson (a reload) has it open before the banner is built.
+    this.render();
   }
 
   setCollection(collection: OpenCollection | null): void {
