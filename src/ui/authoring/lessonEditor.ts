@@ -8,9 +8,9 @@ import { button, el, setText } from '../../dom/el';
 import { fitFormulas, forgetFormulas, renderBlocks } from '../../lessons/text';
 import { draftFromDocument, draftText, errorText, partOf, presetOf, VIEW_NAMES, type DraftPart, type LessonDraft } from '../../lessons/authoring/draft';
 import { figureChoices, parseDocument, type ParsedLesson } from '../../lessons/authoring/documents';
-import { EXAMPLE_LESSONS } from '../../lessons/authoring/examples';
 import { slugOf } from '../../lessons/authoring/savedLessons';
-import { defaultChoice, MAX_ROUNDS, MIN_ROUNDS, rangeProblem, TASK_TEMPLATES, templateById, type TaskChoice, type TemplateId } from '../../lessons/authoring/taskTemplates';
+import { defaultChoice, MAX_ROUNDS, MIN_ROUNDS, rangeProblem, rangeUsed, TASK_TEMPLATES, templateById, type TaskChoice, type TemplateId } from '../../lessons/authoring/taskTemplates';
+import { TEMPLATE_FILES } from '../../lessons/templateLibrary';
 import type { ViewId } from '../../lessons/types';
 import type { Commands } from '../../model/commands';
 import type { Store } from '../../model/store';
@@ -91,7 +91,7 @@ export class LessonEditor {
   private readonly stepsError = el('p', 'editor-error');
   private readonly figure = labelled('Figure', el('select'));
   private readonly figureNote = el('p', 'editor-hint');
-  private readonly example = labelled('Or start from an example lesson', el('select'), 'Its text, scene and task (kept as written) replace what is in the editor.');
+  private readonly example = labelled('Or start from an example lesson', el('select'), 'Its text, scene and task replace what is in the editor; the task keeps its template, so its ranges can be changed below.');
   private readonly template = labelled('Task template', el('select'));
   private readonly templateNote = el('p', 'editor-hint');
   private readonly variant = labelled('Question', el('select'));
@@ -100,7 +100,7 @@ export class LessonEditor {
   private readonly taskError = el('p', 'editor-error');
   private readonly status = el('p', 'editor-status');
   private readonly linkOut = labelled('Link to this lesson', input('text'), 'Links hold up to 8 000 characters; a longer lesson goes as a file.');
-  private rangeInputs: { id: string; min: HTMLInputElement; max: HTMLInputElement; error: HTMLElement }[] = [];
+  private rangeInputs: { id: string; group: HTMLElement; min: HTMLInputElement; max: HTMLInputElement; error: HTMLElement }[] = [];
 
   constructor(private readonly store: Store, private readonly commands: Commands, private readonly actions: EditorActions) {
     this.element.setAttribute('aria-labelledby', (this.heading.id = fieldId('heading')));
@@ -158,7 +158,7 @@ export class LessonEditor {
       this.idEdited = true;
       this.changed();
     });
-    for (const ex of EXAMPLE_LESSONS) this.example.control.append(new Option(ex.title, ex.file));
+    for (const ex of TEMPLATE_FILES) this.example.control.append(new Option(ex.title, ex.id));
     const load = button('Load example', () => this.loadExample());
     const row = el('div', 'editor-inline');
     row.append(this.example.row, load);
@@ -167,15 +167,18 @@ export class LessonEditor {
   }
 
   private loadExample(): void {
-    const example = EXAMPLE_LESSONS.find((e) => e.file === this.example.control.value);
-    const parsed = example && parseDocument(example.text, example.file);
+    const example = TEMPLATE_FILES.find((e) => e.id === this.example.control.value);
+    const parsed = example && parseDocument(example.text, `src/lessons/templates/${example.id}.md`);
     if (!example || !parsed?.ok) {
       showError(this.example.error, this.example.control, 'This example could not be read.');
       return;
     }
     showError(this.example.error, this.example.control, '');
     const id = this.draft.id;
-    this.load({ ...draftFromDocument(parsed.document, example.text), id, title: parsed.document.title }, this.heading.textContent ?? 'New lesson');
+    // Each example is the document of one of the task templates: its task stays that template, with the document's ranges.
+    const template = templateById(example.id);
+    const choice = template ? defaultChoice(template.id) : undefined;
+    this.load({ ...draftFromDocument(parsed.document, example.text, choice), id, title: parsed.document.title }, this.heading.textContent ?? 'New lesson');
     this.idEdited = true;
     setText(this.status, `Loaded the example "${parsed.document.title}": change what you like.`);
   }
@@ -296,7 +299,7 @@ export class LessonEditor {
     const section = el('section', 'editor-section editor-task');
     for (const t of TASK_TEMPLATES) this.template.control.append(new Option(t.title, t.id));
     this.template.control.addEventListener('change', () => {
-      const rounds = this.draft.choice?.rounds ?? 3;
+      const rounds = this.draft.choice?.rounds ?? this.draft.customTask?.rounds;
       this.draft = { ...this.draft, choice: defaultChoice(this.template.control.value as TemplateId, rounds), customTask: null };
       this.renderTask();
       this.changed();
@@ -349,9 +352,19 @@ export class LessonEditor {
       }
       group.append(min.row, max.row, error);
       groups.push(group);
-      return { id: spec.id, min: min.control, max: max.control, error };
+      return { id: spec.id, group, min: min.control, max: max.control, error };
     });
     this.rangeBox.replaceChildren(...groups);
+    this.showUsedRanges(choice.variant);
+  }
+
+  /** Hides the ranges the picked question does not draw from (the product's components for q v q̄). */
+  private showUsedRanges(variant: string): void {
+    const template = this.draft.choice ? templateById(this.draft.choice.template) : undefined;
+    for (const { id, group } of this.rangeInputs) {
+      const spec = template?.ranges.find((r) => r.id === id);
+      group.hidden = spec !== undefined && !rangeUsed(spec, variant);
+    }
   }
 
   /** Reads the task controls; a range or round count that cannot work keeps the last good task and says why. */
@@ -366,10 +379,18 @@ export class LessonEditor {
       return;
     }
     const template = templateById(choice.template)!;
+    const variant = template.variant ? this.variant.control.value : '';
+    this.showUsedRanges(variant);
     let ok = true;
     const ranges: Record<string, readonly [number, number]> = {};
     for (const { id, min, max, error } of this.rangeInputs) {
       const spec = template.ranges.find((r) => r.id === id)!;
+      const kept = choice.ranges[id] ?? [spec.min, spec.max];
+      if (!rangeUsed(spec, variant)) {
+        // A range the question does not draw from keeps its last good value, unchecked and out of sight.
+        ranges[id] = rangeProblem(spec, [min.valueAsNumber, max.valueAsNumber]) === null ? [min.valueAsNumber, max.valueAsNumber] : kept;
+        continue;
+      }
       const range = [min.valueAsNumber, max.valueAsNumber] as const;
       const problem = rangeProblem(spec, range);
       setText(error, problem ?? '');
@@ -381,7 +402,7 @@ export class LessonEditor {
       setText(this.status, 'Fix the marked task settings: the lesson keeps its last good task meanwhile.');
       return;
     }
-    this.draft = { ...this.draft, choice: { ...choice, ranges, rounds, variant: template.variant ? this.variant.control.value : '' } };
+    this.draft = { ...this.draft, choice: { ...choice, ranges, rounds, variant } };
     this.changed();
   }
 
@@ -472,8 +493,22 @@ export class LessonEditor {
       setText(this.status, 'No errors: the lesson is ready to try, save or share.');
     } else {
       if (result.ok) this.last = { ok: false, errors: [] };
+      // The text previews as soon as it reads, while other parts (no steps yet, a range) still need work.
+      const textOnly = byPart.has('text') ? null : this.textPreview();
+      if (textOnly) this.renderPreview(textOnly);
       setText(this.status, `${byPart.size === 0 ? 'The lesson' : [...byPart.keys()].join(', ')}: see the messages next to the fields.`);
     }
+  }
+
+  /** The draft's text in a lesson whose other parts are stand-ins that read (one step, one view, a template task), or null when even that fails. */
+  private textPreview(): Extract<ParsedLesson, { ok: true }> | null {
+    const d = this.draft;
+    const stand: LessonDraft = {
+      ...d, id: 'preview', title: (d.title.trim() || 'Untitled lesson').slice(0, 80), views: ['gimbal'],
+      steps: [{ caption: 'Preview', time: d.preset.keyframes?.[0]?.time ?? 0 }], choice: defaultChoice('lock-combination'), customTask: null,
+    };
+    const parsed = parseDocument(draftText(stand).text, 'preview.lesson.md');
+    return parsed.ok ? parsed : null;
   }
 
   private renderPreview(result: Extract<ParsedLesson, { ok: true }>): void {
