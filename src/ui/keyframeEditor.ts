@@ -251,7 +251,11 @@ class KeyframeEditor {
   ) {
     this.detail = new KeyDetail(this);
     const root = el('div', 'ke');
-    root.append(this.caption, this.columns, this.list, this.buildActions(), this.actionNote, this.detail.element);
+    // The column heads and the keys share one grid (CSS subgrid), so each column is as wide as its
+    // widest entry, head or value, in every language.
+    const table = el('div', 'ke-table');
+    table.append(this.columns, this.list);
+    root.append(this.caption, table, this.buildActions(), this.actionNote, this.detail.element);
     panel.append(root);
     this.buildList();
     this.unsubscribe = panelFrames(store).add(root, (state, drawn) => {
