@@ -43,6 +43,38 @@ interface TurnAnimation {
   readonly reduced: boolean;
 }
 
+/** Room kept between the words at the top left and the buttons at the top right (px). */
+const HEADER_GAP_PX = 12;
+/** The gap between Reset view and Describe (rig.css, .rig-actions). */
+const ACTIONS_GAP_PX = 4;
+
+/**
+ * Where Reset view and Describe go so they lie on none of the view's words at its top left (the
+ * title, the order caption, then the legend), in any language and at any width: in a row at the
+ * top right when the title and caption leave room for both; else one above the other there, when
+ * the title, caption and legend leave room for the wider; else in a row, with the words moved
+ * down below them. The view gets `rig-head-stacked` or `rig-head-below` (rig.css).
+ */
+export function fitRigHeader(element: HTMLElement, actions: HTMLElement, head: readonly HTMLElement[], legend: HTMLElement): void {
+  const title = element.querySelector<HTMLElement>(':scope > .view-title');
+  const buttons = Array.from(actions.children) as HTMLElement[];
+  if (element.clientWidth === 0 || buttons.length === 0) return;
+  const left = element.getBoundingClientRect().left + element.clientLeft;
+  // How far right each run of words reaches, from the view's left edge.
+  const widest = (els: readonly (HTMLElement | null)[]) => Math.max(0, ...els.map((e) => (e ? e.getBoundingClientRect().right - left : 0)));
+  const margin = left + element.clientWidth - actions.getBoundingClientRect().right;
+  const room = element.clientWidth - margin - HEADER_GAP_PX;
+  const widths = buttons.map((b) => b.getBoundingClientRect().width);
+  const row = widths.reduce((sum, w) => sum + w, 0) + ACTIONS_GAP_PX * (buttons.length - 1);
+  const column = Math.max(...widths);
+  const top = widest([title, ...head]);
+  const stacked = top + row > room && top + column <= room && widest([title, ...head, ...(Array.from(legend.children) as HTMLElement[])]) + column <= room;
+  const below = top + row > room && !stacked;
+  element.classList.toggle('rig-head-stacked', stacked);
+  element.classList.toggle('rig-head-below', below);
+  element.style.setProperty('--rig-head-drop', below ? `${actions.offsetHeight + ACTIONS_GAP_PX}px` : '0px');
+}
+
 /** The DOM over the rig: order caption, one legend line per angle (also its ring's keyboard slider), the lock banner, Reset view and Describe. */
 class RigOverlay {
   private readonly caption = el('p', 'rig-order-caption');
@@ -64,11 +96,22 @@ class RigOverlay {
     this.keys = keys(this.legend, hint);
     overlay.append(this.caption, legend, hint, this.banner, actions);
     element.append(overlay);
+    const fit = () => fitRigHeader(element, actions, [this.caption], legend);
+    this.fitHeader = fit;
+    const resizes = new ResizeObserver(fit);
+    resizes.observe(element);
+    resizes.observe(actions);
   }
+
+  /** Keeps the title, caption and legend clear of Reset view and Describe (fitRigHeader). */
+  private readonly fitHeader: () => void;
 
   show(rig: RigState, locked: boolean, lockState: RigState, palette: ViewPalette, held = false, anglesHeld = false): void {
     const orderKey = `${rig.frame} ${rig.order}`;
-    if (orderKey !== this.orderKey) this.caption.textContent = t('order.caption', { frame: rig.frame, order: rig.order });
+    if (orderKey !== this.orderKey) {
+      this.caption.textContent = t('order.caption', { frame: rig.frame, order: rig.order });
+      this.fitHeader();
+    }
     this.orderKey = orderKey;
     rig.rings.forEach((spec, k) => {
       const lit = locked && k !== 1;
@@ -112,7 +155,7 @@ class RigView extends View3D {
     this.parts = new RigParts(this.scene, this.camera);
     const free = () => this.turn === null;
     this.overlay = new RigOverlay(element, () => this.resetView(), describe, (lines, hint) => new RingKeys(lines, hint, state, intents, free));
-    new RingDrag(element, this.camera, this.parts.rings, state, intents, free);
+    const drag = new RingDrag(element, this.camera, this.parts.rings, state, intents, free);
     this.controls = orbitControls(this.camera, element, 4, 18, this.cameraMoved);
     // The lock banner has a band of its own at the foot: the rig is drawn in the room above.
     new ResizeObserver(() => {
@@ -123,7 +166,7 @@ class RigView extends View3D {
       this.resized(this.size.width, this.size.height);
       this.cameraMoved();
     }).observe(this.overlay.banner);
-    cooperativeTouch(element, this.controls, 'rig');
+    cooperativeTouch(element, this.controls, 'rig', { grab: (pointerId, at) => drag.grab(pointerId, at) });
   }
 
   protected override resized(width: number, height: number): void {
