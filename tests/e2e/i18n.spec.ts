@@ -2,54 +2,17 @@
 // history and the lesson, and the link keeps lang=es), a lesson answered with a decimal comma,
 // and the layout audit in Spanish and in the pseudo-locale en-XA (every word accented and about
 // 40 % longer) at 1280×720, presenter 1920×1080, on a phone and on a tablet.
-import type { Page, TestInfo } from '@playwright/test';
+import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
-import { audit, type AuditOptions, type AuditResult } from './layoutAudit';
+import { audit, DESKTOP, HANDHELD, openLesson, PRESENTER, problems, settled, shoot } from './layoutAudit';
 
 // The language is the subject here: it is kept in storage and the link, and switching it reloads
 // the page, so every test has a page of its own.
 test.use({ freshPage: true });
 
-const DESKTOP: AuditOptions = { minPx: 13, viewMinPx: 13 };
-const PRESENTER: AuditOptions = { minPx: 20, viewMinPx: 20 };
-const HANDHELD: AuditOptions = { minPx: 13, viewMinPx: 13 };
-
-async function settled(page: Page): Promise<void> {
-  await expect(page.locator('[aria-busy="true"]')).toHaveCount(0);
-  await page.evaluate(() => new Promise<void>((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve()))));
-}
-
 async function ready(page: Page): Promise<void> {
   await page.waitForFunction(() => window.gimbalLab !== undefined);
   await page.evaluate(() => window.gimbalLab.ready);
-}
-
-function problems(result: AuditResult, where: string): string[] {
-  return [
-    ...result.small.map((p) => `${where}: small text ${p}`),
-    ...result.clipped.map((p) => `${where}: ${p}`),
-    ...result.overflowing.map((p) => `${where}: overflows: ${p}`),
-    ...result.textOnControl.map((p) => `${where}: ${p}`),
-    ...result.textOnText.map((p) => `${where}: ${p}`),
-    ...result.controlOnControl.map((p) => `${where}: ${p}`),
-  ];
-}
-
-async function shoot(page: Page, testInfo: TestInfo, name: string, fullPage = false): Promise<void> {
-  const path = testInfo.outputPath(`${name}.png`);
-  await page.screenshot({ path, fullPage });
-  await testInfo.attach(name, { path, contentType: 'image/png' });
-}
-
-/** Opens lesson `index` from the header (through its menu where the header folds it). */
-async function openLesson(page: Page, index: number): Promise<void> {
-  const menu = page.locator('.lessons-menu-toggle');
-  if ((await menu.isVisible()) && (await menu.getAttribute('aria-expanded')) !== 'true') await menu.click();
-  const button = page.locator('#lessons-nav button').nth(index);
-  if (await button.isVisible()) await button.click();
-  else await button.evaluate((b: HTMLButtonElement) => b.click());
-  await expect(button).toHaveAttribute('aria-current', 'true');
-  await settled(page);
 }
 
 test.describe('Spanish, chosen in the header', () => {
@@ -174,9 +137,6 @@ for (const locale of ['es', 'en-XA'] as const) {
     test('1280×720: lessons and panels, text at least 13 px, nothing cut off or on a control', async ({ app, page }, testInfo) => {
       // Three lessons and five panels, each audited: slow on a loaded machine.
       test.setTimeout(360_000);
-      // Known defect, not yet fixed: the key editor's fixed columns are too narrow for longer words
-      // ("Clave" runs into "Tiempo (s)", the lock badge into the third angle).
-      test.fixme(true, 'the key editor columns overlap with longer words (es and en-XA)');
       await app.open();
       await expect(page.locator('html')).toHaveAttribute('lang', locale);
       const found: string[] = [];
@@ -217,8 +177,6 @@ for (const locale of ['es', 'en-XA'] as const) {
 
         test('lessons fit the width, nothing cut off or on a control', async ({ app, page }, testInfo) => {
           test.setTimeout(240_000);
-          // Known defect, not yet fixed: 40 % longer words run the rig view's title and order caption under its Reset view button.
-          test.fixme(locale === 'en-XA' && device === 'phone', 'pseudo-locale on a phone: the rig title and caption lie on the Reset view button');
           await app.open();
           const found: string[] = [];
           for (const i of AUDITED_LESSONS) {

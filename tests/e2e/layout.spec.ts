@@ -3,69 +3,12 @@
 // off or lies on text or on another control, and no row overflows sideways; on a phone and a
 // tablet nothing is cut off horizontally and every view can be reached. Screenshots of every
 // lesson in each mode are attached to the test (and written to its output folder).
-import type { Page, TestInfo } from '@playwright/test';
+import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
-import { audit, type AuditOptions, type AuditResult } from './layoutAudit';
-
-/** 1280×720: nothing under 13 px. Presenter mode at 1920×1080: nothing under 20 px. */
-const DESKTOP: AuditOptions = { minPx: 13, viewMinPx: 13 };
-const PRESENTER: AuditOptions = { minPx: 20, viewMinPx: 20 };
-/** Phones and tablets: the same 13 px as a laptop (they are held closer). */
-const HANDHELD: AuditOptions = { minPx: 13, viewMinPx: 13 };
+import { audit, DESKTOP, HANDHELD, lessonCount, openLesson, PRESENTER, problems, settled, shoot } from './layoutAudit';
 
 // The 3D views draw on a dark background; the screenshots show the scheme they are drawn for.
 test.use({ colorScheme: 'dark' });
-
-const nav = (page: Page) => page.getByRole('navigation', { name: /Lessons/ });
-
-/** Every view has drawn the newest state, and every formula is typeset. */
-async function settled(page: Page): Promise<void> {
-  await expect(page.locator('[aria-busy="true"]')).toHaveCount(0);
-  await page.evaluate(() => new Promise<void>((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve()))));
-}
-
-/** Folds the Lessons menu open where the header folds the lessons into one. */
-async function showLessons(page: Page): Promise<void> {
-  const menu = page.getByRole('button', { name: 'Lessons', exact: true });
-  if ((await menu.isVisible()) && (await menu.getAttribute('aria-expanded')) !== 'true') await menu.click();
-}
-
-async function lessonCount(page: Page): Promise<number> {
-  await showLessons(page);
-  const count = await nav(page).getByRole('button').count();
-  expect(count, 'the Lessons navigation lists the lessons').toBeGreaterThanOrEqual(10);
-  return count;
-}
-
-/** Opens lesson `index` through the Lessons navigation (through its menu where it is folded). */
-async function openLesson(page: Page, index: number): Promise<string> {
-  await showLessons(page);
-  const button = nav(page).getByRole('button').nth(index);
-  const name = (await button.getAttribute('aria-label')) ?? (await button.innerText());
-  await button.click();
-  // The menu folds away again on a phone: follow the button by its place, shown or not.
-  await expect(page.locator('#lessons-nav button').nth(index)).toHaveAttribute('aria-current', 'true');
-  await settled(page);
-  return name;
-}
-
-async function shoot(page: Page, testInfo: TestInfo, name: string, fullPage = false): Promise<void> {
-  const path = testInfo.outputPath(`${name}.png`);
-  await page.screenshot({ path, fullPage });
-  await testInfo.attach(name, { path, contentType: 'image/png' });
-}
-
-/** Everything an audit found, as one list of sentences (empty when the layout is clean). */
-function problems(result: AuditResult, where: string): string[] {
-  return [
-    ...result.small.map((p) => `${where}: small text ${p}`),
-    ...result.clipped.map((p) => `${where}: ${p}`),
-    ...result.overflowing.map((p) => `${where}: overflows: ${p}`),
-    ...result.textOnControl.map((p) => `${where}: ${p}`),
-    ...result.textOnText.map((p) => `${where}: ${p}`),
-    ...result.controlOnControl.map((p) => `${where}: ${p}`),
-  ];
-}
 
 const axisFontPx = (page: Page) =>
   page.evaluate(() => {
@@ -168,7 +111,7 @@ test.describe('layout at 1280×720', () => {
 });
 
 test.describe('the layout audit', () => {
-  test('finds small text, a cut-off control, overflow, and text or controls lying on each other', async ({ app, page }) => {
+  test('finds small text, a cut-off control, a select too narrow for its choice, overflow, and text or controls lying on each other', async ({ app, page }) => {
     await app.open();
     await page.evaluate(() => {
       const side = document.querySelector<HTMLElement>('.tab-panel:not([hidden])')!;
@@ -189,7 +132,14 @@ test.describe('the layout audit', () => {
       box.style.cssText = 'position: absolute; left: 0; top: 80px; width: 60px; overflow: hidden; white-space: nowrap;';
       const cut = Object.assign(document.createElement('button'), { textContent: 'A button too wide for its box' });
       box.append(cut);
-      fixture.append(small, first, second, cover, under, box);
+      // A select narrower than its chosen option (its text would be cut short), and one that fits.
+      const narrow = document.createElement('select');
+      narrow.append(new Option('A choice far too long for its select'));
+      narrow.style.cssText = 'position: absolute; left: 200px; top: 80px; width: 80px;';
+      const roomy = document.createElement('select');
+      roomy.append(new Option('Fits'), new Option('A longer option, not chosen'));
+      roomy.style.cssText = 'position: absolute; left: 200px; top: 0; width: 150px;';
+      fixture.append(small, first, second, cover, under, box, narrow, roomy);
       side.prepend(fixture);
     });
     const result = await audit(page, DESKTOP);
@@ -197,6 +147,8 @@ test.describe('the layout audit', () => {
     expect(result.controlOnControl.join('\n')).toMatch(/"First" lies on .*"Second"/);
     expect(result.textOnText.join('\n')).toMatch(/covering words.*words beneath/);
     expect(result.clipped.join('\n')).toContain('A button too wide');
+    expect(result.clipped.join('\n')).toMatch(/"A choice far too long for its select" does not fit \(\d+ px in 80 px\)/);
+    expect(result.clipped.join('\n')).not.toContain('"Fits"');
     expect(result.overflowing.join('\n')).toMatch(/content \d+ px wide in 60 px/);
     expect(result.textOnControl.join('\n')).toMatch(/"Second"/);
     // The planted elements are the test's, not the app's: reset() does not know them.
@@ -216,13 +168,9 @@ test.describe('presenter mode at 1920×1080', () => {
     await page.keyboard.press('p');
     await expect(page.locator('html')).toHaveClass(/presenter/);
     for (let i = 0; i < count; i++) {
-      // The header's lessons are hidden at the projector: press the lesson's button there
-      // all the same (one re-render per lesson, where leaving and coming back costs three).
-      const button = page.locator('#lessons-nav button').nth(i);
-      const name = (await button.getAttribute('aria-label')) ?? String(i + 1);
-      await button.evaluate((b: HTMLButtonElement) => b.click());
-      await expect(button).toHaveAttribute('aria-current', 'true');
-      await settled(page);
+      // The header's lessons are hidden at the projector: openLesson presses the lesson's
+      // button there all the same (one re-render per lesson, where leaving and coming back costs three).
+      const name = await openLesson(page, i);
       await shoot(page, testInfo, `presenter-lesson-${i + 1}`);
       const result = await audit(page, PRESENTER);
       sizes.push(result.smallest.px);

@@ -1,8 +1,11 @@
 // A layout audit run inside the page: the type sizes of every visible text, controls cut off
-// by a box that does not scroll, boxes whose content overflows sideways, text lying on a
-// control or on other text, and controls lying on each other. It returns findings in words, so a failing test
-// says what and where. Used by layout.spec.ts.
-import type { Page } from '@playwright/test';
+// by a box that does not scroll, selects too narrow for their chosen option, boxes whose
+// content overflows sideways, text lying on a control or on other text, and controls lying on
+// each other. It returns findings in words, so a failing test says what and where. With it, the
+// helpers the layout specs share (layout.spec.ts, i18n.spec.ts): the sizes audited, opening a
+// lesson in any language, waiting for the views, and screenshots.
+import type { Page, TestInfo } from '@playwright/test';
+import { expect } from './fixtures';
 
 export interface AuditOptions {
   /** Smallest font size (px) allowed for any visible text. */
@@ -25,6 +28,70 @@ export interface AuditResult {
 
 export function audit(page: Page, options: AuditOptions): Promise<AuditResult> {
   return page.evaluate(runAudit, options);
+}
+
+/** 1280×720: nothing under 13 px. */
+export const DESKTOP: AuditOptions = { minPx: 13, viewMinPx: 13 };
+/** Presenter mode at 1920×1080: nothing under 20 px. */
+export const PRESENTER: AuditOptions = { minPx: 20, viewMinPx: 20 };
+/** Phones and tablets: the same 13 px as a laptop (they are held closer). */
+export const HANDHELD: AuditOptions = { minPx: 13, viewMinPx: 13 };
+
+/** Everything an audit found, as one list of sentences (empty when the layout is clean). */
+export function problems(result: AuditResult, where: string): string[] {
+  return [
+    ...result.small.map((p) => `${where}: small text ${p}`),
+    ...result.clipped.map((p) => `${where}: ${p}`),
+    ...result.overflowing.map((p) => `${where}: overflows: ${p}`),
+    ...result.textOnControl.map((p) => `${where}: ${p}`),
+    ...result.textOnText.map((p) => `${where}: ${p}`),
+    ...result.controlOnControl.map((p) => `${where}: ${p}`),
+  ];
+}
+
+/** Every view has drawn the newest state, and every formula is typeset. */
+export async function settled(page: Page): Promise<void> {
+  await expect(page.locator('[aria-busy="true"]')).toHaveCount(0);
+  await page.evaluate(() => new Promise<void>((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve()))));
+}
+
+/** A screenshot, attached to the test and written to its output folder. */
+export async function shoot(page: Page, testInfo: TestInfo, name: string, fullPage = false): Promise<void> {
+  const path = testInfo.outputPath(`${name}.png`);
+  await page.screenshot({ path, fullPage });
+  await testInfo.attach(name, { path, contentType: 'image/png' });
+}
+
+/** The header's lesson buttons, found by their place (their words change with the language). */
+const lessonButtons = (page: Page) => page.locator('#lessons-nav button');
+
+/** Folds the Lessons menu open where the header folds the lessons into one. */
+export async function showLessons(page: Page): Promise<void> {
+  const menu = page.locator('.lessons-menu-toggle');
+  if ((await menu.isVisible()) && (await menu.getAttribute('aria-expanded')) !== 'true') await menu.click();
+}
+
+/** How many lessons the header lists. */
+export async function lessonCount(page: Page): Promise<number> {
+  const count = await lessonButtons(page).count();
+  expect(count, 'the Lessons navigation lists the lessons').toBeGreaterThanOrEqual(10);
+  return count;
+}
+
+/**
+ * Opens lesson `index` from the header (through its menu where the header folds it; pressed
+ * where it is hidden, as at the projector) and waits for the views; returns the lesson's name.
+ */
+export async function openLesson(page: Page, index: number): Promise<string> {
+  await showLessons(page);
+  const button = lessonButtons(page).nth(index);
+  const name = (await button.getAttribute('aria-label')) ?? (await button.innerText());
+  if (await button.isVisible()) await button.click();
+  else await button.evaluate((b: HTMLButtonElement) => b.click());
+  // The menu folds away again on a phone: follow the button by its place, shown or not.
+  await expect(button).toHaveAttribute('aria-current', 'true');
+  await settled(page);
+  return name;
 }
 
 /** Runs in the page: self-contained (no imports, no closures over test code). */
@@ -102,6 +169,24 @@ function runAudit({ minPx, viewMinPx }: AuditOptions): AuditResult {
     return px;
   };
 
+  /**
+   * The width a closed select needs to show its chosen option whole (text, padding, border and
+   * the arrow): a copy holding only that option, free of the width it was given, laid out beside
+   * it (so it has the same font and styles) and measured.
+   */
+  const selectNeeds = (select: HTMLSelectElement): number => {
+    const chosen = select.selectedOptions[0];
+    if (!chosen) return 0;
+    const copy = select.cloneNode(false) as HTMLSelectElement;
+    copy.removeAttribute('id');
+    copy.append(chosen.cloneNode(true));
+    copy.style.cssText += ';position:absolute;visibility:hidden;width:auto;min-width:0;max-width:none;flex:none;field-sizing:content;';
+    select.after(copy);
+    const need = copy.getBoundingClientRect().width;
+    copy.remove();
+    return need;
+  };
+
   const small: string[] = [];
   const clipped: string[] = [];
   const overflowing: string[] = [];
@@ -153,6 +238,10 @@ function runAudit({ minPx, viewMinPx }: AuditOptions): AuditResult {
     if (clippedBy) clipped.push(`${describe(control)} is cut off by ${describe(clippedBy)}`);
     if (control.matches('button, [role="tab"], summary') && control.scrollWidth > control.clientWidth + 1) {
       clipped.push(`${describe(control)}: its text does not fit (${control.scrollWidth} px in ${control.clientWidth} px)`);
+    }
+    if (control instanceof HTMLSelectElement) {
+      const need = selectNeeds(control);
+      if (need > rect.width + 1) clipped.push(`${describe(control)}: its choice "${control.selectedOptions[0]?.text ?? ''}" does not fit (${Math.ceil(need)} px in ${Math.round(rect.width)} px)`);
     }
     const style = getComputedStyle(control);
     const inset = (side: 'Left' | 'Top' | 'Right' | 'Bottom') =>
