@@ -1,6 +1,7 @@
 // Fingers on the page through the browser's own input pipeline (CDP Input.dispatchTouchEvent),
 // so the page sees what fingers make: touch events, pointer events of pointerType "touch",
-// and the browser's own scrolling where touch-action lets it scroll.
+// and the browser's own scrolling where touch-action lets it scroll. Swipes, two fingers, and
+// a press and hold.
 import type { CDPSession } from '@playwright/test';
 
 export interface Point { readonly x: number; readonly y: number }
@@ -22,3 +23,17 @@ export const swipe = (cdp: CDPSession, from: Point, to: Point) => drag(cdp, [fro
 /** Two fingers side by side (`gap` px apart, across) around `centre`, moved together by `by`. */
 export const twoFingers = (cdp: CDPSession, centre: Point, by: Point, gap = 24) =>
   drag(cdp, [{ x: centre.x - gap / 2, y: centre.y }, { x: centre.x + gap / 2, y: centre.y }], by);
+
+/**
+ * Press and hold: one finger down at `from`, left still until `held()` resolves (the page says
+ * that the finger holds the view), then moved by `by` in steps, and up.
+ */
+export async function holdAndDrag(cdp: CDPSession, from: Point, by: Point, held: () => Promise<void>): Promise<void> {
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ ...from, id: 0 }] });
+  await held();
+  for (let i = 1; i <= DRAG_STEPS; i++) {
+    const f = i / DRAG_STEPS;
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: from.x + by.x * f, y: from.y + by.y * f, id: 0 }] });
+  }
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+}

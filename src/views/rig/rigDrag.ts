@@ -1,7 +1,8 @@
 // Turning a ring by dragging it: a press on a hoop starts a gesture (one undo step), the
 // pointer's travel along the hoop's on-screen direction of motion becomes the ring's angle,
 // and the release ends the gesture. Where one finger scrolls the page (./touchGestures.ts),
-// a ring turns under two fingers: the drag follows the finger that is on it. The angle goes through ViewIntents.setRigAngle, like the
+// a ring turns under two fingers (the drag follows the finger that is on it), or under one
+// finger held still on it for a moment (grab). The angle goes through ViewIntents.setRigAngle, like the
 // rig panel's sliders; the camera stays still while a ring is held.
 import * as THREE from 'three';
 import { rigState } from '../../model/rigState';
@@ -99,6 +100,22 @@ export class RingDrag {
     if (!hit) return;
     // The press turns a ring, so the camera stays still.
     event.stopImmediatePropagation();
+    this.start(grab.pointerId, grab.at, hit);
+  };
+
+  /**
+   * A finger held still on the view (../touchGestures.ts, press and hold): when it rests on a
+   * ring, the ring is dragged by it from here on (true); else false, and the camera is the finger's.
+   */
+  grab(pointerId: number, at: ScreenPoint): boolean {
+    if (this.drag || !this.enabled()) return false;
+    const hit = this.hitRing(at);
+    if (!hit) return false;
+    this.start(pointerId, at, hit);
+    return true;
+  }
+
+  private start(pointerId: number, at: ScreenPoint, hit: { ring: 0 | 1 | 2; point: THREE.Vector3 }): void {
     // The drag starts from the edited key's own pose.
     this.intents.focusRigKey();
     const { scene, time } = this.state.get();
@@ -108,12 +125,12 @@ export class RingDrag {
     const gesture = this.intents.beginGesture();
     const startAngle = rig.angles[spec.angle];
     this.drag = {
-      pointerId: grab.pointerId, angleIndex: spec.angle, startAngle, startX: grab.at.clientX, startY: grab.at.clientY,
+      pointerId, angleIndex: spec.angle, startAngle, startX: at.clientX, startY: at.clientY,
       direction, pxPerRad, gesture,
     };
-    this.element.setPointerCapture(grab.pointerId);
+    this.element.setPointerCapture(pointerId);
     this.element.classList.add('is-dragging-ring');
-  };
+  }
 
   private readonly onPointerMove = (event: PointerEvent): void => {
     if (this.fingers.has(event.pointerId)) this.fingers.set(event.pointerId, { clientX: event.clientX, clientY: event.clientY });
