@@ -1,7 +1,8 @@
 // The 3D views' labels never overlap: not each other, not the view's title, legend, toolbar
 // buttons or overlay text, and they stay inside their view. Checked for every lesson's
 // preset at its first key, half way and its last key, at 1280×720 and in presenter mode at
-// 1920×1080 (where type is larger and two views fill the screen).
+// 1920×1080 (where type is larger and two views fill the screen); and on the rig with its rings
+// seen edge-on from all round.
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
 
@@ -86,6 +87,33 @@ test.describe('view labels', () => {
       await app.open();
       expect(await checkEveryLesson(page, true)).toEqual([]);
     });
+  });
+
+  test('the rig’s ring labels stay clear of each other and stay shown with the rings edge-on (b = ±90°), the camera turned round', async ({ app, page }) => {
+    test.setTimeout(120_000);
+    await app.open();
+    const view = page.getByTestId('view-gimbal');
+    const problems: string[] = [];
+    for (const b of [90, -90]) {
+      // Locked: the outer and inner rings lie in one plane, so from most sides two of them are seen edge-on together.
+      await page.evaluate((middle) => window.gimbalLab.setScene({ order: 'XYZ', keyframes: [{ time: 0, euler: [20, middle, 30] }, { time: 1, euler: [0, 0, 0] }], time: 0 }), b);
+      await view.getByRole('button', { name: 'Reset view' }).click();
+      const box = (await view.boundingBox())!;
+      for (let step = 0; step < 8; step++) {
+        await frames(page);
+        problems.push(...(await labelProblems(page)).map((p) => `b = ${b}°, camera turn ${step}: ${p}`));
+        const shown = await view.locator('.rig-labels > .rig-label:not(.rig-label-axis)').evaluateAll((labels) =>
+          labels.filter((l) => l.getBoundingClientRect().width > 0 && getComputedStyle(l).visibility !== 'hidden' && getComputedStyle(l).display !== 'none').map((l) => l.textContent),
+        );
+        expect(shown, `b = ${b}°, camera turn ${step}: every ring keeps its tag`).toHaveLength(3);
+        // Turn the camera: a drag from an empty corner of the view, round and up or down.
+        await page.mouse.move(box.x + box.width - 30, box.y + 60);
+        await page.mouse.down();
+        await page.mouse.move(box.x + box.width - 75, box.y + 60 + (step % 2 ? 25 : -10), { steps: 5 });
+        await page.mouse.up();
+      }
+    }
+    expect(problems).toEqual([]);
   });
 
   test('the S³ view frames its content: a short path is not a speck, a long one stays in view', async ({ app, page }) => {
