@@ -28,6 +28,8 @@ export interface Chart {
 export interface ChartOptions {
   readonly box: HTMLElement;
   readonly yLabel: string;
+  /** The y label where `yLabel` is longer than the chart is high (its unit alone). */
+  readonly yShortLabel?: string;
   readonly series: uPlot.Series[];
   /** The upper plot (speed) leaves the time labels to the lower one, to give its curves the height. */
   readonly upper: boolean;
@@ -91,13 +93,31 @@ export function axisStyleKey(element: HTMLElement): string {
   return `${px} ${stroke} ${grid}`;
 }
 
-export function chartOptions({ box, yLabel, series, upper, span, onFirstDraw, onDraw, bands, bandColor }: ChartOptions): uPlot.Options {
+let measurer: CanvasRenderingContext2D | null | undefined;
+
+/**
+ * The y axis label a chart `height` px high shows: uPlot writes it up the chart's side, so a
+ * label longer than the plotting area (a longer language, a short chart) would run into the
+ * chart above; then the short label (the unit) stands for it, and the caption says the rest.
+ */
+export function yAxisLabel(box: HTMLElement, upper: boolean, height: number, label: string, short = label): string {
+  if (short === label) return label;
+  measurer ??= document.createElement('canvas').getContext('2d');
+  if (!measurer) return label;
+  const { px } = axisStyle(box);
+  measurer.font = `${px}px system-ui, sans-serif`;
+  const room = height - (upper ? 6 : 2.2 * px) - px;
+  return measurer.measureText(label).width <= room ? label : short;
+}
+
+export function chartOptions({ box, yLabel, yShortLabel, series, upper, span, onFirstDraw, onDraw, bands, bandColor }: ChartOptions): uPlot.Options {
   const rect = box.getBoundingClientRect();
   let firstDrawSeen = false;
   const [xAxis, yAxis] = axes(upper, axisStyle(box));
+  const height = Math.max(MIN_CHART_HEIGHT, Math.floor(rect.height));
   return {
     width: Math.max(MIN_CHART_WIDTH, Math.floor(rect.width)),
-    height: Math.max(MIN_CHART_HEIGHT, Math.floor(rect.height)),
+    height,
     legend: { show: false },
     cursor: { show: false, drag: { x: false, y: false } },
     scales: {
@@ -107,7 +127,7 @@ export function chartOptions({ box, yLabel, series, upper, span, onFirstDraw, on
       // Speeds start at zero, so "twice as fast" looks twice as high.
       ...(upper ? { y: { range: (_u: uPlot, _min: number, max: number): uPlot.Range.MinMax => [0, max > 0 ? max * 1.1 : 1] } } : {}),
     },
-    axes: [xAxis!, { ...yAxis!, label: yLabel }],
+    axes: [xAxis!, { ...yAxis!, label: yAxisLabel(box, upper, height, yLabel, yShortLabel) }],
     series: [{}, ...series],
     hooks: {
       drawClear: [(u) => shadeBands(u, bands?.() ?? [], bandColor ?? 'transparent')],

@@ -27,7 +27,11 @@ const schemeColor = (name: ColorName): string => cssColor(currentScheme(), name)
 const methodColor = (m: Method) => schemeColor(`m-${m}`);
 const axisColor = (a: Axis3) => schemeColor(`axis-${a}`);
 import type { StateSource, ViewIntents } from '../intents';
-import { axisStyleKey, chartOptions, eulerData, keySpan, makeChart, MIN_CHART_HEIGHT, MIN_CHART_WIDTH, speedData, type Chart } from './plotCharts';
+import { axisStyleKey, chartOptions, eulerData, keySpan, makeChart, MIN_CHART_HEIGHT, MIN_CHART_WIDTH, speedData, yAxisLabel, type Chart } from './plotCharts';
+
+/** The charts' y axis labels, and what stands for them on a chart too short for the words: the unit. */
+const Y_LABELS = { speed: () => '|ω| (°/s)', angle: () => t('plots.angleAxis') } as const;
+const Y_SHORT_LABELS = { speed: '°/s', angle: '°' } as const;
 
 /** The second compared method is dashed in both plots, so the two stay apart also without colour. */
 const SECOND_DASH = [7, 5];
@@ -176,7 +180,7 @@ class Plots {
 
   private chart(box: HTMLElement, yLabel: string, series: uPlot.Series[], upper: boolean, data: uPlot.AlignedData): Chart {
     const options = chartOptions({
-      box, yLabel, series, upper,
+      box, yLabel, yShortLabel: Y_SHORT_LABELS[upper ? 'speed' : 'angle'], series, upper,
       // The Euler plot shades where the first method's angles come near gimbal lock.
       ...(upper ? {} : { bands: () => nearLock(this.state.get().scene), bandColor: LOCK_BAND }),
       span: () => keySpan(this.state.get().scene),
@@ -193,8 +197,8 @@ class Plots {
     const scene = state.scene;
     this.speed?.plot.destroy();
     this.euler?.plot.destroy();
-    this.speed = this.chart(this.speedBox, '|ω| (°/s)', methodSeries(scene.compare), true, speedData(scene, scene.compare));
-    this.euler = this.chart(this.eulerBox, t('plots.angleAxis'), angleSeries(scene), false, eulerData(scene, scene.compare));
+    this.speed = this.chart(this.speedBox, Y_LABELS.speed(), methodSeries(scene.compare), true, speedData(scene, scene.compare));
+    this.euler = this.chart(this.eulerBox, Y_LABELS.angle(), angleSeries(scene), false, eulerData(scene, scene.compare));
     const axes = axisStyleKey(this.speedBox);
     this.builtFor = { scene, compare: scene.compare, order: `${scene.frame} ${scene.order}`, scheme: currentScheme(), axes };
     // The size the canvas axes were drawn at, for tests (canvas text cannot be measured in the DOM).
@@ -255,11 +259,17 @@ class Plots {
       this.movePlayhead(this.state.get().time);
       return;
     }
-    for (const chart of [this.speed, this.euler]) {
+    for (const [chart, kind] of [[this.speed, 'speed'], [this.euler, 'angle']] as const) {
       if (!chart) continue;
       const rect = chart.box.getBoundingClientRect();
       const width = Math.max(MIN_CHART_WIDTH, Math.floor(rect.width));
       const height = Math.max(MIN_CHART_HEIGHT, Math.floor(rect.height));
+      const label = yAxisLabel(chart.box, kind === 'speed', height, Y_LABELS[kind](), Y_SHORT_LABELS[kind]);
+      // The y label's words grew too long for the chart's height, or fit again: uPlot lays its axes out once.
+      if (label !== chart.plot.axes[1]?.label) {
+        this.build(this.state.get());
+        break;
+      }
       if (width !== chart.plot.width || height !== chart.plot.height) chart.plot.setSize({ width, height });
     }
     this.movePlayhead(this.state.get().time);
