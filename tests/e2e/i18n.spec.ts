@@ -175,7 +175,7 @@ for (const locale of ['es', 'en-XA'] as const) {
       test.describe(`on a ${device} (${width}×${height})`, () => {
         test.use({ viewport: { width, height }, hasTouch: true, isMobile: true });
 
-        test('lessons fit the width, nothing cut off or on a control', async ({ app, page }, testInfo) => {
+        test('lessons and the key list fit the width, nothing cut off or on a control', async ({ app, page }, testInfo) => {
           test.setTimeout(240_000);
           await app.open();
           const found: string[] = [];
@@ -184,6 +184,15 @@ for (const locale of ['es', 'en-XA'] as const) {
             await shoot(page, testInfo, `${locale}-${device}-lesson-${i + 1}`, true);
             found.push(...problems(await audit(page, HANDHELD), `${locale}, ${device}, lesson ${i + 1}`));
           }
+          // The key list, its widest: three keys in gimbal lock (each with its lock badge), long angles.
+          await page.evaluate(() => window.gimbalLab.setScene({
+            keyframes: [{ time: 0, euler: [-30, 90, 10] }, { time: 1, euler: [30, 90, -170] }, { time: 12.5, euler: [-130.5, -90, -170.25] }], time: 0,
+          }));
+          await page.locator('#tab-keys').click();
+          await page.locator('#ke-list').getByRole('option').first().click();
+          await settled(page);
+          await shoot(page, testInfo, `${locale}-${device}-panel-keys`, true);
+          found.push(...problems(await audit(page, HANDHELD), `${locale}, ${device}, the keys panel`));
           expect(found).toEqual([]);
         });
       });
