@@ -34,6 +34,101 @@ export interface HoldTarget {
 /** Presses on these are the view's buttons' and panels', never a gesture on the view. */
 const NOT_THE_VIEW = 'button, .view-toolbar, .rig-actions, [id^="view-description"]';
 
+/** The short words over a view: how to turn it, or that a held finger holds it. */
+class TouchHint {
+  private readonly note = el('p', 'view-touch-hint');
+  private timer = 0;
+
+  constructor(element: HTMLElement) {
+    this.note.hidden = true;
+    this.note.setAttribute('aria-hidden', 'true');
+    element.append(this.note);
+  }
+
+  /** Shows `text`, for `ms` or (null) until hidden. */
+  show(text: string, ms: number | null): void {
+    window.clearTimeout(this.timer);
+    this.note.textContent = text;
+    this.note.hidden = false;
+    if (ms !== null) this.timer = window.setTimeout(() => (this.note.hidden = true), ms);
+  }
+
+  hide(): void {
+    window.clearTimeout(this.timer);
+    this.note.hidden = true;
+  }
+}
+
+/** Press and hold on one view: the gesture's states (./holdGesture.ts) fed by its pointers, a timer, and what the held finger turns. */
+class HoldToTurn {
+  private readonly hold = new HoldGesture();
+  private timer = 0;
+  /** The finger holds the view: a ring took it (its moves are the ring's), or it orbits the camera. */
+  private heldBy: 'ring' | 'camera' | null = null;
+
+  constructor(
+    private readonly element: HTMLElement,
+    private readonly controls: OrbitControls,
+    private readonly hint: TouchHint,
+    private readonly target: HoldTarget,
+  ) {}
+
+  /** A finger rests (not yet held) or holds the view: its press is not the browser's long press. */
+  get engaged(): boolean {
+    return this.hold.phase === 'pressing' || this.hold.phase === 'held';
+  }
+
+  get held(): boolean {
+    return this.hold.phase === 'held';
+  }
+
+  down(event: PointerEvent): void {
+    const wasHeld = this.held;
+    this.hold.press(event.pointerId, { x: event.clientX, y: event.clientY }, event.timeStamp);
+    const phase: HoldPhase = this.hold.phase;
+    // A second finger: the two-finger gesture takes over from the hold.
+    if (wasHeld && phase === 'page') this.release();
+    window.clearTimeout(this.timer);
+    if (phase !== 'pressing') return;
+    this.timer = window.setTimeout(() => {
+      if (this.hold.tick(this.hold.holdsAt)) this.begin();
+    }, this.hold.holdsAt - event.timeStamp);
+  }
+
+  move(event: PointerEvent): void {
+    const wasPressing = this.hold.phase === 'pressing';
+    const by = this.hold.move(event.pointerId, { x: event.clientX, y: event.clientY }, event.timeStamp);
+    if (wasPressing && this.held) this.begin();
+    if (!by || this.heldBy !== 'camera' || !this.controls.enabled) return;
+    // As OrbitControls turns under one finger: a full turn per view height.
+    const turn = (2 * Math.PI * this.controls.rotateSpeed) / this.element.clientHeight;
+    this.controls.rotateLeft(by.x * turn);
+    this.controls.rotateUp(by.y * turn);
+  }
+
+  up(pointerId: number): void {
+    const wasHeld = this.held && this.hold.pointerId === pointerId;
+    this.hold.lift(pointerId);
+    if (this.hold.phase === 'idle') window.clearTimeout(this.timer);
+    if (wasHeld) this.release();
+  }
+
+  private begin(): void {
+    const id = this.hold.pointerId;
+    if (id === null || !this.controls.enabled) return;
+    const at = { clientX: this.hold.position.x, clientY: this.hold.position.y };
+    this.heldBy = this.target.grab?.(id, at) ? 'ring' : 'camera';
+    this.element.classList.add('is-held');
+    this.hint.show(this.heldBy === 'ring' ? t('touch.held.ring') : t('touch.held.camera'), null);
+  }
+
+  private release(): void {
+    this.heldBy = null;
+    this.element.classList.remove('is-held');
+    this.hint.hide();
+  }
+}
+
 /**
  * Gives a view's orbit controls the touch policy its layout asks for, shows the hint on a
  * one-finger touch, and turns the view under a held finger. `hint` names what the view lets a
@@ -43,87 +138,26 @@ export function cooperativeTouch(element: HTMLElement, controls: OrbitControls, 
   // OrbitControls sets touch-action: none on its element; the stylesheet decides instead.
   element.style.touchAction = '';
   const words = hint === 'rig' ? t('touch.hint.rig') : t('touch.hint.camera');
-  const note = el('p', 'view-touch-hint', words);
-  note.hidden = true;
-  note.setAttribute('aria-hidden', 'true');
-  element.append(note);
-  let timer = 0;
-  const show = (text: string, ms: number | null) => {
-    window.clearTimeout(timer);
-    note.textContent = text;
-    note.hidden = false;
-    if (ms !== null) timer = window.setTimeout(() => (note.hidden = true), ms);
-  };
-  const hide = () => {
-    window.clearTimeout(timer);
-    note.hidden = true;
-  };
-
-  const hold = new HoldGesture();
-  let holdTimer = 0;
-  /** The finger holds the view: a ring took it (its moves are the ring's), or it orbits the camera. */
-  let heldBy: 'ring' | 'camera' | null = null;
-  const begin = () => {
-    const id = hold.pointerId;
-    if (id === null || !controls.enabled) return;
-    const at = { clientX: hold.position.x, clientY: hold.position.y };
-    heldBy = target.grab?.(id, at) ? 'ring' : 'camera';
-    element.classList.add('is-held');
-    show(heldBy === 'ring' ? t('touch.held.ring') : t('touch.held.camera'), null);
-  };
-  const end = (pointerId: number) => {
-    const wasHeld = hold.phase === 'held' && hold.pointerId === pointerId;
-    hold.lift(pointerId);
-    if (hold.phase === 'idle') window.clearTimeout(holdTimer);
-    if (wasHeld) {
-      heldBy = null;
-      element.classList.remove('is-held');
-      hide();
-    }
-  };
-
+  const note = new TouchHint(element);
+  const hold = new HoldToTurn(element, controls, note, target);
   // Captured, so the policy is set before OrbitControls sees the press.
   element.addEventListener('pointerdown', (event) => {
     if (event.pointerType !== 'touch') return;
     const scrolls = fingerScrolls(element);
     controls.touches = scrolls ? { ONE: null, TWO: TOUCH.DOLLY_ROTATE } : { ONE: TOUCH.ROTATE, TWO: TOUCH.DOLLY_PAN };
-    if (!scrolls || (event.target as Element).closest(NOT_THE_VIEW)) return;
-    const wasHeld = hold.phase === 'held';
-    hold.press(event.pointerId, { x: event.clientX, y: event.clientY }, event.timeStamp);
-    const phase: HoldPhase = hold.phase;
-    if (wasHeld && phase === 'page') {
-      // A second finger: the two-finger gesture takes over from the hold.
-      heldBy = null;
-      element.classList.remove('is-held');
-      hide();
-    }
-    window.clearTimeout(holdTimer);
-    if (phase === 'pressing') {
-      holdTimer = window.setTimeout(() => {
-        if (hold.tick(hold.holdsAt)) begin();
-      }, hold.holdsAt - event.timeStamp);
-    }
+    if (scrolls && !(event.target as Element).closest(NOT_THE_VIEW)) hold.down(event);
   }, { capture: true });
   element.addEventListener('pointermove', (event) => {
-    if (event.pointerType !== 'touch') return;
-    const wasPressing = hold.phase === 'pressing';
-    const by = hold.move(event.pointerId, { x: event.clientX, y: event.clientY }, event.timeStamp);
-    const phase: HoldPhase = hold.phase;
-    if (wasPressing && phase === 'held') begin();
-    if (!by || heldBy !== 'camera' || !controls.enabled) return;
-    // As OrbitControls turns under one finger: a full turn per view height.
-    const turn = (2 * Math.PI * controls.rotateSpeed) / element.clientHeight;
-    controls.rotateLeft(by.x * turn);
-    controls.rotateUp(by.y * turn);
+    if (event.pointerType === 'touch') hold.move(event);
   });
   for (const type of ['pointerup', 'pointercancel'] as const) {
     element.addEventListener(type, (event) => {
-      if (event.pointerType === 'touch') end(event.pointerId);
+      if (event.pointerType === 'touch') hold.up(event.pointerId);
     });
   }
   // A held finger's press is not the browser's long press (no menu, no text selected).
   element.addEventListener('contextmenu', (event) => {
-    if (hold.phase === 'pressing' || hold.phase === 'held') event.preventDefault();
+    if (hold.engaged) event.preventDefault();
   });
 
   // Two fingers, and a held finger, are the view's: the browser neither scrolls nor zooms the page for them.
@@ -131,11 +165,11 @@ export function cooperativeTouch(element: HTMLElement, controls: OrbitControls, 
     if (!fingerScrolls(element)) return;
     if (event.touches.length >= 2) {
       if (event.cancelable) event.preventDefault();
-      hide();
-    } else if (hold.phase === 'held') {
+      note.hide();
+    } else if (hold.held) {
       if (event.cancelable) event.preventDefault();
     } else if (event.type === 'touchstart' && !(event.target as Element).closest(NOT_THE_VIEW)) {
-      show(words, HINT_MS);
+      note.show(words, HINT_MS);
     }
   };
   element.addEventListener('touchstart', onTouch, { passive: false });
