@@ -3,7 +3,7 @@
 // demand (its Describe button), for the rig, the S³ view, the stage and the plots; and the
 // line said once when playback passes near gimbal lock. Pure: the views call these with
 // the state and put the words on the page. Angles in the words are DEGREES.
-import { t } from '../i18n';
+import { listSeparator, t } from '../i18n';
 import { angleBetween, keySegment, rotate, type Method, type Quat, type Vec3 } from '../math';
 import { NEAR_LOCK_DEG } from '../model/lockSpans';
 import { angularSpeed, geodesicTotal, largestSeparation, lockSpansOf, nearestSampleIndex, pathLength, samplePath, sampleTimes } from '../model/paths';
@@ -19,9 +19,10 @@ import { combinationText, singularText } from './rigText';
 /** Whole degrees with a true minus: "−30°". */
 const deg = (degrees: number): string => `${fmt(degrees, 0)}°`;
 const degOf = (rad: number): string => deg(rad / DEG);
-const percent = (u: number): string => `${Math.round(u * 100)} %`;
-/** A length ratio: "1.25×". */
-const ratio = (r: number): string => `${r.toFixed(2)}×`;
+/** A length ratio: "1.25×" ("1,25×" in Spanish). */
+const ratio = (r: number): string => `${fmt(r, 2)}×`;
+/** The frame and order as the page's language writes them: "intrinsic XYZ", "XYZ intrínseco". */
+const frameOrder = (frame: string, order: string): string => t('order.caption', { frame, order });
 
 function nearestAxis(v: Vec3): { k: 0 | 1 | 2; negative: boolean; offDeg: number } {
   const parts = [v.x, v.y, v.z];
@@ -35,14 +36,14 @@ function nearestAxis(v: Vec3): { k: 0 | 1 | 2; negative: boolean; offDeg: number
 export function directionText(v: Vec3): string {
   const { k, negative, offDeg } = nearestAxis(v);
   const axis = `${negative ? '−' : '+'}${AXIS_NAMES[k]}`;
-  return offDeg < 0.5 ? axis : `${deg(offDeg)} from ${axis}`;
+  return offDeg < 0.5 ? axis : t('words.fromAxis', { angle: deg(offDeg), axis });
 }
 
 /** A line through the origin (an axis to turn about, its sign immaterial): "the y axis", "a direction 11° from the y axis". */
 export function lineText(v: Vec3): string {
   const { k, offDeg } = nearestAxis(v);
-  const axis = `the ${AXIS_NAMES[k]} axis`;
-  return offDeg < 0.5 ? axis : `a direction ${deg(offDeg)} from ${axis}`;
+  const axis = AXIS_NAMES[k];
+  return offDeg < 0.5 ? t('words.line.axis', { axis }) : t('words.line.near', { angle: deg(offDeg), axis });
 }
 
 // ---------------------------------------------------------------------------------------
@@ -56,41 +57,39 @@ export function ringGapDeg(rig: RigState): number {
 
 function ringName(rig: RigState, k: 0 | 1 | 2): string {
   const ring = rig.rings[k];
-  return `the ${RING_NAMES[k]} ring (${ANGLE_NAMES[ring.angle]}, about ${AXIS_NAMES[ring.axis]})`;
+  return t('words.rig.ring', { ring: String(k), angle: ANGLE_NAMES[ring.angle], axis: AXIS_NAMES[ring.axis] });
 }
 
 function rigAngles(rig: RigState): string {
-  return ([0, 1, 2] as const).map((i) => `${ANGLE_NAMES[i]} ${fmt(rig.angles[i], 1)}°`).join(', ');
+  return ([0, 1, 2] as const).map((i) => `${ANGLE_NAMES[i]} ${fmt(rig.angles[i], 1)}°`).join(`${listSeparator()} `);
 }
 
 /** What the rings can and cannot do now: aligned rings and the lost (or weakest) axis. */
 function rigAlignment(rig: RigState): string {
   const weak = lineText(rig.measure.weakAxis);
   if (rig.locked) {
-    return `Locked: ${ringName(rig, 0)} and ${ringName(rig, 2)} turn about the same axis, so only ${combinationText(rig.measure.combination)} counts; the body cannot turn about ${weak} now.`;
+    return t('words.rig.locked', { outer: ringName(rig, 0), inner: ringName(rig, 2), combination: combinationText(rig.measure.combination), weak });
   }
   const gap = ringGapDeg(rig);
-  if (gap < NEAR_LOCK_DEG) {
-    return `Nearly locked: the outer and inner ring axes are ${fmt(gap, 1)}° from lining up; turning the body about ${weak} needs fast ring turns.`;
-  }
-  return `No two rings line up: the outer and inner ring axes are ${deg(gap)} from it; the body turns least easily about ${weak}.`;
+  if (gap < NEAR_LOCK_DEG) return t('words.rig.nearlyLocked', { gap: `${fmt(gap, 1)}°`, weak });
+  return t('words.rig.free', { gap: deg(gap), weak });
 }
 
 /** The rig's live description: the three angles, which rings line up, which axis is lost. */
 export function rigLive(rig: RigState): string {
-  return `Rig, ${rig.frame} ${rig.order}: ${rigAngles(rig)}. ${rigAlignment(rig)}`;
+  return t('words.rig.live', { frameOrder: frameOrder(rig.frame, rig.order), angles: rigAngles(rig), alignment: rigAlignment(rig) });
 }
 
 /** The rig described in full: every ring, its axis and angle, and the lock. */
 export function rigFull(rig: RigState): string {
   const rings = ([0, 1, 2] as const).map((k) => {
     const ring = rig.rings[k];
-    return `${ringName(rig, k)} at ${fmt(rig.angles[ring.angle], 1)}°`;
+    return t('words.rig.ringAt', { ring: ringName(rig, k), angle: `${fmt(rig.angles[ring.angle], 1)}°` });
   });
-  return (
-    `The gimbal rig nests three rings for ${rig.frame} ${rig.order}: ${rings.join('; ')}; the body rides on the inner ring. ` +
-    `${rigAlignment(rig)} Lock comes at ${singularText(rig.order)}; the lock gauge reads ${Math.round(rig.measure.span * 100)} %.`
-  );
+  return t('words.rig.full', {
+    frameOrder: frameOrder(rig.frame, rig.order), rings: rings.join('; '), alignment: rigAlignment(rig),
+    singular: singularText(rig.order), gauge: fmt(Math.round(rig.measure.span * 100), 0),
+  });
 }
 
 // ---------------------------------------------------------------------------------------
@@ -106,7 +105,7 @@ export function lockPassStep(wasNear: boolean, gapDeg: number): { near: boolean;
 }
 
 export function lockPassText(rig: RigState, time: number): string {
-  return `Passing near gimbal lock at ${fmtSeconds(time)}: b is ${fmt(rig.angles[1], 1)}°, the outer and inner rings ${fmt(ringGapDeg(rig), 1)}° from lining up.`;
+  return t('words.lockPass', { time: fmtSeconds(time), b: `${fmt(rig.angles[1], 1)}°`, gap: `${fmt(ringGapDeg(rig), 1)}°` });
 }
 
 // ---------------------------------------------------------------------------------------
@@ -115,17 +114,17 @@ export function lockPassText(rig: RigState, time: number): string {
 function playheadText(scene: Scene, time: number): string {
   const keys = scene.keyframes;
   const at = keys.findIndex((key) => Math.abs(key.time - time) < 1e-9);
-  if (at >= 0) return `at K${at + 1} (${fmtSeconds(time)})`;
+  if (at >= 0) return t('words.at.key', { n: at + 1, time: fmtSeconds(time) });
   const segment = keySegment(keys, time);
-  if (!segment) return `at ${fmtSeconds(time)}`;
-  return `between K${segment.index + 1} and K${segment.index + 2}, ${percent(segment.u)} of the way (${fmtSeconds(time)})`;
+  if (!segment) return t('words.at.time', { time: fmtSeconds(time) });
+  return t('words.at.between', { a: segment.index + 1, b: segment.index + 2, percent: Math.round(segment.u * 100), time: fmtSeconds(time) });
 }
 
 /** The key-to-key segment that contains a time, in words ("from K1 to K2"). */
 function segmentAt(scene: Scene, time: number): string {
   const segment = keySegment(scene.keyframes, time);
   const i = segment ? segment.index : time <= scene.keyframes[0]!.time ? 0 : scene.keyframes.length - 2;
-  return `from K${i + 1} to K${i + 2}`;
+  return t('words.segment', { a: i + 1, b: i + 2 });
 }
 
 // ---------------------------------------------------------------------------------------
@@ -153,14 +152,11 @@ function pathText(scene: Scene, method: Method): string {
   const geodesic = geodesicTotal(scene);
   const length = pathLength(samplePath(scene, method));
   const name = `${METHOD_LABELS[method]} (${colorName(method)})`;
-  if (geodesic < 1e-9) return `${name} stays at one point`;
+  if (geodesic < 1e-9) return t('words.sphere.still', { name });
   const r = length / geodesic;
-  if (r < 1.005) return `${name} runs along the great-circle arcs from key to key, ${degOf(length)} of turning, the shortest way`;
+  if (r < 1.005) return t('words.sphere.geodesic', { name, length: degOf(length) });
   const worst = segmentDetours(scene, method).reduce((a, b) => (b.ratio > a.ratio ? b : a));
-  return (
-    `${name} turns ${degOf(length)}, a detour of ${ratio(r)} the shortest way; ` +
-    `it strays most from K${worst.index + 1} to K${worst.index + 2} (${ratio(worst.ratio)} that arc)`
-  );
+  return t('words.sphere.detour', { name, length: degOf(length), ratio: ratio(r), a: worst.index + 1, b: worst.index + 2, worst: ratio(worst.ratio) });
 }
 
 /** With more keys than this, their distances are summed up as a range, not listed. */
@@ -171,9 +167,9 @@ function keyGaps(scene: Scene): string {
   const keys = scene.keyframes;
   const gaps = keys.slice(1).map((key, i) => angleBetween(keys[i]!.q, key.q));
   if (gaps.length > MAX_LISTED_GAPS) {
-    return `from key to key the body turns between ${degOf(Math.min(...gaps))} and ${degOf(Math.max(...gaps))}`;
+    return t('words.sphere.gapRange', { min: degOf(Math.min(...gaps)), max: degOf(Math.max(...gaps)) });
   }
-  return `from key to key the body turns ${gaps.map((g, i) => `${degOf(g)} (K${i + 1} to K${i + 2})`).join(', ')}`;
+  return t('words.sphere.gaps', { gaps: gaps.map((g, i) => t('words.sphere.gap', { angle: degOf(g), a: i + 1, b: i + 2 })).join(', ') });
 }
 
 /** Where the playheads are in the projection: how far each is turned from the identity (the centre). */
@@ -182,40 +178,36 @@ function sphereHeads(scene: Scene, time: number): string {
   const [m0, m1] = scene.compare;
   const q0 = orientationAtPlayhead(scene, m0, time);
   const q1 = orientationAtPlayhead(scene, m1, time);
-  return (
-    `The playhead is ${playheadText(scene, time)}; there ${METHOD_LABELS[m0]} is turned ${degOf(angleBetween(identity, q0))} from the identity (the centre), ` +
-    `${METHOD_LABELS[m1]} ${degOf(angleBetween(identity, q1))}, the two ${degOf(angleBetween(q0, q1))} apart`
-  );
+  return t('words.sphere.heads', {
+    at: playheadText(scene, time), first: METHOD_LABELS[m0], firstAngle: degOf(angleBetween(identity, q0)),
+    second: METHOD_LABELS[m1], secondAngle: degOf(angleBetween(identity, q1)), apart: degOf(angleBetween(q0, q1)),
+  });
 }
 
 /** Where the two paths part most. */
 function sphereApart(scene: Scene): string {
   const [m0, m1] = scene.compare;
   const apart = largestSeparation(samplePath(scene, m0), samplePath(scene, m1));
-  if (apart.angle / DEG < 0.5) return 'The two paths run together all the way.';
-  return `The two paths part most ${segmentAt(scene, apart.time)}: ${degOf(apart.angle)} apart at ${fmtSeconds(apart.time)}.`;
+  if (apart.angle / DEG < 0.5) return t('words.sphere.together');
+  return t('words.sphere.apart', { segment: segmentAt(scene, apart.time), angle: degOf(apart.angle), time: fmtSeconds(apart.time) });
 }
 
 export function sphereLive(scene: Scene, time: number): string {
   const [m0, m1] = scene.compare;
   const detour = (m: Method) => pathLength(samplePath(scene, m)) / Math.max(1e-9, geodesicTotal(scene));
-  return (
-    `S³: ${scene.keyframes.length} keys; ${keyGaps(scene)}. ${sphereHeads(scene, time)}. ` +
-    `Path lengths against the shortest way: ${METHOD_LABELS[m0]} ${ratio(detour(m0))}, ${METHOD_LABELS[m1]} ${ratio(detour(m1))}.`
-  );
+  return t('words.sphere.live', {
+    count: scene.keyframes.length, gaps: keyGaps(scene), heads: sphereHeads(scene, time),
+    first: METHOD_LABELS[m0], firstRatio: ratio(detour(m0)), second: METHOD_LABELS[m1], secondRatio: ratio(detour(m1)),
+  });
 }
 
 export function sphereFull(scene: Scene, time: number, mode: SphereMode, antipodes: boolean): string {
   const [m0, m1] = scene.compare;
-  const projection =
-    mode === 'stereographic'
-      ? 'The S³ view projects unit quaternions stereographically from −1: the identity is at the centre, 180° turns lie on the unit sphere and a great circle of S³ (a SLERP arc) shows as a circle or a line.'
-      : 'The S³ view shows the w ≥ 0 ball: the identity at the centre, 180° turns on its rim.';
-  return (
-    `${projection} ${scene.keyframes.length} keyframes, K1 to K${scene.keyframes.length}; ${keyGaps(scene)}. ` +
-    `${pathText(scene, m0)}. ${pathText(scene, m1)}. ${sphereApart(scene)} ${sphereHeads(scene, time)}. ` +
-    `Antipodes −q are ${antipodes ? 'shown, faint' : 'hidden'}.`
-  );
+  return t('words.sphere.full', {
+    mode: mode === 'stereographic' ? 'stereographic' : 'ball', count: scene.keyframes.length, gaps: keyGaps(scene),
+    firstPath: pathText(scene, m0), secondPath: pathText(scene, m1), apart: sphereApart(scene), heads: sphereHeads(scene, time),
+    antipodes: antipodes ? 'yes' : 'no',
+  });
 }
 
 // ---------------------------------------------------------------------------------------
@@ -225,20 +217,21 @@ export function sphereFull(scene: Scene, time: number, mode: SphereMode, antipod
 export function noseText(v: Vec3): string {
   const n = Math.hypot(v.x, v.y, v.z);
   const elevation = Math.asin(Math.max(-1, Math.min(1, v.z / n))) / DEG;
-  const level = Math.abs(elevation) < 0.5 ? 'level' : `${deg(Math.abs(elevation))} ${elevation > 0 ? 'up' : 'down'}`;
-  const heading = Math.hypot(v.x, v.y) / n < 1e-3 ? '' : `, heading ${deg(Math.atan2(v.y, v.x) / DEG)}`;
-  return `${level}${heading} (${directionText(v)})`;
+  const level = t('words.nose.elevation', { dir: Math.abs(elevation) < 0.5 ? 'level' : elevation > 0 ? 'up' : 'down', angle: deg(Math.abs(elevation)) });
+  const direction = directionText(v);
+  if (Math.hypot(v.x, v.y) / n < 1e-3) return t('words.nose.vertical', { elevation: level, direction });
+  return t('words.nose.heading', { elevation: level, heading: deg(Math.atan2(v.y, v.x) / DEG), direction });
 }
 
 function noses(scene: Scene, time: number, nose: Vec3): [string, string] {
-  return scene.compare.map((m) => `${METHOD_LABELS[m]}: nose ${noseText(rotate(orientationAtPlayhead(scene, m, time), nose))}`) as [string, string];
+  return scene.compare.map((m) => t('words.stage.nose', { method: METHOD_LABELS[m], nose: noseText(rotate(orientationAtPlayhead(scene, m, time), nose)) })) as [string, string];
 }
 
 export function stageLive(scene: Scene, time: number, nose: Vec3): string {
   const [m0, m1] = scene.compare;
   const apart = angleBetween(orientationAtPlayhead(scene, m0, time), orientationAtPlayhead(scene, m1, time));
   const [n0, n1] = noses(scene, time, nose);
-  return `Stage ${playheadText(scene, time)}: ${n0}; ${n1}; the bodies are ${degOf(apart)} apart.`;
+  return t('words.stage.live', { at: playheadText(scene, time), first: n0, second: n1, apart: degOf(apart) });
 }
 
 export function stageFull(scene: Scene, time: number, nose: Vec3, layout: 'side' | 'overlay'): string {
@@ -246,12 +239,12 @@ export function stageFull(scene: Scene, time: number, nose: Vec3, layout: 'side'
   const a = samplePath(scene, m0);
   const b = samplePath(scene, m1);
   const apart = largestSeparation(a, b);
-  return (
-    `The stage shows two airplanes, ${METHOD_LABELS[m0]} (${colorName(m0)}) and ${METHOD_LABELS[m1]} (${colorName(m1)}), ` +
-    `${layout === 'side' ? 'side by side' : `overlaid with ${METHOD_LABELS[m1]} as a ghost`}; heading is measured from +x towards +y, z is up. ` +
-    `${stageLive(scene, time, nose)} Over the whole animation ${METHOD_LABELS[m0]} turns ${degOf(pathLength(a))} and ${METHOD_LABELS[m1]} ${degOf(pathLength(b))} ` +
-    `(the shortest way is ${degOf(geodesicTotal(scene))}); they are furthest apart, ${degOf(apart.angle)}, at ${fmtSeconds(apart.time)}.`
-  );
+  return t('words.stage.full', {
+    first: METHOD_LABELS[m0], firstColor: colorName(m0), second: METHOD_LABELS[m1], secondColor: colorName(m1),
+    layout: layout === 'side' ? 'side' : 'overlay', live: stageLive(scene, time, nose),
+    firstTurns: degOf(pathLength(a)), secondTurns: degOf(pathLength(b)), shortest: degOf(geodesicTotal(scene)),
+    apart: degOf(apart.angle), time: fmtSeconds(apart.time),
+  });
 }
 
 // ---------------------------------------------------------------------------------------
@@ -280,8 +273,8 @@ function speedGap(scene: Scene): string {
   const { times, values } = speeds(scene);
   const gaps = values[0].map((v, i) => Math.abs(v - values[1][i]!));
   const gap = peakOf(times, gaps);
-  if (gap.value / DEG < 0.5) return 'The two speeds are the same all the way.';
-  return `The speeds differ most at ${fmtSeconds(gap.time)} (${segmentAt(scene, gap.time)}), by ${speedText(gap.value)}.`;
+  if (gap.value / DEG < 0.5) return t('words.plots.same');
+  return t('words.plots.differ', { time: fmtSeconds(gap.time), segment: segmentAt(scene, gap.time), speed: speedText(gap.value) });
 }
 
 export function plotsLive(scene: Scene, time: number): string {
@@ -290,25 +283,29 @@ export function plotsLive(scene: Scene, time: number): string {
   const parts = scene.compare.map((m, k) => {
     const peak = peakOf(times, values[k]!);
     const low = Math.min(...values[k]!);
-    const shape = peak.value - low < 0.5 * DEG ? `steady at ${speedText(peak.value)}` : `peaks at ${speedText(peak.value)} at ${fmtSeconds(peak.time)}`;
-    return `${METHOD_LABELS[m]} ${shape}, now ${speedText(values[k]![i]!)}`;
+    const steady = peak.value - low < 0.5 * DEG;
+    return t('words.plots.speed', {
+      method: METHOD_LABELS[m], shape: steady ? 'steady' : 'peaks', peak: speedText(peak.value), time: fmtSeconds(peak.time), now: speedText(values[k]![i]!),
+    });
   });
-  return `Plots, playhead ${playheadText(scene, time)}: ${parts.join('; ')}. ${speedGap(scene)}`;
+  return t('words.plots.live', { at: playheadText(scene, time), parts: parts.join('; '), gap: speedGap(scene) });
 }
 
 export function plotsFull(scene: Scene, time: number): string {
   const [m0] = scene.compare;
   const spans = lockSpansOf(scene, m0);
-  const who = m0 === 'euler' ? 'The interpolated Euler angles' : `${METHOD_LABELS[m0]}'s Euler angles`;
+  const who = { euler: m0 === 'euler' ? 'yes' : 'no', method: METHOD_LABELS[m0] };
   const lock = spans.length
-    ? `${who} come near gimbal lock (b within ${NEAR_LOCK_DEG}° of ${singularText(scene.order).replaceAll('b = ', '')}) ` +
-      spans.map((s) => `from ${fmtSeconds(s.start)} to ${fmtSeconds(s.end)}, closest ${fmt(s.closestDeg, 1)}° at ${fmtSeconds(s.at)}`).join('; ') + '.'
-    : `${who} stay clear of gimbal lock.`;
+    ? t('words.plots.nearLock', {
+      ...who, degrees: NEAR_LOCK_DEG, singular: singularText(scene.order).replaceAll('b = ', ''),
+      spans: spans.map((s) => t('words.plots.span', { start: fmtSeconds(s.start), end: fmtSeconds(s.end), closest: `${fmt(s.closestDeg, 1)}°`, at: fmtSeconds(s.at) })).join('; '),
+    })
+    : t('words.plots.clear', who);
   const times = sampleTimes(scene);
-  return (
-    `Two plots against time from ${fmtSeconds(times[0]!)} to ${fmtSeconds(times[times.length - 1]!)}: the angular speed |ω| of both methods, ` +
-    `and their three ${scene.frame} ${scene.order} Euler angles; ${METHOD_LABELS[scene.compare[1]]} is dashed. ${plotsLive(scene, time)} ${lock}`
-  );
+  return t('words.plots.full', {
+    from: fmtSeconds(times[0]!), to: fmtSeconds(times[times.length - 1]!), frameOrder: frameOrder(scene.frame, scene.order),
+    dashed: METHOD_LABELS[scene.compare[1]], live: plotsLive(scene, time), lock,
+  });
 }
 
 // ---------------------------------------------------------------------------------------

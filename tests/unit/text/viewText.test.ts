@@ -1,4 +1,5 @@
-import { describe, expect, it } from 'vitest';
+import { afterEach, describe, expect, it } from 'vitest';
+import { setLocale } from '../../../src/i18n';
 import { rigState, rigStateOf } from '../../../src/model/rigState';
 import {
   directionText, keyRunsLabel, lineText, lockPassStep, lockPassText, noseText, plotsFull, plotsLive, rigFull, rigLive, ringGapDeg, sphereFull, sphereLive, stageFull, stageLive,
@@ -135,5 +136,34 @@ describe('many keys', () => {
     const many = sceneOf(Array.from({ length: 12 }, (_, i) => [i, [0, 0, i * (10 + (i % 2) * 20)]] as [number, [number, number, number]]));
     const text = sphereLive(many, 0);
     expect(text).toMatch(/^S³: 12 keys; from key to key the body turns between \d+° and \d+°\. /);
+  });
+});
+
+describe('the views in Spanish', () => {
+  afterEach(() => setLocale('en'));
+
+  it('says the same things in the field’s own terms, numbers with a decimal comma', () => {
+    setLocale('es');
+    const locked = rigLive(rigStateOf('XYZ', 'intrinsic', { angles: [0, 90, 0], locked: true }));
+    expect(locked).toMatch(/^Cardán, XYZ intrínseco: a 0,0°; b 90,0°; c 0,0°\. Bloqueado: el anillo exterior \(a, en torno a x\) y el anillo interior \(c, en torno a z\) giran en torno al mismo eje, así que solo cuenta a \+ c/);
+    expect(rigFull(rigStateOf('XYZ', 'intrinsic', { angles: [0, 85, 0], locked: false }))).toContain('El bloqueo de cardán llega en b = ±90°');
+    expect(lockPassText(rigStateOf('XYZ', 'intrinsic', { angles: [0, 85, 0], locked: false }), 1.5)).toBe(
+      'Pasando cerca del bloqueo de cardán a los 1,50 s: b vale 85,0°; a los anillos exterior e interior les faltan 5,0° para alinearse.',
+    );
+    expect(sphereLive(YAW, 1)).toBe(
+      'S³: 2 claves; de clave a clave el cuerpo gira 90° (de K1 a K2). El cabezal está entre K1 y K2, al 50 % del tramo (1,00 s); ' +
+        'allí Ángulos de Euler está girado 45° respecto de la identidad (el centro), SLERP 45°, y los dos distan 0°. ' +
+        'Longitud de los caminos frente al más corto: Ángulos de Euler 1,00×; SLERP 1,00×.',
+    );
+    const full = sphereFull(THREE, 3, 'stereographic', false);
+    expect(full).toContain('La vista S³ proyecta los cuaterniones unitarios estereográficamente');
+    expect(full).toContain('3 fotogramas clave, de K1 a K3');
+    expect(full).toMatch(/Ángulos de Euler \(naranja\) gira \d+°, un rodeo de 1,\d\d× el camino más corto/);
+    expect(full).toContain('Los antípodas −q están ocultos.');
+    expect(stageLive(YAW, 2, NOSE)).toBe(
+      'Escenario en K2 (2,00 s): Ángulos de Euler: morro horizontal, rumbo 90° (+y); SLERP: morro horizontal, rumbo 90° (+y); los cuerpos distan 0°.',
+    );
+    expect(plotsLive(YAW, 1)).toContain('Ángulos de Euler constante a 45°/s, ahora 45°/s');
+    expect(plotsFull(YAW, 0)).toContain('Los ángulos de Euler interpolados se mantienen lejos del bloqueo de cardán.');
   });
 });
