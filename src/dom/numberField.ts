@@ -3,6 +3,7 @@
 // given to, whose RangeError/TypeError message the field then shows (see showError).
 import { normalizeNumerals, t } from '../i18n';
 import { fieldNumber } from '../text/format';
+import { errorText } from '../text/problems';
 
 /** A decimal number, optionally signed (ASCII or Unicode minus), optional exponent, optional unit. */
 const NUMBER = /^[+\-−]?(\d+(\.\d*)?|\.\d+)(e[+\-−]?\d+)?$/i;
@@ -34,7 +35,7 @@ export function parseNumber(text: string, options: { unit?: string; empty?: stri
 /** A command's refusal as a sentence for beside a field; anything but a RangeError/TypeError is a bug and is rethrown. */
 export function refusal(error: unknown): string {
   if (!(error instanceof RangeError || error instanceof TypeError)) throw error;
-  const message = error.message;
+  const message = errorText(error);
   return message.charAt(0).toUpperCase() + message.slice(1) + (/[.!?]$/.test(message) ? '' : '.');
 }
 

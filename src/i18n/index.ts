@@ -77,6 +77,22 @@ export function t(key: MessageKey, values?: MessageValues): string {
   return String(format.format(values as Record<string, string | number> | undefined));
 }
 
+const english = new Map<string, IntlMessageFormat>();
+
+/**
+ * The message `key` in English whatever the page's language: the words of the RangeErrors and
+ * TypeErrors the API throws (a contract, in English), whose codes the page then says in its own
+ * language with t().
+ */
+export function tEnglish(key: MessageKey, values?: MessageValues): string {
+  let format = english.get(key);
+  if (!format) {
+    format = new IntlMessageFormat(en[key], 'en');
+    english.set(key, format);
+  }
+  return String(format.format(values as Record<string, string | number> | undefined));
+}
+
 const numberFormats = new Map<string, Intl.NumberFormat>();
 
 /** `value` with exactly `digits` decimals in the current locale, no grouping, a true minus “−”, never “−0”. */

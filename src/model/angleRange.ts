@@ -2,7 +2,11 @@
 // (src/math/euler.ts): the first and third angles wrap into (−180°, 180°]; the middle angle
 // is clamped to [−90°, 90°] (Tait–Bryan) or [0°, 180°] (proper Euler), because past its ends
 // the same pose is written with a different first and third angle. Degrees; pure.
+import { decimalMark, t } from '../i18n';
 import { isProperEuler, type EulerOrder } from '../math';
+
+/** A number as typed back into a field: JavaScript's digits, the locale's decimal mark. */
+const typed = (value: number): string => (decimalMark() === ',' ? String(value).replace('.', ',') : String(value));
 
 export interface AngleRange {
   readonly min: number;
@@ -23,9 +27,9 @@ export function fitAngle(value: number, range: AngleRange): { value: number; not
   }
   if (range.mode === 'clamp') {
     const clamped = Math.min(range.max, Math.max(range.min, value));
-    return { value: clamped, note: `Clamped to ${clamped}°: this angle runs from ${range.min}° to ${range.max}°.` };
+    return { value: clamped, note: t('angle.clamped', { value: typed(clamped), min: typed(range.min), max: typed(range.max) }) };
   }
   const wrapped = value - 360 * Math.ceil((value - 180) / 360);
   const rounded = Number(wrapped.toFixed(9));
-  return { value: rounded, note: `Wrapped to ${rounded}°, the same turn within −180° to 180°.` };
+  return { value: rounded, note: t('angle.wrapped', { value: typed(rounded) }) };
 }

@@ -10,6 +10,7 @@ import {
   type Keyframe, type Scene, type SlerpPath,
 } from './scene';
 import type { LessonRules, LessonSession } from './lessonSession';
+import { inputError } from './inputProblem';
 import { applySceneInput, type SessionInput, checkDegrees3, checkKeyTimes, checkMethod, checkNumber, checkQuat, checkScene } from './sceneInput';
 import { gimbalAt, orientationAt } from './sampling';
 import { MAX_SPEED, MIN_SPEED, type AppState, type GestureId, type Store, type ViewOptions } from './store';
@@ -22,7 +23,7 @@ function withKeys(scene: Scene, keyframes: readonly Keyframe[]): Scene {
 function keyAt(scene: Scene, index: number): Keyframe {
   const key = scene.keyframes[index];
   if (!Number.isInteger(index) || key === undefined) {
-    throw new RangeError(`no keyframe ${index + 1}; the scene has ${scene.keyframes.length}`);
+    throw inputError(RangeError, 'problem.noKey', { n: String(index + 1), count: scene.keyframes.length });
   }
   return key;
 }
@@ -38,12 +39,11 @@ function checkKeyTime(scene: Scene, index: number, time: number): void {
   checkNumber(time, 'time', MAX_ABS_TIME);
   const before = scene.keyframes[index - 1];
   const after = scene.keyframes[index + 1];
-  const name = `K${index + 1}`;
   if (before && !(time > before.time)) {
-    throw new RangeError(`${name} must come after K${index} (${before.time} s): keyframe times must increase strictly`);
+    throw inputError(RangeError, 'problem.keyAfter', { n: index + 1, other: index, time: String(before.time) });
   }
   if (after && !(time < after.time)) {
-    throw new RangeError(`${name} must come before K${index + 2} (${after.time} s): keyframe times must increase strictly`);
+    throw inputError(RangeError, 'problem.keyBefore', { n: index + 1, other: index + 2, time: String(after.time) });
   }
 }
 
@@ -109,7 +109,7 @@ export function createCommands(store: Store) {
     },
 
     setSlerpPath(slerpPath: SlerpPath): void {
-      if (slerpPath !== 'shortest' && slerpPath !== 'direct') throw new RangeError(`unknown slerp path ${String(slerpPath)}`);
+      if (slerpPath !== 'shortest' && slerpPath !== 'direct') throw inputError(RangeError, 'problem.slerpPathName', { got: String(slerpPath) });
       store.commitScene(Object.freeze({ ...scene(), slerpPath }), { label: t('command.slerpPath', { path: slerpPath }) });
     },
 
@@ -127,7 +127,7 @@ export function createCommands(store: Store) {
     /** Adds a key at `time` (default: the playhead) holding the first method's orientation there. */
     addKeyframe(time: number = store.get().time): number {
       const s = scene();
-      if (s.keyframes.length >= MAX_KEYS) throw new RangeError(t('command.tooManyKeys', { max: MAX_KEYS }));
+      if (s.keyframes.length >= MAX_KEYS) throw inputError(RangeError, 'command.tooManyKeys', { max: MAX_KEYS });
       checkNumber(time, 'time', MAX_ABS_TIME);
       let at = time;
       if (s.keyframes.some((k) => k.time === at)) {
@@ -147,7 +147,7 @@ export function createCommands(store: Store) {
     deleteKeyframe(index: number): void {
       const s = scene();
       keyAt(s, index);
-      if (s.keyframes.length <= MIN_KEYS) throw new RangeError(t('command.tooFewKeys', { min: MIN_KEYS }));
+      if (s.keyframes.length <= MIN_KEYS) throw inputError(RangeError, 'command.tooFewKeys', { min: MIN_KEYS });
       const keys = s.keyframes.filter((_, i) => i !== index);
       store.commitScene(withKeys(s, keys), { label: t('command.deleteKey', { n: index + 1 }) }, { selected: null });
     },
@@ -184,7 +184,7 @@ export function createCommands(store: Store) {
       const key = keyAt(s, index);
       const [x, y, z] = (['x', 'y', 'z'] as const).map((c) => checkNumber(axis[c], `axis ${c}`, MAX_ABS_COMPONENT));
       checkNumber(angleDeg, 'angle', MAX_ABS_DEGREES);
-      if (x === 0 && y === 0 && z === 0) throw new RangeError(t('command.zeroAxis'));
+      if (x === 0 && y === 0 && z === 0) throw inputError(RangeError, 'command.zeroAxis');
       const q = fromAxisAngle(vec3(x!, y!, z!), angleDeg * DEG);
       store.commitScene(replaceKey(s, index, keyFromQuat(key.time, normalize(q), s.order, s.frame)), {
         label: t('command.keyAxisAngle', { n: index + 1 }),
@@ -249,7 +249,7 @@ export function createCommands(store: Store) {
 
     setSpeed(speed: number): void {
       checkNumber(speed, 'speed', MAX_SPEED);
-      if (speed <= 0) throw new RangeError(`speed must be positive, got ${speed}`);
+      if (speed <= 0) throw inputError(RangeError, 'problem.speed', { got: String(speed) });
       store.update({ speed: Math.max(MIN_SPEED, speed) });
     },
 

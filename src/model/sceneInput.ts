@@ -6,6 +6,7 @@ import {
   isUnitLength, keyFromEuler, keyFromQuat, keyRange, MAX_ABS_COMPONENT, MAX_ABS_DEGREES, MAX_ABS_TIME, MAX_KEYS, MAX_SEED, METHODS, MIN_KEYS,
   type Degrees3, type Keyframe, type Scene, type SlerpPath,
 } from './scene';
+import { inputError } from './inputProblem';
 
 export interface SceneInput {
   order?: EulerOrder;
@@ -45,16 +46,16 @@ function isRecord(value: unknown): value is Record<string, unknown> {
 }
 
 export function checkNumber(value: unknown, what: string, maxAbs: number): number {
-  if (typeof value !== 'number') throw new TypeError(`${what} must be a number, got ${describe(value)}`);
-  if (!Number.isFinite(value)) throw new RangeError(`${what} must be finite, got ${value}`);
-  if (Math.abs(value) > maxAbs) throw new RangeError(`${what} must lie within ±${maxAbs}, got ${value}`);
+  if (typeof value !== 'number') throw inputError(TypeError, 'problem.number', { subject: what, got: describe(value) });
+  if (!Number.isFinite(value)) throw inputError(RangeError, 'problem.finite', { subject: what, got: String(value) });
+  if (Math.abs(value) > maxAbs) throw inputError(RangeError, 'problem.within', { subject: what, max: String(maxAbs), got: String(value) });
   return value;
 }
 
 export function checkOrder(value: unknown): EulerOrder {
-  if (typeof value !== 'string') throw new TypeError(`order must be a string such as "XYZ", got ${describe(value)}`);
+  if (typeof value !== 'string') throw inputError(TypeError, 'problem.orderType', { got: describe(value) });
   if (!(EULER_ORDERS as readonly string[]).includes(value)) {
-    throw new RangeError(`unknown Euler order ${describe(value)}; expected one of ${EULER_ORDERS.join(' ')}`);
+    throw inputError(RangeError, 'problem.order', { got: describe(value), orders: EULER_ORDERS.join(' ') });
   }
   return value as EulerOrder;
 }
@@ -62,7 +63,7 @@ export function checkOrder(value: unknown): EulerOrder {
 export function checkFrame(value: unknown): EulerFrame {
   if (!FRAMES.includes(value as EulerFrame)) {
     const err = typeof value === 'string' ? RangeError : TypeError;
-    throw new err(`frame must be "intrinsic" or "extrinsic", got ${describe(value)}`);
+    throw inputError(err, 'problem.frame', { got: describe(value) });
   }
   return value as EulerFrame;
 }
@@ -70,15 +71,15 @@ export function checkFrame(value: unknown): EulerFrame {
 export function checkMethod(value: unknown, what = 'method'): Method {
   if (!METHODS.includes(value as Method)) {
     const err = typeof value === 'string' ? RangeError : TypeError;
-    throw new err(`unknown ${what} ${describe(value)}; expected one of ${METHODS.join(', ')}`);
+    throw inputError(err, 'problem.method', { what, got: describe(value), methods: METHODS.join(', ') });
   }
   return value as Method;
 }
 
 export function checkQuat(value: unknown, what: string): Quat {
-  if (!isRecord(value)) throw new TypeError(`${what} must be an object {w, x, y, z}, got ${describe(value)}`);
+  if (!isRecord(value)) throw inputError(TypeError, 'problem.quatType', { subject: what, got: describe(value) });
   const [w, x, y, z] = (['w', 'x', 'y', 'z'] as const).map((c) => checkNumber(value[c], `${what}.${c}`, MAX_ABS_COMPONENT));
-  if (w === 0 && x === 0 && y === 0 && z === 0) throw new RangeError(`${what}: the zero quaternion is no rotation; give it a non-zero component`);
+  if (w === 0 && x === 0 && y === 0 && z === 0) throw inputError(RangeError, 'problem.zeroQuat', { subject: what });
   const q = quat(w!, x!, y!, z!);
   // Already unit to rounding: keep the exact numbers, so saved scenes and links round-trip bit for bit.
   return isUnitLength(q) ? q : normalize(q);
@@ -87,29 +88,27 @@ export function checkQuat(value: unknown, what: string): Quat {
 /** Three angles in degrees; `names` name each in messages (default `${what}[i]`). */
 export function checkDegrees3(value: unknown, what: string, names?: readonly [string, string, string]): Degrees3 {
   if (!Array.isArray(value) || value.length !== 3) {
-    throw new TypeError(`${what} must be three angles in degrees, got ${describe(value)}`);
+    throw inputError(TypeError, 'problem.degrees3', { subject: what, got: describe(value) });
   }
   return value.map((v, i) => checkNumber(v, names?.[i] ?? `${what}[${i}]`, MAX_ABS_DEGREES)) as unknown as Degrees3;
 }
 
 export function checkKeyTimes(times: readonly number[]): void {
-  if (times.length < MIN_KEYS) throw new RangeError(`a scene needs at least ${MIN_KEYS} keyframes, got ${times.length}`);
-  if (times.length > MAX_KEYS) throw new RangeError(`a scene holds at most ${MAX_KEYS} keyframes, got ${times.length}`);
+  if (times.length < MIN_KEYS) throw inputError(RangeError, 'problem.tooFewKeys', { min: MIN_KEYS, count: times.length });
+  if (times.length > MAX_KEYS) throw inputError(RangeError, 'problem.tooManyKeys', { max: MAX_KEYS, count: times.length });
   for (let i = 1; i < times.length; i++) {
     if (!(times[i]! > times[i - 1]!)) {
-      throw new RangeError(
-        `keyframe times must increase strictly: keyframes[${i}].time = ${times[i]} is not after keyframes[${i - 1}].time = ${times[i - 1]}`,
-      );
+      throw inputError(RangeError, 'problem.keyOrder', { i, previous: i - 1, time: String(times[i]), before: String(times[i - 1]) });
     }
   }
 }
 
 function checkKeyframes(value: unknown, order: EulerOrder, frame: EulerFrame): Keyframe[] {
-  if (!Array.isArray(value)) throw new TypeError(`keyframes must be an array, got ${describe(value)}`);
-  if (value.length > MAX_KEYS) throw new RangeError(`a scene holds at most ${MAX_KEYS} keyframes, got ${value.length}`);
+  if (!Array.isArray(value)) throw inputError(TypeError, 'problem.keyframes', { got: describe(value) });
+  if (value.length > MAX_KEYS) throw inputError(RangeError, 'problem.tooManyKeys', { max: MAX_KEYS, count: value.length });
   const keys = value.map((raw: unknown, i) => {
     const what = `keyframes[${i}]`;
-    if (!isRecord(raw)) throw new TypeError(`${what} must be an object {time, euler | q}, got ${describe(raw)}`);
+    if (!isRecord(raw)) throw inputError(TypeError, 'problem.keyType', { subject: what, got: describe(raw) });
     const time = checkNumber(raw.time, `${what}.time`, MAX_ABS_TIME);
     if (raw.euler !== undefined && raw.q !== undefined) {
       // Both given (a saved scene or a link): keep both exactly, the sign of q included,
@@ -117,13 +116,13 @@ function checkKeyframes(value: unknown, order: EulerOrder, frame: EulerFrame): K
       const fromAngles = keyFromEuler(time, checkDegrees3(raw.euler, `${what}.euler`), order, frame);
       const q = checkQuat(raw.q, `${what}.q`);
       if (angleBetween(q, fromAngles.q) > SAME_ROTATION_RAD) {
-        throw new RangeError(`${what}: euler and q describe different rotations`);
+        throw inputError(RangeError, 'problem.keyDiffers', { subject: what });
       }
       return Object.freeze({ ...fromAngles, q });
     }
     if (raw.euler !== undefined) return keyFromEuler(time, checkDegrees3(raw.euler, `${what}.euler`), order, frame);
     if (raw.q !== undefined) return keyFromQuat(time, checkQuat(raw.q, `${what}.q`), order, frame);
-    throw new TypeError(`${what} needs an orientation: euler (degrees) or q {w, x, y, z}`);
+    throw inputError(TypeError, 'problem.keyOrientation', { subject: what });
   });
   checkKeyTimes(keys.map((k) => k.time));
   return keys;
@@ -138,37 +137,37 @@ export function applySceneInput(
   current: Scene,
   currentTime: number,
 ): { scene: Scene; time: number; session: SessionInput } {
-  if (!isRecord(input)) throw new TypeError(`setScene expects an object, got ${describe(input)}`);
+  if (!isRecord(input)) throw inputError(TypeError, 'problem.sceneType', { got: describe(input) });
   const known = new Set(['order', 'frame', 'keyframes', 'compare', 'time', 'slerpPath', 'lesson', 'seed']);
   for (const key of Object.keys(input)) {
-    if (!known.has(key)) throw new TypeError(`unknown scene field ${describe(key)}`);
+    if (!known.has(key)) throw inputError(TypeError, 'problem.sceneField', { got: describe(key) });
   }
   const order = input.order === undefined ? current.order : checkOrder(input.order);
   const frame = input.frame === undefined ? current.frame : checkFrame(input.frame);
   let compare = current.compare;
   if (input.compare !== undefined) {
     if (!Array.isArray(input.compare) || input.compare.length !== 2) {
-      throw new TypeError(`compare must be a pair of methods, got ${describe(input.compare)}`);
+      throw inputError(TypeError, 'problem.compare', { got: describe(input.compare) });
     }
     compare = Object.freeze([checkMethod(input.compare[0], 'compare[0] method'), checkMethod(input.compare[1], 'compare[1] method')] as const);
   }
   let slerpPath = current.slerpPath;
   if (input.slerpPath !== undefined) {
     if (!PATHS.includes(input.slerpPath as SlerpPath)) {
-      throw new RangeError(`slerpPath must be "shortest" or "direct", got ${describe(input.slerpPath)}`);
+      throw inputError(RangeError, 'problem.slerpPath', { got: describe(input.slerpPath) });
     }
     slerpPath = input.slerpPath as SlerpPath;
   }
   const session: { lesson?: string; seed?: number } = {};
   if (input.lesson !== undefined) {
     if (typeof input.lesson !== 'string' || !LESSON_ID.test(input.lesson)) {
-      throw new RangeError(`lesson must be a lesson id, got ${describe(input.lesson)}`);
+      throw inputError(RangeError, 'problem.lesson', { got: describe(input.lesson) });
     }
     session.lesson = input.lesson;
   }
   if (input.seed !== undefined) {
     const seed = checkNumber(input.seed, 'seed', MAX_SEED);
-    if (!Number.isInteger(seed) || seed < 0) throw new RangeError(`seed must be an integer from 0 to ${MAX_SEED}, got ${seed}`);
+    if (!Number.isInteger(seed) || seed < 0) throw inputError(RangeError, 'problem.seed', { max: String(MAX_SEED), got: String(seed) });
     session.seed = seed;
   }
   let keyframes: readonly Keyframe[];

@@ -11,6 +11,8 @@
 // itself is validated by applySceneInput, the one place outside input is checked. Pure: the
 // page's address bar is kept in step by src/app/urlSync.ts.
 import { exactNumber as num } from './exactNumber';
+import { t, type MessageKey, type MessageValues } from '../i18n';
+import { errorText, inputError, problemOf } from './inputProblem';
 import { LANG_TAG } from './langTag';
 export { langFromHash, withLang } from './langTag';
 import { defaultScene, toRadians, type Scene } from './scene';
@@ -60,40 +62,41 @@ export function stateHash(
 
 export type HashResult = { ok: true; input: SceneInput } | { ok: false; error: string };
 
-class HashError extends Error {}
+/** A link that cannot be read: a RangeError with its problem (./inputProblem.ts), said in the page's language. */
+const hashError = (key: MessageKey, values: MessageValues = {}) => inputError(RangeError, key, values);
 
 function parseNumber(text: string, what: string): number {
-  if (!NUMBER.test(text)) throw new HashError(`${what} is not a number: “${text.slice(0, 30)}”`);
+  if (!NUMBER.test(text)) throw hashError('problem.link.number', { subject: what, text: text.slice(0, 30) });
   return Number(text);
 }
 
 function parseList(text: string, count: number, what: string): number[] {
   const parts = text.split(',');
-  if (parts.length !== count) throw new HashError(`${what} needs ${count} numbers, got ${parts.length}`);
+  if (parts.length !== count) throw hashError('problem.link.count', { subject: what, count, got: parts.length });
   return parts.map((p, i) => parseNumber(p, `${what}[${i}]`));
 }
 
 /** Reads a hash (with or without '#') into scene input; does not validate the scene itself. */
 export function decodeHash(hash: string): HashResult {
   try {
-    if (typeof hash !== 'string') throw new HashError('the link holds no text');
+    if (typeof hash !== 'string') throw hashError('problem.link.noText');
     const raw = hash.startsWith('#') ? hash.slice(1) : hash;
-    if (raw.length > MAX_HASH_LENGTH) throw new HashError(`the link is ${raw.length} characters long, more than a scene needs`);
+    if (raw.length > MAX_HASH_LENGTH) throw hashError('problem.link.long', { length: String(raw.length) });
     let text: string;
     try {
       text = decodeURIComponent(raw);
     } catch {
-      throw new HashError('the link has broken %-escapes');
+      throw hashError('problem.link.escapes');
     }
     const values = new Map<Field, string>();
     for (const part of text.split('&')) {
       const eq = part.indexOf('=');
       const name = eq < 0 ? part : part.slice(0, eq);
-      if (!(FIELDS as readonly string[]).includes(name)) throw new HashError(`unknown field “${name.slice(0, 30)}”`);
-      if (values.has(name as Field)) throw new HashError(`the field “${name}” appears twice`);
+      if (!(FIELDS as readonly string[]).includes(name)) throw hashError('problem.link.field', { name: name.slice(0, 30) });
+      if (values.has(name as Field)) throw hashError('problem.link.twice', { name });
       values.set(name as Field, eq < 0 ? '' : part.slice(eq + 1));
     }
-    if (values.get('v') !== String(HASH_VERSION)) throw new HashError(`this is not a version ${HASH_VERSION} Gimbal Lab link`);
+    if (values.get('v') !== String(HASH_VERSION)) throw hashError('problem.link.version', { version: HASH_VERSION });
     const input: Record<string, unknown> = {};
     const order = values.get('order');
     if (order !== undefined) input.order = order;
@@ -109,16 +112,16 @@ export function decodeHash(hash: string): HashResult {
     if (lesson !== undefined) input.lesson = lesson;
     const seed = values.get('seed');
     if (seed !== undefined) {
-      if (!/^\d{1,10}$/.test(seed)) throw new HashError(`seed is not a whole number: “${seed.slice(0, 30)}”`);
+      if (!/^\d{1,10}$/.test(seed)) throw hashError('problem.link.seed', { text: seed.slice(0, 30) });
       input.seed = Number(seed);
     }
     const lang = values.get('lang');
-    if (lang !== undefined && !LANG_TAG.test(lang)) throw new HashError(`lang is not a language tag: “${lang.slice(0, 30)}”`);
+    if (lang !== undefined && !LANG_TAG.test(lang)) throw hashError('problem.link.lang', { text: lang.slice(0, 30) });
     const keys = values.get('keys');
-    if (keys === undefined) throw new HashError('the link has no keyframes');
+    if (keys === undefined) throw hashError('problem.link.noKeys');
     input.keyframes = keys.split(';').map((key, i) => {
       const fields = key.split(':');
-      if (fields.length !== 3) throw new HashError(`keyframe ${i + 1} needs time:euler:quaternion`);
+      if (fields.length !== 3) throw hashError('problem.link.keyParts', { n: i + 1 });
       const [w, x, y, z] = parseList(fields[2]!, 4, `keyframe ${i + 1} quaternion`);
       return {
         time: parseNumber(fields[0]!, `keyframe ${i + 1} time`),
@@ -128,7 +131,7 @@ export function decodeHash(hash: string): HashResult {
     });
     return { ok: true, input: input as SceneInput };
   } catch (error) {
-    return { ok: false, error: error instanceof HashError ? error.message : `the link could not be read (${String(error)})` };
+    return { ok: false, error: problemOf(error) ? errorText(error) : t('problem.link.unreadable', { error: String(error) }) };
   }
 }
 
@@ -154,12 +157,12 @@ export function sceneFromHash(
       const q = checkQuat(key.q, `keyframe ${i + 1} quaternion`);
       const fromAngles = fromEuler(toRadians(checkDegrees3(key.euler, `keyframe ${i + 1} Euler angles`)), order, frame);
       if (angleBetween(q, fromAngles) <= SAME_ROTATION_RAD) return key;
-      warnings.push(`key ${i + 1}'s Euler angles and quaternion describe different turns, so its Euler angles were used as written`);
+      warnings.push(t('problem.link.keyDiffers', { n: i + 1 }));
       return { time: key.time, euler: key.euler };
     });
     const fixed: SceneInput = { ...input, ...(keyframes ? { keyframes } : {}) };
     return { ok: true, ...applySceneInput(fixed, defaultScene(), 0), warnings };
   } catch (error) {
-    return { ok: false, error: error instanceof Error ? error.message : String(error) };
+    return { ok: false, error: errorText(error) };
   }
 }

@@ -14,7 +14,7 @@ import { el } from '../dom/el';
 import { NumberField, refusal } from '../dom/numberField';
 import { combinationText } from '../text/rigText';
 import { fieldNumber, fmtSeconds } from '../text/format';
-import { listSeparator, t } from '../i18n';
+import { decimalMark, listSeparator, t } from '../i18n';
 import './keyframeEditor.css';
 import { panelFrames } from './frameScheduler';
 
@@ -92,7 +92,8 @@ function errorBox(fields: readonly NumberField[]): HTMLElement {
 
 function formatNorm(size: number): string {
   const short = size.toFixed(3);
-  return short === '1.000' ? size.toPrecision(10) : short;
+  const text = short === '1.000' ? size.toPrecision(10) : short;
+  return decimalMark() === ',' ? text.replace('.', ',') : text;
 }
 
 function lockText(scene: Scene, key: Keyframe, held: boolean): string {
@@ -358,7 +359,7 @@ class KeyframeEditor {
       this.commands.setKeyQuat(index, q);
     });
     // The notice describes the stored key, so a refused attempt leaves it as it was.
-    if (ok) this.detail.quatNote.textContent = unit ? '' : `Normalised: |q| was ${formatNorm(size)}`;
+    if (ok) this.detail.quatNote.textContent = unit ? '' : t('editor.normalised', { size: formatNorm(size) });
   }
 
   /** Runs `edit` for the selected key; a refusal goes beside the field just changed. */
