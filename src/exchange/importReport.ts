@@ -1,4 +1,5 @@
 // An import's report in words, line by line (term, text), as the Share panel lists it.
+import { decimalMark, t } from '../i18n';
 import { isProperEuler } from '../math';
 import type { AngleJump } from '../model/eulerFilter';
 import { NEAR_LOCK_DEG, type LockSpan } from '../model/lockSpans';
@@ -7,55 +8,56 @@ import { LONG_TRACK_FRAMES, type ImportReport } from './trackImport';
 /** Times listed in one line at most; the rest are counted. */
 const MAX_LISTED = 6;
 
-const sec = (t: number) => `${+t.toFixed(3)} s`;
-const deg = (d: number, digits = 2) => `${+d.toFixed(digits)}°`;
+/** A value as JavaScript writes it with at most `digits` decimals, the locale's decimal mark. */
+const num = (value: number, digits: number): string => {
+  const text = String(+value.toFixed(digits));
+  return decimalMark() === ',' ? text.replace('.', ',') : text;
+};
+const sec = (t: number) => `${num(t, 3)} s`;
+const deg = (d: number, digits = 2) => `${num(d, digits)}°`;
 
 function listed<T>(items: readonly T[], show: (item: T) => string): string {
   const shown = items.slice(0, MAX_LISTED).map(show).join(', ');
-  return items.length > MAX_LISTED ? `${shown} and ${items.length - MAX_LISTED} more` : shown;
+  return items.length > MAX_LISTED ? t('import.report.more', { shown, count: items.length - MAX_LISTED }) : shown;
 }
 
 function spanText(span: LockSpan): string {
   const when = span.start === span.end ? sec(span.start) : `${sec(span.start)}–${sec(span.end)}`;
-  return `${when} (closest ${deg(span.closestDeg, 1)} at ${sec(span.at)})`;
+  return t('import.report.span', { when, closest: deg(span.closestDeg, 1), at: sec(span.at) });
 }
 
 function jumpText(jumps: readonly AngleJump[], kind: AngleJump['kind']): string | null {
   const some = jumps.filter((j) => j.kind === kind);
   if (some.length === 0) return null;
-  const what = kind === 'wrap' ? `${some.length} wrap${some.length === 1 ? '' : 's'} across ±180°` : `${some.length} flip${some.length === 1 ? '' : 's'} to the other solution`;
-  return `${what} (at ${listed(some, (j) => sec(j.time))})`;
+  return t(kind === 'wrap' ? 'import.report.wraps' : 'import.report.flips', { count: some.length, times: listed(some, (j) => sec(j.time)) });
 }
 
+type Term = 'read' | 'timing' | 'window' | 'rotation' | 'keys' | 'euler' | 'nearLock' | 'jumps' | 'unused' | 'ignored' | 'note';
+
+/**
+ * The report's lines, each a term and its text, in the page's language. (What a file's own
+ * parts are called, the timing, the rotation space and the notes come from the readers, in English.)
+ */
 export function describeImport(report: ImportReport): [string, string][] {
-  const lines: [string, string][] = [['Read', `${report.label} from ${report.format}`], ['Timing', report.timing]];
+  const lines: [string, string][] = [];
+  const line = (term: Term, text: string) => lines.push([t('import.report.term', { term }), text]);
+  line('read', t('import.report.read', { label: report.label, format: report.format }));
+  line('timing', report.timing);
   if (report.window) {
-    lines.push(['Time window', `${sec(report.window.start)}–${sec(report.window.end)} of the clip's ${sec(report.clip.start)}–${sec(report.clip.end)}`]);
+    line('window', t('import.report.window', { start: sec(report.window.start), end: sec(report.window.end), clipStart: sec(report.clip.start), clipEnd: sec(report.clip.end) }));
   }
-  lines.push(['Rotation', report.spaceText]);
-  lines.push([
-    'Keys',
-    report.reduced
-      ? `kept ${report.kept} of ${report.frames} frames; worst error ${deg(report.worstErrorDeg)} (tolerance ${deg(report.toleranceDeg, 3)})`
-      : `all ${report.kept}, as in the file (tracks of ${LONG_TRACK_FRAMES} keys or fewer are not reduced)`,
-  ]);
-  const singular = isProperEuler(report.order) ? '0° or 180°' : '±90°';
-  lines.push(['Euler angles', `${report.frame} ${report.order}, ${report.orderReason}; lock when the middle angle is ${singular}`]);
-  lines.push([
-    'Near lock',
-    report.nearLock.length === 0
-      ? `never within ${NEAR_LOCK_DEG}° of lock`
-      : `within ${NEAR_LOCK_DEG}° of lock ${report.nearLock.length === 1 ? 'once' : `${report.nearLock.length} times`}: ${listed(report.nearLock, spanText)}`,
-  ]);
-  const jumps = [jumpText(report.jumps, 'wrap'), jumpText(report.jumps, 'flip')].filter((t): t is string => t !== null);
-  lines.push([
-    'Angle jumps',
-    jumps.length === 0
-      ? 'none: the angle curves are continuous'
-      : `${jumps.join('; ')}${report.eulerFilter ? ' — removed by the Euler filter' : ' — the Euler filter removes them'}`,
-  ]);
-  if (report.unused.length > 0) lines.push(['Not used', `${report.unused.join('; ')} — the lab animates orientations`]);
-  for (const item of report.ignored) lines.push(['Ignored', item]);
-  for (const note of report.notes) lines.push(['Note', note]);
+  line('rotation', report.spaceText);
+  line('keys', report.reduced
+    ? t('import.report.reduced', { kept: report.kept, frames: report.frames, worst: deg(report.worstErrorDeg), tolerance: deg(report.toleranceDeg, 3) })
+    : t('import.report.all', { kept: report.kept, long: LONG_TRACK_FRAMES }));
+  line('euler', t('import.report.euler', { frameOrder: t('order.caption', { frame: report.frame, order: report.order }), reason: report.orderReason, proper: isProperEuler(report.order) ? 'yes' : 'no' }));
+  line('nearLock', report.nearLock.length === 0
+    ? t('import.report.neverNear', { degrees: NEAR_LOCK_DEG })
+    : t('import.report.near', { degrees: NEAR_LOCK_DEG, count: report.nearLock.length, spans: listed(report.nearLock, spanText) }));
+  const jumps = [jumpText(report.jumps, 'wrap'), jumpText(report.jumps, 'flip')].filter((j): j is string => j !== null);
+  line('jumps', jumps.length === 0 ? t('import.report.noJumps') : t('import.report.jumps', { jumps: jumps.join('; '), filtered: report.eulerFilter ? 'yes' : 'no' }));
+  if (report.unused.length > 0) line('unused', t('import.report.unused', { items: report.unused.join('; ') }));
+  for (const item of report.ignored) line('ignored', item);
+  for (const note of report.notes) line('note', note);
   return lines;
 }

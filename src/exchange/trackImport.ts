@@ -8,6 +8,7 @@
 import { angleBetween, fromEuler, toEuler, type EulerFrame, type EulerOrder, type Quat } from '../math';
 import { DEG, MAX_KEYS, MIN_KEYS, toDegrees, type Degrees3 } from '../model/scene';
 import type { SceneInput } from '../model/sceneInput';
+import { importFailure, sameProblem } from './importProblem';
 import { jointAngles, jointWorld, looksLikeBvh, parseBvh, type BvhJoint, type BvhMotion } from './bvhImport';
 import { angleJumps, eulerFilter, type AngleJump } from '../model/eulerFilter';
 import { CUBIC_FIT_RAD, GltfError, STEP_EDGE_S, MAX_GLTF_BYTES, readGltfAnimations, type GltfResources, type GltfTrack } from './gltfImport';
@@ -344,11 +345,11 @@ function bvhUnused(motion: BvhMotion): string[] {
 
 function failure(error: unknown): ReadResult & { ok: false } {
   if (error instanceof ParseError) {
-    return { ok: false, error: error.line > 0 ? `line ${error.line}: ${error.message}` : error.message, line: error.line };
+    return error.line > 0 ? importFailure('import.atLine', { line: String(error.line), detail: error.message }, error.line) : { ok: false, error: error.message, line: error.line };
   }
   if (error instanceof GltfError) return { ok: false, error: `${error.where}: ${error.message}`, line: error.line, where: error.where };
-  if (error instanceof RangeError && /call stack/i.test(error.message)) return { ok: false, error: 'the file is nested too deeply to read', line: 0 };
-  return { ok: false, error: `the file could not be read: ${String(error)}`, line: 0 };
+  if (error instanceof RangeError && /call stack/i.test(error.message)) return importFailure('import.tooDeep', {}, 0);
+  return importFailure('import.unreadable', { detail: String(error) }, 0);
 }
 
 /** One file of several given at once (a .gltf with its .bin): its name and bytes. */
@@ -365,23 +366,24 @@ const RESOURCE_FILE = /\.(bin|png|jpe?g|webp|ktx2|dds|gif)$/i;
  * (a .gltf's .bin), matched by name. Never throws.
  */
 export function readFiles(files: readonly NamedFile[]): ReadResult & { readonly name?: string } {
-  if (!Array.isArray(files) || files.length === 0) return { ok: false, error: 'no file was given', line: 0 };
+  if (!Array.isArray(files) || files.length === 0) return importFailure('import.noFile', {}, 0);
   const models = files.filter((f) => !RESOURCE_FILE.test(f.name));
   if (models.length !== 1) {
     return models.length === 0
-      ? { ok: false, error: `only buffers or images were given (${files.map((f) => f.name).join(', ')}); give the .gltf with them`, line: 0 }
-      : { ok: false, error: `${models.length} models were given (${models.map((f) => f.name).join(', ')}); give one at a time, with its .bin files`, line: 0 };
+      ? importFailure('import.onlyBuffers', { names: files.map((f) => f.name).join(', ') }, 0)
+      : importFailure('import.severalModels', { count: models.length, names: models.map((f) => f.name).join(', ') }, 0);
   }
   const resources = new Map(files.filter((f) => f !== models[0]).map((f) => [f.name, f.bytes] as const));
-  return { ...readTracks(models[0]!.bytes, resources), name: models[0]!.name };
+  const read = readTracks(models[0]!.bytes, resources);
+  return sameProblem(read, { ...read, name: models[0]!.name });
 }
 
 /** Reads every track of a file (text or bytes); a .gltf's buffers in other files come from `resources`. Never throws. */
 export function readTracks(data: string | Uint8Array, resources: GltfResources = new Map()): ReadResult {
   try {
-    if (typeof data !== 'string' && !(data instanceof Uint8Array)) return { ok: false, error: `expected text or bytes, got ${typeof data}`, line: 0 };
+    if (typeof data !== 'string' && !(data instanceof Uint8Array)) return importFailure('import.notData', { got: typeof data }, 0);
     const size = typeof data === 'string' ? data.length : data.byteLength;
-    if (size > MAX_IMPORT_BYTES) return { ok: false, error: `the file is ${size} bytes; at most ${MAX_IMPORT_BYTES} are read`, line: 0 };
+    if (size > MAX_IMPORT_BYTES) return importFailure('import.tooBig', { size: String(size), max: String(MAX_IMPORT_BYTES) }, 0);
     let text: string;
     if (typeof data === 'string') text = data;
     else if (data.length >= 4 && data[0] === 0x67 && data[1] === 0x6c && data[2] === 0x54 && data[3] === 0x46) return fromGltf(data, resources);
@@ -389,7 +391,7 @@ export function readTracks(data: string | Uint8Array, resources: GltfResources =
       try {
         text = new TextDecoder('utf-8', { fatal: true }).decode(data);
       } catch {
-        return { ok: false, error: 'the file is not UTF-8 text, nor a glb (which starts with “glTF”)', line: 0, where: 'byte 0' };
+        return importFailure('import.notText', {}, 0, 'byte 0');
       }
     }
     const start = text.slice(0, 200).replace(/^\uFEFF/, '').trimStart();
@@ -397,7 +399,7 @@ export function readTracks(data: string | Uint8Array, resources: GltfResources =
     if (looksLikeBvh(text)) {
       const motion = parseBvh(text);
       const tracks = bvhCandidates(motion);
-      if (!tracks.some((t) => !t.unusable)) return { ok: false, error: 'no joint of this BVH file has rotation channels', line: 1 };
+      if (!tracks.some((t) => !t.unusable)) return importFailure('import.bvhNoRotation', {}, 1);
       return { ok: true, file: { format: 'BVH', tracks, ignored: [], unused: bvhUnused(motion), notes: [] } };
     }
     const graph = looksLikeXml(text) ? parseX3dXml(text) : parseClassic(text);
@@ -409,7 +411,7 @@ export function readTracks(data: string | Uint8Array, resources: GltfResources =
       : animation.ignored;
     if (tracks.length === 0) {
       const lines = text.split('\n').length;
-      return { ok: false, error: `line ${lines}: expected an OrientationInterpolator or PositionInterpolator node, but found none`, line: lines };
+      return importFailure('import.noInterpolator', { line: String(lines) }, lines);
     }
     const unused = animation.tracks.filter((t) => t.kind === 'position').map((t) => `PositionInterpolator ${t.name ?? `on line ${t.line}`} (line ${t.line}): positions`);
     return { ok: true, file: { format: graph.encoding, tracks, ignored, unused, notes: animation.notes } };
@@ -421,7 +423,7 @@ export function readTracks(data: string | Uint8Array, resources: GltfResources =
 function fromGltf(data: string | Uint8Array, resources: GltfResources): ReadResult {
   const animations = readGltfAnimations(data, resources);
   if (animations.tracks.length === 0) {
-    return { ok: false, error: 'animations: this glTF has no channel that turns a node (rotation)', line: 0, where: 'animations' };
+    return importFailure('import.gltfNoRotation', {}, 0, 'animations');
   }
   return { ok: true, file: { format: 'glTF', tracks: gltfCandidates(animations.tracks), ignored: animations.ignored, unused: animations.unused, notes: [] } };
 }
@@ -490,7 +492,7 @@ function pick(file: ParsedFile, choice: number | string | undefined): number | s
 export function buildImport(file: ParsedFile, current: { order: EulerOrder; frame: EulerFrame }, options: ImportOptions = {}): ImportBuild {
   const tolerance = options.toleranceDeg ?? DEFAULT_TOLERANCE_DEG;
   if (typeof tolerance !== 'number' || !(tolerance >= MIN_TOLERANCE_DEG && tolerance <= MAX_TOLERANCE_DEG)) {
-    return { ok: false, error: `the tolerance must be between ${MIN_TOLERANCE_DEG}° and ${MAX_TOLERANCE_DEG}°, got ${String(tolerance)}`, line: 0 };
+    return importFailure('import.tolerance', { min: String(MIN_TOLERANCE_DEG), max: String(MAX_TOLERANCE_DEG), got: String(tolerance) }, 0);
   }
   const index = pick(file, options.track);
   if (typeof index === 'string') return { ok: false, error: index, line: 0 };
@@ -511,7 +513,7 @@ export function buildImport(file: ParsedFile, current: { order: EulerOrder; fram
   if (typeof cut === 'string') return { ok: false, error: `${at}${cut}`, line: track.line };
   const raw = cut;
   const n = raw.times.length;
-  if (n < MIN_KEYS) return { ok: false, error: `${at}the lab needs at least ${MIN_KEYS} keys, ${track.label} has ${n}`, line: track.line };
+  if (n < MIN_KEYS) return importFailure('import.tooFewKeys', { line: String(track.line), min: MIN_KEYS, track: track.label, count: String(n) }, track.line);
   const rawAngles = raw.euler!;
   const jumps = angleJumps(raw.times, rawAngles, order);
   const filter = options.eulerFilter === true;
@@ -532,11 +534,10 @@ export function buildImport(file: ParsedFile, current: { order: EulerOrder; fram
     const needed = toleranceForKeys(frames, order, frame, MAX_KEYS, toleranceRad) / DEG;
     const span = raw.times[n - 1]! - raw.times[0]!;
     const fits = Math.floor(((span * MAX_KEYS) / reduction.kept.length) * WINDOW_MARGIN * 10) / 10;
-    return {
-      ok: false,
-      error: `${at}within ${fmt(tolerance)}° this track needs ${reduction.kept.length} keys; the lab holds ${MAX_KEYS}. A tolerance of ${fmt(Math.ceil(needed * 100) / 100, 2)}° keeps it within ${MAX_KEYS}, or import a time window of about ${fmt(fits, 1)} s of its ${fmt(span)} s.`,
-      line: track.line,
-    };
+    return importFailure('import.tooManyKeys', {
+      line: String(track.line), tolerance: fmt(tolerance), count: String(reduction.kept.length), max: MAX_KEYS,
+      needed: fmt(Math.ceil(needed * 100) / 100, 2), fits: fmt(fits, 1), span: fmt(span),
+    }, track.line);
   }
   const kept = reduction.kept.map((i) => frames[i]!);
   const input: SceneInput = {

@@ -93,6 +93,17 @@ export function tEnglish(key: MessageKey, values?: MessageValues): string {
   return String(format.format(values as Record<string, string | number> | undefined));
 }
 
+/**
+ * Message values as the page's language writes them: a value the code wrote as JavaScript
+ * does ("1.5", "-0.25") takes the locale's decimal mark ("1,5" in Spanish); the rest is as given.
+ */
+export function localDecimals(values: MessageValues): Record<string, string | number> {
+  const comma = decimalMark() === ',';
+  return Object.fromEntries(
+    Object.entries(values).map(([name, value]) => [name, comma && typeof value === 'string' && /^-?\d+\.\d+(e[-+]?\d+)?$/.test(value) ? value.replace('.', ',') : value]),
+  );
+}
+
 const numberFormats = new Map<string, Intl.NumberFormat>();
 
 /** `value` with exactly `digits` decimals in the current locale, no grouping, a true minus “−”, never “−0”. */

@@ -2,7 +2,7 @@
 // in the API's English (the RangeError or TypeError thrown, a contract) and in the page's
 // language beside the control or in the link notice. The model throws `inputError(...)`; the
 // UI says `errorText(error)`. Both come from the same catalogue message (src/i18n).
-import { decimalMark, t, tEnglish, type MessageKey, type MessageValues } from '../i18n';
+import { localDecimals, t, tEnglish, type MessageKey, type MessageValues } from '../i18n';
 
 export interface InputProblem {
   readonly key: MessageKey;
@@ -45,11 +45,8 @@ function gotText(got: string | number): string | number {
 
 /** A problem in the page's language; values named `subject` and `got` are translated too. */
 export function problemText(problem: InputProblem): string {
-  const comma = decimalMark() === ',';
   // The model writes a value as JavaScript does ("1.5"); where the decimal mark is a comma, so is the value's.
-  const values: Record<string, string | number> = Object.fromEntries(
-    Object.entries(problem.values).map(([name, value]) => [name, comma && typeof value === 'string' && /^-?\d+\.\d+(e[-+]?\d+)?$/.test(value) ? value.replace('.', ',') : value]),
-  );
+  const values = localDecimals(problem.values);
   if (typeof values.subject === 'string') values.subject = subjectText(values.subject);
   if (values.got !== undefined) values.got = gotText(values.got);
   return t(problem.key, values);

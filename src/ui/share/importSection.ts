@@ -3,6 +3,8 @@
 // the Euler filter, and a report of what was read. Every import is one undo step through
 // commands.setScene; a failed import changes nothing and says why beside the text.
 import { button, el, setText } from '../../dom/el';
+import { t } from '../../i18n';
+import { importErrorText, importFailure, sameProblem } from '../../exchange/importProblem';
 import { describeImport } from '../../exchange/importReport';
 import type { ImportResult } from '../../exchange/importResult';
 import {
@@ -32,14 +34,14 @@ DEF OI OrientationInterpolator {
 const INDENT = '\u2003';
 
 /** A track as the picker lists it, indented by its depth in the file's hierarchy: why it cannot be used, or that it does not move. */
-function trackOptionText(t: TrackSource): string {
-  const label = INDENT.repeat(t.depth) + t.label;
-  if (t.unusable) return `${label} — ${t.unusable}`;
-  return t.still ? `${label} — does not move` : label;
+function trackOptionText(track: TrackSource): string {
+  const label = INDENT.repeat(track.depth) + track.label;
+  if (track.unusable) return t('import.unusable', { track: label, why: track.unusable });
+  return track.still ? t('import.still', { track: label }) : label;
 }
 
 function failed(r: { error: string; line: number; where?: string }): ImportResult {
-  return r.where === undefined ? { ok: false, error: r.error, line: r.line } : { ok: false, error: r.error, line: r.line, where: r.where };
+  return sameProblem(r, r.where === undefined ? { ok: false, error: r.error, line: r.line } : { ok: false, error: r.error, line: r.line, where: r.where });
 }
 
 /** The choices that re-import the last file (track, tolerance, filter) and the report of what it read. */
@@ -51,7 +53,7 @@ class ImportResultBox {
   readonly filter = el('input');
   /** Local rotation or world orientation (BVH joints, glTF nodes). */
   readonly space = el('select', 'share-space');
-  private readonly spaceLabel = el('label', 'share-inline', 'Rotation ');
+  private readonly spaceLabel = el('label', 'share-inline', `${t('import.rotation')} `);
   private readonly report = el('ul', 'share-report');
   /** Set by the section: a window was chosen (null: the whole clip). */
   onWindow: (chosen: TimeWindow | null) => void = () => {};
@@ -59,10 +61,10 @@ class ImportResultBox {
 
   constructor() {
     this.element.hidden = true;
-    const trackLabel = el('label', 'share-label', 'Track');
+    const trackLabel = el('label', 'share-label', t('import.track'));
     this.track.id = 'share-import-track';
     trackLabel.htmlFor = this.track.id;
-    const toleranceLabel = el('label', 'share-inline', 'Reduction tolerance (°) ');
+    const toleranceLabel = el('label', 'share-inline', `${t('import.toleranceLabel')} `);
     Object.assign(this.tolerance, { type: 'number', min: String(MIN_TOLERANCE_DEG), max: String(MAX_TOLERANCE_DEG), step: '0.1' });
     this.tolerance.value = String(DEFAULT_TOLERANCE_DEG);
     this.tolerance.id = 'share-import-tolerance';
@@ -74,10 +76,10 @@ class ImportResultBox {
     const filterLabel = el('label', 'share-inline');
     this.filter.type = 'checkbox';
     this.filter.id = 'share-import-filter';
-    filterLabel.append(this.filter, document.createTextNode(' Euler filter: make the angle curves continuous'));
+    filterLabel.append(this.filter, document.createTextNode(` ${t('import.filter')}`));
     const options = el('div', 'share-row share-options');
     options.append(toleranceLabel, filterLabel, this.spaceChoice());
-    const reportTitle = el('h4', 'share-report-title', 'What was read');
+    const reportTitle = el('h4', 'share-report-title', t('import.reportTitle'));
     reportTitle.id = 'share-import-report-title';
     this.report.setAttribute('aria-labelledby', reportTitle.id);
     this.element.append(trackLabel, this.track, options, this.toleranceError, this.timeWindow.element, reportTitle, this.report);
@@ -87,7 +89,7 @@ class ImportResultBox {
   private spaceChoice(): HTMLElement {
     this.space.id = 'share-import-space';
     this.spaceLabel.htmlFor = this.space.id;
-    for (const [value, text] of [['local', 'local: relative to its parent'], ['world', 'world: the parent chain composed']] as const) {
+    for (const [value, text] of [['local', t('import.space', { space: 'local' })], ['world', t('import.space', { space: 'world' })]] as const) {
       const option = el('option', undefined, text);
       option.value = value;
       this.space.append(option);
@@ -169,7 +171,7 @@ class ImportResultBox {
 }
 
 export class ImportSection {
-  readonly element = section('Import', 'share-import-title');
+  readonly element = section(t('import.title'), 'share-import-title');
   private readonly area = el('textarea', 'share-text');
   private readonly error = el('p', 'field-error');
   private readonly result = new ImportResultBox();
@@ -182,9 +184,9 @@ export class ImportSection {
     const help = el(
       'p',
       'share-help',
-      'VRML97 and X3D worlds (classic or XML), glTF animations (.gltf, .glb) and BVH motion capture. A key is timed by the TimeSensor routed into its interpolator (1 s without one); long tracks are reduced to the fewest keys within the tolerance. A failed import changes nothing.',
+      t('import.help'),
     );
-    const label = el('label', 'share-label', 'Interpolator text, world, glTF JSON or BVH');
+    const label = el('label', 'share-label', t('import.textLabel'));
     this.area.id = 'share-import-text';
     this.area.rows = 7;
     this.area.spellcheck = false;
@@ -194,8 +196,8 @@ export class ImportSection {
     this.area.setAttribute('aria-describedby', this.error.id);
     const row = el('div', 'share-row');
     row.append(
-      button('Import', () => this.run(this.area.value)),
-      button("Paste the lecture's example", () => {
+      button(t('import.run'), () => this.run(this.area.value)),
+      button(t('import.example'), () => {
         this.area.value = LECTURE_EXAMPLE;
         this.area.focus();
       }),
@@ -210,7 +212,7 @@ export class ImportSection {
     input.type = 'file';
     input.multiple = true;
     input.accept = '.wrl,.x3dv,.x3d,.gltf,.glb,.bin,.bvh,.txt,model/vrml,model/x3d+vrml,model/x3d+xml,model/gltf+json,model/gltf-binary,application/octet-stream,text/plain';
-    label.append(document.createTextNode('Import from a file (or several at once: a .gltf with its .bin files) '), input);
+    label.append(document.createTextNode(`${t('import.fileLabel')} `), input);
     input.addEventListener('change', () => {
       const files = [...(input.files ?? [])];
       input.value = '';
@@ -237,7 +239,7 @@ export class ImportSection {
     const big = files.find((f) => f.size > MAX_IMPORT_BYTES);
     if (big) {
       this.forgetFile();
-      this.showError(`${big.name} is ${big.size} bytes; at most ${MAX_IMPORT_BYTES} are read, so it was not opened.`);
+      this.showError(t('import.fileTooBig', { name: big.name, size: String(big.size), max: String(MAX_IMPORT_BYTES) }));
       return;
     }
     const named: NamedFile[] = await Promise.all(files.map(async (f) => ({ name: f.name, bytes: new Uint8Array(await f.arrayBuffer()) })));
@@ -253,7 +255,7 @@ export class ImportSection {
     track.addEventListener('change', () => this.reapply({ track: Number(track.value) }));
     tolerance.addEventListener('change', () => {
       const value = this.result.toleranceValue();
-      if (value === null) this.result.setToleranceError(`The tolerance is a number of degrees from ${MIN_TOLERANCE_DEG} to ${MAX_TOLERANCE_DEG}.`);
+      if (value === null) this.result.setToleranceError(t('import.toleranceRange', { min: String(MIN_TOLERANCE_DEG), max: String(MAX_TOLERANCE_DEG) }));
       else this.reapply({ toleranceDeg: value });
     });
     filter.addEventListener('change', () => this.reapply({ eulerFilter: filter.checked }));
@@ -313,7 +315,7 @@ export class ImportSection {
     } catch (error) {
       const message = error instanceof Error ? error.message : String(error);
       const line = file.tracks[built.report.track]?.line ?? 0;
-      return { ok: false, error: line > 0 ? `line ${line}: ${message}` : message, line };
+      return line > 0 ? importFailure('import.atLine', { line: String(line), detail: message }, line) : { ok: false, error: message, line };
     }
     this.parsed = file;
     this.choice = { ...options, track: built.report.track };
@@ -323,8 +325,8 @@ export class ImportSection {
   }
 
   private finish(outcome: ImportResult): void {
-    this.showError(outcome.ok ? '' : outcome.error);
-    if (!outcome.ok) this.commands.notify(`Import failed: ${outcome.error}`);
+    this.showError(outcome.ok ? '' : importErrorText(outcome));
+    if (!outcome.ok) this.commands.notify(t('import.failed', { error: importErrorText(outcome) }));
   }
 
   private run(data: string | Uint8Array): void {
@@ -335,10 +337,10 @@ export class ImportSection {
   private reapply(options: ImportOptions): void {
     if (!this.parsed) return;
     const outcome = this.apply(this.parsed, { ...this.choice, ...options });
-    this.result.setToleranceError(outcome.ok ? '' : outcome.error);
+    this.result.setToleranceError(outcome.ok ? '' : importErrorText(outcome));
     if (outcome.ok) this.showError('');
     else {
-      this.commands.notify(`Import failed: ${outcome.error}`);
+      this.commands.notify(t('import.failed', { error: importErrorText(outcome) }));
       if (this.lastReport) this.result.sync(this.lastReport);
     }
   }

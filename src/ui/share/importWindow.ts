@@ -2,11 +2,14 @@
 // tolerance): from and to in seconds, over a strip of the whole clip with the window marked.
 import { button, el, setText } from '../../dom/el';
 import type { TimeWindow } from '../../exchange/trackImport';
+import { decimalMark, t } from '../../i18n';
 
 /** Digits the window's fields show: milliseconds are finer than any capture's frame. */
 const DIGITS = 3;
 
 const fmt = (t: number) => String(+t.toFixed(DIGITS));
+/** For the words (the fields keep JavaScript's digits, as number inputs do): the locale's decimal mark. */
+const said = (t: number) => (decimalMark() === ',' ? fmt(t).replace('.', ',') : fmt(t));
 
 export class ImportWindow {
   readonly element = el('fieldset', 'share-window');
@@ -19,9 +22,9 @@ export class ImportWindow {
 
   /** `onChange` hears the window chosen (null: the whole clip). */
   constructor(private readonly onChange: (chosen: TimeWindow | null) => void) {
-    const legend = el('legend', 'share-label', 'Time window (s)');
-    const fromLabel = el('label', 'share-inline', 'Window start ');
-    const toLabel = el('label', 'share-inline', 'Window end ');
+    const legend = el('legend', 'share-label', t('import.window.legend'));
+    const fromLabel = el('label', 'share-inline', `${t('import.window.start')} `);
+    const toLabel = el('label', 'share-inline', `${t('import.window.end')} `);
     for (const [input, id, label] of [[this.from, 'share-window-from', fromLabel], [this.to, 'share-window-to', toLabel]] as const) {
       Object.assign(input, { type: 'number', step: 'any', id });
       input.setAttribute('aria-describedby', 'share-window-error');
@@ -33,7 +36,7 @@ export class ImportWindow {
     this.error.setAttribute('aria-live', 'polite');
     this.strip.setAttribute('role', 'img');
     this.strip.append(this.span);
-    const whole = button('Whole clip', () => {
+    const whole = button(t('import.window.whole'), () => {
       this.set(null);
       this.onChange(null);
     });
@@ -61,8 +64,9 @@ export class ImportWindow {
     const width = length > 0 ? ((w.end - w.start) / length) * 100 : 100;
     this.span.style.left = `${Math.max(0, Math.min(100, left))}%`;
     this.span.style.width = `${Math.max(0.5, Math.min(100, width))}%`;
-    const said = window ? `the window ${fmt(w.start)}–${fmt(w.end)} s` : 'all';
-    this.strip.setAttribute('aria-label', `Clip ${fmt(this.clip.start)}–${fmt(this.clip.end)} s: ${said} imported`);
+    this.strip.setAttribute('aria-label', t('import.window.strip', {
+      start: said(this.clip.start), end: said(this.clip.end), window: window ? 'part' : 'all', from: said(w.start), to: said(w.end),
+    }));
     this.setError('');
   }
 
@@ -75,7 +79,7 @@ export class ImportWindow {
     const start = Number(this.from.value);
     const end = Number(this.to.value);
     if (this.from.value.trim() === '' || this.to.value.trim() === '' || !Number.isFinite(start) || !Number.isFinite(end) || !(start < end)) {
-      this.setError(`The time window runs from a start to a later end, in seconds within ${fmt(this.clip.start)}–${fmt(this.clip.end)}.`);
+      this.setError(t('import.window.error', { start: said(this.clip.start), end: said(this.clip.end) }));
       return;
     }
     this.setError('');
