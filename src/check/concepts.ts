@@ -1,5 +1,7 @@
 // The concept check: the lecture's ideas an item may test, and the known
-// misconceptions its wrong options stand for. Pure data: no DOM, no storage.
+// misconceptions its wrong options stand for. Pure data: no DOM, no storage. The titles are
+// in the page's language; the misconceptions are the teacher's notes, in English.
+import { t } from '../i18n';
 
 export const CONCEPT_IDS = [
   'euler-order', 'frames', 'lock', 'double-cover', 'rotation-direction',
@@ -15,16 +17,16 @@ export interface Concept {
 }
 
 export const CONCEPTS: readonly Concept[] = Object.freeze([
-  { id: 'euler-order', title: 'Rotations do not commute; Euler order matters', lessons: ['euler-order', 'composition'] },
-  { id: 'frames', title: 'Intrinsic against extrinsic', lessons: ['euler-order'] },
-  { id: 'lock', title: 'Gimbal lock, in every order', lessons: ['gimbal-lock', 'lock-everywhere'] },
-  { id: 'double-cover', title: 'q and −q; a full turn gives −q', lessons: ['double-cover', 'sphere'] },
-  { id: 'rotation-direction', title: 'q v q̄ against q̄ v q; composition order', lessons: ['quaternion-rotation', 'composition'] },
-  { id: 'half-angle', title: 'The half angle', lessons: ['axis-angle', 'quaternion-rotation'] },
-  { id: 'quat-matrix', title: 'Quaternion ↔ matrix', lessons: ['quaternion-matrix'] },
-  { id: 'interpolation-path', title: 'SLERP against Euler interpolation and NLERP', lessons: ['slerp-vs-euler', 'nlerp', 'sphere'] },
-  { id: 'smoothness', title: 'Smoothness across keys: SLERP and SQUAD', lessons: ['several-keys'] },
-  { id: 'vrml-keys', title: 'VRML keys as fractions of a cycle', lessons: ['tweening'] },
+  { id: 'euler-order', title: t('concept.euler-order'), lessons: ['euler-order', 'composition'] },
+  { id: 'frames', title: t('concept.frames'), lessons: ['euler-order'] },
+  { id: 'lock', title: t('concept.lock'), lessons: ['gimbal-lock', 'lock-everywhere'] },
+  { id: 'double-cover', title: t('concept.double-cover'), lessons: ['double-cover', 'sphere'] },
+  { id: 'rotation-direction', title: t('concept.rotation-direction'), lessons: ['quaternion-rotation', 'composition'] },
+  { id: 'half-angle', title: t('concept.half-angle'), lessons: ['axis-angle', 'quaternion-rotation'] },
+  { id: 'quat-matrix', title: t('concept.quat-matrix'), lessons: ['quaternion-matrix'] },
+  { id: 'interpolation-path', title: t('concept.interpolation-path'), lessons: ['slerp-vs-euler', 'nlerp', 'sphere'] },
+  { id: 'smoothness', title: t('concept.smoothness'), lessons: ['several-keys'] },
+  { id: 'vrml-keys', title: t('concept.vrml-keys'), lessons: ['tweening'] },
 ]);
 
 export function conceptById(id: ConceptId): Concept {

@@ -1,16 +1,17 @@
 // Before/after bars per concept, as a table (a caption, a row per concept, the numbers as
 // text) with the bars drawn beside the numbers and hidden from screen readers.
+import { formatDecimal, t } from '../../i18n';
 import { el, tableShell } from '../../dom/el';
 import { CONCEPTS, type ConceptId } from '../../check/concepts';
 
 /** A fraction as a whole percentage, or a dash when that check was not taken. */
-export const percentText = (v: number | null): string => (v === null ? '—' : `${Math.round(v * 100)} %`);
+export const percentText = (v: number | null): string => (v === null ? '—' : t('checkResults.percent', { value: String(Math.round(v * 100)) }));
 
 /** The normalised gain in words: g with two decimals, or why there is none. */
 export function gainText(pre: number | null, post: number | null, gain: number | null): string {
-  if (pre === null || post === null) return 'The gain needs both the before-check and the after-check.';
-  if (gain === null) return 'The before-check was already 100 %, so there was no room to gain (g is undefined).';
-  return `Normalised gain g = (after − before) / (100 % − before) = ${gain.toFixed(2)}.`;
+  if (pre === null || post === null) return t('checkResults.gainMissing');
+  if (gain === null) return t('checkResults.gainFull');
+  return t('checkResults.gain', { gain: formatDecimal(gain, 2) });
 }
 
 function barCell(value: number | null, kind: 'pre' | 'post'): HTMLTableCellElement {
@@ -25,7 +26,7 @@ function barCell(value: number | null, kind: 'pre' | 'post'): HTMLTableCellEleme
 }
 
 export function conceptBars(caption: string, perConcept: Readonly<Record<ConceptId, { pre: number | null; post: number | null }>>): HTMLTableElement {
-  const { element: table, body } = tableShell(caption, ['Concept', 'Before', 'After'], 'check-bars');
+  const { element: table, body } = tableShell(caption, [t('checkResults.columns', { column: 'concept' }), t('checkResults.columns', { column: 'before' }), t('checkResults.columns', { column: 'after' })], 'check-bars');
   for (const concept of CONCEPTS) {
     const row = el('tr');
     const th = el('th', undefined, concept.title);

@@ -2,6 +2,7 @@
 // pasted, merged into per-concept before/after bars for the class, the items most often
 // missed, and a CSV export. Everything stays in this page; nothing is sent anywhere. A file
 // that is not a valid record is named beside the control, with the reason, and adds nothing.
+import { formatDecimal, t } from '../../i18n';
 import { button, el, setText } from '../../dom/el';
 import { conceptById } from '../../check/concepts';
 import { ITEMS, type Form } from '../../check/items';
@@ -30,11 +31,11 @@ function readBatch(entries: readonly Entry[], known: Set<string>, room: number):
   const batch: Batch = { added: [], problems: [] };
   for (const { label, text, error } of entries) {
     const parsed = error === undefined ? parseRecordOrCode(text) : { ok: false as const, error };
-    if (!parsed.ok) batch.problems.push(`${label}: ${parsed.error}.`);
-    else if (batch.added.length >= room) batch.problems.push(`${label}: the class view holds at most ${MAX_RECORDS} results.`);
+    if (!parsed.ok) batch.problems.push(t('checkClass.problem', { label, problem: parsed.error }));
+    else if (batch.added.length >= room) batch.problems.push(t('checkClass.full', { label, max: MAX_RECORDS }));
     else {
       const key = recordJson(parsed.value);
-      if (known.has(key)) batch.problems.push(`${label}: already in the class view.`);
+      if (known.has(key)) batch.problems.push(t('checkClass.already', { label }));
       else {
         known.add(key);
         batch.added.push(parsed.value);
@@ -45,8 +46,8 @@ function readBatch(entries: readonly Entry[], known: Set<string>, room: number):
 }
 
 async function fileEntry(file: File): Promise<Entry> {
-  const label = file.name.slice(0, 60) || 'a file';
-  if (file.size > MAX_RECORD_CHARS) return { label, text: '', error: `${file.size} bytes is too large for a result file (at most ${MAX_RECORD_CHARS})` };
+  const label = file.name.slice(0, 60) || t('checkClass.aFile');
+  if (file.size > MAX_RECORD_CHARS) return { label, text: '', error: t('checkClass.tooLarge', { size: String(file.size), max: String(MAX_RECORD_CHARS) }) };
   try {
     return { label, text: await file.text() };
   } catch {
@@ -58,21 +59,21 @@ async function fileEntry(file: File): Promise<Entry> {
 function classSummary(records: readonly ResultRecord[]): HTMLElement {
   const box = el('div', 'check-class-summary');
   if (records.length === 0) {
-    box.append(el('p', 'field-notice', 'No results yet: add students’ result files or codes above.'));
+    box.append(el('p', 'field-notice', t('checkClass.empty')));
     return box;
   }
   const c = summariseClass(records);
-  const gain = c.gain === null ? 'no class gain (it needs students who took both checks, and a before-mean under 100 %)' : `class gain ⟨g⟩ = ${c.gain.toFixed(2)} over ${c.matched} matched`;
+  const gain = c.gain === null ? t('checkClass.noGain') : t('checkClass.gain', { gain: formatDecimal(c.gain, 2), matched: c.matched });
   box.append(
-    el('p', 'check-score', `${c.students} student${c.students === 1 ? '' : 's'}, ${c.matched} with both checks. Before: ${percentText(c.pre)} · After: ${percentText(c.post)} · ${gain}.`),
-    conceptBars('The class per concept (mean)', c.perConcept),
+    el('p', 'check-score', t('checkClass.summary', { students: c.students, matched: c.matched, before: percentText(c.pre), after: percentText(c.post), gain })),
+    conceptBars(t('checkClass.perConcept'), c.perConcept),
   );
-  const heading = el('h4', undefined, 'Items most often missed');
+  const heading = el('h4', undefined, t('checkClass.missedTitle'));
   const list = el('ol', 'check-missed');
   for (const m of c.missed.slice(0, MISSED_SHOWN)) {
     const item = ITEMS[m.id[0] as Form].find((i) => i.id === m.id)!;
     const entry = el('li');
-    entry.append(el('strong', undefined, `${m.id} (${conceptById(m.concept).title}): missed ${m.missed} of ${m.taken}. `), document.createTextNode(item.prompt));
+    entry.append(el('strong', undefined, `${t('checkClass.missed', { id: m.id, concept: conceptById(m.concept).title, missed: m.missed, taken: m.taken })} `), document.createTextNode(item.prompt));
     list.append(entry);
   }
   box.append(heading, list);
@@ -81,7 +82,7 @@ function classSummary(records: readonly ResultRecord[]): HTMLElement {
 
 function dropZone(onFiles: (files: File[]) => void, describedBy: string): HTMLElement {
   const zone = el('div', 'check-drop');
-  const label = el('label', 'check-label', 'Result files (pick many, or drop them here)');
+  const label = el('label', 'check-label', t('checkClass.files'));
   const input = el('input');
   input.type = 'file';
   input.multiple = true;
@@ -112,14 +113,14 @@ function dropZone(onFiles: (files: File[]) => void, describedBy: string): HTMLEl
 /** The pasted-codes field and its button. */
 function codeField(onCodes: (text: string) => void, describedBy: string): HTMLElement {
   const wrap = el('div', 'check-codes');
-  const label = el('label', 'check-label', 'Or paste result codes, one per line');
+  const label = el('label', 'check-label', t('checkClass.codes'));
   const area = el('textarea', 'check-codes-text');
   area.id = 'check-class-codes';
   area.rows = 3;
   area.spellcheck = false;
   area.setAttribute('aria-describedby', describedBy);
   label.htmlFor = area.id;
-  const add = button('Add codes', () => {
+  const add = button(t('checkClass.add'), () => {
     onCodes(area.value);
     area.value = '';
   });
@@ -131,8 +132,8 @@ export function classView(): ClassView {
   const records: ResultRecord[] = [];
   const known = new Set<string>();
   const element = el('details', 'check-class');
-  element.append(el('summary', undefined, 'Class view (for teachers)'));
-  const help = el('p', 'field-notice', 'Merge your students’ results. Files are read in this browser only; nothing is uploaded.');
+  element.append(el('summary', undefined, t('checkClass.title')));
+  const help = el('p', 'field-notice', t('checkClass.help'));
   const message = el('p', 'field-error');
   message.id = 'check-class-message';
   message.setAttribute('aria-live', 'polite');
@@ -141,17 +142,17 @@ export function classView(): ClassView {
   const take = (entries: Entry[]) => {
     const batch = readBatch(entries, known, MAX_RECORDS - records.length);
     records.push(...batch.added);
-    const added = batch.added.length ? `Added ${batch.added.length} result${batch.added.length === 1 ? '' : 's'}. ` : '';
-    setText(message, batch.problems.length ? `${added}Not added — ${batch.problems.join(' ')}` : '');
+    const added = batch.added.length ? `${t('checkClass.added', { count: batch.added.length })} ` : '';
+    setText(message, batch.problems.length ? t('checkClass.notAdded', { added, problems: batch.problems.join(' ') }) : '');
     render();
   };
   const addFiles = async (files: readonly File[]) => take(await Promise.all(files.map(fileEntry)));
   const onCodes = (text: string) =>
-    take(text.split(/\r?\n/).map((line) => line.trim()).filter(Boolean).map((code, i) => ({ label: `code ${i + 1}`, text: code })));
+    take(text.split(/\r?\n/).map((line) => line.trim()).filter(Boolean).map((code, i) => ({ label: t('checkClass.codeLabel', { n: i + 1 }), text: code })));
   const row = el('div', 'check-row');
   row.append(
-    button('Download class CSV', () => download('gimbal-lab-class.csv', 'text/csv', classCsv(records))),
-    button('Clear the class view', () => {
+    button(t('checkClass.csv'), () => download('gimbal-lab-class.csv', 'text/csv', classCsv(records))),
+    button(t('checkClass.clear'), () => {
       records.length = 0;
       known.clear();
       setText(message, '');

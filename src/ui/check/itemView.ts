@@ -2,6 +2,7 @@
 // group (so the group and each option have accessible names), its picture or code, and the
 // options in this attempt's shuffled order. Nothing here says which option is right: the
 // elements carry option ids only, and no verdict is shown until the check is finished.
+import { t } from '../../i18n';
 import { el } from '../../dom/el';
 import type { CheckItem, CheckOption } from '../../check/items';
 import { drawPicture } from './pictures';
@@ -38,7 +39,7 @@ export function itemView(
   onChoose: (id: string) => void,
 ): ItemView {
   const element = el('div', 'check-item');
-  const heading = el('h3', 'check-item-heading', `Item ${position.index + 1} of ${position.total}`);
+  const heading = el('h3', 'check-item-heading', t('checkItem.heading', { n: position.index + 1, total: position.total }));
   heading.tabIndex = -1;
   const fieldset = el('fieldset', 'check-fieldset');
   const legend = el('legend', 'check-prompt', item.prompt);

@@ -1,5 +1,6 @@
 // The concept check's small diagrams, drawn as inline SVG with DOM APIs (no markup strings).
 // Each is a labelled image (role="img" with the item's alt text); none shows an answer.
+import { formatNumber, t } from '../../i18n';
 import { svg } from '../../dom/el';
 import type { Picture } from '../../check/items';
 
@@ -45,9 +46,9 @@ function gimbal(order: string, middleDeg: number, alt: string): SVGSVGElement {
     svg('ellipse', { cx, cy, rx: 54, ry: 54, class: 'check-picture-ring' }),
     svg('ellipse', { cx, cy, rx: 42, ry: Math.max(4, 42 * tilt), class: 'check-picture-ring is-middle' }),
     svg('ellipse', { cx, cy, rx: 30, ry: 30, class: 'check-picture-ring' }),
-    text(6, 30, `outer ring: ${order[0]}`, 'start'),
-    text(6, 64, `middle ring: ${order[1]} at ${`${middleDeg}°`.replace('-', '−')}`, 'start'),
-    text(6, 98, `inner ring: ${order[2]}`, 'start'),
+    text(6, 30, t('checkItem.ring', { ring: '0', axis: order[0]! }), 'start'),
+    text(6, 64, t('checkItem.ring', { ring: '1', axis: order[1]!, angle: `${formatNumber(middleDeg)}°` }), 'start'),
+    text(6, 98, t('checkItem.ring', { ring: '2', axis: order[2]! }), 'start'),
   );
   return root;
 }

@@ -1,8 +1,9 @@
 // The concept check's items: two parallel forms over the same concepts, every key checked
 // against src/math where one can be computed, every wrong option a tagged misconception.
-import { describe, expect, it } from 'vitest';
+import { afterEach, describe, expect, it } from 'vitest';
+import { setLocale } from '../../../src/i18n';
 import { CONCEPTS, CONCEPT_IDS, MISCONCEPTIONS } from '../../../src/check/concepts';
-import { FORMS, ITEMS, ITEM_COUNT, shuffledOptions, type CheckItem } from '../../../src/check/items';
+import { buildItems, FORMS, ITEMS, ITEM_COUNT, shuffledOptions, type CheckItem } from '../../../src/check/items';
 import { lessonById } from '../../../src/lessons/catalogue';
 import { seededRandom } from '../../../src/lessons/random';
 
@@ -93,5 +94,31 @@ describe('the concept check items', () => {
     const order = (seed: number) => ITEMS.B.map((item) => shuffledOptions(item, seededRandom(seed)).map((o) => o.id).join());
     expect(order(7)).toEqual(order(7));
     expect(order(7)).not.toEqual(order(8));
+  });
+});
+
+describe('the items in Spanish', () => {
+  afterEach(() => setLocale('en'));
+
+  it('are the same items with the same math, in other words', () => {
+    setLocale('es');
+    const es = buildItems();
+    for (const form of FORMS) {
+      es[form].forEach((item, slot) => {
+        const en = ITEMS[form][slot]!;
+        expect(item.key, item.id).toBe(en.key);
+        expect(item.options.map((o) => [o.id, o.misconception]), item.id).toEqual(en.options.map((o) => [o.id, o.misconception]));
+        expect(item.verify?.(), item.id).toBe(en.verify?.());
+        expect(item.prompt, item.id).not.toBe(en.prompt);
+        expect(item.explanation, item.id).not.toBe(en.explanation);
+        expect(new Set(item.options.map((o) => o.text)).size, item.id).toBe(item.options.length);
+      });
+    }
+    const all = FORMS.flatMap((f) => es[f]).map((i) => `${i.prompt} ${i.options.map((o) => o.text).join(' ')} ${i.explanation}`).join(' ');
+    for (const term of ['cuaternión', 'bloqueo de cardán', 'interpolación esférica', 'anillos']) expect(all).toContain(term);
+    // Numbers in the prose take the decimal comma; the VRML file keeps its own syntax.
+    const vrml = es.A[15]!;
+    expect(vrml.prompt).toContain('[0; 0,25; 1]');
+    expect(vrml.code).toContain('key [ 0, 0.25, 1 ]');
   });
 });
