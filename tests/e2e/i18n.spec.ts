@@ -232,3 +232,65 @@ for (const locale of ['es', 'en-XA'] as const) {
     }
   });
 }
+
+test.describe('Spanish beyond the chrome: views in words, errors and the concept check', () => {
+  test.use({ locale: 'es-ES' });
+
+  test('a view description, a refused key time, a failed import and a concept-check item and its result, all in Spanish', async ({ app, page }) => {
+    test.setTimeout(180_000);
+    await app.open();
+    await expect(page.locator('html')).toHaveAttribute('lang', 'es');
+    await page.evaluate(() =>
+      window.gimbalLab.setScene({ order: 'XYZ', frame: 'intrinsic', keyframes: [{ time: 0, euler: [0, 0, 0] }, { time: 2, euler: [90, 60, 0] }, { time: 4, euler: [-30, 10, 170] }], time: 3 }),
+    );
+
+    // The views in words: the live description and the full one on demand, numbers with a decimal comma.
+    const sphere = page.getByTestId('view-sphere');
+    await expect(sphere.locator('.view-live')).toHaveText(/^S³: 3 claves; de clave a clave el cuerpo gira .*El cabezal está entre K2 y K3, al 50 % del tramo \(3,00 s\).*Ángulos de Euler 1,\d\d×; SLERP 1,00×\.$/);
+    await expect(page.getByTestId('view-gimbal').locator('.view-live')).toHaveText(/^Cardán, XYZ intrínseco: a -?\d+,\d°; b \d+,\d°; c -?\d+,\d°\. /);
+    await page.getByRole('button', { name: 'Describir con palabras la vista de S³' }).click();
+    const words = page.getByRole('region', { name: 'La vista de S³ en palabras', exact: true });
+    await expect(words).toContainText('La vista S³ proyecta los cuaterniones unitarios estereográficamente desde −1');
+    await expect(words).toContainText(/Ángulos de Euler \(naranja\) gira \d+°, un rodeo de 1,\d\d× el camino más corto/);
+
+    // A key time that breaks the order is refused beside the field, in Spanish, and changes nothing.
+    const before = await app.state();
+    await page.getByRole('tab', { name: 'Claves' }).click();
+    await page.getByRole('listbox').getByRole('option').nth(1).click();
+    const time = page.getByLabel('Tiempo de K2');
+    await time.fill('5');
+    await time.press('Enter');
+    await expect(time).toHaveAttribute('aria-invalid', 'true');
+    await expect(time).toHaveAccessibleDescription(/K2 debe ir antes de K3 \(4 s\): los tiempos de los fotogramas clave deben crecer estrictamente/);
+    expect((await app.state()).keyframes).toEqual(before.keyframes);
+
+    // An import that finds nothing to animate: the English result for the API, Spanish beside the text.
+    await page.getByRole('tab', { name: 'Compartir' }).click();
+    const share = page.getByRole('tabpanel', { name: 'Compartir' });
+    const world = '#VRML V2.0 utf8\nTransform { children [] }\n';
+    expect(await page.evaluate((text) => window.gimbalLab.importText(text), world)).toMatchObject({ ok: false, error: expect.stringMatching(/^line \d+: expected an OrientationInterpolator/) });
+    await share.getByLabel('Texto de interpoladores, mundo, JSON de glTF o BVH').fill(world);
+    await share.getByRole('button', { name: 'Importar', exact: true }).click();
+    await expect(share.locator('#share-import-error')).toHaveText(/^línea \d+: se esperaba un nodo OrientationInterpolator o PositionInterpolator, pero no hay ninguno$/);
+    expect((await app.state()).keyframes).toEqual(before.keyframes);
+
+    // The concept check: an item in Spanish, answered, then its verdict and explanation.
+    await page.getByRole('tab', { name: 'Prueba' }).click();
+    const panel = page.locator('#panel-check');
+    await panel.getByRole('button', { name: 'Saltar la prueba inicial' }).click();
+    await panel.getByRole('button', { name: 'Hacer la prueba final' }).click();
+    await expect(panel.getByRole('heading', { name: 'Pregunta 1 de 16' })).toBeVisible();
+    const group = panel.getByRole('group', { name: /^La caja 1 se gira \d+° en torno al eje [XYZ] del mundo/ });
+    await expect(group).toBeVisible();
+    await group.getByRole('radio', { name: 'En orientaciones distintas.', exact: true }).check();
+    await panel.getByRole('button', { name: 'Terminar la prueba' }).click();
+    const results = panel.getByRole('region', { name: 'Sus resultados' });
+    await expect(results.getByText('Prueba inicial: — · Prueba final: 6 %')).toBeVisible();
+    await expect(results.getByRole('table', { name: 'Su resultado por concepto' }).getByRole('row', { name: /Las rotaciones no conmutan/ })).toBeVisible();
+    await results.getByText('Prueba final, pregunta a pregunta, con explicaciones').click();
+    await expect(results.getByText('Correcta. Su respuesta: En orientaciones distintas.')).toBeVisible();
+    await expect(results.getByText(/^Las rotaciones en torno a ejes distintos no conmutan/)).toBeVisible();
+    await expect(results.getByText('Incorrecta. Su respuesta: sin respuesta').first()).toBeVisible();
+    expect(await app.axe(['#panel-check'])).toEqual([]);
+  });
+});
