@@ -3,6 +3,7 @@
 // a checksum). Both come back as untrusted input, so parsing is strict: bounded sizes, known
 // fields only, answers that are option ids of the item, a name of plain characters (no markup
 // survives). Parsers never throw. Pure.
+import { t } from '../i18n';
 import { ITEMS, ITEM_COUNT, FORMS, type Form } from './items';
 import type { Attempt, ResultRecord } from './scoring';
 
@@ -26,33 +27,33 @@ const isObject = (v: unknown): v is Record<string, unknown> => typeof v === 'obj
 /** Refuses fields other than `allowed` (a record with extra fields was not written by us). */
 function onlyFields(value: Record<string, unknown>, allowed: readonly string[], what: string): string | null {
   const extra = Object.keys(value).find((k) => !allowed.includes(k));
-  return extra === undefined ? null : `${what} has an unknown field "${extra.slice(0, 20)}"`;
+  return extra === undefined ? null : t('record.unknownField', { what, field: extra.slice(0, 20) });
 }
 
 export function parseName(value: unknown): Parsed<string> {
   if (value === undefined) return { ok: true, value: '' };
-  if (typeof value !== 'string') return fail('the name must be text');
+  if (typeof value !== 'string') return fail(t('record.nameText'));
   const name = value.trim();
-  if (name.length > MAX_NAME_CHARS) return fail(`the name is longer than ${MAX_NAME_CHARS} characters`);
-  if (!NAME.test(name)) return fail('the name may hold only letters, digits, spaces and . , \' _ -');
+  if (name.length > MAX_NAME_CHARS) return fail(t('record.nameLong', { max: MAX_NAME_CHARS }));
+  if (!NAME.test(name)) return fail(t('record.nameChars'));
   return { ok: true, value: name };
 }
 
 export function parseAttempt(value: unknown, what: string): Parsed<Attempt | null> {
   if (value === null || value === undefined) return { ok: true, value: null };
-  if (!isObject(value)) return fail(`${what} must be an object`);
+  if (!isObject(value)) return fail(t('record.attemptObject', { what }));
   const extra = onlyFields(value, ['form', 'answers'], what);
   if (extra) return fail(extra);
   const form = value.form;
-  if (form !== 'A' && form !== 'B') return fail(`${what}.form must be "A" or "B"`);
+  if (form !== 'A' && form !== 'B') return fail(t('record.form', { what }));
   const answers = value.answers;
-  if (!Array.isArray(answers) || answers.length !== ITEM_COUNT) return fail(`${what}.answers must list ${ITEM_COUNT} answers`);
+  if (!Array.isArray(answers) || answers.length !== ITEM_COUNT) return fail(t('record.answers', { what, count: ITEM_COUNT }));
   const items = ITEMS[form];
   for (let slot = 0; slot < ITEM_COUNT; slot++) {
     const answer: unknown = answers[slot];
     if (answer === null) continue;
     if (typeof answer !== 'string' || !items[slot]!.options.some((o) => o.id === answer)) {
-      return fail(`${what}: answer ${slot + 1} is not an option of item ${items[slot]!.id}`);
+      return fail(t('record.answer', { what, n: slot + 1, item: items[slot]!.id }));
     }
   }
   return { ok: true, value: { form, answers: answers as (string | null)[] } };
@@ -60,9 +61,9 @@ export function parseAttempt(value: unknown, what: string): Parsed<Attempt | nul
 
 /** Validates a record already read from JSON. */
 export function recordFromValue(value: unknown): Parsed<ResultRecord> {
-  if (!isObject(value)) return fail('this is not a Gimbal Lab concept-check record');
-  if (value.app !== RECORD_APP) return fail('this is not a Gimbal Lab concept-check record');
-  if (value.v !== RECORD_VERSION) return fail(`this record has version ${JSON.stringify(value.v)?.slice(0, 12)}; this Gimbal Lab reads version ${RECORD_VERSION}`);
+  if (!isObject(value)) return fail(t('record.notRecord'));
+  if (value.app !== RECORD_APP) return fail(t('record.notRecord'));
+  if (value.v !== RECORD_VERSION) return fail(t('record.version', { got: String(JSON.stringify(value.v)?.slice(0, 12)), version: RECORD_VERSION }));
   const extra = onlyFields(value, ['app', 'v', 'name', 'before', 'after'], 'the record');
   if (extra) return fail(extra);
   const name = parseName(value.name);
@@ -71,19 +72,19 @@ export function recordFromValue(value: unknown): Parsed<ResultRecord> {
   if (!before.ok) return before;
   const after = parseAttempt(value.after, 'after');
   if (!after.ok) return after;
-  if (before.value === null && after.value === null) return fail('the record holds no check');
+  if (before.value === null && after.value === null) return fail(t('record.empty'));
   return { ok: true, value: { name: name.value, before: before.value, after: after.value } };
 }
 
 /** Parses a record file's text. Never throws. */
 export function parseRecord(text: unknown): Parsed<ResultRecord> {
-  if (typeof text !== 'string') return fail('a record is text');
-  if (text.length > MAX_RECORD_CHARS) return fail(`the file is larger than ${MAX_RECORD_CHARS} characters, so it is not a record`);
+  if (typeof text !== 'string') return fail(t('record.text'));
+  if (text.length > MAX_RECORD_CHARS) return fail(t('record.tooLarge', { max: String(MAX_RECORD_CHARS) }));
   let value: unknown;
   try {
     value = JSON.parse(text);
   } catch {
-    return fail('the file is not JSON');
+    return fail(t('record.notJson'));
   }
   return recordFromValue(value);
 }
@@ -174,7 +175,7 @@ export function recordCode(record: ResultRecord): string {
 
 /** Reads a short code back into a record. Never throws. */
 export function parseCode(text: unknown): Parsed<ResultRecord> {
-  const bad = fail('this is not a valid result code (mistyped or cut short?)');
+  const bad = fail(t('record.badCode'));
   if (typeof text !== 'string') return bad;
   const code = text.trim();
   if (!code.startsWith(CODE_PREFIX) || code.length > MAX_CODE_CHARS) return bad;
