@@ -8,6 +8,7 @@
 import { angleBetween, fromEuler, toEuler, type EulerFrame, type EulerOrder, type Quat } from '../math';
 import { DEG, MAX_KEYS, MIN_KEYS, toDegrees, type Degrees3 } from '../model/scene';
 import type { SceneInput } from '../model/sceneInput';
+import { decimalMark, t } from '../i18n';
 import { importFailure, sameProblem } from './importProblem';
 import { jointAngles, jointWorld, looksLikeBvh, parseBvh, type BvhJoint, type BvhMotion } from './bvhImport';
 import { angleJumps, eulerFilter, type AngleJump } from '../model/eulerFilter';
@@ -155,11 +156,14 @@ export type ImportBuild =
   | { readonly ok: true; readonly input: SceneInput; readonly summary: string; readonly report: ImportReport }
   | { readonly ok: false; readonly error: string; readonly line: number; readonly where?: string };
 
-function plural(n: number, word: string): string {
-  return `${n} ${word}${n === 1 ? '' : 's'}`;
+/** "1 key", "3 frames": a count and its noun, in the page's language. */
+function plural(n: number, word: 'key' | 'frame' | 'time' | 'interpolator' | 'track' | 'position channel'): string {
+  return t('import.count', { count: n, n: String(n), word: word === 'position channel' ? 'channel' : word });
 }
 
 const fmt = (value: number, digits = 3) => String(+value.toFixed(digits));
+/** A number fmt wrote, for words in the page's language (a decimal comma in Spanish). */
+const local = (text: string): string => (decimalMark() === ',' ? text.replace('.', ',') : text);
 
 /** First and last of a track's times (0 to 0 when it has none). */
 function clipOf(times: readonly number[]): TimeWindow {
@@ -219,19 +223,19 @@ function worldCandidates(tracks: readonly InterpolatorTrack[]): Candidate[] {
   return tracks.map((track) => {
     if (track.kind === 'broken') return brokenCandidate(track);
     const type = track.kind === 'orientation' ? 'OrientationInterpolator' : 'PositionInterpolator';
-    const name = track.name ?? `on line ${track.line}`;
-    const clock = track.clock ? `TimeSensor ${track.clock}, ${fmt(track.cycleInterval)} s` : 'no TimeSensor: 1 s';
+    const name = track.name ?? t('import.onLine', { line: String(track.line) });
+    const clock = track.clock ? `TimeSensor ${track.clock}, ${fmt(track.cycleInterval)} s` : t('import.noClock');
     const target = track.target ? ` → ${track.target}` : '';
     const timing = track.clock
-      ? `key × the cycleInterval of TimeSensor ${track.clock} (${fmt(track.cycleInterval)} s)`
-      : 'no TimeSensor is routed in, so each key is a fraction of 1 s';
+      ? t('import.timing.clock', { clock: track.clock, seconds: fmt(track.cycleInterval) })
+      : t('import.timing.noClock');
     const notes: string[] = [...track.notes];
     if (track.kind === 'orientation' && track.reexpressed) notes.push(`rotations re-expressed from the file's Y-up axes (the parents of ${track.target}) in the lab's Z-up axes`);
     if (track.kind === 'orientation' && !track.target) notes.push('routed nowhere, so its rotations are read in the lab’s axes as written');
     return {
       label: `${type} ${name} (${plural(track.times.length, 'key')}, ${clock}${target})${track.scope ? ` ${track.scope}` : ''}`,
       name: track.name,
-      unusable: track.kind === 'position' ? 'not used: the lab animates orientations (a PositionInterpolator is read and checked only)' : null,
+      unusable: track.kind === 'position' ? t('import.positionUnused') : null,
       line: track.line,
       bvhOrder: null,
       sampled: false,
@@ -279,13 +283,13 @@ function gltfCandidates(tracks: readonly GltfTrack[]): Candidate[] {
     if (track.interpolation === 'CUBICSPLINE') notes.push('CUBICSPLINE: the cubic is sampled between keys, reduced to SLERP keys, and the worst error measured against the cubic itself');
     if (track.reexpressed) notes.push('rotations re-expressed from glTF’s Y-up axes (the node’s parents) in the lab’s Z-up axes');
     return {
-      label: `${node} rotation, ${animation} (${plural(track.keyCount, 'key')}, ${track.interpolation})`,
+      label: t('import.label.gltf', { node, animation, keys: plural(track.keyCount, 'key'), interpolation: track.interpolation }),
       name: track.nodeName,
       unusable: null,
       line: 0,
       bvhOrder: null,
       sampled: track.interpolation !== 'LINEAR',
-      timing: 'glTF times in seconds',
+      timing: t('import.timing.gltf'),
       notes,
       curve: track.curve,
       depth: track.depth,
@@ -305,13 +309,13 @@ function bvhCandidates(motion: BvhMotion): Candidate[] {
   return motion.joints.map((joint: BvhJoint) => {
     const travel = joint.order ? angleMotion(jointAngles(motion, joint)) : 0;
     return {
-    label: `joint ${joint.name} (${joint.order ? `intrinsic ${joint.order}` : 'no rotation channels'}, ${plural(motion.frameCount, 'frame')})`,
+    label: t('import.label.joint', { name: joint.name, order: joint.order ?? 'none', frames: plural(motion.frameCount, 'frame') }),
     name: joint.name,
-    unusable: joint.order ? null : 'this joint has no rotation channels',
+    unusable: joint.order ? null : t('import.noRotationChannels'),
     line: joint.line,
     bvhOrder: joint.order,
     sampled: false,
-    timing: `frame × Frame Time (${fmt(motion.frameTime, 6)} s)`,
+    timing: t('import.timing.bvh', { seconds: fmt(motion.frameTime, 6) }),
     notes: ['the joint’s rotation relative to its parent, in the file’s own axes and channel order'],
     curve: null,
     clip: clipOf(times),
@@ -431,16 +435,14 @@ function fromGltf(data: string | Uint8Array, resources: GltfResources): ReadResu
 /** Which rotation a track's keys are, in words. */
 function spaceText(track: Candidate, space: RotationSpace): string {
   const bvh = track.bvhOrder !== null;
-  const axes = bvh ? 'in the file\'s axes' : 'in the lab\'s axes';
+  const kind = bvh ? 'bvh' : 'node';
   if (space === 'world') {
     return track.chain.length > 1
-      ? `world orientation: the parent chain composed (${track.chain.join(' → ')}), ${axes}`
-      : `world orientation, which for a root ${bvh ? 'joint' : 'node'} is its own rotation`;
+      ? t('import.space.chain', { chain: track.chain.join(' → '), kind })
+      : t('import.space.root', { kind });
   }
-  if (!track.world) return 'the node’s own rotation, as the file animates it';
-  return bvh
-    ? 'local: relative to its parent joint (the file’s channels); its world orientation is offered beside it'
-    : 'local: the node’s rotation relative to its parent, as the file animates it (re-expressed in the lab’s axes); its world orientation is offered beside it';
+  if (!track.world) return t('import.space.own');
+  return t('import.space.local', { kind });
 }
 
 /** A window's share of a clip that fits: the keys needed grow about as the time, less a margin for busier stretches. */
@@ -562,11 +564,7 @@ export function buildImport(file: ParsedFile, current: { order: EulerOrder; fram
     window: options.window === undefined ? null : { start: raw.times[0]!, end: raw.times[n - 1]! },
     space,
     spaceText: spaceText(track, space),
-    orderReason: track.bvhOrder && space === 'world'
-      ? 'the joint’s own channel order in the file; the angles are those of its world orientation, not the file’s channels'
-      : track.bvhOrder
-      ? 'the joint’s own channel order in the file, read left to right as intrinsic angles'
-      : 'kept from the scene that was open: the file holds quaternions, which have no Euler order (change it on the Rig tab)',
+    orderReason: t('import.orderReason', { reason: track.bvhOrder && space === 'world' ? 'bvhWorld' : track.bvhOrder ? 'bvh' : 'scene' }),
     frames: n,
     kept: kept.length,
     reduced: reduce,
@@ -583,9 +581,11 @@ export function buildImport(file: ParsedFile, current: { order: EulerOrder; fram
   };
   const span = keptTimes[keptTimes.length - 1]! - keptTimes[0]!;
   const how = reduce
-    ? `${kept.length} of ${n} frames kept, worst error ${fmt(report.worstErrorDeg, 2)}° (tolerance ${fmt(tolerance)}°)`
+    ? t('import.summary.reduced', { kept: String(kept.length), frames: String(n), worst: local(fmt(report.worstErrorDeg, 2)), tolerance: local(fmt(tolerance)) })
     : plural(kept.length, 'key');
-  const part = report.window ? ` (the window ${fmt(report.window.start)}–${fmt(report.window.end)} s of ${fmt(clip.start)}–${fmt(clip.end)} s)` : '';
-  const summary = `Imported ${track.label.replace(/ \(.*$/, '')} from ${file.format}: ${how}, over ${fmt(span)} s${part}`;
+  const part = report.window
+    ? t('import.summary.window', { start: local(fmt(report.window.start)), end: local(fmt(report.window.end)), clipStart: local(fmt(clip.start)), clipEnd: local(fmt(clip.end)) })
+    : '';
+  const summary = t('import.summary', { track: track.label.replace(/ \(.*$/, ''), format: file.format, how, span: local(fmt(span)), part });
   return { ok: true, input, summary, report };
 }
