@@ -273,6 +273,12 @@ test.describe('Spanish beyond the chrome: views in words, errors and the concept
     await share.getByRole('button', { name: 'Importar', exact: true }).click();
     await expect(share.locator('#share-import-error')).toHaveText(/^línea \d+: se esperaba un nodo OrientationInterpolator o PositionInterpolator, pero no hay ninguno$/);
     expect((await app.state()).keyframes).toEqual(before.keyframes);
+    // The lecture's example imports, and its report and status are Spanish too.
+    await share.getByRole('button', { name: 'Pegar el ejemplo de la clase' }).click();
+    await share.getByRole('button', { name: 'Importar', exact: true }).click();
+    await expect(share.locator('#share-import-error')).toHaveText('');
+    await expect(page.locator('#status')).toHaveText(/^Se importó OrientationInterpolator .* de VRML97: \d+ claves, en 1 s$/);
+    await expect(share.getByRole('list', { name: 'Lo que se leyó' })).toContainText('Ángulos de Euler: XYZ intrínseco, el de la escena que estaba abierta');
 
     // The concept check: an item in Spanish, answered, then its verdict and explanation.
     await page.getByRole('tab', { name: 'Prueba' }).click();
@@ -292,5 +298,12 @@ test.describe('Spanish beyond the chrome: views in words, errors and the concept
     await expect(results.getByText(/^Las rotaciones en torno a ejes distintos no conmutan/)).toBeVisible();
     await expect(results.getByText('Incorrecta. Su respuesta: sin respuesta').first()).toBeVisible();
     expect(await app.axe(['#panel-check'])).toEqual([]);
+  });
+
+  test('a link that cannot be opened says why in Spanish, and keeps the scene', async ({ app, page }) => {
+    await app.open('v=2&keys=0:0,0,0:1,0,0,0;1:0,0,0:1,0,0,0');
+    await expect(page.locator('html')).toHaveAttribute('lang', 'es');
+    await expect(page.getByRole('alert').filter({ hasText: 'no es un enlace de Gimbal Lab de la versión 1' })).toBeVisible();
+    expect((await app.state()).keyframes.map((k) => k.euler)).toEqual([[0, 0, 0], [90, 60, 0], [-30, 10, 170]]);
   });
 });
