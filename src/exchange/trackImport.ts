@@ -9,7 +9,7 @@ import { angleBetween, fromEuler, toEuler, type EulerFrame, type EulerOrder, typ
 import { DEG, MAX_KEYS, MIN_KEYS, toDegrees, type Degrees3 } from '../model/scene';
 import type { SceneInput } from '../model/sceneInput';
 import { decimalMark, t } from '../i18n';
-import { importFailure, sameProblem } from './importProblem';
+import { importFailure, sameProblem, type ImportProblem } from './importProblem';
 import { jointAngles, jointWorld, looksLikeBvh, parseBvh, type BvhJoint, type BvhMotion } from './bvhImport';
 import { angleJumps, eulerFilter, type AngleJump } from '../model/eulerFilter';
 import { CUBIC_FIT_RAD, GltfError, STEP_EDGE_S, MAX_GLTF_BYTES, readGltfAnimations, type GltfResources, type GltfTrack } from './gltfImport';
@@ -451,17 +451,20 @@ const WINDOW_MARGIN = 0.8;
 /** The frames within `window` (both ends included), or why there are too few. */
 function windowed<T extends { times: readonly number[]; euler: readonly Degrees3[] | null; q: readonly Quat[] | null }>(
   all: T, window: TimeWindow,
-): { times: readonly number[]; euler: readonly Degrees3[] | null; q: readonly Quat[] | null } | string {
+): { times: readonly number[]; euler: readonly Degrees3[] | null; q: readonly Quat[] | null } | ImportProblem {
   const { start, end } = window;
   if (typeof start !== 'number' || typeof end !== 'number' || !Number.isFinite(start) || !Number.isFinite(end) || !(start < end)) {
-    return `a time window runs from a start to a later end (s), got ${String(start)} to ${String(end)}`;
+    return { key: 'import.windowOrder', values: { start: String(start), end: String(end) } };
   }
   const first = all.times.findIndex((t) => t >= start);
   let last = -1;
   for (let i = all.times.length - 1; i >= 0; i--) if (all.times[i]! <= end) { last = i; break; }
   const count = first < 0 ? 0 : Math.max(0, last - first + 1);
   if (count < MIN_KEYS) {
-    return `the window ${fmt(start)}–${fmt(end)} s holds ${count} frames of this track (${fmt(all.times[0] ?? 0)}–${fmt(all.times[all.times.length - 1] ?? 0)} s); at least ${MIN_KEYS} are needed`;
+    return {
+      key: 'import.windowShort',
+      values: { start: fmt(start), end: fmt(end), count: String(count), first: fmt(all.times[0] ?? 0), last: fmt(all.times[all.times.length - 1] ?? 0), min: MIN_KEYS },
+    };
   }
   return {
     times: all.times.slice(first, last + 1),
@@ -470,7 +473,7 @@ function windowed<T extends { times: readonly number[]; euler: readonly Degrees3
   };
 }
 
-function pick(file: ParsedFile, choice: number | string | undefined): number | string {
+function pick(file: ParsedFile, choice: number | string | undefined): number | ImportProblem {
   if (choice === undefined) {
     // The lab's own keys in its exports; else the track that moves most (the first of equals),
     // not a fixed root or a stand pose.
@@ -480,14 +483,14 @@ function pick(file: ParsedFile, choice: number | string | undefined): number | s
     file.tracks.forEach((t, i) => {
       if (!t.unusable && (best < 0 || t.motion > file.tracks[best]!.motion)) best = i;
     });
-    return best >= 0 ? best : `none of the ${plural(file.tracks.length, 'track')} is an orientation the lab can animate`;
+    return best >= 0 ? best : { key: 'import.noTrack', values: { count: file.tracks.length, n: String(file.tracks.length) } };
   }
   if (typeof choice === 'number') {
-    if (!Number.isInteger(choice) || choice < 0 || choice >= file.tracks.length) return `there is no track ${choice}; the file has ${file.tracks.length} (0 to ${file.tracks.length - 1})`;
+    if (!Number.isInteger(choice) || choice < 0 || choice >= file.tracks.length) return { key: 'import.trackIndex', values: { choice: String(choice), count: String(file.tracks.length), last: String(file.tracks.length - 1) } };
     return choice;
   }
   const index = file.tracks.findIndex((t) => t.name === choice);
-  return index >= 0 ? index : `no track is named “${String(choice).slice(0, 40)}”`;
+  return index >= 0 ? index : { key: 'import.trackName', values: { name: String(choice).slice(0, 40) } };
 }
 
 /** The scene change for one track of a parsed file, in the current scene's order and frame. Never throws. */
@@ -497,7 +500,7 @@ export function buildImport(file: ParsedFile, current: { order: EulerOrder; fram
     return importFailure('import.tolerance', { min: String(MIN_TOLERANCE_DEG), max: String(MAX_TOLERANCE_DEG), got: String(tolerance) }, 0);
   }
   const index = pick(file, options.track);
-  if (typeof index === 'string') return { ok: false, error: index, line: 0 };
+  if (typeof index !== 'number') return importFailure(index.key, index.values, 0);
   const track = file.tracks[index]!;
   const at = track.line > 0 ? `line ${track.line}: ` : '';
   if (track.unusable) return { ok: false, error: `${at}${track.label}: ${track.unusable}`, line: track.line };
@@ -512,7 +515,7 @@ export function buildImport(file: ParsedFile, current: { order: EulerOrder; fram
   const all = world ?? track.frames(order, frame);
   const clip = track.clip;
   const cut = options.window === undefined ? all : windowed(all, options.window);
-  if (typeof cut === 'string') return { ok: false, error: `${at}${cut}`, line: track.line };
+  if ('key' in cut) return importFailure(cut.key, { ...cut.values, line: String(track.line) }, track.line);
   const raw = cut;
   const n = raw.times.length;
   if (n < MIN_KEYS) return importFailure('import.tooFewKeys', { line: String(track.line), min: MIN_KEYS, track: track.label, count: String(n) }, track.line);
