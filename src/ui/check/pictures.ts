@@ -24,7 +24,7 @@ function turns(rows: readonly (readonly string[])[], alt: string): SVGSVGElement
   const rowH = HEIGHT / rows.length;
   rows.forEach((row, r) => {
     const y = rowH * r + rowH / 2;
-    root.append(svg('rect', { x: 6, y: y - 14, width: 28, height: 28, rx: 3, class: 'check-picture-box' }), text(20, y + 26, row[0] ?? '', 'middle'));
+    root.append(svg('rect', { x: 6, y: y - 14, width: 28, height: 28, rx: 3, class: 'check-picture-box' }), text(6, y + 26, row[0] ?? '', 'start'));
     row.slice(1).forEach((label, i) => {
       const x0 = 44 + i * 100;
       root.append(
