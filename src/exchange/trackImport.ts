@@ -8,6 +8,8 @@
 import { angleBetween, fromEuler, toEuler, type EulerFrame, type EulerOrder, type Quat } from '../math';
 import { DEG, MAX_KEYS, MIN_KEYS, toDegrees, type Degrees3 } from '../model/scene';
 import type { SceneInput } from '../model/sceneInput';
+import { decimalMark, t } from '../i18n';
+import { importFailure, sameProblem, type ImportProblem } from './importProblem';
 import { jointAngles, jointWorld, looksLikeBvh, parseBvh, type BvhJoint, type BvhMotion } from './bvhImport';
 import { angleJumps, eulerFilter, type AngleJump } from '../model/eulerFilter';
 import { CUBIC_FIT_RAD, GltfError, STEP_EDGE_S, MAX_GLTF_BYTES, readGltfAnimations, type GltfResources, type GltfTrack } from './gltfImport';
@@ -154,11 +156,14 @@ export type ImportBuild =
   | { readonly ok: true; readonly input: SceneInput; readonly summary: string; readonly report: ImportReport }
   | { readonly ok: false; readonly error: string; readonly line: number; readonly where?: string };
 
-function plural(n: number, word: string): string {
-  return `${n} ${word}${n === 1 ? '' : 's'}`;
+/** "1 key", "3 frames": a count and its noun, in the page's language. */
+function plural(n: number, word: 'key' | 'frame' | 'time' | 'interpolator' | 'track' | 'position channel'): string {
+  return t('import.count', { count: n, n: String(n), word: word === 'position channel' ? 'channel' : word });
 }
 
 const fmt = (value: number, digits = 3) => String(+value.toFixed(digits));
+/** A number fmt wrote, for words in the page's language (a decimal comma in Spanish). */
+const local = (text: string): string => (decimalMark() === ',' ? text.replace('.', ',') : text);
 
 /** First and last of a track's times (0 to 0 when it has none). */
 function clipOf(times: readonly number[]): TimeWindow {
@@ -218,19 +223,19 @@ function worldCandidates(tracks: readonly InterpolatorTrack[]): Candidate[] {
   return tracks.map((track) => {
     if (track.kind === 'broken') return brokenCandidate(track);
     const type = track.kind === 'orientation' ? 'OrientationInterpolator' : 'PositionInterpolator';
-    const name = track.name ?? `on line ${track.line}`;
-    const clock = track.clock ? `TimeSensor ${track.clock}, ${fmt(track.cycleInterval)} s` : 'no TimeSensor: 1 s';
+    const name = track.name ?? t('import.onLine', { line: String(track.line) });
+    const clock = track.clock ? `TimeSensor ${track.clock}, ${fmt(track.cycleInterval)} s` : t('import.noClock');
     const target = track.target ? ` → ${track.target}` : '';
     const timing = track.clock
-      ? `key × the cycleInterval of TimeSensor ${track.clock} (${fmt(track.cycleInterval)} s)`
-      : 'no TimeSensor is routed in, so each key is a fraction of 1 s';
+      ? t('import.timing.clock', { clock: track.clock, seconds: fmt(track.cycleInterval) })
+      : t('import.timing.noClock');
     const notes: string[] = [...track.notes];
     if (track.kind === 'orientation' && track.reexpressed) notes.push(`rotations re-expressed from the file's Y-up axes (the parents of ${track.target}) in the lab's Z-up axes`);
     if (track.kind === 'orientation' && !track.target) notes.push('routed nowhere, so its rotations are read in the lab’s axes as written');
     return {
       label: `${type} ${name} (${plural(track.times.length, 'key')}, ${clock}${target})${track.scope ? ` ${track.scope}` : ''}`,
       name: track.name,
-      unusable: track.kind === 'position' ? 'not used: the lab animates orientations (a PositionInterpolator is read and checked only)' : null,
+      unusable: track.kind === 'position' ? t('import.positionUnused') : null,
       line: track.line,
       bvhOrder: null,
       sampled: false,
@@ -278,13 +283,13 @@ function gltfCandidates(tracks: readonly GltfTrack[]): Candidate[] {
     if (track.interpolation === 'CUBICSPLINE') notes.push('CUBICSPLINE: the cubic is sampled between keys, reduced to SLERP keys, and the worst error measured against the cubic itself');
     if (track.reexpressed) notes.push('rotations re-expressed from glTF’s Y-up axes (the node’s parents) in the lab’s Z-up axes');
     return {
-      label: `${node} rotation, ${animation} (${plural(track.keyCount, 'key')}, ${track.interpolation})`,
+      label: t('import.label.gltf', { node, animation, keys: plural(track.keyCount, 'key'), interpolation: track.interpolation }),
       name: track.nodeName,
       unusable: null,
       line: 0,
       bvhOrder: null,
       sampled: track.interpolation !== 'LINEAR',
-      timing: 'glTF times in seconds',
+      timing: t('import.timing.gltf'),
       notes,
       curve: track.curve,
       depth: track.depth,
@@ -304,13 +309,13 @@ function bvhCandidates(motion: BvhMotion): Candidate[] {
   return motion.joints.map((joint: BvhJoint) => {
     const travel = joint.order ? angleMotion(jointAngles(motion, joint)) : 0;
     return {
-    label: `joint ${joint.name} (${joint.order ? `intrinsic ${joint.order}` : 'no rotation channels'}, ${plural(motion.frameCount, 'frame')})`,
+    label: t('import.label.joint', { name: joint.name, order: joint.order ?? 'none', frames: plural(motion.frameCount, 'frame') }),
     name: joint.name,
-    unusable: joint.order ? null : 'this joint has no rotation channels',
+    unusable: joint.order ? null : t('import.noRotationChannels'),
     line: joint.line,
     bvhOrder: joint.order,
     sampled: false,
-    timing: `frame × Frame Time (${fmt(motion.frameTime, 6)} s)`,
+    timing: t('import.timing.bvh', { seconds: fmt(motion.frameTime, 6) }),
     notes: ['the joint’s rotation relative to its parent, in the file’s own axes and channel order'],
     curve: null,
     clip: clipOf(times),
@@ -344,11 +349,11 @@ function bvhUnused(motion: BvhMotion): string[] {
 
 function failure(error: unknown): ReadResult & { ok: false } {
   if (error instanceof ParseError) {
-    return { ok: false, error: error.line > 0 ? `line ${error.line}: ${error.message}` : error.message, line: error.line };
+    return error.line > 0 ? importFailure('import.atLine', { line: String(error.line), detail: error.message }, error.line) : { ok: false, error: error.message, line: error.line };
   }
   if (error instanceof GltfError) return { ok: false, error: `${error.where}: ${error.message}`, line: error.line, where: error.where };
-  if (error instanceof RangeError && /call stack/i.test(error.message)) return { ok: false, error: 'the file is nested too deeply to read', line: 0 };
-  return { ok: false, error: `the file could not be read: ${String(error)}`, line: 0 };
+  if (error instanceof RangeError && /call stack/i.test(error.message)) return importFailure('import.tooDeep', {}, 0);
+  return importFailure('import.unreadable', { detail: String(error) }, 0);
 }
 
 /** One file of several given at once (a .gltf with its .bin): its name and bytes. */
@@ -365,23 +370,24 @@ const RESOURCE_FILE = /\.(bin|png|jpe?g|webp|ktx2|dds|gif)$/i;
  * (a .gltf's .bin), matched by name. Never throws.
  */
 export function readFiles(files: readonly NamedFile[]): ReadResult & { readonly name?: string } {
-  if (!Array.isArray(files) || files.length === 0) return { ok: false, error: 'no file was given', line: 0 };
+  if (!Array.isArray(files) || files.length === 0) return importFailure('import.noFile', {}, 0);
   const models = files.filter((f) => !RESOURCE_FILE.test(f.name));
   if (models.length !== 1) {
     return models.length === 0
-      ? { ok: false, error: `only buffers or images were given (${files.map((f) => f.name).join(', ')}); give the .gltf with them`, line: 0 }
-      : { ok: false, error: `${models.length} models were given (${models.map((f) => f.name).join(', ')}); give one at a time, with its .bin files`, line: 0 };
+      ? importFailure('import.onlyBuffers', { names: files.map((f) => f.name).join(', ') }, 0)
+      : importFailure('import.severalModels', { count: models.length, names: models.map((f) => f.name).join(', ') }, 0);
   }
   const resources = new Map(files.filter((f) => f !== models[0]).map((f) => [f.name, f.bytes] as const));
-  return { ...readTracks(models[0]!.bytes, resources), name: models[0]!.name };
+  const read = readTracks(models[0]!.bytes, resources);
+  return sameProblem(read, { ...read, name: models[0]!.name });
 }
 
 /** Reads every track of a file (text or bytes); a .gltf's buffers in other files come from `resources`. Never throws. */
 export function readTracks(data: string | Uint8Array, resources: GltfResources = new Map()): ReadResult {
   try {
-    if (typeof data !== 'string' && !(data instanceof Uint8Array)) return { ok: false, error: `expected text or bytes, got ${typeof data}`, line: 0 };
+    if (typeof data !== 'string' && !(data instanceof Uint8Array)) return importFailure('import.notData', { got: typeof data }, 0);
     const size = typeof data === 'string' ? data.length : data.byteLength;
-    if (size > MAX_IMPORT_BYTES) return { ok: false, error: `the file is ${size} bytes; at most ${MAX_IMPORT_BYTES} are read`, line: 0 };
+    if (size > MAX_IMPORT_BYTES) return importFailure('import.tooBig', { size: String(size), max: String(MAX_IMPORT_BYTES) }, 0);
     let text: string;
     if (typeof data === 'string') text = data;
     else if (data.length >= 4 && data[0] === 0x67 && data[1] === 0x6c && data[2] === 0x54 && data[3] === 0x46) return fromGltf(data, resources);
@@ -389,7 +395,7 @@ export function readTracks(data: string | Uint8Array, resources: GltfResources =
       try {
         text = new TextDecoder('utf-8', { fatal: true }).decode(data);
       } catch {
-        return { ok: false, error: 'the file is not UTF-8 text, nor a glb (which starts with “glTF”)', line: 0, where: 'byte 0' };
+        return importFailure('import.notText', {}, 0, 'byte 0');
       }
     }
     const start = text.slice(0, 200).replace(/^\uFEFF/, '').trimStart();
@@ -397,7 +403,7 @@ export function readTracks(data: string | Uint8Array, resources: GltfResources =
     if (looksLikeBvh(text)) {
       const motion = parseBvh(text);
       const tracks = bvhCandidates(motion);
-      if (!tracks.some((t) => !t.unusable)) return { ok: false, error: 'no joint of this BVH file has rotation channels', line: 1 };
+      if (!tracks.some((t) => !t.unusable)) return importFailure('import.bvhNoRotation', {}, 1);
       return { ok: true, file: { format: 'BVH', tracks, ignored: [], unused: bvhUnused(motion), notes: [] } };
     }
     const graph = looksLikeXml(text) ? parseX3dXml(text) : parseClassic(text);
@@ -409,7 +415,7 @@ export function readTracks(data: string | Uint8Array, resources: GltfResources =
       : animation.ignored;
     if (tracks.length === 0) {
       const lines = text.split('\n').length;
-      return { ok: false, error: `line ${lines}: expected an OrientationInterpolator or PositionInterpolator node, but found none`, line: lines };
+      return importFailure('import.noInterpolator', { line: String(lines) }, lines);
     }
     const unused = animation.tracks.filter((t) => t.kind === 'position').map((t) => `PositionInterpolator ${t.name ?? `on line ${t.line}`} (line ${t.line}): positions`);
     return { ok: true, file: { format: graph.encoding, tracks, ignored, unused, notes: animation.notes } };
@@ -421,7 +427,7 @@ export function readTracks(data: string | Uint8Array, resources: GltfResources =
 function fromGltf(data: string | Uint8Array, resources: GltfResources): ReadResult {
   const animations = readGltfAnimations(data, resources);
   if (animations.tracks.length === 0) {
-    return { ok: false, error: 'animations: this glTF has no channel that turns a node (rotation)', line: 0, where: 'animations' };
+    return importFailure('import.gltfNoRotation', {}, 0, 'animations');
   }
   return { ok: true, file: { format: 'glTF', tracks: gltfCandidates(animations.tracks), ignored: animations.ignored, unused: animations.unused, notes: [] } };
 }
@@ -429,16 +435,14 @@ function fromGltf(data: string | Uint8Array, resources: GltfResources): ReadResu
 /** Which rotation a track's keys are, in words. */
 function spaceText(track: Candidate, space: RotationSpace): string {
   const bvh = track.bvhOrder !== null;
-  const axes = bvh ? 'in the file\'s axes' : 'in the lab\'s axes';
+  const kind = bvh ? 'bvh' : 'node';
   if (space === 'world') {
     return track.chain.length > 1
-      ? `world orientation: the parent chain composed (${track.chain.join(' → ')}), ${axes}`
-      : `world orientation, which for a root ${bvh ? 'joint' : 'node'} is its own rotation`;
+      ? t('import.space.chain', { chain: track.chain.join(' → '), kind })
+      : t('import.space.root', { kind });
   }
-  if (!track.world) return 'the node’s own rotation, as the file animates it';
-  return bvh
-    ? 'local: relative to its parent joint (the file’s channels); its world orientation is offered beside it'
-    : 'local: the node’s rotation relative to its parent, as the file animates it (re-expressed in the lab’s axes); its world orientation is offered beside it';
+  if (!track.world) return t('import.space.own');
+  return t('import.space.local', { kind });
 }
 
 /** A window's share of a clip that fits: the keys needed grow about as the time, less a margin for busier stretches. */
@@ -447,17 +451,20 @@ const WINDOW_MARGIN = 0.8;
 /** The frames within `window` (both ends included), or why there are too few. */
 function windowed<T extends { times: readonly number[]; euler: readonly Degrees3[] | null; q: readonly Quat[] | null }>(
   all: T, window: TimeWindow,
-): { times: readonly number[]; euler: readonly Degrees3[] | null; q: readonly Quat[] | null } | string {
+): { times: readonly number[]; euler: readonly Degrees3[] | null; q: readonly Quat[] | null } | ImportProblem {
   const { start, end } = window;
   if (typeof start !== 'number' || typeof end !== 'number' || !Number.isFinite(start) || !Number.isFinite(end) || !(start < end)) {
-    return `a time window runs from a start to a later end (s), got ${String(start)} to ${String(end)}`;
+    return { key: 'import.windowOrder', values: { start: String(start), end: String(end) } };
   }
   const first = all.times.findIndex((t) => t >= start);
   let last = -1;
   for (let i = all.times.length - 1; i >= 0; i--) if (all.times[i]! <= end) { last = i; break; }
   const count = first < 0 ? 0 : Math.max(0, last - first + 1);
   if (count < MIN_KEYS) {
-    return `the window ${fmt(start)}–${fmt(end)} s holds ${count} frames of this track (${fmt(all.times[0] ?? 0)}–${fmt(all.times[all.times.length - 1] ?? 0)} s); at least ${MIN_KEYS} are needed`;
+    return {
+      key: 'import.windowShort',
+      values: { start: fmt(start), end: fmt(end), count: String(count), first: fmt(all.times[0] ?? 0), last: fmt(all.times[all.times.length - 1] ?? 0), min: MIN_KEYS },
+    };
   }
   return {
     times: all.times.slice(first, last + 1),
@@ -466,7 +473,7 @@ function windowed<T extends { times: readonly number[]; euler: readonly Degrees3
   };
 }
 
-function pick(file: ParsedFile, choice: number | string | undefined): number | string {
+function pick(file: ParsedFile, choice: number | string | undefined): number | ImportProblem {
   if (choice === undefined) {
     // The lab's own keys in its exports; else the track that moves most (the first of equals),
     // not a fixed root or a stand pose.
@@ -476,24 +483,24 @@ function pick(file: ParsedFile, choice: number | string | undefined): number | s
     file.tracks.forEach((t, i) => {
       if (!t.unusable && (best < 0 || t.motion > file.tracks[best]!.motion)) best = i;
     });
-    return best >= 0 ? best : `none of the ${plural(file.tracks.length, 'track')} is an orientation the lab can animate`;
+    return best >= 0 ? best : { key: 'import.noTrack', values: { count: file.tracks.length, n: String(file.tracks.length) } };
   }
   if (typeof choice === 'number') {
-    if (!Number.isInteger(choice) || choice < 0 || choice >= file.tracks.length) return `there is no track ${choice}; the file has ${file.tracks.length} (0 to ${file.tracks.length - 1})`;
+    if (!Number.isInteger(choice) || choice < 0 || choice >= file.tracks.length) return { key: 'import.trackIndex', values: { choice: String(choice), count: String(file.tracks.length), last: String(file.tracks.length - 1) } };
     return choice;
   }
   const index = file.tracks.findIndex((t) => t.name === choice);
-  return index >= 0 ? index : `no track is named “${String(choice).slice(0, 40)}”`;
+  return index >= 0 ? index : { key: 'import.trackName', values: { name: String(choice).slice(0, 40) } };
 }
 
 /** The scene change for one track of a parsed file, in the current scene's order and frame. Never throws. */
 export function buildImport(file: ParsedFile, current: { order: EulerOrder; frame: EulerFrame }, options: ImportOptions = {}): ImportBuild {
   const tolerance = options.toleranceDeg ?? DEFAULT_TOLERANCE_DEG;
   if (typeof tolerance !== 'number' || !(tolerance >= MIN_TOLERANCE_DEG && tolerance <= MAX_TOLERANCE_DEG)) {
-    return { ok: false, error: `the tolerance must be between ${MIN_TOLERANCE_DEG}° and ${MAX_TOLERANCE_DEG}°, got ${String(tolerance)}`, line: 0 };
+    return importFailure('import.tolerance', { min: String(MIN_TOLERANCE_DEG), max: String(MAX_TOLERANCE_DEG), got: String(tolerance) }, 0);
   }
   const index = pick(file, options.track);
-  if (typeof index === 'string') return { ok: false, error: index, line: 0 };
+  if (typeof index !== 'number') return importFailure(index.key, index.values, 0);
   const track = file.tracks[index]!;
   const at = track.line > 0 ? `line ${track.line}: ` : '';
   if (track.unusable) return { ok: false, error: `${at}${track.label}: ${track.unusable}`, line: track.line };
@@ -508,10 +515,10 @@ export function buildImport(file: ParsedFile, current: { order: EulerOrder; fram
   const all = world ?? track.frames(order, frame);
   const clip = track.clip;
   const cut = options.window === undefined ? all : windowed(all, options.window);
-  if (typeof cut === 'string') return { ok: false, error: `${at}${cut}`, line: track.line };
+  if ('key' in cut) return importFailure(cut.key, { ...cut.values, line: String(track.line) }, track.line);
   const raw = cut;
   const n = raw.times.length;
-  if (n < MIN_KEYS) return { ok: false, error: `${at}the lab needs at least ${MIN_KEYS} keys, ${track.label} has ${n}`, line: track.line };
+  if (n < MIN_KEYS) return importFailure('import.tooFewKeys', { line: String(track.line), min: MIN_KEYS, track: track.label, count: String(n) }, track.line);
   const rawAngles = raw.euler!;
   const jumps = angleJumps(raw.times, rawAngles, order);
   const filter = options.eulerFilter === true;
@@ -532,11 +539,10 @@ export function buildImport(file: ParsedFile, current: { order: EulerOrder; fram
     const needed = toleranceForKeys(frames, order, frame, MAX_KEYS, toleranceRad) / DEG;
     const span = raw.times[n - 1]! - raw.times[0]!;
     const fits = Math.floor(((span * MAX_KEYS) / reduction.kept.length) * WINDOW_MARGIN * 10) / 10;
-    return {
-      ok: false,
-      error: `${at}within ${fmt(tolerance)}° this track needs ${reduction.kept.length} keys; the lab holds ${MAX_KEYS}. A tolerance of ${fmt(Math.ceil(needed * 100) / 100, 2)}° keeps it within ${MAX_KEYS}, or import a time window of about ${fmt(fits, 1)} s of its ${fmt(span)} s.`,
-      line: track.line,
-    };
+    return importFailure('import.tooManyKeys', {
+      line: String(track.line), tolerance: fmt(tolerance), count: String(reduction.kept.length), max: MAX_KEYS,
+      needed: fmt(Math.ceil(needed * 100) / 100, 2), fits: fmt(fits, 1), span: fmt(span),
+    }, track.line);
   }
   const kept = reduction.kept.map((i) => frames[i]!);
   const input: SceneInput = {
@@ -561,11 +567,7 @@ export function buildImport(file: ParsedFile, current: { order: EulerOrder; fram
     window: options.window === undefined ? null : { start: raw.times[0]!, end: raw.times[n - 1]! },
     space,
     spaceText: spaceText(track, space),
-    orderReason: track.bvhOrder && space === 'world'
-      ? 'the joint’s own channel order in the file; the angles are those of its world orientation, not the file’s channels'
-      : track.bvhOrder
-      ? 'the joint’s own channel order in the file, read left to right as intrinsic angles'
-      : 'kept from the scene that was open: the file holds quaternions, which have no Euler order (change it on the Rig tab)',
+    orderReason: t('import.orderReason', { reason: track.bvhOrder && space === 'world' ? 'bvhWorld' : track.bvhOrder ? 'bvh' : 'scene' }),
     frames: n,
     kept: kept.length,
     reduced: reduce,
@@ -582,9 +584,11 @@ export function buildImport(file: ParsedFile, current: { order: EulerOrder; fram
   };
   const span = keptTimes[keptTimes.length - 1]! - keptTimes[0]!;
   const how = reduce
-    ? `${kept.length} of ${n} frames kept, worst error ${fmt(report.worstErrorDeg, 2)}° (tolerance ${fmt(tolerance)}°)`
+    ? t('import.summary.reduced', { kept: String(kept.length), frames: String(n), worst: local(fmt(report.worstErrorDeg, 2)), tolerance: local(fmt(tolerance)) })
     : plural(kept.length, 'key');
-  const part = report.window ? ` (the window ${fmt(report.window.start)}–${fmt(report.window.end)} s of ${fmt(clip.start)}–${fmt(clip.end)} s)` : '';
-  const summary = `Imported ${track.label.replace(/ \(.*$/, '')} from ${file.format}: ${how}, over ${fmt(span)} s${part}`;
+  const part = report.window
+    ? t('import.summary.window', { start: local(fmt(report.window.start)), end: local(fmt(report.window.end)), clipStart: local(fmt(clip.start)), clipEnd: local(fmt(clip.end)) })
+    : '';
+  const summary = t('import.summary', { track: track.label.replace(/ \(.*$/, ''), format: file.format, how, span: local(fmt(span)), part });
   return { ok: true, input, summary, report };
 }

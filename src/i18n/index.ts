@@ -77,6 +77,33 @@ export function t(key: MessageKey, values?: MessageValues): string {
   return String(format.format(values as Record<string, string | number> | undefined));
 }
 
+const english = new Map<string, IntlMessageFormat>();
+
+/**
+ * The message `key` in English whatever the page's language: the words of the RangeErrors and
+ * TypeErrors the API throws (a contract, in English), whose codes the page then says in its own
+ * language with t().
+ */
+export function tEnglish(key: MessageKey, values?: MessageValues): string {
+  let format = english.get(key);
+  if (!format) {
+    format = new IntlMessageFormat(en[key], 'en');
+    english.set(key, format);
+  }
+  return String(format.format(values as Record<string, string | number> | undefined));
+}
+
+/**
+ * Message values as the page's language writes them: a value the code wrote as JavaScript
+ * does ("1.5", "-0.25") takes the locale's decimal mark ("1,5" in Spanish); the rest is as given.
+ */
+export function localDecimals(values: MessageValues): Record<string, string | number> {
+  const comma = decimalMark() === ',';
+  return Object.fromEntries(
+    Object.entries(values).map(([name, value]) => [name, comma && typeof value === 'string' && /^-?\d+\.\d+(e[-+]?\d+)?$/.test(value) ? value.replace('.', ',') : value]),
+  );
+}
+
 const numberFormats = new Map<string, Intl.NumberFormat>();
 
 /** `value` with exactly `digits` decimals in the current locale, no grouping, a true minus “−”, never “−0”. */
