@@ -7,6 +7,8 @@ import type { Answer, AnswerField, Challenge, Mistake, NumberField } from './typ
 export interface Verdict {
   readonly correct: boolean;
   readonly feedback: string;
+  /** The misconception of the typical mistake the answer was recognised as, when it names one. */
+  readonly misconception?: string;
 }
 
 function numberMatches(field: NumberField, given: number, wanted: number): boolean {
@@ -46,7 +48,10 @@ export function judge(challenge: Challenge, raw: Answer): Verdict {
   }
   const comment = challenge.comment ? ` ${challenge.comment(raw)}` : '';
   const mistake = challenge.mistakes.find((m) => matches(fields, answer, m.answer));
-  if (mistake) return { correct: false, feedback: t('judge.mistake', { feedback: mistake.feedback, comment }) };
+  if (mistake) {
+    const feedback = t('judge.mistake', { feedback: mistake.feedback, comment });
+    return mistake.misconception ? { correct: false, feedback, misconception: mistake.misconception } : { correct: false, feedback };
+  }
   // Compare with the accepted answer it comes closest to, and name what is off.
   const offs = challenge.solutions.map((s) => fieldsOff(fields, answer, s));
   const fewest = offs.reduce((a, b) => (b.length < a.length ? b : a));

@@ -85,6 +85,8 @@ export type Answer = Readonly<Record<string, number | string>>;
 export interface Mistake {
   readonly answer: Answer;
   readonly feedback: string;
+  /** The misconception it stands for (a short name), reported with the verdict. */
+  readonly misconception?: string;
 }
 
 /** One question with its own numbers. */

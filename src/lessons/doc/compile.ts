@@ -7,7 +7,8 @@ import type { Block, Lesson, Preset } from '../types';
 import type { LessonDocument } from './document';
 import { resolveRefs } from './markdown';
 import type { Registry } from './registry';
-import { templateMaker } from './template';
+import { presetKeys } from './schema';
+import { kindsMaker, templateBase, templateMaker } from './template';
 
 /** What a reference to another lesson reads: its number (rank in the catalogue) and title. */
 export type LessonRef = (id: string) => { readonly number: number; readonly title: string } | undefined;
@@ -60,7 +61,9 @@ export function compileLessonDocument(document: LessonDocument, registry: Regist
   const preset = presetOf(document);
   const { task } = document;
   let make: Lesson['task']['make'];
-  if (task.template) make = templateMaker(task.template);
+  const base = templateBase(presetKeys(document.preset));
+  if (task.template) make = templateMaker(task.template, base);
+  else if (task.kinds) make = kindsMaker(task.kinds, base);
   else {
     const maker = registry.makers.get(task.generator!);
     if (!maker) throw new RangeError(`there is no question maker called ${task.generator}`);

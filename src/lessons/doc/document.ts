@@ -47,6 +47,14 @@ export interface DocMistake {
   readonly answer: Readonly<Record<string, DocExpr>>;
   readonly feedback: string;
   readonly when?: string;
+  /** The misconception it stands for, a short name (e.g. "inverse-side"), reported with the verdict. */
+  readonly name?: string;
+}
+
+/** A rule of `canonical`: when `when` holds for the submitted answer (always, without it), the answer is judged as `answer`. */
+export interface DocCanonicalRule {
+  readonly when?: string;
+  readonly answer: Readonly<Record<string, DocExpr>>;
 }
 
 /** A scene whose values may be expressions: any string starting with "=" is computed. */
@@ -62,6 +70,12 @@ export interface DocTemplate {
   readonly fields: readonly DocField[];
   readonly solutions: readonly Readonly<Record<string, DocExpr>>[];
   readonly mistakes?: readonly DocMistake[];
+  /** name → expression over the submitted answer (`answer("id")`) and the params, in order: for `canonical` and `comment`. */
+  readonly given?: readonly (readonly [string, string])[];
+  /** How an answer is brought to the solutions' form before it is judged: the first rule that holds. */
+  readonly canonical?: readonly DocCanonicalRule[];
+  /** Said after every wrong answer, about that answer (text with placeholders over `given`); never the right value. */
+  readonly comment?: string;
   readonly hints: readonly string[];
   readonly working?: readonly string[];
   readonly explanation: string;
@@ -74,10 +88,12 @@ export interface DocTask {
   readonly prompt: string;
   readonly withhold: readonly WithheldFact[];
   readonly rounds: number;
-  /** A registered TypeScript question maker (src/lessons/doc/generators.ts) … */
+  /** A registered TypeScript question maker (src/lessons/doc/registry.ts) … */
   readonly generator?: string;
-  /** … or a template in the expression language: exactly one of the two. */
+  /** … or a template in the expression language … */
   readonly template?: DocTemplate;
+  /** … or several kinds of question: round k asks kinds[k] (the last kind past the list); exactly one of the three. */
+  readonly kinds?: readonly DocTemplate[];
 }
 
 export interface LessonDocument {

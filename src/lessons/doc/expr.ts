@@ -365,6 +365,13 @@ const FUNCTIONS: Readonly<Record<string, Fn>> = {
     if (a.length === 0) throw new ExprError('max needs at least one number');
     return Math.max(...a.map((x) => num(x, 'max')));
   },
+  wrap: (a) => {
+    arity('wrap', a, 3);
+    const x = num(a[0]!, 'wrap'), lo = num(a[1]!, 'wrap'), hi = num(a[2]!, 'wrap');
+    if (!(hi > lo)) throw new ExprError('wrap(x, lo, hi) needs lo < hi');
+    const period = hi - lo;
+    return lo + ((((x - lo) % period) + period) % period);
+  },
   round: (a) => {
     arity('round', a, 1, 2);
     const p = 10 ** (a[1] === undefined ? 0 : num(a[1], 'round'));
@@ -460,6 +467,13 @@ const FUNCTIONS: Readonly<Record<string, Fn>> = {
     arity('neg', a, 1);
     return quatValue(negate(qt(a[0]!, 'neg')));
   },
+  signFixed: (a) => {
+    arity('signFixed', a, 1);
+    const q = qt(a[0]!, 'signFixed');
+    // w ≥ 0; at w = 0 the first component that is not zero is positive.
+    const lead = [q.w, q.x, q.y, q.z].find((c) => Math.abs(c) > 1e-12) ?? 0;
+    return quatValue(lead < 0 ? negate(q) : q);
+  },
   // matrices
   matrix: (a) => {
     arity('matrix', a, 1);
@@ -508,6 +522,21 @@ const FUNCTIONS: Readonly<Record<string, Fn>> = {
   indexOf: (a) => {
     arity('indexOf', a, 2);
     return list(a[0]!, 'indexOf').findIndex((x) => same(x, a[1]!));
+  },
+  sort: (a) => {
+    arity('sort', a, 1);
+    const items = list(a[0]!, 'sort');
+    if (items.every((x) => typeof x === 'number')) return [...(items as number[])].sort((x, y) => x - y);
+    if (items.every((x) => typeof x === 'string')) return [...(items as string[])].sort();
+    throw new ExprError('sort needs a list of numbers or a list of strings');
+  },
+  join: (a) => {
+    arity('join', a, 2);
+    return list(a[0]!, 'join').map(formatValue).join(str(a[1]!, 'join'));
+  },
+  // the submitted answer (evaluated by evalNode, which knows the scope)
+  answer: () => {
+    throw new ExprError('answer(id) reads the submitted answer: only given, canonical and comment may use it');
   },
   // text
   num: (a) => {
@@ -600,6 +629,18 @@ function arithmetic(op: string, a: Value, b: Value): Value {
 export interface Scope {
   readonly vars: ReadonlyMap<string, Value>;
   readonly random?: Random;
+  /** The submitted answer, by field id: what `answer("id")` reads (in a template's given, canonical and comment). */
+  readonly answer?: Readonly<Record<string, number | string>>;
+}
+
+function answerValue(args: readonly Value[], scope: Scope): Value {
+  arity('answer', args, 1);
+  const id = str(args[0]!, 'answer');
+  if (!scope.answer) throw new ExprError('answer(id) reads the submitted answer: only given, canonical and comment may use it');
+  const v = scope.answer[id];
+  if (v === undefined) throw new ExprError(`the answer has no field ${JSON.stringify(id)}`);
+  if (typeof v === 'number' && !Number.isFinite(v)) throw new ExprError(`the answer's ${id} is not a number`);
+  return v;
 }
 
 function evalNode(node: Node, scope: Scope): Value {
@@ -613,8 +654,10 @@ function evalNode(node: Node, scope: Scope): Value {
     }
     case 'list':
       return node.items.map((n) => evalNode(n, scope));
-    case 'call':
-      return FUNCTIONS[node.name]!(node.args.map((n) => evalNode(n, scope)), scope.random ?? null);
+    case 'call': {
+      const args = node.args.map((n) => evalNode(n, scope));
+      return node.name === 'answer' ? answerValue(args, scope) : FUNCTIONS[node.name]!(args, scope.random ?? null);
+    }
     case 'un': {
       const x = evalNode(node.x, scope);
       if (node.op === '!') return !bool(x, '“!”');

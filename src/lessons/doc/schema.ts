@@ -3,18 +3,19 @@
 // text is split into blocks. Bad input gives errors naming the file, the line and the
 // field; nothing throws. serializeLessonDocument writes a document back as text.
 import { Document, isMap, isSeq, LineCounter, parseDocument, visit, type Node as YamlNode } from 'yaml';
-import { EULER_ORDERS, type EulerFrame, type EulerOrder } from '../../math';
+import { EULER_ORDERS, type EulerFrame, type EulerOrder, type Quat } from '../../math';
 import { WITHHELD_FACTS, type WithheldFact } from '../../model/lessonSession';
 import { applySceneInput, type SceneInput } from '../../model/sceneInput';
 import { defaultScene, keyRange } from '../../model/scene';
 import type { ViewId } from '../types';
 import type {
-  DocBlock, DocField, DocMistake, DocSceneTemplate, DocStep, DocTask, DocTemplate, DocumentError, LessonDocument,
+  DocBlock, DocCanonicalRule, DocField, DocMistake, DocSceneTemplate, DocStep, DocTask, DocTemplate, DocumentError, LessonDocument,
 } from './document';
 import { checkPlaceholders, ExprError, MAX_EXPR_LENGTH, parseExpr } from './expr';
 import { LESSON_REF, parseBlocks, refsIn, serializeBlocks } from './markdown';
 import { seededRandom } from '../random';
-import { templateMaker, TemplateError } from './template';
+import { matches } from '../judge';
+import { templateBase, templateMaker, TemplateError } from './template';
 
 /** What the reader must know of the registries: figure names with their parameters, generator names. */
 export interface RegistryNames {
@@ -30,6 +31,9 @@ export const TRIAL_SEEDS = 20;
 export const LESSON_ID = /^[a-z0-9-]{1,40}$/;
 export const FIELD_ID = /^[a-z][a-zA-Z0-9_]{0,30}$/;
 const PARAM_NAME = /^[A-Za-z_][A-Za-z0-9_]{0,30}$/;
+const MISCONCEPTION = /^[a-z0-9-]{1,40}$/;
+/** Names a template gets from the lesson: the round, and the preset's keys. */
+const RESERVED = ['round', 'keys'];
 export const VIEWS: readonly ViewId[] = ['gimbal', 'sphere', 'stage', 'plots'];
 
 /** Bounds: a document larger than these is surely not a lesson (and could hang a student's page). */
@@ -55,6 +59,8 @@ export const LIMITS = {
   figureParamChars: 400,
   rounds: 10,
   tries: 1000,
+  canonical: 12,
+  kinds: 10,
 } as const;
 
 /** Refused in TeX: links, raw HTML, images and macro definitions (KaTeX's trust is off; these are refused before it). */
@@ -296,7 +302,7 @@ function checkField(c: Checker, value: unknown, path: Path): DocField | null {
     const r = c.record(value, path, ['kind', 'id', 'label', 'tolerance'], ['unit', 'period']);
     if (!r) return null;
     const id = typeof r.id === 'string' && FIELD_ID.test(r.id) ? r.id : (c.err([...path, 'id'], `${describe(r.id)} is not a field id (a letter, then letters, digits or _)`), null);
-    const label = c.text(r.label, [...path, 'label'], 60);
+    const label = c.template(r.label, [...path, 'label'], 60);
     const tolerance = c.number(r.tolerance, [...path, 'tolerance'], 0, 1e6);
     const unit = r.unit === undefined ? undefined : c.text(r.unit, [...path, 'unit'], 12);
     const period = r.period === undefined ? undefined : c.number(r.period, [...path, 'period'], 1e-9, 1e6);
@@ -307,7 +313,7 @@ function checkField(c: Checker, value: unknown, path: Path): DocField | null {
     const r = c.record(value, path, ['kind', 'id', 'label', 'options'], []);
     if (!r) return null;
     const id = typeof r.id === 'string' && FIELD_ID.test(r.id) ? r.id : (c.err([...path, 'id'], `${describe(r.id)} is not a field id`), null);
-    const label = c.text(r.label, [...path, 'label'], 60);
+    const label = c.template(r.label, [...path, 'label'], 60);
     const raw = c.list(r.options, [...path, 'options'], 2, LIMITS.options);
     if (id === null || label === null || raw === null) return null;
     const options: { value: string; label: string }[] = [];
@@ -316,7 +322,7 @@ function checkField(c: Checker, value: unknown, path: Path): DocField | null {
       const or = c.record(o, p, ['value', 'label'], []);
       if (!or) return;
       const v = c.text(or.value, [...p, 'value'], 40);
-      const l = c.text(or.label, [...p, 'label'], 120);
+      const l = c.template(or.label, [...p, 'label'], 120);
       if (v === null || l === null) return;
       if (options.some((x) => x.value === v)) c.err([...p, 'value'], `the value ${describe(v)} is given twice`);
       else options.push({ value: v, label: l });
@@ -346,23 +352,31 @@ function checkAnswer(c: Checker, value: unknown, path: Path, fields: readonly Do
   return ok ? out : null;
 }
 
+/** An ordered mapping of names to expressions (params, given). */
+function namedExprs(c: Checker, value: unknown, path: Path): [string, string][] {
+  const out: [string, string][] = [];
+  if (!isRecord(value)) {
+    c.err(path, `must map names to expressions, got ${describe(value)}`);
+    return out;
+  }
+  const entries = Object.entries(value);
+  if (entries.length > LIMITS.params) c.err(path, `at most ${LIMITS.params} names, got ${entries.length}`);
+  for (const [name, v] of entries.slice(0, LIMITS.params)) {
+    if (!PARAM_NAME.test(name)) c.err([...path, name], `${describe(name)} is not a name (a letter or _, then letters, digits or _)`);
+    else if (RESERVED.includes(name)) c.err([...path, name], `${name} is set by the lesson; choose another name`);
+    const e = c.expr(v, [...path, name]);
+    if (e !== null) out.push([name, String(e)]);
+  }
+  return out;
+}
+
 function checkTemplate(c: Checker, value: unknown, path: Path): DocTemplate | null {
   const r = c.record(value, path, ['params', 'question', 'fields', 'solutions', 'hints', 'explanation'], [
-    'where', 'tries', 'mistakes', 'working', 'situation', 'reveal', 'revealView',
+    'where', 'tries', 'mistakes', 'given', 'canonical', 'comment', 'working', 'situation', 'reveal', 'revealView',
   ]);
   if (!r) return null;
   const errorsBefore = c.errors.length;
-  const params: [string, string][] = [];
-  if (!isRecord(r.params)) c.err([...path, 'params'], `must map names to expressions, got ${describe(r.params)}`);
-  else {
-    const entries = Object.entries(r.params);
-    if (entries.length > LIMITS.params) c.err([...path, 'params'], `at most ${LIMITS.params} params, got ${entries.length}`);
-    for (const [name, v] of entries.slice(0, LIMITS.params)) {
-      if (!PARAM_NAME.test(name)) c.err([...path, 'params', name], `${describe(name)} is not a name (a letter or _, then letters, digits or _)`);
-      const e = c.expr(v, [...path, 'params', name]);
-      if (e !== null) params.push([name, String(e)]);
-    }
-  }
+  const params = namedExprs(c, r.params, [...path, 'params']);
   const where = r.where === undefined ? undefined : (c.list(r.where, [...path, 'where'], 0, LIMITS.where) ?? []).map((w, i) => c.expr(w, [...path, 'where', i]));
   const tries = r.tries === undefined ? undefined : c.number(r.tries, [...path, 'tries'], 1, LIMITS.tries, true);
   const question = c.template(r.question, [...path, 'question'], LIMITS.textChars);
@@ -378,14 +392,27 @@ function checkTemplate(c: Checker, value: unknown, path: Path): DocTemplate | nu
   });
   const mistakes = r.mistakes === undefined ? undefined : (c.list(r.mistakes, [...path, 'mistakes'], 0, LIMITS.mistakes) ?? []).map((m, i): DocMistake | null => {
     const p = [...path, 'mistakes', i];
-    const mr = c.record(m, p, ['answer', 'feedback'], ['when']);
+    const mr = c.record(m, p, ['answer', 'feedback'], ['when', 'name']);
     if (!mr) return null;
     const answer = checkAnswer(c, mr.answer, [...p, 'answer'], fields);
     const feedback = c.template(mr.feedback, [...p, 'feedback'], 1000);
     const when = mr.when === undefined ? undefined : c.expr(mr.when, [...p, 'when']);
-    if (!answer || feedback === null || when === null) return null;
-    return { answer, feedback, ...(when !== undefined ? { when: String(when) } : {}) };
+    const name = mr.name === undefined ? undefined : typeof mr.name === 'string' && MISCONCEPTION.test(mr.name) ? mr.name
+      : (c.err([...p, 'name'], `${describe(mr.name)} is not a misconception name (1 to 40 of a–z, 0–9 and -)`), null);
+    if (!answer || feedback === null || when === null || name === null) return null;
+    return { answer, feedback, ...(when !== undefined ? { when: String(when) } : {}), ...(name !== undefined ? { name } : {}) };
   });
+  const given = r.given === undefined ? undefined : namedExprs(c, r.given, [...path, 'given']);
+  const canonical = r.canonical === undefined ? undefined : (c.list(r.canonical, [...path, 'canonical'], 1, LIMITS.canonical) ?? []).map((rule, i) => {
+    const p = [...path, 'canonical', i];
+    const rr = c.record(rule, p, ['answer'], ['when']);
+    if (!rr) return null;
+    const answer = checkAnswer(c, rr.answer, [...p, 'answer'], fields);
+    const when = rr.when === undefined ? undefined : c.expr(rr.when, [...p, 'when']);
+    if (!answer || when === null) return null;
+    return { answer, ...(when !== undefined ? { when: String(when) } : {}) };
+  });
+  const comment = r.comment === undefined ? undefined : c.template(r.comment, [...path, 'comment'], 1000);
   const texts = (key: string, max: number, min = 0) =>
     (c.list(r[key], [...path, key], min, max) ?? []).map((h, i) => c.template(h, [...path, key, i], 1000));
   const hints = texts('hints', LIMITS.hints, 1);
@@ -403,6 +430,9 @@ function checkTemplate(c: Checker, value: unknown, path: Path): DocTemplate | nu
     fields,
     solutions: solutions as Record<string, string | number>[],
     ...(mistakes !== undefined ? { mistakes: mistakes as DocMistake[] } : {}),
+    ...(given !== undefined ? { given } : {}),
+    ...(canonical !== undefined ? { canonical: canonical as DocCanonicalRule[] } : {}),
+    ...(comment != null ? { comment } : {}),
     hints: hints as string[],
     ...(working !== undefined ? { working: working as string[] } : {}),
     explanation: explanation!,
@@ -417,13 +447,25 @@ function fieldPath(field: string): Path {
   return field.split(/[.[\]]+/).filter((p) => p !== '').map((p) => (/^\d+$/.test(p) ? Number(p) : p));
 }
 
-/** Draws the template's question for a few seeds: its expressions must evaluate and its scenes be valid. */
-function tryTemplate(c: Checker, template: DocTemplate): void {
-  const make = templateMaker(template);
-  const base = ['task', 'template'];
+/** The preset's keys as quaternions (what a template's `keys` holds). */
+export function presetKeys(preset: SceneInput | null): Quat[] {
+  if (!preset) return [];
+  try {
+    return applySceneInput(preset, defaultScene(), 0).scene.keyframes.map((k) => k.q);
+  } catch {
+    return [];
+  }
+}
+
+/**
+ * Draws the template's question for a few seeds: its expressions must evaluate, its scenes be
+ * valid, and its canonical form of each solution must still be accepted.
+ */
+function tryTemplate(c: Checker, template: DocTemplate, base: Path, keys: readonly Quat[], round: number): void {
+  const make = templateMaker(template, templateBase(keys));
   for (let seed = 1; seed <= TRIAL_SEEDS; seed++) {
     try {
-      const challenge = make(seededRandom(seed), 0);
+      const challenge = make(seededRandom(seed), round);
       for (const key of ['situation', 'reveal'] as const) {
         const scene = challenge[key];
         if (!scene) continue;
@@ -434,6 +476,14 @@ function tryTemplate(c: Checker, template: DocTemplate): void {
           return;
         }
       }
+      if (challenge.canonical) {
+        const refused = challenge.solutions.findIndex((s) => !challenge.solutions.some((t) => matches(challenge.fields, challenge.canonical!(s), t)));
+        if (refused >= 0) {
+          c.err([...base, 'canonical'], `turns solutions[${refused}] into an answer no solution accepts (seed ${seed})`);
+          return;
+        }
+      }
+      if (challenge.comment) challenge.comment(challenge.solutions[0]!);
     } catch (error) {
       if (error instanceof TemplateError) c.err([...base, ...fieldPath(error.field)], `${error.message.slice(error.field.length + 2)} (seed ${seed})`);
       else c.err(base, `with the numbers of seed ${seed}: ${(error as Error).message}`);
@@ -442,9 +492,9 @@ function tryTemplate(c: Checker, template: DocTemplate): void {
   }
 }
 
-function checkTask(c: Checker, value: unknown, names: RegistryNames, trial: boolean): DocTask | null {
+function checkTask(c: Checker, value: unknown, names: RegistryNames, trial: boolean, preset: SceneInput | null): DocTask | null {
   const path = ['task'];
-  const r = c.record(value, path, ['prompt', 'withhold', 'rounds'], ['generator', 'template']);
+  const r = c.record(value, path, ['prompt', 'withhold', 'rounds'], ['generator', 'template', 'kinds']);
   if (!r) return null;
   const prompt = c.text(r.prompt, [...path, 'prompt'], LIMITS.promptChars);
   const withhold = (c.list(r.withhold, [...path, 'withhold'], 0, WITHHELD_FACTS.length) ?? []).map((w, i) =>
@@ -453,23 +503,38 @@ function checkTask(c: Checker, value: unknown, names: RegistryNames, trial: bool
   const rounds = c.number(r.rounds, [...path, 'rounds'], 1, LIMITS.rounds, true);
   let generator: string | undefined;
   let template: DocTemplate | undefined;
-  if ((r.generator === undefined) === (r.template === undefined)) {
-    c.err(path, 'needs exactly one of generator (a registered question maker) and template');
+  let kinds: DocTemplate[] | undefined;
+  if ([r.generator, r.template, r.kinds].filter((x) => x !== undefined).length !== 1) {
+    c.err(path, 'needs exactly one of generator (a registered question maker), template and kinds (a template for each round)');
     return null;
   }
   if (r.generator !== undefined) {
     if (typeof r.generator !== 'string' || !names.generators.has(r.generator)) {
-      c.err([...path, 'generator'], `${describe(r.generator)} is not a registered question maker; known: ${[...names.generators].join(', ')}`);
+      c.err([...path, 'generator'], `${describe(r.generator)} is not a registered question maker; known: ${[...names.generators].join(', ') || 'none'}`);
       return null;
     }
     generator = r.generator;
-  } else {
+  } else if (r.template !== undefined) {
     template = checkTemplate(c, r.template, [...path, 'template']) ?? undefined;
     if (!template) return null;
+  } else {
+    const raw = c.list(r.kinds, [...path, 'kinds'], 1, LIMITS.kinds);
+    if (!raw) return null;
+    const checked = raw.map((k, i) => checkTemplate(c, k, [...path, 'kinds', i]));
+    if (checked.some((k) => k === null)) return null;
+    kinds = checked as DocTemplate[];
   }
   if (prompt === null || rounds === null || withhold.includes(null)) return null;
-  if (template && trial) tryTemplate(c, template);
-  return { prompt, withhold: withhold as WithheldFact[], rounds, ...(generator ? { generator } : {}), ...(template ? { template } : {}) };
+  if (trial) {
+    const keys = presetKeys(preset);
+    if (template) tryTemplate(c, template, [...path, 'template'], keys, 0);
+    // Each kind with the first round that asks it (the last kind also stands for the rounds after it).
+    kinds?.forEach((k, i) => tryTemplate(c, k, [...path, 'kinds', i], keys, i));
+  }
+  return {
+    prompt, withhold: withhold as WithheldFact[], rounds,
+    ...(generator ? { generator } : {}), ...(template ? { template } : {}), ...(kinds ? { kinds } : {}),
+  };
 }
 
 function checkSteps(c: Checker, value: unknown, preset: SceneInput | null): DocStep[] {
@@ -578,7 +643,7 @@ export function readLessonDocument(text: unknown, file: string, names: RegistryN
   const preset = checkScene(c, r.preset, ['preset'], true);
   const view = r.view === undefined ? undefined : checkView(c, r.view, ['view']);
   const steps = checkSteps(c, r.steps, preset);
-  const task = checkTask(c, r.task, names, options.trial ?? true);
+  const task = checkTask(c, r.task, names, options.trial ?? true, preset);
   const blocks = checkText(c, lines.slice(close + 1).join('\n'), close + 2, names);
   if (c.errors.length) return { ok: false, errors: c.errors };
   const document: LessonDocument = {
@@ -603,9 +668,16 @@ export const errorLine = (e: DocumentError): string => `${e.file}:${e.line}: ${e
 /** The document as text: the header in YAML (short lists and keys on one line), then the Markdown. */
 export function serializeLessonDocument(document: LessonDocument): string {
   const { text, ...header } = document;
-  const task = header.task.template
-    ? { ...header.task, template: { ...header.task.template, params: Object.fromEntries(header.task.template.params) } }
-    : header.task;
+  const plainTemplate = (t: DocTemplate) => ({
+    ...t,
+    params: Object.fromEntries(t.params),
+    ...(t.given ? { given: Object.fromEntries(t.given) } : {}),
+  });
+  const task = {
+    ...header.task,
+    ...(header.task.template ? { template: plainTemplate(header.task.template) } : {}),
+    ...(header.task.kinds ? { kinds: header.task.kinds.map(plainTemplate) } : {}),
+  };
   const ordered = {
     id: header.id,
     ...(header.order !== undefined ? { order: header.order } : {}),

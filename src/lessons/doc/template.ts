@@ -8,15 +8,16 @@ import type { Random } from '../random';
 import type { Answer, AnswerField, Challenge, Mistake, TextBlock } from '../types';
 import type { SceneInput } from '../../model/sceneInput';
 import type { DocExpr, DocSceneTemplate, DocSceneValue, DocTemplate } from './document';
-import { evaluateExpr, ExprError, fillPlaceholders, formatValue, namesIn, parseExprCached, typeName, type Expr, type Scope, type Value } from './expr';
+import type { Quat } from '../../math';
+import { evaluateExpr, ExprError, fillPlaceholders, formatValue, namesIn, parseExprCached, quatValue, typeName, type Expr, type Scope, type Value } from './expr';
 import { parseBlocks } from './markdown';
 
 export const DEFAULT_TRIES = 200;
 
 /** A problem in a template, with the field it is about (e.g. "params.b", "solutions[0].value"). */
 export class TemplateError extends Error {
-  constructor(readonly field: string, message: string) {
-    super(`${field}: ${message}`);
+  constructor(readonly field: string, message: string, options?: { cause?: unknown }) {
+    super(`${field}: ${message}`, options);
   }
 }
 
@@ -33,7 +34,7 @@ function run<T>(field: string, f: () => T, text?: string): T {
   try {
     return f();
   } catch (error) {
-    if (error instanceof ExprError) throw new TemplateError(field, text === undefined ? error.message : `“${text.slice(0, 60)}”: ${error.message}`);
+    if (error instanceof ExprError) throw new TemplateError(field, text === undefined ? error.message : `“${text.slice(0, 60)}”: ${error.message}`, { cause: error });
     throw error;
   }
 }
@@ -101,7 +102,7 @@ function plain(v: Value): unknown {
  * is checked as soon as every name it uses is drawn, so later params never see a draw that
  * is already refused (e.g. a division by sin φ with φ = 0).
  */
-export function drawParams(template: DocTemplate, random: Random): Map<string, Value> {
+export function drawParams(template: DocTemplate, random: Random, base: ReadonlyMap<string, Value> = new Map()): Map<string, Value> {
   const params = template.params.map(([name, text]) => [name, exprOf(`params.${name}`, text)] as const);
   const where = (template.where ?? []).map((text, i) => exprOf(`where[${i}]`, text));
   const names = new Set(params.map(([name]) => name));
@@ -115,7 +116,7 @@ export function drawParams(template: DocTemplate, random: Random): Map<string, V
     return ok;
   };
   for (let attempt = 0; attempt < tries; attempt++) {
-    const vars = new Map<string, Value>();
+    const vars = new Map<string, Value>(base);
     const scope: Scope = { vars, random };
     failed = where.findIndex((_, i) => after[i] === -1 && !holds(i, vars));
     for (let k = 0; k < params.length && failed < 0; k++) {
@@ -128,13 +129,64 @@ export function drawParams(template: DocTemplate, random: Random): Map<string, V
   throw new TemplateError(`where[${failed}]`, `“${template.where![failed]!.slice(0, 60)}”: no draw satisfied it in ${tries} tries`);
 }
 
+/** The names `given` computes from a submitted answer, over the params; null when one has no value for it (an empty or zero answer). */
+function givenScope(template: DocTemplate, vars: ReadonlyMap<string, Value>, answer: Answer): Scope | null {
+  const scope = { vars: new Map(vars), answer };
+  for (const [name, text] of template.given ?? []) {
+    try {
+      scope.vars.set(name, evaluateExpr(exprOf(`given.${name}`, text), scope));
+    } catch (error) {
+      if (error instanceof ExprError) return null;
+      throw error;
+    }
+  }
+  return scope;
+}
+
+/** The answer as `canonical` makes it: the first rule whose `when` holds. A rule with no value for this answer (an expression that fails on it) does not hold. */
+function canonicalOf(template: DocTemplate, vars: ReadonlyMap<string, Value>, fields: readonly AnswerField[], raw: Answer): Answer {
+  const scope = givenScope(template, vars, raw);
+  if (!scope) return raw;
+  const attempt = <T>(f: () => T): T | null => {
+    try {
+      return f();
+    } catch (error) {
+      if (error instanceof TemplateError && error.cause instanceof ExprError) return null;
+      throw error;
+    }
+  };
+  for (const [i, rule] of (template.canonical ?? []).entries()) {
+    if (rule.when !== undefined) {
+      const w = attempt(() => value(`canonical[${i}].when`, rule.when!, scope));
+      if (w === null) continue;
+      if (typeof w !== 'boolean') throw new TemplateError(`canonical[${i}].when`, `must be true or false, got ${typeName(w)}`);
+      if (!w) continue;
+    }
+    const answer = attempt(() => answerOf(`canonical[${i}].answer`, rule.answer, fields, scope));
+    if (answer) return { ...raw, ...answer };
+  }
+  return raw;
+}
+
+/** A template's fields with their labels filled (a label may name the question's numbers). */
+function fieldsOf(template: DocTemplate, scope: Scope): AnswerField[] {
+  return template.fields.map((f, i): AnswerField => {
+    const label = fill(`fields[${i}].label`, f.label, scope);
+    if (f.kind === 'number') return { ...f, label };
+    return { ...f, label, options: f.options.map((o, k) => ({ value: o.value, label: fill(`fields[${i}].options[${k}].label`, o.label, scope) })) };
+  });
+}
+
+/** The names every template of a lesson may use besides its params: `keys`, the preset's keys as quaternions. */
+export type TemplateBase = ReadonlyMap<string, Value>;
+
 /** The question maker of a template. */
-export function templateMaker(template: DocTemplate): (random: Random, round: number) => Challenge {
+export function templateMaker(template: DocTemplate, base: TemplateBase = new Map()): (random: Random, round: number) => Challenge {
   return (random, round) => {
-    const vars = drawParams(template, random);
+    const vars = drawParams(template, random, base);
     vars.set('round', round);
     const scope: Scope = { vars };
-    const fields: AnswerField[] = template.fields.map((f) => ({ ...f }));
+    const fields = fieldsOf(template, scope);
     const solutions = template.solutions.map((s, i) => answerOf(`solutions[${i}]`, s, fields, scope));
     const mistakes: Mistake[] = (template.mistakes ?? []).flatMap((m, i) => {
       if (m.when !== undefined) {
@@ -142,17 +194,34 @@ export function templateMaker(template: DocTemplate): (random: Random, round: nu
         if (typeof w !== 'boolean') throw new TemplateError(`mistakes[${i}].when`, `must be true or false, got ${typeName(w)}`);
         if (!w) return [];
       }
-      return [{ answer: answerOf(`mistakes[${i}].answer`, m.answer, fields, scope), feedback: fill(`mistakes[${i}].feedback`, m.feedback, scope) }];
+      const feedback = fill(`mistakes[${i}].feedback`, m.feedback, scope);
+      return [{ answer: answerOf(`mistakes[${i}].answer`, m.answer, fields, scope), feedback, ...(m.name ? { misconception: m.name } : {}) }];
     });
     const scene = (field: string, t: DocSceneTemplate | undefined): SceneInput | undefined =>
       t === undefined ? undefined : (sceneValue(field, t, scope) as SceneInput);
     const situation = scene('situation', template.situation);
     const reveal = scene('reveal', template.reveal);
+    const comment = template.comment;
     return {
       question: blocks('question', template.question, scope),
       fields,
       solutions,
       mistakes: distinctMistakes(fields, solutions, mistakes),
+      ...(template.canonical ? { canonical: (answer: Answer) => canonicalOf(template, vars, fields, answer) } : {}),
+      ...(comment !== undefined
+        ? {
+            comment: (answer: Answer) => {
+              const given = givenScope(template, vars, answer);
+              if (!given) return '';
+              try {
+                return fillPlaceholders(comment, given);
+              } catch (error) {
+                if (error instanceof ExprError) return '';
+                throw error;
+              }
+            },
+          }
+        : {}),
       explanation: fill('explanation', template.explanation, scope),
       hints: template.hints.map((h, i) => fill(`hints[${i}]`, h, scope)),
       ...(template.working ? { working: template.working.flatMap((w, i) => blocks(`working[${i}]`, w, scope)) } : {}),
@@ -161,6 +230,18 @@ export function templateMaker(template: DocTemplate): (random: Random, round: nu
       ...(template.revealView ? { revealView: template.revealView } : {}),
     };
   };
+}
+
+/** The question maker of a task with several kinds of question: round k asks kind k, the last kind for any round past the list. */
+export function kindsMaker(kinds: readonly DocTemplate[], base: TemplateBase = new Map()): (random: Random, round: number) => Challenge {
+  if (kinds.length === 0) throw new RangeError('a task needs at least one kind of question');
+  const makers = kinds.map((k) => templateMaker(k, base));
+  return (random, round) => makers[Math.max(0, Math.min(round, makers.length - 1))]!(random, round);
+}
+
+/** What a lesson's templates may use besides their params: `keys`, the preset's keys as quaternions. */
+export function templateBase(keys: readonly Quat[]): TemplateBase {
+  return new Map<string, Value>([['keys', keys.map(quatValue)]]);
 }
 
 /** The params of a question as text (for tests and the authoring preview). */
