@@ -2,67 +2,14 @@
 // steady turn takes q half way round S³ per full turn of the body, so the body is back after
 // 360° but q only after 720°: the belt (plate) trick. Two dials show the body's angle and the
 // quaternion's half angle side by side.
-import { fromAxisAngle } from '../math';
 import { el, setText, svg } from '../dom/el';
 import { fmt } from '../text/format';
-import { AXES, AXIS_LETTERS, num, numberField, rad } from './format';
-import { distinctMistakes } from './judge';
-import type { Random } from './random';
-import { figure, math, p, type Challenge, type LessonParts, type LessonWidget } from './types';
+import { rad } from './format';
+import { figure, type LessonParts, type LessonWidget } from './types';
 
 /** The quaternion of a steady turn after θ degrees, followed continuously from +1: [cos θ/2, n sin θ/2]. */
 export function followedQuaternion(thetaDeg: number): { w: number; s: number } {
   return { w: Math.cos(rad(thetaDeg) / 2), s: Math.sin(rad(thetaDeg) / 2) };
-}
-
-const RATES = [45, 60, 90, 120] as const;
-
-function doubleCoverChallenge(random: Random): Challenge {
-  const axis = random.int(0, 2) as 0 | 1 | 2;
-  const rate = random.pick(RATES);
-  // Past one full turn of the body (where q and the body part ways), short of two.
-  let angle: number;
-  do angle = random.int(21, 69) * 10;
-  while (angle % 90 === 0);
-  const seconds = angle / rate;
-  const shown = Math.round(seconds * 100) / 100;
-  const theta = rate * shown;
-  const { w, s } = followedQuaternion(theta);
-  const back = 720 / rate;
-  const letter = AXIS_LETTERS[axis];
-  const full = followedQuaternion(2 * theta);
-  const mistakes = [
-    { answer: { w: -w, s: -s, back }, feedback: 'That is −q: the same orientation, so the body cannot tell. But followed continuously from +1 the quaternion has gone on past it: the path on S³ does not jump to the other sign.' },
-    { answer: { w: full.w, s: full.s, back: 360 / rate }, feedback: 'You used the full angle. The quaternion holds half of it, [cos θ/2, n sin θ/2], which is why it needs two full turns of the body to come round once.' },
-    { answer: { w, s, back: 360 / rate }, feedback: 'After 360° the body is back where it started, but q = −1 there, the other quaternion of the same orientation. q comes back to +1 only after 720°.' },
-    { answer: { w: full.w, s: full.s, back }, feedback: 'The time is right; the quaternion holds half the turned angle, not all of it.' },
-  ];
-  const fields = [numberField('w', 'w', 0.01), numberField('s', `${letter} component`, 0.01), numberField('back', 'q back at +1 after', 0.02, 's')];
-  const solutions = [{ w, s, back }];
-  return {
-    question: [
-      p(`The body starts at rest (q = 1) and turns steadily about ${letter} at ${rate}°/s. Follow its quaternion continuously along the way. At t = ${num(shown, 2)} s, what are q's w and its ${letter} component? And when is q back at +1 for the first time?`),
-    ],
-    fields,
-    solutions,
-    mistakes: distinctMistakes(fields, solutions, mistakes),
-    explanation: 'q = [cos θ/2, n sin θ/2] with θ the angle turned so far; the half angle goes once round the circle only when the body has turned twice. The keys now hold the turn, and the S³ view shows q going out through −1 and back.',
-    hints: [
-      'How many degrees has the body turned at t? The quaternion holds half of that angle.',
-      'q = [cos θ/2, n sin θ/2] with θ = rate × t, without folding θ back into one turn: the sign of w tells which of the two quaternions the path has reached.',
-      'After t seconds the body has turned θ = rate · t; q = [cos θ/2, n sin θ/2] has gone θ/2 round its circle, so it is back at +1 only when θ/2 reaches 360°.',
-    ],
-    reveal: {
-      keyframes: Array.from({ length: 9 }, (_, k) => {
-        const q = fromAxisAngle(AXES[axis]!, rad(90 * k));
-        return { time: (90 * k) / rate, q: { w: q.w, x: q.x, y: q.y, z: q.z } };
-      }),
-      compare: ['slerp', 'squad'],
-      slerpPath: 'direct',
-      time: shown,
-    },
-    revealView: { antipodes: true, sphereMode: 'stereographic' },
-  };
 }
 
 const SIZE = 120;
@@ -133,12 +80,10 @@ function dialsWidget(): LessonWidget {
   return { element, update() {} };
 }
 
-const RATE = 90;
 
 /** What documents/double-cover.md places by name: its figures (with what each holds back) and its question maker. */
 export const doubleCoverParts: LessonParts = {
   figures: {
     'double-cover-dials': figure(dialsWidget, ['quaternion']),
   },
-  generators: { 'double-cover': doubleCoverChallenge },
 };

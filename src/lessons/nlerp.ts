@@ -1,14 +1,13 @@
 // Lesson 13: NLERP against SLERP (after lecture slide 32). Normalising the straight blend puts
 // every point on the same great-circle arc as SLERP, but not at constant speed: behind SLERP
 // in the first half, ahead in the second. How much, and when it matters.
-import { angleBetween, fromAxisAngle, vec3 } from '../math';
+import { angleBetween } from '../math';
 import { dataTable, el, setText, svg } from '../dom/el';
 import type { Scene } from '../model/scene';
 import type { AppState } from '../model/store';
 import { fmt } from '../text/format';
-import { choiceField, deg, length, numberField, rad, scale } from './format';
-import type { Random } from './random';
-import { figure, math, p, type Challenge, type LessonParts, type LessonWidget } from './types';
+import { deg, rad } from './format';
+import { figure, type LessonParts, type LessonWidget } from './types';
 
 /** The angle (degrees) NLERP has turned at u between keys θ degrees apart: 2 atan(u sin φ / (1 − u + u cos φ)), φ = θ/2. */
 export function nlerpTurned(thetaDeg: number, u: number): number {
@@ -24,66 +23,6 @@ export function worstLead(thetaDeg: number): number {
   let worst = 0;
   for (let i = 1; i < 200; i++) worst = Math.max(worst, Math.abs(nlerpLead(thetaDeg, i / 200)));
   return worst;
-}
-
-/** The angle between the preset's two keys. */
-const PRESET_TURN_DEG = 150;
-const AXES = [vec3(1, 0, 0), vec3(0, 1, 0), vec3(0, 0, 1), vec3(1, 1, 0), vec3(0, 1, 1)];
-const FRACTIONS = [0.1, 0.2, 0.25, 0.3, 0.7, 0.75, 0.8, 0.9] as const;
-
-function nlerpChallenge(random: Random): Challenge {
-  // Not the preset's own 150°, whose gaps the lesson's figure shows.
-  let theta: number;
-  do theta = random.int(6, 17) * 10;
-  while (theta === PRESET_TURN_DEG);
-  const u = random.pick(FRACTIONS);
-  const raw = random.pick(AXES);
-  const axis = scale(raw, 1 / length(raw));
-  const lead = nlerpLead(theta, u);
-  const where = lead > 0 ? 'ahead' : 'behind';
-  const other = lead > 0 ? 'behind' : 'ahead';
-  const q = fromAxisAngle(axis, rad(theta));
-  // The slip of putting θ where φ = θ/2 belongs (and not doubling the arc back).
-  const fullAngleGap = Math.abs(nlerpTurned(2 * theta, u) / 2 - u * theta);
-  return {
-    question: [
-      p(`Two keys ${theta}° apart (a turn about one axis), u = ${u} of the way from the first to the second. How far has NLERP turned there? Is that ahead of SLERP or behind it, and by how many degrees?`),
-    ],
-    fields: [
-      numberField('turned', 'NLERP has turned', 0.1, '°'),
-      choiceField('where', 'NLERP is', [['ahead', 'ahead of SLERP (turned more)'], ['behind', 'behind SLERP (turned less)']]),
-      numberField('gap', 'By', 0.1, '°'),
-    ],
-    solutions: [{ turned: nlerpTurned(theta, u), where, gap: Math.abs(lead) }],
-    mistakes: [
-      {
-        answer: { turned: u * theta, where: other, gap: 0 },
-        feedback: 'That is SLERP\'s angle: u·θ at constant speed. NLERP normalises the straight blend of the quaternions, which does not move along the arc at constant speed.',
-      },
-      {
-        answer: { turned: nlerpTurned(theta, u), where: other, gap: Math.abs(lead) },
-        feedback: 'The size is right, the direction is not. NLERP is slowest near the keys and fastest in the middle: it lags in the first half and catches up in the second.',
-      },
-      ...(Math.abs(fullAngleGap - Math.abs(lead)) > 0.3
-        ? [{ answer: { turned: nlerpTurned(2 * theta, u) / 2, where, gap: fullAngleGap }, feedback: 'You used the rotation angle where the arc on S³ belongs: the quaternions are θ/2 apart, and the angle NLERP reaches is twice its arc.' }]
-        : []),
-    ],
-    explanation: `SLERP has turned u·θ; NLERP has turned 2·atan(u sin φ / (1 − u + u cos φ)) with φ = θ/2. In the first half that is less, in the second more. The stage now shows both bodies at u.`,
-    hints: [
-      'SLERP turns at constant speed: at u it has turned u·θ. NLERP normalises the straight blend of the two quaternions, which are φ = θ/2 apart on S³.',
-      'The blend (1 − u) q₀ + u q₁ makes the angle ψ with q₀, tan ψ = u sin φ / (1 − u + u cos φ); NLERP has turned 2ψ.',
-      'NLERP moves slower than SLERP near the keys and faster in the middle: it lags behind in the first half, draws level exactly at u = ½ (the chord\'s midpoint projects onto the arc\'s), and leads in the second half. Which half is u in?',
-    ],
-    reveal: {
-      keyframes: [
-        { time: 0, euler: [0, 0, 0] },
-        { time: 1, q: { w: q.w, x: q.x, y: q.y, z: q.z } },
-      ],
-      compare: ['slerp', 'nlerp'],
-      slerpPath: 'shortest',
-      time: u,
-    },
-  };
 }
 
 const W = 300;
@@ -152,5 +91,4 @@ export const nlerpParts: LessonParts = {
     'nlerp-lead': figure(leadWidget, ['interpolation']),
     'nlerp-error-table': figure(errorTable, ['interpolation']),
   },
-  generators: { 'nlerp': nlerpChallenge },
 };

@@ -5,59 +5,11 @@ import { conjugate, inverse, multiply, norm, quat, type Quat } from '../math';
 import { el } from '../dom/el';
 import { TexSlot } from '../dom/tex';
 import { texNum, texQuat } from '../text/format';
-import { quatAnswer, quatFields, quatText, readQuat } from './format';
-import type { Random } from './random';
-import { figure, math, p, type Challenge, type LessonParts, type LessonWidget } from './types';
+import { figure, type LessonParts, type LessonWidget } from './types';
 
 /** Largest |component| the calculator accepts: beyond it products overflow into meaningless numbers. */
 const MAX_COMPONENT = 1e6;
 const COMPONENTS = ['w', 'x', 'y', 'z'] as const;
-
-const isZeroVector = (a: Quat) => a.x === 0 && a.y === 0 && a.z === 0;
-const crossIsZero = (a: Quat, b: Quat) => a.y * b.z - a.z * b.y === 0 && a.z * b.x - a.x * b.z === 0 && a.x * b.y - a.y * b.x === 0;
-
-function integerQuat(random: Random, lo: number, hi: number): Quat {
-  return quat(random.int(lo, hi), random.int(lo, hi), random.int(lo, hi), random.int(lo, hi));
-}
-
-function solveChallenge(random: Random): Challenge {
-  let q1: Quat;
-  let q: Quat;
-  // q₁ not a unit (so the norm matters), and q₁, q not commuting (so the side matters).
-  do {
-    q1 = integerQuat(random, -1, 2);
-    q = integerQuat(random, -2, 2);
-  } while (norm(q1) ** 2 < 2 || isZeroVector(q1) || isZeroVector(q) || crossIsZero(q1, q));
-  const product = multiply(q1, q);
-  const inv = inverse(q1);
-  const candidates = [
-    { value: multiply(product, inv), feedback: 'That q solves q·q₁ = p: the inverse went on the wrong side. Quaternions do not commute, so q₁⁻¹ must stand where q₁ stands, on the left.' },
-    { value: multiply(conjugate(q1), product), feedback: 'The side is right, but q̄₁ is the inverse only for a unit quaternion: q₁⁻¹ = q̄₁ / ‖q₁‖².' },
-    { value: multiply(product, conjugate(q1)), feedback: 'Two slips: q̄₁ is not the inverse unless ‖q₁‖ = 1, and it belongs on the left, where q₁ stands.' },
-  ];
-  const close = (a: Quat, b: Quat) => Math.hypot(a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z) < 0.05;
-  const mistakes = candidates.filter((c, i) => !close(c.value, q) && !candidates.slice(0, i).some((d) => close(d.value, c.value)))
-    .map((c) => ({ answer: quatAnswer('q', c.value), feedback: c.feedback }));
-  return {
-    question: [
-      p(`q₁ = ${quatText(q1)} and p = ${quatText(product)}, written (w, x, y, z). Find the quaternion q with q₁ · q = p.`),
-    ],
-    fields: quatFields('q', 'q', 0.01),
-    solutions: [quatAnswer('q', q)],
-    mistakes,
-    comment: (answer) => {
-      const given = readQuat(answer, 'q');
-      if (![given.w, given.x, given.y, given.z].every(Number.isFinite)) return '';
-      return `Check: q₁ times your q is ${quatText(multiply(q1, given), 2)}, not p.`;
-    },
-    explanation: 'Multiplying q₁·q = p on the left by q₁⁻¹ = q̄₁/‖q₁‖² leaves q alone: q = q₁⁻¹ p. On the right it would not, because q₁ and q do not commute.',
-    hints: [
-      'Undo q₁ the way it was applied: it stands on the left of q, so multiply both sides on the left by its inverse.',
-      'q₁⁻¹ = q̄₁ / ‖q₁‖² (slide 19). Then q = q₁⁻¹ · p, with the product rule [s₁s₂ − v₁·v₂, s₁v₂ + s₂v₁ + v₁ × v₂].',
-      'Check your q: multiply q₁ · q out again; it must give p. Multiplying in the other order (q · q₁) generally does not.',
-    ],
-  };
-}
 
 function calculator(): LessonWidget {
   const element = el('form', 'lesson-calculator');
@@ -132,5 +84,4 @@ export const quaternionAlgebraParts: LessonParts = {
   figures: {
     'quaternion-calculator': figure(calculator, ['quaternion-algebra']),
   },
-  generators: { 'quaternion-algebra': solveChallenge },
 };

@@ -5,10 +5,7 @@
 import { el, setText, svg } from '../dom/el';
 import type { AppState } from '../model/store';
 import { fmt } from '../text/format';
-import { angleField, numberField, num } from './format';
-import { distinctMistakes } from './judge';
-import type { Random } from './random';
-import { figure, p, type Challenge, type LessonParts, type LessonWidget } from './types';
+import { figure, type LessonParts, type LessonWidget } from './types';
 
 /** The lecture's PositionInterpolator: key [0 0.5 1], keyValue [0 0 .5, 0 2 .5, 0 0 .5]: y 0 → 2 → 0. */
 export const BOUNCE_KEYS = [0, 0.5, 1] as const;
@@ -33,51 +30,6 @@ export function bounceY(fraction: number): number {
 /** A looping TimeSensor's fraction_changed at time t (started at 0): (t mod T) / T. */
 export function cycleFraction(seconds: number, cycleInterval: number): number {
   return (seconds % cycleInterval) / cycleInterval;
-}
-
-const CYCLES = [2, 2.5, 4, 5, 8] as const;
-
-export function tweenChallenge(random: Random): Challenge {
-  const cycle = random.pick(CYCLES);
-  // Away from the keys (0, 0.5, 1), so the question is about blending, not about a key itself.
-  let percent = random.int(6, 44);
-  if (random.next() < 0.5) percent += 50;
-  const cycles = random.int(0, 2);
-  const seconds = Math.round(cycle * (cycles + percent / 100) * 100) / 100;
-  const f = cycleFraction(seconds, cycle);
-  const y = bounceY(f);
-  const turned = TURN_DEG * f;
-  const mistakes = [
-    {
-      answer: { y: 0, turned: TURN_DEG },
-      feedback: 'That is the last key, held: the fraction never passes 1. With loop TRUE the TimeSensor starts a new cycle at fraction 0 every cycleInterval seconds, and the keys are fractions of that cycle, not seconds.',
-    },
-    {
-      answer: { y: bounceY(Math.min(1, seconds)), turned: TURN_DEG * Math.min(1, seconds) },
-      feedback: 'You read the time in seconds as the key fraction. A key is a fraction of the TimeSensor\'s cycle: divide by the cycle interval first.',
-    },
-    {
-      answer: { y, turned: (turned * Math.PI) / 180 },
-      feedback: 'The height is right; the angle is in radians. The field asks for degrees.',
-    },
-  ];
-  const fields = [numberField('y', 'Ball height y', 0.02), angleField('turned', 'Body turned', 0.5)];
-  const solutions = [{ y, turned }];
-  return {
-    question: [
-      p(`A TimeSensor with cycleInterval ${num(cycle)} s and loop TRUE, started at t = 0, drives both of the lecture's interpolators (keys below). At t = ${num(seconds, 2)} s, how high is the ball, and how far has the body turned from its first key?`),
-    ],
-    fields,
-    solutions,
-    mistakes: distinctMistakes(fields, solutions, mistakes),
-    explanation: 'The sensor\'s fraction is (t mod T)/T; both interpolators blend their keys at that fraction: the ball between the two keys around it, the body a quarter turn spread over the whole cycle. The playhead now shows that fraction.',
-    hints: [
-      'A key is a fraction of the TimeSensor\'s cycle, not a time: first work out how far into its current cycle the sensor is at t.',
-      'The fraction is (t mod T)/T. Blend the two keys around it: y runs 0 → 2 on [0, 0.5] and 2 → 0 on [0.5, 1]; the body turns 90° over the whole cycle.',
-      'An example with other numbers: T = 2 s and t = 3.3 s is 1.3 s into the second cycle, fraction 0.65; that is past the top key at 0.5, so y = 2 − 4·(0.65 − 0.5) = 1.4, and the body has turned 0.65 · 90° = 58.5°.',
-    ],
-    reveal: { time: f },
-  };
 }
 
 const W = 300;
@@ -131,10 +83,9 @@ function bounceWidget(): LessonWidget {
   };
 }
 
-/** What documents/tweening.md places by name: its figures (with what each holds back) and its question maker. */
+/** What documents/tweening.md places by name: its figures, with what each holds back (its task is a template there). */
 export const tweeningParts: LessonParts = {
   figures: {
     'euler-bounce': figure(bounceWidget, ['interpolation']),
   },
-  generators: { 'tweening': tweenChallenge },
 };

@@ -140,7 +140,7 @@ export type FigureBlock = Extract<Block, { kind: 'figure' }>;
  */
 export interface LessonParts {
   readonly figures: Readonly<Record<string, FigureBlock>>;
-  readonly generators: Readonly<Record<string, Generator>>;
+  readonly generators?: Readonly<Record<string, Generator>>;
 }
 
 /** A preset is a complete scene (order, frame, keys, methods, path, time); lesson and seed are set on opening. */

@@ -308,6 +308,18 @@ const f1 = (name: string, g: (x: number) => number): Fn => (a) => {
   return g(num(a[0]!, name));
 };
 
+/**
+ * Which body axis lies along which world axis (either way round) when the order locks: the
+ * first and last turns are about one line. Intrinsic ABC turns first about world A and last
+ * about the body's C; extrinsic ABC's first turn, about world A, is carried onto the body's A
+ * and its last is about world C; a proper order ABA has A for both.
+ */
+export function lockAxes(o: EulerOrder, f: EulerFrame): { body: 'x' | 'y' | 'z'; world: 'x' | 'y' | 'z' } {
+  const [first, , last] = [...o.toLowerCase()] as ('x' | 'y' | 'z')[];
+  if (isProperEuler(o)) return { body: first!, world: first! };
+  return f === 'intrinsic' ? { body: last!, world: first! } : { body: first!, world: last! };
+}
+
 const TAIT_BRYAN = EULER_ORDERS.filter((o) => !isProperEuler(o));
 const PROPER = EULER_ORDERS.filter((o) => isProperEuler(o));
 
@@ -502,6 +514,11 @@ const FUNCTIONS: Readonly<Record<string, Fn>> = {
   lockedCombination: (a) => {
     arity('lockedCombination', a, 3);
     return lockedCombination(order(a[0]!, 'lockedCombination'), num(a[1]!, 'lockedCombination') * DEG, frame(a[2]!, 'lockedCombination')) ?? '';
+  },
+  lockAxes: (a) => {
+    arity('lockAxes', a, 2);
+    const { body, world } = lockAxes(order(a[0]!, 'lockAxes'), frame(a[1]!, 'lockAxes'));
+    return body + world;
   },
   locksAt: (a) => {
     arity('locksAt', a, 3);

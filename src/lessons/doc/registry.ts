@@ -38,7 +38,7 @@ function build(): Registry {
       if (figures.has(name)) throw new Error(`two figures are registered as ${name}`);
       figures.set(name, fixedFigure(block.make, block.holds));
     }
-    for (const [name, make] of Object.entries(parts.generators)) {
+    for (const [name, make] of Object.entries(parts.generators ?? {})) {
       if (makers.has(name)) throw new Error(`two question makers are registered as ${name}`);
       makers.set(name, make);
     }

@@ -7,7 +7,8 @@ import { join, resolve } from 'node:path';
 import { quat as glQuat, vec3 as glVec3 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import {
-  angleBetween, dot, fromEuler, isProperEuler, norm, quat, rotate, toEuler, toMatrix, vec3, type EulerFrame, type EulerOrder, type Quat,
+  angleBetween, dot, fromAxisAngle, fromEuler, interpolate, isProperEuler, norm, quat, rotate, toEuler, toMatrix, vec3, type EulerFrame,
+  type EulerOrder, type Quat,
 } from '../../../src/math';
 import { DOCUMENTS, LESSONS } from '../../../src/lessons/catalogue';
 import { checkLessonFolders } from '../../../src/lessons/doc/folders';
@@ -20,6 +21,7 @@ import { blocksToText } from '../../../src/lessons/text';
 import type { Challenge, Lesson } from '../../../src/lessons/types';
 import { defaultScene } from '../../../src/model/scene';
 import { applySceneInput } from '../../../src/model/sceneInput';
+import { fmt } from '../../../src/text/format';
 
 const ROOT = resolve(__dirname, '../../..');
 const files = (folder: string) =>
@@ -314,6 +316,113 @@ describe('template tasks over 200 seeds, solutions verified independently', () =
       const p = quat(alpha * q0.w + beta * q1.w, alpha * q0.x + beta * q1.x, alpha * q0.y + beta * q1.y, alpha * q0.z + beta * q1.z);
       expect(norm(p)).toBeCloseTo(1, 9);
       expect(turned).toBeCloseTo((u * angleBetween(q0, q1)) / DEG, 6);
+    }
+  });
+});
+
+const nums = (text: string) => [...text.replace(/−/g, '-').matchAll(/-?\d+(?:\.\d+)?/g)].map((m) => Number(m[0]));
+const lessonOf = (id: string) => LESSONS.find((l) => l.id === id)!;
+const AXIS3 = { x: vec3(1, 0, 0), y: vec3(0, 1, 0), z: vec3(0, 0, 1) } as const;
+
+describe('converted lesson tasks over 200 seeds, solutions verified independently', () => {
+  it('tweening: the cycle fraction (t mod T)/T, the ball blended between its keys, the body a quarter turn over the cycle', () => {
+    for (const c of challenges(lessonOf('tweening'))) {
+      const text = blocksToText(c.question);
+      const [, T, t] = /cycleInterval ([\d.]+) s .* At t = ([\d.]+) s/.exec(text)!.map(Number);
+      expect([2, 2.5, 4, 5, 8]).toContain(T);
+      const f = (t! % T!) / T!;
+      // Away from the keys 0, 0.5 and 1, and up to three cycles in.
+      expect(Math.min(f, Math.abs(f - 0.5), 1 - f)).toBeGreaterThan(0.055);
+      expect(t! / T!).toBeLessThan(3);
+      const y = f < 0.5 ? 2 * (f / 0.5) : 2 * ((1 - f) / 0.5);
+      expect(c.solutions).toHaveLength(1);
+      expect(c.solutions[0]!.y).toBeCloseTo(y, 9);
+      expect(c.solutions[0]!.turned).toBeCloseTo(90 * f, 9);
+      expect(c.reveal!.time).toBeCloseTo(f, 12);
+      expect(judge(c, { y: 0, turned: 90 }).feedback).toContain('the last key, held');
+    }
+  });
+
+  it('nlerp: the angle the normalised blend has turned (src/math interpolate), ahead or behind u·θ, by how much', () => {
+    for (const c of challenges(lessonOf('nlerp'))) {
+      const [theta, u] = nums(blocksToText(c.question));
+      expect(theta! % 10).toBe(0);
+      expect(theta).toBeGreaterThanOrEqual(60);
+      expect(theta).toBeLessThanOrEqual(170);
+      expect(theta).not.toBe(150);
+      const [k0, k1] = c.reveal!.keyframes!;
+      expect(k0!.euler).toEqual([0, 0, 0]);
+      const q1 = qOf(k1!);
+      expect(angleBetween(quat(1, 0, 0, 0), q1) / DEG).toBeCloseTo(theta!, 9);
+      const p = interpolate([{ time: 0, q: quat(1, 0, 0, 0) }, { time: 1, q: q1 }], u!, 'nlerp');
+      const turned = angleBetween(quat(1, 0, 0, 0), p) / DEG;
+      const s = c.solutions[0]!;
+      expect(s.turned as number).toBeCloseTo(turned, 9);
+      expect(s.where).toBe(turned > u! * theta! ? 'ahead' : 'behind');
+      expect(s.gap as number).toBeCloseTo(Math.abs(turned - u! * theta!), 9);
+      expect(c.reveal!.time).toBe(u);
+    }
+  });
+
+  it('quaternion-algebra: q = q₁⁻¹ p against gl-matrix, and q₁, q do not commute', () => {
+    for (const c of challenges(lessonOf('quaternion-algebra'))) {
+      const text = blocksToText(c.question);
+      const [q1, p] = [...text.matchAll(/\(([^)]*)\)/g)].map((m) => nums(m[1]!)).filter((t) => t.length === 4);
+      const g1 = glQuat.fromValues(q1![1]!, q1![2]!, q1![3]!, q1![0]!);
+      const q = glQuat.multiply(glQuat.create(), glQuat.invert(glQuat.create(), g1), glQuat.fromValues(p![1]!, p![2]!, p![3]!, p![0]!));
+      const s = c.solutions[0]!;
+      for (const [k, i] of [['qw', 3], ['qx', 0], ['qy', 1], ['qz', 2]] as const) expect(Math.abs((s[k] as number) - q[i]!)).toBeLessThan(1e-9);
+      expect(q1!.reduce((n, x) => n + x * x, 0)).toBeGreaterThanOrEqual(2);
+      const other = glQuat.multiply(glQuat.create(), q, g1);
+      expect(Math.hypot(other[0]! - p![1]!, other[1]! - p![2]!, other[2]! - p![3]!, other[3]! - p![0]!)).toBeGreaterThan(0.05);
+      // The comment multiplies the answer out again.
+      expect(judge(c, { qw: 1, qx: 0, qy: 0, qz: 0 }).feedback).toContain(`q₁ times your q is (${q1!.map((x) => fmt(x, 2).replace(/\.?0+$/, '')).join(', ')})`);
+      expect(judge(c, { qw: Number.NaN, qx: 0, qy: 0, qz: 0 }).feedback).not.toContain('Check:');
+    }
+  });
+
+  it('double-cover: q = [cos θ/2, n sin θ/2] followed from +1 at θ = rate·t, back at +1 after 720°', () => {
+    for (const c of challenges(lessonOf('double-cover'))) {
+      const text = blocksToText(c.question);
+      const [, letter, rate, t] = /about ([xyz]) at (\d+)°\/s.*At t = ([\d.]+) s/.exec(text)!;
+      const theta = Number(rate) * Number(t);
+      // 210° to 690°, never a whole number of quarter turns (t is rounded to 0.01 s).
+      expect(theta).toBeGreaterThan(209);
+      expect(theta).toBeLessThan(691);
+      expect(Math.abs(theta / 90 - Math.round(theta / 90))).toBeGreaterThan(0.05);
+      const s = c.solutions[0]!;
+      expect(s.w as number).toBeCloseTo(Math.cos((theta * DEG) / 2), 9);
+      expect(s.s as number).toBeCloseTo(Math.sin((theta * DEG) / 2), 9);
+      expect(s.back as number).toBeCloseTo(720 / Number(rate), 9);
+      expect(c.fields[1]!.label).toBe(`${letter} component`);
+      // The reveal's keys: quarter turns about the axis, 90°/rate apart, followed continuously (no sign flip).
+      const keys = c.reveal!.keyframes!;
+      expect(keys).toHaveLength(9);
+      keys.forEach((k, i) => {
+        expect(k.time).toBeCloseTo((90 * i) / Number(rate), 12);
+        const want = fromAxisAngle(AXIS3[letter as 'x'], 90 * i * DEG);
+        expect(Math.abs(dot(qOf(k), want))).toBeCloseTo(1, 9);
+        expect(qOf(k).w).toBeCloseTo(want.w, 9);
+      });
+      expect(c.revealView).toEqual({ antipodes: true, sphereMode: 'stereographic' });
+    }
+  });
+
+  it('lock-everywhere: each order\'s lock found by turning the rig to it, three different places, and the reveal\'s keys locked', () => {
+    for (const c of challenges(lessonOf('lock-everywhere'))) {
+      const picked = c.fields.map((f) => /^(\d)\. (intrinsic|extrinsic) ([XYZ]{3}) locks with$/.exec(f.label)!);
+      const s = c.solutions[0]!;
+      picked.forEach(([, n, frame, order], i) => {
+        const middle = order![0] === order![2] ? 0 : Math.PI / 2;
+        const q = fromEuler([0.3, middle, 0.7], order as EulerOrder, frame as EulerFrame);
+        const found = (['x', 'y', 'z'] as const).flatMap((body) => (['x', 'y', 'z'] as const).filter((w) => Math.abs(rotate(q, AXIS3[body])[w]) > 0.999).map((w) => `${body}${w}`));
+        expect(found).toContain(s[`lock${n}`]);
+        expect(blocksToText(c.question)).toContain(`${n}. ${frame} ${order}`);
+        const key = qOf(c.reveal!.keyframes![i + 1]!);
+        const b = toEuler(key, order as EulerOrder, frame as EulerFrame).angles[1];
+        expect(isProperEuler(order as EulerOrder) ? Math.min(Math.abs(b), Math.abs(Math.PI - Math.abs(b))) : Math.PI / 2 - Math.abs(b)).toBeLessThan(1e-6);
+      });
+      expect(new Set(Object.values(s)).size).toBe(3);
     }
   });
 });

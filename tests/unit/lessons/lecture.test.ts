@@ -9,7 +9,8 @@ import {
 } from '../../../src/math';
 import { axisMatrix, lectureRowMatrix, matMul, reversed, transpose } from '../../../src/lessons/eulerOrder';
 import { combinationValue, lockRule } from '../../../src/lessons/gimbalLock';
-import { KEY2_ZYX_GAP, lockAxes } from '../../../src/lessons/lockEverywhere';
+import { KEY2_ZYX_GAP } from '../../../src/lessons/lockEverywhere';
+import { lockAxes } from '../../../src/lessons/doc/expr';
 import { rodrigues } from '../../../src/lessons/axisAngle';
 import { lectureSandwich, sandwich } from '../../../src/lessons/quaternionRotation';
 import { followedQuaternion } from '../../../src/lessons/doubleCover';
