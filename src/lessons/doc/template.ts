@@ -3,7 +3,7 @@
 // bounded number of times, then a clear error), and fill the question, fields, solutions,
 // mistakes, hints, working, explanation and scenes from them. Only the expression language
 // of ./expr.ts is evaluated; never eval.
-import { distinctMistakes } from '../judge';
+import { distinctMistakes, matches } from '../judge';
 import type { Random } from '../random';
 import type { Answer, AnswerField, Challenge, Mistake, TextBlock } from '../types';
 import type { SceneInput } from '../../model/sceneInput';
@@ -187,7 +187,10 @@ export function templateMaker(template: DocTemplate, base: TemplateBase = new Ma
     vars.set('round', round);
     const scope: Scope = { vars };
     const fields = fieldsOf(template, scope);
-    const solutions = template.solutions.map((s, i) => answerOf(`solutions[${i}]`, s, fields, scope));
+    // A solution that coincides with an earlier one for these numbers (a second form that only differs sometimes) is dropped.
+    const solutions = template.solutions
+      .map((s, i) => answerOf(`solutions[${i}]`, s, fields, scope))
+      .filter((s, i, all) => !all.slice(0, i).some((t) => matches(fields, s, t)));
     const mistakes: Mistake[] = (template.mistakes ?? []).flatMap((m, i) => {
       if (m.when !== undefined) {
         const w = value(`mistakes[${i}].when`, m.when, scope);

@@ -7,7 +7,7 @@ import { join, resolve } from 'node:path';
 import { quat as glQuat, vec3 as glVec3 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import {
-  angleBetween, dot, fromAxisAngle, fromEuler, interpolate, isProperEuler, norm, quat, rotate, toEuler, toMatrix, vec3, type EulerFrame,
+  angleBetween, dot, fromAxisAngle, fromEuler, interpolate, isProperEuler, multiply, norm, quat, rotate, toEuler, toMatrix, vec3, type EulerFrame,
   type EulerOrder, type Quat,
 } from '../../../src/math';
 import { DOCUMENTS, LESSONS } from '../../../src/lessons/catalogue';
@@ -405,6 +405,52 @@ describe('converted lesson tasks over 200 seeds, solutions verified independentl
         expect(qOf(k).w).toBeCloseTo(want.w, 9);
       });
       expect(c.revealView).toEqual({ antipodes: true, sphereMode: 'stereographic' });
+    }
+  });
+
+  it('axis-angle, rounds 1 and 2: the one turn of the two turns (src/math multiply), judged as a rotation whatever the axis length or sign', () => {
+    const lesson = lessonOf('axis-angle');
+    for (const seed of SEEDS) {
+      for (const round of [0, 1]) {
+        const c = lesson.task.make(questionRandom(seed, lesson.id), round);
+        const text = blocksToText(c.question);
+        const [, s1, a1, x1, s2, a2, x2, about] = /turns ([+−])(\d+)° about ([xyz]) .*then ([+−])(\d+)° about ([xyz]) \((the body|the fixed)/.exec(text)!;
+        const t1 = fromAxisAngle(AXIS3[x1 as 'x'], (s1 === '−' ? -1 : 1) * Number(a1) * DEG);
+        const t2 = fromAxisAngle(AXIS3[x2 as 'x'], (s2 === '−' ? -1 : 1) * Number(a2) * DEG);
+        const q = about === 'the body' ? multiply(t1, t2) : multiply(t2, t1);
+        expect(x1).not.toBe(x2);
+        for (const k of lesson.preset.keyframes) expect(angleBetween(q, fromEuler(k.euler!.map((d) => d * DEG) as [number, number, number], 'XYZ'))).toBeGreaterThan(DEG);
+        for (const s of c.solutions) {
+          const turn = fromAxisAngle(vec3(s.nx as number, s.ny as number, s.nz as number), (s.angle as number) * DEG);
+          expect(angleBetween(turn, q)).toBeLessThan(1e-9);
+        }
+        // Any axis length, and the axis and angle both negated, are the same turn.
+        const s = c.solutions[0]!;
+        expect(judge(c, { nx: -3 * (s.nx as number), ny: -3 * (s.ny as number), nz: -3 * (s.nz as number), angle: -(s.angle as number) }).correct).toBe(true);
+        expect(judge(c, { nx: 0, ny: 0, nz: 0, angle: s.angle as number }).correct).toBe(false);
+      }
+    }
+  });
+
+  it('axis-angle, round 3: v∥ = (n·v) n for the unit n and R(v) = q v q̄, for an axis of any length', () => {
+    const lesson = lessonOf('axis-angle');
+    for (const seed of SEEDS) {
+      const c = lesson.task.make(questionRandom(seed, lesson.id), 2);
+      const text = blocksToText(c.question);
+      const [theta, dx, dy, dz] = nums(text) as [number, number, number, number];
+      const [vx, vy, vz] = nums(text.slice(text.indexOf('v ='))) as [number, number, number];
+      const d = vec3(dx, dy, dz);
+      const length = Math.hypot(dx, dy, dz);
+      const n = vec3(dx / length, dy / length, dz / length);
+      const v = vec3(vx, vy, vz);
+      const along = n.x * v.x + n.y * v.y + n.z * v.z;
+      const r = rotate(fromAxisAngle(d, theta * DEG), v);
+      const s = c.solutions[0]!;
+      for (const [k, want] of [['px', n.x * along], ['py', n.y * along], ['pz', n.z * along], ['rx', r.x], ['ry', r.y], ['rz', r.z]] as const) {
+        expect(s[k] as number).toBeCloseTo(want, 9);
+      }
+      expect(text.includes('(not of length 1)')).toBe(Math.abs(length - 1) > 1e-12);
+      expect(Math.abs(along)).toBeGreaterThanOrEqual(0.5);
     }
   });
 

@@ -8,7 +8,6 @@ import {
   type Mat3, type Quat, type Vec3,
 } from '../../../src/math';
 import { columnTimes, rowTimes, rowVectorChallenge, slideRowMatrix } from '../../../src/lessons/traps/rowVectors';
-import { rodriguesChallenge, rodriguesSplit } from '../../../src/lessons/traps/rodrigues';
 import { eulerTurn, geodesicTurn, headlineChallenge } from '../../../src/lessons/traps/headline';
 import { longArcChallenge, turnedBy } from '../../../src/lessons/traps/longArc';
 import {
@@ -64,31 +63,6 @@ describe('row vectors (slides 13–14)', () => {
       expect(judge(c, { vx: row.x, vy: row.y, vz: row.z, form: 'RTv' }).correct, text).toBe(true);
       const column = columnTimes(m, vec3(v[0]!, v[1]!, v[2]!));
       expect(judge(c, { vx: column.x, vy: column.y, vz: column.z, form: 'Rv' }).feedback).toContain('That is R v');
-    }
-  });
-});
-
-describe('Rodrigues through the split (slide 17)', () => {
-  it('v∥ + v⊥ = v, v∥ lies along n, and v∥ + v⊥ cos θ + (n × v) sin θ is q v q̄', () => {
-    fc.assert(fc.property(letterArb, angleArb, vecArb, (l, a, v) => {
-      const n = AXIS[l];
-      const { parallel, perpendicular, rotated } = rodriguesSplit(n, a, v);
-      const sum = vec3(parallel.x + perpendicular.x, parallel.y + perpendicular.y, parallel.z + perpendicular.z);
-      const across = Math.abs(perpendicular.x * n.x + perpendicular.y * n.y + perpendicular.z * n.z);
-      return near(sum, v) && across < 1e-12 && near(rotated, rotate(fromAxisAngle(n, a), v));
-    }));
-  });
-  it('accepts the sandwich\'s answer for the question\'s axis (made unit), angle and vector', () => {
-    for (const c of challenges(rodriguesChallenge)) {
-      const text = blocksToText(c.question);
-      const [theta, dx, dy, dz] = nums(text) as [number, number, number, number];
-      const [vx, vy, vz] = nums(text.slice(text.indexOf('v ='))) as [number, number, number];
-      const d = vec3(dx, dy, dz);
-      const n = vec3(dx / Math.hypot(dx, dy, dz), dy / Math.hypot(dx, dy, dz), dz / Math.hypot(dx, dy, dz));
-      const v = vec3(vx, vy, vz);
-      const along = n.x * v.x + n.y * v.y + n.z * v.z;
-      const r = rotate(fromAxisAngle(d, theta * DEG), v);
-      expect(judge(c, { px: n.x * along, py: n.y * along, pz: n.z * along, rx: r.x, ry: r.y, rz: r.z }).correct, text).toBe(true);
     }
   });
 });
