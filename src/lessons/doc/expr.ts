@@ -547,6 +547,11 @@ const FUNCTIONS: Readonly<Record<string, Fn>> = {
     if (items.every((x) => typeof x === 'string')) return [...(items as string[])].sort();
     throw new ExprError('sort needs a list of numbers or a list of strings');
   },
+  reverse: (a) => {
+    arity('reverse', a, 1);
+    const x = a[0]!;
+    return typeof x === 'string' ? [...x].reverse().join('') : [...list(x, 'reverse')].reverse();
+  },
   join: (a) => {
     arity('join', a, 2);
     return list(a[0]!, 'join').map(formatValue).join(str(a[1]!, 'join'));
@@ -575,6 +580,10 @@ const FUNCTIONS: Readonly<Record<string, Fn>> = {
     const v = vec(a[0]!, 'vecText');
     const d = a[1] === undefined ? 3 : num(a[1], 'vecText');
     return `(${[v.x, v.y, v.z].map((x) => numText(x, d)).join(', ')})`;
+  },
+  texNum: (a) => {
+    arity('texNum', a, 1, 2);
+    return texNum(num(a[0]!, 'texNum'), a[1] === undefined ? 3 : num(a[1], 'texNum'));
   },
   quatTex: (a) => {
     arity('quatTex', a, 1, 2);

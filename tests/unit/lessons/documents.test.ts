@@ -454,6 +454,66 @@ describe('converted lesson tasks over 200 seeds, solutions verified independentl
     }
   });
 
+  it('euler-order, rounds 1 and 2: the angles give the same pose, or its inverse, in the order and frame asked (src/math fromEuler)', () => {
+    const lesson = lessonOf('euler-order');
+    const kinds = new Set<string>();
+    for (const seed of SEEDS) {
+      for (const round of [0, 1]) {
+        const c = lesson.task.make(questionRandom(seed, lesson.id), round);
+        const text = blocksToText(c.question);
+        const [, frame, order, a, b, cc, inverse, toFrame, toOrder] =
+          /given as (intrinsic|extrinsic) ([XYZ]{3}) with \(a, b, c\) = \((−?\d+)°, (−?\d+)°, (−?\d+)°\)\. Give the angles a, b, c of the (same|inverse) pose.* in (intrinsic|extrinsic) ([XYZ]{3})\.$/.exec(text)!;
+        const given = [a, b, cc].map((x) => Number(x!.replace('−', '-')) * DEG) as [number, number, number];
+        expect(Math.abs(given[0] - given[2]) / DEG).toBeGreaterThan(20 - 1e-9);
+        const pose = fromEuler(given, order as EulerOrder, frame as EulerFrame);
+        const want = inverse === 'same' ? pose : quat(pose.w, -pose.x, -pose.y, -pose.z);
+        const switched = toFrame !== frame;
+        kinds.add(`${inverse} ${switched ? 'frame switched' : 'frame kept'}`);
+        // The same pose about the fixed axes in reverse; the inverse in reverse keeping the frame, or in the same order switching it.
+        expect(toOrder).toBe(inverse === 'inverse' && switched ? order : [...order!].reverse().join(''));
+        if (inverse === 'same') expect(switched).toBe(true);
+        const s = c.solutions[0]!;
+        const got = fromEuler([(s.a as number) * DEG, (s.b as number) * DEG, (s.c as number) * DEG], toOrder as EulerOrder, toFrame as EulerFrame);
+        expect(angleBetween(got, want)).toBeLessThan(1e-9);
+        expect(c.reveal).toMatchObject({ order: toOrder, frame: toFrame });
+        // Any angles of that pose count: a full turn added, or the other branch of the angles.
+        expect(judge(c, { a: (s.a as number) + 360, b: s.b!, c: s.c! }).correct).toBe(true);
+        const other = toEuler(want, toOrder as EulerOrder, toFrame as EulerFrame).angles.map((x) => x / DEG);
+        expect(judge(c, { a: other[0]!, b: other[1]!, c: other[2]! }).correct).toBe(true);
+        expect(judge(c, { a: s.a!, b: s.b!, c: (s.c as number) + 3 }).correct).toBe(false);
+      }
+    }
+    expect([...kinds].sort()).toEqual(['inverse frame kept', 'inverse frame switched', 'same frame switched']);
+  });
+
+  it('euler-order, round 3: the printed R is slide 13\'s R(a) R(b) for row vectors, v R is Rᵀ v, and the reveal turns v as v R does', () => {
+    const slide = (axis: string, r: number): number[] => {
+      const [c, s] = [Math.cos(r), Math.sin(r)];
+      return axis === 'x' ? [1, 0, 0, 0, c, s, 0, -s, c] : axis === 'y' ? [c, 0, -s, 0, 1, 0, s, 0, c] : [c, s, 0, -s, c, 0, 0, 0, 1];
+    };
+    const times = (m: number[], n: number[]) => [0, 1, 2].flatMap((r) => [0, 1, 2].map((c) => m[3 * r]! * n[c]! + m[3 * r + 1]! * n[3 + c]! + m[3 * r + 2]! * n[6 + c]!));
+    const lesson = lessonOf('euler-order');
+    for (const seed of SEEDS) {
+      const c = lesson.task.make(questionRandom(seed, lesson.id), 2);
+      const text = blocksToText(c.question);
+      const [, first, a, second, b] = /R = R([xyz])\((−?\d+)°\) R([xyz])\((−?\d+)°\)/.exec(text)!;
+      expect(first).not.toBe(second);
+      const m = nums(text.slice(text.indexOf('pmatrix}'), text.lastIndexOf('\\end')));
+      const R = times(slide(first!, Number(a!.replace('−', '-')) * DEG), slide(second!, Number(b!.replace('−', '-')) * DEG));
+      m.forEach((x, i) => expect(Math.abs(x - R[i]!)).toBeLessThanOrEqual(0.0005 + 1e-12));
+      const [vx, vy, vz] = nums(text.slice(text.indexOf('row vector v =')));
+      const row = [0, 1, 2].map((j) => vx! * m[j]! + vy! * m[3 + j]! + vz! * m[6 + j]!);
+      const column = [0, 1, 2].map((i) => m[3 * i]! * vx! + m[3 * i + 1]! * vy! + m[3 * i + 2]! * vz!);
+      expect(c.solutions).toHaveLength(1);
+      const s = c.solutions[0]!;
+      expect([s.vx, s.vy, s.vz, s.form]).toEqual([expect.closeTo(row[0]!, 9), expect.closeTo(row[1]!, 9), expect.closeTo(row[2]!, 9), 'RTv']);
+      expect(judge(c, { vx: column[0]!, vy: column[1]!, vz: column[2]!, form: 'Rv' }).feedback).toContain('That is R v');
+      // The reveal's key 2 turns v where v R sends it (to the printed three decimals).
+      const turned = rotate(qOf(c.reveal!.keyframes![1]!), vec3(vx!, vy!, vz!));
+      expect(Math.hypot(turned.x - row[0]!, turned.y - row[1]!, turned.z - row[2]!)).toBeLessThan(0.01);
+    }
+  });
+
   it('lock-everywhere: each order\'s lock found by turning the rig to it, three different places, and the reveal\'s keys locked', () => {
     for (const c of challenges(lessonOf('lock-everywhere'))) {
       const picked = c.fields.map((f) => /^(\d)\. (intrinsic|extrinsic) ([XYZ]{3}) locks with$/.exec(f.label)!);

@@ -7,7 +7,6 @@ import {
   angleBetween, conjugate, dot, fromAxisAngle, fromEuler, fromMatrix, inverse, multiply, negate, pow, quat, rotate, slerp, toMatrix, vec3,
   type Mat3, type Quat, type Vec3,
 } from '../../../src/math';
-import { columnTimes, rowTimes, rowVectorChallenge, slideRowMatrix } from '../../../src/lessons/traps/rowVectors';
 import { eulerTurn, geodesicTurn, headlineChallenge } from '../../../src/lessons/traps/headline';
 import { longArcChallenge, turnedBy } from '../../../src/lessons/traps/longArc';
 import {
@@ -23,7 +22,6 @@ import type { Challenge } from '../../../src/lessons/types';
 const DEG = Math.PI / 180;
 const SEEDS = Array.from({ length: 60 }, (_, i) => 17 + 104729 * i);
 const near = (a: Vec3, b: Vec3, tol = 1e-9) => Math.hypot(a.x - b.x, a.y - b.y, a.z - b.z) <= tol;
-const transpose = (m: Mat3): Mat3 => [m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]];
 const AXIS = { x: vec3(1, 0, 0), y: vec3(0, 1, 0), z: vec3(0, 0, 1) } as const;
 const pure = (v: Vec3) => quat(0, v.x, v.y, v.z);
 const vectorPart = (q: Quat) => vec3(q.x, q.y, q.z);
@@ -35,37 +33,6 @@ const letterArb = fc.constantFrom('x', 'y', 'z' as const);
 function challenges(make: (r: ReturnType<typeof seededRandom>) => Challenge): Challenge[] {
   return SEEDS.map((seed) => make(seededRandom(seed)));
 }
-
-describe('row vectors (slides 13–14)', () => {
-  it('slide 13\'s R(α) is the transpose of the lab\'s column-vector matrix of the same turn', () => {
-    fc.assert(fc.property(letterArb, angleArb, (l, a) => {
-      const lab = toMatrix(fromAxisAngle(AXIS[l], a));
-      return slideRowMatrix(l, a).every((v, i) => Math.abs(v - transpose(lab)[i]!) < 1e-12);
-    }));
-  });
-  it('v R for a row vector is Rᵀ v: the turn the column-vector lab calls R\'s transpose, and R v turns the other way', () => {
-    fc.assert(fc.property(letterArb, letterArb, angleArb, angleArb, vecArb, (l1, l2, a, b, v) => {
-      const R = (() => {
-        const m1 = slideRowMatrix(l1, a);
-        const m2 = slideRowMatrix(l2, b);
-        return [0, 1, 2].flatMap((r) => [0, 1, 2].map((c) => m1[3 * r]! * m2[c]! + m1[3 * r + 1]! * m2[3 + c]! + m1[3 * r + 2]! * m2[6 + c]!)) as unknown as Mat3;
-      })();
-      const q = multiply(fromAxisAngle(AXIS[l2], b), fromAxisAngle(AXIS[l1], a));
-      return near(rowTimes(v, R), rotate(q, v), 1e-9) && near(columnTimes(R, v), rotate(conjugate(q), v), 1e-9);
-    }));
-  });
-  it('asks for v R computed from the printed matrix, and names R v as the mistake', () => {
-    for (const c of challenges(rowVectorChallenge)) {
-      const text = blocksToText(c.question);
-      const m = nums(text.slice(text.indexOf('pmatrix}'), text.lastIndexOf('\\end'))) as unknown as Mat3;
-      const v = nums(text.slice(text.indexOf('row vector v =')));
-      const row = rowTimes(vec3(v[0]!, v[1]!, v[2]!), m);
-      expect(judge(c, { vx: row.x, vy: row.y, vz: row.z, form: 'RTv' }).correct, text).toBe(true);
-      const column = columnTimes(m, vec3(v[0]!, v[1]!, v[2]!));
-      expect(judge(c, { vx: column.x, vy: column.y, vz: column.z, form: 'Rv' }).feedback).toContain('That is R v');
-    }
-  });
-});
 
 describe('the headline comparison: Euler detour against the geodesic', () => {
   it('with b fixed, the Euler tween turns √(Δa² + Δc² + 2ΔaΔc sin b) in all (sampled), and SLERP the angle between the keys', () => {
