@@ -1,15 +1,12 @@
 // Lesson 11: the 4D sphere and geodesics (lecture slides 23 and 30). Unit quaternions live on
 // S³; the S³ view projects them stereographically from −1. A warm-up one dimension down (the
 // circle onto a line) shows the projection and the antipode: −q lands at −p/|p|².
-import { fromAxisAngle, negate, vec3, type Quat, type Vec3 } from '../math';
+import { vec3, type Quat, type Vec3 } from '../math';
 import { el, setText, svg } from '../dom/el';
 import { fmt } from '../text/format';
-import { alreadyShown, length, presetQuats, quatText, rad, readVec, scale, sub, vectorAnswer, vectorFields } from './format';
-import type { Random } from './random';
+import { rad, scale } from './format';
 import { sceneTable } from './widgets';
-import { figure, math, p, type Challenge, type LessonParts, type LessonWidget, type Preset } from './types';
-import { longArcChallenge } from './traps/longArc';
-import { byRound } from './traps/rounds';
+import { figure, type LessonParts, type LessonWidget } from './types';
 
 /** Distance from the origin of q's stereographic image from −1: |v| / (1 + w) = tan(θ/4). */
 export function stereographicRadius(q: Quat): number {
@@ -27,59 +24,6 @@ export function stereographic(q: Quat): Vec3 {
 export function antipodeImage(point: Vec3): Vec3 {
   const r2 = point.x ** 2 + point.y ** 2 + point.z ** 2;
   return scale(point, -1 / r2);
-}
-
-const AXES = [
-  vec3(1, 0, 0), vec3(0, 1, 0), vec3(0, 0, 1), vec3(-1, 0, 0), vec3(0, -1, 0), vec3(0, 0, -1),
-  vec3(1, 1, 0), vec3(0, -1, 1), vec3(1, 0, -1), vec3(1, 1, 1), vec3(-1, 1, 0), vec3(0, 1, 1),
-];
-const ANGLES = [60, 90, 120, 150, 210, 240, 270] as const;
-
-function sphereChallenge(random: Random, _round: number, preset: Preset): Challenge {
-  let q: Quat;
-  // Not one of the preset's keys, whose images the lesson's table lists.
-  do {
-    const raw = random.pick(AXES);
-    q = fromAxisAngle(scale(raw, 1 / length(raw)), rad(random.pick(ANGLES)));
-  } while (alreadyShown(q, presetQuats(preset)));
-  const image = stereographic(q);
-  const far = stereographic(negate(q));
-  const v = vec3(q.x, q.y, q.z);
-  const both = (a: Vec3, b: Vec3) => ({ ...vectorAnswer('p', a), ...vectorAnswer('a', b) });
-  const r2 = length(image) ** 2;
-  const candidates = [
-    { value: both(image, scale(image, 1 / r2)), feedback: 'The image of q is right. For −q you inverted p in the unit sphere but did not reflect it: −q lies on the other side of the centre, −p/|p|².' },
-    { value: both(image, scale(image, -1)), feedback: 'The image of q is right. −q is not simply −p: the projection is not linear, and −q = [−w, −v] lands at −v/(1 − w) = −p/|p|².' },
-    { value: both(scale(v, 1 / (1 - q.w)), scale(v, -1 / (1 + q.w))), feedback: 'You projected from +1, the identity. The S³ view projects from −1, so that the identity sits at the centre: p = v/(1 + w).' },
-    { value: both(v, scale(v, -1)), feedback: 'That is the vector part itself. The stereographic image divides it by 1 + w.' },
-  ];
-  const close = (a: Vec3, b: Vec3) => length(sub(a, b)) < 0.05;
-  const mistakes = candidates
-    .filter((c) => !(close(readVec(c.value, 'p'), image) && close(readVec(c.value, 'a'), far)))
-    .map((c) => ({ answer: c.value, feedback: c.feedback }));
-  return {
-    question: [
-      p(`q = ${quatText(q, 4)} (w, x, y, z). Where do q and −q land in the stereographic view (projected from −1)?`),
-    ],
-    fields: [...vectorFields('p', 'Image of q,', 0.01), ...vectorFields('a', 'Image of −q,', 0.01)],
-    solutions: [both(image, far)],
-    mistakes,
-    explanation: `p = v/(1 + w); −q = [−w, −v] gives −v/(1 − w), which is −p/|p|²: inverted in the unit sphere and reflected through the centre. ${q.w < 0 ? 'q has w < 0, so it lands outside the unit ball and −q inside.' : 'q has w > 0, so it lands inside the unit ball and −q outside.'} Key 2 now holds q; the S³ view shows it and, faint, −q.`,
-    hints: [
-      'The projection from −1 sends q = [w, v] to v/(1 + w): divide the vector part by 1 + w.',
-      '−q = [−w, −v]: project it with the same formula. Compare the result with p: it is −p/|p|² (in the circle warm-up, −1/t).',
-      'A check: q and −q land on opposite sides of the origin, and the product of their distances from it is 1.',
-    ],
-    reveal: {
-      keyframes: [
-        { time: 0, euler: [0, 0, 0] },
-        { time: 2, q: { w: q.w, x: q.x, y: q.y, z: q.z } },
-      ],
-      slerpPath: 'direct',
-      time: 2,
-    },
-    revealView: { antipodes: true, sphereMode: 'stereographic' },
-  };
 }
 
 const W = 260;
@@ -170,11 +114,10 @@ function radiusTable(): LessonWidget {
   );
 }
 
-/** What documents/sphere.md places by name: its figures (with what each holds back) and its question maker. */
+/** What documents/sphere.md places by name: its figures, with what each holds back (its task is a template there). */
 export const sphereParts: LessonParts = {
   figures: {
     'great-circle': figure(circleWidget, ['quaternion']),
     'sphere-radius-table': figure(radiusTable, ['quaternion']),
   },
-  generators: { 'sphere': byRound(sphereChallenge, longArcChallenge) },
 };

@@ -82,6 +82,8 @@ export interface DocTemplate {
   readonly situation?: DocSceneTemplate;
   readonly reveal?: DocSceneTemplate;
   readonly revealView?: Partial<Pick<ViewOptions, 'antipodes' | 'sphereMode'>>;
+  /** What this kind of question asks for besides the task's `withhold`: held back while it is open. */
+  readonly withhold?: readonly WithheldFact[];
 }
 
 export interface DocTask {

@@ -372,7 +372,7 @@ function namedExprs(c: Checker, value: unknown, path: Path): [string, string][] 
 
 function checkTemplate(c: Checker, value: unknown, path: Path): DocTemplate | null {
   const r = c.record(value, path, ['params', 'question', 'fields', 'solutions', 'hints', 'explanation'], [
-    'where', 'tries', 'mistakes', 'given', 'canonical', 'comment', 'working', 'situation', 'reveal', 'revealView',
+    'where', 'tries', 'mistakes', 'given', 'canonical', 'comment', 'working', 'situation', 'reveal', 'revealView', 'withhold',
   ]);
   if (!r) return null;
   const errorsBefore = c.errors.length;
@@ -421,6 +421,9 @@ function checkTemplate(c: Checker, value: unknown, path: Path): DocTemplate | nu
   const situation = r.situation === undefined ? undefined : checkSceneTemplate(c, r.situation, [...path, 'situation']);
   const reveal = r.reveal === undefined ? undefined : checkSceneTemplate(c, r.reveal, [...path, 'reveal']);
   const revealView = r.revealView === undefined ? undefined : checkView(c, r.revealView, [...path, 'revealView']);
+  const withhold = r.withhold === undefined ? undefined : (c.list(r.withhold, [...path, 'withhold'], 1, WITHHELD_FACTS.length) ?? []).map((w, i) =>
+    c.oneOf(w, [...path, 'withhold', i], WITHHELD_FACTS, 'something a question can withhold'),
+  );
   if (c.errors.length > errorsBefore) return null;
   return {
     params,
@@ -439,6 +442,7 @@ function checkTemplate(c: Checker, value: unknown, path: Path): DocTemplate | nu
     ...(situation ? { situation } : {}),
     ...(reveal ? { reveal } : {}),
     ...(revealView ? { revealView } : {}),
+    ...(withhold ? { withhold: withhold as WithheldFact[] } : {}),
   };
 }
 

@@ -231,6 +231,7 @@ export function templateMaker(template: DocTemplate, base: TemplateBase = new Ma
       ...(situation ? { situation } : {}),
       ...(reveal ? { reveal } : {}),
       ...(template.revealView ? { revealView: template.revealView } : {}),
+      ...(template.withhold ? { withhold: template.withhold } : {}),
     };
   };
 }

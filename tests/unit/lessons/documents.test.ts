@@ -7,7 +7,7 @@ import { join, resolve } from 'node:path';
 import { quat as glQuat, vec3 as glVec3 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import {
-  angleBetween, dot, fromAxisAngle, fromEuler, interpolate, isProperEuler, multiply, norm, quat, rotate, toEuler, toMatrix, vec3, type EulerFrame,
+  angleBetween, dot, fromAxisAngle, fromEuler, interpolate, inverse, isProperEuler, multiply, negate, norm, pow, slerp, quat, rotate, toEuler, toMatrix, vec3, type EulerFrame,
   type EulerOrder, type Quat,
 } from '../../../src/math';
 import { DOCUMENTS, LESSONS } from '../../../src/lessons/catalogue';
@@ -511,6 +511,48 @@ describe('converted lesson tasks over 200 seeds, solutions verified independentl
       // The reveal's key 2 turns v where v R sends it (to the printed three decimals).
       const turned = rotate(qOf(c.reveal!.keyframes![1]!), vec3(vx!, vy!, vz!));
       expect(Math.hypot(turned.x - row[0]!, turned.y - row[1]!, turned.z - row[2]!)).toBeLessThan(0.01);
+    }
+  });
+
+  it('sphere, round 1: q and −q projected from −1 (v/(1 + w) and −v/(1 − w)), q not one of the preset\'s keys', () => {
+    const lesson = lessonOf('sphere');
+    const keys = lesson.preset.keyframes.map((k) => fromEuler(k.euler!.map((d) => d * DEG) as [number, number, number], lesson.preset.order, lesson.preset.frame));
+    for (const seed of SEEDS) {
+      const c = lesson.task.make(questionRandom(seed, lesson.id), 0);
+      const q = qOf(c.reveal!.keyframes![1]!);
+      const printed = nums(blocksToText(c.question)).slice(0, 4);
+      expect(Math.hypot(printed[0]! - q.w, printed[1]! - q.x, printed[2]! - q.y, printed[3]! - q.z)).toBeLessThan(1e-4);
+      for (const k of keys) expect(angleBetween(q, k)).toBeGreaterThan(DEG);
+      const s = c.solutions[0]!;
+      const want = [q.x / (1 + q.w), q.y / (1 + q.w), q.z / (1 + q.w), -q.x / (1 - q.w), -q.y / (1 - q.w), -q.z / (1 - q.w)];
+      (['px', 'py', 'pz', 'ax', 'ay', 'az'] as const).forEach((k, i) => expect(s[k] as number).toBeCloseTo(want[i]!, 9));
+      expect(c.revealView).toEqual({ antipodes: true, sphereMode: 'stereographic' });
+    }
+  });
+
+  it('sphere, round 2: q₀(q₀⁻¹q₁)^u as written turns the body 2uφ by u (sampled along pow), and with −q₁ 2u(180° − φ)', () => {
+    const lesson = lessonOf('sphere');
+    for (const seed of SEEDS.slice(0, 80)) {
+      const c = lesson.task.make(questionRandom(seed, lesson.id), 1);
+      const [k0, k1] = c.reveal!.keyframes!;
+      const q0 = qOf(k0!), q1 = qOf(k1!);
+      const u = c.reveal!.time!;
+      expect(nums(blocksToText(c.question))[8]).toBe(u);
+      expect(dot(q0, q1)).toBeLessThan(0);
+      const step = (to: Quat, t: number) => multiply(q0, pow(multiply(inverse(q0), to), t));
+      let direct = 0;
+      let shortest = 0;
+      for (let i = 1; i <= 400; i++) {
+        direct += angleBetween(step(q1, ((i - 1) * u) / 400), step(q1, (i * u) / 400));
+        shortest += angleBetween(step(negate(q1), ((i - 1) * u) / 400), step(negate(q1), (i * u) / 400));
+      }
+      const s = c.solutions[0]!;
+      expect(direct / DEG).toBeCloseTo(s.direct as number, 1);
+      expect(shortest / DEG).toBeCloseTo(s.shortest as number, 1);
+      // And the direct path is slerp's 'direct' path, which the reveal plays.
+      expect(angleBetween(step(q1, u), slerp(q0, q1, u, 'direct'))).toBeLessThan(1e-6);
+      expect(c.reveal!.slerpPath).toBe('direct');
+      expect(c.withhold).toEqual(['quaternion', 'interpolation', 'path-measures']);
     }
   });
 

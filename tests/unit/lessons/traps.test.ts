@@ -4,11 +4,9 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import {
-  angleBetween, conjugate, dot, fromAxisAngle, fromEuler, fromMatrix, inverse, multiply, negate, pow, quat, rotate, slerp, toMatrix, vec3,
-  type Mat3, type Quat, type Vec3,
+  angleBetween, conjugate, dot, fromAxisAngle, fromEuler, fromMatrix, multiply, quat, rotate, toMatrix, vec3, type Mat3, type Quat, type Vec3,
 } from '../../../src/math';
 import { eulerTurn, geodesicTurn, headlineChallenge } from '../../../src/lessons/traps/headline';
-import { longArcChallenge, turnedBy } from '../../../src/lessons/traps/longArc';
 import {
   angleSumError, droppedCrossError, invarianceSignError, matrixSlipError, minusThetaError, sandwichSignError,
 } from '../../../src/lessons/traps/errors';
@@ -52,32 +50,6 @@ describe('the headline comparison: Euler detour against the geodesic', () => {
       expect(c.situation?.keyframes).toEqual(c.reveal?.keyframes);
       expect(c.withhold).toContain('path-measures');
       expect(c.solutions[0]!.euler as number).toBeGreaterThan((c.solutions[0]!.slerp as number) + 5);
-    }
-  });
-});
-
-describe('the long arc, once', () => {
-  it('q₀(q₀⁻¹q₁)^u as written turns the body 2uφ by u (sampled along pow), and with −q₁ 2u(180° − φ)', () => {
-    for (const c of challenges(longArcChallenge)) {
-      const text = blocksToText(c.question);
-      const values = nums(text);
-      const q0 = quat(values[0]!, values[1]!, values[2]!, values[3]!);
-      const q1 = quat(values[4]!, values[5]!, values[6]!, values[7]!);
-      const u = values[8]!;
-      expect(dot(q0, q1)).toBeLessThan(0);
-      const step = (to: Quat, t: number) => multiply(q0, pow(multiply(inverse(q0), to), t));
-      let direct = 0;
-      let shortest = 0;
-      for (let i = 1; i <= 400; i++) {
-        direct += angleBetween(step(q1, ((i - 1) * u) / 400), step(q1, (i * u) / 400));
-        shortest += angleBetween(step(negate(q1), ((i - 1) * u) / 400), step(negate(q1), (i * u) / 400));
-      }
-      const expected = turnedBy(q0, q1, u);
-      expect(direct / DEG).toBeCloseTo(expected.direct, 1);
-      expect(shortest / DEG).toBeCloseTo(expected.shortest, 1);
-      // And the direct path is slerp's 'direct' path.
-      expect(angleBetween(step(q1, u), slerp(q0, q1, u, 'direct'))).toBeLessThan(1e-6);
-      expect(judge(c, expected).correct).toBe(true);
     }
   });
 });
