@@ -4,7 +4,6 @@
 import { angleBetween, fromAxisAngle, fromEuler, quat, rotate, vec3, type Method, type Quat, type Vec3 } from '../math';
 import { orientationAtPlayhead } from '../model/sampling';
 import type { AppState } from '../model/store';
-import type { SceneInput } from '../model/sceneInput';
 import { fmt } from '../text/format';
 import type { Answer, ChoiceField, NumberField, Preset } from './types';
 
@@ -124,17 +123,4 @@ export function presetQuats(preset: Preset): Quat[] {
 /** True when q is (to a degree) one of `shown`: a question about it would be answered by what is on screen. */
 export function alreadyShown(q: Quat, shown: readonly Quat[]): boolean {
   return shown.some((s) => angleBetween(q, s) < rad(1));
-}
-
-/** The scene of a SLERP question's reveal: q₀ and q₁ as keys 1 s apart on the direct path (no sign flip), the playhead at u. */
-export function directArcScene(q0: Quat, q1: Quat, u: number): SceneInput {
-  return {
-    keyframes: [
-      { time: 0, q: { w: q0.w, x: q0.x, y: q0.y, z: q0.z } },
-      { time: 1, q: { w: q1.w, x: q1.x, y: q1.y, z: q1.z } },
-    ],
-    compare: ['euler', 'slerp'],
-    slerpPath: 'direct',
-    time: u,
-  };
 }

@@ -2,20 +2,16 @@
 // unit sphere at constant speed, with live α(u), β(u) curves; slide 32's intermediate slip
 // (the correct step is β² sin²φ = sin² uφ); both forms of the formula take the long arc when
 // q₀·q₁ < 0; and the Euler-angle detour on the same keys.
-import { angleBetween, dot, fromAxisAngle, negate, vec3, type Method, type Quat } from '../math';
+import { angleBetween, dot, type Method } from '../math';
 import { el, setText, svg } from '../dom/el';
 import { orientationAt } from '../model/sampling';
 import type { Scene, SlerpPath } from '../model/scene';
 import type { AppState } from '../model/store';
 import { fmt } from '../text/format';
-import { deg, directArcScene, length, numberField, quatText, rad, scale } from './format';
-import { distinctMistakes } from './judge';
-import type { Random } from './random';
+import { deg } from './format';
 import { sceneTable } from './widgets';
-import { figure, math, p, type Challenge, type LessonParts, type LessonWidget, type WidgetContext } from './types';
+import { figure, type LessonParts, type LessonWidget, type WidgetContext } from './types';
 import { arcSliceWidget } from './figures/arcSlice';
-import { headlineChallenge } from './traps/headline';
-import { byRound } from './traps/rounds';
 
 /** Samples per segment for path length and speed: enough for 0.1° accuracy on these turns. */
 const SAMPLES = 240;
@@ -57,61 +53,6 @@ export function segmentStats(scene: Scene, method: Method, i: number): SegmentSt
     previous = q;
   }
   return { turned, minSpeed, maxSpeed };
-}
-
-const AXES = [vec3(1, 0, 0), vec3(0, 1, 0), vec3(0, 0, 1), vec3(1, 1, 0), vec3(0, 1, 1), vec3(1, 0, -1)];
-const FRACTIONS = [0.2, 0.25, 0.3, 0.4, 0.6, 0.7, 0.75, 0.8] as const;
-
-function unitAxis(random: Random) {
-  const raw = random.pick(AXES);
-  return scale(raw, 1 / length(raw));
-}
-
-function slerpChallenge(random: Random): Challenge {
-  let q0: Quat;
-  let q1: Quat;
-  let phi: number;
-  // A clear angle on S³, not close to 0°, 90° or 180°, where the weights are hard to tell apart.
-  do {
-    q0 = fromAxisAngle(unitAxis(random), rad(random.int(2, 12) * 10));
-    q1 = fromAxisAngle(unitAxis(random), rad(random.int(6, 17) * 10));
-    if (random.next() < 0.5) q1 = negate(q1);
-    phi = Math.acos(Math.max(-1, Math.min(1, dot(q0, q1))));
-  } while (deg(phi) < 25 || deg(phi) > 155 || Math.abs(deg(phi) - 90) < 8);
-  const u = random.pick(FRACTIONS);
-  const { alpha, beta } = slerpWeights(phi, u);
-  const turned = 2 * deg(phi);
-  const long = dot(q0, q1) < 0;
-  const flipped = Math.PI - phi;
-  const short = slerpWeights(flipped, u);
-  const mistakes = [
-    { answer: { alpha: 1 - u, beta: u, turned }, feedback: 'Those are the weights of a straight blend (LERP): its points leave the unit sphere. Keeping ‖q(u)‖ = 1 and the angle uφ from q₀ gives sines.' },
-    { answer: { alpha, beta, turned: deg(phi) }, feedback: 'The weights are right. φ is the arc on S³; the body turns twice that, because a quaternion holds the half angle.' },
-    ...(long
-      ? [
-          { answer: { alpha: short.alpha, beta: short.beta, turned: 2 * deg(flipped) }, feedback: 'You took the short way round, with −q₁. The question is about the formula as written, with q₀·q₁ < 0: it takes the long arc.' },
-          { answer: { alpha, beta, turned: 2 * deg(flipped) }, feedback: 'The weights are right, but with q₀·q₁ < 0 the formula as written takes the long arc: the body turns the long way round.' },
-        ]
-      : []),
-  ];
-  const fields = [numberField('alpha', 'α', 0.01), numberField('beta', 'β', 0.01), numberField('turned', 'Turned in all', 1, '°')];
-  const solutions = [{ alpha, beta, turned }];
-  return {
-    question: [
-      p(`q₀ = ${quatText(q0, 4)} and q₁ = ${quatText(q1, 4)} (w, x, y, z). With the lecture's formula as written, q(u) = α(u) q₀ + β(u) q₁ (no sign flip), what are α and β at u = ${u}, and how far does the body turn in all from q₀ to q₁?`),
-    ],
-    fields,
-    solutions,
-    mistakes: distinctMistakes(fields, solutions, mistakes),
-    explanation: `cos φ = q₀·q₁, α = sin((1 − u)φ)/sin φ and β = sin(uφ)/sin φ, and the body turns 2φ in all${long ? ': more than 180°, the long way round, because q₀·q₁ < 0' : ''}. The keys now hold q₀ and q₁ on the direct path, the playhead at u; the curves show α(u) and β(u).`,
-    hints: [
-      'Start from the angle between the two keys on S³: cos φ = q₀·q₁, the 4D dot product, as given (with its sign).',
-      'α(u) = sin((1 − u)φ)/sin φ and β(u) = sin(uφ)/sin φ; the rotation angle is twice the arc, 2φ.',
-      'Checks: α + β > 1 inside the arc (the chord is shorter than the arc), and with cos φ < 0 the direct formula goes the long way, so the turn is more than 180°.',
-    ],
-    reveal: directArcScene(q0, q1, u),
-    revealView: { antipodes: false },
-  };
 }
 
 const W = 300;
@@ -218,12 +159,11 @@ function comparisonTable(): LessonWidget {
   );
 }
 
-/** What documents/slerp-vs-euler.md places by name: its figures (with what each holds back) and its question maker. */
+/** What documents/slerp-vs-euler.md places by name: its figures, with what each holds back (its task is a template there). */
 export const slerpVsEulerParts: LessonParts = {
   figures: {
     'slerp-weights': figure(weightsWidget, ['interpolation', 'path-measures']),
     'arc-slice': figure(arcSliceWidget, ['interpolation', 'path-measures', 'quaternion']),
     'slerp-euler-table': figure(comparisonTable, ['interpolation', 'path-measures']),
   },
-  generators: { 'slerp-vs-euler': byRound(slerpChallenge, headlineChallenge) },
 };

@@ -556,6 +556,28 @@ describe('converted lesson tasks over 200 seeds, solutions verified independentl
     }
   });
 
+  it('slerp-vs-euler, round 2: the Euler tween (sampled) and the geodesic turn what the solution says, asked in its keys before it is played', () => {
+    const lesson = lessonOf('slerp-vs-euler');
+    for (const seed of SEEDS.slice(0, 80)) {
+      const c = lesson.task.make(questionRandom(seed, lesson.id), 1);
+      const [k0, k1] = c.situation!.keyframes!;
+      expect(c.reveal!.keyframes).toEqual(c.situation!.keyframes);
+      const [a0, b, c0] = k0!.euler!;
+      const [a1, b1, c1] = k1!.euler!;
+      expect(b1).toBe(b);
+      expect(blocksToText(c.question)).toContain(`b stays at ${String(b).replace('-', '−')}°`);
+      const at = (t: number) => fromEuler([(a0 + t * (a1 - a0)) * DEG, b * DEG, (c0 + t * (c1 - c0)) * DEG], 'XYZ', 'intrinsic');
+      let length = 0;
+      for (let i = 1; i <= 400; i++) length += angleBetween(at((i - 1) / 400), at(i / 400));
+      const s = c.solutions[0]!;
+      expect(length / DEG).toBeCloseTo(s.euler as number, 2);
+      expect(angleBetween(at(0), at(1)) / DEG).toBeCloseTo(s.slerp as number, 6);
+      expect(s.euler as number).toBeGreaterThan((s.slerp as number) + 5);
+      expect(c.withhold).toContain('path-measures');
+      expect([c.situation!.time, c.reveal!.time]).toEqual([0, 1]);
+    }
+  });
+
   it('lock-everywhere: each order\'s lock found by turning the rig to it, three different places, and the reveal\'s keys locked', () => {
     for (const c of challenges(lessonOf('lock-everywhere'))) {
       const picked = c.fields.map((f) => /^(\d)\. (intrinsic|extrinsic) ([XYZ]{3}) locks with$/.exec(f.label)!);

@@ -4,9 +4,8 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import {
-  angleBetween, conjugate, dot, fromAxisAngle, fromEuler, fromMatrix, multiply, quat, rotate, toMatrix, vec3, type Mat3, type Quat, type Vec3,
+  angleBetween, conjugate, dot, fromAxisAngle, fromMatrix, multiply, quat, rotate, toMatrix, vec3, type Mat3, type Quat, type Vec3,
 } from '../../../src/math';
-import { eulerTurn, geodesicTurn, headlineChallenge } from '../../../src/lessons/traps/headline';
 import {
   angleSumError, droppedCrossError, invarianceSignError, matrixSlipError, minusThetaError, sandwichSignError,
 } from '../../../src/lessons/traps/errors';
@@ -31,28 +30,6 @@ const letterArb = fc.constantFrom('x', 'y', 'z' as const);
 function challenges(make: (r: ReturnType<typeof seededRandom>) => Challenge): Challenge[] {
   return SEEDS.map((seed) => make(seededRandom(seed)));
 }
-
-describe('the headline comparison: Euler detour against the geodesic', () => {
-  it('with b fixed, the Euler tween turns √(Δa² + Δc² + 2ΔaΔc sin b) in all (sampled), and SLERP the angle between the keys', () => {
-    fc.assert(
-      fc.property(fc.integer({ min: -60, max: 60 }), fc.integer({ min: -80, max: 80 }), fc.integer({ min: -60, max: 60 }), fc.integer({ min: -150, max: 150 }), fc.integer({ min: -150, max: 150 }), (a0, b, c0, da, dc) => {
-        const at = (t: number) => fromEuler([(a0 + t * da) * DEG, b * DEG, (c0 + t * dc) * DEG], 'XYZ', 'intrinsic');
-        let length = 0;
-        for (let i = 1; i <= 400; i++) length += angleBetween(at((i - 1) / 400), at(i / 400));
-        expect(length / DEG).toBeCloseTo(eulerTurn(da, dc, b), 2);
-        expect(angleBetween(at(0), at(1)) / DEG).toBeCloseTo(geodesicTurn(da, dc, b), 6);
-      }),
-      { numRuns: 60 },
-    );
-  });
-  it('asks the question in its keys, with the path lengths as the reveal', () => {
-    for (const c of challenges(headlineChallenge)) {
-      expect(c.situation?.keyframes).toEqual(c.reveal?.keyframes);
-      expect(c.withhold).toContain('path-measures');
-      expect(c.solutions[0]!.euler as number).toBeGreaterThan((c.solutions[0]!.slerp as number) + 5);
-    }
-  });
-});
 
 describe('find the error', () => {
   const falseLine = (c: Challenge) => Number(c.solutions[0]!.line);
