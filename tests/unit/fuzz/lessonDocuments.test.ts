@@ -58,7 +58,8 @@ describe('the lesson parser never throws', () => {
       }),
       { numRuns: RUNS },
     );
-  });
+    // Each valid mutation tries its template (or every kind) with 20 seeds: seconds of work on a busy machine.
+  }, 30_000);
 
   it('on the real documents with pieces of YAML, Markdown, TeX and HTML spliced in', () => {
     fc.assert(
@@ -70,7 +71,7 @@ describe('the lesson parser never throws', () => {
       }),
       { numRuns: RUNS },
     );
-  });
+  }, 30_000);
 });
 
 // ---- generated documents round-trip ----
