@@ -85,6 +85,8 @@ export type Answer = Readonly<Record<string, number | string>>;
 export interface Mistake {
   readonly answer: Answer;
   readonly feedback: string;
+  /** The misconception it stands for (a short name), reported with the verdict. */
+  readonly misconception?: string;
 }
 
 /** One question with its own numbers. */
@@ -138,7 +140,7 @@ export type FigureBlock = Extract<Block, { kind: 'figure' }>;
  */
 export interface LessonParts {
   readonly figures: Readonly<Record<string, FigureBlock>>;
-  readonly generators: Readonly<Record<string, Generator>>;
+  readonly generators?: Readonly<Record<string, Generator>>;
 }
 
 /** A preset is a complete scene (order, frame, keys, methods, path, time); lesson and seed are set on opening. */

@@ -12,7 +12,7 @@ import type { LessonFile } from './check';
 import type { DocBlock, DocField, DocMistake, DocTemplate, DocumentError, LessonDocument } from './document';
 import { checkPlaceholders, namesIn } from './expr';
 import { parseBlocks, squash } from './markdown';
-import { checkText, LIMITS, readHeader, tryTemplate, type Checker, type ReadOptions, type ReadResult, type RegistryNames } from './schema';
+import { checkText, LIMITS, presetKeys, readHeader, tryTemplate, type Checker, type ReadOptions, type ReadResult, type RegistryNames } from './schema';
 
 /** "gimbal-lock.es.md": a translation's file name, its lesson id and its locale. */
 const TRANSLATION_NAME = /^([a-z0-9-]{1,40})\.([a-z]{2,3}(?:-[A-Za-z0-9]{2,8})*)\.md$/;
@@ -231,7 +231,7 @@ export function readTranslation(
   compareText(c, blocks, parseBlocks(head.body).lines, head.bodyLine, base);
   if (c.errors.length) return { ok: false, errors: c.errors };
   const template = base.task.template && { ...base.task.template, ...words.template };
-  if (template && (options.trial ?? true)) tryTemplate(c, template);
+  if (template && (options.trial ?? true)) tryTemplate(c, template, ['task', 'template'], presetKeys(base.preset), 0);
   if (c.errors.length) return { ok: false, errors: c.errors };
   const document: LessonDocument = {
     ...base,

@@ -7,7 +7,8 @@ import { join, resolve } from 'node:path';
 import { quat as glQuat, vec3 as glVec3 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import {
-  angleBetween, dot, fromAxisAngle, fromEuler, isProperEuler, norm, quat, rotate, slerp, toEuler, toMatrix, vec3, type EulerFrame, type EulerOrder, type Quat,
+  angleBetween, dot, fromAxisAngle, fromEuler, interpolate, inverse, isProperEuler, multiply, negate, norm, pow, slerp, quat, rotate, toEuler, toMatrix, vec3, type EulerFrame,
+  type EulerOrder, type Quat,
 } from '../../../src/math';
 import { DOCUMENTS, LESSONS } from '../../../src/lessons/catalogue';
 import { checkLessonFolders } from '../../../src/lessons/doc/folders';
@@ -21,6 +22,7 @@ import { blocksToText } from '../../../src/lessons/text';
 import type { Challenge, Lesson } from '../../../src/lessons/types';
 import { defaultScene } from '../../../src/model/scene';
 import { applySceneInput } from '../../../src/model/sceneInput';
+import { fmt } from '../../../src/text/format';
 
 const ROOT = resolve(__dirname, '../../..');
 const files = (folder: string) =>
@@ -330,6 +332,283 @@ describe('template tasks over 200 seeds, solutions verified independently', () =
       }
     }
     expect([...asked].sort()).toEqual(['turned', 'w0,w1']);
+  });
+});
+
+const nums = (text: string) => [...text.replace(/−/g, '-').matchAll(/-?\d+(?:\.\d+)?/g)].map((m) => Number(m[0]));
+const lessonOf = (id: string) => LESSONS.find((l) => l.id === id)!;
+const AXIS3 = { x: vec3(1, 0, 0), y: vec3(0, 1, 0), z: vec3(0, 0, 1) } as const;
+
+describe('converted lesson tasks over 200 seeds, solutions verified independently', () => {
+  it('tweening: the cycle fraction (t mod T)/T, the ball blended between its keys, the body a quarter turn over the cycle', () => {
+    for (const c of challenges(lessonOf('tweening'))) {
+      const text = blocksToText(c.question);
+      const [, T, t] = /cycleInterval ([\d.]+) s .* At t = ([\d.]+) s/.exec(text)!.map(Number);
+      expect([2, 2.5, 4, 5, 8]).toContain(T);
+      const f = (t! % T!) / T!;
+      // Away from the keys 0, 0.5 and 1, and up to three cycles in.
+      expect(Math.min(f, Math.abs(f - 0.5), 1 - f)).toBeGreaterThan(0.055);
+      expect(t! / T!).toBeLessThan(3);
+      const y = f < 0.5 ? 2 * (f / 0.5) : 2 * ((1 - f) / 0.5);
+      expect(c.solutions).toHaveLength(1);
+      expect(c.solutions[0]!.y).toBeCloseTo(y, 9);
+      expect(c.solutions[0]!.turned).toBeCloseTo(90 * f, 9);
+      expect(c.reveal!.time).toBeCloseTo(f, 12);
+      expect(judge(c, { y: 0, turned: 90 }).feedback).toContain('the last key, held');
+    }
+  });
+
+  it('nlerp: the angle the normalised blend has turned (src/math interpolate), ahead or behind u·θ, by how much', () => {
+    for (const c of challenges(lessonOf('nlerp'))) {
+      const [theta, u] = nums(blocksToText(c.question));
+      expect(theta! % 10).toBe(0);
+      expect(theta).toBeGreaterThanOrEqual(60);
+      expect(theta).toBeLessThanOrEqual(170);
+      expect(theta).not.toBe(150);
+      const [k0, k1] = c.reveal!.keyframes!;
+      expect(k0!.euler).toEqual([0, 0, 0]);
+      const q1 = qOf(k1!);
+      expect(angleBetween(quat(1, 0, 0, 0), q1) / DEG).toBeCloseTo(theta!, 9);
+      const p = interpolate([{ time: 0, q: quat(1, 0, 0, 0) }, { time: 1, q: q1 }], u!, 'nlerp');
+      const turned = angleBetween(quat(1, 0, 0, 0), p) / DEG;
+      const s = c.solutions[0]!;
+      expect(s.turned as number).toBeCloseTo(turned, 9);
+      expect(s.where).toBe(turned > u! * theta! ? 'ahead' : 'behind');
+      expect(s.gap as number).toBeCloseTo(Math.abs(turned - u! * theta!), 9);
+      expect(c.reveal!.time).toBe(u);
+    }
+  });
+
+  it('quaternion-algebra: q = q₁⁻¹ p against gl-matrix, and q₁, q do not commute', () => {
+    for (const c of challenges(lessonOf('quaternion-algebra'))) {
+      const text = blocksToText(c.question);
+      const [q1, p] = [...text.matchAll(/\(([^)]*)\)/g)].map((m) => nums(m[1]!)).filter((t) => t.length === 4);
+      const g1 = glQuat.fromValues(q1![1]!, q1![2]!, q1![3]!, q1![0]!);
+      const q = glQuat.multiply(glQuat.create(), glQuat.invert(glQuat.create(), g1), glQuat.fromValues(p![1]!, p![2]!, p![3]!, p![0]!));
+      const s = c.solutions[0]!;
+      for (const [k, i] of [['qw', 3], ['qx', 0], ['qy', 1], ['qz', 2]] as const) expect(Math.abs((s[k] as number) - q[i]!)).toBeLessThan(1e-9);
+      expect(q1!.reduce((n, x) => n + x * x, 0)).toBeGreaterThanOrEqual(2);
+      const other = glQuat.multiply(glQuat.create(), q, g1);
+      expect(Math.hypot(other[0]! - p![1]!, other[1]! - p![2]!, other[2]! - p![3]!, other[3]! - p![0]!)).toBeGreaterThan(0.05);
+      // The comment multiplies the answer out again.
+      expect(judge(c, { qw: 1, qx: 0, qy: 0, qz: 0 }).feedback).toContain(`q₁ times your q is (${q1!.map((x) => fmt(x, 2).replace(/\.?0+$/, '')).join(', ')})`);
+      expect(judge(c, { qw: Number.NaN, qx: 0, qy: 0, qz: 0 }).feedback).not.toContain('Check:');
+    }
+  });
+
+  it('double-cover: q = [cos θ/2, n sin θ/2] followed from +1 at θ = rate·t, back at +1 after 720°', () => {
+    for (const c of challenges(lessonOf('double-cover'))) {
+      const text = blocksToText(c.question);
+      const [, letter, rate, t] = /about ([xyz]) at (\d+)°\/s.*At t = ([\d.]+) s/.exec(text)!;
+      const theta = Number(rate) * Number(t);
+      // 210° to 690°, never a whole number of quarter turns (t is rounded to 0.01 s).
+      expect(theta).toBeGreaterThan(209);
+      expect(theta).toBeLessThan(691);
+      expect(Math.abs(theta / 90 - Math.round(theta / 90))).toBeGreaterThan(0.05);
+      const s = c.solutions[0]!;
+      expect(s.w as number).toBeCloseTo(Math.cos((theta * DEG) / 2), 9);
+      expect(s.s as number).toBeCloseTo(Math.sin((theta * DEG) / 2), 9);
+      expect(s.back as number).toBeCloseTo(720 / Number(rate), 9);
+      expect(c.fields[1]!.label).toBe(`${letter} component`);
+      // The reveal's keys: quarter turns about the axis, 90°/rate apart, followed continuously (no sign flip).
+      const keys = c.reveal!.keyframes!;
+      expect(keys).toHaveLength(9);
+      keys.forEach((k, i) => {
+        expect(k.time).toBeCloseTo((90 * i) / Number(rate), 12);
+        const want = fromAxisAngle(AXIS3[letter as 'x'], 90 * i * DEG);
+        expect(Math.abs(dot(qOf(k), want))).toBeCloseTo(1, 9);
+        expect(qOf(k).w).toBeCloseTo(want.w, 9);
+      });
+      expect(c.revealView).toEqual({ antipodes: true, sphereMode: 'stereographic' });
+    }
+  });
+
+  it('axis-angle, rounds 1 and 2: the one turn of the two turns (src/math multiply), judged as a rotation whatever the axis length or sign', () => {
+    const lesson = lessonOf('axis-angle');
+    for (const seed of SEEDS) {
+      for (const round of [0, 1]) {
+        const c = lesson.task.make(questionRandom(seed, lesson.id), round);
+        const text = blocksToText(c.question);
+        const [, s1, a1, x1, s2, a2, x2, about] = /turns ([+−])(\d+)° about ([xyz]) .*then ([+−])(\d+)° about ([xyz]) \((the body|the fixed)/.exec(text)!;
+        const t1 = fromAxisAngle(AXIS3[x1 as 'x'], (s1 === '−' ? -1 : 1) * Number(a1) * DEG);
+        const t2 = fromAxisAngle(AXIS3[x2 as 'x'], (s2 === '−' ? -1 : 1) * Number(a2) * DEG);
+        const q = about === 'the body' ? multiply(t1, t2) : multiply(t2, t1);
+        expect(x1).not.toBe(x2);
+        for (const k of lesson.preset.keyframes) expect(angleBetween(q, fromEuler(k.euler!.map((d) => d * DEG) as [number, number, number], 'XYZ'))).toBeGreaterThan(DEG);
+        for (const s of c.solutions) {
+          const turn = fromAxisAngle(vec3(s.nx as number, s.ny as number, s.nz as number), (s.angle as number) * DEG);
+          expect(angleBetween(turn, q)).toBeLessThan(1e-9);
+        }
+        // Any axis length, and the axis and angle both negated, are the same turn.
+        const s = c.solutions[0]!;
+        expect(judge(c, { nx: -3 * (s.nx as number), ny: -3 * (s.ny as number), nz: -3 * (s.nz as number), angle: -(s.angle as number) }).correct).toBe(true);
+        expect(judge(c, { nx: 0, ny: 0, nz: 0, angle: s.angle as number }).correct).toBe(false);
+      }
+    }
+  });
+
+  it('axis-angle, round 3: v∥ = (n·v) n for the unit n and R(v) = q v q̄, for an axis of any length', () => {
+    const lesson = lessonOf('axis-angle');
+    for (const seed of SEEDS) {
+      const c = lesson.task.make(questionRandom(seed, lesson.id), 2);
+      const text = blocksToText(c.question);
+      const [theta, dx, dy, dz] = nums(text) as [number, number, number, number];
+      const [vx, vy, vz] = nums(text.slice(text.indexOf('v ='))) as [number, number, number];
+      const d = vec3(dx, dy, dz);
+      const length = Math.hypot(dx, dy, dz);
+      const n = vec3(dx / length, dy / length, dz / length);
+      const v = vec3(vx, vy, vz);
+      const along = n.x * v.x + n.y * v.y + n.z * v.z;
+      const r = rotate(fromAxisAngle(d, theta * DEG), v);
+      const s = c.solutions[0]!;
+      for (const [k, want] of [['px', n.x * along], ['py', n.y * along], ['pz', n.z * along], ['rx', r.x], ['ry', r.y], ['rz', r.z]] as const) {
+        expect(s[k] as number).toBeCloseTo(want, 9);
+      }
+      expect(text.includes('(not of length 1)')).toBe(Math.abs(length - 1) > 1e-12);
+      expect(Math.abs(along)).toBeGreaterThanOrEqual(0.5);
+    }
+  });
+
+  it('euler-order, rounds 1 and 2: the angles give the same pose, or its inverse, in the order and frame asked (src/math fromEuler)', () => {
+    const lesson = lessonOf('euler-order');
+    const kinds = new Set<string>();
+    for (const seed of SEEDS) {
+      for (const round of [0, 1]) {
+        const c = lesson.task.make(questionRandom(seed, lesson.id), round);
+        const text = blocksToText(c.question);
+        const [, frame, order, a, b, cc, inverse, toFrame, toOrder] =
+          /given as (intrinsic|extrinsic) ([XYZ]{3}) with \(a, b, c\) = \((−?\d+)°, (−?\d+)°, (−?\d+)°\)\. Give the angles a, b, c of the (same|inverse) pose.* in (intrinsic|extrinsic) ([XYZ]{3})\.$/.exec(text)!;
+        const given = [a, b, cc].map((x) => Number(x!.replace('−', '-')) * DEG) as [number, number, number];
+        expect(Math.abs(given[0] - given[2]) / DEG).toBeGreaterThan(20 - 1e-9);
+        const pose = fromEuler(given, order as EulerOrder, frame as EulerFrame);
+        const want = inverse === 'same' ? pose : quat(pose.w, -pose.x, -pose.y, -pose.z);
+        const switched = toFrame !== frame;
+        kinds.add(`${inverse} ${switched ? 'frame switched' : 'frame kept'}`);
+        // The same pose about the fixed axes in reverse; the inverse in reverse keeping the frame, or in the same order switching it.
+        expect(toOrder).toBe(inverse === 'inverse' && switched ? order : [...order!].reverse().join(''));
+        if (inverse === 'same') expect(switched).toBe(true);
+        const s = c.solutions[0]!;
+        const got = fromEuler([(s.a as number) * DEG, (s.b as number) * DEG, (s.c as number) * DEG], toOrder as EulerOrder, toFrame as EulerFrame);
+        expect(angleBetween(got, want)).toBeLessThan(1e-9);
+        expect(c.reveal).toMatchObject({ order: toOrder, frame: toFrame });
+        // Any angles of that pose count: a full turn added, or the other branch of the angles.
+        expect(judge(c, { a: (s.a as number) + 360, b: s.b!, c: s.c! }).correct).toBe(true);
+        const other = toEuler(want, toOrder as EulerOrder, toFrame as EulerFrame).angles.map((x) => x / DEG);
+        expect(judge(c, { a: other[0]!, b: other[1]!, c: other[2]! }).correct).toBe(true);
+        expect(judge(c, { a: s.a!, b: s.b!, c: (s.c as number) + 3 }).correct).toBe(false);
+      }
+    }
+    expect([...kinds].sort()).toEqual(['inverse frame kept', 'inverse frame switched', 'same frame switched']);
+  });
+
+  it('euler-order, round 3: the printed R is slide 13\'s R(a) R(b) for row vectors, v R is Rᵀ v, and the reveal turns v as v R does', () => {
+    const slide = (axis: string, r: number): number[] => {
+      const [c, s] = [Math.cos(r), Math.sin(r)];
+      return axis === 'x' ? [1, 0, 0, 0, c, s, 0, -s, c] : axis === 'y' ? [c, 0, -s, 0, 1, 0, s, 0, c] : [c, s, 0, -s, c, 0, 0, 0, 1];
+    };
+    const times = (m: number[], n: number[]) => [0, 1, 2].flatMap((r) => [0, 1, 2].map((c) => m[3 * r]! * n[c]! + m[3 * r + 1]! * n[3 + c]! + m[3 * r + 2]! * n[6 + c]!));
+    const lesson = lessonOf('euler-order');
+    for (const seed of SEEDS) {
+      const c = lesson.task.make(questionRandom(seed, lesson.id), 2);
+      const text = blocksToText(c.question);
+      const [, first, a, second, b] = /R = R([xyz])\((−?\d+)°\) R([xyz])\((−?\d+)°\)/.exec(text)!;
+      expect(first).not.toBe(second);
+      const m = nums(text.slice(text.indexOf('pmatrix}'), text.lastIndexOf('\\end')));
+      const R = times(slide(first!, Number(a!.replace('−', '-')) * DEG), slide(second!, Number(b!.replace('−', '-')) * DEG));
+      m.forEach((x, i) => expect(Math.abs(x - R[i]!)).toBeLessThanOrEqual(0.0005 + 1e-12));
+      const [vx, vy, vz] = nums(text.slice(text.indexOf('row vector v =')));
+      const row = [0, 1, 2].map((j) => vx! * m[j]! + vy! * m[3 + j]! + vz! * m[6 + j]!);
+      const column = [0, 1, 2].map((i) => m[3 * i]! * vx! + m[3 * i + 1]! * vy! + m[3 * i + 2]! * vz!);
+      expect(c.solutions).toHaveLength(1);
+      const s = c.solutions[0]!;
+      expect([s.vx, s.vy, s.vz, s.form]).toEqual([expect.closeTo(row[0]!, 9), expect.closeTo(row[1]!, 9), expect.closeTo(row[2]!, 9), 'RTv']);
+      expect(judge(c, { vx: column[0]!, vy: column[1]!, vz: column[2]!, form: 'Rv' }).feedback).toContain('That is R v');
+      // The reveal's key 2 turns v where v R sends it (to the printed three decimals).
+      const turned = rotate(qOf(c.reveal!.keyframes![1]!), vec3(vx!, vy!, vz!));
+      expect(Math.hypot(turned.x - row[0]!, turned.y - row[1]!, turned.z - row[2]!)).toBeLessThan(0.01);
+    }
+  });
+
+  it('sphere, round 1: q and −q projected from −1 (v/(1 + w) and −v/(1 − w)), q not one of the preset\'s keys', () => {
+    const lesson = lessonOf('sphere');
+    const keys = lesson.preset.keyframes.map((k) => fromEuler(k.euler!.map((d) => d * DEG) as [number, number, number], lesson.preset.order, lesson.preset.frame));
+    for (const seed of SEEDS) {
+      const c = lesson.task.make(questionRandom(seed, lesson.id), 0);
+      const q = qOf(c.reveal!.keyframes![1]!);
+      const printed = nums(blocksToText(c.question)).slice(0, 4);
+      expect(Math.hypot(printed[0]! - q.w, printed[1]! - q.x, printed[2]! - q.y, printed[3]! - q.z)).toBeLessThan(1e-4);
+      for (const k of keys) expect(angleBetween(q, k)).toBeGreaterThan(DEG);
+      const s = c.solutions[0]!;
+      const want = [q.x / (1 + q.w), q.y / (1 + q.w), q.z / (1 + q.w), -q.x / (1 - q.w), -q.y / (1 - q.w), -q.z / (1 - q.w)];
+      (['px', 'py', 'pz', 'ax', 'ay', 'az'] as const).forEach((k, i) => expect(s[k] as number).toBeCloseTo(want[i]!, 9));
+      expect(c.revealView).toEqual({ antipodes: true, sphereMode: 'stereographic' });
+    }
+  });
+
+  it('sphere, round 2: q₀(q₀⁻¹q₁)^u as written turns the body 2uφ by u (sampled along pow), and with −q₁ 2u(180° − φ)', () => {
+    const lesson = lessonOf('sphere');
+    for (const seed of SEEDS.slice(0, 80)) {
+      const c = lesson.task.make(questionRandom(seed, lesson.id), 1);
+      const [k0, k1] = c.reveal!.keyframes!;
+      const q0 = qOf(k0!), q1 = qOf(k1!);
+      const u = c.reveal!.time!;
+      expect(nums(blocksToText(c.question))[8]).toBe(u);
+      expect(dot(q0, q1)).toBeLessThan(0);
+      const step = (to: Quat, t: number) => multiply(q0, pow(multiply(inverse(q0), to), t));
+      let direct = 0;
+      let shortest = 0;
+      for (let i = 1; i <= 400; i++) {
+        direct += angleBetween(step(q1, ((i - 1) * u) / 400), step(q1, (i * u) / 400));
+        shortest += angleBetween(step(negate(q1), ((i - 1) * u) / 400), step(negate(q1), (i * u) / 400));
+      }
+      const s = c.solutions[0]!;
+      expect(direct / DEG).toBeCloseTo(s.direct as number, 1);
+      expect(shortest / DEG).toBeCloseTo(s.shortest as number, 1);
+      // And the direct path is slerp's 'direct' path, which the reveal plays.
+      expect(angleBetween(step(q1, u), slerp(q0, q1, u, 'direct'))).toBeLessThan(1e-6);
+      expect(c.reveal!.slerpPath).toBe('direct');
+      expect(c.withhold).toEqual(['quaternion', 'interpolation', 'path-measures']);
+    }
+  });
+
+  it('slerp-vs-euler, round 2: the Euler tween (sampled) and the geodesic turn what the solution says, asked in its keys before it is played', () => {
+    const lesson = lessonOf('slerp-vs-euler');
+    for (const seed of SEEDS.slice(0, 80)) {
+      const c = lesson.task.make(questionRandom(seed, lesson.id), 1);
+      const [k0, k1] = c.situation!.keyframes!;
+      expect(c.reveal!.keyframes).toEqual(c.situation!.keyframes);
+      const [a0, b, c0] = k0!.euler!;
+      const [a1, b1, c1] = k1!.euler!;
+      expect(b1).toBe(b);
+      expect(blocksToText(c.question)).toContain(`b stays at ${String(b).replace('-', '−')}°`);
+      const at = (t: number) => fromEuler([(a0 + t * (a1 - a0)) * DEG, b * DEG, (c0 + t * (c1 - c0)) * DEG], 'XYZ', 'intrinsic');
+      let length = 0;
+      for (let i = 1; i <= 400; i++) length += angleBetween(at((i - 1) / 400), at(i / 400));
+      const s = c.solutions[0]!;
+      expect(length / DEG).toBeCloseTo(s.euler as number, 2);
+      expect(angleBetween(at(0), at(1)) / DEG).toBeCloseTo(s.slerp as number, 6);
+      expect(s.euler as number).toBeGreaterThan((s.slerp as number) + 5);
+      expect(c.withhold).toContain('path-measures');
+      expect([c.situation!.time, c.reveal!.time]).toEqual([0, 1]);
+    }
+  });
+
+  it('lock-everywhere: each order\'s lock found by turning the rig to it, three different places, and the reveal\'s keys locked', () => {
+    for (const c of challenges(lessonOf('lock-everywhere'))) {
+      const picked = c.fields.map((f) => /^(\d)\. (intrinsic|extrinsic) ([XYZ]{3}) locks with$/.exec(f.label)!);
+      const s = c.solutions[0]!;
+      picked.forEach(([, n, frame, order], i) => {
+        const middle = order![0] === order![2] ? 0 : Math.PI / 2;
+        const q = fromEuler([0.3, middle, 0.7], order as EulerOrder, frame as EulerFrame);
+        const found = (['x', 'y', 'z'] as const).flatMap((body) => (['x', 'y', 'z'] as const).filter((w) => Math.abs(rotate(q, AXIS3[body])[w]) > 0.999).map((w) => `${body}${w}`));
+        expect(found).toContain(s[`lock${n}`]);
+        expect(blocksToText(c.question)).toContain(`${n}. ${frame} ${order}`);
+        const key = qOf(c.reveal!.keyframes![i + 1]!);
+        const b = toEuler(key, order as EulerOrder, frame as EulerFrame).angles[1];
+        expect(isProperEuler(order as EulerOrder) ? Math.min(Math.abs(b), Math.abs(Math.PI - Math.abs(b))) : Math.PI / 2 - Math.abs(b)).toBeLessThan(1e-6);
+      });
+      expect(new Set(Object.values(s)).size).toBe(3);
+    }
   });
 });
 
