@@ -13,6 +13,7 @@
  * Time is the process's CPU time (user + system), not the wall clock: on a shared, loaded
  * machine the wall clock mostly measures the other processes.
  */
+import { writeFileSync } from 'node:fs';
 import { loadavg } from 'node:os';
 import * as THREE from 'three';
 import { quat as glQuat } from 'gl-matrix';
@@ -154,9 +155,12 @@ console.log(`load average at start (1, 5, 15 min): ${load()}`);
 console.log('');
 const heads = ['op', 'ours', 'three.js', 'ratio', 'three new obj', 'ratio', 'gl-matrix', 'ratio', 'ours kept', 'three kept', 'ratio'];
 console.log(heads.map((h, i) => (i === 0 ? h.padEnd(10) : pad(h, 14))).join(''));
+/** Per op, ours and three.js's throughput (reused target), for the summary table of scripts/bench.mjs. */
+const summary: { op: string; ours: number; three: number }[] = [];
 for (const b of benches) {
   const batches = [b.ours, b.three, b.threeAlloc, b.oursKept, b.threeKept, ...(b.gl ? [b.gl] : [])];
   const [ours, three, threeAlloc, oursKept, threeKept, gl = null] = measureAll(batches) as [number, number, number, number, number, number?];
+  summary.push({ op: b.op, ours, three });
   console.log([
     b.op.padEnd(10), pad(fmt(ours), 14), pad(fmt(three), 14), pad((ours / three).toFixed(2), 14),
     pad(fmt(threeAlloc), 14), pad((ours / threeAlloc).toFixed(2), 14),
@@ -165,6 +169,7 @@ for (const b of benches) {
   ].join(''));
 }
 console.log(`load average at end (1, 5, 15 min): ${load()}`);
+if (process.env.BENCH_MATH_JSON) writeFileSync(process.env.BENCH_MATH_JSON, JSON.stringify(summary));
 
 // ---- accuracy: worst orientation error of slerp vs a double-double reference ----
 

@@ -5,8 +5,16 @@
 //   part 3: the app where users meet it beyond that — devicePixelRatio 2 at 1280×720,
 //           presenter mode at 1920×1080, the CPU throttled 4× (CDP) — each beside a bare
 //           three.js page measured in the same conditions right after it
+//   part 4: start-up with the CPU throttled 4×, in rounds (the app, the reference's first frame,
+//           and, given BENCH_BASELINE_DIST, another build of the app, one after the other)
+//   part 5: drag latency: from one pointer move on a ring (and one arrow key on a ring's
+//           slider) to the end of the frame that draws it, beside the reference drawing on input
+//   and last, one table of every figure of the issue beside the reference measured with it.
 // Flags: --math-only, --browser-only, --quick (30 s of playback instead of 120 s for heap),
-// --conditions-only (part 3 alone).
+// --conditions-only (parts 3 to 5 alone), --startup-only, --latency-only (part 4 or 5 alone).
+// BENCH_NO_BUILD=1 measures the build in BENCH_DIST as it is, without building it first.
+// BENCH_BASELINE_DIST (a folder with another build, e.g. of main) adds that build's start-up
+// beside this one's, measured in the same rounds (served on BENCH_PORT + 2).
 // BENCH_PORT (default 4390; the reference page uses the next port) and BENCH_DIST (default
 // dist) let several checkouts on one machine run the benchmark without sharing a server.
 import { build } from 'vite';
@@ -23,7 +31,15 @@ const PORT = Number(process.env.BENCH_PORT ?? 4390);
 const REFERENCE_PORT = PORT + 1;
 const DIST = resolve(ROOT, process.env.BENCH_DIST ?? 'dist');
 const VIEWPORT = { width: 1280, height: 720 };
+const BASELINE_PORT = PORT + 2;
+const BASELINE = process.env.BENCH_BASELINE_DIST ? resolve(process.env.BENCH_BASELINE_DIST) : null;
 
+/** The summary table's rows: one figure of the issue, the app's value beside the reference's. */
+const summary = [];
+/** `better`: 'lower' (times) or 'higher' (throughputs), so the ratio reads "app as good as the reference" at ≥ 1 either way. */
+function figure(what, app, reference, unit, budget, better = 'lower') {
+  summary.push({ what, app, reference, unit, budget, better, load: loadavg()[0] });
+}
 async function mathPart() {
   mkdirSync(OUT, { recursive: true });
   await build({
@@ -41,8 +57,12 @@ async function mathPart() {
     ssr: { noExternal: true },
   });
   // A separate process so the JIT state of the build does not colour the figures.
-  const run = spawnSync(process.execPath, [join(OUT, 'math.mjs')], { stdio: 'inherit' });
+  const json = join(OUT, 'math.json');
+  const run = spawnSync(process.execPath, [join(OUT, 'math.mjs')], { stdio: 'inherit', env: { ...process.env, BENCH_MATH_JSON: json } });
   if (run.status !== 0) throw new Error('math benchmark failed');
+  for (const { op, ours, three } of JSON.parse(readFileSync(json, 'utf8'))) {
+    figure(`math: ${op} (M ops per CPU second)`, ours / 1e6, three / 1e6, 'M/s', '≥ 1.0× three.js', 'higher');
+  }
 }
 
 function percentile(sorted, p) {
@@ -192,7 +212,8 @@ async function browserPart() {
     return;
   }
   const dist = DIST;
-  await build({ root: ROOT, logLevel: 'warn', build: { outDir: dist, emptyOutDir: true } });
+  // BENCH_NO_BUILD=1 measures the build already in BENCH_DIST (another checkout's, say) as it is.
+  if (!process.env.BENCH_NO_BUILD) await build({ root: ROOT, logLevel: 'warn', build: { outDir: dist, emptyOutDir: true } });
 
   // Initial JS: the entry script and its static imports (modulepreload), gzip-compressed.
   const html = readFileSync(join(dist, 'index.html'), 'utf8');
@@ -203,14 +224,19 @@ async function browserPart() {
 
   const server = await startServer(PORT, dist);
   const reference = await startReference(startServer);
+  const baseline = BASELINE ? await startServer(BASELINE_PORT, BASELINE) : null;
   const browser = await chromium.launch({ executablePath: found.path, args: LAUNCH_ARGS });
   try {
-    if (!args.has('--conditions-only')) await basePart(browser, { initialGzip, allJsGzip });
-    await conditionsPart(browser);
+    const only = ['--startup-only', '--latency-only'].find((flag) => args.has(flag));
+    if (!only && !args.has('--conditions-only')) await basePart(browser, { initialGzip, allJsGzip });
+    if (!only) await conditionsPart(browser);
+    if (!only || only === '--startup-only') await startupPart(browser);
+    if (!only || only === '--latency-only') await latencyPart(browser);
   } finally {
     await browser.close();
     server.close();
     reference.close();
+    baseline?.close();
   }
 }
 
@@ -309,6 +335,10 @@ async function basePart(browser, { initialGzip, allJsGzip }) {
     for (const tori of [1, 2, 4, 8]) {
       const r = await referenceFrames(browser, { tori });
       row(`  ${r.tori} tori: frame interval median, p95`, `${ms(r.median)}, ${ms(r.p95)}`, '');
+      if (tori === 4) {
+        figure('1280×720: frame interval playing, median', percentile(intervals, 50), r.median, 'ms', '≤ 16.7 ms');
+        figure('1280×720: frame interval playing, p95', percentile(intervals, 95), r.p95, 'ms', '');
+      }
     }
   }
 }
@@ -334,8 +364,222 @@ async function conditionsPart(browser) {
     row('pixel ratio while playing (last frame)', app.pixelRatio.toFixed(2), '');
     row('pixel ratio once still', app.still.toFixed(2), 'full sharpness');
     row('reference, 4 tori: frame interval median, p95', `${ms(reference.median)}, ${ms(reference.p95)}`, 'same conditions');
+    const [medianBudget, p95Budget] = cpuRateOf(options) === 1 ? ['≤ 16.7 ms', '≤ 33 ms'] : ['≤ 33 ms', ''];
+    figure(`${name}: frame interval playing, median`, percentile(app.intervals, 50), reference.median, 'ms', medianBudget);
+    figure(`${name}: frame interval playing, p95`, percentile(app.intervals, 95), reference.p95, 'ms', p95Budget);
+    figure(`${name}: pixel ratio once still`, app.still, reference.ratio ?? options.deviceScaleFactor ?? 1, '×', 'full sharpness', 'higher');
+  }
+}
+
+const cpuRateOf = (options) => options.cpuRate ?? 1;
+
+/** Time to ready (page clock) of the app at `port`, in a fresh 1280×720 context with the CPU throttled `cpuRate`×. */
+async function timeToReady(browser, port, cpuRate) {
+  const context = await browser.newContext({ viewport: VIEWPORT });
+  try {
+    const page = await context.newPage();
+    await (await context.newCDPSession(page)).send('Emulation.setCPUThrottlingRate', { rate: cpuRate });
+    await page.goto(`http://127.0.0.1:${port}/`);
+    await page.waitForFunction(() => window.gimbalLab !== undefined);
+    await page.evaluate(() => window.gimbalLab.ready);
+    return await page.evaluate(() => {
+      const mark = (name) => performance.getEntriesByName(name)[0]?.startTime ?? NaN;
+      return { ready: performance.now(), main: mark('gimbal:main'), mounted: mark('gimbal:mounted'), firstFrame: mark('gimbal:first-frame') };
+    });
+  } finally {
+    await context.close();
+  }
+}
+
+/** The reference page's first frame (page clock) in the same conditions. */
+async function referenceFirstFrame(browser, cpuRate) {
+  const context = await browser.newContext({ viewport: VIEWPORT });
+  try {
+    const page = await context.newPage();
+    await (await context.newCDPSession(page)).send('Emulation.setCPUThrottlingRate', { rate: cpuRate });
+    await page.goto(`http://127.0.0.1:${REFERENCE_PORT}/?tori=4`);
+    await page.waitForFunction(() => window.framesRendered > 0);
+    return await page.evaluate(() => performance.getEntriesByName('reference:first-frame')[0].startTime);
+  } finally {
+    await context.close();
+  }
+}
+
+const median = (values) => percentile([...values].sort((a, b) => a - b), 50);
+
+/** Part 4: start-up with the CPU throttled 4×, in rounds: this build, the reference, and the baseline build if given. */
+async function startupPart(browser) {
+  const rounds = args.has('--quick') ? 3 : 5;
+  const app = [], reference = [], baseline = [];
+  const loads = [load()];
+  for (let r = 0; r < rounds; r++) {
+    app.push(await timeToReady(browser, PORT, 4));
+    reference.push(await referenceFirstFrame(browser, 4));
+    if (BASELINE) baseline.push(await timeToReady(browser, BASELINE_PORT, 4));
+  }
+  loads.push(load());
+  console.log(`\nStart-up, CPU throttled 4× (CDP), 1280×720, ${rounds} rounds, medians (load average ${loads.join(' before, ')} after)`);
+  const phases = (runs) => `${ms(median(runs.map((r) => r.main)))} / ${ms(median(runs.map((r) => r.mounted)))} / ${ms(median(runs.map((r) => r.firstFrame)))}`;
+  row('navigation to ready (page clock)', ms(median(app.map((r) => r.ready))), 'budget ≤ 3000 ms');
+  row('  every round', app.map((r) => r.ready.toFixed(0)).join(' '), '');
+  row('  script starts / mounted / first frame', phases(app), '');
+  if (BASELINE) {
+    row(`baseline build (${BASELINE.split('/').pop()}): to ready`, ms(median(baseline.map((r) => r.ready))), 'same rounds');
+    row('  every round', baseline.map((r) => r.ready.toFixed(0)).join(' '), '');
+    row('  script starts / mounted / first frame', phases(baseline), '');
+  }
+  row('reference: navigation to first frame', ms(median(reference)), 'same conditions');
+  figure('CPU 4×: navigation to ready', median(app.map((r) => r.ready)), median(reference), 'ms', '≤ 3000 ms');
+}
+
+/**
+ * Installs in the page a probe of input latency: armed for one event type, it notes the
+ * event's timestamp (when the browser made it) and when the page began handling it, and
+ * resolves once the main thread has finished the next frame after the app's handlers (a rAF
+ * asked for after them, then a task posted from it), with whether that frame drew (`frames`
+ * counts drawn frames).
+ */
+function installLatencyProbe(page, kind) {
+  return page.evaluate((kind) => {
+    const frames = kind === 'app' ? () => window.gimbalLab.stats().framesRendered : () => window.framesRendered;
+    let armed = null;
+    window.__latencyProbe = {
+      arm(type) {
+        armed = { type };
+        armed.result = new Promise((ok) => (armed.done = ok));
+      },
+      result: () => armed.result,
+    };
+    for (const type of ['pointermove', 'keydown']) {
+      window.addEventListener(type, (event) => {
+        if (armed?.type !== type || armed.started !== undefined) return;
+        armed.started = performance.now();
+        armed.stamp = event.timeStamp;
+        armed.before = frames();
+      }, true);
+      window.addEventListener(type, () => {
+        const a = armed;
+        if (a?.type !== type || a.registered) return;
+        a.registered = true;
+        // The frame's scripts end with this rAF; a task posted from it runs after the rest of
+        // the frame's main-thread work (style, layout, paint, and the commit that hands the
+        // WebGL picture to the compositor: with software compositing, a read-back that waits for GL).
+        requestAnimationFrame(() => {
+          const drawn = frames() > a.before;
+          const channel = new MessageChannel();
+          channel.port1.onmessage = () => {
+            const end = performance.now();
+            a.done({ fromInput: end - a.stamp, fromHandler: end - a.started, drawn });
+          };
+          channel.port2.postMessage(0);
+        });
+      });
+    }
+  }, kind);
+}
+
+/** `count` latency samples of `type` events, each caused by `act(i)` once the frame of the one before is done. */
+async function latencySamples(page, type, act, count) {
+  const samples = [];
+  for (let i = 0; i < count; i++) {
+    await page.evaluate((type) => window.__latencyProbe.arm(type), type);
+    await act(i);
+    // The next event follows at once, as in a steady drag (one move per frame).
+    samples.push(await page.evaluate(() => window.__latencyProbe.result()));
+  }
+  return samples;
+}
+
+/** Where the pointer is over one of the rig's rings (the view marks it), scanning down from the view's centre. */
+async function ringPoint(page) {
+  const view = page.getByTestId('view-gimbal');
+  const box = await view.boundingBox();
+  for (const fx of [0.55, 0.5, 0.6, 0.45, 0.65]) {
+    for (let y = box.y + box.height / 2; y < box.y + box.height - 10; y += 3) {
+      const x = box.x + box.width * fx;
+      await page.mouse.move(x, y);
+      if (await view.evaluate((element) => element.classList.contains('is-over-ring'))) return { x, y: y + 1 };
+    }
+  }
+  throw new Error('bench: found no ring to drag in the rig view');
+}
+
+const summarize = (samples) => {
+  const input = samples.map((s) => s.fromInput).sort((a, b) => a - b);
+  const handler = samples.map((s) => s.fromHandler).sort((a, b) => a - b);
+  return {
+    median: percentile(input, 50), p95: percentile(input, 95), handlerMedian: percentile(handler, 50), handlerP95: percentile(handler, 95),
+    undrawn: samples.filter((s) => !s.drawn).length, count: samples.length,
+  };
+};
+
+/** Part 5: from one pointer move on a ring, or one arrow key on its slider, to the end of the frame that draws it. */
+async function latencyPart(browser) {
+  const count = args.has('--quick') ? 30 : 60;
+  const loadBefore = load();
+  let pointer, key;
+  {
+    const context = await browser.newContext({ viewport: VIEWPORT });
+    try {
+      const page = await context.newPage();
+      await page.goto(`http://127.0.0.1:${PORT}/`);
+      await page.waitForFunction(() => window.gimbalLab !== undefined);
+      await page.evaluate(() => window.gimbalLab.ready);
+      await installLatencyProbe(page, 'app');
+      const at = await ringPoint(page);
+      await page.mouse.down();
+      pointer = summarize(await latencySamples(page, 'pointermove', (i) => page.mouse.move(at.x, at.y + 2 * (i + 1)), count));
+      await page.mouse.up();
+      await page.getByRole('slider', { name: /^Outer ring/ }).focus();
+      key = summarize(await latencySamples(page, 'keydown', () => page.keyboard.down('ArrowRight'), count));
+      await page.keyboard.up('ArrowRight');
+    } finally {
+      await context.close();
+    }
+  }
+  let refPointer, refKey;
+  {
+    const context = await browser.newContext({ viewport: VIEWPORT });
+    try {
+      const page = await context.newPage();
+      await page.goto(`http://127.0.0.1:${REFERENCE_PORT}/?tori=4&input=drag`);
+      await page.waitForFunction(() => window.framesRendered > 0);
+      await installLatencyProbe(page, 'reference');
+      await page.mouse.move(640, 300);
+      await page.mouse.down();
+      refPointer = summarize(await latencySamples(page, 'pointermove', (i) => page.mouse.move(640, 302 + 2 * i), count));
+      await page.mouse.up();
+      await page.locator('canvas').focus();
+      refKey = summarize(await latencySamples(page, 'keydown', () => page.keyboard.down('ArrowRight'), count));
+      await page.keyboard.up('ArrowRight');
+    } finally {
+      await context.close();
+    }
+  }
+  console.log(`\nDrag latency, 1280×720: input event to the main thread done with the frame drawing it, ${count} events each (load average ${loadBefore} before, ${load()} after)`);
+  for (const [what, app, ref] of [['ring dragged by the pointer', pointer, refPointer], ['ring turned by an arrow key', key, refKey]]) {
+    row(`${what}: median, p95`, `${ms(app.median)}, ${ms(app.p95)}`, 'budget ≤ 16.7 ms');
+    row('  from the page handling it: median, p95', `${ms(app.handlerMedian)}, ${ms(app.handlerP95)}`, '');
+    row('  events whose frame did not draw', `${app.undrawn} of ${app.count}`, 'budget 0');
+    row('  reference (4 tori, drawn on input): median, p95', `${ms(ref.median)}, ${ms(ref.p95)}`, 'same conditions');
+    figure(`drag latency, ${what}: median`, app.median, ref.median, 'ms', '≤ 16.7 ms');
+    figure(`drag latency, ${what}: p95`, app.p95, ref.p95, 'ms', '');
+  }
+}
+
+/** Every figure of the issue beside the reference measured with it; ratio ≥ 1 means as fast as the reference or faster. */
+function printSummary() {
+  if (summary.length === 0) return;
+  console.log(`\nSummary: every figure beside the bare three.js reference measured at the same moment (load average now ${load()})`);
+  const head = ['figure'.padEnd(58), 'app'.padStart(11), 'reference'.padStart(11), 'ref/app'.padStart(9), 'load'.padStart(6), '  budget'];
+  console.log(head.join(''));
+  for (const f of summary) {
+    const value = (v) => `${v.toFixed(f.unit === 'M/s' || f.unit === '×' ? 2 : 1)} ${f.unit}`;
+    const ratio = f.better === 'higher' ? f.app / f.reference : f.reference / f.app;
+    console.log([f.what.padEnd(58), value(f.app).padStart(11), value(f.reference).padStart(11), ratio.toFixed(2).padStart(9), f.load.toFixed(1).padStart(6), `  ${f.budget}`].join(''));
   }
 }
 
 if (!args.has('--browser-only')) await mathPart();
 if (!args.has('--math-only')) await browserPart();
+printSummary();

@@ -1,6 +1,7 @@
 // Keeps the page's address in step with the scene: opens the scene a link carries at
 // start-up (or when a link is pasted into this tab), then writes every change into the hash
-// with history.replaceState (no history entries), at most every HASH_UPDATE_MS. The hash's
+// with history.replaceState (no history entries), at most every HASH_UPDATE_MS, in a moment
+// between frames. The hash's
 // format is src/model/urlState.ts.
 import type { Commands } from '../model/commands';
 import type { AppState, Store } from '../model/store';
@@ -67,16 +68,24 @@ export function mountUrlSync(store: Store, commands: Commands, { onNotice, opens
   write();
 
   let timer: ReturnType<typeof setTimeout> | null = null;
+  let idle: number | null = null;
   let lastWrite = 0;
+  // The write itself (history.replaceState) is slow in some browsers: it waits for a moment
+  // between frames (at most HASH_UPDATE_MS more), so a drag's or playback's frames come first.
+  const whenIdle = (run: () => void): number | null =>
+    typeof requestIdleCallback === 'function' ? requestIdleCallback(run, { timeout: HASH_UPDATE_MS }) : (run(), null);
   store.subscribe((state, previous) => {
     if (state.scene === previous.scene && state.time === previous.time && state.session.lesson === previous.session.lesson && state.session.linkSeed === previous.session.linkSeed) return;
     holding = false;
-    if (timer !== null) return;
+    if (timer !== null || idle !== null) return;
     const wait = Math.max(0, lastWrite + HASH_UPDATE_MS - Date.now());
     timer = setTimeout(() => {
       timer = null;
-      lastWrite = Date.now();
-      write();
+      idle = whenIdle(() => {
+        idle = null;
+        lastWrite = Date.now();
+        write();
+      });
     }, wait);
   });
 
@@ -95,7 +104,9 @@ export function mountUrlSync(store: Store, commands: Commands, { onNotice, opens
     link: () => `${location.href.split('#')[0]}${hashOf(store.get())}`,
     reset() {
       if (timer !== null) clearTimeout(timer);
+      if (idle !== null) cancelIdleCallback(idle);
       timer = null;
+      idle = null;
       holding = false;
       write();
     },

@@ -24,7 +24,36 @@ const CATALOGUES: Readonly<Record<Exclude<Locale, 'en-XA'>, Readonly<Record<stri
 let pseudo: Record<string, string> | null = null;
 
 let current: Locale = DEFAULT_LOCALE;
-const compiled = new Map<string, IntlMessageFormat>();
+/** A message compiled once per locale; a message with no ICU syntax at all is its own text. */
+const compiled = new Map<string, IntlMessageFormat | string>();
+
+// Start-up speed: every IntlMessageFormat asks Intl which locales it supports (slow, and the
+// answer never changes) and builds its own number, date and plural formatters. One answer per
+// locale and one set of formatters for all messages make the first screen's few hundred
+// messages cheap; what they format is the same.
+const resolveLocaleOnce = IntlMessageFormat.resolveLocale;
+const resolvedLocales = new Map<string, Intl.Locale | undefined>();
+IntlMessageFormat.resolveLocale = (locales) => {
+  const id = String(locales);
+  if (!resolvedLocales.has(id)) resolvedLocales.set(id, resolveLocaleOnce(locales));
+  return resolvedLocales.get(id);
+};
+function memoized<A extends unknown[], R>(make: (...args: A) => R): (...args: A) => R {
+  const made = new Map<string, R>();
+  return (...args) => {
+    const id = JSON.stringify(args);
+    let value = made.get(id);
+    if (value === undefined) made.set(id, (value = make(...args)));
+    return value;
+  };
+}
+const formatters = {
+  getNumberFormat: memoized((...args: ConstructorParameters<typeof Intl.NumberFormat>) => new Intl.NumberFormat(...args)),
+  getDateTimeFormat: memoized((...args: ConstructorParameters<typeof Intl.DateTimeFormat>) => new Intl.DateTimeFormat(...args)),
+  getPluralRules: memoized((...args: ConstructorParameters<typeof Intl.PluralRules>) => new Intl.PluralRules(...args)),
+};
+/** Text ICU MessageFormat reads as itself: no arguments, no quoting, no tags. */
+const PLAIN = /^[^{}'<]*$/;
 
 export function isLocale(value: unknown): value is Locale {
   return typeof value === 'string' && (LOCALES as readonly string[]).includes(value);
@@ -71,9 +100,10 @@ export function t(key: MessageKey, values?: MessageValues): string {
     const own = catalogue(current)[key];
     const source = own ?? en[key];
     if (source === undefined) throw new RangeError(`no message “${key}”`);
-    format = new IntlMessageFormat(source, own === undefined ? 'en' : numberLocale());
+    format = PLAIN.test(source) ? source : new IntlMessageFormat(source, own === undefined ? 'en' : numberLocale(), undefined, { formatters });
     compiled.set(key, format);
   }
+  if (typeof format === 'string') return format;
   return String(format.format(values as Record<string, string | number> | undefined));
 }
 

@@ -151,6 +151,11 @@ export class Store {
     return id;
   }
 
+  /** Whether a gesture (a drag, a held key) is open: the picture is moving under the student's hand. */
+  get gestureOpen(): boolean {
+    return this.gesture !== null;
+  }
+
   /** Closes the gesture `id`; a no-op if another gesture (or none) is open. */
   endGesture(id: GestureId): void {
     if (this.gesture?.id === id) this.gesture = null;

@@ -58,6 +58,11 @@ class Timeline {
   private readonly playLabel = el('span', 'tl-play-label');
   private readonly scrub = el('div', 'tl-scrub');
   private readonly markers = el('div', 'tl-markers');
+  /** The scrubber's width and the labels' size in px, as last laid out (0 until then: every key labelled). */
+  private scrubWidth = 0;
+  private labelPx = 0;
+  /** The key times the markers were last made for. */
+  private markerTimes = '';
   private readonly range = el('input', 'tl-range');
   private readonly now = el('span', 'tl-now');
   private readonly end = el('span', 'tl-end');
@@ -77,8 +82,15 @@ class Timeline {
     });
     store.subscribe((state, previous) => this.render(state, previous));
     this.render(store.get(), null);
-    // Label density depends on the scrubber's width.
-    new ResizeObserver(() => this.renderMarkers(store.get())).observe(this.scrub);
+    // Label density depends on the scrubber's width and the type scale, read here, when the
+    // layout is fresh anyway (the observer runs once at start and on each resize), never on a
+    // scene change, where reading it would force a layout in the middle of a drag.
+    new ResizeObserver(() => {
+      this.scrubWidth = this.scrub.clientWidth;
+      // The labels grow with the type scale (styles.css; a registered length, so it reads in px).
+      this.labelPx = parseFloat(getComputedStyle(this.markers).getPropertyValue('--text-xs')) || FALLBACK_LABEL_PX;
+      this.renderMarkers(store.get());
+    }).observe(this.scrub);
   }
 
   /** Play/pause, previous key, next key. */
@@ -214,14 +226,13 @@ class Timeline {
 
   private renderMarkers(state: AppState): void {
     const { scene } = state;
+    this.markerTimes = scene.keyframes.map((key) => key.time).join(' ');
     const { start, end } = keyRange(scene);
     const span = end - start;
-    const spacing = (this.scrub.clientWidth || 1) / Math.max(1, scene.keyframes.length - 1);
-    // The labels grow with the type scale (styles.css; a registered length, so it reads in px).
-    const labelPx = parseFloat(getComputedStyle(this.markers).getPropertyValue('--text-xs')) || FALLBACK_LABEL_PX;
+    const spacing = this.scrubWidth / Math.max(1, scene.keyframes.length - 1);
     // Where the labels would run together, every stride-th key keeps its label and the
     // others show as a tick (each keeps its accessible name).
-    const stride = Math.max(1, Math.ceil((MIN_LABEL_SPACING_EM * labelPx) / spacing));
+    const stride = spacing > 0 ? Math.max(1, Math.ceil((MIN_LABEL_SPACING_EM * this.labelPx) / spacing)) : 1;
     this.markers.replaceChildren(
       ...scene.keyframes.map((key, i) => {
         const labelled = i % stride === 0;
@@ -256,7 +267,9 @@ class Timeline {
     this.first.label.style.setProperty('--method', `var(--m-${scene.compare[0]})`);
     this.second.label.style.setProperty('--method', `var(--m-${scene.compare[1]})`);
     this.path.select.value = scene.slerpPath;
-    this.renderMarkers(state);
+    // The markers say only the keys' times: a key turned (a ring drag) leaves them as they are.
+    const times = scene.keyframes.map((key) => key.time).join(' ');
+    if (times !== this.markerTimes) this.renderMarkers(state);
   }
 
   private renderTime(state: AppState): void {

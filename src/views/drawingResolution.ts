@@ -48,6 +48,8 @@ export interface FrameInput {
   readonly requestedAt: number;
   /** True while playing: every frame is then part of a motion. */
   readonly playing: boolean;
+  /** True while a drag or a held key changes the picture: every frame is then part of a motion too. */
+  readonly gesture?: boolean;
   /** The pixel ratio of a still picture (full sharpness). */
   readonly full: number;
   /** The most this motion may draw at (playing draws at most at the display's own ratio). */
@@ -70,8 +72,8 @@ export class DrawingResolution {
   private settling = false;
 
   /** The pixel ratio to draw the frame at; call once per drawn frame. */
-  frame({ now, requestedAt, playing, full, cap }: FrameInput): number {
-    const moving = playing || now - this.lastFrame < MOTION_GAP_MS;
+  frame({ now, requestedAt, playing, gesture = false, full, cap }: FrameInput): number {
+    const moving = playing || gesture || now - this.lastFrame < MOTION_GAP_MS;
     const ratio = Math.max(Math.min(MIN_PIXEL_RATIO, full), Math.min(cap, full, this.level));
     if (moving) {
       // From the later of the previous frame and the request: a sparse drag is not slow.

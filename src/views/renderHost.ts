@@ -20,6 +20,7 @@ const CPU_SAMPLES = 600;
 const stillPixelRatio = () => Math.min(2, window.devicePixelRatio * 1.5);
 const playingPixelRatio = () => Math.min(2, window.devicePixelRatio);
 
+
 export interface View {
   /** The region the view draws into (carries data-testid and aria-label). */
   readonly element: HTMLElement;
@@ -128,13 +129,25 @@ export class RenderHost {
    */
   private pixelRatioFor(state: AppState, now: number): number {
     const full = stillPixelRatio();
+    // A drag or a held key moves the picture as playing does: its frames are drawn at most at
+    // the display's own ratio (and less when slow), so the frame that shows a pointer move
+    // comes quickly; once the hand rests, the settle frame is sharp.
+    const gesture = this.store.gestureOpen && !this.settling;
+    this.settling = false;
     const ratio = this.resolution.frame({
-      now, requestedAt: this.requestedAt, playing: state.playing, full, cap: state.playing ? playingPixelRatio() : full,
+      now, requestedAt: this.requestedAt, playing: state.playing, gesture, full, cap: state.playing || gesture ? playingPixelRatio() : full,
     });
     clearTimeout(this.settleTimer);
-    this.settleTimer = ratio < full ? setTimeout(this.requestRender, SETTLE_MS) : undefined;
+    this.settleTimer = ratio < full ? setTimeout(this.settle, SETTLE_MS) : undefined;
     return ratio;
   }
+
+  /** True for the frame the settle timer asked for. */
+  private settling = false;
+  private readonly settle = (): void => {
+    this.settling = true;
+    this.requestRender();
+  };
 
   private readonly frame = (): void => {
     this.scheduled = false;

@@ -29,6 +29,12 @@ const axisColor = (a: Axis3) => schemeColor(`axis-${a}`);
 import type { StateSource, ViewIntents } from '../intents';
 import { axisStyleKey, chartOptions, eulerData, keySpan, makeChart, MIN_CHART_HEIGHT, MIN_CHART_WIDTH, speedData, type Chart } from './plotCharts';
 
+/**
+ * While a drag or a held key changes the scene, the curves follow at most this often (and once
+ * more at the end), so the frame that shows the dragged ring is not held up by redrawing them.
+ */
+const GESTURE_REFRESH_MS = 120;
+
 /** The second compared method is dashed in both plots, so the two stay apart also without colour. */
 const SECOND_DASH = [7, 5];
 type Axis3 = 'x' | 'y' | 'z';
@@ -154,11 +160,18 @@ class Plots {
   private held = false;
   private builtFor: { scene: Scene; compare: readonly [Method, Method]; order: string; scheme: Scheme; axes: string } | null = null;
   private lastTime = NaN;
+  private lastRefresh = -Infinity;
+  private trailing: ReturnType<typeof setTimeout> | null = null;
   private drawn = 0;
   private resolveFirst!: () => void;
   readonly firstDraw = new Promise<void>((resolve) => (this.resolveFirst = resolve));
 
-  constructor(private readonly element: HTMLElement, private readonly state: StateSource, private readonly intents: ViewIntents, describe: HTMLElement) {
+  constructor(
+    private readonly element: HTMLElement,
+    private readonly state: StateSource & { readonly gestureOpen?: boolean },
+    private readonly intents: ViewIntents,
+    describe: HTMLElement,
+  ) {
     const root = this.root;
     const speedFigure = el('figure', 'plot');
     const eulerFigure = el('figure', 'plot');
@@ -208,7 +221,21 @@ class Plots {
     this.text.show(state.scene, this.held);
   }
 
+  /** In a gesture, a refresh that comes too soon after the last waits (one trailing refresh draws the latest). */
+  private heldForGesture(): boolean {
+    const now = performance.now();
+    if (this.state.gestureOpen && now - this.lastRefresh < GESTURE_REFRESH_MS) {
+      this.trailing ??= setTimeout(() => {
+        this.trailing = null;
+        this.render(this.state.get());
+      }, this.lastRefresh + GESTURE_REFRESH_MS - now);
+      return true;
+    }
+    return false;
+  }
+
   private refreshData(state: AppState): void {
+    this.lastRefresh = performance.now();
     const scene = state.scene;
     this.speed?.plot.setData(speedData(scene, scene.compare));
     this.euler?.plot.setData(eulerData(scene, scene.compare));
@@ -241,7 +268,13 @@ class Plots {
       built !== null && built.compare[0] === scene.compare[0] && built.compare[1] === scene.compare[1] &&
       built.order === `${scene.frame} ${scene.order}` && built.scheme === currentScheme();
     if (!sameSeries) this.build(state);
-    else if (built.scene !== scene) this.refreshData(state);
+    else if (built.scene !== scene) {
+      if (this.heldForGesture()) {
+        if (state.time !== this.lastTime) this.movePlayhead(state.time);
+        return;
+      }
+      this.refreshData(state);
+    }
     else if (isWithheld(state.session, 'path-measures') !== this.held) this.showText(state);
     else if (state.time === this.lastTime) return;
     this.movePlayhead(state.time);
@@ -268,7 +301,7 @@ class Plots {
 
 export function mountPlots(
   element: HTMLElement,
-  state: StateSource & { subscribe(listener: (state: AppState) => void): unknown },
+  state: StateSource & { subscribe(listener: (state: AppState) => void): unknown; readonly gestureOpen?: boolean },
   intents: ViewIntents,
 ): PlotsView {
   const narrator = new ViewNarrator(element, 'plots', {
