@@ -184,7 +184,8 @@ performance.mark('gimbal:mounted');
 installTestApi({
   store,
   commands,
-  ready: Promise.all([...firstFrames, share.loaded, panels, lessonsLoaded, checkLoaded].map(marked)).then(() => undefined),
+  // Until then the views draw at the display's own ratio; then one sharp frame (still pictures are supersampled).
+  ready: Promise.all([...firstFrames, share.loaded, panels, lessonsLoaded, checkLoaded].map(marked)).then(() => host?.finishStartup()),
   framesRendered: () => host?.framesRendered ?? 0,
   frameCpuMs: () => [...(host?.frameCpuMs ?? [])],
   viewCosts: () => ({ ...(host?.viewCosts ?? {}) }),

@@ -132,14 +132,35 @@ export class RenderHost {
     // A drag or a held key moves the picture as playing does: its frames are drawn at most at
     // the display's own ratio (and less when slow), so the frame that shows a pointer move
     // comes quickly; once the hand rests, the settle frame is sharp.
-    const gesture = this.store.gestureOpen && !this.settling;
+    // Start-up is motion too: the page is still coming in (chunks, fonts, layout), so its frames
+    // are drawn at the display's own ratio, and finishStartup() draws the sharp one.
+    const gesture = (this.store.gestureOpen || this.starting) && !this.settling;
     this.settling = false;
     const ratio = this.resolution.frame({
       now, requestedAt: this.requestedAt, playing: state.playing, gesture, full, cap: state.playing || gesture ? playingPixelRatio() : full,
     });
     clearTimeout(this.settleTimer);
-    this.settleTimer = ratio < full ? setTimeout(this.settle, SETTLE_MS) : undefined;
+    // (During start-up finishStartup() draws the sharp frame, once.)
+    this.settleTimer = ratio < full && !this.starting ? setTimeout(this.settle, SETTLE_MS) : undefined;
     return ratio;
+  }
+
+  /** Until finishStartup(): frames are drawn at the display's own ratio. */
+  private starting = true;
+  private afterNextFrame: (() => void)[] = [];
+
+  /**
+   * Start-up is over (main.ts: every chunk the first screen needs is in): draws one frame at
+   * full resolution and resolves once it is drawn (at once without WebGL or when the context is lost).
+   */
+  finishStartup(): Promise<void> {
+    this.starting = false;
+    clearTimeout(this.settleTimer);
+    if (this.contextLost) return Promise.resolve();
+    return new Promise((resolve) => {
+      this.afterNextFrame.push(resolve);
+      this.settle();
+    });
   }
 
   /** True for the frame the settle timer asked for. */
@@ -151,7 +172,10 @@ export class RenderHost {
 
   private readonly frame = (): void => {
     this.scheduled = false;
-    if (this.contextLost) return;
+    if (this.contextLost) {
+      for (const done of this.afterNextFrame.splice(0)) done();
+      return;
+    }
     const started = performance.now();
     this.compileNew();
     const state = this.store.get();
@@ -193,6 +217,7 @@ export class RenderHost {
     if (this.frameCpuMs.length > CPU_SAMPLES) this.frameCpuMs.shift();
     if (this.framesRendered === 1) performance.mark('gimbal:first-frame');
     this.resolveFirstFrame();
+    for (const done of this.afterNextFrame.splice(0)) done();
   };
 
   /** Compiles the programs of views added since the last frame, up front and timed. */
