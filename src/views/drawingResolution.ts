@@ -48,7 +48,7 @@ export interface FrameInput {
   readonly requestedAt: number;
   /** True while playing: every frame is then part of a motion. */
   readonly playing: boolean;
-  /** True while a drag or a held key changes the picture: every frame is then part of a motion too. */
+  /** True while every frame is part of a motion even when sparse (the render host: start-up). */
   readonly gesture?: boolean;
   /** The pixel ratio of a still picture (full sharpness). */
   readonly full: number;

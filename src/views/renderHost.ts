@@ -129,16 +129,19 @@ export class RenderHost {
    */
   private pixelRatioFor(state: AppState, now: number): number {
     const full = stillPixelRatio();
-    // A drag or a held key moves the picture as playing does: its frames are drawn at most at
-    // the display's own ratio (and less when slow), so the frame that shows a pointer move
-    // comes quickly; once the hand rests, the settle frame is sharp.
-    // Start-up is motion too: the page is still coming in (chunks, fonts, layout), so its frames
-    // are drawn at the display's own ratio, and finishStartup() draws the sharp one.
-    const gesture = (this.store.gestureOpen || this.starting) && !this.settling;
+    // A drag or a held key moves the picture as playing does: while its frames follow one
+    // another (motion, drawingResolution.ts) they are drawn at most at the display's own ratio,
+    // so the frame that shows a pointer move comes quickly; a sparse one (a slow hand) is
+    // drawn sharp each time, with no settle frame between. Start-up is motion too: the page
+    // is still coming in (chunks, fonts, layout), its few frames are drawn at the display's
+    // own ratio and finishStartup() draws the sharp one.
+    const moving = state.playing || this.store.gestureOpen || this.starting;
+    const settleFrame = this.settling;
     this.settling = false;
-    const ratio = this.resolution.frame({
-      now, requestedAt: this.requestedAt, playing: state.playing, gesture, full, cap: state.playing || gesture ? playingPixelRatio() : full,
+    const adapted = this.resolution.frame({
+      now, requestedAt: this.requestedAt, playing: state.playing, gesture: this.starting, full, cap: moving ? playingPixelRatio() : full,
     });
+    const ratio = settleFrame && !state.playing ? full : adapted;
     clearTimeout(this.settleTimer);
     // (During start-up finishStartup() draws the sharp frame, once.)
     this.settleTimer = ratio < full && !this.starting ? setTimeout(this.settle, SETTLE_MS) : undefined;

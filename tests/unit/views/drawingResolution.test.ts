@@ -31,9 +31,9 @@ describe('DrawingResolution', () => {
     expect(res.frame({ now: now + MOTION_GAP_MS + 50, requestedAt: now + MOTION_GAP_MS + 40, playing: false, full: 1.5, cap: 1.5 })).toBe(1.5);
   });
 
-  it('draws the frames of a gesture (a drag, a held key) as motion, however sparse, and still frames at full again', () => {
+  it('draws frames marked as motion (start-up) as motion, however sparse, and still frames at full again', () => {
     const res = new DrawingResolution();
-    // A slow drag: one pointer move a while after the last.
+    // Start-up: a frame now and then while the page comes in.
     for (const now of [0, 400, 800]) expect(res.frame({ now, requestedAt: now - 1, playing: false, gesture: true, full: 1.5, cap: 1 })).toBe(1);
     expect(res.frame({ now: 1200, requestedAt: 1199, playing: false, gesture: false, full: 1.5, cap: 1.5 })).toBe(1.5);
   });
