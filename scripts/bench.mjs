@@ -571,7 +571,8 @@ async function latencyPart(browser) {
 function printSummary() {
   if (summary.length === 0) return;
   console.log(`\nSummary: every figure beside the bare three.js reference measured at the same moment (load average now ${load()})`);
-  const head = ['figure'.padEnd(58), 'app'.padStart(11), 'reference'.padStart(11), 'ref/app'.padStart(9), 'load'.padStart(6), '  budget'];
+  console.log('ratio: reference/app for times, app/reference for throughputs and sharpness; ≥ 1 is as good as the reference or better; load: 1-minute load average when measured');
+  const head = ['figure'.padEnd(58), 'app'.padStart(11), 'reference'.padStart(11), 'ratio'.padStart(9), 'load'.padStart(6), '  budget'];
   console.log(head.join(''));
   for (const f of summary) {
     const value = (v) => `${v.toFixed(f.unit === 'M/s' || f.unit === '×' ? 2 : 1)} ${f.unit}`;
