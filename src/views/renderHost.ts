@@ -20,6 +20,7 @@ const CPU_SAMPLES = 600;
 const stillPixelRatio = () => Math.min(2, window.devicePixelRatio * 1.5);
 const playingPixelRatio = () => Math.min(2, window.devicePixelRatio);
 
+
 export interface View {
   /** The region the view draws into (carries data-testid and aria-label). */
   readonly element: HTMLElement;
@@ -128,17 +129,56 @@ export class RenderHost {
    */
   private pixelRatioFor(state: AppState, now: number): number {
     const full = stillPixelRatio();
-    const ratio = this.resolution.frame({
-      now, requestedAt: this.requestedAt, playing: state.playing, full, cap: state.playing ? playingPixelRatio() : full,
+    // A drag or a held key moves the picture as playing does: while its frames follow one
+    // another (motion, drawingResolution.ts) they are drawn at most at the display's own ratio,
+    // so the frame that shows a pointer move comes quickly; a sparse one (a slow hand) is
+    // drawn sharp each time, with no settle frame between. Start-up is motion too: the page
+    // is still coming in (chunks, fonts, layout), its few frames are drawn at the display's
+    // own ratio and finishStartup() draws the sharp one.
+    const moving = state.playing || this.store.gestureOpen || this.starting;
+    const settleFrame = this.settling;
+    this.settling = false;
+    const adapted = this.resolution.frame({
+      now, requestedAt: this.requestedAt, playing: state.playing, gesture: this.starting, full, cap: moving ? playingPixelRatio() : full,
     });
+    const ratio = settleFrame && !state.playing ? full : adapted;
     clearTimeout(this.settleTimer);
-    this.settleTimer = ratio < full ? setTimeout(this.requestRender, SETTLE_MS) : undefined;
+    // (During start-up finishStartup() draws the sharp frame, once.)
+    this.settleTimer = ratio < full && !this.starting ? setTimeout(this.settle, SETTLE_MS) : undefined;
     return ratio;
   }
 
+  /** Until finishStartup(): frames are drawn at the display's own ratio. */
+  private starting = true;
+  private afterNextFrame: (() => void)[] = [];
+
+  /**
+   * Start-up is over (main.ts: every chunk the first screen needs is in): draws one frame at
+   * full resolution and resolves once it is drawn (at once without WebGL or when the context is lost).
+   */
+  finishStartup(): Promise<void> {
+    this.starting = false;
+    clearTimeout(this.settleTimer);
+    if (this.contextLost) return Promise.resolve();
+    return new Promise((resolve) => {
+      this.afterNextFrame.push(resolve);
+      this.settle();
+    });
+  }
+
+  /** True for the frame the settle timer asked for. */
+  private settling = false;
+  private readonly settle = (): void => {
+    this.settling = true;
+    this.requestRender();
+  };
+
   private readonly frame = (): void => {
     this.scheduled = false;
-    if (this.contextLost) return;
+    if (this.contextLost) {
+      for (const done of this.afterNextFrame.splice(0)) done();
+      return;
+    }
     const started = performance.now();
     this.compileNew();
     const state = this.store.get();
@@ -180,6 +220,7 @@ export class RenderHost {
     if (this.frameCpuMs.length > CPU_SAMPLES) this.frameCpuMs.shift();
     if (this.framesRendered === 1) performance.mark('gimbal:first-frame');
     this.resolveFirstFrame();
+    for (const done of this.afterNextFrame.splice(0)) done();
   };
 
   /** Compiles the programs of views added since the last frame, up front and timed. */
