@@ -130,8 +130,8 @@ function lockWidget(): LessonWidget {
 export const gimbalLockParts: LessonParts = {
   figures: {
     'lock-matrix': figure(lockWidget, ['lock-combination', 'euler-angles']),
-    // The sketch says the angles and, in lock, which combination is left: held like the matrix.
-    'lock-rig-sketch': figure(rigSketchWidget, ['lock-combination', 'euler-angles']),
+    // The sketch's drawing stays while asking (to reason from); its words hold back which combination is left.
+    'lock-rig-sketch': figure(rigSketchWidget, []),
   },
   generators: { 'gimbal-lock': lockChallenge },
 };

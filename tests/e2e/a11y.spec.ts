@@ -205,17 +205,22 @@ test.describe('the trap questions and the prediction figures', () => {
     expect(await app.axe(['.arc-slice'])).toEqual([]);
   });
 
-  test('the small rig beside the lock matrix is held while the question asks, then its b slider locks it by keyboard', async ({ app, page }) => {
+  test('the small rig beside the lock matrix shows the question\'s locked pose while its words hold back the combination, then its b slider locks it by keyboard', async ({ app, page }) => {
     await app.open();
     await page.getByRole('navigation', { name: /Lessons/ }).getByRole('button', { name: /— Gimbal lock$/ }).click();
     const figure = page.locator('.rig-sketch');
-    await expect(figure.locator('xpath=ancestor-or-self::*[contains(@class, "is-held")]')).toHaveCount(1);
+    const caption = figure.locator('figcaption');
+    // Asking: the drawing is there to reason from (the question's pose, locked); the words keep the answer back.
+    await expect(figure.locator('xpath=ancestor-or-self::*[contains(@class, "is-held")]')).toHaveCount(0);
+    await expect(figure.locator('svg')).toBeVisible();
+    await expect(caption).toHaveText(/Locked: .*only one combination of a and c is left \(which one\? predict first/);
+    await expect(caption).not.toHaveText(/a [+−] c/);
+    expect(await app.axe(['.rig-sketch'])).toEqual([]);
     await fillAnswer(page, solve('gimbal-lock', (await app.state()).task!.question));
     await submit(page);
-    await expect(figure.locator('xpath=ancestor-or-self::*[contains(@class, "is-held")]')).toHaveCount(0);
+    await expect(caption).toHaveText(/Locked: .*only a [+−] c is left/);
     // An order that locks at b = ±90°, away from the lock, so b's keys walk into it.
     await page.evaluate(() => window.gimbalLab.setScene({ order: 'XYZ', frame: 'intrinsic', keyframes: [{ time: 0, euler: [0, 0, 0] }, { time: 2, euler: [30, 60, 20] }], time: 2 }));
-    const caption = figure.locator('figcaption');
     await expect(caption).toHaveText(/axes are 30\.0° apart/);
     const b = figure.getByRole('slider', { name: 'b', exact: true });
     await b.focus();

@@ -4,7 +4,7 @@
 // rig edits (commands.setRigAngle, like the Rig panel), so the matrix and this sketch move
 // together; at the singular middle angle the outer and inner axes fall onto one line, drawn in
 // the lock colour, and the lost axis appears. It states the angles and, in lock, which
-// combination survives: the lesson declares it held while a question asks for either.
+// combination survives; while a question asks for it the drawing stays and the words hold it back.
 import { rotate, type EulerFrame, type EulerOrder, type Vec3 } from '../../math';
 import { el, setText, svg } from '../../dom/el';
 import type { Commands } from '../../model/commands';
@@ -13,6 +13,7 @@ import { lockMeasure } from '../../model/lockGauge';
 import { ANGLE_NAMES, AXIS_NAMES, ringOrientations, ringSequence, unitAxis } from '../../model/rigRings';
 import { gimbalAt } from '../../model/sampling';
 import { DEG, type Degrees3 } from '../../model/scene';
+import { isWithheld } from '../../model/lessonSession';
 import type { AppState } from '../../model/store';
 import { combinationText } from '../../text/rigText';
 import { fmt } from '../../text/format';
@@ -119,9 +120,12 @@ function hoopPaths(hoop: readonly Vec3[], radius: number): { front: string; back
 const RING_WORDS = ['outer', 'middle', 'inner'] as const;
 
 /** The sketch in words: the text alternative and the caption under it. */
-export function sketchText(sketch: Sketch, angles: Degrees3, order: EulerOrder, frame: EulerFrame): string {
+export function sketchText(sketch: Sketch, angles: Degrees3, order: EulerOrder, frame: EulerFrame, held = false): string {
   const rings = sketch.rings.map((r, k) => `${RING_WORDS[k]} ring ${r.angleName} about ${r.axisName}`).join(', ');
   const pose = `${frame} ${order}, a = ${fmt(angles[0], 1)}°, b = ${fmt(angles[1], 1)}°, c = ${fmt(angles[2], 1)}°`;
+  if (sketch.aligned && held) {
+    return `Rig at ${pose} (${rings}). Locked: the inner ring's axis lies on the outer ring's line (yellow), so only one combination of a and c is left (which one? predict first, from which way the two axes point); no ring turns the body about the lost axis (the dashed arrow).`;
+  }
   if (sketch.aligned) {
     const combination = sketch.alignment > 0 ? 'a+c' : 'a-c';
     return `Rig at ${pose} (${rings}). Locked: the inner ring's axis lies on the outer ring's (yellow), pointing ${sketch.alignment > 0 ? 'the same way' : 'the opposite way'}, so only ${combinationText(combination)} is left; no ring turns the body about the lost axis (the dashed arrow).`;
@@ -191,7 +195,9 @@ export function rigSketchWidget(context: WidgetContext): LessonWidget {
     update(state: AppState) {
       const { scene, time } = state;
       const { angles } = gimbalAt(scene, time);
-      const key = `${scene.order} ${scene.frame} ${angles.join(' ')}`;
+      // While a question asks which combination survives, the words keep it back; the drawing stays, to reason from.
+      const held = isWithheld(state.session, 'lock-combination');
+      const key = `${scene.order} ${scene.frame} ${angles.join(' ')} ${held}`;
       if (key === shown) return;
       shown = key;
       const sketch = sketchOf(angles, scene.order, scene.frame);
@@ -250,7 +256,7 @@ export function rigSketchWidget(context: WidgetContext): LessonWidget {
         input.setAttribute('aria-valuetext', `${fmt(angles[i]!, 1)}°`);
         setText(value, `${fmt(angles[i]!, 0)}°`);
       });
-      setText(caption, sketchText(sketch, angles, scene.order, scene.frame));
+      setText(caption, sketchText(sketch, angles, scene.order, scene.frame, held));
     },
   };
 }

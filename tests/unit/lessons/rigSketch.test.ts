@@ -39,6 +39,10 @@ describe('the rig sketch', () => {
       const combination = lockedCombination(order, b * DEG, frame);
       expect(sketch.alignment > 0 ? 'a+c' : 'a-c').toBe(combination);
       expect(sketchText(sketch, angles, order, frame)).toContain(combination === 'a+c' ? 'a + c' : 'a − c');
+      // While a question asks for it, the words keep the combination back.
+      const held = sketchText(sketch, angles, order, frame, true);
+      expect(held).toContain('which one? predict first');
+      expect(held).not.toMatch(/a [+−] c/);
     }
   });
 
@@ -46,9 +50,9 @@ describe('the rig sketch', () => {
     for (const b of [0, 30, -60, 89]) expect(sketchOf([10, b, 20], 'XYZ', 'intrinsic').gapDeg).toBeCloseTo(90 - Math.abs(b), 6);
   });
 
-  it('is registered for the gimbal-lock document, held like the matrix', () => {
+  it('is registered for the gimbal-lock document: the matrix is held while asking, the sketch holds back only its words', () => {
     const spec = REGISTRY.figures.get('lock-rig-sketch')!;
-    expect([...spec.holds({})].sort()).toEqual(['euler-angles', 'lock-combination']);
+    expect([...spec.holds({})]).toEqual([]);
     expect([...REGISTRY.figures.get('lock-matrix')!.holds({})].sort()).toEqual(['euler-angles', 'lock-combination']);
   });
 
