@@ -35,6 +35,8 @@ export interface UrlSyncOptions {
 export function mountUrlSync(store: Store, commands: Commands, { onNotice, opensElsewhere, onLanguage }: UrlSyncOptions): UrlSync {
   const hashOf = (state: AppState) => `#${stateHash(state, getLocale())}`;
   let written = '';
+  /** The address as it read right after that write (the browser may spell the hash its own way). */
+  let writtenAs = '';
   /** A bad link is in the address bar: leave it there until the scene changes. */
   let holding = false;
 
@@ -44,6 +46,7 @@ export function mountUrlSync(store: Store, commands: Commands, { onNotice, opens
     if (hash === written && location.hash === hash) return;
     written = hash;
     history.replaceState(history.state, '', hash);
+    writtenAs = location.hash;
   };
 
   /** At start-up the store already holds the saved or default scene; a bad link keeps the scene on show. */
@@ -63,6 +66,11 @@ export function mountUrlSync(store: Store, commands: Commands, { onNotice, opens
     holding = true;
     onNotice(t('link.notOpened', { error: result.error, atStart: atStart ? 'yes' : 'no' }));
   };
+
+  /** The address holds a scene link this tab did not write (and no bad link is being held). */
+  const pasted = () =>
+    writtenAs !== '' && location.hash !== writtenAs && !holding && location.hash !== '' && location.hash !== '#' &&
+    document.getElementById(location.hash.slice(1)) === null && !opensElsewhere?.(location.hash);
 
   open(location.hash, true);
   write();
@@ -84,6 +92,9 @@ export function mountUrlSync(store: Store, commands: Commands, { onNotice, opens
       idle = whenIdle(() => {
         idle = null;
         lastWrite = Date.now();
+        // A link pasted into this tab since the last write, its hashchange not handled yet: that
+        // event opens it (and writes); writing now would put the old scene over the link.
+        if (pasted()) return;
         write();
       });
     }, wait);

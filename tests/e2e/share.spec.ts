@@ -82,6 +82,8 @@ test.describe('sharing', () => {
     const hash = await page.evaluate(() => location.hash);
     const before = sceneOf(await app.state());
     await page.evaluate(() => window.gimbalLab.setScene({ order: 'XYZ', frame: 'intrinsic', lesson: '' }));
+    // The address follows the change (written between frames), so putting the link back in is a change of hash.
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('frame=intrinsic');
     await page.evaluate((h) => (location.hash = h), hash);
     await expect.poll(async () => sceneOf(await app.state())).toEqual(before);
     await app.open(hash.slice(1));
