@@ -1,7 +1,8 @@
 // A lesson in another language (docs/lesson-format.md, "Lessons in other languages"): the file
 // <id>.<locale>.md beside the base document <id>.md holds only the words — the title, the short
-// name, the slides, the steps' captions, the task's prompt and, for a template, its question,
-// field labels, mistakes' feedback, hints, working and explanation — and the text. Everything
+// name, the slides, the steps' captions, the task's prompt and, for a template (or each of the
+// task's kinds), its question, field labels, mistakes' feedback, hints, working, comment and
+// explanation — and the text. Everything
 // else (the preset, the steps' times, the views, the task's params and expressions, what it
 // withholds) is the base document's, so a seed asks the same numbers in every language. The
 // words must fit the base: as many steps, hints, mistakes and working steps, the same fields and
@@ -54,6 +55,7 @@ interface Words {
   captions: (string | null)[];
   prompt: string | null;
   template?: Partial<DocTemplate>;
+  kinds?: Partial<DocTemplate>[];
 }
 
 /** A placeholder may use the base's params (and round) only: a translation computes nothing of its own. */
@@ -81,8 +83,7 @@ function sameCount(c: Checker, value: unknown, path: readonly (string | number)[
   return list;
 }
 
-function readFields(c: Checker, value: unknown, base: readonly DocField[]): DocField[] | null {
-  const path = ['task', 'template', 'fields'];
+function readFields(c: Checker, value: unknown, base: readonly DocField[], path: readonly (string | number)[]): DocField[] | null {
   const raw = sameCount(c, value, path, base.length, 'answer fields');
   if (raw === null) return null;
   const out: DocField[] = [];
@@ -112,19 +113,22 @@ function readFields(c: Checker, value: unknown, base: readonly DocField[]): DocF
   return out.length === base.length ? out : null;
 }
 
-function readTemplateWords(c: Checker, value: unknown, base: DocTemplate): Partial<DocTemplate> {
-  const path = ['task', 'template'];
-  const optional = [...(base.mistakes ? ['mistakes'] : []), ...(base.working ? ['working'] : [])];
+/** A template's words at `path` (task.template, or task.kinds[i]): the base's template `base` in them. */
+function readTemplateWords(c: Checker, value: unknown, base: DocTemplate, path: readonly (string | number)[]): Partial<DocTemplate> {
+  const optional = [...(base.mistakes ? ['mistakes'] : []), ...(base.working ? ['working'] : []), ...(base.comment !== undefined ? ['comment'] : [])];
   const r = c.record(value, path, ['question', 'fields', 'hints', 'explanation', ...optional], []);
   if (!r) return {};
   const params = new Set([...base.params.map(([name]) => name), 'round']);
+  // The comment speaks of the submitted answer: it may use the base's given names too.
+  const givenParams = new Set([...params, ...(base.given ?? []).map(([name]) => name)]);
   const texts = (key: 'hints' | 'working', count: number, what: string) =>
     sameCount(c, r[key], [...path, key], count, what)?.map((h, i) => wordsText(c, h, [...path, key, i], 1000, params));
   const question = wordsText(c, r.question, [...path, 'question'], LIMITS.textChars, params);
-  const fields = readFields(c, r.fields, base.fields);
+  const fields = readFields(c, r.fields, base.fields, [...path, 'fields']);
   const hints = texts('hints', base.hints.length, 'hints');
   const working = base.working ? texts('working', base.working.length, 'working steps') : undefined;
   const explanation = wordsText(c, r.explanation, [...path, 'explanation'], 1000, params);
+  const comment = base.comment !== undefined ? wordsText(c, r.comment, [...path, 'comment'], 1000, givenParams) : null;
   const mistakes = base.mistakes
     ? sameCount(c, r.mistakes, [...path, 'mistakes'], base.mistakes.length, 'mistakes')?.map((m, i): DocMistake | null => {
         const p = [...path, 'mistakes', i];
@@ -140,6 +144,7 @@ function readTemplateWords(c: Checker, value: unknown, base: DocTemplate): Parti
     ...(complete(hints) ? { hints } : {}),
     ...(complete(working) ? { working } : {}),
     ...(explanation !== null ? { explanation } : {}),
+    ...(comment !== null ? { comment } : {}),
     ...(complete(mistakes) ? { mistakes } : {}),
   };
 }
@@ -158,8 +163,9 @@ function readWords(c: Checker, data: unknown, base: LessonDocument, locale: stri
   let template: Partial<DocTemplate> | undefined;
   if (task && base.task.template) {
     if (task.template === undefined) c.err(['task'], 'the base document\'s task is a template: its words (task.template) are missing');
-    else template = readTemplateWords(c, task.template, base.task.template);
+    else template = readTemplateWords(c, task.template, base.task.template, ['task', 'template']);
   }
+  const kinds: Partial<DocTemplate>[] | undefined = undefined;
   return {
     title: c.text(r.title, ['title'], LIMITS.titleChars),
     short: c.text(r.short, ['short'], LIMITS.shortChars),
@@ -167,6 +173,7 @@ function readWords(c: Checker, data: unknown, base: LessonDocument, locale: stri
     captions,
     prompt,
     ...(template ? { template } : {}),
+    ...(kinds ? { kinds } : {}),
   };
 }
 
@@ -231,7 +238,11 @@ export function readTranslation(
   compareText(c, blocks, parseBlocks(head.body).lines, head.bodyLine, base);
   if (c.errors.length) return { ok: false, errors: c.errors };
   const template = base.task.template && { ...base.task.template, ...words.template };
-  if (template && (options.trial ?? true)) tryTemplate(c, template, ['task', 'template'], presetKeys(base.preset), 0);
+  const kinds = base.task.kinds?.map((k, i) => ({ ...k, ...words.kinds?.[i] }));
+  if (options.trial ?? true) {
+    if (template) tryTemplate(c, template, ['task', 'template'], presetKeys(base.preset), 0);
+    kinds?.forEach((k, i) => tryTemplate(c, k, ['task', 'kinds', i], presetKeys(base.preset), i));
+  }
   if (c.errors.length) return { ok: false, errors: c.errors };
   const document: LessonDocument = {
     ...base,
@@ -239,7 +250,7 @@ export function readTranslation(
     short: words.short!,
     slides: words.slides!,
     steps: base.steps.map((s, i) => ({ ...s, caption: words.captions[i]! })),
-    task: { ...base.task, prompt: words.prompt!, ...(template ? { template } : {}) },
+    task: { ...base.task, prompt: words.prompt!, ...(template ? { template } : {}), ...(kinds ? { kinds } : {}) },
     text: blocks,
   };
   return { ok: true, document };
