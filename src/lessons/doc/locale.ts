@@ -158,14 +158,19 @@ function readWords(c: Checker, data: unknown, base: LessonDocument, locale: stri
     const sr = c.record(s, ['steps', i], ['caption'], []);
     return sr && c.text(sr.caption, ['steps', i, 'caption'], LIMITS.captionChars);
   });
-  const task = c.record(r.task, ['task'], ['prompt'], base.task.template ? ['template'] : []);
+  const task = c.record(r.task, ['task'], ['prompt'], base.task.template ? ['template'] : base.task.kinds ? ['kinds'] : []);
   const prompt = task && c.text(task.prompt, ['task', 'prompt'], LIMITS.promptChars);
   let template: Partial<DocTemplate> | undefined;
   if (task && base.task.template) {
     if (task.template === undefined) c.err(['task'], 'the base document\'s task is a template: its words (task.template) are missing');
     else template = readTemplateWords(c, task.template, base.task.template, ['task', 'template']);
   }
-  const kinds: Partial<DocTemplate>[] | undefined = undefined;
+  let kinds: Partial<DocTemplate>[] | undefined;
+  if (task && base.task.kinds) {
+    const own = base.task.kinds;
+    if (task.kinds === undefined) c.err(['task'], `the base document's task has ${own.length} kinds of question: their words (task.kinds, one for each) are missing`);
+    else kinds = sameCount(c, task.kinds, ['task', 'kinds'], own.length, 'kinds of question')?.map((k, i) => readTemplateWords(c, k, own[i]!, ['task', 'kinds', i]));
+  }
   return {
     title: c.text(r.title, ['title'], LIMITS.titleChars),
     short: c.text(r.short, ['short'], LIMITS.shortChars),

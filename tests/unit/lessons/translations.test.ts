@@ -10,7 +10,7 @@ import { afterEach, describe, expect, it } from 'vitest';
 import { setLocale } from '../../../src/i18n';
 import { readCatalogue } from '../../../src/lessons/doc/check';
 import { refText } from '../../../src/lessons/doc/compile';
-import type { DocBlock, LessonDocument } from '../../../src/lessons/doc/document';
+import type { DocBlock, DocTemplate, LessonDocument } from '../../../src/lessons/doc/document';
 import { checkPlaceholders, namesIn } from '../../../src/lessons/doc/expr';
 import { checkLessonFolders } from '../../../src/lessons/doc/folders';
 import { buildLibrary } from '../../../src/lessons/doc/library';
@@ -41,6 +41,8 @@ function translated(file: { file: string; text: string; id: string; locale: stri
   return result.document;
 }
 
+/** A task's templates: its one template, or its kinds (round by round). */
+const templatesOf = (doc: LessonDocument): readonly DocTemplate[] => (doc.task.template ? [doc.task.template] : (doc.task.kinds ?? []));
 const figureNames = (blocks: readonly DocBlock[]) => blocks.flatMap((b) => (b.kind === 'figure' ? [b.name] : []));
 const spanish = translations.filter((t) => t.locale === 'es');
 
@@ -67,28 +69,40 @@ describe('the translations', () => {
     expect(doc.views).toEqual(base.views);
     expect(doc.order).toBe(base.order);
     expect(doc.steps.map(({ caption: _c, ...s }) => s)).toEqual(base.steps.map(({ caption: _c, ...s }) => s));
-    expect({ ...doc.task, prompt: '', template: undefined }).toEqual({ ...base.task, prompt: '', template: undefined });
+    expect({ ...doc.task, prompt: '', template: undefined, kinds: undefined }).toEqual({ ...base.task, prompt: '', template: undefined, kinds: undefined });
     expect(figureNames(doc.text)).toEqual(figureNames(base.text));
     // Words of its own.
     expect(doc.title).not.toBe(base.title);
     expect(doc.task.prompt).not.toBe(base.task.prompt);
     doc.steps.forEach((s, i) => expect(s.caption).not.toBe(base.steps[i]!.caption));
     expect(blocksToText(doc.text.filter((b) => b.kind === 'p'))).not.toEqual(blocksToText(base.text.filter((b) => b.kind === 'p')));
-    const template = doc.task.template;
-    if (!template) return;
-    const b = base.task.template!;
-    expect(template.params).toEqual(b.params);
-    expect(template.solutions).toEqual(b.solutions);
-    expect(template.fields.map((f) => ({ ...f, label: '', ...(f.kind === 'choice' ? { options: f.options.map((o) => o.value) } : {}) }))).toEqual(
-      b.fields.map((f) => ({ ...f, label: '', ...(f.kind === 'choice' ? { options: f.options.map((o) => o.value) } : {}) })),
-    );
-    expect(template.hints.length).toBe(b.hints.length);
-    expect(template.working?.length).toBe(b.working?.length);
-    expect(template.mistakes?.map((m) => m.answer)).toEqual(b.mistakes?.map((m) => m.answer));
-    const known = new Set([...b.params.map(([n]) => n), 'round']);
-    for (const text of [template.question, template.explanation, ...template.hints, ...(template.working ?? []), ...(template.mistakes ?? []).map((m) => m.feedback)]) {
-      for (const e of checkPlaceholders(text)) for (const n of namesIn(e)) expect(known, text).toContain(n);
-    }
+    const own = templatesOf(doc);
+    const theirs = templatesOf(base);
+    expect(own.length).toBe(theirs.length);
+    own.forEach((template, i) => {
+      const b = theirs[i]!;
+      // Everything but the words is the base's; the words are its own.
+      const { question: _q, fields: _f, hints: _h, working: _w, explanation: _e, comment: _c, mistakes: _m, ...data } = template;
+      const { question: _bq, fields: _bf, hints: _bh, working: _bw, explanation: _be, comment: _bc, mistakes: _bm, ...baseData } = b;
+      expect(data).toEqual(baseData);
+      expect(template.question).not.toBe(b.question);
+      expect(template.explanation).not.toBe(b.explanation);
+      expect(template.hints.filter((h, k) => h === b.hints[k])).toEqual([]);
+      expect(template.comment === undefined).toBe(b.comment === undefined);
+      if (b.comment !== undefined) expect(template.comment).not.toBe(b.comment);
+      expect(template.fields.map((f) => ({ ...f, label: '', ...(f.kind === 'choice' ? { options: f.options.map((o) => o.value) } : {}) }))).toEqual(
+        b.fields.map((f) => ({ ...f, label: '', ...(f.kind === 'choice' ? { options: f.options.map((o) => o.value) } : {}) })),
+      );
+      expect(template.hints.length).toBe(b.hints.length);
+      expect(template.working?.length).toBe(b.working?.length);
+      expect(template.mistakes?.map(({ feedback: _fb, ...m }) => m)).toEqual(b.mistakes?.map(({ feedback: _fb, ...m }) => m));
+      const known = new Set([...b.params.map(([n]) => n), 'round']);
+      const given = new Set([...known, ...(b.given ?? []).map(([n]) => n)]);
+      for (const text of [template.question, template.explanation, ...template.hints, ...(template.working ?? []), ...(template.mistakes ?? []).map((m) => m.feedback)]) {
+        for (const e of checkPlaceholders(text)) for (const n of namesIn(e)) expect(known, text).toContain(n);
+      }
+      for (const e of checkPlaceholders(template.comment ?? '')) for (const n of namesIn(e)) expect(given, template.comment).toContain(n);
+    });
   });
 });
 
@@ -107,10 +121,24 @@ describe('the Spanish lessons typeset', () => {
 });
 
 describe('a translated template', () => {
-  const templated = spanish.filter((t) => baseOf(t.id).task.template);
+  const templated = spanish.filter((t) => templatesOf(baseOf(t.id)).length > 0);
 
-  it('exists: gimbal-lock asks its question in Spanish', () => {
-    expect(templated.map((t) => t.id)).toContain('gimbal-lock');
+  it('exists: every lesson whose task is a template (or kinds of them) asks in Spanish', () => {
+    expect(templated.map((t) => t.id).sort()).toEqual(BASES.filter((d) => templatesOf(d).length > 0).map((d) => d.id).sort());
+    expect(templated.map((t) => t.id)).toEqual(expect.arrayContaining(['gimbal-lock', 'tweening', 'nlerp', 'quaternion-algebra', 'double-cover', 'lock-everywhere', 'axis-angle', 'euler-order', 'sphere', 'slerp-vs-euler']));
+  });
+
+  it.each(templated.map((t) => [t.id] as const))('%s: every kind of question writes Spanish, not English', (id) => {
+    setLocale('es');
+    const lesson = buildLibrary(FILES, 'es').lessons.find((l) => l.id === id)!;
+    for (let seed = 1; seed <= 40; seed++) {
+      for (const round of [0, 1, 2, 3]) {
+        const c = lesson.task.make(questionRandom(seed, lesson.id), round);
+        const labels = c.fields.flatMap((f) => [f.label, ...(f.kind === 'choice' ? f.options.map((o) => o.label) : [])]);
+        const text = [blocksToText(c.question), c.explanation, ...c.hints, blocksToText(c.working ?? []), ...c.mistakes.map((m) => m.feedback), ...labels].join(' ');
+        expect(text).not.toMatch(/\b(the|and|of|is|are|turns?|body|intrinsic|extrinsic|about|with|what|how|where|along|key)\b/);
+      }
+    }
   });
 
   it.each(templated.map((t) => [t.file, t] as const))('%s asks the base\'s numbers and answers for every seed, in its own words', (_, t) => {
@@ -280,5 +308,52 @@ describe('reading a translation never throws', () => {
       }),
       { numRuns: 200 },
     );
+  });
+});
+
+describe('a translation of kinds of question (task.kinds) fits the base kind by kind', () => {
+  const FILE = 'src/lessons/documents/axis-angle.es.md';
+  const AXIS = FILES.find((f) => f.file === FILE)!.text;
+  const at = (needle: string) => AXIS.split('\n').findIndex((l) => l.includes(needle)) + 1;
+  const edited = (edit: (text: string) => string) => check(edit, FILE);
+  const kinds = baseOf('axis-angle').task.kinds!;
+
+  it('reads the words of each kind, an alias (the base repeats a kind the same way) included', () => {
+    const doc = translated({ ...spanish.find((t) => t.id === 'axis-angle')! });
+    expect(doc.task.kinds).toHaveLength(kinds.length);
+    expect(doc.task.kinds![1]!.question).toBe(doc.task.kinds![0]!.question);
+    expect(doc.task.kinds![0]!.question).toMatch(/^El cuerpo gira \{d1 > 0/);
+    expect(doc.task.kinds![2]!.working).toHaveLength(kinds[2]!.working!.length);
+    expect(doc.task.kinds![2]!.params).toBe(kinds[2]!.params);
+  });
+
+  it('the words missing, or a kind more or less than the base has', () => {
+    expect(edited((t) => t.slice(0, t.indexOf('  kinds:')) + t.slice(t.indexOf('\n---\n') + 1))).toEqual([
+      `${FILE}:${at('  prompt:')}: task: the base document's task has 3 kinds of question: their words (task.kinds, one for each) are missing`,
+    ]);
+    expect(edited((t) => t.replace('    - *turns\n', ''))).toEqual([`${FILE}:${at('  kinds:') + 1}: task.kinds: the base document has 3 kinds of question, this translation 2`]);
+    expect(edited((t) => t.replace('    - *turns\n', '    - *turns\n    - *turns\n'))).toEqual([`${FILE}:${at('  kinds:') + 1}: task.kinds: the base document has 3 kinds of question, this translation 4`]);
+    expect(edited((t) => t.replace('  kinds:\n', '  template:\n    question: Hola.\n  kinds:\n'))[0]).toMatch(/: task\.template: unknown field "template"; expected prompt, kinds$/);
+  });
+
+  it('a hint more, a placeholder the base does not have, a field out of order: named by kind', () => {
+    expect(edited((t) => t.replace('        - "Comprobaciones: R(v)', '        - Una pista más.\n        - "Comprobaciones: R(v)'))).toEqual([
+      `${FILE}:${at('Haga primero del eje') - 1}: task.kinds[2].hints: the base document has 3 hints, this translation 4`,
+    ]);
+    expect(edited((t) => t.replace('aplicado a v = {vecText(v)}', 'aplicado a v = {vecText(w)}'))).toEqual([
+      `${FILE}:${at('    - question: >-')}: task.kinds[2].question: the placeholder uses w, which the base document's template does not have (its params: ${kinds[2]!.params.map(([n]) => n).join(', ')}, round)`,
+    ]);
+    expect(edited((t) => t.replace('        - { id: nx, label: Eje x }\n        - { id: ny, label: Eje y }', '        - { id: ny, label: Eje y }\n        - { id: nx, label: Eje x }'))[0]).toMatch(
+      /: task\.kinds\[0\]\.fields\[0\]\.id: the base document's field 1 is nx; a translation keeps the fields in their order$/,
+    );
+    // A mistake fewer in the aliased kind: both rounds that use it are wrong, each error named once by its first place.
+    expect(edited((t) => t.replace(/      mistakes:\n        - feedback: >-\n            Esos son los dos giros[\s\S]*?fijo del mundo"\}\.\n/, '      mistakes: []\n'))[0]).toMatch(
+      /: task\.kinds\[0\]\.mistakes: the base document has 1 mistakes, this translation 0$/,
+    );
+  });
+
+  it('a template\'s words that fail for a seed of their round', () => {
+    const errors = edited((t) => t.replace('n = {vecText(n, 4)}, n·v', 'n = {vecText(n, along)}, n·v'));
+    expect(errors[0]).toMatch(new RegExp(`^${FILE}:\\d+: task\\.kinds\\[2\\](\\.working\\[0\\])?: .*seed \\d+.*$`));
   });
 });
