@@ -6,7 +6,7 @@ import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
 import { audit, DESKTOP, HANDHELD, openLesson, PRESENTER, problems, settled, shoot } from './layoutAudit';
 import { LESSONS } from './catalogue';
-import { fillAnswer, lockedAnswer, match } from './lessonSolvers';
+import { fillAnswer, lockedAnswer, match, solve, type Fill } from './lessonSolvers';
 import type { EulerFrame, EulerOrder } from '../../src/math';
 
 // The language is the subject here: it is kept in storage and the link, and switching it reloads
@@ -48,7 +48,11 @@ test.describe('Spanish, chosen in the header', () => {
     expect(after.time).toBe(before.time);
     expect(after.lesson).toBe(before.lesson);
     expect(after.lesson).not.toBe('');
-    expect(after.task?.question).toBe(before.task?.question);
+    // The same question (its seed kept), now asked in Spanish: the same orders, frames and angles.
+    const asked = (q: string) => [...q.replace(/\b(intrinsic|intrínseco)\b/g, 'I').replace(/\b(extrinsic|extrínseco)\b/g, 'E').matchAll(/[XYZ]{3}|\b[IE]\b|−?\d+°/g)].map((m) => m[0]);
+    expect(before.task?.question).toMatch(/^A pose is given as /);
+    expect(after.task?.question).toMatch(/^Una pose viene dada como [XYZ]{3} (intrínseco|extrínseco) con \(a, b, c\) = /);
+    expect(asked(after.task!.question).sort()).toEqual(asked(before.task!.question).sort());
     const undo = page.getByRole('button', { name: 'Deshacer' });
     await expect(undo).toHaveAttribute('aria-disabled', 'false');
     // Numbers follow the locale: a decimal comma in the time readout.
@@ -100,7 +104,7 @@ test.describe('a browser that prefers Spanish', () => {
     const task = page.getByRole('region', { name: 'Su tarea' });
     await expect(task.getByRole('button', { name: 'Comprobar' })).toBeVisible();
     // In English "0,5" is refused with a message; in Spanish it is 0.5. Grouping is never guessed.
-    const height = task.getByLabel('Ball height y', { exact: true });
+    const height = task.getByLabel('Altura de la pelota y', { exact: true });
     await height.fill('1.234,5');
     await task.getByRole('button', { name: 'Comprobar' }).click();
     await expect(task.locator('.field-error').first()).toContainText('separador de miles');
@@ -109,15 +113,24 @@ test.describe('a browser that prefers Spanish', () => {
       if (snapshot!.done) break;
       const question = snapshot!.question.replace(/−/g, '-');
       // The question's numbers are written the Spanish way (a decimal comma).
-      const m = question.match(/cycleInterval ([\d,]+) s.*t = ([\d,]+) s/);
+      expect(question).toMatch(/^Un TimeSensor con cycleInterval .* ¿a qué altura está la pelota, y cuánto ha girado el cuerpo desde su primera clave\?$/);
+      const m = question.match(/cycleInterval ([\d,]+) s.*En t = ([\d,]+) s/);
       expect(m, question).not.toBeNull();
       const cycle = Number(m![1]!.replace(',', '.'));
       const at = Number(m![2]!.replace(',', '.'));
       const f = (at % cycle) / cycle;
       const y = f <= 0.5 ? 4 * f : 4 * (1 - f);
       const comma = (v: number, digits: number) => v.toFixed(digits).replace('.', ',');
+      const turned = task.getByLabel('Giro del cuerpo', { exact: true });
+      if (round === 0) {
+        // The typical slip first (the fraction held at the last key): its feedback is Spanish too.
+        await height.fill('0');
+        await turned.fill('90');
+        await task.getByRole('button', { name: 'Comprobar' }).click();
+        await expect(task.locator('.task-feedback')).toContainText('Esa es la última clave, mantenida');
+      }
       await height.fill(comma(y, 4));
-      await task.getByLabel('Body turned', { exact: true }).fill(comma(90 * f, 2));
+      await turned.fill(comma(90 * f, 2));
       await task.getByRole('button', { name: 'Comprobar' }).click();
       await expect(task.locator('.task-feedback')).toHaveText(/^Correcto\./);
       if ((await app.state()).task!.done) break;
@@ -263,6 +276,51 @@ test.describe('a lesson in its Spanish words', () => {
     await expect(panel).toContainText('A gimbal is three nested rings, one per Euler angle.');
     await expect(panel).not.toContainText('Un cardán son tres anillos');
     await expect(page.getByRole('region', { name: 'Your task' })).toContainText('Predict which combination of a and c survives a lock');
+  });
+});
+
+test.describe('kinds of question in Spanish', () => {
+  test.use({ locale: 'es-ES' });
+
+  test('axis-angle: its three rounds (two kinds) asked and answered in Spanish with a decimal comma, the answers worked out by lessonSolvers.ts', async ({ app, page }) => {
+    test.setTimeout(180_000);
+    await app.open();
+    await expect(page.locator('html')).toHaveAttribute('lang', 'es');
+    await openLesson(page, LESSONS.findIndex((l) => l.id === 'axis-angle'));
+    const task = page.getByRole('region', { name: 'Su tarea' });
+    const feedback = task.locator('.task-feedback');
+    // The solvers' English labels in Spanish; the numbers typed with a decimal comma.
+    const LABELS: Record<string, string> = { 'Axis x': 'Eje x', 'Axis y': 'Eje y', 'Axis z': 'Eje z', Angle: 'Ángulo' };
+    const fillSpanish = async (fills: readonly Fill[]) => {
+      for (const f of fills) {
+        if (!('label' in f)) throw new Error(`axis-angle has number fields only: ${JSON.stringify(f)}`);
+        await task.getByLabel(LABELS[f.label] ?? f.label, { exact: true }).fill(String(f.value).replace('.', ','));
+      }
+    };
+    for (let round = 0; round < 3; round++) {
+      const question = (await app.state()).task!.question;
+      // The solvers read the English question: the same numbers, put back into its words.
+      let english: string;
+      if (round < 2) {
+        const [, s1, a1, x1, s2, a2, x2, about] = match(question, /^El cuerpo gira ([+-])(\d+)° alrededor de ([xyz]) \(el eje del mundo\), después ([+-])(\d+)° alrededor de ([xyz]) \((el eje propio|el eje fijo)/);
+        english = `The body turns ${s1}${a1}° about ${x1} (the world axis), then ${s2}${a2}° about ${x2} (${about === 'el eje propio' ? 'the body' : 'the fixed'} axis).`;
+        if (round === 0) {
+          await task.getByRole('button', { name: 'Pista' }).click();
+          await expect(task).toContainText('Siga los ejes del cuerpo');
+        }
+      } else {
+        expect(question).toMatch(/^Un giro de θ = .* Descomponga v en v∥ a lo largo del eje y v⊥ perpendicular a él: ¿cuánto vale v∥, y adónde va v, R\(v\)\?$/);
+        const [, theta, axis, v] = match(question, /θ = (-?\d+)° alrededor del eje a lo largo de (\([^)]*\)).*aplicado a v = (\([^)]*\))/);
+        english = `A turn by θ = ${theta}° about the axis along ${axis!.replace(/;/g, ',')}, applied to v = ${v!.replace(/;/g, ',')}. Split v into v∥ along the axis.`;
+      }
+      await fillSpanish(solve('axis-angle', english));
+      await task.getByRole('button', { name: 'Comprobar' }).click();
+      await expect(feedback).toHaveText(/^Correcto\. (El eje es la única dirección|v∥ = \(n·v\) n con el n unitario)/);
+      if ((await app.state()).task!.done) break;
+      await task.getByRole('button', { name: /Siguiente pregunta|Otra pregunta/ }).click();
+    }
+    expect((await app.state()).task!.done).toBe(true);
+    await expect(task.locator('.task-status')).toHaveText('✓ Hecha');
   });
 });
 
