@@ -577,13 +577,13 @@ const FUNCTIONS: Readonly<Record<string, Fn>> = {
     arity('quatText', a, 1, 2);
     const q = qt(a[0]!, 'quatText');
     const d = a[1] === undefined ? 3 : num(a[1], 'quatText');
-    return `(${[q.w, q.x, q.y, q.z].map((x) => numText(x, d)).join(', ')})`;
+    return `(${[q.w, q.x, q.y, q.z].map((x) => numText(x, d)).join(`${listSeparator()} `)})`;
   },
   vecText: (a) => {
     arity('vecText', a, 1, 2);
     const v = vec(a[0]!, 'vecText');
     const d = a[1] === undefined ? 3 : num(a[1], 'vecText');
-    return `(${[v.x, v.y, v.z].map((x) => numText(x, d)).join(', ')})`;
+    return `(${[v.x, v.y, v.z].map((x) => numText(x, d)).join(`${listSeparator()} `)})`;
   },
   texNum: (a) => {
     arity('texNum', a, 1, 2);

@@ -184,6 +184,10 @@ describe('placeholders in Spanish', () => {
     expect(fillPlaceholders(text, { vars: new Map(vars) })).toBe('u = 0.7, n = 3, q = (0.5, 0.5, −0.5, 0.5), v = (1.25, 0, −2), 0.7, −12.5°');
     setLocale('es');
     expect(fillPlaceholders(text, { vars: new Map(vars) })).toBe('u = 0,7, n = 3, q = (0,5; 0,5; −0,5; 0,5), v = (1,25; 0; −2), 0,7, −12,5°');
+    // quatText and vecText too: "(0,866, −0,5, 0, 0)" would be ambiguous.
+    expect(fillPlaceholders('{quatText(q, 2)} {vecText(v, 1)}', { vars: new Map(vars) })).toBe('(0,5; 0,5; −0,5; 0,5) (1,3; 0; −2)');
+    setLocale('en');
+    expect(fillPlaceholders('{quatText(q, 2)} {vecText(v, 1)}', { vars: new Map(vars) })).toBe('(0.5, 0.5, −0.5, 0.5) (1.3, 0, −2)');
   });
 });
 
