@@ -74,7 +74,7 @@ export function choiceControl(field: Extract<AnswerField, { kind: 'choice' }>): 
     const select = el('select', 'task-select');
     select.id = id;
     select.setAttribute('aria-describedby', error.id);
-    const none = el('option', undefined, 'Choose…');
+    const none = el('option', undefined, t('task.choosePlaceholder'));
     none.value = '';
     select.append(none, ...field.options.map((o) => {
       const option = el('option', undefined, o.label);
