@@ -324,6 +324,34 @@ test.describe('kinds of question in Spanish', () => {
   });
 });
 
+test.describe('a template task in Spanish, answered through list boxes', () => {
+  test.use({ locale: 'es-ES' });
+
+  test('lock-everywhere: the orders named in Spanish, the list boxes\' words Spanish, the answer worked out by lessonSolvers.ts', async ({ app, page }) => {
+    test.setTimeout(120_000);
+    await app.open();
+    await openLesson(page, LESSONS.findIndex((l) => l.id === 'lock-everywhere'));
+    const task = page.getByRole('region', { name: 'Su tarea' });
+    const question = (await app.state()).task!.question;
+    const [, o1, f1, o2, f2, o3, f3] = match(question, /1\. ([XYZ]{3}) (intrínseco|extrínseco); 2\. ([XYZ]{3}) (intrínseco|extrínseco); 3\. ([XYZ]{3}) (intrínseco|extrínseco)\.$/);
+    const frame = (f: string) => (f === 'intrínseco' ? 'intrinsic' : 'extrinsic');
+    const english = `1. ${frame(f1!)} ${o1}; 2. ${frame(f2!)} ${o2}; 3. ${frame(f3!)} ${o3}.`;
+    const list = task.getByLabel('Orden 1, ' + o1 + ': se bloquea con', { exact: true });
+    await expect(list.locator('option').first()).toHaveText('Elija…');
+    // The solver's English option, "body y (wing) along world z", as the Spanish list box words it.
+    const PART = { x: 'x del cuerpo (morro)', y: 'y del cuerpo (ala)', z: 'z del cuerpo (deriva)' } as const;
+    for (const fill of solve('lock-everywhere', english)) {
+      if (!('select' in fill)) throw new Error(`lock-everywhere has list boxes only: ${JSON.stringify(fill)}`);
+      const [, n, order] = fill.select.match(/^(\d)\. \w+ ([XYZ]{3}) locks with$/)!;
+      const [, body, world] = fill.option.match(/^body ([xyz]) \(\w+\) along world ([xyz])$/)!;
+      await task.getByLabel(`Orden ${n}, ${order}: se bloquea con`, { exact: true }).selectOption({ label: `${PART[body as 'x' | 'y' | 'z']} a lo largo de ${world} del mundo` });
+    }
+    await task.getByRole('button', { name: 'Comprobar' }).click();
+    await expect(task.locator('.task-feedback')).toHaveText(/^Correcto\. El bloqueo llega cuando el giro central lleva el eje del último giro sobre el del primero\./);
+    expect((await app.state()).task!.done).toBe(true);
+  });
+});
+
 test.describe('Spanish beyond the chrome: views in words, errors and the concept check', () => {
   test.use({ locale: 'es-ES' });
 
