@@ -7,7 +7,7 @@ import { emptySession, type LessonSession } from '../model/lessonSession';
 import { applySceneInput, sceneToInput } from '../model/sceneInput';
 import { defaultScene, type Scene } from '../model/scene';
 import type { AppState, HistoryEntry, Store } from '../model/store';
-import { withLang } from '../model/langTag';
+import { stateHash } from '../model/urlState';
 import { localStore, readItem, writeItem } from './storage';
 
 export const HANDOFF_KEY = 'gimbal-lab:language-handoff';
@@ -51,7 +51,9 @@ export function switchLocale(locale: Locale, store: Store, tab: string): void {
     tab,
   };
   writeItem(sessionStore(), HANDOFF_KEY, JSON.stringify(handoff));
-  history.replaceState(history.state, '', withLang(location.hash, locale));
+  // The hash of the state on show, not the address bar's: that is written a moment after each change,
+  // and a stale one (a key added just before the switch) would open over the handed-over scene.
+  history.replaceState(history.state, '', `#${stateHash(store.get(), locale)}`);
   location.reload();
 }
 
