@@ -2,10 +2,8 @@
 // catalogue are chosen. So that the browser does not wait for boot.ts to run before it asks for
 // the app, the built index.html preloads the app's chunk, the chunks it imports and its styles,
 // exactly as it would had main.ts been the page's script.
-import type { Plugin, Rollup } from 'vite';
-
-type OutputBundle = Rollup.OutputBundle;
-type OutputChunk = Rollup.OutputChunk;
+import type { Plugin } from 'vite';
+import type { OutputBundle, OutputChunk } from 'rollup';
 
 const APP = '/src/main.ts';
 
