@@ -1,12 +1,11 @@
 import { defineConfig } from 'vitest/config';
-import { appPreloadPlugin } from './build/appPreloadPlugin.ts';
 import { lessonCheckPlugin } from './build/lessonCheckPlugin.ts';
 import { offlinePlugin } from './build/offlinePlugin.ts';
 
 // A relative base makes dist/ work from any static host or sub-folder.
 export default defineConfig({
   base: './',
-  plugins: [lessonCheckPlugin(), appPreloadPlugin(), offlinePlugin()],
+  plugins: [lessonCheckPlugin(), offlinePlugin()],
   build: {
     target: 'es2022',
     sourcemap: false,

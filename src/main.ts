@@ -1,6 +1,7 @@
 // Wires the app: one store, named commands, the browser adapters (playback clock, local
 // storage, the URL), the views and the panels. Data flows one way: input → command → store →
 // views (docs/architecture.md); views ask for the little they may through ViewIntents.
+import './app/startLanguage';
 import './styles.css';
 
 performance.mark('gimbal:main');

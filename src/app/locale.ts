@@ -1,7 +1,7 @@
 // Which language the app speaks: the link's `lang=` first (a shared link keeps its language),
 // then the one the student chose last time (local storage), then the browser's languages
 // (navigator.languages), else English. `<html lang>` follows. This file imports next to
-// nothing, so src/boot.ts can choose the language before any other module of the app is loaded.
+// nothing, so main.ts can choose the language before any other module of the app is loaded.
 import { isLocale, matchLocale, setLocale, type Locale } from '../i18n';
 import { langFromHash } from '../model/langTag';
 import { localStore, readItem } from './storage';

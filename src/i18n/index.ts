@@ -6,6 +6,7 @@
 // chosen by src/app/language.ts before anything is drawn. See docs/i18n.md.
 import { IntlMessageFormat } from 'intl-messageformat';
 import en from './messages/en.json' with { type: 'json' };
+import es from './messages/es.json' with { type: 'json' };
 import { pseudoCatalogue } from './pseudo';
 
 export type MessageKey = keyof typeof en;
@@ -19,26 +20,7 @@ export const DEFAULT_LOCALE: Locale = 'en';
 /** Each language's name in itself, for the language menu. */
 export const LOCALE_NAMES: Readonly<Record<Locale, string>> = { en: 'English', es: 'Español', 'en-XA': '[Þšéûðö]' };
 
-type Catalogue = Readonly<Record<string, string>>;
-/** English is in the page's first script (every other catalogue falls back to it); the others are fetched when chosen. */
-const CATALOGUES: Partial<Record<Exclude<Locale, 'en-XA'>, Catalogue>> = { en };
-const LOADERS: Readonly<Record<Exclude<Locale, 'en' | 'en-XA'>, () => Promise<{ default: Catalogue }>>> = {
-  es: () => import('./messages/es.json', { with: { type: 'json' } }),
-};
-
-/**
- * Fetches the catalogue of `locale` (English and the pseudo-locale need none), so that t()
- * speaks it once setLocale chooses it. src/boot.ts awaits it before any module of the app runs.
- */
-export async function loadCatalogue(locale: Locale): Promise<void> {
-  if (!isLocale(locale)) throw new RangeError(`unknown locale “${String(locale)}”`);
-  if (locale === 'en' || locale === 'en-XA' || CATALOGUES[locale]) return;
-  CATALOGUES[locale] = (await LOADERS[locale]()).default;
-  if (locale === current) {
-    compiled.clear();
-    numberFormats.clear();
-  }
-}
+const CATALOGUES: Readonly<Record<Exclude<Locale, 'en-XA'>, Readonly<Record<string, string>>>> = { en, es };
 let pseudo: Record<string, string> | null = null;
 
 let current: Locale = DEFAULT_LOCALE;
@@ -103,8 +85,7 @@ export function getLocale(): Locale {
 /** The catalogue of a locale, as written (en-XA generated from English). */
 export function catalogue(locale: Locale): Readonly<Record<string, string>> {
   if (locale === 'en-XA') return (pseudo ??= pseudoCatalogue(en));
-  // Not fetched (yet): English, as for any message a catalogue lacks.
-  return CATALOGUES[locale] ?? en;
+  return CATALOGUES[locale];
 }
 
 /** The locale whose number conventions a locale uses (the pseudo-locale writes numbers as English does). */

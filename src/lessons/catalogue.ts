@@ -2,7 +2,7 @@
 // format in docs/lesson-format.md): the folder is the list, each document's `order:` its
 // place; a lesson's translation <id>.<locale>.md beside it gives its words in the page's
 // language (docs/lesson-format.md), read once as the page loads (the language is fixed for the
-// life of a page: src/boot.ts chooses it before this module runs). They follow
+// life of a page: src/app/startLanguage.ts chooses it before this module runs). They follow
 // the lecture "Animation and Quaternions" slide by slide (each names its slides), with four
 // lessons of our own where the lecture leaves an idea implicit: no order escapes the lock,
 // composition, the double cover, and NLERP. The build checks every document first (build/lessonCheckPlugin.ts), so a bad one never gets this far.

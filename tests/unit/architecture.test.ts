@@ -27,7 +27,6 @@ const ALLOWED: Readonly<Record<string, readonly string[]>> = {
   testApi: ['i18n', 'math', 'model', 'exchange', 'lessons', 'check'],
   offline: [],
   main: ['i18n', 'math', 'model', 'text', 'dom', 'theme', 'exchange', 'views', 'lessons', 'app', 'ui', 'testApi', 'offline', 'check'],
-  boot: ['i18n', 'app', 'main'],
 };
 
 /** Browser I/O and clocks: none of it in the pure layers. */
