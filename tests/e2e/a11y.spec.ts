@@ -210,8 +210,9 @@ test.describe('the trap questions and the prediction figures', () => {
     await page.getByRole('navigation', { name: /Lessons/ }).getByRole('button', { name: /— Gimbal lock$/ }).click();
     const figure = page.locator('.rig-sketch');
     const caption = figure.locator('figcaption');
-    // Asking: the drawing is there to reason from (the question's pose, locked); the words keep the answer back.
+    // Asking: the drawing is there to reason from (at key 2, 2 s, the question's pose, locked); the words keep the answer back.
     await expect(figure.locator('xpath=ancestor-or-self::*[contains(@class, "is-held")]')).toHaveCount(0);
+    await page.evaluate(() => window.gimbalLab.seek(2));
     await expect(figure.locator('svg')).toBeVisible();
     await expect(caption).toHaveText(/Locked: .*only one combination of a and c is left \(which one\? predict first/);
     await expect(caption).not.toHaveText(/a [+−] c/);
