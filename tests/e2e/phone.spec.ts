@@ -20,6 +20,21 @@ test('the Lessons menu names each lesson by its title', async ({ app, page }) =>
   expect((await app.state()).lesson).toBe('gimbal-lock');
 });
 
+test.describe(() => {
+  // The link is the subject: a page of its own.
+  test.use({ freshPage: true });
+  test('a link that cannot be opened says why in a notice as wide as the phone allows, inside the window', async ({ app, page }) => {
+    await app.open('v=1&keys=%%%');
+    const notice = page.getByRole('alert').filter({ hasText: 'could not be opened' });
+    await expect(notice).toBeVisible();
+    const box = (await notice.boundingBox())!;
+    expect(box.x).toBeGreaterThanOrEqual(0);
+    expect(box.x + box.width).toBeLessThanOrEqual(390);
+    expect(box.width).toBeGreaterThan(300);
+    expect(box.height).toBeLessThan(300);
+  });
+});
+
 /** The part of `box` inside the window, as a fraction of its height (1: all of it). */
 function shownFraction(box: { y: number; height: number }, top = 0, bottom = 844): number {
   return Math.max(0, Math.min(box.y + box.height, bottom) - Math.max(box.y, top)) / box.height;
