@@ -35,6 +35,18 @@ test.describe(() => {
   });
 });
 
+test('a figure held while a question asks folds to its note on a phone, and comes back after Check', async ({ app, page }) => {
+  await app.open();
+  await page.evaluate(() => window.gimbalLab.setScene({ lesson: 'slerp-vs-euler' }));
+  const held = page.locator('#panel-lesson .lesson-widget.is-held').first();
+  await expect(held).toBeVisible();
+  await expect(held.locator('.widget-held-note')).toBeVisible();
+  expect((await held.boundingBox())!.height).toBeLessThan(120);
+  await fillAnswer(page, SOLVERS['slerp-vs-euler']!((await app.state()).task!.question));
+  await page.getByRole('region', { name: 'Your task' }).getByRole('button', { name: 'Check' }).click();
+  await expect(page.locator('#panel-lesson .lesson-widget.is-held')).toHaveCount(0);
+});
+
 /** The part of `box` inside the window, as a fraction of its height (1: all of it). */
 function shownFraction(box: { y: number; height: number }, top = 0, bottom = 844): number {
   return Math.max(0, Math.min(box.y + box.height, bottom) - Math.max(box.y, top)) / box.height;
