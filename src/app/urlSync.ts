@@ -49,12 +49,13 @@ export function mountUrlSync(store: Store, commands: Commands, { onNotice, opens
     writtenAs = location.hash;
   };
 
+  /** A hash this module opens: not empty, not a plain fragment such as the skip link's #side (an element), not a lesson link. */
+  const namesScene = (hash: string) =>
+    hash !== '' && hash !== '#' && document.getElementById(hash.slice(1)) === null && !opensElsewhere?.(hash);
+
   /** At start-up the store already holds the saved or default scene; a bad link keeps the scene on show. */
   const open = (hash: string, atStart: boolean) => {
-    if (hash === '' || hash === '#') return;
-    // A plain fragment such as the skip link's #side names an element, not a scene.
-    if (document.getElementById(hash.slice(1)) !== null) return;
-    if (opensElsewhere?.(hash)) return;
+    if (!namesScene(hash)) return;
     // A reload: the saved scene (app/persistence.ts) is already this one; no new undo step.
     if (withLang(hash, getLocale()) === hashOf(store.get())) return;
     const result = sceneFromHash(hash);
@@ -68,9 +69,7 @@ export function mountUrlSync(store: Store, commands: Commands, { onNotice, opens
   };
 
   /** The address holds a scene link this tab did not write (and no bad link is being held). */
-  const pasted = () =>
-    writtenAs !== '' && location.hash !== writtenAs && !holding && location.hash !== '' && location.hash !== '#' &&
-    document.getElementById(location.hash.slice(1)) === null && !opensElsewhere?.(location.hash);
+  const pasted = () => writtenAs !== '' && location.hash !== writtenAs && !holding && namesScene(location.hash);
 
   open(location.hash, true);
   write();
