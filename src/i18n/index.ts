@@ -153,10 +153,18 @@ export function formatNumber(value: number, maxDigits = 6): string {
   return new Intl.NumberFormat(numberLocale(), { maximumFractionDigits: maxDigits, useGrouping: false }).format(value).replace(/^-/, '−');
 }
 
+/** Each locale's decimal mark, found once: questions ask for it for every number they write. */
+const decimalMarks = new Map<Locale, '.' | ','>();
+
 /** The current locale's decimal mark: "." or ",". */
 export function decimalMark(locale: Locale = current): '.' | ',' {
-  const part = new Intl.NumberFormat(numberLocale(locale)).formatToParts(1.5).find((p) => p.type === 'decimal');
-  return part?.value === ',' ? ',' : '.';
+  let mark = decimalMarks.get(locale);
+  if (mark === undefined) {
+    const part = new Intl.NumberFormat(numberLocale(locale)).formatToParts(1.5).find((p) => p.type === 'decimal');
+    mark = part?.value === ',' ? ',' : '.';
+    decimalMarks.set(locale, mark);
+  }
+  return mark;
 }
 
 /** Between the numbers of a list such as (0.5, 0.5, 0.5): a comma, or a semicolon where the comma is the decimal mark. */
