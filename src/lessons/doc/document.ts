@@ -39,6 +39,8 @@ export type DocChoiceField = {
   readonly label: string;
   readonly options: readonly { readonly value: string; readonly label: string }[];
   readonly when?: string;
+  /** Options built by the draw (lists below): one per element of a list; `options` is then empty. */
+  readonly optionsEach?: DocOptionsEach;
 };
 
 export type DocField = DocNumberField | DocChoiceField;
@@ -52,6 +54,8 @@ export interface DocMistake {
   readonly when?: string;
   /** The misconception it stands for, a short name (e.g. "inverse-side"), reported with the verdict. */
   readonly name?: string;
+  /** One mistake per element of this list (lists below): its when, answer and feedback see `item` and `index`. */
+  readonly each?: string;
 }
 
 /** A rule of `canonical`: when `when` holds for the submitted answer (always, without it), the answer is judged as `answer`. */
@@ -87,7 +91,35 @@ export interface DocTemplate {
   readonly revealView?: Partial<Pick<ViewOptions, 'antipodes' | 'sphereMode'>>;
   /** What this kind of question asks for besides the task's `withhold`: held back while it is open. */
   readonly withhold?: readonly WithheldFact[];
+  /** Lists built by the draw (below): name → items, in order, each a name once built. */
+  readonly lists?: readonly (readonly [string, readonly DocListItem[]])[];
 }
+
+// ---- Lists built by the draw, and variants of a kind (docs/lesson-format.md, "Lists built by the draw") ----
+
+/** An item of a template's list: a text with placeholders, in the list only when `when` holds (always, without it). */
+export interface DocListItem {
+  readonly text: string;
+  readonly when?: string;
+}
+
+/** A choice field's options built from a list: one per element, `value` an expression and `label` a text, both over `item` and `index`. */
+export interface DocOptionsEach {
+  readonly each: string;
+  readonly value: string;
+  readonly label: string;
+}
+
+/** A round whose question is one of several templates, drawn at random for each question. */
+export interface DocVariants {
+  readonly variants: readonly DocTemplate[];
+}
+
+/** An entry of `kinds`: a template, or variants of one kind of question. */
+export type DocKind = DocTemplate | DocVariants;
+
+/** The templates a kind may ask: itself, or its variants. */
+export const kindTemplates = (kind: DocKind): readonly DocTemplate[] => ('variants' in kind ? kind.variants : [kind]);
 
 export interface DocTask {
   readonly prompt: string;
@@ -98,7 +130,7 @@ export interface DocTask {
   /** … or a template in the expression language … */
   readonly template?: DocTemplate;
   /** … or several kinds of question: round k asks kinds[k] (the last kind past the list); exactly one of the three. */
-  readonly kinds?: readonly DocTemplate[];
+  readonly kinds?: readonly DocKind[];
 }
 
 export interface LessonDocument {

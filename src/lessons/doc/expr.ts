@@ -8,7 +8,7 @@ import {
   negate, norm, normalize, quat, rotate, slerp, toAxisAngle, toEuler, toMatrix, vec3, type EulerFrame, type EulerOrder, type Mat3, type Quat,
   type Vec3,
 } from '../../math';
-import { fmt, texNum } from '../../text/format';
+import { fmt, texMatrix, texNum, texQuat, texVec } from '../../text/format';
 import { decimalMark, listSeparator } from '../../i18n';
 import type { Random } from '../random';
 
@@ -327,7 +327,56 @@ export function lockAxes(o: EulerOrder, f: EulerFrame): { body: 'x' | 'y' | 'z';
 const TAIT_BRYAN = EULER_ORDERS.filter((o) => !isProperEuler(o));
 const PROPER = EULER_ORDERS.filter((o) => isProperEuler(o));
 
+// ---- Lists built by the draw (docs/lesson-format.md, "Lists built by the draw"): the TeX and
+// rounding a derivation's lines need. Kept in a block of their own. ----
+
+/** x with every component rounded to `digits` decimals (a number, vector, quaternion or matrix); never −0. */
+function roundedValue(x: Value, digits: number): Value {
+  const p = 10 ** digits;
+  const r = (v: number) => Math.round(v * p) / p + 0;
+  if (typeof x === 'number') return r(x);
+  if (isVec(x)) return vecValue(vec3(r(x.v.x), r(x.v.y), r(x.v.z)));
+  if (isQuat(x)) return quatValue(quat(r(x.q.w), r(x.q.x), r(x.q.y), r(x.q.z)));
+  if (isMat(x)) return matValue(x.m.map(r) as unknown as Mat3);
+  throw new ExprError(`rounded needs a number, a vector, a quaternion or a matrix, got ${typeName(x)}`);
+}
+
+const LIST_FUNCTIONS: Readonly<Record<string, Fn>> = {
+  rounded: (a) => {
+    arity('rounded', a, 2);
+    return roundedValue(a[0]!, num(a[1]!, 'rounded'));
+  },
+  signedAxis: (a) => {
+    arity('signedAxis', a, 1);
+    const v = vec(a[0]!, 'signedAxis');
+    const c = [v.x, v.y, v.z];
+    const i = c.reduce((best, value, k) => (Math.abs(value) > Math.abs(c[best]!) ? k : best), 0);
+    return `${c[i]! < 0 ? '−' : '+'}${'xyz'[i]}`;
+  },
+  vecTex: (a) => {
+    arity('vecTex', a, 1, 2);
+    return texVec(vec(a[0]!, 'vecTex'), a[1] === undefined ? 3 : num(a[1], 'vecTex'));
+  },
+  pairTex: (a) => {
+    arity('pairTex', a, 1, 2);
+    return texQuat(qt(a[0]!, 'pairTex'), a[1] === undefined ? 3 : num(a[1], 'pairTex'));
+  },
+  matrixTex: (a) => {
+    arity('matrixTex', a, 1, 2);
+    return texMatrix(mat(a[0]!, 'matrixTex'), a[1] === undefined ? 3 : num(a[1], 'matrixTex'));
+  },
+};
+
+/** `{each list}` at the start of a list item: the expression of the list, or null for any other placeholder. */
+export function eachExpr(placeholder: string): string | null {
+  const m = /^\s*each\s+([\s\S]+)$/.exec(placeholder);
+  return m ? m[1]! : null;
+}
+
+// ---- end of lists built by the draw ----
+
 const FUNCTIONS: Readonly<Record<string, Fn>> = {
+  ...LIST_FUNCTIONS,
   // random draws
   int: (a, r) => {
     arity('int', a, 2);
@@ -817,7 +866,11 @@ export function splitPlaceholders(text: string): ({ lit: string } | { expr: stri
 /** A template text with its placeholders filled. */
 export function fillPlaceholders(text: string, scope: Scope): string {
   return splitPlaceholders(text)
-    .map((part) => ('lit' in part ? part.lit : formatValue(evaluateText(part.expr, scope))))
+    .map((part) => {
+      if ('lit' in part) return part.lit;
+      if (eachExpr(part.expr) !== null) throw new ExprError(`{${part.expr.slice(0, 40)}}: {each …} stands only at the start of a list item (in a question or a working step)`);
+      return formatValue(evaluateText(part.expr, scope));
+    })
     .join('');
 }
 
@@ -826,7 +879,7 @@ export function checkPlaceholders(text: string): Expr[] {
   return splitPlaceholders(text).flatMap((part) => {
     if ('lit' in part) return [];
     try {
-      return [parseExpr(part.expr)];
+      return [parseExpr(eachExpr(part.expr) ?? part.expr)];
     } catch (error) {
       throw new ExprError(`{${part.expr.slice(0, 60)}}: ${(error as Error).message}`);
     }

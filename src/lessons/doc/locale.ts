@@ -10,10 +10,11 @@
 // their \text{…} translated), and placeholders that use only the base's params.
 import { DEFAULT_LOCALE, LOCALES } from '../../i18n';
 import type { LessonFile } from './check';
-import type { DocBlock, DocField, DocMistake, DocTemplate, DocumentError, LessonDocument } from './document';
+import type { DocBlock, DocField, DocKind, DocListItem, DocMistake, DocTemplate, DocumentError, LessonDocument } from './document';
 import { checkPlaceholders, namesIn } from './expr';
 import { parseBlocks, squash } from './markdown';
-import { checkText, LIMITS, presetKeys, readHeader, tryTemplate, type Checker, type ReadOptions, type ReadResult, type RegistryNames } from './schema';
+import { checkText, LIMITS, presetKeys, readHeader, tryKind, tryTemplate, type Checker, type ReadOptions, type ReadResult, type RegistryNames } from './schema';
+import { EACH_NAMES } from './template';
 
 /** "gimbal-lock.es.md": a translation's file name, its lesson id and its locale. */
 const TRANSLATION_NAME = /^([a-z0-9-]{1,40})\.([a-z]{2,3}(?:-[A-Za-z0-9]{2,8})*)\.md$/;
@@ -55,7 +56,8 @@ interface Words {
   captions: (string | null)[];
   prompt: string | null;
   template?: Partial<DocTemplate>;
-  kinds?: Partial<DocTemplate>[];
+  /** Each kind's words; a kind with variants has each variant's (lists built by the draw). */
+  kinds?: (Partial<DocTemplate> | { variants: Partial<DocTemplate>[] })[];
 }
 
 /** A placeholder may use the base's params (and round) only: a translation computes nothing of its own. */
@@ -83,7 +85,7 @@ function sameCount(c: Checker, value: unknown, path: readonly (string | number)[
   return list;
 }
 
-function readFields(c: Checker, value: unknown, base: readonly DocField[], path: readonly (string | number)[]): DocField[] | null {
+function readFields(c: Checker, value: unknown, base: readonly DocField[], path: readonly (string | number)[], known: ReadonlySet<string>): DocField[] | null {
   const raw = sameCount(c, value, path, base.length, 'answer fields');
   if (raw === null) return null;
   const out: DocField[] = [];
@@ -97,6 +99,17 @@ function readFields(c: Checker, value: unknown, base: readonly DocField[], path:
     if (label === null) return;
     if (b.kind === 'number') {
       out.push({ ...b, label });
+      return;
+    }
+    if (b.optionsEach) {
+      // Options built by the draw: only their label is words; each and value are the base's.
+      const op = [...p, 'options'];
+      const or = c.record(r.options, op, ['each', 'value', 'label'], []);
+      if (!or) return;
+      if (or.each !== b.optionsEach.each) c.err([...op, 'each'], `must be the base document's (${b.optionsEach.each}): a translation builds the same options`);
+      if (or.value !== b.optionsEach.value) c.err([...op, 'value'], `must be the base document's (${b.optionsEach.value}): a translation builds the same options`);
+      const words = wordsText(c, or.label, [...op, 'label'], 120, new Set([...known, ...EACH_NAMES]));
+      if (words !== null && or.each === b.optionsEach.each && or.value === b.optionsEach.value) out.push({ ...b, label, optionsEach: { ...b.optionsEach, label: words } });
       return;
     }
     const options = sameCount(c, r.options, [...p, 'options'], b.options.length, 'options');
@@ -116,15 +129,17 @@ function readFields(c: Checker, value: unknown, base: readonly DocField[], path:
 /** A template's words at `path` (task.template, or task.kinds[i]): the base's template `base` in them. */
 function readTemplateWords(c: Checker, value: unknown, base: DocTemplate, path: readonly (string | number)[]): Partial<DocTemplate> {
   const optional = [...(base.mistakes ? ['mistakes'] : []), ...(base.working ? ['working'] : []), ...(base.comment !== undefined ? ['comment'] : [])];
-  const r = c.record(value, path, ['question', 'fields', 'hints', 'explanation', ...optional], []);
+  const r = c.record(value, path, ['question', 'fields', 'hints', 'explanation', ...optional, ...(base.lists ? ['lists'] : [])], []);
   if (!r) return {};
-  const params = new Set([...base.params.map(([name]) => name), 'round']);
+  // Besides the params: the base's lists, and what each sets (lists built by the draw).
+  const params = new Set([...base.params.map(([name]) => name), 'round', ...(base.lists ?? []).map(([name]) => name), ...(usesEach(base) ? EACH_NAMES : [])]);
+  const lists = base.lists ? readListWords(c, r.lists, base.lists, [...path, 'lists'], params) : undefined;
   // The comment speaks of the submitted answer: it may use the base's given names too.
   const givenParams = new Set([...params, ...(base.given ?? []).map(([name]) => name)]);
   const texts = (key: 'hints' | 'working', count: number, what: string) =>
     sameCount(c, r[key], [...path, key], count, what)?.map((h, i) => wordsText(c, h, [...path, key, i], 1000, params));
   const question = wordsText(c, r.question, [...path, 'question'], LIMITS.textChars, params);
-  const fields = readFields(c, r.fields, base.fields, [...path, 'fields']);
+  const fields = readFields(c, r.fields, base.fields, [...path, 'fields'], params);
   const hints = texts('hints', base.hints.length, 'hints');
   const working = base.working ? texts('working', base.working.length, 'working steps') : undefined;
   const explanation = wordsText(c, r.explanation, [...path, 'explanation'], 1000, params);
@@ -146,8 +161,52 @@ function readTemplateWords(c: Checker, value: unknown, base: DocTemplate, path: 
     ...(explanation !== null ? { explanation } : {}),
     ...(comment !== null ? { comment } : {}),
     ...(complete(mistakes) ? { mistakes } : {}),
+    ...(lists ? { lists } : {}),
   };
 }
+
+// ---- Lists built by the draw (docs/lesson-format.md, "Lists built by the draw") ----
+
+/** Does the base template use each (so that its words may name `item` and `index`)? */
+const usesEach = (t: DocTemplate): boolean =>
+  /\{\s*each\s/.test(t.question + (t.working ?? []).join('')) || (t.mistakes ?? []).some((m) => m.each !== undefined) || t.fields.some((f) => f.kind === 'choice' && f.optionsEach !== undefined);
+
+/** A template's lists in the translation's words: the base's names in its order, as many items each (their `when` is the base's). */
+function readListWords(
+  c: Checker,
+  value: unknown,
+  base: readonly (readonly [string, readonly DocListItem[]])[],
+  path: readonly (string | number)[],
+  params: ReadonlySet<string>,
+): [string, DocListItem[]][] | undefined {
+  const r = c.record(value, path, base.map(([name]) => name), []);
+  if (!r) return undefined;
+  const out: [string, DocListItem[]][] = [];
+  for (const [name, items] of base) {
+    if (!(name in r)) continue;
+    const own = sameCount(c, r[name], [...path, name], items.length, `items in the list ${name}`);
+    const texts = own?.map((t, i) => wordsText(c, t, [...path, name, i], 1000, params));
+    if (texts && texts.every((t): t is string => t !== null)) out.push([name, items.map((item, i) => ({ ...item, text: texts[i]! }))]);
+  }
+  return out.length === base.length ? out : undefined;
+}
+
+/** A kind's words: a template's, or `{ variants: [words, …] }` for a kind with variants, as many as the base has. */
+function readKindWords(c: Checker, value: unknown, base: DocKind, path: readonly (string | number)[]): Partial<DocTemplate> | { variants: Partial<DocTemplate>[] } {
+  if (!('variants' in base)) return readTemplateWords(c, value, base, path);
+  const r = c.record(value, path, ['variants'], []);
+  const own = r && sameCount(c, r.variants, [...path, 'variants'], base.variants.length, 'variants');
+  return { variants: (own ?? []).map((v, j) => readTemplateWords(c, v, base.variants[j]!, [...path, 'variants', j])) };
+}
+
+/** The base's kind in the translation's words. */
+function kindInWords(kind: DocKind, words: Partial<DocTemplate> | { variants: Partial<DocTemplate>[] } | undefined): DocKind {
+  if (!('variants' in kind)) return { ...kind, ...(words as Partial<DocTemplate> | undefined) };
+  const own = words && 'variants' in words ? words.variants : [];
+  return { variants: kind.variants.map((v, j) => ({ ...v, ...own[j] })) };
+}
+
+// ---- end of lists built by the draw ----
 
 function readWords(c: Checker, data: unknown, base: LessonDocument, locale: string): Words | null {
   const r = c.record(data, [], ['id', 'locale', 'title', 'short', 'slides', 'steps', 'task'], []);
@@ -165,11 +224,11 @@ function readWords(c: Checker, data: unknown, base: LessonDocument, locale: stri
     if (task.template === undefined) c.err(['task'], 'the base document\'s task is a template: its words (task.template) are missing');
     else template = readTemplateWords(c, task.template, base.task.template, ['task', 'template']);
   }
-  let kinds: Partial<DocTemplate>[] | undefined;
+  let kinds: Words['kinds'];
   if (task && base.task.kinds) {
     const own = base.task.kinds;
     if (task.kinds === undefined) c.err(['task'], `the base document's task has ${own.length} kinds of question: their words (task.kinds, one for each) are missing`);
-    else kinds = sameCount(c, task.kinds, ['task', 'kinds'], own.length, 'kinds of question')?.map((k, i) => readTemplateWords(c, k, own[i]!, ['task', 'kinds', i]));
+    else kinds = sameCount(c, task.kinds, ['task', 'kinds'], own.length, 'kinds of question')?.map((k, i) => readKindWords(c, k, own[i]!, ['task', 'kinds', i]));
   }
   return {
     title: c.text(r.title, ['title'], LIMITS.titleChars),
@@ -243,10 +302,10 @@ export function readTranslation(
   compareText(c, blocks, parseBlocks(head.body).lines, head.bodyLine, base);
   if (c.errors.length) return { ok: false, errors: c.errors };
   const template = base.task.template && { ...base.task.template, ...words.template };
-  const kinds = base.task.kinds?.map((k, i) => ({ ...k, ...words.kinds?.[i] }));
+  const kinds = base.task.kinds?.map((k, i) => kindInWords(k, words.kinds?.[i]));
   if (options.trial ?? true) {
     if (template) tryTemplate(c, template, ['task', 'template'], presetKeys(base.preset), 0);
-    kinds?.forEach((k, i) => tryTemplate(c, k, ['task', 'kinds', i], presetKeys(base.preset), i));
+    kinds?.forEach((k, i) => tryKind(c, k, ['task', 'kinds', i], presetKeys(base.preset), i));
   }
   if (c.errors.length) return { ok: false, errors: c.errors };
   const document: LessonDocument = {

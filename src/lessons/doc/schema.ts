@@ -8,14 +8,15 @@ import { WITHHELD_FACTS, type WithheldFact } from '../../model/lessonSession';
 import { applySceneInput, type SceneInput } from '../../model/sceneInput';
 import { defaultScene, keyRange } from '../../model/scene';
 import type { ViewId } from '../types';
-import type {
-  DocBlock, DocCanonicalRule, DocField, DocMistake, DocSceneTemplate, DocStep, DocTask, DocTemplate, DocumentError, LessonDocument,
+import {
+  type DocBlock, type DocCanonicalRule, type DocField, type DocKind, type DocListItem, type DocMistake, type DocOptionsEach, type DocSceneTemplate, type DocStep,
+  type DocTask, type DocTemplate, type DocumentError, type LessonDocument,
 } from './document';
 import { checkPlaceholders, ExprError, MAX_EXPR_LENGTH, parseExpr } from './expr';
 import { LESSON_REF, parseBlocks, refsIn, serializeBlocks } from './markdown';
 import { seededRandom } from '../random';
 import { matches } from '../judge';
-import { templateBase, templateMaker, TemplateError } from './template';
+import { EACH_NAMES, templateBase, templateMaker, TemplateError } from './template';
 
 /** What the reader must know of the registries: figure names with their parameters, generator names. */
 export interface RegistryNames {
@@ -61,6 +62,9 @@ export const LIMITS = {
   tries: 1000,
   canonical: 12,
   kinds: 10,
+  // Lists built by the draw: lists per template, variants per kind.
+  lists: 8,
+  variants: 6,
 } as const;
 
 /** Refused in TeX: links, raw HTML, images and macro definitions (KaTeX's trust is off; these are refused before it). */
@@ -316,6 +320,12 @@ function checkField(c: Checker, value: unknown, path: Path): DocField | null {
     const when = fieldWhen(c, r.when, path);
     const id = typeof r.id === 'string' && FIELD_ID.test(r.id) ? r.id : (c.err([...path, 'id'], `${describe(r.id)} is not a field id`), null);
     const label = c.template(r.label, [...path, 'label'], 60);
+    if (isRecord(r.options)) {
+      // Options built by the draw: { each, value, label } (lists built by the draw, below).
+      const optionsEach = checkOptionsEach(c, r.options, [...path, 'options']);
+      if (id === null || label === null || optionsEach === null || when === null) return null;
+      return { kind, id, label, options: [], optionsEach, ...(when !== undefined ? { when } : {}) };
+    }
     const raw = c.list(r.options, [...path, 'options'], 2, LIMITS.options);
     if (id === null || label === null || raw === null || when === null) return null;
     const options: { value: string; label: string }[] = [];
@@ -333,6 +343,58 @@ function checkField(c: Checker, value: unknown, path: Path): DocField | null {
   }
   return null;
 }
+
+// ---- Lists built by the draw (docs/lesson-format.md, "Lists built by the draw") ----
+
+/** A choice field's `options: { each, value, label }`: one option per element of a list. */
+function checkOptionsEach(c: Checker, value: Record<string, unknown>, path: Path): DocOptionsEach | null {
+  const r = c.record(value, path, ['each', 'value', 'label'], []);
+  if (!r) return null;
+  const each = c.expr(r.each, [...path, 'each']);
+  const v = c.expr(r.value, [...path, 'value']);
+  const label = c.template(r.label, [...path, 'label'], 120);
+  if (each === null || v === null || label === null) return null;
+  return { each: String(each), value: String(v), label };
+}
+
+/** A template's `lists`: an ordered mapping of names to items, each a text or { text, when }. */
+function checkLists(c: Checker, value: unknown, path: Path, params: readonly (readonly [string, string])[]): [string, DocListItem[]][] | null {
+  if (!isRecord(value)) {
+    c.err(path, `must map names to lists of texts, got ${describe(value)}`);
+    return null;
+  }
+  const out: [string, DocListItem[]][] = [];
+  const entries = Object.entries(value);
+  if (entries.length > LIMITS.lists) c.err(path, `at most ${LIMITS.lists} lists, got ${entries.length}`);
+  for (const [name, raw] of entries.slice(0, LIMITS.lists)) {
+    const p = [...path, name];
+    if (!PARAM_NAME.test(name)) c.err(p, `${describe(name)} is not a name (a letter or _, then letters, digits or _)`);
+    else if ([...RESERVED, ...EACH_NAMES].includes(name)) c.err(p, `${name} is set by the lesson; choose another name`);
+    else if (params.some(([n]) => n === name)) c.err(p, `${name} is a param already; a list needs a name of its own`);
+    const items = c.list(raw, p, 1, LIMITS.listItems) ?? [];
+    const read = items.map((item, i): DocListItem | null => {
+      if (!isRecord(item)) {
+        const text = c.template(item, [...p, i], 1000);
+        return text === null ? null : { text };
+      }
+      const ir = c.record(item, [...p, i], ['text'], ['when']);
+      if (!ir) return null;
+      const text = c.template(ir.text, [...p, i, 'text'], 1000);
+      const when = ir.when === undefined ? undefined : c.expr(ir.when, [...p, i, 'when']);
+      if (text === null || when === null) return null;
+      return { text, ...(when !== undefined ? { when: String(when) } : {}) };
+    });
+    if (read.every((x): x is DocListItem => x !== null)) out.push([name, read]);
+  }
+  return out;
+}
+
+/** Does a template use each (in a text, its options or its mistakes)? Then `item` and `index` are each's, not params. */
+function usesEach(r: Record<string, unknown>): boolean {
+  return /\{\s*each\s/.test(JSON.stringify([r.question, r.working, r.lists])) || JSON.stringify([r.fields, r.mistakes]).includes('"each"');
+}
+
+// ---- end of lists built by the draw ----
 
 /** A field's `when`: the expression that says whether a question asks the field (absent: always). */
 function fieldWhen(c: Checker, value: unknown, path: Path): string | undefined | null {
@@ -381,11 +443,15 @@ function namedExprs(c: Checker, value: unknown, path: Path): [string, string][] 
 
 function checkTemplate(c: Checker, value: unknown, path: Path): DocTemplate | null {
   const r = c.record(value, path, ['params', 'question', 'fields', 'solutions', 'hints', 'explanation'], [
-    'where', 'tries', 'mistakes', 'given', 'canonical', 'comment', 'working', 'situation', 'reveal', 'revealView', 'withhold',
+    'where', 'tries', 'mistakes', 'given', 'canonical', 'comment', 'working', 'situation', 'reveal', 'revealView', 'withhold', 'lists',
   ]);
   if (!r) return null;
   const errorsBefore = c.errors.length;
   const params = namedExprs(c, r.params, [...path, 'params']);
+  const lists = r.lists === undefined ? undefined : checkLists(c, r.lists, [...path, 'lists'], params);
+  if (usesEach(r)) {
+    for (const [name] of params) if ((EACH_NAMES as readonly string[]).includes(name)) c.err([...path, 'params', name], `${name} is set by each in this template; choose another name`);
+  }
   const where = r.where === undefined ? undefined : (c.list(r.where, [...path, 'where'], 0, LIMITS.where) ?? []).map((w, i) => c.expr(w, [...path, 'where', i]));
   const tries = r.tries === undefined ? undefined : c.number(r.tries, [...path, 'tries'], 1, LIMITS.tries, true);
   const question = c.template(r.question, [...path, 'question'], LIMITS.textChars);
@@ -401,15 +467,17 @@ function checkTemplate(c: Checker, value: unknown, path: Path): DocTemplate | nu
   });
   const mistakes = r.mistakes === undefined ? undefined : (c.list(r.mistakes, [...path, 'mistakes'], 0, LIMITS.mistakes) ?? []).map((m, i): DocMistake | null => {
     const p = [...path, 'mistakes', i];
-    const mr = c.record(m, p, ['answer', 'feedback'], ['when', 'name']);
+    const mr = c.record(m, p, ['answer', 'feedback'], ['when', 'name', 'each']);
     if (!mr) return null;
     const answer = checkAnswer(c, mr.answer, [...p, 'answer'], fields);
     const feedback = c.template(mr.feedback, [...p, 'feedback'], 1000);
     const when = mr.when === undefined ? undefined : c.expr(mr.when, [...p, 'when']);
+    const each = mr.each === undefined ? undefined : c.expr(mr.each, [...p, 'each']);
+    if (each === null) return null;
     const name = mr.name === undefined ? undefined : typeof mr.name === 'string' && MISCONCEPTION.test(mr.name) ? mr.name
       : (c.err([...p, 'name'], `${describe(mr.name)} is not a misconception name (1 to 40 of a–z, 0–9 and -)`), null);
     if (!answer || feedback === null || when === null || name === null) return null;
-    return { answer, feedback, ...(when !== undefined ? { when: String(when) } : {}), ...(name !== undefined ? { name } : {}) };
+    return { answer, feedback, ...(when !== undefined ? { when: String(when) } : {}), ...(name !== undefined ? { name } : {}), ...(each !== undefined ? { each: String(each) } : {}) };
   });
   const given = r.given === undefined ? undefined : namedExprs(c, r.given, [...path, 'given']);
   const canonical = r.canonical === undefined ? undefined : (c.list(r.canonical, [...path, 'canonical'], 1, LIMITS.canonical) ?? []).map((rule, i) => {
@@ -452,6 +520,7 @@ function checkTemplate(c: Checker, value: unknown, path: Path): DocTemplate | nu
     ...(reveal ? { reveal } : {}),
     ...(revealView ? { revealView } : {}),
     ...(withhold ? { withhold: withhold as WithheldFact[] } : {}),
+    ...(lists ? { lists } : {}),
   };
 }
 
@@ -505,6 +574,22 @@ export function tryTemplate(c: Checker, template: DocTemplate, base: Path, keys:
   }
 }
 
+/** An entry of `kinds`: a template, or `{ variants: [template, …] }`, one of which each question of its round asks. */
+function checkKind(c: Checker, value: unknown, path: Path): DocKind | null {
+  if (!isRecord(value) || !('variants' in value)) return checkTemplate(c, value, path);
+  const r = c.record(value, path, ['variants'], []);
+  const raw = r && c.list(r.variants, [...path, 'variants'], 2, LIMITS.variants);
+  if (!raw) return null;
+  const variants = raw.map((t, i) => checkTemplate(c, t, [...path, 'variants', i]));
+  return variants.every((t): t is DocTemplate => t !== null) ? { variants } : null;
+}
+
+/** Tries a kind's template, or each of its variants, with the round that first asks it. */
+export function tryKind(c: Checker, kind: DocKind, path: Path, keys: readonly Quat[], round: number): void {
+  if ('variants' in kind) kind.variants.forEach((t, j) => tryTemplate(c, t, [...path, 'variants', j], keys, round));
+  else tryTemplate(c, kind, path, keys, round);
+}
+
 function checkTask(c: Checker, value: unknown, names: RegistryNames, trial: boolean, preset: SceneInput | null): DocTask | null {
   const path = ['task'];
   const r = c.record(value, path, ['prompt', 'withhold', 'rounds'], ['generator', 'template', 'kinds']);
@@ -516,7 +601,7 @@ function checkTask(c: Checker, value: unknown, names: RegistryNames, trial: bool
   const rounds = c.number(r.rounds, [...path, 'rounds'], 1, LIMITS.rounds, true);
   let generator: string | undefined;
   let template: DocTemplate | undefined;
-  let kinds: DocTemplate[] | undefined;
+  let kinds: DocKind[] | undefined;
   if ([r.generator, r.template, r.kinds].filter((x) => x !== undefined).length !== 1) {
     c.err(path, 'needs exactly one of generator (a registered question maker), template and kinds (a template for each round)');
     return null;
@@ -533,16 +618,16 @@ function checkTask(c: Checker, value: unknown, names: RegistryNames, trial: bool
   } else {
     const raw = c.list(r.kinds, [...path, 'kinds'], 1, LIMITS.kinds);
     if (!raw) return null;
-    const checked = raw.map((k, i) => checkTemplate(c, k, [...path, 'kinds', i]));
+    const checked = raw.map((k, i) => checkKind(c, k, [...path, 'kinds', i]));
     if (checked.some((k) => k === null)) return null;
-    kinds = checked as DocTemplate[];
+    kinds = checked as DocKind[];
   }
   if (prompt === null || rounds === null || withhold.includes(null)) return null;
   if (trial) {
     const keys = presetKeys(preset);
     if (template) tryTemplate(c, template, [...path, 'template'], keys, 0);
     // Each kind with the first round that asks it (the last kind also stands for the rounds after it).
-    kinds?.forEach((k, i) => tryTemplate(c, k, [...path, 'kinds', i], keys, i));
+    kinds?.forEach((k, i) => tryKind(c, k, [...path, 'kinds', i], keys, i));
   }
   return {
     prompt, withhold: withhold as WithheldFact[], rounds,
@@ -698,11 +783,19 @@ export function serializeLessonDocument(document: LessonDocument): string {
     ...t,
     params: Object.fromEntries(t.params),
     ...(t.given ? { given: Object.fromEntries(t.given) } : {}),
+    // Lists built by the draw: written as they are read.
+    ...(t.lists ? { lists: Object.fromEntries(t.lists.map(([name, items]) => [name, items.map((i) => (i.when === undefined ? i.text : i))])) } : {}),
+    fields: t.fields.map((f) => {
+      if (f.kind !== 'choice' || !f.optionsEach) return f;
+      const { optionsEach, ...rest } = f;
+      return { ...rest, options: optionsEach };
+    }),
   });
+  const plainKind = (k: DocKind) => ('variants' in k ? { variants: k.variants.map(plainTemplate) } : plainTemplate(k));
   const task = {
     ...header.task,
     ...(header.task.template ? { template: plainTemplate(header.task.template) } : {}),
-    ...(header.task.kinds ? { kinds: header.task.kinds.map(plainTemplate) } : {}),
+    ...(header.task.kinds ? { kinds: header.task.kinds.map(plainKind) } : {}),
   };
   const ordered = {
     id: header.id,

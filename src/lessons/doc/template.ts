@@ -7,9 +7,9 @@ import { distinctMistakes, matches } from '../judge';
 import type { Random } from '../random';
 import type { Answer, AnswerField, Challenge, Mistake, TextBlock } from '../types';
 import type { SceneInput } from '../../model/sceneInput';
-import type { DocExpr, DocSceneTemplate, DocSceneValue, DocTemplate } from './document';
+import { kindTemplates, type DocExpr, type DocKind, type DocSceneTemplate, type DocSceneValue, type DocTemplate } from './document';
 import type { Quat } from '../../math';
-import { evaluateExpr, ExprError, fillPlaceholders, formatValue, namesIn, parseExprCached, quatValue, typeName, type Expr, type Scope, type Value } from './expr';
+import { eachExpr, evaluateExpr, ExprError, fillPlaceholders, formatValue, namesIn, parseExprCached, quatValue, splitPlaceholders, typeName, type Expr, type Scope, type Value } from './expr';
 import { parseBlocks } from './markdown';
 
 export const DEFAULT_TRIES = 200;
@@ -53,10 +53,63 @@ function blocks(field: string, text: string, scope: Scope): TextBlock[] {
   return parseBlocks(text, { figures: false }).blocks.map((b): TextBlock => {
     if (b.kind === 'p') return { kind: 'p', text: fill(field, b.text, scope) };
     if (b.kind === 'math') return { kind: 'math', tex: fill(field, b.tex, scope) };
-    if (b.kind === 'list') return { kind: 'list', items: b.items.map((item) => fill(field, item, scope)) };
+    if (b.kind === 'list') return { kind: 'list', items: b.items.flatMap((item) => listItems(field, item, scope)) };
     throw new TemplateError(field, 'figures cannot stand in a question');
   });
 }
+
+// ---- Lists built by the draw (docs/lesson-format.md, "Lists built by the draw") ----
+
+/** The names `each` sets for every element: the element and its place (from 0). */
+export const EACH_NAMES = ['item', 'index'] as const;
+
+/** The elements of an `each` expression, each with the scope its texts and expressions see (`item`, `index`). */
+function eachScopes(field: string, text: string, scope: Scope): Scope[] {
+  const list = value(field, text, scope);
+  if (!Array.isArray(list)) throw new TemplateError(field, `“${text.slice(0, 60)}”: each needs a list, got ${typeName(list)}`);
+  return (list as readonly Value[]).map((item, index) => ({ ...scope, vars: new Map([...scope.vars, ['item', item], ['index', index]]) }));
+}
+
+/** A list item of a question or working step: itself filled, or, when it starts with {each list}, one item per element. */
+function listItems(field: string, item: string, scope: Scope): string[] {
+  const parts = run(field, () => splitPlaceholders(item));
+  const first = parts[0];
+  const list = first && 'expr' in first ? eachExpr(first.expr) : null;
+  if (list === null) return [fill(field, item, scope)];
+  const rest = item.slice(item.indexOf('}') + 1).replace(/^\s+/, '');
+  // The list's expression holds no brace: `{each lines}`, the rest of the item is the text for each element.
+  return eachScopes(field, list, scope).map((s) => fill(field, rest, s));
+}
+
+/** The template's lists, built in order after the params: each item whose `when` holds, filled. */
+function buildLists(template: DocTemplate, scope: Scope & { vars: Map<string, Value> }): void {
+  for (const [name, items] of template.lists ?? []) {
+    const built = items.flatMap((item, i) => {
+      const field = `lists.${name}[${i}]`;
+      if (item.when !== undefined) {
+        const w = value(`${field}.when`, item.when, scope);
+        if (typeof w !== 'boolean') throw new TemplateError(`${field}.when`, `must be true or false, got ${typeName(w)}`);
+        if (!w) return [];
+      }
+      return [fill(`${field}.text`, item.text, scope)];
+    });
+    scope.vars.set(name, built);
+  }
+}
+
+/** The options of a choice field built from a list. */
+function eachOptions(field: string, spec: { each: string; value: string; label: string }, scope: Scope): { value: string; label: string }[] {
+  const options = eachScopes(`${field}.each`, spec.each, scope).map((s) => {
+    const v = value(`${field}.value`, spec.value, s);
+    if (typeof v !== 'string' && typeof v !== 'number') throw new TemplateError(`${field}.value`, `must give a text or a number, got ${typeName(v)}`);
+    return { value: formatValue(v), label: fill(`${field}.label`, spec.label, s) };
+  });
+  if (options.length < 2 || options.length > 12) throw new TemplateError(`${field}.each`, `gives ${options.length} options; a choice has 2 to 12`);
+  if (new Set(options.map((o) => o.value)).size !== options.length) throw new TemplateError(`${field}.value`, 'gives the same value twice');
+  return options;
+}
+
+// ---- end of lists built by the draw ----
 
 function answerOf(field: string, given: Readonly<Record<string, DocExpr>>, fields: readonly AnswerField[], scope: Scope): Answer {
   const out: Record<string, number | string> = {};
@@ -181,7 +234,9 @@ function fieldsOf(template: DocTemplate, scope: Scope): AnswerField[] {
     }
     const label = fill(`fields[${i}].label`, field.label, scope);
     if (field.kind === 'number') return [{ ...field, label }];
-    return [{ ...field, label, options: field.options.map((o, k) => ({ value: o.value, label: fill(`fields[${i}].options[${k}].label`, o.label, scope) })) }];
+    const { optionsEach, ...choice } = field;
+    if (optionsEach) return [{ ...choice, label, options: eachOptions(`fields[${i}].options`, optionsEach, scope) }];
+    return [{ ...choice, label, options: field.options.map((o, k) => ({ value: o.value, label: fill(`fields[${i}].options[${k}].label`, o.label, scope) })) }];
   });
 }
 
@@ -193,14 +248,15 @@ export function templateMaker(template: DocTemplate, base: TemplateBase = new Ma
   return (random, round) => {
     const vars = drawParams(template, random, base);
     vars.set('round', round);
-    const scope: Scope = { vars };
+    const scope: Scope & { vars: Map<string, Value> } = { vars };
+    buildLists(template, scope);
     const fields = fieldsOf(template, scope);
     if (fields.length === 0) throw new TemplateError('fields', 'no field is asked for these numbers (every `when` is false)');
     // A solution that coincides with an earlier one for these numbers (a second form that only differs sometimes) is dropped.
     const solutions = template.solutions
       .map((s, i) => answerOf(`solutions[${i}]`, s, fields, scope))
       .filter((s, i, all) => !all.slice(0, i).some((t) => matches(fields, s, t)));
-    const mistakes: Mistake[] = (template.mistakes ?? []).flatMap((m, i) => {
+    const mistakes: Mistake[] = (template.mistakes ?? []).flatMap((m, i) => (m.each !== undefined ? eachScopes(`mistakes[${i}].each`, m.each, scope) : [scope]).flatMap((scope) => {
       if (m.when !== undefined) {
         const w = value(`mistakes[${i}].when`, m.when, scope);
         if (typeof w !== 'boolean') throw new TemplateError(`mistakes[${i}].when`, `must be true or false, got ${typeName(w)}`);
@@ -211,7 +267,7 @@ export function templateMaker(template: DocTemplate, base: TemplateBase = new Ma
       if (Object.keys(answer).length === 0) return [];
       const feedback = fill(`mistakes[${i}].feedback`, m.feedback, scope);
       return [{ answer, feedback, ...(m.name ? { misconception: m.name } : {}) }];
-    });
+    }));
     const scene = (field: string, t: DocSceneTemplate | undefined): SceneInput | undefined =>
       t === undefined ? undefined : (sceneValue(field, t, scope) as SceneInput);
     const situation = scene('situation', template.situation);
@@ -249,9 +305,13 @@ export function templateMaker(template: DocTemplate, base: TemplateBase = new Ma
 }
 
 /** The question maker of a task with several kinds of question: round k asks kind k, the last kind for any round past the list. */
-export function kindsMaker(kinds: readonly DocTemplate[], base: TemplateBase = new Map()): (random: Random, round: number) => Challenge {
+export function kindsMaker(kinds: readonly DocKind[], base: TemplateBase = new Map()): (random: Random, round: number) => Challenge {
   if (kinds.length === 0) throw new RangeError('a task needs at least one kind of question');
-  const makers = kinds.map((k) => templateMaker(k, base));
+  // A kind with variants draws which one it asks first, from the question's own random stream.
+  const makers = kinds.map((k) => {
+    const variants = kindTemplates(k).map((t) => templateMaker(t, base));
+    return variants.length === 1 ? variants[0]! : (random: Random, round: number) => random.pick(variants)(random, round);
+  });
   return (random, round) => makers[Math.max(0, Math.min(round, makers.length - 1))]!(random, round);
 }
 

@@ -163,3 +163,117 @@ describe('schema errors about the new fields name the file, the line and the fie
     expect(errors(both)[0]).toMatchObject({ field: 'task', message: expect.stringMatching(/exactly one of generator .*template and kinds/) });
   });
 });
+
+// ---- Lists built by the draw (docs/lesson-format.md, "Lists built by the draw") ----
+
+const LIST_KIND = `    - params:
+        a: int(2, 9)
+        keep: chance(0.5)
+        wrong: "keep ? 3 : 2"
+      lists:
+        steps:
+          - "a = {a}"
+          - { when: keep, text: "2a = {2 * a}" }
+          - "a + a = {2 * a + 1}"
+      question: |-
+        Find the false step:
+
+        - {each steps}Step {index + 1}: {item}
+      fields:
+        - kind: choice
+          id: line
+          label: False step
+          options: { each: steps, value: str(index + 1), label: "Step {index + 1}" }
+      solutions:
+        - { line: str(wrong) }
+      mistakes:
+        - name: other-step
+          each: steps
+          when: index + 1 != wrong
+          answer: { line: str(index + 1) }
+          feedback: "Step {index + 1} holds."
+      explanation: Twice a is a + a.
+      hints: [ "Work each step out with the number a.", "a + a is 2a, not one more." ]
+`;
+const VARIANT_KIND = `    - variants:
+        - params: { x: 'int(1, 5)' }
+          question: "One: give {x}."
+          fields: [ { kind: number, id: v, label: Value, tolerance: 0.1 } ]
+          solutions: [ { v: x } ]
+          explanation: It is x.
+          hints: [ "Read the number in the question.", "Type it as it is." ]
+        - params: { x: 'int(1, 5)' }
+          question: "Two: give twice {x}."
+          fields: [ { kind: number, id: v, label: Value, tolerance: 0.1 } ]
+          solutions: [ { v: 2 * x } ]
+          explanation: It is 2x.
+          hints: [ "Read the number in the question.", "Double it." ]
+`;
+
+describe('lists built by the draw, each, and variants', () => {
+  const lesson = parse(`${HEAD}  kinds:\n${LIST_KIND}${VARIANT_KIND}---\nText.\n\n::: figure slider label="t"\n`);
+
+  it('builds a list by the draw: its items in the question, one option and one mistake per item', () => {
+    const lengths = new Set<number>();
+    for (let seed = 0; seed < 40; seed++) {
+      const c = lesson.task.make(questionRandom(seed, lesson.id), 0);
+      const list = c.question.find((b) => b.kind === 'list');
+      const items = list && list.kind === 'list' ? list.items : [];
+      lengths.add(items.length);
+      expect(items[0]).toMatch(/^Step 1: a = \d$/);
+      const field = c.fields[0]!;
+      expect(field.kind === 'choice' ? field.options.map((o) => o.label) : []).toEqual(items.map((_, i) => `Step ${i + 1}`));
+      const wrong = items.length;
+      expect(judge(c, { line: String(wrong) }).correct).toBe(true);
+      for (let k = 1; k < wrong; k++) {
+        const verdict = judge(c, { line: String(k) });
+        expect(verdict.correct).toBe(false);
+        expect(verdict.feedback).toContain(`Step ${k} holds.`);
+        expect(verdict.misconception).toBe('other-step');
+      }
+    }
+    expect([...lengths].sort()).toEqual([2, 3]);
+  });
+
+  it('asks one of a round\'s variants, drawn for each question', () => {
+    const asked = new Set<string>();
+    for (let seed = 0; seed < 40; seed++) asked.add(blocksToText(lesson.task.make(questionRandom(seed, lesson.id), 1).question).split(':')[0]!);
+    expect([...asked].sort()).toEqual(['One', 'Two']);
+  });
+
+  const doc = (kinds: string) => `${HEAD}  kinds:\n${kinds}---\nText.\n\n::: figure slider label="t"\n`;
+  const lineOf = (text: string, needle: string) => text.split('\n').findIndex((l) => l.includes(needle)) + 1;
+  const errors = (text: string) => {
+    const result = parseLessonDocument(text, 'kinds-test.md');
+    expect(result.ok).toBe(false);
+    return result.ok ? [] : result.errors;
+  };
+
+  it('errors name the file, the line and the field: a list item, an option list too short, each outside a list item', () => {
+    const badWhen = doc(LIST_KIND.replace('when: keep, text', 'when: a, text'));
+    expect(errors(badWhen)[0]).toMatchObject({ file: 'kinds-test.md', line: lineOf(badWhen, 'when: a, text'), field: 'task.kinds[0].lists.steps[1].when' });
+    const short = doc(LIST_KIND.replace('options: { each: steps', 'options: { each: "[steps[0]]"'));
+    expect(errors(short)[0]).toMatchObject({ line: lineOf(short, 'options: { each'), field: 'task.kinds[0].fields[0].options.each', message: expect.stringMatching(/gives 1 options; a choice has 2 to 12/) });
+    const outside = doc(LIST_KIND.replace('Find the false step:', 'Find the false step {each steps}:'));
+    expect(errors(outside)[0]).toMatchObject({ field: 'task.kinds[0].question', message: expect.stringMatching(/stands only at the start of a list item/) });
+  });
+
+  it('refuses a param named index in a template that uses each, a list named like a param, and a kind with one variant', () => {
+    const index = doc(LIST_KIND.replace('a: int(2, 9)', 'a: int(2, 9)\n        index: 1'));
+    expect(errors(index)[0]).toMatchObject({ line: lineOf(index, 'index: 1'), field: 'task.kinds[0].params.index' });
+    const named = doc(LIST_KIND.replace('        steps:\n', '        a:\n          - "x"\n        steps:\n'));
+    expect(errors(named)[0]).toMatchObject({ field: 'task.kinds[0].lists.a', message: expect.stringMatching(/is a param already/) });
+    const one = doc(VARIANT_KIND.replace(/        - params: \{ x: 'int\(1, 5\)' \}\n          question: "Two[\s\S]*$/, ''));
+    expect(errors(one)[0]).toMatchObject({ field: 'task.kinds[0].variants', message: expect.stringMatching(/must hold 2 to 6 items, got 1/) });
+  });
+
+  it('writes lists, options built from a list, each and variants back as they were read', async () => {
+    const { serializeLessonDocument } = await import('../../../src/lessons/doc/parse');
+    const first = parseLessonDocument(doc(`${LIST_KIND}${VARIANT_KIND}`), 'kinds-test.md');
+    if (!first.ok) throw new Error(JSON.stringify(first.errors));
+    const text = serializeLessonDocument(first.document);
+    const again = parseLessonDocument(text, 'kinds-test.md');
+    expect(again.ok).toBe(true);
+    if (again.ok) expect(again.document.task).toEqual(first.document.task);
+  });
+});
