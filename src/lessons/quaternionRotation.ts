@@ -1,17 +1,15 @@
 // Lesson 7: rotating with quaternions (lecture slides 21–23). v′ = q v q̄, the half angle per
 // side (which holds for the part of v across the axis only), and the lecture's q̄ v q, which
-// it writes on slides 21, 23 (twice) and 24 and which turns by −θ.
-import { conjugate, fromAxisAngle, multiply, quat, rotate, toAxisAngle, vec3, type Quat, type Vec3 } from '../math';
+// it writes on slides 21, 23 (twice) and 24 and which turns by −θ. The lesson's task is a
+// template in documents/quaternion-rotation.md; here are its figures.
+import { conjugate, fromAxisAngle, multiply, quat, toAxisAngle, vec3, type Quat, type Vec3 } from '../math';
 import { el, setText, svg } from '../dom/el';
 import { TexSlot } from '../dom/tex';
 import type { AppState } from '../model/store';
 import { fmt, texQuat } from '../text/format';
-import { alreadyShown, deg, dot3, length, presetQuats, quatText, rad, readVec, scale, sub, vecText, vectorAnswer, vectorFields } from './format';
-import type { Random } from './random';
-import { figure, math, p, type Challenge, type LessonParts, type LessonWidget, type Preset } from './types';
+import { deg, quatText, rad, vecText } from './format';
+import { figure, type LessonParts, type LessonWidget } from './types';
 import { guessArrowWidget } from './figures/guessArrow';
-import { rotationErrors } from './traps/errors';
-import { byRound } from './traps/rounds';
 
 const HALF = Math.SQRT1_2;
 /** Key 2 of the preset: a quarter turn about z, q = [cos 45°, (0, 0, sin 45°)]. */
@@ -24,74 +22,6 @@ const vectorPart = (q: Quat): Vec3 => vec3(q.x, q.y, q.z);
 export const sandwich = (q: Quat, v: Vec3): Vec3 => vectorPart(multiply(multiply(q, pure(v)), conjugate(q)));
 /** q̄ v q, the lecture's form on slides 21, 23 and 24. */
 export const lectureSandwich = (q: Quat, v: Vec3): Vec3 => vectorPart(multiply(multiply(conjugate(q), pure(v)), q));
-
-const AXES: readonly Vec3[] = [
-  vec3(1, 0, 0), vec3(0, 1, 0), vec3(0, 0, 1), vec3(0, 0, -1), vec3(0, -1, 0),
-  vec3(1, 1, 0), vec3(1, 0, 1), vec3(0, 1, 1), vec3(1, -1, 0), vec3(1, 1, 1),
-];
-const ANGLES = [60, 90, 120, 180, -90, 90, 120] as const;
-
-function rotateChallenge(random: Random, _round: number, preset: Preset): Challenge {
-  let n: Vec3, theta: number, q: Quat;
-  // Not key 2 of the preset, whose sandwiches the lesson's figure shows.
-  do {
-    const axisRaw = random.pick(AXES);
-    n = scale(axisRaw, 1 / length(axisRaw));
-    theta = random.pick(ANGLES);
-    q = fromAxisAngle(n, rad(theta));
-  } while (alreadyShown(q, presetQuats(preset)));
-  let v: Vec3;
-  // v not along the axis (it would not turn) and not across it only (the split would not matter).
-  do v = vec3(random.int(-2, 2), random.int(-2, 2), random.int(-2, 2));
-  while (length(v) === 0 || length(sub(v, scale(n, dot3(n, v)))) < 0.5);
-  const lecture = random.next() < 0.35;
-  const right = lecture ? lectureSandwich(q, v) : sandwich(q, v);
-  const asked = lecture ? 'q̄ v q (the lecture\'s form)' : 'q v q̄';
-  const close = (a: Vec3, b: Vec3) => length(sub(a, b)) < 0.05;
-  const candidates: { value: Vec3; feedback: string }[] = [
-    {
-      value: lecture ? sandwich(q, v) : lectureSandwich(q, v),
-      feedback: lecture
-        ? 'That is q v q̄. The question asks for q̄ v q, the lecture\'s form, which turns by −θ: the same axis, the other way round.'
-        : 'That is q̄ v q, the lecture\'s form: it turns by −θ. This lab (and the matrix of slides 24–25) uses q v q̄.',
-    },
-    { value: rotate(fromAxisAngle(n, rad(lecture ? -theta / 2 : theta / 2)), v), feedback: 'That turns v by half the angle. Each side of the sandwich turns the part across the axis by θ/2; both together turn it by θ.' },
-    { value: rotate(fromAxisAngle(n, rad(lecture ? -2 * theta : 2 * theta)), v), feedback: 'That turns v by twice the angle: q holds θ/2, not θ, in w = cos θ/2.' },
-    { value: v, feedback: 'That is v unchanged. Only the part of v along the axis stays put; the rest turns.' },
-  ];
-  const mistakes = candidates
-    .filter((c, i) => !close(c.value, right) && !candidates.slice(0, i).some((d) => close(d.value, c.value)))
-    .map((c) => ({ answer: vectorAnswer('v', c.value), feedback: c.feedback }));
-  return {
-    question: [p(`q = ${quatText(q, 4)} (w, x, y, z) and v = ${vecText(v)}. What is ${asked}?`)],
-    fields: vectorFields('v', 'Result', 0.01),
-    solutions: [vectorAnswer('v', right)],
-    mistakes,
-    comment: (answer) => {
-      const given = readVec(answer, 'v');
-      return Number.isFinite(length(given)) && Math.abs(length(given) - length(v)) > 0.05
-        ? 'A rotation keeps lengths, and yours is not as long as v.'
-        : '';
-    },
-    explanation: lecture
-      ? 'q̄ v q turns v by −θ about n: the part along the axis stays, the part across turns the other way. Key 2 now holds q; the widget below shows both sandwiches.'
-      : 'q v q̄ keeps the part of v along n and turns the part across it by θ. Key 2 now holds q; the widget below shows both sandwiches.',
-    hints: [
-      'Read the turn from q first: w = cos θ/2 and (x, y, z) = n sin θ/2. Then split v into its part along n, which stays, and its part across n, which turns.',
-      lecture
-        ? 'q̄ v q turns by −θ: apply the Rodrigues formula with −θ, or multiply q̄ · [0, v] · q out with the product rule.'
-        : 'Apply the Rodrigues formula, v cos θ + n (n·v)(1 − cos θ) + (n × v) sin θ, or multiply q · [0, v] · q̄ out with the product rule.',
-      'By the product rule [s₁s₂ − v₁·v₂, s₁v₂ + s₂v₁ + v₁ × v₂]: first q · [0, v], then that times q̄. The scalar part of the result must come out 0, a check on your arithmetic.',
-    ],
-    reveal: {
-      keyframes: [
-        { time: 0, euler: [0, 0, 0] },
-        { time: 2, q: { w: q.w, x: q.x, y: q.y, z: q.z } },
-      ],
-      time: 2,
-    },
-  };
-}
 
 const SIZE = 150;
 const C = SIZE / 2;
@@ -181,12 +111,11 @@ function trapWidget(): LessonWidget {
   };
 }
 
-/** What documents/quaternion-rotation.md places by name: its figures (with what each holds back) and its question maker. */
+/** What documents/quaternion-rotation.md places by name: its figures, with what each holds back. */
 export const quaternionRotationParts: LessonParts = {
   figures: {
     'half-angle': figure(halfAngleWidget, ['quaternion-algebra']),
     'sandwich-trap': figure(trapWidget, ['quaternion-algebra']),
     'guess-arrow': figure(guessArrowWidget),
   },
-  generators: { 'quaternion-rotation': byRound(rotateChallenge, rotationErrors) },
 };

@@ -10,7 +10,7 @@ import { afterEach, describe, expect, it } from 'vitest';
 import { setLocale } from '../../../src/i18n';
 import { readCatalogue } from '../../../src/lessons/doc/check';
 import { refText } from '../../../src/lessons/doc/compile';
-import type { DocBlock, DocTemplate, LessonDocument } from '../../../src/lessons/doc/document';
+import { kindTemplates, type DocBlock, type DocTemplate, type LessonDocument } from '../../../src/lessons/doc/document';
 import { checkPlaceholders, namesIn } from '../../../src/lessons/doc/expr';
 import { checkLessonFolders } from '../../../src/lessons/doc/folders';
 import { buildLibrary } from '../../../src/lessons/doc/library';
@@ -41,8 +41,8 @@ function translated(file: { file: string; text: string; id: string; locale: stri
   return result.document;
 }
 
-/** A task's templates: its one template, or its kinds (round by round). */
-const templatesOf = (doc: LessonDocument): readonly DocTemplate[] => (doc.task.template ? [doc.task.template] : (doc.task.kinds ?? []));
+/** A task's templates: its one template, or its kinds (round by round), each kind's variants in turn. */
+const templatesOf = (doc: LessonDocument): readonly DocTemplate[] => (doc.task.template ? [doc.task.template] : (doc.task.kinds ?? []).flatMap(kindTemplates));
 const figureNames = (blocks: readonly DocBlock[]) => blocks.flatMap((b) => (b.kind === 'figure' ? [b.name] : []));
 const spanish = translations.filter((t) => t.locale === 'es');
 
@@ -82,23 +82,32 @@ describe('the translations', () => {
     own.forEach((template, i) => {
       const b = theirs[i]!;
       // Everything but the words is the base's; the words are its own.
-      const { question: _q, fields: _f, hints: _h, working: _w, explanation: _e, comment: _c, mistakes: _m, ...data } = template;
-      const { question: _bq, fields: _bf, hints: _bh, working: _bw, explanation: _be, comment: _bc, mistakes: _bm, ...baseData } = b;
+      const { question: _q, fields: _f, hints: _h, working: _w, explanation: _e, comment: _c, mistakes: _m, lists: _l, ...data } = template;
+      const { question: _bq, fields: _bf, hints: _bh, working: _bw, explanation: _be, comment: _bc, mistakes: _bm, lists: _bl, ...baseData } = b;
       expect(data).toEqual(baseData);
+      // Lists built by the draw: the base's names, as many items, the same `when`; only their texts are words.
+      const listShape = (lists: DocTemplate['lists']) => lists?.map(([name, items]) => [name, items.map((i) => i.when ?? true)]);
+      expect(listShape(template.lists)).toEqual(listShape(b.lists));
       expect(template.question).not.toBe(b.question);
       expect(template.explanation).not.toBe(b.explanation);
       expect(template.hints.filter((h, k) => h === b.hints[k])).toEqual([]);
       expect(template.comment === undefined).toBe(b.comment === undefined);
       if (b.comment !== undefined) expect(template.comment).not.toBe(b.comment);
-      expect(template.fields.map((f) => ({ ...f, label: '', ...(f.kind === 'choice' ? { options: f.options.map((o) => o.value) } : {}) }))).toEqual(
-        b.fields.map((f) => ({ ...f, label: '', ...(f.kind === 'choice' ? { options: f.options.map((o) => o.value) } : {}) })),
-      );
+      const shape = (f: DocTemplate['fields'][number]) => ({
+        ...f,
+        label: '',
+        ...(f.kind === 'choice' ? { options: f.options.map((o) => o.value) } : {}),
+        ...(f.kind === 'choice' && f.optionsEach ? { optionsEach: { ...f.optionsEach, label: '' } } : {}),
+      });
+      expect(template.fields.map(shape)).toEqual(b.fields.map(shape));
       expect(template.hints.length).toBe(b.hints.length);
       expect(template.working?.length).toBe(b.working?.length);
       expect(template.mistakes?.map(({ feedback: _fb, ...m }) => m)).toEqual(b.mistakes?.map(({ feedback: _fb, ...m }) => m));
-      const known = new Set([...b.params.map(([n]) => n), 'round']);
+      // The params, the round, the lists, and what each sets.
+      const known = new Set([...b.params.map(([n]) => n), 'round', ...(b.lists ?? []).map(([n]) => n), 'item', 'index']);
       const given = new Set([...known, ...(b.given ?? []).map(([n]) => n)]);
-      for (const text of [template.question, template.explanation, ...template.hints, ...(template.working ?? []), ...(template.mistakes ?? []).map((m) => m.feedback)]) {
+      const listTexts = (template.lists ?? []).flatMap(([, items]) => items.map((i) => i.text));
+      for (const text of [template.question, template.explanation, ...template.hints, ...(template.working ?? []), ...(template.mistakes ?? []).map((m) => m.feedback), ...listTexts]) {
         for (const e of checkPlaceholders(text)) for (const n of namesIn(e)) expect(known, text).toContain(n);
       }
       for (const e of checkPlaceholders(template.comment ?? '')) for (const n of namesIn(e)) expect(given, template.comment).toContain(n);
@@ -125,7 +134,7 @@ describe('a translated template', () => {
 
   it('exists: every lesson whose task is a template (or kinds of them) asks in Spanish', () => {
     expect(templated.map((t) => t.id).sort()).toEqual(BASES.filter((d) => templatesOf(d).length > 0).map((d) => d.id).sort());
-    expect(templated.map((t) => t.id)).toEqual(expect.arrayContaining(['gimbal-lock', 'tweening', 'nlerp', 'quaternion-algebra', 'double-cover', 'lock-everywhere', 'axis-angle', 'euler-order', 'sphere', 'slerp-vs-euler']));
+    expect(templated.map((t) => t.id)).toEqual(expect.arrayContaining(['gimbal-lock', 'tweening', 'nlerp', 'quaternion-algebra', 'double-cover', 'lock-everywhere', 'axis-angle', 'euler-order', 'sphere', 'slerp-vs-euler', 'quaternion-rotation', 'composition', 'quaternion-matrix']));
   });
 
   it.each(templated.map((t) => [t.id] as const))('%s: every kind of question writes Spanish, not English', (id) => {
@@ -320,15 +329,17 @@ describe('a translation of kinds of question (task.kinds) fits the base kind by 
   const AXIS = FILES.find((f) => f.file === FILE)!.text;
   const at = (needle: string) => AXIS.split('\n').findIndex((l) => l.includes(needle)) + 1;
   const edited = (edit: (text: string) => string) => check(edit, FILE);
-  const kinds = baseOf('axis-angle').task.kinds!;
+  // axis-angle's kinds are templates (no variants).
+  const kinds = baseOf('axis-angle').task.kinds! as readonly DocTemplate[];
 
   it('reads the words of each kind, an alias (the base repeats a kind the same way) included', () => {
     const doc = translated({ ...spanish.find((t) => t.id === 'axis-angle')! });
-    expect(doc.task.kinds).toHaveLength(kinds.length);
-    expect(doc.task.kinds![1]!.question).toBe(doc.task.kinds![0]!.question);
-    expect(doc.task.kinds![0]!.question).toMatch(/^El cuerpo gira \{d1 > 0/);
-    expect(doc.task.kinds![2]!.working).toHaveLength(kinds[2]!.working!.length);
-    expect(doc.task.kinds![2]!.params).toBe(kinds[2]!.params);
+    const own = doc.task.kinds! as readonly DocTemplate[];
+    expect(own).toHaveLength(kinds.length);
+    expect(own[1]!.question).toBe(own[0]!.question);
+    expect(own[0]!.question).toMatch(/^El cuerpo gira \{d1 > 0/);
+    expect(own[2]!.working).toHaveLength(kinds[2]!.working!.length);
+    expect(own[2]!.params).toBe(kinds[2]!.params);
   });
 
   it('the words missing, or a kind more or less than the base has', () => {

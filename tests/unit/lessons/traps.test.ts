@@ -1,23 +1,21 @@
 // The trap questions' formulas, each checked against src/math on its own terms (products,
-// rotations, sampled paths), and the questions themselves: which line is false, and the
-// corrected value computed again here from the numbers.
+// rotations, sampled paths), and the questions themselves — the "find the error" rounds of
+// quaternion-rotation, composition and quaternion-matrix, templates in their documents with
+// lists built by the draw and variants — : which line is false, and the corrected value
+// computed again here from the numbers.
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import {
   angleBetween, conjugate, dot, fromAxisAngle, fromMatrix, multiply, quat, rotate, toMatrix, vec3, type Mat3, type Quat, type Vec3,
 } from '../../../src/math';
-import {
-  angleSumError, droppedCrossError, invarianceSignError, matrixSlipError, minusThetaError, sandwichSignError,
-} from '../../../src/lessons/traps/errors';
-import { byRound } from '../../../src/lessons/traps/rounds';
 import { LESSONS } from '../../../src/lessons/catalogue';
 import { judge } from '../../../src/lessons/judge';
-import { seededRandom } from '../../../src/lessons/random';
+import { questionRandom } from '../../../src/lessons/random';
 import { blocksToText } from '../../../src/lessons/text';
 import type { Challenge } from '../../../src/lessons/types';
 
 const DEG = Math.PI / 180;
-const SEEDS = Array.from({ length: 60 }, (_, i) => 17 + 104729 * i);
+const SEEDS = Array.from({ length: 180 }, (_, i) => 17 + 104729 * i);
 const near = (a: Vec3, b: Vec3, tol = 1e-9) => Math.hypot(a.x - b.x, a.y - b.y, a.z - b.z) <= tol;
 const AXIS = { x: vec3(1, 0, 0), y: vec3(0, 1, 0), z: vec3(0, 0, 1) } as const;
 const pure = (v: Vec3) => quat(0, v.x, v.y, v.z);
@@ -27,8 +25,25 @@ const angleArb = fc.double({ min: -Math.PI, max: Math.PI, noNaN: true });
 const vecArb = fc.tuple(fc.integer({ min: -3, max: 3 }), fc.integer({ min: -3, max: 3 }), fc.integer({ min: -3, max: 3 })).map(([x, y, z]) => vec3(x, y, z));
 const letterArb = fc.constantFrom('x', 'y', 'z' as const);
 
-function challenges(make: (r: ReturnType<typeof seededRandom>) => Challenge): Challenge[] {
-  return SEEDS.map((seed) => make(seededRandom(seed)));
+/** The find-the-error questions of a lesson's round, one variant of them (recognised by its words). */
+interface Variant {
+  readonly lesson: string;
+  readonly round: number;
+  readonly marker: string;
+}
+const SANDWICH_SIGN: Variant = { lesson: 'quaternion-rotation', round: 1, marker: 'lecture\'s sandwich q̄ v q send' };
+const MINUS_THETA: Variant = { lesson: 'quaternion-rotation', round: 1, marker: 'argues that a turn by θ about n' };
+const INVARIANCE: Variant = { lesson: 'quaternion-rotation', round: 1, marker: 'proves that a turn about v leaves v' };
+const ANGLE_SUM: Variant = { lesson: 'composition', round: 2, marker: 'one turn by the sum of their angles' };
+const DROPPED_CROSS: Variant = { lesson: 'composition', round: 2, marker: 'Slide 23 multiplies two unit quaternions' };
+const MATRIX_SLIP: Variant = { lesson: 'quaternion-matrix', round: 2, marker: 'Slide 26 reads a quaternion off' };
+const VARIANTS = [SANDWICH_SIGN, MINUS_THETA, INVARIANCE, ANGLE_SUM, DROPPED_CROSS, MATRIX_SLIP];
+
+function challenges(v: Variant): Challenge[] {
+  const lesson = LESSONS.find((l) => l.id === v.lesson)!;
+  const found = SEEDS.map((seed) => lesson.task.make(questionRandom(seed, lesson.id), v.round)).filter((c) => blocksToText(c.question).includes(v.marker));
+  expect(found.length, v.marker).toBeGreaterThanOrEqual(40);
+  return found;
 }
 
 describe('find the error', () => {
@@ -48,7 +63,7 @@ describe('find the error', () => {
       const minus = vec3(...(['x', 'y', 'z'] as const).map((k) => v[k] * Math.cos(a) + n[k] * nv * (1 - Math.cos(a)) - cross[k] * Math.sin(a)) as [number, number, number]);
       return near(lecture, minus, 1e-9);
     }));
-    for (const c of challenges(sandwichSignError)) {
+    for (const c of challenges(SANDWICH_SIGN)) {
       expect(lineText(c, falseLine(c))).toContain('\\bar q\\,v\\,q = v\\cos\\theta');
       const text = blocksToText(c.question);
       const [vx, vy, vz, theta] = nums(text) as [number, number, number, number];
@@ -65,7 +80,7 @@ describe('find the error', () => {
       const q = fromAxisAngle(n, a);
       return angleBetween(fromAxisAngle(n, -a), conjugate(q)) < 1e-9 && Math.abs(dot(fromAxisAngle(vec3(-n.x, -n.y, -n.z), -a), q) - 1) < 1e-12;
     }));
-    for (const c of challenges(minusThetaError)) {
+    for (const c of challenges(MINUS_THETA)) {
       expect(lineText(c, falseLine(c))).toContain('= [\\cos\\tfrac{\\theta}{2},\\ n\\sin\\tfrac{\\theta}{2}]$, so');
       const theta = nums(blocksToText(c.question))[1]!;
       expect(judge(c, { line: String(falseLine(c)), fix: -theta }).correct).toBe(true);
@@ -74,7 +89,7 @@ describe('find the error', () => {
   });
 
   it('slide 23\'s invariance proof: [s, −c v][0, v] has scalar part +c (v·v), and the sandwich gives v back', () => {
-    for (const c of challenges(invarianceSignError)) {
+    for (const c of challenges(INVARIANCE)) {
       const text = blocksToText(c.question);
       const [vx, vy, vz, theta] = nums(text.slice(text.indexOf('Here v ='))) as [number, number, number, number];
       const v = vec3(vx, vy, vz);
@@ -92,7 +107,7 @@ describe('find the error', () => {
       const same = multiply(fromAxisAngle(AXIS[l], a), fromAxisAngle(AXIS[l], b));
       return angleBetween(same, fromAxisAngle(AXIS[l], a + b)) < 1e-9;
     }));
-    for (const c of challenges(angleSumError)) {
+    for (const c of challenges(ANGLE_SUM)) {
       const text = blocksToText(c.question);
       const letters = [...text.matchAll(/n_[12] = ([xyz])\$/g)].map((m) => m[1] as 'x' | 'y' | 'z');
       const angles = [...text.matchAll(/\\theta_[12] = (-?\d+)°/g)].map((m) => Number(m[1]));
@@ -105,7 +120,7 @@ describe('find the error', () => {
   });
 
   it('the product rule keeps n₁ × n₂: the vector part is n₁ s₁c₂ + n₂ c₁s₂ + (n₁ × n₂) s₁s₂', () => {
-    for (const c of challenges(droppedCrossError)) {
+    for (const c of challenges(DROPPED_CROSS)) {
       const text = blocksToText(c.question);
       const letters = [...text.matchAll(/n_[12] = ([xyz])\$/g)].map((m) => m[1] as 'x' | 'y' | 'z');
       const angles = [...text.matchAll(/\\theta_[12] = (-?\d+)°/g)].map((m) => Number(m[1]));
@@ -122,7 +137,7 @@ describe('find the error', () => {
       const m = toMatrix(q);
       return Math.abs(m[7] - m[5] - 4 * q.w * q.x) < 1e-12;
     }));
-    for (const c of challenges(matrixSlipError)) {
+    for (const c of challenges(MATRIX_SLIP)) {
       const text = blocksToText(c.question);
       const m = nums(text.slice(text.indexOf('pmatrix}'), text.indexOf('\\end{pmatrix}'))) as unknown as Mat3;
       const w = Math.sqrt(1 + m[0] + m[4] + m[8]) / 2;
@@ -133,20 +148,50 @@ describe('find the error', () => {
     }
   });
 
-  it('puts the false line in more than one place, and never first', () => {
-    for (const make of [sandwichSignError, minusThetaError, invarianceSignError, angleSumError, droppedCrossError, matrixSlipError]) {
-      const places = new Set(challenges(make).map(falseLine));
-      expect(places.size, make.name).toBeGreaterThan(1);
+  it('puts the false line in more than one place, and never first; offers one option per line', () => {
+    for (const v of VARIANTS) {
+      const found = challenges(v);
+      const places = new Set(found.map(falseLine));
+      expect(places.size, v.marker).toBeGreaterThan(1);
       expect(places.has(1)).toBe(false);
+      for (const c of found) {
+        const list = c.question.find((b) => b.kind === 'list')!;
+        const lines = list.kind === 'list' ? list.items : [];
+        lines.forEach((line, i) => expect(line.startsWith(`Line ${i + 1}: `)).toBe(true));
+        const field = c.fields.find((f) => f.id === 'line')!;
+        expect(field.kind === 'choice' ? field.options : []).toEqual(lines.map((_, i) => ({ value: String(i + 1), label: `Line ${i + 1}` })));
+      }
+    }
+  });
+
+  it('names every other line as a mistake of its own: a true line before, a carried error, a true line after', () => {
+    for (const v of VARIANTS) {
+      for (const c of challenges(v)) {
+        const wrong = falseLine(c);
+        const count = c.fields.find((f) => f.id === 'line')!;
+        const n = count.kind === 'choice' ? count.options.length : 0;
+        for (let k = 1; k <= n; k++) {
+          const verdict = judge(c, { line: String(k), fix: c.solutions[0]!.fix! });
+          expect(verdict.correct).toBe(k === wrong);
+          if (k !== wrong) {
+            expect(verdict.misconception, `${v.marker}: line ${k}`).toMatch(k < wrong ? /^true-line-doubted$/ : /^(carried-error|later-line)$/);
+            expect(verdict.feedback).toContain(`Line ${k} `);
+          }
+        }
+      }
     }
   });
 });
 
-describe('byRound', () => {
-  it('asks kind k in round k, and the last kind after that', () => {
-    const kind = (name: string) => () => ({ question: [], fields: [], solutions: [], mistakes: [], explanation: name, hints: [] }) as Challenge;
-    const make = byRound(kind('a'), kind('b'));
-    expect([0, 1, 2, 5].map((r) => make(seededRandom(1), r, LESSONS[0]!.preset).explanation)).toEqual(['a', 'b', 'b', 'b']);
-    expect(() => byRound()).toThrow(RangeError);
+describe('a round with variants', () => {
+  it('asks each of its variants, drawn per question, and only in its round', () => {
+    for (const [lesson, round, variants] of [['quaternion-rotation', 1, [SANDWICH_SIGN, MINUS_THETA, INVARIANCE]], ['composition', 2, [ANGLE_SUM, DROPPED_CROSS]]] as const) {
+      const l = LESSONS.find((x) => x.id === lesson)!;
+      const texts = SEEDS.map((seed) => blocksToText(l.task.make(questionRandom(seed, lesson), round).question));
+      for (const v of variants) expect(texts.filter((t) => t.includes(v.marker)).length, v.marker).toBeGreaterThan(SEEDS.length / (2 * variants.length));
+      expect(texts.every((t) => variants.some((v) => t.includes(v.marker)))).toBe(true);
+      const earlier = SEEDS.slice(0, 20).map((seed) => blocksToText(l.task.make(questionRandom(seed, lesson), 0).question));
+      expect(earlier.some((t) => t.includes('Which line is the first that is wrong?'))).toBe(false);
+    }
   });
 });
