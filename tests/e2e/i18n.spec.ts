@@ -322,6 +322,40 @@ test.describe('kinds of question in Spanish', () => {
     expect((await app.state()).task!.done).toBe(true);
     await expect(task.locator('.task-status')).toHaveText('✓ Hecha');
   });
+
+  test('quaternion-matrix: a matrix, a half turn, then slide 26\'s false line among «Línea k» options built by the draw, answered in Spanish with a decimal comma', async ({ app, page }) => {
+    test.setTimeout(180_000);
+    await app.open();
+    await expect(page.locator('html')).toHaveAttribute('lang', 'es');
+    await openLesson(page, LESSONS.findIndex((l) => l.id === 'quaternion-matrix'));
+    const task = page.getByRole('region', { name: 'Su tarea' });
+    const feedback = task.locator('.task-feedback');
+    // The solvers' English labels and options in Spanish.
+    const words = (text: string) => ({ 'First wrong line': 'Primera línea errónea', 'Corrected x': 'x corregida' })[text] ?? text.replace(/^Line (\d+)$/, 'Línea $1');
+    for (let round = 0; round < 3; round++) {
+      const question = (await app.state()).task!.question;
+      expect(question).not.toMatch(/\b(the|and|what|should|Line|so)\b/);
+      // The solvers read the English question: the same numbers (TeX's decimal comma is {,}), put back into its words.
+      const english = question
+        .replace(/\{,\}/g, '.')
+        .replace(/;/g, ',')
+        .replace(/^La diapositiva 26 lee un cuaternión/, 'Slide 26 reads a quaternion off')
+        .replace(/Línea (\d+): /g, 'Line $1: ')
+        .replace('¿Cuál es la primera línea que está mal?', 'Which line is the first that is wrong?');
+      if (round === 2) expect(question).toMatch(/^La diapositiva 26 lee un cuaternión .* Línea 1: .* Línea 5: .* ¿Cuál es la primera línea que está mal\? ¿Y cuánto debería valer x\?$/);
+      for (const f of solve('quaternion-matrix', english)) {
+        if ('label' in f) await task.getByLabel(words(f.label), { exact: true }).fill(String(f.value).replace('.', ','));
+        else if ('select' in f) await task.getByLabel(words(f.select), { exact: true }).selectOption({ label: words(f.option) });
+        else await task.getByRole('group', { name: words(f.group) }).getByRole('radio', { name: words(f.option), exact: true }).check();
+      }
+      await task.getByRole('button', { name: 'Comprobar' }).click();
+      await expect(feedback).toHaveText(/^Correcto\. /);
+      if ((await app.state()).task!.done) break;
+      await task.getByRole('button', { name: /Siguiente pregunta|Otra pregunta/ }).click();
+    }
+    expect((await app.state()).task!.done).toBe(true);
+    await expect(task.locator('.task-status')).toHaveText('✓ Hecha');
+  });
 });
 
 test.describe('a template task in Spanish, answered through list boxes', () => {
