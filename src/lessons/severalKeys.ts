@@ -1,16 +1,15 @@
 // Lesson 14: several keyframes (lecture slide 33). Piecewise SLERP changes its angular velocity
 // abruptly at every interior key; SQUAD, a C¹ spline, passes through the same keys with a
 // continuous angular velocity, but its angular acceleration still jumps there (not C²).
-import { angularVelocity, multiply, type Method, type Quat, type Vec3 } from '../math';
+import { angularVelocity, type Method, type Vec3 } from '../math';
 import { el, setText, svg } from '../dom/el';
 import { orientationAt } from '../model/sampling';
 import { keyRange, type Scene } from '../model/scene';
 import type { AppState } from '../model/store';
 import { fmt } from '../text/format';
-import { AXIS_LETTERS, axisTurn, choiceField, deg, length, num, numberField, sub } from './format';
-import type { Random } from './random';
+import { deg, length, sub } from './format';
 import { smallPlot } from './figures/smallPlot';
-import { figure, math, p, type Challenge, type LessonParts, type LessonWidget } from './types';
+import { figure, type LessonParts, type LessonWidget } from './types';
 
 /** Half-width of the finite difference around a key, as a fraction of the shorter segment. */
 const PROBE_FRACTION = 1e-4;
@@ -56,64 +55,6 @@ export function accelerationAt(scene: Scene, method: Method, t: number, h: numbe
 }
 
 const interior = (scene: Scene) => scene.keyframes.map((_, i) => i).slice(1, -1);
-
-interface Segment {
-  readonly axis: 0 | 1 | 2;
-  readonly degrees: number;
-  readonly seconds: number;
-}
-
-function squadChallenge(random: Random): Challenge {
-  let segments: Segment[];
-  let speeds: number[];
-  do {
-    // The next segment turns about the same body axis a third of the time: then the key changes
-    // the speed only, otherwise the direction too.
-    const axes = [random.int(0, 2) as 0 | 1 | 2];
-    for (let k = 1; k < 3; k++) axes.push((random.next() < 1 / 3 ? axes[k - 1]! : (axes[k - 1]! + random.int(1, 2)) % 3) as 0 | 1 | 2);
-    segments = axes.map((axis) => ({ axis, degrees: random.int(3, 12) * 10, seconds: random.pick([0.5, 1, 1.5, 2]) }));
-    speeds = segments.map((s) => s.degrees / s.seconds);
-  } while (Math.abs(Math.abs(speeds[1]! - speeds[0]!) - Math.abs(speeds[2]! - speeds[1]!)) < 10 || speeds[0] === speeds[1] || speeds[1] === speeds[2]);
-  const jumps = [speeds[1]! - speeds[0]!, speeds[2]! - speeds[1]!];
-  const bigger = Math.abs(jumps[0]!) > Math.abs(jumps[1]!) ? 0 : 1;
-  const key = String(bigger + 2);
-  const change = jumps[bigger]!;
-  const turns = segments[bigger]!.axis !== segments[bigger + 1]!.axis ? 'changes' : 'stays';
-  const describe = (s: Segment, i: number) => `${i === 0 ? '' : 'then '}${s.degrees}° about ${i === 0 ? '' : 'the body\'s '}${AXIS_LETTERS[s.axis]} in ${num(s.seconds, 1)} s`;
-  let q: Quat = { w: 1, x: 0, y: 0, z: 0 };
-  let time = 0;
-  const keyframes = [{ time: 0, euler: [0, 0, 0] as [number, number, number] }] as { time: number; euler?: [number, number, number]; q?: { w: number; x: number; y: number; z: number } }[];
-  for (const s of segments) {
-    q = multiply(q, axisTurn(s.axis, s.degrees));
-    time += s.seconds;
-    keyframes.push({ time, q: { w: q.w, x: q.x, y: q.y, z: q.z } });
-  }
-  return {
-    question: [
-      p(`From rest: ${segments.map(describe).join(', ')}. At which key does piecewise SLERP's angular speed change more, and by how much (after − before)? Does the axis it turns about change there too?`),
-    ],
-    fields: [
-      choiceField('key', 'Bigger change at', [['2', 'key 2'], ['3', 'key 3']]),
-      numberField('change', 'Change in speed', 0.5, '°/s'),
-      choiceField('axis', 'The axis of turning at that key', [['changes', 'changes'], ['stays', 'stays the same']]),
-    ],
-    solutions: [{ key, change, axis: turns }],
-    mistakes: [
-      { answer: { key, change: -change, axis: turns }, feedback: 'The size is right, the sign is not: the change is the speed after the key minus the speed before.' },
-    ],
-    comment: (answer) =>
-      answer.axis !== turns
-        ? 'About the axis: a turn about the body\'s own axis that the last segment also turned about continues about the same line in space; a new body axis is a new direction.'
-        : '',
-    explanation: 'Each SLERP segment turns at its own constant speed, angle over duration, about its own axis, so at a key the speed can step, the direction can change, or both. SQUAD is a C¹ spline: its angular velocity (speed and direction) is continuous at the keys, its angular acceleration is not. The keys are now in the scene, with the playhead on that key: the plots show the step, and the widget the acceleration jump.',
-    hints: [
-      'Piecewise SLERP turns each segment at a constant speed: the segment\'s angle divided by its duration.',
-      'Work out the three speeds, then the two changes at keys 2 and 3. For the axis, compare the axes of the two segments that meet at the key.',
-      'Speed is angle over time, per segment: a segment twice as long at the same angle is half as fast. The change at a key is the speed after it minus the speed before it, so it can be negative.',
-    ],
-    reveal: { keyframes, compare: ['slerp', 'squad'], slerpPath: 'shortest', time: keyframes[bigger + 1]!.time },
-  };
-}
 
 const W = 300;
 const H = 144;
@@ -252,7 +193,7 @@ function speedPlot(): LessonWidget {
   };
 }
 
-/** What documents/several-keys.md places by name: its figures (with what each holds back) and its question maker. */
+/** What documents/several-keys.md places by name: its figures, with what each holds back (its task is a template in the document). */
 export const severalKeysParts: LessonParts = {
   figures: {
     'key-acceleration': figure(accelerationWidget, ['interpolation']),
@@ -260,5 +201,4 @@ export const severalKeysParts: LessonParts = {
     // The old name of the same figure (the jump table became this plot, the table its numbers), for documents that name it.
     'key-jump-table': figure(speedPlot, ['interpolation']),
   },
-  generators: { 'several-keys': squadChallenge },
 };

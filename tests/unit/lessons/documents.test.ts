@@ -23,6 +23,7 @@ import type { Challenge, Lesson } from '../../../src/lessons/types';
 import { defaultScene } from '../../../src/model/scene';
 import { applySceneInput } from '../../../src/model/sceneInput';
 import { fmt } from '../../../src/text/format';
+import { speedsAround, velocityJump } from '../../../src/lessons/severalKeys';
 
 const ROOT = resolve(__dirname, '../../..');
 const files = (folder: string) =>
@@ -609,6 +610,61 @@ describe('converted lesson tasks over 200 seeds, solutions verified independentl
       });
       expect(new Set(Object.values(s)).size).toBe(3);
     }
+  });
+
+  it('several-keys: the speeds the reveal\'s scene plays (src/model sampling) step at the key the solution names, by its change; the axis as the angular velocity turns', () => {
+    const misconceptions = new Set<string>();
+    for (const c of challenges(lessonOf('several-keys'))) {
+      const text = blocksToText(c.question);
+      const segments = [...text.matchAll(/(\d+)° about (?:the body's )?([xyz]) in ([\d.]+) s/g)].map(([, a, axis, s]) => ({ degrees: Number(a), axis: axis!, seconds: Number(s) }));
+      expect(segments).toHaveLength(3);
+      expect(text).toMatch(/^From rest: \d+° about [xyz] in [\d.]+ s, then \d+° about the body's [xyz] in [\d.]+ s, then \d+° about the body's [xyz]/);
+      // The reveal's keys: one per segment end, each the last turned on about the body's axis.
+      const keys = c.reveal!.keyframes!;
+      expect(keys).toHaveLength(4);
+      expect(keys[0]).toEqual({ time: 0, euler: [0, 0, 0] });
+      let q = quat(1, 0, 0, 0);
+      let time = 0;
+      segments.forEach(({ degrees, axis, seconds }, i) => {
+        expect(degrees % 10).toBe(0);
+        expect([0.5, 1, 1.5, 2]).toContain(seconds);
+        q = multiply(q, fromAxisAngle(AXIS3[axis as 'x' | 'y' | 'z'], degrees * DEG));
+        time += seconds;
+        expect(keys[i + 1]!.time).toBeCloseTo(time, 12);
+        expect(angleBetween(qOf(keys[i + 1]!), q)).toBeLessThan(1e-9);
+      });
+      // The lab's own SLERP, sampled around keys 2 and 3 (index 1 and 2) of the scene the reveal sets.
+      const scene = applySceneInput(c.reveal!, defaultScene(), 0).scene;
+      expect(c.reveal!.compare).toEqual(['slerp', 'squad']);
+      const steps = [1, 2].map((i) => {
+        const { before, after } = speedsAround(scene, 'slerp', i);
+        return { change: after - before, jump: velocityJump(scene, 'slerp', i) };
+      });
+      const at = Math.abs(steps[0]!.change) > Math.abs(steps[1]!.change) ? 0 : 1;
+      expect(Math.abs(Math.abs(steps[0]!.change) - Math.abs(steps[1]!.change))).toBeGreaterThan(9.99);
+      const s = c.solutions[0]!;
+      expect(c.solutions).toHaveLength(1);
+      expect(s.key).toBe(String(at + 2));
+      expect(s.change as number).toBeCloseTo(steps[at]!.change, 3);
+      // Same axis: the angular velocity only changes its length, |Δω| = |Δ speed|; a new axis turns it.
+      const turned = steps[at]!.jump - Math.abs(steps[at]!.change) > 1e-3;
+      expect(s.axis).toBe(turned ? 'changes' : 'stays');
+      expect(segments[at]!.axis !== segments[at + 1]!.axis).toBe(turned);
+      expect(c.reveal!.time).toBeCloseTo(scene.keyframes[at + 1]!.time, 12);
+      expect(judge(c, s).correct).toBe(true);
+      for (const m of c.mistakes) {
+        const verdict = judge(c, { ...s, ...m.answer });
+        expect(verdict.correct).toBe(false);
+        expect(verdict.misconception).toBe(m.misconception);
+        misconceptions.add(m.misconception!);
+      }
+      // The sign slip is always a typical mistake; a wrong axis is commented on after every wrong answer.
+      expect(judge(c, { ...s, change: -(s.change as number) }).misconception).toBe('before-minus-after');
+      const otherAxis = s.axis === 'changes' ? 'stays' : 'changes';
+      expect(judge(c, { ...s, change: (s.change as number) + 7, axis: otherAxis }).feedback).toContain('About the axis: a turn about the body\'s own axis');
+      expect(judge(c, { ...s, change: (s.change as number) + 7 }).feedback).not.toContain('About the axis');
+    }
+    expect([...misconceptions].sort()).toEqual(['before-minus-after', 'signed-comparison']);
   });
 });
 
