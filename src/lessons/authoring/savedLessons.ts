@@ -41,7 +41,8 @@ export function readTaskChoice(value: unknown): TaskChoice | undefined {
   if (template.variant && !template.variant.choices.some((c) => c.value === value.variant)) return undefined;
   const ranges: Record<string, readonly [number, number]> = {};
   for (const spec of template.ranges) {
-    const range = (value.ranges as Record<string, unknown>)[spec.id];
+    // A range the kind gained after the lesson was kept (q v q̄'s vector) is the document's own, as the lesson was built with.
+    const range = (value.ranges as Record<string, unknown>)[spec.id] ?? [spec.min, spec.max];
     if (!Array.isArray(range) || range.length !== 2 || typeof range[0] !== 'number' || typeof range[1] !== 'number') return undefined;
     if (rangeProblem(spec, [range[0], range[1]]) !== null) return undefined;
     ranges[spec.id] = [range[0], range[1]];

@@ -123,6 +123,7 @@ const KINDS: Readonly<Record<TemplateId, KindSpec>> = {
     ranges: [
       { id: 'component', label: 'Components of a and b (whole numbers)', unit: '', lowest: -9, highest: 9, params: ['aw', 'ax', 'ay', 'az', 'bw', 'bx', 'by', 'bz'], asks: ['product'] },
       { id: 'angle', label: 'Turn angle (q v q̄, matrix)', unit: '°', lowest: -180, highest: 180, params: ['angle'], asks: ['sandwich', 'matrix'] },
+      { id: 'vector', label: 'Components of v, the vector q v q̄ turns (whole numbers)', unit: '', lowest: -9, highest: 9, params: ['v1', 'v2', 'v3'], asks: ['sandwich'] },
     ],
     variant: {
       label: 'Question',
@@ -174,6 +175,16 @@ export function templateById(id: string): TaskTemplate | undefined {
 /** Whether a range matters for the question picked (every range does for ANY_VARIANT). */
 export function rangeUsed(spec: RangeSpec, variant: string): boolean {
   return !spec.asks || variant === ANY_VARIANT || spec.asks.includes(variant);
+}
+
+/**
+ * The questions that draw from a range, by their labels, when only some of the kind's questions
+ * do (e.g. only "A vector turned: q v q̄" draws v): with "Any of them" the editor shows every
+ * range that any question uses, each saying which. Empty when every question uses it.
+ */
+export function rangeQuestions(template: TaskTemplate, spec: RangeSpec): string[] {
+  if (!spec.asks || !template.variant) return [];
+  return template.variant.choices.filter((c) => spec.asks!.includes(c.value)).map((c) => c.label);
 }
 
 const show = (x: number) => literal(x).replace('-', '−');

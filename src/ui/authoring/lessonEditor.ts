@@ -9,7 +9,9 @@ import { fitFormulas, forgetFormulas, renderBlocks } from '../../lessons/text';
 import { draftFromDocument, draftText, errorText, partOf, presetOf, VIEW_NAMES, type DraftPart, type LessonDraft } from '../../lessons/authoring/draft';
 import { figureChoices, parseDocument, type ParsedLesson } from '../../lessons/authoring/documents';
 import { slugOf } from '../../lessons/authoring/savedLessons';
-import { defaultChoice, MAX_ROUNDS, MIN_ROUNDS, rangeProblem, rangeUsed, TASK_TEMPLATES, templateById, type TaskChoice, type TemplateId } from '../../lessons/authoring/taskTemplates';
+import {
+  ANY_VARIANT, defaultChoice, MAX_ROUNDS, MIN_ROUNDS, rangeProblem, rangeQuestions, rangeUsed, TASK_TEMPLATES, templateById, type TaskChoice, type TemplateId,
+} from '../../lessons/authoring/taskTemplates';
 import { TEMPLATE_FILES } from '../../lessons/templateLibrary';
 import type { ViewId } from '../../lessons/types';
 import type { Commands } from '../../model/commands';
@@ -100,7 +102,7 @@ export class LessonEditor {
   private readonly taskError = el('p', 'editor-error');
   private readonly status = el('p', 'editor-status');
   private readonly linkOut = labelled('Link to this lesson', input('text'), 'Links hold up to 8 000 characters; a longer lesson goes as a file.');
-  private rangeInputs: { id: string; group: HTMLElement; min: HTMLInputElement; max: HTMLInputElement; error: HTMLElement }[] = [];
+  private rangeInputs: { id: string; group: HTMLElement; uses: HTMLElement | null; min: HTMLInputElement; max: HTMLInputElement; error: HTMLElement }[] = [];
 
   constructor(private readonly store: Store, private readonly commands: Commands, private readonly actions: EditorActions) {
     this.element.setAttribute('aria-labelledby', (this.heading.id = fieldId('heading')));
@@ -350,9 +352,16 @@ export class LessonEditor {
         field.control.addEventListener('input', () => this.readTask());
         field.control.setAttribute('aria-describedby', `${field.error.id} ${error.id}`);
       }
+      // A range only some questions draw from says which, while "Any of them" shows it beside the others.
+      const questions = rangeQuestions(template, spec);
+      const uses = questions.length > 0 ? el('p', 'editor-hint editor-range-uses', `Drawn for: ${questions.join('; ')}.`) : null;
+      if (uses) {
+        uses.id = fieldId('range-uses');
+        group.append(uses);
+      }
       group.append(min.row, max.row, error);
       groups.push(group);
-      return { id: spec.id, group, min: min.control, max: max.control, error };
+      return { id: spec.id, group, uses, min: min.control, max: max.control, error };
     });
     this.rangeBox.replaceChildren(...groups);
     this.showUsedRanges(choice.variant);
@@ -361,9 +370,15 @@ export class LessonEditor {
   /** Hides the ranges the picked question does not draw from (the product's components for q v q̄). */
   private showUsedRanges(variant: string): void {
     const template = this.draft.choice ? templateById(this.draft.choice.template) : undefined;
-    for (const { id, group } of this.rangeInputs) {
+    for (const { id, group, uses } of this.rangeInputs) {
       const spec = template?.ranges.find((r) => r.id === id);
       group.hidden = spec !== undefined && !rangeUsed(spec, variant);
+      // With one question picked, the ranges on show are all its own: which question draws them goes without saying.
+      if (uses) {
+        uses.hidden = variant !== ANY_VARIANT;
+        if (uses.hidden) group.removeAttribute('aria-describedby');
+        else group.setAttribute('aria-describedby', uses.id);
+      }
     }
   }
 

@@ -65,6 +65,13 @@ describe('the kept lessons', () => {
     expect(readTaskChoice({ ...defaultChoice('euler-at-time'), rounds: 99 })).toBeUndefined();
     expect(readTaskChoice({ ...defaultChoice('euler-at-time'), ranges: { angle: [-999, 0], time: [1, 2] } })).toBeUndefined();
     expect(readTaskChoice({ ...defaultChoice('euler-at-time'), template: 'nope' })).toBeUndefined();
+    expect(readTaskChoice({ ...defaultChoice('euler-at-time'), ranges: { angle: 'wide', time: [1, 2] } })).toBeUndefined();
+  });
+
+  it('read a choice kept before its kind had a range as the document\'s own range (q v q̄\'s vector), still a template to edit', () => {
+    const kept = { template: 'quaternion-product', ranges: { component: [-3, 3], angle: [30, 150] }, variant: 'sandwich', rounds: 2 };
+    expect(readTaskChoice(kept)).toEqual({ ...kept, ranges: { ...kept.ranges, vector: [-2, 2] } });
+    expect(defaultChoice('quaternion-product').ranges.vector).toEqual([-2, 2]);
   });
 
   it('never throw on any stored text (fuzz)', () => {

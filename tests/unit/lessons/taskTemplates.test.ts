@@ -10,7 +10,7 @@ import {
 } from '../../../src/math';
 import { parseDocument } from '../../../src/lessons/authoring/documents';
 import { draftText, presetOf, type LessonDraft } from '../../../src/lessons/authoring/draft';
-import { ANY_VARIANT, buildTask, defaultChoice, drawExpression, drawRange, rangeProblem, rangeUsed, TASK_TEMPLATES, TEMPLATE_IDS, type TaskChoice } from '../../../src/lessons/authoring/taskTemplates';
+import { ANY_VARIANT, buildTask, defaultChoice, drawExpression, drawRange, rangeProblem, rangeQuestions, rangeUsed, TASK_TEMPLATES, TEMPLATE_IDS, type TaskChoice } from '../../../src/lessons/authoring/taskTemplates';
 import { parseLessonDocument } from '../../../src/lessons/doc/parse';
 import { TEMPLATE_FILES } from '../../../src/lessons/templateLibrary';
 import { questionRandom } from '../../../src/lessons/random';
@@ -152,6 +152,47 @@ describe('the task templates', () => {
     const [component, angle] = TASK_TEMPLATES.find((t) => t.id === 'quaternion-product')!.ranges;
     expect([ANY_VARIANT, 'product', 'sandwich', 'matrix'].map((v) => rangeUsed(component!, v))).toEqual([true, true, false, false]);
     expect([ANY_VARIANT, 'product', 'sandwich', 'matrix'].map((v) => rangeUsed(angle!, v))).toEqual([true, false, true, true]);
+  });
+
+  it('with "Any of them", every range any question draws from is the teacher\'s, each saying which questions draw it', () => {
+    // Fresh numbers a kind draws that are not a range: which entry of the matrix is asked (a position, not a size).
+    const NOT_RANGES: Record<string, readonly string[]> = { 'quaternion-product': ['row', 'col'] };
+    for (const template of TASK_TEMPLATES) {
+      const parsed = parseLessonDocument(template.file.text, `${template.id}.md`);
+      if (!parsed.ok) throw new Error(JSON.stringify(parsed.errors));
+      const ranged = new Set(template.ranges.flatMap((r) => r.params));
+      const drawsNumbers = parsed.document.task.template!.params.filter(([, e]) => /\b(int|uniform)\(/.test(e)).map(([name]) => name);
+      expect(drawsNumbers.filter((name) => !ranged.has(name)), template.id).toEqual(NOT_RANGES[template.id] ?? []);
+      // Shown for "any": all of them.
+      expect(template.ranges.filter((r) => !rangeUsed(r, ANY_VARIANT)), template.id).toEqual([]);
+    }
+    const product = TASK_TEMPLATES.find((t) => t.id === 'quaternion-product')!;
+    const vector = product.ranges.find((r) => r.id === 'vector')!;
+    expect(vector.params).toEqual(['v1', 'v2', 'v3']);
+    expect([ANY_VARIANT, 'product', 'sandwich', 'matrix'].map((v) => rangeUsed(vector, v))).toEqual([true, false, true, false]);
+    expect(product.ranges.map((r) => rangeQuestions(product, r))).toEqual([
+      ['The product a b'], ['A vector turned: q v q̄', 'An entry of the matrix'], ['A vector turned: q v q̄'],
+    ]);
+    // A range every question uses needs no such note.
+    const slerp = TASK_TEMPLATES.find((t) => t.id === 'slerp-weights')!;
+    expect(slerp.ranges.map((r) => rangeQuestions(slerp, r))).toEqual([[], []]);
+  });
+
+  it('"Any of them" draws each question from the teacher\'s ranges: the product\'s components, the turn and q v q̄\'s vector', () => {
+    const choice: TaskChoice = { ...defaultChoice('quaternion-product'), ranges: { component: [1, 3], angle: [60, 90], vector: [3, 5] } };
+    expect(choice.variant).toBe(ANY_VARIANT);
+    const asked = new Set<string>();
+    for (const { challenge, text } of questions(choice)) {
+      const ids = challenge.fields.map((f) => f.id).join(' ');
+      asked.add(ids);
+      const product = /Let a = \(([^)]*)\) and b = \(([^)]*)\)/.exec(text);
+      const turn = new RegExp(`turns by ${NUM}°`).exec(text);
+      const v = new RegExp(`take v = \\(${NUM}, ${NUM}, ${NUM}\\)`).exec(text);
+      if (ids === 'w x y z') for (const c of [...product![1]!.split(', '), ...product![2]!.split(', ')].map(num)) expect([1, 2, 3]).toContain(c);
+      else expect([60, 90]).toContain(num(turn![1]!));
+      if (ids === 'vx vy vz') for (const c of v!.slice(1).map(num)) expect([3, 4, 5]).toContain(c);
+    }
+    expect([...asked].sort()).toEqual(['entry', 'vx vy vz', 'w x y z']);
   });
 
   it('are the example documents: the document\'s own choice builds the document\'s task, and a choice changes only its draws and its pick', () => {
