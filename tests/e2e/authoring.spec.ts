@@ -397,6 +397,65 @@ test.describe('authoring', () => {
     await context.close();
   });
 
+  test('"Any of them": every range any question draws from is shown, says which questions draw it, and is what the student\'s numbers come from', async ({ browser }) => {
+    const { page, errors, context } = await openApp(browser);
+    await writeLesson(page, 'Algebra by hand', 1);
+    const form = editor(page);
+    await form.getByLabel('Task template').selectOption({ label: 'A product, q v q̄ or a matrix entry' });
+    const question = form.getByLabel('Question', { exact: true });
+    await expect(question).toHaveValue('any');
+    const components = form.getByRole('group', { name: /^Components of a and b/ });
+    const angle = form.getByRole('group', { name: /^Turn angle/ });
+    const vector = form.getByRole('group', { name: /^Components of v, the vector q v q̄ turns/ });
+    // Any of them: the three ranges, each one only some questions use saying which.
+    for (const range of [components, angle, vector]) await expect(range).toBeVisible();
+    await expect(components).toHaveAccessibleDescription('Drawn for: The product a b.');
+    await expect(angle).toHaveAccessibleDescription('Drawn for: A vector turned: q v q̄; An entry of the matrix.');
+    await expect(vector).toHaveAccessibleDescription('Drawn for: A vector turned: q v q̄.');
+    const set = async (range: typeof vector, lo: number, hi: number) => {
+      await range.getByLabel('Lowest').fill(String(lo));
+      await range.getByLabel('Highest').fill(String(hi));
+    };
+    await set(components, 1, 3);
+    await set(angle, 60, 90);
+    await set(vector, 3, 5);
+    await expect(form.getByRole('status')).toHaveText(/No errors/);
+    await page.screenshot({ path: test.info().outputPath('any-of-them-ranges-1280.png') });
+    // One question picked: only its ranges, with nothing to say about which; the others keep what was typed.
+    await question.selectOption({ label: 'A vector turned: q v q̄' });
+    await expect(components).toBeHidden();
+    await expect(vector).toBeVisible();
+    await expect(vector.locator('.editor-range-uses')).toBeHidden();
+    await question.selectOption({ label: 'Any of them: a different one each question' });
+    for (const range of [components, angle, vector]) await expect(range).toBeVisible();
+    await expect(vector.getByLabel('Lowest')).toHaveValue('3');
+    await expect(components.getByLabel('Highest')).toHaveValue('3');
+
+    // As a student: each kind of question draws its numbers from the teacher's ranges.
+    await form.getByRole('button', { name: 'Try as a student' }).click();
+    await expect(taskRegion(page)).toBeVisible();
+    const seen = new Set<string>();
+    const inRange = (text: string, lo: number, hi: number) => text.replace(/−/g, '-').split(', ').map(Number).every((x) => Number.isInteger(x) && x >= lo && x <= hi);
+    for (let seed = 1; seed <= 40 && seen.size < 3; seed++) {
+      await page.evaluate((s) => window.gimbalLab.setScene({ seed: s }), seed);
+      const text = (await page.evaluate(() => window.gimbalLab.getState().task))!.question;
+      const product = /Let a = \(([^)]*)\) and b = \(([^)]*)\)/.exec(text);
+      const turn = /q turns by (\d+)° about the [xyz] axis\./.exec(text);
+      const v = /take v = \(([^)]*)\)/.exec(text);
+      if (product) {
+        seen.add('product');
+        expect(inRange(product[1]!, 1, 3) && inRange(product[2]!, 1, 3), text).toBe(true);
+      } else {
+        expect(['60', '90'], text).toContain(turn![1]);
+        seen.add(v ? 'sandwich' : 'matrix');
+        if (v) expect(inRange(v[1]!, 3, 5), text).toBe(true);
+      }
+    }
+    expect([...seen].sort()).toEqual(['matrix', 'product', 'sandwich']);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
   test('the preview shows the text as soon as it reads, while other parts still need work', async ({ browser }) => {
     const { page, errors, context } = await openApp(browser);
     await page.getByRole('tab', { name: 'Lesson' }).click();

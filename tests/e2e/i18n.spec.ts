@@ -352,6 +352,50 @@ test.describe('a template task in Spanish, answered through list boxes', () => {
   });
 });
 
+test.describe('a rate in Spanish', () => {
+  test.use({ locale: 'es-ES' });
+
+  test('several-keys: the segments said in Spanish with decimal commas and ";", its sign slip answered in Spanish, then completed with a decimal comma', async ({ app, page }) => {
+    test.setTimeout(180_000);
+    await app.open();
+    await openLesson(page, LESSONS.findIndex((l) => l.id === 'several-keys'));
+    const task = page.getByRole('region', { name: 'Su tarea' });
+    const feedback = task.locator('.task-feedback');
+    const check = task.getByRole('button', { name: 'Comprobar' });
+    /** The open question, read in Spanish, and its answer worked out by lessonSolvers.ts from the same numbers in its English words. */
+    const answer = async () => {
+      const question = (await app.state()).task!.question;
+      const seg = '(\\d+)° alrededor del eje ([xyz])';
+      const [, d1, x1, s1, d2, x2, s2, d3, x3, s3] = match(question, new RegExp(`^Desde el reposo: ${seg} en ([\\d,]+) s; luego ${seg} del cuerpo en ([\\d,]+) s; luego ${seg} del cuerpo en ([\\d,]+) s\\. ¿En qué clave cambia más`));
+      const s = (x: string) => x.replace(',', '.');
+      const english = `From rest: ${d1}° about ${x1} in ${s(s1!)} s, then ${d2}° about the body's ${x2} in ${s(s2!)} s, then ${d3}° about the body's ${x3} in ${s(s3!)} s.`;
+      const [key, change, axis] = solve('several-keys', english) as [Fill & { option: string }, Fill & { value: number }, Fill & { option: string }];
+      return { key: key.option.replace('key', 'la clave'), change: change.value, axis: axis.option === 'changes' ? 'cambia' : 'sigue siendo el mismo' };
+    };
+    const fill = async (a: { key: string; change: number; axis: string }) => {
+      await fillAnswer(page, [{ group: 'Cambio mayor en', option: a.key }, { group: 'El eje de giro en esa clave', option: a.axis }], task);
+      // The number with a decimal comma, as a Spanish student writes it.
+      await task.getByLabel('Cambio de velocidad', { exact: true }).fill(String(a.change).replace('.', ','));
+      await check.click();
+    };
+
+    // The typical mistake first: before − after, the sign the other way.
+    const first = await answer();
+    await fill({ ...first, change: -first.change });
+    await expect(feedback).toContainText('El tamaño es correcto, el signo no');
+    await expect(feedback).not.toContainText(/\b(the|speed|key)\b/);
+
+    for (let round = 0; round < 10; round++) {
+      await fill(await answer());
+      await expect(feedback).toHaveText(/^Correcto\. Cada tramo de SLERP gira a su propia velocidad constante/);
+      if ((await app.state()).task!.done) break;
+      await task.getByRole('button', { name: /Siguiente pregunta|Otra pregunta/ }).click();
+    }
+    expect((await app.state()).task!.done).toBe(true);
+    await expect(task.locator('.task-status')).toHaveText('✓ Hecha');
+  });
+});
+
 test.describe('Spanish beyond the chrome: views in words, errors and the concept check', () => {
   test.use({ locale: 'es-ES' });
 
