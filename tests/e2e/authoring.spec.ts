@@ -421,6 +421,7 @@ test.describe('authoring', () => {
     await set(vector, 3, 5);
     await expect(form.getByRole('status')).toHaveText(/No errors/);
     await page.screenshot({ path: test.info().outputPath('any-of-them-ranges-1280.png') });
+    expect(await runAxe(page, ['#side'])).toEqual([]);
     // One question picked: only its ranges, with nothing to say about which; the others keep what was typed.
     await question.selectOption({ label: 'A vector turned: q v q̄' });
     await expect(components).toBeHidden();
