@@ -175,6 +175,23 @@ describe('a translated template', () => {
   });
 });
 
+describe('several-keys in Spanish', () => {
+  it('says its segments with decimal commas and ";", and comments on a wrong axis in Spanish', () => {
+    setLocale('es');
+    const lesson = buildLibrary(FILES, 'es').lessons.find((l) => l.id === 'several-keys')!;
+    for (let seed = 1; seed <= 40; seed++) {
+      const c = lesson.task.make(questionRandom(seed, lesson.id), 0);
+      expect(blocksToText(c.question)).toMatch(/^Desde el reposo: \d+° alrededor del eje [xyz] en [\d,]+ s; luego \d+° alrededor del eje [xyz] del cuerpo en [\d,]+ s; luego /);
+      expect(blocksToText(c.question)).not.toMatch(/\d\.\d/);
+      const s = c.solutions[0]!;
+      const wrongAxis = judge(c, { ...s, change: (s.change as number) + 7, axis: s.axis === 'changes' ? 'stays' : 'changes' });
+      expect(wrongAxis.feedback).toContain('Sobre el eje: un giro alrededor de un eje propio del cuerpo');
+      expect(wrongAxis.feedback).not.toMatch(/\b(the|about|axis|body)\b/);
+      expect(judge(c, { ...s, change: (s.change as number) + 7 }).feedback).not.toContain('Sobre el eje');
+    }
+  });
+});
+
 describe('placeholders in Spanish', () => {
   it('write numbers with a decimal comma, trailing zeros dropped, and lists of them with semicolons', async () => {
     const { fillPlaceholders, quatValue, vecValue } = await import('../../../src/lessons/doc/expr');
