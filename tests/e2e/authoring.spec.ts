@@ -427,7 +427,7 @@ test.describe('authoring', () => {
     await expect(components).toBeHidden();
     await expect(vector).toBeVisible();
     await expect(vector.locator('.editor-range-uses')).toBeHidden();
-    await question.selectOption({ label: 'Any of them: a different one each question' });
+    await question.selectOption({ label: 'Any of them, at random each time' });
     for (const range of [components, angle, vector]) await expect(range).toBeVisible();
     await expect(vector.getByLabel('Lowest')).toHaveValue('3');
     await expect(components.getByLabel('Highest')).toHaveValue('3');

@@ -103,7 +103,7 @@ interface KindSpec {
   readonly variant?: Omit<VariantSpec, 'choices'> & { readonly choices: VariantSpec['choices'] };
 }
 
-const ANY = { value: ANY_VARIANT, label: 'Any of them: a different one each question' };
+const ANY = { value: ANY_VARIANT, label: 'Any of them, at random each time' };
 
 /** What the editor lets a teacher change in each kind's document. */
 const KINDS: Readonly<Record<TemplateId, KindSpec>> = {
