@@ -68,8 +68,15 @@ export function mountUrlSync(store: Store, commands: Commands, { onNotice, opens
     onNotice(t('link.notOpened', { error: result.error, atStart: atStart ? 'yes' : 'no' }));
   };
 
-  /** The address holds a scene link this tab did not write (and no bad link is being held). */
-  const pasted = () => writtenAs !== '' && location.hash !== writtenAs && !holding && namesScene(location.hash);
+  /** The address of the last hashchange this tab handled (a lesson link is handled elsewhere, and then written over). */
+  let handled = '';
+  /**
+   * The address holds a link this tab did not write and whose hashchange has not come yet (and no
+   * bad link is being held): a scene link, or a lesson link, which the write must not put the old
+   * scene over before the lessons see it.
+   */
+  const pasted = () =>
+    writtenAs !== '' && location.hash !== writtenAs && location.hash !== handled && !holding && (namesScene(location.hash) || opensElsewhere?.(location.hash) === true);
 
   open(location.hash, true);
   write();
@@ -100,6 +107,7 @@ export function mountUrlSync(store: Store, commands: Commands, { onNotice, opens
   });
 
   window.addEventListener('hashchange', () => {
+    handled = location.hash;
     // Our own writes use replaceState (no event); this is a link pasted or typed in this tab.
     if (location.hash === hashOf(store.get())) return;
     // A lesson link stays in the address bar until the lesson it opens changes the scene.

@@ -1,0 +1,63 @@
+// @vitest-environment happy-dom
+// The address follows the scene, written a moment after each change; a link pasted into the tab
+// in that moment is not written over before its hashchange opens it: a scene link (urlSync opens
+// it) and a lesson link (the lessons open it, then the address follows the scene again).
+import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
+import { mountUrlSync, HASH_UPDATE_MS } from '../../../src/app/urlSync';
+import { lessonLinkKind } from '../../../src/lessons/lessonLink';
+import { createCommands } from '../../../src/model/commands';
+import { Store } from '../../../src/model/store';
+
+const LESSON_LINK = '#lesson=1.0badc0de.AAAAAAAA';
+
+function mount() {
+  const store = new Store();
+  const commands = createCommands(store);
+  const notices: string[] = [];
+  mountUrlSync(store, commands, { onNotice: (m) => notices.push(m), opensElsewhere: (hash) => lessonLinkKind(hash) !== null });
+  return { store, commands, notices };
+}
+
+/** What a paste into the address bar does first: the address changes, its hashchange comes later. */
+const paste = (hash: string) => history.replaceState(history.state, '', hash);
+const hashchange = () => window.dispatchEvent(new HashChangeEvent('hashchange'));
+
+describe('the address and a pasted link', () => {
+  beforeEach(() => {
+    vi.useFakeTimers();
+    history.replaceState(null, '', '#');
+  });
+  afterEach(() => vi.useRealTimers());
+
+  it('a lesson link pasted while a write waits stays for the lessons to open; then the address follows the scene again', () => {
+    const { commands } = mount();
+    commands.setScene({ order: 'YXZ', keyframes: [{ time: 0, euler: [5, 6, 7] }, { time: 2, euler: [50, 60, 70] }] });
+    paste(LESSON_LINK);
+    vi.advanceTimersByTime(HASH_UPDATE_MS * 2);
+    expect(location.hash).toBe(LESSON_LINK);
+    // Its hashchange comes (the lessons open it, or refuse it with a notice): the next change is written.
+    hashchange();
+    expect(location.hash).toBe(LESSON_LINK);
+    commands.setScene({ order: 'ZYX' });
+    vi.advanceTimersByTime(HASH_UPDATE_MS * 2);
+    expect(location.hash).toMatch(/^#v=1&.*order=ZYX/);
+  });
+
+  it('a scene link pasted while a write waits is opened by its hashchange, not written over', () => {
+    const { store, commands } = mount();
+    commands.setScene({ order: 'YXZ' });
+    vi.advanceTimersByTime(HASH_UPDATE_MS * 2);
+    const link = location.hash;
+    expect(link).toContain('order=YXZ');
+    commands.setScene({ order: 'ZXY' });
+    vi.advanceTimersByTime(HASH_UPDATE_MS * 2);
+    expect(location.hash).toContain('order=ZXY');
+    // A change whose write waits, and the first link pasted in that moment.
+    commands.setScene({ order: 'XZY' });
+    paste(link);
+    vi.advanceTimersByTime(HASH_UPDATE_MS * 2);
+    expect(location.hash).toBe(link);
+    hashchange();
+    expect(store.get().scene.order).toBe('YXZ');
+  });
+});
