@@ -100,15 +100,15 @@ const documentArb: fc.Arbitrary<LessonDocument> = fc.record({
   slides: oneLine.map((t) => t.slice(0, 40).trim()).filter((t) => (t.split('$').length - 1) % 2 === 0),
   text: fc.array(block, { minLength: 1, maxLength: 8 }),
   captions: fc.array(oneLine, { minLength: 1, maxLength: 4 }),
-  generator: fc.constantFrom(...REGISTRY.generators),
-}).map(({ title, slides, text, captions, generator }) => ({
+}).map(({ title, slides, text, captions }) => ({
   ...base,
   id: 'generated-lesson',
   title,
   slides,
   text,
   steps: captions.map((caption, i) => ({ caption, time: i % 3 })),
-  task: { prompt: base.task.prompt, withhold: base.task.withhold, rounds: base.task.rounds, generator },
+  // Every built-in task is a template now: the generated documents carry gimbal-lock's.
+  task: base.task,
 }));
 
 describe('parse(serialize(d)) is d', () => {
