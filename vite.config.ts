@@ -1,11 +1,12 @@
 import { defineConfig } from 'vitest/config';
 import { lessonCheckPlugin } from './build/lessonCheckPlugin.ts';
+import { messagesPlugin } from './build/messagesPlugin.ts';
 import { offlinePlugin } from './build/offlinePlugin.ts';
 
 // A relative base makes dist/ work from any static host or sub-folder.
 export default defineConfig({
   base: './',
-  plugins: [lessonCheckPlugin(), offlinePlugin()],
+  plugins: [messagesPlugin(), lessonCheckPlugin(), offlinePlugin()],
   build: {
     target: 'es2022',
     sourcemap: false,

@@ -7,6 +7,7 @@ import { readdirSync, readFileSync } from 'node:fs';
 import { join, relative } from 'node:path';
 import { runnerImport, type Plugin } from 'vite';
 import type { checkLessonFolders } from '../src/lessons/doc/folders';
+import { messagesPlugin } from './messagesPlugin.ts';
 
 function filesIn(root: string, folder: string) {
   const dir = join(root, folder);
@@ -25,6 +26,7 @@ export function lessonCheckPlugin(): Plugin {
       const { module } = await runnerImport<{ checkLessonFolders: typeof checkLessonFolders }>(join(root, 'src/lessons/doc/folders.ts'), {
         configFile: false,
         logLevel: 'silent',
+        plugins: [messagesPlugin()],
       });
       const errors = module.checkLessonFolders(filesIn(root, 'src/lessons/documents'), filesIn(root, 'src/lessons/templates'));
       for (const file of [...filesIn(root, 'src/lessons/documents'), ...filesIn(root, 'src/lessons/templates')]) this.addWatchFile(join(root, file.file));

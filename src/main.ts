@@ -8,7 +8,7 @@ performance.mark('gimbal:main');
 import { startClock } from './app/clock';
 import { lessonStorage } from './app/lessonStorage';
 import { switchLocale, takeHandoff } from './app/language';
-import { t } from './i18n';
+import { laterMessages, t } from './i18n';
 import { loadSavedScene, startSaving } from './app/persistence';
 import { forgetProgress, storedProgress } from './app/progressStorage';
 import { runResetHooks } from './dom/resetHooks';
@@ -125,11 +125,13 @@ const urlSync = mountUrlSync(store, commands, {
   opensElsewhere: (hash) => lessonLinkKind(hash) !== null,
   onLanguage: (locale) => switchLocale(locale, store, tabs.current()),
 });
+// What the chunks loaded after start-up say is in the catalogues' later part: each chunk runs once it is in.
+const afterMessages = <T>(load: () => Promise<T>): Promise<T> => laterMessages().then(load);
 // The lessons (and presenter mode, which walks them) load right after start-up.
 let lessons: LessonController | null = null;
 let authoring: Authoring | null = null;
 const keptLessons = lessonStorage();
-const lessonsLoaded = import('./ui/lessonUi').then(({ mountLessonUi }) => {
+const lessonsLoaded = afterMessages(() => import('./ui/lessonUi')).then(({ mountLessonUi }) => {
   ({ lessons, authoring } = mountLessonUi({
     store, commands, nav: $('lessons-nav'), panel: tabs.panels.lesson!, progress,
     showPanel: () => tabs.select('lesson'), views: $('views'), actions: $('header-actions'), header, app: $('app'),
@@ -140,7 +142,7 @@ const lessonsLoaded = import('./ui/lessonUi').then(({ mountLessonUi }) => {
 });
 const rig = mountGimbalRig($('view-gimbal'), store, intents, host);
 // Panels that are not on screen are loaded after start-up and built when first shown.
-const panels = import('./ui/sidePanels');
+const panels = afterMessages(() => import('./ui/sidePanels'));
 type SidePanels = typeof import('./ui/sidePanels');
 /** Builds a side panel once its chunk is in; returns what takes it down (reset builds it anew on next show). */
 const sidePanel = (mount: (m: SidePanels, panel: HTMLElement) => () => void) => (panel: HTMLElement) => {
@@ -159,7 +161,7 @@ tabs.whenShown('readouts', sidePanel((m, panel) => m.mountReadouts(panel, store)
 tabs.whenShown('keys', sidePanel((m, panel) => m.mountKeyframeEditor(panel, store, commands)));
 // The concept check: a chunk of its own, loaded after start-up, built when its tab is first shown.
 let check: ConceptCheck | null = null;
-const checkLoaded = import('./ui/check/checkPanel').then(({ createConceptCheck }) => {
+const checkLoaded = afterMessages(() => import('./ui/check/checkPanel')).then(({ createConceptCheck }) => {
   check = createConceptCheck({ openLesson: (id) => lessons?.open(id) });
 });
 tabs.whenShown('check', (panel) => {

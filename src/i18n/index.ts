@@ -4,12 +4,16 @@
 // read the locale's way. A key missing from a catalogue falls back to English (the unit test
 // tests/unit/i18n/catalogue.test.ts keeps every catalogue complete). Pure: the locale is
 // chosen by src/app/language.ts before anything is drawn. See docs/i18n.md.
+// Each catalogue comes in two parts (./parts.ts): the first screen's messages, here from the
+// start in every language, and the rest, loaded right after start-up by laterMessages().
 import { IntlMessageFormat } from 'intl-messageformat';
-import en from './messages/en.json' with { type: 'json' };
-import es from './messages/es.json' with { type: 'json' };
+import type englishCatalogue from './messages/en.json';
+import enFirst from 'virtual:messages/en/first';
+import esFirst from 'virtual:messages/es/first';
+import { partOf } from './parts';
 import { pseudoCatalogue } from './pseudo';
 
-export type MessageKey = keyof typeof en;
+export type MessageKey = keyof typeof englishCatalogue;
 export type MessageValues = Readonly<Record<string, string | number>>;
 
 /** Every language the app speaks; en-XA is the pseudo-locale made from English, for tests. */
@@ -20,8 +24,42 @@ export const DEFAULT_LOCALE: Locale = 'en';
 /** Each language's name in itself, for the language menu. */
 export const LOCALE_NAMES: Readonly<Record<Locale, string>> = { en: 'English', es: 'Español', 'en-XA': '[Þšéûðö]' };
 
-const CATALOGUES: Readonly<Record<Exclude<Locale, 'en-XA'>, Readonly<Record<string, string>>>> = { en, es };
+type Written = Exclude<Locale, 'en-XA'>;
+/** The messages of each written catalogue loaded so far: the first part, then the later one too. */
+const CATALOGUES: Readonly<Record<Written, Record<string, string>>> = { en: { ...enFirst }, es: { ...esFirst } };
+const en = CATALOGUES.en as Readonly<Record<string, string>>;
+const LATER: Readonly<Record<Written, () => Promise<{ default: Readonly<Record<string, string>> }>>> = {
+  en: () => import('virtual:messages/en/later'),
+  es: () => import('virtual:messages/es/later'),
+};
+const laterLoaded = new Map<Written, Promise<void>>();
 let pseudo: Record<string, string> | null = null;
+
+/** Loads the later part of `locales`' catalogues (once each). */
+export function loadLaterMessages(locales: readonly Written[]): Promise<void> {
+  return Promise.all(
+    locales.map((locale) => {
+      let loading = laterLoaded.get(locale);
+      if (!loading) {
+        loading = LATER[locale]().then(({ default: messages }) => {
+          Object.assign(CATALOGUES[locale], messages);
+          if (locale === 'en') pseudo = null;
+        });
+        laterLoaded.set(locale, loading);
+      }
+      return loading;
+    }),
+  ).then(() => undefined);
+}
+
+/**
+ * Resolves once the page's language can say every message (the later part of its catalogue is
+ * in, and English's, which the API's errors are written in): what a chunk loaded after
+ * start-up waits for before it runs. Starts the loading on first call.
+ */
+export function laterMessages(): Promise<void> {
+  return loadLaterMessages(current === 'es' ? ['es', 'en'] : ['en']);
+}
 
 let current: Locale = DEFAULT_LOCALE;
 /** A message compiled once per locale; a message with no ICU syntax at all is its own text. */
@@ -99,7 +137,7 @@ export function t(key: MessageKey, values?: MessageValues): string {
   if (!format) {
     const own = catalogue(current)[key];
     const source = own ?? en[key];
-    if (source === undefined) throw new RangeError(`no message “${key}”`);
+    if (source === undefined) throw new RangeError(partOf(key) === 'later' ? `message “${key}” asked for before laterMessages() loaded it` : `no message “${key}”`);
     format = PLAIN.test(source) ? source : new IntlMessageFormat(source, own === undefined ? 'en' : numberLocale(), undefined, { formatters });
     compiled.set(key, format);
   }
@@ -117,7 +155,9 @@ const english = new Map<string, IntlMessageFormat>();
 export function tEnglish(key: MessageKey, values?: MessageValues): string {
   let format = english.get(key);
   if (!format) {
-    format = new IntlMessageFormat(en[key], 'en');
+    const source = en[key];
+    if (source === undefined) throw new RangeError(`no English message “${key}” (yet)`);
+    format = new IntlMessageFormat(source, 'en');
     english.set(key, format);
   }
   return String(format.format(values as Record<string, string | number> | undefined));

@@ -5,6 +5,7 @@ import type { ImportResult } from '../exchange/importResult';
 import type { ImportOptions, ImportReport } from '../exchange/trackImport';
 import type { Commands } from '../model/commands';
 import type { Store } from '../model/store';
+import { laterMessages } from '../i18n';
 import type { ImportSection } from './share/importSection';
 import { LinkSection } from './share/linkSection';
 import './sharePanel.css';
@@ -65,7 +66,8 @@ export function mountShare({ store, commands, panel, actions, app, showPanel, wh
       takeDown();
     };
   });
-  const loaded = import('./share/exchangeSections').then((module) => {
+  // Import's messages are in the catalogues' later part: the chunk runs once they are in.
+  const loaded = laterMessages().then(() => import('./share/exchangeSections')).then((module) => {
     sections = module;
     if (shown) build();
   });

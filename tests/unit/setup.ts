@@ -5,3 +5,9 @@ import fc from 'fast-check';
 const requested = process.env.FC_SEED;
 const seed = requested === 'random' ? Date.now() : requested ? Number(requested) : 20261214;
 fc.configureGlobal({ ...fc.readConfigureGlobal(), seed });
+
+// The app loads the catalogues' later part right after start-up (src/i18n/parts.ts); tests
+// switch language at will, so every language's whole catalogue is in from the start.
+import { loadLaterMessages } from '../../src/i18n';
+
+await loadLaterMessages(['en', 'es']);
