@@ -1,12 +1,13 @@
 import { defineConfig } from 'vitest/config';
 import { lessonCheckPlugin } from './build/lessonCheckPlugin.ts';
+import { lessonDocumentsPlugin } from './build/lessonDocumentsPlugin.ts';
 import { messagesPlugin } from './build/messagesPlugin.ts';
 import { offlinePlugin } from './build/offlinePlugin.ts';
 
 // A relative base makes dist/ work from any static host or sub-folder.
 export default defineConfig({
   base: './',
-  plugins: [messagesPlugin(), lessonCheckPlugin(), offlinePlugin()],
+  plugins: [messagesPlugin(), lessonCheckPlugin(), lessonDocumentsPlugin(), offlinePlugin()],
   build: {
     target: 'es2022',
     sourcemap: false,

@@ -9,7 +9,7 @@ import { runnerImport, type Plugin } from 'vite';
 import type { checkLessonFolders } from '../src/lessons/doc/folders';
 import { messagesPlugin } from './messagesPlugin.ts';
 
-function filesIn(root: string, folder: string) {
+export function filesIn(root: string, folder: string) {
   const dir = join(root, folder);
   return readdirSync(dir)
     .filter((name) => name.endsWith('.md'))

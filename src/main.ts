@@ -8,7 +8,7 @@ performance.mark('gimbal:main');
 import { startClock } from './app/clock';
 import { lessonStorage } from './app/lessonStorage';
 import { switchLocale, takeHandoff } from './app/language';
-import { laterMessages, t } from './i18n';
+import { getLocale, laterMessages, t } from './i18n';
 import { loadSavedScene, startSaving } from './app/persistence';
 import { forgetProgress, storedProgress } from './app/progressStorage';
 import { runResetHooks } from './dom/resetHooks';
@@ -17,6 +17,7 @@ import { createCommands } from './model/commands';
 import { defaultScene } from './model/scene';
 import { applySceneInput, type SessionInput } from './model/sceneInput';
 import { clampTime, initialState, Store, type AppState } from './model/store';
+import { loadBuiltInDocuments } from './lessons/builtInDocuments';
 import { lessonLinkKind } from './lessons/lessonLink';
 import { installTestApi } from './testApi';
 import type { Authoring } from './ui/authoring/authoring';
@@ -127,11 +128,14 @@ const urlSync = mountUrlSync(store, commands, {
 });
 // What the chunks loaded after start-up say is in the catalogues' later part: each chunk runs once it is in.
 const afterMessages = <T>(load: () => Promise<T>): Promise<T> => laterMessages().then(load);
+// The built-in lessons' documents (read by the build) come before the chunks that compile them.
+const lessonDocuments = loadBuiltInDocuments(getLocale());
+const afterLessons = <T>(load: () => Promise<T>): Promise<T> => Promise.all([laterMessages(), lessonDocuments]).then(load);
 // The lessons (and presenter mode, which walks them) load right after start-up.
 let lessons: LessonController | null = null;
 let authoring: Authoring | null = null;
 const keptLessons = lessonStorage();
-const lessonsLoaded = afterMessages(() => import('./ui/lessonUi')).then(({ mountLessonUi }) => {
+const lessonsLoaded = afterLessons(() => import('./ui/lessonUi')).then(({ mountLessonUi }) => {
   ({ lessons, authoring } = mountLessonUi({
     store, commands, nav: $('lessons-nav'), panel: tabs.panels.lesson!, progress,
     showPanel: () => tabs.select('lesson'), views: $('views'), actions: $('header-actions'), header, app: $('app'),
@@ -161,7 +165,7 @@ tabs.whenShown('readouts', sidePanel((m, panel) => m.mountReadouts(panel, store)
 tabs.whenShown('keys', sidePanel((m, panel) => m.mountKeyframeEditor(panel, store, commands)));
 // The concept check: a chunk of its own, loaded after start-up, built when its tab is first shown.
 let check: ConceptCheck | null = null;
-const checkLoaded = afterMessages(() => import('./ui/check/checkPanel')).then(({ createConceptCheck }) => {
+const checkLoaded = afterLessons(() => import('./ui/check/checkPanel')).then(({ createConceptCheck }) => {
   check = createConceptCheck({ openLesson: (id) => lessons?.open(id) });
 });
 tabs.whenShown('check', (panel) => {

@@ -11,3 +11,8 @@ fc.configureGlobal({ ...fc.readConfigureGlobal(), seed });
 import { loadLaterMessages } from '../../src/i18n';
 
 await loadLaterMessages(['en', 'es']);
+
+// The built-in lessons' documents, which main.ts loads before the lesson chunks (the catalogue compiles them).
+import { loadBuiltInDocuments } from '../../src/lessons/builtInDocuments';
+
+await loadBuiltInDocuments('en');

@@ -26,6 +26,15 @@ export interface Library {
  * build's check (and the unit tests) did that for these files.
  */
 export function buildLibrary(files: readonly LessonFile[], locale: string = DEFAULT_LOCALE): Library {
+  return compileLibrary(readLibrary(files, locale));
+}
+
+/**
+ * The documents of `files` in `locale`, read, checked and in teaching order, as plain data
+ * (the build reads the built-in ones this way once, so the page only compiles them:
+ * build/lessonDocumentsPlugin.ts); throws with every error if one is bad.
+ */
+export function readLibrary(files: readonly LessonFile[], locale: string = DEFAULT_LOCALE): LessonDocument[] {
   const { bases, translations } = splitLessonFiles(files);
   const read = readCatalogue(bases, REGISTRY, { trial: false });
   const errors: DocumentError[] = [...read.errors];
@@ -39,10 +48,15 @@ export function buildLibrary(files: readonly LessonFile[], locale: string = DEFA
     return base;
   });
   if (errors.length > 0) throw new Error(`The lesson documents have errors:\n${errors.map(errorLine).join('\n')}`);
+  return documents;
+}
+
+/** The library of documents already read and checked (readLibrary), in teaching order: compiled, references resolved. */
+export function compileLibrary(documents: readonly LessonDocument[]): Library {
   const ref: LessonRef = (id) => {
     const i = documents.findIndex((d) => d.id === id);
     return i < 0 ? undefined : { number: i + 1, title: documents[i]!.title };
   };
   const compiled = documents.map((d) => compileLessonDocument(d, REGISTRY, ref));
-  return { documents: Object.freeze(documents), lessons: Object.freeze(compiled), ref };
+  return { documents: Object.freeze([...documents]), lessons: Object.freeze(compiled), ref };
 }
