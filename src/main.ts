@@ -105,7 +105,6 @@ if (!host) {
   message.textContent = t('app.noWebgl');
   message.hidden = false;
 }
-registerOffline();
 
 const firstFrames: Promise<void>[] = [];
 /** Each part that `ready` waits for leaves a mark when it is done (gimbal:ready-part-N, for the benchmark). */
@@ -187,11 +186,14 @@ if (host) host.add(createSphereProjection($('view-sphere'), intents, host.reques
 if (host) host.add(createStage($('view-stage'), host.requestRender));
 
 performance.mark('gimbal:mounted');
+// Until then the views draw at the display's own ratio; then one sharp frame (still pictures are supersampled).
+const ready = Promise.all([...firstFrames, share.loaded, panels, lessonsLoaded, checkLoaded].map(marked)).then(() => host?.finishStartup());
+// The service worker precaches the whole build: once the first screen is up, so the download does not compete with it.
+void ready.then(registerOffline, registerOffline);
 installTestApi({
   store,
   commands,
-  // Until then the views draw at the display's own ratio; then one sharp frame (still pictures are supersampled).
-  ready: Promise.all([...firstFrames, share.loaded, panels, lessonsLoaded, checkLoaded].map(marked)).then(() => host?.finishStartup()),
+  ready,
   framesRendered: () => host?.framesRendered ?? 0,
   frameCpuMs: () => [...(host?.frameCpuMs ?? [])],
   viewCosts: () => ({ ...(host?.viewCosts ?? {}) }),

@@ -518,7 +518,7 @@ function vrmlKeys(cycle: number, fraction: number): ItemSpec {
   };
 }
 
-/** The twins, their words in the page's language (built when the module loads, or again for a test in another language). */
+/** The twins, their words in the page's language (built on first use, or again for a test in another language). */
 const twins = (): readonly Twin[] => [
   { concept: 'euler-order', a: orderOfTurns(['X', 90], ['Y', 90]), b: orderOfTurns(['Z', 60], ['X', 45]) },
   { concept: 'euler-order', a: tinyTurns('X', 'Y', 1), b: tinyTurns('Y', 'Z', 2) },
@@ -560,7 +560,16 @@ export function buildItems(): Readonly<Record<Form, readonly CheckItem[]>> {
   return Object.freeze({ A: build('A', all), B: build('B', all) });
 }
 
-export const ITEMS: Readonly<Record<Form, readonly CheckItem[]>> = buildItems();
+let built: Readonly<Record<Form, readonly CheckItem[]>> | null = null;
+/** Both forms' items, built on first use (start-up needs none of them: the Check tab is not on show). */
+export const ITEMS: Readonly<Record<Form, readonly CheckItem[]>> = Object.freeze({
+  get A() {
+    return (built ??= buildItems()).A;
+  },
+  get B() {
+    return (built ??= buildItems()).B;
+  },
+});
 
 /** The options of `item` in the order one attempt shows them. */
 export function shuffledOptions(item: CheckItem, random: { shuffle<T>(items: readonly T[]): T[] }): CheckOption[] {

@@ -173,6 +173,7 @@ export class RenderHost {
     this.requestRender();
   };
 
+  private readonly size = new THREE.Vector2();
   private readonly frame = (): void => {
     this.scheduled = false;
     if (this.contextLost) {
@@ -186,9 +187,9 @@ export class RenderHost {
     const width = Math.max(1, Math.round(host.width));
     const height = Math.max(1, Math.round(host.height));
     const ratio = this.pixelRatioFor(state, started);
-    if (this.renderer.getPixelRatio() !== ratio) this.renderer.setPixelRatio(ratio);
-    const size = this.renderer.getSize(new THREE.Vector2());
-    if (size.x !== width || size.y !== height) this.renderer.setSize(width, height, false);
+    const size = this.renderer.getSize(this.size);
+    // One resize of the drawing buffer (each costs a reallocation in software GL), not one for the ratio and one for the size.
+    if (this.renderer.getPixelRatio() !== ratio || size.x !== width || size.y !== height) this.renderer.setDrawingBufferSize(width, height, ratio);
 
     this.renderer.setScissorTest(false);
     this.renderer.clear();
