@@ -6,7 +6,8 @@
 //           presenter mode at 1920×1080, the CPU throttled 4× (CDP) — each beside a bare
 //           three.js page measured in the same conditions right after it
 //   part 4: start-up with the CPU throttled 4×, in rounds (the app, the reference's first frame,
-//           and, given BENCH_BASELINE_DIST, another build of the app, one after the other)
+//           and, given BENCH_BASELINE_DIST, another build of the app, one after the other), and
+//           the initial JS (the entry script and its modulepreloads, gzip) beside its budget
 //   part 5: drag latency: from one pointer move on a ring (and one arrow key on a ring's
 //           slider) to the end of the frame that draws it, beside the reference drawing on input
 //   and last, one table of every figure of the issue beside the reference measured with it.
@@ -202,6 +203,13 @@ function fileSizes(dir) {
   return out;
 }
 
+/** Initial JS: the entry script and its static imports (modulepreload) in `dist`'s index.html, gzip-compressed, in bytes. */
+function initialJs(dist) {
+  const html = readFileSync(join(dist, 'index.html'), 'utf8');
+  const initial = [...html.matchAll(/(?:src|href)="\.\/(assets\/[^"]+\.js)"/g)].map((m) => m[1]);
+  return initial.reduce((sum, f) => sum + gzipSync(readFileSync(join(dist, f))).length, 0);
+}
+
 async function browserPart() {
   const { chromium } = await import('@playwright/test');
   const { findBrowser, LAUNCH_ARGS, HOW_TO_GET_ONE } = await import('./find-browser.mjs');
@@ -215,10 +223,7 @@ async function browserPart() {
   // BENCH_NO_BUILD=1 measures the build already in BENCH_DIST (another checkout's, say) as it is.
   if (!process.env.BENCH_NO_BUILD) await build({ root: ROOT, logLevel: 'warn', build: { outDir: dist, emptyOutDir: true } });
 
-  // Initial JS: the entry script and its static imports (modulepreload), gzip-compressed.
-  const html = readFileSync(join(dist, 'index.html'), 'utf8');
-  const initial = [...html.matchAll(/(?:src|href)="\.\/(assets\/[^"]+\.js)"/g)].map((m) => m[1]);
-  const initialGzip = initial.reduce((sum, f) => sum + gzipSync(readFileSync(join(dist, f))).length, 0);
+  const initialGzip = initialJs(dist);
   const allJs = fileSizes(dist).filter((f) => f.endsWith('.js'));
   const allJsGzip = allJs.reduce((sum, f) => sum + gzipSync(readFileSync(f)).length, 0);
 
@@ -230,7 +235,7 @@ async function browserPart() {
     const only = ['--startup-only', '--latency-only'].find((flag) => args.has(flag));
     if (!only && !args.has('--conditions-only')) await basePart(browser, { initialGzip, allJsGzip });
     if (!only) await conditionsPart(browser);
-    if (!only || only === '--startup-only') await startupPart(browser);
+    if (!only || only === '--startup-only') await startupPart(browser, initialGzip);
     if (!only || only === '--latency-only') await latencyPart(browser);
   } finally {
     await browser.close();
@@ -408,7 +413,7 @@ async function referenceFirstFrame(browser, cpuRate) {
 const median = (values) => percentile([...values].sort((a, b) => a - b), 50);
 
 /** Part 4: start-up with the CPU throttled 4×, in rounds: this build, the reference, and the baseline build if given. */
-async function startupPart(browser) {
+async function startupPart(browser, initialGzip) {
   const rounds = args.has('--quick') ? 3 : 5;
   const app = [], reference = [], baseline = [];
   const loads = [load()];
@@ -429,7 +434,10 @@ async function startupPart(browser) {
     row('  script starts / mounted / first frame', phases(baseline), '');
   }
   row('reference: navigation to first frame', ms(median(reference)), 'same conditions');
+  row('initial JS (gzip)', kb(initialGzip), 'budget ≤ 250 KB');
+  if (BASELINE) row(`  baseline build (${BASELINE.split('/').pop()})`, kb(initialJs(BASELINE)), '');
   figure('CPU 4×: navigation to ready', median(app.map((r) => r.ready)), median(reference), 'ms', '≤ 3000 ms');
+  figure('initial JS (gzip; reference: the baseline build)', initialGzip / 1024, BASELINE ? initialJs(BASELINE) / 1024 : NaN, 'KB', '≤ 250 KB');
 }
 
 /**
@@ -575,9 +583,9 @@ function printSummary() {
   const head = ['figure'.padEnd(58), 'app'.padStart(11), 'reference'.padStart(11), 'ratio'.padStart(9), 'load'.padStart(6), '  budget'];
   console.log(head.join(''));
   for (const f of summary) {
-    const value = (v) => `${v.toFixed(f.unit === 'M/s' || f.unit === '×' ? 2 : 1)} ${f.unit}`;
+    const value = (v) => (Number.isNaN(v) ? '—' : `${v.toFixed(f.unit === 'M/s' || f.unit === '×' ? 2 : 1)} ${f.unit}`);
     const ratio = f.better === 'higher' ? f.app / f.reference : f.reference / f.app;
-    console.log([f.what.padEnd(58), value(f.app).padStart(11), value(f.reference).padStart(11), ratio.toFixed(2).padStart(9), f.load.toFixed(1).padStart(6), `  ${f.budget}`].join(''));
+    console.log([f.what.padEnd(58), value(f.app).padStart(11), value(f.reference).padStart(11), (Number.isNaN(ratio) ? "—" : ratio.toFixed(2)).padStart(9), f.load.toFixed(1).padStart(6), `  ${f.budget}`].join(''));
   }
 }
 
