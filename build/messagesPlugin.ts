@@ -1,7 +1,8 @@
 // The message catalogues, split for loading (src/i18n/parts.ts says which message is in which
 // part): `virtual:messages/<locale>/<part>` is the part of src/i18n/messages/<locale>.json, as
-// a module. The first screen's script imports every language's first part; the later parts
-// are chunks of their own. The build fails if the first screen's script (the entry and what
+// a module. The first screen's script has every language's first part (src/i18n/index.ts
+// imports the whole files, as Node reads them; this plugin gives it their first parts); the
+// later parts are chunks of their own. The build fails if the first screen's script (the entry and what
 // it imports statically) names a later message: that message would not be there yet.
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
@@ -16,11 +17,17 @@ export function messagesPlugin(): Plugin {
   const file = (locale: string) => join(root, 'src/i18n/messages', `${locale}.json`);
   return {
     name: 'gimbal-lab-messages',
+    // Before Vite's own resolution, which would read src/i18n/index.ts's catalogues whole.
+    enforce: 'pre',
     configResolved(config) {
       root = config.root;
     },
-    resolveId(id) {
-      return id.startsWith(PREFIX) && ID.test(id) ? `\0${id}` : null;
+    resolveId(id, importer) {
+      if (id.startsWith(PREFIX) && ID.test(id)) return `\0${id}`;
+      // src/i18n/index.ts imports the catalogues whole (as Node reads them); the app gets their first part.
+      const whole = /^\.\/messages\/([a-z]{2})\.json$/.exec(id);
+      if (whole && importer?.replace(/\\/g, '/').endsWith('/src/i18n/index.ts')) return `\0${PREFIX}${whole[1]}/first`;
+      return null;
     },
     load(id) {
       const match = ID.exec(id.replace(/^\0/, ''));

@@ -4,12 +4,14 @@
 // read the locale's way. A key missing from a catalogue falls back to English (the unit test
 // tests/unit/i18n/catalogue.test.ts keeps every catalogue complete). Pure: the locale is
 // chosen by src/app/language.ts before anything is drawn. See docs/i18n.md.
-// Each catalogue comes in two parts (./parts.ts): the first screen's messages, here from the
-// start in every language, and the rest, loaded right after start-up by laterMessages().
+// In the app each catalogue comes in two parts (./parts.ts): the build gives this module only
+// the first screen's messages of every language (build/messagesPlugin.ts), and the rest is
+// loaded right after start-up by laterMessages(). Outside Vite (the end-to-end specs' helpers
+// in Node) these imports are the whole files.
 import { IntlMessageFormat } from 'intl-messageformat';
 import type englishCatalogue from './messages/en.json';
-import enFirst from 'virtual:messages/en/first';
-import esFirst from 'virtual:messages/es/first';
+import enFirst from './messages/en.json' with { type: 'json' };
+import esFirst from './messages/es.json' with { type: 'json' };
 import { partOf } from './parts';
 import { pseudoCatalogue } from './pseudo';
 
@@ -26,7 +28,7 @@ export const LOCALE_NAMES: Readonly<Record<Locale, string>> = { en: 'English', e
 
 type Written = Exclude<Locale, 'en-XA'>;
 /** The messages of each written catalogue loaded so far: the first part, then the later one too. */
-const CATALOGUES: Readonly<Record<Written, Record<string, string>>> = { en: { ...enFirst }, es: { ...esFirst } };
+const CATALOGUES: Readonly<Record<Written, Record<string, string>>> = { en: { ...(enFirst as Record<string, string>) }, es: { ...(esFirst as Record<string, string>) } };
 const en = CATALOGUES.en as Readonly<Record<string, string>>;
 const LATER: Readonly<Record<Written, () => Promise<{ default: Readonly<Record<string, string>> }>>> = {
   en: () => import('virtual:messages/en/later'),
