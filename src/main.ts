@@ -187,7 +187,10 @@ if (host) host.add(createStage($('view-stage'), host.requestRender));
 
 performance.mark('gimbal:mounted');
 // Until then the views draw at the display's own ratio; then one sharp frame (still pictures are supersampled).
-const ready = Promise.all([...firstFrames, share.loaded, panels, lessonsLoaded, checkLoaded].map(marked)).then(() => host?.finishStartup());
+const startup = Promise.all([...firstFrames, share.loaded, panels, lessonsLoaded, checkLoaded].map(marked));
+const ready = startup.then(() => host?.finishStartup());
+// A part that cannot load (a chunk while offline on a first visit) ends start-up all the same: the views draw as after it.
+startup.catch(() => host?.finishStartup());
 // The service worker precaches the whole build: once the first screen is up, so the download does not compete with it.
 void ready.then(registerOffline, registerOffline);
 installTestApi({

@@ -113,6 +113,10 @@ export class RenderHost {
 
   requestRender = (): void => {
     if (this.scheduled) return;
+    // Start-up draws two frames: the first, as soon as the views are built, and the sharp one
+    // finishStartup() draws once every chunk is in. What asks for a frame in between (a chunk
+    // laying out its panel, a font) is drawn by that one, unless the picture moves (playing, a drag).
+    if (this.starting && this.framesRendered > 0 && !this.store.gestureOpen && !this.store.get().playing) return;
     this.scheduled = true;
     this.requestedAt = performance.now();
     requestAnimationFrame(this.frame);
