@@ -377,6 +377,8 @@ async function conditionsPart(browser) {
 }
 
 const cpuRateOf = (options) => options.cpuRate ?? 1;
+/** How long a throttled start-up may take before the benchmark gives up on it. */
+const SLOW_MS = 180_000;
 
 /** Time to ready (page clock) of the app at `port`, in a fresh 1280×720 context with the CPU throttled `cpuRate`×. */
 async function timeToReady(browser, port, cpuRate) {
@@ -384,8 +386,9 @@ async function timeToReady(browser, port, cpuRate) {
   try {
     const page = await context.newPage();
     await (await context.newCDPSession(page)).send('Emulation.setCPUThrottlingRate', { rate: cpuRate });
-    await page.goto(`http://127.0.0.1:${port}/`);
-    await page.waitForFunction(() => window.gimbalLab !== undefined);
+    // A loaded machine takes far longer than Playwright's 30 s default under a 4× throttle.
+    await page.goto(`http://127.0.0.1:${port}/`, { timeout: SLOW_MS });
+    await page.waitForFunction(() => window.gimbalLab !== undefined, null, { timeout: SLOW_MS });
     await page.evaluate(() => window.gimbalLab.ready);
     return await page.evaluate(() => {
       const mark = (name) => performance.getEntriesByName(name)[0]?.startTime ?? NaN;
@@ -402,8 +405,8 @@ async function referenceFirstFrame(browser, cpuRate) {
   try {
     const page = await context.newPage();
     await (await context.newCDPSession(page)).send('Emulation.setCPUThrottlingRate', { rate: cpuRate });
-    await page.goto(`http://127.0.0.1:${REFERENCE_PORT}/?tori=4`);
-    await page.waitForFunction(() => window.framesRendered > 0);
+    await page.goto(`http://127.0.0.1:${REFERENCE_PORT}/?tori=4`, { timeout: SLOW_MS });
+    await page.waitForFunction(() => window.framesRendered > 0, null, { timeout: SLOW_MS });
     return await page.evaluate(() => performance.getEntriesByName('reference:first-frame')[0].startTime);
   } finally {
     await context.close();
