@@ -8,7 +8,7 @@ performance.mark('gimbal:main');
 import { startClock } from './app/clock';
 import { lessonStorage } from './app/lessonStorage';
 import { switchLocale, takeHandoff } from './app/language';
-import { t } from './i18n';
+import { getLocale, laterMessages, t } from './i18n';
 import { loadSavedScene, startSaving } from './app/persistence';
 import { forgetProgress, storedProgress } from './app/progressStorage';
 import { runResetHooks } from './dom/resetHooks';
@@ -17,6 +17,7 @@ import { createCommands } from './model/commands';
 import { defaultScene } from './model/scene';
 import { applySceneInput, type SessionInput } from './model/sceneInput';
 import { clampTime, initialState, Store, type AppState } from './model/store';
+import { loadBuiltInDocuments } from './lessons/builtInDocuments';
 import { lessonLinkKind } from './lessons/lessonLink';
 import { installTestApi } from './testApi';
 import type { Authoring } from './ui/authoring/authoring';
@@ -104,7 +105,6 @@ if (!host) {
   message.textContent = t('app.noWebgl');
   message.hidden = false;
 }
-registerOffline();
 
 const firstFrames: Promise<void>[] = [];
 /** Each part that `ready` waits for leaves a mark when it is done (gimbal:ready-part-N, for the benchmark). */
@@ -125,11 +125,16 @@ const urlSync = mountUrlSync(store, commands, {
   opensElsewhere: (hash) => lessonLinkKind(hash) !== null,
   onLanguage: (locale) => switchLocale(locale, store, tabs.current()),
 });
+// What the chunks loaded after start-up say is in the catalogues' later part: each chunk runs once it is in.
+const afterMessages = <T>(load: () => Promise<T>): Promise<T> => laterMessages().then(load);
+// The built-in lessons' documents (read by the build) come before the chunks that compile them.
+const lessonDocuments = loadBuiltInDocuments(getLocale());
+const afterLessons = <T>(load: () => Promise<T>): Promise<T> => Promise.all([laterMessages(), lessonDocuments]).then(load);
 // The lessons (and presenter mode, which walks them) load right after start-up.
 let lessons: LessonController | null = null;
 let authoring: Authoring | null = null;
 const keptLessons = lessonStorage();
-const lessonsLoaded = import('./ui/lessonUi').then(({ mountLessonUi }) => {
+const lessonsLoaded = afterLessons(() => import('./ui/lessonUi')).then(({ mountLessonUi }) => {
   ({ lessons, authoring } = mountLessonUi({
     store, commands, nav: $('lessons-nav'), panel: tabs.panels.lesson!, progress,
     showPanel: () => tabs.select('lesson'), views: $('views'), actions: $('header-actions'), header, app: $('app'),
@@ -140,7 +145,7 @@ const lessonsLoaded = import('./ui/lessonUi').then(({ mountLessonUi }) => {
 });
 const rig = mountGimbalRig($('view-gimbal'), store, intents, host);
 // Panels that are not on screen are loaded after start-up and built when first shown.
-const panels = import('./ui/sidePanels');
+const panels = afterMessages(() => import('./ui/sidePanels'));
 type SidePanels = typeof import('./ui/sidePanels');
 /** Builds a side panel once its chunk is in; returns what takes it down (reset builds it anew on next show). */
 const sidePanel = (mount: (m: SidePanels, panel: HTMLElement) => () => void) => (panel: HTMLElement) => {
@@ -159,7 +164,7 @@ tabs.whenShown('readouts', sidePanel((m, panel) => m.mountReadouts(panel, store)
 tabs.whenShown('keys', sidePanel((m, panel) => m.mountKeyframeEditor(panel, store, commands)));
 // The concept check: a chunk of its own, loaded after start-up, built when its tab is first shown.
 let check: ConceptCheck | null = null;
-const checkLoaded = import('./ui/check/checkPanel').then(({ createConceptCheck }) => {
+const checkLoaded = afterLessons(() => import('./ui/check/checkPanel')).then(({ createConceptCheck }) => {
   check = createConceptCheck({ openLesson: (id) => lessons?.open(id) });
 });
 tabs.whenShown('check', (panel) => {
@@ -181,11 +186,17 @@ if (host) host.add(createSphereProjection($('view-sphere'), intents, host.reques
 if (host) host.add(createStage($('view-stage'), host.requestRender));
 
 performance.mark('gimbal:mounted');
+// Until then the views draw at the display's own ratio; then one sharp frame (still pictures are supersampled).
+const startup = Promise.all([...firstFrames, share.loaded, panels, lessonsLoaded, checkLoaded].map(marked));
+const ready = startup.then(() => host?.finishStartup());
+// A part that cannot load (a chunk while offline on a first visit) ends start-up all the same: the views draw as after it.
+startup.catch(() => host?.finishStartup());
+// The service worker precaches the whole build: once the first screen is up, so the download does not compete with it.
+void ready.then(registerOffline, registerOffline);
 installTestApi({
   store,
   commands,
-  // Until then the views draw at the display's own ratio; then one sharp frame (still pictures are supersampled).
-  ready: Promise.all([...firstFrames, share.loaded, panels, lessonsLoaded, checkLoaded].map(marked)).then(() => host?.finishStartup()),
+  ready,
   framesRendered: () => host?.framesRendered ?? 0,
   frameCpuMs: () => [...(host?.frameCpuMs ?? [])],
   viewCosts: () => ({ ...(host?.viewCosts ?? {}) }),

@@ -113,6 +113,10 @@ export class RenderHost {
 
   requestRender = (): void => {
     if (this.scheduled) return;
+    // Start-up draws two frames: the first, as soon as the views are built, and the sharp one
+    // finishStartup() draws once every chunk is in. What asks for a frame in between (a chunk
+    // laying out its panel, a font) is drawn by that one, unless the picture moves (playing, a drag).
+    if (this.starting && this.framesRendered > 0 && !this.store.gestureOpen && !this.store.get().playing) return;
     this.scheduled = true;
     this.requestedAt = performance.now();
     requestAnimationFrame(this.frame);
@@ -173,6 +177,7 @@ export class RenderHost {
     this.requestRender();
   };
 
+  private readonly size = new THREE.Vector2();
   private readonly frame = (): void => {
     this.scheduled = false;
     if (this.contextLost) {
@@ -186,9 +191,9 @@ export class RenderHost {
     const width = Math.max(1, Math.round(host.width));
     const height = Math.max(1, Math.round(host.height));
     const ratio = this.pixelRatioFor(state, started);
-    if (this.renderer.getPixelRatio() !== ratio) this.renderer.setPixelRatio(ratio);
-    const size = this.renderer.getSize(new THREE.Vector2());
-    if (size.x !== width || size.y !== height) this.renderer.setSize(width, height, false);
+    const size = this.renderer.getSize(this.size);
+    // One resize of the drawing buffer (each costs a reallocation in software GL), not one for the ratio and one for the size.
+    if (this.renderer.getPixelRatio() !== ratio || size.x !== width || size.y !== height) this.renderer.setDrawingBufferSize(width, height, ratio);
 
     this.renderer.setScissorTest(false);
     this.renderer.clear();
