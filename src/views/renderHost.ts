@@ -43,6 +43,14 @@ export interface ViewCost {
   readonly lines: number;
 }
 
+/** A view's rectangle on the canvas, in CSS pixels from its bottom-left corner (as WebGL counts). */
+interface ViewRect {
+  readonly x: number;
+  readonly y: number;
+  readonly w: number;
+  readonly h: number;
+}
+
 export class RenderHost {
   readonly renderer: THREE.WebGLRenderer;
   framesRendered = 0;
@@ -61,6 +69,7 @@ export class RenderHost {
   private settleTimer: ReturnType<typeof setTimeout> | undefined;
   private contextLost = false;
   private readonly resizeObserver: ResizeObserver;
+  private readonly size = new THREE.Vector2();
 
   /** `context`: the canvas's WebGL 2 context, made with webglSupport's CONTEXT_ATTRIBUTES. */
   constructor(
@@ -74,7 +83,7 @@ export class RenderHost {
     this.renderer.setPixelRatio(stillPixelRatio());
     this.renderer.setClearColor(0x000000, 0);
     this.renderer.autoClear = false;
-    this.resizeObserver = new ResizeObserver(() => this.requestRender());
+    this.resizeObserver = new ResizeObserver(this.layoutChanged);
     this.resizeObserver.observe(canvas.parentElement ?? canvas);
     store.subscribe(() => this.requestRender());
     onSchemeChange((scheme) => {
@@ -111,6 +120,33 @@ export class RenderHost {
     return this.contextLost;
   }
 
+  /**
+   * Where the canvas and each view are (the views' rectangles on the canvas, which scrolls with
+   * them), measured once and kept while the picture moves, until a resize: a frame that reads
+   * layout after the input's handlers wrote the DOM forces a layout of its own, before the one
+   * the frame needs anyway. A frame with nothing moving measures again.
+   */
+  private layout: { readonly width: number; readonly height: number; readonly views: ReadonlyMap<View, ViewRect> } | null = null;
+
+  private readonly layoutChanged = (): void => {
+    this.layout = null;
+    this.requestRender();
+  };
+
+  /** The canvas's size and each view's rectangle on it (null: not drawn), read in one go. */
+  private measure(): NonNullable<RenderHost['layout']> {
+    const host = this.canvas.getBoundingClientRect();
+    const views = new Map<View, ViewRect>();
+    for (const view of this.views) {
+      const rect = view.element.getBoundingClientRect();
+      const w = Math.round(rect.width);
+      const h = Math.round(rect.height);
+      if (w < 2 || h < 2 || rect.bottom < host.top || rect.top > host.bottom) continue;
+      views.set(view, { x: Math.round(rect.left - host.left), y: Math.round(host.bottom - rect.bottom), w, h });
+    }
+    return { width: Math.max(1, Math.round(host.width)), height: Math.max(1, Math.round(host.height)), views };
+  }
+
   requestRender = (): void => {
     if (this.scheduled) return;
     this.scheduled = true;
@@ -129,17 +165,17 @@ export class RenderHost {
    */
   private pixelRatioFor(state: AppState, now: number): number {
     const full = stillPixelRatio();
-    // A drag or a held key moves the picture as playing does: while its frames follow one
-    // another (motion, drawingResolution.ts) they are drawn at most at the display's own ratio,
-    // so the frame that shows a pointer move comes quickly; a sparse one (a slow hand) is
-    // drawn sharp each time, with no settle frame between. Start-up is motion too: the page
-    // is still coming in (chunks, fonts, layout), its few frames are drawn at the display's
-    // own ratio and finishStartup() draws the sharp one.
-    const moving = state.playing || this.store.gestureOpen || this.starting;
+    // A drag or a held key moves the picture as playing does: its frames, however sparse (a
+    // slow hand), are drawn at most at the display's own ratio, so the frame that shows a
+    // pointer move comes quickly, and the sharp frame follows once the gesture has ended
+    // (settle). Start-up is motion too: the page is still coming in (chunks, fonts, layout),
+    // its few frames are drawn at the display's own ratio and finishStartup() draws the sharp one.
+    const gesture = this.store.gestureOpen;
+    const moving = state.playing || gesture || this.starting;
     const settleFrame = this.settling;
     this.settling = false;
     const adapted = this.resolution.frame({
-      now, requestedAt: this.requestedAt, playing: state.playing, gesture: this.starting, full, cap: moving ? playingPixelRatio() : full,
+      now, requestedAt: this.requestedAt, playing: state.playing, gesture: gesture || this.starting, full, cap: moving ? playingPixelRatio() : full,
     });
     const ratio = settleFrame && !state.playing ? full : adapted;
     clearTimeout(this.settleTimer);
@@ -169,6 +205,12 @@ export class RenderHost {
   /** True for the frame the settle timer asked for. */
   private settling = false;
   private readonly settle = (): void => {
+    // A hand resting mid-drag: the sharp frame waits for the release, so the next move's frame
+    // is drawn at the ratio of the ones before it (a change of ratio reallocates the canvas).
+    if (this.store.gestureOpen && !this.starting) {
+      this.settleTimer = setTimeout(this.settle, SETTLE_MS);
+      return;
+    }
     this.settling = true;
     this.requestRender();
   };
@@ -182,25 +224,24 @@ export class RenderHost {
     const started = performance.now();
     this.compileNew();
     const state = this.store.get();
-    const host = this.canvas.getBoundingClientRect();
-    const width = Math.max(1, Math.round(host.width));
-    const height = Math.max(1, Math.round(host.height));
+    // Moving (a drag, playing), the layout measured last holds; a still frame measures again.
+    const moving = state.playing || this.store.gestureOpen;
+    if (!moving) this.layout = null;
+    const layout = (this.layout ??= this.measure());
+    const { width, height } = layout;
     const ratio = this.pixelRatioFor(state, started);
     if (this.renderer.getPixelRatio() !== ratio) this.renderer.setPixelRatio(ratio);
-    const size = this.renderer.getSize(new THREE.Vector2());
+    const size = this.renderer.getSize(this.size);
     if (size.x !== width || size.y !== height) this.renderer.setSize(width, height, false);
 
     this.renderer.setScissorTest(false);
     this.renderer.clear();
     this.renderer.setScissorTest(true);
     for (const view of this.views) {
-      const rect = view.element.getBoundingClientRect();
-      const w = Math.round(rect.width);
-      const h = Math.round(rect.height);
-      if (w < 2 || h < 2 || rect.bottom < host.top || rect.top > host.bottom) continue;
+      const rect = layout.views.get(view);
+      if (!rect) continue;
+      const { x, y, w, h } = rect;
       view.update(state);
-      const x = Math.round(rect.left - host.left);
-      const y = Math.round(host.bottom - rect.bottom);
       this.renderer.setViewport(x, y, w, h);
       this.renderer.setScissor(x, y, w, h);
       const camera = view.camera;
