@@ -21,6 +21,7 @@ import { cssColor, methodVar, type ColorName } from '../../theme';
 import { currentScheme, onSchemeChange, type Scheme } from '../palette';
 import { plotsFull, plotsLive } from '../../text/viewText';
 import { ViewNarrator } from '../viewNarrator';
+import { afterFrame } from '../afterFrame';
 
 /** A colour of the page's scheme (the colour table), for the canvas the plots draw on. */
 const schemeColor = (name: ColorName): string => cssColor(currentScheme(), name);
@@ -35,7 +36,8 @@ const Y_SHORT_LABELS = { speed: '°/s', angle: '°' } as const;
 
 /**
  * While a drag or a held key changes the scene, the curves follow at most this often (and once
- * more at the end), so the frame that shows the dragged ring is not held up by redrawing them.
+ * more at the end), each time right after a frame (../afterFrame.ts), so the frame that shows
+ * the dragged ring is not held up by redrawing them.
  */
 const GESTURE_REFRESH_MS = 120;
 
@@ -225,18 +227,23 @@ class Plots {
     this.text.show(state.scene, this.held);
   }
 
-  /** In a gesture, a refresh that comes too soon after the last waits (one trailing refresh draws the latest). */
+  /**
+   * In a gesture, the curves are not redrawn in the input's own frame: one refresh follows,
+   * right after a frame and at least GESTURE_REFRESH_MS after the last, and draws the latest.
+   */
   private heldForGesture(): boolean {
-    const now = performance.now();
-    if (this.state.gestureOpen && now - this.lastRefresh < GESTURE_REFRESH_MS) {
-      this.trailing ??= setTimeout(() => {
-        this.trailing = null;
-        this.render(this.state.get());
-      }, this.lastRefresh + GESTURE_REFRESH_MS - now);
-      return true;
+    if (!this.state.gestureOpen) return false;
+    if (this.trailing === null) {
+      const wait = Math.max(0, this.lastRefresh + GESTURE_REFRESH_MS - performance.now());
+      this.trailing = setTimeout(() => afterFrame(this.refreshHeld), wait);
     }
-    return false;
+    return true;
   }
+
+  private readonly refreshHeld = (): void => {
+    this.trailing = null;
+    this.render(this.state.get(), true);
+  };
 
   private refreshData(state: AppState): void {
     this.lastRefresh = performance.now();
@@ -265,7 +272,8 @@ class Plots {
     );
   }
 
-  render(state: AppState): void {
+  /** `now`: draw new data even in a gesture (the held refresh). */
+  render(state: AppState, now = false): void {
     const scene = state.scene;
     const built = this.builtFor;
     const sameSeries =
@@ -273,7 +281,7 @@ class Plots {
       built.order === `${scene.frame} ${scene.order}` && built.scheme === currentScheme();
     if (!sameSeries) this.build(state);
     else if (built.scene !== scene) {
-      if (this.heldForGesture()) {
+      if (!now && this.heldForGesture()) {
         if (state.time !== this.lastTime) this.movePlayhead(state.time);
         return;
       }

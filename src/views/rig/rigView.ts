@@ -16,6 +16,7 @@ import { combinationText, describeRig, formatSpan } from '../../text/rigText';
 import { isWithheld, rigAnglesHeld } from '../../model/lessonSession';
 import { lockPassStep, lockPassText, rigFull, rigLive, ringGapDeg } from '../../text/viewText';
 import { ViewNarrator, type Narration } from '../viewNarrator';
+import { afterFrame } from '../afterFrame';
 import type { StateSource, ViewIntents } from '../intents';
 import type { RenderHost } from '../renderHost';
 import { cooperativeTouch } from '../touchGestures';
@@ -275,7 +276,7 @@ function rigNarration(): Narration {
  */
 export function mountGimbalRig(
   element: HTMLElement,
-  state: StateSource & { subscribe(listener: () => void): unknown },
+  state: StateSource & { subscribe(listener: () => void): unknown; readonly gestureOpen?: boolean },
   intents: ViewIntents,
   host: RenderHost | null,
 ): GimbalRig {
@@ -289,7 +290,8 @@ export function mountGimbalRig(
     narrator.update(state.get());
   };
   describe();
-  state.subscribe(describe);
+  // In a drag, the words follow right after the frame that shows the rings (../afterFrame.ts).
+  state.subscribe(() => (state.gestureOpen ? afterFrame(describe) : describe()));
   if (!host) {
     // No drawing, but the words: Describe sits where it sits over a drawn rig.
     const actions = el('div', 'rig-actions');
