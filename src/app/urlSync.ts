@@ -1,7 +1,7 @@
 // Keeps the page's address in step with the scene: opens the scene a link carries at
 // start-up (or when a link is pasted into this tab), then writes every change into the hash
 // with history.replaceState (no history entries), at most every HASH_UPDATE_MS, in a moment
-// between frames. The hash's
+// between frames, and not during a gesture (a drag writes once it ends). The hash's
 // format is src/model/urlState.ts.
 import type { Commands } from '../model/commands';
 import type { AppState, Store } from '../model/store';
@@ -85,9 +85,21 @@ export function mountUrlSync(store: Store, commands: Commands, { onNotice, opens
     if (state.scene === previous.scene && state.time === previous.time && state.session.lesson === previous.session.lesson && state.session.linkSeed === previous.session.linkSeed) return;
     holding = false;
     if (timer !== null || idle !== null) return;
-    const wait = Math.max(0, lastWrite + HASH_UPDATE_MS - Date.now());
+    later(Math.max(0, lastWrite + HASH_UPDATE_MS - Date.now()));
+  });
+
+  /**
+   * The write, `wait` ms from now. Not while a gesture (a drag, a held key) is open: the address
+   * follows once the hand lets go. (Writing the address costs more than a frame in some
+   * browsers — history.replaceState, and headless Chromium fetches and parses the icon again.)
+   */
+  function later(wait: number): void {
     timer = setTimeout(() => {
       timer = null;
+      if (store.gestureOpen) {
+        later(HASH_UPDATE_MS);
+        return;
+      }
       idle = whenIdle(() => {
         idle = null;
         lastWrite = Date.now();
@@ -97,7 +109,7 @@ export function mountUrlSync(store: Store, commands: Commands, { onNotice, opens
         write();
       });
     }, wait);
-  });
+  }
 
   window.addEventListener('hashchange', () => {
     // Our own writes use replaceState (no event); this is a link pasted or typed in this tab.
