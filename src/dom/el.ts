@@ -34,6 +34,23 @@ export function setText(element: Element, text: string): void {
   if (element.textContent !== text) element.textContent = text;
 }
 
+/** Sets an attribute only when it changed (a drag redraws every frame; an unchanged write still invalidates style). */
+export function setAttr(element: Element, name: string, value: string): void {
+  if (element.getAttribute(name) !== value) element.setAttribute(name, value);
+}
+
+/** The inline style values setStyle wrote last, as given (the browser reads them back in its own spelling). */
+const styled = new WeakMap<HTMLElement, Map<string, string>>();
+
+/** Sets one inline style property only when it differs from what setStyle wrote there last. */
+export function setStyle(element: HTMLElement, property: string, value: string): void {
+  let written = styled.get(element);
+  if (!written) styled.set(element, (written = new Map()));
+  if (written.get(property) === value) return;
+  written.set(property, value);
+  element.style.setProperty(property, value);
+}
+
 const SVG_NS = 'http://www.w3.org/2000/svg';
 
 /** An SVG element with attributes. */

@@ -10,7 +10,7 @@
 // instead of a heap, or of most labels hidden.
 import * as THREE from 'three';
 import type { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
-import { svg } from '../dom/el';
+import { setAttr, svg } from '../dom/el';
 import { keyRunsLabel } from '../text/viewText';
 
 export interface Box {
@@ -117,16 +117,32 @@ function visibleInScene(object: THREE.Object3D): boolean {
 }
 
 interface Measured {
+  /** The text's shape when measured (shapeOf). */
   text: string;
   width: number;
   height: number;
   /** Index of the candidate spot used last time. */
   spot: number;
+  /** The transform written last. */
+  transform: string;
+}
+
+/** A label's text with every digit as 0: with tabular figures, texts of one shape have one size. */
+function shapeOf(text: string | null): string {
+  return (text ?? '').replace(/[0-9]/g, '0');
+}
+
+/** Shows or hides a label, writing its style only when that changes. */
+function display(element: HTMLElement, shown: boolean): void {
+  const value = shown ? '' : 'none';
+  if (element.style.display !== value) element.style.display = value;
 }
 
 export class LabelLayer {
   readonly element: HTMLElement;
   private readonly leaders: SVGSVGElement;
+  /** The leader lines drawn last, in order. */
+  private readonly lines: SVGLineElement[] = [];
   private readonly measured = new WeakMap<HTMLElement, Measured>();
   private width = 1;
   private height = 1;
@@ -165,11 +181,9 @@ export class LabelLayer {
       }
       const p = this.point.setFromMatrixPosition(label.matrixWorld).applyMatrix4(this.viewProjection);
       const shown = visibleInScene(label) && p.z >= -1 && p.z <= 1 && label.element.textContent !== '';
-      if (!shown) {
-        label.element.style.display = 'none';
-        return;
-      }
-      label.element.style.display = '';
+      // Written only when it changes (as below): a drag lays the labels out every frame.
+      display(label.element, shown);
+      if (!shown) return;
       const x = (p.x * 0.5 + 0.5) * this.width;
       const y = (-p.y * 0.5 + 0.5) * this.height;
       anchored.push({ object: label, x, y, priority: (label.userData.priority as number | undefined) ?? 0, order: order++ });
@@ -178,29 +192,34 @@ export class LabelLayer {
     this.measure(labels.map((l) => l.object.element));
     labels.sort((a, b) => b.priority - a.priority || a.order - b.order);
     const placed: Box[] = [...obstacles];
-    const lines: SVGLineElement[] = [];
+    let lines = 0;
     for (const label of labels) {
       const box = this.place(label.object, label.x, label.y, placed);
       const element = label.object.element;
       if (!box) {
-        element.style.display = 'none';
+        display(element, false);
         continue;
       }
       placed.push(box);
-      element.style.transform = `translate(${box.left.toFixed(1)}px, ${box.top.toFixed(1)}px)`;
-      const leader = this.leader(box, label.x, label.y);
-      if (leader) lines.push(leader);
+      const size = this.measured.get(element)!;
+      const transform = `translate(${box.left.toFixed(1)}px, ${box.top.toFixed(1)}px)`;
+      if (size.transform !== transform) element.style.transform = size.transform = transform;
+      if (this.leader(box, label.x, label.y, lines)) lines++;
     }
-    this.leaders.replaceChildren(...lines);
+    for (const line of this.lines.splice(lines)) line.remove();
   }
 
-  /** Reads the size of every label whose text changed (one layout for all of them). */
+  /**
+   * Reads the size of every label whose text changed shape (one layout for all of them). Digits
+   * are all as wide (tabular figures, views.css), so a ring's angle ticking over, as in a drag,
+   * keeps the size measured and reads no layout.
+   */
   private measure(elements: readonly HTMLElement[]): void {
-    const stale = elements.filter((e) => this.measured.get(e)?.text !== e.textContent || e.classList.contains('is-resized'));
+    const stale = elements.filter((e) => this.measured.get(e)?.text !== shapeOf(e.textContent) || e.classList.contains('is-resized'));
     const sizes = stale.map((e) => ({ e, width: e.offsetWidth, height: e.offsetHeight }));
     for (const { e, width, height } of sizes) {
       const known = this.measured.get(e);
-      this.measured.set(e, { text: e.textContent ?? '', width, height, spot: known?.spot ?? 0 });
+      this.measured.set(e, { text: shapeOf(e.textContent), width, height, spot: known?.spot ?? 0, transform: known?.transform ?? '' });
     }
   }
 
@@ -236,11 +255,24 @@ export class LabelLayer {
     return null;
   }
 
-  /** A short line from the anchor to the nearest point of a label placed away from it. */
-  private leader(box: Box, x: number, y: number): SVGLineElement | null {
+  /**
+   * A short line from the anchor to the nearest point of a label placed away from it, as the
+   * layer's line number `index` (the lines are kept and moved, not made anew); false if none is needed.
+   */
+  private leader(box: Box, x: number, y: number, index: number): boolean {
     const nx = Math.min(box.right, Math.max(box.left, x));
     const ny = Math.min(box.bottom, Math.max(box.top, y));
-    if (Math.hypot(nx - x, ny - y) < LEADER_FROM_PX) return null;
-    return svg('line', { x1: x.toFixed(1), y1: y.toFixed(1), x2: nx.toFixed(1), y2: ny.toFixed(1), class: 'view-leader' });
+    if (Math.hypot(nx - x, ny - y) < LEADER_FROM_PX) return false;
+    let line = this.lines[index];
+    if (!line) {
+      line = svg('line', { class: 'view-leader' });
+      this.lines.push(line);
+      this.leaders.append(line);
+    }
+    setAttr(line, 'x1', x.toFixed(1));
+    setAttr(line, 'y1', y.toFixed(1));
+    setAttr(line, 'x2', nx.toFixed(1));
+    setAttr(line, 'y2', ny.toFixed(1));
+    return true;
   }
 }

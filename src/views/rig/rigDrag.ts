@@ -98,8 +98,9 @@ export class RingDrag {
     }
     const hit = this.hitRing(grab.at);
     if (!hit) return;
-    // The press turns a ring, so the camera stays still.
+    // The press turns a ring, so the camera stays still; and it selects no text (nor does the drag).
     event.stopImmediatePropagation();
+    event.preventDefault();
     this.start(grab.pointerId, grab.at, hit);
   };
 

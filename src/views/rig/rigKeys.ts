@@ -3,6 +3,7 @@
 // PageDown too), and Home/End take the middle angle to its ends. Like a ring drag, the change
 // goes through ViewIntents.setRigAngle on the key the rig edits, and a held key is one
 // gesture (one undo step).
+import { setAttr } from '../../dom/el';
 import { WITHHELD_TEXT } from '../../model/lessonSession';
 import { angleRange } from '../../model/angleRange';
 import { rigState, ringOfAngle, type RigState } from '../../model/rigState';
@@ -66,13 +67,14 @@ export class RingKeys {
     this.sliders.forEach((slider, i) => {
       const angle = i as 0 | 1 | 2;
       const range = angleRange(rig.order, angle);
-      slider.setAttribute('aria-label', ringSliderName(rig, ringOfAngle(rig.rings, angle)));
-      slider.setAttribute('aria-valuemin', String(range.min));
-      slider.setAttribute('aria-valuemax', String(range.max));
+      // Written only when changed: a drag or a held key shows a new rig every frame.
+      setAttr(slider, 'aria-label', ringSliderName(rig, ringOfAngle(rig.rings, angle)));
+      setAttr(slider, 'aria-valuemin', String(range.min));
+      setAttr(slider, 'aria-valuemax', String(range.max));
       // A plain decimal: a value such as 1.2e-14 (rounding near zero) is not a valid aria-valuenow.
-      slider.setAttribute('aria-valuenow', String(Number(rig.angles[angle].toFixed(6))));
+      setAttr(slider, 'aria-valuenow', String(Number(rig.angles[angle].toFixed(6))));
       // A lesson's open question may ask for these angles: then the slider does not say them.
-      slider.setAttribute('aria-valuetext', held ? WITHHELD_TEXT : `${fmt(rig.angles[angle], 1)}°`);
+      setAttr(slider, 'aria-valuetext', held ? WITHHELD_TEXT : `${fmt(rig.angles[angle], 1)}°`);
     });
   }
 

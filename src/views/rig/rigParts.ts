@@ -10,6 +10,7 @@ import type { Axis, Quat } from '../../math';
 import { ANGLE_NAMES, AXIS_NAMES, ringRotations } from '../../model/rigRings';
 import type { RigState } from '../../model/rigState';
 import { DEG } from '../../model/scene';
+import { setStyle, setText } from '../../dom/el';
 import { fmt } from '../../text/format';
 import { createBody, paintBody, type Body } from '../bodyModel';
 import { lineMaterial, litMaterial, solidColors, unlitMaterial } from '../materials';
@@ -215,8 +216,8 @@ export class RigParts {
       // The ring's letter sits on its hoop halfway between its own pins and its child's.
       const across = axisVector(spec.hoopNormal).cross(axis);
       ring.label.object.position.copy(axis).addScaledVector(across, TAG_SIDE[k as 0 | 1 | 2]).setLength(RING_RADII[k as 0 | 1 | 2] + 0.2);
-      ring.label.element.textContent = `${ANGLE_NAMES[spec.angle]} ${anglesHeld ? '?' : `${fmt(rig.angles[spec.angle], 0)}°`}`;
-      ring.label.element.style.color = cssColor(color);
+      setText(ring.label.element, `${ANGLE_NAMES[spec.angle]} ${anglesHeld ? '?' : `${fmt(rig.angles[spec.angle], 0)}°`}`);
+      setStyle(ring.label.element, 'color', cssColor(color));
       ring.label.element.classList.toggle('is-locked', lit);
     });
     const reach = RING_RADII[0] + STAND_PIN;
@@ -233,6 +234,6 @@ export class RigParts {
     this.weakAxis.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), new THREE.Vector3(n.x, n.y, n.z));
     // Nearer the lock, stronger: from 45% to the full key colour.
     this.weakMaterial.color.setHex(faint(palette, palette.key, 0.45 + 0.55 * (1 - measure.span / WEAK_AXIS_SHOW_BELOW)));
-    this.weakLabel.element.textContent = state.locked ? t('rig.lostAxisLabel') : t('rig.weakestLabel');
+    setText(this.weakLabel.element, state.locked ? t('rig.lostAxisLabel') : t('rig.weakestLabel'));
   }
 }

@@ -10,7 +10,7 @@ import { ANGLE_NAMES, AXIS_NAMES } from '../../model/rigRings';
 import { rigState, rigStateOf, type RigState } from '../../model/rigState';
 import type { Degrees3, Scene } from '../../model/scene';
 import type { AppState } from '../../model/store';
-import { button, el } from '../../dom/el';
+import { button, el, setAttr, setStyle, setText } from '../../dom/el';
 import { fmt } from '../../text/format';
 import { combinationText, describeRig, formatSpan } from '../../text/rigText';
 import { isWithheld, rigAnglesHeld } from '../../model/lessonSession';
@@ -114,19 +114,20 @@ class RigOverlay {
       this.fitHeader();
     }
     this.orderKey = orderKey;
+    // A drag redraws this every frame: only what changed is written.
     rig.rings.forEach((spec, k) => {
       const lit = locked && k !== 1;
       const line = this.legend[spec.angle]!;
-      line.textContent = `${ANGLE_NAMES[spec.angle]} = ${anglesHeld ? '?' : `${fmt(rig.angles[spec.angle], 1)}°`} (${AXIS_NAMES[spec.axis]})`;
-      line.style.color = cssColor(lit ? palette.lock : axisColor(palette, spec.axis));
-      line.title = t('rig.ringTitle', { ring: String(k), axis: AXIS_NAMES[spec.axis] });
+      setText(line, `${ANGLE_NAMES[spec.angle]} = ${anglesHeld ? '?' : `${fmt(rig.angles[spec.angle], 1)}°`} (${AXIS_NAMES[spec.axis]})`);
+      setStyle(line, 'color', cssColor(lit ? palette.lock : axisColor(palette, spec.axis)));
+      setAttr(line, 'title', t('rig.ringTitle', { ring: String(k), axis: AXIS_NAMES[spec.axis] }));
       line.classList.toggle('is-locked', lit);
     });
     this.keys.show(rig, anglesHeld);
     this.banner.classList.toggle('is-locked', locked);
-    this.banner.textContent = locked
+    setText(this.banner, locked
       ? held ? t('rig.bannerHeld') : t('rig.banner', { combination: combinationText(lockState.measure.combination) })
-      : t('rig.gauge', { span: formatSpan(lockState.measure.span) });
+      : t('rig.gauge', { span: formatSpan(lockState.measure.span) }));
   }
 }
 

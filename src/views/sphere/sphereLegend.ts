@@ -87,9 +87,15 @@ export class SphereLegend {
     done();
   }
 
+  /** What the legend shows now, so a drag (a new scene every step, the same legend) rebuilds nothing. */
+  private shown = '';
+
   show({ scene, mode, antipodes, withReference, reachedAsAntipode }: LegendContent): void {
     const [m0, m1] = scene.compare;
     const stereographic = mode === 'stereographic';
+    const shown = [m0, m1, mode, antipodes, withReference, reachedAsAntipode, scene.keyframes.length].join(' ');
+    if (shown === this.shown) return;
+    this.shown = shown;
     this.list.replaceChildren(
       item('line', methodVar(m0), t('sphere.legend.path', { method: METHOD_LABELS[m0] })),
       item('line', methodVar(m1), t('sphere.legend.path', { method: METHOD_LABELS[m1] })),

@@ -134,8 +134,9 @@ class StageView extends View3D {
       body.setPaths(scene, scene.compare[i]!, scene.compare[1 - i]!, { nose: noses[i]!, top: tops[i]!, otherNose: noses[1 - i]! });
       body.paint(this.palette);
     });
+    // The bodies' places and the legend follow the compared methods (and the layout), not every scene.
+    if (scene.compare[0] !== this.built?.compare[0] || scene.compare[1] !== this.built.compare[1]) this.builtLayout = null;
     this.built = scene;
-    this.builtLayout = null;
     this.builtSelected = undefined;
     this.labelsDirty = true;
   }
