@@ -8,7 +8,8 @@
 //   part 4: start-up with the CPU throttled 4×, in rounds (the app, the reference's first frame,
 //           and, given BENCH_BASELINE_DIST, another build of the app, one after the other)
 //   part 5: drag latency: from one pointer move on a ring (and one arrow key on a ring's
-//           slider) to the end of the frame that draws it, beside the reference drawing on input
+//           slider) to the end of the frame that draws it, beside the reference drawing on
+//           input, the two measured in alternating rounds
 //   and last, one table of every figure of the issue beside the reference measured with it.
 // Flags: --math-only, --browser-only, --quick (30 s of playback instead of 120 s for heap),
 // --conditions-only (parts 3 to 5 alone), --startup-only, --latency-only (part 4 or 5 alone).
@@ -433,19 +434,30 @@ async function startupPart(browser) {
 }
 
 /**
- * Installs in the page a probe of input latency: armed for one event type, it notes the
- * event's timestamp (when the browser made it) and when the page began handling it, and
- * resolves once the main thread has finished the next frame after the app's handlers (a rAF
- * asked for after them, then a task posted from it), with whether that frame drew (`frames`
- * counts drawn frames).
+ * Installs in the page a probe of input latency. Armed for one event type (the frame count
+ * read then, outside the measured time), it notes the event's timeStamp (when the browser made
+ * it) and when the page began handling it; after the page's own handlers it asks for an
+ * animation frame, and from that frame's callbacks posts a message. The message is handled
+ * once the main thread has finished that frame: its scripts (the app's render comes first: it
+ * asked for its frame inside the handlers), style, layout, paint, and the commit that hands the
+ * picture to the compositor (with software compositing, a read-back of the WebGL canvas that
+ * waits for the GPU process to draw it). That moment ends the sample, with whether a frame was
+ * drawn (`frames` counts drawn frames). The compositor's own draw and the display that follow
+ * are counted for neither page. The probe is the same for the app and the reference.
  */
 function installLatencyProbe(page, kind) {
   return page.evaluate((kind) => {
     const frames = kind === 'app' ? () => window.gimbalLab.stats().framesRendered : () => window.framesRendered;
     let armed = null;
+    const channel = new MessageChannel();
+    channel.port1.onmessage = () => {
+      const a = armed;
+      const end = performance.now();
+      a.done({ fromInput: end - a.stamp, fromHandler: end - a.started, waited: a.started - a.stamp, drawn: frames() > a.before });
+    };
     window.__latencyProbe = {
       arm(type) {
-        armed = { type };
+        armed = { type, before: frames() };
         armed.result = new Promise((ok) => (armed.done = ok));
       },
       result: () => armed.result,
@@ -455,35 +467,23 @@ function installLatencyProbe(page, kind) {
         if (armed?.type !== type || armed.started !== undefined) return;
         armed.started = performance.now();
         armed.stamp = event.timeStamp;
-        armed.before = frames();
       }, true);
       window.addEventListener(type, () => {
         const a = armed;
         if (a?.type !== type || a.registered) return;
         a.registered = true;
-        // The frame's scripts end with this rAF; a task posted from it runs after the rest of
-        // the frame's main-thread work (style, layout, paint, and the commit that hands the
-        // WebGL picture to the compositor: with software compositing, a read-back that waits for GL).
-        requestAnimationFrame(() => {
-          const drawn = frames() > a.before;
-          const channel = new MessageChannel();
-          channel.port1.onmessage = () => {
-            const end = performance.now();
-            a.done({ fromInput: end - a.stamp, fromHandler: end - a.started, drawn });
-          };
-          channel.port2.postMessage(0);
-        });
+        requestAnimationFrame(() => channel.port2.postMessage(null));
       });
     }
   }, kind);
 }
 
-/** `count` latency samples of `type` events, each caused by `act(i)` once the frame of the one before is done. */
+/** `count` latency samples of `type` events, each caused by `act()` once the frame of the one before is done. */
 async function latencySamples(page, type, act, count) {
   const samples = [];
   for (let i = 0; i < count; i++) {
     await page.evaluate((type) => window.__latencyProbe.arm(type), type);
-    await act(i);
+    await act();
     // The next event follows at once, as in a steady drag (one move per frame).
     samples.push(await page.evaluate(() => window.__latencyProbe.result()));
   }
@@ -505,65 +505,78 @@ async function ringPoint(page) {
 }
 
 const summarize = (samples) => {
-  const input = samples.map((s) => s.fromInput).sort((a, b) => a - b);
-  const handler = samples.map((s) => s.fromHandler).sort((a, b) => a - b);
+  const sorted = (key) => samples.map((s) => s[key]).sort((a, b) => a - b);
+  const input = sorted('fromInput'), handler = sorted('fromHandler'), waited = sorted('waited');
   return {
     median: percentile(input, 50), p95: percentile(input, 95), handlerMedian: percentile(handler, 50), handlerP95: percentile(handler, 95),
-    undrawn: samples.filter((s) => !s.drawn).length, count: samples.length,
+    waitedMedian: percentile(waited, 50), undrawn: samples.filter((s) => !s.drawn).length, count: samples.length,
   };
 };
 
-/** Part 5: from one pointer move on a ring, or one arrow key on its slider, to the end of the frame that draws it. */
+/** A page of the latency part: the app on a ring, or the reference drawing on input. */
+async function latencyPage(browser, kind) {
+  const context = await browser.newContext({ viewport: VIEWPORT });
+  const page = await context.newPage();
+  if (kind === 'app') {
+    await page.goto(`http://127.0.0.1:${PORT}/`);
+    await page.waitForFunction(() => window.gimbalLab !== undefined);
+    await page.evaluate(() => window.gimbalLab.ready);
+  } else {
+    await page.goto(`http://127.0.0.1:${REFERENCE_PORT}/?tori=4&input=drag`);
+    await page.waitForFunction(() => window.framesRendered > 0);
+  }
+  await installLatencyProbe(page, kind);
+  const at = kind === 'app' ? await ringPoint(page) : { x: 640, y: 300 };
+  const slider = kind === 'app' ? page.getByRole('slider', { name: /^Outer ring/ }) : page.locator('canvas');
+  return { kind, context, page, at, slider, moves: 0, pointer: [], key: [] };
+}
+
+/**
+ * Part 5: from one pointer move on a ring, or one arrow key on its slider, to the end of the
+ * frame that draws it. The app and the reference are open side by side and measured in
+ * alternating rounds, so a machine that gets busier or quieter meanwhile weighs on both alike.
+ */
 async function latencyPart(browser) {
-  const count = args.has('--quick') ? 30 : 60;
+  const rounds = 6;
+  const perRound = args.has('--quick') ? 5 : 10;
   const loadBefore = load();
-  let pointer, key;
-  {
-    const context = await browser.newContext({ viewport: VIEWPORT });
-    try {
-      const page = await context.newPage();
-      await page.goto(`http://127.0.0.1:${PORT}/`);
-      await page.waitForFunction(() => window.gimbalLab !== undefined);
-      await page.evaluate(() => window.gimbalLab.ready);
-      await installLatencyProbe(page, 'app');
-      const at = await ringPoint(page);
-      await page.mouse.down();
-      pointer = summarize(await latencySamples(page, 'pointermove', (i) => page.mouse.move(at.x, at.y + 2 * (i + 1)), count));
-      await page.mouse.up();
-      await page.getByRole('slider', { name: /^Outer ring/ }).focus();
-      key = summarize(await latencySamples(page, 'keydown', () => page.keyboard.down('ArrowRight'), count));
-      await page.keyboard.up('ArrowRight');
-    } finally {
-      await context.close();
+  const pages = [await latencyPage(browser, 'app'), await latencyPage(browser, 'reference')];
+  try {
+    // A ring held down through every round (the reference's pointer is down too, as in a drag).
+    for (const p of pages) {
+      await p.page.mouse.move(p.at.x, p.at.y);
+      await p.page.mouse.down();
     }
-  }
-  let refPointer, refKey;
-  {
-    const context = await browser.newContext({ viewport: VIEWPORT });
-    try {
-      const page = await context.newPage();
-      await page.goto(`http://127.0.0.1:${REFERENCE_PORT}/?tori=4&input=drag`);
-      await page.waitForFunction(() => window.framesRendered > 0);
-      await installLatencyProbe(page, 'reference');
-      await page.mouse.move(640, 300);
-      await page.mouse.down();
-      refPointer = summarize(await latencySamples(page, 'pointermove', (i) => page.mouse.move(640, 302 + 2 * i), count));
-      await page.mouse.up();
-      await page.locator('canvas').focus();
-      refKey = summarize(await latencySamples(page, 'keydown', () => page.keyboard.down('ArrowRight'), count));
-      await page.keyboard.up('ArrowRight');
-    } finally {
-      await context.close();
+    for (let round = 0; round < rounds; round++) {
+      for (const p of pages) {
+        p.pointer.push(...await latencySamples(p.page, 'pointermove', () => p.page.mouse.move(p.at.x, p.at.y + 2 * ++p.moves), perRound));
+      }
     }
+    for (const p of pages) {
+      await p.page.mouse.up();
+      await p.slider.focus();
+    }
+    for (let round = 0; round < rounds; round++) {
+      for (const p of pages) p.key.push(...await latencySamples(p.page, 'keydown', () => p.page.keyboard.down('ArrowRight'), perRound));
+    }
+    for (const p of pages) await p.page.keyboard.up('ArrowRight');
+  } finally {
+    for (const p of pages) await p.context.close();
   }
-  console.log(`\nDrag latency, 1280×720: input event to the main thread done with the frame drawing it, ${count} events each (load average ${loadBefore} before, ${load()} after)`);
-  for (const [what, app, ref] of [['ring dragged by the pointer', pointer, refPointer], ['ring turned by an arrow key', key, refKey]]) {
-    row(`${what}: median, p95`, `${ms(app.median)}, ${ms(app.p95)}`, 'budget ≤ 16.7 ms');
-    row('  from the page handling it: median, p95', `${ms(app.handlerMedian)}, ${ms(app.handlerP95)}`, '');
-    row('  events whose frame did not draw', `${app.undrawn} of ${app.count}`, 'budget 0');
-    row('  reference (4 tori, drawn on input): median, p95', `${ms(ref.median)}, ${ms(ref.p95)}`, 'same conditions');
-    figure(`drag latency, ${what}: median`, app.median, ref.median, 'ms', '≤ 16.7 ms');
-    figure(`drag latency, ${what}: p95`, app.p95, ref.p95, 'ms', '');
+  const [app, reference] = pages;
+  const count = rounds * perRound;
+  console.log(`\nDrag latency, 1280×720: from the input event's timestamp to the main thread done with the frame that draws it`);
+  console.log(`(its scripts, style, layout, paint and the commit that reads the WebGL picture back for the compositor), ${count} events`);
+  console.log(`of each kind, the app and the reference in ${rounds} alternating rounds (load average ${loadBefore} before, ${load()} after)`);
+  for (const [what, a, r] of [['ring dragged by the pointer', summarize(app.pointer), summarize(reference.pointer)], ['ring turned by an arrow key', summarize(app.key), summarize(reference.key)]]) {
+    row(`${what}: median, p95`, `${ms(a.median)}, ${ms(a.p95)}`, 'budget ≤ 16.7 ms');
+    row('  from the page handling it: median, p95', `${ms(a.handlerMedian)}, ${ms(a.handlerP95)}`, '');
+    row('  event to its handling (waiting): median', ms(a.waitedMedian), '');
+    row('  events whose frame did not draw', `${a.undrawn} of ${a.count}`, 'budget 0');
+    row('  reference (4 tori, drawn on input): median, p95', `${ms(r.median)}, ${ms(r.p95)}`, 'same rounds');
+    row('    from the page handling it: median', ms(r.handlerMedian), '');
+    figure(`drag latency, ${what}: median`, a.median, r.median, 'ms', '≤ 16.7 ms');
+    figure(`drag latency, ${what}: p95`, a.p95, r.p95, 'ms', '');
   }
 }
 

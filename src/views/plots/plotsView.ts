@@ -14,7 +14,7 @@ import { singularText } from '../../text/rigText';
 import { isWithheld, WITHHELD_TEXT } from '../../model/lessonSession';
 import { DEG, type Scene } from '../../model/scene';
 import type { AppState } from '../../model/store';
-import { el } from '../../dom/el';
+import { el, setAttr, setText } from '../../dom/el';
 import { fmt, fmtSeconds } from '../../text/format';
 import { METHOD_LABELS } from '../../text/methods';
 import { cssColor, methodVar, type ColorName } from '../../theme';
@@ -106,15 +106,23 @@ class PlotText {
 
   constructor(private readonly speedFigure: HTMLElement, private readonly eulerFigure: HTMLElement) {}
 
+  /** What the legend and the caption show, so that a drag's refreshes (new numbers, the same words) rebuild neither. */
+  private legendShows = '';
+  private captionShows = '';
+
   /** `held`: a lesson's open question asks for the path measures; the numbers wait for the answer. */
   show(scene: Scene, held = false): void {
     const [m0, m1] = scene.compare;
     const names = [METHOD_LABELS[m0], METHOD_LABELS[m1]] as const;
-    this.legend.replaceChildren(swatch(methodColor(m0), false), ` ${t('plots.solid', { method: names[0] })}  `, swatch(methodColor(m1), true), ` ${t('plots.dashed', { method: names[1] })}`);
+    const legend = `${m0} ${m1} ${currentScheme()}`;
+    if (legend !== this.legendShows) {
+      this.legendShows = legend;
+      this.legend.replaceChildren(swatch(methodColor(m0), false), ` ${t('plots.solid', { method: names[0] })}  `, swatch(methodColor(m1), true), ` ${t('plots.dashed', { method: names[1] })}`);
+    }
     const paths = scene.compare.map((m) => samplePath(scene, m));
     const speeds = paths.map((p) => angularSpeed(p).radPerSecond);
     const range = (s: Float64Array) => (held ? `(${WITHHELD_TEXT})` : t('plots.speedRange', { from: fmt(Math.min(...s) / DEG, 0), to: fmt(Math.max(...s) / DEG, 0) }));
-    this.speedFigure.setAttribute('aria-label', t('plots.speedLabel', { first: names[0], firstRange: range(speeds[0]!), second: names[1], secondRange: range(speeds[1]!) }));
+    setAttr(this.speedFigure, 'aria-label', t('plots.speedLabel', { first: names[0], firstRange: range(speeds[0]!), second: names[1], secondRange: range(speeds[1]!) }));
     const colors = angleColors(scene);
     // Short, so that it takes one line at 1280 px (two with the near-lock key) and the chart keeps its height.
     // One item per series, so that a short view can list them beside the chart (plots.css).
@@ -123,12 +131,17 @@ class PlotText {
       span.append(...parts);
       return span;
     };
-    this.eulerCaption.replaceChildren(item(`${t('order.caption', { frame: scene.frame, order: scene.order })}: `));
-    axisLetters(scene).forEach((letter, k) => this.eulerCaption.append(item(swatch(colors[k]!, false), ` ${ordinal(k)} (${letter.toUpperCase()})  `)));
-    if (nearLock(scene).length > 0) {
-      this.eulerCaption.append(item(swatch(LOCK_BAND, false), ` ${t('plots.nearLock', { degrees: NEAR_LOCK_DEG, singular: singularText(scene.order).replaceAll('b = ', '') })}`));
+    const near = nearLock(scene).length > 0;
+    const caption = `${scene.frame} ${scene.order} ${colors.join(' ')} ${near}`;
+    if (caption !== this.captionShows) {
+      this.captionShows = caption;
+      this.eulerCaption.replaceChildren(item(`${t('order.caption', { frame: scene.frame, order: scene.order })}: `));
+      axisLetters(scene).forEach((letter, k) => this.eulerCaption.append(item(swatch(colors[k]!, false), ` ${ordinal(k)} (${letter.toUpperCase()})  `)));
+      if (near) {
+        this.eulerCaption.append(item(swatch(LOCK_BAND, false), ` ${t('plots.nearLock', { degrees: NEAR_LOCK_DEG, singular: singularText(scene.order).replaceAll('b = ', '') })}`));
+      }
     }
-    this.eulerFigure.setAttribute('aria-label', t('plots.eulerLabel', { order: scene.order, first: names[0], second: names[1] }));
+    setAttr(this.eulerFigure, 'aria-label', t('plots.eulerLabel', { order: scene.order, first: names[0], second: names[1] }));
     const apart = largestSeparation(paths[0]!, paths[1]!);
     const shown = (text: string) => (held ? WITHHELD_TEXT : text);
     const rows: [string, string, string?][] = [
@@ -138,6 +151,13 @@ class PlotText {
       [t('plots.geodesic'), shown(fmtDeg(geodesicTotal(scene)))],
       [t('plots.apart'), shown(t('plots.apartValue', { angle: fmtDeg(apart.angle), time: fmtSeconds(apart.time) }))],
     ];
+    // The same terms as before (a drag): only the values change, in place.
+    const terms = rows.map(([term, , color]) => `${term} ${color ?? ''}`).join('\n');
+    if (terms === this.termsShown) {
+      rows.forEach(([, value], i) => setText(this.numbers.children[i]!.lastElementChild!, value));
+      return;
+    }
+    this.termsShown = terms;
     this.numbers.replaceChildren(
       ...rows.map(([term, value, color]) => {
         const row = el('div', 'plots-number');
@@ -148,6 +168,8 @@ class PlotText {
       }),
     );
   }
+
+  private termsShown = '';
 }
 
 export interface PlotsView {
