@@ -94,8 +94,18 @@ export function mergeCrowded(labels: readonly Anchored[]): Anchored[] {
   return kept;
 }
 
+/** The candidate spots of each preferred side (labels have a few), made once: a drag lays labels out every frame. */
+const candidateSpots = new Map<string, readonly (readonly [number, number])[]>();
+
 /** Candidate offsets of the label's box (relative to anchor, in units of its width/height), preferred first. */
-function candidates(center: THREE.Vector2): [number, number][] {
+function candidates(center: THREE.Vector2): readonly (readonly [number, number])[] {
+  const key = `${center.x} ${center.y}`;
+  let spots = candidateSpots.get(key);
+  if (!spots) candidateSpots.set(key, (spots = makeCandidates(center)));
+  return spots;
+}
+
+function makeCandidates(center: THREE.Vector2): [number, number][] {
   const preferred: [number, number] = [-center.x, -center.y];
   const around: [number, number][] = [
     [0.15, -1.1], [0.15, 0.1], [-1.15, -1.1], [-1.15, 0.1], [-0.5, -1.25], [-0.5, 0.25], [0.2, -0.5], [-1.2, -0.5],

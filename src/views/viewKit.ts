@@ -121,8 +121,10 @@ const WORLD_PER_PX = 0.013;
 interface ThickLineData {
   radius: number;
   dash?: [number, number];
-  /** The segments last set, kept so that the line can be drawn again at another width. */
+  /** The segments (or polyline) last set, kept so that the line can be drawn again at another width. */
   positions?: Float32Array;
+  /** `positions` is a polyline (setPolyline), not segment pairs. */
+  polyline?: boolean;
   /** Width factor: a view framed closer than its home zoom draws its lines thinner in world units. */
   scale?: number;
 }
@@ -143,7 +145,17 @@ export function thickSegments(widthPx: number, dash?: [number, number]): ThickLi
 export function setSegments(line: ThickLine, positions: Float32Array): void {
   const data = line.userData.thickLine as ThickLineData;
   data.positions = positions;
-  const drawn = writePrisms(line, positions, data.radius * (data.scale ?? 1), data.dash);
+  data.polyline = false;
+  const drawn = writePrisms(line, positions, data.radius * (data.scale ?? 1), data.dash, 6);
+  line.visible = drawn > 0;
+}
+
+/** The line through `points` (x,y,z triples, one after the other): as setSegments with each point joined to the next, with no segment list made. */
+export function setPolyline(line: ThickLine, points: Float32Array): void {
+  const data = line.userData.thickLine as ThickLineData;
+  data.positions = points;
+  data.polyline = true;
+  const drawn = writePrisms(line, points, data.radius * (data.scale ?? 1), data.dash, 3);
   line.visible = drawn > 0;
 }
 
@@ -155,7 +167,7 @@ export function setThickness(line: ThickLine, scale: number): void {
   const data = line.userData.thickLine as ThickLineData;
   if ((data.scale ?? 1) === scale) return;
   data.scale = scale;
-  if (data.positions) setSegments(line, data.positions);
+  if (data.positions) (data.polyline ? setPolyline : setSegments)(line, data.positions);
 }
 
 /** Vertices and indices of one segment's prism. */
@@ -247,16 +259,17 @@ const prismU = new THREE.Vector3(), prismV = new THREE.Vector3(), prismHelper = 
  * Written into the line's geometry in place (a drag rebuilds paths every step); returns how
  * many segments were drawn (zero-length ones and dash gaps are not).
  */
-function writePrisms(line: ThickLine, positions: Float32Array, radius: number, dash?: [number, number]): number {
-  const count = Math.floor(positions.length / 6);
+function writePrisms(line: ThickLine, positions: Float32Array, radius: number, dash: [number, number] | undefined, stride: 3 | 6): number {
+  // Segment pairs (stride 6: a, b, a, b…) or a polyline (stride 3: each point to the next).
+  const count = stride === 6 ? Math.floor(positions.length / 6) : Math.max(0, positions.length / 3 - 1);
   const geometry = geometryWithRoom(line, count, PRISM_VERTICES, PRISM_INDICES);
   const vertices = geometry.getAttribute('position').array as Float32Array;
   const indices = geometry.index!.array as Uint32Array;
   const a = prismA, b = prismB, d = prismD, u = prismU, v = prismV, helper = prismHelper;
   let travelled = 0, drawn = 0;
   for (let i = 0; i < count; i++) {
-    a.fromArray(positions, 6 * i);
-    b.fromArray(positions, 6 * i + 3);
+    a.fromArray(positions, stride * i);
+    b.fromArray(positions, stride * i + 3);
     d.subVectors(b, a);
     const length = d.length();
     const middle = travelled + length / 2;
@@ -269,8 +282,10 @@ function writePrisms(line: ThickLine, positions: Float32Array, radius: number, d
     v.crossVectors(d, u);
     const base = drawn * PRISM_VERTICES;
     let o = base * 3;
-    for (const p of [a, b]) {
-      for (const [c, s] of PRISM_CORNERS) {
+    for (let end = 0; end < 2; end++) {
+      const p = end === 0 ? a : b;
+      for (let k = 0; k < 3; k++) {
+        const [c, s] = PRISM_CORNERS[k]!;
         vertices[o++] = p.x + c * u.x + s * v.x;
         vertices[o++] = p.y + c * u.y + s * v.y;
         vertices[o++] = p.z + c * u.z + s * v.z;
@@ -286,16 +301,6 @@ function writePrisms(line: ThickLine, positions: Float32Array, radius: number, d
   }
   finishWrite(geometry, drawn * PRISM_VERTICES * 3, drawn * PRISM_INDICES, false);
   return drawn;
-}
-
-/** A polyline (x,y,z triples) as segment pairs for setSegments. */
-export function polylineSegments(points: Float32Array): Float32Array {
-  const n = points.length / 3;
-  const out = new Float32Array(Math.max(0, n - 1) * 6);
-  for (let i = 0; i + 1 < n; i++) {
-    out.set(points.subarray(3 * i, 3 * i + 6), 6 * i);
-  }
-  return out;
 }
 
 /** Axis lines are this many CSS pixels thick at the home zoom. */

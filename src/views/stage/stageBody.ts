@@ -12,7 +12,7 @@ import { BODY_HALF_LENGTH, createBody, paintBody } from '../bodyModel';
 import { LABEL_PRIORITY } from '../labelLayer';
 import { unlitMaterial } from '../materials';
 import { faint, type ViewPalette } from '../palette';
-import { label, LabelPool, paintAxes, setDots, setSegments, shellDisc, thickSegments, wireSphere, worldAxes, type ThickLine } from '../viewKit';
+import { label, LabelPool, paintAxes, setDots, setPolyline, shellDisc, thickSegments, wireSphere, worldAxes, type ThickLine } from '../viewKit';
 
 /** Radius of the sphere the nose tips trace (the body is scaled to sit just inside it). */
 export const TRACE_RADIUS = 1.1;
@@ -73,12 +73,12 @@ export class StageBody {
     this.group.add(this.shell, this.wire, this.axes, this.body, this.trace, this.otherTrace, this.tip, this.topTrace, this.topTip, this.keyDots, this.selectedDot, this.name);
   }
 
-  /** Traces (x,y,z pairs) of this method's nose and top, and of the other method's nose. */
+  /** Traces (polylines of x,y,z points) of this method's nose and top, and of the other method's nose. */
   setPaths(scene: Scene, method: Method, other: Method, traces: { nose: Float32Array; top: Float32Array; otherNose: Float32Array }): void {
     this.methods = [method, other];
-    setSegments(this.trace, traces.nose);
-    setSegments(this.topTrace, traces.top);
-    setSegments(this.otherTrace, traces.otherNose);
+    setPolyline(this.trace, traces.nose);
+    setPolyline(this.topTrace, traces.top);
+    setPolyline(this.otherTrace, traces.otherNose);
     this.name.element.textContent = METHOD_LABELS[method];
     this.name.element.style.setProperty('--method-color', methodVar(method));
     const points = scene.keyframes.map((key) => rotate(key.q, NOSE));

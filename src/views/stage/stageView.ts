@@ -22,7 +22,7 @@ import { stageFull, stageLive } from '../../text/viewText';
 import { cooperativeTouch } from '../touchGestures';
 import { View3D } from '../view3d';
 import { ViewNarrator } from '../viewNarrator';
-import { addLights, orbitControls, polylineSegments, toolbar } from '../viewKit';
+import { addLights, orbitControls, toolbar } from '../viewKit';
 import { FOV_DEG, SIDE_OFFSET, stageFit, type StageLayout } from './stageFit';
 import { NOSE, StageBody, TOP, type KeyMarks } from './stageBody';
 
@@ -127,8 +127,8 @@ class StageView extends View3D {
   private rebuild(scene: Scene): void {
     const traceSamples = Math.min(TRACE_SAMPLES_PER_SEGMENT, samplesPerSegmentOf(scene));
     const paths = scene.compare.map((m) => samplePath(scene, m, traceSamples));
-    const noses = paths.map((p) => polylineSegments(noseTrace(p, NOSE)));
-    const tops = paths.map((p) => polylineSegments(noseTrace(p, TOP)));
+    const noses = paths.map((p) => noseTrace(p, NOSE));
+    const tops = paths.map((p) => noseTrace(p, TOP));
     this.lengths = [pathLength(samplePath(scene, scene.compare[0])), pathLength(samplePath(scene, scene.compare[1]))];
     this.bodies.forEach((body, i) => {
       body.setPaths(scene, scene.compare[i]!, scene.compare[1 - i]!, { nose: noses[i]!, top: tops[i]!, otherNose: noses[1 - i]! });
