@@ -2,7 +2,7 @@
 // (a versioned record, written at most every SAVE_DELAY_MS) and restored at start-up when
 // the URL carries no scene of its own. Old, corrupt or foreign records are ignored.
 import { sceneToInput } from '../model/sceneInput';
-import type { Store } from '../model/store';
+import { GESTURE_REST_MS, type Store } from '../model/store';
 import { localStore, readItem, writeItem } from './storage';
 
 export const STORAGE_KEY = 'gimbal-lab:scene';
@@ -42,8 +42,18 @@ export interface Saving {
 export function startSaving(store: Store, storage: Storage | null = localStore(), target: EventTarget = window): Saving {
   let timer: ReturnType<typeof setTimeout> | null = null;
   let skipNext = false;
+  let lastChange = 0;
   const save = () => {
     timer = null;
+    // Not in the middle of a drag or a held key (writing storage costs a frame's worth of time
+    // there): once it has ended or rested (GESTURE_REST_MS). A page left mid-gesture still saves (pagehide).
+    if (store.gestureOpen && Date.now() - lastChange < GESTURE_REST_MS) {
+      timer = setTimeout(save, SAVE_DELAY_MS);
+      return;
+    }
+    write();
+  };
+  const write = () => {
     const { scene, time, session } = store.get();
     // The open lesson and its question's seed come back too (a reload never asks an answered question).
     const saved = { ...sceneToInput(scene, time), lesson: session.lesson, seed: session.linkSeed };
@@ -57,12 +67,14 @@ export function startSaving(store: Store, storage: Storage | null = localStore()
       skipNext = false;
       return;
     }
+    lastChange = Date.now();
     if (timer === null) timer = setTimeout(save, SAVE_DELAY_MS);
   });
   target.addEventListener('pagehide', () => {
     if (timer !== null) {
       clearTimeout(timer);
-      save();
+      timer = null;
+      write();
     }
   });
   return {

@@ -4,7 +4,7 @@
 // between frames, and not during a gesture (a drag writes once it ends). The hash's
 // format is src/model/urlState.ts.
 import type { Commands } from '../model/commands';
-import type { AppState, Store } from '../model/store';
+import { GESTURE_REST_MS, type AppState, type Store } from '../model/store';
 import { getLocale, isLocale, t, type Locale } from '../i18n';
 import { langFromHash, sceneFromHash, stateHash, withLang } from '../model/urlState';
 
@@ -77,6 +77,7 @@ export function mountUrlSync(store: Store, commands: Commands, { onNotice, opens
   let timer: ReturnType<typeof setTimeout> | null = null;
   let idle: number | null = null;
   let lastWrite = 0;
+  let lastChange = 0;
   // The write itself (history.replaceState) is slow in some browsers: it waits for a moment
   // between frames (at most HASH_UPDATE_MS more), so a drag's or playback's frames come first.
   const whenIdle = (run: () => void): number | null =>
@@ -84,19 +85,20 @@ export function mountUrlSync(store: Store, commands: Commands, { onNotice, opens
   store.subscribe((state, previous) => {
     if (state.scene === previous.scene && state.time === previous.time && state.session.lesson === previous.session.lesson && state.session.linkSeed === previous.session.linkSeed) return;
     holding = false;
+    lastChange = Date.now();
     if (timer !== null || idle !== null) return;
     later(Math.max(0, lastWrite + HASH_UPDATE_MS - Date.now()));
   });
 
   /**
-   * The write, `wait` ms from now. Not while a gesture (a drag, a held key) is open: the address
-   * follows once the hand lets go. (Writing the address costs more than a frame in some
+   * The write, `wait` ms from now. Not while a gesture (a drag, a held key) is moving: the
+   * address follows once the hand lets go (or rests, GESTURE_REST_MS). (Writing the address costs more than a frame in some
    * browsers — history.replaceState, and headless Chromium fetches and parses the icon again.)
    */
   function later(wait: number): void {
     timer = setTimeout(() => {
       timer = null;
-      if (store.gestureOpen) {
+      if (store.gestureOpen && Date.now() - lastChange < GESTURE_REST_MS) {
         later(HASH_UPDATE_MS);
         return;
       }

@@ -10,6 +10,13 @@ import { t } from '../i18n';
 import { emptySession, type LessonSession } from './lessonSession';
 import { defaultScene, keyRange, type Scene } from './scene';
 
+/**
+ * Work put off while a gesture is open (the address, the saved scene, the sharp frame) waits at
+ * most this long after the gesture's last change: a press that moved nothing (a click on a
+ * slider sends no change event) or a hand at rest leaves a gesture open without motion.
+ */
+export const GESTURE_REST_MS = 1000;
+
 export type SphereMode = 'stereographic' | 'ball';
 
 export interface ViewOptions {
@@ -151,7 +158,7 @@ export class Store {
     return id;
   }
 
-  /** Whether a gesture (a drag, a held key) is open: the picture is moving under the student's hand. */
+  /** Whether a gesture (a drag, a held key) is open: the picture is moving under the student's hand (see GESTURE_REST_MS). */
   get gestureOpen(): boolean {
     return this.gesture !== null;
   }

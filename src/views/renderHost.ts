@@ -5,7 +5,7 @@
 // adapts to the frame interval (drawingResolution.ts); when it stops, one more frame is
 // drawn, at full resolution, if the last was drawn below it.
 import * as THREE from 'three';
-import type { AppState, Store } from '../model/store';
+import { GESTURE_REST_MS, type AppState, type Store } from '../model/store';
 import { DrawingResolution, SETTLE_MS } from './drawingResolution';
 import { onSchemeChange, paletteFor, type ViewPalette } from './palette';
 
@@ -202,12 +202,15 @@ export class RenderHost {
     });
   }
 
+  /** When the last frame was drawn (performance.now()). */
+  private lastFrameAt = 0;
   /** True for the frame the settle timer asked for. */
   private settling = false;
   private readonly settle = (): void => {
-    // A hand resting mid-drag: the sharp frame waits for the release, so the next move's frame
-    // is drawn at the ratio of the ones before it (a change of ratio reallocates the canvas).
-    if (this.store.gestureOpen && !this.starting) {
+    // A hand pausing mid-drag: the sharp frame waits for the release (or a rest, GESTURE_REST_MS),
+    // so the next move's frame is drawn at the ratio of the ones before it (a change of ratio
+    // reallocates the canvas).
+    if (this.store.gestureOpen && !this.starting && performance.now() - this.lastFrameAt < GESTURE_REST_MS) {
       this.settleTimer = setTimeout(this.settle, SETTLE_MS);
       return;
     }
@@ -222,6 +225,7 @@ export class RenderHost {
       return;
     }
     const started = performance.now();
+    this.lastFrameAt = started;
     this.compileNew();
     const state = this.store.get();
     // Moving (a drag, playing), the layout measured last holds; a still frame measures again.

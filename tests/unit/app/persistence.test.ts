@@ -1,7 +1,7 @@
 import { describe, expect, it, vi } from 'vitest';
 import { loadSavedScene, startSaving, STORAGE_KEY, STORAGE_VERSION } from '../../../src/app/persistence';
 import { sceneToInput } from '../../../src/model/sceneInput';
-import { initialState, Store } from '../../../src/model/store';
+import { GESTURE_REST_MS, initialState, Store } from '../../../src/model/store';
 import { sceneOf } from '../scenes';
 
 /** An in-memory Storage; `refuse` makes writes throw as a full or locked storage does. */
@@ -33,6 +33,28 @@ describe('the saved scene', () => {
     expect(storage.getItem(STORAGE_KEY)).toBeNull();
     vi.advanceTimersByTime(1000);
     expect(loadSavedScene(storage)).toEqual({ ...sceneToInput(scene, 0.75), lesson: '', seed: 0 });
+    vi.useRealTimers();
+  });
+
+  it('waits while a gesture moves the scene, and is written once it ends or rests', () => {
+    vi.useFakeTimers();
+    const storage = memoryStorage();
+    const store = new Store(initialState(scene));
+    startSaving(store, storage, new EventTarget());
+    const gesture = store.beginGesture();
+    for (let step = 1; step <= 10; step++) {
+      store.update({ time: step / 10 });
+      vi.advanceTimersByTime(200);
+    }
+    expect(storage.getItem(STORAGE_KEY)).toBeNull();
+    store.endGesture(gesture);
+    vi.advanceTimersByTime(1000);
+    expect(loadSavedScene(storage)).toMatchObject({ time: 1 });
+    // A gesture left open with nothing moving (a press that changed nothing) does not hold the save back for long.
+    store.beginGesture();
+    store.update({ time: 1.5 });
+    vi.advanceTimersByTime(GESTURE_REST_MS + 1000);
+    expect(loadSavedScene(storage)).toMatchObject({ time: 1.5 });
     vi.useRealTimers();
   });
 
