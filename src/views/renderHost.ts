@@ -111,6 +111,7 @@ export class RenderHost {
 
   add(view: View): void {
     this.views.push(view);
+    this.layout = null;
     this.uncompiled.push(view);
     this.resizeObserver.observe(view.element);
     this.requestRender();
@@ -225,11 +226,11 @@ export class RenderHost {
       return;
     }
     const started = performance.now();
+    const state = this.store.get();
+    // Moving (playing, a drag going on), the layout measured last holds; a still frame measures again.
+    const moving = state.playing || (this.store.gestureOpen && started - this.lastFrameAt < GESTURE_REST_MS);
     this.lastFrameAt = started;
     this.compileNew();
-    const state = this.store.get();
-    // Moving (a drag, playing), the layout measured last holds; a still frame measures again.
-    const moving = state.playing || this.store.gestureOpen;
     if (!moving) this.layout = null;
     const layout = (this.layout ??= this.measure());
     const { width, height } = layout;
