@@ -1,10 +1,10 @@
 // Keeps the page's address in step with the scene: opens the scene a link carries at
 // start-up (or when a link is pasted into this tab), then writes every change into the hash
 // with history.replaceState (no history entries), at most every HASH_UPDATE_MS, in a moment
-// between frames. The hash's
+// between frames, and not during a gesture (a drag writes once it ends). The hash's
 // format is src/model/urlState.ts.
 import type { Commands } from '../model/commands';
-import type { AppState, Store } from '../model/store';
+import { GESTURE_REST_MS, type AppState, type Store } from '../model/store';
 import { getLocale, isLocale, t, type Locale } from '../i18n';
 import { langFromHash, sceneFromHash, stateHash, withLang } from '../model/urlState';
 
@@ -84,6 +84,7 @@ export function mountUrlSync(store: Store, commands: Commands, { onNotice, opens
   let timer: ReturnType<typeof setTimeout> | null = null;
   let idle: number | null = null;
   let lastWrite = 0;
+  let lastChange = 0;
   // The write itself (history.replaceState) is slow in some browsers: it waits for a moment
   // between frames (at most HASH_UPDATE_MS more), so a drag's or playback's frames come first.
   const whenIdle = (run: () => void): number | null =>
@@ -91,10 +92,23 @@ export function mountUrlSync(store: Store, commands: Commands, { onNotice, opens
   store.subscribe((state, previous) => {
     if (state.scene === previous.scene && state.time === previous.time && state.session.lesson === previous.session.lesson && state.session.linkSeed === previous.session.linkSeed) return;
     holding = false;
+    lastChange = Date.now();
     if (timer !== null || idle !== null) return;
-    const wait = Math.max(0, lastWrite + HASH_UPDATE_MS - Date.now());
+    later(Math.max(0, lastWrite + HASH_UPDATE_MS - Date.now()));
+  });
+
+  /**
+   * The write, `wait` ms from now. Not while a gesture (a drag, a held key) is moving: the
+   * address follows once the hand lets go (or rests, GESTURE_REST_MS). (Writing the address costs more than a frame in some
+   * browsers — history.replaceState, and headless Chromium fetches and parses the icon again.)
+   */
+  function later(wait: number): void {
     timer = setTimeout(() => {
       timer = null;
+      if (store.gestureOpen && Date.now() - lastChange < GESTURE_REST_MS) {
+        later(HASH_UPDATE_MS);
+        return;
+      }
       idle = whenIdle(() => {
         idle = null;
         lastWrite = Date.now();
@@ -104,7 +118,7 @@ export function mountUrlSync(store: Store, commands: Commands, { onNotice, opens
         write();
       });
     }, wait);
-  });
+  }
 
   window.addEventListener('hashchange', () => {
     handled = location.hash;

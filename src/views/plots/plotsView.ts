@@ -14,13 +14,14 @@ import { singularText } from '../../text/rigText';
 import { isWithheld, WITHHELD_TEXT } from '../../model/lessonSession';
 import { DEG, type Scene } from '../../model/scene';
 import type { AppState } from '../../model/store';
-import { el } from '../../dom/el';
+import { el, setAttr, setText } from '../../dom/el';
 import { fmt, fmtSeconds } from '../../text/format';
 import { METHOD_LABELS } from '../../text/methods';
 import { cssColor, methodVar, type ColorName } from '../../theme';
 import { currentScheme, onSchemeChange, type Scheme } from '../palette';
 import { plotsFull, plotsLive } from '../../text/viewText';
 import { ViewNarrator } from '../viewNarrator';
+import { afterFrame } from '../afterFrame';
 
 /** A colour of the page's scheme (the colour table), for the canvas the plots draw on. */
 const schemeColor = (name: ColorName): string => cssColor(currentScheme(), name);
@@ -35,7 +36,8 @@ const Y_SHORT_LABELS = { speed: '°/s', angle: '°' } as const;
 
 /**
  * While a drag or a held key changes the scene, the curves follow at most this often (and once
- * more at the end), so the frame that shows the dragged ring is not held up by redrawing them.
+ * more at the end), each time right after a frame (../afterFrame.ts), so the frame that shows
+ * the dragged ring is not held up by redrawing them.
  */
 const GESTURE_REFRESH_MS = 120;
 
@@ -104,15 +106,23 @@ class PlotText {
 
   constructor(private readonly speedFigure: HTMLElement, private readonly eulerFigure: HTMLElement) {}
 
+  /** What the legend and the caption show, so that a drag's refreshes (new numbers, the same words) rebuild neither. */
+  private legendShows = '';
+  private captionShows = '';
+
   /** `held`: a lesson's open question asks for the path measures; the numbers wait for the answer. */
   show(scene: Scene, held = false): void {
     const [m0, m1] = scene.compare;
     const names = [METHOD_LABELS[m0], METHOD_LABELS[m1]] as const;
-    this.legend.replaceChildren(swatch(methodColor(m0), false), ` ${t('plots.solid', { method: names[0] })}  `, swatch(methodColor(m1), true), ` ${t('plots.dashed', { method: names[1] })}`);
+    const legend = `${m0} ${m1} ${currentScheme()}`;
+    if (legend !== this.legendShows) {
+      this.legendShows = legend;
+      this.legend.replaceChildren(swatch(methodColor(m0), false), ` ${t('plots.solid', { method: names[0] })}  `, swatch(methodColor(m1), true), ` ${t('plots.dashed', { method: names[1] })}`);
+    }
     const paths = scene.compare.map((m) => samplePath(scene, m));
     const speeds = paths.map((p) => angularSpeed(p).radPerSecond);
     const range = (s: Float64Array) => (held ? `(${WITHHELD_TEXT})` : t('plots.speedRange', { from: fmt(Math.min(...s) / DEG, 0), to: fmt(Math.max(...s) / DEG, 0) }));
-    this.speedFigure.setAttribute('aria-label', t('plots.speedLabel', { first: names[0], firstRange: range(speeds[0]!), second: names[1], secondRange: range(speeds[1]!) }));
+    setAttr(this.speedFigure, 'aria-label', t('plots.speedLabel', { first: names[0], firstRange: range(speeds[0]!), second: names[1], secondRange: range(speeds[1]!) }));
     const colors = angleColors(scene);
     // Short, so that it takes one line at 1280 px (two with the near-lock key) and the chart keeps its height.
     // One item per series, so that a short view can list them beside the chart (plots.css).
@@ -121,12 +131,17 @@ class PlotText {
       span.append(...parts);
       return span;
     };
-    this.eulerCaption.replaceChildren(item(`${t('order.caption', { frame: scene.frame, order: scene.order })}: `));
-    axisLetters(scene).forEach((letter, k) => this.eulerCaption.append(item(swatch(colors[k]!, false), ` ${ordinal(k)} (${letter.toUpperCase()})  `)));
-    if (nearLock(scene).length > 0) {
-      this.eulerCaption.append(item(swatch(LOCK_BAND, false), ` ${t('plots.nearLock', { degrees: NEAR_LOCK_DEG, singular: singularText(scene.order).replaceAll('b = ', '') })}`));
+    const near = nearLock(scene).length > 0;
+    const caption = `${scene.frame} ${scene.order} ${colors.join(' ')} ${near}`;
+    if (caption !== this.captionShows) {
+      this.captionShows = caption;
+      this.eulerCaption.replaceChildren(item(`${t('order.caption', { frame: scene.frame, order: scene.order })}: `));
+      axisLetters(scene).forEach((letter, k) => this.eulerCaption.append(item(swatch(colors[k]!, false), ` ${ordinal(k)} (${letter.toUpperCase()})  `)));
+      if (near) {
+        this.eulerCaption.append(item(swatch(LOCK_BAND, false), ` ${t('plots.nearLock', { degrees: NEAR_LOCK_DEG, singular: singularText(scene.order).replaceAll('b = ', '') })}`));
+      }
     }
-    this.eulerFigure.setAttribute('aria-label', t('plots.eulerLabel', { order: scene.order, first: names[0], second: names[1] }));
+    setAttr(this.eulerFigure, 'aria-label', t('plots.eulerLabel', { order: scene.order, first: names[0], second: names[1] }));
     const apart = largestSeparation(paths[0]!, paths[1]!);
     const shown = (text: string) => (held ? WITHHELD_TEXT : text);
     const rows: [string, string, string?][] = [
@@ -136,6 +151,13 @@ class PlotText {
       [t('plots.geodesic'), shown(fmtDeg(geodesicTotal(scene)))],
       [t('plots.apart'), shown(t('plots.apartValue', { angle: fmtDeg(apart.angle), time: fmtSeconds(apart.time) }))],
     ];
+    // The same terms as before (a drag): only the values change, in place.
+    const terms = rows.map(([term, , color]) => `${term} ${color ?? ''}`).join('\n');
+    if (terms === this.termsShown) {
+      rows.forEach(([, value], i) => setText(this.numbers.children[i]!.lastElementChild!, value));
+      return;
+    }
+    this.termsShown = terms;
     this.numbers.replaceChildren(
       ...rows.map(([term, value, color]) => {
         const row = el('div', 'plots-number');
@@ -146,6 +168,8 @@ class PlotText {
       }),
     );
   }
+
+  private termsShown = '';
 }
 
 export interface PlotsView {
@@ -225,18 +249,23 @@ class Plots {
     this.text.show(state.scene, this.held);
   }
 
-  /** In a gesture, a refresh that comes too soon after the last waits (one trailing refresh draws the latest). */
+  /**
+   * In a gesture, the curves are not redrawn in the input's own frame: one refresh follows,
+   * right after a frame and at least GESTURE_REFRESH_MS after the last, and draws the latest.
+   */
   private heldForGesture(): boolean {
-    const now = performance.now();
-    if (this.state.gestureOpen && now - this.lastRefresh < GESTURE_REFRESH_MS) {
-      this.trailing ??= setTimeout(() => {
-        this.trailing = null;
-        this.render(this.state.get());
-      }, this.lastRefresh + GESTURE_REFRESH_MS - now);
-      return true;
+    if (!this.state.gestureOpen) return false;
+    if (this.trailing === null) {
+      const wait = Math.max(0, this.lastRefresh + GESTURE_REFRESH_MS - performance.now());
+      this.trailing = setTimeout(() => afterFrame(this.refreshHeld), wait);
     }
-    return false;
+    return true;
   }
+
+  private readonly refreshHeld = (): void => {
+    this.trailing = null;
+    this.render(this.state.get(), true);
+  };
 
   private refreshData(state: AppState): void {
     this.lastRefresh = performance.now();
@@ -265,7 +294,8 @@ class Plots {
     );
   }
 
-  render(state: AppState): void {
+  /** `now`: draw new data even in a gesture (the held refresh). */
+  render(state: AppState, now = false): void {
     const scene = state.scene;
     const built = this.builtFor;
     const sameSeries =
@@ -273,7 +303,7 @@ class Plots {
       built.order === `${scene.frame} ${scene.order}` && built.scheme === currentScheme();
     if (!sameSeries) this.build(state);
     else if (built.scene !== scene) {
-      if (this.heldForGesture()) {
+      if (!now && this.heldForGesture()) {
         if (state.time !== this.lastTime) this.movePlayhead(state.time);
         return;
       }

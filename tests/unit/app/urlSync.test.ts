@@ -1,12 +1,13 @@
 // @vitest-environment happy-dom
 // The address follows the scene, written a moment after each change; a link pasted into the tab
 // in that moment is not written over before its hashchange opens it: a scene link (urlSync opens
-// it) and a lesson link (the lessons open it, then the address follows the scene again).
+// it) and a lesson link (the lessons open it, then the address follows the scene again). During a
+// drag it is not written at all; it follows once the gesture ends or rests.
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { mountUrlSync, HASH_UPDATE_MS } from '../../../src/app/urlSync';
 import { lessonLinkKind } from '../../../src/lessons/lessonLink';
 import { createCommands } from '../../../src/model/commands';
-import { Store } from '../../../src/model/store';
+import { GESTURE_REST_MS, initialState, Store } from '../../../src/model/store';
 
 const LESSON_LINK = '#lesson=1.0badc0de.AAAAAAAA';
 
@@ -59,5 +60,49 @@ describe('the address and a pasted link', () => {
     expect(location.hash).toBe(link);
     hashchange();
     expect(store.get().scene.order).toBe('YXZ');
+  });
+});
+
+describe('the address during a drag', () => {
+  beforeEach(() => {
+    vi.useFakeTimers();
+    history.replaceState(null, '', '#');
+  });
+  afterEach(() => vi.useRealTimers());
+
+  it('is not written while a gesture is open, and follows the scene once it ends', () => {
+    const store = new Store(initialState());
+    const commands = createCommands(store);
+    mountUrlSync(store, commands, { onNotice: () => undefined });
+    vi.advanceTimersByTime(10 * HASH_UPDATE_MS);
+    const before = location.hash;
+    const gesture = commands.beginGesture();
+    for (let step = 1; step <= 20; step++) {
+      commands.setRigAngle(2, step * 2);
+      vi.advanceTimersByTime(HASH_UPDATE_MS);
+    }
+    expect(location.hash).toBe(before);
+    commands.endGesture(gesture);
+    vi.advanceTimersByTime(3 * HASH_UPDATE_MS);
+    expect(location.hash).not.toBe(before);
+    // The hash written is the scene at the end of the drag: writing it again changes nothing.
+    const after = location.hash;
+    commands.setRigAngle(2, 40);
+    vi.advanceTimersByTime(3 * HASH_UPDATE_MS);
+    expect(location.hash).toBe(after);
+  });
+
+  it('is written once a gesture left open has rested (a press that moved nothing sends no end)', () => {
+    const store = new Store(initialState());
+    const commands = createCommands(store);
+    mountUrlSync(store, commands, { onNotice: () => undefined });
+    vi.advanceTimersByTime(10 * HASH_UPDATE_MS);
+    const before = location.hash;
+    commands.beginGesture();
+    commands.setRigAngle(2, 30);
+    vi.advanceTimersByTime(GESTURE_REST_MS / 2);
+    expect(location.hash).toBe(before);
+    vi.advanceTimersByTime(GESTURE_REST_MS + 2 * HASH_UPDATE_MS);
+    expect(location.hash).not.toBe(before);
   });
 });
