@@ -223,7 +223,6 @@ export class RenderHost {
     this.requestRender();
   };
 
-  private readonly size = new THREE.Vector2();
   private readonly frame = (): void => {
     this.scheduled = false;
     if (this.contextLost) {
