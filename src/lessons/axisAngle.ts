@@ -3,11 +3,12 @@
 // orientation. The task (a template in documents/axis-angle.md): the single axis and angle of
 // two quarter turns in a row, then Rodrigues' formula through its split.
 import { toAxisAngle, type Vec3 } from '../math';
+import { t } from '../i18n';
 import { el, setText } from '../dom/el';
 import { TexSlot } from '../dom/tex';
 import type { AppState } from '../model/store';
 import { METHOD_LABELS } from '../text/methods';
-import { fmt, texNum, texVec } from '../text/format';
+import { fmt, fmtSeconds, texNum, texVec } from '../text/format';
 import { add, cross, currentQuat, deg, dot3, quaternionMethod, scale, vecText, X } from './format';
 import { figure, type LessonParts, type LessonWidget } from './types';
 
@@ -32,7 +33,7 @@ function rodriguesWidget(): LessonWidget {
     update(state: AppState) {
       const { axis, angle } = toAxisAngle(currentQuat(state));
       const [t1, t2, t3] = rodriguesTerms(axis, angle, X);
-      const line = `${METHOD_LABELS[quaternionMethod(state)]} at t = ${fmt(state.time)} s: one turn of ${fmt(deg(angle), 1)}° about n = ${vecText(axis, 2)}. Where x = (1, 0, 0) goes, term by term:`;
+      const line = t('figure.rodrigues.readout', { method: METHOD_LABELS[quaternionMethod(state)], time: fmtSeconds(state.time), angle: fmt(deg(angle), 1), axis: vecText(axis, 2), x: vecText(X, 0) });
       if (line === shown) return;
       shown = line;
       setText(readout, line);

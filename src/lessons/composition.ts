@@ -3,6 +3,7 @@
 // multiplies on the left, about the body's own axis on the right: intrinsic angles compose on
 // the right, extrinsic on the left, matrices alike.
 import { multiply, negate, type Quat } from '../math';
+import { t } from '../i18n';
 import { el, setText } from '../dom/el';
 import { TexSlot } from '../dom/tex';
 import { texQuat } from '../text/format';
@@ -97,13 +98,13 @@ function readAnswerQuat(answer: Answer): Quat {
 function bothWaysWidget(): LessonWidget {
   const element = el('div', 'lesson-figure');
   const group = el('fieldset', 'lesson-choice');
-  group.append(el('legend', undefined, 'q₁: +90° about z; then q₂: +90° about x, the'));
+  group.append(el('legend', undefined, t('figure.bothWays.legend')));
   const formula = new TexSlot(true);
   const readout = el('p', 'lesson-readout');
   const draw = (about: 'world' | 'body') => {
     const q = compose(DEMO_Q1, DEMO_Q2, about);
     formula.set(`${about === 'world' ? 'q_2\\,q_1' : 'q_1\\,q_2'} = ${texQuat(q)}`);
-    setText(readout, `The nose ends along ${bodyAxisAfter(q, X)}, the fin along ${bodyAxisAfter(q, Z)}.`);
+    setText(readout, t('figure.bothWays.readout', { nose: bodyAxisAfter(q, X), fin: bodyAxisAfter(q, Z) }));
   };
   for (const about of ['world', 'body'] as const) {
     const label = el('label');
@@ -112,7 +113,7 @@ function bothWaysWidget(): LessonWidget {
     input.name = 'composition-demo';
     input.checked = about === 'world';
     input.addEventListener('change', () => input.checked && draw(about));
-    label.append(input, document.createTextNode(about === 'world' ? ' fixed world x axis' : ' body\'s own x axis (the nose, which q₁ turned to y)'));
+    label.append(input, document.createTextNode(` ${t(about === 'world' ? 'figure.bothWays.world' : 'figure.bothWays.body')}`));
     group.append(label);
   }
   element.append(group, formula.element, readout);

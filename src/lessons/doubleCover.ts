@@ -2,8 +2,9 @@
 // steady turn takes q half way round S³ per full turn of the body, so the body is back after
 // 360° but q only after 720°: the belt (plate) trick. Two dials show the body's angle and the
 // quaternion's half angle side by side.
+import { t } from '../i18n';
 import { el, setText, svg } from '../dom/el';
-import { fmt } from '../text/format';
+import { fmt, pluralCategory } from '../text/format';
 import { rad } from './format';
 import { figure, type LessonParts, type LessonWidget } from './types';
 
@@ -41,16 +42,16 @@ function dialsWidget(): LessonWidget {
   slider.max = '720';
   slider.step = '10';
   slider.value = '360';
-  control.append(document.createTextNode('Angle turned θ '), slider);
+  control.append(document.createTextNode(`${t('figure.dials.slider')} `), slider);
   const picture = svg('svg', { viewBox: `-10 0 ${2 * SIZE + 44} ${SIZE + 24}`, class: 'lesson-svg', role: 'img', 'aria-labelledby': caption.id });
-  const bodyDial = dial('the body: θ', false);
+  const bodyDial = dial(t('figure.dials.body'), false);
   const quatDial = dial('q: θ/2', true);
   quatDial.group.setAttribute('transform', `translate(${SIZE + 20}, 0)`);
   // The quaternion's circle in the plane of w (across) and its component along n (up).
   const marks = ([['+1', C + R + 3, C + DY + 4, 'start'], ['−1', C - R - 3, C + DY + 4, 'end'], ['n', C + 4, C + DY - R - 3, 'start']] as const).map(([text, x, y, anchor]) => {
-    const t = svg('text', { x, y, 'text-anchor': anchor, class: 'svg-label svg-small' });
-    t.textContent = text;
-    return t;
+    const node = svg('text', { x, y, 'text-anchor': anchor, class: 'svg-label svg-small' });
+    node.textContent = text;
+    return node;
   });
   quatDial.group.append(...marks);
   picture.append(bodyDial.group, quatDial.group);
@@ -70,9 +71,10 @@ function dialsWidget(): LessonWidget {
     const turns = theta / 360;
     setText(
       caption,
-      `After θ = ${theta}° (${fmt(turns, 2)} turns) the body looks as it does after ${theta % 360}°, but q = [cos θ/2, n sin θ/2] has w = ${fmt(w, 2)} and n-part ${fmt(s, 2)}: ${
-        theta % 720 === 0 ? 'q = +1 again.' : theta % 360 === 0 ? 'q = −1, the other quaternion of the rest pose.' : w < 0 ? 'w < 0, the far hemisphere of S³.' : 'w > 0.'
-      }`,
+      t('figure.dials.caption', {
+        theta, turns: fmt(turns, 2), turnWord: pluralCategory(turns, 2), rest: theta % 360, w: fmt(w, 2), s: fmt(s, 2),
+        state: theta % 720 === 0 ? 'identity' : theta % 360 === 0 ? 'minus' : w < 0 ? 'far' : 'near',
+      }),
     );
   };
   slider.addEventListener('input', draw);

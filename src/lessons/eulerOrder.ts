@@ -4,11 +4,12 @@
 // reversed order about fixed axes, with the angles reversed, gives the same one. The task is a
 // template in documents/euler-order.md.
 import { angleBetween, fromEuler, type EulerOrder, type Mat3 } from '../math';
+import { t } from '../i18n';
 import { dataTable, el, setText } from '../dom/el';
 import { TexSlot } from '../dom/tex';
 import { DEG, toRadians, type Degrees3 } from '../model/scene';
 import type { AppState } from '../model/store';
-import { fmt, texMatrix, texNum } from '../text/format';
+import { fmt, texMatrix, texNum, textList } from '../text/format';
 import { degText } from './format';
 import { figure, type LessonParts, type LessonWidget } from './types';
 
@@ -38,7 +39,7 @@ export function transpose(m: Mat3): Mat3 {
 export const lectureRowMatrix = (axis: 'X' | 'Y' | 'Z', radians: number): Mat3 => transpose(axisMatrix(axis, radians));
 
 export const reversed = (order: EulerOrder): EulerOrder => [...order].reverse().join('') as EulerOrder;
-const angles = (a: readonly number[]) => `(${a.map((x) => degText(x, 0)).join(', ')})`;
+const angles = (a: readonly number[]) => `(${textList(a.map((x) => degText(x, 0)))})`;
 
 /** The three axis matrices of key 2's angles in the scene's order and frame, and their product. */
 function matricesWidget(): LessonWidget {
@@ -64,7 +65,7 @@ function matricesWidget(): LessonWidget {
       const sequence = frame === 'intrinsic' ? parts : [...parts].reverse();
       const matrices = sequence.map((f) => axisMatrix(f.axis, f.value * DEG));
       const m = matrices.reduce((acc, next) => matMul(acc, next));
-      setText(readout, `Key 2 in ${frame} ${order}: a = ${fmt(key.euler[0], 1)}°, b = ${fmt(key.euler[1], 1)}°, c = ${fmt(key.euler[2], 1)}°, as three column-vector matrices:`);
+      setText(readout, t('figure.orderMatrices.readout', { frame, order, a: fmt(key.euler[0], 1), b: fmt(key.euler[1], 1), c: fmt(key.euler[2], 1) }));
       // One factor per line: side by side they are wider than the panel.
       factors.set(`\\begin{aligned} ${sequence.map((f, i) => `R_${f.axis.toLowerCase()}(${texNum(f.value, 1)}^\\circ) &= ${texMatrix(matrices[i]!, 2)}`).join(' \\\\[4pt] ')} \\end{aligned}`);
       product.set(`M = ${sequence.map((f) => `R_${f.axis.toLowerCase()}(${f.name})`).join('\\,')} = ${texMatrix(m, 2)}`);
@@ -73,7 +74,7 @@ function matricesWidget(): LessonWidget {
 }
 
 function orderTable(): LessonWidget {
-  const table = dataTable('', ['Order (intrinsic)', 'Pose differs from XYZ by']);
+  const table = dataTable('', [t('figure.orderTable.order'), t('figure.orderTable.differs')]);
   const element = el('figure', 'lesson-figure');
   element.append(table.element);
   let shown: Degrees3 | null = null;
@@ -83,7 +84,7 @@ function orderTable(): LessonWidget {
       const key = state.scene.keyframes[1];
       if (!key || key.euler === shown) return;
       shown = key.euler;
-      table.setCaption(`Key 2's numbers ${angles(key.euler.map((x) => Math.round(x)))} read in each order`);
+      table.setCaption(t('figure.orderTable.caption', { angles: angles(key.euler.map((x) => Math.round(x))) }));
       const base = fromEuler(toRadians(key.euler), 'XYZ', 'intrinsic');
       table.setRows(TAIT_BRYAN.map((order) => [order, `${fmt(angleBetween(base, fromEuler(toRadians(key.euler), order, 'intrinsic')) / DEG, 1)}°`]));
     },

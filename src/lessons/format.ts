@@ -4,7 +4,8 @@
 import { angleBetween, fromAxisAngle, fromEuler, quat, rotate, vec3, type Method, type Quat, type Vec3 } from '../math';
 import { orientationAtPlayhead } from '../model/sampling';
 import type { AppState } from '../model/store';
-import { fmt } from '../text/format';
+import { decimalMark } from '../i18n';
+import { fmt, textList } from '../text/format';
 import type { Answer, ChoiceField, NumberField, Preset } from './types';
 
 export const DEGREE = Math.PI / 180;
@@ -89,11 +90,13 @@ export const readQuat = (answer: Answer, id: string): Quat => ({
 /** A number as questions print it: up to `digits` decimals, trailing zeros dropped, a true minus. */
 export function num(value: number, digits = 3): string {
   const text = fmt(value, digits);
-  return text.includes('.') ? text.replace(/\.?0+$/, '') : text;
+  const mark = decimalMark();
+  return text.includes(mark) ? text.replace(mark === ',' ? /,?0+$/ : /\.?0+$/, '') : text;
 }
 
-export const vecText = (v: Vec3, digits = 3): string => `(${num(v.x, digits)}, ${num(v.y, digits)}, ${num(v.z, digits)})`;
-export const quatText = (q: Quat, digits = 3): string => `(${num(q.w, digits)}, ${num(q.x, digits)}, ${num(q.y, digits)}, ${num(q.z, digits)})`;
+/** A vector or a quaternion in prose: "(0.5, 0, −1)", in Spanish "(0,5; 0; −1)". */
+export const vecText = (v: Vec3, digits = 3): string => `(${textList([v.x, v.y, v.z].map((c) => num(c, digits)))})`;
+export const quatText = (q: Quat, digits = 3): string => `(${textList([q.w, q.x, q.y, q.z].map((c) => num(c, digits)))})`;
 /** Degrees in prose: "35°", "−90°". */
 export const degText = (degrees: number, digits = 1): string => `${num(degrees, digits)}°`;
 

@@ -3,6 +3,7 @@
 // the lecture's derivation, live, and the rule for which combination survives, which the
 // student predicts for a fresh order before the rig shows it.
 import { fromEuler, isProperEuler, lockedCombination, toMatrix, type EulerFrame, type EulerOrder } from '../math';
+import { t } from '../i18n';
 import { el, setText } from '../dom/el';
 import { TexSlot } from '../dom/tex';
 import { gimbalAt } from '../model/sampling';
@@ -48,8 +49,8 @@ function lockWidget(): LessonWidget {
       const combination = locked ? lockedCombination(order, rad(b), frame) : null;
       const line =
         locked && combination
-          ? `Locked (${frame} ${order}): a = ${fmt(a, 1)}°, b = ${fmt(b, 1)}°, c = ${fmt(c, 1)}°. Only ${combinationText(combination)} is determined: 2 degrees of freedom.`
-          : `${frame} ${order} at the playhead: a = ${fmt(a, 1)}°, b = ${fmt(b, 1)}°, c = ${fmt(c, 1)}°: 3 degrees of freedom.`;
+          ? t('figure.lockMatrix.locked', { frame, order, a: fmt(a, 1), b: fmt(b, 1), c: fmt(c, 1), combination: combinationText(combination) })
+          : t('figure.lockMatrix.free', { frame, order, a: fmt(a, 1), b: fmt(b, 1), c: fmt(c, 1) });
       if (line === shown) return;
       shown = line;
       setText(readout, line);

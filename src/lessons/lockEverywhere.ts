@@ -3,10 +3,11 @@
 // which body axis lies along which world axis. A table shows, for one body pose, how far
 // each of the 24 order/frame pairs is from its lock.
 import { EULER_ORDERS, fromEuler, isProperEuler, toEuler, type EulerFrame, type EulerOrder } from '../math';
+import { t } from '../i18n';
 import { dataTable, el } from '../dom/el';
 import { orientationAtPlayhead } from '../model/sampling';
 import type { AppState } from '../model/store';
-import { fmt } from '../text/format';
+import { fmt, fmtSeconds } from '../text/format';
 import { deg, DEGREE, quatText } from './format';
 import { figure, type LessonParts, type LessonWidget } from './types';
 
@@ -21,7 +22,7 @@ export function distanceFromLock(order: EulerOrder, middleDeg: number): number {
 }
 
 function lockTable(): LessonWidget {
-  const table = dataTable('', ['Order', 'Intrinsic', 'Extrinsic']);
+  const table = dataTable('', [t('figure.lockTable.order'), t('figure.lockTable.intrinsic'), t('figure.lockTable.extrinsic')]);
   const element = el('figure', 'lesson-figure');
   element.append(table.element);
   let shown = '';
@@ -32,10 +33,10 @@ function lockTable(): LessonWidget {
       const signature = quatText(q, 4);
       if (signature === shown) return;
       shown = signature;
-      table.setCaption(`How far the middle angle of each order is from its lock, for the pose at the playhead (SLERP, t = ${fmt(state.time)} s)`);
+      table.setCaption(t('figure.lockTable.caption', { time: fmtSeconds(state.time) }));
       const cell = (order: EulerOrder, frame: EulerFrame) => {
         const distance = distanceFromLock(order, deg(toEuler(q, order, frame).angles[1]));
-        return distance < 0.05 ? 'locked' : `${fmt(distance, 1)}°`;
+        return distance < 0.05 ? t('figure.lockTable.locked') : `${fmt(distance, 1)}°`;
       };
       table.setRows(EULER_ORDERS.map((order) => [order, cell(order, 'intrinsic'), cell(order, 'extrinsic')]));
     },

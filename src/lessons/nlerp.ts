@@ -2,11 +2,12 @@
 // every point on the same great-circle arc as SLERP, but not at constant speed: behind SLERP
 // in the first half, ahead in the second. How much, and when it matters.
 import { angleBetween } from '../math';
+import { t } from '../i18n';
 import { el, setText, svg } from '../dom/el';
 import { smallPlot } from './figures/smallPlot';
 import type { Scene } from '../model/scene';
 import type { AppState } from '../model/store';
-import { fmt } from '../text/format';
+import { fmt, textList } from '../text/format';
 import { deg, rad } from './format';
 import { figure, type LessonParts, type LessonWidget } from './types';
 
@@ -45,7 +46,7 @@ function leadWidget(): LessonWidget {
   const top = svg('text', { x: PAD_L - 4, y: PAD_T + 4, 'text-anchor': 'end', class: 'svg-label' });
   const bottom = svg('text', { x: PAD_L - 4, y: H - PAD_B + 4, 'text-anchor': 'end', class: 'svg-label' });
   const uLabel = svg('text', { x: (PAD_L + W - PAD_R) / 2, y: H - 4, 'text-anchor': 'middle', class: 'svg-label' });
-  uLabel.textContent = 'u (0 to 1): NLERP − SLERP, degrees';
+  uLabel.textContent = t('figure.nlerpLead.axis');
   picture.append(svg('line', { x1: PAD_L, y1: PAD_T, x2: PAD_L, y2: H - PAD_B, class: 'svg-axis' }), zero, curve, playhead, top, bottom, uLabel);
   element.append(picture, caption);
   let shownScene: Scene | null = null;
@@ -71,7 +72,7 @@ function leadWidget(): LessonWidget {
       playhead.setAttribute('x1', String(gx(u)));
       playhead.setAttribute('x2', String(gx(u)));
       const lead = nlerpLead(theta, u);
-      setText(caption, `Keys 1 → 2 are ${fmt(theta, 1)}° apart. NLERP's lead over SLERP along the segment; at the playhead (u = ${fmt(u, 2)}) it is ${lead >= 0 ? 'ahead' : 'behind'} by ${fmt(Math.abs(lead), 2)}°. The largest gap is ${fmt(worstLead(theta), 2)}°.`);
+      setText(caption, t('figure.nlerpLead.caption', { theta: fmt(theta, 1), u: fmt(u, 2), side: lead >= 0 ? 'ahead' : 'behind', gap: fmt(Math.abs(lead), 2), worst: fmt(worstLead(theta), 2) }));
     },
   };
 }
@@ -86,22 +87,23 @@ export function gapCurve(steps = 36): [number, number][] {
 /** How the largest gap grows with the angle between the keys: a plot, its rows (the old table) under it. */
 function errorPlot(): LessonWidget {
   const plot = smallPlot({
-    axisLabel: 'angle between the two keys',
+    axisLabel: t('figure.gap.axis'),
     unit: '°',
-    legend: [{ className: 'svg-curve svg-nlerp', label: 'largest gap, NLERP against SLERP (dots: the rows of the numbers)' }],
-    tableCaption: 'Largest gap between NLERP and SLERP, by the angle between two keys',
-    columns: ['Keys apart', 'Largest gap', 'Relative to the turn'],
+    legend: [{ className: 'svg-curve svg-nlerp', label: t('figure.gap.legend') }],
+    tableCaption: t('figure.gap.table'),
+    columns: [t('figure.gap.apart'), t('figure.gap.largest'), t('figure.gap.relative')],
   });
-  const at = (t: number) => `${fmt(worstLead(t), worstLead(t) < 0.01 ? 4 : worstLead(t) < 1 ? 2 : 1)}° at ${t}°`;
+  const at = (turn: number) => t('figure.gap.at', { gap: fmt(worstLead(turn), worstLead(turn) < 0.01 ? 4 : worstLead(turn) < 1 ? 2 : 1), angle: turn });
+  const percent = (value: number, digits: number) => t('units.percent', { value: fmt(value, digits) });
   plot.draw({
     series: [
       { className: 'svg-curve svg-nlerp', points: gapCurve() },
-      { className: 'svg-curve svg-nlerp', points: TURNS.map((t) => [t, worstLead(t)] as [number, number]), dotsOnly: true },
+      { className: 'svg-curve svg-nlerp', points: TURNS.map((turn) => [turn, worstLead(turn)] as [number, number]), dotsOnly: true },
     ],
     xRange: [0, 180],
     xEnds: ['0°', '180°'],
-    caption: `The largest gap between NLERP and SLERP grows roughly with the cube of the angle between the keys (twice the angle, about 8 times the gap): ${at(15)}, ${at(60)}, ${at(90)}, ${at(180)} (${fmt((100 * worstLead(180)) / 180, 1)}% of the turn). The dots are the rows of the numbers under the plot.`,
-    rows: TURNS.map((t) => [`${t}°`, `${fmt(worstLead(t), 3)}°`, `${fmt((100 * worstLead(t)) / t, 2)}%`]),
+    caption: t('figure.gap.caption', { list: textList([at(15), at(60), at(90), at(180)]), percent: percent((100 * worstLead(180)) / 180, 1) }),
+    rows: TURNS.map((turn) => [`${turn}°`, `${fmt(worstLead(turn), 3)}°`, percent((100 * worstLead(turn)) / turn, 2)]),
   });
   return { element: plot.element, update() {} };
 }

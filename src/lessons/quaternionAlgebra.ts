@@ -2,6 +2,7 @@
 // orders), conjugate, norm and inverse of two quaternions the student types; the task solves
 // q₁·q = p, where the side the inverse goes on is the whole point.
 import { conjugate, inverse, multiply, norm, quat, type Quat } from '../math';
+import { normalizeNumerals, t } from '../i18n';
 import { el } from '../dom/el';
 import { TexSlot } from '../dom/tex';
 import { texNum, texQuat } from '../text/format';
@@ -13,7 +14,7 @@ const COMPONENTS = ['w', 'x', 'y', 'z'] as const;
 
 function calculator(): LessonWidget {
   const element = el('form', 'lesson-calculator');
-  element.setAttribute('aria-label', 'Quaternion calculator');
+  element.setAttribute('aria-label', t('figure.calc.label'));
   element.addEventListener('submit', (event) => event.preventDefault());
   const initial: Record<'q1' | 'q2', readonly number[]> = { q1: [0, 1, 0, 0], q2: [0, 0, 1, 0] };
   const values: Record<'q1' | 'q2', Quat | null> = { q1: quat(0, 1, 0, 0), q2: quat(0, 0, 1, 0) };
@@ -25,7 +26,7 @@ function calculator(): LessonWidget {
     const { q1, q2 } = values;
     slots.forEach((s, i) => (s.element.hidden = (!q1 || !q2) && i > 0));
     if (!q1 || !q2) {
-      slots[0]!.set('\\text{(fix the highlighted field)}');
+      slots[0]!.set(`\\text{(${t('figure.calc.fix')})}`);
       return;
     }
     slots[0]!.set(`q_1 q_2 = ${texQuat(multiply(q1, q2))}`);
@@ -33,7 +34,7 @@ function calculator(): LessonWidget {
     slots[2]!.set(`\\bar q_1 = ${texQuat(conjugate(q1))}`);
     const n1 = norm(q1);
     slots[3]!.set(`\\|q_1\\| = ${texNum(n1)}`);
-    slots[4]!.set(n1 === 0 ? 'q_1^{-1}\\ \\text{does not exist}' : `q_1^{-1} = ${texQuat(inverse(q1))}`);
+    slots[4]!.set(n1 === 0 ? `q_1^{-1}\\ \\text{${t('figure.calc.noInverse')}}` : `q_1^{-1} = ${texQuat(inverse(q1))}`);
     slots[5]!.set(`\\|q_1 q_2\\| = ${texNum(norm(multiply(q1, q2)))} = ${texNum(n1)} \\times ${texNum(norm(q2))}`);
   };
 
@@ -59,11 +60,13 @@ function calculator(): LessonWidget {
       const parsed: number[] = [];
       let problem = '';
       for (const { input, c } of inputs) {
-        const text = input.value.trim().replace('−', '-');
+        // A decimal comma where the page's language writes one (1,5 in Spanish); never a guess.
+        const typed = normalizeNumerals(input.value.trim().replace('−', '-'));
+        const text = typed.ok ? typed.text : '';
         const value = Number(text);
         const bad = text === '' || !Number.isFinite(value) || Math.abs(value) > MAX_COMPONENT;
         input.setAttribute('aria-invalid', String(bad));
-        if (bad && !problem) problem = `${c} must be a number between −${MAX_COMPONENT} and ${MAX_COMPONENT}`;
+        if (bad && !problem) problem = typed.ok ? t('figure.calc.range', { component: c, max: String(MAX_COMPONENT) }) : `${c}: ${typed.error}`;
         parsed.push(value);
       }
       error.textContent = problem;

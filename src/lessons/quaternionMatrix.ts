@@ -3,11 +3,12 @@
 // half turns as ±i, ±j, ±k, where the w-first formula divides by zero; and which of ±q a
 // conversion returns (w ≥ 0).
 import { conjugate, dot, fromAxisAngle, fromMatrix, negate, norm, toMatrix, vec3, type Mat3, type Quat } from '../math';
+import { t } from '../i18n';
 import { el, setText } from '../dom/el';
 import { TexSlot } from '../dom/tex';
 import type { AppState } from '../model/store';
 import { METHOD_LABELS } from '../text/methods';
-import { fmt, texMatrix, texNum, texQuat } from '../text/format';
+import { fmt, fmtSeconds, texMatrix, texNum, texQuat } from '../text/format';
 import { alreadyShown, currentQuat, length, presetQuats, quatAnswer, quatFields, quatText, quaternionMethod, rad, readQuat, scale } from './format';
 import type { Random } from './random';
 import { figure, math, p, type Challenge, type LessonParts, type LessonWidget, type Preset } from './types';
@@ -108,17 +109,17 @@ function matrixWidget(): LessonWidget {
       if (signature === shown) return;
       shown = signature;
       const m = toMatrix(q);
-      setText(readout, `${METHOD_LABELS[quaternionMethod(state)]} at t = ${fmt(state.time)} s: q = ${quatText(q)}, so`);
+      setText(readout, t('figure.matrix.readout', { method: METHOD_LABELS[quaternionMethod(state)], time: fmtSeconds(state.time), q: quatText(q) }));
       matrix.set(`M = ${texMatrix(m)}`);
       const w = Math.sqrt(Math.max(0, m[0] + m[4] + m[8] + 1)) / 2;
       const recovered = fromMatrix(m);
-      back.set(`\\begin{aligned} w &= \\tfrac{1}{2}\\sqrt{1 + M_{11} + M_{22} + M_{33}} = ${texNum(w)} \\\\ q_{\\text{back}} &= ${texQuat(recovered)} \\end{aligned}`);
-      const sign = dot(recovered, q) < 0 ? ' That is −q of the quaternion on show: the same rotation, the other sign; the square root picked w ≥ 0.' : ' The square root picks w ≥ 0, here the quaternion on show itself.';
+      back.set(`\\begin{aligned} w &= \\tfrac{1}{2}\\sqrt{1 + M_{11} + M_{22} + M_{33}} = ${texNum(w)} \\\\ q_{\\text{${t('figure.matrix.back')}}} &= ${texQuat(recovered)} \\end{aligned}`);
+      const sign = t(dot(recovered, q) < 0 ? 'figure.matrix.otherSign' : 'figure.matrix.sameSign');
       setText(
         note,
         4 * w < SMALL_FOUR_W
-          ? `A half turn: 4w = 0, and x = (M₃₂ − M₂₃)/4w divides by zero. The way back starts from the largest diagonal entry instead, and then makes that component positive (w = 0 cannot decide the sign).`
-          : `Back from M: 4w = ${fmt(4 * w, 3)}, x = (M₃₂ − M₂₃)/4w = ${fmt((m[7] - m[5]) / (4 * w), 3)}, y = (M₁₃ − M₃₁)/4w = ${fmt((m[2] - m[6]) / (4 * w), 3)}, z = (M₂₁ − M₁₂)/4w = ${fmt((m[3] - m[1]) / (4 * w), 3)}.${sign}`,
+          ? t('figure.matrix.halfTurn')
+          : `${t('figure.matrix.wayBack', { w4: fmt(4 * w, 3), x: fmt((m[7] - m[5]) / (4 * w), 3), y: fmt((m[2] - m[6]) / (4 * w), 3), z: fmt((m[3] - m[1]) / (4 * w), 3) })} ${sign}`,
       );
     },
   };

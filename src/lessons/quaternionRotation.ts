@@ -2,6 +2,7 @@
 // side (which holds for the part of v across the axis only), and the lecture's q̄ v q, which
 // it writes on slides 21, 23 (twice) and 24 and which turns by −θ.
 import { conjugate, fromAxisAngle, multiply, quat, rotate, toAxisAngle, vec3, type Quat, type Vec3 } from '../math';
+import { t } from '../i18n';
 import { el, setText, svg } from '../dom/el';
 import { TexSlot } from '../dom/tex';
 import type { AppState } from '../model/store';
@@ -109,7 +110,7 @@ function halfAngleWidget(): LessonWidget {
   slider.max = '360';
   slider.step = '5';
   slider.value = '120';
-  control.append(document.createTextNode('Turn angle θ about z '), slider);
+  control.append(document.createTextNode(`${t('figure.halfAngle.slider')} `), slider);
   const picture = svg('svg', { viewBox: `0 0 ${SIZE} ${SIZE}`, class: 'lesson-svg half-angle-svg', role: 'img', 'aria-labelledby': caption.id });
   const arrow = (cls: string) => svg('line', { x1: C, y1: C, x2: C, y2: C, class: cls, 'stroke-linecap': 'round' });
   const start = arrow('svg-vec svg-vec-start');
@@ -117,10 +118,10 @@ function halfAngleWidget(): LessonWidget {
   const full = arrow('svg-vec svg-vec-full');
   picture.append(svg('circle', { cx: C, cy: C, r: R, class: 'svg-axis svg-circle' }), start, half, full);
   const label = (text: string, cls: string) => {
-    const t = svg('text', { class: `svg-label ${cls}` });
-    t.textContent = text;
-    picture.append(t);
-    return t;
+    const node = svg('text', { class: `svg-label ${cls}` });
+    node.textContent = text;
+    picture.append(node);
+    return node;
   };
   const halfLabel = label('q v⊥', 'svg-vec-half');
   const fullLabel = label('q v⊥ q̄', 'svg-vec-full');
@@ -150,7 +151,7 @@ function halfAngleWidget(): LessonWidget {
     );
     setText(
       caption,
-      `Looking down the axis z, for v = (1, 0, 1) = v∥ + v⊥ with v∥ = (0, 0, 1) and v⊥ = (1, 0, 0): q v⊥ is v⊥ turned by θ/2 = ${fmt(theta / 2, 1)}°, and q v⊥ q̄ by the full θ. q v∥ has a scalar part (${fmt(qvPar.w, 2)}): it is not a vector, and only the sandwich brings v∥ back unchanged.`,
+      t('figure.halfAngle.caption', { v: vecText(vec3(1, 0, 1)), parallel: vecText(vPar), perpendicular: vecText(vPerp), half: fmt(theta / 2, 1), scalar: fmt(qvPar.w, 2) }),
     );
   };
   slider.addEventListener('input', draw);
@@ -174,9 +175,10 @@ function trapWidget(): LessonWidget {
       const q = key.q;
       const x = vec3(1, 0, 0);
       const { axis, angle } = toAxisAngle(q);
-      setText(readout, `Key 2: q = ${quatText(q)}, a turn of ${fmt(deg(angle), 1)}° about ${vecText(axis, 2)}. Applied to v = x = (1, 0, 0):`);
-      active.set(`q\\,v\\,\\bar q = ${texQuat(pure(sandwich(q, x)))}\\quad(\\text{turned by }\\theta)`);
-      passive.set(`\\bar q\\,v\\,q = ${texQuat(pure(lectureSandwich(q, x)))}\\quad(\\text{turned by }{-\\theta})`);
+      setText(readout, t('figure.trap.readout', { q: quatText(q), angle: fmt(deg(angle), 1), axis: vecText(axis, 2), x: vecText(x) }));
+      const turned = t('figure.trap.turnedBy');
+      active.set(`q\\,v\\,\\bar q = ${texQuat(pure(sandwich(q, x)))}\\quad(\\text{${turned} }\\theta)`);
+      passive.set(`\\bar q\\,v\\,q = ${texQuat(pure(lectureSandwich(q, x)))}\\quad(\\text{${turned} }{-\\theta})`);
     },
   };
 }

@@ -6,7 +6,8 @@ import { el, setText, svg } from '../dom/el';
 import { orientationAt } from '../model/sampling';
 import { keyRange, type Scene } from '../model/scene';
 import type { AppState } from '../model/store';
-import { fmt } from '../text/format';
+import { t } from '../i18n';
+import { fmt, fmtSeconds, textList } from '../text/format';
 import { AXIS_LETTERS, axisTurn, choiceField, deg, length, num, numberField, sub } from './format';
 import type { Random } from './random';
 import { smallPlot } from './figures/smallPlot';
@@ -133,7 +134,7 @@ function accelerationWidget(): LessonWidget {
   const marks = svg('g');
   const top = svg('text', { x: PAD_L - 4, y: PAD_T + 4, 'text-anchor': 'end', class: 'svg-label' });
   const axisLabel = svg('text', { x: (PAD_L + W - PAD_R) / 2, y: H - 4, 'text-anchor': 'middle', class: 'svg-label' });
-  axisLabel.textContent = 'time; SQUAD |angular acceleration|';
+  axisLabel.textContent = t('figure.squad.axis');
   const zero = svg('text', { x: PAD_L - 4, y: H - PAD_B - 2, 'text-anchor': 'end', class: 'svg-label' });
   zero.textContent = '0';
   picture.append(
@@ -176,8 +177,8 @@ function accelerationWidget(): LessonWidget {
         }),
       );
       setText(top, fmt(max, 0));
-      const jumps = interior(scene).map((i) => `key ${i + 1}: ${fmt(accelerationJump(scene, 'squad', i), 0)}°/s²`);
-      setText(caption, `SQUAD's angular acceleration (°/s², largest ${fmt(max, 0)}) against time, keys marked. It jumps at the interior keys (${jumps.join(', ') || 'none: add a key'}): continuous velocity, not continuous acceleration.`);
+      const jumps = interior(scene).map((i) => t('figure.squad.jump', { n: i + 1, value: fmt(accelerationJump(scene, 'squad', i), 0) }));
+      setText(caption, t('figure.squad.caption', { max: fmt(max, 0), jumps: jumps.length > 0 ? textList(jumps) : t('figure.squad.none') }));
     },
   };
 }
@@ -207,14 +208,14 @@ export function speedCurve(scene: Scene, method: Method): [number, number][] {
 /** Angular speed against time, SLERP and SQUAD, keys marked; its numbers (the jumps at the keys) in a table under it. */
 function speedPlot(): LessonWidget {
   const plot = smallPlot({
-    axisLabel: 'time (keys K1, K2, … marked)',
+    axisLabel: t('figure.speed.axis'),
     unit: '°/s',
     legend: [
       { className: 'svg-curve small-plot-slerp', label: 'SLERP |ω|' },
       { className: 'svg-curve svg-squad', label: 'SQUAD |ω|', dashed: true },
     ],
-    tableCaption: 'At each interior key: SLERP\'s speed before → after (°/s), the jump in angular velocity (°/s), and SQUAD\'s jump in angular acceleration (°/s²)',
-    columns: ['Key', 'SLERP speed', 'SLERP |Δω|', 'SQUAD |Δω|', 'SQUAD |Δα|'],
+    tableCaption: t('figure.speed.table'),
+    columns: [t('figure.key'), t('figure.compare.speed', { method: 'SLERP' }), 'SLERP |Δω|', 'SQUAD |Δω|', 'SQUAD |Δα|'],
   });
   let shown: Scene | null = null;
   return {
@@ -226,7 +227,7 @@ function speedPlot(): LessonWidget {
       const { start, end } = keyRange(scene);
       const inner = interior(scene);
       const steps = inner.map((i) => ({ i, ...speedsAround(scene, 'slerp', i) }));
-      const said = steps.map(({ i, before, after }) => `key ${i + 1}: ${fmt(before, 0)} → ${fmt(after, 0)}°/s`).join(', ');
+      const said = textList(steps.map(({ i, before, after }) => t('figure.speed.step', { n: i + 1, before: fmt(before, 0), after: fmt(after, 0) })));
       plot.draw({
         series: [
           { className: 'svg-curve small-plot-slerp', points: speedCurve(scene, 'slerp') },
@@ -234,14 +235,12 @@ function speedPlot(): LessonWidget {
         ],
         marks: scene.keyframes.map((k, i) => ({ x: k.time, label: `K${i + 1}` })),
         xRange: [start, end],
-        xEnds: [`${fmt(start)} s`, `${fmt(end)} s`],
-        caption: inner.length === 0
-          ? 'Angular speed against time, SLERP and SQUAD. Two keys have no interior key: add one to see a step.'
-          : `Angular speed against time. Piecewise SLERP (violet) is constant on each segment and steps at the interior keys (${said}); SQUAD (cyan, dashed) passes through them without a step.`,
+        xEnds: [fmtSeconds(start), fmtSeconds(end)],
+        caption: inner.length === 0 ? t('figure.speed.noInterior') : t('figure.speed.caption', { steps: said }),
         rows: inner.length === 0
-          ? [['Two keys have no interior key: add one.']]
+          ? [[t('figure.speed.noInteriorRow')]]
           : steps.map(({ i, before, after }) => [
-            `${i + 1} (${fmt(scene.keyframes[i]!.time)} s)`,
+            `${i + 1} (${fmtSeconds(scene.keyframes[i]!.time)})`,
             `${fmt(before, 1)} → ${fmt(after, 1)}`,
             fmt(velocityJump(scene, 'slerp', i), 1),
             fmt(velocityJump(scene, 'squad', i), 1),

@@ -3,6 +3,7 @@
 // (the correct step is β² sin²φ = sin² uφ); both forms of the formula take the long arc when
 // q₀·q₁ < 0; and the Euler-angle detour on the same keys.
 import { angleBetween, dot, type Method } from '../math';
+import { t } from '../i18n';
 import { el, setText, svg } from '../dom/el';
 import { orientationAt } from '../model/sampling';
 import type { Scene, SlerpPath } from '../model/scene';
@@ -74,7 +75,7 @@ function weightsWidget(context: WidgetContext): LessonWidget {
   const caption = el('figcaption');
   caption.id = 'slerp-weights-caption';
   const group = el('fieldset', 'lesson-choice');
-  group.append(el('legend', undefined, 'SLERP path'));
+  group.append(el('legend', undefined, t('figure.weights.legend')));
   const radios = (['shortest', 'direct'] as const).map((path) => {
     const label = el('label');
     const input = el('input');
@@ -84,15 +85,15 @@ function weightsWidget(context: WidgetContext): LessonWidget {
     input.addEventListener('change', () => {
       if (input.checked) context.commands.setSlerpPath(path);
     });
-    label.append(input, document.createTextNode(path === 'shortest' ? ' shortest (flip q₁ when q₀·q₁ < 0)' : ' direct (the formula as written)'));
+    label.append(input, document.createTextNode(` ${t(path === 'shortest' ? 'figure.weights.shortest' : 'figure.weights.direct')}`));
     group.append(label);
     return input;
   });
   const picture = svg('svg', { viewBox: `0 0 ${W} ${H}`, class: 'lesson-svg', role: 'img', 'aria-labelledby': caption.id });
   const text = (x: number, y: number, value: string, cls = 'svg-label', anchor = 'middle') => {
-    const t = svg('text', { x, y, 'text-anchor': anchor, class: cls });
-    t.textContent = value;
-    return t;
+    const node = svg('text', { x, y, 'text-anchor': anchor, class: cls });
+    node.textContent = value;
+    return node;
   };
   const alphaPath = svg('polyline', { class: 'svg-curve svg-alpha' });
   const betaPath = svg('polyline', { class: 'svg-curve svg-beta' });
@@ -129,7 +130,7 @@ function weightsWidget(context: WidgetContext): LessonWidget {
       const flip = scene.slerpPath === 'shortest' && d < 0;
       const phi = Math.acos(Math.max(-1, Math.min(1, flip ? -d : d)));
       if (phi < 1e-6) {
-        setText(caption, 'Keys 1 and 2 are the same quaternion: there is no arc to interpolate along.');
+        setText(caption, t('figure.weights.same'));
         return;
       }
       const points = (f: (u: number) => number) =>
@@ -142,7 +143,10 @@ function weightsWidget(context: WidgetContext): LessonWidget {
       const { alpha, beta } = slerpWeights(phi, u);
       setText(
         caption,
-        `Keys 1 → 2: φ = ${fmt(deg(phi), 1)}° on S³${flip ? ' (q₁ flipped, the shortest path)' : d < 0 ? ' (q₀·q₁ < 0 and no flip: the long arc)' : ''}, so the body turns ${fmt(2 * deg(phi), 1)}° in all. At the playhead, u = ${fmt(u, 2)}: α = ${fmt(alpha, 3)}, β = ${fmt(beta, 3)}, α + β = ${fmt(alpha + beta, 3)} (dashed: the straight blend 1 − u and u).`,
+        t('figure.weights.caption', {
+          phi: fmt(deg(phi), 1), path: flip ? 'flipped' : d < 0 ? 'long' : 'short', turn: fmt(2 * deg(phi), 1),
+          u: fmt(u, 2), alpha: fmt(alpha, 3), beta: fmt(beta, 3), sum: fmt(alpha + beta, 3),
+        }),
       );
     },
   };
@@ -150,7 +154,8 @@ function weightsWidget(context: WidgetContext): LessonWidget {
 
 function comparisonTable(): LessonWidget {
   const speed = (s: SegmentStats) => (s.maxSpeed - s.minSpeed < 0.05 ? fmt(s.maxSpeed, 1) : `${fmt(s.minSpeed, 1)}–${fmt(s.maxSpeed, 1)}`);
-  return sceneTable('Each segment, both ways (angles in degrees, speeds in degrees per second)', ['Keys', 'Euler turns', 'Euler speed', 'SLERP turns', 'SLERP speed'], (scene) =>
+  const columns = [t('figure.keys'), ...(['Euler', 'SLERP'] as const).flatMap((method) => [t('figure.compare.turns', { method }), t('figure.compare.speed', { method })])];
+  return sceneTable(t('figure.compare.caption'), columns, (scene) =>
     scene.keyframes.slice(1).map((_, i) => {
       const euler = segmentStats(scene, 'euler', i);
       const slerp = segmentStats(scene, 'slerp', i);

@@ -2,6 +2,7 @@
 // S³; the S³ view projects them stereographically from −1. A warm-up one dimension down (the
 // circle onto a line) shows the projection and the antipode: −q lands at −p/|p|².
 import { vec3, type Quat, type Vec3 } from '../math';
+import { t as say } from '../i18n';
 import { el, setText, svg } from '../dom/el';
 import { fmt } from '../text/format';
 import { rad, scale } from './format';
@@ -46,7 +47,7 @@ function circleWidget(): LessonWidget {
   slider.max = '170';
   slider.step = '5';
   slider.value = '100';
-  control.append(document.createTextNode('Angle φ of the point on the circle '), slider);
+  control.append(document.createTextNode(`${say('figure.circle.slider')} `), slider);
   const picture = svg('svg', { viewBox: `0 0 ${W} ${H}`, class: 'lesson-svg', role: 'img', 'aria-labelledby': caption.id });
   const ray = svg('line', { class: 'svg-ray' });
   const farRay = svg('line', { class: 'svg-ray svg-ray-far' });
@@ -97,7 +98,7 @@ function circleWidget(): LessonWidget {
     farImage.setAttribute('visibility', Math.abs(tFar) <= FAR ? 'visible' : 'hidden');
     setText(
       caption,
-      `The point at φ = ${slider.value}° is projected from −1 onto the vertical line through the centre: it lands at t = tan(φ/2) = ${fmt(t, 2)}. Its antipode (hollow) lands at −1/t = ${fmt(tFar, 2)}${Math.abs(tFar) > FAR || Math.abs(t) > FAR ? ', off the drawing' : ''}: inverted and reflected.`,
+      say('figure.circle.caption', { phi: slider.value, t: fmt(t, 2), far: fmt(tFar, 2), off: Math.abs(tFar) > FAR || Math.abs(t) > FAR ? 'yes' : 'no' }),
     );
   };
   slider.addEventListener('input', draw);
@@ -106,10 +107,10 @@ function circleWidget(): LessonWidget {
 }
 
 function radiusTable(): LessonWidget {
-  return sceneTable('Where each key lands in the stereographic view', ['Key', 'w', 'Radius |v|/(1+w)', 'Unit ball'], (scene) =>
+  return sceneTable(say('figure.radius.caption'), [say('figure.key'), 'w', say('figure.radius.radius'), say('figure.radius.ball')], (scene) =>
     scene.keyframes.map((k, i) => {
       const r = stereographicRadius(k.q);
-      return [String(i + 1), fmt(k.q.w, 3), Number.isFinite(r) ? fmt(r, 3) : '∞', r <= 1 ? 'inside' : 'outside'];
+      return [String(i + 1), fmt(k.q.w, 3), Number.isFinite(r) ? fmt(r, 3) : '∞', say('figure.radius.inside', { inside: r <= 1 ? 'yes' : 'no' })];
     }),
   );
 }

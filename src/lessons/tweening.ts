@@ -2,6 +2,7 @@
 // TimeSensor's cycle; the lecture's bouncing ball (a PositionInterpolator) is drawn as a small
 // graph that follows the playhead, its OrientationInterpolator (a quarter turn about −y, an
 // axis-angle keyValue the slide calls a quaternion) is the preset the 3D views play.
+import { t } from '../i18n';
 import { el, setText, svg } from '../dom/el';
 import type { AppState } from '../model/store';
 import { fmt } from '../text/format';
@@ -49,17 +50,17 @@ function bounceWidget(): LessonWidget {
   caption.id = 'bounce-caption';
   const graph = svg('svg', { viewBox: `0 0 ${W} ${H}`, class: 'lesson-svg', role: 'img', 'aria-labelledby': caption.id });
   const label = (x: number, y: number, text: string, anchor = 'middle') => {
-    const t = svg('text', { x, y, 'text-anchor': anchor, class: 'svg-label' });
-    t.textContent = text;
-    return t;
+    const node = svg('text', { x, y, 'text-anchor': anchor, class: 'svg-label' });
+    node.textContent = text;
+    return node;
   };
   graph.append(
     svg('line', { x1: PAD_L, y1: py(0), x2: W - PAD_R, y2: py(0), class: 'svg-axis' }),
     svg('line', { x1: PAD_L, y1: py(0), x2: PAD_L, y2: py(Y_MAX), class: 'svg-axis' }),
     svg('polyline', { points: BOUNCE_KEYS.map((f, i) => `${px(f)},${py(BOUNCE_Y[i]!)}`).join(' '), class: 'svg-path' }),
     ...BOUNCE_KEYS.map((f, i) => svg('rect', { x: px(f) - 4, y: py(BOUNCE_Y[i]!) - 4, width: 8, height: 8, class: 'svg-key' })),
-    label(px(0), H - 22, '0'), label(px(0.5), H - 22, '0.5'), label(px(1), H - 22, '1'),
-    label(px(0.5), H - 2, 'fraction of the cycle (key)'),
+    label(px(0), H - 22, '0'), label(px(0.5), H - 22, fmt(0.5, 1)), label(px(1), H - 22, '1'),
+    label(px(0.5), H - 2, t('figure.bounce.axis')),
     label(PAD_L - 12, py(2) + 4, '2', 'end'), label(PAD_L - 12, py(0) + 4, '0', 'end'), label(PAD_L - 12, py(2.5) - 2, 'y', 'end'),
   );
   const playhead = svg('line', { y1: py(0), y2: py(Y_MAX), class: 'svg-playhead' });
@@ -78,7 +79,7 @@ function bounceWidget(): LessonWidget {
       playhead.setAttribute('x2', String(px(f)));
       ball.setAttribute('cx', String(px(f)));
       ball.setAttribute('cy', String(py(y)));
-      setText(caption, `The ball's height y against the cycle fraction (keys as squares). At the playhead, fraction ${fmt(f)}: y = ${fmt(y)}, and the body has turned ${fmt(TURN_DEG * f, 1)}°.`);
+      setText(caption, t('figure.bounce.caption', { fraction: fmt(f), y: fmt(y), turned: fmt(TURN_DEG * f, 1) }));
     },
   };
 }

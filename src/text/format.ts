@@ -2,7 +2,7 @@
 // reads the same in a lesson, a readout, a view's label and an aria-label. Numbers follow the
 // page's locale (src/i18n): "0.50" in English, "0,50" in Spanish; a list of them is separated by
 // a semicolon where the comma is the decimal mark.
-import { decimalMark, formatDecimal, listSeparator, t } from '../i18n';
+import { decimalMark, formatDecimal, listSeparator, numberLocale, t } from '../i18n';
 import type { Mat3, Quat, Vec3 } from '../math';
 
 /** For prose and labels: fixed digits in the locale's way, a true minus sign "−", never "−0". */
@@ -34,6 +34,19 @@ export function fieldNumber(value: number, digits: number, trim = true): string 
 /** Seconds on the timeline: "1.50 s" ("1,50 s" in Spanish). */
 export function fmtSeconds(seconds: number): string {
   return t('units.seconds', { value: fmt(seconds, 2) });
+}
+
+/** Items that hold numbers, in a row: "a, b" (or "a; b" where the comma is the decimal mark). */
+export function textList(items: readonly string[]): string {
+  return items.join(`${listSeparator()} `);
+}
+
+/**
+ * The CLDR plural category of a number as it is written with `digits` decimals (Intl.PluralRules:
+ * "1.00 turns" is "other" in English), for a message's select between the forms of a word.
+ */
+export function pluralCategory(value: number, digits = 0): Intl.LDMLPluralRule {
+  return new Intl.PluralRules(numberLocale(), { minimumFractionDigits: digits, maximumFractionDigits: digits }).select(value);
 }
 
 /** Between the numbers of a TeX tuple: ",\ " (";\ " where the comma is the decimal mark). */

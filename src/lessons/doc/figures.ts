@@ -2,6 +2,7 @@
 // scene at the playhead, the scene's keys as a table, and a playhead slider. Each declares
 // what it holds back while a question asks for it; a document may add holds, never remove
 // one. The lessons' own figures are registered beside these in ./registry.ts.
+import { t } from '../../i18n';
 import { toMatrix } from '../../math';
 import type { WithheldFact } from '../../model/lessonSession';
 import { gimbalAt } from '../../model/sampling';
@@ -124,8 +125,8 @@ const sceneTableFigure: FigureSpec = {
   },
   make(_context, params) {
     const columns = (params.columns ?? 'time,euler').split(',');
-    const heads: Record<string, string> = { time: 'Time (s)', euler: 'Euler angles (°)', quaternion: 'Quaternion (w, x, y, z)', matrix: 'Matrix rows' };
-    const table = dataTable(params.caption || 'The keys', ['Key', ...columns.map((c) => heads[c]!)]);
+    const heads: Record<string, string> = { time: t('figure.table.time'), euler: t('figure.table.euler'), quaternion: t('figure.table.quaternion'), matrix: t('figure.table.matrix') };
+    const table = dataTable(params.caption || t('figure.table.keys'), [t('figure.key'), ...columns.map((c) => heads[c]!)]);
     const element = el('figure', 'lesson-figure');
     element.append(table.element);
     let shown: Scene | null = null;
@@ -156,7 +157,7 @@ const slider: FigureSpec = {
   make(context, params) {
     const element = el('figure', 'lesson-figure');
     const id = `lesson-slider-${++sliders}`;
-    const label = el('label', undefined, params.label || 'Playhead');
+    const label = el('label', undefined, params.label || t('figure.slider.playhead'));
     label.htmlFor = id;
     const input = el('input');
     input.type = 'range';
@@ -177,7 +178,7 @@ const slider: FigureSpec = {
         input.min = String(start);
         input.max = String(end);
         input.value = String(state.time);
-        const text = `${formatValue(state.time)} s`;
+        const text = t('units.seconds', { value: formatValue(state.time) });
         input.setAttribute('aria-valuetext', text);
         out.textContent = text;
       },

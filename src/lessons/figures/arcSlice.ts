@@ -4,6 +4,7 @@
 // (unevenly). u moves with a slider or by dragging the violet point; a toggle takes −q₁, the
 // same orientation on the other side, to switch between the long and the short arc.
 import { dot, negate, type Quat } from '../../math';
+import { t } from '../../i18n';
 import { button, el, setText, svg } from '../../dom/el';
 import type { AppState } from '../../model/store';
 import { fmt } from '../../text/format';
@@ -38,7 +39,7 @@ export function arcSliceWidget(): LessonWidget {
   slider.value = '0.4';
   control.append(document.createTextNode('u '), slider);
   let flipped = false;
-  const toggle = button('Take −q₁', () => {
+  const toggle = button(t('figure.slice.flip'), () => {
     flipped = !flipped;
     toggle.setAttribute('aria-pressed', String(flipped));
     draw();
@@ -52,9 +53,9 @@ export function arcSliceWidget(): LessonWidget {
   const nlerpDot = svg('circle', { r: 4, class: 'svg-point-far' });
   const slerpDot = svg('circle', { r: 6, class: 'svg-slerp' });
   const label = (text: string) => {
-    const t = svg('text', { class: 'svg-label svg-small', 'text-anchor': 'middle' });
-    t.textContent = text;
-    return t;
+    const node = svg('text', { class: 'svg-label svg-small', 'text-anchor': 'middle' });
+    node.textContent = text;
+    return node;
   };
   const q0Label = label('q₀');
   const q1Label = label('q₁');
@@ -83,7 +84,7 @@ export function arcSliceWidget(): LessonWidget {
     const target = flipped ? negate(keys[1]) : keys[1];
     const s = slice(keys[0], target, u);
     if (!s) {
-      setText(caption, 'Keys 1 and 2 are the same orientation (q₁ = ±q₀): there is no plane to draw, and nothing to interpolate.');
+      setText(caption, t('figure.slice.same'));
       return;
     }
     const end = at(Math.cos(s.phi), Math.sin(s.phi));
@@ -106,14 +107,12 @@ export function arcSliceWidget(): LessonWidget {
     move(lerpDot, at(...s.lerp));
     move(nlerpDot, at(Math.cos(s.nlerpAngle), Math.sin(s.nlerpAngle)));
     const deg = (r: number) => fmt((r * 180) / Math.PI, 0);
+    const q = flipped ? '−q₁' : 'q₁';
     const which = Math.cos(s.phi) < 0
-      ? `${flipped ? '−q₁' : 'q₁'}·q₀ < 0: this is the long arc, φ = ${deg(s.phi)}°; ${flipped ? 'take q₁' : 'take −q₁'} for the short one.`
-      : `${flipped ? '−q₁' : 'q₁'}·q₀ > 0: the short arc, φ = ${deg(s.phi)}°.`;
+      ? t('figure.slice.long', { q, phi: deg(s.phi), other: flipped ? 'q₁' : '−q₁' })
+      : t('figure.slice.short', { q, phi: deg(s.phi) });
     const off = Math.hypot(...s.lerp);
-    setText(
-      caption,
-      `The plane through the origin, q₀ and ${flipped ? '−q₁' : 'q₁'} cuts S³ in this circle. ${which} At u = ${fmt(u, 2)}, SLERP (violet) is uφ = ${deg(u * s.phi)}° along the arc; LERP (orange) is on the chord, ${fmt(off, 2)} from the centre, off the sphere; NLERP (open) pushes it back out to ${deg(s.nlerpAngle)}°.`,
-    );
+    setText(caption, t('figure.slice.caption', { q, which, u: fmt(u, 2), along: deg(u * s.phi), off: fmt(off, 2), nlerp: deg(s.nlerpAngle) }));
   }
   slider.addEventListener('input', draw);
   let dragging = false;

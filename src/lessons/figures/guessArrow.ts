@@ -4,6 +4,7 @@
 // guess was. Its examples use angles and vectors no question of the lesson asks, so it answers
 // none of them and stays live while a question is open.
 import { fromAxisAngle, rotate, conjugate, vec3 } from '../../math';
+import { t } from '../../i18n';
 import { button, el, setText, svg } from '../../dom/el';
 import { TexSlot } from '../../dom/tex';
 import { fmt, texNum } from '../../text/format';
@@ -62,9 +63,9 @@ export function guessArrowWidget(): LessonWidget {
   const trueArrow = line('svg-vec svg-vec-full');
   const handle = svg('circle', { r: 9, class: 'guess-handle', tabindex: 0, role: 'slider', 'aria-valuemin': 0, 'aria-valuemax': 359 });
   const label = (cls: string) => {
-    const t = svg('text', { class: `svg-label ${cls}` });
-    picture.append(t);
-    return t;
+    const node = svg('text', { class: `svg-label ${cls}` });
+    picture.append(node);
+    return node;
   };
   picture.append(svg('circle', { cx: C, cy: C, r: R, class: 'svg-axis' }), svg('circle', { cx: C, cy: C, r: 3, class: 'svg-point' }), vArrow, guessArrow, trueArrow);
   const vLabel = label('svg-vec-start');
@@ -73,8 +74,8 @@ export function guessArrowWidget(): LessonWidget {
   picture.append(handle);
   const result = el('p', 'lesson-readout guess-result');
   result.setAttribute('aria-live', 'polite');
-  const show = button('Show', () => reveal());
-  const another = button('Another example', () => {
+  const show = button(t('figure.guess.show'), () => reveal());
+  const another = button(t('figure.guess.another'), () => {
     index = (index + 1) % GUESS_EXAMPLES.length;
     start();
   });
@@ -102,12 +103,12 @@ export function guessArrowWidget(): LessonWidget {
   };
   const drawGuess = () => {
     // Near v the two words would pile up: the handle on the open arrow says which is the guess.
-    place(guessArrow, guessLabel, guess, directionGap(guess, example().from) < 30 ? '' : 'guess');
+    place(guessArrow, guessLabel, guess, directionGap(guess, example().from) < 30 ? '' : t('figure.guess.guess'));
     const tip = point(guess);
     handle.setAttribute('cx', String(tip.x));
     handle.setAttribute('cy', String(tip.y));
     handle.setAttribute('aria-valuenow', String(Math.round(guess)));
-    handle.setAttribute('aria-valuetext', `${Math.round(guess)}° from x, counterclockwise`);
+    handle.setAttribute('aria-valuetext', t('figure.guess.valueText', { angle: Math.round(guess) }));
   };
   const setGuess = (angle: number, force = false) => {
     if (shown && !force) return;
@@ -119,16 +120,16 @@ export function guessArrowWidget(): LessonWidget {
     shown = false;
     const e = example();
     const q = fromAxisAngle(Z, (e.theta * Math.PI) / 180);
-    setText(setup, `A turn of θ = ${e.theta}° about z (out of the page), and v in the page at ${e.from}° from x. Turn the open arrow to where you expect ${name()}, then Show.`);
+    setText(setup, t('figure.guess.setup', { theta: e.theta, from: e.from, name: name() }));
     formula.set(`q = [\\cos\\tfrac{\\theta}{2},\\ (0, 0, \\sin\\tfrac{\\theta}{2})] = [${texNum(q.w, 2)},\\ (0, 0, ${texNum(q.z, 2)})]`);
-    handle.setAttribute('aria-label', `Your guess for ${name()}`);
+    handle.setAttribute('aria-label', t('figure.guess.handle', { name: name() }));
     place(vArrow, vLabel, e.from, 'v');
     trueArrow.setAttribute('visibility', 'hidden');
     trueLabel.textContent = '';
     setGuess(e.from, true);
     show.disabled = false;
     setText(result, '');
-    setText(caption, `Looking down z: the grey arrow is v, the open one your guess for ${name()}. Drag it, or focus it and use the arrow keys (Shift for 15°).`);
+    setText(caption, t('figure.guess.caption', { name: name() }));
   }
   function reveal(): void {
     if (shown) return;
@@ -138,8 +139,7 @@ export function guessArrowWidget(): LessonWidget {
     const target = sandwichDirection(e);
     const gap = directionGap(guess, target);
     trueArrow.setAttribute('visibility', 'visible');
-    const turned = e.form === 'active' ? 'by +θ, counterclockwise' : 'by −θ, clockwise (the lecture\'s form turns the other way)';
-    setText(result, `${name()} points at ${fmt(target, 0)}° from x: v turned ${turned}. Your guess is ${fmt(gap, 0)}° off${gap <= 10 ? ': well predicted.' : '.'}`);
+    setText(result, t('figure.guess.result', { name: name(), target: fmt(target, 0), form: e.form, gap: fmt(gap, 0), good: gap <= 10 ? 'yes' : 'no' }));
     const signed = e.form === 'active' ? e.theta : -e.theta;
     if (reducedMotion()) {
       place(trueArrow, trueLabel, target, name());

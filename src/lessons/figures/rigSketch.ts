@@ -6,6 +6,7 @@
 // the lock colour, and the lost axis appears. It states the angles and, in lock, which
 // combination survives; while a question asks for it the drawing stays and the words hold it back.
 import { rotate, type EulerFrame, type EulerOrder, type Vec3 } from '../../math';
+import { t } from '../../i18n';
 import { el, setText, svg } from '../../dom/el';
 import type { Commands } from '../../model/commands';
 import { angleRange } from '../../model/angleRange';
@@ -117,20 +118,16 @@ function hoopPaths(hoop: readonly Vec3[], radius: number): { front: string; back
   return { front, back };
 }
 
-const RING_WORDS = ['outer', 'middle', 'inner'] as const;
-
 /** The sketch in words: the text alternative and the caption under it. */
 export function sketchText(sketch: Sketch, angles: Degrees3, order: EulerOrder, frame: EulerFrame, held = false): string {
-  const rings = sketch.rings.map((r, k) => `${RING_WORDS[k]} ring ${r.angleName} about ${r.axisName}`).join(', ');
-  const pose = `${frame} ${order}, a = ${fmt(angles[0], 1)}°, b = ${fmt(angles[1], 1)}°, c = ${fmt(angles[2], 1)}°`;
-  if (sketch.aligned && held) {
-    return `Rig at ${pose} (${rings}). Locked: the inner ring's axis lies on the outer ring's line (yellow), so only one combination of a and c is left (which one? predict first, from which way the two axes point); no ring turns the body about the lost axis (the dashed arrow).`;
-  }
+  const rings = sketch.rings.map((r, k) => t('figure.rigSketch.ring', { ring: String(k), angle: r.angleName, axis: r.axisName })).join(', ');
+  const pose = t('figure.pose', { frame, order, a: fmt(angles[0], 1), b: fmt(angles[1], 1), c: fmt(angles[2], 1) });
+  if (sketch.aligned && held) return t('figure.rigSketch.held', { pose, rings, withheld: t('withheld.text') });
   if (sketch.aligned) {
     const combination = sketch.alignment > 0 ? 'a+c' : 'a-c';
-    return `Rig at ${pose} (${rings}). Locked: the inner ring's axis lies on the outer ring's (yellow), pointing ${sketch.alignment > 0 ? 'the same way' : 'the opposite way'}, so only ${combinationText(combination)} is left; no ring turns the body about the lost axis (the dashed arrow).`;
+    return t('figure.rigSketch.locked', { pose, rings, same: sketch.alignment > 0 ? 'yes' : 'no', combination: combinationText(combination) });
   }
-  return `Rig at ${pose} (${rings}). The outer and inner rings' axes are ${fmt(sketch.gapDeg, 1)}° apart; they meet at the middle ring's singular angle.`;
+  return t('figure.rigSketch.free', { pose, rings, gap: fmt(sketch.gapDeg, 1) });
 }
 
 let sketches = 0;
@@ -242,12 +239,22 @@ export function rigSketchWidget(context: WidgetContext): LessonWidget {
         lost.setAttribute('x2', p.x.toFixed(1));
         lost.setAttribute('y2', p.y.toFixed(1));
       }
-      setText(gap, sketch.aligned ? 'outer ∥ inner: locked' : `outer–inner axes: ${fmt(sketch.gapDeg, 0)}°`);
+      const gapText = sketch.aligned ? t('figure.rigSketch.gapLocked') : t('figure.rigSketch.gap', { gap: fmt(sketch.gapDeg, 0) });
+      setText(gap, gapText);
       gap.classList.toggle('is-locked', sketch.aligned);
       badge.style.display = sketch.aligned ? '' : 'none';
       // The text's own length once laid out; before that (a hidden panel) a width that fits it at 14px.
-      const length = typeof gap.getComputedTextLength === 'function' ? gap.getComputedTextLength() : 0;
-      badge.setAttribute('width', String(Math.round(length > 0 ? length + 12 : 160)));
+      // Words longer than the drawing is wide (a long language) are squeezed to fit it.
+      gap.removeAttribute('textLength');
+      gap.removeAttribute('lengthAdjust');
+      const room = SIZE - 16;
+      const measured = typeof gap.getComputedTextLength === 'function' ? gap.getComputedTextLength() : 0;
+      if (measured > room) {
+        gap.setAttribute('textLength', String(room));
+        gap.setAttribute('lengthAdjust', 'spacingAndGlyphs');
+      }
+      const length = measured > 0 ? Math.min(measured, room) : Math.min(gapText.length * 7.6, room);
+      badge.setAttribute('width', String(Math.round(length + 12)));
       sliders.forEach(({ input, value }, i) => {
         const range = angleRange(scene.order, i as 0 | 1 | 2);
         input.min = String(range.min);

@@ -3,6 +3,7 @@
 // vertical marks (keys), and the numbers it is drawn from as a table under a "The numbers"
 // disclosure, so a screen reader (or a student who wants the values) still reaches them. The
 // picture is an img named by the caption; the table carries the same numbers a table figure did.
+import { t } from '../../i18n';
 import { dataTable, el, setText, svg } from '../../dom/el';
 import { fmt } from '../../text/format';
 
@@ -84,7 +85,7 @@ export function smallPlot(options: SmallPlotOptions): SmallPlot {
     marks, curves, top, bottom, left, right, axisLabel,
   );
   const numbers = el('details', 'small-plot-numbers');
-  numbers.append(el('summary', undefined, 'The numbers'));
+  numbers.append(el('summary', undefined, t('figure.numbers')));
   const table = dataTable(options.tableCaption, options.columns);
   numbers.append(table.element);
   // The legend is words beside a line sample, so it needs no colour to be read; the picture is named by the caption.
