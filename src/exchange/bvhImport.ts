@@ -22,6 +22,7 @@
 import { fromEuler, IDENTITY, multiply, type EulerOrder, type Quat } from '../math';
 import { DEG, type Degrees3 } from '../model/scene';
 import { ParseError } from './sceneGraph';
+import { problem } from './importProblem';
 
 export interface BvhJoint {
   readonly name: string;
@@ -83,48 +84,49 @@ export function parseBvh(text: string): BvhMotion {
     return null;
   };
   const lastLine = rawLines.length;
-  const expectWord = (word: string, what: string): Line => {
+  const expectWord = (word: 'HIERARCHY' | 'ROOT'): Line => {
     const line = next();
-    if (!line) throw new ParseError(`expected ${what}, but the file ends`, lastLine);
-    if (line.words[0] !== word) throw new ParseError(`expected ${what}, got “${line.words[0]!.slice(0, 24)}”`, line.line);
+    const what = word === 'HIERARCHY' ? 'hierarchy' : 'root';
+    if (!line) throw new ParseError(problem('bvh.expected', { what, end: 'yes', got: '' }), lastLine);
+    if (line.words[0] !== word) throw new ParseError(problem('bvh.expected', { what, end: 'no', got: line.words[0]!.slice(0, 24) }), line.line);
     return line;
   };
-  expectWord('HIERARCHY', 'HIERARCHY on the first line');
+  expectWord('HIERARCHY');
 
   // In file order (a joint before the joints inside it): each takes its place when it opens.
   const joints: (BvhJoint | null)[] = [];
   let channelCount = 0;
   /** The lines of one joint's block, after its ROOT/JOINT line; recursion depth is the skeleton's. */
   const joint = (header: Line, depth: number, parent: number): void => {
-    if (depth > 200) throw new ParseError('joints are nested more than 200 deep', header.line);
+    if (depth > 200) throw new ParseError(problem('bvh.deep', { depth: 200 }), header.line);
     const isEnd = header.words[0] === 'End';
     const name = isEnd ? 'End Site' : header.words.slice(1).join(' ');
-    if (!isEnd && name === '') throw new ParseError(`${header.words[0]} needs a name`, header.line);
+    if (!isEnd && name === '') throw new ParseError(problem('bvh.name', { word: header.words[0]! }), header.line);
     const slot = joints.length;
     if (!isEnd) {
-      if (slot >= MAX_BVH_JOINTS) throw new ParseError(`more than ${MAX_BVH_JOINTS} joints`, header.line);
+      if (slot >= MAX_BVH_JOINTS) throw new ParseError(problem('bvh.joints', { max: MAX_BVH_JOINTS }), header.line);
       joints.push(null);
     }
     const open = next();
-    if (!open || open.words[0] !== '{') throw new ParseError(`expected “{” after ${header.words.join(' ')}`, open?.line ?? lastLine);
+    if (!open || open.words[0] !== '{') throw new ParseError(problem('bvh.open', { header: header.words.join(' ') }), open?.line ?? lastLine);
     let columns: number[] = [];
     let positions = 0;
     let order: EulerOrder | null = null;
     for (;;) {
       const line = next();
-      if (!line) throw new ParseError(`the block of ${name} opened on line ${open.line} is never closed with “}”`, lastLine);
+      if (!line) throw new ParseError(problem('bvh.unclosed', { name, line: open.line }), lastLine);
       const word = line.words[0]!;
       if (word === '}') break;
       if (word === 'OFFSET') {
         if (line.words.length !== 4 || line.words.slice(1).some((w) => !Number.isFinite(Number(w)))) {
-          throw new ParseError('OFFSET takes three numbers', line.line);
+          throw new ParseError(problem('bvh.offset'), line.line);
         }
       } else if (word === 'CHANNELS') {
-        if (isEnd) throw new ParseError('an End Site has no channels', line.line);
+        if (isEnd) throw new ParseError(problem('bvh.endChannels'), line.line);
         const count = Number(line.words[1]);
         const names = line.words.slice(2);
         if (!Number.isInteger(count) || count < 0 || count !== names.length) {
-          throw new ParseError(`CHANNELS says ${line.words[1] ?? 'nothing'} but names ${names.length} channels`, line.line);
+          throw new ParseError(problem('bvh.channelCount', { said: line.words[1] ?? '', given: line.words[1] === undefined ? 'no' : 'yes', count: names.length }), line.line);
         }
         const axes: string[] = [];
         names.forEach((channel, i) => {
@@ -135,65 +137,65 @@ export function parseBvh(text: string): BvhMotion {
           } else if (POSITIONS.has(channel)) {
             positions++;
           } else {
-            throw new ParseError(`unknown channel “${channel.slice(0, 24)}”; expected Xposition … Zrotation`, line.line);
+            throw new ParseError(problem('bvh.channel', { channel: channel.slice(0, 24) }), line.line);
           }
         });
         channelCount += count;
         if (axes.length === 3 && TAIT_BRYAN.has(axes.join(''))) order = axes.join('') as EulerOrder;
         else if (axes.length > 0) {
-          throw new ParseError(`the rotation channels of ${name} are ${axes.join(', ')}; three about different axes are needed`, line.line);
+          throw new ParseError(problem('bvh.rotations', { name, axes: axes.join(', ') }), line.line);
         } else columns = [];
       } else if (word === 'JOINT' || (word === 'End' && line.words[1] === 'Site')) {
-        if (isEnd) throw new ParseError('an End Site has no joints inside', line.line);
+        if (isEnd) throw new ParseError(problem('bvh.endJoints'), line.line);
         joint(line, depth + 1, isEnd ? parent : slot);
       } else {
-        throw new ParseError(`expected OFFSET, CHANNELS, JOINT, End Site or “}”, got “${word.slice(0, 24)}”`, line.line);
+        throw new ParseError(problem('bvh.word', { got: word.slice(0, 24) }), line.line);
       }
     }
     if (!isEnd) joints[slot] = { name, line: header.line, depth, order, columns, positions, parent };
   };
-  const root = expectWord('ROOT', 'ROOT and the root joint’s name');
+  const root = expectWord('ROOT');
   joint(root, 0, -1);
   let line = next();
   while (line && line.words[0] === 'ROOT') {
     joint(line, 0, -1);
     line = next();
   }
-  if (!line || line.words[0] !== 'MOTION') throw new ParseError('expected MOTION after the hierarchy', line?.line ?? lastLine);
+  if (!line || line.words[0] !== 'MOTION') throw new ParseError(problem('bvh.motion'), line?.line ?? lastLine);
   const framesLine = next();
   if (!framesLine || framesLine.words[0] !== 'Frames:' || framesLine.words.length !== 2) {
-    throw new ParseError('expected “Frames: N”', framesLine?.line ?? lastLine);
+    throw new ParseError(problem('bvh.frames'), framesLine?.line ?? lastLine);
   }
   const frameCount = Number(framesLine.words[1]);
-  if (!Number.isInteger(frameCount) || frameCount < 1) throw new ParseError(`the frame count must be a whole number of at least 1, got ${framesLine.words[1]}`, framesLine.line);
-  if (frameCount > MAX_BVH_FRAMES) throw new ParseError(`${frameCount} frames; at most ${MAX_BVH_FRAMES} are read`, framesLine.line);
+  if (!Number.isInteger(frameCount) || frameCount < 1) throw new ParseError(problem('bvh.frameCount', { got: framesLine.words[1]! }), framesLine.line);
+  if (frameCount > MAX_BVH_FRAMES) throw new ParseError(problem('bvh.tooManyFrames', { count: frameCount, max: MAX_BVH_FRAMES }), framesLine.line);
   if (frameCount * channelCount > MAX_BVH_VALUES) {
-    throw new ParseError(`${frameCount} frames of ${channelCount} channels are ${frameCount * channelCount} numbers; at most ${MAX_BVH_VALUES} are read`, framesLine.line);
+    throw new ParseError(problem('bvh.tooManyValues', { frames: frameCount, channels: channelCount, count: frameCount * channelCount, max: MAX_BVH_VALUES }), framesLine.line);
   }
   const timeLine = next();
   if (!timeLine || timeLine.words[0] !== 'Frame' || timeLine.words[1] !== 'Time:' || timeLine.words.length !== 3) {
-    throw new ParseError('expected “Frame Time: seconds”', timeLine?.line ?? lastLine);
+    throw new ParseError(problem('bvh.frameTime'), timeLine?.line ?? lastLine);
   }
   const frameTime = Number(timeLine.words[2]);
-  if (!(frameTime > 0) || !Number.isFinite(frameTime)) throw new ParseError(`the frame time must be a positive number of seconds, got ${timeLine.words[2]}`, timeLine.line);
+  if (!(frameTime > 0) || !Number.isFinite(frameTime)) throw new ParseError(problem('bvh.frameTimeValue', { got: timeLine.words[2]! }), timeLine.line);
 
   const data = new Float64Array(frameCount * channelCount);
   let firstFrameLine = 0;
   for (let f = 0; f < frameCount; f++) {
     const frame = next();
-    if (!frame) throw new ParseError(`the file says ${frameCount} frames but has ${f}`, lastLine);
+    if (!frame) throw new ParseError(problem('bvh.fewFrames', { said: frameCount, count: f }), lastLine);
     if (f === 0) firstFrameLine = frame.line;
     if (frame.words.length !== channelCount) {
-      throw new ParseError(`frame ${f + 1} has ${frame.words.length} numbers; the hierarchy has ${channelCount} channels`, frame.line);
+      throw new ParseError(problem('bvh.frameWidth', { frame: f + 1, count: frame.words.length, channels: channelCount }), frame.line);
     }
     for (let c = 0; c < channelCount; c++) {
       const value = Number(frame.words[c]);
-      if (!Number.isFinite(value)) throw new ParseError(`frame ${f + 1}: “${frame.words[c]!.slice(0, 24)}” is not a number`, frame.line);
+      if (!Number.isFinite(value)) throw new ParseError(problem('bvh.notNumber', { frame: f + 1, got: frame.words[c]!.slice(0, 24) }), frame.line);
       data[f * channelCount + c] = value;
     }
   }
   const extra = next();
-  if (extra) throw new ParseError(`more frames than the ${frameCount} the file declares`, extra.line);
+  if (extra) throw new ParseError(problem('bvh.extraFrames', { count: frameCount }), extra.line);
   return { joints: joints as BvhJoint[], frameTime, frameCount, firstFrameLine, data, channelCount };
 }
 

@@ -19,16 +19,20 @@
 import { angleBetween, fromMatrix, IDENTITY, multiply, normalize, quat, slerp, type Quat } from '../math';
 import { labFromYUpParent, reexpress } from './basis';
 import { jsonErrorLine } from './jsonError';
+import { englishText, problem, type ImportProblem } from './importProblem';
 
+/** What is wrong in a glTF and where: its message English, its problem (a code and values) for the page's language. */
 export class GltfError extends Error {
+  readonly problem: ImportProblem;
   constructor(
-    message: string,
+    problem: ImportProblem,
     /** JSON path ("animations[0].samplers[1].output") or "byte 20". */
     readonly where: string,
     /** Line in a .gltf text, when known; else 0. */
     readonly line = 0,
   ) {
-    super(message);
+    super(englishText(problem));
+    this.problem = problem;
   }
 }
 
@@ -125,26 +129,26 @@ function isObject(value: unknown): value is Json {
 /** Splits a .glb into its JSON text and binary chunk. */
 function readGlb(bytes: Uint8Array): { json: string; bin: Uint8Array | null } {
   const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
-  if (bytes.length < 20) throw new GltfError(`the file is ${bytes.length} bytes, too short for a glb header and its JSON chunk`, 'byte 0');
+  if (bytes.length < 20) throw new GltfError(problem('gltf.glbShort', { size: bytes.length }), 'byte 0');
   const version = view.getUint32(4, true);
-  if (version !== 2) throw new GltfError(`this glb is version ${version}; only glTF 2 is read`, 'byte 4');
+  if (version !== 2) throw new GltfError(problem('gltf.glbVersion', { version }), 'byte 4');
   const length = view.getUint32(8, true);
-  if (length !== bytes.length) throw new GltfError(`the header says the file is ${length} bytes, but it is ${bytes.length}`, 'byte 8');
+  if (length !== bytes.length) throw new GltfError(problem('gltf.glbLength', { said: length, size: bytes.length }), 'byte 8');
   const jsonLength = view.getUint32(12, true);
-  if (view.getUint32(16, true) !== CHUNK_JSON) throw new GltfError('the first chunk must be JSON', 'byte 16');
-  if (20 + jsonLength > bytes.length) throw new GltfError(`the JSON chunk says it is ${jsonLength} bytes, past the end of the file`, 'byte 12');
+  if (view.getUint32(16, true) !== CHUNK_JSON) throw new GltfError(problem('gltf.firstChunk'), 'byte 16');
+  if (20 + jsonLength > bytes.length) throw new GltfError(problem('gltf.jsonChunkLong', { size: jsonLength }), 'byte 12');
   let json: string;
   try {
     json = new TextDecoder('utf-8', { fatal: true }).decode(bytes.subarray(20, 20 + jsonLength));
   } catch {
-    throw new GltfError('the JSON chunk is not UTF-8 text', 'byte 20');
+    throw new GltfError(problem('gltf.jsonNotText'), 'byte 20');
   }
   let bin: Uint8Array | null = null;
   const at = 20 + jsonLength + ((4 - (jsonLength % 4)) % 4);
   if (at + 8 <= bytes.length) {
     const binLength = view.getUint32(at, true);
     if (view.getUint32(at + 4, true) === CHUNK_BIN) {
-      if (at + 8 + binLength > bytes.length) throw new GltfError(`the binary chunk says it is ${binLength} bytes, past the end of the file`, `byte ${at}`);
+      if (at + 8 + binLength > bytes.length) throw new GltfError(problem('gltf.binChunkLong', { size: binLength }), `byte ${at}`);
       bin = bytes.subarray(at + 8, at + 8 + binLength);
     }
   }
@@ -168,12 +172,12 @@ export function resourceName(uri: string): string {
 /** A buffer in another file: looked up among `resources` by its path, then by its file name alone. */
 function externalBuffer(uri: string, resources: GltfResources, where: string): Uint8Array {
   if (/^[a-z][a-z0-9+.-]*:/i.test(uri)) {
-    throw new GltfError(`the buffer is at ${quoteUri(uri)}, which the lab does not fetch; give the file itself with the .gltf`, where);
+    throw new GltfError(problem('gltf.bufferRemote', { uri: quoteUri(uri) }), where);
   }
   const found = resources.get(uri) ?? resources.get(resourceName(uri));
   if (found) return found;
-  const given = resources.size > 0 ? `; the files given with it are ${[...resources.keys()].map(quoteUri).join(', ')}` : '';
-  throw new GltfError(`the buffer is in another file, ${quoteUri(resourceName(uri))}, which was not given: pick or drop it together with the .gltf (or use a .glb)${given}`, where);
+  const given = resources.size > 0 ? [...resources.keys()].map(quoteUri).join(', ') : 'none';
+  throw new GltfError(problem('gltf.bufferMissing', { name: quoteUri(resourceName(uri)), given }), where);
 }
 
 function quoteUri(uri: string): string {
@@ -182,12 +186,12 @@ function quoteUri(uri: string): string {
 
 function decodeDataUri(uri: string, where: string): Uint8Array {
   const match = /^data:[^,]*;base64,(.*)$/s.exec(uri);
-  if (!match) throw new GltfError('the embedded buffer is a data: URI that is not base64', where);
+  if (!match) throw new GltfError(problem('gltf.dataNotBase64'), where);
   let text: string;
   try {
     text = atob(match[1]!.replace(/\s/g, ''));
   } catch {
-    throw new GltfError('the embedded buffer is not valid base64', where);
+    throw new GltfError(problem('gltf.badBase64'), where);
   }
   const out = new Uint8Array(text.length);
   for (let i = 0; i < text.length; i++) out[i] = text.charCodeAt(i);
@@ -205,21 +209,21 @@ class Document {
 
   array(path: string, value: unknown): unknown[] {
     if (value === undefined) return [];
-    if (!Array.isArray(value)) throw new GltfError('expected an array', path);
+    if (!Array.isArray(value)) throw new GltfError(problem('gltf.array'), path);
     return value;
   }
 
   item(collection: string, index: unknown, path: string): Json {
     const list = this.root[collection];
-    if (typeof index !== 'number' || !Number.isInteger(index) || index < 0) throw new GltfError(`expected an index into ${collection}, got ${JSON.stringify(index)}`, path);
+    if (typeof index !== 'number' || !Number.isInteger(index) || index < 0) throw new GltfError(problem('gltf.index', { collection, got: JSON.stringify(index) ?? 'undefined' }), path);
     const item = Array.isArray(list) ? list[index] : undefined;
-    if (!isObject(item)) throw new GltfError(`${collection}[${index}] does not exist`, path);
+    if (!isObject(item)) throw new GltfError(problem('gltf.noItem', { item: `${collection}[${index}]` }), path);
     return item;
   }
 
   count(value: unknown, path: string, max: number): number {
-    if (typeof value !== 'number' || !Number.isInteger(value) || value < 0) throw new GltfError(`expected a whole number, got ${JSON.stringify(value)}`, path);
-    if (value > max) throw new GltfError(`${value} is more than the ${max} read`, path);
+    if (typeof value !== 'number' || !Number.isInteger(value) || value < 0) throw new GltfError(problem('gltf.whole', { got: JSON.stringify(value) ?? 'undefined' }), path);
+    if (value > max) throw new GltfError(problem('gltf.tooMany', { value, max }), path);
     return value;
   }
 
@@ -234,8 +238,8 @@ class Document {
       data = buffer.uri.startsWith('data:') ? decodeDataUri(buffer.uri, `${where}.uri`) : externalBuffer(buffer.uri, this.resources, `${where}.uri`);
     }
     else if (index === 0 && this.bin) data = this.bin;
-    else throw new GltfError('this buffer has no uri and there is no glb binary chunk for it', where);
-    if (data.length < byteLength) throw new GltfError(`byteLength is ${byteLength} but the data holds ${data.length} bytes`, `${where}.byteLength`);
+    else throw new GltfError(problem('gltf.noBufferData'), where);
+    if (data.length < byteLength) throw new GltfError(problem('gltf.byteLength', { said: byteLength, size: data.length }), `${where}.byteLength`);
     this.buffers.set(index, data);
     return data;
   }
@@ -244,13 +248,13 @@ class Document {
   accessor(index: unknown, path: string, type: 'SCALAR' | 'VEC4', float: boolean): { values: Float64Array; count: number } {
     const accessor = this.item('accessors', index, path);
     const where = `accessors[${index as number}]`;
-    if (accessor.type !== type) throw new GltfError(`expected type ${type}, got ${JSON.stringify(accessor.type)}`, `${where}.type`);
-    if (accessor.sparse !== undefined) throw new GltfError('sparse accessors are not read for animations', `${where}.sparse`);
+    if (accessor.type !== type) throw new GltfError(problem('gltf.type', { type, got: JSON.stringify(accessor.type) ?? 'undefined' }), `${where}.type`);
+    if (accessor.sparse !== undefined) throw new GltfError(problem('gltf.sparse'), `${where}.sparse`);
     const component = COMPONENTS[accessor.componentType as number];
     if (!component || (float && accessor.componentType !== 5126)) {
-      throw new GltfError(`componentType ${JSON.stringify(accessor.componentType)} is not allowed here${float ? '; times are FLOAT (5126)' : ''}`, `${where}.componentType`);
+      throw new GltfError(problem('gltf.componentType', { got: JSON.stringify(accessor.componentType) ?? 'undefined', times: float ? 'yes' : 'no' }), `${where}.componentType`);
     }
-    if (component.normalise > 0 && accessor.normalized !== true) throw new GltfError('integer rotations must be normalized', `${where}.normalized`);
+    if (component.normalise > 0 && accessor.normalized !== true) throw new GltfError(problem('gltf.normalized'), `${where}.normalized`);
     const count = this.count(accessor.count, `${where}.count`, MAX_GLTF_KEYS * 3);
     const width = TYPE_SIZES[type]!;
     const values = new Float64Array(count * width);
@@ -260,13 +264,13 @@ class Document {
     const data = this.buffer(view.buffer as number, `${viewWhere}.buffer`);
     const viewOffset = view.byteOffset === undefined ? 0 : this.count(view.byteOffset, `${viewWhere}.byteOffset`, MAX_GLTF_BYTES);
     const viewLength = this.count(view.byteLength, `${viewWhere}.byteLength`, MAX_GLTF_BYTES);
-    if (viewOffset + viewLength > data.length) throw new GltfError(`the view runs past the end of its buffer (${data.length} bytes)`, viewWhere);
+    if (viewOffset + viewLength > data.length) throw new GltfError(problem('gltf.viewPastEnd', { size: data.length }), viewWhere);
     const element = component.bytes * width;
     const stride = view.byteStride === undefined ? element : this.count(view.byteStride, `${viewWhere}.byteStride`, 252);
-    if (stride < element) throw new GltfError(`byteStride ${stride} is less than an element (${element} bytes)`, `${viewWhere}.byteStride`);
+    if (stride < element) throw new GltfError(problem('gltf.stride', { stride, element }), `${viewWhere}.byteStride`);
     const offset = accessor.byteOffset === undefined ? 0 : this.count(accessor.byteOffset, `${where}.byteOffset`, MAX_GLTF_BYTES);
     if (count > 0 && offset + stride * (count - 1) + element > viewLength) {
-      throw new GltfError(`${count} elements from byte ${offset} do not fit in bufferView ${accessor.bufferView as number} (${viewLength} bytes)`, where);
+      throw new GltfError(problem('gltf.elementsFit', { count, offset, view: accessor.bufferView as number, size: viewLength }), where);
     }
     const dv = new DataView(data.buffer, data.byteOffset + viewOffset, viewLength);
     for (let i = 0; i < count; i++) {
@@ -282,7 +286,7 @@ class Document {
 function nodeRotation(node: Json, path: string): Quat {
   if (Array.isArray(node.matrix)) {
     const m = node.matrix as number[];
-    if (m.length !== 16 || !m.every((v) => typeof v === 'number' && Number.isFinite(v))) throw new GltfError('a matrix is 16 numbers', `${path}.matrix`);
+    if (m.length !== 16 || !m.every((v) => typeof v === 'number' && Number.isFinite(v))) throw new GltfError(problem('gltf.matrix'), `${path}.matrix`);
     // Column-major; normalise the columns to drop scale.
     const col = (c: number) => {
       const l = Math.hypot(m[4 * c]!, m[4 * c + 1]!, m[4 * c + 2]!) || 1;
@@ -293,8 +297,8 @@ function nodeRotation(node: Json, path: string): Quat {
   }
   if (Array.isArray(node.rotation)) {
     const r = node.rotation as number[];
-    if (r.length !== 4 || !r.every((v) => typeof v === 'number' && Number.isFinite(v))) throw new GltfError('a rotation is 4 numbers x, y, z, w', `${path}.rotation`);
-    if (r.every((v) => v === 0)) throw new GltfError('the rotation is the zero quaternion', `${path}.rotation`);
+    if (r.length !== 4 || !r.every((v) => typeof v === 'number' && Number.isFinite(v))) throw new GltfError(problem('gltf.rotation'), `${path}.rotation`);
+    if (r.every((v) => v === 0)) throw new GltfError(problem('gltf.zeroRotation'), `${path}.rotation`);
     return normalize(quat(r[3]!, r[0]!, r[1]!, r[2]!));
   }
   return IDENTITY;
@@ -302,8 +306,8 @@ function nodeRotation(node: Json, path: string): Quat {
 
 function quatAt(values: Float64Array, i: number, where: string): Quat {
   const [x, y, z, w] = [values[4 * i]!, values[4 * i + 1]!, values[4 * i + 2]!, values[4 * i + 3]!];
-  if (![x, y, z, w].every(Number.isFinite)) throw new GltfError(`rotation ${i} is not a finite number`, where);
-  if (x === 0 && y === 0 && z === 0 && w === 0) throw new GltfError(`rotation ${i} is the zero quaternion`, where);
+  if (![x, y, z, w].every(Number.isFinite)) throw new GltfError(problem('gltf.rotationFinite', { i }), where);
+  if (x === 0 && y === 0 && z === 0 && w === 0) throw new GltfError(problem('gltf.rotationZero', { i }), where);
   return normalize(quat(w, x, y, z));
 }
 
@@ -333,7 +337,7 @@ function cubicCurve(times: Float64Array, values: Float64Array, where: string): (
     }
     const d = times[k + 1]! - times[k]!;
     const [x, y, z, w] = cubicAt(values, k, (time - times[k]!) / d, d);
-    if (x === 0 && y === 0 && z === 0 && w === 0) throw new GltfError(`the spline passes through zero between keys ${k} and ${k + 1}`, where);
+    if (x === 0 && y === 0 && z === 0 && w === 0) throw new GltfError(problem('gltf.splineZero', { from: k, to: k + 1 }), where);
     return normalize(quat(w, x, y, z));
   };
 }
@@ -421,7 +425,7 @@ function parseDocument(data: Uint8Array | string, resources: GltfResources): Doc
     try {
       text = new TextDecoder('utf-8', { fatal: true }).decode(data);
     } catch {
-      throw new GltfError('the file is neither a glb (it does not start with “glTF”) nor UTF-8 JSON', 'byte 0');
+      throw new GltfError(problem('gltf.neither'), 'byte 0');
     }
   }
   let root: unknown;
@@ -429,11 +433,11 @@ function parseDocument(data: Uint8Array | string, resources: GltfResources): Doc
     root = JSON.parse(text);
   } catch (error) {
     const { line, message } = jsonErrorLine(text, error);
-    throw new GltfError(`the JSON could not be read: ${message}`, typeof data === 'string' ? `line ${line}` : 'byte 20', typeof data === 'string' ? line : 0);
+    throw new GltfError(problem('gltf.json', { detail: message }), typeof data === 'string' ? `line ${line}` : 'byte 20', typeof data === 'string' ? line : 0);
   }
-  if (!isObject(root)) throw new GltfError('the document must be a JSON object', '$');
-  if (!isObject(root.asset) || typeof root.asset.version !== 'string') throw new GltfError('a glTF needs asset.version', 'asset');
-  if (!/^2\./.test(root.asset.version)) throw new GltfError(`this is glTF ${root.asset.version}; only glTF 2 is read`, 'asset.version');
+  if (!isObject(root)) throw new GltfError(problem('gltf.object'), '$');
+  if (!isObject(root.asset) || typeof root.asset.version !== 'string') throw new GltfError(problem('gltf.version'), 'asset');
+  if (!/^2\./.test(root.asset.version)) throw new GltfError(problem('gltf.oldVersion', { version: root.asset.version }), 'asset.version');
   return new Document(root, bin, resources);
 }
 
@@ -446,11 +450,11 @@ export function readGltfAnimations(data: Uint8Array | string, resources: GltfRes
   const nodes = doc.array('nodes', doc.root.nodes);
   const parentOf = new Map<number, number>();
   nodes.forEach((node, i) => {
-    if (!isObject(node)) throw new GltfError('a node must be an object', `nodes[${i}]`);
+    if (!isObject(node)) throw new GltfError(problem('gltf.nodeObject'), `nodes[${i}]`);
     doc.array(`nodes[${i}].children`, node.children).forEach((child, c) => {
       const path = `nodes[${i}].children[${c}]`;
       doc.item('nodes', child, path);
-      if (parentOf.has(child as number)) throw new GltfError(`node ${child as number} has two parents`, path);
+      if (parentOf.has(child as number)) throw new GltfError(problem('gltf.twoParents', { node: child as number }), path);
       parentOf.set(child as number, i);
     });
   });
@@ -459,7 +463,7 @@ export function readGltfAnimations(data: Uint8Array | string, resources: GltfRes
     let q = IDENTITY;
     const seen = new Set<number>([index]);
     for (let up = parentOf.get(index); up !== undefined; up = parentOf.get(up)) {
-      if (seen.has(up)) throw new GltfError(`the node hierarchy loops through node ${up}`, `nodes[${up}].children`);
+      if (seen.has(up)) throw new GltfError(problem('gltf.loop', { node: up }), `nodes[${up}].children`);
       seen.add(up);
       q = multiply(nodeRotation(nodes[up] as Json, `nodes[${up}]`), q);
     }
@@ -482,7 +486,7 @@ export function readGltfAnimations(data: Uint8Array | string, resources: GltfRes
   const ignoredPaths = new Map<string, number>();
   doc.array('animations', doc.root.animations).forEach((animation, a) => {
     const path = `animations[${a}]`;
-    if (!isObject(animation)) throw new GltfError('an animation must be an object', path);
+    if (!isObject(animation)) throw new GltfError(problem('gltf.animationObject'), path);
     const samplers = doc.array(`${path}.samplers`, animation.samplers);
     /** This animation's rotation channels, by node: as played, in the file's axes, with their frame times. */
     const played = new Map<number, { at: (t: number) => Quat; times: readonly number[] }>();
@@ -506,7 +510,7 @@ export function readGltfAnimations(data: Uint8Array | string, resources: GltfRes
     };
     doc.array(`${path}.channels`, animation.channels).forEach((channel, c) => {
       const where = `${path}.channels[${c}]`;
-      if (!isObject(channel) || !isObject(channel.target)) throw new GltfError('a channel needs a target', where);
+      if (!isObject(channel) || !isObject(channel.target)) throw new GltfError(problem('gltf.target'), where);
       const targetPath = channel.target.path;
       if (targetPath !== 'rotation') {
         ignoredPaths.set(String(targetPath), (ignoredPaths.get(String(targetPath)) ?? 0) + 1);
@@ -519,25 +523,25 @@ export function readGltfAnimations(data: Uint8Array | string, resources: GltfRes
       const node = doc.item('nodes', channel.target.node, `${where}.target.node`);
       const nodeIndex = channel.target.node as number;
       const samplerIndex = channel.sampler;
-      if (typeof samplerIndex !== 'number' || !isObject(samplers[samplerIndex])) throw new GltfError(`sampler ${JSON.stringify(samplerIndex)} does not exist in this animation`, `${where}.sampler`);
+      if (typeof samplerIndex !== 'number' || !isObject(samplers[samplerIndex])) throw new GltfError(problem('gltf.sampler', { sampler: JSON.stringify(samplerIndex) ?? 'undefined' }), `${where}.sampler`);
       const sampler = samplers[samplerIndex] as Json;
       const samplerWhere = `${path}.samplers[${samplerIndex}]`;
       const interpolation = (sampler.interpolation ?? 'LINEAR') as GltfInterpolation;
       if (!['LINEAR', 'STEP', 'CUBICSPLINE'].includes(interpolation)) {
-        throw new GltfError(`unknown interpolation ${JSON.stringify(sampler.interpolation)}`, `${samplerWhere}.interpolation`);
+        throw new GltfError(problem('gltf.interpolation', { got: JSON.stringify(sampler.interpolation) ?? 'undefined' }), `${samplerWhere}.interpolation`);
       }
       const input = doc.accessor(sampler.input, `${samplerWhere}.input`, 'SCALAR', true);
-      if (input.count > MAX_GLTF_KEYS) throw new GltfError(`${input.count} keys; at most ${MAX_GLTF_KEYS} are read`, `${samplerWhere}.input`);
+      if (input.count > MAX_GLTF_KEYS) throw new GltfError(problem('gltf.tooManyKeys', { count: input.count, max: MAX_GLTF_KEYS }), `${samplerWhere}.input`);
       const output = doc.accessor(sampler.output, `${samplerWhere}.output`, 'VEC4', false);
       const expected = interpolation === 'CUBICSPLINE' ? 3 * input.count : input.count;
       if (output.count !== expected) {
-        throw new GltfError(`${output.count} rotations for ${input.count} keys; ${interpolation} needs ${expected}`, `${samplerWhere}.output`);
+        throw new GltfError(problem('gltf.outputCount', { rotations: output.count, keys: input.count, interpolation, expected }), `${samplerWhere}.output`);
       }
-      if (input.count < 2) throw new GltfError(`a track needs at least 2 keys, this one has ${input.count}`, `${samplerWhere}.input`);
+      if (input.count < 2) throw new GltfError(problem('gltf.fewKeys', { count: input.count }), `${samplerWhere}.input`);
       for (let i = 0; i < input.count; i++) {
-        if (!Number.isFinite(input.values[i]!)) throw new GltfError(`time ${i} is not a finite number`, `${samplerWhere}.input`);
+        if (!Number.isFinite(input.values[i]!)) throw new GltfError(problem('gltf.timeFinite', { i }), `${samplerWhere}.input`);
         if (i > 0 && !(input.values[i]! > input.values[i - 1]!)) {
-          throw new GltfError(`times must increase: time ${i} (${input.values[i]}) is not after time ${i - 1} (${input.values[i - 1]})`, `${samplerWhere}.input`);
+          throw new GltfError(problem('gltf.timesIncrease', { i, value: String(input.values[i]), previous: i - 1, previousValue: String(input.values[i - 1]) }), `${samplerWhere}.input`);
         }
       }
       const sampled = frames(input.values, output.values, interpolation, `${samplerWhere}.output`);

@@ -17,6 +17,7 @@
 // Bounded: instances nest at most MAX_PROTO_DEPTH deep, a prototype may not contain itself, and
 // expansion stops at MAX_EXPANDED_NODES copied nodes (nested prototypes multiply), each with a
 // message at the instance's line.
+import { problem } from './importProblem';
 import {
   ParseError, type ExpansionSummary, type GraphField, type GraphNode, type GraphRoute, type InstanceScope, type Prototype, type SceneGraph,
 } from './sceneGraph';
@@ -88,7 +89,7 @@ class Expander {
 
   private count(line: number): void {
     if (++this.copied > MAX_EXPANDED_NODES) {
-      throw new ParseError(`expanding the prototypes makes more than ${MAX_EXPANDED_NODES} nodes (instances inside instances multiply); the lab stops here`, line);
+      throw new ParseError(problem('proto.tooMany', { max: MAX_EXPANDED_NODES }), line);
     }
   }
 
@@ -163,7 +164,7 @@ class Expander {
         const value = env.values.get(connection.protoField);
         if (!env.instance) continue;
         if (!env.instance.proto.fields.some((f) => f.name === connection.protoField)) {
-          throw new ParseError(`${nodeField} IS ${connection.protoField}, but ${env.instance.proto.keyword} ${env.instance.proto.name} has no field ${connection.protoField}`, connection.line);
+          throw new ParseError(problem('proto.noField', { field: nodeField, protoField: connection.protoField, keyword: env.instance.proto.keyword, name: env.instance.proto.name }), connection.line);
         }
         if (value) {
           fields.set(nodeField, { ...value, name: nodeField });
@@ -214,10 +215,10 @@ class Expander {
       return expanded;
     }
     if (env.stack.includes(proto)) {
-      throw new ParseError(`${label} is instanced inside its own body (line ${proto.line}); a prototype cannot contain itself`, node.line);
+      throw new ParseError(problem('proto.self', { label, line: proto.line }), node.line);
     }
     if (env.stack.length >= MAX_PROTO_DEPTH) {
-      throw new ParseError(`prototype instances are nested more than ${MAX_PROTO_DEPTH} deep here (the innermost is ${label})`, node.line);
+      throw new ParseError(problem('proto.deep', { max: MAX_PROTO_DEPTH, label }), node.line);
     }
     this.used.add(proto);
     this.instances.set(proto.name, (this.instances.get(proto.name) ?? 0) + 1);

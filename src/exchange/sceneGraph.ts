@@ -2,6 +2,7 @@
 // in vrmlSyntax.ts, the XML encoding in x3dXml.ts. Field values stay as written (atoms with
 // their lines), so the one reader in worldAnimation.ts interprets both the same way, and
 // fields nobody needs cost nothing.
+import { englishText, type ImportProblem } from './importProblem';
 
 /** One value token: a number, a quoted string, or a bare word (TRUE, FALSE, NULL, true…). */
 export interface Atom {
@@ -137,13 +138,19 @@ export function firstInterpolatorIn(nodes: readonly GraphNode[]): GraphNode | nu
   return null;
 }
 
-/** A parse error at a line (1-based; 0 when the whole input is refused). */
+/**
+ * A parse error at a line (1-based; 0 when the whole input is refused). Its message is English;
+ * given as a problem (a catalogue code and values), it keeps the problem to be said in the
+ * page's language.
+ */
 export class ParseError extends Error {
+  readonly problem: ImportProblem | null;
   constructor(
-    message: string,
+    message: string | ImportProblem,
     readonly line: number,
   ) {
-    super(message);
+    super(typeof message === 'string' ? message : englishText(message));
+    this.problem = typeof message === 'string' ? null : message;
   }
 }
 

@@ -9,7 +9,7 @@ import { angleBetween, fromEuler, toEuler, type EulerFrame, type EulerOrder, typ
 import { DEG, MAX_KEYS, MIN_KEYS, toDegrees, type Degrees3 } from '../model/scene';
 import type { SceneInput } from '../model/sceneInput';
 import { decimalMark, t } from '../i18n';
-import { importFailure, sameProblem, type ImportProblem } from './importProblem';
+import { importFailure, problem, problemWords, sameProblem, type ImportProblem } from './importProblem';
 import { jointAngles, jointWorld, looksLikeBvh, parseBvh, type BvhJoint, type BvhMotion } from './bvhImport';
 import { angleJumps, eulerFilter, type AngleJump } from '../model/eulerFilter';
 import { CUBIC_FIT_RAD, GltfError, STEP_EDGE_S, MAX_GLTF_BYTES, readGltfAnimations, type GltfResources, type GltfTrack } from './gltfImport';
@@ -230,8 +230,8 @@ function worldCandidates(tracks: readonly InterpolatorTrack[]): Candidate[] {
       ? t('import.timing.clock', { clock: track.clock, seconds: fmt(track.cycleInterval) })
       : t('import.timing.noClock');
     const notes: string[] = [...track.notes];
-    if (track.kind === 'orientation' && track.reexpressed) notes.push(`rotations re-expressed from the file's Y-up axes (the parents of ${track.target}) in the lab's Z-up axes`);
-    if (track.kind === 'orientation' && !track.target) notes.push('routed nowhere, so its rotations are read in the lab’s axes as written');
+    if (track.kind === 'orientation' && track.reexpressed) notes.push(t('import.note.reexpressedWorld', { target: track.target ?? '' }));
+    if (track.kind === 'orientation' && !track.target) notes.push(t('import.note.nowhere'));
     return {
       label: `${type} ${name} (${plural(track.times.length, 'key')}, ${clock}${target})${track.scope ? ` ${track.scope}` : ''}`,
       name: track.name,
@@ -278,10 +278,10 @@ function gltfCandidates(tracks: readonly GltfTrack[]): Candidate[] {
     const animation = track.animationName ? `animation “${track.animationName}”` : `animation ${track.animation}`;
     const notes: string[] = [];
     if (track.interpolation === 'STEP') {
-      notes.push(`STEP: each value is held, then turns to the next in the last ${STEP_EDGE_S * 1000} ms before it (or a tenth of a shorter interval): the lab's keys cannot share a time, so it cannot jump; the worst error is measured on the held values`);
+      notes.push(t('import.note.step', { ms: String(STEP_EDGE_S * 1000) }));
     }
-    if (track.interpolation === 'CUBICSPLINE') notes.push('CUBICSPLINE: the cubic is sampled between keys, reduced to SLERP keys, and the worst error measured against the cubic itself');
-    if (track.reexpressed) notes.push('rotations re-expressed from glTF’s Y-up axes (the node’s parents) in the lab’s Z-up axes');
+    if (track.interpolation === 'CUBICSPLINE') notes.push(t('import.note.cubic'));
+    if (track.reexpressed) notes.push(t('import.note.reexpressedGltf'));
     return {
       label: t('import.label.gltf', { node, animation, keys: plural(track.keyCount, 'key'), interpolation: track.interpolation }),
       name: track.nodeName,
@@ -344,14 +344,21 @@ function chainOf(motion: BvhMotion, joint: BvhJoint): string[] {
 function bvhUnused(motion: BvhMotion): string[] {
   return motion.joints
     .filter((j) => j.positions > 0)
-    .map((j) => `${plural(j.positions, 'position channel')} of joint ${j.name}${j.depth === 0 ? ' (root motion)' : ''}`);
+    .map((j) => t('import.jointPositions', { count: plural(j.positions, 'position channel'), name: j.name, root: j.depth === 0 ? 'yes' : 'no' }));
 }
 
 function failure(error: unknown): ReadResult & { ok: false } {
   if (error instanceof ParseError) {
-    return error.line > 0 ? importFailure('import.atLine', { line: String(error.line), detail: error.message }, error.line) : { ok: false, error: error.message, line: error.line };
+    const detail = error.problem ?? problem('import.detail', { detail: error.message });
+    if (error.line > 0) return importFailure('import.atLine', { line: String(error.line) }, error.line, undefined, detail);
+    return error.problem ? importFailure('import.detail', {}, 0, undefined, error.problem) : { ok: false, error: error.message, line: error.line };
   }
-  if (error instanceof GltfError) return { ok: false, error: `${error.where}: ${error.message}`, line: error.line, where: error.where };
+  if (error instanceof GltfError) {
+    // A .gltf's JSON is read by lines ("line 3"), a glb by bytes and a document by its JSON paths.
+    return error.line > 0 && error.where === `line ${error.line}`
+      ? importFailure('import.atLine', { line: String(error.line) }, error.line, error.where, error.problem)
+      : importFailure('import.atPlace', { where: error.where }, error.line, error.where, error.problem);
+  }
   if (error instanceof RangeError && /call stack/i.test(error.message)) return importFailure('import.tooDeep', {}, 0);
   return importFailure('import.unreadable', { detail: String(error) }, 0);
 }
@@ -411,13 +418,13 @@ export function readTracks(data: string | Uint8Array, resources: GltfResources =
     const tracks = worldCandidates(animation.tracks);
     const broken = animation.tracks.filter((t) => t.kind === 'broken');
     const ignored = broken.length > 0
-      ? [...animation.ignored, `${plural(broken.length, 'interpolator')} that cannot be read, skipped: ${broken.map((t) => `${t.name ?? t.type} (line ${t.line}; line ${t.errorLine}: ${t.error})`).join('; ')}`]
+      ? [...animation.ignored, t('import.broken', { count: plural(broken.length, 'interpolator'), list: broken.map((b) => t('import.brokenItem', { name: b.name ?? b.type, line: String(b.line), errorLine: String(b.errorLine), error: b.problem ? problemWords(b.problem, true) : b.error })).join('; ') })]
       : animation.ignored;
     if (tracks.length === 0) {
       const lines = text.split('\n').length;
       return importFailure('import.noInterpolator', { line: String(lines) }, lines);
     }
-    const unused = animation.tracks.filter((t) => t.kind === 'position').map((t) => `PositionInterpolator ${t.name ?? `on line ${t.line}`} (line ${t.line}): positions`);
+    const unused = animation.tracks.filter((p) => p.kind === 'position').map((p) => t('import.positionsItem', { name: p.name ?? t('import.onLine', { line: String(p.line) }), line: String(p.line) }));
     return { ok: true, file: { format: graph.encoding, tracks, ignored, unused, notes: animation.notes } };
   } catch (error) {
     return failure(error);

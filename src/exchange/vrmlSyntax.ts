@@ -16,6 +16,11 @@ import {
   type Atom, type Encoding, type GraphField, type GraphNode, type GraphRoute, type IsConnection, type ProtoFieldDeclaration,
   type Prototype, type SceneGraph,
 } from './sceneGraph';
+import { t } from '../i18n';
+import { problem, type ImportProblem } from './importProblem';
+
+/** "expected …, got “token”": what the parser expected (a problem of its own) and the token it found. */
+const got = (expected: ImportProblem, token: string): ImportProblem => problem('vrml.got', { got: quoteToken(token) }, { what: expected });
 
 type TokenKind = 'word' | 'number' | 'string' | '{' | '}' | '[' | ']';
 
@@ -96,7 +101,7 @@ class Lexer {
         if (numeric ? isPlainNumber(word) || NUMBER.test(word) : IDENTIFIER.test(word) || DOTTED.test(word)) {
           this.tokens.push({ kind: numeric ? 'number' : 'word', text: word, line: this.line });
         } else {
-          throw new ParseError(`expected a number or a name, got ${quoteToken(word)}`, this.line);
+          throw new ParseError(got(problem('vrml.what.numberOrName'), word), this.line);
         }
         this.i = j;
       }
@@ -120,7 +125,7 @@ class Lexer {
       if (text.charCodeAt(i) === 10) this.line++;
       i++;
     }
-    if (i >= n) throw new ParseError('a string that starts here is never closed with "', start);
+    if (i >= n) throw new ParseError(problem('vrml.string'), start);
     parts.push(text.slice(from, i));
     this.tokens.push({ kind: 'string', text: parts.join(''), line: start });
     this.i = i + 1;
@@ -168,27 +173,27 @@ class ClassicParser {
     return this.tokens[this.at + offset];
   }
 
-  private next(expected: string): Token {
+  private next(expected: ImportProblem): Token {
     this.lexer.fill(this.at + 1);
     const token = this.tokens[this.at++];
-    if (!token) throw new ParseError(`expected ${expected}, but the text ends`, this.lastLine);
+    if (!token) throw new ParseError(problem('vrml.ends', {}, { what: expected }), this.lastLine);
     return token;
   }
 
-  private expect(kind: TokenKind, expected: string): Token {
+  private expect(kind: TokenKind, expected: ImportProblem): Token {
     const token = this.next(expected);
-    if (token.kind !== kind) throw new ParseError(`expected ${expected}, got ${quoteToken(token.text)}`, token.line);
+    if (token.kind !== kind) throw new ParseError(got(expected, token.text), token.line);
     return token;
   }
 
-  private name(expected: string): Token {
+  private name(expected: ImportProblem): Token {
     const token = this.expect('word', expected);
-    if (!IDENTIFIER.test(token.text)) throw new ParseError(`expected ${expected}, got ${quoteToken(token.text)}`, token.line);
+    if (!IDENTIFIER.test(token.text)) throw new ParseError(got(expected, token.text), token.line);
     return token;
   }
 
   private deeper(line: number): void {
-    if (++this.depth > MAX_NESTING) throw new ParseError(`nodes and lists are nested more than ${MAX_NESTING} deep here`, line);
+    if (++this.depth > MAX_NESTING) throw new ParseError(problem('vrml.deep', { max: MAX_NESTING }), line);
   }
 
   parseFile(): SceneGraph {
@@ -215,83 +220,83 @@ class ClassicParser {
         switch (token.text) {
           case 'PROFILE':
             this.at++;
-            this.name('a profile name after PROFILE, such as Interchange');
+            this.name(problem('vrml.what.profile'));
             return;
           case 'COMPONENT':
             this.component();
             return;
           case 'META':
             this.at++;
-            this.expect('string', 'a quoted META name');
-            this.expect('string', 'a quoted META value');
+            this.expect('string', problem('vrml.what.meta', { part: 'name' }));
+            this.expect('string', problem('vrml.what.meta', { part: 'value' }));
             return;
           case 'UNIT':
             this.unit();
             return;
           case 'EXPORT':
             this.at++;
-            this.name('a DEF name after EXPORT');
+            this.name(problem('vrml.what.export'));
             if (this.peek()?.text === 'AS') {
               this.at++;
-              this.name('a name after AS');
+              this.name(problem('vrml.what.nameAfter', { word: 'AS' }));
             }
             return;
           case 'IMPORT':
             this.at++;
-            this.dotted('an Inline and the name it exports after IMPORT, such as Robot.Arm');
+            this.dotted(problem('vrml.what.import'));
             if (this.peek()?.text === 'AS') {
               this.at++;
-              this.name('a name after AS');
+              this.name(problem('vrml.what.nameAfter', { word: 'AS' }));
             }
-            this.skipped.push('IMPORT (nodes of Inline files are not loaded)');
+            this.skipped.push(t('vrml.skippedImport'));
             return;
         }
       }
     }
-    const node = this.node('a node');
+    const node = this.node(problem('vrml.what.node'));
     if (node) into.push(node);
   }
 
   /** COMPONENT Name:level, with or without spaces around the colon (X_ITE writes “Scripting : 1”). */
   private component(): void {
     this.at++;
-    const name = this.name('a component name and level after COMPONENT, such as Interpolation:1');
+    const name = this.name(problem('vrml.what.component'));
     if (/:\d+$/.test(name.text)) return;
     if (!name.text.endsWith(':')) {
       const colon = this.peek();
       if (colon?.kind !== 'word' || !colon.text.startsWith(':')) return; // no level: the component's whole
       this.at++;
       if (/^:\d+$/.test(colon.text)) return;
-      if (colon.text !== ':') throw new ParseError(`expected a component level after the colon, such as 1, got ${quoteToken(colon.text.slice(1))}`, colon.line);
+      if (colon.text !== ':') throw new ParseError(got(problem('vrml.what.level'), colon.text.slice(1)), colon.line);
     }
-    const level = this.next('a component level after the colon, such as 1');
-    if (level.kind !== 'number') throw new ParseError(`expected a component level after the colon, such as 1, got ${quoteToken(level.text)}`, level.line);
+    const level = this.next(problem('vrml.what.level'));
+    if (level.kind !== 'number') throw new ParseError(got(problem('vrml.what.level'), level.text), level.line);
   }
 
   private unit(): void {
     this.at++;
-    const category = this.name('a unit category after UNIT, such as angle');
-    this.name('a unit name, such as degree');
-    const factor = this.next('the unit’s conversion factor');
-    if (factor.kind !== 'number') throw new ParseError(`expected the unit’s conversion factor, got ${quoteToken(factor.text)}`, factor.line);
+    const category = this.name(problem('vrml.what.unitCategory'));
+    this.name(problem('vrml.what.unitName'));
+    const factor = this.next(problem('vrml.what.factor'));
+    if (factor.kind !== 'number') throw new ParseError(got(problem('vrml.what.factor'), factor.text), factor.line);
     const value = toNumber(factor);
-    if (!(value > 0)) throw new ParseError(`a unit’s conversion factor must be positive, got ${factor.text}`, factor.line);
+    if (!(value > 0)) throw new ParseError(problem('vrml.factor', { got: factor.text }), factor.line);
     if (category.text === 'angle') this.angleUnit = value;
   }
 
-  private dotted(expected: string): [string, string, number] {
+  private dotted(expected: ImportProblem): [string, string, number] {
     const token = this.expect('word', expected);
-    if (!DOTTED.test(token.text)) throw new ParseError(`expected ${expected}, got ${quoteToken(token.text)}`, token.line);
+    if (!DOTTED.test(token.text)) throw new ParseError(got(expected, token.text), token.line);
     const dot = token.text.indexOf('.');
     return [token.text.slice(0, dot), token.text.slice(dot + 1), token.line];
   }
 
   private route(): void {
-    const line = this.next('ROUTE').line;
-    const [fromNode, fromField] = this.dotted('a node and its output after ROUTE, such as Clock.fraction_changed');
-    const to = this.expect('word', 'TO between the two ends of a ROUTE');
-    if (to.text !== 'TO') throw new ParseError(`expected TO between the two ends of a ROUTE, got ${quoteToken(to.text)}`, to.line);
-    const [toNode, toField] = this.dotted('a node and its input after TO, such as OI.set_fraction');
+    const line = this.next(problem('vrml.what.word', { word: 'ROUTE' })).line;
+    const [fromNode, fromField] = this.dotted(problem('vrml.what.routeFrom'));
+    const to = this.expect('word', problem('vrml.what.to'));
+    if (to.text !== 'TO') throw new ParseError(got(problem('vrml.what.to'), to.text), to.line);
+    const [toNode, toField] = this.dotted(problem('vrml.what.routeTo'));
     this.scope.routes.push({ fromNode, fromField, toNode, toField, line });
   }
 
@@ -301,21 +306,21 @@ class ClassicParser {
    * be connected to the interface with IS. An EXTERNPROTO's definition is in another file.
    */
   private prototype(): void {
-    const token = this.next('PROTO');
+    const token = this.next(problem('vrml.what.word', { word: 'PROTO' }));
     const keyword = token.text;
     const external = keyword === 'EXTERNPROTO';
-    const name = this.name(`a name after ${keyword}`).text;
+    const name = this.name(problem('vrml.what.nameAfter', { word: keyword })).text;
     const fields = this.protoInterface(keyword, name);
     let body: GraphNode[] = [];
     let inner = newScope();
     if (!external) {
-      const open = this.expect('{', `“{” to open the body of PROTO ${name}`);
+      const open = this.expect('{', problem('vrml.what.protoBody', { name }));
       this.deeper(open.line);
       const outer = this.scope;
       this.scope = inner;
       for (;;) {
         const next = this.peek();
-        if (!next) throw new ParseError(`the body of PROTO ${name} opened here is never closed with “}”`, open.line);
+        if (!next) throw new ParseError(problem('vrml.protoOpen', { name }), open.line);
         if (next.kind === '}') {
           this.at++;
           break;
@@ -325,11 +330,11 @@ class ClassicParser {
       this.scope = outer;
       this.depth--;
     } else if (this.peek()?.kind === '[') {
-      this.skipBalanced('[', ']', `the URLs of EXTERNPROTO ${name}`);
+      this.skipBalanced('[', ']', problem('vrml.what.urls', { name }));
       body = [];
       inner = newScope();
     } else {
-      this.expect('string', `the URL of EXTERNPROTO ${name}`);
+      this.expect('string', problem('vrml.what.url', { name }));
     }
     const interpolator = firstInterpolatorIn([...body, ...inner.protos.flatMap((p) => p.body)]);
     this.scope.protos.push({
@@ -341,18 +346,18 @@ class ClassicParser {
 
   /** [ field SFTime rate 1  eventIn SFFloat set_fraction … ]: a PROTO's fields have defaults, an EXTERNPROTO's do not. */
   private protoInterface(keyword: string, name: string): ProtoFieldDeclaration[] {
-    const open = this.expect('[', `“[” to open the field list of ${keyword} ${name}`);
+    const open = this.expect('[', problem('vrml.what.fieldList', { keyword, name }));
     const fields: ProtoFieldDeclaration[] = [];
     const seen = new Set<string>();
     for (;;) {
-      const token = this.next(`a field declaration or “]” in ${keyword} ${name}`);
+      const token = this.next(problem('vrml.what.declaration', { keyword, name }));
       if (token.kind === ']') break;
       if (token.kind !== 'word' || !DECLARATIONS.has(token.text)) {
-        throw new ParseError(`expected a field declaration (field, exposedField, eventIn, eventOut…) or “]” in ${keyword} ${name} (opened on line ${open.line}), got ${quoteToken(token.text)}`, token.line);
+        throw new ParseError(problem('vrml.declaration', { keyword, name, line: open.line, got: quoteToken(token.text) }), token.line);
       }
-      const type = this.name(`a field type after ${token.text}, such as SFRotation`).text;
-      const field = this.name('a field name');
-      if (seen.has(field.text)) throw new ParseError(`${field.text} is declared twice in ${keyword} ${name}`, field.line);
+      const type = this.name(problem('vrml.what.fieldType', { after: token.text, example: 'SFRotation' })).text;
+      const field = this.name(problem('vrml.what.fieldName'));
+      if (seen.has(field.text)) throw new ParseError(problem('vrml.twice', { field: field.text, keyword, name }), field.line);
       seen.add(field.text);
       let value: GraphField | null = null;
       if (keyword === 'PROTO' && DECLARATIONS_WITH_VALUE.has(token.text)) {
@@ -368,38 +373,37 @@ class ClassicParser {
   }
 
   /** Skips from an opening token to its matching close, counting (not recursing), so any depth is cheap. */
-  private skipBalanced(open: TokenKind, close: TokenKind, what: string): void {
-    const first = this.expect(open, `“${open}” to open ${what}`);
+  private skipBalanced(open: TokenKind, close: TokenKind, what: ImportProblem): void {
+    const first = this.expect(open, problem('vrml.what.open', { open }, { what }));
     let depth = 1;
     while (depth > 0) {
       this.lexer.fill(this.at + 1);
       const token = this.tokens[this.at++];
-      if (!token) throw new ParseError(`${what} opened here is never closed with “${close}”`, first.line);
+      if (!token) throw new ParseError(problem('vrml.unclosed', { close }, { what }), first.line);
       if (token.kind === open) depth++;
       else if (token.kind === close) depth--;
     }
   }
 
   /** DEF name Type { … }, USE name, Type { … }, or NULL (returned as null). */
-  private node(expected: string): GraphNode | null {
+  private node(expected: ImportProblem): GraphNode | null {
     let token = this.next(expected);
     if (token.kind === 'word' && token.text === 'NULL') return null;
     if (token.kind === 'word' && token.text === 'USE') {
-      const name = this.name('a DEF name after USE');
+      const name = this.name(problem('vrml.what.use'));
       const node = this.scope.defs.get(name.text);
       if (!node) {
-        const where = this.scope === this.file ? '' : ' in the same prototype body';
-        throw new ParseError(`USE ${name.text} names no node: DEF ${name.text} must come before it${where}`, name.line);
+        throw new ParseError(problem('vrml.use', { name: name.text, inProto: this.scope === this.file ? 'no' : 'yes' }), name.line);
       }
       return node;
     }
     let def: string | null = null;
     if (token.kind === 'word' && token.text === 'DEF') {
-      def = this.name('a name after DEF').text;
-      token = this.next(`a node after DEF ${def}`);
+      def = this.name(problem('vrml.what.nameAfter', { word: 'DEF' })).text;
+      token = this.next(problem('vrml.what.nodeAfterDef', { def }));
     }
     if (token.kind !== 'word' || !IDENTIFIER.test(token.text) || this.peek()?.kind !== '{') {
-      throw new ParseError(`expected ${def ? `a node after DEF ${def}` : expected}, such as Transform { … }, got ${quoteToken(token.text)}`, token.line);
+      throw new ParseError(problem('vrml.nodeGot', { got: quoteToken(token.text) }, { what: def ? problem('vrml.what.nodeAfterDef', { def }) : expected }), token.line);
     }
     const node = this.nodeBody(token.text, def, token.line);
     if (def !== null) this.scope.defs.set(def, node);
@@ -408,16 +412,16 @@ class ClassicParser {
 
   private nodeBody(type: string, def: string | null, line: number): GraphNode {
     this.deeper(line);
-    this.expect('{', `“{” after ${type}`);
+    this.expect('{', problem('vrml.what.openAfter', { type }));
     const node: MutableNode = { type, def, line, fields: new Map(), children: [] };
     for (;;) {
       const token = this.peek();
-      if (!token) throw new ParseError(`expected a field or “}” to close ${type}, but the text ends`, this.lastLine);
+      if (!token) throw new ParseError(problem('vrml.ends', {}, { what: problem('vrml.what.close', { type }) }), this.lastLine);
       if (token.kind === '}') {
         this.at++;
         break;
       }
-      if (token.kind !== 'word') throw new ParseError(`expected a field name in ${type}, got ${quoteToken(token.text)}`, token.line);
+      if (token.kind !== 'word') throw new ParseError(got(problem('vrml.what.fieldIn', { type }), token.text), token.line);
       if (token.text === 'ROUTE' || token.text === 'PROTO' || token.text === 'EXTERNPROTO') {
         this.statement(node.children, false);
         continue;
@@ -427,8 +431,8 @@ class ClassicParser {
         this.declaration(token, node);
         continue;
       }
-      if (!IDENTIFIER.test(token.text)) throw new ParseError(`expected a field name in ${type}, got ${quoteToken(token.text)}`, token.line);
-      if (node.fields.has(token.text) || node.is?.has(token.text)) throw new ParseError(`${token.text} is given twice in this ${type}`, token.line);
+      if (!IDENTIFIER.test(token.text)) throw new ParseError(got(problem('vrml.what.fieldIn', { type }), token.text), token.line);
+      if (node.fields.has(token.text) || node.is?.has(token.text)) throw new ParseError(problem('vrml.given', { field: token.text, type }), token.line);
       if (this.peek()?.text === 'IS') {
         this.connect(node, token);
         continue;
@@ -441,16 +445,16 @@ class ClassicParser {
 
   /** nodeField IS protoField: only inside a prototype's body. */
   private connect(node: MutableNode, field: Token): void {
-    const is = this.next('IS');
-    if (this.scope === this.file) throw new ParseError(`${field.text} IS … connects a field to a prototype's interface, so it belongs inside a PROTO's body`, is.line);
-    const protoField = this.name('a prototype field after IS');
+    const is = this.next(problem('vrml.what.word', { word: 'IS' }));
+    if (this.scope === this.file) throw new ParseError(problem('vrml.isOutside', { field: field.text }), is.line);
+    const protoField = this.name(problem('vrml.what.isField'));
     (node.is ??= new Map()).set(field.text, { protoField: protoField.text, line: protoField.line });
   }
 
   /** field SFFloat speed 1 (Scripts, shaders): the type and name, then a value where one belongs. */
   private declaration(keyword: Token, node: MutableNode): void {
-    this.name(`a field type after ${keyword.text}, such as SFFloat`);
-    const name = this.name('a field name');
+    this.name(problem('vrml.what.fieldType', { after: keyword.text, example: 'SFFloat' }));
+    const name = this.name(problem('vrml.what.fieldName'));
     if (this.peek()?.text === 'IS') {
       this.connect(node, name);
       return;
@@ -465,7 +469,7 @@ class ClassicParser {
     const atoms: Atom[] = [];
     const nodes: GraphNode[] = [];
     const start = this.peek();
-    if (!start) throw new ParseError(`expected a value for ${field.text}, but the text ends`, this.lastLine);
+    if (!start) throw new ParseError(problem('vrml.ends', {}, { what: problem('vrml.what.valueFor', { field: field.text }) }), this.lastLine);
     const addNode = (node: GraphNode | null) => {
       if (!node) return;
       nodes.push(node);
@@ -476,36 +480,36 @@ class ClassicParser {
       this.deeper(start.line);
       for (;;) {
         const token = this.peek();
-        if (!token) throw new ParseError(`expected a value or “]” to close ${field.text}, but the text ends`, this.lastLine);
+        if (!token) throw new ParseError(problem('vrml.ends', {}, { what: problem('vrml.what.valueClose', { field: field.text }) }), this.lastLine);
         if (token.kind === ']') {
           this.at++;
           break;
         }
         if (token.kind === 'number' || token.kind === 'string' || (token.kind === 'word' && VALUE_WORDS.has(token.text) && token.text !== 'NULL')) {
-          if (atoms.length >= MAX_FIELD_VALUES) throw new ParseError(`${field.text} holds more than ${MAX_FIELD_VALUES} values, more than the lab reads`, token.line);
+          if (atoms.length >= MAX_FIELD_VALUES) throw new ParseError(problem('vrml.tooMany', { field: field.text, max: MAX_FIELD_VALUES }), token.line);
           atoms.push(token as Atom);
           this.at++;
         } else if (token.kind === 'word' && (token.text === 'ROUTE' || token.text === 'PROTO' || token.text === 'EXTERNPROTO')) {
           this.statement(children, false);
         } else if (token.kind === 'word') {
-          addNode(this.node(`a value in ${field.text}`));
+          addNode(this.node(problem('vrml.what.valueIn', { field: field.text })));
         } else {
-          throw new ParseError(`expected a value in ${field.text}, got ${quoteToken(token.text)}`, token.line);
+          throw new ParseError(got(problem('vrml.what.valueIn', { field: field.text }), token.text), token.line);
         }
       }
       this.depth--;
     } else if (start.kind === 'number' || start.kind === 'string') {
       while (this.peek()?.kind === 'number' || this.peek()?.kind === 'string') {
-        if (atoms.length >= MAX_FIELD_VALUES) throw new ParseError(`${field.text} holds more than ${MAX_FIELD_VALUES} values, more than the lab reads`, start.line);
+        if (atoms.length >= MAX_FIELD_VALUES) throw new ParseError(problem('vrml.tooMany', { field: field.text, max: MAX_FIELD_VALUES }), start.line);
         atoms.push(this.tokens[this.at++]! as Atom);
       }
     } else if (start.kind === 'word' && (start.text === 'TRUE' || start.text === 'FALSE')) {
       atoms.push({ kind: 'word', text: start.text, line: start.line });
       this.at++;
     } else if (start.kind === 'word') {
-      addNode(this.node(`a value for ${field.text}`));
+      addNode(this.node(problem('vrml.what.valueFor', { field: field.text })));
     } else {
-      throw new ParseError(`expected a value for ${field.text} in ${type}, got ${quoteToken(start.text)}`, start.line);
+      throw new ParseError(got(problem('vrml.what.valueForIn', { field: field.text, type }), start.text), start.line);
     }
     return { name: field.text, line: field.line, atoms, nodes };
   }
@@ -515,7 +519,7 @@ export function toNumber(token: { readonly text: string; readonly line: number }
   const value = token.text.length > 1 && (token.text[1] === 'x' || token.text[1] === 'X' || token.text[2] === 'x' || token.text[2] === 'X') && /^[+-]?0[xX]/.test(token.text)
     ? parseInt(token.text, 16)
     : Number(token.text);
-  if (!Number.isFinite(value)) throw new ParseError(`the number ${quoteToken(token.text)} is too large`, token.line);
+  if (!Number.isFinite(value)) throw new ParseError(problem('vrml.large', { number: quoteToken(token.text) }), token.line);
   return value;
 }
 
@@ -523,7 +527,7 @@ export function toNumber(token: { readonly text: string; readonly line: number }
 function encodingOf(text: string): Encoding {
   const first = text.slice(0, 200).split('\n', 1)[0]!;
   if (/^#VRML V1\.0/.test(first)) {
-    throw new ParseError('this is VRML 1.0, a different language from VRML97 (#VRML V2.0); convert it to VRML97 or X3D first', 1);
+    throw new ParseError(problem('vrml.v1'), 1);
   }
   if (/^#X3D V/.test(first)) return 'X3D classic';
   return 'VRML97';
@@ -532,7 +536,7 @@ function encodingOf(text: string): Encoding {
 /** Reads classic-encoding text (VRML97 or X3D). Throws ParseError with the line. */
 export function parseClassic(text: string): SceneGraph {
   if (text.length > MAX_TEXT_LENGTH) {
-    throw new ParseError(`the text is ${text.length} characters long; at most ${MAX_TEXT_LENGTH} are read`, 0);
+    throw new ParseError(problem('parse.tooLong', { length: text.length, max: MAX_TEXT_LENGTH }), 0);
   }
   const encoding = encodingOf(text);
   let lastLine = 1;

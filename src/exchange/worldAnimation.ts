@@ -17,10 +17,12 @@
 // angle) about (x, y, z), the quaternion [cos θ/2, n sin θ/2] (conventions in
 // src/math/types.ts); θ > π keeps its sign (−q's way of writing the same turn). `0 0 0 0` is the
 // identity, as players read it; a zero axis with a non-zero angle is refused.
+import { t } from '../i18n';
 import { fromAxisAngle, IDENTITY, multiply, slerp, type Quat, type Vec3 } from '../math';
 import { labFromYUpParent, reexpress } from './basis';
 import { sampleCurve } from './gltfImport';
 import { expandPrototypes } from './protoExpand';
+import { problem, type ImportProblem } from './importProblem';
 import { ParseError, quoteToken, type Atom, type GraphField, type GraphNode, type InstanceScope, type SceneGraph } from './sceneGraph';
 import { toNumber } from './vrmlSyntax';
 
@@ -89,6 +91,8 @@ export interface BrokenTrack {
   /** What is wrong, and the line where it is. */
   readonly error: string;
   readonly errorLine: number;
+  /** The same, as a code and values for the page's language (null where the parser gave text). */
+  readonly problem: ImportProblem | null;
 }
 
 export type InterpolatorTrack = OrientationTrack | PositionTrack | BrokenTrack;
@@ -115,21 +119,21 @@ const KNOWN_FIELDS: Readonly<Record<string, ReadonlySet<string>>> = {
   Transform: new Set(['rotation', 'children', 'translation', 'scale', 'scaleOrientation', 'center', 'bboxCenter', 'bboxSize']),
 };
 
-function numbers(field: GraphField, what: string): { values: number[]; lines: number[] } {
+function numbers(field: GraphField, what: ImportProblem): { values: number[]; lines: number[] } {
   const values: number[] = [];
   const lines: number[] = [];
   for (const atom of field.atoms) {
-    if (atom.kind !== 'number') throw new ParseError(`expected a number in ${what}, got ${quoteToken(atom.text)}`, atom.line);
+    if (atom.kind !== 'number') throw new ParseError(problem('world.number', { got: quoteToken(atom.text) }, { what }), atom.line);
     values.push(toNumber(atom));
     lines.push(atom.line);
   }
-  if (field.nodes.length > 0) throw new ParseError(`expected numbers in ${what}, got a node`, field.line);
+  if (field.nodes.length > 0) throw new ParseError(problem('world.numbersNode', {}, { what }), field.line);
   return { values, lines };
 }
 
-function single(field: GraphField, what: string): number {
+function single(field: GraphField, what: ImportProblem): number {
   const { values } = numbers(field, what);
-  if (values.length !== 1) throw new ParseError(`${what} takes one number, got ${values.length}`, field.line);
+  if (values.length !== 1) throw new ParseError(problem('world.single', { count: values.length }, { what }), field.line);
   return values[0]!;
 }
 
@@ -143,8 +147,8 @@ function bool(atoms: readonly Atom[]): boolean | null {
 function rotationOf(node: GraphNode, angleUnit: number): Quat {
   const field = node.fields.get('rotation');
   if (!field) return IDENTITY;
-  const { values } = numbers(field, `the rotation of ${node.type}`);
-  if (values.length !== 4) throw new ParseError(`a rotation is 4 numbers (x y z θ), got ${values.length}`, field.line);
+  const { values } = numbers(field, problem('world.what.rotation', { type: node.type }));
+  if (values.length !== 4) throw new ParseError(problem('world.rotation', { count: values.length }), field.line);
   const [x, y, z, angle] = values as [number, number, number, number];
   if (x === 0 && y === 0 && z === 0) return IDENTITY;
   return fromAxisAngle({ x, y, z }, angle * angleUnit);
@@ -153,25 +157,24 @@ function rotationOf(node: GraphNode, angleUnit: number): Quat {
 function readKeys(node: GraphNode, type: InterpolatorType, angleUnit: number): { fractions: number[]; values: Quat[] | Vec3[] } {
   const keyField = node.fields.get('key');
   const valueField = node.fields.get('keyValue');
-  if (!keyField) throw new ParseError(`this ${type} has no key field`, node.line);
-  if (!valueField) throw new ParseError(`this ${type} has no keyValue field`, node.line);
-  const keys = numbers(keyField, 'key');
-  const keyValues = numbers(valueField, 'keyValue');
+  if (!keyField) throw new ParseError(problem('world.noField', { type, field: 'key' }), node.line);
+  if (!valueField) throw new ParseError(problem('world.noField', { type, field: 'keyValue' }), node.line);
+  const keys = numbers(keyField, problem('world.what.field', { field: 'key' }));
+  const keyValues = numbers(valueField, problem('world.what.field', { field: 'keyValue' }));
   const width = INTERPOLATORS[type];
-  const what = type === 'OrientationInterpolator' ? 'an axis and an angle (x y z θ)' : 'a position (x y z)';
-  if (keyValues.values.length % width !== 0) {
+    if (keyValues.values.length % width !== 0) {
     throw new ParseError(
-      `keyValue holds ${keyValues.values.length} numbers, which is not a whole number of values: each is ${what}, ${width} numbers`,
+      problem('world.width', { count: keyValues.values.length, kind: type === 'OrientationInterpolator' ? 'rotation' : 'position', width }),
       keyValues.lines[keyValues.lines.length - 1] ?? valueField.line,
     );
   }
   const count = keyValues.values.length / width;
   if (count !== keys.values.length) {
-    throw new ParseError(`key has ${keys.values.length} entries but keyValue has ${count} values; they must match`, valueField.line);
+    throw new ParseError(problem('world.counts', { keys: keys.values.length, values: count }), valueField.line);
   }
   for (let i = 1; i < keys.values.length; i++) {
     if (!(keys.values[i]! > keys.values[i - 1]!)) {
-      throw new ParseError(`keys must increase: key ${i + 1} (${keys.values[i]}) is not after key ${i} (${keys.values[i - 1]})`, keys.lines[i] ?? keyField.line);
+      throw new ParseError(problem('world.increase', { n: i + 1, value: keys.values[i]!, previous: i, previousValue: keys.values[i - 1]! }), keys.lines[i] ?? keyField.line);
     }
   }
   const v = keyValues.values;
@@ -183,7 +186,7 @@ function readKeys(node: GraphNode, type: InterpolatorType, angleUnit: number): {
     // 0 0 0 0: no axis, no angle, the identity to every player.
     if (x === 0 && y === 0 && z === 0 && angle === 0) return IDENTITY;
     if (x === 0 && y === 0 && z === 0) {
-      throw new ParseError(`keyValue ${i + 1} has the zero axis (0 0 0), which names no direction to turn about`, keyValues.lines[4 * i] ?? valueField.line);
+      throw new ParseError(problem('world.zeroAxis', { n: i + 1 }), keyValues.lines[4 * i] ?? valueField.line);
     }
     return fromAxisAngle({ x, y, z }, angle * angleUnit);
   });
@@ -205,14 +208,14 @@ function explainNoTrack(graph: SceneGraph): void {
   const unused = graph.expansion?.unused[0];
   if (unused) {
     throw new ParseError(
-      `the ${unused.interpolator!.type} on line ${unused.interpolator!.line} is inside ${unused.keyword} ${unused.name}, which this world declares but never instances; a player plays only instances`,
+      problem('world.uninstanced', { type: unused.interpolator!.type, line: unused.interpolator!.line, keyword: unused.keyword, name: unused.name }),
       unused.line,
     );
   }
   const external = findExternal(graph.prototypes);
   if (external) {
     throw new ParseError(
-      `${external.keyword} ${external.name} is defined in another file, which the lab does not load (it is not expanded); no interpolator is found outside it`,
+      problem('world.externalOnly', { keyword: external.keyword, name: external.name }),
       external.line,
     );
   }
@@ -252,7 +255,7 @@ function readTrack(
   const type = node.type as InterpolatorType;
   const { fractions, values } = readKeys(node, type, graph.angleUnit);
   const { name, scope } = naming(node);
-  const label = name ? `${type} ${name}` : `the ${type} on line ${node.line}`;
+  const label = name ? `${type} ${name}` : t('world.onLine', { type, line: String(node.line) });
   let cycleInterval = 1;
   let clock: string | null = null;
   let target: string | null = null;
@@ -265,18 +268,18 @@ function readTrack(
     if (to === node && route.toField === 'set_fraction' && from?.type === 'TimeSensor' && route.fromField === 'fraction_changed') {
       used.add(index);
       if (clock !== null) {
-        notes.push(`${label} has more than one TimeSensor routed in; the first, ${clock}, sets its timing`);
+        notes.push(t('world.twoClocks', { label, clock }));
         return;
       }
       clock = route.fromNode;
       const interval = from.fields.get('cycleInterval');
-      cycleInterval = interval ? single(interval, `the cycleInterval of TimeSensor ${clock}`) : 1;
-      if (!(cycleInterval > 0)) throw new ParseError(`TimeSensor ${clock} has cycleInterval ${cycleInterval}; it must be positive`, interval!.line);
+      cycleInterval = interval ? single(interval, problem('world.what.cycle', { clock })) : 1;
+      if (!(cycleInterval > 0)) throw new ParseError(problem('world.cycle', { clock, value: cycleInterval }), interval!.line);
       const loop = from.fields.get('loop');
       loops = loop !== undefined && bool(loop.atoms) === true;
-      if (loop && bool(loop.atoms) === false) notes.push(`TimeSensor ${clock} has loop FALSE: a player runs its cycle once`);
+      if (loop && bool(loop.atoms) === false) notes.push(t('world.noLoop', { clock }));
     } else if (to === node && from && /^(set_)?(keyValue|key)$/.test(route.toField)) {
-      notes.push(`${from.type} ${from.def ?? `on line ${from.line}`} sets the ${route.toField.replace(/^set_/, '')} of ${label} while playing (ROUTE on line ${route.line}); the lab reads it as written`);
+      notes.push(t('world.setsKeys', { from: from.def ? `${from.type} ${from.def}` : t('world.onLine', { type: from.type, line: String(from.line) }), field: route.toField.replace(/^set_/, ''), label, line: String(route.line) }));
     } else if (from === node && route.fromField === 'value_changed' && to) {
       used.add(index);
       if (target !== null) return;
@@ -288,7 +291,7 @@ function readTrack(
   });
   const times = fractions.map((f) => f * cycleInterval);
   if (fractions.some((f) => f < 0 || f > 1) && clock !== null) {
-    notes.push(`${label} has keys outside 0…1, which its TimeSensor never reaches; the lab plays them all`);
+    notes.push(t('world.outside', { label }));
   }
   if (type === 'PositionInterpolator') {
     return { kind: 'position', name, scope, line: node.line, fractions, cycleInterval, clock, times, target, notes, values: values as Vec3[] };
@@ -333,8 +336,8 @@ export function readAnimation(parsed: SceneGraph): WorldAnimation {
     }
     for (const name of node.fields.keys()) if (!known.has(name)) ignoredFields.add(`${node.type}.${name}`);
   }
-  if (otherNodes.size > 0) ignored.push(`nodes that do not animate an orientation: ${countLabel(otherNodes)}`);
-  if (ignoredFields.size > 0) ignored.push(`fields: ${[...ignoredFields].join(', ')}`);
+  if (otherNodes.size > 0) ignored.push(t('world.otherNodes', { nodes: countLabel(otherNodes) }));
+  if (ignoredFields.size > 0) ignored.push(t('world.fields', { fields: [...ignoredFields].join(', ') }));
   ignored.push(...graph.skipped);
 
   /** The parents' rotations of a node, root first, in the file's Y-up world. */
@@ -356,37 +359,37 @@ export function readAnimation(parsed: SceneGraph): WorldAnimation {
       tracks.push(readTrack(graph, node, used, parentWorld, extras));
     } catch (error) {
       if (!(error instanceof ParseError)) throw error;
-      tracks.push({ kind: 'broken', type: node.type, ...naming(node), line: node.line, error: error.message, errorLine: error.line });
+      tracks.push({ kind: 'broken', type: node.type, ...naming(node), line: node.line, error: error.message, errorLine: error.line, problem: error.problem });
     }
   }
   withWorldOrientations(tracks, extras, parent, graph.angleUnit);
   const readable = tracks.filter((t) => t.kind !== 'broken');
   const broken = tracks.find((t): t is BrokenTrack => t.kind === 'broken');
   // Nothing to offer: the first broken interpolator's error, else why none was found.
-  if (readable.length === 0 && broken) throw new ParseError(broken.error, broken.errorLine);
+  if (readable.length === 0 && broken) throw new ParseError(broken.problem ?? broken.error, broken.errorLine);
   if (readable.length === 0) explainNoTrack(graph);
   const expansion = graph.expansion!;
   for (const p of expansion.unused) {
-    ignored.push(`the ${p.interpolator!.type} on line ${p.interpolator!.line}, inside ${p.keyword} ${p.name} (line ${p.line}), which is never instanced`);
+    ignored.push(t('world.neverInstanced', { type: p.interpolator!.type, line: String(p.interpolator!.line), keyword: p.keyword, name: p.name, protoLine: String(p.line) }));
   }
   for (const [name, count] of expansion.external) {
-    ignored.push(`${count === 1 ? 'an instance' : `${count} instances`} of ${name}, an EXTERNPROTO defined in another file, which the lab does not load`);
+    ignored.push(t('world.external', { count, name }));
   }
-  if (expansion.unknownFields.length > 0) ignored.push(`instance fields not in their prototype's interface: ${expansion.unknownFields.join('; ')}`);
-  if (expansion.instances.size > 0) notes.push(`prototypes expanded as players expand them: ${countLabel(new Map(expansion.instances))}`);
+  if (expansion.unknownFields.length > 0) ignored.push(t('world.unknownFields', { fields: expansion.unknownFields.join('; ') }));
+  if (expansion.instances.size > 0) notes.push(t('world.expanded', { instances: countLabel(new Map(expansion.instances)) }));
   graph.routes.forEach((route, index) => {
     if (used.has(index)) return;
     const fromKnown = route.from ?? graph.defs.get(route.fromNode);
     const toKnown = route.to ?? graph.defs.get(route.toNode);
     if (!fromKnown || !toKnown) {
       const missing = fromKnown ? route.toNode : route.fromNode;
-      ignored.push(`the ROUTE on line ${route.line}, whose node ${missing} is not defined in this file`);
+      ignored.push(t('world.routeMissing', { line: String(route.line), node: missing }));
     } else {
       unusedRoutes.push(route.line);
     }
   });
   if (unusedRoutes.length > 0) {
-    ignored.push(`${unusedRoutes.length} ROUTE${unusedRoutes.length === 1 ? '' : 's'} not timing or carrying an interpolator (line${unusedRoutes.length === 1 ? '' : 's'} ${unusedRoutes.join(', ')})`);
+    ignored.push(t('world.unusedRoutes', { count: unusedRoutes.length, lines: unusedRoutes.join(', ') }));
   }
   return { tracks, ignored, notes };
 }

@@ -18,6 +18,8 @@ import {
   type Atom, type GraphField, type GraphNode, type GraphRoute, type IsConnection, type ProtoFieldDeclaration,
   type Prototype, type SceneGraph,
 } from './sceneGraph';
+import { t } from '../i18n';
+import { problem, type ImportProblem } from './importProblem';
 
 interface Element {
   readonly name: string;
@@ -35,7 +37,7 @@ class XmlReader {
 
   constructor(private readonly text: string) {}
 
-  private fail(message: string, line = this.line): never {
+  private fail(message: ImportProblem, line = this.line): never {
     throw new ParseError(message, line);
   }
 
@@ -45,9 +47,9 @@ class XmlReader {
     this.i = to;
   }
 
-  private skipPast(marker: string, what: string): void {
+  private skipPast(marker: string, what: 'pi' | 'comment' | 'cdata'): void {
     const end = this.text.indexOf(marker, this.i);
-    if (end < 0) this.fail(`${what} that starts here is never closed with “${marker}”`);
+    if (end < 0) this.fail(problem('x3d.skip', { what, marker }));
     this.advance(end + marker.length);
   }
 
@@ -57,24 +59,24 @@ class XmlReader {
     this.advance(k);
   }
 
-  private readName(what: string): string {
+  private readName(what: ImportProblem): string {
     NAME.lastIndex = this.i;
     const match = NAME.exec(this.text);
-    if (!match) this.fail(`expected ${what}, got ${quoteToken(this.text.slice(this.i, this.i + 12))}`);
+    if (!match) this.fail(problem('vrml.got', { got: quoteToken(this.text.slice(this.i, this.i + 12)) }, { what }));
     this.i += match[0].length;
     return match[0];
   }
 
   private decode(raw: string, line: number): string {
     return raw.replace(/&(#x[0-9a-fA-F]+|#\d+|\w+);|&/g, (whole, ref: string | undefined) => {
-      if (ref === undefined) this.fail('a bare “&” in an attribute; write &amp;', line);
+      if (ref === undefined) this.fail(problem('x3d.amp'), line);
       if (ref.startsWith('#')) {
         const code = ref[1] === 'x' ? parseInt(ref.slice(2), 16) : parseInt(ref.slice(1), 10);
-        if (!(code > 0 && code <= 0x10ffff)) this.fail(`the character reference ${quoteToken(whole)} names no character`, line);
+        if (!(code > 0 && code <= 0x10ffff)) this.fail(problem('x3d.charRef', { ref: quoteToken(whole) }), line);
         return String.fromCodePoint(code);
       }
       const value = ENTITIES[ref];
-      if (value === undefined) this.fail(`unknown entity ${quoteToken(whole)}; only &lt; &gt; &amp; &quot; &apos; are read`, line);
+      if (value === undefined) this.fail(problem('x3d.entity', { entity: quoteToken(whole) }), line);
       return value;
     });
   }
@@ -85,17 +87,17 @@ class XmlReader {
     for (;;) {
       this.skipSpace();
       if (this.i >= this.text.length) break;
-      if (this.text.startsWith('<?', this.i)) this.skipPast('?>', 'a processing instruction');
-      else if (this.text.startsWith('<!--', this.i)) this.skipPast('-->', 'a comment');
+      if (this.text.startsWith('<?', this.i)) this.skipPast('?>', 'pi');
+      else if (this.text.startsWith('<!--', this.i)) this.skipPast('-->', 'comment');
       else if (this.text.startsWith('<!DOCTYPE', this.i)) this.doctype();
       else if (this.text.charCodeAt(this.i) === 60) {
-        if (root) this.fail('a second root element after </X3D>; an X3D file has one');
+        if (root) this.fail(problem('x3d.secondRoot'));
         root = this.element(0);
       } else {
-        this.fail(`text outside the root element: ${quoteToken(this.text.slice(this.i, this.i + 20))}`);
+        this.fail(problem('x3d.outside', { text: quoteToken(this.text.slice(this.i, this.i + 20)) }));
       }
     }
-    if (!root) this.fail('no X3D element found', this.line);
+    if (!root) this.fail(problem('x3d.noRoot'), this.line);
     return root;
   }
 
@@ -110,20 +112,20 @@ class XmlReader {
       else if (c === '>' && !inSubset) break;
       k++;
     }
-    if (k >= this.text.length) this.fail('the DOCTYPE that starts here is never closed with “>”', start);
+    if (k >= this.text.length) this.fail(problem('x3d.doctype'), start);
     this.advance(k + 1);
   }
 
   private element(depth: number): Element {
-    if (depth > MAX_NESTING) this.fail(`elements are nested more than ${MAX_NESTING} deep here`);
+    if (depth > MAX_NESTING) this.fail(problem('x3d.deep', { max: MAX_NESTING }));
     const line = this.line;
     this.i++; // <
-    const name = this.readName('an element name after “<”');
+    const name = this.readName(problem('x3d.what.element'));
     const attributes = new Map<string, { value: string; line: number }>();
     for (;;) {
       this.skipSpace();
       const c = this.text[this.i];
-      if (c === undefined) this.fail(`the element <${name}> that starts here is never closed`, line);
+      if (c === undefined) this.fail(problem('x3d.unclosed', { name }), line);
       if (c === '/' && this.text[this.i + 1] === '>') {
         this.i += 2;
         return { name, line, attributes, children: [] };
@@ -133,39 +135,39 @@ class XmlReader {
         break;
       }
       const attributeLine = this.line;
-      const attribute = this.readName(`an attribute name or “>” in <${name}>`);
+      const attribute = this.readName(problem('x3d.what.attribute', { name }));
       this.skipSpace();
-      if (this.text[this.i] !== '=') this.fail(`expected “=” after the attribute ${attribute} in <${name}>`);
+      if (this.text[this.i] !== '=') this.fail(problem('x3d.equals', { attribute, name }));
       this.i++;
       this.skipSpace();
       const quote = this.text[this.i];
-      if (quote !== '"' && quote !== "'") this.fail(`expected a quoted value for the attribute ${attribute} in <${name}>`);
+      if (quote !== '"' && quote !== "'") this.fail(problem('x3d.quoted', { attribute, name }));
       const end = this.text.indexOf(quote, this.i + 1);
-      if (end < 0) this.fail(`the value of ${attribute} that starts here is never closed with ${quote}`, attributeLine);
+      if (end < 0) this.fail(problem('x3d.valueOpen', { attribute, quote }), attributeLine);
       const raw = this.text.slice(this.i + 1, end);
-      if (raw.includes('<')) this.fail(`a “<” inside the value of ${attribute}; write &lt;`, attributeLine);
-      if (attributes.has(attribute)) this.fail(`the attribute ${attribute} is given twice in <${name}>`, attributeLine);
+      if (raw.includes('<')) this.fail(problem('x3d.lt', { attribute }), attributeLine);
+      if (attributes.has(attribute)) this.fail(problem('x3d.attributeTwice', { attribute, name }), attributeLine);
       attributes.set(attribute, { value: this.decode(raw, attributeLine), line: attributeLine });
       this.advance(end + 1);
     }
     const children: Element[] = [];
     for (;;) {
       const next = this.text.indexOf('<', this.i);
-      if (next < 0) this.fail(`<${name}> that starts here is never closed with </${name}>`, line);
+      if (next < 0) this.fail(problem('x3d.neverClosed', { name }), line);
       this.advance(next);
       if (this.text.startsWith('</', this.i)) {
         const closeLine = this.line;
         this.i += 2;
-        const closing = this.readName(`the element name in </…>`);
+        const closing = this.readName(problem('x3d.what.closing'));
         this.skipSpace();
-        if (this.text[this.i] !== '>') this.fail(`expected “>” to end </${closing}`);
+        if (this.text[this.i] !== '>') this.fail(problem('x3d.endClosing', { closing }));
         this.i++;
-        if (closing !== name) this.fail(`</${closing}> closes <${name}> opened on line ${line}`, closeLine);
+        if (closing !== name) this.fail(problem('x3d.mismatch', { closing, name, line }), closeLine);
         return { name, line, attributes, children };
       }
-      if (this.text.startsWith('<!--', this.i)) this.skipPast('-->', 'a comment');
-      else if (this.text.startsWith('<![CDATA[', this.i)) this.skipPast(']]>', 'a CDATA section');
-      else if (this.text.startsWith('<?', this.i)) this.skipPast('?>', 'a processing instruction');
+      if (this.text.startsWith('<!--', this.i)) this.skipPast('-->', 'comment');
+      else if (this.text.startsWith('<![CDATA[', this.i)) this.skipPast(']]>', 'cdata');
+      else if (this.text.startsWith('<?', this.i)) this.skipPast('?>', 'pi');
       else children.push(this.element(depth + 1));
     }
   }
@@ -209,7 +211,7 @@ class GraphBuilder {
 
   attribute(element: Element, name: string): string {
     const value = element.attributes.get(name);
-    if (!value || value.value.trim() === '') throw new ParseError(`<${element.name}> needs a ${name} attribute`, element.line);
+    if (!value || value.value.trim() === '') throw new ParseError(problem('x3d.needs', { element: element.name, name }), element.line);
     return value.value.trim();
   }
 
@@ -218,7 +220,7 @@ class GraphBuilder {
       if (child.name !== 'unit') continue;
       const category = this.attribute(child, 'category');
       const factor = Number(this.attribute(child, 'conversionFactor'));
-      if (!(factor > 0) || !Number.isFinite(factor)) throw new ParseError('a unit’s conversionFactor must be a positive number', child.line);
+      if (!(factor > 0) || !Number.isFinite(factor)) throw new ParseError(problem('x3d.factor'), child.line);
       if (category === 'angle') this.angleUnit = factor;
     }
   }
@@ -238,7 +240,7 @@ class GraphBuilder {
         this.attribute(element, 'localDEF');
         return;
       case 'IMPORT':
-        this.skipped.push('IMPORT (nodes of Inline files are not loaded)');
+        this.skipped.push(t('vrml.skippedImport'));
         return;
       case 'ProtoDeclare':
       case 'ExternProtoDeclare':
@@ -258,7 +260,7 @@ class GraphBuilder {
     const seen = new Set<string>();
     const fields: ProtoFieldDeclaration[] = declarations.map((field) => {
       const fieldName = this.attribute(field, 'name');
-      if (seen.has(fieldName)) throw new ParseError(`the field ${fieldName} is declared twice in ${keyword} ${name}`, field.line);
+      if (seen.has(fieldName)) throw new ParseError(problem('x3d.declaredTwice', { field: fieldName, keyword, name }), field.line);
       seen.add(fieldName);
       return {
         access: field.attributes.get('accessType')?.value.trim() ?? 'inputOutput',
@@ -272,7 +274,7 @@ class GraphBuilder {
     const body: GraphNode[] = [];
     if (!external) {
       const bodyElement = element.children.find((c) => c.name === 'ProtoBody');
-      if (!bodyElement) throw new ParseError(`<ProtoDeclare name='${name}'> has no <ProtoBody>`, element.line);
+      if (!bodyElement) throw new ParseError(problem('x3d.noBody', { name }), element.line);
       const outer = this.scope;
       this.scope = inner;
       for (const child of bodyElement.children) this.statement(child, body);
@@ -306,11 +308,11 @@ class GraphBuilder {
 
   /** <IS><connect nodeField protoField/></IS>: only inside a ProtoBody. */
   connections(element: Element, into: Map<string, IsConnection>): void {
-    if (this.scope === this.file) throw new ParseError('<IS> connects fields to a prototype’s interface, so it belongs inside a <ProtoBody>', element.line);
+    if (this.scope === this.file) throw new ParseError(problem('x3d.isOutside'), element.line);
     for (const connect of element.children) {
       if (connect.name !== 'connect') continue;
       const nodeField = this.attribute(connect, 'nodeField');
-      if (into.has(nodeField)) throw new ParseError(`the field ${nodeField} is connected twice in this <IS>`, connect.line);
+      if (into.has(nodeField)) throw new ParseError(problem('x3d.connectedTwice', { field: nodeField }), connect.line);
       into.set(nodeField, { protoField: this.attribute(connect, 'protoField'), line: connect.line });
     }
   }
@@ -320,8 +322,7 @@ class GraphBuilder {
     if (use) {
       const node = this.scope.defs.get(use.value.trim());
       if (!node) {
-        const where = this.scope === this.file ? '' : ' in the same ProtoBody';
-        throw new ParseError(`USE='${use.value}' names no node: DEF='${use.value}' must come before it${where}`, use.line);
+        throw new ParseError(problem('x3d.use', { name: use.value, inProto: this.scope === this.file ? 'no' : 'yes' }), use.line);
       }
       return node;
     }
@@ -338,7 +339,7 @@ class GraphBuilder {
       if (child.name === 'IS') this.connections(child, is);
       else if (instance && child.name === 'fieldValue') {
         const name = this.attribute(child, 'name');
-        if (fields.has(name)) throw new ParseError(`the field ${name} is given twice in <ProtoInstance name='${type}'>`, child.line);
+        if (fields.has(name)) throw new ParseError(problem('x3d.instanceTwice', { field: name, type }), child.line);
         fields.set(name, this.fieldValue(child, name, children));
       } else this.statement(child, children);
     }
@@ -357,10 +358,10 @@ export function looksLikeXml(text: string): boolean {
 /** Reads X3D's XML encoding. Throws ParseError with the line. */
 export function parseX3dXml(text: string): SceneGraph {
   if (text.length > MAX_TEXT_LENGTH) {
-    throw new ParseError(`the text is ${text.length} characters long; at most ${MAX_TEXT_LENGTH} are read`, 0);
+    throw new ParseError(problem('parse.tooLong', { length: text.length, max: MAX_TEXT_LENGTH }), 0);
   }
   const root = new XmlReader(text.replace(/^\uFEFF/, '')).document();
-  if (root.name !== 'X3D') throw new ParseError(`expected an <X3D> root element, got <${root.name}>`, root.line);
+  if (root.name !== 'X3D') throw new ParseError(problem('x3d.root', { name: root.name }), root.line);
   const builder = new GraphBuilder();
   const roots: GraphNode[] = [];
   let scene = false;
@@ -369,9 +370,9 @@ export function parseX3dXml(text: string): SceneGraph {
     else if (child.name === 'Scene') {
       scene = true;
       for (const element of child.children) builder.statement(element, roots);
-    } else throw new ParseError(`expected <head> or <Scene> inside <X3D>, got <${child.name}>`, child.line);
+    } else throw new ParseError(problem('x3d.child', { name: child.name }), child.line);
   }
-  if (!scene) throw new ParseError('this X3D file has no <Scene>', root.line);
+  if (!scene) throw new ParseError(problem('x3d.noScene'), root.line);
   const { routes, defs, protos } = builder.file;
   return { encoding: 'X3D XML', roots, routes, defs, angleUnit: builder.angleUnit, skipped: builder.skipped, prototypes: protos };
 }

@@ -23,6 +23,31 @@ describe('import problems', () => {
   });
 });
 
+describe('a parser\'s own problem', () => {
+  /** The English error for the API and the Spanish words beside the text, for one input. */
+  function both(data: string | Uint8Array): [string, string] {
+    const result = readTracks(data);
+    if (result.ok) throw new Error('read');
+    setLocale('es');
+    const spanish = importErrorText(result);
+    setLocale('en');
+    return [result.error, spanish];
+  }
+
+  it('is a code with values, said in Spanish inside the frame, the file\'s own tokens as written', () => {
+    expect(both('HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0\n}\n')).toEqual(['line 4: OFFSET takes three numbers', 'línea 4: OFFSET lleva tres números']);
+    // What the VRML parser expected is a problem of its own, inside the one it throws.
+    expect(both('#VRML V2.0 utf8\nDEF "OI" Transform {}\n')).toEqual(['line 2: expected a name after DEF, got “OI”', 'línea 2: se esperaba un nombre después de DEF, pero hay “OI”']);
+    expect(both('#VRML V2.0 utf8\nDEF OI OrientationInterpolator { key [ 0 0.5 0.25 ] keyValue [ 0 0 1 0, 0 0 1 1, 0 0 1 2 ] }\n')).toEqual([
+      'line 2: keys must increase: key 3 (0.25) is not after key 2 (0.5)',
+      'línea 2: las claves deben crecer: la clave 3 (0.25) no es posterior a la clave 2 (0.5)',
+    ]);
+    expect(both('<X3D><Scene><Transform></Scene></X3D>')).toEqual(['line 1: </Scene> closes <Transform> opened on line 1', 'línea 1: </Scene> cierra <Transform>, abierto en la línea 1']);
+    // A glTF's place is its JSON path (or a glb's byte), kept as the file names it.
+    expect(both('{"asset":{"version":"1.0"}}')).toEqual(['asset.version: this is glTF 1.0; only glTF 2 is read', 'asset.version: esto es glTF 1.0; solo se lee glTF 2']);
+  });
+});
+
 describe('an import report in Spanish', () => {
   it('names the track, the keys and the choices in Spanish, numbers with a decimal comma', () => {
     setLocale('es');
