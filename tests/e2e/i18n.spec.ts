@@ -172,6 +172,19 @@ for (const locale of ['es', 'en-XA'] as const) {
       expect(found).toEqual([]);
     });
 
+    test('1280×720: the plots\' legend and numbers leave the charts their room', async ({ app, page }) => {
+      await app.open();
+      await expect(page.locator('html')).toHaveAttribute('lang', locale);
+      await settled(page);
+      // The legend beside the charts, the Describe button beside the title: in en-XA the charts had
+      // 48 and 108 px, now 50 and 116 (Spanish 53 and 133, English 59 and 148), and nothing scrolls.
+      const [speed, angle] = await page.locator('.plot-box').evaluateAll((boxes) => boxes.map((b) => b.getBoundingClientRect().height));
+      expect(speed).toBeGreaterThanOrEqual(45);
+      expect(angle).toBeGreaterThanOrEqual(112);
+      const overflow = await page.getByTestId('view-plots').evaluate((view) => view.scrollHeight - view.clientHeight);
+      expect(overflow).toBeLessThanOrEqual(0);
+    });
+
     test('presenter mode at 1920×1080: text at least 20 px, nothing cut off', async ({ app, page }, testInfo) => {
       test.setTimeout(240_000);
       await page.setViewportSize({ width: 1920, height: 1080 });
@@ -417,6 +430,42 @@ test.describe('Spanish beyond the chrome: views in words, errors and the concept
     await expect(results.getByText(/^Las rotaciones en torno a ejes distintos no conmutan/)).toBeVisible();
     await expect(results.getByText('Incorrecta. Su respuesta: sin respuesta').first()).toBeVisible();
     expect(await app.axe(['#panel-check'])).toEqual([]);
+  });
+
+  test('every lesson\'s figures speak Spanish, with a decimal comma; a parser\'s detail is Spanish beside the import', async ({ app, page }) => {
+    test.setTimeout(180_000);
+    await app.open();
+    await expect(page.locator('html')).toHaveAttribute('lang', 'es');
+    // Words any English figure text has, and none of the Spanish catalogue or lessons use.
+    const ENGLISH = /\b(the|and|of|is|are|at|to|by|from|with|about|along|turns?|keys?|rings?|locked|inside|outside|show|take|another|numbers|speed|playhead|order|degrees)\b/i;
+    const seen: string[] = [];
+    for (let i = 0; i < LESSONS.length; i++) {
+      await openLesson(page, i);
+      const figures = page.locator('.lesson-figure');
+      const count = await figures.count();
+      for (let k = 0; k < count; k++) {
+        const figure = figures.nth(k);
+        const text = await figure.evaluate((node) => {
+          const copy = node.cloneNode(true) as HTMLElement;
+          for (const source of copy.querySelectorAll('annotation')) source.remove();
+          const names = [...copy.querySelectorAll('[aria-label], [aria-valuetext]')].map((n) => `${n.getAttribute('aria-label') ?? ''} ${n.getAttribute('aria-valuetext') ?? ''}`);
+          return [copy.textContent ?? '', ...names].join(' ');
+        });
+        seen.push(text);
+        expect(text, `${LESSONS[i]!.id}, figure ${k + 1}`).not.toMatch(ENGLISH);
+      }
+    }
+    expect(seen.length).toBeGreaterThanOrEqual(20);
+    expect(seen.join(' ')).toMatch(/\d,\d/);
+
+    // A BVH file whose OFFSET has two numbers: the API's error in English, the same problem in Spanish beside the text.
+    const bvh = 'HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n';
+    expect(await page.evaluate((text) => window.gimbalLab.importText(text), bvh)).toMatchObject({ ok: false, error: 'line 4: OFFSET takes three numbers' });
+    await page.getByRole('tab', { name: 'Compartir' }).click();
+    const share = page.getByRole('tabpanel', { name: 'Compartir' });
+    await share.getByLabel('Texto de interpoladores, mundo, JSON de glTF o BVH').fill(bvh);
+    await share.getByRole('button', { name: 'Importar', exact: true }).click();
+    await expect(share.locator('#share-import-error')).toHaveText('línea 4: OFFSET lleva tres números');
   });
 
   test('a link that cannot be opened says why in Spanish, and keeps the scene', async ({ app, page }) => {
