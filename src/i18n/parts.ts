@@ -13,8 +13,12 @@ export const LATER_PREFIXES: readonly string[] = [
   'item', 'check', 'checkResults', 'checkClass', 'concept', 'checkItem',
   // import and its report (src/exchange, src/ui/share/importSection)
   'import', 'record',
+  // the importers' problems with a file (src/exchange: parsers of each format)
+  'vrml', 'x3d', 'world', 'proto', 'bvh', 'gltf', 'parse',
   // the lessons: panel, task card, session, presenter mode, editor, expressions
   'lesson', 'task', 'session', 'judge', 'presenter', 'editor', 'expression',
+  // the lessons' figures (src/lessons/figures and each lesson's widgets)
+  'figure',
   // the Readouts panel
   'readouts',
 ];
