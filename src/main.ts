@@ -37,7 +37,7 @@ import { RenderHost } from './views/renderHost';
 import { mountGimbalRig } from './views/rig/rigView';
 import { createSphereProjection } from './views/sphere/sphereView';
 import { createStage } from './views/stage/stageView';
-import { resetNarrators } from './views/viewNarrator';
+import { narrationPending, narrationSettled, resetNarrators } from './views/viewNarrator';
 import { webgl2Context } from './views/webglSupport';
 
 const $ = (id: string) => document.getElementById(id) as HTMLElement;
@@ -195,8 +195,25 @@ installTestApi({
   lastImport: () => share.lastImport(),
   lessons: { task: () => lessons?.task() ?? null, completed: () => lessons?.completed() ?? [] },
   reset: resetApp,
+  settled,
   check: () => check?.snapshot() ?? null,
 });
+
+/**
+ * Resolves once the page shows the current state everywhere (window.gimbalLab.settled): the views
+ * have drawn it (the sharp frame too), their words are written (each view's settle time has
+ * passed), and the panels and the status line have drawn it. While playing, after the next frame.
+ */
+async function settled(): Promise<void> {
+  const frame = () => new Promise<void>((resolve) => requestAnimationFrame(() => resolve()));
+  for (;;) {
+    await host?.nextFrameDrawn();
+    await narrationSettled();
+    // The panels and the status line draw on the animation frame after a change.
+    await frame();
+    if (store.get().playing || (!host?.framePending && !narrationPending())) return;
+  }
+}
 
 /** A fresh page's state without a reload (window.gimbalLab.reset): resolves once it is drawn. */
 async function resetApp(): Promise<void> {

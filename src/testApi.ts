@@ -53,6 +53,13 @@ export interface GimbalLabApi {
    * the storage the app owns cleared. Resolves once the views have drawn that state.
    */
   reset(): Promise<void>;
+  /**
+   * Resolves once the page shows the current state everywhere: the views have drawn it (and laid
+   * out their labels), every view's words are written (they wait for the state to settle), and the
+   * panels and the status line have drawn it. Waits on the page's own work, never a fixed time;
+   * while playing, it resolves after the next frame.
+   */
+  settled(): Promise<void>;
   stats(): {
     framesRendered: number; frameCpuMs: number[]; views: Record<string, { triangles: number; calls: number; lines: number }>;
     /** Time spent compiling shader programs before the first frames. */
@@ -89,12 +96,14 @@ export interface TestApiDeps {
   lessons: { task(): TaskSnapshot | null; completed(): string[] };
   /** Everything window.gimbalLab.reset() puts back (main.ts knows the parts). */
   reset(): Promise<void>;
+  /** Resolves once the views, their words and the panels show the current state. */
+  settled(): Promise<void>;
   /** The concept check's state, or null while its chunk is loading. */
   check(): CheckSnapshot | null;
 }
 
 export function installTestApi({
-  store, commands, ready, framesRendered, frameCpuMs, viewCosts, compileMs, pixelRatio, importData, lastImport, lessons, reset, check,
+  store, commands, ready, framesRendered, frameCpuMs, viewCosts, compileMs, pixelRatio, importData, lastImport, lessons, reset, settled, check,
 }: TestApiDeps): GimbalLabApi {
   const api: GimbalLabApi = {
     ready,
@@ -149,6 +158,7 @@ export function installTestApi({
       return report === null ? null : JSON.parse(JSON.stringify(report));
     },
     reset,
+    settled,
     stats() {
       return { framesRendered: framesRendered(), frameCpuMs: frameCpuMs(), views: viewCosts(), compileMs: compileMs(), pixelRatio: pixelRatio() };
     },

@@ -118,6 +118,17 @@ export class RenderHost {
     requestAnimationFrame(this.frame);
   };
 
+  /** Whether a frame is asked for and not drawn yet (or a settle timer waits to ask for the sharp one). */
+  get framePending(): boolean {
+    return (this.scheduled || this.settleTimer !== undefined) && !this.contextLost;
+  }
+
+  /** Resolves after the next frame drawn, or at once when none is pending (window.gimbalLab.settled). */
+  nextFrameDrawn(): Promise<void> {
+    if (!this.framePending) return Promise.resolve();
+    return new Promise((resolve) => this.afterNextFrame.push(resolve));
+  }
+
   /** The pixel ratio of the last frame drawn (lower than the still one while moving on a slow machine). */
   get pixelRatio(): number {
     return this.renderer.getPixelRatio();

@@ -55,6 +55,24 @@ let speaking: ViewNarrator | null = null;
 const narrators: ViewNarrator[] = [];
 let firstSpeaker: ViewNarrator | null = null;
 
+/** Who waits for every view's words to be written (window.gimbalLab.settled). */
+const settleWaiters: (() => void)[] = [];
+/** Whether some view's words wait for the state to settle. */
+export const narrationPending = (): boolean => narrators.some((narrator) => narrator.pending);
+/** Wakes the waiters once no view's words wait for the state to settle. */
+function wakeWhenSettled(): void {
+  if (!narrationPending()) for (const resolve of settleWaiters.splice(0)) resolve();
+}
+
+/**
+ * Resolves once no view's words wait to be written: every settle timer that a change started has
+ * fired (each view's words are then those of the state it last drew). For window.gimbalLab.settled.
+ */
+export function narrationSettled(): Promise<void> {
+  if (!narrationPending()) return Promise.resolve();
+  return new Promise((resolve) => settleWaiters.push(resolve));
+}
+
 /**
  * Every view's words as on a fresh page (window.gimbalLab.reset): full descriptions closed,
  * nothing pending, the first speaker speaking; the next update writes the words in place
@@ -63,6 +81,7 @@ let firstSpeaker: ViewNarrator | null = null;
 export function resetNarrators(): void {
   for (const narrator of narrators) narrator.reset();
   firstSpeaker?.speakNow();
+  wakeWhenSettled();
 }
 
 export class ViewNarrator {
@@ -76,6 +95,11 @@ export class ViewNarrator {
   private timer: ReturnType<typeof setTimeout> | null = null;
   private refreshed = 0;
   private said = '';
+
+  /** Whether the words wait for the state to settle (a settle timer is running). */
+  get pending(): boolean {
+    return this.timer !== null;
+  }
 
   private readonly narration: Narration;
 
@@ -135,6 +159,7 @@ export class ViewNarrator {
       return;
     }
     if (state.playing) {
+      wakeWhenSettled();
       this.refreshWhilePlaying();
       return;
     }
@@ -145,10 +170,16 @@ export class ViewNarrator {
   refresh(): void {
     if (this.timer !== null) clearTimeout(this.timer);
     this.timer = this.latest?.playing ? null : setTimeout(() => this.settle(), SETTLE_MS);
+    wakeWhenSettled();
   }
 
   private settle(): void {
     this.timer = null;
+    this.writeSettled();
+    wakeWhenSettled();
+  }
+
+  private writeSettled(): void {
     const state = this.latest;
     if (!state) return;
     const text = this.narration.live(state);
