@@ -99,9 +99,41 @@ export function labSetup(id: string, question: string): SceneInput[] {
   return (trapFor(id, question)?.setup ?? LAB_SETUPS[id]!)(question);
 }
 
+/** What the copier read: everything the page says, and the same without the task card (its question and options). */
+export interface Read {
+  readonly text: string;
+  readonly withoutTask: string;
+}
+
 /** Everything the page says: its text, accessible names and values, typeset formulas' sources, field contents. */
 export async function harvest(page: Page, withoutTask = false): Promise<string> {
-  return page.evaluate((skipTask) => {
+  const read = await page.evaluate(readTabsInPage, { tabs: [] });
+  return withoutTask ? read.withoutTask : read.text;
+}
+
+/**
+ * Everything the page says on each of `tabs` in turn (by their names), read in one round trip:
+ * each tab is clicked, the key editor gets key 2 selected, the readouts' formulas are typeset,
+ * and the page has settled (window.gimbalLab.settled) before it is read.
+ */
+export async function readTabs(page: Page, tabs: readonly string[]): Promise<Read> {
+  return page.evaluate(readTabsInPage, { tabs });
+}
+
+/** Runs in the page: self-contained (no imports, no closures over test code). */
+async function readTabsInPage({ tabs }: { tabs: readonly string[] }): Promise<Read> {
+  const frame = () => new Promise<void>((resolve) => requestAnimationFrame(() => resolve()));
+  /** Waits (frame by frame, at most 10 s) for `found` to give something. */
+  const until = async <T>(what: string, found: () => T | null | undefined | false): Promise<T> => {
+    const deadline = performance.now() + 10_000;
+    for (;;) {
+      const value = found();
+      if (value) return value;
+      if (performance.now() > deadline) throw new Error(`the copier waited 10 s for ${what}`);
+      await frame();
+    }
+  };
+  const harvest = (skipTask: boolean): string => {
     // The header is navigation (lesson numbers, buttons), never a value of the scene; the task
     // card (skipped on request) is the question and its options.
     const header = document.querySelector<HTMLElement>('.app-header');
@@ -122,5 +154,25 @@ export async function harvest(page: Page, withoutTask = false): Promise<string> 
     // What a closed disclosure holds is one click away (a plot's numbers): the copier opens it.
     for (const el of document.querySelectorAll('details:not([open])')) if (visible(el)) texts.push(el.textContent ?? '');
     return texts.join('\n');
-  }, withoutTask);
+  };
+  const text: string[] = [];
+  const withoutTask: string[] = [];
+  const read = () => {
+    text.push(harvest(false));
+    withoutTask.push(harvest(true));
+  };
+  if (tabs.length === 0) read();
+  for (const name of tabs) {
+    const tab = await until(`the ${name} tab`, () => [...document.querySelectorAll<HTMLElement>('[role="tab"]')].find((t) => t.textContent?.trim() === name));
+    tab.click();
+    await until(`the ${name} tab to be selected`, () => tab.getAttribute('aria-selected') === 'true');
+    if (name === 'Keyframes') (await until('key 2 in the key editor', () => document.querySelector<HTMLElement>('#ke-key-1'))).click();
+    // Readouts typeset on the next animation frames (and KaTeX may still be loading).
+    if (name === 'Readouts') await until('a typeset readout', () => document.querySelector('.readout-formula')?.textContent);
+    await window.gimbalLab.settled();
+    await frame();
+    await frame();
+    read();
+  }
+  return { text: text.join('\n'), withoutTask: withoutTask.join('\n') };
 }

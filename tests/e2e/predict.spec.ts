@@ -7,7 +7,7 @@
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
 import { LESSONS } from './catalogue';
-import { harvest, labSetup } from './labSetups';
+import { labSetup, readTabs, type Read } from './labSetups';
 import { fillAnswer, nextQuestion, numbers, solve, submit, taskRegion, type Fill } from './lessonSolvers';
 import { TRAPS } from './trapSolvers';
 
@@ -80,24 +80,11 @@ function choiceLeaks(text: string, allowed: string, fills: readonly Fill[]): str
   });
 }
 
-/** Everything on every tab, after the lab has been set up; the key editor with key 2 selected. */
-async function readEverything(page: Page, withoutTask = false): Promise<string> {
-  // The views draw (and label) the new scene on their next frames: wait for two of them.
-  await page.evaluate(async () => {
-    const start = window.gimbalLab.stats().framesRendered;
-    const deadline = performance.now() + 3000;
-    while (window.gimbalLab.stats().framesRendered < start + 2 && performance.now() < deadline) await new Promise(requestAnimationFrame);
-  });
-  const parts: string[] = [];
-  for (const tab of TABS) {
-    await page.getByRole('tab', { name: tab, exact: true }).click();
-    if (tab === 'Keyframes') await page.locator('#ke-key-1').click();
-    // Readouts typeset on the next animation frames (and KaTeX may still be loading).
-    if (tab === 'Readouts') await expect(page.locator('.readout-formula').first()).not.toBeEmpty();
-    await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
-    parts.push(await harvest(page, withoutTask));
-  }
-  return parts.join('\n');
+/** Everything on every tab, after the lab has been set up (and without the task card); the key editor with key 2 selected. */
+async function readEverything(page: Page): Promise<Read> {
+  // The views draw (and label) the new scene, and say it in words once it settles: wait for all of it.
+  await page.evaluate(() => window.gimbalLab.settled());
+  return readTabs(page, TABS);
 }
 
 /** Opens `lesson` on `seed`, and answers its first `round` questions right (as lessons.spec does). */
@@ -125,7 +112,7 @@ async function copyCheck(page: Page, id: string, question: string, what: string,
   const fills = solve(id, question);
   const setups = labSetup(id, question);
   for (const scene of setups) await page.evaluate((s) => window.gimbalLab.setScene(s), scene);
-  const text = await readEverything(page);
+  const { text, withoutTask } = await readEverything(page);
   const prose = await page.locator('article.lesson > .lesson-body').evaluate((body) =>
     [...body.children].filter((e) => !e.classList.contains('lesson-widget')).map((e) => `${(e as HTMLElement).innerText} ${[...e.querySelectorAll('annotation')].map((a) => a.textContent).join(' ')}`).join('\n'),
   );
@@ -133,7 +120,7 @@ async function copyCheck(page: Page, id: string, question: string, what: string,
   const times = setups.flatMap((scene) => [scene.time ?? 0, ...(scene.keyframes ?? []).map((k) => k.time)]);
   const allowed = `${question}\n${prose}\n${times.join(' ')}`;
   // The right choices, in words, outside the task card.
-  expect(choiceLeaks(await readEverything(page, true), allowed, fills), what).toEqual([]);
+  expect(choiceLeaks(withoutTask, allowed, fills), what).toEqual([]);
   const given = givenNumbers(allowed);
   let shown = shownNumbers(text).map((n) => n.value).filter((n) => !given.has(n));
   const twin = RATE_TWINS[id] && !TRAPS.some((t) => t.lesson === id && t.matches(question)) ? RATE_TWINS[id](question) : null;
@@ -145,7 +132,7 @@ async function copyCheck(page: Page, id: string, question: string, what: string,
     const twinFills = solve(id, twin);
     const twinSetups = labSetup(id, twin);
     for (const scene of twinSetups) await page.evaluate((s) => window.gimbalLab.setScene(s), scene);
-    const twinText = await readEverything(page);
+    const twinText = (await readEverything(page)).text;
     const twinTimes = twinSetups.flatMap((scene) => [scene.time ?? 0, ...(scene.keyframes ?? []).map((k) => k.time)]);
     const twinAllowed = `${twin}\n${prose}\n${twinTimes.join(' ')}`;
     const twinShown = shownNumbers(twinText).map((n) => n.value).filter((n) => !givenNumbers(twinAllowed).has(n));
@@ -177,7 +164,7 @@ async function copyCheck(page: Page, id: string, question: string, what: string,
   const own = fills.some((f) => 'value' in f && Math.abs(f.value) >= 0.01 && ![...given].some((n) => Math.abs(n - f.value) <= giveaway(f.value)));
   if (revealShows && own) {
     for (const scene of setups) await page.evaluate((s) => window.gimbalLab.setScene(s), scene);
-    expect(leaks(await readEverything(page), allowed, fills).length, `${what}: after the answer`).toBeGreaterThan(0);
+    expect(leaks((await readEverything(page)).text, allowed, fills).length, `${what}: after the answer`).toBeGreaterThan(0);
   }
 }
 
