@@ -1,7 +1,7 @@
 // Shared Playwright fixtures. Every test fails on a console error, an uncaught exception or
 // an unhandled rejection in the page. `app` is a page object over window.gimbalLab.
 import { test as base, expect, type BrowserContext, type BrowserContextOptions, type Page, type TestInfo } from '@playwright/test';
-import { readFileSync } from 'node:fs';
+import { appendFileSync, readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 
 /** WCAG 2.0/2.1 A and AA: the rules every axe check here runs. */
@@ -96,6 +96,39 @@ function freshFingerprint(): Record<string, unknown> {
   };
 }
 
+/**
+ * E2E_PROFILE=1: one line of JSON per test in the output folder's profile.jsonl: the fixture's
+ * wall time (setup, test, reset), the page loads, and what the page's renderer did meanwhile
+ * (CDP Performance metrics: its CPU time, script, layout and style time, and WebGL frames drawn).
+ */
+async function startProfile(page: Page, testInfo: TestInfo, started: number): Promise<() => Promise<void>> {
+  if (!process.env.E2E_PROFILE) return async () => {};
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('Performance.enable');
+  const metrics = async () => Object.fromEntries((await cdp.send('Performance.getMetrics')).metrics.map((m) => [m.name, m.value]));
+  const frames = () => page.evaluate(() => window.gimbalLab?.stats().framesRendered ?? 0).catch(() => 0);
+  let loads = 0;
+  const onLoad = () => loads++;
+  page.on('load', onLoad);
+  const before = await metrics();
+  const framesBefore = await frames();
+  const testStart = Date.now();
+  return async () => {
+    page.off('load', onLoad);
+    const after = await metrics().catch(() => ({}) as Record<string, number>);
+    const d = (name: string) => Math.round(((after[name] ?? 0) - (before[name] ?? 0)) * 1000);
+    const line = {
+      test: `${testInfo.file.split('/').pop()}:${testInfo.line} ${testInfo.titlePath.slice(1).join(' › ')}`.slice(0, 160),
+      ms: Date.now() - started, setupMs: testStart - started, loads,
+      processMs: d('ProcessTime'), threadMs: d('ThreadTime'), scriptMs: d('ScriptDuration'), layoutMs: d('LayoutDuration'), styleMs: d('RecalcStyleDuration'),
+      taskMs: d('TaskDuration'), devtoolsMs: d('DevToolsCommandDuration'), layouts: (after.LayoutCount ?? 0) - (before.LayoutCount ?? 0),
+      frames: loads ? null : (await frames()) - framesBefore,
+    };
+    await cdp.detach().catch(() => {});
+    appendFileSync(`${testInfo.project.outputDir}/profile.jsonl`, `${JSON.stringify(line)}\n`);
+  };
+}
+
 /** The test's browser-context options, which a shared page must have been opened with. */
 interface ContextOptionsUsed {
   viewport: { width: number; height: number } | null;
@@ -147,6 +180,7 @@ export const test = base.extend<GimbalFixtures, { pagePool: PagePool }>({
     use,
     testInfo,
   ) => {
+    const started = Date.now();
     const options: ContextOptionsUsed = { viewport, hasTouch, isMobile, deviceScaleFactor, locale, colorScheme, reducedMotion, forcedColors, contrast, baseURL, contextOptions };
     const newContext = () => browser.newContext({ ...contextOptions, viewport, hasTouch, isMobile, deviceScaleFactor, locale, colorScheme, reducedMotion, forcedColors, contrast, baseURL });
     if (freshPage) {
@@ -155,7 +189,9 @@ export const test = base.extend<GimbalFixtures, { pagePool: PagePool }>({
       const errors: string[] = [];
       await watchErrors(page, errors);
       testInfoPages.set(page, { errors, shared: null });
+      const profiled = await startProfile(page, testInfo, started);
       await use(page);
+      await profiled();
       await context.close();
       if (passed(testInfo)) expect(errors, 'the page logged errors').toEqual([]);
       return;
@@ -171,10 +207,12 @@ export const test = base.extend<GimbalFixtures, { pagePool: PagePool }>({
     const shared = pagePool.current;
     shared.errors.length = 0;
     testInfoPages.set(shared.page, { errors: shared.errors, shared });
+    const profiled = await startProfile(shared.page, testInfo, started);
     await use(shared.page);
     if (!passed(testInfo)) return;
     expect(shared.errors, 'the page logged errors').toEqual([]);
     await tidyShared(shared);
+    await profiled();
   },
   // A test that asks for `context` gets its page's (on a shared page, the shared one: a test
   // that changes the context, say its permissions or offline state, uses `freshPage`).
