@@ -58,6 +58,9 @@ function appPage(page: Page, open: AppPage['open']): AppPage {
 }
 
 async function load(page: Page, hash = ''): Promise<void> {
+  // A page on the app that only changes its hash would stay the same document (a hashchange, not
+  // a load): leave it first, so the app starts with the link as it does when the link is opened.
+  if (hash && page.url() !== 'about:blank') await page.goto('about:blank');
   await page.goto(hash ? `./#${hash}` : './');
   await page.waitForFunction(() => window.gimbalLab !== undefined);
   await page.evaluate(() => window.gimbalLab.ready);
@@ -70,6 +73,8 @@ async function load(page: Page, hash = ''): Promise<void> {
  * page back to the fingerprint it had when it was first loaded.
  */
 function freshFingerprint(): Record<string, unknown> {
+  const onApp = window.gimbalLab !== undefined && location.pathname.endsWith('/') && !location.pathname.includes('/sub/');
+  if (!onApp) return { onApp };
   const visible = (e: Element) => (e as HTMLElement).checkVisibility?.() ?? true;
   const name = (e: Element) => e.id || e.getAttribute('aria-label') || e.getAttribute('name') || (e.textContent ?? '').trim().slice(0, 40) || e.tagName;
   const controls = [...document.querySelectorAll('input, select, textarea')].filter(visible).map((e) => {
@@ -80,6 +85,7 @@ function freshFingerprint(): Record<string, unknown> {
   const states = [...document.querySelectorAll(attrs.map((a) => `[${a}]`).join(','))].filter(visible).map((e) => `${name(e)}: ${attrs.filter((a) => e.hasAttribute(a)).map((a) => `${a}=${e.getAttribute(a)}`).join(' ')}`);
   const scrolled = [...document.querySelectorAll('*')].filter((e) => e.scrollTop > 0 || e.scrollLeft > 0).map(name);
   return {
+    onApp,
     state: window.gimbalLab.getState(),
     hash: location.hash,
     status: document.getElementById('status')?.textContent ?? '',
@@ -101,7 +107,7 @@ function freshFingerprint(): Record<string, unknown> {
  * wall time (setup, test, reset), the page loads, and what the page's renderer did meanwhile
  * (CDP Performance metrics: its CPU time, script, layout and style time, and WebGL frames drawn).
  */
-async function startProfile(page: Page, testInfo: TestInfo, started: number): Promise<() => Promise<void>> {
+async function startProfile(page: Page, testInfo: TestInfo, started: number): Promise<(tidyStarted?: number) => Promise<void>> {
   if (!process.env.E2E_PROFILE) return async () => {};
   const cdp = await page.context().newCDPSession(page);
   await cdp.send('Performance.enable');
@@ -113,13 +119,13 @@ async function startProfile(page: Page, testInfo: TestInfo, started: number): Pr
   const before = await metrics();
   const framesBefore = await frames();
   const testStart = Date.now();
-  return async () => {
+  return async (tidyStarted = Date.now()) => {
     page.off('load', onLoad);
     const after = await metrics().catch(() => ({}) as Record<string, number>);
     const d = (name: string) => Math.round(((after[name] ?? 0) - (before[name] ?? 0)) * 1000);
     const line = {
       test: `${testInfo.file.split('/').pop()}:${testInfo.line} ${testInfo.titlePath.slice(1).join(' › ')}`.slice(0, 160),
-      ms: Date.now() - started, setupMs: testStart - started, loads,
+      ms: Date.now() - started, setupMs: testStart - started, tidyMs: Date.now() - tidyStarted, loads,
       processMs: d('ProcessTime'), threadMs: d('ThreadTime'), scriptMs: d('ScriptDuration'), layoutMs: d('LayoutDuration'), styleMs: d('RecalcStyleDuration'),
       taskMs: d('TaskDuration'), devtoolsMs: d('DevToolsCommandDuration'), layouts: (after.LayoutCount ?? 0) - (before.LayoutCount ?? 0),
       frames: loads ? null : (await frames()) - framesBefore,
@@ -138,7 +144,26 @@ interface ContextOptionsUsed {
   baseURL: string | undefined; contextOptions: BrowserContextOptions;
 }
 
-interface SharedPage { key: string; options: ContextOptionsUsed; context: BrowserContext; page: Page; errors: string[]; fresh: Record<string, unknown> | null }
+interface SharedPage {
+  key: string; options: ContextOptionsUsed; context: BrowserContext; page: Page; errors: string[]; fresh: Record<string, unknown> | null;
+  /** What the test did that the tidy-up must undo (each undoing is a round trip to the browser, so only what was done). */
+  touched: Set<'media' | 'routes' | 'keys' | 'permissions'>;
+}
+
+/** Notes on `shared.touched` when a test calls the page's and context's methods whose effects outlive the test. */
+function watchTouches(shared: SharedPage): void {
+  const { page, context, touched } = shared;
+  const note = <A extends unknown[], R>(what: 'media' | 'routes' | 'keys' | 'permissions', call: (...args: A) => Promise<R>) =>
+    (...args: A): Promise<R> => {
+      touched.add(what);
+      return call(...args);
+    };
+  page.emulateMedia = note('media', page.emulateMedia.bind(page));
+  page.route = note('routes', page.route.bind(page));
+  page.routeFromHAR = note('routes', page.routeFromHAR.bind(page));
+  page.keyboard.down = note('keys', page.keyboard.down.bind(page.keyboard));
+  context.grantPermissions = note('permissions', context.grantPermissions.bind(context));
+}
 
 /** The worker's shared pages: one at a time, opened again when a test needs other context options. */
 interface PagePool { current: SharedPage | null }
@@ -201,7 +226,8 @@ export const test = base.extend<GimbalFixtures, { pagePool: PagePool }>({
       await pagePool.current?.context.close();
       const context = await newContext();
       const page = await context.newPage();
-      pagePool.current = { key, options, context, page, errors: [], fresh: null };
+      pagePool.current = { key, options, context, page, errors: [], fresh: null, touched: new Set() };
+      watchTouches(pagePool.current);
       await watchErrors(page, pagePool.current.errors);
     }
     const shared = pagePool.current;
@@ -210,9 +236,10 @@ export const test = base.extend<GimbalFixtures, { pagePool: PagePool }>({
     const profiled = await startProfile(shared.page, testInfo, started);
     await use(shared.page);
     if (!passed(testInfo)) return;
+    const tidyStarted = Date.now();
     expect(shared.errors, 'the page logged errors').toEqual([]);
     await tidyShared(shared);
-    await profiled();
+    await profiled(tidyStarted);
   },
   // A test that asks for `context` gets its page's (on a shared page, the shared one: a test
   // that changes the context, say its permissions or offline state, uses `freshPage`).
@@ -250,19 +277,29 @@ async function onApp(page: Page): Promise<boolean> {
  * A page that left the app (another address, a reload with a hash) is loaded afresh by the next open().
  */
 async function tidyShared(shared: SharedPage): Promise<void> {
-  const { page, options } = shared;
-  await page.emulateMedia({ media: null, colorScheme: options.colorScheme, reducedMotion: options.reducedMotion, forcedColors: options.forcedColors, contrast: options.contrast });
+  const { page, options, touched } = shared;
+  if (touched.has('media')) await page.emulateMedia({ media: null, colorScheme: options.colorScheme, reducedMotion: options.reducedMotion, forcedColors: options.forcedColors, contrast: options.contrast });
   if (options.viewport && JSON.stringify(page.viewportSize()) !== JSON.stringify(options.viewport)) await page.setViewportSize(options.viewport);
-  await page.unrouteAll({ behavior: 'ignoreErrors' });
-  for (const key of ['Shift', 'Control', 'Alt', 'Meta']) await page.keyboard.up(key);
-  await shared.context.clearPermissions();
-  if (!shared.fresh || !(await onApp(page))) {
+  if (touched.has('routes')) await page.unrouteAll({ behavior: 'ignoreErrors' });
+  if (touched.has('keys')) for (const key of ['Shift', 'Control', 'Alt', 'Meta']) await page.keyboard.up(key);
+  if (touched.has('permissions')) await shared.context.clearPermissions();
+  touched.clear();
+  if (!shared.fresh) return;
+  // One round trip: reset, then what the page shows (or that it left the app: the next open() loads it again).
+  // (An expression, not a function: the fingerprint runs in it as it does on first load, and the app's CSP forbids eval.)
+  const onApp = "window.gimbalLab !== undefined && location.pathname.endsWith('/') && !location.pathname.includes('/sub/')";
+  const now = (await page
+    .evaluate(`(async () => { if (${onApp}) await window.gimbalLab.reset(); return (${freshFingerprint.toString()})(); })()`)
+    .catch((error: Error) => {
+      // A page still navigating (a test that left it mid-load) is not on the app; a reset that throws is a failure.
+      if (/Execution context was destroyed|navigation|has been closed/i.test(error.message)) return { onApp: false };
+      throw error;
+    })) as Record<string, unknown>;
+  if (!now.onApp) {
     shared.fresh = null;
     return;
   }
-  await page.evaluate(() => window.gimbalLab.reset());
   expect(shared.errors, 'the page logged errors while it was reset').toEqual([]);
-  const now = await page.evaluate(freshFingerprint);
   if (JSON.stringify(now) !== JSON.stringify(shared.fresh)) {
     const before = shared.fresh;
     shared.fresh = null;

@@ -2,8 +2,9 @@ import { readFile } from 'node:fs/promises';
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
 
-// Links and the address bar are the subject here: every test has a page of its own.
-test.use({ freshPage: true });
+// Links and the address bar are the subject here. The tests share the worker's page (reset
+// after each, and checked to be as fresh as a new one); a link opened with app.open(hash) is a
+// page load with that link, as a student opening it has.
 
 const LECTURE_OI = `#VRML V2.0 utf8
 DEF OI OrientationInterpolator {
