@@ -10,8 +10,8 @@ import { fillAnswer, lockedAnswer, match, solve, type Fill } from './lessonSolve
 import type { EulerFrame, EulerOrder } from '../../src/math';
 
 // The language is the subject here: it is kept in storage and the link, and switching it reloads
-// the page, so every test has a page of its own.
-test.use({ freshPage: true });
+// the page, so a test that switches it, or sets it before the page loads, has a page of its own.
+// The rest share the worker's page of their browser's language (the context's locale).
 
 async function ready(page: Page): Promise<void> {
   await page.waitForFunction(() => window.gimbalLab !== undefined);
@@ -19,6 +19,7 @@ async function ready(page: Page): Promise<void> {
 }
 
 test.describe('Spanish, chosen in the header', () => {
+  test.use({ freshPage: true });
   test('the page speaks Spanish, keeps the scene, its history and the lesson, and the link keeps lang=es', async ({ app, page }) => {
     test.setTimeout(120_000);
     await app.open();
@@ -146,9 +147,8 @@ const AUDITED_LESSONS = [0, 2, 7];
 
 for (const locale of ['es', 'en-XA'] as const) {
   test.describe(`layout in ${locale}`, () => {
-    test.beforeEach(async ({ page }) => {
-      await page.addInitScript((chosen) => localStorage.setItem('gimbal-lab:language', chosen), locale);
-    });
+    // A browser that speaks it (the app follows navigator.languages).
+    test.use({ locale: locale === 'es' ? 'es-ES' : locale });
 
     test('1280×720: lessons and panels, text at least 13 px, nothing cut off or on a control', async ({ app, page }, testInfo) => {
       // Three lessons and five panels, each audited: slow on a loaded machine.
@@ -217,7 +217,7 @@ for (const locale of ['es', 'en-XA'] as const) {
 }
 
 test.describe('a lesson in its Spanish words', () => {
-  test.use({ locale: 'es-ES' });
+  test.use({ locale: 'es-ES', freshPage: true });
 
   test('gimbal lock: the prose and the task in Spanish, completed with a decimal comma; English prose again after switching back', async ({ app, page }) => {
     test.setTimeout(180_000);
