@@ -3,22 +3,6 @@ import { defineConfig } from '@playwright/test';
 // @ts-expect-error -- plain ES module shared with the scripts, no types needed
 import { findBrowser, LAUNCH_ARGS, HOW_TO_GET_ONE } from './scripts/find-browser.mjs';
 
-/**
- * Chromium's own browser UI that a headless window still builds: the address bar's popup is a
- * web page of its own (chrome://omnibox-popup.top-chrome, in a renderer process of its own),
- * made for every browser context and kept up to date with every change of the address (the app
- * writes its scene into the hash). It cost about a second of CPU per context here, and a test
- * never shows it. Chromium keeps only the last --disable-features, so this one repeats the
- * features Playwright 1.65 disables (its chromiumSwitches) and adds the popup's three.
- */
-const DISABLE_FEATURES = `--disable-features=${[
-  'AvoidUnnecessaryBeforeUnloadCheckSync', 'DestroyProfileOnBrowserClose', 'HttpsUpgrades', 'HttpsFirstBalancedModeAutoEnable',
-  'LensOverlay', 'MediaRouter', 'PaintHolding', 'ThirdPartyStoragePartitioning', 'AvoidCorsURLLoaderRestartOnRedirect',
-  'TcpPortRandomizationWin', 'OptimizationHints', 'NetworkTimeServiceQuerying', 'AimEnabled', 'PreconnectToSearch',
-  'msForceBrowserSignIn', 'msEdgeUpdateLaunchServicesPreferredVersion',
-  'WebUIOmniboxPopup', 'WebUIOmniboxFullPopup', 'WebUIOmniboxAimPopup',
-].join(',')}`;
-
 const browser = findBrowser() as { path: string } | undefined;
 if (!browser) throw new Error(HOW_TO_GET_ONE as string);
 
@@ -42,7 +26,7 @@ export default defineConfig({
     viewport: { width: 1280, height: 720 },
     // The app speaks the browser's language (src/app/locale.ts): the specs run in English unless they choose another.
     locale: 'en-US',
-    launchOptions: { executablePath: browser.path, args: [...(LAUNCH_ARGS as string[]), DISABLE_FEATURES] },
+    launchOptions: { executablePath: browser.path, args: LAUNCH_ARGS as string[] },
     // Recording a trace costs about a fifth of the suite's time; E2E_TRACE=1 keeps one for each failed test.
     trace: process.env.E2E_TRACE ? 'retain-on-failure' : 'off',
   },
