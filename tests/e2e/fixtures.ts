@@ -255,7 +255,10 @@ export const test = base.extend<GimbalFixtures, { pagePool: PagePool }>({
       appPage(page, async (hash = '') => {
         if (shared && shared.fresh && !hash && (await onApp(page))) return;
         await load(page, hash);
-        if (shared && !hash && !shared.fresh) shared.fresh = await page.evaluate(freshFingerprint);
+        // What a fresh page shows depends on the window it was loaded in: a page a test opened
+        // after resizing it is not the fresh page of the others (the next test loads it again).
+        const asOpened = JSON.stringify(page.viewportSize()) === JSON.stringify(shared?.options.viewport);
+        if (shared && !hash && !shared.fresh && asOpened) shared.fresh = await page.evaluate(freshFingerprint);
       }),
     );
   },
