@@ -291,8 +291,10 @@ async function tidyShared(shared: SharedPage): Promise<void> {
   // One round trip: reset, then what the page shows (or that it left the app: the next open() loads it again).
   // (An expression, not a function: the fingerprint runs in it as it does on first load, and the app's CSP forbids eval.)
   const onApp = "window.gimbalLab !== undefined && location.pathname.endsWith('/') && !location.pathname.includes('/sub/')";
+  // A swipe's fling may still be scrolling the page: reset once it has come to rest (two frames without moving).
+  const rest = 'for (let i = 0, y = NaN; i < 60 && y !== window.scrollY; i++) { y = window.scrollY; await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))); }';
   const now = (await page
-    .evaluate(`(async () => { if (${onApp}) await window.gimbalLab.reset(); return (${freshFingerprint.toString()})(); })()`)
+    .evaluate(`(async () => { ${rest} if (${onApp}) await window.gimbalLab.reset(); return (${freshFingerprint.toString()})(); })()`)
     .catch((error: Error) => {
       // A page still navigating (a test that left it mid-load) is not on the app; a reset that throws is a failure.
       if (/Execution context was destroyed|navigation|has been closed/i.test(error.message)) return { onApp: false };
