@@ -90,8 +90,20 @@ export function mountUrlSync(store: Store, commands: Commands, { onNotice, opens
   const whenIdle = (run: () => void): number | null =>
     typeof requestIdleCallback === 'function' ? requestIdleCallback(run, { timeout: HASH_UPDATE_MS }) : (run(), null);
   store.subscribe((state, previous) => {
-    if (state.scene === previous.scene && state.time === previous.time && state.session.lesson === previous.session.lesson && state.session.linkSeed === previous.session.linkSeed) return;
+    const lessonMoved = state.session.lesson !== previous.session.lesson || state.session.linkSeed !== previous.session.linkSeed;
+    if (!lessonMoved && state.scene === previous.scene && state.time === previous.time) return;
     holding = false;
+    // A lesson opened, left or asking a new question is written at once, so a reload right after
+    // comes back to it; a drag's steps and playback wait (below). A link pasted and not yet opened
+    // is left for its hashchange.
+    if (lessonMoved && !pasted()) {
+      if (timer !== null) clearTimeout(timer);
+      if (idle !== null) cancelIdleCallback(idle);
+      timer = idle = null;
+      lastWrite = Date.now();
+      write();
+      return;
+    }
     lastChange = Date.now();
     if (timer !== null || idle !== null) return;
     later(Math.max(0, lastWrite + HASH_UPDATE_MS - Date.now()));

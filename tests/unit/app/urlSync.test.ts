@@ -44,6 +44,14 @@ describe('the address and a pasted link', () => {
     expect(location.hash).toMatch(/^#v=1&.*order=ZYX/);
   });
 
+  it('a lesson opened is written at once, with no wait: a reload right after comes back to it', () => {
+    const { commands } = mount();
+    commands.setScene({ order: 'YXZ' });
+    vi.advanceTimersByTime(HASH_UPDATE_MS * 2);
+    commands.setScene({ lesson: 'gimbal-lock' });
+    expect(location.hash).toMatch(/lesson=gimbal-lock/);
+  });
+
   it('a scene link pasted while a write waits is opened by its hashchange, not written over', () => {
     const { store, commands } = mount();
     commands.setScene({ order: 'YXZ' });
