@@ -23,13 +23,14 @@ function mount() {
 const paste = (hash: string) => history.replaceState(history.state, '', hash);
 const hashchange = () => window.dispatchEvent(new HashChangeEvent('hashchange'));
 
-describe('the address and a pasted link', () => {
-  beforeEach(() => {
-    vi.useFakeTimers();
-    history.replaceState(null, '', '#');
-  });
-  afterEach(() => vi.useRealTimers());
+// Every test runs on fake timers from an empty address.
+beforeEach(() => {
+  vi.useFakeTimers();
+  history.replaceState(null, '', '#');
+});
+afterEach(() => vi.useRealTimers());
 
+describe('the address and a pasted link', () => {
   it('a lesson link pasted while a write waits stays for the lessons to open; then the address follows the scene again', () => {
     const { commands } = mount();
     commands.setScene({ order: 'YXZ', keyframes: [{ time: 0, euler: [5, 6, 7] }, { time: 2, euler: [50, 60, 70] }] });
@@ -72,12 +73,6 @@ describe('the address and a pasted link', () => {
 });
 
 describe('the address during a drag', () => {
-  beforeEach(() => {
-    vi.useFakeTimers();
-    history.replaceState(null, '', '#');
-  });
-  afterEach(() => vi.useRealTimers());
-
   it('is not written while a gesture is open, and follows the scene once it ends', () => {
     const store = new Store(initialState());
     const commands = createCommands(store);
