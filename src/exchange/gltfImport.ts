@@ -18,7 +18,7 @@
 // matched by name. Errors name the byte offset (glb container) or the JSON path (the document).
 import { angleBetween, fromMatrix, IDENTITY, multiply, normalize, quat, slerp, type Quat } from '../math';
 import { labFromYUpParent, reexpress } from './basis';
-import { jsonErrorLine } from './jsonError';
+import { jsonSyntaxError } from './jsonError';
 import { englishText, problem, type ImportProblem } from './importProblem';
 
 /** What is wrong in a glTF and where: its message English, its problem (a code and values) for the page's language. */
@@ -430,10 +430,16 @@ function parseDocument(data: Uint8Array | string, resources: GltfResources): Doc
   }
   let root: unknown;
   try {
-    root = JSON.parse(text);
+    // A byte-order mark before the text is no part of it (TextDecoder drops it from bytes; a pasted text may keep it).
+    root = JSON.parse(text.startsWith('\uFEFF') ? text.slice(1) : text);
   } catch (error) {
-    const { line, message } = jsonErrorLine(text, error);
-    throw new GltfError(problem('gltf.json', { detail: message }), typeof data === 'string' ? `line ${line}` : 'byte 20', typeof data === 'string' ? line : 0);
+    // The app's own words and position, never the engine's message (its wording differs by browser, in English only).
+    const syntax = jsonSyntaxError(text);
+    if (!syntax) throw error;
+    const { line, column } = syntax;
+    const inText = typeof data === 'string';
+    const values = inText ? { at: 'column', line, column } : { at: 'chunk', line, column };
+    throw new GltfError(problem('gltf.json', values, { detail: syntax.problem }), inText ? `line ${line}` : 'byte 20', inText ? line : 0);
   }
   if (!isObject(root)) throw new GltfError(problem('gltf.object'), '$');
   if (!isObject(root.asset) || typeof root.asset.version !== 'string') throw new GltfError(problem('gltf.version'), 'asset');

@@ -15,6 +15,8 @@ export const LATER_PREFIXES: readonly string[] = [
   'import', 'record',
   // the importers' problems with a file (src/exchange: parsers of each format)
   'vrml', 'x3d', 'world', 'proto', 'bvh', 'gltf', 'parse',
+  // a glTF's JSON syntax errors (src/exchange/jsonError.ts)
+  'json',
   // the lessons: panel, task card, session, presenter mode, editor, expressions
   'lesson', 'task', 'session', 'judge', 'presenter', 'editor', 'expression',
   // the lessons' figures (src/lessons/figures and each lesson's widgets)
