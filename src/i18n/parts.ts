@@ -17,6 +17,8 @@ export const LATER_PREFIXES: readonly string[] = [
   'vrml', 'x3d', 'world', 'proto', 'bvh', 'gltf', 'parse',
   // a glTF's JSON syntax errors (src/exchange/jsonError.ts)
   'json',
+  // the lesson file checker's problems (src/lessons/doc: schema, template, expressions, text)
+  'lessonFile',
   // the lessons: panel, task card, session, presenter mode, editor, expressions
   'lesson', 'task', 'session', 'judge', 'presenter', 'editor', 'expression',
   // the lessons' figures (src/lessons/figures and each lesson's widgets)

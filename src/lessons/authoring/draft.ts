@@ -8,6 +8,7 @@ import type { Scene } from '../../model/scene';
 import { sceneToInput, type SceneInput } from '../../model/sceneInput';
 import type { ViewId } from '../types';
 import type { DocStep, DocTask, DocumentError, LessonDocument } from '../doc/document';
+import { documentErrorText, fieldText } from '../doc/problem';
 import { serializeDocument } from './documents';
 import { buildTask, type TaskChoice } from './taskTemplates';
 
@@ -104,5 +105,5 @@ export function partOf(error: DocumentError, textLine: number): DraftPart {
 export function errorText(error: DocumentError, textLine: number): string {
   const part = partOf(error, textLine);
   const where = part === 'text' && error.line >= textLine ? `line ${error.line - textLine + 1} of the text` : `line ${error.line} of the document`;
-  return `${where}, ${error.field}: ${error.message}`;
+  return `${where}, ${fieldText(error.field)}: ${documentErrorText(error)}`;
 }

@@ -7,6 +7,7 @@ import type { WithheldFact } from '../../model/lessonSession';
 import type { SceneInput } from '../../model/sceneInput';
 import type { ViewOptions } from '../../model/store';
 import type { ViewId } from '../types';
+import type { LessonProblem } from './problem';
 
 /** A text block of the document: as written, cross-references unresolved. */
 export type DocBlock =
@@ -155,5 +156,8 @@ export interface DocumentError {
   readonly line: number;
   /** The field's path, e.g. "steps[1].time", "task.template.params.b", "text". */
   readonly field: string;
+  /** What is wrong, in English (the build's check and the API say it). */
   readonly message: string;
+  /** The same as a code and values, said in the page's language beside the control (./problem.ts: documentErrorText). */
+  readonly problem?: LessonProblem;
 }

@@ -9,8 +9,9 @@ import {
   type Vec3,
 } from '../../math';
 import { fmt, texMatrix, texNum, texQuat, texVec } from '../../text/format';
-import { decimalMark, listSeparator } from '../../i18n';
+import { decimalMark, listSeparator, type MessageKey, type MessageValues } from '../../i18n';
 import type { Random } from '../random';
+import { englishWords, errorPart, lessonProblem, type LessonProblem, type ProblemPart } from './problem';
 
 export type Value =
   | number
@@ -21,8 +22,17 @@ export type Value =
   | { readonly kind: 'quat'; readonly q: Quat }
   | { readonly kind: 'mat'; readonly m: Mat3 };
 
-/** What is wrong with an expression; the message names it. */
-export class ExprError extends Error {}
+/** What is wrong with an expression: its problem (lessonFile.expr.*, a code and values), its message the problem in English. */
+export class ExprError extends Error {
+  readonly problem: LessonProblem;
+  constructor(problem: LessonProblem) {
+    super(englishWords(problem));
+    this.problem = problem;
+  }
+}
+
+/** An ExprError of the catalogue's `key` with `values` (and parts). */
+const exprError = (key: MessageKey, values?: MessageValues, parts?: Readonly<Record<string, ProblemPart>>): ExprError => new ExprError(lessonProblem(key, values, parts));
 
 /** Longest expression a document may hold: it also bounds the parser's recursion. */
 export const MAX_EXPR_LENGTH = 400;
@@ -69,7 +79,7 @@ function tokenize(text: string): Token[] {
     }
     if (ch === '"' || ch === "'") {
       const end = text.indexOf(ch, i + 1);
-      if (end < 0) throw new ExprError('a string is not closed');
+      if (end < 0) throw exprError('lessonFile.expr.stringOpen');
       out.push({ k: 'str', v: text.slice(i + 1, end) });
       i = end + 1;
       continue;
@@ -80,7 +90,7 @@ function tokenize(text: string): Token[] {
       continue;
     }
     const op = OPS.find((o) => rest.startsWith(o));
-    if (!op) throw new ExprError(`“${ch}” is not part of an expression`);
+    if (!op) throw exprError('lessonFile.expr.badChar', { char: ch });
     out.push({ k: 'op', v: op });
     i += op.length;
   }
@@ -89,19 +99,19 @@ function tokenize(text: string): Token[] {
 
 /** The tree of an expression, or an ExprError. */
 export function parseExpr(text: string): Node {
-  if (typeof text !== 'string') throw new ExprError('an expression must be text');
-  if (text.length > MAX_EXPR_LENGTH) throw new ExprError(`longer than ${MAX_EXPR_LENGTH} characters`);
-  if (text.trim() === '') throw new ExprError('empty');
+  if (typeof text !== 'string') throw exprError('lessonFile.expr.notText');
+  if (text.length > MAX_EXPR_LENGTH) throw exprError('lessonFile.expr.long', { max: MAX_EXPR_LENGTH });
+  if (text.trim() === '') throw exprError('lessonFile.expr.empty');
   const tokens = tokenize(text);
   let at = 0;
   let depth = 0;
   const isOp = (v: string) => tokens[at]?.k === 'op' && tokens[at]!.v === v;
   const expect = (v: string) => {
-    if (!isOp(v)) throw new ExprError(`“${v}” expected${tokens[at] ? ` before “${String(tokens[at]!.v)}”` : ' at the end'}`);
+    if (!isOp(v)) throw exprError('lessonFile.expr.expected', tokens[at] ? { token: v, before: String(tokens[at]!.v), end: 'no' } : { token: v, before: '', end: 'yes' });
     at++;
   };
   const deeper = <T>(f: () => T): T => {
-    if (++depth > MAX_DEPTH) throw new ExprError('nested too deeply');
+    if (++depth > MAX_DEPTH) throw exprError('lessonFile.expr.nested');
     try {
       return f();
     } finally {
@@ -152,7 +162,7 @@ export function parseExpr(text: string): Node {
       } else if (isOp('.')) {
         at++;
         const t = tokens[at++];
-        if (t?.k !== 'name') throw new ExprError('a component name (x, y, z or w) expected after “.”');
+        if (t?.k !== 'name') throw exprError('lessonFile.expr.componentName');
         x = { t: 'member', x, name: t.v };
       } else return x;
     }
@@ -165,7 +175,7 @@ export function parseExpr(text: string): Node {
     }
     for (;;) {
       items.push(conditional());
-      if (items.length > MAX_LIST) throw new ExprError(`more than ${MAX_LIST} items`);
+      if (items.length > MAX_LIST) throw exprError('lessonFile.expr.manyItems', { max: MAX_LIST });
       if (isOp(',')) {
         at++;
         continue;
@@ -176,7 +186,7 @@ export function parseExpr(text: string): Node {
   };
   const atom = (): Node => {
     const t = tokens[at];
-    if (!t) throw new ExprError('ends too early');
+    if (!t) throw exprError('lessonFile.expr.early');
     at++;
     if (t.k === 'num') return { t: 'lit', v: t.v };
     if (t.k === 'str') return { t: 'lit', v: t.v };
@@ -185,7 +195,7 @@ export function parseExpr(text: string): Node {
       if (t.v === 'pi') return { t: 'lit', v: Math.PI };
       if (isOp('(')) {
         at++;
-        if (!Object.hasOwn(FUNCTIONS, t.v)) throw new ExprError(`“${t.v}” is not a known function`);
+        if (!Object.hasOwn(FUNCTIONS, t.v)) throw exprError('lessonFile.expr.unknownFunction', { name: t.v });
         return { t: 'call', name: t.v, args: deeper(() => args(')')) };
       }
       return { t: 'name', name: t.v };
@@ -196,7 +206,7 @@ export function parseExpr(text: string): Node {
       return x;
     }
     if (t.v === '[') return { t: 'list', items: deeper(() => args(']')) };
-    throw new ExprError(`“${t.v}” cannot stand here`);
+    throw exprError('lessonFile.expr.cannotStand', { token: String(t.v) });
   };
   const mul = binary(['*', '/', '%'], unary);
   const add = binary(['+', '-'], mul);
@@ -205,7 +215,7 @@ export function parseExpr(text: string): Node {
   const and = binary(['&&'], eq);
   const or = binary(['||'], and);
   const tree = conditional();
-  if (at < tokens.length) throw new ExprError(`something is left over at “${String(tokens[at]!.v)}”`);
+  if (at < tokens.length) throw exprError('lessonFile.expr.leftOver', { token: String(tokens[at]!.v) });
   return tree;
 }
 
@@ -220,54 +230,66 @@ export const vecValue = (v: Vec3): Value => ({ kind: 'vec', v });
 export const quatValue = (q: Quat): Value => ({ kind: 'quat', q });
 export const matValue = (m: Mat3): Value => ({ kind: 'mat', m });
 
-export function typeName(v: Value): string {
-  if (typeof v === 'number') return 'a number';
-  if (typeof v === 'string') return 'a string';
-  if (typeof v === 'boolean') return 'a boolean';
-  if (isList(v)) return 'a list';
-  if (isVec(v)) return 'a vector';
-  if (isQuat(v)) return 'a quaternion';
-  return 'a matrix';
+export type TypeCode = 'number' | 'string' | 'boolean' | 'list' | 'vector' | 'quaternion' | 'matrix';
+
+/** What kind of value v is, as a code: the catalogue's lessonFile.type says it ("a number", "un número"). */
+export function typeCode(v: Value): TypeCode {
+  if (typeof v === 'number') return 'number';
+  if (typeof v === 'string') return 'string';
+  if (typeof v === 'boolean') return 'boolean';
+  if (isList(v)) return 'list';
+  if (isVec(v)) return 'vector';
+  if (isQuat(v)) return 'quaternion';
+  return 'matrix';
 }
 
+/** What kind of value v is, as a problem's part. */
+export const typePart = (v: Value): LessonProblem => lessonProblem('lessonFile.type', { type: typeCode(v) });
+
+/** What kind of value v is, in English ("a number"). */
+export const typeName = (v: Value): string => englishWords(typePart(v));
+
+/** `what` (a function's name, an operator in quotes, or "index") needs a value of `kind`, and got v. */
+const needs = (what: string, kind: TypeCode, v: Value): ExprError => exprError('lessonFile.expr.needs', { what, kind }, { got: typePart(v) });
+
 function num(v: Value, what: string): number {
-  if (typeof v !== 'number') throw new ExprError(`${what} needs a number, got ${typeName(v)}`);
+  if (typeof v !== 'number') throw needs(what, 'number', v);
   return v;
 }
 function str(v: Value, what: string): string {
-  if (typeof v !== 'string') throw new ExprError(`${what} needs a string, got ${typeName(v)}`);
+  if (typeof v !== 'string') throw needs(what, 'string', v);
   return v;
 }
 function bool(v: Value, what: string): boolean {
-  if (typeof v !== 'boolean') throw new ExprError(`${what} needs true or false, got ${typeName(v)}`);
+  if (typeof v !== 'boolean') throw needs(what, 'boolean', v);
   return v;
 }
 function list(v: Value, what: string): readonly Value[] {
-  if (!isList(v)) throw new ExprError(`${what} needs a list, got ${typeName(v)}`);
+  if (!isList(v)) throw needs(what, 'list', v);
   return v;
 }
 /** A vector, or a list of three numbers. */
 function vec(v: Value, what: string): Vec3 {
   if (isVec(v)) return v.v;
   if (isList(v) && v.length === 3 && v.every((x) => typeof x === 'number')) return vec3(v[0] as number, v[1] as number, v[2] as number);
-  throw new ExprError(`${what} needs a vector, got ${typeName(v)}`);
+  throw needs(what, 'vector', v);
 }
 function qt(v: Value, what: string): Quat {
   if (isQuat(v)) return v.q;
-  throw new ExprError(`${what} needs a quaternion, got ${typeName(v)}`);
+  throw needs(what, 'quaternion', v);
 }
 function mat(v: Value, what: string): Mat3 {
   if (isMat(v)) return v.m;
-  throw new ExprError(`${what} needs a matrix, got ${typeName(v)}`);
+  throw needs(what, 'matrix', v);
 }
 function order(v: Value, what: string): EulerOrder {
   const s = str(v, what);
-  if (!(EULER_ORDERS as readonly string[]).includes(s)) throw new ExprError(`${what}: “${s}” is not an Euler order`);
+  if (!(EULER_ORDERS as readonly string[]).includes(s)) throw exprError('lessonFile.expr.notOrder', { what, got: s });
   return s as EulerOrder;
 }
 function frame(v: Value, what: string): EulerFrame {
   const s = str(v, what);
-  if (s !== 'intrinsic' && s !== 'extrinsic') throw new ExprError(`${what}: the frame must be "intrinsic" or "extrinsic", got “${s}”`);
+  if (s !== 'intrinsic' && s !== 'extrinsic') throw exprError('lessonFile.expr.notFrame', { what, got: s });
   return s;
 }
 
@@ -298,12 +320,12 @@ type Fn = (args: readonly Value[], random: Random | null) => Value;
 
 function arity(name: string, args: readonly Value[], min: number, max = min): void {
   if (args.length < min || args.length > max) {
-    throw new ExprError(`${name} takes ${min === max ? min : `${min} to ${max}`} argument${max === 1 ? '' : 's'}, got ${args.length}`);
+    throw exprError('lessonFile.expr.arity', { name, min, max, same: min === max ? 'yes' : 'no', count: args.length });
   }
 }
 
 function rng(name: string, random: Random | null): Random {
-  if (!random) throw new ExprError(`${name} draws a random number: only a template's params may use it`);
+  if (!random) throw exprError('lessonFile.expr.random', { name });
   return random;
 }
 
@@ -338,7 +360,7 @@ function roundedValue(x: Value, digits: number): Value {
   if (isVec(x)) return vecValue(vec3(r(x.v.x), r(x.v.y), r(x.v.z)));
   if (isQuat(x)) return quatValue(quat(r(x.q.w), r(x.q.x), r(x.q.y), r(x.q.z)));
   if (isMat(x)) return matValue(x.m.map(r) as unknown as Mat3);
-  throw new ExprError(`rounded needs a number, a vector, a quaternion or a matrix, got ${typeName(x)}`);
+  throw exprError('lessonFile.expr.rounded', {}, { got: typePart(x) });
 }
 
 const LIST_FUNCTIONS: Readonly<Record<string, Fn>> = {
@@ -381,7 +403,7 @@ const FUNCTIONS: Readonly<Record<string, Fn>> = {
   int: (a, r) => {
     arity('int', a, 2);
     const lo = num(a[0]!, 'int'), hi = num(a[1]!, 'int');
-    if (!Number.isInteger(lo) || !Number.isInteger(hi) || hi < lo) throw new ExprError('int(lo, hi) needs integers with lo ≤ hi');
+    if (!Number.isInteger(lo) || !Number.isInteger(hi) || hi < lo) throw exprError('lessonFile.expr.intRange');
     return rng('int', r).int(lo, hi);
   },
   uniform: (a, r) => {
@@ -392,7 +414,7 @@ const FUNCTIONS: Readonly<Record<string, Fn>> = {
   pick: (a, r) => {
     arity('pick', a, 1);
     const items = list(a[0]!, 'pick');
-    if (items.length === 0) throw new ExprError('pick needs a list that is not empty');
+    if (items.length === 0) throw exprError('lessonFile.expr.pickEmpty');
     return rng('pick', r).pick(items);
   },
   sign: (a, r) => {
@@ -423,17 +445,17 @@ const FUNCTIONS: Readonly<Record<string, Fn>> = {
     return Math.atan2(num(a[0]!, 'atan2'), num(a[1]!, 'atan2')) / DEG;
   },
   min: (a) => {
-    if (a.length === 0) throw new ExprError('min needs at least one number');
+    if (a.length === 0) throw exprError('lessonFile.expr.noNumbers', { name: 'min' });
     return Math.min(...a.map((x) => num(x, 'min')));
   },
   max: (a) => {
-    if (a.length === 0) throw new ExprError('max needs at least one number');
+    if (a.length === 0) throw exprError('lessonFile.expr.noNumbers', { name: 'max' });
     return Math.max(...a.map((x) => num(x, 'max')));
   },
   wrap: (a) => {
     arity('wrap', a, 3);
     const x = num(a[0]!, 'wrap'), lo = num(a[1]!, 'wrap'), hi = num(a[2]!, 'wrap');
-    if (!(hi > lo)) throw new ExprError('wrap(x, lo, hi) needs lo < hi');
+    if (!(hi > lo)) throw exprError('lessonFile.expr.wrap');
     const period = hi - lo;
     return lo + ((((x - lo) % period) + period) % period);
   },
@@ -455,7 +477,7 @@ const FUNCTIONS: Readonly<Record<string, Fn>> = {
     arity('axisAngle', a, 2);
     const axis = vec(a[0]!, 'axisAngle');
     const n = Math.hypot(axis.x, axis.y, axis.z);
-    if (n < 1e-12) throw new ExprError('axisAngle needs an axis that is not zero');
+    if (n < 1e-12) throw exprError('lessonFile.expr.zeroAxis');
     return quatValue(fromAxisAngle(vec3(axis.x / n, axis.y / n, axis.z / n), num(a[1]!, 'axisAngle') * DEG));
   },
   fromEuler: (a) => {
@@ -475,19 +497,19 @@ const FUNCTIONS: Readonly<Record<string, Fn>> = {
   inv: (a) => {
     arity('inv', a, 1);
     const q = qt(a[0]!, 'inv');
-    if (norm(q) < 1e-12) throw new ExprError('inv of the zero quaternion');
+    if (norm(q) < 1e-12) throw exprError('lessonFile.expr.zero', { name: 'inv', what: 'quaternion' });
     return quatValue(inverse(q));
   },
   normalize: (a) => {
     arity('normalize', a, 1);
     const x = a[0]!;
     if (isQuat(x)) {
-      if (norm(x.q) < 1e-12) throw new ExprError('normalize of the zero quaternion');
+      if (norm(x.q) < 1e-12) throw exprError('lessonFile.expr.zero', { name: 'normalize', what: 'quaternion' });
       return quatValue(normalize(x.q));
     }
     const v = vec(x, 'normalize');
     const n = Math.hypot(v.x, v.y, v.z);
-    if (n < 1e-12) throw new ExprError('normalize of the zero vector');
+    if (n < 1e-12) throw exprError('lessonFile.expr.zero', { name: 'normalize', what: 'vector' });
     return vecValue(vec3(v.x / n, v.y / n, v.z / n));
   },
   norm: (a) => {
@@ -548,7 +570,7 @@ const FUNCTIONS: Readonly<Record<string, Fn>> = {
     arity('entry', a, 3);
     const m = mat(a[0]!, 'entry');
     const r = num(a[1]!, 'entry'), c = num(a[2]!, 'entry');
-    if (![1, 2, 3].includes(r) || ![1, 2, 3].includes(c)) throw new ExprError('entry(m, row, column) counts rows and columns from 1 to 3');
+    if (![1, 2, 3].includes(r) || ![1, 2, 3].includes(c)) throw exprError('lessonFile.expr.entry');
     return m[(r - 1) * 3 + (c - 1)]!;
   },
   fromMatrix: (a) => {
@@ -556,7 +578,7 @@ const FUNCTIONS: Readonly<Record<string, Fn>> = {
     try {
       return quatValue(fromMatrix(mat(a[0]!, 'fromMatrix')));
     } catch (error) {
-      throw new ExprError(`fromMatrix: ${(error as Error).message}`);
+      throw exprError('lessonFile.expr.fromMatrix', {}, { detail: errorPart(error) });
     }
   },
   // Euler orders
@@ -598,7 +620,7 @@ const FUNCTIONS: Readonly<Record<string, Fn>> = {
     const items = list(a[0]!, 'sort');
     if (items.every((x) => typeof x === 'number')) return [...(items as number[])].sort((x, y) => x - y);
     if (items.every((x) => typeof x === 'string')) return [...(items as string[])].sort();
-    throw new ExprError('sort needs a list of numbers or a list of strings');
+    throw exprError('lessonFile.expr.sort');
   },
   reverse: (a) => {
     arity('reverse', a, 1);
@@ -611,7 +633,7 @@ const FUNCTIONS: Readonly<Record<string, Fn>> = {
   },
   // the submitted answer (evaluated by evalNode, which knows the scope)
   answer: () => {
-    throw new ExprError('answer(id) reads the submitted answer: only given, canonical and comment may use it');
+    throw exprError('lessonFile.expr.answerOnly');
   },
   // text
   num: (a) => {
@@ -661,17 +683,17 @@ function same(a: Value, b: Value): boolean {
 const COMPONENTS = ['x', 'y', 'z', 'w'];
 
 function member(x: Value, name: string): Value {
-  if (!COMPONENTS.includes(name)) throw new ExprError(`“.${name}” is not a component (x, y, z or w)`);
+  if (!COMPONENTS.includes(name)) throw exprError('lessonFile.expr.notComponent', { name });
   if (isQuat(x)) return x.q[name as 'w' | 'x' | 'y' | 'z'];
   if (isVec(x) && name !== 'w') return x.v[name as 'x' | 'y' | 'z'];
-  throw new ExprError(`${typeName(x)} has no component .${name}`);
+  throw exprError('lessonFile.expr.noComponent', { name }, { got: typePart(x) });
 }
 
 function index(x: Value, i: number): Value {
-  if (!Number.isInteger(i)) throw new ExprError(`an index must be a whole number, got ${i}`);
+  if (!Number.isInteger(i)) throw exprError('lessonFile.expr.indexWhole', { value: i });
   const items: readonly Value[] | null = isList(x) ? x : isVec(x) ? [x.v.x, x.v.y, x.v.z] : isMat(x) ? [0, 3, 6].map((r) => vecValue(vec3(x.m[r]!, x.m[r + 1]!, x.m[r + 2]!))) : null;
-  if (!items) throw new ExprError(`${typeName(x)} cannot be indexed`);
-  if (i < 0 || i >= items.length) throw new ExprError(`index ${i} is outside 0…${items.length - 1}`);
+  if (!items) throw exprError('lessonFile.expr.notIndexable', {}, { got: typePart(x) });
+  if (i < 0 || i >= items.length) throw exprError('lessonFile.expr.indexRange', { index: i, last: items.length - 1 });
   return items[i]!;
 }
 
@@ -701,7 +723,7 @@ function arithmetic(op: string, a: Value, b: Value): Value {
     const s = op === '*' ? b : 1 / b;
     return vecValue(vec3(s * a.v.x, s * a.v.y, s * a.v.z));
   }
-  throw new ExprError(`“${op}” does not apply to ${typeName(a)} and ${typeName(b)}`);
+  throw exprError('lessonFile.expr.operands', { op }, { a: typePart(a), b: typePart(b) });
 }
 
 /** What an expression may refer to: variables by name; a random stream for the generators (params only). */
@@ -715,10 +737,10 @@ export interface Scope {
 function answerValue(args: readonly Value[], scope: Scope): Value {
   arity('answer', args, 1);
   const id = str(args[0]!, 'answer');
-  if (!scope.answer) throw new ExprError('answer(id) reads the submitted answer: only given, canonical and comment may use it');
+  if (!scope.answer) throw exprError('lessonFile.expr.answerOnly');
   const v = scope.answer[id];
-  if (v === undefined) throw new ExprError(`the answer has no field ${JSON.stringify(id)}`);
-  if (typeof v === 'number' && !Number.isFinite(v)) throw new ExprError(`the answer's ${id} is not a number`);
+  if (v === undefined) throw exprError('lessonFile.expr.noAnswerField', { id: JSON.stringify(id) });
+  if (typeof v === 'number' && !Number.isFinite(v)) throw exprError('lessonFile.expr.answerNaN', { id });
   return v;
 }
 
@@ -728,7 +750,7 @@ function evalNode(node: Node, scope: Scope): Value {
       return node.v;
     case 'name': {
       const v = scope.vars.get(node.name);
-      if (v === undefined) throw new ExprError(`“${node.name}” is not defined here`);
+      if (v === undefined) throw exprError('lessonFile.expr.undefined', { name: node.name });
       return v;
     }
     case 'list':
@@ -743,12 +765,12 @@ function evalNode(node: Node, scope: Scope): Value {
       if (typeof x === 'number') return -x;
       if (isQuat(x)) return quatValue(negate(x.q));
       if (isVec(x)) return vecValue(vec3(-x.v.x, -x.v.y, -x.v.z));
-      throw new ExprError(`“-” does not apply to ${typeName(x)}`);
+      throw exprError('lessonFile.expr.negate', {}, { got: typePart(x) });
     }
     case 'if':
       return bool(evalNode(node.c, scope), '“? :”') ? evalNode(node.a, scope) : evalNode(node.b, scope);
     case 'index':
-      return index(evalNode(node.x, scope), num(evalNode(node.i, scope), 'an index'));
+      return index(evalNode(node.x, scope), num(evalNode(node.i, scope), 'index'));
     case 'member':
       return member(evalNode(node.x, scope), node.name);
     case 'bin': {
@@ -772,7 +794,7 @@ export type Expr = ReturnType<typeof parseExpr>;
 /** The value of a parsed expression; an ExprError if it has none (a number that is not finite counts as none). */
 export function evaluateExpr(tree: Expr, scope: Scope): Value {
   const value = evalNode(tree, scope);
-  if (typeof value === 'number' && !Number.isFinite(value)) throw new ExprError('has no finite value');
+  if (typeof value === 'number' && !Number.isFinite(value)) throw exprError('lessonFile.expr.infinite');
   return value;
 }
 
@@ -816,7 +838,7 @@ export function evaluateText(text: string, scope: Scope): Value {
   try {
     return evaluateExpr(parseExprCached(text), scope);
   } catch (error) {
-    if (error instanceof ExprError) throw new ExprError(`“${text.length > 60 ? text.slice(0, 60) + '…' : text}”: ${error.message}`);
+    if (error instanceof ExprError) throw exprError('lessonFile.quoted', { text: text.length > 60 ? text.slice(0, 60) + '…' : text }, { detail: error.problem });
     throw error;
   }
 }
@@ -847,13 +869,13 @@ export function splitPlaceholders(text: string): ({ lit: string } | { expr: stri
           depth--;
         }
       }
-      if (j >= text.length) throw new ExprError('a “{” placeholder is not closed (write {{ for a brace)');
+      if (j >= text.length) throw exprError('lessonFile.expr.placeholderOpen');
       if (lit) parts.push({ lit });
       lit = '';
       parts.push({ expr: text.slice(i + 1, j) });
       i = j + 1;
     } else if (ch === '}') {
-      throw new ExprError('a “}” without its “{” (write }} for a brace)');
+      throw exprError('lessonFile.expr.placeholderClose');
     } else {
       lit += ch;
       i++;
@@ -868,7 +890,7 @@ export function fillPlaceholders(text: string, scope: Scope): string {
   return splitPlaceholders(text)
     .map((part) => {
       if ('lit' in part) return part.lit;
-      if (eachExpr(part.expr) !== null) throw new ExprError(`{${part.expr.slice(0, 40)}}: {each …} stands only at the start of a list item (in a question or a working step)`);
+      if (eachExpr(part.expr) !== null) throw exprError('lessonFile.expr.eachStart', { expr: part.expr.slice(0, 40) });
       return formatValue(evaluateText(part.expr, scope));
     })
     .join('');
@@ -881,7 +903,7 @@ export function checkPlaceholders(text: string): Expr[] {
     try {
       return [parseExpr(eachExpr(part.expr) ?? part.expr)];
     } catch (error) {
-      throw new ExprError(`{${part.expr.slice(0, 60)}}: ${(error as Error).message}`);
+      throw exprError('lessonFile.expr.placeholder', { expr: part.expr.slice(0, 60) }, { detail: errorPart(error) });
     }
   });
 }

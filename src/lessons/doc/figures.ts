@@ -13,6 +13,7 @@ import { TexSlot } from '../../dom/tex';
 import { currentQuat } from '../format';
 import type { LessonWidget, WidgetContext } from '../types';
 import { checkPlaceholders, fillPlaceholders, formatValue, matValue, namesIn, quatValue, vecValue, type Value } from './expr';
+import { errorPart, lessonProblem, problemWords, type LessonProblem } from './problem';
 
 export interface FigureSpec {
   /** Parameters the figure takes (besides `holds`, which every figure takes). */
@@ -20,7 +21,7 @@ export interface FigureSpec {
   /** What the figure states, given its parameters: held back while an open question asks for one of these. */
   holds(params: Readonly<Record<string, string>>): readonly WithheldFact[];
   /** A problem with the parameters, or null. */
-  check?(params: Readonly<Record<string, string>>): string | null;
+  check?(params: Readonly<Record<string, string>>): LessonProblem | null;
   make(context: WidgetContext, params: Readonly<Record<string, string>>): LessonWidget;
 }
 
@@ -64,13 +65,13 @@ function readoutScope(state: AppState): Map<string, Value> {
 const texReadout: FigureSpec = {
   params: ['tex', 'label'],
   check(params) {
-    if (!params.tex) return 'tex-readout needs tex="…" (TeX with {expression} placeholders)';
+    if (!params.tex) return lessonProblem('lessonFile.figure.texNeeded');
     try {
       for (const e of checkPlaceholders(params.tex)) {
-        for (const name of namesIn(e)) if (!(name in READOUT_NAMES)) return `tex-readout: “${name}” is not known here (use ${Object.keys(READOUT_NAMES).join(', ')})`;
+        for (const name of namesIn(e)) if (!(name in READOUT_NAMES)) return lessonProblem('lessonFile.figure.texName', { name, names: Object.keys(READOUT_NAMES).join(', ') });
       }
     } catch (error) {
-      return `tex-readout: ${(error as Error).message}`;
+      return lessonProblem('lessonFile.figure.texError', {}, { detail: errorPart(error) });
     }
     return null;
   },
@@ -100,7 +101,8 @@ const texReadout: FigureSpec = {
         try {
           tex = fillPlaceholders(params.tex ?? '', { vars: readoutScope(state) });
         } catch (error) {
-          tex = `\\text{${(error as Error).message.replace(/[\\{}$&#^_%~]/g, ' ')}}`;
+          // The problem in the page's language, as TeX's text.
+          tex = `\\text{${problemWords(errorPart(error)).replace(/[\\{}$&#^_%~]/g, ' ')}}`;
         }
         if (tex === shown) return;
         shown = tex;
@@ -117,7 +119,7 @@ const sceneTableFigure: FigureSpec = {
   check(params) {
     const columns = (params.columns ?? 'time,euler').split(',');
     const bad = columns.find((c) => !(TABLE_COLUMNS as readonly string[]).includes(c));
-    return bad === undefined ? null : `scene-table: “${bad}” is not a column (use ${TABLE_COLUMNS.join(', ')})`;
+    return bad === undefined ? null : lessonProblem('lessonFile.figure.column', { column: bad, columns: TABLE_COLUMNS.join(', ') });
   },
   holds(params) {
     const columns = (params.columns ?? 'time,euler').split(',');

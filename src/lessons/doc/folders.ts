@@ -2,10 +2,16 @@
 // with its own order, and the translations beside them, each against its base document) and
 // the templates the authoring offers (templates/, references into the catalogue). Returns
 // "file:line: field: message" lines; none when all is well.
+import { loadLaterMessages } from '../../i18n';
 import { readCatalogue, type LessonFile } from './check';
 import { checkTranslations, splitLessonFiles } from './locale';
 import { REGISTRY } from './registry';
 import { errorLine } from './schema';
+
+// The check says its errors in English, the checker's lessonFile.* messages among them: in the
+// build (a module runner with the app's split catalogues) they are in the English catalogue's later
+// part, loaded before the check can run.
+await loadLaterMessages(['en']);
 
 export function checkLessonFolders(documents: readonly LessonFile[], templates: readonly LessonFile[]): string[] {
   const { bases, translations } = splitLessonFiles(documents);

@@ -4,12 +4,17 @@
 // back: serializeBlocks(parseBlocks(t)) reads the same, and parseBlocks(serializeBlocks(b))
 // gives b for normalised blocks. Nothing here builds DOM; src/lessons/text.ts renders.
 import type { DocBlock } from './document';
+import { englishWords, lessonProblem, type LessonProblem } from './problem';
 
 export interface TextProblem {
   /** 0-based line within the text given. */
   readonly line: number;
+  /** In English. */
   readonly message: string;
+  readonly problem: LessonProblem;
 }
+
+const textProblem = (line: number, problem: LessonProblem): TextProblem => ({ line, message: englishWords(problem), problem });
 
 const FIGURE = /^:::\s*figure\b/;
 const PARAM_KEY = /^[a-z][a-zA-Z0-9-]{0,30}$/;
@@ -18,7 +23,7 @@ const PARAM_KEY = /^[a-z][a-zA-Z0-9-]{0,30}$/;
 export const squash = (text: string): string => text.replace(/\s+/g, ' ').trim();
 
 /** Parses "name key=value key="quoted value"" after "::: figure". */
-export function parseFigureLine(line: string): { name: string; params: Record<string, string> } | string {
+export function parseFigureLine(line: string): { name: string; params: Record<string, string> } | LessonProblem {
   const rest = line.replace(FIGURE, '');
   let i = 0;
   const skip = () => {
@@ -26,22 +31,22 @@ export function parseFigureLine(line: string): { name: string; params: Record<st
   };
   skip();
   const name = /^[a-z0-9-]+/.exec(rest.slice(i))?.[0];
-  if (!name) return 'a figure directive needs the figure’s name: ::: figure <name> key=value …';
+  if (!name) return lessonProblem('lessonFile.text.figureName');
   i += name.length;
   const params: Record<string, string> = Object.create(null);
   for (;;) {
     skip();
     if (i >= rest.length) return { name, params };
     const key = /^[^\s=]+/.exec(rest.slice(i))?.[0] ?? '';
-    if (!PARAM_KEY.test(key)) return `“${key.slice(0, 30) || rest[i]}” is not a parameter name (letters, digits and -)`;
+    if (!PARAM_KEY.test(key)) return lessonProblem('lessonFile.text.paramName', { key: key.slice(0, 30) || rest[i]! });
     i += key.length;
-    if (rest[i] !== '=') return `parameter ${key} needs a value: ${key}=value`;
+    if (rest[i] !== '=') return lessonProblem('lessonFile.text.paramValue', { key });
     i++;
     let value = '';
     if (rest[i] === '"') {
       i++;
       for (;;) {
-        if (i >= rest.length) return `the value of ${key} is not closed with "`;
+        if (i >= rest.length) return lessonProblem('lessonFile.text.paramOpen', { key });
         const ch = rest[i]!;
         if (ch === '\\' && i + 1 < rest.length) {
           value += rest[i + 1];
@@ -58,7 +63,7 @@ export function parseFigureLine(line: string): { name: string; params: Record<st
       value = /^\S*/.exec(rest.slice(i))![0];
       i += value.length;
     }
-    if (Object.hasOwn(params, key)) return `parameter ${key} is given twice`;
+    if (Object.hasOwn(params, key)) return lessonProblem('lessonFile.text.paramTwice', { key });
     params[key] = value;
   }
 }
@@ -90,7 +95,7 @@ export function parseBlocks(text: string, options: { figures?: boolean } = {}): 
       const tex: string[] = [];
       i++;
       while (i < lines.length && lines[i]!.trim() !== '$$') tex.push(lines[i++]!);
-      if (i >= lines.length) problems.push({ line: start, message: 'a display formula opened with $$ is not closed with $$' });
+      if (i >= lines.length) problems.push(textProblem(start, lessonProblem('lessonFile.text.displayOpen')));
       i++;
       blocks.push({ kind: 'math', tex: tex.join('\n').trim() });
     } else if (trimmed.startsWith('$$') && trimmed.endsWith('$$') && trimmed.length > 4) {
@@ -99,11 +104,11 @@ export function parseBlocks(text: string, options: { figures?: boolean } = {}): 
     } else if (FIGURE.test(trimmed)) {
       i++;
       if (options.figures === false) {
-        problems.push({ line: start, message: 'figures cannot stand here (only text and formulas)' });
+        problems.push(textProblem(start, lessonProblem('lessonFile.text.figureHere')));
         continue;
       }
       const parsed = parseFigureLine(trimmed);
-      if (typeof parsed === 'string') problems.push({ line: start, message: parsed });
+      if ('key' in parsed) problems.push(textProblem(start, parsed));
       else blocks.push({ kind: 'figure', ...parsed });
     } else if (/^- /.test(trimmed) || trimmed === '-') {
       const items: string[] = [];
@@ -111,7 +116,7 @@ export function parseBlocks(text: string, options: { figures?: boolean } = {}): 
         const l = lines[i]!;
         if (/^\s*- /.test(l) && !/^\s{2,}/.test(l)) items.push(l.trim().slice(2));
         else if (/^\s/.test(l) && items.length > 0) items[items.length - 1] += ' ' + l.trim();
-        else problems.push({ line: i, message: 'a line in a list must start with "- " (a new item) or be indented (the item goes on)' });
+        else problems.push(textProblem(i, lessonProblem('lessonFile.text.listLine')));
         i++;
       }
       blocks.push({ kind: 'list', items: items.map(squash) });

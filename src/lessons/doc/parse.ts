@@ -6,6 +6,7 @@ import { compileLessonDocument } from './compile';
 import type { DocumentError, LessonDocument } from './document';
 import { REGISTRY } from './registry';
 import { readLessonDocument, serializeLessonDocument } from './schema';
+import { englishWords, errorPart, lessonProblem } from './problem';
 
 export type ParseResult =
   | { readonly ok: true; readonly lesson: Lesson; readonly document: LessonDocument }
@@ -24,7 +25,8 @@ export function parseLessonDocument(text: unknown, file = 'lesson.md'): ParseRes
     return { ok: true, lesson: compileLessonDocument(document, REGISTRY, ref), document };
   } catch (error) {
     // Nothing should get here; if it does, the lesson is refused, never the page broken.
-    return { ok: false, errors: [{ file, line: 1, field: 'file', message: `could not be read: ${(error as Error).message}` }] };
+    const problem = lessonProblem('lessonFile.unreadable', {}, { detail: errorPart(error) });
+    return { ok: false, errors: [{ file, line: 1, field: 'file', message: englishWords(problem), problem }] };
   }
 }
 

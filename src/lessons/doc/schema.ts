@@ -13,6 +13,8 @@ import {
   type DocTask, type DocTemplate, type DocumentError, type LessonDocument,
 } from './document';
 import { checkPlaceholders, ExprError, MAX_EXPR_LENGTH, parseExpr } from './expr';
+import type { MessageKey, MessageValues } from '../../i18n';
+import { englishWords, errorPart, lessonProblem, type LessonProblem, type ProblemPart } from './problem';
 import { LESSON_REF, parseBlocks, refsIn, serializeBlocks } from './markdown';
 import { seededRandom } from '../random';
 import { matches } from '../judge';
@@ -20,7 +22,7 @@ import { EACH_NAMES, templateBase, templateMaker, TemplateError } from './templa
 
 /** What the reader must know of the registries: figure names with their parameters, generator names. */
 export interface RegistryNames {
-  readonly figures: ReadonlyMap<string, { readonly params: readonly string[]; check?(params: Readonly<Record<string, string>>): string | null }>;
+  readonly figures: ReadonlyMap<string, { readonly params: readonly string[]; check?(params: Readonly<Record<string, string>>): LessonProblem | null }>;
   readonly generators: ReadonlySet<string>;
   /** The lesson ids a reference may name; without it references are not checked. */
   readonly lessons?: ReadonlySet<string>;
@@ -77,12 +79,16 @@ type Path = readonly (string | number)[];
 export const pathText = (path: Path): string =>
   path.reduce<string>((s, p) => (typeof p === 'number' ? `${s}[${p}]` : s ? `${s}.${p}` : p), '');
 
-function describe(value: unknown): string {
-  if (typeof value === 'string') return JSON.stringify(value.length > 40 ? value.slice(0, 40) + '…' : value);
-  if (Array.isArray(value)) return `a list of ${value.length}`;
-  if (value === null || value === undefined) return 'nothing';
-  return typeof value === 'object' ? 'a mapping' : String(value);
+/** What a value of the file is, as a problem's part: a text quoted as written, "a list of 3", "nothing", "a mapping", a number. */
+function describe(value: unknown): ProblemPart {
+  if (typeof value === 'string') return { text: JSON.stringify(value.length > 40 ? value.slice(0, 40) + '…' : value) };
+  if (Array.isArray(value)) return lessonProblem('lessonFile.got.list', { count: value.length });
+  if (value === null || value === undefined) return lessonProblem('lessonFile.got.nothing');
+  return typeof value === 'object' ? lessonProblem('lessonFile.got.mapping') : lessonProblem('lessonFile.got.value', { value: String(value) });
 }
+
+/** A problem whose `got` is what the file gives. */
+const gotProblem = (key: MessageKey, value: unknown, values: MessageValues = {}, parts: Readonly<Record<string, ProblemPart>> = {}): LessonProblem => lessonProblem(key, values, { ...parts, got: describe(value) });
 
 const isRecord = (v: unknown): v is Record<string, unknown> => typeof v === 'object' && v !== null && !Array.isArray(v);
 
@@ -108,33 +114,35 @@ export class Checker {
     return this.offset;
   }
 
-  err(path: Path, message: string, line?: number): void {
+  /** An error on the field at `path`: a problem (its message the problem in English), or, for the build's checks of translations, English text. */
+  err(path: Path, problem: LessonProblem | string, line?: number): void {
     if (this.errors.length >= 100) return;
-    this.errors.push({ file: this.file, line: line ?? this.lineOf(path), field: pathText(path) || 'header', message });
+    const at = { file: this.file, line: line ?? this.lineOf(path), field: pathText(path) || 'header' };
+    this.errors.push(typeof problem === 'string' ? { ...at, message: problem } : { ...at, message: englishWords(problem), problem });
   }
 
   record(value: unknown, path: Path, required: readonly string[], optional: readonly string[]): Record<string, unknown> | null {
     if (!isRecord(value)) {
-      this.err(path, `must be a mapping of fields, got ${describe(value)}`);
+      this.err(path, gotProblem('lessonFile.notMapping', value));
       return null;
     }
     for (const key of Object.keys(value)) {
       if (!required.includes(key) && !optional.includes(key)) {
-        this.err([...path, key], `unknown field ${JSON.stringify(key)}; expected ${[...required, ...optional].join(', ')}`);
+        this.err([...path, key], lessonProblem('lessonFile.unknownField', { name: JSON.stringify(key), fields: [...required, ...optional].join(', ') }));
       }
     }
-    for (const key of required) if (!(key in value)) this.err(path, `the field ${key} is missing`);
+    for (const key of required) if (!(key in value)) this.err(path, lessonProblem('lessonFile.missingField', { name: key }));
     return value;
   }
 
   text(value: unknown, path: Path, max: number, options: { empty?: boolean; tex?: boolean } = {}): string | null {
     if (typeof value === 'number' || typeof value === 'boolean') value = String(value);
     if (typeof value !== 'string') {
-      this.err(path, `must be text, got ${describe(value)}`);
+      this.err(path, gotProblem('lessonFile.notText', value));
       return null;
     }
-    if (!options.empty && value.trim() === '') this.err(path, 'must not be empty');
-    else if (value.length > max) this.err(path, `is ${value.length} characters long; at most ${max}`);
+    if (!options.empty && value.trim() === '') this.err(path, lessonProblem('lessonFile.empty'));
+    else if (value.length > max) this.err(path, lessonProblem('lessonFile.tooLong', { length: value.length, max }));
     else if (!this.safe(value, path, options.tex ?? true)) return null;
     return value;
   }
@@ -142,20 +150,20 @@ export class Checker {
   /** No HTML, no dangerous TeX, $ signs paired, lesson references well formed. */
   safe(value: string, path: Path, tex: boolean, line?: number): boolean {
     if (HTML.test(value)) {
-      this.err(path, `HTML is not allowed in a lesson (found “${HTML.exec(value)![0]}”)`, line);
+      this.err(path, lessonProblem('lessonFile.html', { found: HTML.exec(value)![0] }), line);
       return false;
     }
     if (BAD_TEX.test(value)) {
-      this.err(path, `the TeX command ${BAD_TEX.exec(value)![0]} is not allowed in a lesson`, line);
+      this.err(path, lessonProblem('lessonFile.badTex', { command: BAD_TEX.exec(value)![0] }), line);
       return false;
     }
     if (tex && (value.split('$').length - 1) % 2 === 1) {
-      this.err(path, 'a $ opens inline TeX that is not closed with another $', line);
+      this.err(path, lessonProblem('lessonFile.openDollar'), line);
       return false;
     }
     for (const m of value.matchAll(/\]\(lesson:([^)\s]*)\)?/g)) {
       if (!LESSON_ID.test(m[1]!) || !m[0].endsWith(')')) {
-        this.err(path, `“${m[0].slice(0, 60)}” is not a lesson reference: write [](lesson:some-id)`, line);
+        this.err(path, lessonProblem('lessonFile.badRef', { ref: m[0].slice(0, 60) }), line);
         return false;
       }
     }
@@ -164,15 +172,15 @@ export class Checker {
 
   number(value: unknown, path: Path, min: number, max: number, integer = false): number | null {
     if (typeof value !== 'number' || !Number.isFinite(value)) {
-      this.err(path, `must be a number, got ${describe(value)}`);
+      this.err(path, gotProblem('lessonFile.notNumber', value));
       return null;
     }
     if (value < min || value > max) {
-      this.err(path, `must lie from ${min} to ${max}, got ${value}`);
+      this.err(path, lessonProblem('lessonFile.range', { min, max, value }));
       return null;
     }
     if (integer && !Number.isInteger(value)) {
-      this.err(path, `must be a whole number, got ${value}`);
+      this.err(path, lessonProblem('lessonFile.whole', { value }));
       return null;
     }
     return value;
@@ -180,7 +188,7 @@ export class Checker {
 
   oneOf<T extends string>(value: unknown, path: Path, options: readonly T[], what: string): T | null {
     if (typeof value !== 'string' || !options.includes(value as T)) {
-      this.err(path, `${describe(value)} is not ${what}; expected one of ${options.join(', ')}`);
+      this.err(path, gotProblem('lessonFile.notOneOf', value, { what, options: options.join(', ') }));
       return null;
     }
     return value as T;
@@ -188,11 +196,11 @@ export class Checker {
 
   list(value: unknown, path: Path, min: number, max: number): unknown[] | null {
     if (!Array.isArray(value)) {
-      this.err(path, `must be a list, got ${describe(value)}`);
+      this.err(path, gotProblem('lessonFile.notList', value));
       return null;
     }
     if (value.length < min || value.length > max) {
-      this.err(path, `must hold ${min === max ? min : `${min} to ${max}`} items, got ${value.length}`);
+      this.err(path, lessonProblem('lessonFile.listLength', { same: min === max ? 'yes' : 'no', min, max, length: value.length }));
       return null;
     }
     return value;
@@ -202,14 +210,14 @@ export class Checker {
     if (typeof value === 'number' && Number.isFinite(value)) return value;
     if (typeof value === 'boolean') return String(value);
     if (typeof value !== 'string') {
-      this.err(path, `must be an expression, got ${describe(value)}`);
+      this.err(path, gotProblem('lessonFile.notExpr', value));
       return null;
     }
     try {
       parseExpr(value);
       return value;
     } catch (error) {
-      this.err(path, `“${value.slice(0, 60)}”: ${(error as Error).message}`);
+      this.err(path, lessonProblem('lessonFile.quoted', { text: value.slice(0, 60) }, { detail: errorPart(error) }));
       return null;
     }
   }
@@ -220,7 +228,7 @@ export class Checker {
     try {
       checkPlaceholders(text);
     } catch (error) {
-      this.err(path, (error as ExprError).message);
+      this.err(path, (error as ExprError).problem);
       return null;
     }
     return text;
@@ -232,11 +240,11 @@ function checkView(c: Checker, value: unknown, path: Path): LessonDocument['view
   if (!r) return null;
   const out: { antipodes?: boolean; sphereMode?: 'stereographic' | 'ball' } = {};
   if ('antipodes' in r) {
-    if (typeof r.antipodes !== 'boolean') c.err([...path, 'antipodes'], `must be true or false, got ${describe(r.antipodes)}`);
+    if (typeof r.antipodes !== 'boolean') c.err([...path, 'antipodes'], gotProblem('lessonFile.notBoolean', r.antipodes));
     else out.antipodes = r.antipodes;
   }
   if ('sphereMode' in r) {
-    const mode = c.oneOf(r.sphereMode, [...path, 'sphereMode'], ['stereographic', 'ball'] as const, 'a sphere mode');
+    const mode = c.oneOf(r.sphereMode, [...path, 'sphereMode'], ['stereographic', 'ball'] as const, 'sphereMode');
     if (mode) out.sphereMode = mode;
   }
   return out;
@@ -246,19 +254,19 @@ function checkScene(c: Checker, value: unknown, path: Path, complete: boolean): 
   const r = c.record(value, path, complete ? ['order', 'frame', 'keyframes', 'compare'] : [], ['order', 'frame', 'keyframes', 'compare', 'slerpPath', 'time']);
   if (!r) return null;
   if (Array.isArray(r.keyframes) && r.keyframes.length > 16) {
-    c.err([...path, 'keyframes'], `a lesson's scene holds at most 16 keys, got ${r.keyframes.length}`);
+    c.err([...path, 'keyframes'], lessonProblem('lessonFile.sceneKeys', { max: 16, count: r.keyframes.length }));
     return null;
   }
   try {
     const { scene, time } = applySceneInput(r, defaultScene(), 0);
     const { start, end } = keyRange(scene);
-    if (r.time !== undefined && (time < start || time > end)) c.err([...path, 'time'], `must lie within the keys' times, ${start} to ${end} s`);
+    if (r.time !== undefined && (time < start || time > end)) c.err([...path, 'time'], lessonProblem('lessonFile.sceneTime', { start, end }));
   } catch (error) {
     // The scene check names the field first ("keyframes[1].time must …"): point at it when it can be found.
     const message = (error as Error).message;
     const head = /^([a-zA-Z]+)(?:\[(\d+)\])?/.exec(message);
     const sub: Path = head && head[1]! in r ? (head[2] !== undefined ? [head[1]!, Number(head[2])] : [head[1]!]) : [];
-    c.err([...path, ...sub], message);
+    c.err([...path, ...sub], lessonProblem('lessonFile.detail', {}, { detail: errorPart(error) }));
     return null;
   }
   return r as SceneInput;
@@ -271,24 +279,24 @@ function checkSceneTemplate(c: Checker, value: unknown, path: Path): DocSceneTem
   let ok = true;
   const walk = (v: unknown, p: Path, depth: number): void => {
     if (depth > 6) {
-      c.err(p, 'nested too deeply');
+      c.err(p, lessonProblem('lessonFile.nested'));
       ok = false;
     } else if (typeof v === 'string' && v.startsWith('=')) {
       if (c.expr(v.slice(1), p) === null) ok = false;
     } else if (Array.isArray(v)) {
       if (v.length > 16) {
-        c.err(p, 'at most 16 items');
+        c.err(p, lessonProblem('lessonFile.sceneItems', { max: 16 }));
         ok = false;
       } else v.forEach((x, i) => walk(x, [...p, i], depth + 1));
     } else if (isRecord(v)) {
       for (const [k, x] of Object.entries(v)) walk(x, [...p, k], depth + 1);
     } else if (typeof v === 'string') {
       if (v.length > 40) {
-        c.err(p, 'too long for a scene value');
+        c.err(p, lessonProblem('lessonFile.sceneValueLong'));
         ok = false;
       }
     } else if (typeof v !== 'number' && typeof v !== 'boolean') {
-      c.err(p, `must be a number, a word or an =expression, got ${describe(v)}`);
+      c.err(p, gotProblem('lessonFile.sceneValue', v));
       ok = false;
     }
   };
@@ -298,15 +306,15 @@ function checkSceneTemplate(c: Checker, value: unknown, path: Path): DocSceneTem
 
 function checkField(c: Checker, value: unknown, path: Path): DocField | null {
   if (!isRecord(value)) {
-    c.err(path, `must be a mapping, got ${describe(value)}`);
+    c.err(path, gotProblem('lessonFile.fieldMapping', value));
     return null;
   }
-  const kind = c.oneOf(value.kind, [...path, 'kind'], ['number', 'choice'] as const, 'a field kind');
+  const kind = c.oneOf(value.kind, [...path, 'kind'], ['number', 'choice'] as const, 'fieldKind');
   if (kind === 'number') {
     const r = c.record(value, path, ['kind', 'id', 'label', 'tolerance'], ['unit', 'period', 'when']);
     if (!r) return null;
     const when = fieldWhen(c, r.when, path);
-    const id = typeof r.id === 'string' && FIELD_ID.test(r.id) ? r.id : (c.err([...path, 'id'], `${describe(r.id)} is not a field id (a letter, then letters, digits or _)`), null);
+    const id = typeof r.id === 'string' && FIELD_ID.test(r.id) ? r.id : (c.err([...path, 'id'], gotProblem('lessonFile.fieldId', r.id)), null);
     const label = c.template(r.label, [...path, 'label'], 60);
     const tolerance = c.number(r.tolerance, [...path, 'tolerance'], 0, 1e6);
     const unit = r.unit === undefined ? undefined : c.text(r.unit, [...path, 'unit'], 12);
@@ -318,7 +326,7 @@ function checkField(c: Checker, value: unknown, path: Path): DocField | null {
     const r = c.record(value, path, ['kind', 'id', 'label', 'options'], ['when']);
     if (!r) return null;
     const when = fieldWhen(c, r.when, path);
-    const id = typeof r.id === 'string' && FIELD_ID.test(r.id) ? r.id : (c.err([...path, 'id'], `${describe(r.id)} is not a field id`), null);
+    const id = typeof r.id === 'string' && FIELD_ID.test(r.id) ? r.id : (c.err([...path, 'id'], gotProblem('lessonFile.fieldId', r.id)), null);
     const label = c.template(r.label, [...path, 'label'], 60);
     if (isRecord(r.options)) {
       // Options built by the draw: { each, value, label } (lists built by the draw, below).
@@ -336,7 +344,7 @@ function checkField(c: Checker, value: unknown, path: Path): DocField | null {
       const v = c.text(or.value, [...p, 'value'], 40);
       const l = c.template(or.label, [...p, 'label'], 120);
       if (v === null || l === null) return;
-      if (options.some((x) => x.value === v)) c.err([...p, 'value'], `the value ${describe(v)} is given twice`);
+      if (options.some((x) => x.value === v)) c.err([...p, 'value'], gotProblem('lessonFile.valueTwice', v));
       else options.push({ value: v, label: l });
     });
     return options.length === raw.length ? { kind, id, label, options, ...(when !== undefined ? { when } : {}) } : null;
@@ -360,17 +368,17 @@ function checkOptionsEach(c: Checker, value: Record<string, unknown>, path: Path
 /** A template's `lists`: an ordered mapping of names to items, each a text or { text, when }. */
 function checkLists(c: Checker, value: unknown, path: Path, params: readonly (readonly [string, string])[]): [string, DocListItem[]][] | null {
   if (!isRecord(value)) {
-    c.err(path, `must map names to lists of texts, got ${describe(value)}`);
+    c.err(path, gotProblem('lessonFile.listsMapping', value));
     return null;
   }
   const out: [string, DocListItem[]][] = [];
   const entries = Object.entries(value);
-  if (entries.length > LIMITS.lists) c.err(path, `at most ${LIMITS.lists} lists, got ${entries.length}`);
+  if (entries.length > LIMITS.lists) c.err(path, lessonProblem('lessonFile.tooManyLists', { max: LIMITS.lists, count: entries.length }));
   for (const [name, raw] of entries.slice(0, LIMITS.lists)) {
     const p = [...path, name];
-    if (!PARAM_NAME.test(name)) c.err(p, `${describe(name)} is not a name (a letter or _, then letters, digits or _)`);
-    else if ([...RESERVED, ...EACH_NAMES].includes(name)) c.err(p, `${name} is set by the lesson; choose another name`);
-    else if (params.some(([n]) => n === name)) c.err(p, `${name} is a param already; a list needs a name of its own`);
+    if (!PARAM_NAME.test(name)) c.err(p, gotProblem('lessonFile.notName', name));
+    else if ([...RESERVED, ...EACH_NAMES].includes(name)) c.err(p, lessonProblem('lessonFile.reservedName', { name }));
+    else if (params.some(([n]) => n === name)) c.err(p, lessonProblem('lessonFile.nameIsParam', { name }));
     const items = c.list(raw, p, 1, LIMITS.listItems) ?? [];
     const read = items.map((item, i): DocListItem | null => {
       if (!isRecord(item)) {
@@ -405,14 +413,14 @@ function fieldWhen(c: Checker, value: unknown, path: Path): string | undefined |
 
 function checkAnswer(c: Checker, value: unknown, path: Path, fields: readonly DocField[]): Record<string, string | number> | null {
   if (!isRecord(value)) {
-    c.err(path, `must map field ids to expressions, got ${describe(value)}`);
+    c.err(path, gotProblem('lessonFile.answerMapping', value));
     return null;
   }
   const out: Record<string, string | number> = {};
   let ok = true;
   for (const [key, v] of Object.entries(value)) {
     if (!fields.some((f) => f.id === key)) {
-      c.err([...path, key], `there is no field ${JSON.stringify(key)}; the fields are ${fields.map((f) => f.id).join(', ')}`);
+      c.err([...path, key], lessonProblem('lessonFile.noSuchField', { name: JSON.stringify(key), fields: fields.map((f) => f.id).join(', ') }));
       ok = false;
       continue;
     }
@@ -427,14 +435,14 @@ function checkAnswer(c: Checker, value: unknown, path: Path, fields: readonly Do
 function namedExprs(c: Checker, value: unknown, path: Path): [string, string][] {
   const out: [string, string][] = [];
   if (!isRecord(value)) {
-    c.err(path, `must map names to expressions, got ${describe(value)}`);
+    c.err(path, gotProblem('lessonFile.namesMapping', value));
     return out;
   }
   const entries = Object.entries(value);
-  if (entries.length > LIMITS.params) c.err(path, `at most ${LIMITS.params} names, got ${entries.length}`);
+  if (entries.length > LIMITS.params) c.err(path, lessonProblem('lessonFile.tooManyNames', { max: LIMITS.params, count: entries.length }));
   for (const [name, v] of entries.slice(0, LIMITS.params)) {
-    if (!PARAM_NAME.test(name)) c.err([...path, name], `${describe(name)} is not a name (a letter or _, then letters, digits or _)`);
-    else if (RESERVED.includes(name)) c.err([...path, name], `${name} is set by the lesson; choose another name`);
+    if (!PARAM_NAME.test(name)) c.err([...path, name], gotProblem('lessonFile.notName', name));
+    else if (RESERVED.includes(name)) c.err([...path, name], lessonProblem('lessonFile.reservedName', { name }));
     const e = c.expr(v, [...path, name]);
     if (e !== null) out.push([name, String(e)]);
   }
@@ -450,7 +458,7 @@ function checkTemplate(c: Checker, value: unknown, path: Path): DocTemplate | nu
   const params = namedExprs(c, r.params, [...path, 'params']);
   const lists = r.lists === undefined ? undefined : checkLists(c, r.lists, [...path, 'lists'], params);
   if (usesEach(r)) {
-    for (const [name] of params) if ((EACH_NAMES as readonly string[]).includes(name)) c.err([...path, 'params', name], `${name} is set by each in this template; choose another name`);
+    for (const [name] of params) if ((EACH_NAMES as readonly string[]).includes(name)) c.err([...path, 'params', name], lessonProblem('lessonFile.eachName', { name }));
   }
   const where = r.where === undefined ? undefined : (c.list(r.where, [...path, 'where'], 0, LIMITS.where) ?? []).map((w, i) => c.expr(w, [...path, 'where', i]));
   const tries = r.tries === undefined ? undefined : c.number(r.tries, [...path, 'tries'], 1, LIMITS.tries, true);
@@ -458,11 +466,11 @@ function checkTemplate(c: Checker, value: unknown, path: Path): DocTemplate | nu
   const rawFields = c.list(r.fields, [...path, 'fields'], 1, LIMITS.fields) ?? [];
   const fields = rawFields.map((f, i) => checkField(c, f, [...path, 'fields', i])).filter((f): f is DocField => f !== null);
   fields.forEach((f, i) => {
-    if (fields.findIndex((g) => g.id === f.id) !== i) c.err([...path, 'fields', i, 'id'], `the field id ${f.id} is used twice`);
+    if (fields.findIndex((g) => g.id === f.id) !== i) c.err([...path, 'fields', i, 'id'], lessonProblem('lessonFile.idTwice', { id: f.id }));
   });
   const solutions = (c.list(r.solutions, [...path, 'solutions'], 1, LIMITS.solutions) ?? []).map((s, i) => {
     const answer = checkAnswer(c, s, [...path, 'solutions', i], fields);
-    if (answer) for (const f of fields) if (!(f.id in answer)) c.err([...path, 'solutions', i], `gives no value for the field ${f.id}`);
+    if (answer) for (const f of fields) if (!(f.id in answer)) c.err([...path, 'solutions', i], lessonProblem('lessonFile.noValueFor', { id: f.id }));
     return answer;
   });
   const mistakes = r.mistakes === undefined ? undefined : (c.list(r.mistakes, [...path, 'mistakes'], 0, LIMITS.mistakes) ?? []).map((m, i): DocMistake | null => {
@@ -475,7 +483,7 @@ function checkTemplate(c: Checker, value: unknown, path: Path): DocTemplate | nu
     const each = mr.each === undefined ? undefined : c.expr(mr.each, [...p, 'each']);
     if (each === null) return null;
     const name = mr.name === undefined ? undefined : typeof mr.name === 'string' && MISCONCEPTION.test(mr.name) ? mr.name
-      : (c.err([...p, 'name'], `${describe(mr.name)} is not a misconception name (1 to 40 of a–z, 0–9 and -)`), null);
+      : (c.err([...p, 'name'], gotProblem('lessonFile.misconception', mr.name)), null);
     if (!answer || feedback === null || when === null || name === null) return null;
     return { answer, feedback, ...(when !== undefined ? { when: String(when) } : {}), ...(name !== undefined ? { name } : {}), ...(each !== undefined ? { each: String(each) } : {}) };
   });
@@ -499,7 +507,7 @@ function checkTemplate(c: Checker, value: unknown, path: Path): DocTemplate | nu
   const reveal = r.reveal === undefined ? undefined : checkSceneTemplate(c, r.reveal, [...path, 'reveal']);
   const revealView = r.revealView === undefined ? undefined : checkView(c, r.revealView, [...path, 'revealView']);
   const withhold = r.withhold === undefined ? undefined : (c.list(r.withhold, [...path, 'withhold'], 1, WITHHELD_FACTS.length) ?? []).map((w, i) =>
-    c.oneOf(w, [...path, 'withhold', i], WITHHELD_FACTS, 'something a question can withhold'),
+    c.oneOf(w, [...path, 'withhold', i], WITHHELD_FACTS, 'withheld'),
   );
   if (c.errors.length > errorsBefore) return null;
   return {
@@ -554,21 +562,21 @@ export function tryTemplate(c: Checker, template: DocTemplate, base: Path, keys:
         try {
           applySceneInput(scene, defaultScene(), 0);
         } catch (error) {
-          c.err([...base, key], `with the numbers of seed ${seed}: ${(error as Error).message}`);
+          c.err([...base, key], lessonProblem('lessonFile.seed', { seed }, { detail: errorPart(error) }));
           return;
         }
       }
       if (challenge.canonical) {
         const refused = challenge.solutions.findIndex((s) => !challenge.solutions.some((t) => matches(challenge.fields, challenge.canonical!(s), t)));
         if (refused >= 0) {
-          c.err([...base, 'canonical'], `turns solutions[${refused}] into an answer no solution accepts (seed ${seed})`);
+          c.err([...base, 'canonical'], lessonProblem('lessonFile.canonicalRefuses', { index: refused, seed }));
           return;
         }
       }
       if (challenge.comment) challenge.comment(challenge.solutions[0]!);
     } catch (error) {
-      if (error instanceof TemplateError) c.err([...base, ...fieldPath(error.field)], `${error.message.slice(error.field.length + 2)} (seed ${seed})`);
-      else c.err(base, `with the numbers of seed ${seed}: ${(error as Error).message}`);
+      if (error instanceof TemplateError) c.err([...base, ...fieldPath(error.field)], lessonProblem('lessonFile.withSeed', { seed }, { detail: error.problem }));
+      else c.err(base, lessonProblem('lessonFile.seed', { seed }, { detail: errorPart(error) }));
       return;
     }
   }
@@ -596,19 +604,19 @@ function checkTask(c: Checker, value: unknown, names: RegistryNames, trial: bool
   if (!r) return null;
   const prompt = c.text(r.prompt, [...path, 'prompt'], LIMITS.promptChars);
   const withhold = (c.list(r.withhold, [...path, 'withhold'], 0, WITHHELD_FACTS.length) ?? []).map((w, i) =>
-    c.oneOf(w, [...path, 'withhold', i], WITHHELD_FACTS, 'something a question can withhold'),
+    c.oneOf(w, [...path, 'withhold', i], WITHHELD_FACTS, 'withheld'),
   );
   const rounds = c.number(r.rounds, [...path, 'rounds'], 1, LIMITS.rounds, true);
   let generator: string | undefined;
   let template: DocTemplate | undefined;
   let kinds: DocKind[] | undefined;
   if ([r.generator, r.template, r.kinds].filter((x) => x !== undefined).length !== 1) {
-    c.err(path, 'needs exactly one of generator (a registered question maker), template and kinds (a template for each round)');
+    c.err(path, lessonProblem('lessonFile.taskSource'));
     return null;
   }
   if (r.generator !== undefined) {
     if (typeof r.generator !== 'string' || !names.generators.has(r.generator)) {
-      c.err([...path, 'generator'], `${describe(r.generator)} is not a registered question maker; known: ${[...names.generators].join(', ') || 'none'}`);
+      c.err([...path, 'generator'], gotProblem('lessonFile.noGenerator', r.generator, { known: [...names.generators].join(', '), count: names.generators.size }));
       return null;
     }
     generator = r.generator;
@@ -645,9 +653,9 @@ function checkSteps(c: Checker, value: unknown, preset: SceneInput | null): DocS
     if (!r) return [];
     const caption = c.text(r.caption, [...path, 'caption'], LIMITS.captionChars);
     const time = c.number(r.time, [...path, 'time'], -1e6, 1e6);
-    if (time !== null && (time < start || time > end)) c.err([...path, 'time'], `must lie within the preset's keys, ${start} to ${end} s, got ${time}`);
-    const order = r.order === undefined ? undefined : c.oneOf(r.order, [...path, 'order'], EULER_ORDERS, 'an Euler order');
-    const frame = r.frame === undefined ? undefined : c.oneOf(r.frame, [...path, 'frame'], ['intrinsic', 'extrinsic'] as const, 'a frame');
+    if (time !== null && (time < start || time > end)) c.err([...path, 'time'], lessonProblem('lessonFile.stepTime', { start, end, time }));
+    const order = r.order === undefined ? undefined : c.oneOf(r.order, [...path, 'order'], EULER_ORDERS, 'order');
+    const frame = r.frame === undefined ? undefined : c.oneOf(r.frame, [...path, 'frame'], ['intrinsic', 'extrinsic'] as const, 'frame');
     if (caption === null || time === null || order === null || frame === null) return [];
     return [{ caption, time, ...(order ? { order: order as EulerOrder } : {}), ...(frame ? { frame: frame as EulerFrame } : {}) }];
   });
@@ -655,35 +663,35 @@ function checkSteps(c: Checker, value: unknown, preset: SceneInput | null): DocS
 
 export function checkText(c: Checker, body: string, firstLine: number, names: RegistryNames): DocBlock[] {
   const { blocks, problems, lines } = parseBlocks(body);
-  for (const p of problems) c.err(['text'], p.message, firstLine + p.line);
-  if (blocks.length === 0) c.err(['text'], 'the lesson has no text after the header', firstLine);
-  if (blocks.length > LIMITS.blocks) c.err(['text'], `at most ${LIMITS.blocks} blocks, got ${blocks.length}`, firstLine);
+  for (const p of problems) c.err(['text'], p.problem, firstLine + p.line);
+  if (blocks.length === 0) c.err(['text'], lessonProblem('lessonFile.noText'), firstLine);
+  if (blocks.length > LIMITS.blocks) c.err(['text'], lessonProblem('lessonFile.tooManyBlocks', { max: LIMITS.blocks, count: blocks.length }), firstLine);
   blocks.slice(0, LIMITS.blocks).forEach((b, i) => {
     const line = firstLine + lines[i]!;
     const strings = b.kind === 'p' ? [b.text] : b.kind === 'list' ? b.items : b.kind === 'math' ? [b.tex] : Object.values(b.params);
     for (const s of strings) {
-      if (s.length > LIMITS.textChars) c.err(['text'], `a block of ${s.length} characters; at most ${LIMITS.textChars}`, line);
+      if (s.length > LIMITS.textChars) c.err(['text'], lessonProblem('lessonFile.blockLong', { length: s.length, max: LIMITS.textChars }), line);
       else c.safe(s, ['text'], b.kind === 'p' || b.kind === 'list', line);
     }
     if (names.lessons && b.kind !== 'math' && b.kind !== 'figure') {
-      for (const s of strings) for (const id of refsIn(s)) if (!names.lessons.has(id)) c.err(['text'], `[](lesson:${id}): there is no lesson ${JSON.stringify(id)}`, line);
+      for (const s of strings) for (const id of refsIn(s)) if (!names.lessons.has(id)) c.err(['text'], lessonProblem('lessonFile.noLesson', { id, quoted: JSON.stringify(id) }), line);
     }
-    if (b.kind === 'math' && /(^|\n)\s*\$\$\s*($|\n)/.test(b.tex)) c.err(['text'], 'a display formula cannot hold a $$ line', line);
-    if (b.kind === 'list' && b.items.length > LIMITS.listItems) c.err(['text'], `a list of at most ${LIMITS.listItems} items`, line);
+    if (b.kind === 'math' && /(^|\n)\s*\$\$\s*($|\n)/.test(b.tex)) c.err(['text'], lessonProblem('lessonFile.displayDollar'), line);
+    if (b.kind === 'list' && b.items.length > LIMITS.listItems) c.err(['text'], lessonProblem('lessonFile.listLong', { max: LIMITS.listItems }), line);
     if (b.kind === 'figure') {
       const figure = names.figures.get(b.name);
-      if (!figure) c.err(['text'], `there is no figure called ${JSON.stringify(b.name)}; known: ${[...names.figures.keys()].join(', ')}`, line);
+      if (!figure) c.err(['text'], lessonProblem('lessonFile.noFigure', { name: JSON.stringify(b.name), known: [...names.figures.keys()].join(', ') }), line);
       else {
         for (const key of Object.keys(b.params)) {
           if (key !== 'holds' && !figure.params.includes(key)) {
-            c.err(['text'], `the figure ${b.name} takes no parameter ${key}${figure.params.length ? ` (it takes ${figure.params.join(', ')})` : ''}`, line);
+            c.err(['text'], lessonProblem('lessonFile.figureParam', { name: b.name, param: key, takes: figure.params.join(', '), count: figure.params.length }), line);
           }
         }
         const problem = figure.check?.(b.params);
         if (problem) c.err(['text'], problem, line);
         if (b.params.holds !== undefined) {
           for (const h of b.params.holds.split(',').filter((x) => x !== '')) {
-            if (!(WITHHELD_FACTS as readonly string[]).includes(h)) c.err(['text'], `holds: ${JSON.stringify(h)} is not one of ${WITHHELD_FACTS.join(', ')}`, line);
+            if (!(WITHHELD_FACTS as readonly string[]).includes(h)) c.err(['text'], lessonProblem('lessonFile.holds', { got: JSON.stringify(h), facts: WITHHELD_FACTS.join(', ') }), line);
           }
         }
       }
@@ -706,31 +714,42 @@ export type HeaderResult =
   | { readonly ok: true; readonly checker: Checker; readonly data: unknown; readonly body: string; readonly bodyLine: number }
   | { readonly ok: false; readonly errors: readonly DocumentError[] };
 
+/** The YAML problems a header most often has, said in the app's words (the yaml package's own, English, for the rest). */
+const YAML_CODES = ['DUPLICATE_KEY', 'BAD_INDENT', 'TAB_AS_INDENT', 'MISSING_CHAR', 'BLOCK_AS_IMPLICIT_KEY', 'MULTILINE_IMPLICIT_KEY', 'UNEXPECTED_TOKEN', 'BAD_DQ_ESCAPE', 'BAD_SCALAR_START', 'RESOURCE_EXHAUSTION'];
+
+/** A YAML error (the yaml package's, with its code and column) as a problem. */
+function yamlProblem(error: unknown): LessonProblem {
+  const e = error as { code?: string; message?: string; linePos?: readonly { line: number; col: number }[] };
+  const message = String(e.message ?? error).split('\n')[0]!.replace(/ at line \d+, column \d+:?$/, '');
+  const code = e.code && YAML_CODES.includes(e.code) ? e.code : 'other';
+  return lessonProblem('lessonFile.yaml', { code, column: e.linePos?.[0]?.col ?? 0 }, { message: { text: message } });
+}
+
 /** Splits a document into its YAML header (parsed, each node knowing its line) and its text. */
 export function readHeader(text: unknown, file: string): HeaderResult {
-  const fail = (line: number, field: string, message: string): HeaderResult => ({ ok: false, errors: [{ file, line, field, message }] });
-  if (typeof text !== 'string') return fail(1, 'file', 'a lesson document is text');
-  if (text.length > LIMITS.documentChars) return fail(1, 'file', `the document is ${text.length} characters long; at most ${LIMITS.documentChars}`);
+  const fail = (line: number, field: string, problem: LessonProblem): HeaderResult => ({ ok: false, errors: [{ file, line, field, message: englishWords(problem), problem }] });
+  if (typeof text !== 'string') return fail(1, 'file', lessonProblem('lessonFile.notDocument'));
+  if (text.length > LIMITS.documentChars) return fail(1, 'file', lessonProblem('lessonFile.documentLong', { length: text.length, max: LIMITS.documentChars }));
   const lines = text.replace(/^\uFEFF/, '').split(/\r?\n/);
-  if (lines[0]?.trim() !== '---') return fail(1, 'header', 'a lesson document starts with a line "---", then its header');
+  if (lines[0]?.trim() !== '---') return fail(1, 'header', lessonProblem('lessonFile.noStart'));
   const close = lines.findIndex((l, i) => i > 0 && l.trim() === '---');
-  if (close < 0) return fail(1, 'header', 'the header is not closed by a line "---"');
+  if (close < 0) return fail(1, 'header', lessonProblem('lessonFile.headerOpen'));
   const header = lines.slice(1, close).join('\n');
   const counter = new LineCounter();
   let doc: Document;
   try {
     doc = parseDocument(header, { lineCounter: counter, prettyErrors: true, uniqueKeys: true, strict: true });
   } catch (error) {
-    return fail(2, 'header', `YAML: ${(error as Error).message}`);
+    return fail(2, 'header', yamlProblem(error));
   }
   const c = new Checker(file, doc, counter, 2);
-  for (const e of doc.errors) c.err([], `YAML: ${e.message.split('\n')[0]!.replace(/ at line \d+, column \d+:?$/, '')}`, (e.linePos?.[0]?.line ?? 1) + 1);
+  for (const e of doc.errors) c.err([], yamlProblem(e), (e.linePos?.[0]?.line ?? 1) + 1);
   if (c.errors.length) return { ok: false, errors: c.errors };
   let data: unknown;
   try {
     data = doc.toJS({ maxAliasCount: 50 });
   } catch (error) {
-    return fail(2, 'header', `YAML: ${(error as Error).message}`);
+    return fail(2, 'header', yamlProblem(error));
   }
   return { ok: true, checker: c, data, body: lines.slice(close + 1).join('\n'), bodyLine: close + 2 };
 }
@@ -742,14 +761,14 @@ export function readLessonDocument(text: unknown, file: string, names: RegistryN
   const { checker: c, data } = head;
   const r = c.record(data, [], ['id', 'title', 'short', 'slides', 'views', 'preset', 'steps', 'task'], ['order', 'view']);
   if (!r) return { ok: false, errors: c.errors };
-  const id = typeof r.id === 'string' && LESSON_ID.test(r.id) ? r.id : (c.err(['id'], `${describe(r.id)} is not a lesson id (1 to 40 of a–z, 0–9 and -)`), null);
+  const id = typeof r.id === 'string' && LESSON_ID.test(r.id) ? r.id : (c.err(['id'], gotProblem('lessonFile.lessonId', r.id)), null);
   const order = r.order === undefined ? undefined : c.number(r.order, ['order'], 1, 10_000, true);
   const title = c.text(r.title, ['title'], LIMITS.titleChars);
   const short = c.text(r.short, ['short'], LIMITS.shortChars);
   const slides = c.text(r.slides, ['slides'], LIMITS.slidesChars, { empty: true });
-  const views = (c.list(r.views, ['views'], 1, 4) ?? []).map((v, i) => c.oneOf(v, ['views', i], VIEWS, 'a view'));
+  const views = (c.list(r.views, ['views'], 1, 4) ?? []).map((v, i) => c.oneOf(v, ['views', i], VIEWS, 'view'));
   views.forEach((v, i) => {
-    if (v && views.indexOf(v) !== i) c.err(['views', i], `the view ${v} is named twice`);
+    if (v && views.indexOf(v) !== i) c.err(['views', i], lessonProblem('lessonFile.viewTwice', { view: v }));
   });
   const preset = checkScene(c, r.preset, ['preset'], true);
   const view = r.view === undefined ? undefined : checkView(c, r.view, ['view']);

@@ -9,23 +9,33 @@ import type { Answer, AnswerField, Challenge, Mistake, TextBlock } from '../type
 import type { SceneInput } from '../../model/sceneInput';
 import { kindTemplates, type DocExpr, type DocKind, type DocSceneTemplate, type DocSceneValue, type DocTemplate } from './document';
 import type { Quat } from '../../math';
-import { eachExpr, evaluateExpr, ExprError, fillPlaceholders, formatValue, namesIn, parseExprCached, quatValue, splitPlaceholders, typeName, type Expr, type Scope, type Value } from './expr';
+import { eachExpr, evaluateExpr, ExprError, fillPlaceholders, formatValue, namesIn, parseExprCached, quatValue, splitPlaceholders, typePart, type Expr, type Scope, type Value } from './expr';
 import { parseBlocks } from './markdown';
+import type { MessageKey, MessageValues } from '../../i18n';
+import { englishWords, lessonProblem, type LessonProblem, type ProblemPart } from './problem';
 
 export const DEFAULT_TRIES = 200;
 
-/** A problem in a template, with the field it is about (e.g. "params.b", "solutions[0].value"). */
+/** A problem in a template, with the field it is about (e.g. "params.b", "solutions[0].value"); its message "field: problem" in English. */
 export class TemplateError extends Error {
-  constructor(readonly field: string, message: string, options?: { cause?: unknown }) {
-    super(`${field}: ${message}`, options);
+  constructor(readonly field: string, readonly problem: LessonProblem, options?: { cause?: unknown }) {
+    super(`${field}: ${englishWords(problem)}`, options);
   }
 }
+
+/** A TemplateError on `field` of the catalogue's `key` with `values` (and parts). */
+const templateError = (field: string, key: MessageKey, values?: MessageValues, parts?: Readonly<Record<string, ProblemPart>>, options?: { cause?: unknown }): TemplateError =>
+  new TemplateError(field, lessonProblem(key, values, parts), options);
+
+/** An expression's problem, quoting the expression. */
+const quoting = (text: string, problem: LessonProblem): LessonProblem => lessonProblem('lessonFile.quoted', { text: text.slice(0, 60) }, { detail: problem });
 
 function exprOf(field: string, text: string): Expr {
   try {
     return parseExprCached(text);
   } catch (error) {
-    throw new TemplateError(field, `“${text.slice(0, 60)}”: ${(error as Error).message}`);
+    if (error instanceof ExprError) throw new TemplateError(field, quoting(text, error.problem));
+    throw error;
   }
 }
 
@@ -34,7 +44,7 @@ function run<T>(field: string, f: () => T, text?: string): T {
   try {
     return f();
   } catch (error) {
-    if (error instanceof ExprError) throw new TemplateError(field, text === undefined ? error.message : `“${text.slice(0, 60)}”: ${error.message}`, { cause: error });
+    if (error instanceof ExprError) throw new TemplateError(field, text === undefined ? error.problem : quoting(text, error.problem), { cause: error });
     throw error;
   }
 }
@@ -54,7 +64,7 @@ function blocks(field: string, text: string, scope: Scope): TextBlock[] {
     if (b.kind === 'p') return { kind: 'p', text: fill(field, b.text, scope) };
     if (b.kind === 'math') return { kind: 'math', tex: fill(field, b.tex, scope) };
     if (b.kind === 'list') return { kind: 'list', items: b.items.flatMap((item) => listItems(field, item, scope)) };
-    throw new TemplateError(field, 'figures cannot stand in a question');
+    throw templateError(field, 'lessonFile.template.figure');
   });
 }
 
@@ -66,7 +76,7 @@ export const EACH_NAMES = ['item', 'index'] as const;
 /** The elements of an `each` expression, each with the scope its texts and expressions see (`item`, `index`). */
 function eachScopes(field: string, text: string, scope: Scope): Scope[] {
   const list = value(field, text, scope);
-  if (!Array.isArray(list)) throw new TemplateError(field, `“${text.slice(0, 60)}”: each needs a list, got ${typeName(list)}`);
+  if (!Array.isArray(list)) throw new TemplateError(field, quoting(text, lessonProblem('lessonFile.template.eachList', {}, { got: typePart(list) })));
   return (list as readonly Value[]).map((item, index) => ({ ...scope, vars: new Map([...scope.vars, ['item', item], ['index', index]]) }));
 }
 
@@ -88,7 +98,7 @@ function buildLists(template: DocTemplate, scope: Scope & { vars: Map<string, Va
       const field = `lists.${name}[${i}]`;
       if (item.when !== undefined) {
         const w = value(`${field}.when`, item.when, scope);
-        if (typeof w !== 'boolean') throw new TemplateError(`${field}.when`, `must be true or false, got ${typeName(w)}`);
+        if (typeof w !== 'boolean') throw templateError(`${field}.when`, 'lessonFile.template.boolean', {}, { got: typePart(w) });
         if (!w) return [];
       }
       return [fill(`${field}.text`, item.text, scope)];
@@ -101,11 +111,11 @@ function buildLists(template: DocTemplate, scope: Scope & { vars: Map<string, Va
 function eachOptions(field: string, spec: { each: string; value: string; label: string }, scope: Scope): { value: string; label: string }[] {
   const options = eachScopes(`${field}.each`, spec.each, scope).map((s) => {
     const v = value(`${field}.value`, spec.value, s);
-    if (typeof v !== 'string' && typeof v !== 'number') throw new TemplateError(`${field}.value`, `must give a text or a number, got ${typeName(v)}`);
+    if (typeof v !== 'string' && typeof v !== 'number') throw templateError(`${field}.value`, 'lessonFile.template.optionValue', {}, { got: typePart(v) });
     return { value: formatValue(v), label: fill(`${field}.label`, spec.label, s) };
   });
-  if (options.length < 2 || options.length > 12) throw new TemplateError(`${field}.each`, `gives ${options.length} options; a choice has 2 to 12`);
-  if (new Set(options.map((o) => o.value)).size !== options.length) throw new TemplateError(`${field}.value`, 'gives the same value twice');
+  if (options.length < 2 || options.length > 12) throw templateError(`${field}.each`, 'lessonFile.template.optionCount', { count: options.length });
+  if (new Set(options.map((o) => o.value)).size !== options.length) throw templateError(`${field}.value`, 'lessonFile.template.sameValue');
   return options;
 }
 
@@ -120,11 +130,12 @@ function answerOf(field: string, given: Readonly<Record<string, DocExpr>>, field
     const v = value(`${field}.${id}`, e, scope);
     if (f?.kind === 'choice') {
       if (typeof v !== 'string' || !f.options.some((o) => o.value === v)) {
-        throw new TemplateError(`${field}.${id}`, `gives ${typeof v === 'string' ? JSON.stringify(v) : typeName(v)}, not one of the options ${f.options.map((o) => o.value).join(', ')}`);
+        const got: ProblemPart = typeof v === 'string' ? { text: JSON.stringify(v) } : typePart(v);
+        throw templateError(`${field}.${id}`, 'lessonFile.template.notOption', { options: f.options.map((o) => o.value).join(', ') }, { got });
       }
       out[id] = v;
     } else {
-      if (typeof v !== 'number') throw new TemplateError(`${field}.${id}`, `must give a number, got ${typeName(v)}`);
+      if (typeof v !== 'number') throw templateError(`${field}.${id}`, 'lessonFile.template.number', {}, { got: typePart(v) });
       out[id] = v;
     }
   }
@@ -167,7 +178,7 @@ export function drawParams(template: DocTemplate, random: Random, base: Readonly
   let failed = -1;
   const holds = (i: number, vars: Map<string, Value>): boolean => {
     const ok = run(`where[${i}]`, () => evaluateExpr(where[i]!, { vars }), template.where![i]);
-    if (typeof ok !== 'boolean') throw new TemplateError(`where[${i}]`, `must be true or false, got ${typeName(ok)}`);
+    if (typeof ok !== 'boolean') throw templateError(`where[${i}]`, 'lessonFile.template.boolean', {}, { got: typePart(ok) });
     return ok;
   };
   for (let attempt = 0; attempt < tries; attempt++) {
@@ -181,7 +192,7 @@ export function drawParams(template: DocTemplate, random: Random, base: Readonly
     }
     if (failed < 0) return vars;
   }
-  throw new TemplateError(`where[${failed}]`, `“${template.where![failed]!.slice(0, 60)}”: no draw satisfied it in ${tries} tries`);
+  throw new TemplateError(`where[${failed}]`, quoting(template.where![failed]!, lessonProblem('lessonFile.template.noDraw', { tries })));
 }
 
 /** The names `given` computes from a submitted answer, over the params; null when one has no value for it (an empty or zero answer). */
@@ -214,7 +225,7 @@ function canonicalOf(template: DocTemplate, vars: ReadonlyMap<string, Value>, fi
     if (rule.when !== undefined) {
       const w = attempt(() => value(`canonical[${i}].when`, rule.when!, scope));
       if (w === null) continue;
-      if (typeof w !== 'boolean') throw new TemplateError(`canonical[${i}].when`, `must be true or false, got ${typeName(w)}`);
+      if (typeof w !== 'boolean') throw templateError(`canonical[${i}].when`, 'lessonFile.template.boolean', {}, { got: typePart(w) });
       if (!w) continue;
     }
     const answer = attempt(() => answerOf(`canonical[${i}].answer`, rule.answer, fields, scope));
@@ -229,7 +240,7 @@ function fieldsOf(template: DocTemplate, scope: Scope): AnswerField[] {
     const { when, ...field } = f;
     if (when !== undefined) {
       const asked = value(`fields[${i}].when`, when, scope);
-      if (typeof asked !== 'boolean') throw new TemplateError(`fields[${i}].when`, `must be true or false, got ${typeName(asked)}`);
+      if (typeof asked !== 'boolean') throw templateError(`fields[${i}].when`, 'lessonFile.template.boolean', {}, { got: typePart(asked) });
       if (!asked) return [];
     }
     const label = fill(`fields[${i}].label`, field.label, scope);
@@ -251,7 +262,7 @@ export function templateMaker(template: DocTemplate, base: TemplateBase = new Ma
     const scope: Scope & { vars: Map<string, Value> } = { vars };
     buildLists(template, scope);
     const fields = fieldsOf(template, scope);
-    if (fields.length === 0) throw new TemplateError('fields', 'no field is asked for these numbers (every `when` is false)');
+    if (fields.length === 0) throw templateError('fields', 'lessonFile.template.noField');
     // A solution that coincides with an earlier one for these numbers (a second form that only differs sometimes) is dropped.
     const solutions = template.solutions
       .map((s, i) => answerOf(`solutions[${i}]`, s, fields, scope))
@@ -259,7 +270,7 @@ export function templateMaker(template: DocTemplate, base: TemplateBase = new Ma
     const mistakes: Mistake[] = (template.mistakes ?? []).flatMap((m, i) => (m.each !== undefined ? eachScopes(`mistakes[${i}].each`, m.each, scope) : [scope]).flatMap((scope) => {
       if (m.when !== undefined) {
         const w = value(`mistakes[${i}].when`, m.when, scope);
-        if (typeof w !== 'boolean') throw new TemplateError(`mistakes[${i}].when`, `must be true or false, got ${typeName(w)}`);
+        if (typeof w !== 'boolean') throw templateError(`mistakes[${i}].when`, 'lessonFile.template.boolean', {}, { got: typePart(w) });
         if (!w) return [];
       }
       const answer = answerOf(`mistakes[${i}].answer`, m.answer, fields, scope);

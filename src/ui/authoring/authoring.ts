@@ -8,6 +8,7 @@ import { button, el, setText } from '../../dom/el';
 import { parseCollection, serializeCollection, COLLECTION_EXTENSION, LESSON_EXTENSION, fileStem, type Collection } from '../../lessons/authoring/collection';
 import { parseDocument } from '../../lessons/authoring/documents';
 import type { DocumentError } from '../../lessons/doc/document';
+import { documentErrorLine } from '../../lessons/doc/problem';
 import { draftFromDocument, type LessonDraft } from '../../lessons/authoring/draft';
 import {
   dropLesson, freeId, keepLesson, parseSavedLessons, serializeSavedLessons, type LessonOrigin, type SavedLesson,
@@ -57,7 +58,7 @@ const MAX_FILE_BYTES = MAX_UNPACKED_CHARS * 3;
 function reasonOf(errors: readonly DocumentError[]): string {
   const first = errors[0];
   const more = errors.length > 1 ? ` (and ${errors.length - 1} more)` : '';
-  return first ? `${first.file}:${first.line}: ${first.field}: ${first.message}${more}` : 'it is not a lesson document';
+  return first ? `${documentErrorLine(first)}${more}` : 'it is not a lesson document';
 }
 
 function download(name: string, text: string, type: string): void {

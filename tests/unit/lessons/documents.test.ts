@@ -126,7 +126,7 @@ describe('errors name the file, the line and the field', () => {
     const result = broken('gimbal-lock', (t) => t.replace('    time: 1.5', '    time: soon'));
     expect(result.ok).toBe(false);
     if (result.ok) return;
-    expect(result.errors[0]).toEqual({ file: 'gimbal-lock.md', line: lineOf(gimbal, '    time: 1.5'), field: 'steps[1].time', message: 'must be a number, got "soon"' });
+    expect(result.errors[0]).toMatchObject({ file: 'gimbal-lock.md', line: lineOf(gimbal, '    time: 1.5'), field: 'steps[1].time', message: 'must be a number, got "soon"' });
   });
 
   it('a bad id, an unknown field, an unknown view', () => {
@@ -180,7 +180,7 @@ describe('errors name the file, the line and the field', () => {
     const result = broken('gimbal-lock', (t) => t.replace('title: Gimbal lock', 'title: [Gimbal lock'));
     expect(result.ok).toBe(false);
     if (!result.ok) expect(result.errors[0]!.message).toMatch(/^YAML/);
-    expect(parseLessonDocument('Just text.', 'x.md')).toEqual({ ok: false, errors: [{ file: 'x.md', line: 1, field: 'header', message: expect.stringMatching(/starts with a line "---"/) }] });
+    expect(parseLessonDocument('Just text.', 'x.md')).toMatchObject({ ok: false, errors: [{ file: 'x.md', line: 1, field: 'header', message: expect.stringMatching(/starts with a line "---"/) }] });
   });
 
   it('TeX that could link or define macros', () => {
