@@ -183,11 +183,13 @@ export function lineAndColumn(text: string, offset: number): { line: number; col
   return { line, column: [...text.slice(start, offset)].length + 1 };
 }
 
-/** What stands at `at`, to quote: the rest of its word or token, at most 12 characters, one line. */
-function quoted(text: string, at: number): string {
+/** What stands at `at`, to quote: a string (without its quotes), else the rest of its word or token; at most 12 characters, one line. */
+function quoted(text: string, at: number): ImportProblem {
   const rest = text.slice(at, at + 40);
-  const token = /^(?:"[^"\n]{0,10}"?|[\w$.+-]{1,12}|\S)/u.exec(rest)?.[0] ?? rest.slice(0, 1);
-  return [...token].slice(0, 12).join('');
+  const string = /^"([^"\n]{0,12})/.exec(rest);
+  if (string) return problem('json.token', { string: 'yes', text: [...string[1]!].slice(0, 12).join('') });
+  const token = /^(?:[\w$.+-]{1,12}|\S)/u.exec(rest)?.[0] ?? rest.slice(0, 1);
+  return problem('json.token', { string: 'no', text: [...token].slice(0, 12).join('') });
 }
 
 /** A character's name: a line break, a tab, or its code (U+0001). */
@@ -220,13 +222,13 @@ export function jsonSyntaxError(text: string): JsonSyntaxError | null {
       case 'controlInString': return problem('json.controlInString', {}, { char: controlName(why.char) });
       case 'badEscape': return problem('json.badEscape', { escape: why.escape });
       case 'badNumber': return problem('json.badNumber', { number: why.text });
-      case 'missingComma': return problem('json.missingComma', { got: got() });
+      case 'missingComma': return problem('json.missingComma', {}, { got: got() });
       case 'trailingComma': return problem('json.trailingComma', { close: why.close });
-      case 'missingColon': return problem('json.missingColon', { got: got() });
-      case 'keyExpected': return problem('json.keyExpected', { got: got() });
-      case 'valueExpected': return problem('json.valueExpected', { got: got() });
-      case 'closeMismatch': return problem('json.closeMismatch', { got: got(), open: why.open, close: why.open === '[' ? ']' : '}', ...lineOf(opened(why.openAt)) });
-      case 'afterEnd': return problem('json.afterEnd', { got: got() });
+      case 'missingColon': return problem('json.missingColon', {}, { got: got() });
+      case 'keyExpected': return problem('json.keyExpected', {}, { got: got() });
+      case 'valueExpected': return problem('json.valueExpected', {}, { got: got() });
+      case 'closeMismatch': return problem('json.closeMismatch', { open: why.open, close: why.open === '[' ? ']' : '}', ...lineOf(opened(why.openAt)) }, { got: got() });
+      case 'afterEnd': return problem('json.afterEnd', {}, { got: got() });
       case 'bom': return problem('json.bom');
     }
   })();

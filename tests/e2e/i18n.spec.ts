@@ -2,6 +2,7 @@
 // history and the lesson, and the link keeps lang=es), a lesson answered with a decimal comma,
 // and the layout audit in Spanish and in the pseudo-locale en-XA (every word accented and about
 // 40 % longer) at 1280×720, presenter 1920×1080, on a phone and on a tablet.
+import { readFileSync } from 'node:fs';
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
 import { audit, DESKTOP, HANDHELD, openLesson, PRESENTER, problems, settled, shoot } from './layoutAudit';
@@ -544,6 +545,25 @@ test.describe('Spanish beyond the chrome: views in words, errors and the concept
     await share.getByLabel('Texto de interpoladores, mundo, JSON de glTF o BVH').fill(bvh);
     await share.getByRole('button', { name: 'Importar', exact: true }).click();
     await expect(share.locator('#share-import-error')).toHaveText('línea 4: OFFSET lleva tres números');
+
+    // A glTF whose JSON has a comma before "]": where (line and column, found by the app) and what, in Spanish, none of the browser's own text.
+    const gltf = '{\n  "asset": { "version": "2.0" },\n  "nodes": [ {}, {}, ],\n  "animations": []\n}\n';
+    expect(await page.evaluate((text) => window.gimbalLab.importText(text), gltf)).toMatchObject({ ok: false, line: 3, error: 'line 3: the JSON could not be read at column 22: a comma stands just before “]”: JSON allows none after the last item' });
+    await share.getByLabel('Texto de interpoladores, mundo, JSON de glTF o BVH').fill(gltf);
+    await share.getByRole('button', { name: 'Importar', exact: true }).click();
+    await expect(share.locator('#share-import-error')).toHaveText('línea 3: no se pudo leer el JSON en la columna 22: hay una coma justo antes de “]”: JSON no admite ninguna tras el último elemento');
+
+    // A lesson file that is no lesson, opened in "My lessons": the checker's reason in Spanish next to the file control, its place (file, line, field) as it is.
+    await page.getByRole('tab', { name: 'Lección' }).click();
+    await page.locator('#my-lessons-file').setInputFiles({ name: 'broken.lesson.md', mimeType: 'text/markdown', buffer: Buffer.from('---\nid: Broken Id\ntitle: 5\n---\nText\n') });
+    const fileError = page.locator('#my-lessons-file-error');
+    await expect(fileError).toContainText('"broken.lesson.md":2: encabezado: falta el campo short');
+    await expect(page.locator('#my-lessons-file')).toHaveAttribute('aria-invalid', 'true');
+    await expect(page.locator('#my-lessons-file')).toHaveAccessibleDescription(/falta el campo short/);
+    // A lesson file that reads clears the reason (and leaves the shared page as reset() finds it).
+    await page.locator('#my-lessons-file').setInputFiles({ name: 'lock.lesson.md', mimeType: 'text/markdown', buffer: readFileSync(new URL('../../src/lessons/templates/lock-combination.md', import.meta.url)) });
+    await expect(fileError).toHaveText('');
+    await expect(page.locator('#my-lessons-file')).not.toHaveAttribute('aria-invalid', 'true');
   });
 
   test('a link that cannot be opened says why in Spanish, and keeps the scene', async ({ app, page }) => {

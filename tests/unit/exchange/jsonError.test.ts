@@ -23,7 +23,7 @@ const ENGINE_WORDS = /Unexpected|position|token|JSON\.parse|Expected|property na
 
 const GLTF_HEAD = '{\n  "asset": { "version": "2.0" },\n';
 const cases: [string, string, number, number, string, RegExp, RegExp][] = [
-  ['a missing comma', `${GLTF_HEAD}  "nodes": [ {} ]\n  "animations": []\n}\n`, 4, 3, 'json.missingComma', /a comma is missing before “"animations"”/, /falta una coma antes de “"animations"”/],
+  ['a missing comma', `${GLTF_HEAD}  "nodes": [ {} ]\n  "animations": []\n}\n`, 4, 3, 'json.missingComma', /a comma is missing before the string “animations”/, /falta una coma antes de la cadena “animations”/],
   ['a trailing comma', `${GLTF_HEAD}  "nodes": [ {}, {}, ],\n  "animations": []\n}\n`, 3, 22, 'json.trailingComma', /a comma stands just before “\]”/, /hay una coma justo antes de “\]”/],
   ['a trailing comma in an object', `${GLTF_HEAD}  "nodes": [ { "name": "a", } ]\n}\n`, 3, 29, 'json.trailingComma', /before “\}”/, /antes de “\}”/],
   ['an unterminated string', `${GLTF_HEAD}  "nodes": [ { "name": "Body } ]\n}\n`, 3, 33, 'json.controlInString', /a line break inside a string/, /un salto de línea dentro de una cadena/],
