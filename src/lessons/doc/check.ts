@@ -3,6 +3,10 @@
 // by the build's check (build/lessonCheckPlugin.ts), which fails the build on any error.
 import type { DocumentError, LessonDocument } from './document';
 import { readLessonDocument, type RegistryNames } from './schema';
+import { englishWords, lessonProblem, type LessonProblem } from './problem';
+
+/** An error of `file` at `line` on `field`: the problem, its English words the message. */
+export const fileError = (file: string, line: number, field: string, problem: LessonProblem): DocumentError => ({ file, line, field, message: englishWords(problem), problem });
 
 export interface LessonFile {
   readonly file: string;
@@ -32,12 +36,12 @@ export function readCatalogue(
   const textOf = (file: string) => files.find((f) => f.file === file)!.text;
   for (const [i, { file, document }] of read.entries()) {
     const twin = read.findIndex((r) => r.document.id === document.id);
-    if (twin !== i) errors.push({ file, line: lineOf(textOf(file), 'id'), field: 'id', message: `the id ${document.id} is also used by ${read[twin]!.file}` });
+    if (twin !== i) errors.push(fileError(file, lineOf(textOf(file), 'id'), 'id', lessonProblem('lessonFile.duplicateId', { id: document.id, file: read[twin]!.file })));
     if (options.needOrder !== false) {
-      if (document.order === undefined) errors.push({ file, line: 2, field: 'order', message: 'a built-in lesson needs order: (its place in the catalogue)' });
+      if (document.order === undefined) errors.push(fileError(file, 2, 'order', lessonProblem('lessonFile.needsOrder')));
       const same = read.findIndex((r) => r.document.order !== undefined && r.document.order === document.order);
       if (document.order !== undefined && same !== i) {
-        errors.push({ file, line: lineOf(textOf(file), 'order'), field: 'order', message: `order ${document.order} is also ${read[same]!.file}'s` });
+        errors.push(fileError(file, lineOf(textOf(file), 'order'), 'order', lessonProblem('lessonFile.sameOrder', { order: document.order, file: read[same]!.file })));
       }
     }
   }

@@ -3,7 +3,8 @@
 // the templates the authoring offers (templates/, references into the catalogue). Returns
 // "file:line: field: message" lines; none when all is well.
 import { loadLaterMessages } from '../../i18n';
-import { readCatalogue, type LessonFile } from './check';
+import { fileError, readCatalogue, type LessonFile } from './check';
+import { lessonProblem } from './problem';
 import { checkTranslations, splitLessonFiles } from './locale';
 import { REGISTRY } from './registry';
 import { errorLine } from './schema';
@@ -20,8 +21,8 @@ export function checkLessonFolders(documents: readonly LessonFile[], templates: 
   const examples = readCatalogue(templates, REGISTRY, { needOrder: false, known });
   const errors = [...catalogue.errors, ...checkTranslations(translations, catalogue.documents, bases, { ...REGISTRY, lessons: known }), ...examples.errors];
   for (const d of examples.documents) {
-    if (known.has(d.id)) errors.push({ file: 'src/lessons/templates', line: 1, field: 'id', message: `the template ${d.id} has a built-in lesson's id` });
+    if (known.has(d.id)) errors.push(fileError('src/lessons/templates', 1, 'id', lessonProblem('lessonFile.templateId', { id: d.id })));
   }
-  if (catalogue.documents.length === 0 && catalogue.errors.length === 0) errors.push({ file: 'src/lessons/documents', line: 1, field: 'file', message: 'no lesson documents' });
+  if (catalogue.documents.length === 0 && catalogue.errors.length === 0) errors.push(fileError('src/lessons/documents', 1, 'file', lessonProblem('lessonFile.noDocuments')));
   return errors.map(errorLine);
 }

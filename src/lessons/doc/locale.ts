@@ -15,6 +15,7 @@ import { checkPlaceholders, namesIn } from './expr';
 import { parseBlocks, squash } from './markdown';
 import { checkText, LIMITS, presetKeys, readHeader, tryKind, tryTemplate, type Checker, type ReadOptions, type ReadResult, type RegistryNames } from './schema';
 import { EACH_NAMES } from './template';
+import { englishWords, lessonProblem } from './problem';
 
 /** "gimbal-lock.es.md": a translation's file name, its lesson id and its locale. */
 const TRANSLATION_NAME = /^([a-z0-9-]{1,40})\.([a-z]{2,3}(?:-[A-Za-z0-9]{2,8})*)\.md$/;
@@ -67,7 +68,7 @@ function wordsText(c: Checker, value: unknown, path: readonly (string | number)[
   for (const expr of checkPlaceholders(text)) {
     for (const name of namesIn(expr)) {
       if (!params.has(name)) {
-        c.err(path, `the placeholder uses ${name}, which the base document's template does not have (its params: ${[...params].join(', ')})`);
+        c.err(path, lessonProblem('lessonFile.translation.placeholder', { name, params: [...params].join(', ') }));
         return null;
       }
     }
@@ -76,17 +77,17 @@ function wordsText(c: Checker, value: unknown, path: readonly (string | number)[
 }
 
 /** `count` items of a list the base has as many of, or an error saying how many. */
-function sameCount(c: Checker, value: unknown, path: readonly (string | number)[], count: number, what: string): unknown[] | null {
+function sameCount(c: Checker, value: unknown, path: readonly (string | number)[], count: number, what: string, name = ''): unknown[] | null {
   const list = c.list(value, path, 0, Math.max(count, 50));
   if (list !== null && list.length !== count) {
-    c.err(path, `the base document has ${count} ${what}, this translation ${list.length}`);
+    c.err(path, lessonProblem('lessonFile.translation.count', { count, what, name, length: list.length }));
     return null;
   }
   return list;
 }
 
 function readFields(c: Checker, value: unknown, base: readonly DocField[], path: readonly (string | number)[], known: ReadonlySet<string>): DocField[] | null {
-  const raw = sameCount(c, value, path, base.length, 'answer fields');
+  const raw = sameCount(c, value, path, base.length, 'fields');
   if (raw === null) return null;
   const out: DocField[] = [];
   raw.forEach((f, i) => {
@@ -94,7 +95,7 @@ function readFields(c: Checker, value: unknown, base: readonly DocField[], path:
     const p = [...path, i];
     const r = c.record(f, p, b.kind === 'choice' ? ['id', 'label', 'options'] : ['id', 'label'], []);
     if (!r) return;
-    if (r.id !== b.id) c.err([...p, 'id'], `the base document's field ${i + 1} is ${b.id}; a translation keeps the fields in their order`);
+    if (r.id !== b.id) c.err([...p, 'id'], lessonProblem('lessonFile.translation.fieldOrder', { n: i + 1, id: b.id }));
     const label = c.text(r.label, [...p, 'label'], 60);
     if (label === null) return;
     if (b.kind === 'number') {
@@ -106,8 +107,8 @@ function readFields(c: Checker, value: unknown, base: readonly DocField[], path:
       const op = [...p, 'options'];
       const or = c.record(r.options, op, ['each', 'value', 'label'], []);
       if (!or) return;
-      if (or.each !== b.optionsEach.each) c.err([...op, 'each'], `must be the base document's (${b.optionsEach.each}): a translation builds the same options`);
-      if (or.value !== b.optionsEach.value) c.err([...op, 'value'], `must be the base document's (${b.optionsEach.value}): a translation builds the same options`);
+      if (or.each !== b.optionsEach.each) c.err([...op, 'each'], lessonProblem('lessonFile.translation.sameOptions', { base: b.optionsEach.each }));
+      if (or.value !== b.optionsEach.value) c.err([...op, 'value'], lessonProblem('lessonFile.translation.sameOptions', { base: b.optionsEach.value }));
       const words = wordsText(c, or.label, [...op, 'label'], 120, new Set([...known, ...EACH_NAMES]));
       if (words !== null && or.each === b.optionsEach.each && or.value === b.optionsEach.value) out.push({ ...b, label, optionsEach: { ...b.optionsEach, label: words } });
       return;
@@ -118,7 +119,7 @@ function readFields(c: Checker, value: unknown, base: readonly DocField[], path:
       const op = [...p, 'options', k];
       const or = c.record(o, op, ['value', 'label'], []);
       if (!or) return null;
-      if (or.value !== b.options[k]!.value) c.err([...op, 'value'], `the base document's option ${k + 1} is ${b.options[k]!.value}; a translation keeps the options in their order`);
+      if (or.value !== b.options[k]!.value) c.err([...op, 'value'], lessonProblem('lessonFile.translation.optionOrder', { n: k + 1, value: b.options[k]!.value }));
       return c.text(or.label, [...op, 'label'], 120);
     });
     if (labels.every((l): l is string => l !== null)) out.push({ ...b, label, options: b.options.map((o, k) => ({ value: o.value, label: labels[k]! })) });
@@ -141,7 +142,7 @@ function readTemplateWords(c: Checker, value: unknown, base: DocTemplate, path: 
   const question = wordsText(c, r.question, [...path, 'question'], LIMITS.textChars, params);
   const fields = readFields(c, r.fields, base.fields, [...path, 'fields'], params);
   const hints = texts('hints', base.hints.length, 'hints');
-  const working = base.working ? texts('working', base.working.length, 'working steps') : undefined;
+  const working = base.working ? texts('working', base.working.length, 'working') : undefined;
   const explanation = wordsText(c, r.explanation, [...path, 'explanation'], 1000, params);
   const comment = base.comment !== undefined ? wordsText(c, r.comment, [...path, 'comment'], 1000, givenParams) : null;
   const mistakes = base.mistakes
@@ -184,7 +185,7 @@ function readListWords(
   const out: [string, DocListItem[]][] = [];
   for (const [name, items] of base) {
     if (!(name in r)) continue;
-    const own = sameCount(c, r[name], [...path, name], items.length, `items in the list ${name}`);
+    const own = sameCount(c, r[name], [...path, name], items.length, 'list', name);
     const texts = own?.map((t, i) => wordsText(c, t, [...path, name, i], 1000, params));
     if (texts && texts.every((t): t is string => t !== null)) out.push([name, items.map((item, i) => ({ ...item, text: texts[i]! }))]);
   }
@@ -211,8 +212,8 @@ function kindInWords(kind: DocKind, words: Partial<DocTemplate> | { variants: Pa
 function readWords(c: Checker, data: unknown, base: LessonDocument, locale: string): Words | null {
   const r = c.record(data, [], ['id', 'locale', 'title', 'short', 'slides', 'steps', 'task'], []);
   if (!r) return null;
-  if (r.id !== base.id) c.err(['id'], `a translation of ${base.id} has id: ${base.id}`);
-  if (r.locale !== locale) c.err(['locale'], `the file is a translation into ${locale}: locale: ${locale}`);
+  if (r.id !== base.id) c.err(['id'], lessonProblem('lessonFile.translation.id', { id: base.id }));
+  if (r.locale !== locale) c.err(['locale'], lessonProblem('lessonFile.translation.locale', { locale }));
   const captions = (sameCount(c, r.steps, ['steps'], base.steps.length, 'steps') ?? []).map((s, i) => {
     const sr = c.record(s, ['steps', i], ['caption'], []);
     return sr && c.text(sr.caption, ['steps', i, 'caption'], LIMITS.captionChars);
@@ -221,13 +222,13 @@ function readWords(c: Checker, data: unknown, base: LessonDocument, locale: stri
   const prompt = task && c.text(task.prompt, ['task', 'prompt'], LIMITS.promptChars);
   let template: Partial<DocTemplate> | undefined;
   if (task && base.task.template) {
-    if (task.template === undefined) c.err(['task'], 'the base document\'s task is a template: its words (task.template) are missing');
+    if (task.template === undefined) c.err(['task'], lessonProblem('lessonFile.translation.template'));
     else template = readTemplateWords(c, task.template, base.task.template, ['task', 'template']);
   }
   let kinds: Words['kinds'];
   if (task && base.task.kinds) {
     const own = base.task.kinds;
-    if (task.kinds === undefined) c.err(['task'], `the base document's task has ${own.length} kinds of question: their words (task.kinds, one for each) are missing`);
+    if (task.kinds === undefined) c.err(['task'], lessonProblem('lessonFile.translation.kinds', { count: own.length }));
     else kinds = sameCount(c, task.kinds, ['task', 'kinds'], own.length, 'kinds of question')?.map((k, i) => readKindWords(c, k, own[i]!, ['task', 'kinds', i]));
   }
   return {
@@ -250,33 +251,33 @@ function compareText(c: Checker, blocks: readonly DocBlock[], lines: readonly nu
     const b = theirs[i]?.block as Extract<DocBlock, { kind: 'figure' }> | undefined;
     const at = mine ? lineOf(mine.index) : lineOf(blocks.length - 1);
     if (!b) {
-      c.err(['text'], `the figure ${(mine!.block as { name: string }).name} is not in the base document (it has ${theirs.length} figure${theirs.length === 1 ? '' : 's'})`, at);
+      c.err(['text'], lessonProblem('lessonFile.translation.extraFigure', { name: (mine!.block as { name: string }).name, count: theirs.length }), at);
       continue;
     }
     if (!mine) {
-      c.err(['text'], `the figure ${b.name} of the base document is missing (its figure ${i + 1})`, at);
+      c.err(['text'], lessonProblem('lessonFile.translation.missingFigure', { name: b.name, n: i + 1 }), at);
       continue;
     }
     const m = mine.block as Extract<DocBlock, { kind: 'figure' }>;
     if (m.name !== b.name) {
-      c.err(['text'], `the figure ${m.name} is not the base document's figure ${i + 1}, ${b.name}: a translation keeps the figures in their order`, at);
+      c.err(['text'], lessonProblem('lessonFile.translation.figureOrder', { name: m.name, n: i + 1, base: b.name }), at);
       continue;
     }
     for (const key of new Set([...Object.keys(m.params), ...Object.keys(b.params)])) {
       if (!WORD_PARAMS.has(key) && m.params[key] !== b.params[key]) {
-        c.err(['text'], `the figure ${m.name}'s ${key} must be the base document's (${JSON.stringify(b.params[key] ?? '')}): only its ${[...WORD_PARAMS].join(' and ')} are words`, at);
+        c.err(['text'], lessonProblem('lessonFile.translation.figureParam', { name: m.name, key, base: JSON.stringify(b.params[key] ?? '') }), at);
       }
     }
   }
   const [ownMath, theirMath] = [formulas(blocks), formulas(base.text)];
   if (ownMath.length !== theirMath.length) {
-    c.err(['text'], `the base document has ${theirMath.length} display formulas, this translation ${ownMath.length}`, bodyLine);
+    c.err(['text'], lessonProblem('lessonFile.translation.formulas', { count: theirMath.length, length: ownMath.length }), bodyLine);
     return;
   }
   ownMath.forEach(({ block, index }, i) => {
     const b = theirMath[i]!.block as { tex: string };
     if (texShape((block as { tex: string }).tex) !== texShape(b.tex)) {
-      c.err(['text'], `display formula ${i + 1} is not the base document's: TeX stays as it is (only the words in \\text{…} are translated)`, lineOf(index));
+      c.err(['text'], lessonProblem('lessonFile.translation.formula', { n: i + 1 }), lineOf(index));
     }
   });
 }
@@ -325,13 +326,15 @@ export function checkTranslations(translations: readonly TranslationFile[], docu
   const errors: DocumentError[] = [];
   for (const t of translations) {
     if (!TRANSLATION_LOCALES.includes(t.locale)) {
-      errors.push({ file: t.file, line: 1, field: 'file', message: `${t.locale} is not a language lessons are translated into (${TRANSLATION_LOCALES.join(', ')}; add it to src/i18n first)` });
+      const problem = lessonProblem('lessonFile.translation.language', { locale: t.locale, locales: TRANSLATION_LOCALES.join(', ') });
+      errors.push({ file: t.file, line: 1, field: 'file', message: englishWords(problem), problem });
       continue;
     }
     const base = documents.find((d) => d.id === t.id);
     if (!base) {
       // A base that failed to read has its own errors already; one that is not there at all is this file's.
-      if (!bases.some((b) => b.file.endsWith(`/${t.id}.md`))) errors.push({ file: t.file, line: 1, field: 'file', message: `there is no base document ${t.id}.md for this translation` });
+      const problem = lessonProblem('lessonFile.translation.noBase', { id: t.id });
+      if (!bases.some((b) => b.file.endsWith(`/${t.id}.md`))) errors.push({ file: t.file, line: 1, field: 'file', message: englishWords(problem), problem });
       continue;
     }
     const result = readTranslation(t.text, t.file, t.locale, base, names);

@@ -114,11 +114,10 @@ export class Checker {
     return this.offset;
   }
 
-  /** An error on the field at `path`: a problem (its message the problem in English), or, for the build's checks of translations, English text. */
-  err(path: Path, problem: LessonProblem | string, line?: number): void {
+  /** An error on the field at `path` (on `line`, else the line of its node): the problem, its message the problem in English. */
+  err(path: Path, problem: LessonProblem, line?: number): void {
     if (this.errors.length >= 100) return;
-    const at = { file: this.file, line: line ?? this.lineOf(path), field: pathText(path) || 'header' };
-    this.errors.push(typeof problem === 'string' ? { ...at, message: problem } : { ...at, message: englishWords(problem), problem });
+    this.errors.push({ file: this.file, line: line ?? this.lineOf(path), field: pathText(path) || 'header', message: englishWords(problem), problem });
   }
 
   record(value: unknown, path: Path, required: readonly string[], optional: readonly string[]): Record<string, unknown> | null {

@@ -16,6 +16,7 @@ import { errorLine } from '../../../src/lessons/doc/schema';
 import { errorText, partOf } from '../../../src/lessons/authoring/draft';
 import { FUNCTION_NAMES } from '../../../src/lessons/doc/expr';
 import { REGISTRY } from '../../../src/lessons/doc/registry';
+import { readTranslation } from '../../../src/lessons/doc/locale';
 
 afterEach(() => setLocale('en'));
 
@@ -147,6 +148,28 @@ describe('the lesson file checker’s problems, in English and in Spanish', () =
     expect(partOf(error, 1000)).toBe('steps');
     setLocale('es');
     expect(errorText(error, 1000)).toContain('steps[1].time: debe ser un número, no "soon"');
+  });
+});
+
+describe('a translation’s problems, in English for the build and in Spanish', () => {
+  const base = parseLessonDocument(GIMBAL, 'gimbal-lock.md');
+  const spanish = readFileSync(resolve(__dirname, '../../../src/lessons/documents/gimbal-lock.es.md'), 'utf8');
+  const cases: [string, (text: string) => string, string, MessageKey, string, RegExp][] = [
+    ['a step missing', (t) => t.replace(/\n  - caption: "Clave 2[^\n]*/, ''), 'steps', 'lessonFile.translation.count', 'the base document has 3 steps, this translation 2', /^el documento base tiene 3 pasos, esta traducción 2$/],
+    ['another locale', (t) => t.replace('locale: es', 'locale: fr'), 'locale', 'lessonFile.translation.locale', 'the file is a translation into es: locale: es', /^el archivo es una traducción a es: locale: es$/],
+  ];
+  it.each(cases)('%s', (_what, edit, field, key, english, inSpanish) => {
+    if (!base.ok) throw new Error('the base does not read');
+    const text = edit(spanish);
+    expect(text).not.toBe(spanish);
+    const result = readTranslation(text, 'gimbal-lock.es.md', 'es', base.document, REGISTRY, { trial: false });
+    expect(result.ok).toBe(false);
+    if (result.ok) return;
+    const error = result.errors.find((e) => e.problem?.key === key)!;
+    expect(error).toMatchObject({ file: 'gimbal-lock.es.md', field, message: english });
+    setLocale('es');
+    expect(documentErrorText(error)).toMatch(inSpanish);
+    expect(englishIn(documentErrorText(error))).toEqual([]);
   });
 });
 
