@@ -11,7 +11,7 @@ import { catalogue, setLocale, type MessageKey } from '../../../src/i18n';
 import type { DocumentError } from '../../../src/lessons/doc/document';
 import { evaluateText, ExprError, fillPlaceholders, parseExpr, quatValue, vecValue, type Value } from '../../../src/lessons/doc/expr';
 import { parseLessonDocument } from '../../../src/lessons/doc/parse';
-import { documentErrorLine, documentErrorText, fieldText, problemWords, type LessonProblem, type ProblemPart } from '../../../src/lessons/doc/problem';
+import { documentErrorLine, documentErrorText, fieldText, problemWords, type ProblemPart } from '../../../src/lessons/doc/problem';
 import { errorLine } from '../../../src/lessons/doc/schema';
 import { errorText, partOf } from '../../../src/lessons/authoring/draft';
 import { FUNCTION_NAMES } from '../../../src/lessons/doc/expr';
@@ -107,7 +107,7 @@ const CASES: readonly Case[] = [
   { what: 'a flow list never closed', edit: swap('title: Gimbal lock', 'title: [Gimbal lock'), line: lineOf('title: Gimbal lock') + 1, field: 'header', keys: ['lessonFile.yaml'], english: /^YAML: /, spanish: /^YAML: / },
   { what: 'no header', edit: () => 'Just text.', line: 1, field: 'header', keys: ['lessonFile.noStart'], english: 'a lesson document starts with a line "---", then its header', spanish: /^un documento de lección empieza con una línea "---" y después su encabezado$/ },
   { what: 'a header never closed', edit: (t) => t.replace(/\n---\n/, '\n'), line: 1, field: 'header', keys: ['lessonFile.headerOpen'], english: 'the header is not closed by a line "---"', spanish: /^el encabezado no se cierra con una línea "---"$/ },
-  { what: 'no text', edit: (t) => t.slice(0, t.indexOf('\n---\n') + 5), line: lineOf('options:') > 0 ? GIMBAL.slice(0, GIMBAL.indexOf('\n---\n') + 5).split('\n').length : 0, field: 'text', keys: ['lessonFile.noText'], english: 'the lesson has no text after the header', spanish: /^la lección no tiene texto después del encabezado$/ },
+  { what: 'no text', edit: (t) => t.slice(0, t.indexOf('\n---\n') + 5), line: GIMBAL.slice(0, GIMBAL.indexOf('\n---\n') + 5).split('\n').length, field: 'text', keys: ['lessonFile.noText'], english: 'the lesson has no text after the header', spanish: /^la lección no tiene texto después del encabezado$/ },
 ];
 
 /** The first error of the document `edit` makes of gimbal-lock's. */
@@ -257,5 +257,3 @@ describe('every lessonFile message', () => {
   });
 });
 
-// The problem's type is used by the UI through documentErrorText; keep it exported.
-export type { LessonProblem };
