@@ -714,7 +714,10 @@ export type HeaderResult =
   | { readonly ok: false; readonly errors: readonly DocumentError[] };
 
 /** The YAML problems a header most often has, said in the app's words (the yaml package's own, English, for the rest). */
-const YAML_CODES = ['DUPLICATE_KEY', 'BAD_INDENT', 'TAB_AS_INDENT', 'MISSING_CHAR', 'BLOCK_AS_IMPLICIT_KEY', 'MULTILINE_IMPLICIT_KEY', 'UNEXPECTED_TOKEN', 'BAD_DQ_ESCAPE', 'BAD_SCALAR_START', 'RESOURCE_EXHAUSTION'];
+const YAML_CODES = [
+  'DUPLICATE_KEY', 'BAD_INDENT', 'TAB_AS_INDENT', 'MISSING_CHAR', 'BLOCK_AS_IMPLICIT_KEY', 'MULTILINE_IMPLICIT_KEY', 'UNEXPECTED_TOKEN', 'BAD_DQ_ESCAPE',
+  'BAD_SCALAR_START', 'RESOURCE_EXHAUSTION', 'BLOCK_IN_FLOW', 'MULTIPLE_DOCS', 'BAD_ALIAS', 'NON_STRING_KEY', 'KEY_OVER_1024_CHARS', 'TAG_RESOLVE_FAILED',
+];
 
 /** A YAML error (the yaml package's, with its code and column) as a problem. */
 function yamlProblem(error: unknown): LessonProblem {
