@@ -143,6 +143,14 @@ describe('the lesson file checker’s problems, in English and in Spanish', () =
     expect(fieldText('task.kinds[0].lists.steps[1].when')).toBe('task.kinds[0].lists.steps[1].when');
   });
 
+  it('is pseudo-localised in en-XA, but for what it quotes from the file', () => {
+    const error = firstError(swap('    time: 1.5', '    time: soon'));
+    setLocale('en-XA');
+    const words = documentErrorText(error);
+    expect(words).toMatch(/^\[.*"soon"\]$/);
+    expect(words.replace('"soon"', '')).not.toMatch(/[A-Za-z]{2}/);
+  });
+
   it('is said in Spanish in the lesson editor, beside the part it belongs to', () => {
     const error = firstError(swap('    time: 1.5', '    time: soon'));
     expect(partOf(error, 1000)).toBe('steps');
