@@ -51,11 +51,6 @@ export function errorPart(error: unknown): ProblemPart {
   return { text: error instanceof Error ? error.message : String(error) };
 }
 
-/** A problem's English words, or the problem itself when it is already a part that is not a lesson problem. */
-export function asProblem(part: ProblemPart): LessonProblem {
-  return isProblem(part) ? part : lessonProblem('lessonFile.detail', {}, { detail: part });
-}
-
 /** The error's message in the page's language (its English message where it keeps no problem). */
 export function documentErrorText(error: DocumentError): string {
   return error.problem ? problemWords(error.problem) : error.message;
