@@ -17,6 +17,8 @@ export const LATER_PREFIXES: readonly string[] = [
   'vrml', 'x3d', 'world', 'proto', 'bvh', 'gltf', 'parse',
   // the lessons: panel, task card, session, presenter mode, editor, expressions
   'lesson', 'task', 'session', 'judge', 'presenter', 'editor', 'expression',
+  // the lesson editor and "My lessons" (src/ui/authoring, src/lessons/authoring)
+  'authoring',
   // the lessons' figures (src/lessons/figures and each lesson's widgets)
   'figure',
   // the Readouts panel
