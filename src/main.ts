@@ -7,7 +7,7 @@ import './styles.css';
 performance.mark('gimbal:main');
 import { startClock } from './app/clock';
 import { lessonStorage } from './app/lessonStorage';
-import { switchLocale, takeHandoff } from './app/language';
+import { handoffPart, switchLocale, takeHandoff } from './app/language';
 import { getLocale, laterMessages, t } from './i18n';
 import { loadSavedScene, startSaving } from './app/persistence';
 import { forgetProgress, storedProgress } from './app/progressStorage';
@@ -140,7 +140,7 @@ const lessonsLoaded = afterLessons(() => import('./ui/lessonUi')).then(({ mountL
     showPanel: () => tabs.select('lesson'), views: $('views'), actions: $('header-actions'), header, app: $('app'),
     offerCheck: () => tabs.select('check'),
     onUnknownLesson: (id) => share.showLinkNotice(t('app.unknownLesson', { id })),
-    lessonStorage: keptLessons, linkAtStart,
+    lessonStorage: keptLessons, linkAtStart, editorHandoff: handoffPart('lesson-editor'),
   }));
 });
 const rig = mountGimbalRig($('view-gimbal'), store, intents, host);

@@ -1,6 +1,7 @@
 // Switching language (the choice at start-up is src/app/locale.ts) reloads the page, so every
 // string is drawn anew in the new language, and hands the scene, its undo history, the lesson
-// session and the panel on show over to the new page (session storage), so nothing is lost.
+// session and the panel on show over to the new page (session storage), so nothing is lost;
+// a part of the page with work of its own (the lesson editor) hands it over too (handoffPart).
 import { getLocale, isLocale, type Locale } from '../i18n';
 import { LANGUAGE_KEY } from './locale';
 import { emptySession, type LessonSession } from '../model/lessonSession';
@@ -29,6 +30,32 @@ interface Handoff {
   readonly tab: string;
 }
 
+/** The parts handed over besides the state: each one's storage key and what it gives at the switch. */
+const parts = new Map<string, () => unknown>();
+
+/**
+ * A part of the page that a language switch hands over under its own name (the lesson editor's
+ * draft, as typed): `give` is asked at the switch (null: nothing to hand over), and `take`, on
+ * the new page, returns what it gave once (then forgets it), or null.
+ */
+export function handoffPart(name: string): { give(part: () => unknown): void; take(): unknown } {
+  const key = `${HANDOFF_KEY}:${name}`;
+  return {
+    give: (part) => void parts.set(key, part),
+    take: () => {
+      const storage = sessionStore();
+      const text = readItem(storage, key);
+      if (text === null) return null;
+      try {
+        storage?.removeItem(key);
+        return JSON.parse(text) as unknown;
+      } catch {
+        return null;
+      }
+    },
+  };
+}
+
 const record = (scene: Scene): SceneRecord => sceneToInput(scene, 0);
 const sceneOf = (input: unknown): Scene => applySceneInput(input, defaultScene(), 0).scene;
 const entries = (list: readonly { scene: SceneRecord; label: string }[]): HistoryEntry[] =>
@@ -51,6 +78,10 @@ export function switchLocale(locale: Locale, store: Store, tab: string): void {
     tab,
   };
   writeItem(sessionStore(), HANDOFF_KEY, JSON.stringify(handoff));
+  for (const [key, part] of parts) {
+    const given = part();
+    if (given !== null && given !== undefined) writeItem(sessionStore(), key, JSON.stringify(given));
+  }
   // The hash of the state on show, not the address bar's: that is written a moment after each change,
   // and a stale one (a key added just before the switch) would open over the handed-over scene.
   history.replaceState(history.state, '', `#${stateHash(store.get(), locale)}`);

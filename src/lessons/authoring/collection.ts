@@ -4,7 +4,9 @@
 //   { "format": "gimbal-lab-collection", "version": 1, "title": "Week 3", "lessons": ["---\nid: …", …] }
 //
 // Each lesson is a document's text, checked by the lesson format's parser when it is opened.
-// Reading never throws; sizes and counts are bounded (it is untrusted input).
+// Reading never throws; sizes and counts are bounded (it is untrusted input). Its problems are
+// said in the page's language (authoring.collection.*), what they quote as the file has it.
+import { t } from '../../i18n';
 import { MAX_UNPACKED_CHARS } from '../lessonLink';
 
 export const COLLECTION_FORMAT = 'gimbal-lab-collection';
@@ -26,26 +28,26 @@ export function serializeCollection(collection: Collection): string {
 }
 
 export function parseCollection(text: string): CollectionResult {
-  if (text.length > MAX_UNPACKED_CHARS) return { ok: false, error: `the collection is ${text.length} characters long, more than ${MAX_UNPACKED_CHARS}` };
+  if (text.length > MAX_UNPACKED_CHARS) return { ok: false, error: t('authoring.collection.tooLong', { length: text.length, max: MAX_UNPACKED_CHARS }) };
   let value: unknown;
   try {
     value = JSON.parse(text);
   } catch (error) {
-    return { ok: false, error: `the collection is not JSON (${error instanceof Error ? error.message : String(error)})` };
+    return { ok: false, error: t('authoring.collection.notJson', { error: error instanceof Error ? error.message : String(error) }) };
   }
-  if (typeof value !== 'object' || value === null || Array.isArray(value)) return { ok: false, error: 'the collection is not a JSON object' };
+  if (typeof value !== 'object' || value === null || Array.isArray(value)) return { ok: false, error: t('authoring.collection.notObject') };
   const record = value as Record<string, unknown>;
-  if (record.format !== COLLECTION_FORMAT) return { ok: false, error: `the file is not a Gimbal Lab collection (its "format" should be "${COLLECTION_FORMAT}")` };
-  if (record.version !== COLLECTION_VERSION) return { ok: false, error: `the collection is of version ${String(record.version).slice(0, 10)}; this Gimbal Lab reads version ${COLLECTION_VERSION}` };
+  if (record.format !== COLLECTION_FORMAT) return { ok: false, error: t('authoring.collection.format', { format: COLLECTION_FORMAT }) };
+  if (record.version !== COLLECTION_VERSION) return { ok: false, error: t('authoring.collection.version', { version: String(record.version).slice(0, 10), supported: COLLECTION_VERSION }) };
   const title = record.title;
-  if (typeof title !== 'string' || title.trim() === '' || title.length > MAX_COLLECTION_TITLE) return { ok: false, error: `"title" must be a text of 1–${MAX_COLLECTION_TITLE} characters` };
+  if (typeof title !== 'string' || title.trim() === '' || title.length > MAX_COLLECTION_TITLE) return { ok: false, error: t('authoring.collection.title', { max: MAX_COLLECTION_TITLE }) };
   const lessons = record.lessons;
-  if (!Array.isArray(lessons) || lessons.length === 0) return { ok: false, error: '"lessons" must be a list of lesson documents' };
-  if (lessons.length > MAX_COLLECTION_LESSONS) return { ok: false, error: `the collection has ${lessons.length} lessons; at most ${MAX_COLLECTION_LESSONS} are allowed` };
+  if (!Array.isArray(lessons) || lessons.length === 0) return { ok: false, error: t('authoring.collection.lessons') };
+  if (lessons.length > MAX_COLLECTION_LESSONS) return { ok: false, error: t('authoring.collection.tooMany', { count: lessons.length, max: MAX_COLLECTION_LESSONS }) };
   const bad = lessons.findIndex((l) => typeof l !== 'string');
-  if (bad >= 0) return { ok: false, error: `lessons[${bad}] is not a lesson document's text` };
+  if (bad >= 0) return { ok: false, error: t('authoring.collection.notText', { index: bad }) };
   const extra = Object.keys(record).find((k) => !['format', 'version', 'title', 'lessons'].includes(k));
-  if (extra !== undefined) return { ok: false, error: `unknown field "${extra.slice(0, 30)}"` };
+  if (extra !== undefined) return { ok: false, error: t('authoring.collection.unknownField', { field: extra.slice(0, 30) }) };
   return { ok: true, collection: { title: title.trim(), lessons: lessons as string[] } };
 }
 

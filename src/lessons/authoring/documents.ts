@@ -1,5 +1,6 @@
 // The lesson format's parser and serializer (src/lessons/doc/), in the one place the
 // authoring uses them: a teacher's draft, a file and a link are all read through here.
+import { t, type MessageKey } from '../../i18n';
 import { parseLessonDocument, serializeLessonDocument } from '../doc/parse';
 import { REGISTRY } from '../doc/registry';
 import type { DocumentError, LessonDocument } from '../doc/document';
@@ -12,7 +13,7 @@ export function parseDocument(text: string, file: string): ParsedLesson {
   try {
     return parseLessonDocument(text, file) as ParsedLesson;
   } catch (error) {
-    return { ok: false, errors: [{ file, line: 1, field: 'document', message: `could not be read (${error instanceof Error ? error.message : String(error)})` }] };
+    return { ok: false, errors: [{ file, line: 1, field: 'document', message: t('authoring.unreadable', { error: error instanceof Error ? error.message : String(error) }) }] };
   }
 }
 
@@ -28,22 +29,23 @@ export interface FigureChoice {
   readonly directive: string;
 }
 
-/** The generic figures of the registry (docs/lesson-format.md, "Figures"), with parameters a teacher can change. */
-const GENERIC_FIGURES: readonly FigureChoice[] = [
-  { name: 'tex-readout', description: 'a formula filled from the scene at the playhead (here the quaternion)', directive: 'tex-readout tex="q = {quatTex(q, 3)}" label="The quaternion at the playhead"' },
-  { name: 'scene-table', description: 'the keys as a table, one row per key', directive: 'scene-table columns=time,euler,quaternion caption="The keys"' },
-  { name: 'slider', description: 'a slider for the playhead over the keys\' time range', directive: 'slider label="Time"' },
+/**
+ * The generic figures of the registry (docs/lesson-format.md, "Figures"), with parameters a
+ * teacher can change: what each shows, and the words it is inserted with, in the page's language
+ * (the teacher writes the lesson in it; none of them holds a quotation mark).
+ */
+const GENERIC_FIGURES: readonly { readonly name: string; readonly description: MessageKey; readonly directive: () => string }[] = [
+  { name: 'tex-readout', description: 'authoring.figure.texReadout', directive: () => `tex-readout tex="q = {quatTex(q, 3)}" label="${t('authoring.figure.texReadoutLabel')}"` },
+  { name: 'scene-table', description: 'authoring.figure.sceneTable', directive: () => `scene-table columns=time,euler,quaternion caption="${t('authoring.figure.sceneTableCaption')}"` },
+  { name: 'slider', description: 'authoring.figure.slider', directive: () => `slider label="${t('authoring.figure.sliderLabel')}"` },
 ];
-
-let choices: readonly FigureChoice[] | null = null;
 
 /** The registry's figures: the generic ones first, then each built-in lesson's own (no parameters). */
 export function figureChoices(): readonly FigureChoice[] {
-  choices ??= [
-    ...GENERIC_FIGURES.filter((f) => REGISTRY.figures.has(f.name)),
+  return [
+    ...GENERIC_FIGURES.filter((f) => REGISTRY.figures.has(f.name)).map((f) => ({ name: f.name, description: t(f.description), directive: f.directive() })),
     ...[...REGISTRY.figures.keys()]
       .filter((name) => !GENERIC_FIGURES.some((f) => f.name === name))
-      .map((name) => ({ name, description: 'a figure of a built-in lesson, as it shows there', directive: name })),
+      .map((name) => ({ name, description: t('authoring.figure.builtIn'), directive: name })),
   ];
-  return choices;
 }

@@ -4,6 +4,7 @@
 // draft becomes the document's text (the header written by the format's serializer, the text
 // as the teacher typed it), which the format's parser checks and compiles; errors come back
 // with the line and field they name, so the editor shows each next to its control.
+import { t } from '../../i18n';
 import type { Scene } from '../../model/scene';
 import { sceneToInput, type SceneInput } from '../../model/sceneInput';
 import type { ViewId } from '../types';
@@ -25,13 +26,16 @@ export interface LessonDraft {
   readonly customTask: DocTask | null;
 }
 
-export const VIEW_NAMES: Readonly<Record<ViewId, string>> = { gimbal: 'Gimbal rig', sphere: 'S³ sphere', stage: 'Stage', plots: 'Plots' };
+/** A view's name in the editor's view picker, in the page's language. */
+export function viewName(view: ViewId): string {
+  return t('authoring.view', { view });
+}
 /** The format's `short` (at most 12 characters) from the title. */
 const SHORT = 12;
 
 function shortOf(title: string): string {
   const first = title.trim().split(/\s+/)[0] ?? '';
-  return (first.length > 0 ? first : 'Lesson').slice(0, SHORT);
+  return (first.length > 0 ? first : t('authoring.short')).slice(0, SHORT);
 }
 
 /** The preset a lesson starts from: the scene on show, each key as it was made (Euler angles as entered, or its quaternion). */
@@ -100,9 +104,9 @@ export function partOf(error: DocumentError, textLine: number): DraftPart {
   return 'text';
 }
 
-/** The error in words for the part it belongs to: Markdown lines counted from the text's first line. */
+/** The error in words for the part it belongs to: Markdown lines counted from the text's first line (the checker's message as it gives it). */
 export function errorText(error: DocumentError, textLine: number): string {
-  const part = partOf(error, textLine);
-  const where = part === 'text' && error.line >= textLine ? `line ${error.line - textLine + 1} of the text` : `line ${error.line} of the document`;
-  return `${where}, ${error.field}: ${error.message}`;
+  const inText = partOf(error, textLine) === 'text' && error.line >= textLine;
+  const line = inText ? error.line - textLine + 1 : error.line;
+  return t('authoring.errorAt', { where: inText ? 'text' : 'document', line, field: error.field, message: error.message });
 }

@@ -3,6 +3,7 @@
 // (schema SAVED_LESSONS_VERSION) holds them all; each lesson is kept as its document's text,
 // the lesson format being the one truth, with what the editor needs to edit its task again.
 // Reading never throws: a record that is not ours, or entries that are broken, are left out.
+import { t } from '../../i18n';
 import { MAX_UNPACKED_CHARS } from '../lessonLink';
 import { MAX_ROUNDS, MIN_ROUNDS, rangeProblem, templateById, type TaskChoice } from './taskTemplates';
 
@@ -89,7 +90,7 @@ export function serializeSavedLessons(lessons: readonly SavedLesson[]): string {
 /** The list with `lesson` kept (replacing the one of the same id), or an error when the list is full. */
 export function keepLesson(lessons: readonly SavedLesson[], lesson: SavedLesson): { ok: true; lessons: SavedLesson[] } | { ok: false; error: string } {
   const rest = lessons.filter((l) => l.id !== lesson.id);
-  if (rest.length >= MAX_SAVED_LESSONS) return { ok: false, error: `This browser keeps at most ${MAX_SAVED_LESSONS} lessons: delete one first.` };
+  if (rest.length >= MAX_SAVED_LESSONS) return { ok: false, error: t('authoring.full', { max: MAX_SAVED_LESSONS }) };
   return { ok: true, lessons: [Object.freeze({ ...lesson }), ...rest] };
 }
 

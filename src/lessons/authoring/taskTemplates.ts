@@ -5,6 +5,9 @@
 // the param that picks which. The editor's builder takes the document's task as written and
 // fills in the teacher's ranges (each checked with rangeProblem first) and choice: the task is
 // the document's, so the answers, hints and scenes are written once, in the lesson format.
+// The words the editor shows of each kind (its name, description, range labels and questions)
+// are the catalogue's authoring.tpl.* messages, read in the page's language when shown.
+import { formatNumber, t, type MessageKey } from '../../i18n';
 import type { DocTask, DocTemplate } from '../doc/document';
 import { TEMPLATE_FILES, type TemplateFile } from '../templateLibrary';
 import { parseDocument } from './documents';
@@ -97,51 +100,73 @@ function paramsOf(text: string): Map<string, string> {
   return params;
 }
 
+/** A kind's words are message keys: the template's fields read them in the page's language. */
+type Worded<T, K extends keyof T> = Omit<T, K> & { readonly [P in K & string as `${P}Key`]: MessageKey };
+
 interface KindSpec {
-  readonly description: string;
-  readonly ranges: readonly Omit<RangeSpec, 'min' | 'max' | 'step'>[];
-  readonly variant?: Omit<VariantSpec, 'choices'> & { readonly choices: VariantSpec['choices'] };
+  readonly titleKey: MessageKey;
+  readonly descriptionKey: MessageKey;
+  readonly ranges: readonly Worded<Omit<RangeSpec, 'min' | 'max' | 'step'>, 'label'>[];
+  readonly variant?: { readonly param: string; readonly choices: readonly Worded<VariantSpec['choices'][number], 'label'>[] };
 }
 
-const ANY = { value: ANY_VARIANT, label: 'Any of them, at random each time' };
+/** `object` with each of `words`' fields a getter of its message (so a test in another language reads that language's). */
+function worded<T extends object>(object: T, words: Readonly<Record<string, MessageKey>>): T {
+  for (const [field, key] of Object.entries(words)) Object.defineProperty(object, field, { get: () => t(key), enumerable: true });
+  return object;
+}
+
+const ANY = { value: ANY_VARIANT, labelKey: 'authoring.tpl.any' } as const;
 
 /** What the editor lets a teacher change in each kind's document. */
 const KINDS: Readonly<Record<TemplateId, KindSpec>> = {
   'euler-at-time': {
-    description: 'Two keys; the student gives the Euler angles, in an order the question names, of the SLERP orientation at a time between them.',
+    titleKey: 'authoring.tpl.eulerAtTime',
+    descriptionKey: 'authoring.tpl.eulerAtTime.about',
     ranges: [
-      { id: 'angle', label: 'Second key\'s angles (intrinsic XYZ; the first key is 0, 0, 0)', unit: '°', lowest: -180, highest: 180, params: ['kx', 'ky', 'kz'] },
-      { id: 'time', label: 'Time of the question (keys at 0 s and 2 s)', unit: 's', lowest: 0.1, highest: 1.9, params: ['t'] },
+      { id: 'angle', labelKey: 'authoring.tpl.eulerAtTime.angle', unit: '°', lowest: -180, highest: 180, params: ['kx', 'ky', 'kz'] },
+      { id: 'time', labelKey: 'authoring.tpl.eulerAtTime.time', unit: 's', lowest: 0.1, highest: 1.9, params: ['t'] },
     ],
   },
   'lock-combination': {
-    description: 'A pose at gimbal lock; the student says which combination of the outer angles survives, and its value.',
-    ranges: [{ id: 'angle', label: 'First and third angles (a and c)', unit: '°', lowest: -170, highest: 170, params: ['a', 'c'] }],
+    titleKey: 'authoring.tpl.lockCombination',
+    descriptionKey: 'authoring.tpl.lockCombination.about',
+    ranges: [{ id: 'angle', labelKey: 'authoring.tpl.lockCombination.angle', unit: '°', lowest: -170, highest: 170, params: ['a', 'c'] }],
   },
   'quaternion-product': {
-    description: 'Quaternion algebra by hand: the Hamilton product of two quaternions, a vector turned by q v q̄, or one entry of the rotation matrix.',
+    titleKey: 'authoring.tpl.quaternionProduct',
+    descriptionKey: 'authoring.tpl.quaternionProduct.about',
     ranges: [
-      { id: 'component', label: 'Components of a and b (whole numbers)', unit: '', lowest: -9, highest: 9, params: ['aw', 'ax', 'ay', 'az', 'bw', 'bx', 'by', 'bz'], asks: ['product'] },
-      { id: 'angle', label: 'Turn angle (q v q̄, matrix)', unit: '°', lowest: -180, highest: 180, params: ['angle'], asks: ['sandwich', 'matrix'] },
-      { id: 'vector', label: 'Components of v, the vector q v q̄ turns (whole numbers)', unit: '', lowest: -9, highest: 9, params: ['v1', 'v2', 'v3'], asks: ['sandwich'] },
+      { id: 'component', labelKey: 'authoring.tpl.quaternionProduct.component', unit: '', lowest: -9, highest: 9, params: ['aw', 'ax', 'ay', 'az', 'bw', 'bx', 'by', 'bz'], asks: ['product'] },
+      { id: 'angle', labelKey: 'authoring.tpl.quaternionProduct.angle', unit: '°', lowest: -180, highest: 180, params: ['angle'], asks: ['sandwich', 'matrix'] },
+      { id: 'vector', labelKey: 'authoring.tpl.quaternionProduct.vector', unit: '', lowest: -9, highest: 9, params: ['v1', 'v2', 'v3'], asks: ['sandwich'] },
     ],
     variant: {
-      label: 'Question',
       param: 'ask',
-      choices: [ANY, { value: 'product', label: 'The product a b' }, { value: 'sandwich', label: 'A vector turned: q v q̄' }, { value: 'matrix', label: 'An entry of the matrix' }],
+      choices: [
+        ANY,
+        { value: 'product', labelKey: 'authoring.tpl.quaternionProduct.product' },
+        { value: 'sandwich', labelKey: 'authoring.tpl.quaternionProduct.sandwich' },
+        { value: 'matrix', labelKey: 'authoring.tpl.quaternionProduct.matrix' },
+      ],
     },
   },
   'slerp-weights': {
-    description: 'From the identity to a turn about an axis: the angle SLERP has turned at u, or its two weights.',
+    titleKey: 'authoring.tpl.slerpWeights',
+    descriptionKey: 'authoring.tpl.slerpWeights.about',
     ranges: [
-      { id: 'angle', label: 'Turn between the keys', unit: '°', lowest: 10, highest: 179, params: ['angle'] },
-      { id: 'u', label: 'Fraction u', unit: '', lowest: 0.05, highest: 0.95, params: ['u'] },
+      { id: 'angle', labelKey: 'authoring.tpl.slerpWeights.angle', unit: '°', lowest: 10, highest: 179, params: ['angle'] },
+      { id: 'u', labelKey: 'authoring.tpl.slerpWeights.u', unit: '', lowest: 0.05, highest: 0.95, params: ['u'] },
     ],
-    variant: { label: 'Question', param: 'ask', choices: [ANY, { value: 'angle', label: 'The angle turned at u' }, { value: 'weights', label: 'The two SLERP weights' }] },
+    variant: {
+      param: 'ask',
+      choices: [ANY, { value: 'angle', labelKey: 'authoring.tpl.slerpWeights.askAngle' }, { value: 'weights', labelKey: 'authoring.tpl.slerpWeights.weights' }],
+    },
   },
   'which-order-locks': {
-    description: 'A single turn about one axis; the student picks, of four Euler orders, the one at gimbal lock in that pose.',
-    ranges: [{ id: 'angle', label: 'Turn angle (for orders like XYX)', unit: '°', lowest: 5, highest: 175, params: ['turn'] }],
+    titleKey: 'authoring.tpl.whichOrderLocks',
+    descriptionKey: 'authoring.tpl.whichOrderLocks.about',
+    ranges: [{ id: 'angle', labelKey: 'authoring.tpl.whichOrderLocks.angle', unit: '°', lowest: 5, highest: 175, params: ['turn'] }],
   },
 };
 
@@ -151,19 +176,23 @@ function templateOf(id: TemplateId): TaskTemplate {
   if (!file) throw new Error(`no example document src/lessons/templates/${id}.md`);
   const kind = KINDS[id];
   const params = paramsOf(file.text);
-  const ranges = kind.ranges.map((spec) => {
+  const ranges = kind.ranges.map(({ labelKey, ...spec }) => {
     const draws = spec.params.map((name) => drawRange(params.get(name) ?? ''));
     const first = draws[0];
     if (!first || draws.some((d) => !d || d.min !== first.min || d.max !== first.max || d.step !== first.step)) {
       throw new Error(`${id}.md: the params ${spec.params.join(', ')} must each be one draw, round(min + step * int(0, n), 6)`);
     }
-    return { ...spec, ...first };
+    return worded({ ...spec, ...first } as RangeSpec, { label: labelKey });
   });
+  let variant: VariantSpec | undefined;
   if (kind.variant) {
     const values = kind.variant.choices.filter((c) => c.value !== ANY_VARIANT).map((c) => JSON.stringify(c.value)).join(', ');
     if (params.get(kind.variant.param) !== `pick([${values}])`) throw new Error(`${id}.md: the param ${kind.variant.param} must be pick([${values}])`);
+    const choices = kind.variant.choices.map(({ value, labelKey }) => worded({ value } as VariantSpec['choices'][number], { label: labelKey }));
+    variant = worded({ param: kind.variant.param, choices } as unknown as VariantSpec, { label: 'authoring.question' });
   }
-  return { id, title: file.title, description: kind.description, ranges, ...(kind.variant ? { variant: kind.variant } : {}), file };
+  const template = { id, ranges, ...(variant ? { variant } : {}), file } as unknown as TaskTemplate;
+  return worded(template, { title: kind.titleKey, description: kind.descriptionKey });
 }
 
 export const TASK_TEMPLATES: readonly TaskTemplate[] = Object.freeze(TEMPLATE_IDS.map(templateOf));
@@ -187,15 +216,14 @@ export function rangeQuestions(template: TaskTemplate, spec: RangeSpec): string[
   return template.variant.choices.filter((c) => spec.asks!.includes(c.value)).map((c) => c.label);
 }
 
-const show = (x: number) => literal(x).replace('-', '−');
-
-/** Why a range the teacher typed cannot make fair questions, or null when it can. */
+/** Why a range the teacher typed cannot make fair questions, or null when it can (in the page's language). */
 export function rangeProblem(spec: RangeSpec, range: readonly [number, number]): string | null {
   const [min, max] = range;
-  if (!Number.isFinite(min) || !Number.isFinite(max)) return 'Both ends must be numbers.';
-  if (min < spec.lowest || max > spec.highest) return `Keep it within ${show(spec.lowest)} … ${show(spec.highest)}${spec.unit}.`;
-  if (min > max) return 'The lowest value is above the highest.';
-  if (max - min < spec.step) return `Leave room for fresh numbers: at least ${show(spec.step)}${spec.unit} between the ends.`;
+  const unit = spec.unit;
+  if (!Number.isFinite(min) || !Number.isFinite(max)) return t('authoring.range.notNumbers');
+  if (min < spec.lowest || max > spec.highest) return t('authoring.range.within', { lowest: formatNumber(spec.lowest), highest: formatNumber(spec.highest), unit });
+  if (min > max) return t('authoring.range.order');
+  if (max - min < spec.step) return t('authoring.range.room', { step: formatNumber(spec.step), unit });
   return null;
 }
 

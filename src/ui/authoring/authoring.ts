@@ -4,11 +4,14 @@
 // a link, and the printed handout. A lesson from a link or a file is untrusted input: the
 // format's parser refuses a broken one with the reason next to the control, and the student's
 // own scene and progress stay as they were (the scene comes back on leaving the lesson).
-import { button, el, setText } from '../../dom/el';
+// A language switch reloads the page: the editor's work (and a lesson being tried from it) is
+// handed over to the new page and opened again there, as typed (deps.handoff).
+import { el } from '../../dom/el';
+import { t } from '../../i18n';
 import { parseCollection, serializeCollection, COLLECTION_EXTENSION, LESSON_EXTENSION, fileStem, type Collection } from '../../lessons/authoring/collection';
 import { parseDocument } from '../../lessons/authoring/documents';
 import type { DocumentError } from '../../lessons/doc/document';
-import { draftFromDocument, type LessonDraft } from '../../lessons/authoring/draft';
+import { draftFromDocument, draftText, type LessonDraft } from '../../lessons/authoring/draft';
 import {
   dropLesson, freeId, keepLesson, parseSavedLessons, serializeSavedLessons, type LessonOrigin, type SavedLesson,
 } from '../../lessons/authoring/savedLessons';
@@ -20,7 +23,7 @@ import type { Commands } from '../../model/commands';
 import type { Store } from '../../model/store';
 import type { LessonController } from '../lessonPanel';
 import { printHandout } from './handout';
-import { LessonEditor } from './lessonEditor';
+import { LessonEditor, type EditorHandoff } from './lessonEditor';
 import { OpenedBanner } from './openedBanner';
 import { MyLessonsList } from './myLessonsList';
 import './authoring.css';
@@ -39,6 +42,30 @@ export interface AuthoringDeps {
   readonly storage: LessonStore;
   /** The page's hash at start-up, when it was a lesson or collection link (the URL sync has replaced it since). */
   readonly linkAtStart: string | null;
+  /** Hands the editor's work over across a language switch (src/app/language.ts: handoffPart). */
+  readonly handoff?: { give(part: () => unknown): void; take(): unknown };
+}
+
+/** What the authoring hands over to the page a language switch reloads. */
+interface AuthoringHandoff {
+  /** The editor's work, when it was open or a lesson from it was being tried. */
+  readonly editor: EditorHandoff | null;
+  /** The kept lesson the editor edits, or null for a new one. */
+  readonly editing: string | null;
+  readonly trying: boolean;
+  /** The collection's title as typed, or null for the default one. */
+  readonly collectionTitle: string | null;
+}
+
+function readAuthoringHandoff(value: unknown): AuthoringHandoff | null {
+  if (typeof value !== 'object' || value === null) return null;
+  const h = value as Record<string, unknown>;
+  return {
+    editor: (h.editor ?? null) as EditorHandoff | null,
+    editing: typeof h.editing === 'string' ? h.editing : null,
+    trying: h.trying === true,
+    collectionTitle: typeof h.collectionTitle === 'string' ? h.collectionTitle : null,
+  };
 }
 
 export interface Authoring {
@@ -56,8 +83,7 @@ const MAX_FILE_BYTES = MAX_UNPACKED_CHARS * 3;
 /** A refused document's reason: its first error, where and what, and how many more. */
 function reasonOf(errors: readonly DocumentError[]): string {
   const first = errors[0];
-  const more = errors.length > 1 ? ` (and ${errors.length - 1} more)` : '';
-  return first ? `${first.file}:${first.line}: ${first.field}: ${first.message}${more}` : 'it is not a lesson document';
+  return first ? t('authoring.reason', { file: first.file, line: first.line, field: first.field, message: first.message, more: errors.length - 1 }) : t('authoring.notLesson');
 }
 
 function download(name: string, text: string, type: string): void {
@@ -84,11 +110,23 @@ class AuthoringUi implements Authoring {
   private trying = false;
 
   private lessons!: LessonController;
+  /** What a language switch handed over, until attach() opens it. */
+  private handed: AuthoringHandoff | null;
 
   constructor(private readonly deps: AuthoringDeps) {
     // Only the record is read at start-up; each kept lesson is compiled when it is first looked up.
     this.saved = parseSavedLessons(deps.storage.read());
     setGuestSource((id) => this.compileKept(id));
+    this.handed = readAuthoringHandoff(deps.handoff?.take());
+    // A lesson being tried from the editor is registered again before the Lesson panel opens the handed-over session's lesson.
+    const tried = this.handed?.trying ? (this.handed.editor?.draft as LessonDraft | undefined) : undefined;
+    if (tried) {
+      try {
+        if (!this.register(draftText(tried).text)) this.handed = { ...this.handed!, trying: false };
+      } catch {
+        this.handed = { ...this.handed!, trying: false };
+      }
+    }
   }
 
   /** A kept lesson compiled (for the library, when first looked up); undefined when none is kept under the id or it is broken. */
@@ -107,7 +145,7 @@ class AuthoringUi implements Authoring {
   private refusal(id: string): string | null {
     if (findLesson(id)) return null;
     const entry = this.saved.find((l) => l.id === id);
-    return entry ? this.refused.get(entry.text) ?? 'it is not a lesson document' : 'it is no longer kept in this browser';
+    return entry ? this.refused.get(entry.text) ?? t('authoring.notLesson') : t('authoring.notKept');
   }
 
   /** Builds the editor, "My lessons" and the banner into the Lesson panel (after the panel has built its article). */
@@ -137,7 +175,7 @@ class AuthoringUi implements Authoring {
       open: (id) => {
         const refusal = this.refusal(id);
         if (refusal === null) lessons.open(id);
-        else this.list.say(`The lesson "${id}" could not be opened: ${refusal}.`, true);
+        else this.list.say(t('authoring.openFailed', { id, reason: refusal }), true);
       },
       edit: (id) => this.edit(id),
       duplicate: (id) => this.duplicate(id),
@@ -150,10 +188,36 @@ class AuthoringUi implements Authoring {
     deps.panel.prepend(this.banner.element);
     deps.panel.append(this.editor.element, this.list.element);
     this.renderList();
+    this.openHandedOver();
+    deps.handoff?.give(() => this.handOver());
     if (deps.linkAtStart) void this.openLink(deps.linkAtStart);
     window.addEventListener('hashchange', () => {
       if (lessonLinkKind(location.hash)) void this.openLink(location.hash);
     });
+  }
+
+  /** The work to hand over to the page a language switch reloads, or null when there is none. */
+  private handOver(): AuthoringHandoff | null {
+    const open = !this.editor.element.hidden || this.trying;
+    const collectionTitle = this.list.typedCollectionTitle();
+    if (!open && collectionTitle === null) return null;
+    return { editor: open ? this.editor.handOver() : null, editing: this.editing, trying: this.trying, collectionTitle };
+  }
+
+  /** Opens what a language switch handed over: the editor as it was typed, or the lesson being tried from it. */
+  private openHandedOver(): void {
+    const handed = this.handed;
+    this.handed = null;
+    if (!handed) return;
+    if (handed.collectionTitle !== null) this.list.setCollectionTitle(handed.collectionTitle);
+    if (!handed.editor || !this.editor.restore(handed.editor)) return;
+    this.editing = handed.editing;
+    if (handed.trying && this.deps.store.get().session.lesson !== '') {
+      this.trying = true;
+      this.banner.render();
+    } else {
+      this.showEditor(true);
+    }
   }
 
   reset(): void {
@@ -181,7 +245,7 @@ class AuthoringUi implements Authoring {
   private store(entries: SavedLesson[]): void {
     this.saved = entries;
     if (!this.deps.storage.write(serializeSavedLessons(entries))) {
-      this.list.say('This browser did not let the lessons be kept (storage full or switched off): they last until the page closes. Download them as files to keep them.', true);
+      this.list.say(t('authoring.storageFailed'), true);
     }
     this.renderList();
   }
@@ -211,7 +275,7 @@ class AuthoringUi implements Authoring {
     const entry = this.saved.find((l) => l.id === id);
     const parsed = entry && parseDocument(entry.text, `${id}${LESSON_EXTENSION}`);
     if (!entry || !parsed || !parsed.ok) {
-      this.list.say(`The lesson "${id}" could not be read for editing: ${parsed && !parsed.ok ? reasonOf(parsed.errors) : 'it is no longer kept in this browser'}.`, true);
+      this.list.say(t('authoring.editFailed', { id, reason: parsed && !parsed.ok ? reasonOf(parsed.errors) : t('authoring.notKept') }), true);
       return;
     }
     this.editing = id;
@@ -222,12 +286,12 @@ class AuthoringUi implements Authoring {
 
   private save(draft: LessonDraft, text: string): boolean {
     if (isBuiltIn(draft.id)) {
-      this.editor.setStatus(`The id "${draft.id}" belongs to a built-in lesson: pick another.`);
+      this.editor.setStatus(t('authoring.builtInId', { id: draft.id }));
       return false;
     }
     const clash = this.saved.find((l) => l.id === draft.id && l.id !== this.editing);
     if (clash) {
-      this.editor.setStatus(`You already keep a lesson with the id "${draft.id}" (${clash.title}): pick another id.`);
+      this.editor.setStatus(t('authoring.clash', { id: draft.id, title: clash.title }));
       return false;
     }
     const entry: SavedLesson = { id: draft.id, title: draft.title, text, origin: 'mine', savedAt: Date.now(), ...(draft.choice ? { task: draft.choice } : {}) };
@@ -239,14 +303,14 @@ class AuthoringUi implements Authoring {
     this.editing = draft.id;
     this.store(kept.lessons);
     this.register(text);
-    this.editor.setStatus(`Saved "${draft.title}" to My lessons (kept in this browser).`);
+    this.editor.setStatus(t('authoring.saved', { title: draft.title }));
     return true;
   }
 
   private tryAsStudent(draft: LessonDraft, text: string): void {
     const lesson = this.register(text);
     if (!lesson) {
-      this.editor.setStatus(`The id "${draft.id}" belongs to a built-in lesson: pick another to try it.`);
+      this.editor.setStatus(t('authoring.builtInTry', { id: draft.id }));
       return;
     }
     this.trying = true;
@@ -282,9 +346,9 @@ class AuthoringUi implements Authoring {
     if (!entry || !parsed?.ok) return;
     const copyId = freeId(`${id}-copy`, this.taken);
     this.editing = null;
-    this.editor.edit({ ...draftFromDocument({ ...parsed.document, id: copyId }, entry.text, entry.task), id: copyId, title: `${entry.title} (copy)` });
+    this.editor.edit({ ...draftFromDocument({ ...parsed.document, id: copyId }, entry.text, entry.task), id: copyId, title: t('authoring.copyTitle', { title: entry.title }) });
     this.showEditor(true);
-    this.editor.setStatus('A copy: change what you like, then save it.');
+    this.editor.setStatus(t('authoring.copyStatus'));
     this.editor.focus();
   }
 
@@ -307,11 +371,11 @@ class AuthoringUi implements Authoring {
   private async lessonLink(text: string, title: string): Promise<string | null> {
     const encoded = await encodeLessonLink('lesson', text, location.href);
     if (!encoded.ok) {
-      this.editor.linkMessage(`This lesson does not fit in a link: ${encoded.error}. Use Download file and send the file.`, true);
+      this.editor.linkMessage(t('authoring.linkTooLong', { error: encoded.error }), true);
       return null;
     }
     void navigator.clipboard?.writeText(encoded.link).catch(() => undefined);
-    this.editor.linkMessage(`The link to "${title}" is below (${encoded.link.length} of at most ${MAX_LINK_CHARS} characters); it holds the whole lesson, so no server sees it.`, false);
+    this.editor.linkMessage(t('authoring.linkMade', { title, length: encoded.link.length, max: MAX_LINK_CHARS }), false);
     return encoded.link;
   }
 
@@ -324,22 +388,22 @@ class AuthoringUi implements Authoring {
   private async collectionLink(title: string): Promise<string | null> {
     const collection = this.collection(title);
     if (!collection) {
-      this.list.say('Write or save a lesson first: the collection is made of your own lessons.', true);
+      this.list.say(t('authoring.needOwn'), true);
       return null;
     }
     const encoded = await encodeLessonLink('collection', serializeCollection(collection), location.href);
     if (!encoded.ok) {
-      this.list.say(`These lessons do not fit in one link: ${encoded.error}. Use Download collection and send the file.`, true);
+      this.list.say(t('authoring.collectionTooLong', { error: encoded.error }), true);
       return null;
     }
-    this.list.say(`The link to the collection "${title}" (${collection.lessons.length} lessons, ${encoded.link.length} of at most ${MAX_LINK_CHARS} characters) is below.`, false);
+    this.list.say(t('authoring.collectionLinkMade', { title, count: collection.lessons.length, length: encoded.link.length, max: MAX_LINK_CHARS }), false);
     return encoded.link;
   }
 
   private downloadCollection(title: string): void {
     const collection = this.collection(title);
     if (!collection) {
-      this.list.say('Write or save a lesson first: the collection is made of your own lessons.', true);
+      this.list.say(t('authoring.needOwn'), true);
       return;
     }
     download(`${fileStem(title)}${COLLECTION_EXTENSION}`, serializeCollection(collection), 'application/json');
@@ -348,16 +412,16 @@ class AuthoringUi implements Authoring {
   private async openLink(hash: string): Promise<void> {
     const decoded = await decodeLessonLink(hash);
     const result: OpenResult = decoded.ok
-      ? decoded.kind === 'lesson' ? this.openLessonText(decoded.text, 'the link') : this.openCollectionText(decoded.text)
+      ? decoded.kind === 'lesson' ? this.openLessonText(decoded.text, t('authoring.fromLink')) : this.openCollectionText(decoded.text)
       : { ok: false, error: decoded.error };
     if (!result.ok) {
-      this.banner.say(`This link could not be opened: ${result.error}. Nothing of your scene or progress changed.`);
+      this.banner.say(t('authoring.linkFailed', { error: result.error }));
       this.lessons.showPanel();
     }
   }
 
   private async openFile(file: File): Promise<OpenResult> {
-    if (file.size > MAX_FILE_BYTES) return { ok: false, error: `"${file.name}" is ${file.size} bytes, more than a lesson file may be (${MAX_FILE_BYTES})` };
+    if (file.size > MAX_FILE_BYTES) return { ok: false, error: t('authoring.fileTooBig', { name: file.name, size: file.size, max: MAX_FILE_BYTES }) };
     const text = await file.text();
     const isCollection = file.name.endsWith('.json') || text.trimStart().startsWith('{');
     return isCollection ? this.openCollectionText(text) : this.openLessonText(text, `"${file.name}"`);
@@ -390,9 +454,9 @@ class AuthoringUi implements Authoring {
     const lessons: Lesson[] = [];
     const entries: SavedLesson[] = [];
     for (const [i, lessonText] of parsed.collection.lessons.entries()) {
-      const adopted = this.adopt(lessonText, `lesson ${i + 1} of the collection`, 'opened');
+      const adopted = this.adopt(lessonText, t('authoring.collectionLesson', { n: i + 1 }), 'opened');
       if (!adopted.ok) return { ok: false, error: adopted.error };
-      if (lessons.some((l) => l.id === adopted.lesson.id)) return { ok: false, error: `lesson ${i + 1} of the collection repeats the id "${adopted.lesson.id}"` };
+      if (lessons.some((l) => l.id === adopted.lesson.id)) return { ok: false, error: t('authoring.repeatsId', { n: i + 1, id: adopted.lesson.id }) };
       lessons.push(adopted.lesson);
       entries.push(adopted.entry);
     }

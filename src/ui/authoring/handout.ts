@@ -3,6 +3,7 @@
 // handout is built into its own element outside the app; the print stylesheet shows only it.
 import { el } from '../../dom/el';
 import { loadTex } from '../../dom/tex';
+import { t } from '../../i18n';
 import { freshSeed, questionRandom } from '../../lessons/random';
 import { renderBlocks } from '../../lessons/text';
 import type { Lesson } from '../../lessons/types';
@@ -24,7 +25,7 @@ export function buildHandout(lesson: Lesson, seed = freshSeed()): HTMLElement {
     li.append(el('span', 'handout-label', `${field.label}${options}:`), el('span', 'handout-line'));
     answers.append(li);
   }
-  task.append(el('h2', undefined, 'Your task'), el('p', 'handout-prompt', lesson.task.prompt), renderBlocks(challenge.question).fragment, answers);
+  task.append(el('h2', undefined, t('authoring.handout.task')), el('p', 'handout-prompt', lesson.task.prompt), renderBlocks(challenge.question).fragment, answers);
   sheet.append(el('h1', undefined, lesson.title), renderBlocks(lesson.text).fragment, task);
   document.body.append(sheet);
   return sheet;

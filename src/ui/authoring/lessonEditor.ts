@@ -4,11 +4,15 @@
 // views, records steps from the playhead, inserts figures from the registry and builds a task
 // from a template with ranges for its fresh numbers. Every change is checked by the lesson
 // format's parser; each error shows next to the control it names, with its line.
+// Every word is the catalogue's (authoring.*), in the page's language; a language switch reloads
+// the page, and the editor hands its work over to the new page (handOver(), restore()).
 import { button, el, setText } from '../../dom/el';
+import { formatNumber, numberLocale, t } from '../../i18n';
 import { fitFormulas, forgetFormulas, renderBlocks } from '../../lessons/text';
-import { draftFromDocument, draftText, errorText, partOf, presetOf, VIEW_NAMES, type DraftPart, type LessonDraft } from '../../lessons/authoring/draft';
+import { draftFromDocument, draftText, errorText, partOf, presetOf, viewName, type DraftPart, type LessonDraft } from '../../lessons/authoring/draft';
 import { figureChoices, parseDocument, type ParsedLesson } from '../../lessons/authoring/documents';
-import { slugOf } from '../../lessons/authoring/savedLessons';
+import { readTaskChoice, slugOf } from '../../lessons/authoring/savedLessons';
+import { MAX_LINK_CHARS } from '../../lessons/lessonLink';
 import {
   ANY_VARIANT, defaultChoice, MAX_ROUNDS, MIN_ROUNDS, rangeProblem, rangeQuestions, rangeUsed, TASK_TEMPLATES, templateById, type TaskChoice, type TemplateId,
 } from '../../lessons/authoring/taskTemplates';
@@ -20,6 +24,40 @@ import type { Store } from '../../model/store';
 /** The preview follows the typing after this pause, so each key press does not typeset the page. */
 const PREVIEW_DELAY_MS = 250;
 const VIEW_IDS: readonly ViewId[] = ['gimbal', 'sphere', 'stage', 'plots'];
+
+/** What the editor hands over to the page a language switch reloads: the draft and every field as typed. */
+export interface EditorHandoff {
+  readonly draft: LessonDraft;
+  /** The heading's kind, and the title it names when editing a kept lesson. */
+  readonly heading: { readonly kind: 'new' | 'edit'; readonly title: string };
+  readonly idEdited: boolean;
+  readonly caption: string;
+  readonly rounds: string;
+  /** Each range's ends as typed (a range that cannot work is not in the draft yet). */
+  readonly ranges: Readonly<Record<string, readonly [string, string]>>;
+}
+
+const isText = (value: unknown): value is string => typeof value === 'string';
+
+/** A handed-over editor read back, checked field by field, or null when it is not one (session storage is outside input). */
+function readHandoff(value: unknown): EditorHandoff | null {
+  if (typeof value !== 'object' || value === null) return null;
+  const h = value as Record<string, unknown>;
+  const d = h.draft as Record<string, unknown> | null;
+  const heading = h.heading as Record<string, unknown> | null;
+  if (!d || typeof d !== 'object' || !heading || typeof heading !== 'object') return null;
+  if (![d.id, d.title, d.text, heading.title, h.caption, h.rounds].every(isText) || (heading.kind !== 'new' && heading.kind !== 'edit')) return null;
+  if (!Array.isArray(d.views) || !d.views.every((v) => VIEW_IDS.includes(v as ViewId)) || !Array.isArray(d.steps)) return null;
+  const steps = d.steps.filter((s): s is { caption: string; time: number } => typeof s?.caption === 'string' && Number.isFinite(s?.time));
+  const ranges = typeof h.ranges === 'object' && h.ranges !== null ? Object.fromEntries(Object.entries(h.ranges).filter(([, r]) => Array.isArray(r) && r.length === 2 && r.every(isText))) : {};
+  const choice = d.choice === null ? null : readTaskChoice(d.choice) ?? null;
+  const draft: LessonDraft = {
+    id: d.id as string, title: d.title as string, text: d.text as string, views: d.views as ViewId[], steps,
+    preset: (typeof d.preset === 'object' && d.preset !== null ? d.preset : {}) as LessonDraft['preset'],
+    choice, customTask: choice ? null : (d.customTask as LessonDraft['customTask']) ?? null,
+  };
+  return { draft, heading: { kind: heading.kind, title: heading.title as string }, idEdited: h.idEdited === true, caption: h.caption as string, rounds: h.rounds as string, ranges: ranges as EditorHandoff['ranges'] };
+}
 
 export interface EditorActions {
   save(draft: LessonDraft, text: string): void;
@@ -63,6 +101,9 @@ function input(type: string, value = ''): HTMLInputElement {
   return i;
 }
 
+/** `text` with its first letter in capitals, as the page's language writes it. */
+const capitalized = (text: string): string => text.charAt(0).toLocaleUpperCase(numberLocale()) + text.slice(1);
+
 function showError(error: HTMLElement, control: HTMLElement | null, message: string): void {
   setText(error, message);
   if (control) {
@@ -78,30 +119,31 @@ export class LessonEditor {
   private last: ParsedLesson | null = null;
   private lastText = '';
   private previewTimer: ReturnType<typeof setTimeout> | null = null;
-  private readonly heading = el('h2', 'editor-title', 'New lesson');
-  private readonly title = labelled('Title', input('text'));
-  private readonly lessonId = labelled('Id (in links and progress)', input('text'), 'Lower-case letters, digits and hyphens.');
-  private readonly text = labelled('Text (Markdown, $…$ for TeX)', el('textarea'), 'Blank lines separate paragraphs; $$ on its own lines for a display formula; "- " starts a list item.');
+  private readonly heading = el('h2', 'editor-title', t('authoring.heading.new'));
+  private headingKind: EditorHandoff['heading'] = { kind: 'new', title: '' };
+  private readonly title = labelled(t('authoring.title'), input('text'));
+  private readonly lessonId = labelled(t('authoring.id'), input('text'), t('authoring.idHint'));
+  private readonly text = labelled(t('authoring.text'), el('textarea'), t('authoring.textHint'));
   private readonly preview = el('div', 'editor-preview lesson-body');
   private readonly viewsBox = el('fieldset', 'editor-views');
   private readonly viewsError = el('p', 'editor-error');
   private readonly viewBoxes = new Map<ViewId, HTMLInputElement>();
   private readonly presetLine = el('p', 'editor-preset');
   private readonly presetError = el('p', 'editor-error');
-  private readonly caption = labelled('Step caption', input('text'), 'Record step keeps this caption with the playhead time.');
+  private readonly caption = labelled(t('authoring.stepCaption'), input('text'), t('authoring.stepCaptionHint'));
   private readonly stepList = el('ol', 'editor-steps');
   private readonly stepsError = el('p', 'editor-error');
-  private readonly figure = labelled('Figure', el('select'));
+  private readonly figure = labelled(t('authoring.figure'), el('select'));
   private readonly figureNote = el('p', 'editor-hint');
-  private readonly example = labelled('Or start from an example lesson', el('select'), 'Its text, scene and task replace what is in the editor; the task keeps its template, so its ranges can be changed below.');
-  private readonly template = labelled('Task template', el('select'));
+  private readonly example = labelled(t('authoring.example'), el('select'), t('authoring.exampleHint'));
+  private readonly template = labelled(t('authoring.template'), el('select'));
   private readonly templateNote = el('p', 'editor-hint');
-  private readonly variant = labelled('Question', el('select'));
+  private readonly variant = labelled(t('authoring.question'), el('select'));
   private readonly rangeBox = el('div', 'editor-ranges');
-  private readonly rounds = labelled('Rounds (right answers in a row)', input('number', '3'));
+  private readonly rounds = labelled(t('authoring.rounds'), input('number', '3'));
   private readonly taskError = el('p', 'editor-error');
   private readonly status = el('p', 'editor-status');
-  private readonly linkOut = labelled('Link to this lesson', input('text'), 'Links hold up to 8 000 characters; a longer lesson goes as a file.');
+  private readonly linkOut = labelled(t('authoring.link'), input('text'), t('authoring.linkHint', { max: MAX_LINK_CHARS }));
   private rangeInputs: { id: string; group: HTMLElement; uses: HTMLElement | null; min: HTMLInputElement; max: HTMLInputElement; error: HTMLElement }[] = [];
 
   constructor(private readonly store: Store, private readonly commands: Commands, private readonly actions: EditorActions) {
@@ -117,24 +159,55 @@ export class LessonEditor {
     for (let i = 2; takenId(id); i++) id = `my-lesson-${i}`;
     this.idEdited = false;
     this.load({
-      id, title: '', text: 'What this lesson is about, with $q = [\\cos\\frac{\\theta}{2}, \\sin\\frac{\\theta}{2}\\,\\mathbf n]$ where a formula helps.',
+      id, title: '', text: t('authoring.defaultText', { formula: '$q = [\\cos\\frac{\\theta}{2}, \\sin\\frac{\\theta}{2}\\,\\mathbf n]$' }),
       views: ['gimbal', 'sphere'], steps: [], preset: presetOf(scene, time), choice: defaultChoice('lock-combination'), customTask: null,
-    }, 'New lesson');
+    }, { kind: 'new', title: '' });
   }
 
   /** Edits a kept lesson again. */
   edit(draft: LessonDraft): void {
     this.idEdited = true;
-    this.load(draft, `Edit: ${draft.title}`);
+    this.load(draft, { kind: 'edit', title: draft.title });
+  }
+
+  /** The work in the editor, every field as typed, for the page a language switch reloads. */
+  handOver(): EditorHandoff {
+    const ranges = Object.fromEntries(this.rangeInputs.map(({ id, min, max }) => [id, [min.value, max.value] as const]));
+    return { draft: this.draft, heading: this.headingKind, idEdited: this.idEdited, caption: this.caption.control.value, rounds: this.rounds.control.value, ranges };
+  }
+
+  /** Opens the work a language switch handed over, as it was typed; false when it is not usable. */
+  restore(value: unknown): boolean {
+    const handed = readHandoff(value);
+    if (!handed) return false;
+    try {
+      this.load(handed.draft, handed.heading);
+    } catch {
+      return false;
+    }
+    this.idEdited = handed.idEdited;
+    this.caption.control.value = handed.caption;
+    this.rounds.control.value = handed.rounds;
+    let retyped = handed.rounds !== String(handed.draft.choice?.rounds ?? handed.draft.customTask?.rounds ?? 3);
+    for (const { id, min, max } of this.rangeInputs) {
+      const typed = handed.ranges[id];
+      if (!typed || (typed[0] === min.value && typed[1] === max.value)) continue;
+      [min.value, max.value] = typed;
+      retyped = true;
+    }
+    // A range or round count that could not be used yet is as typed again, with its message.
+    if (retyped) this.readTask();
+    return true;
   }
 
   focus(): void {
     this.title.control.focus();
   }
 
-  private load(draft: LessonDraft, heading: string): void {
+  private load(draft: LessonDraft, heading: EditorHandoff['heading']): void {
     this.draft = draft;
-    setText(this.heading, heading);
+    this.headingKind = heading;
+    setText(this.heading, heading.kind === 'edit' ? t('authoring.heading.edit', { title: heading.title }) : t('authoring.heading.new'));
     this.title.control.value = draft.title;
     this.lessonId.control.value = draft.id;
     this.text.control.value = draft.text;
@@ -160,8 +233,8 @@ export class LessonEditor {
       this.idEdited = true;
       this.changed();
     });
-    for (const ex of TEMPLATE_FILES) this.example.control.append(new Option(ex.title, ex.id));
-    const load = button('Load example', () => this.loadExample());
+    for (const ex of TEMPLATE_FILES) this.example.control.append(new Option(templateById(ex.id)?.title ?? ex.title, ex.id));
+    const load = button(t('authoring.loadExample'), () => this.loadExample());
     const row = el('div', 'editor-inline');
     row.append(this.example.row, load);
     box.append(this.title.row, this.lessonId.row, row);
@@ -172,7 +245,7 @@ export class LessonEditor {
     const example = TEMPLATE_FILES.find((e) => e.id === this.example.control.value);
     const parsed = example && parseDocument(example.text, `src/lessons/templates/${example.id}.md`);
     if (!example || !parsed?.ok) {
-      showError(this.example.error, this.example.control, 'This example could not be read.');
+      showError(this.example.error, this.example.control, t('authoring.exampleUnreadable'));
       return;
     }
     showError(this.example.error, this.example.control, '');
@@ -180,9 +253,9 @@ export class LessonEditor {
     // Each example is the document of one of the task templates: its task stays that template, with the document's ranges.
     const template = templateById(example.id);
     const choice = template ? defaultChoice(template.id) : undefined;
-    this.load({ ...draftFromDocument(parsed.document, example.text, choice), id, title: parsed.document.title }, this.heading.textContent ?? 'New lesson');
+    this.load({ ...draftFromDocument(parsed.document, example.text, choice), id, title: parsed.document.title }, this.headingKind);
     this.idEdited = true;
-    setText(this.status, `Loaded the example "${parsed.document.title}": change what you like.`);
+    setText(this.status, t('authoring.exampleLoaded', { title: parsed.document.title }));
   }
 
   private textSection(): HTMLElement {
@@ -191,11 +264,11 @@ export class LessonEditor {
     area.rows = 9;
     area.spellcheck = true;
     area.addEventListener('input', () => this.changed());
-    const previewHead = el('h3', undefined, 'Preview');
+    const previewHead = el('h3', undefined, t('authoring.preview'));
     previewHead.id = fieldId('preview');
     this.preview.setAttribute('aria-labelledby', previewHead.id);
     this.preview.setAttribute('role', 'region');
-    section.append(el('h3', undefined, 'Text'), this.text.row, this.figureRow(), previewHead, this.preview);
+    section.append(el('h3', undefined, t('authoring.textHead')), this.text.row, this.figureRow(), previewHead, this.preview);
     return section;
   }
 
@@ -205,7 +278,7 @@ export class LessonEditor {
     const describe = () => setText(this.figureNote, figureChoices().find((c) => c.name === select.value)?.description ?? '');
     select.addEventListener('change', describe);
     describe();
-    const insert = button('Insert figure', () => this.insertFigure());
+    const insert = button(t('authoring.insertFigure'), () => this.insertFigure());
     const row = el('div', 'editor-inline');
     row.append(this.figure.row, insert);
     return row;
@@ -228,24 +301,24 @@ export class LessonEditor {
 
   private sceneSection(): HTMLElement {
     const section = el('section', 'editor-section');
-    const legend = el('legend', undefined, 'Views (one or two)');
+    const legend = el('legend', undefined, t('authoring.views'));
     this.viewsBox.append(legend);
     for (const id of VIEW_IDS) {
       const label = el('label', 'editor-check');
       const box = input('checkbox');
       box.addEventListener('change', () => this.changed());
       this.viewBoxes.set(id, box);
-      label.append(box, ` ${VIEW_NAMES[id]}`);
+      label.append(box, ` ${viewName(id)}`);
       this.viewsBox.append(label);
     }
     this.viewsBox.append(this.viewsError);
-    const usePreset = button('Use the current scene', () => {
+    const usePreset = button(t('authoring.useScene'), () => {
       const { scene, time } = this.store.get();
       this.draft = { ...this.draft, preset: presetOf(scene, time) };
       this.renderPreset();
       this.changed();
     });
-    const record = button('Record step', () => this.recordStep());
+    const record = button(t('authoring.recordStep'), () => this.recordStep());
     this.caption.control.maxLength = 400;
     this.caption.control.addEventListener('keydown', (event) => {
       if (event.key === 'Enter') {
@@ -253,22 +326,23 @@ export class LessonEditor {
         this.recordStep();
       }
     });
-    const stepsHead = el('h3', undefined, 'Steps');
+    const stepsHead = el('h3', undefined, t('authoring.steps'));
     stepsHead.id = fieldId('steps');
     this.stepList.setAttribute('aria-labelledby', stepsHead.id);
-    section.append(el('h3', undefined, 'Scene'), this.presetLine, usePreset, this.presetError, this.viewsBox, stepsHead, this.caption.row, record, this.stepList, this.stepsError);
+    section.append(el('h3', undefined, t('authoring.scene')), this.presetLine, usePreset, this.presetError, this.viewsBox, stepsHead, this.caption.row, record, this.stepList, this.stepsError);
     return section;
   }
 
   private renderPreset(): void {
     const p = this.draft.preset;
-    setText(this.presetLine, `Preset: ${p.keyframes?.length ?? 0} keys, ${p.frame ?? 'intrinsic'} ${p.order ?? 'XYZ'}, comparing ${(p.compare ?? []).join(' and ')} (the scene when you started).`);
+    const methods = new Intl.ListFormat(numberLocale(), { type: 'conjunction' }).format((p.compare ?? []).map((method) => t('authoring.method', { method })));
+    setText(this.presetLine, t('authoring.preset', { keys: p.keyframes?.length ?? 0, frame: p.frame ?? 'intrinsic', order: p.order ?? 'XYZ', methods }));
   }
 
   private recordStep(): void {
     const caption = this.caption.control.value.trim();
     if (caption === '') {
-      showError(this.caption.error, this.caption.control, 'Write the caption first: what the class should see at this moment.');
+      showError(this.caption.error, this.caption.control, t('authoring.captionFirst'));
       this.caption.control.focus();
       return;
     }
@@ -278,28 +352,28 @@ export class LessonEditor {
     this.caption.control.value = '';
     this.renderSteps();
     this.changed();
-    this.commands.notify(`Step ${this.draft.steps.length} recorded at ${time} s`);
+    this.commands.notify(t('authoring.stepRecorded', { n: this.draft.steps.length, time: formatNumber(time) }));
   }
 
   private renderSteps(): void {
     this.stepList.replaceChildren(
       ...this.draft.steps.map((step, i) => {
         const li = el('li');
-        const remove = button('Remove', () => {
+        const remove = button(t('authoring.remove'), () => {
           this.draft = { ...this.draft, steps: this.draft.steps.filter((_, j) => j !== i) };
           this.renderSteps();
           this.changed();
-        }, { label: `Remove step ${i + 1}` });
-        li.append(el('span', undefined, `${step.caption} (at ${step.time} s) `), remove);
+        }, { label: t('authoring.removeStep', { n: i + 1 }) });
+        li.append(el('span', undefined, `${t('authoring.stepAt', { caption: step.caption, time: formatNumber(step.time) })} `), remove);
         return li;
       }),
     );
-    if (this.draft.steps.length === 0) this.stepList.append(el('li', 'editor-hint', 'No steps yet: move the playhead, write a caption, press Record step.'));
+    if (this.draft.steps.length === 0) this.stepList.append(el('li', 'editor-hint', t('authoring.noSteps')));
   }
 
   private taskSection(): HTMLElement {
     const section = el('section', 'editor-section editor-task');
-    for (const t of TASK_TEMPLATES) this.template.control.append(new Option(t.title, t.id));
+    for (const template of TASK_TEMPLATES) this.template.control.append(new Option(template.title, template.id));
     this.template.control.addEventListener('change', () => {
       const rounds = this.draft.choice?.rounds ?? this.draft.customTask?.rounds;
       this.draft = { ...this.draft, choice: defaultChoice(this.template.control.value as TemplateId, rounds), customTask: null };
@@ -310,7 +384,7 @@ export class LessonEditor {
     this.rounds.control.min = String(MIN_ROUNDS);
     this.rounds.control.max = String(MAX_ROUNDS);
     this.rounds.control.addEventListener('input', () => this.readTask());
-    section.append(el('h3', undefined, 'Task'), this.template.row, this.templateNote, this.variant.row, this.rangeBox, this.rounds.row, this.taskError);
+    section.append(el('h3', undefined, t('authoring.task')), this.template.row, this.templateNote, this.variant.row, this.rangeBox, this.rounds.row, this.taskError);
     return section;
   }
 
@@ -319,7 +393,7 @@ export class LessonEditor {
     const template = choice ? templateById(choice.template) : undefined;
     this.template.control.disabled = false;
     if (!choice || !template) {
-      setText(this.templateNote, 'This lesson\'s task was written by hand in its file; it is kept as written. Pick a template to replace it.');
+      setText(this.templateNote, t('authoring.customTask'));
       this.variant.row.hidden = true;
       this.rangeBox.replaceChildren();
       this.rangeInputs = [];
@@ -341,9 +415,9 @@ export class LessonEditor {
     this.rangeInputs = template.ranges.map((spec) => {
       const [lo, hi] = choice.ranges[spec.id] ?? [spec.min, spec.max];
       const group = el('fieldset', 'editor-range');
-      group.append(el('legend', undefined, `${spec.label}${spec.unit ? ` (${spec.unit})` : ''}: fresh numbers from`));
-      const min = labelled('Lowest', input('number', String(lo)));
-      const max = labelled('Highest', input('number', String(hi)));
+      group.append(el('legend', undefined, t('authoring.rangeLegend', { label: spec.label, unit: spec.unit, hasUnit: spec.unit ? 'yes' : 'no' })));
+      const min = labelled(t('authoring.lowest'), input('number', String(lo)));
+      const max = labelled(t('authoring.highest'), input('number', String(hi)));
       const error = el('p', 'editor-error');
       error.setAttribute('aria-live', 'polite');
       error.id = fieldId('range-error');
@@ -354,7 +428,7 @@ export class LessonEditor {
       }
       // A range only some questions draw from says which, while "Any of them" shows it beside the others.
       const questions = rangeQuestions(template, spec);
-      const uses = questions.length > 0 ? el('p', 'editor-hint editor-range-uses', `Drawn for: ${questions.join('; ')}.`) : null;
+      const uses = questions.length > 0 ? el('p', 'editor-hint editor-range-uses', t('authoring.drawnFor', { questions: questions.join('; ') })) : null;
       if (uses) {
         uses.id = fieldId('range-uses');
         group.append(uses);
@@ -387,7 +461,7 @@ export class LessonEditor {
     const choice = this.draft.choice;
     const rounds = this.rounds.control.valueAsNumber;
     const roundsOk = Number.isInteger(rounds) && rounds >= MIN_ROUNDS && rounds <= MAX_ROUNDS;
-    showError(this.rounds.error, this.rounds.control, roundsOk ? '' : `A whole number from ${MIN_ROUNDS} to ${MAX_ROUNDS}.`);
+    showError(this.rounds.error, this.rounds.control, roundsOk ? '' : t('authoring.roundsRange', { min: MIN_ROUNDS, max: MAX_ROUNDS }));
     if (!choice) {
       if (roundsOk && this.draft.customTask) this.draft = { ...this.draft, customTask: { ...this.draft.customTask, rounds } };
       if (roundsOk) this.changed();
@@ -414,7 +488,7 @@ export class LessonEditor {
       else ranges[id] = range;
     }
     if (!ok || !roundsOk) {
-      setText(this.status, 'Fix the marked task settings: the lesson keeps its last good task meanwhile.');
+      setText(this.status, t('authoring.fixTask'));
       return;
     }
     this.draft = { ...this.draft, choice: { ...choice, ranges, rounds, variant } };
@@ -427,22 +501,22 @@ export class LessonEditor {
     const whenValid = (run: (draft: LessonDraft, text: string) => void) => () => {
       this.check();
       if (!this.last?.ok) {
-        setText(this.status, 'The lesson has errors, marked next to their fields: fix them first.');
+        setText(this.status, t('authoring.hasErrors'));
         return;
       }
       const { draft, text } = current();
       run(draft, text);
     };
-    const share = button('Make a link', whenValid((draft, text) => void this.makeLink(draft, text)));
+    const share = button(t('authoring.makeLink'), whenValid((draft, text) => void this.makeLink(draft, text)));
     this.linkOut.control.readOnly = true;
     this.linkOut.row.hidden = true;
     bar.append(
-      button('Save to my lessons', whenValid(this.actions.save)),
-      button('Try as a student', whenValid(this.actions.tryAsStudent), { className: 'editor-try' }),
+      button(t('authoring.save'), whenValid(this.actions.save)),
+      button(t('authoring.try'), whenValid(this.actions.tryAsStudent), { className: 'editor-try' }),
       share,
-      button('Download file', whenValid(this.actions.download)),
-      button('Print handout', whenValid(this.actions.print)),
-      button('Close editor', () => this.actions.close()),
+      button(t('authoring.download'), whenValid(this.actions.download)),
+      button(t('authoring.print'), whenValid(this.actions.print)),
+      button(t('authoring.close'), () => this.actions.close()),
     );
     const wrap = el('div', 'editor-footer');
     this.status.setAttribute('role', 'status');
@@ -494,7 +568,7 @@ export class LessonEditor {
     this.last = result;
     const byPart = new Map<DraftPart, string[]>();
     if (!result.ok) for (const e of result.errors) byPart.set(partOf(e, textLine), [...(byPart.get(partOf(e, textLine)) ?? []), errorText(e, textLine)]);
-    if (views.length > 2) byPart.set('views', ['Pick one or two views: presenter mode shows them large.', ...(byPart.get('views') ?? [])]);
+    if (views.length > 2) byPart.set('views', [t('authoring.pickViews'), ...(byPart.get('views') ?? [])]);
     const say = (part: DraftPart) => (byPart.get(part) ?? []).join(' · ');
     showError(this.title.error, this.title.control, say('title'));
     showError(this.lessonId.error, this.lessonId.control, say('id'));
@@ -505,13 +579,14 @@ export class LessonEditor {
     setText(this.taskError, say('task'));
     if (result.ok && views.length <= 2) {
       this.renderPreview(result);
-      setText(this.status, 'No errors: the lesson is ready to try, save or share.');
+      setText(this.status, t('authoring.noErrors'));
     } else {
       if (result.ok) this.last = { ok: false, errors: [] };
       // The text previews as soon as it reads, while other parts (no steps yet, a range) still need work.
       const textOnly = byPart.has('text') ? null : this.textPreview();
       if (textOnly) this.renderPreview(textOnly);
-      setText(this.status, `${byPart.size === 0 ? 'The lesson' : [...byPart.keys()].join(', ')}: see the messages next to the fields.`);
+      const parts = byPart.size === 0 ? [t('authoring.part', { part: 'lesson' })] : [...byPart.keys()].map((part) => t('authoring.part', { part }));
+      setText(this.status, t('authoring.seeMessages', { parts: capitalized(parts.join(', ')) }));
     }
   }
 
@@ -519,7 +594,7 @@ export class LessonEditor {
   private textPreview(): Extract<ParsedLesson, { ok: true }> | null {
     const d = this.draft;
     const stand: LessonDraft = {
-      ...d, id: 'preview', title: (d.title.trim() || 'Untitled lesson').slice(0, 80), views: ['gimbal'],
+      ...d, id: 'preview', title: (d.title.trim() || t('authoring.untitled')).slice(0, 80), views: ['gimbal'],
       steps: [{ caption: 'Preview', time: d.preset.keyframes?.[0]?.time ?? 0 }], choice: defaultChoice('lock-combination'), customTask: null,
     };
     const parsed = parseDocument(draftText(stand).text, 'preview.lesson.md');

@@ -3,6 +3,7 @@
 // sharing one's own lessons as a collection. Lessons a student opened from links and files are
 // listed apart.
 import { button, el, setText } from '../../dom/el';
+import { t } from '../../i18n';
 import type { SavedLesson } from '../../lessons/authoring/savedLessons';
 import type { OpenResult } from './authoring';
 
@@ -24,7 +25,7 @@ export class MyLessonsList {
   private readonly newButton: HTMLButtonElement;
   private readonly mine = el('ul', 'my-lessons-list');
   private readonly opened = el('ul', 'my-lessons-list');
-  private readonly openedHead = el('h3', undefined, 'Opened from links and files');
+  private readonly openedHead = el('h3', undefined, t('authoring.list.opened'));
   private readonly message = el('p', 'editor-status');
   private readonly fileError = el('p', 'editor-error');
   private readonly fileInput = el('input');
@@ -33,16 +34,25 @@ export class MyLessonsList {
   private readonly collectionBox = el('div', 'my-lessons-collection');
 
   constructor(private readonly actions: MyLessonsActions) {
-    const head = el('h2', undefined, 'My lessons');
+    const head = el('h2', undefined, t('authoring.list.title'));
     head.id = 'my-lessons-title';
     this.element.setAttribute('aria-labelledby', head.id);
-    this.newButton = button('New lesson', () => actions.newLesson(), { className: 'my-lessons-new' });
+    this.newButton = button(t('authoring.list.new'), () => actions.newLesson(), { className: 'my-lessons-new' });
     this.message.setAttribute('role', 'status');
     this.element.append(
       head,
-      el('p', 'editor-hint', 'Write a lesson of your own, starting from the scene on show; it is kept in this browser, and you can share it as a link or a file.'),
+      el('p', 'editor-hint', t('authoring.list.intro')),
       this.newButton, this.fileRow(), this.message, this.mine, this.collectionSection(), this.openedHead, this.opened,
     );
+  }
+
+  /** The collection's title as typed, or null while it is the default one (for the page a language switch reloads). */
+  typedCollectionTitle(): string | null {
+    return this.collectionTitle.value === t('authoring.list.defaultCollection') ? null : this.collectionTitle.value;
+  }
+
+  setCollectionTitle(title: string): void {
+    this.collectionTitle.value = title;
   }
 
   focusNew(): void {
@@ -62,7 +72,7 @@ export class MyLessonsList {
     this.fileError.id = 'my-lessons-file-error';
     this.fileError.setAttribute('aria-live', 'polite');
     this.fileInput.setAttribute('aria-describedby', this.fileError.id);
-    const label = el('label', undefined, 'Open a lesson or collection file (.lesson.md, .lessons.json), or drop it here');
+    const label = el('label', undefined, t('authoring.list.file'));
     label.htmlFor = this.fileInput.id;
     this.fileInput.addEventListener('change', () => {
       const file = this.fileInput.files?.[0];
@@ -86,19 +96,19 @@ export class MyLessonsList {
 
   private async openFile(file: File): Promise<void> {
     const result = await this.actions.openFile(file);
-    setText(this.fileError, result.ok ? '' : `"${file.name}" could not be opened: ${result.error}. Nothing of your scene or progress changed.`);
+    setText(this.fileError, result.ok ? '' : t('authoring.list.fileFailed', { name: file.name, error: result.error }));
     if (result.ok) this.fileInput.removeAttribute('aria-invalid');
     else this.fileInput.setAttribute('aria-invalid', 'true');
   }
 
   private collectionSection(): HTMLElement {
-    const title = el('label', undefined, 'Collection title');
+    const title = el('label', undefined, t('authoring.list.collectionTitle'));
     this.collectionTitle.type = 'text';
     this.collectionTitle.id = 'my-lessons-collection-title';
-    this.collectionTitle.value = 'My lessons';
+    this.collectionTitle.value = t('authoring.list.defaultCollection');
     this.collectionTitle.maxLength = 80;
     title.htmlFor = this.collectionTitle.id;
-    const linkLabel = el('label', undefined, 'Link to the collection');
+    const linkLabel = el('label', undefined, t('authoring.list.collectionLink'));
     this.collectionLink.type = 'text';
     this.collectionLink.readOnly = true;
     this.collectionLink.id = 'my-lessons-collection-link';
@@ -106,15 +116,15 @@ export class MyLessonsList {
     const linkRow = el('div', 'editor-row');
     linkRow.append(linkLabel, this.collectionLink);
     linkRow.hidden = true;
-    const titleText = () => this.collectionTitle.value.trim() || 'My lessons';
-    const share = button('Make a collection link', async () => {
+    const titleText = () => this.collectionTitle.value.trim() || t('authoring.list.defaultCollection');
+    const share = button(t('authoring.list.makeCollectionLink'), async () => {
       const link = await this.actions.shareCollection(titleText());
       linkRow.hidden = link === null;
       this.collectionLink.value = link ?? '';
       if (link) this.collectionLink.select();
     });
-    const file = button('Download collection', () => this.actions.downloadCollection(titleText()));
-    const head = el('h3', undefined, 'Share all my lessons, in order, as one collection');
+    const file = button(t('authoring.list.downloadCollection'), () => this.actions.downloadCollection(titleText()));
+    const head = el('h3', undefined, t('authoring.list.shareHead'));
     this.collectionBox.append(head, title, this.collectionTitle, share, file, linkRow);
     return this.collectionBox;
   }
@@ -123,7 +133,7 @@ export class MyLessonsList {
     const mine = lessons.filter((l) => l.origin === 'mine');
     const opened = lessons.filter((l) => l.origin === 'opened');
     this.mine.replaceChildren(...mine.map((l) => this.item(l, true)));
-    if (mine.length === 0) this.mine.append(el('li', 'editor-hint', 'None yet.'));
+    if (mine.length === 0) this.mine.append(el('li', 'editor-hint', t('authoring.list.none')));
     this.collectionBox.hidden = mine.length === 0;
     this.opened.replaceChildren(...opened.map((l) => this.item(l, false)));
     this.openedHead.hidden = opened.length === 0;
@@ -133,30 +143,33 @@ export class MyLessonsList {
     const li = el('li', 'my-lesson');
     const name = el('span', 'my-lesson-title', lesson.title);
     const row = el('span', 'my-lesson-actions');
-    const named = (verb: string) => ({ label: `${verb} ${lesson.title}` });
-    row.append(button('Open', () => this.actions.open(lesson.id), named('Open')));
+    const title = lesson.title;
+    row.append(button(t('authoring.list.open'), () => this.actions.open(lesson.id), { label: t('authoring.list.openNamed', { title }) }));
     if (own) {
-      row.append(button('Edit', () => this.actions.edit(lesson.id), named('Edit')), button('Duplicate', () => this.actions.duplicate(lesson.id), named('Duplicate')));
+      row.append(
+        button(t('authoring.list.edit'), () => this.actions.edit(lesson.id), { label: t('authoring.list.editNamed', { title }) }),
+        button(t('authoring.list.duplicate'), () => this.actions.duplicate(lesson.id), { label: t('authoring.list.duplicateNamed', { title }) }),
+      );
     }
-    row.append(button('Delete', () => this.confirmDelete(lesson, li), named('Delete')));
+    row.append(button(t('authoring.list.delete'), () => this.confirmDelete(lesson, li), { label: t('authoring.list.deleteNamed', { title }) }));
     li.append(name, row);
     return li;
   }
 
   /** Asks first; a deleted lesson can be brought back with Undo until the next change. */
   private confirmDelete(lesson: SavedLesson, li: HTMLElement): void {
-    const ask = el('span', 'my-lesson-confirm', `Delete "${lesson.title}"? `);
-    const no = button('Keep it', () => {
+    const ask = el('span', 'my-lesson-confirm', `${t('authoring.list.confirmDelete', { title: lesson.title })} `);
+    const no = button(t('authoring.list.keep'), () => {
       ask.remove();
       yes.closest('li')?.querySelector<HTMLButtonElement>('button')?.focus();
     });
-    const yes = button('Yes, delete', () => {
+    const yes = button(t('authoring.list.yesDelete'), () => {
       const removed = this.actions.remove(lesson.id);
       if (!removed) return;
-      this.say(`Deleted "${removed.title}".`, false);
-      const undo = button('Undo', () => {
+      this.say(t('authoring.list.deleted', { title: removed.title }), false);
+      const undo = button(t('authoring.list.undo'), () => {
         this.actions.restore(removed);
-        this.say(`"${removed.title}" is back.`, false);
+        this.say(t('authoring.list.back', { title: removed.title }), false);
       });
       this.message.append(' ', undo);
       undo.focus();

@@ -3,6 +3,7 @@
 // back) and "Print handout"; for a collection, its title and the lessons in order; and why a
 // link could not be opened.
 import { button, el, setText } from '../../dom/el';
+import { t } from '../../i18n';
 import { findLesson, isBuiltIn } from '../../lessons/library';
 import type { Store } from '../../model/store';
 import type { LessonController } from '../lessonPanel';
@@ -64,11 +65,11 @@ export class OpenedBanner {
     const guest = id !== '' && !isBuiltIn(id) && findLesson(id) !== undefined;
     const parts: HTMLElement[] = [];
     if (guest && this.actions.isTrying()) {
-      parts.push(el('p', undefined, 'You are trying this lesson as a student gets it.'), button('Back to editing', () => this.actions.backToEditing(), { className: 'editor-try' }));
+      parts.push(el('p', undefined, t('authoring.banner.trying')), button(t('authoring.banner.back'), () => this.actions.backToEditing(), { className: 'editor-try' }));
     } else if (guest) {
       parts.push(
-        button('Leave this lesson', () => this.actions.leave(), { title: 'Closes the lesson and brings back the scene you had' }),
-        button('Print handout', () => this.actions.print(id)),
+        button(t('authoring.banner.leave'), () => this.actions.leave(), { title: t('authoring.banner.leaveTitle') }),
+        button(t('authoring.print'), () => this.actions.print(id)),
       );
     }
     if (this.collection && (id === '' || this.collection.ids.includes(id))) parts.push(this.collectionNav(this.collection, id));
@@ -78,9 +79,9 @@ export class OpenedBanner {
 
   private collectionNav(collection: OpenCollection, current: string): HTMLElement {
     const nav = el('nav', 'lesson-collection');
-    nav.setAttribute('aria-label', `Collection: ${collection.title}`);
+    nav.setAttribute('aria-label', t('authoring.banner.collection', { title: collection.title }));
     const at = collection.ids.indexOf(current);
-    const head = el('p', 'lesson-collection-title', at >= 0 ? `${collection.title}: lesson ${at + 1} of ${collection.ids.length}` : collection.title);
+    const head = el('p', 'lesson-collection-title', at >= 0 ? t('authoring.banner.at', { title: collection.title, n: at + 1, count: collection.ids.length }) : collection.title);
     const ol = el('ol');
     collection.ids.forEach((id, i) => {
       const lesson = findLesson(id);
@@ -93,7 +94,7 @@ export class OpenedBanner {
     });
     const next = collection.ids[at + 1];
     nav.append(head, ol);
-    if (at >= 0 && next) nav.append(button(`Next in the collection: ${findLesson(next)?.title ?? ''}`, () => this.lessons.open(next), { className: 'lesson-collection-next' }));
+    if (at >= 0 && next) nav.append(button(t('authoring.banner.next', { title: findLesson(next)?.title ?? '' }), () => this.lessons.open(next), { className: 'lesson-collection-next' }));
     return nav;
   }
 }
