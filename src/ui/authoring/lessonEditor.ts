@@ -116,6 +116,8 @@ export class LessonEditor {
   readonly element = el('section', 'lesson-editor');
   private draft!: LessonDraft;
   private idEdited = false;
+  /** Whether a task setting on show cannot be used (the draft keeps its last good task meanwhile). */
+  private taskRefused = false;
   private last: ParsedLesson | null = null;
   private lastText = '';
   private previewTimer: ReturnType<typeof setTimeout> | null = null;
@@ -392,6 +394,7 @@ export class LessonEditor {
     const choice = this.draft.choice;
     const template = choice ? templateById(choice.template) : undefined;
     this.template.control.disabled = false;
+    this.taskRefused = false;
     if (!choice || !template) {
       setText(this.templateNote, t('authoring.customTask'));
       this.variant.row.hidden = true;
@@ -463,6 +466,7 @@ export class LessonEditor {
     const roundsOk = Number.isInteger(rounds) && rounds >= MIN_ROUNDS && rounds <= MAX_ROUNDS;
     showError(this.rounds.error, this.rounds.control, roundsOk ? '' : t('authoring.roundsRange', { min: MIN_ROUNDS, max: MAX_ROUNDS }));
     if (!choice) {
+      this.taskRefused = !roundsOk;
       if (roundsOk && this.draft.customTask) this.draft = { ...this.draft, customTask: { ...this.draft.customTask, rounds } };
       if (roundsOk) this.changed();
       return;
@@ -487,7 +491,8 @@ export class LessonEditor {
       if (problem) ok = false;
       else ranges[id] = range;
     }
-    if (!ok || !roundsOk) {
+    this.taskRefused = !ok || !roundsOk;
+    if (this.taskRefused) {
       setText(this.status, t('authoring.fixTask'));
       return;
     }
@@ -579,7 +584,8 @@ export class LessonEditor {
     setText(this.taskError, say('task'));
     if (result.ok && views.length <= 2) {
       this.renderPreview(result);
-      setText(this.status, t('authoring.noErrors'));
+      // A check that follows the typing elsewhere does not hide a task setting still refused.
+      setText(this.status, t(this.taskRefused ? 'authoring.fixTask' : 'authoring.noErrors'));
     } else {
       if (result.ok) this.last = { ok: false, errors: [] };
       // The text previews as soon as it reads, while other parts (no steps yet, a range) still need work.
