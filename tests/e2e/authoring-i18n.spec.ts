@@ -25,12 +25,13 @@ async function switchTo(page: Page, menu: string, locale: string): Promise<void>
   await expect(page.locator('html')).toHaveAttribute('lang', locale);
 }
 
-/** The lock question answered from its numbers: the combination that keeps the pose, and its value. */
+/** The lock question, asked in Spanish, answered from its numbers: the combination that keeps the pose, and its value. */
 function lockAnswer(question: string): { combination: string; value: number } {
-  const m = /(intrinsic|extrinsic) ([XYZ]{3}) with a = ([-−]?\d+)°, b = ([-−]?\d+)°, c = ([-−]?\d+)°/.exec(question);
-  if (!m) throw new Error(`not a lock question: ${question}`);
+  const m = /muestra ([XYZ]{3}) (intrínseco|extrínseco) con a = ([-−]?\d+)°, b = ([-−]?\d+)°, c = ([-−]?\d+)°: bloqueado/.exec(question);
+  if (!m) throw new Error(`not a lock question in Spanish: ${question}`);
   const [a, b, c] = [m[3]!, m[4]!, m[5]!].map((s) => Number(s.replace('−', '-')));
-  const pose = (x: number, y: number, z: number) => fromEuler([x * DEG, y * DEG, z * DEG], m[2] as EulerOrder, m[1] as EulerFrame);
+  const frame: EulerFrame = m[2] === 'intrínseco' ? 'intrinsic' : 'extrinsic';
+  const pose = (x: number, y: number, z: number) => fromEuler([x * DEG, y * DEG, z * DEG], m[1] as EulerOrder, frame);
   const sum = angleBetween(pose(a!, b!, c!), pose(a! + 7, b!, c! - 7)) < 1e-9;
   return { combination: sum ? 'a + c' : 'a − c', value: sum ? a! + c! : a! - c! };
 }
@@ -144,11 +145,12 @@ test.describe('the lesson editor in Spanish', () => {
     await expect(panel.getByText('Está probando esta lección tal como la recibe un estudiante.')).toBeVisible();
     const task = page.getByRole('region', { name: 'Su tarea' });
     await expect(task).toBeVisible();
+    // The task built from the template asks in Spanish (the template's translation).
+    await expect(task).toContainText('En un bloqueo de cardán, diga qué combinación del primer y el tercer ángulo sigue contando, y su valor.');
     const { question } = (await page.evaluate(() => window.gimbalLab.getState().task))!;
     const { combination, value } = lockAnswer(question);
-    await task.getByRole('radio', { name: combination, exact: true }).check();
-    // The template's own words (its question and fields) are its example document's, in English.
-    await task.getByLabel('Its value', { exact: true }).fill(String(value));
+    await task.getByRole('group', { name: 'Lo que queda' }).getByRole('radio', { name: combination, exact: true }).check();
+    await task.getByLabel('Su valor', { exact: true }).fill(String(value));
     await task.getByRole('button', { name: /^Comprobar/ }).click();
     await expect(task.locator('.task-feedback')).toHaveText(/^Correcto\./);
     await panel.getByRole('button', { name: 'Volver a editar' }).click();

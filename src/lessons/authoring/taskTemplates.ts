@@ -6,10 +6,14 @@
 // fills in the teacher's ranges (each checked with rangeProblem first) and choice: the task is
 // the document's, so the answers, hints and scenes are written once, in the lesson format.
 // The words the editor shows of each kind (its name, description, range labels and questions)
-// are the catalogue's authoring.tpl.* messages, read in the page's language when shown.
-import { formatNumber, t, type MessageKey } from '../../i18n';
+// are the catalogue's authoring.tpl.* messages, read in the page's language when shown; the
+// task's own words (its prompt, question, fields, hints, feedback) are its document's translation
+// into the page's language where there is one (`<id>.<locale>.md` beside it), else English.
+import { formatNumber, getLocale, t, type MessageKey } from '../../i18n';
 import type { DocTask, DocTemplate } from '../doc/document';
-import { TEMPLATE_FILES, type TemplateFile } from '../templateLibrary';
+import { readTranslation } from '../doc/locale';
+import { REGISTRY } from '../doc/registry';
+import { TEMPLATE_FILES, templateTranslation, type TemplateFile } from '../templateLibrary';
 import { parseDocument } from './documents';
 
 /** A range the teacher sets for one kind of fresh number: drawn in steps of `step` from [min, max]. */
@@ -227,16 +231,22 @@ export function rangeProblem(spec: RangeSpec, range: readonly [number, number]):
   return null;
 }
 
-const tasks = new Map<TemplateId, DocTask>();
+const tasks = new Map<string, DocTask>();
 
-/** The example document's task as written (parsed once, when first needed). */
+/** The example document's task as written, in the page's language where it is translated (parsed once per language, when first needed). */
 function documentTask(template: TaskTemplate): DocTask {
-  let task = tasks.get(template.id);
+  const locale = getLocale();
+  const key = `${template.id} ${locale}`;
+  let task = tasks.get(key);
   if (!task) {
     const parsed = parseDocument(template.file.text, `src/lessons/templates/${template.id}.md`);
     if (!parsed.ok || !parsed.document.task.template) throw new Error(`the example document ${template.id}.md does not read as a template task`);
     task = parsed.document.task;
-    tasks.set(template.id, task);
+    const translation = templateTranslation(template.id, locale);
+    // The build checked the translation against its base; one that does not read keeps the base's words.
+    const translated = translation && readTranslation(translation.text, translation.file, locale, parsed.document, REGISTRY, { trial: false });
+    if (translated && translated.ok) task = translated.document.task;
+    tasks.set(key, task);
   }
   return task;
 }

@@ -33,7 +33,9 @@ const files = (folder: string) =>
 /** The folder as the build reads it (base documents and their translations), and the base documents alone. */
 const FOLDER = files('src/lessons/documents');
 const DOCS = splitLessonFiles(FOLDER).bases;
-const TEMPLATES = files('src/lessons/templates');
+/** The templates' folder (examples and their translations), and the examples alone. */
+const TEMPLATE_FOLDER = files('src/lessons/templates');
+const TEMPLATES = splitLessonFiles(TEMPLATE_FOLDER).bases;
 const DEG = Math.PI / 180;
 const SEEDS = Array.from({ length: 200 }, (_, i) => 17 + 104729 * i);
 
@@ -51,7 +53,7 @@ const challenges = (lesson: Lesson): Challenge[] =>
 
 describe('the lesson folders', () => {
   it('hold no errors (the check the build runs)', () => {
-    expect(checkLessonFolders(FOLDER, TEMPLATES)).toEqual([]);
+    expect(checkLessonFolders(FOLDER, TEMPLATE_FOLDER)).toEqual([]);
   });
 
   it('are the catalogue: one lesson per document, in the order their headers give, ids as the file names', () => {

@@ -389,3 +389,12 @@ describe('a translation of kinds of question (task.kinds) fits the base kind by 
     expect(errors[0]).toMatch(new RegExp(`^${FILE}:\\d+: task\\.kinds\\[2\\](\\.working\\[0\\])?: .*seed \\d+.*$`));
   });
 });
+
+describe('the task templates\' translations (src/lessons/templates/<id>.<locale>.md)', () => {
+  it('are checked against their example as a lesson\'s are: a placeholder the example does not have is refused with file, line and field', () => {
+    expect(TEMPLATES.some((f) => f.file.endsWith('/lock-combination.es.md'))).toBe(true);
+    expect(checkLessonFolders(FILES, TEMPLATES)).toEqual([]);
+    const edited = TEMPLATES.map((f) => (f.file.endsWith('/lock-combination.es.md') ? { ...f, text: f.text.replace('c = {degText(c, 0)}: bloqueado', 'c = {degText(c, 0)} {nope}: bloqueado') } : f));
+    expect(checkLessonFolders(FILES, edited).join('\n')).toMatch(/src\/lessons\/templates\/lock-combination\.es\.md:\d+: task\.template\.question: /);
+  });
+});

@@ -18,6 +18,7 @@ import { loadTex } from '../../../src/dom/tex';
 import { figureChoices } from '../../../src/lessons/authoring/documents';
 import { parseCollection } from '../../../src/lessons/authoring/collection';
 import type { SavedLesson } from '../../../src/lessons/authoring/savedLessons';
+import { buildTask, defaultChoice } from '../../../src/lessons/authoring/taskTemplates';
 import { createCommands } from '../../../src/model/commands';
 import { Store } from '../../../src/model/store';
 import { LessonEditor } from '../../../src/ui/authoring/lessonEditor';
@@ -210,6 +211,21 @@ describe('the lesson editor and My lessons in Spanish', () => {
       expect(problem.ok).toBe(false);
       if (!problem.ok) expect(english(problem.error.replace(/\([^)]*JSON[^)]*\)|"[^"]*"/g, ' '))).toEqual([]);
     }
+  });
+
+  it('a task built from the lock template asks in Spanish: its prompt, question, fields, hints and feedback', () => {
+    const words = (locale: Locale) => {
+      setLocale(locale);
+      const task = buildTask(defaultChoice('lock-combination'));
+      const t = task.template!;
+      // The question's expressions ({degText(a, 0)}, {frame == "intrinsic" ? …}) are the format's, not words.
+      const text = [task.prompt, t.question, ...t.fields.map((f) => f.label), ...(t.hints ?? []), ...(t.mistakes ?? []).map((m) => m.feedback), ...(t.working ?? []), t.explanation ?? '']
+        .join(' ')
+        .replace(/\{[^{}]*\}/g, ' ');
+      return english(text);
+    };
+    expect(words('es')).toEqual([]);
+    expect(words('en').length).toBeGreaterThan(5);
   });
 
   it('in English the same walk finds English words, so the check can fail', () => {
