@@ -18,7 +18,12 @@ import { loadTex } from '../../../src/dom/tex';
 import { figureChoices } from '../../../src/lessons/authoring/documents';
 import { parseCollection } from '../../../src/lessons/authoring/collection';
 import type { SavedLesson } from '../../../src/lessons/authoring/savedLessons';
-import { buildTask, defaultChoice } from '../../../src/lessons/authoring/taskTemplates';
+import { defaultChoice, TASK_TEMPLATES } from '../../../src/lessons/authoring/taskTemplates';
+import { draftText, presetOf, type LessonDraft } from '../../../src/lessons/authoring/draft';
+import { defaultScene } from '../../../src/model/scene';
+import { parseDocument } from '../../../src/lessons/authoring/documents';
+import { questionRandom } from '../../../src/lessons/random';
+import { blocksToText } from '../../../src/lessons/text';
 import { createCommands } from '../../../src/model/commands';
 import { Store } from '../../../src/model/store';
 import { LessonEditor } from '../../../src/ui/authoring/lessonEditor';
@@ -213,19 +218,36 @@ describe('the lesson editor and My lessons in Spanish', () => {
     }
   });
 
-  it('a task built from the lock template asks in Spanish: its prompt, question, fields, hints and feedback', () => {
-    const words = (locale: Locale) => {
+  it('a task built from any template asks in Spanish: its prompt, questions, fields, hints, working and explanation, for every question it can ask', () => {
+    const asked = (locale: Locale) => {
       setLocale(locale);
-      const task = buildTask(defaultChoice('lock-combination'));
-      const t = task.template!;
-      // The question's expressions ({degText(a, 0)}, {frame == "intrinsic" ? …}) are the format's, not words.
-      const text = [task.prompt, t.question, ...t.fields.map((f) => f.label), ...(t.hints ?? []), ...(t.mistakes ?? []).map((m) => m.feedback), ...(t.working ?? []), t.explanation ?? '']
-        .join(' ')
-        .replace(/\{[^{}]*\}/g, ' ');
-      return english(text);
+      const texts: string[] = [];
+      for (const template of TASK_TEMPLATES) {
+        const variants = template.variant ? template.variant.choices.map((c) => c.value) : [''];
+        for (const variant of variants) {
+          const draft: LessonDraft = {
+            id: 'mia', title: 'Mía', text: 'Texto.', views: ['gimbal'], steps: [{ caption: 'Uno', time: 0 }], preset: presetOf(defaultScene(), 0),
+            choice: { ...defaultChoice(template.id), variant }, customTask: null,
+          };
+          const parsed = parseDocument(draftText(draft).text, 'mia.lesson.md');
+          if (!parsed.ok) throw new Error(parsed.errors.map((e) => `${e.field}: ${e.message}`).join('\n'));
+          const task = parsed.lesson.task;
+          for (let seed = 1; seed <= 6; seed++) {
+            const c = task.make(questionRandom(seed, 'mia'), 0);
+            texts.push(task.prompt, blocksToText(c.question), ...c.fields.flatMap((f) => [f.label, ...(f.kind === 'choice' ? f.options.map((o) => o.label) : [])]));
+            texts.push(...c.hints, c.explanation, ...c.mistakes.map((m) => m.feedback), blocksToText(c.working ?? []));
+          }
+        }
+      }
+      return texts.join(' ');
     };
-    expect(words('es')).toEqual([]);
-    expect(words('en').length).toBeGreaterThan(5);
+    const spanish = asked('es');
+    expect(spanish).toContain('¿Cuál es el producto de Hamilton a b?');
+    expect(english(spanish)).toEqual([]);
+    // Numbers the Spanish way: a decimal comma, never a point.
+    expect(spanish).toMatch(/\d,\d/);
+    expect(spanish.match(/\d\.\d+/g) ?? []).toEqual([]);
+    expect(english(asked('en')).length).toBeGreaterThan(20);
   });
 
   it('in English the same walk finds English words, so the check can fail', () => {
