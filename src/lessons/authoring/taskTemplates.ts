@@ -10,7 +10,7 @@
 // task's own words (its prompt, question, fields, hints, feedback) are its document's translation
 // into the page's language where there is one (`<id>.<locale>.md` beside it), else English.
 import { formatNumber, getLocale, t, type MessageKey } from '../../i18n';
-import type { DocTask, DocTemplate } from '../doc/document';
+import type { DocTask, DocTemplate, LessonDocument } from '../doc/document';
 import { readTranslation } from '../doc/locale';
 import { REGISTRY } from '../doc/registry';
 import { TEMPLATE_FILES, templateTranslation, type TemplateFile } from '../templateLibrary';
@@ -229,6 +229,19 @@ export function rangeProblem(spec: RangeSpec, range: readonly [number, number]):
   if (min > max) return t('authoring.range.order');
   if (max - min < spec.step) return t('authoring.range.room', { step: formatNumber(spec.step), unit });
   return null;
+}
+
+/**
+ * An example document in the page's language: its translation read over it where there is one
+ * (its words: title, captions, task, text), with the text a teacher edits; else as written.
+ */
+export function exampleInPageLanguage(file: TemplateFile): { document: LessonDocument; text: string } | null {
+  const parsed = parseDocument(file.text, `src/lessons/templates/${file.id}.md`);
+  if (!parsed.ok) return null;
+  const locale = getLocale();
+  const translation = templateTranslation(file.id, locale);
+  const translated = translation && readTranslation(translation.text, translation.file, locale, parsed.document, REGISTRY, { trial: false });
+  return translated && translated.ok ? { document: translated.document, text: translation.text } : { document: parsed.document, text: file.text };
 }
 
 const tasks = new Map<string, DocTask>();

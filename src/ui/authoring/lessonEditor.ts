@@ -14,7 +14,7 @@ import { figureChoices, parseDocument, type ParsedLesson } from '../../lessons/a
 import { readTaskChoice, slugOf } from '../../lessons/authoring/savedLessons';
 import { MAX_LINK_CHARS } from '../../lessons/lessonLink';
 import {
-  ANY_VARIANT, defaultChoice, MAX_ROUNDS, MIN_ROUNDS, rangeProblem, rangeQuestions, rangeUsed, TASK_TEMPLATES, templateById, type TaskChoice, type TemplateId,
+  ANY_VARIANT, defaultChoice, exampleInPageLanguage, MAX_ROUNDS, MIN_ROUNDS, rangeProblem, rangeQuestions, rangeUsed, TASK_TEMPLATES, templateById, type TaskChoice, type TemplateId,
 } from '../../lessons/authoring/taskTemplates';
 import { TEMPLATE_FILES } from '../../lessons/templateLibrary';
 import type { ViewId } from '../../lessons/types';
@@ -244,20 +244,21 @@ export class LessonEditor {
   }
 
   private loadExample(): void {
-    const example = TEMPLATE_FILES.find((e) => e.id === this.example.control.value);
-    const parsed = example && parseDocument(example.text, `src/lessons/templates/${example.id}.md`);
-    if (!example || !parsed?.ok) {
+    const file = TEMPLATE_FILES.find((e) => e.id === this.example.control.value);
+    // The example in the page's language, where it is translated.
+    const example = file && exampleInPageLanguage(file);
+    if (!file || !example) {
       showError(this.example.error, this.example.control, t('authoring.exampleUnreadable'));
       return;
     }
     showError(this.example.error, this.example.control, '');
     const id = this.draft.id;
     // Each example is the document of one of the task templates: its task stays that template, with the document's ranges.
-    const template = templateById(example.id);
+    const template = templateById(file.id);
     const choice = template ? defaultChoice(template.id) : undefined;
-    this.load({ ...draftFromDocument(parsed.document, example.text, choice), id, title: parsed.document.title }, this.headingKind);
+    this.load({ ...draftFromDocument(example.document, example.text, choice), id, title: example.document.title }, this.headingKind);
     this.idEdited = true;
-    setText(this.status, t('authoring.exampleLoaded', { title: parsed.document.title }));
+    setText(this.status, t('authoring.exampleLoaded', { title: example.document.title }));
   }
 
   private textSection(): HTMLElement {

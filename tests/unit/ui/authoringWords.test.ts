@@ -1,13 +1,14 @@
 // @vitest-environment happy-dom
 // The lesson editor and "My lessons" say no English word in Spanish: both built in Spanish and
 // walked through what a teacher does (a new lesson, its steps, every task template and question,
-// refused rounds and ranges, a step without a caption, a kept lesson deleted and brought back)
+// refused rounds and ranges, a step without a caption, each example loaded, a kept lesson
+// deleted and brought back)
 // say only Spanish, in their text, names, descriptions and options; and every authoring.*
 // message of the Spanish catalogue (the banner's, the collection's and the links' too) holds
 // no English word. English words are those of the English catalogue that no Spanish message or
 // lesson uses, and the small words any English sentence has (as in figureWords.test.ts). The
-// same walk in English finds them, so the check can fail. (The words of a lesson the teacher
-// loads from an example, and the lesson file checker's own messages, are not the editor's.)
+// same walk in English finds them, so the check can fail. (The lesson file checker's own
+// messages are not the editor's.) A task built from a template asks in Spanish too.
 import { readdirSync, readFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { afterEach, beforeAll, describe, expect, it } from 'vitest';
@@ -37,6 +38,16 @@ if (typeof globalThis.Option !== 'function') {
       option.textContent = text;
       option.value = value;
       return option;
+    },
+  });
+}
+
+// …nor an output's htmlFor token list: a slider figure in a loaded example's preview names its input with it.
+if (typeof (document.createElement('output') as HTMLOutputElement).htmlFor?.add !== 'function') {
+  Object.defineProperty(Object.getPrototypeOf(document.createElement('output')), 'htmlFor', {
+    configurable: true,
+    get(this: HTMLElement) {
+      return { add: (id: string) => this.setAttribute('for', id) };
     },
   });
 }
@@ -73,7 +84,8 @@ function said(element: HTMLElement): string {
   const walker = document.createTreeWalker(copy, NodeFilter.SHOW_TEXT);
   const texts: string[] = [];
   for (let node = walker.nextNode(); node; node = walker.nextNode()) texts.push(node.textContent ?? '');
-  return [...texts, ...attributes].join(' ').replace(names, ' ');
+  // A reference names a built-in lesson by its title in the language the built-in lessons were loaded in (English in the unit tests; the page's own in the app).
+  return [...texts, ...attributes].join(' ').replace(names, ' ').replace(/\((?:lección|lesson) \d+: [^)]*\)/g, ' ');
 }
 
 const select = (element: HTMLElement, label: string): HTMLSelectElement => {
@@ -148,6 +160,15 @@ function editorText(locale: Locale): string {
     type(rounds, '0');
     look();
     type(rounds, '3');
+  }
+  // Each example loaded: its text, steps and task in the page's language too (its translation).
+  const examples = select(root, locale === 'es' ? 'O empiece desde una lección de ejemplo' : 'Or start from an example lesson');
+  const load = [...root.querySelectorAll('button')].find((b) => b.textContent === (locale === 'es' ? 'Cargar el ejemplo' : 'Load example'))!;
+  for (const option of [...examples.options]) {
+    examples.value = option.value;
+    load.click();
+    check();
+    look();
   }
   return texts.join(' ');
 }
