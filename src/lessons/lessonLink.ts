@@ -22,8 +22,18 @@ export type LinkKind = 'lesson' | 'collection';
 const PREFIX: Readonly<Record<LinkKind, string>> = { lesson: 'lesson=', collection: 'collection=' };
 const BASE64URL = /^[A-Za-z0-9_-]*$/;
 
-export type LinkEncoding = { ok: true; link: string } | { ok: false; error: string; length: number };
-export type LinkDecoding = { ok: true; kind: LinkKind; text: string } | { ok: false; error: string };
+/**
+ * Why a link cannot be made or read, as a code and its values: the page says it in its own
+ * language (the catalogue's authoring.link.<code>), beside the English `error`.
+ */
+export interface LinkProblem {
+  readonly code: 'textTooLong' | 'linkTooLong' | 'noText' | 'notLesson' | 'tooLong' | 'shape' | 'version' | 'checksumForm' | 'base64' | 'unpacksTooLong' | 'inflate' | 'notText' | 'checksum';
+  readonly values: Readonly<Record<string, string | number>>;
+}
+export type LinkEncoding = { ok: true; link: string } | { ok: false; error: string; problem: LinkProblem; length: number };
+export type LinkDecoding = { ok: true; kind: LinkKind; text: string } | { ok: false; error: string; problem: LinkProblem };
+
+const fail = (error: string, code: LinkProblem['code'], values: LinkProblem['values'] = {}) => ({ ok: false as const, error, problem: { code, values } });
 
 /** FNV-1a over the UTF-16 code units of `text`, as 8 hex digits. */
 export function checksum(text: string): string {
@@ -91,14 +101,13 @@ async function inflate(bytes: Uint8Array, limit: number): Promise<Uint8Array> {
  */
 export async function encodeLessonLink(kind: LinkKind, text: string, base: string): Promise<LinkEncoding> {
   if (text.length > MAX_UNPACKED_CHARS) {
-    return { ok: false, error: `the ${kind} is ${text.length} characters long, more than a link carries (${MAX_UNPACKED_CHARS})`, length: text.length };
+    return { ...fail(`the ${kind} is ${text.length} characters long, more than a link carries (${MAX_UNPACKED_CHARS})`, 'textTooLong', { kind, length: text.length, max: MAX_UNPACKED_CHARS }), length: text.length };
   }
   const data = toBase64Url(await deflate(text));
   const link = `${base.split('#')[0]}#${PREFIX[kind]}${LINK_VERSION}.${checksum(text)}.${data}`;
   if (link.length > MAX_LINK_CHARS) {
     return {
-      ok: false,
-      error: `the link would be ${link.length} characters long, more than the ${MAX_LINK_CHARS} a link may have; share the ${kind} as a file instead`,
+      ...fail(`the link would be ${link.length} characters long, more than the ${MAX_LINK_CHARS} a link may have; share the ${kind} as a file instead`, 'linkTooLong', { kind, length: link.length, max: MAX_LINK_CHARS }),
       length: link.length,
     };
   }
@@ -115,32 +124,32 @@ export function lessonLinkKind(hash: string): LinkKind | null {
 
 /** The text a lesson link's hash carries, or why it cannot be read. Never throws. */
 export async function decodeLessonLink(hash: string): Promise<LinkDecoding> {
-  if (typeof hash !== 'string') return { ok: false, error: 'the link holds no text' };
+  if (typeof hash !== 'string') return fail('the link holds no text', 'noText');
   const kind = lessonLinkKind(hash);
-  if (kind === null) return { ok: false, error: 'this is not a link to a lesson or a collection' };
+  if (kind === null) return fail('this is not a link to a lesson or a collection', 'notLesson');
   const raw = (hash.startsWith('#') ? hash.slice(1) : hash).slice(PREFIX[kind].length);
-  if (raw.length > MAX_LINK_CHARS) return { ok: false, error: `the link is ${raw.length} characters long, more than the ${MAX_LINK_CHARS} a lesson link may have` };
+  if (raw.length > MAX_LINK_CHARS) return fail(`the link is ${raw.length} characters long, more than the ${MAX_LINK_CHARS} a lesson link may have`, 'tooLong', { length: raw.length, max: MAX_LINK_CHARS });
   const parts = raw.split('.');
-  if (parts.length !== 3) return { ok: false, error: `the link is damaged: it should read ${PREFIX[kind]}${LINK_VERSION}.checksum.data` };
+  if (parts.length !== 3) return fail(`the link is damaged: it should read ${PREFIX[kind]}${LINK_VERSION}.checksum.data`, 'shape', { shape: `${PREFIX[kind]}${LINK_VERSION}.checksum.data` });
   const [version, sum, data] = parts as [string, string, string];
-  if (version !== String(LINK_VERSION)) return { ok: false, error: `this ${kind} link is of version ${version.slice(0, 10)}, and this Gimbal Lab reads version ${LINK_VERSION}` };
-  if (!/^[0-9a-f]{8}$/.test(sum)) return { ok: false, error: 'the link is damaged: its checksum is not 8 hex digits' };
+  if (version !== String(LINK_VERSION)) return fail(`this ${kind} link is of version ${version.slice(0, 10)}, and this Gimbal Lab reads version ${LINK_VERSION}`, 'version', { kind, version: version.slice(0, 10), supported: LINK_VERSION });
+  if (!/^[0-9a-f]{8}$/.test(sum)) return fail('the link is damaged: its checksum is not 8 hex digits', 'checksumForm');
   const bytes = fromBase64Url(data);
-  if (bytes === null || bytes.length === 0) return { ok: false, error: 'the link is damaged: its data is not base64url (was it cut short or changed?)' };
+  if (bytes === null || bytes.length === 0) return fail('the link is damaged: its data is not base64url (was it cut short or changed?)', 'base64');
   let unpacked: Uint8Array;
   try {
     unpacked = await inflate(bytes, MAX_UNPACKED_CHARS * 3);
   } catch (error) {
-    if (error instanceof TooLong) return { ok: false, error: `the link unpacks to more than ${MAX_UNPACKED_CHARS} characters, more than a ${kind} may have` };
-    return { ok: false, error: 'the link is damaged: its data does not unpack (was it cut short or changed?)' };
+    if (error instanceof TooLong) return fail(`the link unpacks to more than ${MAX_UNPACKED_CHARS} characters, more than a ${kind} may have`, 'unpacksTooLong', { kind, max: MAX_UNPACKED_CHARS });
+    return fail('the link is damaged: its data does not unpack (was it cut short or changed?)', 'inflate');
   }
   let text: string;
   try {
     text = new TextDecoder('utf-8', { fatal: true }).decode(unpacked);
   } catch {
-    return { ok: false, error: 'the link is damaged: it unpacks to something that is not text' };
+    return fail('the link is damaged: it unpacks to something that is not text', 'notText');
   }
-  if (text.length > MAX_UNPACKED_CHARS) return { ok: false, error: `the link unpacks to more than ${MAX_UNPACKED_CHARS} characters, more than a ${kind} may have` };
-  if (checksum(text) !== sum) return { ok: false, error: 'the link is damaged: its checksum does not match what it holds (was it cut short or changed?)' };
+  if (text.length > MAX_UNPACKED_CHARS) return fail(`the link unpacks to more than ${MAX_UNPACKED_CHARS} characters, more than a ${kind} may have`, 'unpacksTooLong', { kind, max: MAX_UNPACKED_CHARS });
+  if (checksum(text) !== sum) return fail('the link is damaged: its checksum does not match what it holds (was it cut short or changed?)', 'checksum');
   return { ok: true, kind, text };
 }

@@ -16,7 +16,7 @@ import {
   dropLesson, freeId, keepLesson, parseSavedLessons, serializeSavedLessons, type LessonOrigin, type SavedLesson,
 } from '../../lessons/authoring/savedLessons';
 import type { TaskChoice } from '../../lessons/authoring/taskTemplates';
-import { decodeLessonLink, encodeLessonLink, lessonLinkKind, MAX_LINK_CHARS, MAX_UNPACKED_CHARS } from '../../lessons/lessonLink';
+import { decodeLessonLink, encodeLessonLink, lessonLinkKind, MAX_LINK_CHARS, MAX_UNPACKED_CHARS, type LinkProblem } from '../../lessons/lessonLink';
 import { addGuestLesson, clearGuestLessons, findLesson, isBuiltIn, removeGuestLesson, setGuestSource } from '../../lessons/library';
 import type { Lesson } from '../../lessons/types';
 import type { Commands } from '../../model/commands';
@@ -85,6 +85,9 @@ function reasonOf(errors: readonly DocumentError[]): string {
   const first = errors[0];
   return first ? t('authoring.reason', { file: first.file, line: first.line, field: first.field, message: first.message, more: errors.length - 1 }) : t('authoring.notLesson');
 }
+
+/** Why a link cannot be made or read, in the page's language. */
+const linkProblem = (problem: LinkProblem): string => t(`authoring.link.${problem.code}`, problem.values);
 
 function download(name: string, text: string, type: string): void {
   const url = URL.createObjectURL(new Blob([text], { type }));
@@ -371,7 +374,7 @@ class AuthoringUi implements Authoring {
   private async lessonLink(text: string, title: string): Promise<string | null> {
     const encoded = await encodeLessonLink('lesson', text, location.href);
     if (!encoded.ok) {
-      this.editor.linkMessage(t('authoring.linkTooLong', { error: encoded.error }), true);
+      this.editor.linkMessage(t('authoring.linkTooLong', { error: linkProblem(encoded.problem) }), true);
       return null;
     }
     void navigator.clipboard?.writeText(encoded.link).catch(() => undefined);
@@ -393,7 +396,7 @@ class AuthoringUi implements Authoring {
     }
     const encoded = await encodeLessonLink('collection', serializeCollection(collection), location.href);
     if (!encoded.ok) {
-      this.list.say(t('authoring.collectionTooLong', { error: encoded.error }), true);
+      this.list.say(t('authoring.collectionTooLong', { error: linkProblem(encoded.problem) }), true);
       return null;
     }
     this.list.say(t('authoring.collectionLinkMade', { title, count: collection.lessons.length, length: encoded.link.length, max: MAX_LINK_CHARS }), false);
@@ -413,7 +416,7 @@ class AuthoringUi implements Authoring {
     const decoded = await decodeLessonLink(hash);
     const result: OpenResult = decoded.ok
       ? decoded.kind === 'lesson' ? this.openLessonText(decoded.text, t('authoring.fromLink')) : this.openCollectionText(decoded.text)
-      : { ok: false, error: decoded.error };
+      : { ok: false, error: linkProblem(decoded.problem) };
     if (!result.ok) {
       this.banner.say(t('authoring.linkFailed', { error: result.error }));
       this.lessons.showPanel();

@@ -2,6 +2,7 @@
 // sides, and any damage to a link comes back as an error in words, never a throw.
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
+import { setLocale, t } from '../../../src/i18n';
 import {
   checksum, decodeLessonLink, encodeLessonLink, fromBase64Url, lessonLinkKind, MAX_LINK_CHARS, MAX_UNPACKED_CHARS, toBase64Url,
 } from '../../../src/lessons/lessonLink';
@@ -66,7 +67,10 @@ describe('the lesson link codec', () => {
     const data = toBase64Url(new Uint8Array(await new Response(new Blob([huge]).stream().pipeThrough(new CompressionStream('deflate-raw'))).arrayBuffer()));
     expect(data.length).toBeLessThan(MAX_LINK_CHARS);
     const decoded = await decodeLessonLink(`#lesson=1.${checksum(huge)}.${data}`);
-    expect(decoded).toEqual({ ok: false, error: `the link unpacks to more than ${MAX_UNPACKED_CHARS} characters, more than a lesson may have` });
+    expect(decoded).toEqual({
+      ok: false, error: `the link unpacks to more than ${MAX_UNPACKED_CHARS} characters, more than a lesson may have`,
+      problem: { code: 'unpacksTooLong', values: { kind: 'lesson', max: MAX_UNPACKED_CHARS } },
+    });
   });
 
   it.each([
@@ -117,5 +121,38 @@ describe('the lesson link codec', () => {
     expect(fromBase64Url(toBase64Url(new Uint8Array([0, 255, 62, 63, 1])))).toEqual(new Uint8Array([0, 255, 62, 63, 1]));
     expect(fromBase64Url('a+b=')).toBeNull();
     expect(fromBase64Url('abcde')).toBeNull();
+  });
+});
+
+const ungrouped = (text: string) => text.replace(/(\d),(\d{3})/g, '$1$2');
+
+describe('why a link cannot be read, in the page\'s language', () => {
+  it('each problem is a code whose English message is the error, and whose Spanish one is another text', async () => {
+    const link = await linkTo(LESSON);
+    const hash = hashOf(link);
+    const bad = [
+      '#nothing', `#lesson=${'x'.repeat(MAX_LINK_CHARS + 1)}`, '#lesson=1.abc', '#lesson=9.00000000.abc', '#collection=1.xyz.abc',
+      hash.replace(/\.([^.]*)$/, '.!!'), hash.replace(/\.([0-9a-f]{8})\./, '.00000000.'), hash.slice(0, hash.length - 7), '#lesson=1.00000000.AAAA',
+    ];
+    const codes = new Set<string>();
+    for (const h of bad) {
+      const decoded = await decodeLessonLink(h);
+      expect(decoded.ok, h).toBe(false);
+      if (decoded.ok) continue;
+      codes.add(decoded.problem.code);
+      const key = `authoring.link.${decoded.problem.code}` as const;
+      // The same words (the page groups the digits of a long number: 8,001).
+      expect(ungrouped(t(key, decoded.problem.values)), h).toBe(decoded.error);
+      setLocale('es');
+      try {
+        expect(t(key, decoded.problem.values), h).not.toBe(decoded.error);
+        expect(t(key, decoded.problem.values), h).toMatch(/enlace/);
+      } finally {
+        setLocale('en');
+      }
+    }
+    expect(codes.size).toBeGreaterThanOrEqual(6);
+    const long = await encodeLessonLink('lesson', 'x'.repeat(MAX_UNPACKED_CHARS + 1), BASE);
+    expect(long.ok || ungrouped(t(`authoring.link.${long.problem.code}`, long.problem.values))).toBe(long.ok || long.error);
   });
 });
