@@ -2,8 +2,8 @@
 // every label, button and message in Spanish by its accessible name; a lesson written with a
 // task built from a template; bad entries refused in Spanish beside their controls; a language
 // switch (which reloads the page) with work typed and not yet saved keeps all of it, in English
-// and back; the lesson saved, tried as a student and checked; axe finds nothing on the Spanish
-// editor and list. One page for all of it (the language is the subject: the page is its own).
+// and back; the lesson saved, tried as a student and checked, its task asked in Spanish; axe
+// finds nothing on the Spanish editor and list; a broken link is refused in Spanish. One page for all of it (the language is the subject: the page is its own).
 import type { Page } from '@playwright/test';
 import { angleBetween, fromEuler, type EulerFrame, type EulerOrder } from '../../src/math';
 import { expect, runAxe, test } from './fixtures';
@@ -163,6 +163,10 @@ test.describe('the lesson editor in Spanish', () => {
     await expect(mine.getByText(`¿Eliminar «${TITLE}»?`)).toBeVisible();
     await mine.getByRole('button', { name: 'Conservarla' }).click();
     expect(await runAxe(page, ['#side'])).toEqual([]);
+    // A broken lesson link says why in Spanish, and nothing is lost.
+    await page.evaluate(() => { location.hash = '#lesson=1.abc'; });
+    await expect(panel.getByRole('alert')).toHaveText('No se pudo abrir este enlace: el enlace está dañado: debería tener la forma lesson=1.checksum.data. Nada de su escena ni de su progreso ha cambiado.');
+    await expect(mine.locator('.my-lesson-title')).toHaveText([TITLE]);
     expect(errors).toEqual([]);
     await context.close();
   });
