@@ -74,6 +74,12 @@ export class MyLessonsList {
     this.fileInput.setAttribute('aria-describedby', this.fileError.id);
     const label = el('label', undefined, t('authoring.list.file'));
     label.htmlFor = this.fileInput.id;
+    // The browser's own file button speaks the browser's language, not the page's: the input is
+    // kept (focusable, named by the label) out of sight, and the label shows a button of the page's words.
+    this.fileInput.className = 'visually-hidden';
+    const pick = el('span', 'my-lessons-pick', t('authoring.list.choose'));
+    pick.setAttribute('aria-hidden', 'true');
+    label.append(' ', pick);
     this.fileInput.addEventListener('change', () => {
       const file = this.fileInput.files?.[0];
       if (file) void this.openFile(file);
