@@ -7,6 +7,7 @@
 import type { Page } from '@playwright/test';
 import { angleBetween, fromEuler, type EulerFrame, type EulerOrder } from '../../src/math';
 import { expect, runAxe, test } from './fixtures';
+import { audit, DESKTOP, problems } from './layoutAudit';
 
 const DEG = Math.PI / 180;
 const TITLE = 'Bloqueos a mano';
@@ -85,11 +86,8 @@ test.describe('the lesson editor in Spanish', () => {
     await expect(steps).toHaveText([/\(en 0 s\)/, /\(en 2 s\)/]);
     await expect(form.getByRole('button', { name: 'Quitar el paso 2' })).toBeVisible();
     const template = form.getByLabel('Plantilla de tarea');
-    await expect(template.getByRole('option')).toHaveText([
-      'La orientación en un instante, en ángulos de Euler', 'Qué combinación sobrevive a un bloqueo', 'Un producto, q v q̄ o un elemento de la matriz',
-      'Los pesos de SLERP o el ángulo girado en u', 'Qué orden se bloquea en una postura',
-    ]);
-    await template.selectOption({ label: 'Qué combinación sobrevive a un bloqueo' });
+    await expect(template.getByRole('option')).toHaveText(['Euler en un instante', 'Combinación en un bloqueo', 'Producto, q v q̄, matriz', 'Pesos de SLERP', 'Orden que se bloquea']);
+    await template.selectOption({ label: 'Combinación en un bloqueo' });
     await expect(form.getByText(/^Una postura en bloqueo de cardán; el estudiante dice qué combinación/)).toBeVisible();
 
     // Bad entries: each refused in Spanish beside its control, the last good task kept.
@@ -109,6 +107,12 @@ test.describe('the lesson editor in Spanish', () => {
     // Work typed and not saved: a caption half written, the rounds still refused.
     await caption.fill(CAPTION);
     expect(await runAxe(page, ['#side'])).toEqual([]);
+    // The layout audit on the Spanish editor, its messages on show: at its top and at its task.
+    const found: string[] = [];
+    for (const part of ['h2.editor-title', '.editor-task']) {
+      await form.locator(part).evaluate((e) => e.scrollIntoView({ block: 'start' }));
+      found.push(...problems(await audit(page, DESKTOP), `es, the editor at ${part}`));
+    }
 
     // A switch to English reloads the page: the editor comes back with all of it, in English words.
     await switchTo(page, 'Idioma', 'en');
@@ -163,11 +167,37 @@ test.describe('the lesson editor in Spanish', () => {
     await expect(mine.getByText(`¿Eliminar «${TITLE}»?`)).toBeVisible();
     await mine.getByRole('button', { name: 'Conservarla' }).click();
     expect(await runAxe(page, ['#side'])).toEqual([]);
+    await mine.locator('.my-lessons-list').first().evaluate((e) => e.scrollIntoView({ block: 'start' }));
+    found.push(...problems(await audit(page, DESKTOP), 'es, My lessons'));
+    expect(found).toEqual([]);
     // A broken lesson link says why in Spanish, and nothing is lost.
     await page.evaluate(() => { location.hash = '#lesson=1.abc'; });
     await expect(panel.getByRole('alert')).toHaveText('No se pudo abrir este enlace: el enlace está dañado: debería tener la forma lesson=1.checksum.data. Nada de su escena ni de su progreso ha cambiado.');
     await expect(mine.locator('.my-lesson-title')).toHaveText([TITLE]);
     expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  test('in the pseudo-locale at 1280×720 (every word about 40 % longer): the editor and My lessons, nothing cut off or on a control', async ({ browser }) => {
+    const context = await browser.newContext({ locale: 'en-XA', viewport: { width: 1280, height: 720 }, baseURL: test.info().project.use.baseURL });
+    const page = await context.newPage();
+    await page.goto('./');
+    await ready(page);
+    await expect(page.locator('html')).toHaveAttribute('lang', 'en-XA');
+    await page.locator('#tab-lesson').click();
+    const side = page.locator('#panel-lesson');
+    const found: string[] = [];
+    await side.locator('.my-lessons').evaluate((e) => e.scrollIntoView({ block: 'start' }));
+    found.push(...problems(await audit(page, DESKTOP), 'en-XA, My lessons'));
+    await side.locator('.my-lessons-new').click();
+    const form = side.locator('.lesson-editor');
+    await form.locator('input[type="number"]').last().fill('0');
+    await form.locator('fieldset.editor-range input[type="number"]').first().fill('-500');
+    for (const part of ['h2.editor-title', '.editor-text', '.editor-views', '.editor-task', '.editor-footer']) {
+      await form.locator(part).evaluate((e) => e.scrollIntoView({ block: 'start' }));
+      found.push(...problems(await audit(page, DESKTOP), `en-XA, the editor at ${part}`));
+    }
+    expect(found).toEqual([]);
     await context.close();
   });
 });

@@ -108,7 +108,7 @@ async function writeLesson(page: Page, title: string, rounds: number): Promise<v
   await page.getByRole('button', { name: /^Go to K2 at/ }).click();
   await form.getByLabel('Step caption').fill('Key 2: watch which rings line up.');
   await form.getByLabel('Step caption').press('Enter');
-  await form.getByLabel('Task template').selectOption({ label: 'Which combination survives a lock' });
+  await form.getByLabel('Task template').selectOption({ label: 'Combination at a lock' });
   await form.getByLabel('Rounds (right answers in a row)').fill(String(rounds));
 }
 
@@ -401,7 +401,7 @@ test.describe('authoring', () => {
     const { page, errors, context } = await openApp(browser);
     await writeLesson(page, 'Algebra by hand', 1);
     const form = editor(page);
-    await form.getByLabel('Task template').selectOption({ label: 'A product, q v q̄ or a matrix entry' });
+    await form.getByLabel('Task template').selectOption({ label: 'Product, q v q̄, matrix' });
     const question = form.getByLabel('Question', { exact: true });
     await expect(question).toHaveValue('any');
     const components = form.getByRole('group', { name: /^Components of a and b/ });

@@ -56,6 +56,8 @@ export interface TaskTemplate {
   readonly id: TemplateId;
   /** The example document's title. */
   readonly title: string;
+  /** A short name, for the template picker (the description says the rest). */
+  readonly name: string;
   /** One line for the template picker. */
   readonly description: string;
   readonly ranges: readonly RangeSpec[];
@@ -109,6 +111,7 @@ type Worded<T, K extends keyof T> = Omit<T, K> & { readonly [P in K & string as 
 
 interface KindSpec {
   readonly titleKey: MessageKey;
+  readonly nameKey: MessageKey;
   readonly descriptionKey: MessageKey;
   readonly ranges: readonly Worded<Omit<RangeSpec, 'min' | 'max' | 'step'>, 'label'>[];
   readonly variant?: { readonly param: string; readonly choices: readonly Worded<VariantSpec['choices'][number], 'label'>[] };
@@ -126,6 +129,7 @@ const ANY = { value: ANY_VARIANT, labelKey: 'authoring.tpl.any' } as const;
 const KINDS: Readonly<Record<TemplateId, KindSpec>> = {
   'euler-at-time': {
     titleKey: 'authoring.tpl.eulerAtTime',
+    nameKey: 'authoring.tpl.eulerAtTime.name',
     descriptionKey: 'authoring.tpl.eulerAtTime.about',
     ranges: [
       { id: 'angle', labelKey: 'authoring.tpl.eulerAtTime.angle', unit: '°', lowest: -180, highest: 180, params: ['kx', 'ky', 'kz'] },
@@ -134,11 +138,13 @@ const KINDS: Readonly<Record<TemplateId, KindSpec>> = {
   },
   'lock-combination': {
     titleKey: 'authoring.tpl.lockCombination',
+    nameKey: 'authoring.tpl.lockCombination.name',
     descriptionKey: 'authoring.tpl.lockCombination.about',
     ranges: [{ id: 'angle', labelKey: 'authoring.tpl.lockCombination.angle', unit: '°', lowest: -170, highest: 170, params: ['a', 'c'] }],
   },
   'quaternion-product': {
     titleKey: 'authoring.tpl.quaternionProduct',
+    nameKey: 'authoring.tpl.quaternionProduct.name',
     descriptionKey: 'authoring.tpl.quaternionProduct.about',
     ranges: [
       { id: 'component', labelKey: 'authoring.tpl.quaternionProduct.component', unit: '', lowest: -9, highest: 9, params: ['aw', 'ax', 'ay', 'az', 'bw', 'bx', 'by', 'bz'], asks: ['product'] },
@@ -157,6 +163,7 @@ const KINDS: Readonly<Record<TemplateId, KindSpec>> = {
   },
   'slerp-weights': {
     titleKey: 'authoring.tpl.slerpWeights',
+    nameKey: 'authoring.tpl.slerpWeights.name',
     descriptionKey: 'authoring.tpl.slerpWeights.about',
     ranges: [
       { id: 'angle', labelKey: 'authoring.tpl.slerpWeights.angle', unit: '°', lowest: 10, highest: 179, params: ['angle'] },
@@ -169,6 +176,7 @@ const KINDS: Readonly<Record<TemplateId, KindSpec>> = {
   },
   'which-order-locks': {
     titleKey: 'authoring.tpl.whichOrderLocks',
+    nameKey: 'authoring.tpl.whichOrderLocks.name',
     descriptionKey: 'authoring.tpl.whichOrderLocks.about',
     ranges: [{ id: 'angle', labelKey: 'authoring.tpl.whichOrderLocks.angle', unit: '°', lowest: 5, highest: 175, params: ['turn'] }],
   },
@@ -196,7 +204,7 @@ function templateOf(id: TemplateId): TaskTemplate {
     variant = worded({ param: kind.variant.param, choices } as unknown as VariantSpec, { label: 'authoring.question' });
   }
   const template = { id, ranges, ...(variant ? { variant } : {}), file } as unknown as TaskTemplate;
-  return worded(template, { title: kind.titleKey, description: kind.descriptionKey });
+  return worded(template, { title: kind.titleKey, name: kind.nameKey, description: kind.descriptionKey });
 }
 
 export const TASK_TEMPLATES: readonly TaskTemplate[] = Object.freeze(TEMPLATE_IDS.map(templateOf));

@@ -235,7 +235,8 @@ export class LessonEditor {
       this.idEdited = true;
       this.changed();
     });
-    for (const ex of TEMPLATE_FILES) this.example.control.append(new Option(templateById(ex.id)?.title ?? ex.title, ex.id));
+    // Short names in the pickers, so the chosen one fits the panel in any language; the hint beside says the rest.
+    for (const ex of TEMPLATE_FILES) this.example.control.append(new Option(templateById(ex.id)?.name ?? ex.title, ex.id));
     const load = button(t('authoring.loadExample'), () => this.loadExample());
     const row = el('div', 'editor-inline');
     row.append(this.example.row, load);
@@ -277,10 +278,14 @@ export class LessonEditor {
 
   private figureRow(): HTMLElement {
     const select = this.figure.control;
-    for (const choice of figureChoices()) select.append(new Option(`${choice.name} — ${choice.description}`, choice.name));
+    for (const choice of figureChoices()) select.append(new Option(choice.name, choice.name));
     const describe = () => setText(this.figureNote, figureChoices().find((c) => c.name === select.value)?.description ?? '');
     select.addEventListener('change', describe);
     describe();
+    // The picker names the figure; what it shows is said below it (and read with it).
+    this.figureNote.id = fieldId('figure-note');
+    this.figure.row.insertBefore(this.figureNote, this.figure.error);
+    select.setAttribute('aria-describedby', `${this.figureNote.id} ${select.getAttribute('aria-describedby') ?? ''}`.trim());
     const insert = button(t('authoring.insertFigure'), () => this.insertFigure());
     const row = el('div', 'editor-inline');
     row.append(this.figure.row, insert);
@@ -376,7 +381,7 @@ export class LessonEditor {
 
   private taskSection(): HTMLElement {
     const section = el('section', 'editor-section editor-task');
-    for (const template of TASK_TEMPLATES) this.template.control.append(new Option(template.title, template.id));
+    for (const template of TASK_TEMPLATES) this.template.control.append(new Option(template.name, template.id));
     this.template.control.addEventListener('change', () => {
       const rounds = this.draft.choice?.rounds ?? this.draft.customTask?.rounds;
       this.draft = { ...this.draft, choice: defaultChoice(this.template.control.value as TemplateId, rounds), customTask: null };
