@@ -447,14 +447,27 @@ async function startupPart(browser, initialGzip) {
 /**
  * Installs in the page a probe of input latency. Armed for one event type (the frame count
  * read then, outside the measured time), it notes the event's timeStamp (when the browser made
- * it) and when the page began handling it; after the page's own handlers it asks for an
- * animation frame, and from that frame's callbacks posts a message. The message is handled
- * once the main thread has finished that frame: its scripts (the app's render comes first: it
- * asked for its frame inside the handlers), style, layout, paint, and the commit that hands the
- * picture to the compositor (with software compositing, a read-back of the WebGL canvas that
- * waits for the GPU process to draw it). That moment ends the sample, with whether a frame was
- * drawn (`frames` counts drawn frames). The compositor's own draw and the display that follow
- * are counted for neither page. The probe is the same for the app and the reference.
+ * it) and when the page began handling it, and asks for an animation frame from its capturing
+ * listener, before any of the page's own handlers run, so its frame callback comes first in the
+ * frame. That callback posts a message. Every animation frame callback of the frame (the app's
+ * render, the reference's draw) runs before the frame's style, layout, paint and commit, and a
+ * message posted from one is handled once the main thread has finished that frame; messages are
+ * handled in the order posted, so the probe's, posted first, is handled before any work a page
+ * itself put after the frame (the app's afterFrame.ts does so with the same message trick: a
+ * probe asking for its frame after the page's handlers had its sample end after that work too,
+ * though the picture was already handed over). That moment ends the sample, with whether a
+ * frame was drawn (`frames` counts drawn frames).
+ *
+ * What a sample holds, as a CDP trace of both pages shows (headless Chromium, software GL and
+ * software compositing): a pointer move is not held back to a frame boundary here; the browser
+ * starts a main frame for it at once (rAF-aligned input: the move is dispatched at the start of
+ * that frame; `waited` is a millisecond or two). The frame's scripts follow, then style, layout
+ * and paint, then the commit, in which the compositor reads the WebGL canvas back
+ * (GLES2::ReadPixels): the main thread waits there while the GPU process (SwiftShader) executes
+ * the frame's draw calls. That wait is the picture being drawn, so it is counted, for both pages;
+ * it is why the bare reference (4 lit tori on a full-window canvas) needs 20 ms or more for one
+ * move on this machine. The compositor's own draw and the display that follow are counted for
+ * neither page. The probe is the same for the app and the reference.
  */
 function installLatencyProbe(page, kind) {
   return page.evaluate((kind) => {
@@ -478,13 +491,8 @@ function installLatencyProbe(page, kind) {
         if (armed?.type !== type || armed.started !== undefined) return;
         armed.started = performance.now();
         armed.stamp = event.timeStamp;
-      }, true);
-      window.addEventListener(type, () => {
-        const a = armed;
-        if (a?.type !== type || a.registered) return;
-        a.registered = true;
         requestAnimationFrame(() => channel.port2.postMessage(null));
-      });
+      }, true);
     }
   }, kind);
 }
