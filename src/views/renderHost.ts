@@ -63,6 +63,8 @@ export class RenderHost {
   private resolveFirstFrame!: () => void;
   private readonly views: View[] = [];
   private scheduled = false;
+  /** True while frame() updates and draws the views. */
+  private drawing = false;
   /** When the pending frame was first asked for (performance.now()). */
   private requestedAt = 0;
   private readonly resolution = new DrawingResolution();
@@ -149,7 +151,11 @@ export class RenderHost {
   }
 
   requestRender = (): void => {
-    if (this.scheduled) return;
+    // Asked for while the views are brought up to date for this frame (a view framing its new
+    // content moves its camera, say): this frame draws that view after its update anyway. A
+    // second frame for it cost start-up a whole frame and its read-back (the first frame asked
+    // for one this way), and a drag step that reframed the S³ view one more.
+    if (this.scheduled || this.drawing) return;
     // Start-up draws two frames: the first, as soon as the views are built, and the sharp one
     // finishStartup() draws once every chunk is in. What asks for a frame in between (a chunk
     // laying out its panel, a font) is drawn by that one, unless the picture moves (playing, a drag).
@@ -242,6 +248,22 @@ export class RenderHost {
     }
     const started = performance.now();
     const state = this.store.get();
+    this.drawing = true;
+    try {
+      this.draw(state, started);
+    } finally {
+      this.drawing = false;
+    }
+    this.framesRendered++;
+    this.frameCpuMs.push(performance.now() - started);
+    if (this.frameCpuMs.length > CPU_SAMPLES) this.frameCpuMs.shift();
+    if (this.framesRendered === 1) performance.mark('gimbal:first-frame');
+    this.resolveFirstFrame();
+    for (const done of this.afterNextFrame.splice(0)) done();
+  };
+
+  /** The frame's work: every view brought up to date and drawn into its rectangle. */
+  private draw(state: AppState, started: number): void {
     // Moving (playing, a drag going on), the layout measured last holds; a still frame measures again.
     const moving = state.playing || (this.store.gestureOpen && started - this.lastFrameAt < GESTURE_REST_MS);
     this.lastFrameAt = started;
@@ -276,13 +298,7 @@ export class RenderHost {
       this.viewCosts[view.element.dataset.testid ?? view.element.id] = { triangles, calls, lines };
       view.afterRender?.();
     }
-    this.framesRendered++;
-    this.frameCpuMs.push(performance.now() - started);
-    if (this.frameCpuMs.length > CPU_SAMPLES) this.frameCpuMs.shift();
-    if (this.framesRendered === 1) performance.mark('gimbal:first-frame');
-    this.resolveFirstFrame();
-    for (const done of this.afterNextFrame.splice(0)) done();
-  };
+  }
 
   /** Compiles the programs of views added since the last frame, up front and timed. */
   private compileNew(): void {
