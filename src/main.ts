@@ -144,6 +144,10 @@ const lessonsLoaded = afterLessons(() => import('./ui/lessonUi')).then(({ mountL
   }));
 });
 const rig = mountGimbalRig($('view-gimbal'), store, intents, host);
+if (host) host.add(createSphereProjection($('view-sphere'), intents, host.requestRender));
+if (host) host.add(createStage($('view-stage'), host.requestRender));
+// The GPU's first-use work for the 3D views goes on while the rest of the page is built.
+host?.warmUp();
 // Panels that are not on screen are loaded after start-up and built when first shown.
 const panels = afterMessages(() => import('./ui/sidePanels'));
 type SidePanels = typeof import('./ui/sidePanels');
@@ -182,8 +186,6 @@ mountTimeline($('timeline'), store, commands);
 mountUndoRedo($('header-actions'), store, commands);
 mountLanguageMenu($('header-actions'), (locale) => switchLocale(locale, store, tabs.current()));
 firstFrames.push(mountPlots($('view-plots'), store, intents).firstDraw);
-if (host) host.add(createSphereProjection($('view-sphere'), intents, host.requestRender));
-if (host) host.add(createStage($('view-stage'), host.requestRender));
 
 performance.mark('gimbal:mounted');
 // Until then the views draw at the display's own ratio; then one sharp frame (still pictures are supersampled).

@@ -19,6 +19,8 @@ const CPU_SAMPLES = 600;
  */
 const stillPixelRatio = () => Math.min(2, window.devicePixelRatio * 1.5);
 const playingPixelRatio = () => Math.min(2, window.devicePixelRatio);
+/** The side of the corner warmUp() draws into (CSS pixels). */
+const WARM_UP_PX = 4;
 
 
 export interface View {
@@ -297,6 +299,34 @@ export class RenderHost {
       const { triangles, calls, lines } = this.renderer.info.render;
       this.viewCosts[view.element.dataset.testid ?? view.element.id] = { triangles, calls, lines };
       view.afterRender?.();
+    }
+  }
+
+  /**
+   * Start-up, once the views are added and before the rest of the page is built: compiles
+   * their programs and draws each scene once into a corner a few pixels wide, and hands the
+   * commands to the GPU at once. With software GL the first draw of each kind of object costs
+   * the GPU process far more than drawing it (SwiftShader builds its drawing routines on first
+   * use), and the page's main thread waits for that in the first frame's hand-over to the
+   * compositor: in a trace on a loaded 2-core machine, 0.77 s for the first frame against 0.14 s
+   * for the sharper frame after it. Done here, that work goes on while the main thread builds
+   * the timeline, the plots and the panels (the first frame's wait was 0.24 s in the same trace).
+   * Draws no frame (the first frame draws and counts the picture).
+   */
+  warmUp(): void {
+    if (this.contextLost) return;
+    this.drawing = true;
+    try {
+      this.compileNew();
+      this.renderer.setScissorTest(true);
+      for (const view of this.views) {
+        this.renderer.setViewport(0, 0, WARM_UP_PX, WARM_UP_PX);
+        this.renderer.setScissor(0, 0, WARM_UP_PX, WARM_UP_PX);
+        this.renderer.render(view.scene, view.camera);
+      }
+      this.renderer.getContext().flush();
+    } finally {
+      this.drawing = false;
     }
   }
 
