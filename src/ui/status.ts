@@ -15,7 +15,8 @@ export function mountStatus(element: HTMLElement, store: Store): void {
   let lastSeen = -Infinity;
 
   const keepFresh = () => {
-    element.classList.remove('stale');
+    // (Checked first: removing an absent class still writes the attribute, and a drag keeps the notice fresh every step.)
+    if (element.classList.contains('stale')) element.classList.remove('stale');
     if (staleTimer !== null) clearTimeout(staleTimer);
     staleTimer = setTimeout(() => element.classList.add('stale'), NOTICE_FRESH_MS);
   };

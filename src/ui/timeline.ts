@@ -8,7 +8,7 @@ import { keyRange, METHODS, type SlerpPath } from '../model/scene';
 import { METHOD_LABELS } from '../text/methods';
 import type { AppState, Store } from '../model/store';
 import { isFreeForShortcut } from './keyboard';
-import { el } from '../dom/el';
+import { el, setAttr, setText } from '../dom/el';
 import { fmtSeconds } from '../text/format';
 import { t } from '../i18n';
 import './timeline.css';
@@ -259,9 +259,10 @@ class Timeline {
   private renderScene(state: AppState): void {
     const { scene } = state;
     const { start, end } = keyRange(scene);
-    this.range.min = String(start);
-    this.range.max = String(end);
-    this.end.textContent = ` / ${fmtSeconds(end)}`;
+    // Written only when changed: a ring drag changes the scene every step, seldom its time range.
+    setAttr(this.range, 'min', String(start));
+    setAttr(this.range, 'max', String(end));
+    setText(this.end, ` / ${fmtSeconds(end)}`);
     this.first.select.value = scene.compare[0];
     this.second.select.value = scene.compare[1];
     this.first.label.style.setProperty('--method', `var(--m-${scene.compare[0]})`);
@@ -275,8 +276,8 @@ class Timeline {
   private renderTime(state: AppState): void {
     const { start, end } = keyRange(state.scene);
     this.range.value = String(state.time);
-    this.range.setAttribute('aria-valuetext', fmtSeconds(state.time));
-    this.now.textContent = fmtSeconds(state.time);
+    setAttr(this.range, 'aria-valuetext', fmtSeconds(state.time));
+    setText(this.now, fmtSeconds(state.time));
     this.scrub.style.setProperty('--progress', String(end > start ? (state.time - start) / (end - start) : 0));
   }
 

@@ -3,6 +3,7 @@
 // applies instead, so typing is never undone by the scene's history.
 import type { Commands } from '../model/commands';
 import type { Store } from '../model/store';
+import { setAttr } from '../dom/el';
 import { t } from '../i18n';
 import { isTextEntry } from './keyboard';
 import './undoRedo.css';
@@ -61,6 +62,7 @@ function makeButton(label: string, icon: string): HTMLButtonElement {
 
 /** aria-disabled rather than disabled: the button stays focusable and its title readable. */
 function setEnabled(button: HTMLButtonElement, enabled: boolean, title: string): void {
-  button.setAttribute('aria-disabled', String(!enabled));
-  button.title = title;
+  // Written only when changed: a drag changes the scene (and renders these) every step.
+  setAttr(button, 'aria-disabled', String(!enabled));
+  setAttr(button, 'title', title);
 }

@@ -52,6 +52,8 @@ export class StageBody {
   private readonly topTrace: ThickLine = thickSegments(OTHER_TRACE_WIDTH_PX + 0.5, TOP_DASH);
   private readonly topTip = new THREE.Mesh(new THREE.SphereGeometry(0.045, 8, 5), unlitMaterial());
   private methods: [Method, Method] = ['euler', 'slerp'];
+  /** The method the name label says (null: not written yet). */
+  private named: Method | null = null;
   /** The key dots (one mesh, written in place) and their labels. */
   private readonly keyDots = new THREE.Group();
   private readonly keyDotMesh: THREE.Mesh;
@@ -75,12 +77,16 @@ export class StageBody {
 
   /** Traces (polylines of x,y,z points) of this method's nose and top, and of the other method's nose. */
   setPaths(scene: Scene, method: Method, other: Method, traces: { nose: Float32Array; top: Float32Array; otherNose: Float32Array }): void {
-    this.methods = [method, other];
     setPolyline(this.trace, traces.nose);
     setPolyline(this.topTrace, traces.top);
     setPolyline(this.otherTrace, traces.otherNose);
-    this.name.element.textContent = METHOD_LABELS[method];
-    this.name.element.style.setProperty('--method-color', methodVar(method));
+    // A drag sets the paths every step; the name (a DOM write, and its layout) only changes with the method.
+    if (this.named !== method) {
+      this.name.element.textContent = METHOD_LABELS[method];
+      this.name.element.style.setProperty('--method-color', methodVar(method));
+      this.named = method;
+    }
+    this.methods = [method, other];
     const points = scene.keyframes.map((key) => rotate(key.q, NOSE));
     setDots(this.keyDotMesh, points.map((p) => [p.x, p.y, p.z] as const), this.marks.radius);
     this.keyLabels.begin();
@@ -93,6 +99,11 @@ export class StageBody {
     this.keyPoints = points;
   }
 
+
+  /** The methods the body and traces are painted for (setPaths may change them; then paint again). */
+  get paintedFor(): readonly [Method, Method] {
+    return this.methods;
+  }
 
   /** Every colour from the palette: the method's for its body and traces, the other's faint beside them. */
   paint(palette: ViewPalette): void {

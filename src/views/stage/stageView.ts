@@ -131,8 +131,11 @@ class StageView extends View3D {
     const tops = paths.map((p) => noseTrace(p, TOP));
     this.lengths = [pathLength(samplePath(scene, scene.compare[0])), pathLength(samplePath(scene, scene.compare[1]))];
     this.bodies.forEach((body, i) => {
-      body.setPaths(scene, scene.compare[i]!, scene.compare[1 - i]!, { nose: noses[i]!, top: tops[i]!, otherNose: noses[1 - i]! });
-      body.paint(this.palette);
+      const [method, other] = [scene.compare[i]!, scene.compare[1 - i]!];
+      // Colours follow the compared methods (and the palette, paint()), not every scene: a drag rebuilds every step.
+      const repaint = this.built === null || body.paintedFor[0] !== method || body.paintedFor[1] !== other;
+      body.setPaths(scene, method, other, { nose: noses[i]!, top: tops[i]!, otherNose: noses[1 - i]! });
+      if (repaint) body.paint(this.palette);
     });
     // The bodies' places and the legend follow the compared methods (and the layout), not every scene.
     if (scene.compare[0] !== this.built?.compare[0] || scene.compare[1] !== this.built.compare[1]) this.builtLayout = null;
