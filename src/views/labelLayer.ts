@@ -43,7 +43,8 @@ export interface MergeTag {
   readonly index: number;
 }
 
-interface Anchored {
+/** A label to place: its anchor on screen (from LabelLayer.prepare). */
+export interface Anchored {
   object: CSS2DObject;
   x: number;
   y: number;
@@ -175,6 +176,18 @@ export class LabelLayer {
 
   /** Places every label of `scene` seen by `camera`, clear of `obstacles` (boxes in the view's pixels). */
   render(scene: THREE.Scene, camera: THREE.Camera, obstacles: readonly Box[]): void {
+    const labels = this.prepare(scene, camera);
+    this.measureLabels(labels);
+    this.place(labels, obstacles);
+  }
+
+  /**
+   * The first of render's three steps, which write, read and write the page: a frame takes each
+   * step for every view in turn (RenderHost), so the sizes of all the views' labels are read in
+   * one layout, not one forced by each view after the one before wrote its labels. This one
+   * writes which labels show and returns those to place, with their anchors on screen.
+   */
+  prepare(scene: THREE.Scene, camera: THREE.Camera): Anchored[] {
     scene.updateMatrixWorld();
     camera.updateMatrixWorld();
     this.viewProjection.multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse);
@@ -198,13 +211,21 @@ export class LabelLayer {
       const y = (-p.y * 0.5 + 0.5) * this.height;
       anchored.push({ object: label, x, y, priority: (label.userData.priority as number | undefined) ?? 0, order: order++ });
     });
-    const labels = mergeCrowded(anchored);
+    return mergeCrowded(anchored);
+  }
+
+  /** The second step: reads the sizes of the labels to place (see measure). */
+  measureLabels(labels: readonly Anchored[]): void {
     this.measure(labels.map((l) => l.object.element));
+  }
+
+  /** The last step: places the labels (measured) clear of `obstacles` and of each other, and draws their leader lines. */
+  place(labels: Anchored[], obstacles: readonly Box[]): void {
     labels.sort((a, b) => b.priority - a.priority || a.order - b.order);
     const placed: Box[] = [...obstacles];
     let lines = 0;
     for (const label of labels) {
-      const box = this.place(label.object, label.x, label.y, placed);
+      const box = this.placeOne(label.object, label.x, label.y, placed);
       const element = label.object.element;
       if (!box) {
         display(element, false);
@@ -241,7 +262,7 @@ export class LabelLayer {
     }
   }
 
-  private place(label: CSS2DObject, x: number, y: number, placed: readonly Box[]): Box | null {
+  private placeOne(label: CSS2DObject, x: number, y: number, placed: readonly Box[]): Box | null {
     const size = this.measured.get(label.element)!;
     const spots = candidates(label.center);
     const fits = (i: number): Box | null => {

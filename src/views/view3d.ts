@@ -6,7 +6,7 @@
 // `paint()` (every colour, from this.palette).
 import * as THREE from 'three';
 import type { AppState } from '../model/store';
-import { LabelLayer, type Box } from './labelLayer';
+import { LabelLayer, type Anchored, type Box } from './labelLayer';
 import { currentScheme, paletteFor, type ViewPalette } from './palette';
 import type { View } from './renderHost';
 import { ViewSize } from './viewKit';
@@ -65,8 +65,31 @@ export abstract class View3D implements View {
   }
 
   afterRender(): void {
-    if (!this.labelsDirty) return;
-    this.labels.render(this.scene, this.camera, this.obstacleBoxes());
+    this.prepareLabels();
+    this.measureLabels();
+    this.placeLabels();
+  }
+
+  /** The labels to place this frame (between prepareLabels and placeLabels), with the obstacles measured. */
+  private pendingLabels: { labels: Anchored[]; obstacles: readonly Box[] } | null = null;
+
+  /** After the WebGL pass, when the labels must be placed again: writes which show (the first of LabelLayer's steps). */
+  prepareLabels(): void {
+    if (this.labelsDirty) this.pendingLabels = { labels: this.labels.prepare(this.scene, this.camera), obstacles: [] };
+  }
+
+  /** Reads the labels' sizes and the obstacles' boxes (RenderHost reads every view's before any view writes again). */
+  measureLabels(): void {
+    if (!this.pendingLabels) return;
+    this.labels.measureLabels(this.pendingLabels.labels);
+    this.pendingLabels.obstacles = this.obstacleBoxes();
+  }
+
+  /** Places the labels measured (writes only). */
+  placeLabels(): void {
+    if (!this.pendingLabels) return;
+    this.labels.place(this.pendingLabels.labels, this.pendingLabels.obstacles);
+    this.pendingLabels = null;
     this.labelsDirty = false;
   }
 
