@@ -19,6 +19,8 @@ const CPU_SAMPLES = 600;
  */
 const stillPixelRatio = () => Math.min(2, window.devicePixelRatio * 1.5);
 const playingPixelRatio = () => Math.min(2, window.devicePixelRatio);
+/** The side of the corner warmUp() draws into (CSS pixels). */
+const WARM_UP_PX = 4;
 
 
 export interface View {
@@ -28,8 +30,15 @@ export interface View {
   readonly camera: THREE.PerspectiveCamera | THREE.OrthographicCamera;
   /** Brings the scene up to date with the state; cheap when nothing relevant changed. */
   update(state: AppState): void;
-  /** After the WebGL pass, e.g. to draw CSS2D labels. */
+  /** After the WebGL pass, e.g. to draw CSS2D labels (used when the view has no label steps below). */
   afterRender?(): void;
+  /**
+   * Labels in three steps, each taken for every view drawn before the next: write which show,
+   * read their sizes, place them (writes). One layout serves every view's reads.
+   */
+  prepareLabels?(): void;
+  measureLabels?(): void;
+  placeLabels?(): void;
   /** The page's colour scheme changed. */
   setPalette?(palette: ViewPalette): void;
   /** Puts the camera back where a fresh page has it (window.gimbalLab.reset). */
@@ -63,6 +72,8 @@ export class RenderHost {
   private resolveFirstFrame!: () => void;
   private readonly views: View[] = [];
   private scheduled = false;
+  /** True while frame() updates and draws the views. */
+  private drawing = false;
   /** When the pending frame was first asked for (performance.now()). */
   private requestedAt = 0;
   private readonly resolution = new DrawingResolution();
@@ -149,7 +160,11 @@ export class RenderHost {
   }
 
   requestRender = (): void => {
-    if (this.scheduled) return;
+    // Asked for while the views are brought up to date for this frame (a view framing its new
+    // content moves its camera, say): this frame draws that view after its update anyway. A
+    // second frame for it cost start-up a whole frame and its read-back (the first frame asked
+    // for one this way), and a drag step that reframed the S³ view one more.
+    if (this.scheduled || this.drawing) return;
     // Start-up draws two frames: the first, as soon as the views are built, and the sharp one
     // finishStartup() draws once every chunk is in. What asks for a frame in between (a chunk
     // laying out its panel, a font) is drawn by that one, unless the picture moves (playing, a drag).
@@ -242,6 +257,22 @@ export class RenderHost {
     }
     const started = performance.now();
     const state = this.store.get();
+    this.drawing = true;
+    try {
+      this.draw(state, started);
+    } finally {
+      this.drawing = false;
+    }
+    this.framesRendered++;
+    this.frameCpuMs.push(performance.now() - started);
+    if (this.frameCpuMs.length > CPU_SAMPLES) this.frameCpuMs.shift();
+    if (this.framesRendered === 1) performance.mark('gimbal:first-frame');
+    this.resolveFirstFrame();
+    for (const done of this.afterNextFrame.splice(0)) done();
+  };
+
+  /** The frame's work: every view brought up to date and drawn into its rectangle. */
+  private draw(state: AppState, started: number): void {
     // Moving (playing, a drag going on), the layout measured last holds; a still frame measures again.
     const moving = state.playing || (this.store.gestureOpen && started - this.lastFrameAt < GESTURE_REST_MS);
     this.lastFrameAt = started;
@@ -274,15 +305,41 @@ export class RenderHost {
       this.renderer.render(view.scene, camera);
       const { triangles, calls, lines } = this.renderer.info.render;
       this.viewCosts[view.element.dataset.testid ?? view.element.id] = { triangles, calls, lines };
-      view.afterRender?.();
+      if (!view.placeLabels) view.afterRender?.();
     }
-    this.framesRendered++;
-    this.frameCpuMs.push(performance.now() - started);
-    if (this.frameCpuMs.length > CPU_SAMPLES) this.frameCpuMs.shift();
-    if (this.framesRendered === 1) performance.mark('gimbal:first-frame');
-    this.resolveFirstFrame();
-    for (const done of this.afterNextFrame.splice(0)) done();
-  };
+    // The labels: every view's writes, then every view's reads (one layout), then its placing.
+    for (const view of this.views) if (layout.views.has(view)) view.prepareLabels?.();
+    for (const view of this.views) if (layout.views.has(view)) view.measureLabels?.();
+    for (const view of this.views) if (layout.views.has(view)) view.placeLabels?.();
+  }
+
+  /**
+   * Start-up, once the views are added and before the rest of the page is built: compiles
+   * their programs and draws each scene once into a corner a few pixels wide, and hands the
+   * commands to the GPU at once. With software GL the first draw of each kind of object costs
+   * the GPU process far more than drawing it (SwiftShader builds its drawing routines on first
+   * use), and the page's main thread waits for that in the first frame's hand-over to the
+   * compositor: in a trace on a loaded 2-core machine, 0.77 s for the first frame against 0.14 s
+   * for the sharper frame after it. Done here, that work goes on while the main thread builds
+   * the timeline, the plots and the panels (the first frame's wait was 0.24 s in the same trace).
+   * Draws no frame (the first frame draws and counts the picture).
+   */
+  warmUp(): void {
+    if (this.contextLost) return;
+    this.drawing = true;
+    try {
+      this.compileNew();
+      this.renderer.setScissorTest(true);
+      for (const view of this.views) {
+        this.renderer.setViewport(0, 0, WARM_UP_PX, WARM_UP_PX);
+        this.renderer.setScissor(0, 0, WARM_UP_PX, WARM_UP_PX);
+        this.renderer.render(view.scene, view.camera);
+      }
+      this.renderer.getContext().flush();
+    } finally {
+      this.drawing = false;
+    }
+  }
 
   /** Compiles the programs of views added since the last frame, up front and timed. */
   private compileNew(): void {
