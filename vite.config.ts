@@ -1,8 +1,22 @@
+import { readdirSync, readFileSync } from 'node:fs';
+import { availableParallelism } from 'node:os';
+import { join } from 'node:path';
 import { defineConfig } from 'vitest/config';
 import { lessonCheckPlugin } from './build/lessonCheckPlugin.ts';
 import { lessonDocumentsPlugin } from './build/lessonDocumentsPlugin.ts';
 import { messagesPlugin } from './build/messagesPlugin.ts';
 import { offlinePlugin } from './build/offlinePlugin.ts';
+
+// The unit test files that need modules of their own: a DOM environment (a module keeps the
+// document it was first imported with) or a mocked module (vi.mock replaces it in the registry).
+const ISOLATED = isolatedTestFiles('tests/unit');
+
+function isolatedTestFiles(dir: string): string[] {
+  return readdirSync(dir, { recursive: true, encoding: 'utf8' })
+    .filter((file) => file.endsWith('.test.ts'))
+    .map((file) => join(dir, file))
+    .filter((file) => /@vitest-environment|vi\.(mock|doMock|stubGlobal|stubEnv)\(/.test(readFileSync(file, 'utf8')));
+}
 
 // A relative base makes dist/ work from any static host or sub-folder.
 export default defineConfig({
@@ -14,8 +28,18 @@ export default defineConfig({
     chunkSizeWarningLimit: 900,
   },
   test: {
-    include: ['tests/unit/**/*.test.ts'],
     setupFiles: ['tests/unit/setup.ts'],
     environment: 'node',
+    // Vitest's default is one worker fewer than the cores (one worker on a 2-core machine).
+    maxWorkers: availableParallelism(),
+    pool: 'threads',
+    projects: [
+      // Most files share their worker's modules (no fresh module graph per file: the math, the
+      // catalogues and the lesson documents are loaded once a worker, not once a file). They
+      // leave no global state behind (each sets the language back, uses real timers after fake).
+      { extends: true, test: { name: 'shared', include: ['tests/unit/**/*.test.ts'], exclude: ISOLATED, isolate: false } },
+      // A file with a DOM of its own or a mocked module gets fresh modules, as by default.
+      { extends: true, test: { name: 'isolated', include: ISOLATED } },
+    ],
   },
 });
