@@ -86,7 +86,6 @@ test.describe('real worlds with prototypes in X_ITE', () => {
       expect(Math.max(...samples.map((s) => angleBetween(s.rotations[transform]!, samples[0]!.rotations[transform]!)))).toBeGreaterThan(0.1);
       expect(worst).toBeLessThan(KEYS_TOLERANCE_RAD);
       expect(player.messages.filter((m) => m.startsWith('uncaught'))).toEqual([]);
-      await player.page.close();
     });
   }
 });
@@ -108,7 +107,6 @@ test('H-Anim Nancy: the right knee’s world orientation (five Transforms throug
   expect(Math.max(...errors)).toBeLessThan((report.worstErrorDeg * Math.PI) / 180 + KEYS_TOLERANCE_RAD);
   // The parents walk too: the world orientation is not the knee's own rotation.
   expect(Math.max(...samples.map((s, i) => angleBetween(worlds[i]!, s.rotations[chain[4]!]!)))).toBeGreaterThan(0.05);
-  await player.page.close();
 });
 
 test.describe('a real glTF skin in three’s GLTFLoader and AnimationMixer', () => {

@@ -1,7 +1,9 @@
 // A real X3D browser for the exchange tests: X_ITE (npm x_ite), served by the test itself from
-// node_modules through page.route, in a page of its own. `playWorld` loads a VRML97 or X3D
-// text and records, frame by frame while its own TimeSensor runs, the TimeSensor's fraction
-// and the rotation of each named Transform. A node inside a prototype instance is named by a
+// node_modules through page.route, in a page (and browser context) of its own. `playWorld` loads
+// a VRML97 or X3D text and records, frame by frame while its own TimeSensor runs, the
+// TimeSensor's fraction and the rotation of each named Transform. The player's clock is
+// Playwright's (context.clock): once the world is loaded, the world's time is advanced a frame
+// at a time rather than waited for, so a 4 s cycle costs its frames' drawing, not 4 s. A node inside a prototype instance is named by a
 // path: the instance (its DEF name, or `@2` for the scene's third root node), then DEF names
 // inside its body, joined by `/` (`@0/T`: the TimeSensor T of the first root's instance).
 import { readFile } from 'node:fs/promises';
@@ -25,11 +27,11 @@ export interface PlayerSample {
 
 export interface Player {
   readonly page: Page;
-  /** Console warnings and errors of the player page. */
+  /** Console warnings and errors of the player page since openPlayer() returned it. */
   readonly messages: string[];
   /**
    * Loads the world and records whole cycles of its TimeSensor `clock`, as many as it takes
-   * to have `minSamples` frames (software rendering may draw only a few frames a second).
+   * to have `minSamples` frames (one frame every FRAME_STEP_MS of the world's time).
    */
   playWorld(text: string, clock: string, transforms: readonly string[], minSamples?: number, startClock?: boolean): Promise<PlayerSample[]>;
   /** A Transform's rotation field as loaded (w, x, y, z). */
@@ -42,9 +44,36 @@ export interface Player {
  */
 const ORIGIN = 'http://x-ite.test/';
 
+/** The world's time from one recorded frame to the next (ms). */
+const FRAME_STEP_MS = 97;
+
+/** The worker's player (loading X_ITE costs seconds here), with the page it was last opened beside. */
+let workers: { player: Promise<Player>; beside: Page } | null = null;
+
+/**
+ * The player, beside the page of `context`: a page in a browser context of its own on the same
+ * browser (its clock is installed, which would stop the app's timers in a shared context). Each
+ * worker opens one and keeps it, with its messages cleared for each caller; each playWorld loads
+ * its world anew (replaceWorld). A player whose page was closed is opened again.
+ */
 export async function openPlayer(context: BrowserContext): Promise<Player> {
+  const beside = context.pages()[0]!;
+  if (workers && !(await workers.player).page.isClosed() && (await workers.player).page.context().browser() === context.browser()) {
+    workers.beside = beside;
+    const player = await workers.player;
+    player.messages.length = 0;
+    return player;
+  }
+  workers = { player: launchPlayer(context), beside };
+  return workers.player;
+}
+
+async function launchPlayer(context: BrowserContext): Promise<Player> {
   const origin = ORIGIN;
-  const page = await context.newPage();
+  const own = await context.browser()!.newContext({ viewport: { width: 320, height: 200 } });
+  await own.clock.install();
+  const page = await own.newPage();
+  page.on('close', () => void own.close().catch(() => {}));
   const messages: string[] = [];
   page.on('console', (m) => {
     if (m.type() === 'error' || m.type() === 'warning') messages.push(`${m.type()}: ${m.text()}`);
@@ -69,8 +98,10 @@ export async function openPlayer(context: BrowserContext): Promise<Player> {
     async playWorld(text, clock, transforms, minSamples = 12, startClock = false) {
       // A page in the background gets few animation frames; the player must be in front.
       await page.bringToFront();
-      return page.evaluate(
-        async ({ text, clock, transforms, minSamples, startClock }) => {
+      // The world is loaded while the clock runs (X_ITE's loading may wait on timers)…
+      await page.clock.resume();
+      await page.evaluate(
+        async ({ text, clock, transforms }) => {
           // X_ITE's scripting interface (SAI): the browser of the <x3d-canvas>, a scene from text.
           const X3D = (window as unknown as { X3D: any }).X3D;
           await X3D();
@@ -84,8 +115,16 @@ export async function openPlayer(context: BrowserContext): Promise<Player> {
             for (const name of inner) node = node.getValue().getBody().getNamedNode(name);
             return node;
           };
-          const sensor = resolve(clock);
-          const nodes = transforms.map((name: string) => [name, resolve(name)] as const);
+          (window as unknown as { playing: unknown }).playing = { sensor: resolve(clock), nodes: transforms.map((name: string) => [name, resolve(name)] as const), samples: [], done: false };
+        },
+        { text, clock, transforms: [...transforms] },
+      );
+      // …then stopped, and the recording runs in the world's time, advanced frame by frame.
+      await page.clock.pauseAt((await page.evaluate(() => Date.now())) + 1000);
+      await page.evaluate(
+        ({ minSamples, startClock }) => {
+          const playing = (window as unknown as { playing: { sensor: any; nodes: [string, any][]; samples: PlayerSample[]; done: boolean } }).playing;
+          const { sensor, nodes, samples } = playing;
           // A world that starts its clock on a touch (startTime from a TouchSensor): start it now, as a touch would.
           if (startClock) sensor.startTime = Date.now() / 1000; // X3D times are seconds since 1970
           const quat = (r: { x: number; y: number; z: number; angle: number }): [number, number, number, number] => {
@@ -93,33 +132,42 @@ export async function openPlayer(context: BrowserContext): Promise<Player> {
             const s = Math.sin(r.angle / 2) / n;
             return [Math.cos(r.angle / 2), r.x * s, r.y * s, r.z * s];
           };
-          const samples: { fraction: number; rotations: Record<string, [number, number, number, number]> }[] = [];
           let wraps = -1;
           let last = Infinity;
-          await new Promise<void>((resolve) => {
-            const frame = () => {
-              const fraction = sensor.fraction_changed as number;
-              const wrapped = fraction < last;
-              if (wrapped) wraps++;
-              last = fraction;
-              // Whole cycles only: from the first wrap on, until a wrap once there are enough frames.
-              if (wrapped && wraps >= 2 && samples.length >= minSamples) {
-                resolve();
-                return;
-              }
-              if (wraps >= 1) {
-                const rotations: Record<string, [number, number, number, number]> = {};
-                for (const [name, node] of nodes) rotations[name] = quat(node.rotation);
-                samples.push({ fraction, rotations });
-              }
-              requestAnimationFrame(frame);
-            };
+          const frame = () => {
+            const fraction = sensor.fraction_changed as number;
+            const wrapped = fraction < last;
+            if (wrapped) wraps++;
+            last = fraction;
+            // Whole cycles only: from the first wrap on, until a wrap once there are enough frames.
+            if (wrapped && wraps >= 2 && samples.length >= minSamples) {
+              playing.done = true;
+              return;
+            }
+            if (wraps >= 1) {
+              const rotations: Record<string, [number, number, number, number]> = {};
+              for (const [name, node] of nodes) rotations[name] = quat(node.rotation);
+              samples.push({ fraction, rotations });
+            }
             requestAnimationFrame(frame);
-          });
-          return samples;
+          };
+          requestAnimationFrame(frame);
         },
-        { text, clock, transforms: [...transforms], minSamples, startClock },
+        { minSamples, startClock },
       );
+      const done = () => page.evaluate(() => (window as unknown as { playing: { done: boolean } }).playing.done);
+      // One frame a step (the due animation frames fire once: X_ITE's, then the recorder's), a step
+      // being 97 ms of the world's time, a length no cycle here is a multiple of, so the frames fall
+      // at other fractions in each cycle, as a real machine's uneven frames do.
+      for (let step = 0; !(await done()); step++) {
+        // Two whole cycles and a part of one: a minute of the world's time is far more than any world here needs.
+        if (step * FRAME_STEP_MS >= 60_000) throw new Error(`the TimeSensor ${clock} did not wrap twice in 60 s of the world's time`);
+        await page.clock.fastForward(FRAME_STEP_MS);
+      }
+      const samples = await page.evaluate(() => (window as unknown as { playing: { samples: PlayerSample[] } }).playing.samples);
+      // The app's page in front again, as it is when the player is closed.
+      if (workers && !workers.beside.isClosed()) await workers.beside.bringToFront();
+      return samples;
     },
     async rotationOf(name) {
       return page.evaluate((name) => {

@@ -98,7 +98,6 @@ test.describe('exported worlds in X_ITE', () => {
           expect(error, body).toBeLessThan(body === 'SLERP_BODY' ? KEYS_TOLERANCE_RAD : BAKED_TOLERANCE_RAD);
         }
         expect(player.messages.filter((m) => m.startsWith('error') || m.startsWith('uncaught'))).toEqual([]);
-        await player.page.close();
       });
     }
   }
@@ -122,7 +121,6 @@ test.describe('standard worlds written by hand', () => {
       const worst = Math.max(...samples.map((s, i) => angleBetween(s.rotations.Body!, mul(mul(Y_UP, lab[i]!.slerp!), conj(Y_UP)))));
       console.log(`X_ITE ${name} hand-written world against the import: max error ${worst} rad over ${samples.length} frames`);
       expect(worst).toBeLessThan(KEYS_TOLERANCE_RAD);
-      await player.page.close();
     });
   }
 });
