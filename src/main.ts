@@ -38,7 +38,7 @@ import { RenderHost } from './views/renderHost';
 import { mountGimbalRig } from './views/rig/rigView';
 import { createSphereProjection } from './views/sphere/sphereView';
 import { createStage } from './views/stage/stageView';
-import { narrationPending, narrationSettled, resetNarrators } from './views/viewNarrator';
+import { narrationPending, narrationSettled, resetNarrators, settleNarrationNow } from './views/viewNarrator';
 import { webgl2Context } from './views/webglSupport';
 
 const $ = (id: string) => document.getElementById(id) as HTMLElement;
@@ -213,12 +213,14 @@ installTestApi({
 /**
  * Resolves once the page shows the current state everywhere (window.gimbalLab.settled): the views
  * have drawn it (the sharp frame too), their words are written (each view's settle time has
- * passed), and the panels and the status line have drawn it. While playing, after the next frame.
+ * passed, or with `wordsNow` they are written at once), and the panels and the status line have
+ * drawn it. While playing, after the next frame.
  */
-async function settled(): Promise<void> {
+async function settled({ wordsNow = false }: { wordsNow?: boolean } = {}): Promise<void> {
   const frame = () => new Promise<void>((resolve) => requestAnimationFrame(() => resolve()));
   for (;;) {
     await host?.nextFrameDrawn();
+    if (wordsNow) settleNarrationNow();
     await narrationSettled();
     // The panels and the status line draw on the animation frame after a change.
     await frame();

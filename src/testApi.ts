@@ -57,9 +57,11 @@ export interface GimbalLabApi {
    * Resolves once the page shows the current state everywhere: the views have drawn it (and laid
    * out their labels), every view's words are written (they wait for the state to settle), and the
    * panels and the status line have drawn it. Waits on the page's own work, never a fixed time;
-   * while playing, it resolves after the next frame.
+   * while playing, it resolves after the next frame. With `wordsNow`, views' words that wait for
+   * the state to settle are written at once, as they would be once it had stood still that long
+   * (for a test that reads the words of a state it has finished setting up).
    */
-  settled(): Promise<void>;
+  settled(options?: { wordsNow?: boolean }): Promise<void>;
   stats(): {
     framesRendered: number; frameCpuMs: number[]; views: Record<string, { triangles: number; calls: number; lines: number }>;
     /** Time spent compiling shader programs before the first frames. */
@@ -97,7 +99,7 @@ export interface TestApiDeps {
   /** Everything window.gimbalLab.reset() puts back (main.ts knows the parts). */
   reset(): Promise<void>;
   /** Resolves once the views, their words and the panels show the current state. */
-  settled(): Promise<void>;
+  settled(options?: { wordsNow?: boolean }): Promise<void>;
   /** The concept check's state, or null while its chunk is loading. */
   check(): CheckSnapshot | null;
 }

@@ -74,6 +74,14 @@ export function narrationSettled(): Promise<void> {
 }
 
 /**
+ * Writes at once every view's words that wait for the state to settle, as their settle timers
+ * would (window.gimbalLab.settled({ wordsNow: true })).
+ */
+export function settleNarrationNow(): void {
+  for (const narrator of narrators) narrator.settleNow();
+}
+
+/**
  * Every view's words as on a fresh page (window.gimbalLab.reset): full descriptions closed,
  * nothing pending, the first speaker speaking; the next update writes the words in place
  * without announcing them, as at start-up.
@@ -171,6 +179,13 @@ export class ViewNarrator {
     if (this.timer !== null) clearTimeout(this.timer);
     this.timer = this.latest?.playing ? null : setTimeout(() => this.settle(), SETTLE_MS);
     wakeWhenSettled();
+  }
+
+  /** The words now, if they wait for the state to settle (what the settle timer does when it fires). */
+  settleNow(): void {
+    if (this.timer === null) return;
+    clearTimeout(this.timer);
+    this.settle();
   }
 
   private settle(): void {

@@ -169,7 +169,8 @@ async function readTabsInPage({ tabs }: { tabs: readonly string[] }): Promise<Re
     if (name === 'Keyframes') (await until('key 2 in the key editor', () => document.querySelector<HTMLElement>('#ke-key-1'))).click();
     // Readouts typeset on the next animation frames (and KaTeX may still be loading).
     if (name === 'Readouts') await until('a typeset readout', () => document.querySelector('.readout-formula')?.textContent);
-    await window.gimbalLab.settled();
+    // (The words of the state set up, written now rather than after the views' settle time.)
+    await window.gimbalLab.settled({ wordsNow: true });
     await frame();
     await frame();
     read();

@@ -82,8 +82,8 @@ function choiceLeaks(text: string, allowed: string, fills: readonly Fill[]): str
 
 /** Everything on every tab, after the lab has been set up (and without the task card); the key editor with key 2 selected. */
 async function readEverything(page: Page): Promise<Read> {
-  // The views draw (and label) the new scene, and say it in words once it settles: wait for all of it.
-  await page.evaluate(() => window.gimbalLab.settled());
+  // The views draw (and label) the new scene, and say it in words (written at once, as they are once it settles): wait for all of it.
+  await page.evaluate(() => window.gimbalLab.settled({ wordsNow: true }));
   return readTabs(page, TABS);
 }
 

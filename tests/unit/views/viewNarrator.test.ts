@@ -3,7 +3,7 @@
 // through narrationSettled(), which must resolve when, and only when, no view's words are pending.
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { initialState, type AppState } from '../../../src/model/store';
-import { narrationPending, narrationSettled, resetNarrators, SETTLE_MS, ViewNarrator } from '../../../src/views/viewNarrator';
+import { narrationPending, narrationSettled, resetNarrators, SETTLE_MS, settleNarrationNow, ViewNarrator } from '../../../src/views/viewNarrator';
 
 const words = (state: AppState) => `time ${state.time}`;
 
@@ -44,6 +44,28 @@ describe('narrationSettled', () => {
     expect(settled).toBe(true);
     expect(narrationPending()).toBe(false);
     expect(host.querySelector('.view-live')?.textContent).toBe('time 2');
+  });
+
+  it('settleNarrationNow writes every waiting view’s words at once, those the settle time would have written', async () => {
+    const a = setUp();
+    const b = setUp();
+    const start = initialState();
+    a.narrator.update(start);
+    b.narrator.update(start);
+    a.narrator.update({ ...start, time: 1 });
+    a.narrator.update({ ...start, time: 2 });
+    let settled = false;
+    void narrationSettled().then(() => (settled = true));
+    settleNarrationNow();
+    await vi.advanceTimersByTimeAsync(0);
+    expect(settled).toBe(true);
+    expect(narrationPending()).toBe(false);
+    expect(a.host.querySelector('.view-live')?.textContent).toBe('time 2');
+    // A view with nothing waiting is left as it was; and the timer is gone (nothing is written again later).
+    expect(b.host.querySelector('.view-live')?.textContent).toBe('time 0');
+    a.host.querySelector('.view-live')!.textContent = 'changed since';
+    await vi.advanceTimersByTimeAsync(SETTLE_MS);
+    expect(a.host.querySelector('.view-live')?.textContent).toBe('changed since');
   });
 
   it('waits for every view, and a reset releases whoever waits', async () => {
