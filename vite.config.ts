@@ -33,6 +33,9 @@ export default defineConfig({
     // Vitest's default is one worker fewer than the cores (one worker on a 2-core machine).
     maxWorkers: availableParallelism(),
     pool: 'threads',
+    // A deadline for a test that hangs, not a speed check (speed lives in npm run bench): the
+    // folder checks take seconds, and on a machine shared with other work two workers share it too.
+    testTimeout: 60_000,
     projects: [
       // Most files share their worker's modules (no fresh module graph per file: the math, the
       // catalogues and the lesson documents are loaded once a worker, not once a file). They
