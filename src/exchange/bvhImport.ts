@@ -22,7 +22,7 @@
 import { fromEuler, IDENTITY, multiply, type EulerOrder, type Quat } from '../math';
 import { DEG, type Degrees3 } from '../model/scene';
 import { ParseError } from './sceneGraph';
-import { problem } from './importProblem';
+import { problem } from '../text/importProblem';
 
 export interface BvhJoint {
   readonly name: string;

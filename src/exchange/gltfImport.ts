@@ -18,8 +18,8 @@
 // matched by name. Errors name the byte offset (glb container) or the JSON path (the document).
 import { angleBetween, fromMatrix, IDENTITY, multiply, normalize, quat, slerp, type Quat } from '../math';
 import { labFromYUpParent, reexpress } from './basis';
-import { jsonSyntaxError } from './jsonError';
-import { englishText, problem, type ImportProblem } from './importProblem';
+import { jsonSyntaxError } from '../text/jsonSyntax';
+import { englishText, problem, type ImportProblem } from '../text/importProblem';
 
 /** What is wrong in a glTF and where: its message English, its problem (a code and values) for the page's language. */
 export class GltfError extends Error {

@@ -17,7 +17,7 @@
 // Bounded: instances nest at most MAX_PROTO_DEPTH deep, a prototype may not contain itself, and
 // expansion stops at MAX_EXPANDED_NODES copied nodes (nested prototypes multiply), each with a
 // message at the instance's line.
-import { problem } from './importProblem';
+import { problem } from '../text/importProblem';
 import {
   ParseError, type ExpansionSummary, type GraphField, type GraphNode, type GraphRoute, type InstanceScope, type Prototype, type SceneGraph,
 } from './sceneGraph';

@@ -2,7 +2,7 @@
 // in vrmlSyntax.ts, the XML encoding in x3dXml.ts. Field values stay as written (atoms with
 // their lines), so the one reader in worldAnimation.ts interprets both the same way, and
 // fields nobody needs cost nothing.
-import { englishText, type ImportProblem } from './importProblem';
+import { englishText, type ImportProblem } from '../text/importProblem';
 
 /** One value token: a number, a quoted string, or a bare word (TRUE, FALSE, NULL, true…). */
 export interface Atom {

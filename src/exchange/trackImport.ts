@@ -9,7 +9,7 @@ import { angleBetween, fromEuler, toEuler, type EulerFrame, type EulerOrder, typ
 import { DEG, MAX_KEYS, MIN_KEYS, toDegrees, type Degrees3 } from '../model/scene';
 import type { SceneInput } from '../model/sceneInput';
 import { decimalMark, t } from '../i18n';
-import { importFailure, problem, problemWords, sameProblem, type ImportProblem } from './importProblem';
+import { importFailure, problem, problemWords, sameProblem, type ImportProblem } from '../text/importProblem';
 import { jointAngles, jointWorld, looksLikeBvh, parseBvh, type BvhJoint, type BvhMotion } from './bvhImport';
 import { angleJumps, eulerFilter, type AngleJump } from '../model/eulerFilter';
 import { CUBIC_FIT_RAD, GltfError, STEP_EDGE_S, MAX_GLTF_BYTES, readGltfAnimations, type GltfResources, type GltfTrack } from './gltfImport';

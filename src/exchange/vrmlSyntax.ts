@@ -17,7 +17,7 @@ import {
   type Prototype, type SceneGraph,
 } from './sceneGraph';
 import { t } from '../i18n';
-import { problem, type ImportProblem } from './importProblem';
+import { problem, type ImportProblem } from '../text/importProblem';
 
 /** "expected …, got “token”": what the parser expected (a problem of its own) and the token it found. */
 const got = (expected: ImportProblem, token: string): ImportProblem => problem('vrml.got', { got: quoteToken(token) }, { what: expected });

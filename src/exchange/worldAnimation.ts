@@ -22,7 +22,7 @@ import { fromAxisAngle, IDENTITY, multiply, slerp, type Quat, type Vec3 } from '
 import { labFromYUpParent, reexpress } from './basis';
 import { sampleCurve } from './gltfImport';
 import { expandPrototypes } from './protoExpand';
-import { problem, type ImportProblem } from './importProblem';
+import { problem, type ImportProblem } from '../text/importProblem';
 import { ParseError, quoteToken, type Atom, type GraphField, type GraphNode, type InstanceScope, type SceneGraph } from './sceneGraph';
 import { toNumber } from './vrmlSyntax';
 

@@ -19,7 +19,7 @@ import {
   type Prototype, type SceneGraph,
 } from './sceneGraph';
 import { t } from '../i18n';
-import { problem, type ImportProblem } from './importProblem';
+import { problem, type ImportProblem } from '../text/importProblem';
 
 interface Element {
   readonly name: string;

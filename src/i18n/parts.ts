@@ -15,7 +15,7 @@ export const LATER_PREFIXES: readonly string[] = [
   'import', 'record',
   // the importers' problems with a file (src/exchange: parsers of each format)
   'vrml', 'x3d', 'world', 'proto', 'bvh', 'gltf', 'parse',
-  // a glTF's JSON syntax errors (src/exchange/jsonError.ts)
+  // a glTF's JSON syntax errors (src/text/jsonSyntax.ts)
   'json',
   // the lesson file checker's problems (src/lessons/doc: schema, template, expressions, text)
   'lessonFile',

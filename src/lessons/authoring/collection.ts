@@ -7,6 +7,8 @@
 // Reading never throws; sizes and counts are bounded (it is untrusted input). Its problems are
 // said in the page's language (authoring.collection.*), what they quote as the file has it.
 import { t } from '../../i18n';
+import { problemWords } from '../../text/importProblem';
+import { jsonSyntaxError } from '../../text/jsonSyntax';
 import { MAX_UNPACKED_CHARS } from '../lessonLink';
 
 export const COLLECTION_FORMAT = 'gimbal-lab-collection';
@@ -32,8 +34,10 @@ export function parseCollection(text: string): CollectionResult {
   let value: unknown;
   try {
     value = JSON.parse(text);
-  } catch (error) {
-    return { ok: false, error: t('authoring.collection.notJson', { error: error instanceof Error ? error.message : String(error) }) };
+  } catch {
+    // Where and why in the app's words (the engine's message is English only and differs by browser).
+    const syntax = text.trim() === '' ? null : jsonSyntaxError(text);
+    return { ok: false, error: syntax ? t('authoring.collection.notJson', { line: syntax.line, column: syntax.column, detail: problemWords(syntax.problem, true) }) : t('authoring.collection.empty') };
   }
   if (typeof value !== 'object' || value === null || Array.isArray(value)) return { ok: false, error: t('authoring.collection.notObject') };
   const record = value as Record<string, unknown>;

@@ -4,7 +4,7 @@
 // commands.setScene; a failed import changes nothing and says why beside the text.
 import { button, el, setText } from '../../dom/el';
 import { t } from '../../i18n';
-import { importErrorText, importFailure, sameProblem } from '../../exchange/importProblem';
+import { importErrorText, importFailure, sameProblem } from '../../text/importProblem';
 import { describeImport } from '../../exchange/importReport';
 import type { ImportResult } from '../../exchange/importResult';
 import {

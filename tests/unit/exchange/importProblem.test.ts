@@ -1,7 +1,7 @@
 // A failed import: English in the result (window.gimbalLab.importText), the page's language in the panel.
 import { afterEach, describe, expect, it } from 'vitest';
 import { setLocale } from '../../../src/i18n';
-import { importErrorText } from '../../../src/exchange/importProblem';
+import { importErrorText } from '../../../src/text/importProblem';
 import { buildImport, readFiles, readTracks } from '../../../src/exchange/trackImport';
 import { describeImport } from '../../../src/exchange/importReport';
 

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { jsonErrorOffset } from '../../../src/exchange/jsonError';
+import { jsonErrorOffset } from '../../../src/text/jsonSyntax';
 import { describeImport } from '../../../src/exchange/importReport';
 import { buildImport, readTracks } from '../../../src/exchange/trackImport';
 import { exportWorld } from '../../../src/exchange/worldExport';

@@ -1,6 +1,7 @@
 // Collections of lessons: what is written reads back, and anything else is refused with a reason.
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
+import { setLocale } from '../../../src/i18n';
 import { MAX_COLLECTION_LESSONS, parseCollection, serializeCollection } from '../../../src/lessons/authoring/collection';
 
 describe('a collection', () => {
@@ -23,6 +24,22 @@ describe('a collection', () => {
     const result = parseCollection(text);
     expect(result.ok).toBe(false);
     if (!result.ok) expect(result.error).toMatch(reason);
+  });
+
+  it('says where and why a file is not JSON in its own words, in the page\'s language', () => {
+    const broken = '{\n  "format": "gimbal-lab-collection",\n  "lessons": ["a",]\n}';
+    const english = parseCollection(broken);
+    expect(english).toEqual({ ok: false, error: expect.stringMatching(/^the collection is not JSON \(line 3, column 19: .*“\]”/) });
+    expect(parseCollection('  ')).toEqual({ ok: false, error: expect.stringMatching(/^the file is empty: a collection is a JSON object, \{ … \}$/) });
+    try {
+      setLocale('es');
+      const spanish = parseCollection(broken);
+      expect(spanish).toEqual({ ok: false, error: expect.stringMatching(/^la colección no es JSON \(línea 3, columna 19: hay una coma/) });
+      // No engine text: V8 says "Unexpected token" or "Expected double-quoted property name".
+      if (!spanish.ok) expect(spanish.error).not.toMatch(/Unexpected|Expected|position/);
+    } finally {
+      setLocale('en');
+    }
   });
 
   it('never throws on any text (fuzz)', () => {

@@ -1,8 +1,8 @@
 // A glTF's JSON that does not parse: the app finds the line and column itself and says what is
 // wrong in its own words, in the page's language, with none of the JavaScript engine's text.
 import { afterEach, describe, expect, it } from 'vitest';
-import { jsonSyntaxError } from '../../../src/exchange/jsonError';
-import { englishText, importErrorText, problemWords } from '../../../src/exchange/importProblem';
+import { jsonSyntaxError } from '../../../src/text/jsonSyntax';
+import { englishText, importErrorText, problemWords } from '../../../src/text/importProblem';
 import { readTracks } from '../../../src/exchange/trackImport';
 import { setLocale } from '../../../src/i18n';
 

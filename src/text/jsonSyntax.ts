@@ -3,7 +3,7 @@
 // always name a position, so the text is scanned again, iteratively (no recursion, whatever
 // the nesting), up to the first character that cannot continue it. The scan says which rule
 // of JSON is broken (a comma missing, a comma before a closing bracket, a string not closed,
-// a number JSON does not write…) as a problem (a code and values, src/exchange/importProblem.ts)
+// a number JSON does not write…) as a problem (a code and values, src/text/importProblem.ts)
 // with its line and column; what it quotes is the file's own text.
 import { problem, type ImportProblem } from './importProblem';
 
