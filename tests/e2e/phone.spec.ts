@@ -4,7 +4,7 @@
 // its view.
 import { test, expect } from './fixtures';
 import { fillAnswer, SOLVERS } from './lessonSolvers';
-import { swipe } from './touchInput';
+import { scrollRest, swipe } from './touchInput';
 
 test.use({ viewport: { width: 390, height: 844 }, hasTouch: true });
 
@@ -83,7 +83,8 @@ test('a lesson opened on a phone shows its text under its view; the task and the
   expect(pinned.height).toBeGreaterThan(300);
   const below = pinned.y + pinned.height;
 
-  // The task: its question in sight below the view.
+  // The task: its question in sight below the view (tapped once the page has come to rest).
+  await scrollRest(page);
   await page.getByRole('button', { name: 'Go to the task' }).tap();
   const task = page.getByRole('region', { name: 'Your task' });
   const question = task.locator('.task-question');

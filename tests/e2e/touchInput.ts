@@ -2,7 +2,7 @@
 // so the page sees what fingers make: touch events, pointer events of pointerType "touch",
 // and the browser's own scrolling where touch-action lets it scroll. Swipes, two fingers, and
 // a press and hold.
-import type { CDPSession } from '@playwright/test';
+import type { CDPSession, Page } from '@playwright/test';
 
 export interface Point { readonly x: number; readonly y: number }
 
@@ -19,6 +19,20 @@ export async function drag(cdp: CDPSession, from: readonly Point[], by: Point): 
 
 /** One finger from `from` to `to`. */
 export const swipe = (cdp: CDPSession, from: Point, to: Point) => drag(cdp, [from], { x: to.x - from.x, y: to.y - from.y });
+
+/**
+ * Until a swipe's fling has stopped scrolling the page (two frames without moving), as a reader
+ * lets it come to rest before tapping what it brought into sight. A touch during the fling only
+ * stops it; the browser makes that touch uncancelable and says so in the console.
+ */
+export async function scrollRest(page: Page): Promise<void> {
+  await page.evaluate(async () => {
+    for (let i = 0, y = Number.NaN; i < 120 && y !== window.scrollY; i++) {
+      y = window.scrollY;
+      await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    }
+  });
+}
 
 /** Two fingers side by side (`gap` px apart, across) around `centre`, moved together by `by`. */
 export const twoFingers = (cdp: CDPSession, centre: Point, by: Point, gap = 24) =>

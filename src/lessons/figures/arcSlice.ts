@@ -131,7 +131,7 @@ export function arcSliceWidget(): LessonWidget {
   slerpDot.addEventListener('pointerdown', (event) => {
     dragging = true;
     picture.setPointerCapture?.(event.pointerId);
-    event.preventDefault();
+    if (event.cancelable) event.preventDefault();
   });
   picture.addEventListener('pointermove', (event) => dragging && follow(event));
   const stop = () => (dragging = false);

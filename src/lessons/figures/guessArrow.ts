@@ -179,7 +179,8 @@ export function guessArrowWidget(): LessonWidget {
     picture.setPointerCapture?.(event.pointerId);
     handle.focus();
     follow(event);
-    event.preventDefault();
+    // No text selected and no mouse events after (a touch during a page's fling cannot be cancelled: left to the browser, no warning).
+    if (event.cancelable) event.preventDefault();
   });
   picture.addEventListener('pointermove', (event) => dragging && follow(event));
   const stop = () => (dragging = false);

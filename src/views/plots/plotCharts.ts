@@ -171,7 +171,7 @@ function attachSeeking(plot: uPlot, seek: (time: number) => void): void {
     dragging = event.pointerId;
     over.setPointerCapture(event.pointerId);
     seekAt(event.clientX);
-    event.preventDefault();
+    if (event.cancelable) event.preventDefault();
   });
   over.addEventListener('pointermove', (event) => {
     if (dragging === event.pointerId) seekAt(event.clientX);

@@ -100,7 +100,7 @@ export class RingDrag {
     if (!hit) return;
     // The press turns a ring, so the camera stays still; and it selects no text (nor does the drag).
     event.stopImmediatePropagation();
-    event.preventDefault();
+    if (event.cancelable) event.preventDefault();
     this.start(grab.pointerId, grab.at, hit);
   };
 
