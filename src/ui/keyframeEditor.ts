@@ -238,8 +238,10 @@ class KeyframeEditor {
   private readonly deleteButton = el('button', 'ke-delete');
   private readonly actionNote = el('p', 'ke-note');
   private readonly detail: KeyDetail;
-  /** An error from the last add/delete, shown until the scene or selection changes. */
+  /** An error from the last add/delete, shown until the scene or selection changes from the one it was refused in. */
   private actionError = '';
+  /** The scene and selection the error was refused in: a render of a change made before it (rendered later) keeps it. */
+  private actionErrorIn: { scene: Scene; selected: number | null } | null = null;
   private shownScene: Scene | null = null;
   /** The lesson session last rendered: what an open question withholds changes what the fields show. */
   private shownSession: LessonSession | null = null;
@@ -415,6 +417,8 @@ class KeyframeEditor {
       this.actionError = '';
     } catch (error) {
       this.actionError = refusal(error);
+      const { scene, selected } = this.store.get();
+      this.actionErrorIn = { scene, selected };
     }
     this.renderActions(this.store.get());
   }
@@ -489,7 +493,8 @@ class KeyframeEditor {
     const countChanged = !this.shownScene || this.shownScene.keyframes.length !== state.scene.keyframes.length;
     const selectionChanged = state.selected !== this.shownSelected || countChanged;
     if (sceneChanged || selectionChanged) {
-      this.actionError = '';
+      const refusedHere = this.actionErrorIn?.scene === state.scene && this.actionErrorIn.selected === state.selected;
+      if (!refusedHere) this.actionError = '';
       this.renderList(state);
       this.detail.render(state.scene, state.selected, selectionChanged, state.session);
     }
