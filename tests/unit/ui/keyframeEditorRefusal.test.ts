@@ -3,20 +3,13 @@
 // frame that shows the delete before it must not be wiped by that frame (a second Delete pressed
 // quickly at two keys said nothing on a loaded machine).
 import { describe, expect, it } from 'vitest';
-import { createCommands } from '../../../src/model/commands';
-import { initialState, Store } from '../../../src/model/store';
-import { mountKeyframeEditor } from '../../../src/ui/keyframeEditor';
+import { mountEditorPanel } from './editorPanel';
 
 const frames = () => new Promise((resolve) => setTimeout(resolve, 100));
 
 describe('the keyframe editor', () => {
   it('keeps a refused delete\'s reason when the frame of the change before it comes after', async () => {
-    document.body.replaceChildren();
-    const panel = document.createElement('div');
-    document.body.append(panel);
-    const store = new Store(initialState());
-    const commands = createCommands(store);
-    const unmount = mountKeyframeEditor(panel, store, commands);
+    const { panel, store, commands, unmount } = mountEditorPanel();
     await frames();
     while (store.get().scene.keyframes.length > 3) commands.deleteKeyframe(0);
     commands.select(0);

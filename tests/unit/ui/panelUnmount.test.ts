@@ -2,18 +2,12 @@
 // Panels built on first show can be taken down (window.gimbalLab.reset): their elements go and
 // they stop following the store, so a shared page does not pile up panels that still listen.
 import { describe, expect, it } from 'vitest';
-import { createCommands } from '../../../src/model/commands';
-import { initialState, Store } from '../../../src/model/store';
-import { mountKeyframeEditor } from '../../../src/ui/keyframeEditor';
+import { initialState } from '../../../src/model/store';
+import { mountEditorPanel } from './editorPanel';
 
 describe('the keyframe editor', () => {
   it('is taken down by the function its mount returns, and stops following the store', () => {
-    document.body.replaceChildren();
-    const panel = document.createElement('div');
-    document.body.append(panel);
-    const store = new Store(initialState());
-    const commands = createCommands(store);
-    const unmount = mountKeyframeEditor(panel, store, commands);
+    const { panel, store, commands, unmount } = mountEditorPanel();
     const list = panel.querySelector('[role="listbox"]')!;
     expect(list.querySelectorAll('[role="option"]').length).toBe(store.get().scene.keyframes.length);
     unmount();
