@@ -112,7 +112,7 @@ export function mountUrlSync(store: Store, commands: Commands, { onNotice, opens
   /**
    * The write, `wait` ms from now. Not while a gesture (a drag, a held key) is moving: the
    * address follows once the hand lets go (or rests, GESTURE_REST_MS). (Writing the address costs more than a frame in some
-   * browsers — history.replaceState, and headless Chromium fetches and parses the icon again.)
+   * browsers — history.replaceState; Chromium also asks for the page's icon again, which is why it is in index.html.)
    */
   function later(wait: number): void {
     timer = setTimeout(() => {
