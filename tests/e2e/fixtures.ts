@@ -116,6 +116,14 @@ async function startProfile(page: Page, testInfo: TestInfo, started: number): Pr
   let loads = 0;
   const onLoad = () => loads++;
   page.on('load', onLoad);
+  // E2E_PROFILE=cpu also samples the page's JavaScript (CDP Profiler): each test's profile is
+  // added to cpuprofile.jsonl, for scripts/profile-summary.mjs to sum by function.
+  const sampling = process.env.E2E_PROFILE === 'cpu';
+  if (sampling) {
+    await cdp.send('Profiler.enable');
+    await cdp.send('Profiler.setSamplingInterval', { interval: 500 });
+    await cdp.send('Profiler.start');
+  }
   const before = await metrics();
   const framesBefore = await frames();
   const testStart = Date.now();
@@ -130,6 +138,10 @@ async function startProfile(page: Page, testInfo: TestInfo, started: number): Pr
       taskMs: d('TaskDuration'), devtoolsMs: d('DevToolsCommandDuration'), layouts: (after.LayoutCount ?? 0) - (before.LayoutCount ?? 0),
       frames: loads ? null : (await frames()) - framesBefore,
     };
+    if (sampling) {
+      const { profile } = await cdp.send('Profiler.stop').catch(() => ({ profile: null }));
+      if (profile) appendFileSync(`${testInfo.project.outputDir}/cpuprofile.jsonl`, `${JSON.stringify({ test: line.test, profile })}\n`);
+    }
     await cdp.detach().catch(() => {});
     appendFileSync(`${testInfo.project.outputDir}/profile.jsonl`, `${JSON.stringify(line)}\n`);
   };
