@@ -63,6 +63,28 @@ export function findBrowser() {
   return own ? { path: own, source: "Playwright's own" } : undefined;
 }
 
+/**
+ * The features Playwright turns off in Chromium (1.65: its chromiumSwitches.ts), repeated here:
+ * Chromium reads only the last --disable-features on its command line, so ours would otherwise
+ * switch Playwright's back on. tests/unit/scripts/findBrowser.test.ts checks this copy against
+ * the Playwright installed.
+ */
+export const PLAYWRIGHT_DISABLED_FEATURES = [
+  'AvoidUnnecessaryBeforeUnloadCheckSync', 'DestroyProfileOnBrowserClose', 'HttpsUpgrades', 'HttpsFirstBalancedModeAutoEnable',
+  'LensOverlay', 'MediaRouter', 'PaintHolding', 'ThirdPartyStoragePartitioning', 'AvoidCorsURLLoaderRestartOnRedirect',
+  'TcpPortRandomizationWin', 'OptimizationHints', 'NetworkTimeServiceQuerying', 'AimEnabled', 'PreconnectToSearch',
+  'msForceBrowserSignIn', 'msEdgeUpdateLaunchServicesPreferredVersion',
+];
+
+/**
+ * Chromium builds its address bar's two popups (the suggestions and the AI-mode box) as WebUI
+ * pages for every new browser window, a browser context here, each in a renderer of its own. A
+ * headless browser shows no address bar; here they cost about half a second of CPU per context,
+ * spent beside the page under test while it starts (chrome://omnibox-popup.top-chrome in
+ * CDP's Target.getTargets; none with these off).
+ */
+export const NO_ADDRESS_BAR_POPUPS = ['WebUIOmniboxPopup', 'WebUIOmniboxAimPopup'];
+
 /** Flags that keep Chromium quiet on a machine with a closed network. */
 export const LAUNCH_ARGS = [
   '--no-sandbox',
@@ -72,6 +94,7 @@ export const LAUNCH_ARGS = [
   '--no-first-run',
   '--enable-unsafe-swiftshader',
   '--ignore-gpu-blocklist',
+  `--disable-features=${[...PLAYWRIGHT_DISABLED_FEATURES, ...NO_ADDRESS_BAR_POPUPS].join(',')}`,
 ];
 
 export const HOW_TO_GET_ONE = `No Chromium or Chrome was found for the end-to-end tests.
