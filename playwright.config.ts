@@ -26,6 +26,9 @@ export default defineConfig({
     viewport: { width: 1280, height: 720 },
     // The app speaks the browser's language (src/app/locale.ts): the specs run in English unless they choose another.
     locale: 'en-US',
+    // Each new context would install the service worker, which precaches the whole build (about
+    // half a second of CPU beside the page under test). The offline test allows it (robustness.spec).
+    serviceWorkers: 'block',
     launchOptions: { executablePath: browser.path, args: LAUNCH_ARGS as string[] },
     // Recording a trace costs about a fifth of the suite's time; E2E_TRACE=1 keeps one for each failed test.
     trace: process.env.E2E_TRACE ? 'retain-on-failure' : 'off',

@@ -153,7 +153,7 @@ interface ContextOptionsUsed {
   hasTouch: boolean; isMobile: boolean; deviceScaleFactor: number | undefined; locale: string | undefined;
   colorScheme: 'light' | 'dark' | 'no-preference' | null; reducedMotion: 'reduce' | 'no-preference' | null;
   forcedColors: 'active' | 'none' | null; contrast: 'more' | 'no-preference' | null;
-  baseURL: string | undefined; contextOptions: BrowserContextOptions;
+  serviceWorkers: 'allow' | 'block' | undefined; baseURL: string | undefined; contextOptions: BrowserContextOptions;
 }
 
 interface SharedPage {
@@ -213,13 +213,13 @@ export const test = base.extend<GimbalFixtures, { pagePool: PagePool }>({
    * the last test's) a new one. The fresh-state check fails the test that left something behind.
    */
   page: async (
-    { browser, pagePool, freshPage, viewport, hasTouch, isMobile, deviceScaleFactor, locale, colorScheme, reducedMotion, forcedColors, contrast, baseURL, contextOptions },
+    { browser, pagePool, freshPage, viewport, hasTouch, isMobile, deviceScaleFactor, locale, colorScheme, reducedMotion, forcedColors, contrast, serviceWorkers, baseURL, contextOptions },
     use,
     testInfo,
   ) => {
     const started = Date.now();
-    const options: ContextOptionsUsed = { viewport, hasTouch, isMobile, deviceScaleFactor, locale, colorScheme, reducedMotion, forcedColors, contrast, baseURL, contextOptions };
-    const newContext = () => browser.newContext({ ...contextOptions, viewport, hasTouch, isMobile, deviceScaleFactor, locale, colorScheme, reducedMotion, forcedColors, contrast, baseURL });
+    const options: ContextOptionsUsed = { viewport, hasTouch, isMobile, deviceScaleFactor, locale, colorScheme, reducedMotion, forcedColors, contrast, serviceWorkers, baseURL, contextOptions };
+    const newContext = () => browser.newContext({ ...contextOptions, viewport, hasTouch, isMobile, deviceScaleFactor, locale, colorScheme, reducedMotion, forcedColors, contrast, serviceWorkers, baseURL });
     if (freshPage) {
       const context = await newContext();
       const page = await context.newPage();

@@ -150,7 +150,7 @@ test('the built page carries a Content-Security-Policy without inline scripts or
 
 test.describe(() => {
   // Another address, a service worker taking control and the context offline: a page and context of its own.
-  test.use({ freshPage: true });
+  test.use({ freshPage: true, serviceWorkers: 'allow' });
   test('works from a sub-folder and offline after the first visit', async ({ page, context }) => {
     await page.goto('/sub/folder/');
     await page.evaluate(() => window.gimbalLab.ready);
