@@ -465,7 +465,7 @@ async function startupPart(browser, initialGzip) {
  * and paint, then the commit, in which the compositor reads the WebGL canvas back
  * (GLES2::ReadPixels): the main thread waits there while the GPU process (SwiftShader) executes
  * the frame's draw calls. That wait is the picture being drawn, so it is counted, for both pages;
- * it is why the bare reference (4 lit tori on a full-window canvas) needs 20 ms or more for one
+ * it is why the bare reference (4 lit tori on a full-window canvas) needs about 16–20 ms for one
  * move on this machine. The compositor's own draw and the display that follow are counted for
  * neither page. The probe is the same for the app and the reference.
  */
