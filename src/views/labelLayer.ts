@@ -174,18 +174,12 @@ export class LabelLayer {
     this.height = height;
   }
 
-  /** Places every label of `scene` seen by `camera`, clear of `obstacles` (boxes in the view's pixels). */
-  render(scene: THREE.Scene, camera: THREE.Camera, obstacles: readonly Box[]): void {
-    const labels = this.prepare(scene, camera);
-    this.measureLabels(labels);
-    this.place(labels, obstacles);
-  }
-
   /**
-   * The first of render's three steps, which write, read and write the page: a frame takes each
-   * step for every view in turn (RenderHost), so the sizes of all the views' labels are read in
-   * one layout, not one forced by each view after the one before wrote its labels. This one
-   * writes which labels show and returns those to place, with their anchors on screen.
+   * Labels are placed in three steps, which write, read and write the page (prepare,
+   * measureLabels, place): a frame takes each step for every view in turn (RenderHost), so the
+   * sizes of all the views' labels are read in one layout, not one forced by each view after the
+   * one before wrote its labels. This first one writes which labels show and returns those to
+   * place, with their anchors on screen.
    */
   prepare(scene: THREE.Scene, camera: THREE.Camera): Anchored[] {
     scene.updateMatrixWorld();

@@ -30,11 +30,10 @@ export interface View {
   readonly camera: THREE.PerspectiveCamera | THREE.OrthographicCamera;
   /** Brings the scene up to date with the state; cheap when nothing relevant changed. */
   update(state: AppState): void;
-  /** After the WebGL pass, e.g. to draw CSS2D labels (used when the view has no label steps below). */
-  afterRender?(): void;
   /**
-   * Labels in three steps, each taken for every view drawn before the next: write which show,
-   * read their sizes, place them (writes). One layout serves every view's reads.
+   * After the WebGL pass, the CSS2D labels in three steps, each taken for every view drawn
+   * before the next: write which show, read their sizes, place them (writes). One layout
+   * serves every view's reads.
    */
   prepareLabels?(): void;
   measureLabels?(): void;
@@ -305,7 +304,6 @@ export class RenderHost {
       this.renderer.render(view.scene, camera);
       const { triangles, calls, lines } = this.renderer.info.render;
       this.viewCosts[view.element.dataset.testid ?? view.element.id] = { triangles, calls, lines };
-      if (!view.placeLabels) view.afterRender?.();
     }
     // The labels: every view's writes, then every view's reads (one layout), then its placing.
     for (const view of this.views) if (layout.views.has(view)) view.prepareLabels?.();

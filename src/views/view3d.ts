@@ -64,12 +64,6 @@ export abstract class View3D implements View {
     this.draw(state);
   }
 
-  afterRender(): void {
-    this.prepareLabels();
-    this.measureLabels();
-    this.placeLabels();
-  }
-
   /** The labels to place this frame (between prepareLabels and placeLabels), with the obstacles measured. */
   private pendingLabels: { labels: Anchored[]; obstacles: readonly Box[] } | null = null;
 
