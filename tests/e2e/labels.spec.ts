@@ -54,9 +54,18 @@ async function lessonIds(page: Page): Promise<string[]> {
 
 async function checkEveryLesson(page: Page, presenter: boolean): Promise<string[]> {
   const problems: string[] = [];
-  for (const id of await lessonIds(page)) {
-    await page.locator(`[data-lesson="${id}"]`).click();
-    if (presenter) await page.keyboard.press('p');
+  const ids = await lessonIds(page);
+  if (presenter) {
+    await page.keyboard.press('p');
+    await expect(page.locator('html')).toHaveClass(/presenter/);
+  }
+  for (const id of ids) {
+    // The header's lessons are hidden at the projector: the lesson's button is pressed there all
+    // the same (one re-render per lesson, where leaving presenter mode and coming back costs three).
+    const button = page.locator(`[data-lesson="${id}"]`);
+    if (presenter) await button.evaluate((b: HTMLButtonElement) => b.click());
+    else await button.click();
+    await expect(button).toHaveAttribute('aria-current', 'true');
     const times = await page.evaluate(() => {
       const keys = window.gimbalLab.getState().keyframes;
       const first = keys[0]!.time;
@@ -68,7 +77,6 @@ async function checkEveryLesson(page: Page, presenter: boolean): Promise<string[
       await frames(page);
       problems.push(...(await labelProblems(page)).map((p) => `${id} at ${t.toFixed(2)} s: ${p}`));
     }
-    if (presenter) await page.keyboard.press('Escape');
   }
   return problems;
 }
