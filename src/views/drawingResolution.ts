@@ -1,6 +1,7 @@
 // Adaptive drawing resolution for the render host: while the picture moves (playing, a drag,
 // a camera orbit), the pixel ratio follows the measured frame interval, stepping down when
-// frames are slow and back up, with hysteresis, when they keep up; when the picture stands
+// frames are slow or the display misses some (a stutter), and back up, with hysteresis, when
+// they keep up without a miss; when the picture stands
 // still it is drawn at full resolution again. Pure logic on the times it is given (no clock,
 // no DOM), so it is tested on its own; renderHost.ts feeds it and applies the ratio.
 
@@ -19,6 +20,18 @@ const WINDOW = 6;
 const SLOW_MS = 1.25 * FRAME_BUDGET_MS;
 /** A window whose median is at most this keeps up (vsync jitter included). */
 const KEEPS_UP_MS = 1.1 * FRAME_BUDGET_MS;
+/** An interval longer than this is a frame the display missed (at 60 Hz it shows the last one twice). */
+const LATE_MS = 1.5 * FRAME_BUDGET_MS;
+/**
+ * Missed frames are counted over the last few windows judged at one level (24 frames, about
+ * 0.4 s)…
+ */
+const LATE_WINDOWS = 4;
+/**
+ * …and this many there (one frame in twelve) is too slow even when every median keeps up: the
+ * motion stutters. Only a window without a miss counts towards a step up.
+ */
+const LATE_TOO_MANY = 2;
 /** Each step scales the pixel ratio by this: about 28% fewer pixels a step down. */
 const STEP = 0.85;
 /**
@@ -30,7 +43,7 @@ const MAX_STEP_DOWN = 0.5;
 /** The least pixel ratio drawn while moving: a quarter of the pixels of a standard screen. */
 export const MIN_PIXEL_RATIO = 0.5;
 /**
- * A step down that leaves the median above this share of the one before it did not pay: the
+ * A step down that leaves the mean interval above this share of the one before it did not pay: the
  * frames are held up by something else (scripts, a loaded machine), so the step is undone
  * and the ratio stays until frames keep up again or the motion ends.
  */
@@ -64,10 +77,12 @@ export class DrawingResolution {
   private keptUp = 0;
   private upAfter = UP_AFTER_WINDOWS;
   private lastStepWasUp = false;
-  /** The last step down: the median before it and the level it left; null when none is on trial. */
-  private lastDown: { median: number; level: number } | null = null;
+  /** The last step down: the mean interval before it and the level it left; null when none is on trial. */
+  private lastDown: { mean: number; level: number } | null = null;
   /** A step down did not pay: no more until frames keep up or the motion ends. */
   private stalled = false;
+  /** The missed frames of the last LATE_WINDOWS windows judged at this level. */
+  private recentLate: number[] = [];
   /** The window right after a change of level is not judged: it holds the resize and its first frames. */
   private settling = false;
 
@@ -83,6 +98,7 @@ export class DrawingResolution {
       this.intervals = [];
       this.lastDown = null;
       this.stalled = false;
+      this.recentLate = [];
     }
     this.lastFrame = now;
     return moving ? ratio : full;
@@ -91,33 +107,46 @@ export class DrawingResolution {
   /** One window's verdict (none for the window right after a change of level). */
   private decide(drawn: number, full: number): void {
     const sorted = [...this.intervals].sort((a, b) => a - b);
-    const median = sorted[Math.floor(sorted.length / 2)]!;
+    const window = {
+      median: sorted[Math.floor(sorted.length / 2)]!,
+      mean: sorted.reduce((sum, interval) => sum + interval, 0) / sorted.length,
+      late: sorted.filter((interval) => interval > LATE_MS).length,
+    };
     this.intervals = [];
     if (this.settling) {
       this.settling = false;
       return;
     }
+    this.recentLate.push(window.late);
+    if (this.recentLate.length > LATE_WINDOWS) this.recentLate.shift();
     const level = this.level;
-    this.judge(median, drawn, full);
-    if (this.level !== level) this.settling = true;
+    this.judge({ ...window, late: this.recentLate.reduce((sum, n) => sum + n, 0) }, drawn, full);
+    if (this.level !== level) {
+      this.settling = true;
+      this.recentLate = [];
+    }
   }
 
-  /** A step down, a step towards a step up, or nothing, for one window's median interval. */
-  private judge(median: number, drawn: number, full: number): void {
-    if (median > SLOW_MS) {
+  /**
+   * A step down, a step towards a step up, or nothing, for one window: its median interval, its
+   * mean (what a step down is judged by: the missed frames count in it) and the missed frames of
+   * the last windows at this level.
+   */
+  private judge({ median, mean, late }: { median: number; mean: number; late: number }, drawn: number, full: number): void {
+    if (median > SLOW_MS || late >= LATE_TOO_MANY) {
       this.keptUp = 0;
       if (this.stalled || drawn <= MIN_PIXEL_RATIO) return;
-      if (this.lastDown && median > NO_GAIN * this.lastDown.median) {
+      if (this.lastDown && mean > NO_GAIN * this.lastDown.mean) {
         this.level = this.lastDown.level;
         this.stalled = true;
         return;
       }
       if (this.lastStepWasUp) this.upAfter = Math.min(MAX_UP_AFTER_WINDOWS, this.upAfter * 2);
       const factor = Math.max(MAX_STEP_DOWN, Math.min(STEP, Math.sqrt(FRAME_BUDGET_MS / median)));
-      this.lastDown = { median, level: this.level };
+      this.lastDown = { mean, level: this.level };
       this.level = Math.max(MIN_PIXEL_RATIO, drawn * factor);
       this.lastStepWasUp = false;
-    } else if (median <= KEEPS_UP_MS && this.level < full) {
+    } else if (median <= KEEPS_UP_MS && this.recentLate.at(-1) === 0 && this.level < full) {
       this.lastDown = null;
       this.stalled = false;
       this.lastStepWasUp = false; // the last step up (if it was one) held

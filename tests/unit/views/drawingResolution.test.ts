@@ -82,3 +82,55 @@ describe('DrawingResolution', () => {
     }
   });
 });
+
+/** As play(), for an interval that depends on the frame's number too (a pattern of jitter or misses). */
+function playFrames(res: DrawingResolution, start: number, frames: number, interval: (frame: number, ratio: number) => number, full: number, cap: number) {
+  let now = start, previous = start - FRAME_BUDGET_MS;
+  const ratios: number[] = [];
+  const intervals: number[] = [];
+  for (let i = 0; i < frames; i++) {
+    // Each frame asked for by the one before, just after it was drawn.
+    const ratio = res.frame({ now, requestedAt: previous + 1, playing: true, full, cap });
+    previous = now;
+    const t = interval(i, ratio);
+    ratios.push(ratio);
+    intervals.push(t);
+    now += t;
+  }
+  return { now, ratios, intervals };
+}
+
+/**
+ * A frame time near the budget, with jitter, on a 60 Hz display: each interval is a whole number
+ * of refreshes (a frame that misses one is shown a refresh late). 10 ms of scripts and 4 ms of fill
+ * per unit of ratio², ± 3 ms in a fixed pattern: at ratio 1.25 about half the frames miss, yet the
+ * median interval is one refresh.
+ */
+const vsync = (frame: number, ratio: number) =>
+  Math.ceil((10 + 4 * ratio * ratio + [-3, 1, -1, 3, 0, -2, 2, -0.5][frame % 8]!) / FRAME_BUDGET_MS) * FRAME_BUDGET_MS;
+
+describe('DrawingResolution, frames the display misses', () => {
+  it('steps down while a third of a window misses the refresh, though its median keeps up, until few do', () => {
+    const res = new DrawingResolution();
+    const { ratios, intervals } = playFrames(res, 0, 600, vsync, 1.25, 1.25);
+    const missed = (from: number, to: number) => intervals.slice(from, to).filter((t) => t > 1.5 * FRAME_BUDGET_MS).length / (to - from);
+    // At the start (ratio 1.25) about half miss, while the median is one refresh; settled, under 5 % (the p95 interval is one refresh).
+    expect(missed(0, 6)).toBeGreaterThanOrEqual(1 / 3);
+    expect(missed(300, 600)).toBeLessThan(0.05);
+    // It gives up no more sharpness than the misses ask for.
+    expect(Math.min(...ratios)).toBeGreaterThanOrEqual(0.7);
+  });
+
+  it('counts a window with a missed frame as not yet keeping up (no step up from it)', () => {
+    const res = new DrawingResolution();
+    // Slow enough to step down first; then every sixth frame misses: no step up follows.
+    const slow = play(res, 0, 40, (r) => 2 * fillBound(r));
+    const low = slow.ratios.at(-1)!;
+    expect(low).toBeLessThan(2);
+    const fast = playFrames(res, slow.now, 600, (i) => (i % 6 === 5 ? 2 : 1) * FRAME_BUDGET_MS, 2, 2);
+    expect(Math.max(...fast.ratios)).toBe(low);
+    // Without the misses it does step up.
+    const clean = playFrames(res, fast.now, 600, () => FRAME_BUDGET_MS, 2, 2);
+    expect(clean.ratios.at(-1)).toBe(2);
+  });
+});
