@@ -1,5 +1,6 @@
 // The views' materials. Every lit surface uses one Lambert shader with vertex colours (a
-// uniform colour multiplies them), every unlit one MeshBasic, every thin line LineBasic, all
+// uniform colour multiplies them), every unlit one MeshBasic, also with vertex colours (so
+// unlit parts of several colours can be one mesh, one draw call), every thin line LineBasic, all
 // opaque (faint colours are mixed with the background instead: see palette.ts): three shader
 // programs in all, because each program costs a compile at start-up in software GL, and
 // Lambert is cheap per pixel where the physically based shader is not.
@@ -10,9 +11,9 @@ export function litMaterial(color: number): THREE.MeshLambertMaterial {
   return new THREE.MeshLambertMaterial({ color, vertexColors: true });
 }
 
-/** An unlit surface. */
+/** An unlit surface: vertex colours times `color` (every geometry drawn with it needs a colour attribute: see solidColors). */
 export function unlitMaterial(color = 0xffffff): THREE.MeshBasicMaterial {
-  return new THREE.MeshBasicMaterial({ color });
+  return new THREE.MeshBasicMaterial({ color, vertexColors: true });
 }
 
 /** Thin lines (1 px). */
@@ -20,7 +21,7 @@ export function lineMaterial(color = 0xffffff): THREE.LineBasicMaterial {
   return new THREE.LineBasicMaterial({ color });
 }
 
-/** Gives a geometry white vertex colours, so a litMaterial shows its plain colour. */
+/** Gives a geometry white vertex colours, so a litMaterial or unlitMaterial shows its plain colour. */
 export function solidColors<T extends THREE.BufferGeometry>(geometry: T): T {
   const count = geometry.getAttribute('position').count;
   geometry.setAttribute('color', new THREE.BufferAttribute(new Float32Array(count * 3).fill(1), 3));

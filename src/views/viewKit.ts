@@ -4,7 +4,7 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
-import { lineMaterial, unlitMaterial } from './materials';
+import { lineMaterial, solidColors, unlitMaterial } from './materials';
 import { LABEL_PRIORITY } from './labelLayer';
 import type { ViewPalette } from './palette';
 import './views.css';
@@ -108,55 +108,104 @@ export function toolbar(element: HTMLElement, name: string): HTMLElement {
 }
 
 /**
- * A thick line: each segment a thin square prism, all merged into one static mesh. Not
- * Line2: with the software GL of headless Chromium (SwiftShader) instanced draws are
- * emulated one instance at a time, and Line2's instanced segments cost a third of a frame;
- * a plain mesh built once per scene change costs almost nothing to draw.
+ * A thick line: each segment a thin triangular prism, all merged into one mesh. Not Line2:
+ * with the software GL of headless Chromium (SwiftShader) instanced draws are emulated one
+ * instance at a time, and Line2's instanced segments cost a third of a frame. A line may
+ * have several parts (thickLines), each with its own width, dashes and colour, drawn in one
+ * call: software GL pays per draw call, so lines that change together are one mesh.
  */
 export type ThickLine = THREE.Mesh<THREE.BufferGeometry, THREE.MeshBasicMaterial>;
 
 /** Line widths are given in CSS pixels at the views' home zoom: world units per pixel there. */
 const WORLD_PER_PX = 0.013;
 
-interface ThickLineData {
-  radius: number;
-  dash?: [number, number];
+interface LinePart {
+  readonly radius: number;
+  readonly dash: [number, number] | undefined;
   /** The segments (or polyline) last set, kept so that the line can be drawn again at another width. */
-  positions?: Float32Array;
-  /** `positions` is a polyline (setPolyline), not segment pairs. */
-  polyline?: boolean;
+  positions: Float32Array;
+  /** `positions` is a polyline (each point joined to the next), not segment pairs. */
+  polyline: boolean;
+  /** The part's vertex colour (linear RGB; white: the material's colour alone). */
+  readonly color: THREE.Color;
+  /** Where the last write put the part's vertices in the geometry. */
+  first: number;
+  count: number;
+}
+
+interface ThickLineData {
+  readonly parts: LinePart[];
   /** Width factor: a view framed closer than its home zoom draws its lines thinner in world units. */
-  scale?: number;
+  scale: number;
+}
+
+const EMPTY = new Float32Array();
+
+function lineData(line: ThickLine): ThickLineData {
+  return line.userData.thickLine as ThickLineData;
 }
 
 /**
- * Line segments about `widthPx` CSS pixels thick at the home zoom; positions are x,y,z pairs.
- * `dash` = [dash, gap] in world units makes it dashed.
+ * A line of several parts, each about `widthPx` CSS pixels thick at the home zoom (`dash` =
+ * [dash, gap] in world units makes it dashed), coloured by setLineColor, drawn in one call.
  */
-export function thickSegments(widthPx: number, dash?: [number, number]): ThickLine {
+export function thickLines(parts: readonly { widthPx: number; dash?: [number, number] }[]): ThickLine {
   const line = new THREE.Mesh(new THREE.BufferGeometry(), unlitMaterial());
-  const data: ThickLineData = { radius: (widthPx * WORLD_PER_PX) / 2 };
-  if (dash) data.dash = dash;
+  const data: ThickLineData = {
+    parts: parts.map(({ widthPx, dash }) => ({ radius: (widthPx * WORLD_PER_PX) / 2, dash, positions: EMPTY, polyline: false, color: new THREE.Color(1, 1, 1), first: 0, count: 0 })),
+    scale: 1,
+  };
   line.userData.thickLine = data;
   line.visible = false;
   return line;
 }
 
-export function setSegments(line: ThickLine, positions: Float32Array): void {
-  const data = line.userData.thickLine as ThickLineData;
-  data.positions = positions;
-  data.polyline = false;
-  const drawn = writePrisms(line, positions, data.radius * (data.scale ?? 1), data.dash, 6);
-  line.visible = drawn > 0;
+/** Line segments about `widthPx` CSS pixels thick at the home zoom, in the material's colour (one part). */
+export function thickSegments(widthPx: number, dash?: [number, number]): ThickLine {
+  return thickLines([dash ? { widthPx, dash } : { widthPx }]);
 }
 
-/** The line through `points` (x,y,z triples, one after the other): as setSegments with each point joined to the next, with no segment list made. */
-export function setPolyline(line: ThickLine, points: Float32Array): void {
-  const data = line.userData.thickLine as ThickLineData;
-  data.positions = points;
-  data.polyline = true;
-  const drawn = writePrisms(line, points, data.radius * (data.scale ?? 1), data.dash, 3);
-  line.visible = drawn > 0;
+/** Sets a part's segments (x,y,z pairs) and writes the line again. */
+export function setSegments(line: ThickLine, positions: Float32Array, part = 0): void {
+  const p = lineData(line).parts[part]!;
+  p.positions = positions;
+  p.polyline = false;
+  writeLine(line);
+}
+
+/** The line through `points` (x,y,z triples, one after the other) as a part: as setSegments with each point joined to the next, with no segment list made. */
+export function setPolyline(line: ThickLine, points: Float32Array, part = 0): void {
+  const p = lineData(line).parts[part]!;
+  p.positions = points;
+  p.polyline = true;
+  writeLine(line);
+}
+
+/** Sets every part at once (segment pairs, or polylines), with one write. */
+export function setLineParts(line: ThickLine, positions: readonly Float32Array[], polyline: boolean): void {
+  lineData(line).parts.forEach((p, k) => {
+    p.positions = positions[k] ?? EMPTY;
+    p.polyline = polyline;
+  });
+  writeLine(line);
+}
+
+/** A part's colour, written in place into the drawn vertices. */
+export function setLineColor(line: ThickLine, part: number, hex: number): void {
+  const p = lineData(line).parts[part]!;
+  p.color.setHex(hex);
+  const color = line.geometry.getAttribute('color') as THREE.BufferAttribute | undefined;
+  if (!color || p.count === 0) return;
+  fillColor(color.array as Float32Array, p.first, p.count, p.color);
+  color.clearUpdateRanges();
+  color.addUpdateRange(0, drawnVertexCount(line.geometry) * 3);
+  color.needsUpdate = true;
+}
+
+/** The vertices a part was drawn with (first, count), as the line's geometry holds them. */
+export function lineVertices(line: ThickLine, part: number): { first: number; count: number } {
+  const { first, count } = lineData(line).parts[part]!;
+  return { first, count };
 }
 
 /**
@@ -164,10 +213,44 @@ export function setPolyline(line: ThickLine, points: Float32Array): void {
  * that frames its content closer than the home zoom, so lines keep their width on screen).
  */
 export function setThickness(line: ThickLine, scale: number): void {
-  const data = line.userData.thickLine as ThickLineData;
-  if ((data.scale ?? 1) === scale) return;
+  const data = lineData(line);
+  if (data.scale === scale) return;
   data.scale = scale;
-  if (data.positions) (data.polyline ? setPolyline : setSegments)(line, data.positions);
+  writeLine(line);
+}
+
+function fillColor(colors: Float32Array, first: number, count: number, c: THREE.Color): void {
+  for (let i = 3 * first, end = 3 * (first + count); i < end; i += 3) {
+    colors[i] = c.r;
+    colors[i + 1] = c.g;
+    colors[i + 2] = c.b;
+  }
+}
+
+/** Segments in a part's positions. */
+function segmentCount(p: LinePart): number {
+  return p.polyline ? Math.max(0, p.positions.length / 3 - 1) : Math.floor(p.positions.length / 6);
+}
+
+/** Writes every part's prisms into the line's geometry in place (a drag rebuilds paths every step). */
+function writeLine(line: ThickLine): void {
+  const data = lineData(line);
+  let count = 0;
+  for (const p of data.parts) count += segmentCount(p);
+  const geometry = geometryWithRoom(line, count, PRISM_VERTICES, PRISM_INDICES);
+  const vertices = geometry.getAttribute('position').array as Float32Array;
+  const colors = geometry.getAttribute('color').array as Float32Array;
+  const indices = geometry.index!.array as Uint32Array;
+  let drawn = 0;
+  for (const p of data.parts) {
+    const before = drawn;
+    drawn = writePrisms(p, p.radius * data.scale, vertices, indices, drawn);
+    p.first = before * PRISM_VERTICES;
+    p.count = (drawn - before) * PRISM_VERTICES;
+    fillColor(colors, p.first, p.count, p.color);
+  }
+  finishWrite(geometry, drawn * PRISM_VERTICES * 3, drawn * PRISM_INDICES, ['position', 'color']);
+  line.visible = drawn > 0;
 }
 
 /** Vertices and indices of one segment's prism. */
@@ -178,14 +261,15 @@ const PRISM_CORNERS = [0, 1, 2].map((k) => [Math.cos((2 * Math.PI * k) / 3), Mat
 
 /**
  * A geometry with room for `capacity` items of `vertices` vertices and `indices` indices:
- * position, normal and index buffers that later writes fill in place (three cannot resize a
- * buffer, so a write that needs more room makes a new geometry, with room to spare).
+ * position, normal, colour and index buffers that later writes fill in place (three cannot
+ * resize a buffer, so a write that needs more room makes a new geometry, with room to spare).
  */
 function roomyGeometry(capacity: number, vertices: number, indices: number, uv: boolean): THREE.BufferGeometry {
   const geometry = new THREE.BufferGeometry();
   geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(capacity * vertices * 3), 3));
   // Unlit, but with normals like every other unlit mesh: three compiles a program per set of attributes.
   geometry.setAttribute('normal', new THREE.BufferAttribute(new Float32Array(capacity * vertices * 3), 3));
+  geometry.setAttribute('color', new THREE.BufferAttribute(new Float32Array(capacity * vertices * 3).fill(1), 3));
   if (uv) geometry.setAttribute('uv', new THREE.BufferAttribute(new Float32Array(capacity * vertices * 2), 2));
   geometry.setIndex(new THREE.BufferAttribute(new Uint32Array(capacity * indices), 1));
   geometry.userData.capacity = capacity;
@@ -195,7 +279,7 @@ function roomyGeometry(capacity: number, vertices: number, indices: number, uv: 
 /** The mesh's geometry if it has room for `count` items, else a new one with twice the room. */
 function geometryWithRoom(mesh: THREE.Mesh, count: number, vertices: number, indices: number, uv = false): THREE.BufferGeometry {
   const capacity = (mesh.geometry.userData.capacity as number | undefined) ?? -1;
-  if (count <= capacity && mesh.geometry.getAttribute('normal') !== undefined) return mesh.geometry;
+  if (count <= capacity && mesh.geometry.getAttribute('color') !== undefined) return mesh.geometry;
   mesh.geometry.dispose();
   mesh.geometry = roomyGeometry(Math.max(4, 2 * count), vertices, indices, uv);
   return mesh.geometry;
@@ -206,11 +290,10 @@ export function drawnVertexCount(geometry: THREE.BufferGeometry): number {
   return (geometry.userData.vertexCount as number | undefined) ?? geometry.getAttribute('position')?.count ?? 0;
 }
 
-/** After an in-place write: upload just the part written, draw just that, fit the bounds to it. */
-function finishWrite(geometry: THREE.BufferGeometry, vertexFloats: number, indexCount: number, all: boolean): void {
+/** After an in-place write: upload just the part written of the `written` attributes, draw just that, fit the bounds to it. */
+function finishWrite(geometry: THREE.BufferGeometry, vertexFloats: number, indexCount: number, written: readonly string[]): void {
   const position = geometry.getAttribute('position') as THREE.BufferAttribute;
   const index = geometry.index!;
-  const written = all ? (['position', 'normal', 'uv'] as const) : (['position'] as const);
   for (const name of written) {
     const attribute = geometry.getAttribute(name) as THREE.BufferAttribute | undefined;
     if (!attribute) continue;
@@ -254,19 +337,18 @@ const prismA = new THREE.Vector3(), prismB = new THREE.Vector3(), prismD = new T
 const prismU = new THREE.Vector3(), prismV = new THREE.Vector3(), prismHelper = new THREE.Vector3();
 
 /**
- * A triangular prism around each segment (six triangles): seen from any side it is between
- * 1.5 and 1.7 radii wide, and it costs three quarters of a square prism in software GL.
- * Written into the line's geometry in place (a drag rebuilds paths every step); returns how
- * many segments were drawn (zero-length ones and dash gaps are not).
+ * A triangular prism around each of the part's segments (six triangles): seen from any side
+ * it is between 1.5 and 1.7 radii wide, and it costs three quarters of a square prism in
+ * software GL. Written from prism number `at` on; returns the number after the last one
+ * written (zero-length segments and dash gaps are not drawn).
  */
-function writePrisms(line: ThickLine, positions: Float32Array, radius: number, dash: [number, number] | undefined, stride: 3 | 6): number {
+function writePrisms(part: LinePart, radius: number, vertices: Float32Array, indices: Uint32Array, at: number): number {
+  const { positions, dash } = part;
   // Segment pairs (stride 6: a, b, a, b…) or a polyline (stride 3: each point to the next).
-  const count = stride === 6 ? Math.floor(positions.length / 6) : Math.max(0, positions.length / 3 - 1);
-  const geometry = geometryWithRoom(line, count, PRISM_VERTICES, PRISM_INDICES);
-  const vertices = geometry.getAttribute('position').array as Float32Array;
-  const indices = geometry.index!.array as Uint32Array;
+  const stride = part.polyline ? 3 : 6;
+  const count = segmentCount(part);
   const a = prismA, b = prismB, d = prismD, u = prismU, v = prismV, helper = prismHelper;
-  let travelled = 0, drawn = 0;
+  let travelled = 0, drawn = at;
   for (let i = 0; i < count; i++) {
     a.fromArray(positions, stride * i);
     b.fromArray(positions, stride * i + 3);
@@ -299,7 +381,6 @@ function writePrisms(line: ThickLine, positions: Float32Array, radius: number, d
     }
     drawn++;
   }
-  finishWrite(geometry, drawn * PRISM_VERTICES * 3, drawn * PRISM_INDICES, false);
   return drawn;
 }
 
@@ -307,17 +388,18 @@ function writePrisms(line: ThickLine, positions: Float32Array, radius: number, d
 const AXIS_WIDTH_PX = 1.5;
 
 /**
- * World axes x red, y green, z blue from `from` to `to` (radii), labelled at the ends unless
- * names is null; paintAxes gives them the palette's axis colours.
+ * World axes x red, y green, z blue from `from` to `to` (radii), one line of three parts (one
+ * draw call), labelled at the ends unless names is null; paintAxes gives them the palette's
+ * axis colours, axesLine is the line (for setThickness).
  */
 export function worldAxes(from: number, to: number, names: [string, string, string] | null = ['x', 'y', 'z']): THREE.Group {
   const group = new THREE.Group();
   const axes = [[1, 0, 0], [0, 1, 0], [0, 0, 1]] as const;
+  const line = thickLines(axes.map(() => ({ widthPx: AXIS_WIDTH_PX })));
+  setLineParts(line, axes.map(([x, y, z]) => new Float32Array([x * from, y * from, z * from, x * to, y * to, z * to])), false);
+  group.userData.line = line;
+  group.add(line);
   axes.forEach(([x, y, z], i) => {
-    const line = thickSegments(AXIS_WIDTH_PX);
-    setSegments(line, new Float32Array([x * from, y * from, z * from, x * to, y * to, z * to]));
-    line.userData.axis = 'xyz'[i];
-    group.add(line);
     if (names) {
       const tag = label(names[i]!, `view-label-axis view-label-axis-${'xyz'[i]}`, [0.5, 0.5], LABEL_PRIORITY.axis);
       tag.position.set(x * (to + 0.08), y * (to + 0.08), z * (to + 0.08));
@@ -327,11 +409,14 @@ export function worldAxes(from: number, to: number, names: [string, string, stri
   return group;
 }
 
+/** The line of a group made by worldAxes. */
+export function axesLine(axes: THREE.Group): ThickLine {
+  return axes.userData.line as ThickLine;
+}
+
 export function paintAxes(axes: THREE.Group, palette: ViewPalette): void {
-  for (const child of axes.children) {
-    const axis = child.userData.axis as 'x' | 'y' | 'z' | undefined;
-    if (axis && child instanceof THREE.Mesh) (child.material as THREE.MeshBasicMaterial).color.setHex(palette.axes[axis]);
-  }
+  const line = axesLine(axes);
+  (['x', 'y', 'z'] as const).forEach((axis, i) => setLineColor(line, i, palette.axes[axis]));
 }
 
 /** A sphere of radius r as three great circles and two latitude rings: light to draw, easy to read. */
@@ -367,7 +452,7 @@ const DISC_SEGMENTS = 48;
 export function shellDisc(radius: number): THREE.Mesh<THREE.CircleGeometry, THREE.MeshBasicMaterial> {
   const material = unlitMaterial();
   material.depthWrite = false;
-  const disc = new THREE.Mesh(new THREE.CircleGeometry(radius, DISC_SEGMENTS), material);
+  const disc = new THREE.Mesh(solidColors(new THREE.CircleGeometry(radius, DISC_SEGMENTS)), material);
   disc.renderOrder = -1;
   disc.onBeforeRender = (_renderer, _scene, camera) => {
     disc.quaternion.copy(camera.quaternion);
@@ -376,37 +461,70 @@ export function shellDisc(radius: number): THREE.Mesh<THREE.CircleGeometry, THRE
   return disc;
 }
 
-/** The unit dot that setDots places and scales: a sphere of 8 × 5 segments, as few as reads as round. */
+/** The unit dots that setDots places and scales: a sphere of 8 × 5 segments, as few as reads as round, and of 10 × 6 for the larger marks. */
 const UNIT_DOT = new THREE.SphereGeometry(1, 8, 5);
+const ROUND_DOT = new THREE.SphereGeometry(1, 10, 6);
+
+/** One dot of a dots mesh: centre, radius, colour (hex; null: white, the material's colour alone), and `round` for the 10 × 6 sphere. */
+export interface Dot {
+  x: number;
+  y: number;
+  z: number;
+  radius: number;
+  color: number | null;
+  round: boolean;
+}
+
+export function dot(x: number, y: number, z: number, radius: number, color: number | null = null, round = false): Dot {
+  return { x, y, z, radius, color, round };
+}
+
+const dotColor = new THREE.Color();
+
+/** The vertices of one dot in a dots mesh (round: the 10 × 6 sphere). */
+export function dotVertices(round: boolean): number {
+  return (round ? ROUND_DOT : UNIT_DOT).getAttribute('position').count;
+}
 
 /**
- * The mesh's geometry becomes a dot of `radius` at each point, all in one geometry, written
- * in place where it has room (a drag moves the key dots every step).
+ * The mesh's geometry becomes the dots, all in one geometry (one draw call), written in place
+ * where it has room (a drag moves the key dots every step, playing moves the playheads).
  */
-export function setDots(mesh: THREE.Mesh, points: readonly (readonly [number, number, number])[], radius: number): void {
-  const dotPosition = UNIT_DOT.getAttribute('position').array as Float32Array;
-  const dotNormal = UNIT_DOT.getAttribute('normal').array;
-  const dotUv = UNIT_DOT.getAttribute('uv').array;
-  const dotIndex = UNIT_DOT.index!.array;
-  const vertices = dotPosition.length / 3;
-  const geometry = geometryWithRoom(mesh, points.length, vertices, dotIndex.length, true);
+export function setDotList(mesh: THREE.Mesh, dots: readonly Dot[]): void {
+  const roundVertices = ROUND_DOT.getAttribute('position').count;
+  const geometry = geometryWithRoom(mesh, dots.length, roundVertices, ROUND_DOT.index!.count, true);
   const position = geometry.getAttribute('position').array as Float32Array;
   const normal = geometry.getAttribute('normal').array as Float32Array;
   const uv = geometry.getAttribute('uv').array as Float32Array;
+  const color = geometry.getAttribute('color').array as Float32Array;
   const index = geometry.index!.array as Uint32Array;
-  points.forEach(([x, y, z], k) => {
-    const v = k * vertices;
+  let v = 0, n = 0;
+  for (const d of dots) {
+    const unit = d.round ? ROUND_DOT : UNIT_DOT;
+    const dotPosition = unit.getAttribute('position').array as Float32Array;
+    const dotIndex = unit.index!.array;
+    const { x, y, z, radius } = d;
     for (let i = 0; i < dotPosition.length; i += 3) {
       position[3 * v + i] = x + radius * dotPosition[i]!;
       position[3 * v + i + 1] = y + radius * dotPosition[i + 1]!;
       position[3 * v + i + 2] = z + radius * dotPosition[i + 2]!;
     }
-    normal.set(dotNormal, 3 * v);
-    uv.set(dotUv, 2 * v);
-    for (let i = 0; i < dotIndex.length; i++) index[k * dotIndex.length + i] = v + dotIndex[i]!;
-  });
-  finishWrite(geometry, points.length * vertices * 3, points.length * dotIndex.length, true);
-  mesh.visible = points.length > 0;
+    normal.set(unit.getAttribute('normal').array, 3 * v);
+    uv.set(unit.getAttribute('uv').array, 2 * v);
+    const count = dotPosition.length / 3;
+    if (d.color === null) dotColor.setRGB(1, 1, 1);
+    else dotColor.setHex(d.color);
+    fillColor(color, v, count, dotColor);
+    for (let i = 0; i < dotIndex.length; i++) index[n++] = v + dotIndex[i]!;
+    v += count;
+  }
+  finishWrite(geometry, v * 3, n, ['position', 'normal', 'uv', 'color']);
+  mesh.visible = dots.length > 0;
+}
+
+/** As setDotList: a dot of `radius` at each point, in the material's colour. */
+export function setDots(mesh: THREE.Mesh, points: readonly (readonly [number, number, number])[], radius: number): void {
+  setDotList(mesh, points.map(([x, y, z]) => dot(x, y, z, radius)));
 }
 
 /**

@@ -40,6 +40,7 @@ const AXIS_DASH = 0.12;
 const AXIS_GAP = 0.08;
 
 const AXIS_KEY = ['x', 'y', 'z'] as const;
+const Y_AXIS = new THREE.Vector3(0, 1, 0);
 /** The ring axes' dashes are this faint. */
 const AXIS_LINE_STRENGTH = 0.8;
 
@@ -112,14 +113,16 @@ function makeRing(k: 0 | 1 | 2): Ring {
 
 export class RigParts {
   readonly rings: readonly [Ring, Ring, Ring] = [makeRing(0), makeRing(1), makeRing(2)];
-  private readonly bearings: THREE.Mesh[] = [];
+  /** The stand's two bearings, one mesh (one draw call) turned onto the outer ring's axis. */
+  private readonly bearings = new THREE.Mesh(new THREE.BufferGeometry(), litMaterial(0x59636f));
   private readonly weakAxis = new THREE.Group();
   private readonly weakMaterial = unlitMaterial();
   private readonly weakLabel = tag('rig-label rig-label-axis', LABEL_PRIORITY.key);
   private readonly gizmo = new THREE.Group();
-  private readonly gizmoArrows: THREE.Mesh<THREE.BufferGeometry, THREE.MeshBasicMaterial>[] = [];
+  /** The gizmo's three arrows in one mesh (one draw call), coloured per vertex; `gizmoAxes` says which arrow each vertex is on. */
+  private gizmoArrows: THREE.Mesh<THREE.BufferGeometry, THREE.MeshBasicMaterial> | null = null;
+  private gizmoAxes = new Uint8Array();
   private readonly body: Body = createBody();
-  private readonly bearingMaterial = litMaterial(0x59636f);
   private palette: ViewPalette | null = null;
 
   constructor(scene: THREE.Scene, private readonly camera: THREE.PerspectiveCamera) {
@@ -133,13 +136,12 @@ export class RigParts {
     this.makeGizmo();
   }
 
-  /** Two grey bearings, fixed in the world, hold the outer ring's pins. */
+  /** Two grey bearings, fixed in the world, hold the outer ring's pins (at ± the stand's reach along the mesh's y). */
   private makeStand(scene: THREE.Scene): void {
-    for (let i = 0; i < 2; i++) {
-      const bearing = new THREE.Mesh(solidColors(new THREE.SphereGeometry(0.09, 10, 6)), this.bearingMaterial);
-      this.bearings.push(bearing);
-      scene.add(bearing);
-    }
+    const reach = RING_RADII[0] + STAND_PIN;
+    const balls = [-1, 1].map((side) => new THREE.SphereGeometry(0.09, 10, 6).translate(0, side * reach, 0));
+    this.bearings.geometry = solidColors(mergeGeometries(balls)!);
+    scene.add(this.bearings);
   }
 
   private makeWeakAxis(scene: THREE.Scene): void {
@@ -149,7 +151,7 @@ export class RigParts {
       if (side < 0) head.rotateZ(Math.PI);
       return head.translate(0, side * (WEAK_AXIS_HALF_LENGTH - 0.15), 0);
     });
-    this.weakAxis.add(new THREE.Mesh(mergeGeometries([shaft, ...heads])!, this.weakMaterial));
+    this.weakAxis.add(new THREE.Mesh(solidColors(mergeGeometries([shaft, ...heads])!), this.weakMaterial));
     this.weakLabel.object.position.set(0, WEAK_AXIS_HALF_LENGTH + 0.25, 0);
     this.weakAxis.add(this.weakLabel.object);
     this.weakAxis.visible = false;
@@ -159,17 +161,24 @@ export class RigParts {
   /** World axes in a corner: a child of the camera, counter-rotated so it shows world x, y, z. */
   private makeGizmo(): void {
     const length = 0.07;
-    for (const axis of [0, 1, 2] as const) {
+    const arrows = ([0, 1, 2] as const).map((axis) => {
       const shaft = new THREE.CylinderGeometry(0.004, 0.004, length, 6).translate(0, length / 2, 0);
       const head = new THREE.ConeGeometry(0.011, 0.025, 10).translate(0, length + 0.012, 0);
-      const arrow = new THREE.Mesh(mergeGeometries([shaft, head])!, unlitMaterial());
-      this.gizmoArrows.push(arrow);
-      arrow.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), axisVector(axis));
       const label = tag(`rig-gizmo-label rig-gizmo-${AXIS_NAMES[axis]}`, LABEL_PRIORITY.axis);
       label.element.textContent = AXIS_NAMES[axis];
       label.object.position.copy(axisVector(axis).multiplyScalar(length + 0.04));
-      this.gizmo.add(arrow, label.object);
-    }
+      this.gizmo.add(label.object);
+      return mergeGeometries([shaft, head])!.applyQuaternion(new THREE.Quaternion().setFromUnitVectors(new THREE.Vector3(0, 1, 0), axisVector(axis)));
+    });
+    this.gizmoAxes = new Uint8Array(arrows.reduce((sum, a) => sum + a.getAttribute('position').count, 0));
+    let at = 0;
+    arrows.forEach((a, axis) => {
+      const count = a.getAttribute('position').count;
+      this.gizmoAxes.fill(axis, at, at + count);
+      at += count;
+    });
+    this.gizmoArrows = new THREE.Mesh(solidColors(mergeGeometries(arrows)!), unlitMaterial());
+    this.gizmo.add(this.gizmoArrows);
     this.camera.add(this.gizmo);
   }
 
@@ -183,9 +192,15 @@ export class RigParts {
   /** The colours that do not depend on the pose; the rings' are set by pose. */
   paint(palette: ViewPalette): void {
     this.palette = palette;
-    this.gizmoArrows.forEach((arrow, axis) => arrow.material.color.setHex(axisColor(palette, axis as Axis)));
+    const colors = this.gizmoArrows!.geometry.getAttribute('color') as THREE.BufferAttribute;
+    const axisColors = ([0, 1, 2] as const).map((axis) => new THREE.Color(axisColor(palette, axis)));
+    this.gizmoAxes.forEach((axis, i) => {
+      const c = axisColors[axis]!;
+      colors.setXYZ(i, c.r, c.g, c.b);
+    });
+    colors.needsUpdate = true;
     paintBody(this.body, palette.body);
-    this.bearingMaterial.color.setHex(palette.wire);
+    this.bearings.material.color.setHex(palette.wire);
   }
 
   /**
@@ -220,9 +235,7 @@ export class RigParts {
       setStyle(ring.label.element, 'color', cssColor(color));
       ring.label.element.classList.toggle('is-locked', lit);
     });
-    const reach = RING_RADII[0] + STAND_PIN;
-    const outerAxis = axisVector(rig.rings[0].axis);
-    this.bearings.forEach((bearing, i) => bearing.position.copy(outerAxis).multiplyScalar(i === 0 ? reach : -reach));
+    this.bearings.quaternion.setFromUnitVectors(Y_AXIS, axisVector(rig.rings[0].axis));
     this.showWeakAxis(lockState, palette);
   }
 

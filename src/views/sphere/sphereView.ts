@@ -19,7 +19,7 @@ import { unlitMaterial } from '../materials';
 import { faint } from '../palette';
 import { cooperativeTouch } from '../touchGestures';
 import { View3D } from '../view3d';
-import { addLights, drawnVertexCount, label, LabelPool, setDots, orbitControls, paintAxes, setSegments, setThickness, shellDisc, thickSegments, wireSphere, worldAxes, type ThickLine } from '../viewKit';
+import { addLights, axesLine, dot, dotVertices, label, LabelPool, lineVertices, orbitControls, paintAxes, setDotList, setLineColor, setLineParts, setSegments, setThickness, shellDisc, thickLines, thickSegments, wireSphere, worldAxes, type Dot } from '../viewKit';
 import { keyRepresentatives, projectS3, s3Segments } from './s3Coordinates';
 import { SphereLegend } from './sphereLegend';
 import { sphereFull, sphereLive } from '../../text/viewText';
@@ -54,25 +54,14 @@ const WIRE_STRENGTH = 0.42;
 /** Path samples per key-to-key segment: enough for smooth arcs even where the projection stretches them. */
 const PATH_SAMPLES_PER_SEGMENT = 32;
 
+/** A path drawn: the two compared methods', then SLERP's as the reference (its parts of `paths`: k, and k + 3 for its antipode). */
 interface Track {
   method: Method;
   lifted: Quat[];
-  readonly line: ThickLine;
-  readonly antipodeLine: ThickLine;
 }
 
-/** Where a compared method is now, and its antipode. */
-interface Playhead {
-  readonly dot: THREE.Mesh<THREE.SphereGeometry, THREE.MeshBasicMaterial>;
-  readonly antipodeDot: THREE.Mesh<THREE.SphereGeometry, THREE.MeshBasicMaterial>;
-}
-
-function makePlayhead(radius: number): Playhead {
-  const dot = new THREE.Mesh(new THREE.SphereGeometry(radius, 10, 6), unlitMaterial());
-  const antipodeDot = new THREE.Mesh(new THREE.SphereGeometry(radius * 0.75, 8, 5), unlitMaterial());
-  antipodeDot.visible = false;
-  return { dot, antipodeDot };
-}
+/** An antipode's playhead dot is this much smaller than its method's. */
+const ANTIPODE_PLAYHEAD = 0.75;
 
 class SphereView extends View3D {
   readonly camera = new THREE.PerspectiveCamera(40, 1.5, 0.05, 100);
@@ -86,21 +75,30 @@ class SphereView extends View3D {
   private readonly origin = thickSegments(2.5);
   /** The region the camera frames: centre and radius. */
   private framed = new THREE.Sphere(new THREE.Vector3(), 0);
-  /** The keys as one mesh of dots, their antipodes as another; the selected key gets a larger yellow dot. */
+  /** The keys' dots, their antipodes' and the selected key's larger yellow dot: one mesh (one draw call). */
   private readonly keyMesh = new THREE.Mesh(new THREE.BufferGeometry(), unlitMaterial());
-  private readonly antipodeKeyMesh = new THREE.Mesh(new THREE.BufferGeometry(), unlitMaterial());
-  private readonly selectedKey = new THREE.Mesh(new THREE.SphereGeometry(KEY_RADIUS * 1.5, 10, 6), unlitMaterial());
+  /** The selected key's dot, where there is one. */
+  private selectedPoint: readonly [number, number, number] | null = null;
   private keyPoints: (readonly [number, number, number] | null)[] = [];
   private readonly keyLabels = new THREE.Group();
   private readonly keyLabelPool = new LabelPool(this.keyLabels);
   /** The two compared methods, and SLERP's arcs as a thin reference when SLERP is not compared. */
-  private readonly tracks: [Track, Track, Track];
-  private readonly playheads: [Playhead, Playhead] = [makePlayhead(PLAYHEAD_RADII[0]), makePlayhead(PLAYHEAD_RADII[1])];
+  private readonly tracks: [Track, Track, Track] = [{ method: 'slerp', lifted: [] }, { method: 'slerp', lifted: [] }, { method: 'slerp', lifted: [] }];
+  /** Every path in one mesh (one draw call): the tracks' lines (parts 0–2), then their antipodes' (3–5). */
+  private readonly paths = thickLines([
+    { widthPx: PATH_WIDTH_PX }, { widthPx: PATH_WIDTH_PX }, { widthPx: 2 },
+    { widthPx: ANTIPODE_WIDTH_PX }, { widthPx: ANTIPODE_WIDTH_PX }, { widthPx: ANTIPODE_WIDTH_PX },
+  ]);
+  /** Where the compared methods are now, and their antipodes: one mesh of dots, written each frame. */
+  private readonly playheadMesh = new THREE.Mesh(new THREE.BufferGeometry(), unlitMaterial());
+  /** The playheads' dots (method, method, antipode, antipode), kept so that a frame makes none. */
+  private readonly playheadDots: Dot[] = [dot(0, 0, 0, 0, null, true), dot(0, 0, 0, 0, null, true), dot(0, 0, 0, 0), dot(0, 0, 0, 0)];
+  private readonly shownPlayheads: Dot[] = [];
   private built: { scene: Scene; mode: SphereMode; antipodes: boolean } | null = null;
   private builtSelected: number | null | undefined;
   private antipodesShown = false;
   private readonly point = new Float32Array(3);
-  /** The key dots' centres (keys, then antipodes), kept to redraw the dots at a new marker size. */
+  /** The key dots' centres (keys, then antipodes), kept to redraw the dots at a new marker size or colour. */
   private keyDots: [number, number, number][][] = [[], []];
   private markerScale = 1;
 
@@ -119,9 +117,7 @@ class SphereView extends View3D {
     // Nothing here is lit, but three keys its shader programs on the scene's lights: with the
     // same lights as the other views, the S³ view reuses their programs instead of compiling its own.
     addLights(this.scene);
-    this.scene.add(this.keyMesh, this.antipodeKeyMesh, this.selectedKey, this.keyLabels);
-    this.tracks = [this.makeTrack(false), this.makeTrack(false), this.makeTrack(true)];
-    for (const p of this.playheads) this.scene.add(p.dot, p.antipodeDot);
+    this.scene.add(this.keyMesh, this.keyLabels, this.paths, this.playheadMesh);
     this.narrator = new ViewNarrator(element, 'sphere', {
       live: (state) => sphereLive(state.scene, state.time),
       full: (state) => sphereFull(state.scene, state.time, state.view.sphereMode, state.view.antipodes),
@@ -141,36 +137,24 @@ class SphereView extends View3D {
     if (this.framed.radius > 0) this.frame(this.camera.position.clone().sub(this.controls.target).normalize(), this.framed);
   }
 
-  private makeTrack(reference: boolean): Track {
-    const line = thickSegments(reference ? 2 : PATH_WIDTH_PX);
-    const antipodeLine = thickSegments(ANTIPODE_WIDTH_PX);
-    this.scene.add(line, antipodeLine);
-    return { method: 'slerp', lifted: [], line, antipodeLine };
-  }
-
   protected paint(state: AppState): void {
     const p = this.palette;
     this.shell.material.color.setHex(faint(p, p.shell, SHELL_STRENGTH));
     this.wire.material.color.setHex(faint(p, p.wire, WIRE_STRENGTH));
     paintAxes(this.axes, p);
     this.origin.material.color.setHex(p.wire);
-    this.keyMesh.material.color.setHex(p.key);
-    this.antipodeKeyMesh.material.color.setHex(faint(p, p.antipodeKey, ANTIPODE_KEY_STRENGTH));
-    this.selectedKey.material.color.setHex(p.lock);
+    this.drawKeyDots();
     this.paintTracks(state.scene);
   }
 
-  /** The compared methods' colours on their paths and playheads; SLERP's reference arcs faint. */
+  /** The compared methods' colours on their paths (the playheads take theirs when placed); SLERP's reference arcs faint. */
   private paintTracks(scene: Scene): void {
     const p = this.palette;
     const withReference = scene.compare[0] !== 'slerp' && scene.compare[1] !== 'slerp';
     this.tracks.forEach((track, i) => {
       const color = p.methods[track.method];
-      track.line.material.color.setHex(i === 2 && withReference ? faint(p, color, REFERENCE_STRENGTH) : color);
-      track.antipodeLine.material.color.setHex(faint(p, color, ANTIPODE_STRENGTH));
-      const playhead = this.playheads[i];
-      playhead?.dot.material.color.setHex(color);
-      playhead?.antipodeDot.material.color.setHex(faint(p, color, ANTIPODE_DOT_STRENGTH));
+      setLineColor(this.paths, i, i === 2 && withReference ? faint(p, color, REFERENCE_STRENGTH) : color);
+      setLineColor(this.paths, 3 + i, faint(p, color, ANTIPODE_STRENGTH));
     });
   }
 
@@ -204,14 +188,17 @@ class SphereView extends View3D {
 
   private rebuildTracks(scene: Scene, start: Quat, mode: SphereMode, antipodes: boolean, withReference: boolean): void {
     const methods: Method[] = [scene.compare[0], scene.compare[1], 'slerp'];
+    const lines: Float32Array[] = [];
+    const antipodeLines: Float32Array[] = [];
     this.tracks.forEach((track, i) => {
       const method = methods[i]!;
       const shown = i < 2 || withReference;
       track.method = method;
       track.lifted = signContinuous(samplePath(scene, method, pathSamples(scene)).quats, start);
-      setSegments(track.line, shown ? s3Segments(track.lifted, mode, false) : new Float32Array());
-      setSegments(track.antipodeLine, shown && antipodes ? s3Segments(track.lifted, mode, true) : new Float32Array());
+      lines.push(shown ? s3Segments(track.lifted, mode, false) : NO_SEGMENTS);
+      antipodeLines.push(shown && antipodes ? s3Segments(track.lifted, mode, true) : NO_SEGMENTS);
     });
+    setLineParts(this.paths, [...lines, ...antipodeLines], false);
   }
 
   /**
@@ -254,10 +241,18 @@ class SphereView extends View3D {
     return reachedAsAntipode;
   }
 
+  /** The key dots, their antipodes' and the selected key's, at the marker size, in the palette's colours. */
   private drawKeyDots(): void {
-    for (const [mesh, points] of [[this.keyMesh, this.keyDots[0]!], [this.antipodeKeyMesh, this.keyDots[1]!]] as const) {
-      setDots(mesh, points, KEY_RADIUS * this.markerScale);
-    }
+    const p = this.palette;
+    const radius = KEY_RADIUS * this.markerScale;
+    const antipodeColor = faint(p, p.antipodeKey, ANTIPODE_KEY_STRENGTH);
+    const dots = [
+      ...this.keyDots[0]!.map(([x, y, z]) => dot(x, y, z, radius, p.key)),
+      ...this.keyDots[1]!.map(([x, y, z]) => dot(x, y, z, radius, antipodeColor)),
+    ];
+    const selected = this.selectedPoint;
+    if (selected) dots.push(dot(selected[0], selected[1], selected[2], radius * 1.5, p.lock, true));
+    setDotList(this.keyMesh, dots);
   }
 
   /** Key dots, playheads and the identity marker keep their size on screen however close the content is framed. */
@@ -265,17 +260,9 @@ class SphereView extends View3D {
     const scale = Math.min(1, framedRadius / MARKER_NOMINAL_RADIUS);
     if (scale === this.markerScale) return;
     this.markerScale = scale;
-    for (const p of this.playheads) {
-      p.dot.scale.setScalar(scale);
-      p.antipodeDot.scale.setScalar(scale);
-    }
-    this.selectedKey.scale.setScalar(scale);
     this.origin.scale.setScalar(scale);
-    for (const track of this.tracks) {
-      setThickness(track.line, scale);
-      setThickness(track.antipodeLine, scale);
-    }
-    for (const axis of this.axes.children) if (axis.userData.thickLine) setThickness(axis as ThickLine, scale);
+    setThickness(this.paths, scale);
+    setThickness(axesLine(this.axes), scale);
     this.drawKeyDots();
   }
 
@@ -286,12 +273,17 @@ class SphereView extends View3D {
   private contentSphere(): THREE.Sphere {
     const box = new THREE.Box3().expandByPoint(new THREE.Vector3());
     const p = new THREE.Vector3();
-    for (const mesh of [...this.tracks.map((t) => t.line), this.keyMesh, this.antipodeKeyMesh]) {
+    const expand = (mesh: THREE.Mesh, first: number, count: number) => {
       const position = mesh.geometry.getAttribute('position');
-      if (!mesh.visible || !position) continue;
-      const count = drawnVertexCount(mesh.geometry);
-      for (let i = 0; i < count; i++) box.expandByPoint(p.fromBufferAttribute(position, i));
+      if (!mesh.visible || !position) return;
+      for (let i = first; i < first + count; i++) box.expandByPoint(p.fromBufferAttribute(position, i));
+    };
+    // The tracks' lines (not their antipodes'), and the key dots and their antipodes' (not the selected key's larger dot).
+    for (let part = 0; part < 3; part++) {
+      const { first, count } = lineVertices(this.paths, part);
+      expand(this.paths, first, count);
     }
+    expand(this.keyMesh, 0, (this.keyDots[0]!.length + this.keyDots[1]!.length) * dotVertices(false));
     const sphere = box.getBoundingSphere(new THREE.Sphere());
     sphere.radius = Math.max(sphere.radius, MIN_FRAME_RADIUS);
     return sphere;
@@ -358,8 +350,10 @@ class SphereView extends View3D {
 
   private highlightSelected(selected: number | null): void {
     const p = selected === null ? null : this.keyPoints[selected] ?? null;
-    this.selectedKey.visible = p !== null;
-    if (p) this.selectedKey.position.set(...p);
+    if (p !== this.selectedPoint) {
+      this.selectedPoint = p;
+      this.drawKeyDots();
+    }
     for (const tag of this.keyLabels.children as CSS2DObject[]) {
       tag.element.classList.toggle('view-label-key-selected', tag.userData.key === selected && tag.element.classList.contains('view-label-key'));
     }
@@ -370,16 +364,34 @@ class SphereView extends View3D {
     const s = state.scene;
     const index = nearestSampleIndex(s, state.time, pathSamples(s));
     const point = this.point;
-    this.playheads.forEach((playhead, i) => {
+    const p = this.palette;
+    const shown = this.shownPlayheads;
+    shown.length = 0;
+    for (let i = 0; i < 2; i++) {
       const track = this.tracks[i]!;
       // Same sign as the drawn path, so the dot sits on its curve.
       const q = sameHemisphere(track.lifted[index]!, orientationAtPlayhead(s, track.method, state.time));
-      playhead.dot.visible = projectS3(q, state.view.sphereMode, false, point);
-      playhead.dot.position.set(point[0]!, point[1]!, point[2]!);
-      playhead.antipodeDot.visible = state.view.antipodes && projectS3(q, state.view.sphereMode, true, point);
-      playhead.antipodeDot.position.set(point[0]!, point[1]!, point[2]!);
-    });
+      const color = p.methods[track.method];
+      const radius = PLAYHEAD_RADII[i as 0 | 1] * this.markerScale;
+      if (projectS3(q, state.view.sphereMode, false, point)) shown.push(place(this.playheadDots[i]!, point, radius, color));
+      if (state.view.antipodes && projectS3(q, state.view.sphereMode, true, point)) {
+        shown.push(place(this.playheadDots[2 + i]!, point, radius * ANTIPODE_PLAYHEAD, faint(p, color, ANTIPODE_DOT_STRENGTH)));
+      }
+    }
+    setDotList(this.playheadMesh, shown);
   }
+}
+
+const NO_SEGMENTS = new Float32Array();
+
+/** Moves a kept dot to `point`, with a radius and colour. */
+function place(d: Dot, point: Float32Array, radius: number, color: number): Dot {
+  d.x = point[0]!;
+  d.y = point[1]!;
+  d.z = point[2]!;
+  d.radius = radius;
+  d.color = color;
+  return d;
 }
 
 /** Samples per segment of the drawn paths (the same grid for the tracks, their playheads and the keys on them). */

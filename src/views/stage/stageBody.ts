@@ -12,7 +12,7 @@ import { BODY_HALF_LENGTH, createBody, paintBody } from '../bodyModel';
 import { LABEL_PRIORITY } from '../labelLayer';
 import { unlitMaterial } from '../materials';
 import { faint, type ViewPalette } from '../palette';
-import { label, LabelPool, paintAxes, setDots, setPolyline, shellDisc, thickSegments, wireSphere, worldAxes, type ThickLine } from '../viewKit';
+import { dot, label, LabelPool, paintAxes, setDotList, setLineColor, setLineParts, shellDisc, thickLines, wireSphere, worldAxes, type Dot, type ThickLine } from '../viewKit';
 
 /** Radius of the sphere the nose tips trace (the body is scaled to sit just inside it). */
 export const TRACE_RADIUS = 1.1;
@@ -34,9 +34,13 @@ const TOP_TRACE_STRENGTH = 0.85;
 /** Dots at the keys' nose directions, merged into one mesh per sphere; the selected key gets a larger yellow dot. */
 export interface KeyMarks {
   readonly radius: number;
-  readonly material: THREE.MeshBasicMaterial;
-  readonly selected: THREE.MeshBasicMaterial;
 }
+
+/** The parts of a body's traces (one mesh): its nose's, the other method's nose's, its top's. */
+const NOSE_PART = 0;
+const OTHER_PART = 1;
+const TOP_PART = 2;
+const NO_POINTS = new Float32Array();
 
 export class StageBody {
   readonly group = new THREE.Group();
@@ -44,42 +48,44 @@ export class StageBody {
   private readonly shell = shellDisc(TRACE_RADIUS);
   private readonly wire = wireSphere(TRACE_RADIUS);
   private readonly axes: THREE.Group;
-  private readonly trace: ThickLine = thickSegments(TRACE_WIDTH_PX);
-  /** The other method's trace, thin and faint, for comparison when side by side. */
-  private readonly otherTrace: ThickLine = thickSegments(OTHER_TRACE_WIDTH_PX);
-  private readonly tip = new THREE.Mesh(new THREE.SphereGeometry(0.075, 10, 6), unlitMaterial());
-  /** The top's path (dashed) and where the top points now. */
-  private readonly topTrace: ThickLine = thickSegments(OTHER_TRACE_WIDTH_PX + 0.5, TOP_DASH);
-  private readonly topTip = new THREE.Mesh(new THREE.SphereGeometry(0.045, 8, 5), unlitMaterial());
+  /**
+   * The traces, one mesh (one draw call): the nose's path, the other method's (thin and faint,
+   * for comparison when side by side) and the top's (dashed).
+   */
+  private readonly traces: ThickLine = thickLines([
+    { widthPx: TRACE_WIDTH_PX }, { widthPx: OTHER_TRACE_WIDTH_PX }, { widthPx: OTHER_TRACE_WIDTH_PX + 0.5, dash: TOP_DASH },
+  ]);
+  private traceParts: [Float32Array, Float32Array, Float32Array] = [NO_POINTS, NO_POINTS, NO_POINTS];
+  private sideBySide = true;
+  /** Where the nose and the top point now: one mesh of two dots, written by pose. */
+  private readonly tips = new THREE.Mesh(new THREE.BufferGeometry(), unlitMaterial());
+  private readonly tipDots: [Dot, Dot] = [dot(0, 0, 0, 0.075, null, true), dot(0, 0, 0, 0.045)];
   private methods: [Method, Method] = ['euler', 'slerp'];
   /** The method the name label says (null: not written yet). */
   private named: Method | null = null;
-  /** The key dots (one mesh, written in place) and their labels. */
+  /** The key dots and the selected key's (one mesh, written in place) and their labels. */
   private readonly keyDots = new THREE.Group();
-  private readonly keyDotMesh: THREE.Mesh;
+  private readonly keyDotMesh = new THREE.Mesh(new THREE.BufferGeometry(), unlitMaterial());
   private readonly keyLabels = new LabelPool(this.keyDots);
-  private readonly selectedDot: THREE.Mesh;
   private keyPoints: Vec3[] = [];
+  private selected: number | null = null;
+  private palette: ViewPalette | null = null;
   private readonly name: CSS2DObject = label('', 'view-label-method', [0.5, 1], LABEL_PRIORITY.method);
   private readonly q3 = new THREE.Quaternion();
 
   /** Axis names only on the first sphere, to keep the labels few. */
   constructor(axisNames: boolean, private readonly marks: KeyMarks) {
     this.body.scale.setScalar(BODY_SCALE);
-    this.selectedDot = new THREE.Mesh(new THREE.SphereGeometry(marks.radius * 1.6, 10, 6), marks.selected);
-    this.selectedDot.visible = false;
-    this.keyDotMesh = new THREE.Mesh(new THREE.BufferGeometry(), marks.material);
     this.keyDots.add(this.keyDotMesh);
     this.name.position.set(0, 0, TRACE_RADIUS + 0.2);
     this.axes = worldAxes(TRACE_RADIUS, TRACE_RADIUS + 0.35, axisNames ? ['x', 'y', 'z'] : null);
-    this.group.add(this.shell, this.wire, this.axes, this.body, this.trace, this.otherTrace, this.tip, this.topTrace, this.topTip, this.keyDots, this.selectedDot, this.name);
+    this.group.add(this.shell, this.wire, this.axes, this.body, this.traces, this.tips, this.keyDots, this.name);
   }
 
   /** Traces (polylines of x,y,z points) of this method's nose and top, and of the other method's nose. */
   setPaths(scene: Scene, method: Method, other: Method, traces: { nose: Float32Array; top: Float32Array; otherNose: Float32Array }): void {
-    setPolyline(this.trace, traces.nose);
-    setPolyline(this.topTrace, traces.top);
-    setPolyline(this.otherTrace, traces.otherNose);
+    this.traceParts = [traces.nose, traces.otherNose, traces.top];
+    this.writeTraces();
     // A drag sets the paths every step; the name (a DOM write, and its layout) only changes with the method.
     if (this.named !== method) {
       this.name.element.textContent = METHOD_LABELS[method];
@@ -88,7 +94,8 @@ export class StageBody {
     }
     this.methods = [method, other];
     const points = scene.keyframes.map((key) => rotate(key.q, NOSE));
-    setDots(this.keyDotMesh, points.map((p) => [p.x, p.y, p.z] as const), this.marks.radius);
+    this.keyPoints = points;
+    this.drawKeyDots();
     this.keyLabels.begin();
     points.forEach((p, k) => {
       const tag = this.keyLabels.take(`K${k + 1}`, 'view-label-key', [-0.2, 1.1], LABEL_PRIORITY.key);
@@ -96,7 +103,22 @@ export class StageBody {
       tag.userData.key = k;
     });
     this.keyLabels.end();
-    this.keyPoints = points;
+  }
+
+  private writeTraces(): void {
+    const [nose, other, top] = this.traceParts;
+    setLineParts(this.traces, [nose, this.sideBySide ? other : NO_POINTS, top], true);
+  }
+
+  /** The key dots, and the selected key's larger yellow one. */
+  private drawKeyDots(): void {
+    const palette = this.palette;
+    if (!palette) return;
+    const r = this.marks.radius;
+    const dots = this.keyPoints.map((p) => dot(p.x, p.y, p.z, r, palette.key));
+    const s = this.selected === null ? undefined : this.keyPoints[this.selected];
+    if (s) dots.push(dot(s.x, s.y, s.z, r * 1.6, palette.lock, true));
+    setDotList(this.keyDotMesh, dots);
   }
 
 
@@ -109,10 +131,13 @@ export class StageBody {
   paint(palette: ViewPalette): void {
     const [method, other] = this.methods;
     const color = palette.methods[method];
+    this.palette = palette;
     paintBody(this.body, color);
-    for (const part of [this.trace.material, this.tip.material, this.topTip.material]) part.color.setHex(color);
-    this.topTrace.material.color.setHex(faint(palette, color, TOP_TRACE_STRENGTH));
-    this.otherTrace.material.color.setHex(faint(palette, palette.methods[other], OTHER_TRACE_STRENGTH));
+    this.tips.material.color.setHex(color);
+    setLineColor(this.traces, NOSE_PART, color);
+    setLineColor(this.traces, TOP_PART, faint(palette, color, TOP_TRACE_STRENGTH));
+    setLineColor(this.traces, OTHER_PART, faint(palette, palette.methods[other], OTHER_TRACE_STRENGTH));
+    this.drawKeyDots();
     this.shell.material.color.setHex(faint(palette, palette.shell, SHELL_STRENGTH));
     this.wire.material.color.setHex(faint(palette, palette.wire, WIRE_STRENGTH));
     paintAxes(this.axes, palette);
@@ -120,9 +145,10 @@ export class StageBody {
 
   /** The selected keyframe (editor, timeline) lights up. */
   highlight(selected: number | null): void {
-    const p = selected === null ? undefined : this.keyPoints[selected];
-    this.selectedDot.visible = p !== undefined && this.keyDots.visible;
-    if (p) this.selectedDot.position.set(p.x, p.y, p.z);
+    if (selected !== this.selected) {
+      this.selected = selected;
+      this.drawKeyDots();
+    }
     for (const child of this.keyDots.children) {
       if (!(child instanceof THREE.Mesh)) (child as CSS2DObject).element.classList.toggle('view-label-key-selected', child.userData.key === selected);
     }
@@ -130,10 +156,16 @@ export class StageBody {
 
   pose(q: Quat): void {
     this.body.quaternion.copy(this.q3.set(q.x, q.y, q.z, q.w));
+    const [tip, topTip] = this.tipDots;
     const p = rotate(q, NOSE);
-    this.tip.position.set(p.x, p.y, p.z);
+    tip.x = p.x;
+    tip.y = p.y;
+    tip.z = p.z;
     const top = rotate(q, TOP);
-    this.topTip.position.set(top.x, top.y, top.z);
+    topTip.x = top.x;
+    topTip.y = top.y;
+    topTip.z = top.z;
+    setDotList(this.tips, this.tipDots);
   }
 
   /** As the ghost of an overlay (translucent, no sphere or keys of its own), or solid. */
@@ -143,7 +175,6 @@ export class StageBody {
     material.opacity = ghost ? GHOST_OPACITY : 1;
     material.depthWrite = !ghost;
     material.needsUpdate = true;
-    this.selectedDot.visible = this.selectedDot.visible && !ghost;
     this.shell.visible = !ghost;
     this.wire.visible = !ghost;
     this.keyDots.visible = !ghost;
@@ -151,7 +182,10 @@ export class StageBody {
 
   /** Side by side, each sphere carries its method's name and the other's faint trace. */
   setSideBySide(side: boolean): void {
-    this.otherTrace.visible = side;
+    if (side !== this.sideBySide) {
+      this.sideBySide = side;
+      this.writeTraces();
+    }
     this.name.visible = side;
   }
 }

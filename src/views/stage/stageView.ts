@@ -17,7 +17,6 @@ import { t } from '../../i18n';
 import { fmt, fmtSeconds } from '../../text/format';
 import { colorName, METHOD_LABELS } from '../../text/methods';
 import { methodVar } from '../../theme';
-import { unlitMaterial } from '../materials';
 import { stageFull, stageLive } from '../../text/viewText';
 import { cooperativeTouch } from '../touchGestures';
 import { View3D } from '../view3d';
@@ -60,7 +59,7 @@ class StageView extends View3D {
     this.camera.up.set(0, 0, 1);
     this.controls = orbitControls(this.camera, element, 2, 16, this.cameraMoved);
     cooperativeTouch(element, this.controls);
-    this.marks = { radius: 0.04, material: unlitMaterial(), selected: unlitMaterial() };
+    this.marks = { radius: 0.04 };
     const marks = this.marks;
     this.bodies = [new StageBody(true, marks), new StageBody(false, marks)];
     for (const body of this.bodies) this.scene.add(body.group);
@@ -108,8 +107,6 @@ class StageView extends View3D {
   }
 
   protected paint(): void {
-    this.marks.material.color.setHex(this.palette.key);
-    this.marks.selected.color.setHex(this.palette.lock);
     for (const body of this.bodies) body.paint(this.palette);
   }
 
