@@ -31,8 +31,12 @@ const TAG_SIDE = [1, -1, 1] as const;
  */
 const GIZMO_NDC_Y = -0.7;
 const GIZMO_RIGHT_MARGIN = 0.385;
-/** Hoop segments: around the tube, and along the ring (a 48-gon is within half a pixel of a circle at this size). */
-const HOOP_TUBE_SEGMENTS = 8;
+/**
+ * Hoop segments: around the tube (a hexagon: the tube is a few pixels thick, so its outline
+ * reads round, and the lit triangles, paid per vertex in software GL, are a quarter fewer
+ * than an octagon's), and along the ring (a 48-gon is within half a pixel of a circle at this size).
+ */
+const HOOP_TUBE_SEGMENTS = 6;
 const HOOP_SEGMENTS = 48;
 const PIN_SEGMENTS = 8;
 /** The ring's axis is drawn dashed: dash and gap as fractions of its half-length. */
@@ -139,7 +143,7 @@ export class RigParts {
   /** Two grey bearings, fixed in the world, hold the outer ring's pins (at ± the stand's reach along the mesh's y). */
   private makeStand(scene: THREE.Scene): void {
     const reach = RING_RADII[0] + STAND_PIN;
-    const balls = [-1, 1].map((side) => new THREE.SphereGeometry(0.09, 10, 6).translate(0, side * reach, 0));
+    const balls = [-1, 1].map((side) => new THREE.SphereGeometry(0.09, 8, 5).translate(0, side * reach, 0));
     this.bearings.geometry = solidColors(mergeGeometries(balls)!);
     scene.add(this.bearings);
   }
