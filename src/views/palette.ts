@@ -52,16 +52,27 @@ export function paletteFor(scheme: Scheme): ViewPalette {
 
 /** The page's scheme now (the browser's preference). */
 export function currentScheme(): Scheme {
-  return typeof matchMedia === 'function' && matchMedia('(prefers-color-scheme: light)').matches ? 'light' : 'dark';
+  return lightQuery()?.matches ? 'light' : 'dark';
+}
+
+/**
+ * One media query list for the scheme, kept: its `matches` follows the preference, and a new
+ * list per call (the plots ask every frame) cost a third of a millisecond each, in a drag step.
+ */
+let query: MediaQueryList | null | undefined;
+function lightQuery(): MediaQueryList | null {
+  return (query ??= typeof matchMedia === 'function' ? matchMedia('(prefers-color-scheme: light)') : null);
 }
 
 /** Calls `listener` whenever the page's scheme changes. */
 export function onSchemeChange(listener: (scheme: Scheme) => void): void {
-  if (typeof matchMedia !== 'function') return;
-  matchMedia('(prefers-color-scheme: light)').addEventListener('change', () => listener(currentScheme()));
+  lightQuery()?.addEventListener('change', () => listener(currentScheme()));
 }
+
+const faintBase = new THREE.Color();
+const faintColor = new THREE.Color();
 
 /** `color` at `amount` (0…1) over the palette's background, as one opaque colour. */
 export function faint(palette: ViewPalette, color: number, amount: number): number {
-  return new THREE.Color(palette.background).lerp(new THREE.Color(color), amount).getHex();
+  return faintBase.setHex(palette.background).lerp(faintColor.setHex(color), amount).getHex();
 }

@@ -290,19 +290,23 @@ export function drawnVertexCount(geometry: THREE.BufferGeometry): number {
   return (geometry.userData.vertexCount as number | undefined) ?? geometry.getAttribute('position')?.count ?? 0;
 }
 
-/** After an in-place write: upload just the part written of the `written` attributes, draw just that, fit the bounds to it. */
-function finishWrite(geometry: THREE.BufferGeometry, vertexFloats: number, indexCount: number, written: readonly string[]): void {
+/**
+ * After an in-place write: upload just the part written of the `written` attributes (from
+ * vertex `fromVertex` and index `fromIndex` on), draw everything written, fit the bounds to it.
+ */
+function finishWrite(geometry: THREE.BufferGeometry, vertexFloats: number, indexCount: number, written: readonly string[], fromVertex = 0, fromIndex = 0): void {
   const position = geometry.getAttribute('position') as THREE.BufferAttribute;
   const index = geometry.index!;
+  const vertices = vertexFloats / 3;
   for (const name of written) {
     const attribute = geometry.getAttribute(name) as THREE.BufferAttribute | undefined;
     if (!attribute) continue;
     attribute.clearUpdateRanges();
-    attribute.addUpdateRange(0, (vertexFloats / 3) * attribute.itemSize);
+    attribute.addUpdateRange(fromVertex * attribute.itemSize, (vertices - fromVertex) * attribute.itemSize);
     attribute.needsUpdate = true;
   }
   index.clearUpdateRanges();
-  index.addUpdateRange(0, indexCount);
+  index.addUpdateRange(fromIndex, indexCount - fromIndex);
   index.needsUpdate = true;
   geometry.setDrawRange(0, indexCount);
   geometry.userData.vertexCount = vertexFloats / 3;
@@ -486,20 +490,34 @@ export function dotVertices(round: boolean): number {
   return (round ? ROUND_DOT : UNIT_DOT).getAttribute('position').count;
 }
 
+/** Where each dot of a dots geometry starts (vertex, index), and where the last one ends: kept in its userData. */
+interface DotStarts {
+  vertex: number[];
+  index: number[];
+}
+
 /**
  * The mesh's geometry becomes the dots, all in one geometry (one draw call), written in place
  * where it has room (a drag moves the key dots every step, playing moves the playheads).
+ * `keep`: the first `keep` dots are the ones the last write began with, so they are left as
+ * written and not uploaded again (the key dots, say, before playheads that move every frame).
  */
-export function setDotList(mesh: THREE.Mesh, dots: readonly Dot[]): void {
+export function setDotList(mesh: THREE.Mesh, dots: readonly Dot[], keep = 0): void {
   const roundVertices = ROUND_DOT.getAttribute('position').count;
+  const before = mesh.geometry;
   const geometry = geometryWithRoom(mesh, dots.length, roundVertices, ROUND_DOT.index!.count, true);
+  const starts = ((geometry.userData.dotStarts as DotStarts | undefined) ??= { vertex: [0], index: [0] });
+  const from = geometry === before && keep < starts.vertex.length ? keep : 0;
   const position = geometry.getAttribute('position').array as Float32Array;
   const normal = geometry.getAttribute('normal').array as Float32Array;
   const uv = geometry.getAttribute('uv').array as Float32Array;
   const color = geometry.getAttribute('color').array as Float32Array;
   const index = geometry.index!.array as Uint32Array;
-  let v = 0, n = 0;
-  for (const d of dots) {
+  const fromVertex = starts.vertex[from]!, fromIndex = starts.index[from]!;
+  let v = fromVertex, n = fromIndex;
+  starts.vertex.length = starts.index.length = from + 1;
+  for (let k = from; k < dots.length; k++) {
+    const d = dots[k]!;
     const unit = d.round ? ROUND_DOT : UNIT_DOT;
     const dotPosition = unit.getAttribute('position').array as Float32Array;
     const dotIndex = unit.index!.array;
@@ -517,9 +535,21 @@ export function setDotList(mesh: THREE.Mesh, dots: readonly Dot[]): void {
     fillColor(color, v, count, dotColor);
     for (let i = 0; i < dotIndex.length; i++) index[n++] = v + dotIndex[i]!;
     v += count;
+    starts.vertex.push(v);
+    starts.index.push(n);
   }
-  finishWrite(geometry, v * 3, n, ['position', 'normal', 'uv', 'color']);
+  finishWrite(geometry, v * 3, n, ['position', 'normal', 'uv', 'color'], fromVertex, fromIndex);
   mesh.visible = dots.length > 0;
+}
+
+const extentPoint = new THREE.Vector3();
+
+/** Grows `box` to hold the dot as setDotList draws it (its vertices). */
+export function expandByDot(box: THREE.Box3, d: Dot): void {
+  const unit = (d.round ? ROUND_DOT : UNIT_DOT).getAttribute('position');
+  for (let i = 0; i < unit.count; i++) {
+    box.expandByPoint(extentPoint.fromBufferAttribute(unit, i).multiplyScalar(d.radius).add(d));
+  }
 }
 
 /** As setDotList: a dot of `radius` at each point, in the material's colour. */

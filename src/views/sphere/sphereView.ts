@@ -19,7 +19,7 @@ import { unlitMaterial } from '../materials';
 import { faint } from '../palette';
 import { cooperativeTouch } from '../touchGestures';
 import { View3D } from '../view3d';
-import { addLights, axesLine, dot, dotVertices, label, LabelPool, lineVertices, orbitControls, paintAxes, setDotList, setLineColor, setLineParts, setSegments, setThickness, shellDisc, thickLines, thickSegments, wireSphere, worldAxes, type Dot } from '../viewKit';
+import { addLights, axesLine, dot, expandByDot, label, LabelPool, lineVertices, orbitControls, paintAxes, setDotList, setLineColor, setLineParts, setSegments, setThickness, shellDisc, thickLines, thickSegments, wireSphere, worldAxes, type Dot } from '../viewKit';
 import { keyRepresentatives, projectS3, s3Segments } from './s3Coordinates';
 import { SphereLegend } from './sphereLegend';
 import { sphereFull, sphereLive } from '../../text/viewText';
@@ -75,8 +75,16 @@ class SphereView extends View3D {
   private readonly origin = thickSegments(2.5);
   /** The region the camera frames: centre and radius. */
   private framed = new THREE.Sphere(new THREE.Vector3(), 0);
-  /** The keys' dots, their antipodes' and the selected key's larger yellow dot: one mesh (one draw call). */
-  private readonly keyMesh = new THREE.Mesh(new THREE.BufferGeometry(), unlitMaterial());
+  /**
+   * The keys' dots, their antipodes', the selected key's larger yellow dot, then the playheads
+   * (where the compared methods are now, and their antipodes): one mesh (one draw call),
+   * written each frame from the playheads on (`markDots`: the keys' dots, then the playheads').
+   */
+  private readonly marks = new THREE.Mesh(new THREE.BufferGeometry(), unlitMaterial());
+  private readonly markDots: Dot[] = [];
+  /** How many of `markDots` are the keys' (and whether the mesh holds them as they are now). */
+  private keyDotCount = 0;
+  private keyDotsWritten = false;
   /** The selected key's dot, where there is one. */
   private selectedPoint: readonly [number, number, number] | null = null;
   private keyPoints: (readonly [number, number, number] | null)[] = [];
@@ -89,11 +97,8 @@ class SphereView extends View3D {
     { widthPx: PATH_WIDTH_PX }, { widthPx: PATH_WIDTH_PX }, { widthPx: 2 },
     { widthPx: ANTIPODE_WIDTH_PX }, { widthPx: ANTIPODE_WIDTH_PX }, { widthPx: ANTIPODE_WIDTH_PX },
   ]);
-  /** Where the compared methods are now, and their antipodes: one mesh of dots, written each frame. */
-  private readonly playheadMesh = new THREE.Mesh(new THREE.BufferGeometry(), unlitMaterial());
   /** The playheads' dots (method, method, antipode, antipode), kept so that a frame makes none. */
   private readonly playheadDots: Dot[] = [dot(0, 0, 0, 0, null, true), dot(0, 0, 0, 0, null, true), dot(0, 0, 0, 0), dot(0, 0, 0, 0)];
-  private readonly shownPlayheads: Dot[] = [];
   private built: { scene: Scene; mode: SphereMode; antipodes: boolean } | null = null;
   private builtSelected: number | null | undefined;
   private antipodesShown = false;
@@ -117,7 +122,7 @@ class SphereView extends View3D {
     // Nothing here is lit, but three keys its shader programs on the scene's lights: with the
     // same lights as the other views, the S³ view reuses their programs instead of compiling its own.
     addLights(this.scene);
-    this.scene.add(this.keyMesh, this.keyLabels, this.paths, this.playheadMesh);
+    this.scene.add(this.marks, this.keyLabels, this.paths);
     this.narrator = new ViewNarrator(element, 'sphere', {
       live: (state) => sphereLive(state.scene, state.time),
       full: (state) => sphereFull(state.scene, state.time, state.view.sphereMode, state.view.antipodes),
@@ -241,18 +246,19 @@ class SphereView extends View3D {
     return reachedAsAntipode;
   }
 
-  /** The key dots, their antipodes' and the selected key's, at the marker size, in the palette's colours. */
+  /** The key dots, their antipodes' and the selected key's, at the marker size, in the palette's colours (drawn with the playheads). */
   private drawKeyDots(): void {
     const p = this.palette;
     const radius = KEY_RADIUS * this.markerScale;
     const antipodeColor = faint(p, p.antipodeKey, ANTIPODE_KEY_STRENGTH);
-    const dots = [
-      ...this.keyDots[0]!.map(([x, y, z]) => dot(x, y, z, radius, p.key)),
-      ...this.keyDots[1]!.map(([x, y, z]) => dot(x, y, z, radius, antipodeColor)),
-    ];
+    const dots = this.markDots;
+    dots.length = 0;
+    for (const [x, y, z] of this.keyDots[0]!) dots.push(dot(x, y, z, radius, p.key));
+    for (const [x, y, z] of this.keyDots[1]!) dots.push(dot(x, y, z, radius, antipodeColor));
     const selected = this.selectedPoint;
     if (selected) dots.push(dot(selected[0], selected[1], selected[2], radius * 1.5, p.lock, true));
-    setDotList(this.keyMesh, dots);
+    this.keyDotCount = dots.length;
+    this.keyDotsWritten = false;
   }
 
   /** Key dots, playheads and the identity marker keep their size on screen however close the content is framed. */
@@ -283,7 +289,8 @@ class SphereView extends View3D {
       const { first, count } = lineVertices(this.paths, part);
       expand(this.paths, first, count);
     }
-    expand(this.keyMesh, 0, (this.keyDots[0]!.length + this.keyDots[1]!.length) * dotVertices(false));
+    const keyDots = this.keyDots[0]!.length + this.keyDots[1]!.length;
+    for (let k = 0; k < keyDots; k++) expandByDot(box, this.markDots[k]!);
     const sphere = box.getBoundingSphere(new THREE.Sphere());
     sphere.radius = Math.max(sphere.radius, MIN_FRAME_RADIUS);
     return sphere;
@@ -365,8 +372,8 @@ class SphereView extends View3D {
     const index = nearestSampleIndex(s, state.time, pathSamples(s));
     const point = this.point;
     const p = this.palette;
-    const shown = this.shownPlayheads;
-    shown.length = 0;
+    const shown = this.markDots;
+    shown.length = this.keyDotCount;
     for (let i = 0; i < 2; i++) {
       const track = this.tracks[i]!;
       // Same sign as the drawn path, so the dot sits on its curve.
@@ -378,7 +385,8 @@ class SphereView extends View3D {
         shown.push(place(this.playheadDots[2 + i]!, point, radius * ANTIPODE_PLAYHEAD, faint(p, color, ANTIPODE_DOT_STRENGTH)));
       }
     }
-    setDotList(this.playheadMesh, shown);
+    setDotList(this.marks, shown, this.keyDotsWritten ? this.keyDotCount : 0);
+    this.keyDotsWritten = true;
   }
 }
 

@@ -57,15 +57,23 @@ export class StageBody {
   ]);
   private traceParts: [Float32Array, Float32Array, Float32Array] = [NO_POINTS, NO_POINTS, NO_POINTS];
   private sideBySide = true;
-  /** Where the nose and the top point now: one mesh of two dots, written by pose. */
-  private readonly tips = new THREE.Mesh(new THREE.BufferGeometry(), unlitMaterial());
+  /**
+   * The key dots, the selected key's larger yellow one, then where the nose and the top point
+   * now: one mesh (one draw call), written by pose from the tips on (`markDots`: the keys' dots, then the tips).
+   */
+  private readonly marks = new THREE.Mesh(new THREE.BufferGeometry(), unlitMaterial());
+  private readonly markDots: Dot[] = [];
   private readonly tipDots: [Dot, Dot] = [dot(0, 0, 0, 0.075, null, true), dot(0, 0, 0, 0.045)];
+  /** How many of `markDots` are the keys' (and whether the mesh holds them as they are now). */
+  private keyDotCount = 0;
+  private keyDotsWritten = false;
+  /** The ghost of an overlay shows no keys of its own. */
+  private ghost = false;
   private methods: [Method, Method] = ['euler', 'slerp'];
   /** The method the name label says (null: not written yet). */
   private named: Method | null = null;
-  /** The key dots and the selected key's (one mesh, written in place) and their labels. */
+  /** The key labels. */
   private readonly keyDots = new THREE.Group();
-  private readonly keyDotMesh = new THREE.Mesh(new THREE.BufferGeometry(), unlitMaterial());
   private readonly keyLabels = new LabelPool(this.keyDots);
   private keyPoints: Vec3[] = [];
   private selected: number | null = null;
@@ -74,12 +82,11 @@ export class StageBody {
   private readonly q3 = new THREE.Quaternion();
 
   /** Axis names only on the first sphere, to keep the labels few. */
-  constructor(axisNames: boolean, private readonly marks: KeyMarks) {
+  constructor(axisNames: boolean, private readonly keyMarks: KeyMarks) {
     this.body.scale.setScalar(BODY_SCALE);
-    this.keyDots.add(this.keyDotMesh);
     this.name.position.set(0, 0, TRACE_RADIUS + 0.2);
     this.axes = worldAxes(TRACE_RADIUS, TRACE_RADIUS + 0.35, axisNames ? ['x', 'y', 'z'] : null);
-    this.group.add(this.shell, this.wire, this.axes, this.body, this.traces, this.tips, this.keyDots, this.name);
+    this.group.add(this.shell, this.wire, this.axes, this.body, this.traces, this.marks, this.keyDots, this.name);
   }
 
   /** Traces (polylines of x,y,z points) of this method's nose and top, and of the other method's nose. */
@@ -110,15 +117,19 @@ export class StageBody {
     setLineParts(this.traces, [nose, this.sideBySide ? other : NO_POINTS, top], true);
   }
 
-  /** The key dots, and the selected key's larger yellow one. */
+  /** The key dots, and the selected key's larger yellow one (drawn with the tips, by pose). */
   private drawKeyDots(): void {
     const palette = this.palette;
-    if (!palette) return;
-    const r = this.marks.radius;
-    const dots = this.keyPoints.map((p) => dot(p.x, p.y, p.z, r, palette.key));
-    const s = this.selected === null ? undefined : this.keyPoints[this.selected];
-    if (s) dots.push(dot(s.x, s.y, s.z, r * 1.6, palette.lock, true));
-    setDotList(this.keyDotMesh, dots);
+    const dots = this.markDots;
+    dots.length = 0;
+    if (palette && !this.ghost) {
+      const r = this.keyMarks.radius;
+      for (const p of this.keyPoints) dots.push(dot(p.x, p.y, p.z, r, palette.key));
+      const s = this.selected === null ? undefined : this.keyPoints[this.selected];
+      if (s) dots.push(dot(s.x, s.y, s.z, r * 1.6, palette.lock, true));
+    }
+    this.keyDotCount = dots.length;
+    this.keyDotsWritten = false;
   }
 
 
@@ -133,7 +144,7 @@ export class StageBody {
     const color = palette.methods[method];
     this.palette = palette;
     paintBody(this.body, color);
-    this.tips.material.color.setHex(color);
+    this.tipDots[0].color = this.tipDots[1].color = color;
     setLineColor(this.traces, NOSE_PART, color);
     setLineColor(this.traces, TOP_PART, faint(palette, color, TOP_TRACE_STRENGTH));
     setLineColor(this.traces, OTHER_PART, faint(palette, palette.methods[other], OTHER_TRACE_STRENGTH));
@@ -165,7 +176,11 @@ export class StageBody {
     topTip.x = top.x;
     topTip.y = top.y;
     topTip.z = top.z;
-    setDotList(this.tips, this.tipDots);
+    const dots = this.markDots;
+    dots.length = this.keyDotCount;
+    dots.push(tip, topTip);
+    setDotList(this.marks, dots, this.keyDotsWritten ? this.keyDotCount : 0);
+    this.keyDotsWritten = true;
   }
 
   /** As the ghost of an overlay (translucent, no sphere or keys of its own), or solid. */
@@ -175,6 +190,10 @@ export class StageBody {
     material.opacity = ghost ? GHOST_OPACITY : 1;
     material.depthWrite = !ghost;
     material.needsUpdate = true;
+    if (ghost !== this.ghost) {
+      this.ghost = ghost;
+      this.drawKeyDots();
+    }
     this.shell.visible = !ghost;
     this.wire.visible = !ghost;
     this.keyDots.visible = !ghost;
