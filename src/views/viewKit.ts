@@ -393,13 +393,14 @@ const AXIS_WIDTH_PX = 1.5;
 
 /**
  * World axes x red, y green, z blue from `from` to `to` (radii), one line of three parts (one
- * draw call), labelled at the ends unless names is null; paintAxes gives them the palette's
- * axis colours, axesLine is the line (for setThickness).
+ * draw call; `extra` parts follow them, for a view's own marks that never move), labelled at
+ * the ends unless names is null; paintAxes gives them the palette's axis colours, axesLine is
+ * the line (for setThickness, and the extra parts' setSegments and setLineColor).
  */
-export function worldAxes(from: number, to: number, names: [string, string, string] | null = ['x', 'y', 'z']): THREE.Group {
+export function worldAxes(from: number, to: number, names: [string, string, string] | null = ['x', 'y', 'z'], extra: readonly { widthPx: number }[] = []): THREE.Group {
   const group = new THREE.Group();
   const axes = [[1, 0, 0], [0, 1, 0], [0, 0, 1]] as const;
-  const line = thickLines(axes.map(() => ({ widthPx: AXIS_WIDTH_PX })));
+  const line = thickLines([...axes.map(() => ({ widthPx: AXIS_WIDTH_PX })), ...extra]);
   setLineParts(line, axes.map(([x, y, z]) => new Float32Array([x * from, y * from, z * from, x * to, y * to, z * to])), false);
   group.userData.line = line;
   group.add(line);
@@ -423,10 +424,14 @@ export function paintAxes(axes: THREE.Group, palette: ViewPalette): void {
   (['x', 'y', 'z'] as const).forEach((axis, i) => setLineColor(line, i, palette.axes[axis]));
 }
 
-/** A sphere of radius r as three great circles and two latitude rings: light to draw, easy to read. */
-export function wireSphere(radius: number): THREE.LineSegments<THREE.BufferGeometry, THREE.LineBasicMaterial> {
+/**
+ * A sphere of radius r as three great circles and two latitude rings: light to draw, easy to
+ * read. `steps` segments a ring (software GL pays per segment): 64 stay within a third of a
+ * pixel of a circle 500 px across.
+ */
+export function wireSphere(radius: number, steps = 64): THREE.LineSegments<THREE.BufferGeometry, THREE.LineBasicMaterial> {
   const positions: number[] = [];
-  const STEPS = 64;
+  const STEPS = steps;
   const ring = (point: (a: number) => [number, number, number]) => {
     for (let i = 0; i < STEPS; i++) {
       positions.push(...point((2 * Math.PI * i) / STEPS), ...point((2 * Math.PI * (i + 1)) / STEPS));

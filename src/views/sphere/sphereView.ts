@@ -19,7 +19,7 @@ import { unlitMaterial } from '../materials';
 import { faint } from '../palette';
 import { cooperativeTouch } from '../touchGestures';
 import { View3D } from '../view3d';
-import { addLights, axesLine, dot, expandByDot, label, LabelPool, lineVertices, orbitControls, paintAxes, setDotList, setLineColor, setLineParts, setSegments, setThickness, shellDisc, thickLines, thickSegments, wireSphere, worldAxes, type Dot } from '../viewKit';
+import { addLights, axesLine, dot, expandByDot, label, LabelPool, lineVertices, orbitControls, paintAxes, setDotList, setLineColor, setLineParts, setSegments, setThickness, shellDisc, thickLines, wireSphere, worldAxes, type Dot } from '../viewKit';
 import { keyRepresentatives, projectS3, s3Segments } from './s3Coordinates';
 import { SphereLegend } from './sphereLegend';
 import { sphereFull, sphereLive } from '../../text/viewText';
@@ -70,9 +70,8 @@ class SphereView extends View3D {
   private readonly narrator: ViewNarrator;
   private readonly shell = shellDisc(1);
   private readonly wire = wireSphere(1);
-  private readonly axes = worldAxes(0, 1.35, ['x (i)', 'y (j)', 'z (k)']);
-  /** The identity (the centre of the stereographic view) as a small cross, unlike any key's dot. */
-  private readonly origin = thickSegments(2.5);
+  /** The axes, and (their line's part ORIGIN_PART) the identity, the centre of the stereographic view, as a small cross unlike any key's dot. */
+  private readonly axes = worldAxes(0, 1.35, ['x (i)', 'y (j)', 'z (k)'], [{ widthPx: 2.5 }]);
   /** The region the camera frames: centre and radius. */
   private framed = new THREE.Sphere(new THREE.Vector3(), 0);
   /**
@@ -112,13 +111,12 @@ class SphereView extends View3D {
     this.camera.up.set(0, 0, 1);
     this.camera.position.copy(HOME_DIRECTION).multiplyScalar(3.9);
     this.camera.lookAt(0, 0, 0);
-    const a = IDENTITY_ARM;
-    setSegments(this.origin, new Float32Array([-a, 0, 0, a, 0, 0, 0, -a, 0, 0, a, 0, 0, 0, -a, 0, 0, a]));
-    this.origin.add(label(t('sphere.identity'), 'view-label-note', [-0.2, -0.2], LABEL_PRIORITY.note));
+    setSegments(axesLine(this.axes), identityCross(1), ORIGIN_PART);
+    const identity = label(t('sphere.identity'), 'view-label-note', [-0.2, -0.2], LABEL_PRIORITY.note);
     this.controls = orbitControls(this.camera, element, 1.2, 14, this.cameraMoved);
     cooperativeTouch(element, this.controls);
     // The unit sphere: in stereographic mode the 180° turns (w = 0); in the ball its boundary.
-    this.scene.add(this.shell, this.wire, this.axes, this.origin);
+    this.scene.add(this.shell, this.wire, this.axes, identity);
     // Nothing here is lit, but three keys its shader programs on the scene's lights: with the
     // same lights as the other views, the S³ view reuses their programs instead of compiling its own.
     addLights(this.scene);
@@ -147,7 +145,7 @@ class SphereView extends View3D {
     this.shell.material.color.setHex(faint(p, p.shell, SHELL_STRENGTH));
     this.wire.material.color.setHex(faint(p, p.wire, WIRE_STRENGTH));
     paintAxes(this.axes, p);
-    this.origin.material.color.setHex(p.wire);
+    setLineColor(axesLine(this.axes), ORIGIN_PART, p.wire);
     this.drawKeyDots();
     this.paintTracks(state.scene);
   }
@@ -266,9 +264,9 @@ class SphereView extends View3D {
     const scale = Math.min(1, framedRadius / MARKER_NOMINAL_RADIUS);
     if (scale === this.markerScale) return;
     this.markerScale = scale;
-    this.origin.scale.setScalar(scale);
     setThickness(this.paths, scale);
     setThickness(axesLine(this.axes), scale);
+    setSegments(axesLine(this.axes), identityCross(scale), ORIGIN_PART);
     this.drawKeyDots();
   }
 
@@ -391,6 +389,14 @@ class SphereView extends View3D {
 }
 
 const NO_SEGMENTS = new Float32Array();
+/** The identity cross's part of the axes' line. */
+const ORIGIN_PART = 3;
+
+/** The identity marker's three arms, at `scale` times their nominal length. */
+function identityCross(scale: number): Float32Array {
+  const a = IDENTITY_ARM * scale;
+  return new Float32Array([-a, 0, 0, a, 0, 0, 0, -a, 0, 0, a, 0, 0, 0, -a, 0, 0, a]);
+}
 
 /** Moves a kept dot to `point`, with a radius and colour. */
 function place(d: Dot, point: Float32Array, radius: number, color: number): Dot {

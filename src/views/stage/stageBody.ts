@@ -30,6 +30,8 @@ const SHELL_STRENGTH = 0.1;
 const WIRE_STRENGTH = 0.3;
 const OTHER_TRACE_STRENGTH = 0.45;
 const TOP_TRACE_STRENGTH = 0.85;
+/** The wire sphere's rings are 48-gons: at most 300 px across on a projector, within a third of a pixel of a circle. */
+const WIRE_STEPS = 48;
 
 /** Dots at the keys' nose directions, merged into one mesh per sphere; the selected key gets a larger yellow dot. */
 export interface KeyMarks {
@@ -46,7 +48,7 @@ export class StageBody {
   readonly group = new THREE.Group();
   private readonly body = createBody();
   private readonly shell = shellDisc(TRACE_RADIUS);
-  private readonly wire = wireSphere(TRACE_RADIUS);
+  private readonly wire = wireSphere(TRACE_RADIUS, WIRE_STEPS);
   private readonly axes: THREE.Group;
   /**
    * The traces, one mesh (one draw call): the nose's path, the other method's (thin and faint,
