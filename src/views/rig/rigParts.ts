@@ -6,7 +6,7 @@ import { t } from '../../i18n';
 import * as THREE from 'three';
 import { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js';
-import type { Axis, Quat } from '../../math';
+import type { Axis } from '../../math';
 import { ANGLE_NAMES, AXIS_NAMES, ringRotations } from '../../model/rigRings';
 import type { RigState } from '../../model/rigState';
 import { DEG } from '../../model/scene';
@@ -45,6 +45,11 @@ const AXIS_GAP = 0.08;
 
 const AXIS_KEY = ['x', 'y', 'z'] as const;
 const Y_AXIS = new THREE.Vector3(0, 1, 0);
+/** The world axes x, y, z, never written (a pose reads them every frame: see axisVector for a copy). */
+const UNIT_AXES = [new THREE.Vector3(1, 0, 0), new THREE.Vector3(0, 1, 0), new THREE.Vector3(0, 0, 1)] as const;
+/** Scratch vectors of a pose (it runs every frame a ring moves). */
+const across = new THREE.Vector3();
+const weakDirection = new THREE.Vector3();
 /** The ring axes' dashes are this faint. */
 const AXIS_LINE_STRENGTH = 0.8;
 
@@ -56,9 +61,6 @@ export function axisVector(axis: Axis): THREE.Vector3 {
   return new THREE.Vector3(axis === 0 ? 1 : 0, axis === 1 ? 1 : 0, axis === 2 ? 1 : 0);
 }
 
-function toThreeQuat(q: Quat): THREE.Quaternion {
-  return new THREE.Quaternion(q.x, q.y, q.z, q.w);
-}
 
 export function cssColor(hex: number): string {
   return `#${hex.toString(16).padStart(6, '0')}`;
@@ -217,13 +219,14 @@ export class RigParts {
     const rotations = ringRotations(radians, rig.order, rig.frame);
     rig.rings.forEach((spec, k) => {
       const ring = this.rings[k]!;
-      ring.pivot.quaternion.copy(toThreeQuat(rotations[k]!));
-      const axis = axisVector(spec.axis);
+      const q = rotations[k]!;
+      ring.pivot.quaternion.set(q.x, q.y, q.z, q.w);
+      const axis = UNIT_AXES[spec.axis];
       const built = `${spec.axis} ${spec.hoopNormal}`;
       if (ring.built !== built) {
         ring.mesh.geometry.dispose();
         ring.mesh.geometry = ringGeometry(k as 0 | 1 | 2, spec.axis, spec.hoopNormal);
-        ring.axisLine.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), axis);
+        ring.axisLine.quaternion.setFromUnitVectors(Y_AXIS, axis);
         ring.built = built;
       }
       const lit = lockState.locked && k !== 1;
@@ -233,13 +236,13 @@ export class RigParts {
       ring.mesh.material.emissiveIntensity = lit ? 0.45 : 0;
       ring.axisLine.material.color.setHex(faint(palette, color, AXIS_LINE_STRENGTH));
       // The ring's letter sits on its hoop halfway between its own pins and its child's.
-      const across = axisVector(spec.hoopNormal).cross(axis);
+      across.copy(UNIT_AXES[spec.hoopNormal]).cross(axis);
       ring.label.object.position.copy(axis).addScaledVector(across, TAG_SIDE[k as 0 | 1 | 2]).setLength(RING_RADII[k as 0 | 1 | 2] + 0.2);
       setText(ring.label.element, `${ANGLE_NAMES[spec.angle]} ${anglesHeld ? '?' : `${fmt(rig.angles[spec.angle], 0)}°`}`);
       setStyle(ring.label.element, 'color', cssColor(color));
       ring.label.element.classList.toggle('is-locked', lit);
     });
-    this.bearings.quaternion.setFromUnitVectors(Y_AXIS, axisVector(rig.rings[0].axis));
+    this.bearings.quaternion.setFromUnitVectors(Y_AXIS, UNIT_AXES[rig.rings[0].axis]);
     this.showWeakAxis(lockState, palette);
   }
 
@@ -248,7 +251,7 @@ export class RigParts {
     this.weakAxis.visible = measure.span < WEAK_AXIS_SHOW_BELOW;
     if (!this.weakAxis.visible) return;
     const n = measure.weakAxis;
-    this.weakAxis.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), new THREE.Vector3(n.x, n.y, n.z));
+    this.weakAxis.quaternion.setFromUnitVectors(Y_AXIS, weakDirection.set(n.x, n.y, n.z));
     // Nearer the lock, stronger: from 45% to the full key colour.
     this.weakMaterial.color.setHex(faint(palette, palette.key, 0.45 + 0.55 * (1 - measure.span / WEAK_AXIS_SHOW_BELOW)));
     setText(this.weakLabel.element, state.locked ? t('rig.lostAxisLabel') : t('rig.weakestLabel'));
