@@ -126,8 +126,9 @@ interface LinePart {
   positions: Float32Array;
   /** `positions` is a polyline (each point joined to the next), not segment pairs. */
   polyline: boolean;
-  /** The part's vertex colour (linear RGB; white: the material's colour alone). */
+  /** The part's vertex colour (linear RGB; white: the material's colour alone), and as last set (hex). */
   readonly color: THREE.Color;
+  hex: number;
   /** Where the last write put the part's vertices in the geometry. */
   first: number;
   count: number;
@@ -152,7 +153,7 @@ function lineData(line: ThickLine): ThickLineData {
 export function thickLines(parts: readonly { widthPx: number; dash?: [number, number] }[]): ThickLine {
   const line = new THREE.Mesh(new THREE.BufferGeometry(), unlitMaterial());
   const data: ThickLineData = {
-    parts: parts.map(({ widthPx, dash }) => ({ radius: (widthPx * WORLD_PER_PX) / 2, dash, positions: EMPTY, polyline: false, color: new THREE.Color(1, 1, 1), first: 0, count: 0 })),
+    parts: parts.map(({ widthPx, dash }) => ({ radius: (widthPx * WORLD_PER_PX) / 2, dash, positions: EMPTY, polyline: false, color: new THREE.Color(1, 1, 1), hex: 0xffffff, first: 0, count: 0 })),
     scale: 1,
   };
   line.userData.thickLine = data;
@@ -190,9 +191,11 @@ export function setLineParts(line: ThickLine, positions: readonly Float32Array[]
   writeLine(line);
 }
 
-/** A part's colour, written in place into the drawn vertices. */
+/** A part's colour, written in place into the drawn vertices (when it changes). */
 export function setLineColor(line: ThickLine, part: number, hex: number): void {
   const p = lineData(line).parts[part]!;
+  if (p.hex === hex) return;
+  p.hex = hex;
   p.color.setHex(hex);
   const color = line.geometry.getAttribute('color') as THREE.BufferAttribute | undefined;
   if (!color || p.count === 0) return;

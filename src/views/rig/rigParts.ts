@@ -82,6 +82,8 @@ export interface Ring {
   readonly label: { object: CSS2DObject; element: HTMLDivElement };
   /** The axes the mesh was built for ("axis hoopNormal"). */
   built: string;
+  /** The colour the ring is painted in, and whether lit (colour × 2 + lit; −1: to paint). */
+  painted: number;
 }
 
 /** A ring's hoop (in the plane normal to `hoopNormal`) and its two pins on `axis`, as one geometry. */
@@ -114,7 +116,7 @@ function makeRing(k: 0 | 1 | 2): Ring {
   const pivot = new THREE.Object3D();
   const label = tag('rig-label', LABEL_PRIORITY.ring);
   pivot.add(mesh, axisLine, label.object);
-  return { pivot, mesh, axisLine, label, built: '' };
+  return { pivot, mesh, axisLine, label, built: '', painted: -1 };
 }
 
 export class RigParts {
@@ -198,6 +200,7 @@ export class RigParts {
   /** The colours that do not depend on the pose; the rings' are set by pose. */
   paint(palette: ViewPalette): void {
     this.palette = palette;
+    for (const ring of this.rings) ring.painted = -1;
     const colors = this.gizmoArrows!.geometry.getAttribute('color') as THREE.BufferAttribute;
     const axisColors = ([0, 1, 2] as const).map((axis) => new THREE.Color(axisColor(palette, axis)));
     this.gizmoAxes.forEach((axis, i) => {
@@ -231,10 +234,14 @@ export class RigParts {
       }
       const lit = lockState.locked && k !== 1;
       const color = lit ? palette.lock : axisColor(palette, spec.axis);
-      ring.mesh.material.color.setHex(color);
-      ring.mesh.material.emissive.setHex(lit ? palette.lock : 0x000000);
-      ring.mesh.material.emissiveIntensity = lit ? 0.45 : 0;
-      ring.axisLine.material.color.setHex(faint(palette, color, AXIS_LINE_STRENGTH));
+      // A drag poses every step; the colours change only with the lock (and the palette).
+      if (ring.painted !== color * 2 + Number(lit)) {
+        ring.painted = color * 2 + Number(lit);
+        ring.mesh.material.color.setHex(color);
+        ring.mesh.material.emissive.setHex(lit ? palette.lock : 0x000000);
+        ring.mesh.material.emissiveIntensity = lit ? 0.45 : 0;
+        ring.axisLine.material.color.setHex(faint(palette, color, AXIS_LINE_STRENGTH));
+      }
       // The ring's letter sits on its hoop halfway between its own pins and its child's.
       across.copy(UNIT_AXES[spec.hoopNormal]).cross(axis);
       ring.label.object.position.copy(axis).addScaledVector(across, TAG_SIDE[k as 0 | 1 | 2]).setLength(RING_RADII[k as 0 | 1 | 2] + 0.2);
