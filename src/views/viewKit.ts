@@ -1,6 +1,7 @@
 // Small pieces shared by the 3D views: the size of a view region (kept by a ResizeObserver,
 // so frames read no layout), a CSS2D label layer, labels, a toolbar whose clicks do not
-// start an orbit, thick lines, world axes and wire spheres.
+// start an orbit, thick lines (of several parts, one draw call), world axes, wire spheres and
+// meshes of dots.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
@@ -161,11 +162,6 @@ export function thickLines(parts: readonly { widthPx: number; dash?: [number, nu
   return line;
 }
 
-/** Line segments about `widthPx` CSS pixels thick at the home zoom, in the material's colour (one part). */
-export function thickSegments(widthPx: number, dash?: [number, number]): ThickLine {
-  return thickLines([dash ? { widthPx, dash } : { widthPx }]);
-}
-
 /** Sets a part's segments (x,y,z pairs) and writes the line again. */
 export function setSegments(line: ThickLine, positions: Float32Array, part = 0): void {
   const p = lineData(line).parts[part]!;
@@ -174,15 +170,7 @@ export function setSegments(line: ThickLine, positions: Float32Array, part = 0):
   writeLine(line);
 }
 
-/** The line through `points` (x,y,z triples, one after the other) as a part: as setSegments with each point joined to the next, with no segment list made. */
-export function setPolyline(line: ThickLine, points: Float32Array, part = 0): void {
-  const p = lineData(line).parts[part]!;
-  p.positions = points;
-  p.polyline = true;
-  writeLine(line);
-}
-
-/** Sets every part at once (segment pairs, or polylines), with one write. */
+/** Sets every part at once (segment pairs, or polylines: each point joined to the next), with one write. */
 export function setLineParts(line: ThickLine, positions: readonly Float32Array[], polyline: boolean): void {
   lineData(line).parts.forEach((p, k) => {
     p.positions = positions[k] ?? EMPTY;
@@ -289,7 +277,7 @@ function geometryWithRoom(mesh: THREE.Mesh, count: number, vertices: number, ind
 }
 
 /** How many of the geometry's vertices are drawn: those written last, for one written in place. */
-export function drawnVertexCount(geometry: THREE.BufferGeometry): number {
+function drawnVertexCount(geometry: THREE.BufferGeometry): number {
   return (geometry.userData.vertexCount as number | undefined) ?? geometry.getAttribute('position')?.count ?? 0;
 }
 
@@ -473,7 +461,7 @@ export function shellDisc(radius: number): THREE.Mesh<THREE.CircleGeometry, THRE
   return disc;
 }
 
-/** The unit dots that setDots places and scales: a sphere of 8 × 5 segments, as few as reads as round, and of 10 × 6 for the larger marks. */
+/** The unit dots that setDotList places and scales: a sphere of 8 × 5 segments, as few as reads as round, and of 10 × 6 for the larger marks. */
 const UNIT_DOT = new THREE.SphereGeometry(1, 8, 5);
 const ROUND_DOT = new THREE.SphereGeometry(1, 10, 6);
 
@@ -492,11 +480,6 @@ export function dot(x: number, y: number, z: number, radius: number, color: numb
 }
 
 const dotColor = new THREE.Color();
-
-/** The vertices of one dot in a dots mesh (round: the 10 × 6 sphere). */
-export function dotVertices(round: boolean): number {
-  return (round ? ROUND_DOT : UNIT_DOT).getAttribute('position').count;
-}
 
 /** Where each dot of a dots geometry starts (vertex, index), and where the last one ends: kept in its userData. */
 interface DotStarts {
@@ -558,11 +541,6 @@ export function expandByDot(box: THREE.Box3, d: Dot): void {
   for (let i = 0; i < unit.count; i++) {
     box.expandByPoint(extentPoint.fromBufferAttribute(unit, i).multiplyScalar(d.radius).add(d));
   }
-}
-
-/** As setDotList: a dot of `radius` at each point, in the material's colour. */
-export function setDots(mesh: THREE.Mesh, points: readonly (readonly [number, number, number])[], radius: number): void {
-  setDotList(mesh, points.map(([x, y, z]) => dot(x, y, z, radius)));
 }
 
 /**
