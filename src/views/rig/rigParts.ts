@@ -6,7 +6,7 @@ import { t } from '../../i18n';
 import * as THREE from 'three';
 import { CSS2DObject } from 'three/addons/renderers/CSS2DRenderer.js';
 import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js';
-import type { Axis, Quat } from '../../math';
+import type { Axis } from '../../math';
 import { ANGLE_NAMES, AXIS_NAMES, ringRotations } from '../../model/rigRings';
 import type { RigState } from '../../model/rigState';
 import { DEG } from '../../model/scene';
@@ -31,8 +31,12 @@ const TAG_SIDE = [1, -1, 1] as const;
  */
 const GIZMO_NDC_Y = -0.7;
 const GIZMO_RIGHT_MARGIN = 0.385;
-/** Hoop segments: around the tube, and along the ring (a 48-gon is within half a pixel of a circle at this size). */
-const HOOP_TUBE_SEGMENTS = 8;
+/**
+ * Hoop segments: around the tube (a hexagon: the tube is a few pixels thick, so its outline
+ * reads round, and the lit triangles, paid per vertex in software GL, are a quarter fewer
+ * than an octagon's), and along the ring (a 48-gon is within half a pixel of a circle at this size).
+ */
+const HOOP_TUBE_SEGMENTS = 6;
 const HOOP_SEGMENTS = 48;
 const PIN_SEGMENTS = 8;
 /** The ring's axis is drawn dashed: dash and gap as fractions of its half-length. */
@@ -40,6 +44,12 @@ const AXIS_DASH = 0.12;
 const AXIS_GAP = 0.08;
 
 const AXIS_KEY = ['x', 'y', 'z'] as const;
+const Y_AXIS = new THREE.Vector3(0, 1, 0);
+/** The world axes x, y, z, never written (a pose reads them every frame: see axisVector for a copy). */
+const UNIT_AXES = [new THREE.Vector3(1, 0, 0), new THREE.Vector3(0, 1, 0), new THREE.Vector3(0, 0, 1)] as const;
+/** Scratch vectors of a pose (it runs every frame a ring moves). */
+const across = new THREE.Vector3();
+const weakDirection = new THREE.Vector3();
 /** The ring axes' dashes are this faint. */
 const AXIS_LINE_STRENGTH = 0.8;
 
@@ -51,9 +61,6 @@ export function axisVector(axis: Axis): THREE.Vector3 {
   return new THREE.Vector3(axis === 0 ? 1 : 0, axis === 1 ? 1 : 0, axis === 2 ? 1 : 0);
 }
 
-function toThreeQuat(q: Quat): THREE.Quaternion {
-  return new THREE.Quaternion(q.x, q.y, q.z, q.w);
-}
 
 export function cssColor(hex: number): string {
   return `#${hex.toString(16).padStart(6, '0')}`;
@@ -75,6 +82,8 @@ export interface Ring {
   readonly label: { object: CSS2DObject; element: HTMLDivElement };
   /** The axes the mesh was built for ("axis hoopNormal"). */
   built: string;
+  /** The colour the ring is painted in, and whether lit (colour × 2 + lit; −1: to paint). */
+  painted: number;
 }
 
 /** A ring's hoop (in the plane normal to `hoopNormal`) and its two pins on `axis`, as one geometry. */
@@ -107,19 +116,21 @@ function makeRing(k: 0 | 1 | 2): Ring {
   const pivot = new THREE.Object3D();
   const label = tag('rig-label', LABEL_PRIORITY.ring);
   pivot.add(mesh, axisLine, label.object);
-  return { pivot, mesh, axisLine, label, built: '' };
+  return { pivot, mesh, axisLine, label, built: '', painted: -1 };
 }
 
 export class RigParts {
   readonly rings: readonly [Ring, Ring, Ring] = [makeRing(0), makeRing(1), makeRing(2)];
-  private readonly bearings: THREE.Mesh[] = [];
+  /** The stand's two bearings, one mesh (one draw call) turned onto the outer ring's axis. */
+  private readonly bearings = new THREE.Mesh(new THREE.BufferGeometry(), litMaterial(0x59636f));
   private readonly weakAxis = new THREE.Group();
   private readonly weakMaterial = unlitMaterial();
   private readonly weakLabel = tag('rig-label rig-label-axis', LABEL_PRIORITY.key);
   private readonly gizmo = new THREE.Group();
-  private readonly gizmoArrows: THREE.Mesh<THREE.BufferGeometry, THREE.MeshBasicMaterial>[] = [];
+  /** The gizmo's three arrows in one mesh (one draw call), coloured per vertex; `gizmoAxes` says which arrow each vertex is on. */
+  private gizmoArrows: THREE.Mesh<THREE.BufferGeometry, THREE.MeshBasicMaterial> | null = null;
+  private gizmoAxes = new Uint8Array();
   private readonly body: Body = createBody();
-  private readonly bearingMaterial = litMaterial(0x59636f);
   private palette: ViewPalette | null = null;
 
   constructor(scene: THREE.Scene, private readonly camera: THREE.PerspectiveCamera) {
@@ -133,13 +144,12 @@ export class RigParts {
     this.makeGizmo();
   }
 
-  /** Two grey bearings, fixed in the world, hold the outer ring's pins. */
+  /** Two grey bearings, fixed in the world, hold the outer ring's pins (at ± the stand's reach along the mesh's y). */
   private makeStand(scene: THREE.Scene): void {
-    for (let i = 0; i < 2; i++) {
-      const bearing = new THREE.Mesh(solidColors(new THREE.SphereGeometry(0.09, 10, 6)), this.bearingMaterial);
-      this.bearings.push(bearing);
-      scene.add(bearing);
-    }
+    const reach = RING_RADII[0] + STAND_PIN;
+    const balls = [-1, 1].map((side) => new THREE.SphereGeometry(0.09, 8, 5).translate(0, side * reach, 0));
+    this.bearings.geometry = solidColors(mergeGeometries(balls)!);
+    scene.add(this.bearings);
   }
 
   private makeWeakAxis(scene: THREE.Scene): void {
@@ -149,7 +159,7 @@ export class RigParts {
       if (side < 0) head.rotateZ(Math.PI);
       return head.translate(0, side * (WEAK_AXIS_HALF_LENGTH - 0.15), 0);
     });
-    this.weakAxis.add(new THREE.Mesh(mergeGeometries([shaft, ...heads])!, this.weakMaterial));
+    this.weakAxis.add(new THREE.Mesh(solidColors(mergeGeometries([shaft, ...heads])!), this.weakMaterial));
     this.weakLabel.object.position.set(0, WEAK_AXIS_HALF_LENGTH + 0.25, 0);
     this.weakAxis.add(this.weakLabel.object);
     this.weakAxis.visible = false;
@@ -159,17 +169,24 @@ export class RigParts {
   /** World axes in a corner: a child of the camera, counter-rotated so it shows world x, y, z. */
   private makeGizmo(): void {
     const length = 0.07;
-    for (const axis of [0, 1, 2] as const) {
+    const arrows = ([0, 1, 2] as const).map((axis) => {
       const shaft = new THREE.CylinderGeometry(0.004, 0.004, length, 6).translate(0, length / 2, 0);
       const head = new THREE.ConeGeometry(0.011, 0.025, 10).translate(0, length + 0.012, 0);
-      const arrow = new THREE.Mesh(mergeGeometries([shaft, head])!, unlitMaterial());
-      this.gizmoArrows.push(arrow);
-      arrow.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), axisVector(axis));
       const label = tag(`rig-gizmo-label rig-gizmo-${AXIS_NAMES[axis]}`, LABEL_PRIORITY.axis);
       label.element.textContent = AXIS_NAMES[axis];
       label.object.position.copy(axisVector(axis).multiplyScalar(length + 0.04));
-      this.gizmo.add(arrow, label.object);
-    }
+      this.gizmo.add(label.object);
+      return mergeGeometries([shaft, head])!.applyQuaternion(new THREE.Quaternion().setFromUnitVectors(new THREE.Vector3(0, 1, 0), axisVector(axis)));
+    });
+    this.gizmoAxes = new Uint8Array(arrows.reduce((sum, a) => sum + a.getAttribute('position').count, 0));
+    let at = 0;
+    arrows.forEach((a, axis) => {
+      const count = a.getAttribute('position').count;
+      this.gizmoAxes.fill(axis, at, at + count);
+      at += count;
+    });
+    this.gizmoArrows = new THREE.Mesh(solidColors(mergeGeometries(arrows)!), unlitMaterial());
+    this.gizmo.add(this.gizmoArrows);
     this.camera.add(this.gizmo);
   }
 
@@ -183,9 +200,16 @@ export class RigParts {
   /** The colours that do not depend on the pose; the rings' are set by pose. */
   paint(palette: ViewPalette): void {
     this.palette = palette;
-    this.gizmoArrows.forEach((arrow, axis) => arrow.material.color.setHex(axisColor(palette, axis as Axis)));
+    for (const ring of this.rings) ring.painted = -1;
+    const colors = this.gizmoArrows!.geometry.getAttribute('color') as THREE.BufferAttribute;
+    const axisColors = ([0, 1, 2] as const).map((axis) => new THREE.Color(axisColor(palette, axis)));
+    this.gizmoAxes.forEach((axis, i) => {
+      const c = axisColors[axis]!;
+      colors.setXYZ(i, c.r, c.g, c.b);
+    });
+    colors.needsUpdate = true;
     paintBody(this.body, palette.body);
-    this.bearingMaterial.color.setHex(palette.wire);
+    this.bearings.material.color.setHex(palette.wire);
   }
 
   /**
@@ -198,31 +222,34 @@ export class RigParts {
     const rotations = ringRotations(radians, rig.order, rig.frame);
     rig.rings.forEach((spec, k) => {
       const ring = this.rings[k]!;
-      ring.pivot.quaternion.copy(toThreeQuat(rotations[k]!));
-      const axis = axisVector(spec.axis);
+      const q = rotations[k]!;
+      ring.pivot.quaternion.set(q.x, q.y, q.z, q.w);
+      const axis = UNIT_AXES[spec.axis];
       const built = `${spec.axis} ${spec.hoopNormal}`;
       if (ring.built !== built) {
         ring.mesh.geometry.dispose();
         ring.mesh.geometry = ringGeometry(k as 0 | 1 | 2, spec.axis, spec.hoopNormal);
-        ring.axisLine.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), axis);
+        ring.axisLine.quaternion.setFromUnitVectors(Y_AXIS, axis);
         ring.built = built;
       }
       const lit = lockState.locked && k !== 1;
       const color = lit ? palette.lock : axisColor(palette, spec.axis);
-      ring.mesh.material.color.setHex(color);
-      ring.mesh.material.emissive.setHex(lit ? palette.lock : 0x000000);
-      ring.mesh.material.emissiveIntensity = lit ? 0.45 : 0;
-      ring.axisLine.material.color.setHex(faint(palette, color, AXIS_LINE_STRENGTH));
+      // A drag poses every step; the colours change only with the lock (and the palette).
+      if (ring.painted !== color * 2 + Number(lit)) {
+        ring.painted = color * 2 + Number(lit);
+        ring.mesh.material.color.setHex(color);
+        ring.mesh.material.emissive.setHex(lit ? palette.lock : 0x000000);
+        ring.mesh.material.emissiveIntensity = lit ? 0.45 : 0;
+        ring.axisLine.material.color.setHex(faint(palette, color, AXIS_LINE_STRENGTH));
+      }
       // The ring's letter sits on its hoop halfway between its own pins and its child's.
-      const across = axisVector(spec.hoopNormal).cross(axis);
+      across.copy(UNIT_AXES[spec.hoopNormal]).cross(axis);
       ring.label.object.position.copy(axis).addScaledVector(across, TAG_SIDE[k as 0 | 1 | 2]).setLength(RING_RADII[k as 0 | 1 | 2] + 0.2);
       setText(ring.label.element, `${ANGLE_NAMES[spec.angle]} ${anglesHeld ? '?' : `${fmt(rig.angles[spec.angle], 0)}°`}`);
       setStyle(ring.label.element, 'color', cssColor(color));
       ring.label.element.classList.toggle('is-locked', lit);
     });
-    const reach = RING_RADII[0] + STAND_PIN;
-    const outerAxis = axisVector(rig.rings[0].axis);
-    this.bearings.forEach((bearing, i) => bearing.position.copy(outerAxis).multiplyScalar(i === 0 ? reach : -reach));
+    this.bearings.quaternion.setFromUnitVectors(Y_AXIS, UNIT_AXES[rig.rings[0].axis]);
     this.showWeakAxis(lockState, palette);
   }
 
@@ -231,7 +258,7 @@ export class RigParts {
     this.weakAxis.visible = measure.span < WEAK_AXIS_SHOW_BELOW;
     if (!this.weakAxis.visible) return;
     const n = measure.weakAxis;
-    this.weakAxis.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), new THREE.Vector3(n.x, n.y, n.z));
+    this.weakAxis.quaternion.setFromUnitVectors(Y_AXIS, weakDirection.set(n.x, n.y, n.z));
     // Nearer the lock, stronger: from 45% to the full key colour.
     this.weakMaterial.color.setHex(faint(palette, palette.key, 0.45 + 0.55 * (1 - measure.span / WEAK_AXIS_SHOW_BELOW)));
     setText(this.weakLabel.element, state.locked ? t('rig.lostAxisLabel') : t('rig.weakestLabel'));

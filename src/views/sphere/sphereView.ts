@@ -19,7 +19,7 @@ import { unlitMaterial } from '../materials';
 import { faint } from '../palette';
 import { cooperativeTouch } from '../touchGestures';
 import { View3D } from '../view3d';
-import { addLights, drawnVertexCount, label, LabelPool, setDots, orbitControls, paintAxes, setSegments, setThickness, shellDisc, thickSegments, wireSphere, worldAxes, type ThickLine } from '../viewKit';
+import { addLights, axesLine, dot, expandByDot, label, LabelPool, lineVertices, orbitControls, paintAxes, setDotList, setLineColor, setLineParts, setSegments, setThickness, shellDisc, thickLines, wireSphere, worldAxes, type Dot } from '../viewKit';
 import { keyRepresentatives, projectS3, s3Segments } from './s3Coordinates';
 import { SphereLegend } from './sphereLegend';
 import { sphereFull, sphereLive } from '../../text/viewText';
@@ -54,25 +54,14 @@ const WIRE_STRENGTH = 0.42;
 /** Path samples per key-to-key segment: enough for smooth arcs even where the projection stretches them. */
 const PATH_SAMPLES_PER_SEGMENT = 32;
 
+/** A path drawn: the two compared methods', then SLERP's as the reference (its parts of `paths`: k, and k + 3 for its antipode). */
 interface Track {
   method: Method;
   lifted: Quat[];
-  readonly line: ThickLine;
-  readonly antipodeLine: ThickLine;
 }
 
-/** Where a compared method is now, and its antipode. */
-interface Playhead {
-  readonly dot: THREE.Mesh<THREE.SphereGeometry, THREE.MeshBasicMaterial>;
-  readonly antipodeDot: THREE.Mesh<THREE.SphereGeometry, THREE.MeshBasicMaterial>;
-}
-
-function makePlayhead(radius: number): Playhead {
-  const dot = new THREE.Mesh(new THREE.SphereGeometry(radius, 10, 6), unlitMaterial());
-  const antipodeDot = new THREE.Mesh(new THREE.SphereGeometry(radius * 0.75, 8, 5), unlitMaterial());
-  antipodeDot.visible = false;
-  return { dot, antipodeDot };
-}
+/** An antipode's playhead dot is this much smaller than its method's. */
+const ANTIPODE_PLAYHEAD = 0.75;
 
 class SphereView extends View3D {
   readonly camera = new THREE.PerspectiveCamera(40, 1.5, 0.05, 100);
@@ -81,26 +70,39 @@ class SphereView extends View3D {
   private readonly narrator: ViewNarrator;
   private readonly shell = shellDisc(1);
   private readonly wire = wireSphere(1);
-  private readonly axes = worldAxes(0, 1.35, ['x (i)', 'y (j)', 'z (k)']);
-  /** The identity (the centre of the stereographic view) as a small cross, unlike any key's dot. */
-  private readonly origin = thickSegments(2.5);
+  /** The axes, and (their line's part ORIGIN_PART) the identity, the centre of the stereographic view, as a small cross unlike any key's dot. */
+  private readonly axes = worldAxes(0, 1.35, ['x (i)', 'y (j)', 'z (k)'], [{ widthPx: 2.5 }]);
   /** The region the camera frames: centre and radius. */
   private framed = new THREE.Sphere(new THREE.Vector3(), 0);
-  /** The keys as one mesh of dots, their antipodes as another; the selected key gets a larger yellow dot. */
-  private readonly keyMesh = new THREE.Mesh(new THREE.BufferGeometry(), unlitMaterial());
-  private readonly antipodeKeyMesh = new THREE.Mesh(new THREE.BufferGeometry(), unlitMaterial());
-  private readonly selectedKey = new THREE.Mesh(new THREE.SphereGeometry(KEY_RADIUS * 1.5, 10, 6), unlitMaterial());
+  /**
+   * The keys' dots, their antipodes', the selected key's larger yellow dot, then the playheads
+   * (where the compared methods are now, and their antipodes): one mesh (one draw call),
+   * written each frame from the playheads on (`markDots`: the keys' dots, then the playheads').
+   */
+  private readonly marks = new THREE.Mesh(new THREE.BufferGeometry(), unlitMaterial());
+  private readonly markDots: Dot[] = [];
+  /** How many of `markDots` are the keys' (and whether the mesh holds them as they are now). */
+  private keyDotCount = 0;
+  private keyDotsWritten = false;
+  /** The selected key's dot, where there is one. */
+  private selectedPoint: readonly [number, number, number] | null = null;
   private keyPoints: (readonly [number, number, number] | null)[] = [];
   private readonly keyLabels = new THREE.Group();
   private readonly keyLabelPool = new LabelPool(this.keyLabels);
   /** The two compared methods, and SLERP's arcs as a thin reference when SLERP is not compared. */
-  private readonly tracks: [Track, Track, Track];
-  private readonly playheads: [Playhead, Playhead] = [makePlayhead(PLAYHEAD_RADII[0]), makePlayhead(PLAYHEAD_RADII[1])];
+  private readonly tracks: [Track, Track, Track] = [{ method: 'slerp', lifted: [] }, { method: 'slerp', lifted: [] }, { method: 'slerp', lifted: [] }];
+  /** Every path in one mesh (one draw call): the tracks' lines (parts 0–2), then their antipodes' (3–5). */
+  private readonly paths = thickLines([
+    { widthPx: PATH_WIDTH_PX }, { widthPx: PATH_WIDTH_PX }, { widthPx: 2 },
+    { widthPx: ANTIPODE_WIDTH_PX }, { widthPx: ANTIPODE_WIDTH_PX }, { widthPx: ANTIPODE_WIDTH_PX },
+  ]);
+  /** The playheads' dots (method, method, antipode, antipode), kept so that a frame makes none. */
+  private readonly playheadDots: Dot[] = [dot(0, 0, 0, 0, null, true), dot(0, 0, 0, 0, null, true), dot(0, 0, 0, 0), dot(0, 0, 0, 0)];
   private built: { scene: Scene; mode: SphereMode; antipodes: boolean } | null = null;
   private builtSelected: number | null | undefined;
   private antipodesShown = false;
   private readonly point = new Float32Array(3);
-  /** The key dots' centres (keys, then antipodes), kept to redraw the dots at a new marker size. */
+  /** The key dots' centres (keys, then antipodes), kept to redraw the dots at a new marker size or colour. */
   private keyDots: [number, number, number][][] = [[], []];
   private markerScale = 1;
 
@@ -109,19 +111,16 @@ class SphereView extends View3D {
     this.camera.up.set(0, 0, 1);
     this.camera.position.copy(HOME_DIRECTION).multiplyScalar(3.9);
     this.camera.lookAt(0, 0, 0);
-    const a = IDENTITY_ARM;
-    setSegments(this.origin, new Float32Array([-a, 0, 0, a, 0, 0, 0, -a, 0, 0, a, 0, 0, 0, -a, 0, 0, a]));
-    this.origin.add(label(t('sphere.identity'), 'view-label-note', [-0.2, -0.2], LABEL_PRIORITY.note));
+    setSegments(axesLine(this.axes), identityCross(1), ORIGIN_PART);
+    const identity = label(t('sphere.identity'), 'view-label-note', [-0.2, -0.2], LABEL_PRIORITY.note);
     this.controls = orbitControls(this.camera, element, 1.2, 14, this.cameraMoved);
     cooperativeTouch(element, this.controls);
     // The unit sphere: in stereographic mode the 180° turns (w = 0); in the ball its boundary.
-    this.scene.add(this.shell, this.wire, this.axes, this.origin);
+    this.scene.add(this.shell, this.wire, this.axes, identity);
     // Nothing here is lit, but three keys its shader programs on the scene's lights: with the
     // same lights as the other views, the S³ view reuses their programs instead of compiling its own.
     addLights(this.scene);
-    this.scene.add(this.keyMesh, this.antipodeKeyMesh, this.selectedKey, this.keyLabels);
-    this.tracks = [this.makeTrack(false), this.makeTrack(false), this.makeTrack(true)];
-    for (const p of this.playheads) this.scene.add(p.dot, p.antipodeDot);
+    this.scene.add(this.marks, this.keyLabels, this.paths);
     this.narrator = new ViewNarrator(element, 'sphere', {
       live: (state) => sphereLive(state.scene, state.time),
       full: (state) => sphereFull(state.scene, state.time, state.view.sphereMode, state.view.antipodes),
@@ -141,36 +140,24 @@ class SphereView extends View3D {
     if (this.framed.radius > 0) this.frame(this.camera.position.clone().sub(this.controls.target).normalize(), this.framed);
   }
 
-  private makeTrack(reference: boolean): Track {
-    const line = thickSegments(reference ? 2 : PATH_WIDTH_PX);
-    const antipodeLine = thickSegments(ANTIPODE_WIDTH_PX);
-    this.scene.add(line, antipodeLine);
-    return { method: 'slerp', lifted: [], line, antipodeLine };
-  }
-
   protected paint(state: AppState): void {
     const p = this.palette;
     this.shell.material.color.setHex(faint(p, p.shell, SHELL_STRENGTH));
     this.wire.material.color.setHex(faint(p, p.wire, WIRE_STRENGTH));
     paintAxes(this.axes, p);
-    this.origin.material.color.setHex(p.wire);
-    this.keyMesh.material.color.setHex(p.key);
-    this.antipodeKeyMesh.material.color.setHex(faint(p, p.antipodeKey, ANTIPODE_KEY_STRENGTH));
-    this.selectedKey.material.color.setHex(p.lock);
+    setLineColor(axesLine(this.axes), ORIGIN_PART, p.wire);
+    this.drawKeyDots();
     this.paintTracks(state.scene);
   }
 
-  /** The compared methods' colours on their paths and playheads; SLERP's reference arcs faint. */
+  /** The compared methods' colours on their paths (the playheads take theirs when placed); SLERP's reference arcs faint. */
   private paintTracks(scene: Scene): void {
     const p = this.palette;
     const withReference = scene.compare[0] !== 'slerp' && scene.compare[1] !== 'slerp';
     this.tracks.forEach((track, i) => {
       const color = p.methods[track.method];
-      track.line.material.color.setHex(i === 2 && withReference ? faint(p, color, REFERENCE_STRENGTH) : color);
-      track.antipodeLine.material.color.setHex(faint(p, color, ANTIPODE_STRENGTH));
-      const playhead = this.playheads[i];
-      playhead?.dot.material.color.setHex(color);
-      playhead?.antipodeDot.material.color.setHex(faint(p, color, ANTIPODE_DOT_STRENGTH));
+      setLineColor(this.paths, i, i === 2 && withReference ? faint(p, color, REFERENCE_STRENGTH) : color);
+      setLineColor(this.paths, 3 + i, faint(p, color, ANTIPODE_STRENGTH));
     });
   }
 
@@ -204,14 +191,17 @@ class SphereView extends View3D {
 
   private rebuildTracks(scene: Scene, start: Quat, mode: SphereMode, antipodes: boolean, withReference: boolean): void {
     const methods: Method[] = [scene.compare[0], scene.compare[1], 'slerp'];
+    const lines: Float32Array[] = [];
+    const antipodeLines: Float32Array[] = [];
     this.tracks.forEach((track, i) => {
       const method = methods[i]!;
       const shown = i < 2 || withReference;
       track.method = method;
       track.lifted = signContinuous(samplePath(scene, method, pathSamples(scene)).quats, start);
-      setSegments(track.line, shown ? s3Segments(track.lifted, mode, false) : new Float32Array());
-      setSegments(track.antipodeLine, shown && antipodes ? s3Segments(track.lifted, mode, true) : new Float32Array());
+      lines.push(shown ? s3Segments(track.lifted, mode, false) : NO_SEGMENTS);
+      antipodeLines.push(shown && antipodes ? s3Segments(track.lifted, mode, true) : NO_SEGMENTS);
     });
+    setLineParts(this.paths, [...lines, ...antipodeLines], false);
   }
 
   /**
@@ -254,10 +244,19 @@ class SphereView extends View3D {
     return reachedAsAntipode;
   }
 
+  /** The key dots, their antipodes' and the selected key's, at the marker size, in the palette's colours (drawn with the playheads). */
   private drawKeyDots(): void {
-    for (const [mesh, points] of [[this.keyMesh, this.keyDots[0]!], [this.antipodeKeyMesh, this.keyDots[1]!]] as const) {
-      setDots(mesh, points, KEY_RADIUS * this.markerScale);
-    }
+    const p = this.palette;
+    const radius = KEY_RADIUS * this.markerScale;
+    const antipodeColor = faint(p, p.antipodeKey, ANTIPODE_KEY_STRENGTH);
+    const dots = this.markDots;
+    dots.length = 0;
+    for (const [x, y, z] of this.keyDots[0]!) dots.push(dot(x, y, z, radius, p.key));
+    for (const [x, y, z] of this.keyDots[1]!) dots.push(dot(x, y, z, radius, antipodeColor));
+    const selected = this.selectedPoint;
+    if (selected) dots.push(dot(selected[0], selected[1], selected[2], radius * 1.5, p.lock, true));
+    this.keyDotCount = dots.length;
+    this.keyDotsWritten = false;
   }
 
   /** Key dots, playheads and the identity marker keep their size on screen however close the content is framed. */
@@ -265,17 +264,9 @@ class SphereView extends View3D {
     const scale = Math.min(1, framedRadius / MARKER_NOMINAL_RADIUS);
     if (scale === this.markerScale) return;
     this.markerScale = scale;
-    for (const p of this.playheads) {
-      p.dot.scale.setScalar(scale);
-      p.antipodeDot.scale.setScalar(scale);
-    }
-    this.selectedKey.scale.setScalar(scale);
-    this.origin.scale.setScalar(scale);
-    for (const track of this.tracks) {
-      setThickness(track.line, scale);
-      setThickness(track.antipodeLine, scale);
-    }
-    for (const axis of this.axes.children) if (axis.userData.thickLine) setThickness(axis as ThickLine, scale);
+    setThickness(this.paths, scale);
+    setThickness(axesLine(this.axes), scale);
+    setSegments(axesLine(this.axes), identityCross(scale), ORIGIN_PART);
     this.drawKeyDots();
   }
 
@@ -286,12 +277,18 @@ class SphereView extends View3D {
   private contentSphere(): THREE.Sphere {
     const box = new THREE.Box3().expandByPoint(new THREE.Vector3());
     const p = new THREE.Vector3();
-    for (const mesh of [...this.tracks.map((t) => t.line), this.keyMesh, this.antipodeKeyMesh]) {
+    const expand = (mesh: THREE.Mesh, first: number, count: number) => {
       const position = mesh.geometry.getAttribute('position');
-      if (!mesh.visible || !position) continue;
-      const count = drawnVertexCount(mesh.geometry);
-      for (let i = 0; i < count; i++) box.expandByPoint(p.fromBufferAttribute(position, i));
+      if (!mesh.visible || !position) return;
+      for (let i = first; i < first + count; i++) box.expandByPoint(p.fromBufferAttribute(position, i));
+    };
+    // The tracks' lines (not their antipodes'), and the key dots and their antipodes' (not the selected key's larger dot).
+    for (let part = 0; part < 3; part++) {
+      const { first, count } = lineVertices(this.paths, part);
+      expand(this.paths, first, count);
     }
+    const keyDots = this.keyDots[0]!.length + this.keyDots[1]!.length;
+    for (let k = 0; k < keyDots; k++) expandByDot(box, this.markDots[k]!);
     const sphere = box.getBoundingSphere(new THREE.Sphere());
     sphere.radius = Math.max(sphere.radius, MIN_FRAME_RADIUS);
     return sphere;
@@ -358,8 +355,10 @@ class SphereView extends View3D {
 
   private highlightSelected(selected: number | null): void {
     const p = selected === null ? null : this.keyPoints[selected] ?? null;
-    this.selectedKey.visible = p !== null;
-    if (p) this.selectedKey.position.set(...p);
+    if (p !== this.selectedPoint) {
+      this.selectedPoint = p;
+      this.drawKeyDots();
+    }
     for (const tag of this.keyLabels.children as CSS2DObject[]) {
       tag.element.classList.toggle('view-label-key-selected', tag.userData.key === selected && tag.element.classList.contains('view-label-key'));
     }
@@ -370,16 +369,43 @@ class SphereView extends View3D {
     const s = state.scene;
     const index = nearestSampleIndex(s, state.time, pathSamples(s));
     const point = this.point;
-    this.playheads.forEach((playhead, i) => {
+    const p = this.palette;
+    const shown = this.markDots;
+    shown.length = this.keyDotCount;
+    for (let i = 0; i < 2; i++) {
       const track = this.tracks[i]!;
       // Same sign as the drawn path, so the dot sits on its curve.
       const q = sameHemisphere(track.lifted[index]!, orientationAtPlayhead(s, track.method, state.time));
-      playhead.dot.visible = projectS3(q, state.view.sphereMode, false, point);
-      playhead.dot.position.set(point[0]!, point[1]!, point[2]!);
-      playhead.antipodeDot.visible = state.view.antipodes && projectS3(q, state.view.sphereMode, true, point);
-      playhead.antipodeDot.position.set(point[0]!, point[1]!, point[2]!);
-    });
+      const color = p.methods[track.method];
+      const radius = PLAYHEAD_RADII[i as 0 | 1] * this.markerScale;
+      if (projectS3(q, state.view.sphereMode, false, point)) shown.push(place(this.playheadDots[i]!, point, radius, color));
+      if (state.view.antipodes && projectS3(q, state.view.sphereMode, true, point)) {
+        shown.push(place(this.playheadDots[2 + i]!, point, radius * ANTIPODE_PLAYHEAD, faint(p, color, ANTIPODE_DOT_STRENGTH)));
+      }
+    }
+    setDotList(this.marks, shown, this.keyDotsWritten ? this.keyDotCount : 0);
+    this.keyDotsWritten = true;
   }
+}
+
+const NO_SEGMENTS = new Float32Array();
+/** The identity cross's part of the axes' line. */
+const ORIGIN_PART = 3;
+
+/** The identity marker's three arms, at `scale` times their nominal length. */
+function identityCross(scale: number): Float32Array {
+  const a = IDENTITY_ARM * scale;
+  return new Float32Array([-a, 0, 0, a, 0, 0, 0, -a, 0, 0, a, 0, 0, 0, -a, 0, 0, a]);
+}
+
+/** Moves a kept dot to `point`, with a radius and colour. */
+function place(d: Dot, point: Float32Array, radius: number, color: number): Dot {
+  d.x = point[0]!;
+  d.y = point[1]!;
+  d.z = point[2]!;
+  d.radius = radius;
+  d.color = color;
+  return d;
 }
 
 /** Samples per segment of the drawn paths (the same grid for the tracks, their playheads and the keys on them). */
