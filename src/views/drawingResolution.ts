@@ -23,13 +23,14 @@ const KEEPS_UP_MS = 1.1 * FRAME_BUDGET_MS;
 /** An interval longer than this is a frame the display missed (at 60 Hz it shows the last one twice). */
 const LATE_MS = 1.5 * FRAME_BUDGET_MS;
 /**
- * Missed frames are counted over the last few windows judged at one level (24 frames, about
- * 0.4 s)…
+ * Missed frames are counted over the last few windows judged at one level (48 frames, about
+ * 0.8 s)…
  */
-const LATE_WINDOWS = 4;
+const LATE_WINDOWS = 8;
 /**
- * …and this many there (one frame in twelve) is too slow even when every median keeps up: the
- * motion stutters. Only a window without a miss counts towards a step up.
+ * …and this many there (one frame in 24) is too slow even when every median keeps up: the motion
+ * stutters (a p95 interval of two refreshes needs one frame in 20). Only a window with no miss
+ * among them counts towards a step up.
  */
 const LATE_TOO_MANY = 2;
 /** Each step scales the pixel ratio by this: about 28% fewer pixels a step down. */
@@ -48,10 +49,13 @@ export const MIN_PIXEL_RATIO = 0.5;
  * and the ratio stays until frames keep up again or the motion ends.
  */
 const NO_GAIN = 0.95;
-/** Windows that must keep up before a step up (about 0.8 s at 60 fps)… */
-const UP_AFTER_WINDOWS = 6;
+/**
+ * Windows that must keep up before a step up (72 frames, about 1.2 s at 60 fps): each change of
+ * level reallocates the drawing buffer, and the display misses two or three frames then…
+ */
+const UP_AFTER_WINDOWS = 12;
 /** …doubled each time a step up proves too slow, up to this many (hysteresis, no flicker). */
-const MAX_UP_AFTER_WINDOWS = 48;
+const MAX_UP_AFTER_WINDOWS = 96;
 
 /** What the host knows at the start of a frame. */
 export interface FrameInput {
@@ -81,7 +85,7 @@ export class DrawingResolution {
   private lastDown: { mean: number; level: number } | null = null;
   /** A step down did not pay: no more until frames keep up or the motion ends. */
   private stalled = false;
-  /** The missed frames of the last LATE_WINDOWS windows judged at this level. */
+  /** The missed frames of each of the last LATE_WINDOWS windows judged at this level. */
   private recentLate: number[] = [];
   /** The window right after a change of level is not judged: it holds the resize and its first frames. */
   private settling = false;
@@ -146,7 +150,7 @@ export class DrawingResolution {
       this.lastDown = { mean, level: this.level };
       this.level = Math.max(MIN_PIXEL_RATIO, drawn * factor);
       this.lastStepWasUp = false;
-    } else if (median <= KEEPS_UP_MS && this.recentLate.at(-1) === 0 && this.level < full) {
+    } else if (median <= KEEPS_UP_MS && late === 0 && this.level < full) {
       this.lastDown = null;
       this.stalled = false;
       this.lastStepWasUp = false; // the last step up (if it was one) held
