@@ -111,20 +111,18 @@ export class DrawingResolution {
   /** One window's verdict (none for the window right after a change of level). */
   private decide(drawn: number, full: number): void {
     const sorted = [...this.intervals].sort((a, b) => a - b);
-    const window = {
-      median: sorted[Math.floor(sorted.length / 2)]!,
-      mean: sorted.reduce((sum, interval) => sum + interval, 0) / sorted.length,
-      late: sorted.filter((interval) => interval > LATE_MS).length,
-    };
+    const median = sorted[Math.floor(sorted.length / 2)]!;
+    const mean = sorted.reduce((sum, interval) => sum + interval, 0) / sorted.length;
+    const late = sorted.filter((interval) => interval > LATE_MS).length;
     this.intervals = [];
     if (this.settling) {
       this.settling = false;
       return;
     }
-    this.recentLate.push(window.late);
+    this.recentLate.push(late);
     if (this.recentLate.length > LATE_WINDOWS) this.recentLate.shift();
     const level = this.level;
-    this.judge({ ...window, late: this.recentLate.reduce((sum, n) => sum + n, 0) }, drawn, full);
+    this.judge({ median, mean, late: this.recentLate.reduce((sum, n) => sum + n, 0) }, drawn, full);
     if (this.level !== level) {
       this.settling = true;
       this.recentLate = [];

@@ -422,10 +422,9 @@ export function paintAxes(axes: THREE.Group, palette: ViewPalette): void {
  */
 export function wireSphere(radius: number, steps = 64): THREE.LineSegments<THREE.BufferGeometry, THREE.LineBasicMaterial> {
   const positions: number[] = [];
-  const STEPS = steps;
   const ring = (point: (a: number) => [number, number, number]) => {
-    for (let i = 0; i < STEPS; i++) {
-      positions.push(...point((2 * Math.PI * i) / STEPS), ...point((2 * Math.PI * (i + 1)) / STEPS));
+    for (let i = 0; i < steps; i++) {
+      positions.push(...point((2 * Math.PI * i) / steps), ...point((2 * Math.PI * (i + 1)) / steps));
     }
   };
   ring((a) => [radius * Math.cos(a), radius * Math.sin(a), 0]);

@@ -33,10 +33,8 @@ const TOP_TRACE_STRENGTH = 0.85;
 /** The wire sphere's rings are 48-gons: at most 300 px across on a projector, within a third of a pixel of a circle. */
 const WIRE_STEPS = 48;
 
-/** Dots at the keys' nose directions, merged into one mesh per sphere; the selected key gets a larger yellow dot. */
-export interface KeyMarks {
-  readonly radius: number;
-}
+/** The radius of the dots at the keys' nose directions (the selected key's is larger). */
+const KEY_DOT_RADIUS = 0.04;
 
 /** The parts of a body's traces (one mesh): its nose's, the other method's nose's, its top's. */
 const NOSE_PART = 0;
@@ -74,9 +72,9 @@ export class StageBody {
   private methods: [Method, Method] = ['euler', 'slerp'];
   /** The method the name label says (null: not written yet). */
   private named: Method | null = null;
-  /** The key labels. */
-  private readonly keyDots = new THREE.Group();
-  private readonly keyLabels = new LabelPool(this.keyDots);
+  /** The key labels (the key dots are drawn in `marks`). */
+  private readonly keyTags = new THREE.Group();
+  private readonly keyLabels = new LabelPool(this.keyTags);
   private keyPoints: Vec3[] = [];
   private selected: number | null = null;
   private palette: ViewPalette | null = null;
@@ -84,11 +82,11 @@ export class StageBody {
   private readonly q3 = new THREE.Quaternion();
 
   /** Axis names only on the first sphere, to keep the labels few. */
-  constructor(axisNames: boolean, private readonly keyMarks: KeyMarks) {
+  constructor(axisNames: boolean) {
     this.body.scale.setScalar(BODY_SCALE);
     this.name.position.set(0, 0, TRACE_RADIUS + 0.2);
     this.axes = worldAxes(TRACE_RADIUS, TRACE_RADIUS + 0.35, axisNames ? ['x', 'y', 'z'] : null);
-    this.group.add(this.shell, this.wire, this.axes, this.body, this.traces, this.marks, this.keyDots, this.name);
+    this.group.add(this.shell, this.wire, this.axes, this.body, this.traces, this.marks, this.keyTags, this.name);
   }
 
   /** Traces (polylines of x,y,z points) of this method's nose and top, and of the other method's nose. */
@@ -125,7 +123,7 @@ export class StageBody {
     const dots = this.markDots;
     dots.length = 0;
     if (palette && !this.ghost) {
-      const r = this.keyMarks.radius;
+      const r = KEY_DOT_RADIUS;
       for (const p of this.keyPoints) dots.push(dot(p.x, p.y, p.z, r, palette.key));
       const s = this.selected === null ? undefined : this.keyPoints[this.selected];
       if (s) dots.push(dot(s.x, s.y, s.z, r * 1.6, palette.lock, true));
@@ -162,8 +160,8 @@ export class StageBody {
       this.selected = selected;
       this.drawKeyDots();
     }
-    for (const child of this.keyDots.children) {
-      if (!(child instanceof THREE.Mesh)) (child as CSS2DObject).element.classList.toggle('view-label-key-selected', child.userData.key === selected);
+    for (const child of this.keyTags.children) {
+      (child as CSS2DObject).element.classList.toggle('view-label-key-selected', child.userData.key === selected);
     }
   }
 
@@ -198,7 +196,7 @@ export class StageBody {
     }
     this.shell.visible = !ghost;
     this.wire.visible = !ghost;
-    this.keyDots.visible = !ghost;
+    this.keyTags.visible = !ghost;
   }
 
   /** Side by side, each sphere carries its method's name and the other's faint trace. */

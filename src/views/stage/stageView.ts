@@ -23,7 +23,7 @@ import { View3D } from '../view3d';
 import { ViewNarrator } from '../viewNarrator';
 import { addLights, orbitControls, toolbar } from '../viewKit';
 import { FOV_DEG, SIDE_OFFSET, stageFit, type StageLayout } from './stageFit';
-import { NOSE, StageBody, TOP, type KeyMarks } from './stageBody';
+import { NOSE, StageBody, TOP } from './stageBody';
 
 
 /** Trace samples per key-to-key segment: on a sphere a few hundred pixels across, 24 chords are within a tenth of a pixel of the curve. */
@@ -50,7 +50,6 @@ class StageView extends View3D {
   private builtLayout: StageLayout | null = null;
   private builtSelected: number | null | undefined;
   private lengths: [number, number] = [0, 0];
-  private readonly marks: KeyMarks;
   private readonly narrator: ViewNarrator;
 
   constructor(element: HTMLElement, requestRender: () => void) {
@@ -59,9 +58,7 @@ class StageView extends View3D {
     this.camera.up.set(0, 0, 1);
     this.controls = orbitControls(this.camera, element, 2, 16, this.cameraMoved);
     cooperativeTouch(element, this.controls);
-    this.marks = { radius: 0.04 };
-    const marks = this.marks;
-    this.bodies = [new StageBody(true, marks), new StageBody(false, marks)];
+    this.bodies = [new StageBody(true), new StageBody(false)];
     for (const body of this.bodies) this.scene.add(body.group);
     element.append(this.legend);
     const bar = toolbar(element, t('stage.options'));
