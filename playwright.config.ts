@@ -10,6 +10,18 @@ if (!browser) throw new Error(HOW_TO_GET_ONE as string);
 const PORT = Number(process.env.E2E_PORT ?? 4173);
 const DIST = process.env.E2E_DIST ?? 'dist';
 
+/**
+ * Specs about the panels alone (the lessons, the lesson editor, the key editor, the concept
+ * check, the timeline, markup refused, importing and exporting files): they run in a browser
+ * without WebGL (--disable-3d-apis), so the app starts as it does there, with no 3D views (its
+ * notice says so), and a test pays for no drawing it does not look at (a lesson opened costs
+ * about a quarter less CPU, a state change half: scripts/action-cost.mjs). Every spec that reads
+ * or looks at the views, or the page as a whole (layout, axe on the whole page, labels, presenter
+ * mode, the copier in predict.spec), runs with them.
+ */
+const WITHOUT_VIEWS = ['lessons', 'authoring', 'editor', 'check', 'timeline', 'injection', 'exchange-import', 'exchange-gltf'].map((name) => `${name}.spec.ts`);
+const launchOptions = { executablePath: browser.path, args: LAUNCH_ARGS as string[] };
+
 export default defineConfig({
   testDir: 'tests/e2e',
   timeout: 60_000,
@@ -29,10 +41,14 @@ export default defineConfig({
     // Each new context would install the service worker, which precaches the whole build (about
     // half a second of CPU beside the page under test). The offline test allows it (robustness.spec).
     serviceWorkers: 'block',
-    launchOptions: { executablePath: browser.path, args: LAUNCH_ARGS as string[] },
+    launchOptions,
     // Recording a trace costs about a fifth of the suite's time; E2E_TRACE=1 keeps one for each failed test.
     trace: process.env.E2E_TRACE ? 'retain-on-failure' : 'off',
   },
+  projects: [
+    { name: 'views', testIgnore: WITHOUT_VIEWS },
+    { name: 'panels', testMatch: WITHOUT_VIEWS, use: { launchOptions: { ...launchOptions, args: [...launchOptions.args, '--disable-3d-apis'] } } },
+  ],
   webServer: {
     // The built site, served as a static folder (npm run test:e2e builds it first).
     command: `node scripts/serve-dist.mjs ${PORT} ${DIST}`,
