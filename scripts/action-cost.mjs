@@ -8,6 +8,7 @@
 //   launch flags the tests use (scripts/find-browser.mjs), replacing one of the same name, so a
 //   flag's effect can be read off beside a run without it.
 import { readFileSync, readdirSync } from 'node:fs';
+import { createRequire } from 'node:module';
 import { resolve } from 'node:path';
 import { chromium } from '@playwright/test';
 import { findBrowser, LAUNCH_ARGS, HOW_TO_GET_ONE } from './find-browser.mjs';
@@ -93,6 +94,11 @@ await measure('a lesson opened (setScene, then settled)', 14, async (i) => {
     return window.gimbalLab.settled();
   }, ids[i % ids.length]);
 });
+await measure('a screenshot (the viewport, as a PNG)', 10, () => page.screenshot());
+// axe, injected once as the specs do (tests/e2e/fixtures.ts), then run on the whole page.
+await page.evaluate(readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8'));
+await measure('an axe run on the whole page (WCAG 2.x A, AA)', 5, () =>
+  page.evaluate(() => window.axe.run(document, { runOnly: { type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'] }, resultTypes: ['violations'] }).then(() => 0)));
 await measure('a reset (reset, then settled)', 10, () => page.evaluate(() => window.gimbalLab.reset().then(() => window.gimbalLab.settled())));
 
 await browser.close();

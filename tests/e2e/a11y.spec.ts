@@ -58,6 +58,25 @@ test.describe('axe finds no violations', () => {
   }
 });
 
+test('the axe check can fail: a planted button without a name and text too faint are found and named', async ({ app, page }) => {
+  await app.open();
+  await page.evaluate(() => {
+    const fixture = document.createElement('div');
+    fixture.id = 'axe-fixture';
+    const button = document.createElement('button');
+    button.id = 'axe-unnamed';
+    const faint = Object.assign(document.createElement('p'), { id: 'axe-faint', textContent: 'words too faint to read' });
+    faint.style.cssText = 'color: #777; background: #666;';
+    fixture.append(button, faint);
+    document.querySelector('.tab-panel:not([hidden])')!.prepend(fixture);
+  });
+  const found = await app.axe();
+  expect(found.map((v) => v.id).sort()).toEqual(['button-name', 'color-contrast']);
+  expect(JSON.stringify(found.map((v) => v.nodes.map((n) => n.target)))).toMatch(/#axe-unnamed.*#axe-faint|#axe-faint.*#axe-unnamed/);
+  // The planted elements are the test's, not the app's: reset() does not know them.
+  await page.evaluate(() => document.getElementById('axe-fixture')!.remove());
+});
+
 test('with reduced motion nothing plays by itself', async ({ app, page }) => {
   await page.emulateMedia({ reducedMotion: 'reduce' });
   await app.open();

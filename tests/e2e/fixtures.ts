@@ -19,12 +19,17 @@ export interface AxeViolation { id: string; help: string; nodes: { target: unkno
 export async function runAxe(page: Page, include: string[] = []): Promise<AxeViolation[]> {
   const loaded = await page.evaluate(() => 'axe' in window);
   if (!loaded) await page.evaluate(AXE_SOURCE);
-  return page.evaluate(async ({ include, tags }) => {
-    const axe = (window as unknown as { axe: { run: (context: unknown, options: unknown) => Promise<{ violations: { id: string; help: string; nodes: { target: unknown }[] }[] }> } }).axe;
-    const context = include.length ? { include: include.map((selector) => [selector]) } : document;
-    const results = await axe.run(context, { runOnly: { type: 'tag', values: tags }, resultTypes: ['violations'] });
-    return results.violations.map((v) => ({ id: v.id, help: v.help, nodes: v.nodes.map((n) => ({ target: n.target })) }));
-  }, { include, tags: AXE_TAGS });
+  const run = (selectors: boolean) =>
+    page.evaluate(async ({ include, tags, selectors }) => {
+      const axe = (window as unknown as { axe: { run: (context: unknown, options: unknown) => Promise<{ violations: { id: string; help: string; nodes: { target: unknown }[] }[] }> } }).axe;
+      const context = include.length ? { include: include.map((selector) => [selector]) } : document;
+      const results = await axe.run(context, { runOnly: { type: 'tag', values: tags }, resultTypes: ['violations'], selectors });
+      return results.violations.map((v) => ({ id: v.id, help: v.help, nodes: v.nodes.map((n) => ({ target: n.target })) }));
+    }, { include, tags: AXE_TAGS, selectors });
+  // Working out a selector for every node checked is about a quarter of a run's cost (about 0.4 s
+  // a run here): the check runs without, and only a page with violations is checked again to name them.
+  const violations = await run(false);
+  return violations.length ? run(true) : violations;
 }
 
 export interface AppPage {
