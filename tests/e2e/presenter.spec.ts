@@ -97,6 +97,9 @@ test.describe('presenter mode', () => {
 
   test('a clicker walks every step of all the lessons, in order, to the end', async ({ app, page }) => {
     test.setTimeout(120_000);
+    // The walk's order is the subject: each step jumps to its time, as with reduced motion (the
+    // glide between steps, drawn frame by frame, is the test above's).
+    await page.emulateMedia({ reducedMotion: 'reduce' });
     await app.open();
     await page.keyboard.press('p');
     const where = page.locator('.presenter-where');
