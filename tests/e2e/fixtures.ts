@@ -62,13 +62,18 @@ function appPage(page: Page, open: AppPage['open']): AppPage {
   return { page, open, state: () => page.evaluate(() => window.gimbalLab.getState()), axe: (include) => runAxe(page, include) };
 }
 
+/** Waits for the app on a page that has just loaded (or reloaded): its test API, then window.gimbalLab.ready. */
+export async function appReady(page: Page): Promise<void> {
+  await page.waitForFunction(() => window.gimbalLab !== undefined);
+  await page.evaluate(() => window.gimbalLab.ready);
+}
+
 async function load(page: Page, hash = ''): Promise<void> {
   // A page on the app that only changes its hash would stay the same document (a hashchange, not
   // a load): leave it first, so the app starts with the link as it does when the link is opened.
   if (hash && page.url() !== 'about:blank') await page.goto('about:blank');
   await page.goto(hash ? `./#${hash}` : './');
-  await page.waitForFunction(() => window.gimbalLab !== undefined);
-  await page.evaluate(() => window.gimbalLab.ready);
+  await appReady(page);
 }
 
 /**
