@@ -26,7 +26,11 @@ export default defineConfig({
   testDir: 'tests/e2e',
   timeout: 60_000,
   expect: { timeout: 10_000 },
-  fullyParallel: true,
+  // Each spec file runs in one worker, its tests in order: a file's describes share their context
+  // options (a phone, 1920×1080, a language), so each set is opened once per file, not once per
+  // worker the file's tests were spread over (a context opened and the app loaded cost about
+  // 1.8 s of CPU). The files are many and short enough to keep both workers busy to the end.
+  fullyParallel: false,
   // One worker per core: each drives a browser that draws WebGL in software, so more only queue.
   workers: availableParallelism(),
   retries: 0,

@@ -187,8 +187,16 @@ function watchTouches(shared: SharedPage): void {
   context.grantPermissions = note('permissions', context.grantPermissions.bind(context));
 }
 
-/** The worker's shared pages: one at a time, opened again when a test needs other context options. */
-interface PagePool { current: SharedPage | null }
+/**
+ * The worker's shared pages, one for each set of context options its tests have asked for (a
+ * phone's, presenter mode's 1920×1080, a language), the one used longest ago closed past
+ * POOL_SIZE. A page waiting for its options' next test draws nothing (the app renders no frame
+ * while still). Opening a context and loading the app costs about 1.8 s of CPU here, and the
+ * tests of one worker move between option sets many times (each file's describes, one after
+ * another), so a page is kept for when they come back.
+ */
+interface PagePool { pages: Map<string, SharedPage> }
+const POOL_SIZE = 4;
 
 /** Playwright ends a test on failure with the worker, and its shared page with it. */
 const passed = (info: TestInfo) => info.status === info.expectedStatus;
@@ -210,9 +218,9 @@ export const test = base.extend<GimbalFixtures, { pagePool: PagePool }>({
   freshPage: [false, { option: true }],
   pagePool: [
     async ({}, use) => {
-      const pool: PagePool = { current: null };
+      const pool: PagePool = { pages: new Map() };
       await use(pool);
-      await pool.current?.context.close();
+      for (const shared of pool.pages.values()) await shared.context.close();
     },
     { scope: 'worker' },
   ],
@@ -244,15 +252,23 @@ export const test = base.extend<GimbalFixtures, { pagePool: PagePool }>({
       return;
     }
     const key = JSON.stringify(options);
-    if (pagePool.current?.key !== key) {
-      await pagePool.current?.context.close();
+    let shared = pagePool.pages.get(key);
+    if (shared) {
+      // The most recently used last: the first is the one to close when the pool is full.
+      pagePool.pages.delete(key);
+    } else {
+      if (pagePool.pages.size >= POOL_SIZE) {
+        const [oldest, least] = pagePool.pages.entries().next().value!;
+        pagePool.pages.delete(oldest);
+        await least.context.close();
+      }
       const context = await newContext();
       const page = await context.newPage();
-      pagePool.current = { key, options, context, page, errors: [], fresh: null, touched: new Set() };
-      watchTouches(pagePool.current);
-      await watchErrors(page, pagePool.current.errors);
+      shared = { key, options, context, page, errors: [], fresh: null, touched: new Set() };
+      watchTouches(shared);
+      await watchErrors(page, shared.errors);
     }
-    const shared = pagePool.current;
+    pagePool.pages.set(key, shared);
     shared.errors.length = 0;
     testInfoPages.set(shared.page, { errors: shared.errors, shared });
     const profiled = await startProfile(shared.page, testInfo, started);
