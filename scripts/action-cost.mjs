@@ -99,7 +99,24 @@ await measure('a screenshot (the viewport, as a PNG)', 10, () => page.screenshot
 await page.evaluate(readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8'));
 await measure('an axe run on the whole page (WCAG 2.x A, AA)', 5, () =>
   page.evaluate(() => window.axe.run(document, { runOnly: { type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'] }, resultTypes: ['violations'] }).then(() => 0)));
+await measure('a page load (the app opened anew, ready, settled)', 4, async () => {
+  await page.goto('about:blank');
+  await page.goto(`http://127.0.0.1:${port}/`);
+  await page.waitForFunction(() => window.gimbalLab !== undefined);
+  await page.evaluate(() => window.gimbalLab.ready.then(() => window.gimbalLab.settled()));
+});
+// Closed after the measurement: a closed page's renderer leaves /proc, and its CPU time with it.
+const opened = [];
+await measure('a browser context and page opened, the app loaded', 3, async () => {
+  const other = await browser.newContext({ viewport: { width: 1280, height: 720 }, locale: 'en-US', serviceWorkers: 'block' });
+  opened.push(other);
+  const fresh = await other.newPage();
+  await fresh.goto(`http://127.0.0.1:${port}/`);
+  await fresh.waitForFunction(() => window.gimbalLab !== undefined);
+  await fresh.evaluate(() => window.gimbalLab.ready.then(() => window.gimbalLab.settled()));
+});
 await measure('a reset (reset, then settled)', 10, () => page.evaluate(() => window.gimbalLab.reset().then(() => window.gimbalLab.settled())));
 
+for (const other of opened) await other.close();
 await browser.close();
 server.close();
