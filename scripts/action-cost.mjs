@@ -59,10 +59,13 @@ const names = new Set(extra.map((flag) => flag.split('=')[0]));
 const browser = await chromium.launch({ executablePath: found.path, args: [...LAUNCH_ARGS.filter((flag) => !names.has(flag.split('=')[0])), ...extra, tag] });
 const context = await browser.newContext({ viewport: { width: 1280, height: 720 }, locale: 'en-US', serviceWorkers: 'block' });
 const page = await context.newPage();
-await page.goto(`http://127.0.0.1:${port}/`);
-await page.waitForFunction(() => window.gimbalLab !== undefined);
-await page.evaluate(() => window.gimbalLab.ready);
-await page.evaluate(() => window.gimbalLab.settled());
+/** Loads the app in `into` and waits until it is ready and drawn. */
+async function openApp(into) {
+  await into.goto(`http://127.0.0.1:${port}/`);
+  await into.waitForFunction(() => window.gimbalLab !== undefined);
+  await into.evaluate(() => window.gimbalLab.ready.then(() => window.gimbalLab.settled()));
+}
+await openApp(page);
 
 console.log(`CPU ms per action (1280×720, ${extra.length ? extra.join(' ') : 'the tests\' launch flags'}), by process:`);
 async function measure(name, count, action) {
@@ -101,19 +104,14 @@ await measure('an axe run on the whole page (WCAG 2.x A, AA)', 5, () =>
   page.evaluate(() => window.axe.run(document, { runOnly: { type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'] }, resultTypes: ['violations'] }).then(() => 0)));
 await measure('a page load (the app opened anew, ready, settled)', 4, async () => {
   await page.goto('about:blank');
-  await page.goto(`http://127.0.0.1:${port}/`);
-  await page.waitForFunction(() => window.gimbalLab !== undefined);
-  await page.evaluate(() => window.gimbalLab.ready.then(() => window.gimbalLab.settled()));
+  await openApp(page);
 });
 // Closed after the measurement: a closed page's renderer leaves /proc, and its CPU time with it.
 const opened = [];
 await measure('a browser context and page opened, the app loaded', 3, async () => {
   const other = await browser.newContext({ viewport: { width: 1280, height: 720 }, locale: 'en-US', serviceWorkers: 'block' });
   opened.push(other);
-  const fresh = await other.newPage();
-  await fresh.goto(`http://127.0.0.1:${port}/`);
-  await fresh.waitForFunction(() => window.gimbalLab !== undefined);
-  await fresh.evaluate(() => window.gimbalLab.ready.then(() => window.gimbalLab.settled()));
+  await openApp(await other.newPage());
 });
 await measure('a reset (reset, then settled)', 10, () => page.evaluate(() => window.gimbalLab.reset().then(() => window.gimbalLab.settled())));
 

@@ -5,6 +5,7 @@
 // seen edge-on from all round.
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
+import { lessonCount, openLesson } from './layoutAudit';
 
 interface Box { left: number; top: number; right: number; bottom: number; what: string }
 
@@ -46,31 +47,22 @@ function labelProblems(page: Page): Promise<string[]> {
   });
 }
 
-async function lessonIds(page: Page): Promise<string[]> {
-  const nav = page.getByRole('navigation', { name: /Lessons/ });
-  await expect(nav.getByRole('button').first()).toBeAttached();
-  return nav.getByRole('button').evaluateAll((buttons) => buttons.map((b) => (b as HTMLElement).dataset.lesson ?? '').filter(Boolean));
-}
-
 async function checkEveryLesson(page: Page, presenter: boolean): Promise<string[]> {
   const problems: string[] = [];
-  const ids = await lessonIds(page);
+  const count = await lessonCount(page);
   if (presenter) {
     await page.keyboard.press('p');
     await expect(page.locator('html')).toHaveClass(/presenter/);
   }
-  for (const id of ids) {
-    // The header's lessons are hidden at the projector: the lesson's button is pressed there all
-    // the same (one re-render per lesson, where leaving presenter mode and coming back costs three).
-    const button = page.locator(`[data-lesson="${id}"]`);
-    if (presenter) await button.evaluate((b: HTMLButtonElement) => b.click());
-    else await button.click();
-    await expect(button).toHaveAttribute('aria-current', 'true');
-    const times = await page.evaluate(() => {
-      const keys = window.gimbalLab.getState().keyframes;
+  for (let i = 0; i < count; i++) {
+    // The header's lessons are hidden at the projector: openLesson presses the lesson's button
+    // there all the same (one re-render per lesson, where leaving presenter mode and coming back costs three).
+    await openLesson(page, i);
+    const { id, times } = await page.evaluate(() => {
+      const { lesson, keyframes: keys } = window.gimbalLab.getState();
       const first = keys[0]!.time;
       const last = keys[keys.length - 1]!.time;
-      return [first, (first + last) / 2, last];
+      return { id: lesson, times: [first, (first + last) / 2, last] };
     });
     for (const t of times) {
       await page.evaluate((time) => window.gimbalLab.seek(time), t);

@@ -61,7 +61,6 @@ export function axisVector(axis: Axis): THREE.Vector3 {
   return new THREE.Vector3(axis === 0 ? 1 : 0, axis === 1 ? 1 : 0, axis === 2 ? 1 : 0);
 }
 
-
 export function cssColor(hex: number): string {
   return `#${hex.toString(16).padStart(6, '0')}`;
 }
