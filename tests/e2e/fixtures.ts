@@ -331,8 +331,9 @@ async function tidyShared(shared: SharedPage): Promise<void> {
   const onApp = "window.gimbalLab !== undefined && location.pathname.endsWith('/') && !location.pathname.includes('/sub/')";
   // A swipe's fling may still be scrolling the page: reset once it has come to rest (two frames without moving).
   const rest = 'for (let i = 0, y = NaN; i < 60 && y !== window.scrollY; i++) { y = window.scrollY; await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))); }';
+  // A page the test loaded again may still be starting (its chunks coming in): reset once it is ready, as open() waits.
   const now = (await page
-    .evaluate(`(async () => { ${rest} if (${onApp}) await window.gimbalLab.reset(); return (${freshFingerprint.toString()})(); })()`)
+    .evaluate(`(async () => { ${rest} if (${onApp}) { await window.gimbalLab.ready; await window.gimbalLab.reset(); } return (${freshFingerprint.toString()})(); })()`)
     .catch((error: Error) => {
       // A page still navigating (a test that left it mid-load) is not on the app; a reset that throws is a failure.
       if (/Execution context was destroyed|navigation|has been closed/i.test(error.message)) return { onApp: false };
