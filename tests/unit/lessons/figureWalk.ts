@@ -35,19 +35,43 @@ export interface FigureText {
   readonly words: string;
 }
 
-/** Everything a figure says: its text (formulas without their TeX source), and its names and value texts. */
-function said(element: HTMLElement, formulas: 'rendered' | 'words'): string {
-  const copy = element.cloneNode(true) as HTMLElement;
-  for (const source of copy.querySelectorAll('annotation')) source.remove();
-  // A formula's words are its \text{…}: MathML's <mtext> (KaTeX's visual copy is dropped with the rest).
-  if (formulas === 'words') for (const tex of copy.querySelectorAll('.katex')) tex.replaceWith(` ${[...tex.querySelectorAll('mtext')].map((m) => m.textContent).join(' ')} `);
-  const attributes = [copy, ...copy.querySelectorAll('*')].flatMap((node) => ['aria-label', 'aria-valuetext', 'title'].map((name) => node.getAttribute(name) ?? ''));
-  if (formulas === 'rendered') return [copy.textContent ?? '', ...attributes].join(' ');
-  // Each text node apart: a table's cells or a calculator's labels (w, x, y, z) do not run into one word.
-  const texts: string[] = [];
-  const walker = document.createTreeWalker(copy, NodeFilter.SHOW_TEXT);
-  for (let node = walker.nextNode(); node; node = walker.nextNode()) texts.push(node.textContent ?? '');
-  return [...texts, ...attributes].join(' ');
+/** The attributes that say something to a reader: a control's name, a slider's value, a tooltip. */
+const SAID_ATTRIBUTES = ['aria-label', 'aria-valuetext', 'title'];
+
+/**
+ * Everything a figure says, read in one walk of it as it stands (no copy: the walk looks many
+ * times at every figure): its text (formulas as KaTeX writes them, without their TeX source) and
+ * its names and value texts; and the same with each formula only its \text{…} words (MathML's
+ * <mtext>; KaTeX's visual copy is skipped with the rest of the formula), each text node apart, so
+ * a table's cells or a calculator's labels (w, x, y, z) do not run into one word.
+ */
+function said(element: HTMLElement): { text: string; words: string } {
+  let text = '';
+  const attributes: string[] = [];
+  const wordTexts: string[] = [];
+  const wordAttributes: string[] = [];
+  const visit = (node: Node, inFormula: boolean): void => {
+    if (node.nodeType === Node.TEXT_NODE) {
+      const data = (node as Text).data;
+      text += data;
+      if (!inFormula) wordTexts.push(data);
+      return;
+    }
+    if (node.nodeType !== Node.ELEMENT_NODE) return;
+    const e = node as Element;
+    // A formula's TeX source.
+    if (e.localName === 'annotation') return;
+    const own = SAID_ATTRIBUTES.map((name) => e.getAttribute(name) ?? '');
+    attributes.push(...own);
+    let formula = inFormula;
+    if (!inFormula && e.classList.contains('katex')) {
+      formula = true;
+      wordTexts.push(` ${[...e.querySelectorAll('mtext')].map((m) => m.textContent).join(' ')} `);
+    } else if (!inFormula) wordAttributes.push(...own);
+    for (const child of e.childNodes) visit(child, formula);
+  };
+  visit(element, false);
+  return { text: [text, ...attributes].join(' '), words: [...wordTexts, ...wordAttributes].join(' ') };
 }
 
 /** Each lesson's figures built in `locale` on its preset, and what they say at each step, at their sliders' ends and after their buttons. */
@@ -66,8 +90,9 @@ export function figureTexts(locale: Locale): FigureText[] {
       const words: string[] = [];
       const look = () => {
         widget.update(store.get());
-        texts.push(said(widget.element, 'rendered'));
-        words.push(said(widget.element, 'words'));
+        const now = said(widget.element);
+        texts.push(now.text);
+        words.push(now.words);
       };
       look();
       for (const time of [...lesson.steps.map((s) => s.time), ...store.get().scene.keyframes.map((k) => k.time)]) {

@@ -14,7 +14,7 @@ import { kindTemplates, type DocBlock, type DocTemplate, type LessonDocument } f
 import { checkPlaceholders, namesIn } from '../../../src/lessons/doc/expr';
 import { checkLessonFolders } from '../../../src/lessons/doc/folders';
 import { buildLibrary } from '../../../src/lessons/doc/library';
-import { readTranslation, splitLessonFiles, TRANSLATION_LOCALES } from '../../../src/lessons/doc/locale';
+import { checkTranslations, readTranslation, splitLessonFiles, TRANSLATION_LOCALES } from '../../../src/lessons/doc/locale';
 import { REGISTRY } from '../../../src/lessons/doc/registry';
 import { errorLine } from '../../../src/lessons/doc/schema';
 import { judge } from '../../../src/lessons/judge';
@@ -249,10 +249,17 @@ describe('the catalogue in a language', () => {
   });
 });
 
-/** The folder check with gimbal-lock.es.md edited: the errors it gives. */
+/**
+ * The build's check of one translation (gimbal-lock.es.md unless named) edited, against the
+ * catalogue's base documents: the errors it gives. The folder check (checkLessonFolders) runs
+ * this for each translation beside the rest of the folders, which read clean (the last test
+ * here); so each edit is checked on its own file, not the whole folder again.
+ */
 function check(edit: (text: string) => string, file = 'src/lessons/documents/gimbal-lock.es.md'): string[] {
-  return checkLessonFolders(FILES.map((f) => (f.file === file ? { ...f, text: edit(f.text) } : f)), TEMPLATES);
+  return checkFiles(FILES.filter((f) => f.file === file).map((f) => ({ ...f, text: edit(f.text) })));
 }
+/** The check of translation files beside the catalogue's base documents, as the folder check runs it. */
+const checkFiles = (files: readonly { file: string; text: string }[]): string[] => checkTranslations(splitLessonFiles(files).translations, BASES, bases, names).map(errorLine);
 const GIMBAL = FILES.find((f) => f.file.endsWith('/gimbal-lock.es.md'))!.text;
 const lineOf = (needle: string) => GIMBAL.split('\n').findIndex((l) => l.includes(needle)) + 1;
 const AT = 'src/lessons/documents/gimbal-lock.es.md';
@@ -264,6 +271,13 @@ describe('a translation that does not fit its base fails the build, naming the f
     ]);
     expect(check((t) => `${t}\n::: figure lock-matrix\n`)[0]).toMatch(new RegExp(`^${AT}:\\d+: text: the figure lock-matrix is not in the base document \\(it has \\d+ figures?\\)$`));
     expect(check((t) => t.replace('::: figure lock-rig-sketch', ''))[0]).toMatch(/: text: the figure lock-rig-sketch of the base document is missing/);
+  });
+
+  it('the folder check, as the build runs it, gives the same errors as the check of the edited file alone', () => {
+    const edit = (t: string) => t.replace('    hints:\n', '    hints:\n      - Una pista más.\n');
+    const alone = check(edit);
+    expect(alone).toEqual([`${AT}:${lineOf('    hints:') + 1}: task.template.hints: the base document has 3 hints, this translation 4`]);
+    expect(checkLessonFolders(FILES.map((f) => (f.file === AT ? { ...f, text: edit(f.text) } : f)), TEMPLATES)).toEqual(alone);
   });
 
   it('a step more than the base has, or a time of its own', () => {
@@ -300,7 +314,7 @@ describe('a translation that does not fit its base fails the build, naming the f
   });
 
   it('a language the app does not speak, a lesson that does not exist, a wrong id or locale in the header', () => {
-    const extra = (file: string) => checkLessonFolders([...FILES, { file, text: GIMBAL }], TEMPLATES);
+    const extra = (file: string) => checkFiles([{ file, text: GIMBAL }]);
     expect(extra('src/lessons/documents/gimbal-lock.fr.md')).toEqual([
       'src/lessons/documents/gimbal-lock.fr.md:1: file: fr is not a language lessons are translated into (es; add it to src/i18n first)',
     ]);
