@@ -116,9 +116,9 @@ test.describe('authoring', () => {
   // Two browser contexts and a lesson written field by field: more than the default minute on a busy machine.
   test.describe.configure({ timeout: 180_000 });
 
-  test('a teacher writes a lesson with a checked task and shares it as a link; a student opens it and completes it', async ({ browser }) => {
-    const teacher = await openApp(browser);
-    const page = teacher.page;
+  test('a teacher writes a lesson with a checked task and shares it as a link; a student opens it and completes it', async ({ page, app, browser }) => {
+    // The teacher on the worker's page, the student in a browser context of their own.
+    await app.open();
     await writeLesson(page, TITLE, 2);
     const form = editor(page);
     await expect(form.getByLabel('Id (in links and progress)')).toHaveValue('locks-by-hand');
@@ -164,7 +164,6 @@ test.describe('authoring', () => {
     expect(link.length).toBeLessThanOrEqual(8000);
     await form.getByRole('button', { name: 'Close editor' }).click();
     await expect(lessonPanel(page).getByRole('region', { name: 'My lessons' }).getByText(TITLE)).toBeVisible();
-    expect(teacher.errors).toEqual([]);
 
     // The student, in another browser context, with a scene of their own first.
     const student = await openApp(browser);
@@ -186,12 +185,11 @@ test.describe('authoring', () => {
     await lessonPanel(s).getByRole('button', { name: 'Leave this lesson' }).click();
     await expect.poll(async () => (await s.evaluate(() => window.gimbalLab.getState().keyframes))).toEqual(before);
     expect(student.errors).toEqual([]);
-    await teacher.context.close();
     await student.context.close();
   });
 
-  test('a broken link and a broken file are refused with a reason, and the student loses nothing', async ({ browser }) => {
-    const { page, errors, context } = await openApp(browser);
+  test('a broken link and a broken file are refused with a reason, and the student loses nothing', async ({ page, app }) => {
+    await app.open();
     await page.evaluate(() => window.gimbalLab.setScene({ order: 'YXZ', keyframes: [{ time: 0, euler: [5, 6, 7] }, { time: 2, euler: [50, 60, 70] }], lesson: 'tweening' }));
     const before = await page.evaluate(() => window.gimbalLab.getState());
     await page.evaluate(() => { location.hash = '#lesson=1.0badc0de.AAAAAAAA'; });
@@ -205,13 +203,11 @@ test.describe('authoring', () => {
     await expect(picker).toHaveAttribute('aria-invalid', 'true');
     const still = await page.evaluate(() => window.gimbalLab.getState());
     expect({ keys: still.keyframes, lesson: still.lesson }).toEqual({ keys: before.keyframes, lesson: before.lesson });
-    expect(errors).toEqual([]);
-    await context.close();
   });
 
-  test('a collection link opens its lessons in order', async ({ browser }) => {
-    const teacher = await openApp(browser);
-    const page = teacher.page;
+  test('a collection link opens its lessons in order', async ({ page, app, browser }) => {
+    // The teacher on the worker's page, the student in a browser context of their own.
+    await app.open();
     for (const title of ['First of two', 'Second of two']) {
       await writeLesson(page, title, 1);
       await editor(page).getByRole('button', { name: 'Save to my lessons' }).click();
@@ -247,13 +243,12 @@ test.describe('authoring', () => {
     await page.evaluate(() => window.gimbalLab.reset());
     await expect(mine.getByRole('listitem')).toHaveText(['None yet.']);
     expect(await page.evaluate(() => localStorage.getItem('gimbal-lab.lessons.v1'))).toBeNull();
-    expect([...teacher.errors, ...student.errors]).toEqual([]);
-    await teacher.context.close();
+    expect(student.errors).toEqual([]);
     await student.context.close();
   });
 
-  test('a kept lesson is edited, saved and still changed after a reload; Undo brings a deleted one back; a broken one is refused with its reason', async ({ browser }) => {
-    const { page, errors, context } = await openApp(browser);
+  test('a kept lesson is edited, saved and still changed after a reload; Undo brings a deleted one back; a broken one is refused with its reason', async ({ page, app }) => {
+    await app.open();
     await writeLesson(page, TITLE, 2);
     await saveAndClose(page, TITLE);
 
@@ -321,12 +316,10 @@ test.describe('authoring', () => {
     await expect(mine.getByRole('status')).toHaveText(/could not be read for editing: broken-one\.lesson\.md:\d+: /);
     const after = await page.evaluate(() => window.gimbalLab.getState());
     expect({ keys: after.keyframes, lesson: after.lesson }).toEqual({ keys: before.keyframes, lesson: before.lesson });
-    expect(errors).toEqual([]);
-    await context.close();
   });
 
-  test('a lesson file dropped on the app opens; a broken one is refused with its reason and nothing is lost', async ({ browser }) => {
-    const { page, errors, context } = await openApp(browser);
+  test('a lesson file dropped on the app opens; a broken one is refused with its reason and nothing is lost', async ({ page, app }) => {
+    await app.open();
     await page.evaluate(() => window.gimbalLab.setScene({ order: 'YXZ', keyframes: [{ time: 0, euler: [5, 6, 7] }, { time: 2, euler: [50, 60, 70] }] }));
     const mine = await page.evaluate(() => window.gimbalLab.getState().keyframes);
     await page.getByRole('tab', { name: 'Lesson' }).click();
@@ -349,8 +342,6 @@ test.describe('authoring', () => {
     // Leaving the dropped lesson gives the student's own scene back.
     await lessonPanel(page).getByRole('button', { name: 'Leave this lesson' }).click();
     await expect.poll(async () => page.evaluate(() => window.gimbalLab.getState().keyframes)).toEqual(mine);
-    expect(errors).toEqual([]);
-    await context.close();
   });
 
   test('"Try as a student" runs in presenter mode as a student gets it: PageDown and PageUp walk its steps, the task is answered there', async ({ browser }) => {
@@ -397,8 +388,8 @@ test.describe('authoring', () => {
     await context.close();
   });
 
-  test('"Any of them": every range any question draws from is shown, says which questions draw it, and is what the student\'s numbers come from', async ({ browser }) => {
-    const { page, errors, context } = await openApp(browser);
+  test('"Any of them": every range any question draws from is shown, says which questions draw it, and is what the student\'s numbers come from', async ({ page, app }) => {
+    await app.open();
     await writeLesson(page, 'Algebra by hand', 1);
     const form = editor(page);
     await form.getByLabel('Task template').selectOption({ label: 'Product, q v q̄, matrix' });
@@ -453,12 +444,10 @@ test.describe('authoring', () => {
       }
     }
     expect([...seen].sort()).toEqual(['matrix', 'product', 'sandwich']);
-    expect(errors).toEqual([]);
-    await context.close();
   });
 
-  test('the preview shows the text as soon as it reads, while other parts still need work', async ({ browser }) => {
-    const { page, errors, context } = await openApp(browser);
+  test('the preview shows the text as soon as it reads, while other parts still need work', async ({ page, app }) => {
+    await app.open();
     await page.getByRole('tab', { name: 'Lesson' }).click();
     await lessonPanel(page).getByRole('button', { name: 'New lesson' }).click();
     const form = editor(page);
@@ -472,12 +461,10 @@ test.describe('authoring', () => {
     await form.getByLabel(/^Text/).fill(`${TEXT}\n\n::: figure no-such-figure`);
     await expect(form.locator('.editor-error').filter({ hasText: /line \d+ of the text, text: .*no-such-figure/ })).toBeVisible();
     await expect(preview).toContainText('At a lock the middle ring lines up');
-    expect(errors).toEqual([]);
-    await context.close();
   });
 
-  test('the editor is axe-clean and looks right at 1280×720, on a phone and as a printed handout', async ({ browser }) => {
-    const { page, errors, context } = await openApp(browser);
+  test('the editor is axe-clean and looks right at 1280×720, on a phone and as a printed handout', async ({ page, app }) => {
+    await app.open();
     await writeLesson(page, TITLE, 2);
     await expect(editor(page).getByRole('status')).toHaveText(/No errors/);
     expect(await runAxe(page, ['#side'])).toEqual([]);
@@ -495,7 +482,5 @@ test.describe('authoring', () => {
     await expect(handout.locator('.handout-line')).toHaveCount(2);
     await expect(page.locator('#app')).toBeHidden();
     await page.screenshot({ path: test.info().outputPath('handout-print.png'), fullPage: true });
-    expect(errors).toEqual([]);
-    await context.close();
   });
 });

@@ -233,6 +233,7 @@ class AuthoringUi implements Authoring {
     this.trying = false;
     this.editing = null;
     this.showEditor(false);
+    this.list.reset();
     this.renderList();
   }
 

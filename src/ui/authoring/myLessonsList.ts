@@ -32,6 +32,7 @@ export class MyLessonsList {
   private readonly collectionTitle = el('input');
   private readonly collectionLink = el('input');
   private readonly collectionBox = el('div', 'my-lessons-collection');
+  private readonly collectionLinkRow = el('div', 'editor-row');
 
   constructor(private readonly actions: MyLessonsActions) {
     const head = el('h2', undefined, t('authoring.list.title'));
@@ -119,7 +120,7 @@ export class MyLessonsList {
     this.collectionLink.readOnly = true;
     this.collectionLink.id = 'my-lessons-collection-link';
     linkLabel.htmlFor = this.collectionLink.id;
-    const linkRow = el('div', 'editor-row');
+    const linkRow = this.collectionLinkRow;
     linkRow.append(linkLabel, this.collectionLink);
     linkRow.hidden = true;
     const titleText = () => this.collectionTitle.value.trim() || t('authoring.list.defaultCollection');
@@ -133,6 +134,16 @@ export class MyLessonsList {
     const head = el('h3', undefined, t('authoring.list.shareHead'));
     this.collectionBox.append(head, title, this.collectionTitle, share, file, linkRow);
     return this.collectionBox;
+  }
+
+  /** As a fresh page shows it (window.gimbalLab.reset): no message, no refused file, the default collection title, no link. */
+  reset(): void {
+    this.say('', false);
+    setText(this.fileError, '');
+    this.fileInput.removeAttribute('aria-invalid');
+    this.collectionTitle.value = t('authoring.list.defaultCollection');
+    this.collectionLink.value = '';
+    this.collectionLinkRow.hidden = true;
   }
 
   render(lessons: readonly SavedLesson[]): void {
