@@ -8,7 +8,9 @@ import { test, expect } from './fixtures';
 import { audit, DESKTOP, HANDHELD, lessonCount, openLesson, PRESENTER, problems, settled, shoot } from './layoutAudit';
 
 // The 3D views draw on a dark background; the screenshots show the scheme they are drawn for.
-test.use({ colorScheme: 'dark' });
+// Emulated on the page (the tidy-up undoes it), so the tests share the pages the other specs open
+// with the same window, not contexts of their own.
+test.beforeEach(async ({ page }) => page.emulateMedia({ colorScheme: 'dark' }));
 
 const axisFontPx = (page: Page) =>
   page.evaluate(() => {
