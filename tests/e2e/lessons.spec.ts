@@ -7,6 +7,12 @@ import { test, expect } from './fixtures';
 import { LESSONS as CATALOGUE } from './catalogue';
 import { answerRight, fillAnswer, nextQuestion, SOLVERS, submit, taskRegion } from './lessonSolvers';
 
+// The run's last long file (about 30 s of tests; the panels project's files run after the views'
+// and in name order): its tests go to whichever worker is free, not all to one, so the two
+// workers end together instead of one waiting for the other (a 5-minute run ended 18 s apart).
+// They share nothing but the worker's page, reset between tests.
+test.describe.configure({ mode: 'parallel' });
+
 /** Every lesson of the documents folder, in teaching order (id and title from its header). */
 const LESSONS = CATALOGUE.map(({ id, title }) => ({ id, title }));
 
