@@ -18,8 +18,9 @@ const TEXT = 'At a lock the middle ring lines up the other two: only $a + c$ or 
 
 interface Opened { context: BrowserContext; page: Page; errors: string[] }
 
-async function openApp(browser: Browser, url = './', viewport = { width: 1280, height: 720 }): Promise<Opened> {
-  const context = await browser.newContext({ viewport, baseURL: test.info().project.use.baseURL });
+/** The second person of a test (a student beside the teacher on the worker's page): a browser context and storage of their own. */
+async function openApp(browser: Browser, url = './'): Promise<Opened> {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 720 }, baseURL: test.info().project.use.baseURL });
   const page = await context.newPage();
   const errors: string[] = [];
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
@@ -344,48 +345,51 @@ test.describe('authoring', () => {
     await expect.poll(async () => page.evaluate(() => window.gimbalLab.getState().keyframes)).toEqual(mine);
   });
 
-  test('"Try as a student" runs in presenter mode as a student gets it: PageDown and PageUp walk its steps, the task is answered there', async ({ browser }) => {
-    const { page, errors, context } = await openApp(browser, './', { width: 1920, height: 1080 });
-    await writeLesson(page, TITLE, 1);
-    await editor(page).getByRole('button', { name: 'Try as a student' }).click();
-    await expect(lessonPanel(page).getByRole('heading', { name: TITLE, level: 2 })).toBeVisible();
-    // The class sees what a student sees: presenter mode, the lesson's views large, its steps from the start.
-    await page.keyboard.press('p');
-    await expect.poll(() => page.evaluate(() => document.documentElement.classList.contains('presenter'))).toBe(true);
-    const caption = page.locator('.presenter-caption');
-    await expect(caption).toHaveText(/^Step 1 of 2: The rig at rest/);
-    await expect(page.locator('.presenter-where')).toContainText(TITLE);
-    await page.keyboard.press('PageDown');
-    await expect(caption).toHaveText(/^Step 2 of 2: Key 2: watch which rings line up\./);
-    await expect.poll(async () => (await page.evaluate(() => window.gimbalLab.getState())).time).toBe(2);
-    await page.keyboard.press('PageUp');
-    await expect(caption).toHaveText(/^Step 1 of 2: /);
-    await page.keyboard.press('ArrowRight');
-    await expect(caption).toHaveText(/^Step 2 of 2: /);
-    // The task stands beside the views on a wide screen; the class answers it there, and PageDown still steps from an answer field.
-    const task = taskRegion(page);
-    await expect(task).toBeVisible();
-    await task.getByLabel('Its value', { exact: true }).focus();
-    await page.keyboard.press('PageUp');
-    await expect(caption).toHaveText(/^Step 1 of 2: /);
-    await page.screenshot({ path: test.info().outputPath('try-presenter-1920.png') });
-    await answerLock(page, true);
-    await expect.poll(async () => (await page.evaluate(() => window.gimbalLab.getState().task))?.verdict).toBe('retry');
-    await answerLock(page);
-    await expect(task.locator('.task-feedback')).toHaveText(/^Right\./);
-    // Right on the second try does not count as understood: a fresh question, right at once, completes it.
-    expect((await page.evaluate(() => window.gimbalLab.getState().task))?.done).toBe(false);
-    await task.getByRole('button', { name: /Next question|Another question/ }).click();
-    await answerLock(page);
-    await expect.poll(async () => (await page.evaluate(() => window.gimbalLab.getState().task))?.done).toBe(true);
-    // Escape leaves presenter mode; Back to editing returns to the editor with the scene from before.
-    await page.keyboard.press('Escape');
-    await expect.poll(() => page.evaluate(() => document.documentElement.classList.contains('presenter'))).toBe(false);
-    await lessonPanel(page).getByRole('button', { name: 'Back to editing' }).click();
-    await expect(editor(page)).toBeVisible();
-    expect((await page.evaluate(() => window.gimbalLab.getState())).lesson).toBe('');
-    expect(errors).toEqual([]);
-    await context.close();
+  test.describe(() => {
+    // A projector's window: the worker's page opened at 1920×1080.
+    test.use({ viewport: { width: 1920, height: 1080 } });
+
+    test('"Try as a student" runs in presenter mode as a student gets it: PageDown and PageUp walk its steps, the task is answered there', async ({ page, app }) => {
+      await app.open();
+      await writeLesson(page, TITLE, 1);
+      await editor(page).getByRole('button', { name: 'Try as a student' }).click();
+      await expect(lessonPanel(page).getByRole('heading', { name: TITLE, level: 2 })).toBeVisible();
+      // The class sees what a student sees: presenter mode, the lesson's views large, its steps from the start.
+      await page.keyboard.press('p');
+      await expect.poll(() => page.evaluate(() => document.documentElement.classList.contains('presenter'))).toBe(true);
+      const caption = page.locator('.presenter-caption');
+      await expect(caption).toHaveText(/^Step 1 of 2: The rig at rest/);
+      await expect(page.locator('.presenter-where')).toContainText(TITLE);
+      await page.keyboard.press('PageDown');
+      await expect(caption).toHaveText(/^Step 2 of 2: Key 2: watch which rings line up\./);
+      await expect.poll(async () => (await page.evaluate(() => window.gimbalLab.getState())).time).toBe(2);
+      await page.keyboard.press('PageUp');
+      await expect(caption).toHaveText(/^Step 1 of 2: /);
+      await page.keyboard.press('ArrowRight');
+      await expect(caption).toHaveText(/^Step 2 of 2: /);
+      // The task stands beside the views on a wide screen; the class answers it there, and PageDown still steps from an answer field.
+      const task = taskRegion(page);
+      await expect(task).toBeVisible();
+      await task.getByLabel('Its value', { exact: true }).focus();
+      await page.keyboard.press('PageUp');
+      await expect(caption).toHaveText(/^Step 1 of 2: /);
+      await page.screenshot({ path: test.info().outputPath('try-presenter-1920.png') });
+      await answerLock(page, true);
+      await expect.poll(async () => (await page.evaluate(() => window.gimbalLab.getState().task))?.verdict).toBe('retry');
+      await answerLock(page);
+      await expect(task.locator('.task-feedback')).toHaveText(/^Right\./);
+      // Right on the second try does not count as understood: a fresh question, right at once, completes it.
+      expect((await page.evaluate(() => window.gimbalLab.getState().task))?.done).toBe(false);
+      await task.getByRole('button', { name: /Next question|Another question/ }).click();
+      await answerLock(page);
+      await expect.poll(async () => (await page.evaluate(() => window.gimbalLab.getState().task))?.done).toBe(true);
+      // Escape leaves presenter mode; Back to editing returns to the editor with the scene from before.
+      await page.keyboard.press('Escape');
+      await expect.poll(() => page.evaluate(() => document.documentElement.classList.contains('presenter'))).toBe(false);
+      await lessonPanel(page).getByRole('button', { name: 'Back to editing' }).click();
+      await expect(editor(page)).toBeVisible();
+      expect((await page.evaluate(() => window.gimbalLab.getState())).lesson).toBe('');
+    });
   });
 
   test('"Any of them": every range any question draws from is shown, says which questions draw it, and is what the student\'s numbers come from', async ({ page, app }) => {

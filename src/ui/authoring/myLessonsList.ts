@@ -103,9 +103,20 @@ export class MyLessonsList {
 
   private async openFile(file: File): Promise<void> {
     const result = await this.actions.openFile(file);
-    setText(this.fileError, result.ok ? '' : t('authoring.list.fileFailed', { name: file.name, error: result.error }));
-    if (result.ok) this.fileInput.removeAttribute('aria-invalid');
-    else this.fileInput.setAttribute('aria-invalid', 'true');
+    this.showFileError(result.ok ? '' : t('authoring.list.fileFailed', { name: file.name, error: result.error }));
+  }
+
+  /** Why a file was refused, next to the picker, which is marked invalid while it says so ('': none). */
+  private showFileError(message: string): void {
+    setText(this.fileError, message);
+    if (message) this.fileInput.setAttribute('aria-invalid', 'true');
+    else this.fileInput.removeAttribute('aria-invalid');
+  }
+
+  /** The collection's link, shown under its buttons (null: none, the row hidden). */
+  private showCollectionLink(link: string | null): void {
+    this.collectionLinkRow.hidden = link === null;
+    this.collectionLink.value = link ?? '';
   }
 
   private collectionSection(): HTMLElement {
@@ -120,30 +131,26 @@ export class MyLessonsList {
     this.collectionLink.readOnly = true;
     this.collectionLink.id = 'my-lessons-collection-link';
     linkLabel.htmlFor = this.collectionLink.id;
-    const linkRow = this.collectionLinkRow;
-    linkRow.append(linkLabel, this.collectionLink);
-    linkRow.hidden = true;
+    this.collectionLinkRow.append(linkLabel, this.collectionLink);
+    this.collectionLinkRow.hidden = true;
     const titleText = () => this.collectionTitle.value.trim() || t('authoring.list.defaultCollection');
     const share = button(t('authoring.list.makeCollectionLink'), async () => {
       const link = await this.actions.shareCollection(titleText());
-      linkRow.hidden = link === null;
-      this.collectionLink.value = link ?? '';
+      this.showCollectionLink(link);
       if (link) this.collectionLink.select();
     });
     const file = button(t('authoring.list.downloadCollection'), () => this.actions.downloadCollection(titleText()));
     const head = el('h3', undefined, t('authoring.list.shareHead'));
-    this.collectionBox.append(head, title, this.collectionTitle, share, file, linkRow);
+    this.collectionBox.append(head, title, this.collectionTitle, share, file, this.collectionLinkRow);
     return this.collectionBox;
   }
 
   /** As a fresh page shows it (window.gimbalLab.reset): no message, no refused file, the default collection title, no link. */
   reset(): void {
     this.say('', false);
-    setText(this.fileError, '');
-    this.fileInput.removeAttribute('aria-invalid');
+    this.showFileError('');
     this.collectionTitle.value = t('authoring.list.defaultCollection');
-    this.collectionLink.value = '';
-    this.collectionLinkRow.hidden = true;
+    this.showCollectionLink(null);
   }
 
   render(lessons: readonly SavedLesson[]): void {
