@@ -123,25 +123,47 @@ function runAudit({ minPx, viewMinPx }: AuditOptions): AuditResult {
   const intersect = (a: Box, b: Box): Box => ({
     left: Math.max(a.left, b.left), top: Math.max(a.top, b.top), right: Math.min(a.right, b.right), bottom: Math.min(a.bottom, b.bottom),
   });
+  /** area(intersect(a, b)), without making the box (the overlap checks below ask it for every pair). */
+  const overlap = (a: Box, b: Box) =>
+    Math.max(0, Math.min(a.right, b.right) - Math.max(a.left, b.left)) * Math.max(0, Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top));
   // The layout viewport: a phone browser may zoom out to show a page that is too wide, so innerWidth would grow with it.
   const width = document.documentElement.clientWidth;
   const viewport: Box = { left: 0, top: 0, right: width, bottom: document.documentElement.clientHeight };
   const pageScrolls = document.documentElement.scrollHeight > document.documentElement.clientHeight + 1;
+
+  /**
+   * What an ancestor does to the boxes inside it: null when it clips nothing, else its box and
+   * whether it scrolls. Asked for every text and control inside it, so each is worked out once
+   * (the page does not change during the audit; selectNeeds's copies are gone before).
+   */
+  const clips = new Map<Element, { rect: Box; scrolls: boolean } | null>();
+  const clipOf = (parent: Element) => {
+    let clip = clips.get(parent);
+    if (clip === undefined) {
+      const style = getComputedStyle(parent);
+      if (style.overflowX === 'visible' && style.overflowY === 'visible') clip = null;
+      else {
+        // A box that scrolls in a direction does not hide what it cuts there: it can be scrolled to.
+        const scrollsX = /auto|scroll/.test(style.overflowX) && parent.scrollWidth > parent.clientWidth;
+        const scrollsY = /auto|scroll/.test(style.overflowY) && parent.scrollHeight > parent.clientHeight;
+        clip = { rect: parent.getBoundingClientRect(), scrolls: scrollsX || scrollsY };
+      }
+      clips.set(parent, clip);
+    }
+    return clip;
+  };
 
   /** The part of `box` left visible by the element's clipping ancestors (and the viewport, when the page does not scroll). */
   const visiblePart = (el: Element, box: Box): { box: Box; clippedBy: Element | null } => {
     let visible = box;
     let clippedBy: Element | null = null;
     for (let parent = el.parentElement; parent; parent = parent.parentElement) {
-      const style = getComputedStyle(parent);
-      if (style.overflowX === 'visible' && style.overflowY === 'visible') continue;
-      const r = parent.getBoundingClientRect();
+      const clip = clipOf(parent);
+      if (clip === null) continue;
       const before = area(visible);
-      visible = intersect(visible, r);
+      visible = intersect(visible, clip.rect);
       // Cut by a box that does not scroll in that direction: truly hidden.
-      const scrollsX = /auto|scroll/.test(style.overflowX) && parent.scrollWidth > parent.clientWidth;
-      const scrollsY = /auto|scroll/.test(style.overflowY) && parent.scrollHeight > parent.clientHeight;
-      if (area(visible) < before - 1 && !scrollsX && !scrollsY && !clippedBy) clippedBy = parent;
+      if (area(visible) < before - 1 && !clip.scrolls && !clippedBy) clippedBy = parent;
     }
     if (!pageScrolls) {
       const before = area(visible);
@@ -170,22 +192,28 @@ function runAudit({ minPx, viewMinPx }: AuditOptions): AuditResult {
   };
 
   /**
-   * The width a closed select needs to show its chosen option whole (text, padding, border and
-   * the arrow): a copy holding only that option, free of the width it was given, laid out beside
-   * it (so it has the same font and styles) and measured.
+   * The width each select needs to show its chosen option whole (text, padding, border and the
+   * arrow): a copy holding only that option, free of the width it was given, laid out beside it
+   * (so it has the same font and styles) and measured. Every copy is put in, measured and taken
+   * out together, before anything else is measured: one layout for them all, and the page as it
+   * was for the rest of the audit.
    */
-  const selectNeeds = (select: HTMLSelectElement): number => {
-    const chosen = select.selectedOptions[0];
-    if (!chosen) return 0;
-    const copy = select.cloneNode(false) as HTMLSelectElement;
-    copy.removeAttribute('id');
-    copy.append(chosen.cloneNode(true));
-    copy.style.cssText += ';position:absolute;visibility:hidden;width:auto;min-width:0;max-width:none;flex:none;field-sizing:content;';
-    select.after(copy);
-    const need = copy.getBoundingClientRect().width;
-    copy.remove();
-    return need;
-  };
+  const selectNeeds = (() => {
+    const copies = new Map<HTMLSelectElement, HTMLSelectElement>();
+    for (const select of document.querySelectorAll('select')) {
+      const chosen = select.selectedOptions[0];
+      if (!chosen) continue;
+      const copy = select.cloneNode(false) as HTMLSelectElement;
+      copy.removeAttribute('id');
+      copy.append(chosen.cloneNode(true));
+      copy.style.cssText += ';position:absolute;visibility:hidden;width:auto;min-width:0;max-width:none;flex:none;field-sizing:content;';
+      select.after(copy);
+      copies.set(select, copy);
+    }
+    const needs = new Map([...copies].map(([select, copy]) => [select, copy.getBoundingClientRect().width]));
+    for (const copy of copies.values()) copy.remove();
+    return (select: HTMLSelectElement): number => needs.get(select) ?? 0;
+  })();
 
   const small: string[] = [];
   const clipped: string[] = [];
@@ -249,31 +277,30 @@ function runAudit({ minPx, viewMinPx }: AuditOptions): AuditResult {
     const content: Box = { left: rect.left + inset('Left'), top: rect.top + inset('Top'), right: rect.right - inset('Right'), bottom: rect.bottom - inset('Bottom') };
     if (area(box) > 1) controlBoxes.push({ el: control, box, content });
   }
+  // Every pair is first asked whether it overlaps at all (most do not), then what the elements are.
   for (const text of textBoxes) {
     for (const control of controlBoxes) {
+      const shared = overlap(text.box, control.box);
+      if (shared <= 2) continue;
       if (control.el.contains(text.el) || text.el.contains(control.el)) continue;
       // A label wrapping its own field, or text inside a control's own label.
       if (text.el.closest('label')?.contains(control.el)) continue;
       // A unit or mark drawn in a field's own padding (beside its value, not on it).
-      const inPadding = area(intersect(text.box, control.box)) >= area(text.box) - 1 && area(intersect(text.box, control.content)) <= 2;
+      const inPadding = shared >= area(text.box) - 1 && overlap(text.box, control.content) <= 2;
       if (inPadding) continue;
-      if (area(intersect(text.box, control.box)) > 2) {
-        textOnControl.push(`text of ${describe(text.el)} lies on ${describe(control.el)}`);
-      }
+      textOnControl.push(`text of ${describe(text.el)} lies on ${describe(control.el)}`);
     }
   }
   for (let i = 0; i < textBoxes.length; i++) {
     for (let j = i + 1; j < textBoxes.length; j++) {
       const a = textBoxes[i]!, b = textBoxes[j]!;
-      if (a.el === b.el) continue;
-      if (area(intersect(a.box, b.box)) > 2) textOnText.push(`text of ${describe(a.el)} lies on text of ${describe(b.el)}`);
+      if (overlap(a.box, b.box) > 2 && a.el !== b.el) textOnText.push(`text of ${describe(a.el)} lies on text of ${describe(b.el)}`);
     }
   }
   for (let i = 0; i < controlBoxes.length; i++) {
     for (let j = i + 1; j < controlBoxes.length; j++) {
       const a = controlBoxes[i]!, b = controlBoxes[j]!;
-      if (a.el.contains(b.el) || b.el.contains(a.el)) continue;
-      if (area(intersect(a.box, b.box)) > 2) controlOnControl.push(`${describe(a.el)} lies on ${describe(b.el)}`);
+      if (overlap(a.box, b.box) > 2 && !a.el.contains(b.el) && !b.el.contains(a.el)) controlOnControl.push(`${describe(a.el)} lies on ${describe(b.el)}`);
     }
   }
 
