@@ -3,7 +3,7 @@
 // the small rig, the small plots), each also used by keyboard. They live in the lesson panel,
 // so this spec runs in the panels project, without the 3D views (playwright.config.ts);
 // a11y.spec.ts checks the whole page, views included.
-import { test, expect } from './fixtures';
+import { test, expect, outsideTaskCard, TASK_CARD } from './fixtures';
 import { LESSONS } from './catalogue';
 import { fillAnswer, nextQuestion, solve, submit } from './lessonSolvers';
 import { TRAPS, trapFor } from './trapSolvers';
@@ -26,6 +26,7 @@ test.describe('the trap questions and the prediction figures', () => {
       }
       expect(trapFor(lesson.id, (await app.state()).task!.question), lesson.id).toBeDefined();
       expect(await app.axe(['#panel-lesson']), `${lesson.id}: asking`).toEqual([]);
+      const rest = await outsideTaskCard(page, '#panel-lesson');
       // A wrong answer: zeros, and Line 1 (never the false line) or the first option.
       const fields = task.locator('.task-input');
       for (let f = 0; f < (await fields.count()); f++) await fields.nth(f).fill('0');
@@ -35,7 +36,9 @@ test.describe('the trap questions and the prediction figures', () => {
       for (let l = 0; l < (await lists.count()); l++) await lists.nth(l).selectOption({ index: 1 });
       await task.getByRole('button', { name: 'Check' }).click();
       await expect(task.getByRole('button', { name: 'Check again' })).toBeVisible();
-      expect(await app.axe(['#panel-lesson']), `${lesson.id}: after a wrong answer`).toEqual([]);
+      // A first wrong answer changes the task card alone (the rest of the panel was checked asking).
+      expect(await outsideTaskCard(page, '#panel-lesson'), `${lesson.id}: a wrong answer changes only the task card`).toBe(rest);
+      expect(await app.axe([TASK_CARD]), `${lesson.id}: after a wrong answer`).toEqual([]);
     }
   });
 

@@ -2,7 +2,7 @@
 // schemes, and at four screens (1280×720, presenter 1920×1080, a phone, a sideways tablet)
 // with three lessons asking and answered; reduced motion; every panel's controls reachable by
 // keyboard with visible focus. The lessons' trap questions and figures: a11y-figures.spec.ts.
-import { test, expect } from './fixtures';
+import { test, expect, outsideTaskCard, TASK_CARD } from './fixtures';
 import { LESSONS } from './catalogue';
 
 const LESSON_COUNT = LESSONS.length;
@@ -138,13 +138,16 @@ for (const screen of SCREENS) {
         const region = page.getByRole('region', { name: 'Your task' });
         await expect(region).toBeVisible();
         expect(await app.axe(), `${id}, asking`).toEqual([]);
+        const rest = await outsideTaskCard(page);
         const fields = region.locator('.task-input');
         for (let f = 0; f < (await fields.count()); f++) await fields.nth(f).fill('0');
         const groups = region.getByRole('group');
         for (let g = 0; g < (await groups.count()); g++) await groups.nth(g).getByRole('radio').first().check();
         await region.getByRole('button', { name: 'Check' }).click();
         await expect(region.getByRole('button', { name: 'Check again' })).toBeVisible();
-        expect(await app.axe(), `${id}, after a wrong answer`).toEqual([]);
+        // A first wrong answer changes the task card alone (the rest of the page was checked asking).
+        expect(await outsideTaskCard(page), `${id}: a wrong answer changes only the task card`).toBe(rest);
+        expect(await app.axe([TASK_CARD]), `${id}, after a wrong answer`).toEqual([]);
       }
     });
   });

@@ -32,6 +32,26 @@ export async function runAxe(page: Page, include: string[] = []): Promise<AxeVio
   return violations.length ? run(true) : violations;
 }
 
+/** The lesson's task card (the region "Your task"). */
+export const TASK_CARD = '[aria-labelledby="lesson-task-title"]';
+
+/**
+ * The markup of `root` (the whole page by default) outside the task card: what a wrong answer
+ * must leave as it was, so an axe check after one need only look at the card (a whole page or
+ * the lesson panel costs axe about 0.4–0.6 s here, the card about 30 ms). Where the 3D views
+ * place their labels (and the lines leading to them) is left out: a frame drawn again may move
+ * them a fraction of a pixel (their words and colours count; labels.spec checks where they sit).
+ */
+export function outsideTaskCard(page: Page, root = 'body'): Promise<string> {
+  return page.locator(root).evaluate((element, card) => {
+    const copy = element.cloneNode(true) as Element;
+    copy.querySelector(card)?.remove();
+    for (const label of copy.querySelectorAll<HTMLElement>('.view-labels > *, .rig-labels > *')) label.style.removeProperty('transform');
+    for (const leaders of copy.querySelectorAll('.view-leaders')) leaders.replaceChildren();
+    return copy.outerHTML;
+  }, TASK_CARD);
+}
+
 export interface AppPage {
   readonly page: Page;
   /**
