@@ -25,6 +25,7 @@ test.describe('the trap questions and the prediction figures', () => {
         await nextQuestion(page);
       }
       expect(trapFor(lesson.id, (await app.state()).task!.question), lesson.id).toBeDefined();
+      await page.evaluate(() => window.gimbalLab.settled());
       expect(await app.axe(['#panel-lesson']), `${lesson.id}: asking`).toEqual([]);
       const rest = await outsideTaskCard(page, '#panel-lesson');
       // A wrong answer: zeros, and Line 1 (never the false line) or the first option.

@@ -137,6 +137,8 @@ for (const screen of SCREENS) {
         }
         const region = page.getByRole('region', { name: 'Your task' });
         await expect(region).toBeVisible();
+        // The views have drawn the lesson's scene and said it (their words come once it settles).
+        await page.evaluate(() => window.gimbalLab.settled({ wordsNow: true }));
         expect(await app.axe(), `${id}, asking`).toEqual([]);
         const rest = await outsideTaskCard(page);
         const fields = region.locator('.task-input');
