@@ -9,8 +9,9 @@
 //           and, given BENCH_BASELINE_DIST, another build of the app, one after the other), and
 //           the initial JS (the entry script and its modulepreloads, gzip) beside its budget
 //   part 5: drag latency: from one pointer move on a ring (and one arrow key on a ring's
-//           slider) to the end of the frame that draws it, beside the reference drawing on
-//           input, the two measured in alternating rounds
+//           slider) to the end of the frame that draws it (the pointer in a steady drag, and
+//           one move per frame), beside the reference drawing on input, the two measured in
+//           alternating rounds
 //   and last, one table of every figure of the issue beside the reference measured with it.
 // Flags: --math-only, --browser-only, --quick (30 s of playback instead of 120 s for heap),
 // --conditions-only (parts 3 to 5 alone), --startup-only, --latency-only (part 4 or 5 alone).
@@ -551,24 +552,84 @@ async function latencyPage(browser, kind) {
 }
 
 /**
+ * A steady drag: `count` pointer moves on `p`'s ring sent at their own pace, one every `periodMs`
+ * plus a random fraction of a refresh interval, without waiting for any frame (CDP
+ * Input.dispatchMouseEvent, not awaited), as a hand moves. Chromium dispatches a move at the
+ * start of the next frame (rAF-aligned input), so a move waits for it by where it falls in the
+ * refresh interval; moves sent at a pace of their own fall anywhere in it, on both pages alike.
+ * (Sending each move once the frame of the one before is done ties that phase to the page's own
+ * frame time: a frame of 13 ms plus the round trip lands each move just after a refresh began,
+ * and it waits a whole interval, 11 ms in a trace, where the reference's 9 ms frame lands its
+ * moves 3 ms before one.) Each sample is one move (each coalesced move of a frame counts, from
+ * its own timestamp): from the move's timestamp to the main thread done with the frame that
+ * handled it, and the two parts of that: waiting for the frame, and the frame's own work.
+ */
+async function steadyMoves(p, count, periodMs) {
+  await p.page.evaluate(() => (window.__latencyProbe.steady = []));
+  const sent = [];
+  for (let i = 0; i < count; i++) {
+    p.moves++;
+    sent.push(p.cdp.send('Input.dispatchMouseEvent', { type: 'mouseMoved', x: p.at.x, y: p.at.y + 2 * (p.moves % 40), button: 'left', buttons: 1 }));
+    await new Promise((resolve) => setTimeout(resolve, periodMs + Math.random() * 1000 / 60));
+  }
+  await Promise.all(sent);
+  // The last move's frame.
+  await p.page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve, 50))));
+  return p.page.evaluate(() => {
+    const samples = window.__latencyProbe.steady;
+    window.__latencyProbe.steady = null;
+    return samples;
+  });
+}
+
+/** The steady drag's probe: notes every move a frame handles, and the end of that frame (as installLatencyProbe does). */
+function installSteadyProbe(page) {
+  return page.evaluate(() => {
+    const channel = new MessageChannel();
+    let pending = [];
+    channel.port1.onmessage = () => {
+      const end = performance.now();
+      for (const move of pending) window.__latencyProbe.steady?.push({ fromInput: end - move.stamp, fromHandler: end - move.started, waited: move.started - move.stamp, drawn: true });
+      pending = [];
+    };
+    window.addEventListener('pointermove', (event) => {
+      if (!window.__latencyProbe.steady) return;
+      const started = performance.now();
+      const moves = event.getCoalescedEvents?.() ?? [];
+      for (const move of moves.length ? moves : [event]) pending.push({ stamp: move.timeStamp, started });
+      if (pending.length === (moves.length || 1)) requestAnimationFrame(() => channel.port2.postMessage(null));
+    }, true);
+  });
+}
+
+/**
  * Part 5: from one pointer move on a ring, or one arrow key on its slider, to the end of the
  * frame that draws it. The app and the reference are open side by side and measured in
  * alternating rounds, so a machine that gets busier or quieter meanwhile weighs on both alike.
+ * The pointer is measured twice: in a steady drag (moves at their own pace: the issue's
+ * figure), and one move per frame, each sent once the frame of the one before is done.
  */
 async function latencyPart(browser) {
   const rounds = 6;
   const perRound = args.has('--quick') ? 5 : 10;
+  const steadyPerRound = args.has('--quick') ? 20 : 40;
   const loadBefore = load();
   const pages = [await latencyPage(browser, 'app'), await latencyPage(browser, 'reference')];
   try {
+    for (const p of pages) {
+      p.cdp = await p.context.newCDPSession(p.page);
+      await installSteadyProbe(p.page);
+      p.steady = [];
+    }
     // A ring held down through every round (the reference's pointer is down too, as in a drag).
     for (const p of pages) {
       await p.page.mouse.move(p.at.x, p.at.y);
       await p.page.mouse.down();
     }
     for (let round = 0; round < rounds; round++) {
+      for (const p of pages) p.steady.push(...await steadyMoves(p, steadyPerRound, 17));
       for (const p of pages) {
-        p.pointer.push(...await latencySamples(p.page, 'pointermove', () => p.page.mouse.move(p.at.x, p.at.y + 2 * ++p.moves), perRound));
+        p.pointer.push(...await latencySamples(p.page, 'pointermove', () => p.page.mouse.move(p.at.x, p.at.y + 2 * (++p.moves % 40)), perRound));
       }
     }
     for (const p of pages) {
@@ -585,16 +646,25 @@ async function latencyPart(browser) {
   const [app, reference] = pages;
   const count = rounds * perRound;
   console.log(`\nDrag latency, 1280×720: from the input event's timestamp to the main thread done with the frame that draws it`);
-  console.log(`(its scripts, style, layout, paint and the commit that reads the WebGL picture back for the compositor), ${count} events`);
-  console.log(`of each kind, the app and the reference in ${rounds} alternating rounds (load average ${loadBefore} before, ${load()} after)`);
-  for (const [what, a, r] of [['ring dragged by the pointer', summarize(app.pointer), summarize(reference.pointer)], ['ring turned by an arrow key', summarize(app.key), summarize(reference.key)]]) {
-    row(`${what}: median, p95`, `${ms(a.median)}, ${ms(a.p95)}`, 'budget ≤ 16.7 ms');
-    row('  from the page handling it: median, p95', `${ms(a.handlerMedian)}, ${ms(a.handlerP95)}`, '');
+  console.log(`(its scripts, style, layout, paint and the commit that reads the WebGL picture back for the compositor); the app and`);
+  console.log(`the reference in ${rounds} alternating rounds (load average ${loadBefore} before, ${load()} after). A pointer move waits for the next`);
+  console.log('frame to be dispatched (Chromium aligns it with animation frames), by where it falls in the refresh interval: half an');
+  console.log('interval (8.3 ms) on average for moves at their own pace, on any page. What the page controls is its frame.');
+  const kinds = [
+    ['ring dragged by the pointer, steady drag', summarize(app.steady), summarize(reference.steady), `${app.steady.length} and ${reference.steady.length} moves, one every 17–34 ms`],
+    ['ring dragged by the pointer, one move per frame', summarize(app.pointer), summarize(reference.pointer), `${count} moves, each once the frame before is done (its wait follows the page's frame time)`],
+    ['ring turned by an arrow key', summarize(app.key), summarize(reference.key), `${count} presses (a key is handled at once, not held for a frame)`],
+  ];
+  for (const [what, a, r, how] of kinds) {
+    row(`${what}: median, p95`, `${ms(a.median)}, ${ms(a.p95)}`, how);
+    row('  its frame, from the page handling it: median, p95', `${ms(a.handlerMedian)}, ${ms(a.handlerP95)}`, 'budget ≤ 16.7 ms');
     row('  event to its handling (waiting): median', ms(a.waitedMedian), '');
-    row('  events whose frame did not draw', `${a.undrawn} of ${a.count}`, 'budget 0');
+    if (!what.includes('steady')) row('  events whose frame did not draw', `${a.undrawn} of ${a.count}`, 'budget 0');
     row('  reference (4 tori, drawn on input): median, p95', `${ms(r.median)}, ${ms(r.p95)}`, 'same rounds');
-    row('    from the page handling it: median', ms(r.handlerMedian), '');
+    row('    its frame, from the page handling it: median; waiting: median', `${ms(r.handlerMedian)}; ${ms(r.waitedMedian)}`, '');
+    if (what.includes('per frame')) continue;
     figure(`drag latency, ${what}: median`, a.median, r.median, 'ms', '≤ 16.7 ms');
+    figure(`  its frame (from the page handling it): median`, a.handlerMedian, r.handlerMedian, 'ms', '≤ 16.7 ms');
     figure(`drag latency, ${what}: p95`, a.p95, r.p95, 'ms', '');
   }
 }
