@@ -664,7 +664,7 @@ async function latencyPart(browser) {
     row('    its frame, from the page handling it: median; waiting: median', `${ms(r.handlerMedian)}; ${ms(r.waitedMedian)}`, '');
     if (what.includes('per frame')) continue;
     figure(`drag latency, ${what}: median`, a.median, r.median, 'ms', '≤ 16.7 ms');
-    figure(`  ${what}: its frame alone (from the page handling it), median`, a.handlerMedian, r.handlerMedian, 'ms', '≤ 16.7 ms');
+    figure(`  ${what}: its frame alone, median`, a.handlerMedian, r.handlerMedian, 'ms', '≤ 16.7 ms');
     figure(`drag latency, ${what}: p95`, a.p95, r.p95, 'ms', '');
   }
 }
