@@ -457,12 +457,13 @@ async function startupPart(browser, initialGzip) {
  * itself put after the frame (the app's afterFrame.ts does so with the same message trick: a
  * probe asking for its frame after the page's handlers had its sample end after that work too,
  * though the picture was already handed over). That moment ends the sample, with whether a
- * frame was drawn (`frames` counts drawn frames).
+ * frame was drawn (`frames` counts drawn frames). In a steady drag (startSteady, endSteady) it
+ * notes every move each frame handles instead, each coalesced move from its own timestamp.
  *
  * What a sample holds, as a CDP trace of both pages shows (headless Chromium, software GL and
- * software compositing): a pointer move is not held back to a frame boundary here; the browser
- * starts a main frame for it at once (rAF-aligned input: the move is dispatched at the start of
- * that frame; `waited` is a millisecond or two). The frame's scripts follow, then style, layout
+ * software compositing): a pointer move waits for the next tick of the display's 60 Hz clock,
+ * where the browser starts a main frame and dispatches the move at its start (rAF-aligned input;
+ * `waited`); a key is dispatched at once. The frame's scripts follow, then style, layout
  * and paint, then the commit, in which the compositor reads the WebGL canvas back
  * (GLES2::ReadPixels): the main thread waits there while the GPU process (SwiftShader) executes
  * the frame's draw calls. That wait is the picture being drawn, so it is counted, for both pages;
@@ -474,10 +475,19 @@ function installLatencyProbe(page, kind) {
   return page.evaluate((kind) => {
     const frames = kind === 'app' ? () => window.gimbalLab.stats().framesRendered : () => window.framesRendered;
     let armed = null;
+    /** A steady drag's samples (null: not measuring one), and the moves the coming frame handles. */
+    let steady = null;
+    let pending = [];
     const channel = new MessageChannel();
     channel.port1.onmessage = () => {
-      const a = armed;
       const end = performance.now();
+      if (steady) {
+        const drawn = frames() > pending[0].before;
+        for (const move of pending) steady.push({ fromInput: end - move.stamp, fromHandler: end - move.started, waited: move.started - move.stamp, drawn });
+        pending = [];
+        return;
+      }
+      const a = armed;
       a.done({ fromInput: end - a.stamp, fromHandler: end - a.started, waited: a.started - a.stamp, drawn: frames() > a.before });
     };
     window.__latencyProbe = {
@@ -486,9 +496,25 @@ function installLatencyProbe(page, kind) {
         armed.result = new Promise((ok) => (armed.done = ok));
       },
       result: () => armed.result,
+      startSteady() {
+        steady = [];
+      },
+      endSteady() {
+        const samples = steady;
+        steady = null;
+        return samples;
+      },
     };
     for (const type of ['pointermove', 'keydown']) {
       window.addEventListener(type, (event) => {
+        if (steady && type === 'pointermove') {
+          // Every move the frame handles, from its own timestamp (moves between two frames are coalesced into one event).
+          const started = performance.now();
+          const before = frames();
+          if (pending.length === 0) requestAnimationFrame(() => channel.port2.postMessage(null));
+          for (const move of event.getCoalescedEvents?.().length ? event.getCoalescedEvents() : [event]) pending.push({ stamp: move.timeStamp, started, before });
+          return;
+        }
         if (armed?.type !== type || armed.started !== undefined) return;
         armed.started = performance.now();
         armed.stamp = event.timeStamp;
@@ -548,7 +574,7 @@ async function latencyPage(browser, kind) {
   await installLatencyProbe(page, kind);
   const at = kind === 'app' ? await ringPoint(page) : { x: 640, y: 300 };
   const slider = kind === 'app' ? page.getByRole('slider', { name: /^Outer ring/ }) : page.locator('canvas');
-  return { kind, context, page, at, slider, moves: 0, pointer: [], key: [] };
+  return { kind, context, page, at, slider, moves: 0, steady: [], pointer: [], key: [] };
 }
 
 /**
@@ -565,7 +591,7 @@ async function latencyPage(browser, kind) {
  * handled it, and the two parts of that: waiting for the frame, and the frame's own work.
  */
 async function steadyMoves(p, count, periodMs) {
-  await p.page.evaluate(() => (window.__latencyProbe.steady = []));
+  await p.page.evaluate(() => window.__latencyProbe.startSteady());
   const sent = [];
   for (let i = 0; i < count; i++) {
     p.moves++;
@@ -575,31 +601,7 @@ async function steadyMoves(p, count, periodMs) {
   await Promise.all(sent);
   // The last move's frame.
   await p.page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve, 50))));
-  return p.page.evaluate(() => {
-    const samples = window.__latencyProbe.steady;
-    window.__latencyProbe.steady = null;
-    return samples;
-  });
-}
-
-/** The steady drag's probe: notes every move a frame handles, and the end of that frame (as installLatencyProbe does). */
-function installSteadyProbe(page) {
-  return page.evaluate(() => {
-    const channel = new MessageChannel();
-    let pending = [];
-    channel.port1.onmessage = () => {
-      const end = performance.now();
-      for (const move of pending) window.__latencyProbe.steady?.push({ fromInput: end - move.stamp, fromHandler: end - move.started, waited: move.started - move.stamp, drawn: true });
-      pending = [];
-    };
-    window.addEventListener('pointermove', (event) => {
-      if (!window.__latencyProbe.steady) return;
-      const started = performance.now();
-      const moves = event.getCoalescedEvents?.() ?? [];
-      for (const move of moves.length ? moves : [event]) pending.push({ stamp: move.timeStamp, started });
-      if (pending.length === (moves.length || 1)) requestAnimationFrame(() => channel.port2.postMessage(null));
-    }, true);
-  });
+  return p.page.evaluate(() => window.__latencyProbe.endSteady());
 }
 
 /**
@@ -616,11 +618,7 @@ async function latencyPart(browser) {
   const loadBefore = load();
   const pages = [await latencyPage(browser, 'app'), await latencyPage(browser, 'reference')];
   try {
-    for (const p of pages) {
-      p.cdp = await p.context.newCDPSession(p.page);
-      await installSteadyProbe(p.page);
-      p.steady = [];
-    }
+    for (const p of pages) p.cdp = await p.context.newCDPSession(p.page);
     // A ring held down through every round (the reference's pointer is down too, as in a drag).
     for (const p of pages) {
       await p.page.mouse.move(p.at.x, p.at.y);
@@ -651,18 +649,18 @@ async function latencyPart(browser) {
   console.log('frame to be dispatched (Chromium aligns it with animation frames), by where it falls in the refresh interval: half an');
   console.log('interval (8.3 ms) on average for moves at their own pace, on any page. What the page controls is its frame.');
   const kinds = [
-    ['ring dragged by the pointer, steady drag', summarize(app.steady), summarize(reference.steady), `${app.steady.length} and ${reference.steady.length} moves, one every 17–34 ms`],
-    ['ring dragged by the pointer, one move per frame', summarize(app.pointer), summarize(reference.pointer), `${count} moves, each once the frame before is done (its wait follows the page's frame time)`],
-    ['ring turned by an arrow key', summarize(app.key), summarize(reference.key), `${count} presses (a key is handled at once, not held for a frame)`],
+    { what: 'ring dragged by the pointer, steady drag', a: summarize(app.steady), r: summarize(reference.steady), how: `${app.steady.length} and ${reference.steady.length} moves, one every 17–34 ms`, issueFigure: true },
+    { what: 'ring dragged by the pointer, one move per frame', a: summarize(app.pointer), r: summarize(reference.pointer), how: `${count} moves, each once the frame before is done (its wait follows the page's frame time)`, issueFigure: false },
+    { what: 'ring turned by an arrow key', a: summarize(app.key), r: summarize(reference.key), how: `${count} presses (a key is handled at once, not held for a frame)`, issueFigure: true },
   ];
-  for (const [what, a, r, how] of kinds) {
+  for (const { what, a, r, how, issueFigure } of kinds) {
     row(`${what}: median, p95`, `${ms(a.median)}, ${ms(a.p95)}`, how);
     row('  its frame, from the page handling it: median, p95', `${ms(a.handlerMedian)}, ${ms(a.handlerP95)}`, 'budget ≤ 16.7 ms');
     row('  event to its handling (waiting): median', ms(a.waitedMedian), '');
-    if (!what.includes('steady')) row('  events whose frame did not draw', `${a.undrawn} of ${a.count}`, 'budget 0');
+    row('  events whose frame did not draw', `${a.undrawn} of ${a.count}`, 'budget 0');
     row('  reference (4 tori, drawn on input): median, p95', `${ms(r.median)}, ${ms(r.p95)}`, 'same rounds');
     row('    its frame, from the page handling it: median; waiting: median', `${ms(r.handlerMedian)}; ${ms(r.waitedMedian)}`, '');
-    if (what.includes('per frame')) continue;
+    if (!issueFigure) continue;
     figure(`drag latency, ${what}: median`, a.median, r.median, 'ms', '≤ 16.7 ms');
     figure(`  ${what}: its frame alone, median`, a.handlerMedian, r.handlerMedian, 'ms', '≤ 16.7 ms');
     figure(`drag latency, ${what}: p95`, a.p95, r.p95, 'ms', '');
