@@ -1,4 +1,4 @@
-import { test, expect } from './fixtures';
+import { test, expect, appReady } from './fixtures';
 
 // The page as it starts is the subject here (no frames while idle): every test has a page of its own.
 test.use({ freshPage: true });
@@ -21,6 +21,34 @@ test.describe('the page shell', () => {
   test('passes an axe check', async ({ app }) => {
     await app.open();
     expect(await app.axe()).toEqual([]);
+  });
+
+  test('the views look the same in their first frame as once the chunks loaded after start-up are in', async ({ page }) => {
+    // Every script and stylesheet but the first screen's is held back until the first frame is drawn:
+    // what the views show then must not change when the rest arrives (a sheet that came with a
+    // side panel's chunk once left the rig's overlay unstyled, and its size changed after start-up).
+    const held: (() => void)[] = [];
+    let holding = true;
+    await page.route(/\/assets\/(?!index-)/, async (route) => {
+      if (holding) await new Promise<void>((release) => held.push(release));
+      await route.continue();
+    });
+    await page.goto('./');
+    await page.waitForFunction(() => (window.gimbalLab?.stats().framesRendered ?? 0) > 0);
+    const looks = () =>
+      page.evaluate(() => {
+        const shown = ['position', 'display', 'font-size', 'font-weight', 'color', 'background-color', 'padding-top', 'padding-left', 'border-top-left-radius', 'flex-direction', 'white-space', 'z-index'];
+        return [...document.querySelectorAll('#views *')].map((e) => {
+          const style = getComputedStyle(e);
+          return `${e.tagName.toLowerCase()}.${[...e.classList].join('.')} ${shown.map((k) => style.getPropertyValue(k)).join(' ')}`;
+        });
+      });
+    const first = await looks();
+    await expect.poll(() => held.length, { message: 'chunks were held back' }).toBeGreaterThan(0);
+    holding = false;
+    for (const release of held.splice(0)) release();
+    await appReady(page);
+    expect(await looks()).toEqual(first);
   });
 
   test('renders no frames while paused and untouched', async ({ app, page }) => {

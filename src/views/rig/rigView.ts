@@ -4,6 +4,7 @@
 // lock banner, ring dragging (./rigDrag.ts), and the "turn about the lost axis" animation. It
 // draws exactly the angles of getState().gimbal (gimbalAt).
 import * as THREE from 'three';
+import './rigView.css';
 import type { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { t } from '../../i18n';
 import { ANGLE_NAMES, AXIS_NAMES } from '../../model/rigRings';
@@ -46,7 +47,7 @@ interface TurnAnimation {
 
 /** Room kept between the words at the top left and the buttons at the top right (px). */
 const HEADER_GAP_PX = 12;
-/** The gap between Reset view and Describe (rig.css, .rig-actions). */
+/** The gap between Reset view and Describe (rigView.css, .rig-actions). */
 const ACTIONS_GAP_PX = 4;
 
 /**
@@ -54,7 +55,7 @@ const ACTIONS_GAP_PX = 4;
  * title, the order caption, then the legend), in any language and at any width: in a row at the
  * top right when the title and caption leave room for both; else one above the other there, when
  * the title, caption and legend leave room for the wider; else in a row, with the words moved
- * down below them. The view gets `rig-head-stacked` or `rig-head-below` (rig.css).
+ * down below them. The view gets `rig-head-stacked` or `rig-head-below` (rigView.css).
  */
 export function fitRigHeader(element: HTMLElement, actions: HTMLElement, head: readonly HTMLElement[], legend: HTMLElement): void {
   const title = element.querySelector<HTMLElement>(':scope > .view-title');
