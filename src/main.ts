@@ -25,7 +25,7 @@ import type { ConceptCheck } from './ui/check/checkPanel';
 import type { LessonController } from './ui/lessonPanel';
 import { mountLanguageMenu } from './ui/languageMenu';
 import { translatePage } from './ui/pageText';
-import { mountLessonsMenu } from './ui/smallScreens';
+import { mountLessonsMenu, mountViewSwitcher } from './ui/smallScreens';
 import { mountShare } from './ui/sharePanel';
 import { mountStatus } from './ui/status';
 import { mountTabs } from './ui/tabs';
@@ -114,6 +114,7 @@ if (host) firstFrames.push(host.firstFrame);
 // Views and panels mount here, each into its own element.
 const header = document.querySelector<HTMLElement>('.app-header')!;
 mountLessonsMenu(header, $('lessons-nav'));
+const viewSwitcher = mountViewSwitcher($('views'));
 const share = mountShare({
   store, commands, panel: tabs.panels.share!, actions: $('header-actions'), app: $('app'),
   showPanel: () => tabs.select('share'), whenShown: (mount) => tabs.whenShown('share', mount), requestRender: host?.requestRender,
@@ -137,7 +138,7 @@ const keptLessons = lessonStorage();
 const lessonsLoaded = afterLessons(() => import('./ui/lessonUi')).then(({ mountLessonUi }) => {
   ({ lessons, authoring } = mountLessonUi({
     store, commands, nav: $('lessons-nav'), panel: tabs.panels.lesson!, progress,
-    showPanel: () => tabs.select('lesson'), views: $('views'), actions: $('header-actions'), header, app: $('app'),
+    showPanel: () => tabs.select('lesson'), viewSwitcher, actions: $('header-actions'), header, app: $('app'),
     offerCheck: () => tabs.select('check'),
     onUnknownLesson: (id) => share.showLinkNotice(t('app.unknownLesson', { id })),
     lessonStorage: keptLessons, linkAtStart, editorHandoff: handoffPart('lesson-editor'),

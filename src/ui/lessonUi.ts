@@ -1,14 +1,15 @@
 // Everything that needs the lessons' content, in a chunk of its own (the fourteen lessons'
 // texts, figures and questions are not needed for the first frame): the Lesson panel and the
-// header's navigation, presenter mode, and the small screens' view switcher. main.ts loads it
+// header's navigation and presenter mode; the small screens' view switcher follows them. main.ts loads it
 // right after start-up; window.gimbalLab.ready waits for it.
 import { mountAuthoring, type Authoring, type AuthoringDeps, type LessonStore } from './authoring/authoring';
 import { mountLessons, type LessonController, type LessonDeps } from './lessonPanel';
 import { mountPresenter, type PresenterDeps } from './presenter';
-import { mountViewSwitcher } from './smallScreens';
+import type { ViewSwitcher } from './smallScreens';
 
 export interface LessonUiDeps extends LessonDeps, Omit<PresenterDeps, 'lessons'> {
-  readonly views: HTMLElement;
+  /** The small screens' view switcher (on the first screen): opening a lesson shows its first view. */
+  readonly viewSwitcher: ViewSwitcher;
   /** Where a teacher's lessons are kept (local storage). */
   readonly lessonStorage: LessonStore;
   /** The page's hash at start-up when it was a lesson or collection link. */
@@ -22,7 +23,7 @@ export function mountLessonUi(deps: LessonUiDeps): { lessons: LessonController; 
   const authoring = mountAuthoring({ store: deps.store, commands: deps.commands, panel: deps.panel, storage: deps.lessonStorage, linkAtStart: deps.linkAtStart, handoff: deps.editorHandoff });
   const lessons = mountLessons(deps);
   authoring.attach(lessons);
-  mountViewSwitcher(deps.views, lessons);
+  deps.viewSwitcher.follow(lessons);
   mountPresenter({ ...deps, lessons });
   return { lessons, authoring };
 }

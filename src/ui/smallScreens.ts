@@ -1,7 +1,8 @@
 // Controls for small screens, shown by the stylesheet's media queries only (styles.css):
 // a view switcher (on a phone one view at a time; the views not shown are display:none, so
 // the render host skips them), and a button that folds the header's lessons into a menu.
-// On a desktop both are hidden and change nothing.
+// On a desktop both are hidden and change nothing. Both are on the first screen (main.ts),
+// so a phone's first frame already shows one view under its switcher.
 import { button, el } from '../dom/el';
 import { onReset } from '../dom/resetHooks';
 import { t } from '../i18n';
@@ -10,8 +11,13 @@ import type { LessonController } from './lessonPanel';
 
 const VIEWS: readonly ViewId[] = ['gimbal', 'sphere', 'stage', 'plots'];
 
-/** The view switcher, placed before the views; opening a lesson shows its first view. */
-export function mountViewSwitcher(views: HTMLElement, lessons: LessonController): void {
+export interface ViewSwitcher {
+  /** From now on, opening a lesson shows its first view (the lessons' chunk, once it is in). */
+  follow(lessons: LessonController): void;
+}
+
+/** The view switcher, placed before the views, showing the rig. */
+export function mountViewSwitcher(views: HTMLElement): ViewSwitcher {
   const bar = el('div', 'view-switcher');
   bar.setAttribute('role', 'group');
   bar.setAttribute('aria-label', t('views.switcher'));
@@ -39,17 +45,21 @@ export function mountViewSwitcher(views: HTMLElement, lessons: LessonController)
     views.parentElement?.classList.remove('lesson-open');
     show('gimbal');
   });
-  lessons.subscribe((at) => {
-    if (at.lesson?.id === lesson) return;
-    lesson = at.lesson?.id;
-    views.parentElement?.classList.toggle('lesson-open', lesson !== undefined);
-    const first = at.lesson?.views[0];
-    if (first) show(first);
-    if (started && lesson !== undefined && getComputedStyle(views).position === 'sticky') {
-      requestAnimationFrame(() => document.getElementById('lesson-title')?.scrollIntoView({ block: 'start' }));
-    }
-    started = true;
-  });
+  return {
+    follow(lessons) {
+      lessons.subscribe((at) => {
+        if (at.lesson?.id === lesson) return;
+        lesson = at.lesson?.id;
+        views.parentElement?.classList.toggle('lesson-open', lesson !== undefined);
+        const first = at.lesson?.views[0];
+        if (first) show(first);
+        if (started && lesson !== undefined && getComputedStyle(views).position === 'sticky') {
+          requestAnimationFrame(() => document.getElementById('lesson-title')?.scrollIntoView({ block: 'start' }));
+        }
+        started = true;
+      });
+    },
+  };
 }
 
 /** A "Lessons" button that folds the lessons' navigation into a menu on a narrow header. */

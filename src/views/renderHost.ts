@@ -223,12 +223,21 @@ export class RenderHost {
    * full resolution and resolves once it is drawn (at once without WebGL or when the context is lost).
    */
   finishStartup(): Promise<void> {
-    this.starting = false;
     clearTimeout(this.settleTimer);
-    if (this.contextLost) return Promise.resolve();
+    if (this.contextLost) {
+      this.starting = false;
+      return Promise.resolve();
+    }
     return new Promise((resolve) => {
-      this.afterNextFrame.push(resolve);
-      this.settle();
+      // The last parts in may have changed the views' layout just now (a chunk building its
+      // panel, a lesson opened by a link moving the views on a phone), and the ResizeObservers
+      // say so after this update's animation frames. The sharp frame is asked for in that
+      // update, so it is drawn in the next, with every size settled: the last frame start-up draws.
+      requestAnimationFrame(() => {
+        this.starting = false;
+        this.afterNextFrame.push(resolve);
+        this.settle();
+      });
     });
   }
 
