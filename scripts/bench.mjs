@@ -446,53 +446,88 @@ async function startupPart(browser, initialGzip) {
 }
 
 /**
- * Installs in the page a probe of input latency. Armed for one event type (the frame count
- * read then, outside the measured time), it notes the event's timeStamp (when the browser made
- * it) and when the page began handling it, and asks for an animation frame from its capturing
- * listener, before any of the page's own handlers run, so its frame callback comes first in the
- * frame. That callback posts a message. Every animation frame callback of the frame (the app's
- * render, the reference's draw) runs before the frame's style, layout, paint and commit, and a
- * message posted from one is handled once the main thread has finished that frame; messages are
- * handled in the order posted, so the probe's, posted first, is handled before any work a page
- * itself put after the frame (the app's afterFrame.ts does so with the same message trick: a
- * probe asking for its frame after the page's handlers had its sample end after that work too,
- * though the picture was already handed over). That moment ends the sample, with whether a
- * frame was drawn (`frames` counts drawn frames). In a steady drag (startSteady, endSteady) it
- * notes every move each frame handles instead, each coalesced move from its own timestamp.
+ * Installs in the page a probe of input latency. Each sample is one input event: its timeStamp
+ * (when the browser made it), when the page first heard of it (`started`), when the browser
+ * dispatched it to the page's handlers of its type (`dispatched`), and the frame count then.
+ * A move is heard of first as a raw move (pointerrawupdate, which Chromium sends as the move
+ * happens) and dispatched as a pointermove at the start of the next frame (rAF-aligned input);
+ * a key is dispatched at once. The probe listens in the capturing phase at the window, before
+ * any of the page's own handlers, and asks for an animation frame when it hears of an event;
+ * that callback comes first in the frame and posts a message. Every animation frame callback
+ * of the frame (the app's render, the reference's draw) runs before the frame's style, layout,
+ * paint and commit, and a message posted from one is handled once the main thread has finished
+ * that frame; messages are handled in the order posted, so the probe's, posted first, is handled
+ * before any work a page itself put after the frame (the app's afterFrame.ts does so with the
+ * same message trick). That moment ends the sample if a frame was drawn since the event was
+ * heard of (`frames` counts drawn frames; the app draws a ring dragged as the raw move comes,
+ * RenderHost.drawNow, and the next frame hands that picture over); else the probe waits for the
+ * next frame, up to LATENCY_FRAMES of them (then the event counts as not drawn). Armed for one
+ * event type, it takes one sample; in a steady drag (startSteady, endSteady) every move, each
+ * coalesced move from its own timestamp.
  *
  * What a sample holds, as a CDP trace of both pages shows (headless Chromium, software GL and
  * software compositing): a pointer move waits for the next tick of the display's 60 Hz clock,
- * where the browser starts a main frame and dispatches the move at its start (rAF-aligned input;
- * `waited`); a key is dispatched at once. The frame's scripts follow, then style, layout
- * and paint, then the commit, in which the compositor reads the WebGL canvas back
- * (GLES2::ReadPixels): the main thread waits there while the GPU process (SwiftShader) executes
- * the frame's draw calls. That wait is the picture being drawn, so it is counted, for both pages;
- * it is why the bare reference (4 lit tori on a full-window canvas) needs about 16–20 ms for one
- * move on this machine. The compositor's own draw and the display that follow are counted for
- * neither page. The probe is the same for the app and the reference.
+ * where the browser starts a main frame and dispatches the move (`waited`, from the event to
+ * its dispatch); a page that handles only pointermove does its drawing after that. The frame's
+ * scripts follow, then style, layout and paint, then the commit, in which the compositor reads
+ * the WebGL canvas back (GLES2::ReadPixels): the main thread waits there while the GPU process
+ * (SwiftShader) executes the draw calls not yet executed. That wait is the picture being drawn,
+ * so it is counted, for both pages; it is why the bare reference (4 lit tori on a full-window
+ * canvas, drawn on pointermove) needs about 16–20 ms for one move on this machine. The
+ * compositor's own draw and the display that follow are counted for neither page. The probe
+ * is the same for the app and the reference.
  */
 function installLatencyProbe(page, kind) {
-  return page.evaluate((kind) => {
+  return page.evaluate(({ kind, maxFrames }) => {
     const frames = kind === 'app' ? () => window.gimbalLab.stats().framesRendered : () => window.framesRendered;
+    const raw = 'onpointerrawupdate' in window;
+    /** One sample armed for (its event type), or null. */
     let armed = null;
-    /** A steady drag's samples (null: not measuring one), and the moves the coming frame handles. */
+    /** A steady drag's samples (null: not measuring one). */
     let steady = null;
+    /** Events heard of whose frame has not ended yet. */
     let pending = [];
+    let asked = false;
     const channel = new MessageChannel();
+    const askFrame = () => {
+      if (asked) return;
+      asked = true;
+      requestAnimationFrame(() => channel.port2.postMessage(null));
+    };
     channel.port1.onmessage = () => {
+      asked = false;
       const end = performance.now();
-      if (steady) {
-        const drawn = frames() > pending[0].before;
-        for (const move of pending) steady.push({ fromInput: end - move.stamp, fromHandler: end - move.started, waited: move.started - move.stamp, drawn });
-        pending = [];
-        return;
+      const count = frames();
+      const left = [];
+      for (const sample of pending) {
+        sample.frames++;
+        const drawn = count > sample.before;
+        if (!drawn && sample.frames < maxFrames) {
+          left.push(sample);
+          continue;
+        }
+        const result = { fromInput: end - sample.stamp, frame: end - sample.dispatched, waited: sample.dispatched - sample.stamp, drawn };
+        if (sample.done) sample.done(result);
+        else steady?.push(result);
       }
-      const a = armed;
-      a.done({ fromInput: end - a.stamp, fromHandler: end - a.started, waited: a.started - a.stamp, drawn: frames() > a.before });
+      pending = left;
+      if (pending.length) askFrame();
+    };
+    const hear = (stamp, sample = {}) => {
+      Object.assign(sample, { stamp, started: performance.now(), dispatched: NaN, before: frames(), frames: 0 });
+      pending.push(sample);
+      askFrame();
+      return sample;
+    };
+    const moves = (event) => (event.getCoalescedEvents?.().length ? event.getCoalescedEvents() : [event]);
+    /** Moves heard of as raw moves, by timestamp, until their pointermove comes. */
+    const heardRaw = new Map();
+    const dispatched = (sample) => {
+      if (Number.isNaN(sample.dispatched)) sample.dispatched = performance.now();
     };
     window.__latencyProbe = {
       arm(type) {
-        armed = { type, before: frames() };
+        armed = { type, sample: null };
         armed.result = new Promise((ok) => (armed.done = ok));
       },
       result: () => armed.result,
@@ -505,24 +540,38 @@ function installLatencyProbe(page, kind) {
         return samples;
       },
     };
-    for (const type of ['pointermove', 'keydown']) {
-      window.addEventListener(type, (event) => {
-        if (steady && type === 'pointermove') {
-          // Every move the frame handles, from its own timestamp (moves between two frames are coalesced into one event).
-          const started = performance.now();
-          const before = frames();
-          if (pending.length === 0) requestAnimationFrame(() => channel.port2.postMessage(null));
-          for (const move of event.getCoalescedEvents?.().length ? event.getCoalescedEvents() : [event]) pending.push({ stamp: move.timeStamp, started, before });
-          return;
+    /** An event of `type` heard of (raw: as a raw move): a sample of it, if one is being taken. */
+    const heard = (type, event, isRaw) => {
+      if (type === 'pointermove' && steady) {
+        for (const move of moves(event)) {
+          const known = heardRaw.get(move.timeStamp);
+          if (known) {
+            if (!isRaw) {
+              dispatched(known);
+              heardRaw.delete(move.timeStamp);
+            }
+            continue;
+          }
+          const sample = hear(move.timeStamp);
+          if (isRaw) heardRaw.set(move.timeStamp, sample);
+          else dispatched(sample);
         }
-        if (armed?.type !== type || armed.started !== undefined) return;
-        armed.started = performance.now();
-        armed.stamp = event.timeStamp;
-        requestAnimationFrame(() => channel.port2.postMessage(null));
-      }, true);
-    }
-  }, kind);
+        return;
+      }
+      if (armed?.type !== type) return;
+      if (!armed.sample) {
+        armed.sample = hear(event.timeStamp, { done: armed.done });
+        if (isRaw) return;
+      }
+      if (!isRaw) dispatched(armed.sample);
+    };
+    for (const type of ['pointermove', 'keydown']) window.addEventListener(type, (event) => heard(type, event, false), true);
+    if (raw) window.addEventListener('pointerrawupdate', (event) => heard('pointermove', event, true), true);
+  }, { kind, maxFrames: LATENCY_FRAMES });
 }
+
+/** How many frames a latency sample waits for one that draws its event before counting it as not drawn. */
+const LATENCY_FRAMES = 4;
 
 /** `count` latency samples of `type` events, each caused by `act()` once the frame of the one before is done. */
 async function latencySamples(page, type, act, count) {
@@ -552,7 +601,7 @@ async function ringPoint(page) {
 
 const summarize = (samples) => {
   const sorted = (key) => samples.map((s) => s[key]).sort((a, b) => a - b);
-  const input = sorted('fromInput'), handler = sorted('fromHandler'), waited = sorted('waited');
+  const input = sorted('fromInput'), handler = sorted('frame').filter((v) => !Number.isNaN(v)), waited = sorted('waited').filter((v) => !Number.isNaN(v));
   return {
     median: percentile(input, 50), p95: percentile(input, 95), handlerMedian: percentile(handler, 50), handlerP95: percentile(handler, 95),
     waitedMedian: percentile(waited, 50), undrawn: samples.filter((s) => !s.drawn).length, count: samples.length,
@@ -588,7 +637,7 @@ async function latencyPage(browser, kind) {
  * and it waits a whole interval, 11 ms in a trace, where the reference's 9 ms frame lands its
  * moves 3 ms before one.) Each sample is one move (each coalesced move of a frame counts, from
  * its own timestamp): from the move's timestamp to the main thread done with the frame that
- * handled it, and the two parts of that: waiting for the frame, and the frame's own work.
+ * shows it, and the two parts of that: the browser's wait to dispatch it, and the frame from there.
  */
 async function steadyMoves(p, count, periodMs) {
   await p.page.evaluate(() => window.__latencyProbe.startSteady());
@@ -643,11 +692,12 @@ async function latencyPart(browser) {
   }
   const [app, reference] = pages;
   const count = rounds * perRound;
-  console.log(`\nDrag latency, 1280×720: from the input event's timestamp to the main thread done with the frame that draws it`);
+  console.log(`\nDrag latency, 1280×720: from the input event's timestamp to the main thread done with the frame that shows it`);
   console.log(`(its scripts, style, layout, paint and the commit that reads the WebGL picture back for the compositor); the app and`);
-  console.log(`the reference in ${rounds} alternating rounds (load average ${loadBefore} before, ${load()} after). A pointer move waits for the next`);
-  console.log('frame to be dispatched (Chromium aligns it with animation frames), by where it falls in the refresh interval: half an');
-  console.log('interval (8.3 ms) on average for moves at their own pace, on any page. What the page controls is its frame.');
+  console.log(`the reference in ${rounds} alternating rounds (load average ${loadBefore} before, ${load()} after). Chromium dispatches a`);
+  console.log('pointer move at the start of the next frame (rAF-aligned input), half an interval (8.3 ms) after the move on average for');
+  console.log('moves at their own pace; the app draws a dragged ring as the move happens (pointerrawupdate), within that wait, and');
+  console.log('that frame hands the picture over. The reference draws on pointermove, in the frame.');
   const kinds = [
     { what: 'ring dragged by the pointer, steady drag', a: summarize(app.steady), r: summarize(reference.steady), how: `${app.steady.length} and ${reference.steady.length} moves, one every 17–34 ms`, issueFigure: true },
     { what: 'ring dragged by the pointer, one move per frame', a: summarize(app.pointer), r: summarize(reference.pointer), how: `${count} moves, each once the frame before is done (its wait follows the page's frame time)`, issueFigure: false },
@@ -655,11 +705,11 @@ async function latencyPart(browser) {
   ];
   for (const { what, a, r, how, issueFigure } of kinds) {
     row(`${what}: median, p95`, `${ms(a.median)}, ${ms(a.p95)}`, how);
-    row('  its frame, from the page handling it: median, p95', `${ms(a.handlerMedian)}, ${ms(a.handlerP95)}`, 'budget ≤ 16.7 ms');
-    row('  event to its handling (waiting): median', ms(a.waitedMedian), '');
+    row("  its frame, from the event's dispatch: median, p95", `${ms(a.handlerMedian)}, ${ms(a.handlerP95)}`, 'budget ≤ 16.7 ms');
+    row("  event to its dispatch (the browser's wait): median", ms(a.waitedMedian), '');
     row('  events whose frame did not draw', `${a.undrawn} of ${a.count}`, 'budget 0');
     row('  reference (4 tori, drawn on input): median, p95', `${ms(r.median)}, ${ms(r.p95)}`, 'same rounds');
-    row('    its frame, from the page handling it: median; waiting: median', `${ms(r.handlerMedian)}; ${ms(r.waitedMedian)}`, '');
+    row('    its frame, from the dispatch: median; the wait: median', `${ms(r.handlerMedian)}; ${ms(r.waitedMedian)}`, '');
     if (!issueFigure) continue;
     figure(`drag latency, ${what}: median`, a.median, r.median, 'ms', '≤ 16.7 ms');
     figure(`  ${what}: its frame alone, median`, a.handlerMedian, r.handlerMedian, 'ms', '≤ 16.7 ms');

@@ -71,6 +71,8 @@ export class RenderHost {
   private resolveFirstFrame!: () => void;
   private readonly views: View[] = [];
   private scheduled = false;
+  /** The animation frame asked for (requestAnimationFrame's handle), while `scheduled`. */
+  private frameRequest = 0;
   /** True while frame() updates and draws the views. */
   private drawing = false;
   /** When the pending frame was first asked for (performance.now()). */
@@ -170,7 +172,20 @@ export class RenderHost {
     if (this.starting && this.framesRendered > 0 && !this.store.gestureOpen && !this.store.get().playing) return;
     this.scheduled = true;
     this.requestedAt = performance.now();
-    requestAnimationFrame(this.frame);
+    this.frameRequest = requestAnimationFrame(this.frame);
+  };
+
+  /**
+   * Draws the frame asked for now, instead of at the next animation frame, and hands its
+   * commands to the GPU: for input handled as it happens (a ring dragged, ./rig/rigDrag.ts),
+   * so the picture is drawn while the browser waits for its next frame, which then only hands
+   * it over. Nothing asked for, a frame being drawn, start-up or a lost context: does nothing.
+   */
+  drawNow = (): void => {
+    if (!this.scheduled || this.drawing || this.starting || this.contextLost) return;
+    cancelAnimationFrame(this.frameRequest);
+    this.frame();
+    this.renderer.getContext().flush();
   };
 
   /** Whether a frame is asked for and not drawn yet (or a settle timer waits to ask for the sharp one). */

@@ -206,6 +206,71 @@ test.describe('the gimbal rig', () => {
     expect((await app.state()).keyframes[0]!.euler).toEqual([0, 0, 0]);
   });
 
+  test('a ring dragged by the pointer is drawn as the pointer moves, at most once a frame, and ends where the pointer is', async ({ app, page }) => {
+    await app.open();
+    await setScene(page, { order: 'XYZ', keyframes: [{ time: 0, euler: [0, 0, 0] }, { time: 1, euler: [10, 20, 30] }] });
+    const view = page.getByTestId('view-gimbal');
+    await view.getByRole('button', { name: 'Reset view' }).click();
+    const { x, y } = outerRingPoint((await view.boundingBox())!, await rigBand(view));
+    const nextFrames = (n: number) => page.evaluate((n) => new Promise<void>((done) => {
+      const tick = (k: number) => (k === 0 ? done() : requestAnimationFrame(() => tick(k - 1)));
+      tick(n);
+    }), n);
+    // Each raw move (pointerrawupdate, heard at the window before the view and after it): the
+    // frames drawn and the ring's angle, before the view handled it and after; and the animation
+    // frames begun meanwhile.
+    await page.evaluate(() => {
+      const probe = { moves: [] as { before: number; after: number; angleBefore: number; angleAfter: number }[], begun: 0 };
+      const frames = () => window.gimbalLab.stats().framesRendered;
+      const angle = () => window.gimbalLab.getState().keyframes[0]!.euler[0];
+      let heard: { before: number; angleBefore: number } | null = null;
+      window.addEventListener('pointerrawupdate', () => (heard = { before: frames(), angleBefore: angle() }), true);
+      window.addEventListener('pointerrawupdate', () => heard && probe.moves.push({ ...heard, after: frames(), angleAfter: angle() }));
+      const count = () => {
+        probe.begun++;
+        requestAnimationFrame(count);
+      };
+      requestAnimationFrame(count);
+      (window as unknown as { rawProbe: typeof probe }).rawProbe = probe;
+    });
+    const probe = () => page.evaluate(() => (window as unknown as { rawProbe: { moves: { before: number; after: number; angleBefore: number; angleAfter: number }[]; begun: number } }).rawProbe);
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    // Slow moves, a frame apart: each is turned and drawn as it comes, not at the next frame.
+    for (let i = 1; i <= 4; i++) {
+      await page.mouse.move(x, y + 6 * i);
+      await nextFrames(2);
+    }
+    const slow = (await probe()).moves.slice(-4);
+    expect(slow).toHaveLength(4);
+    for (const move of slow) {
+      expect(move.after, 'a raw move is drawn at once').toBe(move.before + 1);
+      expect(move.angleAfter).not.toBe(move.angleBefore);
+    }
+    const atSlowEnd = (await app.state()).keyframes[0]!.euler[0];
+    // Back to the press, then a burst of moves in one go (a fast mouse): at most one drawing a
+    // frame, and the ring ends at the angle the last position gives, as the slow moves did.
+    await page.mouse.move(x, y);
+    await nextFrames(3);
+    const { begun, moves } = await probe();
+    const framesBefore = await page.evaluate(() => window.gimbalLab.stats().framesRendered);
+    const cdp = await page.context().newCDPSession(page);
+    await Promise.all([1, 2, 3, 4].map((i) => cdp.send('Input.dispatchMouseEvent', { type: 'mouseMoved', x, y: y + 6 * i, button: 'left', buttons: 1 })));
+    await nextFrames(3);
+    const after = await probe();
+    const drawn = (await page.evaluate(() => window.gimbalLab.stats().framesRendered)) - framesBefore;
+    // (The browser may merge raw moves that come faster than the page takes them.)
+    expect(after.moves.length - moves.length, 'the moves were heard raw').toBeGreaterThan(0);
+    expect(drawn).toBeGreaterThan(0);
+    expect(drawn, 'at most one drawing for each frame begun, and the first move').toBeLessThanOrEqual(after.begun - begun + 1);
+    expect((await app.state()).keyframes[0]!.euler[0]).toBe(atSlowEnd);
+    await page.mouse.up();
+    expect((await app.state()).keyframes[0]!.euler[0]).toBe(atSlowEnd);
+    await page.getByRole('button', { name: 'Undo', exact: true }).click();
+    expect((await app.state()).keyframes[0]!.euler).toEqual([0, 0, 0]);
+    await cdp.detach();
+  });
+
   test('plays the turn about the lost axis on the rig', async ({ app, page }) => {
     await app.open();
     await setScene(page, LOCKED_XYZ);

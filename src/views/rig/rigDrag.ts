@@ -3,7 +3,9 @@
 // and the release ends the gesture. Where one finger scrolls the page (./touchGestures.ts),
 // a ring turns under two fingers (the drag follows the finger that is on it), or under one
 // finger held still on it for a moment (grab). The angle goes through ViewIntents.setRigAngle, like the
-// rig panel's sliders; the camera stays still while a ring is held.
+// rig panel's sliders; the camera stays still while a ring is held. Where the browser reports
+// moves as they happen (pointerrawupdate), the ring follows those and is drawn at once
+// (RAW_MOVES below), so its picture is ready when the browser's next frame begins.
 import * as THREE from 'three';
 import { rigState } from '../../model/rigState';
 import { DEG } from '../../model/scene';
@@ -19,6 +21,19 @@ const DRAG_DECIMALS = 2;
 
 interface ScreenPoint { readonly clientX: number; readonly clientY: number }
 
+/**
+ * Whether the browser reports a pointer's moves as they happen (pointerrawupdate, Chromium),
+ * besides pointermove. Chromium holds pointermove until the start of the next frame (half a
+ * refresh interval on average) and only then does the frame's work, so a move's picture comes
+ * that wait plus a frame after the move. A drag that follows the raw moves turns the ring and
+ * draws it at once (RenderHost.drawNow), while the browser waits for the frame: the first raw
+ * move after each frame is drawn so; later ones in the same interval (a fast mouse reports
+ * several) are kept, and the next raw move carries on from them, or, when the hand has
+ * stopped, the latest is drawn at the frame after next. So a drag draws at most once a frame,
+ * however fast the moves come.
+ */
+const RAW_MOVES = typeof window !== 'undefined' && 'onpointerrawupdate' in window;
+
 interface Drag {
   readonly pointerId: number;
   readonly angleIndex: 0 | 1 | 2;
@@ -28,6 +43,8 @@ interface Drag {
   readonly direction: THREE.Vector2;
   readonly pxPerRad: number;
   readonly gesture: GestureId;
+  /** Whether a raw move of this drag's pointer has come (then its pointermoves are late copies). */
+  raw: boolean;
 }
 
 export class RingDrag {
@@ -35,6 +52,10 @@ export class RingDrag {
   /** Fingers on the view where one finger scrolls the page: where each is now. */
   private readonly fingers = new Map<number, ScreenPoint>();
   private readonly raycaster = new THREE.Raycaster();
+  /** A raw move was drawn since the last animation frame (RAW_MOVES). */
+  private drawnEarly = false;
+  /** The latest raw move not drawn yet: it came after one drawn in the same frame interval. */
+  private latest: ScreenPoint | null = null;
 
   constructor(
     private readonly element: HTMLElement,
@@ -44,10 +65,13 @@ export class RingDrag {
     private readonly intents: ViewIntents,
     /** False while something else (the lost-axis animation) owns the rig. */
     private readonly enabled: () => boolean,
+    /** Draws the frame asked for at once, not at the next animation frame (RenderHost.drawNow). */
+    private readonly drawNow: () => void = () => undefined,
   ) {
     // Registered before the orbit controls, so a press on a ring can keep the camera still.
     element.addEventListener('pointerdown', this.onPointerDown);
     element.addEventListener('pointermove', this.onPointerMove);
+    if (RAW_MOVES) element.addEventListener('pointerrawupdate', this.onRawMove as EventListener);
     element.addEventListener('pointerup', this.onPointerUp);
     element.addEventListener('pointercancel', this.onPointerUp);
   }
@@ -127,8 +151,9 @@ export class RingDrag {
     const startAngle = rig.angles[spec.angle];
     this.drag = {
       pointerId, angleIndex: spec.angle, startAngle, startX: at.clientX, startY: at.clientY,
-      direction, pxPerRad, gesture,
+      direction, pxPerRad, gesture, raw: false,
     };
+    this.latest = null;
     this.element.setPointerCapture(pointerId);
     this.element.classList.add('is-dragging-ring');
   }
@@ -140,16 +165,53 @@ export class RingDrag {
       if (event.pointerType === 'mouse' && event.buttons === 0) this.element.classList.toggle('is-over-ring', this.hitRing(event) !== null);
       return;
     }
-    if (event.pointerId !== drag.pointerId) return;
-    const along = (event.clientX - drag.startX) * drag.direction.x + (event.clientY - drag.startY) * drag.direction.y;
+    if (event.pointerId !== drag.pointerId || drag.raw) return;
+    this.turnTo(drag, event);
+  };
+
+  /** The ring at the angle the pointer's travel from the press gives. */
+  private turnTo(drag: Drag, at: ScreenPoint): void {
+    const along = (at.clientX - drag.startX) * drag.direction.x + (at.clientY - drag.startY) * drag.direction.y;
     const degrees = drag.startAngle + along / drag.pxPerRad / DEG;
     this.intents.setRigAngle(drag.angleIndex, Number(degrees.toFixed(DRAG_DECIMALS)));
+  }
+
+  private readonly onRawMove = (event: PointerEvent): void => {
+    const drag = this.drag;
+    if (!drag || event.pointerId !== drag.pointerId) return;
+    drag.raw = true;
+    const at = { clientX: event.clientX, clientY: event.clientY };
+    if (this.drawnEarly) {
+      this.latest = at;
+      return;
+    }
+    this.latest = null;
+    this.turnTo(drag, at);
+    this.drawNow();
+    this.drawnEarly = true;
+    requestAnimationFrame(this.frameBegan);
+  };
+
+  /** A frame began after a raw move was drawn: the next raw move is drawn at once again. */
+  private readonly frameBegan = (): void => {
+    this.drawnEarly = false;
+    const kept = this.latest;
+    if (!kept) return;
+    // No raw move in the whole interval since: the hand stopped, and the latest is drawn now.
+    requestAnimationFrame(() => {
+      if (this.latest !== kept || !this.drag || this.drawnEarly) return;
+      this.latest = null;
+      this.turnTo(this.drag, kept);
+      this.drawNow();
+    });
   };
 
   private readonly onPointerUp = (event: PointerEvent): void => {
     this.fingers.delete(event.pointerId);
     const drag = this.drag;
     if (!drag || event.pointerId !== drag.pointerId) return;
+    if (this.latest) this.turnTo(drag, this.latest);
+    this.latest = null;
     this.drag = null;
     this.intents.endGesture(drag.gesture);
     this.element.classList.remove('is-dragging-ring');

@@ -149,7 +149,7 @@ class RigView extends View3D {
   private shown: RigState | null = null;
   private turn: TurnAnimation | null = null;
 
-  constructor(element: HTMLElement, private readonly state: StateSource, intents: ViewIntents, requestRender: () => void, describe: HTMLButtonElement) {
+  constructor(element: HTMLElement, private readonly state: StateSource, intents: ViewIntents, requestRender: () => void, describe: HTMLButtonElement, drawNow: () => void) {
     super(element, requestRender, 'rig-labels');
     this.camera.up.set(0, 0, 1);
     this.camera.position.copy(DEFAULT_CAMERA);
@@ -158,7 +158,7 @@ class RigView extends View3D {
     this.parts = new RigParts(this.scene, this.camera);
     const free = () => this.turn === null;
     this.overlay = new RigOverlay(element, () => this.resetView(), describe, (lines, hint) => new RingKeys(lines, hint, state, intents, free));
-    const drag = new RingDrag(element, this.camera, this.parts.rings, state, intents, free);
+    const drag = new RingDrag(element, this.camera, this.parts.rings, state, intents, free, drawNow);
     this.controls = orbitControls(this.camera, element, 4, 18, this.cameraMoved);
     // The lock banner has a band of its own at the foot: the rig is drawn in the room above.
     new ResizeObserver(() => {
@@ -301,7 +301,7 @@ export function mountGimbalRig(
     element.append(actions);
     return { playTurn: () => undefined };
   }
-  const view = new RigView(element, state, intents, host.requestRender, narrator.toggle);
+  const view = new RigView(element, state, intents, host.requestRender, narrator.toggle, host.drawNow);
   host.add(view);
   return { playTurn: (path) => view.playTurn(path) };
 }
