@@ -25,6 +25,7 @@ import type { ConceptCheck } from './ui/check/checkPanel';
 import type { LessonController } from './ui/lessonPanel';
 import { mountLanguageMenu } from './ui/languageMenu';
 import { translatePage } from './ui/pageText';
+import { mountPresenterToggle } from './ui/presenterToggle';
 import { mountLessonsMenu, mountViewSwitcher } from './ui/smallScreens';
 import { mountShare } from './ui/sharePanel';
 import { mountStatus } from './ui/status';
@@ -138,7 +139,7 @@ const keptLessons = lessonStorage();
 const lessonsLoaded = afterLessons(() => import('./ui/lessonUi')).then(({ mountLessonUi }) => {
   ({ lessons, authoring } = mountLessonUi({
     store, commands, nav: $('lessons-nav'), panel: tabs.panels.lesson!, progress,
-    showPanel: () => tabs.select('lesson'), viewSwitcher, actions: $('header-actions'), header, app: $('app'),
+    showPanel: () => tabs.select('lesson'), viewSwitcher, toggle: presenterToggle, header, app: $('app'),
     offerCheck: () => tabs.select('check'),
     onUnknownLesson: (id) => share.showLinkNotice(t('app.unknownLesson', { id })),
     lessonStorage: keptLessons, linkAtStart, editorHandoff: handoffPart('lesson-editor'),
@@ -186,6 +187,8 @@ tabs.whenShown('check', (panel) => {
 mountTimeline($('timeline'), store, commands);
 mountUndoRedo($('header-actions'), store, commands);
 mountLanguageMenu($('header-actions'), (locale) => switchLocale(locale, store, tabs.current()));
+// First among the header's actions, as each prepends itself; the lessons' chunk, in after this, hands it to presenter mode.
+const presenterToggle = mountPresenterToggle($('header-actions'), store, commands);
 firstFrames.push(mountPlots($('view-plots'), store, intents).firstDraw);
 
 performance.mark('gimbal:mounted');

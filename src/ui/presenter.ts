@@ -26,8 +26,8 @@ export interface PresenterDeps {
   readonly store: Store;
   readonly commands: Commands;
   readonly lessons: LessonController;
-  /** #header-actions: the Presenter mode button goes here. */
-  readonly actions: HTMLElement;
+  /** The header's Presenter mode button (./presenterToggle.ts, built with the first screen). */
+  readonly toggle: HTMLButtonElement;
   /** The page header: the presenter bar goes inside it. */
   readonly header: HTMLElement;
   /** main#app: the caption strip goes above the views. */
@@ -121,15 +121,9 @@ function listenForKeys(store: Store, lessons: LessonController, setPresenter: (o
   );
 }
 
-export function mountPresenter({ store, commands, lessons, actions, header, app }: PresenterDeps): void {
+export function mountPresenter({ store, commands, lessons, toggle, header, app }: PresenterDeps): void {
   const root = document.documentElement;
   const setPresenter = (on: boolean) => commands.setView({ presenter: on });
-  const toggle = button(t('presenter.mode'), () => setPresenter(!store.get().view.presenter), {
-    className: 'presenter-toggle', pressed: false, title: t('presenter.modeTitle'),
-  });
-  toggle.setAttribute('aria-keyshortcuts', 'P');
-  // First among the header's actions (the others mount before the lessons load).
-  actions.prepend(toggle);
   const { bar, previous, next, where, fullScreen } = presenterBar(lessons, () => setPresenter(false), () => void toggleFullScreen(root, commands));
   header.append(bar);
   const caption = el('p', 'presenter-caption');
@@ -167,7 +161,6 @@ export function mountPresenter({ store, commands, lessons, actions, header, app 
     const wasOn = shown === true;
     shown = on;
     root.classList.toggle(PRESENTER_CLASS, on);
-    toggle.setAttribute('aria-pressed', String(on));
     bar.hidden = !on;
     caption.hidden = !on;
     if (on) {

@@ -36,7 +36,9 @@ for (const [screen, options] of [['at 1280×720', {}], ['on a phone', PHONE]] as
       // Every script and stylesheet but the first screen's is held back until the first frame is
       // drawn: what the views show then must not change when the rest arrives (a sheet that came
       // with a side panel's chunk once left the rig's overlay unstyled; the phone's view switcher,
-      // with the lessons' chunk, once showed all four views stacked until it came).
+      // with the lessons' chunk, once showed all four views stacked until it came), and the header
+      // and the views stay where they were (the Presenter mode button, once built with that chunk,
+      // wrapped a phone's header onto another row and moved the page down).
       const held: (() => void)[] = [];
       let holding = true;
       await page.route(/\/assets\/(?!index-)/, async (route) => {
@@ -48,10 +50,14 @@ for (const [screen, options] of [['at 1280×720', {}], ['on a phone', PHONE]] as
       const looks = () =>
         page.evaluate(() => {
           const shown = ['position', 'display', 'font-size', 'font-weight', 'color', 'background-color', 'padding-top', 'padding-left', 'border-top-left-radius', 'flex-direction', 'white-space', 'z-index'];
-          return [...document.querySelectorAll('.view-switcher, #views, #views *')].map((e) => {
+          const box = (selector: string) => {
+            const { top, height } = document.querySelector(selector)!.getBoundingClientRect();
+            return `${selector} at ${Math.round(top)}, ${Math.round(height)} px high`;
+          };
+          return [box('.app-header'), box('#views'), ...[...document.querySelectorAll('.view-switcher, #views, #views *')].map((e) => {
             const style = getComputedStyle(e);
             return `${e.tagName.toLowerCase()}.${[...e.classList].join('.')} ${shown.map((k) => style.getPropertyValue(k)).join(' ')}`;
-          });
+          })];
         });
       const first = await looks();
       await expect.poll(() => held.length, { message: 'chunks were held back' }).toBeGreaterThan(0);
