@@ -600,11 +600,12 @@ async function ringPoint(page) {
 }
 
 const summarize = (samples) => {
-  const sorted = (key) => samples.map((s) => s[key]).sort((a, b) => a - b);
-  const input = sorted('fromInput'), handler = sorted('frame').filter((v) => !Number.isNaN(v)), waited = sorted('waited').filter((v) => !Number.isNaN(v));
+  // (A move whose frame ended before the browser dispatched it, drawn from its raw move, has no dispatch time: left out of those two.)
+  const sorted = (key) => samples.map((s) => s[key]).filter((v) => !Number.isNaN(v)).sort((a, b) => a - b);
+  const input = sorted('fromInput'), handler = sorted('frame'), waited = sorted('waited');
   return {
     median: percentile(input, 50), p95: percentile(input, 95), handlerMedian: percentile(handler, 50), handlerP95: percentile(handler, 95),
-    waitedMedian: percentile(waited, 50), undrawn: samples.filter((s) => !s.drawn).length, count: samples.length,
+    waitedMedian: percentile(waited, 50), undrawn: samples.filter((s) => !s.drawn).length, count: samples.length, undispatched: samples.length - waited.length,
   };
 };
 
@@ -706,7 +707,7 @@ async function latencyPart(browser) {
   for (const { what, a, r, how, issueFigure } of kinds) {
     row(`${what}: median, p95`, `${ms(a.median)}, ${ms(a.p95)}`, how);
     row("  its frame, from the event's dispatch: median, p95", `${ms(a.handlerMedian)}, ${ms(a.handlerP95)}`, 'budget ≤ 16.7 ms');
-    row("  event to its dispatch (the browser's wait): median", ms(a.waitedMedian), '');
+    row("  event to its dispatch (the browser's wait): median", ms(a.waitedMedian), a.undispatched ? `${a.undispatched} shown before their dispatch` : '');
     row('  events whose frame did not draw', `${a.undrawn} of ${a.count}`, 'budget 0');
     row('  reference (4 tori, drawn on input): median, p95', `${ms(r.median)}, ${ms(r.p95)}`, 'same rounds');
     row('    its frame, from the dispatch: median; the wait: median', `${ms(r.handlerMedian)}; ${ms(r.waitedMedian)}`, '');
