@@ -14,7 +14,7 @@ export function mountPresenterToggle(actions: HTMLElement, store: Store, command
     className: 'presenter-toggle', pressed: store.get().view.presenter, title: t('header.presenterModeTitle'),
   });
   toggle.setAttribute('aria-keyshortcuts', 'P');
-  store.subscribe((state) => toggle.setAttribute('aria-pressed', String(state.view.presenter)));
+  store.select((state) => state.view.presenter, (on) => toggle.setAttribute('aria-pressed', String(on)));
   actions.prepend(toggle);
   return toggle;
 }
