@@ -174,6 +174,32 @@ test.describe('the linked views', () => {
     expect(await frames(page, 30)).toBe(idle);
   });
 
+  test('playing writes only what moves: the views and the timeline, nothing in the header or the panels', async ({ page }) => {
+    // Every write is work for the frame (style, layout, the accessibility tree): what does not
+    // move is left as it is (the header's Presenter mode button once wrote its state every frame).
+    const written = await page.evaluate(async () => {
+      window.gimbalLab.play();
+      const places = new Set<string>();
+      const observer = new MutationObserver((records) => {
+        for (const record of records) {
+          const element = record.target instanceof Element ? record.target : record.target.parentElement;
+          const place = element?.closest('#views, #timeline');
+          places.add(place ? `#${place.id}` : `${element?.tagName.toLowerCase()}.${element?.className} (${record.type} ${record.attributeName ?? ''})`);
+        }
+      });
+      observer.observe(document.body, { subtree: true, attributes: true, childList: true, characterData: true });
+      const start = window.gimbalLab.stats().framesRendered;
+      await new Promise<void>((resolve) => {
+        const tick = () => (window.gimbalLab.stats().framesRendered - start < 20 ? requestAnimationFrame(tick) : resolve());
+        requestAnimationFrame(tick);
+      });
+      observer.disconnect();
+      window.gimbalLab.pause();
+      return [...places].sort();
+    });
+    expect(written).toEqual(['#timeline', '#views']);
+  });
+
   test('sample() agrees with an independent SLERP reference to 1e-9', async ({ page }) => {
     const result = await page.evaluate(() => {
       const keys = window.gimbalLab.getState().keyframes;
