@@ -175,17 +175,24 @@ export class RenderHost {
     this.frameRequest = requestAnimationFrame(this.frame);
   };
 
+  /** A frame was drawn by drawNow() since the last animation frame began. */
+  private drewEarly = false;
+
   /**
    * Draws the frame asked for now, instead of at the next animation frame, and hands its
-   * commands to the GPU: for input handled as it happens (a ring dragged, ./rig/rigDrag.ts),
-   * so the picture is drawn while the browser waits for its next frame, which then only hands
-   * it over. Nothing asked for, a frame being drawn, start-up or a lost context: does nothing.
+   * commands to the GPU: for input handled as it happens (a ring dragged, ./rig/rigDrag.ts; a
+   * ring's arrow key, ./rig/rigKeys.ts), so the picture is drawn while the browser waits for its
+   * next frame, which then only hands it over. Once between two animation frames: a second
+   * input in the same interval is drawn by the next frame, as without this. Nothing asked for,
+   * a frame being drawn, start-up or a lost context: does nothing.
    */
   drawNow = (): void => {
-    if (!this.scheduled || this.drawing || this.starting || this.contextLost) return;
+    if (!this.scheduled || this.drawing || this.starting || this.contextLost || this.drewEarly) return;
     cancelAnimationFrame(this.frameRequest);
     this.frame();
     this.renderer.getContext().flush();
+    this.drewEarly = true;
+    requestAnimationFrame(() => (this.drewEarly = false));
   };
 
   /** Whether a frame is asked for and not drawn yet (or a settle timer waits to ask for the sharp one). */

@@ -271,6 +271,31 @@ test.describe('the gimbal rig', () => {
     await cdp.detach();
   });
 
+  test('a ring turned by an arrow key is drawn as the key comes, once between two frames', async ({ app, page }) => {
+    await app.open();
+    await setScene(page, { order: 'XYZ', keyframes: [{ time: 0, euler: [0, 0, 0] }, { time: 1, euler: [10, 20, 30] }] });
+    const slider = page.getByRole('slider', { name: /^Outer ring/ });
+    await slider.focus();
+    // Two presses in one task (between two frames): the first is drawn in its handler, the second by the next frame.
+    const drawn = await slider.evaluate(async (element) => {
+      const frames = () => window.gimbalLab.stats().framesRendered;
+      const press = () => {
+        const before = frames();
+        element.dispatchEvent(new KeyboardEvent('keydown', { key: 'ArrowRight', bubbles: true, cancelable: true }));
+        return frames() - before;
+      };
+      await new Promise((resolve) => requestAnimationFrame(resolve));
+      const inHandler = [press(), press()];
+      const before = frames();
+      await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
+      element.dispatchEvent(new KeyboardEvent('keyup', { key: 'ArrowRight', bubbles: true }));
+      return { inHandler, byTheFrames: frames() - before };
+    });
+    expect(drawn.inHandler).toEqual([1, 0]);
+    expect(drawn.byTheFrames).toBeGreaterThanOrEqual(1);
+    expect((await app.state()).keyframes[0]!.euler).toEqual([2, 0, 0]);
+  });
+
   test('plays the turn about the lost axis on the rig', async ({ app, page }) => {
     await app.open();
     await setScene(page, LOCKED_XYZ);

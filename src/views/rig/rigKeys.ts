@@ -49,6 +49,8 @@ export class RingKeys {
     private readonly intents: ViewIntents,
     /** False while something else (the lost-axis animation) owns the rig. */
     private readonly enabled: () => boolean,
+    /** Draws the frame asked for at once (RenderHost.drawNow): a key is handled as it comes, so its picture is drawn within the wait for the next frame. */
+    private readonly drawNow: () => void = () => undefined,
   ) {
     hint.id ||= 'rig-keys-hint';
     hint.textContent = RING_KEYS_HINT;
@@ -94,6 +96,7 @@ export class RingKeys {
     const { scene, time } = this.state.get();
     const current = rigState(scene, time).angles[angle];
     this.intents.setRigAngle(angle, step === 'min' ? range.min : step === 'max' ? range.max : current + step);
+    this.drawNow();
   }
 
   private end(): void {

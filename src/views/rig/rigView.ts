@@ -157,7 +157,7 @@ class RigView extends View3D {
     this.scene.add(this.camera);
     this.parts = new RigParts(this.scene, this.camera);
     const free = () => this.turn === null;
-    this.overlay = new RigOverlay(element, () => this.resetView(), describe, (lines, hint) => new RingKeys(lines, hint, state, intents, free));
+    this.overlay = new RigOverlay(element, () => this.resetView(), describe, (lines, hint) => new RingKeys(lines, hint, state, intents, free, drawNow));
     const drag = new RingDrag(element, this.camera, this.parts.rings, state, intents, free, drawNow);
     this.controls = orbitControls(this.camera, element, 4, 18, this.cameraMoved);
     // The lock banner has a band of its own at the foot: the rig is drawn in the room above.
