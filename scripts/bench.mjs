@@ -447,8 +447,8 @@ async function startupPart(browser, initialGzip) {
 
 /**
  * Installs in the page a probe of input latency. Each sample is one input event: its timeStamp
- * (when the browser made it), when the page first heard of it (`started`), when the browser
- * dispatched it to the page's handlers of its type (`dispatched`), and the frame count then.
+ * (when the browser made it), when the browser dispatched it to the page's handlers of its type
+ * (`dispatched`), and the frame count when the page first heard of it.
  * A move is heard of first as a raw move (pointerrawupdate, which Chromium sends as the move
  * happens) and dispatched as a pointermove at the start of the next frame (rAF-aligned input);
  * a key is dispatched at once. The probe listens in the capturing phase at the window, before
@@ -514,7 +514,7 @@ function installLatencyProbe(page, kind) {
       if (pending.length) askFrame();
     };
     const hear = (stamp, sample = {}) => {
-      Object.assign(sample, { stamp, started: performance.now(), dispatched: NaN, before: frames(), frames: 0 });
+      Object.assign(sample, { stamp, dispatched: NaN, before: frames(), frames: 0 });
       pending.push(sample);
       askFrame();
       return sample;
