@@ -38,23 +38,49 @@ function fit(box: HTMLElement): void {
     box.classList.remove('is-wide');
     return;
   }
-  const scale = Math.max(MIN_SCALE, room / natural);
-  formula.style.fontSize = `${(KATEX_EM * scale).toFixed(3)}em`;
-  box.classList.toggle('is-wide', natural * scale > room + 1);
+  // Type does not shrink exactly with its size (glyphs snap to pixels, some spacing is fixed):
+  // measure again and correct, twice at most.
+  let scale = Math.max(MIN_SCALE, room / natural);
+  for (let corrections = 0; ; corrections++) {
+    formula.style.fontSize = `${(KATEX_EM * scale).toFixed(3)}em`;
+    const width = formula.scrollWidth;
+    if (width <= room || scale === MIN_SCALE || corrections === 2) {
+      box.classList.toggle('is-wide', width > room + 1);
+      return;
+    }
+    scale = Math.max(MIN_SCALE, (scale * room) / width);
+  }
 }
 
 const observer = typeof ResizeObserver === 'undefined' ? null : new ResizeObserver((entries) => {
   for (const entry of entries) fit(entry.target as HTMLElement);
 });
 
-/** Keeps every display formula inside `root` fitted to its width (after typesetting and on resize). */
+/** The display formulas kept fitted: fitFormulas adds them, forgetFormulas removes them. */
+const fitted = new Set<HTMLElement>();
+
+// KaTeX's web fonts load when a formula first uses them, often after it was fitted in a fallback
+// font. They change the formula's width but not its box's, which the observer does not see: fit
+// every formula again. Added before dom/tex.ts's own listener (which makes a box a tab stop while
+// it scrolls), so that one measures the fitted width.
+if (observer) document.fonts?.addEventListener('loadingdone', () => {
+  for (const box of fitted) fit(box);
+});
+
+/** Keeps every display formula inside `root` fitted to its width (after typesetting, on resize and when fonts load). */
 export function fitFormulas(root: ParentNode): void {
-  for (const box of root.querySelectorAll<HTMLElement>('.lesson-math')) observer?.observe(box);
+  for (const box of root.querySelectorAll<HTMLElement>('.lesson-math')) {
+    fitted.add(box);
+    observer?.observe(box);
+  }
 }
 
 /** Stops watching the formulas inside `root` (before it is replaced), so they can be collected. */
 export function forgetFormulas(root: ParentNode): void {
-  for (const box of root.querySelectorAll<HTMLElement>('.lesson-math')) observer?.unobserve(box);
+  for (const box of root.querySelectorAll<HTMLElement>('.lesson-math')) {
+    fitted.delete(box);
+    observer?.unobserve(box);
+  }
 }
 
 export function mathBlock(tex: string): HTMLElement {
