@@ -1,9 +1,10 @@
 import { availableParallelism } from 'node:os';
 import { defineConfig } from '@playwright/test';
 // @ts-expect-error -- plain ES module shared with the scripts, no types needed
-import { findBrowser, LAUNCH_ARGS, HOW_TO_GET_ONE } from './scripts/find-browser.mjs';
+import { findTestBrowser, LAUNCH_ARGS, HOW_TO_GET_ONE } from './scripts/find-browser.mjs';
 
-const browser = findBrowser() as { path: string } | undefined;
+// A headless shell where the system has one (scripts/find-browser.mjs), as Playwright runs headless tests itself.
+const browser = findTestBrowser() as { path: string } | undefined;
 if (!browser) throw new Error(HOW_TO_GET_ONE as string);
 
 // E2E_PORT and E2E_DIST let several checkouts or builds be tested side by side.

@@ -1,21 +1,33 @@
 // Run before the e2e tests: makes sure a browser exists, and says how to get one if not.
-// As root on Debian/Ubuntu it installs Debian's chromium itself.
+// As root on Debian/Ubuntu it installs what is missing itself: Debian's chromium when there is
+// no browser at all, and its headless shell (the tests' browser, scripts/find-browser.mjs)
+// beside a system Chromium that came without one.
 import { execSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
-import { findBrowser, HOW_TO_GET_ONE } from './find-browser.mjs';
+import { findTestBrowser, HOW_TO_GET_ONE } from './find-browser.mjs';
 
-let found = findBrowser();
 const isRoot = typeof process.getuid === 'function' && process.getuid() === 0;
-if (!found && isRoot && existsSync('/usr/bin/apt-get')) {
-  console.log('No browser found; installing Debian\'s chromium (running as root)…');
+const canInstall = isRoot && existsSync('/usr/bin/apt-get');
+
+function aptInstall(packages) {
   try {
-    execSync('apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium', {
-      stdio: 'inherit',
-    });
+    execSync(`apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq ${packages}`, { stdio: 'inherit' });
+    return true;
   } catch {
-    console.error('apt-get could not install chromium.');
+    console.error(`apt-get could not install ${packages}.`);
+    return false;
   }
-  found = findBrowser();
+}
+
+let found = findTestBrowser();
+if (!found && canInstall) {
+  console.log('No browser found; installing Debian\'s chromium and its headless shell (running as root)…');
+  aptInstall('chromium chromium-headless-shell');
+  found = findTestBrowser();
+} else if (found && canInstall && found.source.startsWith('system') && !found.source.includes('headless shell') && found.path.includes('chromium')) {
+  // Debian's Chromium without its headless shell: the tests run with the full browser if it cannot be had.
+  console.log('Installing Debian\'s chromium-headless-shell for the tests (running as root)…');
+  if (aptInstall('chromium-headless-shell')) found = findTestBrowser();
 }
 if (!found) {
   console.error(HOW_TO_GET_ONE);

@@ -2,6 +2,8 @@
 //   1. an environment variable naming one (GIMBAL_LAB_BROWSER, then CHROME_PATH),
 //   2. a system Chromium or Chrome on the PATH or in the usual places,
 //   3. Playwright's own downloaded Chromium, if `npx playwright install chromium` ever ran.
+// The end-to-end tests ask for a test browser (findTestBrowser): the same order, with a system
+// Chromium headless shell (Debian's chromium-headless-shell) first among the system ones.
 // Returns undefined when none is found; ensure-browser.mjs then explains how to get one.
 import { existsSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';
@@ -43,8 +45,18 @@ function playwrightsOwn() {
   }
 }
 
-/** @returns {{ path: string, source: string } | undefined} */
-export function findBrowser() {
+/**
+ * Chromium's headless shell: the browser without its window, tabs and address bar, which
+ * Playwright itself runs for headless tests. Its pages are the same Blink and V8 as the full
+ * browser's; what it leaves out is the browser's own window, which a test never looks at and
+ * which costs the full browser's process about half of its CPU here (the whole suite about
+ * 7 % less time: docs/architecture.md, "Testing").
+ */
+const HEADLESS_SHELL_NAMES = ['chromium-headless-shell'];
+/** Debian's binary itself, before the PATH's launcher script (a shell that stays between Playwright and the browser). */
+const HEADLESS_SHELL_PATHS = ['/usr/lib/chromium/chromium-headless-shell'];
+
+function fromEnvironment() {
   for (const name of ENV_VARS) {
     const value = process.env[name];
     if (value) {
@@ -52,15 +64,31 @@ export function findBrowser() {
       throw new Error(`$${name} is set to ${value}, but no file is there.`);
     }
   }
-  for (const name of SYSTEM_NAMES) {
+  return undefined;
+}
+
+function onSystem(names, paths, what) {
+  for (const name of names) {
     const found = onPath(name);
-    if (found) return { path: found, source: 'system (PATH)' };
+    if (found) return { path: found, source: `${what} (PATH)` };
   }
-  for (const candidate of SYSTEM_PATHS) {
-    if (existsSync(candidate)) return { path: candidate, source: 'system' };
+  for (const candidate of paths) {
+    if (existsSync(candidate)) return { path: candidate, source: what };
   }
+  return undefined;
+}
+
+/** The browser a user has: for the benchmark and the scripts that measure what users meet. @returns {{ path: string, source: string } | undefined} */
+export function findBrowser() {
+  const found = fromEnvironment() ?? onSystem(SYSTEM_NAMES, SYSTEM_PATHS, 'system');
+  if (found) return found;
   const own = playwrightsOwn();
   return own ? { path: own, source: "Playwright's own" } : undefined;
+}
+
+/** The browser for the end-to-end tests: a headless shell where the system has one, else findBrowser's. @returns {{ path: string, source: string } | undefined} */
+export function findTestBrowser() {
+  return fromEnvironment() ?? onSystem([], HEADLESS_SHELL_PATHS, 'system headless shell') ?? onSystem(HEADLESS_SHELL_NAMES, [], 'system headless shell') ?? findBrowser();
 }
 
 /**
@@ -99,7 +127,7 @@ export const LAUNCH_ARGS = [
 
 export const HOW_TO_GET_ONE = `No Chromium or Chrome was found for the end-to-end tests.
 Get one of these, then run npm test again:
-  - Debian/Ubuntu:  sudo apt-get update && sudo apt-get install -y chromium
+  - Debian/Ubuntu:  sudo apt-get update && sudo apt-get install -y chromium chromium-headless-shell
   - macOS:          brew install --cask chromium   (or install Google Chrome)
   - any machine with internet: npx playwright install chromium
   - or point to a browser you have:  GIMBAL_LAB_BROWSER=/path/to/chrome npm test`;
