@@ -131,6 +131,11 @@ export function mountPresenter({ store, commands, lessons, toggle, header, app }
   caption.hidden = true;
   app.prepend(caption);
   document.addEventListener('fullscreenchange', () => {
+    // Full screen asked for in presenter mode and granted only after it was left: leave it too.
+    if (document.fullscreenElement && !store.get().view.presenter) {
+      void document.exitFullscreen().catch(() => undefined);
+      return;
+    }
     fullScreen.setAttribute('aria-pressed', String(document.fullscreenElement !== null));
     setText(fullScreen, document.fullscreenElement ? t('presenter.exitFullScreen') : t('presenter.fullScreen'));
   });

@@ -184,7 +184,8 @@ test.describe('presenter mode', () => {
     await expect(page.getByRole('group', { name: 'Presenter controls' })).toBeVisible();
     await page.getByRole('button', { name: 'Leave presenter mode' }).click();
     expect(await isPresenter(page)).toBe(false);
-    expect(await page.evaluate(() => document.fullscreenElement)).toBeNull();
+    // Leaving presenter mode leaves full screen (the browser's exit takes a moment when it had granted it).
+    await expect.poll(() => page.evaluate(() => document.fullscreenElement === null)).toBe(true);
   });
 
   test('passes an axe check in presenter mode', async ({ app, page }) => {
