@@ -49,6 +49,8 @@ export default defineConfig({
     launchOptions,
     // Recording a trace costs about a fifth of the suite's time; E2E_TRACE=1 keeps one for each failed test.
     trace: process.env.E2E_TRACE ? 'retain-on-failure' : 'off',
+    // What the page looked like when a test failed (taken only then).
+    screenshot: 'only-on-failure',
   },
   projects: [
     { name: 'views', testIgnore: WITHOUT_VIEWS },

@@ -5,7 +5,7 @@
 // question in Spanish: i18n-lessons.spec.ts.
 import { readFileSync } from 'node:fs';
 import { appReady as ready, test, expect } from './fixtures';
-import { audit, DESKTOP, HANDHELD, openLesson, PRESENTER, problems, settled, shoot } from './layoutAudit';
+import { auditScreen, DESKTOP, HANDHELD, openLesson, PRESENTER, settled } from './layoutAudit';
 import { LESSONS } from './catalogue';
 
 // The language is the subject here: it is kept in storage and the link, and switching it reloads
@@ -105,16 +105,14 @@ for (const locale of ['es', 'en-XA'] as const) {
       const found: string[] = [];
       for (const i of AUDITED_LESSONS) {
         await openLesson(page, i);
-        await shoot(page, testInfo, `${locale}-desktop-lesson-${i + 1}`);
-        found.push(...problems(await audit(page, DESKTOP), `${locale}, lesson ${i + 1}`));
+        found.push(...(await auditScreen(page, testInfo, DESKTOP, `${locale}, lesson ${i + 1}`, `${locale}-desktop-lesson-${i + 1}`)).found);
       }
       await page.evaluate(() => window.gimbalLab.setScene({ keyframes: [{ time: 0, euler: [-30, 90, 10] }, { time: 1, euler: [30, 90, -170] }], time: 0 }));
       for (const tab of ['rig', 'keys', 'readouts', 'share', 'check']) {
         await page.locator(`#tab-${tab}`).click();
         if (tab === 'keys') await page.locator('#ke-list').getByRole('option').first().click();
         await settled(page);
-        await shoot(page, testInfo, `${locale}-desktop-panel-${tab}`);
-        found.push(...problems(await audit(page, DESKTOP), `${locale}, the ${tab} panel`));
+        found.push(...(await auditScreen(page, testInfo, DESKTOP, `${locale}, the ${tab} panel`, `${locale}-desktop-panel-${tab}`)).found);
       }
       expect(found).toEqual([]);
     });
@@ -141,8 +139,7 @@ for (const locale of ['es', 'en-XA'] as const) {
       const found: string[] = [];
       for (const i of AUDITED_LESSONS) {
         await openLesson(page, i);
-        await shoot(page, testInfo, `${locale}-presenter-lesson-${i + 1}`);
-        found.push(...problems(await audit(page, PRESENTER), `${locale}, presenter, lesson ${i + 1}`));
+        found.push(...(await auditScreen(page, testInfo, PRESENTER, `${locale}, presenter, lesson ${i + 1}`, `${locale}-presenter-lesson-${i + 1}`)).found);
       }
       expect(found).toEqual([]);
     });
@@ -157,8 +154,7 @@ for (const locale of ['es', 'en-XA'] as const) {
           const found: string[] = [];
           for (const i of AUDITED_LESSONS) {
             await openLesson(page, i);
-            await shoot(page, testInfo, `${locale}-${device}-lesson-${i + 1}`, true);
-            found.push(...problems(await audit(page, HANDHELD), `${locale}, ${device}, lesson ${i + 1}`));
+            found.push(...(await auditScreen(page, testInfo, HANDHELD, `${locale}, ${device}, lesson ${i + 1}`, `${locale}-${device}-lesson-${i + 1}`, true)).found);
           }
           // The key list, its widest: three keys in gimbal lock (each with its lock badge), long angles.
           await page.evaluate(() => window.gimbalLab.setScene({
@@ -167,8 +163,7 @@ for (const locale of ['es', 'en-XA'] as const) {
           await page.locator('#tab-keys').click();
           await page.locator('#ke-list').getByRole('option').first().click();
           await settled(page);
-          await shoot(page, testInfo, `${locale}-${device}-panel-keys`, true);
-          found.push(...problems(await audit(page, HANDHELD), `${locale}, ${device}, the keys panel`));
+          found.push(...(await auditScreen(page, testInfo, HANDHELD, `${locale}, ${device}, the keys panel`, `${locale}-${device}-panel-keys`, true)).found);
           expect(found).toEqual([]);
         });
       });

@@ -1,11 +1,11 @@
 // Classroom-grade layout: for every lesson's preset, at 1280×720 and in presenter mode at
 // 1920×1080, no visible text is too small to read from the back of a room, no control is cut
 // off or lies on text or on another control, and no row overflows sideways; on a phone and a
-// tablet nothing is cut off horizontally and every view can be reached. Screenshots of every
-// lesson in each mode are attached to the test (and written to its output folder).
+// tablet nothing is cut off horizontally and every view can be reached. A page with a finding is
+// screenshot and attached to the test; E2E_SHOTS=1 keeps a screenshot of every lesson in each mode.
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
-import { audit, DESKTOP, HANDHELD, lessonCount, openLesson, PRESENTER, problems, settled, shoot } from './layoutAudit';
+import { audit, auditScreen, DESKTOP, HANDHELD, lessonCount, openLesson, PRESENTER, settled } from './layoutAudit';
 
 // The 3D views draw on a dark background; the screenshots show the scheme they are drawn for.
 // Emulated on the page (the tidy-up undoes it), so the tests share the pages the other specs open
@@ -28,10 +28,9 @@ test.describe('layout at 1280×720', () => {
     const count = await lessonCount(page);
     for (let i = 0; i < count; i++) {
       const name = await openLesson(page, i);
-      await shoot(page, testInfo, `desktop-lesson-${i + 1}`);
-      const result = await audit(page, DESKTOP);
+      const { result, found: here } = await auditScreen(page, testInfo, DESKTOP, `lesson ${i + 1} (${name})`, `desktop-lesson-${i + 1}`);
       sizes.push(result.smallest.px);
-      found.push(...problems(result, `lesson ${i + 1} (${name})`));
+      found.push(...here);
     }
     // The other panels, once each, in gimbal lock (its badges and messages are the widest text).
     await page.evaluate(() => window.gimbalLab.setScene({ keyframes: [{ time: 0, euler: [-30, 90, 10] }, { time: 1, euler: [30, 90, -170] }], time: 0 }));
@@ -39,8 +38,7 @@ test.describe('layout at 1280×720', () => {
       await page.getByRole('tab', { name: tab }).click();
       if (tab === 'Keyframes') await page.locator('#ke-list').getByRole('option').first().click();
       await settled(page);
-      await shoot(page, testInfo, `desktop-panel-${tab.toLowerCase()}`);
-      found.push(...problems(await audit(page, DESKTOP), `the ${tab} panel`));
+      found.push(...(await auditScreen(page, testInfo, DESKTOP, `the ${tab} panel`, `desktop-panel-${tab.toLowerCase()}`)).found);
     }
     expect(await axisFontPx(page), 'the plots draw their axes at the scale’s size').toBeGreaterThanOrEqual(13);
     testInfo.annotations.push({ type: 'smallest text (px)', description: String(Math.min(...sizes)) });
@@ -62,8 +60,7 @@ test.describe('layout at 1280×720', () => {
     await page.setViewportSize({ width: 1180, height: 720 });
     await app.open();
     await openLesson(page, 8);
-    await shoot(page, testInfo, 'desktop-1180-lesson-9');
-    expect(problems(await audit(page, DESKTOP), '1180×720')).toEqual([]);
+    expect((await auditScreen(page, testInfo, DESKTOP, '1180×720', 'desktop-1180-lesson-9')).found).toEqual([]);
   });
 
     test('a notice has a strip of its own: it covers no view, legend, control or panel', async ({ app, page }) => {
@@ -173,10 +170,9 @@ test.describe('presenter mode at 1920×1080', () => {
       // The header's lessons are hidden at the projector: openLesson presses the lesson's
       // button there all the same (one re-render per lesson, where leaving and coming back costs three).
       const name = await openLesson(page, i);
-      await shoot(page, testInfo, `presenter-lesson-${i + 1}`);
-      const result = await audit(page, PRESENTER);
+      const { result, found: here } = await auditScreen(page, testInfo, PRESENTER, `presenter, lesson ${i + 1} (${name})`, `presenter-lesson-${i + 1}`);
       sizes.push(result.smallest.px);
-      found.push(...problems(result, `presenter, lesson ${i + 1} (${name})`));
+      found.push(...here);
       if (await page.getByTestId('view-plots').isVisible()) {
         expect(await axisFontPx(page), 'the plots’ axis text').toBeGreaterThanOrEqual(PRESENTER.viewMinPx);
       }
@@ -196,8 +192,7 @@ test.describe('on a phone (390×844)', () => {
     const count = await lessonCount(page);
     for (let i = 0; i < count; i++) {
       const name = await openLesson(page, i);
-      await shoot(page, testInfo, `phone-lesson-${i + 1}`, true);
-      found.push(...problems(await audit(page, HANDHELD), `phone, lesson ${i + 1} (${name})`));
+      found.push(...(await auditScreen(page, testInfo, HANDHELD, `phone, lesson ${i + 1} (${name})`, `phone-lesson-${i + 1}`, true)).found);
     }
     expect(found).toEqual([]);
 
@@ -226,8 +221,7 @@ test.describe('on a phone (390×844)', () => {
       expect(f.fits || f.focusable).toBe(true);
       expect(f.fit).toBeGreaterThanOrEqual(0.8);
     }
-    await shoot(page, testInfo, 'phone-panel-readouts', true);
-    expect(problems(await audit(page, HANDHELD), 'phone, the Readouts panel')).toEqual([]);
+    expect((await auditScreen(page, testInfo, HANDHELD, 'phone, the Readouts panel', 'phone-panel-readouts', true)).found).toEqual([]);
 
     // The timeline is usable: a wide scrubber, in the window's width.
     const scrubber = (await page.getByRole('slider', { name: 'Playhead time' }).boundingBox())!;
@@ -243,7 +237,6 @@ test.describe('on a tablet (820×1180)', () => {
     test.setTimeout(120_000);
     await app.open();
     await openLesson(page, 0);
-    await shoot(page, testInfo, 'tablet-lesson-1', true);
     for (const id of ['view-gimbal', 'view-sphere', 'view-stage', 'view-plots']) {
       const box = (await page.getByTestId(id).boundingBox())!;
       expect(box.width, id).toBeGreaterThan(380);
@@ -253,6 +246,6 @@ test.describe('on a tablet (820×1180)', () => {
     const views = (await page.locator('#views').boundingBox())!;
     const side = (await page.locator('#side').boundingBox())!;
     expect(side.y).toBeGreaterThanOrEqual(views.y + views.height);
-    expect(problems(await audit(page, HANDHELD), 'tablet')).toEqual([]);
+    expect((await auditScreen(page, testInfo, HANDHELD, 'tablet', 'tablet-lesson-1', true)).found).toEqual([]);
   });
 });

@@ -62,6 +62,26 @@ export async function shoot(page: Page, testInfo: TestInfo, name: string, fullPa
   await testInfo.attach(name, { path, contentType: 'image/png' });
 }
 
+/** E2E_SHOTS=1: a screenshot of every page the layout specs audit, not only of those with a finding. */
+const EVERY_SHOT = Boolean(process.env.E2E_SHOTS);
+
+/**
+ * Audits the page and returns the result with its findings in words (`where` begins each). The
+ * page is screenshot as `shot` (the whole page with `fullPage`) where the audit found something,
+ * so a failure shows what it found, and every page with E2E_SHOTS=1: a screenshot costs about
+ * 0.1–0.2 s of CPU here, and the layout sweeps audit about a hundred pages.
+ */
+export async function auditScreen(page: Page, testInfo: TestInfo, options: AuditOptions, where: string, shot: string, fullPage = false): Promise<{ result: AuditResult; found: string[] }> {
+  // A whole page (a phone's, a tablet's) is audited from its top, as its screenshot shows it: where
+  // a lesson opened scrolls the page, the views pinned at the top cover what scrolled beneath them,
+  // which the audit would count as lying on them.
+  if (fullPage) await page.evaluate(() => window.scrollTo(0, 0));
+  const result = await audit(page, options);
+  const found = problems(result, where);
+  if (found.length > 0 || EVERY_SHOT) await shoot(page, testInfo, shot, fullPage);
+  return { result, found };
+}
+
 /** The header's lesson buttons, found by their place (their words change with the language). */
 const lessonButtons = (page: Page) => page.locator('#lessons-nav button');
 
