@@ -11,10 +11,14 @@ import { solve, type Fill } from './lessonSolvers';
 /** The whole page as the accessibility tree has it. */
 const tree = (page: Page) => page.locator('body').ariaSnapshot({ mode: 'ai' });
 
-/** The focused node's line in the tree ('' if none). */
+/**
+ * The focused node's line in the tree ('' if none): the first line of the focused node's own
+ * snapshot, the line the whole tree marks [active] (a tenth of the whole tree's cost; the Tab
+ * walks read it after every key). The body stands in when nothing has focus, so the read never waits.
+ */
 async function focused(page: Page): Promise<string> {
-  const line = (await tree(page)).split('\n').find((l) => l.includes('[active]'));
-  return line?.trim() ?? '';
+  const line = (await page.locator(':focus, body:not(:has(:focus))').ariaSnapshot({ mode: 'ai' })).split('\n')[0] ?? '';
+  return line.includes('[active]') ? line.trim() : '';
 }
 
 /** Presses Tab until the focused node's line matches `pattern`. */
