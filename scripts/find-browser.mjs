@@ -49,8 +49,8 @@ function playwrightsOwn() {
  * Chromium's headless shell: the browser without its window, tabs and address bar, which
  * Playwright itself runs for headless tests. Its pages are the same Blink and V8 as the full
  * browser's; what it leaves out is the browser's own window, which a test never looks at and
- * which costs the full browser's process about half of its CPU here (the whole suite about
- * 7 % less time: docs/architecture.md, "Testing").
+ * which costs the full browser's process about half of its CPU here (the end-to-end tests about
+ * 7 % less time: tests/README.md).
  */
 const HEADLESS_SHELL_NAMES = ['chromium-headless-shell'];
 /** Debian's binary itself, before the PATH's launcher script (a shell that stays between Playwright and the browser). */
