@@ -75,12 +75,18 @@ function taskToggle(lessons: LessonController): HTMLButtonElement {
   return toggle;
 }
 
-/** The browser's full screen, which it may refuse: said quietly in the status line. */
-async function toggleFullScreen(root: HTMLElement, commands: Commands): Promise<void> {
+/**
+ * The browser's full screen, which it may refuse: said quietly in the status line. `presenting`
+ * says whether presenter mode is still on: one left while the browser was granting full screen
+ * leaves it again.
+ */
+async function toggleFullScreen(root: HTMLElement, commands: Commands, presenting: () => boolean): Promise<void> {
   try {
     if (document.fullscreenElement) await document.exitFullscreen();
-    else if (root.requestFullscreen) await root.requestFullscreen();
-    else commands.notify(t('presenter.noFullScreen'));
+    else if (root.requestFullscreen) {
+      await root.requestFullscreen();
+      if (!presenting() && document.fullscreenElement) await document.exitFullscreen().catch(() => undefined);
+    } else commands.notify(t('presenter.noFullScreen'));
   } catch {
     // The browser said no (no user gesture, a policy, an iframe).
     commands.notify(t('presenter.fullScreenRefused'));
@@ -124,18 +130,13 @@ function listenForKeys(store: Store, lessons: LessonController, setPresenter: (o
 export function mountPresenter({ store, commands, lessons, toggle, header, app }: PresenterDeps): void {
   const root = document.documentElement;
   const setPresenter = (on: boolean) => commands.setView({ presenter: on });
-  const { bar, previous, next, where, fullScreen } = presenterBar(lessons, () => setPresenter(false), () => void toggleFullScreen(root, commands));
+  const { bar, previous, next, where, fullScreen } = presenterBar(lessons, () => setPresenter(false), () => void toggleFullScreen(root, commands, () => store.get().view.presenter));
   header.append(bar);
   const caption = el('p', 'presenter-caption');
   caption.setAttribute('aria-live', 'polite');
   caption.hidden = true;
   app.prepend(caption);
   document.addEventListener('fullscreenchange', () => {
-    // Full screen asked for in presenter mode and granted only after it was left: leave it too.
-    if (document.fullscreenElement && !store.get().view.presenter) {
-      void document.exitFullscreen().catch(() => undefined);
-      return;
-    }
     fullScreen.setAttribute('aria-pressed', String(document.fullscreenElement !== null));
     setText(fullScreen, document.fullscreenElement ? t('presenter.exitFullScreen') : t('presenter.fullScreen'));
   });

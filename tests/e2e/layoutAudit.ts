@@ -56,7 +56,7 @@ export async function settled(page: Page): Promise<void> {
 }
 
 /** A screenshot, attached to the test and written to its output folder. */
-export async function shoot(page: Page, testInfo: TestInfo, name: string, fullPage = false): Promise<void> {
+async function shoot(page: Page, testInfo: TestInfo, name: string, fullPage = false): Promise<void> {
   const path = testInfo.outputPath(`${name}.png`);
   await page.screenshot({ path, fullPage });
   await testInfo.attach(name, { path, contentType: 'image/png' });
