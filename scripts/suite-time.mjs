@@ -11,12 +11,13 @@ import { execFileSync, spawn } from 'node:child_process';
 import { createWriteStream, existsSync, mkdtempSync, readFileSync } from 'node:fs';
 import { loadavg, tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { fileURLToPath, pathToFileURL } from 'node:url';
 
 const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 const USAGE = 'usage: node scripts/suite-time.mjs <baseline commit> [--candidate <commit>] [--rounds <n>]';
 
-function parseArgs(argv) {
+/** The command line's baseline, candidate (HEAD unless given) and rounds (1 unless given); throws with the usage on anything else. */
+export function parseArgs(argv) {
   const options = { baseline: null, candidate: 'HEAD', rounds: 1 };
   for (let i = 0; i < argv.length; i++) {
     const arg = argv[i];
@@ -100,7 +101,10 @@ async function main() {
   }
 }
 
-main().catch((error) => {
-  console.error(error.message);
-  process.exit(2);
-});
+// Run, not imported (the unit tests read parseArgs).
+if (process.argv[1] && import.meta.url === pathToFileURL(resolve(process.argv[1])).href) {
+  main().catch((error) => {
+    console.error(error.message);
+    process.exit(2);
+  });
+}
