@@ -6,9 +6,9 @@
 // /proc/stat, every process's) and the load average, then each round's ratio of the candidate's
 // time to the baseline's. The speed of a shared machine drifts (the same commit has taken 326 s and
 // 377 s within half an hour here), so only runs next to each other compare, and the ratio of a
-// round is the figure. The logs stay in the work folder printed at the start.
+// round is the figure. The logs stay in the work folder printed at the start (and a failed run's clone).
 import { execFileSync, spawn } from 'node:child_process';
-import { createWriteStream, existsSync, mkdtempSync, readFileSync } from 'node:fs';
+import { createWriteStream, existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { loadavg, tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
@@ -63,11 +63,17 @@ async function ciRun(work, name, commit) {
     const child = spawn('bash', ['.ci/run'], { cwd: dir, env: { ...process.env, CI: 'true' } });
     child.stdout.pipe(out, { end: false });
     child.stderr.pipe(out, { end: false });
+    child.on('error', (error) => {
+      out.write(`${error.message}\n`);
+      done(1);
+    });
     child.on('close', (exit) => done(exit ?? 1));
   });
   out.end();
   const seconds = (Date.now() - started) / 1000;
   const busy1 = busySeconds();
+  // A clone with its node_modules is several hundred MB: a passed run's goes, a failed run's stays to be looked at.
+  if (code === 0) rmSync(dir, { recursive: true, force: true });
   return { name, commit, code, seconds, busy: busy0 === null ? null : busy1 - busy0, load, log };
 }
 
@@ -78,7 +84,7 @@ async function main() {
   const baseline = commitOf(options.baseline);
   const candidate = commitOf(options.candidate);
   const work = mkdtempSync(join(tmpdir(), 'gimbal-lab-suite-time-'));
-  console.log(`candidate ${candidate.slice(0, 10)}, baseline ${baseline.slice(0, 10)}, ${options.rounds} round(s); clones and logs in ${work}`);
+  console.log(`candidate ${candidate.slice(0, 10)}, baseline ${baseline.slice(0, 10)}, ${options.rounds} round(s); logs in ${work}`);
   const rounds = [];
   for (let r = 1; r <= options.rounds; r++) {
     const order = r % 2 === 1 ? ['candidate', 'baseline'] : ['baseline', 'candidate'];
