@@ -1,7 +1,8 @@
 // Runs npm scripts side by side and fails if any fails: `node scripts/together.mjs typecheck test:unit build`.
 // npm test runs the type check, the unit tests and the build this way. Each of the three leaves
-// a core idle part of the time (the type check is one thread; Vitest waits on imports and
-// start-up; the build bundles in one), so side by side they end about 8 s sooner on 2 cores than one after another.
+// a core idle part of the time (Vitest waits on imports and start-up; the build bundles in one;
+// the type check, TypeScript's native compiler, takes a few seconds), so side by side they end
+// sooner on 2 cores than one after another: the unit tests are the longest, the others run beside them.
 // Each script's output is printed whole when it ends, under its name, so the three never interleave.
 import { spawn } from 'node:child_process';
 

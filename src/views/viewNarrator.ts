@@ -138,7 +138,7 @@ export class ViewNarrator {
     this.panel.append(this.text);
     // Scrolling or selecting the words must not turn the view's camera.
     for (const type of ['pointerdown', 'wheel', 'dblclick'] as const) this.panel.addEventListener(type, (event) => event.stopPropagation());
-    this.toggle = button(words.text, () => this.setOpen(this.panel.hidden), { className: 'view-describe', label: words.label });
+    this.toggle = button(words.text, () => this.setOpen(this.panel.hidden !== false), { className: 'view-describe', label: words.label });
     this.toggle.setAttribute('aria-expanded', 'false');
     this.toggle.setAttribute('aria-controls', id);
     this.toggle.addEventListener('pointerdown', (event) => event.stopPropagation());
