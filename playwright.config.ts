@@ -13,14 +13,14 @@ const DIST = process.env.E2E_DIST ?? 'dist';
 
 /**
  * Specs about the panels alone (the lessons, their figures and their Spanish, the lesson
- * editor, the key editor, the concept check, the timeline, markup refused, importing and
- * exporting files): they run in a browser without WebGL (--disable-3d-apis), so the app starts as it does there, with no 3D views (its
+ * editor, the key editor, the concept check, the timeline, markup refused, links and the
+ * address, importing and exporting files): they run in a browser without WebGL (--disable-3d-apis), so the app starts as it does there, with no 3D views (its
  * notice says so), and a test pays for no drawing it does not look at (a lesson opened costs
  * about a quarter less CPU, a state change half: scripts/action-cost.mjs). Every spec that reads
  * or looks at the views, or the page as a whole (layout, axe on the whole page, labels, presenter
  * mode, the copier in predict.spec), runs with them.
  */
-const WITHOUT_VIEWS = ['lessons', 'a11y-figures', 'i18n-lessons', 'authoring', 'editor', 'check', 'timeline', 'injection', 'exchange-import', 'exchange-gltf'].map((name) => `${name}.spec.ts`);
+const WITHOUT_VIEWS = ['lessons', 'a11y-figures', 'i18n-lessons', 'authoring', 'editor', 'check', 'timeline', 'injection', 'exchange-import', 'exchange-gltf', 'share'].map((name) => `${name}.spec.ts`);
 const launchOptions = { executablePath: browser.path, args: LAUNCH_ARGS as string[] };
 
 export default defineConfig({

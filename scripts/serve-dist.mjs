@@ -1,5 +1,11 @@
 // A tiny static server for dist/, for e2e tests and the benchmark. Serves the site at "/"
 // and again under "/sub/folder/", to prove the relative base works from a sub-folder.
+// It caches as static hosts do: the build's assets/ are named by their content (Vite's hashes),
+// so they are kept for good ("immutable"); every other file (index.html, the service worker,
+// the manifest) is revalidated on each request against its ETag. A page loaded again in the same
+// browser context then takes its scripts from the cache with their compiled code (V8's code
+// cache lives beside the cached response), as a student's second visit does.
+import { createHash } from 'node:crypto';
 import { createServer } from 'node:http';
 import { readFile, stat } from 'node:fs/promises';
 import { extname, join, normalize, resolve } from 'node:path';
@@ -24,10 +30,17 @@ export function startServer(port = PORT, root = ROOT) {
     try {
       if (!(await stat(file)).isFile()) throw new Error('not a file');
       const body = await readFile(file);
-      res.writeHead(200, {
+      const etag = `"${createHash('sha1').update(body).digest('base64url')}"`;
+      const headers = {
         'content-type': TYPES[extname(file)] ?? 'application/octet-stream',
-        'cache-control': 'no-cache',
-      });
+        'cache-control': path.startsWith('/assets/') ? 'public, max-age=31536000, immutable' : 'no-cache',
+        etag,
+      };
+      if (req.headers['if-none-match'] === etag) {
+        res.writeHead(304, headers).end();
+        return;
+      }
+      res.writeHead(200, headers);
       res.end(body);
     } catch {
       res.writeHead(404, { 'content-type': 'text/plain' }).end('not found');

@@ -2,9 +2,11 @@ import { readFile } from 'node:fs/promises';
 import type { Page } from '@playwright/test';
 import { test, expect } from './fixtures';
 
-// Links and the address bar are the subject here. The tests share the worker's page (reset
-// after each, and checked to be as fresh as a new one); a link opened with app.open(hash) is a
-// page load with that link, as a student opening it has.
+// Links and the address bar are the subject here, and the files the Share tab imports and
+// exports. The tests share the worker's page (reset after each, and checked to be as fresh as a
+// new one); a link opened with app.open(hash) is a page load with that link, as a student opening
+// it has. Nothing here reads the 3D views, so the spec runs without them (playwright.config.ts);
+// the PNG of the views is views.spec's.
 
 const LECTURE_OI = `#VRML V2.0 utf8
 DEF OI OrientationInterpolator {
@@ -28,6 +30,9 @@ const SCENE = {
   ],
   time: 1.3,
 } as const;
+
+/** The notice a link's problems are told in (the page without WebGL has an alert of its own: it cannot draw 3D). */
+const linkNotice = (page: Page) => page.getByRole('alert').and(page.locator('.link-notice'));
 
 const share = async (page: Page) => {
   await page.getByRole('tab', { name: 'Share' }).click();
@@ -129,7 +134,7 @@ test('the Link box always shows the current link, without Copy link', async ({ a
 
 test('a link to an unknown lesson opens its scene and says the lesson was left out', async ({ app, page }) => {
   await app.open('v=1&lesson=no-such-lesson&keys=0:0,0,0:1,0,0,0;2:0,0,90:0.7071067811865476,0,0,0.7071067811865475');
-  await expect(page.getByRole('alert')).toContainText('names a lesson "no-such-lesson" that this Gimbal Lab does not have');
+  await expect(linkNotice(page)).toContainText('names a lesson "no-such-lesson" that this Gimbal Lab does not have');
   await expect.poll(async () => (await app.state()).lesson).toBe('');
   const state = await app.state();
   expect(state.lesson).toBe('');
@@ -139,7 +144,7 @@ test('a link to an unknown lesson opens its scene and says the lesson was left o
 test('a hand-edited link whose Euler angles no longer match its quaternion opens the angles as written', async ({ app, page }) => {
   // Key 2's quaternion is a quarter turn about z; its angles were edited to 30° about x.
   await app.open('v=1&keys=0:0,0,0:1,0,0,0;2:30,0,0:0.7071067811865476,0,0,0.7071067811865475');
-  await expect(page.getByRole('alert')).toContainText("key 2's Euler angles and quaternion describe different turns");
+  await expect(linkNotice(page)).toContainText("key 2's Euler angles and quaternion describe different turns");
   const key = (await app.state()).keyframes[1]!;
   expect(key.euler).toEqual([30, 0, 0]);
   expect(key.q.x).toBeCloseTo(Math.sin(Math.PI / 12), 12);
@@ -261,20 +266,5 @@ test.describe('exchange', () => {
     expect(counts.SLERP).toBe(3);
     expect(counts['Euler angles']).toBeGreaterThan(3);
     await expect(page.locator('#status')).toHaveText(/glTF exported, Y-up under the node “Z-up to Y-up”/);
-  });
-
-  test('saves a PNG of the views', async ({ app, page }) => {
-    await app.open();
-    const panel = await share(page);
-    const download = page.waitForEvent('download');
-    await panel.getByRole('button', { name: 'Save PNG of the views' }).click();
-    const file = await download;
-    expect(file.suggestedFilename()).toBe('gimbal-lab-views.png');
-    const data = await readFile((await file.path())!);
-    expect(data.subarray(1, 4).toString('ascii')).toBe('PNG');
-    const width = data.readUInt32BE(16);
-    const height = data.readUInt32BE(20);
-    expect(width).toBeGreaterThan(600);
-    expect(height).toBeGreaterThan(400);
   });
 });

@@ -1,3 +1,4 @@
+import { readFile } from 'node:fs/promises';
 // The linked views: the stage, the S³ projection and the plots. They draw, describe what
 // they show in their aria-labels, follow the one playhead, and the plots seek on click and
 // drag. Pixels are read only to check that a view is drawn in the methods' colours.
@@ -230,5 +231,21 @@ test.describe('the linked views', () => {
       return worst;
     });
     expect(result).toBeLessThan(1e-9);
+  });
+
+  test('saves a PNG of the views', async ({ app, page }) => {
+    await app.open();
+    await page.getByRole('tab', { name: 'Share' }).click();
+    const panel = page.getByRole('tabpanel', { name: 'Share' });
+    const download = page.waitForEvent('download');
+    await panel.getByRole('button', { name: 'Save PNG of the views' }).click();
+    const file = await download;
+    expect(file.suggestedFilename()).toBe('gimbal-lab-views.png');
+    const data = await readFile((await file.path())!);
+    expect(data.subarray(1, 4).toString('ascii')).toBe('PNG');
+    const width = data.readUInt32BE(16);
+    const height = data.readUInt32BE(20);
+    expect(width).toBeGreaterThan(600);
+    expect(height).toBeGreaterThan(400);
   });
 });

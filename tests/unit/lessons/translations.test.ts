@@ -7,7 +7,7 @@ import { readdirSync, readFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import fc from 'fast-check';
 import { afterEach, describe, expect, it } from 'vitest';
-import { setLocale } from '../../../src/i18n';
+import { getLocale, setLocale } from '../../../src/i18n';
 import { readCatalogue } from '../../../src/lessons/doc/check';
 import { refText } from '../../../src/lessons/doc/compile';
 import { kindTemplates, type DocBlock, type DocTemplate, type LessonDocument } from '../../../src/lessons/doc/document';
@@ -34,6 +34,18 @@ const { bases, translations } = splitLessonFiles(FILES);
 const BASES = readCatalogue(bases, REGISTRY).documents;
 const names = { ...REGISTRY, lessons: new Set(BASES.map((d) => d.id)) };
 const baseOf = (id: string) => BASES.find((d) => d.id === id)!;
+
+/**
+ * The library of the real folders in `locale`, built once for each locale and page language it is
+ * asked in (a build takes 50–100 ms; the tests below read it, none changes it).
+ */
+const libraries = new Map<string, ReturnType<typeof buildLibrary>>();
+function libraryIn(locale: string): ReturnType<typeof buildLibrary> {
+  const key = `${locale} ${getLocale()}`;
+  let library = libraries.get(key);
+  if (!library) libraries.set(key, (library = buildLibrary(FILES, locale)));
+  return library;
+}
 
 function translated(file: { file: string; text: string; id: string; locale: string }): LessonDocument {
   const result = readTranslation(file.text, file.file, file.locale, baseOf(file.id), names, { trial: false });
@@ -139,7 +151,7 @@ describe('a translated template', () => {
 
   it.each(templated.map((t) => [t.id] as const))('%s: every kind of question writes Spanish, not English', (id) => {
     setLocale('es');
-    const lesson = buildLibrary(FILES, 'es').lessons.find((l) => l.id === id)!;
+    const lesson = libraryIn('es').lessons.find((l) => l.id === id)!;
     for (let seed = 1; seed <= 40; seed++) {
       for (const round of [0, 1, 2, 3]) {
         const c = lesson.task.make(questionRandom(seed, lesson.id), round);
@@ -152,8 +164,8 @@ describe('a translated template', () => {
 
   it.each(templated.map((t) => [t.file, t] as const))('%s asks the base\'s numbers and answers for every seed, in its own words', (_, t) => {
     setLocale('es');
-    const es = buildLibrary(FILES, 'es').lessons.find((l) => l.id === t.id)!;
-    const en = buildLibrary(FILES, 'en').lessons.find((l) => l.id === t.id)!;
+    const es = libraryIn('es').lessons.find((l) => l.id === t.id)!;
+    const en = libraryIn('en').lessons.find((l) => l.id === t.id)!;
     fc.assert(
       fc.property(fc.integer({ min: 1, max: 2 ** 31 - 1 }), fc.nat({ max: 9 }), (seed, round) => {
         const mine = es.task.make(questionRandom(seed, es.id), round);
@@ -174,7 +186,7 @@ describe('a translated template', () => {
 
   it('gimbal-lock: names the frame in Spanish and writes no English', () => {
     setLocale('es');
-    const lesson = buildLibrary(FILES, 'es').lessons.find((l) => l.id === 'gimbal-lock')!;
+    const lesson = libraryIn('es').lessons.find((l) => l.id === 'gimbal-lock')!;
     for (let seed = 1; seed <= 60; seed++) {
       const c = lesson.task.make(questionRandom(seed, lesson.id), 0);
       const text = [blocksToText(c.question), c.explanation, ...c.hints, blocksToText(c.working ?? []), ...c.mistakes.map((m) => m.feedback)].join(' ');
@@ -187,7 +199,7 @@ describe('a translated template', () => {
 describe('several-keys in Spanish', () => {
   it('says its segments with decimal commas and ";", and comments on a wrong axis in Spanish', () => {
     setLocale('es');
-    const lesson = buildLibrary(FILES, 'es').lessons.find((l) => l.id === 'several-keys')!;
+    const lesson = libraryIn('es').lessons.find((l) => l.id === 'several-keys')!;
     for (let seed = 1; seed <= 40; seed++) {
       const c = lesson.task.make(questionRandom(seed, lesson.id), 0);
       expect(blocksToText(c.question)).toMatch(/^Desde el reposo: \d+° alrededor del eje [xyz] en [\d,]+ s; luego \d+° alrededor del eje [xyz] del cuerpo en [\d,]+ s; luego /);
@@ -220,7 +232,7 @@ describe('placeholders in Spanish', () => {
 describe('the catalogue in a language', () => {
   it('takes each lesson\'s translation, numbers and titles its references in that language', () => {
     setLocale('es');
-    const library = buildLibrary(FILES, 'es');
+    const library = libraryIn('es');
     expect(library.lessons.map((l) => l.id)).toEqual(BASES.map((d) => d.id));
     expect(library.lessons.find((l) => l.id === 'gimbal-lock')!.title).toBe('Bloqueo de cardán');
     const n = library.lessons.findIndex((l) => l.id === 'gimbal-lock') + 1;
@@ -244,7 +256,7 @@ describe('the catalogue in a language', () => {
 
   it('in English, and in the pseudo-locale, is the base documents', () => {
     for (const locale of ['en', 'en-XA']) {
-      expect(buildLibrary(FILES, locale).lessons.map((l) => l.title)).toEqual(BASES.map((d) => d.title));
+      expect(libraryIn(locale).lessons.map((l) => l.title)).toEqual(BASES.map((d) => d.title));
     }
   });
 });
