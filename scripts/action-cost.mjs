@@ -11,14 +11,15 @@ import { readFileSync, readdirSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { resolve } from 'node:path';
 import { chromium } from '@playwright/test';
-import { findBrowser, LAUNCH_ARGS, HOW_TO_GET_ONE } from './find-browser.mjs';
+import { findTestBrowser, LAUNCH_ARGS, HOW_TO_GET_ONE } from './find-browser.mjs';
 import { startServer } from './serve-dist.mjs';
 
 if (process.platform !== 'linux') throw new Error('action-cost reads CPU times from /proc: Linux only');
 const split = process.argv.indexOf('--');
 const dist = (split < 0 ? process.argv.slice(2) : process.argv.slice(2, split))[0] ?? 'dist';
 const extra = split < 0 ? [] : process.argv.slice(split + 1);
-const found = findBrowser();
+// The end-to-end tests' browser (their headless shell where the system has one; GIMBAL_LAB_BROWSER names another).
+const found = findTestBrowser();
 if (!found) throw new Error(HOW_TO_GET_ONE);
 
 /** CPU milliseconds of the process tree whose root's command line holds `tag`, by process type. */
@@ -67,7 +68,7 @@ async function openApp(into) {
 }
 await openApp(page);
 
-console.log(`CPU ms per action (1280×720, ${extra.length ? extra.join(' ') : 'the tests\' launch flags'}), by process:`);
+console.log(`CPU ms per action (1280×720, ${found.path}, ${extra.length ? extra.join(' ') : 'the tests\' launch flags'}), by process:`);
 async function measure(name, count, action) {
   const before = treeCpu(tag);
   const node = nodeMs();
