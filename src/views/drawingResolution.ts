@@ -78,6 +78,8 @@ export class DrawingResolution {
   private level = Infinity;
   private lastFrame = -Infinity;
   private intervals: number[] = [];
+  /** Frames drawn since the picture last stood still (0 for a still frame). */
+  private motionFrames = 0;
   private keptUp = 0;
   private upAfter = UP_AFTER_WINDOWS;
   private lastStepWasUp = false;
@@ -93,6 +95,15 @@ export class DrawingResolution {
   /** The pixel ratio to draw the frame at; call once per drawn frame. */
   frame({ now, requestedAt, playing, gesture = false, full, cap }: FrameInput): number {
     const moving = playing || gesture || now - this.lastFrame < MOTION_GAP_MS;
+    this.motionFrames = moving ? this.motionFrames + 1 : 0;
+    // A few changes in quick succession that nothing marks as motion (a value typed, a click, a
+    // key or two) stay at full resolution: drawing them at the level learned while moving would
+    // reallocate the canvas down and back up for a handful of frames, which costs more than
+    // their pixels save. Only once such a run has lasted a window does it draw (and count) as motion.
+    if (moving && !playing && !gesture && this.motionFrames <= WINDOW) {
+      this.lastFrame = now;
+      return full;
+    }
     const ratio = Math.max(Math.min(MIN_PIXEL_RATIO, full), Math.min(cap, full, this.level));
     if (moving) {
       // From the later of the previous frame and the request: a sparse drag is not slow.

@@ -72,6 +72,26 @@ describe('DrawingResolution', () => {
     expect(fast.ratios.at(-1)).toBe(2);
   });
 
+  it('draws a short run of quick changes nothing marks as motion at full resolution, though playing had to draw lower', () => {
+    const res = new DrawingResolution();
+    const slow = play(res, 0, 60, (r) => 2 * fillBound(r));
+    expect(slow.ratios.at(-1)!).toBeLessThan(2);
+    // Paused; then values typed or keys pressed 40 ms apart, six frames in a row: none lowers the resolution
+    // (each change of ratio would reallocate the canvas, twice for a handful of frames).
+    let now = slow.now + 1000;
+    expect(res.frame({ now, requestedAt: now - 5, playing: false, full: 2, cap: 2 })).toBe(2);
+    for (let i = 0; i < 6; i++) {
+      now += 40;
+      expect(res.frame({ now, requestedAt: now - 5, playing: false, full: 2, cap: 2 })).toBe(2);
+    }
+    // A run that goes on (the camera turned by a hand) draws at the level playing learned from the next frame on.
+    now += 17;
+    expect(res.frame({ now, requestedAt: now - 16, playing: false, full: 2, cap: 2 })).toBe(slow.ratios.at(-1));
+    // Played again: at that level from its first frame.
+    now += 1000;
+    expect(res.frame({ now, requestedAt: now - 1, playing: true, full: 2, cap: 2 })).toBe(slow.ratios.at(-1));
+  });
+
   it('does not take a sparse drag (frames asked for late) for a slow machine', () => {
     const res = new DrawingResolution();
     let now = 0;
