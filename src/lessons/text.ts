@@ -28,32 +28,46 @@ export function renderInline(container: HTMLElement, text: string): void {
   });
 }
 
-function fit(box: HTMLElement): void {
-  const formula = box.querySelector<HTMLElement>('.katex-display > .katex');
-  if (!formula) return;
-  formula.style.fontSize = '';
-  const natural = formula.scrollWidth;
-  const room = box.clientWidth;
-  if (natural <= room || room === 0) {
-    box.classList.remove('is-wide');
-    return;
+/**
+ * Fits each box's display formula to the box's width. Every box is measured in the same pass
+ * (all writes, then all reads), so a lesson's formulas cost one or two layouts together, not a
+ * forced layout each: a lesson is opened with all its formulas observed at once.
+ */
+function fit(boxes: Iterable<HTMLElement>): void {
+  const pending: { box: HTMLElement; formula: HTMLElement; room: number; scale: number }[] = [];
+  const formulas: [HTMLElement, HTMLElement][] = [];
+  for (const box of boxes) {
+    const formula = box.querySelector<HTMLElement>('.katex-display > .katex');
+    if (!formula) continue;
+    formula.style.fontSize = '';
+    formulas.push([box, formula]);
+  }
+  for (const [box, formula] of formulas) {
+    const natural = formula.scrollWidth;
+    const room = box.clientWidth;
+    if (natural <= room || room === 0) box.classList.remove('is-wide');
+    else pending.push({ box, formula, room, scale: Math.max(MIN_SCALE, room / natural) });
   }
   // Type does not shrink exactly with its size (glyphs snap to pixels, some spacing is fixed):
   // measure again and correct, twice at most.
-  let scale = Math.max(MIN_SCALE, room / natural);
-  for (let corrections = 0; ; corrections++) {
-    formula.style.fontSize = `${(KATEX_EM * scale).toFixed(3)}em`;
-    const width = formula.scrollWidth;
-    if (width <= room || scale === MIN_SCALE || corrections === 2) {
-      box.classList.toggle('is-wide', width > room + 1);
-      return;
+  for (let corrections = 0; pending.length > 0; corrections++) {
+    for (const { formula, scale } of pending) formula.style.fontSize = `${(KATEX_EM * scale).toFixed(3)}em`;
+    const widths = pending.map(({ formula }) => formula.scrollWidth);
+    for (let i = pending.length - 1; i >= 0; i--) {
+      const item = pending[i]!;
+      const width = widths[i]!;
+      if (width <= item.room || item.scale === MIN_SCALE || corrections === 2) {
+        item.box.classList.toggle('is-wide', width > item.room + 1);
+        pending.splice(i, 1);
+      } else {
+        item.scale = Math.max(MIN_SCALE, (item.scale * item.room) / width);
+      }
     }
-    scale = Math.max(MIN_SCALE, (scale * room) / width);
   }
 }
 
 const observer = typeof ResizeObserver === 'undefined' ? null : new ResizeObserver((entries) => {
-  for (const entry of entries) fit(entry.target as HTMLElement);
+  fit(entries.map((entry) => entry.target as HTMLElement));
 });
 
 /** The display formulas kept fitted: fitFormulas adds them, forgetFormulas removes them. */
@@ -63,9 +77,7 @@ const fitted = new Set<HTMLElement>();
 // font. They change the formula's width but not its box's, which the observer does not see: fit
 // every formula again. Added before dom/tex.ts's own listener (which makes a box a tab stop while
 // it scrolls), so that one measures the fitted width.
-if (observer) document.fonts?.addEventListener('loadingdone', () => {
-  for (const box of fitted) fit(box);
-});
+if (observer) document.fonts?.addEventListener('loadingdone', () => fit(fitted));
 
 /** Keeps every display formula inside `root` fitted to its width (after typesetting, on resize and when fonts load). */
 export function fitFormulas(root: ParentNode): void {
