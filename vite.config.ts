@@ -7,15 +7,21 @@ import { lessonDocumentsPlugin } from './build/lessonDocumentsPlugin.ts';
 import { messagesPlugin } from './build/messagesPlugin.ts';
 import { offlinePlugin } from './build/offlinePlugin.ts';
 
-// The unit test files that need modules of their own: a DOM environment (a module keeps the
-// document it was first imported with) or a mocked module (vi.mock replaces it in the registry).
+// The unit test files that need a project of their own: a DOM environment or a mocked module
+// (vi.mock replaces it in the registry). Those with a DOM and no mock share their worker's
+// window and modules (project `dom`); those with a mock get fresh modules (project `isolated`).
+const MOCKS = /vi\.(mock|doMock|stubGlobal|stubEnv)\(/;
 const ISOLATED = isolatedTestFiles('tests/unit');
+const DOM_ONLY = ISOLATED.filter((file) => !MOCKS.test(readFileSync(file, 'utf8')));
 
 function isolatedTestFiles(dir: string): string[] {
   return readdirSync(dir, { recursive: true, encoding: 'utf8' })
     .filter((file) => file.endsWith('.test.ts'))
     .map((file) => join(dir, file))
-    .filter((file) => /@vitest-environment|vi\.(mock|doMock|stubGlobal|stubEnv)\(/.test(readFileSync(file, 'utf8')));
+    .filter((file) => {
+      const text = readFileSync(file, 'utf8');
+      return /@vitest-environment/.test(text) || MOCKS.test(text);
+    });
 }
 
 // A relative base makes dist/ work from any static host or sub-folder.
@@ -41,8 +47,12 @@ export default defineConfig({
       // catalogues and the lesson documents are loaded once a worker, not once a file). They
       // leave no global state behind (each sets the language back, uses real timers after fake).
       { extends: true, test: { name: 'shared', include: ['tests/unit/**/*.test.ts'], exclude: ISOLATED, isolate: false } },
-      // A file with a DOM of its own or a mocked module gets fresh modules, as by default.
-      { extends: true, test: { name: 'isolated', include: ISOLATED } },
+      // The files with a DOM (`// @vitest-environment happy-dom`) and no mock: one window and one set of
+      // modules a worker, as `shared` has (a happy-dom window and the app's modules cost about half a
+      // second a file); each file leaves the window as it found it (tests/unit/setup.ts empties the body).
+      { extends: true, test: { name: 'dom', include: DOM_ONLY, environment: 'happy-dom', isolate: false } },
+      // A file with a mocked module gets fresh modules, as by default.
+      { extends: true, test: { name: 'isolated', include: ISOLATED.filter((file) => !DOM_ONLY.includes(file)) } },
     ],
   },
 });

@@ -16,3 +16,16 @@ await loadLaterMessages(['en', 'es']);
 import { loadBuiltInDocuments } from '../../src/lessons/builtInDocuments';
 
 await loadBuiltInDocuments('en');
+
+// The files with a DOM and no mocked module share their worker's window (project `dom` in
+// vite.config.ts): each leaves it as it found it, an empty body at the first file's address.
+import { afterAll } from 'vitest';
+
+if (typeof document !== 'undefined') {
+  const shared = globalThis as { gimbalLabTestAddress?: string };
+  const address = (shared.gimbalLabTestAddress ??= location.href);
+  afterAll(() => {
+    document.body.replaceChildren();
+    if (location.href !== address) history.replaceState(null, '', address);
+  });
+}
