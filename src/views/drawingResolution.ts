@@ -2,7 +2,9 @@
 // a camera orbit), the pixel ratio follows the measured frame interval, stepping down when
 // frames are slow or the display misses some (a stutter), and back up, with hysteresis, when
 // they keep up without a miss; when the picture stands
-// still it is drawn at full resolution again. Pure logic on the times it is given (no clock,
+// still it is drawn at full resolution again. Changes in quick succession that nothing marks as
+// motion (not playing, no drag: values typed, clicks, keys) are drawn at full resolution until
+// they have gone on for a window of frames. Pure logic on the times it is given (no clock,
 // no DOM), so it is tested on its own; renderHost.ts feeds it and applies the ratio.
 
 /** The frame time to hold: one frame of a 60 Hz display. */
