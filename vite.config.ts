@@ -27,7 +27,9 @@ function isolatedTestFiles(dir: string): string[] {
 // A relative base makes dist/ work from any static host or sub-folder.
 export default defineConfig({
   base: './',
-  plugins: [messagesPlugin(), lessonCheckPlugin(), lessonDocumentsPlugin(), offlinePlugin()],
+  // The lesson check fails the build and the dev server on a bad document; under Vitest the unit
+  // tests run that check themselves (tests/unit/lessons/documents.test.ts), in a worker, in parallel.
+  plugins: [messagesPlugin(), ...(process.env.VITEST ? [] : [lessonCheckPlugin()]), lessonDocumentsPlugin(), offlinePlugin()],
   build: {
     target: 'es2022',
     sourcemap: false,
