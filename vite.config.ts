@@ -7,21 +7,18 @@ import { lessonDocumentsPlugin } from './build/lessonDocumentsPlugin.ts';
 import { messagesPlugin } from './build/messagesPlugin.ts';
 import { offlinePlugin } from './build/offlinePlugin.ts';
 
-// The unit test files that need a project of their own: a DOM environment or a mocked module
-// (vi.mock replaces it in the registry). Those with a DOM and no mock share their worker's
-// window and modules (project `dom`); those with a mock get fresh modules (project `isolated`).
-const MOCKS = /vi\.(mock|doMock|stubGlobal|stubEnv)\(/;
-const ISOLATED = isolatedTestFiles('tests/unit');
-const DOM_ONLY = ISOLATED.filter((file) => !MOCKS.test(readFileSync(file, 'utf8')));
+// The unit test files that need a project of their own, read once from their text: those with a
+// mocked module (vi.mock replaces it in the registry) get fresh modules (project `isolated`);
+// those with a DOM environment and no mock share their worker's window and modules (project `dom`).
+const UNIT = unitTestFiles('tests/unit');
 
-function isolatedTestFiles(dir: string): string[] {
-  return readdirSync(dir, { recursive: true, encoding: 'utf8' })
+function unitTestFiles(dir: string): { mocked: string[]; dom: string[] } {
+  const files = readdirSync(dir, { recursive: true, encoding: 'utf8' })
     .filter((file) => file.endsWith('.test.ts'))
-    .map((file) => join(dir, file))
-    .filter((file) => {
-      const text = readFileSync(file, 'utf8');
-      return /@vitest-environment/.test(text) || MOCKS.test(text);
-    });
+    .map((file) => ({ file: join(dir, file), text: readFileSync(join(dir, file), 'utf8') }));
+  const mocked = files.filter(({ text }) => /vi\.(mock|doMock|stubGlobal|stubEnv)\(/.test(text));
+  const dom = files.filter((entry) => !mocked.includes(entry) && /@vitest-environment/.test(entry.text));
+  return { mocked: mocked.map(({ file }) => file), dom: dom.map(({ file }) => file) };
 }
 
 // A relative base makes dist/ work from any static host or sub-folder.
@@ -48,13 +45,13 @@ export default defineConfig({
       // Most files share their worker's modules (no fresh module graph per file: the math, the
       // catalogues and the lesson documents are loaded once a worker, not once a file). They
       // leave no global state behind (each sets the language back, uses real timers after fake).
-      { extends: true, test: { name: 'shared', include: ['tests/unit/**/*.test.ts'], exclude: ISOLATED, isolate: false } },
+      { extends: true, test: { name: 'shared', include: ['tests/unit/**/*.test.ts'], exclude: [...UNIT.mocked, ...UNIT.dom], isolate: false } },
       // The files with a DOM (`// @vitest-environment happy-dom`) and no mock: one window and one set of
       // modules a worker, as `shared` has (a happy-dom window and the app's modules cost about half a
       // second a file); each file leaves the window as it found it (tests/unit/setup.ts empties the body).
-      { extends: true, test: { name: 'dom', include: DOM_ONLY, environment: 'happy-dom', isolate: false } },
+      { extends: true, test: { name: 'dom', include: UNIT.dom, environment: 'happy-dom', isolate: false } },
       // A file with a mocked module gets fresh modules, as by default.
-      { extends: true, test: { name: 'isolated', include: ISOLATED.filter((file) => !DOM_ONLY.includes(file)) } },
+      { extends: true, test: { name: 'isolated', include: UNIT.mocked } },
     ],
   },
 });
